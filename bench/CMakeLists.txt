@@ -1,0 +1,1 @@
+# bench: targets are defined here by the layer's owner

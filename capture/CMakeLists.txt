@@ -1,0 +1,1 @@
+# capture: targets are defined here by the layer's owner

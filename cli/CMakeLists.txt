@@ -1,0 +1,1 @@
+# cli: targets are defined here by the layer's owner

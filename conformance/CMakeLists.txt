@@ -1,0 +1,1 @@
+# conformance: targets are defined here by the layer's owner

@@ -1,0 +1,1 @@
+# format: targets are defined here by the layer's owner

@@ -1,0 +1,1 @@
+# pipeline: targets are defined here by the layer's owner

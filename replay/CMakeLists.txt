@@ -1,0 +1,1 @@
+# replay: targets are defined here by the layer's owner

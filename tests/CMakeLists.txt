@@ -1,0 +1,6 @@
+# Each layer's tests live in tests/<layer>/ with their own CMakeLists.txt.
+foreach(layer format pipeline capture replay conformance traces cli programs)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+# traces: targets are defined here by the layer's owner
