@@ -1,1 +1,14 @@
-# cli: targets are defined here by the layer's owner
+# cli/: the gltape command. Each subcommand is one cmd_*.cpp.
+add_executable(gltape
+  main.cpp range.cpp cmd_info.cpp cmd_dump.cpp cmd_capture.cpp cmd_replay.cpp cmd_compare.cpp cmd_report.cpp)
+target_compile_definitions(gltape PRIVATE GLTAPE_VERSION="${PROJECT_VERSION}")
+target_include_directories(gltape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gltape PRIVATE gltape_format)
+foreach(lib gltape_replay gltape_conformance)
+  if(TARGET ${lib})
+    target_link_libraries(gltape PRIVATE ${lib})
+  endif()
+endforeach()
+# The software pipeline is linked in, its gl* names kept out of the global
+# symbol scope so a dlopen'ed Mesa can never bind to them (docs/DESIGN.md).
+target_link_options(gltape PRIVATE -Wl,--exclude-libs,ALL)

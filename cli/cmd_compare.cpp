@@ -1,0 +1,13 @@
+// gltape compare: placeholder until its layer lands (see the issues).
+#include <cstdio>
+
+#include "commands.h"
+
+namespace gltape::cli {
+
+int cmd_compare(int, char**) {
+  std::fprintf(stderr, "gltape compare: not available in this build yet\n");
+  return kExitUsage;
+}
+
+}  // namespace gltape::cli

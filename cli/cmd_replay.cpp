@@ -1,0 +1,13 @@
+// gltape replay: placeholder until its layer lands (see the issues).
+#include <cstdio>
+
+#include "commands.h"
+
+namespace gltape::cli {
+
+int cmd_replay(int, char**) {
+  std::fprintf(stderr, "gltape replay: not available in this build yet\n");
+  return kExitUsage;
+}
+
+}  // namespace gltape::cli

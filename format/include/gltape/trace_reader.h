@@ -1,0 +1,174 @@
+// Streaming trace reader (format/SPEC.md).
+//
+//   gltape::trace::TraceReader r;
+//   if (!r.open("in.gltape")) { fprintf(stderr, "%s\n", r.error().c_str()); ... }
+//   gltape::trace::Record rec;
+//   while (r.next(rec)) {
+//     if (rec.type == gltape::trace::RecordType::Call) use(rec.call);
+//   }
+//   if (!r.ok()) fprintf(stderr, "%s\n", r.error().c_str());   // damage: where it stopped
+//
+// Memory stays bounded whatever the trace length: one decompressed chunk, the
+// function table, and a blob cache with a byte budget (evicted blobs are
+// re-read from their chunk when named again).
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <list>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "gltape/api_model.h"
+#include "gltape/trace_format.h"
+#include "gltape/trace_writer.h"
+
+namespace gltape::trace {
+
+struct ParamDef {
+  api::Kind kind;
+  api::Kind elem;
+  std::string name;
+  std::string group;
+};
+
+// A function as the trace describes it, bound to this build's model if known.
+struct TraceFunction {
+  std::string name;
+  api::Api api = api::Api::GL;
+  api::Kind ret = api::Kind::Void;
+  std::vector<ParamDef> params;
+  const api::Function* model = nullptr;  // nullptr: this build does not know it
+};
+
+struct Value {
+  enum class Tag : uint8_t { Scalar, Null, Data, Address, String };
+  Tag tag = Tag::Scalar;
+  api::Kind kind = api::Kind::Void;
+  union {
+    uint64_t u;
+    int64_t i;
+    double d;   // F64, and F32 widened
+  };
+  float f = 0;                 // F32 as stored
+  const uint8_t* data = nullptr;  // Data / String: valid until the next next()
+  size_t size = 0;
+  uint64_t blob = 0;           // blob id when Data came from a blob, else 0
+  Value() : u(0) {}
+};
+
+struct Call {
+  uint64_t number = 0;          // 0-based call number in the trace
+  uint32_t thread = 0;
+  const TraceFunction* fn = nullptr;
+  uint32_t nargs = 0;
+  Value args[kMaxParams];
+  Value ret;
+};
+
+enum class RecordType : uint8_t {
+  Call, Thread, FrameEnd, Context, ContextDestroy, MakeCurrent, Snapshot, Untraced, Output,
+  ClientArray, Note
+};
+
+struct Record {
+  RecordType type = RecordType::Call;
+  uint64_t offset = 0;          // file offset of the chunk holding the record
+  uint64_t bytes = 0;           // encoded bytes of the record, with the blobs and definitions it brought
+  Call call;                    // Call
+  uint64_t ctx = 0;             // FrameEnd, Context, ContextDestroy, MakeCurrent
+  uint64_t share = 0;           // Context
+  uint64_t drawable = 0;        // MakeCurrent
+  uint32_t width = 0, height = 0;  // FrameEnd, MakeCurrent, Snapshot
+  uint64_t frame = 0;           // FrameEnd: number of the frame that ended (0-based)
+  FramebufferConfig config;     // Context
+  uint32_t thread = 0;          // Thread
+  uint32_t param_index = 0;     // Output
+  Value data;                   // Output / ClientArray data; Snapshot colour
+  Value depth, stencil;         // Snapshot
+  uint32_t slot = 0, size = 0, type_ = 0, stride = 0, first = 0;  // ClientArray
+  std::string text;             // Untraced name, Note
+};
+
+struct ReaderOptions {
+  size_t blob_cache_bytes = 32u << 20;
+  size_t max_chunk_bytes = kMaxChunkRaw;
+};
+
+class TraceReader {
+ public:
+  TraceReader();
+  ~TraceReader();
+  TraceReader(const TraceReader&) = delete;
+  TraceReader& operator=(const TraceReader&) = delete;
+
+  bool open(const std::string& path, const ReaderOptions& options = {});
+  const Header& header() const { return header_; }
+  uint16_t version_major() const { return major_; }
+  uint16_t version_minor() const { return minor_; }
+
+  // The next record; false at the end of the trace or at damage (see ok()).
+  bool next(Record& rec);
+  // False when reading stopped at damage rather than at a clean end.
+  bool ok() const { return error_.empty(); }
+  // One line: file, what is wrong, chunk, byte offset, last call and frame.
+  const std::string& error() const { return error_; }
+  // True when the trailer was found (the writer closed the file).
+  bool complete() const { return complete_; }
+
+  uint64_t calls_read() const { return next_call_; }
+  uint64_t frames_read() const { return frames_; }
+  uint64_t file_size() const { return file_size_; }
+  const std::vector<TraceFunction>& functions() const { return functions_; }
+  // Content of a blob by id (empty span if unknown).
+  std::span<const uint8_t> blob(uint64_t id);
+
+ private:
+  bool load_chunk();
+  bool decode(Record& rec);
+  bool read_value(api::Kind kind, Value& v);
+  bool read_array(Value& v);
+  bool read_string(std::string* out, Value* v);
+  bool varint(uint64_t* out);
+  bool fail(const std::string& what);
+  bool fail_at_record(const std::string& what);
+  bool reread_blob(uint64_t id);
+
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  ReaderOptions options_;
+  Header header_;
+  uint16_t major_ = 0, minor_ = 0;
+  uint64_t file_size_ = 0;
+  uint64_t pos_ = 0;              // file offset of the next chunk
+  uint64_t chunk_offset_ = 0;     // file offset of the current chunk
+  uint64_t chunk_index_ = 0;
+  std::vector<uint8_t> zbuf_, raw_;
+  const uint8_t* p_ = nullptr;
+  const uint8_t* end_ = nullptr;
+  const uint8_t* record_start_ = nullptr;
+  void* dctx_ = nullptr;
+  uint64_t next_call_ = 0;
+  uint64_t pending_bytes_ = 0;
+  uint64_t frames_ = 0;
+  uint32_t thread_ = 0;
+  bool done_ = false;
+  bool complete_ = false;
+  std::string error_;
+  std::vector<TraceFunction> functions_;
+
+  struct BlobLoc {
+    uint64_t chunk_offset;
+    size_t offset;   // within the decompressed chunk
+    size_t size;
+  };
+  std::unordered_map<uint64_t, BlobLoc> blob_locs_;
+  std::unordered_map<uint64_t, std::pair<std::vector<uint8_t>, std::list<uint64_t>::iterator>> blob_cache_;
+  std::list<uint64_t> lru_;
+  size_t cache_bytes_ = 0;
+  void cache_blob(uint64_t id, const uint8_t* data, size_t size);
+};
+
+}  // namespace gltape::trace

@@ -1,0 +1,483 @@
+// Trace reader: chunk by chunk, records decoded in place (format/SPEC.md).
+#include "gltape/trace_reader.h"
+
+#include <zstd.h>
+
+#include <cerrno>
+#include <cstdarg>
+#include <cinttypes>
+#include <cstring>
+
+namespace gltape::trace {
+
+namespace {
+std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
+std::string fmt(const char* f, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, f);
+  std::vsnprintf(buf, sizeof buf, f, ap);
+  va_end(ap);
+  return buf;
+}
+}  // namespace
+
+TraceReader::TraceReader() = default;
+
+TraceReader::~TraceReader() {
+  if (file_) std::fclose(file_);
+  if (dctx_) ZSTD_freeDCtx(static_cast<ZSTD_DCtx*>(dctx_));
+}
+
+bool TraceReader::fail(const std::string& what) {
+  if (error_.empty())
+    error_ = fmt("%s: %s at byte %" PRIu64 " (chunk %" PRIu64 "; read %" PRIu64 " calls, %" PRIu64
+                 " frames before it)",
+                 path_.c_str(), what.c_str(), chunk_offset_, chunk_index_, next_call_, frames_);
+  done_ = true;
+  return false;
+}
+
+bool TraceReader::fail_at_record(const std::string& what) {
+  uint64_t at = chunk_offset_ + kChunkHeaderSize;
+  if (error_.empty())
+    error_ = fmt("%s: %s at call %" PRIu64 " (frame %" PRIu64 "), byte %" PRIu64 " of chunk %" PRIu64
+                 " (chunk at file byte %" PRIu64 ")",
+                 path_.c_str(), what.c_str(), next_call_, frames_,
+                 static_cast<uint64_t>(record_start_ - raw_.data()), chunk_index_, at - kChunkHeaderSize);
+  done_ = true;
+  return false;
+}
+
+bool TraceReader::open(const std::string& path, const ReaderOptions& options) {
+  path_ = path;
+  options_ = options;
+  file_ = std::fopen(path.c_str(), "rb");
+  if (!file_) {
+    error_ = path + ": " + std::strerror(errno);
+    return false;
+  }
+  std::fseek(file_, 0, SEEK_END);
+  file_size_ = static_cast<uint64_t>(std::ftell(file_));
+  std::fseek(file_, 0, SEEK_SET);
+  uint8_t fixed[16];
+  if (std::fread(fixed, 1, 16, file_) != 16 || std::memcmp(fixed, kMagic, 8) != 0) {
+    error_ = path + ": not a gltape trace (bad magic)";
+    return false;
+  }
+  major_ = get_u16(fixed + 8);
+  minor_ = get_u16(fixed + 10);
+  uint32_t text_len = get_u32(fixed + 12);
+  if (major_ != kVersionMajor) {
+    error_ = fmt("%s: trace format version %u.%u, this gltape reads version %u.x only%s", path.c_str(),
+                 major_, minor_, kVersionMajor, major_ > kVersionMajor ? " (the trace is newer: upgrade gltape)" : "");
+    return false;
+  }
+  if (text_len > kMaxHeaderBytes || 16 + text_len + 4 > file_size_) {
+    error_ = fmt("%s: header length %u is invalid", path.c_str(), text_len);
+    return false;
+  }
+  std::vector<uint8_t> hdr(12 + text_len + 4);
+  std::memcpy(hdr.data(), fixed + 8, 8);
+  if (std::fread(hdr.data() + 8, 1, text_len + 4, file_) != text_len + 4) {
+    error_ = path + ": truncated header";
+    return false;
+  }
+  uint32_t want = get_u32(hdr.data() + 8 + text_len);
+  if (crc32c(hdr.data(), 8 + text_len) != want) {
+    error_ = path + ": header checksum mismatch";
+    return false;
+  }
+  std::string text(reinterpret_cast<const char*>(hdr.data() + 8), text_len);
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t nl = text.find('\n', start);
+    if (nl == std::string::npos) nl = text.size();
+    std::string line = text.substr(start, nl - start);
+    size_t eq = line.find('=');
+    if (eq != std::string::npos) header_.set(line.substr(0, eq), line.substr(eq + 1));
+    start = nl + 1;
+  }
+  pos_ = 16 + text_len + 4;
+  dctx_ = ZSTD_createDCtx();
+  return true;
+}
+
+bool TraceReader::load_chunk() {
+  chunk_offset_ = pos_;
+  if (pos_ == file_size_) {  // clean end without trailer: the writer did not finish
+    done_ = true;
+    return false;
+  }
+  uint8_t h[kChunkHeaderSize];
+  std::fseek(file_, static_cast<long>(pos_), SEEK_SET);
+  size_t got = std::fread(h, 1, kChunkHeaderSize, file_);
+  if (got >= 8 && std::memcmp(h + 8, kTrailerMagic, 8) == 0 && got == 16 && pos_ + 16 == file_size_) {
+    done_ = true;
+    complete_ = true;
+    return false;
+  }
+  if (got < kChunkHeaderSize) return fail("truncated chunk header");
+  if (get_u32(h) != kChunkMagic) return fail("bad chunk magic");
+  if (crc32c(h, 28) != get_u32(h + 28)) return fail("chunk header checksum mismatch");
+  auto type = static_cast<ChunkType>(h[4]);
+  auto codec = static_cast<Codec>(h[5]);
+  uint32_t zsize = get_u32(h + 8), rsize = get_u32(h + 12);
+  if (rsize > options_.max_chunk_bytes || zsize > options_.max_chunk_bytes)
+    return fail(fmt("chunk size %u exceeds the limit of %zu bytes", rsize, options_.max_chunk_bytes));
+  if (pos_ + kChunkHeaderSize + zsize > file_size_) return fail("truncated chunk (file cut short)");
+  zbuf_.resize(zsize);
+  if (std::fread(zbuf_.data(), 1, zsize, file_) != zsize) return fail("read error");
+  if (crc32c(zbuf_.data(), zsize) != get_u32(h + 24)) return fail("chunk checksum mismatch");
+  pos_ += kChunkHeaderSize + zsize;
+  if (type == ChunkType::Index) {
+    // The index is for random access; a sequential reader only checks it is last.
+    uint8_t t[16];
+    if (std::fread(t, 1, 16, file_) == 16 && std::memcmp(t + 8, kTrailerMagic, 8) == 0) {
+      complete_ = true;
+      done_ = true;
+      return false;
+    }
+    return load_chunk();
+  }
+  if (type != ChunkType::Records) return fail(fmt("unknown chunk type %u", h[4]));
+  if (get_u64(h + 16) != next_call_)
+    return fail(fmt("chunk starts at call %" PRIu64 ", expected %" PRIu64, get_u64(h + 16), next_call_));
+  raw_.resize(rsize);
+  if (codec == Codec::Zstd) {
+    size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), raw_.data(), rsize, zbuf_.data(), zsize);
+    if (ZSTD_isError(n) || n != rsize) return fail("chunk does not decompress");
+  } else if (codec == Codec::None) {
+    if (zsize != rsize) return fail("stored chunk size mismatch");
+    std::memcpy(raw_.data(), zbuf_.data(), rsize);
+  } else {
+    return fail(fmt("unknown codec %u", h[5]));
+  }
+  ++chunk_index_;
+  p_ = raw_.data();
+  end_ = p_ + raw_.size();
+  return true;
+}
+
+bool TraceReader::varint(uint64_t* out) {
+  uint64_t v = 0;
+  for (int shift = 0; shift < 64; shift += 7) {
+    if (p_ >= end_) return false;
+    uint8_t b = *p_++;
+    v |= static_cast<uint64_t>(b & 0x7f) << shift;
+    if (!(b & 0x80)) {
+      *out = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool TraceReader::read_string(std::string* out, Value* v) {
+  uint64_t n;
+  if (!varint(&n)) return false;
+  if (n == 0) {
+    if (v) { v->tag = Value::Tag::Null; v->data = nullptr; v->size = 0; }
+    if (out) out->clear();
+    return true;
+  }
+  --n;
+  if (n > static_cast<uint64_t>(end_ - p_)) return false;
+  if (out) out->assign(reinterpret_cast<const char*>(p_), n);
+  if (v) { v->tag = Value::Tag::String; v->data = p_; v->size = n; }
+  p_ += n;
+  return true;
+}
+
+void TraceReader::cache_blob(uint64_t id, const uint8_t* data, size_t size) {
+  if (size > options_.blob_cache_bytes) return;
+  while (cache_bytes_ + size > options_.blob_cache_bytes && !lru_.empty()) {
+    uint64_t victim = lru_.back();
+    lru_.pop_back();
+    auto it = blob_cache_.find(victim);
+    cache_bytes_ -= it->second.first.size();
+    blob_cache_.erase(it);
+  }
+  lru_.push_front(id);
+  auto& e = blob_cache_[id];
+  e.first.assign(data, data + size);
+  e.second = lru_.begin();
+  cache_bytes_ += size;
+}
+
+bool TraceReader::reread_blob(uint64_t id) {
+  const BlobLoc& loc = blob_locs_.at(id);
+  uint8_t h[kChunkHeaderSize];
+  std::fseek(file_, static_cast<long>(loc.chunk_offset), SEEK_SET);
+  if (std::fread(h, 1, kChunkHeaderSize, file_) != kChunkHeaderSize) return false;
+  uint32_t zsize = get_u32(h + 8), rsize = get_u32(h + 12);
+  std::vector<uint8_t> z(zsize), r(rsize);
+  if (std::fread(z.data(), 1, zsize, file_) != zsize) return false;
+  size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), r.data(), rsize, z.data(), zsize);
+  if (ZSTD_isError(n) || loc.offset + loc.size > n) return false;
+  cache_blob(id, r.data() + loc.offset, loc.size);
+  return true;
+}
+
+std::span<const uint8_t> TraceReader::blob(uint64_t id) {
+  auto it = blob_cache_.find(id);
+  if (it == blob_cache_.end()) {
+    auto loc = blob_locs_.find(id);
+    if (loc == blob_locs_.end()) return {};
+    if (loc->second.chunk_offset == chunk_offset_)
+      return {raw_.data() + loc->second.offset, loc->second.size};
+    if (!reread_blob(id)) return {};
+    it = blob_cache_.find(id);
+    if (it == blob_cache_.end()) return {};
+  }
+  lru_.splice(lru_.begin(), lru_, it->second.second);
+  return {it->second.first.data(), it->second.first.size()};
+}
+
+bool TraceReader::read_array(Value& v) {
+  uint64_t tag;
+  if (!varint(&tag)) return false;
+  v.blob = 0;
+  switch (static_cast<ArrayTag>(tag & 3)) {
+    case ArrayTag::Null:
+      if (tag != 0) return false;
+      v.tag = Value::Tag::Null;
+      v.data = nullptr;
+      v.size = 0;
+      return true;
+    case ArrayTag::Inline: {
+      uint64_t n = tag >> 2;
+      if (n > static_cast<uint64_t>(end_ - p_)) return false;
+      v.tag = Value::Tag::Data;
+      v.data = p_;
+      v.size = n;
+      p_ += n;
+      return true;
+    }
+    case ArrayTag::Blob: {
+      uint64_t id = tag >> 2;
+      auto span = blob(id);
+      if (span.data() == nullptr && !blob_locs_.count(id)) return false;
+      v.tag = Value::Tag::Data;
+      v.data = span.data();
+      v.size = span.size();
+      v.blob = id;
+      return true;
+    }
+    case ArrayTag::Address:
+      if (tag != 3) return false;
+      v.tag = Value::Tag::Address;
+      return varint(&v.u);
+  }
+  return false;
+}
+
+bool TraceReader::read_value(api::Kind kind, Value& v) {
+  using api::Kind;
+  v.kind = kind;
+  v.tag = Value::Tag::Scalar;
+  switch (kind) {
+    case Kind::Void:
+      return true;
+    case Kind::Bool: case Kind::U8: case Kind::U16: case Kind::U32: case Kind::U64:
+    case Kind::Enum: case Kind::Bitfield: case Kind::Handle: case Kind::Opaque:
+      return varint(&v.u);
+    case Kind::I8: case Kind::I16: case Kind::I32: case Kind::I64: {
+      uint64_t z;
+      if (!varint(&z)) return false;
+      v.i = unzigzag(z);
+      return true;
+    }
+    case Kind::F32:
+      if (end_ - p_ < 4) return false;
+      std::memcpy(&v.f, p_, 4);
+      v.d = v.f;
+      p_ += 4;
+      return true;
+    case Kind::F64:
+      if (end_ - p_ < 8) return false;
+      std::memcpy(&v.d, p_, 8);
+      v.f = static_cast<float>(v.d);
+      p_ += 8;
+      return true;
+    case Kind::String:
+      return read_string(nullptr, &v);
+    case Kind::Array:
+      return read_array(v);
+  }
+  return false;
+}
+
+bool TraceReader::next(Record& rec) {
+  for (;;) {
+    if (done_) return false;
+    if (p_ == end_ && !load_chunk()) return false;
+    const uint8_t* start = p_;
+    bool got = decode(rec);
+    pending_bytes_ += static_cast<uint64_t>(p_ - start);
+    if (got) {
+      rec.bytes = pending_bytes_;
+      pending_bytes_ = 0;
+      return true;
+    }
+    if (done_) return false;
+  }
+}
+
+bool TraceReader::decode(Record& rec) {
+  record_start_ = p_;
+  rec.offset = chunk_offset_;
+  uint64_t op;
+  if (!varint(&op)) return fail_at_record("truncated record");
+  auto bad = [&](const char* what) { return fail_at_record(what); };
+  if (op >= kFirstCallOp) {
+    uint64_t local = op - kFirstCallOp;
+    if (local >= functions_.size()) return bad("call of an undefined function id");
+    const TraceFunction& fn = functions_[local];
+    Call& c = rec.call;
+    rec.type = RecordType::Call;
+    c.number = next_call_;
+    c.thread = thread_;
+    c.fn = &fn;
+    c.nargs = static_cast<uint32_t>(fn.params.size());
+    for (uint32_t i = 0; i < c.nargs; ++i)
+      if (!read_value(fn.params[i].kind, c.args[i])) return bad("malformed argument");
+    if (!read_value(fn.ret, c.ret)) return bad("malformed return value");
+    ++next_call_;
+    return true;
+  }
+  switch (static_cast<Op>(op)) {
+    case Op::FunctionDef: {
+      uint64_t local;
+      if (!varint(&local) || local != functions_.size()) return bad("function ids out of order");
+      TraceFunction fn;
+      if (!read_string(&fn.name, nullptr) || end_ - p_ < 2) return bad("malformed function definition");
+      fn.api = static_cast<api::Api>(*p_++);
+      fn.ret = static_cast<api::Kind>(*p_++);
+      uint64_t n;
+      if (!varint(&n) || n > kMaxParams || fn.ret > api::Kind::Opaque) return bad("malformed function definition");
+      for (uint64_t i = 0; i < n; ++i) {
+        ParamDef pd;
+        if (end_ - p_ < 2) return bad("malformed function definition");
+        pd.kind = static_cast<api::Kind>(*p_++);
+        pd.elem = static_cast<api::Kind>(*p_++);
+        if (pd.kind > api::Kind::Opaque || pd.elem > api::Kind::Opaque) return bad("unknown value kind");
+        if (!read_string(&pd.name, nullptr) || !read_string(&pd.group, nullptr))
+          return bad("malformed function definition");
+        fn.params.push_back(std::move(pd));
+      }
+      fn.model = api::find_function(fn.name);
+      // A known name with another signature is treated as unknown: never
+      // dispatch arguments into a function of a different shape.
+      if (fn.model && (fn.model->nparams != fn.params.size() || fn.model->ret != fn.ret)) fn.model = nullptr;
+      for (size_t i = 0; fn.model && i < fn.params.size(); ++i)
+        if (fn.model->params[i].kind != fn.params[i].kind) fn.model = nullptr;
+      functions_.push_back(std::move(fn));
+      return false;  // not a record for the caller; keep going
+    }
+    case Op::Thread: {
+      uint64_t t;
+      if (!varint(&t)) return bad("malformed thread record");
+      thread_ = static_cast<uint32_t>(t);
+      rec.type = RecordType::Thread;
+      rec.thread = thread_;
+      return true;
+    }
+    case Op::FrameEnd: {
+      uint64_t ctx, w, h;
+      if (!varint(&ctx) || !varint(&w) || !varint(&h)) return bad("malformed frame record");
+      rec.type = RecordType::FrameEnd;
+      rec.ctx = ctx;
+      rec.width = static_cast<uint32_t>(w);
+      rec.height = static_cast<uint32_t>(h);
+      rec.frame = frames_++;
+      return true;
+    }
+    case Op::Context: {
+      uint64_t v[14];
+      for (auto& x : v)
+        if (!varint(&x)) return bad("malformed context record");
+      rec.type = RecordType::Context;
+      rec.ctx = v[0];
+      rec.share = v[1];
+      auto& c = rec.config;
+      c.red = static_cast<uint32_t>(v[2]); c.green = static_cast<uint32_t>(v[3]);
+      c.blue = static_cast<uint32_t>(v[4]); c.alpha = static_cast<uint32_t>(v[5]);
+      c.depth = static_cast<uint32_t>(v[6]); c.stencil = static_cast<uint32_t>(v[7]);
+      c.accum_red = static_cast<uint32_t>(v[8]); c.accum_green = static_cast<uint32_t>(v[9]);
+      c.accum_blue = static_cast<uint32_t>(v[10]); c.accum_alpha = static_cast<uint32_t>(v[11]);
+      c.samples = static_cast<uint32_t>(v[12]);
+      c.double_buffered = v[13] != 0;
+      return true;
+    }
+    case Op::ContextDestroy:
+      rec.type = RecordType::ContextDestroy;
+      if (!varint(&rec.ctx)) return bad("malformed context record");
+      return true;
+    case Op::MakeCurrent: {
+      uint64_t w, h;
+      if (!varint(&rec.ctx) || !varint(&rec.drawable) || !varint(&w) || !varint(&h))
+        return bad("malformed make-current record");
+      rec.type = RecordType::MakeCurrent;
+      rec.width = static_cast<uint32_t>(w);
+      rec.height = static_cast<uint32_t>(h);
+      return true;
+    }
+    case Op::Blob: {
+      uint64_t id, size;
+      if (!varint(&id) || !varint(&size) || size > static_cast<uint64_t>(end_ - p_))
+        return bad("malformed blob");
+      if (id == 0 || blob_locs_.count(id)) return bad("duplicate blob id");
+      blob_locs_[id] = {chunk_offset_, static_cast<size_t>(p_ - raw_.data()), static_cast<size_t>(size)};
+      cache_blob(id, p_, static_cast<size_t>(size));
+      p_ += size;
+      return false;
+    }
+    case Op::Snapshot: {
+      uint64_t w, h;
+      if (!varint(&w) || !varint(&h) || !read_array(rec.data) || !read_array(rec.depth) ||
+          !read_array(rec.stencil))
+        return bad("malformed snapshot");
+      uint64_t n = w * h;
+      if (w > 65536 || h > 65536 || (rec.data.tag == Value::Tag::Data && rec.data.size != n * 4) ||
+          (rec.depth.tag == Value::Tag::Data && rec.depth.size != n * 4) ||
+          (rec.stencil.tag == Value::Tag::Data && rec.stencil.size != n))
+        return bad("snapshot sizes do not match its dimensions");
+      rec.type = RecordType::Snapshot;
+      rec.width = static_cast<uint32_t>(w);
+      rec.height = static_cast<uint32_t>(h);
+      return true;
+    }
+    case Op::Untraced:
+      rec.type = RecordType::Untraced;
+      if (!read_string(&rec.text, nullptr)) return bad("malformed untraced record");
+      return true;
+    case Op::Note:
+      rec.type = RecordType::Note;
+      if (!read_string(&rec.text, nullptr)) return bad("malformed note");
+      return true;
+    case Op::Output: {
+      uint64_t idx;
+      if (!varint(&idx) || !read_array(rec.data)) return bad("malformed output record");
+      rec.type = RecordType::Output;
+      rec.param_index = static_cast<uint32_t>(idx);
+      return true;
+    }
+    case Op::ClientArray: {
+      uint64_t v[5];
+      for (auto& x : v)
+        if (!varint(&x)) return bad("malformed client array");
+      if (!read_array(rec.data)) return bad("malformed client array");
+      rec.type = RecordType::ClientArray;
+      rec.slot = static_cast<uint32_t>(v[0]);
+      rec.size = static_cast<uint32_t>(v[1]);
+      rec.type_ = static_cast<uint32_t>(v[2]);
+      rec.stride = static_cast<uint32_t>(v[3]);
+      rec.first = static_cast<uint32_t>(v[4]);
+      return true;
+    }
+  }
+  return bad("unknown record type");
+}
+
+}  // namespace gltape::trace

@@ -1,0 +1,38 @@
+/*
+ * softgl/softgl.h - libsoftgl extras beside the OSMesa API.
+ *
+ *     void (*vertex3f)(float, float, float) =
+ *         (void (*)(float, float, float))softgl_get_proc_address("glVertex3f");
+ *
+ * softgl_get_proc_address returns the function for every gl* entry point
+ * libsoftgl implements and NULL for any other name (never a stub).
+ */
+#ifndef SOFTGL_SOFTGL_H
+#define SOFTGL_SOFTGL_H
+
+#include <softgl/osmesa.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+void *softgl_get_proc_address(const char *name);
+
+/* Copies the back buffer (the caller's OSMesa buffer) to the internal front
+ * buffer, as a swap would. The back buffer keeps its contents. */
+void softgl_swap_buffers(OSMesaContext ctx);
+
+/* Internal front colour buffer (RGBA8, bottom-up, width*4 bytes per row). */
+GLboolean softgl_get_front_buffer(OSMesaContext ctx, GLint *width, GLint *height,
+                                  void **buffer);
+
+/* Stencil buffer (uint8 per pixel, bottom-up, width bytes per row); FALSE if
+ * the context has none. */
+GLboolean softgl_get_stencil_buffer(OSMesaContext ctx, GLint *width, GLint *height,
+                                    void **buffer);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,51 @@
+// Per-fragment operations in GL 1.5 order (section 4.1): scissor (applied by
+// the rasterizer's rectangle), alpha test, stencil test, depth test,
+// blending, dithering (the identity here: we never dither), logic op,
+// colour mask, then the write to each draw buffer.
+#pragma once
+#include <cstdint>
+
+#include "context.h"
+
+namespace sgl {
+
+struct Fragment {
+  int x, y;
+  double z;  // window z, offset applied, not yet clamped
+  Vec4 color;
+  Vec4 secondary;
+  Vec4 texcoord[kMaxTextureUnits];  // part 2: texturing
+  float fogcoord;                   // part 2: fog
+};
+
+// Per-primitive choices taken once, not per fragment.
+struct FragmentState {
+  ColorBuffer* buffers[2];
+  int nbuffers;
+  bool color_sum;
+  bool back_face;  // selects the back stencil state
+};
+
+FragmentState make_fragment_state(Context* ctx, bool back_face);
+
+// Runs texturing/colour sum (part 2 hooks) and all per-fragment operations.
+void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
+
+// Exposed for unit tests.
+uint8_t stencil_op(GLenum op, uint8_t value, uint8_t ref);
+bool compare_func(GLenum func, uint32_t a, uint32_t b);  // a func b ("fragment vs stored")
+float blend_factor_rgb(GLenum f, const float* s, const float* d, const float* c, int channel);
+float blend_factor_alpha(GLenum f, const float* s, const float* d, const float* c);
+float blend_equation(GLenum eq, float s, float sf, float d, float df);
+uint8_t logic_op(GLenum op, uint8_t s, uint8_t d);
+inline uint8_t float_to_u8(float c) {
+  c = clamp01(c);
+  return static_cast<uint8_t>(c * 255.0f + 0.5f);
+}
+inline uint32_t depth_to_u24(double z) {
+  if (z <= 0.0) return 0;
+  if (z >= 1.0) return kDepthMax;
+  return static_cast<uint32_t>(z * kDepthMax + 0.5);
+}
+
+}  // namespace sgl

@@ -1,0 +1,44 @@
+// The window-system framebuffer of a context: the caller's RGBA8 buffer is the
+// back colour buffer, the front colour buffer, depth (24 bits kept in a
+// uint32), stencil (uint8) and accumulation (int16 RGBA) are owned here.
+// Pixel (x, y) is in GL window coordinates (y = 0 is the bottom row).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace sgl {
+
+constexpr uint32_t kDepthMax = 0xFFFFFFu;  // 24-bit depth
+
+struct ColorBuffer {
+  uint8_t* data = nullptr;  // RGBA8
+  int stride = 0;           // bytes per row
+  bool y_up = true;         // true: row 0 in memory is y = 0
+  int height = 0;
+  uint8_t* pixel(int x, int y) const {
+    int row = y_up ? y : (height - 1 - y);
+    return data + static_cast<ptrdiff_t>(row) * stride + x * 4;
+  }
+};
+
+struct Framebuffer {
+  int width = 0, height = 0;
+  ColorBuffer back;               // the caller's buffer
+  std::vector<uint8_t> front_store;
+  ColorBuffer front;              // internal
+  std::vector<uint32_t> depth;    // empty when there is no depth buffer
+  std::vector<uint8_t> stencil;   // empty when there is no stencil buffer
+  std::vector<int16_t> accum;     // empty when there is no accumulation buffer
+
+  bool has_depth() const { return !depth.empty(); }
+  bool has_stencil() const { return !stencil.empty(); }
+  uint32_t* depth_at(int x, int y) { return &depth[static_cast<size_t>(y) * width + x]; }
+  uint8_t* stencil_at(int x, int y) { return &stencil[static_cast<size_t>(y) * width + x]; }
+
+  // (Re)binds the caller's buffer; reallocates owned buffers when the size changes.
+  void bind(void* user, int w, int h, int row_length, bool y_up, bool want_depth,
+            bool want_stencil, bool want_accum);
+  void set_layout(int row_length, bool y_up);
+};
+
+}  // namespace sgl

@@ -1,0 +1,82 @@
+// Aliased line rasterization. A line is x-major when |dx| >= |dy|; it covers
+// the columns whose pixel centres lie in the half-open interval from the
+// first to the last endpoint (the usual approximation of the diamond-exit
+// rule: the start pixel is drawn, the end pixel is not, so strips do not
+// double-hit shared vertices). Wide lines are columns (rows) of round(width)
+// fragments. Attributes are perspective correct, z is linear in screen space.
+#include <algorithm>
+#include <cmath>
+
+#include "raster.h"
+
+namespace sgl {
+
+void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a,
+                    const RasterVertex& b, const RasterVertex* flat, double z_offset,
+                    uint32_t* stipple_counter) {
+  double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
+  if (dx == 0.0 && dy == 0.0) return;
+  const bool xmajor = std::fabs(dx) >= std::fabs(dy);
+  // Major axis coordinate u, minor v.
+  double ua = xmajor ? a.x : a.y, ub = xmajor ? b.x : b.y;
+  double va = xmajor ? a.y : a.x;
+  double du = ub - ua, dv = xmajor ? dy : dx;
+  long first, last;  // inclusive range of major-axis pixels
+  if (du > 0) {
+    first = static_cast<long>(std::ceil(ua - 0.5));
+    last = static_cast<long>(std::ceil(ub - 0.5)) - 1;
+  } else {
+    first = static_cast<long>(std::floor(ua - 0.5));
+    last = static_cast<long>(std::floor(ub - 0.5)) + 1;
+  }
+  const long step = du > 0 ? 1 : -1;
+  int width = static_cast<int>(std::lround(ctx->line.width));
+  if (width < 1) width = 1;
+  int rx0, ry0, rx1, ry1;
+  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  const bool stipple = ctx->line.stipple;
+  const uint32_t repeat = static_cast<uint32_t>(std::max(1, ctx->line.repeat));
+  Fragment f;
+  f.fogcoord = 0.0f;
+  for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = vec4(0, 0, 0, 1);
+  if (flat) {
+    f.color = flat->color;
+    f.secondary = flat->secondary;
+  }
+  if ((du > 0 && first > last) || (du < 0 && first < last)) return;
+  for (long i = first;; i += step) {
+    double uc = i + 0.5;
+    double t = (uc - ua) / du;
+    double vc = va + t * dv;
+    long j = static_cast<long>(std::floor(vc));
+    bool draw = true;
+    if (stipple) {
+      uint32_t bit = (*stipple_counter / repeat) & 15u;
+      draw = (ctx->line.pattern >> bit) & 1u;
+      ++*stipple_counter;
+    }
+    if (draw) {
+      f.z = a.z + t * (b.z - a.z) + z_offset;
+      if (!flat) {
+        double wa = (1.0 - t) * a.q, wb = t * b.q;
+        float p = float(wb / (wa + wb));
+        for (int k = 0; k < 4; ++k) {
+          f.color[k] = a.color[k] + p * (b.color[k] - a.color[k]);
+          f.secondary[k] = a.secondary[k] + p * (b.secondary[k] - a.secondary[k]);
+        }
+      }
+      long j0 = j - (width - 1) / 2;
+      for (int w = 0; w < width; ++w) {
+        long px = xmajor ? i : j0 + w;
+        long py = xmajor ? j0 + w : i;
+        if (px < rx0 || px >= rx1 || py < ry0 || py >= ry1) continue;
+        f.x = static_cast<int>(px);
+        f.y = static_cast<int>(py);
+        process_fragment(ctx, fs, f);
+      }
+    }
+    if (i == last) break;
+  }
+}
+
+}  // namespace sgl

@@ -1,0 +1,143 @@
+// Triangle rasterization: fixed-point edge equations (8 subpixel bits),
+// samples at pixel centres, top-left fill rule, perspective-correct
+// attributes, window z interpolated linearly in screen space.
+#include <algorithm>
+#include <cmath>
+
+#include "raster.h"
+
+namespace sgl {
+
+static int64_t to_fixed(float v) { return static_cast<int64_t>(std::floor(double(v) * kSubpixelOne + 0.5)); }
+
+void drawable_rect(const Context* ctx, int* x0, int* y0, int* x1, int* y1) {
+  *x0 = 0;
+  *y0 = 0;
+  *x1 = ctx->fb.width;
+  *y1 = ctx->fb.height;
+  if (ctx->scissor.enabled) {
+    *x0 = std::max(*x0, ctx->scissor.x);
+    *y0 = std::max(*y0, ctx->scissor.y);
+    *x1 = std::min<int64_t>(*x1, int64_t(ctx->scissor.x) + ctx->scissor.w);
+    *y1 = std::min<int64_t>(*y1, int64_t(ctx->scissor.y) + ctx->scissor.h);
+  }
+}
+
+double triangle_depth_slope(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
+  double x1 = b.x - a.x, y1 = b.y - a.y, z1 = b.z - a.z;
+  double x2 = c.x - a.x, y2 = c.y - a.y, z2 = c.z - a.z;
+  double det = x1 * y2 - x2 * y1;
+  if (det == 0.0) return 0.0;
+  double dzdx = (z1 * y2 - z2 * y1) / det;
+  double dzdy = (z2 * x1 - z1 * x2) / det;
+  return std::max(std::fabs(dzdx), std::fabs(dzdy));
+}
+
+bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1,
+                    const RasterVertex* v2, TriangleSetup* s) {
+  const RasterVertex* v[3] = {v0, v1, v2};
+  int64_t X[3], Y[3];
+  for (int i = 0; i < 3; ++i) {
+    X[i] = to_fixed(v[i]->x);
+    Y[i] = to_fixed(v[i]->y);
+  }
+  int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+  if (area2 == 0) return false;
+  if (area2 < 0) {  // make counter-clockwise so that inside is E > 0
+    std::swap(v[1], v[2]);
+    std::swap(X[1], X[2]);
+    std::swap(Y[1], Y[2]);
+    area2 = -area2;
+  }
+  for (int i = 0; i < 3; ++i) {
+    int j = (i + 1) % 3, k = (i + 2) % 3;
+    int64_t dx = X[k] - X[j], dy = Y[k] - Y[j];
+    s->a[i] = -dy;
+    s->b[i] = dx;
+    s->c[i] = dy * X[j] - dx * Y[j];
+    // Top-left rule in GL window space (y up): "left" edges run downward,
+    // "top" edges are horizontal with the interior below them.
+    bool top_left = dy < 0 || (dy == 0 && dx < 0);
+    s->bias[i] = top_left ? 0 : -1;
+    s->v[i] = v[i];
+  }
+  s->area2 = area2;
+  int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
+  int64_t minY = std::min({Y[0], Y[1], Y[2]}), maxY = std::max({Y[0], Y[1], Y[2]});
+  int rx0, ry0, rx1, ry1;
+  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  // pixel i is a candidate when its centre i*256+128 lies in [min, max]
+  s->minx = static_cast<int>(std::max<int64_t>(rx0, (minX - kSubpixelOne / 2 + kSubpixelOne - 1) >> kSubpixelBits));
+  s->miny = static_cast<int>(std::max<int64_t>(ry0, (minY - kSubpixelOne / 2 + kSubpixelOne - 1) >> kSubpixelBits));
+  s->maxx = static_cast<int>(std::min<int64_t>(rx1, ((maxX - kSubpixelOne / 2) >> kSubpixelBits) + 1));
+  s->maxy = static_cast<int>(std::min<int64_t>(ry1, ((maxY - kSubpixelOne / 2) >> kSubpixelBits) + 1));
+  return s->minx < s->maxx && s->miny < s->maxy;
+}
+
+static inline bool stipple_pass(const Context* ctx, int x, int y) {
+  return (ctx->polygon_stipple.rows[y & 31] >> (31 - (x & 31))) & 1u;
+}
+
+void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const TriangleSetup& s, int x0,
+                             int y0, int x1, int y1) {
+  x0 = std::max(x0, s.minx);
+  y0 = std::max(y0, s.miny);
+  x1 = std::min(x1, s.maxx);
+  y1 = std::min(y1, s.maxy);
+  if (x0 >= x1 || y0 >= y1) return;
+  const bool stipple = ctx->polygon.stipple;
+  const double inv_area = 1.0 / double(s.area2);
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  Fragment f;
+  f.fogcoord = 0.0f;
+  for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = vec4(0, 0, 0, 1);
+  if (s.flat) {
+    f.color = s.flat_color;
+    f.secondary = s.flat_secondary;
+  }
+  const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
+  for (int y = y0; y < y1; ++y) {
+    const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
+    int64_t e[3];
+    for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
+    for (int x = x0; x < x1; ++x) {
+      if (e[0] + s.bias[0] >= 0 && e[1] + s.bias[1] >= 0 && e[2] + s.bias[2] >= 0 &&
+          (!stipple || stipple_pass(ctx, x, y))) {
+        double l0 = double(e[0]) * inv_area, l1 = double(e[1]) * inv_area, l2 = double(e[2]) * inv_area;
+        f.x = x;
+        f.y = y;
+        f.z = l0 * A.z + l1 * B.z + l2 * C.z + s.z_offset;
+        if (!s.flat) {
+          double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+          double inv = 1.0 / (w0 + w1 + w2);
+          float p0 = float(w0 * inv), p1 = float(w1 * inv), p2 = float(w2 * inv);
+          for (int k = 0; k < 4; ++k) {
+            f.color[k] = p0 * A.color[k] + p1 * B.color[k] + p2 * C.color[k];
+            f.secondary[k] = p0 * A.secondary[k] + p1 * B.secondary[k] + p2 * C.secondary[k];
+          }
+        }
+        process_fragment(ctx, fs, f);
+      }
+      for (int i = 0; i < 3; ++i) e[i] += s.a[i] * kSubpixelOne;
+    }
+  }
+}
+
+void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0,
+                        const RasterVertex* v1, const RasterVertex* v2, bool front,
+                        const RasterVertex* flat, double z_offset) {
+  TriangleSetup s;
+  if (!setup_triangle(ctx, v0, v1, v2, &s)) return;
+  s.front = front;
+  s.flat = flat != nullptr;
+  if (flat) {
+    s.flat_color = flat->color;
+    s.flat_secondary = flat->secondary;
+  }
+  s.z_offset = z_offset;
+  rasterize_triangle_rect(ctx, fs, s, s.minx, s.miny, s.maxx, s.maxy);
+}
+
+}  // namespace sgl

@@ -1,0 +1,27 @@
+// Vertex specification: the core functions every generated glVertex*/glColor*/...
+// variant calls, and the per-vertex hand-off into transform and assembly.
+#pragma once
+#include "context.h"
+
+namespace sgl {
+
+void api_vertex(float x, float y, float z, float w);
+void api_color(float r, float g, float b, float a);
+void api_secondary_color(float r, float g, float b);
+void api_normal(float x, float y, float z);
+void api_texcoord(GLenum unit, float s, float t, float r, float q);
+void api_fogcoord(float f);
+void api_edge_flag(bool flag);
+void api_index(float i);
+
+// Applies glColorMaterial tracking of the current colour to the materials.
+void apply_color_material(Context* ctx);
+
+// Builds a vertex from the current attributes, runs per-vertex operations
+// and hands it to primitive assembly.
+void emit_vertex(Context* ctx, float x, float y, float z, float w);
+
+// transform.cpp: eye/clip coordinates, normal, lighting, texture matrices.
+void process_vertex(Context* ctx, Vertex* v);
+
+}  // namespace sgl
