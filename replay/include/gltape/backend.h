@@ -1,0 +1,99 @@
+// gltape replay backends: where a trace's GL calls run.
+//
+//   std::string err;
+//   auto be = gltape::replay::make_backend("osmesa", &err);
+//   if (!be) { fprintf(stderr, "%s\n", err.c_str()); ... }
+//   be->create_context(1, 0, config, &err);
+//   be->make_current(1, 300, 300, &err);
+//   auto clear = (void (*)(GLbitfield))be->get_proc_address("glClear");
+//   ... draw ...
+//   gltape::replay::Buffers b;
+//   be->read_buffers(&b, &err);   // what the next swap would show
+//   be->swap_buffers();
+//
+// A backend only makes contexts and drawables, resolves entry points and
+// reads buffers back; the Replayer (replayer.h) does everything trace-related.
+// Entry points are reached only through the backend's own handle (never the
+// process's global symbol scope): soft through softgl_get_proc_address,
+// osmesa through dlsym/OSMesaGetProcAddress of a RTLD_LOCAL|RTLD_DEEPBIND
+// libOSMesa, egl through eglGetProcAddress, window through glfwGetProcAddress.
+//
+// How each backend maps the trace's GL_FRONT/GL_BACK and swaps onto its
+// drawables is documented in one place: replay/README.md.
+//
+// Not thread-safe: one backend is driven by one thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gltape/trace_writer.h"  // trace::FramebufferConfig
+
+namespace gltape::replay {
+
+using ProcAddress = void (*)();
+
+// A drawable's buffers as a swap would show them. Rows bottom-up, tightly packed.
+struct Buffers {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> color;    // RGBA8, width*height*4
+  std::vector<float> depth;      // window z in [0,1], width*height; empty: no depth buffer
+  std::vector<uint8_t> stencil;  // width*height; empty: no stencil buffer
+};
+
+// What a backend's context can do that a trace may ask for.
+struct BackendCaps {
+  bool accum = true;            // accumulation buffer available
+  bool double_buffered = false; // real front and back buffers (window); off-screen backends have one
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+
+  // "soft", "osmesa", "egl", "window".
+  virtual const char* name() const = 0;
+  // One line about the implementation behind it (GL_RENDERER/GL_VERSION once a context exists).
+  virtual std::string description() const { return name(); }
+
+  // A context for trace context `ctx` (the trace's id, any non-zero value),
+  // sharing objects with trace context `share` (0: none), with at least the
+  // recorded colour/depth/stencil/accum bits. False and *err when impossible.
+  virtual bool create_context(uint64_t ctx, uint64_t share, const trace::FramebufferConfig& config,
+                              std::string* err) = 0;
+  virtual void destroy_context(uint64_t ctx) = 0;
+  // Makes ctx current on its drawable, creating or resizing the drawable to
+  // width x height (a resize loses the drawable's contents, like a window
+  // resize). ctx 0 releases the current context.
+  virtual bool make_current(uint64_t ctx, uint32_t width, uint32_t height, std::string* err) = 0;
+  // The backend's entry point for a GL function name, nullptr if it has none.
+  // Valid for the current context (resolve again after make_current to
+  // another context: some implementations' pointers are per context).
+  virtual ProcAddress get_proc_address(const char* name) = 0;
+  // Shows the current drawable (window) or does what a swap means for an
+  // off-screen drawable (see replay/README.md).
+  virtual void swap_buffers() = 0;
+  // The current drawable's buffers as the next swap would show them; call
+  // before swap_buffers(). Leaves the GL state of the context unchanged.
+  virtual bool read_buffers(Buffers* out, std::string* err) = 0;
+
+  // The backend's name for what the trace calls GL_FRONT/GL_BACK/... in
+  // glDrawBuffer/glReadBuffer while the default framebuffer is bound
+  // (README.md). `buffer` is the trace's enum.
+  virtual uint32_t map_color_buffer(uint32_t buffer) const { return buffer; }
+  // The framebuffer object the trace's framebuffer 0 stands for (0: the
+  // backend has a real default framebuffer).
+  virtual uint32_t default_framebuffer() const { return 0; }
+  virtual BackendCaps caps() const { return {}; }
+};
+
+// "soft" (built-in pipeline), "osmesa" (system libOSMesa.so.8), "egl"
+// (system libEGL, surfaceless or device platform), "window" (GLFW).
+// nullptr and a one-line *err when unknown or not available here.
+std::unique_ptr<Backend> make_backend(const std::string& name, std::string* err);
+// Names make_backend knows in this build (whether or not they work here).
+std::vector<std::string> backend_names();
+
+}  // namespace gltape::replay

@@ -1,0 +1,140 @@
+// gltape Replayer: plays one trace on one backend, streaming.
+//
+//   auto be = gltape::replay::make_backend("osmesa", &err);
+//   gltape::replay::Replayer r(*be);
+//   if (!r.open("in.gltape", &err)) ...
+//   while (r.run_until(gltape::replay::StopAt::FrameEnd)) {
+//     gltape::replay::Buffers b;
+//     r.read_buffers(&b, &err);        // the frame as its swap will show it
+//   }                                  // the next run_until() swaps first
+//   if (r.status() == gltape::replay::Status::Damaged) ... r.error() ...
+//   for (const auto& u : r.unfaithful()) ...   // what the backend could not do
+//
+// Calls are decoded one at a time and dispatched through a table generated
+// from the API model (replay/gen_dispatch.py): one thunk per function unpacks
+// the recorded arguments and calls the backend's entry point, resolved once
+// per context. Object names (textures, display lists, buffers, queries,
+// framebuffers, renderbuffers) are remapped from the trace's to the
+// backend's; client-side vertex arrays come from the ClientArray records that
+// precede each draw. GLX/EGL calls are not dispatched: contexts, make-current
+// and swaps follow the trace's Context/MakeCurrent/FrameEnd records.
+//
+// Memory stays bounded whatever the trace length: the reader's chunk and blob
+// cache, one draw's client arrays, the name maps.
+//
+// Lockstep use (conformance): two Replayers on two backends, each stepped
+// with run_until(StopAt::FrameEnd) and compared; bisection: replay again to
+// call K with run_until(StopAt::Call, K).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gltape/backend.h"
+
+namespace gltape::replay {
+
+inline constexpr uint64_t kNoLimit = std::numeric_limits<uint64_t>::max();
+
+enum class StopAt : uint8_t {
+  FrameEnd,  // at the next frame end (before its swap), or after call_limit if that comes first
+  Call,      // after call number call_limit (and the records that belong to it) only
+};
+
+enum class Status : uint8_t {
+  Running,   // stopped where asked; run_until() again to go on
+  End,       // the trace ended cleanly
+  Damaged,   // the trace is corrupt or truncated; error() says where
+  Failed,    // the backend failed (a context could not be made); error() says why
+};
+
+// Something the backend could not reproduce, reported once per kind.
+struct Unfaithful {
+  std::string what;         // "glFooEXT: not provided by the backend", "GL_INVALID_ENUM after glBar"...
+  uint64_t first_call = 0;  // call number where it first happened
+  uint64_t count = 0;       // how many times
+};
+
+// One comparison of a recorded readback with the backend's.
+struct ReadbackResult {
+  uint64_t call = 0;         // glReadPixels call number (snapshot: the last call before it)
+  uint64_t frame = 0;
+  std::string what;          // "glReadPixels 0,0 300x300 GL_RGBA/GL_UNSIGNED_BYTE", "snapshot color"...
+  uint64_t pixels = 0;       // pixels compared
+  uint64_t differing = 0;    // pixels outside tolerance
+  double max_difference = 0; // colour in 1/255 units, depth in window z, stencil in values
+};
+
+struct ReplayOptions {
+  // Compare recorded readbacks (glReadPixels outputs, snapshots) with the
+  // backend's: colour within +-2/255, depth within 2^-16, stencil exact.
+  bool verify = false;
+  // glGetError after every call (outside glBegin/glEnd) to name the first
+  // call raising each error; otherwise errors are checked once per frame.
+  bool check_errors_per_call = false;
+  // Tolerances of verify.
+  double color_tolerance = 2.0;             // in 1/255 units
+  double depth_tolerance = 1.0 / 65536.0;   // window z
+  // Called for each readback compared (verify on).
+  std::function<void(const ReadbackResult&)> on_readback;
+};
+
+class Replayer {
+ public:
+  explicit Replayer(Backend& backend, const ReplayOptions& options = {});
+  ~Replayer();
+  Replayer(const Replayer&) = delete;
+  Replayer& operator=(const Replayer&) = delete;
+
+  // Opens the trace; false and *err (one line) when it cannot be read.
+  bool open(const std::string& path, std::string* err);
+
+  // Replays up to the stop point (see StopAt). True when it stopped there
+  // (status() == Running); false at the end of the trace, at damage or when
+  // the backend failed (see status(), error()). A frame end stops before its
+  // swap so the buffers can be read; the swap happens at the next call.
+  bool run_until(StopAt what, uint64_t call_limit = kNoLimit);
+
+  Status status() const;
+  // One line: where the trace is damaged (call number and byte offset) or why the backend failed.
+  const std::string& error() const;
+
+  // Frames ended so far (at a frame-end stop: the ended frame is frame_count()-1).
+  uint64_t frame_count() const;
+  // Number of the frame being replayed (= frames ended so far).
+  uint64_t current_frame() const;
+  // Calls dispatched (or skipped as not dispatchable) so far.
+  uint64_t call_count() const;
+  // Number of the last call handled; kNoLimit before the first.
+  uint64_t last_call_number() const;
+  // The last call handled, as `gltape dump` prints it ("" before the first).
+  std::string last_call_text() const;
+  // Size of the current drawable (0x0 before the first make-current).
+  uint32_t width() const;
+  uint32_t height() const;
+  // The trace context current now (0: none).
+  uint64_t current_context() const;
+
+  // Reads the current drawable (Backend::read_buffers of the current context).
+  bool read_buffers(Buffers* out, std::string* err);
+
+  // What the backend could not reproduce, in order of first occurrence.
+  const std::vector<Unfaithful>& unfaithful() const;
+  // Verify counts so far (verify on).
+  uint64_t readbacks_verified() const;
+  uint64_t readbacks_differed() const;
+
+  // Fraction of the trace file read so far (for progress lines).
+  double progress() const;
+  Backend& backend();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gltape::replay
