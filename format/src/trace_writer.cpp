@@ -51,7 +51,11 @@ bool TraceWriter::open_fd(int fd, const Header& header, const WriterOptions& opt
     return false;
   }
   zctx_ = ZSTD_createCCtx();
-  ZSTD_CCtx_setParameter(static_cast<ZSTD_CCtx*>(zctx_), ZSTD_c_compressionLevel, options_.zstd_level);
+  auto* z = static_cast<ZSTD_CCtx*>(zctx_);
+  ZSTD_CCtx_setParameter(z, ZSTD_c_compressionLevel, options_.zstd_level);
+  // GL streams repeat at long distances (the same mesh every frame):
+  // long-distance matching finds those repeats cheaply.
+  ZSTD_CCtx_setParameter(z, ZSTD_c_enableLongDistanceMatching, 1);
   begin_chunk();
   if (options_.background) worker_ = std::thread([this] { compressor_loop(); });
   return true;

@@ -14,7 +14,7 @@ inline constexpr uint16_t kVersionMinor = 0;
 inline constexpr uint32_t kChunkMagic = 0x4b435447;  // "GTCK" little-endian
 inline constexpr uint8_t kTrailerMagic[8] = {'G', 'T', 'E', 'N', 'D', 0, 0, 1};
 inline constexpr size_t kChunkHeaderSize = 32;
-inline constexpr size_t kMaxChunkRaw = 64u << 20;     // a reader refuses bigger chunks
+inline constexpr size_t kMaxChunkRaw = 256u << 20;    // a reader refuses bigger chunks
 inline constexpr size_t kMaxHeaderBytes = 1u << 20;
 inline constexpr size_t kMaxParams = 16;
 

@@ -1,0 +1,2 @@
+add_executable(bench_format format_bench.cpp)
+target_link_libraries(bench_format PRIVATE gltape_format)
