@@ -185,6 +185,7 @@ struct FogState {  // GL_FOG_BIT (applied in part 2; the state is kept now)
   float density = 1.0f, start = 0.0f, end = 1.0f, index = 0.0f;
   Vec4 color{{0, 0, 0, 0}};
   GLenum coord_src = GL_FRAGMENT_DEPTH;
+  bool color_sum = false;  // GL_COLOR_SUM
 };
 
 struct PixelModeState {  // GL_PIXEL_MODE_BIT (subset for part 1)
@@ -328,7 +329,7 @@ struct Context {
   MultisampleState multisample;
   AccumState accum;
   TextureState texture;
-  bool normalize_dummy = false;
+  std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (part 3)
 
   ClientState client;
   PixelStoreState pixel_store;

@@ -19,7 +19,8 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
       break;
     default: break;  // GL_NONE
   }
-  fs.color_sum = ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
+  fs.color_sum = ctx->fog.color_sum ||
+                 (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
   fs.back_face = back_face;
   return fs;
 }

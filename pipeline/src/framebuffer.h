@@ -3,6 +3,7 @@
 // uint32), stencil (uint8) and accumulation (int16 RGBA) are owned here.
 // Pixel (x, y) is in GL window coordinates (y = 0 is the bottom row).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

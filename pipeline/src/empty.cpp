@@ -1,0 +1,1 @@
+// libsoftgl.so is softgl_core linked whole-archive; this file is only the target source.

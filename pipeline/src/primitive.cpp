@@ -1,0 +1,240 @@
+// Primitive assembly for the ten glBegin modes, then per-primitive work:
+// clipping, window transform, facing, culling, polygon mode and offset.
+//
+// Provoking vertex for flat shading (GL 1.5 table 2.12): the last vertex of
+// each point, line, triangle, quad and strip/fan element; the first vertex
+// of a polygon; for a line loop's closing segment, the first vertex.
+// Edge flags matter for independent triangles, quads and polygons only;
+// strips and fans draw every edge in GL_LINE/GL_POINT mode.
+#include "primitive.h"
+
+#include <cmath>
+
+#include "clip.h"
+#include "raster.h"
+
+namespace sgl {
+
+void prim_begin(Context* ctx, GLenum mode) {
+  ctx->in_begin = true;
+  ctx->prim_mode = mode;
+  ctx->prim_verts.clear();
+  ctx->prim_count = 0;
+  ctx->line_stipple_counter = 0;
+}
+
+static Vertex with_edge(const Vertex& v) {
+  Vertex r = v;
+  r.edge = true;
+  return r;
+}
+
+void prim_vertex(Context* ctx, const Vertex& v) {
+  std::vector<Vertex>& pv = ctx->prim_verts;
+  int n = ++ctx->prim_count;
+  switch (ctx->prim_mode) {
+    case GL_POINTS: draw_point(ctx, v); break;
+    case GL_LINES:
+      pv.push_back(v);
+      if (pv.size() == 2) {
+        ctx->line_stipple_counter = 0;
+        draw_line(ctx, pv[0], pv[1], pv[1]);
+        pv.clear();
+      }
+      break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+      if (n == 1) {
+        pv.assign(2, v);  // [0] first, [1] previous
+      } else {
+        draw_line(ctx, pv[1], v, v);
+        pv[1] = v;
+      }
+      break;
+    case GL_TRIANGLES:
+      pv.push_back(v);
+      if (pv.size() == 3) {
+        draw_polygon(ctx, pv.data(), 3, pv[2]);
+        pv.clear();
+      }
+      break;
+    case GL_TRIANGLE_STRIP:
+      if (n <= 2) {
+        pv.push_back(with_edge(v));
+      } else {
+        Vertex t[3];
+        if (n & 1) {  // odd triangle index (1-based): i, i+1, i+2
+          t[0] = pv[0];
+          t[1] = pv[1];
+        } else {  // even: i+1, i, i+2
+          t[0] = pv[1];
+          t[1] = pv[0];
+        }
+        t[2] = with_edge(v);
+        draw_polygon(ctx, t, 3, v);
+        pv[0] = pv[1];
+        pv[1] = t[2];
+      }
+      break;
+    case GL_TRIANGLE_FAN:
+      if (n <= 2) {
+        pv.push_back(with_edge(v));
+      } else {
+        Vertex t[3] = {pv[0], pv[1], with_edge(v)};
+        draw_polygon(ctx, t, 3, v);
+        pv[1] = t[2];
+      }
+      break;
+    case GL_QUADS:
+      pv.push_back(v);
+      if (pv.size() == 4) {
+        draw_polygon(ctx, pv.data(), 4, pv[3]);
+        pv.clear();
+      }
+      break;
+    case GL_QUAD_STRIP:
+      pv.push_back(with_edge(v));
+      if (pv.size() == 4) {
+        Vertex q[4] = {pv[0], pv[1], pv[3], pv[2]};
+        draw_polygon(ctx, q, 4, pv[3]);
+        pv.erase(pv.begin(), pv.begin() + 2);
+      }
+      break;
+    case GL_POLYGON: pv.push_back(v); break;
+    default: break;
+  }
+}
+
+void prim_end(Context* ctx) {
+  std::vector<Vertex>& pv = ctx->prim_verts;
+  if (ctx->prim_mode == GL_LINE_LOOP && ctx->prim_count >= 2) draw_line(ctx, pv[1], pv[0], pv[0]);
+  if (ctx->prim_mode == GL_POLYGON && pv.size() >= 3) draw_polygon(ctx, pv.data(), static_cast<int>(pv.size()), pv[0]);
+  pv.clear();
+  ctx->in_begin = false;
+}
+
+// ---- per-primitive stages ---------------------------------------------------
+
+static void to_window(const Context* ctx, const Vertex& v, int face, RasterVertex* r) {
+  const ViewportState& vp = ctx->viewport;
+  float q = 1.0f / v.clip[3];
+  r->x = (v.clip[0] * q + 1.0f) * (vp.w * 0.5f) + vp.x;
+  r->y = (v.clip[1] * q + 1.0f) * (vp.h * 0.5f) + vp.y;
+  double zn = double(v.clip[2]) / double(v.clip[3]);
+  r->z = zn * ((vp.far_ - vp.near_) * 0.5) + (vp.far_ + vp.near_) * 0.5;
+  r->q = q;
+  int f = (face == 1 && v.back_valid) ? 1 : 0;
+  r->color = v.color[f];
+  r->secondary = v.secondary[f];
+  for (int u = 0; u < kMaxTextureUnits; ++u) r->texcoord[u] = v.texcoord[u];
+  r->fogcoord = v.fogcoord;
+}
+
+static double offset_amount(const Context* ctx, double slope) {
+  return slope * ctx->polygon.offset_factor + double(ctx->polygon.offset_units) / double(kDepthMax);
+}
+
+void draw_polygon(Context* ctx, const Vertex* verts, int n, const Vertex& provoking) {
+  uint32_t and_code = 0xFFFFFFFFu, or_code = 0;
+  for (int i = 0; i < n; ++i) {
+    uint32_t c = clip_outcode(ctx, verts[i]);
+    and_code &= c;
+    or_code |= c;
+  }
+  if (and_code) return;
+  std::vector<Vertex> clipped;
+  const Vertex* pv = verts;
+  int m = n;
+  if (or_code) {
+    clip_polygon(ctx, verts, n, &clipped);
+    pv = clipped.data();
+    m = static_cast<int>(clipped.size());
+  }
+  if (m < 3) return;
+  // Facing from the signed area in window coordinates (GL 1.5 eq. 2.6).
+  std::vector<RasterVertex> rv(m);
+  for (int i = 0; i < m; ++i) to_window(ctx, pv[i], 0, &rv[i]);
+  double area = 0.0;
+  for (int i = 0; i < m; ++i) {
+    int j = (i + 1) % m;
+    area += double(rv[i].x) * rv[j].y - double(rv[j].x) * rv[i].y;
+  }
+  bool front = ctx->polygon.front_face == GL_CCW ? area > 0.0 : area < 0.0;
+  const PolygonState& P = ctx->polygon;
+  if (P.cull && (P.cull_face == GL_FRONT_AND_BACK || (P.cull_face == GL_FRONT) == front)) return;
+  int face = front ? 0 : 1;
+  if (!front && ctx->lighting.enabled && ctx->lighting.two_side)
+    for (int i = 0; i < m; ++i) to_window(ctx, pv[i], 1, &rv[i]);
+  RasterVertex flat_v;
+  const bool flat = ctx->lighting.shade_model == GL_FLAT;
+  if (flat) {
+    int f = (face == 1 && provoking.back_valid) ? 1 : 0;
+    flat_v.color = provoking.color[f];
+    flat_v.secondary = provoking.secondary[f];
+  }
+  FragmentState fs = make_fragment_state(ctx, !front);
+  GLenum mode = P.mode[face];
+  if (mode == GL_FILL) {
+    for (int i = 1; i + 1 < m; ++i) {
+      double off = P.offset_fill ? offset_amount(ctx, triangle_depth_slope(rv[0], rv[i], rv[i + 1])) : 0.0;
+      rasterize_triangle(ctx, fs, &rv[0], &rv[i], &rv[i + 1], front, flat ? &flat_v : nullptr, off);
+    }
+    return;
+  }
+  double slope = triangle_depth_slope(rv[0], rv[1], rv[2]);
+  if (mode == GL_LINE) {
+    double off = P.offset_line ? offset_amount(ctx, slope) : 0.0;
+    uint32_t counter = 0;
+    for (int i = 0; i < m; ++i) {
+      if (!pv[i].edge) continue;
+      int j = (i + 1) % m;
+      rasterize_line(ctx, fs, rv[i], rv[j], flat ? &flat_v : nullptr, off, &counter);
+    }
+  } else {
+    double off = P.offset_point ? offset_amount(ctx, slope) : 0.0;
+    for (int i = 0; i < m; ++i) {
+      if (!pv[i].edge) continue;
+      RasterVertex p = rv[i];
+      if (flat) {
+        p.color = flat_v.color;
+        p.secondary = flat_v.secondary;
+      }
+      rasterize_point(ctx, fs, p, ctx->point.size, off);
+    }
+  }
+}
+
+void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& provoking) {
+  Vertex a = a0, b = b0;
+  if (!clip_line(ctx, &a, &b)) return;
+  RasterVertex ra, rb;
+  to_window(ctx, a, 0, &ra);
+  to_window(ctx, b, 0, &rb);
+  RasterVertex flat_v;
+  const bool flat = ctx->lighting.shade_model == GL_FLAT;
+  if (flat) {
+    flat_v.color = provoking.color[0];
+    flat_v.secondary = provoking.secondary[0];
+  }
+  FragmentState fs = make_fragment_state(ctx, false);
+  rasterize_line(ctx, fs, ra, rb, flat ? &flat_v : nullptr, 0.0, &ctx->line_stipple_counter);
+}
+
+void draw_point(Context* ctx, const Vertex& v) {
+  if (clip_outcode(ctx, v)) return;
+  RasterVertex r;
+  to_window(ctx, v, 0, &r);
+  float size = ctx->point.size;
+  const float* att = ctx->point.distance_attenuation;
+  if (att[0] != 1.0f || att[1] != 0.0f || att[2] != 0.0f) {
+    float d = std::sqrt(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
+    float k = att[0] + att[1] * d + att[2] * d * d;
+    size = k > 0.0f ? size * std::sqrt(1.0f / k) : size;
+    size = std::fmin(std::fmax(size, ctx->point.size_min), ctx->point.size_max);
+  }
+  if (size > kMaxPointSize) size = kMaxPointSize;
+  FragmentState fs = make_fragment_state(ctx, false);
+  rasterize_point(ctx, fs, r, size, 0.0);
+}
+
+}  // namespace sgl
