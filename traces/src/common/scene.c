@@ -51,12 +51,32 @@ static void usage(const char *name, FILE *out)
             name);
 }
 
-/* Returns -1 to go on, or an exit status. */
+/* freeglut's own X options, left for glutInit(); 1 = takes a value. */
+static int glut_option(const char *arg)
+{
+    static const char *const with_value[] = { "-display", "-geometry" };
+    static const char *const flags[] = { "-direct", "-indirect", "-iconic", "-gldebug", "-sync" };
+    for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
+        if (strcmp(arg, with_value[i]) == 0)
+            return 1;
+    for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
+        if (strcmp(arg, flags[i]) == 0)
+            return 0;
+    return -1;
+}
+
+/* Parsed before glutInit() so that --help and mistakes need no X server.
+ * Returns -1 to go on, or an exit status. */
 static int parse_arguments(int argc, char **argv, const char *name)
 {
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         const char *value = NULL;
+        int glut = glut_option(arg);
+        if (glut >= 0) {
+            i += glut;
+            continue;
+        }
         if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
             usage(name, stdout);
             return 0;
@@ -121,11 +141,11 @@ static void reshape(int w, int h)
 int scene_main(int argc, char **argv, const Scene *scene)
 {
     current_scene = scene;
-    /* glutInit() takes the X options (-display, -geometry...) out of argv. */
-    glutInit(&argc, argv);
     int status = parse_arguments(argc, argv, scene->name);
     if (status >= 0)
         return status;
+    /* glutInit() takes its X options (-display, -geometry...) out of argv. */
+    glutInit(&argc, argv);
 
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
     glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGBA | GLUT_DEPTH | GLUT_STENCIL | scene->extra_mode);
