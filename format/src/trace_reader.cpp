@@ -11,6 +11,13 @@
 namespace gltape::trace {
 
 namespace {
+// Fuzz builds accept any checksum so the fuzzer reaches the decoder.
+#ifdef GLTAPE_FUZZING
+constexpr bool kCheckCrc = false;
+#else
+constexpr bool kCheckCrc = true;
+#endif
+
 std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
 std::string fmt(const char* f, ...) {
   char buf[512];
@@ -57,6 +64,26 @@ bool TraceReader::open(const std::string& path, const ReaderOptions& options) {
     error_ = path + ": " + std::strerror(errno);
     return false;
   }
+  return open_stream();
+}
+
+bool TraceReader::open_memory(const void* data, size_t size, const std::string& name, const ReaderOptions& options) {
+  path_ = name;
+  options_ = options;
+  if (size == 0) {
+    error_ = name + ": not a gltape trace (empty)";
+    return false;
+  }
+  file_ = fmemopen(const_cast<void*>(data), size, "rb");
+  if (!file_) {
+    error_ = name + ": " + std::strerror(errno);
+    return false;
+  }
+  return open_stream();
+}
+
+bool TraceReader::open_stream() {
+  const std::string& path = path_;
   std::fseek(file_, 0, SEEK_END);
   file_size_ = static_cast<uint64_t>(std::ftell(file_));
   std::fseek(file_, 0, SEEK_SET);
@@ -84,7 +111,7 @@ bool TraceReader::open(const std::string& path, const ReaderOptions& options) {
     return false;
   }
   uint32_t want = get_u32(hdr.data() + 8 + text_len);
-  if (crc32c(hdr.data(), 8 + text_len) != want) {
+  if (kCheckCrc && crc32c(hdr.data(), 8 + text_len) != want) {
     error_ = path + ": header checksum mismatch";
     return false;
   }
@@ -119,7 +146,7 @@ bool TraceReader::load_chunk() {
   }
   if (got < kChunkHeaderSize) return fail("truncated chunk header");
   if (get_u32(h) != kChunkMagic) return fail("bad chunk magic");
-  if (crc32c(h, 28) != get_u32(h + 28)) return fail("chunk header checksum mismatch");
+  if (kCheckCrc && crc32c(h, 28) != get_u32(h + 28)) return fail("chunk header checksum mismatch");
   auto type = static_cast<ChunkType>(h[4]);
   auto codec = static_cast<Codec>(h[5]);
   uint32_t zsize = get_u32(h + 8), rsize = get_u32(h + 12);
@@ -128,7 +155,7 @@ bool TraceReader::load_chunk() {
   if (pos_ + kChunkHeaderSize + zsize > file_size_) return fail("truncated chunk (file cut short)");
   zbuf_.resize(zsize);
   if (std::fread(zbuf_.data(), 1, zsize, file_) != zsize) return fail("read error");
-  if (crc32c(zbuf_.data(), zsize) != get_u32(h + 24)) return fail("chunk checksum mismatch");
+  if (kCheckCrc && crc32c(zbuf_.data(), zsize) != get_u32(h + 24)) return fail("chunk checksum mismatch");
   pos_ += kChunkHeaderSize + zsize;
   if (type == ChunkType::Index) {
     // The index is for random access; a sequential reader only checks it is last.

@@ -105,6 +105,8 @@ class TraceReader {
   TraceReader& operator=(const TraceReader&) = delete;
 
   bool open(const std::string& path, const ReaderOptions& options = {});
+  // Reads a trace held in memory (tests, fuzzing); `data` must outlive the reader.
+  bool open_memory(const void* data, size_t size, const std::string& name, const ReaderOptions& options = {});
   const Header& header() const { return header_; }
   uint16_t version_major() const { return major_; }
   uint16_t version_minor() const { return minor_; }
@@ -126,6 +128,7 @@ class TraceReader {
   std::span<const uint8_t> blob(uint64_t id);
 
  private:
+  bool open_stream();
   bool load_chunk();
   bool decode(Record& rec);
   bool read_value(api::Kind kind, Value& v);
