@@ -56,8 +56,10 @@ function(gltape_program_test name target)
   endif()
   add_test(NAME programs.${name} COMMAND ${xvfb_wrapper} $<TARGET_FILE:${target}> ${ARGN})
   # xvfb-run -a picks a free display number, racily: run these one at a time.
+  # Mesa's drivers leak at exit; in sanitizer builds that is not our bug.
   set_tests_properties(programs.${name} PROPERTIES
-    LABELS programs SKIP_RETURN_CODE 77 TIMEOUT 60 RESOURCE_LOCK xvfb)
+    LABELS programs SKIP_RETURN_CODE 77 TIMEOUT 60 RESOURCE_LOCK xvfb
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endfunction()
 
 gltape_program_test(storm prog-storm --frames 3 --calls-per-frame 30000)
