@@ -71,9 +71,9 @@ static void directional_light(float angle)
     const float shininess[3] = { 5, 30, 120 };
     for (int i = 0; i < 3; i++) {
         glPushMatrix();
-        glTranslatef(-1.1f + 1.1f * (float)i, 0, 0);
+        glTranslatef(-0.95f + 0.95f * (float)i, 0, 0);
         material(0.8f, 0.3f, 0.1f, shininess[i]);
-        glutSolidSphere(0.5, 32, 16);
+        glutSolidSphere(0.42, 32, 16);
         glPopMatrix();
     }
 }
@@ -109,7 +109,8 @@ static void spot_light(float angle)
     glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 25);
     glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 8);
     /* Lighting is computed per vertex, so the floor needs many vertices for the spot to show. */
-    material(0.8f, 0.8f, 0.8f, 10);
+    material(0.7f, 0.7f, 0.7f, 10);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, black); /* a matte floor: diffuse only */
     glNormal3f(0, 1, 0);
     for (int z = 0; z < 30; z++) {
         glBegin(GL_QUAD_STRIP);
