@@ -17,6 +17,7 @@
  *
  *     prog-fork [--frames N] [--child-exits]
  */
+#define _POSIX_C_SOURCE 200809L /* strtok_r, clock_gettime, pthread barriers */
 #include "glx_window.h"
 #include "prog_args.h"
 

@@ -15,6 +15,7 @@
  *
  *     prog-storm [--frames N] [--calls-per-frame K] [--triangles]
  */
+#define _POSIX_C_SOURCE 200809L /* strtok_r, clock_gettime, pthread barriers */
 #include "prog_args.h"
 
 #include <GL/freeglut.h>

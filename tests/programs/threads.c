@@ -13,6 +13,7 @@
  *
  *     prog-threads [--frames N] [--threads T]
  */
+#define _POSIX_C_SOURCE 200809L /* strtok_r, clock_gettime, pthread barriers */
 #include "glx_window.h"
 #include "prog_args.h"
 

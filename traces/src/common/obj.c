@@ -3,6 +3,7 @@
  * growing arrays; the mesh is flattened to triangles so drawing it is one
  * glBegin(GL_TRIANGLES) with a glNormal3fv/glVertex3fv pair per vertex.
  */
+#define _POSIX_C_SOURCE 200809L /* strtok_r, clock_gettime, pthread barriers */
 #include "obj.h"
 
 #include <GL/gl.h>
