@@ -169,7 +169,7 @@ static void draw(int frame)
     glPushMatrix();
     glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
     glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
-    glTranslatef(0.0f, -1.0f, 0.0f);
+    glTranslatef(1.0f, -1.0f, 0.0f); /* roughly centre the group of gears */
     place_gear(gear_lists + 0, -3.0f, -2.0f, angle);
     place_gear(gear_lists + 1, 3.1f, -2.0f, phase_b - 2.0f * angle);
     place_gear(gear_lists + 2, -3.0f, 4.1f, phase_c - 2.0f * angle);
