@@ -335,6 +335,36 @@ bool TraceReader::read_value(api::Kind kind, Value& v) {
   return false;
 }
 
+// Caller guarantees fn.max_bytes bytes are available.
+void TraceReader::decode_scalars_unchecked(const TraceFunction& fn, Call& c) {
+  const uint8_t* p = p_;
+  auto uvarint = [&p]() {
+    uint64_t v = *p & 0x7f;
+    if (*p++ & 0x80) {
+      int shift = 7;
+      do {
+        v |= static_cast<uint64_t>(*p & 0x7f) << shift;
+        shift += 7;
+      } while ((*p++ & 0x80) && shift < 70);
+    }
+    return v;
+  };
+  auto one = [&](api::Kind kind, Value& v) {
+    v.kind = kind;
+    v.tag = Value::Tag::Scalar;
+    switch (kind) {
+      case api::Kind::Void: break;
+      case api::Kind::F32: std::memcpy(&v.f, p, 4); v.d = v.f; p += 4; break;
+      case api::Kind::F64: std::memcpy(&v.d, p, 8); v.f = static_cast<float>(v.d); p += 8; break;
+      case api::Kind::I8: case api::Kind::I16: case api::Kind::I32: case api::Kind::I64: v.i = unzigzag(uvarint()); break;
+      default: v.u = uvarint(); break;
+    }
+  };
+  for (uint32_t i = 0; i < c.nargs; ++i) one(fn.params[i].kind, c.args[i]);
+  one(fn.ret, c.ret);
+  p_ = p;
+}
+
 bool TraceReader::next(Record& rec) {
   for (;;) {
     if (done_) return false;
@@ -367,6 +397,11 @@ bool TraceReader::decode(Record& rec) {
     c.thread = thread_;
     c.fn = &fn;
     c.nargs = static_cast<uint32_t>(fn.params.size());
+    if (fn.scalar_only && static_cast<size_t>(end_ - p_) >= fn.max_bytes) {
+      decode_scalars_unchecked(fn, c);
+      ++next_call_;
+      return true;
+    }
     for (uint32_t i = 0; i < c.nargs; ++i)
       if (!read_value(fn.params[i].kind, c.args[i])) return bad("malformed argument");
     if (!read_value(fn.ret, c.ret)) return bad("malformed return value");
@@ -399,6 +434,24 @@ bool TraceReader::decode(Record& rec) {
       if (fn.model && (fn.model->nparams != fn.params.size() || fn.model->ret != fn.ret)) fn.model = nullptr;
       for (size_t i = 0; fn.model && i < fn.params.size(); ++i)
         if (fn.model->params[i].kind != fn.params[i].kind) fn.model = nullptr;
+      fn.scalar_only = true;
+      fn.max_bytes = 0;
+      auto scalar_bytes = [](api::Kind k) -> size_t {
+        switch (k) {
+          case api::Kind::String: case api::Kind::Array: return 0;
+          case api::Kind::Void: return 1;  // counted as 1 so Void never disables the path
+          case api::Kind::F32: return 4;
+          case api::Kind::F64: return 8;
+          default: return 10;
+        }
+      };
+      for (const auto& pd : fn.params) {
+        size_t b = scalar_bytes(pd.kind);
+        if (b == 0) fn.scalar_only = false;
+        fn.max_bytes += b;
+      }
+      if (scalar_bytes(fn.ret) == 0) fn.scalar_only = false;
+      fn.max_bytes += scalar_bytes(fn.ret);
       functions_.push_back(std::move(fn));
       return false;  // not a record for the caller; keep going
     }

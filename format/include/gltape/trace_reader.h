@@ -41,6 +41,10 @@ struct TraceFunction {
   api::Kind ret = api::Kind::Void;
   std::vector<ParamDef> params;
   const api::Function* model = nullptr;  // nullptr: this build does not know it
+  // Decoding fast path: all parameters and the return value are scalars, so a
+  // call needs at most max_bytes bytes and no bounds check per value.
+  bool scalar_only = false;
+  size_t max_bytes = 0;
 };
 
 struct Value {
@@ -132,6 +136,7 @@ class TraceReader {
   bool load_chunk();
   bool decode(Record& rec);
   bool read_value(api::Kind kind, Value& v);
+  void decode_scalars_unchecked(const TraceFunction& fn, Call& c);
   bool read_array(Value& v);
   bool read_string(std::string* out, Value* v);
   bool varint(uint64_t* out);
