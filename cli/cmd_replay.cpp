@@ -1,13 +1,239 @@
-// gltape replay: placeholder until its layer lands (see the issues).
-#include <cstdio>
+// gltape replay FILE: play a trace on a backend; dump frames, verify readbacks, time it.
+#include <sys/stat.h>
+#include <unistd.h>
 
-#include "commands.h"
+#include <algorithm>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "cli_parse.h"
+#include "gltape/image_io.h"
+#include "gltape/replayer.h"
+#include "range.h"
+#include "trace_open.h"
 
 namespace gltape::cli {
 
-int cmd_replay(int, char**) {
-  std::fprintf(stderr, "gltape replay: not available in this build yet\n");
-  return kExitUsage;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// "12,40-45,100" -> the call numbers.
+bool parse_call_list(const std::string& text, std::set<uint64_t>* out, std::string* err) {
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    Range r;
+    if (item.empty() || !parse_range(item, &r, err)) {
+      if (err->empty()) *err = "--dump-calls: '" + item + "' is not a call number or range";
+      return false;
+    }
+    if (r.last == std::numeric_limits<uint64_t>::max() || r.last - r.first > 100000) {
+      *err = "--dump-calls: '" + item + "' is open-ended or too long";
+      return false;
+    }
+    for (uint64_t c = r.first; c <= r.last; ++c) out->insert(c);
+  }
+  return true;
+}
+
+bool dump_buffers(const std::string& dir, const std::string& stem, const replay::Buffers& b, std::string* err) {
+  std::string base = dir + "/" + stem;
+  if (!replay::write_png_rgba8(base + "-color.png", b.width, b.height, b.color.data(), err)) return false;
+  if (!b.depth.empty() && !replay::write_exr_depth(base + "-depth.exr", b.width, b.height, b.depth.data(), err))
+    return false;
+  if (!b.stencil.empty() && !replay::write_png_gray8(base + "-stencil.png", b.width, b.height, b.stencil.data(), err))
+    return false;
+  return true;
+}
+
+class Progress {
+ public:
+  explicit Progress(bool on) : on_(on), start_(Clock::now()), last_(start_) {}
+  void update(uint64_t frames, double fraction) {
+    if (!on_) return;
+    auto now = Clock::now();
+    double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.25) return;
+    last_ = now;
+    double fps = frames / elapsed;
+    double eta = fraction > 0.001 ? elapsed * (1.0 - fraction) / fraction : 0;
+    std::printf("\r  frame %" PRIu64 "  %.1f fps  %3.0f%%  ETA %.0f s   ", frames, fps, fraction * 100, eta);
+    std::fflush(stdout);
+    shown_ = true;
+  }
+  void clear() {
+    if (shown_) std::printf("\r\033[K");
+    shown_ = false;
+  }
+
+ private:
+  bool on_;
+  bool shown_ = false;
+  Clock::time_point start_, last_;
+};
+
+}  // namespace
+
+int cmd_replay(int argc, char** argv) {
+  CLI::App app{"Play a trace on a backend: soft (built-in pipeline), osmesa (Mesa libOSMesa), egl (system GL, "
+               "no display server), window (GLFW).",
+               argv[0]};
+  std::string path, backend_name = "soft", frames_text, dump_dir, dump_calls_text;
+  bool verify = false, benchmark = false, check_errors = false;
+  app.add_option("FILE", path, "trace file")->required();
+  app.add_option("--backend", backend_name, "soft (default), osmesa, egl or window");
+  app.add_option("--frames", frames_text, "frames A-B (from 0, inclusive) to dump and verify; replay stops after B");
+  app.add_option("--dump", dump_dir,
+                 "write each frame's buffers to DIR: frame-NNNNNN-color.png, -depth.exr (float window z), "
+                 "-stencil.png");
+  app.add_option("--dump-calls", dump_calls_text, "also dump the buffers after these calls (N,A-B,...) to DIR");
+  app.add_flag("--verify", verify,
+               "compare the trace's recorded readbacks (glReadPixels, snapshots) with the backend's; "
+               "last line: readbacks: N verified, M differed");
+  app.add_flag("--benchmark", benchmark, "time the replay (no readbacks, no dumps)");
+  app.add_flag("--check-errors", check_errors, "check glGetError after every call to name the call raising an error");
+  if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
+
+  Range frames;
+  std::set<uint64_t> dump_calls;
+  std::string err;
+  if (!frames_text.empty() && !parse_range(frames_text, &frames, &err)) {
+    std::fprintf(stderr, "gltape replay: --frames: %s\n", err.c_str());
+    return kExitUsage;
+  }
+  if (!dump_calls_text.empty() && !parse_call_list(dump_calls_text, &dump_calls, &err)) {
+    std::fprintf(stderr, "gltape replay: %s\n", err.c_str());
+    return kExitUsage;
+  }
+  if (benchmark && (verify || !dump_dir.empty())) {
+    std::fprintf(stderr, "gltape replay: --benchmark replays without readbacks or dumps (drop --verify/--dump)\n");
+    return kExitUsage;
+  }
+  if (!dump_calls.empty() && dump_dir.empty()) {
+    std::fprintf(stderr, "gltape replay: --dump-calls needs --dump DIR\n");
+    return kExitUsage;
+  }
+  if (!dump_dir.empty()) {
+    struct stat st;
+    if (::stat(dump_dir.c_str(), &st) != 0 && ::mkdir(dump_dir.c_str(), 0777) != 0) {
+      std::fprintf(stderr, "gltape replay: --dump: cannot create %s\n", dump_dir.c_str());
+      return kExitUsage;
+    }
+  }
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) {
+    std::fprintf(stderr, "gltape: %s: no such file\n", path.c_str());
+    return kExitUsage;
+  }
+
+  auto backend = replay::make_backend(backend_name, &err);
+  if (!backend) {
+    std::fprintf(stderr, "gltape replay: %s\n", err.c_str());
+    return kExitUsage;
+  }
+
+  uint64_t verified = 0, differed = 0;
+  replay::ReplayOptions options;
+  options.verify = verify;
+  options.check_errors_per_call = check_errors;
+  options.on_readback = [&](const replay::ReadbackResult& r) {
+    if (!frames.contains(r.frame)) return;
+    ++verified;
+    if (r.differing == 0) return;
+    ++differed;
+    std::printf("call %" PRIu64 " (frame %" PRIu64 "): %s: %" PRIu64 " of %" PRIu64 " pixels differ (max difference %g)\n",
+                r.call, r.frame, r.what.c_str(), r.differing, r.pixels, r.max_difference);
+  };
+  replay::Replayer replayer(*backend, options);
+  if (!replayer.open(path, &err)) {
+    std::fprintf(stderr, "gltape: %s\n", err.c_str());
+    return kExitBadTrace;
+  }
+
+  Progress progress(!benchmark && isatty(STDOUT_FILENO));
+  bool dump = !dump_dir.empty();
+  bool stopped_early = false;
+  int rc = kExitOk;
+  auto t0 = Clock::now();
+  auto next_dump_call = dump_calls.begin();
+  for (;;) {
+    uint64_t limit = next_dump_call != dump_calls.end() ? *next_dump_call : replay::kNoLimit;
+    if (!replayer.run_until(replay::StopAt::FrameEnd, limit)) break;
+    if (!replayer.at_frame_end()) {
+      // Stopped after a --dump-calls call.
+      replay::Buffers b;
+      char stem[64];
+      std::snprintf(stem, sizeof stem, "call-%09" PRIu64, *next_dump_call);
+      if (replayer.last_call_number() == *next_dump_call) {
+        if (!replayer.read_buffers(&b, &err) || !dump_buffers(dump_dir, stem, b, &err)) {
+          std::fprintf(stderr, "gltape replay: call %" PRIu64 ": %s\n", *next_dump_call, err.c_str());
+          rc = kExitDiffer;
+        }
+      }
+      ++next_dump_call;
+      continue;
+    }
+    uint64_t frame = replayer.frame_count() - 1;
+    if (dump && frames.contains(frame)) {
+      replay::Buffers b;
+      char stem[32];
+      std::snprintf(stem, sizeof stem, "frame-%06" PRIu64, frame);
+      if (!replayer.read_buffers(&b, &err) || !dump_buffers(dump_dir, stem, b, &err)) {
+        progress.clear();
+        std::fprintf(stderr, "gltape replay: frame %" PRIu64 ": %s\n", frame, err.c_str());
+        rc = kExitDiffer;
+      }
+    }
+    progress.update(replayer.frame_count(), replayer.progress());
+    if (frame >= frames.last) {
+      stopped_early = true;
+      break;
+    }
+  }
+  double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  progress.clear();
+
+  if (replayer.status() == replay::Status::Failed) {
+    std::fprintf(stderr, "gltape replay: %s\n", replayer.error().c_str());
+    return kExitUsage;
+  }
+  for (const auto& u : replayer.unfaithful())
+    std::printf("not faithful: %s (first at call %" PRIu64 ", %" PRIu64 " time%s)\n", u.what.c_str(), u.first_call,
+                u.count, u.count == 1 ? "" : "s");
+  if (!replayer.unfaithful().empty()) {
+    std::printf("replay on %s was not faithful: %zu problem%s\n", backend->name(), replayer.unfaithful().size(),
+                replayer.unfaithful().size() == 1 ? "" : "s");
+    rc = kExitDiffer;
+  }
+  if (replayer.status() == replay::Status::Damaged) {
+    std::fflush(stdout);
+    if (replayer.last_call_number() == replay::kNoLimit)
+      std::fprintf(stderr, "gltape replay: damaged trace, no call replayed: %s\n", replayer.error().c_str());
+    else
+      std::fprintf(stderr, "gltape replay: damaged trace, replayed up to call %" PRIu64 " (frame %" PRIu64 "): %s\n",
+                   replayer.last_call_number(), replayer.current_frame(), replayer.error().c_str());
+    return kExitBadTrace;
+  }
+  if (!stopped_early && !replayer.reader().complete())
+    std::fprintf(stderr,
+                 "gltape: warning: trace has no end marker (the program crashed or was killed?); replayed its %" PRIu64
+                 " calls up to the last whole chunk\n",
+                 replayer.call_count());
+  if (benchmark) {
+    uint64_t f = replayer.frame_count(), c = replayer.call_count();
+    std::printf("replayed %" PRIu64 " frames, %" PRIu64 " calls in %.3f s: %.1f fps, %.1f ns/call\n", f, c, seconds,
+                seconds > 0 ? f / seconds : 0.0, c ? seconds * 1e9 / c : 0.0);
+  }
+  if (verify) {
+    std::printf("readbacks: %" PRIu64 " verified, %" PRIu64 " differed\n", verified, differed);
+    if (differed) rc = kExitDiffer;
+  }
+  std::fflush(stdout);
+  return rc;
 }
 
 }  // namespace gltape::cli

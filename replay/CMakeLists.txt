@@ -1,1 +1,34 @@
-# replay: targets are defined here by the layer's owner
+# replay/: decoding + dispatch + backends (gltape_replay), see replay/README.md.
+set(REPLAY_GEN ${CMAKE_BINARY_DIR}/generated/gltape/replay_dispatch.cpp)
+add_custom_command(
+  OUTPUT ${REPLAY_GEN}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen_dispatch.py ${GLTAPE_KHRONOS_DIR} ${REPLAY_GEN}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_dispatch.py ${GLTAPE_GLAPI_DEPS}
+  COMMENT "Generating the replay dispatch table from the API model")
+
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+# pkg-config, not OpenImageIO's CMake package: Debian's names a missing opencv4 include dir.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+add_library(gltape_replay STATIC
+  ${REPLAY_GEN}
+  src/replayer.cpp
+  src/special_calls.cpp
+  src/pixel_compare.cpp
+  src/gl_readback.cpp
+  src/image_io.cpp
+  src/backend.cpp
+  src/backend_osmesa.cpp
+  src/backend_egl_missing.cpp
+  src/backend_window_missing.cpp)
+target_include_directories(gltape_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gltape_replay PUBLIC gltape_format PRIVATE PkgConfig::LIBPNG ${CMAKE_DL_LIBS})
+target_link_libraries(gltape_replay PRIVATE PkgConfig::OIIO)
+
+if(TARGET softgl_core)
+  target_sources(gltape_replay PRIVATE src/backend_soft.cpp)
+  target_link_libraries(gltape_replay PRIVATE softgl_core)
+else()
+  target_sources(gltape_replay PRIVATE src/backend_soft_missing.cpp)
+endif()

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "gltape/backend.h"
+#include "gltape/trace_reader.h"
 
 namespace gltape::replay {
 
@@ -109,6 +110,8 @@ class Replayer {
   uint64_t current_frame() const;
   // Calls dispatched (or skipped as not dispatchable) so far.
   uint64_t call_count() const;
+  // True when the last run_until() stopped at a frame end (not at its call limit).
+  bool at_frame_end() const;
   // Number of the last call handled; kNoLimit before the first.
   uint64_t last_call_number() const;
   // The last call handled, as `gltape dump` prints it ("" before the first).
@@ -131,6 +134,8 @@ class Replayer {
   // Fraction of the trace file read so far (for progress lines).
   double progress() const;
   Backend& backend();
+  // The underlying reader (header fields, file size, damage details).
+  const trace::TraceReader& reader() const;
 
  private:
   struct Impl;

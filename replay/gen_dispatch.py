@@ -1,0 +1,179 @@
+#!/usr/bin/env python3
+"""Emit the replay dispatch table from the API model (format/gen/glapi.py).
+
+Usage: gen_dispatch.py KHRONOS_DIR OUT_FILE
+
+One thunk per GL function: it unpacks the recorded trace::Value arguments into
+C arguments and calls the backend's entry point (Dispatch::procs, resolved
+once per context). Object-name parameters go through the name maps; glGen*
+outputs register the names the backend returned. The few functions that need
+more than that are listed in SPECIAL and written by hand (replay/src/special_calls.cpp);
+functions without effect on rendering (glGet*, glIs*...) are SKIPPED, GLX and
+EGL functions are never dispatched (contexts follow the trace's records).
+"""
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'format', 'gen'))
+import glapi  # noqa: E402
+
+# Hand-written thunks (replay/src/special_calls.cpp): special_<name>.
+SPECIAL = {
+    'glGenLists', 'glDeleteLists', 'glCallLists', 'glListBase', 'glNewList', 'glEndList',
+    'glReadPixels', 'glDrawBuffer', 'glReadBuffer',
+    'glFeedbackBuffer', 'glSelectBuffer',
+    'glMultiDrawElements', 'glMultiDrawElementsEXT',
+    'glClientActiveTexture', 'glClientActiveTextureARB',
+    'glBegin', 'glEnd',
+    'glMapBuffer', 'glMapBufferARB',
+}
+
+# Object-name parameters (GLuint scalars and arrays) by parameter name.
+NAME_PARAMS = {
+    'texture': 'Texture', 'textures': 'Texture',
+    'list': 'List',
+    'buffer': 'Buffer', 'buffers': 'Buffer',
+    'id': 'Query', 'ids': 'Query',
+    'framebuffer': 'Framebuffer', 'framebuffers': 'Framebuffer',
+    'renderbuffer': 'Renderbuffer', 'renderbuffers': 'Renderbuffer',
+}
+
+# Rules whose parameter may legitimately be an address, not data: an offset
+# into a bound buffer object (or a client array pointer set again at draw
+# time from the ClientArray records).
+ADDRESS_OK = {'client_array', 'indices', 'image', 'pack_image', 'bitmap', 'multi_indices'}
+
+
+def skipped(fn):
+    """Functions with no effect on what is rendered: never dispatched."""
+    n = fn.name
+    return (n.startswith('glGet') or n.startswith('glIs') or n.startswith('glAreTexturesResident')
+            or n == 'glCheckFramebufferStatusEXT')
+
+
+def scalar_expr(p, i):
+    k = p.kind
+    v = 'c.args[%d]' % i
+    if k == 'f32':
+        return '%s.f' % v
+    if k == 'f64':
+        return '%s.d' % v
+    if k in ('i8', 'i16', 'i32', 'i64'):
+        return 'static_cast<%s>(%s.i)' % (p.ctype, v)
+    if k == 'handle':
+        return 'reinterpret_cast<%s>(static_cast<uintptr_t>(%s.u))' % (p.ctype, v)
+    return 'static_cast<%s>(%s.u)' % (p.ctype, v)
+
+
+def thunk(fn):
+    """C++ body of the generic thunk, or None when the function cannot be
+    dispatched generically (then it is reported as unsupported at run time)."""
+    lines = []
+    args = []
+    gens = []
+    deletes = []
+    for i, p in enumerate(fn.params):
+        ns = NAME_PARAMS.get(p.name) if p.base == 'GLuint' else None
+        if p.kind in ('string',):
+            lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address) return d.unrecorded(c, %d);' % (i, i))
+            args.append('reinterpret_cast<%s>(d.in(c.args[%d]))' % (p.ctype, i))
+        elif p.kind == 'array':
+            if p.output:
+                if ns:
+                    n = fn.params[p.size_args[0]].name if p.size_args else None
+                    if n is None:
+                        return None
+                    lines.append('  GLuint* names%d = static_cast<GLuint*>(d.out(%d, sizeof(GLuint) * d.count(%s)));'
+                                 % (i, i, n))
+                    gens.append('  d.generated(NameSpace::%s, %d, names%d, d.count(%s));' % (ns, i, i, n))
+                    args.append('names%d' % i)
+                else:
+                    args.append('static_cast<%s>(d.out(%d, 0))' % (p.ctype, i))
+            else:
+                if ns:
+                    n = fn.params[p.size_args[0]].name if p.size_args else None
+                    if n is None:
+                        return None
+                    lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address) return d.unrecorded(c, %d);' % (i, i))
+                    lines.append('  const GLuint* names%d = d.map_names(NameSpace::%s, c.args[%d], d.count(%s));'
+                                 % (i, ns, i, n))
+                    args.append('names%d' % i)
+                    if fn.name.startswith('glDelete'):
+                        deletes.append('  d.deleted(NameSpace::%s, c.args[%d], d.count(%s));' % (ns, i, n))
+                else:
+                    if p.size_rule not in ADDRESS_OK:
+                        lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address) return d.unrecorded(c, %d);'
+                                     % (i, i))
+                    args.append('(%s)(d.in(c.args[%d]))' % (p.ctype, i))
+        else:
+            e = scalar_expr(p, i)
+            if ns:
+                e = 'd.name(NameSpace::%s, c.args[%d].u)' % (ns, i)
+            # keep parameter names readable for count expressions
+            lines.append('  const %s %s = %s;' % (p.ctype, 'a_' + p.name, e))
+            args.append('a_' + p.name)
+    # count expressions refer to the parameter's local name
+    body = []
+    for ln in lines:
+        for p in fn.params:
+            ln = ln.replace('d.count(%s)' % p.name, 'd.count(a_%s)' % p.name)
+        body.append(ln)
+    gens = [g.replace('d.count(', 'd.count(a_') for g in gens]
+    deletes = [g.replace('d.count(', 'd.count(a_') for g in deletes]
+    ptypes = ', '.join(p.ctype for p in fn.params)
+    call = 'reinterpret_cast<%s (*)(%s)>(d.procs[F(%s)])(%s)' % (fn.ret_ctype, ptypes, fn.name, ', '.join(args))
+    body.extend(deletes)
+    body.append('  %s;' % call)
+    body.extend(gens)
+    return body
+
+
+def main():
+    khronos, out = sys.argv[1], sys.argv[2]
+    model = glapi.load(khronos)
+    head = ['// Generated by replay/gen_dispatch.py from the API model. Do not edit.\n',
+            '#include <GL/gl.h>\n#include <GL/glext.h>\n\n#include <cstdint>\n\n',
+            '#include "dispatch.h"\n\n',
+            'namespace gltape::replay {\n',
+            '#define F(name) static_cast<size_t>(api::Fn::name)\n',
+            'namespace {\n']
+    body = []
+    table = []
+    specials_seen = set()
+    for fn in model.functions:
+        if fn.api != 'gl':
+            table.append('  {nullptr, ThunkKind::NotGL},  // %s\n' % fn.name)
+            continue
+        if fn.name in SPECIAL:
+            specials_seen.add(fn.name)
+            table.append('  {special_%s, ThunkKind::Special},\n' % fn.name)
+            continue
+        if skipped(fn):
+            table.append('  {nullptr, ThunkKind::Skip},  // %s\n' % fn.name)
+            continue
+        lines = thunk(fn)
+        if lines is None:
+            table.append('  {nullptr, ThunkKind::Unsupported},  // %s\n' % fn.name)
+            continue
+        body.append('void t_%s(Dispatch& d, const trace::Call& c) {\n' % fn.name)
+        body.append('  (void)c;\n' if not fn.params else '')
+        body.append('\n'.join(lines) + '\n}\n')
+        table.append('  {t_%s, ThunkKind::Generic},\n' % fn.name)
+    missing = SPECIAL - specials_seen
+    if missing:
+        raise SystemExit('gen_dispatch: special functions not in the model: %s' % ', '.join(sorted(missing)))
+    decl = ['}  // namespace\n\n']
+    text = ''.join(head) + ''.join(body) + ''.join(decl)
+    text += 'const ThunkEntry kThunkTable[] = {\n' + ''.join(table) + '};\n'
+    text += 'const size_t kThunkCount = %d;\n' % len(table)
+    text += 'static_assert(sizeof(kThunkTable) / sizeof(kThunkTable[0]) == static_cast<size_t>(api::Fn::Count));\n'
+    text += '#undef F\n}  // namespace gltape::replay\n'
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    if not (os.path.exists(out) and open(out).read() == text):
+        with open(out, 'w') as f:
+            f.write(text)
+
+
+if __name__ == '__main__':
+    main()

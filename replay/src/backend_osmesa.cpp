@@ -1,0 +1,175 @@
+// osmesa: the system's Mesa libOSMesa, loaded at run time with RTLD_LOCAL |
+// RTLD_DEEPBIND so its gl* names and ours never meet; every entry point comes
+// from OSMesaGetProcAddress of that handle.
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <dlfcn.h>
+
+#include <cstring>
+#include <unordered_map>
+
+#include "backends.h"
+#include "gl_readback.h"
+
+namespace gltape::replay {
+namespace {
+
+class OSMesaBackend final : public Backend {
+ public:
+  ~OSMesaBackend() override {
+    if (make_current_) make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    for (auto& [id, c] : contexts_) destroy_(c.ctx);
+    // The library stays loaded: Mesa registers atexit handlers.
+  }
+
+  bool load(std::string* err) {
+    lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    if (!lib_) {
+      *err = std::string("osmesa backend: cannot load libOSMesa.so.8 (Mesa's off-screen GL, Debian package libosmesa6): ") +
+             dlerror();
+      return false;
+    }
+    create_attribs_ = reinterpret_cast<decltype(create_attribs_)>(dlsym(lib_, "OSMesaCreateContextAttribs"));
+    create_ext_ = reinterpret_cast<decltype(create_ext_)>(dlsym(lib_, "OSMesaCreateContextExt"));
+    destroy_ = reinterpret_cast<decltype(destroy_)>(dlsym(lib_, "OSMesaDestroyContext"));
+    make_current_ = reinterpret_cast<decltype(make_current_)>(dlsym(lib_, "OSMesaMakeCurrent"));
+    get_proc_ = reinterpret_cast<decltype(get_proc_)>(dlsym(lib_, "OSMesaGetProcAddress"));
+    if (!(create_attribs_ || create_ext_) || !destroy_ || !make_current_ || !get_proc_) {
+      *err = "osmesa backend: libOSMesa.so.8 lacks the OSMesa entry points";
+      return false;
+    }
+    return true;
+  }
+
+  const char* name() const override { return "osmesa"; }
+  std::string description() const override { return description_.empty() ? "osmesa" : description_; }
+
+  bool create_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, std::string* err) override {
+    OSMesaContext share_ctx = nullptr;
+    if (share) {
+      auto it = contexts_.find(share);
+      if (it != contexts_.end()) share_ctx = it->second.ctx;
+    }
+    GLint depth = cfg.depth ? (cfg.depth > 24 ? 32 : 24) : 0;
+    GLint stencil = cfg.stencil ? 8 : 0;
+    GLint accum = (cfg.accum_red | cfg.accum_green | cfg.accum_blue | cfg.accum_alpha) ? 16 : 0;
+    OSMesaContext c = nullptr;
+    if (create_attribs_) {
+      const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, depth, OSMESA_STENCIL_BITS, stencil,
+                             OSMESA_ACCUM_BITS, accum, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+      c = create_attribs_(attribs, share_ctx);
+    }
+    if (!c && create_ext_) c = create_ext_(OSMESA_RGBA, depth, stencil, accum, share_ctx);
+    if (!c) {
+      *err = "osmesa backend: OSMesaCreateContext failed";
+      return false;
+    }
+    Ctx& x = contexts_[id];
+    x.ctx = c;
+    x.depth = depth > 0;
+    x.stencil = stencil > 0;
+    return true;
+  }
+
+  void destroy_context(uint64_t id) override {
+    auto it = contexts_.find(id);
+    if (it == contexts_.end()) return;
+    if (current_ == &it->second) {
+      make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      current_ = nullptr;
+    }
+    destroy_(it->second.ctx);
+    contexts_.erase(it);
+  }
+
+  bool make_current(uint64_t id, uint32_t w, uint32_t h, std::string* err) override {
+    if (id == 0) {
+      make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      current_ = nullptr;
+      return true;
+    }
+    auto it = contexts_.find(id);
+    if (it == contexts_.end()) {
+      *err = "osmesa backend: make-current of unknown context " + std::to_string(id);
+      return false;
+    }
+    Ctx& x = it->second;
+    if (w == 0) w = 1;
+    if (h == 0) h = 1;
+    // The implementation may still flush rendering into the old buffer while
+    // it switches: finish first and free the old buffer only afterwards.
+    std::vector<uint8_t> old;
+    if (x.width != w || x.height != h || x.buffer.empty()) {
+      if (current_ && readback_.finish) reinterpret_cast<void (*)()>(readback_.finish)();
+      old.swap(x.buffer);
+      x.buffer.assign(static_cast<size_t>(w) * h * 4, 0);
+      x.width = w;
+      x.height = h;
+    }
+    if (!make_current_(x.ctx, x.buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(w), static_cast<GLsizei>(h))) {
+      *err = "osmesa backend: OSMesaMakeCurrent failed";
+      return false;
+    }
+    current_ = &x;
+    if (!readback_ready_) {
+      if (!readback_.init([](void* s, const char* n) { return static_cast<OSMesaBackend*>(s)->get_proc_address(n); },
+                          this, err))
+        return false;
+      readback_ready_ = true;
+      GLint db = GL_FRONT;
+      reinterpret_cast<void (*)(GLenum, GLint*)>(readback_.get_integerv)(GL_DRAW_BUFFER, &db);
+      buffer_ = static_cast<uint32_t>(db);
+      auto gs = reinterpret_cast<const GLubyte* (*)(GLenum)>(readback_.get_string);
+      if (gs) {
+        const char* r = reinterpret_cast<const char*>(gs(GL_RENDERER));
+        const char* v = reinterpret_cast<const char*>(gs(GL_VERSION));
+        description_ = std::string("osmesa: ") + (r ? r : "?") + ", " + (v ? v : "?");
+      }
+    }
+    return true;
+  }
+
+  ProcAddress get_proc_address(const char* n) override { return get_proc_(n); }
+  void swap_buffers() override {}  // one colour buffer: what was drawn is what a swap shows
+
+  bool read_buffers(Buffers* out, std::string* err) override {
+    if (!current_) {
+      *err = "osmesa backend: no current context";
+      return false;
+    }
+    return readback_.read(current_->width, current_->height, 0, buffer_, current_->depth, current_->stencil, out, err);
+  }
+
+  uint32_t map_color_buffer(uint32_t b) const override { return map_to_single_buffer(b, buffer_); }
+  BackendCaps caps() const override { return {true, false}; }
+
+ private:
+  struct Ctx {
+    OSMesaContext ctx = nullptr;
+    std::vector<uint8_t> buffer;
+    uint32_t width = 0, height = 0;
+    bool depth = false, stencil = false;
+  };
+  void* lib_ = nullptr;
+  OSMesaContext (*create_attribs_)(const int*, OSMesaContext) = nullptr;
+  OSMesaContext (*create_ext_)(GLenum, GLint, GLint, GLint, OSMesaContext) = nullptr;
+  void (*destroy_)(OSMesaContext) = nullptr;
+  GLboolean (*make_current_)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
+  OSMESAproc (*get_proc_)(const char*) = nullptr;
+  std::unordered_map<uint64_t, Ctx> contexts_;
+  Ctx* current_ = nullptr;
+  GLReadback readback_;
+  bool readback_ready_ = false;
+  uint32_t buffer_ = GL_FRONT;
+  std::string description_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_osmesa_backend(std::string* err) {
+  auto b = std::make_unique<OSMesaBackend>();
+  if (!b->load(err)) return nullptr;
+  return b;
+}
+
+}  // namespace gltape::replay

@@ -1,0 +1,136 @@
+// soft: the built-in pipeline (pipeline/, softgl_core) through its OSMesa API.
+// gl* entry points come only from softgl_get_proc_address; gltape links the
+// pipeline with --exclude-libs,ALL so its names never reach the global scope.
+#include <softgl/softgl.h>
+
+#include <cstring>
+#include <unordered_map>
+
+#include "backends.h"
+
+namespace gltape::replay {
+namespace {
+
+class SoftBackend final : public Backend {
+ public:
+  ~SoftBackend() override {
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    for (auto& [id, c] : contexts_) OSMesaDestroyContext(c.ctx);
+  }
+  const char* name() const override { return "soft"; }
+  std::string description() const override { return "soft: gltape's pipeline (libsoftgl)"; }
+
+  bool create_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, std::string* err) override {
+    OSMesaContext share_ctx = nullptr;
+    if (share) {
+      auto it = contexts_.find(share);
+      if (it != contexts_.end()) share_ctx = it->second.ctx;
+    }
+    GLint accum = (cfg.accum_red | cfg.accum_green | cfg.accum_blue | cfg.accum_alpha) ? 16 : 0;
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, cfg.depth ? 24 : 0, cfg.stencil ? 8 : 0, accum, share_ctx);
+    if (!c) {
+      *err = "soft backend: OSMesaCreateContextExt failed";
+      return false;
+    }
+    contexts_[id].ctx = c;
+    return true;
+  }
+
+  void destroy_context(uint64_t id) override {
+    auto it = contexts_.find(id);
+    if (it == contexts_.end()) return;
+    if (current_ == &it->second) {
+      OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      current_ = nullptr;
+    }
+    OSMesaDestroyContext(it->second.ctx);
+    contexts_.erase(it);
+  }
+
+  bool make_current(uint64_t id, uint32_t w, uint32_t h, std::string* err) override {
+    if (id == 0) {
+      OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      current_ = nullptr;
+      return true;
+    }
+    auto it = contexts_.find(id);
+    if (it == contexts_.end()) {
+      *err = "soft backend: make-current of unknown context " + std::to_string(id);
+      return false;
+    }
+    Ctx& x = it->second;
+    if (w == 0) w = 1;
+    if (h == 0) h = 1;
+    // The implementation may still flush rendering into the old buffer while
+    // it switches: finish first and free the old buffer only afterwards.
+    std::vector<uint8_t> old;
+    if (x.width != w || x.height != h || x.buffer.empty()) {
+      if (current_ && finish_) reinterpret_cast<void (*)()>(finish_)();
+      old.swap(x.buffer);
+      x.buffer.assign(static_cast<size_t>(w) * h * 4, 0);
+      x.width = w;
+      x.height = h;
+    }
+    if (!OSMesaMakeCurrent(x.ctx, x.buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(w),
+                           static_cast<GLsizei>(h))) {
+      *err = "soft backend: OSMesaMakeCurrent failed";
+      return false;
+    }
+    current_ = &x;
+    if (!finish_) finish_ = reinterpret_cast<void (*)()>(softgl_get_proc_address("glFinish"));
+    return true;
+  }
+
+  ProcAddress get_proc_address(const char* n) override {
+    return reinterpret_cast<ProcAddress>(softgl_get_proc_address(n));
+  }
+  void swap_buffers() override {}  // every colour buffer name means the one buffer (README.md)
+
+  bool read_buffers(Buffers* out, std::string* err) override {
+    if (!current_) {
+      *err = "soft backend: no current context";
+      return false;
+    }
+    if (finish_) finish_();
+    size_t n = static_cast<size_t>(current_->width) * current_->height;
+    out->width = current_->width;
+    out->height = current_->height;
+    out->color.assign(current_->buffer.begin(), current_->buffer.begin() + static_cast<std::ptrdiff_t>(n * 4));
+    out->depth.clear();
+    out->stencil.clear();
+    GLint w = 0, h = 0, bpv = 0;
+    void* buf = nullptr;
+    if (OSMesaGetDepthBuffer(current_->ctx, &w, &h, &bpv, &buf) && buf && bpv == 4 &&
+        static_cast<size_t>(w) * static_cast<size_t>(h) == n) {
+      out->depth.resize(n);
+      const uint32_t* z = static_cast<const uint32_t*>(buf);
+      for (size_t i = 0; i < n; ++i)
+        out->depth[i] = static_cast<float>(static_cast<double>(z[i] & 0xffffffu) / 16777215.0);
+    }
+    if (softgl_get_stencil_buffer(current_->ctx, &w, &h, &buf) && buf &&
+        static_cast<size_t>(w) * static_cast<size_t>(h) == n) {
+      const uint8_t* s = static_cast<const uint8_t*>(buf);
+      out->stencil.assign(s, s + n);
+    }
+    return true;
+  }
+
+  uint32_t map_color_buffer(uint32_t b) const override { return map_to_single_buffer(b, GL_BACK); }
+  BackendCaps caps() const override { return {true, false}; }
+
+ private:
+  struct Ctx {
+    OSMesaContext ctx = nullptr;
+    std::vector<uint8_t> buffer;
+    uint32_t width = 0, height = 0;
+  };
+  std::unordered_map<uint64_t, Ctx> contexts_;
+  Ctx* current_ = nullptr;
+  void (*finish_)() = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_soft_backend(std::string*) { return std::make_unique<SoftBackend>(); }
+
+}  // namespace gltape::replay

@@ -1,0 +1,159 @@
+// What the generated thunks (replay_dispatch.cpp, from gen_dispatch.py) and
+// the hand-written special cases (special_calls.cpp) see of the replayer.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "gltape/api_model.h"
+#include "gltape/backend.h"
+#include "gltape/trace_reader.h"
+
+namespace gltape::replay {
+
+inline constexpr size_t kFnCount = static_cast<size_t>(api::Fn::Count);
+
+enum class NameSpace : uint8_t { Texture, List, Buffer, Query, Framebuffer, Renderbuffer, Count };
+const char* namespace_name(NameSpace ns);
+
+// Trace name -> backend name. Names never generated through the trace map to
+// themselves (GL 1.x lets a program bind any unused texture or list name).
+class NameMap {
+ public:
+  uint32_t get(uint32_t t) const {
+    if (t < dense_.size()) {
+      uint32_t b = dense_[t];
+      return b ? b : t;
+    }
+    if (sparse_.empty()) return t;
+    auto it = sparse_.find(t);
+    return it == sparse_.end() ? t : it->second;
+  }
+  void set(uint32_t t, uint32_t b);
+  void erase(uint32_t t);
+
+ private:
+  static constexpr uint32_t kDenseLimit = 1u << 20;
+  std::vector<uint32_t> dense_;
+  std::unordered_map<uint32_t, uint32_t> sparse_;
+};
+
+// Objects shared by contexts that share lists (one per share root).
+struct ShareGroup {
+  NameMap maps[static_cast<size_t>(NameSpace::Count)];
+};
+
+class Dispatch;
+using Thunk = void (*)(Dispatch&, const trace::Call&);
+
+enum class ThunkKind : uint8_t {
+  Generic,      // generated
+  Special,      // hand-written (special_calls.cpp)
+  Skip,         // no effect on rendering (glGet*, glIs*): not dispatched
+  NotGL,        // GLX/EGL: replaced by the Context/MakeCurrent/FrameEnd records
+  Unsupported,  // the generator could not unpack it: reported
+};
+
+struct ThunkEntry {
+  Thunk fn;
+  ThunkKind kind;
+};
+
+extern const ThunkEntry kThunkTable[];
+extern const size_t kThunkCount;
+
+// Hooks of the replayer that the thunks call (implemented in replayer.cpp).
+class DispatchHooks {
+ public:
+  virtual ~DispatchHooks() = default;
+  virtual void unrecorded(const trace::Call& c, uint32_t param) = 0;
+  virtual void report(const trace::Call& c, const char* what) = 0;
+  virtual void read_pixels(const trace::Call& c) = 0;
+  virtual void feedback_buffer(const trace::Call& c, bool select) = 0;
+};
+
+// Per-call state of the dispatch; the Replayer fills procs and thunks per context.
+class Dispatch {
+ public:
+  ProcAddress procs[kFnCount] = {};
+  Thunk thunks[kFnCount] = {};
+  ShareGroup* names = nullptr;
+  DispatchHooks* hooks = nullptr;
+  Backend* backend = nullptr;
+  uint32_t default_framebuffer = 0;
+
+  // State the special cases track.
+  uint32_t list_base = 0;           // the trace's glListBase
+  uint32_t client_active_texture = 0x84C0;  // GL_TEXTURE0
+  int begin_depth = 0;              // inside glBegin/glEnd
+  bool compiling_list = false;      // between glNewList and glEndList
+
+  // Pending glGen* outputs: the Output record of the call names the trace's names.
+  struct PendingGen {
+    NameSpace ns;
+    uint32_t param;
+    const uint32_t* backend_names;
+    size_t n;
+  };
+  PendingGen pending_gen{};
+  bool has_pending_gen = false;
+
+  // --- helpers of the generated code ---
+  static size_t count(int64_t n) { return n > 0 ? static_cast<size_t>(n) : 0; }
+  const void* in(const trace::Value& v) const {
+    switch (v.tag) {
+      case trace::Value::Tag::Data:
+      case trace::Value::Tag::String:
+        return v.data;
+      case trace::Value::Tag::Address:
+        return reinterpret_cast<const void*>(static_cast<uintptr_t>(v.u));
+      default:
+        return nullptr;
+    }
+  }
+  // Scratch memory for output parameters (at least `bytes`, zeroed, 64 KiB minimum).
+  void* out(uint32_t param, size_t bytes);
+  uint32_t name(NameSpace ns, uint64_t t) const {
+    if (t == 0) return ns == NameSpace::Framebuffer ? default_framebuffer : 0;
+    return names->maps[static_cast<size_t>(ns)].get(static_cast<uint32_t>(t));
+  }
+  const uint32_t* map_names(NameSpace ns, const trace::Value& v, size_t n);
+  void deleted(NameSpace ns, const trace::Value& v, size_t n);
+  void generated(NameSpace ns, uint32_t param, const uint32_t* backend_names, size_t n) {
+    pending_gen = {ns, param, backend_names, n};
+    has_pending_gen = true;
+  }
+  void unrecorded(const trace::Call& c, uint32_t param) { hooks->unrecorded(c, param); }
+
+ private:
+  static constexpr size_t kMaxOutParams = trace::kMaxParams;
+  std::vector<uint64_t> out_[kMaxOutParams];
+  std::vector<uint32_t> mapped_;
+};
+
+// Hand-written thunks, named special_<function> (the generator refers to them).
+#define GLTAPE_SPECIAL(name) void special_##name(Dispatch& d, const trace::Call& c);
+GLTAPE_SPECIAL(glGenLists)
+GLTAPE_SPECIAL(glDeleteLists)
+GLTAPE_SPECIAL(glCallLists)
+GLTAPE_SPECIAL(glListBase)
+GLTAPE_SPECIAL(glNewList)
+GLTAPE_SPECIAL(glEndList)
+GLTAPE_SPECIAL(glReadPixels)
+GLTAPE_SPECIAL(glDrawBuffer)
+GLTAPE_SPECIAL(glReadBuffer)
+GLTAPE_SPECIAL(glFeedbackBuffer)
+GLTAPE_SPECIAL(glSelectBuffer)
+GLTAPE_SPECIAL(glMultiDrawElements)
+GLTAPE_SPECIAL(glMultiDrawElementsEXT)
+GLTAPE_SPECIAL(glClientActiveTexture)
+GLTAPE_SPECIAL(glClientActiveTextureARB)
+GLTAPE_SPECIAL(glBegin)
+GLTAPE_SPECIAL(glEnd)
+GLTAPE_SPECIAL(glMapBuffer)
+GLTAPE_SPECIAL(glMapBufferARB)
+#undef GLTAPE_SPECIAL
+
+}  // namespace gltape::replay

@@ -1,0 +1,743 @@
+// The replay loop: records from the streaming reader, calls through the
+// generated dispatch table, contexts and frames from the trace's records.
+#include "gltape/replayer.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "dispatch.h"
+#include "gltape/call_format.h"
+#include "pixel_compare.h"
+
+namespace gltape::replay {
+
+#define F(name) static_cast<size_t>(api::Fn::name)
+
+const char* namespace_name(NameSpace ns) {
+  static const char* const kNames[] = {"texture", "list", "buffer", "query", "framebuffer", "renderbuffer"};
+  return kNames[static_cast<size_t>(ns)];
+}
+
+void NameMap::set(uint32_t t, uint32_t b) {
+  if (t < kDenseLimit) {
+    if (t >= dense_.size()) dense_.resize(std::max<size_t>(t + 1, dense_.size() * 2), 0);
+    dense_[t] = b;
+  } else {
+    sparse_[t] = b;
+  }
+}
+
+void NameMap::erase(uint32_t t) {
+  if (t < dense_.size()) dense_[t] = 0;
+  else sparse_.erase(t);
+}
+
+void* Dispatch::out(uint32_t param, size_t bytes) {
+  auto& v = out_[param < kMaxOutParams ? param : 0];
+  size_t words = (std::max<size_t>(bytes, 64u << 10) + 7) / 8;
+  if (v.size() < words) v.assign(words, 0);
+  return v.data();
+}
+
+const uint32_t* Dispatch::map_names(NameSpace ns, const trace::Value& v, size_t n) {
+  mapped_.assign(n, 0);
+  if (v.tag != trace::Value::Tag::Data) return mapped_.data();
+  size_t have = std::min(n, v.size / 4);
+  for (size_t i = 0; i < have; ++i) {
+    uint32_t t;
+    std::memcpy(&t, v.data + 4 * i, 4);
+    mapped_[i] = name(ns, t);
+  }
+  return mapped_.data();
+}
+
+void Dispatch::deleted(NameSpace ns, const trace::Value& v, size_t n) {
+  if (v.tag != trace::Value::Tag::Data) return;
+  auto& map = names->maps[static_cast<size_t>(ns)];
+  size_t have = std::min(n, v.size / 4);
+  for (size_t i = 0; i < have; ++i) {
+    uint32_t t;
+    std::memcpy(&t, v.data + 4 * i, 4);
+    map.erase(t);
+  }
+}
+
+namespace {
+
+// Thunks that stand in for entry points the backend lacks.
+void missing_thunk(Dispatch& d, const trace::Call& c) { d.hooks->report(c, "not provided by the backend"); }
+void unsupported_thunk(Dispatch& d, const trace::Call& c) {
+  d.hooks->report(c, "cannot be replayed by this build (no dispatch for it)");
+}
+
+const char* gl_error_name(GLenum e) {
+  switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+    case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    case GL_INVALID_FRAMEBUFFER_OPERATION_EXT: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    default: return "GL error";
+  }
+}
+
+}  // namespace
+
+struct Replayer::Impl final : DispatchHooks {
+  Backend& backend;
+  ReplayOptions options;
+  trace::TraceReader reader;
+  Dispatch d;
+  Status status = Status::Running;
+  std::string error;
+  bool opened = false;
+
+  // Records: the last call stays intact in recs[last] while the next records
+  // are read into the other slot (for last_call_text).
+  trace::Record recs[2];
+  int cur = 0;
+  int last = -1;
+  bool held = false;            // recs[cur] holds a record not processed yet
+  uint64_t last_offset = 0;     // chunk offset of the newest record read
+  bool pending_swap = false;
+  bool stopped_at_frame = false;
+
+  uint64_t frames = 0;
+  uint64_t calls = 0;
+  uint64_t last_call = kNoLimit;
+  uint64_t frame_first_call = 0;
+
+  struct Ctx {
+    std::shared_ptr<ShareGroup> group;
+    bool resolved = false;
+    std::vector<ProcAddress> procs;
+    std::vector<Thunk> thunks;
+    uint32_t width = 0, height = 0;
+    uint32_t list_base = 0;
+    uint32_t client_active_texture = GL_TEXTURE0;
+    std::vector<float> feedback;
+    std::vector<GLuint> select;
+    bool depth = true, stencil = true;
+  };
+  std::unordered_map<uint64_t, Ctx> contexts;
+  Ctx* current = nullptr;
+  uint64_t current_id = 0;
+  uint32_t pending_w = 0, pending_h = 0;  // resize at the next frame's start
+
+  // Unfaithful reports, keyed by text.
+  std::vector<Unfaithful> issues;
+  std::unordered_map<std::string, size_t> issue_index;
+
+  // Signature check per trace-local function: 0 unknown, 1 ok, 2 differs.
+  std::vector<uint8_t> sig;
+
+  // Verify state.
+  uint64_t verified = 0, differed = 0;
+  struct PendingRead {
+    bool active = false;
+    uint64_t call = 0;
+    GLint x = 0, y = 0;
+    GLsizei w = 0, h = 0;
+    GLenum format = 0, type = 0;
+    PackLayout layout;
+  } pending_read;
+  std::vector<uint8_t> read_scratch;
+
+  // Client arrays: the bytes of the last ClientArray record per slot.
+  std::vector<uint8_t> arrays[40];
+
+  Impl(Backend& b, const ReplayOptions& o) : backend(b), options(o) {
+    d.hooks = this;
+    d.backend = &backend;
+  }
+
+  // ---- reports ----
+  void add_issue(const std::string& what, uint64_t call) {
+    auto it = issue_index.find(what);
+    if (it != issue_index.end()) {
+      ++issues[it->second].count;
+      return;
+    }
+    issue_index.emplace(what, issues.size());
+    issues.push_back({what, call, 1});
+  }
+  void report(const trace::Call& c, const char* what) override {
+    add_issue(std::string(c.fn ? c.fn->name : "?") + ": " + what, c.number);
+  }
+  void unrecorded(const trace::Call& c, uint32_t param) override {
+    std::string p = c.fn && param < c.fn->params.size() ? c.fn->params[param].name : std::to_string(param);
+    add_issue(std::string(c.fn ? c.fn->name : "?") + ": argument '" + p + "' was not recorded (call skipped)", c.number);
+  }
+
+  // ---- contexts ----
+  Ctx& ensure_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, bool implicit) {
+    auto it = contexts.find(id);
+    if (it != contexts.end()) return it->second;
+    std::string err;
+    if (!backend.create_context(id, share, cfg, &err)) {
+      fail(err.empty() ? "cannot create a context" : err);
+    }
+    Ctx& c = contexts[id];
+    auto sh = share ? contexts.find(share) : contexts.end();
+    c.group = sh != contexts.end() ? sh->second.group : std::make_shared<ShareGroup>();
+    c.depth = cfg.depth > 0;
+    c.stencil = cfg.stencil > 0;
+    if (implicit) add_issue("context " + std::to_string(id) + " made current without a context record (default config used)", calls);
+    if (cfg.accum_red + cfg.accum_green + cfg.accum_blue + cfg.accum_alpha > 0 && !backend.caps().accum)
+      add_issue(std::string("accumulation buffer: the ") + backend.name() + " backend has none", calls);
+    return c;
+  }
+
+  void fail(const std::string& why) {
+    if (status == Status::Running) {
+      status = Status::Failed;
+      error = std::string(backend.name()) + " backend: " + why;
+    }
+  }
+
+  void save_current() {
+    if (!current) return;
+    current->list_base = d.list_base;
+    current->client_active_texture = d.client_active_texture;
+  }
+
+  void resolve(Ctx& c) {
+    c.procs.assign(kFnCount, nullptr);
+    c.thunks.assign(kFnCount, nullptr);
+    auto fns = api::functions();
+    for (size_t i = 0; i < kFnCount; ++i) {
+      const ThunkEntry& e = kThunkTable[i];
+      if (e.kind == ThunkKind::NotGL || e.kind == ThunkKind::Skip) continue;
+      if (e.kind == ThunkKind::Unsupported) {
+        c.thunks[i] = unsupported_thunk;
+        continue;
+      }
+      const api::Function& f = fns[i];
+      ProcAddress p = backend.get_proc_address(f.name);
+      if (!p && f.alias[0]) p = backend.get_proc_address(f.alias);
+      c.procs[i] = p;
+    }
+    // An extension name whose core function the backend has (or the other way round).
+    for (size_t i = 0; i < kFnCount; ++i) {
+      const api::Function& f = fns[i];
+      if (f.alias[0] && !c.procs[i]) continue;
+      if (f.alias[0]) {
+        const api::Function* core = api::find_function(f.alias);
+        if (core) {
+          size_t ci = api::index_of(core);
+          if (!c.procs[ci] && kThunkTable[ci].kind != ThunkKind::Skip) c.procs[ci] = c.procs[i];
+        }
+      }
+    }
+    for (size_t i = 0; i < kFnCount; ++i) {
+      const ThunkEntry& e = kThunkTable[i];
+      if (e.kind == ThunkKind::Generic || e.kind == ThunkKind::Special) c.thunks[i] = c.procs[i] ? e.fn : missing_thunk;
+    }
+    c.resolved = true;
+  }
+
+  bool make_current(uint64_t id, uint32_t w, uint32_t h) {
+    save_current();
+    std::string err;
+    if (id == 0) {
+      backend.make_current(0, 0, 0, &err);
+      current = nullptr;
+      current_id = 0;
+      return true;
+    }
+    Ctx& c = ensure_context(id, 0, trace::FramebufferConfig{}, contexts.find(id) == contexts.end());
+    if (status != Status::Running) return false;
+    if (w == 0 || h == 0) {
+      w = c.width ? c.width : 1;
+      h = c.height ? c.height : 1;
+    }
+    if (!backend.make_current(id, w, h, &err)) {
+      fail(err);
+      return false;
+    }
+    c.width = w;
+    c.height = h;
+    if (!c.resolved) resolve(c);
+    std::memcpy(d.procs, c.procs.data(), sizeof(d.procs));
+    std::memcpy(d.thunks, c.thunks.data(), sizeof(d.thunks));
+    d.names = c.group.get();
+    d.default_framebuffer = backend.default_framebuffer();
+    d.list_base = c.list_base;
+    d.client_active_texture = c.client_active_texture;
+    d.begin_depth = 0;
+    current = &c;
+    current_id = id;
+    return true;
+  }
+
+  void resize(uint32_t w, uint32_t h) {
+    if (!current || (w == current->width && h == current->height)) return;
+    std::string err;
+    if (!backend.make_current(current_id, w, h, &err)) {
+      fail(err);
+      return;
+    }
+    current->width = w;
+    current->height = h;
+    d.default_framebuffer = backend.default_framebuffer();
+  }
+
+  // ---- calls ----
+  bool signature_ok(const trace::Call& c) {
+    const auto& fns = reader.functions();
+    size_t idx = static_cast<size_t>(c.fn - fns.data());
+    if (idx >= sig.size()) sig.resize(fns.size(), 0);
+    uint8_t& s = sig[idx];
+    if (s == 0) {
+      const api::Function* m = c.fn->model;
+      bool ok = m && m->api == api::Api::GL && c.fn->params.size() == m->nparams;
+      for (size_t i = 0; ok && i < m->nparams; ++i)
+        ok = c.fn->params[i].kind == m->params[i].kind &&
+             (m->params[i].kind != api::Kind::Array || c.fn->params[i].elem == m->params[i].elem);
+      s = ok ? 1 : 2;
+    }
+    return s == 1;
+  }
+
+  void dispatch(const trace::Call& c) {
+    d.has_pending_gen = false;
+    pending_read.active = false;
+    const api::Function* m = c.fn->model;
+    if (!m) {
+      add_issue(c.fn->name + ": not in this build's API model (call skipped)", c.number);
+      return;
+    }
+    size_t i = api::index_of(m);
+    if (m->api != api::Api::GL) return;  // GLX/EGL: contexts follow the trace's records
+    if (!current) {
+      if (kThunkTable[i].kind != ThunkKind::Skip) add_issue("GL calls with no current context (skipped)", c.number);
+      return;
+    }
+    Thunk t = d.thunks[i];
+    if (!t) return;  // no effect on rendering
+    if (!signature_ok(c)) {
+      add_issue(c.fn->name + ": its signature in the trace differs from this build's (call skipped)", c.number);
+      return;
+    }
+    t(d, c);
+    if (options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
+  }
+
+  void check_errors(const trace::Call* c) {
+    auto get_error = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)]);
+    if (!get_error) get_error = reinterpret_cast<GLenum (*)()>(backend.get_proc_address("glGetError"));
+    if (!get_error || d.begin_depth > 0) return;
+    for (int k = 0; k < 8; ++k) {
+      GLenum e = get_error();
+      if (e == GL_NO_ERROR) break;
+      if (c)
+        add_issue(std::string(gl_error_name(e)) + " raised by " + c->fn->name, c->number);
+      else
+        add_issue(std::string(gl_error_name(e)) + " raised in frame " + std::to_string(frames) +
+                      " (calls " + std::to_string(frame_first_call) + "-" +
+                      std::to_string(last_call == kNoLimit ? 0 : last_call) +
+                      "; --check-errors names the call)",
+                  frame_first_call);
+    }
+  }
+
+  // ---- outputs and readbacks ----
+  void on_output(const trace::Record& rec) {
+    if (d.has_pending_gen && rec.param_index == d.pending_gen.param && rec.data.tag == trace::Value::Tag::Data) {
+      auto& map = d.names->maps[static_cast<size_t>(d.pending_gen.ns)];
+      size_t n = std::min(d.pending_gen.n, rec.data.size / 4);
+      for (size_t i = 0; i < n; ++i) {
+        uint32_t t;
+        std::memcpy(&t, rec.data.data + 4 * i, 4);
+        if (t && d.pending_gen.backend_names[i]) map.set(t, d.pending_gen.backend_names[i]);
+      }
+      d.has_pending_gen = false;
+      return;
+    }
+    if (pending_read.active && rec.param_index == 6 && rec.data.tag == trace::Value::Tag::Data) {
+      pending_read.active = false;
+      ReadbackResult r;
+      r.call = pending_read.call;
+      r.frame = frames;
+      char what[160];
+      const char* fname = api::enum_name(pending_read.format, "PixelFormat");
+      const char* tname = api::enum_name(pending_read.type, "PixelType");
+      std::snprintf(what, sizeof what, "glReadPixels %d,%d %dx%d %s/%s", pending_read.x, pending_read.y,
+                    pending_read.w, pending_read.h, fname ? fname : "?", tname ? tname : "?");
+      r.what = what;
+      PixelTolerance tol{options.color_tolerance, options.depth_tolerance};
+      compare_packed(pending_read.layout, rec.data.data, rec.data.size, read_scratch.data(), read_scratch.size(),
+                     pending_read.format, pending_read.type, tol, &r);
+      finish_readback(r);
+    }
+  }
+
+  void finish_readback(const ReadbackResult& r) {
+    ++verified;
+    if (r.differing) ++differed;
+    if (options.on_readback) options.on_readback(r);
+  }
+
+  void read_pixels(const trace::Call& c) override {
+    if (!options.verify) return;  // glReadPixels changes nothing that is drawn
+    const trace::Value& px = c.args[6];
+    if (px.tag == trace::Value::Tag::Address) return;  // into a buffer object: nothing to compare
+    auto rp = reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>(d.procs[F(glReadPixels)]);
+    auto gi = reinterpret_cast<void (*)(GLenum, GLint*)>(d.procs[F(glGetIntegerv)]);
+    if (!gi) gi = reinterpret_cast<void (*)(GLenum, GLint*)>(backend.get_proc_address("glGetIntegerv"));
+    PendingRead& p = pending_read;
+    p = {};
+    p.call = c.number;
+    p.x = static_cast<GLint>(c.args[0].i);
+    p.y = static_cast<GLint>(c.args[1].i);
+    p.w = static_cast<GLsizei>(c.args[2].i);
+    p.h = static_cast<GLsizei>(c.args[3].i);
+    p.format = static_cast<GLenum>(c.args[4].u);
+    p.type = static_cast<GLenum>(c.args[5].u);
+    if (p.w <= 0 || p.h <= 0 || !gi) return;
+    GLint align = 4, row_length = 0, skip_rows = 0, skip_pixels = 0;
+    gi(GL_PACK_ALIGNMENT, &align);
+    gi(GL_PACK_ROW_LENGTH, &row_length);
+    gi(GL_PACK_SKIP_ROWS, &skip_rows);
+    gi(GL_PACK_SKIP_PIXELS, &skip_pixels);
+    if (!pack_layout(p.format, p.type, p.w, p.h, align, row_length, skip_rows, skip_pixels, &p.layout)) {
+      report(c, "format/type not compared by --verify");
+      return;
+    }
+    read_scratch.assign(p.layout.total_bytes, 0);
+    rp(p.x, p.y, p.w, p.h, p.format, p.type, read_scratch.data());
+    p.active = true;
+  }
+
+  void feedback_buffer(const trace::Call& c, bool select) override {
+    if (!current) return;
+    GLsizei size = static_cast<GLsizei>(c.args[0].i);
+    if (size < 0) size = 0;
+    if (select) {
+      current->select.assign(static_cast<size_t>(size) + 1, 0);
+      reinterpret_cast<void (*)(GLsizei, GLuint*)>(d.procs[F(glSelectBuffer)])(size, current->select.data());
+    } else {
+      current->feedback.assign(static_cast<size_t>(size) + 1, 0.0f);
+      reinterpret_cast<void (*)(GLsizei, GLenum, GLfloat*)>(d.procs[F(glFeedbackBuffer)])(
+          size, static_cast<GLenum>(c.args[1].u), current->feedback.data());
+    }
+  }
+
+  void on_snapshot(const trace::Record& rec) {
+    if (!options.verify || !current) return;
+    Buffers b;
+    std::string err;
+    if (!backend.read_buffers(&b, &err)) {
+      add_issue("snapshot: cannot read the backend's buffers: " + err, last_call == kNoLimit ? 0 : last_call);
+      return;
+    }
+    PixelTolerance tol{options.color_tolerance, options.depth_tolerance};
+    struct Part {
+      const trace::Value* v;
+      const char* name;
+      int kind;  // 0 colour, 1 depth, 2 stencil
+    } parts[] = {{&rec.data, "color", 0}, {&rec.depth, "depth", 1}, {&rec.stencil, "stencil", 2}};
+    for (const Part& part : parts) {
+      if (part.v->tag != trace::Value::Tag::Data) continue;
+      ReadbackResult r;
+      r.call = last_call == kNoLimit ? 0 : last_call;
+      r.frame = frames;
+      r.what = std::string("snapshot ") + part.name + " " + std::to_string(rec.width) + "x" + std::to_string(rec.height);
+      if (b.width != rec.width || b.height != rec.height) {
+        r.pixels = static_cast<uint64_t>(rec.width) * rec.height;
+        r.differing = r.pixels;
+        r.what += " (backend drawable is " + std::to_string(b.width) + "x" + std::to_string(b.height) + ")";
+      } else if (part.kind == 0) {
+        compare_rgba8(part.v->data, b.color.data(), static_cast<size_t>(b.width) * b.height, tol, &r);
+      } else if (part.kind == 1) {
+        if (b.depth.empty()) continue;
+        compare_depth(reinterpret_cast<const float*>(part.v->data), b.depth.data(), b.depth.size(), tol, &r);
+      } else {
+        if (b.stencil.empty()) continue;
+        compare_stencil(part.v->data, b.stencil.data(), b.stencil.size(), &r);
+      }
+      finish_readback(r);
+    }
+  }
+
+  // ---- client arrays ----
+  void on_client_array(const trace::Record& rec) {
+    if (!current || rec.data.tag != trace::Value::Tag::Data) return;
+    uint32_t slot = rec.slot;
+    if (slot >= 40) return;
+    auto& buf = arrays[slot];
+    buf.assign(rec.data.data, rec.data.data + rec.data.size);
+    GLenum type = rec.type_;
+    GLsizei stride = static_cast<GLsizei>(rec.stride);
+    GLint size = static_cast<GLint>(rec.size);
+    size_t step = rec.stride;
+    if (step == 0) step = static_cast<size_t>(size ? size : 1) * gl_type_size(type);
+    if (slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)) step = rec.stride ? rec.stride : interleaved_stride(type);
+    // The draw reads indices from `first` on: point the array so that element
+    // `first` is the first recorded byte.
+    const void* ptr = reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(buf.data()) - rec.first * step);
+    using S = trace::ClientArraySlot;
+    auto P = [&](size_t i) { return d.procs[i]; };
+    switch (static_cast<S>(slot < 7 || slot == 31 ? slot : 7)) {
+      case S::Vertex:
+        if (P(F(glVertexPointer))) reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glVertexPointer)))(size, type, stride, ptr);
+        break;
+      case S::Normal:
+        if (P(F(glNormalPointer))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glNormalPointer)))(type, stride, ptr);
+        break;
+      case S::Color:
+        if (P(F(glColorPointer))) reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glColorPointer)))(size, type, stride, ptr);
+        break;
+      case S::Index:
+        if (P(F(glIndexPointer))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glIndexPointer)))(type, stride, ptr);
+        break;
+      case S::EdgeFlag:
+        if (P(F(glEdgeFlagPointer))) reinterpret_cast<void (*)(GLsizei, const void*)>(P(F(glEdgeFlagPointer)))(stride, ptr);
+        break;
+      case S::FogCoord:
+        if (P(F(glFogCoordPointer))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glFogCoordPointer)))(type, stride, ptr);
+        break;
+      case S::SecondaryColor:
+        if (P(F(glSecondaryColorPointer)))
+          reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glSecondaryColorPointer)))(size, type, stride, ptr);
+        break;
+      case S::Interleaved:
+        if (P(F(glInterleavedArrays))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glInterleavedArrays)))(type, stride, ptr);
+        break;
+      default: {  // texture coordinates of unit slot - TexCoord0
+        auto cat = reinterpret_cast<void (*)(GLenum)>(P(F(glClientActiveTexture)));
+        GLenum unit = GL_TEXTURE0 + (slot - static_cast<uint32_t>(S::TexCoord0));
+        if (cat) cat(unit);
+        if (P(F(glTexCoordPointer))) reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glTexCoordPointer)))(size, type, stride, ptr);
+        if (cat) cat(d.client_active_texture);
+        break;
+      }
+    }
+  }
+
+  static size_t gl_type_size(GLenum t) {
+    switch (t) {
+      case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+      case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+      case GL_DOUBLE: return 8;
+      default: return 4;
+    }
+  }
+  static size_t interleaved_stride(GLenum f) {
+    const size_t fl = sizeof(GLfloat);
+    switch (f) {
+      case GL_V2F: return 2 * fl;
+      case GL_V3F: return 3 * fl;
+      case GL_C4UB_V2F: return 4 + 2 * fl;
+      case GL_C4UB_V3F: return 4 + 3 * fl;
+      case GL_C3F_V3F: return 6 * fl;
+      case GL_N3F_V3F: return 6 * fl;
+      case GL_C4F_N3F_V3F: return 10 * fl;
+      case GL_T2F_V3F: return 5 * fl;
+      case GL_T4F_V4F: return 8 * fl;
+      case GL_T2F_C4UB_V3F: return 4 + 5 * fl;
+      case GL_T2F_C3F_V3F: return 8 * fl;
+      case GL_T2F_N3F_V3F: return 8 * fl;
+      case GL_T2F_C4F_N3F_V3F: return 12 * fl;
+      case GL_T4F_C4F_N3F_V4F: return 15 * fl;
+      default: return 0;
+    }
+  }
+
+  // ---- the loop ----
+  bool next_record(trace::Record*& out) {
+    if (held) {
+      held = false;
+      out = &recs[cur];
+      return true;
+    }
+    trace::Record& r = recs[cur];
+    if (!reader.next(r)) return false;
+    last_offset = r.offset;
+    out = &r;
+    return true;
+  }
+
+  void end_of_trace() {
+    if (!reader.ok()) {
+      status = Status::Damaged;
+      error = reader.error();
+    } else {
+      status = Status::End;
+    }
+    if (current) check_errors(nullptr);
+  }
+
+  bool run_until(StopAt what, uint64_t limit) {
+    if (status != Status::Running || !opened) return false;
+    stopped_at_frame = false;
+    if (pending_swap) {
+      pending_swap = false;
+      backend.swap_buffers();
+      if (pending_w) {
+        resize(pending_w, pending_h);
+        pending_w = pending_h = 0;
+      }
+    }
+    bool reached = limit != kNoLimit && last_call != kNoLimit && last_call >= limit;
+    trace::Record* r = nullptr;
+    for (;;) {
+      if (status != Status::Running) return false;
+      if (!next_record(r)) {
+        end_of_trace();
+        return false;
+      }
+      if (reached && r->type != trace::RecordType::Output) {
+        held = true;
+        return true;
+      }
+      switch (r->type) {
+        case trace::RecordType::Call: {
+          if (r->call.number > limit) {  // the limit call was not in the trace (or already passed)
+            held = true;
+            return true;
+          }
+          dispatch(r->call);
+          ++calls;
+          last_call = r->call.number;
+          last = cur;
+          cur ^= 1;
+          if (last_call >= limit) reached = true;
+          break;
+        }
+        case trace::RecordType::Output:
+          on_output(*r);
+          break;
+        case trace::RecordType::ClientArray:
+          on_client_array(*r);
+          break;
+        case trace::RecordType::FrameEnd: {
+          if (current && !options.check_errors_per_call) check_errors(nullptr);
+          ++frames;
+          frame_first_call = last_call == kNoLimit ? 0 : last_call + 1;
+          if (current && r->width && r->height && (r->width != current->width || r->height != current->height)) {
+            pending_w = r->width;
+            pending_h = r->height;
+          }
+          if (what == StopAt::FrameEnd) {
+            pending_swap = true;
+            stopped_at_frame = true;
+            return true;
+          }
+          backend.swap_buffers();
+          if (pending_w) {
+            resize(pending_w, pending_h);
+            pending_w = pending_h = 0;
+          }
+          break;
+        }
+        case trace::RecordType::Context: {
+          std::string err;
+          if (contexts.count(r->ctx)) break;
+          ensure_context(r->ctx, r->share, r->config, false);
+          break;
+        }
+        case trace::RecordType::ContextDestroy: {
+          auto it = contexts.find(r->ctx);
+          if (it == contexts.end()) break;
+          if (current == &it->second) {
+            current = nullptr;
+            current_id = 0;
+          }
+          backend.destroy_context(r->ctx);
+          contexts.erase(it);
+          break;
+        }
+        case trace::RecordType::MakeCurrent:
+          make_current(r->ctx, r->width, r->height);
+          break;
+        case trace::RecordType::Snapshot:
+          on_snapshot(*r);
+          break;
+        case trace::RecordType::Untraced:
+          add_issue("call not recorded by the capture: " + r->text, last_call == kNoLimit ? 0 : last_call + 1);
+          break;
+        case trace::RecordType::Thread:
+        case trace::RecordType::Note:
+          break;
+      }
+    }
+  }
+
+  std::string last_text() const {
+    if (last < 0) return "";
+    const trace::Record& lr = recs[last];
+    if (lr.offset == last_offset) return trace::format_call(lr.call);
+    // The chunk holding the call's data is gone: scalars only.
+    std::string s = std::to_string(lr.call.number) + " " + lr.call.fn->name + "(";
+    for (uint32_t i = 0; i < lr.call.nargs; ++i) {
+      if (i) s += ", ";
+      const trace::Value& v = lr.call.args[i];
+      s += v.tag == trace::Value::Tag::Scalar
+               ? trace::format_value(v, i < lr.call.fn->params.size() ? &lr.call.fn->params[i] : nullptr)
+               : "...";
+    }
+    return s + ")";
+  }
+};
+
+Replayer::Replayer(Backend& backend, const ReplayOptions& options) : impl_(std::make_unique<Impl>(backend, options)) {}
+Replayer::~Replayer() = default;
+
+bool Replayer::open(const std::string& path, std::string* err) {
+  if (!impl_->reader.open(path)) {
+    if (err) *err = impl_->reader.error();
+    impl_->status = Status::Damaged;
+    impl_->error = impl_->reader.error();
+    return false;
+  }
+  impl_->opened = true;
+  return true;
+}
+
+bool Replayer::run_until(StopAt what, uint64_t call_limit) { return impl_->run_until(what, call_limit); }
+Status Replayer::status() const { return impl_->status; }
+const std::string& Replayer::error() const { return impl_->error; }
+uint64_t Replayer::frame_count() const { return impl_->frames; }
+uint64_t Replayer::current_frame() const { return impl_->frames; }
+uint64_t Replayer::call_count() const { return impl_->calls; }
+uint64_t Replayer::last_call_number() const { return impl_->last_call; }
+std::string Replayer::last_call_text() const { return impl_->last_text(); }
+bool Replayer::at_frame_end() const { return impl_->stopped_at_frame; }
+uint32_t Replayer::width() const { return impl_->current ? impl_->current->width : 0; }
+uint32_t Replayer::height() const { return impl_->current ? impl_->current->height : 0; }
+uint64_t Replayer::current_context() const { return impl_->current_id; }
+const std::vector<Unfaithful>& Replayer::unfaithful() const { return impl_->issues; }
+uint64_t Replayer::readbacks_verified() const { return impl_->verified; }
+uint64_t Replayer::readbacks_differed() const { return impl_->differed; }
+Backend& Replayer::backend() { return impl_->backend; }
+const trace::TraceReader& Replayer::reader() const { return impl_->reader; }
+
+bool Replayer::read_buffers(Buffers* out, std::string* err) {
+  if (!impl_->current) {
+    if (err) *err = "no current context";
+    return false;
+  }
+  if (impl_->d.begin_depth > 0 || impl_->d.compiling_list) {
+    if (err) *err = "cannot read buffers inside glBegin/glEnd or while a display list is compiled";
+    return false;
+  }
+  return impl_->backend.read_buffers(out, err);
+}
+
+double Replayer::progress() const {
+  uint64_t size = impl_->reader.file_size();
+  return size ? std::min(1.0, static_cast<double>(impl_->last_offset) / static_cast<double>(size)) : 0.0;
+}
+
+#undef F
+
+}  // namespace gltape::replay

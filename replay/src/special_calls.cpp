@@ -1,0 +1,194 @@
+// The few functions the generated thunks cannot replay by unpacking
+// arguments alone: display-list name ranges, buffers the GL keeps writing
+// (feedback/select), draw/read buffer mapping, readbacks, and state the
+// replayer tracks (glBegin depth, list compilation, client active texture).
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstring>
+#include <vector>
+
+#include "dispatch.h"
+
+namespace gltape::replay {
+
+#define F(name) static_cast<size_t>(api::Fn::name)
+
+template <typename Fp>
+static Fp proc(Dispatch& d, size_t index) {
+  return reinterpret_cast<Fp>(d.procs[index]);
+}
+
+void special_glGenLists(Dispatch& d, const trace::Call& c) {
+  GLsizei range = static_cast<GLsizei>(c.args[0].i);
+  GLuint base = proc<GLuint (*)(GLsizei)>(d, F(glGenLists))(range);
+  uint32_t trace_base = static_cast<uint32_t>(c.ret.u);
+  if (base == 0 || trace_base == 0) return;
+  auto& map = d.names->maps[static_cast<size_t>(NameSpace::List)];
+  for (GLsizei i = 0; i < range; ++i) map.set(trace_base + static_cast<uint32_t>(i), base + static_cast<uint32_t>(i));
+}
+
+void special_glDeleteLists(Dispatch& d, const trace::Call& c) {
+  uint32_t list = static_cast<uint32_t>(c.args[0].u);
+  GLsizei range = static_cast<GLsizei>(c.args[1].i);
+  auto del = proc<void (*)(GLuint, GLsizei)>(d, F(glDeleteLists));
+  auto& map = d.names->maps[static_cast<size_t>(NameSpace::List)];
+  if (range <= 0) {
+    del(map.get(list), range);  // lets the backend raise GL_INVALID_VALUE as the original did
+    return;
+  }
+  // One call when the range maps onto a contiguous range (the usual case).
+  GLuint first = map.get(list);
+  bool contiguous = true;
+  for (GLsizei i = 1; i < range && contiguous; ++i)
+    contiguous = map.get(list + static_cast<uint32_t>(i)) == first + static_cast<uint32_t>(i);
+  if (contiguous) {
+    del(first, range);
+  } else {
+    for (GLsizei i = 0; i < range; ++i) del(map.get(list + static_cast<uint32_t>(i)), 1);
+  }
+  for (GLsizei i = 0; i < range; ++i) map.erase(list + static_cast<uint32_t>(i));
+}
+
+// glCallLists names are offsets from the trace's list base: the replayer keeps
+// the backend's base at 0 and passes mapped absolute names.
+void special_glCallLists(Dispatch& d, const trace::Call& c) {
+  GLsizei n = static_cast<GLsizei>(c.args[0].i);
+  GLenum type = static_cast<GLenum>(c.args[1].u);
+  const trace::Value& v = c.args[2];
+  if (v.tag != trace::Value::Tag::Data || n <= 0) {
+    if (v.tag == trace::Value::Tag::Address) d.unrecorded(c, 2);
+    return;
+  }
+  static thread_local std::vector<GLuint> names;
+  names.resize(static_cast<size_t>(n));
+  const uint8_t* p = v.data;
+  size_t avail = v.size;
+  auto& map = d.names->maps[static_cast<size_t>(NameSpace::List)];
+  size_t step = 0;
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: step = 1; break;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: case GL_2_BYTES: step = 2; break;
+    case GL_3_BYTES: step = 3; break;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: case GL_4_BYTES: step = 4; break;
+    default:
+      proc<void (*)(GLsizei, GLenum, const void*)>(d, F(glCallLists))(n, type, v.data);
+      return;
+  }
+  if (avail < step * static_cast<size_t>(n)) {
+    d.hooks->report(c, "glCallLists: recorded list names are shorter than n");
+    n = static_cast<GLsizei>(avail / step);
+  }
+  for (GLsizei i = 0; i < n; ++i, p += step) {
+    int64_t off = 0;
+    switch (type) {
+      case GL_BYTE: off = static_cast<int8_t>(p[0]); break;
+      case GL_UNSIGNED_BYTE: off = p[0]; break;
+      case GL_SHORT: { int16_t s; std::memcpy(&s, p, 2); off = s; break; }
+      case GL_UNSIGNED_SHORT: { uint16_t s; std::memcpy(&s, p, 2); off = s; break; }
+      case GL_INT: { int32_t s; std::memcpy(&s, p, 4); off = s; break; }
+      case GL_UNSIGNED_INT: { uint32_t s; std::memcpy(&s, p, 4); off = s; break; }
+      case GL_FLOAT: { float s; std::memcpy(&s, p, 4); off = static_cast<int64_t>(s); break; }
+      case GL_2_BYTES: off = p[0] * 256 + p[1]; break;
+      case GL_3_BYTES: off = (p[0] * 256 + p[1]) * 256 + p[2]; break;
+      case GL_4_BYTES: off = ((static_cast<int64_t>(p[0]) * 256 + p[1]) * 256 + p[2]) * 256 + p[3]; break;
+    }
+    names[static_cast<size_t>(i)] = map.get(static_cast<uint32_t>(d.list_base + off));
+  }
+  proc<void (*)(GLsizei, GLenum, const void*)>(d, F(glCallLists))(n, GL_UNSIGNED_INT, names.data());
+}
+
+void special_glListBase(Dispatch& d, const trace::Call& c) {
+  // Not dispatched: glCallLists applies the base itself (see above).
+  d.list_base = static_cast<uint32_t>(c.args[0].u);
+}
+
+void special_glNewList(Dispatch& d, const trace::Call& c) {
+  GLuint list = d.name(NameSpace::List, c.args[0].u);
+  proc<void (*)(GLuint, GLenum)>(d, F(glNewList))(list, static_cast<GLenum>(c.args[1].u));
+  d.compiling_list = true;
+}
+
+void special_glEndList(Dispatch& d, const trace::Call&) {
+  proc<void (*)()>(d, F(glEndList))();
+  d.compiling_list = false;
+}
+
+void special_glReadPixels(Dispatch& d, const trace::Call& c) { d.hooks->read_pixels(c); }
+
+void special_glDrawBuffer(Dispatch& d, const trace::Call& c) {
+  GLenum b = d.backend->map_color_buffer(static_cast<uint32_t>(c.args[0].u));
+  proc<void (*)(GLenum)>(d, F(glDrawBuffer))(b);
+}
+
+void special_glReadBuffer(Dispatch& d, const trace::Call& c) {
+  GLenum b = d.backend->map_color_buffer(static_cast<uint32_t>(c.args[0].u));
+  proc<void (*)(GLenum)>(d, F(glReadBuffer))(b);
+}
+
+void special_glFeedbackBuffer(Dispatch& d, const trace::Call& c) { d.hooks->feedback_buffer(c, false); }
+void special_glSelectBuffer(Dispatch& d, const trace::Call& c) { d.hooks->feedback_buffer(c, true); }
+
+// The recorded indices are the draws' index arrays one after another; each
+// draw is replayed as a glDrawElements of its slice.
+static void multi_draw_elements(Dispatch& d, const trace::Call& c) {
+  GLenum mode = static_cast<GLenum>(c.args[0].u);
+  GLenum type = static_cast<GLenum>(c.args[2].u);
+  GLsizei draws = static_cast<GLsizei>(c.args[4].i);
+  const trace::Value& counts = c.args[1];
+  const trace::Value& indices = c.args[3];
+  if (counts.tag != trace::Value::Tag::Data || indices.tag != trace::Value::Tag::Data) {
+    d.unrecorded(c, counts.tag != trace::Value::Tag::Data ? 1 : 3);
+    return;
+  }
+  size_t isize = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+  auto draw = proc<void (*)(GLenum, GLsizei, GLenum, const void*)>(d, F(glDrawElements));
+  if (!draw) {
+    d.hooks->report(c, "glDrawElements (used for glMultiDrawElements): not provided by the backend");
+    return;
+  }
+  size_t off = 0;
+  for (GLsizei i = 0; i < draws && static_cast<size_t>(i + 1) * 4 <= counts.size; ++i) {
+    GLsizei n;
+    std::memcpy(&n, counts.data + 4 * i, 4);
+    if (n <= 0) continue;
+    size_t bytes = static_cast<size_t>(n) * isize;
+    if (off + bytes > indices.size) {
+      d.hooks->report(c, "glMultiDrawElements: recorded indices are shorter than the counts");
+      return;
+    }
+    draw(mode, n, type, indices.data + off);
+    off += bytes;
+  }
+}
+void special_glMultiDrawElements(Dispatch& d, const trace::Call& c) { multi_draw_elements(d, c); }
+void special_glMultiDrawElementsEXT(Dispatch& d, const trace::Call& c) { multi_draw_elements(d, c); }
+
+void special_glClientActiveTexture(Dispatch& d, const trace::Call& c) {
+  d.client_active_texture = static_cast<uint32_t>(c.args[0].u);
+  proc<void (*)(GLenum)>(d, F(glClientActiveTexture))(d.client_active_texture);
+}
+void special_glClientActiveTextureARB(Dispatch& d, const trace::Call& c) {
+  d.client_active_texture = static_cast<uint32_t>(c.args[0].u);
+  proc<void (*)(GLenum)>(d, F(glClientActiveTextureARB))(d.client_active_texture);
+}
+
+void special_glBegin(Dispatch& d, const trace::Call& c) {
+  ++d.begin_depth;
+  proc<void (*)(GLenum)>(d, F(glBegin))(static_cast<GLenum>(c.args[0].u));
+}
+void special_glEnd(Dispatch& d, const trace::Call&) {
+  if (d.begin_depth > 0) --d.begin_depth;
+  proc<void (*)()>(d, F(glEnd))();
+}
+
+static void map_buffer(Dispatch& d, const trace::Call& c, size_t index) {
+  proc<void* (*)(GLenum, GLenum)>(d, index)(static_cast<GLenum>(c.args[0].u), static_cast<GLenum>(c.args[1].u));
+  d.hooks->report(c, "what the program wrote through a mapped buffer is not in the trace");
+}
+void special_glMapBuffer(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBuffer)); }
+void special_glMapBufferARB(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBufferARB)); }
+
+#undef F
+
+}  // namespace gltape::replay

@@ -1,0 +1,344 @@
+// Replay of synthetic traces on each backend available here: frame counts,
+// drawable sizes (a resize), name remapping (textures, lists), client arrays,
+// --verify passing on the backend's own readbacks and catching an altered
+// pixel, --dump images (libpng, OpenImageIO) equal to what the backend gave,
+// and damaged traces (exit status 3).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "gltape/image_io.h"
+#include "gltape/replayer.h"
+#include "synthetic_trace.h"
+
+namespace gltape {
+namespace {
+
+using replay::Buffers;
+using replay::Replayer;
+using replay::StopAt;
+
+std::string temp_dir() {
+  static std::string dir = [] {
+    char tmpl[] = "/tmp/gltape-replay-test-XXXXXX";
+    return std::string(mkdtemp(tmpl));
+  }();
+  return dir;
+}
+
+std::string tmp(const std::string& name) { return temp_dir() + "/" + name; }
+
+struct Outcome {
+  int rc = -1;
+  std::string out, err;
+};
+
+Outcome run_gltape(const std::string& args) {
+  std::string o = tmp("stdout.txt"), e = tmp("stderr.txt");
+  std::string cmd = std::string(GLTAPE_BIN) + " " + args + " >" + o + " 2>" + e;
+  int st = std::system(cmd.c_str());
+  Outcome r;
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream fo(o), fe(e);
+  r.out.assign(std::istreambuf_iterator<char>(fo), {});
+  r.err.assign(std::istreambuf_iterator<char>(fe), {});
+  return r;
+}
+
+std::string last_line(const std::string& s) {
+  size_t end = s.find_last_not_of('\n');
+  if (end == std::string::npos) return "";
+  size_t start = s.rfind('\n', end);
+  return s.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
+class ReplayBackend : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    std::string err;
+    backend_ = replay::make_backend(GetParam(), &err);
+    if (!backend_) GTEST_SKIP() << err;
+    // A context must work here too (egl may load but find no display).
+    trace::FramebufferConfig cfg;
+    if (!backend_->create_context(99, 0, cfg, &err) || !backend_->make_current(99, 8, 8, &err))
+      GTEST_SKIP() << GetParam() << ": " << err;
+    backend_->make_current(0, 0, 0, &err);
+    backend_->destroy_context(99);
+    backend_.reset();
+  }
+  std::unique_ptr<replay::Backend> fresh() {
+    std::string err;
+    auto b = replay::make_backend(GetParam(), &err);
+    EXPECT_TRUE(b) << err;
+    return b;
+  }
+  // The readbacks this backend produces for the synthetic trace (recorded "by" it).
+  std::vector<std::vector<uint8_t>> own_readbacks(const std::string& path) {
+    std::vector<uint64_t> calls;
+    test::SynthOptions o;
+    write_synthetic_trace(path, o, &calls);
+    auto b = fresh();
+    Replayer r(*b);
+    std::string err;
+    EXPECT_TRUE(r.open(path, &err)) << err;
+    std::vector<std::vector<uint8_t>> out;
+    for (uint64_t c : calls) {
+      EXPECT_TRUE(r.run_until(StopAt::Call, c)) << r.error();
+      EXPECT_EQ(r.last_call_number(), c);
+      Buffers buf;
+      EXPECT_TRUE(r.read_buffers(&buf, &err)) << err;
+      out.push_back(buf.color);
+    }
+    return out;
+  }
+  std::unique_ptr<replay::Backend> backend_;
+};
+
+TEST_P(ReplayBackend, FramesSizesAndContent) {
+  std::string path = tmp(GetParam() + "-plain.gltape");
+  test::SynthOptions o;
+  test::write_synthetic_trace(path, o);
+  auto b = fresh();
+  Replayer r(*b);
+  std::string err;
+  ASSERT_TRUE(r.open(path, &err)) << err;
+  const uint32_t sizes[3][2] = {{64, 48}, {80, 60}, {80, 60}};
+  for (int f = 0; f < 3; ++f) {
+    ASSERT_TRUE(r.run_until(StopAt::FrameEnd)) << r.error();
+    EXPECT_TRUE(r.at_frame_end());
+    EXPECT_EQ(r.frame_count(), static_cast<uint64_t>(f + 1));
+    EXPECT_EQ(r.width(), sizes[f][0]);
+    EXPECT_EQ(r.height(), sizes[f][1]);
+    Buffers buf;
+    ASSERT_TRUE(r.read_buffers(&buf, &err)) << err;
+    ASSERT_EQ(buf.width, sizes[f][0]);
+    ASSERT_EQ(buf.color.size(), size_t(buf.width) * buf.height * 4);
+    ASSERT_EQ(buf.depth.size(), size_t(buf.width) * buf.height);
+    ASSERT_EQ(buf.stencil.size(), size_t(buf.width) * buf.height);
+    auto px = [&](uint32_t x, uint32_t y) { return &buf.color[(size_t(y) * buf.width + x) * 4]; };
+    // A corner keeps the clear colour (0.1 f, 0.2, 0.3).
+    EXPECT_NEAR(px(buf.width - 1, buf.height - 1)[1], 51, 2);
+    EXPECT_NEAR(px(buf.width - 1, buf.height - 1)[2], 77, 2);
+    EXPECT_NEAR(buf.depth[size_t(buf.height - 1) * buf.width + buf.width - 1], 1.0f, 1e-6);
+    if (f == 0) {
+      // The yellow triangle (z 0.9 in eye space -> window z 0.05) is in front of the RGB one.
+      const uint8_t* c = px(32, 35);
+      EXPECT_GT(c[0], 200);
+      EXPECT_GT(c[1], 200);
+      EXPECT_LT(c[2], 50);
+    } else if (f == 1) {
+      // The textured quad (trace texture 7, remapped): bottom-left texel is dark (0,64,0).
+      const uint8_t* t = px(10, 8);
+      EXPECT_LT(t[0], 10);
+      EXPECT_NEAR(t[1], 64, 2);
+      // The client-array triangle (cyan) at about (0.5, 0.3) in NDC.
+      const uint8_t* c = px(60, 38);
+      EXPECT_LT(c[0], 10);
+      EXPECT_GT(c[1], 240);
+      EXPECT_GT(c[2], 240);
+    } else {
+      // The display list (trace list 5) drew orange with stencil 3 over the lower-left half.
+      const uint8_t* c = px(10, 10);
+      EXPECT_GT(c[0], 240);
+      EXPECT_NEAR(c[1], 128, 2);
+      EXPECT_EQ(buf.stencil[size_t(10) * buf.width + 10], 3);
+      EXPECT_EQ(buf.stencil[size_t(buf.height - 2) * buf.width + buf.width - 2], 0);
+      EXPECT_NEAR(buf.depth[size_t(10) * buf.width + 10], 0.4f, 1e-5);
+    }
+  }
+  EXPECT_FALSE(r.run_until(StopAt::FrameEnd));
+  EXPECT_EQ(r.status(), replay::Status::End);
+  EXPECT_EQ(r.frame_count(), 3u);
+  for (const auto& u : r.unfaithful()) ADD_FAILURE() << u.what << " at call " << u.first_call;
+}
+
+TEST_P(ReplayBackend, StepToCallAndLastCallText) {
+  std::string path = tmp(GetParam() + "-step.gltape");
+  test::write_synthetic_trace(path, {});
+  auto b = fresh();
+  Replayer r(*b);
+  std::string err;
+  ASSERT_TRUE(r.open(path, &err));
+  ASSERT_TRUE(r.run_until(StopAt::Call, 3));
+  EXPECT_FALSE(r.at_frame_end());
+  EXPECT_EQ(r.last_call_number(), 3u);
+  EXPECT_EQ(r.last_call_text(), "3 glClear(GL_DEPTH_BUFFER_BIT|GL_STENCIL_BUFFER_BIT|GL_COLOR_BUFFER_BIT)");
+  ASSERT_TRUE(r.run_until(StopAt::FrameEnd));
+  EXPECT_TRUE(r.at_frame_end());
+  EXPECT_EQ(r.frame_count(), 1u);
+}
+
+TEST_P(ReplayBackend, VerifyPassesOnOwnReadbacksAndCatchesAlteredPixel) {
+  std::string path = tmp(GetParam() + "-verify.gltape");
+  auto own = own_readbacks(path);
+  ASSERT_EQ(own.size(), 3u);
+  test::SynthOptions o;
+  o.readbacks = own;
+  test::write_synthetic_trace(path, o);
+  {
+    auto b = fresh();
+    replay::ReplayOptions ro;
+    ro.verify = true;
+    Replayer r(*b, ro);
+    std::string err;
+    ASSERT_TRUE(r.open(path, &err));
+    while (r.run_until(StopAt::FrameEnd)) {
+    }
+    EXPECT_EQ(r.status(), replay::Status::End) << r.error();
+    EXPECT_EQ(r.readbacks_verified(), 3u);
+    EXPECT_EQ(r.readbacks_differed(), 0u);
+  }
+  // One recorded pixel changed by 40 in frame 1.
+  std::string altered = tmp(GetParam() + "-altered.gltape");
+  o.alter = [](size_t index, std::vector<uint8_t>& px) {
+    if (index == 1) px[(10 * 80 + 10) * 4 + 1] ^= 40;
+  };
+  test::write_synthetic_trace(altered, o);
+  auto b = fresh();
+  replay::ReplayOptions ro;
+  ro.verify = true;
+  std::vector<replay::ReadbackResult> diffs;
+  ro.on_readback = [&](const replay::ReadbackResult& r) {
+    if (r.differing) diffs.push_back(r);
+  };
+  Replayer r(*b, ro);
+  std::string err;
+  ASSERT_TRUE(r.open(altered, &err));
+  while (r.run_until(StopAt::FrameEnd)) {
+  }
+  EXPECT_EQ(r.readbacks_verified(), 3u);
+  EXPECT_EQ(r.readbacks_differed(), 1u);
+  ASSERT_EQ(diffs.size(), 1u);
+  EXPECT_EQ(diffs[0].differing, 1u);
+  EXPECT_EQ(diffs[0].frame, 1u);
+  EXPECT_EQ(diffs[0].pixels, 80u * 60u);
+  EXPECT_NEAR(diffs[0].max_difference, 40, 2.5);
+
+  // The command: last line and exit status, both ways.
+  Outcome ok = run_gltape("replay " + path + " --backend " + GetParam() + " --verify");
+  EXPECT_EQ(ok.rc, 0) << ok.out << ok.err;
+  EXPECT_EQ(last_line(ok.out), "readbacks: 3 verified, 0 differed");
+  Outcome bad = run_gltape("replay " + altered + " --backend " + GetParam() + " --verify");
+  EXPECT_EQ(bad.rc, 1) << bad.out << bad.err;
+  EXPECT_EQ(last_line(bad.out), "readbacks: 3 verified, 1 differed");
+  EXPECT_NE(bad.out.find("1 of 4800 pixels differ"), std::string::npos) << bad.out;
+}
+
+TEST_P(ReplayBackend, DumpWritesImagesEqualToTheBackendsBuffers) {
+  std::string path = tmp(GetParam() + "-dump.gltape");
+  test::write_synthetic_trace(path, {});
+  std::string dir = tmp(GetParam() + "-dump");
+  Outcome o = run_gltape("replay " + path + " --backend " + GetParam() + " --dump " + dir + " --dump-calls 3");
+  ASSERT_EQ(o.rc, 0) << o.out << o.err;
+  // What the backend returns, in process.
+  auto b = fresh();
+  Replayer r(*b);
+  std::string err;
+  ASSERT_TRUE(r.open(path, &err));
+  for (int f = 0; f < 3; ++f) {
+    ASSERT_TRUE(r.run_until(StopAt::FrameEnd));
+    Buffers buf;
+    ASSERT_TRUE(r.read_buffers(&buf, &err));
+    char stem[64];
+    std::snprintf(stem, sizeof stem, "%s/frame-%06d", dir.c_str(), f);
+    uint32_t w = 0, h = 0;
+    int ch = 0;
+    std::vector<uint8_t> px;
+    ASSERT_TRUE(replay::read_png(std::string(stem) + "-color.png", &w, &h, &ch, &px, &err)) << err;
+    EXPECT_EQ(w, buf.width);
+    EXPECT_EQ(h, buf.height);
+    EXPECT_EQ(ch, 4);
+    EXPECT_EQ(px, buf.color);
+    std::vector<float> z;
+    ASSERT_TRUE(replay::read_exr_depth(std::string(stem) + "-depth.exr", &w, &h, &z, &err)) << err;
+    EXPECT_EQ(w, buf.width);
+    ASSERT_EQ(z.size(), buf.depth.size());
+    for (size_t i = 0; i < z.size(); ++i)
+      if (z[i] != buf.depth[i]) {
+        ADD_FAILURE() << "depth differs at " << i << ": " << z[i] << " vs " << buf.depth[i];
+        break;
+      }
+    ASSERT_TRUE(replay::read_png(std::string(stem) + "-stencil.png", &w, &h, &ch, &px, &err)) << err;
+    EXPECT_EQ(ch, 1);
+    EXPECT_EQ(px, buf.stencil);
+  }
+  struct stat st;
+  EXPECT_EQ(::stat((dir + "/call-000000003-color.png").c_str(), &st), 0);
+  EXPECT_NE(::stat((dir + "/frame-000003-color.png").c_str(), &st), 0);
+}
+
+TEST_P(ReplayBackend, FramesRangeAndBenchmark) {
+  std::string path = tmp(GetParam() + "-range.gltape");
+  test::write_synthetic_trace(path, {});
+  std::string dir = tmp(GetParam() + "-range");
+  Outcome o = run_gltape("replay " + path + " --backend " + GetParam() + " --dump " + dir + " --frames 1-1");
+  ASSERT_EQ(o.rc, 0) << o.out << o.err;
+  struct stat st;
+  EXPECT_NE(::stat((dir + "/frame-000000-color.png").c_str(), &st), 0);
+  EXPECT_EQ(::stat((dir + "/frame-000001-color.png").c_str(), &st), 0);
+  EXPECT_NE(::stat((dir + "/frame-000002-color.png").c_str(), &st), 0);
+  Outcome bench = run_gltape("replay " + path + " --backend " + GetParam() + " --benchmark");
+  ASSERT_EQ(bench.rc, 0) << bench.out << bench.err;
+  EXPECT_EQ(last_line(bench.out).rfind("replayed 3 frames, ", 0), 0u) << bench.out;
+  EXPECT_NE(bench.out.find(" fps, "), std::string::npos);
+  EXPECT_NE(bench.out.find(" ns/call"), std::string::npos);
+}
+
+TEST_P(ReplayBackend, DamagedTraceReplaysUpToTheDamageThenExit3) {
+  std::string path = tmp(GetParam() + "-damaged.gltape");
+  test::SynthOptions o;
+  o.frames = 12;
+  // Incompressible recorded pixels: a trace of several chunks.
+  o.alter = [](size_t index, std::vector<uint8_t>& px) {
+    uint32_t x = 12345u + static_cast<uint32_t>(index);
+    for (auto& b : px) b = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  };
+  test::write_synthetic_trace(path, o);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(bytes.size(), 100000u);
+  // Flip bytes in the middle (inside a chunk).
+  std::string damaged = bytes;
+  for (size_t i = bytes.size() / 2; i < bytes.size() / 2 + 16; ++i) damaged[i] = static_cast<char>(damaged[i] ^ 0x5a);
+  std::string dpath = tmp(GetParam() + "-damaged2.gltape");
+  std::ofstream(dpath, std::ios::binary) << damaged;
+  Outcome r = run_gltape("replay " + dpath + " --backend " + GetParam());
+  EXPECT_EQ(r.rc, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("byte "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("up to call "), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // Truncated in the middle: replays the frames before the cut.
+  std::string tpath = tmp(GetParam() + "-truncated.gltape");
+  std::ofstream(tpath, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  auto b = fresh();
+  Replayer rp(*b);
+  std::string err;
+  ASSERT_TRUE(rp.open(tpath, &err));
+  while (rp.run_until(StopAt::FrameEnd)) {
+  }
+  EXPECT_GT(rp.frame_count(), 0u);
+  EXPECT_LT(rp.frame_count(), 12u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, ReplayBackend, ::testing::Values("soft", "osmesa", "egl"),
+                         [](const auto& info) { return info.param; });
+
+TEST(Replay, UnknownBackendIsAUsageError) {
+  std::string path = tmp("usage.gltape");
+  test::write_synthetic_trace(path, {});
+  Outcome o = run_gltape("replay " + path + " --backend nosuch");
+  EXPECT_EQ(o.rc, 2);
+  EXPECT_NE(o.err.find("unknown backend"), std::string::npos);
+  Outcome m = run_gltape("replay /nonexistent.gltape --backend osmesa");
+  EXPECT_EQ(m.rc, 2);
+}
+
+}  // namespace
+}  // namespace gltape
