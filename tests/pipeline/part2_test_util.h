@@ -1,0 +1,33 @@
+// A current libsoftgl context for unit tests that call gl* directly
+// (softgl_core is linked statically into the test).
+#pragma once
+#include <softgl/osmesa.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "gl_api.h"
+
+struct SoftContext {
+  std::vector<uint8_t> buf;
+  OSMesaContext ctx;
+  int w, h;
+  SoftContext(int w_ = 16, int h_ = 16) : buf(size_t(w_) * h_ * 4), w(w_), h(h_) {
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, w, h);
+  }
+  ~SoftContext() {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(ctx);
+  }
+  const uint8_t* pixel(int x, int y) const { return &buf[(size_t(y) * w + x) * 4]; }
+  // 2D pixel-exact projection: unit = pixel, centres at +0.5.
+  void ortho_pixels() const {
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, w, 0, h, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+  }
+};
