@@ -19,8 +19,8 @@ add_library(gltape_replay STATIC
   src/image_io.cpp
   src/backend.cpp
   src/backend_osmesa.cpp
-  src/backend_egl_missing.cpp
-  src/backend_window_missing.cpp)
+  src/backend_egl.cpp
+  src/backend_window.cpp)
 target_include_directories(gltape_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gltape_replay PUBLIC gltape_format PRIVATE PkgConfig::LIBPNG ${CMAKE_DL_LIBS})

@@ -52,7 +52,7 @@ const uint32_t* Dispatch::map_names(NameSpace ns, const trace::Value& v, size_t 
   for (size_t i = 0; i < have; ++i) {
     uint32_t t;
     std::memcpy(&t, v.data + 4 * i, 4);
-    mapped_[i] = name(ns, t);
+    mapped_[i] = t ? name(ns, t) : 0;  // 0 in a name array (glDelete*) is ignored by GL: keep it 0
   }
   return mapped_.data();
 }

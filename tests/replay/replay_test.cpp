@@ -327,7 +327,7 @@ TEST_P(ReplayBackend, DamagedTraceReplaysUpToTheDamageThenExit3) {
   EXPECT_LT(rp.frame_count(), 12u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, ReplayBackend, ::testing::Values("soft", "osmesa", "egl"),
+INSTANTIATE_TEST_SUITE_P(Backends, ReplayBackend, ::testing::Values("soft", "osmesa", "egl", "window"),
                          [](const auto& info) { return info.param; });
 
 TEST(Replay, UnknownBackendIsAUsageError) {

@@ -1,0 +1,338 @@
+// egl: the system's GL through EGL with no display server. libEGL is loaded
+// at run time (RTLD_LOCAL | RTLD_DEEPBIND); the display is Mesa's surfaceless
+// platform or, failing that (NVIDIA), the first EGL device; contexts are
+// OpenGL compatibility contexts made current without a surface, drawing into
+// a framebuffer object per context (colour RGBA8 + depth24/stencil8
+// renderbuffers) that stands for the trace's default framebuffer.
+// GLTAPE_EGL_PLATFORM=surfaceless|device picks the platform.
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <unordered_map>
+
+#include "backends.h"
+#include "gl_readback.h"
+
+namespace gltape::replay {
+namespace {
+
+class EglBackend final : public Backend {
+ public:
+  ~EglBackend() override {
+    if (dpy_ != EGL_NO_DISPLAY) {
+      make_current_fn_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      for (auto& [id, c] : contexts_) destroy_context_fn_(dpy_, c.ctx);
+      terminate_(dpy_);
+    }
+  }
+
+  bool init(std::string* err) {
+    lib_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    if (!lib_) {
+      *err = std::string("egl backend: cannot load libEGL.so.1 (Debian package libegl1): ") + dlerror();
+      return false;
+    }
+    get_proc_ = reinterpret_cast<decltype(get_proc_)>(dlsym(lib_, "eglGetProcAddress"));
+    if (!get_proc_) {
+      *err = "egl backend: libEGL.so.1 has no eglGetProcAddress";
+      return false;
+    }
+    auto sym = [&](const char* n) {
+      void* p = dlsym(lib_, n);
+      return p ? p : reinterpret_cast<void*>(get_proc_(n));
+    };
+    query_string_ = reinterpret_cast<decltype(query_string_)>(sym("eglQueryString"));
+    initialize_ = reinterpret_cast<decltype(initialize_)>(sym("eglInitialize"));
+    terminate_ = reinterpret_cast<decltype(terminate_)>(sym("eglTerminate"));
+    bind_api_ = reinterpret_cast<decltype(bind_api_)>(sym("eglBindAPI"));
+    choose_config_ = reinterpret_cast<decltype(choose_config_)>(sym("eglChooseConfig"));
+    create_context_fn_ = reinterpret_cast<decltype(create_context_fn_)>(sym("eglCreateContext"));
+    destroy_context_fn_ = reinterpret_cast<decltype(destroy_context_fn_)>(sym("eglDestroyContext"));
+    make_current_fn_ = reinterpret_cast<decltype(make_current_fn_)>(sym("eglMakeCurrent"));
+    get_error_ = reinterpret_cast<decltype(get_error_)>(sym("eglGetError"));
+    get_platform_display_ = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(get_proc_("eglGetPlatformDisplayEXT"));
+    query_devices_ = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(get_proc_("eglQueryDevicesEXT"));
+    if (!query_string_ || !initialize_ || !bind_api_ || !choose_config_ || !create_context_fn_ || !make_current_fn_) {
+      *err = "egl backend: libEGL lacks EGL 1.4 entry points";
+      return false;
+    }
+    const char* client = query_string_(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    std::string exts = client ? client : "";
+    auto has = [&](const std::string& s, const char* e) {
+      return (" " + s + " ").find(std::string(" ") + e + " ") != std::string::npos;
+    };
+    const char* want = std::getenv("GLTAPE_EGL_PLATFORM");
+    std::string platform = want ? want : "";
+    if (!get_platform_display_) {
+      *err = "egl backend: no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)";
+      return false;
+    }
+    if ((platform.empty() || platform == "surfaceless") && has(exts, "EGL_MESA_platform_surfaceless")) {
+      dpy_ = get_platform_display_(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+      platform_ = "surfaceless";
+    }
+    if (dpy_ == EGL_NO_DISPLAY && (platform.empty() || platform == "device") && has(exts, "EGL_EXT_platform_device") &&
+        query_devices_) {
+      EGLDeviceEXT devices[16];
+      EGLint n = 0;
+      if (query_devices_(16, devices, &n) && n > 0) {
+        for (EGLint i = 0; i < n && dpy_ == EGL_NO_DISPLAY; ++i) {
+          dpy_ = get_platform_display_(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+          EGLint major, minor;
+          if (dpy_ != EGL_NO_DISPLAY && !initialize_(dpy_, &major, &minor)) dpy_ = EGL_NO_DISPLAY;
+        }
+        platform_ = "device";
+      }
+    } else if (dpy_ != EGL_NO_DISPLAY) {
+      EGLint major, minor;
+      if (!initialize_(dpy_, &major, &minor)) dpy_ = EGL_NO_DISPLAY;
+    }
+    if (dpy_ == EGL_NO_DISPLAY) {
+      *err = "egl backend: no surfaceless (EGL_MESA_platform_surfaceless) or device (EGL_EXT_platform_device) "
+             "display could be initialized";
+      return false;
+    }
+    const char* dexts = query_string_(dpy_, EGL_EXTENSIONS);
+    std::string d = dexts ? dexts : "";
+    if (!has(d, "EGL_KHR_surfaceless_context")) {
+      *err = "egl backend: the display lacks EGL_KHR_surfaceless_context";
+      return false;
+    }
+    no_config_ = has(d, "EGL_KHR_no_config_context") || has(d, "EGL_MESA_configless_context");
+    if (!bind_api_(EGL_OPENGL_API)) {
+      *err = "egl backend: eglBindAPI(EGL_OPENGL_API) failed: desktop OpenGL is not available through EGL here";
+      return false;
+    }
+    return true;
+  }
+
+  const char* name() const override { return "egl"; }
+  std::string description() const override { return description_.empty() ? "egl" : description_; }
+
+  bool create_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, std::string* err) override {
+    EGLConfig config = nullptr;
+    if (!no_config_) {
+      const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+      EGLint n = 0;
+      if (!choose_config_(dpy_, attribs, &config, 1, &n) || n < 1) {
+        *err = "egl backend: no EGL config for desktop OpenGL";
+        return false;
+      }
+    }
+    EGLContext share_ctx = EGL_NO_CONTEXT;
+    if (share) {
+      auto it = contexts_.find(share);
+      if (it != contexts_.end()) share_ctx = it->second.ctx;
+    }
+    // A compatibility profile context (the default for desktop GL through EGL).
+    const EGLint cattribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+                               EGL_NONE};
+    EGLContext c = create_context_fn_(dpy_, config, share_ctx, cattribs);
+    if (c == EGL_NO_CONTEXT) c = create_context_fn_(dpy_, config, share_ctx, nullptr);
+    if (c == EGL_NO_CONTEXT) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "egl backend: eglCreateContext failed (0x%x)", get_error_ ? get_error_() : 0);
+      *err = buf;
+      return false;
+    }
+    Ctx& x = contexts_[id];
+    x.ctx = c;
+    x.depth = cfg.depth > 0;
+    x.stencil = cfg.stencil > 0;
+    return true;
+  }
+
+  void destroy_context(uint64_t id) override {
+    auto it = contexts_.find(id);
+    if (it == contexts_.end()) return;
+    if (current_ == &it->second) {
+      make_current_fn_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      current_ = nullptr;
+    }
+    destroy_context_fn_(dpy_, it->second.ctx);
+    contexts_.erase(it);
+  }
+
+  bool make_current(uint64_t id, uint32_t w, uint32_t h, std::string* err) override {
+    if (id == 0) {
+      make_current_fn_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      current_ = nullptr;
+      return true;
+    }
+    auto it = contexts_.find(id);
+    if (it == contexts_.end()) {
+      *err = "egl backend: make-current of unknown context " + std::to_string(id);
+      return false;
+    }
+    Ctx& x = it->second;
+    if (!make_current_fn_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, x.ctx)) {
+      *err = "egl backend: eglMakeCurrent (surfaceless) failed";
+      return false;
+    }
+    current_ = &x;
+    if (!gl_ready_ && !init_gl(err)) return false;
+    if (w == 0) w = 1;
+    if (h == 0) h = 1;
+    bool first = x.fbo == 0;
+    if (first || x.width != w || x.height != h) {
+      if (!make_drawable(x, w, h, err)) return false;
+    }
+    if (first) {
+      // What a window system does on a context's first make-current: viewport
+      // and scissor box to the drawable, draw and read buffers to its colour buffer.
+      gl_.viewport_(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+      gl_.scissor_(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+      gl_.draw_buffer_(GL_COLOR_ATTACHMENT0);
+      gl_.read_buffer_(GL_COLOR_ATTACHMENT0);
+    }
+    return true;
+  }
+
+  ProcAddress get_proc_address(const char* n) override { return get_proc_(n); }
+  void swap_buffers() override {}  // the FBO is the one colour buffer (README.md)
+
+  bool read_buffers(Buffers* out, std::string* err) override {
+    if (!current_) {
+      *err = "egl backend: no current context";
+      return false;
+    }
+    return readback_.read(current_->width, current_->height, current_->fbo, GL_COLOR_ATTACHMENT0, current_->depth,
+                          current_->stencil, out, err);
+  }
+
+  uint32_t map_color_buffer(uint32_t b) const override { return map_to_single_buffer(b, GL_COLOR_ATTACHMENT0); }
+  uint32_t default_framebuffer() const override { return current_ ? current_->fbo : 0; }
+  BackendCaps caps() const override { return {false, false}; }
+
+ private:
+  struct Ctx {
+    EGLContext ctx = EGL_NO_CONTEXT;
+    GLuint fbo = 0, color = 0, depth_stencil = 0;
+    uint32_t width = 0, height = 0;
+    bool depth = false, stencil = false;
+  };
+  struct GL {
+    void (*gen_framebuffers_)(GLsizei, GLuint*) = nullptr;
+    void (*bind_framebuffer_)(GLenum, GLuint) = nullptr;
+    void (*gen_renderbuffers_)(GLsizei, GLuint*) = nullptr;
+    void (*bind_renderbuffer_)(GLenum, GLuint) = nullptr;
+    void (*renderbuffer_storage_)(GLenum, GLenum, GLsizei, GLsizei) = nullptr;
+    void (*framebuffer_renderbuffer_)(GLenum, GLenum, GLenum, GLuint) = nullptr;
+    GLenum (*check_status_)(GLenum) = nullptr;
+    void (*get_integerv_)(GLenum, GLint*) = nullptr;
+    void (*viewport_)(GLint, GLint, GLsizei, GLsizei) = nullptr;
+    void (*scissor_)(GLint, GLint, GLsizei, GLsizei) = nullptr;
+    void (*draw_buffer_)(GLenum) = nullptr;
+    void (*read_buffer_)(GLenum) = nullptr;
+    void (*clear_)(GLbitfield) = nullptr;
+    void (*finish_)() = nullptr;
+  } gl_;
+
+  template <typename Fp>
+  bool load(Fp* out, const char* core, const char* ext) {
+    ProcAddress p = get_proc_(core);
+    if (!p && ext) p = get_proc_(ext);
+    *out = reinterpret_cast<Fp>(p);
+    return p != nullptr;
+  }
+
+  bool init_gl(std::string* err) {
+    bool ok = load(&gl_.gen_framebuffers_, "glGenFramebuffers", "glGenFramebuffersEXT") &&
+              load(&gl_.bind_framebuffer_, "glBindFramebuffer", "glBindFramebufferEXT") &&
+              load(&gl_.gen_renderbuffers_, "glGenRenderbuffers", "glGenRenderbuffersEXT") &&
+              load(&gl_.bind_renderbuffer_, "glBindRenderbuffer", "glBindRenderbufferEXT") &&
+              load(&gl_.renderbuffer_storage_, "glRenderbufferStorage", "glRenderbufferStorageEXT") &&
+              load(&gl_.framebuffer_renderbuffer_, "glFramebufferRenderbuffer", "glFramebufferRenderbufferEXT") &&
+              load(&gl_.check_status_, "glCheckFramebufferStatus", "glCheckFramebufferStatusEXT") &&
+              load(&gl_.get_integerv_, "glGetIntegerv", nullptr) && load(&gl_.viewport_, "glViewport", nullptr) &&
+              load(&gl_.scissor_, "glScissor", nullptr) && load(&gl_.draw_buffer_, "glDrawBuffer", nullptr) &&
+              load(&gl_.read_buffer_, "glReadBuffer", nullptr) && load(&gl_.clear_, "glClear", nullptr) &&
+              load(&gl_.finish_, "glFinish", nullptr);
+    if (!ok) {
+      *err = "egl backend: the context lacks framebuffer objects";
+      return false;
+    }
+    if (!readback_.init([](void* s, const char* n) { return static_cast<EglBackend*>(s)->get_proc_address(n); }, this,
+                        err))
+      return false;
+    auto gs = reinterpret_cast<const GLubyte* (*)(GLenum)>(readback_.get_string);
+    if (gs) {
+      const char* r = reinterpret_cast<const char*>(gs(GL_RENDERER));
+      const char* v = reinterpret_cast<const char*>(gs(GL_VERSION));
+      description_ = "egl (" + platform_ + "): " + (r ? r : "?") + ", " + (v ? v : "?");
+    }
+    gl_ready_ = true;
+    return true;
+  }
+
+  bool make_drawable(Ctx& x, uint32_t w, uint32_t h, std::string* err) {
+    GLint old_fb = 0, old_rb = 0;
+    gl_.get_integerv_(GL_FRAMEBUFFER_BINDING, &old_fb);
+    gl_.get_integerv_(GL_RENDERBUFFER_BINDING, &old_rb);
+    bool first = x.fbo == 0;
+    if (first) {
+      gl_.gen_framebuffers_(1, &x.fbo);
+      gl_.gen_renderbuffers_(1, &x.color);
+      gl_.gen_renderbuffers_(1, &x.depth_stencil);
+    } else {
+      gl_.finish_();
+    }
+    gl_.bind_renderbuffer_(GL_RENDERBUFFER, x.color);
+    gl_.renderbuffer_storage_(GL_RENDERBUFFER, GL_RGBA8, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+    gl_.bind_renderbuffer_(GL_RENDERBUFFER, x.depth_stencil);
+    gl_.renderbuffer_storage_(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+    gl_.bind_framebuffer_(GL_FRAMEBUFFER, x.fbo);
+    gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, x.color);
+    gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, x.depth_stencil);
+    gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, x.depth_stencil);
+    GLenum status = gl_.check_status_(GL_FRAMEBUFFER);
+    gl_.bind_renderbuffer_(GL_RENDERBUFFER, static_cast<GLuint>(old_rb));
+    if (!first) gl_.bind_framebuffer_(GL_FRAMEBUFFER, static_cast<GLuint>(old_fb));  // the trace's binding stays
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "egl backend: the drawable's framebuffer object is incomplete (0x%x)", status);
+      *err = buf;
+      return false;
+    }
+    x.width = w;
+    x.height = h;
+    return true;
+  }
+
+  void* lib_ = nullptr;
+  __eglMustCastToProperFunctionPointerType (*get_proc_)(const char*) = nullptr;
+  const char* (*query_string_)(EGLDisplay, EGLint) = nullptr;
+  EGLBoolean (*initialize_)(EGLDisplay, EGLint*, EGLint*) = nullptr;
+  EGLBoolean (*terminate_)(EGLDisplay) = nullptr;
+  EGLBoolean (*bind_api_)(EGLenum) = nullptr;
+  EGLBoolean (*choose_config_)(EGLDisplay, const EGLint*, EGLConfig*, EGLint, EGLint*) = nullptr;
+  EGLContext (*create_context_fn_)(EGLDisplay, EGLConfig, EGLContext, const EGLint*) = nullptr;
+  EGLBoolean (*destroy_context_fn_)(EGLDisplay, EGLContext) = nullptr;
+  EGLBoolean (*make_current_fn_)(EGLDisplay, EGLSurface, EGLSurface, EGLContext) = nullptr;
+  EGLint (*get_error_)() = nullptr;
+  PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display_ = nullptr;
+  PFNEGLQUERYDEVICESEXTPROC query_devices_ = nullptr;
+  EGLDisplay dpy_ = EGL_NO_DISPLAY;
+  bool no_config_ = false;
+  std::string platform_;
+  std::unordered_map<uint64_t, Ctx> contexts_;
+  Ctx* current_ = nullptr;
+  bool gl_ready_ = false;
+  GLReadback readback_;
+  std::string description_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_egl_backend(std::string* err) {
+  auto b = std::make_unique<EglBackend>();
+  if (!b->init(err)) return nullptr;
+  return b;
+}
+
+}  // namespace gltape::replay
