@@ -1,0 +1,30 @@
+#include "gl_api_part3.h"
+
+#include <dlfcn.h>
+#include <softgl/osmesa.h>
+#include <softgl/softgl.h>
+
+#include <stdexcept>
+
+#include "backend.h"
+
+const GLApi3& gl3_for(const GLApi& gl) {
+  static const GLApi3 soft = [] {
+    GLApi3 t;
+    std::string missing = t.load([](const char* n) { return softgl_get_proc_address(n); });
+    if (!missing.empty()) throw std::runtime_error("softgl lacks " + missing);
+    return t;
+  }();
+  if (&gl == &soft_backend().gl) return soft;
+  static const GLApi3 mesa = [] {
+    GLApi3 t;
+    // the handle backend.cpp opened (dlopen reference-counts it)
+    void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    if (!h) throw std::runtime_error("libOSMesa.so.8");
+    auto gpa = reinterpret_cast<OSMESAproc (*)(const char*)>(dlsym(h, "OSMesaGetProcAddress"));
+    std::string missing = t.load([gpa](const char* n) { return reinterpret_cast<void*>(gpa(n)); });
+    if (!missing.empty()) throw std::runtime_error("libOSMesa lacks " + missing);
+    return t;
+  }();
+  return mesa;
+}
