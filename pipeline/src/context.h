@@ -356,7 +356,7 @@ struct Context {
   uint32_t line_stipple_counter = 0;
   bool strip_parity = false;
 
-  // string storage
+  void* owner = nullptr;  // the OSMesa context wrapping this one
   MatrixStack& current_stack();
 };
 

@@ -22,8 +22,8 @@ OsContext* from_handle(OSMesaContext c) { return reinterpret_cast<OsContext*>(c)
 OSMesaContext to_handle(OsContext* c) { return reinterpret_cast<OSMesaContext>(c); }
 
 OsContext* current_os() {
-  // Context is the first member of OsContext.
-  return reinterpret_cast<OsContext*>(current_context());
+  Context* c = current_context();
+  return c ? static_cast<OsContext*>(c->owner) : nullptr;
 }
 
 OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
@@ -33,13 +33,13 @@ OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
   c->gl.stencil_bits = stencil > 0 ? 8 : 0;
   c->gl.accum_bits = accum > 0 ? 16 : 0;
   c->format = format;
+  c->gl.owner = c;
   init_context_state(&c->gl);
   return to_handle(c);
 }
 
 }  // namespace
 
-static_assert(offsetof(OsContext, gl) == 0, "Context must be first");
 
 extern "C" {
 

@@ -29,6 +29,15 @@ static Vertex with_edge(const Vertex& v) {
   return r;
 }
 
+// Quads and polygons are clipped whole and drawn as a fan from the first
+// vertex of the (clipped) polygon, which is also how Mesa splits them, so
+// smooth-shaded, lit quads interpolate alike in both.
+static void draw_quad(Context* ctx, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d,
+                      const Vertex& provoking) {
+  Vertex q[4] = {a, b, c, d};
+  draw_polygon(ctx, q, 4, provoking);
+}
+
 void prim_vertex(Context* ctx, const Vertex& v) {
   std::vector<Vertex>& pv = ctx->prim_verts;
   int n = ++ctx->prim_count;
@@ -88,15 +97,21 @@ void prim_vertex(Context* ctx, const Vertex& v) {
     case GL_QUADS:
       pv.push_back(v);
       if (pv.size() == 4) {
-        draw_polygon(ctx, pv.data(), 4, pv[3]);
+        draw_quad(ctx, pv[0], pv[1], pv[2], pv[3], pv[3]);
         pv.clear();
       }
       break;
     case GL_QUAD_STRIP:
       pv.push_back(with_edge(v));
       if (pv.size() == 4) {
-        Vertex q[4] = {pv[0], pv[1], pv[3], pv[2]};
-        draw_polygon(ctx, q, 4, pv[3]);
+        // quad (2i-1, 2i, 2i+2, 2i+1) as two triangles split along the
+        // 2i-1 .. 2i+2 diagonal before clipping (as Mesa does for strips).
+        Vertex t1[3] = {pv[2], pv[0], pv[3]};
+        t1[1].edge = false;
+        Vertex t2[3] = {pv[0], pv[1], pv[3]};
+        t2[2].edge = false;
+        draw_polygon(ctx, t1, 3, pv[3]);
+        draw_polygon(ctx, t2, 3, pv[3]);
         pv.erase(pv.begin(), pv.begin() + 2);
       }
       break;
@@ -174,7 +189,7 @@ void draw_polygon(Context* ctx, const Vertex* verts, int n, const Vertex& provok
   }
   FragmentState fs = make_fragment_state(ctx, !front);
   GLenum mode = P.mode[face];
-  if (mode == GL_FILL) {
+  if (mode == GL_FILL) {  // a fan from the first vertex
     for (int i = 1; i + 1 < m; ++i) {
       double off = P.offset_fill ? offset_amount(ctx, triangle_depth_slope(rv[0], rv[i], rv[i + 1])) : 0.0;
       rasterize_triangle(ctx, fs, &rv[0], &rv[i], &rv[i + 1], front, flat ? &flat_v : nullptr, off);

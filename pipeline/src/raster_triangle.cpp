@@ -55,9 +55,11 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
     s->a[i] = -dy;
     s->b[i] = dx;
     s->c[i] = dy * X[j] - dx * Y[j];
-    // Top-left rule in GL window space (y up): "left" edges run downward,
-    // "top" edges are horizontal with the interior below them.
-    bool top_left = dy < 0 || (dy == 0 && dx < 0);
+    // Fill rule: samples exactly on an edge belong to the triangle when the
+    // edge is a left edge (runs downward here) or a horizontal edge with the
+    // interior above it. In GL window space (y up) this is the top-left rule
+    // of a y-down raster, which is what Mesa's llvmpipe does.
+    bool top_left = dy < 0 || (dy == 0 && dx > 0);
     s->bias[i] = top_left ? 0 : -1;
     s->v[i] = v[i];
   }
@@ -108,14 +110,17 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
         double l0 = double(e[0]) * inv_area, l1 = double(e[1]) * inv_area, l2 = double(e[2]) * inv_area;
         f.x = x;
         f.y = y;
-        f.z = l0 * A.z + l1 * B.z + l2 * C.z + s.z_offset;
+        f.z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
         if (!s.flat) {
+          // Perspective-correct weights of B and C; attributes as
+          // a_A + p1 (a_B - a_A) + p2 (a_C - a_A) so constants stay exact.
           double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
           double inv = 1.0 / (w0 + w1 + w2);
-          float p0 = float(w0 * inv), p1 = float(w1 * inv), p2 = float(w2 * inv);
+          float p1 = float(w1 * inv), p2 = float(w2 * inv);
           for (int k = 0; k < 4; ++k) {
-            f.color[k] = p0 * A.color[k] + p1 * B.color[k] + p2 * C.color[k];
-            f.secondary[k] = p0 * A.secondary[k] + p1 * B.secondary[k] + p2 * C.secondary[k];
+            f.color[k] = A.color[k] + p1 * (B.color[k] - A.color[k]) + p2 * (C.color[k] - A.color[k]);
+            f.secondary[k] =
+                A.secondary[k] + p1 * (B.secondary[k] - A.secondary[k]) + p2 * (C.secondary[k] - A.secondary[k]);
           }
         }
         process_fragment(ctx, fs, f);

@@ -1,0 +1,68 @@
+# tests/pipeline: unit tests per stage and scene tests for libsoftgl.
+# Golden images: tests/pipeline/golden/<scene>.png; refresh with
+#   SOFTGL_UPDATE_GOLDEN=1 ctest -L pipeline   (then review and commit them)
+find_package(PNG REQUIRED)
+include(GoogleTest)
+
+add_executable(softgl_tests
+  backend.cpp
+  image_compare.cpp
+  scenes.cpp
+  test_scenes.cpp
+  test_math.cpp
+  test_lighting.cpp
+  test_clip.cpp
+  test_raster.cpp
+  test_fragment.cpp
+  test_errors.cpp
+  test_state.cpp
+  test_osmesa.cpp)
+target_include_directories(softgl_tests PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src
+                           ${CMAKE_BINARY_DIR}/pipeline/generated)
+target_compile_definitions(softgl_tests PRIVATE
+  GL_GLEXT_PROTOTYPES=1
+  SOFTGL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SOFTGL_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# softgl_core's gl* names stay out of the dynamic symbol table, as in gltape,
+# so the dlopen'ed Mesa never binds to them.
+target_link_libraries(softgl_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
+target_link_options(softgl_tests PRIVATE -Wl,--exclude-libs,ALL)
+gtest_discover_tests(softgl_tests PROPERTIES LABELS pipeline DISCOVERY_TIMEOUT 60)
+
+# Part 2 (textures, texgen, fog, display lists): its own executable, sharing
+# the harness (backend, image comparison, golden images) with softgl_tests.
+add_executable(softgl_part2_tests
+  backend.cpp
+  image_compare.cpp
+  gl_api_part2.cpp
+  part2_scenes.cpp
+  texture_test.cpp
+  fog_test.cpp
+  display_list_test.cpp)
+target_include_directories(softgl_part2_tests PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src
+                           ${CMAKE_BINARY_DIR}/pipeline/generated)
+target_compile_definitions(softgl_part2_tests PRIVATE
+  GL_GLEXT_PROTOTYPES=1
+  SOFTGL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SOFTGL_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(softgl_part2_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
+target_link_options(softgl_part2_tests PRIVATE -Wl,--exclude-libs,ALL)
+gtest_discover_tests(softgl_part2_tests PROPERTIES LABELS pipeline DISCOVERY_TIMEOUT 60)
+
+# Part 3 (raster position, bitmaps, pixel path, accumulation, selection and
+# feedback, evaluators, buffer objects, queries): its own executable.
+add_executable(softgl_part3_tests
+  backend.cpp
+  image_compare.cpp
+  gl_api_part3.cpp
+  part3_test.cpp
+  part3_scenes_test.cpp)
+target_include_directories(softgl_part3_tests PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src
+                           ${CMAKE_BINARY_DIR}/pipeline/generated)
+target_compile_definitions(softgl_part3_tests PRIVATE
+  GL_GLEXT_PROTOTYPES=1
+  SOFTGL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SOFTGL_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(softgl_part3_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
+target_link_options(softgl_part3_tests PRIVATE -Wl,--exclude-libs,ALL)
+gtest_discover_tests(softgl_part3_tests PROPERTIES LABELS pipeline DISCOVERY_TIMEOUT 60)

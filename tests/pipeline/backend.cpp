@@ -1,0 +1,71 @@
+#include "backend.h"
+
+#include <dlfcn.h>
+#include <softgl/softgl.h>
+
+#include <stdexcept>
+
+Backend& soft_backend() {
+  static Backend b = [] {
+    Backend r;
+    r.name = "softgl";
+    std::string missing = r.gl.load([](const char* n) { return softgl_get_proc_address(n); });
+    if (!missing.empty()) throw std::runtime_error("softgl lacks " + missing);
+    r.create_ext = &OSMesaCreateContextExt;
+    r.make_current = &OSMesaMakeCurrent;
+    r.destroy = &OSMesaDestroyContext;
+    return r;
+  }();
+  return b;
+}
+
+Backend* mesa_backend(std::string* why) {
+  static std::string reason;
+  static Backend* b = []() -> Backend* {
+    void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    if (!h) {
+      reason = dlerror();
+      return nullptr;
+    }
+    auto* r = new Backend;
+    r->name = "mesa-osmesa";
+    auto gpa = reinterpret_cast<OSMESAproc (*)(const char*)>(dlsym(h, "OSMesaGetProcAddress"));
+    r->create_ext = reinterpret_cast<decltype(r->create_ext)>(dlsym(h, "OSMesaCreateContextExt"));
+    r->make_current = reinterpret_cast<decltype(r->make_current)>(dlsym(h, "OSMesaMakeCurrent"));
+    r->destroy = reinterpret_cast<decltype(r->destroy)>(dlsym(h, "OSMesaDestroyContext"));
+    if (!gpa || !r->create_ext || !r->make_current || !r->destroy) {
+      reason = "libOSMesa lacks the OSMesa entry points";
+      return nullptr;
+    }
+    std::string missing = r->gl.load([gpa](const char* n) { return reinterpret_cast<void*>(gpa(n)); });
+    if (!missing.empty()) {
+      reason = "libOSMesa lacks " + missing;
+      return nullptr;
+    }
+    return r;
+  }();
+  if (why) *why = reason;
+  return b;
+}
+
+Image render(Backend& b, int w, int h, const SceneFn& scene) {
+  Image img;
+  img.w = w;
+  img.h = h;
+  std::vector<uint8_t> buf(size_t(w) * h * 4, 0);
+  OSMesaContext ctx = b.create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (!ctx || !b.make_current(ctx, buf.data(), GL_UNSIGNED_BYTE, w, h)) throw std::runtime_error("context");
+  const GLApi& gl = b.gl;
+  scene(gl, w, h);
+  gl.glFinish();
+  img.rgba.resize(size_t(w) * h * 4);
+  img.depth.resize(size_t(w) * h);
+  img.stencil.resize(size_t(w) * h);
+  gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  gl.glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, img.depth.data());
+  gl.glReadPixels(0, 0, w, h, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, img.stencil.data());
+  b.make_current(nullptr, nullptr, 0, 0, 0);
+  b.destroy(ctx);
+  return img;
+}

@@ -1,0 +1,37 @@
+// Two OSMesa implementations behind one interface: libsoftgl (linked
+// statically from softgl_core) and Mesa's libOSMesa.so.8 (dlopen'ed with
+// RTLD_LOCAL|RTLD_DEEPBIND, reached only through its own handle).
+#pragma once
+#include <softgl/osmesa.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gl_api.h"
+
+struct Backend {
+  std::string name;
+  GLApi gl;
+  OSMesaContext (*create_ext)(GLenum, GLint, GLint, GLint, OSMesaContext) = nullptr;
+  GLboolean (*make_current)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
+  void (*destroy)(OSMesaContext) = nullptr;
+};
+
+Backend& soft_backend();
+// nullptr (and a reason in *why) when libOSMesa cannot be loaded.
+Backend* mesa_backend(std::string* why = nullptr);
+
+struct Image {
+  int w = 0, h = 0;
+  std::vector<uint8_t> rgba;     // bottom-up rows
+  std::vector<float> depth;      // window z (empty without depth)
+  std::vector<uint8_t> stencil;  // (empty without stencil)
+};
+
+using SceneFn = std::function<void(const GLApi&, int w, int h)>;
+
+// Creates a context (24 depth, 8 stencil), runs the scene, reads colour,
+// depth and stencil back with glReadPixels.
+Image render(Backend& b, int w, int h, const SceneFn& scene);

@@ -1,0 +1,224 @@
+// Rasterization rules: fill rule on exact pixel-centre edges, shared edges
+// drawn exactly once across fans and strips (checked with additive
+// blending), no gaps, points and lines.
+#include <gtest/gtest.h>
+#include <softgl/softgl.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "backend.h"
+
+namespace {
+
+struct Canvas {
+  int w, h;
+  std::vector<uint8_t> buf;
+  OSMesaContext ctx;
+  Canvas(int w_, int h_) : w(w_), h(h_), buf(size_t(w_) * h_ * 4, 0) {
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, w, 0, h, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+  }
+  ~Canvas() {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(ctx);
+  }
+  uint8_t r(int x, int y) const { return buf[(size_t(y) * w + x) * 4]; }
+  std::string rows() const {  // top row first, '#' where red != 0
+    std::string s;
+    for (int y = h - 1; y >= 0; --y) {
+      for (int x = 0; x < w; ++x) s += r(x, y) ? '#' : '.';
+      s += '\n';
+    }
+    return s;
+  }
+};
+
+TEST(Raster, FillRuleOnPixelCentres) {
+  // Edges through pixel centres: left and bottom edges are inside (the rule
+  // llvmpipe uses: top-left of its y-down raster), right and top are not.
+  Canvas c(16, 16);
+  glColor3f(1, 1, 1);
+  glBegin(GL_TRIANGLES);
+  glVertex2f(8.5f, 8.5f);
+  glVertex2f(14.5f, 8.5f);
+  glVertex2f(8.5f, 14.5f);
+  glEnd();
+  glBegin(GL_QUADS);
+  glVertex2f(2.5f, 2.5f);
+  glVertex2f(6.5f, 2.5f);
+  glVertex2f(6.5f, 5.5f);
+  glVertex2f(2.5f, 5.5f);
+  glEnd();
+  const char* expect =
+      "................\n"
+      "................\n"
+      "........#.......\n"
+      "........##......\n"
+      "........###.....\n"
+      "........####....\n"
+      "........#####...\n"
+      "........######..\n"
+      "................\n"
+      "................\n"
+      "................\n"
+      "..####..........\n"
+      "..####..........\n"
+      "..####..........\n"
+      "................\n"
+      "................\n";
+  EXPECT_EQ(c.rows(), expect);
+}
+
+// Additive blending of 1/255 red per fragment: any pixel hit twice shows 2.
+void expect_each_pixel_once(const Canvas& c, int expected_hits_min) {
+  int hits = 0;
+  for (int y = 0; y < c.h; ++y)
+    for (int x = 0; x < c.w; ++x) {
+      EXPECT_LE(c.r(x, y), 1) << "pixel " << x << "," << y << " drawn twice";
+      hits += c.r(x, y);
+    }
+  EXPECT_GE(hits, expected_hits_min);
+}
+
+void additive_setup() {
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glColor4ub(1, 0, 0, 0);
+}
+
+TEST(Raster, FanSharedEdgesOnce) {
+  Canvas c(64, 64);
+  additive_setup();
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex2f(32.3f, 31.7f);
+  for (int k = 0; k <= 13; ++k) {
+    float a = 6.2831853f * k / 13;
+    glVertex2f(32.3f + 29.1f * std::cos(a), 31.7f + 28.7f * std::sin(a));
+  }
+  glEnd();
+  expect_each_pixel_once(c, 2000);
+  // no gaps: the centre region is fully covered
+  for (int y = 20; y < 44; ++y)
+    for (int x = 20; x < 44; ++x) EXPECT_EQ(c.r(x, y), 1) << x << "," << y;
+}
+
+TEST(Raster, StripSharedEdgesOnceIncludingPixelCentres) {
+  Canvas c(64, 32);
+  additive_setup();
+  glBegin(GL_TRIANGLE_STRIP);  // vertices on pixel centres and on integers
+  for (int k = 0; k < 12; ++k) glVertex2f(2.5f + k * 5.0f, (k & 1) ? 28.5f : 2.0f);
+  glEnd();
+  expect_each_pixel_once(c, 1000);
+  glBegin(GL_QUAD_STRIP);
+  glEnd();
+}
+
+TEST(Raster, MeshOfQuadsNoDoubleHits) {
+  Canvas c(48, 48);
+  additive_setup();
+  for (int i = 0; i < 6; ++i) {
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= 6; ++j) {
+      float x = 1.3f + j * 7.55f;
+      glVertex2f(x + 0.37f * i, 1.1f + i * 7.6f);
+      glVertex2f(x + 0.37f * (i + 1), 1.1f + (i + 1) * 7.6f);
+    }
+    glEnd();
+  }
+  expect_each_pixel_once(c, 1800);
+}
+
+TEST(Raster, PointSquare) {
+  Canvas c(16, 16);
+  glPointSize(3);
+  glColor3f(1, 0, 0);
+  glBegin(GL_POINTS);
+  glVertex2f(5.2f, 7.9f);  // odd size: centred on pixel (5, 7)
+  glEnd();
+  int n = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      if (c.r(x, y)) {
+        ++n;
+        EXPECT_TRUE(x >= 4 && x <= 6 && y >= 6 && y <= 8) << x << "," << y;
+      }
+  EXPECT_EQ(n, 9);
+}
+
+TEST(Raster, LineStripVerticesNotDoubled) {
+  Canvas c(32, 32);
+  additive_setup();
+  glBegin(GL_LINE_STRIP);
+  glVertex2f(2.5f, 2.5f);
+  glVertex2f(20.5f, 9.5f);
+  glVertex2f(28.5f, 28.5f);
+  glVertex2f(3.5f, 20.5f);
+  glEnd();
+  expect_each_pixel_once(c, 50);
+}
+
+TEST(Raster, XMajorLineOneFragmentPerColumn) {
+  Canvas c(32, 16);
+  glColor3f(1, 0, 0);
+  glBegin(GL_LINES);
+  glVertex2f(1.5f, 3.2f);
+  glVertex2f(29.5f, 11.7f);
+  glEnd();
+  for (int x = 0; x < 32; ++x) {
+    int n = 0;
+    for (int y = 0; y < 16; ++y) n += c.r(x, y) ? 1 : 0;
+    EXPECT_EQ(n, (x >= 1 && x < 29) ? 1 : 0) << "column " << x;
+  }
+}
+
+TEST(Raster, LineStipplePattern) {
+  Canvas c(40, 4);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0x0F0F);
+  glColor3f(1, 0, 0);
+  glBegin(GL_LINES);
+  glVertex2f(0.5f, 1.5f);
+  glVertex2f(32.5f, 1.5f);
+  glEnd();
+  for (int x = 0; x < 32; ++x) EXPECT_EQ(c.r(x, 1) != 0, (x % 8) < 4) << x;
+}
+
+TEST(Raster, PolygonStipple) {
+  Canvas c(32, 32);
+  GLubyte pat[128];
+  for (int i = 0; i < 128; ++i) pat[i] = 0xAA;  // 1010...: even columns on
+  glEnable(GL_POLYGON_STIPPLE);
+  glPolygonStipple(pat);
+  glColor3f(1, 0, 0);
+  glRectf(0, 0, 32, 32);
+  for (int x = 0; x < 32; ++x) EXPECT_EQ(c.r(x, 5) != 0, x % 2 == 0) << x;
+}
+
+TEST(Raster, PolygonOffsetMovesDepth) {
+  Canvas c(8, 8);
+  glEnable(GL_DEPTH_TEST);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glColor3f(1, 0, 0);
+  glRectf(0, 0, 8, 8);  // z = 0 -> window 0.5
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(0, 4);
+  glDepthFunc(GL_LEQUAL);
+  glColor3f(0, 1, 0);
+  glRectf(0, 0, 8, 8);  // offset away: fails LEQUAL
+  EXPECT_EQ(c.buf[1], 0);
+  glPolygonOffset(0, -4);
+  glRectf(0, 0, 8, 8);  // offset toward: passes
+  EXPECT_EQ(c.buf[1], 255);
+  GLfloat z = 0;
+  glReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
+  EXPECT_NEAR(z, 0.5 - 4.0 / 16777215.0, 1.0 / 16777215.0);
+}
+
+}  // namespace
