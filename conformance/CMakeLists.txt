@@ -11,3 +11,10 @@ add_library(gltape_conformance STATIC
   src/report.cpp)
 target_include_directories(gltape_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gltape_conformance PUBLIC gltape_format PRIVATE PNG::PNG)
+
+# The lockstep comparison drives backends through the Replayer (replay/).
+if(TARGET gltape_replay)
+  target_sources(gltape_conformance PRIVATE src/compare.cpp src/compare_run.cpp)
+  target_link_libraries(gltape_conformance PUBLIC gltape_replay)
+  target_compile_definitions(gltape_conformance PUBLIC GLTAPE_HAVE_COMPARE=1)
+endif()

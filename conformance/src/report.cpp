@@ -101,12 +101,12 @@ th{background:#eee}
 code,.call{font-family:monospace;white-space:pre-wrap;word-break:break-all}
 .imgs{display:flex;flex-wrap:wrap;gap:.6em}
 figure{margin:0;padding:.3em;background:#fff;border:1px solid #ddd}
-figure img{display:block;max-width:320px;image-rendering:pixelated}
+figure img{display:block;width:256px;height:auto;image-rendering:pixelated}
 figcaption{font-size:.8em;color:#555}
 .thumbs{display:flex;flex-wrap:wrap;gap:.4em}
 .thumb{background:#fff;border:2px solid #ccc;padding:2px;font-size:.75em;text-align:center}
 .thumb.differ{border-color:#b00020}
-.thumb img{display:inline-block;max-width:160px;max-height:160px}
+.thumb img{display:inline-block;width:128px;height:auto;image-rendering:pixelated}
 .legend span{display:inline-block;width:.9em;height:.9em;vertical-align:middle;margin:0 .2em 0 .8em}
 )";
 

@@ -1,0 +1,61 @@
+// Lockstep comparison of one trace on two backends (or one backend against
+// the trace's capture-time snapshots), frame by frame, and bisection of the
+// first differing frame down to the first call after which the buffers differ.
+//
+//   gltape::conformance::CompareOptions opt;          // soft vs osmesa, default policy
+//   std::string log;
+//   TraceResult r = gltape::conformance::compare_trace("gears.gltape", 0, opt, &log);
+//   fputs(log.c_str(), stdout);                        // the lines `gltape compare` prints
+//   r.frames_differed ...
+//
+// Each call makes its own backends and Replayers, so traces can be compared
+// in separate processes (run_compare with jobs > 1 forks one per trace).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "gltape/conformance/policy.h"
+#include "gltape/conformance/results.h"
+
+namespace gltape::conformance {
+
+inline constexpr uint64_t kNoCall = std::numeric_limits<uint64_t>::max();
+
+struct CompareOptions {
+  std::string backend_a = "soft";
+  std::string backend_b = "osmesa";
+  bool against_snapshots = false;   // compare backend_a with the trace's Snapshot records
+  Policy policy;
+  uint64_t first_frame = 0, last_frame = std::numeric_limits<uint64_t>::max();
+  bool bisect = false;
+  std::string report_dir;           // non-empty: write the frames' images under it
+  // Tests only: right after this call, the compared backend (B; A with
+  // --against-snapshots) gets a 4x4 magenta square drawn at the centre of its
+  // drawable, so a test can check that compare and bisection catch it.
+  uint64_t perturb_call = kNoCall;
+  bool verbose = false;             // also print matching frames
+};
+
+// Whether `name` can be made here (false and *error: unknown or not installed).
+bool backend_available(const std::string& name, std::string* error);
+
+// Compares one trace; `index` is its position in the whole file list (names
+// its image folder). Lines for the user are appended to *log.
+TraceResult compare_trace(const std::string& path, uint64_t index, const CompareOptions& options, std::string* log);
+
+struct RunOptions {
+  int jobs = 1;                     // > 1: one forked process per trace, this many at once
+  bool progress = false;            // a progress line on stderr
+  // Called in file order as each trace's result becomes available (log: its lines).
+  std::function<void(const TraceResult&, const std::string& log)> on_trace;
+};
+
+// Compares files[i] with index indices[i], in parallel with jobs > 1.
+RunResults run_compare(const std::vector<std::string>& files, const std::vector<uint64_t>& indices,
+                       const CompareOptions& options, const RunOptions& run);
+
+}  // namespace gltape::conformance
