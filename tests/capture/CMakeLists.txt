@@ -1,0 +1,14 @@
+# tests/capture/: end-to-end tests of `gltape capture` and the shim (label
+# "capture"), each a case of capture_test.sh run under xvfb-run (skipped,
+# status 77, without it).
+if(NOT TARGET gltape-capture OR NOT TARGET gltape)
+  return()
+endif()
+set(capture_cases scene scene-frames glxgears glfw glx egl-x11 egl-surfaceless threads fork readpixels
+    before-context snapshots no-overwrite full-disk sigkill sigterm)
+foreach(c IN LISTS capture_cases)
+  add_test(NAME capture.${c} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capture_test.sh ${c})
+  set_tests_properties(capture.${c} PROPERTIES
+    LABELS capture SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb
+    ENVIRONMENT "GLTAPE=$<TARGET_FILE:gltape>;PROGS=${CMAKE_BINARY_DIR}/tests/programs;SCENES=${CMAKE_BINARY_DIR}/traces")
+endforeach()

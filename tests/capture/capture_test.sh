@@ -1,0 +1,180 @@
+#!/bin/bash
+# capture_test.sh CASE: one end-to-end test of `gltape capture` (tests/capture/CMakeLists.txt).
+# Environment: GLTAPE (the gltape binary), PROGS (folder of prog-*), SCENES
+# (folder of scene-*). Runs itself under xvfb-run; exits 77 (skip) without it
+# or when the program it needs was not built.
+set -u
+case_name=$1
+if [ -z "${GLTAPE_IN_XVFB:-}" ]; then
+    command -v xvfb-run >/dev/null 2>&1 || { echo "xvfb-run not found: skipped"; exit 77; }
+    GLTAPE_IN_XVFB=1 exec xvfb-run -a -s "-screen 0 1280x1024x24" "$0" "$@"
+fi
+work=$(mktemp -d /tmp/gltape-capture-test.XXXXXX)
+trap 'cd /; rm -rf "$work"' EXIT
+cd "$work"
+
+fail() { echo "FAIL ($case_name): $*"; exit 1; }
+need() { [ -x "$1" ] || { echo "$1 not built: skipped"; exit 77; }; }
+field() { "$GLTAPE" info "$1" 2>/dev/null | sed -n "s/^$2: //p" | head -1; }
+expect_field() {  # FILE KEY VALUE
+    local got; got=$(field "$1" "$2")
+    [ "$got" = "$3" ] || { "$GLTAPE" info "$1"; fail "$1: $2 is '$got', expected '$3'"; }
+}
+expect_size() {  # FILE WxH
+    "$GLTAPE" info "$1" | grep -q "^drawable sizes:.* $2 " || { "$GLTAPE" info "$1"; fail "$1: no drawable size $2"; }
+}
+expect_dump() {  # FILE REGEX
+    "$GLTAPE" dump --events "$1" | grep -Eq "$2" || fail "$1: dump has no line matching '$2'"
+}
+complete() { "$GLTAPE" info "$1" 2>/dev/null | grep -q '^format: [0-9.]*$'; }
+capture() { "$GLTAPE" capture "$@" 2> capture.err; local rc=$?; cat capture.err >&2; return $rc; }
+
+case $case_name in
+scene)
+    need "$SCENES/scene-gears"
+    capture -o t.gltape -- "$SCENES/scene-gears" --frames 3 --size 200x150 || fail "exit status $?"
+    expect_field t.gltape frames 3
+    expect_size t.gltape 200x150
+    expect_dump t.gltape '^[0-9]+ glBegin\(GL_'
+    expect_dump t.gltape '^-- context [0-9]+ created'
+    complete t.gltape || fail "trace not finished"
+    ;;
+scene-frames)  # --frames ends an endless run cleanly, exit status 0
+    need "$SCENES/scene-primitives"
+    capture --frames 4 -o t.gltape -- "$SCENES/scene-primitives" --frames 100000 --size 96x64 || fail "exit status $?"
+    expect_field t.gltape frames 4
+    expect_size t.gltape 96x64
+    complete t.gltape || fail "trace not finished"
+    ;;
+glxgears)
+    command -v glxgears >/dev/null || { echo "glxgears missing: skipped"; exit 77; }
+    capture --frames 60 -- glxgears || fail "exit status $?"
+    [ -f glxgears.gltape ] || fail "no glxgears.gltape"
+    expect_field glxgears.gltape frames 60
+    expect_size glxgears.gltape 300x300
+    expect_dump glxgears.gltape '^[0-9]+ glCallList\('
+    ;;
+glfw)
+    need "$PROGS/prog-glfw"
+    capture -o t.gltape -- "$PROGS/prog-glfw" --frames 6 || fail "exit status $?"
+    expect_field t.gltape frames 6
+    expect_size t.gltape 128x96
+    expect_size t.gltape 160x120
+    expect_dump t.gltape '^[0-9]+ glXGetProcAddressARB\('
+    expect_dump t.gltape '^[0-9]+ glClear\('
+    ;;
+glx)
+    need "$PROGS/prog-glx"
+    capture -o t.gltape -- "$PROGS/prog-glx" --frames 3 || fail "exit status $?"
+    expect_field t.gltape frames 3
+    expect_size t.gltape 128x96
+    expect_dump t.gltape '^[0-9]+ glMultiTexCoord2fARB\('
+    ;;
+egl-x11)
+    need "$PROGS/prog-egl-x11"
+    capture -o t.gltape -- "$PROGS/prog-egl-x11" --frames 3 || fail "exit status $?"
+    expect_field t.gltape frames 3
+    expect_size t.gltape 128x96
+    expect_dump t.gltape '^[0-9]+ eglSwapBuffers\('
+    ;;
+egl-surfaceless)
+    need "$PROGS/prog-egl-surfaceless"
+    capture -o t.gltape -- "$PROGS/prog-egl-surfaceless" --frames 3 || fail "exit status $?"
+    expect_field t.gltape frames 3
+    expect_size t.gltape 128x96
+    expect_dump t.gltape '^[0-9]+ eglGetProcAddress\("glClear"\)'
+    expect_dump t.gltape '^[0-9]+ glClear\('
+    capture -o n.gltape -- "$PROGS/prog-egl-surfaceless" --frames 3 --no-pbuffer || fail "exit status $?"
+    expect_field n.gltape frames 3   # single-buffered (no surface): glFinish ends frames
+    ;;
+threads)
+    need "$PROGS/prog-threads"
+    capture -o t.gltape -- "$PROGS/prog-threads" --frames 3 --threads 2 || fail "exit status $?"
+    expect_field t.gltape frames 6
+    expect_field t.gltape contexts 2
+    [ "$(field t.gltape threads)" -ge 2 ] || fail "threads: $(field t.gltape threads)"
+    expect_dump t.gltape '^-- thread [1-9]'
+    ;;
+fork)
+    need "$PROGS/prog-fork"
+    capture -o t.gltape -- "$PROGS/prog-fork" --frames 3 || fail "exit status $?"
+    expect_field t.gltape frames 3
+    expect_size t.gltape 128x96
+    child=$(ls t.[0-9]*.gltape 2>/dev/null | head -1)
+    [ -n "$child" ] || fail "no child trace t.PID.gltape"
+    expect_field "$child" frames 3
+    expect_size "$child" 160x120
+    complete "$child" || fail "child trace not finished"
+    capture -o e.gltape -- "$PROGS/prog-fork" --frames 2 --child-exits || fail "exit status $?"
+    expect_field e.gltape frames 2
+    ;;
+readpixels)
+    need "$PROGS/prog-readpixels"
+    capture -o t.gltape -- "$PROGS/prog-readpixels" --frames 2 || fail "exit status $?"
+    expect_field t.gltape frames 2
+    expect_dump t.gltape '^-- output of parameter 6: blob'
+    ;;
+before-context)
+    need "$PROGS/prog-before-context"
+    capture -o t.gltape -- "$PROGS/prog-before-context" || fail "exit status $?"
+    expect_field t.gltape frames 1
+    ;;
+snapshots)
+    need "$SCENES/scene-gears"
+    capture --snapshots -o t.gltape -- "$SCENES/scene-gears" --frames 2 --size 64x48 || fail "exit status $?"
+    expect_field t.gltape snapshots 2
+    expect_dump t.gltape '^-- snapshot 64x48 \(colour, depth'
+    ;;
+no-overwrite)
+    need "$SCENES/scene-gears"
+    for i in 1 2 3; do capture -- "$SCENES/scene-gears" --frames 1 --size 32x32 || fail "exit status $?"; done
+    for f in scene-gears.gltape scene-gears.1.gltape scene-gears.2.gltape; do
+        [ -f $f ] || fail "missing $f: $(ls)"
+        expect_field $f frames 1
+    done
+    ;;
+full-disk)
+    need "$PROGS/prog-storm"
+    mkdir full
+    if mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
+        out=full/t.gltape; how="a 64 KiB tmpfs"
+        trap 'cd /; umount "$work/full"; rm -rf "$work"' EXIT
+        run() { "$@"; }
+    else
+        out=t.gltape; how="RLIMIT_FSIZE 64 KiB"
+        run() { (trap '' XFSZ; ulimit -f 64; "$@"); }
+    fi
+    echo "output on $how"
+    run "$GLTAPE" capture -o $out -- "$PROGS/prog-storm" --frames 20 --calls-per-frame 60000 > storm.out 2> storm.err
+    rc=$?
+    cat storm.err
+    [ $rc = 0 ] || fail "the program's exit status changed: $rc"
+    grep -q '^prog-storm: frames=20 ' storm.out || fail "the program did not run to its end"
+    [ "$(grep -c '^gltape: cannot write' storm.err)" = 1 ] || fail "expected one 'gltape: cannot write' line"
+    ;;
+sigkill)  # a slow program (small frames): only the flush timer puts data on disk
+    need "$PROGS/prog-storm"
+    "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 100000000 --calls-per-frame 30 > /dev/null 2>&1 &
+    pid=$!
+    sleep 3
+    child=$(pgrep -P $pid | head -1)
+    [ -n "$child" ] || fail "no program process"
+    kill -KILL "$child"; wait $pid
+    frames=$(field t.gltape frames)
+    [ -n "$frames" ] && [ "$frames" -gt 0 ] || { "$GLTAPE" info t.gltape; fail "killed trace has no frames"; }
+    "$GLTAPE" info t.gltape
+    ;;
+sigterm)
+    need "$PROGS/prog-storm"
+    "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 100000000 --calls-per-frame 3000 > /dev/null 2>&1 &
+    pid=$!
+    sleep 3
+    kill -TERM $pid; wait $pid; rc=$?
+    [ $rc = 143 ] || fail "gltape capture returned $rc, expected 143 (SIGTERM)"
+    complete t.gltape || { "$GLTAPE" info t.gltape; fail "trace not finished after SIGTERM"; }
+    [ "$(field t.gltape frames)" -gt 0 ] || fail "no frames"
+    ;;
+*)
+    echo "unknown case $case_name"; exit 2 ;;
+esac
+echo "PASS ($case_name)"
