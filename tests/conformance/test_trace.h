@@ -3,7 +3,8 @@
 // Each frame of the "scene" trace, on a 64x64 drawable with depth and stencil:
 //   clear to (0.2, 0.4, 0.6); a red rectangle over the centre (pixel-aligned,
 //   z = 0 so window z 0.5, stencil 1); a green triangle in the top right
-//   corner (edges that implementations may rasterize a pixel apart); a blue
+//   corner (edges that implementations may rasterize a pixel apart; constant z,
+//   since a depth slope shows interpolation differences, see the report); a blue
 //   rectangle in the bottom left corner. Nothing drawn after the red
 //   rectangle covers the centre, so a perturbation there stays visible.
 // write_scene_trace records where each frame's calls are (SceneCalls).
@@ -127,8 +128,8 @@ inline bool write_scene_trace(const std::string& path, const SceneOptions& opt, 
       put_call(w, Fn::glBegin, {tu(GL_TRIANGLES)});
       put_call(w, Fn::glColor3f, {tf(0), tf(1), tf(0)});
       put_call(w, Fn::glVertex3f, {tf(0.55 + 0.01 * f), tf(0.6), tf(0.2)});
-      put_call(w, Fn::glVertex3f, {tf(0.95), tf(0.57), tf(-0.3)});
-      put_call(w, Fn::glVertex3f, {tf(0.8), tf(0.93), tf(0.1)});
+      put_call(w, Fn::glVertex3f, {tf(0.95), tf(0.57), tf(0.2)});
+      put_call(w, Fn::glVertex3f, {tf(0.8), tf(0.93), tf(0.2)});
       put_call(w, Fn::glEnd, {});
     }
     put_call(w, Fn::glColor3f, {tf(0), tf(0), tf(1)});
