@@ -2,9 +2,10 @@
 
 #include <png.h>
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+
 #include <cstdio>
-#include <memory>
+#include <cstdlib>
 
 namespace gltape::replay {
 
@@ -51,28 +52,6 @@ bool write_png_gray8(const std::string& path, uint32_t w, uint32_t h, const uint
   return write_png(path, w, h, PNG_COLOR_TYPE_GRAY, 1, gray, err);
 }
 
-bool write_exr_depth(const std::string& path, uint32_t w, uint32_t h, const float* depth, std::string* err) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) {
-    if (err) *err = path + ": OpenImageIO cannot write EXR: " + OIIO::geterror();
-    return false;
-  }
-  OIIO::ImageSpec spec(static_cast<int>(w), static_cast<int>(h), 1, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"Z"};
-  spec.attribute("compression", "zip");
-  if (!out->open(path, spec)) {
-    if (err) *err = path + ": " + out->geterror();
-    return false;
-  }
-  // Bottom-up rows: start at the last row and step backwards.
-  const float* last_row = depth + static_cast<size_t>(h - 1) * w;
-  bool ok = h == 0 || out->write_image(OIIO::TypeDesc::FLOAT, last_row, sizeof(float),
-                                       -static_cast<OIIO::stride_t>(w * sizeof(float)));
-  if (!ok && err) *err = path + ": " + out->geterror();
-  out->close();
-  return ok;
-}
-
 bool read_png(const std::string& path, uint32_t* w, uint32_t* h, int* channels, std::vector<uint8_t>* px,
               std::string* err) {
   png_image img{};
@@ -97,26 +76,67 @@ bool read_png(const std::string& path, uint32_t* w, uint32_t* h, int* channels, 
   return true;
 }
 
+// OpenImageIO drags in some 250 shared libraries (over 100 MB resident at
+// start-up): it lives in a module (exr_module.cpp) loaded on first use.
+namespace {
+
+struct ExrModule {
+  bool (*write)(const char*, uint32_t, uint32_t, const float*, char*, size_t) = nullptr;
+  bool (*read)(const char*, uint32_t*, uint32_t*, float*, size_t, char*, size_t) = nullptr;
+  std::string error;
+};
+
+const ExrModule& exr_module() {
+  static ExrModule m = [] {
+    ExrModule x;
+    const char* env = std::getenv("GLTAPE_EXR_MODULE");
+    std::string path = env && *env ? env : GLTAPE_EXR_MODULE_PATH;
+    void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      x.error = std::string("cannot load the EXR module (OpenImageIO): ") + dlerror();
+      return x;
+    }
+    x.write = reinterpret_cast<decltype(x.write)>(dlsym(h, "gltape_exr_write_depth"));
+    x.read = reinterpret_cast<decltype(x.read)>(dlsym(h, "gltape_exr_read_depth"));
+    if (!x.write || !x.read) x.error = path + ": not the gltape EXR module";
+    return x;
+  }();
+  return m;
+}
+
+}  // namespace
+
+bool write_exr_depth(const std::string& path, uint32_t w, uint32_t h, const float* depth, std::string* err) {
+  const ExrModule& m = exr_module();
+  if (!m.write) {
+    if (err) *err = path + ": " + m.error;
+    return false;
+  }
+  char msg[512] = "";
+  if (!m.write(path.c_str(), w, h, depth, msg, sizeof msg)) {
+    if (err) *err = msg;
+    return false;
+  }
+  return true;
+}
+
 bool read_exr_depth(const std::string& path, uint32_t* w, uint32_t* h, std::vector<float>* depth, std::string* err) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    if (err) *err = path + ": " + OIIO::geterror();
+  const ExrModule& m = exr_module();
+  if (!m.read) {
+    if (err) *err = path + ": " + m.error;
     return false;
   }
-  const OIIO::ImageSpec& spec = in->spec();
-  *w = static_cast<uint32_t>(spec.width);
-  *h = static_cast<uint32_t>(spec.height);
-  std::vector<float> all(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) {
-    if (err) *err = path + ": " + in->geterror();
+  char msg[512] = "";
+  // First call for the size, second for the values.
+  if (!m.read(path.c_str(), w, h, nullptr, 0, msg, sizeof msg)) {
+    if (err) *err = msg;
     return false;
   }
-  depth->assign(static_cast<size_t>(spec.width) * spec.height, 0.0f);
-  for (int y = 0; y < spec.height; ++y)
-    for (int x = 0; x < spec.width; ++x)
-      (*depth)[static_cast<size_t>(spec.height - 1 - y) * spec.width + x] =
-          all[(static_cast<size_t>(y) * spec.width + x) * spec.nchannels];
-  in->close();
+  depth->assign(static_cast<size_t>(*w) * *h, 0.0f);
+  if (!m.read(path.c_str(), w, h, depth->data(), depth->size(), msg, sizeof msg)) {
+    if (err) *err = msg;
+    return false;
+  }
   return true;
 }
 

@@ -251,6 +251,7 @@ struct Replayer::Impl final : DispatchHooks {
       backend.make_current(0, 0, 0, &err);
       current = nullptr;
       current_id = 0;
+      fast.assign(fast.size(), nullptr);
       return true;
     }
     Ctx& c = ensure_context(id, 0, trace::FramebufferConfig{}, contexts.find(id) == contexts.end());
@@ -268,6 +269,7 @@ struct Replayer::Impl final : DispatchHooks {
     if (!c.resolved) resolve(c);
     std::memcpy(d.procs, c.procs.data(), sizeof(d.procs));
     std::memcpy(d.thunks, c.thunks.data(), sizeof(d.thunks));
+    fast.assign(fast.size(), nullptr);
     d.names = c.group.get();
     d.default_framebuffer = backend.default_framebuffer();
     d.list_base = c.list_base;
@@ -307,28 +309,51 @@ struct Replayer::Impl final : DispatchHooks {
     return s == 1;
   }
 
+  // Per trace-local function: the thunk for the current context, found once
+  // (nullptr: not looked up yet). Reset when the current context changes.
+  std::vector<Thunk> fast;
+
   void dispatch(const trace::Call& c) {
     d.has_pending_gen = false;
     pending_read.active = false;
-    const api::Function* m = c.fn->model;
-    if (!m) {
-      add_issue(c.fn->name + ": not in this build's API model (call skipped)", c.number);
-      return;
-    }
-    size_t i = api::index_of(m);
-    if (m->api != api::Api::GL) return;  // GLX/EGL: contexts follow the trace's records
-    if (!current) {
-      if (kThunkTable[i].kind != ThunkKind::Skip) add_issue("GL calls with no current context (skipped)", c.number);
-      return;
-    }
-    Thunk t = d.thunks[i];
-    if (!t) return;  // no effect on rendering
-    if (!signature_ok(c)) {
-      add_issue(c.fn->name + ": its signature in the trace differs from this build's (call skipped)", c.number);
-      return;
+    size_t idx = static_cast<size_t>(c.fn - reader.functions().data());
+    Thunk t = idx < fast.size() ? fast[idx] : nullptr;
+    if (!t) {
+      t = lookup(c, idx);
+      if (!t) return;
     }
     t(d, c);
     if (options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
+  }
+
+  static void noop_thunk(Dispatch&, const trace::Call&) {}
+  static void not_in_model_thunk(Dispatch& d, const trace::Call& c) {
+    d.hooks->report(c, "not in this build's API model (call skipped)");
+  }
+  static void signature_thunk(Dispatch& d, const trace::Call& c) {
+    d.hooks->report(c, "its signature in the trace differs from this build's (call skipped)");
+  }
+
+  Thunk lookup(const trace::Call& c, size_t idx) {
+    const api::Function* m = c.fn->model;
+    Thunk t = nullptr;
+    if (!m) {
+      t = not_in_model_thunk;
+    } else if (m->api != api::Api::GL) {
+      t = noop_thunk;  // GLX/EGL: contexts follow the trace's records
+    } else if (!current) {
+      if (kThunkTable[api::index_of(m)].kind != ThunkKind::Skip)
+        add_issue("GL calls with no current context (skipped)", c.number);
+      return nullptr;  // not cached: a context may come
+    } else if (!signature_ok(c)) {
+      t = signature_thunk;
+    } else {
+      t = d.thunks[api::index_of(m)];
+      if (!t) t = noop_thunk;  // no effect on rendering
+    }
+    if (idx >= fast.size()) fast.resize(std::max(idx + 1, reader.functions().size()), nullptr);
+    fast[idx] = t;
+    return t;
   }
 
   void check_errors(const trace::Call* c) {
@@ -651,6 +676,7 @@ struct Replayer::Impl final : DispatchHooks {
           if (current == &it->second) {
             current = nullptr;
             current_id = 0;
+            fast.assign(fast.size(), nullptr);
           }
           backend.destroy_context(r->ctx);
           contexts.erase(it);
