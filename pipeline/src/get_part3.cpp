@@ -74,6 +74,10 @@ bool lookup_part3(Context* ctx, GLenum pname, double* v, int* n, int* kind) {
     case GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: return put(kInt, {double(cl.edgeflag.buffer)});
     case GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: return put(kInt, {double(cl.secondary.buffer)});
     case GL_FOG_COORD_ARRAY_BUFFER_BINDING: return put(kInt, {double(cl.fogcoord.buffer)});
+    case GL_FRAMEBUFFER_BINDING_EXT: return put(kInt, {double(p.framebuffer_binding)});
+    case GL_RENDERBUFFER_BINDING_EXT: return put(kInt, {double(p.renderbuffer_binding)});
+    case GL_MAX_COLOR_ATTACHMENTS_EXT: return put(kInt, {double(kMaxColorAttachments)});
+    case GL_MAX_RENDERBUFFER_SIZE_EXT: return put(kInt, {double(kMaxRenderbufferSize)});
     default: return false;
   }
 }

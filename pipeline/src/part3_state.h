@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "framebuffer.h"
 #include "math.h"
 
 namespace sgl {
@@ -87,6 +88,30 @@ struct QueryObject {
   bool ever_active = false;
 };
 
+// EXT_framebuffer_object (framebuffer_object.cpp).
+constexpr int kMaxColorAttachments = 4;
+constexpr int kMaxRenderbufferSize = 4096;
+
+struct Renderbuffer {
+  GLenum internal_format = GL_RGBA;
+  int width = 0, height = 0;
+  std::vector<uint8_t> color;     // RGBA8 when colour-renderable
+  std::vector<uint32_t> depth;    // 24-bit depth when a depth format
+  std::vector<uint8_t> stencil;   // 8-bit stencil when a stencil format
+};
+
+struct FboAttachment {
+  GLenum type = GL_NONE;  // GL_NONE, GL_RENDERBUFFER_EXT or GL_TEXTURE
+  GLuint name = 0;
+  GLenum textarget = 0;
+  GLint level = 0, zoffset = 0;
+};
+
+struct FramebufferObject {
+  FboAttachment color[kMaxColorAttachments];
+  FboAttachment depth, stencil;
+};
+
 struct Part3State {
   GLenum render_mode = GL_RENDER;
   SelectState select;
@@ -102,6 +127,15 @@ struct Part3State {
   GLuint next_query = 1;
   GLuint active_query = 0;
   uint64_t samples_passed = 0;  // counted in the fragment path while a query is active
+  std::map<GLuint, std::unique_ptr<Renderbuffer>> renderbuffers;
+  std::map<GLuint, std::unique_ptr<FramebufferObject>> framebuffers;
+  GLuint renderbuffer_binding = 0, framebuffer_binding = 0;
+  GLuint next_renderbuffer = 1, next_framebuffer = 1;
+  // While a framebuffer object is bound, Context::fb is built from its
+  // attachments and the window's framebuffer waits in window_fb.
+  Framebuffer window_fb;
+  bool fbo_installed = false;
+  std::vector<uint8_t> fbo_color;  // RGBA8 image of a texture colour attachment (or scratch)
 };
 
 }  // namespace sgl

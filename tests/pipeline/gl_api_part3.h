@@ -13,7 +13,11 @@
   X(glPopName) X(glLoadName) X(glMap1f) X(glMap2f) X(glMapGrid1f) X(glMapGrid2f) X(glEvalMesh1)       \
   X(glEvalMesh2) X(glEvalCoord1f) X(glEvalCoord2f) X(glGenBuffers) X(glBindBuffer) X(glBufferData)    \
   X(glDeleteBuffers) X(glGenQueries) X(glBeginQuery) X(glEndQuery) X(glGetQueryObjectuiv)             \
-  X(glNormal3f) X(glGetFloatv) X(glGetBooleanv)
+  X(glNormal3f) X(glGetFloatv) X(glGetBooleanv) X(glGenFramebuffersEXT) X(glBindFramebufferEXT)          \
+  X(glFramebufferTexture2DEXT) X(glCheckFramebufferStatusEXT) X(glGenRenderbuffersEXT)                \
+  X(glBindRenderbufferEXT) X(glRenderbufferStorageEXT) X(glFramebufferRenderbufferEXT)                \
+  X(glDeleteFramebuffersEXT) X(glGenTextures) X(glBindTexture) X(glTexImage2D) X(glTexParameteri)     \
+  X(glTexCoord2f)
 
 struct GLApi3 {
 #define SGL_TEST_MEMBER(name) decltype(&::name) name = nullptr;

@@ -252,12 +252,72 @@ void scene_eval_surface(const GLApi& gl, int w, int h) {
   g3.glEvalMesh1(GL_LINE, 0, 20);
 }
 
+// Render to texture: a depth-tested scene into a 64x64 texture (colour) with
+// a depth renderbuffer, then the texture on a quad in perspective.
+void scene_render_to_texture(const GLApi& gl, int w, int h) {
+  const GLApi3& g3 = gl3_for(gl);
+  GLuint tex = 0, fb = 0, rb = 0;
+  g3.glGenTextures(1, &tex);
+  g3.glBindTexture(GL_TEXTURE_2D, tex);
+  g3.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  g3.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  g3.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  g3.glGenFramebuffersEXT(1, &fb);
+  g3.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
+  g3.glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
+  g3.glGenRenderbuffersEXT(1, &rb);
+  g3.glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb);
+  g3.glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 64, 64);
+  g3.glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb);
+  if (g3.glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT) != GL_FRAMEBUFFER_COMPLETE_EXT) return;
+  gl.glViewport(0, 0, 64, 64);
+  gl.glClearColor(0.2f, 0.3f, 0.4f, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glOrtho(-1, 1, -1, 1, -1, 1);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glBegin(GL_TRIANGLES);
+  gl.glColor3f(1, 0, 0); gl.glVertex3f(-0.9f, -0.9f, 0.5f);
+  gl.glColor3f(0, 1, 0); gl.glVertex3f(0.9f, -0.9f, 0.5f);
+  gl.glColor3f(0, 0, 1); gl.glVertex3f(0, 0.9f, -0.5f);
+  gl.glColor3f(1, 1, 0); gl.glVertex3f(-0.9f, 0.5f, 0.0f);
+  gl.glColor3f(1, 1, 0); gl.glVertex3f(0.9f, 0.5f, 0.0f);
+  gl.glColor3f(1, 0, 1); gl.glVertex3f(0, -0.5f, 0.0f);
+  gl.glEnd();
+  g3.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+  gl.glViewport(0, 0, w, h);
+  gl.glClearColor(0, 0, 0, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glFrustum(-1, 1, -1, 1, 2, 10);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+  gl.glTranslatef(0, 0, -4);
+  gl.glRotatef(-30, 1, 0, 0);
+  gl.glRotatef(25, 0, 1, 0);
+  gl.glEnable(GL_TEXTURE_2D);
+  gl.glColor3f(1, 1, 1);
+  gl.glBegin(GL_QUADS);
+  g3.glTexCoord2f(0, 0); gl.glVertex3f(-1.5f, -1.5f, 0);
+  g3.glTexCoord2f(1, 0); gl.glVertex3f(1.5f, -1.5f, 0);
+  g3.glTexCoord2f(1, 1); gl.glVertex3f(1.5f, 1.5f, 0);
+  g3.glTexCoord2f(0, 1); gl.glVertex3f(-1.5f, 1.5f, 0);
+  gl.glEnd();
+  gl.glDisable(GL_TEXTURE_2D);
+  g3.glDeleteFramebuffersEXT(1, &fb);
+}
+
 const std::vector<Scene3>& scenes3() {
   static const std::vector<Scene3> s = {
       {"p3_bitmap_text", 128, 128, false, scene_bitmap_text, 0},
       {"p3_drawpixels_zoom", 128, 128, false, scene_drawpixels_zoom, 0},
       {"p3_accum_motionblur", 128, 128, true, scene_accum_motionblur, 0},
       {"p3_eval_surface", 128, 128, false, scene_eval_surface, 60},
+      {"p3_render_to_texture", 128, 128, false, scene_render_to_texture, 60},
   };
   return s;
 }

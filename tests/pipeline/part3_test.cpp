@@ -434,3 +434,74 @@ TEST_F(P3, VertexBufferObjectDrawsLikeClientArrays) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(P3, RenderbufferFramebufferCompletenessAndDrawing) {
+  GLuint fb = 0, rb[2];
+  glGenFramebuffersEXT(1, &fb);
+  glGenRenderbuffersEXT(2, rb);
+  glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
+  EXPECT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT));
+  glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb[0]);
+  glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 16, 8);
+  glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb[1]);
+  glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 4);
+  glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, rb[0]);
+  glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb[1]);
+  EXPECT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT));
+  glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 8);
+  ASSERT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
+  glViewport(0, 0, 16, 8);
+  glClearColor(0, 0, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glColor3f(1, 0, 0);
+  glRectf(0, 0, 32, 64);  // the ortho 0..64 maps onto the 16x8 viewport: x 0..8, all rows
+  GLubyte p[4];
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  EXPECT_EQ(p[0], 255);
+  glReadPixels(10, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  EXPECT_EQ(p[2], 255);
+  EXPECT_EQ(px(1, 1)[0], 0);  // the window is untouched
+  GLint v = 0;
+  glGetRenderbufferParameterivEXT(GL_RENDERBUFFER_EXT, GL_RENDERBUFFER_DEPTH_SIZE_EXT, &v);
+  EXPECT_EQ(v, 24);
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING_EXT, &v);
+  EXPECT_EQ(v, GLint(fb));
+  glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+  glDisable(GL_DEPTH_TEST);
+  glClearColor(0, 1, 0, 1);
+  glViewport(0, 0, W, H);
+  glClear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(px(1, 1)[1], 255);
+  glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);  // contents survived the round trip
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  EXPECT_EQ(p[0], 255);
+  glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+  glDeleteFramebuffersEXT(1, &fb);
+  glDeleteRenderbuffersEXT(2, rb);
+}
+
+TEST_F(P3, RenderToTexture) {
+  GLuint tex = 0, fb = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffersEXT(1, &fb);
+  glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
+  glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
+  ASSERT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
+  glClearColor(1, 0.5f, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+  GLubyte t[8 * 8 * 4];
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, t);
+  EXPECT_EQ(t[0], 255);
+  EXPECT_EQ(t[1], 128);
+  EXPECT_EQ(t[2], 0);
+  glDeleteFramebuffersEXT(1, &fb);
+  glDeleteTextures(1, &tex);
+}
+
+}  // namespace
