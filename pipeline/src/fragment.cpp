@@ -136,6 +136,7 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
   if (fs.color_sum)
     for (int k = 0; k < 3; ++k) c[k] = clamp01(c[k] + f.secondary[k]);
   for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
+  c[3] *= f.coverage;  // smooth points, lines and polygons
 
   const ColorBufferState& cb = ctx->color;
   if (cb.alpha_test && !compare_float(cb.alpha_func, c[3], cb.alpha_ref)) return;

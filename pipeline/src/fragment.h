@@ -16,6 +16,7 @@ struct Fragment {
   Vec4 secondary;
   Vec4 texcoord[kMaxTextureUnits];  // part 2: texturing
   float fogcoord;                   // part 2: fog
+  float coverage = 1.0f;            // antialiasing: multiplies alpha (GL 1.5 3.12)
 };
 
 // Per-primitive choices taken once, not per fragment.

@@ -145,6 +145,13 @@ static void to_window(const Context* ctx, const Vertex& v, int face, RasterVerte
   r->fogcoord = v.fogcoord;
 }
 
+// Vertices with w_clip <= 0 survive clipping only when degenerate (x=y=z=w=0);
+// such primitives are dropped rather than rasterized from infinities.
+static bool window_ok(const RasterVertex& r) {
+  return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::fabs(r.x) < 1e7f &&
+         std::fabs(r.y) < 1e7f;
+}
+
 static double offset_amount(const Context* ctx, double slope) {
   return slope * ctx->polygon.offset_factor + double(ctx->polygon.offset_units) / double(kDepthMax);
 }
@@ -168,7 +175,10 @@ void draw_polygon(Context* ctx, const Vertex* verts, int n, const Vertex& provok
   if (m < 3) return;
   // Facing from the signed area in window coordinates (GL 1.5 eq. 2.6).
   std::vector<RasterVertex> rv(m);
-  for (int i = 0; i < m; ++i) to_window(ctx, pv[i], 0, &rv[i]);
+  for (int i = 0; i < m; ++i) {
+    to_window(ctx, pv[i], 0, &rv[i]);
+    if (!window_ok(rv[i])) return;
+  }
   double area = 0.0;
   for (int i = 0; i < m; ++i) {
     int j = (i + 1) % m;
@@ -225,6 +235,7 @@ void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& p
   RasterVertex ra, rb;
   to_window(ctx, a, 0, &ra);
   to_window(ctx, b, 0, &rb);
+  if (!window_ok(ra) || !window_ok(rb)) return;
   RasterVertex flat_v;
   const bool flat = ctx->lighting.shade_model == GL_FLAT;
   if (flat) {
@@ -239,6 +250,7 @@ void draw_point(Context* ctx, const Vertex& v) {
   if (clip_outcode(ctx, v)) return;
   RasterVertex r;
   to_window(ctx, v, 0, &r);
+  if (!window_ok(r)) return;
   float size = ctx->point.size;
   const float* att = ctx->point.distance_attenuation;
   if (att[0] != 1.0f || att[1] != 0.0f || att[2] != 0.0f) {

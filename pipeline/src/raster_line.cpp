@@ -11,11 +11,72 @@
 
 namespace sgl {
 
+// GL_LINE_SMOOTH: the segment is a rectangle of the (unrounded) line width;
+// each pixel's coverage comes from a 4x4 grid of samples and multiplies the
+// fragment's alpha. Attributes are taken at the pixel centre's projection
+// onto the segment; the stipple pattern advances one bit per pixel of length.
+static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const RasterVertex& a,
+                                  const RasterVertex& b, const RasterVertex* flat, double z_offset,
+                                  uint32_t* stipple_counter) {
+  const double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
+  const double len = std::sqrt(dx * dx + dy * dy);
+  const double ux = dx / len, uy = dy / len;
+  const double hw = std::max(1.0, double(std::min(ctx->line.width, kMaxLineWidth))) * 0.5;
+  int rx0, ry0, rx1, ry1;
+  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  const int x0 = std::max<int>(rx0, int(std::floor(std::min(a.x, b.x) - hw)));
+  const int x1 = std::min<int>(rx1, int(std::ceil(std::max(a.x, b.x) + hw)) + 1);
+  const int y0 = std::max<int>(ry0, int(std::floor(std::min(a.y, b.y) - hw)));
+  const int y1 = std::min<int>(ry1, int(std::ceil(std::max(a.y, b.y) + hw)) + 1);
+  const uint32_t repeat = static_cast<uint32_t>(std::max(1, ctx->line.repeat));
+  Fragment f;
+  f.fogcoord = 0.0f;
+  for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = vec4(0, 0, 0, 1);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      int n = 0;
+      for (int sy = 0; sy < 4; ++sy)
+        for (int sx = 0; sx < 4; ++sx) {
+          double px = x + (sx + 0.5) / 4 - a.x, py = y + (sy + 0.5) / 4 - a.y;
+          double along = px * ux + py * uy, across = px * uy - py * ux;
+          n += (along >= 0 && along < len && std::fabs(across) <= hw) ? 1 : 0;
+        }
+      if (n == 0) continue;
+      double along = (x + 0.5 - a.x) * ux + (y + 0.5 - a.y) * uy;
+      double t = std::clamp(along / len, 0.0, 1.0);
+      if (ctx->line.stipple) {
+        uint32_t bit = ((*stipple_counter + uint32_t(t * len)) / repeat) & 15u;
+        if (!((ctx->line.pattern >> bit) & 1u)) continue;
+      }
+      f.x = x;
+      f.y = y;
+      f.z = a.z + t * (b.z - a.z) + z_offset;
+      if (flat) {
+        f.color = flat->color;
+        f.secondary = flat->secondary;
+      } else {
+        double wa = (1.0 - t) * a.q, wb = t * b.q;
+        float p = float(wb / (wa + wb));
+        for (int k = 0; k < 4; ++k) {
+          f.color[k] = a.color[k] + p * (b.color[k] - a.color[k]);
+          f.secondary[k] = a.secondary[k] + p * (b.secondary[k] - a.secondary[k]);
+        }
+      }
+      f.coverage = float(n) / 16.0f;
+      process_fragment(ctx, fs, f);
+    }
+  *stipple_counter += static_cast<uint32_t>(std::lround(len));
+}
+
 void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a,
                     const RasterVertex& b, const RasterVertex* flat, double z_offset,
                     uint32_t* stipple_counter) {
   double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
   if (dx == 0.0 && dy == 0.0) return;
+  if (ctx->line.smooth) {
+    rasterize_line_smooth(ctx, fs, a, b, flat, z_offset, stipple_counter);
+    return;
+  }
   const bool xmajor = std::fabs(dx) >= std::fabs(dy);
   // Major axis coordinate u, minor v.
   double ua = xmajor ? a.x : a.y, ub = xmajor ? b.x : b.y;

@@ -73,6 +73,12 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
   s->miny = static_cast<int>(std::max<int64_t>(ry0, (minY - kSubpixelOne / 2 + kSubpixelOne - 1) >> kSubpixelBits));
   s->maxx = static_cast<int>(std::min<int64_t>(rx1, ((maxX - kSubpixelOne / 2) >> kSubpixelBits) + 1));
   s->maxy = static_cast<int>(std::min<int64_t>(ry1, ((maxY - kSubpixelOne / 2) >> kSubpixelBits) + 1));
+  if (ctx->polygon.smooth) {  // partly covered pixels around the edges too
+    s->minx = std::max(rx0, s->minx - 1);
+    s->miny = std::max(ry0, s->miny - 1);
+    s->maxx = std::min(rx1, s->maxx + 1);
+    s->maxy = std::min(ry1, s->maxy + 1);
+  }
   return s->minx < s->maxx && s->miny < s->maxy;
 }
 
@@ -88,6 +94,7 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
   y1 = std::min(y1, s.maxy);
   if (x0 >= x1 || y0 >= y1) return;
   const bool stipple = ctx->polygon.stipple;
+  const bool smooth = ctx->polygon.smooth;
   const double inv_area = 1.0 / double(s.area2);
   const RasterVertex& A = *s.v[0];
   const RasterVertex& B = *s.v[1];
@@ -105,8 +112,23 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
     int64_t e[3];
     for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
     for (int x = x0; x < x1; ++x) {
-      if (e[0] + s.bias[0] >= 0 && e[1] + s.bias[1] >= 0 && e[2] + s.bias[2] >= 0 &&
-          (!stipple || stipple_pass(ctx, x, y))) {
+      bool inside;
+      if (smooth) {
+        // GL_POLYGON_SMOOTH: coverage from a 4x4 grid of samples per pixel
+        int n = 0;
+        for (int sy = 0; sy < 4; ++sy)
+          for (int sx = 0; sx < 4; ++sx) {
+            const int64_t ox = 32 + 64 * sx - 128, oy = 32 + 64 * sy - 128;
+            bool in = true;
+            for (int i = 0; i < 3; ++i) in = in && e[i] + s.a[i] * ox + s.b[i] * oy + s.bias[i] >= 0;
+            n += in ? 1 : 0;
+          }
+        inside = n > 0;
+        f.coverage = float(n) / 16.0f;
+      } else {
+        inside = e[0] + s.bias[0] >= 0 && e[1] + s.bias[1] >= 0 && e[2] + s.bias[2] >= 0;
+      }
+      if (inside && (!stipple || stipple_pass(ctx, x, y))) {
         double l0 = double(e[0]) * inv_area, l1 = double(e[1]) * inv_area, l2 = double(e[2]) * inv_area;
         f.x = x;
         f.y = y;

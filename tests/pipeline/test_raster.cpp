@@ -221,4 +221,54 @@ TEST(Raster, PolygonOffsetMovesDepth) {
   EXPECT_NEAR(z, 0.5 - 4.0 / 16777215.0, 1.0 / 16777215.0);
 }
 
+// Antialiasing: coverage (4x4 samples per pixel) multiplies alpha; the sum
+// of alpha over the image approximates the primitive's area.
+double alpha_area(const Canvas& c) {
+  double sum = 0;
+  for (size_t i = 3; i < c.buf.size(); i += 4) sum += c.buf[i] / 255.0;
+  return sum;
+}
+
+TEST(Raster, SmoothPointCoverage) {
+  Canvas c(16, 16);
+  glEnable(GL_POINT_SMOOTH);
+  glPointSize(4);
+  glColor4f(1, 1, 1, 1);
+  glBegin(GL_POINTS);
+  glVertex2f(8.0f, 8.0f);
+  glEnd();
+  EXPECT_NEAR(alpha_area(c), 3.14159 * 4, 0.6);
+  EXPECT_EQ(c.buf[(8 * 16 + 8) * 4 + 3], 255);  // fully covered centre
+}
+
+TEST(Raster, SmoothLineCoverage) {
+  Canvas c(32, 16);
+  glEnable(GL_LINE_SMOOTH);
+  glLineWidth(2);
+  glColor4f(1, 1, 1, 1);
+  glBegin(GL_LINES);
+  glVertex2f(4.0f, 8.0f);
+  glVertex2f(24.0f, 8.0f);
+  glEnd();
+  EXPECT_NEAR(alpha_area(c), 40.0, 1.0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_LINES);  // diagonal: same area
+  glVertex2f(4.0f, 1.0f);
+  glVertex2f(16.0f, 13.0f);
+  glEnd();
+  EXPECT_NEAR(alpha_area(c), 2.0 * 12.0 * 1.41421356, 1.5);
+}
+
+TEST(Raster, SmoothPolygonCoverage) {
+  Canvas c(16, 16);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnable(GL_BLEND);  // the usual polygon-smooth blending: coverage adds up
+  glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
+  glColor4f(1, 1, 1, 1);
+  glRectf(2.5f, 2.5f, 6.5f, 5.5f);  // edges through pixel centres: half covered
+  EXPECT_NEAR(alpha_area(c), 12.0, 0.3);
+  EXPECT_EQ(c.buf[(4 * 16 + 4) * 4 + 3], 255);
+  EXPECT_EQ(c.buf[(4 * 16 + 2) * 4 + 3], 128);  // left edge pixel
+}
+
 }  // namespace
