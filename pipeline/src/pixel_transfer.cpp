@@ -333,6 +333,17 @@ void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color)
     for (float& c : img->v) c = clamp01(c);
 }
 
+void apply_color_transfer(const Context* ctx, float* rgba, size_t n) {
+  const PixelTransferState& t = ctx->pixel_mode.transfer;
+  for (size_t i = 0; i < n; ++i) {
+    float* c = &rgba[i * 4];
+    for (int k = 0; k < 4; ++k) c[k] = c[k] * t.scale[k] + t.bias[k];
+    if (t.map_color)
+      for (int k = 0; k < 4; ++k) c[k] = lookup_color_map(t.maps[GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I + k], c[k]);
+    for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
+  }
+}
+
 }  // namespace sgl
 
 using namespace sgl;

@@ -52,4 +52,9 @@ std::vector<uint8_t> unpack_bitmap(const PixelStore& ps, int w, int h, const voi
 // Colour is clamped to [0, 1] at the end (to_fragments) unless keep_range.
 void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color);
 
+// Colour part of the above for n RGBA pixels (scale, bias, MAP_COLOR, then
+// clamped): for texture uploads and glCopyTex* (GL 1.5 3.8.1 applies the
+// pixel transfer of 3.6.5 to texture images too).
+void apply_color_transfer(const Context* ctx, float* rgba, size_t n);
+
 }  // namespace sgl

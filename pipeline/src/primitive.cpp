@@ -12,6 +12,7 @@
 
 #include "clip.h"
 #include "raster.h"
+#include "select_feedback.h"  // part 3
 
 namespace sgl {
 
@@ -197,6 +198,10 @@ void draw_polygon(Context* ctx, const Vertex* verts, int n, const Vertex& provok
     flat_v.color = provoking.color[f];
     flat_v.secondary = provoking.secondary[f];
   }
+  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+    select_feedback_polygon(ctx, pv, rv.data(), m, P.mode[face], flat ? &flat_v : nullptr);
+    return;
+  }
   FragmentState fs = make_fragment_state(ctx, !front);
   GLenum mode = P.mode[face];
   if (mode == GL_FILL) {  // a fan from the first vertex
@@ -242,6 +247,10 @@ void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& p
     flat_v.color = provoking.color[0];
     flat_v.secondary = provoking.secondary[0];
   }
+  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+    select_feedback_line(ctx, ra, rb, flat ? &flat_v : nullptr);
+    return;
+  }
   FragmentState fs = make_fragment_state(ctx, false);
   rasterize_line(ctx, fs, ra, rb, flat ? &flat_v : nullptr, 0.0, &ctx->line_stipple_counter);
 }
@@ -260,6 +269,10 @@ void draw_point(Context* ctx, const Vertex& v) {
     size = std::fmin(std::fmax(size, ctx->point.size_min), ctx->point.size_max);
   }
   if (size > kMaxPointSize) size = kMaxPointSize;
+  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+    select_feedback_point(ctx, r);
+    return;
+  }
   FragmentState fs = make_fragment_state(ctx, false);
   rasterize_point(ctx, fs, r, size, 0.0);
 }
