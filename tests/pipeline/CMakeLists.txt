@@ -16,7 +16,8 @@ add_executable(softgl_tests
   test_fragment.cpp
   test_errors.cpp
   test_state.cpp
-  test_osmesa.cpp)
+  test_osmesa.cpp
+  test_arrays.cpp)
 target_include_directories(softgl_tests PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src
                            ${CMAKE_BINARY_DIR}/pipeline/generated)
 target_compile_definitions(softgl_tests PRIVATE

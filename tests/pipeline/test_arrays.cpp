@@ -1,0 +1,155 @@
+// Vertex arrays draw exactly what the same immediate-mode calls draw:
+// DrawArrays, DrawElements, DrawRangeElements, MultiDraw*, ArrayElement,
+// InterleavedArrays, ClientActiveTexture, and clipped fans stay crack free.
+#include <gtest/gtest.h>
+#include <softgl/softgl.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace {
+
+std::vector<uint8_t> draw(const std::function<void()>& f) {
+  std::vector<uint8_t> buf(32 * 32 * 4, 0);
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 32, 32);
+  glMatrixMode(GL_PROJECTION);
+  glOrtho(0, 32, 0, 32, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  f();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(c);
+  return buf;
+}
+
+const float kPos[6][3] = {{1, 1, 0}, {30, 3, 0}, {12, 29, 0}, {20, 10, 0}, {31, 31, 0}, {2, 25, 0}};
+const GLubyte kCol[6][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255},
+                            {255, 255, 0, 255}, {0, 255, 255, 255}, {255, 0, 255, 255}};
+
+void immediate(GLenum mode, const std::vector<int>& idx) {
+  glBegin(mode);
+  for (int i : idx) {
+    glColor4ubv(kCol[i]);
+    glVertex3fv(kPos[i]);
+  }
+  glEnd();
+}
+
+void arrays_on() {
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, kPos);
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, kCol);
+}
+
+TEST(Arrays, DrawCallsMatchImmediate) {
+  auto ref = draw([] { immediate(GL_TRIANGLE_STRIP, {0, 1, 2, 3, 4, 5}); });
+  EXPECT_EQ(draw([] { arrays_on(); glDrawArrays(GL_TRIANGLE_STRIP, 0, 6); }), ref);
+  static const GLubyte ub[] = {0, 1, 2, 3, 4, 5};
+  static const GLushort us[] = {0, 1, 2, 3, 4, 5};
+  static const GLuint ui[] = {0, 1, 2, 3, 4, 5};
+  EXPECT_EQ(draw([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_BYTE, ub); }), ref);
+  EXPECT_EQ(draw([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_SHORT, us); }), ref);
+  EXPECT_EQ(draw([] { arrays_on(); glDrawRangeElements(GL_TRIANGLE_STRIP, 0, 5, 6, GL_UNSIGNED_INT, ui); }), ref);
+  EXPECT_EQ(draw([] {
+              arrays_on();
+              glBegin(GL_TRIANGLE_STRIP);
+              for (int i = 0; i < 6; ++i) glArrayElement(i);
+              glEnd();
+            }),
+            ref);
+}
+
+TEST(Arrays, MultiDraw) {
+  auto ref = draw([] {
+    immediate(GL_TRIANGLES, {0, 1, 2});
+    immediate(GL_TRIANGLES, {3, 4, 5});
+  });
+  EXPECT_EQ(draw([] {
+              arrays_on();
+              const GLint first[2] = {0, 3};
+              const GLsizei count[2] = {3, 3};
+              glMultiDrawArrays(GL_TRIANGLES, first, count, 2);
+            }),
+            ref);
+  EXPECT_EQ(draw([] {
+              arrays_on();
+              static const GLushort a[3] = {0, 1, 2}, b[3] = {3, 4, 5};
+              const GLvoid* ind[2] = {a, b};
+              const GLsizei count[2] = {3, 3};
+              glMultiDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, ind, 2);
+            }),
+            ref);
+}
+
+TEST(Arrays, InterleavedC4UBV3F) {
+  auto ref = draw([] { immediate(GL_TRIANGLE_FAN, {0, 1, 4, 5}); });
+  struct V {
+    GLubyte c[4];
+    float p[3];
+  };
+  static V v[4];
+  const int order[4] = {0, 1, 4, 5};
+  for (int k = 0; k < 4; ++k) {
+    for (int j = 0; j < 4; ++j) v[k].c[j] = kCol[order[k]][j];
+    for (int j = 0; j < 3; ++j) v[k].p[j] = kPos[order[k]][j];
+  }
+  static_assert(sizeof(V) == 16, "C4UB_V3F layout");
+  EXPECT_EQ(draw([] {
+              glInterleavedArrays(GL_C4UB_V3F, 0, v);
+              glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+            }),
+            ref);
+}
+
+TEST(Arrays, InterleavedT2FC4FN3FV3FAndClientState) {
+  static float data[3][12];
+  for (int k = 0; k < 3; ++k) {
+    float* d = data[k];
+    d[0] = 0.5f;
+    d[1] = 0.25f;  // texcoord
+    for (int j = 0; j < 4; ++j) d[2 + j] = kCol[k][j] / 255.0f;
+    d[6] = 0;
+    d[7] = 0;
+    d[8] = 1;  // normal
+    for (int j = 0; j < 3; ++j) d[9 + j] = kPos[k][j];
+  }
+  auto ref = draw([] { immediate(GL_TRIANGLES, {0, 1, 2}); });
+  EXPECT_EQ(draw([] {
+              glInterleavedArrays(GL_T2F_C4F_N3F_V3F, 0, data);
+              EXPECT_EQ(glIsEnabled(GL_TEXTURE_COORD_ARRAY), GL_TRUE);
+              EXPECT_EQ(glIsEnabled(GL_NORMAL_ARRAY), GL_TRUE);
+              GLint stride = 0;
+              glGetIntegerv(GL_VERTEX_ARRAY_STRIDE, &stride);
+              EXPECT_EQ(stride, 48);
+              glDrawArrays(GL_TRIANGLES, 0, 3);
+              GLfloat tc[4];
+              glGetFloatv(GL_CURRENT_TEXTURE_COORDS, tc);
+              EXPECT_EQ(tc[1], 0.25f);
+              glClientActiveTexture(GL_TEXTURE1);
+              EXPECT_EQ(glIsEnabled(GL_TEXTURE_COORD_ARRAY), GL_FALSE);
+            }),
+            ref);
+}
+
+TEST(Arrays, ClippedFanHasNoCracksOrOverlaps) {
+  // a fan whose centre is inside and rim far outside the view volume:
+  // every pixel is covered exactly once (additive blending shows overlaps)
+  auto img = draw([] {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glColor4ub(1, 0, 0, 0);
+    glBegin(GL_TRIANGLE_FAN);
+    glVertex2f(16.3f, 15.7f);
+    for (int k = 0; k <= 17; ++k) {
+      float a = 6.2831853f * k / 17;
+      glVertex2f(16.3f + 90.0f * std::cos(a), 15.7f + 77.0f * std::sin(a));
+    }
+    glEnd();
+  });
+  for (size_t i = 0; i < img.size(); i += 4) ASSERT_EQ(img[i], 1) << "pixel " << i / 4;
+}
+
+}  // namespace
