@@ -40,6 +40,12 @@ std::string g_base;              // GLTAPE_OUTPUT or the default, before suffixe
 pid_t g_forked_from = 0;         // set in a fork child until its trace opens
 uint64_t g_frames = 0;
 bool g_exit_after_frame = false;
+// A fork child starts no thread: Mesa's exit handlers in the child join the
+// parent's (absent) worker threads by pthread_t, and a new thread of ours
+// could reuse such a descriptor and be joined forever. Its writer compresses
+// on the calling thread and flushes at every frame end instead.
+bool g_fork_child = false;
+bool g_error_reported = false;   // the one stderr line about a write failure is out
 
 // Timer / closer thread.
 sem_t g_sem;
@@ -200,7 +206,9 @@ bool enter_slow() {
   std::string err;
   sigset_t old;
   block_all_signals(&old);  // the writer's compressor thread must not take our signals
-  bool ok = w->open_fd(fd, header, {}, &err);
+  trace::WriterOptions options;
+  options.background = !g_fork_child;
+  bool ok = w->open_fd(fd, header, options, &err);
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
   if (!ok) {
     say("gltape: cannot write the trace %s: %s; not tracing, the program runs on\n", g_path, err);
@@ -218,7 +226,7 @@ bool enter_slow() {
     replay_contexts_after_fork(*w);
     g_forked_from = 0;
   }
-  if (!g_timer_running.exchange(true)) {
+  if (!g_fork_child && !g_timer_running.exchange(true)) {
     pthread_t tid;
     block_all_signals(&old);
     if (pthread_create(&tid, nullptr, timer_main, nullptr) == 0) pthread_detach(tid);
@@ -238,7 +246,7 @@ void close_locked() {
   g_state = State::Closed;
   g_tracing.store(false, std::memory_order_relaxed);
   std::string err;
-  if (!g_writer->close(&err))
+  if (!g_writer->close(&err) && !g_error_reported)
     say("gltape: cannot write the trace %s: %s; the trace is cut short\n", g_path, err);
   g_fd = -1;
 }
@@ -247,6 +255,7 @@ void end_frame(trace::TraceWriter& w) {
   const ThreadState& t = t_thread;
   w.frame_end(t.ctx ? t.ctx->handle : 0, t.frame_width, t.frame_height);
   ++g_frames;
+  if (g_fork_child) w.flush();
   if (g_settings.frames && g_frames >= g_settings.frames) {
     close_locked();
     g_exit_after_frame = true;
@@ -295,6 +304,7 @@ void* timer_main(void*) {
     }
     if (g_writer->failed()) {
       std::string path = g_path, err = g_writer->error();
+      g_error_reported = true;
       close_locked();
       g_lock.unlock();
       say("gltape: cannot write the trace %s: %s; tracing stopped, the program runs on\n", path, err);
@@ -370,6 +380,7 @@ void fork_prepare() { g_lock.lock(); }
 void fork_parent() { g_lock.unlock(); }
 void fork_child() {
   g_lock.reset();
+  g_fork_child = true;
   t_thread.in_record = false;
   sem_init(&g_sem, 0, 0);
   g_timer_running.store(false);

@@ -57,10 +57,10 @@ glxgears)
 glfw)
     need "$PROGS/prog-glfw"
     capture -o t.gltape -- "$PROGS/prog-glfw" --frames 6 || fail "exit status $?"
-    expect_field t.gltape frames 6
+    expect_field t.gltape frames 7   # glfwCreateWindow swaps once itself, then the program's 6
     expect_size t.gltape 128x96
     expect_size t.gltape 160x120
-    expect_dump t.gltape '^[0-9]+ glXGetProcAddressARB\('
+    expect_dump t.gltape '^[0-9]+ glXGetProcAddress(ARB)?\("gl'
     expect_dump t.gltape '^[0-9]+ glClear\('
     ;;
 glx)
