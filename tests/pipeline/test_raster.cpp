@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "backend.h"
+#include "raster.h"
 
 namespace {
 
@@ -219,6 +220,39 @@ TEST(Raster, PolygonOffsetMovesDepth) {
   GLfloat z = 0;
   glReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
   EXPECT_NEAR(z, 0.5 - 4.0 / 16777215.0, 1.0 / 16777215.0);
+}
+
+// Rasterizing a set-up triangle tile by tile gives the same pixels as one
+// pass (what issue 10's threaded tiles rely on).
+TEST(Raster, TilesEqualWholeTriangle) {
+  auto run = [](bool tiled) {
+    Canvas c(64, 64);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    sgl::Context* ctx = sgl::current_context();
+    sgl::RasterVertex v[3] = {};
+    const float xy[3][2] = {{3.3f, 2.1f}, {61.7f, 20.4f}, {17.2f, 60.9f}};
+    for (int i = 0; i < 3; ++i) {
+      v[i].x = xy[i][0];
+      v[i].y = xy[i][1];
+      v[i].z = 0.5;
+      v[i].q = 1.0f / (1 + i);
+      v[i].color = sgl::vec4(i == 0, i == 1, i == 2, 1);
+    }
+    sgl::FragmentState fs = sgl::make_fragment_state(ctx, false);
+    sgl::TriangleSetup s{};
+    EXPECT_TRUE(sgl::setup_triangle(ctx, &v[0], &v[1], &v[2], &s));
+    s.flat = false;
+    s.z_offset = 0;
+    if (!tiled) {
+      sgl::rasterize_triangle_rect(ctx, fs, s, 0, 0, 64, 64);
+    } else {
+      for (int ty = 0; ty < 64; ty += 16)
+        for (int tx = 0; tx < 64; tx += 16) sgl::rasterize_triangle_rect(ctx, fs, s, tx, ty, tx + 16, ty + 16);
+    }
+    return c.buf;
+  };
+  EXPECT_EQ(run(true), run(false));
 }
 
 // Antialiasing: coverage (4x4 samples per pixel) multiplies alpha; the sum
