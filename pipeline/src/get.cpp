@@ -290,7 +290,6 @@ void glPushAttrib(GLbitfield mask) {
       get_enable(ctx, cap, &v);
       r.enables.push_back({cap, v});
     }
-    // per-unit texture enables
   }
   ctx->attrib_stack.push_back(std::move(r));
 }
@@ -320,8 +319,6 @@ void glPopAttrib(void) {
   if (m & GL_TEXTURE_BIT) ctx->texture = r.texture;
   if (m & GL_ENABLE_BIT) {
     for (auto& e : r.enables) {
-      bool* dummy = nullptr;
-      (void)dummy;
       // restore without side effects (no colour-material re-application)
       bool cur = false;
       if (get_enable(ctx, e.first, &cur) && cur != e.second) {
