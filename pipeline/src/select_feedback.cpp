@@ -76,8 +76,10 @@ void select_feedback_polygon(Context* ctx, const Vertex* pv, const RasterVertex*
     feedback_token(ctx, float(n));
     for (int i = 0; i < n; ++i) fb_vertex(ctx, rv[i], flat);
   } else if (mode == GL_LINE) {
+    // Edges from the closing one (n-1 -> 0) on, the order Mesa feeds back.
     bool first = true;
-    for (int i = 0; i < n; ++i) {
+    for (int e = 0; e < n; ++e) {
+      const int i = (e + n - 1) % n;
       if (!pv[i].edge) continue;
       feedback_token(ctx, float(first ? GL_LINE_RESET_TOKEN : GL_LINE_TOKEN));
       first = false;

@@ -368,6 +368,8 @@ struct Records {
   std::vector<GLuint> select;
   GLint feedback_count = 0;
   std::vector<GLfloat> feedback;
+  GLint feedback4_count = 0;
+  std::vector<GLfloat> feedback4;
 };
 
 void pick_scene(const GLApi& gl, const GLApi3& g3) {
@@ -425,6 +427,40 @@ Records run_records(Backend& b) {
   g3.glRasterPos3f(0.25f, 0.25f, -2);
   g3.glBitmap(8, 2, 0, 0, 1, 0, bits);
   r.feedback_count = g3.glRenderMode(GL_RENDER);
+  // every vertex field: 4D_COLOR_TEXTURE, pixel tokens, polygon modes
+  r.feedback4.assign(512, -1.0f);
+  g3.glFeedbackBuffer(512, GL_4D_COLOR_TEXTURE, r.feedback4.data());
+  g3.glRenderMode(GL_FEEDBACK);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glFrustum(-1, 1, -1, 1, 1, 10);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+  g3.glTexCoord2f(0.25f, 0.75f);
+  gl.glColor4f(0.5f, 1, 0, 0.5f);
+  g3.glRasterPos3f(0.1f, -0.2f, -3);
+  const GLubyte px4[4] = {1, 2, 3, 4};
+  g3.glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px4);
+  g3.glCopyPixels(0, 0, 2, 2, GL_COLOR);
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  gl.glBegin(GL_TRIANGLES);
+  g3.glTexCoord2f(1, 0); gl.glVertex3f(-1, -1, -2);
+  g3.glTexCoord2f(0, 1); gl.glVertex3f(1, -1, -4);
+  gl.glVertex3f(0, 1, -3);
+  gl.glEnd();
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  gl.glBegin(GL_TRIANGLES);
+  gl.glVertex3f(-1, -1, -2);
+  gl.glVertex3f(1, -1, -4);
+  gl.glVertex3f(0, 1, -3);
+  gl.glEnd();
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.glBegin(GL_LINE_STRIP);  // partly clipped by the near plane
+  gl.glVertex3f(0, 0, -0.5f);
+  gl.glVertex3f(0.5f, 0, -5);
+  gl.glVertex3f(-0.5f, 0.5f, -6);
+  gl.glEnd();
+  r.feedback4_count = g3.glRenderMode(GL_RENDER);
   b.make_current(nullptr, nullptr, 0, 0, 0);
   b.destroy(ctx);
   return r;
@@ -452,6 +488,11 @@ TEST(Part3Records, SelectionAndFeedbackMatchMesa) {
   auto canon = [](float v) { return v == float(GL_LINE_RESET_TOKEN) ? float(GL_LINE_TOKEN) : v; };
   for (int i = 0; i < std::max(ours.feedback_count, theirs.feedback_count) && i < 256; ++i)
     EXPECT_NEAR(canon(ours.feedback[i]), canon(theirs.feedback[i]), 1e-3) << "feedback word " << i;
+  EXPECT_EQ(ours.feedback4_count, theirs.feedback4_count);
+  for (int i = 0; i < std::max(ours.feedback4_count, theirs.feedback4_count) && i < 512; ++i) {
+    if (std::getenv("SOFTGL_PRINT_FEEDBACK")) std::printf("%3d soft=%g mesa=%g\n", i, ours.feedback4[i], theirs.feedback4[i]);
+    EXPECT_NEAR(canon(ours.feedback4[i]), canon(theirs.feedback4[i]), 2e-3) << "4D feedback word " << i;
+  }
 }
 
 }  // namespace

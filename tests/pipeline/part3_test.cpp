@@ -505,3 +505,49 @@ TEST_F(P3, RenderToTexture) {
 }
 
 }  // namespace
+
+namespace {
+
+// Part 3's listable commands compiled into a display list draw what the
+// direct calls draw (the bitmap and image are unpacked at compile time).
+TEST_F(P3, DisplayListedPixelCommandsMatchDirect) {
+  auto draw = [](bool listed) {
+    GLuint list = 0;
+    if (listed) {
+      list = glGenLists(1);
+      glNewList(list, GL_COMPILE);
+    }
+    const GLubyte bits[4] = {0xF0, 0x90, 0x90, 0xF0};
+    const GLubyte img[2 * 2 * 4] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glColor3f(1, 1, 0);
+    glRasterPos2i(5, 5);
+    glBitmap(4, 4, 0, 0, 6, 0, bits);
+    glBitmap(4, 4, 0, 0, 6, 0, bits);
+    glPixelZoom(3, 3);
+    glRasterPos2i(20, 20);
+    glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glPixelZoom(1, 1);
+    glRasterPos2i(40, 40);
+    glCopyPixels(20, 20, 6, 6, GL_COLOR);
+    glClearAccum(0, 0, 0, 0);
+    glAccum(GL_LOAD, 0.5f);
+    glAccum(GL_RETURN, 1.0f);
+    if (listed) {
+      glEndList();
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // compile-time unpack state is what counts
+      glCallList(list);
+      glDeleteLists(list, 1);
+    }
+  };
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  draw(false);
+  std::vector<uint8_t> direct = buf_;
+  glClear(GL_COLOR_BUFFER_BIT);
+  draw(true);
+  EXPECT_EQ(direct, buf_);
+  EXPECT_EQ(px(5, 5)[0], 128);  // halved by the accumulation buffer
+}
+
+}  // namespace
