@@ -91,6 +91,20 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
     last = static_cast<long>(std::floor(ub - 0.5)) + 1;
   }
   const long step = du > 0 ? 1 : -1;
+  // Diamond exit (GL 1.5 3.4.1): a start point inside (or on) its pixel's
+  // diamond is left by the line, so that pixel is drawn; an end point inside
+  // its pixel's diamond never leaves it, so that pixel is not.
+  {
+    // decided on positions snapped to the 1/256 subpixel grid, so that
+    // endpoints on a diamond's edge do not flip with rounding noise
+    auto snap = [](double c) { return std::floor(c * kSubpixelOne + 0.5) / kSubpixelOne; };
+    double sua = snap(ua), sva = snap(va), sub = snap(ub), svb = snap(xmajor ? b.y : b.x);
+    long ma = static_cast<long>(std::floor(sua)), mb = static_cast<long>(std::floor(sub));
+    double da = std::fabs(sua - (ma + 0.5)) + std::fabs(sva - (std::floor(sva) + 0.5));
+    double db = std::fabs(sub - (mb + 0.5)) + std::fabs(svb - (std::floor(svb) + 0.5));
+    if (da <= 0.5 && first == ma + step) first = ma;
+    if (db < 0.5 && last == mb) last = mb - step;
+  }
   int width = static_cast<int>(std::lround(ctx->line.width));
   if (width < 1) width = 1;
   int rx0, ry0, rx1, ry1;
@@ -107,7 +121,7 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
   if ((du > 0 && first > last) || (du < 0 && first < last)) return;
   for (long i = first;; i += step) {
     double uc = i + 0.5;
-    double t = (uc - ua) / du;
+    double t = std::clamp((uc - ua) / du, 0.0, 1.0);
     double vc = va + t * dv;
     long j = static_cast<long>(std::floor(vc));
     bool draw = true;
@@ -126,7 +140,8 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
           f.secondary[k] = a.secondary[k] + p * (b.secondary[k] - a.secondary[k]);
         }
       }
-      long j0 = j - (width - 1) / 2;
+      // wide lines: the width pixels whose centres are nearest the line
+      long j0 = width == 1 ? j : static_cast<long>(std::ceil(vc - width * 0.5 - 0.5));
       for (int w = 0; w < width; ++w) {
         long px = xmajor ? i : j0 + w;
         long py = xmajor ? j0 + w : i;
