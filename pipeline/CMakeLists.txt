@@ -32,6 +32,24 @@ add_library(softgl_core STATIC
   src/fragment.cpp
   src/clear_read.cpp
   src/get.cpp
+  src/get_part2.cpp
+  src/texture_object.cpp
+  src/texture_sample.cpp
+  src/texture_env.cpp
+  src/texgen.cpp
+  src/fog.cpp
+  src/display_list.cpp
+  src/raster_pos.cpp
+  src/bitmap.cpp
+  src/pixel_transfer.cpp
+  src/draw_pixels.cpp
+  src/accum.cpp
+  src/select_feedback.cpp
+  src/evaluators.cpp
+  src/buffer_objects.cpp
+  src/queries.cpp
+  src/get_part3.cpp
+  src/framebuffer_object.cpp
   src/osmesa.cpp
   src/proc_table.cpp
   ${SOFTGL_GEN_DIR}/vertex_variants.cpp)

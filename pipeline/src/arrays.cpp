@@ -6,6 +6,8 @@
 #include "context.h"
 #include "primitive.h"
 #include "vertex.h"
+#include "display_list.h"
+#include "buffer_objects.h"  // part 3
 
 using namespace sgl;
 
@@ -86,6 +88,8 @@ void draw_arrays(Context* ctx, GLenum mode, GLint first, GLsizei count) {
 }
 
 void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  indices = element_address(ctx, indices);  // part 3: GL_ELEMENT_ARRAY_BUFFER offset
+  if (!indices) return;
   prim_begin(ctx, mode);
   for (GLsizei k = 0; k < count; ++k) array_element(ctx, static_cast<GLint>(index_at(type, indices, k)));
   prim_end(ctx);
@@ -99,6 +103,7 @@ void set_pointer(Context* ctx, ArrayState* a, GLint size, GLenum type, GLsizei s
   a->type = type;
   a->stride = stride;
   a->pointer = p;
+  bind_array_pointer(ctx, a, p);  // part 3: offset into the bound GL_ARRAY_BUFFER
 }
 
 ArrayState* client_array(Context* ctx, GLenum cap) {
@@ -201,6 +206,10 @@ void glGetPointerv(GLenum pname, GLvoid** out) {
 }
 
 void glArrayElement(GLint i) {
+  if (Context* c = current_context(); c && dlist_active(c)) {  // part 2: compiled as its attributes
+    array_element(c, i);
+    return;
+  }
   SGL_GET_CTX();
   if (i < 0) SGL_ERROR(GL_INVALID_VALUE, );
   if (!ctx->in_begin) return;  // like a vertex outside Begin/End: ignored
@@ -208,6 +217,13 @@ void glArrayElement(GLint i) {
 }
 
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  if (Context* c = current_context(); c && dlist_active(c) && valid_mode(mode) && count >= 0) {
+    glBegin(mode);  // part 2: the arrays are dereferenced at compile time
+    for (GLsizei k = 0; k < count; ++k) array_element(c, first + k);
+    glEnd();
+    return;
+  }
+  SGL_DLIST(glDrawArrays(mode, first, count));
   SGL_OUTSIDE_BEGIN();
   if (!valid_mode(mode)) SGL_ERROR(GL_INVALID_ENUM, );
   if (count < 0) SGL_ERROR(GL_INVALID_VALUE, );
@@ -215,6 +231,13 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
 }
 
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  if (Context* c = current_context(); c && dlist_active(c) && valid_mode(mode) && valid_index_type(type) && count >= 0) {
+    glBegin(mode);  // part 2: the arrays are dereferenced at compile time
+    for (GLsizei k = 0; k < count; ++k) array_element(c, static_cast<GLint>(index_at(type, indices, k)));
+    glEnd();
+    return;
+  }
+  SGL_DLIST(glDrawElements(mode, count, type, nullptr));
   SGL_OUTSIDE_BEGIN();
   if (!valid_mode(mode) || !valid_index_type(type)) SGL_ERROR(GL_INVALID_ENUM, );
   if (count < 0) SGL_ERROR(GL_INVALID_VALUE, );
@@ -222,6 +245,10 @@ void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indic
 }
 
 void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices) {
+  if (Context* c = current_context(); c && dlist_active(c) && end >= start) {
+    glDrawElements(mode, count, type, indices);  // part 2: compiled like glDrawElements
+    return;
+  }
   SGL_OUTSIDE_BEGIN();
   if (!valid_mode(mode) || !valid_index_type(type)) SGL_ERROR(GL_INVALID_ENUM, );
   if (count < 0 || end < start) SGL_ERROR(GL_INVALID_VALUE, );
@@ -229,6 +256,10 @@ void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, G
 }
 
 void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  if (Context* c = current_context(); c && dlist_active(c) && primcount >= 0) {
+    for (GLsizei p = 0; p < primcount; ++p) glDrawArrays(mode, first[p], count[p]);  // part 2
+    return;
+  }
   SGL_OUTSIDE_BEGIN();
   if (!valid_mode(mode)) SGL_ERROR(GL_INVALID_ENUM, );
   if (primcount < 0) SGL_ERROR(GL_INVALID_VALUE, );
@@ -239,6 +270,10 @@ void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GL
 
 void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const GLvoid* const* indices,
                          GLsizei primcount) {
+  if (Context* c = current_context(); c && dlist_active(c) && primcount >= 0) {
+    for (GLsizei p = 0; p < primcount; ++p) glDrawElements(mode, count[p], type, indices[p]);  // part 2
+    return;
+  }
   SGL_OUTSIDE_BEGIN();
   if (!valid_mode(mode) || !valid_index_type(type)) SGL_ERROR(GL_INVALID_ENUM, );
   if (primcount < 0) SGL_ERROR(GL_INVALID_VALUE, );

@@ -7,6 +7,8 @@
 #include "context.h"
 #include "fragment.h"
 #include "raster.h"
+#include "display_list.h"
+#include "draw_pixels.h"  // part 3
 
 using namespace sgl;
 
@@ -29,6 +31,7 @@ void clear_color_buffer(Context* ctx, ColorBuffer* cb, int x0, int y0, int x1, i
 extern "C" {
 
 void glClear(GLbitfield mask) {
+  SGL_DLIST(glClear(mask));
   SGL_OUTSIDE_BEGIN();
   if (mask & ~(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     SGL_ERROR(GL_INVALID_VALUE, );
@@ -63,6 +66,15 @@ void glClear(GLbitfield mask) {
 
 void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid* pixels) {
   SGL_OUTSIDE_BEGIN();
+  // part 3: every format/type, pack state and pixel transfer (draw_pixels.cpp)
+  if (format != GL_RGBA || type != GL_UNSIGNED_BYTE || ctx->pixel_mode.transfer.map_color ||
+      ctx->pixel_mode.transfer.scale[0] != 1.0f || ctx->pixel_mode.transfer.scale[1] != 1.0f ||
+      ctx->pixel_mode.transfer.scale[2] != 1.0f || ctx->pixel_mode.transfer.scale[3] != 1.0f ||
+      ctx->pixel_mode.transfer.bias[0] != 0.0f || ctx->pixel_mode.transfer.bias[1] != 0.0f ||
+      ctx->pixel_mode.transfer.bias[2] != 0.0f || ctx->pixel_mode.transfer.bias[3] != 0.0f) {
+    read_pixels(ctx, x, y, w, h, format, type, pixels);
+    return;
+  }
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
   int ncomp = 0;
   switch (format) {

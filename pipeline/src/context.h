@@ -11,6 +11,8 @@
 
 #include "framebuffer.h"
 #include "math.h"
+#include "texture_state.h"  // part 2: texture units/objects, display lists
+#include "part3_state.h"    // part 3: raster position, pixel transfer, eval, select/feedback, buffers, queries
 
 namespace sgl {
 
@@ -38,6 +40,7 @@ struct CurrentState {  // GL_CURRENT_BIT
   Vec4 texcoord[kMaxTextureUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
   float fogcoord = 0.0f;
   bool edge_flag = true;
+  RasterPos raster;  // part 3 (raster_pos.cpp)
 };
 
 struct PointState {  // GL_POINT_BIT
@@ -190,6 +193,7 @@ struct FogState {  // GL_FOG_BIT (applied in part 2; the state is kept now)
 
 struct PixelModeState {  // GL_PIXEL_MODE_BIT (subset for part 1)
   GLenum read_buffer = GL_BACK;
+  PixelTransferState transfer;  // part 3 (pixel_transfer.cpp)
 };
 
 struct MultisampleState {
@@ -206,6 +210,9 @@ struct AccumState {
 struct TextureUnitState {  // GL_TEXTURE_BIT / GL_ENABLE_BIT per unit (sampling is part 2)
   bool enabled_1d = false, enabled_2d = false, enabled_3d = false, enabled_cube = false;
   bool gen_s = false, gen_t = false, gen_r = false, gen_q = false;
+  GLuint binding[kTexTargetCount] = {};  // part 2: bound object names (0: default)
+  TexEnvState env;
+  TexGenState gen;
 };
 
 struct TextureState {
@@ -221,6 +228,8 @@ struct ArrayState {
   GLenum type = GL_FLOAT;
   GLsizei stride = 0;
   const void* pointer = nullptr;
+  GLuint buffer = 0;              // part 3: GL_*_ARRAY_BUFFER_BINDING
+  const void* offset = nullptr;   // part 3: the pointer argument when a buffer is bound
 };
 
 struct PixelStore {
@@ -286,6 +295,9 @@ struct AttribRecord {
   MultisampleState multisample;
   AccumState accum;
   TextureState texture;
+  GLuint list_base = 0;  // GL_LIST_BIT
+  EvalGrid eval_grid;    // part 3: GL_EVAL_BIT (map enables travel with GL_ENABLE_BIT)
+  TexturePushState texture_push;  // part 2: bound objects' parameters, all units' enables
   std::vector<std::pair<GLenum, bool>> enables;
 };
 
@@ -330,6 +342,9 @@ struct Context {
   AccumState accum;
   TextureState texture;
   std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (part 3)
+  TextureTable textures;  // part 2: texture objects (texture_object.cpp)
+  ListState lists;        // part 2: display lists (display_list.cpp)
+  Part3State p3;          // part 3: render mode, evaluators, buffer objects, queries
 
   ClientState client;
   PixelStoreState pixel_store;

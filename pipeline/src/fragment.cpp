@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "fog.h"
+#include "texture_env.h"
+
 namespace sgl {
 
 FragmentState make_fragment_state(Context* ctx, bool back_face) {
@@ -22,6 +25,8 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
   fs.color_sum = ctx->fog.color_sum ||
                  (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
   fs.back_face = back_face;
+  fs.texturing = choose_textures(ctx, fs.tex, fs.tex_target);
+  fs.fog = ctx->fog.enabled;
   return fs;
 }
 
@@ -132,9 +137,11 @@ uint8_t logic_op(GLenum op, uint8_t s, uint8_t d) {
 
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
   // Colour sum (GL 1.5 3.9): secondary added to primary (RGB only).
-  Vec4 c = f.color;
+  // Texturing (3.8.13) comes first, fog (3.10) after the colour sum.
+  Vec4 c = fs.texturing ? apply_texturing(ctx, fs, f, f.color) : f.color;
   if (fs.color_sum)
     for (int k = 0; k < 3; ++k) c[k] = clamp01(c[k] + f.secondary[k]);
+  if (fs.fog) c = apply_fog(ctx, f.fogcoord, c);
   for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
   c[3] *= f.coverage;  // smooth points, lines and polygons
 
@@ -168,6 +175,7 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
     if (ctx->depth.mask) *dp = z;
   }
   if (stencil_on) stencil_write(sf.zpass);
+  if (ctx->p3.active_query) ++ctx->p3.samples_passed;  // part 3: occlusion query (queries.cpp)
 
   const bool mask_all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
   for (int bi = 0; bi < fs.nbuffers; ++bi) {

@@ -17,6 +17,7 @@ struct Fragment {
   Vec4 texcoord[kMaxTextureUnits];  // part 2: texturing
   float fogcoord;                   // part 2: fog
   float coverage = 1.0f;            // antialiasing: multiplies alpha (GL 1.5 3.12)
+  float tex_deriv[kMaxTextureUnits][6] = {};  // part 2: d(s/q,t/q,r/q)/dx, /dy for the LOD
 };
 
 // Per-primitive choices taken once, not per fragment.
@@ -25,6 +26,10 @@ struct FragmentState {
   int nbuffers;
   bool color_sum;
   bool back_face;  // selects the back stencil state
+  bool texturing;  // part 2: some unit has an enabled, complete texture
+  TextureObject* tex[kMaxTextureUnits];  // part 2: per unit, null when off (chosen per primitive)
+  int tex_target[kMaxTextureUnits];
+  bool fog;        // part 2: GL_FOG
 };
 
 FragmentState make_fragment_state(Context* ctx, bool back_face);

@@ -7,6 +7,9 @@
 #include <type_traits>
 
 #include "context.h"
+#include "state_part2.h"
+#include "state_part3.h"
+#include "display_list.h"
 
 using namespace sgl;
 
@@ -196,7 +199,14 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_FOG_COORD_ARRAY_TYPE: case GL_FOG_COORD_ARRAY_STRIDE: arr = &cl.fogcoord; break;
     case GL_EDGE_FLAG_ARRAY_STRIDE: arr = &cl.edgeflag; break;
     case GL_TEXTURE_COORD_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_TYPE: case GL_TEXTURE_COORD_ARRAY_STRIDE: arr = &cl.texcoord[cl.client_active]; break;
-    default: return false;
+    default: {  // part 2 state (get_part2.cpp)
+      int k = 0;
+      if (!lookup_part2(ctx, pname, r->v, &r->n, &k) &&
+          !lookup_part3(ctx, pname, r->v, &r->n, &k))  // part 3 (get_part3.cpp)
+        return false;
+      r->kind = static_cast<Kind>(k);
+      return true;
+    }
   }
   switch (pname) {
     case GL_VERTEX_ARRAY_SIZE: case GL_COLOR_ARRAY_SIZE: case GL_SECONDARY_COLOR_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_SIZE:
@@ -248,7 +258,15 @@ void glGetDoublev(GLenum pname, GLdouble* out) { get_as(pname, out); }
 static const char kExtensions[] =
     "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
     "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
-    "GL_EXT_separate_specular_color GL_EXT_stencil_wrap";
+    "GL_EXT_separate_specular_color GL_EXT_stencil_wrap "
+    // part 2
+    "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
+    "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
+    "GL_ARB_texture_mirrored_repeat GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add "
+    "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
+    "GL_SGIS_texture_lod "
+    // part 3
+    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_framebuffer_object";
 
 const GLubyte* glGetString(GLenum name) {
   SGL_OUTSIDE_BEGIN(nullptr);
@@ -262,6 +280,7 @@ const GLubyte* glGetString(GLenum name) {
 }
 
 void glPushAttrib(GLbitfield mask) {
+  SGL_DLIST(glPushAttrib(mask));
   SGL_OUTSIDE_BEGIN();
   if (static_cast<int>(ctx->attrib_stack.size()) >= kAttribStackDepth) SGL_ERROR(GL_STACK_OVERFLOW, );
   AttribRecord r;
@@ -284,6 +303,9 @@ void glPushAttrib(GLbitfield mask) {
   r.multisample = ctx->multisample;
   r.accum = ctx->accum;
   r.texture = ctx->texture;
+  r.list_base = ctx->lists.base;
+  r.eval_grid = ctx->p3.grid;  // part 3
+  push_texture_attribs(ctx, mask, &r.texture_push);  // part 2
   if (mask & GL_ENABLE_BIT) {
     for (GLenum cap : all_enable_caps()) {
       bool v = false;
@@ -295,6 +317,7 @@ void glPushAttrib(GLbitfield mask) {
 }
 
 void glPopAttrib(void) {
+  SGL_DLIST(glPopAttrib());
   SGL_OUTSIDE_BEGIN();
   if (ctx->attrib_stack.empty()) SGL_ERROR(GL_STACK_UNDERFLOW, );
   AttribRecord& r = ctx->attrib_stack.back();
@@ -317,6 +340,8 @@ void glPopAttrib(void) {
   if (m & GL_MULTISAMPLE_BIT) ctx->multisample = r.multisample;
   if (m & GL_ACCUM_BUFFER_BIT) ctx->accum = r.accum;
   if (m & GL_TEXTURE_BIT) ctx->texture = r.texture;
+  if (m & GL_LIST_BIT) ctx->lists.base = r.list_base;
+  if (m & GL_EVAL_BIT) ctx->p3.grid = r.eval_grid;  // part 3
   if (m & GL_ENABLE_BIT) {
     for (auto& e : r.enables) {
       // restore without side effects (no colour-material re-application)
@@ -328,6 +353,7 @@ void glPopAttrib(void) {
       }
     }
   }
+  pop_texture_attribs(ctx, m, r.texture_push);  // part 2
   ctx->attrib_stack.pop_back();
 }
 

@@ -4,6 +4,7 @@
 
 #include "context.h"
 #include "vertex.h"
+#include "display_list.h"
 
 using namespace sgl;
 
@@ -160,19 +161,23 @@ void get_material(Context* ctx, GLenum face, GLenum pname, T* out) {
 extern "C" {
 
 void glLightf(GLenum l, GLenum pname, GLfloat p) {
+  SGL_DLIST(glLightf(l, pname, p));
   SGL_OUTSIDE_BEGIN();
   set_light(ctx, l, pname, &p, false);
 }
 void glLighti(GLenum l, GLenum pname, GLint p) {
+  SGL_DLIST(glLighti(l, pname, p));
   SGL_OUTSIDE_BEGIN();
   float f = float(p);
   set_light(ctx, l, pname, &f, false);
 }
 void glLightfv(GLenum l, GLenum pname, const GLfloat* p) {
+  SGL_DLIST_COPY(GLfloat, p, light_param_count(pname), glLightfv(l, pname, dl_data_));
   SGL_OUTSIDE_BEGIN();
   set_light(ctx, l, pname, p, true);
 }
 void glLightiv(GLenum l, GLenum pname, const GLint* p) {
+  SGL_DLIST_COPY(GLint, p, light_param_count(pname), glLightiv(l, pname, dl_data_));
   SGL_OUTSIDE_BEGIN();
   float f[4] = {0, 0, 0, 0};
   int n = light_param_count(pname);
@@ -181,19 +186,23 @@ void glLightiv(GLenum l, GLenum pname, const GLint* p) {
   set_light(ctx, l, pname, f, true);
 }
 void glLightModelf(GLenum pname, GLfloat p) {
+  SGL_DLIST(glLightModelf(pname, p));
   SGL_OUTSIDE_BEGIN();
   set_light_model(ctx, pname, &p, false);
 }
 void glLightModeli(GLenum pname, GLint p) {
+  SGL_DLIST(glLightModeli(pname, p));
   SGL_OUTSIDE_BEGIN();
   float f = float(p);
   set_light_model(ctx, pname, &f, false);
 }
 void glLightModelfv(GLenum pname, const GLfloat* p) {
+  SGL_DLIST_COPY(GLfloat, p, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1, glLightModelfv(pname, dl_data_));
   SGL_OUTSIDE_BEGIN();
   set_light_model(ctx, pname, p, true);
 }
 void glLightModeliv(GLenum pname, const GLint* p) {
+  SGL_DLIST_COPY(GLint, p, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1, glLightModeliv(pname, dl_data_));
   SGL_OUTSIDE_BEGIN();
   float f[4] = {float(p[0]), 0, 0, 0};
   if (pname == GL_LIGHT_MODEL_AMBIENT)
@@ -203,19 +212,23 @@ void glLightModeliv(GLenum pname, const GLint* p) {
 
 // glMaterial is allowed between glBegin and glEnd.
 void glMaterialf(GLenum face, GLenum pname, GLfloat p) {
+  SGL_DLIST(glMaterialf(face, pname, p));
   SGL_GET_CTX();
   set_material(ctx, face, pname, &p, false);
 }
 void glMateriali(GLenum face, GLenum pname, GLint p) {
+  SGL_DLIST(glMateriali(face, pname, p));
   SGL_GET_CTX();
   float f = float(p);
   set_material(ctx, face, pname, &f, false);
 }
 void glMaterialfv(GLenum face, GLenum pname, const GLfloat* p) {
+  SGL_DLIST_COPY(GLfloat, p, pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4), glMaterialfv(face, pname, dl_data_));
   SGL_GET_CTX();
   set_material(ctx, face, pname, p, true);
 }
 void glMaterialiv(GLenum face, GLenum pname, const GLint* p) {
+  SGL_DLIST_COPY(GLint, p, pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4), glMaterialiv(face, pname, dl_data_));
   SGL_GET_CTX();
   float f[4] = {0, 0, 0, 0};
   int n = pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4);
@@ -225,6 +238,7 @@ void glMaterialiv(GLenum face, GLenum pname, const GLint* p) {
 }
 
 void glColorMaterial(GLenum face, GLenum mode) {
+  SGL_DLIST(glColorMaterial(face, mode));
   SGL_OUTSIDE_BEGIN();
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) SGL_ERROR(GL_INVALID_ENUM, );
   if (mode != GL_EMISSION && mode != GL_AMBIENT && mode != GL_DIFFUSE && mode != GL_SPECULAR &&

@@ -21,6 +21,8 @@ const std::vector<Entry>& table() {
 #define SGL_ENTRY(n) {#n, reinterpret_cast<void*>(&::n)},
 #define SGL_ALIAS(a, n) {#a, reinterpret_cast<void*>(&::n)},
 #include "entry_points.inc"
+#include "entry_points_part2.inc"
+#include "entry_points_part3.inc"
 #include "vertex_variants_names.inc"
 #undef SGL_ENTRY
 #undef SGL_ALIAS

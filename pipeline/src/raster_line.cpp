@@ -1,13 +1,16 @@
-// Aliased line rasterization. A line is x-major when |dx| >= |dy|; it covers
-// the columns whose pixel centres lie in the half-open interval from the
-// first to the last endpoint (the usual approximation of the diamond-exit
-// rule: the start pixel is drawn, the end pixel is not, so strips do not
-// double-hit shared vertices). Wide lines are columns (rows) of round(width)
-// fragments. Attributes are perspective correct, z is linear in screen space.
+// Aliased line rasterization with the diamond-exit rule. A line is x-major
+// when |dx| >= |dy|; it covers one pixel in each column whose centre lies in
+// the half-open interval from the first to the last endpoint, corrected at
+// the ends: a start point inside its pixel's diamond adds that pixel, an end
+// point inside its pixel's diamond removes it (so strips never hit a shared
+// vertex twice). This matches llvmpipe pixel for pixel on the tests here.
+// Wide lines are columns (rows) of round(width) fragments centred on the
+// line. Attributes are perspective correct, z is linear in screen space.
 #include <algorithm>
 #include <cmath>
 
 #include "raster.h"
+#include "texture_sample.h"
 
 namespace sgl {
 
@@ -140,6 +143,7 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
           f.secondary[k] = a.secondary[k] + p * (b.secondary[k] - a.secondary[k]);
         }
       }
+      if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, &f);  // part 2
       // wide lines: the width pixels whose centres are nearest the line
       long j0 = width == 1 ? j : static_cast<long>(std::ceil(vc - width * 0.5 - 0.5));
       for (int w = 0; w < width; ++w) {

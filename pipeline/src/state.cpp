@@ -6,6 +6,7 @@
 
 #include "context.h"
 #include "vertex.h"
+#include "display_list.h"
 
 namespace sgl {
 
@@ -144,10 +145,12 @@ static bool valid_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == 
 extern "C" {
 
 void glEnable(GLenum cap) {
+  SGL_DLIST(glEnable(cap));
   SGL_OUTSIDE_BEGIN();
   if (!set_enable(ctx, cap, true)) set_error(ctx, GL_INVALID_ENUM);
 }
 void glDisable(GLenum cap) {
+  SGL_DLIST(glDisable(cap));
   SGL_OUTSIDE_BEGIN();
   if (!set_enable(ctx, cap, false)) set_error(ctx, GL_INVALID_ENUM);
 }
@@ -182,6 +185,7 @@ void glFlush(void) { SGL_OUTSIDE_BEGIN(); }
 void glFinish(void) { SGL_OUTSIDE_BEGIN(); }
 
 void glHint(GLenum target, GLenum mode) {
+  SGL_DLIST(glHint(target, mode));
   SGL_OUTSIDE_BEGIN();
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) SGL_ERROR(GL_INVALID_ENUM, );
   HintState& h = ctx->hint;
@@ -198,28 +202,34 @@ void glHint(GLenum target, GLenum mode) {
 }
 
 void glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  SGL_DLIST(glClearColor(r, g, b, a));
   SGL_OUTSIDE_BEGIN();
   ctx->color.clear_color = vec4(clamp01(r), clamp01(g), clamp01(b), clamp01(a));
 }
 void glClearIndex(GLfloat c) {
+  SGL_DLIST(glClearIndex(c));
   SGL_OUTSIDE_BEGIN();
   ctx->color.clear_index = c;
 }
 void glClearDepth(GLclampd d) {
+  SGL_DLIST(glClearDepth(d));
   SGL_OUTSIDE_BEGIN();
   ctx->depth.clear = d < 0 ? 0 : (d > 1 ? 1 : d);
 }
 void glClearStencil(GLint s) {
+  SGL_DLIST(glClearStencil(s));
   SGL_OUTSIDE_BEGIN();
   ctx->stencil.clear = s;
 }
 void glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  SGL_DLIST(glClearAccum(r, g, b, a));
   SGL_OUTSIDE_BEGIN();
   auto c = [](float v) { return std::clamp(v, -1.0f, 1.0f); };
   ctx->accum.clear = vec4(c(r), c(g), c(b), c(a));
 }
 
 void glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  SGL_DLIST(glColorMask(r, g, b, a));
   SGL_OUTSIDE_BEGIN();
   ctx->color.color_mask[0] = r;
   ctx->color.color_mask[1] = g;
@@ -227,20 +237,24 @@ void glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   ctx->color.color_mask[3] = a;
 }
 void glIndexMask(GLuint m) {
+  SGL_DLIST(glIndexMask(m));
   SGL_OUTSIDE_BEGIN();
   ctx->color.index_mask = m;
 }
 void glDepthMask(GLboolean f) {
+  SGL_DLIST(glDepthMask(f));
   SGL_OUTSIDE_BEGIN();
   ctx->depth.mask = f;
 }
 void glDepthFunc(GLenum f) {
+  SGL_DLIST(glDepthFunc(f));
   SGL_OUTSIDE_BEGIN();
   if (!valid_func(f)) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->depth.func = f;
 }
 
 void glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask) {
+  SGL_DLIST(glStencilFuncSeparate(face, func, ref, mask));
   SGL_OUTSIDE_BEGIN();
   if (!valid_face(face) || !valid_func(func)) SGL_ERROR(GL_INVALID_ENUM, );
   for (int f = 0; f < 2; ++f) {
@@ -254,6 +268,7 @@ void glStencilFunc(GLenum func, GLint ref, GLuint mask) {
   glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask);
 }
 void glStencilOpSeparate(GLenum face, GLenum sfail, GLenum zfail, GLenum zpass) {
+  SGL_DLIST(glStencilOpSeparate(face, sfail, zfail, zpass));
   SGL_OUTSIDE_BEGIN();
   if (!valid_face(face) || !valid_stencil_op(sfail) || !valid_stencil_op(zfail) || !valid_stencil_op(zpass))
     SGL_ERROR(GL_INVALID_ENUM, );
@@ -268,6 +283,7 @@ void glStencilOp(GLenum sfail, GLenum zfail, GLenum zpass) {
   glStencilOpSeparate(GL_FRONT_AND_BACK, sfail, zfail, zpass);
 }
 void glStencilMaskSeparate(GLenum face, GLuint mask) {
+  SGL_DLIST(glStencilMaskSeparate(face, mask));
   SGL_OUTSIDE_BEGIN();
   if (!valid_face(face)) SGL_ERROR(GL_INVALID_ENUM, );
   for (int f = 0; f < 2; ++f) {
@@ -278,6 +294,7 @@ void glStencilMaskSeparate(GLenum face, GLuint mask) {
 void glStencilMask(GLuint mask) { glStencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
 
 void glAlphaFunc(GLenum func, GLclampf ref) {
+  SGL_DLIST(glAlphaFunc(func, ref));
   SGL_OUTSIDE_BEGIN();
   if (!valid_func(func)) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->color.alpha_func = func;
@@ -285,6 +302,7 @@ void glAlphaFunc(GLenum func, GLclampf ref) {
 }
 
 void glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum sa, GLenum da) {
+  SGL_DLIST(glBlendFuncSeparate(srgb, drgb, sa, da));
   SGL_OUTSIDE_BEGIN();
   // GL 1.4+: SRC_ALPHA_SATURATE is a source factor only; SRC_COLOR and
   // ONE_MINUS_SRC_COLOR are valid as source factors since 1.4.
@@ -298,42 +316,50 @@ void glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum sa, GLenum da) {
 }
 void glBlendFunc(GLenum s, GLenum d) { glBlendFuncSeparate(s, d, s, d); }
 void glBlendEquation(GLenum mode) {
+  SGL_DLIST(glBlendEquation(mode));
   SGL_OUTSIDE_BEGIN();
   if (!valid_blend_eq(mode)) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->color.blend_eq_rgb = ctx->color.blend_eq_a = mode;
 }
 void glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  SGL_DLIST(glBlendColor(r, g, b, a));
   SGL_OUTSIDE_BEGIN();
   ctx->color.blend_color = vec4(clamp01(r), clamp01(g), clamp01(b), clamp01(a));
 }
 void glLogicOp(GLenum op) {
+  SGL_DLIST(glLogicOp(op));
   SGL_OUTSIDE_BEGIN();
   if (op < GL_CLEAR || op > GL_SET) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->color.logic_op_mode = op;
 }
 
 void glCullFace(GLenum mode) {
+  SGL_DLIST(glCullFace(mode));
   SGL_OUTSIDE_BEGIN();
   if (!valid_face(mode)) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->polygon.cull_face = mode;
 }
 void glFrontFace(GLenum mode) {
+  SGL_DLIST(glFrontFace(mode));
   SGL_OUTSIDE_BEGIN();
   if (mode != GL_CW && mode != GL_CCW) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->polygon.front_face = mode;
 }
 void glPolygonMode(GLenum face, GLenum mode) {
+  SGL_DLIST(glPolygonMode(face, mode));
   SGL_OUTSIDE_BEGIN();
   if (!valid_face(face) || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) SGL_ERROR(GL_INVALID_ENUM, );
   if (face != GL_BACK) ctx->polygon.mode[0] = mode;
   if (face != GL_FRONT) ctx->polygon.mode[1] = mode;
 }
 void glPolygonOffset(GLfloat factor, GLfloat units) {
+  SGL_DLIST(glPolygonOffset(factor, units));
   SGL_OUTSIDE_BEGIN();
   ctx->polygon.offset_factor = factor;
   ctx->polygon.offset_units = units;
 }
 void glPolygonStipple(const GLubyte* mask) {
+  if (dlist_compile_polygon_stipple(mask)) return;
   SGL_OUTSIDE_BEGIN();
   // 32x32 bitmap unpacked with the unpack state (alignment, row length,
   // skips, LSB first).
@@ -371,21 +397,25 @@ void glGetPolygonStipple(GLubyte* mask) {
 }
 
 void glLineWidth(GLfloat w) {
+  SGL_DLIST(glLineWidth(w));
   SGL_OUTSIDE_BEGIN();
   if (w <= 0.0f) SGL_ERROR(GL_INVALID_VALUE, );
   ctx->line.width = w;
 }
 void glLineStipple(GLint factor, GLushort pattern) {
+  SGL_DLIST(glLineStipple(factor, pattern));
   SGL_OUTSIDE_BEGIN();
   ctx->line.repeat = std::clamp(factor, 1, 256);
   ctx->line.pattern = pattern;
 }
 void glPointSize(GLfloat s) {
+  SGL_DLIST(glPointSize(s));
   SGL_OUTSIDE_BEGIN();
   if (s <= 0.0f) SGL_ERROR(GL_INVALID_VALUE, );
   ctx->point.size = s;
 }
 void glPointParameterfv(GLenum pname, const GLfloat* p) {
+  SGL_DLIST_COPY(GLfloat, p, pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1, glPointParameterfv(pname, dl_data_));
   SGL_OUTSIDE_BEGIN();
   switch (pname) {
     case GL_POINT_SIZE_MIN:
@@ -407,6 +437,7 @@ void glPointParameterfv(GLenum pname, const GLfloat* p) {
   }
 }
 void glPointParameterf(GLenum pname, GLfloat p) {
+  SGL_DLIST(glPointParameterf(pname, p));
   if (pname == GL_POINT_DISTANCE_ATTENUATION) {
     SGL_GET_CTX();
     SGL_ERROR(GL_INVALID_ENUM, );
@@ -414,6 +445,7 @@ void glPointParameterf(GLenum pname, GLfloat p) {
   glPointParameterfv(pname, &p);
 }
 void glPointParameteriv(GLenum pname, const GLint* p) {
+  SGL_DLIST_COPY(GLint, p, pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1, glPointParameteriv(pname, dl_data_));
   GLfloat f[3] = {GLfloat(p[0]), 0, 0};
   if (pname == GL_POINT_DISTANCE_ATTENUATION) {
     f[1] = GLfloat(p[1]);
@@ -422,6 +454,7 @@ void glPointParameteriv(GLenum pname, const GLint* p) {
   glPointParameterfv(pname, f);
 }
 void glPointParameteri(GLenum pname, GLint p) {
+  SGL_DLIST(glPointParameteri(pname, p));
   if (pname == GL_POINT_DISTANCE_ATTENUATION) {
     SGL_GET_CTX();
     SGL_ERROR(GL_INVALID_ENUM, );
@@ -431,12 +464,14 @@ void glPointParameteri(GLenum pname, GLint p) {
 }
 
 void glShadeModel(GLenum mode) {
+  SGL_DLIST(glShadeModel(mode));
   SGL_OUTSIDE_BEGIN();
   if (mode != GL_FLAT && mode != GL_SMOOTH) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->lighting.shade_model = mode;
 }
 
 void glScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+  SGL_DLIST(glScissor(x, y, w, h));
   SGL_OUTSIDE_BEGIN();
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
   ctx->scissor.x = x;
@@ -458,12 +493,14 @@ static GLenum check_buffer(GLenum buf, bool for_read) {
   }
 }
 void glDrawBuffer(GLenum buf) {
+  SGL_DLIST(glDrawBuffer(buf));
   SGL_OUTSIDE_BEGIN();
   GLenum e = check_buffer(buf, false);
   if (e != GL_NO_ERROR) SGL_ERROR(e, );
   ctx->color.draw_buffer = buf;
 }
 void glReadBuffer(GLenum buf) {
+  SGL_DLIST(glReadBuffer(buf));
   SGL_OUTSIDE_BEGIN();
   GLenum e = check_buffer(buf, true);
   if (buf == GL_LEFT) e = GL_NO_ERROR;

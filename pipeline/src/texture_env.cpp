@@ -11,12 +11,14 @@
 
 namespace sgl {
 
-bool texturing_active(Context* ctx) {
+bool choose_textures(Context* ctx, TextureObject** tex, int* target) {
+  bool any = false;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
-    int target;
-    if (effective_texture(ctx, u, &target)) return true;
+    target[u] = 0;
+    tex[u] = effective_texture(ctx, u, &target[u]);
+    any = any || tex[u];
   }
-  return false;
+  return any;
 }
 
 static Vec4 clamp4(const Vec4& v) { return vec4(clamp01(v[0]), clamp01(v[1]), clamp01(v[2]), clamp01(v[3])); }
@@ -123,13 +125,13 @@ Vec4 texture_combine(const TexEnvState& env, const Vec4& tex, const Vec4& previo
   return r;
 }
 
-Vec4 apply_texturing(Context* ctx, const Fragment& f, const Vec4& primary) {
+Vec4 apply_texturing(Context* ctx, const FragmentState& fs, const Fragment& f, const Vec4& primary) {
   Vec4 tex[kMaxTextureUnits];
   bool ok[kMaxTextureUnits];
   GLenum base[kMaxTextureUnits];
   for (int u = 0; u < kMaxTextureUnits; ++u) {
-    int target = 0;
-    TextureObject* t = effective_texture(ctx, u, &target);
+    const int target = fs.tex_target[u];
+    const TextureObject* t = fs.tex[u];
     ok[u] = t != nullptr;
     if (!t) continue;
     const Vec4& tc = f.texcoord[u];

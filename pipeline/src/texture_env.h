@@ -12,11 +12,12 @@
 
 namespace sgl {
 
-// True when any unit has an enabled, complete texture (chosen per primitive).
-bool texturing_active(Context* ctx);
+// Chooses each unit's texture once per primitive (null: the unit is off);
+// true when any unit textures.
+bool choose_textures(Context* ctx, TextureObject** tex, int* target);
 
 // Texturing of one fragment: returns the colour after the last unit.
-Vec4 apply_texturing(Context* ctx, const Fragment& f, const Vec4& primary);
+Vec4 apply_texturing(Context* ctx, const FragmentState& fs, const Fragment& f, const Vec4& primary);
 
 // Table 3.22: cf incoming, ct texture (expanded per table 3.15), cc env colour.
 Vec4 texture_function(GLenum mode, GLenum base_format, const Vec4& cf, const Vec4& ct, const Vec4& cc);

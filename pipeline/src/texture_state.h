@@ -99,6 +99,19 @@ struct TextureTable {
   }
 };
 
+// What glPushAttrib keeps beyond TextureState: the parameters of every bound
+// texture object (GL_TEXTURE_BIT) and every unit's texture enables
+// (GL_ENABLE_BIT).
+struct SavedTextureParams {
+  int unit, target;
+  GLuint name;
+  TextureParams params;
+};
+struct TexturePushState {
+  std::vector<SavedTextureParams> params;
+  bool enables[8][8] = {};  // [unit][1D, 2D, 3D, cube, gen S, T, R, Q]
+};
+
 // Display lists (display_list.cpp). A list is a sequence of recorded
 // commands, each a closure over copies of its arguments.
 struct DisplayList {

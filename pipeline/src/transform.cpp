@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "lighting.h"
+#include "texgen.h"
 #include "vertex.h"
+#include "display_list.h"
 
 namespace sgl {
 
@@ -60,7 +62,12 @@ void process_vertex(Context* ctx, Vertex* v) {
     const Vec4& s = ctx->current.secondary;
     v->secondary[0] = vec4(clamp01(s[0]), clamp01(s[1]), clamp01(s[2]), clamp01(s[3]));
   }
-  for (int u = 0; u < kMaxTextureUnits; ++u) v->texcoord[u] = mat_apply(ctx->texture_matrix[u].top(), ctx->current.texcoord[u]);
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    Vec4 tc = ctx->current.texcoord[u];
+    apply_texgen(ctx, u, *v, &tc);  // part 2: texgen before the texture matrix
+    v->texcoord[u] = mat_apply(ctx->texture_matrix[u].top(), tc);
+  }
+  if (ctx->fog.coord_src == GL_FRAGMENT_DEPTH) v->fogcoord = std::fabs(v->eye[2]);  // part 2: fog distance
 }
 
 static void load_top(Context* ctx, const Mat4& m) {
@@ -86,55 +93,67 @@ using namespace sgl;
 extern "C" {
 
 void glMatrixMode(GLenum mode) {
+  SGL_DLIST(glMatrixMode(mode));
   SGL_OUTSIDE_BEGIN();
   if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->transform.matrix_mode = mode;
 }
 
 void glLoadIdentity(void) {
+  SGL_DLIST(glLoadIdentity());
   SGL_OUTSIDE_BEGIN();
   load_top(ctx, Mat4::identity());
 }
 void glLoadMatrixf(const GLfloat* m) {
+  SGL_DLIST_COPY(GLfloat, m, 16, glLoadMatrixf(dl_data_));
   SGL_OUTSIDE_BEGIN();
   load_top(ctx, to_mat(m));
 }
 void glLoadMatrixd(const GLdouble* m) {
+  SGL_DLIST_COPY(GLdouble, m, 16, glLoadMatrixd(dl_data_));
   SGL_OUTSIDE_BEGIN();
   load_top(ctx, to_mat(m));
 }
 void glMultMatrixf(const GLfloat* m) {
+  SGL_DLIST_COPY(GLfloat, m, 16, glMultMatrixf(dl_data_));
   SGL_OUTSIDE_BEGIN();
   mult_top(ctx, to_mat(m));
 }
 void glMultMatrixd(const GLdouble* m) {
+  SGL_DLIST_COPY(GLdouble, m, 16, glMultMatrixd(dl_data_));
   SGL_OUTSIDE_BEGIN();
   mult_top(ctx, to_mat(m));
 }
 void glLoadTransposeMatrixf(const GLfloat* m) {
+  SGL_DLIST_COPY(GLfloat, m, 16, glLoadTransposeMatrixf(dl_data_));
   SGL_OUTSIDE_BEGIN();
   load_top(ctx, mat_transpose(to_mat(m)));
 }
 void glLoadTransposeMatrixd(const GLdouble* m) {
+  SGL_DLIST_COPY(GLdouble, m, 16, glLoadTransposeMatrixd(dl_data_));
   SGL_OUTSIDE_BEGIN();
   load_top(ctx, mat_transpose(to_mat(m)));
 }
 void glMultTransposeMatrixf(const GLfloat* m) {
+  SGL_DLIST_COPY(GLfloat, m, 16, glMultTransposeMatrixf(dl_data_));
   SGL_OUTSIDE_BEGIN();
   mult_top(ctx, mat_transpose(to_mat(m)));
 }
 void glMultTransposeMatrixd(const GLdouble* m) {
+  SGL_DLIST_COPY(GLdouble, m, 16, glMultTransposeMatrixd(dl_data_));
   SGL_OUTSIDE_BEGIN();
   mult_top(ctx, mat_transpose(to_mat(m)));
 }
 
 void glPushMatrix(void) {
+  SGL_DLIST(glPushMatrix());
   SGL_OUTSIDE_BEGIN();
   MatrixStack& s = ctx->current_stack();
   if (static_cast<int>(s.stack.size()) >= s.max_depth) SGL_ERROR(GL_STACK_OVERFLOW, );
   s.stack.push_back(s.top());
 }
 void glPopMatrix(void) {
+  SGL_DLIST(glPopMatrix());
   SGL_OUTSIDE_BEGIN();
   MatrixStack& s = ctx->current_stack();
   if (s.stack.size() <= 1) SGL_ERROR(GL_STACK_UNDERFLOW, );
@@ -143,6 +162,7 @@ void glPopMatrix(void) {
 }
 
 void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+  SGL_DLIST(glRotatef(a, x, y, z));
   SGL_OUTSIDE_BEGIN();
   mult_top(ctx, mat_rotate(a, x, y, z));
 }
@@ -150,28 +170,33 @@ void glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
   glRotatef(GLfloat(a), GLfloat(x), GLfloat(y), GLfloat(z));
 }
 void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+  SGL_DLIST(glTranslatef(x, y, z));
   SGL_OUTSIDE_BEGIN();
   mult_top(ctx, mat_translate(x, y, z));
 }
 void glTranslated(GLdouble x, GLdouble y, GLdouble z) { glTranslatef(GLfloat(x), GLfloat(y), GLfloat(z)); }
 void glScalef(GLfloat x, GLfloat y, GLfloat z) {
+  SGL_DLIST(glScalef(x, y, z));
   SGL_OUTSIDE_BEGIN();
   mult_top(ctx, mat_scale(x, y, z));
 }
 void glScaled(GLdouble x, GLdouble y, GLdouble z) { glScalef(GLfloat(x), GLfloat(y), GLfloat(z)); }
 
 void glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  SGL_DLIST(glFrustum(l, r, b, t, n, f));
   SGL_OUTSIDE_BEGIN();
   if (n <= 0 || f <= 0 || l == r || b == t || n == f) SGL_ERROR(GL_INVALID_VALUE, );
   mult_top(ctx, mat_frustum(l, r, b, t, n, f));
 }
 void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  SGL_DLIST(glOrtho(l, r, b, t, n, f));
   SGL_OUTSIDE_BEGIN();
   if (l == r || b == t || n == f) SGL_ERROR(GL_INVALID_VALUE, );
   mult_top(ctx, mat_ortho(l, r, b, t, n, f));
 }
 
 void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+  SGL_DLIST(glViewport(x, y, w, h));
   SGL_OUTSIDE_BEGIN();
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
   ctx->viewport.x = x;
@@ -181,12 +206,14 @@ void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 }
 
 void glDepthRange(GLclampd n, GLclampd f) {
+  SGL_DLIST(glDepthRange(n, f));
   SGL_OUTSIDE_BEGIN();
   ctx->viewport.near_ = n < 0 ? 0 : (n > 1 ? 1 : n);
   ctx->viewport.far_ = f < 0 ? 0 : (f > 1 ? 1 : f);
 }
 
 void glClipPlane(GLenum plane, const GLdouble* eq) {
+  SGL_DLIST_COPY(GLdouble, eq, 4, glClipPlane(plane, dl_data_));
   SGL_OUTSIDE_BEGIN();
   if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) SGL_ERROR(GL_INVALID_ENUM, );
   // Stored in eye coordinates: p_eye = p * inverse(modelview).
@@ -208,6 +235,7 @@ void glGetClipPlane(GLenum plane, GLdouble* eq) {
 }
 
 void glActiveTexture(GLenum unit) {
+  SGL_DLIST(glActiveTexture(unit));
   SGL_OUTSIDE_BEGIN();
   if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureUnits) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->texture.active = unit - GL_TEXTURE0;

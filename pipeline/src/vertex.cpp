@@ -1,6 +1,7 @@
 #include "vertex.h"
 
 #include "primitive.h"
+#include "display_list.h"
 
 namespace sgl {
 
@@ -25,6 +26,10 @@ void apply_color_material(Context* ctx) {
 }
 
 void emit_vertex(Context* ctx, float x, float y, float z, float w) {
+  if (dlist_active(ctx)) {  // part 2: array elements compiled into a list
+    dlist_record(ctx, [=] { api_vertex(x, y, z, w); });
+    return;
+  }
   Vertex v;
   v.obj = vec4(x, y, z, w);
   v.edge = ctx->current.edge_flag;
@@ -34,12 +39,14 @@ void emit_vertex(Context* ctx, float x, float y, float z, float w) {
 }
 
 void api_vertex(float x, float y, float z, float w) {
+  SGL_DLIST(api_vertex(x, y, z, w));
   Context* ctx = current_context();
   if (!ctx || !ctx->in_begin) return;  // outside Begin/End: undefined, ignored
   emit_vertex(ctx, x, y, z, w);
 }
 
 void api_color(float r, float g, float b, float a) {
+  SGL_DLIST(api_color(r, g, b, a));
   Context* ctx = current_context();
   if (!ctx) return;
   ctx->current.color = vec4(r, g, b, a);
@@ -47,18 +54,21 @@ void api_color(float r, float g, float b, float a) {
 }
 
 void api_secondary_color(float r, float g, float b) {
+  SGL_DLIST(api_secondary_color(r, g, b));
   Context* ctx = current_context();
   if (!ctx) return;
   ctx->current.secondary = vec4(r, g, b, ctx->current.secondary[3]);
 }
 
 void api_normal(float x, float y, float z) {
+  SGL_DLIST(api_normal(x, y, z));
   Context* ctx = current_context();
   if (!ctx) return;
   ctx->current.normal = vec4(x, y, z, 0.0f);
 }
 
 void api_texcoord(GLenum unit, float s, float t, float r, float q) {
+  SGL_DLIST(api_texcoord(unit, s, t, r, q));
   Context* ctx = current_context();
   if (!ctx) return;
   if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureUnits) {
@@ -69,18 +79,21 @@ void api_texcoord(GLenum unit, float s, float t, float r, float q) {
 }
 
 void api_fogcoord(float f) {
+  SGL_DLIST(api_fogcoord(f));
   Context* ctx = current_context();
   if (!ctx) return;
   ctx->current.fogcoord = f;
 }
 
 void api_edge_flag(bool flag) {
+  SGL_DLIST(api_edge_flag(flag));
   Context* ctx = current_context();
   if (!ctx) return;
   ctx->current.edge_flag = flag;
 }
 
 void api_index(float i) {
+  SGL_DLIST(api_index(i));
   Context* ctx = current_context();
   if (!ctx) return;
   ctx->current.index = i;  // kept for queries; RGBA contexts only
@@ -93,18 +106,21 @@ using namespace sgl;
 extern "C" {
 
 void glBegin(GLenum mode) {
+  SGL_DLIST(glBegin(mode));
   SGL_OUTSIDE_BEGIN();
   if (mode > GL_POLYGON) SGL_ERROR(GL_INVALID_ENUM, );
   prim_begin(ctx, mode);
 }
 
 void glEnd(void) {
+  SGL_DLIST(glEnd());
   SGL_GET_CTX();
   if (!ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   prim_end(ctx);
 }
 
 void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
+  SGL_DLIST(glRectf(x1, y1, x2, y2));
   SGL_OUTSIDE_BEGIN();
   glBegin(GL_POLYGON);
   api_vertex(x1, y1, 0, 1);

@@ -13,7 +13,7 @@
   X(glGetTexLevelParameteriv) X(glTexEnvi) X(glTexEnvf) X(glTexEnvfv) X(glGetTexEnviv) X(glTexGeni)       \
   X(glTexGenfv) X(glFogi) X(glFogf) X(glFogfv) X(glNewList) X(glEndList) X(glCallList) X(glCallLists)     \
   X(glGenLists) X(glDeleteLists) X(glIsList) X(glListBase) X(glActiveTexture) X(glMultiTexCoord2f)        \
-  X(glTexCoord2f) X(glTexCoord4f) X(glFogCoordf) X(glNormal3fv) X(glColor4fv) X(glMaterialf)
+  X(glTexCoord1f) X(glTexCoord2f) X(glTexCoord3f) X(glTexCoord4f) X(glFogCoordf) X(glNormal3fv) X(glColor4fv) X(glMaterialf)
 
 struct GLApi2 {
 #define SGL_TEST_MEMBER(name) decltype(&::name) name = nullptr;

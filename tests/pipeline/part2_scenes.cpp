@@ -637,6 +637,114 @@ void scene_texgen(const GLApi& gl, int w, int h) {
   gl.glMatrixMode(GL_MODELVIEW);
 }
 
+// 1D, 3D, cube-map (reflection-map texgen) and depth-compare textures.
+void scene_texture_targets(const GLApi& gl, int w, int h) {
+  const GLApi2& g2 = gl2_for(gl);
+  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.glClearColor(0.15f, 0.15f, 0.15f, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  // 1D: a rainbow ramp, LINEAR, repeated twice
+  GLubyte ramp[16 * 3];
+  for (int i = 0; i < 16; ++i) {
+    ramp[i * 3] = GLubyte(i * 17);
+    ramp[i * 3 + 1] = GLubyte(255 - i * 17);
+    ramp[i * 3 + 2] = GLubyte((i * 64) & 255);
+  }
+  GLuint t1;
+  g2.glGenTextures(1, &t1);
+  g2.glBindTexture(GL_TEXTURE_1D, t1);
+  g2.glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  g2.glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, ramp);
+  gl.glEnable(GL_TEXTURE_1D);
+  cell(gl, w, h, 4, 1, 0, 0);
+  gl.glBegin(GL_QUADS);
+  g2.glTexCoord1f(0); gl.glVertex2f(-0.42f, -0.42f);
+  g2.glTexCoord1f(2); gl.glVertex2f(0.42f, -0.42f);
+  g2.glTexCoord1f(2); gl.glVertex2f(0.42f, 0.42f);
+  g2.glTexCoord1f(0); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glEnd();
+  gl.glDisable(GL_TEXTURE_1D);
+  // 3D: 8x8x8 with a colour per slice and a checker inside each
+  std::vector<GLubyte> vol(8 * 8 * 8 * 3);
+  for (int z = 0; z < 8; ++z)
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) {
+        GLubyte* p = &vol[((z * 8 + y) * 8 + x) * 3];
+        bool on = ((x / 2 + y / 2) & 1) != 0;
+        p[0] = GLubyte(on ? 255 : z * 32);
+        p[1] = GLubyte(z * 36);
+        p[2] = GLubyte(on ? 40 : 255 - z * 32);
+      }
+  GLuint t3;
+  g2.glGenTextures(1, &t3);
+  g2.glBindTexture(GL_TEXTURE_3D, t3);
+  g2.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  g2.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  g2.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB, 8, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, vol.data());
+  gl.glEnable(GL_TEXTURE_3D);
+  cell(gl, w, h, 4, 1, 1, 0);
+  gl.glBegin(GL_QUADS);
+  g2.glTexCoord3f(0, 0, 0.05f); gl.glVertex2f(-0.42f, -0.42f);
+  g2.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
+  g2.glTexCoord3f(1, 1, 0.95f); gl.glVertex2f(0.42f, 0.42f);
+  g2.glTexCoord3f(0, 1, 0.6f); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glEnd();
+  gl.glDisable(GL_TEXTURE_3D);
+  // cube map: each face its own colour with a cross; reflection-map texgen on a sphere
+  GLuint tc;
+  g2.glGenTextures(1, &tc);
+  g2.glBindTexture(GL_TEXTURE_CUBE_MAP, tc);
+  static const GLubyte face_colour[6][3] = {{230, 60, 60}, {60, 230, 60}, {60, 60, 230},
+                                           {230, 230, 60}, {60, 230, 230}, {230, 60, 230}};
+  for (int f = 0; f < 6; ++f) {
+    GLubyte img[8 * 8 * 3];
+    for (int i = 0; i < 64; ++i)
+      for (int k = 0; k < 3; ++k) img[i * 3 + k] = (i % 8 == 3 || i / 8 == 3) ? 255 : face_colour[f][k];
+    g2.glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, img);
+  }
+  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.glEnable(GL_TEXTURE_CUBE_MAP);
+  for (GLenum c : {GL_S, GL_T, GL_R}) g2.glTexGeni(c, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+  gl.glEnable(GL_TEXTURE_GEN_S);
+  gl.glEnable(GL_TEXTURE_GEN_T);
+  gl.glEnable(GL_TEXTURE_GEN_R);
+  cell(gl, w, h, 4, 1, 2, 0);
+  gl.glRotatef(35, 1, 1, 0);
+  solid_sphere(gl, 0.4f, 24, 12);
+  gl.glDisable(GL_TEXTURE_GEN_S);
+  gl.glDisable(GL_TEXTURE_GEN_T);
+  gl.glDisable(GL_TEXTURE_GEN_R);
+  gl.glDisable(GL_TEXTURE_CUBE_MAP);
+  // depth texture, R compared to it (shadow-map test), NEAREST
+  std::vector<GLfloat> depth(16 * 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) depth[y * 16 + x] = ((x - 8) * (x - 8) + (y - 8) * (y - 8)) / 128.0f;
+  GLuint td;
+  g2.glGenTextures(1, &td);
+  g2.glBindTexture(GL_TEXTURE_2D, td);
+  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  g2.glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 16, 16, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  gl.glEnable(GL_TEXTURE_2D);
+  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  cell(gl, w, h, 4, 1, 3, 0);
+  gl.glBegin(GL_QUADS);
+  gl.glColor3f(1, 0.8f, 0.3f);
+  g2.glTexCoord3f(0, 0, 0.1f); gl.glVertex2f(-0.42f, -0.42f);
+  g2.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
+  g2.glTexCoord3f(1, 1, 0.55f); gl.glVertex2f(0.42f, 0.42f);
+  g2.glTexCoord3f(0, 1, 0.3f); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glEnd();
+  gl.glDisable(GL_TEXTURE_2D);
+}
+
 struct Part2Scene {
   Scene scene;
   const char* why;  // reason for the Mesa allowance
@@ -654,6 +762,7 @@ const std::vector<Part2Scene>& part2_scenes() {
       {{"tex_combine", 256, 128, scene_combine, 0}, ""},
       // sphere-map coordinates at the silhouette change fast: a few texels apart.
       {{"tex_texgen", 240, 120, scene_texgen, 8}, "sphere-map silhouette pixels"},
+      {{"tex_targets", 256, 64, scene_texture_targets, 0}, ""},
       {{"fog", 240, 180, scene_fog, 0}, ""},
       {{"list_gears", 240, 180, scene_gears, 0}, ""},
   };

@@ -607,3 +607,31 @@ TEST(TextureObjects, GenerateMipmap) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TextureState, PushAttribKeepsObjectParametersAndAllUnitEnables) {
+  SoftContext sc;
+  GLuint t;
+  glGenTextures(1, &t);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+  glEnable(GL_TEXTURE_2D);
+  glActiveTexture(GL_TEXTURE0);
+  glPushAttrib(GL_TEXTURE_BIT | GL_ENABLE_BIT);
+  glActiveTexture(GL_TEXTURE1);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glDisable(GL_TEXTURE_2D);
+  glPopAttrib();
+  GLint v = 0;
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &v);
+  EXPECT_EQ(v, GL_TEXTURE0);
+  glActiveTexture(GL_TEXTURE1);
+  EXPECT_TRUE(glIsEnabled(GL_TEXTURE_2D));
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &v);
+  EXPECT_EQ(v, GL_CLAMP);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
