@@ -87,7 +87,12 @@ int cmd_compare(int argc, char** argv) {
   opt.verbose = verbose;
   opt.report_dir = report_dir;
   // Test hook (tests/conformance): perturb the compared backend after this call.
-  if (const char* p = std::getenv("GLTAPE_TEST_PERTURB"); p && *p) opt.perturb_call = std::strtoull(p, nullptr, 10);
+  // GLTAPE_TEST_PERTURB=K or K@X,Y (the square's corner; default: centred).
+  if (const char* p = std::getenv("GLTAPE_TEST_PERTURB"); p && *p) {
+    char* end = nullptr;
+    opt.perturb_call = std::strtoull(p, &end, 10);
+    if (end && *end == '@') std::sscanf(end + 1, "%d,%d", &opt.perturb_x, &opt.perturb_y);
+  }
   for (const std::string& name : snapshots ? std::vector<std::string>{a} : std::vector<std::string>{a, b}) {
     if (!conformance::backend_available(name, &err)) {
       std::fprintf(stderr, "gltape compare: backend %s: %s\n", name.c_str(), err.c_str());

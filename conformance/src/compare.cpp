@@ -35,11 +35,14 @@ FrameView view_of(const Buffers& b) {
 // One backend replaying the trace, with the test-only perturbation.
 class Side {
  public:
-  bool open(const std::string& backend, const std::string& path, uint64_t perturb, std::string* err) {
+  bool open(const std::string& backend, const std::string& path, uint64_t perturb, std::string* err,
+            int perturb_x = -1, int perturb_y = -1) {
     backend_ = replay::make_backend(backend, err);
     if (!backend_) return false;
     replayer_ = std::make_unique<Replayer>(*backend_);
     perturb_ = perturb;
+    perturb_x_ = perturb_x;
+    perturb_y_ = perturb_y;
     return replayer_->open(path, err);
   }
   Replayer& r() { return *replayer_; }
@@ -103,6 +106,10 @@ class Side {
     auto clear = reinterpret_cast<void (*)(GLbitfield)>(backend_->get_proc_address("glClear"));
     if (!push || !pop || !enable || !scissor || !clear_color || !clear) return;
     GLint x = static_cast<GLint>(replayer_->width() / 2) - 2, y = static_cast<GLint>(replayer_->height() / 2) - 2;
+    if (perturb_x_ >= 0 && perturb_y_ >= 0) {
+      x = perturb_x_;
+      y = perturb_y_;
+    }
     push(GL_SCISSOR_BIT | GL_COLOR_BUFFER_BIT);
     enable(GL_SCISSOR_TEST);
     scissor(std::max(x, 0), std::max(y, 0), 4, 4);
@@ -114,6 +121,7 @@ class Side {
   std::unique_ptr<replay::Backend> backend_;
   std::unique_ptr<Replayer> replayer_;
   uint64_t perturb_ = kNoCall;
+  int perturb_x_ = -1, perturb_y_ = -1;
   bool perturbed_ = false;
 };
 
@@ -277,7 +285,7 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
     return;
   }
   Side a, b;
-  if (!a.open(opt.backend_a, path, kNoCall, &err) || !b.open(opt.backend_b, path, opt.perturb_call, &err)) {
+  if (!a.open(opt.backend_a, path, kNoCall, &err) || !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
     bis.note = "could not replay again: " + err;
     return;
   }
@@ -291,9 +299,10 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
     if (a.read(&ba, &err) && b.read(&bb, &err)) {
       FrameCompare c = compare_frame(view_of(ba), view_of(bb), opt.policy);
       if (!c.matched) {
-        bis.note = "the buffers already differ when frame " + std::to_string(frame) + " begins (after call " +
-                   std::to_string(first - 1) + "): " + c.summary();
-        *log += "  frame " + std::to_string(frame) + ": " + bis.note + "\n";
+        // An earlier frame, not compared (--frames), already differed: search from the first call.
+        *log += "  frame " + std::to_string(frame) + ": the buffers already differ when it begins (after call " +
+                std::to_string(first - 1) + "); bisecting from the start of the trace\n";
+        bisect(path, opt, frame, 0, last, t, log);
         return;
       }
     }
@@ -364,7 +373,7 @@ void fail(TraceResult* t, int status, const std::string& text, std::string* log)
 void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
   Side a, b;
   std::string err;
-  if (!a.open(opt.backend_a, path, kNoCall, &err) || !b.open(opt.backend_b, path, opt.perturb_call, &err)) {
+  if (!a.open(opt.backend_a, path, kNoCall, &err) || !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
     fail(t, 3, err, log);
     return;
   }
@@ -415,7 +424,7 @@ void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceR
 void compare_snapshots(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
   Side a;
   std::string err;
-  if (!a.open(opt.backend_a, path, opt.perturb_call, &err)) {
+  if (!a.open(opt.backend_a, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
     fail(t, 3, err, log);
     return;
   }

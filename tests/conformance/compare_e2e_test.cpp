@@ -158,6 +158,27 @@ TEST(Compare, FramesRangeLimitsWhatIsCompared) {
   EXPECT_EQ(r.last_line(), "frames: 1 matched, 1 differed") << r.out;
 }
 
+TEST(Compare, BisectionLooksBeforeTheFrameWhenEarlierFramesWereNotCompared) {
+  NEED_PAIR(a, b);
+  SceneCalls calls;
+  SceneOptions o;
+  o.clear_every_frame = false;   // what frame 0 leaves stays
+  std::string t = scene("persist.gltape", o, &calls);
+  // Frame 0's blue rectangle, perturbed in the top left corner no later draw covers.
+  std::string env = "GLTAPE_TEST_PERTURB=" + std::to_string(calls.blue_rect[0]) + "@2,58";
+  CmdResult r = gltape({"compare", "--a", a, "--b", b, "--frames", "2", "--bisect", t}, env);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(r.last_line(), "frames: 0 matched, 1 differed") << r.out;
+  EXPECT_NE(r.out.find("already differ when it begins"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("first divergent call: " + std::to_string(calls.blue_rect[0]) + " glRectf("), std::string::npos)
+      << r.out;
+  // All frames compared: frame 0 is the first to differ, and so named.
+  r = gltape({"compare", "--a", a, "--b", b, "--bisect", t}, env);
+  EXPECT_EQ(r.last_line(), "frames: 0 matched, 3 differed") << r.out;
+  EXPECT_NE(r.out.find("frame 0: first divergent call: " + std::to_string(calls.blue_rect[0])), std::string::npos)
+      << r.out;
+}
+
 TEST(Compare, AgainstSnapshots) {
   std::string be = have("soft") ? "soft" : have("osmesa") ? "osmesa" : "";
   if (be.empty()) GTEST_SKIP() << "no replay backend available";

@@ -50,6 +50,7 @@ struct SceneOptions {
   bool triangle = true;      // off: every edge pixel-aligned, the image exactly predictable
   bool snapshots = false;    // record the predicted image as each frame's snapshot
   int wrong_snapshot_frame = -1;  // this frame's snapshot gets one stencil value off
+  bool clear_every_frame = true;  // off: only frame 0 clears, what is drawn stays
 };
 
 struct SceneCalls {
@@ -112,7 +113,8 @@ inline bool write_scene_trace(const std::string& path, const SceneOptions& opt, 
     put_call(w, Fn::glClearDepth, {td(1.0)});
     put_call(w, Fn::glClearStencil, {ti(0)});
     sc.clear.push_back(w.calls());
-    put_call(w, Fn::glClear, {tu(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)});
+    if (f == 0 || opt.clear_every_frame)
+      put_call(w, Fn::glClear, {tu(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)});
     put_call(w, Fn::glMatrixMode, {tu(GL_PROJECTION)});
     put_call(w, Fn::glLoadIdentity, {});
     put_call(w, Fn::glMatrixMode, {tu(GL_MODELVIEW)});

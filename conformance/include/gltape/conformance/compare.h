@@ -35,8 +35,10 @@ struct CompareOptions {
   std::string report_dir;           // non-empty: write the frames' images under it
   // Tests only: right after this call, the compared backend (B; A with
   // --against-snapshots) gets a 4x4 magenta square drawn at the centre of its
-  // drawable, so a test can check that compare and bisection catch it.
+  // drawable (or at perturb_x, perturb_y), so a test can check that compare
+  // and bisection catch it.
   uint64_t perturb_call = kNoCall;
+  int perturb_x = -1, perturb_y = -1;   // the square's lower left corner; -1: centred
   bool verbose = false;             // also print matching frames
 };
 
