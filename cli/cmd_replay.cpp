@@ -201,6 +201,9 @@ int cmd_replay(int argc, char** argv) {
     std::fprintf(stderr, "gltape replay: %s\n", replayer.error().c_str());
     return kExitUsage;
   }
+  for (const auto& n : replayer.notes())
+    std::printf("note: %s (first at call %" PRIu64 ", %" PRIu64 " time%s)\n", n.what.c_str(), n.first_call, n.count,
+                n.count == 1 ? "" : "s");
   for (const auto& u : replayer.unfaithful())
     std::printf("not faithful: %s (first at call %" PRIu64 ", %" PRIu64 " time%s)\n", u.what.c_str(), u.first_call,
                 u.count, u.count == 1 ? "" : "s");

@@ -131,6 +131,8 @@ struct Replayer::Impl final : DispatchHooks {
   Ctx* current = nullptr;
   uint64_t current_id = 0;
   uint32_t pending_w = 0, pending_h = 0;  // resize at the next frame's start
+  uint32_t thread = 0;                           // the trace thread whose calls come now
+  std::unordered_map<uint32_t, uint64_t> thread_ctx;  // trace thread -> its current context
 
   // Unfaithful reports, keyed by text.
   std::vector<Unfaithful> issues;
@@ -168,6 +170,18 @@ struct Replayer::Impl final : DispatchHooks {
     }
     issue_index.emplace(what, issues.size());
     issues.push_back({what, call, 1});
+  }
+  // What the trace itself lacks: not the backend's doing, so not "unfaithful".
+  std::vector<Unfaithful> notes;
+  std::unordered_map<std::string, size_t> note_index;
+  void add_note(const std::string& what, uint64_t call) {
+    auto it = note_index.find(what);
+    if (it != note_index.end()) {
+      ++notes[it->second].count;
+      return;
+    }
+    note_index.emplace(what, notes.size());
+    notes.push_back({what, call, 1});
   }
   void report(const trace::Call& c, const char* what) override {
     add_issue(std::string(c.fn ? c.fn->name : "?") + ": " + what, c.number);
@@ -413,8 +427,8 @@ struct Replayer::Impl final : DispatchHooks {
 
   void read_pixels(const trace::Call& c) override {
     if (!options.verify) return;  // glReadPixels changes nothing that is drawn
-    const trace::Value& px = c.args[6];
-    if (px.tag == trace::Value::Tag::Address) return;  // into a buffer object: nothing to compare
+    // The capture records the destination as an address and the pixels as
+    // the call's Output record (none when they went into a buffer object).
     auto rp = reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>(d.procs[F(glReadPixels)]);
     auto gi = reinterpret_cast<void (*)(GLenum, GLint*)>(d.procs[F(glGetIntegerv)]);
     if (!gi) gi = reinterpret_cast<void (*)(GLenum, GLint*)>(backend.get_proc_address("glGetIntegerv"));
@@ -505,7 +519,11 @@ struct Replayer::Impl final : DispatchHooks {
     GLint size = static_cast<GLint>(rec.size);
     size_t step = rec.stride;
     if (step == 0) step = static_cast<size_t>(size ? size : 1) * gl_type_size(type);
-    if (slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)) step = rec.stride ? rec.stride : interleaved_stride(type);
+    if (slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)) {
+      // The capture puts the glInterleavedArrays format in `size` (type 0).
+      if (type == 0) type = rec.size;
+      step = rec.stride ? rec.stride : interleaved_stride(type);
+    }
     // The draw reads indices from `first` on: point the array so that element
     // `first` is the first recorded byte.
     const void* ptr = reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(buf.data()) - rec.first * step);
@@ -683,15 +701,27 @@ struct Replayer::Impl final : DispatchHooks {
           break;
         }
         case trace::RecordType::MakeCurrent:
+          thread_ctx[thread] = r->ctx;
           make_current(r->ctx, r->width, r->height);
           break;
+        case trace::RecordType::Thread: {
+          // Calls of another thread: its current context becomes ours.
+          thread = r->thread;
+          auto it = thread_ctx.find(thread);
+          uint64_t want = it == thread_ctx.end() ? 0 : it->second;
+          if (want != current_id) {
+            auto c = contexts.find(want);
+            make_current(want, c != contexts.end() ? c->second.width : 0, c != contexts.end() ? c->second.height : 0);
+          }
+          break;
+        }
         case trace::RecordType::Snapshot:
           on_snapshot(*r);
           break;
         case trace::RecordType::Untraced:
-          add_issue("call not recorded by the capture: " + r->text, last_call == kNoLimit ? 0 : last_call + 1);
+          add_note("calls the capture saw but did not record (outside the API model): " + r->text,
+                   last_call == kNoLimit ? 0 : last_call + 1);
           break;
-        case trace::RecordType::Thread:
         case trace::RecordType::Note:
           break;
       }
@@ -742,6 +772,7 @@ uint32_t Replayer::width() const { return impl_->current ? impl_->current->width
 uint32_t Replayer::height() const { return impl_->current ? impl_->current->height : 0; }
 uint64_t Replayer::current_context() const { return impl_->current_id; }
 const std::vector<Unfaithful>& Replayer::unfaithful() const { return impl_->issues; }
+const std::vector<Unfaithful>& Replayer::notes() const { return impl_->notes; }
 uint64_t Replayer::readbacks_verified() const { return impl_->verified; }
 uint64_t Replayer::readbacks_differed() const { return impl_->differed; }
 Backend& Replayer::backend() { return impl_->backend; }

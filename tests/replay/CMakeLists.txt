@@ -16,3 +16,14 @@ if(XVFB_RUN)
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:replay_tests> --gtest_filter=*/window)
   set_tests_properties(replay_window_under_xvfb PROPERTIES LABELS replay TIMEOUT 300)
 endif()
+# Traces captured from prog-readpixels (gltape capture under xvfb-run, Mesa
+# llvmpipe), replayed with --verify on each backend.
+# (tests/programs is added after this directory: test for its source, not its target.)
+if(TARGET gltape-capture AND EXISTS ${PROJECT_SOURCE_DIR}/tests/programs/readpixels.c)
+  foreach(backend osmesa egl soft window)
+    add_test(NAME replay_captured_readpixels_${backend}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/captured_test.sh $<TARGET_FILE:gltape> $<TARGET_FILE:prog-readpixels> ${backend})
+    set_tests_properties(replay_captured_readpixels_${backend} PROPERTIES
+      LABELS replay SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK xvfb)
+  endforeach()
+endif()

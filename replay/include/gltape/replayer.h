@@ -127,6 +127,9 @@ class Replayer {
 
   // What the backend could not reproduce, in order of first occurrence.
   const std::vector<Unfaithful>& unfaithful() const;
+  // What the trace itself lacks (calls the capture saw but could not record):
+  // reported, but not counted as the backend's unfaithfulness.
+  const std::vector<Unfaithful>& notes() const;
   // Verify counts so far (verify on).
   uint64_t readbacks_verified() const;
   uint64_t readbacks_differed() const;
