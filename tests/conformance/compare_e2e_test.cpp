@@ -113,6 +113,23 @@ TEST(Compare, SoftAgainstOsmesaWithDefaultPolicy) {
   CmdResult r = gltape({"compare", t});   // the defaults: soft vs osmesa, default policy
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
+  // Mesa's other gallium software driver.
+  r = gltape({"compare", t}, "GALLIUM_DRIVER=softpipe");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
+}
+
+// Known defect of our pipeline, found by this comparison: on a triangle whose
+// z varies, soft's window z is up to 3.4e-5 (about 2.2 x 2^-16) from the exact
+// plane at the pixel centres, while llvmpipe and softpipe are within 1e-7.
+// Enable when the pipeline's depth interpolation is fixed.
+TEST(Compare, DISABLED_SlopedDepthSoftAgainstOsmesa) {
+  if (!have("soft") || !have("osmesa")) GTEST_SKIP() << "needs the soft and osmesa backends";
+  SceneOptions o;
+  o.sloped_triangle = true;
+  CmdResult r = gltape({"compare", scene("sloped.gltape", o)});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
 }
 
 TEST(Compare, PerturbationIsCaughtAndBisectedToItsCall) {

@@ -51,6 +51,7 @@ struct SceneOptions {
   bool snapshots = false;    // record the predicted image as each frame's snapshot
   int wrong_snapshot_frame = -1;  // this frame's snapshot gets one stencil value off
   bool clear_every_frame = true;  // off: only frame 0 clears, what is drawn stays
+  bool sloped_triangle = false;   // the triangle's z varies (0.2, -0.3, 0.1): depth interpolation
 };
 
 struct SceneCalls {
@@ -130,8 +131,8 @@ inline bool write_scene_trace(const std::string& path, const SceneOptions& opt, 
       put_call(w, Fn::glBegin, {tu(GL_TRIANGLES)});
       put_call(w, Fn::glColor3f, {tf(0), tf(1), tf(0)});
       put_call(w, Fn::glVertex3f, {tf(0.55 + 0.01 * f), tf(0.6), tf(0.2)});
-      put_call(w, Fn::glVertex3f, {tf(0.95), tf(0.57), tf(0.2)});
-      put_call(w, Fn::glVertex3f, {tf(0.8), tf(0.93), tf(0.2)});
+      put_call(w, Fn::glVertex3f, {tf(0.95), tf(0.57), tf(opt.sloped_triangle ? -0.3 : 0.2)});
+      put_call(w, Fn::glVertex3f, {tf(0.8), tf(0.93), tf(opt.sloped_triangle ? 0.1 : 0.2)});
       put_call(w, Fn::glEnd, {});
     }
     put_call(w, Fn::glColor3f, {tf(0), tf(0), tf(1)});
