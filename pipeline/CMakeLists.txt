@@ -50,6 +50,7 @@ add_library(softgl_core STATIC
   src/queries.cpp
   src/get_part3.cpp
   src/framebuffer_object.cpp
+  src/api_completion.cpp
   src/osmesa.cpp
   src/proc_table.cpp
   ${SOFTGL_GEN_DIR}/vertex_variants.cpp)

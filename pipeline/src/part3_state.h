@@ -136,6 +136,7 @@ struct Part3State {
   Framebuffer window_fb;
   bool fbo_installed = false;
   std::vector<uint8_t> fbo_color;  // RGBA8 image of a texture colour attachment (or scratch)
+  bool arrays_locked = false;      // glLockArraysEXT (api_completion.cpp)
 };
 
 }  // namespace sgl

@@ -65,5 +65,8 @@ target_compile_definitions(softgl_part3_tests PRIVATE
   SOFTGL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SOFTGL_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(softgl_part3_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
+# the API model's X-macro list (gltape/gl_functions.inc) for the coverage test
+target_include_directories(softgl_part3_tests PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(softgl_part3_tests gltape_api_gen)
 target_link_options(softgl_part3_tests PRIVATE -Wl,--exclude-libs,ALL)
 gtest_discover_tests(softgl_part3_tests PROPERTIES LABELS pipeline DISCOVERY_TIMEOUT 60)

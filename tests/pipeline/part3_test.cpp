@@ -551,3 +551,38 @@ TEST_F(P3, DisplayListedPixelCommandsMatchDirect) {
 }
 
 }  // namespace
+
+#include <softgl/softgl.h>
+
+#include <string>
+
+namespace {
+
+// Every GL entry point of the API model (format/gen/glapi.py: GL 1.0-1.5 and
+// the listed extensions) resolves through softgl_get_proc_address.
+TEST(P3Coverage, EveryApiModelEntryPointResolves) {
+  std::vector<std::string> missing;
+  int total = 0;
+#define GLTAPE_FN(name, ret, params, args) \
+  ++total;                                 \
+  if (!softgl_get_proc_address(#name)) missing.push_back(#name);
+#include <gltape/gl_functions.inc>
+#undef GLTAPE_FN
+  std::string list;
+  for (const auto& m : missing) list += m + " ";
+  EXPECT_TRUE(missing.empty()) << missing.size() << " of " << total << " missing: " << list;
+  EXPECT_GT(total, 500);
+}
+
+TEST_F(P3, SampleCoverageAndLockArrays) {
+  glSampleCoverage(0.5f, GL_TRUE);
+  GLfloat v = 0;
+  glGetFloatv(GL_SAMPLE_COVERAGE_VALUE, &v);
+  EXPECT_EQ(v, 0.5f);
+  glLockArraysEXT(0, 4);
+  glLockArraysEXT(0, 4);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glUnlockArraysEXT();
+}
+
+}  // namespace
