@@ -51,6 +51,8 @@ HOOKS = {
     # GL: frame ends of single-buffered contexts
     'glFinish': ['pre', 'inlock', 'after'],
     'glFlush': ['pre', 'inlock', 'after'],
+    # drawable size: a glViewport of another size marks it for a new query
+    'glViewport': ['inlock'],
     # GL state the size rules and client arrays need
     'glPixelStorei': ['inlock'],
     'glPixelStoref': ['inlock'],

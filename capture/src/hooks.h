@@ -46,6 +46,8 @@ void hook_pre_glFlush();
 void hook_glFlush(W& w);
 void hook_after_glFlush();
 
+void hook_glViewport(W& w, GLint x, GLint y, GLsizei width, GLsizei height);
+
 // ---- entry points (resolve.cpp) ----
 void hook_post_glXGetProcAddress(const GLubyte* name, __GLXextFuncPtr& ret);
 void hook_post_glXGetProcAddressARB(const GLubyte* name, __GLXextFuncPtr& ret);

@@ -248,6 +248,8 @@ void map_buffer(GLenum target, GLenum access, void* ret) {
 }
 
 // Before the real glUnmapBuffer: copy what the program wrote into the mapping.
+thread_local std::vector<uint8_t> t_unmap_data;
+
 void pre_unmap(GLenum target) {
   if (!tracing()) return;
   Recorder rec;
@@ -257,7 +259,7 @@ void pre_unmap(GLenum target) {
     if (s.mapped[i].target != target) continue;
     const MappedBuffer& m = s.mapped[i];
     const auto* p = static_cast<const uint8_t*>(m.pointer);
-    t_thread.unmap_data.assign(p, p + m.size);
+    t_unmap_data.assign(p, p + m.size);
     t_thread.unmap_pending = true;
     s.mapped.erase(s.mapped.begin() + static_cast<ptrdiff_t>(i));
     return;
@@ -268,9 +270,9 @@ void unmap(W& w) {
   if (!t_thread.unmap_pending) return;
   t_thread.unmap_pending = false;
   // Output index 1 (one past glUnmapBuffer's parameter): the buffer contents.
-  w.output(1, t_thread.unmap_data.data(), t_thread.unmap_data.size());
-  t_thread.unmap_data.clear();
-  t_thread.unmap_data.shrink_to_fit();
+  w.output(1, t_unmap_data.data(), t_unmap_data.size());
+  t_unmap_data.clear();
+  t_unmap_data.shrink_to_fit();
 }
 
 }  // namespace

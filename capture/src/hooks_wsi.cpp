@@ -1,6 +1,8 @@
 // Window-system hooks: contexts (with their framebuffer config), make-current
 // (with the drawable size), frame ends at swaps (and at glFlush/glFinish for
 // single-buffered drawables), and --snapshots readbacks before the swap.
+#include <time.h>
+
 #include <cstring>
 #include <vector>
 
@@ -71,6 +73,8 @@ trace::FramebufferConfig egl_config(EGLDisplay dpy, EGLConfig config) {
 }
 
 int ignore_x_error(Display*, XErrorEvent*) { return 0; }
+
+uint64_t now_ns();
 
 // Size of a GLX drawable: glXQueryDrawable for GLX drawables, XGetGeometry
 // (with X errors trapped, so a bad drawable cannot end the program) for
@@ -152,6 +156,9 @@ void make_current(W& w, uint64_t ctx, uint64_t display, uint64_t draw, bool egl)
     }
   } else {
     glx_size(reinterpret_cast<Display*>(display), draw, &t.frame_width, &t.frame_height);
+    t.size_drawable = draw;
+    t.size_time_ns = now_ns();
+    t.size_dirty = false;
     t.single_buffered = !s.config.double_buffered;
   }
   w.make_current(ctx, draw, t.frame_width, t.frame_height);
@@ -224,8 +231,24 @@ void take_snapshot(bool front) {
                           want_stencil ? stencil.data() : nullptr);
 }
 
+uint64_t now_ns() {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<uint64_t>(ts.tv_sec) * 1000000000u + static_cast<uint64_t>(ts.tv_nsec);
+}
+
+// The size of an X window costs a server round trip (~50-100 us), too much
+// for every frame of a fast program. It is queried again when the program
+// set a viewport of another size (what programs do on a resize), when the
+// drawable changes, or when 250 ms have passed.
 void frame_size_glx(Display* dpy, GLXDrawable drawable) {
-  glx_size(dpy, drawable, &t_thread.frame_width, &t_thread.frame_height);
+  ThreadState& t = t_thread;
+  uint64_t now = now_ns();
+  if (!t.size_dirty && t.size_drawable == drawable && now - t.size_time_ns < 250u * 1000 * 1000) return;
+  glx_size(dpy, drawable, &t.frame_width, &t.frame_height);
+  t.size_drawable = drawable;
+  t.size_time_ns = now;
+  t.size_dirty = false;
 }
 
 // Before a single-buffered frame end (glFlush/glFinish): size and snapshot.
@@ -239,6 +262,12 @@ void pre_flush() {
 }
 
 }  // namespace
+
+void hook_glViewport(W&, GLint, GLint, GLsizei width, GLsizei height) {
+  ThreadState& t = t_thread;
+  if (static_cast<uint32_t>(width) != t.frame_width || static_cast<uint32_t>(height) != t.frame_height)
+    t.size_dirty = true;
+}
 
 // ---- GLX ----
 void hook_glXCreateContext(W& w, Display* dpy, XVisualInfo* vis, GLXContext share, Bool, GLXContext ret) {

@@ -22,7 +22,7 @@
 
 namespace gltape::capture {
 
-thread_local ThreadState t_thread GLTAPE_TLS;
+constinit thread_local ThreadState t_thread GLTAPE_TLS;
 std::atomic<bool> g_tracing{true};
 State g_state = State::Idle;
 SpinLock g_lock;

@@ -117,11 +117,16 @@ struct ThreadState {
   bool single_buffered = false; // frame ends at glFlush/glFinish
   bool egl = false;             // the current context is an EGL one
   uint32_t frame_width = 0, frame_height = 0;  // current drawable, as last queried
+  uint64_t size_drawable = 0;   // the drawable frame_width/height belong to
+  uint64_t size_time_ns = 0;    // when they were queried (CLOCK_MONOTONIC)
+  bool size_dirty = true;       // query again at the next frame end
   bool unmap_pending = false;   // glUnmapBuffer pre-hook copied data
-  std::vector<uint8_t> unmap_data;
 };
+// Trivially destructible and constant-initialized, so an access is one
+// %fs-relative load (no TLS init wrapper, no __tls_get_addr).
+static_assert(std::is_trivially_destructible_v<ThreadState>);
 
-extern thread_local ThreadState t_thread GLTAPE_TLS;
+extern constinit thread_local ThreadState t_thread GLTAPE_TLS;
 
 // ---- globals ----
 enum class State : int { Idle, Active, Closed };
