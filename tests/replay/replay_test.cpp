@@ -342,3 +342,62 @@ TEST(Replay, UnknownBackendIsAUsageError) {
 
 }  // namespace
 }  // namespace gltape
+
+namespace gltape {
+namespace {
+
+// glCallLists through glListBase with trace list names (10, 11) the backend
+// names differently, and an interleaved client array as the capture records it.
+TEST(ReplayOsmesa, CallListsWithBaseAndInterleavedArrays) {
+  using api::Fn;
+  std::string err;
+  auto b = replay::make_backend("osmesa", &err);
+  if (!b) GTEST_SKIP() << err;
+  std::string path = tmp("lists.gltape");
+  {
+    test::SynthWriter s;
+    using W = test::SynthWriter;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 1, 32, 32);
+    s.call(Fn::glClearColor, {W::f(0), W::f(0), W::f(0), W::f(1)});
+    s.call(Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});
+    W::Arg ret = W::u(10);
+    s.call(Fn::glGenLists, {W::i(2)}, &ret);
+    for (int l = 0; l < 2; ++l) {
+      float x0 = l ? 0.0f : -1.0f, x1 = l ? 1.0f : 0.0f;
+      s.call(Fn::glNewList, {W::u(10 + l), W::u(GL_COMPILE)});
+      s.call(Fn::glColor3f, {W::f(l ? 0 : 1), W::f(l ? 1 : 0), W::f(0)});
+      s.call(Fn::glRectf, {W::f(x0), W::f(-1), W::f(x1), W::f(0)});
+      s.call(Fn::glEndList, {});
+    }
+    s.call(Fn::glListBase, {W::u(10)});
+    const uint8_t offsets[2] = {0, 1};
+    s.call(Fn::glCallLists, {W::i(2), W::u(GL_UNSIGNED_BYTE), W::arr(offsets, 2)});
+    // Upper half: an interleaved C3F_V3F triangle (blue).
+    const float tri[3][6] = {{0, 0, 1, -1, 0.1f, 0}, {0, 0, 1, 1, 0.1f, 0}, {0, 0, 1, 0, 1, 0}};
+    s.call(Fn::glInterleavedArrays, {W::u(GL_C3F_V3F), W::i(0), W::arr(nullptr, 0)});
+    s.w.client_array(trace::ClientArraySlot::Interleaved, GL_C3F_V3F, 0, 24, 0, tri, sizeof tri);
+    s.call(Fn::glDrawArrays, {W::u(GL_TRIANGLES), W::i(0), W::i(3)});
+    s.w.frame_end(1, 32, 32);
+    s.w.close();
+  }
+  Replayer r(*b);
+  ASSERT_TRUE(r.open(path, &err));
+  ASSERT_TRUE(r.run_until(StopAt::FrameEnd));
+  Buffers buf;
+  ASSERT_TRUE(r.read_buffers(&buf, &err)) << err;
+  auto px = [&](int x, int y) { return &buf.color[(size_t(y) * 32 + x) * 4]; };
+  EXPECT_EQ(px(4, 4)[0], 255);   // list 10: red, lower left
+  EXPECT_EQ(px(4, 4)[1], 0);
+  EXPECT_EQ(px(28, 4)[1], 255);  // list 11: green, lower right
+  EXPECT_EQ(px(28, 4)[0], 0);
+  EXPECT_EQ(px(16, 20)[2], 255); // interleaved triangle: blue
+  EXPECT_EQ(px(16, 20)[0], 0);
+  EXPECT_EQ(px(2, 30)[2], 0);    // outside it
+  for (const auto& u : r.unfaithful()) ADD_FAILURE() << u.what;
+}
+
+}  // namespace
+}  // namespace gltape
