@@ -6,8 +6,14 @@ if(NOT TARGET gltape_replay)
 endif()
 add_executable(bench-replay-storm-trace storm_trace.cpp)
 target_link_libraries(bench-replay-storm-trace PRIVATE gltape_format)
+set(bench_replay_deps gltape bench-replay-storm-trace)
+foreach(t prog-storm gltape-capture)
+  if(TARGET ${t})
+    list(APPEND bench_replay_deps ${t})
+  endif()
+endforeach()
 add_custom_target(bench-replay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${CMAKE_BINARY_DIR}
-  DEPENDS gltape bench-replay-storm-trace
+  DEPENDS ${bench_replay_deps}
   USES_TERMINAL
   COMMENT "Replay cost: gltape replay vs apitrace eglretrace/glretrace")
