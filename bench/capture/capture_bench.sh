@@ -16,37 +16,54 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 have_apitrace=0; command -v apitrace >/dev/null && have_apitrace=1
 
-storm_seconds() {  # prints the program's own wall time of its frame loop
-    "$@" 2>/dev/null | sed -n 's/.*seconds=\([0-9.]*\).*/\1/p'
+# The same allocator behaviour for every run: glibc raises its mmap
+# threshold when a big block is freed, which the shim's chunk buffers do, and
+# that alone made Mesa's per-frame allocations cheaper (traced runs faster than
+# untraced). llvmpipe rasterizes on the calling thread, for steadier timings.
+export GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432 LP_NUM_THREADS=0
+
+# run_storm CMD...: prints "WALL CPU" (the program's own frame-loop time and
+# the process's user+system CPU seconds, compression thread included).
+run_storm() {
+    local wall cpu
+    wall=$(/usr/bin/time -f "%U %S" -o time.out "$@" 2>/dev/null | sed -n 's/.*seconds=\([0-9.]*\).*/\1/p')
+    cpu=$(awk '{print $1+$2}' time.out)
+    [ -n "$wall" ] && echo "$wall $cpu"
 }
-best() {  # best of RUNS: command...
-    local b="" t
-    for _ in $(seq "$RUNS"); do
-        t=$("$@")
-        [ -z "$t" ] && continue
-        if [ -z "$b" ] || awk "BEGIN{exit !($t < $b)}"; then b=$t; fi
+best_storm() {  # N CMD...: the fastest wall time of N runs and the smallest CPU time
+    local n=$1; shift
+    local bw="" bc="" r w c
+    for _ in $(seq "$n"); do
+        r=$(run_storm "$@") || continue
+        [ -z "$r" ] && continue
+        w=${r% *}; c=${r#* }
+        if [ -z "$bw" ] || awk "BEGIN{exit !($w < $bw)}"; then bw=$w; fi
+        if [ -z "$bc" ] || awk "BEGIN{exit !($c < $bc)}"; then bc=$c; fi
     done
-    echo "$b"
+    echo "$bw $bc"
 }
 storm_args="--frames 30 --calls-per-frame 200000"
+ns() { awk "BEGIN{printf \"%.1f\", ($1-$2)*1e9/$3}"; }
 
-echo "== prog-storm $storm_args =="
-t_plain=$(best storm_seconds "$STORM" $storm_args)
-t_gltape=$(best storm_seconds "$GLTAPE" capture -o storm.gltape -- "$STORM" $storm_args)
+echo "== prog-storm $storm_args (best of $RUNS; apitrace best of ${APITRACE_RUNS:=1}) =="
+read -r w_plain c_plain <<< "$(best_storm "$RUNS" "$STORM" $storm_args)"
+read -r w_g c_g <<< "$(best_storm "$RUNS" "$GLTAPE" capture -o storm.gltape -- "$STORM" $storm_args)"
 calls=$("$GLTAPE" info storm.gltape | sed -n 's/^calls: //p')
 gbytes=$(stat -c %s storm.gltape)
-printf "untraced        %8.3f s\n" "$t_plain"
-printf "gltape capture  %8.3f s   %8.1f ns/call over untraced   %6.2f bytes/call (%d calls, %d bytes)\n" \
-    "$t_gltape" "$(awk "BEGIN{print ($t_gltape-$t_plain)*1e9/$calls}")" "$(awk "BEGIN{print $gbytes/$calls}")" "$calls" "$gbytes"
+printf "%-15s wall %7.3f s  cpu %7.3f s\n" untraced "$w_plain" "$c_plain"
+printf "%-15s wall %7.3f s  cpu %7.3f s  %7s ns/call (wall)  %7s ns/call (cpu)  %6.2f bytes/call\n" \
+    "gltape capture" "$w_g" "$c_g" "$(ns "$w_g" "$w_plain" "$calls")" "$(ns "$c_g" "$c_plain" "$calls")" \
+    "$(awk "BEGIN{print $gbytes/$calls}")"
 if [ $have_apitrace = 1 ]; then
-    t_api=$(best storm_seconds apitrace trace -o storm.trace "$STORM" $storm_args)
+    read -r w_a c_a <<< "$(best_storm "$APITRACE_RUNS" apitrace trace -o storm.trace "$STORM" $storm_args)"
     abytes=$(stat -c %s storm.trace)
-    ns_g=$(awk "BEGIN{print ($t_gltape-$t_plain)*1e9/$calls}")
-    ns_a=$(awk "BEGIN{print ($t_api-$t_plain)*1e9/$calls}")
-    printf "apitrace trace  %8.3f s   %8.1f ns/call over untraced   %6.2f bytes/call (%d bytes; calls counted by gltape)\n" \
-        "$t_api" "$ns_a" "$(awk "BEGIN{print $abytes/$calls}")" "$abytes"
-    printf "ratio gltape/apitrace: cost %.3f, size %.3f\n" \
-        "$(awk "BEGIN{print ($ns_a > 0) ? $ns_g/$ns_a : 0}")" "$(awk "BEGIN{print $gbytes/$abytes}")"
+    printf "%-15s wall %7.3f s  cpu %7.3f s  %7s ns/call (wall)  %7s ns/call (cpu)  %6.2f bytes/call\n" \
+        "apitrace trace" "$w_a" "$c_a" "$(ns "$w_a" "$w_plain" "$calls")" "$(ns "$c_a" "$c_plain" "$calls")" \
+        "$(awk "BEGIN{print $abytes/$calls}")"
+    echo "($calls calls, counted in gltape's trace; apitrace records the same calls)"
+    printf "ratio gltape/apitrace: cost %.3f (wall) %.3f (cpu), bytes %.3f\n" \
+        "$(awk "BEGIN{a=$w_a-$w_plain; print (a>0 ? ($w_g-$w_plain)/a : 0)}")" \
+        "$(awk "BEGIN{a=$c_a-$c_plain; print (a>0 ? ($c_g-$c_plain)/a : 0)}")" "$(awk "BEGIN{print $gbytes/$abytes}")"
 fi
 
 if command -v glxgears >/dev/null; then
@@ -79,6 +96,6 @@ if command -v glxgears >/dev/null; then
         acalls=$(awk "BEGIN{print $f_api*6.5*$per_frame}")
         printf "apitrace        %8.1f FPS  %8.1f ns/call over untraced   ~%5.2f bytes/call (calls estimated)\n" \
             "$f_api" "$ns_a" "$(awk "BEGIN{print $(stat -c %s gears.trace)/$acalls}")"
-        printf "ratio gltape/apitrace: cost %.3f\n" "$(awk "BEGIN{print ($ns_a > 0) ? $ns_g/$ns_a : 0}")"
+        printf "ratio gltape/apitrace: cost %.3f\n" "$(awk "BEGIN{print (($ns_a > 0) ? $ns_g/$ns_a : 0)}")"
     fi
 fi

@@ -5,7 +5,7 @@ if(NOT TARGET gltape-capture OR NOT TARGET gltape)
   return()
 endif()
 set(capture_cases scene scene-frames glxgears glfw glx egl-x11 egl-surfaceless threads fork readpixels
-    before-context snapshots no-overwrite full-disk sigkill sigterm)
+    before-context snapshots no-overwrite exec full-disk sigkill sigterm sigint)
 foreach(c IN LISTS capture_cases)
   add_test(NAME capture.${c} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capture_test.sh ${c})
   set_tests_properties(capture.${c} PROPERTIES

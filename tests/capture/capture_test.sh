@@ -94,6 +94,29 @@ threads)
     expect_field t.gltape contexts 2
     [ "$(field t.gltape threads)" -ge 2 ] || fail "threads: $(field t.gltape threads)"
     expect_dump t.gltape '^-- thread [1-9]'
+    capture -o e.gltape -- "$PROGS/prog-threads" --frames 2 --threads 8 || fail "exit status $?"
+    expect_field e.gltape frames 16
+    expect_field e.gltape contexts 8
+    ;;
+exec)  # the preload is inherited: each GL program after an exec writes its own trace
+    need "$PROGS/prog-glx"
+    capture -o t.gltape -- sh -c "\"$PROGS/prog-glx\" --frames 2 && exec \"$PROGS/prog-glx\" --frames 3" ||
+        fail "exit status $?"
+    expect_field t.gltape frames 2
+    expect_field t.1.gltape frames 3
+    ;;
+sigint)  # ^C reaches the program: trace complete, gltape capture reports the signal
+    need "$PROGS/prog-storm"
+    # (a background job starts with SIGINT ignored: give it the default back)
+    env --default-signal=INT "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 100000000 \
+        --calls-per-frame 3000 > /dev/null 2>&1 &
+    pid=$!
+    sleep 3
+    child=$(pgrep -P $pid | head -1)
+    [ -n "$child" ] || fail "no program process"
+    kill -INT "$child"; wait $pid; rc=$?
+    [ $rc = 130 ] || fail "gltape capture returned $rc, expected 130 (SIGINT)"
+    complete t.gltape || { "$GLTAPE" info t.gltape; fail "trace not finished after SIGINT"; }
     ;;
 fork)
     need "$PROGS/prog-fork"
