@@ -28,7 +28,9 @@ target_compile_definitions(softgl_tests PRIVATE
 # so the dlopen'ed Mesa never binds to them.
 target_link_libraries(softgl_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
 target_link_options(softgl_tests PRIVATE -Wl,--exclude-libs,ALL)
-gtest_discover_tests(softgl_tests PROPERTIES LABELS pipeline DISCOVERY_TIMEOUT 60)
+# Mesa (libOSMesa, LLVM) leaks at exit; LeakSanitizer ignores only those.
+gtest_discover_tests(softgl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
 
 # Part 2 (textures, texgen, fog, display lists): its own executable, sharing
 # the harness (backend, image comparison, golden images) with softgl_tests.

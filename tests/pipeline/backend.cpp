@@ -22,7 +22,14 @@ Backend& soft_backend() {
 Backend* mesa_backend(std::string* why) {
   static std::string reason;
   static Backend* b = []() -> Backend* {
+#if defined(__SANITIZE_ADDRESS__)
+    // The sanitizer runtime refuses RTLD_DEEPBIND. Without it Mesa still
+    // cannot bind to our gl* names: the test links softgl_core with
+    // --exclude-libs,ALL, so they are not in the dynamic symbol table.
+    void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+#else
     void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+#endif
     if (!h) {
       reason = dlerror();
       return nullptr;
