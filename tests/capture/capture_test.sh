@@ -27,6 +27,14 @@ expect_dump() {  # FILE REGEX
     "$GLTAPE" dump --events "$1" | grep -Eq "$2" || fail "$1: dump has no line matching '$2'"
 }
 complete() { "$GLTAPE" info "$1" 2>/dev/null | grep -q '^format: [0-9.]*$'; }
+wait_frames() {  # FILE: until the running program's trace shows a frame (30 s at most)
+    local f
+    for _ in $(seq 60); do
+        sleep 0.5
+        f=$(field "$1" frames); [ "${f:-0}" -gt 0 ] && return 0
+    done
+    return 1
+}
 capture() { "$GLTAPE" capture "$@" 2> capture.err; local rc=$?; cat capture.err >&2; return $rc; }
 
 case $case_name in
@@ -111,7 +119,7 @@ sigint)  # ^C reaches the program: trace complete, gltape capture reports the si
     env --default-signal=INT "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 100000000 \
         --calls-per-frame 3000 > /dev/null 2>&1 &
     pid=$!
-    sleep 3
+    wait_frames t.gltape || fail "no frames while running"
     child=$(pgrep -P $pid | head -1)
     [ -n "$child" ] || fail "no program process"
     kill -INT "$child"; wait $pid; rc=$?
@@ -179,19 +187,28 @@ sigkill)  # a slow program (small frames): only the flush timer puts data on dis
     need "$PROGS/prog-storm"
     "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 100000000 --calls-per-frame 30 > /dev/null 2>&1 &
     pid=$!
-    sleep 3
+    # 30-call frames take many seconds to fill a chunk: frames on disk while
+    # the program runs come from the 0.5 s flush timer.
+    seen=0
+    for _ in $(seq 60); do
+        sleep 0.5
+        seen=$(field t.gltape frames); seen=${seen:-0}
+        [ "$seen" -gt 0 ] && break
+    done
+    [ "$seen" -gt 0 ] || fail "no frame reached the file while the program ran"
+    sleep 1
     child=$(pgrep -P $pid | head -1)
     [ -n "$child" ] || fail "no program process"
     kill -KILL "$child"; wait $pid
     frames=$(field t.gltape frames)
-    [ -n "$frames" ] && [ "$frames" -gt 0 ] || { "$GLTAPE" info t.gltape; fail "killed trace has no frames"; }
+    [ -n "$frames" ] && [ "$frames" -gt "$seen" ] || { "$GLTAPE" info t.gltape; fail "killed trace: $frames frames, $seen seen a second before"; }
     "$GLTAPE" info t.gltape
     ;;
 sigterm)
     need "$PROGS/prog-storm"
     "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 100000000 --calls-per-frame 3000 > /dev/null 2>&1 &
     pid=$!
-    sleep 3
+    wait_frames t.gltape || fail "no frames while running"
     kill -TERM $pid; wait $pid; rc=$?
     [ $rc = 143 ] || fail "gltape capture returned $rc, expected 143 (SIGTERM)"
     complete t.gltape || { "$GLTAPE" info t.gltape; fail "trace not finished after SIGTERM"; }
