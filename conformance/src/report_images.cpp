@@ -33,6 +33,29 @@ bool make_dirs(const std::string& path, std::string* error) {
   return true;
 }
 
+// libpng reports errors by longjmp: keep C++ objects out of this function.
+static bool write_png_rows(std::FILE* f, uint32_t w, uint32_t h, png_bytep* rows) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, f);
+  png_set_compression_level(png, 3);
+  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
 bool write_png(const std::string& path, const Rgba& image, std::string* error) {
   if (image.width == 0 || image.height == 0 || image.pixels.size() < size_t(image.width) * image.height * 4) {
     *error = path + ": empty image";
@@ -43,33 +66,12 @@ bool write_png(const std::string& path, const Rgba& image, std::string* error) {
     *error = "cannot write " + path + ": " + std::strerror(errno);
     return false;
   }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    *error = "libpng: out of memory";
-    return false;
-  }
   std::vector<png_bytep> rows(image.height);
   for (uint32_t y = 0; y < image.height; ++y)   // top row first: GL's last row
     rows[y] = const_cast<png_bytep>(&image.pixels[size_t(image.height - 1 - y) * image.width * 4]);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    *error = "libpng failed writing " + path;
-    return false;
-  }
-  png_init_io(png, f);
-  png_set_compression_level(png, 3);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0) {
-    *error = "cannot write " + path + ": " + std::strerror(errno);
+  bool ok = write_png_rows(f, image.width, image.height, rows.data());
+  if (std::fclose(f) != 0 || !ok) {
+    *error = "cannot write " + path + (ok ? std::string(": ") + std::strerror(errno) : ": libpng failed");
     return false;
   }
   return true;
