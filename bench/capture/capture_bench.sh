@@ -66,6 +66,28 @@ if [ $have_apitrace = 1 ]; then
         "$(awk "BEGIN{a=$c_a-$c_plain; print (a>0 ? ($c_g-$c_plain)/a : 0)}")" "$(awk "BEGIN{print $gbytes/$abytes}")"
 fi
 
+if [ -n "${CALL_COST:-}" ] && [ -x "$CALL_COST" ]; then
+    echo "== calling-thread CPU time per call ($(basename "$CALL_COST"), best frame of each run, best of $RUNS runs) =="
+    shim="$(dirname "$GLTAPE")/../capture/libgltape-capture.so"
+    cc_best() {
+        local b="" t
+        for _ in $(seq "$RUNS"); do
+            t=$("$@" 2>/dev/null | sed -n 's/^call-cost: \([0-9.]*\) .*/\1/p')
+            [ -z "$t" ] && continue
+            if [ -z "$b" ] || awk "BEGIN{exit !($t < $b)}"; then b=$t; fi
+        done
+        echo "$b"
+    }
+    cc_plain=$(cc_best "$CALL_COST")
+    cc_gltape=$(cc_best env LD_PRELOAD="$shim" GLTAPE_OUTPUT="$work/cc.gltape" "$CALL_COST")
+    cc_api=""
+    [ $have_apitrace = 1 ] && cc_api=$(APITRACE_RUNS=1 RUNS=1 cc_best apitrace trace -o cc.trace "$CALL_COST")
+    printf "untraced        %7.2f ns/call\n" "$cc_plain"
+    printf "gltape          %7.2f ns/call  (+%.2f ns/call on the calling thread; target 30)\n" "$cc_gltape" \
+        "$(awk "BEGIN{print $cc_gltape-$cc_plain}")"
+    [ -n "$cc_api" ] && printf "apitrace        %7.2f ns/call  (+%.2f ns/call)\n" "$cc_api" "$(awk "BEGIN{print $cc_api-$cc_plain}")"
+fi
+
 if command -v glxgears >/dev/null; then
     echo "== glxgears (6 s per run, FPS as glxgears reports it over its first 5 s) =="
     gears_fps() { timeout -s INT 6.5 "$@" 2>/dev/null | sed -n 's/.*= \([0-9.]*\) FPS.*/\1/p' | head -1; }
