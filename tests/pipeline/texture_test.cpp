@@ -635,3 +635,74 @@ TEST(TextureState, PushAttribKeepsObjectParametersAndAllUnitEnables) {
 }
 
 }  // namespace
+
+namespace {
+
+// Initial values of part 2's state (GL 1.5 tables 6.13-6.19 and 6.31-6.32).
+TEST(Part2State, InitialValuesTable) {
+  SoftContext sc;
+  struct Row {
+    GLenum pname;
+    std::vector<double> want;
+  };
+  const Row rows[] = {
+      {GL_TEXTURE_BINDING_1D, {0}}, {GL_TEXTURE_BINDING_2D, {0}}, {GL_TEXTURE_BINDING_3D, {0}},
+      {GL_TEXTURE_BINDING_CUBE_MAP, {0}}, {GL_TEXTURE_1D, {0}}, {GL_TEXTURE_2D, {0}}, {GL_TEXTURE_3D, {0}},
+      {GL_TEXTURE_CUBE_MAP, {0}}, {GL_TEXTURE_GEN_S, {0}}, {GL_TEXTURE_GEN_Q, {0}}, {GL_ACTIVE_TEXTURE, {GL_TEXTURE0}},
+      {GL_FOG, {0}}, {GL_FOG_MODE, {GL_EXP}}, {GL_FOG_DENSITY, {1}}, {GL_FOG_START, {0}}, {GL_FOG_END, {1}},
+      {GL_FOG_INDEX, {0}}, {GL_FOG_COLOR, {0, 0, 0, 0}}, {GL_FOG_COORD_SRC, {GL_FRAGMENT_DEPTH}},
+      {GL_COLOR_SUM, {0}}, {GL_LIST_BASE, {0}}, {GL_LIST_INDEX, {0}}, {GL_LIST_MODE, {0}},
+      {GL_MAX_LIST_NESTING, {64}}, {GL_MAX_TEXTURE_SIZE, {2048}}, {GL_MAX_3D_TEXTURE_SIZE, {256}},
+      {GL_MAX_CUBE_MAP_TEXTURE_SIZE, {2048}}, {GL_MAX_TEXTURE_UNITS, {4}}, {GL_MAX_TEXTURE_LOD_BIAS, {16}},
+      {GL_NUM_COMPRESSED_TEXTURE_FORMATS, {0}}, {GL_FOG_HINT, {GL_DONT_CARE}},
+      {GL_GENERATE_MIPMAP_HINT, {GL_DONT_CARE}},
+  };
+  for (const Row& r : rows) {
+    GLdouble d[16];
+    glGetDoublev(r.pname, d);
+    ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << std::hex << r.pname;
+    for (size_t i = 0; i < r.want.size(); ++i) EXPECT_EQ(d[i], r.want[i]) << std::hex << r.pname << " [" << i << "]";
+  }
+  // texture environment, texgen and texture object defaults
+  GLint v;
+  glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &v);
+  EXPECT_EQ(v, GL_MODULATE);
+  const std::pair<GLenum, GLint> env[] = {
+      {GL_COMBINE_RGB, GL_MODULATE}, {GL_COMBINE_ALPHA, GL_MODULATE}, {GL_SOURCE0_RGB, GL_TEXTURE},
+      {GL_SOURCE1_RGB, GL_PREVIOUS}, {GL_SOURCE2_RGB, GL_CONSTANT}, {GL_SOURCE0_ALPHA, GL_TEXTURE},
+      {GL_SOURCE1_ALPHA, GL_PREVIOUS}, {GL_SOURCE2_ALPHA, GL_CONSTANT}, {GL_OPERAND0_RGB, GL_SRC_COLOR},
+      {GL_OPERAND1_RGB, GL_SRC_COLOR}, {GL_OPERAND2_RGB, GL_SRC_ALPHA}, {GL_OPERAND0_ALPHA, GL_SRC_ALPHA},
+      {GL_OPERAND1_ALPHA, GL_SRC_ALPHA}, {GL_OPERAND2_ALPHA, GL_SRC_ALPHA}, {GL_RGB_SCALE, 1}, {GL_ALPHA_SCALE, 1}};
+  for (auto [p, want] : env) {
+    glGetTexEnviv(GL_TEXTURE_ENV, p, &v);
+    EXPECT_EQ(v, want) << std::hex << p;
+  }
+  GLfloat f[4];
+  glGetTexEnvfv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, f);
+  EXPECT_EQ(f[0], 0.0f);
+  glGetTexGeniv(GL_S, GL_TEXTURE_GEN_MODE, &v);
+  EXPECT_EQ(v, GL_EYE_LINEAR);
+  glGetTexGenfv(GL_T, GL_OBJECT_PLANE, f);
+  EXPECT_EQ(f[1], 1.0f);
+  glGetTexGenfv(GL_R, GL_EYE_PLANE, f);
+  EXPECT_EQ(f[0] + f[1] + f[2] + f[3], 0.0f);
+  const std::pair<GLenum, GLint> par[] = {
+      {GL_TEXTURE_MAG_FILTER, GL_LINEAR}, {GL_TEXTURE_WRAP_T, GL_REPEAT}, {GL_TEXTURE_WRAP_R, GL_REPEAT},
+      {GL_TEXTURE_MIN_LOD, -1000}, {GL_TEXTURE_MAX_LOD, 1000}, {GL_TEXTURE_BASE_LEVEL, 0},
+      {GL_GENERATE_MIPMAP, GL_FALSE}, {GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE}, {GL_TEXTURE_COMPARE_MODE, GL_NONE},
+      {GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL}, {GL_TEXTURE_PRIORITY, 1}, {GL_TEXTURE_RESIDENT, GL_TRUE}};
+  for (GLenum target : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP})
+    for (auto [p, want] : par) {
+      glGetTexParameteriv(target, p, &v);
+      EXPECT_EQ(v, want) << std::hex << target << " " << p;
+    }
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, f);
+  EXPECT_EQ(f[0] + f[1] + f[2] + f[3], 0.0f);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v);
+  EXPECT_EQ(v, 1);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v);
+  EXPECT_EQ(v, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
