@@ -11,6 +11,10 @@
 
 namespace sgl {
 
+// pixel_transfer.cpp (part 3): scale, bias and MAP_COLOR of 3.6.5, which
+// GL 1.5 3.8.1 applies to texture images too.
+void apply_color_transfer(const Context* ctx, float* rgba, size_t n);
+
 // ---- targets and objects ------------------------------------------------------
 
 int texture_target_index(GLenum target) {
@@ -563,6 +567,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   if (pixels && n) {
     std::vector<float> tmp(n * 4);
     unpack_image(ctx->pixel_store.unpack, w, h, d, format, type, pixels, tmp.data());
+    if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
     for (size_t i = 0; i < n; ++i) to_internal(base, &tmp[i * 4], &im.texels[i * 4]);
   }
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
@@ -598,6 +603,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   if (n == 0 || !pixels) return;
   std::vector<float> tmp(n * 4);
   unpack_image(ctx->pixel_store.unpack, w, h, d, format, type, pixels, tmp.data());
+  if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
   for (int k = 0; k < d; ++k)
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
@@ -648,6 +654,7 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   if (dims < 2) h = 1;
   std::vector<float> rgba;
   read_framebuffer(ctx, x, y, w, h, base == GL_DEPTH_COMPONENT, &rgba);
+  if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba.data(), size_t(w) * h);
   TextureObject* obj = target_object(ctx, target);
   int face = face_index(target);
   TextureImage& im = obj->image[face][level];
@@ -684,6 +691,7 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
   if (im.base_format == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   std::vector<float> rgba;
   read_framebuffer(ctx, x, y, w, h, im.base_format == GL_DEPTH_COMPONENT, &rgba);
+  if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba.data(), size_t(w) * h);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i)
       to_internal(im.base_format, &rgba[(size_t(j) * w + i) * 4],

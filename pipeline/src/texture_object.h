@@ -2,8 +2,9 @@
 // glGen/Bind/DeleteTextures, glTexImage*/glTexSubImage*/glCopyTex*,
 // glTexParameter, glGetTex{Image,Parameter,LevelParameter}, and the pixel
 // unpack/pack conversions they use (every GL 1.5 format and type, packed
-// types included, the full pixel-store state). Pixel transfer (scale, bias,
-// maps) is the identity: it arrives with part 3's pixel path.
+// types included, the full pixel-store state). The colour pixel transfer of
+// 3.6.5 (scale, bias, MAP_COLOR: part 3's apply_color_transfer) is applied
+// to uploads and copies; depth scale/bias is not.
 //
 //   TextureObject* t = effective_texture(ctx, unit, &target); // null: unit off
 //   unpack_image(ps, w, h, d, GL_RGB, GL_UNSIGNED_BYTE, data, rgba_out);

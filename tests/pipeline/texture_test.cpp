@@ -706,3 +706,23 @@ TEST(Part2State, InitialValuesTable) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TextureUpload, PixelTransferApplies) {
+  SoftContext sc;
+  glPixelTransferf(GL_RED_SCALE, 0.5f);
+  glPixelTransferf(GL_BLUE_BIAS, 0.25f);
+  const GLubyte px[4] = {200, 100, 0, 255};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferf(GL_BLUE_BIAS, 0.0f);
+  GLubyte out[4];
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  EXPECT_EQ(out[0], 100);
+  EXPECT_EQ(out[1], 100);
+  EXPECT_EQ(out[2], 64);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
