@@ -154,18 +154,11 @@ void draw_elements(W& w, GLsizei count, GLenum type, const void* indices) {
   if (index_range(count, type, indices, &lo, &hi)) emit_arrays(w, lo, hi);
 }
 
+// Every glArrayElement gets the element it reads: a replay keeps the last
+// ClientArray record per slot, so an index recorded earlier in the same
+// glBegin/glEnd may no longer be there.
 void array_element(W& w, GLint i) {
-  ContextState& s = current();
-  if (i < 0 || !needs_client_data(s)) return;
-  if (!s.in_begin_end) {
-    emit_arrays(w, i, i);
-    return;
-  }
-  // Inside glBegin/glEnd: each index once, growing a contiguous range.
-  if (i >= s.ae_lo && i <= s.ae_hi) return;
-  if (s.ae_hi >= s.ae_lo && i == s.ae_hi + 1) s.ae_hi = i;
-  else if (s.ae_hi >= s.ae_lo && i == s.ae_lo - 1) s.ae_lo = i;
-  else s.ae_lo = s.ae_hi = i;
+  if (i < 0 || !needs_client_data(current())) return;
   emit_arrays(w, i, i);
 }
 
@@ -394,8 +387,6 @@ void hook_glInterleavedArrays(W&, GLenum format, GLsizei stride, const void* poi
 void hook_glBegin(W&, GLenum) {
   ContextState& s = current();
   s.in_begin_end = true;
-  s.ae_lo = 0;
-  s.ae_hi = -1;
 }
 void hook_glEnd(W&) { current().in_begin_end = false; }
 

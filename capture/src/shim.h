@@ -97,7 +97,6 @@ struct ContextState {
   int client_active_texture = 0;
   uint32_t array_buffer = 0, element_buffer = 0;
   bool in_begin_end = false;
-  int64_t ae_lo = 0, ae_hi = -1;       // glArrayElement indices recorded in this glBegin
   uint32_t render_mode = 0x1C00;       // GL_RENDER
   void* select_buffer = nullptr;
   int select_size = 0;

@@ -38,6 +38,20 @@ wait_frames() {  # FILE: until the running program's trace shows a frame (30 s a
 capture() { "$GLTAPE" capture "$@" 2> capture.err; local rc=$?; cat capture.err >&2; return $rc; }
 
 case $case_name in
+arrays)  # client arrays, image sizes, returned names, select results
+    need "$HERE/capture-test-arrays"
+    capture -o t.gltape -- "$HERE/capture-test-arrays" || fail "exit status $?"
+    expect_field t.gltape frames 1
+    expect_dump t.gltape '^-- client array 0 \(size 3, type GL_FLOAT, stride 12, first 2\): \{?.*'
+    expect_dump t.gltape '^-- client array 2 \(size 4, type GL_UNSIGNED_BYTE, stride 4, first 5\)'
+    expect_dump t.gltape '^-- client array 0 \(size 3, type GL_FLOAT, stride 12, first 11\)'
+    expect_dump t.gltape '^-- client array 31 \(size 10791, .*stride 20, first 0\)'
+    # glGenTextures' names (bytes), the texture: (7 rows of 16 + 4 skipped + 8) * 4 = 496 bytes,
+    # the select buffer: one hit record (1 name, zmin, zmax, name 7)
+    expect_dump t.gltape '^-- output of parameter 1: \{1, 0, 0, 0, 2, 0, 0, 0\}'
+    expect_dump t.gltape '^[0-9]+ glTexImage2D\(.*blob\(496 bytes'
+    expect_dump t.gltape '^-- output of parameter 1: \{1, 0, 0, 0, .*, 7, 0, 0, 0\}'
+    ;;
 scene)
     need "$SCENES/scene-gears"
     capture -o t.gltape -- "$SCENES/scene-gears" --frames 3 --size 200x150 || fail "exit status $?"
