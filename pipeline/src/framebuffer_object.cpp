@@ -172,6 +172,8 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
   TextureImage* img = attached_image(ctx, a);
   if (!t || !img) return;
   Framebuffer& fb = ctx->fb;
+  // respecified (glTexImage) while attached: the installed copy no longer fits
+  if (img->width - 2 * img->border != fb.width || img->height - 2 * img->border != fb.height) return;
   for (int y = 0; y < fb.height; ++y)
     for (int x = 0; x < fb.width; ++x) {
       float* tx = const_cast<float*>(img->texel(x + img->border, y + img->border, 0));

@@ -423,7 +423,7 @@ Records run_records(Backend& b) {
   gl.glColor3f(1, 0.5f, 0.25f);
   g3.glPassThrough(42);
   pick_scene(gl, g3);
-  const GLubyte bits[2] = {0xff, 0x81};
+  const GLubyte bits[8] = {0xff, 0, 0, 0, 0x81, 0, 0, 0};  // rows padded to GL_UNPACK_ALIGNMENT 4
   g3.glRasterPos3f(0.25f, 0.25f, -2);
   g3.glBitmap(8, 2, 0, 0, 1, 0, bits);
   r.feedback_count = g3.glRenderMode(GL_RENDER);
