@@ -27,7 +27,8 @@ class EglBackend final : public Backend {
     if (dpy_ != EGL_NO_DISPLAY) {
       make_current_fn_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       for (auto& [id, c] : contexts_) destroy_context_fn_(dpy_, c.ctx);
-      terminate_(dpy_);
+      // No eglTerminate: it may unload the driver while another backend of
+      // the process (osmesa) still dispatches through the shared libglapi.
     }
   }
 
@@ -193,6 +194,12 @@ class EglBackend final : public Backend {
     return true;
   }
 
+  void rebind() override {
+    if (!current_) return;
+    // EGL skips a make-current of the context it believes current: release first.
+    make_current_fn_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    make_current_fn_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, current_->ctx);
+  }
   ProcAddress get_proc_address(const char* n) override { return get_proc_(n); }
   void swap_buffers() override {}  // the FBO is the one colour buffer (README.md)
 

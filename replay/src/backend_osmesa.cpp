@@ -17,8 +17,9 @@ namespace {
 class OSMesaBackend final : public Backend {
  public:
   ~OSMesaBackend() override {
-    if (make_current_) make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-    for (auto& [id, c] : contexts_) destroy_(c.ctx);
+    // Make each context current before destroying it: another backend of the
+    // process (egl) may own the shared libglapi's current dispatch.
+    for (auto& [id, c] : contexts_) release_and_destroy(c);
     // The library stays loaded: Mesa registers atexit handlers.
   }
 
@@ -74,12 +75,11 @@ class OSMesaBackend final : public Backend {
   void destroy_context(uint64_t id) override {
     auto it = contexts_.find(id);
     if (it == contexts_.end()) return;
-    if (current_ == &it->second) {
-      make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-      current_ = nullptr;
-    }
-    destroy_(it->second.ctx);
+    Ctx& c = it->second;
+    release_and_destroy(c);
+    if (current_ == &c) current_ = nullptr;
     contexts_.erase(it);
+    rebind();
   }
 
   bool make_current(uint64_t id, uint32_t w, uint32_t h, std::string* err) override {
@@ -129,6 +129,11 @@ class OSMesaBackend final : public Backend {
     return true;
   }
 
+  void rebind() override {
+    if (current_)
+      make_current_(current_->ctx, current_->buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(current_->width),
+                    static_cast<GLsizei>(current_->height));
+  }
   ProcAddress get_proc_address(const char* n) override { return get_proc_(n); }
   void swap_buffers() override {}  // one colour buffer: what was drawn is what a swap shows
 
@@ -144,6 +149,19 @@ class OSMesaBackend final : public Backend {
   BackendCaps caps() const override { return {true, false}; }
 
  private:
+  struct Ctx;
+  // Current (so that pending rendering lands while its buffer lives), then
+  // released (so that the shared libglapi dispatches to OSMesa's no-op table,
+  // not to another backend's context), then destroyed.
+  void release_and_destroy(Ctx& c) {
+    if (!c.buffer.empty()) {
+      make_current_(c.ctx, c.buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(c.width),
+                    static_cast<GLsizei>(c.height));
+      if (readback_.finish) reinterpret_cast<void (*)()>(readback_.finish)();
+    }
+    make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    destroy_(c.ctx);
+  }
   struct Ctx {
     OSMesaContext ctx = nullptr;
     std::vector<uint8_t> buffer;

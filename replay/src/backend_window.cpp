@@ -163,6 +163,9 @@ class WindowBackend final : public Backend {
     return true;
   }
 
+  void rebind() override {
+    if (current_) make_context_current_(current_->window);
+  }
   ProcAddress get_proc_address(const char* n) override { return get_proc_(n); }
 
   void swap_buffers() override {

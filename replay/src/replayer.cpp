@@ -622,6 +622,7 @@ struct Replayer::Impl final : DispatchHooks {
   bool run_until(StopAt what, uint64_t limit) {
     if (status != Status::Running || !opened) return false;
     stopped_at_frame = false;
+    if (current) backend.rebind();
     if (pending_swap) {
       pending_swap = false;
       backend.swap_buffers();
@@ -787,6 +788,7 @@ bool Replayer::read_buffers(Buffers* out, std::string* err) {
     if (err) *err = "cannot read buffers inside glBegin/glEnd or while a display list is compiled";
     return false;
   }
+  impl_->backend.rebind();
   return impl_->backend.read_buffers(out, err);
 }
 

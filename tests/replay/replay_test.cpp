@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -397,6 +398,52 @@ TEST(ReplayOsmesa, CallListsWithBaseAndInterleavedArrays) {
   EXPECT_EQ(px(16, 20)[0], 0);
   EXPECT_EQ(px(2, 30)[2], 0);    // outside it
   for (const auto& u : r.unfaithful()) ADD_FAILURE() << u.what;
+}
+
+}  // namespace
+}  // namespace gltape
+
+namespace gltape {
+namespace {
+
+// Conformance's use: two replayers on two backends in one process, stepped
+// frame by frame in lockstep (each backend's GL stays behind its own handle).
+TEST(ReplayLockstep, OsmesaAndEglInOneProcess) {
+  std::string err;
+  auto a = replay::make_backend("osmesa", &err);
+  if (!a) GTEST_SKIP() << err;
+  auto b = replay::make_backend("egl", &err);
+  if (!b) GTEST_SKIP() << err;
+  std::string path = tmp("lockstep.gltape");
+  test::write_synthetic_trace(path, {});
+  Replayer ra(*a), rb(*b);
+  ASSERT_TRUE(ra.open(path, &err));
+  ASSERT_TRUE(rb.open(path, &err));
+  int frames = 0;
+  for (;;) {
+    bool ga = ra.run_until(StopAt::FrameEnd), gb = rb.run_until(StopAt::FrameEnd);
+    ASSERT_EQ(ga, gb);
+    if (!ga) break;
+    ++frames;
+    Buffers ba, bb;
+    ASSERT_TRUE(ra.read_buffers(&ba, &err)) << err;
+    ASSERT_TRUE(rb.read_buffers(&bb, &err)) << err;
+    ASSERT_EQ(ba.width, bb.width);
+    ASSERT_EQ(ba.height, bb.height);
+    size_t off = 0;
+    for (size_t i = 0; i < ba.color.size(); ++i) off += std::abs(int(ba.color[i]) - int(bb.color[i])) > 2;
+    EXPECT_EQ(off, 0u) << "frame " << frames - 1;  // both are llvmpipe
+    ASSERT_EQ(ba.depth.size(), bb.depth.size());
+    for (size_t i = 0; i < ba.depth.size(); ++i)
+      if (std::fabs(ba.depth[i] - bb.depth[i]) > 1.0 / 65536) {
+        ADD_FAILURE() << "depth differs at " << i;
+        break;
+      }
+    EXPECT_EQ(ba.stencil, bb.stencil);
+  }
+  EXPECT_EQ(frames, 3);
+  EXPECT_EQ(ra.status(), replay::Status::End);
+  EXPECT_EQ(rb.status(), replay::Status::End);
 }
 
 }  // namespace

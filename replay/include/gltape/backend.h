@@ -86,6 +86,11 @@ class Backend {
   // The framebuffer object the trace's framebuffer 0 stands for (0: the
   // backend has a real default framebuffer).
   virtual uint32_t default_framebuffer() const { return 0; }
+  // Makes this backend's current context current on the calling thread
+  // again. Needed when two backends share a process: Mesa's libOSMesa and
+  // libEGL_mesa share one libglapi.so.0, hence one current context per
+  // thread. The Replayer calls it at the start of run_until and read_buffers.
+  virtual void rebind() {}
   virtual BackendCaps caps() const { return {}; }
 };
 
