@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "display_list.h"
+#include "state_part3.h"
 #include "vertex.h"
 
 namespace sgl {
@@ -267,6 +268,20 @@ static void get_map(GLenum target, GLenum query, T* v) {
       break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
+}
+
+void push_eval_state(Context* ctx, EvalGrid* out) {
+  *out = ctx->p3.grid;
+  out->pushed_enables.clear();
+  for (GLenum cap = GL_MAP1_COLOR_4; cap <= GL_MAP1_VERTEX_4; ++cap) out->pushed_enables.push_back({cap, enabled(ctx, cap)});
+  for (GLenum cap = GL_MAP2_COLOR_4; cap <= GL_MAP2_VERTEX_4; ++cap) out->pushed_enables.push_back({cap, enabled(ctx, cap)});
+  out->pushed_enables.push_back({GL_AUTO_NORMAL, enabled(ctx, GL_AUTO_NORMAL)});
+}
+
+void pop_eval_state(Context* ctx, const EvalGrid& saved) {
+  ctx->p3.grid = saved;
+  ctx->p3.grid.pushed_enables.clear();
+  for (const auto& e : saved.pushed_enables) set_enable(ctx, e.first, e.second);
 }
 
 }  // namespace sgl

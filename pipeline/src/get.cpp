@@ -304,7 +304,7 @@ void glPushAttrib(GLbitfield mask) {
   r.accum = ctx->accum;
   r.texture = ctx->texture;
   r.list_base = ctx->lists.base;
-  r.eval_grid = ctx->p3.grid;  // part 3
+  push_eval_state(ctx, &r.eval_grid);  // part 3
   push_texture_attribs(ctx, mask, &r.texture_push);  // part 2
   if (mask & GL_ENABLE_BIT) {
     for (GLenum cap : all_enable_caps()) {
@@ -341,7 +341,7 @@ void glPopAttrib(void) {
   if (m & GL_ACCUM_BUFFER_BIT) ctx->accum = r.accum;
   if (m & GL_TEXTURE_BIT) ctx->texture = r.texture;
   if (m & GL_LIST_BIT) ctx->lists.base = r.list_base;
-  if (m & GL_EVAL_BIT) ctx->p3.grid = r.eval_grid;  // part 3
+  if (m & GL_EVAL_BIT) pop_eval_state(ctx, r.eval_grid);  // part 3
   if (m & GL_ENABLE_BIT) {
     for (auto& e : r.enables) {
       // restore without side effects (no colour-material re-application)

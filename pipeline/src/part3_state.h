@@ -51,6 +51,9 @@ struct EvalMap {
 };
 
 struct EvalGrid {  // GL_EVAL_BIT
+  // Attribute-stack copies also snapshot the evaluator enables (MAPn_*,
+  // AUTO_NORMAL), which GL_EVAL_BIT restores (evaluators.cpp).
+  std::vector<std::pair<GLenum, bool>> pushed_enables;
   int un1 = 1;
   float u1_1 = 0, u2_1 = 1;
   int un2 = 1, vn2 = 1;

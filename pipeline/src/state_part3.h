@@ -13,5 +13,8 @@ void set_raster_pos(Context* ctx, float x, float y, float z, float w);
 void set_window_pos(Context* ctx, float x, float y, float z);
 void eval_coord1(Context* ctx, float u);
 void eval_coord2(Context* ctx, float u, float v);
+// glPushAttrib/glPopAttrib(GL_EVAL_BIT): grids and evaluator enables.
+void push_eval_state(Context* ctx, EvalGrid* out);
+void pop_eval_state(Context* ctx, const EvalGrid& saved);
 
 }  // namespace sgl

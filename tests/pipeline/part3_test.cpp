@@ -586,3 +586,22 @@ TEST_F(P3, SampleCoverageAndLockArrays) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(P3, PushPopEvalBit) {
+  glMapGrid1f(5, 0, 2);
+  glEnable(GL_MAP1_VERTEX_3);
+  glPushAttrib(GL_EVAL_BIT);
+  glMapGrid1f(9, 1, 3);
+  glDisable(GL_MAP1_VERTEX_3);
+  glEnable(GL_AUTO_NORMAL);
+  glPopAttrib();
+  GLint n = 0;
+  glGetIntegerv(GL_MAP1_GRID_SEGMENTS, &n);
+  EXPECT_EQ(n, 5);
+  EXPECT_TRUE(glIsEnabled(GL_MAP1_VERTEX_3));
+  EXPECT_FALSE(glIsEnabled(GL_AUTO_NORMAL));
+}
+
+}  // namespace
