@@ -58,6 +58,11 @@ int cmd_compare(int argc, char** argv) {
   app.add_option("--shard", shard_text, "compare only the I-th of N slices of the file list (I from 1)");
   app.add_option("--jobs", jobs, "traces compared in parallel (one process each)")->check(CLI::Range(1, 256));
   app.add_flag("-v,--verbose", verbose, "also list frames that match");
+  std::string golden;
+  bool update_golden = false;
+  app.add_option("--golden", golden,
+                 "check backend A against the golden hashes in DIR/<trace>.hashes (a changed frame differs)");
+  app.add_flag("--update-golden", update_golden, "with --golden: rewrite the hashes, printing the frames that changed");
   if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
 
   conformance::CompareOptions opt;
@@ -85,6 +90,12 @@ int cmd_compare(int argc, char** argv) {
   opt.last_frame = frames.last;
   opt.bisect = bisect && !snapshots;
   opt.verbose = verbose;
+  opt.golden_dir = golden;
+  opt.update_golden = update_golden;
+  if (update_golden && golden.empty()) {
+    std::fprintf(stderr, "gltape compare: --update-golden needs --golden DIR\n");
+    return kExitUsage;
+  }
   opt.report_dir = report_dir;
   // Test hook (tests/conformance): perturb the compared backend after this call.
   // GLTAPE_TEST_PERTURB=K or K@X,Y (the square's corner; default: centred).

@@ -5,15 +5,18 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <sys/stat.h>
 
 #include "gltape/api_model.h"
+#include "gltape/trace_format.h"
 #include "gltape/backend.h"
 #include "gltape/conformance/report_images.h"
 #include "gltape/replayer.h"
@@ -351,6 +354,15 @@ void record_frame(const CompareOptions& opt, TraceResult* t, uint64_t frame, uin
     f.summary = "size differs: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
                 std::to_string(b.width) + "x" + std::to_string(b.height);
   for (int k = 0; k < 3; ++k) f.buffers[k] = BufferStats::from(cmp.buffers[k]);
+  const size_t n = size_t(a.width) * a.height;
+  const void* data[3] = {a.color, a.depth, a.stencil};
+  const size_t bytes[3] = {n * 4, n * sizeof(float), n};
+  for (int k = 0; k < 3; ++k) {
+    if (!data[k]) continue;
+    char hex[24];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(trace::hash64(data[k], bytes[k])));
+    f.hash_a[k] = hex;
+  }
   if (images) {
     std::string err;
     if (!write_frame_images(opt.report_dir, image_subdir(t->index, t->path), a, b, cmp, !cmp.matched, &f, &err))
@@ -481,6 +493,65 @@ void compare_snapshots(const std::string& path, const CompareOptions& opt, Trace
   t->description_a = a.backend().description();
 }
 
+std::string golden_path(const CompareOptions& opt, const std::string& trace_path) {
+  std::string name = trace_path.substr(trace_path.find_last_of('/') + 1);
+  if (name.size() > 7 && name.compare(name.size() - 7, 7, ".gltape") == 0) name.resize(name.size() - 7);
+  return opt.golden_dir + "/" + name + ".hashes";
+}
+
+// Golden hashes of backend A: checked, or rewritten with --update-golden.
+void check_golden(const CompareOptions& opt, TraceResult* t, std::string* log) {
+  static const char* const kNames[3] = {"color", "depth", "stencil"};
+  const std::string path = golden_path(opt, t->path);
+  std::map<uint64_t, std::array<std::string, 3>> old;
+  if (FILE* f = std::fopen(path.c_str(), "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f)) {
+      unsigned long long frame;
+      char c[32] = "", d[32] = "", s[32] = "";
+      if (std::sscanf(line, "frame %llu color %31s depth %31s stencil %31s", &frame, c, d, s) == 4)
+        old[frame] = {c, d, s};
+    }
+    std::fclose(f);
+  } else if (!opt.update_golden) {
+    *log += "  golden: " + path + " is missing (make it with --update-golden)\n";
+    if (!t->error) t->exit_status = std::max(t->exit_status, 1);
+    ++t->frames_differed;
+    return;
+  }
+  std::string text = "# gltape golden hashes of backend " + opt.backend_a + " (colour, depth, stencil per frame)\n";
+  size_t changed = 0;
+  for (FrameResult& f : t->frames) {
+    std::array<std::string, 3> now;
+    for (int k = 0; k < 3; ++k) now[k] = f.hash_a[k].empty() ? "-" : f.hash_a[k];
+    text += "frame " + std::to_string(f.frame) + " color " + now[0] + " depth " + now[1] + " stencil " + now[2] + "\n";
+    auto it = old.find(f.frame);
+    std::string what;
+    for (int k = 0; k < 3; ++k)
+      if (it == old.end() || it->second[k] != now[k]) what += std::string(what.empty() ? "" : ", ") + kNames[k];
+    if (what.empty()) continue;
+    ++changed;
+    *log += "  golden: frame " + std::to_string(f.frame) + ": " + opt.backend_a + " " + what +
+            (it == old.end() ? " has no golden hash" : " changed since the golden hashes") + "\n";
+    if (!opt.update_golden && f.matched) {
+      f.matched = false;
+      f.summary = opt.backend_a + " output changed since the golden hashes (" + what + ")";
+      --t->frames_matched;
+      ++t->frames_differed;
+    }
+  }
+  if (opt.update_golden) {
+    if (FILE* f = std::fopen(path.c_str(), "w")) {
+      std::fputs(text.c_str(), f);
+      std::fclose(f);
+      *log += "  golden: wrote " + path + " (" + std::to_string(changed) + " frame" + (changed == 1 ? "" : "s") +
+              " changed)\n";
+    } else {
+      fail(t, 2, path + ": cannot write the golden hashes", log);
+    }
+  }
+}
+
 }  // namespace
 
 bool backend_available(const std::string& name, std::string* error) {
@@ -506,6 +577,7 @@ TraceResult compare_trace(const std::string& path, uint64_t index, const Compare
     t.header = header.header().fields;
     if (opt.against_snapshots) compare_snapshots(path, opt, &t, &body);
     else compare_lockstep(path, opt, &t, &body);
+    if (!opt.golden_dir.empty() && !t.error) check_golden(opt, &t, &body);
   }
   t.frames_total = t.frames.size();
   if (!t.error && t.frames_differed) t.exit_status = 1;

@@ -75,6 +75,9 @@ Json to_json(const TraceResult& t) {
     fj.set("matched", Json(f.matched));
     fj.set("size_differs", Json(f.size_differs));
     fj.set("summary", Json(f.summary));
+    fj.set("hash_color", Json(f.hash_a[0]));
+    fj.set("hash_depth", Json(f.hash_a[1]));
+    fj.set("hash_stencil", Json(f.hash_a[2]));
     Json bufs = Json::object();
     for (int k = 0; k < 3; ++k) {
       const BufferStats& b = f.buffers[k];
@@ -162,6 +165,9 @@ bool from_json(const Json& j, TraceResult* out, std::string* error) {
     f.matched = fj.get("matched").boolean(true);
     f.size_differs = fj.get("size_differs").boolean();
     f.summary = fj.get("summary").str();
+    f.hash_a[0] = fj.get("hash_color").str();
+    f.hash_a[1] = fj.get("hash_depth").str();
+    f.hash_a[2] = fj.get("hash_stencil").str();
     for (int k = 0; k < 3; ++k) {
       const Json& bj = fj.get("buffers").get(buffer_name(static_cast<BufferKind>(k)));
       BufferStats& b = f.buffers[k];

@@ -40,6 +40,11 @@ struct CompareOptions {
   uint64_t perturb_call = kNoCall;
   int perturb_x = -1, perturb_y = -1;   // the square's lower left corner; -1: centred
   bool verbose = false;             // also print matching frames
+  // Golden results: DIR/<trace name>.hashes holds per-frame hashes of backend
+  // A's buffers. Non-empty: a frame whose hashes differ from the file counts
+  // as differing. update_golden: rewrite the file instead, printing what changed.
+  std::string golden_dir;
+  bool update_golden = false;
 };
 
 // Whether `name` can be made here (false and *error: unknown or not installed).

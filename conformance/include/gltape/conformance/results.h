@@ -34,6 +34,9 @@ struct FrameResult {
   // "thumb_b", "diff", "depth_a", "depth_b", "depth_diff", "stencil_a",
   // "stencil_b", "stencil_diff". Empty without --report.
   std::map<std::string, std::string> images;
+  // Content hashes of backend A's colour, depth and stencil buffers
+  // (16 hex digits each, "" when the buffer is absent): golden results.
+  std::string hash_a[3];
 };
 
 struct Bisection {
