@@ -31,6 +31,13 @@ struct TriangleSetup {
   int64_t a[3], b[3], c[3], bias[3];
   int64_t area2;                // twice the area, in fixed point squared (> 0)
   int minx, miny, maxx, maxy;   // pixel bounding box, max exclusive
+  // Window z plane, z = z0 + dzdx * (x - x0) + dzdy * (y - y0), from the
+  // unsnapped float window coordinates in double (the snapped fixed-point
+  // vertices would tilt the plane by up to slope / 512). z_plane false:
+  // the float triangle is (nearly) degenerate; z comes from the fixed-point
+  // barycentrics instead.
+  bool z_plane;
+  double z0, x0, y0, dzdx, dzdy;
   double z_offset;              // polygon offset, window z units
   bool front;
   bool flat;

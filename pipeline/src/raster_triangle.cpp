@@ -1,6 +1,7 @@
 // Triangle rasterization: fixed-point edge equations (8 subpixel bits),
 // samples at pixel centres, top-left fill rule, perspective-correct
-// attributes, window z interpolated linearly in screen space.
+// attributes, window z interpolated linearly in screen space (a plane
+// through the unsnapped vertices, evaluated in double at the pixel centre).
 #include <algorithm>
 #include <cmath>
 
@@ -65,6 +66,23 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
     s->v[i] = v[i];
   }
   s->area2 = area2;
+  {
+    // z plane from the float positions (GL: z linear in window x, y).
+    const double ax = v[0]->x, ay = v[0]->y;
+    const double x1 = v[1]->x - ax, y1 = v[1]->y - ay, z1 = v[1]->z - v[0]->z;
+    const double x2 = v[2]->x - ax, y2 = v[2]->y - ay, z2 = v[2]->z - v[0]->z;
+    const double det = x1 * y2 - x2 * y1;  // same sign as area2 unless a sliver
+    const double snapped = double(area2) / double(int64_t(kSubpixelOne) * kSubpixelOne);
+    // Use it unless snapping changed the area a lot (a subpixel sliver, whose
+    // float plane could be arbitrarily steep): then the barycentrics of the
+    // snapped triangle keep z within the vertices' range.
+    s->z_plane = det > 0.0 && std::fabs(det - snapped) <= 0.25 * snapped;
+    s->x0 = ax;
+    s->y0 = ay;
+    s->z0 = v[0]->z;
+    s->dzdx = s->z_plane ? (z1 * y2 - z2 * y1) / det : 0.0;
+    s->dzdy = s->z_plane ? (z2 * x1 - z1 * x2) / det : 0.0;
+  }
   int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
   int64_t minY = std::min({Y[0], Y[1], Y[2]}), maxY = std::max({Y[0], Y[1], Y[2]});
   int rx0, ry0, rx1, ry1;
@@ -133,7 +151,10 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
         double l0 = double(e[0]) * inv_area, l1 = double(e[1]) * inv_area, l2 = double(e[2]) * inv_area;
         f.x = x;
         f.y = y;
-        f.z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+        if (s.z_plane)
+          f.z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
+        else
+          f.z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
         if (!s.flat) {
           // Perspective-correct weights of B and C; attributes as
           // a_A + p1 (a_B - a_A) + p2 (a_C - a_A) so constants stay exact.

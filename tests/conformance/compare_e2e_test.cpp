@@ -119,11 +119,12 @@ TEST(Compare, SoftAgainstOsmesaWithDefaultPolicy) {
   EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
 }
 
-// Known defect of our pipeline, found by this comparison: on a triangle whose
-// z varies, soft's window z is up to 3.4e-5 (about 2.2 x 2^-16) from the exact
-// plane at the pixel centres, while llvmpipe and softpipe are within 1e-7.
-// Enable when the pipeline's depth interpolation is fixed.
-TEST(Compare, DISABLED_SlopedDepthSoftAgainstOsmesa) {
+// Found by this comparison: on a triangle whose z varies, soft's window z was
+// up to 3.4e-5 (about 2.2 x 2^-16) from the exact plane at the pixel centres
+// (its z plane went through the vertices snapped to 1/256 pixel), while
+// llvmpipe and softpipe are within 1e-7. Now the plane goes through the
+// unsnapped vertices (pipeline test Raster.SlopedDepthIsTheExactPlane).
+TEST(Compare, SlopedDepthSoftAgainstOsmesa) {
   if (!have("soft") || !have("osmesa")) GTEST_SKIP() << "needs the soft and osmesa backends";
   SceneOptions o;
   o.sloped_triangle = true;

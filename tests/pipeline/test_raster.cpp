@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <softgl/softgl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -220,6 +221,49 @@ TEST(Raster, PolygonOffsetMovesDepth) {
   GLfloat z = 0;
   glReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
   EXPECT_NEAR(z, 0.5 - 4.0 / 16777215.0, 1.0 / 16777215.0);
+}
+
+// Window z on a triangle sloped in depth is the plane through the (float)
+// window-space vertices at the pixel centre, to well under 2^-16: the plane
+// is not tilted by the 1/256 subpixel snapping of the edge equations (that
+// was 3.4e-5 off on this triangle, the conformance suite's sloped scene).
+TEST(Raster, SlopedDepthIsTheExactPlane) {
+  Canvas c(64, 64);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const float v[3][3] = {{0.55f, 0.6f, 0.2f}, {0.95f, 0.57f, -0.3f}, {0.8f, 0.93f, 0.1f}};
+  glBegin(GL_TRIANGLES);
+  for (const auto& p : v) glVertex3f(p[0], p[1], p[2]);
+  glEnd();
+  double X[3], Y[3], Z[3];
+  for (int i = 0; i < 3; ++i) {
+    X[i] = (v[i][0] + 1.0f) * 32.0f;
+    Y[i] = (v[i][1] + 1.0f) * 32.0f;
+    Z[i] = double(v[i][2]) * 0.5 + 0.5;
+  }
+  const double x1 = X[1] - X[0], y1 = Y[1] - Y[0], z1 = Z[1] - Z[0];
+  const double x2 = X[2] - X[0], y2 = Y[2] - Y[0], z2 = Z[2] - Z[0];
+  const double det = x1 * y2 - x2 * y1;
+  const double dzdx = (z1 * y2 - z2 * y1) / det, dzdy = (z2 * x1 - z1 * x2) / det;
+  GLint w, h, bpv;
+  void* buf;
+  ASSERT_TRUE(OSMesaGetDepthBuffer(c.ctx, &w, &h, &bpv, &buf));
+  const uint32_t* d = static_cast<const uint32_t*>(buf);
+  int n = 0;
+  double worst = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      uint32_t u = d[size_t(y) * 64 + x];
+      if (u == 0xffffffu) continue;  // not covered
+      ++n;
+      double exact = Z[0] + dzdx * (x + 0.5 - X[0]) + dzdy * (y + 0.5 - Y[0]);
+      worst = std::max(worst, std::fabs(u / 16777215.0 - exact));
+    }
+  EXPECT_GT(n, 20);
+  EXPECT_LT(worst, 1e-6) << "max |z - plane| over " << n << " pixels";
 }
 
 // Rasterizing a set-up triangle tile by tile gives the same pixels as one
