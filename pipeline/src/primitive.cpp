@@ -30,11 +30,24 @@ static Vertex with_edge(const Vertex& v) {
   return r;
 }
 
-// Quads and polygons are clipped whole and drawn as a fan from the first
-// vertex of the (clipped) polygon, which is also how Mesa splits them, so
-// smooth-shaded, lit quads interpolate alike in both.
+// Polygons, and quads wholly inside the clip volume, are drawn as a fan from
+// the first vertex of the (clipped) polygon; a quad that needs clipping is
+// split first (below). Both are Mesa's choices, so smooth-shaded, lit quads
+// interpolate alike in both (GL 1.5 leaves quad interpolation open).
 static void draw_quad(Context* ctx, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d,
                       const Vertex& provoking) {
+  if (clip_outcode(ctx, a) | clip_outcode(ctx, b) | clip_outcode(ctx, c) | clip_outcode(ctx, d)) {
+    // Mesa clips a quad that crosses the view volume as the triangles
+    // (a, b, d) and (b, c, d) (its draw module's split with the last vertex
+    // provoking); only unclipped quads reach its rasterizer as (a, b, c),
+    // (a, c, d). The diagonal b-d is not a boundary edge.
+    Vertex t1[3] = {a, b, d}, t2[3] = {b, c, d};
+    t1[1].edge = false;
+    t2[2].edge = false;
+    draw_polygon(ctx, t1, 3, provoking);
+    draw_polygon(ctx, t2, 3, provoking);
+    return;
+  }
   Vertex q[4] = {a, b, c, d};
   draw_polygon(ctx, q, 4, provoking);
 }
