@@ -413,6 +413,7 @@ bool TraceReader::decode(Record& rec) {
       uint64_t local;
       if (!varint(&local) || local != functions_.size()) return bad("function ids out of order");
       TraceFunction fn;
+      fn.local_id = static_cast<uint32_t>(local);
       if (!read_string(&fn.name, nullptr) || end_ - p_ < 2) return bad("malformed function definition");
       fn.api = static_cast<api::Api>(*p_++);
       fn.ret = static_cast<api::Kind>(*p_++);

@@ -309,7 +309,7 @@ struct Replayer::Impl final : DispatchHooks {
   // ---- calls ----
   bool signature_ok(const trace::Call& c) {
     const auto& fns = reader.functions();
-    size_t idx = static_cast<size_t>(c.fn - fns.data());
+    size_t idx = c.fn->local_id;
     if (idx >= sig.size()) sig.resize(fns.size(), 0);
     uint8_t& s = sig[idx];
     if (s == 0) {
@@ -330,7 +330,7 @@ struct Replayer::Impl final : DispatchHooks {
   void dispatch(const trace::Call& c) {
     d.has_pending_gen = false;
     pending_read.active = false;
-    size_t idx = static_cast<size_t>(c.fn - reader.functions().data());
+    size_t idx = c.fn->local_id;
     Thunk t = idx < fast.size() ? fast[idx] : nullptr;
     if (!t) {
       t = lookup(c, idx);

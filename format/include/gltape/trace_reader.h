@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <deque>
 #include <list>
 #include <span>
 #include <string>
@@ -36,6 +37,7 @@ struct ParamDef {
 
 // A function as the trace describes it, bound to this build's model if known.
 struct TraceFunction {
+  uint32_t local_id = 0;                 // its trace-local id (index in functions())
   std::string name;
   api::Api api = api::Api::GL;
   api::Kind ret = api::Kind::Void;
@@ -127,7 +129,8 @@ class TraceReader {
   uint64_t calls_read() const { return next_call_; }
   uint64_t frames_read() const { return frames_; }
   uint64_t file_size() const { return file_size_; }
-  const std::vector<TraceFunction>& functions() const { return functions_; }
+  // Stable addresses: a Call's fn stays valid for the reader's lifetime.
+  const std::deque<TraceFunction>& functions() const { return functions_; }
   // Content of a blob by id (empty span if unknown).
   std::span<const uint8_t> blob(uint64_t id);
 
@@ -165,7 +168,7 @@ class TraceReader {
   bool done_ = false;
   bool complete_ = false;
   std::string error_;
-  std::vector<TraceFunction> functions_;
+  std::deque<TraceFunction> functions_;
 
   struct BlobLoc {
     uint64_t chunk_offset;
