@@ -27,6 +27,7 @@ add_library(softgl_core STATIC
   src/clip.cpp
   src/primitive.cpp
   src/raster_triangle.cpp
+  src/raster_queue.cpp
   src/raster_line.cpp
   src/raster_point.cpp
   src/fragment.cpp
@@ -59,6 +60,9 @@ target_include_directories(softgl_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${SOFTGL_GEN_DIR})
 target_compile_definitions(softgl_core PRIVATE GL_GLEXT_PROTOTYPES=1)
+# Determinism: no fused multiply-add contraction, so any machine (and any
+# instruction set a build picks) computes the same roundings.
+target_compile_options(softgl_core PRIVATE -ffp-contract=off)
 
 # libsoftgl.so
 add_library(softgl SHARED ${CMAKE_CURRENT_SOURCE_DIR}/src/empty.cpp)

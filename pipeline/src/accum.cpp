@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "display_list.h"
+#include "raster_queue.h"
 #include "fragment.h"
 #include "raster.h"
 
@@ -28,6 +29,7 @@ extern "C" {
 void glAccum(GLenum op, GLfloat value) {
   SGL_DLIST(glAccum(op, value));
   SGL_OUTSIDE_BEGIN();
+  raster_flush(ctx);
   if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD)
     SGL_ERROR(GL_INVALID_ENUM, );
   Framebuffer& fb = ctx->fb;

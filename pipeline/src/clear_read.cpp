@@ -7,26 +7,11 @@
 #include "context.h"
 #include "fragment.h"
 #include "raster.h"
+#include "raster_queue.h"
 #include "display_list.h"
 #include "draw_pixels.h"  // part 3
 
 using namespace sgl;
-
-namespace {
-
-void clear_color_buffer(Context* ctx, ColorBuffer* cb, int x0, int y0, int x1, int y1) {
-  uint8_t v[4];
-  for (int k = 0; k < 4; ++k) v[k] = float_to_u8(ctx->color.clear_color[k]);
-  const bool* m = ctx->color.color_mask;
-  for (int y = y0; y < y1; ++y) {
-    uint8_t* p = cb->pixel(x0, y);
-    for (int x = x0; x < x1; ++x, p += 4)
-      for (int k = 0; k < 4; ++k)
-        if (m[k]) p[k] = v[k];
-  }
-}
-
-}  // namespace
 
 extern "C" {
 
@@ -40,22 +25,42 @@ void glClear(GLbitfield mask) {
   int x0, y0, x1, y1;
   drawable_rect(ctx, &x0, &y0, &x1, &y1);
   if (x0 >= x1 || y0 >= y1) return;
-  if (mask & GL_COLOR_BUFFER_BIT) {
-    FragmentState fs = make_fragment_state(ctx, false);
-    for (int i = 0; i < fs.nbuffers; ++i) clear_color_buffer(ctx, fs.buffers[i], x0, y0, x1, y1);
-  }
-  if ((mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth() && ctx->depth.mask) {
-    uint32_t z = depth_to_u24(ctx->depth.clear);
-    for (int y = y0; y < y1; ++y) std::fill(fb.depth_at(x0, y), fb.depth_at(x0, y) + (x1 - x0), z);
-  }
-  if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil()) {
-    uint8_t wm = static_cast<uint8_t>(ctx->stencil.face[0].write_mask);
-    uint8_t v = static_cast<uint8_t>(ctx->stencil.clear) & wm;
-    for (int y = y0; y < y1; ++y)
-      for (uint8_t* p = fb.stencil_at(x0, y); p != fb.stencil_at(x0, y) + (x1 - x0); ++p)
-        *p = static_cast<uint8_t>((*p & ~wm) | v);
+  // colour, depth and stencil: one queued job (raster_queue.h), in order
+  // with the triangles around it
+  const bool do_color = (mask & GL_COLOR_BUFFER_BIT) != 0;
+  const bool do_depth = (mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth() && ctx->depth.mask;
+  const bool do_stencil = (mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil();
+  if (do_color || do_depth || do_stencil) {
+    RasterJob* j = queue_job(ctx);
+    j->fn = nullptr;
+    j->x0 = x0;
+    j->y0 = y0;
+    j->x1 = x1;
+    j->y1 = y1;
+    ClearJob& c = j->clear;
+    c.do_color = do_color;
+    c.nbuf = 0;
+    if (do_color) {
+      FragmentState fs = make_fragment_state(ctx, false);
+      for (int i = 0; i < fs.nbuffers; ++i) c.buf[c.nbuf++] = *fs.buffers[i];
+      for (int k = 0; k < 4; ++k) {
+        c.color[k] = float_to_u8(ctx->color.clear_color[k]);
+        c.mask[k] = ctx->color.color_mask[k];
+      }
+      c.all_channels = c.mask[0] && c.mask[1] && c.mask[2] && c.mask[3];
+    }
+    c.do_depth = do_depth;
+    c.depth = do_depth ? fb.depth.data() : nullptr;
+    c.z = depth_to_u24(ctx->depth.clear);
+    c.do_stencil = do_stencil;
+    c.stencil = do_stencil ? fb.stencil.data() : nullptr;
+    c.smask = static_cast<uint8_t>(ctx->stencil.face[0].write_mask);
+    c.sval = static_cast<uint8_t>(ctx->stencil.clear) & c.smask;
+    c.width = fb.width;
+    queue_submit(ctx);
   }
   if ((mask & GL_ACCUM_BUFFER_BIT) && !fb.accum.empty()) {
+    raster_flush(ctx);
     int16_t v[4];
     for (int k = 0; k < 4; ++k) v[k] = static_cast<int16_t>(std::lround(ctx->accum.clear[k] * 32767.0f));
     for (int y = y0; y < y1; ++y)
@@ -66,6 +71,7 @@ void glClear(GLbitfield mask) {
 
 void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid* pixels) {
   SGL_OUTSIDE_BEGIN();
+  raster_flush(ctx);
   // part 3: every format/type, pack state and pixel transfer (draw_pixels.cpp)
   if (format != GL_RGBA || type != GL_UNSIGNED_BYTE || ctx->pixel_mode.transfer.map_color ||
       ctx->pixel_mode.transfer.scale[0] != 1.0f || ctx->pixel_mode.transfer.scale[1] != 1.0f ||

@@ -315,6 +315,8 @@ struct MatrixStack {
   const Mat4& top() const { return stack.back(); }
 };
 
+struct RasterQueue;  // raster_queue.h
+
 struct Context {
   // configuration
   int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
@@ -370,6 +372,10 @@ struct Context {
   int prim_count = 0;              // vertices seen since glBegin
   uint32_t line_stipple_counter = 0;
   bool strip_parity = false;
+
+  // deferred rasterization (raster_queue.h): jobs waiting for a flush
+  std::shared_ptr<RasterQueue> queue;
+  int queued_jobs = 0;
 
   void* owner = nullptr;  // the OSMesa context wrapping this one
   MatrixStack& current_stack();

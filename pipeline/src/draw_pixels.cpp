@@ -1,5 +1,6 @@
 // glDrawPixels, glCopyPixels and the pixel-transfer-aware glReadPixels.
 #include "draw_pixels.h"
+#include "raster_queue.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,7 @@ void draw_pixel_image(Context* ctx, const PixelImage& img) {
   const PixelTransferState& t = ctx->pixel_mode.transfer;
   int rx0, ry0, rx1, ry1;
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  raster_flush(ctx);
   Framebuffer& fb = ctx->fb;
   if (!fb.back.data) return;
   FragmentState fs = make_fragment_state(ctx, false);
@@ -71,6 +73,7 @@ void draw_pixel_image(Context* ctx, const PixelImage& img) {
 }
 
 void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, PixelImage* img) {
+  raster_flush(ctx);
   Framebuffer& fb = ctx->fb;
   img->w = w;
   img->h = h;
@@ -102,6 +105,7 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
   GLenum err = validate_pixel_format_type(format, type);
   if (err != GL_NO_ERROR) SGL_ERROR(err, );
+  raster_flush(ctx);
   Framebuffer& fb = ctx->fb;
   if (format == GL_COLOR_INDEX) SGL_ERROR(GL_INVALID_OPERATION, );  // RGBA context
   if (format == GL_DEPTH_COMPONENT && !fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );

@@ -1,4 +1,5 @@
 #include "fragment.h"
+#include "raster_queue.h"
 
 #include <algorithm>
 
@@ -135,7 +136,21 @@ uint8_t logic_op(GLenum op, uint8_t s, uint8_t d) {
   }
 }
 
+void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out) {
+  float d[4] = {px[0] / 255.0f, px[1] / 255.0f, px[2] / 255.0f, px[3] / 255.0f};
+  const float* cc = cb.blend_color.v;
+  for (int k = 0; k < 3; ++k) {
+    float r = blend_equation(cb.blend_eq_rgb, s[k], blend_factor_rgb(cb.blend_src_rgb, s, d, cc, k), d[k],
+                             blend_factor_rgb(cb.blend_dst_rgb, s, d, cc, k));
+    out[k] = float_to_u8(r);
+  }
+  float a = blend_equation(cb.blend_eq_a, s[3], blend_factor_alpha(cb.blend_src_a, s, d, cc), d[3],
+                           blend_factor_alpha(cb.blend_dst_a, s, d, cc));
+  out[3] = float_to_u8(a);
+}
+
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
+  raster_flush(ctx);  // queued work comes first
   // Colour sum (GL 1.5 3.9): secondary added to primary (RGB only).
   // Texturing (3.8.13) comes first, fog (3.10) after the colour sum.
   Vec4 c = fs.texturing ? apply_texturing(ctx, fs, f, f.color) : f.color;
@@ -184,17 +199,7 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
     if (cb.logic_op) {
       for (int k = 0; k < 4; ++k) out[k] = logic_op(cb.logic_op_mode, float_to_u8(c[k]), px[k]);
     } else if (cb.blend) {
-      float d[4] = {px[0] / 255.0f, px[1] / 255.0f, px[2] / 255.0f, px[3] / 255.0f};
-      const float* s = c.v;
-      const float* cc = cb.blend_color.v;
-      for (int k = 0; k < 3; ++k) {
-        float r = blend_equation(cb.blend_eq_rgb, s[k], blend_factor_rgb(cb.blend_src_rgb, s, d, cc, k), d[k],
-                                 blend_factor_rgb(cb.blend_dst_rgb, s, d, cc, k));
-        out[k] = float_to_u8(r);
-      }
-      float a = blend_equation(cb.blend_eq_a, s[3], blend_factor_alpha(cb.blend_src_a, s, d, cc), d[3],
-                               blend_factor_alpha(cb.blend_dst_a, s, d, cc));
-      out[3] = float_to_u8(a);
+      blend_pixel(cb, c.v, px, out);
     } else {
       for (int k = 0; k < 4; ++k) out[k] = float_to_u8(c[k]);
     }

@@ -37,6 +37,9 @@ FragmentState make_fragment_state(Context* ctx, bool back_face);
 // Runs texturing/colour sum (part 2 hooks) and all per-fragment operations.
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
 
+// Blending of the clamped source colour s with the stored RGBA8 pixel px.
+void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out);
+
 // Exposed for unit tests.
 uint8_t stencil_op(GLenum op, uint8_t value, uint8_t ref);
 bool compare_func(GLenum func, uint32_t a, uint32_t b);  // a func b ("fragment vs stored")

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "context.h"
+#include "raster_queue.h"
 #include "fragment.h"
 #include "texture_object.h"
 
@@ -126,6 +127,7 @@ GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* o
 }
 
 void install(Context* ctx) {
+  raster_flush(ctx);
   Part3State& p = ctx->p3;
   FramebufferObject* f = find_fbo(ctx, p.framebuffer_binding);
   if (!f || p.fbo_installed) return;
@@ -189,6 +191,7 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
 }
 
 void uninstall(Context* ctx) {
+  raster_flush(ctx);
   Part3State& p = ctx->p3;
   if (!p.fbo_installed) return;
   FramebufferObject* f = find_fbo(ctx, p.framebuffer_binding);

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "context.h"
+#include "raster_queue.h"
 
 using namespace sgl;
 
@@ -76,11 +77,13 @@ void OSMesaDestroyContext(OSMesaContext handle) {
   OsContext* c = from_handle(handle);
   if (!c) return;
   if (current_context() == &c->gl) set_current_context(nullptr);
+  c->gl.queued_jobs = 0;  // dropped, as a destroyed context's unfinished rendering is
   delete c;
 }
 
 GLboolean OSMesaMakeCurrent(OSMesaContext handle, void* buffer, GLenum type, GLsizei width, GLsizei height) {
   OsContext* c = from_handle(handle);
+  if (Context* prev = current_context()) raster_flush(prev);
   if (!c) {
     set_current_context(nullptr);
     return GL_TRUE;
@@ -90,6 +93,7 @@ GLboolean OSMesaMakeCurrent(OSMesaContext handle, void* buffer, GLenum type, GLs
     return GL_FALSE;
   c->buffer = buffer;
   Context& gl = c->gl;
+  raster_flush(&gl);
   gl.fb.bind(buffer, width, height, c->row_length, c->y_up, gl.depth_bits > 0, gl.stencil_bits > 0,
              gl.accum_bits > 0);
   if (!gl.ever_current) {
@@ -116,6 +120,7 @@ void OSMesaPixelStore(GLint pname, GLint value) {
     case OSMESA_Y_UP: c->y_up = value != 0; break;
     default: return;
   }
+  raster_flush(&c->gl);
   c->gl.fb.set_layout(c->row_length, c->y_up);
 }
 
@@ -145,6 +150,7 @@ GLboolean OSMesaGetDepthBuffer(OSMesaContext handle, GLint* width, GLint* height
     *buffer = nullptr;
     return GL_FALSE;
   }
+  raster_flush(&c->gl);
   *width = c->gl.fb.width;
   *height = c->gl.fb.height;
   *bytesPerValue = 4;
@@ -159,6 +165,7 @@ GLboolean OSMesaGetColorBuffer(OSMesaContext handle, GLint* width, GLint* height
     *buffer = nullptr;
     return GL_FALSE;
   }
+  raster_flush(&c->gl);
   *width = c->gl.fb.width;
   *height = c->gl.fb.height;
   *format = static_cast<GLint>(c->format);
@@ -192,6 +199,7 @@ OSMESAproc OSMesaGetProcAddress(const char* name) {
 void softgl_swap_buffers(OSMesaContext handle) {
   OsContext* c = from_handle(handle);
   if (!c || !c->buffer) return;
+  raster_flush(&c->gl);
   Framebuffer& fb = c->gl.fb;
   for (int y = 0; y < fb.height; ++y) std::memcpy(fb.front.pixel(0, y), fb.back.pixel(0, y), size_t(fb.width) * 4);
 }
@@ -199,6 +207,7 @@ void softgl_swap_buffers(OSMesaContext handle) {
 GLboolean softgl_get_front_buffer(OSMesaContext handle, GLint* width, GLint* height, void** buffer) {
   OsContext* c = from_handle(handle);
   if (!c || !c->buffer) return GL_FALSE;
+  raster_flush(&c->gl);
   *width = c->gl.fb.width;
   *height = c->gl.fb.height;
   *buffer = c->gl.fb.front.data;
@@ -208,6 +217,7 @@ GLboolean softgl_get_front_buffer(OSMesaContext handle, GLint* width, GLint* hei
 GLboolean softgl_get_stencil_buffer(OSMesaContext handle, GLint* width, GLint* height, void** buffer) {
   OsContext* c = from_handle(handle);
   if (!c || !c->gl.fb.has_stencil()) return GL_FALSE;
+  raster_flush(&c->gl);
   *width = c->gl.fb.width;
   *height = c->gl.fb.height;
   *buffer = c->gl.fb.stencil.data();

@@ -4,8 +4,15 @@
 // through the unsnapped vertices, evaluated in double at the pixel centre).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#if defined(__x86_64__)
+#include <cpuid.h>
+#include <immintrin.h>
+#endif
 
 #include "raster.h"
+#include "raster_queue.h"
 #include "texture_sample.h"
 
 namespace sgl {
@@ -105,6 +112,318 @@ static inline bool stipple_pass(const Context* ctx, int x, int y) {
   return (ctx->polygon_stipple.rows[y & 31] >> (31 - (x & 31))) & 1u;
 }
 
+// The pixels [*xa, *xb) of a row, within [x0, x1), whose centres pass all
+// three edge functions; e[i] is edge i at the centre of pixel x0. Exact
+// integer arithmetic: the same pixels as testing each one.
+static inline void row_span(const TriangleSetup& s, const int64_t e[3], int x0, int x1, int* xa, int* xb) {
+  int64_t lo = 0, hi = int64_t(x1) - x0;  // k in [lo, hi)
+  for (int i = 0; i < 3; ++i) {
+    const int64_t v = e[i] + s.bias[i];       // inside: v + A k >= 0
+    const int64_t A = s.a[i] * kSubpixelOne;  // step per pixel
+    if (A == 0) {
+      if (v < 0) hi = lo;
+    } else if (A > 0) {
+      if (v < 0) lo = std::max(lo, (-v + A - 1) / A);
+    } else {
+      if (v < 0) hi = lo;
+      else hi = std::min(hi, v / -A + 1);
+    }
+  }
+  *xa = x0 + static_cast<int>(lo);
+  *xb = x0 + static_cast<int>(std::max(lo, hi));
+}
+
+// ---- fast path ---------------------------------------------------------------
+// A triangle whose fragments need only the depth test, blending (or not) and
+// an RGBA8 write to one buffer takes specialised span loops (templates over
+// the depth function, depth writes, shading and blending) instead of
+// process_fragment's per-fragment branching. Every value is computed with the
+// same operations in the same order as the general path, so the pixels are
+// identical (tests/pipeline FastPath.SameBitsAsTheGeneralPath, and the
+// corpus goldens).
+
+namespace {
+
+enum DepthMode { kNever, kLess, kEqual, kLequal, kGreater, kNotequal, kGequal, kAlways, kNoDepth };
+
+template <int M>
+inline bool depth_pass(uint32_t z, uint32_t d) {
+  if constexpr (M == kNever) return false;
+  else if constexpr (M == kLess) return z < d;
+  else if constexpr (M == kEqual) return z == d;
+  else if constexpr (M == kLequal) return z <= d;
+  else if constexpr (M == kGreater) return z > d;
+  else if constexpr (M == kNotequal) return z != d;
+  else if constexpr (M == kGequal) return z >= d;
+  else return true;
+}
+
+
+
+#if defined(__x86_64__)
+// AVX2 span loop for a row of a fast-path triangle without blending and with
+// the z plane: four pixels per step, each lane computing exactly what the
+// scalar loop computes (same IEEE operations in the same order; the edge
+// values are exact integers in double). Returns false when it cannot take
+// the span (edge values too large to be exact in double).
+// AVX2 usable: the CPU has it (CPUID leaf 7) and the OS saves the YMM
+// registers (OSXSAVE and XCR0 bits 1-2). Read with CPUID directly rather
+// than __builtin_cpu_supports, whose libgcc state would be exported from
+// executables that link softgl statically.
+bool detect_avx2() {
+  unsigned a, b, c, d;
+  if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & bit_OSXSAVE) || !(c & bit_AVX)) return false;
+  unsigned lo, hi;
+  __asm__("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
+  if ((lo & 6u) != 6u) return false;
+  if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
+  return (b & bit_AVX2) != 0;
+}
+const bool g_avx2 = detect_avx2();
+
+// A 4 x 64-bit compare mask as 4 x 32-bit lanes.
+__attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
+  return _mm256_castsi256_si128(
+      _mm256_permutevar8x32_epi32(_mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+}
+
+template <int M, bool DW, bool SMOOTH>
+__attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1,
+                                                int64_t e2, uint32_t* dp, uint8_t* row) {
+  const TriangleSetup& s = *t.s;
+  const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
+  if constexpr (SMOOTH) {
+    constexpr int64_t kExact = int64_t(1) << 52;
+    const int64_t n = xb - xa + 4;
+    for (int64_t ev : {std::llabs(e0) + n * std::llabs(st0), std::llabs(e1) + n * std::llabs(st1),
+                       std::llabs(e2) + n * std::llabs(st2)})
+      if (ev >= kExact) return false;
+  }
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  const __m256d half = _mm256_set1_pd(0.5), x0v = _mm256_set1_pd(s.x0), dzdx = _mm256_set1_pd(s.dzdx);
+  const __m256d z0 = _mm256_set1_pd(s.z0), dy = _mm256_set1_pd(s.dzdy * ((y + 0.5) - s.y0));
+  const __m256d zoff = _mm256_set1_pd(s.z_offset), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+  const __m256d dmax = _mm256_set1_pd(double(kDepthMax));
+  const __m128i dmaxi = _mm_set1_epi32(int(kDepthMax)), lane = _mm_setr_epi32(0, 1, 2, 3);
+  const __m128i xbv = _mm_set1_epi32(xb);
+  uint32_t flat_word;
+  std::memcpy(&flat_word, t.flat_out, 4);
+  const __m128i flat = _mm_set1_epi32(int(flat_word));
+  // smooth shading
+  const __m256d ia = _mm256_set1_pd(t.inv_area), qa = _mm256_set1_pd(A.q), qb = _mm256_set1_pd(B.q),
+                qc = _mm256_set1_pd(C.q), one_d = _mm256_set1_pd(1.0);
+  const __m256d lanes_d = _mm256_setr_pd(0, 1, 2, 3);
+  __m256d ev0 = _mm256_add_pd(_mm256_set1_pd(double(e0)), _mm256_mul_pd(lanes_d, _mm256_set1_pd(double(st0))));
+  __m256d ev1 = _mm256_add_pd(_mm256_set1_pd(double(e1)), _mm256_mul_pd(lanes_d, _mm256_set1_pd(double(st1))));
+  __m256d ev2 = _mm256_add_pd(_mm256_set1_pd(double(e2)), _mm256_mul_pd(lanes_d, _mm256_set1_pd(double(st2))));
+  const __m256d inc0 = _mm256_set1_pd(double(4 * st0)), inc1 = _mm256_set1_pd(double(4 * st1)),
+                inc2 = _mm256_set1_pd(double(4 * st2));
+  const __m128 zf = _mm_setzero_ps(), onef = _mm_set1_ps(1.0f), f255 = _mm_set1_ps(255.0f), fhalf = _mm_set1_ps(0.5f);
+  const __m128i byte = _mm_set1_epi32(0xFF);
+  for (int x = xa; x < xb; x += 4) {
+    const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), lane);
+    __m128i pass = _mm_cmplt_epi32(xi, xbv);  // lanes inside the span
+    __m128i zi = _mm_setzero_si128();
+    if constexpr (M != kNoDepth) {
+      const __m256d xd = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
+      const __m256d z =
+          _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(z0, _mm256_mul_pd(dzdx, _mm256_sub_pd(xd, x0v))), dy), zoff);
+      // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
+      zi = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(z, dmax), half));
+      const __m128i le0 = mask32(_mm256_cmp_pd(z, zero, _CMP_NLE_UQ));
+      const __m128i ge1 = mask32(_mm256_cmp_pd(z, one, _CMP_GE_OQ));
+      const __m128i ord = mask32(_mm256_cmp_pd(z, z, _CMP_ORD_Q));
+      // le0 holds "not (z <= 0)" (true for NaN): keep zi there, 0 elsewhere
+      zi = _mm_and_si128(zi, _mm_and_si128(le0, ord));
+      zi = _mm_blendv_epi8(zi, dmaxi, ge1);
+      const __m128i d = _mm_maskload_epi32(reinterpret_cast<const int*>(dp + x), pass);
+      __m128i ok;
+      if constexpr (M == kNever) ok = _mm_setzero_si128();
+      else if constexpr (M == kLess) ok = _mm_cmplt_epi32(zi, d);
+      else if constexpr (M == kEqual) ok = _mm_cmpeq_epi32(zi, d);
+      else if constexpr (M == kLequal) ok = _mm_xor_si128(_mm_cmpgt_epi32(zi, d), _mm_set1_epi32(-1));
+      else if constexpr (M == kGreater) ok = _mm_cmpgt_epi32(zi, d);
+      else if constexpr (M == kNotequal) ok = _mm_xor_si128(_mm_cmpeq_epi32(zi, d), _mm_set1_epi32(-1));
+      else if constexpr (M == kGequal) ok = _mm_xor_si128(_mm_cmplt_epi32(zi, d), _mm_set1_epi32(-1));
+      else ok = _mm_set1_epi32(-1);
+      pass = _mm_and_si128(pass, ok);
+      if constexpr (DW) _mm_maskstore_epi32(reinterpret_cast<int*>(dp + x), pass, zi);
+    }
+    if constexpr (SMOOTH) {
+      const __m256d l0 = _mm256_mul_pd(ev0, ia), l1 = _mm256_mul_pd(ev1, ia), l2 = _mm256_mul_pd(ev2, ia);
+      const __m256d w0 = _mm256_mul_pd(l0, qa), w1 = _mm256_mul_pd(l1, qb), w2 = _mm256_mul_pd(l2, qc);
+      const __m256d inv = _mm256_div_pd(one_d, _mm256_add_pd(_mm256_add_pd(w0, w1), w2));
+      const __m128 p1 = _mm256_cvtpd_ps(_mm256_mul_pd(w1, inv)), p2 = _mm256_cvtpd_ps(_mm256_mul_pd(w2, inv));
+      __m128i word = _mm_setzero_si128();
+      for (int k = 0; k < 4; ++k) {
+        __m128 c = _mm_add_ps(_mm_add_ps(_mm_set1_ps(t.a_color[k]), _mm_mul_ps(p1, _mm_set1_ps(t.db[k]))),
+                              _mm_mul_ps(p2, _mm_set1_ps(t.dc[k])));
+        c = _mm_blendv_ps(c, onef, _mm_cmpgt_ps(c, onef));  // clamp01, NaN kept
+        c = _mm_blendv_ps(c, zf, _mm_cmplt_ps(c, zf));
+        __m128i u = _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(c, f255), fhalf)), byte);
+        word = _mm_or_si128(word, _mm_slli_epi32(u, 8 * k));
+      }
+      _mm_maskstore_epi32(reinterpret_cast<int*>(row + 4 * size_t(x)), pass, word);
+      ev0 = _mm256_add_pd(ev0, inc0);
+      ev1 = _mm256_add_pd(ev1, inc1);
+      ev2 = _mm256_add_pd(ev2, inc2);
+    } else {
+      _mm_maskstore_epi32(reinterpret_cast<int*>(row + 4 * size_t(x)), pass, flat);
+    }
+  }
+  return true;
+}
+#endif
+
+template <int M, bool DW, bool SMOOTH, bool BLEND>
+void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
+  const TriangleSetup& s = *t.s;
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
+  for (int y = y0; y < y1; ++y) {
+    const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
+    int64_t e[3];
+    for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
+    int xa, xb;
+    row_span(s, e, x0, x1, &xa, &xb);
+    if (xa >= xb) continue;
+    const int64_t k0 = xa - x0;
+    int64_t e0 = e[0] + s.a[0] * kSubpixelOne * k0, e1 = e[1] + s.a[1] * kSubpixelOne * k0,
+            e2 = e[2] + s.a[2] * kSubpixelOne * k0;
+    const int64_t s0 = s.a[0] * kSubpixelOne, s1 = s.a[1] * kSubpixelOne, s2 = s.a[2] * kSubpixelOne;
+    uint32_t* dp = (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr;
+    uint8_t* row = t.buf.pixel(0, y);
+    const double yc = (y + 0.5) - s.y0;
+#if defined(__x86_64__)
+    if constexpr (!BLEND) {
+      if (g_avx2 && (M == kNoDepth || s.z_plane) && span_avx2<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row))
+        continue;
+    }
+#endif
+    for (int x = xa; x < xb; ++x, e0 += s0, e1 += s1, e2 += s2) {
+      if constexpr (M != kNoDepth) {
+        double z;
+        if (s.z_plane) {
+          z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * yc + s.z_offset;
+        } else {
+          const double l1 = double(e1) * t.inv_area, l2 = double(e2) * t.inv_area;
+          z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+        }
+        const uint32_t zi = depth_to_u24(z);
+        if (!depth_pass<M>(zi, dp[x])) continue;
+        if constexpr (DW) dp[x] = zi;
+      }
+      uint8_t* px = row + x * 4;
+      if constexpr (SMOOTH) {
+        const double l0 = double(e0) * t.inv_area, l1 = double(e1) * t.inv_area, l2 = double(e2) * t.inv_area;
+        const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+        const double inv = 1.0 / (w0 + w1 + w2);
+        const float p1 = float(w1 * inv), p2 = float(w2 * inv);
+        float c[4];
+        for (int k = 0; k < 4; ++k) c[k] = clamp01(t.a_color[k] + p1 * t.db[k] + p2 * t.dc[k]);
+        if constexpr (BLEND) {
+          blend_pixel(*t.cb, c, px, px);
+        } else {
+          for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
+        }
+      } else {
+        if constexpr (BLEND) blend_pixel(*t.cb, t.flat_c, px, px);
+        else std::memcpy(px, t.flat_out, 4);
+      }
+    }
+  }
+}
+
+using FastFn = void (*)(const FastTri&, int, int, int, int);
+
+template <int M, bool DW>
+FastFn pick3(bool smooth, bool blend) {
+  if (smooth) return blend ? fast_rows<M, DW, true, true> : fast_rows<M, DW, true, false>;
+  return blend ? fast_rows<M, DW, false, true> : fast_rows<M, DW, false, false>;
+}
+
+template <int M>
+FastFn pick2(bool dw, bool smooth, bool blend) {
+  return dw ? pick3<M, true>(smooth, blend) : pick3<M, false>(smooth, blend);
+}
+
+FastFn pick_fast(int mode, bool dw, bool smooth, bool blend) {
+  switch (mode) {
+    case kNever: return pick2<kNever>(dw, smooth, blend);
+    case kLess: return pick2<kLess>(dw, smooth, blend);
+    case kEqual: return pick2<kEqual>(dw, smooth, blend);
+    case kLequal: return pick2<kLequal>(dw, smooth, blend);
+    case kGreater: return pick2<kGreater>(dw, smooth, blend);
+    case kNotequal: return pick2<kNotequal>(dw, smooth, blend);
+    case kGequal: return pick2<kGequal>(dw, smooth, blend);
+    case kAlways: return pick2<kAlways>(dw, smooth, blend);
+    default: return pick3<kNoDepth, false>(smooth, blend);
+  }
+}
+
+// Whether the fragments of this primitive can take the fast path.
+bool fast_eligible(const Context* ctx, const FragmentState& fs) {
+  const ColorBufferState& cb = ctx->color;
+  return fs.nbuffers == 1 && !fs.texturing && !fs.fog && !fs.color_sum && !cb.alpha_test && !cb.logic_op &&
+         !(ctx->stencil.test && ctx->fb.has_stencil()) && !ctx->p3.active_query && !ctx->polygon.smooth &&
+         !ctx->polygon.stipple && cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
+}
+
+int depth_mode(const Context* ctx) {
+  if (!(ctx->depth.test && ctx->fb.has_depth())) return kNoDepth;
+  switch (ctx->depth.func) {
+    case GL_NEVER: return kNever;
+    case GL_LESS: return kLess;
+    case GL_EQUAL: return kEqual;
+    case GL_LEQUAL: return kLequal;
+    case GL_GREATER: return kGreater;
+    case GL_NOTEQUAL: return kNotequal;
+    case GL_GEQUAL: return kGequal;
+    default: return kAlways;
+  }
+}
+
+}  // namespace
+
+static bool rasterize_fast(Context* ctx, const FragmentState& fs, const TriangleSetup& s) {
+  if (!fast_eligible(ctx, fs)) return false;
+  RasterJob* j = queue_job(ctx);
+  j->setup = s;
+  for (int i = 0; i < 3; ++i) {
+    j->v[i] = *s.v[i];
+    j->setup.v[i] = &j->v[i];
+  }
+  j->cb = ctx->color;
+  FastTri& t = j->tri;
+  t.s = &j->setup;
+  t.inv_area = 1.0 / double(s.area2);
+  const RasterVertex& A = j->v[0];
+  const RasterVertex& B = j->v[1];
+  const RasterVertex& C = j->v[2];
+  for (int k = 0; k < 4; ++k) {
+    t.a_color[k] = A.color[k];
+    t.db[k] = B.color[k] - A.color[k];
+    t.dc[k] = C.color[k] - A.color[k];
+    t.flat_c[k] = clamp01(s.flat_color[k]);
+    t.flat_out[k] = float_to_u8(t.flat_c[k]);
+  }
+  t.cb = &j->cb;
+  t.buf = *fs.buffers[0];
+  t.depth = ctx->fb.has_depth() ? ctx->fb.depth.data() : nullptr;
+  t.width = ctx->fb.width;
+  j->fn = pick_fast(depth_mode(ctx), ctx->depth.mask, !s.flat, ctx->color.blend);
+  j->x0 = s.minx;
+  j->y0 = s.miny;
+  j->x1 = s.maxx;
+  j->y1 = s.maxy;
+  queue_submit(ctx);
+  return true;
+}
+
 void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const TriangleSetup& s, int x0,
                              int y0, int x1, int y1) {
   x0 = std::max(x0, s.minx);
@@ -125,12 +444,20 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
     f.color = s.flat_color;
     f.secondary = s.flat_secondary;
   }
+  unsigned units = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (fs.tex[u]) units |= 1u << u;
   const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
   for (int y = y0; y < y1; ++y) {
     const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
     int64_t e[3];
     for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
-    for (int x = x0; x < x1; ++x) {
+    int xa = x0, xb = x1;
+    if (!smooth) {  // only the covered span (a smooth polygon also covers pixels partly)
+      row_span(s, e, x0, x1, &xa, &xb);
+      for (int i = 0; i < 3; ++i) e[i] += s.a[i] * kSubpixelOne * int64_t(xa - x0);
+    }
+    for (int x = xa; x < xb; ++x) {
       bool inside;
       if (smooth) {
         // GL_POLYGON_SMOOTH: coverage from a 4x4 grid of samples per pixel
@@ -167,7 +494,7 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
                 A.secondary[k] + p1 * (B.secondary[k] - A.secondary[k]) + p2 * (C.secondary[k] - A.secondary[k]);
           }
         }
-        if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, &f);  // part 2
+        if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, &f);  // part 2
         process_fragment(ctx, fs, f);
       }
       for (int i = 0; i < 3; ++i) e[i] += s.a[i] * kSubpixelOne;
@@ -187,6 +514,7 @@ void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVerte
     s.flat_secondary = flat->secondary;
   }
   s.z_offset = z_offset;
+  if (rasterize_fast(ctx, fs, s)) return;
   rasterize_triangle_rect(ctx, fs, s, s.minx, s.miny, s.maxx, s.maxy);
 }
 

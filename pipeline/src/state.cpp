@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "context.h"
+#include "raster_queue.h"
 #include "vertex.h"
 #include "display_list.h"
 
@@ -181,8 +182,14 @@ GLenum glGetError(void) {
   return e;
 }
 
-void glFlush(void) { SGL_OUTSIDE_BEGIN(); }
-void glFinish(void) { SGL_OUTSIDE_BEGIN(); }
+void glFlush(void) {
+  SGL_OUTSIDE_BEGIN();
+  raster_flush(ctx);
+}
+void glFinish(void) {
+  SGL_OUTSIDE_BEGIN();
+  raster_flush(ctx);
+}
 
 void glHint(GLenum target, GLenum mode) {
   SGL_DLIST(glHint(target, mode));

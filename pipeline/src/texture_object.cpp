@@ -2,6 +2,7 @@
 // 3.8.1-3.8.12), with the errors the reference pages list. See
 // texture_state.h for the storage layout.
 #include "texture_object.h"
+#include "raster_queue.h"
 
 #include <algorithm>
 #include <cmath>
@@ -616,6 +617,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
 
 // Reads a w x h rectangle of the read buffer (colour RGBA or depth) as RGBA floats.
 void read_framebuffer(Context* ctx, int x, int y, int w, int h, bool depth, std::vector<float>* out) {
+  raster_flush(ctx);
   out->assign(size_t(w) * h * 4, 0.0f);
   Framebuffer& fb = ctx->fb;
   const ColorBuffer* cb = (ctx->pixel_mode.read_buffer == GL_FRONT || ctx->pixel_mode.read_buffer == GL_FRONT_LEFT ||

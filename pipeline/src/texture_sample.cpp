@@ -248,7 +248,8 @@ Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float
 
 // ---- rasterizer hooks ---------------------------------------------------------
 
-void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, Fragment* f) {
+void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, unsigned unit_mask,
+                                 Fragment* f) {
   const RasterVertex* v[3] = {s.v[0], s.v[1], s.v[2]};
   const double l[3] = {l0, l1, l2};
   const double scale = double(kSubpixelOne) / double(s.area2);
@@ -263,6 +264,7 @@ void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, d
   const double invW = W != 0.0 ? 1.0 / W : 0.0;
   const double p1 = w[1] * invW, p2 = w[2] * invW;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!(unit_mask & (1u << u))) continue;  // no texture: its coordinates are never read
     double N[4], Nx[4], Ny[4];
     for (int k = 0; k < 4; ++k) {
       N[k] = Nx[k] = Ny[k] = 0.0;

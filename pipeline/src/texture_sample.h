@@ -43,7 +43,10 @@ int wrap_nearest(GLenum wrap, float coord, int size);
 void wrap_linear(GLenum wrap, float coord, int size, int* i0, int* i1, float* alpha);
 
 // Rasterizer hooks: fill f->texcoord, f->tex_deriv and f->fogcoord.
-void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, Fragment* f);
+// Texture coordinates (with their screen derivatives) of the units in
+// unit_mask (bit u: unit u samples a texture) and the fog coordinate.
+void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, unsigned unit_mask,
+                                 Fragment* f);
 void interpolate_line_extras(const RasterVertex& a, const RasterVertex& b, double t, double dt, bool xmajor,
                              Fragment* f);
 

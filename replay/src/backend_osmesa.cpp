@@ -158,6 +158,11 @@ class OSMesaBackend final : public Backend {
       make_current_(c.ctx, c.buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(c.width),
                     static_cast<GLsizei>(c.height));
       if (readback_.finish) reinterpret_cast<void (*)()>(readback_.finish)();
+      // Destroyed while current: Mesa's teardown of a context that is not
+      // current can dereference a null current context.
+      destroy_(c.ctx);
+      make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      return;
     }
     make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     destroy_(c.ctx);

@@ -39,6 +39,13 @@ if(TARGET gltape_replay)
     add_test(NAME conformance.corpus.${name}.golden
              COMMAND gltape compare --a soft --b soft --golden ${PROJECT_SOURCE_DIR}/traces/golden ${trace})
     set_tests_properties(conformance.corpus.${name}.golden PROPERTIES LABELS conformance TIMEOUT 600)
+    # determinism: the same hashes whatever the rasterization thread count
+    foreach(threads 1 5)
+      add_test(NAME conformance.corpus.${name}.golden-threads-${threads}
+               COMMAND gltape compare --a soft --b soft --golden ${PROJECT_SOURCE_DIR}/traces/golden ${trace})
+      set_tests_properties(conformance.corpus.${name}.golden-threads-${threads} PROPERTIES
+                           LABELS conformance TIMEOUT 600 ENVIRONMENT SOFTGL_THREADS=${threads})
+    endforeach()
     add_test(NAME conformance.corpus.${name}.soft-vs-osmesa
              COMMAND gltape compare --a soft --b osmesa --tolerance default --bisect ${trace})
     set_tests_properties(conformance.corpus.${name}.soft-vs-osmesa PROPERTIES LABELS conformance TIMEOUT 600)

@@ -114,12 +114,15 @@ TEST(DisplayList, CompileModeDoesNotExecute) {
   glRectf(0, 0, 4, 4);
   glEnable(GL_BLEND);
   glEndList();
+  glFinish();
   EXPECT_EQ(sc.pixel(1, 1)[0], 0);
   EXPECT_FALSE(glIsEnabled(GL_BLEND));
   GLfloat c[4];
   glGetFloatv(GL_CURRENT_COLOR, c);
+  glFinish();
   EXPECT_EQ(c[1], 1.0f);  // still white
   glCallList(1);
+  glFinish();
   EXPECT_EQ(sc.pixel(1, 1)[0], 255);
   EXPECT_TRUE(glIsEnabled(GL_BLEND));
 }
@@ -139,6 +142,7 @@ TEST(DisplayList, DataCopiedAtCompileTime) {
   verts[2] = verts[4] = 1;  // shrink the client array: the list must not see it
   glDisableClientState(GL_VERTEX_ARRAY);
   glCallList(1);
+  glFinish();
   EXPECT_EQ(sc.pixel(3, 3)[0], 0);
   EXPECT_EQ(sc.pixel(3, 3)[1], 255);
   // glTexImage2D: the unpack state of compile time applies; glPixelStorei itself is not compiled
@@ -154,9 +158,11 @@ TEST(DisplayList, DataCopiedAtCompileTime) {
   GLubyte out[2];
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, out);
+  glFinish();
   EXPECT_EQ(out[1], 200);
   GLint v = 0;
   glGetIntegerv(GL_UNPACK_ALIGNMENT, &v);
+  glFinish();
   EXPECT_EQ(v, 1);  // the caller's state, untouched by the list
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }

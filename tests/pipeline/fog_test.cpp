@@ -96,11 +96,13 @@ TEST(ColourSum, SecondaryColourAdded) {
   glColor3f(0.25f, 0.0f, 0.5f);
   glSecondaryColor3f(0.5f, 0.25f, 0.75f);
   glRectf(0, 0, 4, 4);
+  glFinish();
   EXPECT_EQ(sc.pixel(1, 1)[0], 191);
   EXPECT_EQ(sc.pixel(1, 1)[1], 64);
   EXPECT_EQ(sc.pixel(1, 1)[2], 255);  // clamped
   glDisable(GL_COLOR_SUM);
   glRectf(0, 0, 4, 4);
+  glFinish();
   EXPECT_EQ(sc.pixel(1, 1)[1], 0);
 }
 

@@ -20,7 +20,10 @@ struct SoftContext {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(ctx);
   }
-  const uint8_t* pixel(int x, int y) const { return &buf[(size_t(y) * w + x) * 4]; }
+  const uint8_t* pixel(int x, int y) const {
+    glFinish();  // OSMesa: rendering reaches the buffer by glFinish/glFlush
+    return &buf[(size_t(y) * w + x) * 4];
+  }
   // 2D pixel-exact projection: unit = pixel, centres at +0.5.
   void ortho_pixels() const {
     glViewport(0, 0, w, h);

@@ -32,7 +32,10 @@ class P3 : public ::testing::Test {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(ctx_);
   }
-  const uint8_t* px(int x, int y) const { return &buf_[(size_t(y) * W + x) * 4]; }
+  const uint8_t* px(int x, int y) const {
+    glFinish();  // OSMesa: rendering reaches the buffer by glFinish/glFlush
+    return &buf_[(size_t(y) * W + x) * 4];
+  }
   std::vector<uint8_t> buf_;
   OSMesaContext ctx_ = nullptr;
 };
@@ -407,29 +410,37 @@ TEST_F(P3, VertexBufferObjectDrawsLikeClientArrays) {
   glVertexPointer(2, GL_FLOAT, 0, nullptr);
   glColor3f(0, 1, 0);
   glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, nullptr);
+  glFinish();
   EXPECT_EQ(px(5, 5)[1], 255);
   EXPECT_EQ(px(40, 40)[1], 0);
   GLint size = 0, binding = 0;
   glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &size);
+  glFinish();
   EXPECT_EQ(size, GLint(sizeof verts));
   glGetIntegerv(GL_VERTEX_ARRAY_BUFFER_BINDING, &binding);
+  glFinish();
   EXPECT_EQ(binding, GLint(b[0]));
   // map, change a vertex, draw again with glDrawArrays
   GLfloat* m = static_cast<GLfloat*>(glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY));
+  glFinish();
   ASSERT_TRUE(m);
   m[0] = 40;
   m[1] = 40;
+  glFinish();
   EXPECT_TRUE(glUnmapBuffer(GL_ARRAY_BUFFER));
   GLfloat back[2];
   glGetBufferSubData(GL_ARRAY_BUFFER, 0, sizeof back, back);
+  glFinish();
   EXPECT_EQ(back[0], 40.0f);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   glColor3f(1, 0, 0);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  glFinish();
   EXPECT_EQ(px(30, 30)[0], 255);
   glDisableClientState(GL_VERTEX_ARRAY);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glDeleteBuffers(2, b);
+  glFinish();
   EXPECT_FALSE(glIsBuffer(b[0]));
 }
 
@@ -442,6 +453,7 @@ TEST_F(P3, RenderbufferFramebufferCompletenessAndDrawing) {
   glGenFramebuffersEXT(1, &fb);
   glGenRenderbuffersEXT(2, rb);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
+  glFinish();
   EXPECT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT));
   glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb[0]);
   glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 16, 8);
@@ -449,8 +461,10 @@ TEST_F(P3, RenderbufferFramebufferCompletenessAndDrawing) {
   glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 4);
   glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, rb[0]);
   glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb[1]);
+  glFinish();
   EXPECT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT));
   glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 8);
+  glFinish();
   ASSERT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
   glViewport(0, 0, 16, 8);
   glClearColor(0, 0, 1, 1);
@@ -460,23 +474,29 @@ TEST_F(P3, RenderbufferFramebufferCompletenessAndDrawing) {
   glRectf(0, 0, 32, 64);  // the ortho 0..64 maps onto the 16x8 viewport: x 0..8, all rows
   GLubyte p[4];
   glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  glFinish();
   EXPECT_EQ(p[0], 255);
   glReadPixels(10, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  glFinish();
   EXPECT_EQ(p[2], 255);
   EXPECT_EQ(px(1, 1)[0], 0);  // the window is untouched
   GLint v = 0;
   glGetRenderbufferParameterivEXT(GL_RENDERBUFFER_EXT, GL_RENDERBUFFER_DEPTH_SIZE_EXT, &v);
+  glFinish();
   EXPECT_EQ(v, 24);
   glGetIntegerv(GL_FRAMEBUFFER_BINDING_EXT, &v);
+  glFinish();
   EXPECT_EQ(v, GLint(fb));
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
   glDisable(GL_DEPTH_TEST);
   glClearColor(0, 1, 0, 1);
   glViewport(0, 0, W, H);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
   EXPECT_EQ(px(1, 1)[1], 255);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);  // contents survived the round trip
   glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  glFinish();
   EXPECT_EQ(p[0], 255);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
   glDeleteFramebuffersEXT(1, &fb);

@@ -104,6 +104,7 @@ TEST(Fragment, BlendThroughGL) {
   glColor4f(1.0f, 0.0f, 0.0f, 0.25f);
   glRectf(0, 0, 4, 4);
   // rgb = s*a + d*(1-a): 0.25 + 102/255*0.75, 51/255*.75, 1*.75; alpha = .25
+  glFinish();
   EXPECT_EQ(p.buf[0], uint8_t(0.25f * 255 + 102 * 0.75f + 0.5f));
   EXPECT_EQ(p.buf[1], uint8_t(51 * 0.75f + 0.5f));
   EXPECT_EQ(p.buf[2], uint8_t(255 * 0.75f + 0.5f));
@@ -113,10 +114,12 @@ TEST(Fragment, BlendThroughGL) {
   glBlendEquation(GL_FUNC_ADD);
   glColor4f(1, 1, 1, 1);
   glRectf(0, 0, 4, 4);
+  glFinish();
   EXPECT_EQ(p.buf[0], 128);
   glBlendEquation(GL_MAX);
   glColor4f(0.9f, 0.1f, 0.1f, 0.1f);
   glRectf(0, 0, 4, 4);
+  glFinish();
   EXPECT_EQ(p.buf[0], 230);
   EXPECT_EQ(p.buf[1], 128);
 }
@@ -188,6 +191,7 @@ TEST(Fragment, ClearHonoursScissorAndMasks) {
   glClearColor(0, 0, 0, 0);
   glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
   EXPECT_EQ(p.buf[0], 255);                  // (0,0) outside the scissor
   EXPECT_EQ(p.buf[(1 * 4 + 1) * 4 + 0], 255);  // red masked
   EXPECT_EQ(p.buf[(1 * 4 + 1) * 4 + 1], 0);

@@ -31,7 +31,10 @@ struct Canvas {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(ctx);
   }
-  uint8_t r(int x, int y) const { return buf[(size_t(y) * w + x) * 4]; }
+  uint8_t r(int x, int y) const {
+    glFinish();  // OSMesa: rendering reaches the buffer by glFinish/glFlush
+    return buf[(size_t(y) * w + x) * 4];
+  }
   std::string rows() const {  // top row first, '#' where red != 0
     std::string s;
     for (int y = h - 1; y >= 0; --y) {
@@ -214,12 +217,15 @@ TEST(Raster, PolygonOffsetMovesDepth) {
   glDepthFunc(GL_LEQUAL);
   glColor3f(0, 1, 0);
   glRectf(0, 0, 8, 8);  // offset away: fails LEQUAL
+  glFinish();
   EXPECT_EQ(c.buf[1], 0);
   glPolygonOffset(0, -4);
   glRectf(0, 0, 8, 8);  // offset toward: passes
+  glFinish();
   EXPECT_EQ(c.buf[1], 255);
   GLfloat z = 0;
   glReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
+  glFinish();
   EXPECT_NEAR(z, 0.5 - 4.0 / 16777215.0, 1.0 / 16777215.0);
 }
 
@@ -347,6 +353,77 @@ TEST(Raster, SmoothPolygonCoverage) {
   EXPECT_NEAR(alpha_area(c), 12.0, 0.3);
   EXPECT_EQ(c.buf[(4 * 16 + 4) * 4 + 3], 255);
   EXPECT_EQ(c.buf[(4 * 16 + 2) * 4 + 3], 128);  // left edge pixel
+}
+
+
+// The fast path (specialised, SIMD, queued to worker threads) must give the
+// same bits as the general per-fragment path. GL_ALPHA_TEST with GL_ALWAYS
+// changes no pixel but sends every fragment down the general path.
+struct RandomScene {
+  std::vector<uint8_t> color;
+  std::vector<uint32_t> depth;
+};
+
+RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bool blend, bool flat) {
+  const int W = 67, H = 45;  // odd sizes: partial SIMD steps and bands
+  RandomScene r;
+  r.color.assign(size_t(W) * H * 4, 0);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  OSMesaMakeCurrent(ctx, r.color.data(), GL_UNSIGNED_BYTE, W, H);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1, 1, -1, 1, 1, 10);
+  glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
+  glClearDepth(0.75);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(depth_func);
+  glShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+  if (blend) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  if (general) {
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_ALWAYS, 0.0f);
+  }
+  unsigned st = seed;
+  auto rnd = [&st] {
+    st = st * 1664525u + 1013904223u;
+    return float(st >> 8) / float(1u << 24);
+  };
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 300; ++i) {
+    glColor4f(rnd() * 1.2f - 0.1f, rnd(), rnd(), rnd());
+    glVertex3f(rnd() * 4 - 2, rnd() * 4 - 2, -1.5f - rnd() * 8);
+  }
+  glEnd();
+  glFinish();
+  GLint w, h, bpv;
+  void* d;
+  OSMesaGetDepthBuffer(ctx, &w, &h, &bpv, &d);
+  r.depth.assign(static_cast<uint32_t*>(d), static_cast<uint32_t*>(d) + size_t(W) * H);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+  return r;
+}
+
+TEST(FastPath, SameBitsAsTheGeneralPath) {
+  int differing = 0;
+  for (GLenum func : {GL_LESS, GL_LEQUAL, GL_GREATER, GL_ALWAYS, GL_NOTEQUAL})
+    for (bool blend : {false, true})
+      for (bool flat : {false, true})
+        for (unsigned seed : {1u, 7u}) {
+          RandomScene a = draw_random_scene(true, seed, func, blend, flat);
+          RandomScene b = draw_random_scene(false, seed, func, blend, flat);
+          if (a.color != b.color || a.depth != b.depth) {
+            ++differing;
+            ADD_FAILURE() << "func " << func << " blend " << blend << " flat " << flat << " seed " << seed;
+          }
+          // and the scene draws something: not only the clear colour
+          EXPECT_NE(std::count(b.depth.begin(), b.depth.end(), b.depth[0]), ptrdiff_t(b.depth.size()));
+        }
+  EXPECT_EQ(differing, 0);
 }
 
 }  // namespace

@@ -1,0 +1,219 @@
+#include "raster_queue.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <pthread.h>
+
+namespace sgl {
+
+namespace {
+
+constexpr int kRingJobs = 1024;  // a power of two
+constexpr int kBandRows = 8;
+constexpr int kMaxThreads = 16;
+constexpr int kSpins = 64;  // polls before a thread sleeps (more only steals the core from the producer)
+
+void run_clear(const ClearJob& c, int x0, int y0, int x1, int y1) {
+  for (int y = y0; y < y1; ++y) {
+    if (c.do_color) {
+      for (int b = 0; b < c.nbuf; ++b) {
+        uint8_t* p = c.buf[b].pixel(x0, y);
+        if (c.all_channels) {
+          if (reinterpret_cast<uintptr_t>(p) % alignof(uint32_t) == 0) {
+            uint32_t word;
+            std::memcpy(&word, c.color, 4);
+            std::fill_n(reinterpret_cast<uint32_t*>(p), x1 - x0, word);
+          } else {
+            for (int x = x0; x < x1; ++x, p += 4) std::memcpy(p, c.color, 4);
+          }
+        } else {
+          for (int x = x0; x < x1; ++x, p += 4)
+            for (int k = 0; k < 4; ++k)
+              if (c.mask[k]) p[k] = c.color[k];
+        }
+      }
+    }
+    if (c.do_depth) {
+      uint32_t* d = c.depth + static_cast<size_t>(y) * c.width;
+      std::fill(d + x0, d + x1, c.z);
+    }
+    if (c.do_stencil) {
+      uint8_t* p = c.stencil + static_cast<size_t>(y) * c.width;
+      for (int x = x0; x < x1; ++x) p[x] = static_cast<uint8_t>((p[x] & ~c.smask) | c.sval);
+    }
+  }
+}
+
+// Part `part` of `parts` of one job: its bands, top to bottom.
+void run_part(const RasterJob& j, int part, int parts) {
+  const int b0 = j.y0 / kBandRows, b1 = (j.y1 - 1) / kBandRows;
+  for (int b = b0 + ((part - b0 % parts) % parts + parts) % parts; b <= b1; b += parts) {
+    const int y0 = std::max(j.y0, b * kBandRows), y1 = std::min(j.y1, (b + 1) * kBandRows);
+    if (j.fn) j.fn(j.tri, j.x0, y0, j.x1, y1);
+    else run_clear(j.clear, j.x0, y0, j.x1, y1);
+  }
+}
+
+// Polls `a` while it equals `old`, then sleeps on it; `sleepers` counts the
+// threads asleep so that wakers make a system call only when one is.
+template <typename T>
+void wait_while_equal(const std::atomic<T>& a, T old, std::atomic<int>& sleepers) {
+  for (int i = 0; i < kSpins; ++i) {
+    if (a.load(std::memory_order_acquire) != old) return;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+  sleepers.fetch_add(1);  // seq_cst: pairs with the waker's store then load
+  if (a.load() == old) a.wait(old);
+  sleepers.fetch_sub(1);
+}
+
+// A forked child has no worker threads: from then on jobs run inline.
+std::atomic<bool> g_forked{false};
+void on_fork_child() { g_forked.store(true, std::memory_order_relaxed); }
+bool same_process() {
+  static const bool registered = [] {
+    pthread_atfork(nullptr, nullptr, on_fork_child);
+    return true;
+  }();
+  (void)registered;
+  return !g_forked.load(std::memory_order_relaxed);
+}
+
+}  // namespace
+
+struct RasterQueue {
+  std::unique_ptr<RasterJob[]> ring{new RasterJob[kRingJobs]};
+  const int threads;
+  // producer side
+  int64_t written = 0;     // jobs filled by the producer
+  int64_t known_done = 0;  // a lower bound of every worker's `done`
+  int64_t woken_at = 0;    // `written` when workers were last woken
+  // shared, each on its own cache line
+  alignas(64) std::atomic<int64_t> published{0};  // jobs the workers may run
+  struct alignas(64) Done {
+    std::atomic<int64_t> v{0};
+  };
+  Done done[kMaxThreads];  // per worker: jobs it has finished
+  alignas(64) std::atomic<bool> stop{false};
+  std::atomic<int> worker_sleepers{0};    // workers asleep on `published`
+  alignas(64) std::atomic<int> producer_sleeping{0};  // the producer asleep on a `done`
+  std::vector<std::thread> workers;
+
+  explicit RasterQueue(int n) : threads(n) {
+    for (int p = 0; p < threads; ++p) workers.emplace_back([this, p] { work(p); });
+  }
+  ~RasterQueue() {
+    wait_done(published.load());  // what was handed over still runs: it points into live buffers
+    stop.store(true, std::memory_order_release);
+    // wake sleepers: they re-check stop after any change of `published`
+    published.store(published.load() + 1);
+    published.notify_all();
+    for (auto& w : workers) w.join();
+  }
+
+  int64_t min_done() const {
+    int64_t m = done[0].v.load(std::memory_order_acquire);
+    for (int p = 1; p < threads; ++p) m = std::min(m, done[p].v.load(std::memory_order_acquire));
+    return m;
+  }
+
+  void work(int part) {
+    int64_t mine = 0;
+    for (;;) {
+      int64_t pub = published.load(std::memory_order_acquire);
+      if (stop.load(std::memory_order_acquire)) return;
+      if (pub == mine) {
+        wait_while_equal(published, pub, worker_sleepers);
+        continue;
+      }
+      for (; mine < pub; ++mine) run_part(ring[mine & (kRingJobs - 1)], part, threads);
+      done[part].v.store(mine);
+      if (producer_sleeping.load()) done[part].v.notify_all();
+    }
+  }
+
+  // Blocks until the workers have finished job `upto` - 1.
+  void wait_done(int64_t upto) {
+    for (int p = 0; p < threads; ++p) {
+      for (;;) {
+        int64_t d = done[p].v.load(std::memory_order_acquire);
+        if (d >= upto) break;
+        wait_while_equal(done[p].v, d, producer_sleeping);
+      }
+    }
+  }
+};
+
+int raster_threads() {
+  static const int n = [] {
+    if (const char* e = std::getenv("SOFTGL_THREADS")) {
+      int v = std::atoi(e);
+      if (v >= 1) return std::min(v, kMaxThreads);
+    }
+    unsigned hc = std::thread::hardware_concurrency();
+    return std::clamp(static_cast<int>(hc ? hc : 1), 1, kMaxThreads);
+  }();
+  return n;
+}
+
+namespace {
+// One thread, or a forked child (which has no workers): jobs run at once,
+// from the queue's first slot.
+bool run_inline() { return raster_threads() == 1 || !same_process(); }
+}  // namespace
+
+RasterJob* queue_job(Context* ctx) {
+  if (!ctx->queue) ctx->queue = std::make_shared<RasterQueue>(run_inline() ? 0 : raster_threads());
+  RasterQueue& q = *ctx->queue;
+  if (q.threads == 0 || run_inline()) return &q.ring[0];
+  if (q.written - q.known_done >= kRingJobs) {
+    q.known_done = q.min_done();
+    if (q.written - q.known_done >= kRingJobs) {
+      if (q.published.load(std::memory_order_relaxed) != q.written) q.published.store(q.written);
+      q.published.notify_all();
+      q.wait_done(q.written - kRingJobs + 1);
+      q.known_done = q.min_done();
+    }
+  }
+  return &q.ring[q.written & (kRingJobs - 1)];
+}
+
+void queue_submit(Context* ctx) {
+  RasterQueue& q = *ctx->queue;
+  if (q.threads == 0 || run_inline()) {
+    run_part(q.ring[0], 0, 1);
+    return;
+  }
+  ++q.written;
+  ctx->queued_jobs = 1;
+  // hand over in batches of 8; wake sleeping workers once 64 jobs wait
+  if ((q.written & 7) == 0) {
+    q.published.store(q.written);
+    if (q.worker_sleepers.load() && q.written - q.woken_at >= 64) {
+      q.woken_at = q.written;
+      q.published.notify_all();
+    }
+  }
+}
+
+void queue_flush(Context* ctx) {
+  ctx->queued_jobs = 0;
+  RasterQueue* q = ctx->queue.get();
+  if (!q || !same_process()) return;
+  if (q->published.load(std::memory_order_relaxed) != q->written) q->published.store(q->written);
+  if (q->worker_sleepers.load()) {
+    q->woken_at = q->written;
+    q->published.notify_all();
+  }
+  q->wait_done(q->written);
+}
+
+}  // namespace sgl

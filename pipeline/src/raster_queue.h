@@ -1,0 +1,72 @@
+// Deferred, multi-threaded rasterization of the work that needs nothing but
+// its own copy of the state: fast-path triangles (raster_triangle.cpp) and
+// clears. The calling thread appends jobs to a ring; worker threads consume
+// them while it goes on with the next vertices. Worker p owns the 8-row
+// bands b with b % threads == p and runs its part of every job in job order,
+// so a pixel sees the same jobs in the same order as on one thread: the
+// buffers are bit-identical whatever the thread count (with one thread a job
+// runs at once, on the calling thread).
+//
+// Everything else that reads or writes the framebuffer (the general
+// fragment path, pixel reads and copies, accumulation, framebuffer object
+// switches, OSMesa buffer access, glFinish/glFlush) calls raster_flush()
+// first, which waits until the workers are done. Threads: SOFTGL_THREADS
+// (default: the machine's cores, at most 16).
+#pragma once
+#include <cstdint>
+
+#include "raster.h"
+
+namespace sgl {
+
+// A fast-path triangle: everything its span loops read.
+struct FastTri {
+  const TriangleSetup* s;
+  double inv_area;
+  float a_color[4], db[4], dc[4];  // A's colour and B - A, C - A
+  uint8_t flat_out[4];             // the flat colour as stored (no blending)
+  float flat_c[4];                 // the flat colour clamped (blending)
+  const ColorBufferState* cb;      // blending state
+  ColorBuffer buf;
+  uint32_t* depth;
+  int width;
+};
+using RowsFn = void (*)(const FastTri&, int x0, int y0, int x1, int y1);
+
+struct ClearJob {
+  bool do_color, do_depth, do_stencil;
+  bool all_channels;
+  ColorBuffer buf[2];
+  int nbuf;
+  uint8_t color[4];
+  bool mask[4];
+  uint32_t* depth;
+  uint32_t z;
+  uint8_t* stencil;
+  uint8_t sval, smask;
+  int width;
+};
+
+struct RasterJob {
+  RowsFn fn;  // null: a clear
+  int x0, y0, x1, y1;  // pixels touched, max exclusive
+  TriangleSetup setup;
+  RasterVertex v[3];
+  ColorBufferState cb;
+  FastTri tri;
+  ClearJob clear;
+};
+
+// A job slot to fill, then hand over with queue_submit. Pointers inside the
+// job must point into the job itself.
+RasterJob* queue_job(Context* ctx);
+void queue_submit(Context* ctx);
+// Waits until every submitted job has run.
+void queue_flush(Context* ctx);
+inline void raster_flush(Context* ctx) {
+  if (ctx->queued_jobs) queue_flush(ctx);
+}
+// Rasterization threads (SOFTGL_THREADS, else the cores, 1..16).
+int raster_threads();
+
+}  // namespace sgl
