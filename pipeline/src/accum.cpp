@@ -13,23 +13,63 @@
 
 using namespace sgl;
 
+namespace sgl {
+
 namespace {
 
 constexpr float kAccumScale = 32767.0f;
 
-int16_t to_accum(float v) {
+// round(clamp(v) * 32767), halves away from zero as std::lround, without the
+// library call: the float product plus 0.5 is exact in double.
+inline int16_t to_accum(float v) {
   float s = std::clamp(v, -1.0f, 1.0f) * kAccumScale;
-  return static_cast<int16_t>(std::lround(s));
+  return s >= 0.0f ? static_cast<int16_t>(static_cast<int>(double(s) + 0.5))
+                   : static_cast<int16_t>(-static_cast<int>(double(-s) + 0.5));
 }
 
 }  // namespace
+
+void run_accum(const AccumJob& j, int x0, int y0, int x1, int y1) {
+  const float value = j.value;
+  for (int y = y0; y < y1; ++y) {
+    int16_t* a = &j.accum[(static_cast<size_t>(y) * j.width + x0) * 4];
+    switch (j.op) {
+      case GL_ACCUM: {
+        const uint8_t* p = j.src.pixel(x0, y);
+        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(a[i] / kAccumScale + value * (p[i] / 255.0f));
+        break;
+      }
+      case GL_LOAD: {
+        const uint8_t* p = j.src.pixel(x0, y);
+        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(value * (p[i] / 255.0f));
+        break;
+      }
+      case GL_ADD:
+        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(a[i] / kAccumScale + value);
+        break;
+      case GL_MULT:
+        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(a[i] / kAccumScale * value);
+        break;
+      default:  // GL_RETURN
+        for (int bi = 0; bi < j.ndst; ++bi) {
+          uint8_t* px = j.dst[bi].pixel(x0, y);
+          for (int i = 0; i < (x1 - x0) * 4; ++i)
+            if (j.mask[i & 3]) px[i] = float_to_u8(a[i] / kAccumScale * value);
+        }
+        break;
+    }
+  }
+}
+
+}  // namespace sgl
+
+using namespace sgl;
 
 extern "C" {
 
 void glAccum(GLenum op, GLfloat value) {
   SGL_DLIST(glAccum(op, value));
   SGL_OUTSIDE_BEGIN();
-  raster_flush(ctx);
   if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD)
     SGL_ERROR(GL_INVALID_ENUM, );
   Framebuffer& fb = ctx->fb;
@@ -37,38 +77,27 @@ void glAccum(GLenum op, GLfloat value) {
   if (!fb.back.data) return;
   int x0, y0, x1, y1;
   drawable_rect(ctx, &x0, &y0, &x1, &y1);
+  if (x0 >= x1 || y0 >= y1) return;
   GLenum rb = ctx->pixel_mode.read_buffer;
-  const ColorBuffer* src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? &fb.front : &fb.back;
   FragmentState fs = make_fragment_state(ctx, false);
-  const bool* mask = ctx->color.color_mask;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      int16_t* a = &fb.accum[(static_cast<size_t>(y) * fb.width + x) * 4];
-      switch (op) {
-        case GL_ACCUM:
-        case GL_LOAD: {
-          const uint8_t* p = src->pixel(x, y);
-          for (int k = 0; k < 4; ++k) {
-            float c = value * (p[k] / 255.0f);
-            a[k] = to_accum(op == GL_LOAD ? c : a[k] / kAccumScale + c);
-          }
-          break;
-        }
-        case GL_ADD:
-          for (int k = 0; k < 4; ++k) a[k] = to_accum(a[k] / kAccumScale + value);
-          break;
-        case GL_MULT:
-          for (int k = 0; k < 4; ++k) a[k] = to_accum(a[k] / kAccumScale * value);
-          break;
-        default:  // GL_RETURN
-          for (int bi = 0; bi < fs.nbuffers; ++bi) {
-            uint8_t* px = fs.buffers[bi]->pixel(x, y);
-            for (int k = 0; k < 4; ++k)
-              if (mask[k]) px[k] = float_to_u8(a[k] / kAccumScale * value);
-          }
-          break;
-      }
-    }
+  // queued like a clear, in order with the triangles (raster_queue.h)
+  RasterJob* job = queue_job(ctx);
+  job->fn = nullptr;
+  job->is_accum = true;
+  job->x0 = x0;
+  job->y0 = y0;
+  job->x1 = x1;
+  job->y1 = y1;
+  AccumJob& j = job->accum;
+  j.op = op;
+  j.value = value;
+  j.accum = fb.accum.data();
+  j.width = fb.width;
+  j.src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? fb.front : fb.back;
+  j.ndst = fs.nbuffers;
+  for (int i = 0; i < fs.nbuffers; ++i) j.dst[i] = *fs.buffers[i];
+  for (int k = 0; k < 4; ++k) j.mask[k] = ctx->color.color_mask[k];
+  queue_submit(ctx);
 }
 
 }  // extern "C"

@@ -33,6 +33,7 @@ void glClear(GLbitfield mask) {
   if (do_color || do_depth || do_stencil) {
     RasterJob* j = queue_job(ctx);
     j->fn = nullptr;
+    j->is_accum = false;
     j->x0 = x0;
     j->y0 = y0;
     j->x1 = x1;

@@ -56,6 +56,7 @@ void run_part(const RasterJob& j, int part, int parts) {
   for (int b = b0 + ((part - b0 % parts) % parts + parts) % parts; b <= b1; b += parts) {
     const int y0 = std::max(j.y0, b * kBandRows), y1 = std::min(j.y1, (b + 1) * kBandRows);
     if (j.fn) j.fn(j.tri, j.x0, y0, j.x1, y1);
+    else if (j.is_accum) run_accum(j.accum, j.x0, y0, j.x1, y1);
     else run_clear(j.clear, j.x0, y0, j.x1, y1);
   }
 }

@@ -47,14 +47,29 @@ struct ClearJob {
   int width;
 };
 
+// glAccum over a rectangle (accum.cpp).
+struct AccumJob {
+  GLenum op;
+  float value;
+  int16_t* accum;  // 4 per pixel, row length `width`
+  int width;
+  ColorBuffer src;  // GL_ACCUM / GL_LOAD
+  ColorBuffer dst[2];  // GL_RETURN
+  int ndst;
+  bool mask[4];
+};
+void run_accum(const AccumJob& a, int x0, int y0, int x1, int y1);
+
 struct RasterJob {
-  RowsFn fn;  // null: a clear
+  RowsFn fn;  // null: a clear or, with is_accum, an accumulation
+  bool is_accum = false;
   int x0, y0, x1, y1;  // pixels touched, max exclusive
   TriangleSetup setup;
   RasterVertex v[3];
   ColorBufferState cb;
   FastTri tri;
   ClearJob clear;
+  AccumJob accum;
 };
 
 // A job slot to fill, then hand over with queue_submit. Pointers inside the

@@ -415,6 +415,7 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   t.buf = *fs.buffers[0];
   t.depth = ctx->fb.has_depth() ? ctx->fb.depth.data() : nullptr;
   t.width = ctx->fb.width;
+  j->is_accum = false;
   j->fn = pick_fast(depth_mode(ctx), ctx->depth.mask, !s.flat, ctx->color.blend);
   j->x0 = s.minx;
   j->y0 = s.miny;

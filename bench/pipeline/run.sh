@@ -1,0 +1,85 @@
+#!/bin/sh
+# bench/pipeline/run.sh BUILD_DIR: replay speed of our software pipeline
+# (gltape replay --backend soft) against Mesa llvmpipe (--backend osmesa,
+# LP_NUM_THREADS=$LP_THREADS) and Mesa softpipe (GALLIUM_DRIVER=softpipe),
+# measured in one run on the same machine, best of $RUNS runs each.
+#
+#   corpus:   every traces/*.gltape (whole replay, 3 frames each: context
+#             creation and Mesa's shader compilation included, as a CI job
+#             pays them)
+#   glxgears: $GEARS_FRAMES frames at 300x300 and at 1024x768, captured here
+#             under Xvfb; softpipe replays the first $SOFTPIPE_FRAMES frames
+#             only (it is slow): its fps is over those frames
+#
+# Prints frames per second and the ratios soft/llvmpipe (target >= 1.0) and
+# soft/softpipe (target >= 10), ratio = soft fps / other fps.
+set -u
+BUILD=${1:?usage: run.sh BUILD_DIR}
+RUNS=${RUNS:-3}
+GEARS_FRAMES=${GEARS_FRAMES:-2000}
+SOFTPIPE_FRAMES=${SOFTPIPE_FRAMES:-300}
+LP_THREADS=${LP_THREADS:-2}
+GLTAPE=$BUILD/cli/gltape
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+W=$(mktemp -d /tmp/bench-pipeline-XXXXXX)
+trap 'rm -rf "$W"' EXIT
+[ -x "$GLTAPE" ] || { echo "bench-pipeline: $GLTAPE not built"; exit 1; }
+
+# best (smallest) seconds of $RUNS replays: secs TRACE BACKEND ENV FRAMES
+secs() {
+  best=""
+  i=0
+  while [ $i -lt "$RUNS" ]; do
+    # shellcheck disable=SC2086
+    s=$(env $3 "$GLTAPE" replay "$1" --backend "$2" $4 --benchmark 2>/dev/null |
+      sed -n 's/^replayed [0-9]* frames, [0-9]* calls in \([0-9.]*\) s:.*/\1/p' | tail -1)
+    [ -n "$s" ] || { echo FAIL; return; }
+    best=$(awk -v a="$s" -v b="$best" 'BEGIN{print (b == "" || a + 0 < b + 0) ? a : b}')
+    i=$((i + 1))
+  done
+  echo "$best"
+}
+frames_of() { "$GLTAPE" info "$1" 2>/dev/null | sed -n 's/^frames: *\([0-9]*\).*/\1/p' | head -1; }
+
+row() {  # NAME TRACE [SOFTPIPE_FRAMES]
+  n=$(frames_of "$2")
+  [ -n "$n" ] || n=0
+  s=$(secs "$2" soft "SOFTGL_THREADS=${SOFTGL_THREADS:-}" "")
+  l=$(secs "$2" osmesa "LP_NUM_THREADS=$LP_THREADS" "")
+  pn=$n
+  pf=""
+  if [ -n "${3:-}" ] && [ "$3" -lt "$n" ]; then pn=$3; pf="--frames 0-$(($3 - 1))"; fi
+  p=$(secs "$2" osmesa "GALLIUM_DRIVER=softpipe" "$pf")
+  awk -v name="$1" -v n="$n" -v pn="$pn" -v s="$s" -v l="$l" -v p="$p" 'BEGIN {
+    if (s == "FAIL" || l == "FAIL") { printf "%-26s replay failed (soft %s, llvmpipe %s)\n", name, s, l; exit }
+    sf = n / s; lf = n / l;
+    pcol = "failed"; rcol = "-";
+    if (p != "FAIL") { pfps = pn / p; pcol = sprintf("%.1f", pfps); rcol = sprintf("%.1f", sf / pfps) }
+    printf "%-26s %6d %10.1f %10.1f %10s %9.2f %10s\n", name, n, sf, lf, pcol, sf / lf, rcol;
+  }' | tee -a "$W/rows"
+}
+
+echo "bench-pipeline: $(nproc) cores, LP_NUM_THREADS=$LP_THREADS, SOFTGL_THREADS=${SOFTGL_THREADS:-cores}, best of $RUNS"
+printf '%-26s %6s %10s %10s %10s %9s %10s\n' trace frames soft_fps llvm_fps spipe_fps soft/llvm soft/spipe
+for t in "$ROOT"/traces/*.gltape; do
+  row "$(basename "$t" .gltape)" "$t"
+done
+if command -v glxgears >/dev/null && command -v xvfb-run >/dev/null; then
+  for geo in 300x300 1024x768; do
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$GLTAPE" capture -o "$W/gears-$geo.gltape" --frames "$GEARS_FRAMES" -- \
+      glxgears -geometry "$geo" >/dev/null 2>&1
+    if "$GLTAPE" info "$W/gears-$geo.gltape" >/dev/null 2>&1; then
+      row "glxgears $geo" "$W/gears-$geo.gltape" "$SOFTPIPE_FRAMES"
+    else
+      echo "glxgears $geo: capture failed"
+    fi
+  done
+else
+  echo "(glxgears or xvfb-run not installed: glxgears rows skipped)"
+fi
+awk '$0 !~ /failed/ { r = $(NF - 1); if (min == "" || r < min) { min = r; who = $1 " " $2 } }
+     END { if (min != "") { v = "NOT met"; if (min >= 1.0) v = "met";
+           printf "lowest soft/llvmpipe: %.2f (%s); target >= 1.0: %s\n", min, who, v } }' "$W/rows"
+awk '$NF != "-" && $0 !~ /failed/ { r = $NF; if (min == "" || r < min) { min = r; who = $1 " " $2 } }
+     END { if (min != "") { v = "NOT met"; if (min >= 10) v = "met";
+           printf "lowest soft/softpipe: %.1f (%s); target >= 10: %s\n", min, who, v } }' "$W/rows"
