@@ -5,6 +5,7 @@
 
 #include "fog.h"
 #include "texture_env.h"
+#include "texture_sample.h"
 
 namespace sgl {
 
@@ -27,6 +28,9 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
                  (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
   fs.back_face = back_face;
   fs.texturing = choose_textures(ctx, fs.tex, fs.tex_target);
+  fs.lod_units = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (fs.tex[u] && texture_needs_lod(*fs.tex[u])) fs.lod_units |= 1u << u;
   fs.fog = ctx->fog.enabled;
   return fs;
 }

@@ -30,6 +30,7 @@ struct FragmentState {
   TextureObject* tex[kMaxTextureUnits];  // part 2: per unit, null when off (chosen per primitive)
   int tex_target[kMaxTextureUnits];
   bool fog;        // part 2: GL_FOG
+  unsigned lod_units;  // bit u: unit u's texture needs the level of detail (mipmaps or min != mag filter)
 };
 
 FragmentState make_fragment_state(Context* ctx, bool back_face);

@@ -10,6 +10,10 @@
 
 #include <pthread.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sgl {
 
 namespace {
@@ -19,19 +23,26 @@ constexpr int kBandRows = 8;
 constexpr int kMaxThreads = 16;
 constexpr int kSpins = 64;  // polls before a thread sleeps (more only steals the core from the producer)
 
+// n copies of a 32-bit word from p (any alignment), 16 bytes per store.
+inline void fill32(void* p, int n, uint32_t word) {
+  uint8_t* b = static_cast<uint8_t*>(p);
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128i v = _mm_set1_epi32(static_cast<int>(word));
+  for (; i + 4 <= n; i += 4) _mm_storeu_si128(reinterpret_cast<__m128i*>(b + 4 * size_t(i)), v);
+#endif
+  for (; i < n; ++i) std::memcpy(b + 4 * size_t(i), &word, 4);
+}
+
 void run_clear(const ClearJob& c, int x0, int y0, int x1, int y1) {
   for (int y = y0; y < y1; ++y) {
     if (c.do_color) {
       for (int b = 0; b < c.nbuf; ++b) {
         uint8_t* p = c.buf[b].pixel(x0, y);
         if (c.all_channels) {
-          if (reinterpret_cast<uintptr_t>(p) % alignof(uint32_t) == 0) {
-            uint32_t word;
-            std::memcpy(&word, c.color, 4);
-            std::fill_n(reinterpret_cast<uint32_t*>(p), x1 - x0, word);
-          } else {
-            for (int x = x0; x < x1; ++x, p += 4) std::memcpy(p, c.color, 4);
-          }
+          uint32_t word;
+          std::memcpy(&word, c.color, 4);
+          fill32(p, x1 - x0, word);
         } else {
           for (int x = x0; x < x1; ++x, p += 4)
             for (int k = 0; k < 4; ++k)
@@ -40,8 +51,7 @@ void run_clear(const ClearJob& c, int x0, int y0, int x1, int y1) {
       }
     }
     if (c.do_depth) {
-      uint32_t* d = c.depth + static_cast<size_t>(y) * c.width;
-      std::fill(d + x0, d + x1, c.z);
+      fill32(c.depth + static_cast<size_t>(y) * c.width + x0, x1 - x0, c.z);
     }
     if (c.do_stencil) {
       uint8_t* p = c.stencil + static_cast<size_t>(y) * c.width;

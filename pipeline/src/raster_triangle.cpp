@@ -495,7 +495,7 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
                 A.secondary[k] + p1 * (B.secondary[k] - A.secondary[k]) + p2 * (C.secondary[k] - A.secondary[k]);
           }
         }
-        if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, &f);  // part 2
+        if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, fs.lod_units, &f);  // part 2
         process_fragment(ctx, fs, f);
       }
       for (int i = 0; i < 3; ++i) e[i] += s.a[i] * kSubpixelOne;

@@ -142,7 +142,8 @@ Vec4 apply_texturing(Context* ctx, const FragmentState& fs, const Fragment& f, c
       tt = tc[1];
       r = tc[2];
     }
-    float lambda = texture_lod(*t, target, f.tex_deriv[u], ctx->texture.unit[u].env.lod_bias);
+    // lambda only matters with mipmaps or differing min/mag filters
+    float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, target, f.tex_deriv[u], ctx->texture.unit[u].env.lod_bias) : 0.0f;
     tex[u] = sample_texture(*t, target, s, tt, r, lambda);
     base[u] = texture_env_base_format(*t);
   }

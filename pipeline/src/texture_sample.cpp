@@ -248,8 +248,13 @@ Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float
 
 // ---- rasterizer hooks ---------------------------------------------------------
 
+bool texture_needs_lod(const TextureObject& t) {
+  const GLenum mn = t.params.min_filter;
+  return !((mn == GL_NEAREST || mn == GL_LINEAR) && mn == t.params.mag_filter);
+}
+
 void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, unsigned unit_mask,
-                                 Fragment* f) {
+                                 unsigned lod_mask, Fragment* f) {
   const RasterVertex* v[3] = {s.v[0], s.v[1], s.v[2]};
   const double l[3] = {l0, l1, l2};
   const double scale = double(kSubpixelOne) / double(s.area2);
@@ -265,6 +270,12 @@ void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, d
   const double p1 = w[1] * invW, p2 = w[2] * invW;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (!(unit_mask & (1u << u))) continue;  // no texture: its coordinates are never read
+    for (int k = 0; k < 4; ++k) {
+      // a_A + p1 (a_B - a_A) + p2 (a_C - a_A): constant coordinates stay exact
+      const double a0 = v[0]->texcoord[u][k];
+      f->texcoord[u][k] = float(a0 + p1 * (v[1]->texcoord[u][k] - a0) + p2 * (v[2]->texcoord[u][k] - a0));
+    }
+    if (!(lod_mask & (1u << u))) continue;  // the level of detail is not needed
     double N[4], Nx[4], Ny[4];
     for (int k = 0; k < 4; ++k) {
       N[k] = Nx[k] = Ny[k] = 0.0;
@@ -274,9 +285,6 @@ void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, d
         Nx[k] += wx[i] * c;
         Ny[k] += wy[i] * c;
       }
-      // a_A + p1 (a_B - a_A) + p2 (a_C - a_A): constant coordinates stay exact
-      const double a0 = v[0]->texcoord[u][k];
-      f->texcoord[u][k] = float(a0 + p1 * (v[1]->texcoord[u][k] - a0) + p2 * (v[2]->texcoord[u][k] - a0));
     }
     // d(c/q) = (dNc * Nq - Nc * dNq) / Nq^2 (the common 1/W cancels)
     const double nq = N[3];

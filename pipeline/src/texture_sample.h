@@ -44,9 +44,13 @@ void wrap_linear(GLenum wrap, float coord, int size, int* i0, int* i1, float* al
 
 // Rasterizer hooks: fill f->texcoord, f->tex_deriv and f->fogcoord.
 // Texture coordinates (with their screen derivatives) of the units in
-// unit_mask (bit u: unit u samples a texture) and the fog coordinate.
+// unit_mask (bit u: unit u samples a texture), derivatives only for the
+// units in lod_mask, and the fog coordinate.
 void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, unsigned unit_mask,
-                                 Fragment* f);
+                                 unsigned lod_mask, Fragment* f);
+// Whether sampling depends on the level of detail: false when the minifying
+// filter is GL_NEAREST or GL_LINEAR and equals the magnifying filter.
+bool texture_needs_lod(const TextureObject& t);
 void interpolate_line_extras(const RasterVertex& a, const RasterVertex& b, double t, double dt, bool xmajor,
                              Fragment* f);
 
