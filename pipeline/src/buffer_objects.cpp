@@ -78,6 +78,7 @@ extern "C" {
 void glGenBuffers(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (!objects_fit(ctx->p3.buffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
     while (ctx->p3.buffers.count(ctx->p3.next_buffer)) ++ctx->p3.next_buffer;
     names[i] = ctx->p3.next_buffer;

@@ -25,6 +25,10 @@ constexpr int kTextureStackDepth = 4;
 constexpr int kAttribStackDepth = 16;
 constexpr int kClientAttribStackDepth = 16;
 constexpr int kMaxViewportDim = 4096;
+// Objects of one kind (textures, lists, buffers, queries, renderbuffers,
+// framebuffers) a context holds; glGen* beyond it: GL_OUT_OF_MEMORY.
+constexpr size_t kMaxObjects = size_t(1) << 20;
+inline bool objects_fit(size_t have, long long more) { return have <= kMaxObjects && size_t(more) <= kMaxObjects - have; }
 constexpr int kMaxElementsVertices = 1 << 20;
 constexpr int kMaxElementsIndices = 1 << 20;
 constexpr float kMaxPointSize = 64.0f;

@@ -137,6 +137,7 @@ GLuint glGenLists(GLsizei range) {
   if (range < 0) SGL_ERROR(GL_INVALID_VALUE, 0);
   if (range == 0) return 0;
   auto& lists = ctx->lists.lists;
+  if (!objects_fit(lists.size(), range)) SGL_ERROR(GL_OUT_OF_MEMORY, 0);
   GLuint first = 1;
   for (;;) {
     GLuint end = first + GLuint(range);

@@ -269,6 +269,7 @@ extern "C" {
 void glGenRenderbuffersEXT(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (!objects_fit(ctx->p3.renderbuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
     while (ctx->p3.renderbuffers.count(ctx->p3.next_renderbuffer)) ++ctx->p3.next_renderbuffer;
     names[i] = ctx->p3.next_renderbuffer++;
@@ -352,6 +353,7 @@ void glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint* v) {
 void glGenFramebuffersEXT(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (!objects_fit(ctx->p3.framebuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
     while (ctx->p3.framebuffers.count(ctx->p3.next_framebuffer)) ++ctx->p3.next_framebuffer;
     names[i] = ctx->p3.next_framebuffer++;

@@ -16,6 +16,7 @@ extern "C" {
 void glGenQueries(GLsizei n, GLuint* ids) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (!objects_fit(ctx->p3.queries.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
     while (ctx->p3.queries.count(ctx->p3.next_query)) ++ctx->p3.next_query;
     ids[i] = ctx->p3.next_query;

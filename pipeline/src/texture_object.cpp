@@ -5,12 +5,54 @@
 #include "raster_queue.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 
 #include "display_list.h"
 
 namespace sgl {
+
+// ---- texel budget (texture_state.h) -----------------------------------------
+
+namespace {
+std::atomic<size_t> g_texel_bytes{0};
+}  // namespace
+
+size_t texture_budget_bytes() {  // read at every glTexImage (rare): tests may change it
+  size_t mb = 1024;
+  if (const char* e = std::getenv("SOFTGL_MAX_TEXTURE_MB")) {
+    long v = std::atol(e);
+    if (v > 0) mb = size_t(v);
+  }
+  return mb << 20;
+}
+size_t texture_bytes_in_use() { return g_texel_bytes.load(); }
+
+TexelCharge::TexelCharge(const TexelCharge& o) : bytes(o.bytes) { g_texel_bytes += bytes; }
+TexelCharge& TexelCharge::operator=(const TexelCharge& o) {
+  if (this != &o) {
+    g_texel_bytes += o.bytes;
+    g_texel_bytes -= bytes;
+    bytes = o.bytes;
+  }
+  return *this;
+}
+TexelCharge::~TexelCharge() { g_texel_bytes -= bytes; }
+
+// Gives im room for `texels` texels (zeroed). False, with im unchanged, when
+// that would go over the budget (unless `always`: derived mipmap levels).
+static bool alloc_texels(TextureImage& im, size_t texels, bool always = false) {
+  const size_t bytes = texels * 4 * sizeof(float);
+  if (!always && g_texel_bytes.load() - im.charge.bytes + bytes > texture_budget_bytes()) return false;
+  im.texels.assign(texels * 4, 0.0f);
+  g_texel_bytes += bytes;
+  g_texel_bytes -= im.charge.bytes;
+  im.charge.bytes = bytes;
+  return true;
+}
+
 
 // pixel_transfer.cpp (part 3): scale, bias and MAP_COLOR of 3.6.5, which
 // GL 1.5 3.8.1 applies to texture images too.
@@ -456,7 +498,7 @@ void generate_mipmaps(TextureObject* t, int face) {
     dst.depth = d;
     dst.internal_format = src.internal_format;
     dst.base_format = src.base_format;
-    dst.texels.assign(size_t(w) * h * d * 4, 0.0f);
+    alloc_texels(dst, size_t(w) * h * d, true);
     int fx = sw > 1 ? 2 : 1, fy = (dims > 1 && sh > 1) ? 2 : 1, fz = (dims > 2 && sd > 1) ? 2 : 1;
     for (int k = 0; k < d; ++k)
       for (int j = 0; j < h; ++j)
@@ -557,14 +599,14 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
     }
     return;
   }
+  size_t n = size_t(w) * h * d;
+  if (!alloc_texels(im, n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   im.width = w;
   im.height = h;
   im.depth = d;
   im.border = border;
   im.internal_format = GLenum(internal_format);
   im.base_format = base;
-  size_t n = size_t(w) * h * d;
-  im.texels.assign(n * 4, 0.0f);
   if (pixels && n) {
     std::vector<float> tmp(n * 4);
     unpack_image(ctx->pixel_store.unpack, w, h, d, format, type, pixels, tmp.data());
@@ -660,13 +702,13 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   TextureObject* obj = target_object(ctx, target);
   int face = face_index(target);
   TextureImage& im = obj->image[face][level];
+  if (!alloc_texels(im, size_t(w) * h)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   im.width = w;
   im.height = h;
   im.depth = 1;
   im.border = border;
   im.internal_format = internal_format;
   im.base_format = base;
-  im.texels.assign(size_t(w) * h * 4, 0.0f);
   for (size_t i = 0; i < size_t(w) * h; ++i) to_internal(base, &rgba[i * 4], &im.texels[i * 4]);
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
@@ -903,6 +945,7 @@ extern "C" {
 void glGenTextures(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (!objects_fit(ctx->textures.objects.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   auto& objs = ctx->textures.objects;
   GLuint next = 1;
   for (GLsizei i = 0; i < n; ++i) {

@@ -56,11 +56,26 @@ struct TexGenState {
 };
 
 // One mipmap level of one face. Sizes include the border.
+// Texel storage counted against the process-wide budget
+// (SOFTGL_MAX_TEXTURE_MB, default 1024 MiB of float RGBA texels): a
+// glTexImage that would go over it fails with GL_OUT_OF_MEMORY, so a hostile
+// trace cannot exhaust the machine with textures.
+struct TexelCharge {
+  size_t bytes = 0;
+  TexelCharge() = default;
+  TexelCharge(const TexelCharge& o);
+  TexelCharge& operator=(const TexelCharge& o);
+  ~TexelCharge();
+};
+size_t texture_budget_bytes();
+size_t texture_bytes_in_use();
+
 struct TextureImage {
   int width = 0, height = 0, depth = 0, border = 0;
   GLenum internal_format = 1;  // as given to glTexImage (1 is the GL default)
   GLenum base_format = 0;      // GL_ALPHA ... GL_RGBA, GL_DEPTH_COMPONENT; 0: no image
   std::vector<float> texels;   // RGBA per texel, row-major, images bottom-up
+  TexelCharge charge;          // texels.size() * 4 bytes, counted
   bool defined() const { return base_format != 0 && width > 0; }
   const float* texel(int i, int j, int k) const {
     return &texels[((static_cast<size_t>(k) * height + j) * width + i) * 4];

@@ -4,7 +4,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <unordered_map>
+#include <cstring>
 #include <vector>
 
 #include "gltape/api_model.h"
@@ -74,6 +76,13 @@ class DispatchHooks {
   virtual void feedback_buffer(const trace::Call& c, bool select) = 0;
 };
 
+// Largest output buffer (or name array) one call may ask the replay for: a
+// count in a hostile trace cannot make it allocate without bound.
+constexpr size_t kMaxCallBytes = size_t(256) << 20;
+struct LimitExceeded {
+  std::string what;
+};
+
 // Per-call state of the dispatch; the Replayer fills procs and thunks per context.
 class Dispatch {
  public:
@@ -102,9 +111,19 @@ class Dispatch {
 
   // --- helpers of the generated code ---
   static size_t count(int64_t n) { return n > 0 ? static_cast<size_t>(n) : 0; }
-  const void* in(const trace::Value& v) const {
+  // Input array of a call. Inline data sits at any byte offset of the
+  // decoded chunk; GL reads it as floats, doubles or ints, so misaligned
+  // data is copied to aligned scratch first (valid until 16 more copies).
+  const void* in(const trace::Value& v) {
     switch (v.tag) {
       case trace::Value::Tag::Data:
+        if (reinterpret_cast<uintptr_t>(v.data) % alignof(double) != 0 && v.size > 0) {
+          std::vector<uint64_t>& buf = in_[in_next_++ % kInScratch];
+          buf.resize((v.size + 7) / 8);
+          std::memcpy(buf.data(), v.data, v.size);
+          return buf.data();
+        }
+        return v.data;
       case trace::Value::Tag::String:
         return v.data;
       case trace::Value::Tag::Address:
@@ -130,6 +149,9 @@ class Dispatch {
  private:
   static constexpr size_t kMaxOutParams = trace::kMaxParams;
   std::vector<uint64_t> out_[kMaxOutParams];
+  static constexpr unsigned kInScratch = 16;
+  std::vector<uint64_t> in_[kInScratch];
+  unsigned in_next_ = 0;
   std::vector<uint32_t> mapped_;
 };
 

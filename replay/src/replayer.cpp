@@ -39,6 +39,9 @@ void NameMap::erase(uint32_t t) {
 }
 
 void* Dispatch::out(uint32_t param, size_t bytes) {
+  if (bytes > kMaxCallBytes) throw LimitExceeded{"output parameter " + std::to_string(param) + " of " +
+                                                 std::to_string(bytes) + " bytes is over the replay limit of " +
+                                                 std::to_string(kMaxCallBytes >> 20) + " MiB"};
   auto& v = out_[param < kMaxOutParams ? param : 0];
   size_t words = (std::max<size_t>(bytes, 64u << 10) + 7) / 8;
   if (v.size() < words) v.assign(words, 0);
@@ -46,6 +49,9 @@ void* Dispatch::out(uint32_t param, size_t bytes) {
 }
 
 const uint32_t* Dispatch::map_names(NameSpace ns, const trace::Value& v, size_t n) {
+  if (n > kMaxCallBytes / 4)
+    throw LimitExceeded{std::to_string(n) + " object names in one call are over the replay limit of " +
+                        std::to_string(kMaxCallBytes / 4)};
   mapped_.assign(n, 0);
   if (v.tag != trace::Value::Tag::Data) return mapped_.data();
   size_t have = std::min(n, v.size / 4);
@@ -336,7 +342,14 @@ struct Replayer::Impl final : DispatchHooks {
       t = lookup(c, idx);
       if (!t) return;
     }
-    t(d, c);
+    try {
+      t(d, c);
+    } catch (const LimitExceeded& e) {  // a count no real program passes: treated as damage
+      status = Status::Damaged;
+      error = reader.path() + ": call " + std::to_string(c.number) + " (frame " + std::to_string(frames) +
+              ", " + c.fn->name + "): " + e.what;
+      return;
+    }
     if (options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
   }
 
@@ -650,6 +663,7 @@ struct Replayer::Impl final : DispatchHooks {
             return true;
           }
           dispatch(r->call);
+          if (status != Status::Running) return false;
           ++calls;
           last_call = r->call.number;
           last = cur;

@@ -204,3 +204,37 @@ TEST_F(Errors, CommandsBetweenBeginAndEnd) {
 }
 
 }  // namespace
+
+// Resource limits (pipeline/README.md): a hostile trace replayed on softgl
+// cannot exhaust the machine with textures or object names.
+TEST_F(Errors, TextureMemoryBudgetGivesOutOfMemory) {
+  setenv("SOFTGL_MAX_TEXTURE_MB", "8", 1);  // 8 MiB = two 512x512 float RGBA images
+  GLuint tex[3];
+  glGenTextures(3, tex);
+  for (int i = 0; i < 2; ++i) {
+    glBindTexture(GL_TEXTURE_2D, tex[i]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 512, 512, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << i;
+  }
+  glBindTexture(GL_TEXTURE_2D, tex[2]);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 512, 512, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  GLint w = -1;
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  EXPECT_EQ(w, 0);  // the failed call left the level as it was
+  glDeleteTextures(1, &tex[0]);  // frees its share of the budget
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 512, 512, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glDeleteTextures(3, tex);
+  unsetenv("SOFTGL_MAX_TEXTURE_MB");
+}
+
+TEST_F(Errors, HugeNameCountsGiveOutOfMemory) {
+  EXPECT_EQ(glGenLists(0x7fffffff), 0u);
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  std::vector<GLuint> names(4);
+  glGenTextures(0x7fffffff, names.data());  // would write 2^31 names: refused first
+  EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
+  glGenTextures(4, names.data());
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}

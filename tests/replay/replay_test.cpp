@@ -328,6 +328,32 @@ TEST_P(ReplayBackend, DamagedTraceReplaysUpToTheDamageThenExit3) {
   EXPECT_LT(rp.frame_count(), 12u);
 }
 
+TEST_P(ReplayBackend, HostileCountIsALimitErrorNamingTheCall) {
+  // glGenTextures(2^30): 4 GiB of output names. The replay refuses it with
+  // one line naming the call and frame, exit 3, and keeps what came before.
+  std::string path = tmp(GetParam() + "-hostile.gltape");
+  {
+    test::SynthWriter s;
+    using W = test::SynthWriter;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 100, 16, 16);
+    s.call(api::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});
+    s.w.frame_end(1, 16, 16);
+    s.call(api::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});
+    s.call(api::Fn::glGenTextures, {W::i(1 << 30), W::arr(nullptr, 0)});
+    s.w.frame_end(1, 16, 16);
+    std::string err;
+    ASSERT_TRUE(s.w.close(&err)) << err;
+  }
+  Outcome r = run_gltape("replay " + path + " --backend " + GetParam());
+  EXPECT_EQ(r.rc, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("call 2 (frame 1, glGenTextures)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("over the replay limit"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, ReplayBackend, ::testing::Values("soft", "osmesa", "egl", "window"),
                          [](const auto& info) { return info.param; });
 

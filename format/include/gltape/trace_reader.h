@@ -121,6 +121,7 @@ class TraceReader {
   bool next(Record& rec);
   // False when reading stopped at damage rather than at a clean end.
   bool ok() const { return error_.empty(); }
+  const std::string& path() const { return path_; }  // as given to open (or the name of open_memory)
   // One line: file, what is wrong, chunk, byte offset, last call and frame.
   const std::string& error() const { return error_; }
   // True when the trailer was found (the writer closed the file).
