@@ -21,6 +21,15 @@
 namespace gltape::replay {
 namespace {
 
+// The sanitizer runtimes refuse RTLD_DEEPBIND. Our executables export no gl*
+// names (softgl is linked in statically and hidden), so in a sanitizer build
+// plain RTLD_LOCAL keeps Mesa's names its own as well.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr int kDeepBind = 0;
+#else
+constexpr int kDeepBind = RTLD_DEEPBIND;
+#endif
+
 class EglBackend final : public Backend {
  public:
   ~EglBackend() override {
@@ -33,7 +42,7 @@ class EglBackend final : public Backend {
   }
 
   bool init(std::string* err) {
-    lib_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    lib_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL | kDeepBind);
     if (!lib_) {
       *err = std::string("egl backend: cannot load libEGL.so.1 (Debian package libegl1): ") + dlerror();
       return false;

@@ -14,6 +14,15 @@
 namespace gltape::replay {
 namespace {
 
+// The sanitizer runtimes refuse RTLD_DEEPBIND. Our executables export no gl*
+// names (softgl is linked in statically and hidden), so in a sanitizer build
+// plain RTLD_LOCAL keeps Mesa's names its own as well.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr int kDeepBind = 0;
+#else
+constexpr int kDeepBind = RTLD_DEEPBIND;
+#endif
+
 class OSMesaBackend final : public Backend {
  public:
   ~OSMesaBackend() override {
@@ -24,7 +33,7 @@ class OSMesaBackend final : public Backend {
   }
 
   bool load(std::string* err) {
-    lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | kDeepBind);
     if (!lib_) {
       *err = std::string("osmesa backend: cannot load libOSMesa.so.8 (Mesa's off-screen GL, Debian package libosmesa6): ") +
              dlerror();

@@ -79,6 +79,9 @@ class DispatchHooks {
 // Largest output buffer (or name array) one call may ask the replay for: a
 // count in a hostile trace cannot make it allocate without bound.
 constexpr size_t kMaxCallBytes = size_t(256) << 20;
+// Drawable width/height and number of contexts a replay accepts.
+constexpr uint32_t kMaxDrawable = 16384;
+constexpr size_t kMaxContexts = 64;
 struct LimitExceeded {
   std::string what;
 };

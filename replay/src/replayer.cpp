@@ -202,6 +202,12 @@ struct Replayer::Impl final : DispatchHooks {
     auto it = contexts.find(id);
     if (it != contexts.end()) return it->second;
     std::string err;
+    if (contexts.size() >= kMaxContexts) {  // what a hostile trace could multiply
+      status = Status::Damaged;
+      error = reader.path() + ": context " + std::to_string(id) + " is over the replay limit of " +
+              std::to_string(kMaxContexts) + " contexts";
+      return contexts.begin()->second;
+    }
     if (!backend.create_context(id, share, cfg, &err)) {
       fail(err.empty() ? "cannot create a context" : err);
     }
@@ -280,6 +286,7 @@ struct Replayer::Impl final : DispatchHooks {
       w = c.width ? c.width : 1;
       h = c.height ? c.height : 1;
     }
+    if (!drawable_ok(w, h)) return false;
     if (!backend.make_current(id, w, h, &err)) {
       fail(err);
       return false;
@@ -300,8 +307,21 @@ struct Replayer::Impl final : DispatchHooks {
     return true;
   }
 
+  // Drawables beyond kMaxDrawable (a trace's own numbers) are refused as
+  // damage before any backend allocates them.
+  bool drawable_ok(uint32_t w, uint32_t h) {
+    if (w <= kMaxDrawable && h <= kMaxDrawable) return true;
+    status = Status::Damaged;
+    error = reader.path() + ": drawable " + std::to_string(w) + "x" + std::to_string(h) + " after call " +
+            (last_call == kNoLimit ? std::string("(none)") : std::to_string(last_call)) + " (frame " +
+            std::to_string(frames) + ") is over the replay limit of " + std::to_string(kMaxDrawable) + "x" +
+            std::to_string(kMaxDrawable);
+    return false;
+  }
+
   void resize(uint32_t w, uint32_t h) {
     if (!current || (w == current->width && h == current->height)) return;
+    if (!drawable_ok(w, h)) return;
     std::string err;
     if (!backend.make_current(current_id, w, h, &err)) {
       fail(err);

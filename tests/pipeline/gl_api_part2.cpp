@@ -19,7 +19,11 @@ const GLApi2& gl2_for(const GLApi& gl) {
   static const GLApi2 mesa = [] {
     GLApi2 t;
     // the same handle backend.cpp opened (dlopen reference-counts it)
+#if defined(__SANITIZE_ADDRESS__)
+    void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);  // sanitizers refuse RTLD_DEEPBIND (backend.cpp)
+#else
     void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+#endif
     if (!h) throw std::runtime_error("libOSMesa.so.8");
     auto gpa = reinterpret_cast<OSMESAproc (*)(const char*)>(dlsym(h, "OSMesaGetProcAddress"));
     std::string missing = t.load([gpa](const char* n) { return reinterpret_cast<void*>(gpa(n)); });

@@ -354,6 +354,41 @@ TEST_P(ReplayBackend, HostileCountIsALimitErrorNamingTheCall) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+TEST_P(ReplayBackend, HostileDrawableAndContextCountsAreLimitErrors) {
+  std::string path = tmp(GetParam() + "-hostile-size.gltape");
+  {
+    test::SynthWriter s;
+    using W = test::SynthWriter;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 100, 16, 16);
+    s.call(api::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});
+    s.w.make_current(1, 100, 1u << 20, 1u << 20);  // 4 TiB of RGBA
+    s.call(api::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});
+    std::string err;
+    ASSERT_TRUE(s.w.close(&err)) << err;
+  }
+  Outcome r = run_gltape("replay " + path + " --backend " + GetParam());
+  EXPECT_EQ(r.rc, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("drawable 1048576x1048576 after call 0 (frame 0) is over the replay limit"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  if (GetParam() != "soft") return;  // contexts: one backend is enough
+  path = tmp("hostile-contexts.gltape");
+  {
+    test::SynthWriter s;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    for (uint64_t id = 1; id <= 1000; ++id) s.w.context(id, 0, cfg);
+    std::string err;
+    ASSERT_TRUE(s.w.close(&err)) << err;
+  }
+  r = run_gltape("replay " + path + " --backend soft");
+  EXPECT_EQ(r.rc, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("context 65 is over the replay limit of 64 contexts"), std::string::npos) << r.err;
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, ReplayBackend, ::testing::Values("soft", "osmesa", "egl", "window"),
                          [](const auto& info) { return info.param; });
 
