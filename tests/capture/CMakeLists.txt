@@ -10,7 +10,7 @@ if(TARGET GLUT::GLUT AND TARGET OpenGL::GL)
   add_executable(capture-test-arrays arrays.c)
   target_link_libraries(capture-test-arrays PRIVATE GLUT::GLUT OpenGL::GL)
 endif()
-set(capture_cases arrays scene scene-frames glxgears glfw glx egl-x11 egl-surfaceless threads fork readpixels
+set(capture_cases arrays scene scene-frames glxgears glfw sdl glx egl-x11 egl-surfaceless threads fork readpixels
     before-context snapshots no-overwrite exec full-disk sigkill sigterm sigint)
 foreach(c IN LISTS capture_cases)
   add_test(NAME capture.${c} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capture_test.sh ${c})

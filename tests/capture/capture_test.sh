@@ -85,6 +85,17 @@ glfw)
     expect_dump t.gltape '^[0-9]+ glXGetProcAddress(ARB)?\("gl'
     expect_dump t.gltape '^[0-9]+ glClear\('
     ;;
+sdl)
+    # SDL2 dlopens libGL and gets every GL function from SDL_GL_GetProcAddress
+    need "$PROGS/prog-sdl"
+    capture -o t.gltape -- "$PROGS/prog-sdl" --frames 5 || fail "exit status $?"
+    expect_field t.gltape frames 5
+    expect_size t.gltape 128x96
+    expect_size t.gltape 160x120
+    expect_dump t.gltape '^[0-9]+ glXGetProcAddress(ARB)?\("glBegin"'
+    expect_dump t.gltape '^[0-9]+ glBegin\(GL_QUADS\)'
+    expect_dump t.gltape '^[0-9]+ glXSwapBuffers\('
+    ;;
 glx)
     need "$PROGS/prog-glx"
     capture -o t.gltape -- "$PROGS/prog-glx" --frames 3 || fail "exit status $?"
