@@ -43,6 +43,11 @@ NAME_PARAMS = {
 # into a bound buffer object (or a client array pointer set again at draw
 # time from the ClientArray records).
 ADDRESS_OK = {'client_array', 'indices', 'image', 'pack_image', 'bitmap', 'multi_indices'}
+# The binding that makes such an address an offset (client arrays: the
+# ClientArray records point them at recorded data before each draw).
+BUFFER_BINDING = {'indices': '0x8895', 'multi_indices': '0x8895',  # GL_ELEMENT_ARRAY_BUFFER_BINDING
+                  'image': '0x88EF', 'bitmap': '0x88EF',             # GL_PIXEL_UNPACK_BUFFER_BINDING
+                  'pack_image': '0x88ED'}                            # GL_PIXEL_PACK_BUFFER_BINDING
 
 
 def skipped(fn):
@@ -105,6 +110,15 @@ def thunk(fn):
                     if p.size_rule not in ADDRESS_OK:
                         lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address) return d.unrecorded(c, %d);'
                                      % (i, i))
+                    if p.size_rule == 'indices':
+                        # the recorded indices must cover what the call reads
+                        lines.append('  if (!d.indices_fit(c.args[%d], d.count(%s), a_%s)) return d.unrecorded(c, %d);'
+                                     % (i, fn.params[p.size_args[0]].name, fn.params[p.size_args[1]].name, i))
+                    if p.size_rule in BUFFER_BINDING:
+                        # an address is an offset only while a buffer is bound:
+                        # otherwise it points into the traced process
+                        lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address && !d.buffer_bound(%s)) '
+                                     'return d.unrecorded(c, %d);' % (i, BUFFER_BINDING[p.size_rule], i))
                     args.append('(%s)(d.in(c.args[%d]))' % (p.ctype, i))
         else:
             e = scalar_expr(p, i)

@@ -2,6 +2,8 @@
 // calls (each one is glBegin + glArrayElement per index + glEnd), the
 // interleaved formats and the client attribute stack.
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "context.h"
 #include "primitive.h"
@@ -41,8 +43,58 @@ float fetch(const ArrayState& a, GLint i, int k, bool normalized) {
   }
 }
 
+// ---- readable memory -----------------------------------------------------------
+// Arrays in buffer objects must lie inside the buffer's storage. Client memory
+// is trusted as in any GL, unless the caller has declared it with
+// softgl_client_memory (gltape's replay of untrusted traces): then every
+// element read must lie inside a declared region. An element outside is not
+// read: the draw skips it and raises GL_INVALID_OPERATION.
+std::vector<std::pair<uintptr_t, uintptr_t>> g_client_regions;
+bool g_client_checked = false;
+
+bool readable(Context* ctx, const ArrayState& a, GLint i, int comps) {
+  if (!a.buffer && !g_client_checked) return true;
+  const int ts = a.type == 0 ? 1 : type_size(a.type);
+  if (i < 0 || ts == 0) return false;
+  const uint64_t stride = a.stride ? uint64_t(a.stride) : uint64_t(a.size) * ts;
+  uint64_t off, p, e;
+  if (__builtin_mul_overflow(uint64_t(i), stride ? stride : uint64_t(comps) * ts, &off)) return false;
+  if (__builtin_add_overflow(uint64_t(reinterpret_cast<uintptr_t>(a.pointer)), off, &p)) return false;
+  if (__builtin_add_overflow(p, uint64_t(comps) * ts, &e)) return false;
+  if (a.buffer) {
+    const BufferObject* b = find_buffer(ctx, a.buffer);
+    if (!b || b->data.empty()) return false;
+    const uint64_t lo = reinterpret_cast<uintptr_t>(b->data.data());
+    return p >= lo && e <= lo + b->data.size();
+  }
+  for (const auto& r : g_client_regions)
+    if (p >= r.first && e <= r.second) return true;
+  return false;
+}
+
+bool element_readable(Context* ctx, GLint i) {
+  const ClientState& c = ctx->client;
+  if (c.edgeflag.enabled) {
+    ArrayState e = c.edgeflag;
+    e.type = GL_UNSIGNED_BYTE;
+    e.size = 1;
+    if (!readable(ctx, e, i, 1)) return false;
+  }
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (c.texcoord[u].enabled && !readable(ctx, c.texcoord[u], i, c.texcoord[u].size)) return false;
+  return (!c.secondary.enabled || readable(ctx, c.secondary, i, 3)) &&
+         (!c.fogcoord.enabled || readable(ctx, c.fogcoord, i, 1)) &&
+         (!c.color.enabled || readable(ctx, c.color, i, c.color.size)) &&
+         (!c.index.enabled || readable(ctx, c.index, i, 1)) && (!c.normal.enabled || readable(ctx, c.normal, i, 3)) &&
+         (!c.vertex.enabled || readable(ctx, c.vertex, i, c.vertex.size));
+}
+
 void array_element(Context* ctx, GLint i) {
   ClientState& c = ctx->client;
+  if (!element_readable(ctx, i)) {
+    set_error(ctx, GL_INVALID_OPERATION);
+    return;
+  }
   if (c.edgeflag.enabled) {
     const uint8_t* p = static_cast<const uint8_t*>(c.edgeflag.pointer) + i * (c.edgeflag.stride ? c.edgeflag.stride : 1);
     api_edge_flag(*p != 0);
@@ -88,6 +140,15 @@ void draw_arrays(Context* ctx, GLenum mode, GLint first, GLsizei count) {
 }
 
 void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  if (ctx->p3.element_array_buffer) {  // the indices must lie inside the buffer
+    const BufferObject* b = find_buffer(ctx, ctx->p3.element_array_buffer);
+    const uint64_t off = reinterpret_cast<uintptr_t>(indices);
+    const uint64_t isz = type == GL_UNSIGNED_BYTE ? 1 : (type == GL_UNSIGNED_SHORT ? 2 : 4);
+    if (!b || off > b->data.size() || uint64_t(count) * isz > b->data.size() - off) {
+      set_error(ctx, GL_INVALID_OPERATION);
+      return;
+    }
+  }
   indices = element_address(ctx, indices);  // part 3: GL_ELEMENT_ARRAY_BUFFER offset
   if (!indices) return;
   prim_begin(ctx, mode);
@@ -124,6 +185,17 @@ ArrayState* client_array(Context* ctx, GLenum cap) {
 }  // namespace
 
 extern "C" {
+
+void softgl_client_memory(const void* base, size_t bytes) {
+  if (!base) {
+    g_client_regions.clear();
+    g_client_checked = bytes != 0;
+    return;
+  }
+  g_client_checked = true;
+  const uintptr_t lo = reinterpret_cast<uintptr_t>(base);
+  g_client_regions.emplace_back(lo, lo + bytes);
+}
 
 void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();

@@ -11,7 +11,7 @@ using namespace sgl;
 
 namespace sgl {
 
-static BufferObject* find_buffer(Context* ctx, GLuint name) {
+BufferObject* find_buffer(Context* ctx, GLuint name) {
   auto it = ctx->p3.buffers.find(name);
   return it == ctx->p3.buffers.end() ? nullptr : it->second.get();
 }

@@ -4,6 +4,8 @@
 
 namespace sgl {
 
+// Buffer object `name` (nullptr if none or not created yet).
+BufferObject* find_buffer(Context* ctx, GLuint name);
 // Address of `offset` inside buffer `name` (nullptr if it has no storage).
 const void* buffer_address(Context* ctx, GLuint name, const void* offset);
 // glDrawElements' indices: an offset into the bound element array buffer,

@@ -16,9 +16,17 @@ class SoftBackend final : public Backend {
   ~SoftBackend() override {
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     for (auto& [id, c] : contexts_) OSMesaDestroyContext(c.ctx);
+    softgl_client_memory(nullptr, 0);
   }
   const char* name() const override { return "soft"; }
+  void client_memory(const std::vector<std::pair<const void*, size_t>>& regions) override {
+    softgl_client_memory(nullptr, 1);  // forget the old ones, keep checking
+    for (const auto& [p, n] : regions)
+      if (p && n) softgl_client_memory(p, n);
+  }
   std::string description() const override { return "soft: gltape's pipeline (libsoftgl)"; }
+
+  SoftBackend() { softgl_client_memory(nullptr, 1); }  // client arrays only in recorded memory
 
   bool create_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, std::string* err) override {
     OSMesaContext share_ctx = nullptr;

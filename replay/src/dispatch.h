@@ -148,6 +148,15 @@ class Dispatch {
     has_pending_gen = true;
   }
   void unrecorded(const trace::Call& c, uint32_t param) { hooks->unrecorded(c, param); }
+  // Whether recorded indices hold `count` indices of `type` (an address,
+  // an offset into a buffer, is checked by the implementation).
+  static bool indices_fit(const trace::Value& v, size_t count, unsigned type) {
+    if (v.tag != trace::Value::Tag::Data) return true;
+    const size_t isz = type == 0x1401 ? 1 : (type == 0x1403 ? 2 : 4);  // GL_UNSIGNED_BYTE / _SHORT / _INT
+    return count <= v.size / isz;
+  }
+  // Whether a buffer object is bound where `binding` (a GL_*_BUFFER_BINDING) says.
+  bool buffer_bound(unsigned binding) const;
 
  private:
   static constexpr size_t kMaxOutParams = trace::kMaxParams;

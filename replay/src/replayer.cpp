@@ -48,6 +48,14 @@ void* Dispatch::out(uint32_t param, size_t bytes) {
   return v.data();
 }
 
+bool Dispatch::buffer_bound(unsigned binding) const {
+  auto get = reinterpret_cast<void (*)(unsigned, int*)>(procs[static_cast<size_t>(api::Fn::glGetIntegerv)]);
+  if (!get) return false;
+  int v = 0;
+  get(binding, &v);
+  return v != 0;
+}
+
 const uint32_t* Dispatch::map_names(NameSpace ns, const trace::Value& v, size_t n) {
   if (n > kMaxCallBytes / 4)
     throw LimitExceeded{std::to_string(n) + " object names in one call are over the replay limit of " +
@@ -547,6 +555,10 @@ struct Replayer::Impl final : DispatchHooks {
     if (slot >= 40) return;
     auto& buf = arrays[slot];
     buf.assign(rec.data.data, rec.data.data + rec.data.size);
+    std::vector<std::pair<const void*, size_t>> regions;
+    for (const auto& a : arrays)
+      if (!a.empty()) regions.emplace_back(a.data(), a.size());
+    backend.client_memory(regions);
     GLenum type = rec.type_;
     GLsizei stride = static_cast<GLsizei>(rec.stride);
     GLint size = static_cast<GLint>(rec.size);

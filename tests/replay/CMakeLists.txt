@@ -27,3 +27,12 @@ if(TARGET gltape-capture AND EXISTS ${PROJECT_SOURCE_DIR}/tests/programs/readpix
       LABELS replay SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK xvfb)
   endforeach()
 endif()
+
+# Fuzzer findings (fuzz/README.md): each replays and dumps without a crash.
+file(GLOB fuzz_regressions CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz-regressions/*.gltape)
+foreach(f IN LISTS fuzz_regressions)
+  get_filename_component(n ${f} NAME_WE)
+  add_test(NAME replay.fuzz-regression.${n}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regression.sh $<TARGET_FILE:gltape> ${f})
+  set_tests_properties(replay.fuzz-regression.${n} PROPERTIES LABELS replay TIMEOUT 120)
+endforeach()

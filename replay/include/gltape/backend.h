@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gltape/trace_writer.h"  // trace::FramebufferConfig
@@ -91,6 +92,11 @@ class Backend {
   // libEGL_mesa share one libglapi.so.0, hence one current context per
   // thread. The Replayer calls it at the start of run_until and read_buffers.
   virtual void rebind() {}
+  // The replay's recorded client-array buffers, the only client memory a
+  // trace's arrays may point at (called with all of them after each change).
+  // The soft backend makes its pipeline check every element read against
+  // them; system GL backends cannot.
+  virtual void client_memory(const std::vector<std::pair<const void*, size_t>>& regions) { (void)regions; }
   virtual BackendCaps caps() const { return {}; }
 };
 
