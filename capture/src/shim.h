@@ -10,6 +10,8 @@
 // touched only while holding the lock.
 #pragma once
 
+#include "gltape/gl_sizes.h"
+
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -41,9 +43,7 @@ class SpinLock {
 };
 
 // ---- per-context GL state ----
-struct PixelStore {
-  int alignment = 4, row_length = 0, skip_pixels = 0, skip_rows = 0, image_height = 0, skip_images = 0;
-};
+using PixelStore = glsizes::PixelStore;
 
 enum Slot : int {
   kVertex = 0, kNormal, kColor, kIndex, kEdgeFlag, kFogCoord, kSecondaryColor, kTexCoord0,

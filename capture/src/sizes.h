@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "gltape/gl_sizes.h"
 #include "shim.h"
 
 namespace gltape::capture {
@@ -15,23 +16,21 @@ inline size_t count_bytes(T n, size_t elem_bytes) {
   return n > 0 ? static_cast<size_t>(n) * elem_bytes : 0;
 }
 
-// Values of a pname in the GL state tables (glLightfv, glGetFloatv, ...); 1 if unlisted.
+// Values of a pname in the GL state tables (glLightfv, glGetFloatv, ...); 1 if
+// unlisted; GL_COMPRESSED_TEXTURE_FORMATS asks GL.
 size_t pname_count(uint32_t pname);
-// Bytes of the type of one index / list name / array component; 0 if unknown.
-size_t type_size(uint32_t type);
-// Pixel rectangle as read (unpack) or written (pack) under `ps`.
-size_t image_bytes(const PixelStore& ps, uint32_t format, uint32_t type, int64_t width, int64_t height,
-                   int64_t depth, bool three_d = false);
-size_t bitmap_bytes(const PixelStore& ps, int64_t width, int64_t height);
-size_t call_lists_bytes(int64_t n, uint32_t type);
-size_t map1_count(uint32_t target, int64_t stride, int64_t order);
-size_t map2_count(uint32_t target, int64_t ustride, int64_t uorder, int64_t vstride, int64_t vorder);
+// The pure rules (gltape/gl_sizes.h), shared with the replay.
+using glsizes::bitmap_bytes;
+using glsizes::call_lists_bytes;
+using glsizes::image_bytes;
+using glsizes::interleaved_bytes;
+using glsizes::map1_count;
+using glsizes::map2_count;
+using glsizes::type_size;
 size_t pixel_map_count(uint32_t map);
 size_t attribs_glx_bytes(const int* list, bool choose_visual);
 size_t attribs_egl_bytes(const int32_t* list);
 size_t attribs_egl_bytes(const intptr_t* list);
-// Bytes of one vertex of a glInterleavedArrays format; 0 if unknown.
-size_t interleaved_bytes(uint32_t format);
 
 // Element indices of a draw: data, or the offset when an element buffer is bound.
 void put_indices(trace::TraceWriter& w, int64_t count, uint32_t type, const void* indices);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gltape/api_model.h"
+#include "gltape/gl_sizes.h"
 #include "gltape/backend.h"
 #include "gltape/trace_reader.h"
 
@@ -155,6 +156,8 @@ class Dispatch {
     const size_t isz = type == 0x1401 ? 1 : (type == 0x1403 ? 2 : 4);  // GL_UNSIGNED_BYTE / _SHORT / _INT
     return count <= v.size / isz;
   }
+  // The backend's unpack pixel store (for the size of pixel data).
+  glsizes::PixelStore unpack() const;
   // Whether a buffer object is bound where `binding` (a GL_*_BUFFER_BINDING) says.
   bool buffer_bound(unsigned binding) const;
 

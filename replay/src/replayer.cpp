@@ -48,6 +48,19 @@ void* Dispatch::out(uint32_t param, size_t bytes) {
   return v.data();
 }
 
+glsizes::PixelStore Dispatch::unpack() const {
+  glsizes::PixelStore ps;
+  auto get = reinterpret_cast<void (*)(unsigned, int*)>(procs[static_cast<size_t>(api::Fn::glGetIntegerv)]);
+  if (!get) return ps;
+  get(0x0CF5, &ps.alignment);     // GL_UNPACK_ALIGNMENT
+  get(0x0CF2, &ps.row_length);    // GL_UNPACK_ROW_LENGTH
+  get(0x0CF4, &ps.skip_pixels);   // GL_UNPACK_SKIP_PIXELS
+  get(0x0CF3, &ps.skip_rows);     // GL_UNPACK_SKIP_ROWS
+  get(0x806E, &ps.image_height);  // GL_UNPACK_IMAGE_HEIGHT
+  get(0x806D, &ps.skip_images);   // GL_UNPACK_SKIP_IMAGES
+  return ps;
+}
+
 bool Dispatch::buffer_bound(unsigned binding) const {
   auto get = reinterpret_cast<void (*)(unsigned, int*)>(procs[static_cast<size_t>(api::Fn::glGetIntegerv)]);
   if (!get) return false;
@@ -259,6 +272,9 @@ struct Replayer::Impl final : DispatchHooks {
       if (!p && f.alias[0]) p = backend.get_proc_address(f.alias);
       c.procs[i] = p;
     }
+    // Queries are not replayed, but the replay itself asks the pixel store and
+    // buffer bindings (Dispatch::unpack, buffer_bound).
+    c.procs[F(glGetIntegerv)] = backend.get_proc_address("glGetIntegerv");
     // An extension name whose core function the backend has (or the other way round).
     for (size_t i = 0; i < kFnCount; ++i) {
       const api::Function& f = fns[i];
