@@ -48,12 +48,14 @@ float blend_factor_rgb(GLenum f, const float* s, const float* d, const float* c,
 float blend_factor_alpha(GLenum f, const float* s, const float* d, const float* c);
 float blend_equation(GLenum eq, float s, float sf, float d, float df);
 uint8_t logic_op(GLenum op, uint8_t s, uint8_t d);
+// NaN gives 0 (what the SIMD spans give too).
 inline uint8_t float_to_u8(float c) {
+  if (!(c > 0.0f)) return 0;
   c = clamp01(c);
   return static_cast<uint8_t>(c * 255.0f + 0.5f);
 }
 inline uint32_t depth_to_u24(double z) {
-  if (z <= 0.0) return 0;
+  if (!(z > 0.0)) return 0;  // NaN too
   if (z >= 1.0) return kDepthMax;
   return static_cast<uint32_t>(z * kDepthMax + 0.5);
 }
