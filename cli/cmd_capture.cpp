@@ -149,7 +149,9 @@ int cmd_capture(int argc, char** argv) {
   ::sigaction(SIGHUP, &old_hup, nullptr);
 
   if (exists(path)) std::fprintf(stderr, "gltape capture: trace %s\n", path.c_str());
-  else std::fprintf(stderr, "gltape capture: no trace written (%s made no GL call)\n", command[0].c_str());
+  else
+    std::fprintf(stderr, "gltape capture: no trace written at %s (%s made no GL call, or the line above says why)\n",
+                 path.c_str(), command[0].c_str());
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) {
     std::fprintf(stderr, "gltape capture: %s ended by signal %d (%s)\n", command[0].c_str(), WTERMSIG(status),

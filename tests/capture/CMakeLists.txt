@@ -10,11 +10,14 @@ if(TARGET GLUT::GLUT AND TARGET OpenGL::GL)
   add_executable(capture-test-arrays arrays.c)
   target_link_libraries(capture-test-arrays PRIVATE GLUT::GLUT OpenGL::GL)
 endif()
+# fault injection: trace writes fail with EIO after 64 KiB (write-eio)
+add_library(capture-test-fail-write SHARED fail_write.c)
+target_link_libraries(capture-test-fail-write PRIVATE ${CMAKE_DL_LIBS})
 set(capture_cases arrays scene scene-frames glxgears glfw sdl glx egl-x11 egl-surfaceless threads fork readpixels
-    before-context snapshots no-overwrite exec full-disk sigkill sigterm sigint)
+    before-context snapshots no-overwrite exec full-disk write-eio read-only-dir sigkill sigterm sigint)
 foreach(c IN LISTS capture_cases)
   add_test(NAME capture.${c} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capture_test.sh ${c})
   set_tests_properties(capture.${c} PROPERTIES
     LABELS capture SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb
-    ENVIRONMENT "GLTAPE=$<TARGET_FILE:gltape>;PROGS=${CMAKE_BINARY_DIR}/tests/programs;HERE=${CMAKE_CURRENT_BINARY_DIR};SCENES=${CMAKE_BINARY_DIR}/traces")
+    ENVIRONMENT "GLTAPE=$<TARGET_FILE:gltape>;PROGS=${CMAKE_BINARY_DIR}/tests/programs;HERE=${CMAKE_CURRENT_BINARY_DIR};SCENES=${CMAKE_BINARY_DIR}/traces;FAIL_WRITE_LIB=$<TARGET_FILE:capture-test-fail-write>")
 endforeach()

@@ -208,6 +208,36 @@ full-disk)
     grep -q '^prog-storm: frames=20 ' storm.out || fail "the program did not run to its end"
     [ "$(grep -c '^gltape: cannot write' storm.err)" = 1 ] || fail "expected one 'gltape: cannot write' line"
     ;;
+write-eio)  # every trace write fails with EIO after 64 KiB (a preloaded injector)
+    need "$PROGS/prog-storm"
+    [ -n "${FAIL_WRITE_LIB:-}" ] && [ -f "$FAIL_WRITE_LIB" ] || { echo "fault injector not built: skipped"; exit 77; }
+    LD_PRELOAD="$FAIL_WRITE_LIB" "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 20 \
+        --calls-per-frame 60000 > storm.out 2> storm.err
+    rc=$?
+    cat storm.err
+    [ $rc = 0 ] || fail "the program's exit status changed: $rc"
+    grep -q '^prog-storm: frames=20 ' storm.out || fail "the program did not run to its end"
+    [ "$(grep -c '^gltape: cannot write' storm.err)" = 1 ] || fail "expected one 'gltape: cannot write' line"
+    grep '^gltape: cannot write' storm.err | grep -q 'Input/output error' || fail "the line does not name EIO"
+    # what was written before the failure is still a readable trace prefix
+    "$GLTAPE" info t.gltape > /dev/null 2> info.err
+    rc=$?
+    [ $rc = 0 ] || [ $rc = 3 ] || fail "gltape info on the partial trace: exit $rc"
+    ;;
+read-only-dir)  # the output folder is a read-only file system
+    need "$PROGS/prog-storm"
+    mkdir ro
+    mount -t tmpfs -o ro,size=64k tmpfs ro 2>/dev/null || { echo "cannot mount a read-only tmpfs here: skipped"; exit 77; }
+    trap 'cd /; umount "$work/ro"; rm -rf "$work"' EXIT
+    "$GLTAPE" capture -o ro/t.gltape -- "$PROGS/prog-storm" --frames 3 --calls-per-frame 3000 > storm.out 2> storm.err
+    rc=$?
+    cat storm.err
+    [ $rc = 0 ] || fail "the program's exit status changed: $rc"
+    grep -q '^prog-storm: frames=3 ' storm.out || fail "the program did not run to its end"
+    [ "$(grep -c '^gltape: ' storm.err)" = 1 ] || fail "expected one line from the shim"
+    grep '^gltape: ' storm.err | grep -q 'Read-only file system' || fail "the line does not say the file system is read-only"
+    grep -q '^gltape capture: no trace written' storm.err || fail "gltape capture does not say no trace was written"
+    ;;
 sigkill)  # a slow program (small frames): only the flush timer puts data on disk
     need "$PROGS/prog-storm"
     "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 100000000 --calls-per-frame 30 > /dev/null 2>&1 &
