@@ -31,28 +31,39 @@ float texture_lod(const TextureObject& t, int target, const float deriv[6], floa
   return std::clamp(lambda, t.params.min_lod, t.params.max_lod);
 }
 
+// floor(v) as an integer; NaN gives 0 and huge values are clamped to
+// +-2^62 (the conversion of an out-of-range double is undefined behaviour).
+static int64_t floor_i64(double v) {
+  if (!(v == v)) return 0;
+  v = std::floor(v);
+  constexpr double kMax = 4611686018427387904.0;  // 2^62
+  if (v > kMax) return int64_t(1) << 62;
+  if (v < -kMax) return -(int64_t(1) << 62);
+  return int64_t(v);
+}
+
 static float mirror(float s) {
   float f = std::floor(s);
   float frac = s - f;
-  return (int64_t(f) & 1) ? 1.0f - frac : frac;
+  return (floor_i64(f) & 1) ? 1.0f - frac : frac;
 }
 
 int wrap_nearest(GLenum wrap, float s, int n) {
   switch (wrap) {
     case GL_REPEAT: {
-      int64_t i = int64_t(std::floor(double(s) * n));
+      int64_t i = floor_i64(double(s) * n);
       int64_t m = i % n;
       return int(m < 0 ? m + n : m);
     }
     case GL_CLAMP_TO_BORDER: {
       float lo = -0.5f / float(n), hi = 1.0f + 0.5f / float(n);
-      int i = int(std::floor(std::clamp(s, lo, hi) * float(n)));
-      return std::clamp(i, -1, n);
+      int64_t i = floor_i64(std::clamp(s, lo, hi) * float(n));
+      return int(std::clamp<int64_t>(i, -1, n));
     }
     case GL_MIRRORED_REPEAT: s = mirror(s); [[fallthrough]];
     default: {  // CLAMP, CLAMP_TO_EDGE
-      int i = int(std::floor(std::clamp(s, 0.0f, 1.0f) * float(n)));
-      return std::clamp(i, 0, n - 1);
+      int64_t i = floor_i64(std::clamp(s, 0.0f, 1.0f) * float(n));
+      return int(std::clamp<int64_t>(i, 0, n - 1));
     }
   }
 }
@@ -68,7 +79,7 @@ void wrap_linear(GLenum wrap, float s, int n, int* i0, int* i1, float* alpha) {
   }
   double f = std::floor(u - 0.5);
   *alpha = float(u - 0.5 - f);
-  int64_t a = int64_t(f), b = a + 1;
+  int64_t a = floor_i64(f), b = a + 1;
   if (wrap == GL_REPEAT) {
     a %= n;
     if (a < 0) a += n;
@@ -195,6 +206,7 @@ void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* 
 }
 
 Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float r, float lambda) {
+  if (!(lambda == lambda)) lambda = 0.0f;  // NaN derivatives: the base level
   const TextureParams& p = t.params;
   const int dims = dims_of(target);
   const int base = p.base_level;
