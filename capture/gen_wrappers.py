@@ -128,30 +128,14 @@ def scalar_put(kind, expr):
 
 def byte_count(fn, p):
     """C++ expression of the byte count of array parameter p (input or output)."""
+    n = glapi.size_expr(fn, p, 'gltape::capture::', 'gltape::capture::unpack_state()',
+                        lambda n, k: 'gltape::capture::count_bytes(%s, %d)' % (n, k),
+                        pack='gltape::capture::pack_state()')
+    if n is not None:
+        return n
     a = [fn.params[i].name for i in p.size_args]
     es = glapi.ELEM_SIZE.get(p.elem, 1)
     r = p.size_rule
-    if r == 'fixed':
-        return '%d' % (p.size_value * es)
-    if r == 'param':
-        return 'gltape::capture::count_bytes(%s, %d)' % (a[0], p.size_value * es)
-    if r == 'pname':
-        return 'gltape::capture::pname_count(%s) * %d' % (a[0], es)
-    if r == 'image':
-        return 'gltape::capture::image_bytes(gltape::capture::unpack_state(), %s, %s)' % (
-            ', '.join(a + ['1'] * (5 - len(a))), 'true' if len(a) == 5 else 'false')
-    if r == 'pack_image':
-        return 'gltape::capture::image_bytes(gltape::capture::pack_state(), %s, %s, %s, %s, 1)' % tuple(a)
-    if r == 'bitmap':
-        if a:
-            return 'gltape::capture::bitmap_bytes(gltape::capture::unpack_state(), %s, %s)' % tuple(a)
-        return 'gltape::capture::bitmap_bytes(gltape::capture::unpack_state(), %d, %d)' % (p.size_value, p.size_value)
-    if r == 'call_lists':
-        return 'gltape::capture::call_lists_bytes(%s, %s)' % tuple(a)
-    if r == 'map1':
-        return 'gltape::capture::map1_count(%s, %s, %s) * %d' % (a[0], a[1], a[2], es)
-    if r == 'map2':
-        return 'gltape::capture::map2_count(%s, %s, %s, %s, %s) * %d' % (a[0], a[1], a[2], a[3], a[4], es)
     if r == 'pixel_map':
         return 'gltape::capture::pixel_map_count(%s) * %d' % (a[0], es)
     if r == 'attribs_glx':

@@ -74,29 +74,10 @@ def scalar_expr(p, i):
 def recorded_bytes(fn, p):
     """C++ expression of the bytes the call reads from input array p (the
     capture's size rule, gltape/gl_sizes.h), or None when not checked here."""
-    a = ['a_' + fn.params[i].name for i in p.size_args]
-    es = glapi.ELEM_SIZE.get(p.elem, 1)
-    r = p.size_rule
-    if r == 'fixed':
-        return '%du' % (p.size_value * es)
-    if r == 'param':
-        return 'd.count(%s) * %du' % (a[0], p.size_value * es)
-    if r == 'pname':
-        return 'glsizes::pname_count(%s) * %du' % (a[0], es)
-    if r == 'image':
-        return 'glsizes::image_bytes(d.unpack(), %s, %s)' % (', '.join(a + ['1'] * (5 - len(a))),
-                                                          'true' if len(a) == 5 else 'false')
-    if r == 'bitmap':
-        if a:
-            return 'glsizes::bitmap_bytes(d.unpack(), %s, %s)' % tuple(a)
-        return 'glsizes::bitmap_bytes(glsizes::PixelStore{}, %d, %d)' % (p.size_value, p.size_value)
-    if r == 'call_lists':
-        return 'glsizes::call_lists_bytes(%s, %s)' % tuple(a)
-    if r == 'map1':
-        return 'glsizes::map1_count(%s, %s, %s) * %du' % (a[0], a[1], a[2], es)
-    if r == 'map2':
-        return 'glsizes::map2_count(%s, %s, %s, %s, %s) * %du' % (a[0], a[1], a[2], a[3], a[4], es)
-    return None
+    if p.size_rule == 'pack_image':
+        return None
+    return glapi.size_expr(fn, p, 'glsizes::', 'd.unpack()', lambda n, k: 'd.count(%s) * %d' % (n, k),
+                           arg=lambda name: 'a_' + name)
 
 
 def thunk(fn):

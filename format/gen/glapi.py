@@ -323,3 +323,38 @@ def _load_egl(model):
                 _classify(p, name)
             fn.ret_kind = 'void' if ret == 'void' else _classify_scalar(fn.ret_base) if '*' not in ret else 'string'
             model.functions.append(fn)
+
+
+def size_expr(fn, p, helpers, unpack, count, arg=lambda name: name, pack=None, pname=None):
+    """C++ expression of the bytes array parameter p of fn spans under its
+    size rule, or None for a rule these settings do not cover. Shared by the
+    capture (bytes to record) and the replay (bytes the recorded data must
+    hold): `helpers` is the namespace prefix of the gltape/gl_sizes.h
+    functions, `unpack`/`pack` the pixel store expressions, `count(n, k)` the
+    expression of n elements of k bytes, `arg` maps a parameter name to the
+    local that holds it, `pname` overrides the pname_count function."""
+    a = [arg(fn.params[i].name) for i in p.size_args]
+    es = ELEM_SIZE.get(p.elem, 1)
+    r = p.size_rule
+    if r == 'fixed':
+        return '%d' % (p.size_value * es)
+    if r == 'param':
+        return count(a[0], p.size_value * es)
+    if r == 'pname':
+        return '%s(%s) * %d' % (pname or helpers + 'pname_count', a[0], es)
+    if r == 'image':
+        return '%simage_bytes(%s, %s, %s)' % (helpers, unpack, ', '.join(a + ['1'] * (5 - len(a))),
+                                             'true' if len(a) == 5 else 'false')
+    if r == 'pack_image' and pack:
+        return '%simage_bytes(%s, %s, %s, %s, %s, 1)' % ((helpers, pack) + tuple(a))
+    if r == 'bitmap':
+        if a:
+            return '%sbitmap_bytes(%s, %s, %s)' % ((helpers, unpack) + tuple(a))
+        return '%sbitmap_bytes(%s, %d, %d)' % (helpers, unpack, p.size_value, p.size_value)
+    if r == 'call_lists':
+        return '%scall_lists_bytes(%s, %s)' % ((helpers,) + tuple(a))
+    if r == 'map1':
+        return '%smap1_count(%s, %s, %s) * %d' % (helpers, a[0], a[1], a[2], es)
+    if r == 'map2':
+        return '%smap2_count(%s, %s, %s, %s, %s) * %d' % (helpers, a[0], a[1], a[2], a[3], a[4], es)
+    return None

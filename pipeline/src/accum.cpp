@@ -81,14 +81,7 @@ void glAccum(GLenum op, GLfloat value) {
   GLenum rb = ctx->pixel_mode.read_buffer;
   FragmentState fs = make_fragment_state(ctx, false);
   // queued like a clear, in order with the triangles (raster_queue.h)
-  RasterJob* job = queue_job(ctx);
-  job->fn = nullptr;
-  job->is_accum = true;
-  job->x0 = x0;
-  job->y0 = y0;
-  job->x1 = x1;
-  job->y1 = y1;
-  AccumJob& j = job->accum;
+  AccumJob& j = queue_rect_job(ctx, true, x0, y0, x1, y1)->accum;
   j.op = op;
   j.value = value;
   j.accum = fb.accum.data();

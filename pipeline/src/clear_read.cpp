@@ -31,14 +31,7 @@ void glClear(GLbitfield mask) {
   const bool do_depth = (mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth() && ctx->depth.mask;
   const bool do_stencil = (mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil();
   if (do_color || do_depth || do_stencil) {
-    RasterJob* j = queue_job(ctx);
-    j->fn = nullptr;
-    j->is_accum = false;
-    j->x0 = x0;
-    j->y0 = y0;
-    j->x1 = x1;
-    j->y1 = y1;
-    ClearJob& c = j->clear;
+    ClearJob& c = queue_rect_job(ctx, false, x0, y0, x1, y1)->clear;
     c.do_color = do_color;
     c.nbuf = 0;
     if (do_color) {

@@ -76,6 +76,17 @@ struct RasterJob {
 // job must point into the job itself.
 RasterJob* queue_job(Context* ctx);
 void queue_submit(Context* ctx);
+// A clear (accum false) or glAccum job over [x0, x1) x [y0, y1), to fill in.
+inline RasterJob* queue_rect_job(Context* ctx, bool accum, int x0, int y0, int x1, int y1) {
+  RasterJob* j = queue_job(ctx);
+  j->fn = nullptr;
+  j->is_accum = accum;
+  j->x0 = x0;
+  j->y0 = y0;
+  j->x1 = x1;
+  j->y1 = y1;
+  return j;
+}
 // Waits until every submitted job has run.
 void queue_flush(Context* ctx);
 inline void raster_flush(Context* ctx) {
