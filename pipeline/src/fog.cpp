@@ -21,8 +21,7 @@ float fog_factor(GLenum mode, float z, float density, float start, float end) {
   return clamp01(f);
 }
 
-Vec4 apply_fog(Context* ctx, float coord, const Vec4& c) {
-  const FogState& F = ctx->fog;
+Vec4 apply_fog(const FogState& F, float coord, const Vec4& c) {
   float f = fog_factor(F.mode, std::fabs(coord), F.density, F.start, F.end);
   Vec4 r = c;
   for (int k = 0; k < 3; ++k) r[k] = f * c[k] + (1.0f - f) * F.color[k];

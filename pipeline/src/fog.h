@@ -3,7 +3,7 @@
 // (GL_FOG_COORD), interpolated perspective-correctly; the factor is then
 // computed per fragment whatever GL_FOG_HINT says (the NICEST behaviour).
 //
-//   Vec4 c = apply_fog(ctx, frag.fogcoord, colour);  // after colour sum
+//   Vec4 c = apply_fog(ctx->fog, frag.fogcoord, colour);  // after colour sum
 #pragma once
 #include "context.h"
 
@@ -13,6 +13,6 @@ namespace sgl {
 float fog_factor(GLenum mode, float z, float density, float start, float end);
 
 // C = f * C_in + (1 - f) * C_fog for RGB; alpha unchanged.
-Vec4 apply_fog(Context* ctx, float coord, const Vec4& c);
+Vec4 apply_fog(const FogState& F, float coord, const Vec4& c);
 
 }  // namespace sgl

@@ -153,23 +153,39 @@ void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, 
   out[3] = float_to_u8(a);
 }
 
+FragmentOps context_fragment_ops(Context* ctx) {
+  FragmentOps ops;
+  ops.cb = &ctx->color;
+  ops.depth = &ctx->depth;
+  ops.stencil = &ctx->stencil;
+  ops.fog = &ctx->fog;
+  for (int u = 0; u < kMaxTextureUnits; ++u) ops.env[u] = &ctx->texture.unit[u].env;
+  ops.fb = &ctx->fb;
+  ops.samples_passed = ctx->p3.active_query ? &ctx->p3.samples_passed : nullptr;
+  return ops;
+}
+
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
   raster_flush(ctx);  // queued work comes first
+  process_fragment_ops(context_fragment_ops(ctx), fs, f);
+}
+
+void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f) {
   // Colour sum (GL 1.5 3.9): secondary added to primary (RGB only).
   // Texturing (3.8.13) comes first, fog (3.10) after the colour sum.
-  Vec4 c = fs.texturing ? apply_texturing(ctx, fs, f, f.color) : f.color;
+  Vec4 c = fs.texturing ? apply_texturing(ops.env, fs, f, f.color) : f.color;
   if (fs.color_sum)
     for (int k = 0; k < 3; ++k) c[k] = clamp01(c[k] + f.secondary[k]);
-  if (fs.fog) c = apply_fog(ctx, f.fogcoord, c);
+  if (fs.fog) c = apply_fog(*ops.fog, f.fogcoord, c);
   for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
   c[3] *= f.coverage;  // smooth points, lines and polygons
 
-  const ColorBufferState& cb = ctx->color;
+  const ColorBufferState& cb = *ops.cb;
   if (cb.alpha_test && !compare_float(cb.alpha_func, c[3], cb.alpha_ref)) return;
 
-  Framebuffer& fb = ctx->fb;
-  const bool stencil_on = ctx->stencil.test && fb.has_stencil();
-  const StencilFace& sf = ctx->stencil.face[fs.back_face ? 1 : 0];
+  Framebuffer& fb = *ops.fb;
+  const bool stencil_on = ops.stencil->test && fb.has_stencil();
+  const StencilFace& sf = ops.stencil->face[fs.back_face ? 1 : 0];
   uint8_t* sp = stencil_on ? fb.stencil_at(f.x, f.y) : nullptr;
   uint8_t sref = static_cast<uint8_t>(std::clamp(sf.ref, 0, 255));
   auto stencil_write = [&](GLenum op) {
@@ -184,17 +200,17 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
       return;
     }
   }
-  if (ctx->depth.test && fb.has_depth()) {
+  if (ops.depth->test && fb.has_depth()) {
     uint32_t z = depth_to_u24(f.z);
     uint32_t* dp = fb.depth_at(f.x, f.y);
-    if (!compare_func(ctx->depth.func, z, *dp)) {
+    if (!compare_func(ops.depth->func, z, *dp)) {
       if (stencil_on) stencil_write(sf.zfail);
       return;
     }
-    if (ctx->depth.mask) *dp = z;
+    if (ops.depth->mask) *dp = z;
   }
   if (stencil_on) stencil_write(sf.zpass);
-  if (ctx->p3.active_query) ++ctx->p3.samples_passed;  // part 3: occlusion query (queries.cpp)
+  if (ops.samples_passed) ++*ops.samples_passed;  // part 3: occlusion query (queries.cpp)
 
   const bool mask_all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
   for (int bi = 0; bi < fs.nbuffers; ++bi) {

@@ -35,8 +35,25 @@ struct FragmentState {
 
 FragmentState make_fragment_state(Context* ctx, bool back_face);
 
+// Everything the per-fragment operations read besides the fragment: pointers
+// into the context (fragments processed at once) or into a queued triangle's
+// own copies (raster_queue.h), so that worker threads never read state the
+// calling thread goes on changing.
+struct FragmentOps {
+  const ColorBufferState* cb;
+  const DepthState* depth;
+  const StencilState* stencil;
+  const FogState* fog;
+  const TexEnvState* env[kMaxTextureUnits];  // per unit; read only for units that texture
+  Framebuffer* fb;
+  uint64_t* samples_passed;  // the active occlusion query's counter, else null
+};
+FragmentOps context_fragment_ops(Context* ctx);
+
 // Runs texturing/colour sum (part 2 hooks) and all per-fragment operations.
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
+// The same with the state given: no flush of queued work, no context.
+void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f);
 
 // Blending of the clamped source colour s with the stored RGBA8 pixel px.
 void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out);

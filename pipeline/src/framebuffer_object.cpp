@@ -170,6 +170,7 @@ void install(Context* ctx) {
 }
 
 void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
+  raster_flush(ctx);
   TextureObject* t = find_texture(ctx, a.name);
   TextureImage* img = attached_image(ctx, a);
   if (!t || !img) return;
@@ -464,6 +465,7 @@ void glGenerateMipmapEXT(GLenum target) {
     case GL_TEXTURE_CUBE_MAP: t = kTexCube; break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
+  raster_flush(ctx);  // queued triangles may sample this texture
   refresh(ctx);  // a texture being rendered to gets its latest contents first
   TextureObject* obj = bound_texture(ctx, int(ctx->texture.active), t);
   if (!obj) return;

@@ -47,9 +47,6 @@ struct TriangleSetup {
 // Returns false for degenerate (zero-area) or off-screen triangles.
 bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1,
                     const RasterVertex* v2, TriangleSetup* s);
-// Rasterizes the part of the triangle inside [x0, x1) x [y0, y1).
-void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const TriangleSetup& s, int x0,
-                             int y0, int x1, int y1);
 // Setup + rasterize over the whole drawable (scissor applied).
 void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0,
                         const RasterVertex* v1, const RasterVertex* v2, bool front,

@@ -65,9 +65,12 @@ void run_part(const RasterJob& j, int part, int parts) {
   const int b0 = j.y0 / kBandRows, b1 = (j.y1 - 1) / kBandRows;
   for (int b = b0 + ((part - b0 % parts) % parts + parts) % parts; b <= b1; b += parts) {
     const int y0 = std::max(j.y0, b * kBandRows), y1 = std::min(j.y1, (b + 1) * kBandRows);
-    if (j.fn) j.fn(j.tri, j.x0, y0, j.x1, y1);
-    else if (j.is_accum) run_accum(j.accum, j.x0, y0, j.x1, y1);
-    else run_clear(j.clear, j.x0, y0, j.x1, y1);
+    switch (j.kind) {
+      case RasterJob::kFast: j.fn(j.tri, j.x0, y0, j.x1, y1); break;
+      case RasterJob::kGeneral: rasterize_general_rows(j.gen, j.x0, y0, j.x1, y1); break;
+      case RasterJob::kClear: run_clear(j.clear, j.x0, y0, j.x1, y1); break;
+      case RasterJob::kAccum: run_accum(j.accum, j.x0, y0, j.x1, y1); break;
+    }
   }
 }
 
@@ -101,8 +104,8 @@ bool same_process() {
 }  // namespace
 
 struct RasterQueue {
-  std::unique_ptr<RasterJob[]> ring{new RasterJob[kRingJobs]};
   const int threads;
+  std::unique_ptr<RasterJob[]> ring;  // kRingJobs jobs, or one when jobs run inline
   // producer side
   int64_t written = 0;     // jobs filled by the producer
   int64_t known_done = 0;  // a lower bound of every worker's `done`
@@ -118,7 +121,7 @@ struct RasterQueue {
   alignas(64) std::atomic<int> producer_sleeping{0};  // the producer asleep on a `done`
   std::vector<std::thread> workers;
 
-  explicit RasterQueue(int n) : threads(n) {
+  explicit RasterQueue(int n) : threads(n), ring(new RasterJob[n ? kRingJobs : 1]) {
     for (int p = 0; p < threads; ++p) workers.emplace_back([this, p] { work(p); });
   }
   ~RasterQueue() {

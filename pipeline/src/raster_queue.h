@@ -1,16 +1,17 @@
 // Deferred, multi-threaded rasterization of the work that needs nothing but
-// its own copy of the state: fast-path triangles (raster_triangle.cpp) and
-// clears. The calling thread appends jobs to a ring; worker threads consume
+// its own copy of the state: triangles (raster_triangle.cpp; the fast path's
+// spans and the general per-fragment path), clears and glAccum. The calling thread appends jobs to a ring; worker threads consume
 // them while it goes on with the next vertices. Worker p owns the 8-row
 // bands b with b % threads == p and runs its part of every job in job order,
 // so a pixel sees the same jobs in the same order as on one thread: the
 // buffers are bit-identical whatever the thread count (with one thread a job
 // runs at once, on the calling thread).
 //
-// Everything else that reads or writes the framebuffer (the general
-// fragment path, pixel reads and copies, accumulation, framebuffer object
-// switches, OSMesa buffer access, glFinish/glFlush) calls raster_flush()
-// first, which waits until the workers are done. Threads: SOFTGL_THREADS
+// Everything else that reads or writes the framebuffer (points, lines,
+// bitmaps, glDrawPixels, pixel reads and copies, framebuffer object
+// switches, OSMesa buffer access, glFinish/glFlush), and everything that
+// changes a texture object a queued triangle may sample (texture_object.cpp),
+// calls raster_flush() first, which waits until the workers are done. Threads: SOFTGL_THREADS
 // (default: the machine's cores, at most 16).
 #pragma once
 #include <cstdint>
@@ -32,6 +33,28 @@ struct FastTri {
   int width;
 };
 using RowsFn = void (*)(const FastTri&, int x0, int y0, int x1, int y1);
+
+// A triangle for the general per-fragment path (texturing, fog, stencil,
+// alpha test, logic op, masks, stipple, smooth polygons): its fragment state
+// and copies of all the context state its fragments read. Texture objects
+// are read in place: they change only after a flush.
+struct GeneralTri {
+  const TriangleSetup* s;
+  FragmentState fs;
+  FragmentOps ops;  // points into this struct
+  ColorBufferState cb;
+  DepthState depth;
+  StencilState stencil;
+  FogState fog;
+  TexEnvState env[kMaxTextureUnits];
+  uint32_t stipple_rows[32];
+  bool stipple, smooth;
+};
+// Rasterizes the part of g's triangle inside [x0, x1) x [y0, y1).
+void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1);
+struct RasterJob;
+// Fills j as a general-path job for s with copies of ctx's state.
+void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup& s, RasterJob* j);
 
 struct ClearJob {
   bool do_color, do_depth, do_stencil;
@@ -61,13 +84,14 @@ struct AccumJob {
 void run_accum(const AccumJob& a, int x0, int y0, int x1, int y1);
 
 struct RasterJob {
-  RowsFn fn;  // null: a clear or, with is_accum, an accumulation
-  bool is_accum = false;
+  enum Kind { kFast, kGeneral, kClear, kAccum } kind;
+  RowsFn fn;  // kFast: the span loops
   int x0, y0, x1, y1;  // pixels touched, max exclusive
   TriangleSetup setup;
   RasterVertex v[3];
   ColorBufferState cb;
   FastTri tri;
+  GeneralTri gen;
   ClearJob clear;
   AccumJob accum;
 };
@@ -79,8 +103,7 @@ void queue_submit(Context* ctx);
 // A clear (accum false) or glAccum job over [x0, x1) x [y0, y1), to fill in.
 inline RasterJob* queue_rect_job(Context* ctx, bool accum, int x0, int y0, int x1, int y1) {
   RasterJob* j = queue_job(ctx);
-  j->fn = nullptr;
-  j->is_accum = accum;
+  j->kind = accum ? RasterJob::kAccum : RasterJob::kClear;
   j->x0 = x0;
   j->y0 = y0;
   j->x1 = x1;

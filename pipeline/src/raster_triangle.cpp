@@ -108,8 +108,8 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
   return s->minx < s->maxx && s->miny < s->maxy;
 }
 
-static inline bool stipple_pass(const Context* ctx, int x, int y) {
-  return (ctx->polygon_stipple.rows[y & 31] >> (31 - (x & 31))) & 1u;
+static inline bool stipple_pass(const uint32_t* rows, int x, int y) {
+  return (rows[y & 31] >> (31 - (x & 31))) & 1u;
 }
 
 // The pixels [*xa, *xb) of a row, within [x0, x1), whose centres pass all
@@ -415,7 +415,7 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   t.buf = *fs.buffers[0];
   t.depth = ctx->fb.has_depth() ? ctx->fb.depth.data() : nullptr;
   t.width = ctx->fb.width;
-  j->is_accum = false;
+  j->kind = RasterJob::kFast;
   j->fn = pick_fast(depth_mode(ctx), ctx->depth.mask, !s.flat, ctx->color.blend);
   j->x0 = s.minx;
   j->y0 = s.miny;
@@ -425,15 +425,51 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   return true;
 }
 
-void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const TriangleSetup& s, int x0,
-                             int y0, int x1, int y1) {
+// A general-path triangle's job: the triangle and copies of the state its
+// fragments read.
+void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup& s, RasterJob* j) {
+  j->kind = RasterJob::kGeneral;
+  j->setup = s;
+  for (int i = 0; i < 3; ++i) {
+    j->v[i] = *s.v[i];
+    j->setup.v[i] = &j->v[i];
+  }
+  GeneralTri& g = j->gen;
+  g.s = &j->setup;
+  g.fs = fs;
+  g.cb = ctx->color;
+  g.depth = ctx->depth;
+  g.stencil = ctx->stencil;
+  g.fog = ctx->fog;
+  g.ops.cb = &g.cb;
+  g.ops.depth = &g.depth;
+  g.ops.stencil = &g.stencil;
+  g.ops.fog = &g.fog;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (fs.tex[u]) g.env[u] = ctx->texture.unit[u].env;
+    g.ops.env[u] = &g.env[u];
+  }
+  g.ops.fb = &ctx->fb;
+  g.ops.samples_passed = nullptr;
+  g.stipple = ctx->polygon.stipple;
+  g.smooth = ctx->polygon.smooth;
+  if (g.stipple) std::memcpy(g.stipple_rows, ctx->polygon_stipple.rows, sizeof g.stipple_rows);
+  j->x0 = s.minx;
+  j->y0 = s.miny;
+  j->x1 = s.maxx;
+  j->y1 = s.maxy;
+}
+
+void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1) {
+  const TriangleSetup& s = *g.s;
+  const FragmentState& fs = g.fs;
   x0 = std::max(x0, s.minx);
   y0 = std::max(y0, s.miny);
   x1 = std::min(x1, s.maxx);
   y1 = std::min(y1, s.maxy);
   if (x0 >= x1 || y0 >= y1) return;
-  const bool stipple = ctx->polygon.stipple;
-  const bool smooth = ctx->polygon.smooth;
+  const bool stipple = g.stipple;
+  const bool smooth = g.smooth;
   const double inv_area = 1.0 / double(s.area2);
   const RasterVertex& A = *s.v[0];
   const RasterVertex& B = *s.v[1];
@@ -475,7 +511,7 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
       } else {
         inside = e[0] + s.bias[0] >= 0 && e[1] + s.bias[1] >= 0 && e[2] + s.bias[2] >= 0;
       }
-      if (inside && (!stipple || stipple_pass(ctx, x, y))) {
+      if (inside && (!stipple || stipple_pass(g.stipple_rows, x, y))) {
         double l0 = double(e[0]) * inv_area, l1 = double(e[1]) * inv_area, l2 = double(e[2]) * inv_area;
         f.x = x;
         f.y = y;
@@ -496,7 +532,7 @@ void rasterize_triangle_rect(Context* ctx, const FragmentState& fs, const Triang
           }
         }
         if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, fs.lod_units, &f);  // part 2
-        process_fragment(ctx, fs, f);
+        process_fragment_ops(g.ops, fs, f);
       }
       for (int i = 0; i < 3; ++i) e[i] += s.a[i] * kSubpixelOne;
     }
@@ -516,7 +552,19 @@ void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVerte
   }
   s.z_offset = z_offset;
   if (rasterize_fast(ctx, fs, s)) return;
-  rasterize_triangle_rect(ctx, fs, s, s.minx, s.miny, s.maxx, s.maxy);
+  // An active occlusion query counts fragments in the context: at once, on
+  // this thread. Anything else is queued with copies of its state.
+  const bool at_once = ctx->p3.active_query;
+  static thread_local RasterJob inline_job;
+  RasterJob* j = at_once ? &inline_job : queue_job(ctx);
+  if (at_once) raster_flush(ctx);
+  fill_general_job(ctx, fs, s, j);
+  if (at_once) {
+    j->gen.ops.samples_passed = &ctx->p3.samples_passed;
+    rasterize_general_rows(j->gen, j->x0, j->y0, j->x1, j->y1);
+  } else {
+    queue_submit(ctx);
+  }
 }
 
 }  // namespace sgl

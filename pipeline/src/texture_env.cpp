@@ -125,7 +125,7 @@ Vec4 texture_combine(const TexEnvState& env, const Vec4& tex, const Vec4& previo
   return r;
 }
 
-Vec4 apply_texturing(Context* ctx, const FragmentState& fs, const Fragment& f, const Vec4& primary) {
+Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, const Fragment& f, const Vec4& primary) {
   Vec4 tex[kMaxTextureUnits];
   bool ok[kMaxTextureUnits];
   GLenum base[kMaxTextureUnits];
@@ -143,14 +143,14 @@ Vec4 apply_texturing(Context* ctx, const FragmentState& fs, const Fragment& f, c
       r = tc[2];
     }
     // lambda only matters with mipmaps or differing min/mag filters
-    float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, target, f.tex_deriv[u], ctx->texture.unit[u].env.lod_bias) : 0.0f;
+    float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, target, f.tex_deriv[u], env_of[u]->lod_bias) : 0.0f;
     tex[u] = sample_texture(*t, target, s, tt, r, lambda);
     base[u] = texture_env_base_format(*t);
   }
   Vec4 c = primary;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (!ok[u]) continue;
-    const TexEnvState& env = ctx->texture.unit[u].env;
+    const TexEnvState& env = *env_of[u];
     if (env.mode == GL_COMBINE) c = texture_combine(env, tex[u], c, primary, tex, ok);
     else c = texture_function(env.mode, base[u], c, tex[u], env.color);
   }

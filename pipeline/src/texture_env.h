@@ -5,7 +5,7 @@
 // DECAL on ALPHA/LUMINANCE/LUMINANCE_ALPHA/INTENSITY textures is undefined
 // in GL 1.5; here it passes the incoming fragment colour through.
 //
-//   Vec4 c = apply_texturing(ctx, frag, frag.color);  // before colour sum and fog
+//   Vec4 c = apply_texturing(ops.env, fs, frag, frag.color);  // before colour sum and fog
 #pragma once
 #include "context.h"
 #include "fragment.h"
@@ -17,7 +17,8 @@ namespace sgl {
 bool choose_textures(Context* ctx, TextureObject** tex, int* target);
 
 // Texturing of one fragment: returns the colour after the last unit.
-Vec4 apply_texturing(Context* ctx, const FragmentState& fs, const Fragment& f, const Vec4& primary);
+// env[u]: unit u's environment.
+Vec4 apply_texturing(const TexEnvState* const* env, const FragmentState& fs, const Fragment& f, const Vec4& primary);
 
 // Table 3.22: cf incoming, ct texture (expanded per table 3.15), cc env colour.
 Vec4 texture_function(GLenum mode, GLenum base_format, const Vec4& cf, const Vec4& ct, const Vec4& cc);

@@ -557,6 +557,7 @@ TextureObject* target_object(Context* ctx, GLenum target) {
 // Shared body of glTexImage1D/2D/3D: level state, storage, mipmap generation.
 void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h,
                GLsizei d, GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
+  raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   if (!valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
   GLenum ferr = check_format_type(format, type);
@@ -618,6 +619,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
 
 void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w,
                    GLsizei h, GLsizei d, GLenum format, GLenum type, const GLvoid* pixels) {
+  raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   if (!valid_image_target(target, dims) || is_proxy(target)) SGL_ERROR(GL_INVALID_ENUM, );
   GLenum ferr = check_format_type(format, type);
@@ -682,6 +684,7 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, bool depth, std:
 
 void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum internal_format, GLint x, GLint y,
                     GLsizei w, GLsizei h, GLint border) {
+  raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   if (is_proxy(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
   GLenum base = base_internal_format(internal_format);
@@ -716,6 +719,7 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
 
 void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x,
                         GLint y, GLsizei w, GLsizei h) {
+  raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   if (is_proxy(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
   if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
@@ -812,6 +816,7 @@ bool valid_param_target(GLenum target) {
 int param_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1; }
 
 void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bool ints, const GLint* ip) {
+  raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   if (!valid_param_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
   TextureObject* obj = bound_texture(ctx, ctx->texture.active, texture_target_index(target));
@@ -960,6 +965,7 @@ void glGenTextures(GLsizei n, GLuint* names) {
 void glDeleteTextures(GLsizei n, const GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  raster_flush(ctx);  // queued triangles may sample these textures
   for (GLsizei i = 0; i < n; ++i) {
     GLuint name = names[i];
     if (name == 0) continue;

@@ -52,6 +52,7 @@ int wrap_nearest(GLenum wrap, float s, int n) {
   switch (wrap) {
     case GL_REPEAT: {
       int64_t i = floor_i64(double(s) * n);
+      if ((n & (n - 1)) == 0) return int(i & (n - 1));  // a power of two: the modulo below
       int64_t m = i % n;
       return int(m < 0 ? m + n : m);
     }
@@ -80,7 +81,10 @@ void wrap_linear(GLenum wrap, float s, int n, int* i0, int* i1, float* alpha) {
   double f = std::floor(u - 0.5);
   *alpha = float(u - 0.5 - f);
   int64_t a = floor_i64(f), b = a + 1;
-  if (wrap == GL_REPEAT) {
+  if (wrap == GL_REPEAT && (n & (n - 1)) == 0) {  // a power of two: the same as the modulo below
+    a &= n - 1;
+    b &= n - 1;
+  } else if (wrap == GL_REPEAT) {
     a %= n;
     if (a < 0) a += n;
     b %= n;
@@ -172,6 +176,18 @@ Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, fl
   if (dims > 1) wrap_linear(wt, tc, h, &j0, &j1, &bb);
   if (dims > 2) wrap_linear(wr, r, d, &k0, &k1, &g);
   Vec4 out = vec4(0, 0, 0, 0);
+  if (dims == 2 && !compare && unsigned(i0) < unsigned(w) && unsigned(i1) < unsigned(w) && unsigned(j0) < unsigned(h) &&
+      unsigned(j1) < unsigned(h)) {
+    // 2D, four interior texels: the loop below unrolled (same products, same order of sums)
+    const float* q[4] = {im.texel(i0 + b, j0 + b, 0), im.texel(i1 + b, j0 + b, 0), im.texel(i0 + b, j1 + b, 0),
+                         im.texel(i1 + b, j1 + b, 0)};
+    const float wg[4] = {(1.0f - a) * (1.0f - bb), a * (1.0f - bb), (1.0f - a) * bb, a * bb};
+    for (int n = 0; n < 4; ++n) {
+      if (wg[n] == 0.0f) continue;
+      for (int c = 0; c < 4; ++c) out[c] += wg[n] * q[n][c];
+    }
+    return out;
+  }
   for (int dk = 0; dk < (dims > 2 ? 2 : 1); ++dk)
     for (int dj = 0; dj < (dims > 1 ? 2 : 1); ++dj)
       for (int di = 0; di < 2; ++di) {

@@ -165,10 +165,12 @@ TEST(Fragment, AlphaTestAndColorMaskAndLogicOp) {
   glAlphaFunc(GL_GREATER, 0.5f);
   glColor4f(1, 1, 1, 0.5f);
   glRectf(0, 0, 4, 4);
+  glFinish();
   EXPECT_EQ(p.buf[0], 0);
   glColor4f(1, 1, 1, 0.6f);
   glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
   glRectf(0, 0, 4, 4);
+  glFinish();
   EXPECT_EQ(p.buf[0], 255);
   EXPECT_EQ(p.buf[1], 0);
   EXPECT_EQ(p.buf[3], 0);
@@ -178,6 +180,7 @@ TEST(Fragment, AlphaTestAndColorMaskAndLogicOp) {
   glLogicOp(GL_XOR);
   glColor4ub(0x0F, 0xF0, 0x00, 0xFF);
   glRectf(0, 0, 4, 4);
+  glFinish();
   EXPECT_EQ(p.buf[0], 0xF0);
   EXPECT_EQ(p.buf[1], 0xF0);
 }

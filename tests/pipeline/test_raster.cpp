@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "backend.h"
 #include "raster.h"
+#include "raster_queue.h"
 
 namespace {
 
@@ -294,11 +296,13 @@ TEST(Raster, TilesEqualWholeTriangle) {
     EXPECT_TRUE(sgl::setup_triangle(ctx, &v[0], &v[1], &v[2], &s));
     s.flat = false;
     s.z_offset = 0;
+    auto job = std::make_unique<sgl::RasterJob>();
+    sgl::fill_general_job(ctx, fs, s, job.get());
     if (!tiled) {
-      sgl::rasterize_triangle_rect(ctx, fs, s, 0, 0, 64, 64);
+      sgl::rasterize_general_rows(job->gen, 0, 0, 64, 64);
     } else {
       for (int ty = 0; ty < 64; ty += 16)
-        for (int tx = 0; tx < 64; tx += 16) sgl::rasterize_triangle_rect(ctx, fs, s, tx, ty, tx + 16, ty + 16);
+        for (int tx = 0; tx < 64; tx += 16) sgl::rasterize_general_rows(job->gen, tx, ty, tx + 16, ty + 16);
     }
     return c.buf;
   };
@@ -350,11 +354,68 @@ TEST(Raster, SmoothPolygonCoverage) {
   glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
   glColor4f(1, 1, 1, 1);
   glRectf(2.5f, 2.5f, 6.5f, 5.5f);  // edges through pixel centres: half covered
+  glFinish();
   EXPECT_NEAR(alpha_area(c), 12.0, 0.3);
   EXPECT_EQ(c.buf[(4 * 16 + 4) * 4 + 3], 255);
   EXPECT_EQ(c.buf[(4 * 16 + 2) * 4 + 3], 128);  // left edge pixel
 }
 
+
+// Textured triangles are queued to the rasterization threads and sample the
+// texture object in place: a change of the texture after the draw (here
+// glTexSubImage2D, glTexParameteri and glDeleteTextures) must not reach the
+// triangles drawn before it. Big quads, so that the workers are still busy
+// with the first one when the texture changes.
+TEST(Raster, TextureChangesAfterADrawDoNotReachIt) {
+  Canvas c(256, 256);
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const uint8_t red[4] = {255, 0, 0, 255}, blue[4] = {0, 0, 255, 255};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, red);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  auto quad = [](float x0, float x1) {
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.5f, 0.5f);
+    glVertex2f(x0, 0);
+    glVertex2f(x1, 0);
+    glVertex2f(x1, 256);
+    glVertex2f(x0, 256);
+    glEnd();
+  };
+  quad(0, 128);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, blue);
+  quad(128, 256);
+  glFinish();
+  for (int y : {0, 100, 255}) {
+    EXPECT_EQ(c.buf[(size_t(y) * 256 + 10) * 4 + 0], 255) << "row " << y;
+    EXPECT_EQ(c.buf[(size_t(y) * 256 + 10) * 4 + 2], 0) << "row " << y;
+    EXPECT_EQ(c.buf[(size_t(y) * 256 + 200) * 4 + 2], 255) << "row " << y;
+  }
+  // a parameter change: GL_CLAMP_TO_BORDER with a green border after the draw
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  const float green[4] = {0, 1, 0, 1};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, green);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glBegin(GL_QUADS);
+  glColor3f(1, 1, 1);
+  glTexCoord2f(0.5f, 0.5f);
+  glVertex2f(0, 0);
+  glVertex2f(256, 0);
+  glVertex2f(256, 256);
+  glVertex2f(0, 256);
+  glEnd();
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, red);
+  glDeleteTextures(1, &tex);
+  glFinish();
+  EXPECT_EQ(c.buf[(size_t(128) * 256 + 128) * 4 + 2], 255);  // blue, sampled inside
+  EXPECT_EQ(c.buf[(size_t(128) * 256 + 128) * 4 + 0], 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
 
 // The fast path (specialised, SIMD, queued to worker threads) must give the
 // same bits as the general per-fragment path. GL_ALPHA_TEST with GL_ALWAYS
