@@ -28,6 +28,7 @@ add_library(softgl_core STATIC
   src/primitive.cpp
   src/raster_triangle.cpp
   src/raster_queue.cpp
+  src/pixel_alloc.cpp
   src/raster_line.cpp
   src/raster_point.cpp
   src/fragment.cpp

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "pixel_alloc.h"
+
 namespace sgl {
 
 constexpr uint32_t kDepthMax = 0xFFFFFFu;  // 24-bit depth
@@ -25,11 +27,11 @@ struct ColorBuffer {
 struct Framebuffer {
   int width = 0, height = 0;
   ColorBuffer back;               // the caller's buffer
-  std::vector<uint8_t> front_store;
+  PixelVector<uint8_t> front_store;
   ColorBuffer front;              // internal
-  std::vector<uint32_t> depth;    // empty when there is no depth buffer
-  std::vector<uint8_t> stencil;   // empty when there is no stencil buffer
-  std::vector<int16_t> accum;     // empty when there is no accumulation buffer
+  PixelVector<uint32_t> depth;    // empty when there is no depth buffer
+  PixelVector<uint8_t> stencil;   // empty when there is no stencil buffer
+  PixelVector<int16_t> accum;     // empty when there is no accumulation buffer
 
   bool has_depth() const { return !depth.empty(); }
   bool has_stencil() const { return !stencil.empty(); }

@@ -98,9 +98,9 @@ constexpr int kMaxRenderbufferSize = 4096;
 struct Renderbuffer {
   GLenum internal_format = GL_RGBA;
   int width = 0, height = 0;
-  std::vector<uint8_t> color;     // RGBA8 when colour-renderable
-  std::vector<uint32_t> depth;    // 24-bit depth when a depth format
-  std::vector<uint8_t> stencil;   // 8-bit stencil when a stencil format
+  PixelVector<uint8_t> color;     // RGBA8 when colour-renderable
+  PixelVector<uint32_t> depth;    // 24-bit depth when a depth format
+  PixelVector<uint8_t> stencil;   // 8-bit stencil when a stencil format
 };
 
 struct FboAttachment {
@@ -138,7 +138,7 @@ struct Part3State {
   // attachments and the window's framebuffer waits in window_fb.
   Framebuffer window_fb;
   bool fbo_installed = false;
-  std::vector<uint8_t> fbo_color;  // RGBA8 image of a texture colour attachment (or scratch)
+  PixelVector<uint8_t> fbo_color;  // RGBA8 image of a texture colour attachment (or scratch)
   bool arrays_locked = false;      // glLockArraysEXT (api_completion.cpp)
 };
 

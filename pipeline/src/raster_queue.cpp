@@ -1,5 +1,7 @@
 #include "raster_queue.h"
 
+#include "pixel_alloc.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
@@ -105,7 +107,8 @@ bool same_process() {
 
 struct RasterQueue {
   const int threads;
-  std::unique_ptr<RasterJob[]> ring;  // kRingJobs jobs, or one when jobs run inline
+  const size_t ring_jobs;  // kRingJobs, or one when jobs run inline
+  RasterJob* ring;         // in pixel memory (huge pages: the ring is about 2 MiB)
   // producer side
   int64_t written = 0;     // jobs filled by the producer
   int64_t known_done = 0;  // a lower bound of every worker's `done`
@@ -121,7 +124,10 @@ struct RasterQueue {
   alignas(64) std::atomic<int> producer_sleeping{0};  // the producer asleep on a `done`
   std::vector<std::thread> workers;
 
-  explicit RasterQueue(int n) : threads(n), ring(new RasterJob[n ? kRingJobs : 1]) {
+  explicit RasterQueue(int n)
+      : threads(n), ring_jobs(n ? kRingJobs : 1),
+        ring(static_cast<RasterJob*>(alloc_pixels(ring_jobs * sizeof(RasterJob)))) {
+    std::uninitialized_default_construct_n(ring, ring_jobs);
     for (int p = 0; p < threads; ++p) workers.emplace_back([this, p] { work(p); });
   }
   ~RasterQueue() {
@@ -131,6 +137,8 @@ struct RasterQueue {
     published.store(published.load() + 1);
     published.notify_all();
     for (auto& w : workers) w.join();
+    std::destroy_n(ring, ring_jobs);
+    free_pixels(ring, ring_jobs * sizeof(RasterJob));
   }
 
   int64_t min_done() const {

@@ -1,0 +1,48 @@
+// Pixel memory: see pixel_alloc.h.
+#include "pixel_alloc.h"
+
+#include <cstdint>
+#include <cstdlib>
+
+#include <sys/mman.h>
+
+namespace sgl {
+
+namespace {
+constexpr size_t kHuge = size_t(2) << 20;
+constexpr size_t kMmapFrom = size_t(1) << 20;
+size_t rounded(size_t bytes) { return (bytes + kHuge - 1) & ~(kHuge - 1); }
+}  // namespace
+
+void* alloc_pixels(size_t bytes) {
+  if (bytes < kMmapFrom) {
+    if (void* p = std::malloc(bytes ? bytes : 1)) return p;
+    throw std::bad_alloc();
+  }
+  if (bytes > size_t(-1) / 2) throw std::bad_alloc();
+  const size_t size = rounded(bytes);
+  // map one huge page more than needed and trim to a 2 MiB boundary
+  void* m = ::mmap(nullptr, size + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (m == MAP_FAILED) throw std::bad_alloc();
+  const uintptr_t start = reinterpret_cast<uintptr_t>(m);
+  const uintptr_t aligned = (start + kHuge - 1) & ~uintptr_t(kHuge - 1);
+  if (aligned > start) ::munmap(m, aligned - start);
+  const uintptr_t end = start + size + kHuge;
+  if (end > aligned + size) ::munmap(reinterpret_cast<void*>(aligned + size), end - (aligned + size));
+  void* p = reinterpret_cast<void*>(aligned);
+#ifdef MADV_HUGEPAGE
+  ::madvise(p, size, MADV_HUGEPAGE);  // advice only: without huge pages it is ordinary memory
+#endif
+  return p;
+}
+
+void free_pixels(void* p, size_t bytes) {
+  if (!p) return;
+  if (bytes < kMmapFrom) {
+    std::free(p);
+    return;
+  }
+  ::munmap(p, rounded(bytes));
+}
+
+}  // namespace sgl
