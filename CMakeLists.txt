@@ -28,11 +28,25 @@ endif()
 if(GLTAPE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set(GLTAPE_SANITIZER_RUNTIME_NAME libasan.so)
 endif()
 option(GLTAPE_TSAN "Build with ThreadSanitizer" OFF)
 if(GLTAPE_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  set(GLTAPE_SANITIZER_RUNTIME_NAME libtsan.so)
+endif()
+# A sanitized shim needs its sanitizer runtime loaded before anything else in
+# the host process (ASan and TSan refuse to start otherwise): `gltape capture`
+# of a sanitizer build preloads this runtime ahead of the shim.
+if(GLTAPE_SANITIZER_RUNTIME_NAME)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${GLTAPE_SANITIZER_RUNTIME_NAME}
+    OUTPUT_VARIABLE GLTAPE_SANITIZER_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_filename_component(GLTAPE_SANITIZER_RUNTIME "${GLTAPE_SANITIZER_RUNTIME}" REALPATH)
+  if(NOT EXISTS "${GLTAPE_SANITIZER_RUNTIME}")
+    message(FATAL_ERROR "sanitizer runtime ${GLTAPE_SANITIZER_RUNTIME_NAME} not found")
+  endif()
+  message(STATUS "sanitizer runtime preloaded by gltape capture: ${GLTAPE_SANITIZER_RUNTIME}")
 endif()
 
 find_package(PkgConfig REQUIRED)

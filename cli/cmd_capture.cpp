@@ -109,6 +109,10 @@ int cmd_capture(int argc, char** argv) {
 
   std::string preload = shim;
   if (const char* old = std::getenv("LD_PRELOAD"); old && *old) preload += std::string(":") + old;
+#ifdef GLTAPE_SANITIZER_RUNTIME
+  // a sanitizer build's shim: its runtime must be the first library loaded
+  preload = std::string(GLTAPE_SANITIZER_RUNTIME) + ":" + preload;
+#endif
   ::setenv("LD_PRELOAD", preload.c_str(), 1);
   ::setenv("GLTAPE_OUTPUT", path.c_str(), 1);
   if (frames) ::setenv("GLTAPE_FRAMES", std::to_string(frames).c_str(), 1);

@@ -22,13 +22,18 @@ namespace {
 using DlsymFn = void* (*)(void*, const char*);
 using DlopenFn = void* (*)(const char*, int);
 
-DlsymFn real_dlsym() {
-  static DlsymFn fn = [] {
+// Reached from our dlsym, also while a sanitizer runtime initializes: no
+// instrumentation, no guarded static (looking it up twice is harmless).
+GLTAPE_NO_SANITIZE DlsymFn real_dlsym() {
+  static DlsymFn fn;
+  DlsymFn f = __atomic_load_n(&fn, __ATOMIC_ACQUIRE);
+  if (!f) {
     void* p = dlvsym(RTLD_NEXT, "dlsym", "GLIBC_2.34");
     if (!p) p = dlvsym(RTLD_NEXT, "dlsym", "GLIBC_2.2.5");
-    return reinterpret_cast<DlsymFn>(p);
-  }();
-  return fn;
+    f = reinterpret_cast<DlsymFn>(p);
+    __atomic_store_n(&fn, f, __ATOMIC_RELEASE);
+  }
+  return f;
 }
 
 DlopenFn real_dlopen() {
@@ -60,8 +65,13 @@ bool is_gl_library(const char* path) {
          std::strncmp(base, "libOpenGL", 9) == 0;
 }
 
-bool is_gl_name(const char* name) { return name[0] == 'g' && name[1] == 'l'; }
-bool is_egl_name(const char* name) { return name[0] == 'e' && name[1] == 'g' && name[2] == 'l'; }
+// glBegin, glXSwapBuffers, eglGetDisplay: "gl"/"egl" and a capital (not glob).
+GLTAPE_NO_SANITIZE bool is_gl_name(const char* name) {
+  return name[0] == 'g' && name[1] == 'l' && name[2] >= 'A' && name[2] <= 'Z';
+}
+GLTAPE_NO_SANITIZE bool is_egl_name(const char* name) {
+  return name[0] == 'e' && name[1] == 'g' && name[2] == 'l' && name[3] >= 'A' && name[3] <= 'Z';
+}
 
 // Calls from the GL implementation itself (libGL, libGLX_mesa, drivers) get
 // the real symbols: only the program's own lookups are redirected to us.
@@ -155,8 +165,8 @@ void hook_post_eglGetProcAddress(const char* name, __eglMustCastToProperFunction
   ret = reinterpret_cast<__eglMustCastToProperFunctionPointerType>(substitute(name, reinterpret_cast<void*>(ret)));
 }
 
-// dlsym for the names we do not record: pass through (a tail call, so that
-// RTLD_NEXT still means "after the caller").
+// dlsym of a GL name: our wrapper for the functions we record (the real one
+// kept), the real lookup for the others and for the GL implementation itself.
 void* dlsym_gl(void* handle, const char* name, void* caller) {
   DlsymFn ds = real_dlsym();
   const api::Function* fn = api::find_function(name);
@@ -181,11 +191,69 @@ void* dlsym_gl(void* handle, const char* name, void* caller) {
 }  // namespace gltape::capture
 
 
-extern "C" GLTAPE_EXPORT void* dlsym(void* handle, const char* name) {
-  if ((gltape::capture::is_gl_name(name) || gltape::capture::is_egl_name(name)))
-    return gltape::capture::dlsym_gl(handle, name, __builtin_return_address(0));
-  return gltape::capture::real_dlsym()(handle, name);
+
+// dlsym itself. Names we do not record go to the real dlsym as a tail call
+// with the caller's return address intact: glibc resolves RTLD_NEXT relative
+// to the code dlsym returns to, so a call from here would mean "after the
+// shim", and a library preloaded after us that looks up its own next write()
+// (a sanitizer runtime, a fault injector) would get itself back. On x86-64 a
+// few instructions of assembly guarantee the jump; elsewhere we rely on the
+// compiler's sibling-call optimisation of the C version.
+// Reached while a sanitizer runtime initializes: no instrumentation.
+extern "C" GLTAPE_NO_SANITIZE __attribute__((visibility("hidden"))) void* gltape_dlsym_route(void* handle,
+                                                                                              const char* name,
+                                                                                              void* caller,
+                                                                                              long* pass) {
+  if (gltape::capture::is_gl_name(name) || gltape::capture::is_egl_name(name)) {
+    *pass = 0;
+    return gltape::capture::dlsym_gl(handle, name, caller);
+  }
+  *pass = 1;
+  return reinterpret_cast<void*>(gltape::capture::real_dlsym());
 }
+
+#if defined(__x86_64__)
+// dlsym(rdi = handle, rsi = name): route(handle, name, return address, &pass),
+// then either return its result or jump to the real dlsym it returned.
+__asm__(
+    ".text\n"
+    ".globl dlsym\n"
+    ".type dlsym, @function\n"
+    "dlsym:\n"
+    "  .cfi_startproc\n"
+    "  pushq %rdi\n"
+    "  .cfi_adjust_cfa_offset 8\n"
+    "  pushq %rsi\n"
+    "  .cfi_adjust_cfa_offset 8\n"
+    "  subq $8, %rsp\n"
+    "  .cfi_adjust_cfa_offset 8\n"
+    "  movq 24(%rsp), %rdx\n"
+    "  movq %rsp, %rcx\n"
+    "  call gltape_dlsym_route\n"
+    "  movq (%rsp), %rcx\n"
+    "  addq $8, %rsp\n"
+    "  .cfi_adjust_cfa_offset -8\n"
+    "  popq %rsi\n"
+    "  .cfi_adjust_cfa_offset -8\n"
+    "  popq %rdi\n"
+    "  .cfi_adjust_cfa_offset -8\n"
+    "  testq %rcx, %rcx\n"
+    "  jz 1f\n"
+    "  testq %rax, %rax\n"
+    "  jz 1f\n"
+    "  jmp *%rax\n"
+    "1:\n"
+    "  ret\n"
+    "  .cfi_endproc\n"
+    ".size dlsym, .-dlsym\n");
+#else
+extern "C" GLTAPE_EXPORT GLTAPE_NO_SANITIZE void* dlsym(void* handle, const char* name) {
+  long pass;
+  void* p = gltape_dlsym_route(handle, name, __builtin_return_address(0), &pass);
+  if (!pass) return p;
+  return p ? reinterpret_cast<gltape::capture::DlsymFn>(p)(handle, name) : nullptr;
+}
+#endif
 
 extern "C" GLTAPE_EXPORT void* dlopen(const char* file, int flags) {
   if (file && gltape::capture::is_gl_library(file)) {

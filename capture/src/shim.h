@@ -22,6 +22,10 @@
 #include "gltape/trace_writer.h"
 
 #define GLTAPE_EXPORT __attribute__((visibility("default")))
+// For code a sanitizer runtime reaches while it initializes (it looks up the
+// real libc functions with dlsym, which we interpose): uninstrumented, since
+// the shadow memory does not exist yet.
+#define GLTAPE_NO_SANITIZE __attribute__((no_sanitize("address", "thread", "undefined")))
 #define GLTAPE_TLS __attribute__((tls_model("initial-exec")))
 
 namespace gltape::capture {

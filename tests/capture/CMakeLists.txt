@@ -19,5 +19,5 @@ foreach(c IN LISTS capture_cases)
   add_test(NAME capture.${c} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capture_test.sh ${c})
   set_tests_properties(capture.${c} PROPERTIES
     LABELS capture SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK xvfb
-    ENVIRONMENT "GLTAPE=$<TARGET_FILE:gltape>;PROGS=${CMAKE_BINARY_DIR}/tests/programs;HERE=${CMAKE_CURRENT_BINARY_DIR};SCENES=${CMAKE_BINARY_DIR}/traces;FAIL_WRITE_LIB=$<TARGET_FILE:capture-test-fail-write>")
+    ENVIRONMENT "GLTAPE=$<TARGET_FILE:gltape>;PROGS=${CMAKE_BINARY_DIR}/tests/programs;HERE=${CMAKE_CURRENT_BINARY_DIR};SCENES=${CMAKE_BINARY_DIR}/traces;FAIL_WRITE_LIB=$<TARGET_FILE:capture-test-fail-write>;SANITIZER_RUNTIME=${GLTAPE_SANITIZER_RUNTIME}")
 endforeach()

@@ -211,7 +211,8 @@ full-disk)
 write-eio)  # every trace write fails with EIO after 64 KiB (a preloaded injector)
     need "$PROGS/prog-storm"
     [ -n "${FAIL_WRITE_LIB:-}" ] && [ -f "$FAIL_WRITE_LIB" ] || { echo "fault injector not built: skipped"; exit 77; }
-    LD_PRELOAD="$FAIL_WRITE_LIB" "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 20 \
+    # a sanitizer build's gltape needs its runtime first in its own preload too
+    LD_PRELOAD="${SANITIZER_RUNTIME:+$SANITIZER_RUNTIME:}$FAIL_WRITE_LIB" "$GLTAPE" capture -o t.gltape -- "$PROGS/prog-storm" --frames 20 \
         --calls-per-frame 60000 > storm.out 2> storm.err
     rc=$?
     cat storm.err
