@@ -169,7 +169,8 @@ bool candidate_calls(const std::string& path, uint64_t first, uint64_t last, std
     const trace::Call& c = rec.call;
     if (c.number > last) break;
     const std::string& name = c.fn->name;
-    bool inside = in_begin || compiling;
+    // glEnd itself is where a glBegin/glEnd primitive is drawn: a candidate
+    bool inside = (in_begin && name != "glEnd") || compiling;
     if (name == "glBegin") in_begin = true;
     else if (name == "glEnd") in_begin = false;
     else if (name == "glNewList") compiling = true;

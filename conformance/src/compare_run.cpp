@@ -1,14 +1,18 @@
-// Running compare over a list of traces: in this process, or with jobs > 1 in
-// one forked process per trace (backends are not thread-safe, and a crash in
-// one GL implementation then fails one trace, not the run). A worker sends
-// its TraceResult back as JSON through a pipe.
+// Running compare over a list of traces: one forked process per trace, up to
+// `jobs` at a time (backends are not thread-safe, and a crash in one GL
+// implementation then fails one trace with a one-line error, not the run;
+// with --jobs 1 too). A worker sends its TraceResult back as JSON through a
+// pipe. GLTAPE_COMPARE_IN_PROCESS=1 compares in this process instead (for a
+// debugger).
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "gltape/conformance/compare.h"
@@ -77,7 +81,9 @@ RunResults run_compare(const std::vector<std::string>& files, const std::vector<
     progress();
   };
   progress();
-  if (run.jobs <= 1) {
+  const char* in_process = std::getenv("GLTAPE_COMPARE_IN_PROCESS");
+  const int jobs = std::max(1, run.jobs);
+  if (in_process && std::strcmp(in_process, "1") == 0) {
     for (size_t i = 0; i < n; ++i) {
       rr.traces[i] = compare_trace(files[i], indices[i], opt, &logs[i]);
       complete(i);
@@ -86,7 +92,7 @@ RunResults run_compare(const std::vector<std::string>& files, const std::vector<
     std::vector<Worker> workers;
     size_t next = 0;
     while (next < n || !workers.empty()) {
-      while (workers.size() < static_cast<size_t>(run.jobs) && next < n) {
+      while (workers.size() < static_cast<size_t>(jobs) && next < n) {
         size_t slot = next++;
         int fds[2];
         std::fflush(stdout);

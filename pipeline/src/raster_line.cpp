@@ -3,7 +3,9 @@
 // the half-open interval from the first to the last endpoint, corrected at
 // the ends: a start point inside its pixel's diamond adds that pixel, an end
 // point inside its pixel's diamond removes it (so strips never hit a shared
-// vertex twice). This matches llvmpipe pixel for pixel on the tests here.
+// vertex twice). A line exactly on a pixel boundary belongs to the lower
+// pixel (the spec's tie rule). This matches llvmpipe pixel for pixel on the
+// tests here.
 // Wide lines are columns (rows) of round(width) fragments centred on the
 // line. Attributes are perspective correct, z is linear in screen space.
 #include <algorithm>
@@ -124,9 +126,15 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
   if ((du > 0 && first > last) || (du < 0 && first < last)) return;
   for (long i = first;; i += step) {
     double uc = i + 0.5;
-    double t = std::clamp((uc - ua) / du, 0.0, 1.0);
+    // z follows 3.4.1's formula at the pixel centre's projection, t not
+    // clamped (the end fragments' centres lie beyond the endpoints); the
+    // colours and coordinates stay clamped to the segment
+    const double t_z = (uc - ua) / du;
+    double t = std::clamp(t_z, 0.0, 1.0);
     double vc = va + t * dv;
-    long j = static_cast<long>(std::floor(vc));
+    // A line exactly on a pixel boundary goes to the lower pixel: 3.4.1
+    // resolves the tie by perturbing the endpoints by (-eps, -eps^2).
+    long j = static_cast<long>(std::ceil(vc)) - 1;
     bool draw = true;
     if (stipple) {
       uint32_t bit = (*stipple_counter / repeat) & 15u;
@@ -134,7 +142,7 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
       ++*stipple_counter;
     }
     if (draw) {
-      f.z = a.z + t * (b.z - a.z) + z_offset;
+      f.z = a.z + t_z * (b.z - a.z) + z_offset;
       if (!flat) {
         double wa = (1.0 - t) * a.q, wb = t * b.q;
         float p = float(wb / (wa + wb));

@@ -17,7 +17,15 @@
 
 namespace sgl {
 
-static int64_t to_fixed(float v) { return static_cast<int64_t>(std::floor(double(v) * kSubpixelOne + 0.5)); }
+// Window coordinates to 1/256 pixel, ties to even (as llvmpipe's SSE
+// conversion), computed without the FPU rounding mode so that a program's
+// fesetround cannot move a pixel.
+static int64_t to_fixed(float v) {
+  const double x = double(v) * kSubpixelOne;  // exact: a float times 2^8
+  double r = std::floor(x + 0.5);
+  if (r - x == 0.5 && std::fmod(r, 2.0) != 0.0) r -= 1.0;
+  return static_cast<int64_t>(r);
+}
 
 void drawable_rect(const Context* ctx, int* x0, int* y0, int* x1, int* y1) {
   *x0 = 0;

@@ -151,6 +151,19 @@ TEST(Compare, PerturbationIsCaughtAndBisectedToItsCall) {
   EXPECT_EQ(plain.out.find("first divergent call"), std::string::npos);
 }
 
+// A glBegin/glEnd primitive is drawn by its glEnd: bisection must stop there
+// (it used to skip every glEnd and name the next draw).
+TEST(Compare, PerturbationAfterAGlEndIsNamedAtThatGlEnd) {
+  NEED_PAIR(a, b);
+  SceneCalls calls;
+  std::string t = scene("perturb-end.gltape", {}, &calls);
+  ASSERT_EQ(calls.triangle_end.size(), 3u);
+  uint64_t k = calls.triangle_end[1];
+  CmdResult r = gltape({"compare", "--a", a, "--b", b, "--bisect", t}, "GLTAPE_TEST_PERTURB=" + std::to_string(k));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("first divergent call: " + std::to_string(k) + " glEnd()"), std::string::npos) << r.out;
+}
+
 TEST(Compare, PerturbationAfterAStateCallIsNamedAtTheNextDraw) {
   NEED_PAIR(a, b);
   SceneCalls calls;

@@ -57,6 +57,7 @@ struct SceneOptions {
 struct SceneCalls {
   std::vector<uint64_t> red_rect;    // call number of each frame's red glRectf
   std::vector<uint64_t> blue_rect;
+  std::vector<uint64_t> triangle_end;  // the glEnd of each frame's triangle (when drawn)
   std::vector<uint64_t> clear;
   uint64_t calls = 0;
 };
@@ -133,6 +134,7 @@ inline bool write_scene_trace(const std::string& path, const SceneOptions& opt, 
       put_call(w, Fn::glVertex3f, {tf(0.55 + 0.01 * f), tf(0.6), tf(0.2)});
       put_call(w, Fn::glVertex3f, {tf(0.95), tf(0.57), tf(opt.sloped_triangle ? -0.3 : 0.2)});
       put_call(w, Fn::glVertex3f, {tf(0.8), tf(0.93), tf(opt.sloped_triangle ? 0.1 : 0.2)});
+      sc.triangle_end.push_back(w.calls());
       put_call(w, Fn::glEnd, {});
     }
     put_call(w, Fn::glColor3f, {tf(0), tf(0), tf(1)});

@@ -185,6 +185,30 @@ TEST(Raster, XMajorLineOneFragmentPerColumn) {
   }
 }
 
+// A line exactly on a pixel boundary belongs to the lower pixel (GL 1.5
+// 3.4.1 perturbs the endpoints by (-eps, -eps^2)), as Mesa draws it; the
+// depth of the end fragments is the formula's at their centres, beyond the
+// endpoints (found comparing the clipplanes trace with llvmpipe).
+TEST(Raster, LineOnAPixelBoundaryGoesToTheLowerPixelAndEndDepthIsNotClamped) {
+  Canvas c(8, 8);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glColor3f(1, 0, 0);
+  glBegin(GL_LINES);
+  glVertex3f(4.0f, 0.25f, 0.0f);  // window z 0.5
+  glVertex3f(4.0f, 7.75f, 0.5f);  // window z 0.25 (glOrtho's z is negated)
+  glEnd();
+  for (int y = 0; y < 8; ++y) {
+    EXPECT_NE(c.r(3, y), 0) << "row " << y;
+    EXPECT_EQ(c.r(4, y), 0) << "row " << y;
+  }
+  // row 0: its centre y = 0.5 is 0.25 past the start: z = 0.5 - 0.25 / 7.5 * 0.25;
+  // row 7: its centre y = 7.5 is 0.25 before the end (clamped, both would be 0.5 and 0.25)
+  GLuint z = 0;
+  glReadPixels(3, 0, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+  EXPECT_NEAR(double(z) / 4294967295.0, 0.5 - 0.25 / 7.5 * 0.25, 1e-6);
+}
+
 TEST(Raster, LineStipplePattern) {
   Canvas c(40, 4);
   glEnable(GL_LINE_STIPPLE);
