@@ -148,6 +148,7 @@ int cmd_replay(int argc, char** argv) {
     std::printf("call %" PRIu64 " (frame %" PRIu64 "): %s: %" PRIu64 " of %" PRIu64 " pixels differ (max difference %g)\n",
                 r.call, r.frame, r.what.c_str(), r.differing, r.pixels, r.max_difference);
   };
+  replay::report_backend_crashes("gltape replay");  // a GL implementation's crash: one line, exit 3
   replay::Replayer replayer(*backend, options);
   if (!replayer.open(path, &err)) {
     std::fprintf(stderr, "gltape: %s\n", err.c_str());

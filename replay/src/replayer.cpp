@@ -5,8 +5,13 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <unordered_map>
 #include <unordered_set>
@@ -16,6 +21,65 @@
 #include "pixel_compare.h"
 
 namespace gltape::replay {
+
+namespace {
+// Where the process's replay is, for the crash report (report_backend_crashes).
+std::atomic<uint64_t> g_crash_call{0}, g_crash_frame{0};
+const char* g_crash_prefix = "gltape";
+
+// Async-signal-safe: no stdio, no allocation.
+void put_text(char* buf, size_t* n, size_t cap, const char* s) {
+  while (*s && *n < cap) buf[(*n)++] = *s++;
+}
+void put_number(char* buf, size_t* n, size_t cap, uint64_t v) {
+  char digits[24];
+  int k = 0;
+  do {
+    digits[k++] = char('0' + v % 10);
+    v /= 10;
+  } while (v);
+  while (k > 0 && *n < cap) buf[(*n)++] = digits[--k];
+}
+void on_crash(int sig) {
+  char buf[256];
+  size_t n = 0;
+  put_text(buf, &n, sizeof buf, g_crash_prefix);
+  put_text(buf, &n, sizeof buf, ": the backend crashed (signal ");
+  put_number(buf, &n, sizeof buf, uint64_t(sig));
+  put_text(buf, &n, sizeof buf, ") at call ");
+  put_number(buf, &n, sizeof buf, g_crash_call.load(std::memory_order_relaxed));
+  put_text(buf, &n, sizeof buf, ", frame ");
+  put_number(buf, &n, sizeof buf, g_crash_frame.load(std::memory_order_relaxed));
+  put_text(buf, &n, sizeof buf, "\n");
+  ssize_t w = ::write(STDERR_FILENO, buf, n);
+  (void)w;
+  ::_exit(3);
+}
+}  // namespace
+
+// Tests only: GLTAPE_TEST_CRASH_AT=K makes the replay fault at call K, as a
+// crashing backend would.
+uint64_t test_crash_call() {
+  static const uint64_t k = [] {
+    const char* e = std::getenv("GLTAPE_TEST_CRASH_AT");
+    return e && *e ? std::strtoull(e, nullptr, 10) : ~uint64_t(0);
+  }();
+  return k;
+}
+
+void report_backend_crashes(const char* prefix) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  (void)prefix;  // the sanitizer's report says more
+#else
+  g_crash_prefix = prefix;
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_crash;
+  sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) ::sigaction(sig, &sa, nullptr);
+#endif
+}
 
 #define F(name) static_cast<size_t>(api::Fn::name)
 
@@ -710,6 +774,9 @@ struct Replayer::Impl final : DispatchHooks {
             held = true;
             return true;
           }
+          g_crash_call.store(r->call.number, std::memory_order_relaxed);
+          g_crash_frame.store(frames, std::memory_order_relaxed);
+          if (r->call.number == test_crash_call()) ::raise(SIGSEGV);
           dispatch(r->call);
           if (status != Status::Running) return false;
           ++calls;

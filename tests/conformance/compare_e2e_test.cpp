@@ -164,6 +164,28 @@ TEST(Compare, PerturbationAfterAGlEndIsNamedAtThatGlEnd) {
   EXPECT_NE(r.out.find("first divergent call: " + std::to_string(k) + " glEnd()"), std::string::npos) << r.out;
 }
 
+// A backend that faults (GLTAPE_TEST_CRASH_AT, tests only): `gltape replay`
+// prints one line naming the call and frame and exits 3; compare, with the
+// default --jobs 1, reports the trace as an error (exit 3) and goes on.
+TEST(Compare, ABackendCrashIsOneLineAndExit3) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer build reports the fault itself";
+#endif
+  if (!have("soft")) GTEST_SKIP() << "needs the soft backend";
+  SceneCalls calls;
+  std::string t = scene("crash.gltape", {}, &calls);
+  uint64_t k = calls.red_rect[1];
+  std::string env = "GLTAPE_TEST_CRASH_AT=" + std::to_string(k);
+  CmdResult r = gltape({"replay", t, "--backend", "soft"}, env);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("gltape replay: the backend crashed (signal 11) at call " + std::to_string(k) + ", frame 1"),
+            std::string::npos)
+      << r.out;
+  r = gltape({"compare", "--a", "soft", "--b", "soft", t, t}, env);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("error: the compare process crashed (signal 11)"), std::string::npos) << r.out;
+}
+
 TEST(Compare, PerturbationAfterAStateCallIsNamedAtTheNextDraw) {
   NEED_PAIR(a, b);
   SceneCalls calls;

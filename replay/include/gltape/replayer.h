@@ -84,6 +84,14 @@ struct ReplayOptions {
   std::function<void(const ReadbackResult&)> on_readback;
 };
 
+// A crash inside a backend (a GL implementation's bug, or a trace that makes
+// it fault) ends the process with one line on stderr, "PREFIX: the backend
+// crashed (signal N) at call K, frame F", and exit status 3, instead of a
+// bare SIGSEGV. Installs handlers for SIGSEGV, SIGBUS, SIGFPE and SIGILL;
+// sanitizer builds keep the sanitizer's own reports. K is the call being
+// replayed by the most recent Replayer of the process.
+void report_backend_crashes(const char* prefix);
+
 class Replayer {
  public:
   explicit Replayer(Backend& backend, const ReplayOptions& options = {});
