@@ -154,7 +154,7 @@ def emit_function(fn, idx):
     o = []
     o.append('extern "C" GLTAPE_EXPORT %s %s(%s) {\n' % (fn.ret_ctype, fn.name, params))
     o.append('  using Fp = %s (*)(%s);\n' % (fn.ret_ctype, ptypes))
-    o.append('  Fp real = reinterpret_cast<Fp>(gltape::capture::g_real[%d]);\n' % idx)
+    o.append('  Fp real = reinterpret_cast<Fp>(gltape::capture::real_at(%d));\n' % idx)
     o.append('  if (__builtin_expect(real == nullptr, 0)) {\n')
     o.append('    real = reinterpret_cast<Fp>(gltape::capture::resolve_real(%d));\n' % idx)
     if has_ret:

@@ -124,7 +124,7 @@ void* substitute(const char* name, void* real) {
   size_t index = api::index_of(fn);
   if (!real) return nullptr;
   if (real == own_index_wrapper(index)) return real;
-  if (!g_real[index]) g_real[index] = real;
+  set_real_if_unset(index, real);
   return own_index_wrapper(index);
 }
 
@@ -142,16 +142,16 @@ void* resolve_real(size_t index) {
   if (!p && is_gl_name(name) && std::strncmp(name, "glX", 3) != 0) {
     // Extension functions that no library exports: ask the window system.
     size_t gpa_index = static_cast<size_t>(t_thread.egl ? api::Fn::eglGetProcAddress : api::Fn::glXGetProcAddressARB);
-    void* gpa = g_real[gpa_index] ? g_real[gpa_index] : lookup_next(api::kFunctionTable[gpa_index].name);
+    void* gpa = real_at(gpa_index) ? real_at(gpa_index) : lookup_next(api::kFunctionTable[gpa_index].name);
     if (gpa) p = reinterpret_cast<void* (*)(const char*)>(gpa)(name);
     if (!p) {
       size_t other = static_cast<size_t>(t_thread.egl ? api::Fn::glXGetProcAddressARB : api::Fn::eglGetProcAddress);
-      void* gpa2 = g_real[other] ? g_real[other] : lookup_next(api::kFunctionTable[other].name);
+      void* gpa2 = real_at(other) ? real_at(other) : lookup_next(api::kFunctionTable[other].name);
       if (gpa2) p = reinterpret_cast<void* (*)(const char*)>(gpa2)(name);
     }
   }
   if (p == g_wrapper[index]) p = nullptr;
-  if (p) g_real[index] = p;
+  if (p) set_real(index, p);
   return p;
 }
 
@@ -184,7 +184,7 @@ void* dlsym_gl(void* handle, const char* name, void* caller) {
     if (!p) return nullptr;
     remember_handle(handle);
   }
-  if (p != own_index_wrapper(index) && !g_real[index]) g_real[index] = p;
+  if (p != own_index_wrapper(index)) set_real_if_unset(index, p);
   return own_index_wrapper(index);
 }
 

@@ -139,7 +139,15 @@ extern SpinLock g_lock;
 extern trace::TraceWriter* g_writer;      // under g_lock
 extern int32_t g_last_thread;             // under g_lock
 extern std::atomic<int> g_pending_signal; // a signal came while its thread held the lock
-extern void* g_real[];                    // real entry points by api index
+extern void* g_real[];                    // real entry points by api index: through real_at/set_real*
+// Threads resolve entry points lazily and concurrently: atomic accesses
+// (plain moves on x86-64), each thread storing the same value.
+inline void* real_at(size_t i) { return __atomic_load_n(&g_real[i], __ATOMIC_ACQUIRE); }
+inline void set_real(size_t i, void* p) { __atomic_store_n(&g_real[i], p, __ATOMIC_RELEASE); }
+inline void set_real_if_unset(size_t i, void* p) {
+  void* none = nullptr;
+  __atomic_compare_exchange_n(&g_real[i], &none, p, false, __ATOMIC_ACQ_REL, __ATOMIC_ACQUIRE);
+}
 extern void* const g_wrapper[];           // our wrappers by api index
 extern const size_t g_wrapper_count;
 
@@ -192,7 +200,7 @@ class Recorder {
 template <class F>
 inline F real_fn(api::Fn f) {
   size_t i = static_cast<size_t>(f);
-  void* p = g_real[i];
+  void* p = real_at(i);
   if (!p) p = resolve_real(i);
   return reinterpret_cast<F>(p);
 }

@@ -11,7 +11,7 @@ namespace gltape::capture {
 
 size_t pname_count(uint32_t pname) {
   if (pname == GL_COMPRESSED_TEXTURE_FORMATS) {
-    auto get = reinterpret_cast<void (*)(GLenum, GLint*)>(g_real[static_cast<size_t>(api::Fn::glGetIntegerv)]);
+    auto get = reinterpret_cast<void (*)(GLenum, GLint*)>(real_at(static_cast<size_t>(api::Fn::glGetIntegerv)));
     GLint n = 0;
     if (get && t_thread.ctx) get(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &n);
     return n > 0 ? static_cast<size_t>(n) : 0;
@@ -21,7 +21,7 @@ size_t pname_count(uint32_t pname) {
 
 size_t pixel_map_count(uint32_t map) {
   if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A || !t_thread.ctx) return 0;
-  auto get = reinterpret_cast<void (*)(GLenum, GLint*)>(g_real[static_cast<size_t>(api::Fn::glGetIntegerv)]);
+  auto get = reinterpret_cast<void (*)(GLenum, GLint*)>(real_at(static_cast<size_t>(api::Fn::glGetIntegerv)));
   GLint n = 0;
   if (get) get(map - GL_PIXEL_MAP_I_TO_I + GL_PIXEL_MAP_I_TO_I_SIZE, &n);
   return n > 0 ? static_cast<size_t>(n) : 0;

@@ -40,7 +40,7 @@ void put_number(char* buf, size_t* n, size_t cap, uint64_t v) {
   } while (v);
   while (k > 0 && *n < cap) buf[(*n)++] = digits[--k];
 }
-void on_crash(int sig) {
+[[maybe_unused]] void on_crash(int sig) {
   char buf[256];
   size_t n = 0;
   put_text(buf, &n, sizeof buf, g_crash_prefix);
