@@ -1,6 +1,7 @@
 // Pixel memory: see pixel_alloc.h.
 #include "pixel_alloc.h"
 
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 
@@ -11,7 +12,13 @@ namespace sgl {
 namespace {
 constexpr size_t kHuge = size_t(2) << 20;
 constexpr size_t kMmapFrom = size_t(1) << 20;
-size_t rounded(size_t bytes) { return (bytes + kHuge - 1) & ~(kHuge - 1); }
+// Each block starts at its own offset into its first huge page: buffers all
+// aligned to 2 MiB would put pixel (x, y) of the colour and depth buffers at
+// the same address modulo 4 KiB, and the CPU then takes a depth load after a
+// colour store as dependent on it (4K aliasing: ~5% of a 1024x768 replay).
+constexpr size_t kOffsetStep = 320, kOffsets = 13;
+std::atomic<unsigned> g_next_offset{0};
+size_t rounded(size_t bytes) { return (bytes + kOffsetStep * kOffsets + kHuge - 1) & ~(kHuge - 1); }
 }  // namespace
 
 void* alloc_pixels(size_t bytes) {
@@ -33,7 +40,8 @@ void* alloc_pixels(size_t bytes) {
 #ifdef MADV_HUGEPAGE
   ::madvise(p, size, MADV_HUGEPAGE);  // advice only: without huge pages it is ordinary memory
 #endif
-  return p;
+  const size_t offset = kOffsetStep * (g_next_offset.fetch_add(1, std::memory_order_relaxed) % kOffsets);
+  return static_cast<uint8_t*>(p) + offset;
 }
 
 void free_pixels(void* p, size_t bytes) {
@@ -42,7 +50,8 @@ void free_pixels(void* p, size_t bytes) {
     std::free(p);
     return;
   }
-  ::munmap(p, rounded(bytes));
+  // the block's start is its huge page's (the offset is below 2 MiB)
+  ::munmap(reinterpret_cast<void*>(reinterpret_cast<uintptr_t>(p) & ~uintptr_t(kHuge - 1)), rounded(bytes));
 }
 
 }  // namespace sgl

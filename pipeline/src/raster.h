@@ -38,6 +38,11 @@ struct TriangleSetup {
   // barycentrics instead.
   bool z_plane;
   double z0, x0, y0, dzdx, dzdy;
+  // With z_plane, the barycentric weights of v[1] and v[2] come from the same
+  // unsnapped plane: l1 = l1a + l1x * x + l1y * y at the pixel centre (x, y)
+  // (and l2 alike, l0 = 1 - l1 - l2), so colours and coordinates agree with
+  // z and do not jump with the 1/256-pixel snapping of a sliver's vertices.
+  double l1a, l1x, l1y, l2a, l2x, l2y;
   double z_offset;              // polygon offset, window z units
   bool front;
   bool flat;

@@ -97,6 +97,17 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
     s->z0 = v[0]->z;
     s->dzdx = s->z_plane ? (z1 * y2 - z2 * y1) / det : 0.0;
     s->dzdy = s->z_plane ? (z2 * x1 - z1 * x2) / det : 0.0;
+    if (s->z_plane) {  // l1 = ((px - ax) y2 - x2 (py - ay)) / det, l2 = (x1 (py - ay) - (px - ax) y1) / det
+      const double inv = 1.0 / det;
+      s->l1x = y2 * inv;
+      s->l1y = -x2 * inv;
+      s->l1a = -(ax * s->l1x + ay * s->l1y);
+      s->l2x = -y1 * inv;
+      s->l2y = x1 * inv;
+      s->l2a = -(ax * s->l2x + ay * s->l2y);
+    } else {
+      s->l1a = s->l1x = s->l1y = s->l2a = s->l2x = s->l2y = 0.0;
+    }
   }
   int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
   int64_t minY = std::min({Y[0], Y[1], Y[2]}), maxY = std::max({Y[0], Y[1], Y[2]});
@@ -114,6 +125,22 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
     s->maxy = std::min(ry1, s->maxy + 1);
   }
   return s->minx < s->maxx && s->miny < s->maxy;
+}
+
+// Barycentric weights at the centre of pixel (x, y): from the unsnapped
+// plane (z_plane), else from the edge functions e (fixed point).
+static inline void barycentrics(const TriangleSetup& s, double inv_area, int64_t e0, int64_t e1, int64_t e2, int x,
+                                int y, double* l0, double* l1, double* l2) {
+  if (s.z_plane) {
+    const double px = x + 0.5, py = y + 0.5;
+    *l1 = s.l1a + s.l1x * px + s.l1y * py;
+    *l2 = s.l2a + s.l2x * px + s.l2y * py;
+    *l0 = 1.0 - *l1 - *l2;
+  } else {
+    *l0 = double(e0) * inv_area;
+    *l1 = double(e1) * inv_area;
+    *l2 = double(e2) * inv_area;
+  }
 }
 
 static inline bool stipple_pass(const uint32_t* rows, int x, int y) {
@@ -223,6 +250,9 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   const __m256d ia = _mm256_set1_pd(t.inv_area), qa = _mm256_set1_pd(A.q), qb = _mm256_set1_pd(B.q),
                 qc = _mm256_set1_pd(C.q), one_d = _mm256_set1_pd(1.0);
   const __m256d lanes_d = _mm256_setr_pd(0, 1, 2, 3);
+  const double py = y + 0.5;
+  const __m256d l1a = _mm256_set1_pd(s.l1a), l1x = _mm256_set1_pd(s.l1x), l1y_py = _mm256_set1_pd(s.l1y * py);
+  const __m256d l2a = _mm256_set1_pd(s.l2a), l2x = _mm256_set1_pd(s.l2x), l2y_py = _mm256_set1_pd(s.l2y * py);
   __m256d ev0 = _mm256_add_pd(_mm256_set1_pd(double(e0)), _mm256_mul_pd(lanes_d, _mm256_set1_pd(double(st0))));
   __m256d ev1 = _mm256_add_pd(_mm256_set1_pd(double(e1)), _mm256_mul_pd(lanes_d, _mm256_set1_pd(double(st1))));
   __m256d ev2 = _mm256_add_pd(_mm256_set1_pd(double(e2)), _mm256_mul_pd(lanes_d, _mm256_set1_pd(double(st2))));
@@ -260,7 +290,17 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       if constexpr (DW) _mm_maskstore_epi32(reinterpret_cast<int*>(dp + x), pass, zi);
     }
     if constexpr (SMOOTH) {
-      const __m256d l0 = _mm256_mul_pd(ev0, ia), l1 = _mm256_mul_pd(ev1, ia), l2 = _mm256_mul_pd(ev2, ia);
+      __m256d l0, l1, l2;
+      if (s.z_plane) {  // barycentrics(): the same operations lane by lane
+        const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
+        l1 = _mm256_add_pd(_mm256_add_pd(l1a, _mm256_mul_pd(l1x, px)), l1y_py);
+        l2 = _mm256_add_pd(_mm256_add_pd(l2a, _mm256_mul_pd(l2x, px)), l2y_py);
+        l0 = _mm256_sub_pd(_mm256_sub_pd(one_d, l1), l2);
+      } else {
+        l0 = _mm256_mul_pd(ev0, ia);
+        l1 = _mm256_mul_pd(ev1, ia);
+        l2 = _mm256_mul_pd(ev2, ia);
+      }
       const __m256d w0 = _mm256_mul_pd(l0, qa), w1 = _mm256_mul_pd(l1, qb), w2 = _mm256_mul_pd(l2, qc);
       const __m256d inv = _mm256_div_pd(one_d, _mm256_add_pd(_mm256_add_pd(w0, w1), w2));
       const __m128 p1 = _mm256_cvtpd_ps(_mm256_mul_pd(w1, inv)), p2 = _mm256_cvtpd_ps(_mm256_mul_pd(w2, inv));
@@ -327,7 +367,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
       }
       uint8_t* px = row + x * 4;
       if constexpr (SMOOTH) {
-        const double l0 = double(e0) * t.inv_area, l1 = double(e1) * t.inv_area, l2 = double(e2) * t.inv_area;
+        double l0, l1, l2;
+        barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
         const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
         const double inv = 1.0 / (w0 + w1 + w2);
         const float p1 = float(w1 * inv), p2 = float(w2 * inv);
@@ -520,7 +561,8 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
         inside = e[0] + s.bias[0] >= 0 && e[1] + s.bias[1] >= 0 && e[2] + s.bias[2] >= 0;
       }
       if (inside && (!stipple || stipple_pass(g.stipple_rows, x, y))) {
-        double l0 = double(e[0]) * inv_area, l1 = double(e[1]) * inv_area, l2 = double(e[2]) * inv_area;
+        double l0, l1, l2;
+        barycentrics(s, inv_area, e[0], e[1], e[2], x, y, &l0, &l1, &l2);
         f.x = x;
         f.y = y;
         if (s.z_plane)
