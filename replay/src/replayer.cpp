@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -244,8 +245,13 @@ struct Replayer::Impl final : DispatchHooks {
   } pending_read;
   std::vector<uint8_t> read_scratch;
 
-  // Client arrays: the bytes of the last ClientArray record per slot.
+  // Client arrays: the bytes of the last ClientArray record per slot, and
+  // the elements [first, first + elements) they hold. The capture records
+  // every enabled client-memory array before each draw; `fresh` marks the
+  // slots recorded since the last call.
   std::vector<uint8_t> arrays[40];
+  uint64_t array_first[40] = {}, array_elements[40] = {};
+  uint64_t fresh = 0;
 
   Impl(Backend& b, const ReplayOptions& o) : backend(b), options(o) {
     d.hooks = this;
@@ -441,9 +447,64 @@ struct Replayer::Impl final : DispatchHooks {
   // (nullptr: not looked up yet). Reset when the current context changes.
   std::vector<Thunk> fast;
 
+  // The element range [*lo, *hi] a draw reads from client arrays, when the
+  // trace shows it (glDrawArrays, glDraw(Range)Elements with recorded
+  // indices); false for other calls.
+  static bool draw_range(const trace::Call& c, uint64_t* lo, uint64_t* hi) {
+    const std::string& n = c.fn->name;
+    auto arg = [&](size_t i) -> const trace::Value* { return i < c.nargs ? &c.args[i] : nullptr; };
+    if (n == "glDrawArrays" || n == "glDrawArraysEXT") {
+      const trace::Value *first = arg(1), *count = arg(2);
+      if (!first || !count || first->tag != trace::Value::Tag::Scalar || count->tag != trace::Value::Tag::Scalar)
+        return false;
+      if (first->i < 0 || count->i <= 0) return false;  // GL errors, nothing read
+      *lo = uint64_t(first->i);
+      *hi = *lo + uint64_t(count->i) - 1;
+      return true;
+    }
+    size_t ci = 1, ti = 2, ii = 3;
+    if (n == "glDrawRangeElements" || n == "glDrawRangeElementsEXT") ci = 3, ti = 4, ii = 5;
+    else if (n != "glDrawElements") return false;
+    const trace::Value *count = arg(ci), *type = arg(ti), *ind = arg(ii);
+    if (!count || !type || !ind || ind->tag != trace::Value::Tag::Data || count->i <= 0) return false;
+    const size_t isz = type->u == GL_UNSIGNED_BYTE ? 1 : (type->u == GL_UNSIGNED_SHORT ? 2 : 4);
+    const size_t k = std::min<size_t>(size_t(count->i), ind->size / isz);
+    if (k == 0) return false;
+    uint64_t mn = ~uint64_t(0), mx = 0;
+    for (size_t i = 0; i < k; ++i) {
+      uint32_t v = 0;
+      std::memcpy(&v, ind->data + i * isz, isz);  // little-endian trace
+      mn = std::min<uint64_t>(mn, v);
+      mx = std::max<uint64_t>(mx, v);
+    }
+    *lo = mn;
+    *hi = mx;
+    return true;
+  }
+
+  // Whether the client arrays recorded for this draw hold every element it
+  // reads: a shorter one (a damaged or hostile trace) would make the
+  // implementation read past the recorded bytes.
+  bool arrays_cover(const trace::Call& c) {
+    uint64_t lo, hi;
+    if (!fresh || !draw_range(c, &lo, &hi)) return true;
+    for (uint32_t s = 0; s < 40; ++s) {
+      if (!(fresh >> s & 1)) continue;
+      if (lo < array_first[s] || hi - array_first[s] >= array_elements[s]) return false;
+    }
+    return true;
+  }
+
   void dispatch(const trace::Call& c) {
     d.has_pending_gen = false;
     pending_read.active = false;
+    const bool covered = arrays_cover(c);
+    fresh = 0;
+    if (!covered) {
+      add_issue(std::string(c.fn->name) + ": a recorded client array is shorter than the draw reads (call skipped)",
+                c.number);
+      return;
+    }
     size_t idx = c.fn->local_id;
     Thunk t = idx < fast.size() ? fast[idx] : nullptr;
     if (!t) {
@@ -635,6 +696,7 @@ struct Replayer::Impl final : DispatchHooks {
     if (slot >= 40) return;
     auto& buf = arrays[slot];
     buf.assign(rec.data.data, rec.data.data + rec.data.size);
+    fresh |= uint64_t(1) << slot;
     std::vector<std::pair<const void*, size_t>> regions;
     for (const auto& a : arrays)
       if (!a.empty()) regions.emplace_back(a.data(), a.size());
@@ -648,6 +710,15 @@ struct Replayer::Impl final : DispatchHooks {
       // The capture puts the glInterleavedArrays format in `size` (type 0).
       if (type == 0) type = rec.size;
       step = rec.stride ? rec.stride : interleaved_stride(type);
+    }
+    // elements held: a partial last element counts only if its bytes are all there
+    {
+      const size_t elem = slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)
+                              ? step
+                              : static_cast<size_t>(size > 0 ? size : 1) * gl_type_size(type);
+      const size_t n = buf.size();
+      array_first[slot] = rec.first;
+      array_elements[slot] = n >= elem && step ? (n - elem) / step + 1 : 0;
     }
     // The draw reads indices from `first` on: point the array so that element
     // `first` is the first recorded byte.

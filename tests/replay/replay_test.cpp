@@ -354,6 +354,41 @@ TEST_P(ReplayBackend, HostileCountIsALimitErrorNamingTheCall) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+// A client array recorded shorter than its draw reads (3 vertices recorded,
+// glDrawArrays of 3000000): the implementation would read megabytes past the
+// recorded bytes. The replay skips the draw, names it, and goes on; the
+// draws that fit are replayed.
+TEST_P(ReplayBackend, ClientArrayShorterThanTheDrawIsSkippedNotRead) {
+  std::string path = tmp(GetParam() + "-short-array.gltape");
+  {
+    test::SynthWriter s;
+    using W = test::SynthWriter;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 100, 16, 16);
+    const float verts[3][3] = {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}};
+    s.call(api::Fn::glEnableClientState, {W::u(GL_VERTEX_ARRAY)});
+    s.call(api::Fn::glVertexPointer, {W::i(3), W::u(GL_FLOAT), W::i(0), W::arr(nullptr, 0)});
+    s.w.client_array(trace::ClientArraySlot::Vertex, 3, GL_FLOAT, 12, 0, verts, sizeof verts);
+    s.call(api::Fn::glDrawArrays, {W::u(GL_TRIANGLES), W::i(0), W::i(3000000)});
+    s.w.client_array(trace::ClientArraySlot::Vertex, 3, GL_FLOAT, 12, 0, verts, sizeof verts);
+    s.call(api::Fn::glDrawArrays, {W::u(GL_TRIANGLES), W::i(1), W::i(3)});  // elements 1..3: one too many
+    s.w.client_array(trace::ClientArraySlot::Vertex, 3, GL_FLOAT, 12, 0, verts, sizeof verts);
+    s.call(api::Fn::glDrawArrays, {W::u(GL_TRIANGLES), W::i(0), W::i(3)});  // fits
+    s.w.frame_end(1, 16, 16);
+    std::string err;
+    ASSERT_TRUE(s.w.close(&err)) << err;
+  }
+  Outcome r = run_gltape("replay " + path + " --backend " + GetParam());
+  EXPECT_EQ(r.rc, 1) << r.out << r.err;  // not damage: the calls are skipped as unfaithful, the rest replays
+  const std::string all = r.out + r.err;
+  EXPECT_NE(all.find("glDrawArrays: a recorded client array is shorter than the draw reads (call skipped) "
+                     "(first at call 2, 2 times)"),
+            std::string::npos)
+      << all;
+}
+
 TEST_P(ReplayBackend, HostileDrawableAndContextCountsAreLimitErrors) {
   std::string path = tmp(GetParam() + "-hostile-size.gltape");
   {
