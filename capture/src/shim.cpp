@@ -322,14 +322,22 @@ int signal_slot(int sig) {
   return -1;
 }
 
-// Ask the timer thread to finish the trace and wait for it, at most ~2 s.
+// Ask the timer thread to finish the trace and wait for it, at most 10 s of
+// wall time (compressing the last half second of a busy program on a loaded
+// machine, under a sanitizer, took more than the 2.5 s this used to allow).
 void finish_for_signal(int sig) {
   if (g_timer_running.load() && tracing()) {
     g_close_done.store(0);
     g_close_request.store(1);
     sem_post(&g_sem);
-    struct timespec ms = {0, 1000 * 1000};
-    for (int i = 0; i < 2500 && !g_close_done.load(); ++i) nanosleep(&ms, nullptr);
+    struct timespec now, ms = {0, 1000 * 1000};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    const time_t deadline = now.tv_sec + 10;
+    while (!g_close_done.load()) {
+      nanosleep(&ms, nullptr);
+      clock_gettime(CLOCK_MONOTONIC, &now);
+      if (now.tv_sec >= deadline) break;
+    }
   }
   int slot = signal_slot(sig);
   if (slot >= 0) sigaction(sig, &g_old_action[slot], nullptr);
