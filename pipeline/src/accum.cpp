@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include "display_list.h"
 #include "raster_queue.h"
 #include "fragment.h"
@@ -27,12 +31,87 @@ inline int16_t to_accum(float v) {
                    : static_cast<int16_t>(-static_cast<int>(double(-s) + 0.5));
 }
 
+#if defined(__x86_64__)
+// AVX2 rows of GL_ACCUM, GL_LOAD and GL_RETURN (no colour mask), 8
+// components per step: the scalar loops' IEEE operations lane by lane
+// (divisions stay divisions), so the bits are the same. Returns the number
+// of components done; the scalar loop does the rest.
+__attribute__((target("avx2"))) inline __m256i to_accum8(__m256 v) {
+  const __m256 one = _mm256_set1_ps(1.0f), scale = _mm256_set1_ps(kAccumScale);
+  v = _mm256_min_ps(_mm256_max_ps(v, _mm256_set1_ps(-1.0f)), one);  // clamp (v not NaN)
+  const __m256 s = _mm256_mul_ps(v, scale);
+  const __m256 sign = _mm256_cmp_ps(s, _mm256_setzero_ps(), _CMP_LT_OQ);
+  const __m256 mag = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), s);  // |s|
+  const __m256d half = _mm256_set1_pd(0.5);
+  const __m128i lo = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(mag)), half));
+  const __m128i hi = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(mag, 1)), half));
+  __m256i r = _mm256_set_m128i(hi, lo);
+  const __m256i neg = _mm256_sub_epi32(_mm256_setzero_si256(), r);
+  return _mm256_blendv_epi8(r, neg, _mm256_castps_si256(sign));
+}
+
+__attribute__((target("avx2"))) inline void store_i16x8(int16_t* a, __m256i v) {
+  const __m128i packed = _mm_packs_epi32(_mm256_castsi256_si128(v), _mm256_extracti128_si256(v, 1));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(a), packed);
+}
+
+__attribute__((target("avx2"))) int accum_row_avx2(GLenum op, float value, int16_t* a, const uint8_t* p,
+                                                   uint8_t* const* dst, int ndst, int n) {
+  const __m256 scale = _mm256_set1_ps(kAccumScale), f255 = _mm256_set1_ps(255.0f), val = _mm256_set1_ps(value);
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 av = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i))));
+    if (op == GL_RETURN) {
+      // float_to_u8(a / 32767 * value): NaN and <= 0 give 0
+      __m256 c = _mm256_mul_ps(_mm256_div_ps(av, scale), val);
+      const __m256 pos = _mm256_cmp_ps(c, _mm256_setzero_ps(), _CMP_GT_OQ);
+      c = _mm256_min_ps(c, _mm256_set1_ps(1.0f));
+      c = _mm256_add_ps(_mm256_mul_ps(c, f255), _mm256_set1_ps(0.5f));
+      __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(c), _mm256_castps_si256(pos));
+      const __m128i w = _mm_packs_epi32(_mm256_castsi256_si128(u), _mm256_extracti128_si256(u, 1));
+      const __m128i b = _mm_packus_epi16(w, w);
+      for (int k = 0; k < ndst; ++k) _mm_storel_epi64(reinterpret_cast<__m128i*>(dst[k] + i), b);
+      continue;
+    }
+    const __m256 pv = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + i))));
+    const __m256 term = _mm256_mul_ps(val, _mm256_div_ps(pv, f255));
+    const __m256 v = op == GL_ACCUM ? _mm256_add_ps(_mm256_div_ps(av, scale), term) : term;
+    store_i16x8(a + i, to_accum8(v));
+  }
+  return i;
+}
+#endif
+
 }  // namespace
 
 void run_accum(const AccumJob& j, int x0, int y0, int x1, int y1) {
   const float value = j.value;
+#if defined(__x86_64__)
+  // NaN and infinite values keep the scalar loops (what a NaN converts to is theirs)
+  const bool all_mask = j.mask[0] && j.mask[1] && j.mask[2] && j.mask[3];
+  const bool simd = cpu_has_avx2() && std::isfinite(value) &&
+                    (j.op == GL_ACCUM || j.op == GL_LOAD || (j.op == GL_RETURN && all_mask));
+#endif
   for (int y = y0; y < y1; ++y) {
     int16_t* a = &j.accum[(static_cast<size_t>(y) * j.width + x0) * 4];
+#if defined(__x86_64__)
+    if (simd) {
+      const int n = (x1 - x0) * 4;
+      uint8_t* dst[2] = {nullptr, nullptr};
+      if (j.op == GL_RETURN)
+        for (int bi = 0; bi < j.ndst; ++bi) dst[bi] = j.dst[bi].pixel(x0, y);
+      const uint8_t* p = j.op == GL_RETURN ? nullptr : j.src.pixel(x0, y);
+      const int done = accum_row_avx2(j.op, value, a, p, dst, j.ndst, n);
+      // the rest (fewer than 8 components) below, from component `done`
+      for (int i = done; i < n; ++i) {
+        if (j.op == GL_ACCUM) a[i] = to_accum(a[i] / kAccumScale + value * (p[i] / 255.0f));
+        else if (j.op == GL_LOAD) a[i] = to_accum(value * (p[i] / 255.0f));
+        else
+          for (int bi = 0; bi < j.ndst; ++bi) dst[bi][i] = float_to_u8(a[i] / kAccumScale * value);
+      }
+      continue;
+    }
+#endif
     switch (j.op) {
       case GL_ACCUM: {
         const uint8_t* p = j.src.pixel(x0, y);

@@ -72,4 +72,7 @@ void drawable_rect(const Context* ctx, int* x0, int* y0, int* x1, int* y1);
 // Depth slope of a triangle for polygon offset: max(|dz/dx|, |dz/dy|).
 double triangle_depth_slope(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c);
 
+// Whether the CPU and OS support AVX2 (CPUID, read once).
+bool cpu_has_avx2();
+
 }  // namespace sgl

@@ -4,6 +4,7 @@
 // through the unsnapped vertices, evaluated in double at the pixel centre).
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #if defined(__x86_64__)
@@ -214,7 +215,13 @@ bool detect_avx2() {
   if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
   return (b & bit_AVX2) != 0;
 }
-const bool g_avx2 = detect_avx2();
+// SOFTGL_SIMD=0 takes the scalar loops everywhere: the same bits (a machine
+// without AVX2 renders what one with it does; the corpus goldens run so).
+bool simd_allowed() {
+  const char* e = std::getenv("SOFTGL_SIMD");
+  return !(e && std::strcmp(e, "0") == 0);
+}
+const bool g_avx2 = detect_avx2() && simd_allowed();
 
 // A 4 x 64-bit compare mask as 4 x 32-bit lanes.
 __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
@@ -615,6 +622,14 @@ void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVerte
   } else {
     queue_submit(ctx);
   }
+}
+
+bool cpu_has_avx2() {
+#if defined(__x86_64__)
+  return g_avx2;
+#else
+  return false;
+#endif
 }
 
 }  // namespace sgl

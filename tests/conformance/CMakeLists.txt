@@ -46,6 +46,11 @@ if(TARGET gltape_replay)
       set_tests_properties(conformance.corpus.${name}.golden-threads-${threads} PROPERTIES
                            LABELS conformance TIMEOUT 600 ENVIRONMENT SOFTGL_THREADS=${threads})
     endforeach()
+    # determinism across machines: the scalar loops of a CPU without AVX2 give the same hashes
+    add_test(NAME conformance.corpus.${name}.golden-no-simd
+             COMMAND gltape compare --a soft --b soft --golden ${PROJECT_SOURCE_DIR}/traces/golden ${trace})
+    set_tests_properties(conformance.corpus.${name}.golden-no-simd PROPERTIES
+                         LABELS conformance TIMEOUT 600 ENVIRONMENT SOFTGL_SIMD=0)
     add_test(NAME conformance.corpus.${name}.soft-vs-osmesa
              COMMAND gltape compare --a soft --b osmesa --tolerance default --bisect ${trace})
     set_tests_properties(conformance.corpus.${name}.soft-vs-osmesa PROPERTIES LABELS conformance TIMEOUT 600)
