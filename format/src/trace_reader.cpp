@@ -176,7 +176,7 @@ bool TraceReader::load_chunk() {
     if (ZSTD_isError(n) || n != rsize) return fail("chunk does not decompress");
   } else if (codec == Codec::None) {
     if (zsize != rsize) return fail("stored chunk size mismatch");
-    std::memcpy(raw_.data(), zbuf_.data(), rsize);
+    if (rsize) std::memcpy(raw_.data(), zbuf_.data(), rsize);  // an empty chunk has no buffers (null)
   } else {
     return fail(fmt("unknown codec %u", h[5]));
   }
