@@ -28,6 +28,7 @@ struct FastTri {
   uint8_t flat_out[4];             // the flat colour as stored (no blending)
   float flat_c[4];                 // the flat colour clamped (blending)
   const ColorBufferState* cb;      // blending state
+  const FogState* fog;             // GL_FOG (the FOG span loops)
   ColorBuffer buf;
   uint32_t* depth;
   int width;
@@ -90,6 +91,7 @@ struct RasterJob {
   TriangleSetup setup;
   RasterVertex v[3];
   ColorBufferState cb;
+  FogState fog;
   FastTri tri;
   GeneralTri gen;
   ClearJob clear;

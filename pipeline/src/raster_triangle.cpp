@@ -12,6 +12,7 @@
 #include <immintrin.h>
 #endif
 
+#include "fog.h"
 #include "raster.h"
 #include "raster_queue.h"
 #include "texture_sample.h"
@@ -332,7 +333,20 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
 }
 #endif
 
-template <int M, bool DW, bool SMOOTH, bool BLEND>
+// GL_FOG in the span loops: the fog coordinate with the perspective weights
+// and operations of interpolate_triangle_extras, then apply_fog on the
+// unclamped colour, as process_fragment_ops does.
+inline Vec4 fogged(const FastTri& t, double w0, double w1, double w2, const float* c) {
+  const TriangleSetup& s = *t.s;
+  const double W = (w0 + w1) + w2;
+  const double invW = W != 0.0 ? 1.0 / W : 0.0;
+  const double p1 = w1 * invW, p2 = w2 * invW;
+  const double f0 = s.v[0]->fogcoord;
+  const float coord = float(f0 + p1 * (s.v[1]->fogcoord - f0) + p2 * (s.v[2]->fogcoord - f0));
+  return apply_fog(*t.fog, coord, vec4(c[0], c[1], c[2], c[3]));
+}
+
+template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
   const TriangleSetup& s = *t.s;
   const RasterVertex& A = *s.v[0];
@@ -354,7 +368,7 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     uint8_t* row = t.buf.pixel(0, y);
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
-    if constexpr (!BLEND) {
+    if constexpr (!BLEND && !FOG) {
       if (g_avx2 && (M == kNoDepth || s.z_plane) && span_avx2<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row))
         continue;
     }
@@ -373,7 +387,26 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
         if constexpr (DW) dp[x] = zi;
       }
       uint8_t* px = row + x * 4;
-      if constexpr (SMOOTH) {
+      if constexpr (FOG) {
+        double l0, l1, l2;
+        barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
+        const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+        float c[4];
+        if constexpr (SMOOTH) {
+          const double inv = 1.0 / (w0 + w1 + w2);
+          const float p1 = float(w1 * inv), p2 = float(w2 * inv);
+          for (int k = 0; k < 4; ++k) c[k] = t.a_color[k] + p1 * t.db[k] + p2 * t.dc[k];
+        } else {
+          for (int k = 0; k < 4; ++k) c[k] = s.flat_color[k];
+        }
+        const Vec4 f = fogged(t, w0, w1, w2, c);
+        for (int k = 0; k < 4; ++k) c[k] = clamp01(f[k]);
+        if constexpr (BLEND) {
+          blend_pixel(*t.cb, c, px, px);
+        } else {
+          for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
+        }
+      } else if constexpr (SMOOTH) {
         double l0, l1, l2;
         barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
         const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
@@ -396,35 +429,40 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
 
 using FastFn = void (*)(const FastTri&, int, int, int, int);
 
+template <int M, bool DW, bool FOG>
+FastFn pick4(bool smooth, bool blend) {
+  if (smooth) return blend ? fast_rows<M, DW, true, true, FOG> : fast_rows<M, DW, true, false, FOG>;
+  return blend ? fast_rows<M, DW, false, true, FOG> : fast_rows<M, DW, false, false, FOG>;
+}
+
 template <int M, bool DW>
-FastFn pick3(bool smooth, bool blend) {
-  if (smooth) return blend ? fast_rows<M, DW, true, true> : fast_rows<M, DW, true, false>;
-  return blend ? fast_rows<M, DW, false, true> : fast_rows<M, DW, false, false>;
+FastFn pick3(bool smooth, bool blend, bool fog) {
+  return fog ? pick4<M, DW, true>(smooth, blend) : pick4<M, DW, false>(smooth, blend);
 }
 
 template <int M>
-FastFn pick2(bool dw, bool smooth, bool blend) {
-  return dw ? pick3<M, true>(smooth, blend) : pick3<M, false>(smooth, blend);
+FastFn pick2(bool dw, bool smooth, bool blend, bool fog) {
+  return dw ? pick3<M, true>(smooth, blend, fog) : pick3<M, false>(smooth, blend, fog);
 }
 
-FastFn pick_fast(int mode, bool dw, bool smooth, bool blend) {
+FastFn pick_fast(int mode, bool dw, bool smooth, bool blend, bool fog) {
   switch (mode) {
-    case kNever: return pick2<kNever>(dw, smooth, blend);
-    case kLess: return pick2<kLess>(dw, smooth, blend);
-    case kEqual: return pick2<kEqual>(dw, smooth, blend);
-    case kLequal: return pick2<kLequal>(dw, smooth, blend);
-    case kGreater: return pick2<kGreater>(dw, smooth, blend);
-    case kNotequal: return pick2<kNotequal>(dw, smooth, blend);
-    case kGequal: return pick2<kGequal>(dw, smooth, blend);
-    case kAlways: return pick2<kAlways>(dw, smooth, blend);
-    default: return pick3<kNoDepth, false>(smooth, blend);
+    case kNever: return pick2<kNever>(dw, smooth, blend, fog);
+    case kLess: return pick2<kLess>(dw, smooth, blend, fog);
+    case kEqual: return pick2<kEqual>(dw, smooth, blend, fog);
+    case kLequal: return pick2<kLequal>(dw, smooth, blend, fog);
+    case kGreater: return pick2<kGreater>(dw, smooth, blend, fog);
+    case kNotequal: return pick2<kNotequal>(dw, smooth, blend, fog);
+    case kGequal: return pick2<kGequal>(dw, smooth, blend, fog);
+    case kAlways: return pick2<kAlways>(dw, smooth, blend, fog);
+    default: return pick3<kNoDepth, false>(smooth, blend, fog);
   }
 }
 
 // Whether the fragments of this primitive can take the fast path.
 bool fast_eligible(const Context* ctx, const FragmentState& fs) {
   const ColorBufferState& cb = ctx->color;
-  return fs.nbuffers == 1 && !fs.texturing && !fs.fog && !fs.color_sum && !cb.alpha_test && !cb.logic_op &&
+  return fs.nbuffers == 1 && !fs.texturing && !fs.color_sum && !cb.alpha_test && !cb.logic_op &&
          !(ctx->stencil.test && ctx->fb.has_stencil()) && !ctx->p3.active_query && !ctx->polygon.smooth &&
          !ctx->polygon.stipple && cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
 }
@@ -454,6 +492,7 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
     j->setup.v[i] = &j->v[i];
   }
   j->cb = ctx->color;
+  j->fog = ctx->fog;
   FastTri& t = j->tri;
   t.s = &j->setup;
   t.inv_area = 1.0 / double(s.area2);
@@ -468,11 +507,12 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
     t.flat_out[k] = float_to_u8(t.flat_c[k]);
   }
   t.cb = &j->cb;
+  t.fog = &j->fog;
   t.buf = *fs.buffers[0];
   t.depth = ctx->fb.has_depth() ? ctx->fb.depth.data() : nullptr;
   t.width = ctx->fb.width;
   j->kind = RasterJob::kFast;
-  j->fn = pick_fast(depth_mode(ctx), ctx->depth.mask, !s.flat, ctx->color.blend);
+  j->fn = pick_fast(depth_mode(ctx), ctx->depth.mask, !s.flat, ctx->color.blend, fs.fog);
   j->x0 = s.minx;
   j->y0 = s.miny;
   j->x1 = s.maxx;

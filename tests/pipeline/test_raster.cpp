@@ -449,7 +449,8 @@ struct RandomScene {
   std::vector<uint32_t> depth;
 };
 
-RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bool blend, bool flat) {
+RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bool blend, bool flat,
+                              GLenum fog = 0) {
   const int W = 67, H = 45;  // odd sizes: partial SIMD steps and bands
   RandomScene r;
   r.color.assign(size_t(W) * H * 4, 0);
@@ -471,6 +472,15 @@ RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bo
   if (general) {
     glEnable(GL_ALPHA_TEST);
     glAlphaFunc(GL_ALWAYS, 0.0f);
+  }
+  if (fog) {
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GLint(fog));
+    glFogf(GL_FOG_START, 2.0f);
+    glFogf(GL_FOG_END, 9.0f);
+    glFogf(GL_FOG_DENSITY, 0.3f);
+    const float fc[4] = {0.7f, 0.6f, 0.5f, 1.0f};
+    glFogfv(GL_FOG_COLOR, fc);
   }
   unsigned st = seed;
   auto rnd = [&st] {
@@ -508,6 +518,25 @@ TEST(FastPath, SameBitsAsTheGeneralPath) {
           // and the scene draws something: not only the clear colour
           EXPECT_NE(std::count(b.depth.begin(), b.depth.end(), b.depth[0]), ptrdiff_t(b.depth.size()));
         }
+  EXPECT_EQ(differing, 0);
+}
+
+// GL_FOG takes the fast path's scalar spans: the same bits as the general
+// path, for each fog mode, with and without blending and smooth shading.
+TEST(FastPath, FogSameBitsAsTheGeneralPath) {
+  int differing = 0;
+  for (GLenum mode : {GL_LINEAR, GL_EXP, GL_EXP2})
+    for (bool blend : {false, true})
+      for (bool flat : {false, true}) {
+        RandomScene a = draw_random_scene(true, 3, GL_LESS, blend, flat, mode);
+        RandomScene b = draw_random_scene(false, 3, GL_LESS, blend, flat, mode);
+        RandomScene none = draw_random_scene(false, 3, GL_LESS, blend, flat);
+        if (a.color != b.color || a.depth != b.depth) {
+          ++differing;
+          ADD_FAILURE() << "fog " << mode << " blend " << blend << " flat " << flat;
+        }
+        EXPECT_NE(b.color, none.color) << "fog changes the picture";
+      }
   EXPECT_EQ(differing, 0);
 }
 
