@@ -29,6 +29,12 @@ struct FastTri {
   float flat_c[4];                 // the flat colour clamped (blending)
   const ColorBufferState* cb;      // blending state
   const FogState* fog;             // GL_FOG (the FOG span loops)
+  // GL_STENCIL_TEST (scalar spans): the face's state, its reference clamped
+  bool stencil;
+  StencilFace sface;
+  uint8_t sref;
+  uint8_t* stencil_buf;
+  bool no_color;  // colour mask all off: depth and stencil only
   ColorBuffer buf;
   uint32_t* depth;
   int width;

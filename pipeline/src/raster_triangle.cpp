@@ -369,11 +369,25 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
     if constexpr (!BLEND && !FOG) {
-      if (g_avx2 && (M == kNoDepth || s.z_plane) && span_avx2<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row))
+      if (g_avx2 && !t.stencil && !t.no_color && (M == kNoDepth || s.z_plane) &&
+          span_avx2<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row))
         continue;
     }
 #endif
+    uint8_t* srow = t.stencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;
+    // process_fragment_ops' stencil write: op under the write mask
+    auto stencil_write = [&t](uint8_t* sp, GLenum op) {
+      const uint8_t nv = stencil_op(op, *sp, t.sref), wm = static_cast<uint8_t>(t.sface.write_mask);
+      *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
+    };
     for (int x = xa; x < xb; ++x, e0 += s0, e1 += s1, e2 += s2) {
+      if (srow) {  // the stencil test comes before the depth test (GL 1.5 4.1)
+        const uint32_t m = t.sface.value_mask & 0xFF;
+        if (!compare_func(t.sface.func, t.sref & m, srow[x] & m)) {
+          stencil_write(&srow[x], t.sface.fail);
+          continue;
+        }
+      }
       if constexpr (M != kNoDepth) {
         double z;
         if (s.z_plane) {
@@ -383,9 +397,14 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
           z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
         }
         const uint32_t zi = depth_to_u24(z);
-        if (!depth_pass<M>(zi, dp[x])) continue;
+        if (!depth_pass<M>(zi, dp[x])) {
+          if (srow) stencil_write(&srow[x], t.sface.zfail);
+          continue;
+        }
         if constexpr (DW) dp[x] = zi;
       }
+      if (srow) stencil_write(&srow[x], t.sface.zpass);
+      if (t.no_color) continue;
       uint8_t* px = row + x * 4;
       if constexpr (FOG) {
         double l0, l1, l2;
@@ -462,9 +481,10 @@ FastFn pick_fast(int mode, bool dw, bool smooth, bool blend, bool fog) {
 // Whether the fragments of this primitive can take the fast path.
 bool fast_eligible(const Context* ctx, const FragmentState& fs) {
   const ColorBufferState& cb = ctx->color;
+  const bool all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
+  const bool none = !cb.color_mask[0] && !cb.color_mask[1] && !cb.color_mask[2] && !cb.color_mask[3];
   return fs.nbuffers == 1 && !fs.texturing && !fs.color_sum && !cb.alpha_test && !cb.logic_op &&
-         !(ctx->stencil.test && ctx->fb.has_stencil()) && !ctx->p3.active_query && !ctx->polygon.smooth &&
-         !ctx->polygon.stipple && cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
+         !ctx->p3.active_query && !ctx->polygon.smooth && !ctx->polygon.stipple && (all || none);
 }
 
 int depth_mode(const Context* ctx) {
@@ -508,6 +528,11 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   }
   t.cb = &j->cb;
   t.fog = &j->fog;
+  t.stencil = ctx->stencil.test && ctx->fb.has_stencil();
+  t.sface = ctx->stencil.face[fs.back_face ? 1 : 0];
+  t.sref = static_cast<uint8_t>(std::clamp(t.sface.ref, 0, 255));
+  t.stencil_buf = ctx->fb.has_stencil() ? ctx->fb.stencil.data() : nullptr;
+  t.no_color = !ctx->color.color_mask[0];  // all off (fast_eligible)
   t.buf = *fs.buffers[0];
   t.depth = ctx->fb.has_depth() ? ctx->fb.depth.data() : nullptr;
   t.width = ctx->fb.width;

@@ -447,10 +447,11 @@ TEST(Raster, TextureChangesAfterADrawDoNotReachIt) {
 struct RandomScene {
   std::vector<uint8_t> color;
   std::vector<uint32_t> depth;
+  std::vector<uint8_t> stencil;
 };
 
 RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bool blend, bool flat,
-                              GLenum fog = 0) {
+                              GLenum fog = 0, bool stencil = false) {
   const int W = 67, H = 45;  // odd sizes: partial SIMD steps and bands
   RandomScene r;
   r.color.assign(size_t(W) * H * 4, 0);
@@ -487,13 +488,37 @@ RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bo
     st = st * 1664525u + 1013904223u;
     return float(st >> 8) / float(1u << 24);
   };
-  glBegin(GL_TRIANGLES);
-  for (int i = 0; i < 300; ++i) {
-    glColor4f(rnd() * 1.2f - 0.1f, rnd(), rnd(), rnd());
-    glVertex3f(rnd() * 4 - 2, rnd() * 4 - 2, -1.5f - rnd() * 8);
+  auto triangles = [&](int n) {
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 3 * n; ++i) {
+      glColor4f(rnd() * 1.2f - 0.1f, rnd(), rnd(), rnd());
+      glVertex3f(rnd() * 4 - 2, rnd() * 4 - 2, -1.5f - rnd() * 8);
+    }
+    glEnd();
+  };
+  if (stencil) {
+    // a stencil-only pass (colour mask off), then a stencil-tested one
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_STENCIL_TEST);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_INCR, GL_REPLACE);
+    triangles(40);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_EQUAL, 1, 0x03);
+    glStencilMask(0x0F);
+    glStencilOp(GL_DECR, GL_KEEP, GL_INCR_WRAP);
+    triangles(60);
+  } else {
+    triangles(100);
   }
-  glEnd();
   glFinish();
+  if (stencil) {
+    r.stencil.assign(size_t(W) * H, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);  // rows of 67 bytes
+    glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, r.stencil.data());
+  }
   GLint w, h, bpv;
   void* d;
   OSMesaGetDepthBuffer(ctx, &w, &h, &bpv, &d);
@@ -518,6 +543,26 @@ TEST(FastPath, SameBitsAsTheGeneralPath) {
           // and the scene draws something: not only the clear colour
           EXPECT_NE(std::count(b.depth.begin(), b.depth.end(), b.depth[0]), ptrdiff_t(b.depth.size()));
         }
+  EXPECT_EQ(differing, 0);
+}
+
+// Stencil tests and writes, and stencil-only passes (colour mask off), take
+// the fast path's scalar spans: the same colour, depth and stencil as the
+// general path.
+TEST(FastPath, StencilSameBitsAsTheGeneralPath) {
+  int differing = 0;
+  for (GLenum func : {GL_LESS, GL_ALWAYS})
+    for (bool blend : {false, true})
+      for (bool flat : {false, true}) {
+        RandomScene a = draw_random_scene(true, 5, func, blend, flat, 0, true);
+        RandomScene b = draw_random_scene(false, 5, func, blend, flat, 0, true);
+        if (a.color != b.color || a.depth != b.depth || a.stencil != b.stencil) {
+          ++differing;
+          ADD_FAILURE() << "func " << func << " blend " << blend << " flat " << flat;
+        }
+        // the stencil buffer holds more than one value
+        EXPECT_NE(std::count(b.stencil.begin(), b.stencil.end(), b.stencil[0]), ptrdiff_t(b.stencil.size()));
+      }
   EXPECT_EQ(differing, 0);
 }
 
