@@ -168,9 +168,15 @@ ContextState& no_context();  // state for calls made without a current context
 
 class Recorder {
  public:
+  // in_record covers every moment this thread holds the lock: a signal
+  // landing then is deferred (a handler that waited for the flush thread
+  // while we hold its lock would time out and leave the trace unfinished;
+  // capture.sigterm caught the old gaps just before the lock and just after
+  // the unlock).
   Recorder() {
-    g_lock.lock();
     t_thread.in_record = true;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    g_lock.lock();
     if (__builtin_expect(g_state != State::Active, 0) && !enter_slow()) {
       release();
       ok_ = false;
@@ -189,8 +195,10 @@ class Recorder {
 
  private:
   static void release() {
-    t_thread.in_record = false;
     g_lock.unlock();
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    t_thread.in_record = false;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
     if (__builtin_expect(g_pending_signal.load(std::memory_order_relaxed) != 0, 0)) handle_pending_signal();
   }
   bool ok_ = false;

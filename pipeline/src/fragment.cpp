@@ -153,6 +153,8 @@ void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, 
   out[3] = float_to_u8(a);
 }
 
+bool alpha_test_passes(const ColorBufferState& cb, float a) { return compare_float(cb.alpha_func, a, cb.alpha_ref); }
+
 FragmentOps context_fragment_ops(Context* ctx) {
   FragmentOps ops;
   ops.cb = &ctx->color;

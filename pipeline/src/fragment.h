@@ -55,6 +55,9 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
 // The same with the state given: no flush of queued work, no context.
 void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f);
 
+// The alpha test of a fragment whose clamped alpha is a.
+bool alpha_test_passes(const ColorBufferState& cb, float a);
+
 // Blending of the clamped source colour s with the stored RGBA8 pixel px.
 void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out);
 

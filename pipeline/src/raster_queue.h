@@ -35,6 +35,7 @@ struct FastTri {
   uint8_t sref;
   uint8_t* stencil_buf;
   bool no_color;  // colour mask all off: depth and stencil only
+  bool alpha_test;  // GL_ALPHA_TEST (scalar spans; the function and reference in *cb)
   ColorBuffer buf;
   uint32_t* depth;
   int width;

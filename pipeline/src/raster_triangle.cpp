@@ -369,7 +369,7 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
     if constexpr (!BLEND && !FOG) {
-      if (g_avx2 && !t.stencil && !t.no_color && (M == kNoDepth || s.z_plane) &&
+      if (g_avx2 && !t.stencil && !t.no_color && !t.alpha_test && (M == kNoDepth || s.z_plane) &&
           span_avx2<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row))
         continue;
     }
@@ -380,8 +380,38 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
       const uint8_t nv = stencil_op(op, *sp, t.sref), wm = static_cast<uint8_t>(t.sface.write_mask);
       *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
     };
+    // The colour of pixel x as process_fragment_ops has it before its tests:
+    // interpolated (perspective weights), fogged, clamped.
+    auto color_at = [&](int x, int64_t e0, int64_t e1, int64_t e2, float* c) {
+      if constexpr (FOG || SMOOTH) {
+        double l0, l1, l2;
+        barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
+        const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+        if constexpr (SMOOTH) {
+          const double inv = 1.0 / (w0 + w1 + w2);
+          const float p1 = float(w1 * inv), p2 = float(w2 * inv);
+          for (int k = 0; k < 4; ++k) c[k] = t.a_color[k] + p1 * t.db[k] + p2 * t.dc[k];
+        } else {
+          for (int k = 0; k < 4; ++k) c[k] = s.flat_color[k];
+        }
+        if constexpr (FOG) {
+          const Vec4 f = fogged(t, w0, w1, w2, c);
+          for (int k = 0; k < 4; ++k) c[k] = f[k];
+        }
+        for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
+      } else {
+        for (int k = 0; k < 4; ++k) c[k] = t.flat_c[k];
+      }
+    };
     for (int x = xa; x < xb; ++x, e0 += s0, e1 += s1, e2 += s2) {
-      if (srow) {  // the stencil test comes before the depth test (GL 1.5 4.1)
+      float c[4];  // the fragment's colour, clamped (process_fragment_ops' c)
+      bool have_color = false;
+      if (t.alpha_test) {  // the alpha test comes first (GL 1.5 4.1): it needs the colour
+        color_at(x, e0, e1, e2, c);
+        have_color = true;
+        if (!alpha_test_passes(*t.cb, c[3])) continue;
+      }
+      if (srow) {  // the stencil test comes before the depth test
         const uint32_t m = t.sface.value_mask & 0xFF;
         if (!compare_func(t.sface.func, t.sref & m, srow[x] & m)) {
           stencil_write(&srow[x], t.sface.fail);
@@ -406,41 +436,15 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
       if (srow) stencil_write(&srow[x], t.sface.zpass);
       if (t.no_color) continue;
       uint8_t* px = row + x * 4;
-      if constexpr (FOG) {
-        double l0, l1, l2;
-        barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
-        const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
-        float c[4];
-        if constexpr (SMOOTH) {
-          const double inv = 1.0 / (w0 + w1 + w2);
-          const float p1 = float(w1 * inv), p2 = float(w2 * inv);
-          for (int k = 0; k < 4; ++k) c[k] = t.a_color[k] + p1 * t.db[k] + p2 * t.dc[k];
-        } else {
-          for (int k = 0; k < 4; ++k) c[k] = s.flat_color[k];
-        }
-        const Vec4 f = fogged(t, w0, w1, w2, c);
-        for (int k = 0; k < 4; ++k) c[k] = clamp01(f[k]);
-        if constexpr (BLEND) {
-          blend_pixel(*t.cb, c, px, px);
-        } else {
-          for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
-        }
-      } else if constexpr (SMOOTH) {
-        double l0, l1, l2;
-        barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
-        const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
-        const double inv = 1.0 / (w0 + w1 + w2);
-        const float p1 = float(w1 * inv), p2 = float(w2 * inv);
-        float c[4];
-        for (int k = 0; k < 4; ++k) c[k] = clamp01(t.a_color[k] + p1 * t.db[k] + p2 * t.dc[k]);
-        if constexpr (BLEND) {
-          blend_pixel(*t.cb, c, px, px);
-        } else {
-          for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
-        }
+      if constexpr (!FOG && !SMOOTH && !BLEND) {
+        std::memcpy(px, t.flat_out, 4);  // float_to_u8 of the flat colour
+        continue;
+      }
+      if (!have_color) color_at(x, e0, e1, e2, c);
+      if constexpr (BLEND) {
+        blend_pixel(*t.cb, c, px, px);
       } else {
-        if constexpr (BLEND) blend_pixel(*t.cb, t.flat_c, px, px);
-        else std::memcpy(px, t.flat_out, 4);
+        for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
       }
     }
   }
@@ -483,7 +487,7 @@ bool fast_eligible(const Context* ctx, const FragmentState& fs) {
   const ColorBufferState& cb = ctx->color;
   const bool all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
   const bool none = !cb.color_mask[0] && !cb.color_mask[1] && !cb.color_mask[2] && !cb.color_mask[3];
-  return fs.nbuffers == 1 && !fs.texturing && !fs.color_sum && !cb.alpha_test && !cb.logic_op &&
+  return fs.nbuffers == 1 && !fs.texturing && !fs.color_sum && !cb.logic_op &&
          !ctx->p3.active_query && !ctx->polygon.smooth && !ctx->polygon.stipple && (all || none);
 }
 
@@ -533,6 +537,7 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   t.sref = static_cast<uint8_t>(std::clamp(t.sface.ref, 0, 255));
   t.stencil_buf = ctx->fb.has_stencil() ? ctx->fb.stencil.data() : nullptr;
   t.no_color = !ctx->color.color_mask[0];  // all off (fast_eligible)
+  t.alpha_test = ctx->color.alpha_test;
   t.buf = *fs.buffers[0];
   t.depth = ctx->fb.has_depth() ? ctx->fb.depth.data() : nullptr;
   t.width = ctx->fb.width;

@@ -442,8 +442,9 @@ TEST(Raster, TextureChangesAfterADrawDoNotReachIt) {
 }
 
 // The fast path (specialised, SIMD, queued to worker threads) must give the
-// same bits as the general per-fragment path. GL_ALPHA_TEST with GL_ALWAYS
-// changes no pixel but sends every fragment down the general path.
+// same bits as the general per-fragment path. GL_POLYGON_STIPPLE with its
+// initial all-ones pattern changes no pixel but sends every fragment down
+// the general path.
 struct RandomScene {
   std::vector<uint8_t> color;
   std::vector<uint32_t> depth;
@@ -451,7 +452,7 @@ struct RandomScene {
 };
 
 RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bool blend, bool flat,
-                              GLenum fog = 0, bool stencil = false) {
+                              GLenum fog = 0, bool stencil = false, GLenum alpha = 0) {
   const int W = 67, H = 45;  // odd sizes: partial SIMD steps and bands
   RandomScene r;
   r.color.assign(size_t(W) * H * 4, 0);
@@ -470,9 +471,10 @@ RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bo
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   }
-  if (general) {
+  if (general) glEnable(GL_POLYGON_STIPPLE);
+  if (alpha) {
     glEnable(GL_ALPHA_TEST);
-    glAlphaFunc(GL_ALWAYS, 0.0f);
+    glAlphaFunc(alpha, 0.45f);
   }
   if (fog) {
     glEnable(GL_FOG);
@@ -563,6 +565,27 @@ TEST(FastPath, StencilSameBitsAsTheGeneralPath) {
         // the stencil buffer holds more than one value
         EXPECT_NE(std::count(b.stencil.begin(), b.stencil.end(), b.stencil[0]), ptrdiff_t(b.stencil.size()));
       }
+  EXPECT_EQ(differing, 0);
+}
+
+// The alpha test takes the fast path's scalar spans (the colour first, then
+// the tests), with fog and stencil too.
+TEST(FastPath, AlphaTestSameBitsAsTheGeneralPath) {
+  int differing = 0;
+  for (GLenum alpha : {GL_GREATER, GL_LEQUAL, GL_GEQUAL})
+    for (bool blend : {false, true})
+      for (bool flat : {false, true})
+        for (int extra = 0; extra < 3; ++extra) {  // alone, with fog, with stencil
+          const GLenum fog = extra == 1 ? GL_EXP : 0;
+          RandomScene a = draw_random_scene(true, 9, GL_LESS, blend, flat, fog, extra == 2, alpha);
+          RandomScene b = draw_random_scene(false, 9, GL_LESS, blend, flat, fog, extra == 2, alpha);
+          RandomScene none = draw_random_scene(false, 9, GL_LESS, blend, flat, fog, extra == 2);
+          if (a.color != b.color || a.depth != b.depth || a.stencil != b.stencil) {
+            ++differing;
+            ADD_FAILURE() << "alpha " << alpha << " blend " << blend << " flat " << flat << " extra " << extra;
+          }
+          EXPECT_NE(b.depth, none.depth) << "the alpha test discards fragments";
+        }
   EXPECT_EQ(differing, 0);
 }
 
