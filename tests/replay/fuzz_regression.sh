@@ -10,6 +10,13 @@ for cmd in "replay $FILE --backend soft" "dump $FILE"; do
   # shellcheck disable=SC2086
   "$GLTAPE" $cmd >/dev/null 2>"${TMPDIR:-/tmp}/fuzz-regression.err.$$"
   rc=$?
+  # a sanitizer build's report fails the test whatever the exit status
+  if grep -q 'runtime error:\|AddressSanitizer\|ThreadSanitizer' "${TMPDIR:-/tmp}/fuzz-regression.err.$$"; then
+    cat "${TMPDIR:-/tmp}/fuzz-regression.err.$$"
+    rm -f "${TMPDIR:-/tmp}/fuzz-regression.err.$$"
+    echo "gltape $cmd: sanitizer report"
+    exit 1
+  fi
   errs=$(grep -cv '^note: \|^not faithful: \|^replay on soft was not faithful' "${TMPDIR:-/tmp}/fuzz-regression.err.$$")
   rm -f "${TMPDIR:-/tmp}/fuzz-regression.err.$$"
   case $rc in
