@@ -69,6 +69,7 @@ std::vector<uint8_t> render(const std::function<void()>& fn) {
   SoftContext sc(48, 48);
   fn();
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glFinish();  // OSMesa: rendering reaches the buffer by glFinish/glFlush
   return sc.buf;
 }
 
