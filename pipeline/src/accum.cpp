@@ -92,47 +92,40 @@ void run_accum(const AccumJob& j, int x0, int y0, int x1, int y1) {
   const bool simd = cpu_has_avx2() && std::isfinite(value) &&
                     (j.op == GL_ACCUM || j.op == GL_LOAD || (j.op == GL_RETURN && all_mask));
 #endif
+  const int n = (x1 - x0) * 4;  // components of a row
   for (int y = y0; y < y1; ++y) {
     int16_t* a = &j.accum[(static_cast<size_t>(y) * j.width + x0) * 4];
+    int start = 0;  // components done by the SIMD row; the scalar loops do the rest
 #if defined(__x86_64__)
     if (simd) {
-      const int n = (x1 - x0) * 4;
       uint8_t* dst[2] = {nullptr, nullptr};
       if (j.op == GL_RETURN)
         for (int bi = 0; bi < j.ndst; ++bi) dst[bi] = j.dst[bi].pixel(x0, y);
       const uint8_t* p = j.op == GL_RETURN ? nullptr : j.src.pixel(x0, y);
-      const int done = accum_row_avx2(j.op, value, a, p, dst, j.ndst, n);
-      // the rest (fewer than 8 components) below, from component `done`
-      for (int i = done; i < n; ++i) {
-        if (j.op == GL_ACCUM) a[i] = to_accum(a[i] / kAccumScale + value * (p[i] / 255.0f));
-        else if (j.op == GL_LOAD) a[i] = to_accum(value * (p[i] / 255.0f));
-        else
-          for (int bi = 0; bi < j.ndst; ++bi) dst[bi][i] = float_to_u8(a[i] / kAccumScale * value);
-      }
-      continue;
+      start = accum_row_avx2(j.op, value, a, p, dst, j.ndst, n);
     }
 #endif
     switch (j.op) {
       case GL_ACCUM: {
         const uint8_t* p = j.src.pixel(x0, y);
-        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(a[i] / kAccumScale + value * (p[i] / 255.0f));
+        for (int i = start; i < n; ++i) a[i] = to_accum(a[i] / kAccumScale + value * (p[i] / 255.0f));
         break;
       }
       case GL_LOAD: {
         const uint8_t* p = j.src.pixel(x0, y);
-        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(value * (p[i] / 255.0f));
+        for (int i = start; i < n; ++i) a[i] = to_accum(value * (p[i] / 255.0f));
         break;
       }
       case GL_ADD:
-        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(a[i] / kAccumScale + value);
+        for (int i = 0; i < n; ++i) a[i] = to_accum(a[i] / kAccumScale + value);
         break;
       case GL_MULT:
-        for (int i = 0; i < (x1 - x0) * 4; ++i) a[i] = to_accum(a[i] / kAccumScale * value);
+        for (int i = 0; i < n; ++i) a[i] = to_accum(a[i] / kAccumScale * value);
         break;
       default:  // GL_RETURN
         for (int bi = 0; bi < j.ndst; ++bi) {
           uint8_t* px = j.dst[bi].pixel(x0, y);
-          for (int i = 0; i < (x1 - x0) * 4; ++i)
+          for (int i = start; i < n; ++i)
             if (j.mask[i & 3]) px[i] = float_to_u8(a[i] / kAccumScale * value);
         }
         break;
