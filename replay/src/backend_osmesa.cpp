@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "backends.h"
+#include "pixel_buffer.h"
 #include "gl_readback.h"
 
 namespace gltape::replay {
@@ -107,11 +108,11 @@ class OSMesaBackend final : public Backend {
     if (h == 0) h = 1;
     // The implementation may still flush rendering into the old buffer while
     // it switches: finish first and free the old buffer only afterwards.
-    std::vector<uint8_t> old;
+    PixelBuffer old;
     if (x.width != w || x.height != h || x.buffer.empty()) {
       if (current_ && readback_.finish) reinterpret_cast<void (*)()>(readback_.finish)();
       old.swap(x.buffer);
-      x.buffer.assign(static_cast<size_t>(w) * h * 4, 0);
+      x.buffer = PixelBuffer(static_cast<size_t>(w) * h * 4);
       x.width = w;
       x.height = h;
     }
@@ -178,7 +179,7 @@ class OSMesaBackend final : public Backend {
   }
   struct Ctx {
     OSMesaContext ctx = nullptr;
-    std::vector<uint8_t> buffer;
+    PixelBuffer buffer;
     uint32_t width = 0, height = 0;
     bool depth = false, stencil = false;
   };

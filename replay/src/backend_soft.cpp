@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "backends.h"
+#include "pixel_buffer.h"
 
 namespace gltape::replay {
 namespace {
@@ -71,11 +72,11 @@ class SoftBackend final : public Backend {
     if (h == 0) h = 1;
     // The implementation may still flush rendering into the old buffer while
     // it switches: finish first and free the old buffer only afterwards.
-    std::vector<uint8_t> old;
+    PixelBuffer old;
     if (x.width != w || x.height != h || x.buffer.empty()) {
       if (current_ && finish_) reinterpret_cast<void (*)()>(finish_)();
       old.swap(x.buffer);
-      x.buffer.assign(static_cast<size_t>(w) * h * 4, 0);
+      x.buffer = PixelBuffer(static_cast<size_t>(w) * h * 4);
       x.width = w;
       x.height = h;
     }
@@ -129,7 +130,7 @@ class SoftBackend final : public Backend {
  private:
   struct Ctx {
     OSMesaContext ctx = nullptr;
-    std::vector<uint8_t> buffer;
+    PixelBuffer buffer;
     uint32_t width = 0, height = 0;
   };
   std::unordered_map<uint64_t, Ctx> contexts_;
