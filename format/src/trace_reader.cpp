@@ -170,6 +170,13 @@ bool TraceReader::load_chunk() {
   if (type != ChunkType::Records) return fail(fmt("unknown chunk type %u", h[4]));
   if (get_u64(h + 16) != next_call_)
     return fail(fmt("chunk starts at call %" PRIu64 ", expected %" PRIu64, get_u64(h + 16), next_call_));
+  // The chunk before stays decompressed: its blobs are the likeliest to be
+  // referred to from this one.
+  if (raw_prev_offset_ != kNoChunk) {
+    raw_.swap(prev_raw_);
+    prev_offset_ = raw_prev_offset_;
+  }
+  raw_prev_offset_ = kNoChunk;
   raw_.resize(rsize);
   if (codec == Codec::Zstd) {
     size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), raw_.data(), rsize, zbuf_.data(), zsize);
@@ -181,6 +188,7 @@ bool TraceReader::load_chunk() {
     return fail(fmt("unknown codec %u", h[5]));
   }
   ++chunk_index_;
+  raw_prev_offset_ = chunk_offset_;
   p_ = raw_.data();
   end_ = p_ + raw_.size();
   return true;
@@ -232,30 +240,44 @@ void TraceReader::cache_blob(uint64_t id, const uint8_t* data, size_t size) {
   cache_bytes_ += size;
 }
 
+// A blob of an earlier chunk: from the previous chunk's buffer when it is
+// that one, else from its chunk read and decompressed again (kept as the
+// previous chunk, for the blobs next to it); then into the cache.
 bool TraceReader::reread_blob(uint64_t id) {
   const BlobLoc& loc = blob_locs_.at(id);
-  uint8_t h[kChunkHeaderSize];
-  std::fseek(file_, static_cast<long>(loc.chunk_offset), SEEK_SET);
-  if (std::fread(h, 1, kChunkHeaderSize, file_) != kChunkHeaderSize) return false;
-  uint32_t zsize = get_u32(h + 8), rsize = get_u32(h + 12);
-  std::vector<uint8_t> z(zsize), r(rsize);
-  if (std::fread(z.data(), 1, zsize, file_) != zsize) return false;
-  size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), r.data(), rsize, z.data(), zsize);
-  if (ZSTD_isError(n) || loc.offset + loc.size > n) return false;
-  cache_blob(id, r.data() + loc.offset, loc.size);
+  if (loc.chunk_offset != prev_offset_) {
+    uint8_t h[kChunkHeaderSize];
+    std::fseek(file_, static_cast<long>(loc.chunk_offset), SEEK_SET);
+    if (std::fread(h, 1, kChunkHeaderSize, file_) != kChunkHeaderSize) return false;
+    uint32_t zsize = get_u32(h + 8), rsize = get_u32(h + 12);
+    std::vector<uint8_t> z(zsize);
+    if (std::fread(z.data(), 1, zsize, file_) != zsize) return false;
+    prev_offset_ = kNoChunk;
+    prev_raw_.resize(rsize);
+    if (static_cast<Codec>(h[5]) == Codec::None) {
+      if (zsize != rsize) return false;
+      if (rsize) std::memcpy(prev_raw_.data(), z.data(), rsize);
+    } else {
+      size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), prev_raw_.data(), rsize, z.data(), zsize);
+      if (ZSTD_isError(n) || n != rsize) return false;
+    }
+    prev_offset_ = loc.chunk_offset;
+  }
+  if (loc.offset + loc.size > prev_raw_.size()) return false;
+  cache_blob(id, prev_raw_.data() + loc.offset, loc.size);
   return true;
 }
 
 std::span<const uint8_t> TraceReader::blob(uint64_t id) {
+  auto loc = blob_locs_.find(id);
+  if (loc == blob_locs_.end()) return {};
+  if (loc->second.chunk_offset == chunk_offset_) return {raw_.data() + loc->second.offset, loc->second.size};
   auto it = blob_cache_.find(id);
   if (it == blob_cache_.end()) {
-    auto loc = blob_locs_.find(id);
-    if (loc == blob_locs_.end()) return {};
-    if (loc->second.chunk_offset == chunk_offset_)
-      return {raw_.data() + loc->second.offset, loc->second.size};
     if (!reread_blob(id)) return {};
     it = blob_cache_.find(id);
-    if (it == blob_cache_.end()) return {};
+    if (it == blob_cache_.end())  // too large for the cache: valid until another chunk is reread
+      return {prev_raw_.data() + loc->second.offset, loc->second.size};
   }
   lru_.splice(lru_.begin(), lru_, it->second.second);
   return {it->second.first.data(), it->second.first.size()};
@@ -509,8 +531,8 @@ bool TraceReader::decode(Record& rec) {
       if (!varint(&id) || !varint(&size) || size > static_cast<uint64_t>(end_ - p_))
         return bad("malformed blob");
       if (id == 0 || blob_locs_.count(id)) return bad("duplicate blob id");
+      // copied to the cache only when a later chunk refers to it (blob())
       blob_locs_[id] = {chunk_offset_, static_cast<size_t>(p_ - raw_.data()), static_cast<size_t>(size)};
-      cache_blob(id, p_, static_cast<size_t>(size));
       p_ += size;
       return false;
     }

@@ -158,6 +158,10 @@ class TraceReader {
   uint64_t chunk_offset_ = 0;     // file offset of the current chunk
   uint64_t chunk_index_ = 0;
   std::vector<uint8_t> zbuf_, raw_;
+  static constexpr uint64_t kNoChunk = ~uint64_t(0);
+  uint64_t raw_prev_offset_ = kNoChunk;  // the chunk raw_ holds once it is decompressed
+  std::vector<uint8_t> prev_raw_;        // an earlier chunk, decompressed
+  uint64_t prev_offset_ = kNoChunk;      // its file offset
   const uint8_t* p_ = nullptr;
   const uint8_t* end_ = nullptr;
   const uint8_t* record_start_ = nullptr;
