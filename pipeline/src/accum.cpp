@@ -158,7 +158,7 @@ void glAccum(GLenum op, GLfloat value) {
   j.value = value;
   j.accum = fb.accum.data();
   j.width = fb.width;
-  j.src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? fb.front : fb.back;
+  j.src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? fb.front_buffer() : fb.back;
   j.ndst = fs.nbuffers;
   for (int i = 0; i < fs.nbuffers; ++i) j.dst[i] = *fs.buffers[i];
   for (int k = 0; k < 4; ++k) j.mask[k] = ctx->color.color_mask[k];

@@ -107,7 +107,7 @@ void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum 
   if (!fb.back.data || w == 0 || h == 0) return;
   const ColorBuffer* src = nullptr;
   GLenum rb = ctx->pixel_mode.read_buffer;
-  src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? &fb.front : &fb.back;
+  src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? &fb.front_buffer() : &fb.back;
 
   const PixelStore& ps = ctx->pixel_store.pack;
   const int row_pixels = ps.row_length > 0 ? ps.row_length : w;

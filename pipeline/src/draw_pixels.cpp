@@ -81,7 +81,7 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, 
   const int st = img->stride();
   img->v.assign(size_t(w) * h * st, 0.0f);
   GLenum rb = ctx->pixel_mode.read_buffer;
-  const ColorBuffer* src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? &fb.front : &fb.back;
+  const ColorBuffer* src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? &fb.front_buffer() : &fb.back;
   for (int j = 0; j < h; ++j) {
     int sy = y + j;
     if (sy < 0 || sy >= fb.height) continue;

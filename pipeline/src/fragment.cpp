@@ -14,12 +14,12 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
   Framebuffer& fb = ctx->fb;
   switch (ctx->color.draw_buffer) {
     case GL_FRONT:
-    case GL_FRONT_LEFT: fs.buffers[fs.nbuffers++] = &fb.front; break;
+    case GL_FRONT_LEFT: fs.buffers[fs.nbuffers++] = &fb.front_buffer(); break;
     case GL_BACK:
     case GL_BACK_LEFT: fs.buffers[fs.nbuffers++] = &fb.back; break;
     case GL_FRONT_AND_BACK:
     case GL_LEFT:
-      fs.buffers[fs.nbuffers++] = &fb.front;
+      fs.buffers[fs.nbuffers++] = &fb.front_buffer();
       fs.buffers[fs.nbuffers++] = &fb.back;
       break;
     default: break;  // GL_NONE

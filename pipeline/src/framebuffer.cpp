@@ -11,13 +11,14 @@ void Framebuffer::bind(void* user, int w, int h, int row_length, bool y_up, bool
   back.height = h;
   set_layout(row_length, y_up);
   size_t n = static_cast<size_t>(w) * h;
-  if (resized || front_store.size() != n * 4) {
-    front_store.assign(n * 4, 0);
+  if (resized || (!front_lazy && front_store.size() != n * 4)) {
+    PixelVector<uint8_t>().swap(front_store);
+    front_lazy = true;
     depth.assign(want_depth ? n : 0, 0);
     stencil.assign(want_stencil ? n : 0, 0);
     accum.assign(want_accum ? n * 4 : 0, 0);
   }
-  front.data = front_store.data();
+  front.data = front_lazy ? nullptr : front_store.data();
   front.stride = w * 4;
   front.y_up = true;
   front.height = h;

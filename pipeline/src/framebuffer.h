@@ -28,7 +28,8 @@ struct Framebuffer {
   int width = 0, height = 0;
   ColorBuffer back;               // the caller's buffer
   PixelVector<uint8_t> front_store;
-  ColorBuffer front;              // internal
+  ColorBuffer front;              // internal: use front_buffer()
+  bool front_lazy = false;        // front_store not allocated yet (a window framebuffer's front)
   PixelVector<uint32_t> depth;    // empty when there is no depth buffer
   PixelVector<uint8_t> stencil;   // empty when there is no stencil buffer
   PixelVector<int16_t> accum;     // empty when there is no accumulation buffer
@@ -37,6 +38,17 @@ struct Framebuffer {
   bool has_stencil() const { return !stencil.empty(); }
   uint32_t* depth_at(int x, int y) { return &depth[static_cast<size_t>(y) * width + x]; }
   uint8_t* stencil_at(int x, int y) { return &stencil[static_cast<size_t>(y) * width + x]; }
+
+  // The front colour buffer, allocated (black) at its first use: most
+  // programs never draw to it, and fresh memory costs page faults.
+  ColorBuffer& front_buffer() {
+    if (front_lazy) {
+      front_store.assign(static_cast<size_t>(width) * height * 4, 0);
+      front.data = front_store.data();
+      front_lazy = false;
+    }
+    return front;
+  }
 
   // (Re)binds the caller's buffer; reallocates owned buffers when the size changes.
   void bind(void* user, int w, int h, int row_length, bool y_up, bool want_depth,

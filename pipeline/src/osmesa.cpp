@@ -201,7 +201,7 @@ void softgl_swap_buffers(OSMesaContext handle) {
   if (!c || !c->buffer) return;
   raster_flush(&c->gl);
   Framebuffer& fb = c->gl.fb;
-  for (int y = 0; y < fb.height; ++y) std::memcpy(fb.front.pixel(0, y), fb.back.pixel(0, y), size_t(fb.width) * 4);
+  for (int y = 0; y < fb.height; ++y) std::memcpy(fb.front_buffer().pixel(0, y), fb.back.pixel(0, y), size_t(fb.width) * 4);
 }
 
 GLboolean softgl_get_front_buffer(OSMesaContext handle, GLint* width, GLint* height, void** buffer) {
@@ -210,7 +210,7 @@ GLboolean softgl_get_front_buffer(OSMesaContext handle, GLint* width, GLint* hei
   raster_flush(&c->gl);
   *width = c->gl.fb.width;
   *height = c->gl.fb.height;
-  *buffer = c->gl.fb.front.data;
+  *buffer = c->gl.fb.front_buffer().data;
   return GL_TRUE;
 }
 

@@ -666,7 +666,7 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, bool depth, std:
   Framebuffer& fb = ctx->fb;
   const ColorBuffer* cb = (ctx->pixel_mode.read_buffer == GL_FRONT || ctx->pixel_mode.read_buffer == GL_FRONT_LEFT ||
                            ctx->pixel_mode.read_buffer == GL_LEFT)
-                              ? &fb.front
+                              ? &fb.front_buffer()
                               : &fb.back;
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
