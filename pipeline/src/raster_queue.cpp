@@ -12,6 +12,12 @@
 
 #include <pthread.h>
 
+#if defined(__linux__)
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -20,7 +26,7 @@ namespace sgl {
 
 namespace {
 
-constexpr int kRingJobs = 1024;  // a power of two
+constexpr int kRingJobs = 512;  // a power of two; 512 jobs of ~2 KiB fill one huge page
 constexpr int kBandRows = 8;
 constexpr int kMaxThreads = 16;
 constexpr int kSpins = 64;  // polls before a thread sleeps (more only steals the core from the producer)
@@ -76,10 +82,30 @@ void run_part(const RasterJob& j, int part, int parts) {
   }
 }
 
+// Sleeping and waking on a 64-bit counter: a futex on its low 32 bits (the
+// counters only grow, so the low word changes with every change of the value
+// between a check and the sleep). libstdc++'s atomic wait would spin with
+// sched_yield first and hash every counter to one shared futex, which on two
+// cores cost thousands of context switches a frame.
+#if defined(__linux__)
+inline const uint32_t* low_word(const std::atomic<int64_t>& a) {
+  static_assert(sizeof(std::atomic<int64_t>) == 8 && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__);
+  return reinterpret_cast<const uint32_t*>(&a);
+}
+inline void futex_sleep(const std::atomic<int64_t>& a, int64_t old) {
+  ::syscall(SYS_futex, low_word(a), FUTEX_WAIT_PRIVATE, static_cast<uint32_t>(old), nullptr, nullptr, 0);
+}
+inline void futex_wake_all(const std::atomic<int64_t>& a) {
+  ::syscall(SYS_futex, low_word(a), FUTEX_WAKE_PRIVATE, INT32_MAX, nullptr, nullptr, 0);
+}
+#else
+inline void futex_sleep(const std::atomic<int64_t>& a, int64_t old) { a.wait(old); }
+inline void futex_wake_all(std::atomic<int64_t>& a) { a.notify_all(); }
+#endif
+
 // Polls `a` while it equals `old`, then sleeps on it; `sleepers` counts the
 // threads asleep so that wakers make a system call only when one is.
-template <typename T>
-void wait_while_equal(const std::atomic<T>& a, T old, std::atomic<int>& sleepers) {
+void wait_while_equal(const std::atomic<int64_t>& a, int64_t old, std::atomic<int>& sleepers) {
   for (int i = 0; i < kSpins; ++i) {
     if (a.load(std::memory_order_acquire) != old) return;
 #if defined(__x86_64__) || defined(__i386__)
@@ -87,7 +113,7 @@ void wait_while_equal(const std::atomic<T>& a, T old, std::atomic<int>& sleepers
 #endif
   }
   sleepers.fetch_add(1);  // seq_cst: pairs with the waker's store then load
-  if (a.load() == old) a.wait(old);
+  while (a.load() == old) futex_sleep(a, old);
   sleepers.fetch_sub(1);
 }
 
@@ -135,7 +161,7 @@ struct RasterQueue {
     stop.store(true, std::memory_order_release);
     // wake sleepers: they re-check stop after any change of `published`
     published.store(published.load() + 1);
-    published.notify_all();
+    futex_wake_all(published);
     for (auto& w : workers) w.join();
     std::destroy_n(ring, ring_jobs);
     free_pixels(ring, ring_jobs * sizeof(RasterJob));
@@ -158,7 +184,7 @@ struct RasterQueue {
       }
       for (; mine < pub; ++mine) run_part(ring[mine & (kRingJobs - 1)], part, threads);
       done[part].v.store(mine);
-      if (producer_sleeping.load()) done[part].v.notify_all();
+      if (producer_sleeping.load()) futex_wake_all(done[part].v);
     }
   }
 
@@ -200,7 +226,7 @@ RasterJob* queue_job(Context* ctx) {
     q.known_done = q.min_done();
     if (q.written - q.known_done >= kRingJobs) {
       if (q.published.load(std::memory_order_relaxed) != q.written) q.published.store(q.written);
-      q.published.notify_all();
+      futex_wake_all(q.published);
       q.wait_done(q.written - kRingJobs + 1);
       q.known_done = q.min_done();
     }
@@ -221,7 +247,7 @@ void queue_submit(Context* ctx) {
     q.published.store(q.written);
     if (q.worker_sleepers.load() && q.written - q.woken_at >= 64) {
       q.woken_at = q.written;
-      q.published.notify_all();
+      futex_wake_all(q.published);
     }
   }
 }
@@ -233,7 +259,7 @@ void queue_flush(Context* ctx) {
   if (q->published.load(std::memory_order_relaxed) != q->written) q->published.store(q->written);
   if (q->worker_sleepers.load()) {
     q->woken_at = q->written;
-    q->published.notify_all();
+    futex_wake_all(q->published);
   }
   q->wait_done(q->written);
 }
