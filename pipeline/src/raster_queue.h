@@ -1,11 +1,13 @@
 // Deferred, multi-threaded rasterization of the work that needs nothing but
 // its own copy of the state: triangles (raster_triangle.cpp; the fast path's
-// spans and the general per-fragment path), clears and glAccum. The calling thread appends jobs to a ring; worker threads consume
-// them while it goes on with the next vertices. Worker p owns the 8-row
-// bands b with b % threads == p and runs its part of every job in job order,
-// so a pixel sees the same jobs in the same order as on one thread: the
-// buffers are bit-identical whatever the thread count (with one thread a job
-// runs at once, on the calling thread).
+// spans and the general per-fragment path), clears and glAccum. The calling
+// thread appends jobs to a ring; with T threads, T - 1 worker threads consume
+// them while it goes on with the next vertices. Part p (0: the calling
+// thread, 1..T-1: the workers) owns the 8-row bands b with b % T == p and
+// runs its part of every job in job order; the calling thread runs part 0
+// when the ring is full and at a flush. A pixel sees the same jobs in the
+// same order as on one thread: the buffers are bit-identical whatever the
+// thread count (with one thread a job runs at once, on the calling thread).
 //
 // Everything else that reads or writes the framebuffer (points, lines,
 // bitmaps, glDrawPixels, pixel reads and copies, framebuffer object
@@ -28,6 +30,7 @@ struct FastTri {
   uint8_t flat_out[4];             // the flat colour as stored (no blending)
   float flat_c[4];                 // the flat colour clamped (blending)
   const ColorBufferState* cb;      // blending state
+  bool blend_over;                 // GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD (rgb and alpha)
   const FogState* fog;             // GL_FOG (the FOG span loops)
   // GL_STENCIL_TEST (scalar spans): the face's state, its reference clamped
   bool stencil;

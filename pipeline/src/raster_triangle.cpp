@@ -197,6 +197,19 @@ inline bool depth_pass(uint32_t z, uint32_t d) {
 
 
 
+// GL_FOG in the span loops: the fog coordinate with the perspective weights
+// and operations of interpolate_triangle_extras, then apply_fog on the
+// unclamped colour, as process_fragment_ops does.
+inline Vec4 fogged(const FastTri& t, double w0, double w1, double w2, const float* c) {
+  const TriangleSetup& s = *t.s;
+  const double W = (w0 + w1) + w2;
+  const double invW = W != 0.0 ? 1.0 / W : 0.0;
+  const double p1 = w1 * invW, p2 = w2 * invW;
+  const double f0 = s.v[0]->fogcoord;
+  const float coord = float(f0 + p1 * (s.v[1]->fogcoord - f0) + p2 * (s.v[2]->fogcoord - f0));
+  return apply_fog(*t.fog, coord, vec4(c[0], c[1], c[2], c[3]));
+}
+
 #if defined(__x86_64__)
 // AVX2 span loop for a row of a fast-path triangle without blending and with
 // the z plane: four pixels per step, each lane computing exactly what the
@@ -230,12 +243,45 @@ __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
       _mm256_permutevar8x32_epi32(_mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
 }
 
-template <int M, bool DW, bool SMOOTH>
+// The AVX2 helpers and span loop below (lambdas included) are compiled for
+// AVX2; they run only when the CPU has it (g_avx2).
+#pragma GCC push_options
+#pragma GCC target("avx2")
+// alpha_test_passes for four lanes (compare_float's predicates: NOTEQUAL is
+// true for NaN, the others false).
+__attribute__((target("avx2"))) inline __m128 alpha_mask(GLenum func, __m128 a, __m128 ref) {
+  switch (func) {
+    case GL_NEVER: return _mm_setzero_ps();
+    case GL_LESS: return _mm_cmp_ps(a, ref, _CMP_LT_OQ);
+    case GL_EQUAL: return _mm_cmp_ps(a, ref, _CMP_EQ_OQ);
+    case GL_LEQUAL: return _mm_cmp_ps(a, ref, _CMP_LE_OQ);
+    case GL_GREATER: return _mm_cmp_ps(a, ref, _CMP_GT_OQ);
+    case GL_NOTEQUAL: return _mm_cmp_ps(a, ref, _CMP_NEQ_UQ);
+    case GL_GEQUAL: return _mm_cmp_ps(a, ref, _CMP_GE_OQ);
+    default: return _mm_castsi128_ps(_mm_set1_epi32(-1));
+  }
+}
+
+// clamp01 on four lanes (NaN kept, as clamp01 keeps it)
+__attribute__((target("avx2"))) inline __m128 clamp01x4(__m128 c) {
+  c = _mm_blendv_ps(c, _mm_set1_ps(1.0f), _mm_cmpgt_ps(c, _mm_set1_ps(1.0f)));
+  return _mm_blendv_ps(c, _mm_setzero_ps(), _mm_cmplt_ps(c, _mm_setzero_ps()));
+}
+
+// The AVX2 span loop of a fast-path triangle with the z plane: four pixels
+// per step, each lane computing exactly what fast_rows' scalar loop computes
+// (the same IEEE operations in the same order; edge values are exact
+// integers in double): colour (smooth or flat, fog), then the alpha test,
+// the stencil and depth tests (stencil per lane, in x order), blending and
+// the write. Returns false when it cannot take the span (edge values too
+// large to be exact in double).
+template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1,
-                                                int64_t e2, uint32_t* dp, uint8_t* row) {
+                                                int64_t e2, uint32_t* dp, uint8_t* row, uint8_t* srow) {
+  constexpr bool kBary = SMOOTH || FOG;  // per-pixel perspective weights
   const TriangleSetup& s = *t.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
-  if constexpr (SMOOTH) {
+  if constexpr (kBary) {
     constexpr int64_t kExact = int64_t(1) << 52;
     const int64_t n = xb - xa + 4;
     for (int64_t ev : {std::llabs(e0) + n * std::llabs(st0), std::llabs(e1) + n * std::llabs(st1),
@@ -254,9 +300,8 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   uint32_t flat_word;
   std::memcpy(&flat_word, t.flat_out, 4);
   const __m128i flat = _mm_set1_epi32(int(flat_word));
-  // smooth shading
   const __m256d ia = _mm256_set1_pd(t.inv_area), qa = _mm256_set1_pd(A.q), qb = _mm256_set1_pd(B.q),
-                qc = _mm256_set1_pd(C.q), one_d = _mm256_set1_pd(1.0);
+                qc = _mm256_set1_pd(C.q);
   const __m256d lanes_d = _mm256_setr_pd(0, 1, 2, 3);
   const double py = y + 0.5;
   const __m256d l1a = _mm256_set1_pd(s.l1a), l1x = _mm256_set1_pd(s.l1x), l1y_py = _mm256_set1_pd(s.l1y * py);
@@ -266,11 +311,88 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   __m256d ev2 = _mm256_add_pd(_mm256_set1_pd(double(e2)), _mm256_mul_pd(lanes_d, _mm256_set1_pd(double(st2))));
   const __m256d inc0 = _mm256_set1_pd(double(4 * st0)), inc1 = _mm256_set1_pd(double(4 * st1)),
                 inc2 = _mm256_set1_pd(double(4 * st2));
-  const __m128 zf = _mm_setzero_ps(), onef = _mm_set1_ps(1.0f), f255 = _mm_set1_ps(255.0f), fhalf = _mm_set1_ps(0.5f);
+  const __m128 onef = _mm_set1_ps(1.0f), f255 = _mm_set1_ps(255.0f), fhalf = _mm_set1_ps(0.5f);
   const __m128i byte = _mm_set1_epi32(0xFF);
-  for (int x = xa; x < xb; x += 4) {
+  // fog: the vertices' coordinates, GL_LINEAR's terms
+  const double f0 = FOG ? double(A.fogcoord) : 0.0;
+  const __m256d fog0 = _mm256_set1_pd(f0), fog1 = _mm256_set1_pd(FOG ? B.fogcoord - f0 : 0.0),
+                fog2 = _mm256_set1_pd(FOG ? C.fogcoord - f0 : 0.0);
+  const bool fog_linear = FOG && t.fog->mode == GL_LINEAR;
+  const bool fog_flat = FOG && fog_linear && t.fog->end == t.fog->start;  // f = 1
+  const __m128 fog_end = _mm_set1_ps(FOG ? t.fog->end : 0.0f),
+               fog_range = _mm_set1_ps(FOG ? t.fog->end - t.fog->start : 1.0f);
+  const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
+  const __m128 alpha_ref = _mm_set1_ps(t.cb->alpha_ref);
+  const bool blend_over = BLEND && t.blend_over;
+  auto next_group = [&] {
+    if constexpr (kBary) {
+      ev0 = _mm256_add_pd(ev0, inc0);
+      ev1 = _mm256_add_pd(ev1, inc1);
+      ev2 = _mm256_add_pd(ev2, inc2);
+    }
+  };
+  for (int x = xa; x < xb; x += 4, next_group()) {
     const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), lane);
     __m128i pass = _mm_cmplt_epi32(xi, xbv);  // lanes inside the span
+    // the colour before the tests, clamped (process_fragment_ops' c), as
+    // four channel vectors
+    __m128 c[4];
+    auto color = [&] {
+      if constexpr (kBary) {
+        __m256d l0, l1, l2;
+        if (s.z_plane) {  // barycentrics(): the same operations lane by lane
+          const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
+          l1 = _mm256_add_pd(_mm256_add_pd(l1a, _mm256_mul_pd(l1x, px)), l1y_py);
+          l2 = _mm256_add_pd(_mm256_add_pd(l2a, _mm256_mul_pd(l2x, px)), l2y_py);
+          l0 = _mm256_sub_pd(_mm256_sub_pd(one, l1), l2);
+        } else {
+          l0 = _mm256_mul_pd(ev0, ia);
+          l1 = _mm256_mul_pd(ev1, ia);
+          l2 = _mm256_mul_pd(ev2, ia);
+        }
+        const __m256d w0 = _mm256_mul_pd(l0, qa), w1 = _mm256_mul_pd(l1, qb), w2 = _mm256_mul_pd(l2, qc);
+        const __m256d W = _mm256_add_pd(_mm256_add_pd(w0, w1), w2);
+        if constexpr (SMOOTH) {
+          const __m256d inv = _mm256_div_pd(one, W);
+          const __m128 p1 = _mm256_cvtpd_ps(_mm256_mul_pd(w1, inv)), p2 = _mm256_cvtpd_ps(_mm256_mul_pd(w2, inv));
+          for (int k = 0; k < 4; ++k)
+            c[k] = _mm_add_ps(_mm_add_ps(_mm_set1_ps(t.a_color[k]), _mm_mul_ps(p1, _mm_set1_ps(t.db[k]))),
+                              _mm_mul_ps(p2, _mm_set1_ps(t.dc[k])));
+        } else {
+          for (int k = 0; k < 4; ++k) c[k] = _mm_set1_ps(s.flat_color[k]);
+        }
+        if constexpr (FOG) {  // fogged()
+          const __m256d invW = _mm256_and_pd(_mm256_div_pd(one, W), _mm256_cmp_pd(W, zero, _CMP_NEQ_UQ));
+          const __m256d p1 = _mm256_mul_pd(w1, invW), p2 = _mm256_mul_pd(w2, invW);
+          const __m128 coord = _mm256_cvtpd_ps(
+              _mm256_add_pd(_mm256_add_pd(fog0, _mm256_mul_pd(p1, fog1)), _mm256_mul_pd(p2, fog2)));
+          const __m128 z = _mm_and_ps(coord, abs_mask);
+          __m128 f;
+          if (fog_flat) {
+            f = onef;
+          } else if (fog_linear) {
+            f = clamp01x4(_mm_div_ps(_mm_sub_ps(fog_end, z), fog_range));
+          } else {
+            alignas(16) float zl[4], fl[4];
+            _mm_store_ps(zl, z);
+            for (int k = 0; k < 4; ++k) fl[k] = fog_factor(t.fog->mode, zl[k], t.fog->density, t.fog->start, t.fog->end);
+            f = _mm_load_ps(fl);
+          }
+          const __m128 g = _mm_sub_ps(onef, f);
+          for (int k = 0; k < 3; ++k)
+            c[k] = _mm_add_ps(_mm_mul_ps(f, c[k]), _mm_mul_ps(g, _mm_set1_ps(t.fog->color[k])));
+        }
+        for (int k = 0; k < 4; ++k) c[k] = clamp01x4(c[k]);
+      } else {
+        for (int k = 0; k < 4; ++k) c[k] = _mm_set1_ps(t.flat_c[k]);
+      }
+    };
+    bool have_color = false;
+    if (t.alpha_test) {  // first (GL 1.5 4.1): it needs the colour
+      color();
+      have_color = true;
+      pass = _mm_and_si128(pass, _mm_castps_si128(alpha_mask(t.cb->alpha_func, c[3], alpha_ref)));
+    }
     __m128i zi = _mm_setzero_si128();
     if constexpr (M != kNoDepth) {
       const __m256d xd = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
@@ -284,6 +406,38 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       // le0 holds "not (z <= 0)" (true for NaN): keep zi there, 0 elsewhere
       zi = _mm_and_si128(zi, _mm_and_si128(le0, ord));
       zi = _mm_blendv_epi8(zi, dmaxi, ge1);
+    }
+    if (srow) {  // stencil, then depth, lane by lane as the scalar loop
+      alignas(16) uint32_t zl[4];
+      alignas(16) int32_t pl[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(zl), zi);
+      _mm_store_si128(reinterpret_cast<__m128i*>(pl), pass);
+      const uint32_t m = t.sface.value_mask & 0xFF;
+      const uint8_t wm = static_cast<uint8_t>(t.sface.write_mask);
+      auto stencil_write = [&](uint8_t* sp, GLenum op) {
+        const uint8_t nv = stencil_op(op, *sp, t.sref);
+        *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
+      };
+      for (int k = 0; k < 4; ++k) {
+        if (!pl[k]) continue;
+        uint8_t* sp = srow + x + k;
+        if (!compare_func(t.sface.func, t.sref & m, *sp & m)) {
+          stencil_write(sp, t.sface.fail);
+          pl[k] = 0;
+          continue;
+        }
+        if constexpr (M != kNoDepth) {
+          if (!depth_pass<M>(zl[k], dp[x + k])) {
+            stencil_write(sp, t.sface.zfail);
+            pl[k] = 0;
+            continue;
+          }
+          if constexpr (DW) dp[x + k] = zl[k];
+        }
+        stencil_write(sp, t.sface.zpass);
+      }
+      pass = _mm_load_si128(reinterpret_cast<const __m128i*>(pl));
+    } else if constexpr (M != kNoDepth) {
       const __m128i d = _mm_maskload_epi32(reinterpret_cast<const int*>(dp + x), pass);
       __m128i ok;
       if constexpr (M == kNever) ok = _mm_setzero_si128();
@@ -297,54 +451,49 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       pass = _mm_and_si128(pass, ok);
       if constexpr (DW) _mm_maskstore_epi32(reinterpret_cast<int*>(dp + x), pass, zi);
     }
-    if constexpr (SMOOTH) {
-      __m256d l0, l1, l2;
-      if (s.z_plane) {  // barycentrics(): the same operations lane by lane
-        const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
-        l1 = _mm256_add_pd(_mm256_add_pd(l1a, _mm256_mul_pd(l1x, px)), l1y_py);
-        l2 = _mm256_add_pd(_mm256_add_pd(l2a, _mm256_mul_pd(l2x, px)), l2y_py);
-        l0 = _mm256_sub_pd(_mm256_sub_pd(one_d, l1), l2);
-      } else {
-        l0 = _mm256_mul_pd(ev0, ia);
-        l1 = _mm256_mul_pd(ev1, ia);
-        l2 = _mm256_mul_pd(ev2, ia);
-      }
-      const __m256d w0 = _mm256_mul_pd(l0, qa), w1 = _mm256_mul_pd(l1, qb), w2 = _mm256_mul_pd(l2, qc);
-      const __m256d inv = _mm256_div_pd(one_d, _mm256_add_pd(_mm256_add_pd(w0, w1), w2));
-      const __m128 p1 = _mm256_cvtpd_ps(_mm256_mul_pd(w1, inv)), p2 = _mm256_cvtpd_ps(_mm256_mul_pd(w2, inv));
-      __m128i word = _mm_setzero_si128();
-      for (int k = 0; k < 4; ++k) {
-        __m128 c = _mm_add_ps(_mm_add_ps(_mm_set1_ps(t.a_color[k]), _mm_mul_ps(p1, _mm_set1_ps(t.db[k]))),
-                              _mm_mul_ps(p2, _mm_set1_ps(t.dc[k])));
-        c = _mm_blendv_ps(c, onef, _mm_cmpgt_ps(c, onef));  // clamp01, NaN kept
-        c = _mm_blendv_ps(c, zf, _mm_cmplt_ps(c, zf));
-        __m128i u = _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(c, f255), fhalf)), byte);
-        word = _mm_or_si128(word, _mm_slli_epi32(u, 8 * k));
-      }
-      _mm_maskstore_epi32(reinterpret_cast<int*>(row + 4 * size_t(x)), pass, word);
-      ev0 = _mm256_add_pd(ev0, inc0);
-      ev1 = _mm256_add_pd(ev1, inc1);
-      ev2 = _mm256_add_pd(ev2, inc2);
-    } else {
-      _mm_maskstore_epi32(reinterpret_cast<int*>(row + 4 * size_t(x)), pass, flat);
+    if (t.no_color || _mm_testz_si128(pass, pass)) continue;
+    int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
+    if constexpr (!kBary && !BLEND) {
+      _mm_maskstore_epi32(out, pass, flat);  // float_to_u8 of the flat colour
+      continue;
     }
+    if (!have_color) color();
+    if constexpr (BLEND) {
+      if (blend_over) {  // GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD: blend_pixel's operations
+        const __m128i dw = _mm_maskload_epi32(out, pass);
+        const __m128 sa = c[3], da = _mm_sub_ps(onef, sa);
+        for (int k = 0; k < 4; ++k) {
+          const __m128 d = _mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(dw, 8 * k), byte)), f255);
+          c[k] = _mm_add_ps(_mm_mul_ps(c[k], sa), _mm_mul_ps(d, da));
+        }
+      } else {  // any other blending: blend_pixel lane by lane
+        alignas(16) float cl[4][4];
+        alignas(16) int32_t pl[4];
+        for (int k = 0; k < 4; ++k) _mm_store_ps(cl[k], c[k]);
+        _mm_store_si128(reinterpret_cast<__m128i*>(pl), pass);
+        for (int l = 0; l < 4; ++l) {
+          if (!pl[l]) continue;
+          const float sc[4] = {cl[0][l], cl[1][l], cl[2][l], cl[3][l]};
+          uint8_t* px = row + 4 * size_t(x + l);
+          blend_pixel(*t.cb, sc, px, px);
+        }
+        continue;
+      }
+    }
+    // float_to_u8 on each channel
+    __m128i word = _mm_setzero_si128();
+    for (int k = 0; k < 4; ++k) {
+      const __m128 ck = clamp01x4(c[k]);
+      const __m128i u = _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(ck, f255), fhalf)), byte);
+      word = _mm_or_si128(word, _mm_slli_epi32(u, 8 * k));
+    }
+    _mm_maskstore_epi32(out, pass, word);
   }
   return true;
 }
+#pragma GCC pop_options
 #endif
 
-// GL_FOG in the span loops: the fog coordinate with the perspective weights
-// and operations of interpolate_triangle_extras, then apply_fog on the
-// unclamped colour, as process_fragment_ops does.
-inline Vec4 fogged(const FastTri& t, double w0, double w1, double w2, const float* c) {
-  const TriangleSetup& s = *t.s;
-  const double W = (w0 + w1) + w2;
-  const double invW = W != 0.0 ? 1.0 / W : 0.0;
-  const double p1 = w1 * invW, p2 = w2 * invW;
-  const double f0 = s.v[0]->fogcoord;
-  const float coord = float(f0 + p1 * (s.v[1]->fogcoord - f0) + p2 * (s.v[2]->fogcoord - f0));
-  return apply_fog(*t.fog, coord, vec4(c[0], c[1], c[2], c[3]));
-}
 
 template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
@@ -367,14 +516,12 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     uint32_t* dp = (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr;
     uint8_t* row = t.buf.pixel(0, y);
     const double yc = (y + 0.5) - s.y0;
-#if defined(__x86_64__)
-    if constexpr (!BLEND && !FOG) {
-      if (g_avx2 && !t.stencil && !t.no_color && !t.alpha_test && (M == kNoDepth || s.z_plane) &&
-          span_avx2<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row))
-        continue;
-    }
-#endif
     uint8_t* srow = t.stencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;
+#if defined(__x86_64__)
+    if (g_avx2 && (M == kNoDepth || s.z_plane) &&
+        span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow))
+      continue;
+#endif
     // process_fragment_ops' stencil write: op under the write mask
     auto stencil_write = [&t](uint8_t* sp, GLenum op) {
       const uint8_t nv = stencil_op(op, *sp, t.sref), wm = static_cast<uint8_t>(t.sface.write_mask);
@@ -531,6 +678,9 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
     t.flat_out[k] = float_to_u8(t.flat_c[k]);
   }
   t.cb = &j->cb;
+  t.blend_over = j->cb.blend_src_rgb == GL_SRC_ALPHA && j->cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
+                 j->cb.blend_src_a == GL_SRC_ALPHA && j->cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
+                 j->cb.blend_eq_rgb == GL_FUNC_ADD && j->cb.blend_eq_a == GL_FUNC_ADD;
   t.fog = &j->fog;
   t.stencil = ctx->stencil.test && ctx->fb.has_stencil();
   t.sface = ctx->stencil.face[fs.back_face ? 1 : 0];

@@ -31,6 +31,11 @@ target_link_options(softgl_tests PRIVATE -Wl,--exclude-libs,ALL)
 # Mesa (libOSMesa, LLVM) leaks at exit; LeakSanitizer ignores only those.
 gtest_discover_tests(softgl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
+# The fast-path tests again on the scalar span loops (SOFTGL_SIMD=0): those a
+# machine without AVX2 runs, and the bits they must match.
+add_test(NAME FastPath.scalar-spans COMMAND softgl_tests --gtest_filter=FastPath.*)
+set_tests_properties(FastPath.scalar-spans PROPERTIES LABELS pipeline
+  ENVIRONMENT "SOFTGL_SIMD=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
 
 # Part 2 (textures, texgen, fog, display lists): its own executable, sharing
 # the harness (backend, image comparison, golden images) with softgl_tests.

@@ -451,7 +451,9 @@ struct RandomScene {
   std::vector<uint8_t> stencil;
 };
 
-RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bool blend, bool flat,
+// blend: 0 off, 1 GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA (the SIMD spans' own
+// case), 2 another function (the SIMD spans blend lane by lane)
+RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, int blend, bool flat,
                               GLenum fog = 0, bool stencil = false, GLenum alpha = 0) {
   const int W = 67, H = 45;  // odd sizes: partial SIMD steps and bands
   RandomScene r;
@@ -469,7 +471,8 @@ RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bo
   glShadeModel(flat ? GL_FLAT : GL_SMOOTH);
   if (blend) {
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    if (blend == 1) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    else glBlendFunc(GL_DST_COLOR, GL_ONE_MINUS_SRC_ALPHA);
   }
   if (general) glEnable(GL_POLYGON_STIPPLE);
   if (alpha) {
@@ -533,7 +536,7 @@ RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, bo
 TEST(FastPath, SameBitsAsTheGeneralPath) {
   int differing = 0;
   for (GLenum func : {GL_LESS, GL_LEQUAL, GL_GREATER, GL_ALWAYS, GL_NOTEQUAL})
-    for (bool blend : {false, true})
+    for (int blend : {0, 1, 2})
       for (bool flat : {false, true})
         for (unsigned seed : {1u, 7u}) {
           RandomScene a = draw_random_scene(true, seed, func, blend, flat);
@@ -549,8 +552,8 @@ TEST(FastPath, SameBitsAsTheGeneralPath) {
 }
 
 // Stencil tests and writes, and stencil-only passes (colour mask off), take
-// the fast path's scalar spans: the same colour, depth and stencil as the
-// general path.
+// the fast path's spans (SIMD with the stencil lane by lane): the same
+// colour, depth and stencil as the general path.
 TEST(FastPath, StencilSameBitsAsTheGeneralPath) {
   int differing = 0;
   for (GLenum func : {GL_LESS, GL_ALWAYS})
@@ -573,7 +576,7 @@ TEST(FastPath, StencilSameBitsAsTheGeneralPath) {
 TEST(FastPath, AlphaTestSameBitsAsTheGeneralPath) {
   int differing = 0;
   for (GLenum alpha : {GL_GREATER, GL_LEQUAL, GL_GEQUAL})
-    for (bool blend : {false, true})
+    for (int blend : {0, 1, 2})
       for (bool flat : {false, true})
         for (int extra = 0; extra < 3; ++extra) {  // alone, with fog, with stencil
           const GLenum fog = extra == 1 ? GL_EXP : 0;
@@ -589,12 +592,12 @@ TEST(FastPath, AlphaTestSameBitsAsTheGeneralPath) {
   EXPECT_EQ(differing, 0);
 }
 
-// GL_FOG takes the fast path's scalar spans: the same bits as the general
+// GL_FOG takes the fast path's spans: the same bits as the general
 // path, for each fog mode, with and without blending and smooth shading.
 TEST(FastPath, FogSameBitsAsTheGeneralPath) {
   int differing = 0;
   for (GLenum mode : {GL_LINEAR, GL_EXP, GL_EXP2})
-    for (bool blend : {false, true})
+    for (int blend : {0, 1, 2})
       for (bool flat : {false, true}) {
         RandomScene a = draw_random_scene(true, 3, GL_LESS, blend, flat, mode);
         RandomScene b = draw_random_scene(false, 3, GL_LESS, blend, flat, mode);
