@@ -131,20 +131,25 @@ bool same_process() {
 
 }  // namespace
 
+// `threads` parts: part 0 is the calling thread's (it runs its bands of the
+// queued jobs when the ring is full and at a flush), parts 1.. are worker
+// threads, which run theirs as the jobs come. On two cores this keeps two
+// threads busy, not three.
 struct RasterQueue {
-  const int threads;
+  const int threads;       // parts, the calling thread's included; 0: jobs run inline
   const size_t ring_jobs;  // kRingJobs, or one when jobs run inline
-  RasterJob* ring;         // in pixel memory (huge pages: the ring is about 2 MiB)
+  RasterJob* ring;         // in pixel memory (huge pages)
   // producer side
   int64_t written = 0;     // jobs filled by the producer
-  int64_t known_done = 0;  // a lower bound of every worker's `done`
+  int64_t own_done = 0;    // jobs whose part 0 the producer has run
+  int64_t known_done = 0;  // a lower bound of every part's done
   int64_t woken_at = 0;    // `written` when workers were last woken
   // shared, each on its own cache line
   alignas(64) std::atomic<int64_t> published{0};  // jobs the workers may run
   struct alignas(64) Done {
     std::atomic<int64_t> v{0};
   };
-  Done done[kMaxThreads];  // per worker: jobs it has finished
+  Done done[kMaxThreads];  // per worker part: jobs it has finished
   alignas(64) std::atomic<bool> stop{false};
   std::atomic<int> worker_sleepers{0};    // workers asleep on `published`
   alignas(64) std::atomic<int> producer_sleeping{0};  // the producer asleep on a `done`
@@ -154,10 +159,12 @@ struct RasterQueue {
       : threads(n), ring_jobs(n ? kRingJobs : 1),
         ring(static_cast<RasterJob*>(alloc_pixels(ring_jobs * sizeof(RasterJob)))) {
     std::uninitialized_default_construct_n(ring, ring_jobs);
-    for (int p = 0; p < threads; ++p) workers.emplace_back([this, p] { work(p); });
+    for (int p = 1; p < threads; ++p) workers.emplace_back([this, p] { work(p); });
   }
   ~RasterQueue() {
-    wait_done(published.load());  // what was handed over still runs: it points into live buffers
+    // what was queued still runs: it points into live buffers
+    publish();
+    wait_done(written, written);
     stop.store(true, std::memory_order_release);
     // wake sleepers: they re-check stop after any change of `published`
     published.store(published.load() + 1);
@@ -168,7 +175,7 @@ struct RasterQueue {
   }
 
   int64_t min_done() const {
-    int64_t m = done[0].v.load(std::memory_order_acquire);
+    int64_t m = own_done;
     for (int p = 1; p < threads; ++p) m = std::min(m, done[p].v.load(std::memory_order_acquire));
     return m;
   }
@@ -188,9 +195,20 @@ struct RasterQueue {
     }
   }
 
-  // Blocks until the workers have finished job `upto` - 1.
-  void wait_done(int64_t upto) {
-    for (int p = 0; p < threads; ++p) {
+  // Hands every written job to the workers, waking them if they sleep.
+  void publish() {
+    if (published.load(std::memory_order_relaxed) != written) published.store(written);
+    if (worker_sleepers.load()) {
+      woken_at = written;
+      futex_wake_all(published);
+    }
+  }
+
+  // Runs part 0 of the jobs up to `own` - 1, then blocks until the workers
+  // have finished job `upto` - 1.
+  void wait_done(int64_t own, int64_t upto) {
+    for (; own_done < own; ++own_done) run_part(ring[own_done & (kRingJobs - 1)], 0, threads);
+    for (int p = 1; p < threads; ++p) {
       for (;;) {
         int64_t d = done[p].v.load(std::memory_order_acquire);
         if (d >= upto) break;
@@ -225,9 +243,11 @@ RasterJob* queue_job(Context* ctx) {
   if (q.written - q.known_done >= kRingJobs) {
     q.known_done = q.min_done();
     if (q.written - q.known_done >= kRingJobs) {
-      if (q.published.load(std::memory_order_relaxed) != q.written) q.published.store(q.written);
-      futex_wake_all(q.published);
-      q.wait_done(q.written - kRingJobs + 1);
+      // the ring is full: run part 0 of all of it, then wait until the
+      // workers have freed half of it (not one slot: that would go in
+      // lockstep with them)
+      q.publish();
+      q.wait_done(q.written, q.written - kRingJobs / 2);
       q.known_done = q.min_done();
     }
   }
@@ -256,12 +276,8 @@ void queue_flush(Context* ctx) {
   ctx->queued_jobs = 0;
   RasterQueue* q = ctx->queue.get();
   if (!q || !same_process()) return;
-  if (q->published.load(std::memory_order_relaxed) != q->written) q->published.store(q->written);
-  if (q->worker_sleepers.load()) {
-    q->woken_at = q->written;
-    futex_wake_all(q->published);
-  }
-  q->wait_done(q->written);
+  q->publish();
+  q->wait_done(q->written, q->written);
 }
 
 }  // namespace sgl
