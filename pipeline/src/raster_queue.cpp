@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -29,7 +30,10 @@ namespace {
 constexpr int kRingJobs = 512;  // a power of two; 512 jobs of ~2 KiB fill one huge page
 constexpr int kBandRows = 8;
 constexpr int kMaxThreads = 16;
-constexpr int kSpins = 64;  // polls before a thread sleeps (more only steals the core from the producer)
+// A waiting thread polls for up to kSpinNs before it sleeps: a sleep and a
+// wake-up cost tens of microseconds here (system calls, a context switch),
+// and the next batch usually comes sooner than that.
+constexpr int64_t kSpinNs = 50000;
 
 // n copies of a 32-bit word from p (any alignment), 16 bytes per store.
 inline void fill32(void* p, int n, uint32_t word) {
@@ -82,6 +86,18 @@ void run_part(const RasterJob& j, int part, int parts) {
   }
 }
 
+// Band b (rows [8b, 8b + 8)) of one job.
+inline void run_band(const RasterJob& j, int b) {
+  const int y0 = std::max(j.y0, b * kBandRows), y1 = std::min(j.y1, (b + 1) * kBandRows);
+  if (y0 >= y1) return;
+  switch (j.kind) {
+    case RasterJob::kFast: j.fn(j.tri, j.x0, y0, j.x1, y1); break;
+    case RasterJob::kGeneral: rasterize_general_rows(j.gen, j.x0, y0, j.x1, y1); break;
+    case RasterJob::kClear: run_clear(j.clear, j.x0, y0, j.x1, y1); break;
+    case RasterJob::kAccum: run_accum(j.accum, j.x0, y0, j.x1, y1); break;
+  }
+}
+
 // Sleeping and waking on a 64-bit counter: a futex on its low 32 bits (the
 // counters only grow, so the low word changes with every change of the value
 // between a check and the sleep). libstdc++'s atomic wait would spin with
@@ -106,11 +122,13 @@ inline void futex_wake_all(std::atomic<int64_t>& a) { a.notify_all(); }
 // Polls `a` while it equals `old`, then sleeps on it; `sleepers` counts the
 // threads asleep so that wakers make a system call only when one is.
 void wait_while_equal(const std::atomic<int64_t>& a, int64_t old, std::atomic<int>& sleepers) {
-  for (int i = 0; i < kSpins; ++i) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 1;; ++i) {
     if (a.load(std::memory_order_acquire) != old) return;
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
 #endif
+    if (i % 64 == 0 && std::chrono::steady_clock::now() - t0 > std::chrono::nanoseconds(kSpinNs)) break;
   }
   sleepers.fetch_add(1);  // seq_cst: pairs with the waker's store then load
   while (a.load() == old) futex_sleep(a, old);
@@ -131,90 +149,171 @@ bool same_process() {
 
 }  // namespace
 
-// `threads` parts: part 0 is the calling thread's (it runs its bands of the
-// queued jobs when the ring is full and at a flush), parts 1.. are worker
-// threads, which run theirs as the jobs come. On two cores this keeps two
-// threads busy, not three.
+// The lead worker runs every job, all its bands, in job order, while the
+// calling thread queues the next ones. When the ring is full, and at a
+// flush, the calling thread takes over: it stops the lead's full claims at
+// some job S (the first the lead has not started), and jobs [S, E) (E: all
+// written) are split by bands among all threads: part p of T runs the 8-row
+// bands b with b % T == p, in job order, after the lead has finished job
+// S - 1. Every band thus sees every job once, in job order, one thread at a
+// time: the buffers are bit-identical whatever the thread count and the
+// timing. Then the lead goes on from E. (A thread's claim of the next job
+// and the takeover meet in one compare-and-swap on `cut`.)
+constexpr int64_t kHalf = int64_t(1) << 62;  // in `cut`: jobs from its value on are split
+
 struct RasterQueue {
-  const int threads;       // parts, the calling thread's included; 0: jobs run inline
+  const int threads;       // threads, the calling one included; 0: jobs run inline
   const size_t ring_jobs;  // kRingJobs, or one when jobs run inline
   RasterJob* ring;         // in pixel memory (huge pages)
   // producer side
-  int64_t written = 0;     // jobs filled by the producer
-  int64_t own_done = 0;    // jobs whose part 0 the producer has run
-  int64_t known_done = 0;  // a lower bound of every part's done
-  int64_t woken_at = 0;    // `written` when workers were last woken
+  int64_t written = 0;      // jobs filled
+  int64_t known_done = 0;   // a lower bound of lead_done (reading it each job would move its line)
   // shared, each on its own cache line
-  alignas(64) std::atomic<int64_t> published{0};  // jobs the workers may run
+  alignas(64) std::atomic<int64_t> published{0};  // jobs the lead may run
+  alignas(64) std::atomic<int64_t> cut{0};        // the lead's next job, | kHalf once split
+  alignas(64) std::atomic<int64_t> lead_done{0};  // jobs the lead has finished (all bands, or its part)
+  alignas(64) std::atomic<int64_t> split_end{0};  // E of the split
+  std::atomic<int64_t> resets{0};                 // splits ended (the lead waits on it)
+  std::atomic<int64_t> split_start{0};            // S of the split (helpers)
+  alignas(64) std::atomic<int64_t> splits{0};     // splits started (helpers wait on it)
   struct alignas(64) Done {
     std::atomic<int64_t> v{0};
   };
-  Done done[kMaxThreads];  // per worker part: jobs it has finished
+  Done part_done[kMaxThreads];  // parts 1..: the split's jobs they have finished
   alignas(64) std::atomic<bool> stop{false};
-  std::atomic<int> worker_sleepers{0};    // workers asleep on `published`
-  alignas(64) std::atomic<int> producer_sleeping{0};  // the producer asleep on a `done`
+  std::atomic<int> lead_sleeping{0};
+  std::atomic<int> helper_sleepers{0};
+  alignas(64) std::atomic<int> producer_sleeping{0};
   std::vector<std::thread> workers;
 
   explicit RasterQueue(int n)
       : threads(n), ring_jobs(n ? kRingJobs : 1),
         ring(static_cast<RasterJob*>(alloc_pixels(ring_jobs * sizeof(RasterJob)))) {
     std::uninitialized_default_construct_n(ring, ring_jobs);
-    for (int p = 1; p < threads; ++p) workers.emplace_back([this, p] { work(p); });
+    for (int p = 1; p < threads; ++p)
+      workers.emplace_back([this, p] {
+        pthread_setname_np(pthread_self(), "softgl-raster");  // for profilers and debuggers
+        if (p == 1) lead();
+        else helper(p);
+      });
   }
   ~RasterQueue() {
-    // what was queued still runs: it points into live buffers
-    publish();
-    wait_done(written, written);
+    take_over();  // what was queued still runs: it points into live buffers
     stop.store(true, std::memory_order_release);
-    // wake sleepers: they re-check stop after any change of `published`
+    // wake sleepers: they re-check stop after any change of what they sleep on
     published.store(published.load() + 1);
     futex_wake_all(published);
+    splits.store(splits.load() + 1);
+    futex_wake_all(splits);
+    resets.fetch_add(1);
+    futex_wake_all(resets);
     for (auto& w : workers) w.join();
     std::destroy_n(ring, ring_jobs);
     free_pixels(ring, ring_jobs * sizeof(RasterJob));
   }
 
-  int64_t min_done() const {
-    int64_t m = own_done;
-    for (int p = 1; p < threads; ++p) m = std::min(m, done[p].v.load(std::memory_order_acquire));
-    return m;
+  const RasterJob& job(int64_t j) const { return ring[j & (kRingJobs - 1)]; }
+
+  // Runs part p of the split's jobs [from, to).
+  void run_split(int p, int64_t from, int64_t to) {
+    for (int64_t j = from; j < to; ++j) run_part(job(j), p, threads);
   }
 
-  void work(int part) {
-    int64_t mine = 0;
+  void lead() {
     for (;;) {
-      int64_t pub = published.load(std::memory_order_acquire);
+      const int64_t r = resets.load(std::memory_order_acquire);  // before cut: see below
+      const int64_t c = cut.load(std::memory_order_acquire);
       if (stop.load(std::memory_order_acquire)) return;
-      if (pub == mine) {
-        wait_while_equal(published, pub, worker_sleepers);
+      if (c & kHalf) {  // split: run part 1 of [S, E), then wait for the end of the split
+        const int64_t S = c & ~kHalf, E = split_end.load(std::memory_order_acquire);
+        if (part_done[1].v.load(std::memory_order_relaxed) < E) {
+          run_split(1, S, E);
+          part_done[1].v.store(E);
+          if (producer_sleeping.load()) futex_wake_all(part_done[1].v);
+        }
+        // `resets` read before `cut`: this split's end increments it after r
+        wait_while_equal(resets, r, lead_sleeping);
         continue;
       }
-      for (; mine < pub; ++mine) run_part(ring[mine & (kRingJobs - 1)], part, threads);
-      done[part].v.store(mine);
-      if (producer_sleeping.load()) futex_wake_all(done[part].v);
+      const int64_t pub = published.load(std::memory_order_acquire);
+      if (c >= pub) {
+        wait_while_equal(published, pub, lead_sleeping);
+        continue;
+      }
+      int64_t expect = c;
+      if (!cut.compare_exchange_strong(expect, c + 1)) continue;  // split meanwhile
+      run_part(job(c), 0, 1);  // every band
+      lead_done.store(c + 1);
+      if (producer_sleeping.load()) futex_wake_all(lead_done);
     }
   }
 
-  // Hands every written job to the workers, waking them if they sleep.
+  void helper(int p) {
+    int64_t seen = 0;
+    for (;;) {
+      const int64_t n = splits.load(std::memory_order_acquire);
+      if (stop.load(std::memory_order_acquire)) return;
+      if (n == seen) {
+        wait_while_equal(splits, n, helper_sleepers);
+        continue;
+      }
+      seen = n;
+      const int64_t S = split_start.load(std::memory_order_acquire), E = split_end.load(std::memory_order_acquire);
+      wait_for(lead_done, S);
+      run_split(p, S, E);
+      part_done[p].v.store(E);
+      if (producer_sleeping.load()) futex_wake_all(part_done[p].v);
+    }
+  }
+
+  // Blocks until a >= v.
+  void wait_for(const std::atomic<int64_t>& a, int64_t v) {
+    for (;;) {
+      const int64_t d = a.load(std::memory_order_acquire);
+      if (d >= v) return;
+      wait_while_equal(a, d, producer_sleeping);
+    }
+  }
+
+  // Producer: hands over the written jobs (in batches: the lead is woken
+  // once 8 wait).
+  void submitted() {
+    ++written;
+    if ((written & 7) == 0) publish();
+  }
   void publish() {
     if (published.load(std::memory_order_relaxed) != written) published.store(written);
-    if (worker_sleepers.load()) {
-      woken_at = written;
-      futex_wake_all(published);
-    }
+    if (lead_sleeping.load()) futex_wake_all(published);
   }
 
-  // Runs part 0 of the jobs up to `own` - 1, then blocks until the workers
-  // have finished job `upto` - 1.
-  void wait_done(int64_t own, int64_t upto) {
-    for (; own_done < own; ++own_done) run_part(ring[own_done & (kRingJobs - 1)], 0, threads);
-    for (int p = 1; p < threads; ++p) {
-      for (;;) {
-        int64_t d = done[p].v.load(std::memory_order_acquire);
-        if (d >= upto) break;
-        wait_while_equal(done[p].v, d, producer_sleeping);
-      }
+  // Producer: runs every written job, sharing the lead has not started with
+  // all threads; returns when all are done.
+  void take_over() {
+    const int64_t E = written;
+    publish();
+    split_end.store(E);
+    int64_t c = cut.load();
+    while (!cut.compare_exchange_weak(c, c | kHalf)) {
     }
+    const int64_t S = c;  // the lead has started every job before S, and no other
+    if (S < E) {
+      if (threads > 2) {
+        split_start.store(S);
+        splits.fetch_add(1);
+        if (helper_sleepers.load()) futex_wake_all(splits);
+      }
+      wait_for(lead_done, S);
+      run_split(0, S, E);
+      for (int p = 1; p < threads; ++p) wait_for(part_done[p].v, E);
+    } else {
+      wait_for(lead_done, E);
+      for (int p = 1; p < threads; ++p) part_done[p].v.store(E);  // nothing to split
+    }
+    lead_done.store(E);
+    known_done = E;
+    cut.store(E);  // the lead goes on from E
+    resets.fetch_add(1);
+    if (lead_sleeping.load()) futex_wake_all(resets);
   }
 };
 
@@ -241,15 +340,9 @@ RasterJob* queue_job(Context* ctx) {
   RasterQueue& q = *ctx->queue;
   if (q.threads == 0 || run_inline()) return &q.ring[0];
   if (q.written - q.known_done >= kRingJobs) {
-    q.known_done = q.min_done();
-    if (q.written - q.known_done >= kRingJobs) {
-      // the ring is full: run part 0 of all of it, then wait until the
-      // workers have freed half of it (not one slot: that would go in
-      // lockstep with them)
-      q.publish();
-      q.wait_done(q.written, q.written - kRingJobs / 2);
-      q.known_done = q.min_done();
-    }
+    q.known_done = q.lead_done.load(std::memory_order_acquire);
+    // the ring is full: run what is queued with the workers
+    if (q.written - q.known_done >= kRingJobs) q.take_over();
   }
   return &q.ring[q.written & (kRingJobs - 1)];
 }
@@ -260,24 +353,15 @@ void queue_submit(Context* ctx) {
     run_part(q.ring[0], 0, 1);
     return;
   }
-  ++q.written;
   ctx->queued_jobs = 1;
-  // hand over in batches of 8; wake sleeping workers once 64 jobs wait
-  if ((q.written & 7) == 0) {
-    q.published.store(q.written);
-    if (q.worker_sleepers.load() && q.written - q.woken_at >= 64) {
-      q.woken_at = q.written;
-      futex_wake_all(q.published);
-    }
-  }
+  q.submitted();
 }
 
 void queue_flush(Context* ctx) {
   ctx->queued_jobs = 0;
   RasterQueue* q = ctx->queue.get();
-  if (!q || !same_process()) return;
-  q->publish();
-  q->wait_done(q->written, q->written);
+  if (!q || !same_process() || q->threads == 0) return;
+  q->take_over();
 }
 
 }  // namespace sgl

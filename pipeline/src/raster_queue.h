@@ -22,16 +22,23 @@
 
 namespace sgl {
 
-// A fast-path triangle: everything its span loops read.
+// What the fast path's span loops read of a vertex.
+struct FastVertex {
+  double z;
+  float q, fogcoord;
+};
+
+// A fast-path triangle: everything its span loops read (with its setup).
 struct FastTri {
-  const TriangleSetup* s;
+  const TriangleSetup* s;  // v[] unset: the vertices are `v`
+  FastVertex v[3];
   double inv_area;
   float a_color[4], db[4], dc[4];  // A's colour and B - A, C - A
   uint8_t flat_out[4];             // the flat colour as stored (no blending)
   float flat_c[4];                 // the flat colour clamped (blending)
-  const ColorBufferState* cb;      // blending state
+  const ColorBufferState* cb;      // blending and alpha test state (copied when either is on)
   bool blend_over;                 // GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD (rgb and alpha)
-  const FogState* fog;             // GL_FOG (the FOG span loops)
+  const FogState* fog;             // GL_FOG (the FOG span loops; copied then only)
   // GL_STENCIL_TEST (scalar spans): the face's state, its reference clamped
   bool stencil;
   StencilFace sface;
@@ -94,15 +101,18 @@ struct AccumJob {
 };
 void run_accum(const AccumJob& a, int x0, int y0, int x1, int y1);
 
-struct RasterJob {
+// A job is written by the calling thread and read by a worker on another
+// core: what a fast-path triangle needs comes first and together (about 9
+// cache lines of the 2 KiB slot), so that few lines move between cores.
+struct alignas(64) RasterJob {  // whole cache lines: no line shared by two jobs
   enum Kind { kFast, kGeneral, kClear, kAccum } kind;
   RowsFn fn;  // kFast: the span loops
   int x0, y0, x1, y1;  // pixels touched, max exclusive
   TriangleSetup setup;
-  RasterVertex v[3];
+  FastTri tri;
   ColorBufferState cb;
   FogState fog;
-  FastTri tri;
+  RasterVertex v[3];  // kGeneral
   GeneralTri gen;
   ClearJob clear;
   AccumJob accum;

@@ -201,12 +201,11 @@ inline bool depth_pass(uint32_t z, uint32_t d) {
 // and operations of interpolate_triangle_extras, then apply_fog on the
 // unclamped colour, as process_fragment_ops does.
 inline Vec4 fogged(const FastTri& t, double w0, double w1, double w2, const float* c) {
-  const TriangleSetup& s = *t.s;
   const double W = (w0 + w1) + w2;
   const double invW = W != 0.0 ? 1.0 / W : 0.0;
   const double p1 = w1 * invW, p2 = w2 * invW;
-  const double f0 = s.v[0]->fogcoord;
-  const float coord = float(f0 + p1 * (s.v[1]->fogcoord - f0) + p2 * (s.v[2]->fogcoord - f0));
+  const double f0 = t.v[0].fogcoord;
+  const float coord = float(f0 + p1 * (t.v[1].fogcoord - f0) + p2 * (t.v[2].fogcoord - f0));
   return apply_fog(*t.fog, coord, vec4(c[0], c[1], c[2], c[3]));
 }
 
@@ -274,23 +273,25 @@ __attribute__((target("avx2"))) inline __m128 clamp01x4(__m128 c) {
 // integers in double): colour (smooth or flat, fog), then the alpha test,
 // the stencil and depth tests (stencil per lane, in x order), blending and
 // the write. Returns false when it cannot take the span (edge values too
-// large to be exact in double).
+// large to be exact in double). With `edges`, [xa, xb) is the bounding box's
+// row and each lane tests the three edge functions itself (for narrow
+// triangles: cheaper than row_span's divisions; the same pixels).
 template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1,
-                                                int64_t e2, uint32_t* dp, uint8_t* row, uint8_t* srow) {
+                                                int64_t e2, uint32_t* dp, uint8_t* row, uint8_t* srow, bool edges) {
   constexpr bool kBary = SMOOTH || FOG;  // per-pixel perspective weights
   const TriangleSetup& s = *t.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
-  if constexpr (kBary) {
+  if (kBary || edges) {
     constexpr int64_t kExact = int64_t(1) << 52;
     const int64_t n = xb - xa + 4;
     for (int64_t ev : {std::llabs(e0) + n * std::llabs(st0), std::llabs(e1) + n * std::llabs(st1),
                        std::llabs(e2) + n * std::llabs(st2)})
       if (ev >= kExact) return false;
   }
-  const RasterVertex& A = *s.v[0];
-  const RasterVertex& B = *s.v[1];
-  const RasterVertex& C = *s.v[2];
+  const FastVertex& A = t.v[0];
+  const FastVertex& B = t.v[1];
+  const FastVertex& C = t.v[2];
   const __m256d half = _mm256_set1_pd(0.5), x0v = _mm256_set1_pd(s.x0), dzdx = _mm256_set1_pd(s.dzdx);
   const __m256d z0 = _mm256_set1_pd(s.z0), dy = _mm256_set1_pd(s.dzdy * ((y + 0.5) - s.y0));
   const __m256d zoff = _mm256_set1_pd(s.z_offset), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
@@ -322,10 +323,12 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   const __m128 fog_end = _mm_set1_ps(FOG ? t.fog->end : 0.0f),
                fog_range = _mm_set1_ps(FOG ? t.fog->end - t.fog->start : 1.0f);
   const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
-  const __m128 alpha_ref = _mm_set1_ps(t.cb->alpha_ref);
+  const __m128 alpha_ref = _mm_set1_ps(t.alpha_test ? t.cb->alpha_ref : 0.0f);
   const bool blend_over = BLEND && t.blend_over;
+  const __m256d bias0 = _mm256_set1_pd(double(s.bias[0])), bias1 = _mm256_set1_pd(double(s.bias[1])),
+                bias2 = _mm256_set1_pd(double(s.bias[2]));
   auto next_group = [&] {
-    if constexpr (kBary) {
+    if (kBary || edges) {
       ev0 = _mm256_add_pd(ev0, inc0);
       ev1 = _mm256_add_pd(ev1, inc1);
       ev2 = _mm256_add_pd(ev2, inc2);
@@ -334,6 +337,14 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   for (int x = xa; x < xb; x += 4, next_group()) {
     const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), lane);
     __m128i pass = _mm_cmplt_epi32(xi, xbv);  // lanes inside the span
+    if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
+      const __m256d in = _mm256_and_pd(
+          _mm256_and_pd(_mm256_cmp_pd(_mm256_add_pd(ev0, bias0), zero, _CMP_GE_OQ),
+                        _mm256_cmp_pd(_mm256_add_pd(ev1, bias1), zero, _CMP_GE_OQ)),
+          _mm256_cmp_pd(_mm256_add_pd(ev2, bias2), zero, _CMP_GE_OQ));
+      pass = _mm_and_si128(pass, mask32(in));
+      if (_mm_testz_si128(pass, pass)) continue;
+    }
     // the colour before the tests, clamped (process_fragment_ops' c), as
     // four channel vectors
     __m128 c[4];
@@ -498,14 +509,26 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
 template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
   const TriangleSetup& s = *t.s;
-  const RasterVertex& A = *s.v[0];
-  const RasterVertex& B = *s.v[1];
-  const RasterVertex& C = *s.v[2];
+  const FastVertex& A = t.v[0];
+  const FastVertex& B = t.v[1];
+  const FastVertex& C = t.v[2];
   const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
+#if defined(__x86_64__)
+  const bool simd = g_avx2 && (M == kNoDepth || s.z_plane);
+  const bool narrow = simd && x1 - x0 <= 16;
+#endif
   for (int y = y0; y < y1; ++y) {
     const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
     int64_t e[3];
     for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
+    uint8_t* srow = t.stencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;
+#if defined(__x86_64__)
+    // a narrow triangle: the lanes test the edges (no row_span)
+    if (narrow && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2],
+                                                       (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr,
+                                                       t.buf.pixel(0, y), srow, true))
+      continue;
+#endif
     int xa, xb;
     row_span(s, e, x0, x1, &xa, &xb);
     if (xa >= xb) continue;
@@ -516,11 +539,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     uint32_t* dp = (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr;
     uint8_t* row = t.buf.pixel(0, y);
     const double yc = (y + 0.5) - s.y0;
-    uint8_t* srow = t.stencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;
 #if defined(__x86_64__)
-    if (g_avx2 && (M == kNoDepth || s.z_plane) &&
-        span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow))
-      continue;
+    if (simd && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
 #endif
     // process_fragment_ops' stencil write: op under the write mask
     auto stencil_write = [&t](uint8_t* sp, GLenum op) {
@@ -658,18 +678,18 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   if (!fast_eligible(ctx, fs)) return false;
   RasterJob* j = queue_job(ctx);
   j->setup = s;
-  for (int i = 0; i < 3; ++i) {
-    j->v[i] = *s.v[i];
-    j->setup.v[i] = &j->v[i];
-  }
-  j->cb = ctx->color;
-  j->fog = ctx->fog;
   FastTri& t = j->tri;
+  for (int i = 0; i < 3; ++i) {
+    j->setup.v[i] = nullptr;
+    t.v[i] = {s.v[i]->z, s.v[i]->q, s.v[i]->fogcoord};
+  }
+  if (ctx->color.blend || ctx->color.alpha_test) j->cb = ctx->color;
+  if (fs.fog) j->fog = ctx->fog;
   t.s = &j->setup;
   t.inv_area = 1.0 / double(s.area2);
-  const RasterVertex& A = j->v[0];
-  const RasterVertex& B = j->v[1];
-  const RasterVertex& C = j->v[2];
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
   for (int k = 0; k < 4; ++k) {
     t.a_color[k] = A.color[k];
     t.db[k] = B.color[k] - A.color[k];
@@ -678,9 +698,9 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
     t.flat_out[k] = float_to_u8(t.flat_c[k]);
   }
   t.cb = &j->cb;
-  t.blend_over = j->cb.blend_src_rgb == GL_SRC_ALPHA && j->cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
-                 j->cb.blend_src_a == GL_SRC_ALPHA && j->cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
-                 j->cb.blend_eq_rgb == GL_FUNC_ADD && j->cb.blend_eq_a == GL_FUNC_ADD;
+  t.blend_over = ctx->color.blend_src_rgb == GL_SRC_ALPHA && ctx->color.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
+                 ctx->color.blend_src_a == GL_SRC_ALPHA && ctx->color.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
+                 ctx->color.blend_eq_rgb == GL_FUNC_ADD && ctx->color.blend_eq_a == GL_FUNC_ADD;
   t.fog = &j->fog;
   t.stencil = ctx->stencil.test && ctx->fb.has_stencil();
   t.sface = ctx->stencil.face[fs.back_face ? 1 : 0];
