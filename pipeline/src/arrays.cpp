@@ -89,11 +89,14 @@ bool element_readable(Context* ctx, GLint i) {
          (!c.vertex.enabled || readable(ctx, c.vertex, i, c.vertex.size));
 }
 
-void array_element(Context* ctx, GLint i) {
+// The attributes of element i but its vertex: into the current values, as
+// glArrayElement sets them. False (and GL_INVALID_OPERATION) when the
+// element is not readable.
+bool element_attributes(Context* ctx, GLint i) {
   ClientState& c = ctx->client;
   if (!element_readable(ctx, i)) {
     set_error(ctx, GL_INVALID_OPERATION);
-    return;
+    return false;
   }
   if (c.edgeflag.enabled) {
     const uint8_t* p = static_cast<const uint8_t*>(c.edgeflag.pointer) + i * (c.edgeflag.stride ? c.edgeflag.stride : 1);
@@ -116,11 +119,60 @@ void array_element(Context* ctx, GLint i) {
   if (c.index.enabled) api_index(fetch(c.index, i, 0, false));
   if (c.normal.enabled)
     api_normal(fetch(c.normal, i, 0, true), fetch(c.normal, i, 1, true), fetch(c.normal, i, 2, true));
-  if (c.vertex.enabled) {
-    float v[4] = {0, 0, 0, 1};
-    for (int k = 0; k < c.vertex.size; ++k) v[k] = fetch(c.vertex, i, k, false);
+  return true;
+}
+
+void element_position(const ClientState& c, GLint i, float v[4]) {
+  v[0] = v[1] = v[2] = 0.0f;
+  v[3] = 1.0f;
+  for (int k = 0; k < c.vertex.size; ++k) v[k] = fetch(c.vertex, i, k, false);
+}
+
+void array_element(Context* ctx, GLint i) {
+  if (!element_attributes(ctx, i)) return;
+  if (ctx->client.vertex.enabled) {
+    float v[4];
+    element_position(ctx->client, i, v);
     emit_vertex(ctx, v[0], v[1], v[2], v[3]);
   }
+}
+
+uint32_t index_at(GLenum type, const void* indices, GLsizei k);
+
+// glDrawElements' elements with a post-transform vertex cache: an index met
+// again in the same call reuses its processed vertex. A vertex is a function
+// of its index alone within one call (its attributes come from the arrays or
+// from current values no element changes; with GL_COLOR_MATERIAL the
+// material comes from its own colour), so the primitives get exactly the
+// vertices they would without the cache. Afterwards the current values are
+// those the last element leaves, as without it.
+void cached_elements(Context* ctx, GLsizei count, GLenum type, const void* indices) {
+  constexpr size_t kSlots = 128;
+  if (ctx->vertex_cache.size() != kSlots) ctx->vertex_cache.assign(kSlots, {});
+  const uint64_t draw = ++ctx->draw_serial;
+  bool last_hit = false;
+  for (GLsizei k = 0; k < count; ++k) {
+    const GLint i = static_cast<GLint>(index_at(type, indices, k));
+    Context::CachedVertex& e = ctx->vertex_cache[static_cast<uint32_t>(i) & (kSlots - 1)];
+    if (e.draw == draw && e.index == i) {
+      prim_vertex(ctx, e.v);
+      last_hit = true;
+      continue;
+    }
+    last_hit = false;
+    if (!element_attributes(ctx, i)) continue;
+    float p[4];
+    element_position(ctx->client, i, p);
+    Vertex& v = e.v;  // emit_vertex's steps
+    v.obj = vec4(p[0], p[1], p[2], p[3]);
+    v.edge = ctx->current.edge_flag;
+    v.fogcoord = ctx->current.fogcoord;
+    process_vertex(ctx, &v);
+    e.draw = draw;
+    e.index = i;
+    prim_vertex(ctx, v);
+  }
+  if (last_hit && count > 0) element_attributes(ctx, static_cast<GLint>(index_at(type, indices, count - 1)));
 }
 
 bool valid_mode(GLenum m) { return m <= GL_POLYGON; }
@@ -152,7 +204,9 @@ void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const 
   indices = element_address(ctx, indices);  // part 3: GL_ELEMENT_ARRAY_BUFFER offset
   if (!indices) return;
   prim_begin(ctx, mode);
-  for (GLsizei k = 0; k < count; ++k) array_element(ctx, static_cast<GLint>(index_at(type, indices, k)));
+  if (ctx->client.vertex.enabled) cached_elements(ctx, count, type, indices);
+  else
+    for (GLsizei k = 0; k < count; ++k) array_element(ctx, static_cast<GLint>(index_at(type, indices, k)));
   prim_end(ctx);
 }
 

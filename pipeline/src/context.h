@@ -373,6 +373,15 @@ struct Context {
   bool in_begin = false;
   GLenum prim_mode = 0;
   std::vector<Vertex> prim_verts;  // vertices of the current primitive in assembly
+  // glDrawElements' post-transform vertex cache (arrays.cpp): slot i & 127
+  // holds the vertex of index `index` processed in draw call `draw`
+  struct CachedVertex {
+    uint64_t draw = 0;
+    GLint index = 0;
+    Vertex v;
+  };
+  std::vector<CachedVertex> vertex_cache;
+  uint64_t draw_serial = 0;
   int prim_count = 0;              // vertices seen since glBegin
   uint32_t line_stipple_counter = 0;
   bool strip_parity = false;
