@@ -347,11 +347,25 @@ RasterJob* queue_job(Context* ctx) {
   return &q.ring[q.written & (kRingJobs - 1)];
 }
 
+// A job of at most this many pixels (its bounding box) runs at once on the
+// calling thread when the workers are idle: handing a small triangle to
+// another core costs more than drawing it (the job's and the pixels' cache
+// lines move between cores); big ones go to the workers.
+constexpr int64_t kInlinePixels = 2048;
+
 void queue_submit(Context* ctx) {
   RasterQueue& q = *ctx->queue;
   if (q.threads == 0 || run_inline()) {
     run_part(q.ring[0], 0, 1);
     return;
+  }
+  RasterJob& j = q.ring[q.written & (kRingJobs - 1)];
+  if (int64_t(j.x1 - j.x0) * (j.y1 - j.y0) <= kInlinePixels && q.written - q.known_done <= 32) {
+    if (q.known_done != q.written) q.known_done = q.lead_done.load(std::memory_order_acquire);
+    if (q.known_done == q.written) {  // nothing queued runs: this job is next for every pixel
+      run_part(j, 0, 1);
+      return;
+    }
   }
   ctx->queued_jobs = 1;
   q.submitted();
