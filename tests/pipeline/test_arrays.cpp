@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <softgl/softgl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -153,3 +154,86 @@ TEST(Arrays, ClippedFanHasNoCracksOrOverlaps) {
 }
 
 }  // namespace
+
+namespace {
+
+// A lit grid with per-vertex colours (GL_COLOR_MATERIAL) and normals, drawn
+// as indexed triangles that share vertices; indices 0 and 128 fall on the
+// same slot of glDrawElements' vertex cache. Returns the pixels and the
+// current colour, normal and material afterwards.
+struct LitResult {
+  std::vector<uint8_t> pixels;
+  float color[4] = {}, normal[4] = {}, diffuse[4] = {};  // the normal has 3
+};
+
+LitResult draw_lit_grid(bool elements) {
+  constexpr int kN = 12;  // 12 x 12 vertices
+  static float pos[kN * kN + 130][3], nrm[kN * kN + 130][3];
+  static GLubyte col[kN * kN + 130][4];
+  for (int i = 0; i < kN * kN; ++i) {
+    const int x = i % kN, y = i / kN;
+    pos[i][0] = 1.0f + x * 2.7f;
+    pos[i][1] = 1.0f + y * 2.7f;
+    pos[i][2] = 0.0f;
+    nrm[i][0] = 0.3f * std::sin(float(i));
+    nrm[i][1] = 0.3f * std::cos(float(i) * 1.7f);
+    nrm[i][2] = 1.0f;
+    col[i][0] = GLubyte(40 + 13 * i);
+    col[i][1] = GLubyte(200 - 7 * i);
+    col[i][2] = GLubyte(90 + 29 * i);
+    col[i][3] = 255;
+  }
+  std::vector<GLushort> idx;
+  for (int y = 0; y + 1 < kN; ++y)
+    for (int x = 0; x + 1 < kN; ++x) {
+      const GLushort a = GLushort(y * kN + x), b = GLushort(a + 1), c = GLushort(a + kN), d = GLushort(c + 1);
+      idx.insert(idx.end(), {a, b, d, a, d, c});
+    }
+  // index 128 (cache slot 0, as index 0) repeated, then 0 again
+  idx.insert(idx.end(), {0, 128, 1, 128, 0, 13, 13, 14, 13});  // ends on a cache hit
+  LitResult r;
+  r.pixels = draw([&] {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    const float lp[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, lp);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, pos);
+    glNormalPointer(GL_FLOAT, 0, nrm);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, col);
+    if (elements) {
+      glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_SHORT, idx.data());
+    } else {
+      glBegin(GL_TRIANGLES);
+      for (GLushort i : idx) glArrayElement(i);
+      glEnd();
+    }
+    glGetFloatv(GL_CURRENT_COLOR, r.color);
+    glGetFloatv(GL_CURRENT_NORMAL, r.normal);
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, r.diffuse);
+  });
+  return r;
+}
+
+}  // namespace
+
+// glDrawElements reuses the processed vertex of an index met again in the
+// same call: the same pixels as glArrayElement per index, and the current
+// values (and the colour material) the last element leaves.
+TEST(Arrays, DrawElementsVertexCacheDrawsWhatArrayElementDraws) {
+  const LitResult a = draw_lit_grid(true), b = draw_lit_grid(false);
+  EXPECT_EQ(a.pixels, b.pixels);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(a.color[k], b.color[k]) << k;
+    if (k < 3) {
+      EXPECT_EQ(a.normal[k], b.normal[k]) << k;
+    }
+    EXPECT_EQ(a.diffuse[k], b.diffuse[k]) << k;
+  }
+  EXPECT_NE(std::count(a.pixels.begin(), a.pixels.end(), 0), ptrdiff_t(a.pixels.size())) << "it draws";
+}
