@@ -72,30 +72,26 @@ void run_clear(const ClearJob& c, int x0, int y0, int x1, int y1) {
   }
 }
 
-// Part `part` of `parts` of one job: its bands, top to bottom.
-void run_part(const RasterJob& j, int part, int parts) {
-  const int b0 = j.y0 / kBandRows, b1 = (j.y1 - 1) / kBandRows;
-  for (int b = b0 + ((part - b0 % parts) % parts + parts) % parts; b <= b1; b += parts) {
-    const int y0 = std::max(j.y0, b * kBandRows), y1 = std::min(j.y1, (b + 1) * kBandRows);
-    switch (j.kind) {
-      case RasterJob::kFast: j.fn(j.tri, j.x0, y0, j.x1, y1); break;
-      case RasterJob::kGeneral: rasterize_general_rows(j.gen, j.x0, y0, j.x1, y1); break;
-      case RasterJob::kClear: run_clear(j.clear, j.x0, y0, j.x1, y1); break;
-      case RasterJob::kAccum: run_accum(j.accum, j.x0, y0, j.x1, y1); break;
-    }
-  }
-}
-
-// Band b (rows [8b, 8b + 8)) of one job.
-inline void run_band(const RasterJob& j, int b) {
-  const int y0 = std::max(j.y0, b * kBandRows), y1 = std::min(j.y1, (b + 1) * kBandRows);
-  if (y0 >= y1) return;
+// Rows [y0, y1) of one job.
+inline void run_rows(const RasterJob& j, int y0, int y1) {
   switch (j.kind) {
     case RasterJob::kFast: j.fn(j.tri, j.x0, y0, j.x1, y1); break;
     case RasterJob::kGeneral: rasterize_general_rows(j.gen, j.x0, y0, j.x1, y1); break;
     case RasterJob::kClear: run_clear(j.clear, j.x0, y0, j.x1, y1); break;
     case RasterJob::kAccum: run_accum(j.accum, j.x0, y0, j.x1, y1); break;
   }
+}
+
+// Part `part` of `parts` of one job: its bands, top to bottom (all its rows
+// at once when it is the only part).
+void run_part(const RasterJob& j, int part, int parts) {
+  if (parts == 1) {
+    if (j.y0 < j.y1) run_rows(j, j.y0, j.y1);
+    return;
+  }
+  const int b0 = j.y0 / kBandRows, b1 = (j.y1 - 1) / kBandRows;
+  for (int b = b0 + ((part - b0 % parts) % parts + parts) % parts; b <= b1; b += parts)
+    run_rows(j, std::max(j.y0, b * kBandRows), std::min(j.y1, (b + 1) * kBandRows));
 }
 
 // Sleeping and waking on a 64-bit counter: a futex on its low 32 bits (the

@@ -1,13 +1,13 @@
 // Deferred, multi-threaded rasterization of the work that needs nothing but
 // its own copy of the state: triangles (raster_triangle.cpp; the fast path's
 // spans and the general per-fragment path), clears and glAccum. The calling
-// thread appends jobs to a ring; with T threads, T - 1 worker threads consume
-// them while it goes on with the next vertices. Part p (0: the calling
-// thread, 1..T-1: the workers) owns the 8-row bands b with b % T == p and
-// runs its part of every job in job order; the calling thread runs part 0
-// when the ring is full and at a flush. A pixel sees the same jobs in the
-// same order as on one thread: the buffers are bit-identical whatever the
-// thread count (with one thread a job runs at once, on the calling thread).
+// thread appends jobs to a ring; a lead worker runs them, in order, while it
+// goes on with the next vertices. At a flush or a full ring the calling
+// thread stops the lead at a job S and the jobs from S on are split among
+// all threads by 8-row bands (raster_queue.cpp). Each pixel sees every job
+// once, in job order, one thread at a time: the buffers are bit-identical
+// whatever the thread count (with one thread a job runs at once, on the
+// calling thread; so does a small job while the workers are idle).
 //
 // Everything else that reads or writes the framebuffer (points, lines,
 // bitmaps, glDrawPixels, pixel reads and copies, framebuffer object
