@@ -2,7 +2,8 @@
 # bench/pipeline/run.sh BUILD_DIR: replay speed of our software pipeline
 # (gltape replay --backend soft) against Mesa llvmpipe (--backend osmesa,
 # LP_NUM_THREADS=$LP_THREADS) and Mesa softpipe (GALLIUM_DRIVER=softpipe),
-# measured in one run on the same machine, best of $RUNS runs each.
+# measured in one run on the same machine, best of $RUNS rounds (each round
+# replays on the three backends in turn).
 #
 #   corpus:   every traces/*.gltape (whole replay, 3 frames each: context
 #             creation and Mesa's shader compilation included, as a CI job
@@ -15,7 +16,7 @@
 # soft/softpipe (target >= 10), ratio = soft fps / other fps.
 set -u
 BUILD=${1:?usage: run.sh BUILD_DIR}
-RUNS=${RUNS:-3}
+RUNS=${RUNS:-5}
 GEARS_FRAMES=${GEARS_FRAMES:-2000}
 SOFTPIPE_FRAMES=${SOFTPIPE_FRAMES:-300}
 LP_THREADS=${LP_THREADS:-2}
@@ -25,31 +26,31 @@ W=$(mktemp -d /tmp/bench-pipeline-XXXXXX)
 trap 'rm -rf "$W"' EXIT
 [ -x "$GLTAPE" ] || { echo "bench-pipeline: $GLTAPE not built"; exit 1; }
 
-# best (smallest) seconds of $RUNS replays: secs TRACE BACKEND ENV FRAMES
-secs() {
-  best=""
-  i=0
-  while [ $i -lt "$RUNS" ]; do
-    # shellcheck disable=SC2086
-    s=$(env $3 "$GLTAPE" replay "$1" --backend "$2" $4 --benchmark 2>/dev/null |
-      sed -n 's/^replayed [0-9]* frames, [0-9]* calls in \([0-9.]*\) s:.*/\1/p' | tail -1)
-    [ -n "$s" ] || { echo FAIL; return; }
-    best=$(awk -v a="$s" -v b="$best" 'BEGIN{print (b == "" || a + 0 < b + 0) ? a : b}')
-    i=$((i + 1))
-  done
-  echo "$best"
+# seconds of one replay: once TRACE BACKEND ENV FRAMES
+once() {
+  # shellcheck disable=SC2086
+  env $3 "$GLTAPE" replay "$1" --backend "$2" $4 --benchmark 2>/dev/null |
+    sed -n 's/^replayed [0-9]* frames, [0-9]* calls in \([0-9.]*\) s:.*/\1/p' | tail -1
 }
+# the smaller of two times ("" and FAIL lose)
+best_of() { awk -v a="$1" -v b="$2" 'BEGIN{ if (a == "" || a == "FAIL") print b; else if (b == "" || b == "FAIL" || a + 0 < b + 0) print a; else print b }'; }
 frames_of() { "$GLTAPE" info "$1" 2>/dev/null | sed -n 's/^frames: *\([0-9]*\).*/\1/p' | head -1; }
 
 row() {  # NAME TRACE [SOFTPIPE_FRAMES]
   n=$(frames_of "$2")
   [ -n "$n" ] || n=0
-  s=$(secs "$2" soft "SOFTGL_THREADS=${SOFTGL_THREADS:-}" "")
-  l=$(secs "$2" osmesa "LP_NUM_THREADS=$LP_THREADS" "")
   pn=$n
   pf=""
   if [ -n "${3:-}" ] && [ "$3" -lt "$n" ]; then pn=$3; pf="--frames 0-$(($3 - 1))"; fi
-  p=$(secs "$2" osmesa "GALLIUM_DRIVER=softpipe" "$pf")
+  # $RUNS rounds, each replaying on the three backends in turn, best time of
+  # each: a slow spell of the (shared) machine hits all three alike
+  s=FAIL l=FAIL p=FAIL i=0
+  while [ $i -lt "$RUNS" ]; do
+    s=$(best_of "$(once "$2" soft "SOFTGL_THREADS=${SOFTGL_THREADS:-}" "")" "$s")
+    l=$(best_of "$(once "$2" osmesa "LP_NUM_THREADS=$LP_THREADS" "")" "$l")
+    p=$(best_of "$(once "$2" osmesa "GALLIUM_DRIVER=softpipe" "$pf")" "$p")
+    i=$((i + 1))
+  done
   awk -v name="$1" -v n="$n" -v pn="$pn" -v s="$s" -v l="$l" -v p="$p" 'BEGIN {
     if (s == "FAIL" || l == "FAIL") { printf "%-26s replay failed (soft %s, llvmpipe %s)\n", name, s, l; exit }
     sf = n / s; lf = n / l;
@@ -59,7 +60,7 @@ row() {  # NAME TRACE [SOFTPIPE_FRAMES]
   }' | tee -a "$W/rows"
 }
 
-echo "bench-pipeline: $(nproc) cores, LP_NUM_THREADS=$LP_THREADS, SOFTGL_THREADS=${SOFTGL_THREADS:-cores}, best of $RUNS"
+echo "bench-pipeline: $(nproc) cores, LP_NUM_THREADS=$LP_THREADS, SOFTGL_THREADS=${SOFTGL_THREADS:-cores}, best of $RUNS rounds"
 printf '%-26s %6s %10s %10s %10s %9s %10s\n' trace frames soft_fps llvm_fps spipe_fps soft/llvm soft/spipe
 for t in "$ROOT"/traces/*.gltape; do
   row "$(basename "$t" .gltape)" "$t"
