@@ -46,6 +46,7 @@ struct FastTri {
   uint8_t* stencil_buf;
   bool no_color;  // colour mask all off: depth and stencil only
   bool alpha_test;  // GL_ALPHA_TEST (scalar spans; the function and reference in *cb)
+  bool z_inside;    // window z (with the offset) in (0, 1) at every covered pixel
   ColorBuffer buf;
   uint32_t* depth;
   int width;

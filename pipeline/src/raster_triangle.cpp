@@ -411,12 +411,14 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
           _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(z0, _mm256_mul_pd(dzdx, _mm256_sub_pd(xd, x0v))), dy), zoff);
       // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
       zi = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(z, dmax), half));
-      const __m128i le0 = mask32(_mm256_cmp_pd(z, zero, _CMP_NLE_UQ));
-      const __m128i ge1 = mask32(_mm256_cmp_pd(z, one, _CMP_GE_OQ));
-      const __m128i ord = mask32(_mm256_cmp_pd(z, z, _CMP_ORD_Q));
-      // le0 holds "not (z <= 0)" (true for NaN): keep zi there, 0 elsewhere
-      zi = _mm_and_si128(zi, _mm_and_si128(le0, ord));
-      zi = _mm_blendv_epi8(zi, dmaxi, ge1);
+      if (!t.z_inside) {  // else z is in (0, 1) at every pixel of the triangle
+        const __m128i le0 = mask32(_mm256_cmp_pd(z, zero, _CMP_NLE_UQ));
+        const __m128i ge1 = mask32(_mm256_cmp_pd(z, one, _CMP_GE_OQ));
+        const __m128i ord = mask32(_mm256_cmp_pd(z, z, _CMP_ORD_Q));
+        // le0 holds "not (z <= 0)" (true for NaN): keep zi there, 0 elsewhere
+        zi = _mm_and_si128(zi, _mm_and_si128(le0, ord));
+        zi = _mm_blendv_epi8(zi, dmaxi, ge1);
+      }
     }
     if (srow) {  // stencil, then depth, lane by lane as the scalar loop
       alignas(16) uint32_t zl[4];
@@ -494,7 +496,8 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
     // float_to_u8 on each channel
     __m128i word = _mm_setzero_si128();
     for (int k = 0; k < 4; ++k) {
-      const __m128 ck = clamp01x4(c[k]);
+      // float_to_u8's clamp (color() has clamped already unless blending came after)
+      const __m128 ck = BLEND ? clamp01x4(c[k]) : c[k];
       const __m128i u = _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(ck, f255), fhalf)), byte);
       word = _mm_or_si128(word, _mm_slli_epi32(u, 8 * k));
     }
@@ -708,6 +711,15 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   t.stencil_buf = ctx->fb.has_stencil() ? ctx->fb.stencil.data() : nullptr;
   t.no_color = !ctx->color.color_mask[0];  // all off (fast_eligible)
   t.alpha_test = ctx->color.alpha_test;
+  {
+    // z strictly inside (0, 1) at every pixel: the vertices' range, widened
+    // by two pixels of the plane's slope (a covered pixel centre lies within
+    // a fraction of a pixel of the unsnapped triangle)
+    const double zlo = std::min({s.v[0]->z, s.v[1]->z, s.v[2]->z}) + s.z_offset;
+    const double zhi = std::max({s.v[0]->z, s.v[1]->z, s.v[2]->z}) + s.z_offset;
+    const double margin = 2.0 * (std::fabs(s.dzdx) + std::fabs(s.dzdy)) + 1e-9;
+    t.z_inside = s.z_plane && zlo - margin > 0.0 && zhi + margin < 1.0;  // false for NaN
+  }
   t.buf = *fs.buffers[0];
   t.depth = ctx->fb.has_depth() ? ctx->fb.depth.data() : nullptr;
   t.width = ctx->fb.width;
