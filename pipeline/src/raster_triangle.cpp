@@ -267,6 +267,20 @@ __attribute__((target("avx2"))) inline __m128 clamp01x4(__m128 c) {
   return _mm_blendv_ps(c, _mm_setzero_ps(), _mm_cmplt_ps(c, _mm_setzero_ps()));
 }
 
+// Four 32-bit words at p: whole, or only the lanes of mask m (the others 0).
+template <typename T>
+inline __m128i load4(const T* p, bool full, __m128i m) {
+  return full ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(p))
+              : _mm_maskload_epi32(reinterpret_cast<const int*>(p), m);
+}
+// Stores the lanes of v where m is set: whole, with `old` (load4's words)
+// in the other lanes, or with a masked store.
+template <typename T>
+inline void store4(T* p, bool full, __m128i m, __m128i v, __m128i old) {
+  if (full) _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_blendv_epi8(old, v, m));
+  else _mm_maskstore_epi32(reinterpret_cast<int*>(p), m, v);
+}
+
 // The AVX2 span loop of a fast-path triangle with the z plane: four pixels
 // per step, each lane computing exactly what fast_rows' scalar loop computes
 // (the same IEEE operations in the same order; edge values are exact
@@ -325,6 +339,17 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
   const __m128 alpha_ref = _mm_set1_ps(t.alpha_test ? t.cb->alpha_ref : 0.0f);
   const bool blend_over = BLEND && t.blend_over;
+  // channels (0, 1) and (2, 3) in the low and high halves of 8-lane vectors
+  __m256 a2[2], db2[2], dc2[2];
+  __m256i shift2[2];
+  for (int h = 0; h < 2; ++h) {
+    a2[h] = _mm256_set_m128(_mm_set1_ps(t.a_color[2 * h + 1]), _mm_set1_ps(t.a_color[2 * h]));
+    db2[h] = _mm256_set_m128(_mm_set1_ps(t.db[2 * h + 1]), _mm_set1_ps(t.db[2 * h]));
+    dc2[h] = _mm256_set_m128(_mm_set1_ps(t.dc[2 * h + 1]), _mm_set1_ps(t.dc[2 * h]));
+    shift2[h] = _mm256_set_m128i(_mm_set1_epi32(16 * h + 8), _mm_set1_epi32(16 * h));
+  }
+  const __m256 one8 = _mm256_set1_ps(1.0f), f255x8 = _mm256_set1_ps(255.0f), half8 = _mm256_set1_ps(0.5f);
+  const __m256i byte8 = _mm256_set1_epi32(0xFF);
   const __m256d bias0 = _mm256_set1_pd(double(s.bias[0])), bias1 = _mm256_set1_pd(double(s.bias[1])),
                 bias2 = _mm256_set1_pd(double(s.bias[2]));
   auto next_group = [&] {
@@ -335,6 +360,11 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
     }
   };
   for (int x = xa; x < xb; x += 4, next_group()) {
+    // A group of four pixels inside [xa, xb) loads and stores whole (the
+    // lanes that do not pass write back what they read: this thread owns
+    // the row); the last, partial group uses masked moves (slow on some
+    // CPUs, and they must not touch pixels past xb).
+    const bool full = x + 4 <= xb;
     const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), lane);
     __m128i pass = _mm_cmplt_epi32(xi, xbv);  // lanes inside the span
     if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
@@ -348,20 +378,27 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
     // the colour before the tests, clamped (process_fragment_ops' c), as
     // four channel vectors
     __m128 c[4];
+    // the perspective weights of the four pixels
+    auto weights = [&](__m256d* w0, __m256d* w1, __m256d* w2) {
+      __m256d l0, l1, l2;
+      if (s.z_plane) {  // barycentrics(): the same operations lane by lane
+        const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
+        l1 = _mm256_add_pd(_mm256_add_pd(l1a, _mm256_mul_pd(l1x, px)), l1y_py);
+        l2 = _mm256_add_pd(_mm256_add_pd(l2a, _mm256_mul_pd(l2x, px)), l2y_py);
+        l0 = _mm256_sub_pd(_mm256_sub_pd(one, l1), l2);
+      } else {
+        l0 = _mm256_mul_pd(ev0, ia);
+        l1 = _mm256_mul_pd(ev1, ia);
+        l2 = _mm256_mul_pd(ev2, ia);
+      }
+      *w0 = _mm256_mul_pd(l0, qa);
+      *w1 = _mm256_mul_pd(l1, qb);
+      *w2 = _mm256_mul_pd(l2, qc);
+    };
     auto color = [&] {
       if constexpr (kBary) {
-        __m256d l0, l1, l2;
-        if (s.z_plane) {  // barycentrics(): the same operations lane by lane
-          const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
-          l1 = _mm256_add_pd(_mm256_add_pd(l1a, _mm256_mul_pd(l1x, px)), l1y_py);
-          l2 = _mm256_add_pd(_mm256_add_pd(l2a, _mm256_mul_pd(l2x, px)), l2y_py);
-          l0 = _mm256_sub_pd(_mm256_sub_pd(one, l1), l2);
-        } else {
-          l0 = _mm256_mul_pd(ev0, ia);
-          l1 = _mm256_mul_pd(ev1, ia);
-          l2 = _mm256_mul_pd(ev2, ia);
-        }
-        const __m256d w0 = _mm256_mul_pd(l0, qa), w1 = _mm256_mul_pd(l1, qb), w2 = _mm256_mul_pd(l2, qc);
+        __m256d w0, w1, w2;
+        weights(&w0, &w1, &w2);
         const __m256d W = _mm256_add_pd(_mm256_add_pd(w0, w1), w2);
         if constexpr (SMOOTH) {
           const __m256d inv = _mm256_div_pd(one, W);
@@ -451,7 +488,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       }
       pass = _mm_load_si128(reinterpret_cast<const __m128i*>(pl));
     } else if constexpr (M != kNoDepth) {
-      const __m128i d = _mm_maskload_epi32(reinterpret_cast<const int*>(dp + x), pass);
+      const __m128i d = load4(dp + x, full, pass);
       __m128i ok;
       if constexpr (M == kNever) ok = _mm_setzero_si128();
       else if constexpr (M == kLess) ok = _mm_cmplt_epi32(zi, d);
@@ -462,18 +499,38 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       else if constexpr (M == kGequal) ok = _mm_xor_si128(_mm_cmplt_epi32(zi, d), _mm_set1_epi32(-1));
       else ok = _mm_set1_epi32(-1);
       pass = _mm_and_si128(pass, ok);
-      if constexpr (DW) _mm_maskstore_epi32(reinterpret_cast<int*>(dp + x), pass, zi);
+      if constexpr (DW) store4(dp + x, full, pass, zi, d);
     }
     if (t.no_color || _mm_testz_si128(pass, pass)) continue;
     int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
     if constexpr (!kBary && !BLEND) {
-      _mm_maskstore_epi32(out, pass, flat);  // float_to_u8 of the flat colour
+      store4(out, full, pass, flat, load4(out, full, pass));  // float_to_u8 of the flat colour
       continue;
+    }
+    if constexpr (SMOOTH && !FOG && !BLEND) {
+      if (!have_color) {  // color() and the conversion below, two channels per 8-lane vector
+        __m256d w0, w1, w2;
+        weights(&w0, &w1, &w2);
+        const __m256d inv = _mm256_div_pd(one, _mm256_add_pd(_mm256_add_pd(w0, w1), w2));
+        const __m128 p1 = _mm256_cvtpd_ps(_mm256_mul_pd(w1, inv)), p2 = _mm256_cvtpd_ps(_mm256_mul_pd(w2, inv));
+        const __m256 P1 = _mm256_set_m128(p1, p1), P2 = _mm256_set_m128(p2, p2);
+        __m256i acc = _mm256_setzero_si256();
+        for (int h = 0; h < 2; ++h) {
+          __m256 v = _mm256_add_ps(_mm256_add_ps(a2[h], _mm256_mul_ps(P1, db2[h])), _mm256_mul_ps(P2, dc2[h]));
+          v = _mm256_blendv_ps(v, one8, _mm256_cmp_ps(v, one8, _CMP_GT_OQ));  // clamp01x4
+          v = _mm256_blendv_ps(v, _mm256_setzero_ps(), _mm256_cmp_ps(v, _mm256_setzero_ps(), _CMP_LT_OQ));
+          const __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, f255x8), half8)), byte8);
+          acc = _mm256_or_si256(acc, _mm256_sllv_epi32(u, shift2[h]));
+        }
+        const __m128i word = _mm_or_si128(_mm256_castsi256_si128(acc), _mm256_extracti128_si256(acc, 1));
+        store4(out, full, pass, word, load4(out, full, pass));
+        continue;
+      }
     }
     if (!have_color) color();
     if constexpr (BLEND) {
       if (blend_over) {  // GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD: blend_pixel's operations
-        const __m128i dw = _mm_maskload_epi32(out, pass);
+        const __m128i dw = load4(out, full, pass);
         const __m128 sa = c[3], da = _mm_sub_ps(onef, sa);
         for (int k = 0; k < 4; ++k) {
           const __m128 d = _mm_div_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(dw, 8 * k), byte)), f255);
@@ -501,7 +558,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       const __m128i u = _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(ck, f255), fhalf)), byte);
       word = _mm_or_si128(word, _mm_slli_epi32(u, 8 * k));
     }
-    _mm_maskstore_epi32(out, pass, word);
+    store4(out, full, pass, word, load4(out, full, pass));
   }
   return true;
 }
