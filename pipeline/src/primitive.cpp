@@ -188,7 +188,15 @@ void draw_polygon(Context* ctx, const Vertex* verts, int n, const Vertex& provok
   }
   if (m < 3) return;
   // Facing from the signed area in window coordinates (GL 1.5 eq. 2.6).
-  std::vector<RasterVertex> rv(m);
+  // The window vertices: on the stack for up to 16 (a clipped triangle or
+  // quad), no heap allocation per polygon.
+  RasterVertex rv_small[16];
+  std::vector<RasterVertex> rv_big;
+  RasterVertex* rv = rv_small;
+  if (m > 16) {
+    rv_big.resize(size_t(m));
+    rv = rv_big.data();
+  }
   for (int i = 0; i < m; ++i) {
     to_window(ctx, pv[i], 0, &rv[i]);
     if (!window_ok(rv[i])) return;
@@ -212,7 +220,7 @@ void draw_polygon(Context* ctx, const Vertex* verts, int n, const Vertex& provok
     flat_v.secondary = provoking.secondary[f];
   }
   if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
-    select_feedback_polygon(ctx, pv, rv.data(), m, P.mode[face], flat ? &flat_v : nullptr);
+    select_feedback_polygon(ctx, pv, rv, m, P.mode[face], flat ? &flat_v : nullptr);
     return;
   }
   FragmentState fs = make_fragment_state(ctx, !front);
