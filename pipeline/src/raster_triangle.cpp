@@ -242,10 +242,9 @@ __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
       _mm256_permutevar8x32_epi32(_mm256_castpd_si256(m), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
 }
 
-// The AVX2 helpers and span loop below (lambdas included) are compiled for
-// AVX2; they run only when the CPU has it (g_avx2).
-#pragma GCC push_options
-#pragma GCC target("avx2")
+// The AVX2 helpers and span loop below are compiled for AVX2 (each function
+// and lambda has the target attribute: GCC and clang alike); they run only
+// when the CPU has it (g_avx2).
 // alpha_test_passes for four lanes (compare_float's predicates: NOTEQUAL is
 // true for NaN, the others false).
 __attribute__((target("avx2"))) inline __m128 alpha_mask(GLenum func, __m128 a, __m128 ref) {
@@ -269,14 +268,14 @@ __attribute__((target("avx2"))) inline __m128 clamp01x4(__m128 c) {
 
 // Four 32-bit words at p: whole, or only the lanes of mask m (the others 0).
 template <typename T>
-inline __m128i load4(const T* p, bool full, __m128i m) {
+__attribute__((target("avx2"))) inline __m128i load4(const T* p, bool full, __m128i m) {
   return full ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(p))
               : _mm_maskload_epi32(reinterpret_cast<const int*>(p), m);
 }
 // Stores the lanes of v where m is set: whole, with `old` (load4's words)
 // in the other lanes, or with a masked store.
 template <typename T>
-inline void store4(T* p, bool full, __m128i m, __m128i v, __m128i old) {
+__attribute__((target("avx2"))) inline void store4(T* p, bool full, __m128i m, __m128i v, __m128i old) {
   if (full) _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_blendv_epi8(old, v, m));
   else _mm_maskstore_epi32(reinterpret_cast<int*>(p), m, v);
 }
@@ -352,7 +351,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   const __m256i byte8 = _mm256_set1_epi32(0xFF);
   const __m256d bias0 = _mm256_set1_pd(double(s.bias[0])), bias1 = _mm256_set1_pd(double(s.bias[1])),
                 bias2 = _mm256_set1_pd(double(s.bias[2]));
-  auto next_group = [&] {
+  auto next_group = [&]() __attribute__((target("avx2"))) {
     if (kBary || edges) {
       ev0 = _mm256_add_pd(ev0, inc0);
       ev1 = _mm256_add_pd(ev1, inc1);
@@ -379,7 +378,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
     // four channel vectors
     __m128 c[4];
     // the perspective weights of the four pixels
-    auto weights = [&](__m256d* w0, __m256d* w1, __m256d* w2) {
+    auto weights = [&](__m256d* w0, __m256d* w1, __m256d* w2) __attribute__((target("avx2"))) {
       __m256d l0, l1, l2;
       if (s.z_plane) {  // barycentrics(): the same operations lane by lane
         const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
@@ -395,7 +394,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       *w1 = _mm256_mul_pd(l1, qb);
       *w2 = _mm256_mul_pd(l2, qc);
     };
-    auto color = [&] {
+    auto color = [&]() __attribute__((target("avx2"))) {
       if constexpr (kBary) {
         __m256d w0, w1, w2;
         weights(&w0, &w1, &w2);
@@ -562,7 +561,6 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   }
   return true;
 }
-#pragma GCC pop_options
 #endif
 
 
