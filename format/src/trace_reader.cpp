@@ -130,6 +130,23 @@ bool TraceReader::open_stream() {
   return true;
 }
 
+// A chunk's payload (zsize bytes of z) decoded into *out (rsize bytes);
+// nullptr, or what is wrong.
+const char* TraceReader::unpack(Codec codec, const std::vector<uint8_t>& z, uint32_t zsize, uint32_t rsize,
+                                std::vector<uint8_t>* out) {
+  out->resize(rsize);
+  if (codec == Codec::Zstd) {
+    size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), out->data(), rsize, z.data(), zsize);
+    if (ZSTD_isError(n) || n != rsize) return "chunk does not decompress";
+  } else if (codec == Codec::None) {
+    if (zsize != rsize) return "stored chunk size mismatch";
+    if (rsize) std::memcpy(out->data(), z.data(), rsize);  // an empty chunk has no buffers (null)
+  } else {
+    return "unknown codec";
+  }
+  return nullptr;
+}
+
 bool TraceReader::load_chunk() {
   chunk_offset_ = pos_;
   if (pos_ == file_size_) {  // clean end without trailer: the writer did not finish
@@ -177,16 +194,8 @@ bool TraceReader::load_chunk() {
     prev_offset_ = raw_prev_offset_;
   }
   raw_prev_offset_ = kNoChunk;
-  raw_.resize(rsize);
-  if (codec == Codec::Zstd) {
-    size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), raw_.data(), rsize, zbuf_.data(), zsize);
-    if (ZSTD_isError(n) || n != rsize) return fail("chunk does not decompress");
-  } else if (codec == Codec::None) {
-    if (zsize != rsize) return fail("stored chunk size mismatch");
-    if (rsize) std::memcpy(raw_.data(), zbuf_.data(), rsize);  // an empty chunk has no buffers (null)
-  } else {
-    return fail(fmt("unknown codec %u", h[5]));
-  }
+  if (codec != Codec::Zstd && codec != Codec::None) return fail(fmt("unknown codec %u", h[5]));
+  if (const char* why = unpack(codec, zbuf_, zsize, rsize, &raw_)) return fail(why);
   ++chunk_index_;
   raw_prev_offset_ = chunk_offset_;
   p_ = raw_.data();
@@ -253,14 +262,7 @@ bool TraceReader::reread_blob(uint64_t id) {
     std::vector<uint8_t> z(zsize);
     if (std::fread(z.data(), 1, zsize, file_) != zsize) return false;
     prev_offset_ = kNoChunk;
-    prev_raw_.resize(rsize);
-    if (static_cast<Codec>(h[5]) == Codec::None) {
-      if (zsize != rsize) return false;
-      if (rsize) std::memcpy(prev_raw_.data(), z.data(), rsize);
-    } else {
-      size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(dctx_), prev_raw_.data(), rsize, z.data(), zsize);
-      if (ZSTD_isError(n) || n != rsize) return false;
-    }
+    if (unpack(static_cast<Codec>(h[5]), z, zsize, rsize, &prev_raw_)) return false;
     prev_offset_ = loc.chunk_offset;
   }
   if (loc.offset + loc.size > prev_raw_.size()) return false;

@@ -163,14 +163,10 @@ void cached_elements(Context* ctx, GLsizei count, GLenum type, const void* indic
     if (!element_attributes(ctx, i)) continue;
     float p[4];
     element_position(ctx->client, i, p);
-    Vertex& v = e.v;  // emit_vertex's steps
-    v.obj = vec4(p[0], p[1], p[2], p[3]);
-    v.edge = ctx->current.edge_flag;
-    v.fogcoord = ctx->current.fogcoord;
-    process_vertex(ctx, &v);
+    make_vertex(ctx, p[0], p[1], p[2], p[3], &e.v);
     e.draw = draw;
     e.index = i;
-    prim_vertex(ctx, v);
+    prim_vertex(ctx, e.v);
   }
   if (last_hit && count > 0) element_attributes(ctx, static_cast<GLint>(index_at(type, indices, count - 1)));
 }

@@ -190,15 +190,11 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
   const StencilFace& sf = ops.stencil->face[fs.back_face ? 1 : 0];
   uint8_t* sp = stencil_on ? fb.stencil_at(f.x, f.y) : nullptr;
   uint8_t sref = static_cast<uint8_t>(std::clamp(sf.ref, 0, 255));
-  auto stencil_write = [&](GLenum op) {
-    uint8_t nv = stencil_op(op, *sp, sref);
-    uint8_t wm = static_cast<uint8_t>(sf.write_mask);
-    *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
-  };
+  auto write_stencil = [&](GLenum op) { stencil_write(sp, op, sref, sf.write_mask); };
   if (stencil_on) {
     uint32_t m = sf.value_mask & 0xFF;
     if (!compare_func(sf.func, sref & m, *sp & m)) {
-      stencil_write(sf.fail);
+      write_stencil(sf.fail);
       return;
     }
   }
@@ -206,12 +202,12 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
     uint32_t z = depth_to_u24(f.z);
     uint32_t* dp = fb.depth_at(f.x, f.y);
     if (!compare_func(ops.depth->func, z, *dp)) {
-      if (stencil_on) stencil_write(sf.zfail);
+      if (stencil_on) write_stencil(sf.zfail);
       return;
     }
     if (ops.depth->mask) *dp = z;
   }
-  if (stencil_on) stencil_write(sf.zpass);
+  if (stencil_on) write_stencil(sf.zpass);
   if (ops.samples_passed) ++*ops.samples_passed;  // part 3: occlusion query (queries.cpp)
 
   const bool mask_all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];

@@ -63,6 +63,11 @@ void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, 
 
 // Exposed for unit tests.
 uint8_t stencil_op(GLenum op, uint8_t value, uint8_t ref);
+// The stencil write of a fragment: op's result under the write mask.
+inline void stencil_write(uint8_t* sp, GLenum op, uint8_t ref, GLuint write_mask) {
+  const uint8_t nv = stencil_op(op, *sp, ref), wm = static_cast<uint8_t>(write_mask);
+  *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
+}
 bool compare_func(GLenum func, uint32_t a, uint32_t b);  // a func b ("fragment vs stored")
 float blend_factor_rgb(GLenum f, const float* s, const float* d, const float* c, int channel);
 float blend_factor_alpha(GLenum f, const float* s, const float* d, const float* c);

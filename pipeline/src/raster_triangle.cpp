@@ -210,11 +210,6 @@ inline Vec4 fogged(const FastTri& t, double w0, double w1, double w2, const floa
 }
 
 #if defined(__x86_64__)
-// AVX2 span loop for a row of a fast-path triangle without blending and with
-// the z plane: four pixels per step, each lane computing exactly what the
-// scalar loop computes (same IEEE operations in the same order; the edge
-// values are exact integers in double). Returns false when it cannot take
-// the span (edge values too large to be exact in double).
 // AVX2 usable: the CPU has it (CPUID leaf 7) and the OS saves the YMM
 // registers (OSXSAVE and XCR0 bits 1-2). Read with CPUID directly rather
 // than __builtin_cpu_supports, whose libgcc state would be exported from
@@ -462,28 +457,23 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       _mm_store_si128(reinterpret_cast<__m128i*>(zl), zi);
       _mm_store_si128(reinterpret_cast<__m128i*>(pl), pass);
       const uint32_t m = t.sface.value_mask & 0xFF;
-      const uint8_t wm = static_cast<uint8_t>(t.sface.write_mask);
-      auto stencil_write = [&](uint8_t* sp, GLenum op) {
-        const uint8_t nv = stencil_op(op, *sp, t.sref);
-        *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
-      };
       for (int k = 0; k < 4; ++k) {
         if (!pl[k]) continue;
         uint8_t* sp = srow + x + k;
         if (!compare_func(t.sface.func, t.sref & m, *sp & m)) {
-          stencil_write(sp, t.sface.fail);
+          stencil_write(sp, t.sface.fail, t.sref, t.sface.write_mask);
           pl[k] = 0;
           continue;
         }
         if constexpr (M != kNoDepth) {
           if (!depth_pass<M>(zl[k], dp[x + k])) {
-            stencil_write(sp, t.sface.zfail);
+            stencil_write(sp, t.sface.zfail, t.sref, t.sface.write_mask);
             pl[k] = 0;
             continue;
           }
           if constexpr (DW) dp[x + k] = zl[k];
         }
-        stencil_write(sp, t.sface.zpass);
+        stencil_write(sp, t.sface.zpass, t.sref, t.sface.write_mask);
       }
       pass = _mm_load_si128(reinterpret_cast<const __m128i*>(pl));
     } else if constexpr (M != kNoDepth) {
@@ -580,12 +570,11 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     int64_t e[3];
     for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
     uint8_t* srow = t.stencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;
+    uint32_t* dp = (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr;
+    uint8_t* row = t.buf.pixel(0, y);
 #if defined(__x86_64__)
     // a narrow triangle: the lanes test the edges (no row_span)
-    if (narrow && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2],
-                                                       (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr,
-                                                       t.buf.pixel(0, y), srow, true))
-      continue;
+    if (narrow && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
 #endif
     int xa, xb;
     row_span(s, e, x0, x1, &xa, &xb);
@@ -594,17 +583,10 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     int64_t e0 = e[0] + s.a[0] * kSubpixelOne * k0, e1 = e[1] + s.a[1] * kSubpixelOne * k0,
             e2 = e[2] + s.a[2] * kSubpixelOne * k0;
     const int64_t s0 = s.a[0] * kSubpixelOne, s1 = s.a[1] * kSubpixelOne, s2 = s.a[2] * kSubpixelOne;
-    uint32_t* dp = (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr;
-    uint8_t* row = t.buf.pixel(0, y);
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
     if (simd && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
 #endif
-    // process_fragment_ops' stencil write: op under the write mask
-    auto stencil_write = [&t](uint8_t* sp, GLenum op) {
-      const uint8_t nv = stencil_op(op, *sp, t.sref), wm = static_cast<uint8_t>(t.sface.write_mask);
-      *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
-    };
     // The colour of pixel x as process_fragment_ops has it before its tests:
     // interpolated (perspective weights), fogged, clamped.
     auto color_at = [&](int x, int64_t e0, int64_t e1, int64_t e2, float* c) {
@@ -639,7 +621,7 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
       if (srow) {  // the stencil test comes before the depth test
         const uint32_t m = t.sface.value_mask & 0xFF;
         if (!compare_func(t.sface.func, t.sref & m, srow[x] & m)) {
-          stencil_write(&srow[x], t.sface.fail);
+          stencil_write(&srow[x], t.sface.fail, t.sref, t.sface.write_mask);
           continue;
         }
       }
@@ -653,12 +635,12 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
         }
         const uint32_t zi = depth_to_u24(z);
         if (!depth_pass<M>(zi, dp[x])) {
-          if (srow) stencil_write(&srow[x], t.sface.zfail);
+          if (srow) stencil_write(&srow[x], t.sface.zfail, t.sref, t.sface.write_mask);
           continue;
         }
         if constexpr (DW) dp[x] = zi;
       }
-      if (srow) stencil_write(&srow[x], t.sface.zpass);
+      if (srow) stencil_write(&srow[x], t.sface.zpass, t.sref, t.sface.write_mask);
       if (t.no_color) continue;
       uint8_t* px = row + x * 4;
       if constexpr (!FOG && !SMOOTH && !BLEND) {

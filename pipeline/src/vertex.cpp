@@ -31,11 +31,15 @@ void emit_vertex(Context* ctx, float x, float y, float z, float w) {
     return;
   }
   Vertex v;
-  v.obj = vec4(x, y, z, w);
-  v.edge = ctx->current.edge_flag;
-  v.fogcoord = ctx->current.fogcoord;
-  process_vertex(ctx, &v);
+  make_vertex(ctx, x, y, z, w, &v);
   prim_vertex(ctx, v);
+}
+
+void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v) {
+  v->obj = vec4(x, y, z, w);
+  v->edge = ctx->current.edge_flag;
+  v->fogcoord = ctx->current.fogcoord;
+  process_vertex(ctx, v);
 }
 
 void api_vertex(float x, float y, float z, float w) {

@@ -20,6 +20,8 @@ void apply_color_material(Context* ctx);
 // Builds a vertex from the current attributes, runs per-vertex operations
 // and hands it to primitive assembly.
 void emit_vertex(Context* ctx, float x, float y, float z, float w);
+// emit_vertex's vertex: position, current edge flag and fog coordinate, processed.
+void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v);
 
 // transform.cpp: eye/clip coordinates, normal, lighting, texture matrices.
 void process_vertex(Context* ctx, Vertex* v);

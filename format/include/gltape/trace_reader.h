@@ -147,6 +147,8 @@ class TraceReader {
   bool fail(const std::string& what);
   bool fail_at_record(const std::string& what);
   bool reread_blob(uint64_t id);
+  const char* unpack(Codec codec, const std::vector<uint8_t>& z, uint32_t zsize, uint32_t rsize,
+                     std::vector<uint8_t>* out);
 
   std::string path_;
   std::FILE* file_ = nullptr;
