@@ -27,6 +27,7 @@ add_library(softgl_core STATIC
   src/clip.cpp
   src/primitive.cpp
   src/raster_triangle.cpp
+  src/raster_textured.cpp
   src/raster_queue.cpp
   src/pixel_alloc.cpp
   src/raster_line.cpp

@@ -35,19 +35,6 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
   return fs;
 }
 
-bool compare_func(GLenum func, uint32_t a, uint32_t b) {
-  switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return a < b;
-    case GL_EQUAL: return a == b;
-    case GL_LEQUAL: return a <= b;
-    case GL_GREATER: return a > b;
-    case GL_NOTEQUAL: return a != b;
-    case GL_GEQUAL: return a >= b;
-    default: return true;  // GL_ALWAYS
-  }
-}
-
 static bool compare_float(GLenum func, float a, float b) {
   switch (func) {
     case GL_NEVER: return false;

@@ -68,7 +68,19 @@ inline void stencil_write(uint8_t* sp, GLenum op, uint8_t ref, GLuint write_mask
   const uint8_t nv = stencil_op(op, *sp, ref), wm = static_cast<uint8_t>(write_mask);
   *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
 }
-bool compare_func(GLenum func, uint32_t a, uint32_t b);  // a func b ("fragment vs stored")
+// a func b ("fragment vs stored")
+inline bool compare_func(GLenum func, uint32_t a, uint32_t b) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < b;
+    case GL_EQUAL: return a == b;
+    case GL_LEQUAL: return a <= b;
+    case GL_GREATER: return a > b;
+    case GL_NOTEQUAL: return a != b;
+    case GL_GEQUAL: return a >= b;
+    default: return true;  // GL_ALWAYS
+  }
+}
 float blend_factor_rgb(GLenum f, const float* s, const float* d, const float* c, int channel);
 float blend_factor_alpha(GLenum f, const float* s, const float* d, const float* c);
 float blend_equation(GLenum eq, float s, float sf, float d, float df);

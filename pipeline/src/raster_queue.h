@@ -68,9 +68,15 @@ struct GeneralTri {
   TexEnvState env[kMaxTextureUnits];
   uint32_t stipple_rows[32];
   bool stipple, smooth;
+  bool textured;  // rasterize_textured_rows takes it (textured_rows_eligible)
 };
 // Rasterizes the part of g's triangle inside [x0, x1) x [y0, y1).
 void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1);
+// A general-path triangle with 2D textures and no level of detail, one
+// RGBA8 buffer, no logic op, masks, stipple or antialiasing: the textured
+// span loops (raster_textured.cpp), the same bits as rasterize_general_rows.
+bool textured_rows_eligible(const Context* ctx, const FragmentState& fs);
+void rasterize_textured_rows(const GeneralTri& g, int x0, int y0, int x1, int y1);
 struct RasterJob;
 // Fills j as a general-path job for s with copies of ctx's state.
 void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup& s, RasterJob* j);

@@ -15,6 +15,7 @@
 #include "fog.h"
 #include "raster.h"
 #include "raster_queue.h"
+#include "raster_span.h"
 #include "texture_sample.h"
 
 namespace sgl {
@@ -127,47 +128,6 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
     s->maxy = std::min(ry1, s->maxy + 1);
   }
   return s->minx < s->maxx && s->miny < s->maxy;
-}
-
-// Barycentric weights at the centre of pixel (x, y): from the unsnapped
-// plane (z_plane), else from the edge functions e (fixed point).
-static inline void barycentrics(const TriangleSetup& s, double inv_area, int64_t e0, int64_t e1, int64_t e2, int x,
-                                int y, double* l0, double* l1, double* l2) {
-  if (s.z_plane) {
-    const double px = x + 0.5, py = y + 0.5;
-    *l1 = s.l1a + s.l1x * px + s.l1y * py;
-    *l2 = s.l2a + s.l2x * px + s.l2y * py;
-    *l0 = 1.0 - *l1 - *l2;
-  } else {
-    *l0 = double(e0) * inv_area;
-    *l1 = double(e1) * inv_area;
-    *l2 = double(e2) * inv_area;
-  }
-}
-
-static inline bool stipple_pass(const uint32_t* rows, int x, int y) {
-  return (rows[y & 31] >> (31 - (x & 31))) & 1u;
-}
-
-// The pixels [*xa, *xb) of a row, within [x0, x1), whose centres pass all
-// three edge functions; e[i] is edge i at the centre of pixel x0. Exact
-// integer arithmetic: the same pixels as testing each one.
-static inline void row_span(const TriangleSetup& s, const int64_t e[3], int x0, int x1, int* xa, int* xb) {
-  int64_t lo = 0, hi = int64_t(x1) - x0;  // k in [lo, hi)
-  for (int i = 0; i < 3; ++i) {
-    const int64_t v = e[i] + s.bias[i];       // inside: v + A k >= 0
-    const int64_t A = s.a[i] * kSubpixelOne;  // step per pixel
-    if (A == 0) {
-      if (v < 0) hi = lo;
-    } else if (A > 0) {
-      if (v < 0) lo = std::max(lo, (-v + A - 1) / A);
-    } else {
-      if (v < 0) hi = lo;
-      else hi = std::min(hi, v / -A + 1);
-    }
-  }
-  *xa = x0 + static_cast<int>(lo);
-  *xb = x0 + static_cast<int>(std::max(lo, hi));
 }
 
 // ---- fast path ---------------------------------------------------------------
@@ -799,6 +759,7 @@ void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup
   g.stipple = ctx->polygon.stipple;
   g.smooth = ctx->polygon.smooth;
   if (g.stipple) std::memcpy(g.stipple_rows, ctx->polygon_stipple.rows, sizeof g.stipple_rows);
+  g.textured = textured_rows_eligible(ctx, fs);
   j->x0 = s.minx;
   j->y0 = s.miny;
   j->x1 = s.maxx;
@@ -806,6 +767,10 @@ void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup
 }
 
 void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1) {
+  if (g.textured) {
+    rasterize_textured_rows(g, x0, y0, x1, y1);
+    return;
+  }
   const TriangleSetup& s = *g.s;
   const FragmentState& fs = g.fs;
   x0 = std::max(x0, s.minx);

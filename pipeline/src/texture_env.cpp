@@ -21,47 +21,6 @@ bool choose_textures(Context* ctx, TextureObject** tex, int* target) {
   return any;
 }
 
-static Vec4 clamp4(const Vec4& v) { return vec4(clamp01(v[0]), clamp01(v[1]), clamp01(v[2]), clamp01(v[3])); }
-
-Vec4 texture_function(GLenum mode, GLenum base, const Vec4& cf, const Vec4& ct, const Vec4& cc) {
-  Vec4 r = cf;
-  const bool has_rgb = base != GL_ALPHA;
-  const bool has_alpha = base == GL_ALPHA || base == GL_LUMINANCE_ALPHA || base == GL_INTENSITY || base == GL_RGBA;
-  switch (mode) {
-    case GL_REPLACE:
-      if (has_rgb)
-        for (int k = 0; k < 3; ++k) r[k] = ct[k];
-      if (has_alpha) r[3] = ct[3];
-      break;
-    case GL_MODULATE:
-      if (has_rgb)
-        for (int k = 0; k < 3; ++k) r[k] = cf[k] * ct[k];
-      if (has_alpha) r[3] = cf[3] * ct[3];
-      break;
-    case GL_DECAL:
-      if (base == GL_RGB) {
-        for (int k = 0; k < 3; ++k) r[k] = ct[k];
-      } else if (base == GL_RGBA) {
-        for (int k = 0; k < 3; ++k) r[k] = cf[k] * (1.0f - ct[3]) + ct[k] * ct[3];
-      }
-      break;
-    case GL_BLEND:
-      if (has_rgb)
-        for (int k = 0; k < 3; ++k) r[k] = cf[k] * (1.0f - ct[k]) + cc[k] * ct[k];
-      if (base == GL_INTENSITY) r[3] = cf[3] * (1.0f - ct[3]) + cc[3] * ct[3];
-      else if (has_alpha) r[3] = cf[3] * ct[3];
-      break;
-    case GL_ADD:
-      if (has_rgb)
-        for (int k = 0; k < 3; ++k) r[k] = cf[k] + ct[k];
-      if (base == GL_INTENSITY) r[3] = cf[3] + ct[3];
-      else if (has_alpha) r[3] = cf[3] * ct[3];
-      break;
-    default: break;
-  }
-  return clamp4(r);
-}
-
 static Vec4 combine_source(GLenum src, const Vec4& tex, const Vec4& previous, const Vec4& primary,
                            const Vec4& constant, const Vec4* unit_tex, const bool* unit_ok) {
   switch (src) {
@@ -98,12 +57,27 @@ static float combine_fn(GLenum fn, float a0, float a1, float a2) {
   }
 }
 
+// How many of Arg0..Arg2 a combine function reads.
+static int combine_args(GLenum fn) {
+  switch (fn) {
+    case GL_REPLACE: return 1;
+    case GL_INTERPOLATE: return 3;
+    default: return 2;
+  }
+}
+
 Vec4 texture_combine(const TexEnvState& env, const Vec4& tex, const Vec4& previous, const Vec4& primary,
                      const Vec4* unit_tex, const bool* unit_ok) {
-  Vec4 arg_rgb[3], arg_a[3];
-  for (int i = 0; i < 3; ++i) {
+  // the arguments the functions read (REPLACE one, INTERPOLATE three, the
+  // others two; DOT3_RGBA none of the alpha ones); the rest stay 0
+  Vec4 arg_rgb[3] = {}, arg_a[3] = {};
+  const bool dot3_rgba = env.combine_rgb == GL_DOT3_RGBA;
+  const int nrgb = combine_args(env.combine_rgb), na = dot3_rgba ? 0 : combine_args(env.combine_alpha);
+  for (int i = 0; i < nrgb; ++i) {
     Vec4 s = combine_source(env.source_rgb[i], tex, previous, primary, env.color, unit_tex, unit_ok);
     for (int k = 0; k < 3; ++k) arg_rgb[i][k] = operand_rgb(env.operand_rgb[i], s, k);
+  }
+  for (int i = 0; i < na; ++i) {
     Vec4 sa = combine_source(env.source_alpha[i], tex, previous, primary, env.color, unit_tex, unit_ok);
     arg_a[i][3] = env.operand_alpha[i] == GL_ONE_MINUS_SRC_ALPHA ? 1.0f - sa[3] : sa[3];
   }
@@ -117,7 +91,7 @@ Vec4 texture_combine(const TexEnvState& env, const Vec4& tex, const Vec4& previo
     for (int k = 0; k < 3; ++k) r[k] = combine_fn(env.combine_rgb, arg_rgb[0][k], arg_rgb[1][k], arg_rgb[2][k]);
   }
   for (int k = 0; k < 3; ++k) r[k] = clamp01(r[k] * env.rgb_scale);
-  if (env.combine_rgb == GL_DOT3_RGBA) {
+  if (dot3_rgba) {
     r[3] = clamp01(r[3] * env.alpha_scale);  // alpha comes from the dot product
   } else {
     r[3] = clamp01(combine_fn(env.combine_alpha, arg_a[0][3], arg_a[1][3], arg_a[2][3]) * env.alpha_scale);

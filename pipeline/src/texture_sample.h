@@ -12,6 +12,10 @@
 //   float lambda = texture_lod(*obj, target, frag.tex_deriv[u], bias);
 //   Vec4 c = sample_texture(*obj, target, s, t, r, lambda);
 #pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
 #include "context.h"
 #include "raster.h"
 
@@ -36,11 +40,79 @@ Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, fl
 // Cube map: face (0..5 = +X..-Z) and 2D coordinates in [0, 1] (table 3.19).
 void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* t);
 
-// Wraps a texel index for one axis (NEAREST case of table 3.19 / 3.8.7).
-// Returns an index in [-1, size] (-1 and size: the border).
-int wrap_nearest(GLenum wrap, float coord, int size);
-// LINEAR case: i0, i1 and the weight of i1.
-void wrap_linear(GLenum wrap, float coord, int size, int* i0, int* i1, float* alpha);
+// Wraps a texel index for one axis (NEAREST case of table 3.19 / 3.8.7):
+// wrap_nearest returns an index in [-1, size] (-1 and size: the border);
+// wrap_linear (LINEAR case) gives i0, i1 and the weight of i1. Inline: the
+// textured span loops (raster_textured.cpp) inline them.
+// floor(v) as an integer; NaN gives 0 and huge values are clamped to
+// +-2^62 (the conversion of an out-of-range double is undefined behaviour).
+__attribute__((always_inline)) inline int64_t floor_i64(double v) {
+  if (!(v == v)) return 0;
+  v = std::floor(v);
+  constexpr double kMax = 4611686018427387904.0;  // 2^62
+  if (v > kMax) return int64_t(1) << 62;
+  if (v < -kMax) return -(int64_t(1) << 62);
+  return int64_t(v);
+}
+
+__attribute__((always_inline)) inline float mirror(float s) {
+  float f = std::floor(s);
+  float frac = s - f;
+  return (floor_i64(f) & 1) ? 1.0f - frac : frac;
+}
+
+__attribute__((always_inline)) inline int wrap_nearest(GLenum wrap, float s, int n) {
+  switch (wrap) {
+    case GL_REPEAT: {
+      int64_t i = floor_i64(double(s) * n);
+      if ((n & (n - 1)) == 0) return int(i & (n - 1));  // a power of two: the modulo below
+      int64_t m = i % n;
+      return int(m < 0 ? m + n : m);
+    }
+    case GL_CLAMP_TO_BORDER: {
+      float lo = -0.5f / float(n), hi = 1.0f + 0.5f / float(n);
+      int64_t i = floor_i64(std::clamp(s, lo, hi) * float(n));
+      return int(std::clamp<int64_t>(i, -1, n));
+    }
+    case GL_MIRRORED_REPEAT: s = mirror(s); [[fallthrough]];
+    default: {  // CLAMP, CLAMP_TO_EDGE
+      int64_t i = floor_i64(std::clamp(s, 0.0f, 1.0f) * float(n));
+      return int(std::clamp<int64_t>(i, 0, n - 1));
+    }
+  }
+}
+
+__attribute__((always_inline)) inline void wrap_linear(GLenum wrap, float s, int n, int* i0, int* i1, float* alpha) {
+  double u;
+  switch (wrap) {
+    case GL_REPEAT: u = double(s) * n; break;
+    case GL_CLAMP: u = std::clamp(double(s), 0.0, 1.0) * n; break;
+    case GL_CLAMP_TO_BORDER: u = std::clamp(double(s), -0.5 / n, 1.0 + 0.5 / n) * n; break;
+    case GL_MIRRORED_REPEAT: u = std::clamp(double(mirror(s)), 0.5 / n, 1.0 - 0.5 / n) * n; break;
+    default: u = std::clamp(double(s), 0.5 / n, 1.0 - 0.5 / n) * n; break;  // CLAMP_TO_EDGE
+  }
+  double f = std::floor(u - 0.5);
+  *alpha = float(u - 0.5 - f);
+  int64_t a = floor_i64(f), b = a + 1;
+  if (wrap == GL_REPEAT && (n & (n - 1)) == 0) {  // a power of two: the same as the modulo below
+    a &= n - 1;
+    b &= n - 1;
+  } else if (wrap == GL_REPEAT) {
+    a %= n;
+    if (a < 0) a += n;
+    b %= n;
+    if (b < 0) b += n;
+  } else if (wrap == GL_CLAMP_TO_EDGE || wrap == GL_MIRRORED_REPEAT) {
+    a = std::clamp<int64_t>(a, 0, n - 1);
+    b = std::clamp<int64_t>(b, 0, n - 1);
+  } else {  // CLAMP, CLAMP_TO_BORDER: -1 and n are border texels
+    a = std::clamp<int64_t>(a, -1, n);
+    b = std::clamp<int64_t>(b, -1, n);
+  }
+  *i0 = int(a);
+  *i1 = int(b);
+}
+
 
 // Rasterizer hooks: fill f->texcoord, f->tex_deriv and f->fogcoord.
 // Texture coordinates (with their screen derivatives) of the units in

@@ -46,7 +46,8 @@ add_executable(softgl_part2_tests
   part2_scenes.cpp
   texture_test.cpp
   fog_test.cpp
-  display_list_test.cpp)
+  display_list_test.cpp
+  textured_path_test.cpp)
 target_include_directories(softgl_part2_tests PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src
                            ${CMAKE_BINARY_DIR}/pipeline/generated)
 target_compile_definitions(softgl_part2_tests PRIVATE
@@ -56,6 +57,10 @@ target_compile_definitions(softgl_part2_tests PRIVATE
 target_link_libraries(softgl_part2_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
 target_link_options(softgl_part2_tests PRIVATE -Wl,--exclude-libs,ALL)
 gtest_discover_tests(softgl_part2_tests PROPERTIES LABELS pipeline DISCOVERY_TIMEOUT 60)
+# The textured span loops again without AVX2 (SOFTGL_SIMD=0: compiled for
+# the baseline x86-64): the same bits.
+add_test(NAME TexturedPath.scalar-spans COMMAND softgl_part2_tests --gtest_filter=TexturedPath.*)
+set_tests_properties(TexturedPath.scalar-spans PROPERTIES LABELS pipeline ENVIRONMENT "SOFTGL_SIMD=0")
 
 # Part 3 (raster position, bitmaps, pixel path, accumulation, selection and
 # feedback, evaluators, buffer objects, queries): its own executable.

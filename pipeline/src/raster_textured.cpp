@@ -1,0 +1,260 @@
+// Textured triangles' span loops: a general-path triangle whose fragments
+// need 2D textures (any units) at one level (GL_NEAREST or GL_LINEAR for both
+// filters: no level of detail), the texture environment, fog, the alpha,
+// stencil and depth tests, blending and an RGBA8 write to one buffer. It
+// computes what rasterize_general_rows and process_fragment_ops compute,
+// with the same operations in the same order (the same bits: tests/pipeline
+// TexturedPath.*), but:
+//   - the stencil and depth tests come before texturing when no alpha test
+//     needs the colour (texturing has no side effects: a fragment that fails
+//     them is never textured);
+//   - it interpolates only what is read (the units' s, t, q; the fog
+//     coordinate with GL_FOG);
+//   - an interior bilinear or nearest sample is inlined (the border and
+//     edge cases call sample_level);
+//   - on a CPU with AVX2 the loop is compiled for it (floor becomes one
+//     instruction); the arithmetic is the same IEEE operations.
+#include <cstring>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+#include "fog.h"
+#include "raster.h"
+#include "raster_queue.h"
+#include "raster_span.h"
+#include "texture_env.h"
+#include "texture_sample.h"
+
+namespace sgl {
+
+bool textured_rows_eligible(const Context* ctx, const FragmentState& fs) {
+  const ColorBufferState& cb = ctx->color;
+  if (fs.nbuffers != 1 || fs.color_sum || cb.logic_op || ctx->p3.active_query || ctx->polygon.smooth ||
+      ctx->polygon.stipple || !fs.texturing || fs.lod_units)
+    return false;
+  if (!(cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3])) return false;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!fs.tex[u]) continue;
+    const TextureObject& t = *fs.tex[u];
+    const TextureImage& im = t.image[0][t.params.base_level];
+    // no level of detail (lod_units is 0): min and mag filter are one of NEAREST, LINEAR
+    if (fs.tex_target[u] != kTex2D || im.base_format == GL_DEPTH_COMPONENT) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// A unit's texture as the loops read it, and its coordinates' terms: s, t,
+// q (components 0, 1, 3) at A, and B - A, C - A, in double.
+struct TexRead {
+  int unit;
+  const TextureObject* obj;
+  const TextureImage* im;
+  int level, w, h, b;
+  GLenum wrap_s, wrap_t;
+  bool linear;  // GL_LINEAR (both filters), else GL_NEAREST
+  GLenum base;  // texture_env_base_format
+  double ta[4], tb[4], tc[4];
+};
+
+// sample_level(obj, 0, level, LINEAR or NEAREST, s, t, ...) for a 2D colour
+// texture: the interior case inline, the rest through sample_level.
+__attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, float t) {
+  if (r.linear) {
+    int i0, i1, j0, j1;
+    float a, bb;
+    wrap_linear(r.wrap_s, s, r.w, &i0, &i1, &a);
+    wrap_linear(r.wrap_t, t, r.h, &j0, &j1, &bb);
+    if (unsigned(i0) < unsigned(r.w) && unsigned(i1) < unsigned(r.w) && unsigned(j0) < unsigned(r.h) &&
+        unsigned(j1) < unsigned(r.h)) {
+      const float* q[4] = {r.im->texel(i0 + r.b, j0 + r.b, 0), r.im->texel(i1 + r.b, j0 + r.b, 0),
+                           r.im->texel(i0 + r.b, j1 + r.b, 0), r.im->texel(i1 + r.b, j1 + r.b, 0)};
+      const float wg[4] = {(1.0f - a) * (1.0f - bb), a * (1.0f - bb), (1.0f - a) * bb, a * bb};
+      Vec4 out = vec4(0, 0, 0, 0);
+      for (int n = 0; n < 4; ++n) {
+        if (wg[n] == 0.0f) continue;
+        for (int c = 0; c < 4; ++c) out[c] += wg[n] * q[n][c];
+      }
+      return out;
+    }
+    return sample_level(*r.obj, 0, r.level, GL_LINEAR, s, t, 0.0f, 2, false, 0.0f);
+  } else {
+    const int i = wrap_nearest(r.wrap_s, s, r.w), j = wrap_nearest(r.wrap_t, t, r.h);
+    if (unsigned(i) < unsigned(r.w) && unsigned(j) < unsigned(r.h)) {
+      const float* p = r.im->texel(i + r.b, j + r.b, 0);
+      return vec4(p[0], p[1], p[2], p[3]);
+    }
+    return sample_level(*r.obj, 0, r.level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
+  }
+}
+
+__attribute__((always_inline)) inline void textured_rows_body(const GeneralTri& g, int x0, int y0, int x1, int y1) {
+  const TriangleSetup& s = *g.s;
+  const FragmentState& fs = g.fs;
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  TexRead tr[kMaxTextureUnits];
+  int nunits = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!fs.tex[u]) continue;
+    const TextureObject& obj = *fs.tex[u];
+    TexRead& r = tr[nunits++];
+    r.unit = u;
+    r.obj = &obj;
+    r.level = obj.params.base_level;
+    r.im = &obj.image[0][r.level];
+    r.b = r.im->border;
+    r.w = r.im->width - 2 * r.b;
+    r.h = r.im->height - 2 * r.b;
+    r.wrap_s = obj.params.wrap_s;
+    r.wrap_t = obj.params.wrap_t;
+    r.linear = obj.params.mag_filter == GL_LINEAR;  // == min_filter (no level of detail)
+    r.base = texture_env_base_format(obj);
+    for (int k = 0; k < 4; ++k) {
+      r.ta[k] = A.texcoord[u][k];
+      r.tb[k] = B.texcoord[u][k] - r.ta[k];
+      r.tc[k] = C.texcoord[u][k] - r.ta[k];
+    }
+  }
+  const double inv_area = 1.0 / double(s.area2);
+  float dB[4], dC[4];
+  for (int k = 0; k < 4; ++k) {
+    dB[k] = B.color[k] - A.color[k];
+    dC[k] = C.color[k] - A.color[k];
+  }
+  const double f0 = A.fogcoord, fb = B.fogcoord - f0, fc = C.fogcoord - f0;
+  const ColorBufferState& cb = g.cb;
+  const bool depth_on = g.depth.test && g.ops.fb->has_depth();
+  const GLenum depth_func = g.depth.func;
+  const bool depth_write = g.depth.mask;
+  Framebuffer& fbuf = *g.ops.fb;
+  const bool stencil_on = g.stencil.test && fbuf.has_stencil();
+  const StencilFace& sf = g.stencil.face[fs.back_face ? 1 : 0];
+  const uint8_t sref = static_cast<uint8_t>(std::clamp(sf.ref, 0, 255));
+  const uint32_t smask = sf.value_mask & 0xFF;
+  const bool alpha_first = cb.alpha_test;  // the alpha test needs the colour before the other tests
+  ColorBuffer& out = *fs.buffers[0];
+  x0 = std::max(x0, s.minx);
+  y0 = std::max(y0, s.miny);
+  x1 = std::min(x1, s.maxx);
+  y1 = std::min(y1, s.maxy);
+  if (x0 >= x1 || y0 >= y1) return;
+  const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
+  const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
+  for (int y = y0; y < y1; ++y) {
+    const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
+    int64_t e[3];
+    for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
+    int xa, xb;
+    row_span(s, e, x0, x1, &xa, &xb);
+    if (xa >= xb) continue;
+    int64_t e0 = e[0] + st0 * int64_t(xa - x0), e1 = e[1] + st1 * int64_t(xa - x0), e2 = e[2] + st2 * int64_t(xa - x0);
+    uint8_t* srow = stencil_on ? fbuf.stencil_at(0, y) : nullptr;
+    uint32_t* drow = depth_on ? fbuf.depth_at(0, y) : nullptr;
+    uint8_t* crow = out.pixel(0, y);
+    for (int x = xa; x < xb; ++x, e0 += st0, e1 += st1, e2 += st2) {
+      double l0, l1, l2;
+      barycentrics(s, inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
+      double z;
+      if (s.z_plane)
+        z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
+      else
+        z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+      // the fragment's colour as process_fragment_ops has it before its tests
+      auto shade = [&]() __attribute__((always_inline)) {
+        const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+        Vec4 primary;
+        if (!s.flat) {
+          const double inv = 1.0 / (w0 + w1 + w2);
+          const float p1 = float(w1 * inv), p2 = float(w2 * inv);
+          for (int k = 0; k < 4; ++k) primary[k] = A.color[k] + p1 * dB[k] + p2 * dC[k];
+        } else {
+          primary = s.flat_color;
+        }
+        // interpolate_triangle_extras' weights and coordinates
+        double W = 0.0;
+        W += w0;
+        W += w1;
+        W += w2;
+        const double invW = W != 0.0 ? 1.0 / W : 0.0;
+        const double q1 = w1 * invW, q2 = w2 * invW;
+        // apply_texturing: every unit samples, then the environments in unit order
+        Vec4 unit_tex[kMaxTextureUnits];
+        bool ok[kMaxTextureUnits] = {};
+        for (int n = 0; n < nunits; ++n) {
+          const TexRead& r = tr[n];
+          const float tc0 = float(r.ta[0] + q1 * r.tb[0] + q2 * r.tc[0]);
+          const float tc1 = float(r.ta[1] + q1 * r.tb[1] + q2 * r.tc[1]);
+          const float tc3 = float(r.ta[3] + q1 * r.tb[3] + q2 * r.tc[3]);
+          const float q = tc3 != 0.0f ? tc3 : 1.0f;
+          unit_tex[r.unit] = sample_2d(r, tc0 / q, tc1 / q);
+          ok[r.unit] = true;
+        }
+        Vec4 c = primary;
+        for (int n = 0; n < nunits; ++n) {
+          const int u = tr[n].unit;
+          const TexEnvState& env = g.env[u];
+          if (env.mode == GL_COMBINE) c = texture_combine(env, unit_tex[u], c, primary, unit_tex, ok);
+          else c = texture_function(env.mode, tr[n].base, c, unit_tex[u], env.color);
+        }
+        if (fs.fog) c = apply_fog(g.fog, float(f0 + q1 * fb + q2 * fc), c);
+        for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);  // (coverage is 1: no antialiasing)
+        return c;
+      };
+      Vec4 c;
+      if (alpha_first) {
+        c = shade();
+        if (!alpha_test_passes(cb, c[3])) continue;
+      }
+      uint8_t* sp = stencil_on ? srow + x : nullptr;
+      if (stencil_on && !compare_func(sf.func, sref & smask, *sp & smask)) {
+        stencil_write(sp, sf.fail, sref, sf.write_mask);
+        continue;
+      }
+      if (depth_on) {
+        const uint32_t zi = depth_to_u24(z);
+        if (!compare_func(depth_func, zi, drow[x])) {
+          if (stencil_on) stencil_write(sp, sf.zfail, sref, sf.write_mask);
+          continue;
+        }
+        if (depth_write) drow[x] = zi;
+      }
+      if (stencil_on) stencil_write(sp, sf.zpass, sref, sf.write_mask);
+      if (!alpha_first) c = shade();
+      uint8_t* px = crow + 4 * size_t(x);
+      if (cb.blend) {
+        blend_pixel(cb, c.v, px, px);
+      } else {
+        for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
+      }
+    }
+  }
+}
+
+void textured_rows_plain(const GeneralTri& g, int x0, int y0, int x1, int y1) {
+  textured_rows_body(g, x0, y0, x1, y1);
+}
+
+#if defined(__x86_64__)
+__attribute__((target("avx2"))) void textured_rows_avx2(const GeneralTri& g, int x0, int y0, int x1, int y1) {
+  textured_rows_body(g, x0, y0, x1, y1);
+}
+#endif
+
+}  // namespace
+
+void rasterize_textured_rows(const GeneralTri& g, int x0, int y0, int x1, int y1) {
+#if defined(__x86_64__)
+  if (cpu_has_avx2()) {
+    textured_rows_avx2(g, x0, y0, x1, y1);
+    return;
+  }
+#endif
+  textured_rows_plain(g, x0, y0, x1, y1);
+}
+
+}  // namespace sgl

@@ -1,0 +1,267 @@
+// The textured span loops (raster_textured.cpp) must give the same bits as
+// the general per-fragment path. GL_POLYGON_STIPPLE with its initial
+// all-ones pattern changes no pixel but sends every fragment down the
+// general path; without it, eligible triangles take the textured loops
+// (checked with textured_rows_eligible, so the comparison cannot pass by
+// both sides taking one path).
+#include <gtest/gtest.h>
+#include <softgl/softgl.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "context.h"
+#include "fragment.h"
+#include "raster_queue.h"
+
+namespace {
+
+struct TexCase {
+  GLenum filter;     // GL_NEAREST or GL_LINEAR (both filters)
+  GLenum wrap;       // wrap_s; wrap_t is the next one in kWraps
+  GLenum format;     // internal format and format of the image
+  GLenum env;        // GL_MODULATE ... GL_ADD, or GL_COMBINE (see combine)
+  int combine = 0;   // GL_COMBINE: 0 INTERPOLATE, 1 DOT3_RGBA, 2 ADD_SIGNED with a crossbar to unit 1
+  bool two_units = false;  // unit 1 modulates a second texture (with a border)
+  bool flat = false, blend = false, fog = false, alpha = false, stencil = false;
+};
+
+struct Scene {
+  std::vector<uint8_t> color;
+  std::vector<uint32_t> depth;
+  std::vector<uint8_t> stencil;
+  bool eligible = false;
+};
+
+constexpr GLenum kWraps[] = {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
+
+GLenum next_wrap(GLenum w) {
+  for (size_t i = 0; i < std::size(kWraps); ++i)
+    if (kWraps[i] == w) return kWraps[(i + 1) % std::size(kWraps)];
+  return GL_REPEAT;
+}
+
+int components(GLenum format) {
+  switch (format) {
+    case GL_RGBA: return 4;
+    case GL_RGB: return 3;
+    case GL_LUMINANCE_ALPHA: return 2;
+    default: return 1;
+  }
+}
+
+void upload(unsigned* st, int w, int h, int border, GLenum format) {
+  std::vector<uint8_t> texels(size_t(w + 2 * border) * (h + 2 * border) * components(format));
+  for (uint8_t& b : texels) {
+    *st = *st * 1664525u + 1013904223u;
+    b = uint8_t(*st >> 24);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const GLenum data_format = format == GL_INTENSITY ? GL_LUMINANCE : format;  // no GL_INTENSITY pixel format
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), w + 2 * border, h + 2 * border, border, data_format,
+               GL_UNSIGNED_BYTE, texels.data());
+}
+
+Scene draw(bool general, const TexCase& c, unsigned seed) {
+  const int W = 67, H = 45;  // odd sizes: partial bands
+  Scene r;
+  r.color.assign(size_t(W) * H * 4, 0);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  OSMesaMakeCurrent(ctx, r.color.data(), GL_UNSIGNED_BYTE, W, H);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1, 1, -1, 1, 1, 10);
+  glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
+  glClearDepth(0.75);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glShadeModel(c.flat ? GL_FLAT : GL_SMOOTH);
+  unsigned st = seed;
+  GLuint tex[2];
+  glGenTextures(2, tex);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, tex[0]);
+  upload(&st, 16, 8, 0, c.format);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(c.filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(c.filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(c.wrap));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(next_wrap(c.wrap)));
+  const float border[4] = {0.9f, 0.1f, 0.5f, 0.3f};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  glEnable(GL_TEXTURE_2D);
+  const float env_color[4] = {0.2f, 0.7f, 0.4f, 0.6f};
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_color);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(c.env));
+  if (c.env == GL_COMBINE) {
+    if (c.combine == 0) {
+      glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_CONSTANT);
+      glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
+      glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_MODULATE);
+    } else if (c.combine == 1) {
+      glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGBA);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
+    } else {
+      glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_ADD_SIGNED);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE1);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PREVIOUS);
+      glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_ONE_MINUS_SRC_COLOR);
+      glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_SUBTRACT);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+      glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, GL_TEXTURE);
+      glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 2.0f);
+    }
+  }
+  if (c.two_units) {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    upload(&st, 8, 4, 1, GL_RGB);  // with a border: texels outside the interior
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0);
+  }
+  if (c.blend) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  if (c.fog) {
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_EXP);
+    glFogf(GL_FOG_DENSITY, 0.25f);
+  }
+  if (c.alpha) {
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.3f);
+  }
+  if (c.stencil) {
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_NOTEQUAL, 2, 0xFF);
+    glStencilOp(GL_INCR, GL_DECR_WRAP, GL_INCR);
+  }
+  if (general) glEnable(GL_POLYGON_STIPPLE);
+  {
+    sgl::Context* sc = sgl::current_context();
+    r.eligible = sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false));
+  }
+  auto rnd = [&st] {
+    st = st * 1664525u + 1013904223u;
+    return float(st >> 8) / float(1u << 24);
+  };
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 3 * 60; ++i) {
+    glColor4f(rnd() * 1.2f - 0.1f, rnd(), rnd(), rnd());
+    // coordinates beyond [0, 1] (the wrap modes), q != 1 (the division)
+    const float q = 0.5f + rnd();
+    glMultiTexCoord4f(GL_TEXTURE0, (rnd() * 3 - 1) * q, (rnd() * 3 - 1) * q, 0.0f, q);
+    glMultiTexCoord2f(GL_TEXTURE1, rnd() * 2 - 0.5f, rnd() * 2 - 0.5f);
+    glVertex3f(rnd() * 4 - 2, rnd() * 4 - 2, -1.5f - rnd() * 8);
+  }
+  glEnd();
+  glFinish();
+  r.stencil.assign(size_t(W) * H, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, r.stencil.data());
+  GLint w, h, bpv;
+  void* d;
+  OSMesaGetDepthBuffer(ctx, &w, &h, &bpv, &d);
+  r.depth.assign(static_cast<uint32_t*>(d), static_cast<uint32_t*>(d) + size_t(W) * H);
+  glDeleteTextures(2, tex);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+  return r;
+}
+
+void expect_same(const TexCase& c, const char* what) {
+  for (unsigned seed : {3u, 11u}) {
+    const Scene a = draw(true, c, seed), b = draw(false, c, seed);
+    EXPECT_FALSE(a.eligible) << what;
+    EXPECT_TRUE(b.eligible) << what;
+    EXPECT_TRUE(a.color == b.color && a.depth == b.depth && a.stencil == b.stencil) << what << " seed " << seed;
+    // and the scene draws something textured: not only the clear colour
+    EXPECT_NE(std::count(b.depth.begin(), b.depth.end(), b.depth[0]), ptrdiff_t(b.depth.size())) << what;
+  }
+}
+
+TEST(TexturedPath, EnvModesFormatsAndFiltersSameBitsAsTheGeneralPath) {
+  const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA};
+  const GLenum envs[] = {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD};
+  int n = 0;
+  for (GLenum filter : {GL_NEAREST, GL_LINEAR})
+    for (GLenum env : envs)
+      for (GLenum format : formats) {
+        TexCase c{filter, kWraps[n % std::size(kWraps)], format, env};
+        ++n;
+        expect_same(c, ("filter " + std::to_string(filter) + " env " + std::to_string(env) + " format " +
+                        std::to_string(format))
+                           .c_str());
+      }
+}
+
+TEST(TexturedPath, WrapModesSameBitsAsTheGeneralPath) {
+  for (GLenum filter : {GL_NEAREST, GL_LINEAR})
+    for (GLenum wrap : kWraps) {
+      TexCase c{filter, wrap, GL_RGBA, GL_MODULATE};
+      expect_same(c, ("filter " + std::to_string(filter) + " wrap " + std::to_string(wrap)).c_str());
+    }
+}
+
+TEST(TexturedPath, CombineAndTwoUnitsSameBitsAsTheGeneralPath) {
+  for (int combine : {0, 1, 2})
+    for (bool two : {false, true}) {
+      TexCase c{GL_LINEAR, GL_REPEAT, GL_RGBA, GL_COMBINE};
+      c.combine = combine;
+      c.two_units = two;
+      expect_same(c, ("combine " + std::to_string(combine) + " two units " + std::to_string(two)).c_str());
+    }
+}
+
+// Fog, blending, flat shading, the alpha test (colour before the tests) and
+// the stencil test (the tests before texturing), alone and together.
+TEST(TexturedPath, FragmentOpsSameBitsAsTheGeneralPath) {
+  for (int bits = 0; bits < 32; ++bits) {
+    TexCase c{GLenum(bits % 3 == 0 ? GL_NEAREST : GL_LINEAR), GL_REPEAT, GL_RGBA, GL_MODULATE};
+    c.flat = bits & 1;
+    c.blend = bits & 2;
+    c.fog = bits & 4;
+    c.alpha = bits & 8;
+    c.stencil = bits & 16;
+    c.two_units = bits == 31;
+    expect_same(c, ("fragment ops " + std::to_string(bits)).c_str());
+  }
+}
+
+// What is not eligible: a level of detail to compute (min != mag filter),
+// a partial colour mask.
+TEST(TexturedPath, LevelOfDetailAndColourMasksTakeTheGeneralPath) {
+  std::vector<uint8_t> buf(16 * 16 * 4);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 16, 16);
+  unsigned st = 1;
+  GLuint t;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  upload(&st, 4, 4, 0, GL_RGB);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glEnable(GL_TEXTURE_2D);
+  sgl::Context* sc = sgl::current_context();
+  EXPECT_TRUE(sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false)));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // min != mag: the LOD decides
+  EXPECT_FALSE(sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false)));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+  EXPECT_FALSE(sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false)));
+  glDeleteTextures(1, &t);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+}
+
+}  // namespace
