@@ -1,7 +1,7 @@
 // Textured triangles' span loops: a general-path triangle whose fragments
-// need 2D textures (any units) at one level (GL_NEAREST or GL_LINEAR for both
-// filters: no level of detail), the texture environment, fog, the alpha,
-// stencil and depth tests, blending and an RGBA8 write to one buffer. It
+// need 2D textures (any units, mipmapped or not), the texture environment,
+// fog, the alpha, stencil and depth tests, blending and an RGBA8 write to
+// one buffer. It
 // computes what rasterize_general_rows and process_fragment_ops compute,
 // with the same operations in the same order (the same bits: tests/pipeline
 // TexturedPath.*), but:
@@ -10,8 +10,10 @@
 //     them is never textured);
 //   - it interpolates only what is read (the units' s, t, q; the fog
 //     coordinate with GL_FOG);
-//   - an interior bilinear or nearest sample is inlined (the border and
-//     edge cases call sample_level);
+//   - without a level of detail (min and mag filter both NEAREST or both
+//     LINEAR) an interior sample is inlined (the border and edge cases call
+//     sample_level); with one, only the derivatives a 2D texture reads are
+//     computed and sample_texture samples;
 //   - on a CPU with AVX2 the loop is compiled for it (floor becomes one
 //     instruction); the arithmetic is the same IEEE operations.
 #include <cstring>
@@ -32,14 +34,13 @@ namespace sgl {
 bool textured_rows_eligible(const Context* ctx, const FragmentState& fs) {
   const ColorBufferState& cb = ctx->color;
   if (fs.nbuffers != 1 || fs.color_sum || cb.logic_op || ctx->p3.active_query || ctx->polygon.smooth ||
-      ctx->polygon.stipple || !fs.texturing || fs.lod_units)
+      ctx->polygon.stipple || !fs.texturing)
     return false;
   if (!(cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3])) return false;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (!fs.tex[u]) continue;
     const TextureObject& t = *fs.tex[u];
     const TextureImage& im = t.image[0][t.params.base_level];
-    // no level of detail (lod_units is 0): min and mag filter are one of NEAREST, LINEAR
     if (fs.tex_target[u] != kTex2D || im.base_format == GL_DEPTH_COMPONENT) return false;
   }
   return true;
@@ -55,7 +56,9 @@ struct TexRead {
   const TextureImage* im;
   int level, w, h, b;
   GLenum wrap_s, wrap_t;
-  bool linear;  // GL_LINEAR (both filters), else GL_NEAREST
+  bool linear;  // GL_LINEAR (both filters), else GL_NEAREST (no level of detail)
+  bool lod;     // the level of detail decides (fs.lod_units): sample_texture does
+  double nx[4], ny[4];  // interpolate_triangle_extras' Nx, Ny: the screen derivatives' terms
   GLenum base;  // texture_env_base_format
   double ta[4], tb[4], tc[4];
 };
@@ -97,6 +100,13 @@ __attribute__((always_inline)) inline void textured_rows_body(const GeneralTri& 
   const RasterVertex& A = *s.v[0];
   const RasterVertex& B = *s.v[1];
   const RasterVertex& C = *s.v[2];
+  // interpolate_triangle_extras' screen derivatives of the perspective weights
+  const double scale = double(kSubpixelOne) / double(s.area2);
+  double wx[3], wy[3];
+  for (int i = 0; i < 3; ++i) {
+    wx[i] = double(s.a[i]) * scale * s.v[i]->q;
+    wy[i] = double(s.b[i]) * scale * s.v[i]->q;
+  }
   TexRead tr[kMaxTextureUnits];
   int nunits = 0;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
@@ -112,12 +122,19 @@ __attribute__((always_inline)) inline void textured_rows_body(const GeneralTri& 
     r.h = r.im->height - 2 * r.b;
     r.wrap_s = obj.params.wrap_s;
     r.wrap_t = obj.params.wrap_t;
-    r.linear = obj.params.mag_filter == GL_LINEAR;  // == min_filter (no level of detail)
+    r.linear = obj.params.mag_filter == GL_LINEAR;
+    r.lod = fs.lod_units & (1u << u);
     r.base = texture_env_base_format(obj);
     for (int k = 0; k < 4; ++k) {
       r.ta[k] = A.texcoord[u][k];
       r.tb[k] = B.texcoord[u][k] - r.ta[k];
       r.tc[k] = C.texcoord[u][k] - r.ta[k];
+      r.nx[k] = r.ny[k] = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double c = s.v[i]->texcoord[u][k];
+        r.nx[k] += wx[i] * c;
+        r.ny[k] += wy[i] * c;
+      }
     }
   }
   const double inv_area = 1.0 / double(s.area2);
@@ -191,8 +208,29 @@ __attribute__((always_inline)) inline void textured_rows_body(const GeneralTri& 
           const float tc1 = float(r.ta[1] + q1 * r.tb[1] + q2 * r.tc[1]);
           const float tc3 = float(r.ta[3] + q1 * r.tb[3] + q2 * r.tc[3]);
           const float q = tc3 != 0.0f ? tc3 : 1.0f;
-          unit_tex[r.unit] = sample_2d(r, tc0 / q, tc1 / q);
           ok[r.unit] = true;
+          if (!r.lod) {
+            unit_tex[r.unit] = sample_2d(r, tc0 / q, tc1 / q);
+            continue;
+          }
+          // the derivatives of s/q and t/q (what a 2D texture's lambda reads)
+          float d[6] = {};
+          double N[4];
+          const double wv[3] = {w0, w1, w2};
+          for (int k : {0, 1, 3}) {
+            N[k] = 0.0;
+            for (int i = 0; i < 3; ++i) N[k] += wv[i] * double(s.v[i]->texcoord[r.unit][k]);
+          }
+          const double nq = N[3];
+          if (nq != 0.0) {
+            const double inv2 = 1.0 / (nq * nq);
+            for (int k = 0; k < 2; ++k) {
+              d[k] = float((r.nx[k] * nq - N[k] * r.nx[3]) * inv2);
+              d[3 + k] = float((r.ny[k] * nq - N[k] * r.ny[3]) * inv2);
+            }
+          }
+          const float lambda = texture_lod(*r.obj, kTex2D, d, g.env[r.unit].lod_bias);
+          unit_tex[r.unit] = sample_texture(*r.obj, kTex2D, tc0 / q, tc1 / q, 0.0f, lambda);
         }
         Vec4 c = primary;
         for (int n = 0; n < nunits; ++n) {

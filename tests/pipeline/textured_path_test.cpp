@@ -17,12 +17,13 @@
 namespace {
 
 struct TexCase {
-  GLenum filter;     // GL_NEAREST or GL_LINEAR (both filters)
+  GLenum filter;     // GL_NEAREST or GL_LINEAR (mag filter; also the min filter unless mip)
   GLenum wrap;       // wrap_s; wrap_t is the next one in kWraps
   GLenum format;     // internal format and format of the image
   GLenum env;        // GL_MODULATE ... GL_ADD, or GL_COMBINE (see combine)
   int combine = 0;   // GL_COMBINE: 0 INTERPOLATE, 1 DOT3_RGBA, 2 ADD_SIGNED with a crossbar to unit 1
   bool two_units = false;  // unit 1 modulates a second texture (with a border)
+  GLenum mip = 0;          // a mipmap min filter: unit 0 gets a full mipmap chain and a LOD bias
   bool flat = false, blend = false, fog = false, alpha = false, stencil = false;
 };
 
@@ -84,7 +85,15 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, tex[0]);
   upload(&st, 16, 8, 0, c.format);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(c.filter));
+  if (c.mip) {
+    for (int level = 1, w = 8, h = 4; w >= 1; ++level, w /= 2, h = std::max(1, h / 2)) {
+      std::vector<uint8_t> texels(size_t(w) * h * components(c.format), uint8_t(40 * level));
+      const GLenum data_format = c.format == GL_INTENSITY ? GL_LUMINANCE : c.format;
+      glTexImage2D(GL_TEXTURE_2D, level, GLint(c.format), w, h, 0, data_format, GL_UNSIGNED_BYTE, texels.data());
+    }
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.25f);
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(c.mip ? c.mip : c.filter));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(c.filter));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(c.wrap));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(next_wrap(c.wrap)));
@@ -239,9 +248,21 @@ TEST(TexturedPath, FragmentOpsSameBitsAsTheGeneralPath) {
   }
 }
 
-// What is not eligible: a level of detail to compute (min != mag filter),
-// a partial colour mask.
-TEST(TexturedPath, LevelOfDetailAndColourMasksTakeTheGeneralPath) {
+// Mipmaps, and min != mag filters: the level of detail per pixel.
+TEST(TexturedPath, MipmapsSameBitsAsTheGeneralPath) {
+  for (GLenum mip : {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
+                     GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_NEAREST})
+    for (GLenum mag : {GL_NEAREST, GL_LINEAR}) {
+      if (mip == mag) continue;  // no level of detail: the tests above
+      TexCase c{mag, GL_REPEAT, GL_RGB, GL_MODULATE};
+      c.mip = mip;
+      c.two_units = mip == GL_LINEAR_MIPMAP_LINEAR;
+      expect_same(c, ("min " + std::to_string(mip) + " mag " + std::to_string(mag)).c_str());
+    }
+}
+
+// What is not eligible: a partial colour mask, a cube map.
+TEST(TexturedPath, ColourMasksAndCubeMapsTakeTheGeneralPath) {
   std::vector<uint8_t> buf(16 * 16 * 4);
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 16, 16);
@@ -254,11 +275,20 @@ TEST(TexturedPath, LevelOfDetailAndColourMasksTakeTheGeneralPath) {
   glEnable(GL_TEXTURE_2D);
   sgl::Context* sc = sgl::current_context();
   EXPECT_TRUE(sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false)));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // min != mag: the LOD decides
-  EXPECT_FALSE(sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false)));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
   EXPECT_FALSE(sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false)));
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  GLuint cube;
+  glGenTextures(1, &cube);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, cube);
+  const uint8_t texel[3] = {10, 20, 30};
+  for (int f = 0; f < 6; ++f)
+    glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, texel);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_CUBE_MAP);
+  ASSERT_TRUE(sgl::make_fragment_state(sc, false).texturing);
+  EXPECT_FALSE(sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false)));
+  glDeleteTextures(1, &cube);
   glDeleteTextures(1, &t);
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   OSMesaDestroyContext(ctx);
