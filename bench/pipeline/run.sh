@@ -12,6 +12,9 @@
 #             under Xvfb; softpipe replays the first $SOFTPIPE_FRAMES frames
 #             only (it is slow): its fps is over those frames
 #
+# TRACES="bump fog" limits the corpus rows to those traces, GEARS_SIZES=""
+# skips the glxgears rows (quick checks; the full run is the measurement).
+#
 # Prints frames per second and the ratios soft/llvmpipe (target >= 1.0) and
 # soft/softpipe (target >= 10), ratio = soft fps / other fps.
 set -u
@@ -20,6 +23,7 @@ RUNS=${RUNS:-5}
 GEARS_FRAMES=${GEARS_FRAMES:-2000}
 SOFTPIPE_FRAMES=${SOFTPIPE_FRAMES:-300}
 LP_THREADS=${LP_THREADS:-2}
+GEARS_SIZES=${GEARS_SIZES-300x300 1024x768}  # empty: no glxgears rows
 GLTAPE=$BUILD/cli/gltape
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 W=$(mktemp -d /tmp/bench-pipeline-XXXXXX)
@@ -63,10 +67,13 @@ row() {  # NAME TRACE [SOFTPIPE_FRAMES]
 echo "bench-pipeline: $(nproc) cores, LP_NUM_THREADS=$LP_THREADS, SOFTGL_THREADS=${SOFTGL_THREADS:-cores}, best of $RUNS rounds"
 printf '%-26s %6s %10s %10s %10s %9s %10s\n' trace frames soft_fps llvm_fps spipe_fps soft/llvm soft/spipe
 for t in "$ROOT"/traces/*.gltape; do
-  row "$(basename "$t" .gltape)" "$t"
+  n=$(basename "$t" .gltape)
+  case " ${TRACES:-$n} " in *" $n "*) row "$n" "$t" ;; esac
 done
-if command -v glxgears >/dev/null && command -v xvfb-run >/dev/null; then
-  for geo in 300x300 1024x768; do
+if [ -z "$GEARS_SIZES" ]; then
+  :
+elif command -v glxgears >/dev/null && command -v xvfb-run >/dev/null; then
+  for geo in $GEARS_SIZES; do
     xvfb-run -a -s "-screen 0 1280x1024x24" "$GLTAPE" capture -o "$W/gears-$geo.gltape" --frames "$GEARS_FRAMES" -- \
       glxgears -geometry "$geo" >/dev/null 2>&1
     if "$GLTAPE" info "$W/gears-$geo.gltape" >/dev/null 2>&1; then
