@@ -42,10 +42,12 @@ __attribute__((target("avx2"))) inline __m256i to_accum8(__m256 v) {
   const __m256 s = _mm256_mul_ps(v, scale);
   const __m256 sign = _mm256_cmp_ps(s, _mm256_setzero_ps(), _CMP_LT_OQ);
   const __m256 mag = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), s);  // |s|
-  const __m256d half = _mm256_set1_pd(0.5);
-  const __m128i lo = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(mag)), half));
-  const __m128i hi = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(mag, 1)), half));
-  __m256i r = _mm256_set_m128i(hi, lo);
+  // int(double(|s|) + 0.5) in float, exactly: |s| <= 32767, so its integer
+  // part t and fraction |s| - t are exact; round up when the fraction is
+  // at least one half (|s| + 0.5f itself could round up to the next integer)
+  const __m256i t = _mm256_cvttps_epi32(mag);
+  const __m256 frac = _mm256_sub_ps(mag, _mm256_cvtepi32_ps(t));
+  __m256i r = _mm256_sub_epi32(t, _mm256_castps_si256(_mm256_cmp_ps(frac, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
   const __m256i neg = _mm256_sub_epi32(_mm256_setzero_si256(), r);
   return _mm256_blendv_epi8(r, neg, _mm256_castps_si256(sign));
 }
