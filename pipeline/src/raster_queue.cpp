@@ -161,6 +161,11 @@ struct RasterQueue {
   const int threads;       // threads, the calling one included; 0: jobs run inline
   const size_t ring_jobs;  // kRingJobs, or one when jobs run inline
   RasterJob* ring;         // in pixel memory (huge pages)
+  // each slot's rows [y0, y1), together: what a split scans per band
+  struct JobRows {
+    int y0, y1;
+  };
+  JobRows rows[kRingJobs];
   // producer side
   int64_t written = 0;      // jobs filled
   int64_t known_done = 0;   // a lower bound of lead_done (reading it each job would move its line)
@@ -210,9 +215,28 @@ struct RasterQueue {
 
   const RasterJob& job(int64_t j) const { return ring[j & (kRingJobs - 1)]; }
 
-  // Runs part p of the split's jobs [from, to).
+  // Runs part p of the split's jobs [from, to): its bands (b % threads ==
+  // p) one at a time, each through every job in job order, so that a
+  // band's pixels stay in this core's cache from one job to the next (a
+  // frame's clear and triangles, band by band, instead of sweeping the
+  // whole buffers once per job).
   void run_split(int p, int64_t from, int64_t to) {
-    for (int64_t j = from; j < to; ++j) run_part(job(j), p, threads);
+    int ymin = INT32_MAX, ymax = 0;
+    for (int64_t j = from; j < to; ++j) {
+      const JobRows& r = rows[j & (kRingJobs - 1)];
+      if (r.y0 >= r.y1) continue;
+      ymin = std::min(ymin, r.y0);
+      ymax = std::max(ymax, r.y1);
+    }
+    if (ymin >= ymax) return;
+    const int b0 = ymin / kBandRows, b1 = (ymax - 1) / kBandRows;
+    for (int b = b0 + ((p - b0 % threads) % threads + threads) % threads; b <= b1; b += threads) {
+      const int lo = b * kBandRows, hi = lo + kBandRows;
+      for (int64_t j = from; j < to; ++j) {
+        const JobRows& r = rows[j & (kRingJobs - 1)];
+        if (r.y0 < hi && r.y1 > lo && r.y0 < r.y1) run_rows(job(j), std::max(r.y0, lo), std::min(r.y1, hi));
+      }
+    }
   }
 
   void lead() {
@@ -363,6 +387,7 @@ void queue_submit(Context* ctx) {
       return;
     }
   }
+  q.rows[q.written & (kRingJobs - 1)] = {j.y0, j.y1};
   ctx->queued_jobs = 1;
   q.submitted();
 }

@@ -306,7 +306,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   const __m256i byte8 = _mm256_set1_epi32(0xFF);
   const __m256d bias0 = _mm256_set1_pd(double(s.bias[0])), bias1 = _mm256_set1_pd(double(s.bias[1])),
                 bias2 = _mm256_set1_pd(double(s.bias[2]));
-  auto next_group = [&]() __attribute__((target("avx2"))) {
+  auto next_group = [&]() __attribute__((target("avx2"), always_inline)) {
     if (kBary || edges) {
       ev0 = _mm256_add_pd(ev0, inc0);
       ev1 = _mm256_add_pd(ev1, inc1);
@@ -333,7 +333,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
     // four channel vectors
     __m128 c[4];
     // the perspective weights of the four pixels
-    auto weights = [&](__m256d* w0, __m256d* w1, __m256d* w2) __attribute__((target("avx2"))) {
+    auto weights = [&](__m256d* w0, __m256d* w1, __m256d* w2) __attribute__((target("avx2"), always_inline)) {
       __m256d l0, l1, l2;
       if (s.z_plane) {  // barycentrics(): the same operations lane by lane
         const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
@@ -349,7 +349,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
       *w1 = _mm256_mul_pd(l1, qb);
       *w2 = _mm256_mul_pd(l2, qc);
     };
-    auto color = [&]() __attribute__((target("avx2"))) {
+    auto color = [&]() __attribute__((target("avx2"), always_inline)) {
       if constexpr (kBary) {
         __m256d w0, w1, w2;
         weights(&w0, &w1, &w2);
