@@ -183,13 +183,27 @@ bool detect_avx2() {
   if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
   return (b & bit_AVX2) != 0;
 }
-// SOFTGL_SIMD=0 takes the scalar loops everywhere: the same bits (a machine
-// without AVX2 renders what one with it does; the corpus goldens run so).
-bool simd_allowed() {
-  const char* e = std::getenv("SOFTGL_SIMD");
-  return !(e && std::strcmp(e, "0") == 0);
+// AVX-512 (F, DQ, BW, VL) usable: the CPU has it and the OS saves the
+// opmask and ZMM registers (XCR0 bits 5-7).
+bool detect_avx512() {
+  unsigned a, b, c, d;
+  if (!detect_avx2() || !__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
+  const unsigned need = (1u << 16) | (1u << 17) | (1u << 30) | (1u << 31);  // F, DQ, BW, VL
+  if ((b & need) != need) return false;
+  unsigned lo, hi;
+  __asm__("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
+  return (lo & 0xE6u) == 0xE6u;
 }
-const bool g_avx2 = detect_avx2() && simd_allowed();
+// SOFTGL_SIMD=0 takes the scalar loops everywhere, SOFTGL_SIMD=avx2 the
+// AVX2 ones (no AVX-512): the same bits (a machine without AVX-512 or AVX2
+// renders what one with it does; the corpus goldens and the fast-path tests
+// run so).
+const char* simd_setting() {
+  const char* e = std::getenv("SOFTGL_SIMD");
+  return e ? e : "";
+}
+const bool g_avx2 = detect_avx2() && std::strcmp(simd_setting(), "0") != 0;
+const bool g_avx512 = g_avx2 && detect_avx512() && std::strcmp(simd_setting(), "avx2") != 0;
 
 // A 4 x 64-bit compare mask as 4 x 32-bit lanes.
 __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
@@ -511,6 +525,131 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   }
   return true;
 }
+
+// The AVX-512 span loop of the commonest fast-path triangles (no blending,
+// fog, stencil or alpha test; the z plane): span_avx2's operations lane by
+// lane, eight pixels per step, with mask registers for the span's ends and
+// the tests (masked loads and stores: no pixel outside the passing lanes is
+// read or written).
+// (GCC 12 warns about its own _mm512_undefined_* inside the conversion
+// intrinsics: a known false positive.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#define SGL_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,avx2")))
+template <int M, bool DW, bool SMOOTH>
+SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint32_t* dp,
+                            uint8_t* row, bool edges) {
+  const TriangleSetup& s = *t.s;
+  const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
+  if (SMOOTH || edges) {
+    constexpr int64_t kExact = int64_t(1) << 52;
+    const int64_t n = xb - xa + 8;
+    for (int64_t ev : {std::llabs(e0) + n * std::llabs(st0), std::llabs(e1) + n * std::llabs(st1),
+                       std::llabs(e2) + n * std::llabs(st2)})
+      if (ev >= kExact) return false;
+  }
+  const FastVertex& A = t.v[0];
+  const FastVertex& B = t.v[1];
+  const FastVertex& C = t.v[2];
+  const __m512d half = _mm512_set1_pd(0.5), x0v = _mm512_set1_pd(s.x0), dzdx = _mm512_set1_pd(s.dzdx);
+  const __m512d z0 = _mm512_set1_pd(s.z0), dy = _mm512_set1_pd(s.dzdy * ((y + 0.5) - s.y0));
+  const __m512d zoff = _mm512_set1_pd(s.z_offset), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const __m512d dmax = _mm512_set1_pd(double(kDepthMax));
+  const __m256i dmaxi = _mm256_set1_epi32(int(kDepthMax)), lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i xbv = _mm256_set1_epi32(xb);
+  uint32_t flat_word;
+  std::memcpy(&flat_word, t.flat_out, 4);
+  const __m256i flat = _mm256_set1_epi32(int(flat_word));
+  const __m512d ia = _mm512_set1_pd(t.inv_area), qa = _mm512_set1_pd(A.q), qb = _mm512_set1_pd(B.q),
+                qc = _mm512_set1_pd(C.q);
+  const __m512d lanes_d = _mm512_setr_pd(0, 1, 2, 3, 4, 5, 6, 7);
+  const double py = y + 0.5;
+  const __m512d l1a = _mm512_set1_pd(s.l1a), l1x = _mm512_set1_pd(s.l1x), l1y_py = _mm512_set1_pd(s.l1y * py);
+  const __m512d l2a = _mm512_set1_pd(s.l2a), l2x = _mm512_set1_pd(s.l2x), l2y_py = _mm512_set1_pd(s.l2y * py);
+  __m512d ev0 = _mm512_add_pd(_mm512_set1_pd(double(e0)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st0))));
+  __m512d ev1 = _mm512_add_pd(_mm512_set1_pd(double(e1)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st1))));
+  __m512d ev2 = _mm512_add_pd(_mm512_set1_pd(double(e2)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st2))));
+  const __m512d inc0 = _mm512_set1_pd(double(8 * st0)), inc1 = _mm512_set1_pd(double(8 * st1)),
+                inc2 = _mm512_set1_pd(double(8 * st2));
+  const __m512d bias0 = _mm512_set1_pd(double(s.bias[0])), bias1 = _mm512_set1_pd(double(s.bias[1])),
+                bias2 = _mm512_set1_pd(double(s.bias[2]));
+  const __m256 onef = _mm256_set1_ps(1.0f), zerof = _mm256_setzero_ps(), f255 = _mm256_set1_ps(255.0f),
+               fhalf = _mm256_set1_ps(0.5f);
+  const __m256i byte = _mm256_set1_epi32(0xFF);
+  for (int x = xa; x < xb; x += 8) {
+    const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
+    __mmask8 pass = _mm256_cmplt_epi32_mask(xi, xbv);  // lanes inside the span
+    if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
+      pass &= _mm512_cmp_pd_mask(_mm512_add_pd(ev0, bias0), zero, _CMP_GE_OQ) &
+              _mm512_cmp_pd_mask(_mm512_add_pd(ev1, bias1), zero, _CMP_GE_OQ) &
+              _mm512_cmp_pd_mask(_mm512_add_pd(ev2, bias2), zero, _CMP_GE_OQ);
+    }
+    const __m512d e0v = ev0, e1v = ev1, e2v = ev2;  // this group's edge values
+    if (SMOOTH || edges) {
+      ev0 = _mm512_add_pd(ev0, inc0);
+      ev1 = _mm512_add_pd(ev1, inc1);
+      ev2 = _mm512_add_pd(ev2, inc2);
+    }
+    if (!pass) continue;
+    if constexpr (M != kNoDepth) {
+      const __m512d xd = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
+      const __m512d z =
+          _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(z0, _mm512_mul_pd(dzdx, _mm512_sub_pd(xd, x0v))), dy), zoff);
+      // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
+      __m256i zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
+      if (!t.z_inside) {
+        const __mmask8 keep = _mm512_cmp_pd_mask(z, zero, _CMP_NLE_UQ) & _mm512_cmp_pd_mask(z, z, _CMP_ORD_Q);
+        zi = _mm256_maskz_mov_epi32(keep, zi);
+        zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
+      }
+      const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
+      if constexpr (M == kNever) pass = 0;
+      else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
+      else if constexpr (M == kEqual) pass &= _mm256_cmpeq_epi32_mask(zi, d);
+      else if constexpr (M == kLequal) pass &= _mm256_cmple_epi32_mask(zi, d);
+      else if constexpr (M == kGreater) pass &= _mm256_cmpgt_epi32_mask(zi, d);
+      else if constexpr (M == kNotequal) pass &= _mm256_cmpneq_epi32_mask(zi, d);
+      else if constexpr (M == kGequal) pass &= _mm256_cmpge_epi32_mask(zi, d);
+      if constexpr (DW) _mm256_mask_storeu_epi32(dp + x, pass, zi);
+    }
+    if (t.no_color || !pass) continue;
+    int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
+    if constexpr (!SMOOTH) {
+      _mm256_mask_storeu_epi32(out, pass, flat);  // float_to_u8 of the flat colour
+    } else {
+      __m512d l0, l1, l2;
+      if (s.z_plane) {  // barycentrics()
+        const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
+        l1 = _mm512_add_pd(_mm512_add_pd(l1a, _mm512_mul_pd(l1x, px)), l1y_py);
+        l2 = _mm512_add_pd(_mm512_add_pd(l2a, _mm512_mul_pd(l2x, px)), l2y_py);
+        l0 = _mm512_sub_pd(_mm512_sub_pd(one, l1), l2);
+      } else {
+        l0 = _mm512_mul_pd(e0v, ia);
+        l1 = _mm512_mul_pd(e1v, ia);
+        l2 = _mm512_mul_pd(e2v, ia);
+      }
+      const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
+      const __m512d inv = _mm512_div_pd(one, _mm512_add_pd(_mm512_add_pd(w0, w1), w2));
+      const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
+      __m256i word = _mm256_setzero_si256();
+      for (int k = 0; k < 4; ++k) {
+        __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(t.a_color[k]), _mm256_mul_ps(p1, _mm256_set1_ps(t.db[k]))),
+                                 _mm256_mul_ps(p2, _mm256_set1_ps(t.dc[k])));
+        v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // clamp01 (NaN kept)
+        v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
+        const __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, f255), fhalf)), byte);
+        word = _mm256_or_si256(word, _mm256_slli_epi32(u, 8 * k));
+      }
+      _mm256_mask_storeu_epi32(out, pass, word);
+    }
+  }
+  return true;
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
 
@@ -524,6 +663,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)
   const bool simd = g_avx2 && (M == kNoDepth || s.z_plane);
   const bool narrow = simd && x1 - x0 <= 16;
+  // the AVX-512 spans: no blending, fog, stencil or alpha test
+  const bool simd512 = !BLEND && !FOG && simd && g_avx512 && !t.stencil && !t.alpha_test;
 #endif
   for (int y = y0; y < y1; ++y) {
     const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
@@ -534,7 +675,11 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     uint8_t* row = t.buf.pixel(0, y);
 #if defined(__x86_64__)
     // a narrow triangle: the lanes test the edges (no row_span)
-    if (narrow && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
+    if (narrow) {
+      if constexpr (!BLEND && !FOG)
+        if (simd512 && span_avx512<M, DW, SMOOTH>(t, y, x0, x1, e[0], e[1], e[2], dp, row, true)) continue;
+      if (span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
+    }
 #endif
     int xa, xb;
     row_span(s, e, x0, x1, &xa, &xb);
@@ -545,6 +690,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     const int64_t s0 = s.a[0] * kSubpixelOne, s1 = s.a[1] * kSubpixelOne, s2 = s.a[2] * kSubpixelOne;
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
+    if constexpr (!BLEND && !FOG)
+      if (simd512 && span_avx512<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row, false)) continue;
     if (simd && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
 #endif
     // The colour of pixel x as process_fragment_ops has it before its tests:

@@ -51,6 +51,11 @@ if(TARGET gltape_replay)
              COMMAND gltape compare --a soft --b soft --golden ${PROJECT_SOURCE_DIR}/traces/golden ${trace})
     set_tests_properties(conformance.corpus.${name}.golden-no-simd PROPERTIES
                          LABELS conformance TIMEOUT 600 ENVIRONMENT SOFTGL_SIMD=0)
+    # ... and the AVX2 loops of a CPU without AVX-512
+    add_test(NAME conformance.corpus.${name}.golden-avx2
+             COMMAND gltape compare --a soft --b soft --golden ${PROJECT_SOURCE_DIR}/traces/golden ${trace})
+    set_tests_properties(conformance.corpus.${name}.golden-avx2 PROPERTIES
+                         LABELS conformance TIMEOUT 600 ENVIRONMENT SOFTGL_SIMD=avx2)
     add_test(NAME conformance.corpus.${name}.soft-vs-osmesa
              COMMAND gltape compare --a soft --b osmesa --tolerance default --bisect ${trace})
     set_tests_properties(conformance.corpus.${name}.soft-vs-osmesa PROPERTIES LABELS conformance TIMEOUT 600)

@@ -36,6 +36,10 @@ gtest_discover_tests(softgl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipelin
 add_test(NAME FastPath.scalar-spans COMMAND softgl_tests --gtest_filter=FastPath.*)
 set_tests_properties(FastPath.scalar-spans PROPERTIES LABELS pipeline
   ENVIRONMENT "SOFTGL_SIMD=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
+# ... and on the AVX2 ones where the CPU has AVX-512 (SOFTGL_SIMD=avx2).
+add_test(NAME FastPath.avx2-spans COMMAND softgl_tests --gtest_filter=FastPath.*)
+set_tests_properties(FastPath.avx2-spans PROPERTIES LABELS pipeline
+  ENVIRONMENT "SOFTGL_SIMD=avx2;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
 
 # Part 2 (textures, texgen, fog, display lists): its own executable, sharing
 # the harness (backend, image comparison, golden images) with softgl_tests.
