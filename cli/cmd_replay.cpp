@@ -229,7 +229,7 @@ int cmd_replay(int argc, char** argv) {
                  replayer.call_count());
   if (benchmark) {
     uint64_t f = replayer.frame_count(), c = replayer.call_count();
-    std::printf("replayed %" PRIu64 " frames, %" PRIu64 " calls in %.3f s: %.1f fps, %.1f ns/call\n", f, c, seconds,
+    std::printf("replayed %" PRIu64 " frames, %" PRIu64 " calls in %.4f s: %.1f fps, %.1f ns/call\n", f, c, seconds,
                 seconds > 0 ? f / seconds : 0.0, c ? seconds * 1e9 / c : 0.0);
   }
   if (verify) {

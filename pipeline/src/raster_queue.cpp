@@ -368,9 +368,10 @@ RasterJob* queue_job(Context* ctx) {
 }
 
 // A job of at most this many pixels (its bounding box) runs at once on the
-// calling thread when the workers are idle: handing a small triangle to
-// another core costs more than drawing it (the job's and the pixels' cache
-// lines move between cores); big ones go to the workers.
+// calling thread when the lead worker has run everything and gone to sleep:
+// waking it (a system call, a context switch) costs more than drawing a
+// small triangle. A lead that is awake (polling) gets every job, so that
+// the calling thread keeps to the vertices when they are the bottleneck.
 constexpr int64_t kInlinePixels = 2048;
 
 void queue_submit(Context* ctx) {
@@ -380,14 +381,21 @@ void queue_submit(Context* ctx) {
     return;
   }
   RasterJob& j = q.ring[q.written & (kRingJobs - 1)];
-  if (int64_t(j.x1 - j.x0) * (j.y1 - j.y0) <= kInlinePixels && q.written - q.known_done <= 32) {
+  // The box field by field: 4-byte loads that the filler's 4-byte stores
+  // forward to. (A wider load, which the compiler would make of two fields,
+  // cannot be forwarded: it would wait until the job's stores reach the
+  // cache, each line's ownership coming from the worker that last read it.)
+  const int x0 = __atomic_load_n(&j.x0, __ATOMIC_RELAXED), x1 = __atomic_load_n(&j.x1, __ATOMIC_RELAXED);
+  const int y0 = __atomic_load_n(&j.y0, __ATOMIC_RELAXED), y1 = __atomic_load_n(&j.y1, __ATOMIC_RELAXED);
+  if (int64_t(x1 - x0) * (y1 - y0) <= kInlinePixels && q.lead_sleeping.load(std::memory_order_relaxed) &&
+      q.written - q.known_done <= 32) {
     if (q.known_done != q.written) q.known_done = q.lead_done.load(std::memory_order_acquire);
     if (q.known_done == q.written) {  // nothing queued runs: this job is next for every pixel
       run_part(j, 0, 1);
       return;
     }
   }
-  q.rows[q.written & (kRingJobs - 1)] = {j.y0, j.y1};
+  q.rows[q.written & (kRingJobs - 1)] = {y0, y1};
   ctx->queued_jobs = 1;
   q.submitted();
 }

@@ -7,7 +7,7 @@
 // all threads by 8-row bands (raster_queue.cpp). Each pixel sees every job
 // once, in job order, one thread at a time: the buffers are bit-identical
 // whatever the thread count (with one thread a job runs at once, on the
-// calling thread; so does a small job while the workers are idle).
+// calling thread; so does a small job while the lead worker sleeps).
 //
 // Everything else that reads or writes the framebuffer (points, lines,
 // bitmaps, glDrawPixels, pixel reads and copies, framebuffer object
