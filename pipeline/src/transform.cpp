@@ -36,7 +36,7 @@ void update_derived(Context* ctx) {
   ctx->derived_dirty = false;
 }
 
-void process_vertex(Context* ctx, Vertex* v) {
+void process_vertex(Context* ctx, Vertex* v, bool all_units) {
   update_derived(ctx);
   v->eye = mat_apply(ctx->modelview.top(), v->obj);
   v->clip = mat_apply(ctx->projection.top(), v->eye);
@@ -64,6 +64,13 @@ void process_vertex(Context* ctx, Vertex* v) {
   }
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     Vec4 tc = ctx->current.texcoord[u];
+    const TextureUnitState& tu = ctx->texture.unit[u];
+    const bool read = all_units || tu.enabled_1d || tu.enabled_2d || tu.enabled_3d || tu.enabled_cube ||
+                      (u == 0 && ctx->p3.render_mode == GL_FEEDBACK);
+    if (!read) {
+      v->texcoord[u] = tc;
+      continue;
+    }
     apply_texgen(ctx, u, *v, &tc);  // part 2: texgen before the texture matrix
     v->texcoord[u] = mat_apply(ctx->texture_matrix[u].top(), tc);
   }

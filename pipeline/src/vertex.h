@@ -24,6 +24,12 @@ void emit_vertex(Context* ctx, float x, float y, float z, float w);
 void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v);
 
 // transform.cpp: eye/clip coordinates, normal, lighting, texture matrices.
-void process_vertex(Context* ctx, Vertex* v);
+// The texture coordinates (texgen, texture matrix) of the units that can
+// read them: a unit with a texture target enabled, unit 0 in feedback mode,
+// every unit with all_units (the raster position keeps them all). A vertex
+// of a primitive is rasterized under the state it was processed in (no
+// enable changes inside glBegin/glEnd), so the others, which nothing reads,
+// keep the current coordinates as they are.
+void process_vertex(Context* ctx, Vertex* v, bool all_units = false);
 
 }  // namespace sgl
