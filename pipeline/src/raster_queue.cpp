@@ -374,19 +374,33 @@ RasterJob* queue_job(Context* ctx) {
 // the calling thread keeps to the vertices when they are the bottleneck.
 constexpr int64_t kInlinePixels = 2048;
 
+// The next slot's head (what a fast-path job fills) was last read by a
+// worker, so each of its cache lines must come over from that core before
+// the calling thread's stores to it complete; too many such stores waiting
+// stall the thread. Asking for the lines for writing (PREFETCHW) as soon as
+// a job is handed over overlaps the transfers with the next triangle's
+// vertex work.
+inline void prefetch_slot(const RasterJob& j) {
+#if defined(__x86_64__)
+  const char* p = reinterpret_cast<const char*>(&j);
+  for (int line = 0; line < 10; ++line) __asm__ volatile("prefetchw %0" : : "m"(p[64 * line]));
+#else
+  (void)j;
+#endif
+}
+
 void queue_submit(Context* ctx) {
+  const RasterJob& j = ctx->queue->ring[ctx->queue->written & (kRingJobs - 1)];
+  queue_submit(ctx, j.x0, j.y0, j.x1, j.y1);
+}
+
+void queue_submit(Context* ctx, int x0, int y0, int x1, int y1) {
   RasterQueue& q = *ctx->queue;
   if (q.threads == 0 || run_inline()) {
     run_part(q.ring[0], 0, 1);
     return;
   }
   RasterJob& j = q.ring[q.written & (kRingJobs - 1)];
-  // The box field by field: 4-byte loads that the filler's 4-byte stores
-  // forward to. (A wider load, which the compiler would make of two fields,
-  // cannot be forwarded: it would wait until the job's stores reach the
-  // cache, each line's ownership coming from the worker that last read it.)
-  const int x0 = __atomic_load_n(&j.x0, __ATOMIC_RELAXED), x1 = __atomic_load_n(&j.x1, __ATOMIC_RELAXED);
-  const int y0 = __atomic_load_n(&j.y0, __ATOMIC_RELAXED), y1 = __atomic_load_n(&j.y1, __ATOMIC_RELAXED);
   if (int64_t(x1 - x0) * (y1 - y0) <= kInlinePixels && q.lead_sleeping.load(std::memory_order_relaxed) &&
       q.written - q.known_done <= 32) {
     if (q.known_done != q.written) q.known_done = q.lead_done.load(std::memory_order_acquire);
@@ -398,6 +412,7 @@ void queue_submit(Context* ctx) {
   q.rows[q.written & (kRingJobs - 1)] = {y0, y1};
   ctx->queued_jobs = 1;
   q.submitted();
+  prefetch_slot(q.ring[q.written & (kRingJobs - 1)]);
 }
 
 void queue_flush(Context* ctx) {

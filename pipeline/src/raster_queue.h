@@ -129,6 +129,10 @@ struct alignas(64) RasterJob {  // whole cache lines: no line shared by two jobs
 // job must point into the job itself.
 RasterJob* queue_job(Context* ctx);
 void queue_submit(Context* ctx);
+// The same, with the job's box (x0, y0, x1, y1) from the caller's registers:
+// reading it back from the job just written would wait for the job's stores,
+// whose cache lines come from the worker that last read the slot.
+void queue_submit(Context* ctx, int x0, int y0, int x1, int y1);
 // A clear (accum false) or glAccum job over [x0, x1) x [y0, y1), to fill in.
 inline RasterJob* queue_rect_job(Context* ctx, bool accum, int x0, int y0, int x1, int y1) {
   RasterJob* j = queue_job(ctx);

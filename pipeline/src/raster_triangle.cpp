@@ -873,7 +873,7 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
   j->y0 = s.miny;
   j->x1 = s.maxx;
   j->y1 = s.maxy;
-  queue_submit(ctx);
+  queue_submit(ctx, s.minx, s.miny, s.maxx, s.maxy);
   return true;
 }
 
