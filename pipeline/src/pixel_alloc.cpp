@@ -18,6 +18,11 @@ constexpr size_t kMmapFrom = size_t(1) << 20;
 // colour store as dependent on it (4K aliasing: ~5% of a 1024x768 replay).
 constexpr size_t kOffsetStep = 320, kOffsets = 13;
 std::atomic<unsigned> g_next_offset{0};
+#ifdef MADV_POPULATE_WRITE
+constexpr int kMadvPopulateWrite = MADV_POPULATE_WRITE;
+#else
+constexpr int kMadvPopulateWrite = 23;  // the Linux value (older headers lack the name)
+#endif
 size_t rounded(size_t bytes) { return (bytes + kOffsetStep * kOffsets + kHuge - 1) & ~(kHuge - 1); }
 }  // namespace
 
@@ -40,6 +45,12 @@ void* alloc_pixels(size_t bytes) {
 #ifdef MADV_HUGEPAGE
   ::madvise(p, size, MADV_HUGEPAGE);  // advice only: without huge pages it is ordinary memory
 #endif
+  // Fault the block in now, in one system call (MADV_POPULATE_WRITE, Linux
+  // 5.14; older kernels refuse it and the pages fault at first touch): a
+  // buffer is cleared before it is drawn into anyway, and on the CI VM one
+  // fault per 4 KiB page costs 3-14 us where the bulk call costs under 1 us
+  // a page.
+  ::madvise(p, size, kMadvPopulateWrite);
   const size_t offset = kOffsetStep * (g_next_offset.fetch_add(1, std::memory_order_relaxed) % kOffsets);
   return static_cast<uint8_t*>(p) + offset;
 }

@@ -1,8 +1,9 @@
 // Allocation of pixel-sized memory (framebuffers, the raster job ring):
 // blocks of 1 MiB and more come from mmap, 2 MiB aligned, with
-// MADV_HUGEPAGE, so that a fresh 512x512 framebuffer costs a few page faults
-// instead of hundreds (they were 10-25% of a short replay's time). Smaller
-// blocks come from malloc.
+// MADV_HUGEPAGE, and are faulted in at once (MADV_POPULATE_WRITE), so that
+// a fresh 512x512 framebuffer costs a few page faults instead of hundreds
+// (they were 10-25% of a short replay's time). Smaller blocks come from
+// malloc.
 //
 //   PixelVector<uint32_t> depth(n, 0);
 #pragma once
