@@ -19,7 +19,7 @@
 # soft/softpipe (target >= 10), ratio = soft fps / other fps.
 set -u
 BUILD=${1:?usage: run.sh BUILD_DIR}
-RUNS=${RUNS:-5}
+RUNS=${RUNS:-9}
 GEARS_FRAMES=${GEARS_FRAMES:-2000}
 SOFTPIPE_FRAMES=${SOFTPIPE_FRAMES:-300}
 LP_THREADS=${LP_THREADS:-2}
