@@ -6,7 +6,8 @@
 #   setup      clipping, window transform, triangle setup, job filling
 #   raster     span loops (fast path), edge walking, lines, points
 #   fragment   the general path's per-fragment operations, fog, blending
-#   texture    texture sampling and environment
+#   texture    texture sampling and environment; the textured span loops
+#              (interpolation, sampling, environment and fragment operations)
 #   framebuf   clears, glAccum, pixel reads and copies
 #   queue      worker hand-over and waiting (idle workers spin here)
 #   replay     trace reading and decoding, gltape's dispatch
@@ -42,9 +43,9 @@ LOOP
       if (dso ~ /kernel/) c = "kernel";
       else if (dso ~ /ld-linux/ || sym ~ /_dl_|CLI::/) c = "startup";
       else if (sym ~ /wait_while_equal|RasterQueue|queue_job|queue_submit|queue_flush|raster_flush|_M_run|run_part|run_band|sched_yield|futex/) c = "queue";
-      else if (sym ~ /sample|texel|wrap_|texture_function|apply_texturing|texture_lod|combine|fetch_texel|log2f|effective_texture|choose_textures/) c = "texture";
+      else if (sym ~ /sample|texel|wrap_|texture_function|apply_texturing|texture_lod|combine|fetch_texel|log2f|effective_texture|choose_textures|textured_rows/) c = "texture";
       else if (sym ~ /process_fragment|blend|fog|alpha_test|stencil_op|compare_func|logic_op|interpolate_triangle_extras/) c = "fragment";
-      else if (sym ~ /span_avx2|fast_rows|rasterize_general_rows|rasterize_line|rasterize_point|draw_point|draw_line|row_span|bitmap/) c = "raster";
+      else if (sym ~ /span_avx2|span_avx512|fast_rows|rasterize_general_rows|rasterize_line|rasterize_point|draw_point|draw_line|row_span|bitmap/) c = "raster";
       else if (sym ~ /run_clear|accum|clear|read_pixels|copy_pixels|draw_pixels|pack_|unpack_/) c = "framebuf";
       else if (sym ~ /setup_triangle|rasterize_triangle|clip|to_window|draw_polygon|draw_quad|rasterize_fast|fill_general_job|triangle_depth_slope|polygon_offset/) c = "setup";
       else if (sym ~ /process_vertex|light|texgen|mat_|normalize|emit_vertex|prim_vertex|prim_begin|prim_end|array_element|element_|cached_elements|fetch|readable|api_|glVertex|glNormal|glColor|glTexCoord|glBegin|glEnd|call_list|execute_list|update_derived|apply_color_material|current_context|Vertex|pow/) c = "vertex";
