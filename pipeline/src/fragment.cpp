@@ -35,19 +35,6 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
   return fs;
 }
 
-static bool compare_float(GLenum func, float a, float b) {
-  switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return a < b;
-    case GL_EQUAL: return a == b;
-    case GL_LEQUAL: return a <= b;
-    case GL_GREATER: return a > b;
-    case GL_NOTEQUAL: return a != b;
-    case GL_GEQUAL: return a >= b;
-    default: return true;
-  }
-}
-
 uint8_t stencil_op(GLenum op, uint8_t v, uint8_t ref) {
   switch (op) {
     case GL_ZERO: return 0;
@@ -140,7 +127,7 @@ void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, 
   out[3] = float_to_u8(a);
 }
 
-bool alpha_test_passes(const ColorBufferState& cb, float a) { return compare_float(cb.alpha_func, a, cb.alpha_ref); }
+bool alpha_test_passes(const ColorBufferState& cb, float a) { return compare_func(cb.alpha_func, a, cb.alpha_ref); }
 
 FragmentOps context_fragment_ops(Context* ctx) {
   FragmentOps ops;
@@ -170,7 +157,7 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
   c[3] *= f.coverage;  // smooth points, lines and polygons
 
   const ColorBufferState& cb = *ops.cb;
-  if (cb.alpha_test && !compare_float(cb.alpha_func, c[3], cb.alpha_ref)) return;
+  if (cb.alpha_test && !compare_func(cb.alpha_func, c[3], cb.alpha_ref)) return;
 
   Framebuffer& fb = *ops.fb;
   const bool stencil_on = ops.stencil->test && fb.has_stencil();

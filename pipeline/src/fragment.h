@@ -68,8 +68,10 @@ inline void stencil_write(uint8_t* sp, GLenum op, uint8_t ref, GLuint write_mask
   const uint8_t nv = stencil_op(op, *sp, ref), wm = static_cast<uint8_t>(write_mask);
   *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
 }
-// a func b ("fragment vs stored")
-inline bool compare_func(GLenum func, uint32_t a, uint32_t b) {
+// a func b ("fragment vs stored"): the depth and stencil tests (integers)
+// and the alpha test (floats; every predicate but NOTEQUAL is false for NaN)
+template <typename T>
+inline bool compare_func(GLenum func, T a, T b) {
   switch (func) {
     case GL_NEVER: return false;
     case GL_LESS: return a < b;

@@ -205,6 +205,14 @@ const char* simd_setting() {
 const bool g_avx2 = detect_avx2() && std::strcmp(simd_setting(), "0") != 0;
 const bool g_avx512 = g_avx2 && detect_avx512() && std::strcmp(simd_setting(), "avx2") != 0;
 
+// Whether the edge values of n steps from (e0, e1, e2) by (st0, st1, st2)
+// stay exact integers in double (the SIMD spans step them as doubles).
+inline bool edges_exact(int64_t e0, int64_t e1, int64_t e2, int64_t st0, int64_t st1, int64_t st2, int64_t n) {
+  constexpr int64_t kExact = int64_t(1) << 52;
+  return std::llabs(e0) + n * std::llabs(st0) < kExact && std::llabs(e1) + n * std::llabs(st1) < kExact &&
+         std::llabs(e2) + n * std::llabs(st2) < kExact;
+}
+
 // A 4 x 64-bit compare mask as 4 x 32-bit lanes.
 __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
   return _mm256_castsi256_si128(
@@ -214,7 +222,7 @@ __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
 // The AVX2 helpers and span loop below are compiled for AVX2 (each function
 // and lambda has the target attribute: GCC and clang alike); they run only
 // when the CPU has it (g_avx2).
-// alpha_test_passes for four lanes (compare_float's predicates: NOTEQUAL is
+// alpha_test_passes for four lanes (compare_func's predicates: NOTEQUAL is
 // true for NaN, the others false).
 __attribute__((target("avx2"))) inline __m128 alpha_mask(GLenum func, __m128 a, __m128 ref) {
   switch (func) {
@@ -264,13 +272,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   constexpr bool kBary = SMOOTH || FOG;  // per-pixel perspective weights
   const TriangleSetup& s = *t.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
-  if (kBary || edges) {
-    constexpr int64_t kExact = int64_t(1) << 52;
-    const int64_t n = xb - xa + 4;
-    for (int64_t ev : {std::llabs(e0) + n * std::llabs(st0), std::llabs(e1) + n * std::llabs(st1),
-                       std::llabs(e2) + n * std::llabs(st2)})
-      if (ev >= kExact) return false;
-  }
+  if ((kBary || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 4)) return false;
   const FastVertex& A = t.v[0];
   const FastVertex& B = t.v[1];
   const FastVertex& C = t.v[2];
@@ -543,13 +545,7 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
                             uint8_t* row, bool edges) {
   const TriangleSetup& s = *t.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
-  if (SMOOTH || edges) {
-    constexpr int64_t kExact = int64_t(1) << 52;
-    const int64_t n = xb - xa + 8;
-    for (int64_t ev : {std::llabs(e0) + n * std::llabs(st0), std::llabs(e1) + n * std::llabs(st1),
-                       std::llabs(e2) + n * std::llabs(st2)})
-      if (ev >= kExact) return false;
-  }
+  if ((SMOOTH || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) return false;
   const FastVertex& A = t.v[0];
   const FastVertex& B = t.v[1];
   const FastVertex& C = t.v[2];
