@@ -16,11 +16,7 @@
 //     computed and sample_texture samples;
 //   - on a CPU with AVX2 the loop is compiled for it (floor becomes one
 //     instruction); the arithmetic is the same IEEE operations.
-#include <cstring>
-
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
+#include <algorithm>
 
 #include "fog.h"
 #include "raster.h"
