@@ -163,7 +163,7 @@ void cached_elements(Context* ctx, GLsizei count, GLenum type, const void* indic
     if (!element_attributes(ctx, i)) continue;
     float p[4];
     element_position(ctx->client, i, p);
-    make_vertex(ctx, p[0], p[1], p[2], p[3], &e.v);
+    make_vertex(ctx, p[0], p[1], p[2], p[3], &e.v, VertexUse::kShared);
     e.draw = draw;
     e.index = i;
     prim_vertex(ctx, e.v);

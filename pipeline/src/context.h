@@ -383,6 +383,18 @@ struct Context {
   std::vector<CachedVertex> vertex_cache;
   uint64_t draw_serial = 0;
   int prim_count = 0;              // vertices seen since glBegin
+  // The last lighting result of this glBegin/glEnd (transform.cpp), reused
+  // for a vertex with the same normal and materials while no enabled light
+  // reads the vertex position (directional lights, no local viewer). Lights,
+  // the light model and the matrices cannot change inside glBegin/glEnd;
+  // materials can (glMaterial, glColorMaterial), so they are part of the key.
+  struct LitCache {
+    bool usable = false;  // set by prim_begin
+    bool valid = false;
+    float normal[3] = {0, 0, 0};
+    Material material[2];
+    Vec4 color[2], secondary[2];
+  } lit_cache;
   uint32_t line_stipple_counter = 0;
   bool strip_parity = false;
 

@@ -4,6 +4,13 @@
 
 namespace sgl {
 
+bool lighting_reads_position(const LightingState& L) {
+  if (L.local_viewer) return true;
+  for (const Light& li : L.light)
+    if (li.enabled && li.position[3] != 0.0f) return true;
+  return false;
+}
+
 void light_face(const LightingState& L, const Material& m, const Vec4& eye, const float n[3],
                 Vec4* primary, Vec4* secondary) {
   float c[3], s[3] = {0, 0, 0};

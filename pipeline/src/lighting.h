@@ -12,4 +12,9 @@ namespace sgl {
 void light_face(const LightingState& L, const Material& m, const Vec4& eye, const float normal[3],
                 Vec4* primary, Vec4* secondary);
 
+// Whether light_face reads the vertex position: a local viewer, or an
+// enabled positional light (w != 0). Otherwise a face's colours depend on
+// the normal and the material alone.
+bool lighting_reads_position(const LightingState& L);
+
 }  // namespace sgl

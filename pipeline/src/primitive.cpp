@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "clip.h"
+#include "lighting.h"
 #include "raster.h"
 #include "select_feedback.h"  // part 3
 
@@ -22,6 +23,23 @@ void prim_begin(Context* ctx, GLenum mode) {
   ctx->prim_verts.clear();
   ctx->prim_count = 0;
   ctx->line_stipple_counter = 0;
+  ctx->lit_cache.valid = false;
+  ctx->lit_cache.usable = ctx->lighting.enabled && !lighting_reads_position(ctx->lighting);
+}
+
+bool provoking_next(const Context* ctx) {
+  const int n = ctx->prim_count + 1;
+  switch (ctx->prim_mode) {
+    case GL_LINES: return n % 2 == 0;
+    case GL_LINE_STRIP: return n >= 2;
+    case GL_TRIANGLES: return n % 3 == 0;
+    case GL_TRIANGLE_STRIP:
+    case GL_TRIANGLE_FAN: return n >= 3;
+    case GL_QUADS: return n % 4 == 0;
+    case GL_QUAD_STRIP: return n >= 4 && n % 2 == 0;
+    case GL_POLYGON: return n == 1;
+    default: return true;  // points; a line loop's first vertex closes it
+  }
 }
 
 static Vertex with_edge(const Vertex& v) {

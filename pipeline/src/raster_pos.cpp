@@ -20,7 +20,7 @@ void set_raster_pos(Context* ctx, float x, float y, float z, float w) {
   v.obj = vec4(x, y, z, w);
   v.edge = true;
   v.fogcoord = ctx->current.fogcoord;
-  process_vertex(ctx, &v, true);
+  process_vertex(ctx, &v, VertexUse::kRasterPos);
   RasterPos& rp = ctx->current.raster;
   if (clip_outcode(ctx, v) != 0) {
     rp.valid = false;

@@ -1,6 +1,7 @@
 // Per-vertex transform (object -> eye -> clip), normals, texture matrices,
 // and the matrix-stack, viewport and clip-plane entry points.
 #include <cmath>
+#include <cstring>
 
 #include "lighting.h"
 #include "texgen.h"
@@ -36,25 +37,62 @@ void update_derived(Context* ctx) {
   ctx->derived_dirty = false;
 }
 
-void process_vertex(Context* ctx, Vertex* v, bool all_units) {
+static bool same_material(const Material& a, const Material& b) {
+  return std::memcmp(&a, &b, sizeof(Material)) == 0;
+}
+
+static void light_vertex(Context* ctx, Vertex* v) {
+  const LightingState& L = ctx->lighting;
+  const Vec4& cn = ctx->current.normal;
+  Context::LitCache& lc = ctx->lit_cache;
+  if (lc.valid && std::memcmp(lc.normal, cn.v, sizeof lc.normal) == 0 && same_material(lc.material[0], L.material[0]) &&
+      (!L.two_side || same_material(lc.material[1], L.material[1]))) {
+    v->color[0] = lc.color[0];
+    v->secondary[0] = lc.secondary[0];
+    if (L.two_side) {
+      v->color[1] = lc.color[1];
+      v->secondary[1] = lc.secondary[1];
+      v->back_valid = true;
+    }
+    return;
+  }
+  const Mat4& nm = ctx->normal_matrix;
+  float n[3];
+  for (int r = 0; r < 3; ++r) n[r] = nm.at(r, 0) * cn[0] + nm.at(r, 1) * cn[1] + nm.at(r, 2) * cn[2];
+  if (ctx->transform.rescale_normal)
+    for (float& x : n) x *= ctx->rescale_factor;
+  if (ctx->transform.normalize) normalize3(n);
+  light_face(L, L.material[0], v->eye, n, &v->color[0], &v->secondary[0]);
+  if (L.two_side) {
+    float nb[3] = {-n[0], -n[1], -n[2]};
+    light_face(L, L.material[1], v->eye, nb, &v->color[1], &v->secondary[1]);
+    v->back_valid = true;
+  }
+  if (!lc.usable) return;
+  lc.valid = true;
+  std::memcpy(lc.normal, cn.v, sizeof lc.normal);
+  lc.material[0] = L.material[0];
+  lc.color[0] = v->color[0];
+  lc.secondary[0] = v->secondary[0];
+  if (L.two_side) {
+    lc.material[1] = L.material[1];
+    lc.color[1] = v->color[1];
+    lc.secondary[1] = v->secondary[1];
+  }
+}
+
+void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
   update_derived(ctx);
   v->eye = mat_apply(ctx->modelview.top(), v->obj);
   v->clip = mat_apply(ctx->projection.top(), v->eye);
   const LightingState& L = ctx->lighting;
   v->back_valid = false;
   if (L.enabled) {
-    const Vec4& cn = ctx->current.normal;
-    const Mat4& nm = ctx->normal_matrix;
-    float n[3];
-    for (int r = 0; r < 3; ++r) n[r] = nm.at(r, 0) * cn[0] + nm.at(r, 1) * cn[1] + nm.at(r, 2) * cn[2];
-    if (ctx->transform.rescale_normal)
-      for (float& x : n) x *= ctx->rescale_factor;
-    if (ctx->transform.normalize) normalize3(n);
-    light_face(L, L.material[0], v->eye, n, &v->color[0], &v->secondary[0]);
-    if (L.two_side) {
-      float nb[3] = {-n[0], -n[1], -n[2]};
-      light_face(L, L.material[1], v->eye, nb, &v->color[1], &v->secondary[1]);
-      v->back_valid = true;
+    if (use == VertexUse::kOnce && L.shade_model == GL_FLAT && ctx->p3.render_mode == GL_RENDER && ctx->in_begin &&
+        !provoking_next(ctx)) {
+      v->color[0] = v->secondary[0] = Vec4{};
+    } else {
+      light_vertex(ctx, v);
     }
   } else {
     const Vec4& c = ctx->current.color;
@@ -65,7 +103,7 @@ void process_vertex(Context* ctx, Vertex* v, bool all_units) {
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     Vec4 tc = ctx->current.texcoord[u];
     const TextureUnitState& tu = ctx->texture.unit[u];
-    const bool read = all_units || tu.enabled_1d || tu.enabled_2d || tu.enabled_3d || tu.enabled_cube ||
+    const bool read = use == VertexUse::kRasterPos || tu.enabled_1d || tu.enabled_2d || tu.enabled_3d || tu.enabled_cube ||
                       (u == 0 && ctx->p3.render_mode == GL_FEEDBACK);
     if (!read) {
       v->texcoord[u] = tc;

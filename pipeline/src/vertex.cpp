@@ -35,11 +35,11 @@ void emit_vertex(Context* ctx, float x, float y, float z, float w) {
   prim_vertex(ctx, v);
 }
 
-void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v) {
+void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v, VertexUse use) {
   v->obj = vec4(x, y, z, w);
   v->edge = ctx->current.edge_flag;
   v->fogcoord = ctx->current.fogcoord;
-  process_vertex(ctx, v);
+  process_vertex(ctx, v, use);
 }
 
 void api_vertex(float x, float y, float z, float w) {

@@ -20,16 +20,30 @@ void apply_color_material(Context* ctx);
 // Builds a vertex from the current attributes, runs per-vertex operations
 // and hands it to primitive assembly.
 void emit_vertex(Context* ctx, float x, float y, float z, float w);
+// How a processed vertex will be used.
+enum class VertexUse {
+  kOnce,       // the next vertex of the primitive in assembly, read by it alone
+  kShared,     // may be assembled again (glDrawElements' vertex cache)
+  kRasterPos,  // the raster position: every texture unit, always lit
+};
+
 // emit_vertex's vertex: position, current edge flag and fog coordinate, processed.
-void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v);
+void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v, VertexUse use = VertexUse::kOnce);
 
 // transform.cpp: eye/clip coordinates, normal, lighting, texture matrices.
 // The texture coordinates (texgen, texture matrix) of the units that can
 // read them: a unit with a texture target enabled, unit 0 in feedback mode,
-// every unit with all_units (the raster position keeps them all). A vertex
-// of a primitive is rasterized under the state it was processed in (no
-// enable changes inside glBegin/glEnd), so the others, which nothing reads,
-// keep the current coordinates as they are.
-void process_vertex(Context* ctx, Vertex* v, bool all_units = false);
+// every unit for the raster position. A vertex of a primitive is rasterized
+// under the state it was processed in (no enable changes inside
+// glBegin/glEnd), so the others, which nothing reads, keep the current
+// coordinates as they are. Likewise, under GL_FLAT in render mode, a
+// kOnce vertex that provokes no primitive (provoking_next) is not lit: no
+// fragment reads its colour (clipping interpolates it, but flat shading
+// takes the provoking vertex's), which is left zero.
+void process_vertex(Context* ctx, Vertex* v, VertexUse use = VertexUse::kOnce);
+
+// Whether the next vertex of the primitive in assembly is the provoking
+// vertex of some point, line or polygon (primitive.cpp's table).
+bool provoking_next(const Context* ctx);
 
 }  // namespace sgl

@@ -1,7 +1,13 @@
-// Lighting against hand-computed Phong (GL 1.5 section 2.14.1).
+// Lighting against hand-computed Phong (GL 1.5 section 2.14.1), and lit
+// primitives against the same primitives unlit, coloured with light_face's
+// results (flat shading lights only provoking vertices; a primitive reuses
+// the last result for a repeated normal).
 #include <gtest/gtest.h>
+#include <softgl/softgl.h>
 
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "lighting.h"
 
@@ -119,6 +125,88 @@ TEST(Lighting, BackFacingGetsNoDiffuse) {
   Vec4 c, s;
   light_face(L, m, vec4(0, 0, -1, 1), n, &c, &s);
   EXPECT_NEAR(c[0], 0.0f, 1e-6);
+}
+
+// ---- lit primitives: the pixels of light_face's colours --------------------
+
+std::vector<uint8_t> render(const std::function<void()>& f) {
+  std::vector<uint8_t> buf(32 * 32 * 4, 0);
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 32, 32);
+  glMatrixMode(GL_PROJECTION);
+  glOrtho(0, 32, 0, 32, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  f();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(c);
+  return buf;
+}
+
+// Nine vertices: pairs share a normal (the lighting reuse), every vertex has
+// its own colour (the material, through GL_COLOR_MATERIAL).
+constexpr int kN = 9;
+const float kXY[kN][2] = {{2, 2}, {3, 28}, {10, 4}, {11, 30}, {18, 3}, {19, 27}, {26, 5}, {29, 29}, {30, 12}};
+const float kNormal[5][3] = {{0, 0, 1}, {0.6f, 0, 0.8f}, {0, -0.6f, 0.8f}, {-0.48f, 0.6f, 0.64f}, {0, 0.8f, 0.6f}};
+const float kColour[kN][4] = {{1, 0, 0, 1},       {0, 1, 0, 1},       {0, 0, 1, 1},
+                              {1, 1, 0, 0.5f},    {0, 1, 1, 1},       {1, 0, 1, 1},
+                              {0.5f, 0.5f, 1, 1}, {1, 0.5f, 0.25f, 1}, {0.25f, 1, 0.5f, 1}};
+
+void set_up_light(bool positional) {
+  const float pos[4] = {1, 2, 3, positional ? 1.0f : 0.0f};
+  const float spec[4] = {0.9f, 0.8f, 0.7f, 1};
+  glLightfv(GL_LIGHT0, GL_POSITION, pos);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, spec);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 12.0f);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+  glEnable(GL_LIGHT0);
+}
+
+void lit(GLenum mode, GLenum shade, bool positional) {
+  set_up_light(positional);
+  glEnable(GL_LIGHTING);
+  glShadeModel(shade);
+  glBegin(mode);
+  for (int i = 0; i < kN; ++i) {
+    glNormal3fv(kNormal[i / 2]);
+    glColor4fv(kColour[i]);
+    glVertex2fv(kXY[i]);
+  }
+  glEnd();
+}
+
+void unlit(GLenum mode, GLenum shade, bool positional) {
+  set_up_light(positional);
+  const LightingState L = current_context()->lighting;
+  glShadeModel(shade);
+  glBegin(mode);
+  for (int i = 0; i < kN; ++i) {
+    Material m = L.material[0];
+    m.ambient = m.diffuse = vec4(kColour[i][0], kColour[i][1], kColour[i][2], kColour[i][3]);
+    Vec4 c, s;
+    light_face(L, m, vec4(kXY[i][0], kXY[i][1], 0, 1), kNormal[i / 2], &c, &s);
+    glColor4fv(c.v);
+    glVertex2fv(kXY[i]);
+  }
+  glEnd();
+}
+
+TEST(LitPrimitives, EveryModeFlatAndSmoothMatchesLightFacePerVertex) {
+  for (GLenum mode : {GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES, GL_TRIANGLE_STRIP,
+                      GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON})
+    for (GLenum shade : {GL_FLAT, GL_SMOOTH})
+      for (bool positional : {false, true}) {
+        SCOPED_TRACE(testing::Message() << "mode " << mode << (shade == GL_FLAT ? " flat" : " smooth")
+                                        << (positional ? " positional" : " directional"));
+        const std::vector<uint8_t> want = render([&] { unlit(mode, shade, positional); });
+        EXPECT_EQ(render([&] { lit(mode, shade, positional); }), want);
+        // a blank image would match a blank image
+        size_t lit_px = 0;
+        for (size_t i = 0; i < want.size(); i += 4) lit_px += want[i] | want[i + 1] | want[i + 2] ? 1 : 0;
+        EXPECT_GT(lit_px, 0u);
+      }
 }
 
 }  // namespace
