@@ -45,6 +45,7 @@ static Vec4 lerp4(const Vec4& a, const Vec4& b, float t) {
 
 Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t) {
   Vertex r = a;
+  r.win_valid = false;
   r.obj = lerp4(a.obj, b.obj, t);
   r.eye = lerp4(a.eye, b.eye, t);
   r.clip = lerp4(a.clip, b.clip, t);

@@ -272,9 +272,12 @@ struct Vertex {
   float fogcoord;
   bool edge;
   bool back_valid;  // color[1]/secondary[1] computed (two-sided lighting)
-  // set by the primitive stage after clipping:
-  float win[4];  // window x, y, (float) z and 1/w_clip
-  double winz;   // window z in double, for 24-bit depth
+  // make_vertex (vertex_window): bit i set when outside clip plane i, and
+  // for a vertex inside them all, its window position (to_window's)
+  uint32_t outcode = 0;
+  bool win_valid = false;
+  float win_x = 0, win_y = 0, win_q = 0;
+  double win_z = 0;
 };
 
 // ---- the context -----------------------------------------------------------

@@ -65,7 +65,7 @@ static void fb_vertex(Context* ctx, const RasterVertex& v, const RasterVertex* f
   feedback_vertex(ctx, win, flat ? flat->color : v.color, v.texcoord[0]);
 }
 
-void select_feedback_polygon(Context* ctx, const Vertex* pv, const RasterVertex* rv, int n, GLenum mode,
+void select_feedback_polygon(Context* ctx, const bool* edge, const RasterVertex* rv, int n, GLenum mode,
                              const RasterVertex* flat) {
   if (ctx->p3.render_mode == GL_SELECT) {
     for (int i = 0; i < n; ++i) select_hit(ctx, rv[i].z);
@@ -80,7 +80,7 @@ void select_feedback_polygon(Context* ctx, const Vertex* pv, const RasterVertex*
     bool first = true;
     for (int e = 0; e < n; ++e) {
       const int i = (e + n - 1) % n;
-      if (!pv[i].edge) continue;
+      if (!edge[i]) continue;
       feedback_token(ctx, float(first ? GL_LINE_RESET_TOKEN : GL_LINE_TOKEN));
       first = false;
       fb_vertex(ctx, rv[i], flat);
@@ -88,7 +88,7 @@ void select_feedback_polygon(Context* ctx, const Vertex* pv, const RasterVertex*
     }
   } else {
     for (int i = 0; i < n; ++i) {
-      if (!pv[i].edge) continue;
+      if (!edge[i]) continue;
       feedback_token(ctx, float(GL_POINT_TOKEN));
       fb_vertex(ctx, rv[i], flat);
     }

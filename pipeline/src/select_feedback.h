@@ -24,7 +24,7 @@ void feedback_vertex(Context* ctx, const float win[4], const Vec4& color, const 
 
 // mode: the polygon mode of the face (GL_FILL/GL_LINE/GL_POINT); edge[i] the
 // flag of edge i -> i+1; flat: the provoking colour in flat shading or null.
-void select_feedback_polygon(Context* ctx, const Vertex* pv, const RasterVertex* rv, int n, GLenum mode,
+void select_feedback_polygon(Context* ctx, const bool* edge, const RasterVertex* rv, int n, GLenum mode,
                              const RasterVertex* flat);
 void select_feedback_line(Context* ctx, const RasterVertex& a, const RasterVertex& b, const RasterVertex* flat);
 void select_feedback_point(Context* ctx, const RasterVertex& v);

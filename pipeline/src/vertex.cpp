@@ -40,6 +40,7 @@ void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v, Ve
   v->edge = ctx->current.edge_flag;
   v->fogcoord = ctx->current.fogcoord;
   process_vertex(ctx, v, use);
+  vertex_window(ctx, v);
 }
 
 void api_vertex(float x, float y, float z, float w) {

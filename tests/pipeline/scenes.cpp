@@ -641,6 +641,100 @@ void scene_arrays(const GLApi& gl, int w, int h) {
   gl.glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+// Strips, fans, quads and a polygon crossing the view volume's sides, the
+// near plane and a user plane, in each polygon mode, flat and smooth, lit:
+// primitive assembly's shared vertices, edge flags (ignored by strips and
+// fans) and provoking vertices through clipping.
+void scene_strips_clipped(const GLApi& gl, int w, int h) {
+  perspective(gl, w, h);
+  gl.glClearColor(0.1f, 0.1f, 0.1f, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glEnable(GL_LIGHTING);
+  gl.glEnable(GL_LIGHT0);
+  setup_light0(gl, 1, 2, 3, 0);
+  gl.glEnable(GL_COLOR_MATERIAL);
+  gl.glTranslatef(0, 0, -4);
+  GLdouble plane[4] = {-1, 0.4, 0, 1.6};
+  gl.glClipPlane(GL_CLIP_PLANE0, plane);
+  gl.glEnable(GL_CLIP_PLANE0);
+  auto colour = [&](int k) { gl.glColor3f((k % 3) / 2.0f, (k % 4) / 3.0f, 0.3f + (k % 5) / 6.0f); };
+  auto normal = [&](int k) { gl.glNormal3f(0.3f * (k % 3) - 0.3f, 0.2f * (k % 4) - 0.3f, 1); };
+  gl.glEnable(GL_NORMALIZE);
+  // a wavy quad strip from beyond the left side, flat
+  gl.glShadeModel(GL_FLAT);
+  gl.glPolygonMode(GL_FRONT, GL_LINE);
+  gl.glPolygonMode(GL_BACK, GL_FILL);
+  for (int pass = 0; pass < 2; ++pass) {  // back faces, then mirrored: front faces
+    gl.glPushMatrix();
+    if (pass == 1) gl.glScalef(1, -1, 1);
+    gl.glBegin(GL_QUAD_STRIP);
+    for (int k = 0; k < 14; ++k) {
+      colour(k + pass);
+      normal(k / 2);
+      gl.glEdgeFlag(k % 3 != 0);
+      const float x = -3.9f + 0.35f * (k / 2), y = 0.6f + 0.5f * (k & 1) + 0.2f * float(k % 4 == 1);
+      gl.glVertex3f(x, y, -1.5f + 0.35f * (k / 2));
+    }
+    gl.glEnd();
+    gl.glPopMatrix();
+  }
+  gl.glEdgeFlag(GL_TRUE);
+  // a triangle strip across the right side and the user plane, smooth
+  gl.glShadeModel(GL_SMOOTH);
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.glBegin(GL_TRIANGLE_STRIP);
+  for (int k = 0; k < 11; ++k) {
+    colour(k + 1);
+    normal(k);
+    gl.glVertex3f(0.4f + 0.3f * k, -0.3f + 0.9f * (k & 1), -0.2f * k);
+  }
+  gl.glEnd();
+  // a fan through the bottom side, flat, as points then as lines
+  gl.glShadeModel(GL_FLAT);
+  gl.glPointSize(3);
+  for (int pass = 0; pass < 2; ++pass) {
+    gl.glPolygonMode(GL_FRONT_AND_BACK, pass == 0 ? GL_POINT : GL_LINE);
+    gl.glPushMatrix();
+    gl.glTranslatef(pass == 0 ? -1.2f : -0.4f, -1.2f, 0);
+    gl.glBegin(GL_TRIANGLE_FAN);
+    for (int k = 0; k < 9; ++k) {
+      colour(k + 2);
+      normal(k + pass);
+      const float a = 0.55f * k;
+      gl.glVertex3f(k == 0 ? 0.0f : 1.1f * std::cos(a), k == 0 ? 0.0f : 1.1f * std::sin(a) - 0.3f, 0.3f);
+    }
+    gl.glEnd();
+    gl.glPopMatrix();
+  }
+  // quads with hidden edges across the top side, and a polygon across the
+  // near plane, as lines
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  gl.glBegin(GL_QUADS);
+  for (int k = 0; k < 12; ++k) {
+    colour(k + 3);
+    normal(k);
+    gl.glEdgeFlag(k % 5 != 2);
+    const int q = k / 4, c = k % 4;
+    gl.glVertex3f(-1.5f + 0.9f * q + 0.7f * float(c == 1 || c == 2), 1.0f + 0.9f * float(c >= 2), 0.5f * q);
+  }
+  gl.glEnd();
+  gl.glEdgeFlag(GL_TRUE);
+  gl.glShadeModel(GL_SMOOTH);
+  gl.glBegin(GL_POLYGON);
+  for (int k = 0; k < 7; ++k) {
+    colour(k + 4);
+    normal(k);
+    gl.glEdgeFlag(k != 3);
+    const float a = 0.9f * k;
+    gl.glVertex3f(0.9f * std::cos(a) - 0.5f, 0.7f * std::sin(a), 1.5f + 2.0f * std::cos(a + 1.0f));
+  }
+  gl.glEnd();
+  gl.glEdgeFlag(GL_TRUE);
+  gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.glDisable(GL_CLIP_PLANE0);
+}
+
 }  // namespace
 
 // Pixels allowed to fail the tolerant comparison with Mesa after the
@@ -662,6 +756,11 @@ const std::vector<Scene>& all_scenes() {
       {"lines_points", 160, 120, scene_lines_points, kBudget},
       {"clip_planes", 160, 120, scene_clip_planes, kBudget},
       {"arrays", 160, 120, scene_arrays, kBudget},
+      // Line-mode quad strips draw a shared edge once per quad, with each
+      // quad's flat colour; which one stays (GL_LESS: the first) follows the
+      // order of the edges, where ours and Mesa's draw module differ: 32
+      // colour and 15 depth pixels on those edges.
+      {"strips_clipped", 200, 150, scene_strips_clipped, 60},
   };
   return s;
 }
