@@ -262,6 +262,12 @@ struct RasterQueue {
       }
       int64_t expect = c;
       if (!cut.compare_exchange_strong(expect, c + 1)) continue;  // split meanwhile
+      // The next job's lines were written by the calling thread's core:
+      // ask for them now, so that they come over while this one runs.
+      if (c + 1 < pub) {
+        const char* next = reinterpret_cast<const char*>(&job(c + 1));
+        for (int line = 0; line < 10; ++line) __builtin_prefetch(next + 64 * line, 0, 3);
+      }
       run_part(job(c), 0, 1);  // every band
       lead_done.store(c + 1);
       if (producer_sleeping.load()) futex_wake_all(lead_done);
