@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 #if defined(__x86_64__)
 #include <cpuid.h>
@@ -528,8 +529,9 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   return true;
 }
 
-// The AVX-512 span loop of the commonest fast-path triangles (no blending,
-// fog, stencil or alpha test; the z plane): span_avx2's operations lane by
+// The AVX-512 span loop of the commonest fast-path triangles (no fog or
+// stencil test, no blending but GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA; the alpha
+// test; the z plane): span_avx2's operations lane by
 // lane, eight pixels per step, with mask registers for the span's ends and
 // the tests (masked loads and stores: no pixel outside the passing lanes is
 // read or written).
@@ -538,11 +540,30 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 #define SGL_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,avx2")))
-template <int M, bool DW, bool SMOOTH>
+// alpha_mask on eight lanes
+SGL_AVX512 inline __mmask8 alpha_mask8(GLenum func, __m256 a, __m256 ref) {
+  switch (func) {
+    case GL_NEVER: return 0;
+    case GL_LESS: return _mm256_cmp_ps_mask(a, ref, _CMP_LT_OQ);
+    case GL_EQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_EQ_OQ);
+    case GL_LEQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_LE_OQ);
+    case GL_GREATER: return _mm256_cmp_ps_mask(a, ref, _CMP_GT_OQ);
+    case GL_NOTEQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_NEQ_UQ);
+    case GL_GEQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_GE_OQ);
+    default: return 0xFF;
+  }
+}
+
+// BLEND: GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD only (t.blend_over;
+// false for any other blending, before any pixel is touched).
+template <int M, bool DW, bool SMOOTH, bool BLEND>
 SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint32_t* dp,
                             uint8_t* row, bool edges) {
+  if constexpr (BLEND)
+    if (!t.blend_over) return false;
   const TriangleSetup& s = *t.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
   if ((SMOOTH || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) return false;
@@ -574,73 +595,113 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
   const __m256 onef = _mm256_set1_ps(1.0f), zerof = _mm256_setzero_ps(), f255 = _mm256_set1_ps(255.0f),
                fhalf = _mm256_set1_ps(0.5f);
   const __m256i byte = _mm256_set1_epi32(0xFF);
-  for (int x = xa; x < xb; x += 8) {
-    const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
-    __mmask8 pass = _mm256_cmplt_epi32_mask(xi, xbv);  // lanes inside the span
-    if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
-      pass &= _mm512_cmp_pd_mask(_mm512_add_pd(ev0, bias0), zero, _CMP_GE_OQ) &
-              _mm512_cmp_pd_mask(_mm512_add_pd(ev1, bias1), zero, _CMP_GE_OQ) &
-              _mm512_cmp_pd_mask(_mm512_add_pd(ev2, bias2), zero, _CMP_GE_OQ);
-    }
-    const __m512d e0v = ev0, e1v = ev1, e2v = ev2;  // this group's edge values
-    if (SMOOTH || edges) {
-      ev0 = _mm512_add_pd(ev0, inc0);
-      ev1 = _mm512_add_pd(ev1, inc1);
-      ev2 = _mm512_add_pd(ev2, inc2);
-    }
-    if (!pass) continue;
-    if constexpr (M != kNoDepth) {
-      const __m512d xd = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
-      const __m512d z =
-          _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(z0, _mm512_mul_pd(dzdx, _mm512_sub_pd(xd, x0v))), dy), zoff);
-      // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
-      __m256i zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
-      if (!t.z_inside) {
-        const __mmask8 keep = _mm512_cmp_pd_mask(z, zero, _CMP_NLE_UQ) & _mm512_cmp_pd_mask(z, z, _CMP_ORD_Q);
-        zi = _mm256_maskz_mov_epi32(keep, zi);
-        zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
+  // (locals: the stores below could alias t as far as the compiler knows)
+  const bool alpha_test = t.alpha_test, no_color = t.no_color;
+  const GLenum alpha_func = alpha_test ? t.cb->alpha_func : GL_ALWAYS;
+  const __m256 alpha_ref = _mm256_set1_ps(alpha_test ? t.cb->alpha_ref : 0.0f);
+  // the loop twice: without the alpha test, the commonest, as lean as it can be
+  auto loop = [&](auto alpha_tag) SGL_AVX512 {
+    constexpr bool kAlpha = decltype(alpha_tag)::value;
+    for (int x = xa; x < xb; x += 8) {
+      const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
+      __mmask8 pass = _mm256_cmplt_epi32_mask(xi, xbv);  // lanes inside the span
+      if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
+        pass &= _mm512_cmp_pd_mask(_mm512_add_pd(ev0, bias0), zero, _CMP_GE_OQ) &
+                _mm512_cmp_pd_mask(_mm512_add_pd(ev1, bias1), zero, _CMP_GE_OQ) &
+                _mm512_cmp_pd_mask(_mm512_add_pd(ev2, bias2), zero, _CMP_GE_OQ);
       }
-      const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
-      if constexpr (M == kNever) pass = 0;
-      else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
-      else if constexpr (M == kEqual) pass &= _mm256_cmpeq_epi32_mask(zi, d);
-      else if constexpr (M == kLequal) pass &= _mm256_cmple_epi32_mask(zi, d);
-      else if constexpr (M == kGreater) pass &= _mm256_cmpgt_epi32_mask(zi, d);
-      else if constexpr (M == kNotequal) pass &= _mm256_cmpneq_epi32_mask(zi, d);
-      else if constexpr (M == kGequal) pass &= _mm256_cmpge_epi32_mask(zi, d);
-      if constexpr (DW) _mm256_mask_storeu_epi32(dp + x, pass, zi);
-    }
-    if (t.no_color || !pass) continue;
-    int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
-    if constexpr (!SMOOTH) {
-      _mm256_mask_storeu_epi32(out, pass, flat);  // float_to_u8 of the flat colour
-    } else {
-      __m512d l0, l1, l2;
-      if (s.z_plane) {  // barycentrics()
-        const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
-        l1 = _mm512_add_pd(_mm512_add_pd(l1a, _mm512_mul_pd(l1x, px)), l1y_py);
-        l2 = _mm512_add_pd(_mm512_add_pd(l2a, _mm512_mul_pd(l2x, px)), l2y_py);
-        l0 = _mm512_sub_pd(_mm512_sub_pd(one, l1), l2);
-      } else {
-        l0 = _mm512_mul_pd(e0v, ia);
-        l1 = _mm512_mul_pd(e1v, ia);
-        l2 = _mm512_mul_pd(e2v, ia);
+      const __m512d e0v = ev0, e1v = ev1, e2v = ev2;  // this group's edge values
+      if (SMOOTH || edges) {
+        ev0 = _mm512_add_pd(ev0, inc0);
+        ev1 = _mm512_add_pd(ev1, inc1);
+        ev2 = _mm512_add_pd(ev2, inc2);
       }
-      const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
-      const __m512d inv = _mm512_div_pd(one, _mm512_add_pd(_mm512_add_pd(w0, w1), w2));
-      const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
+      if (!pass) continue;
+      // span_avx2's color(): the colour before the tests, clamped, as eight
+      // lanes per channel
+      __m256 c[4];
+      auto color = [&]() SGL_AVX512 {
+        if constexpr (SMOOTH) {
+          __m512d l0, l1, l2;
+          if (s.z_plane) {  // barycentrics()
+            const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
+            l1 = _mm512_add_pd(_mm512_add_pd(l1a, _mm512_mul_pd(l1x, px)), l1y_py);
+            l2 = _mm512_add_pd(_mm512_add_pd(l2a, _mm512_mul_pd(l2x, px)), l2y_py);
+            l0 = _mm512_sub_pd(_mm512_sub_pd(one, l1), l2);
+          } else {
+            l0 = _mm512_mul_pd(e0v, ia);
+            l1 = _mm512_mul_pd(e1v, ia);
+            l2 = _mm512_mul_pd(e2v, ia);
+          }
+          const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
+          const __m512d inv = _mm512_div_pd(one, _mm512_add_pd(_mm512_add_pd(w0, w1), w2));
+          const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
+          for (int k = 0; k < 4; ++k) {
+            __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(t.a_color[k]), _mm256_mul_ps(p1, _mm256_set1_ps(t.db[k]))),
+                                     _mm256_mul_ps(p2, _mm256_set1_ps(t.dc[k])));
+            v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // clamp01 (NaN kept)
+            c[k] = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
+          }
+        } else {
+          for (int k = 0; k < 4; ++k) c[k] = _mm256_set1_ps(t.flat_c[k]);
+        }
+      };
+      bool have_color = false;
+      if constexpr (kAlpha) {  // first (GL 1.5 4.1): it needs the colour
+        color();
+        have_color = true;
+        pass &= alpha_mask8(alpha_func, c[3], alpha_ref);
+        if (!pass) continue;
+      }
+      if constexpr (M != kNoDepth) {
+        const __m512d xd = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
+        const __m512d z =
+            _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(z0, _mm512_mul_pd(dzdx, _mm512_sub_pd(xd, x0v))), dy), zoff);
+        // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
+        __m256i zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
+        if (!t.z_inside) {
+          const __mmask8 keep = _mm512_cmp_pd_mask(z, zero, _CMP_NLE_UQ) & _mm512_cmp_pd_mask(z, z, _CMP_ORD_Q);
+          zi = _mm256_maskz_mov_epi32(keep, zi);
+          zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
+        }
+        const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
+        if constexpr (M == kNever) pass = 0;
+        else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
+        else if constexpr (M == kEqual) pass &= _mm256_cmpeq_epi32_mask(zi, d);
+        else if constexpr (M == kLequal) pass &= _mm256_cmple_epi32_mask(zi, d);
+        else if constexpr (M == kGreater) pass &= _mm256_cmpgt_epi32_mask(zi, d);
+        else if constexpr (M == kNotequal) pass &= _mm256_cmpneq_epi32_mask(zi, d);
+        else if constexpr (M == kGequal) pass &= _mm256_cmpge_epi32_mask(zi, d);
+        if constexpr (DW) _mm256_mask_storeu_epi32(dp + x, pass, zi);
+      }
+      if (no_color || !pass) continue;
+      int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
+      if constexpr (!SMOOTH && !BLEND) {
+        _mm256_mask_storeu_epi32(out, pass, flat);  // float_to_u8 of the flat colour
+        continue;
+      }
+      if (!have_color) color();
+      if constexpr (BLEND) {  // blend_pixel's operations
+        const __m256i dw = _mm256_maskz_loadu_epi32(pass, out);
+        const __m256 sa = c[3], da = _mm256_sub_ps(onef, sa);
+        for (int k = 0; k < 4; ++k) {
+          const __m256 d = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(dw, 8 * k), byte)), f255);
+          __m256 v = _mm256_add_ps(_mm256_mul_ps(c[k], sa), _mm256_mul_ps(d, da));
+          v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // float_to_u8's clamp
+          c[k] = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
+        }
+      }
+      // float_to_u8 on each channel
       __m256i word = _mm256_setzero_si256();
       for (int k = 0; k < 4; ++k) {
-        __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(t.a_color[k]), _mm256_mul_ps(p1, _mm256_set1_ps(t.db[k]))),
-                                 _mm256_mul_ps(p2, _mm256_set1_ps(t.dc[k])));
-        v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // clamp01 (NaN kept)
-        v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
-        const __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, f255), fhalf)), byte);
+        const __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(c[k], f255), fhalf)), byte);
         word = _mm256_or_si256(word, _mm256_slli_epi32(u, 8 * k));
       }
       _mm256_mask_storeu_epi32(out, pass, word);
     }
-  }
+  };
+  if (alpha_test) loop(std::true_type{});
+  else loop(std::false_type{});
   return true;
 }
 #if defined(__GNUC__) && !defined(__clang__)
@@ -659,8 +720,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)
   const bool simd = g_avx2 && (M == kNoDepth || s.z_plane);
   const bool narrow = simd && x1 - x0 <= 16;
-  // the AVX-512 spans: no blending, fog, stencil or alpha test
-  const bool simd512 = !BLEND && !FOG && simd && g_avx512 && !t.stencil && !t.alpha_test;
+  // the AVX-512 spans: no fog or stencil, no blending but blend_over
+  const bool simd512 = !FOG && simd && g_avx512 && !t.stencil && (!BLEND || t.blend_over);
 #endif
   for (int y = y0; y < y1; ++y) {
     const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
@@ -672,8 +733,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)
     // a narrow triangle: the lanes test the edges (no row_span)
     if (narrow) {
-      if constexpr (!BLEND && !FOG)
-        if (simd512 && span_avx512<M, DW, SMOOTH>(t, y, x0, x1, e[0], e[1], e[2], dp, row, true)) continue;
+      if constexpr (!FOG)
+        if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, x0, x1, e[0], e[1], e[2], dp, row, true)) continue;
       if (span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
     }
 #endif
@@ -686,8 +747,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     const int64_t s0 = s.a[0] * kSubpixelOne, s1 = s.a[1] * kSubpixelOne, s2 = s.a[2] * kSubpixelOne;
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
-    if constexpr (!BLEND && !FOG)
-      if (simd512 && span_avx512<M, DW, SMOOTH>(t, y, xa, xb, e0, e1, e2, dp, row, false)) continue;
+    if constexpr (!FOG)
+      if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, xa, xb, e0, e1, e2, dp, row, false)) continue;
     if (simd && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
 #endif
     // The colour of pixel x as process_fragment_ops has it before its tests:
