@@ -529,9 +529,9 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   return true;
 }
 
-// The AVX-512 span loop of the commonest fast-path triangles (no fog or
-// stencil test, no blending but GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA; the alpha
-// test; the z plane): span_avx2's operations lane by
+// The AVX-512 span loop of the commonest fast-path triangles (no fog, no
+// blending but GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA; the alpha and stencil
+// tests; the z plane): span_avx2's operations lane by
 // lane, eight pixels per step, with mask registers for the span's ends and
 // the tests (masked loads and stores: no pixel outside the passing lanes is
 // read or written).
@@ -561,7 +561,7 @@ SGL_AVX512 inline __mmask8 alpha_mask8(GLenum func, __m256 a, __m256 ref) {
 // false for any other blending, before any pixel is touched).
 template <int M, bool DW, bool SMOOTH, bool BLEND>
 SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint32_t* dp,
-                            uint8_t* row, bool edges) {
+                            uint8_t* row, uint8_t* srow, bool edges) {
   if constexpr (BLEND)
     if (!t.blend_over) return false;
   const TriangleSetup& s = *t.s;
@@ -597,6 +597,10 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
   const __m256i byte = _mm256_set1_epi32(0xFF);
   // (locals: the stores below could alias t as far as the compiler knows)
   const bool alpha_test = t.alpha_test, no_color = t.no_color;
+  const StencilFace sface = t.sface;
+  const uint8_t sref = t.sref;
+  const uint32_t smask = sface.value_mask & 0xFF;
+  alignas(32) uint32_t zl[8];  // the lanes' depth values, for the stencil loop
   const GLenum alpha_func = alpha_test ? t.cb->alpha_func : GL_ALWAYS;
   const __m256 alpha_ref = _mm256_set1_ps(alpha_test ? t.cb->alpha_ref : 0.0f);
   // the loop twice: without the alpha test, the commonest, as lean as it can be
@@ -664,15 +668,40 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
           zi = _mm256_maskz_mov_epi32(keep, zi);
           zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
         }
-        const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
-        if constexpr (M == kNever) pass = 0;
-        else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
-        else if constexpr (M == kEqual) pass &= _mm256_cmpeq_epi32_mask(zi, d);
-        else if constexpr (M == kLequal) pass &= _mm256_cmple_epi32_mask(zi, d);
-        else if constexpr (M == kGreater) pass &= _mm256_cmpgt_epi32_mask(zi, d);
-        else if constexpr (M == kNotequal) pass &= _mm256_cmpneq_epi32_mask(zi, d);
-        else if constexpr (M == kGequal) pass &= _mm256_cmpge_epi32_mask(zi, d);
-        if constexpr (DW) _mm256_mask_storeu_epi32(dp + x, pass, zi);
+        if (!srow) {
+          const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
+          if constexpr (M == kNever) pass = 0;
+          else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
+          else if constexpr (M == kEqual) pass &= _mm256_cmpeq_epi32_mask(zi, d);
+          else if constexpr (M == kLequal) pass &= _mm256_cmple_epi32_mask(zi, d);
+          else if constexpr (M == kGreater) pass &= _mm256_cmpgt_epi32_mask(zi, d);
+          else if constexpr (M == kNotequal) pass &= _mm256_cmpneq_epi32_mask(zi, d);
+          else if constexpr (M == kGequal) pass &= _mm256_cmpge_epi32_mask(zi, d);
+          if constexpr (DW) _mm256_mask_storeu_epi32(dp + x, pass, zi);
+        } else {
+          _mm256_store_si256(reinterpret_cast<__m256i*>(zl), zi);
+        }
+      }
+      if (srow) {  // stencil, then depth, lane by lane in x order (span_avx2's loop)
+        __mmask8 kept = 0;
+        for (int k = 0; k < 8; ++k) {
+          if (!(pass >> k & 1)) continue;
+          uint8_t* sp = srow + x + k;
+          if (!compare_func(sface.func, sref & smask, *sp & smask)) {
+            stencil_write(sp, sface.fail, sref, sface.write_mask);
+            continue;
+          }
+          if constexpr (M != kNoDepth) {
+            if (!depth_pass<M>(zl[k], dp[x + k])) {
+              stencil_write(sp, sface.zfail, sref, sface.write_mask);
+              continue;
+            }
+            if constexpr (DW) dp[x + k] = zl[k];
+          }
+          stencil_write(sp, sface.zpass, sref, sface.write_mask);
+          kept = __mmask8(kept | (1u << k));
+        }
+        pass = kept;
       }
       if (no_color || !pass) continue;
       int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
@@ -720,8 +749,8 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)
   const bool simd = g_avx2 && (M == kNoDepth || s.z_plane);
   const bool narrow = simd && x1 - x0 <= 16;
-  // the AVX-512 spans: no fog or stencil, no blending but blend_over
-  const bool simd512 = !FOG && simd && g_avx512 && !t.stencil && (!BLEND || t.blend_over);
+  // the AVX-512 spans: no fog, no blending but blend_over
+  const bool simd512 = !FOG && simd && g_avx512 && (!BLEND || t.blend_over);
 #endif
   for (int y = y0; y < y1; ++y) {
     const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
@@ -734,7 +763,7 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     // a narrow triangle: the lanes test the edges (no row_span)
     if (narrow) {
       if constexpr (!FOG)
-        if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, x0, x1, e[0], e[1], e[2], dp, row, true)) continue;
+        if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
       if (span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
     }
 #endif
@@ -748,7 +777,7 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
     if constexpr (!FOG)
-      if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, xa, xb, e0, e1, e2, dp, row, false)) continue;
+      if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
     if (simd && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
 #endif
     // The colour of pixel x as process_fragment_ops has it before its tests:
