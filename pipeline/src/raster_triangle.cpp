@@ -597,15 +597,26 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
   const __m256i byte = _mm256_set1_epi32(0xFF);
   // (locals: the stores below could alias t as far as the compiler knows)
   const bool alpha_test = t.alpha_test, no_color = t.no_color;
-  const StencilFace sface = t.sface;
-  const uint8_t sref = t.sref;
-  const uint32_t smask = sface.value_mask & 0xFF;
-  alignas(32) uint32_t zl[8];  // the lanes' depth values, for the stencil loop
-  const GLenum alpha_func = alpha_test ? t.cb->alpha_func : GL_ALWAYS;
-  const __m256 alpha_ref = _mm256_set1_ps(alpha_test ? t.cb->alpha_ref : 0.0f);
-  // the loop twice: without the alpha test, the commonest, as lean as it can be
-  auto loop = [&](auto alpha_tag) SGL_AVX512 {
-    constexpr bool kAlpha = decltype(alpha_tag)::value;
+  // the loop four times, with and without the alpha and the stencil tests:
+  // the commonest, without either, as lean as it can be
+  auto loop = [&](auto alpha_tag, auto stencil_tag) SGL_AVX512 {
+    constexpr bool kAlpha = decltype(alpha_tag)::value, kStencil = decltype(stencil_tag)::value;
+    // the alpha and stencil tests' state, read only by the loops with them
+    GLenum alpha_func = GL_ALWAYS;
+    __m256 alpha_ref = zerof;
+    if constexpr (kAlpha) {
+      alpha_func = t.cb->alpha_func;
+      alpha_ref = _mm256_set1_ps(t.cb->alpha_ref);
+    }
+    StencilFace sface;
+    uint8_t sref = 0;
+    uint32_t smask = 0;
+    if constexpr (kStencil) {
+      sface = t.sface;
+      sref = t.sref;
+      smask = sface.value_mask & 0xFF;
+    }
+    alignas(32) uint32_t zl[8];  // the lanes' depth values, for the stencil loop
     for (int x = xa; x < xb; x += 8) {
       const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
       __mmask8 pass = _mm256_cmplt_epi32_mask(xi, xbv);  // lanes inside the span
@@ -668,7 +679,7 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
           zi = _mm256_maskz_mov_epi32(keep, zi);
           zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
         }
-        if (!srow) {
+        if constexpr (!kStencil) {
           const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
           if constexpr (M == kNever) pass = 0;
           else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
@@ -682,7 +693,7 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
           _mm256_store_si256(reinterpret_cast<__m256i*>(zl), zi);
         }
       }
-      if (srow) {  // stencil, then depth, lane by lane in x order (span_avx2's loop)
+      if constexpr (kStencil) {  // stencil, then depth, lane by lane in x order (span_avx2's loop)
         __mmask8 kept = 0;
         for (int k = 0; k < 8; ++k) {
           if (!(pass >> k & 1)) continue;
@@ -729,8 +740,15 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
       _mm256_mask_storeu_epi32(out, pass, word);
     }
   };
-  if (alpha_test) loop(std::true_type{});
-  else loop(std::false_type{});
+  using Yes = std::true_type;
+  using No = std::false_type;
+  if (alpha_test) {
+    if (srow) loop(Yes{}, Yes{});
+    else loop(Yes{}, No{});
+  } else {
+    if (srow) loop(No{}, Yes{});
+    else loop(No{}, No{});
+  }
   return true;
 }
 #if defined(__GNUC__) && !defined(__clang__)
