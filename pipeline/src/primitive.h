@@ -9,6 +9,9 @@ namespace sgl {
 void prim_begin(Context* ctx, GLenum mode);
 void prim_vertex(Context* ctx, const Vertex& v);
 void prim_end(Context* ctx);
+// Whether the next vertex of the primitive in assembly is the provoking
+// vertex of some point, line or polygon (see primitive.cpp's table).
+bool provoking_next(const Context* ctx);
 
 // A vertex's outcode and, when inside the clip volume, its window position
 // (the clip planes and the viewport cannot change inside glBegin/glEnd).

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "lighting.h"
+#include "primitive.h"
 #include "texgen.h"
 #include "vertex.h"
 #include "display_list.h"

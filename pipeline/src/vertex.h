@@ -42,8 +42,4 @@ void make_vertex(Context* ctx, float x, float y, float z, float w, Vertex* v, Ve
 // takes the provoking vertex's), which is left zero.
 void process_vertex(Context* ctx, Vertex* v, VertexUse use = VertexUse::kOnce);
 
-// Whether the next vertex of the primitive in assembly is the provoking
-// vertex of some point, line or polygon (primitive.cpp's table).
-bool provoking_next(const Context* ctx);
-
 }  // namespace sgl

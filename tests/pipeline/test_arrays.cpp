@@ -6,24 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <vector>
 
-namespace {
+#include "small_canvas.h"
 
-std::vector<uint8_t> draw(const std::function<void()>& f) {
-  std::vector<uint8_t> buf(32 * 32 * 4, 0);
-  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 32, 32);
-  glMatrixMode(GL_PROJECTION);
-  glOrtho(0, 32, 0, 32, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  f();
-  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(c);
-  return buf;
-}
+namespace {
 
 const float kPos[6][3] = {{1, 1, 0}, {30, 3, 0}, {12, 29, 0}, {20, 10, 0}, {31, 31, 0}, {2, 25, 0}};
 const GLubyte kCol[6][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255},
@@ -46,15 +33,15 @@ void arrays_on() {
 }
 
 TEST(Arrays, DrawCallsMatchImmediate) {
-  auto ref = draw([] { immediate(GL_TRIANGLE_STRIP, {0, 1, 2, 3, 4, 5}); });
-  EXPECT_EQ(draw([] { arrays_on(); glDrawArrays(GL_TRIANGLE_STRIP, 0, 6); }), ref);
+  auto ref = draw_32x32([] { immediate(GL_TRIANGLE_STRIP, {0, 1, 2, 3, 4, 5}); });
+  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawArrays(GL_TRIANGLE_STRIP, 0, 6); }), ref);
   static const GLubyte ub[] = {0, 1, 2, 3, 4, 5};
   static const GLushort us[] = {0, 1, 2, 3, 4, 5};
   static const GLuint ui[] = {0, 1, 2, 3, 4, 5};
-  EXPECT_EQ(draw([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_BYTE, ub); }), ref);
-  EXPECT_EQ(draw([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_SHORT, us); }), ref);
-  EXPECT_EQ(draw([] { arrays_on(); glDrawRangeElements(GL_TRIANGLE_STRIP, 0, 5, 6, GL_UNSIGNED_INT, ui); }), ref);
-  EXPECT_EQ(draw([] {
+  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_BYTE, ub); }), ref);
+  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_SHORT, us); }), ref);
+  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawRangeElements(GL_TRIANGLE_STRIP, 0, 5, 6, GL_UNSIGNED_INT, ui); }), ref);
+  EXPECT_EQ(draw_32x32([] {
               arrays_on();
               glBegin(GL_TRIANGLE_STRIP);
               for (int i = 0; i < 6; ++i) glArrayElement(i);
@@ -64,18 +51,18 @@ TEST(Arrays, DrawCallsMatchImmediate) {
 }
 
 TEST(Arrays, MultiDraw) {
-  auto ref = draw([] {
+  auto ref = draw_32x32([] {
     immediate(GL_TRIANGLES, {0, 1, 2});
     immediate(GL_TRIANGLES, {3, 4, 5});
   });
-  EXPECT_EQ(draw([] {
+  EXPECT_EQ(draw_32x32([] {
               arrays_on();
               const GLint first[2] = {0, 3};
               const GLsizei count[2] = {3, 3};
               glMultiDrawArrays(GL_TRIANGLES, first, count, 2);
             }),
             ref);
-  EXPECT_EQ(draw([] {
+  EXPECT_EQ(draw_32x32([] {
               arrays_on();
               static const GLushort a[3] = {0, 1, 2}, b[3] = {3, 4, 5};
               const GLvoid* ind[2] = {a, b};
@@ -86,7 +73,7 @@ TEST(Arrays, MultiDraw) {
 }
 
 TEST(Arrays, InterleavedC4UBV3F) {
-  auto ref = draw([] { immediate(GL_TRIANGLE_FAN, {0, 1, 4, 5}); });
+  auto ref = draw_32x32([] { immediate(GL_TRIANGLE_FAN, {0, 1, 4, 5}); });
   struct V {
     GLubyte c[4];
     float p[3];
@@ -98,7 +85,7 @@ TEST(Arrays, InterleavedC4UBV3F) {
     for (int j = 0; j < 3; ++j) v[k].p[j] = kPos[order[k]][j];
   }
   static_assert(sizeof(V) == 16, "C4UB_V3F layout");
-  EXPECT_EQ(draw([] {
+  EXPECT_EQ(draw_32x32([] {
               glInterleavedArrays(GL_C4UB_V3F, 0, v);
               glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
             }),
@@ -117,8 +104,8 @@ TEST(Arrays, InterleavedT2FC4FN3FV3FAndClientState) {
     d[8] = 1;  // normal
     for (int j = 0; j < 3; ++j) d[9 + j] = kPos[k][j];
   }
-  auto ref = draw([] { immediate(GL_TRIANGLES, {0, 1, 2}); });
-  EXPECT_EQ(draw([] {
+  auto ref = draw_32x32([] { immediate(GL_TRIANGLES, {0, 1, 2}); });
+  EXPECT_EQ(draw_32x32([] {
               glInterleavedArrays(GL_T2F_C4F_N3F_V3F, 0, data);
               EXPECT_EQ(glIsEnabled(GL_TEXTURE_COORD_ARRAY), GL_TRUE);
               EXPECT_EQ(glIsEnabled(GL_NORMAL_ARRAY), GL_TRUE);
@@ -138,7 +125,7 @@ TEST(Arrays, InterleavedT2FC4FN3FV3FAndClientState) {
 TEST(Arrays, ClippedFanHasNoCracksOrOverlaps) {
   // a fan whose centre is inside and rim far outside the view volume:
   // every pixel is covered exactly once (additive blending shows overlaps)
-  auto img = draw([] {
+  auto img = draw_32x32([] {
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
     glColor4ub(1, 0, 0, 0);
@@ -192,7 +179,7 @@ LitResult draw_lit_grid(bool elements) {
   // index 128 (cache slot 0, as index 0) repeated, then 0 again
   idx.insert(idx.end(), {0, 128, 1, 128, 0, 13, 13, 14, 13});  // ends on a cache hit
   LitResult r;
-  r.pixels = draw([&] {
+  r.pixels = draw_32x32([&] {
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
     glEnable(GL_NORMALIZE);

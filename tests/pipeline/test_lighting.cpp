@@ -6,10 +6,10 @@
 #include <softgl/softgl.h>
 
 #include <cmath>
-#include <functional>
 #include <vector>
 
 #include "lighting.h"
+#include "small_canvas.h"
 
 using namespace sgl;
 
@@ -129,20 +129,6 @@ TEST(Lighting, BackFacingGetsNoDiffuse) {
 
 // ---- lit primitives: the pixels of light_face's colours --------------------
 
-std::vector<uint8_t> render(const std::function<void()>& f) {
-  std::vector<uint8_t> buf(32 * 32 * 4, 0);
-  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 32, 32);
-  glMatrixMode(GL_PROJECTION);
-  glOrtho(0, 32, 0, 32, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  f();
-  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(c);
-  return buf;
-}
-
 // Nine vertices: pairs share a normal (the lighting reuse), every vertex has
 // its own colour (the material, through GL_COLOR_MATERIAL).
 constexpr int kN = 9;
@@ -200,8 +186,8 @@ TEST(LitPrimitives, EveryModeFlatAndSmoothMatchesLightFacePerVertex) {
       for (bool positional : {false, true}) {
         SCOPED_TRACE(testing::Message() << "mode " << mode << (shade == GL_FLAT ? " flat" : " smooth")
                                         << (positional ? " positional" : " directional"));
-        const std::vector<uint8_t> want = render([&] { unlit(mode, shade, positional); });
-        EXPECT_EQ(render([&] { lit(mode, shade, positional); }), want);
+        const std::vector<uint8_t> want = draw_32x32([&] { unlit(mode, shade, positional); });
+        EXPECT_EQ(draw_32x32([&] { lit(mode, shade, positional); }), want);
         // a blank image would match a blank image
         size_t lit_px = 0;
         for (size_t i = 0; i < want.size(); i += 4) lit_px += want[i] | want[i + 1] | want[i + 2] ? 1 : 0;
