@@ -4,6 +4,7 @@
 #pragma once
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 
 #include "raster.h"
 
@@ -23,6 +24,14 @@ inline void barycentrics(const TriangleSetup& s, double inv_area, int64_t e0, in
     *l1 = double(e1) * inv_area;
     *l2 = double(e2) * inv_area;
   }
+}
+
+// Whether the edge values of n steps from (e0, e1, e2) by (st0, st1, st2)
+// stay exact integers in double (the SIMD spans step them as doubles).
+inline bool edges_exact(int64_t e0, int64_t e1, int64_t e2, int64_t st0, int64_t st1, int64_t st2, int64_t n) {
+  constexpr int64_t kExact = int64_t(1) << 52;
+  return std::llabs(e0) + n * std::llabs(st0) < kExact && std::llabs(e1) + n * std::llabs(st1) < kExact &&
+         std::llabs(e2) + n * std::llabs(st2) < kExact;
 }
 
 inline bool stipple_pass(const uint32_t* rows, int x, int y) {

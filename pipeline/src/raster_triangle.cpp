@@ -17,6 +17,9 @@
 #include "raster.h"
 #include "raster_queue.h"
 #include "raster_span.h"
+#if defined(__x86_64__)
+#include "simd512.h"
+#endif
 #include "texture_sample.h"
 
 namespace sgl {
@@ -206,13 +209,6 @@ const char* simd_setting() {
 const bool g_avx2 = detect_avx2() && std::strcmp(simd_setting(), "0") != 0;
 const bool g_avx512 = g_avx2 && detect_avx512() && std::strcmp(simd_setting(), "avx2") != 0;
 
-// Whether the edge values of n steps from (e0, e1, e2) by (st0, st1, st2)
-// stay exact integers in double (the SIMD spans step them as doubles).
-inline bool edges_exact(int64_t e0, int64_t e1, int64_t e2, int64_t st0, int64_t st1, int64_t st2, int64_t n) {
-  constexpr int64_t kExact = int64_t(1) << 52;
-  return std::llabs(e0) + n * std::llabs(st0) < kExact && std::llabs(e1) + n * std::llabs(st1) < kExact &&
-         std::llabs(e2) + n * std::llabs(st2) < kExact;
-}
 
 // A 4 x 64-bit compare mask as 4 x 32-bit lanes.
 __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
@@ -542,21 +538,6 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
-#define SGL_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,avx2")))
-// alpha_mask on eight lanes
-SGL_AVX512 inline __mmask8 alpha_mask8(GLenum func, __m256 a, __m256 ref) {
-  switch (func) {
-    case GL_NEVER: return 0;
-    case GL_LESS: return _mm256_cmp_ps_mask(a, ref, _CMP_LT_OQ);
-    case GL_EQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_EQ_OQ);
-    case GL_LEQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_LE_OQ);
-    case GL_GREATER: return _mm256_cmp_ps_mask(a, ref, _CMP_GT_OQ);
-    case GL_NOTEQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_NEQ_UQ);
-    case GL_GEQUAL: return _mm256_cmp_ps_mask(a, ref, _CMP_GE_OQ);
-    default: return 0xFF;
-  }
-}
-
 // BLEND: GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD only (t.blend_over;
 // false for any other blending, before any pixel is touched).
 template <int M, bool DW, bool SMOOTH, bool BLEND>
@@ -1136,5 +1117,9 @@ bool cpu_has_avx2() {
   return false;
 #endif
 }
+
+#if defined(__x86_64__)
+bool cpu_has_avx512() { return g_avx512; }
+#endif
 
 }  // namespace sgl

@@ -31,8 +31,7 @@ float texture_lod(const TextureObject& t, int target, const float deriv[6], floa
   return std::clamp(lambda, t.params.min_lod, t.params.max_lod);
 }
 
-// Border colour as a texel of the base format (stored expanded form).
-static Vec4 border_texel(const TextureObject& t, GLenum base) {
+Vec4 texture_border_texel(const TextureObject& t, GLenum base) {
   const Vec4& c = t.params.border_color;
   switch (base) {
     case GL_ALPHA: return vec4(0, 0, 0, c[3]);
@@ -65,7 +64,7 @@ static Vec4 fetch(const TextureObject& t, const TextureImage& im, int i, int j, 
   Vec4 v;
   bool outside = i < -b || i >= w + b || (dims > 1 && (j < -b || j >= h + b)) || (dims > 2 && (k < -b || k >= d + b));
   if (outside) {
-    v = border_texel(t, im.base_format);
+    v = texture_border_texel(t, im.base_format);
   } else {
     const float* p = im.texel(i + b, dims > 1 ? j + b : 0, dims > 2 ? k + b : 0);
     v = vec4(p[0], p[1], p[2], p[3]);

@@ -37,6 +37,10 @@ Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float
 Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, float s, float tc, float r, int dims,
                   bool compare, float ref);
 
+// The texel a fetch outside an image of base format base reads: the border
+// colour, expanded as the format's texels are (table 3.15).
+Vec4 texture_border_texel(const TextureObject& t, GLenum base);
+
 // Cube map: face (0..5 = +X..-Z) and 2D coordinates in [0, 1] (table 3.19).
 void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* t);
 

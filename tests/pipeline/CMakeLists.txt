@@ -65,6 +65,10 @@ gtest_discover_tests(softgl_part2_tests PROPERTIES LABELS pipeline DISCOVERY_TIM
 # the baseline x86-64): the same bits.
 add_test(NAME TexturedPath.scalar-spans COMMAND softgl_part2_tests --gtest_filter=TexturedPath.*)
 set_tests_properties(TexturedPath.scalar-spans PROPERTIES LABELS pipeline ENVIRONMENT "SOFTGL_SIMD=0")
+# and with AVX2 but not AVX-512 (SOFTGL_SIMD=avx2): the one-pixel-at-a-time
+# loops where the eight-lane spans would run
+add_test(NAME TexturedPath.avx2-spans COMMAND softgl_part2_tests --gtest_filter=TexturedPath.*)
+set_tests_properties(TexturedPath.avx2-spans PROPERTIES LABELS pipeline ENVIRONMENT "SOFTGL_SIMD=avx2")
 
 # Part 3 (raster position, bitmaps, pixel path, accumulation, selection and
 # feedback, evaluators, buffer objects, queries): its own executable.

@@ -13,6 +13,13 @@
 #include "context.h"
 #include "fragment.h"
 #include "raster_queue.h"
+#if defined(__x86_64__)
+#include "simd512.h"
+#else
+namespace sgl {
+inline bool cpu_has_avx512() { return false; }
+}  // namespace sgl
+#endif
 
 namespace {
 
@@ -24,6 +31,9 @@ struct TexCase {
   int combine = 0;   // GL_COMBINE: 0 INTERPOLATE, 1 DOT3_RGBA, 2 ADD_SIGNED with a crossbar to unit 1
   bool two_units = false;  // unit 1 modulates a second texture (with a border)
   GLenum mip = 0;          // a mipmap min filter: unit 0 gets a full mipmap chain and a LOD bias
+  float bias = 0.25f;      // that LOD bias
+  int border = 0;          // unit 0's image border (without mipmaps)
+  float scale = 1.0f;      // unit 0's coordinates scaled (minified: the last levels)
   bool flat = false, blend = false, fog = false, alpha = false, stencil = false;
 };
 
@@ -32,6 +42,7 @@ struct Scene {
   std::vector<uint32_t> depth;
   std::vector<uint8_t> stencil;
   bool eligible = false;
+  bool eight_lanes = false;  // textured_rows_eight_lanes
 };
 
 constexpr GLenum kWraps[] = {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
@@ -84,14 +95,14 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   glGenTextures(2, tex);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, tex[0]);
-  upload(&st, 16, 8, 0, c.format);
+  upload(&st, 16, 8, c.mip ? 0 : c.border, c.format);
   if (c.mip) {
     for (int level = 1, w = 8, h = 4; w >= 1; ++level, w /= 2, h = std::max(1, h / 2)) {
       std::vector<uint8_t> texels(size_t(w) * h * components(c.format), uint8_t(40 * level));
       const GLenum data_format = c.format == GL_INTENSITY ? GL_LUMINANCE : c.format;
       glTexImage2D(GL_TEXTURE_2D, level, GLint(c.format), w, h, 0, data_format, GL_UNSIGNED_BYTE, texels.data());
     }
-    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.25f);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, c.bias);
   }
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(c.mip ? c.mip : c.filter));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(c.filter));
@@ -160,6 +171,7 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   {
     sgl::Context* sc = sgl::current_context();
     r.eligible = sgl::textured_rows_eligible(sc, sgl::make_fragment_state(sc, false));
+    r.eight_lanes = sgl::textured_rows_eight_lanes(sc, sgl::make_fragment_state(sc, false));
   }
   auto rnd = [&st] {
     st = st * 1664525u + 1013904223u;
@@ -170,7 +182,7 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
     glColor4f(rnd() * 1.2f - 0.1f, rnd(), rnd(), rnd());
     // coordinates beyond [0, 1] (the wrap modes), q != 1 (the division)
     const float q = 0.5f + rnd();
-    glMultiTexCoord4f(GL_TEXTURE0, (rnd() * 3 - 1) * q, (rnd() * 3 - 1) * q, 0.0f, q);
+    glMultiTexCoord4f(GL_TEXTURE0, (rnd() * 3 - 1) * q * c.scale, (rnd() * 3 - 1) * q * c.scale, 0.0f, q);
     glMultiTexCoord2f(GL_TEXTURE1, rnd() * 2 - 0.5f, rnd() * 2 - 0.5f);
     glVertex3f(rnd() * 4 - 2, rnd() * 4 - 2, -1.5f - rnd() * 8);
   }
@@ -194,6 +206,9 @@ void expect_same(const TexCase& c, const char* what) {
     const Scene a = draw(true, c, seed), b = draw(false, c, seed);
     EXPECT_FALSE(a.eligible) << what;
     EXPECT_TRUE(b.eligible) << what;
+    // on a CPU with AVX-512, what the eight-lane spans take goes there
+    const bool eight = !c.two_units && c.env != GL_COMBINE && !c.fog && !c.stencil;
+    EXPECT_EQ(b.eight_lanes, eight && sgl::cpu_has_avx512()) << what;
     EXPECT_TRUE(a.color == b.color && a.depth == b.depth && a.stencil == b.stencil) << what << " seed " << seed;
     // and the scene draws something textured: not only the clear colour
     EXPECT_NE(std::count(b.depth.begin(), b.depth.end(), b.depth[0]), ptrdiff_t(b.depth.size())) << what;
@@ -216,11 +231,15 @@ TEST(TexturedPath, EnvModesFormatsAndFiltersSameBitsAsTheGeneralPath) {
 }
 
 TEST(TexturedPath, WrapModesSameBitsAsTheGeneralPath) {
-  for (GLenum filter : {GL_NEAREST, GL_LINEAR})
-    for (GLenum wrap : kWraps) {
-      TexCase c{filter, wrap, GL_RGBA, GL_MODULATE};
-      expect_same(c, ("filter " + std::to_string(filter) + " wrap " + std::to_string(wrap)).c_str());
-    }
+  for (int border : {0, 1})
+    for (GLenum filter : {GL_NEAREST, GL_LINEAR})
+      for (GLenum wrap : kWraps) {
+        TexCase c{filter, wrap, GL_RGBA, GL_MODULATE};
+        c.border = border;
+        expect_same(c, ("filter " + std::to_string(filter) + " wrap " + std::to_string(wrap) + " border " +
+                        std::to_string(border))
+                           .c_str());
+      }
 }
 
 TEST(TexturedPath, CombineAndTwoUnitsSameBitsAsTheGeneralPath) {
@@ -248,17 +267,24 @@ TEST(TexturedPath, FragmentOpsSameBitsAsTheGeneralPath) {
   }
 }
 
-// Mipmaps, and min != mag filters: the level of detail per pixel.
+// Mipmaps, and min != mag filters: the level of detail per pixel, with and
+// without a LOD bias (without one, magnified pixels need no log2 in the
+// eight-lane spans), alone and with a second unit.
 TEST(TexturedPath, MipmapsSameBitsAsTheGeneralPath) {
   for (GLenum mip : {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
                      GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_NEAREST})
-    for (GLenum mag : {GL_NEAREST, GL_LINEAR}) {
-      if (mip == mag) continue;  // no level of detail: the tests above
-      TexCase c{mag, GL_REPEAT, GL_RGB, GL_MODULATE};
-      c.mip = mip;
-      c.two_units = mip == GL_LINEAR_MIPMAP_LINEAR;
-      expect_same(c, ("min " + std::to_string(mip) + " mag " + std::to_string(mag)).c_str());
-    }
+    for (GLenum mag : {GL_NEAREST, GL_LINEAR})
+      for (float bias : {0.25f, 0.0f, -0.75f}) {
+        if (mip == mag) continue;  // no level of detail: the tests above
+        TexCase c{mag, GL_REPEAT, GL_RGB, GL_MODULATE};
+        c.mip = mip;
+        c.bias = bias;
+        c.scale = bias == 0.0f ? 40.0f : 1.0f;
+        c.two_units = mip == GL_LINEAR_MIPMAP_LINEAR && bias < 0.0f;
+        expect_same(c, ("min " + std::to_string(mip) + " mag " + std::to_string(mag) + " bias " +
+                        std::to_string(bias) + " scale " + std::to_string(c.scale))
+                           .c_str());
+      }
 }
 
 // What is not eligible: a partial colour mask, a cube map.
