@@ -12,6 +12,9 @@
 
 #include "display_list.h"
 #include "raster_queue.h"
+#if defined(__x86_64__)
+#include "simd512.h"
+#endif
 #include "fragment.h"
 #include "raster.h"
 
@@ -82,6 +85,68 @@ __attribute__((target("avx2"))) int accum_row_avx2(GLenum op, float value, int16
   }
   return i;
 }
+
+// The same rows on AVX-512, 16 components per step. The two divisions
+// become multiplications in double: for every accumulation value a
+// (int16) float(double(a) * (1.0 / 32767)) is a / 32767.0f, and for every
+// 8-bit colour p float(double(p) * (1.0 / 255)) is p / 255.0f, both
+// correctly rounded (checked for every value: tests/pipeline
+// AccumDivisions.*), so the bits are those of the loops above.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+// x / d for 16 integers x as the division by d of their float values (see above)
+SGL_AVX512 inline __m512 div16(__m512i x, double inv) {
+  const __m512d r = _mm512_set1_pd(inv);
+  const __m256 lo = _mm512_cvtpd_ps(_mm512_mul_pd(_mm512_cvtepi32_pd(_mm512_castsi512_si256(x)), r));
+  const __m256 hi = _mm512_cvtpd_ps(_mm512_mul_pd(_mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(x, 1)), r));
+  return _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
+}
+
+// to_accum8 on 16 lanes
+SGL_AVX512 inline __m256i to_accum16(__m512 v) {
+  const __m512 one = _mm512_set1_ps(1.0f), scale = _mm512_set1_ps(kAccumScale);
+  v = _mm512_min_ps(_mm512_max_ps(v, _mm512_set1_ps(-1.0f)), one);  // clamp (v not NaN)
+  const __m512 s = _mm512_mul_ps(v, scale);
+  const __mmask16 sign = _mm512_cmp_ps_mask(s, _mm512_setzero_ps(), _CMP_LT_OQ);
+  const __m512 mag = _mm512_abs_ps(s);
+  const __m512i t = _mm512_cvttps_epi32(mag);
+  const __m512 frac = _mm512_sub_ps(mag, _mm512_cvtepi32_ps(t));
+  __m512i r = _mm512_mask_add_epi32(t, _mm512_cmp_ps_mask(frac, _mm512_set1_ps(0.5f), _CMP_GE_OQ), t,
+                                    _mm512_set1_epi32(1));
+  r = _mm512_mask_sub_epi32(r, sign, _mm512_setzero_si512(), r);
+  return _mm512_cvtsepi32_epi16(r);
+}
+
+SGL_AVX512 int accum_row_avx512(GLenum op, float value, int16_t* a, const uint8_t* p, uint8_t* const* dst, int ndst,
+                                int n) {
+  const __m512 f255 = _mm512_set1_ps(255.0f), val = _mm512_set1_ps(value);
+  const double inv_scale = 1.0 / 32767.0, inv_255 = 1.0 / 255.0;
+  int i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m512 av = div16(_mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + i))), inv_scale);
+    if (op == GL_RETURN) {
+      // float_to_u8(a / 32767 * value): NaN and <= 0 give 0
+      __m512 c = _mm512_mul_ps(av, val);
+      const __mmask16 pos = _mm512_cmp_ps_mask(c, _mm512_setzero_ps(), _CMP_GT_OQ);
+      c = _mm512_min_ps(c, _mm512_set1_ps(1.0f));
+      c = _mm512_add_ps(_mm512_mul_ps(c, f255), _mm512_set1_ps(0.5f));
+      const __m128i b = _mm512_cvtepi32_epi8(_mm512_maskz_mov_epi32(pos, _mm512_cvttps_epi32(c)));
+      for (int k = 0; k < ndst; ++k) _mm_storeu_si128(reinterpret_cast<__m128i*>(dst[k] + i), b);
+      continue;
+    }
+    const __m512 pv = div16(_mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i))), inv_255);
+    const __m512 term = _mm512_mul_ps(val, pv);
+    const __m512 v = op == GL_ACCUM ? _mm512_add_ps(av, term) : term;
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(a + i), to_accum16(v));
+  }
+  return i;
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
 }  // namespace
@@ -104,7 +169,8 @@ void run_accum(const AccumJob& j, int x0, int y0, int x1, int y1) {
       if (j.op == GL_RETURN)
         for (int bi = 0; bi < j.ndst; ++bi) dst[bi] = j.dst[bi].pixel(x0, y);
       const uint8_t* p = j.op == GL_RETURN ? nullptr : j.src.pixel(x0, y);
-      start = accum_row_avx2(j.op, value, a, p, dst, j.ndst, n);
+      start = cpu_has_avx512() ? accum_row_avx512(j.op, value, a, p, dst, j.ndst, n)
+                               : accum_row_avx2(j.op, value, a, p, dst, j.ndst, n);
     }
 #endif
     switch (j.op) {

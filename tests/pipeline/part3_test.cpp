@@ -196,6 +196,21 @@ TEST_F(P3, StencilDrawPixelsAndReadBitmap) {
   EXPECT_EQ(bits[1], 0x80);
 }
 
+// accum.cpp's AVX-512 rows multiply in double where the scalar loops divide
+// in float: the same float for every value they divide.
+TEST(AccumDivisions, DoubleReciprocalsRoundAsTheFloatDivisions) {
+  int differ = 0;
+  for (int a = -32768; a <= 32767; ++a)
+    differ += float(double(a) * (1.0 / 32767.0)) != float(a) / 32767.0f;
+  for (int p = 0; p <= 255; ++p) differ += float(double(p) * (1.0 / 255.0)) != float(p) / 255.0f;
+  EXPECT_EQ(differ, 0);
+  // (a float reciprocal would not do: 1536 and 126 values differ)
+  int float_rcp = 0;
+  const volatile float r = 1.0f / 255.0f;
+  for (int p = 0; p <= 255; ++p) float_rcp += float(p) * r != float(p) / 255.0f;
+  EXPECT_GT(float_rcp, 0);
+}
+
 TEST_F(P3, AccumMotionBlurAverages) {
   glClearAccum(0, 0, 0, 0);
   glClear(GL_ACCUM_BUFFER_BIT);
