@@ -45,35 +45,9 @@ bool textured_rows_eligible(const Context* ctx, const FragmentState& fs) {
   return true;
 }
 
-namespace {
-
-// What the eight-lane spans take besides one 2D texture: the environment
-// modes but GL_COMBINE, no fog, no stencil test, blending off or
-// GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA with GL_FUNC_ADD.
-bool eight_lane_state(const FragmentState& fs, const ColorBufferState& cb, GLenum env_mode, bool stencil_on) {
-  if (stencil_on || fs.fog) return false;
-  switch (env_mode) {
-    case GL_REPLACE: case GL_MODULATE: case GL_DECAL: case GL_BLEND: case GL_ADD: break;
-    default: return false;
-  }
-  return !cb.blend || (cb.blend_src_rgb == GL_SRC_ALPHA && cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
-                       cb.blend_src_a == GL_SRC_ALPHA && cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
-                       cb.blend_eq_rgb == GL_FUNC_ADD && cb.blend_eq_a == GL_FUNC_ADD);
-}
-
-}  // namespace
-
 bool textured_rows_eight_lanes(const Context* ctx, const FragmentState& fs) {
 #if defined(__x86_64__)
-  if (!cpu_has_avx512() || !textured_rows_eligible(ctx, fs)) return false;
-  int unit = -1;
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    if (!fs.tex[u]) continue;
-    if (unit >= 0) return false;  // several units
-    unit = u;
-  }
-  return unit >= 0 && eight_lane_state(fs, ctx->color, ctx->texture.unit[unit].env.mode,
-                                       ctx->stencil.test && ctx->fb.has_stencil());
+  return cpu_has_avx512() && textured_rows_eligible(ctx, fs);
 #else
   (void)ctx;
   (void)fs;
@@ -383,10 +357,6 @@ struct C8 {
 
 bool wrap8_supported(GLenum wrap, int n) {
   return (wrap == GL_REPEAT && n > 0 && (n & (n - 1)) == 0) || wrap == GL_CLAMP || wrap == GL_CLAMP_TO_EDGE;
-}
-
-bool span8_eligible(const GeneralTri& g, const TexTri& t) {
-  return t.nunits == 1 && eight_lane_state(g.fs, g.cb, g.env[t.tr[0].unit].mode, t.stencil_on);
 }
 
 // One level of a texture as the eight-lane loops read it.
@@ -721,18 +691,97 @@ SGL_AVX512 __attribute__((always_inline)) inline C8 texture_function8(GLenum mod
   return r;
 }
 
+// texture_combine on eight lanes (unit_tex[n] and ok[n]: unit n's texture)
+SGL_AVX512 __attribute__((always_inline)) inline C8 combine_source8(GLenum src, const C8& tex, const C8& previous,
+                                                                    const C8& primary, const Vec4& constant,
+                                                                    const C8* unit_tex, const bool* ok) {
+  switch (src) {
+    case GL_TEXTURE: return tex;
+    case GL_PRIMARY_COLOR: return primary;
+    case GL_PREVIOUS: return previous;
+    default: {
+      const int n = int(src) - int(GL_TEXTURE0);
+      if (src != GL_CONSTANT && n >= 0 && n < kMaxTextureUnits && ok[n]) return unit_tex[n];
+      const Vec4 v = src == GL_CONSTANT ? constant : vec4(1, 1, 1, 1);  // a disabled unit: undefined
+      C8 r;
+      for (int k = 0; k < 4; ++k) r.v[k] = _mm256_set1_ps(v.v[k]);
+      return r;
+    }
+  }
+}
+
+SGL_AVX512 __attribute__((always_inline)) inline __m256 combine_fn8(GLenum fn, __m256 a0, __m256 a1, __m256 a2) {
+  switch (fn) {
+    case GL_REPLACE: return a0;
+    case GL_MODULATE: return _mm256_mul_ps(a0, a1);
+    case GL_ADD: return _mm256_add_ps(a0, a1);
+    case GL_ADD_SIGNED: return _mm256_sub_ps(_mm256_add_ps(a0, a1), _mm256_set1_ps(0.5f));
+    case GL_INTERPOLATE:
+      return _mm256_add_ps(_mm256_mul_ps(a0, a2), _mm256_mul_ps(a1, _mm256_sub_ps(_mm256_set1_ps(1.0f), a2)));
+    case GL_SUBTRACT: return _mm256_sub_ps(a0, a1);
+    default: return a0;
+  }
+}
+
+inline int combine_args8(GLenum fn) { return fn == GL_REPLACE ? 1 : (fn == GL_INTERPOLATE ? 3 : 2); }
+
+SGL_AVX512 __attribute__((always_inline)) inline C8 texture_combine8(const TexEnvState& env, const C8& tex,
+                                                                     const C8& previous, const C8& primary,
+                                                                     const C8* unit_tex, const bool* ok) {
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+  __m256 arg_rgb[3][3], arg_a[3];
+  for (int i = 0; i < 3; ++i) {
+    arg_a[i] = zero;
+    for (int k = 0; k < 3; ++k) arg_rgb[i][k] = zero;
+  }
+  const bool dot3_rgba = env.combine_rgb == GL_DOT3_RGBA;
+  const int nrgb = combine_args8(env.combine_rgb), na = dot3_rgba ? 0 : combine_args8(env.combine_alpha);
+  for (int i = 0; i < nrgb; ++i) {
+    const C8 src = combine_source8(env.source_rgb[i], tex, previous, primary, env.color, unit_tex, ok);
+    for (int k = 0; k < 3; ++k) {
+      switch (env.operand_rgb[i]) {  // operand_rgb
+        case GL_ONE_MINUS_SRC_COLOR: arg_rgb[i][k] = _mm256_sub_ps(one, src.v[k]); break;
+        case GL_SRC_ALPHA: arg_rgb[i][k] = src.v[3]; break;
+        case GL_ONE_MINUS_SRC_ALPHA: arg_rgb[i][k] = _mm256_sub_ps(one, src.v[3]); break;
+        default: arg_rgb[i][k] = src.v[k]; break;
+      }
+    }
+  }
+  for (int i = 0; i < na; ++i) {
+    const C8 src = combine_source8(env.source_alpha[i], tex, previous, primary, env.color, unit_tex, ok);
+    arg_a[i] = env.operand_alpha[i] == GL_ONE_MINUS_SRC_ALPHA ? _mm256_sub_ps(one, src.v[3]) : src.v[3];
+  }
+  C8 r;
+  if (env.combine_rgb == GL_DOT3_RGB || dot3_rgba) {
+    const __m256 h = _mm256_set1_ps(0.5f);
+    __m256 d = zero;
+    for (int k = 0; k < 3; ++k)
+      d = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(arg_rgb[0][k], h), _mm256_sub_ps(arg_rgb[1][k], h)));
+    d = _mm256_mul_ps(d, _mm256_set1_ps(4.0f));
+    for (int k = 0; k < 4; ++k) r.v[k] = d;
+  } else {
+    for (int k = 0; k < 3; ++k) r.v[k] = combine_fn8(env.combine_rgb, arg_rgb[0][k], arg_rgb[1][k], arg_rgb[2][k]);
+    r.v[3] = zero;
+  }
+  for (int k = 0; k < 3; ++k) r.v[k] = clamp01x8(_mm256_mul_ps(r.v[k], _mm256_set1_ps(env.rgb_scale)));
+  if (dot3_rgba)
+    r.v[3] = clamp01x8(_mm256_mul_ps(r.v[3], _mm256_set1_ps(env.alpha_scale)));  // alpha from the dot product
+  else
+    r.v[3] = clamp01x8(_mm256_mul_ps(combine_fn8(env.combine_alpha, arg_a[0], arg_a[1], arg_a[2]),
+                                     _mm256_set1_ps(env.alpha_scale)));
+  return r;
+}
+
 // The covered pixels [xa, xb) of row y, eight at a time; false (nothing
 // touched) when the edge values would not stay exact in double.
-SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8& x8, int y, int xa, int xb,
-                               int64_t e0, int64_t e1, int64_t e2, uint32_t* drow, uint8_t* crow) {
+SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8* x8, int y, int xa, int xb,
+                               int64_t e0, int64_t e1, int64_t e2, uint8_t* srow, uint32_t* drow, uint8_t* crow) {
   const TriangleSetup& s = *g.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
   if (!edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) return false;
   const RasterVertex& A = *s.v[0];
   const RasterVertex& B = *s.v[1];
   const RasterVertex& C = *s.v[2];
-  const TexRead& r = t.tr[0];
-  const TexEnvState& env = g.env[r.unit];
   const ColorBufferState& cb = g.cb;
   const __m512d half = _mm512_set1_pd(0.5), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   const __m256 onef = _mm256_set1_ps(1.0f), zerof = _mm256_setzero_ps();
@@ -751,7 +800,12 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8&
   const __m512d dmax = _mm512_set1_pd(double(kDepthMax));
   const __m256i dmaxi = _mm256_set1_epi32(int(kDepthMax));
   const bool depth_on = t.depth_on, depth_write = t.depth_write, alpha_first = t.alpha_first;
+  const bool stencil_on = t.stencil_on, fog = g.fs.fog;
+  const bool blend_over = cb.blend_src_rgb == GL_SRC_ALPHA && cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
+                          cb.blend_src_a == GL_SRC_ALPHA && cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
+                          cb.blend_eq_rgb == GL_FUNC_ADD && cb.blend_eq_a == GL_FUNC_ADD;
   const GLenum depth_func = t.depth_func;
+  const StencilFace& sf = *t.sf;
   const __m256 alpha_ref = _mm256_set1_ps(cb.alpha_ref);
   const __m256 f255 = _mm256_set1_ps(255.0f), fhalf = _mm256_set1_ps(0.5f);
   const __m256i byte = _mm256_set1_epi32(0xFF);
@@ -774,6 +828,7 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8&
       l2 = _mm512_mul_pd(e2v, ia);
     }
     C8 c;
+    // textured_row's shade() for the lanes of pass
     auto shade = [&]() SGL_AVX512 {
       const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
       const __m512d S = _mm512_add_pd(_mm512_add_pd(w0, w1), w2);
@@ -791,74 +846,102 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8&
       // W != 0 is 1 / S, and 0 where it is zero
       const __m512d invW = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(S, zero, _CMP_NEQ_UQ), inv);
       const __m512d q1 = _mm512_mul_pd(w1, invW), q2 = _mm512_mul_pd(w2, invW);
-      auto coord = [&](int k) SGL_AVX512 {
-        return _mm512_cvtpd_ps(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(r.ta[k]), _mm512_mul_pd(q1, _mm512_set1_pd(r.tb[k]))),
-                                             _mm512_mul_pd(q2, _mm512_set1_pd(r.tc[k]))));
-      };
-      const __m256 tc0 = coord(0), tc1 = coord(1), tc3 = coord(3);
-      const __m256 q = _mm256_mask_mov_ps(onef, _mm256_cmp_ps_mask(tc3, zerof, _CMP_NEQ_UQ), tc3);
-      const __m256 sv = _mm256_div_ps(tc0, q), tv = _mm256_div_ps(tc1, q);
-      C8 tex;
-      if (!r.lod && x8.vector) {
-        sample_level8(r, x8.lv[r.level], r.linear, pass, sv, tv, &tex);
-      } else if (!r.lod) {  // sample_2d lane by lane
-        alignas(32) float sl[8], tl[8], out[4][8];
-        _mm256_store_ps(sl, sv);
-        _mm256_store_ps(tl, tv);
-        for (int l = 0; l < 8; ++l) {
-          if (!(pass >> l & 1)) continue;
-          const Vec4 v = sample_2d(r, sl[l], tl[l]);
-          for (int k = 0; k < 4; ++k) out[k][l] = v[k];
-        }
-        for (int k = 0; k < 4; ++k) tex.v[k] = _mm256_maskz_load_ps(pass, out[k]);
-      } else {  // the derivatives of s/q and t/q, then texture_lod and sample_texture lane by lane
-        __m512d N[4];
-        for (int k : {0, 1, 3}) {
-          N[k] = _mm512_add_pd(zero, _mm512_mul_pd(w0, _mm512_set1_pd(double(A.texcoord[r.unit][k]))));
-          N[k] = _mm512_add_pd(N[k], _mm512_mul_pd(w1, _mm512_set1_pd(double(B.texcoord[r.unit][k]))));
-          N[k] = _mm512_add_pd(N[k], _mm512_mul_pd(w2, _mm512_set1_pd(double(C.texcoord[r.unit][k]))));
-        }
-        const __m512d nq = N[3];
-        const __mmask8 has_q = _mm512_cmp_pd_mask(nq, zero, _CMP_NEQ_UQ);
-        const __m512d inv2 = _mm512_div_pd(one, _mm512_mul_pd(nq, nq));
-        alignas(32) float d[6][8];
-        __m256 dv[6];
-        for (int k = 0; k < 2; ++k) {
-          const __m512d dx = _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.nx[k]), nq),
-                                                         _mm512_mul_pd(N[k], _mm512_set1_pd(r.nx[3]))),
-                                           inv2);
-          const __m512d dy = _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.ny[k]), nq),
-                                                         _mm512_mul_pd(N[k], _mm512_set1_pd(r.ny[3]))),
-                                           inv2);
-          dv[k] = _mm256_maskz_mov_ps(has_q, _mm512_cvtpd_ps(dx));
-          dv[3 + k] = _mm256_maskz_mov_ps(has_q, _mm512_cvtpd_ps(dy));
-          _mm256_store_ps(d[k], dv[k]);
-          _mm256_store_ps(d[3 + k], dv[3 + k]);
-        }
-        if (x8.vector) {
-          sample_mip8(r, x8, pass, sv, tv, dv, &tex);
-        } else {  // texture_lod and sample_texture lane by lane
+      // apply_texturing: every unit samples, then the environments in unit order
+      C8 unit_tex[kMaxTextureUnits];
+      bool ok[kMaxTextureUnits] = {};
+      for (int n = 0; n < t.nunits; ++n) {
+        const TexRead& r = t.tr[n];
+        const Tex8& xr = x8[n];
+        auto coord = [&](int k) SGL_AVX512 {
+          return _mm512_cvtpd_ps(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(r.ta[k]), _mm512_mul_pd(q1, _mm512_set1_pd(r.tb[k]))),
+                                               _mm512_mul_pd(q2, _mm512_set1_pd(r.tc[k]))));
+        };
+        const __m256 tc0 = coord(0), tc1 = coord(1), tc3 = coord(3);
+        const __m256 q = _mm256_mask_mov_ps(onef, _mm256_cmp_ps_mask(tc3, zerof, _CMP_NEQ_UQ), tc3);
+        const __m256 sv = _mm256_div_ps(tc0, q), tv = _mm256_div_ps(tc1, q);
+        C8& tex = unit_tex[r.unit];
+        ok[r.unit] = true;
+        if (!r.lod && xr.vector) {
+          sample_level8(r, xr.lv[r.level], r.linear, pass, sv, tv, &tex);
+        } else if (!r.lod) {  // sample_2d lane by lane
           alignas(32) float sl[8], tl[8], out[4][8];
           _mm256_store_ps(sl, sv);
           _mm256_store_ps(tl, tv);
           for (int l = 0; l < 8; ++l) {
             if (!(pass >> l & 1)) continue;
-            const float dl[6] = {d[0][l], d[1][l], 0.0f, d[3][l], d[4][l], 0.0f};
-            const float lambda = texture_lod(*r.obj, kTex2D, dl, env.lod_bias);
-            const Vec4 v = sample_texture(*r.obj, kTex2D, sl[l], tl[l], 0.0f, lambda);
+            const Vec4 v = sample_2d(r, sl[l], tl[l]);
             for (int k = 0; k < 4; ++k) out[k][l] = v[k];
           }
           for (int k = 0; k < 4; ++k) tex.v[k] = _mm256_maskz_load_ps(pass, out[k]);
+        } else {  // the derivatives of s/q and t/q
+          __m512d N[4];
+          for (int k : {0, 1, 3}) {
+            N[k] = _mm512_add_pd(zero, _mm512_mul_pd(w0, _mm512_set1_pd(double(A.texcoord[r.unit][k]))));
+            N[k] = _mm512_add_pd(N[k], _mm512_mul_pd(w1, _mm512_set1_pd(double(B.texcoord[r.unit][k]))));
+            N[k] = _mm512_add_pd(N[k], _mm512_mul_pd(w2, _mm512_set1_pd(double(C.texcoord[r.unit][k]))));
+          }
+          const __m512d nq = N[3];
+          const __mmask8 has_q = _mm512_cmp_pd_mask(nq, zero, _CMP_NEQ_UQ);
+          const __m512d inv2 = _mm512_div_pd(one, _mm512_mul_pd(nq, nq));
+          __m256 dv[6];
+          dv[2] = dv[5] = zerof;
+          for (int k = 0; k < 2; ++k) {
+            const __m512d dx = _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.nx[k]), nq),
+                                                           _mm512_mul_pd(N[k], _mm512_set1_pd(r.nx[3]))),
+                                             inv2);
+            const __m512d dy = _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.ny[k]), nq),
+                                                           _mm512_mul_pd(N[k], _mm512_set1_pd(r.ny[3]))),
+                                             inv2);
+            dv[k] = _mm256_maskz_mov_ps(has_q, _mm512_cvtpd_ps(dx));
+            dv[3 + k] = _mm256_maskz_mov_ps(has_q, _mm512_cvtpd_ps(dy));
+          }
+          if (xr.vector) {
+            sample_mip8(r, xr, pass, sv, tv, dv, &tex);
+          } else {  // texture_lod and sample_texture lane by lane
+            alignas(32) float d[6][8], sl[8], tl[8], out[4][8];
+            for (int k = 0; k < 6; ++k) _mm256_store_ps(d[k], dv[k]);
+            _mm256_store_ps(sl, sv);
+            _mm256_store_ps(tl, tv);
+            for (int l = 0; l < 8; ++l) {
+              if (!(pass >> l & 1)) continue;
+              const float dl[6] = {d[0][l], d[1][l], d[2][l], d[3][l], d[4][l], d[5][l]};
+              const float lambda = texture_lod(*r.obj, kTex2D, dl, g.env[r.unit].lod_bias);
+              const Vec4 v = sample_texture(*r.obj, kTex2D, sl[l], tl[l], 0.0f, lambda);
+              for (int k = 0; k < 4; ++k) out[k][l] = v[k];
+            }
+            for (int k = 0; k < 4; ++k) tex.v[k] = _mm256_maskz_load_ps(pass, out[k]);
+          }
         }
       }
-      c = texture_function8(env.mode, r.base, primary, tex, env.color);
-      // (textured_row's clamp01 after the environment: already clamped)
+      c = primary;
+      for (int n = 0; n < t.nunits; ++n) {
+        const int u = t.tr[n].unit;
+        const TexEnvState& env = g.env[u];
+        if (env.mode == GL_COMBINE) c = texture_combine8(env, unit_tex[u], c, primary, unit_tex, ok);
+        else c = texture_function8(env.mode, t.tr[n].base, c, unit_tex[u], env.color);
+      }
+      if (fog) {  // apply_fog lane by lane, at the fog coordinate
+        const __m256 fc = _mm512_cvtpd_ps(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(t.f0), _mm512_mul_pd(q1, _mm512_set1_pd(t.fb))),
+                                                        _mm512_mul_pd(q2, _mm512_set1_pd(t.fc))));
+        alignas(32) float fl[8], cl[4][8];
+        _mm256_store_ps(fl, fc);
+        for (int k = 0; k < 4; ++k) _mm256_store_ps(cl[k], c.v[k]);
+        for (int l = 0; l < 8; ++l) {
+          if (!(pass >> l & 1)) continue;
+          const Vec4 v = apply_fog(g.fog, fl[l], vec4(cl[0][l], cl[1][l], cl[2][l], cl[3][l]));
+          for (int k = 0; k < 4; ++k) cl[k][l] = v[k];
+        }
+        for (int k = 0; k < 4; ++k) c.v[k] = clamp01x8(_mm256_load_ps(cl[k]));
+      }
+      // (without fog, textured_row's clamp01 after the environments changes
+      // nothing: they clamp)
     };
     if (alpha_first) {
       shade();
       pass &= alpha_mask8(cb.alpha_func, c.v[3], alpha_ref);
       if (!pass) continue;
     }
+    __m256i zi = _mm256_setzero_si256();
     if (depth_on) {
       const __m512d z =
           s.z_plane ? _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(s.z0),
@@ -870,9 +953,33 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8&
                                                   _mm512_mul_pd(l2, _mm512_set1_pd(C.z - A.z))),
                                     _mm512_set1_pd(s.z_offset));
       // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
-      __m256i zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
+      zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
       zi = _mm256_maskz_mov_epi32(_mm512_cmp_pd_mask(z, zero, _CMP_GT_OQ), zi);
       zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
+    }
+    if (stencil_on) {  // the stencil, then the depth test, lane by lane in x order (textured_row's)
+      alignas(32) uint32_t zl[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(zl), zi);
+      __mmask8 kept = 0;
+      for (int k = 0; k < 8; ++k) {
+        if (!(pass >> k & 1)) continue;
+        uint8_t* sp = srow + x + k;
+        if (!compare_func(sf.func, t.sref & t.smask, *sp & t.smask)) {
+          stencil_write(sp, sf.fail, t.sref, sf.write_mask);
+          continue;
+        }
+        if (depth_on) {
+          if (!compare_func(depth_func, zl[k], drow[x + k])) {
+            stencil_write(sp, sf.zfail, t.sref, sf.write_mask);
+            continue;
+          }
+          if (depth_write) drow[x + k] = zl[k];
+        }
+        stencil_write(sp, sf.zpass, t.sref, sf.write_mask);
+        kept = __mmask8(kept | (1u << k));
+      }
+      pass = kept;
+    } else if (depth_on) {
       const __m256i d = _mm256_maskz_loadu_epi32(pass, drow + x);
       switch (depth_func) {  // compare_func on unsigned values
         case GL_NEVER: pass = 0; break;
@@ -889,6 +996,17 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8&
     if (!pass) continue;
     if (!alpha_first) shade();
     int* out = reinterpret_cast<int*>(crow + 4 * size_t(x));
+    if (cb.blend && !blend_over) {  // any other blending: blend_pixel lane by lane
+      alignas(32) float cl[4][8];
+      for (int k = 0; k < 4; ++k) _mm256_store_ps(cl[k], c.v[k]);
+      for (int l = 0; l < 8; ++l) {
+        if (!(pass >> l & 1)) continue;
+        const float sc[4] = {cl[0][l], cl[1][l], cl[2][l], cl[3][l]};
+        uint8_t* p8 = crow + 4 * size_t(x + l);
+        blend_pixel(cb, sc, p8, p8);
+      }
+      continue;
+    }
     if (cb.blend) {  // blend_pixel's operations (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD)
       const __m256i dw = _mm256_maskz_loadu_epi32(pass, out);
       const __m256 sa = c.v[3], da = _mm256_sub_ps(onef, sa);
@@ -911,13 +1029,12 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8&
 SGL_AVX512 void textured_rows_avx512(const GeneralTri& g, int x0, int y0, int x1, int y1) {
   TexTri t;
   setup_tex_tri(g, &t);
-  const bool vec = span8_eligible(g, t);
-  Tex8 x8;
-  if (vec) setup_tex8(g, t.tr[0], &x8);
+  Tex8 x8[kMaxTextureUnits];
+  for (int n = 0; n < t.nunits; ++n) setup_tex8(g, t.tr[n], &x8[n]);
   for_each_span(g, t, x0, y0, x1, y1,
                 [&](int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint8_t* srow, uint32_t* drow,
                     uint8_t* crow) SGL_AVX512 {
-                  if (vec && textured_span8(g, t, x8, y, xa, xb, e0, e1, e2, drow, crow)) return;
+                  if (textured_span8(g, t, x8, y, xa, xb, e0, e1, e2, srow, drow, crow)) return;
                   textured_row(g, t, y, xa, xb, e0, e1, e2, srow, drow, crow);
                 });
 }

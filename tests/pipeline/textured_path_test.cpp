@@ -35,6 +35,7 @@ struct TexCase {
   int border = 0;          // unit 0's image border (without mipmaps)
   float scale = 1.0f;      // unit 0's coordinates scaled (minified: the last levels)
   bool flat = false, blend = false, fog = false, alpha = false, stencil = false;
+  bool blend_multiply = false;  // with blend: GL_DST_COLOR, GL_SRC_COLOR (a lightmap pass's blend)
 };
 
 struct Scene {
@@ -151,7 +152,8 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   }
   if (c.blend) {
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    if (c.blend_multiply) glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR);
+    else glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   }
   if (c.fog) {
     glEnable(GL_FOG);
@@ -206,9 +208,8 @@ void expect_same(const TexCase& c, const char* what) {
     const Scene a = draw(true, c, seed), b = draw(false, c, seed);
     EXPECT_FALSE(a.eligible) << what;
     EXPECT_TRUE(b.eligible) << what;
-    // on a CPU with AVX-512, what the eight-lane spans take goes there
-    const bool eight = !c.two_units && c.env != GL_COMBINE && !c.fog && !c.stencil;
-    EXPECT_EQ(b.eight_lanes, eight && sgl::cpu_has_avx512()) << what;
+    // on a CPU with AVX-512 the textured loops go eight pixels at a time
+    EXPECT_EQ(b.eight_lanes, sgl::cpu_has_avx512()) << what;
     EXPECT_TRUE(a.color == b.color && a.depth == b.depth && a.stencil == b.stencil) << what << " seed " << seed;
     // and the scene draws something textured: not only the clear colour
     EXPECT_NE(std::count(b.depth.begin(), b.depth.end(), b.depth[0]), ptrdiff_t(b.depth.size())) << what;
@@ -263,6 +264,7 @@ TEST(TexturedPath, FragmentOpsSameBitsAsTheGeneralPath) {
     c.alpha = bits & 8;
     c.stencil = bits & 16;
     c.two_units = bits == 31;
+    c.blend_multiply = c.blend && (bits & 4) && !(bits & 16);
     expect_same(c, ("fragment ops " + std::to_string(bits)).c_str());
   }
 }
