@@ -77,9 +77,8 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
 // span loops (raster_textured.cpp), the same bits as rasterize_general_rows.
 bool textured_rows_eligible(const Context* ctx, const FragmentState& fs);
 void rasterize_textured_rows(const GeneralTri& g, int x0, int y0, int x1, int y1);
-// Whether such a triangle's spans go eight pixels at a time (AVX-512): one
-// 2D texture, no GL_COMBINE, fog or stencil test, no blending but
-// GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA, on a CPU with AVX-512.
+// Whether such a triangle's spans go eight pixels at a time: every one
+// does, on a CPU with AVX-512 (raster_textured.cpp).
 bool textured_rows_eight_lanes(const Context* ctx, const FragmentState& fs);
 struct RasterJob;
 // Fills j as a general-path job for s with copies of ctx's state.
