@@ -538,37 +538,40 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
-// BLEND: GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD only (t.blend_over;
-// false for any other blending, before any pixel is touched).
+template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
+void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1);
+
+// fast_rows with the AVX-512 spans (BLEND: GL_SRC_ALPHA,
+// GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD only): the triangle's constants once, then each
+// row's covered span (or, for a triangle at most 16 pixels wide, the whole
+// width with the edges tested in the lanes) eight pixels per step. A row
+// whose edge values could stop being exact in double, a triangle without
+// its z plane, and blending but blend_over take fast_rows (the AVX2 and
+// scalar loops).
 template <int M, bool DW, bool SMOOTH, bool BLEND>
-SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint32_t* dp,
-                            uint8_t* row, uint8_t* srow, bool edges) {
-  if constexpr (BLEND)
-    if (!t.blend_over) return false;
+SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
   const TriangleSetup& s = *t.s;
-  const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
-  if ((SMOOTH || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) return false;
+  if ((M != kNoDepth && !s.z_plane) || (BLEND && !t.blend_over)) {
+    fast_rows<M, DW, SMOOTH, BLEND, false>(t, x0, y0, x1, y1);
+    return;
+  }
   const FastVertex& A = t.v[0];
   const FastVertex& B = t.v[1];
   const FastVertex& C = t.v[2];
+  const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
   const __m512d half = _mm512_set1_pd(0.5), x0v = _mm512_set1_pd(s.x0), dzdx = _mm512_set1_pd(s.dzdx);
-  const __m512d z0 = _mm512_set1_pd(s.z0), dy = _mm512_set1_pd(s.dzdy * ((y + 0.5) - s.y0));
+  const __m512d z0 = _mm512_set1_pd(s.z0);
   const __m512d zoff = _mm512_set1_pd(s.z_offset), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   const __m512d dmax = _mm512_set1_pd(double(kDepthMax));
   const __m256i dmaxi = _mm256_set1_epi32(int(kDepthMax)), lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256i xbv = _mm256_set1_epi32(xb);
   uint32_t flat_word;
   std::memcpy(&flat_word, t.flat_out, 4);
   const __m256i flat = _mm256_set1_epi32(int(flat_word));
   const __m512d ia = _mm512_set1_pd(t.inv_area), qa = _mm512_set1_pd(A.q), qb = _mm512_set1_pd(B.q),
                 qc = _mm512_set1_pd(C.q);
   const __m512d lanes_d = _mm512_setr_pd(0, 1, 2, 3, 4, 5, 6, 7);
-  const double py = y + 0.5;
-  const __m512d l1a = _mm512_set1_pd(s.l1a), l1x = _mm512_set1_pd(s.l1x), l1y_py = _mm512_set1_pd(s.l1y * py);
-  const __m512d l2a = _mm512_set1_pd(s.l2a), l2x = _mm512_set1_pd(s.l2x), l2y_py = _mm512_set1_pd(s.l2y * py);
-  __m512d ev0 = _mm512_add_pd(_mm512_set1_pd(double(e0)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st0))));
-  __m512d ev1 = _mm512_add_pd(_mm512_set1_pd(double(e1)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st1))));
-  __m512d ev2 = _mm512_add_pd(_mm512_set1_pd(double(e2)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st2))));
+  const __m512d l1a = _mm512_set1_pd(s.l1a), l1x = _mm512_set1_pd(s.l1x);
+  const __m512d l2a = _mm512_set1_pd(s.l2a), l2x = _mm512_set1_pd(s.l2x);
   const __m512d inc0 = _mm512_set1_pd(double(8 * st0)), inc1 = _mm512_set1_pd(double(8 * st1)),
                 inc2 = _mm512_set1_pd(double(8 * st2));
   const __m512d bias0 = _mm512_set1_pd(double(s.bias[0])), bias1 = _mm512_set1_pd(double(s.bias[1])),
@@ -576,8 +579,17 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
   const __m256 onef = _mm256_set1_ps(1.0f), zerof = _mm256_setzero_ps(), f255 = _mm256_set1_ps(255.0f),
                fhalf = _mm256_set1_ps(0.5f);
   const __m256i byte = _mm256_set1_epi32(0xFF);
+  __m256 a_color[4], db[4], dc[4], flat_c[4];
+  for (int k = 0; k < 4; ++k) {
+    a_color[k] = _mm256_set1_ps(t.a_color[k]);
+    db[k] = _mm256_set1_ps(t.db[k]);
+    dc[k] = _mm256_set1_ps(t.dc[k]);
+    flat_c[k] = _mm256_set1_ps(t.flat_c[k]);
+  }
   // (locals: the stores below could alias t as far as the compiler knows)
-  const bool alpha_test = t.alpha_test, no_color = t.no_color;
+  const bool alpha_test = t.alpha_test, no_color = t.no_color, z_plane = s.z_plane, z_inside = t.z_inside;
+  const bool narrow = x1 - x0 <= 16;
+  const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
   // the loop four times, with and without the alpha and the stencil tests:
   // the commonest, without either, as lean as it can be
   auto loop = [&](auto alpha_tag, auto stencil_tag) SGL_AVX512 {
@@ -598,139 +610,164 @@ SGL_AVX512 bool span_avx512(const FastTri& t, int y, int xa, int xb, int64_t e0,
       smask = sface.value_mask & 0xFF;
     }
     alignas(32) uint32_t zl[8];  // the lanes' depth values, for the stencil loop
-    for (int x = xa; x < xb; x += 8) {
-      const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
-      __mmask8 pass = _mm256_cmplt_epi32_mask(xi, xbv);  // lanes inside the span
-      if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
-        pass &= _mm512_cmp_pd_mask(_mm512_add_pd(ev0, bias0), zero, _CMP_GE_OQ) &
-                _mm512_cmp_pd_mask(_mm512_add_pd(ev1, bias1), zero, _CMP_GE_OQ) &
-                _mm512_cmp_pd_mask(_mm512_add_pd(ev2, bias2), zero, _CMP_GE_OQ);
+    for (int y = y0; y < y1; ++y) {
+      const int64_t pyi = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
+      int64_t e[3];
+      for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * pyi + s.c[i];
+      int xa = x0, xb = x1;
+      const bool edges = narrow;  // a narrow triangle: the lanes test the edges (no row_span)
+      if (!edges) {
+        row_span(s, e, x0, x1, &xa, &xb);
+        if (xa >= xb) continue;
       }
-      const __m512d e0v = ev0, e1v = ev1, e2v = ev2;  // this group's edge values
-      if (SMOOTH || edges) {
-        ev0 = _mm512_add_pd(ev0, inc0);
-        ev1 = _mm512_add_pd(ev1, inc1);
-        ev2 = _mm512_add_pd(ev2, inc2);
-      }
-      if (!pass) continue;
-      // span_avx2's color(): the colour before the tests, clamped, as eight
-      // lanes per channel
-      __m256 c[4];
-      auto color = [&]() SGL_AVX512 {
-        if constexpr (SMOOTH) {
-          __m512d l0, l1, l2;
-          if (s.z_plane) {  // barycentrics()
-            const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
-            l1 = _mm512_add_pd(_mm512_add_pd(l1a, _mm512_mul_pd(l1x, px)), l1y_py);
-            l2 = _mm512_add_pd(_mm512_add_pd(l2a, _mm512_mul_pd(l2x, px)), l2y_py);
-            l0 = _mm512_sub_pd(_mm512_sub_pd(one, l1), l2);
-          } else {
-            l0 = _mm512_mul_pd(e0v, ia);
-            l1 = _mm512_mul_pd(e1v, ia);
-            l2 = _mm512_mul_pd(e2v, ia);
-          }
-          const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
-          const __m512d inv = _mm512_div_pd(one, _mm512_add_pd(_mm512_add_pd(w0, w1), w2));
-          const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
-          for (int k = 0; k < 4; ++k) {
-            __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(t.a_color[k]), _mm256_mul_ps(p1, _mm256_set1_ps(t.db[k]))),
-                                     _mm256_mul_ps(p2, _mm256_set1_ps(t.dc[k])));
-            v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // clamp01 (NaN kept)
-            c[k] = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
-          }
-        } else {
-          for (int k = 0; k < 4; ++k) c[k] = _mm256_set1_ps(t.flat_c[k]);
-        }
-      };
-      bool have_color = false;
-      if constexpr (kAlpha) {  // first (GL 1.5 4.1): it needs the colour
-        color();
-        have_color = true;
-        pass &= alpha_mask8(alpha_func, c[3], alpha_ref);
-        if (!pass) continue;
-      }
-      if constexpr (M != kNoDepth) {
-        const __m512d xd = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
-        const __m512d z =
-            _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(z0, _mm512_mul_pd(dzdx, _mm512_sub_pd(xd, x0v))), dy), zoff);
-        // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
-        __m256i zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
-        if (!t.z_inside) {
-          const __mmask8 keep = _mm512_cmp_pd_mask(z, zero, _CMP_NLE_UQ) & _mm512_cmp_pd_mask(z, z, _CMP_ORD_Q);
-          zi = _mm256_maskz_mov_epi32(keep, zi);
-          zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
-        }
-        if constexpr (!kStencil) {
-          const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
-          if constexpr (M == kNever) pass = 0;
-          else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
-          else if constexpr (M == kEqual) pass &= _mm256_cmpeq_epi32_mask(zi, d);
-          else if constexpr (M == kLequal) pass &= _mm256_cmple_epi32_mask(zi, d);
-          else if constexpr (M == kGreater) pass &= _mm256_cmpgt_epi32_mask(zi, d);
-          else if constexpr (M == kNotequal) pass &= _mm256_cmpneq_epi32_mask(zi, d);
-          else if constexpr (M == kGequal) pass &= _mm256_cmpge_epi32_mask(zi, d);
-          if constexpr (DW) _mm256_mask_storeu_epi32(dp + x, pass, zi);
-        } else {
-          _mm256_store_si256(reinterpret_cast<__m256i*>(zl), zi);
-        }
-      }
-      if constexpr (kStencil) {  // stencil, then depth, lane by lane in x order (span_avx2's loop)
-        __mmask8 kept = 0;
-        for (int k = 0; k < 8; ++k) {
-          if (!(pass >> k & 1)) continue;
-          uint8_t* sp = srow + x + k;
-          if (!compare_func(sface.func, sref & smask, *sp & smask)) {
-            stencil_write(sp, sface.fail, sref, sface.write_mask);
-            continue;
-          }
-          if constexpr (M != kNoDepth) {
-            if (!depth_pass<M>(zl[k], dp[x + k])) {
-              stencil_write(sp, sface.zfail, sref, sface.write_mask);
-              continue;
-            }
-            if constexpr (DW) dp[x + k] = zl[k];
-          }
-          stencil_write(sp, sface.zpass, sref, sface.write_mask);
-          kept = __mmask8(kept | (1u << k));
-        }
-        pass = kept;
-      }
-      if (no_color || !pass) continue;
-      int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
-      if constexpr (!SMOOTH && !BLEND) {
-        _mm256_mask_storeu_epi32(out, pass, flat);  // float_to_u8 of the flat colour
+      const int64_t e0 = e[0] + st0 * int64_t(xa - x0), e1 = e[1] + st1 * int64_t(xa - x0),
+                    e2 = e[2] + st2 * int64_t(xa - x0);
+      if ((SMOOTH || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) {
+        fast_rows<M, DW, SMOOTH, BLEND, false>(t, x0, y, x1, y + 1);
         continue;
       }
-      if (!have_color) color();
-      if constexpr (BLEND) {  // blend_pixel's operations
-        const __m256i dw = _mm256_maskz_loadu_epi32(pass, out);
-        const __m256 sa = c[3], da = _mm256_sub_ps(onef, sa);
-        for (int k = 0; k < 4; ++k) {
-          const __m256 d = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(dw, 8 * k), byte)), f255);
-          __m256 v = _mm256_add_ps(_mm256_mul_ps(c[k], sa), _mm256_mul_ps(d, da));
-          v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // float_to_u8's clamp
-          c[k] = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
+      uint8_t* srow = kStencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;
+      uint32_t* dp = (M != kNoDepth) ? t.depth + static_cast<size_t>(y) * t.width : nullptr;
+      uint8_t* row = t.buf.pixel(0, y);
+      const __m512d dy = _mm512_set1_pd(s.dzdy * ((y + 0.5) - s.y0));
+      const __m256i xbv = _mm256_set1_epi32(xb);
+      const double py = y + 0.5;
+      const __m512d l1y_py = _mm512_set1_pd(s.l1y * py), l2y_py = _mm512_set1_pd(s.l2y * py);
+      __m512d ev0 = _mm512_add_pd(_mm512_set1_pd(double(e0)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st0))));
+      __m512d ev1 = _mm512_add_pd(_mm512_set1_pd(double(e1)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st1))));
+      __m512d ev2 = _mm512_add_pd(_mm512_set1_pd(double(e2)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st2))));
+        for (int x = xa; x < xb; x += 8) {
+          const __m256i xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
+          __mmask8 pass = _mm256_cmplt_epi32_mask(xi, xbv);  // lanes inside the span
+          if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
+            pass &= _mm512_cmp_pd_mask(_mm512_add_pd(ev0, bias0), zero, _CMP_GE_OQ) &
+                    _mm512_cmp_pd_mask(_mm512_add_pd(ev1, bias1), zero, _CMP_GE_OQ) &
+                    _mm512_cmp_pd_mask(_mm512_add_pd(ev2, bias2), zero, _CMP_GE_OQ);
+          }
+          const __m512d e0v = ev0, e1v = ev1, e2v = ev2;  // this group's edge values
+          if (SMOOTH || edges) {
+            ev0 = _mm512_add_pd(ev0, inc0);
+            ev1 = _mm512_add_pd(ev1, inc1);
+            ev2 = _mm512_add_pd(ev2, inc2);
+          }
+          if (!pass) continue;
+          // span_avx2's color(): the colour before the tests, clamped, as eight
+          // lanes per channel
+          __m256 c[4];
+          auto color = [&]() SGL_AVX512 {
+            if constexpr (SMOOTH) {
+              __m512d l0, l1, l2;
+              if (z_plane) {  // barycentrics()
+                const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
+                l1 = _mm512_add_pd(_mm512_add_pd(l1a, _mm512_mul_pd(l1x, px)), l1y_py);
+                l2 = _mm512_add_pd(_mm512_add_pd(l2a, _mm512_mul_pd(l2x, px)), l2y_py);
+                l0 = _mm512_sub_pd(_mm512_sub_pd(one, l1), l2);
+              } else {
+                l0 = _mm512_mul_pd(e0v, ia);
+                l1 = _mm512_mul_pd(e1v, ia);
+                l2 = _mm512_mul_pd(e2v, ia);
+              }
+              const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
+              const __m512d inv = _mm512_div_pd(one, _mm512_add_pd(_mm512_add_pd(w0, w1), w2));
+              const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
+              for (int k = 0; k < 4; ++k) {
+                __m256 v = _mm256_add_ps(_mm256_add_ps(a_color[k], _mm256_mul_ps(p1, db[k])), _mm256_mul_ps(p2, dc[k]));
+                v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // clamp01 (NaN kept)
+                c[k] = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
+              }
+            } else {
+              for (int k = 0; k < 4; ++k) c[k] = flat_c[k];
+            }
+          };
+          bool have_color = false;
+          if constexpr (kAlpha) {  // first (GL 1.5 4.1): it needs the colour
+            color();
+            have_color = true;
+            pass &= alpha_mask8(alpha_func, c[3], alpha_ref);
+            if (!pass) continue;
+          }
+          if constexpr (M != kNoDepth) {
+            const __m512d xd = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
+            const __m512d z =
+                _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(z0, _mm512_mul_pd(dzdx, _mm512_sub_pd(xd, x0v))), dy), zoff);
+            // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
+            __m256i zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
+            if (!z_inside) {
+              const __mmask8 keep = _mm512_cmp_pd_mask(z, zero, _CMP_NLE_UQ) & _mm512_cmp_pd_mask(z, z, _CMP_ORD_Q);
+              zi = _mm256_maskz_mov_epi32(keep, zi);
+              zi = _mm256_mask_mov_epi32(zi, _mm512_cmp_pd_mask(z, one, _CMP_GE_OQ), dmaxi);
+            }
+            if constexpr (!kStencil) {
+              const __m256i d = _mm256_maskz_loadu_epi32(pass, dp + x);
+              if constexpr (M == kNever) pass = 0;
+              else if constexpr (M == kLess) pass &= _mm256_cmplt_epi32_mask(zi, d);
+              else if constexpr (M == kEqual) pass &= _mm256_cmpeq_epi32_mask(zi, d);
+              else if constexpr (M == kLequal) pass &= _mm256_cmple_epi32_mask(zi, d);
+              else if constexpr (M == kGreater) pass &= _mm256_cmpgt_epi32_mask(zi, d);
+              else if constexpr (M == kNotequal) pass &= _mm256_cmpneq_epi32_mask(zi, d);
+              else if constexpr (M == kGequal) pass &= _mm256_cmpge_epi32_mask(zi, d);
+              if constexpr (DW) _mm256_mask_storeu_epi32(dp + x, pass, zi);
+            } else {
+              _mm256_store_si256(reinterpret_cast<__m256i*>(zl), zi);
+            }
+          }
+          if constexpr (kStencil) {  // stencil, then depth, lane by lane in x order (span_avx2's loop)
+            __mmask8 kept = 0;
+            for (int k = 0; k < 8; ++k) {
+              if (!(pass >> k & 1)) continue;
+              uint8_t* sp = srow + x + k;
+              if (!compare_func(sface.func, sref & smask, *sp & smask)) {
+                stencil_write(sp, sface.fail, sref, sface.write_mask);
+                continue;
+              }
+              if constexpr (M != kNoDepth) {
+                if (!depth_pass<M>(zl[k], dp[x + k])) {
+                  stencil_write(sp, sface.zfail, sref, sface.write_mask);
+                  continue;
+                }
+                if constexpr (DW) dp[x + k] = zl[k];
+              }
+              stencil_write(sp, sface.zpass, sref, sface.write_mask);
+              kept = __mmask8(kept | (1u << k));
+            }
+            pass = kept;
+          }
+          if (no_color || !pass) continue;
+          int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
+          if constexpr (!SMOOTH && !BLEND) {
+            _mm256_mask_storeu_epi32(out, pass, flat);  // float_to_u8 of the flat colour
+            continue;
+          }
+          if (!have_color) color();
+          if constexpr (BLEND) {  // blend_pixel's operations
+            const __m256i dw = _mm256_maskz_loadu_epi32(pass, out);
+            const __m256 sa = c[3], da = _mm256_sub_ps(onef, sa);
+            for (int k = 0; k < 4; ++k) {
+              const __m256 d = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(dw, 8 * k), byte)), f255);
+              __m256 v = _mm256_add_ps(_mm256_mul_ps(c[k], sa), _mm256_mul_ps(d, da));
+              v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // float_to_u8's clamp
+              c[k] = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
+            }
+          }
+          // float_to_u8 on each channel
+          __m256i word = _mm256_setzero_si256();
+          for (int k = 0; k < 4; ++k) {
+            const __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(c[k], f255), fhalf)), byte);
+            word = _mm256_or_si256(word, _mm256_slli_epi32(u, 8 * k));
+          }
+          _mm256_mask_storeu_epi32(out, pass, word);
         }
-      }
-      // float_to_u8 on each channel
-      __m256i word = _mm256_setzero_si256();
-      for (int k = 0; k < 4; ++k) {
-        const __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(c[k], f255), fhalf)), byte);
-        word = _mm256_or_si256(word, _mm256_slli_epi32(u, 8 * k));
-      }
-      _mm256_mask_storeu_epi32(out, pass, word);
     }
   };
   using Yes = std::true_type;
   using No = std::false_type;
   if (alpha_test) {
-    if (srow) loop(Yes{}, Yes{});
+    if (t.stencil) loop(Yes{}, Yes{});
     else loop(Yes{}, No{});
   } else {
-    if (srow) loop(No{}, Yes{});
+    if (t.stencil) loop(No{}, Yes{});
     else loop(No{}, No{});
   }
-  return true;
 }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -748,8 +785,6 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)
   const bool simd = g_avx2 && (M == kNoDepth || s.z_plane);
   const bool narrow = simd && x1 - x0 <= 16;
-  // the AVX-512 spans: no fog, no blending but blend_over
-  const bool simd512 = !FOG && simd && g_avx512 && (!BLEND || t.blend_over);
 #endif
   for (int y = y0; y < y1; ++y) {
     const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
@@ -761,8 +796,6 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)
     // a narrow triangle: the lanes test the edges (no row_span)
     if (narrow) {
-      if constexpr (!FOG)
-        if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
       if (span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, x0, x1, e[0], e[1], e[2], dp, row, srow, true)) continue;
     }
 #endif
@@ -775,8 +808,6 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
     const int64_t s0 = s.a[0] * kSubpixelOne, s1 = s.a[1] * kSubpixelOne, s2 = s.a[2] * kSubpixelOne;
     const double yc = (y + 0.5) - s.y0;
 #if defined(__x86_64__)
-    if constexpr (!FOG)
-      if (simd512 && span_avx512<M, DW, SMOOTH, BLEND>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
     if (simd && span_avx2<M, DW, SMOOTH, BLEND, FOG>(t, y, xa, xb, e0, e1, e2, dp, row, srow, false)) continue;
 #endif
     // The colour of pixel x as process_fragment_ops has it before its tests:
@@ -853,6 +884,12 @@ using FastFn = void (*)(const FastTri&, int, int, int, int);
 
 template <int M, bool DW, bool FOG>
 FastFn pick4(bool smooth, bool blend) {
+#if defined(__x86_64__)
+  if (!FOG && g_avx512) {  // the AVX-512 spans: no fog
+    if (smooth) return blend ? rows_avx512<M, DW, true, true> : rows_avx512<M, DW, true, false>;
+    return blend ? rows_avx512<M, DW, false, true> : rows_avx512<M, DW, false, false>;
+  }
+#endif
   if (smooth) return blend ? fast_rows<M, DW, true, true, FOG> : fast_rows<M, DW, true, false, FOG>;
   return blend ? fast_rows<M, DW, false, true, FOG> : fast_rows<M, DW, false, false, FOG>;
 }
