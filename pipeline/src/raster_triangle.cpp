@@ -548,11 +548,12 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1);
 // whose edge values could stop being exact in double, a triangle without
 // its z plane, and blending but blend_over take fast_rows (the AVX2 and
 // scalar loops).
-template <int M, bool DW, bool SMOOTH, bool BLEND>
+template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
+  constexpr bool kBary = SMOOTH || FOG;  // per-pixel perspective weights
   const TriangleSetup& s = *t.s;
   if ((M != kNoDepth && !s.z_plane) || (BLEND && !t.blend_over)) {
-    fast_rows<M, DW, SMOOTH, BLEND, false>(t, x0, y0, x1, y1);
+    fast_rows<M, DW, SMOOTH, BLEND, FOG>(t, x0, y0, x1, y1);
     return;
   }
   const FastVertex& A = t.v[0];
@@ -579,13 +580,23 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
   const __m256 onef = _mm256_set1_ps(1.0f), zerof = _mm256_setzero_ps(), f255 = _mm256_set1_ps(255.0f),
                fhalf = _mm256_set1_ps(0.5f);
   const __m256i byte = _mm256_set1_epi32(0xFF);
-  __m256 a_color[4], db[4], dc[4], flat_c[4];
+  __m256 a_color[4], db[4], dc[4], flat_c[4], flat_color[4], fog_color[4];
   for (int k = 0; k < 4; ++k) {
     a_color[k] = _mm256_set1_ps(t.a_color[k]);
     db[k] = _mm256_set1_ps(t.db[k]);
     dc[k] = _mm256_set1_ps(t.dc[k]);
     flat_c[k] = _mm256_set1_ps(t.flat_c[k]);
+    flat_color[k] = _mm256_set1_ps(s.flat_color[k]);
+    fog_color[k] = _mm256_set1_ps(FOG ? t.fog->color[k] : 0.0f);
   }
+  // fogged()'s terms: the fog coordinate at A, B - A, C - A
+  const double f0 = FOG ? double(A.fogcoord) : 0.0;
+  const __m512d fog0 = _mm512_set1_pd(f0), fog1 = _mm512_set1_pd(FOG ? B.fogcoord - f0 : 0.0),
+                fog2 = _mm512_set1_pd(FOG ? C.fogcoord - f0 : 0.0);
+  const bool fog_linear = FOG && t.fog->mode == GL_LINEAR;
+  const bool fog_flat = FOG && fog_linear && t.fog->end == t.fog->start;  // f = 1
+  const __m256 fog_end = _mm256_set1_ps(FOG ? t.fog->end : 0.0f),
+               fog_range = _mm256_set1_ps(FOG ? t.fog->end - t.fog->start : 1.0f);
   // (locals: the stores below could alias t as far as the compiler knows)
   const bool alpha_test = t.alpha_test, no_color = t.no_color, z_plane = s.z_plane, z_inside = t.z_inside;
   const bool narrow = x1 - x0 <= 16;
@@ -622,8 +633,8 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
       }
       const int64_t e0 = e[0] + st0 * int64_t(xa - x0), e1 = e[1] + st1 * int64_t(xa - x0),
                     e2 = e[2] + st2 * int64_t(xa - x0);
-      if ((SMOOTH || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) {
-        fast_rows<M, DW, SMOOTH, BLEND, false>(t, x0, y, x1, y + 1);
+      if ((kBary || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) {
+        fast_rows<M, DW, SMOOTH, BLEND, FOG>(t, x0, y, x1, y + 1);
         continue;
       }
       uint8_t* srow = kStencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;
@@ -645,7 +656,7 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
                     _mm512_cmp_pd_mask(_mm512_add_pd(ev2, bias2), zero, _CMP_GE_OQ);
           }
           const __m512d e0v = ev0, e1v = ev1, e2v = ev2;  // this group's edge values
-          if (SMOOTH || edges) {
+          if (kBary || edges) {
             ev0 = _mm512_add_pd(ev0, inc0);
             ev1 = _mm512_add_pd(ev1, inc1);
             ev2 = _mm512_add_pd(ev2, inc2);
@@ -655,7 +666,7 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
           // lanes per channel
           __m256 c[4];
           auto color = [&]() SGL_AVX512 {
-            if constexpr (SMOOTH) {
+            if constexpr (kBary) {
               __m512d l0, l1, l2;
               if (z_plane) {  // barycentrics()
                 const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
@@ -668,11 +679,40 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
                 l2 = _mm512_mul_pd(e2v, ia);
               }
               const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
-              const __m512d inv = _mm512_div_pd(one, _mm512_add_pd(_mm512_add_pd(w0, w1), w2));
-              const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
-              for (int k = 0; k < 4; ++k) {
-                __m256 v = _mm256_add_ps(_mm256_add_ps(a_color[k], _mm256_mul_ps(p1, db[k])), _mm256_mul_ps(p2, dc[k]));
-                v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef);  // clamp01 (NaN kept)
+              const __m512d W = _mm512_add_pd(_mm512_add_pd(w0, w1), w2);
+              const __m512d inv = _mm512_div_pd(one, W);
+              if constexpr (SMOOTH) {
+                const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
+                for (int k = 0; k < 4; ++k)
+                  c[k] = _mm256_add_ps(_mm256_add_ps(a_color[k], _mm256_mul_ps(p1, db[k])), _mm256_mul_ps(p2, dc[k]));
+              } else {
+                for (int k = 0; k < 4; ++k) c[k] = flat_color[k];
+              }
+              if constexpr (FOG) {  // fogged(): 1 / W where W != 0, else 0
+                const __m512d invW = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(W, zero, _CMP_NEQ_UQ), inv);
+                const __m512d p1 = _mm512_mul_pd(w1, invW), p2 = _mm512_mul_pd(w2, invW);
+                const __m256 z = _mm256_and_ps(  // |coord|
+                    _mm512_cvtpd_ps(_mm512_add_pd(_mm512_add_pd(fog0, _mm512_mul_pd(p1, fog1)), _mm512_mul_pd(p2, fog2))),
+                    _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFFFFFF)));
+                __m256 fk;
+                if (fog_flat) {
+                  fk = onef;
+                } else if (fog_linear) {  // fog_factor: (end - z) / (end - start), clamped
+                  const __m256 v = _mm256_div_ps(_mm256_sub_ps(fog_end, z), fog_range);
+                  fk = _mm256_mask_mov_ps(_mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, onef, _CMP_GT_OQ), onef),
+                                          _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
+                } else {  // GL_EXP, GL_EXP2: fog_factor lane by lane
+                  alignas(32) float zl[8], fl[8];
+                  _mm256_store_ps(zl, z);
+                  for (int k = 0; k < 8; ++k)
+                    fl[k] = fog_factor(t.fog->mode, zl[k], t.fog->density, t.fog->start, t.fog->end);
+                  fk = _mm256_load_ps(fl);
+                }
+                const __m256 gk = _mm256_sub_ps(onef, fk);
+                for (int k = 0; k < 3; ++k) c[k] = _mm256_add_ps(_mm256_mul_ps(fk, c[k]), _mm256_mul_ps(gk, fog_color[k]));
+              }
+              for (int k = 0; k < 4; ++k) {  // clamp01 (NaN kept)
+                const __m256 v = _mm256_mask_mov_ps(c[k], _mm256_cmp_ps_mask(c[k], onef, _CMP_GT_OQ), onef);
                 c[k] = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zerof, _CMP_LT_OQ), zerof);
               }
             } else {
@@ -734,7 +774,7 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
           }
           if (no_color || !pass) continue;
           int* out = reinterpret_cast<int*>(row + 4 * size_t(x));
-          if constexpr (!SMOOTH && !BLEND) {
+          if constexpr (!SMOOTH && !BLEND && !FOG) {
             _mm256_mask_storeu_epi32(out, pass, flat);  // float_to_u8 of the flat colour
             continue;
           }
@@ -885,9 +925,9 @@ using FastFn = void (*)(const FastTri&, int, int, int, int);
 template <int M, bool DW, bool FOG>
 FastFn pick4(bool smooth, bool blend) {
 #if defined(__x86_64__)
-  if (!FOG && g_avx512) {  // the AVX-512 spans: no fog
-    if (smooth) return blend ? rows_avx512<M, DW, true, true> : rows_avx512<M, DW, true, false>;
-    return blend ? rows_avx512<M, DW, false, true> : rows_avx512<M, DW, false, false>;
+  if (g_avx512) {  // the AVX-512 spans
+    if (smooth) return blend ? rows_avx512<M, DW, true, true, FOG> : rows_avx512<M, DW, true, false, FOG>;
+    return blend ? rows_avx512<M, DW, false, true, FOG> : rows_avx512<M, DW, false, false, FOG>;
   }
 #endif
   if (smooth) return blend ? fast_rows<M, DW, true, true, FOG> : fast_rows<M, DW, true, false, FOG>;
