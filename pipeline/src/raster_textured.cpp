@@ -792,10 +792,10 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
   __m512d ev2 = _mm512_add_pd(_mm512_set1_pd(double(e2)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st2))));
   const __m512d inc0 = _mm512_set1_pd(double(8 * st0)), inc1 = _mm512_set1_pd(double(8 * st1)),
                 inc2 = _mm512_set1_pd(double(8 * st2));
-  const __m512d ia = _mm512_set1_pd(t.inv_area);
   const double py = y + 0.5;
-  const __m512d l1a = _mm512_set1_pd(s.l1a), l1x = _mm512_set1_pd(s.l1x), l1y_py = _mm512_set1_pd(s.l1y * py);
-  const __m512d l2a = _mm512_set1_pd(s.l2a), l2x = _mm512_set1_pd(s.l2x), l2y_py = _mm512_set1_pd(s.l2y * py);
+  const Bary8 bary = {_mm512_set1_pd(s.l1a), _mm512_set1_pd(s.l1x), _mm512_set1_pd(s.l1y * py),
+                      _mm512_set1_pd(s.l2a), _mm512_set1_pd(s.l2x), _mm512_set1_pd(s.l2y * py),
+                      _mm512_set1_pd(t.inv_area)};
   const __m512d qa = _mm512_set1_pd(A.q), qb = _mm512_set1_pd(B.q), qc = _mm512_set1_pd(C.q);
   const __m512d dmax = _mm512_set1_pd(double(kDepthMax));
   const __m256i dmaxi = _mm256_set1_epi32(int(kDepthMax));
@@ -817,16 +817,8 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
     ev1 = _mm512_add_pd(ev1, inc1);
     ev2 = _mm512_add_pd(ev2, inc2);
     const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
-    __m512d l0, l1, l2;  // barycentrics()
-    if (s.z_plane) {
-      l1 = _mm512_add_pd(_mm512_add_pd(l1a, _mm512_mul_pd(l1x, px)), l1y_py);
-      l2 = _mm512_add_pd(_mm512_add_pd(l2a, _mm512_mul_pd(l2x, px)), l2y_py);
-      l0 = _mm512_sub_pd(_mm512_sub_pd(one, l1), l2);
-    } else {
-      l0 = _mm512_mul_pd(e0v, ia);
-      l1 = _mm512_mul_pd(e1v, ia);
-      l2 = _mm512_mul_pd(e2v, ia);
-    }
+    __m512d l0, l1, l2;
+    barycentrics8(bary, s.z_plane, px, e0v, e1v, e2v, &l0, &l1, &l2);
     C8 c;
     // textured_row's shade() for the lanes of pass
     auto shade = [&]() SGL_AVX512 {

@@ -568,11 +568,11 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
   uint32_t flat_word;
   std::memcpy(&flat_word, t.flat_out, 4);
   const __m256i flat = _mm256_set1_epi32(int(flat_word));
-  const __m512d ia = _mm512_set1_pd(t.inv_area), qa = _mm512_set1_pd(A.q), qb = _mm512_set1_pd(B.q),
-                qc = _mm512_set1_pd(C.q);
+  const __m512d qa = _mm512_set1_pd(A.q), qb = _mm512_set1_pd(B.q), qc = _mm512_set1_pd(C.q);
   const __m512d lanes_d = _mm512_setr_pd(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m512d l1a = _mm512_set1_pd(s.l1a), l1x = _mm512_set1_pd(s.l1x);
-  const __m512d l2a = _mm512_set1_pd(s.l2a), l2x = _mm512_set1_pd(s.l2x);
+  // the barycentrics' terms (the row's l1y_py, l2y_py set per row)
+  Bary8 bary = {_mm512_set1_pd(s.l1a), _mm512_set1_pd(s.l1x), _mm512_setzero_pd(), _mm512_set1_pd(s.l2a),
+                _mm512_set1_pd(s.l2x), _mm512_setzero_pd(), _mm512_set1_pd(t.inv_area)};
   const __m512d inc0 = _mm512_set1_pd(double(8 * st0)), inc1 = _mm512_set1_pd(double(8 * st1)),
                 inc2 = _mm512_set1_pd(double(8 * st2));
   const __m512d bias0 = _mm512_set1_pd(double(s.bias[0])), bias1 = _mm512_set1_pd(double(s.bias[1])),
@@ -643,7 +643,8 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
       const __m512d dy = _mm512_set1_pd(s.dzdy * ((y + 0.5) - s.y0));
       const __m256i xbv = _mm256_set1_epi32(xb);
       const double py = y + 0.5;
-      const __m512d l1y_py = _mm512_set1_pd(s.l1y * py), l2y_py = _mm512_set1_pd(s.l2y * py);
+      bary.l1y_py = _mm512_set1_pd(s.l1y * py);
+      bary.l2y_py = _mm512_set1_pd(s.l2y * py);
       __m512d ev0 = _mm512_add_pd(_mm512_set1_pd(double(e0)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st0))));
       __m512d ev1 = _mm512_add_pd(_mm512_set1_pd(double(e1)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st1))));
       __m512d ev2 = _mm512_add_pd(_mm512_set1_pd(double(e2)), _mm512_mul_pd(lanes_d, _mm512_set1_pd(double(st2))));
@@ -668,16 +669,7 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
           auto color = [&]() SGL_AVX512 {
             if constexpr (kBary) {
               __m512d l0, l1, l2;
-              if (z_plane) {  // barycentrics()
-                const __m512d px = _mm512_add_pd(_mm512_cvtepi32_pd(xi), half);
-                l1 = _mm512_add_pd(_mm512_add_pd(l1a, _mm512_mul_pd(l1x, px)), l1y_py);
-                l2 = _mm512_add_pd(_mm512_add_pd(l2a, _mm512_mul_pd(l2x, px)), l2y_py);
-                l0 = _mm512_sub_pd(_mm512_sub_pd(one, l1), l2);
-              } else {
-                l0 = _mm512_mul_pd(e0v, ia);
-                l1 = _mm512_mul_pd(e1v, ia);
-                l2 = _mm512_mul_pd(e2v, ia);
-              }
+              barycentrics8(bary, z_plane, _mm512_add_pd(_mm512_cvtepi32_pd(xi), half), e0v, e1v, e2v, &l0, &l1, &l2);
               const __m512d w0 = _mm512_mul_pd(l0, qa), w1 = _mm512_mul_pd(l1, qb), w2 = _mm512_mul_pd(l2, qc);
               const __m512d W = _mm512_add_pd(_mm512_add_pd(w0, w1), w2);
               const __m512d inv = _mm512_div_pd(one, W);

@@ -28,4 +28,24 @@ SGL_AVX512 inline __mmask8 alpha_mask8(GLenum func, __m256 a, __m256 ref) {
   }
 }
 
+// barycentrics() on eight lanes: with the z plane, l1 = l1a + l1x * px +
+// (l1y * py) at the pixel centres px (l1y_py: the row's term) and l2 alike,
+// l0 = 1 - l1 - l2; else the edge values e0..e2 times 1 / area (ia).
+struct Bary8 {
+  __m512d l1a, l1x, l1y_py, l2a, l2x, l2y_py, ia;
+};
+SGL_AVX512 __attribute__((always_inline)) inline void barycentrics8(const Bary8& b, bool z_plane, __m512d px,
+                                                                    __m512d e0, __m512d e1, __m512d e2, __m512d* l0,
+                                                                    __m512d* l1, __m512d* l2) {
+  if (z_plane) {
+    *l1 = _mm512_add_pd(_mm512_add_pd(b.l1a, _mm512_mul_pd(b.l1x, px)), b.l1y_py);
+    *l2 = _mm512_add_pd(_mm512_add_pd(b.l2a, _mm512_mul_pd(b.l2x, px)), b.l2y_py);
+    *l0 = _mm512_sub_pd(_mm512_sub_pd(_mm512_set1_pd(1.0), *l1), *l2);
+  } else {
+    *l0 = _mm512_mul_pd(e0, b.ia);
+    *l1 = _mm512_mul_pd(e1, b.ia);
+    *l2 = _mm512_mul_pd(e2, b.ia);
+  }
+}
+
 }  // namespace sgl
