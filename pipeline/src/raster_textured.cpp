@@ -393,7 +393,10 @@ struct Tex8 {
 
 void setup_tex8(const GeneralTri& g, const TexRead& r, Tex8* x) {
   const TextureParams& p = r.obj->params;
-  const int top = r.lod ? std::min(r.obj->max_level_used, kMaxTextureLevels - 1) : r.level;
+  // the levels sample_mip8 reads: base..q with a mipmap filter, else the base
+  // level alone (levels above it need not exist then)
+  const bool mipmap = p.min_filter != GL_NEAREST && p.min_filter != GL_LINEAR;
+  const int top = r.lod && mipmap ? std::min(r.obj->max_level_used, kMaxTextureLevels - 1) : r.level;
   x->vector = true;
   for (int l = r.level; l <= top; ++l) {
     x->lv[l] = img8(r, l);
