@@ -15,7 +15,9 @@
 //     sample_level); with one, only the derivatives a 2D texture reads are
 //     computed and sample_texture samples;
 //   - on a CPU with AVX2 the loop is compiled for it (floor becomes one
-//     instruction); the arithmetic is the same IEEE operations.
+//     instruction); the arithmetic is the same IEEE operations;
+//   - on a CPU with AVX-512 the rows go eight pixels per step
+//     (textured_span8, below), the same operations lane by lane.
 #include <algorithm>
 
 #include "fog.h"
