@@ -46,7 +46,7 @@ LOOP
       else if (sym ~ /sample|texel|wrap_|texture_function|apply_texturing|texture_lod|combine|fetch_texel|log2f|effective_texture|choose_textures|textured_rows|textured_span8/) c = "texture";
       else if (sym ~ /process_fragment|blend|fog|alpha_test|stencil_op|compare_func|logic_op|interpolate_triangle_extras/) c = "fragment";
       else if (sym ~ /span_avx2|rows_avx512|fast_rows|rasterize_general_rows|rasterize_line|rasterize_point|draw_point|draw_line|row_span|bitmap/) c = "raster";
-      else if (sym ~ /run_clear|accum|clear|read_pixels|copy_pixels|draw_pixels|pack_|unpack_/) c = "framebuf";
+      else if (sym ~ /run_clear|fill32|accum|clear|read_pixels|copy_pixels|draw_pixels|pack_|unpack_/) c = "framebuf";
       else if (sym ~ /setup_triangle|rasterize_triangle|clip|to_window|draw_polygon|draw_quad|rasterize_fast|fill_general_job|triangle_depth_slope|polygon_offset/) c = "setup";
       else if (sym ~ /process_vertex|light|texgen|mat_|normalize|emit_vertex|prim_vertex|prim_begin|prim_end|array_element|element_|cached_elements|fetch|readable|api_|glVertex|glNormal|glColor|glTexCoord|glBegin|glEnd|call_list|execute_list|update_derived|apply_color_material|current_context|Vertex|pow/) c = "vertex";
       else if (sym ~ /gltape::|TraceReader|Replayer|ZSTD|zstd|crc32|decode|dispatch/ || dso ~ /zstd/) c = "replay";
