@@ -60,6 +60,13 @@ bool alpha_test_passes(const ColorBufferState& cb, float a);
 
 // Blending of the clamped source colour s with the stored RGBA8 pixel px.
 void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out);
+// GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA with GL_FUNC_ADD for both colour and
+// alpha: the blending the SIMD spans do in vectors.
+inline bool blend_is_over(const ColorBufferState& cb) {
+  return cb.blend_src_rgb == GL_SRC_ALPHA && cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
+         cb.blend_src_a == GL_SRC_ALPHA && cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
+         cb.blend_eq_rgb == GL_FUNC_ADD && cb.blend_eq_a == GL_FUNC_ADD;
+}
 
 // Exposed for unit tests.
 uint8_t stencil_op(GLenum op, uint8_t value, uint8_t ref);

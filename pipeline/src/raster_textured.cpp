@@ -806,9 +806,7 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
   const __m256i dmaxi = _mm256_set1_epi32(int(kDepthMax));
   const bool depth_on = t.depth_on, depth_write = t.depth_write, alpha_first = t.alpha_first;
   const bool stencil_on = t.stencil_on, fog = g.fs.fog;
-  const bool blend_over = cb.blend_src_rgb == GL_SRC_ALPHA && cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
-                          cb.blend_src_a == GL_SRC_ALPHA && cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
-                          cb.blend_eq_rgb == GL_FUNC_ADD && cb.blend_eq_a == GL_FUNC_ADD;
+  const bool blend_over = blend_is_over(cb);
   const GLenum depth_func = t.depth_func;
   const StencilFace& sf = *t.sf;
   const __m256 alpha_ref = _mm256_set1_ps(cb.alpha_ref);

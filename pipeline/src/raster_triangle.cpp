@@ -164,6 +164,26 @@ inline bool depth_pass(uint32_t z, uint32_t d) {
 // GL_FOG in the span loops: the fog coordinate with the perspective weights
 // and operations of interpolate_triangle_extras, then apply_fog on the
 // unclamped colour, as process_fragment_ops does.
+// The span loops' fog terms: the fog coordinate at A, B - A, C - A, and
+// GL_LINEAR's (flat: end == start, f = 1); zeros without fog.
+struct SpanFog {
+  double f0 = 0.0, fb = 0.0, fc = 0.0;
+  bool linear = false, flat = false;
+  float end = 0.0f, range = 1.0f;
+};
+inline SpanFog span_fog(const FastTri& t, bool fog) {
+  SpanFog f;
+  if (!fog) return f;
+  f.f0 = t.v[0].fogcoord;
+  f.fb = t.v[1].fogcoord - f.f0;
+  f.fc = t.v[2].fogcoord - f.f0;
+  f.linear = t.fog->mode == GL_LINEAR;
+  f.flat = f.linear && t.fog->end == t.fog->start;
+  f.end = t.fog->end;
+  f.range = t.fog->end - t.fog->start;
+  return f;
+}
+
 inline Vec4 fogged(const FastTri& t, double w0, double w1, double w2, const float* c) {
   const double W = (w0 + w1) + w2;
   const double invW = W != 0.0 ? 1.0 / W : 0.0;
@@ -295,14 +315,10 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
                 inc2 = _mm256_set1_pd(double(4 * st2));
   const __m128 onef = _mm_set1_ps(1.0f), f255 = _mm_set1_ps(255.0f), fhalf = _mm_set1_ps(0.5f);
   const __m128i byte = _mm_set1_epi32(0xFF);
-  // fog: the vertices' coordinates, GL_LINEAR's terms
-  const double f0 = FOG ? double(A.fogcoord) : 0.0;
-  const __m256d fog0 = _mm256_set1_pd(f0), fog1 = _mm256_set1_pd(FOG ? B.fogcoord - f0 : 0.0),
-                fog2 = _mm256_set1_pd(FOG ? C.fogcoord - f0 : 0.0);
-  const bool fog_linear = FOG && t.fog->mode == GL_LINEAR;
-  const bool fog_flat = FOG && fog_linear && t.fog->end == t.fog->start;  // f = 1
-  const __m128 fog_end = _mm_set1_ps(FOG ? t.fog->end : 0.0f),
-               fog_range = _mm_set1_ps(FOG ? t.fog->end - t.fog->start : 1.0f);
+  const SpanFog sfog = span_fog(t, FOG);
+  const __m256d fog0 = _mm256_set1_pd(sfog.f0), fog1 = _mm256_set1_pd(sfog.fb), fog2 = _mm256_set1_pd(sfog.fc);
+  const bool fog_linear = sfog.linear, fog_flat = sfog.flat;
+  const __m128 fog_end = _mm_set1_ps(sfog.end), fog_range = _mm_set1_ps(sfog.range);
   const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
   const __m128 alpha_ref = _mm_set1_ps(t.alpha_test ? t.cb->alpha_ref : 0.0f);
   const bool blend_over = BLEND && t.blend_over;
@@ -589,14 +605,10 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
     flat_color[k] = _mm256_set1_ps(s.flat_color[k]);
     fog_color[k] = _mm256_set1_ps(FOG ? t.fog->color[k] : 0.0f);
   }
-  // fogged()'s terms: the fog coordinate at A, B - A, C - A
-  const double f0 = FOG ? double(A.fogcoord) : 0.0;
-  const __m512d fog0 = _mm512_set1_pd(f0), fog1 = _mm512_set1_pd(FOG ? B.fogcoord - f0 : 0.0),
-                fog2 = _mm512_set1_pd(FOG ? C.fogcoord - f0 : 0.0);
-  const bool fog_linear = FOG && t.fog->mode == GL_LINEAR;
-  const bool fog_flat = FOG && fog_linear && t.fog->end == t.fog->start;  // f = 1
-  const __m256 fog_end = _mm256_set1_ps(FOG ? t.fog->end : 0.0f),
-               fog_range = _mm256_set1_ps(FOG ? t.fog->end - t.fog->start : 1.0f);
+  const SpanFog sfog = span_fog(t, FOG);
+  const __m512d fog0 = _mm512_set1_pd(sfog.f0), fog1 = _mm512_set1_pd(sfog.fb), fog2 = _mm512_set1_pd(sfog.fc);
+  const bool fog_linear = sfog.linear, fog_flat = sfog.flat;
+  const __m256 fog_end = _mm256_set1_ps(sfog.end), fog_range = _mm256_set1_ps(sfog.range);
   // (locals: the stores below could alias t as far as the compiler knows)
   const bool alpha_test = t.alpha_test, no_color = t.no_color, z_plane = s.z_plane, z_inside = t.z_inside;
   const bool narrow = x1 - x0 <= 16;
@@ -999,9 +1011,7 @@ static bool rasterize_fast(Context* ctx, const FragmentState& fs, const Triangle
     t.flat_out[k] = float_to_u8(t.flat_c[k]);
   }
   t.cb = &j->cb;
-  t.blend_over = ctx->color.blend_src_rgb == GL_SRC_ALPHA && ctx->color.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
-                 ctx->color.blend_src_a == GL_SRC_ALPHA && ctx->color.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
-                 ctx->color.blend_eq_rgb == GL_FUNC_ADD && ctx->color.blend_eq_a == GL_FUNC_ADD;
+  t.blend_over = blend_is_over(ctx->color);
   t.fog = &j->fog;
   t.stencil = ctx->stencil.test && ctx->fb.has_stencil();
   t.sface = ctx->stencil.face[fs.back_face ? 1 : 0];
