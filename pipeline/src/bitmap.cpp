@@ -26,8 +26,17 @@ static void bitmap_unpacked(GLsizei w, GLsizei h, float xo, float yo, float xm, 
     feedback_raster_token(ctx, GL_BITMAP_TOKEN);
   } else if (ctx->p3.render_mode == GL_RENDER && ctx->fb.back.data && w > 0 && h > 0) {
     constexpr float kEps = 1e-4f;
-    const int bx = static_cast<int>(std::floor(rp.win[0] - xo + kEps));
-    const int by = static_cast<int>(std::floor(rp.win[1] - yo + kEps));
+    const float fx = std::floor(rp.win[0] - xo + kEps), fy = std::floor(rp.win[1] - yo + kEps);
+    // a corner beyond +-2^30 (or NaN: a huge or invalid origin) covers no
+    // pixel of any drawable, and would not convert to int
+    constexpr float kFar = 1073741824.0f;
+    if (!(std::fabs(fx) < kFar && std::fabs(fy) < kFar)) {
+      rp.win[0] += xm;
+      rp.win[1] += ym;
+      return;
+    }
+    const int bx = static_cast<int>(fx);
+    const int by = static_cast<int>(fy);
     int rx0, ry0, rx1, ry1;
     drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
     FragmentState fs = make_fragment_state(ctx, false);

@@ -211,6 +211,19 @@ TEST(AccumDivisions, DoubleReciprocalsRoundAsTheFloatDivisions) {
   EXPECT_GT(float_rcp, 0);
 }
 
+// A bitmap origin far beyond any drawable (found by fuzz_replay: the corner
+// did not convert to int) draws nothing and still moves the raster position.
+TEST_F(P3, BitmapWithAFarOffOriginDrawsNothingAndAdvances) {
+  glRasterPos2i(1, 1);
+  GLfloat before[4], after[4];
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, before);
+  const GLubyte bits[1] = {0xFF};
+  glBitmap(8, 1, 1.5e11f, 0.0f, 2.0f, 0.0f, bits);
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, after);
+  EXPECT_EQ(after[0], before[0] + 2.0f);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST_F(P3, AccumMotionBlurAverages) {
   glClearAccum(0, 0, 0, 0);
   glClear(GL_ACCUM_BUFFER_BIT);
