@@ -16,6 +16,7 @@ add_library(gltape_replay STATIC
   src/special_calls.cpp
   src/pixel_compare.cpp
   src/gl_readback.cpp
+  src/alpha_emulation.cpp
   src/image_io.cpp
   src/backend.cpp
   src/backend_osmesa.cpp

@@ -10,6 +10,7 @@
 
 #include "backends.h"
 #include "pixel_buffer.h"
+#include "alpha_emulation.h"
 #include "gl_readback.h"
 
 namespace gltape::replay {
@@ -79,6 +80,7 @@ class OSMesaBackend final : public Backend {
     x.ctx = c;
     x.depth = depth > 0;
     x.stencil = stencil > 0;
+    x.alpha_less = cfg.alpha == 0;
     return true;
   }
 
@@ -87,7 +89,10 @@ class OSMesaBackend final : public Backend {
     if (it == contexts_.end()) return;
     Ctx& c = it->second;
     release_and_destroy(c);
-    if (current_ == &c) current_ = nullptr;
+    if (current_ == &c) {
+      current_ = nullptr;
+      AlphaLessEmulation::make_active(nullptr);
+    }
     contexts_.erase(it);
     rebind();
   }
@@ -96,6 +101,7 @@ class OSMesaBackend final : public Backend {
     if (id == 0) {
       make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
       current_ = nullptr;
+      AlphaLessEmulation::make_active(nullptr);
       return true;
     }
     auto it = contexts_.find(id);
@@ -109,18 +115,27 @@ class OSMesaBackend final : public Backend {
     // The implementation may still flush rendering into the old buffer while
     // it switches: finish first and free the old buffer only afterwards.
     PixelBuffer old;
+    bool fresh = false;
     if (x.width != w || x.height != h || x.buffer.empty()) {
       if (current_ && readback_.finish) reinterpret_cast<void (*)()>(readback_.finish)();
       old.swap(x.buffer);
       x.buffer = PixelBuffer(static_cast<size_t>(w) * h * 4);
       x.width = w;
       x.height = h;
+      fresh = true;
     }
     if (!make_current_(x.ctx, x.buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(w), static_cast<GLsizei>(h))) {
       *err = "osmesa backend: OSMesaMakeCurrent failed";
       return false;
     }
     current_ = &x;
+    if (!x.emulation_ready) {
+      x.emulation.init([](void* s, const char* n) { return reinterpret_cast<ProcAddress>(static_cast<OSMesaBackend*>(s)->get_proc_(n)); },
+                       this, x.alpha_less);
+      x.emulation_ready = true;
+    }
+    AlphaLessEmulation::make_active(&x.emulation);
+    if (fresh) x.emulation.alpha_to_one();
     if (!readback_ready_) {
       if (!readback_.init([](void* s, const char* n) { return static_cast<OSMesaBackend*>(s)->get_proc_address(n); },
                           this, err))
@@ -140,11 +155,17 @@ class OSMesaBackend final : public Backend {
   }
 
   void rebind() override {
-    if (current_)
+    if (current_) {
       make_current_(current_->ctx, current_->buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(current_->width),
                     static_cast<GLsizei>(current_->height));
+      AlphaLessEmulation::make_active(&current_->emulation);
+    }
   }
-  ProcAddress get_proc_address(const char* n) override { return get_proc_(n); }
+  // For a context without alpha bits, the emulation's wrappers (alpha_emulation.h).
+  ProcAddress get_proc_address(const char* n) override {
+    ProcAddress real = reinterpret_cast<ProcAddress>(get_proc_(n));
+    return current_ ? current_->emulation.wrap(n, real) : real;
+  }
   void swap_buffers() override {}  // one colour buffer: what was drawn is what a swap shows
 
   bool read_buffers(Buffers* out, std::string* err) override {
@@ -182,6 +203,9 @@ class OSMesaBackend final : public Backend {
     PixelBuffer buffer;
     uint32_t width = 0, height = 0;
     bool depth = false, stencil = false;
+    bool alpha_less = false;  // the recorded config has no alpha bits: emulated
+    bool emulation_ready = false;
+    AlphaLessEmulation emulation;
   };
   void* lib_ = nullptr;
   OSMesaContext (*create_attribs_)(const int*, OSMesaContext) = nullptr;
