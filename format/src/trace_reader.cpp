@@ -3,6 +3,7 @@
 
 #include <zstd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdarg>
 #include <cinttypes>
@@ -233,41 +234,77 @@ bool TraceReader::read_string(std::string* out, Value* v) {
   return true;
 }
 
-void TraceReader::cache_blob(uint64_t id, const uint8_t* data, size_t size) {
-  if (size > options_.blob_cache_bytes) return;
-  while (cache_bytes_ + size > options_.blob_cache_bytes && !lru_.empty()) {
-    uint64_t victim = lru_.back();
-    lru_.pop_back();
-    auto it = blob_cache_.find(victim);
-    cache_bytes_ -= it->second.first.size();
+// Frees the least recently used blobs until `size` more bytes fit the
+// budget. Never frees a blob the current record named (its spans must stay
+// valid until the next next()): those are at the front of lru_.
+bool TraceReader::make_room(size_t size) {
+  if (size > options_.blob_cache_bytes) return false;
+  while (cache_bytes_ + size > options_.blob_cache_bytes) {
+    if (lru_.empty()) return false;
+    auto it = blob_cache_.find(lru_.back());
+    if (it->second.used_by == next_seq_) return false;
+    cache_bytes_ -= it->second.data.size();
     blob_cache_.erase(it);
+    lru_.pop_back();
   }
-  lru_.push_front(id);
-  auto& e = blob_cache_[id];
-  e.first.assign(data, data + size);
-  e.second = lru_.begin();
-  cache_bytes_ += size;
+  return true;
 }
 
-// A blob of an earlier chunk: from the previous chunk's buffer when it is
-// that one, else from its chunk read and decompressed again (kept as the
-// previous chunk, for the blobs next to it); then into the cache.
-bool TraceReader::reread_blob(uint64_t id) {
-  const BlobLoc& loc = blob_locs_.at(id);
-  if (loc.chunk_offset != prev_offset_) {
-    uint8_t h[kChunkHeaderSize];
-    std::fseek(file_, static_cast<long>(loc.chunk_offset), SEEK_SET);
-    if (std::fread(h, 1, kChunkHeaderSize, file_) != kChunkHeaderSize) return false;
-    uint32_t zsize = get_u32(h + 8), rsize = get_u32(h + 12);
-    std::vector<uint8_t> z(zsize);
-    if (std::fread(z.data(), 1, zsize, file_) != zsize) return false;
-    prev_offset_ = kNoChunk;
-    if (unpack(static_cast<Codec>(h[5]), z, zsize, rsize, &prev_raw_)) return false;
-    prev_offset_ = loc.chunk_offset;
+// A blob read again (or assembled from its parts): into the cache when it
+// fits, else held for the current record (held_).
+std::span<const uint8_t> TraceReader::hold_blob(uint64_t id, std::vector<uint8_t>&& data) {
+  if (make_room(data.size())) {
+    lru_.push_front(id);
+    CachedBlob& e = blob_cache_[id];
+    e.data = std::move(data);
+    e.lru = lru_.begin();
+    e.used_by = next_seq_;
+    cache_bytes_ += e.data.size();
+    return {e.data.data(), e.data.size()};
   }
-  if (loc.offset + loc.size > prev_raw_.size()) return false;
-  cache_blob(id, prev_raw_.data() + loc.offset, loc.size);
+  held_.emplace_back(id, std::move(data));  // (moving the vectors keeps their buffers: spans stay valid)
+  return {held_.back().second.data(), held_.back().second.size()};
+}
+
+// Decompresses the records chunk at `chunk_offset` into prev_raw_ (unless
+// it is there already, or is the current chunk).
+bool TraceReader::load_prev(uint64_t chunk_offset) {
+  if (chunk_offset == prev_offset_) return true;
+  uint8_t h[kChunkHeaderSize];
+  std::fseek(file_, static_cast<long>(chunk_offset), SEEK_SET);
+  if (std::fread(h, 1, kChunkHeaderSize, file_) != kChunkHeaderSize) return false;
+  uint32_t zsize = get_u32(h + 8), rsize = get_u32(h + 12);
+  if (rsize > options_.max_chunk_bytes || zsize > options_.max_chunk_bytes) return false;
+  std::vector<uint8_t> z(zsize);
+  if (std::fread(z.data(), 1, zsize, file_) != zsize) return false;
+  prev_offset_ = kNoChunk;
+  if (unpack(static_cast<Codec>(h[5]), z, zsize, rsize, &prev_raw_)) return false;
+  prev_offset_ = chunk_offset;
   return true;
+}
+
+// The content of a blob of an earlier record, read again from its chunk (the
+// previous chunk's buffer when it is that one), or from the chunks of its parts.
+bool TraceReader::read_blob_again(uint64_t id, std::vector<uint8_t>* out) {
+  const BlobLoc& loc = blob_locs_.at(id);
+  auto append = [&](const BlobLoc& at) {
+    const std::vector<uint8_t>* c = &raw_;
+    if (at.chunk_offset != raw_prev_offset_) {
+      if (!load_prev(at.chunk_offset)) return false;
+      c = &prev_raw_;
+    }
+    if (at.offset > c->size() || at.size > c->size() - at.offset) return false;
+    out->insert(out->end(), c->data() + at.offset, c->data() + at.offset + at.size);
+    return true;
+  };
+  out->clear();
+  if (loc.chunk_offset != kNoChunk) return append(loc);
+  auto parts = blob_parts_.find(id);
+  if (parts == blob_parts_.end()) return false;
+  out->reserve(loc.size);
+  for (const BlobLoc& part : parts->second)
+    if (!append(part)) return false;
+  return out->size() == loc.size;
 }
 
 std::span<const uint8_t> TraceReader::blob(uint64_t id) {
@@ -275,14 +312,46 @@ std::span<const uint8_t> TraceReader::blob(uint64_t id) {
   if (loc == blob_locs_.end()) return {};
   if (loc->second.chunk_offset == chunk_offset_) return {raw_.data() + loc->second.offset, loc->second.size};
   auto it = blob_cache_.find(id);
-  if (it == blob_cache_.end()) {
-    if (!reread_blob(id)) return {};
-    it = blob_cache_.find(id);
-    if (it == blob_cache_.end())  // too large for the cache: valid until another chunk is reread
-      return {prev_raw_.data() + loc->second.offset, loc->second.size};
+  if (it != blob_cache_.end()) {
+    lru_.splice(lru_.begin(), lru_, it->second.lru);
+    it->second.used_by = next_seq_;
+    return {it->second.data.data(), it->second.data.size()};
   }
-  lru_.splice(lru_.begin(), lru_, it->second.second);
-  return {it->second.first.data(), it->second.first.size()};
+  for (const auto& [held_id, data] : held_)
+    if (held_id == id) return {data.data(), data.size()};
+  std::vector<uint8_t> data;
+  if (!read_blob_again(id, &data)) return {};
+  return hold_blob(id, std::move(data));
+}
+
+// One blob part (format 1.1): appended to the blob being assembled; the last
+// part defines the blob. False: malformed (the caller reports it).
+bool TraceReader::blob_part(uint64_t id, uint64_t total, uint64_t offset, uint64_t size) {
+  if (size == 0 || size > static_cast<uint64_t>(end_ - p_) || offset > total || size > total - offset) return false;
+  if (offset == 0) {
+    if (part_id_ != 0 || id == 0 || blob_locs_.count(id)) return false;
+    part_id_ = id;
+    part_total_ = total;
+    part_data_.clear();
+    part_locs_.clear();
+  } else if (id != part_id_ || total != part_total_ || offset != part_data_.size()) {
+    return false;
+  }
+  // Grows with the data actually read (a damaged total never allocates).
+  if (part_data_.capacity() < offset + size)
+    part_data_.reserve(static_cast<size_t>(std::min<uint64_t>(total, std::max<uint64_t>(2 * part_data_.capacity(), offset + size))));
+  part_data_.insert(part_data_.end(), p_, p_ + size);
+  part_locs_.push_back({chunk_offset_, static_cast<size_t>(p_ - raw_.data()), static_cast<size_t>(size)});
+  p_ += size;
+  if (part_data_.size() == total) {
+    blob_locs_[id] = {kNoChunk, 0, static_cast<size_t>(total)};
+    blob_parts_[id] = std::move(part_locs_);
+    part_locs_ = {};
+    hold_blob(id, std::move(part_data_));
+    part_data_ = {};
+    part_id_ = 0;
+  }
+  return true;
 }
 
 bool TraceReader::read_array(Value& v) {
@@ -390,6 +459,10 @@ void TraceReader::decode_scalars_unchecked(const TraceFunction& fn, Call& c) {
 }
 
 bool TraceReader::next(Record& rec) {
+  // The spans handed out with the last record are no longer needed: of the
+  // blobs held outside the cache, only the last one is kept.
+  ++next_seq_;
+  if (held_.size() > 1) held_.erase(held_.begin(), held_.end() - 1);
   for (;;) {
     if (done_) return false;
     if (p_ == end_ && !load_chunk()) return false;
@@ -411,6 +484,13 @@ bool TraceReader::decode(Record& rec) {
   uint64_t op;
   if (!varint(&op)) return fail_at_record("truncated record");
   auto bad = [&](const char* what) { return fail_at_record(what); };
+  if (part_id_ != 0 && op != kOpBlobPart) return bad("blob parts interrupted by another record");
+  if (op == kOpBlobPart) {
+    uint64_t id, total, offset, size;
+    if (!varint(&id) || !varint(&total) || !varint(&offset) || !varint(&size) || !blob_part(id, total, offset, size))
+      return bad("malformed blob part");
+    return false;  // not a record for the caller; keep going
+  }
   if (op >= kFirstCallOp) {
     uint64_t local = op - kFirstCallOp;
     if (local >= functions_.size()) return bad("call of an undefined function id");

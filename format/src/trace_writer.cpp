@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -42,7 +43,20 @@ bool TraceWriter::open(const std::string& path, const Header& header, const Writ
 bool TraceWriter::open_fd(int fd, const Header& header, const WriterOptions& options, std::string* error) {
   fd_ = fd;
   options_ = options;
-  if (options_.chunk_bytes < 4096) options_.chunk_bytes = 4096;
+  // Every chunk must stay readable: no raw size over limit_ (format/SPEC.md,
+  // "Large data"). A record without its blobs is at most record_max_ bytes
+  // (its opcode, kMaxParams arguments and a return value, each a varint and
+  // at most inline_max_ bytes); a chunk is handed on at a record boundary
+  // past chunk_bytes (<= limit_ / 4); a blob goes in whole only while the
+  // chunk keeps room for the rest of its record, and one larger than
+  // part_bytes_ (<= limit_ / 4) goes in parts, each in a chunk of its own.
+  limit_ = std::clamp(options_.max_chunk_raw, kMinChunkRawLimit, kMaxChunkRaw);
+  options_.max_chunk_raw = limit_;
+  inline_max_ = limit_ / 64;
+  record_max_ = 10 + (kMaxParams + 1) * (11 + inline_max_);
+  options_.chunk_bytes = std::clamp(options_.chunk_bytes, size_t{4096}, limit_ / 4);
+  part_bytes_ = std::clamp(options_.blob_part_bytes, size_t{1024}, limit_ / 4);
+  options_.blob_part_bytes = part_bytes_;
   local_id_.assign(api::kFunctionCount, 0);
   if (!write_header(header)) {
     if (error) *error = this->error();
@@ -72,7 +86,7 @@ bool TraceWriter::write_header(const Header& header) {
   std::vector<uint8_t> out(8 + 2 + 2 + 4);
   std::memcpy(out.data(), kMagic, 8);
   put_u16(out.data() + 8, kVersionMajor);
-  put_u16(out.data() + 10, kVersionMinor);
+  put_u16(out.data() + 10, kWriterVersionMinor);
   put_u32(out.data() + 12, static_cast<uint32_t>(text.size()));
   out.insert(out.end(), text.begin(), text.end());
   uint8_t crc[4];
@@ -89,7 +103,8 @@ void TraceWriter::begin_chunk() {
       spare_.pop_back();
     }
   }
-  buf_.resize(std::max(options_.chunk_bytes + (options_.chunk_bytes >> 2), buf_.capacity()));
+  // (not up to a recycled buffer's capacity: resize zero-fills what it adds)
+  buf_.resize(options_.chunk_bytes + (options_.chunk_bytes >> 2));
   p_ = buf_.data();
   end_ = buf_.data() + buf_.size();
   chunk_first_call_ = calls_;
@@ -139,7 +154,7 @@ void TraceWriter::begin_call(const api::Function& fn) {
 
 void TraceWriter::arg_string(const char* s) {
   if (!s) { arg_null(); return; }
-  size_t n = std::strlen(s);
+  size_t n = strnlen(s, inline_max_);  // longer strings are cut: a record must fit a chunk
   reserve(10 + n);
   p_ = put_varint(p_, n + 1);
   std::memcpy(p_, s, n);
@@ -148,6 +163,7 @@ void TraceWriter::arg_string(const char* s) {
 
 void TraceWriter::arg_inline(const void* data, size_t size) {
   if (!data) { arg_null(); return; }
+  if (size > inline_max_) { arg_blob(data, size); return; }  // too large for one record
   reserve(10 + size);
   p_ = put_varint(p_, (static_cast<uint64_t>(size) << 2) | static_cast<uint64_t>(ArrayTag::Inline));
   if (size) std::memcpy(p_, data, size);
@@ -160,15 +176,25 @@ uint64_t TraceWriter::intern_blob(const void* data, size_t size) {
   if (it != blobs_.end() && it->second.second == size) return it->second.first;
   uint64_t id = next_blob_++;
   blobs_[h] = {id, size};
-  // The blob record must precede the call that names it: insert it before
-  // the call's bytes written so far (a few bytes) by moving them up.
-  size_t partial = static_cast<size_t>(p_ - buf_.data()) - call_start_;
+  if (size > part_bytes_) {
+    write_blob_parts(id, data, size);
+    return id;
+  }
   uint8_t head[21];
   uint8_t* q = head;
   *q++ = static_cast<uint8_t>(Op::Blob);
   q = put_varint(q, id);
   q = put_varint(q, size);
   size_t head_len = static_cast<size_t>(q - head);
+  // Room for the blob and the rest of its record, or the records before
+  // this one go out first.
+  if (static_cast<size_t>(p_ - buf_.data()) + head_len + size + record_max_ > limit_ && call_start_ > 0) {
+    set_aside_record();
+    restore_record();
+  }
+  // The blob record must precede the call that names it: insert it before
+  // the call's bytes written so far (a few bytes) by moving them up.
+  size_t partial = static_cast<size_t>(p_ - buf_.data()) - call_start_;
   reserve(head_len + size);
   uint8_t* start = buf_.data() + call_start_;
   std::memmove(start + head_len + size, start, partial);
@@ -177,6 +203,41 @@ uint64_t TraceWriter::intern_blob(const void* data, size_t size) {
   p_ += head_len + size;
   call_start_ += head_len + size;
   return id;
+}
+
+// The complete records before the record being encoded go out as a chunk;
+// the record's bytes so far wait in carry_ until restore_record() puts them
+// at the start of the next chunk.
+void TraceWriter::set_aside_record() {
+  uint8_t* start = buf_.data() + call_start_;
+  carry_.assign(start, p_);
+  p_ = start;
+  flush();
+}
+
+void TraceWriter::restore_record() {
+  call_start_ = static_cast<size_t>(p_ - buf_.data());
+  put_bytes(carry_.data(), carry_.size());
+}
+
+// A blob too large for one record: parts of part_bytes_, in order, each the
+// only record of its chunk, all before the record that names the blob.
+void TraceWriter::write_blob_parts(uint64_t id, const void* data, size_t size) {
+  set_aside_record();
+  const auto* bytes = static_cast<const uint8_t*>(data);
+  for (size_t offset = 0; offset < size;) {
+    size_t n = std::min(part_bytes_, size - offset);
+    reserve(1 + 4 * 10);
+    *p_++ = kOpBlobPart;
+    p_ = put_varint(p_, id);
+    p_ = put_varint(p_, size);
+    p_ = put_varint(p_, offset);
+    p_ = put_varint(p_, n);
+    put_bytes(bytes + offset, n);
+    offset += n;
+    flush();
+  }
+  restore_record();
 }
 
 void TraceWriter::arg_blob(const void* data, size_t size) {
@@ -229,12 +290,14 @@ void TraceWriter::client_array(ClientArraySlot slot, uint32_t size, uint32_t typ
   p_ = put_varint(p_, stride);
   p_ = put_varint(p_, first);
   arg_array(data, bytes);
+  end_record();
 }
 
 void TraceWriter::thread(uint32_t thread_index) {
   op(Op::Thread);
   reserve(10);
   p_ = put_varint(p_, thread_index);
+  end_record();
 }
 
 void TraceWriter::context(uint64_t ctx, uint64_t share, const FramebufferConfig& c) {
@@ -245,12 +308,14 @@ void TraceWriter::context(uint64_t ctx, uint64_t share, const FramebufferConfig&
                      uint64_t{c.accum_blue}, uint64_t{c.accum_alpha}, uint64_t{c.samples},
                      uint64_t{c.double_buffered ? 1u : 0u}})
     p_ = put_varint(p_, v);
+  end_record();
 }
 
 void TraceWriter::context_destroy(uint64_t ctx) {
   op(Op::ContextDestroy);
   reserve(10);
   p_ = put_varint(p_, ctx);
+  end_record();
 }
 
 void TraceWriter::make_current(uint64_t ctx, uint64_t drawable, uint32_t width, uint32_t height) {
@@ -260,6 +325,7 @@ void TraceWriter::make_current(uint64_t ctx, uint64_t drawable, uint32_t width, 
   p_ = put_varint(p_, drawable);
   p_ = put_varint(p_, width);
   p_ = put_varint(p_, height);
+  end_record();
 }
 
 void TraceWriter::frame_end(uint64_t ctx, uint32_t width, uint32_t height) {
@@ -289,11 +355,13 @@ void TraceWriter::snapshot(uint32_t width, uint32_t height, const void* rgba, co
 void TraceWriter::untraced(const char* name) {
   op(Op::Untraced);
   arg_string(name);
+  end_record();
 }
 
 void TraceWriter::note(const std::string& text) {
   op(Op::Note);
   arg_string(text.c_str());
+  end_record();
 }
 
 void TraceWriter::flush() {
@@ -312,7 +380,8 @@ void TraceWriter::flush() {
     cv_.notify_one();
   } else {
     write_chunk(chunk);
-    spare_.push_back(std::move(chunk.raw));
+    if (chunk.raw.capacity() <= 2 * (options_.chunk_bytes + (options_.chunk_bytes >> 2)))
+      spare_.push_back(std::move(chunk.raw));
   }
   begin_chunk();
 }
@@ -329,7 +398,9 @@ void TraceWriter::compressor_loop() {
     }
     write_chunk(chunk);
     std::lock_guard<std::mutex> lock(mu_);
-    if (spare_.size() < 2) spare_.push_back(std::move(chunk.raw));
+    // (a buffer grown for a large blob is not kept)
+    if (spare_.size() < 2 && chunk.raw.capacity() <= 2 * (options_.chunk_bytes + (options_.chunk_bytes >> 2)))
+      spare_.push_back(std::move(chunk.raw));
     cv_space_.notify_one();
   }
 }
@@ -344,10 +415,18 @@ void TraceWriter::write_chunk(Chunk& chunk) {
     fail(std::string("zstd: ") + ZSTD_getErrorName(z));
     return;
   }
+  // Data that does not compress is stored: the stored size never exceeds
+  // the raw size (the reader's limit applies to both).
+  Codec codec = Codec::Zstd;
+  if (z >= chunk.raw.size()) {
+    codec = Codec::None;
+    z = chunk.raw.size();
+    std::memcpy(zbuf_.data() + kChunkHeaderSize, chunk.raw.data(), z);
+  }
   uint8_t* h = zbuf_.data();
   put_u32(h, kChunkMagic);
   h[4] = static_cast<uint8_t>(ChunkType::Records);
-  h[5] = static_cast<uint8_t>(Codec::Zstd);
+  h[5] = static_cast<uint8_t>(codec);
   put_u16(h + 6, 0);
   put_u32(h + 8, static_cast<uint32_t>(z));
   put_u32(h + 12, static_cast<uint32_t>(chunk.raw.size()));

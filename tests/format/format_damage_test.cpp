@@ -137,6 +137,7 @@ TEST(Damage, NewerVersionIsRefused) {
   Written w = write_sample(path);
   std::vector<uint8_t> b = w.bytes;
   trace::put_u16(b.data() + 8, 2);
+  trace::put_u16(b.data() + 10, 0);
   spit(path, b, b.size());
   trace::TraceReader r;
   EXPECT_FALSE(r.open(path));

@@ -8,9 +8,11 @@
 //   }
 //   if (!r.ok()) fprintf(stderr, "%s\n", r.error().c_str());   // damage: where it stopped
 //
-// Memory stays bounded whatever the trace length: one decompressed chunk, the
-// function table, and a blob cache with a byte budget (evicted blobs are
-// re-read from their chunk when named again).
+// Memory stays bounded whatever the trace length: one decompressed chunk (and
+// the one before it), the function table, and a blob cache with a byte budget
+// (evicted blobs are re-read from their chunks when named again). A blob
+// larger than the budget is held outside it while the record that names it
+// is the current one; the last such blob is kept until another replaces it.
 #pragma once
 
 #include <cstdint>
@@ -100,7 +102,7 @@ struct Record {
 
 struct ReaderOptions {
   size_t blob_cache_bytes = 32u << 20;
-  size_t max_chunk_bytes = kMaxChunkRaw;
+  size_t max_chunk_bytes = kMaxChunkRaw;  // chunks with a larger raw or stored size are damage
 };
 
 class TraceReader {
@@ -146,7 +148,11 @@ class TraceReader {
   bool varint(uint64_t* out);
   bool fail(const std::string& what);
   bool fail_at_record(const std::string& what);
-  bool reread_blob(uint64_t id);
+  bool load_prev(uint64_t chunk_offset);
+  bool read_blob_again(uint64_t id, std::vector<uint8_t>* out);
+  std::span<const uint8_t> hold_blob(uint64_t id, std::vector<uint8_t>&& data);
+  bool make_room(size_t size);
+  bool blob_part(uint64_t id, uint64_t total, uint64_t offset, uint64_t size);
   const char* unpack(Codec codec, const std::vector<uint8_t>& z, uint32_t zsize, uint32_t rsize,
                      std::vector<uint8_t>* out);
 
@@ -178,15 +184,29 @@ class TraceReader {
   std::deque<TraceFunction> functions_;
 
   struct BlobLoc {
-    uint64_t chunk_offset;
+    uint64_t chunk_offset;  // kNoChunk: a blob written in parts (blob_parts_)
     size_t offset;   // within the decompressed chunk
     size_t size;
   };
   std::unordered_map<uint64_t, BlobLoc> blob_locs_;
-  std::unordered_map<uint64_t, std::pair<std::vector<uint8_t>, std::list<uint64_t>::iterator>> blob_cache_;
+  std::unordered_map<uint64_t, std::vector<BlobLoc>> blob_parts_;  // where each part of a blob in parts is
+  struct CachedBlob {
+    std::vector<uint8_t> data;
+    std::list<uint64_t>::iterator lru;
+    uint64_t used_by = 0;   // the last next() whose record named it
+  };
+  std::unordered_map<uint64_t, CachedBlob> blob_cache_;
   std::list<uint64_t> lru_;
   size_t cache_bytes_ = 0;
-  void cache_blob(uint64_t id, const uint8_t* data, size_t size);
+  uint64_t next_seq_ = 0;   // counts next() calls: spans handed out since the last one stay valid
+  // Blobs too large for the cache (or for the room the current record leaves
+  // in it): the current record's, and the last one of an earlier record.
+  std::vector<std::pair<uint64_t, std::vector<uint8_t>>> held_;
+  // A blob whose parts are being read (format 1.1).
+  uint64_t part_id_ = 0;          // 0: none
+  uint64_t part_total_ = 0;
+  std::vector<uint8_t> part_data_;
+  std::vector<BlobLoc> part_locs_;
 };
 
 }  // namespace gltape::trace

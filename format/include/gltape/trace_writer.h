@@ -13,6 +13,12 @@
 // record so records keep their true order).  Compression and file writes run
 // on a background thread; the calling thread only encodes into a buffer.
 // After a write error the writer turns into a no-op and failed() says why.
+//
+// Whatever is encoded, no chunk's raw size exceeds WriterOptions::max_chunk_raw
+// (the reader's limit): blobs larger than blob_part_bytes are written as blob
+// parts, each in a chunk of its own; inline arrays too large for a record are
+// stored as blobs; strings longer than max_chunk_raw / 64 bytes are cut to that
+// length (format/SPEC.md, "Large data").
 #pragma once
 
 #include <atomic>
@@ -30,6 +36,13 @@
 #include "gltape/trace_format.h"
 
 namespace gltape::trace {
+
+// Format 1.1: the blob part record (SPEC.md). These belong with the other
+// constants in trace_format.h (Op::BlobPart, kVersionMinor = 1); they live
+// here until that header moves to 1.1.
+inline constexpr uint16_t kWriterVersionMinor = 1;
+inline constexpr uint8_t kOpBlobPart = 12;
+inline constexpr size_t kMinChunkRawLimit = 64u << 10;  // max_chunk_raw is raised to at least this
 
 struct Header {
   std::vector<std::pair<std::string, std::string>> fields;  // creator, program, command_line, time...
@@ -49,6 +62,10 @@ struct WriterOptions {
   int zstd_level = 1;
   bool background = true;         // compress on a background thread
   size_t max_queued_chunks = 8;   // the calling thread waits beyond this
+  // No chunk's raw size exceeds this (clamped to [kMinChunkRawLimit,
+  // kMaxChunkRaw]); chunk_bytes and blob_part_bytes are clamped to a quarter of it.
+  size_t max_chunk_raw = kMaxChunkRaw;
+  size_t blob_part_bytes = 16u << 20;  // blobs larger than this are written in parts of this size
 };
 
 class TraceWriter {
@@ -69,9 +86,9 @@ class TraceWriter {
   void arg_sint(int64_t v) { reserve(10); p_ = put_varint(p_, zigzag(v)); }
   void arg_f32(float v) { reserve(4); std::memcpy(p_, &v, 4); p_ += 4; }
   void arg_f64(double v) { reserve(8); std::memcpy(p_, &v, 8); p_ += 8; }
-  void arg_string(const char* s);                      // nullptr allowed
+  void arg_string(const char* s);                      // nullptr allowed; cut to max_chunk_raw / 64 bytes
   void arg_null() { reserve(1); *p_++ = 0; }
-  void arg_inline(const void* data, size_t size);      // small arrays, stored in the record
+  void arg_inline(const void* data, size_t size);      // small arrays, stored in the record (a blob if too large)
   void arg_blob(const void* data, size_t size);        // big data, stored once per content
   void arg_address(uint64_t address);                  // a pointer not recorded as data
   void arg_array(const void* data, size_t size);       // inline or blob by size; null if !data
@@ -121,6 +138,10 @@ class TraceWriter {
   void op(Op o) { reserve(1); *p_++ = static_cast<uint8_t>(o); }
   void put_bytes(const void* data, size_t size);
   uint64_t intern_blob(const void* data, size_t size);
+  void write_blob_parts(uint64_t id, const void* data, size_t size);
+  void set_aside_record();
+  void restore_record();
+  void end_record() { maybe_flush(); }
   void maybe_flush();
   void compressor_loop();
   void write_chunk(Chunk& chunk);
@@ -134,6 +155,13 @@ class TraceWriter {
   uint8_t* p_ = nullptr;
   uint8_t* end_ = nullptr;
   size_t call_start_ = 0;             // offset of the record being encoded
+  // Limits derived from the options (open_fd): a chunk never holds more than
+  // limit_ raw bytes; no record without its blobs exceeds record_max_.
+  size_t limit_ = kMaxChunkRaw;
+  size_t inline_max_ = kMaxChunkRaw / 64;  // longest inline array or string
+  size_t record_max_ = 0;
+  size_t part_bytes_ = 16u << 20;
+  std::vector<uint8_t> carry_;        // the record being encoded, while a chunk goes out under it
   uint64_t chunk_first_call_ = 0;
   uint64_t chunk_first_frame_ = 0;
   uint64_t calls_ = 0;
