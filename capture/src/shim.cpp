@@ -39,7 +39,7 @@ std::string g_path;              // the trace being written
 std::string g_base;              // GLTAPE_OUTPUT or the default, before suffixes
 pid_t g_forked_from = 0;         // set in a fork child until its trace opens
 uint64_t g_frames = 0;
-bool g_exit_after_frame = false;
+std::atomic<bool> g_exit_after_frame{false};  // set under the lock, read by every swapping thread
 // A fork child starts no thread: Mesa's exit handlers in the child join the
 // parent's (absent) worker threads by pthread_t, and a new thread of ours
 // could reuse such a descriptor and be joined forever. Its writer compresses
@@ -258,14 +258,20 @@ void end_frame(trace::TraceWriter& w) {
   if (g_fork_child) w.flush();
   if (g_settings.frames && g_frames >= g_settings.frames) {
     close_locked();
-    g_exit_after_frame = true;
+    g_exit_after_frame.store(true, std::memory_order_release);
   }
 }
 
 void after_frame() {
-  if (!g_exit_after_frame) return;
-  // GLTAPE_FRAMES reached: the trace is closed; end the program cleanly.
-  std::exit(0);
+  if (!g_exit_after_frame.load(std::memory_order_acquire)) return;
+  // GLTAPE_FRAMES reached and the trace is closed. End the program without
+  // its teardown: exit() would run the host's atexit handlers and static
+  // destructors here, inside a swap, while its other threads (audio,
+  // loaders) still run and use what they free (an SFML game aborted with
+  // "malloc(): unaligned tcache chunk detected"). Only stdio's buffers are
+  // written out; status 0 as for a program that ended by itself.
+  std::fflush(nullptr);
+  _exit(0);
 }
 
 namespace {

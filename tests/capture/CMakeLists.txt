@@ -14,7 +14,7 @@ endif()
 add_library(capture-test-fail-write SHARED fail_write.c)
 target_link_libraries(capture-test-fail-write PRIVATE ${CMAKE_DL_LIBS})
 set(capture_cases arrays scene scene-frames glxgears glfw sdl glx egl-x11 egl-surfaceless threads fork readpixels
-    before-context snapshots no-overwrite exec full-disk write-eio read-only-dir sigkill sigterm sigint)
+    before-context exit-with-threads snapshots no-overwrite exec full-disk write-eio read-only-dir sigkill sigterm sigint)
 foreach(c IN LISTS capture_cases)
   add_test(NAME capture.${c} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capture_test.sh ${c})
   set_tests_properties(capture.${c} PROPERTIES

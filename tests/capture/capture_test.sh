@@ -170,6 +170,24 @@ readpixels)
     expect_field t.gltape frames 2
     expect_dump t.gltape '^-- output of parameter 6: blob'
     ;;
+exit-with-threads)  # --frames ends a program whose other thread still runs: no teardown beside it
+    need "$PROGS/prog-exit-with-threads"
+    "$PROGS/prog-exit-with-threads" --frames 3 > plain.out || fail "without capture: exit status $?"
+    grep -q '^prog-exit-with-threads: 3 frames$' plain.out || fail "without capture: no clean end"
+    for run in 1 2 3; do
+        rm -f t.gltape
+        # (its teardown exits 3 or 4 if it runs while the worker thread runs)
+        capture --frames 2 -o t.gltape -- "$PROGS/prog-exit-with-threads" --frames 1000000 > out.txt ||
+            fail "run $run: exit status $?"
+        expect_field t.gltape frames 2
+        complete t.gltape || fail "run $run: trace not finished"
+        "$GLTAPE" dump --events t.gltape > dump.txt || fail "run $run: trace not readable"
+        [ "$(grep -c 'glXSwapBuffers(' dump.txt)" = 2 ] || fail "run $run: not 2 swaps"
+        # stdio flushed before the end: both frames' lines (fully buffered to a file)
+        grep -q '^prog-exit-with-threads: drawing frame 1$' out.txt || fail "run $run: stdout lost: $(cat out.txt)"
+        grep -q 'drawing frame 2' out.txt && fail "run $run: ran past the second frame"
+    done
+    ;;
 before-context)
     need "$PROGS/prog-before-context"
     capture -o t.gltape -- "$PROGS/prog-before-context" || fail "exit status $?"
