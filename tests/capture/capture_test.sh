@@ -52,6 +52,29 @@ arrays)  # client arrays, image sizes, returned names, select results
     expect_dump t.gltape '^[0-9]+ glTexImage2D\(.*blob\(496 bytes'
     expect_dump t.gltape '^-- output of parameter 1: \{1, 0, 0, 0, .*, 7, 0, 0, 0\}'
     ;;
+procaddress)  # functions outside the model: one Untraced record each, only for those called
+    need "$HERE/capture-test-procaddress"
+    untraced() { "$GLTAPE" dump --events "$1" | sed -n 's/^-- untraced function used: //p' | sort | tr '\n' ' '; }
+    capture -o t.gltape -- "$HERE/capture-test-procaddress" > out.txt || fail "exit status $?: $(cat out.txt)"
+    grep -q '^capture-test-procaddress: ok$' out.txt || fail "no ok: $(cat out.txt)"
+    expect_field t.gltape frames 1
+    complete t.gltape || fail "trace not finished"
+    # the two it called (less any that the model has come to record as calls)
+    want=""
+    for f in glGetVertexAttribfv glVertexAttrib4f; do
+        "$GLTAPE" dump t.gltape | grep -Eq "^[0-9]+ $f\(" || want="$want$f "
+    done
+    got=$(untraced t.gltape)
+    [ "$got" = "$want" ] || fail "untraced: '$got', expected '$want' (50 looked up, 2 called)"
+    # through dlsym: its own functions, several arguments on the stack, varargs, 8 threads' first call
+    capture -o s.gltape -- "$HERE/capture-test-procaddress" --self > self.txt || fail "--self: exit status $?: $(cat self.txt)"
+    grep -q '^capture-test-procaddress: ok$' self.txt || fail "--self: no ok: $(cat self.txt)"
+    got=$(untraced s.gltape)
+    [ "$got" = "glGltapeTestAdd glGltapeTestMix glGltapeTestVarSum " ] || fail "--self: untraced: '$got'"
+    # GLTAPE_DISABLE: the real pointers, nothing written
+    GLTAPE_DISABLE=1 capture -o d.gltape -- "$HERE/capture-test-procaddress" --self > dis.txt || fail "disabled: exit status $?"
+    grep -q '^capture-test-procaddress: ok$' dis.txt || fail "disabled: no ok: $(cat dis.txt)"
+    ;;
 scene)
     need "$SCENES/scene-gears"
     capture -o t.gltape -- "$SCENES/scene-gears" --frames 3 --size 200x150 || fail "exit status $?"
