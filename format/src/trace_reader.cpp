@@ -19,6 +19,8 @@ constexpr bool kCheckCrc = false;
 constexpr bool kCheckCrc = true;
 #endif
 
+constexpr size_t kHeldAtCompletion = 4;
+
 std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
 std::string fmt(const char* f, ...) {
   char buf[512];
@@ -347,6 +349,11 @@ bool TraceReader::blob_part(uint64_t id, uint64_t total, uint64_t offset, uint64
     blob_locs_[id] = {kNoChunk, 0, static_cast<size_t>(total)};
     blob_parts_[id] = std::move(part_locs_);
     part_locs_ = {};
+    // No span points into held_ yet (blobs are completed before the record
+    // that names them is decoded): however many blobs in parts come before
+    // it, hold a few (a snapshot names three); an earlier one is assembled
+    // again if named.
+    if (held_.size() >= kHeldAtCompletion) held_.erase(held_.begin());
     hold_blob(id, std::move(part_data_));
     part_data_ = {};
     part_id_ = 0;

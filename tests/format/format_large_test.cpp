@@ -5,6 +5,7 @@
 // LargeData.BlobOver256MiB is the real thing (a few seconds).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fstream>
@@ -293,13 +294,14 @@ TEST(LargeData, DamagedBlobPartsAreReportedNotTrusted) {
     file.insert(file.end(), raw.begin(), raw.end());
     return file;
   };
-  auto part = [](std::vector<uint8_t>& raw, uint64_t id, uint64_t total, uint64_t offset, uint64_t n) {
+  auto part = [](std::vector<uint8_t>& raw, uint64_t id, uint64_t total, uint64_t offset, uint64_t n,
+                 uint8_t fill = 0x5a) {
     uint8_t b[64];
     uint8_t* q = b;
     *q++ = trace::kOpBlobPart;
     for (uint64_t v : {id, total, offset, n}) q = trace::put_varint(q, v);
     raw.insert(raw.end(), b, q);
-    raw.insert(raw.end(), n, 0x5a);
+    raw.insert(raw.end(), n, fill);
   };
   auto note = [](std::vector<uint8_t>& raw) {
     raw.push_back(static_cast<uint8_t>(trace::Op::Note));
@@ -332,18 +334,32 @@ TEST(LargeData, DamagedBlobPartsAreReportedNotTrusted) {
     EXPECT_FALSE(r.ok()) << c.what;
     EXPECT_NE(r.error().find("blob part"), std::string::npos) << c.what << ": " << r.error();
   }
-  // And the good case: two parts, then a note.
+  // And the good case: eight blobs of two parts each, then a note. With no
+  // cache the reader holds only a few of them; the others are assembled
+  // again from their parts when asked for, and all stay valid together.
   std::vector<uint8_t> raw;
-  part(raw, 1, 200, 0, 100); part(raw, 1, 200, 100, 100); note(raw);
+  for (uint8_t id = 1; id <= 8; ++id) {
+    part(raw, id, 200u + id, 0, 100, id);
+    part(raw, id, 200u + id, 100, 100u + id, id);
+  }
+  note(raw);
   std::vector<uint8_t> file = chunk_of(raw);
+  trace::ReaderOptions no_cache;
+  no_cache.blob_cache_bytes = 0;
   trace::TraceReader r;
-  ASSERT_TRUE(r.open_memory(file.data(), file.size(), "parts"));
+  ASSERT_TRUE(r.open_memory(file.data(), file.size(), "parts", no_cache));
   trace::Record rec;
   ASSERT_TRUE(r.next(rec)) << r.error();
   EXPECT_EQ(rec.text, "hi");
-  auto blob = r.blob(1);
-  ASSERT_EQ(blob.size(), 200u);
-  EXPECT_EQ(blob[199], 0x5a);
+  std::vector<std::span<const uint8_t>> blobs;
+  for (uint8_t id = 1; id <= 8; ++id) blobs.push_back(r.blob(id));
+  for (uint8_t id = 1; id <= 8; ++id) {
+    const auto& b = blobs[id - 1];
+    ASSERT_EQ(b.size(), 200u + id);
+    EXPECT_EQ(std::count(b.begin(), b.end(), id), static_cast<std::ptrdiff_t>(b.size())) << int(id);
+  }
+  EXPECT_FALSE(r.next(rec));
+  EXPECT_TRUE(r.ok()) << r.error();
 }
 
 // A 1.0 trace (no blob parts; what gltape wrote before 1.1) still reads.
