@@ -51,10 +51,13 @@ BUFFER_BINDING = {'indices': '0x8895', 'multi_indices': '0x8895',  # GL_ELEMENT_
 
 
 def skipped(fn):
-    """Functions with no effect on what is rendered: never dispatched."""
+    """Functions with no effect on what is rendered: never dispatched.
+    Queries all (glGet*, glGetStringi, glIs*, glCheckFramebufferStatus and its
+    EXT name): their outputs are in the trace as Output records and return
+    values."""
     n = fn.name
     return (n.startswith('glGet') or n.startswith('glIs') or n.startswith('glAreTexturesResident')
-            or n == 'glCheckFramebufferStatusEXT')
+            or n in ('glCheckFramebufferStatus', 'glCheckFramebufferStatusEXT'))
 
 
 def scalar_expr(p, i):

@@ -69,9 +69,10 @@ def main():
     t.append('}  // namespace\n\nconst Function kFunctionTable[] = {\n')
     api_cxx = {'gl': 'Api::GL', 'glx': 'Api::GLX', 'egl': 'Api::EGL'}
     for i, fn in enumerate(model.functions):
-        t.append('  {%s, 0x%08xu, %s, %s, %s, %d, %s, %s, %s},\n' % (
+        t.append('  {%s, 0x%08xu, %s, %s, %s, %d, %s, %s, %s, %s},\n' % (
             c_str(fn.name), fn.stable_id, api_cxx[fn.api], KIND_CXX[fn.ret_kind], c_str(fn.ret_ctype),
-            len(fn.params), ('P%d' % i) if fn.params else 'nullptr', c_str(fn.feature), c_str(fn.alias)))
+            len(fn.params), ('P%d' % i) if fn.params else 'nullptr', c_str(fn.feature), c_str(fn.alias),
+            c_str(fn.fallback)))
     t.append('};\nconst size_t kFunctionCount = %d;\n\n' % len(model.functions))
     # Enums sorted by value; core names before suffixed ones so the fallback prints core names.
     def rank(n):

@@ -7,7 +7,8 @@ Usage:
 
 Every generator of the project (format table, capture wrappers, replay
 dispatch) imports this module, so the API is described once.  The scope is
-given by FEATURES/EXTENSIONS below; sizes the XML leaves as COMPSIZE(...) come
+given by FEATURES/EXTENSIONS below (and single commands of later versions,
+GL_EXTRA_COMMANDS); sizes the XML leaves as COMPSIZE(...) come
 from param_sizes.txt beside this file; EGL (no XML here) from egl_functions.txt.
 """
 import os
@@ -26,7 +27,46 @@ GL_EXTENSIONS = [
     'GL_EXT_blend_color', 'GL_EXT_blend_minmax', 'GL_EXT_blend_subtract',
     'GL_EXT_blend_func_separate', 'GL_EXT_fog_coord', 'GL_EXT_secondary_color',
     'GL_EXT_multi_draw_arrays', 'GL_EXT_framebuffer_object',
+    # What GL 1.x programs reach on today's drivers beyond GL 1.5: framebuffer
+    # objects under their core names (ARB_framebuffer_object, GL 3.0 core but
+    # offered by every compatibility context), blits, multisample
+    # renderbuffers, packed depth/stencil, and the texture and stencil
+    # extensions older games and piglit's GL 1.x tests use. Most add only
+    # enums: they name values in `gltape dump` and give pname counts.
+    'GL_ARB_framebuffer_object', 'GL_EXT_framebuffer_blit', 'GL_EXT_framebuffer_multisample',
+    'GL_EXT_packed_depth_stencil', 'GL_ARB_texture_rectangle', 'GL_EXT_texture_filter_anisotropic',
+    'GL_SGIS_generate_mipmap', 'GL_EXT_texture_lod_bias', 'GL_EXT_stencil_two_side',
+    'GL_ATI_separate_stencil', 'GL_ARB_point_sprite', 'GL_EXT_texture_sRGB', 'GL_EXT_abgr',
+    'GL_EXT_texture_swizzle', 'GL_ARB_texture_compression_rgtc', 'GL_EXT_texture_compression_s3tc',
 ]
+# Single commands and enums of later GL versions, without the rest of their
+# version: GL 1.x programs (and the libraries they link, GLUT, SDL, GLFW,
+# piglit's framework) call these on every current driver, mostly to list
+# extensions the GL 3.0 way. Taking all of GL 3.0 would bring in shaders,
+# vertex attributes and integer textures no GL 1.x replay can use.
+GL_EXTRA_COMMANDS = [
+    ('glGetStringi', 'GL_VERSION_3_0'),   # glGetStringi(GL_EXTENSIONS, i): extension probes
+]
+GL_EXTRA_ENUMS = [
+    'GL_NUM_EXTENSIONS', 'GL_MAJOR_VERSION', 'GL_MINOR_VERSION',  # GL 3.0, asked with the above
+    'GL_CONTEXT_FLAGS',                                            # GL 3.0, asked by GLFW/SDL
+    'GL_CONTEXT_PROFILE_MASK',                                     # GL 3.2, asked by GLFW/SDL
+]
+# Twins to resolve when a backend lacks a function (the replay's entry-point
+# resolution, Function::fallback). ARB_framebuffer_object's core names and
+# EXT_framebuffer_object's are the same operations, but gl.xml aliases only
+# those whose semantics are identical. glBindFramebuffer/glBindRenderbuffer
+# differ slightly (ARB_framebuffer_object's require names from glGen*,
+# EXT_framebuffer_object's accept any unused name), so gl.xml gives them no
+# <alias> and they are listed here: a program's core call binds a generated
+# name, which the EXT function binds the same way. GL_DRAW_FRAMEBUFFER and
+# GL_READ_FRAMEBUFFER targets are not EXT_framebuffer_object's: a backend
+# without them says so with a GL error. The other core names reach their EXT
+# twins through gl.xml's aliases (load() fills `fallback` from them too).
+FALLBACKS = {
+    'glBindFramebuffer': 'glBindFramebufferEXT',
+    'glBindRenderbuffer': 'glBindRenderbufferEXT',
+}
 GLX_FEATURES = ['GLX_VERSION_1_0', 'GLX_VERSION_1_1', 'GLX_VERSION_1_2',
                 'GLX_VERSION_1_3', 'GLX_VERSION_1_4']
 GLX_EXTENSIONS = ['GLX_ARB_get_proc_address', 'GLX_ARB_create_context',
@@ -91,6 +131,7 @@ class Function:
         self.ret_kind = 'void'
         self.stable_id = fnv1a32(name)
         self.feature = ''
+        self.fallback = ''        # twin to resolve when a backend lacks this one (FALLBACKS, aliases)
 
     def decl_params(self):
         return ', '.join(p.decl() for p in self.params) or 'void'
@@ -218,7 +259,28 @@ def load(khronos_dir):
             raise ValueError('stable id collision: %s %s' % (fn.name, ids[fn.stable_id]))
         ids[fn.stable_id] = fn.name
         model.by_name[fn.name] = fn
+    _assign_fallbacks(model)
     return model
+
+
+def _signature(fn):
+    return (fn.ret_kind, [(p.kind, p.elem) for p in fn.params])
+
+
+def _assign_fallbacks(model):
+    """fn.fallback: FALLBACKS' twin, else the first extension function of the
+    model that gl.xml aliases to fn (an extension name of the same operation)."""
+    for name, twin in FALLBACKS.items():
+        fn, tw = model.by_name.get(name), model.by_name.get(twin)
+        if fn is None or tw is None:
+            raise ValueError('FALLBACKS: %s -> %s, not both in the model' % (name, twin))
+        if _signature(fn) != _signature(tw):
+            raise ValueError('FALLBACKS: %s and %s differ in their parameters' % (name, twin))
+        fn.fallback = twin
+    for fn in model.functions:
+        core = model.by_name.get(fn.alias) if fn.alias else None
+        if core is not None and not core.fallback:
+            core.fallback = fn.name
 
 
 def _commands(root):
@@ -235,7 +297,9 @@ def _commands(root):
     return out
 
 
-def _required(root, api, features, extensions):
+def _required(root, api, features, extensions, extra=()):
+    """(command, feature or extension) of the scope, in gl.xml order; `extra`
+    lists single (command, feature) pairs taken from outside the scope."""
     names = []
     seen = set()
     for feat in root.iter('feature'):
@@ -253,6 +317,14 @@ def _required(root, api, features, extensions):
             for c in req.findall('command'):
                 if c.get('name') not in seen:
                     seen.add(c.get('name')); names.append((c.get('name'), ename))
+    for name, feature in extra:
+        if name in seen:
+            raise ValueError('%s is already in the scope: remove it from the extra commands' % name)
+        owner = [f for f in root.iter('feature') if f.get('api') == api and f.get('name') == feature and
+                 any(c.get('name') == name for c in f.iter('command'))]
+        if not owner:
+            raise ValueError('%s is not a command of %s' % (name, feature))
+        seen.add(name); names.append((name, feature))
     return names
 
 
@@ -275,21 +347,28 @@ def _add(model, api, cmds, names):
 def _load_gl(model, path):
     root = ET.parse(path).getroot()
     cmds = _commands(root)
-    _add(model, 'gl', cmds, _required(root, 'gl', GL_FEATURES, GL_EXTENSIONS))
-    wanted = set()
+    _add(model, 'gl', cmds, _required(root, 'gl', GL_FEATURES, GL_EXTENSIONS, GL_EXTRA_COMMANDS))
+    wanted = set(GL_EXTRA_ENUMS)
     for feat in root.iter('feature'):
         if feat.get('api') == 'gl' and feat.get('name') in GL_FEATURES:
             for e in feat.iter('enum'):
                 wanted.add(e.get('name'))
     for ext in root.iter('extension'):
         if ext.get('name') in GL_EXTENSIONS:
-            for e in ext.iter('enum'):
-                wanted.add(e.get('name'))
+            for req in ext.findall('require'):
+                if req.get('api') in (None, 'gl'):
+                    for e in req.findall('enum'):
+                        wanted.add(e.get('name'))
+    found = set()
     for enums in root.iter('enums'):
         for e in enums.findall('enum'):
             n = e.get('name')
             if n in wanted and e.get('api') in (None, 'gl'):
+                found.add(n)
                 model.enums.append((n, int(e.get('value'), 0), (e.get('group') or '').split(',')))
+    missing = set(GL_EXTRA_ENUMS) - found
+    if missing:
+        raise ValueError('extra enums not in gl.xml: %s' % ', '.join(sorted(missing)))
 
 
 def _load_glx(model, path):

@@ -1,6 +1,8 @@
 // Size rules of format/gen/param_sizes.txt, computed from the GL 1.5
 // specification's tables (pixel storage: section 3.6.4 and 4.3.2; state
-// tables: chapter 6; evaluators: 5.1). Shared by the capture (how many bytes
+// tables: chapter 6; evaluators: 5.1) and the state tables of the model's
+// extensions (format/gen/glapi.py: every pname they add has one value but
+// GL_TEXTURE_SWIZZLE_RGBA_EXT's four). Shared by the capture (how many bytes
 // to record) and the replay (whether the recorded bytes cover the call).
 #include "gltape/gl_sizes.h"
 
@@ -21,7 +23,7 @@ size_t pname_count(uint32_t pname) {
     case GL_SCISSOR_BOX: case GL_COLOR_CLEAR_VALUE: case GL_COLOR_WRITEMASK: case GL_CURRENT_COLOR:
     case GL_CURRENT_TEXTURE_COORDS: case GL_CURRENT_RASTER_COLOR: case GL_CURRENT_RASTER_TEXTURE_COORDS:
     case GL_CURRENT_RASTER_POSITION: case GL_ACCUM_CLEAR_VALUE: case GL_BLEND_COLOR: case GL_MAP2_GRID_DOMAIN:
-    case GL_CURRENT_SECONDARY_COLOR:
+    case GL_CURRENT_SECONDARY_COLOR: case GL_TEXTURE_SWIZZLE_RGBA_EXT:
       return 4;
     case GL_SPOT_DIRECTION: case GL_COLOR_INDEXES: case GL_CURRENT_NORMAL: case GL_POINT_DISTANCE_ATTENUATION:
       return 3;

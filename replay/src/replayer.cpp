@@ -339,24 +339,16 @@ struct Replayer::Impl final : DispatchHooks {
       }
       const api::Function& f = fns[i];
       ProcAddress p = backend.get_proc_address(f.name);
+      // An extension name whose core function the backend has, or a core name
+      // whose extension twin it has (the model's fallbacks: gl.xml's aliases
+      // and glapi.py's FALLBACKS, e.g. glBindFramebuffer -> glBindFramebufferEXT).
       if (!p && f.alias[0]) p = backend.get_proc_address(f.alias);
+      if (!p && f.fallback[0]) p = backend.get_proc_address(f.fallback);
       c.procs[i] = p;
     }
     // Queries are not replayed, but the replay itself asks the pixel store and
     // buffer bindings (Dispatch::unpack, buffer_bound).
     c.procs[F(glGetIntegerv)] = backend.get_proc_address("glGetIntegerv");
-    // An extension name whose core function the backend has (or the other way round).
-    for (size_t i = 0; i < kFnCount; ++i) {
-      const api::Function& f = fns[i];
-      if (f.alias[0] && !c.procs[i]) continue;
-      if (f.alias[0]) {
-        const api::Function* core = api::find_function(f.alias);
-        if (core) {
-          size_t ci = api::index_of(core);
-          if (!c.procs[ci] && kThunkTable[ci].kind != ThunkKind::Skip) c.procs[ci] = c.procs[i];
-        }
-      }
-    }
     for (size_t i = 0; i < kFnCount; ++i) {
       const ThunkEntry& e = kThunkTable[i];
       if (e.kind == ThunkKind::Generic || e.kind == ThunkKind::Special) c.thunks[i] = c.procs[i] ? e.fn : missing_thunk;

@@ -54,6 +54,8 @@ struct Function {
   const Param* params;
   const char* feature;    // "GL_VERSION_1_1", "GL_EXT_fog_coord", ...
   const char* alias;      // core function an extension function aliases, or ""
+  const char* fallback;   // twin a replay resolves when the backend lacks this one, or ""
+                          // (the extension function gl.xml aliases to it, or glapi.py's FALLBACKS)
 
   std::span<const Param> param_span() const { return {params, nparams}; }
 };

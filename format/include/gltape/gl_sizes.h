@@ -14,8 +14,10 @@ struct PixelStore {
   int alignment = 4, row_length = 0, skip_pixels = 0, skip_rows = 0, image_height = 0, skip_images = 0;
 };
 
-// Values of a pname in the GL state tables (glLightfv, glGetFloatv, ...); 1 if
-// unlisted, 0 for GL_COMPRESSED_TEXTURE_FORMATS (its count is GL state).
+// Values of a pname in the GL state tables (glLightfv, glGetFloatv,
+// glGetFramebufferAttachmentParameteriv, ...); 1 if unlisted (as is every
+// pname the model's extensions add, but GL_TEXTURE_SWIZZLE_RGBA_EXT), 0 for
+// GL_COMPRESSED_TEXTURE_FORMATS (its count is GL state).
 size_t pname_count(uint32_t pname);
 // Bytes of the type of one index / list name / array component; 0 if unknown.
 size_t type_size(uint32_t type);
