@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -148,6 +149,22 @@ int cmd_replay(int argc, char** argv) {
     std::printf("call %" PRIu64 " (frame %" PRIu64 "): %s: %" PRIu64 " of %" PRIu64 " pixels differ (max difference %g)\n",
                 r.call, r.frame, r.what.c_str(), r.differing, r.pixels, r.max_difference);
   };
+  uint64_t queries = 0, queries_differed = 0;
+  std::map<std::string, std::pair<uint64_t, uint64_t>> implementation_answers;  // what -> first call, count
+  options.on_query = [&](const replay::QueryResult& q) {
+    if (!frames.contains(q.frame)) return;
+    if (q.implementation_dependent) {
+      if (!q.differs) return;
+      auto [it, fresh] = implementation_answers.try_emplace(q.what, q.call, 0);
+      ++it->second.second;
+      return;
+    }
+    ++queries;
+    if (!q.differs) return;
+    ++queries_differed;
+    std::printf("call %" PRIu64 " (frame %" PRIu64 "): %s returned %s, recorded %s\n", q.call, q.frame, q.what.c_str(),
+                q.replayed.c_str(), q.recorded.c_str());
+  };
   replay::report_backend_crashes("gltape replay");  // a GL implementation's crash: one line, exit 3
   replay::Replayer replayer(*backend, options);
   if (!replayer.open(path, &err)) {
@@ -233,8 +250,13 @@ int cmd_replay(int argc, char** argv) {
                 seconds > 0 ? f / seconds : 0.0, c ? seconds * 1e9 / c : 0.0);
   }
   if (verify) {
+    for (const auto& [what, at] : implementation_answers)
+      std::printf("note: implementation-dependent answer differs (not counted): %s (first at call %" PRIu64
+                  ", %" PRIu64 " time%s)\n",
+                  what.c_str(), at.first, at.second, at.second == 1 ? "" : "s");
     std::printf("readbacks: %" PRIu64 " verified, %" PRIu64 " differed\n", verified, differed);
-    if (differed) rc = kExitDiffer;
+    std::printf("queries: %" PRIu64 " verified, %" PRIu64 " differed\n", queries, queries_differed);
+    if (differed || queries_differed) rc = kExitDiffer;
   }
   std::fflush(stdout);
   return rc;

@@ -50,6 +50,13 @@ BUFFER_BINDING = {'indices': '0x8895', 'multi_indices': '0x8895',  # GL_ELEMENT_
                   'pack_image': '0x88ED'}                            # GL_PIXEL_PACK_BUFFER_BINDING
 
 
+# Queries whose answer can exceed Dispatch::out's 64 KiB minimum and whose size
+# the model does not give (a texture image): not dispatched. Every other
+# query's answer fits (glGetMap*: at most MAX_EVAL_ORDER^2 points of 4
+# doubles; glGetPolygonStipple: 128 bytes) or has a size rule.
+UNSIZED_QUERIES = {'glGetTexImage', 'glGetCompressedTexImage', 'glGetCompressedTexImageARB'}
+
+
 def skipped(fn):
     """Functions with no effect on what is rendered: never dispatched.
     Queries all (glGet*, glGetStringi, glIs*, glCheckFramebufferStatus and its
@@ -107,7 +114,11 @@ def thunk(fn):
                     gens.append('  d.generated(NameSpace::%s, %d, names%d, d.count(%s));' % (ns, i, i, n))
                     args.append('names%d' % i)
                 else:
-                    args.append('static_cast<%s>(d.out(%d, 0))' % (p.ctype, i))
+                    if fn.name in UNSIZED_QUERIES:
+                        return None  # a query whose answer's size is not known here: not verified
+                    size = glapi.size_expr(fn, p, 'glsizes::', 'd.unpack()', lambda n, k: 'd.count(%s) * %d' % (n, k),
+                                           arg=lambda name: 'a_' + name)
+                    args.append('static_cast<%s>(d.out(%d, %s))' % (p.ctype, i, size if size else '0'))
             else:
                 if ns:
                     n = fn.params[p.size_args[0]].name if p.size_args else None
@@ -157,7 +168,11 @@ def thunk(fn):
     ptypes = ', '.join(p.ctype for p in fn.params)
     call = 'reinterpret_cast<%s (*)(%s)>(d.procs[F(%s)])(%s)' % (fn.ret_ctype, ptypes, fn.name, ', '.join(args))
     body.extend(deletes)
-    body.append('  %s;' % call)
+    if fn.ret_ctype != 'void' and '*' not in fn.ret_ctype:
+        # --verify compares what queries (and glRenderMode) return with the trace
+        body.append('  d.returned = static_cast<int64_t>(%s);' % call)
+    else:
+        body.append('  %s;' % call)
     body.extend(gens)
     return body
 
@@ -182,17 +197,23 @@ def main():
             specials_seen.add(fn.name)
             table.append('  {special_%s, ThunkKind::Special},\n' % fn.name)
             continue
-        if skipped(fn):
-            table.append('  {nullptr, ThunkKind::Skip},  // %s\n' % fn.name)
-            continue
         lines = thunk(fn)
+        if skipped(fn):
+            # dispatched only under --verify, which compares the answers
+            # (pointer returns, glGetString, are called but not compared)
+            if lines is None:
+                table.append('  {nullptr, ThunkKind::Skip},  // %s\n' % fn.name)
+                continue
+            kind = 'Query'
+        else:
+            kind = 'Generic'
         if lines is None:
             table.append('  {nullptr, ThunkKind::Unsupported},  // %s\n' % fn.name)
             continue
         body.append('void t_%s(Dispatch& d, const trace::Call& c) {\n' % fn.name)
         body.append('  (void)c;\n' if not fn.params else '')
         body.append('\n'.join(lines) + '\n}\n')
-        table.append('  {t_%s, ThunkKind::Generic},\n' % fn.name)
+        table.append('  {t_%s, ThunkKind::%s},\n' % (fn.name, kind))
     missing = SPECIAL - specials_seen
     if missing:
         raise SystemExit('gen_dispatch: special functions not in the model: %s' % ', '.join(sorted(missing)))

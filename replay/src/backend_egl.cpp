@@ -154,6 +154,7 @@ class EglBackend final : public Backend {
     x.ctx = c;
     x.depth = cfg.depth > 0;
     x.stencil = cfg.stencil > 0;
+    x.alpha = cfg.alpha > 0;
     return true;
   }
 
@@ -230,7 +231,7 @@ class EglBackend final : public Backend {
     EGLContext ctx = EGL_NO_CONTEXT;
     GLuint fbo = 0, color = 0, depth_stencil = 0;
     uint32_t width = 0, height = 0;
-    bool depth = false, stencil = false;
+    bool depth = false, stencil = false, alpha = true;  // the recorded config's buffers
   };
   struct GL {
     void (*gen_framebuffers_)(GLsizei, GLuint*) = nullptr;
@@ -299,13 +300,21 @@ class EglBackend final : public Backend {
       gl_.finish_();
     }
     gl_.bind_renderbuffer_(GL_RENDERBUFFER, x.color);
-    gl_.renderbuffer_storage_(GL_RENDERBUFFER, GL_RGBA8, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+    // The recorded config, exactly: no alpha bits -> GL_RGB8 (alpha reads 1.0,
+    // GL_DST_ALPHA is 1.0); a buffer the program's visual lacked is not
+    // attached, so its test passes as GL specifies for a missing buffer.
+    gl_.renderbuffer_storage_(GL_RENDERBUFFER, x.alpha ? GL_RGBA8 : GL_RGB8, static_cast<GLsizei>(w),
+                              static_cast<GLsizei>(h));
     gl_.bind_renderbuffer_(GL_RENDERBUFFER, x.depth_stencil);
-    gl_.renderbuffer_storage_(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+    const GLenum ds_format = x.stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24;
+    if (x.depth || x.stencil)
+      gl_.renderbuffer_storage_(GL_RENDERBUFFER, ds_format, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
     gl_.bind_framebuffer_(GL_FRAMEBUFFER, x.fbo);
     gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, x.color);
-    gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, x.depth_stencil);
-    gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, x.depth_stencil);
+    // (a stencil-only visual gets GL_DEPTH24_STENCIL8 as its stencil, with no depth attachment)
+    gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, x.depth ? x.depth_stencil : 0);
+    gl_.framebuffer_renderbuffer_(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                  x.stencil ? x.depth_stencil : 0);
     GLenum status = gl_.check_status_(GL_FRAMEBUFFER);
     gl_.bind_renderbuffer_(GL_RENDERBUFFER, static_cast<GLuint>(old_rb));
     if (!first) gl_.bind_framebuffer_(GL_FRAMEBUFFER, static_cast<GLuint>(old_fb));  // the trace's binding stays

@@ -54,7 +54,8 @@ using Thunk = void (*)(Dispatch&, const trace::Call&);
 enum class ThunkKind : uint8_t {
   Generic,      // generated
   Special,      // hand-written (special_calls.cpp)
-  Skip,         // no effect on rendering (glGet*, glIs*): not dispatched
+  Query,        // no effect on rendering (glGet*, glIs*): dispatched only by --verify, which compares the answers
+  Skip,         // no effect on rendering, nothing to compare (glGetString): not dispatched
   NotGL,        // GLX/EGL: replaced by the Context/MakeCurrent/FrameEnd records
   Unsupported,  // the generator could not unpack it: reported
 };
@@ -102,6 +103,9 @@ class Dispatch {
   uint32_t client_active_texture = 0x84C0;  // GL_TEXTURE0
   int begin_depth = 0;              // inside glBegin/glEnd
   bool compiling_list = false;      // between glNewList and glEndList
+  // The GL error the GL spec requires of the call being replayed in the state
+  // the replay tracks (glEnd outside glBegin: GL_INVALID_OPERATION), else 0.
+  unsigned expected_error = 0;
 
   // Pending glGen* outputs: the Output record of the call names the trace's names.
   struct PendingGen {
@@ -112,6 +116,8 @@ class Dispatch {
   };
   PendingGen pending_gen{};
   bool has_pending_gen = false;
+  // What the last dispatched call returned (integral returns only; --verify).
+  int64_t returned = 0;
 
   // --- helpers of the generated code ---
   static size_t count(int64_t n) { return n > 0 ? static_cast<size_t>(n) : 0; }
@@ -138,6 +144,12 @@ class Dispatch {
   }
   // Scratch memory for output parameters (at least `bytes`, zeroed, 64 KiB minimum).
   void* out(uint32_t param, size_t bytes);
+  // What the last call wrote to output parameter `param` (out() memory), and its size.
+  const uint8_t* out_data(uint32_t param, size_t* bytes) const {
+    const auto& v = out_[param < kMaxOutParams ? param : 0];
+    *bytes = v.size() * 8;
+    return reinterpret_cast<const uint8_t*>(v.data());
+  }
   uint32_t name(NameSpace ns, uint64_t t) const {
     if (t == 0) return ns == NameSpace::Framebuffer ? default_framebuffer : 0;
     return names->maps[static_cast<size_t>(ns)].get(static_cast<uint32_t>(t));

@@ -21,6 +21,7 @@ int format_components(uint32_t format, PackLayout::Kind* kind) {
     case GL_DEPTH_COMPONENT: *kind = PackLayout::Depth; return 1;
     case GL_STENCIL_INDEX: *kind = PackLayout::Stencil; return 1;
     case GL_COLOR_INDEX: *kind = PackLayout::Index; return 1;
+    case GL_DEPTH_STENCIL: *kind = PackLayout::DepthStencil; return 1;
     default: return 0;
   }
 }
@@ -38,6 +39,9 @@ int type_bytes(uint32_t type, bool* packed) {
     case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV: case GL_UNSIGNED_INT_10_10_10_2:
     case GL_UNSIGNED_INT_2_10_10_10_REV:
       *packed = true; return 4;
+    // GL_DEPTH_STENCIL (EXT_packed_depth_stencil, ARB_depth_buffer_float)
+    case GL_UNSIGNED_INT_24_8: *packed = true; return 4;
+    case GL_FLOAT_32_UNSIGNED_INT_24_8_REV: *packed = true; return 8;
     default: return 0;
   }
 }
@@ -75,6 +79,9 @@ bool pack_layout(uint32_t format, uint32_t type, int width, int height, int alig
   bool packed = false;
   int eb = type_bytes(type, &packed);
   if (comps == 0 || eb == 0 || width <= 0 || height <= 0) return false;
+  // GL_DEPTH_STENCIL goes only with its two packed types, and they only with it
+  const bool ds_type = type == GL_UNSIGNED_INT_24_8 || type == GL_FLOAT_32_UNSIGNED_INT_24_8_REV;
+  if ((l.kind == PackLayout::DepthStencil) != ds_type) return false;
   l.elem_bytes = eb;
   l.components = packed ? 0 : comps;
   l.pixel_bytes = packed ? static_cast<size_t>(eb) : static_cast<size_t>(eb) * comps;
@@ -112,7 +119,31 @@ void compare_packed(const PackLayout& l, const uint8_t* recorded, size_t recorde
       const uint8_t* a = recorded + off;
       const uint8_t* b = ours + off;
       bool differs = false;
-      if (l.components == 0) {
+      if (l.kind == PackLayout::DepthStencil) {
+        // UNSIGNED_INT_24_8: depth in the high 24 bits, stencil in the low 8;
+        // FLOAT_32_UNSIGNED_INT_24_8_REV: a float depth, then stencil in the low 8 bits of a uint
+        double za, zb;
+        uint32_t sa, sb;
+        if (type == GL_UNSIGNED_INT_24_8) {
+          uint32_t va, vb;
+          std::memcpy(&va, a, 4);
+          std::memcpy(&vb, b, 4);
+          za = (va >> 8) / 16777215.0, zb = (vb >> 8) / 16777215.0;
+          sa = va & 0xff, sb = vb & 0xff;
+        } else {
+          float fa, fb;
+          std::memcpy(&fa, a, 4);
+          std::memcpy(&fb, b, 4);
+          za = fa, zb = fb;
+          std::memcpy(&sa, a + 4, 4);
+          std::memcpy(&sb, b + 4, 4);
+          sa &= 0xff, sb &= 0xff;
+        }
+        double dz = std::fabs(za - zb);
+        if (std::isnan(za) != std::isnan(zb)) dz = 1e30;
+        differs = dz > std::max(tol.depth, 1.0001 / 16777215.0) || sa != sb;
+        r->max_difference = std::max({r->max_difference, dz, sa != sb ? 1.0 : 0.0});
+      } else if (l.components == 0) {
         differs = std::memcmp(a, b, l.pixel_bytes) != 0;
         if (differs) r->max_difference = std::max(r->max_difference, 1.0);
       } else {

@@ -25,7 +25,8 @@ struct PackLayout {
   size_t width = 0, height = 0;
   int components = 0;       // values per pixel (0: packed type, compared bytewise)
   int elem_bytes = 0;
-  enum Kind { Color, Depth, Stencil, Index } kind = Color;
+  // DepthStencil: GL_DEPTH_STENCIL, depth within the depth tolerance, stencil exact
+  enum Kind { Color, Depth, Stencil, Index, DepthStencil } kind = Color;
 };
 
 // False when format/type is not one --verify understands.

@@ -218,10 +218,12 @@ struct Replayer::Impl final : DispatchHooks {
     std::vector<float> feedback;
     std::vector<GLuint> select;
     bool depth = true, stencil = true;
+    trace::FramebufferConfig config;
   };
   std::unordered_map<uint64_t, Ctx> contexts;
   Ctx* current = nullptr;
   uint64_t current_id = 0;
+  trace::FramebufferConfig current_config;
   uint32_t pending_w = 0, pending_h = 0;  // resize at the next frame's start
   uint32_t thread = 0;                           // the trace thread whose calls come now
   std::unordered_map<uint32_t, uint64_t> thread_ctx;  // trace thread -> its current context
@@ -235,6 +237,26 @@ struct Replayer::Impl final : DispatchHooks {
 
   // Verify state.
   uint64_t verified = 0, differed = 0;
+  uint64_t queries_verified = 0, queries_differed = 0;
+  // The query whose Output records come next (verify).
+  struct PendingQuery {
+    bool active = false;
+    uint64_t call = 0;
+    const trace::TraceFunction* fn = nullptr;
+    uint32_t pname = 0;
+    bool has_pname = false;
+  } pending_query;
+  // glUnmapBuffer of a buffer mapped for writing: its Output record (index 1)
+  // holds the whole buffer as the program left it, written with glBufferSubData.
+  bool pending_unmap = false;
+  GLenum pending_unmap_target = 0;
+  // GL errors the replay's own checks took from the backend, which a later
+  // glGetError of the program would have seen: handed to it first.
+  struct DrainedError {
+    GLenum error;
+    std::string issue;  // the unfaithful report made for it ("" none)
+  };
+  std::vector<DrainedError> drained;
   struct PendingRead {
     bool active = false;
     uint64_t call = 0;
@@ -267,6 +289,18 @@ struct Replayer::Impl final : DispatchHooks {
     }
     issue_index.emplace(what, issues.size());
     issues.push_back({what, call, 1});
+  }
+  // An error the program's own glGetError shows the original raised too: not
+  // the replay's fault after all.
+  void withdraw_issue(const std::string& what) {
+    auto it = issue_index.find(what);
+    if (it == issue_index.end()) return;
+    if (--issues[it->second].count > 0) return;
+    size_t at = it->second;
+    issues.erase(issues.begin() + static_cast<std::ptrdiff_t>(at));
+    issue_index.erase(it);
+    for (auto& [k, v] : issue_index)
+      if (v > at) --v;
   }
   // What the trace itself lacks: not the backend's doing, so not "unfaithful".
   std::vector<Unfaithful> notes;
@@ -307,6 +341,7 @@ struct Replayer::Impl final : DispatchHooks {
     c.group = sh != contexts.end() ? sh->second.group : std::make_shared<ShareGroup>();
     c.depth = cfg.depth > 0;
     c.stencil = cfg.stencil > 0;
+    c.config = cfg;
     if (implicit) add_issue("context " + std::to_string(id) + " made current without a context record (default config used)", calls);
     if (cfg.accum_red + cfg.accum_green + cfg.accum_blue + cfg.accum_alpha > 0 && !backend.caps().accum)
       add_issue(std::string("accumulation buffer: the ") + backend.name() + " backend has none", calls);
@@ -352,6 +387,8 @@ struct Replayer::Impl final : DispatchHooks {
     for (size_t i = 0; i < kFnCount; ++i) {
       const ThunkEntry& e = kThunkTable[i];
       if (e.kind == ThunkKind::Generic || e.kind == ThunkKind::Special) c.thunks[i] = c.procs[i] ? e.fn : missing_thunk;
+      // a query the backend lacks is not verified (and changes nothing drawn)
+      if (e.kind == ThunkKind::Query) c.thunks[i] = c.procs[i] ? e.fn : nullptr;
     }
     c.resolved = true;
   }
@@ -390,6 +427,7 @@ struct Replayer::Impl final : DispatchHooks {
     d.begin_depth = 0;
     current = &c;
     current_id = id;
+    current_config = c.config;
     return true;
   }
 
@@ -490,6 +528,8 @@ struct Replayer::Impl final : DispatchHooks {
   void dispatch(const trace::Call& c) {
     d.has_pending_gen = false;
     pending_read.active = false;
+    pending_query.active = false;
+    pending_unmap = false;
     const bool covered = arrays_cover(c);
     fresh = 0;
     if (!covered) {
@@ -503,6 +543,13 @@ struct Replayer::Impl final : DispatchHooks {
       t = lookup(c, idx);
       if (!t) return;
     }
+    d.expected_error = 0;
+    const api::Function* m = c.fn->model;
+    const bool is_get_error = m && api::index_of(m) == F(glGetError);
+    if (is_get_error && current) {
+      get_error(c);
+      return;
+    }
     try {
       t(d, c);
     } catch (const LimitExceeded& e) {  // a count no real program passes: treated as damage
@@ -511,6 +558,7 @@ struct Replayer::Impl final : DispatchHooks {
               ", " + c.fn->name + "): " + e.what;
       return;
     }
+    if (m && current) after_call(c, m);
     if (options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
   }
 
@@ -529,8 +577,10 @@ struct Replayer::Impl final : DispatchHooks {
       t = not_in_model_thunk;
     } else if (m->api != api::Api::GL) {
       t = noop_thunk;  // GLX/EGL: contexts follow the trace's records
+    } else if (kThunkTable[api::index_of(m)].kind == ThunkKind::Query && !options.verify) {
+      t = noop_thunk;  // answers are compared only under --verify
     } else if (!current) {
-      if (kThunkTable[api::index_of(m)].kind != ThunkKind::Skip)
+      if (kThunkTable[api::index_of(m)].kind != ThunkKind::Skip && kThunkTable[api::index_of(m)].kind != ThunkKind::Query)
         add_issue("GL calls with no current context (skipped)", c.number);
       return nullptr;  // not cached: a context may come
     } else if (!signature_ok(c)) {
@@ -551,15 +601,241 @@ struct Replayer::Impl final : DispatchHooks {
     for (int k = 0; k < 8; ++k) {
       GLenum e = get_error();
       if (e == GL_NO_ERROR) break;
-      if (c)
-        add_issue(std::string(gl_error_name(e)) + " raised by " + c->fn->name, c->number);
-      else
-        add_issue(std::string(gl_error_name(e)) + " raised in frame " + std::to_string(frames) +
-                      " (calls " + std::to_string(frame_first_call) + "-" +
-                      std::to_string(last_call == kNoLimit ? 0 : last_call) +
-                      "; --check-errors names the call)",
-                  frame_first_call);
+      std::string what;
+      if (c && e == d.expected_error) {
+        // The GL spec requires this error of the call in the state the
+        // replay tracks (glEnd outside glBegin...): every implementation,
+        // the original included, raised it.
+        add_note(std::string("the program's own GL error (the GL spec requires it): ") + gl_error_name(e) +
+                     " raised by " + c->fn->name,
+                 c->number);
+      } else if (!c && e == GL_INVALID_OPERATION && expected_in_frame > 0) {
+        add_note("the program's own GL errors (the GL spec requires them): GL_INVALID_OPERATION in frame " +
+                     std::to_string(frames),
+                 frame_first_call);
+      } else if (c) {
+        what = std::string(gl_error_name(e)) + " raised by " + c->fn->name;
+        add_issue(what, c->number);
+      } else {
+        what = std::string(gl_error_name(e)) + " raised in frame " + std::to_string(frames) + " (calls " +
+               std::to_string(frame_first_call) + "-" + std::to_string(last_call == kNoLimit ? 0 : last_call) +
+               "; --check-errors names the call)";
+        add_issue(what, frame_first_call);
+      }
+      if (drained.size() < 64) drained.push_back({e, what});
     }
+    expected_in_frame = 0;
+  }
+  uint64_t expected_in_frame = 0;  // calls of this frame that the GL spec says raise GL_INVALID_OPERATION
+
+  // The program's glGetError: it gets the errors the replay's checks took
+  // first, then the backend's; its recorded answer says which errors the
+  // original raised too (those are the program's, not the replay's).
+  void get_error(const trace::Call& c) {
+    GLenum e = GL_NO_ERROR;
+    if (!drained.empty()) {
+      e = drained.front().error;
+      if (c.ret.tag == trace::Value::Tag::Scalar && c.ret.u == e && !drained.front().issue.empty()) {
+        withdraw_issue(drained.front().issue);
+        add_note(std::string("the program's own GL error (its glGetError saw it too): ") + gl_error_name(e), c.number);
+      }
+      drained.erase(drained.begin());
+    } else if (auto ge = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)])) {
+      e = ge();
+    }
+    if (!options.verify || c.ret.tag != trace::Value::Tag::Scalar) return;
+    QueryResult q;
+    q.call = c.number;
+    q.frame = frames;
+    q.what = "glGetError()";
+    q.recorded = gl_error_text(static_cast<GLenum>(c.ret.u));
+    q.replayed = gl_error_text(e);
+    q.differs = c.ret.u != e;
+    finish_query(q);
+  }
+  static std::string gl_error_text(GLenum e) {
+    return e == GL_NO_ERROR ? std::string("GL_NO_ERROR") : std::string(gl_error_name(e));
+  }
+
+  void finish_query(const QueryResult& q) {
+    if (!q.implementation_dependent) {
+      ++queries_verified;
+      if (q.differs) ++queries_differed;
+    }
+    if (options.on_query) options.on_query(q);
+  }
+
+  // ---- queries (verify) ----
+  void after_call(const trace::Call& c, const api::Function* m) {
+    const size_t fi = api::index_of(m);
+    if (fi == F(glEnd) && d.expected_error == GL_INVALID_OPERATION) ++expected_in_frame;
+    if (fi == F(glUnmapBuffer) || fi == F(glUnmapBufferARB)) {
+      pending_unmap = true;
+      pending_unmap_target = static_cast<GLenum>(c.args[0].u);
+    }
+    if (!options.verify) return;
+    const bool query = kThunkTable[fi].kind == ThunkKind::Query;
+    const bool render_mode = fi == F(glRenderMode);
+    if (!query && !render_mode) return;
+    pending_query = {};
+    pending_query.active = true;
+    pending_query.call = c.number;
+    pending_query.fn = c.fn;
+    for (uint32_t i = 0; i < c.nargs && i < c.fn->params.size(); ++i)
+      if (c.fn->params[i].name == "pname" && c.args[i].tag == trace::Value::Tag::Scalar) {
+        pending_query.pname = static_cast<uint32_t>(c.args[i].u);
+        pending_query.has_pname = true;
+      }
+    if (c.fn->ret == api::Kind::Void || c.ret.tag != trace::Value::Tag::Scalar) return;
+    QueryResult q;
+    q.call = c.number;
+    q.frame = frames;
+    q.what = query_text(c.fn->name, pending_query);
+    int64_t rec = c.ret.i, got = d.returned;
+    if (c.fn->ret == api::Kind::Bool) rec = rec != 0, got = got != 0;
+    if (c.fn->ret == api::Kind::U32 || c.fn->ret == api::Kind::Enum) rec &= 0xffffffff, got &= 0xffffffff;
+    q.recorded = std::to_string(rec);
+    q.replayed = std::to_string(got);
+    q.differs = rec != got;
+    q.implementation_dependent = c.fn->name == "glAreTexturesResident";
+    finish_query(q);
+  }
+
+  static std::string query_text(const std::string& fn, const PendingQuery& p) {
+    if (!p.has_pname) return fn;
+    const char* n = api::enum_name(p.pname);
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%x", p.pname);
+    return fn + "(" + (n ? n : hex) + ")";
+  }
+
+  // Answers the GL leaves to the implementation: limits, ranges, texel and
+  // renderbuffer bit depths, whether a query result is available yet.
+  static bool implementation_dependent(const std::string& fn, uint32_t pname) {
+    if (fn == "glAreTexturesResident") return true;
+    const char* n = api::enum_name(pname);
+    if (!n) return false;
+    const std::string_view s(n);
+    if (s.starts_with("GL_MAX_")) return true;
+    static const char* const kNames[] = {
+        "GL_SUBPIXEL_BITS", "GL_ALIASED_POINT_SIZE_RANGE", "GL_ALIASED_LINE_WIDTH_RANGE", "GL_POINT_SIZE_RANGE",
+        "GL_POINT_SIZE_GRANULARITY", "GL_LINE_WIDTH_RANGE", "GL_LINE_WIDTH_GRANULARITY", "GL_SMOOTH_POINT_SIZE_RANGE",
+        "GL_SMOOTH_POINT_SIZE_GRANULARITY", "GL_SMOOTH_LINE_WIDTH_RANGE", "GL_SMOOTH_LINE_WIDTH_GRANULARITY",
+        "GL_NUM_COMPRESSED_TEXTURE_FORMATS", "GL_COMPRESSED_TEXTURE_FORMATS", "GL_NUM_EXTENSIONS",
+        "GL_MAJOR_VERSION", "GL_MINOR_VERSION", "GL_CONTEXT_FLAGS", "GL_CONTEXT_PROFILE_MASK",
+        "GL_IMPLEMENTATION_COLOR_READ_FORMAT", "GL_IMPLEMENTATION_COLOR_READ_TYPE", "GL_QUERY_COUNTER_BITS",
+        "GL_QUERY_RESULT_AVAILABLE", "GL_SAMPLE_BUFFERS", "GL_SAMPLES", "GL_TEXTURE_RESIDENT",
+        "GL_TEXTURE_COMPRESSED_IMAGE_SIZE", "GL_AUX_BUFFERS"};
+    for (const char* k : kNames)
+      if (s == k) return true;
+    // texel / renderbuffer / attachment bit depths (GL_TEXTURE_RED_SIZE, GL_RENDERBUFFER_DEPTH_SIZE...)
+    if (s.ends_with("_SIZE") && (s.starts_with("GL_TEXTURE_") || s.starts_with("GL_RENDERBUFFER_") ||
+                                 s.starts_with("GL_FRAMEBUFFER_ATTACHMENT_")))
+      return true;
+    return false;
+  }
+
+  // Object names the program was given answer with the trace's names: the
+  // backend's answer is compared with what the trace's name maps to.
+  static bool name_pname(uint32_t pname, NameSpace* ns) {
+    switch (pname) {
+      case 0x8068: case 0x8069: case 0x806A: case 0x8514: case 0x84F6: *ns = NameSpace::Texture; return true;
+      case 0x8894: case 0x8895: case 0x8896: case 0x8897: case 0x8898: case 0x8899: case 0x889A: case 0x889B:
+      case 0x889C: case 0x889D: case 0x889E: case 0x889F: case 0x88ED: case 0x88EF:
+        *ns = NameSpace::Buffer;
+        return true;
+      case 0x8CA6: case 0x8CAA: *ns = NameSpace::Framebuffer; return true;
+      case 0x8CA7: *ns = NameSpace::Renderbuffer; return true;
+      case 0x0B33: *ns = NameSpace::List; return true;
+      case 0x8865: *ns = NameSpace::Query; return true;
+      default: return false;
+    }
+  }
+
+  void on_query_output(const trace::Record& rec) {
+    PendingQuery& p = pending_query;
+    const trace::TraceFunction* fn = p.fn;
+    if (rec.param_index >= fn->params.size() || rec.data.tag != trace::Value::Tag::Data) return;
+    size_t have = 0;
+    const uint8_t* got = d.out_data(rec.param_index, &have);
+    const size_t n = std::min(have, rec.data.size);
+    const api::Kind elem = fn->params[rec.param_index].elem;
+    QueryResult q;
+    q.call = p.call;
+    q.frame = frames;
+    q.what = query_text(fn->name, p);
+    q.implementation_dependent = p.has_pname && implementation_dependent(fn->name, p.pname);
+    const bool is_get = fn->name == "glGetIntegerv" || fn->name == "glGetFloatv" || fn->name == "glGetDoublev" ||
+                        fn->name == "glGetBooleanv";
+    NameSpace ns;
+    auto text = [&](const uint8_t* b, size_t k) {
+      std::string t;
+      const size_t es = elem == api::Kind::F64 || elem == api::Kind::I64 || elem == api::Kind::U64 ? 8
+                        : elem == api::Kind::Bool || elem == api::Kind::U8 || elem == api::Kind::I8 ? 1
+                        : elem == api::Kind::I16 || elem == api::Kind::U16 ? 2 : 4;
+      for (size_t i = 0; i + es <= k && i < 16 * es; i += es) {
+        if (i) t += ",";
+        if (elem == api::Kind::F32) { float f; std::memcpy(&f, b + i, 4); t += std::to_string(f); }
+        else if (elem == api::Kind::F64) { double v; std::memcpy(&v, b + i, 8); t += std::to_string(v); }
+        else if (es == 1) t += std::to_string(b[i]);
+        else if (es == 2) { uint16_t v; std::memcpy(&v, b + i, 2); t += std::to_string(v); }
+        else if (es == 8) { int64_t v; std::memcpy(&v, b + i, 8); t += std::to_string(v); }
+        else { int32_t v; std::memcpy(&v, b + i, 4); t += std::to_string(v); }
+      }
+      return t;
+    };
+    auto first_value = [&](const uint8_t* b) -> double {
+      switch (elem) {
+        case api::Kind::F32: { float f; std::memcpy(&f, b, 4); return f; }
+        case api::Kind::F64: { double v; std::memcpy(&v, b, 8); return v; }
+        case api::Kind::Bool: case api::Kind::U8: return b[0];
+        default: { int32_t v; std::memcpy(&v, b, 4); return v; }
+      }
+    };
+    bool differs = false;
+    if (n < rec.data.size) {
+      differs = true;
+    } else if (is_get && p.has_pname && name_pname(p.pname, &ns) && elem != api::Kind::Bool) {
+      const double t = first_value(rec.data.data), b = first_value(got);
+      differs = t < 0 || double(d.name(ns, static_cast<uint64_t>(t))) != b;
+    } else if (is_get && p.has_pname && (p.pname == GL_DRAW_BUFFER || p.pname == GL_READ_BUFFER ||
+                                         p.pname == 0x8825 /* GL_DRAW_BUFFER0 */)) {
+      const double t = first_value(rec.data.data), b = first_value(got);
+      differs = double(backend.map_color_buffer(static_cast<uint32_t>(t))) != b && t != b;
+    } else if (is_get && p.has_pname && (p.pname == GL_DOUBLEBUFFER || p.pname == GL_STEREO)) {
+      // the window system's: an off-screen backend has one buffer; the
+      // replay maps the trace's buffers onto it (README.md)
+      const double t = first_value(rec.data.data);
+      differs = p.pname == GL_DOUBLEBUFFER ? (t != 0) != current_config.double_buffered : t != 0;
+    } else if (is_get && p.has_pname && p.pname == GL_LIST_BASE) {
+      differs = first_value(rec.data.data) != double(d.list_base);
+    } else if (elem == api::Kind::F32 || elem == api::Kind::F64) {
+      const size_t es = elem == api::Kind::F32 ? 4 : 8;
+      for (size_t i = 0; i + es <= n && !differs; i += es) {
+        double a, b;
+        if (es == 4) {
+          float fa, fb;
+          std::memcpy(&fa, rec.data.data + i, 4);
+          std::memcpy(&fb, got + i, 4);
+          a = fa, b = fb;
+        } else {
+          std::memcpy(&a, rec.data.data + i, 8);
+          std::memcpy(&b, got + i, 8);
+        }
+        const double tol = std::max(1e-6, options.query_float_tolerance * std::max(std::fabs(a), std::fabs(b)));
+        differs = !(std::fabs(a - b) <= tol) && !(std::isnan(a) && std::isnan(b));
+      }
+    } else if (elem == api::Kind::Bool) {
+      for (size_t i = 0; i < n && !differs; ++i) differs = (rec.data.data[i] != 0) != (got[i] != 0);
+    } else {
+      differs = std::memcmp(rec.data.data, got, n) != 0;
+    }
+    q.differs = differs;
+    if (differs) {
+      q.recorded = text(rec.data.data, rec.data.size);
+      q.replayed = text(got, n);
+    }
+    finish_query(q);
   }
 
   // ---- outputs and readbacks ----
@@ -573,6 +849,20 @@ struct Replayer::Impl final : DispatchHooks {
         if (t && d.pending_gen.backend_names[i]) map.set(t, d.pending_gen.backend_names[i]);
       }
       d.has_pending_gen = false;
+      return;
+    }
+    if (pending_unmap && rec.param_index == 1 && rec.data.tag == trace::Value::Tag::Data) {
+      // What the program wrote through the mapping (capture/README.md): the
+      // whole buffer as it left it, so the replay draws the same data.
+      pending_unmap = false;
+      auto sub = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr, const void*)>(d.procs[F(glBufferSubData)]);
+      if (!sub) sub = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr, const void*)>(d.procs[F(glBufferSubDataARB)]);
+      if (sub) sub(pending_unmap_target, 0, static_cast<GLsizeiptr>(rec.data.size), rec.data.data);
+      else add_issue("glUnmapBuffer: the backend has no glBufferSubData for the mapped buffer's contents", last_call);
+      return;
+    }
+    if (pending_query.active && options.verify) {
+      on_query_output(rec);
       return;
     }
     if (pending_read.active && rec.param_index == 6 && rec.data.tag == trace::Value::Tag::Data) {
@@ -968,6 +1258,8 @@ const std::vector<Unfaithful>& Replayer::unfaithful() const { return impl_->issu
 const std::vector<Unfaithful>& Replayer::notes() const { return impl_->notes; }
 uint64_t Replayer::readbacks_verified() const { return impl_->verified; }
 uint64_t Replayer::readbacks_differed() const { return impl_->differed; }
+uint64_t Replayer::queries_verified() const { return impl_->queries_verified; }
+uint64_t Replayer::queries_differed() const { return impl_->queries_differed; }
 Backend& Replayer::backend() { return impl_->backend; }
 const trace::TraceReader& Replayer::reader() const { return impl_->reader; }
 

@@ -99,8 +99,11 @@ void special_glCallLists(Dispatch& d, const trace::Call& c) {
 }
 
 void special_glListBase(Dispatch& d, const trace::Call& c) {
-  // Not dispatched: glCallLists applies the base itself (see above).
-  d.list_base = static_cast<uint32_t>(c.args[0].u);
+  // glCallLists applies the trace's base itself (see above); the backend's
+  // stays 0. It is still called (with 0), so that it raises the errors the
+  // original raised (GL_INVALID_OPERATION inside glBegin/glEnd).
+  if (d.begin_depth == 0) d.list_base = static_cast<uint32_t>(c.args[0].u);
+  proc<void (*)(GLuint)>(d, F(glListBase))(0);
 }
 
 void special_glNewList(Dispatch& d, const trace::Call& c) {
@@ -179,12 +182,14 @@ void special_glBegin(Dispatch& d, const trace::Call& c) {
 }
 void special_glEnd(Dispatch& d, const trace::Call&) {
   if (d.begin_depth > 0) --d.begin_depth;
+  else if (!d.compiling_list) d.expected_error = GL_INVALID_OPERATION;  // a glEnd with no glBegin: the program's
   proc<void (*)()>(d, F(glEnd))();
 }
 
+// What the program writes through the mapping is recorded at glUnmapBuffer
+// (its Output record, written back by the replayer with glBufferSubData).
 static void map_buffer(Dispatch& d, const trace::Call& c, size_t index) {
   proc<void* (*)(GLenum, GLenum)>(d, index)(static_cast<GLenum>(c.args[0].u), static_cast<GLenum>(c.args[1].u));
-  d.hooks->report(c, "what the program wrote through a mapped buffer is not in the trace");
 }
 void special_glMapBuffer(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBuffer)); }
 void special_glMapBufferARB(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBufferARB)); }

@@ -36,3 +36,32 @@ foreach(f IN LISTS fuzz_regressions)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regression.sh $<TARGET_FILE:gltape> ${f})
   set_tests_properties(replay.fuzz-regression.${n} PROPERTIES LABELS replay TIMEOUT 120)
 endforeach()
+
+# Fidelity: tests/programs' fidelity-* programs (one class of what a real
+# program records each: framebuffer configs, float and packed readbacks,
+# queries, mapped buffers...), captured under xvfb-run on Mesa and replayed
+# with --verify --check-errors on soft and osmesa. Programs register here:
+#   gltape_fidelity_test(NAME [SOFT_DEFECT "what soft lacks"] [PROGRAM ARGS...])
+# (the program is built in tests/programs as prog-fidelity-NAME). SOFT_DEFECT
+# marks the soft test as failing for a defect of our pipeline (pipeline/,
+# not the replay): it must fail until that is fixed (WILL_FAIL), then the
+# line goes.
+function(gltape_fidelity_test name)
+  if(NOT TARGET gltape-capture)
+    return()
+  endif()
+  cmake_parse_arguments(F "" "SOFT_DEFECT" "" ${ARGN})
+  foreach(backend soft osmesa)
+    add_test(NAME replay.fidelity.${name}.${backend}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_test.sh $<TARGET_FILE:gltape>
+              ${CMAKE_BINARY_DIR}/tests/programs/prog-fidelity-${name} ${backend} ${F_UNPARSED_ARGUMENTS})
+    set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES
+      LABELS "replay;fidelity" SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK xvfb
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    if(backend STREQUAL soft AND F_SOFT_DEFECT)
+      set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES WILL_FAIL TRUE
+        LABELS "replay;fidelity;soft-defect")
+    endif()
+  endforeach()
+endfunction()
+include(${PROJECT_SOURCE_DIR}/tests/programs/fidelity/fidelity_tests.cmake OPTIONAL)

@@ -27,7 +27,7 @@ if [ $rc -eq 2 ] && echo "$out" | grep -q "backend"; then echo "backend $BACKEND
 echo "$out" | tail -1 | grep -q "^replayed 3 frames, " || { echo "FAIL: expected 3 frames"; exit 1; }
 out=$(run --verify 2>&1); rc=$?
 echo "$out"
-last=$(echo "$out" | tail -1)
+last=$(echo "$out" | grep -E "^readbacks: " | tail -1)
 echo "$last" | grep -Eq "^readbacks: [0-9]+ verified, [0-9]+ differed$" || { echo "FAIL: last line"; exit 1; }
 n=$(echo "$last" | sed 's/readbacks: \([0-9]*\) .*/\1/')
 # 3 frames x (rgba + depth + sub-rectangle) glReadPixels + 3 snapshots x (colour + depth).

@@ -225,11 +225,68 @@ TEST_P(ReplayBackend, VerifyPassesOnOwnReadbacksAndCatchesAlteredPixel) {
   // The command: last line and exit status, both ways.
   Outcome ok = run_gltape("replay " + path + " --backend " + GetParam() + " --verify");
   EXPECT_EQ(ok.rc, 0) << ok.out << ok.err;
-  EXPECT_EQ(last_line(ok.out), "readbacks: 3 verified, 0 differed");
+  EXPECT_NE(ok.out.find("readbacks: 3 verified, 0 differed\nqueries: 0 verified, 0 differed\n"), std::string::npos)
+      << ok.out;
   Outcome bad = run_gltape("replay " + altered + " --backend " + GetParam() + " --verify");
   EXPECT_EQ(bad.rc, 1) << bad.out << bad.err;
-  EXPECT_EQ(last_line(bad.out), "readbacks: 3 verified, 1 differed");
+  EXPECT_NE(bad.out.find("readbacks: 3 verified, 1 differed\nqueries: 0 verified, 0 differed\n"), std::string::npos)
+      << bad.out;
   EXPECT_NE(bad.out.find("1 of 4800 pixels differ"), std::string::npos) << bad.out;
+}
+
+// Queries: what the program was answered is compared under --verify
+// (replay/README.md "Queries, and GL errors"): a viewport, a bound texture's
+// trace name, glIsEnabled, an implementation limit (not counted), and
+// glGetError after the program's own error (not a replay fault).
+TEST_P(ReplayBackend, VerifyComparesQueriesAndTheProgramsOwnErrors) {
+  auto write = [](const std::string& path, int32_t viewport_h, uint32_t error) {
+    test::SynthWriter s;
+    using W = test::SynthWriter;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 100, 64, 48);
+    s.call(test::Fn::glViewport, {W::i(0), W::i(0), W::i(64), W::i(48)});
+    const int32_t vp[4] = {0, 0, 64, viewport_h};
+    s.call(test::Fn::glGetIntegerv, {W::u(GL_VIEWPORT), W::arr(nullptr, 0)});
+    s.w.output(1, vp, sizeof vp);
+    const uint32_t tex = 7;
+    s.call(test::Fn::glGenTextures, {W::i(1), W::arr(nullptr, 0)});
+    s.w.output(1, &tex, 4);
+    s.call(test::Fn::glBindTexture, {W::u(GL_TEXTURE_2D), W::u(7)});
+    s.call(test::Fn::glGetIntegerv, {W::u(GL_TEXTURE_BINDING_2D), W::arr(nullptr, 0)});
+    s.w.output(1, &tex, 4);
+    s.call(test::Fn::glEnable, {W::u(GL_BLEND)});
+    const W::Arg yes = W::u(1);
+    s.call(test::Fn::glIsEnabled, {W::u(GL_BLEND)}, &yes);
+    const int32_t huge = 1 << 30;  // no implementation's GL_MAX_TEXTURE_SIZE
+    s.call(test::Fn::glGetIntegerv, {W::u(GL_MAX_TEXTURE_SIZE), W::arr(nullptr, 0)});
+    s.w.output(1, &huge, 4);
+    s.call(test::Fn::glEnable, {W::u(0x1234)});  // the program's own GL_INVALID_ENUM
+    const W::Arg err = W::u(error);
+    s.call(test::Fn::glGetError, {}, &err);
+    s.w.frame_end(1, 64, 48);
+    std::string e;
+    ASSERT_TRUE(s.w.close(&e)) << e;
+  };
+  std::string good = tmp(GetParam() + "-queries.gltape"), bad = tmp(GetParam() + "-queries-altered.gltape");
+  write(good, 48, GL_INVALID_ENUM);
+  write(bad, 47, GL_NO_ERROR);
+  Outcome ok = run_gltape("replay " + good + " --backend " + GetParam() + " --verify --check-errors");
+  EXPECT_EQ(ok.rc, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("\nqueries: 4 verified, 0 differed\n"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("implementation-dependent answer differs (not counted): glGetIntegerv(GL_MAX_TEXTURE_SIZE)"),
+            std::string::npos)
+      << ok.out;
+  EXPECT_NE(ok.out.find("the program's own GL error"), std::string::npos) << ok.out;
+  EXPECT_EQ(ok.out.find("not faithful"), std::string::npos) << ok.out;
+  Outcome no = run_gltape("replay " + bad + " --backend " + GetParam() + " --verify --check-errors");
+  EXPECT_EQ(no.rc, 1) << no.out << no.err;
+  EXPECT_NE(no.out.find("\nqueries: 4 verified, 2 differed\n"), std::string::npos) << no.out;
+  EXPECT_NE(no.out.find("glGetIntegerv(GL_VIEWPORT) returned 0,0,64,48, recorded 0,0,64,47"), std::string::npos)
+      << no.out;
+  EXPECT_NE(no.out.find("glGetError() returned GL_INVALID_ENUM, recorded GL_NO_ERROR"), std::string::npos) << no.out;
+  EXPECT_NE(no.out.find("not faithful: GL_INVALID_ENUM raised by glEnable"), std::string::npos) << no.out;
 }
 
 TEST_P(ReplayBackend, DumpWritesImagesEqualToTheBackendsBuffers) {
@@ -458,25 +515,25 @@ TEST(ReplayOsmesa, CallListsWithBaseAndInterleavedArrays) {
     trace::FramebufferConfig cfg;
     s.w.context(1, 0, cfg);
     s.w.make_current(1, 1, 32, 32);
-    s.call(Fn::glClearColor, {W::f(0), W::f(0), W::f(0), W::f(1)});
-    s.call(Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});
+    s.call(test::Fn::glClearColor, {W::f(0), W::f(0), W::f(0), W::f(1)});
+    s.call(test::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});
     W::Arg ret = W::u(10);
-    s.call(Fn::glGenLists, {W::i(2)}, &ret);
+    s.call(test::Fn::glGenLists, {W::i(2)}, &ret);
     for (int l = 0; l < 2; ++l) {
       float x0 = l ? 0.0f : -1.0f, x1 = l ? 1.0f : 0.0f;
-      s.call(Fn::glNewList, {W::u(10 + l), W::u(GL_COMPILE)});
-      s.call(Fn::glColor3f, {W::f(l ? 0 : 1), W::f(l ? 1 : 0), W::f(0)});
-      s.call(Fn::glRectf, {W::f(x0), W::f(-1), W::f(x1), W::f(0)});
-      s.call(Fn::glEndList, {});
+      s.call(test::Fn::glNewList, {W::u(10 + l), W::u(GL_COMPILE)});
+      s.call(test::Fn::glColor3f, {W::f(l ? 0 : 1), W::f(l ? 1 : 0), W::f(0)});
+      s.call(test::Fn::glRectf, {W::f(x0), W::f(-1), W::f(x1), W::f(0)});
+      s.call(test::Fn::glEndList, {});
     }
-    s.call(Fn::glListBase, {W::u(10)});
+    s.call(test::Fn::glListBase, {W::u(10)});
     const uint8_t offsets[2] = {0, 1};
-    s.call(Fn::glCallLists, {W::i(2), W::u(GL_UNSIGNED_BYTE), W::arr(offsets, 2)});
+    s.call(test::Fn::glCallLists, {W::i(2), W::u(GL_UNSIGNED_BYTE), W::arr(offsets, 2)});
     // Upper half: an interleaved C3F_V3F triangle (blue).
     const float tri[3][6] = {{0, 0, 1, -1, 0.1f, 0}, {0, 0, 1, 1, 0.1f, 0}, {0, 0, 1, 0, 1, 0}};
-    s.call(Fn::glInterleavedArrays, {W::u(GL_C3F_V3F), W::i(0), W::arr(nullptr, 0)});
+    s.call(test::Fn::glInterleavedArrays, {W::u(GL_C3F_V3F), W::i(0), W::arr(nullptr, 0)});
     s.w.client_array(trace::ClientArraySlot::Interleaved, GL_C3F_V3F, 0, 24, 0, tri, sizeof tri);
-    s.call(Fn::glDrawArrays, {W::u(GL_TRIANGLES), W::i(0), W::i(3)});
+    s.call(test::Fn::glDrawArrays, {W::u(GL_TRIANGLES), W::i(0), W::i(3)});
     s.w.frame_end(1, 32, 32);
     s.w.close();
   }

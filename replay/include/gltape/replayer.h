@@ -70,6 +70,20 @@ struct ReadbackResult {
   double max_difference = 0; // colour in 1/255 units, depth in window z, stencil in values
 };
 
+// One comparison of what a query (glGet*, glIs*, glGetError, glRenderMode...)
+// returned to the program with what it returns on the backend.
+struct QueryResult {
+  uint64_t call = 0;
+  uint64_t frame = 0;
+  std::string what;          // "glGetIntegerv(GL_VIEWPORT)"
+  std::string recorded, replayed;  // the answers, as text (when they differ)
+  bool differs = false;
+  // An implementation-dependent answer (GL_MAX_*, sizes and ranges, texel
+  // bit depths, query result availability): differences are reported as
+  // notes, not counted as differences (replay/README.md).
+  bool implementation_dependent = false;
+};
+
 struct ReplayOptions {
   // Compare recorded readbacks (glReadPixels outputs, snapshots) with the
   // backend's: colour within +-2/255, depth within 2^-16, stencil exact.
@@ -82,6 +96,10 @@ struct ReplayOptions {
   double depth_tolerance = 1.0 / 65536.0;   // window z
   // Called for each readback compared (verify on).
   std::function<void(const ReadbackResult&)> on_readback;
+  // Floats of query answers: equal within this relative tolerance (or 1e-6 absolute).
+  double query_float_tolerance = 1e-5;
+  // Called for each query compared (verify on).
+  std::function<void(const QueryResult&)> on_query;
 };
 
 // A crash inside a backend (a GL implementation's bug, or a trace that makes
@@ -141,6 +159,8 @@ class Replayer {
   // Verify counts so far (verify on).
   uint64_t readbacks_verified() const;
   uint64_t readbacks_differed() const;
+  uint64_t queries_verified() const;
+  uint64_t queries_differed() const;
 
   // Fraction of the trace file read so far (for progress lines).
   double progress() const;
