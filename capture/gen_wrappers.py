@@ -83,6 +83,9 @@ HOOKS = {
     'glTexCoordPointerEXT': ['inlock'],
     'glEdgeFlagPointerEXT': ['inlock'],
     'glInterleavedArrays': ['inlock'],
+    'glVertexAttribPointer': ['inlock'],
+    'glEnableVertexAttribArray': ['inlock'],
+    'glDisableVertexAttribArray': ['inlock'],
     'glBegin': ['inlock'],
     'glEnd': ['inlock'],
     # draws that read client arrays
@@ -191,6 +194,10 @@ def emit_function(fn, idx):
         if r == 'multi_indices':
             a = [fn.params[j].name for j in p.size_args]
             o.append('      gltape::capture::put_multi_indices(gw, %s, %s, %s, %s);\n' % (a[0], a[1], p.name, a[2]))
+            continue
+        if r == 'shader_source':
+            a = [fn.params[j].name for j in p.size_args]
+            o.append('      gltape::capture::put_shader_source(gw, %s, %s, %s);\n' % (a[0], p.name, a[1]))
             continue
         if r == 'client_array':
             o.append('      gw.arg_address(gltape::capture::to_u64(%s));\n' % p.name)

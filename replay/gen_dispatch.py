@@ -27,6 +27,10 @@ SPECIAL = {
     'glClientActiveTexture', 'glClientActiveTextureARB',
     'glBegin', 'glEnd',
     'glMapBuffer', 'glMapBufferARB',
+    # GL 2.0: the strings of a shader, the current program (its uniform
+    # locations), the locations programs are given (dispatched without
+    # --verify too: later calls name them)
+    'glShaderSource', 'glUseProgram', 'glGetUniformLocation', 'glGetAttribLocation',
 }
 
 # Object-name parameters (GLuint scalars and arrays) by parameter name.
@@ -37,7 +41,23 @@ NAME_PARAMS = {
     'id': 'Query', 'ids': 'Query',
     'framebuffer': 'Framebuffer', 'framebuffers': 'Framebuffer',
     'renderbuffer': 'Renderbuffer', 'renderbuffers': 'Renderbuffer',
+    'program': 'Program', 'shader': 'Program',  # glGetAttachedShaders' output is compared as is
 }
+
+# Functions that return a new object name: the trace's return value maps to the backend's.
+RETURN_NAMES = {'glCreateShader': 'Program', 'glCreateProgram': 'Program'}
+
+
+def location_expr(fn, p, i):
+    """GL 2.0 uniform locations and generic attribute indices go through the
+    replay's maps (Dispatch::uniform_location, attrib_index), or None."""
+    names = [q.name for q in fn.params]
+    if p.name == 'location' and fn.name.startswith(('glUniform', 'glGetUniform')):
+        prog = 'c.args[%d].u' % names.index('program') if 'program' in names else '0'
+        return 'd.uniform_location(%s, c.args[%d].i)' % (prog, i)
+    if p.name == 'index' and 'VertexAttrib' in fn.name:
+        return 'd.attrib_index(c.args[%d].u)' % i
+    return None
 
 # Rules whose parameter may legitimately be an address, not data: an offset
 # into a bound buffer object (or a client array pointer set again at draw
@@ -153,6 +173,8 @@ def thunk(fn):
             e = scalar_expr(p, i)
             if ns:
                 e = 'd.name(NameSpace::%s, c.args[%d].u)' % (ns, i)
+            elif location_expr(fn, p, i):
+                e = location_expr(fn, p, i)
             # keep parameter names readable for count expressions
             lines.append('  const %s %s = %s;' % (p.ctype, 'a_' + p.name, e))
             args.append('a_' + p.name)
@@ -174,6 +196,10 @@ def thunk(fn):
     else:
         body.append('  %s;' % call)
     body.extend(gens)
+    if fn.name in RETURN_NAMES:
+        body.append('  if (c.ret.tag == trace::Value::Tag::Scalar && c.ret.u && d.returned)')
+        body.append('    d.names->maps[static_cast<size_t>(NameSpace::%s)].set(static_cast<uint32_t>(c.ret.u), '
+                    'static_cast<uint32_t>(d.returned));' % RETURN_NAMES[fn.name])
     return body
 
 

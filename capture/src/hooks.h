@@ -78,6 +78,10 @@ void hook_glSecondaryColorPointer(W& w, GLint size, GLenum type, GLsizei stride,
 void hook_glSecondaryColorPointerEXT(W& w, GLint size, GLenum type, GLsizei stride, const void* pointer);
 void hook_glVertexPointerEXT(W& w, GLint size, GLenum type, GLsizei stride, GLsizei count, const void* pointer);
 void hook_glNormalPointerEXT(W& w, GLenum type, GLsizei stride, GLsizei count, const void* pointer);
+void hook_glVertexAttribPointer(W& w, GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
+                                const void* pointer);
+void hook_glEnableVertexAttribArray(W& w, GLuint index);
+void hook_glDisableVertexAttribArray(W& w, GLuint index);
 void hook_glColorPointerEXT(W& w, GLint size, GLenum type, GLsizei stride, GLsizei count, const void* pointer);
 void hook_glIndexPointerEXT(W& w, GLenum type, GLsizei stride, GLsizei count, const void* pointer);
 void hook_glTexCoordPointerEXT(W& w, GLint size, GLenum type, GLsizei stride, GLsizei count, const void* pointer);

@@ -83,6 +83,7 @@ bool needs_client_data(const ContextState& s) {
 
 size_t element_bytes(int slot, const ClientArray& a) {
   if (slot == kEdgeFlag) return 1;
+  if (slot >= kGeneric0 && a.size == GL_BGRA) return 4 * type_size(a.type);
   return static_cast<size_t>(a.size > 0 ? a.size : 0) * type_size(a.type);
 }
 
@@ -111,7 +112,9 @@ void emit_arrays(W& w, int64_t lo, int64_t hi) {
     if (!es) continue;
     size_t stride = a.stride > 0 ? static_cast<size_t>(a.stride) : es;
     if (n * stride + es > kMaxArrayBytes) continue;
-    w.client_array(static_cast<trace::ClientArraySlot>(slot), static_cast<uint32_t>(a.size), a.type,
+    // generic attributes: the component count plus 256 when normalized (SPEC.md)
+    const uint32_t size = static_cast<uint32_t>(a.size) + (slot >= kGeneric0 && a.normalized ? 256u : 0u);
+    w.client_array(static_cast<trace::ClientArraySlot>(slot), size, a.type,
                    static_cast<uint32_t>(stride), static_cast<uint32_t>(lo),
                    static_cast<const uint8_t*>(a.pointer) + lo * static_cast<int64_t>(stride), n * stride + es);
   }
@@ -353,6 +356,25 @@ void hook_glTexCoordPointerEXT(W&, GLint size, GLenum type, GLsizei stride, GLsi
 }
 void hook_glEdgeFlagPointerEXT(W&, GLsizei stride, GLsizei, const GLboolean* p) {
   set_array(kEdgeFlag, 1, GL_UNSIGNED_BYTE, stride, p);
+}
+
+void hook_glVertexAttribPointer(W&, GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
+                                const void* pointer) {
+  if (index >= kGenericCount) return;
+  ContextState& s = current();
+  ClientArray& a = s.arrays[kGeneric0 + index];
+  a.size = size;
+  a.type = type;
+  a.stride = stride;
+  a.pointer = pointer;
+  a.normalized = normalized != GL_FALSE;
+  a.in_buffer = s.array_buffer != 0;
+}
+void hook_glEnableVertexAttribArray(W&, GLuint index) {
+  if (index < kGenericCount) current().arrays[kGeneric0 + index].enabled = true;
+}
+void hook_glDisableVertexAttribArray(W&, GLuint index) {
+  if (index < kGenericCount) current().arrays[kGeneric0 + index].enabled = false;
 }
 
 void hook_glInterleavedArrays(W&, GLenum format, GLsizei stride, const void* pointer) {

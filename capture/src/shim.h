@@ -49,9 +49,12 @@ class SpinLock {
 // ---- per-context GL state ----
 using PixelStore = glsizes::PixelStore;
 
+// Client array slots (format/SPEC.md, ClientArray records): the fixed-function
+// arrays, then GL 2.0's generic vertex attributes 0..15 from slot 32 on.
 enum Slot : int {
   kVertex = 0, kNormal, kColor, kIndex, kEdgeFlag, kFogCoord, kSecondaryColor, kTexCoord0,
-  kSlots = kTexCoord0 + 8
+  kGeneric0 = 32, kGenericCount = 16,
+  kSlots = kGeneric0 + kGenericCount
 };
 
 struct ClientArray {
@@ -61,6 +64,7 @@ struct ClientArray {
   uint32_t type = 0x1406;  // GL_FLOAT
   int stride = 0;
   const void* pointer = nullptr;
+  bool normalized = false;  // generic attributes (glVertexAttribPointer)
 };
 
 struct Interleaved {

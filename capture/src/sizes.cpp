@@ -4,6 +4,7 @@
 #include "gl_headers.h"  // last: X11 macros (Bool, None, Status) must not reach our headers
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 
@@ -79,6 +80,21 @@ void put_multi_indices(trace::TraceWriter& w, const int32_t* count, uint32_t typ
       const auto* b = static_cast<const uint8_t*>(indices[i]);
       all.insert(all.end(), b, b + n);
     }
+  }
+  w.arg_array(all.data(), all.size());
+}
+
+void put_shader_source(trace::TraceWriter& w, int64_t count, const char* const* strings, const int32_t* length) {
+  if (!strings || count <= 0) {
+    w.arg_null();
+    return;
+  }
+  std::string all;
+  for (int64_t i = 0; i < count; ++i) {
+    const char* s = strings[i];
+    if (!s) continue;
+    if (length && length[i] >= 0) all.append(s, static_cast<size_t>(length[i]));
+    else all.append(s);
   }
   w.arg_array(all.data(), all.size());
 }

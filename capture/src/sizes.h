@@ -38,5 +38,8 @@ void put_indices(trace::TraceWriter& w, int64_t count, uint32_t type, const void
 // as 64-bit values when an element buffer is bound).
 void put_multi_indices(trace::TraceWriter& w, const int32_t* count, uint32_t type, const void* const* indices,
                        int64_t drawcount);
+// glShaderSource: the `count` strings one after another (each length[i]
+// bytes, or up to its NUL where length is NULL or length[i] < 0), as one array.
+void put_shader_source(trace::TraceWriter& w, int64_t count, const char* const* strings, const int32_t* length);
 
 }  // namespace gltape::capture

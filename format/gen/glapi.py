@@ -18,7 +18,11 @@ import xml.etree.ElementTree as ET
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 GL_FEATURES = ['GL_VERSION_1_0', 'GL_VERSION_1_1', 'GL_VERSION_1_2',
-               'GL_VERSION_1_3', 'GL_VERSION_1_4', 'GL_VERSION_1_5']
+               'GL_VERSION_1_3', 'GL_VERSION_1_4', 'GL_VERSION_1_5',
+               # Shaders: GL 1.x programs (piglit's GL 1.x tests, freeglut)
+               # compile GLSL on every current driver, and GL 2.1 adds only
+               # non-square uniform matrices and pixel buffer enums.
+               'GL_VERSION_2_0', 'GL_VERSION_2_1']
 GL_EXTENSIONS = [
     'GL_ARB_multitexture', 'GL_ARB_transpose_matrix', 'GL_ARB_texture_compression',
     'GL_ARB_point_parameters', 'GL_ARB_window_pos', 'GL_ARB_vertex_buffer_object',
@@ -253,6 +257,8 @@ def load(khronos_dir):
             p.alias_of = fn.alias or None
             if p.kind == 'array':
                 _assign_size(fn, p, sizes)
+                if p.size_rule == 'shader_source':
+                    p.elem = 'i8'  # recorded as the characters, not the pointers
     ids = {}
     for fn in model.functions:
         if fn.stable_id in ids:

@@ -2,8 +2,10 @@
 // specification's tables (pixel storage: section 3.6.4 and 4.3.2; state
 // tables: chapter 6; evaluators: 5.1) and the state tables of the model's
 // extensions (format/gen/glapi.py: every pname they add has one value but
-// GL_TEXTURE_SWIZZLE_RGBA_EXT's four). Shared by the capture (how many bytes
-// to record) and the replay (whether the recorded bytes cover the call).
+// GL_TEXTURE_SWIZZLE_RGBA_EXT's four; GL 2.0's glGetShaderiv/glGetProgramiv
+// pnames have one, glGetVertexAttrib*'s GL_CURRENT_VERTEX_ATTRIB four).
+// Shared by the capture (how many bytes to record) and the replay (whether
+// the recorded bytes cover the call).
 #include "gltape/gl_sizes.h"
 
 #include <GL/gl.h>
@@ -23,7 +25,7 @@ size_t pname_count(uint32_t pname) {
     case GL_SCISSOR_BOX: case GL_COLOR_CLEAR_VALUE: case GL_COLOR_WRITEMASK: case GL_CURRENT_COLOR:
     case GL_CURRENT_TEXTURE_COORDS: case GL_CURRENT_RASTER_COLOR: case GL_CURRENT_RASTER_TEXTURE_COORDS:
     case GL_CURRENT_RASTER_POSITION: case GL_ACCUM_CLEAR_VALUE: case GL_BLEND_COLOR: case GL_MAP2_GRID_DOMAIN:
-    case GL_CURRENT_SECONDARY_COLOR: case GL_TEXTURE_SWIZZLE_RGBA_EXT:
+    case GL_CURRENT_SECONDARY_COLOR: case GL_TEXTURE_SWIZZLE_RGBA_EXT: case GL_CURRENT_VERTEX_ATTRIB:
       return 4;
     case GL_SPOT_DIRECTION: case GL_COLOR_INDEXES: case GL_CURRENT_NORMAL: case GL_POINT_DISTANCE_ATTENUATION:
       return 3;

@@ -18,7 +18,8 @@ namespace gltape::replay {
 
 inline constexpr size_t kFnCount = static_cast<size_t>(api::Fn::Count);
 
-enum class NameSpace : uint8_t { Texture, List, Buffer, Query, Framebuffer, Renderbuffer, Count };
+// Program: GL 2.0's shaders and programs (one name space in GL).
+enum class NameSpace : uint8_t { Texture, List, Buffer, Query, Framebuffer, Renderbuffer, Program, Count };
 const char* namespace_name(NameSpace ns);
 
 // Trace name -> backend name. Names never generated through the trace map to
@@ -46,6 +47,12 @@ class NameMap {
 // Objects shared by contexts that share lists (one per share root).
 struct ShareGroup {
   NameMap maps[static_cast<size_t>(NameSpace::Count)];
+  // Uniform locations: (trace program << 32 | trace location) -> the
+  // backend's location, from glGetUniformLocation; unlisted ones map to
+  // themselves. Generic attribute indices: trace -> backend, from
+  // glGetAttribLocation (glBindAttribLocation's are the same on both sides).
+  std::unordered_map<uint64_t, int32_t> uniforms;
+  std::unordered_map<uint32_t, uint32_t> attribs;
 };
 
 class Dispatch;
@@ -103,6 +110,7 @@ class Dispatch {
   uint32_t client_active_texture = 0x84C0;  // GL_TEXTURE0
   int begin_depth = 0;              // inside glBegin/glEnd
   bool compiling_list = false;      // between glNewList and glEndList
+  uint32_t current_program = 0;     // the trace's glUseProgram (uniform locations map through it)
   // The GL error the GL spec requires of the call being replayed in the state
   // the replay tracks (glEnd outside glBegin: GL_INVALID_OPERATION), else 0.
   unsigned expected_error = 0;
@@ -155,6 +163,17 @@ class Dispatch {
     return names->maps[static_cast<size_t>(ns)].get(static_cast<uint32_t>(t));
   }
   const uint32_t* map_names(NameSpace ns, const trace::Value& v, size_t n);
+  // A uniform location of the trace's `program` (0: the current one), as the backend knows it.
+  int32_t uniform_location(uint64_t program, int64_t location) const {
+    if (location < 0) return static_cast<int32_t>(location);
+    const uint64_t p = program ? program : current_program;
+    auto it = names->uniforms.find(p << 32 | static_cast<uint32_t>(location));
+    return it == names->uniforms.end() ? static_cast<int32_t>(location) : it->second;
+  }
+  uint32_t attrib_index(uint64_t index) const {
+    auto it = names->attribs.find(static_cast<uint32_t>(index));
+    return it == names->attribs.end() ? static_cast<uint32_t>(index) : it->second;
+  }
   void deleted(NameSpace ns, const trace::Value& v, size_t n);
   void generated(NameSpace ns, uint32_t param, const uint32_t* backend_names, size_t n) {
     pending_gen = {ns, param, backend_names, n};
@@ -203,6 +222,10 @@ GLTAPE_SPECIAL(glBegin)
 GLTAPE_SPECIAL(glEnd)
 GLTAPE_SPECIAL(glMapBuffer)
 GLTAPE_SPECIAL(glMapBufferARB)
+GLTAPE_SPECIAL(glShaderSource)
+GLTAPE_SPECIAL(glUseProgram)
+GLTAPE_SPECIAL(glGetUniformLocation)
+GLTAPE_SPECIAL(glGetAttribLocation)
 #undef GLTAPE_SPECIAL
 
 }  // namespace gltape::replay

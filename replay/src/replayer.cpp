@@ -85,7 +85,8 @@ void report_backend_crashes(const char* prefix) {
 #define F(name) static_cast<size_t>(api::Fn::name)
 
 const char* namespace_name(NameSpace ns) {
-  static const char* const kNames[] = {"texture", "list", "buffer", "query", "framebuffer", "renderbuffer"};
+  static const char* const kNames[] = {"texture", "list", "buffer", "query", "framebuffer", "renderbuffer",
+                                             "program"};
   return kNames[static_cast<size_t>(ns)];
 }
 
@@ -215,6 +216,7 @@ struct Replayer::Impl final : DispatchHooks {
     uint32_t width = 0, height = 0;
     uint32_t list_base = 0;
     uint32_t client_active_texture = GL_TEXTURE0;
+    uint32_t current_program = 0;
     std::vector<float> feedback;
     std::vector<GLuint> select;
     bool depth = true, stencil = true;
@@ -271,8 +273,11 @@ struct Replayer::Impl final : DispatchHooks {
   // the elements [first, first + elements) they hold. The capture records
   // every enabled client-memory array before each draw; `fresh` marks the
   // slots recorded since the last call.
-  std::vector<uint8_t> arrays[40];
-  uint64_t array_first[40] = {}, array_elements[40] = {};
+  // Slots (format/SPEC.md): fixed-function arrays below 32, generic vertex
+  // attributes 0..15 from 32 on.
+  static constexpr uint32_t kArraySlots = 48, kGenericSlot = 32;
+  std::vector<uint8_t> arrays[kArraySlots];
+  uint64_t array_first[kArraySlots] = {}, array_elements[kArraySlots] = {};
   uint64_t fresh = 0;
 
   Impl(Backend& b, const ReplayOptions& o) : backend(b), options(o) {
@@ -359,6 +364,7 @@ struct Replayer::Impl final : DispatchHooks {
     if (!current) return;
     current->list_base = d.list_base;
     current->client_active_texture = d.client_active_texture;
+    current->current_program = d.current_program;
   }
 
   void resolve(Ctx& c) {
@@ -424,6 +430,7 @@ struct Replayer::Impl final : DispatchHooks {
     d.default_framebuffer = backend.default_framebuffer();
     d.list_base = c.list_base;
     d.client_active_texture = c.client_active_texture;
+    d.current_program = c.current_program;
     d.begin_depth = 0;
     current = &c;
     current_id = id;
@@ -518,7 +525,7 @@ struct Replayer::Impl final : DispatchHooks {
   bool arrays_cover(const trace::Call& c) {
     uint64_t lo, hi;
     if (!fresh || !draw_range(c, &lo, &hi)) return true;
-    for (uint32_t s = 0; s < 40; ++s) {
+    for (uint32_t s = 0; s < kArraySlots; ++s) {
       if (!(fresh >> s & 1)) continue;
       if (lo < array_first[s] || hi - array_first[s] >= array_elements[s]) return false;
     }
@@ -748,6 +755,7 @@ struct Replayer::Impl final : DispatchHooks {
       case 0x8CA7: *ns = NameSpace::Renderbuffer; return true;
       case 0x0B33: *ns = NameSpace::List; return true;
       case 0x8865: *ns = NameSpace::Query; return true;
+      case 0x8B8D: *ns = NameSpace::Program; return true;  // GL_CURRENT_PROGRAM
       default: return false;
     }
   }
@@ -827,6 +835,12 @@ struct Replayer::Impl final : DispatchHooks {
       }
     } else if (elem == api::Kind::Bool) {
       for (size_t i = 0; i < n && !differs; ++i) differs = (rec.data.data[i] != 0) != (got[i] != 0);
+    } else if (elem == api::Kind::I8) {
+      // GLchar answers (info logs, shader sources, active names): the text up
+      // to its NUL; the program's buffer past it holds whatever it held
+      const size_t a = strnlen(reinterpret_cast<const char*>(rec.data.data), n);
+      const size_t b = strnlen(reinterpret_cast<const char*>(got), n);
+      differs = a != b || std::memcmp(rec.data.data, got, a) != 0;
     } else {
       differs = std::memcmp(rec.data.data, got, n) != 0;
     }
@@ -975,7 +989,7 @@ struct Replayer::Impl final : DispatchHooks {
   void on_client_array(const trace::Record& rec) {
     if (!current || rec.data.tag != trace::Value::Tag::Data) return;
     uint32_t slot = rec.slot;
-    if (slot >= 40) return;
+    if (slot >= kArraySlots) return;
     auto& buf = arrays[slot];
     buf.assign(rec.data.data, rec.data.data + rec.data.size);
     fresh |= uint64_t(1) << slot;
@@ -986,8 +1000,12 @@ struct Replayer::Impl final : DispatchHooks {
     GLenum type = rec.type_;
     GLsizei stride = static_cast<GLsizei>(rec.stride);
     GLint size = static_cast<GLint>(rec.size);
+    // generic attributes: the component count (or GL_BGRA) plus 256 when normalized
+    const bool generic = slot >= kGenericSlot, normalized = generic && (rec.size & 0x100);
+    if (generic) size = static_cast<GLint>(rec.size & ~0x100u);
+    const GLint comps = generic && size == GL_BGRA ? 4 : size;
     size_t step = rec.stride;
-    if (step == 0) step = static_cast<size_t>(size ? size : 1) * gl_type_size(type);
+    if (step == 0) step = static_cast<size_t>(comps ? comps : 1) * gl_type_size(type);
     if (slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)) {
       // The capture puts the glInterleavedArrays format in `size` (type 0).
       if (type == 0) type = rec.size;
@@ -997,7 +1015,7 @@ struct Replayer::Impl final : DispatchHooks {
     {
       const size_t elem = slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)
                               ? step
-                              : static_cast<size_t>(size > 0 ? size : 1) * gl_type_size(type);
+                              : static_cast<size_t>(comps > 0 ? comps : 1) * gl_type_size(type);
       const size_t n = buf.size();
       array_first[slot] = rec.first;
       array_elements[slot] = n >= elem && step ? (n - elem) / step + 1 : 0;
@@ -1007,6 +1025,12 @@ struct Replayer::Impl final : DispatchHooks {
     const void* ptr = reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(buf.data()) - rec.first * step);
     using S = trace::ClientArraySlot;
     auto P = [&](size_t i) { return d.procs[i]; };
+    if (generic) {
+      if (P(F(glVertexAttribPointer)))
+        reinterpret_cast<void (*)(GLuint, GLint, GLenum, GLboolean, GLsizei, const void*)>(P(F(glVertexAttribPointer)))(
+            d.attrib_index(slot - kGenericSlot), size, type, normalized ? GL_TRUE : GL_FALSE, stride, ptr);
+      return;
+    }
     switch (static_cast<S>(slot < 7 || slot == 31 ? slot : 7)) {
       case S::Vertex:
         if (P(F(glVertexPointer))) reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glVertexPointer)))(size, type, stride, ptr);

@@ -6,6 +6,7 @@
 #include <GL/glext.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "dispatch.h"
@@ -193,6 +194,53 @@ static void map_buffer(Dispatch& d, const trace::Call& c, size_t index) {
 }
 void special_glMapBuffer(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBuffer)); }
 void special_glMapBufferARB(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBufferARB)); }
+
+// GL 2.0 shaders. The capture records glShaderSource's strings one after
+// another (the GL concatenates them too): the replay passes them as one.
+void special_glShaderSource(Dispatch& d, const trace::Call& c) {
+  const GLuint shader = d.name(NameSpace::Program, c.args[0].u);
+  const GLsizei count = static_cast<GLsizei>(c.args[1].i);
+  const trace::Value& v = c.args[2];
+  auto src = proc<void (*)(GLuint, GLsizei, const GLchar* const*, const GLint*)>(d, F(glShaderSource));
+  if (v.tag == trace::Value::Tag::Address) return d.unrecorded(c, 2);
+  if (v.tag != trace::Value::Tag::Data || count <= 0) {
+    src(shader, count, nullptr, nullptr);  // the original's GL_INVALID_VALUE (or a no-op)
+    return;
+  }
+  static thread_local std::string text;
+  text.assign(reinterpret_cast<const char*>(v.data), v.size);
+  const GLchar* strings[1] = {text.c_str()};
+  const GLint length[1] = {static_cast<GLint>(text.size())};
+  src(shader, 1, strings, length);
+}
+
+void special_glUseProgram(Dispatch& d, const trace::Call& c) {
+  const GLuint program = d.name(NameSpace::Program, c.args[0].u);
+  proc<void (*)(GLuint)>(d, F(glUseProgram))(program);
+  d.current_program = static_cast<uint32_t>(c.args[0].u);
+}
+
+// The locations the program was given: the later glUniform* (attribute) calls
+// name them; the backend's may differ.
+void special_glGetUniformLocation(Dispatch& d, const trace::Call& c) {
+  if (c.args[1].tag != trace::Value::Tag::String) return d.unrecorded(c, 1);
+  const GLint got = proc<GLint (*)(GLuint, const GLchar*)>(d, F(glGetUniformLocation))(
+      d.name(NameSpace::Program, c.args[0].u), reinterpret_cast<const GLchar*>(d.in(c.args[1])));
+  d.returned = got;
+  if (c.ret.tag != trace::Value::Tag::Scalar || c.ret.i < 0) return;
+  const uint64_t key = c.args[0].u << 32 | static_cast<uint32_t>(c.ret.i);
+  if (got >= 0) d.names->uniforms[key] = got;
+}
+
+void special_glGetAttribLocation(Dispatch& d, const trace::Call& c) {
+  if (c.args[1].tag != trace::Value::Tag::String) return d.unrecorded(c, 1);
+  const GLint got = proc<GLint (*)(GLuint, const GLchar*)>(d, F(glGetAttribLocation))(
+      d.name(NameSpace::Program, c.args[0].u), reinterpret_cast<const GLchar*>(d.in(c.args[1])));
+  d.returned = got;
+  if (c.ret.tag != trace::Value::Tag::Scalar || c.ret.i < 0 || got < 0) return;
+  if (static_cast<int64_t>(got) == c.ret.i) d.names->attribs.erase(static_cast<uint32_t>(c.ret.i));
+  else d.names->attribs[static_cast<uint32_t>(c.ret.i)] = static_cast<uint32_t>(got);
+}
 
 #undef F
 

@@ -22,7 +22,7 @@ TEST(ApiModel, CoversGl15AndTheListedExtensions) {
                            "glBindFramebufferEXT", "glCompressedTexImage2DARB", "glXSwapBuffers",
                            "glXGetProcAddressARB", "glXCreateContextAttribsARB", "eglSwapBuffers", "eglGetProcAddress"})
     EXPECT_NE(api::find_function(name), nullptr) << name;
-  EXPECT_EQ(api::find_function("glUseProgram"), nullptr) << "GL 2.0 is out of scope";
+  EXPECT_EQ(api::find_function("glBindVertexArray"), nullptr) << "GL 3.0 is out of scope";
   EXPECT_EQ(api::find_function("glNoSuchThing"), nullptr);
 }
 
@@ -200,6 +200,70 @@ TEST(ApiModel, KindsAndSizeRules) {
       }
 }
 
+// GL 2.0 (and 2.1): the shaders GL 1.x programs compile on today's drivers.
+TEST(ApiModel, CoversGl20ShadersWithSizeRules) {
+  for (const char* name : {"glCreateShader", "glShaderSource", "glCompileShader", "glGetShaderiv", "glGetShaderInfoLog",
+                           "glCreateProgram", "glAttachShader", "glBindAttribLocation", "glLinkProgram",
+                           "glGetProgramiv", "glUseProgram", "glGetUniformLocation", "glUniform4f", "glUniform1i",
+                           "glVertexAttribPointer", "glEnableVertexAttribArray", "glDrawBuffers",
+                           "glUniformMatrix2x3fv"}) {
+    const auto* f = api::find_function(name);
+    ASSERT_NE(f, nullptr) << name;
+    EXPECT_TRUE(std::string(f->feature) == "GL_VERSION_2_0" || std::string(f->feature) == "GL_VERSION_2_1") << name;
+  }
+  auto rule = [](const char* fn, int param) { return api::find_function(fn)->params[param]; };
+  EXPECT_EQ(api::find_function("glCreateShader")->ret, api::Kind::U32);
+  EXPECT_EQ(api::find_function("glGetUniformLocation")->ret, api::Kind::I32);
+  EXPECT_EQ(rule("glGetUniformLocation", 1).kind, api::Kind::String);
+  EXPECT_EQ(rule("glBindAttribLocation", 2).kind, api::Kind::String);
+  // glUniform{1234}{fi}v: count * N values, glUniformMatrix{234}fv: count * N * N
+  const struct { const char* fn; uint32_t n; } counts[] = {
+      {"glUniform1fv", 1}, {"glUniform3iv", 3}, {"glUniform4fv", 4}, {"glUniformMatrix2fv", 4},
+      {"glUniformMatrix3fv", 9}, {"glUniformMatrix4fv", 16}, {"glUniformMatrix2x3fv", 6}, {"glUniformMatrix4x3fv", 12}};
+  for (const auto& c : counts) {
+    const auto* f = api::find_function(c.fn);
+    const auto& v = f->params[f->nparams - 1];
+    EXPECT_EQ(v.size_rule, api::SizeRule::Param) << c.fn;
+    EXPECT_EQ(v.size_value, c.n) << c.fn;
+    EXPECT_EQ(v.size_args[0], 1) << c.fn << ": count";
+  }
+  EXPECT_EQ(rule("glVertexAttrib4fv", 1).size_rule, api::SizeRule::Fixed);
+  EXPECT_EQ(rule("glVertexAttrib4fv", 1).size_value, 4u);
+  EXPECT_EQ(rule("glVertexAttrib2sv", 1).size_value, 2u);
+  EXPECT_EQ(rule("glDrawBuffers", 1).size_rule, api::SizeRule::Param);
+  EXPECT_EQ(rule("glGetShaderiv", 2).size_rule, api::SizeRule::Pname);
+  EXPECT_EQ(rule("glGetProgramiv", 2).size_rule, api::SizeRule::Pname);
+  EXPECT_EQ(glsizes::pname_count(0x8B81), 1u) << "GL_COMPILE_STATUS";
+  EXPECT_EQ(glsizes::pname_count(0x8626), 4u) << "GL_CURRENT_VERTEX_ATTRIB";
+  EXPECT_EQ(rule("glGetVertexAttribfv", 2).size_rule, api::SizeRule::Pname);
+  // info logs and sources: bufSize characters, their length one value
+  for (const char* fn : {"glGetShaderInfoLog", "glGetProgramInfoLog", "glGetShaderSource"}) {
+    EXPECT_TRUE(rule(fn, 2).output) << fn;
+    EXPECT_EQ(rule(fn, 2).size_rule, api::SizeRule::Fixed) << fn;
+    EXPECT_EQ(rule(fn, 2).size_value, 1u) << fn;
+    EXPECT_EQ(rule(fn, 3).size_rule, api::SizeRule::Param) << fn;
+    EXPECT_EQ(rule(fn, 3).size_args[0], 1) << fn << ": bufSize";
+    EXPECT_EQ(rule(fn, 3).elem, api::Kind::I8) << fn;
+  }
+  for (const char* fn : {"glGetActiveUniform", "glGetActiveAttrib"}) {
+    for (int i = 3; i < 6; ++i) EXPECT_EQ(rule(fn, i).size_rule, api::SizeRule::Fixed) << fn << " " << i;
+    EXPECT_EQ(rule(fn, 6).size_rule, api::SizeRule::Param) << fn;
+  }
+  EXPECT_EQ(rule("glGetAttachedShaders", 3).size_rule, api::SizeRule::Param);
+  EXPECT_EQ(rule("glGetUniformfv", 2).size_rule, api::SizeRule::NotRecorded) << "its size is the uniform's type";
+  EXPECT_EQ(rule("glGetUniformiv", 2).size_rule, api::SizeRule::NotRecorded);
+  EXPECT_EQ(rule("glGetVertexAttribPointerv", 2).size_rule, api::SizeRule::NotRecorded);
+  EXPECT_EQ(rule("glVertexAttribPointer", 5).size_rule, api::SizeRule::ClientArray);
+  // glShaderSource: the strings' characters, one after another
+  const auto& src = rule("glShaderSource", 2);
+  EXPECT_EQ(src.size_rule, api::SizeRule::ShaderSource);
+  EXPECT_EQ(src.elem, api::Kind::I8);
+  ASSERT_EQ(src.nsize_args, 2);
+  EXPECT_EQ(src.size_args[0], 1) << "count";
+  EXPECT_EQ(src.size_args[1], 3) << "length";
+  EXPECT_EQ(rule("glShaderSource", 3).size_rule, api::SizeRule::Param);
+}
+
 TEST(ApiModel, EnumsPrintByName) {
   EXPECT_STREQ(api::enum_name(0x0004, "PrimitiveType"), "GL_TRIANGLES");
   EXPECT_STREQ(api::enum_name(0x0000, "PrimitiveType"), "GL_POINTS");
@@ -232,9 +296,9 @@ TEST(ApiModel, EnumsOfTheNewExtensionsPrintByName) {
   EXPECT_STREQ(api::enum_name(0x8500), "GL_TEXTURE_FILTER_CONTROL");
   EXPECT_STREQ(api::enum_name(0x8191), "GL_GENERATE_MIPMAP") << "the GL 1.4 name before SGIS'";
   EXPECT_STREQ(api::enum_name(0x8910), "GL_STENCIL_TEST_TWO_SIDE_EXT");
-  EXPECT_STREQ(api::enum_name(0x8800), "GL_STENCIL_BACK_FUNC_ATI");
-  EXPECT_STREQ(api::enum_name(0x8861), "GL_POINT_SPRITE_ARB");
-  EXPECT_STREQ(api::enum_name(0x8C43), "GL_SRGB8_ALPHA8_EXT");
+  EXPECT_STREQ(api::enum_name(0x8800), "GL_STENCIL_BACK_FUNC") << "GL 2.0's name before ATI's";
+  EXPECT_STREQ(api::enum_name(0x8861), "GL_POINT_SPRITE") << "GL 2.0's name before ARB's";
+  EXPECT_STREQ(api::enum_name(0x8C43), "GL_SRGB8_ALPHA8") << "GL 2.1's name before EXT's";
   EXPECT_STREQ(api::enum_name(0x8000, "PixelFormat"), "GL_ABGR_EXT");
   EXPECT_STREQ(api::enum_name(0x8E46), "GL_TEXTURE_SWIZZLE_RGBA_EXT");
   EXPECT_STREQ(api::enum_name(0x8DBB), "GL_COMPRESSED_RED_RGTC1");

@@ -26,7 +26,8 @@ enum class Kind : uint8_t {
 // How the byte count of a pointer parameter is found (format/gen/param_sizes.txt).
 enum class SizeRule : uint8_t {
   None, Fixed, Param, Pname, Image, PackImage, Bitmap, CallLists, Map1, Map2,
-  Indices, MultiIndices, ClientArray, AttribsGlx, AttribsEgl, PixelMap, NotRecorded, Unknown
+  Indices, MultiIndices, ClientArray, AttribsGlx, AttribsEgl, PixelMap, NotRecorded, Unknown,
+  ShaderSource,  // glShaderSource: the strings one after another
 };
 
 enum class Api : uint8_t { GL, GLX, EGL };

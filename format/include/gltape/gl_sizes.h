@@ -16,8 +16,9 @@ struct PixelStore {
 
 // Values of a pname in the GL state tables (glLightfv, glGetFloatv,
 // glGetFramebufferAttachmentParameteriv, ...); 1 if unlisted (as is every
-// pname the model's extensions add, but GL_TEXTURE_SWIZZLE_RGBA_EXT), 0 for
-// GL_COMPRESSED_TEXTURE_FORMATS (its count is GL state).
+// pname the model's extensions add, but GL_TEXTURE_SWIZZLE_RGBA_EXT; GL 2.0's
+// GL_CURRENT_VERTEX_ATTRIB has 4), 0 for GL_COMPRESSED_TEXTURE_FORMATS (its
+// count is GL state).
 size_t pname_count(uint32_t pname);
 // Bytes of the type of one index / list name / array component; 0 if unknown.
 size_t type_size(uint32_t type);
