@@ -42,6 +42,10 @@ GL_EXTENSIONS = [
     'GL_SGIS_generate_mipmap', 'GL_EXT_texture_lod_bias', 'GL_EXT_stencil_two_side',
     'GL_ATI_separate_stencil', 'GL_ARB_point_sprite', 'GL_EXT_texture_sRGB', 'GL_EXT_abgr',
     'GL_EXT_texture_swizzle', 'GL_ARB_texture_compression_rgtc', 'GL_EXT_texture_compression_s3tc',
+    # Immutable texture storage and multisample textures: piglit's GL 1.x
+    # tests make their textures and framebuffers with them where offered
+    # (no pointer parameters: nothing to size).
+    'GL_ARB_texture_storage', 'GL_ARB_texture_multisample',
 ]
 # Single commands and enums of later GL versions, without the rest of their
 # version: GL 1.x programs (and the libraries they link, GLUT, SDL, GLFW,

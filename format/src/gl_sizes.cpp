@@ -31,7 +31,7 @@ size_t pname_count(uint32_t pname) {
       return 3;
     case GL_DEPTH_RANGE: case GL_LINE_WIDTH_RANGE: case GL_POINT_SIZE_RANGE: case GL_MAX_VIEWPORT_DIMS:
     case GL_POLYGON_MODE: case GL_MAP1_GRID_DOMAIN: case GL_MAP2_GRID_SEGMENTS: case GL_ALIASED_POINT_SIZE_RANGE:
-    case GL_ALIASED_LINE_WIDTH_RANGE:
+    case GL_ALIASED_LINE_WIDTH_RANGE: case GL_SAMPLE_POSITION:
       return 2;
     case GL_COMPRESSED_TEXTURE_FORMATS:
       return 0;  // GL_NUM_COMPRESSED_TEXTURE_FORMATS values: the caller asks GL

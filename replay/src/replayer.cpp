@@ -616,9 +616,9 @@ struct Replayer::Impl final : DispatchHooks {
         add_note(std::string("the program's own GL error (the GL spec requires it): ") + gl_error_name(e) +
                      " raised by " + c->fn->name,
                  c->number);
-      } else if (!c && e == GL_INVALID_OPERATION && expected_in_frame > 0) {
-        add_note("the program's own GL errors (the GL spec requires them): GL_INVALID_OPERATION in frame " +
-                     std::to_string(frames),
+      } else if (!c && expected_in_frame.count(e)) {
+        add_note(std::string("the program's own GL error (the GL spec requires it): ") + gl_error_name(e) +
+                     " in a frame's calls (--check-errors names the call)",
                  frame_first_call);
       } else if (c) {
         what = std::string(gl_error_name(e)) + " raised by " + c->fn->name;
@@ -631,9 +631,66 @@ struct Replayer::Impl final : DispatchHooks {
       }
       if (drained.size() < 64) drained.push_back({e, what});
     }
-    expected_in_frame = 0;
+    expected_in_frame.clear();
   }
-  uint64_t expected_in_frame = 0;  // calls of this frame that the GL spec says raise GL_INVALID_OPERATION
+  // Errors the GL spec requires of calls of this frame (per-frame checks).
+  std::unordered_set<GLenum> expected_in_frame;
+
+  // Matrix stack depths the trace's own calls imply, per matrix mode (and
+  // texture unit): a glPopMatrix at depth 0 raises GL_STACK_UNDERFLOW on
+  // every implementation. Display lists that change matrix stacks make the
+  // depths unknown from their first call on (tracking stops: no claim).
+  struct StackTracking {
+    bool valid = true;
+    GLenum mode = GL_MODELVIEW;
+    GLenum unit = GL_TEXTURE0;
+    std::unordered_map<uint64_t, int> depth;  // (mode, unit) -> pushes not popped
+    bool list_has_stack_ops = false;          // the list being compiled
+    std::unordered_set<uint64_t> stack_lists;  // trace list names that change them
+  } stacks;
+  uint64_t stack_key() const {
+    return uint64_t(stacks.mode) << 32 | (stacks.mode == GL_TEXTURE ? stacks.unit : 0);
+  }
+  void track_stacks(const trace::Call& c, size_t fi) {
+    const bool compiling = d.compiling_list;
+    const bool executes = !compiling || compile_and_execute;
+    if (fi == F(glNewList)) {
+      stacks.list_has_stack_ops = false;
+      compile_and_execute = c.nargs > 1 && c.args[1].u == GL_COMPILE_AND_EXECUTE;
+      compiling_list_name = c.args[0].u;
+      return;
+    }
+    if (fi == F(glEndList)) {
+      if (stacks.list_has_stack_ops) stacks.stack_lists.insert(compiling_list_name);
+      return;
+    }
+    if (fi == F(glCallList) || fi == F(glCallLists)) {
+      if (!stacks.stack_lists.empty()) stacks.valid = false;  // which lists run is not worth decoding
+      return;
+    }
+    const bool stack_op = fi == F(glMatrixMode) || fi == F(glPushMatrix) || fi == F(glPopMatrix) ||
+                          fi == F(glActiveTexture) || fi == F(glActiveTextureARB);
+    if (!stack_op) return;
+    if (compiling) stacks.list_has_stack_ops = true;
+    if (!executes || d.begin_depth > 0 || !stacks.valid) return;
+    if (fi == F(glMatrixMode)) {
+      stacks.mode = static_cast<GLenum>(c.args[0].u);
+    } else if (fi == F(glActiveTexture) || fi == F(glActiveTextureARB)) {
+      stacks.unit = static_cast<GLenum>(c.args[0].u);
+    } else if (fi == F(glPushMatrix)) {
+      ++stacks.depth[stack_key()];  // an overflow is not claimed: depths are the implementation's
+    } else {
+      int& depth = stacks.depth[stack_key()];
+      if (depth > 0) {
+        --depth;
+      } else {
+        d.expected_error = GL_STACK_UNDERFLOW;
+        expected_in_frame.insert(GL_STACK_UNDERFLOW);
+      }
+    }
+  }
+  bool compile_and_execute = false;
+  uint64_t compiling_list_name = 0;
 
   // The program's glGetError: it gets the errors the replay's checks took
   // first, then the backend's; its recorded answer says which errors the
@@ -675,7 +732,8 @@ struct Replayer::Impl final : DispatchHooks {
   // ---- queries (verify) ----
   void after_call(const trace::Call& c, const api::Function* m) {
     const size_t fi = api::index_of(m);
-    if (fi == F(glEnd) && d.expected_error == GL_INVALID_OPERATION) ++expected_in_frame;
+    if (fi == F(glEnd) && d.expected_error == GL_INVALID_OPERATION) expected_in_frame.insert(GL_INVALID_OPERATION);
+    track_stacks(c, fi);
     if (fi == F(glUnmapBuffer) || fi == F(glUnmapBufferARB)) {
       pending_unmap = true;
       pending_unmap_target = static_cast<GLenum>(c.args[0].u);

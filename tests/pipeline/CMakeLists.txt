@@ -84,8 +84,9 @@ target_compile_definitions(softgl_part3_tests PRIVATE
   GL_GLEXT_PROTOTYPES=1
   SOFTGL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SOFTGL_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(softgl_part3_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
-# the API model's X-macro list (gltape/gl_functions.inc) for the coverage test
+# the API model (gltape_format's api::functions(), with each function's
+# feature) for the coverage test
+target_link_libraries(softgl_part3_tests PRIVATE softgl_core gltape_format GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
 target_include_directories(softgl_part3_tests PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(softgl_part3_tests gltape_api_gen)
 target_link_options(softgl_part3_tests PRIVATE -Wl,--exclude-libs,ALL)

@@ -53,6 +53,14 @@ if(PROG_EGL_FOUND)
 else()
   message(STATUS "tests/programs: egl not found, prog-egl-* not built")
 endif()
+# fidelity/NAME.c -> prog-fidelity-NAME: small GLUT programs, each making one
+# kind of readback or query that a replay must give back the same
+# (tests/replay registers their tests from fidelity/fidelity_tests.cmake).
+file(GLOB fidelity_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fidelity/*.c)
+foreach(src IN LISTS fidelity_sources)
+  get_filename_component(n ${src} NAME_WE)
+  gltape_program(fidelity-${n} fidelity/${n}.c GLUT::GLUT OpenGL::GL Threads::Threads m)
+endforeach()
 add_custom_target(test-programs DEPENDS ${prog_targets})
 set_property(GLOBAL PROPERTY GLTAPE_PROGRAM_TARGETS ${prog_targets})
 

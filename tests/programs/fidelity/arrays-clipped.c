@@ -8,7 +8,8 @@
  * provoking vertex's colour must survive clipping). Each step is read back.
  * (Lines clipped by the window's edges are left out: Mesa's llvmpipe draws
  * a few of their pixels differently in a GLX window and in an OSMesa
- * buffer, see replay/README.md.)
+ * buffer, see replay/README.md.) Last, a glPopMatrix underflow the program
+ * never checks: a program's own error, not a replay fault.
  */
 #include "fidelity.h"
 
@@ -85,6 +86,14 @@ static void draw(void)
     glDisableClientState(GL_VERTEX_ARRAY);
     glShadeModel(GL_SMOOTH);
     printf("error 0x%x\n", glGetError());
+    /* the program's own bug, never checked with glGetError (a flight
+       simulator pops its projection matrix once too often every frame):
+       every GL raises GL_STACK_UNDERFLOW, so it is no replay fault */
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glPopMatrix();
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
 }
 
 int main(int argc, char **argv)
