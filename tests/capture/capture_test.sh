@@ -61,7 +61,7 @@ procaddress)  # functions outside the model: one Untraced record each, only for 
     complete t.gltape || fail "trace not finished"
     # the two it called (less any that the model has come to record as calls)
     want=""
-    for f in glGetVertexAttribfv glVertexAttrib4f; do
+    for f in glClearDepthf glDepthRangef; do
         "$GLTAPE" dump t.gltape | grep -Eq "^[0-9]+ $f\(" || want="$want$f "
     done
     got=$(untraced t.gltape)

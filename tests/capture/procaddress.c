@@ -3,11 +3,10 @@
  * that a program looks up are reported (one Untraced record each) only when
  * it calls them, and work as if called directly (capture.procaddress).
  *
- *   (default)  raw GLX, 128x96: looks up 50 GL 2.0+ functions outside the
- *              model with glXGetProcAddressARB (some also with
- *              glXGetProcAddress), calls 2 of them, glVertexAttrib4f with
- *              float arguments and glGetVertexAttribfv to read them back,
- *              draws one frame.
+ *   (default)  raw GLX, 128x96: looks up 50 GL 3.0-4.3 functions outside
+ *              the model with glXGetProcAddressARB, calls 2 of them with
+ *              float arguments, glDepthRangef and glClearDepthf, reads the
+ *              values back with glGetFloatv, draws one frame.
  *   --self     no GL: looks up functions of this executable with GL-like
  *              names through dlsym (it is built with exported symbols) and
  *              calls 3 of them: one with 7 integer and 10 floating-point
@@ -135,17 +134,18 @@ static int self_test(void)
 /* ---- default: GL functions outside the model ---- */
 
 static const char *const kNames[] = {
-    "glVertexAttrib4f", "glGetVertexAttribfv",  /* the two it calls */
-    "glCreateShader", "glShaderSource", "glCompileShader", "glGetShaderiv", "glGetShaderInfoLog",
-    "glCreateProgram", "glAttachShader", "glLinkProgram", "glGetProgramiv", "glUseProgram", "glDeleteShader",
-    "glDeleteProgram", "glGetUniformLocation", "glUniform1f", "glUniform2f", "glUniform3f", "glUniform4f",
-    "glUniform1i", "glUniformMatrix4fv", "glGetAttribLocation", "glBindAttribLocation",
-    "glEnableVertexAttribArray", "glDisableVertexAttribArray", "glVertexAttribPointer", "glVertexAttrib1f",
-    "glVertexAttrib2f", "glVertexAttrib3f", "glGenVertexArrays", "glBindVertexArray", "glDeleteVertexArrays",
-    "glIsVertexArray", "glDrawBuffers", "glStencilFuncSeparate", "glStencilMaskSeparate",
-    "glBlendEquationSeparate", "glIsShader", "glIsProgram", "glGetProgramInfoLog", "glValidateProgram",
-    "glClampColor", "glDebugMessageCallback", "glObjectLabel", "glUniform2i", "glUniform3i", "glUniform4i",
-    "glUniform1fv", "glGetUniformfv", "glDetachShader",
+    "glDepthRangef", "glClearDepthf",  /* the two it calls (GL 4.1, GL_ARB_ES2_compatibility) */
+    "glGenVertexArrays", "glBindVertexArray", "glDeleteVertexArrays", "glIsVertexArray", "glClampColor",
+    "glDebugMessageCallback", "glObjectLabel", "glBindFragDataLocation", "glUniform1ui", "glGetUniformuiv",
+    "glVertexAttribI4i", "glClearBufferfv", "glClearBufferiv", "glBeginTransformFeedback",
+    "glEndTransformFeedback", "glTransformFeedbackVaryings", "glBeginConditionalRender",
+    "glEndConditionalRender", "glColorMaski", "glEnablei", "glDisablei", "glIsEnabledi", "glTexBuffer",
+    "glPrimitiveRestartIndex", "glCopyBufferSubData", "glGetUniformIndices", "glGetActiveUniformsiv",
+    "glUniformBlockBinding", "glDrawArraysInstanced", "glDrawElementsInstanced", "glFenceSync", "glIsSync",
+    "glDeleteSync", "glClientWaitSync", "glWaitSync", "glGetInteger64v", "glGetSynciv", "glGenSamplers",
+    "glDeleteSamplers", "glBindSampler", "glSamplerParameteri", "glQueryCounter", "glGetQueryObjecti64v",
+    "glVertexAttribDivisor", "glPatchParameteri", "glMinSampleShading", "glBlendFunci",
+    "glGenTransformFeedbacks",
 };
 enum { kNameCount = sizeof kNames / sizeof kNames[0] };
 
@@ -172,14 +172,18 @@ static int glx_test(void)
     if (failures)
         return 1;
 
-    PFNGLVERTEXATTRIB4FPROC vertex_attrib = (PFNGLVERTEXATTRIB4FPROC)found[0];
-    PFNGLGETVERTEXATTRIBFVPROC get_vertex_attrib = (PFNGLGETVERTEXATTRIBFVPROC)found[1];
+    PFNGLDEPTHRANGEFPROC depth_range = (PFNGLDEPTHRANGEFPROC)found[0];
+    PFNGLCLEARDEPTHFPROC clear_depth = (PFNGLCLEARDEPTHFPROC)found[1];
     for (int round = 0; round < 3; round++) {
-        const float want[4] = {1.5f + (float)round, -2.25f, 3.125f, 0.001f};
-        vertex_attrib(1, want[0], want[1], want[2], want[3]);
-        GLfloat got[4] = {0, 0, 0, 0};
-        get_vertex_attrib(1, GL_CURRENT_VERTEX_ATTRIB, got);
-        check(memcmp(got, want, sizeof want) == 0, "glVertexAttrib4f's floats read back");
+        const GLfloat near_far[2] = {0.125f + 0.0625f * (float)round, 0.875f};
+        const GLfloat clear = 0.375f + 0.125f * (float)round;
+        depth_range(near_far[0], near_far[1]);
+        clear_depth(clear);
+        GLfloat got_range[2] = {0, 0}, got_clear = 0;
+        glGetFloatv(GL_DEPTH_RANGE, got_range);
+        glGetFloatv(GL_DEPTH_CLEAR_VALUE, &got_clear);
+        check(got_range[0] == near_far[0] && got_range[1] == near_far[1], "glDepthRangef's floats read back");
+        check(got_clear == clear, "glClearDepthf's float read back");
     }
     check(glGetError() == GL_NO_ERROR, "no GL error");
 
