@@ -38,7 +38,9 @@ inline int16_t to_accum(float v) {
 // AVX2 rows of GL_ACCUM, GL_LOAD and GL_RETURN (no colour mask), 8
 // components per step: the scalar loops' IEEE operations lane by lane
 // (divisions stay divisions), so the bits are the same. Returns the number
-// of components done; the scalar loop does the rest.
+// of components done; the scalar loop does the rest. Each source pixel is
+// ORed with alpha_or (0xFF000000 for a buffer without alpha bits: alpha
+// reads 1.0, framebuffer.h; else 0).
 __attribute__((target("avx2"))) inline __m256i to_accum8(__m256 v) {
   const __m256 one = _mm256_set1_ps(1.0f), scale = _mm256_set1_ps(kAccumScale);
   v = _mm256_min_ps(_mm256_max_ps(v, _mm256_set1_ps(-1.0f)), one);  // clamp (v not NaN)
@@ -61,8 +63,9 @@ __attribute__((target("avx2"))) inline void store_i16x8(int16_t* a, __m256i v) {
 }
 
 __attribute__((target("avx2"))) int accum_row_avx2(GLenum op, float value, int16_t* a, const uint8_t* p,
-                                                   uint8_t* const* dst, int ndst, int n) {
+                                                   uint32_t alpha_or, uint8_t* const* dst, int ndst, int n) {
   const __m256 scale = _mm256_set1_ps(kAccumScale), f255 = _mm256_set1_ps(255.0f), val = _mm256_set1_ps(value);
+  const __m128i aor = _mm_set1_epi32(int(alpha_or));
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     const __m256 av = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i))));
@@ -78,7 +81,8 @@ __attribute__((target("avx2"))) int accum_row_avx2(GLenum op, float value, int16
       for (int k = 0; k < ndst; ++k) _mm_storel_epi64(reinterpret_cast<__m128i*>(dst[k] + i), b);
       continue;
     }
-    const __m256 pv = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + i))));
+    const __m128i p8 = _mm_or_si128(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + i)), aor);
+    const __m256 pv = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(p8));
     const __m256 term = _mm256_mul_ps(val, _mm256_div_ps(pv, f255));
     const __m256 v = op == GL_ACCUM ? _mm256_add_ps(_mm256_div_ps(av, scale), term) : term;
     store_i16x8(a + i, to_accum8(v));
@@ -120,9 +124,10 @@ SGL_AVX512 inline __m256i to_accum16(__m512 v) {
   return _mm512_cvtsepi32_epi16(r);
 }
 
-SGL_AVX512 int accum_row_avx512(GLenum op, float value, int16_t* a, const uint8_t* p, uint8_t* const* dst, int ndst,
-                                int n) {
+SGL_AVX512 int accum_row_avx512(GLenum op, float value, int16_t* a, const uint8_t* p, uint32_t alpha_or,
+                                uint8_t* const* dst, int ndst, int n) {
   const __m512 f255 = _mm512_set1_ps(255.0f), val = _mm512_set1_ps(value);
+  const __m128i aor = _mm_set1_epi32(int(alpha_or));
   const double inv_scale = 1.0 / 32767.0, inv_255 = 1.0 / 255.0;
   int i = 0;
   for (; i + 16 <= n; i += 16) {
@@ -137,7 +142,8 @@ SGL_AVX512 int accum_row_avx512(GLenum op, float value, int16_t* a, const uint8_
       for (int k = 0; k < ndst; ++k) _mm_storeu_si128(reinterpret_cast<__m128i*>(dst[k] + i), b);
       continue;
     }
-    const __m512 pv = div16(_mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i))), inv_255);
+    const __m128i p8 = _mm_or_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i)), aor);
+    const __m512 pv = div16(_mm512_cvtepu8_epi32(p8), inv_255);
     const __m512 term = _mm512_mul_ps(val, pv);
     const __m512 v = op == GL_ACCUM ? _mm512_add_ps(av, term) : term;
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(a + i), to_accum16(v));
@@ -160,6 +166,9 @@ void run_accum(const AccumJob& j, int x0, int y0, int x1, int y1) {
                     (j.op == GL_ACCUM || j.op == GL_LOAD || (j.op == GL_RETURN && all_mask));
 #endif
   const int n = (x1 - x0) * 4;  // components of a row
+  // GL_ACCUM and GL_LOAD read alpha 1.0 from a buffer without alpha bits
+  // (framebuffer.h): each source component is ORed with aor[component & 3]
+  const uint8_t aor[4] = {0, 0, 0, uint8_t(j.src.alpha ? 0 : 255)};
   for (int y = y0; y < y1; ++y) {
     int16_t* a = &j.accum[(static_cast<size_t>(y) * j.width + x0) * 4];
     int start = 0;  // components done by the SIMD row; the scalar loops do the rest
@@ -169,19 +178,20 @@ void run_accum(const AccumJob& j, int x0, int y0, int x1, int y1) {
       if (j.op == GL_RETURN)
         for (int bi = 0; bi < j.ndst; ++bi) dst[bi] = j.dst[bi].pixel(x0, y);
       const uint8_t* p = j.op == GL_RETURN ? nullptr : j.src.pixel(x0, y);
-      start = cpu_has_avx512() ? accum_row_avx512(j.op, value, a, p, dst, j.ndst, n)
-                               : accum_row_avx2(j.op, value, a, p, dst, j.ndst, n);
+      const uint32_t alpha_or = j.src.alpha ? 0u : 0xFF000000u;
+      start = cpu_has_avx512() ? accum_row_avx512(j.op, value, a, p, alpha_or, dst, j.ndst, n)
+                               : accum_row_avx2(j.op, value, a, p, alpha_or, dst, j.ndst, n);
     }
 #endif
     switch (j.op) {
       case GL_ACCUM: {
         const uint8_t* p = j.src.pixel(x0, y);
-        for (int i = start; i < n; ++i) a[i] = to_accum(a[i] / kAccumScale + value * (p[i] / 255.0f));
+        for (int i = start; i < n; ++i) a[i] = to_accum(a[i] / kAccumScale + value * ((p[i] | aor[i & 3]) / 255.0f));
         break;
       }
       case GL_LOAD: {
         const uint8_t* p = j.src.pixel(x0, y);
-        for (int i = start; i < n; ++i) a[i] = to_accum(value * (p[i] / 255.0f));
+        for (int i = start; i < n; ++i) a[i] = to_accum(value * ((p[i] | aor[i & 3]) / 255.0f));
         break;
       }
       case GL_ADD:

@@ -125,7 +125,7 @@ void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum 
       if (sx < 0 || sx >= fb.width) continue;
       uint8_t* out = row + static_cast<size_t>(i) * ncomp * tsize;
       if (format == GL_RGBA && type == GL_UNSIGNED_BYTE) {
-        std::memcpy(out, src->pixel(sx, sy), 4);
+        src->read(sx, sy, out);  // alpha 255 without alpha bits
         continue;
       }
       double comp[4];
@@ -134,7 +134,8 @@ void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum 
       } else if (format == GL_STENCIL_INDEX) {
         comp[0] = *fb.stencil_at(sx, sy);
       } else {
-        const uint8_t* p = src->pixel(sx, sy);
+        uint8_t p[4];
+        src->read(sx, sy, p);
         double r = p[0] / 255.0, g = p[1] / 255.0, b = p[2] / 255.0, a = p[3] / 255.0;
         switch (format) {
           case GL_RED: comp[0] = r; break;

@@ -327,6 +327,7 @@ struct RasterQueue;  // raster_queue.h
 struct Context {
   // configuration
   int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
+  int alpha_bits = 8;  // 0: the window framebuffer has no alpha bits (framebuffer.h)
   Framebuffer fb;
   bool ever_current = false;
 

@@ -93,7 +93,8 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, 
         case PixelKind::Depth: o[0] = fb.has_depth() ? float(double(*fb.depth_at(sx, sy)) / kDepthMax) : 0.0f; break;
         case PixelKind::Stencil: o[0] = fb.has_stencil() ? float(*fb.stencil_at(sx, sy)) : 0.0f; break;
         default: {
-          const uint8_t* p = src->pixel(sx, sy);
+          uint8_t p[4];
+          src->read(sx, sy, p);  // alpha 1.0 without alpha bits
           for (int k = 0; k < 4; ++k) o[k] = p[k] / 255.0f;
         }
       }

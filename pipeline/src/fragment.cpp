@@ -114,8 +114,8 @@ uint8_t logic_op(GLenum op, uint8_t s, uint8_t d) {
   }
 }
 
-void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out) {
-  float d[4] = {px[0] / 255.0f, px[1] / 255.0f, px[2] / 255.0f, px[3] / 255.0f};
+void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out, bool dst_alpha) {
+  float d[4] = {px[0] / 255.0f, px[1] / 255.0f, px[2] / 255.0f, dst_alpha ? px[3] / 255.0f : 1.0f};
   const float* cc = cb.blend_color.v;
   for (int k = 0; k < 3; ++k) {
     float r = blend_equation(cb.blend_eq_rgb, s[k], blend_factor_rgb(cb.blend_src_rgb, s, d, cc, k), d[k],
@@ -191,7 +191,7 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
     if (cb.logic_op) {
       for (int k = 0; k < 4; ++k) out[k] = logic_op(cb.logic_op_mode, float_to_u8(c[k]), px[k]);
     } else if (cb.blend) {
-      blend_pixel(cb, c.v, px, out);
+      blend_pixel(cb, c.v, px, out, fs.buffers[bi]->alpha);
     } else {
       for (int k = 0; k < 4; ++k) out[k] = float_to_u8(c[k]);
     }

@@ -58,8 +58,10 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
 // The alpha test of a fragment whose clamped alpha is a.
 bool alpha_test_passes(const ColorBufferState& cb, float a);
 
-// Blending of the clamped source colour s with the stored RGBA8 pixel px.
-void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out);
+// Blending of the clamped source colour s with the stored RGBA8 pixel px;
+// dst_alpha false (a buffer without alpha bits, framebuffer.h): the
+// destination alpha is 1.0, whatever px[3] holds.
+void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out, bool dst_alpha);
 // GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA with GL_FUNC_ADD for both colour and
 // alpha: the blending the SIMD spans do in vectors.
 inline bool blend_is_over(const ColorBufferState& cb) {

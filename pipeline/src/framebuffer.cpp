@@ -2,7 +2,7 @@
 
 namespace sgl {
 
-void Framebuffer::bind(void* user, int w, int h, int row_length, bool y_up, bool want_depth,
+void Framebuffer::bind(void* user, int w, int h, int row_length, bool y_up, bool want_alpha, bool want_depth,
                        bool want_stencil, bool want_accum) {
   bool resized = (w != width || h != height);
   width = w;
@@ -22,6 +22,7 @@ void Framebuffer::bind(void* user, int w, int h, int row_length, bool y_up, bool
   front.stride = w * 4;
   front.y_up = true;
   front.height = h;
+  back.alpha = front.alpha = want_alpha;
 }
 
 void Framebuffer::set_layout(int row_length, bool y_up) {

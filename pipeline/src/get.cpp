@@ -168,7 +168,9 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE: put(r, Kind::Float, {1.0, kMaxPointSize}); return true;
     case GL_POINT_SIZE_GRANULARITY: case GL_LINE_WIDTH_GRANULARITY: put(r, Kind::Float, {1.0}); return true;
     case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: put(r, Kind::Float, {1.0, kMaxLineWidth}); return true;
-    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: put(r, Kind::Int, {8.0}); return true;
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: put(r, Kind::Int, {8.0}); return true;
+    case GL_ALPHA_BITS:  // the window's (0 without alpha bits); a framebuffer object's colour has 8
+      put(r, Kind::Int, {ctx->p3.framebuffer_binding != 0 || ctx->alpha_bits ? 8.0 : 0.0}); return true;
     case GL_INDEX_BITS: put(r, Kind::Int, {0.0}); return true;
     case GL_DEPTH_BITS: put(r, Kind::Int, {ctx->fb.has_depth() || (!ctx->ever_current && ctx->depth_bits) ? 24.0 : 0.0}); return true;
     case GL_STENCIL_BITS: put(r, Kind::Int, {ctx->stencil_bits ? 8.0 : 0.0}); return true;

@@ -27,9 +27,14 @@ OsContext* current_os() {
   return c ? static_cast<OsContext*>(c->owner) : nullptr;
 }
 
-OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
+// The window framebuffer: parked in p3.window_fb while a framebuffer object
+// is installed (framebuffer_object.cpp), ctx->fb otherwise.
+Framebuffer& window_fb(Context& gl) { return gl.p3.fbo_installed ? gl.p3.window_fb : gl.fb; }
+
+OSMesaContext create(GLenum format, GLint alpha, GLint depth, GLint stencil, GLint accum) {
   if (format != OSMESA_RGBA) return nullptr;
   OsContext* c = new OsContext;
+  c->gl.alpha_bits = alpha > 0 ? 8 : 0;
   c->gl.depth_bits = depth > 0 ? 24 : 0;
   c->gl.stencil_bits = stencil > 0 ? 8 : 0;
   c->gl.accum_bits = accum > 0 ? 16 : 0;
@@ -44,16 +49,16 @@ OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
 
 extern "C" {
 
-OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext) { return create(format, 24, 8, 0); }
+OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext) { return create(format, 8, 24, 8, 0); }
 
 OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBits,
                                      OSMesaContext) {
-  return create(format, depthBits, stencilBits, accumBits);
+  return create(format, 8, depthBits, stencilBits, accumBits);
 }
 
 OSMesaContext OSMesaCreateContextAttribs(const int* attribs, OSMesaContext) {
   GLenum format = OSMESA_RGBA;
-  int depth = 24, stencil = 8, accum = 0, major = 1, minor = 0;
+  int alpha = 8, depth = 24, stencil = 8, accum = 0, major = 1, minor = 0;
   for (int i = 0; attribs && attribs[i]; i += 2) {
     int v = attribs[i + 1];
     switch (attribs[i]) {
@@ -61,6 +66,7 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribs, OSMesaContext) {
       case OSMESA_DEPTH_BITS: depth = v; break;
       case OSMESA_STENCIL_BITS: stencil = v; break;
       case OSMESA_ACCUM_BITS: accum = v; break;
+      case SOFTGL_ALPHA_BITS: alpha = v; break;
       case OSMESA_PROFILE:
         if (v != OSMESA_COMPAT_PROFILE) return nullptr;
         break;
@@ -70,7 +76,7 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribs, OSMesaContext) {
     }
   }
   if (major > 1 || (major == 1 && minor > 5)) return nullptr;  // we implement GL 1.5
-  return create(format, depth, stencil, accum);
+  return create(format, alpha, depth, stencil, accum);
 }
 
 void OSMesaDestroyContext(OSMesaContext handle) {
@@ -94,8 +100,9 @@ GLboolean OSMesaMakeCurrent(OSMesaContext handle, void* buffer, GLenum type, GLs
   c->buffer = buffer;
   Context& gl = c->gl;
   raster_flush(&gl);
-  gl.fb.bind(buffer, width, height, c->row_length, c->y_up, gl.depth_bits > 0, gl.stencil_bits > 0,
-             gl.accum_bits > 0);
+  // the window's buffers, also while a framebuffer object is bound (it stays bound)
+  window_fb(gl).bind(buffer, width, height, c->row_length, c->y_up, gl.alpha_bits > 0, gl.depth_bits > 0,
+                     gl.stencil_bits > 0, gl.accum_bits > 0);
   if (!gl.ever_current) {
     gl.ever_current = true;
     gl.viewport.w = width;
@@ -121,7 +128,7 @@ void OSMesaPixelStore(GLint pname, GLint value) {
     default: return;
   }
   raster_flush(&c->gl);
-  c->gl.fb.set_layout(c->row_length, c->y_up);
+  window_fb(c->gl).set_layout(c->row_length, c->y_up);
 }
 
 void OSMesaGetIntegerv(GLint pname, GLint* value) {
@@ -132,8 +139,8 @@ void OSMesaGetIntegerv(GLint pname, GLint* value) {
   }
   if (!c) return;
   switch (pname) {
-    case OSMESA_WIDTH: *value = c->gl.fb.width; break;
-    case OSMESA_HEIGHT: *value = c->gl.fb.height; break;
+    case OSMESA_WIDTH: *value = window_fb(c->gl).width; break;
+    case OSMESA_HEIGHT: *value = window_fb(c->gl).height; break;
     case OSMESA_FORMAT: *value = static_cast<GLint>(c->format); break;
     case OSMESA_TYPE: *value = GL_UNSIGNED_BYTE; break;
     case OSMESA_ROW_LENGTH: *value = c->row_length; break;
@@ -145,16 +152,16 @@ void OSMesaGetIntegerv(GLint pname, GLint* value) {
 GLboolean OSMesaGetDepthBuffer(OSMesaContext handle, GLint* width, GLint* height, GLint* bytesPerValue,
                                void** buffer) {
   OsContext* c = from_handle(handle);
-  if (!c || !c->gl.fb.has_depth()) {
+  if (!c || !window_fb(c->gl).has_depth()) {
     *width = *height = *bytesPerValue = 0;
     *buffer = nullptr;
     return GL_FALSE;
   }
   raster_flush(&c->gl);
-  *width = c->gl.fb.width;
-  *height = c->gl.fb.height;
+  *width = window_fb(c->gl).width;
+  *height = window_fb(c->gl).height;
   *bytesPerValue = 4;
-  *buffer = c->gl.fb.depth.data();
+  *buffer = window_fb(c->gl).depth.data();
   return GL_TRUE;
 }
 
@@ -166,8 +173,8 @@ GLboolean OSMesaGetColorBuffer(OSMesaContext handle, GLint* width, GLint* height
     return GL_FALSE;
   }
   raster_flush(&c->gl);
-  *width = c->gl.fb.width;
-  *height = c->gl.fb.height;
+  *width = window_fb(c->gl).width;
+  *height = window_fb(c->gl).height;
   *format = static_cast<GLint>(c->format);
   *buffer = c->buffer;
   return GL_TRUE;
@@ -200,7 +207,7 @@ void softgl_swap_buffers(OSMesaContext handle) {
   OsContext* c = from_handle(handle);
   if (!c || !c->buffer) return;
   raster_flush(&c->gl);
-  Framebuffer& fb = c->gl.fb;
+  Framebuffer& fb = window_fb(c->gl);
   for (int y = 0; y < fb.height; ++y) std::memcpy(fb.front_buffer().pixel(0, y), fb.back.pixel(0, y), size_t(fb.width) * 4);
 }
 
@@ -208,19 +215,19 @@ GLboolean softgl_get_front_buffer(OSMesaContext handle, GLint* width, GLint* hei
   OsContext* c = from_handle(handle);
   if (!c || !c->buffer) return GL_FALSE;
   raster_flush(&c->gl);
-  *width = c->gl.fb.width;
-  *height = c->gl.fb.height;
-  *buffer = c->gl.fb.front_buffer().data;
+  *width = window_fb(c->gl).width;
+  *height = window_fb(c->gl).height;
+  *buffer = window_fb(c->gl).front_buffer().data;
   return GL_TRUE;
 }
 
 GLboolean softgl_get_stencil_buffer(OSMesaContext handle, GLint* width, GLint* height, void** buffer) {
   OsContext* c = from_handle(handle);
-  if (!c || !c->gl.fb.has_stencil()) return GL_FALSE;
+  if (!c || !window_fb(c->gl).has_stencil()) return GL_FALSE;
   raster_flush(&c->gl);
-  *width = c->gl.fb.width;
-  *height = c->gl.fb.height;
-  *buffer = c->gl.fb.stencil.data();
+  *width = window_fb(c->gl).width;
+  *height = window_fb(c->gl).height;
+  *buffer = window_fb(c->gl).stencil.data();
   return GL_TRUE;
 }
 

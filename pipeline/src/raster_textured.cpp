@@ -191,6 +191,7 @@ __attribute__((always_inline)) inline void textured_row(const GeneralTri& g, con
   const RasterVertex& B = *s.v[1];
   const RasterVertex& C = *s.v[2];
   const ColorBufferState& cb = g.cb;
+  const bool dst_alpha = fs.buffers[0]->alpha;  // blend_pixel's destination alpha
   const StencilFace& sf = *t.sf;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
   for (int x = xa; x < xb; ++x, e0 += st0, e1 += st1, e2 += st2) {
@@ -285,7 +286,7 @@ __attribute__((always_inline)) inline void textured_row(const GeneralTri& g, con
     if (!t.alpha_first) c = shade();
     uint8_t* px = crow + 4 * size_t(x);
     if (cb.blend) {
-      blend_pixel(cb, c.v, px, px);
+      blend_pixel(cb, c.v, px, px, dst_alpha);
     } else {
       for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
     }
@@ -807,6 +808,7 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
   const bool depth_on = t.depth_on, depth_write = t.depth_write, alpha_first = t.alpha_first;
   const bool stencil_on = t.stencil_on, fog = g.fs.fog;
   const bool blend_over = blend_is_over(cb);
+  const bool dst_alpha = g.fs.buffers[0]->alpha;  // blend_pixel's destination alpha
   const GLenum depth_func = t.depth_func;
   const StencilFace& sf = *t.sf;
   const __m256 alpha_ref = _mm256_set1_ps(cb.alpha_ref);
@@ -998,7 +1000,7 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
         if (!(pass >> l & 1)) continue;
         const float sc[4] = {cl[0][l], cl[1][l], cl[2][l], cl[3][l]};
         uint8_t* p8 = crow + 4 * size_t(x + l);
-        blend_pixel(cb, sc, p8, p8);
+        blend_pixel(cb, sc, p8, p8, dst_alpha);
       }
       continue;
     }

@@ -523,7 +523,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
           if (!pl[l]) continue;
           const float sc[4] = {cl[0][l], cl[1][l], cl[2][l], cl[3][l]};
           uint8_t* px = row + 4 * size_t(x + l);
-          blend_pixel(*t.cb, sc, px, px);
+          blend_pixel(*t.cb, sc, px, px, t.buf.alpha);
         }
         continue;
       }
@@ -916,7 +916,7 @@ void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {
       }
       if (!have_color) color_at(x, e0, e1, e2, c);
       if constexpr (BLEND) {
-        blend_pixel(*t.cb, c, px, px);
+        blend_pixel(*t.cb, c, px, px, t.buf.alpha);
       } else {
         for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
       }

@@ -676,7 +676,8 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, bool depth, std:
       if (depth) {
         if (fb.has_depth()) o[0] = float(double(*fb.depth_at(px, py)) / kDepthMax);
       } else if (cb->data) {
-        const uint8_t* p = cb->pixel(px, py);
+        uint8_t p[4];
+        cb->read(px, py, p);  // alpha 1.0 without alpha bits
         for (int c = 0; c < 4; ++c) o[c] = p[c] / 255.0f;
       }
     }

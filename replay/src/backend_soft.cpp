@@ -1,6 +1,10 @@
 // soft: the built-in pipeline (pipeline/, softgl_core) through its OSMesa API.
 // gl* entry points come only from softgl_get_proc_address; gltape links the
 // pipeline with --exclude-libs,ALL so its names never reach the global scope.
+// A trace's visual without alpha bits (rgba 8/8/8/0) gets a context without
+// them (SOFTGL_ALPHA_BITS 0: reads, blending and GL_ALPHA_BITS see alpha 1.0,
+// as the original driver did); its buffer stays RGBA8 and read_buffers gives
+// alpha 255 there, what the window shows.
 #include <softgl/softgl.h>
 
 #include <cstring>
@@ -36,12 +40,20 @@ class SoftBackend final : public Backend {
       if (it != contexts_.end()) share_ctx = it->second.ctx;
     }
     GLint accum = (cfg.accum_red | cfg.accum_green | cfg.accum_blue | cfg.accum_alpha) ? 16 : 0;
-    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, cfg.depth ? 24 : 0, cfg.stencil ? 8 : 0, accum, share_ctx);
+    const bool alpha = cfg.alpha != 0;
+    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
+                           SOFTGL_ALPHA_BITS,   alpha ? 8 : 0,
+                           OSMESA_DEPTH_BITS,   cfg.depth ? 24 : 0,
+                           OSMESA_STENCIL_BITS, cfg.stencil ? 8 : 0,
+                           OSMESA_ACCUM_BITS,   accum,
+                           0};
+    OSMesaContext c = OSMesaCreateContextAttribs(attribs, share_ctx);
     if (!c) {
-      *err = "soft backend: OSMesaCreateContextExt failed";
+      *err = "soft backend: OSMesaCreateContextAttribs failed";
       return false;
     }
     contexts_[id].ctx = c;
+    contexts_[id].alpha = alpha;
     return true;
   }
 
@@ -105,6 +117,8 @@ class SoftBackend final : public Backend {
     out->width = current_->width;
     out->height = current_->height;
     out->color.assign(current_->buffer.begin(), current_->buffer.begin() + static_cast<std::ptrdiff_t>(n * 4));
+    if (!current_->alpha)  // the stored alpha bytes are undefined; the window shows alpha 1.0
+      for (size_t i = 0; i < n; ++i) out->color[i * 4 + 3] = 255;
     out->depth.clear();
     out->stencil.clear();
     GLint w = 0, h = 0, bpv = 0;
@@ -130,6 +144,7 @@ class SoftBackend final : public Backend {
  private:
   struct Ctx {
     OSMesaContext ctx = nullptr;
+    bool alpha = true;  // false: the visual has no alpha bits
     PixelBuffer buffer;
     uint32_t width = 0, height = 0;
   };

@@ -17,7 +17,8 @@ add_executable(softgl_tests
   test_errors.cpp
   test_state.cpp
   test_osmesa.cpp
-  test_arrays.cpp)
+  test_arrays.cpp
+  alpha_bits_test.cpp)
 target_include_directories(softgl_tests PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src
                            ${CMAKE_BINARY_DIR}/pipeline/generated)
 target_compile_definitions(softgl_tests PRIVATE
@@ -40,6 +41,13 @@ set_tests_properties(FastPath.scalar-spans PROPERTIES LABELS pipeline
 add_test(NAME FastPath.avx2-spans COMMAND softgl_tests --gtest_filter=FastPath.*)
 set_tests_properties(FastPath.avx2-spans PROPERTIES LABELS pipeline
   ENVIRONMENT "SOFTGL_SIMD=avx2;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
+# The window without alpha bits (alpha_bits_test.cpp) on the scalar and the
+# AVX2 loops too: spans, the glAccum rows.
+foreach(simd 0 avx2)
+  add_test(NAME AlphaBits.simd-${simd} COMMAND softgl_tests --gtest_filter=AlphaBits.*)
+  set_tests_properties(AlphaBits.simd-${simd} PROPERTIES LABELS pipeline
+    ENVIRONMENT "SOFTGL_SIMD=${simd};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
+endforeach()
 
 # Part 2 (textures, texgen, fog, display lists): its own executable, sharing
 # the harness (backend, image comparison, golden images) with softgl_tests.

@@ -8,6 +8,7 @@
 #include <softgl/softgl.h>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "context.h"
@@ -36,6 +37,11 @@ struct TexCase {
   float scale = 1.0f;      // unit 0's coordinates scaled (minified: the last levels)
   bool flat = false, blend = false, fog = false, alpha = false, stencil = false;
   bool blend_multiply = false;  // with blend: GL_DST_COLOR, GL_SRC_COLOR (a lightmap pass's blend)
+  GLenum blend_src = 0, blend_dst = 0;  // with blend: these functions instead
+  // 0: an RGBA window; 1: no alpha bits (SOFTGL_ALPHA_BITS 0); 2: RGBA with
+  // alpha 1.0 never written (cleared to 1, alpha write mask off: a partial
+  // mask, the general path), what a window without alpha bits reads
+  int window = 0;
 };
 
 struct Scene {
@@ -44,6 +50,7 @@ struct Scene {
   std::vector<uint8_t> stencil;
   bool eligible = false;
   bool eight_lanes = false;  // textured_rows_eight_lanes
+  std::vector<uint8_t> read;  // with c.window: glReadPixels GL_RGBA of the colour buffer
 };
 
 constexpr GLenum kWraps[] = {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
@@ -79,11 +86,18 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   const int W = 67, H = 45;  // odd sizes: partial bands
   Scene r;
   r.color.assign(size_t(W) * H * 4, 0);
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  const int attribs[] = {SOFTGL_ALPHA_BITS, c.window == 1 ? 0 : 8, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, 0};
+  OSMesaContext ctx = c.window ? OSMesaCreateContextAttribs(attribs, nullptr)
+                               : OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   OSMesaMakeCurrent(ctx, r.color.data(), GL_UNSIGNED_BYTE, W, H);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glFrustum(-1, 1, -1, 1, 1, 10);
+  if (c.window == 2) {
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  }
   glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
   glClearDepth(0.75);
   glClearStencil(0);
@@ -152,7 +166,8 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   }
   if (c.blend) {
     glEnable(GL_BLEND);
-    if (c.blend_multiply) glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR);
+    if (c.blend_src) glBlendFunc(c.blend_src, c.blend_dst);
+    else if (c.blend_multiply) glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR);
     else glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   }
   if (c.fog) {
@@ -192,6 +207,10 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   glFinish();
   r.stencil.assign(size_t(W) * H, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (c.window) {
+    r.read.assign(size_t(W) * H * 4, 0);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, r.read.data());
+  }
   glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, r.stencil.data());
   GLint w, h, bpv;
   void* d;
@@ -286,6 +305,45 @@ TEST(TexturedPath, MipmapsSameBitsAsTheGeneralPath) {
         expect_same(c, ("min " + std::to_string(mip) + " mag " + std::to_string(mag) + " bias " +
                         std::to_string(bias) + " scale " + std::to_string(c.scale))
                            .c_str());
+      }
+}
+
+// A window without alpha bits: the textured loops (eight lanes with
+// AVX-512) still take its triangles, blend with a destination alpha of 1.0
+// and read back alpha 1.0: the bytes of the alpha-masked RGBA window
+// (general path), and of the general path in the window without alpha bits.
+// The clear stores alpha 0.4 and every blended triangle its own alpha: a
+// blend reading the stored byte would see them.
+TEST(TexturedPath, AlphaLessWindowSameBitsAsTheGeneralPath) {
+  const GLenum blends[][2] = {{GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA},
+                              {GL_DST_ALPHA, GL_ONE_MINUS_SRC_ALPHA},
+                              {GL_SRC_ALPHA_SATURATE, GL_ONE},
+                              {GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA}};
+  for (const auto& bf : blends)
+    for (bool fog : {false, true})
+      for (unsigned seed : {5u, 13u}) {
+        TexCase c{GL_LINEAR, GL_REPEAT, GL_RGBA, GL_MODULATE};
+        c.blend = true;
+        c.blend_src = bf[0];
+        c.blend_dst = bf[1];
+        c.fog = fog;
+        c.window = 2;
+        const Scene ref = draw(true, c, seed);
+        c.window = 1;
+        const Scene gen = draw(true, c, seed), tex = draw(false, c, seed);
+        const std::string what = "blend " + std::to_string(bf[0]) + "," + std::to_string(bf[1]) + " fog " +
+                                 std::to_string(fog) + " seed " + std::to_string(seed);
+        EXPECT_FALSE(ref.eligible) << what;
+        EXPECT_TRUE(tex.eligible) << what;
+        EXPECT_EQ(tex.eight_lanes, sgl::cpu_has_avx512()) << what;
+        EXPECT_TRUE(tex.read == ref.read && tex.depth == ref.depth) << what;
+        EXPECT_TRUE(gen.read == ref.read) << what;
+        int opaque = 0;
+        for (size_t i = 0; i < tex.read.size(); i += 4) opaque += tex.read[i + 3] == 255;
+        EXPECT_EQ(opaque, int(tex.read.size() / 4)) << what;
+        // the scene draws something (with the first and third blend, over
+        // a destination alpha of 1.0, the colour stays the clear colour)
+        EXPECT_NE(std::count(tex.depth.begin(), tex.depth.end(), tex.depth[0]), ptrdiff_t(tex.depth.size())) << what;
       }
 }
 

@@ -73,7 +73,9 @@ OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stenc
                                      GLint accumBits, OSMesaContext sharelist);
 /* attribList: zero-terminated pairs of OSMESA_FORMAT, OSMESA_DEPTH_BITS,
  * OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS, OSMESA_PROFILE (compat only),
- * OSMESA_CONTEXT_MAJOR/MINOR_VERSION (at most 1.5). */
+ * OSMESA_CONTEXT_MAJOR/MINOR_VERSION (at most 1.5), and libsoftgl's
+ * SOFTGL_ALPHA_BITS (<softgl/softgl.h>: a window framebuffer without alpha
+ * bits; the buffer stays RGBA8). Any other attribute: NULL. */
 OSMesaContext OSMesaCreateContextAttribs(const int *attribList, OSMesaContext sharelist);
 void OSMesaDestroyContext(OSMesaContext ctx);
 /* type must be GL_UNSIGNED_BYTE; buffer holds width*height RGBA8 pixels (or
@@ -93,6 +95,8 @@ void OSMesaGetIntegerv(GLint pname, GLint *value);
  * bits, rows bottom-up, width pixels per row; bytesPerValue = 4. */
 GLboolean OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, GLint *height,
                                GLint *bytesPerValue, void **buffer);
+/* The caller's buffer (format OSMESA_RGBA). Without alpha bits
+ * (SOFTGL_ALPHA_BITS 0) its alpha bytes are undefined. */
 GLboolean OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height, GLint *format,
                                void **buffer);
 /* gl* entry points implemented by libsoftgl and the OSMesa* functions;
