@@ -27,6 +27,7 @@ SPECIAL = {
     'glClientActiveTexture', 'glClientActiveTextureARB',
     'glBegin', 'glEnd',
     'glMapBuffer', 'glMapBufferARB',
+    'glGetTexImage',
     # GL 2.0: the strings of a shader, the current program (its uniform
     # locations), the locations programs are given (dispatched without
     # --verify too: later calls name them)
@@ -74,7 +75,7 @@ BUFFER_BINDING = {'indices': '0x8895', 'multi_indices': '0x8895',  # GL_ELEMENT_
 # the model does not give (a texture image): not dispatched. Every other
 # query's answer fits (glGetMap*: at most MAX_EVAL_ORDER^2 points of 4
 # doubles; glGetPolygonStipple: 128 bytes) or has a size rule.
-UNSIZED_QUERIES = {'glGetTexImage', 'glGetCompressedTexImage', 'glGetCompressedTexImageARB'}
+UNSIZED_QUERIES = {'glGetCompressedTexImage', 'glGetCompressedTexImageARB'}
 
 
 def skipped(fn):

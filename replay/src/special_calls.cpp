@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -240,6 +241,44 @@ void special_glGetAttribLocation(Dispatch& d, const trace::Call& c) {
   if (c.ret.tag != trace::Value::Tag::Scalar || c.ret.i < 0 || got < 0) return;
   if (static_cast<int64_t>(got) == c.ret.i) d.names->attribs.erase(static_cast<uint32_t>(c.ret.i));
   else d.names->attribs[static_cast<uint32_t>(c.ret.i)] = static_cast<uint32_t>(got);
+}
+
+
+// glGetTexImage (dispatched under --verify, like the other queries): the
+// destination is sized from the backend's own image of that level under its
+// pack state; the capture does not record the texels, so nothing is
+// compared, but the call raises the errors it raised (inside glBegin/glEnd,
+// a level that does not exist...). With a pixel pack buffer bound the
+// address is an offset into it.
+void special_glGetTexImage(Dispatch& d, const trace::Call& c) {
+  auto get_tex_image = proc<void (*)(GLenum, GLint, GLenum, GLenum, void*)>(d, F(glGetTexImage));
+  const GLenum target = static_cast<GLenum>(c.args[0].u), format = static_cast<GLenum>(c.args[2].u),
+               type = static_cast<GLenum>(c.args[3].u);
+  const GLint level = static_cast<GLint>(c.args[1].i);
+  if (d.buffer_bound(GL_PIXEL_PACK_BUFFER_BINDING)) {
+    if (c.args[4].tag == trace::Value::Tag::Address) get_tex_image(target, level, format, type, const_cast<void*>(d.in(c.args[4])));
+    return;
+  }
+  auto level_param = proc<void (*)(GLenum, GLint, GLenum, GLint*)>(d, F(glGetTexLevelParameteriv));
+  auto get = proc<void (*)(GLenum, GLint*)>(d, F(glGetIntegerv));
+  GLint w = 0, h = 0, depth = 0;
+  if (d.begin_depth == 0 && level_param && level >= 0 && level < 32) {
+    level_param(target, level, GL_TEXTURE_WIDTH, &w);
+    level_param(target, level, GL_TEXTURE_HEIGHT, &h);
+    level_param(target, level, GL_TEXTURE_DEPTH, &depth);
+  }
+  glsizes::PixelStore ps;
+  if (get) {
+    get(GL_PACK_ALIGNMENT, &ps.alignment);
+    get(GL_PACK_ROW_LENGTH, &ps.row_length);
+    get(GL_PACK_SKIP_PIXELS, &ps.skip_pixels);
+    get(GL_PACK_SKIP_ROWS, &ps.skip_rows);
+    get(GL_PACK_IMAGE_HEIGHT, &ps.image_height);
+    get(GL_PACK_SKIP_IMAGES, &ps.skip_images);
+  }
+  const bool three_d = target == GL_TEXTURE_3D;
+  const size_t bytes = w > 0 && h > 0 ? glsizes::image_bytes(ps, format, type, w, h, std::max(depth, 1), three_d) : 0;
+  get_tex_image(target, level, format, type, d.out(4, bytes));
 }
 
 #undef F
