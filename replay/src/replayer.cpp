@@ -247,6 +247,7 @@ struct Replayer::Impl final : DispatchHooks {
     const trace::TraceFunction* fn = nullptr;
     uint32_t pname = 0;
     bool has_pname = false;
+    const std::string* group = nullptr;  // the pname's enum group (GL_TEXTURE_WIDTH, not GL_TRANSFORM_BIT)
   } pending_query;
   // glUnmapBuffer of a buffer mapped for writing: its Output record (index 1)
   // holds the whole buffer as the program left it, written with glBufferSubData.
@@ -750,6 +751,7 @@ struct Replayer::Impl final : DispatchHooks {
       if (c.fn->params[i].name == "pname" && c.args[i].tag == trace::Value::Tag::Scalar) {
         pending_query.pname = static_cast<uint32_t>(c.args[i].u);
         pending_query.has_pname = true;
+        pending_query.group = &c.fn->params[i].group;
       }
     if (c.fn->ret == api::Kind::Void || c.ret.tag != trace::Value::Tag::Scalar) return;
     QueryResult q;
@@ -768,7 +770,7 @@ struct Replayer::Impl final : DispatchHooks {
 
   static std::string query_text(const std::string& fn, const PendingQuery& p) {
     if (!p.has_pname) return fn;
-    const char* n = api::enum_name(p.pname);
+    const char* n = p.group && !p.group->empty() ? api::enum_name(p.pname, *p.group) : api::enum_name(p.pname);
     char hex[16];
     std::snprintf(hex, sizeof hex, "0x%x", p.pname);
     return fn + "(" + (n ? n : hex) + ")";
@@ -776,9 +778,9 @@ struct Replayer::Impl final : DispatchHooks {
 
   // Answers the GL leaves to the implementation: limits, ranges, texel and
   // renderbuffer bit depths, whether a query result is available yet.
-  static bool implementation_dependent(const std::string& fn, uint32_t pname) {
+  static bool implementation_dependent(const std::string& fn, uint32_t pname, const std::string* group) {
     if (fn == "glAreTexturesResident") return true;
-    const char* n = api::enum_name(pname);
+    const char* n = group && !group->empty() ? api::enum_name(pname, *group) : api::enum_name(pname);
     if (!n) return false;
     const std::string_view s(n);
     if (s.starts_with("GL_MAX_")) return true;
@@ -830,7 +832,7 @@ struct Replayer::Impl final : DispatchHooks {
     q.call = p.call;
     q.frame = frames;
     q.what = query_text(fn->name, p);
-    q.implementation_dependent = p.has_pname && implementation_dependent(fn->name, p.pname);
+    q.implementation_dependent = p.has_pname && implementation_dependent(fn->name, p.pname, p.group);
     const bool is_get = fn->name == "glGetIntegerv" || fn->name == "glGetFloatv" || fn->name == "glGetDoublev" ||
                         fn->name == "glGetBooleanv";
     NameSpace ns;
