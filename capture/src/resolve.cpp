@@ -73,7 +73,7 @@ __attribute__((visibility("hidden"))) void* gltape_tramp_first_call(uint32_t i);
 
 #if defined(__x86_64__)
 __asm__(
-    ".text\n"
+    ".pushsection .text\n"
     ".balign 16\n"
     ".globl gltape_tramp_base\n"
     ".hidden gltape_tramp_base\n"
@@ -140,7 +140,8 @@ __asm__(
     "  .cfi_restore %rbp\n"
     "  jmp *%r11\n"
     "  .cfi_endproc\n"
-    ".size gltape_tramp_enter, .-gltape_tramp_enter\n");
+    ".size gltape_tramp_enter, .-gltape_tramp_enter\n"
+    ".popsection\n");
 #endif
 
 namespace gltape::capture {
@@ -400,7 +401,7 @@ extern "C" GLTAPE_NO_SANITIZE __attribute__((visibility("hidden"))) void* gltape
 // dlsym(rdi = handle, rsi = name): route(handle, name, return address, &pass),
 // then either return its result or jump to the real dlsym it returned.
 __asm__(
-    ".text\n"
+    ".pushsection .text\n"
     ".globl dlsym\n"
     ".type dlsym, @function\n"
     "dlsym:\n"
@@ -429,7 +430,8 @@ __asm__(
     "1:\n"
     "  ret\n"
     "  .cfi_endproc\n"
-    ".size dlsym, .-dlsym\n");
+    ".size dlsym, .-dlsym\n"
+    ".popsection\n");
 #else
 extern "C" GLTAPE_EXPORT GLTAPE_NO_SANITIZE void* dlsym(void* handle, const char* name) {
   long pass;
