@@ -1,8 +1,8 @@
 # pipeline/: libsoftgl, our software OpenGL 1.x implementation with an
 # OSMesa-compatible API.
 #   softgl_core  static (PIC) library, public include dir pipeline/include
-#   softgl       libsoftgl.so: softgl_core whole-archive, exports only
-#                gl*, OSMesa* and softgl_* (softgl.map)
+#   softgl       libsoftgl.so: the same objects, exporting only gl*, OSMesa*
+#                and softgl_* (softgl.map)
 
 set(SOFTGL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_command(
@@ -15,60 +15,74 @@ add_custom_command(
   COMMENT "Generating softgl vertex attribute variants"
   VERBATIM)
 
-add_library(softgl_core STATIC
-  src/math.cpp
-  src/framebuffer.cpp
-  src/state.cpp
-  src/vertex.cpp
-  src/arrays.cpp
-  src/transform.cpp
-  src/lighting.cpp
-  src/light_state.cpp
-  src/clip.cpp
-  src/primitive.cpp
-  src/raster_triangle.cpp
-  src/raster_textured.cpp
-  src/raster_queue.cpp
-  src/pixel_alloc.cpp
-  src/raster_line.cpp
-  src/raster_point.cpp
-  src/fragment.cpp
-  src/clear_read.cpp
-  src/get.cpp
-  src/get_part2.cpp
-  src/texture_object.cpp
-  src/texture_sample.cpp
-  src/texture_env.cpp
-  src/texgen.cpp
-  src/fog.cpp
-  src/display_list.cpp
-  src/raster_pos.cpp
-  src/bitmap.cpp
-  src/pixel_transfer.cpp
-  src/draw_pixels.cpp
-  src/accum.cpp
-  src/select_feedback.cpp
-  src/evaluators.cpp
-  src/buffer_objects.cpp
-  src/queries.cpp
-  src/get_part3.cpp
-  src/framebuffer_object.cpp
-  src/api_completion.cpp
-  src/osmesa.cpp
-  src/proc_table.cpp
+# The sources, by stage (pipeline/README.md has the map). Compiled once into
+# softgl_objects; softgl_core (static, for the tests and the replayer) and
+# libsoftgl.so are both made of those objects.
+add_library(softgl_objects OBJECT
+  # main/: context, state, glGet, display lists, buffer objects, queries,
+  # selection/feedback, the entry-point table, the OSMesa API
+  src/main/vecmath.cpp
+  src/main/state.cpp
+  src/main/get.cpp
+  src/main/get_part2.cpp
+  src/main/get_part3.cpp
+  src/main/display_list.cpp
+  src/main/select_feedback.cpp
+  src/main/buffer_objects.cpp
+  src/main/queries.cpp
+  src/main/api_completion.cpp
+  src/main/osmesa.cpp
+  src/main/proc_table.cpp
+  # tnl/: the vertex path
+  src/tnl/vertex.cpp
+  src/tnl/arrays.cpp
+  src/tnl/transform.cpp
+  src/tnl/lighting.cpp
+  src/tnl/light_params.cpp
+  src/tnl/texgen.cpp
+  src/tnl/clip.cpp
+  src/tnl/primitive.cpp
+  src/tnl/raster_pos.cpp
+  src/tnl/evaluators.cpp
+  # raster/: the fragment path
+  src/raster/triangle.cpp
+  src/raster/triangle_textured.cpp
+  src/raster/raster_queue.cpp
+  src/raster/line.cpp
+  src/raster/point.cpp
+  src/raster/fragment_ops.cpp
+  src/raster/fog.cpp
+  src/raster/bitmap.cpp
+  src/raster/accum.cpp
+  # texture/: objects and images, sampling, environments
+  src/texture/texture_object.cpp
+  src/texture/texture_sample.cpp
+  src/texture/texture_env.cpp
+  # pixel/: pixel transfer, glDrawPixels/ReadPixels/CopyPixels
+  src/pixel/pixel_transfer.cpp
+  src/pixel/draw_pixels.cpp
+  # framebuffer/: window framebuffer, framebuffer objects, allocation, clears
+  src/framebuffer/framebuffer.cpp
+  src/framebuffer/pixel_alloc.cpp
+  src/framebuffer/framebuffer_object.cpp
+  src/framebuffer/clear.cpp
   ${SOFTGL_GEN_DIR}/vertex_variants.cpp)
-set_target_properties(softgl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(softgl_core
+set_target_properties(softgl_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(softgl_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${SOFTGL_GEN_DIR})
-target_compile_definitions(softgl_core PRIVATE GL_GLEXT_PROTOTYPES=1)
+target_compile_definitions(softgl_objects PRIVATE GL_GLEXT_PROTOTYPES=1)
 # Determinism: no fused multiply-add contraction, so any machine (and any
 # instruction set a build picks) computes the same roundings.
-target_compile_options(softgl_core PRIVATE -ffp-contract=off)
+target_compile_options(softgl_objects PRIVATE -ffp-contract=off)
+
+add_library(softgl_core STATIC $<TARGET_OBJECTS:softgl_objects>)
+target_include_directories(softgl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(softgl_core PUBLIC Threads::Threads)
 
 # libsoftgl.so
-add_library(softgl SHARED ${CMAKE_CURRENT_SOURCE_DIR}/src/empty.cpp)
-target_link_libraries(softgl PRIVATE -Wl,--whole-archive softgl_core -Wl,--no-whole-archive)
+add_library(softgl SHARED $<TARGET_OBJECTS:softgl_objects>)
+target_link_libraries(softgl PRIVATE Threads::Threads)
 target_link_options(softgl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/softgl.map
                     -Wl,--no-undefined)
 target_include_directories(softgl INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "backend.h"
-#include "context.h"
+#include "main/context.h"
 #include "image_compare.h"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "fog.h"
+#include "raster/fog.h"
 #include "part2_test_util.h"
 
 using namespace sgl;

@@ -2,7 +2,7 @@
 // interpolation, edge flags, user planes.
 #include <gtest/gtest.h>
 
-#include "clip.h"
+#include "tnl/clip.h"
 
 using namespace sgl;
 

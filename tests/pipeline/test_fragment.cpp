@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "fragment.h"
+#include "raster/fragment_ops.h"
 
 using namespace sgl;
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "lighting.h"
+#include "tnl/lighting.h"
 #include "small_canvas.h"
 
 using namespace sgl;

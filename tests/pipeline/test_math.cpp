@@ -1,7 +1,7 @@
 // Matrix maths: products, inverse, GL's rotate/frustum/ortho formulas.
 #include <gtest/gtest.h>
 
-#include "math.h"
+#include "main/vecmath.h"
 
 using namespace sgl;
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "backend.h"
-#include "raster.h"
-#include "raster_queue.h"
+#include "raster/raster.h"
+#include "raster/raster_queue.h"
 
 namespace {
 

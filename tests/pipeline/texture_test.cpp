@@ -6,10 +6,10 @@
 #include <cstring>
 
 #include "part2_test_util.h"
-#include "texgen.h"
-#include "texture_env.h"
-#include "texture_object.h"
-#include "texture_sample.h"
+#include "tnl/texgen.h"
+#include "texture/texture_env.h"
+#include "texture/texture_object.h"
+#include "texture/texture_sample.h"
 
 using namespace sgl;
 

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "context.h"
-#include "fragment.h"
-#include "raster_queue.h"
+#include "main/context.h"
+#include "raster/fragment_ops.h"
+#include "raster/raster_queue.h"
 #if defined(__x86_64__)
-#include "simd512.h"
+#include "raster/simd512.h"
 #else
 namespace sgl {
 inline bool cpu_has_avx512() { return false; }

@@ -1,0 +1,202 @@
+// Buffer objects (GL 1.5 section 2.9, ARB_vertex_buffer_object). A buffer is
+// a byte vector. A gl*Pointer call made while an array buffer is bound keeps
+// the buffer name and the offset in the ArrayState and points `pointer` into
+// the buffer's storage; the pointer is re-resolved whenever that storage is
+// reallocated (glBufferData) or the buffer is deleted.
+#include "main/buffer_objects.h"
+
+#include <cstring>
+
+using namespace sgl;
+
+namespace sgl {
+
+BufferObject* find_buffer(Context* ctx, GLuint name) {
+  auto it = ctx->p3.buffers.find(name);
+  return it == ctx->p3.buffers.end() ? nullptr : it->second.get();
+}
+
+const void* buffer_address(Context* ctx, GLuint name, const void* offset) {
+  BufferObject* b = find_buffer(ctx, name);
+  if (!b || b->data.empty()) return nullptr;
+  return b->data.data() + reinterpret_cast<uintptr_t>(offset);
+}
+
+const void* element_address(Context* ctx, const void* indices) {
+  if (!ctx->p3.element_array_buffer) return indices;
+  return buffer_address(ctx, ctx->p3.element_array_buffer, indices);
+}
+
+void bind_array_pointer(Context* ctx, ArrayState* a, const void* p) {
+  a->buffer = ctx->p3.array_buffer;
+  a->offset = p;
+  if (a->buffer) a->pointer = buffer_address(ctx, a->buffer, p);
+}
+
+static void for_each_array(Context* ctx, void (*fn)(Context*, ArrayState*, GLuint), GLuint name) {
+  ClientState& c = ctx->client;
+  ArrayState* arrays[] = {&c.vertex, &c.normal, &c.color, &c.secondary, &c.index, &c.fogcoord, &c.edgeflag};
+  for (ArrayState* a : arrays) fn(ctx, a, name);
+  for (ArrayState& t : c.texcoord) fn(ctx, &t, name);
+}
+
+static void refresh(Context* ctx, ArrayState* a, GLuint name) {
+  if (a->buffer == name) a->pointer = buffer_address(ctx, name, a->offset);
+}
+
+static void unbind(Context* ctx, ArrayState* a, GLuint name) {
+  if (a->buffer == name) {
+    a->buffer = 0;
+    a->pointer = nullptr;
+  }
+  (void)ctx;
+}
+
+static GLuint* binding(Context* ctx, GLenum target) {
+  switch (target) {
+    case GL_ARRAY_BUFFER: return &ctx->p3.array_buffer;
+    case GL_ELEMENT_ARRAY_BUFFER: return &ctx->p3.element_array_buffer;
+    default: return nullptr;
+  }
+}
+
+static BufferObject* bound(Context* ctx, GLenum target) {
+  GLuint* b = binding(ctx, target);
+  if (!b) {
+    set_error(ctx, GL_INVALID_ENUM);
+    return nullptr;
+  }
+  BufferObject* o = *b ? find_buffer(ctx, *b) : nullptr;
+  if (!o) set_error(ctx, GL_INVALID_OPERATION);
+  return o;
+}
+
+}  // namespace sgl
+
+extern "C" {
+
+void glGenBuffers(GLsizei n, GLuint* names) {
+  SGL_OUTSIDE_BEGIN();
+  if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (!objects_fit(ctx->p3.buffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  for (GLsizei i = 0; i < n; ++i) {
+    while (ctx->p3.buffers.count(ctx->p3.next_buffer)) ++ctx->p3.next_buffer;
+    names[i] = ctx->p3.next_buffer;
+    ctx->p3.buffers[names[i]] = nullptr;  // reserved, created on first bind
+    ++ctx->p3.next_buffer;
+  }
+}
+
+void glDeleteBuffers(GLsizei n, const GLuint* names) {
+  SGL_OUTSIDE_BEGIN();
+  if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  for (GLsizei i = 0; i < n; ++i) {
+    GLuint name = names[i];
+    if (name == 0 || !ctx->p3.buffers.count(name)) continue;
+    if (ctx->p3.array_buffer == name) ctx->p3.array_buffer = 0;
+    if (ctx->p3.element_array_buffer == name) ctx->p3.element_array_buffer = 0;
+    for_each_array(ctx, unbind, name);
+    ctx->p3.buffers.erase(name);
+  }
+}
+
+GLboolean glIsBuffer(GLuint name) {
+  SGL_OUTSIDE_BEGIN(GL_FALSE);
+  auto it = ctx->p3.buffers.find(name);
+  return (it != ctx->p3.buffers.end() && it->second) ? GL_TRUE : GL_FALSE;
+}
+
+void glBindBuffer(GLenum target, GLuint name) {
+  SGL_OUTSIDE_BEGIN();
+  GLuint* b = binding(ctx, target);
+  if (!b) SGL_ERROR(GL_INVALID_ENUM, );
+  if (name) {
+    auto& slot = ctx->p3.buffers[name];
+    if (!slot) slot = std::make_unique<BufferObject>();
+  }
+  *b = name;
+}
+
+void glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data, GLenum usage) {
+  SGL_OUTSIDE_BEGIN();
+  if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, );
+  switch (usage) {
+    case GL_STREAM_DRAW: case GL_STREAM_READ: case GL_STREAM_COPY: case GL_STATIC_DRAW: case GL_STATIC_READ:
+    case GL_STATIC_COPY: case GL_DYNAMIC_DRAW: case GL_DYNAMIC_READ: case GL_DYNAMIC_COPY: break;
+    default: SGL_ERROR(GL_INVALID_ENUM, );
+  }
+  if (size < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  BufferObject* o = bound(ctx, target);
+  if (!o) return;
+  o->data.assign(static_cast<size_t>(size), 0);
+  if (data && size) std::memcpy(o->data.data(), data, static_cast<size_t>(size));
+  o->usage = usage;
+  o->mapped = false;
+  o->access = GL_READ_WRITE;
+  for_each_array(ctx, refresh, *binding(ctx, target));
+}
+
+void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvoid* data) {
+  SGL_OUTSIDE_BEGIN();
+  BufferObject* o = bound(ctx, target);
+  if (!o) return;
+  if (offset < 0 || size < 0 || size_t(offset) + size_t(size) > o->data.size()) SGL_ERROR(GL_INVALID_VALUE, );
+  if (o->mapped) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (size) std::memcpy(o->data.data() + offset, data, static_cast<size_t>(size));
+}
+
+void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, GLvoid* data) {
+  SGL_OUTSIDE_BEGIN();
+  BufferObject* o = bound(ctx, target);
+  if (!o) return;
+  if (offset < 0 || size < 0 || size_t(offset) + size_t(size) > o->data.size()) SGL_ERROR(GL_INVALID_VALUE, );
+  if (o->mapped) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (size) std::memcpy(data, o->data.data() + offset, static_cast<size_t>(size));
+}
+
+GLvoid* glMapBuffer(GLenum target, GLenum access) {
+  SGL_OUTSIDE_BEGIN(nullptr);
+  if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, nullptr);
+  if (access != GL_READ_ONLY && access != GL_WRITE_ONLY && access != GL_READ_WRITE) SGL_ERROR(GL_INVALID_ENUM, nullptr);
+  BufferObject* o = bound(ctx, target);
+  if (!o) return nullptr;
+  if (o->mapped) SGL_ERROR(GL_INVALID_OPERATION, nullptr);
+  o->mapped = true;
+  o->access = access;
+  return o->data.empty() ? nullptr : o->data.data();
+}
+
+GLboolean glUnmapBuffer(GLenum target) {
+  SGL_OUTSIDE_BEGIN(GL_FALSE);
+  if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, GL_FALSE);
+  BufferObject* o = bound(ctx, target);
+  if (!o) return GL_FALSE;
+  if (!o->mapped) SGL_ERROR(GL_INVALID_OPERATION, GL_FALSE);
+  o->mapped = false;
+  return GL_TRUE;
+}
+
+void glGetBufferParameteriv(GLenum target, GLenum pname, GLint* v) {
+  SGL_OUTSIDE_BEGIN();
+  if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, );
+  BufferObject* o = bound(ctx, target);
+  if (!o) return;
+  switch (pname) {
+    case GL_BUFFER_SIZE: *v = static_cast<GLint>(o->data.size()); break;
+    case GL_BUFFER_USAGE: *v = static_cast<GLint>(o->usage); break;
+    case GL_BUFFER_ACCESS: *v = static_cast<GLint>(o->access); break;
+    case GL_BUFFER_MAPPED: *v = o->mapped ? GL_TRUE : GL_FALSE; break;
+    default: SGL_ERROR(GL_INVALID_ENUM, );
+  }
+}
+
+void glGetBufferPointerv(GLenum target, GLenum pname, GLvoid** v) {
+  SGL_OUTSIDE_BEGIN();
+  if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, );
+  if (pname != GL_BUFFER_MAP_POINTER) SGL_ERROR(GL_INVALID_ENUM, );
+  BufferObject* o = bound(ctx, target);
+  if (!o) return;
+  *v = (o->mapped && !o->data.empty()) ? o->data.data() : nullptr;
+}
+
+}  // extern "C"

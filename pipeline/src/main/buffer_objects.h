@@ -1,0 +1,17 @@
+// Buffer objects (GL 1.5 section 2.9) as vertex-array and index sources.
+#pragma once
+#include "main/context.h"
+
+namespace sgl {
+
+// Buffer object `name` (nullptr if none or not created yet).
+BufferObject* find_buffer(Context* ctx, GLuint name);
+// Address of `offset` inside buffer `name` (nullptr if it has no storage).
+const void* buffer_address(Context* ctx, GLuint name, const void* offset);
+// glDrawElements' indices: an offset into the bound element array buffer,
+// or a client pointer when none is bound.
+const void* element_address(Context* ctx, const void* indices);
+// Records the array buffer binding in a gl*Pointer call (arrays.cpp).
+void bind_array_pointer(Context* ctx, ArrayState* a, const void* p);
+
+}  // namespace sgl

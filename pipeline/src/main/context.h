@@ -1,0 +1,447 @@
+// The GL context: all state of the pipeline, grouped by glPushAttrib group so
+// that push/pop copies whole structs. One Context per OSMesa context.
+#pragma once
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "framebuffer/framebuffer.h"
+#include "main/vecmath.h"
+#include "texture/texture_state.h"  // part 2: texture units/objects, display lists
+#include "main/part3_state.h"    // part 3: raster position, pixel transfer, eval, select/feedback, buffers, queries
+
+namespace sgl {
+
+constexpr int kMaxLights = 8;
+constexpr int kMaxClipPlanes = 6;
+constexpr int kMaxTextureUnits = 4;  // fragments carry texcoords for all of them (part 2)
+constexpr int kModelviewStackDepth = 32;
+constexpr int kProjectionStackDepth = 4;
+constexpr int kTextureStackDepth = 4;
+constexpr int kAttribStackDepth = 16;
+constexpr int kClientAttribStackDepth = 16;
+constexpr int kMaxViewportDim = 4096;
+// Objects of one kind (textures, lists, buffers, queries, renderbuffers,
+// framebuffers) a context holds; glGen* beyond it: GL_OUT_OF_MEMORY.
+constexpr size_t kMaxObjects = size_t(1) << 20;
+inline bool objects_fit(size_t have, long long more) { return have <= kMaxObjects && size_t(more) <= kMaxObjects - have; }
+constexpr int kMaxElementsVertices = 1 << 20;
+constexpr int kMaxElementsIndices = 1 << 20;
+constexpr float kMaxPointSize = 64.0f;
+constexpr float kMaxLineWidth = 64.0f;
+
+// ---- attribute groups ------------------------------------------------------
+
+struct CurrentState {  // GL_CURRENT_BIT
+  Vec4 color{{1, 1, 1, 1}};
+  Vec4 secondary{{0, 0, 0, 1}};
+  float index = 1.0f;
+  Vec4 normal{{0, 0, 1, 0}};
+  Vec4 texcoord[kMaxTextureUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
+  float fogcoord = 0.0f;
+  bool edge_flag = true;
+  RasterPos raster;  // part 3 (raster_pos.cpp)
+};
+
+struct PointState {  // GL_POINT_BIT
+  float size = 1.0f;
+  bool smooth = false;
+  float size_min = 0.0f, size_max = kMaxPointSize, fade_threshold = 1.0f;
+  float distance_attenuation[3] = {1, 0, 0};
+};
+
+struct LineState {  // GL_LINE_BIT
+  float width = 1.0f;
+  bool smooth = false;
+  bool stipple = false;
+  GLushort pattern = 0xFFFF;
+  GLint repeat = 1;
+};
+
+struct PolygonState {  // GL_POLYGON_BIT
+  bool cull = false;
+  GLenum cull_face = GL_BACK;
+  GLenum front_face = GL_CCW;
+  GLenum mode[2] = {GL_FILL, GL_FILL};  // front, back
+  bool smooth = false;
+  bool stipple = false;
+  float offset_factor = 0.0f, offset_units = 0.0f;
+  bool offset_fill = false, offset_line = false, offset_point = false;
+};
+
+struct PolygonStippleState {  // GL_POLYGON_STIPPLE_BIT
+  uint32_t rows[32];          // row y, bit x (bit 31 = leftmost pixel, as unpacked MSB first)
+  PolygonStippleState() {
+    for (auto& r : rows) r = 0xFFFFFFFFu;
+  }
+};
+
+struct Light {
+  Vec4 ambient{{0, 0, 0, 1}};
+  Vec4 diffuse{{0, 0, 0, 1}};
+  Vec4 specular{{0, 0, 0, 1}};
+  Vec4 position{{0, 0, 1, 0}};          // eye coordinates
+  Vec4 spot_direction{{0, 0, -1, 0}};   // eye coordinates (w unused)
+  float spot_exponent = 0.0f;
+  float spot_cutoff = 180.0f;
+  float attenuation[3] = {1, 0, 0};
+  bool enabled = false;
+};
+
+struct Material {
+  Vec4 ambient{{0.2f, 0.2f, 0.2f, 1}};
+  Vec4 diffuse{{0.8f, 0.8f, 0.8f, 1}};
+  Vec4 specular{{0, 0, 0, 1}};
+  Vec4 emission{{0, 0, 0, 1}};
+  float shininess = 0.0f;
+  float color_indexes[3] = {0, 1, 1};
+};
+
+struct LightingState {  // GL_LIGHTING_BIT
+  bool enabled = false;
+  GLenum shade_model = GL_SMOOTH;
+  bool color_material = false;
+  GLenum color_material_face = GL_FRONT_AND_BACK;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  Vec4 model_ambient{{0.2f, 0.2f, 0.2f, 1}};
+  bool local_viewer = false;
+  bool two_side = false;
+  GLenum color_control = GL_SINGLE_COLOR;
+  Light light[kMaxLights];
+  Material material[2];  // front, back
+  LightingState() {
+    light[0].diffuse = vec4(1, 1, 1, 1);
+    light[0].specular = vec4(1, 1, 1, 1);
+  }
+};
+
+struct TransformState {  // GL_TRANSFORM_BIT
+  GLenum matrix_mode = GL_MODELVIEW;
+  Vec4 clip_plane[kMaxClipPlanes] = {};  // eye coordinates
+  bool clip_enabled[kMaxClipPlanes] = {};
+  bool normalize = false;
+  bool rescale_normal = false;
+};
+
+struct ViewportState {  // GL_VIEWPORT_BIT
+  GLint x = 0, y = 0;
+  GLsizei w = 0, h = 0;
+  double near_ = 0.0, far_ = 1.0;
+};
+
+struct ColorBufferState {  // GL_COLOR_BUFFER_BIT
+  bool alpha_test = false;
+  GLenum alpha_func = GL_ALWAYS;
+  float alpha_ref = 0.0f;
+  bool blend = false;
+  GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
+  GLenum blend_src_a = GL_ONE, blend_dst_a = GL_ZERO;
+  GLenum blend_eq_rgb = GL_FUNC_ADD, blend_eq_a = GL_FUNC_ADD;
+  Vec4 blend_color{{0, 0, 0, 0}};
+  bool dither = true;
+  bool logic_op = false;  // GL_COLOR_LOGIC_OP
+  bool index_logic_op = false;
+  GLenum logic_op_mode = GL_COPY;
+  GLenum draw_buffer = GL_BACK;
+  Vec4 clear_color{{0, 0, 0, 0}};
+  float clear_index = 0.0f;
+  bool color_mask[4] = {true, true, true, true};
+  GLuint index_mask = 0xFFFFFFFFu;
+};
+
+struct DepthState {  // GL_DEPTH_BUFFER_BIT
+  bool test = false;
+  GLenum func = GL_LESS;
+  bool mask = true;
+  double clear = 1.0;
+};
+
+struct StencilFace {
+  GLenum func = GL_ALWAYS;
+  GLint ref = 0;
+  GLuint value_mask = 0xFFFFFFFFu;
+  GLuint write_mask = 0xFFFFFFFFu;
+  GLenum fail = GL_KEEP, zfail = GL_KEEP, zpass = GL_KEEP;
+};
+
+struct StencilState {  // GL_STENCIL_BUFFER_BIT
+  bool test = false;
+  StencilFace face[2];  // front, back
+  GLint clear = 0;
+};
+
+struct ScissorState {  // GL_SCISSOR_BIT
+  bool enabled = false;
+  GLint x = 0, y = 0;
+  GLsizei w = 0, h = 0;
+};
+
+struct HintState {  // GL_HINT_BIT
+  GLenum perspective = GL_DONT_CARE, point = GL_DONT_CARE, line = GL_DONT_CARE,
+         polygon = GL_DONT_CARE, fog = GL_DONT_CARE, generate_mipmap = GL_DONT_CARE,
+         texture_compression = GL_DONT_CARE;
+};
+
+struct FogState {  // GL_FOG_BIT (applied in part 2; the state is kept now)
+  bool enabled = false;
+  GLenum mode = GL_EXP;
+  float density = 1.0f, start = 0.0f, end = 1.0f, index = 0.0f;
+  Vec4 color{{0, 0, 0, 0}};
+  GLenum coord_src = GL_FRAGMENT_DEPTH;
+  bool color_sum = false;  // GL_COLOR_SUM
+};
+
+struct PixelModeState {  // GL_PIXEL_MODE_BIT (subset for part 1)
+  GLenum read_buffer = GL_BACK;
+  PixelTransferState transfer;  // part 3 (pixel_transfer.cpp)
+};
+
+struct MultisampleState {
+  bool multisample = true;
+  bool sample_alpha_to_coverage = false, sample_alpha_to_one = false, sample_coverage = false;
+  float coverage_value = 1.0f;
+  bool coverage_invert = false;
+};
+
+struct AccumState {
+  Vec4 clear{{0, 0, 0, 0}};
+};
+
+struct TextureUnitState {  // GL_TEXTURE_BIT / GL_ENABLE_BIT per unit (sampling is part 2)
+  bool enabled_1d = false, enabled_2d = false, enabled_3d = false, enabled_cube = false;
+  bool gen_s = false, gen_t = false, gen_r = false, gen_q = false;
+  GLuint binding[kTexTargetCount] = {};  // part 2: bound object names (0: default)
+  TexEnvState env;
+  TexGenState gen;
+};
+
+struct TextureState {
+  GLuint active = 0;
+  TextureUnitState unit[kMaxTextureUnits];
+};
+
+// ---- client state ----------------------------------------------------------
+
+struct ArrayState {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  GLsizei stride = 0;
+  const void* pointer = nullptr;
+  GLuint buffer = 0;              // part 3: GL_*_ARRAY_BUFFER_BINDING
+  const void* offset = nullptr;   // part 3: the pointer argument when a buffer is bound
+};
+
+struct PixelStore {
+  GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4, image_height = 0,
+        skip_images = 0;
+  bool swap_bytes = false, lsb_first = false;
+};
+
+struct ClientState {  // GL_CLIENT_VERTEX_ARRAY_BIT
+  ArrayState vertex, normal, color, secondary, index, fogcoord, edgeflag;
+  ArrayState texcoord[kMaxTextureUnits];
+  GLuint client_active = 0;
+  ClientState() {
+    normal.size = 3;
+    secondary.size = 3;
+    index.size = 1;
+    fogcoord.size = 1;
+    edgeflag.size = 1;
+    edgeflag.type = GL_UNSIGNED_BYTE;
+  }
+};
+
+struct PixelStoreState {  // GL_CLIENT_PIXEL_STORE_BIT
+  PixelStore pack, unpack;
+};
+
+// ---- the vertex after per-vertex operations ---------------------------------
+
+struct Vertex {
+  Vec4 obj;
+  Vec4 eye;
+  Vec4 clip;
+  Vec4 color[2];      // primary colour, front/back face (after lighting)
+  Vec4 secondary[2];  // secondary colour, front/back
+  Vec4 texcoord[kMaxTextureUnits];
+  float fogcoord;
+  bool edge;
+  bool back_valid;  // color[1]/secondary[1] computed (two-sided lighting)
+  // make_vertex (vertex_window): bit i set when outside clip plane i, and
+  // for a vertex inside them all, its window position (to_window's)
+  uint32_t outcode = 0;
+  bool win_valid = false;
+  float win_x = 0, win_y = 0, win_q = 0;
+  double win_z = 0;
+};
+
+// ---- the context -----------------------------------------------------------
+
+struct AttribRecord {
+  GLbitfield mask;
+  CurrentState current;
+  PointState point;
+  LineState line;
+  PolygonState polygon;
+  PolygonStippleState polygon_stipple;
+  LightingState lighting;
+  TransformState transform;
+  ViewportState viewport;
+  ColorBufferState color;
+  DepthState depth;
+  StencilState stencil;
+  ScissorState scissor;
+  HintState hint;
+  FogState fog;
+  PixelModeState pixel_mode;
+  MultisampleState multisample;
+  AccumState accum;
+  TextureState texture;
+  GLuint list_base = 0;  // GL_LIST_BIT
+  EvalGrid eval_grid;    // part 3: GL_EVAL_BIT (map enables travel with GL_ENABLE_BIT)
+  TexturePushState texture_push;  // part 2: bound objects' parameters, all units' enables
+  std::vector<std::pair<GLenum, bool>> enables;
+};
+
+struct ClientAttribRecord {
+  GLbitfield mask;
+  ClientState client;
+  PixelStoreState pixel_store;
+};
+
+struct MatrixStack {
+  std::vector<Mat4> stack;
+  int max_depth;
+  explicit MatrixStack(int depth = 2) : stack{Mat4::identity()}, max_depth(depth) {}
+  Mat4& top() { return stack.back(); }
+  const Mat4& top() const { return stack.back(); }
+};
+
+struct RasterQueue;  // raster_queue.h
+
+struct Context {
+  // configuration
+  int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
+  int alpha_bits = 8;  // 0: the window framebuffer has no alpha bits (framebuffer.h)
+  Framebuffer fb;
+  bool ever_current = false;
+
+  GLenum error = GL_NO_ERROR;
+
+  CurrentState current;
+  PointState point;
+  LineState line;
+  PolygonState polygon;
+  PolygonStippleState polygon_stipple;
+  LightingState lighting;
+  TransformState transform;
+  ViewportState viewport;
+  ColorBufferState color;
+  DepthState depth;
+  StencilState stencil;
+  ScissorState scissor;
+  HintState hint;
+  FogState fog;
+  PixelModeState pixel_mode;
+  MultisampleState multisample;
+  AccumState accum;
+  TextureState texture;
+  std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (part 3)
+  TextureTable textures;  // part 2: texture objects (texture_object.cpp)
+  ListState lists;        // part 2: display lists (display_list.cpp)
+  Part3State p3;          // part 3: render mode, evaluators, buffer objects, queries
+
+  ClientState client;
+  PixelStoreState pixel_store;
+
+  MatrixStack modelview{kModelviewStackDepth};
+  MatrixStack projection{kProjectionStackDepth};
+  MatrixStack texture_matrix[kMaxTextureUnits] = {MatrixStack(kTextureStackDepth), MatrixStack(kTextureStackDepth),
+                                                  MatrixStack(kTextureStackDepth), MatrixStack(kTextureStackDepth)};
+
+  std::vector<AttribRecord> attrib_stack;
+  std::vector<ClientAttribRecord> client_attrib_stack;
+
+  // derived (recomputed lazily when dirty)
+  bool derived_dirty = true;
+  Mat4 mvp;
+  Mat4 normal_matrix;  // inverse transpose of modelview upper 3x3 (stored as 4x4)
+  float rescale_factor = 1.0f;
+
+  // primitive assembly (between glBegin and glEnd)
+  bool in_begin = false;
+  GLenum prim_mode = 0;
+  std::vector<Vertex> prim_verts;  // vertices of the current primitive in assembly
+  // glDrawElements' post-transform vertex cache (arrays.cpp): slot i & 127
+  // holds the vertex of index `index` processed in draw call `draw`
+  struct CachedVertex {
+    uint64_t draw = 0;
+    GLint index = 0;
+    Vertex v;
+  };
+  std::vector<CachedVertex> vertex_cache;
+  uint64_t draw_serial = 0;
+  int prim_count = 0;              // vertices seen since glBegin
+  // The last lighting result of this glBegin/glEnd (transform.cpp), reused
+  // for a vertex with the same normal and materials while no enabled light
+  // reads the vertex position (directional lights, no local viewer). Lights,
+  // the light model and the matrices cannot change inside glBegin/glEnd;
+  // materials can (glMaterial, glColorMaterial), so they are part of the key.
+  struct LitCache {
+    bool usable = false;  // set by prim_begin
+    bool valid = false;
+    float normal[3] = {0, 0, 0};
+    Material material[2];
+    Vec4 color[2], secondary[2];
+  } lit_cache;
+  uint32_t line_stipple_counter = 0;
+  bool strip_parity = false;
+
+  // deferred rasterization (raster_queue.h): jobs waiting for a flush
+  std::shared_ptr<RasterQueue> queue;
+  int queued_jobs = 0;
+
+  void* owner = nullptr;  // the OSMesa context wrapping this one
+  MatrixStack& current_stack();
+};
+
+// Current context of this thread (nullptr if none).
+Context* current_context();
+void set_current_context(Context* ctx);
+
+// Records err unless an error is already pending (GL keeps the first).
+inline void set_error(Context* ctx, GLenum err) {
+  if (ctx->error == GL_NO_ERROR) ctx->error = err;
+}
+
+// Recompute derived matrices if the state changed.
+void update_derived(Context* ctx);
+
+// state helpers shared across stages
+bool get_enable(Context* ctx, GLenum cap, bool* value);  // false: not a cap
+bool set_enable(Context* ctx, GLenum cap, bool value);   // false: not a cap
+const std::vector<GLenum>& all_enable_caps();
+void init_context_state(Context* ctx);
+
+}  // namespace sgl
+
+// Entry-point prologues. GET_CTX returns if there is no current context.
+#define SGL_GET_CTX(ret)                          \
+  ::sgl::Context* ctx = ::sgl::current_context(); \
+  if (!ctx) return ret
+#define SGL_OUTSIDE_BEGIN(ret)                         \
+  SGL_GET_CTX(ret);                                    \
+  if (ctx->in_begin) {                                 \
+    ::sgl::set_error(ctx, GL_INVALID_OPERATION);       \
+    return ret;                                        \
+  }
+#define SGL_ERROR(e, ret)      \
+  do {                         \
+    ::sgl::set_error(ctx, e);  \
+    return ret;                \
+  } while (0)

@@ -1,0 +1,362 @@
+// glGet{Boolean,Integer,Float,Double}v for the state of part 1, glGetString,
+// glPushAttrib/glPopAttrib.
+#include <cmath>
+#include <cstring>
+
+#include <cmath>
+#include <type_traits>
+
+#include "main/context.h"
+#include "main/state_part2.h"
+#include "main/state_part3.h"
+#include "main/display_list.h"
+
+using namespace sgl;
+
+namespace {
+
+enum class Kind { Bool, Int, Enum, Float, Color, Matrix };
+
+struct Value {
+  double v[16];
+  int n = 0;
+  Kind kind = Kind::Int;
+};
+
+void put(Value* r, Kind k, std::initializer_list<double> vals) {
+  r->kind = k;
+  r->n = 0;
+  for (double d : vals) r->v[r->n++] = d;
+}
+void put_vec(Value* r, Kind k, const float* p, int n) {
+  r->kind = k;
+  r->n = n;
+  for (int i = 0; i < n; ++i) r->v[i] = p[i];
+}
+
+bool lookup(Context* ctx, GLenum pname, Value* r) {
+  bool en;
+  if (get_enable(ctx, pname, &en)) {
+    put(r, Kind::Bool, {en ? 1.0 : 0.0});
+    return true;
+  }
+  const ClientState& cl = ctx->client;
+  const ArrayState* arr = nullptr;
+  switch (pname) {
+    // current
+    case GL_CURRENT_COLOR: put_vec(r, Kind::Color, ctx->current.color.v, 4); return true;
+    case GL_CURRENT_SECONDARY_COLOR: put_vec(r, Kind::Color, ctx->current.secondary.v, 4); return true;
+    case GL_CURRENT_INDEX: put(r, Kind::Float, {ctx->current.index}); return true;
+    case GL_CURRENT_NORMAL: put_vec(r, Kind::Color, ctx->current.normal.v, 3); return true;
+    case GL_CURRENT_TEXTURE_COORDS: put_vec(r, Kind::Float, ctx->current.texcoord[ctx->texture.active].v, 4); return true;
+    case GL_CURRENT_FOG_COORD: put(r, Kind::Float, {ctx->current.fogcoord}); return true;
+    case GL_EDGE_FLAG: put(r, Kind::Bool, {ctx->current.edge_flag ? 1.0 : 0.0}); return true;
+    // transform
+    case GL_MATRIX_MODE: put(r, Kind::Enum, {double(ctx->transform.matrix_mode)}); return true;
+    case GL_MODELVIEW_MATRIX: put_vec(r, Kind::Matrix, ctx->modelview.top().m, 16); return true;
+    case GL_PROJECTION_MATRIX: put_vec(r, Kind::Matrix, ctx->projection.top().m, 16); return true;
+    case GL_TEXTURE_MATRIX: put_vec(r, Kind::Matrix, ctx->texture_matrix[ctx->texture.active].top().m, 16); return true;
+    case GL_TRANSPOSE_MODELVIEW_MATRIX: { Mat4 t = mat_transpose(ctx->modelview.top()); put_vec(r, Kind::Matrix, t.m, 16); return true; }
+    case GL_TRANSPOSE_PROJECTION_MATRIX: { Mat4 t = mat_transpose(ctx->projection.top()); put_vec(r, Kind::Matrix, t.m, 16); return true; }
+    case GL_TRANSPOSE_TEXTURE_MATRIX: { Mat4 t = mat_transpose(ctx->texture_matrix[ctx->texture.active].top()); put_vec(r, Kind::Matrix, t.m, 16); return true; }
+    case GL_MODELVIEW_STACK_DEPTH: put(r, Kind::Int, {double(ctx->modelview.stack.size())}); return true;
+    case GL_PROJECTION_STACK_DEPTH: put(r, Kind::Int, {double(ctx->projection.stack.size())}); return true;
+    case GL_TEXTURE_STACK_DEPTH: put(r, Kind::Int, {double(ctx->texture_matrix[ctx->texture.active].stack.size())}); return true;
+    case GL_VIEWPORT: put(r, Kind::Int, {double(ctx->viewport.x), double(ctx->viewport.y), double(ctx->viewport.w), double(ctx->viewport.h)}); return true;
+    case GL_DEPTH_RANGE: put(r, Kind::Color, {ctx->viewport.near_, ctx->viewport.far_}); return true;
+    case GL_ACTIVE_TEXTURE: put(r, Kind::Enum, {double(GL_TEXTURE0 + ctx->texture.active)}); return true;
+    case GL_CLIENT_ACTIVE_TEXTURE: put(r, Kind::Enum, {double(GL_TEXTURE0 + cl.client_active)}); return true;
+    // lighting
+    case GL_SHADE_MODEL: put(r, Kind::Enum, {double(ctx->lighting.shade_model)}); return true;
+    case GL_LIGHT_MODEL_AMBIENT: put_vec(r, Kind::Color, ctx->lighting.model_ambient.v, 4); return true;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: put(r, Kind::Bool, {ctx->lighting.local_viewer ? 1.0 : 0.0}); return true;
+    case GL_LIGHT_MODEL_TWO_SIDE: put(r, Kind::Bool, {ctx->lighting.two_side ? 1.0 : 0.0}); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: put(r, Kind::Enum, {double(ctx->lighting.color_control)}); return true;
+    case GL_COLOR_MATERIAL_FACE: put(r, Kind::Enum, {double(ctx->lighting.color_material_face)}); return true;
+    case GL_COLOR_MATERIAL_PARAMETER: put(r, Kind::Enum, {double(ctx->lighting.color_material_mode)}); return true;
+    // rasterization
+    case GL_POINT_SIZE: put(r, Kind::Float, {ctx->point.size}); return true;
+    case GL_POINT_SIZE_MIN: put(r, Kind::Float, {ctx->point.size_min}); return true;
+    case GL_POINT_SIZE_MAX: put(r, Kind::Float, {ctx->point.size_max}); return true;
+    case GL_POINT_FADE_THRESHOLD_SIZE: put(r, Kind::Float, {ctx->point.fade_threshold}); return true;
+    case GL_POINT_DISTANCE_ATTENUATION: put_vec(r, Kind::Float, ctx->point.distance_attenuation, 3); return true;
+    case GL_LINE_WIDTH: put(r, Kind::Float, {ctx->line.width}); return true;
+    case GL_LINE_STIPPLE_PATTERN: put(r, Kind::Int, {double(ctx->line.pattern)}); return true;
+    case GL_LINE_STIPPLE_REPEAT: put(r, Kind::Int, {double(ctx->line.repeat)}); return true;
+    case GL_CULL_FACE_MODE: put(r, Kind::Enum, {double(ctx->polygon.cull_face)}); return true;
+    case GL_FRONT_FACE: put(r, Kind::Enum, {double(ctx->polygon.front_face)}); return true;
+    case GL_POLYGON_MODE: put(r, Kind::Enum, {double(ctx->polygon.mode[0]), double(ctx->polygon.mode[1])}); return true;
+    case GL_POLYGON_OFFSET_FACTOR: put(r, Kind::Float, {ctx->polygon.offset_factor}); return true;
+    case GL_POLYGON_OFFSET_UNITS: put(r, Kind::Float, {ctx->polygon.offset_units}); return true;
+    // per-fragment
+    case GL_SCISSOR_BOX: put(r, Kind::Int, {double(ctx->scissor.x), double(ctx->scissor.y), double(ctx->scissor.w), double(ctx->scissor.h)}); return true;
+    case GL_ALPHA_TEST_FUNC: put(r, Kind::Enum, {double(ctx->color.alpha_func)}); return true;
+    case GL_ALPHA_TEST_REF: put(r, Kind::Color, {ctx->color.alpha_ref}); return true;
+    case GL_STENCIL_FUNC: put(r, Kind::Enum, {double(ctx->stencil.face[0].func)}); return true;
+    case GL_STENCIL_VALUE_MASK: put(r, Kind::Int, {double(ctx->stencil.face[0].value_mask)}); return true;
+    case GL_STENCIL_REF: put(r, Kind::Int, {double(ctx->stencil.face[0].ref)}); return true;
+    case GL_STENCIL_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[0].fail)}); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[0].zfail)}); return true;
+    case GL_STENCIL_PASS_DEPTH_PASS: put(r, Kind::Enum, {double(ctx->stencil.face[0].zpass)}); return true;
+    case GL_STENCIL_WRITEMASK: put(r, Kind::Int, {double(ctx->stencil.face[0].write_mask)}); return true;
+    case GL_STENCIL_BACK_FUNC: put(r, Kind::Enum, {double(ctx->stencil.face[1].func)}); return true;
+    case GL_STENCIL_BACK_VALUE_MASK: put(r, Kind::Int, {double(ctx->stencil.face[1].value_mask)}); return true;
+    case GL_STENCIL_BACK_REF: put(r, Kind::Int, {double(ctx->stencil.face[1].ref)}); return true;
+    case GL_STENCIL_BACK_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[1].fail)}); return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[1].zfail)}); return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_PASS: put(r, Kind::Enum, {double(ctx->stencil.face[1].zpass)}); return true;
+    case GL_STENCIL_BACK_WRITEMASK: put(r, Kind::Int, {double(ctx->stencil.face[1].write_mask)}); return true;
+    case GL_STENCIL_CLEAR_VALUE: put(r, Kind::Int, {double(ctx->stencil.clear)}); return true;
+    case GL_DEPTH_FUNC: put(r, Kind::Enum, {double(ctx->depth.func)}); return true;
+    case GL_DEPTH_WRITEMASK: put(r, Kind::Bool, {ctx->depth.mask ? 1.0 : 0.0}); return true;
+    case GL_DEPTH_CLEAR_VALUE: put(r, Kind::Color, {ctx->depth.clear}); return true;
+    case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: put(r, Kind::Enum, {double(ctx->color.blend_src_rgb)}); return true;
+    case GL_BLEND_DST: case GL_BLEND_DST_RGB: put(r, Kind::Enum, {double(ctx->color.blend_dst_rgb)}); return true;
+    case GL_BLEND_SRC_ALPHA: put(r, Kind::Enum, {double(ctx->color.blend_src_a)}); return true;
+    case GL_BLEND_DST_ALPHA: put(r, Kind::Enum, {double(ctx->color.blend_dst_a)}); return true;
+    case GL_BLEND_EQUATION: put(r, Kind::Enum, {double(ctx->color.blend_eq_rgb)}); return true;
+    case GL_BLEND_EQUATION_ALPHA: put(r, Kind::Enum, {double(ctx->color.blend_eq_a)}); return true;
+    case GL_BLEND_COLOR: put_vec(r, Kind::Color, ctx->color.blend_color.v, 4); return true;
+    case GL_LOGIC_OP_MODE: put(r, Kind::Enum, {double(ctx->color.logic_op_mode)}); return true;
+    case GL_COLOR_WRITEMASK: put(r, Kind::Bool, {double(ctx->color.color_mask[0]), double(ctx->color.color_mask[1]), double(ctx->color.color_mask[2]), double(ctx->color.color_mask[3])}); return true;
+    case GL_INDEX_WRITEMASK: put(r, Kind::Int, {double(ctx->color.index_mask)}); return true;
+    case GL_COLOR_CLEAR_VALUE: put_vec(r, Kind::Color, ctx->color.clear_color.v, 4); return true;
+    case GL_INDEX_CLEAR_VALUE: put(r, Kind::Float, {ctx->color.clear_index}); return true;
+    case GL_ACCUM_CLEAR_VALUE: put_vec(r, Kind::Color, ctx->accum.clear.v, 4); return true;
+    case GL_DRAW_BUFFER: put(r, Kind::Enum, {double(ctx->color.draw_buffer)}); return true;
+    case GL_READ_BUFFER: put(r, Kind::Enum, {double(ctx->pixel_mode.read_buffer)}); return true;
+    // hints
+    case GL_PERSPECTIVE_CORRECTION_HINT: put(r, Kind::Enum, {double(ctx->hint.perspective)}); return true;
+    case GL_POINT_SMOOTH_HINT: put(r, Kind::Enum, {double(ctx->hint.point)}); return true;
+    case GL_LINE_SMOOTH_HINT: put(r, Kind::Enum, {double(ctx->hint.line)}); return true;
+    case GL_POLYGON_SMOOTH_HINT: put(r, Kind::Enum, {double(ctx->hint.polygon)}); return true;
+    case GL_FOG_HINT: put(r, Kind::Enum, {double(ctx->hint.fog)}); return true;
+    case GL_GENERATE_MIPMAP_HINT: put(r, Kind::Enum, {double(ctx->hint.generate_mipmap)}); return true;
+    case GL_TEXTURE_COMPRESSION_HINT: put(r, Kind::Enum, {double(ctx->hint.texture_compression)}); return true;
+    // pixel store
+    case GL_PACK_ALIGNMENT: put(r, Kind::Int, {double(ctx->pixel_store.pack.alignment)}); return true;
+    case GL_PACK_ROW_LENGTH: put(r, Kind::Int, {double(ctx->pixel_store.pack.row_length)}); return true;
+    case GL_PACK_SKIP_ROWS: put(r, Kind::Int, {double(ctx->pixel_store.pack.skip_rows)}); return true;
+    case GL_PACK_SKIP_PIXELS: put(r, Kind::Int, {double(ctx->pixel_store.pack.skip_pixels)}); return true;
+    case GL_PACK_SWAP_BYTES: put(r, Kind::Bool, {double(ctx->pixel_store.pack.swap_bytes)}); return true;
+    case GL_PACK_LSB_FIRST: put(r, Kind::Bool, {double(ctx->pixel_store.pack.lsb_first)}); return true;
+    case GL_PACK_IMAGE_HEIGHT: put(r, Kind::Int, {double(ctx->pixel_store.pack.image_height)}); return true;
+    case GL_PACK_SKIP_IMAGES: put(r, Kind::Int, {double(ctx->pixel_store.pack.skip_images)}); return true;
+    case GL_UNPACK_ALIGNMENT: put(r, Kind::Int, {double(ctx->pixel_store.unpack.alignment)}); return true;
+    case GL_UNPACK_ROW_LENGTH: put(r, Kind::Int, {double(ctx->pixel_store.unpack.row_length)}); return true;
+    case GL_UNPACK_SKIP_ROWS: put(r, Kind::Int, {double(ctx->pixel_store.unpack.skip_rows)}); return true;
+    case GL_UNPACK_SKIP_PIXELS: put(r, Kind::Int, {double(ctx->pixel_store.unpack.skip_pixels)}); return true;
+    case GL_UNPACK_SWAP_BYTES: put(r, Kind::Bool, {double(ctx->pixel_store.unpack.swap_bytes)}); return true;
+    case GL_UNPACK_LSB_FIRST: put(r, Kind::Bool, {double(ctx->pixel_store.unpack.lsb_first)}); return true;
+    case GL_UNPACK_IMAGE_HEIGHT: put(r, Kind::Int, {double(ctx->pixel_store.unpack.image_height)}); return true;
+    case GL_UNPACK_SKIP_IMAGES: put(r, Kind::Int, {double(ctx->pixel_store.unpack.skip_images)}); return true;
+    // implementation limits and framebuffer
+    case GL_MAX_LIGHTS: put(r, Kind::Int, {double(kMaxLights)}); return true;
+    case GL_MAX_CLIP_PLANES: put(r, Kind::Int, {double(kMaxClipPlanes)}); return true;
+    case GL_MAX_MODELVIEW_STACK_DEPTH: put(r, Kind::Int, {double(kModelviewStackDepth)}); return true;
+    case GL_MAX_PROJECTION_STACK_DEPTH: put(r, Kind::Int, {double(kProjectionStackDepth)}); return true;
+    case GL_MAX_TEXTURE_STACK_DEPTH: put(r, Kind::Int, {double(kTextureStackDepth)}); return true;
+    case GL_MAX_ATTRIB_STACK_DEPTH: put(r, Kind::Int, {double(kAttribStackDepth)}); return true;
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: put(r, Kind::Int, {double(kClientAttribStackDepth)}); return true;
+    case GL_ATTRIB_STACK_DEPTH: put(r, Kind::Int, {double(ctx->attrib_stack.size())}); return true;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: put(r, Kind::Int, {double(ctx->client_attrib_stack.size())}); return true;
+    case GL_MAX_VIEWPORT_DIMS: put(r, Kind::Int, {double(kMaxViewportDim), double(kMaxViewportDim)}); return true;
+    case GL_MAX_TEXTURE_UNITS: put(r, Kind::Int, {double(kMaxTextureUnits)}); return true;
+    case GL_MAX_ELEMENTS_VERTICES: put(r, Kind::Int, {double(kMaxElementsVertices)}); return true;
+    case GL_MAX_ELEMENTS_INDICES: put(r, Kind::Int, {double(kMaxElementsIndices)}); return true;
+    case GL_SUBPIXEL_BITS: put(r, Kind::Int, {8.0}); return true;
+    case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE: put(r, Kind::Float, {1.0, kMaxPointSize}); return true;
+    case GL_POINT_SIZE_GRANULARITY: case GL_LINE_WIDTH_GRANULARITY: put(r, Kind::Float, {1.0}); return true;
+    case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: put(r, Kind::Float, {1.0, kMaxLineWidth}); return true;
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: put(r, Kind::Int, {8.0}); return true;
+    case GL_ALPHA_BITS:  // the window's (0 without alpha bits); a framebuffer object's colour has 8
+      put(r, Kind::Int, {ctx->p3.framebuffer_binding != 0 || ctx->alpha_bits ? 8.0 : 0.0}); return true;
+    case GL_INDEX_BITS: put(r, Kind::Int, {0.0}); return true;
+    case GL_DEPTH_BITS: put(r, Kind::Int, {ctx->fb.has_depth() || (!ctx->ever_current && ctx->depth_bits) ? 24.0 : 0.0}); return true;
+    case GL_STENCIL_BITS: put(r, Kind::Int, {ctx->stencil_bits ? 8.0 : 0.0}); return true;
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
+      put(r, Kind::Int, {ctx->accum_bits ? 16.0 : 0.0}); return true;
+    case GL_RGBA_MODE: put(r, Kind::Bool, {1.0}); return true;
+    case GL_INDEX_MODE: put(r, Kind::Bool, {0.0}); return true;
+    case GL_DOUBLEBUFFER: put(r, Kind::Bool, {1.0}); return true;
+    case GL_STEREO: put(r, Kind::Bool, {0.0}); return true;
+    case GL_AUX_BUFFERS: put(r, Kind::Int, {0.0}); return true;
+    case GL_SAMPLE_BUFFERS: case GL_SAMPLES: put(r, Kind::Int, {0.0}); return true;
+    case GL_SAMPLE_COVERAGE_VALUE: put(r, Kind::Float, {ctx->multisample.coverage_value}); return true;
+    case GL_SAMPLE_COVERAGE_INVERT: put(r, Kind::Bool, {double(ctx->multisample.coverage_invert)}); return true;
+    // client arrays
+    case GL_VERTEX_ARRAY: put(r, Kind::Bool, {double(cl.vertex.enabled)}); return true;
+    case GL_NORMAL_ARRAY: put(r, Kind::Bool, {double(cl.normal.enabled)}); return true;
+    case GL_COLOR_ARRAY: put(r, Kind::Bool, {double(cl.color.enabled)}); return true;
+    case GL_SECONDARY_COLOR_ARRAY: put(r, Kind::Bool, {double(cl.secondary.enabled)}); return true;
+    case GL_INDEX_ARRAY: put(r, Kind::Bool, {double(cl.index.enabled)}); return true;
+    case GL_FOG_COORD_ARRAY: put(r, Kind::Bool, {double(cl.fogcoord.enabled)}); return true;
+    case GL_EDGE_FLAG_ARRAY: put(r, Kind::Bool, {double(cl.edgeflag.enabled)}); return true;
+    case GL_TEXTURE_COORD_ARRAY: put(r, Kind::Bool, {double(cl.texcoord[cl.client_active].enabled)}); return true;
+    case GL_VERTEX_ARRAY_SIZE: case GL_VERTEX_ARRAY_TYPE: case GL_VERTEX_ARRAY_STRIDE: arr = &cl.vertex; break;
+    case GL_NORMAL_ARRAY_TYPE: case GL_NORMAL_ARRAY_STRIDE: arr = &cl.normal; break;
+    case GL_COLOR_ARRAY_SIZE: case GL_COLOR_ARRAY_TYPE: case GL_COLOR_ARRAY_STRIDE: arr = &cl.color; break;
+    case GL_SECONDARY_COLOR_ARRAY_SIZE: case GL_SECONDARY_COLOR_ARRAY_TYPE: case GL_SECONDARY_COLOR_ARRAY_STRIDE: arr = &cl.secondary; break;
+    case GL_INDEX_ARRAY_TYPE: case GL_INDEX_ARRAY_STRIDE: arr = &cl.index; break;
+    case GL_FOG_COORD_ARRAY_TYPE: case GL_FOG_COORD_ARRAY_STRIDE: arr = &cl.fogcoord; break;
+    case GL_EDGE_FLAG_ARRAY_STRIDE: arr = &cl.edgeflag; break;
+    case GL_TEXTURE_COORD_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_TYPE: case GL_TEXTURE_COORD_ARRAY_STRIDE: arr = &cl.texcoord[cl.client_active]; break;
+    default: {  // part 2 state (get_part2.cpp)
+      int k = 0;
+      if (!lookup_part2(ctx, pname, r->v, &r->n, &k) &&
+          !lookup_part3(ctx, pname, r->v, &r->n, &k))  // part 3 (get_part3.cpp)
+        return false;
+      r->kind = static_cast<Kind>(k);
+      return true;
+    }
+  }
+  switch (pname) {
+    case GL_VERTEX_ARRAY_SIZE: case GL_COLOR_ARRAY_SIZE: case GL_SECONDARY_COLOR_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_SIZE:
+      put(r, Kind::Int, {double(arr->size)}); return true;
+    case GL_VERTEX_ARRAY_TYPE: case GL_NORMAL_ARRAY_TYPE: case GL_COLOR_ARRAY_TYPE: case GL_SECONDARY_COLOR_ARRAY_TYPE:
+    case GL_INDEX_ARRAY_TYPE: case GL_FOG_COORD_ARRAY_TYPE: case GL_TEXTURE_COORD_ARRAY_TYPE:
+      put(r, Kind::Enum, {double(arr->type)}); return true;
+    default: put(r, Kind::Int, {double(arr->stride)}); return true;
+  }
+}
+
+template <typename T>
+void get_as(GLenum pname, T* out) {
+  SGL_OUTSIDE_BEGIN();
+  Value v;
+  if (!lookup(ctx, pname, &v)) SGL_ERROR(GL_INVALID_ENUM, );
+  for (int i = 0; i < v.n; ++i) {
+    double d = v.v[i];
+    if constexpr (std::is_same_v<T, GLboolean>) {
+      out[i] = d != 0.0 ? GL_TRUE : GL_FALSE;
+    } else if constexpr (std::is_same_v<T, GLint>) {
+      if (v.kind == Kind::Color) {
+        // GL 1.5 6.1.2: colours and normals map [-1, 1] to the full integer range
+        double x = ((d * 4294967295.0) - 1.0) / 2.0;
+        if (x > 2147483647.0) x = 2147483647.0;
+        if (x < -2147483648.0) x = -2147483648.0;
+        out[i] = static_cast<GLint>(x);
+      } else if (v.kind == Kind::Int && d > 2147483647.0) {
+        out[i] = static_cast<GLint>(static_cast<uint32_t>(d));  // masks
+      } else {
+        out[i] = static_cast<GLint>(std::lround(d));
+      }
+    } else {
+      out[i] = static_cast<T>(d);
+    }
+  }
+}
+
+}  // namespace
+
+extern "C" {
+
+void glGetBooleanv(GLenum pname, GLboolean* out) { get_as(pname, out); }
+void glGetIntegerv(GLenum pname, GLint* out) { get_as(pname, out); }
+void glGetFloatv(GLenum pname, GLfloat* out) { get_as(pname, out); }
+void glGetDoublev(GLenum pname, GLdouble* out) { get_as(pname, out); }
+
+// Extensions whose every entry point and behaviour is implemented.
+static const char kExtensions[] =
+    "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
+    "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
+    "GL_EXT_separate_specular_color GL_EXT_stencil_wrap "
+    // part 2
+    "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
+    "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
+    "GL_ARB_texture_mirrored_repeat GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add "
+    "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
+    "GL_SGIS_texture_lod "
+    // part 3
+    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_framebuffer_object";
+
+const GLubyte* glGetString(GLenum name) {
+  SGL_OUTSIDE_BEGIN(nullptr);
+  switch (name) {
+    case GL_VENDOR: return reinterpret_cast<const GLubyte*>("gltape");
+    case GL_RENDERER: return reinterpret_cast<const GLubyte*>("gltape soft");
+    case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.5");
+    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>(kExtensions);
+    default: set_error(ctx, GL_INVALID_ENUM); return nullptr;
+  }
+}
+
+void glPushAttrib(GLbitfield mask) {
+  SGL_DLIST(glPushAttrib(mask));
+  SGL_OUTSIDE_BEGIN();
+  if (static_cast<int>(ctx->attrib_stack.size()) >= kAttribStackDepth) SGL_ERROR(GL_STACK_OVERFLOW, );
+  AttribRecord r;
+  r.mask = mask;
+  r.current = ctx->current;
+  r.point = ctx->point;
+  r.line = ctx->line;
+  r.polygon = ctx->polygon;
+  r.polygon_stipple = ctx->polygon_stipple;
+  r.lighting = ctx->lighting;
+  r.transform = ctx->transform;
+  r.viewport = ctx->viewport;
+  r.color = ctx->color;
+  r.depth = ctx->depth;
+  r.stencil = ctx->stencil;
+  r.scissor = ctx->scissor;
+  r.hint = ctx->hint;
+  r.fog = ctx->fog;
+  r.pixel_mode = ctx->pixel_mode;
+  r.multisample = ctx->multisample;
+  r.accum = ctx->accum;
+  r.texture = ctx->texture;
+  r.list_base = ctx->lists.base;
+  push_eval_state(ctx, &r.eval_grid);  // part 3
+  push_texture_attribs(ctx, mask, &r.texture_push);  // part 2
+  if (mask & GL_ENABLE_BIT) {
+    for (GLenum cap : all_enable_caps()) {
+      bool v = false;
+      get_enable(ctx, cap, &v);
+      r.enables.push_back({cap, v});
+    }
+  }
+  ctx->attrib_stack.push_back(std::move(r));
+}
+
+void glPopAttrib(void) {
+  SGL_DLIST(glPopAttrib());
+  SGL_OUTSIDE_BEGIN();
+  if (ctx->attrib_stack.empty()) SGL_ERROR(GL_STACK_UNDERFLOW, );
+  AttribRecord& r = ctx->attrib_stack.back();
+  GLbitfield m = r.mask;
+  if (m & GL_CURRENT_BIT) ctx->current = r.current;
+  if (m & GL_POINT_BIT) ctx->point = r.point;
+  if (m & GL_LINE_BIT) ctx->line = r.line;
+  if (m & GL_POLYGON_BIT) ctx->polygon = r.polygon;
+  if (m & GL_POLYGON_STIPPLE_BIT) ctx->polygon_stipple = r.polygon_stipple;
+  if (m & GL_LIGHTING_BIT) ctx->lighting = r.lighting;
+  if (m & GL_TRANSFORM_BIT) ctx->transform = r.transform;
+  if (m & GL_VIEWPORT_BIT) ctx->viewport = r.viewport;
+  if (m & GL_COLOR_BUFFER_BIT) ctx->color = r.color;
+  if (m & GL_DEPTH_BUFFER_BIT) ctx->depth = r.depth;
+  if (m & GL_STENCIL_BUFFER_BIT) ctx->stencil = r.stencil;
+  if (m & GL_SCISSOR_BIT) ctx->scissor = r.scissor;
+  if (m & GL_HINT_BIT) ctx->hint = r.hint;
+  if (m & GL_FOG_BIT) ctx->fog = r.fog;
+  if (m & GL_PIXEL_MODE_BIT) ctx->pixel_mode = r.pixel_mode;
+  if (m & GL_MULTISAMPLE_BIT) ctx->multisample = r.multisample;
+  if (m & GL_ACCUM_BUFFER_BIT) ctx->accum = r.accum;
+  if (m & GL_TEXTURE_BIT) ctx->texture = r.texture;
+  if (m & GL_LIST_BIT) ctx->lists.base = r.list_base;
+  if (m & GL_EVAL_BIT) pop_eval_state(ctx, r.eval_grid);  // part 3
+  if (m & GL_ENABLE_BIT) {
+    for (auto& e : r.enables) {
+      // restore without side effects (no colour-material re-application)
+      bool cur = false;
+      if (get_enable(ctx, e.first, &cur) && cur != e.second) {
+        bool cm = ctx->lighting.color_material;
+        set_enable(ctx, e.first, e.second);
+        if (e.first != GL_COLOR_MATERIAL) ctx->lighting.color_material = cm;
+      }
+    }
+  }
+  pop_texture_attribs(ctx, m, r.texture_push);  // part 2
+  ctx->attrib_stack.pop_back();
+}
+
+}  // extern "C"

@@ -1,0 +1,145 @@
+// Part 3 state that lives in the Context: the raster position (part of
+// GL_CURRENT_BIT), pixel transfer and zoom (GL_PIXEL_MODE_BIT), evaluator
+// maps and grids, render mode (selection, feedback), buffer objects and
+// occlusion queries.
+#pragma once
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "framebuffer/framebuffer.h"
+#include "main/vecmath.h"
+
+namespace sgl {
+
+constexpr int kRasterUnits = 4;          // == kMaxTextureUnits (static_assert in raster_pos.cpp)
+constexpr int kMaxPixelMapTable = 256;   // GL_MAX_PIXEL_MAP_TABLE
+constexpr int kMaxNameStackDepth = 64;   // GL_MAX_NAME_STACK_DEPTH
+constexpr int kMaxEvalOrder = 30;        // GL_MAX_EVAL_ORDER
+
+struct RasterPos {  // GL_CURRENT_BIT
+  float win[4] = {0, 0, 0, 1};  // window x, y, z and clip w
+  bool valid = true;
+  float distance = 0.0f;
+  Vec4 color{{1, 1, 1, 1}};
+  Vec4 secondary{{0, 0, 0, 1}};
+  float index = 1.0f;
+  Vec4 texcoord[kRasterUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
+};
+
+struct PixelTransferState {  // GL_PIXEL_MODE_BIT
+  bool map_color = false, map_stencil = false;
+  GLint index_shift = 0, index_offset = 0;
+  float scale[4] = {1, 1, 1, 1}, bias[4] = {0, 0, 0, 0};  // R, G, B, A
+  float depth_scale = 1.0f, depth_bias = 0.0f;
+  float zoom_x = 1.0f, zoom_y = 1.0f;
+  // GL_PIXEL_MAP_I_TO_I .. GL_PIXEL_MAP_A_TO_A (0x0C70 + i); size 1, value 0 initially
+  std::vector<float> maps[10] = {{0}, {0}, {0}, {0}, {0}, {0}, {0}, {0}, {0}, {0}};
+};
+
+// One evaluator map (GL 1.5 section 5.1). For 1D maps vorder is 1.
+struct EvalMap {
+  int k = 0;  // components per control point
+  int uorder = 1, vorder = 1;
+  float u1 = 0, u2 = 1, v1 = 0, v2 = 1;
+  std::vector<float> points;  // uorder * vorder * k, u major within v? (see evaluators.cpp)
+};
+
+struct EvalGrid {  // GL_EVAL_BIT
+  // Attribute-stack copies also snapshot the evaluator enables (MAPn_*,
+  // AUTO_NORMAL), which GL_EVAL_BIT restores (evaluators.cpp).
+  std::vector<std::pair<GLenum, bool>> pushed_enables;
+  int un1 = 1;
+  float u1_1 = 0, u2_1 = 1;
+  int un2 = 1, vn2 = 1;
+  float u1_2 = 0, u2_2 = 1, v1_2 = 0, v2_2 = 1;
+};
+
+struct SelectState {
+  GLuint* buffer = nullptr;
+  GLsizei size = 0;
+  GLsizei count = 0;  // words written
+  GLint hits = 0;
+  bool hit = false;
+  double min_z = 1.0, max_z = 0.0;
+  bool overflow = false;
+  std::vector<GLuint> names;
+};
+
+struct FeedbackState {
+  GLfloat* buffer = nullptr;
+  GLsizei size = 0;
+  GLenum type = GL_2D;
+  GLsizei count = 0;
+  bool overflow = false;
+};
+
+struct BufferObject {
+  std::vector<uint8_t> data;
+  GLenum usage = GL_STATIC_DRAW;
+  GLenum access = GL_READ_WRITE;
+  bool mapped = false;
+};
+
+struct QueryObject {
+  GLuint result = 0;
+  bool ever_active = false;
+};
+
+// EXT_framebuffer_object (framebuffer_object.cpp).
+constexpr int kMaxColorAttachments = 4;
+constexpr int kMaxRenderbufferSize = 4096;
+
+struct Renderbuffer {
+  GLenum internal_format = GL_RGBA;
+  int width = 0, height = 0;
+  PixelVector<uint8_t> color;     // RGBA8 when colour-renderable
+  PixelVector<uint32_t> depth;    // 24-bit depth when a depth format
+  PixelVector<uint8_t> stencil;   // 8-bit stencil when a stencil format
+};
+
+struct FboAttachment {
+  GLenum type = GL_NONE;  // GL_NONE, GL_RENDERBUFFER_EXT or GL_TEXTURE
+  GLuint name = 0;
+  GLenum textarget = 0;
+  GLint level = 0, zoffset = 0;
+};
+
+struct FramebufferObject {
+  FboAttachment color[kMaxColorAttachments];
+  FboAttachment depth, stencil;
+};
+
+struct Part3State {
+  GLenum render_mode = GL_RENDER;
+  SelectState select;
+  FeedbackState feedback;
+  EvalMap map1[9];   // GL_MAP1_COLOR_4 .. GL_MAP1_VERTEX_4 (0x0D90 + i)
+  EvalMap map2[9];   // GL_MAP2_COLOR_4 .. GL_MAP2_VERTEX_4 (0x0DB0 + i)
+  bool maps_initialized = false;
+  EvalGrid grid;
+  std::map<GLuint, std::unique_ptr<BufferObject>> buffers;
+  GLuint next_buffer = 1;
+  GLuint array_buffer = 0, element_array_buffer = 0;
+  std::map<GLuint, std::unique_ptr<QueryObject>> queries;
+  GLuint next_query = 1;
+  GLuint active_query = 0;
+  uint64_t samples_passed = 0;  // counted in the fragment path while a query is active
+  std::map<GLuint, std::unique_ptr<Renderbuffer>> renderbuffers;
+  std::map<GLuint, std::unique_ptr<FramebufferObject>> framebuffers;
+  GLuint renderbuffer_binding = 0, framebuffer_binding = 0;
+  GLuint next_renderbuffer = 1, next_framebuffer = 1;
+  // While a framebuffer object is bound, Context::fb is built from its
+  // attachments and the window's framebuffer waits in window_fb.
+  Framebuffer window_fb;
+  bool fbo_installed = false;
+  PixelVector<uint8_t> fbo_color;  // RGBA8 image of a texture colour attachment (or scratch)
+  bool arrays_locked = false;      // glLockArraysEXT (api_completion.cpp)
+};
+
+}  // namespace sgl

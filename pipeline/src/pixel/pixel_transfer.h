@@ -1,0 +1,60 @@
+// The pixel path shared by glDrawPixels, glReadPixels, glCopyPixels and
+// glBitmap (GL 1.5 sections 3.6, 3.7, 4.3): unpacking client memory with the
+// unpack state into components, pixel transfer (scale and bias, index shift
+// and offset, pixel maps), and packing components into client memory with
+// the pack state.
+//
+//   PixelImage img;
+//   GLenum err = validate_pixel_format_type(format, type);
+//   unpack_image(ctx->pixel_store.unpack, w, h, format, type, data, &img);
+//   apply_pixel_transfer(ctx, &img);          // colour rows now RGBA in [0, 1]
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "main/context.h"
+
+namespace sgl {
+
+enum class PixelKind { Color, Index, Depth, Stencil };
+
+// A rectangle of pixel groups, row 0 first (the bottom row when drawn).
+// Color: 4 floats per pixel (R, G, B, A); Index/Depth/Stencil: 1 float.
+struct PixelImage {
+  int w = 0, h = 0;
+  PixelKind kind = PixelKind::Color;
+  std::vector<float> v;
+  int stride() const { return kind == PixelKind::Color ? 4 : 1; }
+};
+
+PixelKind pixel_kind(GLenum format);
+int format_components(GLenum format);  // 0: not a pixel format
+// GL_NO_ERROR, GL_INVALID_ENUM (unknown format/type) or GL_INVALID_OPERATION
+// (packed type with a format of the wrong size, GL_BITMAP with a non-index format).
+GLenum validate_pixel_format_type(GLenum format, GLenum type);
+
+// Bytes from one row to the next and the address of the first group, per
+// GL 1.5 section 3.6.4 (row length, alignment, skip pixels/rows).
+size_t pixel_row_bytes(const PixelStore& ps, int w, GLenum format, GLenum type);
+
+void unpack_image(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* data,
+                  PixelImage* out);
+// Packs img (kind must fit format) as format/type; colour is clamped to [0, 1]
+// and converted (LUMINANCE = R + G + B, clamped) here.
+void pack_image(const PixelStore& ps, const PixelImage& img, GLenum format, GLenum type, void* data);
+
+// Bitmap (GL_BITMAP, one bit per pixel) to one byte (0/1) per pixel.
+std::vector<uint8_t> unpack_bitmap(const PixelStore& ps, int w, int h, const void* data);
+
+// Pixel transfer of section 3.6.5 for every kind: colour scale/bias and
+// MAP_COLOR; index shift/offset, then (RGBA context) I_TO_R.. maps, turning
+// Index into Color; stencil shift/offset and MAP_STENCIL; depth scale/bias.
+// Colour is clamped to [0, 1] at the end (to_fragments) unless keep_range.
+void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color);
+
+// Colour part of the above for n RGBA pixels (scale, bias, MAP_COLOR, then
+// clamped): for texture uploads and glCopyTex* (GL 1.5 3.8.1 applies the
+// pixel transfer of 3.6.5 to texture images too).
+void apply_color_transfer(const Context* ctx, float* rgba, size_t n);
+
+}  // namespace sgl

@@ -1,0 +1,210 @@
+#include "raster/fragment_ops.h"
+#include "raster/raster_queue.h"
+
+#include <algorithm>
+
+#include "raster/fog.h"
+#include "texture/texture_env.h"
+#include "texture/texture_sample.h"
+
+namespace sgl {
+
+FragmentState make_fragment_state(Context* ctx, bool back_face) {
+  FragmentState fs{};
+  Framebuffer& fb = ctx->fb;
+  switch (ctx->color.draw_buffer) {
+    case GL_FRONT:
+    case GL_FRONT_LEFT: fs.buffers[fs.nbuffers++] = &fb.front_buffer(); break;
+    case GL_BACK:
+    case GL_BACK_LEFT: fs.buffers[fs.nbuffers++] = &fb.back; break;
+    case GL_FRONT_AND_BACK:
+    case GL_LEFT:
+      fs.buffers[fs.nbuffers++] = &fb.front_buffer();
+      fs.buffers[fs.nbuffers++] = &fb.back;
+      break;
+    default: break;  // GL_NONE
+  }
+  fs.color_sum = ctx->fog.color_sum ||
+                 (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
+  fs.back_face = back_face;
+  fs.texturing = choose_textures(ctx, fs.tex, fs.tex_target);
+  fs.lod_units = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (fs.tex[u] && texture_needs_lod(*fs.tex[u])) fs.lod_units |= 1u << u;
+  fs.fog = ctx->fog.enabled;
+  return fs;
+}
+
+uint8_t stencil_op(GLenum op, uint8_t v, uint8_t ref) {
+  switch (op) {
+    case GL_ZERO: return 0;
+    case GL_REPLACE: return ref;
+    case GL_INCR: return v == 255 ? 255 : uint8_t(v + 1);
+    case GL_DECR: return v == 0 ? 0 : uint8_t(v - 1);
+    case GL_INCR_WRAP: return uint8_t(v + 1);
+    case GL_DECR_WRAP: return uint8_t(v - 1);
+    case GL_INVERT: return uint8_t(~v);
+    default: return v;  // GL_KEEP
+  }
+}
+
+float blend_factor_rgb(GLenum f, const float* s, const float* d, const float* c, int k) {
+  switch (f) {
+    case GL_ZERO: return 0.0f;
+    case GL_ONE: return 1.0f;
+    case GL_SRC_COLOR: return s[k];
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0f - s[k];
+    case GL_DST_COLOR: return d[k];
+    case GL_ONE_MINUS_DST_COLOR: return 1.0f - d[k];
+    case GL_SRC_ALPHA: return s[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return 1.0f - s[3];
+    case GL_DST_ALPHA: return d[3];
+    case GL_ONE_MINUS_DST_ALPHA: return 1.0f - d[3];
+    case GL_CONSTANT_COLOR: return c[k];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 1.0f - c[k];
+    case GL_CONSTANT_ALPHA: return c[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return 1.0f - c[3];
+    case GL_SRC_ALPHA_SATURATE: return std::min(s[3], 1.0f - d[3]);
+    default: return 0.0f;
+  }
+}
+
+float blend_factor_alpha(GLenum f, const float* s, const float* d, const float* c) {
+  switch (f) {
+    case GL_SRC_COLOR: return s[3];
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0f - s[3];
+    case GL_DST_COLOR: return d[3];
+    case GL_ONE_MINUS_DST_COLOR: return 1.0f - d[3];
+    case GL_CONSTANT_COLOR: return c[3];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 1.0f - c[3];
+    case GL_SRC_ALPHA_SATURATE: return 1.0f;
+    default: return blend_factor_rgb(f, s, d, c, 3);
+  }
+}
+
+float blend_equation(GLenum eq, float s, float sf, float d, float df) {
+  switch (eq) {
+    case GL_FUNC_SUBTRACT: return s * sf - d * df;
+    case GL_FUNC_REVERSE_SUBTRACT: return d * df - s * sf;
+    case GL_MIN: return std::min(s, d);
+    case GL_MAX: return std::max(s, d);
+    default: return s * sf + d * df;
+  }
+}
+
+uint8_t logic_op(GLenum op, uint8_t s, uint8_t d) {
+  switch (op) {
+    case GL_CLEAR: return 0;
+    case GL_AND: return s & d;
+    case GL_AND_REVERSE: return s & ~d;
+    case GL_COPY: return s;
+    case GL_AND_INVERTED: return ~s & d;
+    case GL_NOOP: return d;
+    case GL_XOR: return s ^ d;
+    case GL_OR: return s | d;
+    case GL_NOR: return ~(s | d);
+    case GL_EQUIV: return ~(s ^ d);
+    case GL_INVERT: return ~d;
+    case GL_OR_REVERSE: return s | ~d;
+    case GL_COPY_INVERTED: return ~s;
+    case GL_OR_INVERTED: return ~s | d;
+    case GL_NAND: return ~(s & d);
+    case GL_SET: return 0xFF;
+    default: return s;
+  }
+}
+
+void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out, bool dst_alpha) {
+  float d[4] = {px[0] / 255.0f, px[1] / 255.0f, px[2] / 255.0f, dst_alpha ? px[3] / 255.0f : 1.0f};
+  const float* cc = cb.blend_color.v;
+  for (int k = 0; k < 3; ++k) {
+    float r = blend_equation(cb.blend_eq_rgb, s[k], blend_factor_rgb(cb.blend_src_rgb, s, d, cc, k), d[k],
+                             blend_factor_rgb(cb.blend_dst_rgb, s, d, cc, k));
+    out[k] = float_to_u8(r);
+  }
+  float a = blend_equation(cb.blend_eq_a, s[3], blend_factor_alpha(cb.blend_src_a, s, d, cc), d[3],
+                           blend_factor_alpha(cb.blend_dst_a, s, d, cc));
+  out[3] = float_to_u8(a);
+}
+
+bool alpha_test_passes(const ColorBufferState& cb, float a) { return compare_func(cb.alpha_func, a, cb.alpha_ref); }
+
+FragmentOps context_fragment_ops(Context* ctx) {
+  FragmentOps ops;
+  ops.cb = &ctx->color;
+  ops.depth = &ctx->depth;
+  ops.stencil = &ctx->stencil;
+  ops.fog = &ctx->fog;
+  for (int u = 0; u < kMaxTextureUnits; ++u) ops.env[u] = &ctx->texture.unit[u].env;
+  ops.fb = &ctx->fb;
+  ops.samples_passed = ctx->p3.active_query ? &ctx->p3.samples_passed : nullptr;
+  return ops;
+}
+
+void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
+  raster_flush(ctx);  // queued work comes first
+  process_fragment_ops(context_fragment_ops(ctx), fs, f);
+}
+
+void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f) {
+  // Colour sum (GL 1.5 3.9): secondary added to primary (RGB only).
+  // Texturing (3.8.13) comes first, fog (3.10) after the colour sum.
+  Vec4 c = fs.texturing ? apply_texturing(ops.env, fs, f, f.color) : f.color;
+  if (fs.color_sum)
+    for (int k = 0; k < 3; ++k) c[k] = clamp01(c[k] + f.secondary[k]);
+  if (fs.fog) c = apply_fog(*ops.fog, f.fogcoord, c);
+  for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
+  c[3] *= f.coverage;  // smooth points, lines and polygons
+
+  const ColorBufferState& cb = *ops.cb;
+  if (cb.alpha_test && !compare_func(cb.alpha_func, c[3], cb.alpha_ref)) return;
+
+  Framebuffer& fb = *ops.fb;
+  const bool stencil_on = ops.stencil->test && fb.has_stencil();
+  const StencilFace& sf = ops.stencil->face[fs.back_face ? 1 : 0];
+  uint8_t* sp = stencil_on ? fb.stencil_at(f.x, f.y) : nullptr;
+  uint8_t sref = static_cast<uint8_t>(std::clamp(sf.ref, 0, 255));
+  auto write_stencil = [&](GLenum op) { stencil_write(sp, op, sref, sf.write_mask); };
+  if (stencil_on) {
+    uint32_t m = sf.value_mask & 0xFF;
+    if (!compare_func(sf.func, sref & m, *sp & m)) {
+      write_stencil(sf.fail);
+      return;
+    }
+  }
+  if (ops.depth->test && fb.has_depth()) {
+    uint32_t z = depth_to_u24(f.z);
+    uint32_t* dp = fb.depth_at(f.x, f.y);
+    if (!compare_func(ops.depth->func, z, *dp)) {
+      if (stencil_on) write_stencil(sf.zfail);
+      return;
+    }
+    if (ops.depth->mask) *dp = z;
+  }
+  if (stencil_on) write_stencil(sf.zpass);
+  if (ops.samples_passed) ++*ops.samples_passed;  // part 3: occlusion query (queries.cpp)
+
+  const bool mask_all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
+  for (int bi = 0; bi < fs.nbuffers; ++bi) {
+    uint8_t* px = fs.buffers[bi]->pixel(f.x, f.y);
+    uint8_t out[4];
+    if (cb.logic_op) {
+      for (int k = 0; k < 4; ++k) out[k] = logic_op(cb.logic_op_mode, float_to_u8(c[k]), px[k]);
+    } else if (cb.blend) {
+      blend_pixel(cb, c.v, px, out, fs.buffers[bi]->alpha);
+    } else {
+      for (int k = 0; k < 4; ++k) out[k] = float_to_u8(c[k]);
+    }
+    if (mask_all) {
+      px[0] = out[0];
+      px[1] = out[1];
+      px[2] = out[2];
+      px[3] = out[3];
+    } else {
+      for (int k = 0; k < 4; ++k)
+        if (cb.color_mask[k]) px[k] = out[k];
+    }
+  }
+}
+
+}  // namespace sgl

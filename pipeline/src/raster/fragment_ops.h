@@ -1,0 +1,111 @@
+// Per-fragment operations in GL 1.5 order (section 4.1): scissor (applied by
+// the rasterizer's rectangle), alpha test, stencil test, depth test,
+// blending, dithering (the identity here: we never dither), logic op,
+// colour mask, then the write to each draw buffer.
+#pragma once
+#include <cstdint>
+
+#include "main/context.h"
+
+namespace sgl {
+
+struct Fragment {
+  int x, y;
+  double z;  // window z, offset applied, not yet clamped
+  Vec4 color;
+  Vec4 secondary;
+  Vec4 texcoord[kMaxTextureUnits];  // part 2: texturing
+  float fogcoord;                   // part 2: fog
+  float coverage = 1.0f;            // antialiasing: multiplies alpha (GL 1.5 3.12)
+  float tex_deriv[kMaxTextureUnits][6] = {};  // part 2: d(s/q,t/q,r/q)/dx, /dy for the LOD
+};
+
+// Per-primitive choices taken once, not per fragment.
+struct FragmentState {
+  ColorBuffer* buffers[2];
+  int nbuffers;
+  bool color_sum;
+  bool back_face;  // selects the back stencil state
+  bool texturing;  // part 2: some unit has an enabled, complete texture
+  TextureObject* tex[kMaxTextureUnits];  // part 2: per unit, null when off (chosen per primitive)
+  int tex_target[kMaxTextureUnits];
+  bool fog;        // part 2: GL_FOG
+  unsigned lod_units;  // bit u: unit u's texture needs the level of detail (mipmaps or min != mag filter)
+};
+
+FragmentState make_fragment_state(Context* ctx, bool back_face);
+
+// Everything the per-fragment operations read besides the fragment: pointers
+// into the context (fragments processed at once) or into a queued triangle's
+// own copies (raster_queue.h), so that worker threads never read state the
+// calling thread goes on changing.
+struct FragmentOps {
+  const ColorBufferState* cb;
+  const DepthState* depth;
+  const StencilState* stencil;
+  const FogState* fog;
+  const TexEnvState* env[kMaxTextureUnits];  // per unit; read only for units that texture
+  Framebuffer* fb;
+  uint64_t* samples_passed;  // the active occlusion query's counter, else null
+};
+FragmentOps context_fragment_ops(Context* ctx);
+
+// Runs texturing/colour sum (part 2 hooks) and all per-fragment operations.
+void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
+// The same with the state given: no flush of queued work, no context.
+void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f);
+
+// The alpha test of a fragment whose clamped alpha is a.
+bool alpha_test_passes(const ColorBufferState& cb, float a);
+
+// Blending of the clamped source colour s with the stored RGBA8 pixel px;
+// dst_alpha false (a buffer without alpha bits, framebuffer.h): the
+// destination alpha is 1.0, whatever px[3] holds.
+void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out, bool dst_alpha);
+// GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA with GL_FUNC_ADD for both colour and
+// alpha: the blending the SIMD spans do in vectors.
+inline bool blend_is_over(const ColorBufferState& cb) {
+  return cb.blend_src_rgb == GL_SRC_ALPHA && cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
+         cb.blend_src_a == GL_SRC_ALPHA && cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
+         cb.blend_eq_rgb == GL_FUNC_ADD && cb.blend_eq_a == GL_FUNC_ADD;
+}
+
+// Exposed for unit tests.
+uint8_t stencil_op(GLenum op, uint8_t value, uint8_t ref);
+// The stencil write of a fragment: op's result under the write mask.
+inline void stencil_write(uint8_t* sp, GLenum op, uint8_t ref, GLuint write_mask) {
+  const uint8_t nv = stencil_op(op, *sp, ref), wm = static_cast<uint8_t>(write_mask);
+  *sp = static_cast<uint8_t>((*sp & ~wm) | (nv & wm));
+}
+// a func b ("fragment vs stored"): the depth and stencil tests (integers)
+// and the alpha test (floats; every predicate but NOTEQUAL is false for NaN)
+template <typename T>
+inline bool compare_func(GLenum func, T a, T b) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < b;
+    case GL_EQUAL: return a == b;
+    case GL_LEQUAL: return a <= b;
+    case GL_GREATER: return a > b;
+    case GL_NOTEQUAL: return a != b;
+    case GL_GEQUAL: return a >= b;
+    default: return true;  // GL_ALWAYS
+  }
+}
+float blend_factor_rgb(GLenum f, const float* s, const float* d, const float* c, int channel);
+float blend_factor_alpha(GLenum f, const float* s, const float* d, const float* c);
+float blend_equation(GLenum eq, float s, float sf, float d, float df);
+uint8_t logic_op(GLenum op, uint8_t s, uint8_t d);
+// NaN gives 0 (what the SIMD spans give too).
+inline uint8_t float_to_u8(float c) {
+  if (!(c > 0.0f)) return 0;
+  c = clamp01(c);
+  return static_cast<uint8_t>(c * 255.0f + 0.5f);
+}
+inline uint32_t depth_to_u24(double z) {
+  if (!(z > 0.0)) return 0;  // NaN too
+  if (z >= 1.0) return kDepthMax;
+  return static_cast<uint32_t>(z * kDepthMax + 0.5);
+}
+
+}  // namespace sgl

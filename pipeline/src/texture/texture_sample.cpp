@@ -1,0 +1,289 @@
+// Texture sampling: see texture_sample.h.
+#include "texture/texture_sample.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sgl {
+
+GLenum texture_env_base_format(const TextureObject& t) {
+  const TextureImage& b = t.image[0][std::min(t.params.base_level, kMaxTextureLevels - 1)];
+  if (b.base_format == GL_DEPTH_COMPONENT) return t.params.depth_mode;
+  return b.base_format;
+}
+
+static int dims_of(int target) { return target == kTex1D ? 1 : (target == kTex3D ? 3 : 2); }
+
+float texture_lod(const TextureObject& t, int target, const float deriv[6], float env_bias) {
+  const TextureImage& b = t.image[0][std::min(t.params.base_level, kMaxTextureLevels - 1)];
+  const int dims = dims_of(target);
+  float size[3] = {float(b.width - 2 * b.border), float(b.height - 2 * b.border), float(b.depth - 2 * b.border)};
+  float lx = 0.0f, ly = 0.0f;
+  for (int k = 0; k < dims; ++k) {
+    float ux = deriv[k] * size[k], uy = deriv[3 + k] * size[k];
+    lx += ux * ux;
+    ly += uy * uy;
+  }
+  float rho2 = std::max(lx, ly);
+  float lambda = rho2 > 0.0f ? 0.5f * std::log2(rho2) : -1000.0f;
+  float bias = std::clamp(t.params.lod_bias + env_bias, -kMaxTextureLodBias, kMaxTextureLodBias);
+  lambda += bias;
+  return std::clamp(lambda, t.params.min_lod, t.params.max_lod);
+}
+
+Vec4 texture_border_texel(const TextureObject& t, GLenum base) {
+  const Vec4& c = t.params.border_color;
+  switch (base) {
+    case GL_ALPHA: return vec4(0, 0, 0, c[3]);
+    case GL_LUMINANCE: return vec4(c[0], c[0], c[0], 1);
+    case GL_LUMINANCE_ALPHA: return vec4(c[0], c[0], c[0], c[3]);
+    case GL_INTENSITY: case GL_DEPTH_COMPONENT: return vec4(c[0], c[0], c[0], c[0]);
+    case GL_RGB: return vec4(c[0], c[1], c[2], 1);
+    default: return c;
+  }
+}
+
+static bool depth_compare(GLenum func, float r, float d) {
+  switch (func) {
+    case GL_LEQUAL: return r <= d;
+    case GL_GEQUAL: return r >= d;
+    case GL_LESS: return r < d;
+    case GL_GREATER: return r > d;
+    case GL_EQUAL: return r == d;
+    case GL_NOTEQUAL: return r != d;
+    case GL_ALWAYS: return true;
+    default: return false;
+  }
+}
+
+// Texel (i, j, k) relative to the image interior (-1 / size: border).
+static Vec4 fetch(const TextureObject& t, const TextureImage& im, int i, int j, int k, int dims, bool compare,
+                  float ref) {
+  const int b = im.border;
+  const int w = im.width - 2 * b, h = im.height - 2 * b, d = im.depth - 2 * b;
+  Vec4 v;
+  bool outside = i < -b || i >= w + b || (dims > 1 && (j < -b || j >= h + b)) || (dims > 2 && (k < -b || k >= d + b));
+  if (outside) {
+    v = texture_border_texel(t, im.base_format);
+  } else {
+    const float* p = im.texel(i + b, dims > 1 ? j + b : 0, dims > 2 ? k + b : 0);
+    v = vec4(p[0], p[1], p[2], p[3]);
+  }
+  if (compare) {
+    float r = depth_compare(t.params.compare_func, clamp01(ref), v[0]) ? 1.0f : 0.0f;
+    v = vec4(r, r, r, r);
+  }
+  return v;
+}
+
+// Depth textures: the value (compared or not) becomes L, I or A.
+static Vec4 depth_to_env(GLenum mode, const Vec4& v) {
+  switch (mode) {
+    case GL_INTENSITY: return vec4(v[0], v[0], v[0], v[0]);
+    case GL_ALPHA: return vec4(0, 0, 0, v[0]);
+    default: return vec4(v[0], v[0], v[0], 1);
+  }
+}
+
+Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, float s, float tc, float r, int dims,
+                  bool compare, float ref) {
+  const TextureImage& im = t.image[face][level];
+  const TextureParams& p = t.params;
+  const int b = im.border;
+  const int w = im.width - 2 * b, h = im.height - 2 * b, d = im.depth - 2 * b;
+  const bool cube = t.target == GL_TEXTURE_CUBE_MAP;
+  const GLenum ws = p.wrap_s, wt = p.wrap_t, wr = p.wrap_r;
+  (void)cube;
+  if (filter == GL_NEAREST) {
+    int i = wrap_nearest(ws, s, w);
+    int j = dims > 1 ? wrap_nearest(wt, tc, h) : 0;
+    int k = dims > 2 ? wrap_nearest(wr, r, d) : 0;
+    return fetch(t, im, i, j, k, dims, compare, ref);
+  }
+  int i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
+  float a, bb = 0.0f, g = 0.0f;
+  wrap_linear(ws, s, w, &i0, &i1, &a);
+  if (dims > 1) wrap_linear(wt, tc, h, &j0, &j1, &bb);
+  if (dims > 2) wrap_linear(wr, r, d, &k0, &k1, &g);
+  Vec4 out = vec4(0, 0, 0, 0);
+  if (dims == 2 && !compare && unsigned(i0) < unsigned(w) && unsigned(i1) < unsigned(w) && unsigned(j0) < unsigned(h) &&
+      unsigned(j1) < unsigned(h)) {
+    // 2D, four interior texels: the loop below unrolled (same products, same order of sums)
+    const float* q[4] = {im.texel(i0 + b, j0 + b, 0), im.texel(i1 + b, j0 + b, 0), im.texel(i0 + b, j1 + b, 0),
+                         im.texel(i1 + b, j1 + b, 0)};
+    const float wg[4] = {(1.0f - a) * (1.0f - bb), a * (1.0f - bb), (1.0f - a) * bb, a * bb};
+    for (int n = 0; n < 4; ++n) {
+      if (wg[n] == 0.0f) continue;
+      for (int c = 0; c < 4; ++c) out[c] += wg[n] * q[n][c];
+    }
+    return out;
+  }
+  for (int dk = 0; dk < (dims > 2 ? 2 : 1); ++dk)
+    for (int dj = 0; dj < (dims > 1 ? 2 : 1); ++dj)
+      for (int di = 0; di < 2; ++di) {
+        float wgt = (di ? a : 1.0f - a) * (dims > 1 ? (dj ? bb : 1.0f - bb) : 1.0f) *
+                    (dims > 2 ? (dk ? g : 1.0f - g) : 1.0f);
+        if (wgt == 0.0f) continue;
+        Vec4 v = fetch(t, im, di ? i1 : i0, dj ? j1 : j0, dk ? k1 : k0, dims, compare, ref);
+        for (int c = 0; c < 4; ++c) out[c] += wgt * v[c];
+      }
+  return out;
+}
+
+void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* t) {
+  float ax = std::fabs(rx), ay = std::fabs(ry), az = std::fabs(rz);
+  float sc, tc, ma;
+  if (ax >= ay && ax >= az) {
+    ma = ax;
+    if (rx >= 0) { *face = 0; sc = -rz; tc = -ry; }
+    else { *face = 1; sc = rz; tc = -ry; }
+  } else if (ay >= az) {
+    ma = ay;
+    if (ry >= 0) { *face = 2; sc = rx; tc = rz; }
+    else { *face = 3; sc = rx; tc = -rz; }
+  } else {
+    ma = az;
+    if (rz >= 0) { *face = 4; sc = rx; tc = -ry; }
+    else { *face = 5; sc = -rx; tc = -ry; }
+  }
+  if (ma == 0.0f) ma = 1.0f;
+  *s = 0.5f * (sc / ma + 1.0f);
+  *t = 0.5f * (tc / ma + 1.0f);
+}
+
+Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float r, float lambda) {
+  if (!(lambda == lambda)) lambda = 0.0f;  // NaN derivatives: the base level
+  const TextureParams& p = t.params;
+  const int dims = dims_of(target);
+  const int base = p.base_level;
+  const int q = t.max_level_used;
+  int face = 0;
+  float ref = r;  // depth comparison reference (R coordinate)
+  if (target == kTexCube) {
+    ref = 0.0f;
+    cube_face_coords(s, tc, r, &face, &s, &tc);
+  }
+  const bool depth = t.image[0][base].base_format == GL_DEPTH_COMPONENT;
+  const bool compare = depth && p.compare_mode == GL_COMPARE_R_TO_TEXTURE;
+  // 3.8.9: the mag/min switch-over point c
+  float c = (p.mag_filter == GL_LINEAR && (p.min_filter == GL_NEAREST_MIPMAP_NEAREST ||
+                                           p.min_filter == GL_NEAREST_MIPMAP_LINEAR))
+                ? 0.5f
+                : 0.0f;
+  Vec4 out;
+  if (lambda <= c) {
+    out = sample_level(t, face, base, p.mag_filter, s, tc, r, dims, compare, ref);
+  } else {
+    switch (p.min_filter) {
+      case GL_NEAREST: case GL_LINEAR:
+        out = sample_level(t, face, base, p.min_filter, s, tc, r, dims, compare, ref);
+        break;
+      case GL_NEAREST_MIPMAP_NEAREST: case GL_LINEAR_MIPMAP_NEAREST: {
+        int lvl = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
+        lvl = std::min(lvl, q);
+        out = sample_level(t, face, lvl, p.min_filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR, s, tc,
+                           r, dims, compare, ref);
+        break;
+      }
+      default: {  // *_MIPMAP_LINEAR
+        GLenum f = p.min_filter == GL_NEAREST_MIPMAP_LINEAR ? GL_NEAREST : GL_LINEAR;
+        if (base + lambda >= float(q)) {
+          out = sample_level(t, face, q, f, s, tc, r, dims, compare, ref);
+        } else {
+          int d1 = base + int(std::floor(lambda));
+          float frac = lambda - std::floor(lambda);
+          Vec4 t1 = sample_level(t, face, d1, f, s, tc, r, dims, compare, ref);
+          Vec4 t2 = sample_level(t, face, d1 + 1, f, s, tc, r, dims, compare, ref);
+          for (int k = 0; k < 4; ++k) out[k] = (1.0f - frac) * t1[k] + frac * t2[k];
+        }
+        break;
+      }
+    }
+  }
+  if (depth) out = depth_to_env(p.depth_mode, out);
+  return out;
+}
+
+// ---- rasterizer hooks ---------------------------------------------------------
+
+bool texture_needs_lod(const TextureObject& t) {
+  const GLenum mn = t.params.min_filter;
+  return !((mn == GL_NEAREST || mn == GL_LINEAR) && mn == t.params.mag_filter);
+}
+
+void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, unsigned unit_mask,
+                                 unsigned lod_mask, Fragment* f) {
+  const RasterVertex* v[3] = {s.v[0], s.v[1], s.v[2]};
+  const double l[3] = {l0, l1, l2};
+  const double scale = double(kSubpixelOne) / double(s.area2);
+  double w[3], wx[3], wy[3];  // perspective weights and their screen derivatives
+  double W = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = l[i] * v[i]->q;
+    wx[i] = double(s.a[i]) * scale * v[i]->q;
+    wy[i] = double(s.b[i]) * scale * v[i]->q;
+    W += w[i];
+  }
+  const double invW = W != 0.0 ? 1.0 / W : 0.0;
+  const double p1 = w[1] * invW, p2 = w[2] * invW;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!(unit_mask & (1u << u))) continue;  // no texture: its coordinates are never read
+    for (int k = 0; k < 4; ++k) {
+      // a_A + p1 (a_B - a_A) + p2 (a_C - a_A): constant coordinates stay exact
+      const double a0 = v[0]->texcoord[u][k];
+      f->texcoord[u][k] = float(a0 + p1 * (v[1]->texcoord[u][k] - a0) + p2 * (v[2]->texcoord[u][k] - a0));
+    }
+    if (!(lod_mask & (1u << u))) continue;  // the level of detail is not needed
+    double N[4], Nx[4], Ny[4];
+    for (int k = 0; k < 4; ++k) {
+      N[k] = Nx[k] = Ny[k] = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        double c = v[i]->texcoord[u][k];
+        N[k] += w[i] * c;
+        Nx[k] += wx[i] * c;
+        Ny[k] += wy[i] * c;
+      }
+    }
+    // d(c/q) = (dNc * Nq - Nc * dNq) / Nq^2 (the common 1/W cancels)
+    const double nq = N[3];
+    float* d = f->tex_deriv[u];
+    if (nq != 0.0) {
+      double inv2 = 1.0 / (nq * nq);
+      for (int k = 0; k < 3; ++k) {
+        d[k] = float((Nx[k] * nq - N[k] * Nx[3]) * inv2);
+        d[3 + k] = float((Ny[k] * nq - N[k] * Ny[3]) * inv2);
+      }
+    } else {
+      for (int k = 0; k < 6; ++k) d[k] = 0.0f;
+    }
+  }
+  const double f0 = v[0]->fogcoord;
+  f->fogcoord = float(f0 + p1 * (v[1]->fogcoord - f0) + p2 * (v[2]->fogcoord - f0));
+}
+
+static void line_attribs(const RasterVertex& a, const RasterVertex& b, double t, float tex[kMaxTextureUnits][4],
+                         float* fog) {
+  double wa = (1.0 - t) * a.q, wb = t * b.q;
+  double sum = wa + wb;
+  double p = sum != 0.0 ? wb / sum : 0.0;
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    for (int k = 0; k < 4; ++k) tex[u][k] = float(a.texcoord[u][k] + p * (b.texcoord[u][k] - a.texcoord[u][k]));
+  *fog = float(a.fogcoord + p * (b.fogcoord - a.fogcoord));
+}
+
+void interpolate_line_extras(const RasterVertex& a, const RasterVertex& b, double t, double dt, bool xmajor,
+                             Fragment* f) {
+  float t0[kMaxTextureUnits][4], t1[kMaxTextureUnits][4], fog, fog1;
+  line_attribs(a, b, t, t0, &fog);
+  line_attribs(a, b, t + dt, t1, &fog1);
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    for (int k = 0; k < 4; ++k) f->texcoord[u][k] = t0[u][k];
+    float* d = f->tex_deriv[u];
+    for (int k = 0; k < 6; ++k) d[k] = 0.0f;
+    if (t0[u][3] != 0.0f && t1[u][3] != 0.0f)
+      for (int k = 0; k < 3; ++k) d[(xmajor ? 0 : 3) + k] = t1[u][k] / t1[u][3] - t0[u][k] / t0[u][3];
+  }
+  f->fogcoord = fog;
+}
+
+}  // namespace sgl

@@ -1,0 +1,146 @@
+// Part 2 state that lives in the Context: per-unit texture environment,
+// texture coordinate generation and bindings (all GL_TEXTURE_BIT), texture
+// objects and their images, and the display-list table.
+//
+// Texture storage layout: every texel of every internal format is kept as
+// four floats (R, G, B, A) after conversion to the base internal format
+// (table 3.15: LUMINANCE keeps R, ALPHA keeps A ...), colour components
+// quantized to 8 bits (so results match an RGBA8 implementation), depth
+// components to 24 bits. Components the base format lacks read as table
+// 3.15's defaults when sampled (texture_sample.cpp).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "main/vecmath.h"
+
+namespace sgl {
+
+constexpr int kMaxTextureSize = 2048;     // 1D/2D, log2 = 11
+constexpr int kMax3DTextureSize = 256;
+constexpr int kMaxCubeTextureSize = 2048;
+constexpr int kMaxTextureLevels = 12;     // levels 0..11 for 2048
+constexpr float kMaxTextureLodBias = 16.0f;
+constexpr int kMaxListNesting = 64;
+
+// Indices of the four texture targets of a unit (bindings, defaults).
+enum TexTarget { kTex1D = 0, kTex2D = 1, kTex3D = 2, kTexCube = 3, kTexTargetCount = 4 };
+
+struct TexEnvState {
+  GLenum mode = GL_MODULATE;
+  Vec4 color{{0, 0, 0, 0}};
+  float lod_bias = 0.0f;
+  GLenum combine_rgb = GL_MODULATE, combine_alpha = GL_MODULATE;
+  GLenum source_rgb[3] = {GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  GLenum source_alpha[3] = {GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  GLenum operand_rgb[3] = {GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+  GLenum operand_alpha[3] = {GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  float rgb_scale = 1.0f, alpha_scale = 1.0f;
+};
+
+struct TexGenCoord {
+  GLenum mode = GL_EYE_LINEAR;
+  Vec4 object_plane{{0, 0, 0, 0}};
+  Vec4 eye_plane{{0, 0, 0, 0}};  // stored transformed by the inverse modelview
+};
+
+struct TexGenState {
+  TexGenCoord coord[4];  // S, T, R, Q
+  TexGenState() {
+    coord[0].object_plane = coord[0].eye_plane = vec4(1, 0, 0, 0);
+    coord[1].object_plane = coord[1].eye_plane = vec4(0, 1, 0, 0);
+  }
+};
+
+// One mipmap level of one face. Sizes include the border.
+// Texel storage counted against the process-wide budget
+// (SOFTGL_MAX_TEXTURE_MB, default 1024 MiB of float RGBA texels): a
+// glTexImage that would go over it fails with GL_OUT_OF_MEMORY, so a hostile
+// trace cannot exhaust the machine with textures.
+struct TexelCharge {
+  size_t bytes = 0;
+  TexelCharge() = default;
+  TexelCharge(const TexelCharge& o);
+  TexelCharge& operator=(const TexelCharge& o);
+  ~TexelCharge();
+};
+size_t texture_budget_bytes();
+size_t texture_bytes_in_use();
+
+struct TextureImage {
+  int width = 0, height = 0, depth = 0, border = 0;
+  GLenum internal_format = 1;  // as given to glTexImage (1 is the GL default)
+  GLenum base_format = 0;      // GL_ALPHA ... GL_RGBA, GL_DEPTH_COMPONENT; 0: no image
+  std::vector<float> texels;   // RGBA per texel, row-major, images bottom-up
+  TexelCharge charge;          // texels.size() * 4 bytes, counted
+  bool defined() const { return base_format != 0 && width > 0; }
+  const float* texel(int i, int j, int k) const {
+    return &texels[((static_cast<size_t>(k) * height + j) * width + i) * 4];
+  }
+};
+
+struct TextureParams {
+  GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
+  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, wrap_r = GL_REPEAT;
+  Vec4 border_color{{0, 0, 0, 0}};
+  float min_lod = -1000.0f, max_lod = 1000.0f, lod_bias = 0.0f;
+  int base_level = 0, max_level = 1000;
+  float priority = 1.0f;
+  bool generate_mipmap = false;
+  GLenum depth_mode = GL_LUMINANCE, compare_mode = GL_NONE, compare_func = GL_LEQUAL;
+};
+
+struct TextureObject {
+  GLuint name = 0;
+  GLenum target = 0;  // 0 until first bound
+  TextureParams params;
+  TextureImage image[6][kMaxTextureLevels];  // [face][level]; faces > 0 for cube maps only
+  // completeness cache (texture_object.cpp), recomputed when dirty
+  bool dirty = true;
+  bool complete = false;
+  int max_level_used = 0;  // q of GL 1.5 section 3.8.10
+};
+
+struct TextureTable {
+  std::map<GLuint, std::unique_ptr<TextureObject>> objects;
+  TextureObject defaults[kTexTargetCount];  // the objects named 0
+  TextureObject proxies[kTexTargetCount];   // proxy targets: level state only
+  TextureTable() {
+    const GLenum t[kTexTargetCount] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP};
+    for (int i = 0; i < kTexTargetCount; ++i) defaults[i].target = proxies[i].target = t[i];
+  }
+};
+
+// What glPushAttrib keeps beyond TextureState: the parameters of every bound
+// texture object (GL_TEXTURE_BIT) and every unit's texture enables
+// (GL_ENABLE_BIT).
+struct SavedTextureParams {
+  int unit, target;
+  GLuint name;
+  TextureParams params;
+};
+struct TexturePushState {
+  std::vector<SavedTextureParams> params;
+  bool enables[8][8] = {};  // [unit][1D, 2D, 3D, cube, gen S, T, R, Q]
+};
+
+// Display lists (display_list.cpp). A list is a sequence of recorded
+// commands, each a closure over copies of its arguments.
+struct DisplayList {
+  std::vector<std::function<void()>> commands;
+};
+
+struct ListState {
+  std::map<GLuint, std::shared_ptr<DisplayList>> lists;  // defined names (possibly empty lists)
+  std::shared_ptr<DisplayList> compiling;  // list being built, null outside NewList/EndList
+  GLuint compiling_name = 0;
+  GLenum mode = 0;                          // GL_COMPILE or GL_COMPILE_AND_EXECUTE
+  int executing = 0;                        // > 0 while commands run from a list (no recording)
+  int call_depth = 0;                       // glCallList nesting
+  GLuint base = 0;                          // glListBase (GL_LIST_BIT)
+};
+
+}  // namespace sgl

@@ -1,0 +1,368 @@
+// Primitive assembly for the ten glBegin modes, then per-primitive work:
+// clipping, window transform, facing, culling, polygon mode and offset.
+//
+// Provoking vertex for flat shading (GL 1.5 table 2.12): the last vertex of
+// each point, line, triangle, quad and strip/fan element; the first vertex
+// of a polygon; for a line loop's closing segment, the first vertex.
+// Edge flags matter for independent triangles, quads and polygons only;
+// strips and fans draw every edge in GL_LINE/GL_POINT mode.
+#include "tnl/primitive.h"
+
+#include <cmath>
+#include <memory>
+
+#include "tnl/clip.h"
+#include "tnl/lighting.h"
+#include "raster/raster.h"
+#include "main/select_feedback.h"  // part 3
+
+namespace sgl {
+
+void prim_begin(Context* ctx, GLenum mode) {
+  ctx->in_begin = true;
+  ctx->prim_mode = mode;
+  ctx->prim_verts.clear();
+  ctx->prim_count = 0;
+  ctx->line_stipple_counter = 0;
+  ctx->lit_cache.valid = false;
+  ctx->lit_cache.usable = ctx->lighting.enabled && !lighting_reads_position(ctx->lighting);
+}
+
+bool provoking_next(const Context* ctx) {
+  const int n = ctx->prim_count + 1;
+  switch (ctx->prim_mode) {
+    case GL_LINES: return n % 2 == 0;
+    case GL_LINE_STRIP: return n >= 2;
+    case GL_TRIANGLES: return n % 3 == 0;
+    case GL_TRIANGLE_STRIP:
+    case GL_TRIANGLE_FAN: return n >= 3;
+    case GL_QUADS: return n % 4 == 0;
+    case GL_QUAD_STRIP: return n >= 4 && n % 2 == 0;
+    case GL_POLYGON: return n == 1;
+    default: return true;  // points; a line loop's first vertex closes it
+  }
+}
+
+// Polygons, and quads wholly inside the clip volume, are drawn as a fan from
+// the first vertex of the (clipped) polygon; a quad that needs clipping is
+// split first (below). Both are Mesa's choices, so smooth-shaded, lit quads
+// interpolate alike in both (GL 1.5 leaves quad interpolation open).
+static void draw_quad(Context* ctx, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
+  if (a.outcode | b.outcode | c.outcode | d.outcode) {
+    // Mesa clips a quad that crosses the view volume as the triangles
+    // (a, b, d) and (b, c, d) (its draw module's split with the last vertex
+    // provoking); only unclipped quads reach its rasterizer as (a, b, c),
+    // (a, c, d). The diagonal b-d is not a boundary edge.
+    const Vertex* t1[3] = {&a, &b, &d};
+    const Vertex* t2[3] = {&b, &c, &d};
+    draw_polygon(ctx, t1, 3, 0b010, d);
+    draw_polygon(ctx, t2, 3, 0b100, d);
+    return;
+  }
+  const Vertex* q[4] = {&a, &b, &c, &d};
+  draw_polygon(ctx, q, 4, 0, d);
+}
+
+// The vertices are kept in ctx->prim_verts: strips and fans in fixed slots
+// (one copy per vertex), the independent primitives until they are complete.
+// The primitives are drawn from pointers to them.
+void prim_vertex(Context* ctx, const Vertex& v) {
+  std::vector<Vertex>& pv = ctx->prim_verts;
+  int n = ++ctx->prim_count;
+  switch (ctx->prim_mode) {
+    case GL_POINTS: draw_point(ctx, v); break;
+    case GL_LINES:
+      pv.push_back(v);
+      if (pv.size() == 2) {
+        ctx->line_stipple_counter = 0;
+        draw_line(ctx, pv[0], pv[1], pv[1]);
+        pv.clear();
+      }
+      break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+      if (n == 1) {
+        pv.assign(2, v);  // [0] first, [1] previous
+      } else {
+        draw_line(ctx, pv[1], v, v);
+        pv[1] = v;
+      }
+      break;
+    case GL_TRIANGLES:
+      pv.push_back(v);
+      if (pv.size() == 3) {
+        const Vertex* t[3] = {&pv[0], &pv[1], &pv[2]};
+        draw_polygon(ctx, t, 3, 0, pv[2]);
+        pv.clear();
+      }
+      break;
+    case GL_TRIANGLE_STRIP: {
+      // vertex k in slot k & 1; every edge of a strip triangle is drawn
+      if (n == 1) pv.resize(2);
+      Vertex& slot = pv[size_t(n & 1)];  // vertex n - 2's, the older one
+      if (n >= 3) {
+        const Vertex& prev = pv[size_t((n - 1) & 1)];
+        Vertex cur = v;
+        cur.edge = true;
+        // odd triangle index (1-based): n-2, n-1, n; even: n-1, n-2, n
+        const Vertex* t[3] = {n & 1 ? &slot : &prev, n & 1 ? &prev : &slot, &cur};
+        draw_polygon(ctx, t, 3, 0, v);
+      }
+      slot = v;
+      slot.edge = true;
+      break;
+    }
+    case GL_TRIANGLE_FAN:
+      if (n <= 2) {
+        pv.push_back(v);
+        pv.back().edge = true;
+      } else {
+        Vertex cur = v;
+        cur.edge = true;
+        const Vertex* t[3] = {&pv[0], &pv[1], &cur};
+        draw_polygon(ctx, t, 3, 0, v);
+        pv[1] = cur;
+      }
+      break;
+    case GL_QUADS:
+      pv.push_back(v);
+      if (pv.size() == 4) {
+        draw_quad(ctx, pv[0], pv[1], pv[2], pv[3]);
+        pv.clear();
+      }
+      break;
+    case GL_QUAD_STRIP: {
+      // vertex k in slot (k - 1) & 3
+      if (n == 1) pv.resize(4);
+      Vertex& slot = pv[size_t((n - 1) & 3)];
+      slot = v;
+      slot.edge = true;
+      if (n >= 4 && n % 2 == 0) {
+        // quad (n-3, n-2, n, n-1) as two triangles split along the
+        // n-3 .. n diagonal before clipping (as Mesa does for strips).
+        const Vertex& a = pv[size_t((n - 4) & 3)];  // n - 3
+        const Vertex& b = pv[size_t((n - 3) & 3)];  // n - 2
+        const Vertex& c = pv[size_t((n - 2) & 3)];  // n - 1
+        const Vertex* t1[3] = {&c, &a, &slot};
+        const Vertex* t2[3] = {&a, &b, &slot};
+        draw_polygon(ctx, t1, 3, 0b010, slot);
+        draw_polygon(ctx, t2, 3, 0b100, slot);
+      }
+      break;
+    }
+    case GL_POLYGON: pv.push_back(v); break;
+    default: break;
+  }
+}
+
+void prim_end(Context* ctx) {
+  std::vector<Vertex>& pv = ctx->prim_verts;
+  if (ctx->prim_mode == GL_LINE_LOOP && ctx->prim_count >= 2) draw_line(ctx, pv[1], pv[0], pv[0]);
+  if (ctx->prim_mode == GL_POLYGON && pv.size() >= 3) {
+    std::vector<const Vertex*> p(pv.size());
+    for (size_t i = 0; i < pv.size(); ++i) p[i] = &pv[i];
+    draw_polygon(ctx, p.data(), static_cast<int>(p.size()), 0, pv[0]);
+  }
+  pv.clear();
+  ctx->in_begin = false;
+}
+
+// ---- per-primitive stages ---------------------------------------------------
+
+static void window_position(const Context* ctx, const Vertex& v, float* x, float* y, double* z, float* q) {
+  const ViewportState& vp = ctx->viewport;
+  *q = 1.0f / v.clip[3];
+  *x = (v.clip[0] * *q + 1.0f) * (vp.w * 0.5f) + vp.x;
+  *y = (v.clip[1] * *q + 1.0f) * (vp.h * 0.5f) + vp.y;
+  double zn = double(v.clip[2]) / double(v.clip[3]);
+  *z = zn * ((vp.far_ - vp.near_) * 0.5) + (vp.far_ + vp.near_) * 0.5;
+}
+
+void vertex_window(const Context* ctx, Vertex* v) {
+  v->outcode = clip_outcode(ctx, *v);
+  v->win_valid = v->outcode == 0;
+  if (v->win_valid) window_position(ctx, *v, &v->win_x, &v->win_y, &v->win_z, &v->win_q);
+}
+
+static void to_window(const Context* ctx, const Vertex& v, int face, RasterVertex* r) {
+  if (v.win_valid) {
+    r->x = v.win_x;
+    r->y = v.win_y;
+    r->z = v.win_z;
+    r->q = v.win_q;
+  } else {
+    window_position(ctx, v, &r->x, &r->y, &r->z, &r->q);
+  }
+  int f = (face == 1 && v.back_valid) ? 1 : 0;
+  r->color = v.color[f];
+  r->secondary = v.secondary[f];
+  for (int u = 0; u < kMaxTextureUnits; ++u) r->texcoord[u] = v.texcoord[u];
+  r->fogcoord = v.fogcoord;
+}
+
+// Vertices with w_clip <= 0 survive clipping only when degenerate (x=y=z=w=0);
+// such primitives are dropped rather than rasterized from infinities.
+static bool window_ok(const RasterVertex& r) {
+  return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::fabs(r.x) < 1e7f &&
+         std::fabs(r.y) < 1e7f;
+}
+
+static double offset_amount(const Context* ctx, double slope) {
+  return slope * ctx->polygon.offset_factor + double(ctx->polygon.offset_units) / double(kDepthMax);
+}
+
+void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_edge, const Vertex& provoking) {
+  uint32_t and_code = 0xFFFFFFFFu, or_code = 0;
+  for (int i = 0; i < n; ++i) {
+    uint32_t c = verts[i]->outcode;
+    and_code &= c;
+    or_code |= c;
+  }
+  if (and_code) return;
+  // The polygon as pointers to its vertices and its edge flags: on the stack
+  // for up to 16 (a clipped triangle or quad), no heap allocation per polygon.
+  const Vertex* pv_small[16];
+  bool edge_small[16];
+  std::vector<const Vertex*> pv_big;
+  std::unique_ptr<bool[]> edge_big;
+  std::vector<Vertex> clipped;
+  const Vertex* const* pv = verts;
+  int m = n;
+  if (or_code) {
+    std::vector<Vertex> in(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      in[size_t(i)] = *verts[i];
+      if (i < 32 && (not_edge >> i & 1)) in[size_t(i)].edge = false;
+    }
+    clip_polygon(ctx, in.data(), n, &clipped);
+    m = static_cast<int>(clipped.size());
+    not_edge = 0;
+  }
+  if (m < 3) return;
+  const Vertex** pw = pv_small;
+  bool* edge = edge_small;
+  if (m > 16) {
+    pv_big.resize(size_t(m));
+    edge_big = std::make_unique<bool[]>(size_t(m));
+    pw = pv_big.data();
+    edge = edge_big.get();
+  }
+  for (int i = 0; i < m; ++i) {
+    pw[i] = or_code ? &clipped[size_t(i)] : pv[i];
+    edge[i] = pw[i]->edge && !(i < 32 && (not_edge >> i & 1));
+  }
+  // Facing from the signed area in window coordinates (GL 1.5 eq. 2.6).
+  RasterVertex rv_small[16];
+  std::vector<RasterVertex> rv_big;
+  RasterVertex* rv = rv_small;
+  if (m > 16) {
+    rv_big.resize(size_t(m));
+    rv = rv_big.data();
+  }
+  for (int i = 0; i < m; ++i) {
+    to_window(ctx, *pw[i], 0, &rv[i]);
+    if (!window_ok(rv[i])) return;
+  }
+  double area = 0.0;
+  for (int i = 0; i < m; ++i) {
+    int j = (i + 1) % m;
+    area += double(rv[i].x) * rv[j].y - double(rv[j].x) * rv[i].y;
+  }
+  bool front = ctx->polygon.front_face == GL_CCW ? area > 0.0 : area < 0.0;
+  const PolygonState& P = ctx->polygon;
+  if (P.cull && (P.cull_face == GL_FRONT_AND_BACK || (P.cull_face == GL_FRONT) == front)) return;
+  int face = front ? 0 : 1;
+  if (!front && ctx->lighting.enabled && ctx->lighting.two_side)
+    for (int i = 0; i < m; ++i) to_window(ctx, *pw[i], 1, &rv[i]);
+  RasterVertex flat_v;
+  const bool flat = ctx->lighting.shade_model == GL_FLAT;
+  if (flat) {
+    int f = (face == 1 && provoking.back_valid) ? 1 : 0;
+    flat_v.color = provoking.color[f];
+    flat_v.secondary = provoking.secondary[f];
+  }
+  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+    select_feedback_polygon(ctx, edge, rv, m, P.mode[face], flat ? &flat_v : nullptr);
+    return;
+  }
+  FragmentState fs = make_fragment_state(ctx, !front);
+  GLenum mode = P.mode[face];
+  if (mode == GL_FILL) {  // a fan from the first vertex
+    for (int i = 1; i + 1 < m; ++i) {
+      double off = P.offset_fill ? offset_amount(ctx, triangle_depth_slope(rv[0], rv[i], rv[i + 1])) : 0.0;
+      rasterize_triangle(ctx, fs, &rv[0], &rv[i], &rv[i + 1], front, flat ? &flat_v : nullptr, off);
+    }
+    return;
+  }
+  double slope = triangle_depth_slope(rv[0], rv[1], rv[2]);
+  if (mode == GL_LINE) {
+    double off = P.offset_line ? offset_amount(ctx, slope) : 0.0;
+    uint32_t counter = 0;
+    for (int i = 0; i < m; ++i) {
+      if (!edge[i]) continue;
+      int j = (i + 1) % m;
+      rasterize_line(ctx, fs, rv[i], rv[j], flat ? &flat_v : nullptr, off, &counter);
+    }
+  } else {
+    double off = P.offset_point ? offset_amount(ctx, slope) : 0.0;
+    for (int i = 0; i < m; ++i) {
+      if (!edge[i]) continue;
+      RasterVertex p = rv[i];
+      if (flat) {
+        p.color = flat_v.color;
+        p.secondary = flat_v.secondary;
+      }
+      rasterize_point(ctx, fs, p, ctx->point.size, off);
+    }
+  }
+}
+
+void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& provoking) {
+  RasterVertex ra, rb;
+  if (a0.outcode | b0.outcode) {
+    Vertex a = a0, b = b0;
+    if (!clip_line(ctx, &a, &b)) return;
+    to_window(ctx, a, 0, &ra);
+    to_window(ctx, b, 0, &rb);
+  } else {
+    to_window(ctx, a0, 0, &ra);
+    to_window(ctx, b0, 0, &rb);
+  }
+  if (!window_ok(ra) || !window_ok(rb)) return;
+  RasterVertex flat_v;
+  const bool flat = ctx->lighting.shade_model == GL_FLAT;
+  if (flat) {
+    flat_v.color = provoking.color[0];
+    flat_v.secondary = provoking.secondary[0];
+  }
+  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+    select_feedback_line(ctx, ra, rb, flat ? &flat_v : nullptr);
+    return;
+  }
+  FragmentState fs = make_fragment_state(ctx, false);
+  rasterize_line(ctx, fs, ra, rb, flat ? &flat_v : nullptr, 0.0, &ctx->line_stipple_counter);
+}
+
+void draw_point(Context* ctx, const Vertex& v) {
+  if (v.outcode) return;
+  RasterVertex r;
+  to_window(ctx, v, 0, &r);
+  if (!window_ok(r)) return;
+  float size = ctx->point.size;
+  const float* att = ctx->point.distance_attenuation;
+  if (att[0] != 1.0f || att[1] != 0.0f || att[2] != 0.0f) {
+    float d = std::sqrt(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
+    float k = att[0] + att[1] * d + att[2] * d * d;
+    size = k > 0.0f ? size * std::sqrt(1.0f / k) : size;
+    size = std::fmin(std::fmax(size, ctx->point.size_min), ctx->point.size_max);
+  }
+  if (size > kMaxPointSize) size = kMaxPointSize;
+  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+    select_feedback_point(ctx, r);
+    return;
+  }
+  FragmentState fs = make_fragment_state(ctx, false);
+  rasterize_point(ctx, fs, r, size, 0.0);
+}
+
+}  // namespace sgl
