@@ -1,16 +1,16 @@
 # conformance/: image comparison under tolerance policies, lockstep comparison
 # of two backends, bisection, and the HTML / JUnit / JSON reports.
 find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(gltape_conformance STATIC
   src/policy.cpp
   src/image_compare.cpp
-  src/json.cpp
   src/results.cpp
   src/report_images.cpp
   src/report.cpp)
 target_include_directories(gltape_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gltape_conformance PUBLIC gltape_format PRIVATE PNG::PNG)
+target_link_libraries(gltape_conformance PUBLIC gltape_format PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
 
 # The lockstep comparison drives backends through the Replayer (replay/).
 if(TARGET gltape_replay)

@@ -1,9 +1,10 @@
 // Running compare over a list of traces: one forked process per trace, up to
 // `jobs` at a time (backends are not thread-safe, and a crash in one GL
 // implementation then fails one trace with a one-line error, not the run;
-// with --jobs 1 too). A worker sends its TraceResult back as JSON through a
-// pipe. GLTAPE_COMPARE_IN_PROCESS=1 compares in this process instead (for a
-// debugger).
+// with --jobs 1 too). A worker sends its TraceResult and its log back through
+// a pipe as CBOR (binary JSON: every byte of a string and every bit of a
+// double arrive as they left). GLTAPE_COMPARE_IN_PROCESS=1 compares in this
+// process instead (for a debugger).
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,8 +15,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include "gltape/conformance/compare.h"
+#include "results_json.h"
 
 namespace gltape::conformance {
 
@@ -110,9 +113,10 @@ RunResults run_compare(const std::vector<std::string>& files, const std::vector<
           std::string log;
           TraceResult t = compare_trace(files[slot], indices[slot], opt, &log);
           Json j = Json::object();
-          j.set("result", to_json(t));
-          j.set("log", Json(log));
-          write_all(fds[1], j.dump());
+          j["result"] = to_json(t);
+          j["log"] = log;
+          std::vector<uint8_t> cbor = Json::to_cbor(j);
+          write_all(fds[1], std::string(cbor.begin(), cbor.end()));
           ::close(fds[1]);
           ::_exit(0);
         }
@@ -143,12 +147,12 @@ RunResults run_compare(const std::vector<std::string>& files, const std::vector<
         int status = 0;
         while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
         }
-        Json j;
+        Json j = Json::from_cbor(w.payload, /*strict=*/true, /*allow_exceptions=*/false);
         std::string err;
         TraceResult t;
-        if (!w.payload.empty() && Json::parse(w.payload, &j, &err) && from_json(j.get("result"), &t, &err)) {
+        if (!j.is_discarded() && from_json(member(j, "result"), &t, &err)) {
           rr.traces[w.slot] = std::move(t);
-          logs[w.slot] = j.get("log").str();
+          logs[w.slot] = text(member(j, "log"));
         } else {
           std::string why = WIFSIGNALED(status)
                                 ? "the compare process crashed (signal " + std::to_string(WTERMSIG(status)) + ")"

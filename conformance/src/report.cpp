@@ -239,7 +239,7 @@ bool write_html_report(const std::string& dir, const RunResults& r, std::string*
 }
 
 bool write_results_json(const std::string& dir, const RunResults& r, std::string* error) {
-  return write_file(dir + "/results.json", to_json(r).dump() + "\n", error);
+  return write_file(dir + "/results.json", results_json_text(r) + "\n", error);
 }
 
 bool read_results_json(const std::string& path, RunResults* out, std::string* error) {
@@ -250,10 +250,9 @@ bool read_results_json(const std::string& path, RunResults* out, std::string* er
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  Json j;
   std::string err;
-  if (!Json::parse(ss.str(), &j, &err) || !from_json(j, out, &err)) {
-    *error = path + ": " + err;
+  if (!parse_results_json(ss.str(), out, &err)) {
+    *error = path + ": " + sanitize_utf8(err);  // the parser quotes the bytes it last read
     return false;
   }
   return true;

@@ -1,5 +1,8 @@
-// Results to and from JSON (results.json, the pipe from --jobs workers).
-#include "gltape/conformance/results.h"
+// Results to and from JSON (results.json, the pipe from compare's workers),
+// with nlohmann-json.
+#include <cmath>
+
+#include "results_json.h"
 
 namespace gltape::conformance {
 
@@ -34,188 +37,250 @@ uint64_t RunResults::frames_differed() const {
   return n;
 }
 
-static Json strings(const std::vector<std::string>& v) {
+namespace {
+
+const Json kNull;
+
+// A whole number is written as an integer ("3", not "3.0"); a fraction in the
+// shortest form that reads back as the same double.
+Json number(double d) {
+  if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 9e15) return Json(static_cast<int64_t>(d));
+  return Json(d);
+}
+
+const Json& element(const Json& j, size_t i) { return j.is_array() && i < j.size() ? j[i] : kNull; }
+
+bool boolean(const Json& j, bool fallback = false) { return j.is_boolean() ? j.get<bool>() : fallback; }
+
+double number_from(const Json& j) { return j.is_number() ? j.get<double>() : 0; }
+
+uint64_t u64(const Json& j) {
+  if (j.is_number_unsigned()) return j.get<uint64_t>();
+  if (j.is_number_integer()) return j.get<int64_t>() >= 0 ? static_cast<uint64_t>(j.get<int64_t>()) : 0;
+  double d = number_from(j);
+  return d >= 0 && d <= 1.8e19 ? static_cast<uint64_t>(d) : 0;
+}
+
+int32_t i32(const Json& j) { return static_cast<int32_t>(number_from(j)); }
+
+Json strings(const std::vector<std::string>& v) {
   Json a = Json::array();
-  for (const auto& s : v) a.push(Json(s));
+  for (const auto& s : v) a.push_back(s);
   return a;
 }
 
-static std::vector<std::string> strings_from(const Json& j) {
+std::vector<std::string> strings_from(const Json& j) {
   std::vector<std::string> v;
-  for (size_t i = 0; i < j.size(); ++i) v.push_back(j.at(i).str());
+  if (j.is_array())
+    for (const Json& e : j) v.push_back(text(e));
   return v;
 }
 
+}  // namespace
+
+const Json& member(const Json& j, const char* key) {
+  if (!j.is_object()) return kNull;
+  auto it = j.find(key);
+  return it == j.end() ? kNull : *it;
+}
+
+std::string text(const Json& j) { return j.is_string() ? j.get<std::string>() : std::string(); }
+
 Json to_json(const TraceResult& t) {
   Json j = Json::object();
-  j.set("index", Json(t.index));
-  j.set("path", Json(t.path));
+  j["index"] = t.index;
+  j["path"] = t.path;
   Json h = Json::object();
-  for (const auto& [k, v] : t.header) h.set(k, Json(v));
-  j.set("header", h);
-  j.set("backend_a", Json(t.backend_a));
-  j.set("backend_b", Json(t.backend_b));
-  j.set("description_a", Json(t.description_a));
-  j.set("description_b", Json(t.description_b));
-  j.set("policy", Json(t.policy));
-  j.set("error", Json(t.error));
-  j.set("exit_status", Json(t.exit_status));
-  j.set("error_text", Json(t.error_text));
-  j.set("frames_matched", Json(t.frames_matched));
-  j.set("frames_differed", Json(t.frames_differed));
-  j.set("frames_total", Json(t.frames_total));
-  j.set("seconds", Json(t.seconds));
+  for (const auto& [k, v] : t.header) h[k] = v;
+  j["header"] = h;
+  j["backend_a"] = t.backend_a;
+  j["backend_b"] = t.backend_b;
+  j["description_a"] = t.description_a;
+  j["description_b"] = t.description_b;
+  j["policy"] = t.policy;
+  j["error"] = t.error;
+  j["exit_status"] = t.exit_status;
+  j["error_text"] = t.error_text;
+  j["frames_matched"] = t.frames_matched;
+  j["frames_differed"] = t.frames_differed;
+  j["frames_total"] = t.frames_total;
+  j["seconds"] = number(t.seconds);
   Json frames = Json::array();
   for (const FrameResult& f : t.frames) {
     Json fj = Json::object();
-    fj.set("frame", Json(f.frame));
-    fj.set("last_call", Json(f.last_call));
-    fj.set("width", Json(f.width));
-    fj.set("height", Json(f.height));
-    fj.set("matched", Json(f.matched));
-    fj.set("size_differs", Json(f.size_differs));
-    fj.set("summary", Json(f.summary));
-    fj.set("hash_color", Json(f.hash_a[0]));
-    fj.set("hash_depth", Json(f.hash_a[1]));
-    fj.set("hash_stencil", Json(f.hash_a[2]));
+    fj["frame"] = f.frame;
+    fj["last_call"] = f.last_call;
+    fj["width"] = f.width;
+    fj["height"] = f.height;
+    fj["matched"] = f.matched;
+    fj["size_differs"] = f.size_differs;
+    fj["summary"] = f.summary;
+    fj["hash_color"] = f.hash_a[0];
+    fj["hash_depth"] = f.hash_a[1];
+    fj["hash_stencil"] = f.hash_a[2];
     Json bufs = Json::object();
     for (int k = 0; k < 3; ++k) {
       const BufferStats& b = f.buffers[k];
       Json bj = Json::object();
-      bj.set("compared", Json(b.compared));
-      bj.set("matched", Json(b.matched));
-      bj.set("mismatched", Json(b.mismatched));
-      bj.set("deviating", Json(b.deviating));
-      bj.set("failing", Json(b.failing));
-      bj.set("deviating_cap", Json(b.deviating_cap));
-      bj.set("max_diff", Json(b.max_diff));
+      bj["compared"] = b.compared;
+      bj["matched"] = b.matched;
+      bj["mismatched"] = b.mismatched;
+      bj["deviating"] = b.deviating;
+      bj["failing"] = b.failing;
+      bj["deviating_cap"] = b.deviating_cap;
+      bj["max_diff"] = number(b.max_diff);
       Json box = Json::array();
-      box.push(Json(b.bbox.x0));
-      box.push(Json(b.bbox.y0));
-      box.push(Json(b.bbox.x1));
-      box.push(Json(b.bbox.y1));
-      bj.set("bbox", box);
-      bufs.set(buffer_name(static_cast<BufferKind>(k)), bj);
+      box.push_back(b.bbox.x0);
+      box.push_back(b.bbox.y0);
+      box.push_back(b.bbox.x1);
+      box.push_back(b.bbox.y1);
+      bj["bbox"] = box;
+      bufs[buffer_name(static_cast<BufferKind>(k))] = std::move(bj);
     }
-    fj.set("buffers", bufs);
+    fj["buffers"] = bufs;
     Json imgs = Json::object();
-    for (const auto& [role, file] : f.images) imgs.set(role, Json(file));
-    fj.set("images", imgs);
-    frames.push(fj);
+    for (const auto& [role, file] : f.images) imgs[role] = file;
+    fj["images"] = imgs;
+    frames.push_back(std::move(fj));
   }
-  j.set("frames", frames);
-  j.set("unfaithful_a", strings(t.unfaithful_a));
-  j.set("unfaithful_b", strings(t.unfaithful_b));
+  j["frames"] = std::move(frames);
+  j["unfaithful_a"] = strings(t.unfaithful_a);
+  j["unfaithful_b"] = strings(t.unfaithful_b);
   Json b = Json::object();
-  b.set("done", Json(t.bisection.done));
-  b.set("frame", Json(t.bisection.frame));
-  b.set("call", Json(t.bisection.call));
-  b.set("call_text", Json(t.bisection.call_text));
-  b.set("summary", Json(t.bisection.summary));
-  b.set("state", strings(t.bisection.state));
-  b.set("note", Json(t.bisection.note));
-  j.set("bisection", b);
+  b["done"] = t.bisection.done;
+  b["frame"] = t.bisection.frame;
+  b["call"] = t.bisection.call;
+  b["call_text"] = t.bisection.call_text;
+  b["summary"] = t.bisection.summary;
+  b["state"] = strings(t.bisection.state);
+  b["note"] = t.bisection.note;
+  j["bisection"] = b;
   return j;
 }
 
 Json to_json(const RunResults& r) {
   Json j = Json::object();
-  j.set("format", Json("gltape-compare-results"));
-  j.set("version", Json(1));
-  j.set("policy", Json(r.policy));
-  j.set("frames_matched", Json(r.frames_matched()));
-  j.set("frames_differed", Json(r.frames_differed()));
+  j["format"] = "gltape-compare-results";
+  j["version"] = 1;
+  j["policy"] = r.policy;
+  j["frames_matched"] = r.frames_matched();
+  j["frames_differed"] = r.frames_differed();
   Json traces = Json::array();
-  for (const auto& t : r.traces) traces.push(to_json(t));
-  j.set("traces", traces);
+  for (const auto& t : r.traces) traces.push_back(to_json(t));
+  j["traces"] = std::move(traces);
   return j;
 }
 
-static int32_t i32(const Json& j) { return static_cast<int32_t>(j.number()); }
-
 bool from_json(const Json& j, TraceResult* out, std::string* error) {
-  if (j.type() != Json::Type::Object || !j.has("path")) {
+  if (!j.is_object() || !j.contains("path")) {
     *error = "not a trace result";
     return false;
   }
+  auto get = [&j](const char* key) -> const Json& { return member(j, key); };
   TraceResult t;
-  t.index = j.get("index").u64();
-  t.path = j.get("path").str();
-  for (const auto& [k, v] : j.get("header").members()) t.header.emplace_back(k, v.str());
-  t.backend_a = j.get("backend_a").str();
-  t.backend_b = j.get("backend_b").str();
-  t.description_a = j.get("description_a").str();
-  t.description_b = j.get("description_b").str();
-  t.policy = j.get("policy").str();
-  t.error = j.get("error").boolean();
-  t.exit_status = static_cast<int>(j.get("exit_status").number());
-  t.error_text = j.get("error_text").str();
-  t.frames_matched = j.get("frames_matched").u64();
-  t.frames_differed = j.get("frames_differed").u64();
-  t.frames_total = j.get("frames_total").u64();
-  t.seconds = j.get("seconds").number();
-  const Json& frames = j.get("frames");
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const Json& fj = frames.at(i);
-    FrameResult f;
-    f.frame = fj.get("frame").u64();
-    f.last_call = fj.get("last_call").u64();
-    f.width = static_cast<uint32_t>(fj.get("width").u64());
-    f.height = static_cast<uint32_t>(fj.get("height").u64());
-    f.matched = fj.get("matched").boolean(true);
-    f.size_differs = fj.get("size_differs").boolean();
-    f.summary = fj.get("summary").str();
-    f.hash_a[0] = fj.get("hash_color").str();
-    f.hash_a[1] = fj.get("hash_depth").str();
-    f.hash_a[2] = fj.get("hash_stencil").str();
-    for (int k = 0; k < 3; ++k) {
-      const Json& bj = fj.get("buffers").get(buffer_name(static_cast<BufferKind>(k)));
-      BufferStats& b = f.buffers[k];
-      b.compared = bj.get("compared").boolean();
-      b.matched = bj.get("matched").boolean(true);
-      b.mismatched = bj.get("mismatched").u64();
-      b.deviating = bj.get("deviating").u64();
-      b.failing = bj.get("failing").u64();
-      b.deviating_cap = bj.get("deviating_cap").u64();
-      b.max_diff = bj.get("max_diff").number();
-      const Json& box = bj.get("bbox");
-      b.bbox.x0 = i32(box.at(0));
-      b.bbox.y0 = i32(box.at(1));
-      b.bbox.x1 = box.size() > 2 ? i32(box.at(2)) : -1;
-      b.bbox.y1 = box.size() > 3 ? i32(box.at(3)) : -1;
+  t.index = u64(get("index"));
+  t.path = text(get("path"));
+  const Json& header = get("header");
+  if (header.is_object())
+    for (const auto& [k, v] : header.items()) t.header.emplace_back(k, text(v));
+  t.backend_a = text(get("backend_a"));
+  t.backend_b = text(get("backend_b"));
+  t.description_a = text(get("description_a"));
+  t.description_b = text(get("description_b"));
+  t.policy = text(get("policy"));
+  t.error = boolean(get("error"));
+  t.exit_status = static_cast<int>(number_from(get("exit_status")));
+  t.error_text = text(get("error_text"));
+  t.frames_matched = u64(get("frames_matched"));
+  t.frames_differed = u64(get("frames_differed"));
+  t.frames_total = u64(get("frames_total"));
+  t.seconds = number_from(get("seconds"));
+  const Json& frames = get("frames");
+  if (frames.is_array())
+    for (const Json& fj : frames) {
+      FrameResult f;
+      f.frame = u64(member(fj, "frame"));
+      f.last_call = u64(member(fj, "last_call"));
+      f.width = static_cast<uint32_t>(u64(member(fj, "width")));
+      f.height = static_cast<uint32_t>(u64(member(fj, "height")));
+      f.matched = boolean(member(fj, "matched"), true);
+      f.size_differs = boolean(member(fj, "size_differs"));
+      f.summary = text(member(fj, "summary"));
+      f.hash_a[0] = text(member(fj, "hash_color"));
+      f.hash_a[1] = text(member(fj, "hash_depth"));
+      f.hash_a[2] = text(member(fj, "hash_stencil"));
+      for (int k = 0; k < 3; ++k) {
+        const Json& bj = member(member(fj, "buffers"), buffer_name(static_cast<BufferKind>(k)));
+        BufferStats& b = f.buffers[k];
+        b.compared = boolean(member(bj, "compared"));
+        b.matched = boolean(member(bj, "matched"), true);
+        b.mismatched = u64(member(bj, "mismatched"));
+        b.deviating = u64(member(bj, "deviating"));
+        b.failing = u64(member(bj, "failing"));
+        b.deviating_cap = u64(member(bj, "deviating_cap"));
+        b.max_diff = number_from(member(bj, "max_diff"));
+        const Json& box = member(bj, "bbox");
+        size_t n = box.is_array() ? box.size() : 0;
+        b.bbox.x0 = i32(element(box, 0));
+        b.bbox.y0 = i32(element(box, 1));
+        b.bbox.x1 = n > 2 ? i32(element(box, 2)) : -1;
+        b.bbox.y1 = n > 3 ? i32(element(box, 3)) : -1;
+      }
+      const Json& images = member(fj, "images");
+      if (images.is_object())
+        for (const auto& [role, file] : images.items()) f.images[role] = text(file);
+      t.frames.push_back(std::move(f));
     }
-    for (const auto& [role, file] : fj.get("images").members()) f.images[role] = file.str();
-    t.frames.push_back(std::move(f));
-  }
-  t.unfaithful_a = strings_from(j.get("unfaithful_a"));
-  t.unfaithful_b = strings_from(j.get("unfaithful_b"));
-  const Json& b = j.get("bisection");
-  t.bisection.done = b.get("done").boolean();
-  t.bisection.frame = b.get("frame").u64();
-  t.bisection.call = b.get("call").u64();
-  t.bisection.call_text = b.get("call_text").str();
-  t.bisection.summary = b.get("summary").str();
-  t.bisection.state = strings_from(b.get("state"));
-  t.bisection.note = b.get("note").str();
+  t.unfaithful_a = strings_from(get("unfaithful_a"));
+  t.unfaithful_b = strings_from(get("unfaithful_b"));
+  const Json& b = get("bisection");
+  t.bisection.done = boolean(member(b, "done"));
+  t.bisection.frame = u64(member(b, "frame"));
+  t.bisection.call = u64(member(b, "call"));
+  t.bisection.call_text = text(member(b, "call_text"));
+  t.bisection.summary = text(member(b, "summary"));
+  t.bisection.state = strings_from(member(b, "state"));
+  t.bisection.note = text(member(b, "note"));
   *out = std::move(t);
   return true;
 }
 
 bool from_json(const Json& j, RunResults* out, std::string* error) {
-  if (j.get("format").str() != "gltape-compare-results") {
+  if (text(member(j, "format")) != "gltape-compare-results") {
     *error = "not a gltape compare results file";
     return false;
   }
   RunResults r;
-  r.policy = j.get("policy").str();
-  const Json& traces = j.get("traces");
-  for (size_t i = 0; i < traces.size(); ++i) {
-    TraceResult t;
-    if (!from_json(traces.at(i), &t, error)) return false;
-    r.traces.push_back(std::move(t));
-  }
+  r.policy = text(member(j, "policy"));
+  const Json& traces = member(j, "traces");
+  if (traces.is_array())
+    for (const Json& tj : traces) {
+      TraceResult t;
+      if (!from_json(tj, &t, error)) return false;
+      r.traces.push_back(std::move(t));
+    }
   *out = std::move(r);
   return true;
+}
+
+std::string results_json_text(const RunResults& r) {
+  // Bytes that are not UTF-8 (a trace's strings are anyone's) become U+FFFD,
+  // so that the file is JSON that any reader accepts.
+  return to_json(r).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+bool parse_results_json(const std::string& text, RunResults* out, std::string* error) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::exception& e) {
+    // "[json.exception.parse_error.101] parse error at line 1, column 5: ...", without the tag.
+    std::string what = e.what();
+    size_t tag_end = what.find("] ");
+    *error = tag_end == std::string::npos ? what : what.substr(tag_end + 2);
+    return false;
+  }
+  return from_json(j, out, error);
 }
 
 }  // namespace gltape::conformance

@@ -1,5 +1,5 @@
-// Reports: escaping of untrusted text, JSON round trip, JUnit well-formedness,
-// the pictures written for a differing frame.
+// Reports: escaping of untrusted text, results.json (its text, round trip and
+// errors), JUnit well-formedness, the pictures written for a differing frame.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -50,26 +50,67 @@ TEST(Escape, InvalidUtf8AndControlsBecomeReplacementCharacters) {
   EXPECT_EQ(sanitize_utf8("tab\tnl\n"), "tab\tnl\n");
 }
 
-TEST(Json, RoundTripsStringsAndNumbers) {
-  Json j = Json::object();
-  j.set("s", Json(std::string(kHostile) + "\n\t\\"));
-  j.set("n", Json(uint64_t(1234567890123)));
-  j.set("f", Json(0.1));
-  Json a = Json::array();
-  a.push(Json(true));
-  a.push(Json());
-  j.set("a", a);
-  Json back;
+TEST(ResultsJson, KeepsFieldOrderAndWritesWholeNumbersAsIntegers) {
+  RunResults r;
+  r.policy = "exact";
+  TraceResult t;
+  t.index = 1234567890123;
+  t.path = "a.gltape";
+  t.header = {{"program", "p"}, {"creator", "c"}};
+  t.seconds = 2;
+  FrameResult f;
+  f.buffers[0].max_diff = 0.1;
+  f.buffers[1].max_diff = 3;
+  t.frames = {f};
+  r.traces = {t};
+  std::string text = results_json_text(r);
+  EXPECT_EQ(text.rfind("{\"format\":\"gltape-compare-results\",\"version\":1,\"policy\":\"exact\",", 0), 0u) << text;
+  EXPECT_NE(text.find("\"index\":1234567890123,\"path\":\"a.gltape\",\"header\":{\"program\":\"p\",\"creator\":\"c\"}"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("\"seconds\":2,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"max_diff\":0.1,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"max_diff\":3,"), std::string::npos) << text;
+  RunResults back;
   std::string err;
-  ASSERT_TRUE(Json::parse(j.dump(), &back, &err)) << err;
-  EXPECT_EQ(back.get("s").str(), j.get("s").str());
-  EXPECT_EQ(back.get("n").u64(), 1234567890123u);
-  EXPECT_DOUBLE_EQ(back.get("f").number(), 0.1);
-  EXPECT_TRUE(back.get("a").at(0).boolean());
-  EXPECT_TRUE(back.get("a").at(1).is_null());
-  EXPECT_FALSE(Json::parse("{\"a\":", &back, &err));
-  EXPECT_FALSE(Json::parse(std::string(1000, '['), &back, &err));   // too deep, not a stack overflow
-  EXPECT_FALSE(Json::parse("[1] x", &back, &err));
+  ASSERT_TRUE(parse_results_json(text, &back, &err)) << err;
+  EXPECT_EQ(back.traces.at(0).index, 1234567890123u);
+  EXPECT_EQ(back.traces.at(0).frames.at(0).buffers[0].max_diff, 0.1);
+  EXPECT_EQ(results_json_text(back), text);
+}
+
+TEST(ResultsJson, MalformedTextFailsWithWhereOnOneLine) {
+  RunResults back;
+  std::string err;
+  EXPECT_FALSE(parse_results_json("{\"format\":", &back, &err));
+  EXPECT_NE(err.find("line 1, column 11"), std::string::npos) << err;
+  EXPECT_EQ(err.find('\n'), std::string::npos) << err;
+  EXPECT_EQ(err.find("json.exception"), std::string::npos) << err;
+  EXPECT_FALSE(parse_results_json("{}\n[1] x", &back, &err));
+  EXPECT_NE(err.find("line 2"), std::string::npos) << err;
+  EXPECT_FALSE(parse_results_json("{\"format\":1e999}", &back, &err));   // a number no double holds
+  EXPECT_FALSE(parse_results_json("[1]", &back, &err));
+  EXPECT_EQ(err, "not a gltape compare results file");
+  // Nested deeper than any stack would hold a recursive parse: an error, not a crash.
+  EXPECT_FALSE(parse_results_json(std::string(100000, '[') + std::string(100000, ']'), &back, &err));
+  EXPECT_FALSE(parse_results_json(std::string(100000, '['), &back, &err));
+}
+
+TEST(ResultsJson, FieldsOfAnotherTypeTakeTheirDefaults) {
+  RunResults back;
+  std::string err;
+  ASSERT_TRUE(parse_results_json("{\"format\":\"gltape-compare-results\",\"traces\":[{\"path\":3,\"index\":-4,"
+                                 "\"header\":[1],\"frames\":[{\"width\":\"x\",\"buffers\":{\"color\":{\"bbox\":[5]}}}]}]}",
+                                 &back, &err))
+      << err;
+  ASSERT_EQ(back.traces.size(), 1u);
+  EXPECT_EQ(back.traces[0].path, "");
+  EXPECT_EQ(back.traces[0].index, 0u);
+  EXPECT_TRUE(back.traces[0].header.empty());
+  ASSERT_EQ(back.traces[0].frames.size(), 1u);
+  EXPECT_EQ(back.traces[0].frames[0].width, 0u);
+  EXPECT_TRUE(back.traces[0].frames[0].matched);
+  EXPECT_EQ(back.traces[0].frames[0].buffers[0].bbox.x0, 5);
+  EXPECT_EQ(back.traces[0].frames[0].buffers[0].bbox.x1, -1);
 }
 
 RunResults hostile_results() {
@@ -128,17 +169,39 @@ TEST(Report, ResultsJsonRoundTrips) {
   RunResults r = hostile_results();
   std::string err;
   ASSERT_TRUE(write_results_json(dir, r, &err)) << err;
+  // The file is UTF-8 throughout: kHostile's stray byte \xff is written as U+FFFD.
+  std::string file = slurp(dir + "/results.json");
+  EXPECT_EQ(sanitize_utf8(file), file);
+  auto as_written = [](std::string s) {
+    size_t at = s.find('\xff');
+    return at == std::string::npos ? s : s.replace(at, 1, "\xEF\xBF\xBD");
+  };
   RunResults back;
   ASSERT_TRUE(read_results_json(dir + "/results.json", &back, &err)) << err;
   ASSERT_EQ(back.traces.size(), 2u);
-  EXPECT_EQ(back.traces[0].path, r.traces[0].path);
-  EXPECT_EQ(back.traces[0].program(), kHostile);
+  EXPECT_EQ(back.traces[0].path, as_written(r.traces[0].path));
+  EXPECT_EQ(back.traces[0].program(), as_written(kHostile));
   EXPECT_EQ(back.traces[0].bisection.call, 42u);
-  EXPECT_EQ(back.traces[0].frames[1].summary, r.traces[0].frames[1].summary);
+  EXPECT_EQ(back.traces[0].frames[1].summary, as_written(r.traces[0].frames[1].summary));
   EXPECT_FALSE(back.traces[0].frames[1].matched);
   EXPECT_TRUE(back.traces[1].error);
   EXPECT_EQ(back.frames_differed(), 1u);
-  EXPECT_EQ(to_json(back).dump(), to_json(r).dump());
+  EXPECT_EQ(results_json_text(back), results_json_text(r));
+  EXPECT_EQ(results_json_text(back) + "\n", file);
+}
+
+TEST(Report, UnreadableResultsJsonFailsWithThePath) {
+  std::string dir = temp_dir("badjson");
+  RunResults back;
+  std::string err;
+  EXPECT_FALSE(read_results_json(dir + "/nonesuch.json", &back, &err));
+  EXPECT_EQ(err, dir + "/nonesuch.json: cannot read");
+  {
+    std::ofstream(dir + "/cut.json") << "{\"format\":\"gltape-compare-results\",\"traces\":[";
+  }
+  EXPECT_FALSE(read_results_json(dir + "/cut.json", &back, &err));
+  EXPECT_EQ(err.rfind(dir + "/cut.json: parse error at line 1, column 46: ", 0), 0u) << err;
+  EXPECT_EQ(err.find('\n'), std::string::npos) << err;
 }
 
 TEST(Report, JunitIsWellFormedXml) {

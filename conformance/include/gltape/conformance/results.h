@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "gltape/conformance/image_compare.h"
-#include "gltape/conformance/json.h"
 
 namespace gltape::conformance {
 
@@ -74,9 +73,11 @@ struct RunResults {
   uint64_t frames_differed() const;
 };
 
-Json to_json(const TraceResult& t);
-Json to_json(const RunResults& r);
-bool from_json(const Json& j, TraceResult* out, std::string* error);
-bool from_json(const Json& j, RunResults* out, std::string* error);
+// results.json's text: one line of JSON, without the newline. Bytes of the
+// strings that are not UTF-8 are written as U+FFFD.
+std::string results_json_text(const RunResults& r);
+// Reads that text back; a field that is absent takes its default. On failure
+// *error says what and where ("parse error at line 1, column 7: ...").
+bool parse_results_json(const std::string& text, RunResults* out, std::string* error);
 
 }  // namespace gltape::conformance
