@@ -106,6 +106,8 @@ HOOKS = {
     'glRenderMode': ['inlock'],
     'glMapBuffer': ['inlock'],
     'glMapBufferARB': ['inlock'],
+    'glMapBufferRange': ['inlock'],
+    'glFlushMappedBufferRange': ['inlock'],
     'glUnmapBuffer': ['pre', 'inlock'],
     'glUnmapBufferARB': ['pre', 'inlock'],
 }
@@ -208,12 +210,18 @@ def emit_function(fn, idx):
                 outputs.append((i, p))
             continue
         n = byte_count(fn, p)
+        if glapi.reads_unpack_buffer(fn, p):
+            # an offset (an address) while a pixel unpack buffer is bound
+            o.append('      gltape::capture::put_pixels(gw, %s, %s ? static_cast<size_t>(%s) : 0);\n' % (p.name, p.name, n))
+            continue
         o.append('      gw.arg_array(%s, %s ? static_cast<size_t>(%s) : 0);\n' % (p.name, p.name, n))
     if has_ret:
         o.append('      %s\n' % scalar_put(fn.ret_kind if fn.ret_kind != 'void' else 'handle', 'ret'))
     o.append('      gw.end_call();\n')
     for i, p in outputs:
-        o.append('      if (%s) gw.output(%d, %s, static_cast<size_t>(%s));\n' % (p.name, i, p.name, byte_count(fn, p)))
+        # written into the pixel pack buffer while one is bound: nothing to copy here
+        bound = ' && !gltape::capture::pack_buffer_bound()' if glapi.writes_pack_buffer(fn, p) else ''
+        o.append('      if (%s%s) gw.output(%d, %s, static_cast<size_t>(%s));\n' % (p.name, bound, i, p.name, byte_count(fn, p)))
     if 'inlock' in hooks:
         extra = ([args] if args else []) + (['ret'] if has_ret else [])
         o.append('      gltape::capture::hook_%s(%s);\n' % (fn.name, ', '.join(['gw'] + extra)))

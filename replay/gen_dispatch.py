@@ -26,7 +26,7 @@ SPECIAL = {
     'glMultiDrawElements', 'glMultiDrawElementsEXT',
     'glClientActiveTexture', 'glClientActiveTextureARB',
     'glBegin', 'glEnd',
-    'glMapBuffer', 'glMapBufferARB',
+    'glMapBuffer', 'glMapBufferARB', 'glMapBufferRange', 'glFlushMappedBufferRange',
     'glGetTexImage',
     # GL 2.0: the strings of a shader, the current program (its uniform
     # locations), the locations programs are given (dispatched without
@@ -42,6 +42,7 @@ NAME_PARAMS = {
     'id': 'Query', 'ids': 'Query',
     'framebuffer': 'Framebuffer', 'framebuffers': 'Framebuffer',
     'renderbuffer': 'Renderbuffer', 'renderbuffers': 'Renderbuffer',
+    'sampler': 'Sampler', 'samplers': 'Sampler',
     'program': 'Program', 'shader': 'Program',  # glGetAttachedShaders' output is compared as is
 }
 
@@ -152,7 +153,8 @@ def thunk(fn):
                     if fn.name.startswith('glDelete'):
                         deletes.append('  d.deleted(NameSpace::%s, c.args[%d], d.count(%s));' % (ns, i, n))
                 else:
-                    if p.size_rule not in ADDRESS_OK:
+                    unpack_source = glapi.reads_unpack_buffer(fn, p)
+                    if p.size_rule not in ADDRESS_OK and not unpack_source:
                         lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address) return d.unrecorded(c, %d);'
                                      % (i, i))
                     n = recorded_bytes(fn, p)
@@ -164,11 +166,12 @@ def thunk(fn):
                         # the recorded indices must cover what the call reads
                         lines.append('  if (!d.indices_fit(c.args[%d], d.count(%s), a_%s)) return d.unrecorded(c, %d);'
                                      % (i, fn.params[p.size_args[0]].name, fn.params[p.size_args[1]].name, i))
-                    if p.size_rule in BUFFER_BINDING:
+                    binding = '0x88EF' if unpack_source else BUFFER_BINDING.get(p.size_rule)  # GL_PIXEL_UNPACK_BUFFER_BINDING
+                    if binding:
                         # an address is an offset only while a buffer is bound:
                         # otherwise it points into the traced process
                         lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address && !d.buffer_bound(%s)) '
-                                     'return d.unrecorded(c, %d);' % (i, BUFFER_BINDING[p.size_rule], i))
+                                     'return d.unrecorded(c, %d);' % (i, binding, i))
                     args.append('(%s)(d.in(c.args[%d]))' % (p.ctype, i))
         else:
             e = scalar_expr(p, i)

@@ -113,6 +113,8 @@ void hook_glFeedbackBuffer(W& w, GLsizei size, GLenum type, GLfloat* buffer);
 void hook_glRenderMode(W& w, GLenum mode, GLint ret);
 void hook_glMapBuffer(W& w, GLenum target, GLenum access, void* ret);
 void hook_glMapBufferARB(W& w, GLenum target, GLenum access, void* ret);
+void hook_glMapBufferRange(W& w, GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access, void* ret);
+void hook_glFlushMappedBufferRange(W& w, GLenum target, GLintptr offset, GLsizeiptr length);
 void hook_pre_glUnmapBuffer(GLenum target);
 void hook_pre_glUnmapBufferARB(GLenum target);
 void hook_glUnmapBuffer(W& w, GLenum target, GLboolean ret);

@@ -212,6 +212,8 @@ void bind_buffer(GLenum target, GLuint buffer) {
   ContextState& s = current();
   if (target == GL_ARRAY_BUFFER) s.array_buffer = buffer;
   else if (target == GL_ELEMENT_ARRAY_BUFFER) s.element_buffer = buffer;
+  else if (target == GL_PIXEL_UNPACK_BUFFER) s.pixel_unpack_buffer = buffer;
+  else if (target == GL_PIXEL_PACK_BUFFER) s.pixel_pack_buffer = buffer;
 }
 
 void delete_buffers(GLsizei n, const GLuint* buffers) {
@@ -221,11 +223,29 @@ void delete_buffers(GLsizei n, const GLuint* buffers) {
     if (!buffers[i]) continue;
     if (s.array_buffer == buffers[i]) s.array_buffer = 0;
     if (s.element_buffer == buffers[i]) s.element_buffer = 0;
+    if (s.pixel_unpack_buffer == buffers[i]) s.pixel_unpack_buffer = 0;
+    if (s.pixel_pack_buffer == buffers[i]) s.pixel_pack_buffer = 0;
   }
 }
 
 void client_active_texture(GLenum texture) {
   if (texture >= GL_TEXTURE0 && texture < GL_TEXTURE0 + 32) current().client_active_texture = static_cast<int>(texture - GL_TEXTURE0);
+}
+
+void remember_mapping(const MappedBuffer& mapping) {
+  ContextState& s = current();
+  for (MappedBuffer& m : s.mapped)
+    if (m.target == mapping.target) {
+      m = mapping;
+      return;
+    }
+  s.mapped.push_back(mapping);
+}
+
+MappedBuffer* find_mapping(GLenum target) {
+  for (MappedBuffer& m : current().mapped)
+    if (m.target == target) return &m;
+  return nullptr;
 }
 
 void map_buffer(GLenum target, GLenum access, void* ret) {
@@ -234,13 +254,26 @@ void map_buffer(GLenum target, GLenum access, void* ret) {
   GLint size = 0;
   if (get) get(target, GL_BUFFER_SIZE, &size);
   if (size <= 0) return;
-  ContextState& s = current();
-  for (MappedBuffer& m : s.mapped)
-    if (m.target == target) {
-      m = {target, ret, static_cast<size_t>(size), true};
-      return;
-    }
-  s.mapped.push_back({target, ret, static_cast<size_t>(size), true});
+  remember_mapping({target, ret, static_cast<size_t>(size), true, false});
+}
+
+// glMapBufferRange returns the range's first byte; the replay knows the
+// range's offset from the recorded call. Invalidate and unsynchronized flags
+// change nothing here: what is recorded is what the mapping holds when the
+// program unmaps (or flushes) it, which is what the buffer then holds.
+void map_buffer_range(GLenum target, GLsizeiptr length, GLbitfield access, void* ret) {
+  if (!ret || !(access & GL_MAP_WRITE_BIT) || length <= 0) return;
+  remember_mapping({target, ret, static_cast<size_t>(length), true, (access & GL_MAP_FLUSH_EXPLICIT_BIT) != 0});
+}
+
+// A GL_MAP_FLUSH_EXPLICIT_BIT mapping: the flushed bytes are the Output
+// record (index 3, one past the parameters) of glFlushMappedBufferRange,
+// taken when the program flushes them (later writes need another flush).
+void flush_mapped_range(W& w, GLenum target, GLintptr offset, GLsizeiptr length) {
+  const MappedBuffer* m = find_mapping(target);
+  if (!m || !m->flush_explicit || offset < 0 || length <= 0) return;
+  if (static_cast<size_t>(offset) > m->size || static_cast<size_t>(length) > m->size - static_cast<size_t>(offset)) return;
+  w.output(3, static_cast<const uint8_t*>(m->pointer) + offset, static_cast<size_t>(length));
 }
 
 // Before the real glUnmapBuffer: copy what the program wrote into the mapping.
@@ -255,8 +288,12 @@ void pre_unmap(GLenum target) {
     if (s.mapped[i].target != target) continue;
     const MappedBuffer& m = s.mapped[i];
     const auto* p = static_cast<const uint8_t*>(m.pointer);
-    t_unmap_data.assign(p, p + m.size);
-    t_thread.unmap_pending = true;
+    // An explicitly flushed mapping's bytes were recorded at each flush; the
+    // rest of its range is undefined after the unmap (GL spec).
+    if (!m.flush_explicit) {
+      t_unmap_data.assign(p, p + m.size);
+      t_thread.unmap_pending = true;
+    }
     s.mapped.erase(s.mapped.begin() + static_cast<ptrdiff_t>(i));
     return;
   }
@@ -287,6 +324,8 @@ void hook_glPushClientAttrib(W&, GLbitfield mask) {
   save.interleaved = s.interleaved;
   save.client_active_texture = s.client_active_texture;
   save.array_buffer = s.array_buffer;
+  save.pixel_unpack_buffer = s.pixel_unpack_buffer;
+  save.pixel_pack_buffer = s.pixel_pack_buffer;
   s.client_stack.push_back(save);
 }
 
@@ -297,6 +336,8 @@ void hook_glPopClientAttrib(W&) {
   if (save.mask & GL_CLIENT_PIXEL_STORE_BIT) {
     s.unpack = save.unpack;
     s.pack = save.pack;
+    s.pixel_unpack_buffer = save.pixel_unpack_buffer;  // part of the pixel store state (GL 2.1 table 6.40)
+    s.pixel_pack_buffer = save.pixel_pack_buffer;
   }
   if (save.mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
     std::copy(std::begin(save.arrays), std::end(save.arrays), std::begin(s.arrays));
@@ -478,6 +519,12 @@ void hook_glRenderMode(W& w, GLenum mode, GLint ret) {
 
 void hook_glMapBuffer(W&, GLenum target, GLenum access, void* ret) { map_buffer(target, access, ret); }
 void hook_glMapBufferARB(W&, GLenum target, GLenum access, void* ret) { map_buffer(target, access, ret); }
+void hook_glMapBufferRange(W&, GLenum target, GLintptr, GLsizeiptr length, GLbitfield access, void* ret) {
+  map_buffer_range(target, length, access, ret);
+}
+void hook_glFlushMappedBufferRange(W& w, GLenum target, GLintptr offset, GLsizeiptr length) {
+  flush_mapped_range(w, target, offset, length);
+}
 void hook_pre_glUnmapBuffer(GLenum target) { pre_unmap(target); }
 void hook_pre_glUnmapBufferARB(GLenum target) { pre_unmap(target); }
 void hook_glUnmapBuffer(W& w, GLenum, GLboolean) { unmap(w); }

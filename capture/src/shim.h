@@ -83,13 +83,17 @@ struct ClientSave {          // glPushClientAttrib
   Interleaved interleaved;
   int client_active_texture;
   uint32_t array_buffer;
+  uint32_t pixel_unpack_buffer, pixel_pack_buffer;
 };
 
+// A buffer mapped for writing: `pointer` is what glMapBuffer(Range) returned
+// (the first byte of the mapped range), `size` the range's length.
 struct MappedBuffer {
   uint32_t target = 0;
   void* pointer = nullptr;
   size_t size = 0;
   bool writes = false;
+  bool flush_explicit = false;  // GL_MAP_FLUSH_EXPLICIT_BIT: only flushed ranges are defined
 };
 
 struct ContextState {
@@ -104,6 +108,7 @@ struct ContextState {
   Interleaved interleaved;
   int client_active_texture = 0;
   uint32_t array_buffer = 0, element_buffer = 0;
+  uint32_t pixel_unpack_buffer = 0, pixel_pack_buffer = 0;  // saved with GL_CLIENT_PIXEL_STORE_BIT
   bool in_begin_end = false;
   uint32_t render_mode = 0x1C00;       // GL_RENDER
   void* select_buffer = nullptr;

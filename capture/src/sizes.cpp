@@ -51,6 +51,14 @@ static size_t egl_list(const T* list) {
 size_t attribs_egl_bytes(const int32_t* list) { return egl_list(list); }
 size_t attribs_egl_bytes(const intptr_t* list) { return egl_list(list); }
 
+void put_pixels(trace::TraceWriter& w, const void* pixels, size_t bytes) {
+  if (current().pixel_unpack_buffer) {
+    put_address(w, pixels);
+    return;
+  }
+  w.arg_array(pixels, bytes);
+}
+
 void put_indices(trace::TraceWriter& w, int64_t count, uint32_t type, const void* indices) {
   if (current().element_buffer) {
     w.arg_address(to_u64(indices));

@@ -32,6 +32,13 @@ size_t attribs_glx_bytes(const int* list, bool choose_visual);
 size_t attribs_egl_bytes(const int32_t* list);
 size_t attribs_egl_bytes(const intptr_t* list);
 
+// Pixel data a call reads (glapi.reads_unpack_buffer): data, or the offset
+// (an address) while a pixel unpack buffer is bound.
+void put_pixels(trace::TraceWriter& w, const void* pixels, size_t bytes);
+// Whether a pixel pack buffer is bound: glReadPixels and glGetPixelMap* then
+// write into it, and their pointer is an offset with nothing to record.
+inline bool pack_buffer_bound() { return current().pixel_pack_buffer != 0; }
+
 // Element indices of a draw: data, or the offset when an element buffer is bound.
 void put_indices(trace::TraceWriter& w, int64_t count, uint32_t type, const void* indices);
 // glMultiDrawElements: the index arrays of every draw, concatenated (offsets

@@ -46,6 +46,14 @@ GL_EXTENSIONS = [
     # tests make their textures and framebuffers with them where offered
     # (no pointer parameters: nothing to size).
     'GL_ARB_texture_storage', 'GL_ARB_texture_multisample',
+    # Writes into a part of a buffer object (piglit's pixel-buffer tests,
+    # streaming vertex buffers): what the program wrote through the mapping
+    # is recorded at glFlushMappedBufferRange / glUnmapBuffer (capture/README.md).
+    'GL_ARB_map_buffer_range',
+    # What piglit's GL 1.x tests (through their framework) also reach where
+    # offered: multisample texture storage, sampler objects (a bound sampler
+    # overrides its unit's texture parameters), float depth textures (enums).
+    'GL_ARB_texture_storage_multisample', 'GL_ARB_sampler_objects', 'GL_ARB_depth_buffer_float',
 ]
 # Single commands and enums of later GL versions, without the rest of their
 # version: GL 1.x programs (and the libraries they link, GLUT, SDL, GLFW,
@@ -412,6 +420,24 @@ def _load_egl(model):
                 _classify(p, name)
             fn.ret_kind = 'void' if ret == 'void' else _classify_scalar(fn.ret_base) if '*' not in ret else 'string'
             model.functions.append(fn)
+
+
+def reads_unpack_buffer(fn, p):
+    """Whether input array p of fn is read from the pixel unpack buffer
+    while one is bound (GL 2.1 / ARB_pixel_buffer_object: pixel images,
+    bitmaps, compressed images, pixel maps): its pointer is then an offset."""
+    if p.output:
+        return False
+    if p.size_rule in ('image', 'bitmap'):
+        return True
+    return (fn.name.startswith('glCompressedTex') and p.name == 'data') or \
+        (fn.name.startswith('glPixelMap') and p.name == 'values')
+
+
+def writes_pack_buffer(fn, p):
+    """Whether output array p of fn goes to the pixel pack buffer while one
+    is bound (glReadPixels, glGetPixelMap*): its pointer is then an offset."""
+    return p.output and p.size_rule in ('pack_image', 'pixel_map')
 
 
 def size_expr(fn, p, helpers, unpack, count, arg=lambda name: name, pack=None, pname=None):

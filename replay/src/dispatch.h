@@ -19,7 +19,7 @@ namespace gltape::replay {
 inline constexpr size_t kFnCount = static_cast<size_t>(api::Fn::Count);
 
 // Program: GL 2.0's shaders and programs (one name space in GL).
-enum class NameSpace : uint8_t { Texture, List, Buffer, Query, Framebuffer, Renderbuffer, Program, Count };
+enum class NameSpace : uint8_t { Texture, List, Buffer, Query, Framebuffer, Renderbuffer, Program, Sampler, Count };
 const char* namespace_name(NameSpace ns);
 
 // Trace name -> backend name. Names never generated through the trace map to
@@ -114,6 +114,22 @@ class Dispatch {
   // The GL error the GL spec requires of the call being replayed in the state
   // the replay tracks (glEnd outside glBegin: GL_INVALID_OPERATION), else 0.
   unsigned expected_error = 0;
+
+  // Buffers the replay has mapped (glMapBuffer, glMapBufferRange), by
+  // target: where the recorded writes of the mapping go (the range's offset
+  // in the buffer, the backend's pointer to its first byte and its length).
+  struct BufferMapping {
+    uint32_t target;
+    int64_t offset;
+    uint8_t* pointer;
+    int64_t length;
+  };
+  std::vector<BufferMapping> mappings;
+  BufferMapping* mapping(uint32_t target) {
+    for (BufferMapping& m : mappings)
+      if (m.target == target) return &m;
+    return nullptr;
+  }
 
   // Pending glGen* outputs: the Output record of the call names the trace's names.
   struct PendingGen {
@@ -222,6 +238,8 @@ GLTAPE_SPECIAL(glBegin)
 GLTAPE_SPECIAL(glEnd)
 GLTAPE_SPECIAL(glMapBuffer)
 GLTAPE_SPECIAL(glMapBufferARB)
+GLTAPE_SPECIAL(glMapBufferRange)
+GLTAPE_SPECIAL(glFlushMappedBufferRange)
 GLTAPE_SPECIAL(glGetTexImage)
 GLTAPE_SPECIAL(glShaderSource)
 GLTAPE_SPECIAL(glUseProgram)

@@ -86,7 +86,7 @@ void report_backend_crashes(const char* prefix) {
 
 const char* namespace_name(NameSpace ns) {
   static const char* const kNames[] = {"texture", "list", "buffer", "query", "framebuffer", "renderbuffer",
-                                             "program"};
+                                             "program", "sampler"};
   return kNames[static_cast<size_t>(ns)];
 }
 
@@ -250,9 +250,16 @@ struct Replayer::Impl final : DispatchHooks {
     const std::string* group = nullptr;  // the pname's enum group (GL_TEXTURE_WIDTH, not GL_TRANSFORM_BIT)
   } pending_query;
   // glUnmapBuffer of a buffer mapped for writing: its Output record (index 1)
-  // holds the whole buffer as the program left it, written with glBufferSubData.
+  // holds the mapped range as the program left it (glMapBuffer: the whole
+  // buffer), written with glBufferSubData at the range's offset.
   bool pending_unmap = false;
   GLenum pending_unmap_target = 0;
+  int64_t pending_unmap_offset = 0;
+  // glFlushMappedBufferRange: its Output record (index 3) holds the flushed
+  // bytes, written through the replay's mapping at the same place.
+  bool pending_flush = false;
+  GLenum pending_flush_target = 0;
+  int64_t pending_flush_offset = 0;
   // GL errors the replay's own checks took from the backend, which a later
   // glGetError of the program would have seen: handed to it first.
   struct DrainedError {
@@ -393,7 +400,11 @@ struct Replayer::Impl final : DispatchHooks {
     c.procs[F(glGetIntegerv)] = backend.get_proc_address("glGetIntegerv");
     for (size_t i = 0; i < kFnCount; ++i) {
       const ThunkEntry& e = kThunkTable[i];
-      if (e.kind == ThunkKind::Generic || e.kind == ThunkKind::Special) c.thunks[i] = c.procs[i] ? e.fn : missing_thunk;
+      // glMapBufferRange and glFlushMappedBufferRange replay through
+      // glMapBuffer where the backend lacks them (special_calls.cpp).
+      const bool emulated = i == F(glMapBufferRange) || i == F(glFlushMappedBufferRange);
+      if (e.kind == ThunkKind::Generic || e.kind == ThunkKind::Special)
+        c.thunks[i] = c.procs[i] || emulated ? e.fn : missing_thunk;
       // a query the backend lacks is not verified (and changes nothing drawn)
       if (e.kind == ThunkKind::Query) c.thunks[i] = c.procs[i] ? e.fn : nullptr;
     }
@@ -538,6 +549,7 @@ struct Replayer::Impl final : DispatchHooks {
     pending_read.active = false;
     pending_query.active = false;
     pending_unmap = false;
+    pending_flush = false;
     const bool covered = arrays_cover(c);
     fresh = 0;
     if (!covered) {
@@ -738,6 +750,18 @@ struct Replayer::Impl final : DispatchHooks {
     if (fi == F(glUnmapBuffer) || fi == F(glUnmapBufferARB)) {
       pending_unmap = true;
       pending_unmap_target = static_cast<GLenum>(c.args[0].u);
+      pending_unmap_offset = 0;
+      for (size_t i = 0; i < d.mappings.size(); ++i)
+        if (d.mappings[i].target == pending_unmap_target) {
+          pending_unmap_offset = d.mappings[i].offset;
+          d.mappings.erase(d.mappings.begin() + static_cast<ptrdiff_t>(i));
+          break;
+        }
+    }
+    if (fi == F(glFlushMappedBufferRange)) {
+      pending_flush = true;
+      pending_flush_target = static_cast<GLenum>(c.args[0].u);
+      pending_flush_offset = c.args[1].i;
     }
     if (!options.verify) return;
     const bool query = kThunkTable[fi].kind == ThunkKind::Query;
@@ -816,6 +840,7 @@ struct Replayer::Impl final : DispatchHooks {
       case 0x0B33: *ns = NameSpace::List; return true;
       case 0x8865: *ns = NameSpace::Query; return true;
       case 0x8B8D: *ns = NameSpace::Program; return true;  // GL_CURRENT_PROGRAM
+      case 0x8919: *ns = NameSpace::Sampler; return true;  // GL_SAMPLER_BINDING
       default: return false;
     }
   }
@@ -913,6 +938,21 @@ struct Replayer::Impl final : DispatchHooks {
   }
 
   // ---- outputs and readbacks ----
+  // The bytes the program flushed, into the replay's mapping of the same
+  // range (flushed again, since they arrive after the replayed flush).
+  void flushed_range(const trace::Record& rec) {
+    const Dispatch::BufferMapping* m = d.mapping(pending_flush_target);
+    const int64_t size = static_cast<int64_t>(rec.data.size);
+    if (!m || !m->pointer || pending_flush_offset < 0 || pending_flush_offset > m->length ||
+        size > m->length - pending_flush_offset) {
+      add_issue("glFlushMappedBufferRange: the flushed range is not inside the replay's mapping", last_call);
+      return;
+    }
+    std::memcpy(m->pointer + pending_flush_offset, rec.data.data, rec.data.size);
+    auto flush = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr)>(d.procs[F(glFlushMappedBufferRange)]);
+    if (flush) flush(pending_flush_target, static_cast<GLintptr>(pending_flush_offset), static_cast<GLsizeiptr>(size));
+  }
+
   void on_output(const trace::Record& rec) {
     if (d.has_pending_gen && rec.param_index == d.pending_gen.param && rec.data.tag == trace::Value::Tag::Data) {
       auto& map = d.names->maps[static_cast<size_t>(d.pending_gen.ns)];
@@ -931,8 +971,15 @@ struct Replayer::Impl final : DispatchHooks {
       pending_unmap = false;
       auto sub = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr, const void*)>(d.procs[F(glBufferSubData)]);
       if (!sub) sub = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr, const void*)>(d.procs[F(glBufferSubDataARB)]);
-      if (sub) sub(pending_unmap_target, 0, static_cast<GLsizeiptr>(rec.data.size), rec.data.data);
+      if (sub)
+        sub(pending_unmap_target, static_cast<GLintptr>(pending_unmap_offset), static_cast<GLsizeiptr>(rec.data.size),
+            rec.data.data);
       else add_issue("glUnmapBuffer: the backend has no glBufferSubData for the mapped buffer's contents", last_call);
+      return;
+    }
+    if (pending_flush && rec.param_index == 3 && rec.data.tag == trace::Value::Tag::Data) {
+      pending_flush = false;
+      flushed_range(rec);
       return;
     }
     if (pending_query.active && options.verify) {

@@ -188,13 +188,65 @@ void special_glEnd(Dispatch& d, const trace::Call&) {
   proc<void (*)()>(d, F(glEnd))();
 }
 
+static int64_t buffer_size(Dispatch& d, GLenum target) {
+  auto get = proc<void (*)(GLenum, GLenum, GLint*)>(d, F(glGetBufferParameteriv));
+  if (!get) get = proc<void (*)(GLenum, GLenum, GLint*)>(d, F(glGetBufferParameterivARB));
+  GLint size = 0;
+  if (get) get(target, GL_BUFFER_SIZE, &size);
+  return size;
+}
+
 // What the program writes through the mapping is recorded at glUnmapBuffer
-// (its Output record, written back by the replayer with glBufferSubData).
+// (its Output record, written back by the replayer with glBufferSubData
+// after the unmap) and, for GL_MAP_FLUSH_EXPLICIT_BIT ranges, at each
+// glFlushMappedBufferRange (written through the replay's own mapping). The
+// replay never reads what its mapping holds.
+static void remember_mapping(Dispatch& d, GLenum target, int64_t offset, void* pointer, int64_t length) {
+  Dispatch::BufferMapping m{target, offset, static_cast<uint8_t*>(pointer), pointer ? length : 0};
+  if (Dispatch::BufferMapping* old = d.mapping(target)) *old = m;
+  else d.mappings.push_back(m);
+}
+
 static void map_buffer(Dispatch& d, const trace::Call& c, size_t index) {
-  proc<void* (*)(GLenum, GLenum)>(d, index)(static_cast<GLenum>(c.args[0].u), static_cast<GLenum>(c.args[1].u));
+  const GLenum target = static_cast<GLenum>(c.args[0].u);
+  void* p = proc<void* (*)(GLenum, GLenum)>(d, index)(target, static_cast<GLenum>(c.args[1].u));
+  remember_mapping(d, target, 0, p, p ? buffer_size(d, target) : 0);
 }
 void special_glMapBuffer(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBuffer)); }
 void special_glMapBufferARB(Dispatch& d, const trace::Call& c) { map_buffer(d, c, F(glMapBufferARB)); }
+
+// A backend without glMapBufferRange (softgl) maps the whole buffer with
+// glMapBuffer instead: the recorded writes land at the same offsets, and a
+// range outside the buffer raises GL_INVALID_VALUE as glMapBufferRange would.
+void special_glMapBufferRange(Dispatch& d, const trace::Call& c) {
+  const GLenum target = static_cast<GLenum>(c.args[0].u);
+  const int64_t offset = c.args[1].i, length = c.args[2].i;
+  const GLbitfield access = static_cast<GLbitfield>(c.args[3].u);
+  if (d.procs[F(glMapBufferRange)]) {
+    void* p = proc<void* (*)(GLenum, GLintptr, GLsizeiptr, GLbitfield)>(d, F(glMapBufferRange))(
+        target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(length), access);
+    remember_mapping(d, target, offset, p, length);
+    return;
+  }
+  auto map = proc<void* (*)(GLenum, GLenum)>(d, F(glMapBuffer));
+  if (!map) map = proc<void* (*)(GLenum, GLenum)>(d, F(glMapBufferARB));
+  if (!map) return d.hooks->report(c, "not provided by the backend");
+  const int64_t size = buffer_size(d, target);
+  if (offset < 0 || length <= 0 || offset > size || length > size - offset) {
+    d.hooks->report(c, "a range outside the buffer (replayed with glMapBuffer, which cannot raise its error)");
+    return;
+  }
+  const bool reads = access & GL_MAP_READ_BIT, writes = access & GL_MAP_WRITE_BIT;
+  void* p = map(target, reads && writes ? GL_READ_WRITE : writes ? GL_WRITE_ONLY : GL_READ_ONLY);
+  remember_mapping(d, target, offset, p ? static_cast<uint8_t*>(p) + offset : nullptr, length);
+}
+
+void special_glFlushMappedBufferRange(Dispatch& d, const trace::Call& c) {
+  // Without glMapBufferRange the mapping is glMapBuffer's, which needs no flush.
+  if (!d.procs[F(glFlushMappedBufferRange)]) return;
+  proc<void (*)(GLenum, GLintptr, GLsizeiptr)>(d, F(glFlushMappedBufferRange))(
+      static_cast<GLenum>(c.args[0].u), static_cast<GLintptr>(c.args[1].i), static_cast<GLsizeiptr>(c.args[2].i));
+}
 
 // GL 2.0 shaders. The capture records glShaderSource's strings one after
 // another (the GL concatenates them too): the replay passes them as one.

@@ -614,7 +614,7 @@ namespace {
 const char* const kNotInSoftgl[] = {
     "GL_VERSION_2_0", "GL_VERSION_2_1", "GL_VERSION_3_0", "GL_ARB_framebuffer_object", "GL_EXT_framebuffer_blit",
     "GL_EXT_framebuffer_multisample", "GL_EXT_stencil_two_side", "GL_ATI_separate_stencil", "GL_ARB_texture_storage",
-    "GL_ARB_texture_multisample",
+    "GL_ARB_texture_multisample", "GL_ARB_texture_storage_multisample", "GL_ARB_sampler_objects",
 };
 bool not_in_softgl(const char* feature) {
   for (const char* f : kNotInSoftgl)
@@ -642,6 +642,44 @@ TEST(P3Coverage, EveryApiModelEntryPointResolves) {
   for (const auto& m : missing) list += m + " ";
   EXPECT_TRUE(missing.empty()) << missing.size() << " of " << total << " missing: " << list;
   EXPECT_GT(total - pending, 500);
+}
+
+// ARB_map_buffer_range: the pointer is the range's first byte, its writes
+// land at the range's offset, and the spec's errors are raised.
+TEST_F(P3, MapBufferRangeWritesAtItsOffsetAndRaisesTheSpecsErrors) {
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  glBufferData(GL_ARRAY_BUFFER, 16, nullptr, GL_STREAM_DRAW);
+  EXPECT_EQ(glMapBufferRange(GL_ARRAY_BUFFER, 0, 4, GL_MAP_READ_BIT | GL_MAP_INVALIDATE_RANGE_BIT), nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  EXPECT_EQ(glMapBufferRange(GL_ARRAY_BUFFER, 8, 12, GL_MAP_WRITE_BIT), nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  EXPECT_EQ(glMapBufferRange(GL_ARRAY_BUFFER, 0, 4, 0), nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  auto* p = static_cast<uint8_t*>(glMapBufferRange(GL_ARRAY_BUFFER, 8, 4, GL_MAP_WRITE_BIT | GL_MAP_FLUSH_EXPLICIT_BIT));
+  ASSERT_NE(p, nullptr);
+  GLint v = 0;
+  glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_OFFSET, &v);
+  EXPECT_EQ(v, 8);
+  glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_LENGTH, &v);
+  EXPECT_EQ(v, 4);
+  glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_ACCESS_FLAGS, &v);
+  EXPECT_EQ(v, GL_MAP_WRITE_BIT | GL_MAP_FLUSH_EXPLICIT_BIT);
+  for (int i = 0; i < 4; ++i) p[i] = uint8_t(10 + i);
+  glFlushMappedBufferRange(GL_ARRAY_BUFFER, 2, 4);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glFlushMappedBufferRange(GL_ARRAY_BUFFER, 0, 4);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(glUnmapBuffer(GL_ARRAY_BUFFER), GLboolean(GL_TRUE));
+  glFlushMappedBufferRange(GL_ARRAY_BUFFER, 0, 4);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  uint8_t back[16] = {};
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, 16, back);
+  EXPECT_EQ(back[7], 0);
+  EXPECT_EQ(back[8], 10);
+  EXPECT_EQ(back[11], 13);
+  glDeleteBuffers(1, &b);
 }
 
 TEST_F(P3, SampleCoverageAndLockArrays) {

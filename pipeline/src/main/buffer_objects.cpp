@@ -163,7 +163,49 @@ GLvoid* glMapBuffer(GLenum target, GLenum access) {
   if (o->mapped) SGL_ERROR(GL_INVALID_OPERATION, nullptr);
   o->mapped = true;
   o->access = access;
+  o->map_offset = 0;
+  o->map_length = static_cast<GLsizeiptr>(o->data.size());
+  o->access_flags = access == GL_READ_ONLY ? GL_MAP_READ_BIT
+                    : access == GL_WRITE_ONLY ? GL_MAP_WRITE_BIT
+                                              : GL_MAP_READ_BIT | GL_MAP_WRITE_BIT;
   return o->data.empty() ? nullptr : o->data.data();
+}
+
+// ARB_map_buffer_range (GL 3.0 section 2.9.3). The store is the buffer's own
+// memory, so invalidation and unsynchronized access change nothing, and
+// every write is visible at once, flushed or not.
+GLvoid* glMapBufferRange(GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access) {
+  SGL_OUTSIDE_BEGIN(nullptr);
+  if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, nullptr);
+  constexpr GLbitfield kAll = GL_MAP_READ_BIT | GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_RANGE_BIT |
+                              GL_MAP_INVALIDATE_BUFFER_BIT | GL_MAP_FLUSH_EXPLICIT_BIT | GL_MAP_UNSYNCHRONIZED_BIT;
+  if (offset < 0 || length < 0 || (access & ~kAll)) SGL_ERROR(GL_INVALID_VALUE, nullptr);
+  BufferObject* o = bound(ctx, target);
+  if (!o) SGL_ERROR(GL_INVALID_OPERATION, nullptr);
+  if (size_t(offset) + size_t(length) > o->data.size()) SGL_ERROR(GL_INVALID_VALUE, nullptr);
+  if (!(access & (GL_MAP_READ_BIT | GL_MAP_WRITE_BIT))) SGL_ERROR(GL_INVALID_OPERATION, nullptr);
+  if ((access & GL_MAP_READ_BIT) &&
+      (access & (GL_MAP_INVALIDATE_RANGE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT | GL_MAP_UNSYNCHRONIZED_BIT)))
+    SGL_ERROR(GL_INVALID_OPERATION, nullptr);
+  if ((access & GL_MAP_FLUSH_EXPLICIT_BIT) && !(access & GL_MAP_WRITE_BIT)) SGL_ERROR(GL_INVALID_OPERATION, nullptr);
+  if (o->mapped) SGL_ERROR(GL_INVALID_OPERATION, nullptr);
+  o->mapped = true;
+  o->access = (access & GL_MAP_READ_BIT) && (access & GL_MAP_WRITE_BIT) ? GL_READ_WRITE
+              : (access & GL_MAP_READ_BIT)                              ? GL_READ_ONLY
+                                                                        : GL_WRITE_ONLY;
+  o->map_offset = offset;
+  o->map_length = length;
+  o->access_flags = access;
+  return o->data.empty() ? nullptr : o->data.data() + offset;
+}
+
+void glFlushMappedBufferRange(GLenum target, GLintptr offset, GLsizeiptr length) {
+  SGL_OUTSIDE_BEGIN();
+  if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, );
+  if (offset < 0 || length < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  BufferObject* o = bound(ctx, target);
+  if (!o || !o->mapped || !(o->access_flags & GL_MAP_FLUSH_EXPLICIT_BIT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (offset + length > o->map_length) SGL_ERROR(GL_INVALID_VALUE, );
 }
 
 GLboolean glUnmapBuffer(GLenum target) {
@@ -173,6 +215,9 @@ GLboolean glUnmapBuffer(GLenum target) {
   if (!o) return GL_FALSE;
   if (!o->mapped) SGL_ERROR(GL_INVALID_OPERATION, GL_FALSE);
   o->mapped = false;
+  o->map_offset = 0;
+  o->map_length = 0;
+  o->access_flags = 0;
   return GL_TRUE;
 }
 
@@ -186,6 +231,9 @@ void glGetBufferParameteriv(GLenum target, GLenum pname, GLint* v) {
     case GL_BUFFER_USAGE: *v = static_cast<GLint>(o->usage); break;
     case GL_BUFFER_ACCESS: *v = static_cast<GLint>(o->access); break;
     case GL_BUFFER_MAPPED: *v = o->mapped ? GL_TRUE : GL_FALSE; break;
+    case GL_BUFFER_ACCESS_FLAGS: *v = static_cast<GLint>(o->access_flags); break;
+    case GL_BUFFER_MAP_OFFSET: *v = static_cast<GLint>(o->map_offset); break;
+    case GL_BUFFER_MAP_LENGTH: *v = static_cast<GLint>(o->map_length); break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
 }
@@ -196,7 +244,7 @@ void glGetBufferPointerv(GLenum target, GLenum pname, GLvoid** v) {
   if (pname != GL_BUFFER_MAP_POINTER) SGL_ERROR(GL_INVALID_ENUM, );
   BufferObject* o = bound(ctx, target);
   if (!o) return;
-  *v = (o->mapped && !o->data.empty()) ? o->data.data() : nullptr;
+  *v = (o->mapped && !o->data.empty()) ? o->data.data() + o->map_offset : nullptr;
 }
 
 }  // extern "C"

@@ -24,7 +24,7 @@ SGL_ENTRY(glEvalCoord2f) SGL_ENTRY(glEvalCoord2d) SGL_ENTRY(glEvalCoord2fv) SGL_
 SGL_ENTRY(glEvalPoint1) SGL_ENTRY(glEvalPoint2) SGL_ENTRY(glEvalMesh1) SGL_ENTRY(glEvalMesh2)
 SGL_ENTRY(glGenBuffers) SGL_ENTRY(glDeleteBuffers) SGL_ENTRY(glIsBuffer) SGL_ENTRY(glBindBuffer)
 SGL_ENTRY(glBufferData) SGL_ENTRY(glBufferSubData) SGL_ENTRY(glGetBufferSubData)
-SGL_ENTRY(glMapBuffer) SGL_ENTRY(glUnmapBuffer) SGL_ENTRY(glGetBufferParameteriv) SGL_ENTRY(glGetBufferPointerv)
+SGL_ENTRY(glMapBuffer) SGL_ENTRY(glMapBufferRange) SGL_ENTRY(glFlushMappedBufferRange) SGL_ENTRY(glUnmapBuffer) SGL_ENTRY(glGetBufferParameteriv) SGL_ENTRY(glGetBufferPointerv)
 SGL_ALIAS(glGenBuffersARB, glGenBuffers) SGL_ALIAS(glDeleteBuffersARB, glDeleteBuffers)
 SGL_ALIAS(glIsBufferARB, glIsBuffer) SGL_ALIAS(glBindBufferARB, glBindBuffer)
 SGL_ALIAS(glBufferDataARB, glBufferData) SGL_ALIAS(glBufferSubDataARB, glBufferSubData)

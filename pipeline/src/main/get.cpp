@@ -268,7 +268,7 @@ static const char kExtensions[] =
     "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
     // part 3
-    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_framebuffer_object";
+    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_window_pos GL_EXT_framebuffer_object";
 
 const GLubyte* glGetString(GLenum name) {
   SGL_OUTSIDE_BEGIN(nullptr);

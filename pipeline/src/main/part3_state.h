@@ -84,6 +84,11 @@ struct BufferObject {
   GLenum usage = GL_STATIC_DRAW;
   GLenum access = GL_READ_WRITE;
   bool mapped = false;
+  // The mapped range (glMapBuffer: all of it) and glMapBufferRange's access
+  // bits (GL_BUFFER_MAP_OFFSET, _LENGTH, GL_BUFFER_ACCESS_FLAGS).
+  GLintptr map_offset = 0;
+  GLsizeiptr map_length = 0;
+  GLbitfield access_flags = 0;
 };
 
 struct QueryObject {
