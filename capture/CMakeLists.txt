@@ -1,10 +1,10 @@
 # capture/: libgltape-capture.so, the LD_PRELOAD shim (see README.md).
-# Wrappers are generated at build time from the API model by gen_wrappers.py.
+# Wrappers are generated at build time from the API model by gen/gen_wrappers.py.
 set(CAPTURE_GEN ${CMAKE_BINARY_DIR}/generated/capture/wrappers.cpp)
 add_custom_command(
   OUTPUT ${CAPTURE_GEN}
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen_wrappers.py ${GLTAPE_KHRONOS_DIR} ${CAPTURE_GEN}
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_wrappers.py ${GLTAPE_GLAPI_DEPS}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_wrappers.py ${GLTAPE_KHRONOS_DIR} ${CAPTURE_GEN}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_wrappers.py ${GLTAPE_GLAPI_DEPS}
   COMMENT "Generating the capture wrappers from the API model")
 
 # libzstd linked statically, so the shim adds no library to the host but libc's.

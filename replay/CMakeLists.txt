@@ -2,8 +2,8 @@
 set(REPLAY_GEN ${CMAKE_BINARY_DIR}/generated/gltape/replay_dispatch.cpp)
 add_custom_command(
   OUTPUT ${REPLAY_GEN}
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen_dispatch.py ${GLTAPE_KHRONOS_DIR} ${REPLAY_GEN}
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_dispatch.py ${GLTAPE_GLAPI_DEPS}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_dispatch.py ${GLTAPE_KHRONOS_DIR} ${REPLAY_GEN}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_dispatch.py ${GLTAPE_GLAPI_DEPS}
   COMMENT "Generating the replay dispatch table from the API model")
 
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)

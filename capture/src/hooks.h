@@ -1,5 +1,5 @@
 // Hand-written hooks that the generated wrappers call (see the HOOKS table in
-// capture/gen_wrappers.py for which function calls which hook, and when).
+// capture/gen/gen_wrappers.py for which function calls which hook, and when).
 // Hooks named hook_NAME run under the writer lock after the call record;
 // hook_arrays_NAME under the lock before it; hook_pre_/hook_post_/hook_after_
 // unlocked before the real call, after it, and after the record.

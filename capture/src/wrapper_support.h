@@ -1,4 +1,4 @@
-// Everything the generated wrappers (capture/gen_wrappers.py) include.
+// Everything the generated wrappers (capture/gen/gen_wrappers.py) include.
 #pragma once
 
 #include "gltape/api_model.h"

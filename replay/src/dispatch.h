@@ -1,4 +1,4 @@
-// What the generated thunks (replay_dispatch.cpp, from gen_dispatch.py) and
+// What the generated thunks (replay_dispatch.cpp, from gen/gen_dispatch.py) and
 // the hand-written special cases (special_calls.cpp) see of the replayer.
 #pragma once
 

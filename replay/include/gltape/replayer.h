@@ -11,7 +11,7 @@
 //   for (const auto& u : r.unfaithful()) ...   // what the backend could not do
 //
 // Calls are decoded one at a time and dispatched through a table generated
-// from the API model (replay/gen_dispatch.py): one thunk per function unpacks
+// from the API model (replay/gen/gen_dispatch.py): one thunk per function unpacks
 // the recorded arguments and calls the backend's entry point, resolved once
 // per context. Object names (textures, display lists, buffers, queries,
 // framebuffers, renderbuffers) are remapped from the trace's to the
