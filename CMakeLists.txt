@@ -16,9 +16,13 @@ option(GLTAPE_BUILD_TESTS "Build tests" ON)
 option(GLTAPE_BUILD_BENCH "Build benchmarks" ON)
 option(GLTAPE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Warnings: every gltape target links gltape_warnings PRIVATE (rather than
+# global options: only our own targets get them, none of them leaks into a
+# target's interface or the installed package).
+add_library(gltape_warnings INTERFACE)
+target_compile_options(gltape_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
 if(GLTAPE_WERROR)
-  add_compile_options(-Werror)
+  target_compile_options(gltape_warnings INTERFACE -Werror)
 endif()
 if(GLTAPE_FUZZ)
   # Coverage for every library linked into the fuzz targets.

@@ -29,6 +29,7 @@ target_compile_options(gltape-capture PRIVATE -fno-plt)
 # shared libzstd.so.
 target_link_libraries(gltape-capture PRIVATE
   $<TARGET_FILE:gltape_format> $<TARGET_FILE:gltape_api> ${GLTAPE_ZSTD_STATIC} Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(gltape-capture PRIVATE gltape_warnings)
 target_link_options(gltape-capture PRIVATE
   -static-libstdc++ -static-libgcc
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map

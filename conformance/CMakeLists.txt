@@ -11,6 +11,7 @@ add_library(gltape_conformance STATIC
   src/report.cpp)
 target_include_directories(gltape_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gltape_conformance PUBLIC gltape_format PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
+target_link_libraries(gltape_conformance PRIVATE gltape_warnings)
 
 # The lockstep comparison drives backends through the Replayer (replay/).
 if(TARGET gltape_replay)

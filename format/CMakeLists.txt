@@ -23,6 +23,8 @@ add_custom_target(gltape_api_gen DEPENDS ${GEN_OUT})
 add_library(gltape_api STATIC src/api_model.cpp ${GEN_DIR}/gltape/api_table.cpp)
 add_dependencies(gltape_api gltape_api_gen)
 target_include_directories(gltape_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${GEN_DIR})
+target_link_libraries(gltape_api PRIVATE gltape_warnings)
 
 add_library(gltape_format STATIC src/checksum.cpp src/trace_writer.cpp src/trace_reader.cpp src/call_format.cpp src/gl_sizes.cpp)
 target_link_libraries(gltape_format PUBLIC gltape_api PRIVATE PkgConfig::ZSTD Threads::Threads)
+target_link_libraries(gltape_format PRIVATE gltape_warnings)

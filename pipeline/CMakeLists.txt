@@ -75,14 +75,17 @@ target_compile_definitions(softgl_objects PRIVATE GL_GLEXT_PROTOTYPES=1)
 # Determinism: no fused multiply-add contraction, so any machine (and any
 # instruction set a build picks) computes the same roundings.
 target_compile_options(softgl_objects PRIVATE -ffp-contract=off)
+target_link_libraries(softgl_objects PRIVATE gltape_warnings)
 
 add_library(softgl_core STATIC $<TARGET_OBJECTS:softgl_objects>)
 target_include_directories(softgl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(softgl_core PUBLIC Threads::Threads)
+target_link_libraries(softgl_core PRIVATE gltape_warnings)
 
 # libsoftgl.so
 add_library(softgl SHARED $<TARGET_OBJECTS:softgl_objects>)
 target_link_libraries(softgl PRIVATE Threads::Threads)
+target_link_libraries(softgl PRIVATE gltape_warnings)
 target_link_options(softgl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/softgl.map
                     -Wl,--no-undefined)
 target_include_directories(softgl INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -93,4 +96,5 @@ find_package(PNG)
 if(PNG_FOUND)
   add_executable(softgl_sphere_png examples/sphere_png.c)
   target_link_libraries(softgl_sphere_png PRIVATE softgl PNG::PNG m)
+  target_link_libraries(softgl_sphere_png PRIVATE gltape_warnings)
 endif()

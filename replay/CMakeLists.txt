@@ -25,11 +25,13 @@ add_library(gltape_replay STATIC
 target_include_directories(gltape_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gltape_replay PUBLIC gltape_format PRIVATE PkgConfig::LIBPNG ${CMAKE_DL_LIBS})
+target_link_libraries(gltape_replay PRIVATE gltape_warnings)
 # OpenImageIO only in a module loaded when an EXR is written or read
 # (linking it would load ~250 libraries, >100 MB, into every gltape run).
 add_library(gltape_exr MODULE src/exr_module.cpp)
 set_target_properties(gltape_exr PROPERTIES OUTPUT_NAME gltape-exr CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(gltape_exr PRIVATE PkgConfig::OIIO)
+target_link_libraries(gltape_exr PRIVATE gltape_warnings)
 add_dependencies(gltape_replay gltape_exr)
 target_compile_definitions(gltape_replay PRIVATE GLTAPE_EXR_MODULE_PATH="$<TARGET_FILE:gltape_exr>")
 

@@ -1,2 +1,3 @@
 add_executable(bench_format format_bench.cpp)
 target_link_libraries(bench_format PRIVATE gltape_format)
+target_link_libraries(bench_format PRIVATE gltape_warnings)

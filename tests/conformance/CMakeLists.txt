@@ -3,12 +3,14 @@
 # synthetic traces written with TraceWriter.
 add_executable(conformance_unit_tests policy_test.cpp report_test.cpp)
 target_link_libraries(conformance_unit_tests PRIVATE gltape_conformance GTest::gtest_main)
+target_link_libraries(conformance_unit_tests PRIVATE gltape_warnings)
 include(GoogleTest)
 gtest_discover_tests(conformance_unit_tests TEST_PREFIX conformance. PROPERTIES LABELS conformance DISCOVERY_TIMEOUT 60)
 
 if(TARGET gltape_replay)
   add_executable(conformance_e2e_tests compare_e2e_test.cpp)
   target_link_libraries(conformance_e2e_tests PRIVATE gltape_conformance gltape_replay gltape_format GTest::gtest_main)
+  target_link_libraries(conformance_e2e_tests PRIVATE gltape_warnings)
   target_include_directories(conformance_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(conformance_e2e_tests PRIVATE GLTAPE_BIN="$<TARGET_FILE:gltape>")
   add_dependencies(conformance_e2e_tests gltape)

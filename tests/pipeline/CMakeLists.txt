@@ -28,6 +28,7 @@ target_compile_definitions(softgl_tests PRIVATE
 # softgl_core's gl* names stay out of the dynamic symbol table, as in gltape,
 # so the dlopen'ed Mesa never binds to them.
 target_link_libraries(softgl_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(softgl_tests PRIVATE gltape_warnings)
 target_link_options(softgl_tests PRIVATE -Wl,--exclude-libs,ALL)
 # Mesa (libOSMesa, LLVM) leaks at exit; LeakSanitizer ignores only those.
 gtest_discover_tests(softgl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline
@@ -67,6 +68,7 @@ target_compile_definitions(softgl_part2_tests PRIVATE
   SOFTGL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SOFTGL_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(softgl_part2_tests PRIVATE softgl_core GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(softgl_part2_tests PRIVATE gltape_warnings)
 target_link_options(softgl_part2_tests PRIVATE -Wl,--exclude-libs,ALL)
 gtest_discover_tests(softgl_part2_tests PROPERTIES LABELS pipeline DISCOVERY_TIMEOUT 60)
 # The textured span loops again without AVX2 (SOFTGL_SIMD=0: compiled for
@@ -95,6 +97,7 @@ target_compile_definitions(softgl_part3_tests PRIVATE
 # the API model (gltape_format's api::functions(), with each function's
 # feature) for the coverage test
 target_link_libraries(softgl_part3_tests PRIVATE softgl_core gltape_format GTest::gtest_main PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(softgl_part3_tests PRIVATE gltape_warnings)
 target_include_directories(softgl_part3_tests PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(softgl_part3_tests gltape_api_gen)
 target_link_options(softgl_part3_tests PRIVATE -Wl,--exclude-libs,ALL)

@@ -20,6 +20,7 @@ function(gltape_program name source)
   add_executable(prog-${name} ${source})
   target_compile_options(prog-${name} PRIVATE -Wall -Wextra)
   target_link_libraries(prog-${name} PRIVATE ${ARGN})
+  target_link_libraries(prog-${name} PRIVATE gltape_warnings)
   set(prog_targets ${prog_targets} prog-${name} PARENT_SCOPE)
 endfunction()
 
