@@ -56,9 +56,11 @@ add_library(softgl_objects OBJECT
   src/raster/accum.cpp
   # texture/: objects and images, sampling, environments
   src/texture/texture_object.cpp
+  src/texture/texture_image.cpp
   src/texture/texture_sample.cpp
   src/texture/texture_env.cpp
-  # pixel/: pixel transfer, glDrawPixels/ReadPixels/CopyPixels
+  # pixel/: packing, pixel transfer, glDrawPixels/ReadPixels/CopyPixels
+  src/pixel/pixel_pack.cpp
   src/pixel/pixel_transfer.cpp
   src/pixel/draw_pixels.cpp
   # framebuffer/: window framebuffer, framebuffer objects, allocation, clears
@@ -88,9 +90,7 @@ target_link_libraries(softgl PRIVATE Threads::Threads)
 target_link_libraries(softgl PRIVATE gltape_warnings)
 target_link_options(softgl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/softgl.map
                     -Wl,--no-undefined)
-# (the installed package's gltape::softgl takes include/ of its prefix)
-target_include_directories(softgl INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(softgl INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 set_target_properties(softgl PROPERTIES OUTPUT_NAME softgl LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/softgl.map)
 
 # Example: a lit sphere rendered to PNG through libsoftgl's OSMesa API.

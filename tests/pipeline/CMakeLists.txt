@@ -87,7 +87,8 @@ add_executable(softgl_part3_tests
   image_compare.cpp
   gl_api_part3.cpp
   part3_test.cpp
-  part3_scenes_test.cpp)
+  part3_scenes_test.cpp
+  pixel_pack_test.cpp)
 target_include_directories(softgl_part3_tests PRIVATE ${CMAKE_SOURCE_DIR}/pipeline/src
                            ${CMAKE_BINARY_DIR}/pipeline/generated)
 target_compile_definitions(softgl_part3_tests PRIVATE

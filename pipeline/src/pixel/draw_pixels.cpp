@@ -1,4 +1,5 @@
-// glDrawPixels, glCopyPixels and the pixel-transfer-aware glReadPixels.
+// glDrawPixels, glCopyPixels and glReadPixels (every format and type, the
+// pixel transfer; a direct path for GL_RGBA/GL_UNSIGNED_BYTE without transfer).
 #include "pixel/draw_pixels.h"
 #include "raster/raster_queue.h"
 
@@ -102,6 +103,33 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, 
   }
 }
 
+// The read of GL_RGBA/GL_UNSIGNED_BYTE without pixel transfer, the one replay
+// makes every frame: the stored bytes straight into client memory (pack row
+// length, alignment and skips; bytes of groups outside the window untouched).
+static bool is_rgba8_read(const Context* ctx, GLenum format, GLenum type) {
+  const PixelTransferState& t = ctx->pixel_mode.transfer;
+  if (format != GL_RGBA || type != GL_UNSIGNED_BYTE || t.map_color) return false;
+  for (int k = 0; k < 4; ++k)
+    if (t.scale[k] != 1.0f || t.bias[k] != 0.0f) return false;
+  return true;
+}
+
+static void read_rgba8(Context* ctx, int x, int y, int w, int h, GLvoid* pixels) {
+  Framebuffer& fb = ctx->fb;
+  GLenum rb = ctx->pixel_mode.read_buffer;
+  const ColorBuffer* src = (rb == GL_FRONT || rb == GL_FRONT_LEFT || rb == GL_LEFT) ? &fb.front_buffer() : &fb.back;
+  const PixelStore& ps = ctx->pixel_store.pack;
+  const size_t row = pixel_row_bytes(ps, w, GL_RGBA, GL_UNSIGNED_BYTE);
+  uint8_t* base = static_cast<uint8_t*>(pixels) + size_t(ps.skip_rows) * row + size_t(ps.skip_pixels) * 4;
+  const int x0 = std::max(0, x), x1 = std::min(fb.width, x + w);
+  for (int j = 0; j < h; ++j) {
+    const int sy = y + j;
+    if (sy < 0 || sy >= fb.height) continue;
+    uint8_t* out = base + size_t(j) * row;
+    for (int sx = x0; sx < x1; ++sx) src->read(sx, sy, out + size_t(sx - x) * 4);  // alpha 255 without alpha bits
+  }
+}
+
 void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid* pixels) {
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
   GLenum err = validate_pixel_format_type(format, type);
@@ -112,6 +140,10 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
   if (format == GL_DEPTH_COMPONENT && !fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (format == GL_STENCIL_INDEX && !fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (!fb.back.data || w == 0 || h == 0 || !pixels) return;
+  if (is_rgba8_read(ctx, format, type)) {
+    read_rgba8(ctx, x, y, w, h, pixels);
+    return;
+  }
   PixelKind kind = pixel_kind(format);
   PixelImage img;
   read_framebuffer(ctx, x, y, w, h, kind, &img);
@@ -177,6 +209,11 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
     return;
   }
   draw_pixels_unpacked(img);
+}
+
+void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid* pixels) {
+  SGL_OUTSIDE_BEGIN();
+  read_pixels(ctx, x, y, w, h, format, type, pixels);
 }
 
 void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {

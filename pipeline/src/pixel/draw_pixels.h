@@ -11,7 +11,8 @@ namespace sgl {
 // under the scissor and the stencil write mask.
 void draw_pixel_image(Context* ctx, const PixelImage& img);
 
-// glReadPixels in full (validation, transfer, pack); called by clear_read.cpp.
+// glReadPixels in full (validation, transfer, pack; GL_RGBA/GL_UNSIGNED_BYTE
+// without pixel transfer copied directly).
 void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid* pixels);
 
 // Reads a rectangle of the read buffer (colour), depth or stencil into img

@@ -2,7 +2,7 @@
 // glBitmap (GL 1.5 sections 3.6, 3.7, 4.3): unpacking client memory with the
 // unpack state into components, pixel transfer (scale and bias, index shift
 // and offset, pixel maps), and packing components into client memory with
-// the pack state.
+// the pack state (both through pixel_pack.h).
 //
 //   PixelImage img;
 //   GLenum err = validate_pixel_format_type(format, type);
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "main/context.h"
+#include "pixel/pixel_pack.h"
 
 namespace sgl {
 
@@ -28,23 +29,13 @@ struct PixelImage {
 };
 
 PixelKind pixel_kind(GLenum format);
-int format_components(GLenum format);  // 0: not a pixel format
-// GL_NO_ERROR, GL_INVALID_ENUM (unknown format/type) or GL_INVALID_OPERATION
-// (packed type with a format of the wrong size, GL_BITMAP with a non-index format).
-GLenum validate_pixel_format_type(GLenum format, GLenum type);
 
-// Bytes from one row to the next and the address of the first group, per
-// GL 1.5 section 3.6.4 (row length, alignment, skip pixels/rows).
-size_t pixel_row_bytes(const PixelStore& ps, int w, GLenum format, GLenum type);
-
+// unpack_pixels/pack_pixels (pixel_pack.h) for the pixel path's images.
 void unpack_image(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* data,
                   PixelImage* out);
 // Packs img (kind must fit format) as format/type; colour is clamped to [0, 1]
 // and converted (LUMINANCE = R + G + B, clamped) here.
 void pack_image(const PixelStore& ps, const PixelImage& img, GLenum format, GLenum type, void* data);
-
-// Bitmap (GL_BITMAP, one bit per pixel) to one byte (0/1) per pixel.
-std::vector<uint8_t> unpack_bitmap(const PixelStore& ps, int w, int h, const void* data);
 
 // Pixel transfer of section 3.6.5 for every kind: colour scale/bias and
 // MAP_COLOR; index shift/offset, then (RGBA context) I_TO_R.. maps, turning

@@ -1,13 +1,14 @@
-// Texture objects and image uploads (GL 1.5 sections 3.8.1-3.8.12):
-// glGen/Bind/DeleteTextures, glTexImage*/glTexSubImage*/glCopyTex*,
-// glTexParameter, glGetTex{Image,Parameter,LevelParameter}, and the pixel
-// unpack/pack conversions they use (every GL 1.5 format and type, packed
-// types included, the full pixel-store state). The colour pixel transfer of
-// 3.6.5 (scale, bias, MAP_COLOR: part 3's apply_color_transfer) is applied
-// to uploads and copies; depth scale/bias is not.
+// Texture objects and images (GL 1.5 sections 3.8.1-3.8.12):
+// texture_object.cpp has glGen/Bind/DeleteTextures, glTexParameter,
+// glGetTex{Parameter,LevelParameter} and completeness; texture_image.cpp has
+// glTexImage*/glTexSubImage*/glCopyTex*, glGetTexImage and mipmap
+// generation, with client memory unpacked and packed by pixel/pixel_pack.h
+// (every GL 1.5 format and type, packed types included, the full
+// pixel-store state). The colour pixel transfer of 3.6.5 (scale, bias,
+// MAP_COLOR: apply_color_transfer) is applied to uploads and copies; depth
+// scale/bias is not.
 //
 //   TextureObject* t = effective_texture(ctx, unit, &target); // null: unit off
-//   unpack_image(ps, w, h, d, GL_RGB, GL_UNSIGNED_BYTE, data, rgba_out);
 #pragma once
 #include "main/context.h"
 
@@ -15,6 +16,13 @@ namespace sgl {
 
 // GL_TEXTURE_1D.. -> kTex1D..; cube faces and proxies map to their target.
 int texture_target_index(GLenum target);
+bool is_proxy_target(GLenum target);
+// 0..5 for GL_TEXTURE_CUBE_MAP_POSITIVE_X..NEGATIVE_Z, 0 for the other targets.
+int cube_face_index(GLenum target);
+
+// The object a glTex* command on target acts on: the proxy object of a
+// proxy target, else the one bound to target on the active unit.
+TextureObject* target_object(Context* ctx, GLenum target);
 
 // The object bound to target index t on unit u (the default object for 0).
 TextureObject* bound_texture(Context* ctx, int unit, int t);
@@ -27,16 +35,14 @@ TextureObject* effective_texture(Context* ctx, int unit, int* target);
 // Recomputes t->complete and t->max_level_used if t->dirty.
 void update_completeness(TextureObject* t);
 
+int floor_log2(int v);  // 0 for v <= 1
+
 // Base internal format of an internal format (1..4, base and sized, the
 // generic compressed names), 0 if not a GL 1.5 internal format.
 GLenum base_internal_format(GLenum internal_format);
 
-// Client memory <-> RGBA floats. format/type validated by check_format_type.
-GLenum check_format_type(GLenum format, GLenum type);  // GL_NO_ERROR or the error
-void unpack_image(const PixelStore& ps, int w, int h, int d, GLenum format, GLenum type, const void* data,
-                  float* rgba);
-void pack_image(const PixelStore& ps, int w, int h, int d, GLenum format, GLenum type, const float* rgba,
-                void* data);
+// Format/type of a texture image command: GL_NO_ERROR or the error.
+GLenum check_format_type(GLenum format, GLenum type);
 
 // Regenerates levels base+1..q from the base level (GL_GENERATE_MIPMAP),
 // 2x2(x2) box filter.

@@ -1,0 +1,63 @@
+// The one packer and unpacker of client pixel memory: every format and type
+// of GL 2.1 (tables 3.5-3.11, the packed types and their _REV forms, BGR/BGRA,
+// GL_BITMAP) under the whole pixel-store state (3.6.4 unpacking, 4.3.2
+// packing). glTexImage*/glTexSubImage*/glGetTexImage (texture_image.cpp),
+// glDrawPixels/glReadPixels (pixel_transfer.cpp's unpack_image/pack_image) and
+// glBitmap all go through it.
+//
+//   ClientImage im{ctx->pixel_store.unpack, w, h, 1, GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV};
+//   unpack_pixels(im, data, 4, rgba);                         // RGBA floats
+//   pack_pixels(im, rgba, 4, LuminanceFrom::kRgbSum, out);    // and back
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "main/context.h"
+
+namespace sgl {
+
+int format_components(GLenum format);  // 0: not a pixel format
+// GL_NO_ERROR, GL_INVALID_ENUM (unknown format/type) or GL_INVALID_OPERATION
+// (packed type with a format of the wrong size, GL_BITMAP with a non-index format).
+GLenum validate_pixel_format_type(GLenum format, GLenum type);
+
+// Bytes from one row to the next, per GL 2.1 section 3.6.4 (row length,
+// alignment; GL_BITMAP rows in bits).
+size_t pixel_row_bytes(const PixelStore& ps, int w, GLenum format, GLenum type);
+
+// width x height x depth groups of format/type in client memory, addressed
+// by store (row length, alignment, skips; image height and skip images step
+// from one image to the next and are applied whatever the depth: callers
+// that must ignore them clear them in their copy).
+struct ClientImage {
+  PixelStore store;
+  int width = 0, height = 0, depth = 1;
+  GLenum format = 0, type = 0;
+};
+
+// Client memory -> `stride` floats a group (1 or 4), groups in memory order
+// (x fastest, then y, then z). Colour formats give R, G, B, A in a 4-float
+// group, normalized (table 2.9), missing components 0, 0, 0, 1 and luminance
+// copied to R, G and B. DEPTH_COMPONENT gives the normalized depth, the index
+// formats (COLOR_INDEX, STENCIL_INDEX, GL_BITMAP too) the integer index, in
+// the group's first float (the rest of a 4-float group: 0, 0, 1).
+void unpack_pixels(const ClientImage& im, const void* data, int stride, float* out);
+
+// How a colour group becomes the L of LUMINANCE/LUMINANCE_ALPHA when packing:
+// glReadPixels sums R + G + B (clamped, GL 2.1 4.3.2 "Conversion to L");
+// glGetTexImage takes R, the component a luminance texture keeps (table 6.1).
+enum class LuminanceFrom { kRgbSum, kRed };
+
+// The reverse: `stride` floats a group -> client memory. Colour components
+// are clamped to [0, 1] and converted (table 4.7 for the normalized types,
+// rounded to the nearest); depth is converted without clamping (integer
+// types saturate), indices are floored and wrap to the type. GL_BITMAP
+// writes bit 0 of the index. Bytes of client memory outside the groups are
+// left as they were.
+void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFrom lum, void* data);
+
+// Bitmap (GL_BITMAP, one bit per pixel) to one byte (0/1) per pixel, for glBitmap.
+std::vector<uint8_t> unpack_bitmap(const PixelStore& ps, int w, int h, const void* data);
+
+}  // namespace sgl

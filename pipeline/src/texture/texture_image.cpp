@@ -1,0 +1,576 @@
+// Texture images (GL 1.5 sections 3.8.1-3.8.3, 3.8.8, 6.1.4): glTexImage*,
+// glTexSubImage* and glCopyTex* for 1D/2D/3D/cube targets and proxies,
+// glGetTexImage, the display-list form of the image commands, the texel
+// budget, conversion to the base internal format and mipmap generation.
+// Client memory is unpacked and packed by pixel/pixel_pack.cpp; the colour
+// pixel transfer of 3.6.5 (apply_color_transfer) is applied to uploads and
+// copies, depth scale/bias is not.
+#include "texture/texture_object.h"
+#include "raster/raster_queue.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "main/display_list.h"
+#include "pixel/pixel_pack.h"
+#include "pixel/pixel_transfer.h"
+
+namespace sgl {
+
+// ---- texel budget (texture_state.h) -----------------------------------------
+
+namespace {
+std::atomic<size_t> g_texel_bytes{0};
+}  // namespace
+
+size_t texture_budget_bytes() {  // read at every glTexImage (rare): tests may change it
+  size_t mb = 1024;
+  if (const char* e = std::getenv("SOFTGL_MAX_TEXTURE_MB")) {
+    long v = std::atol(e);
+    if (v > 0) mb = size_t(v);
+  }
+  return mb << 20;
+}
+size_t texture_bytes_in_use() { return g_texel_bytes.load(); }
+
+TexelCharge::TexelCharge(const TexelCharge& o) : bytes(o.bytes) { g_texel_bytes += bytes; }
+TexelCharge& TexelCharge::operator=(const TexelCharge& o) {
+  if (this != &o) {
+    g_texel_bytes += o.bytes;
+    g_texel_bytes -= bytes;
+    bytes = o.bytes;
+  }
+  return *this;
+}
+TexelCharge::~TexelCharge() { g_texel_bytes -= bytes; }
+
+// Gives im room for `texels` texels (zeroed). False, with im unchanged, when
+// that would go over the budget (unless `always`: derived mipmap levels).
+static bool alloc_texels(TextureImage& im, size_t texels, bool always = false) {
+  const size_t bytes = texels * 4 * sizeof(float);
+  if (!always && g_texel_bytes.load() - im.charge.bytes + bytes > texture_budget_bytes()) return false;
+  im.texels.assign(texels * 4, 0.0f);
+  g_texel_bytes += bytes;
+  g_texel_bytes -= im.charge.bytes;
+  im.charge.bytes = bytes;
+  return true;
+}
+
+// ---- formats ----------------------------------------------------------------
+
+GLenum base_internal_format(GLenum f) {
+  switch (f) {
+    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16: case GL_COMPRESSED_ALPHA:
+      return GL_ALPHA;
+    case 1: case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12: case GL_LUMINANCE16:
+    case GL_COMPRESSED_LUMINANCE:
+      return GL_LUMINANCE;
+    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2:
+    case GL_LUMINANCE8_ALPHA8: case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16: case GL_COMPRESSED_LUMINANCE_ALPHA:
+      return GL_LUMINANCE_ALPHA;
+    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
+    case GL_COMPRESSED_INTENSITY:
+      return GL_INTENSITY;
+    case 3: case GL_RGB: case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGB12:
+    case GL_RGB16: case GL_COMPRESSED_RGB:
+      return GL_RGB;
+    case 4: case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
+    case GL_RGBA12: case GL_RGBA16: case GL_COMPRESSED_RGBA:
+      return GL_RGBA;
+    case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+      return GL_DEPTH_COMPONENT;
+    default: return 0;
+  }
+}
+
+// The pixel path's format/type rules (pixel_pack.cpp), less the index formats
+// (no paletted or stencil textures) and so GL_BITMAP.
+GLenum check_format_type(GLenum format, GLenum type) {
+  if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) return GL_INVALID_ENUM;
+  return validate_pixel_format_type(format, type);
+}
+
+// Converts unpacked RGBA to the stored texel of a base format.
+static void to_internal(GLenum base, const float* in, float* out) {
+  auto q8 = [](float v) { return std::round(clamp01(v) * 255.0f) / 255.0f; };
+  float r = q8(in[0]), g = q8(in[1]), b = q8(in[2]), a = q8(in[3]);
+  switch (base) {
+    case GL_ALPHA: out[0] = out[1] = out[2] = 0.0f; out[3] = a; break;
+    case GL_LUMINANCE: out[0] = out[1] = out[2] = r; out[3] = 1.0f; break;
+    case GL_LUMINANCE_ALPHA: out[0] = out[1] = out[2] = r; out[3] = a; break;
+    case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = r; break;
+    case GL_RGB: out[0] = r; out[1] = g; out[2] = b; out[3] = 1.0f; break;
+    case GL_DEPTH_COMPONENT: {
+      float dz = float(std::round(double(clamp01(in[0])) * kDepthMax) / kDepthMax);
+      out[0] = out[1] = out[2] = out[3] = dz;
+      break;
+    }
+    default: out[0] = r; out[1] = g; out[2] = b; out[3] = a; break;
+  }
+}
+
+void generate_mipmaps(TextureObject* t, int face) {
+  const int base = t->params.base_level;
+  if (base >= kMaxTextureLevels - 1) return;
+  update_completeness(t);
+  t->dirty = true;
+  const int dims = t->target == GL_TEXTURE_1D ? 1 : (t->target == GL_TEXTURE_3D ? 3 : 2);
+  const TextureImage& b = t->image[face][base];
+  if (!b.defined()) return;
+  int q = std::min(base + floor_log2(std::max({b.width - 2 * b.border, dims > 1 ? b.height - 2 * b.border : 1,
+                                                dims > 2 ? b.depth - 2 * b.border : 1, 1})),
+                   std::min(t->params.max_level, kMaxTextureLevels - 1));
+  for (int l = base + 1; l <= q; ++l) {
+    const TextureImage& src = t->image[face][l - 1];
+    TextureImage& dst = t->image[face][l];
+    // borders are not filtered: generated levels have none (their border texels
+    // are copied from the edge)
+    int sw = src.width - 2 * src.border, sh = src.height - 2 * src.border, sd = src.depth - 2 * src.border;
+    int w = std::max(1, sw / 2), h = dims > 1 ? std::max(1, sh / 2) : 1, d = dims > 2 ? std::max(1, sd / 2) : 1;
+    dst.border = 0;
+    dst.width = w;
+    dst.height = h;
+    dst.depth = d;
+    dst.internal_format = src.internal_format;
+    dst.base_format = src.base_format;
+    alloc_texels(dst, size_t(w) * h * d, true);
+    int fx = sw > 1 ? 2 : 1, fy = (dims > 1 && sh > 1) ? 2 : 1, fz = (dims > 2 && sd > 1) ? 2 : 1;
+    for (int k = 0; k < d; ++k)
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+          float acc[4] = {0, 0, 0, 0};
+          for (int dz = 0; dz < fz; ++dz)
+            for (int dy = 0; dy < fy; ++dy)
+              for (int dx = 0; dx < fx; ++dx) {
+                const float* s = src.texel(i * fx + dx + src.border, j * fy + dy + (dims > 1 ? src.border : 0),
+                                           k * fz + dz + (dims > 2 ? src.border : 0));
+                for (int c = 0; c < 4; ++c) acc[c] += s[c];
+              }
+          float* o = &dst.texels[((size_t(k) * h + j) * w + i) * 4];
+          float n = float(fx * fy * fz);
+          float avg[4] = {acc[0] / n, acc[1] / n, acc[2] / n, acc[3] / n};
+          to_internal(dst.base_format, avg, o);
+        }
+  }
+}
+
+}  // namespace sgl
+
+using namespace sgl;
+
+namespace {
+
+bool power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+// Validates a size of an image of the given border (GL 1.5: 2^k + 2*border).
+bool valid_size(int v, int border, int max) {
+  if (v < 0 || v > max + 2 * border) return false;
+  if (v == 0) return true;
+  return power_of_two(v - 2 * border);
+}
+
+int max_size_for(int t) {
+  return t == kTex3D ? kMax3DTextureSize : (t == kTexCube ? kMaxCubeTextureSize : kMaxTextureSize);
+}
+
+bool valid_image_target(GLenum target, int dims) {
+  switch (dims) {
+    case 1: return target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D;
+    case 2:
+      return target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP ||
+             (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z);
+    default: return target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D;
+  }
+}
+
+// Shared body of glTexImage1D/2D/3D: level state, storage, mipmap generation.
+void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h,
+               GLsizei d, GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
+  raster_flush(ctx);  // queued triangles may sample this texture
+  if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (!valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
+  GLenum ferr = check_format_type(format, type);
+  if (ferr == GL_INVALID_ENUM) SGL_ERROR(GL_INVALID_ENUM, );
+  int t = texture_target_index(target);
+  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  GLenum base = base_internal_format(GLenum(internal_format));
+  if (base == 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (border != 0 && border != 1) SGL_ERROR(GL_INVALID_VALUE, );
+  if (w < 0 || h < 0 || d < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  const bool proxy = is_proxy_target(target);
+  // proxies: sizes beyond the limits are not errors but leave the level empty
+  int maxs = max_size_for(t) >> level;
+  bool size_ok = valid_size(w, border, std::max(maxs, 1)) && (dims < 2 || valid_size(h, border, std::max(maxs, 1))) &&
+                 (dims < 3 || valid_size(d, border, std::max(maxs, 1)));
+  if (!proxy && !(valid_size(w, border, max_size_for(t)) && (dims < 2 || valid_size(h, border, max_size_for(t))) &&
+                  (dims < 3 || valid_size(d, border, max_size_for(t)))))
+    SGL_ERROR(GL_INVALID_VALUE, );
+  if ((target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) ||
+      target == GL_PROXY_TEXTURE_CUBE_MAP)
+    if (w != h) SGL_ERROR(GL_INVALID_VALUE, );
+  if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
+  if ((format == GL_DEPTH_COMPONENT) != (base == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D) SGL_ERROR(GL_INVALID_OPERATION, );
+  TextureObject* obj = target_object(ctx, target);
+  int face = cube_face_index(target);
+  TextureImage& im = obj->image[face][level];
+  obj->dirty = true;
+  if (dims < 2) h = 1;
+  if (dims < 3) d = 1;
+  if (proxy) {
+    im = TextureImage{};
+    if (size_ok) {
+      im.width = w;
+      im.height = h;
+      im.depth = d;
+      im.border = border;
+      im.internal_format = GLenum(internal_format);
+      im.base_format = base;
+    }
+    return;
+  }
+  size_t n = size_t(w) * h * d;
+  if (!alloc_texels(im, n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  im.width = w;
+  im.height = h;
+  im.depth = d;
+  im.border = border;
+  im.internal_format = GLenum(internal_format);
+  im.base_format = base;
+  if (pixels && n) {
+    std::vector<float> tmp(n * 4);
+    unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
+    if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
+    for (size_t i = 0; i < n; ++i) to_internal(base, &tmp[i * 4], &im.texels[i * 4]);
+  }
+  if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
+}
+
+void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w,
+                   GLsizei h, GLsizei d, GLenum format, GLenum type, const GLvoid* pixels) {
+  raster_flush(ctx);  // queued triangles may sample this texture
+  if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (!valid_image_target(target, dims) || is_proxy_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
+  GLenum ferr = check_format_type(format, type);
+  if (ferr == GL_INVALID_ENUM) SGL_ERROR(GL_INVALID_ENUM, );
+  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (w < 0 || h < 0 || d < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  TextureObject* obj = target_object(ctx, target);
+  int face = cube_face_index(target);
+  TextureImage& im = obj->image[face][level];
+  if (!im.defined() && im.base_format == 0) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (dims < 2) {
+    h = 1;
+    yo = 0;
+  }
+  if (dims < 3) {
+    d = 1;
+    zo = 0;
+  }
+  int b = im.border;
+  int by = dims > 1 ? b : 0, bz = dims > 2 ? b : 0;
+  if (xo < -b || xo + w > im.width - b || yo < -by || yo + h > im.height - by || zo < -bz || zo + d > im.depth - bz)
+    SGL_ERROR(GL_INVALID_VALUE, );
+  if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
+  if ((format == GL_DEPTH_COMPONENT) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  size_t n = size_t(w) * h * d;
+  if (n == 0 || !pixels) return;
+  std::vector<float> tmp(n * 4);
+  unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
+  if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
+  for (int k = 0; k < d; ++k)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        float* dst = const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz + k));
+        to_internal(im.base_format, &tmp[((size_t(k) * h + j) * w + i) * 4], dst);
+      }
+  obj->dirty = true;
+  if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
+}
+
+// Reads a w x h rectangle of the read buffer (colour RGBA or depth) as RGBA floats.
+void read_framebuffer(Context* ctx, int x, int y, int w, int h, bool depth, std::vector<float>* out) {
+  raster_flush(ctx);
+  out->assign(size_t(w) * h * 4, 0.0f);
+  Framebuffer& fb = ctx->fb;
+  const ColorBuffer* cb = (ctx->pixel_mode.read_buffer == GL_FRONT || ctx->pixel_mode.read_buffer == GL_FRONT_LEFT ||
+                           ctx->pixel_mode.read_buffer == GL_LEFT)
+                              ? &fb.front_buffer()
+                              : &fb.back;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      int px = x + i, py = y + j;
+      float* o = &(*out)[(size_t(j) * w + i) * 4];
+      if (px < 0 || py < 0 || px >= fb.width || py >= fb.height) continue;  // undefined: zeros
+      if (depth) {
+        if (fb.has_depth()) o[0] = float(double(*fb.depth_at(px, py)) / kDepthMax);
+      } else if (cb->data) {
+        uint8_t p[4];
+        cb->read(px, py, p);  // alpha 1.0 without alpha bits
+        for (int c = 0; c < 4; ++c) o[c] = p[c] / 255.0f;
+      }
+    }
+}
+
+void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum internal_format, GLint x, GLint y,
+                    GLsizei w, GLsizei h, GLint border) {
+  raster_flush(ctx);  // queued triangles may sample this texture
+  if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (is_proxy_target(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
+  GLenum base = base_internal_format(internal_format);
+  if (base == 0 || internal_format == 1 || internal_format == 2 || internal_format == 3 || internal_format == 4)
+    SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (border != 0 && border != 1) SGL_ERROR(GL_INVALID_VALUE, );
+  int t = texture_target_index(target);
+  if (!valid_size(w, border, max_size_for(t)) || (dims > 1 && !valid_size(h, border, max_size_for(t))))
+    SGL_ERROR(GL_INVALID_VALUE, );
+  if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z && w != h)
+    SGL_ERROR(GL_INVALID_VALUE, );
+  if (base == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (dims < 2) h = 1;
+  std::vector<float> rgba;
+  read_framebuffer(ctx, x, y, w, h, base == GL_DEPTH_COMPONENT, &rgba);
+  if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba.data(), size_t(w) * h);
+  TextureObject* obj = target_object(ctx, target);
+  int face = cube_face_index(target);
+  TextureImage& im = obj->image[face][level];
+  if (!alloc_texels(im, size_t(w) * h)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  im.width = w;
+  im.height = h;
+  im.depth = 1;
+  im.border = border;
+  im.internal_format = internal_format;
+  im.base_format = base;
+  for (size_t i = 0; i < size_t(w) * h; ++i) to_internal(base, &rgba[i * 4], &im.texels[i * 4]);
+  obj->dirty = true;
+  if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
+}
+
+void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x,
+                        GLint y, GLsizei w, GLsizei h) {
+  raster_flush(ctx);  // queued triangles may sample this texture
+  if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (is_proxy_target(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
+  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  TextureObject* obj = target_object(ctx, target);
+  int face = cube_face_index(target);
+  TextureImage& im = obj->image[face][level];
+  if (im.base_format == 0) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (dims < 2) {
+    h = 1;
+    yo = 0;
+  }
+  if (dims < 3) zo = 0;
+  int b = im.border, by = dims > 1 ? b : 0, bz = dims > 2 ? b : 0;
+  if (xo < -b || xo + w > im.width - b || yo < -by || yo + h > im.height - by || zo < -bz || zo >= im.depth - bz)
+    SGL_ERROR(GL_INVALID_VALUE, );
+  if (im.base_format == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
+  std::vector<float> rgba;
+  read_framebuffer(ctx, x, y, w, h, im.base_format == GL_DEPTH_COMPONENT, &rgba);
+  if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba.data(), size_t(w) * h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+      to_internal(im.base_format, &rgba[(size_t(j) * w + i) * 4],
+                  const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz)));
+  obj->dirty = true;
+  if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
+}
+
+// Display-list form of the image commands: the client image is unpacked at
+// compile time (with the unpack state of that moment) into tight RGBA floats.
+struct ListImage {
+  std::vector<float> rgba;
+  GLenum format, type;
+};
+bool list_image(Context* ctx, int w, int h, int d, GLenum format, GLenum type, const void* pixels, ListImage* out) {
+  if (check_format_type(format, type) != GL_NO_ERROR || !pixels || w <= 0 || h <= 0 || d <= 0) return false;
+  std::vector<float> tmp(size_t(w) * h * d * 4);
+  unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
+  if (format == GL_DEPTH_COMPONENT) {
+    out->rgba.resize(size_t(w) * h * d);
+    for (size_t i = 0; i < out->rgba.size(); ++i) out->rgba[i] = tmp[i * 4];
+    out->format = GL_DEPTH_COMPONENT;
+  } else {
+    out->rgba = std::move(tmp);
+    out->format = GL_RGBA;
+  }
+  out->type = GL_FLOAT;
+  return true;
+}
+
+// Runs fn with a tight unpack state (alignment 1, no skips, no swap).
+template <typename F>
+void with_tight_unpack(Context* ctx, F fn) {
+  PixelStore saved = ctx->pixel_store.unpack;
+  ctx->pixel_store.unpack = PixelStore{};
+  ctx->pixel_store.unpack.alignment = 1;
+  fn();
+  ctx->pixel_store.unpack = saved;
+}
+
+#define SGL_DLIST_IMAGE(w, h, d, format, type, pixels, call_with_img)                        \
+  do {                                                                                       \
+    ::sgl::Context* dl_ctx_ = ::sgl::current_context();                                      \
+    if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {                                           \
+      ListImage img_;                                                                        \
+      bool ok_ = list_image(dl_ctx_, w, h, d, format, type, pixels, &img_);                  \
+      if (!ok_) {                                                                            \
+        img_.format = format;                                                                \
+        img_.type = type;                                                                    \
+      }                                                                                      \
+      ::sgl::dlist_record(dl_ctx_, [=]() {                                                   \
+        ::sgl::Context* c_ = ::sgl::current_context();                                       \
+        if (!c_) return;                                                                     \
+        const GLvoid* px_ = ok_ ? static_cast<const GLvoid*>(img_.rgba.data()) : nullptr;    \
+        GLenum fmt_ = img_.format, typ_ = img_.type;                                         \
+        with_tight_unpack(c_, [&] { call_with_img; });                                       \
+      });                                                                                    \
+      return;                                                                                \
+    }                                                                                        \
+  } while (0)
+
+}  // namespace
+
+extern "C" {
+
+void glTexImage1D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLint border, GLenum format, GLenum type,
+                  const GLvoid* pixels) {
+  SGL_DLIST_IMAGE(w, 1, 1, format, type, pixels, glTexImage1D(target, level, ifmt, w, border, fmt_, typ_, px_));
+  SGL_GET_CTX();
+  tex_image(ctx, 1, target, level, ifmt, w, 1, 1, border, format, type, pixels);
+}
+void glTexImage2D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLint border, GLenum format,
+                  GLenum type, const GLvoid* pixels) {
+  if (is_proxy_target(target)) {  // proxy commands are executed immediately (5.4)
+    SGL_GET_CTX();
+    tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
+    return;
+  }
+  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels,
+                  glTexImage2D(target, level, ifmt, w, h, border, fmt_, typ_, px_));
+  SGL_GET_CTX();
+  tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
+}
+void glTexImage3D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLsizei d, GLint border,
+                  GLenum format, GLenum type, const GLvoid* pixels) {
+  SGL_DLIST_IMAGE(w, h, d, format, type, pixels,
+                  glTexImage3D(target, level, ifmt, w, h, d, border, fmt_, typ_, px_));
+  SGL_GET_CTX();
+  tex_image(ctx, 3, target, level, ifmt, w, h, d, border, format, type, pixels);
+}
+void glTexSubImage1D(GLenum target, GLint level, GLint xo, GLsizei w, GLenum format, GLenum type,
+                     const GLvoid* pixels) {
+  SGL_DLIST_IMAGE(w, 1, 1, format, type, pixels, glTexSubImage1D(target, level, xo, w, fmt_, typ_, px_));
+  SGL_GET_CTX();
+  tex_sub_image(ctx, 1, target, level, xo, 0, 0, w, 1, 1, format, type, pixels);
+}
+void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format,
+                     GLenum type, const GLvoid* pixels) {
+  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels,
+                  glTexSubImage2D(target, level, xo, yo, w, h, fmt_, typ_, px_));
+  SGL_GET_CTX();
+  tex_sub_image(ctx, 2, target, level, xo, yo, 0, w, h, 1, format, type, pixels);
+}
+void glTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d,
+                     GLenum format, GLenum type, const GLvoid* pixels) {
+  SGL_DLIST_IMAGE(w, h, d, format, type, pixels,
+                  glTexSubImage3D(target, level, xo, yo, zo, w, h, d, fmt_, typ_, px_));
+  SGL_GET_CTX();
+  tex_sub_image(ctx, 3, target, level, xo, yo, zo, w, h, d, format, type, pixels);
+}
+
+void glCopyTexImage1D(GLenum target, GLint level, GLenum ifmt, GLint x, GLint y, GLsizei w, GLint border) {
+  SGL_DLIST(glCopyTexImage1D(target, level, ifmt, x, y, w, border));
+  SGL_GET_CTX();
+  copy_tex_image(ctx, 1, target, level, ifmt, x, y, w, 1, border);
+}
+void glCopyTexImage2D(GLenum target, GLint level, GLenum ifmt, GLint x, GLint y, GLsizei w, GLsizei h,
+                      GLint border) {
+  SGL_DLIST(glCopyTexImage2D(target, level, ifmt, x, y, w, h, border));
+  SGL_GET_CTX();
+  copy_tex_image(ctx, 2, target, level, ifmt, x, y, w, h, border);
+}
+void glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y, GLsizei w) {
+  SGL_DLIST(glCopyTexSubImage1D(target, level, xo, x, y, w));
+  SGL_GET_CTX();
+  copy_tex_sub_image(ctx, 1, target, level, xo, 0, 0, x, y, w, 1);
+}
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h) {
+  SGL_DLIST(glCopyTexSubImage2D(target, level, xo, yo, x, y, w, h));
+  SGL_GET_CTX();
+  copy_tex_sub_image(ctx, 2, target, level, xo, yo, 0, x, y, w, h);
+}
+void glCopyTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x, GLint y, GLsizei w,
+                         GLsizei h) {
+  SGL_DLIST(glCopyTexSubImage3D(target, level, xo, yo, zo, x, y, w, h));
+  SGL_GET_CTX();
+  copy_tex_sub_image(ctx, 3, target, level, xo, yo, zo, x, y, w, h);
+}
+
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
+  SGL_OUTSIDE_BEGIN();
+  int t = texture_target_index(target);
+  if (t < 0 || is_proxy_target(target) || target == GL_TEXTURE_CUBE_MAP) SGL_ERROR(GL_INVALID_ENUM, );
+  GLenum ferr = check_format_type(format, type);
+  if (ferr == GL_INVALID_ENUM) SGL_ERROR(GL_INVALID_ENUM, );
+  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
+  const TextureImage& im = target_object(ctx, target)->image[cube_face_index(target)][level];
+  if (!im.defined()) return;
+  if ((format == GL_DEPTH_COMPONENT) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  // GL 1.5 table 6.1: L -> R, I -> R, missing G/B are 0 and A is 1.
+  size_t n = size_t(im.width) * im.height * im.depth;
+  std::vector<float> rgba(n * 4);
+  for (size_t i = 0; i < n; ++i) {
+    const float* s = &im.texels[i * 4];
+    float* o = &rgba[i * 4];
+    switch (im.base_format) {
+      case GL_ALPHA: o[0] = o[1] = o[2] = 0; o[3] = s[3]; break;
+      case GL_LUMINANCE: case GL_INTENSITY: o[0] = s[0]; o[1] = o[2] = 0; o[3] = 1; break;
+      case GL_LUMINANCE_ALPHA: o[0] = s[0]; o[1] = o[2] = 0; o[3] = s[3]; break;
+      case GL_RGB: o[0] = s[0]; o[1] = s[1]; o[2] = s[2]; o[3] = 1; break;
+      default: std::memcpy(o, s, sizeof(float) * 4); break;
+    }
+  }
+  pack_pixels(ClientImage{ctx->pixel_store.pack, im.width, im.height, im.depth, format, type}, rgba.data(), 4,
+              LuminanceFrom::kRed, pixels);
+}
+
+// No compressed formats are supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).
+void glCompressedTexImage1D(GLenum, GLint, GLenum, GLsizei, GLint, GLsizei, const GLvoid*) {
+  SGL_OUTSIDE_BEGIN();
+  set_error(ctx, GL_INVALID_ENUM);
+}
+void glCompressedTexImage2D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
+  SGL_OUTSIDE_BEGIN();
+  set_error(ctx, GL_INVALID_ENUM);
+}
+void glCompressedTexImage3D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
+  SGL_OUTSIDE_BEGIN();
+  set_error(ctx, GL_INVALID_ENUM);
+}
+void glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLsizei, const GLvoid*) {
+  SGL_OUTSIDE_BEGIN();
+  set_error(ctx, GL_INVALID_OPERATION);
+}
+void glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLsizei, const GLvoid*) {
+  SGL_OUTSIDE_BEGIN();
+  set_error(ctx, GL_INVALID_OPERATION);
+}
+void glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei, GLenum, GLsizei,
+                               const GLvoid*) {
+  SGL_OUTSIDE_BEGIN();
+  set_error(ctx, GL_INVALID_OPERATION);
+}
+void glGetCompressedTexImage(GLenum, GLint, GLvoid*) {
+  SGL_OUTSIDE_BEGIN();
+  set_error(ctx, GL_INVALID_OPERATION);
+}
+
+}  // extern "C"
