@@ -90,7 +90,9 @@ target_link_libraries(softgl PRIVATE Threads::Threads)
 target_link_libraries(softgl PRIVATE gltape_warnings)
 target_link_options(softgl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/softgl.map
                     -Wl,--no-undefined)
-target_include_directories(softgl INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# (the installed package's gltape::softgl takes include/ of its prefix)
+target_include_directories(softgl INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(softgl PROPERTIES OUTPUT_NAME softgl LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/softgl.map)
 
 # Example: a lit sphere rendered to PNG through libsoftgl's OSMesa API.
