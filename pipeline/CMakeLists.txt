@@ -15,6 +15,17 @@ add_custom_command(
   COMMENT "Generating softgl vertex attribute variants"
   VERBATIM)
 
+# The entry-point table of softgl_get_proc_address: every GL function of the
+# API model softgl implements (pipeline/gen/gen_entry_points.py says which not).
+add_custom_command(
+  OUTPUT ${SOFTGL_GEN_DIR}/entry_points.inc
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_entry_points.py
+          ${GLTAPE_KHRONOS_DIR} ${SOFTGL_GEN_DIR}/vertex_variants_names.inc ${SOFTGL_GEN_DIR}/entry_points.inc
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_entry_points.py ${SOFTGL_GEN_DIR}/vertex_variants_names.inc
+          ${GLTAPE_GLAPI_DEPS}
+  COMMENT "Generating softgl's entry-point table from the API model"
+  VERBATIM)
+
 # The sources, by stage (pipeline/README.md has the map). Compiled once into
 # softgl_objects; softgl_core (static, for the tests and the replayer) and
 # libsoftgl.so are both made of those objects.
@@ -24,13 +35,11 @@ add_library(softgl_objects OBJECT
   src/main/vecmath.cpp
   src/main/state.cpp
   src/main/get.cpp
-  src/main/get_part2.cpp
-  src/main/get_part3.cpp
+  src/main/attrib_stack.cpp
   src/main/display_list.cpp
   src/main/select_feedback.cpp
   src/main/buffer_objects.cpp
   src/main/queries.cpp
-  src/main/api_completion.cpp
   src/main/osmesa.cpp
   src/main/proc_table.cpp
   # tnl/: the vertex path
@@ -46,7 +55,10 @@ add_library(softgl_objects OBJECT
   src/tnl/evaluators.cpp
   # raster/: the fragment path
   src/raster/triangle.cpp
+  src/raster/triangle_fast.cpp
+  src/raster/triangle_fast_avx512.cpp
   src/raster/triangle_textured.cpp
+  src/raster/triangle_textured_avx512.cpp
   src/raster/raster_queue.cpp
   src/raster/line.cpp
   src/raster/point.cpp
@@ -59,6 +71,7 @@ add_library(softgl_objects OBJECT
   src/texture/texture_image.cpp
   src/texture/texture_sample.cpp
   src/texture/texture_env.cpp
+  src/texture/texture_attribs.cpp
   # pixel/: packing, pixel transfer, glDrawPixels/ReadPixels/CopyPixels
   src/pixel/pixel_pack.cpp
   src/pixel/pixel_transfer.cpp
@@ -68,7 +81,8 @@ add_library(softgl_objects OBJECT
   src/framebuffer/pixel_alloc.cpp
   src/framebuffer/framebuffer_object.cpp
   src/framebuffer/clear.cpp
-  ${SOFTGL_GEN_DIR}/vertex_variants.cpp)
+  ${SOFTGL_GEN_DIR}/vertex_variants.cpp
+  ${SOFTGL_GEN_DIR}/entry_points.inc)
 set_target_properties(softgl_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(softgl_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

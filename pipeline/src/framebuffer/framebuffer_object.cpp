@@ -3,7 +3,7 @@
 //
 // The rest of the pipeline draws into Context::fb. Binding a framebuffer
 // object "installs" it: the window's Framebuffer is parked in
-// ctx->p3.window_fb and ctx->fb is rebuilt from the attachments (colour
+// ctx->fbo.window_fb and ctx->fb is rebuilt from the attachments (colour
 // buffer pointing at the renderbuffer's RGBA8 storage, or at an RGBA8 copy
 // of the attached texture image; depth/stencil vectors moved in from their
 // renderbuffers). Uninstalling (binding another framebuffer, changing an
@@ -42,12 +42,12 @@ bool stencil_format(GLenum f) {
 }
 
 Renderbuffer* find_rb(Context* ctx, GLuint name) {
-  auto it = ctx->p3.renderbuffers.find(name);
-  return it == ctx->p3.renderbuffers.end() ? nullptr : it->second.get();
+  auto it = ctx->fbo.renderbuffers.find(name);
+  return it == ctx->fbo.renderbuffers.end() ? nullptr : it->second.get();
 }
 FramebufferObject* find_fbo(Context* ctx, GLuint name) {
-  auto it = ctx->p3.framebuffers.find(name);
-  return it == ctx->p3.framebuffers.end() ? nullptr : it->second.get();
+  auto it = ctx->fbo.framebuffers.find(name);
+  return it == ctx->fbo.framebuffers.end() ? nullptr : it->second.get();
 }
 
 int face_of(GLenum textarget) {
@@ -128,16 +128,16 @@ GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* o
 
 void install(Context* ctx) {
   raster_flush(ctx);
-  Part3State& p = ctx->p3;
+  FramebufferObjectState& p = ctx->fbo;
   FramebufferObject* f = find_fbo(ctx, p.framebuffer_binding);
-  if (!f || p.fbo_installed) return;
+  if (!f || p.installed) return;
   Framebuffer fb;
   int w = 0, h = 0;
   if (check_status(ctx, *f, &w, &h) != GL_FRAMEBUFFER_COMPLETE_EXT) w = h = 0;
   fb.width = w;
   fb.height = h;
-  p.fbo_color.assign(size_t(w) * h * 4, 0);
-  uint8_t* color = p.fbo_color.data();
+  p.texture_color.assign(size_t(w) * h * 4, 0);
+  uint8_t* color = p.texture_color.data();
   const FboAttachment& c0 = f->color[0];
   if (w > 0 && c0.type == GL_RENDERBUFFER_EXT) {
     color = find_rb(ctx, c0.name)->color.data();
@@ -166,7 +166,7 @@ void install(Context* ctx) {
   if (w > 0 && f->stencil.type == GL_RENDERBUFFER_EXT) fb.stencil = std::move(find_rb(ctx, f->stencil.name)->stencil);
   p.window_fb = std::move(ctx->fb);
   ctx->fb = std::move(fb);
-  p.fbo_installed = true;
+  p.installed = true;
 }
 
 void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
@@ -184,7 +184,7 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
         float z = float(double(fb.depth[size_t(y) * fb.width + x]) / kDepthMax);
         tx[0] = tx[1] = tx[2] = z;
       } else {
-        const uint8_t* c = &ctx->p3.fbo_color[(size_t(y) * fb.width + x) * 4];
+        const uint8_t* c = &ctx->fbo.texture_color[(size_t(y) * fb.width + x) * 4];
         for (int k = 0; k < 4; ++k) tx[k] = c[k] / 255.0f;
       }
     }
@@ -193,8 +193,8 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
 
 void uninstall(Context* ctx) {
   raster_flush(ctx);
-  Part3State& p = ctx->p3;
-  if (!p.fbo_installed) return;
+  FramebufferObjectState& p = ctx->fbo;
+  if (!p.installed) return;
   FramebufferObject* f = find_fbo(ctx, p.framebuffer_binding);
   Framebuffer& fb = ctx->fb;
   if (f && fb.width > 0) {
@@ -207,12 +207,12 @@ void uninstall(Context* ctx) {
   }
   ctx->fb = std::move(p.window_fb);
   p.window_fb = Framebuffer();
-  p.fbo_installed = false;
+  p.installed = false;
 }
 
 // Re-derives ctx->fb after a change that may affect the bound framebuffer.
 void refresh(Context* ctx) {
-  if (ctx->p3.framebuffer_binding == 0) return;
+  if (ctx->fbo.framebuffer_binding == 0) return;
   uninstall(ctx);
   install(ctx);
 }
@@ -222,7 +222,7 @@ FboAttachment* attachment_point(Context* ctx, GLenum target, GLenum attachment) 
     set_error(ctx, GL_INVALID_ENUM);
     return nullptr;
   }
-  FramebufferObject* f = find_fbo(ctx, ctx->p3.framebuffer_binding);
+  FramebufferObject* f = find_fbo(ctx, ctx->fbo.framebuffer_binding);
   if (!f) {
     set_error(ctx, GL_INVALID_OPERATION);
     return nullptr;
@@ -270,11 +270,11 @@ extern "C" {
 void glGenRenderbuffersEXT(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
-  if (!objects_fit(ctx->p3.renderbuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  if (!objects_fit(ctx->fbo.renderbuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
-    while (ctx->p3.renderbuffers.count(ctx->p3.next_renderbuffer)) ++ctx->p3.next_renderbuffer;
-    names[i] = ctx->p3.next_renderbuffer++;
-    ctx->p3.renderbuffers[names[i]] = nullptr;
+    while (ctx->fbo.renderbuffers.count(ctx->fbo.next_renderbuffer)) ++ctx->fbo.next_renderbuffer;
+    names[i] = ctx->fbo.next_renderbuffer++;
+    ctx->fbo.renderbuffers[names[i]] = nullptr;
   }
 }
 
@@ -285,12 +285,12 @@ void glDeleteRenderbuffersEXT(GLsizei n, const GLuint* names) {
   for (GLsizei i = 0; i < n; ++i) {
     GLuint name = names[i];
     if (!name) continue;
-    if (ctx->p3.renderbuffer_binding == name) ctx->p3.renderbuffer_binding = 0;
-    if (FramebufferObject* f = find_fbo(ctx, ctx->p3.framebuffer_binding)) {
+    if (ctx->fbo.renderbuffer_binding == name) ctx->fbo.renderbuffer_binding = 0;
+    if (FramebufferObject* f = find_fbo(ctx, ctx->fbo.framebuffer_binding)) {
       for (FboAttachment* a : {&f->color[0], &f->color[1], &f->color[2], &f->color[3], &f->depth, &f->stencil})
         if (a->type == GL_RENDERBUFFER_EXT && a->name == name) *a = FboAttachment();
     }
-    ctx->p3.renderbuffers.erase(name);
+    ctx->fbo.renderbuffers.erase(name);
   }
   install(ctx);
 }
@@ -304,10 +304,10 @@ void glBindRenderbufferEXT(GLenum target, GLuint name) {
   SGL_OUTSIDE_BEGIN();
   if (target != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
   if (name) {
-    auto& slot = ctx->p3.renderbuffers[name];
+    auto& slot = ctx->fbo.renderbuffers[name];
     if (!slot) slot = std::make_unique<Renderbuffer>();
   }
-  ctx->p3.renderbuffer_binding = name;
+  ctx->fbo.renderbuffer_binding = name;
 }
 
 void glRenderbufferStorageEXT(GLenum target, GLenum internal_format, GLsizei w, GLsizei h) {
@@ -316,7 +316,7 @@ void glRenderbufferStorageEXT(GLenum target, GLenum internal_format, GLsizei w, 
   if (!color_format(internal_format) && !depth_format(internal_format) && !stencil_format(internal_format))
     SGL_ERROR(GL_INVALID_ENUM, );
   if (w < 0 || h < 0 || w > kMaxRenderbufferSize || h > kMaxRenderbufferSize) SGL_ERROR(GL_INVALID_VALUE, );
-  Renderbuffer* rb = find_rb(ctx, ctx->p3.renderbuffer_binding);
+  Renderbuffer* rb = find_rb(ctx, ctx->fbo.renderbuffer_binding);
   if (!rb) SGL_ERROR(GL_INVALID_OPERATION, );
   uninstall(ctx);
   rb->internal_format = internal_format;
@@ -332,7 +332,7 @@ void glRenderbufferStorageEXT(GLenum target, GLenum internal_format, GLsizei w, 
 void glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint* v) {
   SGL_OUTSIDE_BEGIN();
   if (target != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
-  Renderbuffer* rb = find_rb(ctx, ctx->p3.renderbuffer_binding);
+  Renderbuffer* rb = find_rb(ctx, ctx->fbo.renderbuffer_binding);
   if (!rb) SGL_ERROR(GL_INVALID_OPERATION, );
   const GLenum f = rb->internal_format;
   const bool c = color_format(f), has_alpha = c && f != GL_RGB && f != GL_RGB4 && f != GL_RGB5 && f != GL_RGB8 &&
@@ -354,11 +354,11 @@ void glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint* v) {
 void glGenFramebuffersEXT(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
-  if (!objects_fit(ctx->p3.framebuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  if (!objects_fit(ctx->fbo.framebuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
-    while (ctx->p3.framebuffers.count(ctx->p3.next_framebuffer)) ++ctx->p3.next_framebuffer;
-    names[i] = ctx->p3.next_framebuffer++;
-    ctx->p3.framebuffers[names[i]] = nullptr;
+    while (ctx->fbo.framebuffers.count(ctx->fbo.next_framebuffer)) ++ctx->fbo.next_framebuffer;
+    names[i] = ctx->fbo.next_framebuffer++;
+    ctx->fbo.framebuffers[names[i]] = nullptr;
   }
 }
 
@@ -367,10 +367,10 @@ void glBindFramebufferEXT(GLenum target, GLuint name) {
   if (target != GL_FRAMEBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
   uninstall(ctx);
   if (name) {
-    auto& slot = ctx->p3.framebuffers[name];
+    auto& slot = ctx->fbo.framebuffers[name];
     if (!slot) slot = std::make_unique<FramebufferObject>();
   }
-  ctx->p3.framebuffer_binding = name;
+  ctx->fbo.framebuffer_binding = name;
   install(ctx);
 }
 
@@ -380,11 +380,11 @@ void glDeleteFramebuffersEXT(GLsizei n, const GLuint* names) {
   for (GLsizei i = 0; i < n; ++i) {
     GLuint name = names[i];
     if (!name) continue;
-    if (ctx->p3.framebuffer_binding == name) {
+    if (ctx->fbo.framebuffer_binding == name) {
       uninstall(ctx);
-      ctx->p3.framebuffer_binding = 0;
+      ctx->fbo.framebuffer_binding = 0;
     }
-    ctx->p3.framebuffers.erase(name);
+    ctx->fbo.framebuffers.erase(name);
   }
 }
 
@@ -396,7 +396,7 @@ GLboolean glIsFramebufferEXT(GLuint name) {
 GLenum glCheckFramebufferStatusEXT(GLenum target) {
   SGL_OUTSIDE_BEGIN(0);
   if (target != GL_FRAMEBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, 0);
-  FramebufferObject* f = find_fbo(ctx, ctx->p3.framebuffer_binding);
+  FramebufferObject* f = find_fbo(ctx, ctx->fbo.framebuffer_binding);
   if (!f) return GL_FRAMEBUFFER_COMPLETE_EXT;  // the window-system framebuffer
   return check_status(ctx, *f, nullptr, nullptr);
 }

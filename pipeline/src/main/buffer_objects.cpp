@@ -12,8 +12,8 @@ using namespace sgl;
 namespace sgl {
 
 BufferObject* find_buffer(Context* ctx, GLuint name) {
-  auto it = ctx->p3.buffers.find(name);
-  return it == ctx->p3.buffers.end() ? nullptr : it->second.get();
+  auto it = ctx->buffer_objects.objects.find(name);
+  return it == ctx->buffer_objects.objects.end() ? nullptr : it->second.get();
 }
 
 const void* buffer_address(Context* ctx, GLuint name, const void* offset) {
@@ -23,12 +23,12 @@ const void* buffer_address(Context* ctx, GLuint name, const void* offset) {
 }
 
 const void* element_address(Context* ctx, const void* indices) {
-  if (!ctx->p3.element_array_buffer) return indices;
-  return buffer_address(ctx, ctx->p3.element_array_buffer, indices);
+  if (!ctx->buffer_objects.element_array_buffer) return indices;
+  return buffer_address(ctx, ctx->buffer_objects.element_array_buffer, indices);
 }
 
 void bind_array_pointer(Context* ctx, ArrayState* a, const void* p) {
-  a->buffer = ctx->p3.array_buffer;
+  a->buffer = ctx->buffer_objects.array_buffer;
   a->offset = p;
   if (a->buffer) a->pointer = buffer_address(ctx, a->buffer, p);
 }
@@ -54,8 +54,8 @@ static void unbind(Context* ctx, ArrayState* a, GLuint name) {
 
 static GLuint* binding(Context* ctx, GLenum target) {
   switch (target) {
-    case GL_ARRAY_BUFFER: return &ctx->p3.array_buffer;
-    case GL_ELEMENT_ARRAY_BUFFER: return &ctx->p3.element_array_buffer;
+    case GL_ARRAY_BUFFER: return &ctx->buffer_objects.array_buffer;
+    case GL_ELEMENT_ARRAY_BUFFER: return &ctx->buffer_objects.element_array_buffer;
     default: return nullptr;
   }
 }
@@ -78,12 +78,12 @@ extern "C" {
 void glGenBuffers(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
-  if (!objects_fit(ctx->p3.buffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  if (!objects_fit(ctx->buffer_objects.objects.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
-    while (ctx->p3.buffers.count(ctx->p3.next_buffer)) ++ctx->p3.next_buffer;
-    names[i] = ctx->p3.next_buffer;
-    ctx->p3.buffers[names[i]] = nullptr;  // reserved, created on first bind
-    ++ctx->p3.next_buffer;
+    while (ctx->buffer_objects.objects.count(ctx->buffer_objects.next_name)) ++ctx->buffer_objects.next_name;
+    names[i] = ctx->buffer_objects.next_name;
+    ctx->buffer_objects.objects[names[i]] = nullptr;  // reserved, created on first bind
+    ++ctx->buffer_objects.next_name;
   }
 }
 
@@ -92,18 +92,18 @@ void glDeleteBuffers(GLsizei n, const GLuint* names) {
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
   for (GLsizei i = 0; i < n; ++i) {
     GLuint name = names[i];
-    if (name == 0 || !ctx->p3.buffers.count(name)) continue;
-    if (ctx->p3.array_buffer == name) ctx->p3.array_buffer = 0;
-    if (ctx->p3.element_array_buffer == name) ctx->p3.element_array_buffer = 0;
+    if (name == 0 || !ctx->buffer_objects.objects.count(name)) continue;
+    if (ctx->buffer_objects.array_buffer == name) ctx->buffer_objects.array_buffer = 0;
+    if (ctx->buffer_objects.element_array_buffer == name) ctx->buffer_objects.element_array_buffer = 0;
     for_each_array(ctx, unbind, name);
-    ctx->p3.buffers.erase(name);
+    ctx->buffer_objects.objects.erase(name);
   }
 }
 
 GLboolean glIsBuffer(GLuint name) {
   SGL_OUTSIDE_BEGIN(GL_FALSE);
-  auto it = ctx->p3.buffers.find(name);
-  return (it != ctx->p3.buffers.end() && it->second) ? GL_TRUE : GL_FALSE;
+  auto it = ctx->buffer_objects.objects.find(name);
+  return (it != ctx->buffer_objects.objects.end() && it->second) ? GL_TRUE : GL_FALSE;
 }
 
 void glBindBuffer(GLenum target, GLuint name) {
@@ -111,7 +111,7 @@ void glBindBuffer(GLenum target, GLuint name) {
   GLuint* b = binding(ctx, target);
   if (!b) SGL_ERROR(GL_INVALID_ENUM, );
   if (name) {
-    auto& slot = ctx->p3.buffers[name];
+    auto& slot = ctx->buffer_objects.objects[name];
     if (!slot) slot = std::make_unique<BufferObject>();
   }
   *b = name;

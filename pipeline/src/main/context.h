@@ -11,14 +11,14 @@
 
 #include "framebuffer/framebuffer.h"
 #include "main/vecmath.h"
-#include "texture/texture_state.h"  // part 2: texture units/objects, display lists
-#include "main/part3_state.h"    // part 3: raster position, pixel transfer, eval, select/feedback, buffers, queries
+#include "texture/texture_state.h"  // texture units/objects, display lists
+#include "main/state_types.h"    // raster position, pixel transfer, evaluators, select/feedback, buffer objects, queries, FBOs
 
 namespace sgl {
 
 constexpr int kMaxLights = 8;
 constexpr int kMaxClipPlanes = 6;
-constexpr int kMaxTextureUnits = 4;  // fragments carry texcoords for all of them (part 2)
+constexpr int kMaxTextureUnits = 4;  // fragments carry texcoords for all of them
 constexpr int kModelviewStackDepth = 32;
 constexpr int kProjectionStackDepth = 4;
 constexpr int kTextureStackDepth = 4;
@@ -44,7 +44,7 @@ struct CurrentState {  // GL_CURRENT_BIT
   Vec4 texcoord[kMaxTextureUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
   float fogcoord = 0.0f;
   bool edge_flag = true;
-  RasterPos raster;  // part 3 (raster_pos.cpp)
+  RasterPos raster;  // raster_pos.cpp
 };
 
 struct PointState {  // GL_POINT_BIT
@@ -186,7 +186,7 @@ struct HintState {  // GL_HINT_BIT
          texture_compression = GL_DONT_CARE;
 };
 
-struct FogState {  // GL_FOG_BIT (applied in part 2; the state is kept now)
+struct FogState {  // GL_FOG_BIT
   bool enabled = false;
   GLenum mode = GL_EXP;
   float density = 1.0f, start = 0.0f, end = 1.0f, index = 0.0f;
@@ -195,9 +195,9 @@ struct FogState {  // GL_FOG_BIT (applied in part 2; the state is kept now)
   bool color_sum = false;  // GL_COLOR_SUM
 };
 
-struct PixelModeState {  // GL_PIXEL_MODE_BIT (subset for part 1)
+struct PixelModeState {  // GL_PIXEL_MODE_BIT
   GLenum read_buffer = GL_BACK;
-  PixelTransferState transfer;  // part 3 (pixel_transfer.cpp)
+  PixelTransferState transfer;  // pixel_transfer.cpp
 };
 
 struct MultisampleState {
@@ -211,10 +211,10 @@ struct AccumState {
   Vec4 clear{{0, 0, 0, 0}};
 };
 
-struct TextureUnitState {  // GL_TEXTURE_BIT / GL_ENABLE_BIT per unit (sampling is part 2)
+struct TextureUnitState {  // GL_TEXTURE_BIT / GL_ENABLE_BIT per unit
   bool enabled_1d = false, enabled_2d = false, enabled_3d = false, enabled_cube = false;
   bool gen_s = false, gen_t = false, gen_r = false, gen_q = false;
-  GLuint binding[kTexTargetCount] = {};  // part 2: bound object names (0: default)
+  GLuint binding[kTexTargetCount] = {};  // bound object names (0: default)
   TexEnvState env;
   TexGenState gen;
 };
@@ -232,8 +232,8 @@ struct ArrayState {
   GLenum type = GL_FLOAT;
   GLsizei stride = 0;
   const void* pointer = nullptr;
-  GLuint buffer = 0;              // part 3: GL_*_ARRAY_BUFFER_BINDING
-  const void* offset = nullptr;   // part 3: the pointer argument when a buffer is bound
+  GLuint buffer = 0;              // GL_*_ARRAY_BUFFER_BINDING
+  const void* offset = nullptr;   // the pointer argument when a buffer is bound
 };
 
 struct PixelStore {
@@ -303,8 +303,8 @@ struct AttribRecord {
   AccumState accum;
   TextureState texture;
   GLuint list_base = 0;  // GL_LIST_BIT
-  EvalGrid eval_grid;    // part 3: GL_EVAL_BIT (map enables travel with GL_ENABLE_BIT)
-  TexturePushState texture_push;  // part 2: bound objects' parameters, all units' enables
+  EvalGrid eval_grid;    // GL_EVAL_BIT (map enables travel with GL_ENABLE_BIT)
+  TexturePushState texture_push;  // bound objects' parameters, all units' enables
   std::vector<std::pair<GLenum, bool>> enables;
 };
 
@@ -351,10 +351,15 @@ struct Context {
   MultisampleState multisample;
   AccumState accum;
   TextureState texture;
-  std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (part 3)
-  TextureTable textures;  // part 2: texture objects (texture_object.cpp)
-  ListState lists;        // part 2: display lists (display_list.cpp)
-  Part3State p3;          // part 3: render mode, evaluators, buffer objects, queries
+  std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (state.cpp's kMiscCaps)
+  TextureTable textures;  // texture objects (texture_object.cpp)
+  ListState lists;        // display lists (display_list.cpp)
+  RenderModeState render_mode;
+  EvaluatorState eval;
+  BufferObjectState buffer_objects;
+  QueryState queries;
+  FramebufferObjectState fbo;
+  bool arrays_locked = false;  // glLockArraysEXT (tnl/arrays.cpp)
 
   ClientState client;
   PixelStoreState pixel_store;

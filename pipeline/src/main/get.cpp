@@ -1,15 +1,14 @@
-// glGet{Boolean,Integer,Float,Double}v for the state of part 1, glGetString,
-// glPushAttrib/glPopAttrib.
+// glGet{Boolean,Integer,Float,Double}v of every state variable, each answered
+// from one typed value (its kind decides the integer conversion of GL 2.1
+// section 6.1.2), and glGetString.
 #include <cmath>
 #include <cstring>
-
-#include <cmath>
+#include <initializer_list>
 #include <type_traits>
 
 #include "main/context.h"
-#include "main/state_part2.h"
-#include "main/state_part3.h"
 #include "main/display_list.h"
+#include "texture/texture_object.h"
 
 using namespace sgl;
 
@@ -32,6 +31,89 @@ void put_vec(Value* r, Kind k, const float* p, int n) {
   r->kind = k;
   r->n = n;
   for (int i = 0; i < n; ++i) r->v[i] = p[i];
+}
+
+// Texture, fog, display lists, raster position, render mode, pixel
+// transfer, evaluators, buffer objects and framebuffer objects.
+bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
+  const TextureUnitState& tu = ctx->texture.unit[ctx->texture.active];
+  const RasterPos& rp = ctx->current.raster;
+  const PixelTransferState& t = ctx->pixel_mode.transfer;
+  const ClientState& cl = ctx->client;
+  if (pname >= GL_PIXEL_MAP_I_TO_I_SIZE && pname <= GL_PIXEL_MAP_A_TO_A_SIZE)
+    { put(r, Kind::Int, {double(t.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size())}); return true; }  switch (pname) {
+    // texture
+    case GL_TEXTURE_BINDING_1D: put(r, Kind::Int, {double(tu.binding[kTex1D])}); return true;
+    case GL_TEXTURE_BINDING_2D: put(r, Kind::Int, {double(tu.binding[kTex2D])}); return true;
+    case GL_TEXTURE_BINDING_3D: put(r, Kind::Int, {double(tu.binding[kTex3D])}); return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP: put(r, Kind::Int, {double(tu.binding[kTexCube])}); return true;
+    case GL_MAX_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxTextureSize)}); return true;
+    case GL_MAX_3D_TEXTURE_SIZE: put(r, Kind::Int, {double(kMax3DTextureSize)}); return true;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxCubeTextureSize)}); return true;
+    case GL_MAX_TEXTURE_LOD_BIAS: put(r, Kind::Float, {double(kMaxTextureLodBias)}); return true;
+    case GL_NUM_COMPRESSED_TEXTURE_FORMATS: put(r, Kind::Int, {0.0}); return true;
+    case GL_COMPRESSED_TEXTURE_FORMATS: r->n = 0; r->kind = Kind::Enum; return true;
+    case GL_FOG_MODE: put(r, Kind::Enum, {double(ctx->fog.mode)}); return true;
+    case GL_FOG_DENSITY: put(r, Kind::Float, {ctx->fog.density}); return true;
+    case GL_FOG_START: put(r, Kind::Float, {ctx->fog.start}); return true;
+    case GL_FOG_END: put(r, Kind::Float, {ctx->fog.end}); return true;
+    case GL_FOG_INDEX: put(r, Kind::Float, {ctx->fog.index}); return true;
+    case GL_FOG_COLOR: put(r, Kind::Color, {ctx->fog.color[0], ctx->fog.color[1], ctx->fog.color[2], ctx->fog.color[3]}); return true;
+    case GL_FOG_COORD_SRC: put(r, Kind::Enum, {double(ctx->fog.coord_src)}); return true;
+    case GL_LIST_BASE: put(r, Kind::Int, {double(ctx->lists.base)}); return true;
+    case GL_LIST_INDEX: put(r, Kind::Int, {double(ctx->lists.compiling ? ctx->lists.compiling_name : 0)}); return true;
+    case GL_LIST_MODE: put(r, Kind::Enum, {double(ctx->lists.compiling ? ctx->lists.mode : 0)}); return true;
+    case GL_MAX_LIST_NESTING: put(r, Kind::Int, {double(kMaxListNesting)}); return true;    // raster position, render mode, pixel transfer, evaluators, buffers, framebuffer objects
+    case GL_CURRENT_RASTER_POSITION: put_vec(r, Kind::Float, rp.win, 4); return true;
+    case GL_CURRENT_RASTER_POSITION_VALID: put(r, Kind::Bool, {rp.valid ? 1.0 : 0.0}); return true;
+    case GL_CURRENT_RASTER_COLOR: put_vec(r, Kind::Color, rp.color.v, 4); return true;
+    case GL_CURRENT_RASTER_SECONDARY_COLOR: put_vec(r, Kind::Color, rp.secondary.v, 4); return true;
+    case GL_CURRENT_RASTER_INDEX: put(r, Kind::Float, {rp.index}); return true;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: put_vec(r, Kind::Float, rp.texcoord[ctx->texture.active].v, 4); return true;
+    case GL_CURRENT_RASTER_DISTANCE: put(r, Kind::Float, {rp.distance}); return true;
+    case GL_RENDER_MODE: put(r, Kind::Enum, {double(ctx->render_mode.mode)}); return true;
+    case GL_SELECTION_BUFFER_SIZE: put(r, Kind::Int, {double(ctx->render_mode.select.size)}); return true;
+    case GL_FEEDBACK_BUFFER_SIZE: put(r, Kind::Int, {double(ctx->render_mode.feedback.size)}); return true;
+    case GL_FEEDBACK_BUFFER_TYPE: put(r, Kind::Enum, {double(ctx->render_mode.feedback.type)}); return true;
+    case GL_NAME_STACK_DEPTH: put(r, Kind::Int, {double(ctx->render_mode.select.names.size())}); return true;
+    case GL_MAX_NAME_STACK_DEPTH: put(r, Kind::Int, {double(kMaxNameStackDepth)}); return true;
+    case GL_MAP_COLOR: put(r, Kind::Bool, {t.map_color ? 1.0 : 0.0}); return true;
+    case GL_MAP_STENCIL: put(r, Kind::Bool, {t.map_stencil ? 1.0 : 0.0}); return true;
+    case GL_INDEX_SHIFT: put(r, Kind::Int, {double(t.index_shift)}); return true;
+    case GL_INDEX_OFFSET: put(r, Kind::Int, {double(t.index_offset)}); return true;
+    case GL_RED_SCALE: put(r, Kind::Float, {t.scale[0]}); return true;
+    case GL_GREEN_SCALE: put(r, Kind::Float, {t.scale[1]}); return true;
+    case GL_BLUE_SCALE: put(r, Kind::Float, {t.scale[2]}); return true;
+    case GL_ALPHA_SCALE: put(r, Kind::Float, {t.scale[3]}); return true;
+    case GL_RED_BIAS: put(r, Kind::Float, {t.bias[0]}); return true;
+    case GL_GREEN_BIAS: put(r, Kind::Float, {t.bias[1]}); return true;
+    case GL_BLUE_BIAS: put(r, Kind::Float, {t.bias[2]}); return true;
+    case GL_ALPHA_BIAS: put(r, Kind::Float, {t.bias[3]}); return true;
+    case GL_DEPTH_SCALE: put(r, Kind::Float, {t.depth_scale}); return true;
+    case GL_DEPTH_BIAS: put(r, Kind::Float, {t.depth_bias}); return true;
+    case GL_ZOOM_X: put(r, Kind::Float, {t.zoom_x}); return true;
+    case GL_ZOOM_Y: put(r, Kind::Float, {t.zoom_y}); return true;
+    case GL_MAX_PIXEL_MAP_TABLE: put(r, Kind::Int, {double(kMaxPixelMapTable)}); return true;
+    case GL_MAX_EVAL_ORDER: put(r, Kind::Int, {double(kMaxEvalOrder)}); return true;
+    case GL_MAP1_GRID_DOMAIN: put(r, Kind::Float, {ctx->eval.grid.u1_1, ctx->eval.grid.u2_1}); return true;
+    case GL_MAP1_GRID_SEGMENTS: put(r, Kind::Int, {double(ctx->eval.grid.un1)}); return true;
+    case GL_MAP2_GRID_DOMAIN: put(r, Kind::Float, {ctx->eval.grid.u1_2, ctx->eval.grid.u2_2, ctx->eval.grid.v1_2, ctx->eval.grid.v2_2}); return true;
+    case GL_MAP2_GRID_SEGMENTS: put(r, Kind::Int, {double(ctx->eval.grid.un2), double(ctx->eval.grid.vn2)}); return true;
+    case GL_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(ctx->buffer_objects.array_buffer)}); return true;
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(ctx->buffer_objects.element_array_buffer)}); return true;
+    case GL_VERTEX_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.vertex.buffer)}); return true;
+    case GL_NORMAL_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.normal.buffer)}); return true;
+    case GL_COLOR_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.color.buffer)}); return true;
+    case GL_INDEX_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.index.buffer)}); return true;
+    case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.texcoord[cl.client_active].buffer)}); return true;
+    case GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.edgeflag.buffer)}); return true;
+    case GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.secondary.buffer)}); return true;
+    case GL_FOG_COORD_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.fogcoord.buffer)}); return true;
+    case GL_FRAMEBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.framebuffer_binding)}); return true;
+    case GL_RENDERBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.renderbuffer_binding)}); return true;
+    case GL_MAX_COLOR_ATTACHMENTS_EXT: put(r, Kind::Int, {double(kMaxColorAttachments)}); return true;
+    case GL_MAX_RENDERBUFFER_SIZE_EXT: put(r, Kind::Int, {double(kMaxRenderbufferSize)}); return true;    default: return false;
+  }
 }
 
 bool lookup(Context* ctx, GLenum pname, Value* r) {
@@ -170,7 +252,7 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: put(r, Kind::Float, {1.0, kMaxLineWidth}); return true;
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: put(r, Kind::Int, {8.0}); return true;
     case GL_ALPHA_BITS:  // the window's (0 without alpha bits); a framebuffer object's colour has 8
-      put(r, Kind::Int, {ctx->p3.framebuffer_binding != 0 || ctx->alpha_bits ? 8.0 : 0.0}); return true;
+      put(r, Kind::Int, {ctx->fbo.framebuffer_binding != 0 || ctx->alpha_bits ? 8.0 : 0.0}); return true;
     case GL_INDEX_BITS: put(r, Kind::Int, {0.0}); return true;
     case GL_DEPTH_BITS: put(r, Kind::Int, {ctx->fb.has_depth() || (!ctx->ever_current && ctx->depth_bits) ? 24.0 : 0.0}); return true;
     case GL_STENCIL_BITS: put(r, Kind::Int, {ctx->stencil_bits ? 8.0 : 0.0}); return true;
@@ -201,14 +283,7 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_FOG_COORD_ARRAY_TYPE: case GL_FOG_COORD_ARRAY_STRIDE: arr = &cl.fogcoord; break;
     case GL_EDGE_FLAG_ARRAY_STRIDE: arr = &cl.edgeflag; break;
     case GL_TEXTURE_COORD_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_TYPE: case GL_TEXTURE_COORD_ARRAY_STRIDE: arr = &cl.texcoord[cl.client_active]; break;
-    default: {  // part 2 state (get_part2.cpp)
-      int k = 0;
-      if (!lookup_part2(ctx, pname, r->v, &r->n, &k) &&
-          !lookup_part3(ctx, pname, r->v, &r->n, &k))  // part 3 (get_part3.cpp)
-        return false;
-      r->kind = static_cast<Kind>(k);
-      return true;
-    }
+    default: return lookup_stage_state(ctx, pname, r);
   }
   switch (pname) {
     case GL_VERTEX_ARRAY_SIZE: case GL_COLOR_ARRAY_SIZE: case GL_SECONDARY_COLOR_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_SIZE:
@@ -261,13 +336,13 @@ static const char kExtensions[] =
     "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
     "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
     "GL_EXT_separate_specular_color GL_EXT_stencil_wrap "
-    // part 2
+    // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
     "GL_ARB_texture_mirrored_repeat GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add "
     "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
-    // part 3
+    // buffers, queries, framebuffer objects, window position
     "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_window_pos GL_EXT_framebuffer_object";
 
 const GLubyte* glGetString(GLenum name) {
@@ -279,84 +354,6 @@ const GLubyte* glGetString(GLenum name) {
     case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>(kExtensions);
     default: set_error(ctx, GL_INVALID_ENUM); return nullptr;
   }
-}
-
-void glPushAttrib(GLbitfield mask) {
-  SGL_DLIST(glPushAttrib(mask));
-  SGL_OUTSIDE_BEGIN();
-  if (static_cast<int>(ctx->attrib_stack.size()) >= kAttribStackDepth) SGL_ERROR(GL_STACK_OVERFLOW, );
-  AttribRecord r;
-  r.mask = mask;
-  r.current = ctx->current;
-  r.point = ctx->point;
-  r.line = ctx->line;
-  r.polygon = ctx->polygon;
-  r.polygon_stipple = ctx->polygon_stipple;
-  r.lighting = ctx->lighting;
-  r.transform = ctx->transform;
-  r.viewport = ctx->viewport;
-  r.color = ctx->color;
-  r.depth = ctx->depth;
-  r.stencil = ctx->stencil;
-  r.scissor = ctx->scissor;
-  r.hint = ctx->hint;
-  r.fog = ctx->fog;
-  r.pixel_mode = ctx->pixel_mode;
-  r.multisample = ctx->multisample;
-  r.accum = ctx->accum;
-  r.texture = ctx->texture;
-  r.list_base = ctx->lists.base;
-  push_eval_state(ctx, &r.eval_grid);  // part 3
-  push_texture_attribs(ctx, mask, &r.texture_push);  // part 2
-  if (mask & GL_ENABLE_BIT) {
-    for (GLenum cap : all_enable_caps()) {
-      bool v = false;
-      get_enable(ctx, cap, &v);
-      r.enables.push_back({cap, v});
-    }
-  }
-  ctx->attrib_stack.push_back(std::move(r));
-}
-
-void glPopAttrib(void) {
-  SGL_DLIST(glPopAttrib());
-  SGL_OUTSIDE_BEGIN();
-  if (ctx->attrib_stack.empty()) SGL_ERROR(GL_STACK_UNDERFLOW, );
-  AttribRecord& r = ctx->attrib_stack.back();
-  GLbitfield m = r.mask;
-  if (m & GL_CURRENT_BIT) ctx->current = r.current;
-  if (m & GL_POINT_BIT) ctx->point = r.point;
-  if (m & GL_LINE_BIT) ctx->line = r.line;
-  if (m & GL_POLYGON_BIT) ctx->polygon = r.polygon;
-  if (m & GL_POLYGON_STIPPLE_BIT) ctx->polygon_stipple = r.polygon_stipple;
-  if (m & GL_LIGHTING_BIT) ctx->lighting = r.lighting;
-  if (m & GL_TRANSFORM_BIT) ctx->transform = r.transform;
-  if (m & GL_VIEWPORT_BIT) ctx->viewport = r.viewport;
-  if (m & GL_COLOR_BUFFER_BIT) ctx->color = r.color;
-  if (m & GL_DEPTH_BUFFER_BIT) ctx->depth = r.depth;
-  if (m & GL_STENCIL_BUFFER_BIT) ctx->stencil = r.stencil;
-  if (m & GL_SCISSOR_BIT) ctx->scissor = r.scissor;
-  if (m & GL_HINT_BIT) ctx->hint = r.hint;
-  if (m & GL_FOG_BIT) ctx->fog = r.fog;
-  if (m & GL_PIXEL_MODE_BIT) ctx->pixel_mode = r.pixel_mode;
-  if (m & GL_MULTISAMPLE_BIT) ctx->multisample = r.multisample;
-  if (m & GL_ACCUM_BUFFER_BIT) ctx->accum = r.accum;
-  if (m & GL_TEXTURE_BIT) ctx->texture = r.texture;
-  if (m & GL_LIST_BIT) ctx->lists.base = r.list_base;
-  if (m & GL_EVAL_BIT) pop_eval_state(ctx, r.eval_grid);  // part 3
-  if (m & GL_ENABLE_BIT) {
-    for (auto& e : r.enables) {
-      // restore without side effects (no colour-material re-application)
-      bool cur = false;
-      if (get_enable(ctx, e.first, &cur) && cur != e.second) {
-        bool cm = ctx->lighting.color_material;
-        set_enable(ctx, e.first, e.second);
-        if (e.first != GL_COLOR_MATERIAL) ctx->lighting.color_material = cm;
-      }
-    }
-  }
-  pop_texture_attribs(ctx, m, r.texture_push);  // part 2
-  ctx->attrib_stack.pop_back();
 }
 
 }  // extern "C"

@@ -27,9 +27,9 @@ OsContext* current_os() {
   return c ? static_cast<OsContext*>(c->owner) : nullptr;
 }
 
-// The window framebuffer: parked in p3.window_fb while a framebuffer object
+// The window framebuffer: parked in fbo.window_fb while a framebuffer object
 // is installed (framebuffer_object.cpp), ctx->fb otherwise.
-Framebuffer& window_fb(Context& gl) { return gl.p3.fbo_installed ? gl.p3.window_fb : gl.fb; }
+Framebuffer& window_fb(Context& gl) { return gl.fbo.installed ? gl.fbo.window_fb : gl.fb; }
 
 OSMesaContext create(GLenum format, GLint alpha, GLint depth, GLint stencil, GLint accum) {
   if (format != OSMESA_RGBA) return nullptr;

@@ -1,5 +1,6 @@
 // softgl_get_proc_address: name -> function for every implemented gl* entry
-// point (hand list entry_points.inc + generated vertex variants).
+// point (both tables are generated: entry_points.inc from the API model by
+// gen/gen_entry_points.py, the vertex variants by gen/gen_vertex_variants.py).
 #include <softgl/softgl.h>
 
 #include <algorithm>
@@ -20,9 +21,7 @@ const std::vector<Entry>& table() {
     std::vector<Entry> v = {
 #define SGL_ENTRY(n) {#n, reinterpret_cast<void*>(&::n)},
 #define SGL_ALIAS(a, n) {#a, reinterpret_cast<void*>(&::n)},
-#include "main/entry_points.inc"
-#include "main/entry_points_part2.inc"
-#include "main/entry_points_part3.inc"
+#include "entry_points.inc"
 #include "vertex_variants_names.inc"
 #undef SGL_ENTRY
 #undef SGL_ALIAS

@@ -1,14 +1,14 @@
 // Occlusion queries (GL 1.5 section 4.1.7): while a GL_SAMPLES_PASSED query
 // is active, fragment.cpp counts every fragment that passes the depth test
-// (or the stencil test when depth testing is off) in ctx->p3.samples_passed;
+// (or the stencil test when depth testing is off) in ctx->queries.samples_passed;
 // glEndQuery stores the count. Results are always available at once.
 #include "main/context.h"
 
 using namespace sgl;
 
 static QueryObject* find_query(Context* ctx, GLuint id) {
-  auto it = ctx->p3.queries.find(id);
-  return it == ctx->p3.queries.end() ? nullptr : it->second.get();
+  auto it = ctx->queries.objects.find(id);
+  return it == ctx->queries.objects.end() ? nullptr : it->second.get();
 }
 
 extern "C" {
@@ -16,12 +16,12 @@ extern "C" {
 void glGenQueries(GLsizei n, GLuint* ids) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
-  if (!objects_fit(ctx->p3.queries.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  if (!objects_fit(ctx->queries.objects.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   for (GLsizei i = 0; i < n; ++i) {
-    while (ctx->p3.queries.count(ctx->p3.next_query)) ++ctx->p3.next_query;
-    ids[i] = ctx->p3.next_query;
-    ctx->p3.queries[ids[i]] = nullptr;  // reserved; the object is created by glBeginQuery
-    ++ctx->p3.next_query;
+    while (ctx->queries.objects.count(ctx->queries.next_name)) ++ctx->queries.next_name;
+    ids[i] = ctx->queries.next_name;
+    ctx->queries.objects[ids[i]] = nullptr;  // reserved; the object is created by glBeginQuery
+    ++ctx->queries.next_name;
   }
 }
 
@@ -30,8 +30,8 @@ void glDeleteQueries(GLsizei n, const GLuint* ids) {
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
   for (GLsizei i = 0; i < n; ++i) {
     if (ids[i] == 0) continue;
-    if (ids[i] == ctx->p3.active_query) ctx->p3.active_query = 0;
-    ctx->p3.queries.erase(ids[i]);
+    if (ids[i] == ctx->queries.active) ctx->queries.active = 0;
+    ctx->queries.objects.erase(ids[i]);
   }
 }
 
@@ -43,28 +43,28 @@ GLboolean glIsQuery(GLuint id) {
 void glBeginQuery(GLenum target, GLuint id) {
   SGL_OUTSIDE_BEGIN();
   if (target != GL_SAMPLES_PASSED) SGL_ERROR(GL_INVALID_ENUM, );
-  if (id == 0 || ctx->p3.active_query != 0) SGL_ERROR(GL_INVALID_OPERATION, );
-  auto& slot = ctx->p3.queries[id];
+  if (id == 0 || ctx->queries.active != 0) SGL_ERROR(GL_INVALID_OPERATION, );
+  auto& slot = ctx->queries.objects[id];
   if (!slot) slot = std::make_unique<QueryObject>();
   slot->ever_active = true;
-  ctx->p3.active_query = id;
-  ctx->p3.samples_passed = 0;
+  ctx->queries.active = id;
+  ctx->queries.samples_passed = 0;
 }
 
 void glEndQuery(GLenum target) {
   SGL_OUTSIDE_BEGIN();
   if (target != GL_SAMPLES_PASSED) SGL_ERROR(GL_INVALID_ENUM, );
-  if (ctx->p3.active_query == 0) SGL_ERROR(GL_INVALID_OPERATION, );
-  QueryObject* q = find_query(ctx, ctx->p3.active_query);
-  if (q) q->result = static_cast<GLuint>(ctx->p3.samples_passed);
-  ctx->p3.active_query = 0;
+  if (ctx->queries.active == 0) SGL_ERROR(GL_INVALID_OPERATION, );
+  QueryObject* q = find_query(ctx, ctx->queries.active);
+  if (q) q->result = static_cast<GLuint>(ctx->queries.samples_passed);
+  ctx->queries.active = 0;
 }
 
 void glGetQueryiv(GLenum target, GLenum pname, GLint* v) {
   SGL_OUTSIDE_BEGIN();
   if (target != GL_SAMPLES_PASSED) SGL_ERROR(GL_INVALID_ENUM, );
   switch (pname) {
-    case GL_CURRENT_QUERY: *v = static_cast<GLint>(ctx->p3.active_query); break;
+    case GL_CURRENT_QUERY: *v = static_cast<GLint>(ctx->queries.active); break;
     case GL_QUERY_COUNTER_BITS: *v = 32; break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
@@ -73,7 +73,7 @@ void glGetQueryiv(GLenum target, GLenum pname, GLint* v) {
 void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint* v) {
   SGL_OUTSIDE_BEGIN();
   QueryObject* q = find_query(ctx, id);
-  if (!q || id == ctx->p3.active_query) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (!q || id == ctx->queries.active) SGL_ERROR(GL_INVALID_OPERATION, );
   switch (pname) {
     case GL_QUERY_RESULT: *v = q->result; break;
     case GL_QUERY_RESULT_AVAILABLE: *v = GL_TRUE; break;

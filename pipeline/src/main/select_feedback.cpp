@@ -10,7 +10,7 @@ using namespace sgl;
 namespace sgl {
 
 void select_hit(Context* ctx, double z) {
-  SelectState& s = ctx->p3.select;
+  SelectState& s = ctx->render_mode.select;
   s.hit = true;
   z = std::clamp(z, 0.0, 1.0);
   s.min_z = std::min(s.min_z, z);
@@ -28,7 +28,7 @@ static GLuint scale_z(double z) { return static_cast<GLuint>(std::llround(z * 42
 
 // Writes the pending hit record (if the hit flag is set) and clears the flag.
 static void write_hit_record(Context* ctx) {
-  SelectState& s = ctx->p3.select;
+  SelectState& s = ctx->render_mode.select;
   if (!s.hit) return;
   select_write(s, static_cast<GLuint>(s.names.size()));
   select_write(s, scale_z(s.min_z));
@@ -41,7 +41,7 @@ static void write_hit_record(Context* ctx) {
 }
 
 void feedback_token(Context* ctx, float v) {
-  FeedbackState& f = ctx->p3.feedback;
+  FeedbackState& f = ctx->render_mode.feedback;
   if (f.count < f.size)
     f.buffer[f.count++] = v;
   else
@@ -49,7 +49,7 @@ void feedback_token(Context* ctx, float v) {
 }
 
 void feedback_vertex(Context* ctx, const float win[4], const Vec4& color, const Vec4& tex) {
-  GLenum t = ctx->p3.feedback.type;
+  GLenum t = ctx->render_mode.feedback.type;
   feedback_token(ctx, win[0]);
   feedback_token(ctx, win[1]);
   if (t != GL_2D) feedback_token(ctx, win[2]);
@@ -67,7 +67,7 @@ static void fb_vertex(Context* ctx, const RasterVertex& v, const RasterVertex* f
 
 void select_feedback_polygon(Context* ctx, const bool* edge, const RasterVertex* rv, int n, GLenum mode,
                              const RasterVertex* flat) {
-  if (ctx->p3.render_mode == GL_SELECT) {
+  if (ctx->render_mode.mode == GL_SELECT) {
     for (int i = 0; i < n; ++i) select_hit(ctx, rv[i].z);
     return;
   }
@@ -96,7 +96,7 @@ void select_feedback_polygon(Context* ctx, const bool* edge, const RasterVertex*
 }
 
 void select_feedback_line(Context* ctx, const RasterVertex& a, const RasterVertex& b, const RasterVertex* flat) {
-  if (ctx->p3.render_mode == GL_SELECT) {
+  if (ctx->render_mode.mode == GL_SELECT) {
     select_hit(ctx, a.z);
     select_hit(ctx, b.z);
     return;
@@ -111,7 +111,7 @@ void select_feedback_line(Context* ctx, const RasterVertex& a, const RasterVerte
 }
 
 void select_feedback_point(Context* ctx, const RasterVertex& v) {
-  if (ctx->p3.render_mode == GL_SELECT) {
+  if (ctx->render_mode.mode == GL_SELECT) {
     select_hit(ctx, v.z);
     return;
   }
@@ -121,7 +121,7 @@ void select_feedback_point(Context* ctx, const RasterVertex& v) {
 
 void feedback_raster_token(Context* ctx, GLenum token) {
   const RasterPos& rp = ctx->current.raster;
-  if (ctx->p3.render_mode != GL_FEEDBACK || !rp.valid) return;
+  if (ctx->render_mode.mode != GL_FEEDBACK || !rp.valid) return;
   feedback_token(ctx, float(token));
   feedback_vertex(ctx, rp.win, rp.color, rp.texcoord[0]);
 }
@@ -133,9 +133,9 @@ extern "C" {
 GLint glRenderMode(GLenum mode) {
   SGL_OUTSIDE_BEGIN(0);
   if (mode != GL_RENDER && mode != GL_SELECT && mode != GL_FEEDBACK) SGL_ERROR(GL_INVALID_ENUM, 0);
-  Part3State& p = ctx->p3;
+  RenderModeState& p = ctx->render_mode;
   GLint result = 0;
-  switch (p.render_mode) {
+  switch (p.mode) {
     case GL_SELECT:
       write_hit_record(ctx);
       result = p.select.overflow ? -1 : p.select.hits;
@@ -158,17 +158,17 @@ GLint glRenderMode(GLenum mode) {
     p.select.min_z = 1.0;
     p.select.max_z = 0.0;
   }
-  p.render_mode = mode;
+  p.mode = mode;
   return result;
 }
 
 void glSelectBuffer(GLsizei size, GLuint* buffer) {
   SGL_OUTSIDE_BEGIN();
   if (size < 0) SGL_ERROR(GL_INVALID_VALUE, );
-  if (ctx->p3.render_mode == GL_SELECT) SGL_ERROR(GL_INVALID_OPERATION, );
-  ctx->p3.select.buffer = buffer;
-  ctx->p3.select.size = size;
-  ctx->p3.select.count = 0;
+  if (ctx->render_mode.mode == GL_SELECT) SGL_ERROR(GL_INVALID_OPERATION, );
+  ctx->render_mode.select.buffer = buffer;
+  ctx->render_mode.select.size = size;
+  ctx->render_mode.select.count = 0;
 }
 
 void glFeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer) {
@@ -177,17 +177,17 @@ void glFeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer) {
       type != GL_4D_COLOR_TEXTURE)
     SGL_ERROR(GL_INVALID_ENUM, );
   if (size < 0) SGL_ERROR(GL_INVALID_VALUE, );
-  if (ctx->p3.render_mode == GL_FEEDBACK) SGL_ERROR(GL_INVALID_OPERATION, );
-  ctx->p3.feedback.buffer = buffer;
-  ctx->p3.feedback.size = size;
-  ctx->p3.feedback.type = type;
-  ctx->p3.feedback.count = 0;
+  if (ctx->render_mode.mode == GL_FEEDBACK) SGL_ERROR(GL_INVALID_OPERATION, );
+  ctx->render_mode.feedback.buffer = buffer;
+  ctx->render_mode.feedback.size = size;
+  ctx->render_mode.feedback.type = type;
+  ctx->render_mode.feedback.count = 0;
 }
 
 void glPassThrough(GLfloat token) {
   SGL_DLIST(glPassThrough(token));
   SGL_OUTSIDE_BEGIN();
-  if (ctx->p3.render_mode != GL_FEEDBACK) return;
+  if (ctx->render_mode.mode != GL_FEEDBACK) return;
   feedback_token(ctx, float(GL_PASS_THROUGH_TOKEN));
   feedback_token(ctx, token);
 }
@@ -195,36 +195,36 @@ void glPassThrough(GLfloat token) {
 void glInitNames(void) {
   SGL_DLIST(glInitNames());
   SGL_OUTSIDE_BEGIN();
-  if (ctx->p3.render_mode != GL_SELECT) return;
+  if (ctx->render_mode.mode != GL_SELECT) return;
   write_hit_record(ctx);
-  ctx->p3.select.names.clear();
+  ctx->render_mode.select.names.clear();
 }
 
 void glPushName(GLuint name) {
   SGL_DLIST(glPushName(name));
   SGL_OUTSIDE_BEGIN();
-  if (ctx->p3.render_mode != GL_SELECT) return;
+  if (ctx->render_mode.mode != GL_SELECT) return;
   write_hit_record(ctx);
-  if (int(ctx->p3.select.names.size()) >= kMaxNameStackDepth) SGL_ERROR(GL_STACK_OVERFLOW, );
-  ctx->p3.select.names.push_back(name);
+  if (int(ctx->render_mode.select.names.size()) >= kMaxNameStackDepth) SGL_ERROR(GL_STACK_OVERFLOW, );
+  ctx->render_mode.select.names.push_back(name);
 }
 
 void glPopName(void) {
   SGL_DLIST(glPopName());
   SGL_OUTSIDE_BEGIN();
-  if (ctx->p3.render_mode != GL_SELECT) return;
+  if (ctx->render_mode.mode != GL_SELECT) return;
   write_hit_record(ctx);
-  if (ctx->p3.select.names.empty()) SGL_ERROR(GL_STACK_UNDERFLOW, );
-  ctx->p3.select.names.pop_back();
+  if (ctx->render_mode.select.names.empty()) SGL_ERROR(GL_STACK_UNDERFLOW, );
+  ctx->render_mode.select.names.pop_back();
 }
 
 void glLoadName(GLuint name) {
   SGL_DLIST(glLoadName(name));
   SGL_OUTSIDE_BEGIN();
-  if (ctx->p3.render_mode != GL_SELECT) return;
-  if (ctx->p3.select.names.empty()) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (ctx->render_mode.mode != GL_SELECT) return;
+  if (ctx->render_mode.select.names.empty()) SGL_ERROR(GL_INVALID_OPERATION, );
   write_hit_record(ctx);
-  ctx->p3.select.names.back() = name;
+  ctx->render_mode.select.names.back() = name;
 }
 
 }  // extern "C"

@@ -15,7 +15,7 @@
 
 namespace sgl {
 
-inline bool render_mode_is_render(const Context* ctx) { return ctx->p3.render_mode == GL_RENDER; }
+inline bool render_mode_is_render(const Context* ctx) { return ctx->render_mode.mode == GL_RENDER; }
 
 void select_hit(Context* ctx, double z);
 void feedback_token(Context* ctx, float v);

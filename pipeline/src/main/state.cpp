@@ -15,6 +15,7 @@ static thread_local Context* t_current = nullptr;
 Context* current_context() { return t_current; }
 void set_current_context(Context* ctx) { t_current = ctx; }
 
+// The evaluator caps (tnl/evaluators.cpp reads them through get_enable).
 static const GLenum kMiscCaps[] = {
     GL_AUTO_NORMAL,       GL_MAP1_COLOR_4,        GL_MAP1_INDEX,         GL_MAP1_NORMAL,
     GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4,
@@ -27,17 +28,60 @@ void init_context_state(Context* ctx) {
   for (GLenum c : kMiscCaps) ctx->misc_enables.push_back({c, false});
 }
 
+// Every server-side capability of glEnable/glDisable/glIsEnabled with its
+// state slot, listed once: glPushAttrib(GL_ENABLE_BIT) saves them in this
+// order, followed by the lights, the clip planes and the evaluator caps.
+struct Capability {
+  GLenum cap;
+  bool* (*slot)(Context*);
+};
+#define SGL_CAP(name, member) {name, [](Context* c) -> bool* { return &c->member; }}
+#define SGL_UNIT_CAP(name, member) \
+  {name, [](Context* c) -> bool* { return &c->texture.unit[c->texture.active].member; }}
+static const Capability kCapabilities[] = {
+    SGL_CAP(GL_ALPHA_TEST, color.alpha_test),
+    SGL_CAP(GL_BLEND, color.blend),
+    SGL_CAP(GL_COLOR_LOGIC_OP, color.logic_op),
+    SGL_CAP(GL_INDEX_LOGIC_OP, color.index_logic_op),
+    SGL_CAP(GL_COLOR_MATERIAL, lighting.color_material),
+    SGL_CAP(GL_CULL_FACE, polygon.cull),
+    SGL_CAP(GL_DEPTH_TEST, depth.test),
+    SGL_CAP(GL_DITHER, color.dither),
+    SGL_CAP(GL_LIGHTING, lighting.enabled),
+    SGL_CAP(GL_LINE_SMOOTH, line.smooth),
+    SGL_CAP(GL_LINE_STIPPLE, line.stipple),
+    SGL_CAP(GL_NORMALIZE, transform.normalize),
+    SGL_CAP(GL_RESCALE_NORMAL, transform.rescale_normal),
+    SGL_CAP(GL_POINT_SMOOTH, point.smooth),
+    SGL_CAP(GL_POLYGON_OFFSET_FILL, polygon.offset_fill),
+    SGL_CAP(GL_POLYGON_OFFSET_LINE, polygon.offset_line),
+    SGL_CAP(GL_POLYGON_OFFSET_POINT, polygon.offset_point),
+    SGL_CAP(GL_POLYGON_SMOOTH, polygon.smooth),
+    SGL_CAP(GL_POLYGON_STIPPLE, polygon.stipple),
+    SGL_CAP(GL_SCISSOR_TEST, scissor.enabled),
+    SGL_CAP(GL_STENCIL_TEST, stencil.test),
+    SGL_CAP(GL_COLOR_SUM, fog.color_sum),
+    SGL_CAP(GL_FOG, fog.enabled),
+    SGL_CAP(GL_MULTISAMPLE, multisample.multisample),
+    SGL_CAP(GL_SAMPLE_ALPHA_TO_COVERAGE, multisample.sample_alpha_to_coverage),
+    SGL_CAP(GL_SAMPLE_ALPHA_TO_ONE, multisample.sample_alpha_to_one),
+    SGL_CAP(GL_SAMPLE_COVERAGE, multisample.sample_coverage),
+    SGL_UNIT_CAP(GL_TEXTURE_1D, enabled_1d),
+    SGL_UNIT_CAP(GL_TEXTURE_2D, enabled_2d),
+    SGL_UNIT_CAP(GL_TEXTURE_3D, enabled_3d),
+    SGL_UNIT_CAP(GL_TEXTURE_CUBE_MAP, enabled_cube),
+    SGL_UNIT_CAP(GL_TEXTURE_GEN_S, gen_s),
+    SGL_UNIT_CAP(GL_TEXTURE_GEN_T, gen_t),
+    SGL_UNIT_CAP(GL_TEXTURE_GEN_R, gen_r),
+    SGL_UNIT_CAP(GL_TEXTURE_GEN_Q, gen_q),
+};
+#undef SGL_CAP
+#undef SGL_UNIT_CAP
+
 const std::vector<GLenum>& all_enable_caps() {
   static const std::vector<GLenum> caps = [] {
-    std::vector<GLenum> v = {GL_ALPHA_TEST, GL_BLEND, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP,
-                             GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_DITHER, GL_LIGHTING,
-                             GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_NORMALIZE, GL_RESCALE_NORMAL,
-                             GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
-                             GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE,
-                             GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_COLOR_SUM, GL_FOG, GL_MULTISAMPLE,
-                             GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE,
-                             GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP,
-                             GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
+    std::vector<GLenum> v;
+    for (const Capability& c : kCapabilities) v.push_back(c.cap);
     for (int i = 0; i < kMaxLights; ++i) v.push_back(GL_LIGHT0 + i);
     for (int i = 0; i < kMaxClipPlanes; ++i) v.push_back(GL_CLIP_PLANE0 + i);
     for (GLenum c : kMiscCaps) v.push_back(c);
@@ -48,45 +92,8 @@ const std::vector<GLenum>& all_enable_caps() {
 
 // One accessor for every server-side capability: reads or writes it.
 static bool* cap_slot(Context* ctx, GLenum cap) {
-  TextureUnitState& tu = ctx->texture.unit[ctx->texture.active];
-  switch (cap) {
-    case GL_ALPHA_TEST: return &ctx->color.alpha_test;
-    case GL_BLEND: return &ctx->color.blend;
-    case GL_COLOR_LOGIC_OP: return &ctx->color.logic_op;
-    case GL_INDEX_LOGIC_OP: return &ctx->color.index_logic_op;
-    case GL_DITHER: return &ctx->color.dither;
-    case GL_COLOR_MATERIAL: return &ctx->lighting.color_material;
-    case GL_LIGHTING: return &ctx->lighting.enabled;
-    case GL_CULL_FACE: return &ctx->polygon.cull;
-    case GL_POLYGON_SMOOTH: return &ctx->polygon.smooth;
-    case GL_POLYGON_STIPPLE: return &ctx->polygon.stipple;
-    case GL_POLYGON_OFFSET_FILL: return &ctx->polygon.offset_fill;
-    case GL_POLYGON_OFFSET_LINE: return &ctx->polygon.offset_line;
-    case GL_POLYGON_OFFSET_POINT: return &ctx->polygon.offset_point;
-    case GL_DEPTH_TEST: return &ctx->depth.test;
-    case GL_STENCIL_TEST: return &ctx->stencil.test;
-    case GL_SCISSOR_TEST: return &ctx->scissor.enabled;
-    case GL_LINE_SMOOTH: return &ctx->line.smooth;
-    case GL_LINE_STIPPLE: return &ctx->line.stipple;
-    case GL_POINT_SMOOTH: return &ctx->point.smooth;
-    case GL_NORMALIZE: return &ctx->transform.normalize;
-    case GL_RESCALE_NORMAL: return &ctx->transform.rescale_normal;
-    case GL_COLOR_SUM: return &ctx->fog.color_sum;
-    case GL_FOG: return &ctx->fog.enabled;
-    case GL_MULTISAMPLE: return &ctx->multisample.multisample;
-    case GL_SAMPLE_ALPHA_TO_COVERAGE: return &ctx->multisample.sample_alpha_to_coverage;
-    case GL_SAMPLE_ALPHA_TO_ONE: return &ctx->multisample.sample_alpha_to_one;
-    case GL_SAMPLE_COVERAGE: return &ctx->multisample.sample_coverage;
-    case GL_TEXTURE_1D: return &tu.enabled_1d;
-    case GL_TEXTURE_2D: return &tu.enabled_2d;
-    case GL_TEXTURE_3D: return &tu.enabled_3d;
-    case GL_TEXTURE_CUBE_MAP: return &tu.enabled_cube;
-    case GL_TEXTURE_GEN_S: return &tu.gen_s;
-    case GL_TEXTURE_GEN_T: return &tu.gen_t;
-    case GL_TEXTURE_GEN_R: return &tu.gen_r;
-    case GL_TEXTURE_GEN_Q: return &tu.gen_q;
-    default: break;
-  }
+  for (const Capability& c : kCapabilities)
+    if (c.cap == cap) return c.slot(ctx);
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &ctx->lighting.light[cap - GL_LIGHT0].enabled;
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
     return &ctx->transform.clip_enabled[cap - GL_CLIP_PLANE0];
@@ -552,5 +559,13 @@ void glPixelStorei(GLenum pname, GLint v) {
   }
 }
 void glPixelStoref(GLenum pname, GLfloat v) { glPixelStorei(pname, static_cast<GLint>(std::lround(v))); }
+
+// GL 1.3 multisample coverage: state only (the framebuffer is single sample).
+void glSampleCoverage(GLclampf value, GLboolean invert) {
+  SGL_DLIST(glSampleCoverage(value, invert));
+  SGL_OUTSIDE_BEGIN();
+  ctx->multisample.coverage_value = clamp01(value);
+  ctx->multisample.coverage_invert = invert != GL_FALSE;
+}
 
 }  // extern "C"

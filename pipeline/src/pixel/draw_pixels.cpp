@@ -179,7 +179,7 @@ using namespace sgl;
 static void draw_pixels_unpacked(const PixelImage& img) {
   SGL_GET_CTX();
   if (!ctx->current.raster.valid) return;
-  if (ctx->p3.render_mode != GL_RENDER) {
+  if (ctx->render_mode.mode != GL_RENDER) {
     feedback_raster_token(ctx, GL_DRAW_PIXEL_TOKEN);
     return;
   }
@@ -230,7 +230,7 @@ void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
   if (kind == PixelKind::Depth && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (kind == PixelKind::Stencil && !ctx->fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (!ctx->current.raster.valid || !ctx->fb.back.data) return;
-  if (ctx->p3.render_mode != GL_RENDER) {
+  if (ctx->render_mode.mode != GL_RENDER) {
     feedback_raster_token(ctx, GL_COPY_PIXEL_TOKEN);
     return;
   }

@@ -22,9 +22,9 @@ static void bitmap_unpacked(GLsizei w, GLsizei h, float xo, float yo, float xm, 
   SGL_GET_CTX();
   RasterPos& rp = ctx->current.raster;
   if (!rp.valid) return;
-  if (ctx->p3.render_mode == GL_FEEDBACK) {
+  if (ctx->render_mode.mode == GL_FEEDBACK) {
     feedback_raster_token(ctx, GL_BITMAP_TOKEN);
-  } else if (ctx->p3.render_mode == GL_RENDER && ctx->fb.back.data && w > 0 && h > 0) {
+  } else if (ctx->render_mode.mode == GL_RENDER && ctx->fb.back.data && w > 0 && h > 0) {
     constexpr float kEps = 1e-4f;
     const float fx = std::floor(rp.win[0] - xo + kEps), fy = std::floor(rp.win[1] - yo + kEps);
     // a corner beyond +-2^30 (or NaN: a huge or invalid origin) covers no

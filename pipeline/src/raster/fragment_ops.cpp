@@ -137,7 +137,7 @@ FragmentOps context_fragment_ops(Context* ctx) {
   ops.fog = &ctx->fog;
   for (int u = 0; u < kMaxTextureUnits; ++u) ops.env[u] = &ctx->texture.unit[u].env;
   ops.fb = &ctx->fb;
-  ops.samples_passed = ctx->p3.active_query ? &ctx->p3.samples_passed : nullptr;
+  ops.samples_passed = ctx->queries.active ? &ctx->queries.samples_passed : nullptr;
   return ops;
 }
 
@@ -182,7 +182,7 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
     if (ops.depth->mask) *dp = z;
   }
   if (stencil_on) write_stencil(sf.zpass);
-  if (ops.samples_passed) ++*ops.samples_passed;  // part 3: occlusion query (queries.cpp)
+  if (ops.samples_passed) ++*ops.samples_passed;  // occlusion query (queries.cpp)
 
   const bool mask_all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
   for (int bi = 0; bi < fs.nbuffers; ++bi) {

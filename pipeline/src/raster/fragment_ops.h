@@ -14,10 +14,10 @@ struct Fragment {
   double z;  // window z, offset applied, not yet clamped
   Vec4 color;
   Vec4 secondary;
-  Vec4 texcoord[kMaxTextureUnits];  // part 2: texturing
-  float fogcoord;                   // part 2: fog
+  Vec4 texcoord[kMaxTextureUnits];  // texturing
+  float fogcoord;                   // fog
   float coverage = 1.0f;            // antialiasing: multiplies alpha (GL 1.5 3.12)
-  float tex_deriv[kMaxTextureUnits][6] = {};  // part 2: d(s/q,t/q,r/q)/dx, /dy for the LOD
+  float tex_deriv[kMaxTextureUnits][6] = {};  // d(s/q,t/q,r/q)/dx, /dy for the LOD
 };
 
 // Per-primitive choices taken once, not per fragment.
@@ -26,10 +26,10 @@ struct FragmentState {
   int nbuffers;
   bool color_sum;
   bool back_face;  // selects the back stencil state
-  bool texturing;  // part 2: some unit has an enabled, complete texture
-  TextureObject* tex[kMaxTextureUnits];  // part 2: per unit, null when off (chosen per primitive)
+  bool texturing;  // some unit has an enabled, complete texture
+  TextureObject* tex[kMaxTextureUnits];  // per unit, null when off (chosen per primitive)
   int tex_target[kMaxTextureUnits];
-  bool fog;        // part 2: GL_FOG
+  bool fog;        // GL_FOG
   unsigned lod_units;  // bit u: unit u's texture needs the level of detail (mipmaps or min != mag filter)
 };
 
@@ -50,7 +50,7 @@ struct FragmentOps {
 };
 FragmentOps context_fragment_ops(Context* ctx);
 
-// Runs texturing/colour sum (part 2 hooks) and all per-fragment operations.
+// Runs texturing/colour sum and all per-fragment operations.
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
 // The same with the state given: no flush of queued work, no context.
 void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f);

@@ -151,7 +151,7 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
           f.secondary[k] = a.secondary[k] + p * (b.secondary[k] - a.secondary[k]);
         }
       }
-      if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, &f);  // part 2
+      if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, &f);
       // wide lines: the width pixels whose centres are nearest the line
       long j0 = width == 1 ? j : static_cast<long>(std::ceil(vc - width * 0.5 - 0.5));
       for (int w = 0; w < width; ++w) {

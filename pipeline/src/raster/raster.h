@@ -56,6 +56,10 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
 void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0,
                         const RasterVertex* v1, const RasterVertex* v2, bool front,
                         const RasterVertex* flat, double z_offset);
+// The fast path of a set-up triangle (triangle_fast.cpp): when its fragments
+// need only the depth and stencil tests, blending and an RGBA8 write, queues
+// its job and returns true.
+bool rasterize_fast(Context* ctx, const FragmentState& fs, const TriangleSetup& s);
 
 // Line segment a -> b. stipple_counter carries the line-stipple position
 // across the segments of a strip.

@@ -263,7 +263,7 @@ struct RasterQueue {
       const int64_t r = resets.load(std::memory_order_acquire);  // before cut: see below
       const int64_t c = cut.load(std::memory_order_acquire);
       if (stop.load(std::memory_order_acquire)) return;
-      if (c & kHalf) {  // split: run part 1 of [S, E), then wait for the end of the split
+      if (c & kHalf) {  // split: run the first half of [S, E), then wait for the end of the split
         const int64_t S = c & ~kHalf, E = split_end.load(std::memory_order_acquire);
         if (part_done[1].v.load(std::memory_order_relaxed) < E) {
           run_split(1, S, E);

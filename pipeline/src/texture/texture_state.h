@@ -1,4 +1,4 @@
-// Part 2 state that lives in the Context: per-unit texture environment,
+// Texture state that lives in the Context: per-unit texture environment,
 // texture coordinate generation and bindings (all GL_TEXTURE_BIT), texture
 // objects and their images, and the display-list table.
 //

@@ -1,6 +1,7 @@
 // Client vertex arrays: pointers, client state, glArrayElement and the draw
 // calls (each one is glBegin + glArrayElement per index + glEnd), the
-// interleaved formats and the client attribute stack.
+// interleaved formats, the client attribute stack, EXT_compiled_vertex_array
+// and EXT_vertex_array's pointer functions.
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -9,7 +10,7 @@
 #include "tnl/primitive.h"
 #include "tnl/vertex.h"
 #include "main/display_list.h"
-#include "main/buffer_objects.h"  // part 3
+#include "main/buffer_objects.h"
 
 using namespace sgl;
 
@@ -188,8 +189,8 @@ void draw_arrays(Context* ctx, GLenum mode, GLint first, GLsizei count) {
 }
 
 void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
-  if (ctx->p3.element_array_buffer) {  // the indices must lie inside the buffer
-    const BufferObject* b = find_buffer(ctx, ctx->p3.element_array_buffer);
+  if (ctx->buffer_objects.element_array_buffer) {  // the indices must lie inside the buffer
+    const BufferObject* b = find_buffer(ctx, ctx->buffer_objects.element_array_buffer);
     const uint64_t off = reinterpret_cast<uintptr_t>(indices);
     const uint64_t isz = type == GL_UNSIGNED_BYTE ? 1 : (type == GL_UNSIGNED_SHORT ? 2 : 4);
     if (!b || off > b->data.size() || uint64_t(count) * isz > b->data.size() - off) {
@@ -197,7 +198,7 @@ void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const 
       return;
     }
   }
-  indices = element_address(ctx, indices);  // part 3: GL_ELEMENT_ARRAY_BUFFER offset
+  indices = element_address(ctx, indices);  // GL_ELEMENT_ARRAY_BUFFER offset
   if (!indices) return;
   prim_begin(ctx, mode);
   if (ctx->client.vertex.enabled) cached_elements(ctx, count, type, indices);
@@ -214,7 +215,7 @@ void set_pointer(Context* ctx, ArrayState* a, GLint size, GLenum type, GLsizei s
   a->type = type;
   a->stride = stride;
   a->pointer = p;
-  bind_array_pointer(ctx, a, p);  // part 3: offset into the bound GL_ARRAY_BUFFER
+  bind_array_pointer(ctx, a, p);  // offset into the bound GL_ARRAY_BUFFER
 }
 
 ArrayState* client_array(Context* ctx, GLenum cap) {
@@ -328,7 +329,7 @@ void glGetPointerv(GLenum pname, GLvoid** out) {
 }
 
 void glArrayElement(GLint i) {
-  if (Context* c = current_context(); c && dlist_active(c)) {  // part 2: compiled as its attributes
+  if (Context* c = current_context(); c && dlist_active(c)) {  // compiled as its attributes
     array_element(c, i);
     return;
   }
@@ -340,7 +341,7 @@ void glArrayElement(GLint i) {
 
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   if (Context* c = current_context(); c && dlist_active(c) && valid_mode(mode) && count >= 0) {
-    glBegin(mode);  // part 2: the arrays are dereferenced at compile time
+    glBegin(mode);  // the arrays are dereferenced at compile time
     for (GLsizei k = 0; k < count; ++k) array_element(c, first + k);
     glEnd();
     return;
@@ -354,7 +355,7 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
 
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   if (Context* c = current_context(); c && dlist_active(c) && valid_mode(mode) && valid_index_type(type) && count >= 0) {
-    glBegin(mode);  // part 2: the arrays are dereferenced at compile time
+    glBegin(mode);  // the arrays are dereferenced at compile time
     for (GLsizei k = 0; k < count; ++k) array_element(c, static_cast<GLint>(index_at(type, indices, k)));
     glEnd();
     return;
@@ -368,7 +369,7 @@ void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indic
 
 void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices) {
   if (Context* c = current_context(); c && dlist_active(c) && end >= start) {
-    glDrawElements(mode, count, type, indices);  // part 2: compiled like glDrawElements
+    glDrawElements(mode, count, type, indices);  // compiled like glDrawElements
     return;
   }
   SGL_OUTSIDE_BEGIN();
@@ -379,7 +380,7 @@ void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, G
 
 void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
   if (Context* c = current_context(); c && dlist_active(c) && primcount >= 0) {
-    for (GLsizei p = 0; p < primcount; ++p) glDrawArrays(mode, first[p], count[p]);  // part 2
+    for (GLsizei p = 0; p < primcount; ++p) glDrawArrays(mode, first[p], count[p]);
     return;
   }
   SGL_OUTSIDE_BEGIN();
@@ -393,7 +394,7 @@ void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GL
 void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const GLvoid* const* indices,
                          GLsizei primcount) {
   if (Context* c = current_context(); c && dlist_active(c) && primcount >= 0) {
-    for (GLsizei p = 0; p < primcount; ++p) glDrawElements(mode, count[p], type, indices[p]);  // part 2
+    for (GLsizei p = 0; p < primcount; ++p) glDrawElements(mode, count[p], type, indices[p]);
     return;
   }
   SGL_OUTSIDE_BEGIN();
@@ -462,6 +463,50 @@ void glPopClientAttrib(void) {
   if (r.mask & GL_CLIENT_VERTEX_ARRAY_BIT) ctx->client = r.client;
   if (r.mask & GL_CLIENT_PIXEL_STORE_BIT) ctx->pixel_store = r.pixel_store;
   ctx->client_attrib_stack.pop_back();
+}
+
+// EXT_compiled_vertex_array: a hint, nothing is cached.
+// Locked ranges: GL_INVALID_VALUE for a negative first or a count < 1,
+// GL_INVALID_OPERATION when already locked / not locked.
+
+void glLockArraysEXT(GLint first, GLsizei count) {
+  SGL_OUTSIDE_BEGIN();
+  if (first < 0 || count <= 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if (ctx->arrays_locked) SGL_ERROR(GL_INVALID_OPERATION, );
+  ctx->arrays_locked = true;
+}
+
+void glUnlockArraysEXT(void) {
+  SGL_OUTSIDE_BEGIN();
+  if (!ctx->arrays_locked) SGL_ERROR(GL_INVALID_OPERATION, );
+  ctx->arrays_locked = false;
+}
+
+// EXT_vertex_array: count is how many elements the application promises; the
+// core functions read what a draw asks for, as in GL 1.1.
+void glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* p) {
+  (void)count;
+  glVertexPointer(size, type, stride, p);
+}
+void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void* p) {
+  (void)count;
+  glNormalPointer(type, stride, p);
+}
+void glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* p) {
+  (void)count;
+  glColorPointer(size, type, stride, p);
+}
+void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void* p) {
+  (void)count;
+  glIndexPointer(type, stride, p);
+}
+void glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void* p) {
+  (void)count;
+  glTexCoordPointer(size, type, stride, p);
+}
+void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean* p) {
+  (void)count;
+  glEdgeFlagPointer(stride, p);
 }
 
 }  // extern "C"

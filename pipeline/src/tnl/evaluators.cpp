@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "main/display_list.h"
-#include "main/state_part3.h"
+#include "tnl/evaluators.h"
 #include "tnl/vertex.h"
 
 namespace sgl {
@@ -27,7 +27,7 @@ int map_slot(GLenum target, GLenum base) {
 }
 
 void init_maps(Context* ctx) {
-  Part3State& p = ctx->p3;
+  EvaluatorState& p = ctx->eval;
   if (p.maps_initialized) return;
   p.maps_initialized = true;
   // Initial control point of each map (GL 1.5 table 6.28): order 1.
@@ -124,9 +124,9 @@ void emit_evaluated(Context* ctx, const float* vtx, int vk, const float* color, 
 
 }  // namespace
 
-void eval_coord1(Context* ctx, float u) {
+static void eval_coord1(Context* ctx, float u) {
   init_maps(ctx);
-  Part3State& p = ctx->p3;
+  EvaluatorState& p = ctx->eval;
   int vs = enabled(ctx, GL_MAP1_VERTEX_4) ? 8 : enabled(ctx, GL_MAP1_VERTEX_3) ? 7 : -1;
   if (vs < 0) return;
   float vtx[4], col[4], idx[1], nrm[3], tex[4];
@@ -143,9 +143,9 @@ void eval_coord1(Context* ctx, float u) {
                  tk ? tex : nullptr, tk);
 }
 
-void eval_coord2(Context* ctx, float u, float v) {
+static void eval_coord2(Context* ctx, float u, float v) {
   init_maps(ctx);
-  Part3State& p = ctx->p3;
+  EvaluatorState& p = ctx->eval;
   int vs = enabled(ctx, GL_MAP2_VERTEX_4) ? 8 : enabled(ctx, GL_MAP2_VERTEX_3) ? 7 : -1;
   if (vs < 0) return;
   float vtx[4], du[4], dv[4], col[4], idx[1], nrm[3], tex[4];
@@ -184,7 +184,7 @@ static void map1(Context* ctx, GLenum target, float u1, float u2, int stride, in
   if (s < 0) SGL_ERROR(GL_INVALID_ENUM, );
   const int k = kMapComponents[s];
   if (u1 == u2 || stride < k || order < 1 || order > kMaxEvalOrder) SGL_ERROR(GL_INVALID_VALUE, );
-  EvalMap& m = ctx->p3.map1[s];
+  EvalMap& m = ctx->eval.map1[s];
   m.k = k;
   m.uorder = order;
   m.vorder = 1;
@@ -204,7 +204,7 @@ static void map2(Context* ctx, GLenum target, float u1, float u2, int ustride, i
   if (u1 == u2 || v1 == v2 || ustride < k || vstride < k || uorder < 1 || uorder > kMaxEvalOrder || vorder < 1 ||
       vorder > kMaxEvalOrder)
     SGL_ERROR(GL_INVALID_VALUE, );
-  EvalMap& m = ctx->p3.map2[s];
+  EvalMap& m = ctx->eval.map2[s];
   m.k = k;
   m.uorder = uorder;
   m.vorder = vorder;
@@ -239,9 +239,9 @@ static void get_map(GLenum target, GLenum query, T* v) {
   bool two = false;
   int s = map_slot(target, GL_MAP1_COLOR_4);
   if (s >= 0) {
-    m = &ctx->p3.map1[s];
+    m = &ctx->eval.map1[s];
   } else if ((s = map_slot(target, GL_MAP2_COLOR_4)) >= 0) {
-    m = &ctx->p3.map2[s];
+    m = &ctx->eval.map2[s];
     two = true;
   } else {
     SGL_ERROR(GL_INVALID_ENUM, );
@@ -271,7 +271,7 @@ static void get_map(GLenum target, GLenum query, T* v) {
 }
 
 void push_eval_state(Context* ctx, EvalGrid* out) {
-  *out = ctx->p3.grid;
+  *out = ctx->eval.grid;
   out->pushed_enables.clear();
   for (GLenum cap = GL_MAP1_COLOR_4; cap <= GL_MAP1_VERTEX_4; ++cap) out->pushed_enables.push_back({cap, enabled(ctx, cap)});
   for (GLenum cap = GL_MAP2_COLOR_4; cap <= GL_MAP2_VERTEX_4; ++cap) out->pushed_enables.push_back({cap, enabled(ctx, cap)});
@@ -279,8 +279,8 @@ void push_eval_state(Context* ctx, EvalGrid* out) {
 }
 
 void pop_eval_state(Context* ctx, const EvalGrid& saved) {
-  ctx->p3.grid = saved;
-  ctx->p3.grid.pushed_enables.clear();
+  ctx->eval.grid = saved;
+  ctx->eval.grid.pushed_enables.clear();
   for (const auto& e : saved.pushed_enables) set_enable(ctx, e.first, e.second);
 }
 
@@ -297,7 +297,7 @@ static void eval_mesh1(GLenum mode, GLint i1, GLint i2) {
     case GL_LINE: prim = GL_LINE_STRIP; break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
-  const EvalGrid& g = ctx->p3.grid;
+  const EvalGrid& g = ctx->eval.grid;
   float du = (g.u2_1 - g.u1_1) / float(g.un1);
   glBegin(prim);
   for (GLint i = i1; i <= i2; ++i) eval_coord1(ctx, i == g.un1 ? g.u2_1 : g.u1_1 + float(i) * du);
@@ -308,7 +308,7 @@ static void eval_mesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   SGL_DLIST(eval_mesh2(mode, i1, i2, j1, j2));
   SGL_OUTSIDE_BEGIN();
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) SGL_ERROR(GL_INVALID_ENUM, );
-  const EvalGrid& g = ctx->p3.grid;
+  const EvalGrid& g = ctx->eval.grid;
   float du = (g.u2_2 - g.u1_2) / float(g.un2), dv = (g.v2_2 - g.v1_2) / float(g.vn2);
   auto U = [&](GLint i) { return i == g.un2 ? g.u2_2 : g.u1_2 + float(i) * du; };
   auto V = [&](GLint j) { return j == g.vn2 ? g.v2_2 : g.v1_2 + float(j) * dv; };
@@ -393,16 +393,16 @@ void glMapGrid1f(GLint un, GLfloat u1, GLfloat u2) {
   SGL_DLIST(glMapGrid1f(un, u1, u2));
   SGL_OUTSIDE_BEGIN();
   if (un < 1) SGL_ERROR(GL_INVALID_VALUE, );
-  ctx->p3.grid.un1 = un;
-  ctx->p3.grid.u1_1 = u1;
-  ctx->p3.grid.u2_1 = u2;
+  ctx->eval.grid.un1 = un;
+  ctx->eval.grid.u1_1 = u1;
+  ctx->eval.grid.u2_1 = u2;
 }
 void glMapGrid1d(GLint un, GLdouble u1, GLdouble u2) { glMapGrid1f(un, float(u1), float(u2)); }
 void glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) {
   SGL_DLIST(glMapGrid2f(un, u1, u2, vn, v1, v2));
   SGL_OUTSIDE_BEGIN();
   if (un < 1 || vn < 1) SGL_ERROR(GL_INVALID_VALUE, );
-  EvalGrid& g = ctx->p3.grid;
+  EvalGrid& g = ctx->eval.grid;
   g.un2 = un;
   g.u1_2 = u1;
   g.u2_2 = u2;
@@ -425,12 +425,12 @@ void glEvalCoord2dv(const GLdouble* u) { eval2_entry(float(u[0]), float(u[1])); 
 
 void glEvalPoint1(GLint i) {
   SGL_GET_CTX();
-  const EvalGrid& g = ctx->p3.grid;
+  const EvalGrid& g = ctx->eval.grid;
   eval1_entry(i == g.un1 ? g.u2_1 : g.u1_1 + float(i) * (g.u2_1 - g.u1_1) / float(g.un1));
 }
 void glEvalPoint2(GLint i, GLint j) {
   SGL_GET_CTX();
-  const EvalGrid& g = ctx->p3.grid;
+  const EvalGrid& g = ctx->eval.grid;
   eval2_entry(i == g.un2 ? g.u2_2 : g.u1_2 + float(i) * (g.u2_2 - g.u1_2) / float(g.un2),
         j == g.vn2 ? g.v2_2 : g.v1_2 + float(j) * (g.v2_2 - g.v1_2) / float(g.vn2));
 }

@@ -14,8 +14,7 @@
 #include "tnl/clip.h"
 #include "tnl/lighting.h"
 #include "raster/raster.h"
-#include "main/select_feedback.h"  // part 3
-
+#include "main/select_feedback.h"
 namespace sgl {
 
 void prim_begin(Context* ctx, GLenum mode) {
@@ -281,7 +280,7 @@ void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_
     flat_v.color = provoking.color[f];
     flat_v.secondary = provoking.secondary[f];
   }
-  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+  if (ctx->render_mode.mode != GL_RENDER) {  // selection / feedback
     select_feedback_polygon(ctx, edge, rv, m, P.mode[face], flat ? &flat_v : nullptr);
     return;
   }
@@ -335,7 +334,7 @@ void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& p
     flat_v.color = provoking.color[0];
     flat_v.secondary = provoking.secondary[0];
   }
-  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+  if (ctx->render_mode.mode != GL_RENDER) {  // selection / feedback
     select_feedback_line(ctx, ra, rb, flat ? &flat_v : nullptr);
     return;
   }
@@ -357,7 +356,7 @@ void draw_point(Context* ctx, const Vertex& v) {
     size = std::fmin(std::fmax(size, ctx->point.size_min), ctx->point.size_max);
   }
   if (size > kMaxPointSize) size = kMaxPointSize;
-  if (ctx->p3.render_mode != GL_RENDER) {  // part 3: selection / feedback
+  if (ctx->render_mode.mode != GL_RENDER) {  // selection / feedback
     select_feedback_point(ctx, r);
     return;
   }

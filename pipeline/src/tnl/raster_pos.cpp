@@ -15,7 +15,7 @@ namespace sgl {
 
 static_assert(kRasterUnits == kMaxTextureUnits, "raster position carries every unit's coordinates");
 
-void set_raster_pos(Context* ctx, float x, float y, float z, float w) {
+static void set_raster_pos(Context* ctx, float x, float y, float z, float w) {
   Vertex v{};
   v.obj = vec4(x, y, z, w);
   v.edge = true;
@@ -42,10 +42,10 @@ void set_raster_pos(Context* ctx, float x, float y, float z, float w) {
     rp.distance = ctx->current.fogcoord;
   else
     rp.distance = std::sqrt(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
-  if (ctx->p3.render_mode == GL_SELECT) select_hit(ctx, rp.win[2]);
+  if (ctx->render_mode.mode == GL_SELECT) select_hit(ctx, rp.win[2]);
 }
 
-void set_window_pos(Context* ctx, float x, float y, float z) {
+static void set_window_pos(Context* ctx, float x, float y, float z) {
   RasterPos& rp = ctx->current.raster;
   const ViewportState& vp = ctx->viewport;
   rp.win[0] = x;
@@ -65,7 +65,7 @@ void set_window_pos(Context* ctx, float x, float y, float z) {
   rp.index = ctx->current.index;
   for (int u = 0; u < kMaxTextureUnits; ++u) rp.texcoord[u] = ctx->current.texcoord[u];
   rp.distance = ctx->current.fogcoord;
-  if (ctx->p3.render_mode == GL_SELECT) select_hit(ctx, rp.win[2]);
+  if (ctx->render_mode.mode == GL_SELECT) select_hit(ctx, rp.win[2]);
 }
 
 }  // namespace sgl

@@ -89,7 +89,7 @@ void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
   const LightingState& L = ctx->lighting;
   v->back_valid = false;
   if (L.enabled) {
-    if (use == VertexUse::kOnce && L.shade_model == GL_FLAT && ctx->p3.render_mode == GL_RENDER && ctx->in_begin &&
+    if (use == VertexUse::kOnce && L.shade_model == GL_FLAT && ctx->render_mode.mode == GL_RENDER && ctx->in_begin &&
         !provoking_next(ctx)) {
       v->color[0] = v->secondary[0] = Vec4{};
     } else {
@@ -105,15 +105,15 @@ void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
     Vec4 tc = ctx->current.texcoord[u];
     const TextureUnitState& tu = ctx->texture.unit[u];
     const bool read = use == VertexUse::kRasterPos || tu.enabled_1d || tu.enabled_2d || tu.enabled_3d || tu.enabled_cube ||
-                      (u == 0 && ctx->p3.render_mode == GL_FEEDBACK);
+                      (u == 0 && ctx->render_mode.mode == GL_FEEDBACK);
     if (!read) {
       v->texcoord[u] = tc;
       continue;
     }
-    apply_texgen(ctx, u, *v, &tc);  // part 2: texgen before the texture matrix
+    apply_texgen(ctx, u, *v, &tc);  // texgen before the texture matrix
     v->texcoord[u] = mat_apply(ctx->texture_matrix[u].top(), tc);
   }
-  if (ctx->fog.coord_src == GL_FRAGMENT_DEPTH) v->fogcoord = std::fabs(v->eye[2]);  // part 2: fog distance
+  if (ctx->fog.coord_src == GL_FRAGMENT_DEPTH) v->fogcoord = std::fabs(v->eye[2]);  // fog distance
 }
 
 static void load_top(Context* ctx, const Mat4& m) {

@@ -26,7 +26,7 @@ void apply_color_material(Context* ctx) {
 }
 
 void emit_vertex(Context* ctx, float x, float y, float z, float w) {
-  if (dlist_active(ctx)) {  // part 2: array elements compiled into a list
+  if (dlist_active(ctx)) {  // array elements compiled into a list
     dlist_record(ctx, [=] { api_vertex(x, y, z, w); });
     return;
   }

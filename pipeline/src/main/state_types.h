@@ -1,7 +1,8 @@
-// Part 3 state that lives in the Context: the raster position (part of
-// GL_CURRENT_BIT), pixel transfer and zoom (GL_PIXEL_MODE_BIT), evaluator
-// maps and grids, render mode (selection, feedback), buffer objects and
-// occlusion queries.
+// State structs of the Context (main/context.h) that have no stage header of
+// their own: the raster position (part of GL_CURRENT_BIT), pixel transfer and
+// zoom (GL_PIXEL_MODE_BIT), evaluator maps and grids, the render mode
+// (selection, feedback), buffer objects, occlusion queries and framebuffer
+// objects.
 #pragma once
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -120,21 +121,33 @@ struct FramebufferObject {
   FboAttachment depth, stencil;
 };
 
-struct Part3State {
-  GLenum render_mode = GL_RENDER;
+struct RenderModeState {  // glRenderMode, glSelectBuffer, glFeedbackBuffer (select_feedback.cpp)
+  GLenum mode = GL_RENDER;
   SelectState select;
   FeedbackState feedback;
+};
+
+struct EvaluatorState {  // glMap*, glMapGrid* (tnl/evaluators.cpp)
   EvalMap map1[9];   // GL_MAP1_COLOR_4 .. GL_MAP1_VERTEX_4 (0x0D90 + i)
   EvalMap map2[9];   // GL_MAP2_COLOR_4 .. GL_MAP2_VERTEX_4 (0x0DB0 + i)
   bool maps_initialized = false;
   EvalGrid grid;
-  std::map<GLuint, std::unique_ptr<BufferObject>> buffers;
-  GLuint next_buffer = 1;
+};
+
+struct BufferObjectState {  // ARB_vertex_buffer_object (buffer_objects.cpp)
+  std::map<GLuint, std::unique_ptr<BufferObject>> objects;
+  GLuint next_name = 1;
   GLuint array_buffer = 0, element_array_buffer = 0;
-  std::map<GLuint, std::unique_ptr<QueryObject>> queries;
-  GLuint next_query = 1;
-  GLuint active_query = 0;
+};
+
+struct QueryState {  // ARB_occlusion_query (queries.cpp)
+  std::map<GLuint, std::unique_ptr<QueryObject>> objects;
+  GLuint next_name = 1;
+  GLuint active = 0;
   uint64_t samples_passed = 0;  // counted in the fragment path while a query is active
+};
+
+struct FramebufferObjectState {  // EXT_framebuffer_object (framebuffer/framebuffer_object.cpp)
   std::map<GLuint, std::unique_ptr<Renderbuffer>> renderbuffers;
   std::map<GLuint, std::unique_ptr<FramebufferObject>> framebuffers;
   GLuint renderbuffer_binding = 0, framebuffer_binding = 0;
@@ -142,9 +155,8 @@ struct Part3State {
   // While a framebuffer object is bound, Context::fb is built from its
   // attachments and the window's framebuffer waits in window_fb.
   Framebuffer window_fb;
-  bool fbo_installed = false;
-  PixelVector<uint8_t> fbo_color;  // RGBA8 image of a texture colour attachment (or scratch)
-  bool arrays_locked = false;      // glLockArraysEXT (api_completion.cpp)
+  bool installed = false;
+  PixelVector<uint8_t> texture_color;  // RGBA8 image of a texture colour attachment (or scratch)
 };
 
 }  // namespace sgl

@@ -1,0 +1,303 @@
+// The textured span loop shared by triangle_textured.cpp (the scalar and
+// AVX2 builds of it) and triangle_textured_avx512.cpp (whose eight-lane rows
+// fall back to textured_row): a unit's texture as the loops read it, a
+// triangle's constants, one row, and the walk over a triangle's spans.
+// Internal linkage: each of the two files compiles its own copy under its
+// own instruction set attributes.
+#pragma once
+#include <algorithm>
+
+#include "raster/fog.h"
+#include "raster/raster.h"
+#include "raster/raster_queue.h"
+#include "raster/span.h"
+#include "texture/texture_env.h"
+#include "texture/texture_sample.h"
+
+namespace sgl {
+namespace {
+
+
+// A unit's texture as the loops read it, and its coordinates' terms: s, t,
+// q (components 0, 1, 3) at A, and B - A, C - A, in double.
+struct TexRead {
+  int unit;
+  const TextureObject* obj;
+  const TextureImage* im;
+  int level, w, h, b;
+  GLenum wrap_s, wrap_t;
+  bool linear;  // GL_LINEAR (both filters), else GL_NEAREST (no level of detail)
+  bool lod;     // the level of detail decides (fs.lod_units): sample_texture does
+  double nx[4], ny[4];  // interpolate_triangle_extras' Nx, Ny: the screen derivatives' terms
+  GLenum base;  // texture_env_base_format
+  double ta[4], tb[4], tc[4];
+};
+
+// sample_level(obj, 0, level, LINEAR or NEAREST, s, t, ...) for a 2D colour
+// texture: the interior case inline, the rest through sample_level.
+__attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, float t) {
+  if (r.linear) {
+    int i0, i1, j0, j1;
+    float a, bb;
+    wrap_linear(r.wrap_s, s, r.w, &i0, &i1, &a);
+    wrap_linear(r.wrap_t, t, r.h, &j0, &j1, &bb);
+    if (unsigned(i0) < unsigned(r.w) && unsigned(i1) < unsigned(r.w) && unsigned(j0) < unsigned(r.h) &&
+        unsigned(j1) < unsigned(r.h)) {
+      const float* q[4] = {r.im->texel(i0 + r.b, j0 + r.b, 0), r.im->texel(i1 + r.b, j0 + r.b, 0),
+                           r.im->texel(i0 + r.b, j1 + r.b, 0), r.im->texel(i1 + r.b, j1 + r.b, 0)};
+      const float wg[4] = {(1.0f - a) * (1.0f - bb), a * (1.0f - bb), (1.0f - a) * bb, a * bb};
+      Vec4 out = vec4(0, 0, 0, 0);
+      for (int n = 0; n < 4; ++n) {
+        if (wg[n] == 0.0f) continue;
+        for (int c = 0; c < 4; ++c) out[c] += wg[n] * q[n][c];
+      }
+      return out;
+    }
+    return sample_level(*r.obj, 0, r.level, GL_LINEAR, s, t, 0.0f, 2, false, 0.0f);
+  } else {
+    const int i = wrap_nearest(r.wrap_s, s, r.w), j = wrap_nearest(r.wrap_t, t, r.h);
+    if (unsigned(i) < unsigned(r.w) && unsigned(j) < unsigned(r.h)) {
+      const float* p = r.im->texel(i + r.b, j + r.b, 0);
+      return vec4(p[0], p[1], p[2], p[3]);
+    }
+    return sample_level(*r.obj, 0, r.level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
+  }
+}
+
+// A triangle's constants for the span loops.
+struct TexTri {
+  TexRead tr[kMaxTextureUnits];
+  int nunits = 0;
+  double inv_area;
+  float dB[4], dC[4];          // B - A, C - A of the primary colour
+  double f0, fb, fc;           // the fog coordinate's terms
+  bool depth_on, depth_write, stencil_on;
+  bool alpha_first;            // the alpha test needs the colour before the other tests
+  GLenum depth_func;
+  const StencilFace* sf;
+  uint8_t sref;
+  uint32_t smask;
+};
+
+__attribute__((always_inline)) inline void setup_tex_tri(const GeneralTri& g, TexTri* t) {
+  const TriangleSetup& s = *g.s;
+  const FragmentState& fs = g.fs;
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  // interpolate_triangle_extras' screen derivatives of the perspective weights
+  const double scale = double(kSubpixelOne) / double(s.area2);
+  double wx[3], wy[3];
+  for (int i = 0; i < 3; ++i) {
+    wx[i] = double(s.a[i]) * scale * s.v[i]->q;
+    wy[i] = double(s.b[i]) * scale * s.v[i]->q;
+  }
+  t->nunits = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!fs.tex[u]) continue;
+    const TextureObject& obj = *fs.tex[u];
+    TexRead& r = t->tr[t->nunits++];
+    r.unit = u;
+    r.obj = &obj;
+    r.level = obj.params.base_level;
+    r.im = &obj.image[0][r.level];
+    r.b = r.im->border;
+    r.w = r.im->width - 2 * r.b;
+    r.h = r.im->height - 2 * r.b;
+    r.wrap_s = obj.params.wrap_s;
+    r.wrap_t = obj.params.wrap_t;
+    r.linear = obj.params.mag_filter == GL_LINEAR;
+    r.lod = fs.lod_units & (1u << u);
+    r.base = texture_env_base_format(obj);
+    for (int k = 0; k < 4; ++k) {
+      r.ta[k] = A.texcoord[u][k];
+      r.tb[k] = B.texcoord[u][k] - r.ta[k];
+      r.tc[k] = C.texcoord[u][k] - r.ta[k];
+      r.nx[k] = r.ny[k] = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double c = s.v[i]->texcoord[u][k];
+        r.nx[k] += wx[i] * c;
+        r.ny[k] += wy[i] * c;
+      }
+    }
+  }
+  t->inv_area = 1.0 / double(s.area2);
+  for (int k = 0; k < 4; ++k) {
+    t->dB[k] = B.color[k] - A.color[k];
+    t->dC[k] = C.color[k] - A.color[k];
+  }
+  t->f0 = A.fogcoord;
+  t->fb = B.fogcoord - t->f0;
+  t->fc = C.fogcoord - t->f0;
+  t->depth_on = g.depth.test && g.ops.fb->has_depth();
+  t->depth_func = g.depth.func;
+  t->depth_write = g.depth.mask;
+  t->stencil_on = g.stencil.test && g.ops.fb->has_stencil();
+  t->sf = &g.stencil.face[fs.back_face ? 1 : 0];
+  t->sref = static_cast<uint8_t>(std::clamp(t->sf->ref, 0, 255));
+  t->smask = t->sf->value_mask & 0xFF;
+  t->alpha_first = g.cb.alpha_test;
+}
+
+// The pixels [xa, xb) of row y, every one inside the triangle; e0..e2 are
+// the edge values at xa. srow, drow: the stencil and depth rows when tested.
+__attribute__((always_inline)) inline void textured_row(const GeneralTri& g, const TexTri& t, int y, int xa, int xb,
+                                                        int64_t e0, int64_t e1, int64_t e2, uint8_t* srow,
+                                                        uint32_t* drow, uint8_t* crow) {
+  const TriangleSetup& s = *g.s;
+  const FragmentState& fs = g.fs;
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  const ColorBufferState& cb = g.cb;
+  const bool dst_alpha = fs.buffers[0]->alpha;  // blend_pixel's destination alpha
+  const StencilFace& sf = *t.sf;
+  const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
+  for (int x = xa; x < xb; ++x, e0 += st0, e1 += st1, e2 += st2) {
+    double l0, l1, l2;
+    barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
+    double z;
+    if (s.z_plane)
+      z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
+    else
+      z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+    // the fragment's colour as process_fragment_ops has it before its tests
+    auto shade = [&]() __attribute__((always_inline)) {
+      const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+      Vec4 primary;
+      if (!s.flat) {
+        const double inv = 1.0 / (w0 + w1 + w2);
+        const float p1 = float(w1 * inv), p2 = float(w2 * inv);
+        for (int k = 0; k < 4; ++k) primary[k] = A.color[k] + p1 * t.dB[k] + p2 * t.dC[k];
+      } else {
+        primary = s.flat_color;
+      }
+      // interpolate_triangle_extras' weights and coordinates
+      double W = 0.0;
+      W += w0;
+      W += w1;
+      W += w2;
+      const double invW = W != 0.0 ? 1.0 / W : 0.0;
+      const double q1 = w1 * invW, q2 = w2 * invW;
+      // apply_texturing: every unit samples, then the environments in unit order
+      Vec4 unit_tex[kMaxTextureUnits];
+      bool ok[kMaxTextureUnits] = {};
+      for (int n = 0; n < t.nunits; ++n) {
+        const TexRead& r = t.tr[n];
+        const float tc0 = float(r.ta[0] + q1 * r.tb[0] + q2 * r.tc[0]);
+        const float tc1 = float(r.ta[1] + q1 * r.tb[1] + q2 * r.tc[1]);
+        const float tc3 = float(r.ta[3] + q1 * r.tb[3] + q2 * r.tc[3]);
+        const float q = tc3 != 0.0f ? tc3 : 1.0f;
+        ok[r.unit] = true;
+        if (!r.lod) {
+          unit_tex[r.unit] = sample_2d(r, tc0 / q, tc1 / q);
+          continue;
+        }
+        // the derivatives of s/q and t/q (what a 2D texture's lambda reads)
+        float d[6] = {};
+        double N[4];
+        const double wv[3] = {w0, w1, w2};
+        for (int k : {0, 1, 3}) {
+          N[k] = 0.0;
+          for (int i = 0; i < 3; ++i) N[k] += wv[i] * double(s.v[i]->texcoord[r.unit][k]);
+        }
+        const double nq = N[3];
+        if (nq != 0.0) {
+          const double inv2 = 1.0 / (nq * nq);
+          for (int k = 0; k < 2; ++k) {
+            d[k] = float((r.nx[k] * nq - N[k] * r.nx[3]) * inv2);
+            d[3 + k] = float((r.ny[k] * nq - N[k] * r.ny[3]) * inv2);
+          }
+        }
+        const float lambda = texture_lod(*r.obj, kTex2D, d, g.env[r.unit].lod_bias);
+        unit_tex[r.unit] = sample_texture(*r.obj, kTex2D, tc0 / q, tc1 / q, 0.0f, lambda);
+      }
+      Vec4 c = primary;
+      for (int n = 0; n < t.nunits; ++n) {
+        const int u = t.tr[n].unit;
+        const TexEnvState& env = g.env[u];
+        if (env.mode == GL_COMBINE) c = texture_combine(env, unit_tex[u], c, primary, unit_tex, ok);
+        else c = texture_function(env.mode, t.tr[n].base, c, unit_tex[u], env.color);
+      }
+      if (fs.fog) c = apply_fog(g.fog, float(t.f0 + q1 * t.fb + q2 * t.fc), c);
+      for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);  // (coverage is 1: no antialiasing)
+      return c;
+    };
+    Vec4 c;
+    if (t.alpha_first) {
+      c = shade();
+      if (!alpha_test_passes(cb, c[3])) continue;
+    }
+    uint8_t* sp = t.stencil_on ? srow + x : nullptr;
+    if (t.stencil_on && !compare_func(sf.func, t.sref & t.smask, *sp & t.smask)) {
+      stencil_write(sp, sf.fail, t.sref, sf.write_mask);
+      continue;
+    }
+    if (t.depth_on) {
+      const uint32_t zi = depth_to_u24(z);
+      if (!compare_func(t.depth_func, zi, drow[x])) {
+        if (t.stencil_on) stencil_write(sp, sf.zfail, t.sref, sf.write_mask);
+        continue;
+      }
+      if (t.depth_write) drow[x] = zi;
+    }
+    if (t.stencil_on) stencil_write(sp, sf.zpass, t.sref, sf.write_mask);
+    if (!t.alpha_first) c = shade();
+    uint8_t* px = crow + 4 * size_t(x);
+    if (cb.blend) {
+      blend_pixel(cb, c.v, px, px, dst_alpha);
+    } else {
+      for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
+    }
+  }
+}
+
+// The rows of g's triangle inside [x0, x1) x [y0, y1): the first pixel of
+// each covered span and its edge values, handed to row(y, xa, xb, e0, e1,
+// e2, srow, drow, crow).
+template <typename Row>
+__attribute__((always_inline)) inline void for_each_span(const GeneralTri& g, const TexTri& t, int x0, int y0, int x1,
+                                                         int y1, Row&& row) {
+  const TriangleSetup& s = *g.s;
+  Framebuffer& fbuf = *g.ops.fb;
+  ColorBuffer& out = *g.fs.buffers[0];
+  x0 = std::max(x0, s.minx);
+  y0 = std::max(y0, s.miny);
+  x1 = std::min(x1, s.maxx);
+  y1 = std::min(y1, s.maxy);
+  if (x0 >= x1 || y0 >= y1) return;
+  const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
+  const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
+  for (int y = y0; y < y1; ++y) {
+    const int64_t py = int64_t(y) * kSubpixelOne + kSubpixelOne / 2;
+    int64_t e[3];
+    for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px0 + s.b[i] * py + s.c[i];
+    int xa, xb;
+    row_span(s, e, x0, x1, &xa, &xb);
+    if (xa >= xb) continue;
+    const int64_t e0 = e[0] + st0 * int64_t(xa - x0), e1 = e[1] + st1 * int64_t(xa - x0),
+                  e2 = e[2] + st2 * int64_t(xa - x0);
+    uint8_t* srow = t.stencil_on ? fbuf.stencil_at(0, y) : nullptr;
+    uint32_t* drow = t.depth_on ? fbuf.depth_at(0, y) : nullptr;
+    row(y, xa, xb, e0, e1, e2, srow, drow, out.pixel(0, y));
+  }
+}
+
+__attribute__((always_inline)) inline void textured_rows_body(const GeneralTri& g, int x0, int y0, int x1, int y1) {
+  TexTri t;
+  setup_tex_tri(g, &t);
+  for_each_span(g, t, x0, y0, x1, y1,
+                [&](int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint8_t* srow, uint32_t* drow,
+                    uint8_t* crow) __attribute__((always_inline)) {
+                  textured_row(g, t, y, xa, xb, e0, e1, e2, srow, drow, crow);
+                });
+}
+
+}  // namespace
+
+#if defined(__x86_64__)
+// The rows eight pixels at a time (triangle_textured_avx512.cpp).
+void textured_rows_avx512(const GeneralTri& g, int x0, int y0, int x1, int y1);
+#endif
+
+}  // namespace sgl
