@@ -9,8 +9,8 @@ Backend& soft_backend() {
   static Backend b = [] {
     Backend r;
     r.name = "softgl";
-    std::string missing = r.gl.load([](const char* n) { return softgl_get_proc_address(n); });
-    if (!missing.empty()) throw std::runtime_error("softgl lacks " + missing);
+    // what softgl lacks (EntryPoints.EveryApiModelEntryPointResolves lists it) stays null
+    r.gl.load([](const char* n) { return softgl_get_proc_address(n); });
     r.create_ext = &OSMesaCreateContextExt;
     r.make_current = &OSMesaMakeCurrent;
     r.destroy = &OSMesaDestroyContext;
@@ -44,9 +44,9 @@ Backend* mesa_backend(std::string* why) {
       reason = "libOSMesa lacks the OSMesa entry points";
       return nullptr;
     }
-    std::string missing = r->gl.load([gpa](const char* n) { return reinterpret_cast<void*>(gpa(n)); });
-    if (!missing.empty()) {
-      reason = "libOSMesa lacks " + missing;
+    r->gl.load([gpa](const char* n) { return reinterpret_cast<void*>(gpa(n)); });
+    if (!r->gl.glBegin || !r->gl.glReadPixels) {
+      reason = "libOSMesa lacks GL 1.x";
       return nullptr;
     }
     return r;

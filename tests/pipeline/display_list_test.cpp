@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "part2_test_util.h"
+#include "soft_context.h"
 
 namespace {
 

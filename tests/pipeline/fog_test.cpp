@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "raster/fog.h"
-#include "part2_test_util.h"
+#include "soft_context.h"
 
 using namespace sgl;
 

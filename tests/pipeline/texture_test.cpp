@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "part2_test_util.h"
+#include "soft_context.h"
 #include "tnl/texgen.h"
 #include "texture/texture_env.h"
 #include "texture/texture_object.h"
@@ -638,8 +638,8 @@ TEST(TextureState, PushAttribKeepsObjectParametersAndAllUnitEnables) {
 
 namespace {
 
-// Initial values of part 2's state (GL 1.5 tables 6.13-6.19 and 6.31-6.32).
-TEST(Part2State, InitialValuesTable) {
+// Initial values of the texture, fog and display-list state (GL 1.5 tables 6.13-6.19 and 6.31-6.32).
+TEST(TextureState, InitialValuesTable) {
   SoftContext sc;
   struct Row {
     GLenum pname;

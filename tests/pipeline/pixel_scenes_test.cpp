@@ -1,4 +1,4 @@
-// Part 3 scene tests through the OSMesa API: bitmap text, DrawPixels with
+// Scene tests of the pixel path, accumulation and evaluators through the OSMesa API: bitmap text, DrawPixels with
 // zoom and pixel transfer, CopyPixels, accumulation motion blur and an
 // evaluator surface, each (a) exactly against our golden PNG and (b) against
 // Mesa's OSMesa within image_compare.h's tolerance (colour +-2/255 with the
@@ -11,12 +11,12 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "gl_api_part3.h"
+#include "gl_api.h"
 #include "image_compare.h"
 
 namespace {
 
-struct Scene3 {
+struct PixelSceneCase {
   std::string name;
   int w, h;
   bool accum;
@@ -24,7 +24,7 @@ struct Scene3 {
   int max_mismatch;
 };
 
-Image render3(Backend& b, const Scene3& s) {
+Image render3(Backend& b, const PixelSceneCase& s) {
   Image img;
   img.w = s.w;
   img.h = s.h;
@@ -61,57 +61,55 @@ const GLubyte kGlyphA[13] = {0x00, 0x00, 0xc3, 0xc3, 0xc3, 0xff, 0xc3, 0xc3, 0x6
 const GLubyte kGlyphB[13] = {0x00, 0x00, 0xfe, 0xc3, 0xc3, 0xc3, 0xfe, 0xc3, 0xc3, 0xc3, 0xfe, 0x00, 0x00};
 const GLubyte kGlyphG[13] = {0x00, 0x00, 0x3e, 0x63, 0xc3, 0xc7, 0xc0, 0xc0, 0xc0, 0x63, 0x3e, 0x00, 0x00};
 
-void draw_string(const GLApi& gl, const GLApi3& g3, const char* s) {
+void draw_string(const GLApi& gl, const char* s) {
   for (; *s; ++s) {
     const GLubyte* g = *s == 'A' ? kGlyphA : *s == 'B' ? kGlyphB : kGlyphG;
-    g3.glBitmap(8, 13, 0.0f, 2.0f, 9.0f, 0.0f, g);
+    gl.glBitmap(8, 13, 0.0f, 2.0f, 9.0f, 0.0f, g);
   }
   (void)gl;
 }
 
 void scene_bitmap_text(const GLApi& gl, int w, int h) {
-  const GLApi3& g3 = gl3_for(gl);
   gl.glClearColor(0.1f, 0.1f, 0.2f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   ortho_window(gl, w, h);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl.glColor3f(1, 1, 0);
-  g3.glRasterPos2i(4, 80);
-  draw_string(gl, g3, "ABGABG");
+  gl.glRasterPos2i(4, 80);
+  draw_string(gl, "ABGABG");
   gl.glColor3f(0, 1, 0.5f);
-  g3.glRasterPos2f(10.5f, 60.25f);
-  draw_string(gl, g3, "GABBA");
+  gl.glRasterPos2f(10.5f, 60.25f);
+  draw_string(gl, "GABBA");
   // colour is latched at glRasterPos, not at glBitmap
   gl.glColor3f(1, 0, 0);
-  g3.glRasterPos2i(20, 40);
+  gl.glRasterPos2i(20, 40);
   gl.glColor3f(0, 0, 1);
-  draw_string(gl, g3, "BAG");
+  draw_string(gl, "BAG");
   // raster position through the modelview, blended, and a clipped one
   gl.glEnable(GL_BLEND);
   gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   gl.glPushMatrix();
   gl.glTranslatef(30, 10, 0);
   gl.glColor4f(1, 1, 1, 0.5f);
-  g3.glRasterPos2i(0, 0);
-  draw_string(gl, g3, "AAAA");
+  gl.glRasterPos2i(0, 0);
+  draw_string(gl, "AAAA");
   gl.glPopMatrix();
   gl.glFinish();  // Mesa caches bitmaps and would draw them with the state after glDisable
   gl.glDisable(GL_BLEND);
-  g3.glRasterPos2i(-5, 20);  // invalid: nothing drawn, no advance
-  draw_string(gl, g3, "GGG");
+  gl.glRasterPos2i(-5, 20);  // invalid: nothing drawn, no advance
+  draw_string(gl, "GGG");
   // glWindowPos and a bitmap partly outside the window
-  g3.glWindowPos2i(w - 20, 100);
-  draw_string(gl, g3, "ABG");
+  gl.glWindowPos2i(w - 20, 100);
+  draw_string(gl, "ABG");
   // LSB-first unpacking and a row length
   gl.glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
-  g3.glRasterPos2i(90, 40);
+  gl.glRasterPos2i(90, 40);
   gl.glColor3f(1, 0.5f, 0);
-  draw_string(gl, g3, "AB");
+  draw_string(gl, "AB");
   gl.glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
 }
 
 void scene_drawpixels_zoom(const GLApi& gl, int w, int h) {
-  const GLApi3& g3 = gl3_for(gl);
   gl.glClearColor(0.2f, 0.2f, 0.2f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   ortho_window(gl, w, h);
@@ -127,64 +125,63 @@ void scene_drawpixels_zoom(const GLApi& gl, int w, int h) {
       p565[i] = GLushort(((x * 2) << 11) | ((y * 4) << 5) | (x ^ y));
     }
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  g3.glRasterPos2i(4, 4);
-  g3.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  g3.glPixelZoom(2.0f, 2.0f);
-  g3.glRasterPos2i(24, 4);
-  g3.glDrawPixels(16, 16, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-  g3.glPixelZoom(-1.0f, 1.0f);
-  g3.glRasterPos2i(90, 4);
-  g3.glDrawPixels(16, 16, GL_LUMINANCE, GL_UNSIGNED_BYTE, lum.data());
-  g3.glPixelZoom(1.0f, -2.0f);
-  g3.glRasterPos2i(96, 60);
-  g3.glDrawPixels(16, 16, GL_BGRA, GL_UNSIGNED_BYTE, rgba.data());
-  g3.glPixelZoom(3.0f, 1.0f);
-  g3.glRasterPos2i(4, 64);
-  g3.glDrawPixels(16, 16, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, p565.data());
-  g3.glPixelZoom(1.0f, 1.0f);
+  gl.glRasterPos2i(4, 4);
+  gl.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl.glPixelZoom(2.0f, 2.0f);
+  gl.glRasterPos2i(24, 4);
+  gl.glDrawPixels(16, 16, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  gl.glPixelZoom(-1.0f, 1.0f);
+  gl.glRasterPos2i(90, 4);
+  gl.glDrawPixels(16, 16, GL_LUMINANCE, GL_UNSIGNED_BYTE, lum.data());
+  gl.glPixelZoom(1.0f, -2.0f);
+  gl.glRasterPos2i(96, 60);
+  gl.glDrawPixels(16, 16, GL_BGRA, GL_UNSIGNED_BYTE, rgba.data());
+  gl.glPixelZoom(3.0f, 1.0f);
+  gl.glRasterPos2i(4, 64);
+  gl.glDrawPixels(16, 16, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, p565.data());
+  gl.glPixelZoom(1.0f, 1.0f);
   // pixel transfer: scale and bias, then a colour map
-  g3.glPixelTransferf(GL_RED_SCALE, 0.5f);
-  g3.glPixelTransferf(GL_BLUE_BIAS, 0.25f);
-  g3.glRasterPos2i(60, 40);
-  g3.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  g3.glPixelTransferf(GL_RED_SCALE, 1.0f);
-  g3.glPixelTransferf(GL_BLUE_BIAS, 0.0f);
+  gl.glPixelTransferf(GL_RED_SCALE, 0.5f);
+  gl.glPixelTransferf(GL_BLUE_BIAS, 0.25f);
+  gl.glRasterPos2i(60, 40);
+  gl.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl.glPixelTransferf(GL_RED_SCALE, 1.0f);
+  gl.glPixelTransferf(GL_BLUE_BIAS, 0.0f);
   // 256-entry maps: how a component picks its entry (round or floor of
   // c * (size - 1)) then cannot differ between implementations
   std::vector<GLfloat> ramp(256);
   for (int i = 0; i < 256; ++i) ramp[i] = 1.0f - (i / 255.0f) * (i / 255.0f);
-  g3.glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 256, ramp.data());
+  gl.glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 256, ramp.data());
   // the other maps as identities (their initial one-entry {0} maps would
   // zero R, B and A, which Mesa does not do for B and A)
   std::vector<GLfloat> identity(256);
   for (int i = 0; i < 256; ++i) identity[i] = i / 255.0f;
-  g3.glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 256, identity.data());
-  g3.glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 256, identity.data());
-  g3.glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 256, identity.data());
-  g3.glPixelTransferf(GL_MAP_COLOR, 1.0f);
-  g3.glRasterPos2i(60, 90);
-  g3.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  g3.glPixelTransferf(GL_MAP_COLOR, 0.0f);
+  gl.glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 256, identity.data());
+  gl.glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 256, identity.data());
+  gl.glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 256, identity.data());
+  gl.glPixelTransferf(GL_MAP_COLOR, 1.0f);
+  gl.glRasterPos2i(60, 90);
+  gl.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl.glPixelTransferf(GL_MAP_COLOR, 0.0f);
   // depth-tested DrawPixels: the raster z decides
   gl.glEnable(GL_DEPTH_TEST);
   gl.glColor3f(1, 1, 1);
   gl.glRectf(100, 90, 124, 114);  // z = 0.5
-  g3.glRasterPos3f(96, 86, 0.5f);  // z window 0.25: in front
-  g3.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  g3.glRasterPos3f(112, 102, -0.5f);  // window 0.75: behind
-  g3.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl.glRasterPos3f(96, 86, 0.5f);  // z window 0.25: in front
+  gl.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl.glRasterPos3f(112, 102, -0.5f);  // window 0.75: behind
+  gl.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   gl.glDisable(GL_DEPTH_TEST);
   // CopyPixels with zoom
-  g3.glPixelZoom(0.5f, 0.5f);
-  g3.glRasterPos2i(4, 100);
-  g3.glCopyPixels(24, 4, 32, 32, GL_COLOR);
-  g3.glPixelZoom(1.0f, 1.0f);
+  gl.glPixelZoom(0.5f, 0.5f);
+  gl.glRasterPos2i(4, 100);
+  gl.glCopyPixels(24, 4, 32, 32, GL_COLOR);
+  gl.glPixelZoom(1.0f, 1.0f);
 }
 
 void scene_accum_motionblur(const GLApi& gl, int w, int h) {
-  const GLApi3& g3 = gl3_for(gl);
   ortho_window(gl, w, h);
-  g3.glClearAccum(0, 0, 0, 0);
+  gl.glClearAccum(0, 0, 0, 0);
   gl.glClear(GL_ACCUM_BUFFER_BIT);
   const int frames = 8;
   for (int i = 0; i < frames; ++i) {
@@ -198,15 +195,15 @@ void scene_accum_motionblur(const GLApi& gl, int w, int h) {
     gl.glVertex2f(120.0f, 110.0f - i * 4.0f);
     gl.glVertex2f(90.0f, 124.0f - i * 4.0f);
     gl.glEnd();
-    g3.glAccum(i == 0 ? GL_LOAD : GL_ACCUM, 1.0f / frames);
+    gl.glAccum(i == 0 ? GL_LOAD : GL_ACCUM, 1.0f / frames);
   }
-  g3.glAccum(GL_RETURN, 1.0f);
+  gl.glAccum(GL_RETURN, 1.0f);
   // ADD and MULT on a scissored part
   gl.glEnable(GL_SCISSOR_TEST);
   gl.glScissor(0, 0, 64, 32);
-  g3.glAccum(GL_MULT, 0.5f);
-  g3.glAccum(GL_ADD, 0.25f);
-  g3.glAccum(GL_RETURN, 1.5f);
+  gl.glAccum(GL_MULT, 0.5f);
+  gl.glAccum(GL_ADD, 0.25f);
+  gl.glAccum(GL_RETURN, 1.5f);
   gl.glDisable(GL_SCISSOR_TEST);
 }
 
@@ -218,7 +215,6 @@ const GLfloat kPatch[4][4][3] = {
     {{-1.5f, 1.5f, -1.0f}, {-0.5f, 1.5f, -0.5f}, {0.5f, 1.5f, 0.0f}, {1.5f, 1.5f, 1.0f}}};
 
 void scene_eval_surface(const GLApi& gl, int w, int h) {
-  const GLApi3& g3 = gl3_for(gl);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.glViewport(0, 0, w, h);
@@ -237,39 +233,38 @@ void scene_eval_surface(const GLApi& gl, int w, int h) {
   gl.glEnable(GL_LIGHT0);
   const GLfloat diff[4] = {0.9f, 0.6f, 0.3f, 1};
   gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diff);
-  g3.glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, &kPatch[0][0][0]);
+  gl.glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, &kPatch[0][0][0]);
   gl.glEnable(GL_MAP2_VERTEX_3);
   gl.glEnable(GL_AUTO_NORMAL);
   gl.glEnable(GL_NORMALIZE);
-  g3.glMapGrid2f(16, 0, 1, 16, 0, 1);
-  g3.glEvalMesh2(GL_FILL, 0, 16, 0, 16);
+  gl.glMapGrid2f(16, 0, 1, 16, 0, 1);
+  gl.glEvalMesh2(GL_FILL, 0, 16, 0, 16);
   gl.glDisable(GL_LIGHTING);
   gl.glColor3f(1, 1, 1);
   const GLfloat curve[4][3] = {{-1.8f, -1.8f, 0}, {-1, 2, 1}, {1, -2, 1}, {1.8f, 1.8f, 0}};
-  g3.glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, &curve[0][0]);
+  gl.glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, &curve[0][0]);
   gl.glEnable(GL_MAP1_VERTEX_3);
-  g3.glMapGrid1f(20, 0, 1);
-  g3.glEvalMesh1(GL_LINE, 0, 20);
+  gl.glMapGrid1f(20, 0, 1);
+  gl.glEvalMesh1(GL_LINE, 0, 20);
 }
 
 // Render to texture: a depth-tested scene into a 64x64 texture (colour) with
 // a depth renderbuffer, then the texture on a quad in perspective.
 void scene_render_to_texture(const GLApi& gl, int w, int h) {
-  const GLApi3& g3 = gl3_for(gl);
   GLuint tex = 0, fb = 0, rb = 0;
-  g3.glGenTextures(1, &tex);
-  g3.glBindTexture(GL_TEXTURE_2D, tex);
-  g3.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  g3.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  g3.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  g3.glGenFramebuffersEXT(1, &fb);
-  g3.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
-  g3.glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
-  g3.glGenRenderbuffersEXT(1, &rb);
-  g3.glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb);
-  g3.glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 64, 64);
-  g3.glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb);
-  if (g3.glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT) != GL_FRAMEBUFFER_COMPLETE_EXT) return;
+  gl.glGenTextures(1, &tex);
+  gl.glBindTexture(GL_TEXTURE_2D, tex);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  gl.glGenFramebuffersEXT(1, &fb);
+  gl.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
+  gl.glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
+  gl.glGenRenderbuffersEXT(1, &rb);
+  gl.glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb);
+  gl.glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 64, 64);
+  gl.glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb);
+  if (gl.glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT) != GL_FRAMEBUFFER_COMPLETE_EXT) return;
   gl.glViewport(0, 0, 64, 64);
   gl.glClearColor(0.2f, 0.3f, 0.4f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -287,7 +282,7 @@ void scene_render_to_texture(const GLApi& gl, int w, int h) {
   gl.glColor3f(1, 1, 0); gl.glVertex3f(0.9f, 0.5f, 0.0f);
   gl.glColor3f(1, 0, 1); gl.glVertex3f(0, -0.5f, 0.0f);
   gl.glEnd();
-  g3.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+  gl.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
   gl.glViewport(0, 0, w, h);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -302,36 +297,36 @@ void scene_render_to_texture(const GLApi& gl, int w, int h) {
   gl.glEnable(GL_TEXTURE_2D);
   gl.glColor3f(1, 1, 1);
   gl.glBegin(GL_QUADS);
-  g3.glTexCoord2f(0, 0); gl.glVertex3f(-1.5f, -1.5f, 0);
-  g3.glTexCoord2f(1, 0); gl.glVertex3f(1.5f, -1.5f, 0);
-  g3.glTexCoord2f(1, 1); gl.glVertex3f(1.5f, 1.5f, 0);
-  g3.glTexCoord2f(0, 1); gl.glVertex3f(-1.5f, 1.5f, 0);
+  gl.glTexCoord2f(0, 0); gl.glVertex3f(-1.5f, -1.5f, 0);
+  gl.glTexCoord2f(1, 0); gl.glVertex3f(1.5f, -1.5f, 0);
+  gl.glTexCoord2f(1, 1); gl.glVertex3f(1.5f, 1.5f, 0);
+  gl.glTexCoord2f(0, 1); gl.glVertex3f(-1.5f, 1.5f, 0);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_2D);
-  g3.glDeleteFramebuffersEXT(1, &fb);
+  gl.glDeleteFramebuffersEXT(1, &fb);
 }
 
-const std::vector<Scene3>& scenes3() {
-  static const std::vector<Scene3> s = {
-      {"p3_bitmap_text", 128, 128, false, scene_bitmap_text, 0},
-      {"p3_drawpixels_zoom", 128, 128, false, scene_drawpixels_zoom, 0},
-      {"p3_accum_motionblur", 128, 128, true, scene_accum_motionblur, 0},
-      {"p3_eval_surface", 128, 128, false, scene_eval_surface, 60},
-      {"p3_render_to_texture", 128, 128, false, scene_render_to_texture, 60},
+const std::vector<PixelSceneCase>& pixel_scenes() {
+  static const std::vector<PixelSceneCase> s = {
+      {"bitmap_text", 128, 128, false, scene_bitmap_text, 0},
+      {"drawpixels_zoom", 128, 128, false, scene_drawpixels_zoom, 0},
+      {"accum_motionblur", 128, 128, true, scene_accum_motionblur, 0},
+      {"eval_surface", 128, 128, false, scene_eval_surface, 60},
+      {"render_to_texture", 128, 128, false, scene_render_to_texture, 60},
   };
   return s;
 }
 
-class Part3Scene : public ::testing::TestWithParam<Scene3> {};
+class PixelScene : public ::testing::TestWithParam<PixelSceneCase> {};
 
-TEST_P(Part3Scene, MatchesGolden) {
-  const Scene3& s = GetParam();
+TEST_P(PixelScene, MatchesGolden) {
+  const PixelSceneCase& s = GetParam();
   Image img = render3(soft_backend(), s);
   EXPECT_EQ(check_golden(s.name, img), "");
 }
 
-TEST_P(Part3Scene, MatchesMesaWithinTolerance) {
-  const Scene3& s = GetParam();
+TEST_P(PixelScene, MatchesMesaWithinTolerance) {
+  const PixelSceneCase& s = GetParam();
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
@@ -358,8 +353,8 @@ TEST_P(Part3Scene, MatchesMesaWithinTolerance) {
   EXPECT_LE(d.mismatches, s.max_mismatch);
 }
 
-INSTANTIATE_TEST_SUITE_P(Pipeline, Part3Scene, ::testing::ValuesIn(scenes3()),
-                         [](const ::testing::TestParamInfo<Scene3>& i) { return i.param.name; });
+INSTANTIATE_TEST_SUITE_P(Pipeline, PixelScene, ::testing::ValuesIn(pixel_scenes()),
+                         [](const ::testing::TestParamInfo<PixelSceneCase>& i) { return i.param.name; });
 
 // ---- selection and feedback against Mesa ------------------------------------
 
@@ -372,37 +367,37 @@ struct Records {
   std::vector<GLfloat> feedback4;
 };
 
-void pick_scene(const GLApi& gl, const GLApi3& g3) {
+void pick_scene(const GLApi& gl) {
   gl.glMatrixMode(GL_PROJECTION);
   gl.glLoadIdentity();
   gl.glFrustum(-1, 1, -1, 1, 1, 10);
   gl.glMatrixMode(GL_MODELVIEW);
   gl.glLoadIdentity();
-  g3.glInitNames();
-  g3.glPushName(1);
+  gl.glInitNames();
+  gl.glPushName(1);
   gl.glBegin(GL_TRIANGLES);  // z = -2 .. -3
   gl.glVertex3f(-1, -1, -2);
   gl.glVertex3f(1, -1, -3);
   gl.glVertex3f(0, 1, -2.5f);
   gl.glEnd();
-  g3.glLoadName(2);
+  gl.glLoadName(2);
   gl.glBegin(GL_QUADS);  // off screen: no hit
   gl.glVertex3f(10, 10, -2);
   gl.glVertex3f(11, 10, -2);
   gl.glVertex3f(11, 11, -2);
   gl.glVertex3f(10, 11, -2);
   gl.glEnd();
-  g3.glLoadName(3);
-  g3.glPushName(7);
+  gl.glLoadName(3);
+  gl.glPushName(7);
   gl.glBegin(GL_LINES);
   gl.glVertex3f(-0.5f, 0, -4);
   gl.glVertex3f(0.5f, 0, -8);
   gl.glEnd();
-  g3.glPopName();
+  gl.glPopName();
   gl.glBegin(GL_POINTS);
   gl.glVertex3f(0, 0, -1.5f);
   gl.glEnd();
-  g3.glRasterPos3f(0, 0, -9);
+  gl.glRasterPos3f(0, 0, -9);
 }
 
 Records run_records(Backend& b) {
@@ -411,41 +406,40 @@ Records run_records(Backend& b) {
   OSMesaContext ctx = b.create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!ctx || !b.make_current(ctx, buf.data(), GL_UNSIGNED_BYTE, 64, 64)) throw std::runtime_error("context");
   const GLApi& gl = b.gl;
-  const GLApi3& g3 = gl3_for(gl);
   r.select.assign(64, 0xDEADBEEF);
-  g3.glSelectBuffer(64, r.select.data());
-  g3.glRenderMode(GL_SELECT);
-  pick_scene(gl, g3);
-  r.select_hits = g3.glRenderMode(GL_RENDER);
+  gl.glSelectBuffer(64, r.select.data());
+  gl.glRenderMode(GL_SELECT);
+  pick_scene(gl);
+  r.select_hits = gl.glRenderMode(GL_RENDER);
   r.feedback.assign(256, -1.0f);
-  g3.glFeedbackBuffer(256, GL_3D_COLOR, r.feedback.data());
-  g3.glRenderMode(GL_FEEDBACK);
+  gl.glFeedbackBuffer(256, GL_3D_COLOR, r.feedback.data());
+  gl.glRenderMode(GL_FEEDBACK);
   gl.glColor3f(1, 0.5f, 0.25f);
-  g3.glPassThrough(42);
-  pick_scene(gl, g3);
+  gl.glPassThrough(42);
+  pick_scene(gl);
   const GLubyte bits[8] = {0xff, 0, 0, 0, 0x81, 0, 0, 0};  // rows padded to GL_UNPACK_ALIGNMENT 4
-  g3.glRasterPos3f(0.25f, 0.25f, -2);
-  g3.glBitmap(8, 2, 0, 0, 1, 0, bits);
-  r.feedback_count = g3.glRenderMode(GL_RENDER);
+  gl.glRasterPos3f(0.25f, 0.25f, -2);
+  gl.glBitmap(8, 2, 0, 0, 1, 0, bits);
+  r.feedback_count = gl.glRenderMode(GL_RENDER);
   // every vertex field: 4D_COLOR_TEXTURE, pixel tokens, polygon modes
   r.feedback4.assign(512, -1.0f);
-  g3.glFeedbackBuffer(512, GL_4D_COLOR_TEXTURE, r.feedback4.data());
-  g3.glRenderMode(GL_FEEDBACK);
+  gl.glFeedbackBuffer(512, GL_4D_COLOR_TEXTURE, r.feedback4.data());
+  gl.glRenderMode(GL_FEEDBACK);
   gl.glMatrixMode(GL_PROJECTION);
   gl.glLoadIdentity();
   gl.glFrustum(-1, 1, -1, 1, 1, 10);
   gl.glMatrixMode(GL_MODELVIEW);
   gl.glLoadIdentity();
-  g3.glTexCoord2f(0.25f, 0.75f);
+  gl.glTexCoord2f(0.25f, 0.75f);
   gl.glColor4f(0.5f, 1, 0, 0.5f);
-  g3.glRasterPos3f(0.1f, -0.2f, -3);
+  gl.glRasterPos3f(0.1f, -0.2f, -3);
   const GLubyte px4[4] = {1, 2, 3, 4};
-  g3.glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px4);
-  g3.glCopyPixels(0, 0, 2, 2, GL_COLOR);
+  gl.glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px4);
+  gl.glCopyPixels(0, 0, 2, 2, GL_COLOR);
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   gl.glBegin(GL_TRIANGLES);
-  g3.glTexCoord2f(1, 0); gl.glVertex3f(-1, -1, -2);
-  g3.glTexCoord2f(0, 1); gl.glVertex3f(1, -1, -4);
+  gl.glTexCoord2f(1, 0); gl.glVertex3f(-1, -1, -2);
+  gl.glTexCoord2f(0, 1); gl.glVertex3f(1, -1, -4);
   gl.glVertex3f(0, 1, -3);
   gl.glEnd();
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
@@ -460,13 +454,13 @@ Records run_records(Backend& b) {
   gl.glVertex3f(0.5f, 0, -5);
   gl.glVertex3f(-0.5f, 0.5f, -6);
   gl.glEnd();
-  r.feedback4_count = g3.glRenderMode(GL_RENDER);
+  r.feedback4_count = gl.glRenderMode(GL_RENDER);
   b.make_current(nullptr, nullptr, 0, 0, 0);
   b.destroy(ctx);
   return r;
 }
 
-TEST(Part3Records, SelectionAndFeedbackMatchMesa) {
+TEST(SelectFeedbackRecords, SelectionAndFeedbackMatchMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;

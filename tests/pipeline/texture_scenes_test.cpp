@@ -1,4 +1,4 @@
-// Part 2 scene tests through the OSMesa API (textures, DOT3 bump mapping,
+// Scene tests of texturing, fog and display lists through the OSMesa API (textures, DOT3 bump mapping,
 // fog, display lists, texgen): (a) exact against our golden PNG, (b) against
 // Mesa's OSMesa within image_compare.h's tolerance (±2/255 per channel, edge
 // pixels may move by one pixel). Each scene's allowance of mismatching pixels
@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "gl_api_part2.h"
+#include "gl_api.h"
 #include "image_compare.h"
 #include "scenes.h"
 
@@ -57,10 +57,10 @@ std::vector<GLubyte> gradient_rgb(int size) {
 
 // Uploads the image and its box-filtered mipmap chain (computed here, so both
 // implementations get identical levels).
-void upload_mipmaps(const GLApi2& g2, const std::vector<GLubyte>& base, int size, int comps, GLenum format) {
+void upload_mipmaps(const GLApi& gl, const std::vector<GLubyte>& base, int size, int comps, GLenum format) {
   std::vector<GLubyte> level = base;
   for (int l = 0, s = size;; ++l, s /= 2) {
-    g2.glTexImage2D(GL_TEXTURE_2D, l, comps, s, s, 0, format, GL_UNSIGNED_BYTE, level.data());
+    gl.glTexImage2D(GL_TEXTURE_2D, l, comps, s, s, 0, format, GL_UNSIGNED_BYTE, level.data());
     if (s == 1) break;
     int h = s / 2;
     std::vector<GLubyte> next(size_t(h) * h * comps);
@@ -76,14 +76,14 @@ void upload_mipmaps(const GLApi2& g2, const std::vector<GLubyte>& base, int size
   }
 }
 
-GLuint make_texture(const GLApi2& g2, GLenum min, GLenum mag, GLenum wrap) {
+GLuint make_texture(const GLApi& gl, GLenum min, GLenum mag, GLenum wrap) {
   GLuint t = 0;
-  g2.glGenTextures(1, &t);
-  g2.glBindTexture(GL_TEXTURE_2D, t);
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(min));
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(mag));
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(wrap));
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(wrap));
+  gl.glGenTextures(1, &t);
+  gl.glBindTexture(GL_TEXTURE_2D, t);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(min));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(mag));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(wrap));
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(wrap));
   return t;
 }
 
@@ -98,106 +98,104 @@ void cell(const GLApi& gl, int w, int h, int cols, int rows, int c, int r) {
   gl.glTranslatef(0, 0, -1);
 }
 
-void textured_quad(const GLApi& gl, const GLApi2& g2, float s0, float t0, float s1, float t1) {
+void textured_quad(const GLApi& gl, float s0, float t0, float s1, float t1) {
   gl.glBegin(GL_QUADS);
   gl.glColor3f(1, 1, 1);
-  g2.glTexCoord2f(s0, t0);
+  gl.glTexCoord2f(s0, t0);
   gl.glVertex2f(-0.42f, -0.42f);
   gl.glColor3f(1, 1, 0.3f);
-  g2.glTexCoord2f(s1, t0);
+  gl.glTexCoord2f(s1, t0);
   gl.glVertex2f(0.42f, -0.42f);
   gl.glColor3f(0.3f, 1, 1);
-  g2.glTexCoord2f(s1, t1);
+  gl.glTexCoord2f(s1, t1);
   gl.glVertex2f(0.42f, 0.42f);
   gl.glColor3f(1, 0.3f, 1);
-  g2.glTexCoord2f(s0, t1);
+  gl.glTexCoord2f(s0, t1);
   gl.glVertex2f(-0.42f, 0.42f);
   gl.glEnd();
 }
 
-void receding_floor(const GLApi& gl, const GLApi2& g2) {
+void receding_floor(const GLApi& gl) {
   gl.glBegin(GL_QUADS);
   gl.glColor3f(1, 1, 1);
-  g2.glTexCoord2f(0, 0);
+  gl.glTexCoord2f(0, 0);
   gl.glVertex3f(-0.45f, -0.45f, 0);
-  g2.glTexCoord2f(4, 0);
+  gl.glTexCoord2f(4, 0);
   gl.glVertex3f(0.45f, -0.45f, 0);
-  g2.glTexCoord2f(4, 16);
+  gl.glTexCoord2f(4, 16);
   gl.glVertex3f(1.5f, 1.2f, -3);
-  g2.glTexCoord2f(0, 16);
+  gl.glTexCoord2f(0, 16);
   gl.glVertex3f(-1.5f, 1.2f, -3);
   gl.glEnd();
 }
 
 // scene-texturing: filters, mipmaps, env modes, wrap modes (as in traces/src/texturing.c).
 void scene_texturing(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   static const GLubyte red[3] = {200, 30, 30}, cream[3] = {240, 230, 200}, blue[3] = {40, 60, 200};
   auto checker = checker_rgb(64, 8, red, cream);
   auto disc = disc_rgba(64, blue);
   auto grad = gradient_rgb(32);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  GLuint nearest = make_texture(g2, GL_NEAREST, GL_NEAREST, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
-  GLuint linear = make_texture(g2, GL_LINEAR, GL_LINEAR, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
-  GLuint clamp = make_texture(g2, GL_LINEAR, GL_LINEAR, GL_CLAMP);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
-  GLuint discs = make_texture(g2, GL_LINEAR, GL_LINEAR, GL_CLAMP);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, disc.data());
-  GLuint gradient = make_texture(g2, GL_LINEAR, GL_LINEAR, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 32, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, grad.data());
-  GLuint mip = make_texture(g2, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT);
-  upload_mipmaps(g2, checker, 64, 3, GL_RGB);
-  GLuint mip_nn = make_texture(g2, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, GL_REPEAT);
-  upload_mipmaps(g2, checker, 64, 3, GL_RGB);
+  GLuint nearest = make_texture(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
+  GLuint linear = make_texture(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
+  GLuint clamp = make_texture(gl, GL_LINEAR, GL_LINEAR, GL_CLAMP);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
+  GLuint discs = make_texture(gl, GL_LINEAR, GL_LINEAR, GL_CLAMP);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, disc.data());
+  GLuint gradient = make_texture(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 32, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, grad.data());
+  GLuint mip = make_texture(gl, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT);
+  upload_mipmaps(gl, checker, 64, 3, GL_RGB);
+  GLuint mip_nn = make_texture(gl, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, GL_REPEAT);
+  upload_mipmaps(gl, checker, 64, 3, GL_RGB);
 
   gl.glClearColor(0.2f, 0.2f, 0.25f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.glEnable(GL_TEXTURE_2D);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   cell(gl, w, h, 4, 3, 0, 0);
-  g2.glBindTexture(GL_TEXTURE_2D, nearest);
-  textured_quad(gl, g2, 0, 0, 0.3f, 0.3f);
+  gl.glBindTexture(GL_TEXTURE_2D, nearest);
+  textured_quad(gl, 0, 0, 0.3f, 0.3f);
   cell(gl, w, h, 4, 3, 1, 0);
-  g2.glBindTexture(GL_TEXTURE_2D, linear);
-  textured_quad(gl, g2, 0, 0, 0.3f, 0.3f);
+  gl.glBindTexture(GL_TEXTURE_2D, linear);
+  textured_quad(gl, 0, 0, 0.3f, 0.3f);
   cell(gl, w, h, 4, 3, 2, 0);
-  g2.glBindTexture(GL_TEXTURE_2D, mip);
-  receding_floor(gl, g2);
+  gl.glBindTexture(GL_TEXTURE_2D, mip);
+  receding_floor(gl);
   cell(gl, w, h, 4, 3, 3, 0);
-  g2.glBindTexture(GL_TEXTURE_2D, mip_nn);
-  receding_floor(gl, g2);
+  gl.glBindTexture(GL_TEXTURE_2D, mip_nn);
+  receding_floor(gl);
 
   static const GLfloat env_colour[4] = {0.1f, 0.9f, 0.2f, 1.0f};
-  g2.glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
+  gl.glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
   const GLint modes[4] = {GL_MODULATE, GL_DECAL, GL_REPLACE, GL_BLEND};
   for (int i = 0; i < 4; ++i) {
     cell(gl, w, h, 4, 3, i, 1);
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, modes[i]);
-    g2.glBindTexture(GL_TEXTURE_2D, modes[i] == GL_DECAL ? discs : linear);
-    textured_quad(gl, g2, 0, 0, 1, 1);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, modes[i]);
+    gl.glBindTexture(GL_TEXTURE_2D, modes[i] == GL_DECAL ? discs : linear);
+    textured_quad(gl, 0, 0, 1, 1);
   }
 
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   cell(gl, w, h, 4, 3, 0, 2);
-  g2.glBindTexture(GL_TEXTURE_2D, linear);
-  textured_quad(gl, g2, -1, -1, 2, 2);
+  gl.glBindTexture(GL_TEXTURE_2D, linear);
+  textured_quad(gl, -1, -1, 2, 2);
   cell(gl, w, h, 4, 3, 1, 2);
-  g2.glBindTexture(GL_TEXTURE_2D, clamp);
-  textured_quad(gl, g2, -1, -1, 2, 2);
+  gl.glBindTexture(GL_TEXTURE_2D, clamp);
+  textured_quad(gl, -1, -1, 2, 2);
   cell(gl, w, h, 4, 3, 2, 2);
-  g2.glBindTexture(GL_TEXTURE_2D, gradient);
-  textured_quad(gl, g2, 0.375f, 0, 2.375f, 2);
+  gl.glBindTexture(GL_TEXTURE_2D, gradient);
+  textured_quad(gl, 0.375f, 0, 2.375f, 2);
   cell(gl, w, h, 4, 3, 3, 2);
   gl.glRotatef(30, 0, 0, 1);
-  g2.glBindTexture(GL_TEXTURE_2D, mip);
-  textured_quad(gl, g2, 0, 0, 1, 1);
+  gl.glBindTexture(GL_TEXTURE_2D, mip);
+  textured_quad(gl, 0, 0, 1, 1);
 }
 
 // Wrap modes of GL 1.3/1.4, border colour, other base formats and env ADD.
 void scene_texture_formats(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   static const GLubyte red[3] = {220, 40, 40}, white[3] = {250, 250, 250};
   auto checker = checker_rgb(16, 4, red, white);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -206,13 +204,13 @@ void scene_texture_formats(const GLApi& gl, int w, int h) {
   gl.glEnable(GL_TEXTURE_2D);
   static const GLfloat border[4] = {0.2f, 0.8f, 0.3f, 1.0f};
   const GLenum wraps[3] = {GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   for (int i = 0; i < 3; ++i) {
-    make_texture(g2, GL_LINEAR, GL_LINEAR, wraps[i]);
-    g2.glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-    g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
+    make_texture(gl, GL_LINEAR, GL_LINEAR, wraps[i]);
+    gl.glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
     cell(gl, w, h, 4, 2, i, 0);
-    textured_quad(gl, g2, -1, -1, 2, 2);
+    textured_quad(gl, -1, -1, 2, 2);
   }
   // luminance-alpha (packed as bytes) with ADD
   std::vector<GLubyte> la(16 * 16 * 2);
@@ -223,44 +221,44 @@ void scene_texture_formats(const GLApi& gl, int w, int h) {
     }
   gl.glEnable(GL_BLEND);
   gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  make_texture(g2, GL_NEAREST, GL_NEAREST, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 16, 16, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, la.data());
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+  make_texture(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 16, 16, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, la.data());
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
   cell(gl, w, h, 4, 2, 3, 0);
-  textured_quad(gl, g2, 0, 0, 1, 1);
+  textured_quad(gl, 0, 0, 1, 1);
   gl.glDisable(GL_BLEND);
   // intensity with BLEND, alpha with MODULATE, 5_6_5 and 4_4_4_4 packed uploads
   std::vector<GLubyte> lum(16 * 16);
   for (int i = 0; i < 256; ++i) lum[i] = GLubyte((i * 37) & 0xFF);
   static const GLfloat env_colour[4] = {1.0f, 0.5f, 0.0f, 0.5f};
-  g2.glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
-  make_texture(g2, GL_NEAREST, GL_NEAREST, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY, 16, 16, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, lum.data());
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
+  gl.glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
+  make_texture(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY, 16, 16, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, lum.data());
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
   cell(gl, w, h, 4, 2, 0, 1);
-  textured_quad(gl, g2, 0, 0, 1, 1);
-  make_texture(g2, GL_NEAREST, GL_NEAREST, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, 16, 16, 0, GL_ALPHA, GL_UNSIGNED_BYTE, lum.data());
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  textured_quad(gl, 0, 0, 1, 1);
+  make_texture(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, 16, 16, 0, GL_ALPHA, GL_UNSIGNED_BYTE, lum.data());
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   cell(gl, w, h, 4, 2, 1, 1);
   gl.glEnable(GL_ALPHA_TEST);
   gl.glAlphaFunc(GL_GEQUAL, 0.5f);  // GREATER 0.5 ties with texel 128 where Mesa rounds the reference
-  textured_quad(gl, g2, 0, 0, 1, 1);
+  textured_quad(gl, 0, 0, 1, 1);
   gl.glDisable(GL_ALPHA_TEST);
   std::vector<GLushort> p565(16 * 16), p4444(16 * 16);
   for (int i = 0; i < 256; ++i) {
     p565[i] = GLushort(((i & 31) << 11) | (((i * 3) & 63) << 5) | ((i >> 3) & 31));
     p4444[i] = GLushort(((i & 15) << 12) | (((i >> 4) & 15) << 8) | (((i * 5) & 15) << 4) | 15);
   }
-  make_texture(g2, GL_NEAREST, GL_NEAREST, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, p565.data());
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  make_texture(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, p565.data());
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   cell(gl, w, h, 4, 2, 2, 1);
-  textured_quad(gl, g2, 0, 0, 1, 1);
-  make_texture(g2, GL_NEAREST, GL_NEAREST, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV, p4444.data());
+  textured_quad(gl, 0, 0, 1, 1);
+  make_texture(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV, p4444.data());
   cell(gl, w, h, 4, 2, 3, 1);
-  textured_quad(gl, g2, 0, 0, 1, 1);
+  textured_quad(gl, 0, 0, 1, 1);
 }
 
 // scene-bump: DOT3 normal mapping on unit 0, times a base texture on unit 1.
@@ -271,7 +269,6 @@ float bump_height(int x, int y) {
 }
 
 void scene_bump(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   const int N = 64;
   std::vector<GLubyte> normals(N * N * 3);
   for (int y = 0; y < N; ++y)
@@ -285,10 +282,10 @@ void scene_bump(const GLApi& gl, int w, int h) {
   static const GLubyte light_c[3] = {230, 210, 170}, dark_c[3] = {120, 140, 200};
   auto base = checker_rgb(N, 16, light_c, dark_c);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  GLuint nmap = make_texture(g2, GL_LINEAR, GL_LINEAR, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, N, N, 0, GL_RGB, GL_UNSIGNED_BYTE, normals.data());
-  GLuint btex = make_texture(g2, GL_LINEAR, GL_LINEAR, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, N, N, 0, GL_RGB, GL_UNSIGNED_BYTE, base.data());
+  GLuint nmap = make_texture(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, N, N, 0, GL_RGB, GL_UNSIGNED_BYTE, normals.data());
+  GLuint btex = make_texture(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, N, N, 0, GL_RGB, GL_UNSIGNED_BYTE, base.data());
   gl.glClearColor(0.05f, 0.05f, 0.05f, 1);
   gl.glViewport(0, 0, w, h);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -298,15 +295,15 @@ void scene_bump(const GLApi& gl, int w, int h) {
   gl.glOrtho(-2.4 * aspect, 2.4 * aspect, -2.4, 2.4, -10, 10);
   gl.glMatrixMode(GL_MODELVIEW);
   gl.glLoadIdentity();
-  g2.glActiveTexture(GL_TEXTURE0);
+  gl.glActiveTexture(GL_TEXTURE0);
   gl.glEnable(GL_TEXTURE_2D);
-  g2.glBindTexture(GL_TEXTURE_2D, nmap);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+  gl.glBindTexture(GL_TEXTURE_2D, nmap);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
   auto quad = [&](float cx, const float light[3]) {
     const int G = 16;
     for (int j = 0; j < G; ++j) {
@@ -318,8 +315,8 @@ void scene_bump(const GLApi& gl, int w, int h) {
           float l[3] = {light[0] - p[0], light[1] - p[1], light[2] - p[2]};
           float len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
           gl.glColor3f(0.5f * l[0] / len + 0.5f, 0.5f * l[1] / len + 0.5f, 0.5f * l[2] / len + 0.5f);
-          g2.glMultiTexCoord2f(GL_TEXTURE0, s, t);
-          g2.glMultiTexCoord2f(GL_TEXTURE1, s, t);
+          gl.glMultiTexCoord2f(GL_TEXTURE0, s, t);
+          gl.glMultiTexCoord2f(GL_TEXTURE1, s, t);
           gl.glVertex3fv(p);
         }
       gl.glEnd();
@@ -329,30 +326,29 @@ void scene_bump(const GLApi& gl, int w, int h) {
   float left[3] = {-1.1f + 0.9f * std::cos(a), 0.9f * std::sin(a), 0.8f};
   float right[3] = {1.1f + 0.9f * std::cos(a), 0.9f * std::sin(a), 0.8f};
   quad(-1.1f, left);
-  g2.glActiveTexture(GL_TEXTURE1);
+  gl.glActiveTexture(GL_TEXTURE1);
   gl.glEnable(GL_TEXTURE_2D);
-  g2.glBindTexture(GL_TEXTURE_2D, btex);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.glBindTexture(GL_TEXTURE_2D, btex);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   quad(1.1f, right);
   gl.glDisable(GL_TEXTURE_2D);
-  g2.glActiveTexture(GL_TEXTURE0);
+  gl.glActiveTexture(GL_TEXTURE0);
   gl.glDisable(GL_TEXTURE_2D);
 }
 
 // GL_COMBINE functions other than DOT3, with scales and operands, in a row.
 void scene_combine(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   static const GLubyte a[3] = {200, 100, 40}, b[3] = {30, 160, 220};
   auto checker = checker_rgb(16, 4, a, b);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  make_texture(g2, GL_NEAREST, GL_NEAREST, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
+  make_texture(gl, GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
   gl.glEnable(GL_TEXTURE_2D);
   static const GLfloat constant[4] = {0.25f, 0.5f, 0.75f, 0.5f};
-  g2.glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  gl.glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
   struct Setup {
     GLenum fn, src1, op0, scale;
   } setups[8] = {
@@ -363,20 +359,20 @@ void scene_combine(const GLApi& gl, int w, int h) {
   };
   for (int i = 0; i < 8; ++i) {
     const Setup& s = setups[i];
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GLint(s.fn));
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, s.fn == GL_DOT3_RGBA ? GL_REPLACE : GLint(s.fn));
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GLint(s.op0));
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GLint(s.src1));
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_PRIMARY_COLOR);
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, GL_CONSTANT);
-    g2.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_ALPHA, GL_TEXTURE);
-    g2.glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, float(s.scale));
-    g2.glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, s.scale == 4 ? 2.0f : 1.0f);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GLint(s.fn));
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, s.fn == GL_DOT3_RGBA ? GL_REPLACE : GLint(s.fn));
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GLint(s.op0));
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GLint(s.src1));
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_PRIMARY_COLOR);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, GL_CONSTANT);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_ALPHA, GL_TEXTURE);
+    gl.glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, float(s.scale));
+    gl.glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, s.scale == 4 ? 2.0f : 1.0f);
     cell(gl, w, h, 4, 2, i % 4, i / 4);
-    textured_quad(gl, g2, 0, 0, 1, 1);
+    textured_quad(gl, 0, 0, 1, 1);
   }
 }
 
@@ -414,7 +410,6 @@ void solid_cube(const GLApi& gl, float s) {
 
 // scene-fog: the avenue of spheres and cubes under LINEAR, EXP and EXP2 fog.
 void scene_fog(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   static const GLfloat fog_colour[4] = {0.6f, 0.65f, 0.7f, 1.0f};
   static const GLfloat light[4] = {0.3f, 1.0f, 0.5f, 0.0f};
   gl.glClearColor(fog_colour[0], fog_colour[1], fog_colour[2], fog_colour[3]);
@@ -428,7 +423,7 @@ void scene_fog(const GLApi& gl, int w, int h) {
   gl.glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   gl.glEnable(GL_COLOR_MATERIAL);
   gl.glEnable(GL_FOG);
-  g2.glFogfv(GL_FOG_COLOR, fog_colour);
+  gl.glFogfv(GL_FOG_COLOR, fog_colour);
   gl.glViewport(0, 0, w, h);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   int vh = h / 3;
@@ -443,15 +438,15 @@ void scene_fog(const GLApi& gl, int w, int h) {
     gl.glRotatef(8.5f, 1, 0, 0);  // look slightly down the avenue
     gl.glTranslatef(0, -2, -5);
     if (mode == 0) {
-      g2.glFogi(GL_FOG_MODE, GL_LINEAR);
-      g2.glFogf(GL_FOG_START, 4);
-      g2.glFogf(GL_FOG_END, 22);
+      gl.glFogi(GL_FOG_MODE, GL_LINEAR);
+      gl.glFogf(GL_FOG_START, 4);
+      gl.glFogf(GL_FOG_END, 22);
     } else if (mode == 1) {
-      g2.glFogi(GL_FOG_MODE, GL_EXP);
-      g2.glFogf(GL_FOG_DENSITY, 0.12f);
+      gl.glFogi(GL_FOG_MODE, GL_EXP);
+      gl.glFogf(GL_FOG_DENSITY, 0.12f);
     } else {
-      g2.glFogi(GL_FOG_MODE, GL_EXP2);
-      g2.glFogf(GL_FOG_DENSITY, 0.09f);
+      gl.glFogi(GL_FOG_MODE, GL_EXP2);
+      gl.glFogf(GL_FOG_DENSITY, 0.09f);
     }
     for (int i = 0; i < 10; ++i)
       for (int side = -1; side <= 1; side += 2) {
@@ -534,7 +529,6 @@ void build_gear(const GLApi& gl, float hole, float pitch, float width, int teeth
 // scene-gears: three gears compiled into display lists (one with
 // COMPILE_AND_EXECUTE), drawn with glCallList and glCallLists.
 void scene_gears(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   static const GLfloat light[4] = {5, 5, 10, 0};
   static const GLfloat red[4] = {0.8f, 0.1f, 0.0f, 1}, green[4] = {0.0f, 0.8f, 0.2f, 1}, blue[4] = {0.2f, 0.2f, 1, 1};
   gl.glClearColor(0, 0, 0, 1);
@@ -547,14 +541,14 @@ void scene_gears(const GLApi& gl, int w, int h) {
   gl.glEnable(GL_CULL_FACE);
   gl.glShadeModel(GL_FLAT);
   gl.glEnable(GL_NORMALIZE);
-  GLuint lists = g2.glGenLists(4);
+  GLuint lists = gl.glGenLists(4);
   const GLfloat* colours[3] = {red, green, blue};
   const float gear[3][4] = {{1.0f, 4.0f, 1.0f, 20}, {0.5f, 2.0f, 2.0f, 10}, {1.3f, 2.0f, 0.5f, 10}};
   for (int i = 0; i < 3; ++i) {
-    g2.glNewList(lists + i, GL_COMPILE);
+    gl.glNewList(lists + i, GL_COMPILE);
     gl.glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colours[i]);
     build_gear(gl, gear[i][0], gear[i][1], gear[i][2], int(gear[i][3]), 0.7f);
-    g2.glEndList();
+    gl.glEndList();
   }
   gl.glViewport(0, 0, w, h);
   gl.glMatrixMode(GL_PROJECTION);
@@ -569,41 +563,40 @@ void scene_gears(const GLApi& gl, int w, int h) {
   gl.glRotatef(20, 1, 0, 0);
   gl.glRotatef(30, 0, 1, 0);
   // placement of each gear compiled too: a nested list calling the gear list
-  g2.glNewList(lists + 3, GL_COMPILE_AND_EXECUTE);
+  gl.glNewList(lists + 3, GL_COMPILE_AND_EXECUTE);
   gl.glPushMatrix();
   gl.glTranslatef(-3, -2, 0);
   gl.glRotatef(14, 0, 0, 1);
-  g2.glCallList(lists + 0);
+  gl.glCallList(lists + 0);
   gl.glPopMatrix();
-  g2.glEndList();
+  gl.glEndList();
   gl.glPushMatrix();
   gl.glTranslatef(3.1f, -2, 0);
   gl.glRotatef(-37, 0, 0, 1);
-  g2.glCallList(lists + 1);
+  gl.glCallList(lists + 1);
   gl.glPopMatrix();
   gl.glPushMatrix();
   gl.glTranslatef(-3.1f, 4.2f, 0);
   gl.glRotatef(-28, 0, 0, 1);
-  g2.glListBase(lists);
+  gl.glListBase(lists);
   const GLubyte which[1] = {2};
-  g2.glCallLists(1, GL_UNSIGNED_BYTE, which);
+  gl.glCallLists(1, GL_UNSIGNED_BYTE, which);
   gl.glPopMatrix();
   gl.glPopMatrix();
 }
 
 // Texture coordinate generation: sphere map, object and eye linear, texture matrix.
 void scene_texgen(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   static const GLubyte a[3] = {250, 220, 60}, b[3] = {40, 40, 160};
   auto checker = checker_rgb(32, 4, a, b);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  make_texture(g2, GL_LINEAR, GL_LINEAR, GL_REPEAT);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 32, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
+  make_texture(gl, GL_LINEAR, GL_LINEAR, GL_REPEAT);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 32, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, checker.data());
   gl.glClearColor(0, 0, 0, 1);
   gl.glEnable(GL_DEPTH_TEST);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.glEnable(GL_TEXTURE_2D);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   gl.glEnable(GL_TEXTURE_GEN_S);
   gl.glEnable(GL_TEXTURE_GEN_T);
   const GLint modes[3] = {GL_SPHERE_MAP, GL_OBJECT_LINEAR, GL_EYE_LINEAR};
@@ -616,12 +609,12 @@ void scene_texgen(const GLApi& gl, int w, int h) {
     gl.glMatrixMode(GL_MODELVIEW);
     gl.glLoadIdentity();
     gl.glTranslatef(0, 0, -4);
-    g2.glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, modes[i]);
-    g2.glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, modes[i]);
+    gl.glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, modes[i]);
+    gl.glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, modes[i]);
     if (i > 0) {
       GLenum plane = i == 1 ? GL_OBJECT_PLANE : GL_EYE_PLANE;
-      g2.glTexGenfv(GL_S, plane, splane);
-      g2.glTexGenfv(GL_T, plane, tplane);
+      gl.glTexGenfv(GL_S, plane, splane);
+      gl.glTexGenfv(GL_T, plane, tplane);
     }
     if (i == 2) {
       gl.glMatrixMode(GL_TEXTURE);
@@ -639,11 +632,10 @@ void scene_texgen(const GLApi& gl, int w, int h) {
 
 // 1D, 3D, cube-map (reflection-map texgen) and depth-compare textures.
 void scene_texture_targets(const GLApi& gl, int w, int h) {
-  const GLApi2& g2 = gl2_for(gl);
   gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl.glClearColor(0.15f, 0.15f, 0.15f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   // 1D: a rainbow ramp, LINEAR, repeated twice
   GLubyte ramp[16 * 3];
   for (int i = 0; i < 16; ++i) {
@@ -652,17 +644,17 @@ void scene_texture_targets(const GLApi& gl, int w, int h) {
     ramp[i * 3 + 2] = GLubyte((i * 64) & 255);
   }
   GLuint t1;
-  g2.glGenTextures(1, &t1);
-  g2.glBindTexture(GL_TEXTURE_1D, t1);
-  g2.glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  g2.glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, ramp);
+  gl.glGenTextures(1, &t1);
+  gl.glBindTexture(GL_TEXTURE_1D, t1);
+  gl.glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, ramp);
   gl.glEnable(GL_TEXTURE_1D);
   cell(gl, w, h, 4, 1, 0, 0);
   gl.glBegin(GL_QUADS);
-  g2.glTexCoord1f(0); gl.glVertex2f(-0.42f, -0.42f);
-  g2.glTexCoord1f(2); gl.glVertex2f(0.42f, -0.42f);
-  g2.glTexCoord1f(2); gl.glVertex2f(0.42f, 0.42f);
-  g2.glTexCoord1f(0); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glTexCoord1f(0); gl.glVertex2f(-0.42f, -0.42f);
+  gl.glTexCoord1f(2); gl.glVertex2f(0.42f, -0.42f);
+  gl.glTexCoord1f(2); gl.glVertex2f(0.42f, 0.42f);
+  gl.glTexCoord1f(0); gl.glVertex2f(-0.42f, 0.42f);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_1D);
   // 3D: 8x8x8 with a colour per slice and a checker inside each
@@ -677,38 +669,38 @@ void scene_texture_targets(const GLApi& gl, int w, int h) {
         p[2] = GLubyte(on ? 40 : 255 - z * 32);
       }
   GLuint t3;
-  g2.glGenTextures(1, &t3);
-  g2.glBindTexture(GL_TEXTURE_3D, t3);
-  g2.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  g2.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  g2.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB, 8, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, vol.data());
+  gl.glGenTextures(1, &t3);
+  gl.glBindTexture(GL_TEXTURE_3D, t3);
+  gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB, 8, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, vol.data());
   gl.glEnable(GL_TEXTURE_3D);
   cell(gl, w, h, 4, 1, 1, 0);
   gl.glBegin(GL_QUADS);
-  g2.glTexCoord3f(0, 0, 0.05f); gl.glVertex2f(-0.42f, -0.42f);
-  g2.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
-  g2.glTexCoord3f(1, 1, 0.95f); gl.glVertex2f(0.42f, 0.42f);
-  g2.glTexCoord3f(0, 1, 0.6f); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glTexCoord3f(0, 0, 0.05f); gl.glVertex2f(-0.42f, -0.42f);
+  gl.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
+  gl.glTexCoord3f(1, 1, 0.95f); gl.glVertex2f(0.42f, 0.42f);
+  gl.glTexCoord3f(0, 1, 0.6f); gl.glVertex2f(-0.42f, 0.42f);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_3D);
   // cube map: each face its own colour with a cross; reflection-map texgen on a sphere
   GLuint tc;
-  g2.glGenTextures(1, &tc);
-  g2.glBindTexture(GL_TEXTURE_CUBE_MAP, tc);
+  gl.glGenTextures(1, &tc);
+  gl.glBindTexture(GL_TEXTURE_CUBE_MAP, tc);
   static const GLubyte face_colour[6][3] = {{230, 60, 60}, {60, 230, 60}, {60, 60, 230},
                                            {230, 230, 60}, {60, 230, 230}, {230, 60, 230}};
   for (int f = 0; f < 6; ++f) {
     GLubyte img[8 * 8 * 3];
     for (int i = 0; i < 64; ++i)
       for (int k = 0; k < 3; ++k) img[i * 3 + k] = (i % 8 == 3 || i / 8 == 3) ? 255 : face_colour[f][k];
-    g2.glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, img);
+    gl.glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, img);
   }
-  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  g2.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl.glEnable(GL_TEXTURE_CUBE_MAP);
-  for (GLenum c : {GL_S, GL_T, GL_R}) g2.glTexGeni(c, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+  for (GLenum c : {GL_S, GL_T, GL_R}) gl.glTexGeni(c, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
   gl.glEnable(GL_TEXTURE_GEN_S);
   gl.glEnable(GL_TEXTURE_GEN_T);
   gl.glEnable(GL_TEXTURE_GEN_R);
@@ -724,34 +716,34 @@ void scene_texture_targets(const GLApi& gl, int w, int h) {
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 16; ++x) depth[y * 16 + x] = ((x - 8) * (x - 8) + (y - 8) * (y - 8)) / 128.0f;
   GLuint td;
-  g2.glGenTextures(1, &td);
-  g2.glBindTexture(GL_TEXTURE_2D, td);
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  g2.glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
-  g2.glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 16, 16, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  gl.glGenTextures(1, &td);
+  gl.glBindTexture(GL_TEXTURE_2D, td);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 16, 16, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   gl.glEnable(GL_TEXTURE_2D);
-  g2.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   cell(gl, w, h, 4, 1, 3, 0);
   gl.glBegin(GL_QUADS);
   gl.glColor3f(1, 0.8f, 0.3f);
-  g2.glTexCoord3f(0, 0, 0.1f); gl.glVertex2f(-0.42f, -0.42f);
-  g2.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
-  g2.glTexCoord3f(1, 1, 0.55f); gl.glVertex2f(0.42f, 0.42f);
-  g2.glTexCoord3f(0, 1, 0.3f); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glTexCoord3f(0, 0, 0.1f); gl.glVertex2f(-0.42f, -0.42f);
+  gl.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
+  gl.glTexCoord3f(1, 1, 0.55f); gl.glVertex2f(0.42f, 0.42f);
+  gl.glTexCoord3f(0, 1, 0.3f); gl.glVertex2f(-0.42f, 0.42f);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_2D);
 }
 
-struct Part2Scene {
+struct TextureScene {
   Scene scene;
   const char* why;  // reason for the Mesa allowance
 };
 
-const std::vector<Part2Scene>& part2_scenes() {
-  static const std::vector<Part2Scene> s = {
+const std::vector<TextureScene>& texture_scenes() {
+  static const std::vector<TextureScene> s = {
       // llvmpipe's lambda is 0.02-0.04 below log2(rho) (measured: rho 1.2 -> 0.220, 1.5 -> 0.561,
       // 1.9 -> 0.902; we give 0.263, 0.585, 0.926), which moves LINEAR_MIPMAP_LINEAR blends by up
       // to ~10/255 on the red/cream checker and shifts NEAREST_MIPMAP_NEAREST level boundaries.
@@ -769,15 +761,15 @@ const std::vector<Part2Scene>& part2_scenes() {
   return s;
 }
 
-class Part2SceneTest : public ::testing::TestWithParam<Part2Scene> {};
+class TextureSceneTest : public ::testing::TestWithParam<TextureScene> {};
 
-TEST_P(Part2SceneTest, MatchesGolden) {
+TEST_P(TextureSceneTest, MatchesGolden) {
   const Scene& s = GetParam().scene;
   Image img = render(soft_backend(), s.w, s.h, s.fn);
   EXPECT_EQ(check_golden(s.name, img), "");
 }
 
-TEST_P(Part2SceneTest, MatchesMesaWithinTolerance) {
+TEST_P(TextureSceneTest, MatchesMesaWithinTolerance) {
   const Scene& s = GetParam().scene;
   std::string why;
   Backend* mesa = mesa_backend(&why);
@@ -804,7 +796,7 @@ TEST_P(Part2SceneTest, MatchesMesaWithinTolerance) {
   EXPECT_LE(d.mismatches, s.max_color_mismatch);
 }
 
-INSTANTIATE_TEST_SUITE_P(Part2, Part2SceneTest, ::testing::ValuesIn(part2_scenes()),
-                         [](const ::testing::TestParamInfo<Part2Scene>& i) { return i.param.scene.name; });
+INSTANTIATE_TEST_SUITE_P(Pipeline, TextureSceneTest, ::testing::ValuesIn(texture_scenes()),
+                         [](const ::testing::TestParamInfo<TextureScene>& i) { return i.param.scene.name; });
 
 }  // namespace
