@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates every glVertex/glColor/glNormal/glTexCoord/glMultiTexCoord/
 glSecondaryColor/glFogCoord/glEdgeFlag/glIndex variant of GL 1.0-1.5 from
-gl.xml, each one a call to a core function of pipeline/src/vertex.cpp.
+gl.xml, each one a call to a core function of pipeline/src/tnl/vertex.cpp.
 
 usage: gen_vertex_variants.py gl.xml out.cpp out_names.inc
 """

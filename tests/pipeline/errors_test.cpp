@@ -1,5 +1,5 @@
 // GL error semantics: every error case the reference pages list for the
-// part-1 entry points, the first error kept until glGetError, and commands
+// core GL 1.x entry points (state, transform, lighting, rasterization, fragment operations), the first error kept until glGetError, and commands
 // between glBegin/glEnd.
 #include <gtest/gtest.h>
 #include <softgl/softgl.h>

@@ -1,4 +1,4 @@
-// The textured span loops (raster_textured.cpp) must give the same bits as
+// The textured span loops (raster/triangle_textured.cpp, raster/textured_span.h) must give the same bits as
 // the general per-fragment path. GL_POLYGON_STIPPLE with its initial
 // all-ones pattern changes no pixel but sends every fragment down the
 // general path; without it, eligible triangles take the textured loops

@@ -1,5 +1,5 @@
 // Occlusion queries (GL 1.5 section 4.1.7): while a GL_SAMPLES_PASSED query
-// is active, fragment.cpp counts every fragment that passes the depth test
+// is active, raster/fragment_ops.cpp counts every fragment that passes the depth test
 // (or the stencil test when depth testing is off) in ctx->queries.samples_passed;
 // glEndQuery stores the count. Results are always available at once.
 #include "main/context.h"

@@ -1,5 +1,5 @@
 // Deferred, multi-threaded rasterization of the work that needs nothing but
-// its own copy of the state: triangles (raster_triangle.cpp; the fast path's
+// its own copy of the state: triangles (triangle.cpp; the fast path's
 // spans and the general per-fragment path), clears and glAccum. The calling
 // thread appends jobs to a ring; a lead worker runs them, in order, while it
 // goes on with the next vertices. At a flush or a full ring the calling
@@ -74,11 +74,11 @@ struct GeneralTri {
 void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1);
 // A general-path triangle with 2D textures and no level of detail, one
 // RGBA8 buffer, no logic op, masks, stipple or antialiasing: the textured
-// span loops (raster_textured.cpp), the same bits as rasterize_general_rows.
+// span loops (triangle_textured.cpp), the same bits as rasterize_general_rows.
 bool textured_rows_eligible(const Context* ctx, const FragmentState& fs);
 void rasterize_textured_rows(const GeneralTri& g, int x0, int y0, int x1, int y1);
 // Whether such a triangle's spans go eight pixels at a time: every one
-// does, on a CPU with AVX-512 (raster_textured.cpp).
+// does, on a CPU with AVX-512 (triangle_textured_avx512.cpp).
 bool textured_rows_eight_lanes(const Context* ctx, const FragmentState& fs);
 struct RasterJob;
 // Fills j as a general-path job for s with copies of ctx's state.

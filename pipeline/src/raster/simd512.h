@@ -1,5 +1,5 @@
-// What the AVX-512 span loops share (raster_triangle.cpp's untextured spans,
-// raster_textured.cpp's textured ones): the target attribute and the alpha
+// What the AVX-512 span loops share (triangle_fast_avx512.cpp's untextured spans,
+// triangle_textured_avx512.cpp's textured ones): the target attribute and the alpha
 // test on eight lanes. Include only on x86-64.
 #pragma once
 #include <GL/gl.h>

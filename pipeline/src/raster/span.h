@@ -1,5 +1,5 @@
-// Span helpers shared by the triangle loops (raster_triangle.cpp,
-// raster_textured.cpp): barycentric weights at a pixel centre, the covered
+// Span helpers shared by the triangle loops (triangle_fast_spans.h,
+// textured_span.h): barycentric weights at a pixel centre, the covered
 // pixels of a row, the polygon stipple bit.
 #pragma once
 #include <algorithm>

@@ -8,10 +8,9 @@
 namespace sgl {
 namespace {
 
-// The commonest textured triangles: one 2D texture with GL_REPEAT (a power
-// of two), GL_CLAMP or GL_CLAMP_TO_EDGE on both axes, the environment modes
-// but GL_COMBINE, no fog and no stencil test, blending off or
-// GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA. textured_row's operations lane by
+// Every triangle textured_rows_eligible takes (2D textures on any units, the
+// environment modes and GL_COMBINE, fog, the alpha, stencil and depth tests,
+// blending): textured_row's operations lane by
 // lane, in the same order and precision (doubles stay doubles, the wrap
 // modes' floor and clamps included), with gathers for the texels and mask
 // registers for the span's end and the tests. A texture with a level of

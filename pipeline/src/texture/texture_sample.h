@@ -47,7 +47,7 @@ void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* 
 // Wraps a texel index for one axis (NEAREST case of table 3.19 / 3.8.7):
 // wrap_nearest returns an index in [-1, size] (-1 and size: the border);
 // wrap_linear (LINEAR case) gives i0, i1 and the weight of i1. Inline: the
-// textured span loops (raster_textured.cpp) inline them.
+// textured span loops (raster/textured_span.h) inline them.
 // floor(v) as an integer; NaN gives 0 and huge values are clamped to
 // +-2^62 (the conversion of an out-of-range double is undefined behaviour).
 __attribute__((always_inline)) inline int64_t floor_i64(double v) {
