@@ -45,8 +45,7 @@ endforeach()
 #   gltape_fidelity_test(NAME [SOFT_DEFECT "what soft lacks"] [PROGRAM ARGS...])
 # (the program is built in tests/programs as prog-fidelity-NAME). SOFT_DEFECT
 # marks the soft test as failing for a defect of our pipeline (pipeline/,
-# not the replay): it must fail until that is fixed (WILL_FAIL), then the
-# line goes.
+# not the replay): it must fail until that is fixed, then the mark goes.
 function(gltape_fidelity_test name)
   if(NOT TARGET gltape-capture)
     return()
@@ -60,8 +59,11 @@ function(gltape_fidelity_test name)
       LABELS "replay;fidelity" SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK xvfb
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     if(backend STREQUAL soft AND F_SOFT_DEFECT)
-      set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES WILL_FAIL TRUE
-        LABELS "replay;fidelity;soft-defect")
+      # fidelity_test.sh inverts pass and fail but keeps a skip a skip
+      # (WILL_FAIL would turn a skipped capture into a failure)
+      set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES
+        LABELS "replay;fidelity;soft-defect"
+        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;FIDELITY_EXPECT_FAIL=${F_SOFT_DEFECT}")
     endif()
   endforeach()
 endfunction()

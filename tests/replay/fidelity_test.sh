@@ -8,8 +8,20 @@
 # (extra `gltape capture` options, e.g. "--frames 2").
 # Exit 77 (skipped) without xvfb-run, when the capture cannot run, or when
 # the backend is not available here.
+# FIDELITY_EXPECT_FAIL=REASON (a defect of our pipeline, SOFT_DEFECT in
+# tests/replay/CMakeLists.txt): a failure passes, a pass fails (the defect
+# is fixed: drop the mark), and a skip stays a skip.
 set -u
 GLTAPE=$1 PROG=$2 BACKEND=$3; shift 3
+if [ -n "${FIDELITY_EXPECT_FAIL:-}" ]; then
+  reason=$FIDELITY_EXPECT_FAIL
+  FIDELITY_EXPECT_FAIL='' "$0" "$GLTAPE" "$PROG" "$BACKEND" "$@"
+  case $? in
+    77) exit 77 ;;
+    0) echo "FAIL: passes now on $BACKEND: drop its SOFT_DEFECT mark ($reason)"; exit 1 ;;
+    *) echo "expected failure on $BACKEND: $reason"; exit 0 ;;
+  esac
+fi
 command -v xvfb-run >/dev/null || { echo "xvfb-run missing: skipped"; exit 77; }
 W=$(mktemp -d /tmp/replay-fidelity-XXXXXX)
 trap 'rm -rf "$W"' EXIT
