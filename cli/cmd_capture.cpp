@@ -74,12 +74,13 @@ void forward_signal(int sig) {
 }  // namespace
 
 int cmd_capture(int argc, char** argv) {
-  CLI::App app{"Run PROGRAM with the capture shim preloaded and record every GL/GLX/EGL call it makes.\n"
-               "The trace is NAME.gltape in the current folder (never overwritten: NAME.1.gltape, ...)\n"
-               "unless -o is given. The same settings work as environment variables for a manual\n"
-               "LD_PRELOAD=libgltape-capture.so: GLTAPE_OUTPUT, GLTAPE_FRAMES, GLTAPE_SNAPSHOTS.\n"
-               "Returns PROGRAM's exit status (0 when --frames ended it).",
-               argv[0]};
+  CLI::App app{
+      "Run PROGRAM with the capture shim preloaded and record every GL/GLX/EGL call it makes.\n"
+      "The trace is NAME.gltape in the current folder (never overwritten: NAME.1.gltape, ...)\n"
+      "unless -o is given. The same settings work as environment variables for a manual\n"
+      "LD_PRELOAD=libgltape-capture.so: GLTAPE_OUTPUT, GLTAPE_FRAMES, GLTAPE_SNAPSHOTS.\n"
+      "Returns PROGRAM's exit status (0 when --frames ended it).",
+      argv[0]};
   std::string output;
   uint64_t frames = 0;
   bool snapshots = false;
@@ -93,7 +94,9 @@ int cmd_capture(int argc, char** argv) {
 
   std::string shim = find_shim();
   if (shim.empty()) {
-    std::fprintf(stderr, "gltape capture: libgltape-capture.so not found (next to gltape, in ../capture/, or set GLTAPE_CAPTURE_LIB)\n");
+    std::fprintf(
+        stderr,
+        "gltape capture: libgltape-capture.so not found (next to gltape, in ../capture/, or set GLTAPE_CAPTURE_LIB)\n");
     return kExitUsage;
   }
   std::string path;
@@ -137,7 +140,8 @@ int cmd_capture(int argc, char** argv) {
   // Like system(): the terminal's ^C reaches the program; we wait for it.
   // A SIGTERM/SIGHUP sent to gltape is passed on.
   g_child = pid;
-  struct sigaction ign {}, fwd {}, old_int {}, old_quit {}, old_term {}, old_hup {};
+  struct sigaction ign {
+  }, fwd{}, old_int{}, old_quit{}, old_term{}, old_hup{};
   ign.sa_handler = SIG_IGN;
   fwd.sa_handler = forward_signal;
   ::sigaction(SIGINT, &ign, &old_int);
@@ -145,8 +149,7 @@ int cmd_capture(int argc, char** argv) {
   ::sigaction(SIGTERM, &fwd, &old_term);
   ::sigaction(SIGHUP, &fwd, &old_hup);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGQUIT, &old_quit, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);

@@ -9,8 +9,9 @@
 namespace gltape::cli {
 
 int cmd_dump(int argc, char** argv) {
-  CLI::App app{"Print a trace's calls, one per line: NUMBER name(arg, ...) = ret, enums by name, blobs by size and hash.",
-               argv[0]};
+  CLI::App app{
+      "Print a trace's calls, one per line: NUMBER name(arg, ...) = ret, enums by name, blobs by size and hash.",
+      argv[0]};
   std::string path, calls_text, frames_text;
   bool events = false;
   app.add_option("FILE", path, "trace file")->required();
@@ -34,7 +35,10 @@ int cmd_dump(int argc, char** argv) {
   while (reader.next(rec)) {
     bool in_frames = frames.contains(frame);
     if (rec.type == trace::RecordType::Call) {
-      if (rec.call.number > calls.last) { early = true; break; }
+      if (rec.call.number > calls.last) {
+        early = true;
+        break;
+      }
       if (in_frames && calls.contains(rec.call.number)) {
         line = trace::format_call(rec.call);
         line += '\n';
@@ -48,7 +52,10 @@ int cmd_dump(int argc, char** argv) {
       }
       if (rec.type == trace::RecordType::FrameEnd) {
         ++frame;
-        if (frame > frames.last) { early = true; break; }
+        if (frame > frames.last) {
+          early = true;
+          break;
+        }
       }
     }
   }

@@ -11,8 +11,9 @@
 namespace gltape::cli {
 
 int cmd_info(int argc, char** argv) {
-  CLI::App app{"Summarize a trace: frames, calls, bytes, program, contexts, drawable sizes and the most called functions.",
-               argv[0]};
+  CLI::App app{
+      "Summarize a trace: frames, calls, bytes, program, contexts, drawable sizes and the most called functions.",
+      argv[0]};
   std::string path;
   app.add_option("FILE", path, "trace file")->required();
   if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
@@ -20,7 +21,9 @@ int cmd_info(int argc, char** argv) {
   trace::TraceReader reader;
   if (int rc = open_trace(reader, path); rc >= 0) return rc;
 
-  struct FnStat { uint64_t calls = 0, bytes = 0; };
+  struct FnStat {
+    uint64_t calls = 0, bytes = 0;
+  };
   std::map<std::string, FnStat> per_fn;
   std::map<uint64_t, trace::FramebufferConfig> contexts;
   std::map<std::pair<uint32_t, uint32_t>, uint64_t> sizes;  // drawable size -> frames
@@ -60,7 +63,8 @@ int cmd_info(int argc, char** argv) {
   std::printf("calls: %" PRIu64 "\n", reader.calls_read());
   std::printf("bytes: %" PRIu64 "\n", reader.file_size());
   if (reader.calls_read())
-    std::printf("bytes per call: %.2f\n", static_cast<double>(reader.file_size()) / static_cast<double>(reader.calls_read()));
+    std::printf("bytes per call: %.2f\n",
+                static_cast<double>(reader.file_size()) / static_cast<double>(reader.calls_read()));
   std::printf("threads: %zu\n", threads.size());
   std::printf("snapshots: %" PRIu64 "\n", snapshots);
   std::printf("contexts: %zu\n", contexts.size());

@@ -80,9 +80,10 @@ class Progress {
 }  // namespace
 
 int cmd_replay(int argc, char** argv) {
-  CLI::App app{"Play a trace on a backend: soft (built-in pipeline), osmesa (Mesa libOSMesa), egl (system GL, "
-               "no display server), window (GLFW).",
-               argv[0]};
+  CLI::App app{
+      "Play a trace on a backend: soft (built-in pipeline), osmesa (Mesa libOSMesa), egl (system GL, "
+      "no display server), window (GLFW).",
+      argv[0]};
   std::string path, backend_name = "soft", frames_text, dump_dir, dump_calls_text;
   bool verify = false, benchmark = false, check_errors = false;
   app.add_option("FILE", path, "trace file")->required();
@@ -146,7 +147,8 @@ int cmd_replay(int argc, char** argv) {
     ++verified;
     if (r.differing == 0) return;
     ++differed;
-    std::printf("call %" PRIu64 " (frame %" PRIu64 "): %s: %" PRIu64 " of %" PRIu64 " pixels differ (max difference %g)\n",
+    std::printf("call %" PRIu64 " (frame %" PRIu64 "): %s: %" PRIu64 " of %" PRIu64
+                " pixels differ (max difference %g)\n",
                 r.call, r.frame, r.what.c_str(), r.differing, r.pixels, r.max_difference);
   };
   uint64_t queries = 0, queries_differed = 0;
@@ -251,8 +253,8 @@ int cmd_replay(int argc, char** argv) {
   }
   if (verify) {
     for (const auto& [what, at] : implementation_answers)
-      std::printf("note: implementation-dependent answer differs (not counted): %s (first at call %" PRIu64
-                  ", %" PRIu64 " time%s)\n",
+      std::printf("note: implementation-dependent answer differs (not counted): %s (first at call %" PRIu64 ", %" PRIu64
+                  " time%s)\n",
                   what.c_str(), at.first, at.second, at.second == 1 ? "" : "s");
     std::printf("readbacks: %" PRIu64 " verified, %" PRIu64 " differed\n", verified, differed);
     std::printf("queries: %" PRIu64 " verified, %" PRIu64 " differed\n", queries, queries_differed);

@@ -23,7 +23,7 @@ int merge(const std::string& out_dir, const std::vector<std::string>& inputs, co
   }
   conformance::RunResults merged;
   std::vector<std::string> policies;
-  std::map<uint64_t, size_t> seen;   // trace index -> position in merged
+  std::map<uint64_t, size_t> seen;  // trace index -> position in merged
   for (const std::string& in : inputs) {
     conformance::RunResults part;
     std::string err;

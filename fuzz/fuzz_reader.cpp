@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   size_t n = 0;
   while (reader.next(rec) && n++ < 1000000) {
     std::string line = rec.type == gltape::trace::RecordType::Call ? gltape::trace::format_call(rec.call)
-                                                                    : gltape::trace::format_event(rec);
+                                                                   : gltape::trace::format_event(rec);
     (void)line;
   }
   return 0;

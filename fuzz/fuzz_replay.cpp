@@ -22,7 +22,7 @@ constexpr int kMaxFrames = 8;
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("SOFTGL_THREADS", "1", 0);          // one thread: reproducible, no pool per input
+  setenv("SOFTGL_THREADS", "1", 0);           // one thread: reproducible, no pool per input
   setenv("SOFTGL_MAX_TEXTURE_MB", "128", 0);  // far below libFuzzer's -rss_limit_mb
   return 0;
 }

@@ -16,42 +16,40 @@
 #include <string.h>
 #include <time.h>
 
-static double thread_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+static double thread_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-int main(int argc, char **argv)
-{
-    int frames = 20, calls = 300000;
-    glutInit(&argc, argv);
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (strcmp(argv[i], "--frames") == 0) frames = atoi(argv[i + 1]);
-        else if (strcmp(argv[i], "--calls") == 0) calls = atoi(argv[i + 1]);
+int main(int argc, char** argv) {
+  int frames = 20, calls = 300000;
+  glutInit(&argc, argv);
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (strcmp(argv[i], "--frames") == 0) frames = atoi(argv[i + 1]);
+    else if (strcmp(argv[i], "--calls") == 0) calls = atoi(argv[i + 1]);
+  }
+  glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGBA | GLUT_DEPTH);
+  glutInitWindowSize(64, 64);
+  glutCreateWindow("bench-capture-call-cost");
+  double best = 1e9;
+  float v = 0.0f;
+  for (int f = 0; f < frames; f++) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    double t0 = thread_seconds();
+    glBegin(GL_POINTS);
+    for (int i = 0; i < calls / 3; i++) {
+      v += 1e-6f;
+      glColor3f(v, 0.5f, 0.25f);
+      glNormal3f(0.0f, v, 1.0f);
+      glVertex3f(v, -v, 0.0f);
     }
-    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGBA | GLUT_DEPTH);
-    glutInitWindowSize(64, 64);
-    glutCreateWindow("bench-capture-call-cost");
-    double best = 1e9;
-    float v = 0.0f;
-    for (int f = 0; f < frames; f++) {
-        glClear(GL_COLOR_BUFFER_BIT);
-        double t0 = thread_seconds();
-        glBegin(GL_POINTS);
-        for (int i = 0; i < calls / 3; i++) {
-            v += 1e-6f;
-            glColor3f(v, 0.5f, 0.25f);
-            glNormal3f(0.0f, v, 1.0f);
-            glVertex3f(v, -v, 0.0f);
-        }
-        glEnd();
-        double t = (thread_seconds() - t0) / (double)(calls / 3 * 3);
-        if (t < best) best = t;
-        glutSwapBuffers();
-    }
-    printf("call-cost: %.2f ns/call on the calling thread (best frame of %d, %d calls each)\n", best * 1e9, frames,
-           calls / 3 * 3);
-    return 0;
+    glEnd();
+    double t = (thread_seconds() - t0) / (double)(calls / 3 * 3);
+    if (t < best) best = t;
+    glutSwapBuffers();
+  }
+  printf("call-cost: %.2f ns/call on the calling thread (best frame of %d, %d calls each)\n", best * 1e9, frames,
+         calls / 3 * 3);
+  return 0;
 }

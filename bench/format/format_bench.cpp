@@ -85,9 +85,10 @@ int main(int argc, char** argv) {
     double total = std::chrono::duration<double, std::nano>(t2 - t0).count() / static_cast<double>(calls);
     double dec = static_cast<double>(n) / std::chrono::duration<double>(t4 - t3).count();
     double bpc = static_cast<double>(r.file_size()) / static_cast<double>(calls);
-    std::printf("%-14s %llu calls: encode %.1f ns/call (target 15: ratio %.2f), with compression %.1f ns/call, "
-                "decode %.1f M calls/s (target 50: ratio %.2f), %.2f bytes/call\n",
-                names[kind], static_cast<unsigned long long>(calls), enc, 15.0 / enc, total, dec / 1e6, dec / 50e6, bpc);
+    std::printf(
+        "%-14s %llu calls: encode %.1f ns/call (target 15: ratio %.2f), with compression %.1f ns/call, "
+        "decode %.1f M calls/s (target 50: ratio %.2f), %.2f bytes/call\n",
+        names[kind], static_cast<unsigned long long>(calls), enc, 15.0 / enc, total, dec / 1e6, dec / 50e6, bpc);
     std::remove(path.c_str());
   }
   return 0;

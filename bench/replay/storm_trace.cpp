@@ -52,30 +52,62 @@ int main(int argc, char** argv) {
   cfg.stencil = 0;
   w.context(1, 0, cfg);
   w.make_current(1, 1, 64, 64);
-  w.begin_call(fn(Fn::glEnable)); w.arg_uint(GL_DEPTH_TEST); w.end_call();
-  w.begin_call(fn(Fn::glViewport)); w.arg_sint(0); w.arg_sint(0); w.arg_sint(64); w.arg_sint(64); w.end_call();
+  w.begin_call(fn(Fn::glEnable));
+  w.arg_uint(GL_DEPTH_TEST);
+  w.end_call();
+  w.begin_call(fn(Fn::glViewport));
+  w.arg_sint(0);
+  w.arg_sint(0);
+  w.arg_sint(64);
+  w.arg_sint(64);
+  w.end_call();
   for (int f = 0; f < frames; ++f) {
-    w.begin_call(fn(Fn::glClear)); w.arg_uint(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); w.end_call();
+    w.begin_call(fn(Fn::glClear));
+    w.arg_uint(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    w.end_call();
     int vertices = calls_per_frame / 3;
-    w.begin_call(fn(Fn::glBegin)); w.arg_uint(GL_POINTS); w.end_call();
+    w.begin_call(fn(Fn::glBegin));
+    w.arg_uint(GL_POINTS);
+    w.end_call();
     for (int i = 0; i < vertices; i++) {
       float r = next_random(), g = next_random(), b = next_random();
-      w.begin_call(fn(Fn::glColor3f)); w.arg_f32(r); w.arg_f32(g); w.arg_f32(b); w.end_call();
+      w.begin_call(fn(Fn::glColor3f));
+      w.arg_f32(r);
+      w.arg_f32(g);
+      w.arg_f32(b);
+      w.end_call();
       float nx = next_random() * 2.0f - 1.0f, ny = next_random() * 2.0f - 1.0f;
-      w.begin_call(fn(Fn::glNormal3f)); w.arg_f32(nx); w.arg_f32(ny); w.arg_f32(1.0f); w.end_call();
+      w.begin_call(fn(Fn::glNormal3f));
+      w.arg_f32(nx);
+      w.arg_f32(ny);
+      w.arg_f32(1.0f);
+      w.end_call();
       float x = next_random() * 2.0f - 1.0f, y = next_random() * 2.0f - 1.0f, z = next_random() * 2.0f - 1.0f;
-      w.begin_call(fn(Fn::glVertex3f)); w.arg_f32(x); w.arg_f32(y); w.arg_f32(z); w.end_call();
+      w.begin_call(fn(Fn::glVertex3f));
+      w.arg_f32(x);
+      w.arg_f32(y);
+      w.arg_f32(z);
+      w.end_call();
     }
     for (int i = 3 * vertices; i < calls_per_frame; i++) {
       float a = next_random(), b = next_random();
       if (i % 2 == 0) {
         float c = next_random();
-        w.begin_call(fn(Fn::glColor3f)); w.arg_f32(a); w.arg_f32(b); w.arg_f32(c); w.end_call();
+        w.begin_call(fn(Fn::glColor3f));
+        w.arg_f32(a);
+        w.arg_f32(b);
+        w.arg_f32(c);
+        w.end_call();
       } else {
-        w.begin_call(fn(Fn::glNormal3f)); w.arg_f32(a); w.arg_f32(b); w.arg_f32(1.0f); w.end_call();
+        w.begin_call(fn(Fn::glNormal3f));
+        w.arg_f32(a);
+        w.arg_f32(b);
+        w.arg_f32(1.0f);
+        w.end_call();
       }
     }
-    w.begin_call(fn(Fn::glEnd)); w.end_call();
+    w.begin_call(fn(Fn::glEnd));
+    w.end_call();
     w.frame_end(1, 64, 64);
   }
   if (!w.close(&err)) {

@@ -102,8 +102,8 @@ void hook_arrays_glArrayElement(W& w, GLint i);
 void hook_arrays_glArrayElementEXT(W& w, GLint i);
 void hook_arrays_glMultiDrawArrays(W& w, GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount);
 void hook_arrays_glMultiDrawArraysEXT(W& w, GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount);
-void hook_arrays_glMultiDrawElements(W& w, GLenum mode, const GLsizei* count, GLenum type,
-                                     const void* const* indices, GLsizei drawcount);
+void hook_arrays_glMultiDrawElements(W& w, GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                                     GLsizei drawcount);
 void hook_arrays_glMultiDrawElementsEXT(W& w, GLenum mode, const GLsizei* count, GLenum type,
                                         const void* const* indices, GLsizei drawcount);
 

@@ -28,20 +28,20 @@ struct InterleavedFormat {
   int v, pc, pn, pv;
 };
 const InterleavedFormat kInterleaved[] = {
-    {0, 0, 0, false, 2, 0, 0, 0},                      // GL_V2F
-    {0, 0, 0, false, 3, 0, 0, 0},                      // GL_V3F
-    {0, 4, GL_UNSIGNED_BYTE, false, 2, 0, 0, 4},       // GL_C4UB_V2F
-    {0, 4, GL_UNSIGNED_BYTE, false, 3, 0, 0, 4},       // GL_C4UB_V3F
-    {0, 3, GL_FLOAT, false, 3, 0, 0, 12},              // GL_C3F_V3F
-    {0, 0, 0, true, 3, 0, 0, 12},                      // GL_N3F_V3F
-    {0, 4, GL_FLOAT, true, 3, 0, 16, 28},              // GL_C4F_N3F_V3F
-    {2, 0, 0, false, 3, 0, 0, 8},                      // GL_T2F_V3F
-    {4, 0, 0, false, 4, 0, 0, 16},                     // GL_T4F_V4F
-    {2, 4, GL_UNSIGNED_BYTE, false, 3, 8, 0, 12},      // GL_T2F_C4UB_V3F
-    {2, 3, GL_FLOAT, false, 3, 8, 0, 20},              // GL_T2F_C3F_V3F
-    {2, 0, 0, true, 3, 0, 8, 20},                      // GL_T2F_N3F_V3F
-    {2, 4, GL_FLOAT, true, 3, 8, 24, 36},              // GL_T2F_C4F_N3F_V3F
-    {4, 4, GL_FLOAT, true, 4, 16, 32, 44},             // GL_T4F_C4F_N3F_V4F
+    {0, 0, 0, false, 2, 0, 0, 0},                  // GL_V2F
+    {0, 0, 0, false, 3, 0, 0, 0},                  // GL_V3F
+    {0, 4, GL_UNSIGNED_BYTE, false, 2, 0, 0, 4},   // GL_C4UB_V2F
+    {0, 4, GL_UNSIGNED_BYTE, false, 3, 0, 0, 4},   // GL_C4UB_V3F
+    {0, 3, GL_FLOAT, false, 3, 0, 0, 12},          // GL_C3F_V3F
+    {0, 0, 0, true, 3, 0, 0, 12},                  // GL_N3F_V3F
+    {0, 4, GL_FLOAT, true, 3, 0, 16, 28},          // GL_C4F_N3F_V3F
+    {2, 0, 0, false, 3, 0, 0, 8},                  // GL_T2F_V3F
+    {4, 0, 0, false, 4, 0, 0, 16},                 // GL_T4F_V4F
+    {2, 4, GL_UNSIGNED_BYTE, false, 3, 8, 0, 12},  // GL_T2F_C4UB_V3F
+    {2, 3, GL_FLOAT, false, 3, 8, 0, 20},          // GL_T2F_C3F_V3F
+    {2, 0, 0, true, 3, 0, 8, 20},                  // GL_T2F_N3F_V3F
+    {2, 4, GL_FLOAT, true, 3, 8, 24, 36},          // GL_T2F_C4F_N3F_V3F
+    {4, 4, GL_FLOAT, true, 4, 16, 32, 44},         // GL_T4F_C4F_N3F_V4F
 };
 
 int slot_of_cap(const ContextState& s, GLenum cap) {
@@ -70,9 +70,7 @@ void set_array(int slot, GLint size, GLenum type, GLsizei stride, const void* po
   a.in_buffer = s.array_buffer != 0;
 }
 
-int tex_slot(const ContextState& s) {
-  return s.client_active_texture < 8 ? kTexCoord0 + s.client_active_texture : -1;
-}
+int tex_slot(const ContextState& s) { return s.client_active_texture < 8 ? kTexCoord0 + s.client_active_texture : -1; }
 
 bool needs_client_data(const ContextState& s) {
   if (s.interleaved.active && !s.interleaved.in_buffer && s.interleaved.pointer) return true;
@@ -101,8 +99,8 @@ void emit_arrays(W& w, int64_t lo, int64_t hi) {
     size_t stride = static_cast<size_t>(v.stride);
     if (!v.in_buffer && v.pointer && vb && n * stride + vb <= kMaxArrayBytes)
       w.client_array(trace::ClientArraySlot::Interleaved, v.format, 0, static_cast<uint32_t>(stride),
-                     static_cast<uint32_t>(lo), static_cast<const uint8_t*>(v.pointer) + lo * static_cast<int64_t>(stride),
-                     n * stride + vb);
+                     static_cast<uint32_t>(lo),
+                     static_cast<const uint8_t*>(v.pointer) + lo * static_cast<int64_t>(stride), n * stride + vb);
   }
   for (int slot = 0; slot < kSlots; ++slot) {
     if (il && (slot == kVertex || slot == kNormal || slot == kColor || slot == covered_tex)) continue;
@@ -114,8 +112,8 @@ void emit_arrays(W& w, int64_t lo, int64_t hi) {
     if (n * stride + es > kMaxArrayBytes) continue;
     // generic attributes: the component count plus 256 when normalized (SPEC.md)
     const uint32_t size = static_cast<uint32_t>(a.size) + (slot >= kGeneric0 && a.normalized ? 256u : 0u);
-    w.client_array(static_cast<trace::ClientArraySlot>(slot), size, a.type,
-                   static_cast<uint32_t>(stride), static_cast<uint32_t>(lo),
+    w.client_array(static_cast<trace::ClientArraySlot>(slot), size, a.type, static_cast<uint32_t>(stride),
+                   static_cast<uint32_t>(lo),
                    static_cast<const uint8_t*>(a.pointer) + lo * static_cast<int64_t>(stride), n * stride + es);
   }
 }
@@ -141,8 +139,11 @@ bool index_range(GLsizei count, GLenum type, const void* indices, int64_t* lo, i
   for (GLsizei i = 0; i < count; ++i) {
     uint32_t v;
     if (ts == 1) v = p[i];
-    else if (ts == 2) { uint16_t x; std::memcpy(&x, p + 2 * i, 2); v = x; }
-    else std::memcpy(&v, p + 4 * static_cast<size_t>(i), 4);
+    else if (ts == 2) {
+      uint16_t x;
+      std::memcpy(&x, p + 2 * i, 2);
+      v = x;
+    } else std::memcpy(&v, p + 4 * static_cast<size_t>(i), 4);
     mn = std::min(mn, v);
     mx = std::max(mx, v);
   }
@@ -229,7 +230,8 @@ void delete_buffers(GLsizei n, const GLuint* buffers) {
 }
 
 void client_active_texture(GLenum texture) {
-  if (texture >= GL_TEXTURE0 && texture < GL_TEXTURE0 + 32) current().client_active_texture = static_cast<int>(texture - GL_TEXTURE0);
+  if (texture >= GL_TEXTURE0 && texture < GL_TEXTURE0 + 32)
+    current().client_active_texture = static_cast<int>(texture - GL_TEXTURE0);
 }
 
 void remember_mapping(const MappedBuffer& mapping) {
@@ -272,7 +274,8 @@ void map_buffer_range(GLenum target, GLsizeiptr length, GLbitfield access, void*
 void flush_mapped_range(W& w, GLenum target, GLintptr offset, GLsizeiptr length) {
   const MappedBuffer* m = find_mapping(target);
   if (!m || !m->flush_explicit || offset < 0 || length <= 0) return;
-  if (static_cast<size_t>(offset) > m->size || static_cast<size_t>(length) > m->size - static_cast<size_t>(offset)) return;
+  if (static_cast<size_t>(offset) > m->size || static_cast<size_t>(length) > m->size - static_cast<size_t>(offset))
+    return;
   w.output(3, static_cast<const uint8_t*>(m->pointer) + offset, static_cast<size_t>(length));
 }
 
@@ -368,16 +371,24 @@ void hook_glDisableClientState(W&, GLenum array) {
 void hook_glClientActiveTexture(W&, GLenum texture) { client_active_texture(texture); }
 void hook_glClientActiveTextureARB(W&, GLenum texture) { client_active_texture(texture); }
 
-void hook_glVertexPointer(W&, GLint size, GLenum type, GLsizei stride, const void* p) { set_array(kVertex, size, type, stride, p); }
+void hook_glVertexPointer(W&, GLint size, GLenum type, GLsizei stride, const void* p) {
+  set_array(kVertex, size, type, stride, p);
+}
 void hook_glNormalPointer(W&, GLenum type, GLsizei stride, const void* p) { set_array(kNormal, 3, type, stride, p); }
-void hook_glColorPointer(W&, GLint size, GLenum type, GLsizei stride, const void* p) { set_array(kColor, size, type, stride, p); }
+void hook_glColorPointer(W&, GLint size, GLenum type, GLsizei stride, const void* p) {
+  set_array(kColor, size, type, stride, p);
+}
 void hook_glIndexPointer(W&, GLenum type, GLsizei stride, const void* p) { set_array(kIndex, 1, type, stride, p); }
 void hook_glTexCoordPointer(W&, GLint size, GLenum type, GLsizei stride, const void* p) {
   set_array(tex_slot(current()), size, type, stride, p);
 }
 void hook_glEdgeFlagPointer(W&, GLsizei stride, const void* p) { set_array(kEdgeFlag, 1, GL_UNSIGNED_BYTE, stride, p); }
-void hook_glFogCoordPointer(W&, GLenum type, GLsizei stride, const void* p) { set_array(kFogCoord, 1, type, stride, p); }
-void hook_glFogCoordPointerEXT(W&, GLenum type, GLsizei stride, const void* p) { set_array(kFogCoord, 1, type, stride, p); }
+void hook_glFogCoordPointer(W&, GLenum type, GLsizei stride, const void* p) {
+  set_array(kFogCoord, 1, type, stride, p);
+}
+void hook_glFogCoordPointerEXT(W&, GLenum type, GLsizei stride, const void* p) {
+  set_array(kFogCoord, 1, type, stride, p);
+}
 void hook_glSecondaryColorPointer(W&, GLint size, GLenum type, GLsizei stride, const void* p) {
   set_array(kSecondaryColor, size, type, stride, p);
 }
@@ -387,11 +398,15 @@ void hook_glSecondaryColorPointerEXT(W&, GLint size, GLenum type, GLsizei stride
 void hook_glVertexPointerEXT(W&, GLint size, GLenum type, GLsizei stride, GLsizei, const void* p) {
   set_array(kVertex, size, type, stride, p);
 }
-void hook_glNormalPointerEXT(W&, GLenum type, GLsizei stride, GLsizei, const void* p) { set_array(kNormal, 3, type, stride, p); }
+void hook_glNormalPointerEXT(W&, GLenum type, GLsizei stride, GLsizei, const void* p) {
+  set_array(kNormal, 3, type, stride, p);
+}
 void hook_glColorPointerEXT(W&, GLint size, GLenum type, GLsizei stride, GLsizei, const void* p) {
   set_array(kColor, size, type, stride, p);
 }
-void hook_glIndexPointerEXT(W&, GLenum type, GLsizei stride, GLsizei, const void* p) { set_array(kIndex, 1, type, stride, p); }
+void hook_glIndexPointerEXT(W&, GLenum type, GLsizei stride, GLsizei, const void* p) {
+  set_array(kIndex, 1, type, stride, p);
+}
 void hook_glTexCoordPointerEXT(W&, GLint size, GLenum type, GLsizei stride, GLsizei, const void* p) {
   set_array(tex_slot(current()), size, type, stride, p);
 }

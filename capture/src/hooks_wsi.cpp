@@ -27,10 +27,16 @@ trace::FramebufferConfig glx_visual_config(Display* dpy, XVisualInfo* vis) {
     int v = 0;
     if (get(dpy, vis, attrib, &v) == 0) *out = static_cast<uint32_t>(v);
   };
-  q(GLX_RED_SIZE, &c.red); q(GLX_GREEN_SIZE, &c.green); q(GLX_BLUE_SIZE, &c.blue); q(GLX_ALPHA_SIZE, &c.alpha);
-  q(GLX_DEPTH_SIZE, &c.depth); q(GLX_STENCIL_SIZE, &c.stencil);
-  q(GLX_ACCUM_RED_SIZE, &c.accum_red); q(GLX_ACCUM_GREEN_SIZE, &c.accum_green);
-  q(GLX_ACCUM_BLUE_SIZE, &c.accum_blue); q(GLX_ACCUM_ALPHA_SIZE, &c.accum_alpha);
+  q(GLX_RED_SIZE, &c.red);
+  q(GLX_GREEN_SIZE, &c.green);
+  q(GLX_BLUE_SIZE, &c.blue);
+  q(GLX_ALPHA_SIZE, &c.alpha);
+  q(GLX_DEPTH_SIZE, &c.depth);
+  q(GLX_STENCIL_SIZE, &c.stencil);
+  q(GLX_ACCUM_RED_SIZE, &c.accum_red);
+  q(GLX_ACCUM_GREEN_SIZE, &c.accum_green);
+  q(GLX_ACCUM_BLUE_SIZE, &c.accum_blue);
+  q(GLX_ACCUM_ALPHA_SIZE, &c.accum_alpha);
   q(GLX_SAMPLES, &c.samples);
   uint32_t db = 1;
   q(GLX_DOUBLEBUFFER, &db);
@@ -46,10 +52,16 @@ trace::FramebufferConfig glx_fbconfig_config(Display* dpy, GLXFBConfig config) {
     int v = 0;
     if (get(dpy, config, attrib, &v) == 0) *out = static_cast<uint32_t>(v);
   };
-  q(GLX_RED_SIZE, &c.red); q(GLX_GREEN_SIZE, &c.green); q(GLX_BLUE_SIZE, &c.blue); q(GLX_ALPHA_SIZE, &c.alpha);
-  q(GLX_DEPTH_SIZE, &c.depth); q(GLX_STENCIL_SIZE, &c.stencil);
-  q(GLX_ACCUM_RED_SIZE, &c.accum_red); q(GLX_ACCUM_GREEN_SIZE, &c.accum_green);
-  q(GLX_ACCUM_BLUE_SIZE, &c.accum_blue); q(GLX_ACCUM_ALPHA_SIZE, &c.accum_alpha);
+  q(GLX_RED_SIZE, &c.red);
+  q(GLX_GREEN_SIZE, &c.green);
+  q(GLX_BLUE_SIZE, &c.blue);
+  q(GLX_ALPHA_SIZE, &c.alpha);
+  q(GLX_DEPTH_SIZE, &c.depth);
+  q(GLX_STENCIL_SIZE, &c.stencil);
+  q(GLX_ACCUM_RED_SIZE, &c.accum_red);
+  q(GLX_ACCUM_GREEN_SIZE, &c.accum_green);
+  q(GLX_ACCUM_BLUE_SIZE, &c.accum_blue);
+  q(GLX_ACCUM_ALPHA_SIZE, &c.accum_alpha);
   q(GLX_SAMPLES, &c.samples);
   uint32_t db = 1;
   q(GLX_DOUBLEBUFFER, &db);
@@ -65,8 +77,13 @@ trace::FramebufferConfig egl_config(EGLDisplay dpy, EGLConfig config) {
     EGLint v = 0;
     if (get(dpy, config, attrib, &v)) *out = static_cast<uint32_t>(v);
   };
-  q(EGL_RED_SIZE, &c.red); q(EGL_GREEN_SIZE, &c.green); q(EGL_BLUE_SIZE, &c.blue); q(EGL_ALPHA_SIZE, &c.alpha);
-  q(EGL_DEPTH_SIZE, &c.depth); q(EGL_STENCIL_SIZE, &c.stencil); q(EGL_SAMPLES, &c.samples);
+  q(EGL_RED_SIZE, &c.red);
+  q(EGL_GREEN_SIZE, &c.green);
+  q(EGL_BLUE_SIZE, &c.blue);
+  q(EGL_ALPHA_SIZE, &c.alpha);
+  q(EGL_DEPTH_SIZE, &c.depth);
+  q(EGL_STENCIL_SIZE, &c.stencil);
+  q(EGL_SAMPLES, &c.samples);
   c.accum_red = c.accum_green = c.accum_blue = c.accum_alpha = 0;
   c.double_buffered = true;  // EGL surfaces decide; see eglMakeCurrent
   return c;
@@ -96,8 +113,9 @@ void glx_size(Display* dpy, GLXDrawable drawable, uint32_t* w, uint32_t* h) {
   }
   using Handler = int (*)(Display*, XErrorEvent*);
   static auto set_handler = reinterpret_cast<Handler (*)(Handler)>(real_symbol("XSetErrorHandler"));
-  static auto get_geometry = reinterpret_cast<Status (*)(Display*, Drawable, Window*, int*, int*, unsigned*,
-                                                         unsigned*, unsigned*, unsigned*)>(real_symbol("XGetGeometry"));
+  static auto get_geometry =
+      reinterpret_cast<Status (*)(Display*, Drawable, Window*, int*, int*, unsigned*, unsigned*, unsigned*, unsigned*)>(
+          real_symbol("XGetGeometry"));
   if (!set_handler || !get_geometry) return;
   Handler old = set_handler(ignore_x_error);
   Window root;
@@ -150,8 +168,8 @@ void make_current(W& w, uint64_t ctx, uint64_t display, uint64_t draw, bool egl)
     if (draw) {
       auto query = real_fn<EGLBoolean (*)(EGLDisplay, EGLSurface, EGLint, EGLint*)>(Fn::eglQuerySurface);
       EGLint rb = EGL_BACK_BUFFER;
-      if (query && query(reinterpret_cast<EGLDisplay>(display), reinterpret_cast<EGLSurface>(draw),
-                         EGL_RENDER_BUFFER, &rb))
+      if (query &&
+          query(reinterpret_cast<EGLDisplay>(display), reinterpret_cast<EGLSurface>(draw), EGL_RENDER_BUFFER, &rb))
         t.single_buffered = rb == EGL_SINGLE_BUFFER;
     }
   } else {
@@ -190,8 +208,8 @@ void take_snapshot(bool front) {
   auto bind = real_fn<PFNGLBINDBUFFERPROC>(Fn::glBindBuffer);
   if (!get || !read_buffer || !store || !read) return;
   ContextState& s = *t.ctx;
-  static const GLenum kPack[] = {GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS,
-                                 GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST};
+  static const GLenum kPack[] = {GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_PIXELS,
+                                 GL_PACK_SKIP_ROWS, GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST};
   GLint saved[6] = {4, 0, 0, 0, 0, 0};
   for (int i = 0; i < 6; ++i) get(kPack[i], &saved[i]);
   GLint saved_read = GL_BACK;
@@ -255,8 +273,9 @@ void frame_size_glx(Display* dpy, GLXDrawable drawable) {
 void pre_flush() {
   ThreadState& t = t_thread;
   if (!t.ctx || !t.single_buffered || !tracing()) return;
-  if (t.egl) egl_size(reinterpret_cast<EGLDisplay>(t.display), reinterpret_cast<EGLSurface>(t.draw), &t.frame_width,
-                      &t.frame_height);
+  if (t.egl)
+    egl_size(reinterpret_cast<EGLDisplay>(t.display), reinterpret_cast<EGLSurface>(t.draw), &t.frame_width,
+             &t.frame_height);
   else frame_size_glx(reinterpret_cast<Display*>(t.display), t.draw);
   take_snapshot(true);
 }
@@ -288,8 +307,8 @@ void hook_glXCreateNewContext(W& w, Display* dpy, GLXFBConfig config, int, GLXCo
   w.context(s.handle, s.share, s.config);
 }
 
-void hook_glXCreateContextAttribsARB(W& w, Display* dpy, GLXFBConfig config, GLXContext share, Bool direct,
-                                     const int*, GLXContext ret) {
+void hook_glXCreateContextAttribsARB(W& w, Display* dpy, GLXFBConfig config, GLXContext share, Bool direct, const int*,
+                                     GLXContext ret) {
   hook_glXCreateNewContext(w, dpy, config, 0, share, direct, ret);
 }
 

@@ -59,7 +59,7 @@ struct Trampoline {
 Trampoline g_tramps[kTrampolines];
 std::atomic<bool> g_tramp_reported[kTrampolines];
 std::mutex g_tramp_mu;
-uint32_t g_tramp_count = 0;                                    // under g_tramp_mu
+uint32_t g_tramp_count = 0;                                   // under g_tramp_mu
 std::map<std::string, std::vector<uint32_t>>* g_tramp_names;  // under g_tramp_mu; never freed
 }  // namespace
 }  // namespace gltape::capture
@@ -336,7 +336,8 @@ void* resolve_real(size_t index) {
 }
 
 void hook_post_glXGetProcAddress(const GLubyte* name, __GLXextFuncPtr& ret) {
-  ret = reinterpret_cast<__GLXextFuncPtr>(substitute(reinterpret_cast<const char*>(name), reinterpret_cast<void*>(ret)));
+  ret =
+      reinterpret_cast<__GLXextFuncPtr>(substitute(reinterpret_cast<const char*>(name), reinterpret_cast<void*>(ret)));
 }
 void hook_post_glXGetProcAddressARB(const GLubyte* name, __GLXextFuncPtr& ret) {
   hook_post_glXGetProcAddress(name, ret);
@@ -375,8 +376,6 @@ void* dlsym_gl(void* handle, const char* name, void* caller) {
 
 }  // namespace gltape::capture
 
-
-
 // dlsym itself. Names we do not record go to the real dlsym as a tail call
 // with the caller's return address intact: glibc resolves RTLD_NEXT relative
 // to the code dlsym returns to, so a call from here would mean "after the
@@ -386,9 +385,8 @@ void* dlsym_gl(void* handle, const char* name, void* caller) {
 // compiler's sibling-call optimisation of the C version.
 // Reached while a sanitizer runtime initializes: no instrumentation.
 extern "C" GLTAPE_NO_SANITIZE __attribute__((visibility("hidden"))) void* gltape_dlsym_route(void* handle,
-                                                                                              const char* name,
-                                                                                              void* caller,
-                                                                                              long* pass) {
+                                                                                             const char* name,
+                                                                                             void* caller, long* pass) {
   if (gltape::capture::is_gl_name(name) || gltape::capture::is_egl_name(name)) {
     *pass = 0;
     return gltape::capture::dlsym_gl(handle, name, caller);

@@ -35,9 +35,9 @@ namespace {
 
 int32_t g_next_thread = 0;
 int g_fd = -1;
-std::string g_path;              // the trace being written
-std::string g_base;              // GLTAPE_OUTPUT or the default, before suffixes
-pid_t g_forked_from = 0;         // set in a fork child until its trace opens
+std::string g_path;       // the trace being written
+std::string g_base;       // GLTAPE_OUTPUT or the default, before suffixes
+pid_t g_forked_from = 0;  // set in a fork child until its trace opens
 uint64_t g_frames = 0;
 std::atomic<bool> g_exit_after_frame{false};  // set under the lock, read by every swapping thread
 // A fork child starts no thread: Mesa's exit handlers in the child join the
@@ -45,7 +45,7 @@ std::atomic<bool> g_exit_after_frame{false};  // set under the lock, read by eve
 // could reuse such a descriptor and be joined forever. Its writer compresses
 // on the calling thread and flushes at every frame end instead.
 bool g_fork_child = false;
-bool g_error_reported = false;   // the one stderr line about a write failure is out
+bool g_error_reported = false;  // the one stderr line about a write failure is out
 
 // Timer / closer thread.
 sem_t g_sem;
@@ -189,8 +189,7 @@ bool enter_slow() {
   if (g_forked_from) path = with_suffix(g_base, std::to_string(getpid()));
   int fd = open_unique(path, &g_path);
   if (fd < 0) {
-    say("gltape: cannot create the trace %s: %s; not tracing, the program runs on\n", g_path,
-        std::strerror(errno));
+    say("gltape: cannot create the trace %s: %s; not tracing, the program runs on\n", g_path, std::strerror(errno));
     g_state = State::Closed;
     g_tracing.store(false, std::memory_order_relaxed);
     return false;
@@ -288,8 +287,7 @@ void* timer_main(void*) {
       ts.tv_sec += 1;
       ts.tv_nsec -= 1000000000;
     }
-    while (sem_timedwait(&g_sem, &ts) != 0 && errno == EINTR) {
-    }
+    while (sem_timedwait(&g_sem, &ts) != 0 && errno == EINTR) {}
     if (g_close_request.load()) {
       // A signal handler waits (bounded) for this; the lock may be held by
       // the interrupted thread, so only try for a while.
@@ -414,8 +412,7 @@ void fork_child() {
 
 __attribute__((constructor)) void shim_init() {
   sem_init(&g_sem, 0, 0);
-  if (const char* d = getenv("GLTAPE_DISABLE"); d && *d && std::strcmp(d, "0") != 0)
-    g_tracing.store(false);
+  if (const char* d = getenv("GLTAPE_DISABLE"); d && *d && std::strcmp(d, "0") != 0) g_tracing.store(false);
   pthread_atfork(fork_prepare, fork_parent, fork_child);
   std::atexit(at_exit);
 }

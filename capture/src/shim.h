@@ -52,8 +52,16 @@ using PixelStore = glsizes::PixelStore;
 // Client array slots (format/SPEC.md, ClientArray records): the fixed-function
 // arrays, then GL 2.0's generic vertex attributes 0..15 from slot 32 on.
 enum Slot : int {
-  kVertex = 0, kNormal, kColor, kIndex, kEdgeFlag, kFogCoord, kSecondaryColor, kTexCoord0,
-  kGeneric0 = 32, kGenericCount = 16,
+  kVertex = 0,
+  kNormal,
+  kColor,
+  kIndex,
+  kEdgeFlag,
+  kFogCoord,
+  kSecondaryColor,
+  kTexCoord0,
+  kGeneric0 = 32,
+  kGenericCount = 16,
   kSlots = kGeneric0 + kGenericCount
 };
 
@@ -68,15 +76,15 @@ struct ClientArray {
 };
 
 struct Interleaved {
-  bool active = false;     // set by glInterleavedArrays until another pointer call
+  bool active = false;  // set by glInterleavedArrays until another pointer call
   bool in_buffer = false;
   uint32_t format = 0;
-  int stride = 0;          // effective stride
+  int stride = 0;  // effective stride
   const void* pointer = nullptr;
-  int unit = 0;            // texture unit of its texture coordinates
+  int unit = 0;  // texture unit of its texture coordinates
 };
 
-struct ClientSave {          // glPushClientAttrib
+struct ClientSave {  // glPushClientAttrib
   uint32_t mask;
   PixelStore unpack, pack;
   ClientArray arrays[kSlots];
@@ -100,8 +108,8 @@ struct ContextState {
   uint64_t handle = 0;
   uint64_t share = 0;
   bool egl = false;
-  bool announced = false;              // its Context record is in the trace
-  int gl_version = -1;                 // major*10+minor, -1: not asked yet
+  bool announced = false;  // its Context record is in the trace
+  int gl_version = -1;     // major*10+minor, -1: not asked yet
   trace::FramebufferConfig config;
   PixelStore unpack, pack;
   ClientArray arrays[kSlots];
@@ -110,7 +118,7 @@ struct ContextState {
   uint32_t array_buffer = 0, element_buffer = 0;
   uint32_t pixel_unpack_buffer = 0, pixel_pack_buffer = 0;  // saved with GL_CLIENT_PIXEL_STORE_BIT
   bool in_begin_end = false;
-  uint32_t render_mode = 0x1C00;       // GL_RENDER
+  uint32_t render_mode = 0x1C00;  // GL_RENDER
   void* select_buffer = nullptr;
   int select_size = 0;
   void* feedback_buffer = nullptr;
@@ -121,18 +129,18 @@ struct ContextState {
 
 // ---- per-thread state ----
 struct ThreadState {
-  bool in_record = false;       // holds the lock (signal handlers look)
-  int32_t index = -1;           // trace thread index, assigned at the first record
-  ContextState* ctx = nullptr;  // current context (nullptr: none)
-  uint64_t display = 0;         // Display* or EGLDisplay of the current context
-  uint64_t draw = 0;            // current drawable / EGLSurface
-  bool single_buffered = false; // frame ends at glFlush/glFinish
-  bool egl = false;             // the current context is an EGL one
+  bool in_record = false;                      // holds the lock (signal handlers look)
+  int32_t index = -1;                          // trace thread index, assigned at the first record
+  ContextState* ctx = nullptr;                 // current context (nullptr: none)
+  uint64_t display = 0;                        // Display* or EGLDisplay of the current context
+  uint64_t draw = 0;                           // current drawable / EGLSurface
+  bool single_buffered = false;                // frame ends at glFlush/glFinish
+  bool egl = false;                            // the current context is an EGL one
   uint32_t frame_width = 0, frame_height = 0;  // current drawable, as last queried
-  uint64_t size_drawable = 0;   // the drawable frame_width/height belong to
-  uint64_t size_time_ns = 0;    // when they were queried (CLOCK_MONOTONIC)
-  bool size_dirty = true;       // query again at the next frame end
-  bool unmap_pending = false;   // glUnmapBuffer pre-hook copied data
+  uint64_t size_drawable = 0;                  // the drawable frame_width/height belong to
+  uint64_t size_time_ns = 0;                   // when they were queried (CLOCK_MONOTONIC)
+  bool size_dirty = true;                      // query again at the next frame end
+  bool unmap_pending = false;                  // glUnmapBuffer pre-hook copied data
 };
 // Trivially destructible and constant-initialized, so an access is one
 // %fs-relative load (no TLS init wrapper, no __tls_get_addr).
@@ -142,13 +150,13 @@ extern constinit thread_local ThreadState t_thread GLTAPE_TLS;
 
 // ---- globals ----
 enum class State : int { Idle, Active, Closed };
-extern std::atomic<bool> g_tracing;       // false: wrappers only pass through
-extern State g_state;                     // under g_lock
+extern std::atomic<bool> g_tracing;  // false: wrappers only pass through
+extern State g_state;                // under g_lock
 extern SpinLock g_lock;
-extern trace::TraceWriter* g_writer;      // under g_lock
-extern int32_t g_last_thread;             // under g_lock
-extern std::atomic<int> g_pending_signal; // a signal came while its thread held the lock
-extern void* g_real[];                    // real entry points by api index: through real_at/set_real*
+extern trace::TraceWriter* g_writer;       // under g_lock
+extern int32_t g_last_thread;              // under g_lock
+extern std::atomic<int> g_pending_signal;  // a signal came while its thread held the lock
+extern void* g_real[];                     // real entry points by api index: through real_at/set_real*
 // Threads resolve entry points lazily and concurrently: atomic accesses
 // (plain moves on x86-64), each thread storing the same value.
 inline void* real_at(size_t i) { return __atomic_load_n(&g_real[i], __ATOMIC_ACQUIRE); }
@@ -157,19 +165,19 @@ inline void set_real_if_unset(size_t i, void* p) {
   void* none = nullptr;
   __atomic_compare_exchange_n(&g_real[i], &none, p, false, __ATOMIC_ACQ_REL, __ATOMIC_ACQUIRE);
 }
-extern void* const g_wrapper[];           // our wrappers by api index
+extern void* const g_wrapper[];  // our wrappers by api index
 extern const size_t g_wrapper_count;
 
 struct Settings {
-  std::string output;        // GLTAPE_OUTPUT
-  uint64_t frames = 0;       // GLTAPE_FRAMES (0: no limit)
-  bool snapshots = false;    // GLTAPE_SNAPSHOTS
+  std::string output;      // GLTAPE_OUTPUT
+  uint64_t frames = 0;     // GLTAPE_FRAMES (0: no limit)
+  bool snapshots = false;  // GLTAPE_SNAPSHOTS
 };
 extern Settings g_settings;
 
 inline bool tracing() { return g_tracing.load(std::memory_order_relaxed); }
 
-bool enter_slow();           // under the lock; opens the trace; false: not tracing
+bool enter_slow();  // under the lock; opens the trace; false: not tracing
 void switch_thread();
 void handle_pending_signal();
 void* resolve_real(size_t index);
@@ -228,10 +236,8 @@ inline const PixelStore& pack_state() { return current().pack; }
 
 template <class T>
 inline uint64_t to_u64(T v) {
-  if constexpr (std::is_pointer_v<T>)
-    return static_cast<uint64_t>(reinterpret_cast<uintptr_t>(v));
-  else
-    return static_cast<uint64_t>(v);
+  if constexpr (std::is_pointer_v<T>) return static_cast<uint64_t>(reinterpret_cast<uintptr_t>(v));
+  else return static_cast<uint64_t>(v);
 }
 
 template <class T>

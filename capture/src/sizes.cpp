@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-
 namespace gltape::capture {
 
 size_t pname_count(uint32_t pname) {

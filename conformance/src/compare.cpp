@@ -38,8 +38,8 @@ FrameView view_of(const Buffers& b) {
 // One backend replaying the trace, with the test-only perturbation.
 class Side {
  public:
-  bool open(const std::string& backend, const std::string& path, uint64_t perturb, std::string* err,
-            int perturb_x = -1, int perturb_y = -1) {
+  bool open(const std::string& backend, const std::string& path, uint64_t perturb, std::string* err, int perturb_x = -1,
+            int perturb_y = -1) {
     backend_ = replay::make_backend(backend, err);
     if (!backend_) return false;
     replayer_ = std::make_unique<Replayer>(*backend_);
@@ -142,11 +142,25 @@ std::string image_subdir(uint64_t index, const std::string& path) {
 // Calls whose effect reaches the framebuffer, outside glBegin/glEnd: where
 // bisection reads the buffers.
 bool writes_framebuffer(const std::string& name) {
-  static const char* const kNames[] = {
-      "glEnd", "glClear", "glDrawArrays", "glDrawArraysEXT", "glDrawElements", "glDrawRangeElements",
-      "glDrawRangeElementsEXT", "glMultiDrawArrays", "glMultiDrawArraysEXT", "glMultiDrawElements",
-      "glMultiDrawElementsEXT", "glBitmap", "glDrawPixels", "glCopyPixels", "glCallList", "glCallLists",
-      "glAccum", "glEvalMesh1", "glEvalMesh2"};
+  static const char* const kNames[] = {"glEnd",
+                                       "glClear",
+                                       "glDrawArrays",
+                                       "glDrawArraysEXT",
+                                       "glDrawElements",
+                                       "glDrawRangeElements",
+                                       "glDrawRangeElementsEXT",
+                                       "glMultiDrawArrays",
+                                       "glMultiDrawArraysEXT",
+                                       "glMultiDrawElements",
+                                       "glMultiDrawElementsEXT",
+                                       "glBitmap",
+                                       "glDrawPixels",
+                                       "glCopyPixels",
+                                       "glCallList",
+                                       "glCallLists",
+                                       "glAccum",
+                                       "glEvalMesh1",
+                                       "glEvalMesh2"};
   if (name.rfind("glRect", 0) == 0) return true;
   for (const char* n : kNames)
     if (name == n) return true;
@@ -188,29 +202,72 @@ bool candidate_calls(const std::string& path, uint64_t first, uint64_t last, std
 // GL state both backends can be asked for, compared after the divergent call.
 struct StateQuery {
   const char* name;
-  int count;   // values
-  char kind;   // 'f' glGetFloatv, 'i' glGetIntegerv, 'e' glIsEnabled
+  int count;  // values
+  char kind;  // 'f' glGetFloatv, 'i' glGetIntegerv, 'e' glIsEnabled
 };
 const StateQuery kState[] = {
-    {"GL_CURRENT_COLOR", 4, 'f'}, {"GL_CURRENT_NORMAL", 3, 'f'}, {"GL_CURRENT_TEXTURE_COORDS", 4, 'f'},
-    {"GL_VIEWPORT", 4, 'i'}, {"GL_DEPTH_RANGE", 2, 'f'}, {"GL_MODELVIEW_MATRIX", 16, 'f'},
-    {"GL_PROJECTION_MATRIX", 16, 'f'}, {"GL_TEXTURE_MATRIX", 16, 'f'}, {"GL_COLOR_CLEAR_VALUE", 4, 'f'},
-    {"GL_DEPTH_CLEAR_VALUE", 1, 'f'}, {"GL_POINT_SIZE", 1, 'f'}, {"GL_LINE_WIDTH", 1, 'f'},
-    {"GL_POLYGON_OFFSET_FACTOR", 1, 'f'}, {"GL_POLYGON_OFFSET_UNITS", 1, 'f'}, {"GL_FOG_COLOR", 4, 'f'},
-    {"GL_FOG_DENSITY", 1, 'f'}, {"GL_FOG_START", 1, 'f'}, {"GL_FOG_END", 1, 'f'},
-    {"GL_LIGHT_MODEL_AMBIENT", 4, 'f'}, {"GL_ALPHA_TEST_REF", 1, 'f'}, {"GL_SHADE_MODEL", 1, 'i'},
-    {"GL_CULL_FACE_MODE", 1, 'i'}, {"GL_FRONT_FACE", 1, 'i'}, {"GL_DEPTH_FUNC", 1, 'i'},
-    {"GL_DEPTH_WRITEMASK", 1, 'i'}, {"GL_BLEND_SRC", 1, 'i'}, {"GL_BLEND_DST", 1, 'i'}, {"GL_MATRIX_MODE", 1, 'i'},
-    {"GL_SCISSOR_BOX", 4, 'i'}, {"GL_COLOR_WRITEMASK", 4, 'i'}, {"GL_POLYGON_MODE", 2, 'i'},
-    {"GL_STENCIL_FUNC", 1, 'i'}, {"GL_STENCIL_REF", 1, 'i'}, {"GL_STENCIL_VALUE_MASK", 1, 'i'},
-    {"GL_STENCIL_FAIL", 1, 'i'}, {"GL_STENCIL_PASS_DEPTH_FAIL", 1, 'i'}, {"GL_STENCIL_PASS_DEPTH_PASS", 1, 'i'},
-    {"GL_STENCIL_WRITEMASK", 1, 'i'}, {"GL_FOG_MODE", 1, 'i'}, {"GL_ALPHA_TEST_FUNC", 1, 'i'},
-    {"GL_LOGIC_OP_MODE", 1, 'i'}, {"GL_LIGHTING", 1, 'e'}, {"GL_LIGHT0", 1, 'e'}, {"GL_LIGHT1", 1, 'e'},
-    {"GL_LIGHT2", 1, 'e'}, {"GL_LIGHT3", 1, 'e'}, {"GL_DEPTH_TEST", 1, 'e'}, {"GL_BLEND", 1, 'e'},
-    {"GL_CULL_FACE", 1, 'e'}, {"GL_TEXTURE_1D", 1, 'e'}, {"GL_TEXTURE_2D", 1, 'e'}, {"GL_FOG", 1, 'e'},
-    {"GL_ALPHA_TEST", 1, 'e'}, {"GL_STENCIL_TEST", 1, 'e'}, {"GL_SCISSOR_TEST", 1, 'e'}, {"GL_NORMALIZE", 1, 'e'},
-    {"GL_COLOR_MATERIAL", 1, 'e'}, {"GL_POLYGON_OFFSET_FILL", 1, 'e'}, {"GL_LINE_SMOOTH", 1, 'e'},
-    {"GL_POINT_SMOOTH", 1, 'e'}, {"GL_POLYGON_SMOOTH", 1, 'e'}, {"GL_COLOR_LOGIC_OP", 1, 'e'},
+    {"GL_CURRENT_COLOR", 4, 'f'},
+    {"GL_CURRENT_NORMAL", 3, 'f'},
+    {"GL_CURRENT_TEXTURE_COORDS", 4, 'f'},
+    {"GL_VIEWPORT", 4, 'i'},
+    {"GL_DEPTH_RANGE", 2, 'f'},
+    {"GL_MODELVIEW_MATRIX", 16, 'f'},
+    {"GL_PROJECTION_MATRIX", 16, 'f'},
+    {"GL_TEXTURE_MATRIX", 16, 'f'},
+    {"GL_COLOR_CLEAR_VALUE", 4, 'f'},
+    {"GL_DEPTH_CLEAR_VALUE", 1, 'f'},
+    {"GL_POINT_SIZE", 1, 'f'},
+    {"GL_LINE_WIDTH", 1, 'f'},
+    {"GL_POLYGON_OFFSET_FACTOR", 1, 'f'},
+    {"GL_POLYGON_OFFSET_UNITS", 1, 'f'},
+    {"GL_FOG_COLOR", 4, 'f'},
+    {"GL_FOG_DENSITY", 1, 'f'},
+    {"GL_FOG_START", 1, 'f'},
+    {"GL_FOG_END", 1, 'f'},
+    {"GL_LIGHT_MODEL_AMBIENT", 4, 'f'},
+    {"GL_ALPHA_TEST_REF", 1, 'f'},
+    {"GL_SHADE_MODEL", 1, 'i'},
+    {"GL_CULL_FACE_MODE", 1, 'i'},
+    {"GL_FRONT_FACE", 1, 'i'},
+    {"GL_DEPTH_FUNC", 1, 'i'},
+    {"GL_DEPTH_WRITEMASK", 1, 'i'},
+    {"GL_BLEND_SRC", 1, 'i'},
+    {"GL_BLEND_DST", 1, 'i'},
+    {"GL_MATRIX_MODE", 1, 'i'},
+    {"GL_SCISSOR_BOX", 4, 'i'},
+    {"GL_COLOR_WRITEMASK", 4, 'i'},
+    {"GL_POLYGON_MODE", 2, 'i'},
+    {"GL_STENCIL_FUNC", 1, 'i'},
+    {"GL_STENCIL_REF", 1, 'i'},
+    {"GL_STENCIL_VALUE_MASK", 1, 'i'},
+    {"GL_STENCIL_FAIL", 1, 'i'},
+    {"GL_STENCIL_PASS_DEPTH_FAIL", 1, 'i'},
+    {"GL_STENCIL_PASS_DEPTH_PASS", 1, 'i'},
+    {"GL_STENCIL_WRITEMASK", 1, 'i'},
+    {"GL_FOG_MODE", 1, 'i'},
+    {"GL_ALPHA_TEST_FUNC", 1, 'i'},
+    {"GL_LOGIC_OP_MODE", 1, 'i'},
+    {"GL_LIGHTING", 1, 'e'},
+    {"GL_LIGHT0", 1, 'e'},
+    {"GL_LIGHT1", 1, 'e'},
+    {"GL_LIGHT2", 1, 'e'},
+    {"GL_LIGHT3", 1, 'e'},
+    {"GL_DEPTH_TEST", 1, 'e'},
+    {"GL_BLEND", 1, 'e'},
+    {"GL_CULL_FACE", 1, 'e'},
+    {"GL_TEXTURE_1D", 1, 'e'},
+    {"GL_TEXTURE_2D", 1, 'e'},
+    {"GL_FOG", 1, 'e'},
+    {"GL_ALPHA_TEST", 1, 'e'},
+    {"GL_STENCIL_TEST", 1, 'e'},
+    {"GL_SCISSOR_TEST", 1, 'e'},
+    {"GL_NORMALIZE", 1, 'e'},
+    {"GL_COLOR_MATERIAL", 1, 'e'},
+    {"GL_POLYGON_OFFSET_FILL", 1, 'e'},
+    {"GL_LINE_SMOOTH", 1, 'e'},
+    {"GL_POINT_SMOOTH", 1, 'e'},
+    {"GL_POLYGON_SMOOTH", 1, 'e'},
+    {"GL_COLOR_LOGIC_OP", 1, 'e'},
     {"GL_CLIP_PLANE0", 1, 'e'},
 };
 
@@ -270,8 +327,9 @@ std::vector<std::string> state_differences(Side& a, Side& b, const std::string& 
       double tol = q.kind == 'f' ? 1e-5 * std::max({1.0, std::fabs(va[i]), std::fabs(vb[i])}) : 0;
       if (!(std::fabs(va[i] - vb[i]) <= tol)) same = false;
     }
-    if (!same) out.push_back(std::string(q.name) + ": " + name_a + " " + state_value(q, va) + ", " + name_b + " " +
-                             state_value(q, vb));
+    if (!same)
+      out.push_back(std::string(q.name) + ": " + name_a + " " + state_value(q, va) + ", " + name_b + " " +
+                    state_value(q, vb));
   }
   return out;
 }
@@ -289,7 +347,8 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
     return;
   }
   Side a, b;
-  if (!a.open(opt.backend_a, path, kNoCall, &err) || !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
+  if (!a.open(opt.backend_a, path, kNoCall, &err) ||
+      !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
     bis.note = "could not replay again: " + err;
     return;
   }
@@ -329,8 +388,8 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
     bis.call_text = a.r().last_call_text();
     bis.summary = cmp.summary();
     bis.state = state_differences(a, b, opt.backend_a, opt.backend_b);
-    bis.note = "buffers compared after " + std::to_string(checked) + " of the frame's " +
-               std::to_string(calls.size()) + " framebuffer-writing calls (lockstep, fresh replays)";
+    bis.note = "buffers compared after " + std::to_string(checked) + " of the frame's " + std::to_string(calls.size()) +
+               " framebuffer-writing calls (lockstep, fresh replays)";
     *log += "  frame " + std::to_string(frame) + ": first divergent call: " + bis.call_text + "\n";
     for (const auto& s : bis.state) *log += "    state differs: " + s + "\n";
     return;
@@ -386,7 +445,8 @@ void fail(TraceResult* t, int status, const std::string& text, std::string* log)
 void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
   Side a, b;
   std::string err;
-  if (!a.open(opt.backend_a, path, kNoCall, &err) || !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
+  if (!a.open(opt.backend_a, path, kNoCall, &err) ||
+      !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
     fail(t, 3, err, log);
     return;
   }
@@ -398,8 +458,9 @@ void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceR
     bool more_b = b.next_frame();
     if (!more_a || !more_b) {
       if (more_a != more_b)
-        fail(t, 1, std::string("backend ") + (more_a ? opt.backend_b : opt.backend_a) + " stopped at frame " +
-                       std::to_string((more_a ? b : a).r().frame_count()) + " while the other went on",
+        fail(t, 1,
+             std::string("backend ") + (more_a ? opt.backend_b : opt.backend_a) + " stopped at frame " +
+                 std::to_string((more_a ? b : a).r().frame_count()) + " while the other went on",
              log);
       break;
     }
@@ -408,8 +469,9 @@ void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceR
     if (frame >= opt.first_frame && frame <= opt.last_frame) {
       bool ok_a = a.read(&ba, &err), ok_b = ok_a && b.read(&bb, &err);
       if (!ok_a || !ok_b) {
-        fail(t, 3, "frame " + std::to_string(frame) + ": cannot read the buffers of " +
-                       (ok_a ? opt.backend_b : opt.backend_a) + ": " + err,
+        fail(t, 3,
+             "frame " + std::to_string(frame) + ": cannot read the buffers of " +
+                 (ok_a ? opt.backend_b : opt.backend_a) + ": " + err,
              log);
         break;
       }

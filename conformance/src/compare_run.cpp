@@ -145,8 +145,7 @@ RunResults run_compare(const std::vector<std::string>& files, const std::vector<
         }
         ::close(w.fd);
         int status = 0;
-        while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
-        }
+        while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {}
         Json j = Json::from_cbor(w.payload, /*strict=*/true, /*allow_exceptions=*/false);
         std::string err;
         TraceResult t;

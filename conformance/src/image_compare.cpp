@@ -137,8 +137,12 @@ FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy&
     const uint8_t* sa = a.stencil;
     const uint8_t* sb = b.stencil;
     const int tol = policy.stencil;
-    auto match = [=](size_t ia, size_t ib) { return std::abs(static_cast<int>(sa[ia]) - static_cast<int>(sb[ib])) <= tol; };
-    auto diff = [=](size_t i) { return static_cast<double>(std::abs(static_cast<int>(sa[i]) - static_cast<int>(sb[i]))); };
+    auto match = [=](size_t ia, size_t ib) {
+      return std::abs(static_cast<int>(sa[ia]) - static_cast<int>(sb[ib])) <= tol;
+    };
+    auto diff = [=](size_t i) {
+      return static_cast<double>(std::abs(static_cast<int>(sa[i]) - static_cast<int>(sb[i])));
+    };
     compare_plane(w, h, policy, keep_classes, match, diff, &r.buffers[2]);
   }
   for (const BufferCompare& b : r.buffers)
@@ -156,8 +160,9 @@ std::string FrameCompare::summary() const {
     s += buffer_name(static_cast<BufferKind>(k));
     s += b.matched ? " within tolerance: " : ": ";
     s += std::to_string(b.mismatched) + " px differ";
-    if (b.deviating) s += " (" + std::to_string(b.deviating) + " accepted as moved by a pixel, cap " +
-                          std::to_string(b.deviating_cap) + ")";
+    if (b.deviating)
+      s += " (" + std::to_string(b.deviating) + " accepted as moved by a pixel, cap " +
+           std::to_string(b.deviating_cap) + ")";
     s += ", max " + format_number(b.max_diff);
     s += ", box " + std::to_string(b.bbox.x0) + "," + std::to_string(b.bbox.y0) + "-" + std::to_string(b.bbox.x1) +
          "," + std::to_string(b.bbox.y1);

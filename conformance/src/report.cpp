@@ -24,9 +24,16 @@ std::string sanitize_utf8(std::string_view s) {
     }
     size_t len = 0;
     uint32_t cp = 0;
-    if ((c & 0xe0) == 0xc0) { len = 2; cp = c & 0x1f; }
-    else if ((c & 0xf0) == 0xe0) { len = 3; cp = c & 0x0f; }
-    else if ((c & 0xf8) == 0xf0) { len = 4; cp = c & 0x07; }
+    if ((c & 0xe0) == 0xc0) {
+      len = 2;
+      cp = c & 0x1f;
+    } else if ((c & 0xf0) == 0xe0) {
+      len = 3;
+      cp = c & 0x0f;
+    } else if ((c & 0xf8) == 0xf0) {
+      len = 4;
+      cp = c & 0x07;
+    }
     bool ok = len != 0 && i + len <= s.size();
     for (size_t k = 1; ok && k < len; ++k) {
       unsigned char cc = static_cast<unsigned char>(s[i + k]);
@@ -34,9 +41,9 @@ std::string sanitize_utf8(std::string_view s) {
       else cp = (cp << 6) | (cc & 0x3f);
     }
     // Overlong forms, surrogates, beyond U+10FFFF and the C1 controls are refused.
-    if (ok && ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
-               (cp >= 0xd800 && cp < 0xe000) || cp > 0x10ffff || (cp >= 0x80 && cp < 0xa0) ||
-               cp == 0xfffe || cp == 0xffff))
+    if (ok &&
+        ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+         (cp >= 0xd800 && cp < 0xe000) || cp > 0x10ffff || (cp >= 0x80 && cp < 0xa0) || cp == 0xfffe || cp == 0xffff))
       ok = false;
     if (!ok) {
       out += kReplacement;
@@ -175,8 +182,8 @@ bool write_html_report(const std::string& dir, const RunResults& r, std::string*
     << kStyle << "</style></head><body>\n";
   h << "<h1>gltape compare</h1>\n<p>frames: <span class=\"ok\">" << r.frames_matched()
     << " matched</span>, <span class=\"" << (r.frames_differed() ? "bad" : "ok") << "\">" << r.frames_differed()
-    << " differed</span> in " << r.traces.size() << " trace" << (r.traces.size() == 1 ? "" : "s")
-    << ". Policy: <code>" << html_escape(r.policy) << "</code> (conformance/POLICIES.md)</p>\n";
+    << " differed</span> in " << r.traces.size() << " trace" << (r.traces.size() == 1 ? "" : "s") << ". Policy: <code>"
+    << html_escape(r.policy) << "</code> (conformance/POLICIES.md)</p>\n";
   h << "<p class=\"legend\">Difference pictures:<span style=\"background:#ff0\"></span>small"
        "<span style=\"background:#f00\"></span>largest difference"
        "<span style=\"background:#006eff\"></span>accepted as an edge moved by a pixel"
@@ -206,8 +213,7 @@ bool write_html_report(const std::string& dir, const RunResults& r, std::string*
     if (t.error) h << "<p class=\"err\">" << html_escape(t.error_text) << "</p>\n";
     for (const auto* list : {&t.unfaithful_a, &t.unfaithful_b}) {
       if (list->empty()) continue;
-      h << "<p>" << html_escape(list == &t.unfaithful_a ? t.backend_a : t.backend_b)
-        << " could not reproduce:</p><ul>";
+      h << "<p>" << html_escape(list == &t.unfaithful_a ? t.backend_a : t.backend_b) << " could not reproduce:</p><ul>";
       for (const auto& u : *list) h << "<li><code>" << html_escape(u) << "</code></li>";
       h << "</ul>\n";
     }
@@ -227,7 +233,9 @@ bool write_html_report(const std::string& dir, const RunResults& r, std::string*
         }
         h << "<br>";
         if (f.matched) h << "frame " << f.frame << " <span class=\"ok\">match</span>";
-        else h << "<a href=\"#t" << t.index << "-f" << f.frame << "\">frame " << f.frame << "</a> <span class=\"bad\">differs</span>";
+        else
+          h << "<a href=\"#t" << t.index << "-f" << f.frame << "\">frame " << f.frame
+            << "</a> <span class=\"bad\">differs</span>";
         h << "</div>";
       }
       h << "</div>\n";
@@ -285,8 +293,7 @@ bool write_junit(const std::string& path, const RunResults& r, std::string* erro
       x << "\n      <failure message=\"" << msg << "\" type=\"frames-differ\">";
       for (const FrameResult& f : t.frames)
         if (!f.matched) x << html_escape("frame " + std::to_string(f.frame) + ": " + f.summary) << "\n";
-      if (t.bisection.done)
-        x << html_escape("first divergent call: " + t.bisection.call_text) << "\n";
+      if (t.bisection.done) x << html_escape("first divergent call: " + t.bisection.call_text) << "\n";
       x << "</failure>\n    ";
     }
     x << "</testcase>\n";

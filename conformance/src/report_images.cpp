@@ -67,7 +67,7 @@ bool write_png(const std::string& path, const Rgba& image, std::string* error) {
     return false;
   }
   std::vector<png_bytep> rows(image.height);
-  for (uint32_t y = 0; y < image.height; ++y)   // top row first: GL's last row
+  for (uint32_t y = 0; y < image.height; ++y)  // top row first: GL's last row
     rows[y] = const_cast<png_bytep>(&image.pixels[size_t(image.height - 1 - y) * image.width * 4]);
   bool ok = write_png_rows(f, image.width, image.height, rows.data());
   if (std::fclose(f) != 0 || !ok) {
@@ -168,12 +168,36 @@ static void stencil_colour(uint8_t v, uint8_t* out) {
   double c[3];
   double q = 1 - frac, t = frac;
   switch (sector) {
-    case 0: c[0] = 1; c[1] = t; c[2] = 0; break;
-    case 1: c[0] = q; c[1] = 1; c[2] = 0; break;
-    case 2: c[0] = 0; c[1] = 1; c[2] = t; break;
-    case 3: c[0] = 0; c[1] = q; c[2] = 1; break;
-    case 4: c[0] = t; c[1] = 0; c[2] = 1; break;
-    default: c[0] = 1; c[1] = 0; c[2] = q; break;
+    case 0:
+      c[0] = 1;
+      c[1] = t;
+      c[2] = 0;
+      break;
+    case 1:
+      c[0] = q;
+      c[1] = 1;
+      c[2] = 0;
+      break;
+    case 2:
+      c[0] = 0;
+      c[1] = 1;
+      c[2] = t;
+      break;
+    case 3:
+      c[0] = 0;
+      c[1] = q;
+      c[2] = 1;
+      break;
+    case 4:
+      c[0] = t;
+      c[1] = 0;
+      c[2] = 1;
+      break;
+    default:
+      c[0] = 1;
+      c[1] = 0;
+      c[2] = q;
+      break;
   }
   for (int i = 0; i < 3; ++i) out[i] = static_cast<uint8_t>(std::lround(55 + 200 * c[i]));
 }
@@ -193,7 +217,10 @@ Rgba difference_image(const FrameView& a, const FrameView& b, const FrameCompare
   float lo = 1, hi = 0;
   if (kind == BufferKind::Depth)
     for (size_t i = 0; i < size_t(w) * h; ++i)
-      if (a.depth[i] < 1.0f) { lo = std::min(lo, a.depth[i]); hi = std::max(hi, a.depth[i]); }
+      if (a.depth[i] < 1.0f) {
+        lo = std::min(lo, a.depth[i]);
+        hi = std::max(hi, a.depth[i]);
+      }
   const double max_diff = bc.max_diff > 0 ? bc.max_diff : 1;
   for (size_t i = 0; i < size_t(w) * h; ++i) {
     uint8_t* p = &r.pixels[i * 4];
@@ -219,11 +246,11 @@ Rgba difference_image(const FrameView& a, const FrameView& b, const FrameCompare
         break;
     }
     switch (bc.classes[i]) {
-      case kPixelOk:
-        p[0] = p[1] = p[2] = static_cast<uint8_t>(grey / 4);
-        break;
+      case kPixelOk: p[0] = p[1] = p[2] = static_cast<uint8_t>(grey / 4); break;
       case kPixelDeviating:
-        p[0] = 0; p[1] = 110; p[2] = 255;
+        p[0] = 0;
+        p[1] = 110;
+        p[2] = 255;
         break;
       default: {
         double t = std::isfinite(d) ? std::clamp(d / max_diff, 0.0, 1.0) : 1.0;
@@ -258,7 +285,10 @@ bool write_frame_images(const std::string& report_dir, const std::string& subdir
     float lo = 1, hi = 0;
     for (const FrameView* f : {&a, &b})
       for (size_t i = 0; i < size_t(f->width) * f->height; ++i)
-        if (f->depth[i] < 1.0f) { lo = std::min(lo, f->depth[i]); hi = std::max(hi, f->depth[i]); }
+        if (f->depth[i] < 1.0f) {
+          lo = std::min(lo, f->depth[i]);
+          hi = std::max(hi, f->depth[i]);
+        }
     if (hi < lo) lo = hi = 0;
     if (!put("depth_a", depth_image(a, lo, hi)) || !put("depth_b", depth_image(b, lo, hi)) ||
         !put("depth_diff", difference_image(a, b, cmp, BufferKind::Depth)))

@@ -31,8 +31,8 @@ int main(void) {
   printf("softgl-triangle: %s, centre pixel %u %u %u %u\n", vendor ? vendor : "?", px[0], px[1], px[2], px[3]);
   /* the buffer given to OSMesaMakeCurrent holds the same image */
   const unsigned char* b = buf + ((size_t)(H / 2) * W + W / 2) * 4;
-  int ok = err == GL_NO_ERROR && px[0] == 255 && px[1] == 0 && px[2] == 0 && px[3] == 255 && b[0] == 255 &&
-           b[1] == 0 && b[2] == 0;
+  int ok = err == GL_NO_ERROR && px[0] == 255 && px[1] == 0 && px[2] == 0 && px[3] == 255 && b[0] == 255 && b[1] == 0 &&
+           b[2] == 0;
   OSMesaDestroyContext(ctx);
   free(buf);
   if (!ok) fprintf(stderr, "softgl-triangle: expected 255 0 0 255 (glGetError 0x%x)\n", err);

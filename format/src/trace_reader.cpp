@@ -41,8 +41,7 @@ TraceReader::~TraceReader() {
 
 bool TraceReader::fail(const std::string& what) {
   if (error_.empty())
-    error_ = fmt("%s: %s at byte %" PRIu64 " (chunk %" PRIu64 "; read %" PRIu64 " calls, %" PRIu64
-                 " frames before it)",
+    error_ = fmt("%s: %s at byte %" PRIu64 " (chunk %" PRIu64 "; read %" PRIu64 " calls, %" PRIu64 " frames before it)",
                  path_.c_str(), what.c_str(), chunk_offset_, chunk_index_, next_call_, frames_);
   done_ = true;
   return false;
@@ -53,8 +52,8 @@ bool TraceReader::fail_at_record(const std::string& what) {
   if (error_.empty())
     error_ = fmt("%s: %s at call %" PRIu64 " (frame %" PRIu64 "), byte %" PRIu64 " of chunk %" PRIu64
                  " (chunk at file byte %" PRIu64 ")",
-                 path_.c_str(), what.c_str(), next_call_, frames_,
-                 static_cast<uint64_t>(record_start_ - raw_.data()), chunk_index_, at - kChunkHeaderSize);
+                 path_.c_str(), what.c_str(), next_call_, frames_, static_cast<uint64_t>(record_start_ - raw_.data()),
+                 chunk_index_, at - kChunkHeaderSize);
   done_ = true;
   return false;
 }
@@ -99,8 +98,8 @@ bool TraceReader::open_stream() {
   minor_ = get_u16(fixed + 10);
   uint32_t text_len = get_u32(fixed + 12);
   if (major_ != kVersionMajor) {
-    error_ = fmt("%s: trace format version %u.%u, this gltape reads version %u.x only%s", path.c_str(),
-                 major_, minor_, kVersionMajor, major_ > kVersionMajor ? " (the trace is newer: upgrade gltape)" : "");
+    error_ = fmt("%s: trace format version %u.%u, this gltape reads version %u.x only%s", path.c_str(), major_, minor_,
+                 kVersionMajor, major_ > kVersionMajor ? " (the trace is newer: upgrade gltape)" : "");
     return false;
   }
   if (text_len > kMaxHeaderBytes || 16 + text_len + 4 > file_size_) {
@@ -224,14 +223,22 @@ bool TraceReader::read_string(std::string* out, Value* v) {
   uint64_t n;
   if (!varint(&n)) return false;
   if (n == 0) {
-    if (v) { v->tag = Value::Tag::Null; v->data = nullptr; v->size = 0; }
+    if (v) {
+      v->tag = Value::Tag::Null;
+      v->data = nullptr;
+      v->size = 0;
+    }
     if (out) out->clear();
     return true;
   }
   --n;
   if (n > static_cast<uint64_t>(end_ - p_)) return false;
   if (out) out->assign(reinterpret_cast<const char*>(p_), n);
-  if (v) { v->tag = Value::Tag::String; v->data = p_; v->size = n; }
+  if (v) {
+    v->tag = Value::Tag::String;
+    v->data = p_;
+    v->size = n;
+  }
   p_ += n;
   return true;
 }
@@ -341,7 +348,8 @@ bool TraceReader::blob_part(uint64_t id, uint64_t total, uint64_t offset, uint64
   }
   // Grows with the data actually read (a damaged total never allocates).
   if (part_data_.capacity() < offset + size)
-    part_data_.reserve(static_cast<size_t>(std::min<uint64_t>(total, std::max<uint64_t>(2 * part_data_.capacity(), offset + size))));
+    part_data_.reserve(
+        static_cast<size_t>(std::min<uint64_t>(total, std::max<uint64_t>(2 * part_data_.capacity(), offset + size))));
   part_data_.insert(part_data_.end(), p_, p_ + size);
   part_locs_.push_back({chunk_offset_, static_cast<size_t>(p_ - raw_.data()), static_cast<size_t>(size)});
   p_ += size;
@@ -404,12 +412,20 @@ bool TraceReader::read_value(api::Kind kind, Value& v) {
   v.kind = kind;
   v.tag = Value::Tag::Scalar;
   switch (kind) {
-    case Kind::Void:
-      return true;
-    case Kind::Bool: case Kind::U8: case Kind::U16: case Kind::U32: case Kind::U64:
-    case Kind::Enum: case Kind::Bitfield: case Kind::Handle: case Kind::Opaque:
-      return varint(&v.u);
-    case Kind::I8: case Kind::I16: case Kind::I32: case Kind::I64: {
+    case Kind::Void: return true;
+    case Kind::Bool:
+    case Kind::U8:
+    case Kind::U16:
+    case Kind::U32:
+    case Kind::U64:
+    case Kind::Enum:
+    case Kind::Bitfield:
+    case Kind::Handle:
+    case Kind::Opaque: return varint(&v.u);
+    case Kind::I8:
+    case Kind::I16:
+    case Kind::I32:
+    case Kind::I64: {
       uint64_t z;
       if (!varint(&z)) return false;
       v.i = unzigzag(z);
@@ -427,10 +443,8 @@ bool TraceReader::read_value(api::Kind kind, Value& v) {
       v.f = static_cast<float>(v.d);
       p_ += 8;
       return true;
-    case Kind::String:
-      return read_string(nullptr, &v);
-    case Kind::Array:
-      return read_array(v);
+    case Kind::String: return read_string(nullptr, &v);
+    case Kind::Array: return read_array(v);
   }
   return false;
 }
@@ -454,9 +468,20 @@ void TraceReader::decode_scalars_unchecked(const TraceFunction& fn, Call& c) {
     v.tag = Value::Tag::Scalar;
     switch (kind) {
       case api::Kind::Void: break;
-      case api::Kind::F32: std::memcpy(&v.f, p, 4); v.d = v.f; p += 4; break;
-      case api::Kind::F64: std::memcpy(&v.d, p, 8); v.f = static_cast<float>(v.d); p += 8; break;
-      case api::Kind::I8: case api::Kind::I16: case api::Kind::I32: case api::Kind::I64: v.i = unzigzag(uvarint()); break;
+      case api::Kind::F32:
+        std::memcpy(&v.f, p, 4);
+        v.d = v.f;
+        p += 4;
+        break;
+      case api::Kind::F64:
+        std::memcpy(&v.d, p, 8);
+        v.f = static_cast<float>(v.d);
+        p += 8;
+        break;
+      case api::Kind::I8:
+      case api::Kind::I16:
+      case api::Kind::I32:
+      case api::Kind::I64: v.i = unzigzag(uvarint()); break;
       default: v.u = uvarint(); break;
     }
   };
@@ -550,7 +575,8 @@ bool TraceReader::decode(Record& rec) {
       fn.max_bytes = 0;
       auto scalar_bytes = [](api::Kind k) -> size_t {
         switch (k) {
-          case api::Kind::String: case api::Kind::Array: return 0;
+          case api::Kind::String:
+          case api::Kind::Array: return 0;
           case api::Kind::Void: return 1;  // counted as 1 so Void never disables the path
           case api::Kind::F32: return 4;
           case api::Kind::F64: return 8;
@@ -593,11 +619,16 @@ bool TraceReader::decode(Record& rec) {
       rec.ctx = v[0];
       rec.share = v[1];
       auto& c = rec.config;
-      c.red = static_cast<uint32_t>(v[2]); c.green = static_cast<uint32_t>(v[3]);
-      c.blue = static_cast<uint32_t>(v[4]); c.alpha = static_cast<uint32_t>(v[5]);
-      c.depth = static_cast<uint32_t>(v[6]); c.stencil = static_cast<uint32_t>(v[7]);
-      c.accum_red = static_cast<uint32_t>(v[8]); c.accum_green = static_cast<uint32_t>(v[9]);
-      c.accum_blue = static_cast<uint32_t>(v[10]); c.accum_alpha = static_cast<uint32_t>(v[11]);
+      c.red = static_cast<uint32_t>(v[2]);
+      c.green = static_cast<uint32_t>(v[3]);
+      c.blue = static_cast<uint32_t>(v[4]);
+      c.alpha = static_cast<uint32_t>(v[5]);
+      c.depth = static_cast<uint32_t>(v[6]);
+      c.stencil = static_cast<uint32_t>(v[7]);
+      c.accum_red = static_cast<uint32_t>(v[8]);
+      c.accum_green = static_cast<uint32_t>(v[9]);
+      c.accum_blue = static_cast<uint32_t>(v[10]);
+      c.accum_alpha = static_cast<uint32_t>(v[11]);
       c.samples = static_cast<uint32_t>(v[12]);
       c.double_buffered = v[13] != 0;
       return true;
@@ -617,8 +648,7 @@ bool TraceReader::decode(Record& rec) {
     }
     case Op::Blob: {
       uint64_t id, size;
-      if (!varint(&id) || !varint(&size) || size > static_cast<uint64_t>(end_ - p_))
-        return bad("malformed blob");
+      if (!varint(&id) || !varint(&size) || size > static_cast<uint64_t>(end_ - p_)) return bad("malformed blob");
       if (id == 0 || blob_locs_.count(id)) return bad("duplicate blob id");
       // copied to the cache only when a later chunk refers to it (blob())
       blob_locs_[id] = {chunk_offset_, static_cast<size_t>(p_ - raw_.data()), static_cast<size_t>(size)};
@@ -627,8 +657,7 @@ bool TraceReader::decode(Record& rec) {
     }
     case Op::Snapshot: {
       uint64_t w, h;
-      if (!varint(&w) || !varint(&h) || !read_array(rec.data) || !read_array(rec.depth) ||
-          !read_array(rec.stencil))
+      if (!varint(&w) || !varint(&h) || !read_array(rec.data) || !read_array(rec.depth) || !read_array(rec.stencil))
         return bad("malformed snapshot");
       uint64_t n = w * h;
       if (w > 65536 || h > 65536 || (rec.data.tag == Value::Tag::Data && rec.data.size != n * 4) ||

@@ -14,7 +14,10 @@ namespace gltape::trace {
 
 void Header::set(const std::string& key, const std::string& value) {
   for (auto& f : fields)
-    if (f.first == key) { f.second = value; return; }
+    if (f.first == key) {
+      f.second = value;
+      return;
+    }
   fields.emplace_back(key, value);
 }
 
@@ -153,7 +156,10 @@ void TraceWriter::begin_call(const api::Function& fn) {
 }
 
 void TraceWriter::arg_string(const char* s) {
-  if (!s) { arg_null(); return; }
+  if (!s) {
+    arg_null();
+    return;
+  }
   size_t n = strnlen(s, inline_max_);  // longer strings are cut: a record must fit a chunk
   reserve(10 + n);
   p_ = put_varint(p_, n + 1);
@@ -162,8 +168,14 @@ void TraceWriter::arg_string(const char* s) {
 }
 
 void TraceWriter::arg_inline(const void* data, size_t size) {
-  if (!data) { arg_null(); return; }
-  if (size > inline_max_) { arg_blob(data, size); return; }  // too large for one record
+  if (!data) {
+    arg_null();
+    return;
+  }
+  if (size > inline_max_) {
+    arg_blob(data, size);
+    return;
+  }  // too large for one record
   reserve(10 + size);
   p_ = put_varint(p_, (static_cast<uint64_t>(size) << 2) | static_cast<uint64_t>(ArrayTag::Inline));
   if (size) std::memcpy(p_, data, size);
@@ -241,7 +253,10 @@ void TraceWriter::write_blob_parts(uint64_t id, const void* data, size_t size) {
 }
 
 void TraceWriter::arg_blob(const void* data, size_t size) {
-  if (!data) { arg_null(); return; }
+  if (!data) {
+    arg_null();
+    return;
+  }
   uint64_t id = intern_blob(data, size);
   reserve(10);
   p_ = put_varint(p_, (id << 2) | static_cast<uint64_t>(ArrayTag::Blob));
@@ -265,8 +280,7 @@ void TraceWriter::end_call() {
 }
 
 void TraceWriter::maybe_flush() {
-  if (static_cast<size_t>(p_ - buf_.data()) >= options_.chunk_bytes ||
-      flush_requested_.load(std::memory_order_relaxed))
+  if (static_cast<size_t>(p_ - buf_.data()) >= options_.chunk_bytes || flush_requested_.load(std::memory_order_relaxed))
     flush();
 }
 
@@ -279,8 +293,8 @@ void TraceWriter::output(uint32_t param_index, const void* data, size_t size) {
   maybe_flush();
 }
 
-void TraceWriter::client_array(ClientArraySlot slot, uint32_t size, uint32_t type, uint32_t stride,
-                               uint32_t first, const void* data, size_t bytes) {
+void TraceWriter::client_array(ClientArraySlot slot, uint32_t size, uint32_t type, uint32_t stride, uint32_t first,
+                               const void* data, size_t bytes) {
   call_start_ = static_cast<size_t>(p_ - buf_.data());
   op(Op::ClientArray);
   reserve(50);
@@ -303,10 +317,10 @@ void TraceWriter::thread(uint32_t thread_index) {
 void TraceWriter::context(uint64_t ctx, uint64_t share, const FramebufferConfig& c) {
   op(Op::Context);
   reserve(16 * 10);
-  for (uint64_t v : {ctx, share, uint64_t{c.red}, uint64_t{c.green}, uint64_t{c.blue}, uint64_t{c.alpha},
-                     uint64_t{c.depth}, uint64_t{c.stencil}, uint64_t{c.accum_red}, uint64_t{c.accum_green},
-                     uint64_t{c.accum_blue}, uint64_t{c.accum_alpha}, uint64_t{c.samples},
-                     uint64_t{c.double_buffered ? 1u : 0u}})
+  for (uint64_t v :
+       {ctx, share, uint64_t{c.red}, uint64_t{c.green}, uint64_t{c.blue}, uint64_t{c.alpha}, uint64_t{c.depth},
+        uint64_t{c.stencil}, uint64_t{c.accum_red}, uint64_t{c.accum_green}, uint64_t{c.accum_blue},
+        uint64_t{c.accum_alpha}, uint64_t{c.samples}, uint64_t{c.double_buffered ? 1u : 0u}})
     p_ = put_varint(p_, v);
   end_record();
 }
@@ -409,8 +423,8 @@ void TraceWriter::write_chunk(Chunk& chunk) {
   if (failed()) return;
   size_t bound = ZSTD_compressBound(chunk.raw.size());
   zbuf_.resize(kChunkHeaderSize + bound);
-  size_t z = ZSTD_compress2(static_cast<ZSTD_CCtx*>(zctx_), zbuf_.data() + kChunkHeaderSize, bound,
-                            chunk.raw.data(), chunk.raw.size());
+  size_t z = ZSTD_compress2(static_cast<ZSTD_CCtx*>(zctx_), zbuf_.data() + kChunkHeaderSize, bound, chunk.raw.data(),
+                            chunk.raw.size());
   if (ZSTD_isError(z)) {
     fail(std::string("zstd: ") + ZSTD_getErrorName(z));
     return;

@@ -17,10 +17,13 @@ Fp as(ProcAddress p) {
 
 bool is_window_color_attachment(uint32_t a) {
   switch (a) {
-    case GL_FRONT: case GL_BACK: case GL_LEFT: case GL_FRONT_LEFT: case GL_BACK_LEFT: case GL_FRONT_AND_BACK:
-      return true;
-    default:
-      return false;
+    case GL_FRONT:
+    case GL_BACK:
+    case GL_LEFT:
+    case GL_FRONT_LEFT:
+    case GL_BACK_LEFT:
+    case GL_FRONT_AND_BACK: return true;
+    default: return false;
   }
 }
 
@@ -69,8 +72,7 @@ ProcAddress AlphaLessEmulation::wrap(const char* name, ProcAddress real) const {
       {"glGetDoublev", reinterpret_cast<ProcAddress>(&get_doublev)},
       {"glGetBooleanv", reinterpret_cast<ProcAddress>(&get_booleanv)},
       {"glGetFramebufferAttachmentParameteriv", reinterpret_cast<ProcAddress>(&get_fb_attachment_parameteriv)},
-      {"glGetFramebufferAttachmentParameterivEXT",
-       reinterpret_cast<ProcAddress>(&get_fb_attachment_parameteriv_ext)},
+      {"glGetFramebufferAttachmentParameterivEXT", reinterpret_cast<ProcAddress>(&get_fb_attachment_parameteriv_ext)},
   };
   for (const Entry& e : kWrappers)
     if (std::strcmp(e.name, name) == 0) return e.wrapper;
@@ -197,8 +199,8 @@ void AlphaLessEmulation::get_booleanv(uint32_t pname, uint8_t* v) {
   if (pname == GL_COLOR_WRITEMASK) v[3] = e->program_alpha_;
 }
 
-static void fb_attachment(ProcAddress real, uint32_t target, uint32_t attachment,
-                          uint32_t pname, int32_t* v, bool window) {
+static void fb_attachment(ProcAddress real, uint32_t target, uint32_t attachment, uint32_t pname, int32_t* v,
+                          bool window) {
   as<void (*)(GLenum, GLenum, GLenum, GLint*)>(real)(target, attachment, pname, v);
   if (window && pname == GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE && is_window_color_attachment(attachment)) v[0] = 0;
 }

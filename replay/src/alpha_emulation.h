@@ -70,8 +70,7 @@ class AlphaLessEmulation {
   ProcAddress color_mask_ = nullptr, bind_fb_ = nullptr, bind_fb_ext_ = nullptr, push_attrib_ = nullptr,
               pop_attrib_ = nullptr, get_integerv_ = nullptr, get_floatv_ = nullptr, get_doublev_ = nullptr,
               get_booleanv_ = nullptr, get_fb_att_ = nullptr, get_fb_att_ext_ = nullptr, clear_color_ = nullptr,
-              clear_ = nullptr, enable_ = nullptr, disable_ = nullptr, is_enabled_ = nullptr,
-              draw_buffer_ = nullptr;
+              clear_ = nullptr, enable_ = nullptr, disable_ = nullptr, is_enabled_ = nullptr, draw_buffer_ = nullptr;
 };
 
 }  // namespace gltape::replay

@@ -6,10 +6,13 @@ namespace gltape::replay {
 
 uint32_t map_to_single_buffer(uint32_t buffer, uint32_t the_buffer) {
   switch (buffer) {
-    case GL_FRONT: case GL_BACK: case GL_LEFT: case GL_FRONT_LEFT: case GL_BACK_LEFT: case GL_FRONT_AND_BACK:
-      return the_buffer;
-    default:
-      return buffer;
+    case GL_FRONT:
+    case GL_BACK:
+    case GL_LEFT:
+    case GL_FRONT_LEFT:
+    case GL_BACK_LEFT:
+    case GL_FRONT_AND_BACK: return the_buffer;
+    default: return buffer;
   }
 }
 

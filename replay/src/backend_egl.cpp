@@ -103,8 +103,9 @@ class EglBackend final : public Backend {
       if (!initialize_(dpy_, &major, &minor)) dpy_ = EGL_NO_DISPLAY;
     }
     if (dpy_ == EGL_NO_DISPLAY) {
-      *err = "egl backend: no surfaceless (EGL_MESA_platform_surfaceless) or device (EGL_EXT_platform_device) "
-             "display could be initialized";
+      *err =
+          "egl backend: no surfaceless (EGL_MESA_platform_surfaceless) or device (EGL_EXT_platform_device) "
+          "display could be initialized";
       return false;
     }
     const char* dexts = query_string_(dpy_, EGL_EXTENSIONS);
@@ -140,8 +141,7 @@ class EglBackend final : public Backend {
       if (it != contexts_.end()) share_ctx = it->second.ctx;
     }
     // A compatibility profile context (the default for desktop GL through EGL).
-    const EGLint cattribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
-                               EGL_NONE};
+    const EGLint cattribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
     EGLContext c = create_context_fn_(dpy_, config, share_ctx, cattribs);
     if (c == EGL_NO_CONTEXT) c = create_context_fn_(dpy_, config, share_ctx, nullptr);
     if (c == EGL_NO_CONTEXT) {

@@ -37,7 +37,8 @@ class OSMesaBackend final : public Backend {
   bool load(std::string* err) {
     lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | kDeepBind);
     if (!lib_) {
-      *err = std::string("osmesa backend: cannot load libOSMesa.so.8 (Mesa's off-screen GL, Debian package libosmesa6): ") +
+      *err = std::string(
+                 "osmesa backend: cannot load libOSMesa.so.8 (Mesa's off-screen GL, Debian package libosmesa6): ") +
              dlerror();
       return false;
     }
@@ -67,8 +68,9 @@ class OSMesaBackend final : public Backend {
     GLint accum = (cfg.accum_red | cfg.accum_green | cfg.accum_blue | cfg.accum_alpha) ? 16 : 0;
     OSMesaContext c = nullptr;
     if (create_attribs_) {
-      const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, depth, OSMESA_STENCIL_BITS, stencil,
-                             OSMESA_ACCUM_BITS, accum, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+      const int attribs[] = {
+          OSMESA_FORMAT, OSMESA_RGBA,    OSMESA_DEPTH_BITS,     depth, OSMESA_STENCIL_BITS, stencil, OSMESA_ACCUM_BITS,
+          accum,         OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
       c = create_attribs_(attribs, share_ctx);
     }
     if (!c && create_ext_) c = create_ext_(OSMESA_RGBA, depth, stencil, accum, share_ctx);
@@ -130,8 +132,11 @@ class OSMesaBackend final : public Backend {
     }
     current_ = &x;
     if (!x.emulation_ready) {
-      x.emulation.init([](void* s, const char* n) { return reinterpret_cast<ProcAddress>(static_cast<OSMesaBackend*>(s)->get_proc_(n)); },
-                       this, x.alpha_less);
+      x.emulation.init(
+          [](void* s, const char* n) {
+            return reinterpret_cast<ProcAddress>(static_cast<OSMesaBackend*>(s)->get_proc_(n));
+          },
+          this, x.alpha_less);
       x.emulation_ready = true;
     }
     AlphaLessEmulation::make_active(&x.emulation);

@@ -41,11 +41,16 @@ class SoftBackend final : public Backend {
     }
     GLint accum = (cfg.accum_red | cfg.accum_green | cfg.accum_blue | cfg.accum_alpha) ? 16 : 0;
     const bool alpha = cfg.alpha != 0;
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                           SOFTGL_ALPHA_BITS,   alpha ? 8 : 0,
-                           OSMESA_DEPTH_BITS,   cfg.depth ? 24 : 0,
-                           OSMESA_STENCIL_BITS, cfg.stencil ? 8 : 0,
-                           OSMESA_ACCUM_BITS,   accum,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           SOFTGL_ALPHA_BITS,
+                           alpha ? 8 : 0,
+                           OSMESA_DEPTH_BITS,
+                           cfg.depth ? 24 : 0,
+                           OSMESA_STENCIL_BITS,
+                           cfg.stencil ? 8 : 0,
+                           OSMESA_ACCUM_BITS,
+                           accum,
                            0};
     OSMesaContext c = OSMesaCreateContextAttribs(attribs, share_ctx);
     if (!c) {

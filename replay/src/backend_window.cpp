@@ -155,9 +155,9 @@ class WindowBackend final : public Backend {
       // The viewport was set at the window's 64x64 creation size: as on a
       // window system, it starts as the drawable's size at the first make-current.
       reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei)>(readback_.viewport)(0, 0, static_cast<GLsizei>(w),
-                                                                                      static_cast<GLsizei>(h));
-      reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei)>(readback_.scissor)(0, 0, static_cast<GLsizei>(w),
                                                                                      static_cast<GLsizei>(h));
+      reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei)>(readback_.scissor)(0, 0, static_cast<GLsizei>(w),
+                                                                                    static_cast<GLsizei>(h));
       x.configured = true;
     }
     return true;

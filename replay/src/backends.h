@@ -8,7 +8,7 @@
 
 namespace gltape::replay {
 
-std::unique_ptr<Backend> make_soft_backend(std::string* err);    // nullptr if not built
+std::unique_ptr<Backend> make_soft_backend(std::string* err);  // nullptr if not built
 std::unique_ptr<Backend> make_osmesa_backend(std::string* err);
 std::unique_ptr<Backend> make_egl_backend(std::string* err);
 std::unique_ptr<Backend> make_window_backend(std::string* err);

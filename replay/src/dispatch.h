@@ -106,11 +106,11 @@ class Dispatch {
   uint32_t default_framebuffer = 0;
 
   // State the special cases track.
-  uint32_t list_base = 0;           // the trace's glListBase
+  uint32_t list_base = 0;                   // the trace's glListBase
   uint32_t client_active_texture = 0x84C0;  // GL_TEXTURE0
-  int begin_depth = 0;              // inside glBegin/glEnd
-  bool compiling_list = false;      // between glNewList and glEndList
-  uint32_t current_program = 0;     // the trace's glUseProgram (uniform locations map through it)
+  int begin_depth = 0;                      // inside glBegin/glEnd
+  bool compiling_list = false;              // between glNewList and glEndList
+  uint32_t current_program = 0;             // the trace's glUseProgram (uniform locations map through it)
   // The GL error the GL spec requires of the call being replayed in the state
   // the replay tracks (glEnd outside glBegin: GL_INVALID_OPERATION), else 0.
   unsigned expected_error = 0;
@@ -158,12 +158,9 @@ class Dispatch {
           return buf.data();
         }
         return v.data;
-      case trace::Value::Tag::String:
-        return v.data;
-      case trace::Value::Tag::Address:
-        return reinterpret_cast<const void*>(static_cast<uintptr_t>(v.u));
-      default:
-        return nullptr;
+      case trace::Value::Tag::String: return v.data;
+      case trace::Value::Tag::Address: return reinterpret_cast<const void*>(static_cast<uintptr_t>(v.u));
+      default: return nullptr;
     }
   }
   // Scratch memory for output parameters (at least `bytes`, zeroed, 64 KiB minimum).

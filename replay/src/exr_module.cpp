@@ -16,9 +16,9 @@ void set_error(char* out, size_t size, const std::string& msg) {
 }  // namespace
 
 // Writes one float channel "Z", rows given bottom-up, stored top row first.
-extern "C" __attribute__((visibility("default"))) bool gltape_exr_write_depth(const char* path, uint32_t w,
-                                                                             uint32_t h, const float* depth,
-                                                                             char* err, size_t err_size) {
+extern "C" __attribute__((visibility("default"))) bool gltape_exr_write_depth(const char* path, uint32_t w, uint32_t h,
+                                                                              const float* depth, char* err,
+                                                                              size_t err_size) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) {
     set_error(err, err_size, std::string(path) + ": OpenImageIO cannot write EXR: " + OIIO::geterror());
@@ -40,9 +40,9 @@ extern "C" __attribute__((visibility("default"))) bool gltape_exr_write_depth(co
 }
 
 // Reads the first channel, rows bottom-up; depth nullptr: only the size.
-extern "C" __attribute__((visibility("default"))) bool gltape_exr_read_depth(const char* path, uint32_t* w,
-                                                                            uint32_t* h, float* depth, size_t count,
-                                                                            char* err, size_t err_size) {
+extern "C" __attribute__((visibility("default"))) bool gltape_exr_read_depth(const char* path, uint32_t* w, uint32_t* h,
+                                                                             float* depth, size_t count, char* err,
+                                                                             size_t err_size) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     set_error(err, err_size, std::string(path) + ": " + OIIO::geterror());

@@ -31,16 +31,16 @@ bool GLReadback::init(Resolve resolve, void* self, std::string* err) {
   finish = get("glFinish");
   bind_framebuffer_ = get("glBindFramebuffer");
   if (!bind_framebuffer_) bind_framebuffer_ = get("glBindFramebufferEXT");
-  if (!read_pixels_ || !pixel_storei_ || !pixel_transferf_ || !push_attrib_ || !pop_attrib_ ||
-      !push_client_attrib_ || !pop_client_attrib_ || !read_buffer_ || !get_integerv) {
+  if (!read_pixels_ || !pixel_storei_ || !pixel_transferf_ || !push_attrib_ || !pop_attrib_ || !push_client_attrib_ ||
+      !pop_client_attrib_ || !read_buffer_ || !get_integerv) {
     if (err) *err = "the backend lacks the GL 1.1 functions needed to read buffers back";
     return false;
   }
   return true;
 }
 
-bool GLReadback::read(uint32_t width, uint32_t height, uint32_t framebuffer, uint32_t read_buffer,
-                      bool depth, bool stencil, Buffers* out, std::string* err) {
+bool GLReadback::read(uint32_t width, uint32_t height, uint32_t framebuffer, uint32_t read_buffer, bool depth,
+                      bool stencil, Buffers* out, std::string* err) {
   out->width = width;
   out->height = height;
   size_t n = static_cast<size_t>(width) * height;

@@ -67,8 +67,7 @@ bool read_png(const std::string& path, uint32_t* w, uint32_t* h, int* channels, 
   *h = img.height;
   px->assign(PNG_IMAGE_SIZE(img), 0);
   // Negative row stride: libpng stores the top row last, giving bottom-up rows.
-  if (!png_image_finish_read(&img, nullptr, px->data(), -static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(img)),
-                             nullptr)) {
+  if (!png_image_finish_read(&img, nullptr, px->data(), -static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(img)), nullptr)) {
     if (err) *err = path + ": " + img.message;
     png_image_free(&img);
     return false;

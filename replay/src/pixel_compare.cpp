@@ -14,10 +14,16 @@ namespace {
 int format_components(uint32_t format, PackLayout::Kind* kind) {
   *kind = PackLayout::Color;
   switch (format) {
-    case GL_RGBA: case GL_BGRA: return 4;
-    case GL_RGB: case GL_BGR: return 3;
+    case GL_RGBA:
+    case GL_BGRA: return 4;
+    case GL_RGB:
+    case GL_BGR: return 3;
     case GL_LUMINANCE_ALPHA: return 2;
-    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: return 1;
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE: return 1;
     case GL_DEPTH_COMPONENT: *kind = PackLayout::Depth; return 1;
     case GL_STENCIL_INDEX: *kind = PackLayout::Stencil; return 1;
     case GL_COLOR_INDEX: *kind = PackLayout::Index; return 1;
@@ -29,16 +35,25 @@ int format_components(uint32_t format, PackLayout::Kind* kind) {
 int type_bytes(uint32_t type, bool* packed) {
   *packed = false;
   switch (type) {
-    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
-    case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
-    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
-    case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV: *packed = true; return 1;
-    case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_5_6_5_REV: case GL_UNSIGNED_SHORT_4_4_4_4:
-    case GL_UNSIGNED_SHORT_4_4_4_4_REV: case GL_UNSIGNED_SHORT_5_5_5_1: case GL_UNSIGNED_SHORT_1_5_5_5_REV:
-      *packed = true; return 2;
-    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV: case GL_UNSIGNED_INT_10_10_10_2:
-    case GL_UNSIGNED_INT_2_10_10_10_REV:
-      *packed = true; return 4;
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE: return 1;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT: return 2;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT: return 4;
+    case GL_UNSIGNED_BYTE_3_3_2:
+    case GL_UNSIGNED_BYTE_2_3_3_REV: *packed = true; return 1;
+    case GL_UNSIGNED_SHORT_5_6_5:
+    case GL_UNSIGNED_SHORT_5_6_5_REV:
+    case GL_UNSIGNED_SHORT_4_4_4_4:
+    case GL_UNSIGNED_SHORT_4_4_4_4_REV:
+    case GL_UNSIGNED_SHORT_5_5_5_1:
+    case GL_UNSIGNED_SHORT_1_5_5_5_REV: *packed = true; return 2;
+    case GL_UNSIGNED_INT_8_8_8_8:
+    case GL_UNSIGNED_INT_8_8_8_8_REV:
+    case GL_UNSIGNED_INT_10_10_10_2:
+    case GL_UNSIGNED_INT_2_10_10_10_REV: *packed = true; return 4;
     // GL_DEPTH_STENCIL (EXT_packed_depth_stencil, ARB_depth_buffer_float)
     case GL_UNSIGNED_INT_24_8: *packed = true; return 4;
     case GL_FLOAT_32_UNSIGNED_INT_24_8_REV: *packed = true; return 8;
@@ -50,12 +65,35 @@ int type_bytes(uint32_t type, bool* packed) {
 double normalized(const uint8_t* p, uint32_t type, bool as_integer) {
   switch (type) {
     case GL_UNSIGNED_BYTE: return as_integer ? p[0] : p[0] / 255.0;
-    case GL_BYTE: { int8_t v = static_cast<int8_t>(p[0]); return as_integer ? v : std::max(-1.0, v / 127.0); }
-    case GL_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return as_integer ? v : v / 65535.0; }
-    case GL_SHORT: { int16_t v; std::memcpy(&v, p, 2); return as_integer ? v : std::max(-1.0, v / 32767.0); }
-    case GL_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return as_integer ? v : v / 4294967295.0; }
-    case GL_INT: { int32_t v; std::memcpy(&v, p, 4); return as_integer ? v : std::max(-1.0, v / 2147483647.0); }
-    case GL_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+    case GL_BYTE: {
+      int8_t v = static_cast<int8_t>(p[0]);
+      return as_integer ? v : std::max(-1.0, v / 127.0);
+    }
+    case GL_UNSIGNED_SHORT: {
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      return as_integer ? v : v / 65535.0;
+    }
+    case GL_SHORT: {
+      int16_t v;
+      std::memcpy(&v, p, 2);
+      return as_integer ? v : std::max(-1.0, v / 32767.0);
+    }
+    case GL_UNSIGNED_INT: {
+      uint32_t v;
+      std::memcpy(&v, p, 4);
+      return as_integer ? v : v / 4294967295.0;
+    }
+    case GL_INT: {
+      int32_t v;
+      std::memcpy(&v, p, 4);
+      return as_integer ? v : std::max(-1.0, v / 2147483647.0);
+    }
+    case GL_FLOAT: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
     default: return 0;
   }
 }
@@ -72,8 +110,8 @@ double type_step(uint32_t type) {
 
 }  // namespace
 
-bool pack_layout(uint32_t format, uint32_t type, int width, int height, int alignment, int row_length,
-                 int skip_rows, int skip_pixels, PackLayout* out) {
+bool pack_layout(uint32_t format, uint32_t type, int width, int height, int alignment, int row_length, int skip_rows,
+                 int skip_pixels, PackLayout* out) {
   PackLayout l;
   int comps = format_components(format, &l.kind);
   bool packed = false;

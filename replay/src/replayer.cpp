@@ -85,8 +85,8 @@ void report_backend_crashes(const char* prefix) {
 #define F(name) static_cast<size_t>(api::Fn::name)
 
 const char* namespace_name(NameSpace ns) {
-  static const char* const kNames[] = {"texture", "list", "buffer", "query", "framebuffer", "renderbuffer",
-                                             "program", "sampler"};
+  static const char* const kNames[] = {"texture",     "list",         "buffer",  "query",
+                                       "framebuffer", "renderbuffer", "program", "sampler"};
   return kNames[static_cast<size_t>(ns)];
 }
 
@@ -105,9 +105,9 @@ void NameMap::erase(uint32_t t) {
 }
 
 void* Dispatch::out(uint32_t param, size_t bytes) {
-  if (bytes > kMaxCallBytes) throw LimitExceeded{"output parameter " + std::to_string(param) + " of " +
-                                                 std::to_string(bytes) + " bytes is over the replay limit of " +
-                                                 std::to_string(kMaxCallBytes >> 20) + " MiB"};
+  if (bytes > kMaxCallBytes)
+    throw LimitExceeded{"output parameter " + std::to_string(param) + " of " + std::to_string(bytes) +
+                        " bytes is over the replay limit of " + std::to_string(kMaxCallBytes >> 20) + " MiB"};
   auto& v = out_[param < kMaxOutParams ? param : 0];
   size_t words = (std::max<size_t>(bytes, 64u << 10) + 7) / 8;
   if (v.size() < words) v.assign(words, 0);
@@ -198,8 +198,8 @@ struct Replayer::Impl final : DispatchHooks {
   trace::Record recs[2];
   int cur = 0;
   int last = -1;
-  bool held = false;            // recs[cur] holds a record not processed yet
-  uint64_t last_offset = 0;     // chunk offset of the newest record read
+  bool held = false;         // recs[cur] holds a record not processed yet
+  uint64_t last_offset = 0;  // chunk offset of the newest record read
   bool pending_swap = false;
   bool stopped_at_frame = false;
 
@@ -226,8 +226,8 @@ struct Replayer::Impl final : DispatchHooks {
   Ctx* current = nullptr;
   uint64_t current_id = 0;
   trace::FramebufferConfig current_config;
-  uint32_t pending_w = 0, pending_h = 0;  // resize at the next frame's start
-  uint32_t thread = 0;                           // the trace thread whose calls come now
+  uint32_t pending_w = 0, pending_h = 0;              // resize at the next frame's start
+  uint32_t thread = 0;                                // the trace thread whose calls come now
   std::unordered_map<uint32_t, uint64_t> thread_ctx;  // trace thread -> its current context
 
   // Unfaithful reports, keyed by text.
@@ -332,7 +332,8 @@ struct Replayer::Impl final : DispatchHooks {
   }
   void unrecorded(const trace::Call& c, uint32_t param) override {
     std::string p = c.fn && param < c.fn->params.size() ? c.fn->params[param].name : std::to_string(param);
-    add_issue(std::string(c.fn ? c.fn->name : "?") + ": argument '" + p + "' was not recorded (call skipped)", c.number);
+    add_issue(std::string(c.fn ? c.fn->name : "?") + ": argument '" + p + "' was not recorded (call skipped)",
+              c.number);
   }
 
   // ---- contexts ----
@@ -355,7 +356,9 @@ struct Replayer::Impl final : DispatchHooks {
     c.depth = cfg.depth > 0;
     c.stencil = cfg.stencil > 0;
     c.config = cfg;
-    if (implicit) add_issue("context " + std::to_string(id) + " made current without a context record (default config used)", calls);
+    if (implicit)
+      add_issue("context " + std::to_string(id) + " made current without a context record (default config used)",
+                calls);
     if (cfg.accum_red + cfg.accum_green + cfg.accum_blue + cfg.accum_alpha > 0 && !backend.caps().accum)
       add_issue(std::string("accumulation buffer: the ") + backend.name() + " backend has none", calls);
     return c;
@@ -574,8 +577,8 @@ struct Replayer::Impl final : DispatchHooks {
       t(d, c);
     } catch (const LimitExceeded& e) {  // a count no real program passes: treated as damage
       status = Status::Damaged;
-      error = reader.path() + ": call " + std::to_string(c.number) + " (frame " + std::to_string(frames) +
-              ", " + c.fn->name + "): " + e.what;
+      error = reader.path() + ": call " + std::to_string(c.number) + " (frame " + std::to_string(frames) + ", " +
+              c.fn->name + "): " + e.what;
       return;
     }
     if (m && current) after_call(c, m);
@@ -600,7 +603,8 @@ struct Replayer::Impl final : DispatchHooks {
     } else if (kThunkTable[api::index_of(m)].kind == ThunkKind::Query && !options.verify) {
       t = noop_thunk;  // answers are compared only under --verify
     } else if (!current) {
-      if (kThunkTable[api::index_of(m)].kind != ThunkKind::Skip && kThunkTable[api::index_of(m)].kind != ThunkKind::Query)
+      if (kThunkTable[api::index_of(m)].kind != ThunkKind::Skip &&
+          kThunkTable[api::index_of(m)].kind != ThunkKind::Query)
         add_issue("GL calls with no current context (skipped)", c.number);
       return nullptr;  // not cached: a context may come
     } else if (!signature_ok(c)) {
@@ -657,13 +661,11 @@ struct Replayer::Impl final : DispatchHooks {
     bool valid = true;
     GLenum mode = GL_MODELVIEW;
     GLenum unit = GL_TEXTURE0;
-    std::unordered_map<uint64_t, int> depth;  // (mode, unit) -> pushes not popped
-    bool list_has_stack_ops = false;          // the list being compiled
+    std::unordered_map<uint64_t, int> depth;   // (mode, unit) -> pushes not popped
+    bool list_has_stack_ops = false;           // the list being compiled
     std::unordered_set<uint64_t> stack_lists;  // trace list names that change them
   } stacks;
-  uint64_t stack_key() const {
-    return uint64_t(stacks.mode) << 32 | (stacks.mode == GL_TEXTURE ? stacks.unit : 0);
-  }
+  uint64_t stack_key() const { return uint64_t(stacks.mode) << 32 | (stacks.mode == GL_TEXTURE ? stacks.unit : 0); }
   void track_stacks(const trace::Call& c, size_t fi) {
     const bool compiling = d.compiling_list;
     const bool executes = !compiling || compile_and_execute;
@@ -808,15 +810,33 @@ struct Replayer::Impl final : DispatchHooks {
     if (!n) return false;
     const std::string_view s(n);
     if (s.starts_with("GL_MAX_")) return true;
-    static const char* const kNames[] = {
-        "GL_SUBPIXEL_BITS", "GL_ALIASED_POINT_SIZE_RANGE", "GL_ALIASED_LINE_WIDTH_RANGE", "GL_POINT_SIZE_RANGE",
-        "GL_POINT_SIZE_GRANULARITY", "GL_LINE_WIDTH_RANGE", "GL_LINE_WIDTH_GRANULARITY", "GL_SMOOTH_POINT_SIZE_RANGE",
-        "GL_SMOOTH_POINT_SIZE_GRANULARITY", "GL_SMOOTH_LINE_WIDTH_RANGE", "GL_SMOOTH_LINE_WIDTH_GRANULARITY",
-        "GL_NUM_COMPRESSED_TEXTURE_FORMATS", "GL_COMPRESSED_TEXTURE_FORMATS", "GL_NUM_EXTENSIONS",
-        "GL_MAJOR_VERSION", "GL_MINOR_VERSION", "GL_CONTEXT_FLAGS", "GL_CONTEXT_PROFILE_MASK",
-        "GL_IMPLEMENTATION_COLOR_READ_FORMAT", "GL_IMPLEMENTATION_COLOR_READ_TYPE", "GL_QUERY_COUNTER_BITS",
-        "GL_QUERY_RESULT_AVAILABLE", "GL_SAMPLE_BUFFERS", "GL_SAMPLES", "GL_TEXTURE_RESIDENT",
-        "GL_TEXTURE_COMPRESSED_IMAGE_SIZE", "GL_AUX_BUFFERS"};
+    static const char* const kNames[] = {"GL_SUBPIXEL_BITS",
+                                         "GL_ALIASED_POINT_SIZE_RANGE",
+                                         "GL_ALIASED_LINE_WIDTH_RANGE",
+                                         "GL_POINT_SIZE_RANGE",
+                                         "GL_POINT_SIZE_GRANULARITY",
+                                         "GL_LINE_WIDTH_RANGE",
+                                         "GL_LINE_WIDTH_GRANULARITY",
+                                         "GL_SMOOTH_POINT_SIZE_RANGE",
+                                         "GL_SMOOTH_POINT_SIZE_GRANULARITY",
+                                         "GL_SMOOTH_LINE_WIDTH_RANGE",
+                                         "GL_SMOOTH_LINE_WIDTH_GRANULARITY",
+                                         "GL_NUM_COMPRESSED_TEXTURE_FORMATS",
+                                         "GL_COMPRESSED_TEXTURE_FORMATS",
+                                         "GL_NUM_EXTENSIONS",
+                                         "GL_MAJOR_VERSION",
+                                         "GL_MINOR_VERSION",
+                                         "GL_CONTEXT_FLAGS",
+                                         "GL_CONTEXT_PROFILE_MASK",
+                                         "GL_IMPLEMENTATION_COLOR_READ_FORMAT",
+                                         "GL_IMPLEMENTATION_COLOR_READ_TYPE",
+                                         "GL_QUERY_COUNTER_BITS",
+                                         "GL_QUERY_RESULT_AVAILABLE",
+                                         "GL_SAMPLE_BUFFERS",
+                                         "GL_SAMPLES",
+                                         "GL_TEXTURE_RESIDENT",
+                                         "GL_TEXTURE_COMPRESSED_IMAGE_SIZE",
+                                         "GL_AUX_BUFFERS"};
     for (const char* k : kNames)
       if (s == k) return true;
     // texel / renderbuffer / attachment bit depths (GL_TEXTURE_RED_SIZE, GL_RENDERBUFFER_DEPTH_SIZE...)
@@ -830,12 +850,27 @@ struct Replayer::Impl final : DispatchHooks {
   // backend's answer is compared with what the trace's name maps to.
   static bool name_pname(uint32_t pname, NameSpace* ns) {
     switch (pname) {
-      case 0x8068: case 0x8069: case 0x806A: case 0x8514: case 0x84F6: *ns = NameSpace::Texture; return true;
-      case 0x8894: case 0x8895: case 0x8896: case 0x8897: case 0x8898: case 0x8899: case 0x889A: case 0x889B:
-      case 0x889C: case 0x889D: case 0x889E: case 0x889F: case 0x88ED: case 0x88EF:
-        *ns = NameSpace::Buffer;
-        return true;
-      case 0x8CA6: case 0x8CAA: *ns = NameSpace::Framebuffer; return true;
+      case 0x8068:
+      case 0x8069:
+      case 0x806A:
+      case 0x8514:
+      case 0x84F6: *ns = NameSpace::Texture; return true;
+      case 0x8894:
+      case 0x8895:
+      case 0x8896:
+      case 0x8897:
+      case 0x8898:
+      case 0x8899:
+      case 0x889A:
+      case 0x889B:
+      case 0x889C:
+      case 0x889D:
+      case 0x889E:
+      case 0x889F:
+      case 0x88ED:
+      case 0x88EF: *ns = NameSpace::Buffer; return true;
+      case 0x8CA6:
+      case 0x8CAA: *ns = NameSpace::Framebuffer; return true;
       case 0x8CA7: *ns = NameSpace::Renderbuffer; return true;
       case 0x0B33: *ns = NameSpace::List; return true;
       case 0x8865: *ns = NameSpace::Query; return true;
@@ -863,26 +898,56 @@ struct Replayer::Impl final : DispatchHooks {
     NameSpace ns;
     auto text = [&](const uint8_t* b, size_t k) {
       std::string t;
-      const size_t es = elem == api::Kind::F64 || elem == api::Kind::I64 || elem == api::Kind::U64 ? 8
+      const size_t es = elem == api::Kind::F64 || elem == api::Kind::I64 || elem == api::Kind::U64  ? 8
                         : elem == api::Kind::Bool || elem == api::Kind::U8 || elem == api::Kind::I8 ? 1
-                        : elem == api::Kind::I16 || elem == api::Kind::U16 ? 2 : 4;
+                        : elem == api::Kind::I16 || elem == api::Kind::U16                          ? 2
+                                                                                                    : 4;
       for (size_t i = 0; i + es <= k && i < 16 * es; i += es) {
         if (i) t += ",";
-        if (elem == api::Kind::F32) { float f; std::memcpy(&f, b + i, 4); t += std::to_string(f); }
-        else if (elem == api::Kind::F64) { double v; std::memcpy(&v, b + i, 8); t += std::to_string(v); }
-        else if (es == 1) t += std::to_string(b[i]);
-        else if (es == 2) { uint16_t v; std::memcpy(&v, b + i, 2); t += std::to_string(v); }
-        else if (es == 8) { int64_t v; std::memcpy(&v, b + i, 8); t += std::to_string(v); }
-        else { int32_t v; std::memcpy(&v, b + i, 4); t += std::to_string(v); }
+        if (elem == api::Kind::F32) {
+          float f;
+          std::memcpy(&f, b + i, 4);
+          t += std::to_string(f);
+        } else if (elem == api::Kind::F64) {
+          double v;
+          std::memcpy(&v, b + i, 8);
+          t += std::to_string(v);
+        } else if (es == 1) t += std::to_string(b[i]);
+        else if (es == 2) {
+          uint16_t v;
+          std::memcpy(&v, b + i, 2);
+          t += std::to_string(v);
+        } else if (es == 8) {
+          int64_t v;
+          std::memcpy(&v, b + i, 8);
+          t += std::to_string(v);
+        } else {
+          int32_t v;
+          std::memcpy(&v, b + i, 4);
+          t += std::to_string(v);
+        }
       }
       return t;
     };
     auto first_value = [&](const uint8_t* b) -> double {
       switch (elem) {
-        case api::Kind::F32: { float f; std::memcpy(&f, b, 4); return f; }
-        case api::Kind::F64: { double v; std::memcpy(&v, b, 8); return v; }
-        case api::Kind::Bool: case api::Kind::U8: return b[0];
-        default: { int32_t v; std::memcpy(&v, b, 4); return v; }
+        case api::Kind::F32: {
+          float f;
+          std::memcpy(&f, b, 4);
+          return f;
+        }
+        case api::Kind::F64: {
+          double v;
+          std::memcpy(&v, b, 8);
+          return v;
+        }
+        case api::Kind::Bool:
+        case api::Kind::U8: return b[0];
+        default: {
+          int32_t v;
+          std::memcpy(&v, b, 4);
+          return v;
+        }
       }
     };
     bool differs = false;
@@ -891,8 +956,8 @@ struct Replayer::Impl final : DispatchHooks {
     } else if (is_get && p.has_pname && name_pname(p.pname, &ns) && elem != api::Kind::Bool) {
       const double t = first_value(rec.data.data), b = first_value(got);
       differs = t < 0 || double(d.name(ns, static_cast<uint64_t>(t))) != b;
-    } else if (is_get && p.has_pname && (p.pname == GL_DRAW_BUFFER || p.pname == GL_READ_BUFFER ||
-                                         p.pname == 0x8825 /* GL_DRAW_BUFFER0 */)) {
+    } else if (is_get && p.has_pname &&
+               (p.pname == GL_DRAW_BUFFER || p.pname == GL_READ_BUFFER || p.pname == 0x8825 /* GL_DRAW_BUFFER0 */)) {
       const double t = first_value(rec.data.data), b = first_value(got);
       differs = double(backend.map_color_buffer(static_cast<uint32_t>(t))) != b && t != b;
     } else if (is_get && p.has_pname && (p.pname == GL_DOUBLEBUFFER || p.pname == GL_STEREO)) {
@@ -970,7 +1035,8 @@ struct Replayer::Impl final : DispatchHooks {
       // whole buffer as it left it, so the replay draws the same data.
       pending_unmap = false;
       auto sub = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr, const void*)>(d.procs[F(glBufferSubData)]);
-      if (!sub) sub = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr, const void*)>(d.procs[F(glBufferSubDataARB)]);
+      if (!sub)
+        sub = reinterpret_cast<void (*)(GLenum, GLintptr, GLsizeiptr, const void*)>(d.procs[F(glBufferSubDataARB)]);
       if (sub)
         sub(pending_unmap_target, static_cast<GLintptr>(pending_unmap_offset), static_cast<GLsizeiptr>(rec.data.size),
             rec.data.data);
@@ -994,8 +1060,8 @@ struct Replayer::Impl final : DispatchHooks {
       char what[160];
       const char* fname = api::enum_name(pending_read.format, "PixelFormat");
       const char* tname = api::enum_name(pending_read.type, "PixelType");
-      std::snprintf(what, sizeof what, "glReadPixels %d,%d %dx%d %s/%s", pending_read.x, pending_read.y,
-                    pending_read.w, pending_read.h, fname ? fname : "?", tname ? tname : "?");
+      std::snprintf(what, sizeof what, "glReadPixels %d,%d %dx%d %s/%s", pending_read.x, pending_read.y, pending_read.w,
+                    pending_read.h, fname ? fname : "?", tname ? tname : "?");
       r.what = what;
       PixelTolerance tol{options.color_tolerance, options.depth_tolerance};
       compare_packed(pending_read.layout, rec.data.data, rec.data.size, read_scratch.data(), read_scratch.size(),
@@ -1014,7 +1080,8 @@ struct Replayer::Impl final : DispatchHooks {
     if (!options.verify) return;  // glReadPixels changes nothing that is drawn
     // The capture records the destination as an address and the pixels as
     // the call's Output record (none when they went into a buffer object).
-    auto rp = reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>(d.procs[F(glReadPixels)]);
+    auto rp =
+        reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>(d.procs[F(glReadPixels)]);
     auto gi = reinterpret_cast<void (*)(GLenum, GLint*)>(d.procs[F(glGetIntegerv)]);
     if (!gi) gi = reinterpret_cast<void (*)(GLenum, GLint*)>(backend.get_proc_address("glGetIntegerv"));
     PendingRead& p = pending_read;
@@ -1074,7 +1141,8 @@ struct Replayer::Impl final : DispatchHooks {
       ReadbackResult r;
       r.call = last_call == kNoLimit ? 0 : last_call;
       r.frame = frames;
-      r.what = std::string("snapshot ") + part.name + " " + std::to_string(rec.width) + "x" + std::to_string(rec.height);
+      r.what =
+          std::string("snapshot ") + part.name + " " + std::to_string(rec.width) + "x" + std::to_string(rec.height);
       if (b.width != rec.width || b.height != rec.height) {
         r.pixels = static_cast<uint64_t>(rec.width) * rec.height;
         r.differing = r.pixels;
@@ -1140,35 +1208,47 @@ struct Replayer::Impl final : DispatchHooks {
     }
     switch (static_cast<S>(slot < 7 || slot == 31 ? slot : 7)) {
       case S::Vertex:
-        if (P(F(glVertexPointer))) reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glVertexPointer)))(size, type, stride, ptr);
+        if (P(F(glVertexPointer)))
+          reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glVertexPointer)))(size, type, stride,
+                                                                                                 ptr);
         break;
       case S::Normal:
-        if (P(F(glNormalPointer))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glNormalPointer)))(type, stride, ptr);
+        if (P(F(glNormalPointer)))
+          reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glNormalPointer)))(type, stride, ptr);
         break;
       case S::Color:
-        if (P(F(glColorPointer))) reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glColorPointer)))(size, type, stride, ptr);
+        if (P(F(glColorPointer)))
+          reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glColorPointer)))(size, type, stride,
+                                                                                                ptr);
         break;
       case S::Index:
-        if (P(F(glIndexPointer))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glIndexPointer)))(type, stride, ptr);
+        if (P(F(glIndexPointer)))
+          reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glIndexPointer)))(type, stride, ptr);
         break;
       case S::EdgeFlag:
-        if (P(F(glEdgeFlagPointer))) reinterpret_cast<void (*)(GLsizei, const void*)>(P(F(glEdgeFlagPointer)))(stride, ptr);
+        if (P(F(glEdgeFlagPointer)))
+          reinterpret_cast<void (*)(GLsizei, const void*)>(P(F(glEdgeFlagPointer)))(stride, ptr);
         break;
       case S::FogCoord:
-        if (P(F(glFogCoordPointer))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glFogCoordPointer)))(type, stride, ptr);
+        if (P(F(glFogCoordPointer)))
+          reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glFogCoordPointer)))(type, stride, ptr);
         break;
       case S::SecondaryColor:
         if (P(F(glSecondaryColorPointer)))
-          reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glSecondaryColorPointer)))(size, type, stride, ptr);
+          reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glSecondaryColorPointer)))(size, type,
+                                                                                                         stride, ptr);
         break;
       case S::Interleaved:
-        if (P(F(glInterleavedArrays))) reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glInterleavedArrays)))(type, stride, ptr);
+        if (P(F(glInterleavedArrays)))
+          reinterpret_cast<void (*)(GLenum, GLsizei, const void*)>(P(F(glInterleavedArrays)))(type, stride, ptr);
         break;
       default: {  // texture coordinates of unit slot - TexCoord0
         auto cat = reinterpret_cast<void (*)(GLenum)>(P(F(glClientActiveTexture)));
         GLenum unit = GL_TEXTURE0 + (slot - static_cast<uint32_t>(S::TexCoord0));
         if (cat) cat(unit);
-        if (P(F(glTexCoordPointer))) reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glTexCoordPointer)))(size, type, stride, ptr);
+        if (P(F(glTexCoordPointer)))
+          reinterpret_cast<void (*)(GLint, GLenum, GLsizei, const void*)>(P(F(glTexCoordPointer)))(size, type, stride,
+                                                                                                   ptr);
         if (cat) cat(d.client_active_texture);
         break;
       }
@@ -1177,8 +1257,10 @@ struct Replayer::Impl final : DispatchHooks {
 
   static size_t gl_type_size(GLenum t) {
     switch (t) {
-      case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-      case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+      case GL_BYTE:
+      case GL_UNSIGNED_BYTE: return 1;
+      case GL_SHORT:
+      case GL_UNSIGNED_SHORT: return 2;
       case GL_DOUBLE: return 8;
       default: return 4;
     }
@@ -1270,12 +1352,8 @@ struct Replayer::Impl final : DispatchHooks {
           if (last_call >= limit) reached = true;
           break;
         }
-        case trace::RecordType::Output:
-          on_output(*r);
-          break;
-        case trace::RecordType::ClientArray:
-          on_client_array(*r);
-          break;
+        case trace::RecordType::Output: on_output(*r); break;
+        case trace::RecordType::ClientArray: on_client_array(*r); break;
         case trace::RecordType::FrameEnd: {
           if (current && !options.check_errors_per_call) check_errors(nullptr);
           ++frames;
@@ -1329,15 +1407,12 @@ struct Replayer::Impl final : DispatchHooks {
           }
           break;
         }
-        case trace::RecordType::Snapshot:
-          on_snapshot(*r);
-          break;
+        case trace::RecordType::Snapshot: on_snapshot(*r); break;
         case trace::RecordType::Untraced:
           add_note("calls the capture saw but did not record (outside the API model): " + r->text,
                    last_call == kNoLimit ? 0 : last_call + 1);
           break;
-        case trace::RecordType::Note:
-          break;
+        case trace::RecordType::Note: break;
       }
     }
   }

@@ -69,13 +69,17 @@ void special_glCallLists(Dispatch& d, const trace::Call& c) {
   auto& map = d.names->maps[static_cast<size_t>(NameSpace::List)];
   size_t step = 0;
   switch (type) {
-    case GL_BYTE: case GL_UNSIGNED_BYTE: step = 1; break;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: case GL_2_BYTES: step = 2; break;
+    case GL_BYTE:
+    case GL_UNSIGNED_BYTE: step = 1; break;
+    case GL_SHORT:
+    case GL_UNSIGNED_SHORT:
+    case GL_2_BYTES: step = 2; break;
     case GL_3_BYTES: step = 3; break;
-    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: case GL_4_BYTES: step = 4; break;
-    default:
-      proc<void (*)(GLsizei, GLenum, const void*)>(d, F(glCallLists))(n, type, v.data);
-      return;
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+    case GL_FLOAT:
+    case GL_4_BYTES: step = 4; break;
+    default: proc<void (*)(GLsizei, GLenum, const void*)>(d, F(glCallLists))(n, type, v.data); return;
   }
   if (avail < step * static_cast<size_t>(n)) {
     d.hooks->report(c, "glCallLists: recorded list names are shorter than n");
@@ -86,11 +90,36 @@ void special_glCallLists(Dispatch& d, const trace::Call& c) {
     switch (type) {
       case GL_BYTE: off = static_cast<int8_t>(p[0]); break;
       case GL_UNSIGNED_BYTE: off = p[0]; break;
-      case GL_SHORT: { int16_t s; std::memcpy(&s, p, 2); off = s; break; }
-      case GL_UNSIGNED_SHORT: { uint16_t s; std::memcpy(&s, p, 2); off = s; break; }
-      case GL_INT: { int32_t s; std::memcpy(&s, p, 4); off = s; break; }
-      case GL_UNSIGNED_INT: { uint32_t s; std::memcpy(&s, p, 4); off = s; break; }
-      case GL_FLOAT: { float s; std::memcpy(&s, p, 4); off = static_cast<int64_t>(s); break; }
+      case GL_SHORT: {
+        int16_t s;
+        std::memcpy(&s, p, 2);
+        off = s;
+        break;
+      }
+      case GL_UNSIGNED_SHORT: {
+        uint16_t s;
+        std::memcpy(&s, p, 2);
+        off = s;
+        break;
+      }
+      case GL_INT: {
+        int32_t s;
+        std::memcpy(&s, p, 4);
+        off = s;
+        break;
+      }
+      case GL_UNSIGNED_INT: {
+        uint32_t s;
+        std::memcpy(&s, p, 4);
+        off = s;
+        break;
+      }
+      case GL_FLOAT: {
+        float s;
+        std::memcpy(&s, p, 4);
+        off = static_cast<int64_t>(s);
+        break;
+      }
       case GL_2_BYTES: off = p[0] * 256 + p[1]; break;
       case GL_3_BYTES: off = (p[0] * 256 + p[1]) * 256 + p[2]; break;
       case GL_4_BYTES: off = ((static_cast<int64_t>(p[0]) * 256 + p[1]) * 256 + p[2]) * 256 + p[3]; break;
@@ -295,7 +324,6 @@ void special_glGetAttribLocation(Dispatch& d, const trace::Call& c) {
   else d.names->attribs[static_cast<uint32_t>(c.ret.i)] = static_cast<uint32_t>(got);
 }
 
-
 // glGetTexImage (dispatched under --verify, like the other queries): the
 // destination is sized from the backend's own image of that level under its
 // pack state; the capture does not record the texels, so nothing is
@@ -308,7 +336,8 @@ void special_glGetTexImage(Dispatch& d, const trace::Call& c) {
                type = static_cast<GLenum>(c.args[3].u);
   const GLint level = static_cast<GLint>(c.args[1].i);
   if (d.buffer_bound(GL_PIXEL_PACK_BUFFER_BINDING)) {
-    if (c.args[4].tag == trace::Value::Tag::Address) get_tex_image(target, level, format, type, const_cast<void*>(d.in(c.args[4])));
+    if (c.args[4].tag == trace::Value::Tag::Address)
+      get_tex_image(target, level, format, type, const_cast<void*>(d.in(c.args[4])));
     return;
   }
   auto level_param = proc<void (*)(GLenum, GLint, GLenum, GLint*)>(d, F(glGetTexLevelParameteriv));

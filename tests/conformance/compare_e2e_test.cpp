@@ -71,14 +71,24 @@ bool have(const std::string& backend) {
 
 // soft vs osmesa when both exist (the product's comparison), else osmesa with itself.
 bool pick_pair(std::string* a, std::string* b) {
-  if (have("soft") && have("osmesa")) { *a = "soft"; *b = "osmesa"; return true; }
-  if (have("osmesa")) { *a = *b = "osmesa"; return true; }
-  if (have("soft")) { *a = *b = "soft"; return true; }
+  if (have("soft") && have("osmesa")) {
+    *a = "soft";
+    *b = "osmesa";
+    return true;
+  }
+  if (have("osmesa")) {
+    *a = *b = "osmesa";
+    return true;
+  }
+  if (have("soft")) {
+    *a = *b = "soft";
+    return true;
+  }
   return false;
 }
 
-#define NEED_PAIR(a, b)                                                  \
-  std::string a, b;                                                      \
+#define NEED_PAIR(a, b) \
+  std::string a, b;     \
   if (!pick_pair(&a, &b)) GTEST_SKIP() << "no replay backend available"
 
 std::string scene(const std::string& name, SceneOptions opt = {}, SceneCalls* calls = nullptr) {
@@ -110,7 +120,7 @@ TEST(Compare, SameTraceMatchesOnBothBackends) {
 TEST(Compare, SoftAgainstOsmesaWithDefaultPolicy) {
   if (!have("soft") || !have("osmesa")) GTEST_SKIP() << "needs the soft and osmesa backends";
   std::string t = scene("soft-osmesa.gltape");
-  CmdResult r = gltape({"compare", t});   // the defaults: soft vs osmesa, default policy
+  CmdResult r = gltape({"compare", t});  // the defaults: soft vs osmesa, default policy
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
   // Mesa's other gallium software driver.
@@ -190,7 +200,7 @@ TEST(Compare, PerturbationAfterAStateCallIsNamedAtTheNextDraw) {
   NEED_PAIR(a, b);
   SceneCalls calls;
   std::string t = scene("perturb-state.gltape", {}, &calls);
-  uint64_t k = calls.blue_rect[2] - 1;   // the glColor3f before frame 2's blue rectangle
+  uint64_t k = calls.blue_rect[2] - 1;  // the glColor3f before frame 2's blue rectangle
   CmdResult r = gltape({"compare", "--a", a, "--b", b, "--bisect", t}, "GLTAPE_TEST_PERTURB=" + std::to_string(k));
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_EQ(r.last_line(), "frames: 2 matched, 1 differed") << r.out;
@@ -215,7 +225,7 @@ TEST(Compare, BisectionLooksBeforeTheFrameWhenEarlierFramesWereNotCompared) {
   NEED_PAIR(a, b);
   SceneCalls calls;
   SceneOptions o;
-  o.clear_every_frame = false;   // what frame 0 leaves stays
+  o.clear_every_frame = false;  // what frame 0 leaves stays
   std::string t = scene("persist.gltape", o, &calls);
   // Frame 0's blue rectangle, perturbed in the top left corner no later draw covers.
   std::string env = "GLTAPE_TEST_PERTURB=" + std::to_string(calls.blue_rect[0]) + "@2,58";
@@ -242,7 +252,7 @@ TEST(Compare, AgainstSnapshots) {
   CmdResult r = gltape({"compare", "--against-snapshots", "--a", be, good});
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
-  o.wrong_snapshot_frame = 1;   // one stencil value off in frame 1's snapshot
+  o.wrong_snapshot_frame = 1;  // one stencil value off in frame 1's snapshot
   std::string bad = scene("snap-bad.gltape", o);
   r = gltape({"compare", "--against-snapshots", "--a", be, bad});
   EXPECT_EQ(r.status, 1) << r.out;
@@ -285,11 +295,13 @@ TEST(Compare, JunitFileIsWellFormedWithOneCasePerTraceAndDifferingFrame) {
   std::string t2 = scene("junit-2.gltape", o);
   std::string xml = work_dir() + "/junit.xml";
   CmdResult r = gltape({"compare", "--a", a, "--b", b, "--junit", xml, t1, t2},
-                 "GLTAPE_TEST_PERTURB=" + std::to_string(calls.red_rect[0]));
+                       "GLTAPE_TEST_PERTURB=" + std::to_string(calls.red_rect[0]));
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_EQ(r.last_line(), "frames: 4 matched, 2 differed") << r.out;
-  std::string cmd = "python3 -c \"import sys, xml.etree.ElementTree as E; t = E.parse(sys.argv[1]).getroot(); "
-                    "print(len(t.findall('.//testcase')), len(t.findall('.//failure')))\" " + quote(xml);
+  std::string cmd =
+      "python3 -c \"import sys, xml.etree.ElementTree as E; t = E.parse(sys.argv[1]).getroot(); "
+      "print(len(t.findall('.//testcase')), len(t.findall('.//failure')))\" " +
+      quote(xml);
   FILE* p = ::popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   char buf[64] = {};
@@ -308,7 +320,7 @@ TEST(Compare, ReportEscapesTraceTextAndHasTheImages) {
   std::string t = scene("evil<i>&'name'.gltape", o, &calls);
   std::string dir = work_dir() + "/report-escape";
   CmdResult r = gltape({"compare", "--a", a, "--b", b, "--bisect", "--report", dir, t},
-                 "GLTAPE_TEST_PERTURB=" + std::to_string(calls.red_rect[1]));
+                       "GLTAPE_TEST_PERTURB=" + std::to_string(calls.red_rect[1]));
   EXPECT_EQ(r.status, 1) << r.out;
   std::string html = slurp(dir + "/index.html");
   ASSERT_FALSE(html.empty());
@@ -334,7 +346,7 @@ TEST(Compare, ReportEscapesTraceTextAndHasTheImages) {
   conformance::Rgba diff;
   ASSERT_TRUE(conformance::read_png(dir + "/" + f1.images.at("diff"), &diff, &err)) << err;
   EXPECT_EQ(diff.width, kSceneSize);
-  EXPECT_EQ(diff.pixels[(size_t(31) * kSceneSize + 31) * 4], 255);   // the perturbed centre in red
+  EXPECT_EQ(diff.pixels[(size_t(31) * kSceneSize + 31) * 4], 255);  // the perturbed centre in red
 }
 
 TEST(Compare, ShardsMergeIntoTheWholeRunsResult) {
@@ -352,10 +364,10 @@ TEST(Compare, ShardsMergeIntoTheWholeRunsResult) {
   std::string d1 = work_dir() + "/shard1", d2 = work_dir() + "/shard2", merged = work_dir() + "/merged";
   CmdResult s1 = gltape(args({"compare", "--a", a, "--b", b, "--shard", "1/2", "--report", d1}), env);
   CmdResult s2 = gltape(args({"compare", "--a", a, "--b", b, "--shard", "2/2", "--report", d2}), env);
-  EXPECT_EQ(s1.last_line(), "frames: 2 matched, 1 differed") << s1.out;   // 1 of 3 files
-  EXPECT_EQ(s2.last_line(), "frames: 4 matched, 2 differed") << s2.out;   // 2 of 3 files
-  CmdResult m = gltape({"report", "merge", merged, d2 + "/results.json", d1 + "/results.json", "--junit",
-                  merged + "/junit.xml"});
+  EXPECT_EQ(s1.last_line(), "frames: 2 matched, 1 differed") << s1.out;  // 1 of 3 files
+  EXPECT_EQ(s2.last_line(), "frames: 4 matched, 2 differed") << s2.out;  // 2 of 3 files
+  CmdResult m =
+      gltape({"report", "merge", merged, d2 + "/results.json", d1 + "/results.json", "--junit", merged + "/junit.xml"});
   EXPECT_EQ(m.status, 1) << m.out;
   EXPECT_EQ(m.last_line(), whole.last_line()) << m.out;
   conformance::RunResults res;
@@ -363,7 +375,7 @@ TEST(Compare, ShardsMergeIntoTheWholeRunsResult) {
   ASSERT_TRUE(conformance::read_results_json(merged + "/results.json", &res, &err)) << err;
   ASSERT_EQ(res.traces.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(res.traces[i].index, i);   // file order restored
+    EXPECT_EQ(res.traces[i].index, i);  // file order restored
     EXPECT_EQ(res.traces[i].path, files[i]);
     for (const auto& f : res.traces[i].frames)
       for (const auto& [role, rel] : f.images) EXPECT_TRUE(exists(merged + "/" + rel)) << rel;
@@ -391,7 +403,7 @@ TEST(Compare, JobsGiveTheSameResultInFileOrder) {
   EXPECT_EQ(one.status, 1);
   EXPECT_EQ(three.status, 1);
   EXPECT_EQ(three.last_line(), "frames: 8 matched, 4 differed") << three.out;
-  EXPECT_EQ(three.out, one.out);   // same lines, same order
+  EXPECT_EQ(three.out, one.out);  // same lines, same order
 }
 
 // The report in a real browser: it loads and shows the frames' images.
@@ -405,13 +417,13 @@ TEST(Compare, ReportRendersInHeadlessChromium) {
   std::string t = scene("browser.gltape", {}, &calls);
   std::string dir = work_dir() + "/report-browser";
   CmdResult r = gltape({"compare", "--a", a, "--b", b, "--bisect", "--report", dir, t},
-                 "GLTAPE_TEST_PERTURB=" + std::to_string(calls.red_rect[1]));
+                       "GLTAPE_TEST_PERTURB=" + std::to_string(calls.red_rect[1]));
   ASSERT_EQ(r.status, 1) << r.out;
   std::string shot = work_dir() + "/report.png";
   std::string cmd = "timeout 120 " + chromium + " --headless --no-sandbox --disable-gpu --hide-scrollbars " +
                     "--user-data-dir=" + quote(work_dir() + "/chromium-profile") +
-                    " --window-size=1000,1400 --screenshot=" + quote(shot) + " " + quote("file://" + dir + "/index.html") +
-                    " > " + quote(work_dir() + "/chromium.log") + " 2>&1";
+                    " --window-size=1000,1400 --screenshot=" + quote(shot) + " " +
+                    quote("file://" + dir + "/index.html") + " > " + quote(work_dir() + "/chromium.log") + " 2>&1";
   int rc = std::system(cmd.c_str());
   ASSERT_EQ(rc, 0) << slurp(work_dir() + "/chromium.log");
   conformance::Rgba img;

@@ -21,9 +21,14 @@ FrameImage scene(uint32_t w, uint32_t h, int x0, int y0, int x1, int y1) {
     for (uint32_t x = 0; x < w; ++x) {
       size_t i = size_t(y) * w + x;
       uint8_t* c = &f.color[i * 4];
-      c[0] = 20; c[1] = 40; c[2] = 60; c[3] = 255;
+      c[0] = 20;
+      c[1] = 40;
+      c[2] = 60;
+      c[3] = 255;
       if (int(x) >= x0 && int(x) < x1 && int(y) >= y0 && int(y) < y1) {
-        c[0] = 200; c[1] = 100; c[2] = 50;
+        c[0] = 200;
+        c[1] = 100;
+        c[2] = 50;
         f.depth[i] = 0.25f;
         f.stencil[i] = 1;
       }
@@ -42,12 +47,12 @@ TEST(Policy, IdenticalImagesMatchUnderEveryPolicy) {
 
 TEST(Policy, OnePixelEdgeShiftPassesDefaultFailsExact) {
   FrameImage a = scene(128, 128, 10, 10, 30, 30);
-  FrameImage b = scene(128, 128, 11, 10, 31, 30);   // moved right by one pixel
+  FrameImage b = scene(128, 128, 11, 10, 31, 30);  // moved right by one pixel
   FrameCompare ex = compare_frame(a.view(), b.view(), Policy::exact());
   EXPECT_FALSE(ex.matched);
   for (const BufferCompare& buf : ex.buffers) {
     EXPECT_TRUE(buf.compared);
-    EXPECT_EQ(buf.mismatched, 40u);   // the left and right columns, 20 px each
+    EXPECT_EQ(buf.mismatched, 40u);  // the left and right columns, 20 px each
     EXPECT_EQ(buf.failing, 40u);
     EXPECT_EQ(buf.bbox.x0, 10);
     EXPECT_EQ(buf.bbox.x1, 30);
@@ -84,14 +89,14 @@ TEST(Policy, TwoPixelShiftFailsDefault) {
 TEST(Policy, ThreeLsbColourErrorFailsDefaultTwoPasses) {
   FrameImage a = scene(64, 64, 10, 10, 30, 30);
   FrameImage b = a;
-  pixel(b, 5, 5)[1] += 2;   // background pixel: 40 -> 42
+  pixel(b, 5, 5)[1] += 2;  // background pixel: 40 -> 42
   FrameCompare r2 = compare_frame(a.view(), b.view(), Policy::default_policy());
   EXPECT_TRUE(r2.matched);
   EXPECT_EQ(r2.color().mismatched, 0u);
   EXPECT_EQ(r2.color().max_diff, 2.0);
   EXPECT_FALSE(compare_frame(a.view(), b.view(), Policy::exact()).matched);
 
-  pixel(b, 5, 5)[1] += 1;   // 43: three LSB off
+  pixel(b, 5, 5)[1] += 1;  // 43: three LSB off
   FrameCompare r3 = compare_frame(a.view(), b.view(), Policy::default_policy());
   EXPECT_FALSE(r3.matched);
   EXPECT_EQ(r3.color().mismatched, 1u);
@@ -121,7 +126,7 @@ TEST(Policy, ThreeLsbErrorOverAWholeRegionFailsDefault) {
 TEST(Policy, OneStencilValueOffFails) {
   FrameImage a = scene(64, 64, 10, 10, 30, 30);
   FrameImage b = a;
-  b.stencil[20 * 64 + 20] = 2;   // inside the rectangle, where the neighbours are all 1
+  b.stencil[20 * 64 + 20] = 2;  // inside the rectangle, where the neighbours are all 1
   FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
   EXPECT_FALSE(r.matched);
   EXPECT_TRUE(r.color().matched);
@@ -140,10 +145,10 @@ TEST(Policy, OneStencilValueOffFails) {
 TEST(Policy, DepthWithinTwoToTheMinus16) {
   FrameImage a = scene(32, 32, 4, 4, 20, 20);
   FrameImage b = a;
-  b.depth[8 * 32 + 8] += 1.0f / 131072.0f;   // 2^-17
+  b.depth[8 * 32 + 8] += 1.0f / 131072.0f;  // 2^-17
   EXPECT_TRUE(compare_frame(a.view(), b.view(), Policy::default_policy()).matched);
   EXPECT_FALSE(compare_frame(a.view(), b.view(), Policy::exact()).matched);
-  b.depth[8 * 32 + 8] = a.depth[8 * 32 + 8] + 1.0f / 16384.0f;   // 2^-14
+  b.depth[8 * 32 + 8] = a.depth[8 * 32 + 8] + 1.0f / 16384.0f;  // 2^-14
   FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
   EXPECT_FALSE(r.matched);
   EXPECT_EQ(r.depth().failing, 1u);
@@ -155,7 +160,9 @@ TEST(Policy, PixelMissingFromOneImageFails) {
   FrameImage a = scene(32, 32, 0, 0, 0, 0);
   FrameImage b = a;
   uint8_t* p = pixel(a, 16, 16);
-  p[0] = 255; p[1] = 255; p[2] = 255;
+  p[0] = 255;
+  p[1] = 255;
+  p[2] = 255;
   FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
   EXPECT_FALSE(r.matched);
   EXPECT_EQ(r.color().failing, 1u);
@@ -165,7 +172,7 @@ TEST(Policy, PixelMissingFromOneImageFails) {
 
 TEST(Policy, CapOnDeviatingPixels) {
   FrameImage a = scene(128, 128, 10, 10, 30, 30);
-  FrameImage b = scene(128, 128, 11, 10, 31, 30);   // 40 deviating pixels per buffer
+  FrameImage b = scene(128, 128, 11, 10, 31, 30);  // 40 deviating pixels per buffer
   Policy p;
   std::string err;
   ASSERT_TRUE(parse_policy("max-deviating=39", &p, &err)) << err;

@@ -44,9 +44,11 @@ TEST(Escape, HtmlEscapesMarkupAndQuotes) {
 TEST(Escape, InvalidUtf8AndControlsBecomeReplacementCharacters) {
   EXPECT_EQ(sanitize_utf8("ok \xc3\xa9 \xe2\x82\xac"), "ok \xc3\xa9 \xe2\x82\xac");  // é €
   EXPECT_EQ(sanitize_utf8("\xff"), "\xEF\xBF\xBD");
-  EXPECT_EQ(sanitize_utf8("\xc0\xaf"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong '/'
+  EXPECT_EQ(sanitize_utf8("\xc0\xaf"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // overlong '/'
   EXPECT_EQ(sanitize_utf8("\xed\xa0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate
-  EXPECT_EQ(sanitize_utf8(std::string("a\0b", 3)), "a\xEF\xBF\xBD" "b");
+  EXPECT_EQ(sanitize_utf8(std::string("a\0b", 3)),
+            "a\xEF\xBF\xBD"
+            "b");
   EXPECT_EQ(sanitize_utf8("tab\tnl\n"), "tab\tnl\n");
 }
 
@@ -66,7 +68,8 @@ TEST(ResultsJson, KeepsFieldOrderAndWritesWholeNumbersAsIntegers) {
   std::string text = results_json_text(r);
   EXPECT_EQ(text.rfind("{\"format\":\"gltape-compare-results\",\"version\":1,\"policy\":\"exact\",", 0), 0u) << text;
   EXPECT_NE(text.find("\"index\":1234567890123,\"path\":\"a.gltape\",\"header\":{\"program\":\"p\",\"creator\":\"c\"}"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("\"seconds\":2,"), std::string::npos) << text;
   EXPECT_NE(text.find("\"max_diff\":0.1,"), std::string::npos) << text;
   EXPECT_NE(text.find("\"max_diff\":3,"), std::string::npos) << text;
@@ -87,7 +90,7 @@ TEST(ResultsJson, MalformedTextFailsWithWhereOnOneLine) {
   EXPECT_EQ(err.find("json.exception"), std::string::npos) << err;
   EXPECT_FALSE(parse_results_json("{}\n[1] x", &back, &err));
   EXPECT_NE(err.find("line 2"), std::string::npos) << err;
-  EXPECT_FALSE(parse_results_json("{\"format\":1e999}", &back, &err));   // a number no double holds
+  EXPECT_FALSE(parse_results_json("{\"format\":1e999}", &back, &err));  // a number no double holds
   EXPECT_FALSE(parse_results_json("[1]", &back, &err));
   EXPECT_EQ(err, "not a gltape compare results file");
   // Nested deeper than any stack would hold a recursive parse: an error, not a crash.
@@ -98,9 +101,10 @@ TEST(ResultsJson, MalformedTextFailsWithWhereOnOneLine) {
 TEST(ResultsJson, FieldsOfAnotherTypeTakeTheirDefaults) {
   RunResults back;
   std::string err;
-  ASSERT_TRUE(parse_results_json("{\"format\":\"gltape-compare-results\",\"traces\":[{\"path\":3,\"index\":-4,"
-                                 "\"header\":[1],\"frames\":[{\"width\":\"x\",\"buffers\":{\"color\":{\"bbox\":[5]}}}]}]}",
-                                 &back, &err))
+  ASSERT_TRUE(
+      parse_results_json("{\"format\":\"gltape-compare-results\",\"traces\":[{\"path\":3,\"index\":-4,"
+                         "\"header\":[1],\"frames\":[{\"width\":\"x\",\"buffers\":{\"color\":{\"bbox\":[5]}}}]}]}",
+                         &back, &err))
       << err;
   ASSERT_EQ(back.traces.size(), 1u);
   EXPECT_EQ(back.traces[0].path, "");
@@ -196,9 +200,7 @@ TEST(Report, UnreadableResultsJsonFailsWithThePath) {
   std::string err;
   EXPECT_FALSE(read_results_json(dir + "/nonesuch.json", &back, &err));
   EXPECT_EQ(err, dir + "/nonesuch.json: cannot read");
-  {
-    std::ofstream(dir + "/cut.json") << "{\"format\":\"gltape-compare-results\",\"traces\":[";
-  }
+  { std::ofstream(dir + "/cut.json") << "{\"format\":\"gltape-compare-results\",\"traces\":["; }
   EXPECT_FALSE(read_results_json(dir + "/cut.json", &back, &err));
   EXPECT_EQ(err.rfind(dir + "/cut.json: parse error at line 1, column 46: ", 0), 0u) << err;
   EXPECT_EQ(err.find('\n'), std::string::npos) << err;
@@ -211,9 +213,11 @@ TEST(Report, JunitIsWellFormedXml) {
   std::string path = dir + "/junit.xml";
   ASSERT_TRUE(write_junit(path, r, &err)) << err;
   // An independent XML parser; testcases: one per trace and one per differing frame.
-  std::string cmd = "python3 -c \"import sys, xml.etree.ElementTree as E; t = E.parse(sys.argv[1]).getroot(); "
-                    "cases = t.findall('.//testcase'); "
-                    "print(len(cases), len(t.findall('.//failure')), len(t.findall('.//error')))\" " + path;
+  std::string cmd =
+      "python3 -c \"import sys, xml.etree.ElementTree as E; t = E.parse(sys.argv[1]).getroot(); "
+      "cases = t.findall('.//testcase'); "
+      "print(len(cases), len(t.findall('.//failure')), len(t.findall('.//error')))\" " +
+      path;
   FILE* p = ::popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   char buf[256] = {};
@@ -235,7 +239,7 @@ TEST(Images, DifferenceAndDepthPictures) {
     f->depth.assign(w * h, 1.0f);
     f->stencil.assign(w * h, 0);
   }
-  b.color[(3 * w + 5) * 4] = 200;   // one failing colour pixel at (5, 3)
+  b.color[(3 * w + 5) * 4] = 200;  // one failing colour pixel at (5, 3)
   a.depth[0] = 0.25f;
   b.depth[0] = 0.25f;
   FrameCompare cmp = compare_frame(a.view(), b.view(), Policy(), true);
@@ -243,11 +247,11 @@ TEST(Images, DifferenceAndDepthPictures) {
   Rgba d = difference_image(a.view(), b.view(), cmp, BufferKind::Color);
   ASSERT_EQ(d.width, w);
   const uint8_t* p = &d.pixels[(3 * w + 5) * 4];
-  EXPECT_EQ(p[0], 255);   // red: the largest difference
+  EXPECT_EQ(p[0], 255);  // red: the largest difference
   EXPECT_EQ(p[1], 0);
   Rgba z = depth_image(a.view(), 0.25f, 0.25f);
-  EXPECT_EQ(z.pixels[0], 255);   // nearest is brightest
-  EXPECT_EQ(z.pixels[4], 0);     // the clear value 1.0 is black
+  EXPECT_EQ(z.pixels[0], 255);  // nearest is brightest
+  EXPECT_EQ(z.pixels[4], 0);    // the clear value 1.0 is black
 
   std::string dir = temp_dir("images");
   FrameResult fr;

@@ -47,15 +47,15 @@ inline void put_call(trace::TraceWriter& w, api::Fn fn, std::initializer_list<TA
 struct SceneOptions {
   int frames = 3;
   std::string program = "conformance-scene";
-  bool triangle = true;      // off: every edge pixel-aligned, the image exactly predictable
-  bool snapshots = false;    // record the predicted image as each frame's snapshot
+  bool triangle = true;           // off: every edge pixel-aligned, the image exactly predictable
+  bool snapshots = false;         // record the predicted image as each frame's snapshot
   int wrong_snapshot_frame = -1;  // this frame's snapshot gets one stencil value off
   bool clear_every_frame = true;  // off: only frame 0 clears, what is drawn stays
   bool sloped_triangle = false;   // the triangle's z varies (0.2, -0.3, 0.1): depth interpolation
 };
 
 struct SceneCalls {
-  std::vector<uint64_t> red_rect;    // call number of each frame's red glRectf
+  std::vector<uint64_t> red_rect;  // call number of each frame's red glRectf
   std::vector<uint64_t> blue_rect;
   std::vector<uint64_t> triangle_end;  // the glEnd of each frame's triangle (when drawn)
   std::vector<uint64_t> clear;
@@ -74,16 +74,23 @@ inline void predicted_scene(std::vector<uint8_t>* rgba, std::vector<float>* dept
     for (uint32_t x = 0; x < n; ++x) {
       size_t i = size_t(y) * n + x;
       uint8_t* p = &(*rgba)[i * 4];
-      p[0] = 51; p[1] = 102; p[2] = 153; p[3] = 255;
+      p[0] = 51;
+      p[1] = 102;
+      p[2] = 153;
+      p[3] = 255;
       // Red: NDC -0.5..0.5 covers pixel centres 16.5..47.5.
       if (x >= 16 && x < 48 && y >= 16 && y < 48) {
-        p[0] = 255; p[1] = 0; p[2] = 0;
+        p[0] = 255;
+        p[1] = 0;
+        p[2] = 0;
         (*depth)[i] = 0.5f;
         (*stencil)[i] = 1;
       }
       // Blue: NDC -0.9..-0.6 is window 3.2..12.8: centres 3.5..12.5.
       if (x >= 3 && x < 13 && y >= 3 && y < 13) {
-        p[0] = 0; p[1] = 0; p[2] = 255;
+        p[0] = 0;
+        p[1] = 0;
+        p[2] = 255;
         (*depth)[i] = 0.5f;
         (*stencil)[i] = 1;
       }

@@ -14,13 +14,33 @@
 using namespace gltape;
 
 TEST(ApiModel, CoversGl15AndTheListedExtensions) {
-  for (const char* name : {"glBegin", "glVertex3f", "glTexImage3D", "glActiveTexture", "glBlendFuncSeparate",
-                           "glBindBuffer", "glBeginQuery", "glMultiTexCoord4fARB", "glLoadTransposeMatrixfARB",
-                           "glPointParameterfARB", "glWindowPos2iARB", "glBindTextureEXT", "glLockArraysEXT",
-                           "glDrawRangeElementsEXT", "glTexImage3DEXT", "glBlendColorEXT", "glBlendEquationEXT",
-                           "glFogCoordfEXT", "glSecondaryColor3fEXT", "glMultiDrawArraysEXT",
-                           "glBindFramebufferEXT", "glCompressedTexImage2DARB", "glXSwapBuffers",
-                           "glXGetProcAddressARB", "glXCreateContextAttribsARB", "eglSwapBuffers", "eglGetProcAddress"})
+  for (const char* name : {"glBegin",
+                           "glVertex3f",
+                           "glTexImage3D",
+                           "glActiveTexture",
+                           "glBlendFuncSeparate",
+                           "glBindBuffer",
+                           "glBeginQuery",
+                           "glMultiTexCoord4fARB",
+                           "glLoadTransposeMatrixfARB",
+                           "glPointParameterfARB",
+                           "glWindowPos2iARB",
+                           "glBindTextureEXT",
+                           "glLockArraysEXT",
+                           "glDrawRangeElementsEXT",
+                           "glTexImage3DEXT",
+                           "glBlendColorEXT",
+                           "glBlendEquationEXT",
+                           "glFogCoordfEXT",
+                           "glSecondaryColor3fEXT",
+                           "glMultiDrawArraysEXT",
+                           "glBindFramebufferEXT",
+                           "glCompressedTexImage2DARB",
+                           "glXSwapBuffers",
+                           "glXGetProcAddressARB",
+                           "glXCreateContextAttribsARB",
+                           "eglSwapBuffers",
+                           "eglGetProcAddress"})
     EXPECT_NE(api::find_function(name), nullptr) << name;
   EXPECT_EQ(api::find_function("glBindVertexArray"), nullptr) << "GL 3.0 is out of scope";
   EXPECT_EQ(api::find_function("glNoSuchThing"), nullptr);
@@ -28,13 +48,26 @@ TEST(ApiModel, CoversGl15AndTheListedExtensions) {
 
 // ARB_framebuffer_object's commands under their core names, as GL 1.x
 // programs call them on today's drivers.
-const char* const kArbFramebufferObject[] = {
-    "glIsRenderbuffer", "glBindRenderbuffer", "glDeleteRenderbuffers", "glGenRenderbuffers",
-    "glRenderbufferStorage", "glGetRenderbufferParameteriv", "glIsFramebuffer", "glBindFramebuffer",
-    "glDeleteFramebuffers", "glGenFramebuffers", "glCheckFramebufferStatus", "glFramebufferTexture1D",
-    "glFramebufferTexture2D", "glFramebufferTexture3D", "glFramebufferRenderbuffer",
-    "glGetFramebufferAttachmentParameteriv", "glGenerateMipmap", "glBlitFramebuffer",
-    "glRenderbufferStorageMultisample", "glFramebufferTextureLayer"};
+const char* const kArbFramebufferObject[] = {"glIsRenderbuffer",
+                                             "glBindRenderbuffer",
+                                             "glDeleteRenderbuffers",
+                                             "glGenRenderbuffers",
+                                             "glRenderbufferStorage",
+                                             "glGetRenderbufferParameteriv",
+                                             "glIsFramebuffer",
+                                             "glBindFramebuffer",
+                                             "glDeleteFramebuffers",
+                                             "glGenFramebuffers",
+                                             "glCheckFramebufferStatus",
+                                             "glFramebufferTexture1D",
+                                             "glFramebufferTexture2D",
+                                             "glFramebufferTexture3D",
+                                             "glFramebufferRenderbuffer",
+                                             "glGetFramebufferAttachmentParameteriv",
+                                             "glGenerateMipmap",
+                                             "glBlitFramebuffer",
+                                             "glRenderbufferStorageMultisample",
+                                             "glFramebufferTextureLayer"};
 
 TEST(ApiModel, CoversWhatGl1xProgramsReachOnTodaysDrivers) {
   for (const char* name : kArbFramebufferObject) {
@@ -58,8 +91,8 @@ TEST(ApiModel, CoversWhatGl1xProgramsReachOnTodaysDrivers) {
   ASSERT_EQ(gs->nparams, 2);
   EXPECT_EQ(gs->params[0].kind, api::Kind::Enum);
   EXPECT_EQ(gs->params[1].kind, api::Kind::U32);
-  for (const char* name : {"glClearBufferiv", "glBeginTransformFeedback", "glVertexAttribIPointer",
-                           "glBindVertexArray", "glColorMaski", "glGetIntegeri_v"})
+  for (const char* name : {"glClearBufferiv", "glBeginTransformFeedback", "glVertexAttribIPointer", "glBindVertexArray",
+                           "glColorMaski", "glGetIntegeri_v"})
     EXPECT_EQ(api::find_function(name), nullptr) << name << ": the rest of GL 3.0 is out of scope";
   size_t gl30 = 0;
   for (const auto& f : api::functions()) gl30 += std::string_view(f.feature) == "GL_VERSION_3_0";
@@ -82,7 +115,8 @@ TEST(ApiModel, FramebufferQueriesAndObjectNamesHaveSizeRules) {
     const auto* e = api::find_function(name);
     EXPECT_EQ(e->params[e->nparams - 1].size_rule, api::SizeRule::Pname) << name << " inherits the core rule";
   }
-  for (const char* name : {"glGenFramebuffers", "glGenRenderbuffers", "glDeleteFramebuffers", "glDeleteRenderbuffers"}) {
+  for (const char* name :
+       {"glGenFramebuffers", "glGenRenderbuffers", "glDeleteFramebuffers", "glDeleteRenderbuffers"}) {
     const auto* f = api::find_function(name);
     ASSERT_EQ(f->nparams, 2) << name;
     EXPECT_EQ(f->params[1].output, name[2] == 'G') << name;
@@ -101,21 +135,20 @@ uint32_t enum_of(const char* name) {
 
 TEST(GlSizes, PnamesOfTheNewExtensionsHaveCounts) {
   // glGetIntegerv/glGetFloatv/glTexParameteriv/... of these return (take) one value.
-  for (const char* name : {"GL_NUM_EXTENSIONS", "GL_MAJOR_VERSION", "GL_MINOR_VERSION", "GL_CONTEXT_FLAGS",
-                           "GL_CONTEXT_PROFILE_MASK", "GL_MAX_SAMPLES", "GL_DRAW_FRAMEBUFFER_BINDING",
-                           "GL_READ_FRAMEBUFFER_BINDING", "GL_RENDERBUFFER_BINDING", "GL_MAX_RENDERBUFFER_SIZE",
-                           "GL_MAX_COLOR_ATTACHMENTS", "GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT",
-                           "GL_TEXTURE_MAX_ANISOTROPY_EXT", "GL_TEXTURE_BINDING_RECTANGLE_ARB",
-                           "GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB", "GL_MAX_TEXTURE_LOD_BIAS_EXT", "GL_TEXTURE_LOD_BIAS_EXT",
-                           "GL_GENERATE_MIPMAP_SGIS", "GL_GENERATE_MIPMAP_HINT_SGIS", "GL_COORD_REPLACE_ARB",
-                           "GL_POINT_SPRITE_ARB", "GL_ACTIVE_STENCIL_FACE_EXT", "GL_STENCIL_TEST_TWO_SIDE_EXT",
-                           "GL_STENCIL_BACK_FUNC_ATI", "GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI",
-                           "GL_TEXTURE_SWIZZLE_R_EXT", "GL_TEXTURE_SWIZZLE_A_EXT", "GL_TEXTURE_STENCIL_SIZE",
-                           // glGetFramebufferAttachmentParameteriv, glGetRenderbufferParameteriv
-                           "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE", "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME",
-                           "GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL", "GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING",
-                           "GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE", "GL_RENDERBUFFER_WIDTH", "GL_RENDERBUFFER_HEIGHT",
-                           "GL_RENDERBUFFER_INTERNAL_FORMAT", "GL_RENDERBUFFER_SAMPLES", "GL_RENDERBUFFER_STENCIL_SIZE"})
+  for (const char* name :
+       {"GL_NUM_EXTENSIONS", "GL_MAJOR_VERSION", "GL_MINOR_VERSION", "GL_CONTEXT_FLAGS", "GL_CONTEXT_PROFILE_MASK",
+        "GL_MAX_SAMPLES", "GL_DRAW_FRAMEBUFFER_BINDING", "GL_READ_FRAMEBUFFER_BINDING", "GL_RENDERBUFFER_BINDING",
+        "GL_MAX_RENDERBUFFER_SIZE", "GL_MAX_COLOR_ATTACHMENTS", "GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT",
+        "GL_TEXTURE_MAX_ANISOTROPY_EXT", "GL_TEXTURE_BINDING_RECTANGLE_ARB", "GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB",
+        "GL_MAX_TEXTURE_LOD_BIAS_EXT", "GL_TEXTURE_LOD_BIAS_EXT", "GL_GENERATE_MIPMAP_SGIS",
+        "GL_GENERATE_MIPMAP_HINT_SGIS", "GL_COORD_REPLACE_ARB", "GL_POINT_SPRITE_ARB", "GL_ACTIVE_STENCIL_FACE_EXT",
+        "GL_STENCIL_TEST_TWO_SIDE_EXT", "GL_STENCIL_BACK_FUNC_ATI", "GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI",
+        "GL_TEXTURE_SWIZZLE_R_EXT", "GL_TEXTURE_SWIZZLE_A_EXT", "GL_TEXTURE_STENCIL_SIZE",
+        // glGetFramebufferAttachmentParameteriv, glGetRenderbufferParameteriv
+        "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE", "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME",
+        "GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL", "GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING",
+        "GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE", "GL_RENDERBUFFER_WIDTH", "GL_RENDERBUFFER_HEIGHT",
+        "GL_RENDERBUFFER_INTERNAL_FORMAT", "GL_RENDERBUFFER_SAMPLES", "GL_RENDERBUFFER_STENCIL_SIZE"})
     EXPECT_EQ(glsizes::pname_count(enum_of(name)), 1u) << name;
   EXPECT_EQ(glsizes::pname_count(enum_of("GL_TEXTURE_SWIZZLE_RGBA_EXT")), 4u);
   // Packed depth/stencil pixels: one 32-bit group each.
@@ -202,11 +235,11 @@ TEST(ApiModel, KindsAndSizeRules) {
 
 // GL 2.0 (and 2.1): the shaders GL 1.x programs compile on today's drivers.
 TEST(ApiModel, CoversGl20ShadersWithSizeRules) {
-  for (const char* name : {"glCreateShader", "glShaderSource", "glCompileShader", "glGetShaderiv", "glGetShaderInfoLog",
-                           "glCreateProgram", "glAttachShader", "glBindAttribLocation", "glLinkProgram",
-                           "glGetProgramiv", "glUseProgram", "glGetUniformLocation", "glUniform4f", "glUniform1i",
-                           "glVertexAttribPointer", "glEnableVertexAttribArray", "glDrawBuffers",
-                           "glUniformMatrix2x3fv"}) {
+  for (const char* name :
+       {"glCreateShader", "glShaderSource", "glCompileShader", "glGetShaderiv", "glGetShaderInfoLog", "glCreateProgram",
+        "glAttachShader", "glBindAttribLocation", "glLinkProgram", "glGetProgramiv", "glUseProgram",
+        "glGetUniformLocation", "glUniform4f", "glUniform1i", "glVertexAttribPointer", "glEnableVertexAttribArray",
+        "glDrawBuffers", "glUniformMatrix2x3fv"}) {
     const auto* f = api::find_function(name);
     ASSERT_NE(f, nullptr) << name;
     EXPECT_TRUE(std::string(f->feature) == "GL_VERSION_2_0" || std::string(f->feature) == "GL_VERSION_2_1") << name;
@@ -217,9 +250,12 @@ TEST(ApiModel, CoversGl20ShadersWithSizeRules) {
   EXPECT_EQ(rule("glGetUniformLocation", 1).kind, api::Kind::String);
   EXPECT_EQ(rule("glBindAttribLocation", 2).kind, api::Kind::String);
   // glUniform{1234}{fi}v: count * N values, glUniformMatrix{234}fv: count * N * N
-  const struct { const char* fn; uint32_t n; } counts[] = {
-      {"glUniform1fv", 1}, {"glUniform3iv", 3}, {"glUniform4fv", 4}, {"glUniformMatrix2fv", 4},
-      {"glUniformMatrix3fv", 9}, {"glUniformMatrix4fv", 16}, {"glUniformMatrix2x3fv", 6}, {"glUniformMatrix4x3fv", 12}};
+  const struct {
+    const char* fn;
+    uint32_t n;
+  } counts[] = {{"glUniform1fv", 1},         {"glUniform3iv", 3},         {"glUniform4fv", 4},
+                {"glUniformMatrix2fv", 4},   {"glUniformMatrix3fv", 9},   {"glUniformMatrix4fv", 16},
+                {"glUniformMatrix2x3fv", 6}, {"glUniformMatrix4x3fv", 12}};
   for (const auto& c : counts) {
     const auto* f = api::find_function(c.fn);
     const auto& v = f->params[f->nparams - 1];
@@ -359,8 +395,8 @@ TEST(ApiModel, NewCallsDumpWithEnumNames) {
   ASSERT_TRUE(r.open(path)) << r.error();
   std::vector<std::string> lines;
   trace::Record rec;
-  while (r.next(rec)) lines.push_back(rec.type == trace::RecordType::Call ? trace::format_call(rec.call)
-                                                                           : trace::format_event(rec));
+  while (r.next(rec))
+    lines.push_back(rec.type == trace::RecordType::Call ? trace::format_call(rec.call) : trace::format_event(rec));
   EXPECT_TRUE(r.ok()) << r.error();
   std::remove(path.c_str());
   const std::vector<std::string> expected = {

@@ -24,7 +24,7 @@ void spit(const std::string& path, const std::vector<uint8_t>& bytes, size_t n) 
 
 struct Written {
   std::vector<uint8_t> bytes;
-  std::vector<size_t> chunk_starts;   // file offsets of record chunks
+  std::vector<size_t> chunk_starts;  // file offsets of record chunks
   std::vector<test::Expected> expected;
 };
 
@@ -56,8 +56,7 @@ std::tuple<size_t, bool, std::string> read_all(const std::string& path, const st
   std::string why;
   size_t matched = test::check_stream(r, expected, &why);
   trace::Record rec;
-  while (r.next(rec)) {
-  }
+  while (r.next(rec)) {}
   return {matched, r.ok(), r.error()};
 }
 
@@ -76,8 +75,7 @@ TEST(Damage, TruncatedAtEveryChunkBoundaryReadsUpToThere) {
     trace::TraceReader r;
     ASSERT_TRUE(r.open(cut));
     trace::Record rec;
-    while (r.next(rec)) {
-    }
+    while (r.next(rec)) {}
     EXPECT_FALSE(r.complete());
   }
   std::remove(path.c_str());
@@ -173,7 +171,9 @@ TEST(Damage, RandomGarbageInsideAValidChunkNeverCrashes) {
     file.insert(file.end(), crc, crc + 4);
     uint8_t h[trace::kChunkHeaderSize];
     trace::put_u32(h, trace::kChunkMagic);
-    h[4] = 1; h[5] = 0; h[6] = h[7] = 0;
+    h[4] = 1;
+    h[5] = 0;
+    h[6] = h[7] = 0;
     trace::put_u32(h + 8, static_cast<uint32_t>(raw.size()));
     trace::put_u32(h + 12, static_cast<uint32_t>(raw.size()));
     trace::put_u64(h + 16, 0);

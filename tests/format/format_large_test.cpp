@@ -90,8 +90,8 @@ bool same(const trace::Value& v, const std::vector<uint8_t>& want) {
 
 TEST(LargeData, BlobOverTheChunkLimitIsWrittenInPartsAndReadBack) {
   std::string path = test::temp_path("large-parts");
-  auto big = pattern(1u << 20, 1);          // 16 times the chunk limit
-  auto other = pattern(kLimit * 3, 2);      // evicts big from a small cache
+  auto big = pattern(1u << 20, 1);      // 16 times the chunk limit
+  auto other = pattern(kLimit * 3, 2);  // evicts big from a small cache
   auto small = pattern(3000, 3);
   trace::TraceWriter w;
   std::string err;
@@ -100,7 +100,7 @@ TEST(LargeData, BlobOverTheChunkLimitIsWrittenInPartsAndReadBack) {
   buffer_data(w, big);
   w.frame_end(1, 64, 64);
   buffer_data(w, other);
-  buffer_data(w, big);    // the same content: the same blob, assembled again
+  buffer_data(w, big);  // the same content: the same blob, assembled again
   buffer_data(w, small);
   ASSERT_TRUE(w.close(&err)) << err;
 
@@ -315,22 +315,27 @@ TEST(LargeData, DamagedBlobPartsAreReportedNotTrusted) {
   };
   std::vector<Case> cases(5);
   cases[0].what = "a record between two parts";
-  part(cases[0].raw, 1, 200, 0, 100); note(cases[0].raw); part(cases[0].raw, 1, 200, 100, 100);
+  part(cases[0].raw, 1, 200, 0, 100);
+  note(cases[0].raw);
+  part(cases[0].raw, 1, 200, 100, 100);
   cases[1].what = "a part out of order";
-  part(cases[1].raw, 1, 300, 0, 100); part(cases[1].raw, 1, 300, 200, 100);
+  part(cases[1].raw, 1, 300, 0, 100);
+  part(cases[1].raw, 1, 300, 200, 100);
   cases[2].what = "parts longer than the blob";
-  part(cases[2].raw, 1, 150, 0, 100); part(cases[2].raw, 1, 150, 100, 100);
+  part(cases[2].raw, 1, 150, 0, 100);
+  part(cases[2].raw, 1, 150, 100, 100);
   cases[3].what = "a total no data backs (must not be allocated)";
-  part(cases[3].raw, 1, uint64_t{1} << 60, 0, 100); note(cases[3].raw);
+  part(cases[3].raw, 1, uint64_t{1} << 60, 0, 100);
+  note(cases[3].raw);
   cases[4].what = "another blob's part before the end";
-  part(cases[4].raw, 1, 200, 0, 100); part(cases[4].raw, 2, 200, 0, 100);
+  part(cases[4].raw, 1, 200, 0, 100);
+  part(cases[4].raw, 2, 200, 0, 100);
   for (const Case& c : cases) {
     std::vector<uint8_t> file = chunk_of(c.raw);
     trace::TraceReader r;
     ASSERT_TRUE(r.open_memory(file.data(), file.size(), "parts")) << r.error();
     trace::Record rec;
-    while (r.next(rec)) {
-    }
+    while (r.next(rec)) {}
     EXPECT_FALSE(r.ok()) << c.what;
     EXPECT_NE(r.error().find("blob part"), std::string::npos) << c.what << ": " << r.error();
   }

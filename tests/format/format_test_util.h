@@ -45,7 +45,8 @@ inline std::vector<Expected> write_random_stream(trace::TraceWriter& w, uint32_t
   for (size_t n = 0; n < count; ++n) {
     uint64_t r = rng() % 100;
     if (r < 3) {
-      Expected e; e.kind = Expected::Frame;
+      Expected e;
+      e.kind = Expected::Frame;
       e.w = static_cast<uint32_t>(rng() % 4096);
       e.h = static_cast<uint32_t>(rng() % 4096);
       w.frame_end(1, e.w, e.h);
@@ -55,13 +56,15 @@ inline std::vector<Expected> write_random_stream(trace::TraceWriter& w, uint32_t
     if (r < 6) {
       thread = static_cast<uint32_t>(rng() % 12);
       w.thread(thread);
-      Expected e; e.kind = Expected::Thread;
+      Expected e;
+      e.kind = Expected::Thread;
       e.thread = thread;
       out.push_back(e);
       continue;
     }
     const api::Function& fn = fns[rng() % fns.size()];
-    Expected e; e.kind = Expected::Call;
+    Expected e;
+    e.kind = Expected::Call;
     e.fn = &fn;
     e.thread = thread;
     w.begin_call(fn);
@@ -69,27 +72,72 @@ inline std::vector<Expected> write_random_stream(trace::TraceWriter& w, uint32_t
       std::vector<uint8_t> b;
       int is_null = 0;
       switch (p.kind) {
-        case api::Kind::F32: { float f = std::bit_cast<float>(static_cast<uint32_t>(rng())); w.arg_f32(f); b = bytes_of(&f, 4); break; }
-        case api::Kind::F64: { double d = std::bit_cast<double>(rng()); w.arg_f64(d); b = bytes_of(&d, 8); break; }
-        case api::Kind::I8: case api::Kind::I16: case api::Kind::I32: case api::Kind::I64: {
+        case api::Kind::F32: {
+          float f = std::bit_cast<float>(static_cast<uint32_t>(rng()));
+          w.arg_f32(f);
+          b = bytes_of(&f, 4);
+          break;
+        }
+        case api::Kind::F64: {
+          double d = std::bit_cast<double>(rng());
+          w.arg_f64(d);
+          b = bytes_of(&d, 8);
+          break;
+        }
+        case api::Kind::I8:
+        case api::Kind::I16:
+        case api::Kind::I32:
+        case api::Kind::I64: {
           int64_t v = static_cast<int64_t>(rng()) >> (rng() % 64);
-          w.arg_sint(v); b = bytes_of(&v, 8); break; }
+          w.arg_sint(v);
+          b = bytes_of(&v, 8);
+          break;
+        }
         case api::Kind::String: {
-          if (rng() % 8 == 0) { w.arg_null(); is_null = 1; break; }
+          if (rng() % 8 == 0) {
+            w.arg_null();
+            is_null = 1;
+            break;
+          }
           std::string s(rng() % 40, 'a');
           for (auto& c : s) c = static_cast<char>('a' + rng() % 26);
-          w.arg_string(s.c_str()); b.assign(s.begin(), s.end()); break; }
+          w.arg_string(s.c_str());
+          b.assign(s.begin(), s.end());
+          break;
+        }
         case api::Kind::Array: {
           uint64_t a = rng() % 10;
-          if (a == 0) { w.arg_null(); is_null = 1; break; }
-          if (a == 1) { uint64_t addr = rng(); w.arg_address(addr); b = bytes_of(&addr, 8); is_null = 2; break; }
-          if (a < 5 && !blob_pool.empty()) { b = blob_pool[rng() % blob_pool.size()]; w.arg_blob(b.data(), b.size()); break; }
+          if (a == 0) {
+            w.arg_null();
+            is_null = 1;
+            break;
+          }
+          if (a == 1) {
+            uint64_t addr = rng();
+            w.arg_address(addr);
+            b = bytes_of(&addr, 8);
+            is_null = 2;
+            break;
+          }
+          if (a < 5 && !blob_pool.empty()) {
+            b = blob_pool[rng() % blob_pool.size()];
+            w.arg_blob(b.data(), b.size());
+            break;
+          }
           b.resize(rng() % (a < 7 ? 64 : 5000));
           for (auto& x : b) x = static_cast<uint8_t>(rng() % 7);
-          if (b.size() > 64) { blob_pool.push_back(b); w.arg_blob(b.data(), b.size()); }
-          else w.arg_inline(b.data(), b.size());
-          break; }
-        default: { uint64_t v = rng() >> (rng() % 64); w.arg_uint(v); b = bytes_of(&v, 8); break; }
+          if (b.size() > 64) {
+            blob_pool.push_back(b);
+            w.arg_blob(b.data(), b.size());
+          } else w.arg_inline(b.data(), b.size());
+          break;
+        }
+        default: {
+          uint64_t v = rng() >> (rng() % 64);
+          w.arg_uint(v);
+          b = bytes_of(&v, 8);
+          break;
+        }
       }
       e.arg_bytes.push_back(b);
       e.arg_null.push_back(is_null);
@@ -99,7 +147,10 @@ inline std::vector<Expected> write_random_stream(trace::TraceWriter& w, uint32_t
       case api::Kind::Void: break;
       case api::Kind::F32: w.arg_f32(1.5f); break;
       case api::Kind::F64: w.arg_f64(2.5); break;
-      case api::Kind::I8: case api::Kind::I16: case api::Kind::I32: case api::Kind::I64: w.arg_sint(-7); break;
+      case api::Kind::I8:
+      case api::Kind::I16:
+      case api::Kind::I32:
+      case api::Kind::I64: w.arg_sint(-7); break;
       case api::Kind::String: w.arg_string("ret"); break;
       default: w.arg_uint(42); break;
     }
@@ -117,9 +168,15 @@ inline size_t check_stream(trace::TraceReader& r, const std::vector<Expected>& e
   while (i < expected.size() && r.next(rec)) {
     const Expected& e = expected[i];
     if (e.kind == Expected::Frame) {
-      if (rec.type != trace::RecordType::FrameEnd || rec.width != e.w || rec.height != e.h) { *why = "frame"; return i; }
+      if (rec.type != trace::RecordType::FrameEnd || rec.width != e.w || rec.height != e.h) {
+        *why = "frame";
+        return i;
+      }
     } else if (e.kind == Expected::Thread) {
-      if (rec.type != trace::RecordType::Thread || rec.thread != e.thread) { *why = "thread"; return i; }
+      if (rec.type != trace::RecordType::Thread || rec.thread != e.thread) {
+        *why = "thread";
+        return i;
+      }
     } else {
       if (rec.type != trace::RecordType::Call || rec.call.fn->model != e.fn || rec.call.thread != e.thread) {
         *why = "call identity at " + std::to_string(i);
@@ -131,15 +188,31 @@ inline size_t check_stream(trace::TraceReader& r, const std::vector<Expected>& e
         switch (e.fn->params[a].kind) {
           case api::Kind::F32: got = bytes_of(&v.f, 4); break;
           case api::Kind::F64: got = bytes_of(&v.d, 8); break;
-          case api::Kind::I8: case api::Kind::I16: case api::Kind::I32: case api::Kind::I64: got = bytes_of(&v.i, 8); break;
-          case api::Kind::String: case api::Kind::Array:
-            if (e.arg_null[a] == 1) { if (v.tag != trace::Value::Tag::Null) { *why = "null"; return i; } continue; }
-            if (e.arg_null[a] == 2) { got = bytes_of(&v.u, 8); break; }
+          case api::Kind::I8:
+          case api::Kind::I16:
+          case api::Kind::I32:
+          case api::Kind::I64: got = bytes_of(&v.i, 8); break;
+          case api::Kind::String:
+          case api::Kind::Array:
+            if (e.arg_null[a] == 1) {
+              if (v.tag != trace::Value::Tag::Null) {
+                *why = "null";
+                return i;
+              }
+              continue;
+            }
+            if (e.arg_null[a] == 2) {
+              got = bytes_of(&v.u, 8);
+              break;
+            }
             got.assign(v.data, v.data + v.size);
             break;
           default: got = bytes_of(&v.u, 8); break;
         }
-        if (got != e.arg_bytes[a]) { *why = std::string("argument ") + std::to_string(a) + " of " + e.fn->name; return i; }
+        if (got != e.arg_bytes[a]) {
+          *why = std::string("argument ") + std::to_string(a) + " of " + e.fn->name;
+          return i;
+        }
       }
     }
     ++i;

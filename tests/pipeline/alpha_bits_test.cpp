@@ -33,8 +33,17 @@ namespace {
 static_assert(SOFTGL_ALPHA_BITS < 0x30 || SOFTGL_ALPHA_BITS > 0x37, "outside Mesa's OSMESA_* attribute values");
 
 OSMesaContext create_context(int alpha_bits, int accum_bits = 0) {
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, SOFTGL_ALPHA_BITS, alpha_bits, OSMESA_DEPTH_BITS, 24,
-                         OSMESA_STENCIL_BITS, 8, OSMESA_ACCUM_BITS, accum_bits, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         SOFTGL_ALPHA_BITS,
+                         alpha_bits,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         8,
+                         OSMESA_ACCUM_BITS,
+                         accum_bits,
+                         0};
   return OSMesaCreateContextAttribs(attribs, nullptr);
 }
 
@@ -253,8 +262,8 @@ TEST(AlphaBits, BlendingReadsDestinationAlphaOne) {
           int wrong = 0;
           for (int y = 0; y < win.h; ++y)
             for (int x = 0; x < win.w; ++x) wrong += pixel_of(v, win.w, x, y) != want;
-          EXPECT_EQ(wrong, 0) << "kind " << kind << " draw " << how << " blend " << c.src << "," << c.dst
-                              << " buffer " << buffer << ": (0,0) is " << ::testing::PrintToString(pixel_of(v, win.w, 0, 0));
+          EXPECT_EQ(wrong, 0) << "kind " << kind << " draw " << how << " blend " << c.src << "," << c.dst << " buffer "
+                              << buffer << ": (0,0) is " << ::testing::PrintToString(pixel_of(v, win.w, 0, 0));
         }
       }
 }

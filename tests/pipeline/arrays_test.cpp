@@ -13,7 +13,7 @@
 namespace {
 
 const float kPos[6][3] = {{1, 1, 0}, {30, 3, 0}, {12, 29, 0}, {20, 10, 0}, {31, 31, 0}, {2, 25, 0}};
-const GLubyte kCol[6][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255},
+const GLubyte kCol[6][4] = {{255, 0, 0, 255},   {0, 255, 0, 255},   {0, 0, 255, 255},
                             {255, 255, 0, 255}, {0, 255, 255, 255}, {255, 0, 255, 255}};
 
 void immediate(GLenum mode, const std::vector<int>& idx) {
@@ -34,13 +34,29 @@ void arrays_on() {
 
 TEST(Arrays, DrawCallsMatchImmediate) {
   auto ref = draw_32x32([] { immediate(GL_TRIANGLE_STRIP, {0, 1, 2, 3, 4, 5}); });
-  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawArrays(GL_TRIANGLE_STRIP, 0, 6); }), ref);
+  EXPECT_EQ(draw_32x32([] {
+              arrays_on();
+              glDrawArrays(GL_TRIANGLE_STRIP, 0, 6);
+            }),
+            ref);
   static const GLubyte ub[] = {0, 1, 2, 3, 4, 5};
   static const GLushort us[] = {0, 1, 2, 3, 4, 5};
   static const GLuint ui[] = {0, 1, 2, 3, 4, 5};
-  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_BYTE, ub); }), ref);
-  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_SHORT, us); }), ref);
-  EXPECT_EQ(draw_32x32([] { arrays_on(); glDrawRangeElements(GL_TRIANGLE_STRIP, 0, 5, 6, GL_UNSIGNED_INT, ui); }), ref);
+  EXPECT_EQ(draw_32x32([] {
+              arrays_on();
+              glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_BYTE, ub);
+            }),
+            ref);
+  EXPECT_EQ(draw_32x32([] {
+              arrays_on();
+              glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_SHORT, us);
+            }),
+            ref);
+  EXPECT_EQ(draw_32x32([] {
+              arrays_on();
+              glDrawRangeElements(GL_TRIANGLE_STRIP, 0, 5, 6, GL_UNSIGNED_INT, ui);
+            }),
+            ref);
   EXPECT_EQ(draw_32x32([] {
               arrays_on();
               glBegin(GL_TRIANGLE_STRIP);

@@ -74,8 +74,8 @@ TEST(Clip, SharedEdgeCutIdentically) {
   int same = 0;
   for (const Vertex& p : o1)
     for (const Vertex& q : o2)
-      if (p.clip[0] == q.clip[0] && p.clip[1] == q.clip[1] && p.clip[2] == q.clip[2] &&
-          p.clip[3] == q.clip[3] && p.color[0][0] == q.color[0][0])
+      if (p.clip[0] == q.clip[0] && p.clip[1] == q.clip[1] && p.clip[2] == q.clip[2] && p.clip[3] == q.clip[3] &&
+          p.color[0][0] == q.color[0][0])
         ++same;
   EXPECT_EQ(same, 2);  // vertex a itself and the cut point
 }

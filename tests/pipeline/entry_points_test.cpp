@@ -8,15 +8,23 @@
 
 namespace {
 
-
 // Features of the API model that softgl does not implement yet (issue 23:
 // the extensions GL 1.x programs use on today's drivers). The model records
 // and replays them on system GL; a replay on soft reports them as not
 // provided, or reaches their EXT twins (Function::fallback).
 const char* const kNotInSoftgl[] = {
-    "GL_VERSION_2_0", "GL_VERSION_2_1", "GL_VERSION_3_0", "GL_ARB_framebuffer_object", "GL_EXT_framebuffer_blit",
-    "GL_EXT_framebuffer_multisample", "GL_EXT_stencil_two_side", "GL_ATI_separate_stencil", "GL_ARB_texture_storage",
-    "GL_ARB_texture_multisample", "GL_ARB_texture_storage_multisample", "GL_ARB_sampler_objects",
+    "GL_VERSION_2_0",
+    "GL_VERSION_2_1",
+    "GL_VERSION_3_0",
+    "GL_ARB_framebuffer_object",
+    "GL_EXT_framebuffer_blit",
+    "GL_EXT_framebuffer_multisample",
+    "GL_EXT_stencil_two_side",
+    "GL_ATI_separate_stencil",
+    "GL_ARB_texture_storage",
+    "GL_ARB_texture_multisample",
+    "GL_ARB_texture_storage_multisample",
+    "GL_ARB_sampler_objects",
 };
 bool not_in_softgl(const char* feature) {
   for (const char* f : kNotInSoftgl)

@@ -87,12 +87,18 @@ TEST_F(Errors, ReferencePageCases) {
       {"ColorMaterial bad mode", GL_INVALID_ENUM, [] { glColorMaterial(GL_FRONT, GL_SHININESS); }},
       {"GetLight bad light", GL_INVALID_ENUM, [&] { glGetLightfv(GL_LIGHT0 + 9, GL_AMBIENT, f4); }},
       {"GetMaterial FRONT_AND_BACK", GL_INVALID_ENUM, [&] { glGetMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, f4); }},
-      {"ClipPlane bad plane", GL_INVALID_ENUM, [] { GLdouble p[4] = {0}; glClipPlane(GL_CLIP_PLANE0 + 6, p); }},
+      {"ClipPlane bad plane", GL_INVALID_ENUM,
+       [] {
+         GLdouble p[4] = {0};
+         glClipPlane(GL_CLIP_PLANE0 + 6, p);
+       }},
       {"Clear bad bit", GL_INVALID_VALUE, [] { glClear(0x80000000u); }},
-      {"ReadPixels negative width", GL_INVALID_VALUE, [&] { glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pix); }},
+      {"ReadPixels negative width", GL_INVALID_VALUE,
+       [&] { glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pix); }},
       {"ReadPixels bad format", GL_INVALID_ENUM, [&] { glReadPixels(0, 0, 1, 1, GL_LINE, GL_UNSIGNED_BYTE, pix); }},
       {"ReadPixels bad type", GL_INVALID_ENUM, [&] { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_LINE, pix); }},
-      {"ReadPixels COLOR_INDEX in RGBA", GL_INVALID_OPERATION, [&] { glReadPixels(0, 0, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, pix); }},
+      {"ReadPixels COLOR_INDEX in RGBA", GL_INVALID_OPERATION,
+       [&] { glReadPixels(0, 0, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, pix); }},
       {"DrawBuffer AUX0", GL_INVALID_OPERATION, [] { glDrawBuffer(GL_AUX0); }},
       {"DrawBuffer bad", GL_INVALID_ENUM, [] { glDrawBuffer(GL_LINE); }},
       {"ReadBuffer NONE", GL_INVALID_ENUM, [] { glReadBuffer(GL_NONE); }},
@@ -116,15 +122,23 @@ TEST_F(Errors, ReferencePageCases) {
       {"DrawArrays bad mode", GL_INVALID_ENUM, [] { glDrawArrays(GL_POLYGON + 1, 0, 3); }},
       {"DrawArrays negative count", GL_INVALID_VALUE, [] { glDrawArrays(GL_TRIANGLES, 0, -1); }},
       {"DrawElements bad type", GL_INVALID_ENUM, [&] { glDrawElements(GL_TRIANGLES, 3, GL_SHORT, idx); }},
-      {"DrawElements negative count", GL_INVALID_VALUE, [&] { glDrawElements(GL_TRIANGLES, -3, GL_UNSIGNED_SHORT, idx); }},
-      {"DrawRangeElements end < start", GL_INVALID_VALUE, [&] { glDrawRangeElements(GL_TRIANGLES, 2, 1, 3, GL_UNSIGNED_SHORT, idx); }},
+      {"DrawElements negative count", GL_INVALID_VALUE,
+       [&] { glDrawElements(GL_TRIANGLES, -3, GL_UNSIGNED_SHORT, idx); }},
+      {"DrawRangeElements end < start", GL_INVALID_VALUE,
+       [&] { glDrawRangeElements(GL_TRIANGLES, 2, 1, 3, GL_UNSIGNED_SHORT, idx); }},
       {"MultiDrawArrays negative primcount", GL_INVALID_VALUE, [&] { glMultiDrawArrays(GL_TRIANGLES, i4, i4, -1); }},
       {"InterleavedArrays bad format", GL_INVALID_ENUM, [&] { glInterleavedArrays(GL_RGBA, 0, f4); }},
       {"InterleavedArrays negative stride", GL_INVALID_VALUE, [&] { glInterleavedArrays(GL_V3F, -1, f4); }},
       {"PopAttrib underflow", GL_STACK_UNDERFLOW, [] { glPopAttrib(); }},
-      {"PushAttrib overflow", GL_STACK_OVERFLOW, [] { for (int i = 0; i < 17; ++i) glPushAttrib(GL_ALL_ATTRIB_BITS); }},
+      {"PushAttrib overflow", GL_STACK_OVERFLOW,
+       [] {
+         for (int i = 0; i < 17; ++i) glPushAttrib(GL_ALL_ATTRIB_BITS);
+       }},
       {"PopClientAttrib underflow", GL_STACK_UNDERFLOW, [] { glPopClientAttrib(); }},
-      {"PushClientAttrib overflow", GL_STACK_OVERFLOW, [] { for (int i = 0; i < 17; ++i) glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS); }},
+      {"PushClientAttrib overflow", GL_STACK_OVERFLOW,
+       [] {
+         for (int i = 0; i < 17; ++i) glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
+       }},
       {"GetString bad", GL_INVALID_ENUM, [] { glGetString(GL_LINE); }},
       {"GetIntegerv bad pname", GL_INVALID_ENUM, [&] { glGetIntegerv(GL_LINE, i4); }},
       {"PointParameterf vector pname", GL_INVALID_ENUM, [] { glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 1); }},
@@ -157,8 +171,8 @@ TEST_F(Errors, NoDepthOrStencilBuffer) {
 }
 
 TEST_F(Errors, FirstErrorIsKept) {
-  glEnable(0x1234);        // INVALID_ENUM
-  glLineWidth(-1);         // INVALID_VALUE, not recorded
+  glEnable(0x1234);  // INVALID_ENUM
+  glLineWidth(-1);   // INVALID_VALUE, not recorded
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
@@ -177,7 +191,11 @@ TEST_F(Errors, CommandsBetweenBeginAndEnd) {
       {"Light", [] { glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 10); }},
       {"DrawArrays", [] { glDrawArrays(GL_POINTS, 0, 0); }},
       {"PushAttrib", [] { glPushAttrib(GL_ALL_ATTRIB_BITS); }},
-      {"ReadPixels", [] { GLubyte p[4]; glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p); }},
+      {"ReadPixels",
+       [] {
+         GLubyte p[4];
+         glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+       }},
       {"Flush", [] { glFlush(); }},
       {"Rectf", [] { glRectf(0, 0, 1, 1); }},
   };
@@ -221,7 +239,7 @@ TEST_F(Errors, TextureMemoryBudgetGivesOutOfMemory) {
   EXPECT_EQ(glGetError(), GLenum(GL_OUT_OF_MEMORY));
   GLint w = -1;
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
-  EXPECT_EQ(w, 0);  // the failed call left the level as it was
+  EXPECT_EQ(w, 0);               // the failed call left the level as it was
   glDeleteTextures(1, &tex[0]);  // frees its share of the budget
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 512, 512, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));

@@ -13,7 +13,7 @@ namespace {
 
 TEST(Fog, Factors) {
   EXPECT_FLOAT_EQ(fog_factor(GL_LINEAR, 10, 1, 4, 22), 12.0f / 18.0f);
-  EXPECT_FLOAT_EQ(fog_factor(GL_LINEAR, 2, 1, 4, 22), 1.0f);   // clamped
+  EXPECT_FLOAT_EQ(fog_factor(GL_LINEAR, 2, 1, 4, 22), 1.0f);  // clamped
   EXPECT_FLOAT_EQ(fog_factor(GL_LINEAR, 30, 1, 4, 22), 0.0f);
   EXPECT_NEAR(fog_factor(GL_EXP, 5, 0.12f, 0, 1), std::exp(-0.6f), 1e-6f);
   EXPECT_NEAR(fog_factor(GL_EXP2, 5, 0.09f, 0, 1), std::exp(-0.45f * 0.45f), 1e-6f);

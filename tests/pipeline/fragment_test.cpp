@@ -16,10 +16,9 @@ TEST(Fragment, StencilOpTable) {
     GLenum op;
     uint8_t in, ref, out;
   } rows[] = {
-      {GL_KEEP, 7, 3, 7},        {GL_ZERO, 7, 3, 0},        {GL_REPLACE, 7, 3, 3},
-      {GL_INCR, 7, 3, 8},        {GL_INCR, 255, 3, 255},    {GL_DECR, 7, 3, 6},
-      {GL_DECR, 0, 3, 0},        {GL_INCR_WRAP, 255, 3, 0}, {GL_INCR_WRAP, 4, 3, 5},
-      {GL_DECR_WRAP, 0, 3, 255}, {GL_DECR_WRAP, 4, 3, 3},   {GL_INVERT, 0x0F, 3, 0xF0},
+      {GL_KEEP, 7, 3, 7},      {GL_ZERO, 7, 3, 0},        {GL_REPLACE, 7, 3, 3},   {GL_INCR, 7, 3, 8},
+      {GL_INCR, 255, 3, 255},  {GL_DECR, 7, 3, 6},        {GL_DECR, 0, 3, 0},      {GL_INCR_WRAP, 255, 3, 0},
+      {GL_INCR_WRAP, 4, 3, 5}, {GL_DECR_WRAP, 0, 3, 255}, {GL_DECR_WRAP, 4, 3, 3}, {GL_INVERT, 0x0F, 3, 0xF0},
   };
   for (const Row& r : rows) EXPECT_EQ(stencil_op(r.op, r.in, r.ref), r.out) << std::hex << r.op << " " << int(r.in);
 }
@@ -73,10 +72,10 @@ TEST(Fragment, LogicOpTable) {
   struct Row {
     GLenum op;
     uint8_t out;
-  } rows[] = {{GL_CLEAR, 0x00}, {GL_AND, 0x88}, {GL_AND_REVERSE, 0x44}, {GL_COPY, 0xCC},
-              {GL_AND_INVERTED, 0x22}, {GL_NOOP, 0xAA}, {GL_XOR, 0x66}, {GL_OR, 0xEE},
-              {GL_NOR, 0x11}, {GL_EQUIV, 0x99}, {GL_INVERT, 0x55}, {GL_OR_REVERSE, 0xDD},
-              {GL_COPY_INVERTED, 0x33}, {GL_OR_INVERTED, 0xBB}, {GL_NAND, 0x77}, {GL_SET, 0xFF}};
+  } rows[] = {{GL_CLEAR, 0x00},         {GL_AND, 0x88},         {GL_AND_REVERSE, 0x44}, {GL_COPY, 0xCC},
+              {GL_AND_INVERTED, 0x22},  {GL_NOOP, 0xAA},        {GL_XOR, 0x66},         {GL_OR, 0xEE},
+              {GL_NOR, 0x11},           {GL_EQUIV, 0x99},       {GL_INVERT, 0x55},      {GL_OR_REVERSE, 0xDD},
+              {GL_COPY_INVERTED, 0x33}, {GL_OR_INVERTED, 0xBB}, {GL_NAND, 0x77},        {GL_SET, 0xFF}};
   for (const Row& r : rows) EXPECT_EQ(logic_op(r.op, s, d), r.out) << std::hex << r.op;
 }
 
@@ -135,7 +134,10 @@ TEST(Fragment, StencilAndDepthThroughGL) {
   glStencilOp(GL_ZERO, GL_INCR, GL_DECR);
   glColor3f(1, 1, 1);
   glBegin(GL_QUADS);  // z = -0.5 -> window 0.75: fails LESS against 0.5 -> zfail: INCR
-  glVertex3f(0, 0, -0.5f); glVertex3f(4, 0, -0.5f); glVertex3f(4, 4, -0.5f); glVertex3f(0, 4, -0.5f);
+  glVertex3f(0, 0, -0.5f);
+  glVertex3f(4, 0, -0.5f);
+  glVertex3f(4, 4, -0.5f);
+  glVertex3f(0, 4, -0.5f);
   glEnd();
   GLubyte s[16];
   glReadPixels(0, 0, 4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
@@ -144,7 +146,10 @@ TEST(Fragment, StencilAndDepthThroughGL) {
   glStencilFunc(GL_EQUAL, 6, 0xFF);
   glStencilMask(0x0F);
   glBegin(GL_QUADS);  // window z 0.25: passes both: DECR to 5
-  glVertex3f(0, 0, 0.5f); glVertex3f(4, 0, 0.5f); glVertex3f(4, 4, 0.5f); glVertex3f(0, 4, 0.5f);
+  glVertex3f(0, 0, 0.5f);
+  glVertex3f(4, 0, 0.5f);
+  glVertex3f(4, 4, 0.5f);
+  glVertex3f(0, 4, 0.5f);
   glEnd();
   glReadPixels(0, 0, 4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
   EXPECT_EQ(s[0], 5);
@@ -195,7 +200,7 @@ TEST(Fragment, ClearHonoursScissorAndMasks) {
   glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT);
   glFinish();
-  EXPECT_EQ(p.buf[0], 255);                  // (0,0) outside the scissor
+  EXPECT_EQ(p.buf[0], 255);                    // (0,0) outside the scissor
   EXPECT_EQ(p.buf[(1 * 4 + 1) * 4 + 0], 255);  // red masked
   EXPECT_EQ(p.buf[(1 * 4 + 1) * 4 + 1], 0);
 }

@@ -175,7 +175,8 @@ TEST_F(SoftGLTest, MapBufferRangeWritesAtItsOffsetAndRaisesTheSpecsErrors) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
   EXPECT_EQ(glMapBufferRange(GL_ARRAY_BUFFER, 0, 4, 0), nullptr);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
-  auto* p = static_cast<uint8_t*>(glMapBufferRange(GL_ARRAY_BUFFER, 8, 4, GL_MAP_WRITE_BIT | GL_MAP_FLUSH_EXPLICIT_BIT));
+  auto* p =
+      static_cast<uint8_t*>(glMapBufferRange(GL_ARRAY_BUFFER, 8, 4, GL_MAP_WRITE_BIT | GL_MAP_FLUSH_EXPLICIT_BIT));
   ASSERT_NE(p, nullptr);
   GLint v = 0;
   glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_OFFSET, &v);

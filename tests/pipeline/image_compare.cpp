@@ -67,8 +67,8 @@ bool write_png(const std::string& path, const Image& img) {
     return false;
   }
   png_init_io(png, f);
-  png_set_IHDR(png, info, img.w, img.h, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, img.w, img.h, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = img.h - 1; y >= 0; --y) png_write_row(png, &img.rgba[size_t(y) * img.w * 4]);
   png_write_end(png, nullptr);

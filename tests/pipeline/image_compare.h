@@ -21,8 +21,8 @@ constexpr int kColorTolerance = 2;
 constexpr float kDepthTolerance = 1.0f / 4096.0f;
 
 struct CompareResult {
-  int raw_mismatches = 0;  // pixels over the tolerance at the same position
-  int mismatches = 0;      // after the 1-pixel neighbour rule
+  int raw_mismatches = 0;                     // pixels over the tolerance at the same position
+  int mismatches = 0;                         // after the 1-pixel neighbour rule
   std::vector<std::pair<int, int>> failures;  // first few failing pixels
 };
 

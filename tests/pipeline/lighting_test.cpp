@@ -134,9 +134,8 @@ TEST(Lighting, BackFacingGetsNoDiffuse) {
 constexpr int kN = 9;
 const float kXY[kN][2] = {{2, 2}, {3, 28}, {10, 4}, {11, 30}, {18, 3}, {19, 27}, {26, 5}, {29, 29}, {30, 12}};
 const float kNormal[5][3] = {{0, 0, 1}, {0.6f, 0, 0.8f}, {0, -0.6f, 0.8f}, {-0.48f, 0.6f, 0.64f}, {0, 0.8f, 0.6f}};
-const float kColour[kN][4] = {{1, 0, 0, 1},       {0, 1, 0, 1},       {0, 0, 1, 1},
-                              {1, 1, 0, 0.5f},    {0, 1, 1, 1},       {1, 0, 1, 1},
-                              {0.5f, 0.5f, 1, 1}, {1, 0.5f, 0.25f, 1}, {0.25f, 1, 0.5f, 1}};
+const float kColour[kN][4] = {{1, 0, 0, 1}, {0, 1, 0, 1},       {0, 0, 1, 1},        {1, 1, 0, 0.5f},    {0, 1, 1, 1},
+                              {1, 0, 1, 1}, {0.5f, 0.5f, 1, 1}, {1, 0.5f, 0.25f, 1}, {0.25f, 1, 0.5f, 1}};
 
 void set_up_light(bool positional) {
   const float pos[4] = {1, 2, 3, positional ? 1.0f : 0.0f};

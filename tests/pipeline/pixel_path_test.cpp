@@ -173,8 +173,7 @@ TEST_F(SoftGLTest, StencilDrawPixelsAndReadBitmap) {
 // in float: the same float for every value they divide.
 TEST(AccumDivisions, DoubleReciprocalsRoundAsTheFloatDivisions) {
   int differ = 0;
-  for (int a = -32768; a <= 32767; ++a)
-    differ += float(double(a) * (1.0 / 32767.0)) != float(a) / 32767.0f;
+  for (int a = -32768; a <= 32767; ++a) differ += float(double(a) * (1.0 / 32767.0)) != float(a) / 32767.0f;
   for (int p = 0; p <= 255; ++p) differ += float(double(p) * (1.0 / 255.0)) != float(p) / 255.0f;
   EXPECT_EQ(differ, 0);
   // (a float reciprocal would not do: 1536 and 126 values differ)

@@ -119,8 +119,13 @@ void scene_drawpixels_zoom(const GLApi& gl, int w, int h) {
     for (int x = 0; x < 16; ++x) {
       int i = y * 16 + x;
       GLubyte r = GLubyte(x * 17), g = GLubyte(y * 17), b = GLubyte(((x ^ y) & 1) ? 255 : 0);
-      rgba[i * 4 + 0] = r; rgba[i * 4 + 1] = g; rgba[i * 4 + 2] = b; rgba[i * 4 + 3] = 255;
-      rgb[i * 3 + 0] = b; rgb[i * 3 + 1] = r; rgb[i * 3 + 2] = g;
+      rgba[i * 4 + 0] = r;
+      rgba[i * 4 + 1] = g;
+      rgba[i * 4 + 2] = b;
+      rgba[i * 4 + 3] = 255;
+      rgb[i * 3 + 0] = b;
+      rgb[i * 3 + 1] = r;
+      rgb[i * 3 + 2] = g;
       lum[i] = GLubyte((x + y) * 8);
       p565[i] = GLushort(((x * 2) << 11) | ((y * 4) << 5) | (x ^ y));
     }
@@ -166,7 +171,7 @@ void scene_drawpixels_zoom(const GLApi& gl, int w, int h) {
   // depth-tested DrawPixels: the raster z decides
   gl.glEnable(GL_DEPTH_TEST);
   gl.glColor3f(1, 1, 1);
-  gl.glRectf(100, 90, 124, 114);  // z = 0.5
+  gl.glRectf(100, 90, 124, 114);   // z = 0.5
   gl.glRasterPos3f(96, 86, 0.5f);  // z window 0.25: in front
   gl.glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   gl.glRasterPos3f(112, 102, -0.5f);  // window 0.75: behind
@@ -275,12 +280,18 @@ void scene_render_to_texture(const GLApi& gl, int w, int h) {
   gl.glLoadIdentity();
   gl.glEnable(GL_DEPTH_TEST);
   gl.glBegin(GL_TRIANGLES);
-  gl.glColor3f(1, 0, 0); gl.glVertex3f(-0.9f, -0.9f, 0.5f);
-  gl.glColor3f(0, 1, 0); gl.glVertex3f(0.9f, -0.9f, 0.5f);
-  gl.glColor3f(0, 0, 1); gl.glVertex3f(0, 0.9f, -0.5f);
-  gl.glColor3f(1, 1, 0); gl.glVertex3f(-0.9f, 0.5f, 0.0f);
-  gl.glColor3f(1, 1, 0); gl.glVertex3f(0.9f, 0.5f, 0.0f);
-  gl.glColor3f(1, 0, 1); gl.glVertex3f(0, -0.5f, 0.0f);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex3f(-0.9f, -0.9f, 0.5f);
+  gl.glColor3f(0, 1, 0);
+  gl.glVertex3f(0.9f, -0.9f, 0.5f);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex3f(0, 0.9f, -0.5f);
+  gl.glColor3f(1, 1, 0);
+  gl.glVertex3f(-0.9f, 0.5f, 0.0f);
+  gl.glColor3f(1, 1, 0);
+  gl.glVertex3f(0.9f, 0.5f, 0.0f);
+  gl.glColor3f(1, 0, 1);
+  gl.glVertex3f(0, -0.5f, 0.0f);
   gl.glEnd();
   gl.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
   gl.glViewport(0, 0, w, h);
@@ -297,10 +308,14 @@ void scene_render_to_texture(const GLApi& gl, int w, int h) {
   gl.glEnable(GL_TEXTURE_2D);
   gl.glColor3f(1, 1, 1);
   gl.glBegin(GL_QUADS);
-  gl.glTexCoord2f(0, 0); gl.glVertex3f(-1.5f, -1.5f, 0);
-  gl.glTexCoord2f(1, 0); gl.glVertex3f(1.5f, -1.5f, 0);
-  gl.glTexCoord2f(1, 1); gl.glVertex3f(1.5f, 1.5f, 0);
-  gl.glTexCoord2f(0, 1); gl.glVertex3f(-1.5f, 1.5f, 0);
+  gl.glTexCoord2f(0, 0);
+  gl.glVertex3f(-1.5f, -1.5f, 0);
+  gl.glTexCoord2f(1, 0);
+  gl.glVertex3f(1.5f, -1.5f, 0);
+  gl.glTexCoord2f(1, 1);
+  gl.glVertex3f(1.5f, 1.5f, 0);
+  gl.glTexCoord2f(0, 1);
+  gl.glVertex3f(-1.5f, 1.5f, 0);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_2D);
   gl.glDeleteFramebuffersEXT(1, &fb);
@@ -334,8 +349,8 @@ TEST_P(PixelScene, MatchesMesaWithinTolerance) {
   Image theirs = render3(*mesa, s);
   CompareResult c = compare_color(ours, theirs);
   CompareResult d = compare_depth(ours, theirs);
-  std::printf("MESA_COMPARE %-20s pixels=%d color_raw=%d color=%d depth_raw=%d depth=%d\n", s.name.c_str(),
-              s.w * s.h, c.raw_mismatches, c.mismatches, d.raw_mismatches, d.mismatches);
+  std::printf("MESA_COMPARE %-20s pixels=%d color_raw=%d color=%d depth_raw=%d depth=%d\n", s.name.c_str(), s.w * s.h,
+              c.raw_mismatches, c.mismatches, d.raw_mismatches, d.mismatches);
   if (const char* dir = std::getenv("SOFTGL_DUMP_DIR")) {
     write_png(std::string(dir) + "/" + s.name + ".soft.png", ours);
     write_png(std::string(dir) + "/" + s.name + ".mesa.png", theirs);
@@ -438,8 +453,10 @@ Records run_records(Backend& b) {
   gl.glCopyPixels(0, 0, 2, 2, GL_COLOR);
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   gl.glBegin(GL_TRIANGLES);
-  gl.glTexCoord2f(1, 0); gl.glVertex3f(-1, -1, -2);
-  gl.glTexCoord2f(0, 1); gl.glVertex3f(1, -1, -4);
+  gl.glTexCoord2f(1, 0);
+  gl.glVertex3f(-1, -1, -2);
+  gl.glTexCoord2f(0, 1);
+  gl.glVertex3f(1, -1, -4);
   gl.glVertex3f(0, 1, -3);
   gl.glEnd();
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
@@ -475,7 +492,8 @@ TEST(SelectFeedbackRecords, SelectionAndFeedbackMatchMesa) {
   }
   EXPECT_EQ(ours.feedback_count, theirs.feedback_count);
   for (int i = 0; i < std::max(ours.feedback_count, theirs.feedback_count) && i < 256; ++i)
-    if (std::getenv("SOFTGL_PRINT_FEEDBACK")) std::printf("%3d soft=%g mesa=%g\n", i, ours.feedback[i], theirs.feedback[i]);
+    if (std::getenv("SOFTGL_PRINT_FEEDBACK"))
+      std::printf("%3d soft=%g mesa=%g\n", i, ours.feedback[i], theirs.feedback[i]);
   // Mesa writes GL_LINE_TOKEN for the first segment of GL_LINES unless
   // stippling is on; GL 1.5 section 5.3 resets the stipple (and so writes
   // GL_LINE_RESET_TOKEN) at every independent segment and strip start.
@@ -484,7 +502,8 @@ TEST(SelectFeedbackRecords, SelectionAndFeedbackMatchMesa) {
     EXPECT_NEAR(canon(ours.feedback[i]), canon(theirs.feedback[i]), 1e-3) << "feedback word " << i;
   EXPECT_EQ(ours.feedback4_count, theirs.feedback4_count);
   for (int i = 0; i < std::max(ours.feedback4_count, theirs.feedback4_count) && i < 512; ++i) {
-    if (std::getenv("SOFTGL_PRINT_FEEDBACK")) std::printf("%3d soft=%g mesa=%g\n", i, ours.feedback4[i], theirs.feedback4[i]);
+    if (std::getenv("SOFTGL_PRINT_FEEDBACK"))
+      std::printf("%3d soft=%g mesa=%g\n", i, ours.feedback4[i], theirs.feedback4[i]);
     EXPECT_NEAR(canon(ours.feedback4[i]), canon(theirs.feedback4[i]), 2e-3) << "4D feedback word " << i;
   }
 }

@@ -384,7 +384,6 @@ TEST(Raster, SmoothPolygonCoverage) {
   EXPECT_EQ(c.buf[(4 * 16 + 2) * 4 + 3], 128);  // left edge pixel
 }
 
-
 // Textured triangles are queued to the rasterization threads and sample the
 // texture object in place: a change of the texture after the draw (here
 // glTexSubImage2D, glTexParameteri and glDeleteTextures) must not reach the
@@ -453,8 +452,8 @@ struct RandomScene {
 
 // blend: 0 off, 1 GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA (the SIMD spans' own
 // case), 2 another function (the SIMD spans blend lane by lane)
-RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, int blend, bool flat,
-                              GLenum fog = 0, bool stencil = false, GLenum alpha = 0) {
+RandomScene draw_random_scene(bool general, unsigned seed, GLenum depth_func, int blend, bool flat, GLenum fog = 0,
+                              bool stencil = false, GLenum alpha = 0) {
   const int W = 67, H = 45;  // odd sizes: partial SIMD steps and bands
   RandomScene r;
   r.color.assign(size_t(W) * H * 4, 0);

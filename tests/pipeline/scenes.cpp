@@ -146,12 +146,18 @@ void scene_primitives(const GLApi& gl, int w, int h) {
   gl.glEnd();
   cell(4, &x, &y);  // triangles
   gl.glBegin(GL_TRIANGLES);
-  gl.glColor3f(1, 0, 0); gl.glVertex2f(x + 1, y + 1);
-  gl.glColor3f(0, 1, 0); gl.glVertex2f(x + 39, y + 3);
-  gl.glColor3f(0, 0, 1); gl.glVertex2f(x + 15, y + 38);
-  gl.glColor3f(1, 1, 0); gl.glVertex2f(x + 38, y + 10);
-  gl.glColor3f(0, 1, 1); gl.glVertex2f(x + 39, y + 39);
-  gl.glColor3f(1, 0, 1); gl.glVertex2f(x + 22, y + 39);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex2f(x + 1, y + 1);
+  gl.glColor3f(0, 1, 0);
+  gl.glVertex2f(x + 39, y + 3);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex2f(x + 15, y + 38);
+  gl.glColor3f(1, 1, 0);
+  gl.glVertex2f(x + 38, y + 10);
+  gl.glColor3f(0, 1, 1);
+  gl.glVertex2f(x + 39, y + 39);
+  gl.glColor3f(1, 0, 1);
+  gl.glVertex2f(x + 22, y + 39);
   gl.glEnd();
   cell(5, &x, &y);  // triangle strip
   gl.glBegin(GL_TRIANGLE_STRIP);
@@ -172,14 +178,22 @@ void scene_primitives(const GLApi& gl, int w, int h) {
   gl.glEnd();
   cell(7, &x, &y);  // quads
   gl.glBegin(GL_QUADS);
-  gl.glColor3f(1, 0, 0); gl.glVertex2f(x + 1, y + 1);
-  gl.glColor3f(1, 0, 0); gl.glVertex2f(x + 18, y + 2);
-  gl.glColor3f(1, 0, 0); gl.glVertex2f(x + 19, y + 19);
-  gl.glColor3f(1, 0, 0); gl.glVertex2f(x + 2, y + 18);
-  gl.glColor3f(0, 0, 1); gl.glVertex2f(x + 21, y + 21);
-  gl.glColor3f(0, 0, 1); gl.glVertex2f(x + 39, y + 21);
-  gl.glColor3f(0, 0, 1); gl.glVertex2f(x + 39, y + 39);
-  gl.glColor3f(0, 0, 1); gl.glVertex2f(x + 21, y + 39);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex2f(x + 1, y + 1);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex2f(x + 18, y + 2);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex2f(x + 19, y + 19);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex2f(x + 2, y + 18);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex2f(x + 21, y + 21);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex2f(x + 39, y + 21);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex2f(x + 39, y + 39);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex2f(x + 21, y + 39);
   gl.glEnd();
   cell(8, &x, &y);  // quad strip
   gl.glBegin(GL_QUAD_STRIP);
@@ -211,15 +225,21 @@ void scene_flat_and_modes(const GLApi& gl, int w, int h) {
   }
   gl.glEnd();
   gl.glBegin(GL_POLYGON);  // provoking vertex: the first
-  gl.glColor3f(1, 0.5f, 0); gl.glVertex2f(100, 5);
-  gl.glColor3f(0, 0, 1); gl.glVertex2f(150, 10);
-  gl.glColor3f(0, 1, 0); gl.glVertex2f(140, 45);
+  gl.glColor3f(1, 0.5f, 0);
+  gl.glVertex2f(100, 5);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex2f(150, 10);
+  gl.glColor3f(0, 1, 0);
+  gl.glVertex2f(140, 45);
   gl.glEnd();
   gl.glShadeModel(GL_SMOOTH);
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   gl.glColor3f(1, 1, 1);
   gl.glBegin(GL_QUADS);
-  gl.glVertex2f(10.5f, 60.5f); gl.glVertex2f(60.5f, 60.5f); gl.glVertex2f(60.5f, 110.5f); gl.glVertex2f(10.5f, 110.5f);
+  gl.glVertex2f(10.5f, 60.5f);
+  gl.glVertex2f(60.5f, 60.5f);
+  gl.glVertex2f(60.5f, 110.5f);
+  gl.glVertex2f(10.5f, 110.5f);
   gl.glEnd();
   gl.glBegin(GL_POLYGON);  // edge flags: the edge from the second vertex is hidden
   gl.glColor3f(1, 1, 0);
@@ -233,7 +253,9 @@ void scene_flat_and_modes(const GLApi& gl, int w, int h) {
   gl.glPointSize(2);
   gl.glColor3f(0, 1, 1);
   gl.glBegin(GL_TRIANGLES);
-  gl.glVertex2f(120.5f, 60.5f); gl.glVertex2f(155.5f, 65.5f); gl.glVertex2f(135.5f, 110.5f);
+  gl.glVertex2f(120.5f, 60.5f);
+  gl.glVertex2f(155.5f, 65.5f);
+  gl.glVertex2f(135.5f, 110.5f);
   gl.glEnd();
   gl.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
@@ -247,15 +269,24 @@ void scene_depth(const GLApi& gl, int w, int h) {
   gl.glTranslatef(0, 0, -5);
   // two interpenetrating triangles and a quad behind them
   gl.glBegin(GL_TRIANGLES);
-  gl.glColor3f(1, 0, 0); gl.glVertex3f(-1.5f, -1, -1); gl.glVertex3f(1.5f, -0.5f, 1); gl.glVertex3f(0, 1.2f, 0);
-  gl.glColor3f(0, 1, 0); gl.glVertex3f(-1.5f, -0.5f, 1); gl.glVertex3f(1.5f, -1, -1); gl.glVertex3f(0.2f, 1.3f, 0.5f);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex3f(-1.5f, -1, -1);
+  gl.glVertex3f(1.5f, -0.5f, 1);
+  gl.glVertex3f(0, 1.2f, 0);
+  gl.glColor3f(0, 1, 0);
+  gl.glVertex3f(-1.5f, -0.5f, 1);
+  gl.glVertex3f(1.5f, -1, -1);
+  gl.glVertex3f(0.2f, 1.3f, 0.5f);
   gl.glEnd();
   gl.glColor3f(0, 0, 1);
   gl.glRectf(-2, -2, 2, 0);
   gl.glDepthFunc(GL_GREATER);  // draws only where it is farther
   gl.glColor3f(1, 1, 0);
   gl.glBegin(GL_QUADS);
-  gl.glVertex3f(-0.5f, 0.5f, -0.5f); gl.glVertex3f(0.5f, 0.5f, -0.5f); gl.glVertex3f(0.5f, 1.5f, -0.5f); gl.glVertex3f(-0.5f, 1.5f, -0.5f);
+  gl.glVertex3f(-0.5f, 0.5f, -0.5f);
+  gl.glVertex3f(0.5f, 0.5f, -0.5f);
+  gl.glVertex3f(0.5f, 1.5f, -0.5f);
+  gl.glVertex3f(-0.5f, 1.5f, -0.5f);
   gl.glEnd();
   gl.glDepthFunc(GL_LESS);
 }
@@ -609,9 +640,12 @@ void scene_clip_planes(const GLApi& gl, int w, int h) {
   // a big triangle crossing the near plane and the view volume sides
   gl.glDisable(GL_LIGHTING);
   gl.glBegin(GL_TRIANGLES);
-  gl.glColor3f(1, 0, 0); gl.glVertex3f(-6, -1, 3);
-  gl.glColor3f(0, 1, 0); gl.glVertex3f(6, -1.2f, -3);
-  gl.glColor3f(0, 0, 1); gl.glVertex3f(0, -0.8f, -8);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertex3f(-6, -1, 3);
+  gl.glColor3f(0, 1, 0);
+  gl.glVertex3f(6, -1.2f, -3);
+  gl.glColor3f(0, 0, 1);
+  gl.glVertex3f(0, -0.8f, -8);
   gl.glEnd();
 }
 

@@ -50,10 +50,12 @@ TEST_P(SceneTest, MatchesMesaWithinTolerance) {
   for (auto [x, y] : c.failures) {
     const uint8_t* p = &ours.rgba[(size_t(y) * s.w + x) * 4];
     const uint8_t* q = &theirs.rgba[(size_t(y) * s.w + x) * 4];
-    std::printf("  colour (%d,%d) soft=%d,%d,%d,%d mesa=%d,%d,%d,%d\n", x, y, p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3]);
+    std::printf("  colour (%d,%d) soft=%d,%d,%d,%d mesa=%d,%d,%d,%d\n", x, y, p[0], p[1], p[2], p[3], q[0], q[1], q[2],
+                q[3]);
   }
   for (auto [x, y] : d.failures)
-    std::printf("  depth (%d,%d) soft=%.6f mesa=%.6f\n", x, y, ours.depth[size_t(y) * s.w + x], theirs.depth[size_t(y) * s.w + x]);
+    std::printf("  depth (%d,%d) soft=%.6f mesa=%.6f\n", x, y, ours.depth[size_t(y) * s.w + x],
+                theirs.depth[size_t(y) * s.w + x]);
   // budget: 0.05% of the pixels unless the scene sets its own
   const int budget = s.max_color_mismatch >= 0 ? s.max_color_mismatch : s.w * s.h / 2000;
   EXPECT_LE(c.mismatches, budget);

@@ -18,10 +18,10 @@ TEST_F(SoftGLTest, SelectionHitRecordsAsTheSpecScales) {
   EXPECT_EQ(glRenderMode(GL_SELECT), 0);
   glInitNames();
   glPushName(5);
-  glBegin(GL_TRIANGLES);  // ortho: window z = (1 - z) / 2
-  glVertex3f(1, 1, 0.5f);   // 0.25
-  glVertex3f(10, 1, 0.0f);  // 0.5
-  glVertex3f(1, 10, -0.5f); // 0.75
+  glBegin(GL_TRIANGLES);     // ortho: window z = (1 - z) / 2
+  glVertex3f(1, 1, 0.5f);    // 0.25
+  glVertex3f(10, 1, 0.0f);   // 0.5
+  glVertex3f(1, 10, -0.5f);  // 0.75
   glEnd();
   glLoadName(6);  // writes record 1
   glBegin(GL_POINTS);

@@ -352,10 +352,14 @@ void scene_combine(const GLApi& gl, int w, int h) {
   struct Setup {
     GLenum fn, src1, op0, scale;
   } setups[8] = {
-      {GL_REPLACE, GL_PRIMARY_COLOR, GL_ONE_MINUS_SRC_COLOR, 1}, {GL_MODULATE, GL_PRIMARY_COLOR, GL_SRC_COLOR, 2},
-      {GL_ADD, GL_CONSTANT, GL_SRC_COLOR, 1},                   {GL_ADD_SIGNED, GL_PRIMARY_COLOR, GL_SRC_COLOR, 2},
-      {GL_INTERPOLATE, GL_CONSTANT, GL_SRC_COLOR, 1},           {GL_SUBTRACT, GL_PRIMARY_COLOR, GL_SRC_COLOR, 4},
-      {GL_SUBTRACT, GL_CONSTANT, GL_ONE_MINUS_SRC_COLOR, 1},    {GL_DOT3_RGBA, GL_CONSTANT, GL_SRC_COLOR, 1},
+      {GL_REPLACE, GL_PRIMARY_COLOR, GL_ONE_MINUS_SRC_COLOR, 1},
+      {GL_MODULATE, GL_PRIMARY_COLOR, GL_SRC_COLOR, 2},
+      {GL_ADD, GL_CONSTANT, GL_SRC_COLOR, 1},
+      {GL_ADD_SIGNED, GL_PRIMARY_COLOR, GL_SRC_COLOR, 2},
+      {GL_INTERPOLATE, GL_CONSTANT, GL_SRC_COLOR, 1},
+      {GL_SUBTRACT, GL_PRIMARY_COLOR, GL_SRC_COLOR, 4},
+      {GL_SUBTRACT, GL_CONSTANT, GL_ONE_MINUS_SRC_COLOR, 1},
+      {GL_DOT3_RGBA, GL_CONSTANT, GL_SRC_COLOR, 1},
   };
   for (int i = 0; i < 8; ++i) {
     const Setup& s = setups[i];
@@ -396,9 +400,9 @@ void solid_sphere(const GLApi& gl, float r, int slices, int stacks) {
 void solid_cube(const GLApi& gl, float s) {
   static const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   static const float v[6][4][3] = {
-      {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}},     {{-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}, {-1, -1, -1}},
-      {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}},     {{-1, -1, 1}, {-1, -1, -1}, {1, -1, -1}, {1, -1, 1}},
-      {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},     {{1, -1, -1}, {-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}}};
+      {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}}, {{-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}, {-1, -1, -1}},
+      {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}}, {{-1, -1, 1}, {-1, -1, -1}, {1, -1, -1}, {1, -1, 1}},
+      {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}, {{1, -1, -1}, {-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}}};
   float h = s / 2;
   gl.glBegin(GL_QUADS);
   for (int f = 0; f < 6; ++f) {
@@ -497,9 +501,15 @@ void build_gear(const GLApi& gl, float hole, float pitch, float width, int teeth
       float a0 = std::atan2(y0, x0), a1 = std::atan2(y1, x1);
       float hx0 = hole * std::cos(a0), hy0 = hole * std::sin(a0), hx1 = hole * std::cos(a1), hy1 = hole * std::sin(a1);
       if (side == 0) {
-        gl.glVertex3f(hx0, hy0, z); gl.glVertex3f(x0, y0, z); gl.glVertex3f(x1, y1, z); gl.glVertex3f(hx1, hy1, z);
+        gl.glVertex3f(hx0, hy0, z);
+        gl.glVertex3f(x0, y0, z);
+        gl.glVertex3f(x1, y1, z);
+        gl.glVertex3f(hx1, hy1, z);
       } else {
-        gl.glVertex3f(hx1, hy1, z); gl.glVertex3f(x1, y1, z); gl.glVertex3f(x0, y0, z); gl.glVertex3f(hx0, hy0, z);
+        gl.glVertex3f(hx1, hy1, z);
+        gl.glVertex3f(x1, y1, z);
+        gl.glVertex3f(x0, y0, z);
+        gl.glVertex3f(hx0, hy0, z);
       }
     }
     gl.glEnd();
@@ -511,7 +521,10 @@ void build_gear(const GLApi& gl, float hole, float pitch, float width, int teeth
     profile(k + 1, &x1, &y1);
     float dx = x1 - x0, dy = y1 - y0, len = std::sqrt(dx * dx + dy * dy);
     gl.glNormal3f(dy / len, -dx / len, 0);
-    gl.glVertex3f(x0, y0, back); gl.glVertex3f(x1, y1, back); gl.glVertex3f(x1, y1, front); gl.glVertex3f(x0, y0, front);
+    gl.glVertex3f(x0, y0, back);
+    gl.glVertex3f(x1, y1, back);
+    gl.glVertex3f(x1, y1, front);
+    gl.glVertex3f(x0, y0, front);
   }
   gl.glEnd();
   gl.glBegin(GL_QUADS);
@@ -651,10 +664,14 @@ void scene_texture_targets(const GLApi& gl, int w, int h) {
   gl.glEnable(GL_TEXTURE_1D);
   cell(gl, w, h, 4, 1, 0, 0);
   gl.glBegin(GL_QUADS);
-  gl.glTexCoord1f(0); gl.glVertex2f(-0.42f, -0.42f);
-  gl.glTexCoord1f(2); gl.glVertex2f(0.42f, -0.42f);
-  gl.glTexCoord1f(2); gl.glVertex2f(0.42f, 0.42f);
-  gl.glTexCoord1f(0); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glTexCoord1f(0);
+  gl.glVertex2f(-0.42f, -0.42f);
+  gl.glTexCoord1f(2);
+  gl.glVertex2f(0.42f, -0.42f);
+  gl.glTexCoord1f(2);
+  gl.glVertex2f(0.42f, 0.42f);
+  gl.glTexCoord1f(0);
+  gl.glVertex2f(-0.42f, 0.42f);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_1D);
   // 3D: 8x8x8 with a colour per slice and a checker inside each
@@ -677,18 +694,22 @@ void scene_texture_targets(const GLApi& gl, int w, int h) {
   gl.glEnable(GL_TEXTURE_3D);
   cell(gl, w, h, 4, 1, 1, 0);
   gl.glBegin(GL_QUADS);
-  gl.glTexCoord3f(0, 0, 0.05f); gl.glVertex2f(-0.42f, -0.42f);
-  gl.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
-  gl.glTexCoord3f(1, 1, 0.95f); gl.glVertex2f(0.42f, 0.42f);
-  gl.glTexCoord3f(0, 1, 0.6f); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glTexCoord3f(0, 0, 0.05f);
+  gl.glVertex2f(-0.42f, -0.42f);
+  gl.glTexCoord3f(1, 0, 0.3f);
+  gl.glVertex2f(0.42f, -0.42f);
+  gl.glTexCoord3f(1, 1, 0.95f);
+  gl.glVertex2f(0.42f, 0.42f);
+  gl.glTexCoord3f(0, 1, 0.6f);
+  gl.glVertex2f(-0.42f, 0.42f);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_3D);
   // cube map: each face its own colour with a cross; reflection-map texgen on a sphere
   GLuint tc;
   gl.glGenTextures(1, &tc);
   gl.glBindTexture(GL_TEXTURE_CUBE_MAP, tc);
-  static const GLubyte face_colour[6][3] = {{230, 60, 60}, {60, 230, 60}, {60, 60, 230},
-                                           {230, 230, 60}, {60, 230, 230}, {230, 60, 230}};
+  static const GLubyte face_colour[6][3] = {{230, 60, 60},  {60, 230, 60},  {60, 60, 230},
+                                            {230, 230, 60}, {60, 230, 230}, {230, 60, 230}};
   for (int f = 0; f < 6; ++f) {
     GLubyte img[8 * 8 * 3];
     for (int i = 0; i < 64; ++i)
@@ -729,10 +750,14 @@ void scene_texture_targets(const GLApi& gl, int w, int h) {
   cell(gl, w, h, 4, 1, 3, 0);
   gl.glBegin(GL_QUADS);
   gl.glColor3f(1, 0.8f, 0.3f);
-  gl.glTexCoord3f(0, 0, 0.1f); gl.glVertex2f(-0.42f, -0.42f);
-  gl.glTexCoord3f(1, 0, 0.3f); gl.glVertex2f(0.42f, -0.42f);
-  gl.glTexCoord3f(1, 1, 0.55f); gl.glVertex2f(0.42f, 0.42f);
-  gl.glTexCoord3f(0, 1, 0.3f); gl.glVertex2f(-0.42f, 0.42f);
+  gl.glTexCoord3f(0, 0, 0.1f);
+  gl.glVertex2f(-0.42f, -0.42f);
+  gl.glTexCoord3f(1, 0, 0.3f);
+  gl.glVertex2f(0.42f, -0.42f);
+  gl.glTexCoord3f(1, 1, 0.55f);
+  gl.glVertex2f(0.42f, 0.42f);
+  gl.glTexCoord3f(0, 1, 0.3f);
+  gl.glVertex2f(-0.42f, 0.42f);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_2D);
 }
@@ -778,8 +803,8 @@ TEST_P(TextureSceneTest, MatchesMesaWithinTolerance) {
   Image theirs = render(*mesa, s.w, s.h, s.fn);
   CompareResult c = compare_color(ours, theirs);
   CompareResult d = compare_depth(ours, theirs);
-  std::printf("MESA_COMPARE %-16s pixels=%d color_raw=%d color=%d depth_raw=%d depth=%d\n", s.name.c_str(),
-              s.w * s.h, c.raw_mismatches, c.mismatches, d.raw_mismatches, d.mismatches);
+  std::printf("MESA_COMPARE %-16s pixels=%d color_raw=%d color=%d depth_raw=%d depth=%d\n", s.name.c_str(), s.w * s.h,
+              c.raw_mismatches, c.mismatches, d.raw_mismatches, d.mismatches);
   RecordProperty("color_mismatches", c.mismatches);
   RecordProperty("depth_mismatches", d.mismatches);
   if (const char* dir = std::getenv("SOFTGL_DUMP_DIR")) {
@@ -789,8 +814,8 @@ TEST_P(TextureSceneTest, MatchesMesaWithinTolerance) {
   for (auto [x, y] : c.failures) {
     const uint8_t* p = &ours.rgba[(size_t(y) * s.w + x) * 4];
     const uint8_t* q = &theirs.rgba[(size_t(y) * s.w + x) * 4];
-    std::printf("  colour (%d,%d) soft=%d,%d,%d,%d mesa=%d,%d,%d,%d\n", x, y, p[0], p[1], p[2], p[3], q[0], q[1],
-                q[2], q[3]);
+    std::printf("  colour (%d,%d) soft=%d,%d,%d,%d mesa=%d,%d,%d,%d\n", x, y, p[0], p[1], p[2], p[3], q[0], q[1], q[2],
+                q[3]);
   }
   EXPECT_LE(c.mismatches, s.max_color_mismatch) << GetParam().why;
   EXPECT_LE(d.mismatches, s.max_color_mismatch);

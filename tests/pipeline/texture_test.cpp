@@ -146,7 +146,7 @@ TEST(TextureLod, ScaleFactorFromDerivatives) {
     float deriv[6] = {d, 0, 0, 0, d / 2, 0};
     EXPECT_NEAR(texture_lod(t, kTex2D, deriv, 0.0f), float(k), 1e-5f);
   }
-  float deriv[6] = {0.25f, 0, 0, 0, 0, 0};  // rho = 2
+  float deriv[6] = {0.25f, 0, 0, 0, 0, 0};                        // rho = 2
   EXPECT_NEAR(texture_lod(t, kTex2D, deriv, 0.5f), 1.5f, 1e-5f);  // env bias
   t.params.lod_bias = -1.0f;
   EXPECT_NEAR(texture_lod(t, kTex2D, deriv, 0.0f), 0.0f, 1e-5f);
@@ -228,8 +228,8 @@ TEST(TextureEnv, FunctionsPerBaseFormat) {
   expect_vec(texture_function(GL_DECAL, GL_RGBA, cf, rgba, cc), 0.5f * 0.75f + 0.8f * 0.25f,
              0.25f * 0.75f + 0.5f * 0.25f, 1.0f * 0.75f + 0.1f * 0.25f, 0.5f);
   expect_vec(texture_function(GL_DECAL, GL_RGB, cf, vec4(0.8f, 0.5f, 0.1f, 1), cc), 0.8f, 0.5f, 0.1f, 0.5f);
-  expect_vec(texture_function(GL_BLEND, GL_RGBA, cf, rgba, cc), 0.5f * 0.2f + 0.2f * 0.8f,
-             0.25f * 0.5f + 0.4f * 0.5f, 1.0f * 0.9f + 0.6f * 0.1f, 0.125f);
+  expect_vec(texture_function(GL_BLEND, GL_RGBA, cf, rgba, cc), 0.5f * 0.2f + 0.2f * 0.8f, 0.25f * 0.5f + 0.4f * 0.5f,
+             1.0f * 0.9f + 0.6f * 0.1f, 0.125f);
   expect_vec(texture_function(GL_ADD, GL_RGBA, cf, rgba, cc), 1.0f, 0.75f, 1.0f, 0.125f);  // clamped
   const Vec4 lum = vec4(0.4f, 0.4f, 0.4f, 1);
   expect_vec(texture_function(GL_REPLACE, GL_LUMINANCE, cf, lum, cc), 0.4f, 0.4f, 0.4f, 0.5f);
@@ -260,8 +260,8 @@ TEST(TextureEnv, CombineFunctions) {
   expect_vec(texture_combine(env, tex, prev, prim, units, ok), 0.8f, 0.6f, 0.15f, 1.0f);
   env.combine_rgb = GL_INTERPOLATE;  // a0 * a2 + a1 * (1 - a2), a2 = CONSTANT alpha
   env.combine_alpha = GL_SUBTRACT;
-  expect_vec(texture_combine(env, tex, prev, prim, units, ok), 0.8f * 0.2f + 0.5f * 0.8f,
-             0.6f * 0.2f + 0.5f * 0.8f, 0.4f * 0.2f + 0.25f * 0.8f, 0.0f);
+  expect_vec(texture_combine(env, tex, prev, prim, units, ok), 0.8f * 0.2f + 0.5f * 0.8f, 0.6f * 0.2f + 0.5f * 0.8f,
+             0.4f * 0.2f + 0.25f * 0.8f, 0.0f);
   env.combine_rgb = GL_SUBTRACT;
   env.rgb_scale = 2.0f;
   env.combine_alpha = GL_REPLACE;
@@ -471,10 +471,14 @@ TEST(TextureRender, MipmapLevelAtKnownScale) {
   glEnable(GL_TEXTURE_2D);
   auto quad = [](float x0, float x1) {
     glBegin(GL_QUADS);
-    glTexCoord2f(0, 0); glVertex2f(x0, 0);
-    glTexCoord2f(1, 0); glVertex2f(x1, 0);
-    glTexCoord2f(1, 1); glVertex2f(x1, x1 - x0);
-    glTexCoord2f(0, 1); glVertex2f(x0, x1 - x0);
+    glTexCoord2f(0, 0);
+    glVertex2f(x0, 0);
+    glTexCoord2f(1, 0);
+    glVertex2f(x1, 0);
+    glTexCoord2f(1, 1);
+    glVertex2f(x1, x1 - x0);
+    glTexCoord2f(0, 1);
+    glVertex2f(x0, x1 - x0);
     glEnd();
   };
   quad(0, 2);  // 4 texels per pixel: lambda 2
@@ -510,10 +514,14 @@ TEST(TextureRender, PerspectiveCorrectCoordinates) {
   glEnable(GL_TEXTURE_1D);
   // a strip along z from z=-1 (s=0) to z=-9 (s=1) at y = -1
   glBegin(GL_QUADS);
-  glTexCoord1f(0); glVertex3f(-1, -1, -1);
-  glTexCoord1f(0); glVertex3f(1, -1, -1);
-  glTexCoord1f(1); glVertex3f(1, -1, -9);
-  glTexCoord1f(1); glVertex3f(-1, -1, -9);
+  glTexCoord1f(0);
+  glVertex3f(-1, -1, -1);
+  glTexCoord1f(0);
+  glVertex3f(1, -1, -1);
+  glTexCoord1f(1);
+  glVertex3f(1, -1, -9);
+  glTexCoord1f(1);
+  glVertex3f(-1, -1, -9);
   glEnd();
   // window row y_w: ndc y = -1/z_e... for the pixel row at ndc y = -1/(-z): z = 1/|ndc y|
   for (int row : {2, 10, 20, 26}) {
@@ -543,7 +551,7 @@ TEST(Texgen, ObjectEyeSphereReflectionNormal) {
   const GLfloat plane[4] = {1, 1, 1, 0.5f};
   glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
   glTexGenfv(GL_S, GL_OBJECT_PLANE, plane);
-  glTranslatef(0, 0, 2);  // eye planes are transformed by the inverse modelview
+  glTranslatef(0, 0, 2);                  // eye planes are transformed by the inverse modelview
   glTexGenfv(GL_T, GL_EYE_PLANE, plane);  // p M^-1 = (1, 1, 1, 0.5 - 2)
   glLoadIdentity();
   apply_texgen(ctx, 0, v, &tc);
@@ -646,15 +654,37 @@ TEST(TextureState, InitialValuesTable) {
     std::vector<double> want;
   };
   const Row rows[] = {
-      {GL_TEXTURE_BINDING_1D, {0}}, {GL_TEXTURE_BINDING_2D, {0}}, {GL_TEXTURE_BINDING_3D, {0}},
-      {GL_TEXTURE_BINDING_CUBE_MAP, {0}}, {GL_TEXTURE_1D, {0}}, {GL_TEXTURE_2D, {0}}, {GL_TEXTURE_3D, {0}},
-      {GL_TEXTURE_CUBE_MAP, {0}}, {GL_TEXTURE_GEN_S, {0}}, {GL_TEXTURE_GEN_Q, {0}}, {GL_ACTIVE_TEXTURE, {GL_TEXTURE0}},
-      {GL_FOG, {0}}, {GL_FOG_MODE, {GL_EXP}}, {GL_FOG_DENSITY, {1}}, {GL_FOG_START, {0}}, {GL_FOG_END, {1}},
-      {GL_FOG_INDEX, {0}}, {GL_FOG_COLOR, {0, 0, 0, 0}}, {GL_FOG_COORD_SRC, {GL_FRAGMENT_DEPTH}},
-      {GL_COLOR_SUM, {0}}, {GL_LIST_BASE, {0}}, {GL_LIST_INDEX, {0}}, {GL_LIST_MODE, {0}},
-      {GL_MAX_LIST_NESTING, {64}}, {GL_MAX_TEXTURE_SIZE, {2048}}, {GL_MAX_3D_TEXTURE_SIZE, {256}},
-      {GL_MAX_CUBE_MAP_TEXTURE_SIZE, {2048}}, {GL_MAX_TEXTURE_UNITS, {4}}, {GL_MAX_TEXTURE_LOD_BIAS, {16}},
-      {GL_NUM_COMPRESSED_TEXTURE_FORMATS, {0}}, {GL_FOG_HINT, {GL_DONT_CARE}},
+      {GL_TEXTURE_BINDING_1D, {0}},
+      {GL_TEXTURE_BINDING_2D, {0}},
+      {GL_TEXTURE_BINDING_3D, {0}},
+      {GL_TEXTURE_BINDING_CUBE_MAP, {0}},
+      {GL_TEXTURE_1D, {0}},
+      {GL_TEXTURE_2D, {0}},
+      {GL_TEXTURE_3D, {0}},
+      {GL_TEXTURE_CUBE_MAP, {0}},
+      {GL_TEXTURE_GEN_S, {0}},
+      {GL_TEXTURE_GEN_Q, {0}},
+      {GL_ACTIVE_TEXTURE, {GL_TEXTURE0}},
+      {GL_FOG, {0}},
+      {GL_FOG_MODE, {GL_EXP}},
+      {GL_FOG_DENSITY, {1}},
+      {GL_FOG_START, {0}},
+      {GL_FOG_END, {1}},
+      {GL_FOG_INDEX, {0}},
+      {GL_FOG_COLOR, {0, 0, 0, 0}},
+      {GL_FOG_COORD_SRC, {GL_FRAGMENT_DEPTH}},
+      {GL_COLOR_SUM, {0}},
+      {GL_LIST_BASE, {0}},
+      {GL_LIST_INDEX, {0}},
+      {GL_LIST_MODE, {0}},
+      {GL_MAX_LIST_NESTING, {64}},
+      {GL_MAX_TEXTURE_SIZE, {2048}},
+      {GL_MAX_3D_TEXTURE_SIZE, {256}},
+      {GL_MAX_CUBE_MAP_TEXTURE_SIZE, {2048}},
+      {GL_MAX_TEXTURE_UNITS, {4}},
+      {GL_MAX_TEXTURE_LOD_BIAS, {16}},
+      {GL_NUM_COMPRESSED_TEXTURE_FORMATS, {0}},
+      {GL_FOG_HINT, {GL_DONT_CARE}},
       {GL_GENERATE_MIPMAP_HINT, {GL_DONT_CARE}},
   };
   for (const Row& r : rows) {
@@ -667,12 +697,22 @@ TEST(TextureState, InitialValuesTable) {
   GLint v;
   glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &v);
   EXPECT_EQ(v, GL_MODULATE);
-  const std::pair<GLenum, GLint> env[] = {
-      {GL_COMBINE_RGB, GL_MODULATE}, {GL_COMBINE_ALPHA, GL_MODULATE}, {GL_SOURCE0_RGB, GL_TEXTURE},
-      {GL_SOURCE1_RGB, GL_PREVIOUS}, {GL_SOURCE2_RGB, GL_CONSTANT}, {GL_SOURCE0_ALPHA, GL_TEXTURE},
-      {GL_SOURCE1_ALPHA, GL_PREVIOUS}, {GL_SOURCE2_ALPHA, GL_CONSTANT}, {GL_OPERAND0_RGB, GL_SRC_COLOR},
-      {GL_OPERAND1_RGB, GL_SRC_COLOR}, {GL_OPERAND2_RGB, GL_SRC_ALPHA}, {GL_OPERAND0_ALPHA, GL_SRC_ALPHA},
-      {GL_OPERAND1_ALPHA, GL_SRC_ALPHA}, {GL_OPERAND2_ALPHA, GL_SRC_ALPHA}, {GL_RGB_SCALE, 1}, {GL_ALPHA_SCALE, 1}};
+  const std::pair<GLenum, GLint> env[] = {{GL_COMBINE_RGB, GL_MODULATE},
+                                          {GL_COMBINE_ALPHA, GL_MODULATE},
+                                          {GL_SOURCE0_RGB, GL_TEXTURE},
+                                          {GL_SOURCE1_RGB, GL_PREVIOUS},
+                                          {GL_SOURCE2_RGB, GL_CONSTANT},
+                                          {GL_SOURCE0_ALPHA, GL_TEXTURE},
+                                          {GL_SOURCE1_ALPHA, GL_PREVIOUS},
+                                          {GL_SOURCE2_ALPHA, GL_CONSTANT},
+                                          {GL_OPERAND0_RGB, GL_SRC_COLOR},
+                                          {GL_OPERAND1_RGB, GL_SRC_COLOR},
+                                          {GL_OPERAND2_RGB, GL_SRC_ALPHA},
+                                          {GL_OPERAND0_ALPHA, GL_SRC_ALPHA},
+                                          {GL_OPERAND1_ALPHA, GL_SRC_ALPHA},
+                                          {GL_OPERAND2_ALPHA, GL_SRC_ALPHA},
+                                          {GL_RGB_SCALE, 1},
+                                          {GL_ALPHA_SCALE, 1}};
   for (auto [p, want] : env) {
     glGetTexEnviv(GL_TEXTURE_ENV, p, &v);
     EXPECT_EQ(v, want) << std::hex << p;
@@ -686,11 +726,12 @@ TEST(TextureState, InitialValuesTable) {
   EXPECT_EQ(f[1], 1.0f);
   glGetTexGenfv(GL_R, GL_EYE_PLANE, f);
   EXPECT_EQ(f[0] + f[1] + f[2] + f[3], 0.0f);
-  const std::pair<GLenum, GLint> par[] = {
-      {GL_TEXTURE_MAG_FILTER, GL_LINEAR}, {GL_TEXTURE_WRAP_T, GL_REPEAT}, {GL_TEXTURE_WRAP_R, GL_REPEAT},
-      {GL_TEXTURE_MIN_LOD, -1000}, {GL_TEXTURE_MAX_LOD, 1000}, {GL_TEXTURE_BASE_LEVEL, 0},
-      {GL_GENERATE_MIPMAP, GL_FALSE}, {GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE}, {GL_TEXTURE_COMPARE_MODE, GL_NONE},
-      {GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL}, {GL_TEXTURE_PRIORITY, 1}, {GL_TEXTURE_RESIDENT, GL_TRUE}};
+  const std::pair<GLenum, GLint> par[] = {{GL_TEXTURE_MAG_FILTER, GL_LINEAR}, {GL_TEXTURE_WRAP_T, GL_REPEAT},
+                                          {GL_TEXTURE_WRAP_R, GL_REPEAT},     {GL_TEXTURE_MIN_LOD, -1000},
+                                          {GL_TEXTURE_MAX_LOD, 1000},         {GL_TEXTURE_BASE_LEVEL, 0},
+                                          {GL_GENERATE_MIPMAP, GL_FALSE},     {GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE},
+                                          {GL_TEXTURE_COMPARE_MODE, GL_NONE}, {GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL},
+                                          {GL_TEXTURE_PRIORITY, 1},           {GL_TEXTURE_RESIDENT, GL_TRUE}};
   for (GLenum target : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP})
     for (auto [p, want] : par) {
       glGetTexParameteriv(target, p, &v);

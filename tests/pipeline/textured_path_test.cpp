@@ -25,18 +25,18 @@ inline bool cpu_has_avx512() { return false; }
 namespace {
 
 struct TexCase {
-  GLenum filter;     // GL_NEAREST or GL_LINEAR (mag filter; also the min filter unless mip)
-  GLenum wrap;       // wrap_s; wrap_t is the next one in kWraps
-  GLenum format;     // internal format and format of the image
-  GLenum env;        // GL_MODULATE ... GL_ADD, or GL_COMBINE (see combine)
-  int combine = 0;   // GL_COMBINE: 0 INTERPOLATE, 1 DOT3_RGBA, 2 ADD_SIGNED with a crossbar to unit 1
+  GLenum filter;           // GL_NEAREST or GL_LINEAR (mag filter; also the min filter unless mip)
+  GLenum wrap;             // wrap_s; wrap_t is the next one in kWraps
+  GLenum format;           // internal format and format of the image
+  GLenum env;              // GL_MODULATE ... GL_ADD, or GL_COMBINE (see combine)
+  int combine = 0;         // GL_COMBINE: 0 INTERPOLATE, 1 DOT3_RGBA, 2 ADD_SIGNED with a crossbar to unit 1
   bool two_units = false;  // unit 1 modulates a second texture (with a border)
   GLenum mip = 0;          // a mipmap min filter: unit 0 gets a full mipmap chain and a LOD bias
   float bias = 0.25f;      // that LOD bias
   int border = 0;          // unit 0's image border (without mipmaps)
   float scale = 1.0f;      // unit 0's coordinates scaled (minified: the last levels)
   bool flat = false, blend = false, fog = false, alpha = false, stencil = false;
-  bool blend_multiply = false;  // with blend: GL_DST_COLOR, GL_SRC_COLOR (a lightmap pass's blend)
+  bool blend_multiply = false;          // with blend: GL_DST_COLOR, GL_SRC_COLOR (a lightmap pass's blend)
   GLenum blend_src = 0, blend_dst = 0;  // with blend: these functions instead
   // 0: an RGBA window; 1: no alpha bits (SOFTGL_ALPHA_BITS 0); 2: RGBA with
   // alpha 1.0 never written (cleared to 1, alpha write mask off: a partial
@@ -49,7 +49,7 @@ struct Scene {
   std::vector<uint32_t> depth;
   std::vector<uint8_t> stencil;
   bool eligible = false;
-  bool eight_lanes = false;  // textured_rows_eight_lanes
+  bool eight_lanes = false;   // textured_rows_eight_lanes
   std::vector<uint8_t> read;  // with c.window: glReadPixels GL_RGBA of the colour buffer
 };
 
@@ -78,8 +78,8 @@ void upload(unsigned* st, int w, int h, int border, GLenum format) {
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const GLenum data_format = format == GL_INTENSITY ? GL_LUMINANCE : format;  // no GL_INTENSITY pixel format
-  glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), w + 2 * border, h + 2 * border, border, data_format,
-               GL_UNSIGNED_BYTE, texels.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), w + 2 * border, h + 2 * border, border, data_format, GL_UNSIGNED_BYTE,
+               texels.data());
 }
 
 Scene draw(bool general, const TexCase& c, unsigned seed) {
@@ -87,8 +87,8 @@ Scene draw(bool general, const TexCase& c, unsigned seed) {
   Scene r;
   r.color.assign(size_t(W) * H * 4, 0);
   const int attribs[] = {SOFTGL_ALPHA_BITS, c.window == 1 ? 0 : 8, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, 0};
-  OSMesaContext ctx = c.window ? OSMesaCreateContextAttribs(attribs, nullptr)
-                               : OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  OSMesaContext ctx =
+      c.window ? OSMesaCreateContextAttribs(attribs, nullptr) : OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   OSMesaMakeCurrent(ctx, r.color.data(), GL_UNSIGNED_BYTE, W, H);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -302,8 +302,8 @@ TEST(TexturedPath, MipmapsSameBitsAsTheGeneralPath) {
         c.bias = bias;
         c.scale = bias == 0.0f ? 40.0f : 1.0f;
         c.two_units = mip == GL_LINEAR_MIPMAP_LINEAR && bias < 0.0f;
-        expect_same(c, ("min " + std::to_string(mip) + " mag " + std::to_string(mag) + " bias " +
-                        std::to_string(bias) + " scale " + std::to_string(c.scale))
+        expect_same(c, ("min " + std::to_string(mip) + " mag " + std::to_string(mag) + " bias " + std::to_string(bias) +
+                        " scale " + std::to_string(c.scale))
                            .c_str());
       }
 }

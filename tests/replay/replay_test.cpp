@@ -190,8 +190,7 @@ TEST_P(ReplayBackend, VerifyPassesOnOwnReadbacksAndCatchesAlteredPixel) {
     Replayer r(*b, ro);
     std::string err;
     ASSERT_TRUE(r.open(path, &err));
-    while (r.run_until(StopAt::FrameEnd)) {
-    }
+    while (r.run_until(StopAt::FrameEnd)) {}
     EXPECT_EQ(r.status(), replay::Status::End) << r.error();
     EXPECT_EQ(r.readbacks_verified(), 3u);
     EXPECT_EQ(r.readbacks_differed(), 0u);
@@ -212,8 +211,7 @@ TEST_P(ReplayBackend, VerifyPassesOnOwnReadbacksAndCatchesAlteredPixel) {
   Replayer r(*b, ro);
   std::string err;
   ASSERT_TRUE(r.open(altered, &err));
-  while (r.run_until(StopAt::FrameEnd)) {
-  }
+  while (r.run_until(StopAt::FrameEnd)) {}
   EXPECT_EQ(r.readbacks_verified(), 3u);
   EXPECT_EQ(r.readbacks_differed(), 1u);
   ASSERT_EQ(diffs.size(), 1u);
@@ -379,8 +377,7 @@ TEST_P(ReplayBackend, DamagedTraceReplaysUpToTheDamageThenExit3) {
   Replayer rp(*b);
   std::string err;
   ASSERT_TRUE(rp.open(tpath, &err));
-  while (rp.run_until(StopAt::FrameEnd)) {
-  }
+  while (rp.run_until(StopAt::FrameEnd)) {}
   EXPECT_GT(rp.frame_count(), 0u);
   EXPECT_LT(rp.frame_count(), 12u);
 }
@@ -543,13 +540,13 @@ TEST(ReplayOsmesa, CallListsWithBaseAndInterleavedArrays) {
   Buffers buf;
   ASSERT_TRUE(r.read_buffers(&buf, &err)) << err;
   auto px = [&](int x, int y) { return &buf.color[(size_t(y) * 32 + x) * 4]; };
-  EXPECT_EQ(px(4, 4)[0], 255);   // list 10: red, lower left
+  EXPECT_EQ(px(4, 4)[0], 255);  // list 10: red, lower left
   EXPECT_EQ(px(4, 4)[1], 0);
   EXPECT_EQ(px(28, 4)[1], 255);  // list 11: green, lower right
   EXPECT_EQ(px(28, 4)[0], 0);
-  EXPECT_EQ(px(16, 20)[2], 255); // interleaved triangle: blue
+  EXPECT_EQ(px(16, 20)[2], 255);  // interleaved triangle: blue
   EXPECT_EQ(px(16, 20)[0], 0);
-  EXPECT_EQ(px(2, 30)[2], 0);    // outside it
+  EXPECT_EQ(px(2, 30)[2], 0);  // outside it
   for (const auto& u : r.unfaithful()) ADD_FAILURE() << u.what;
 }
 

@@ -40,11 +40,32 @@ class SynthWriter {
     const void* p = nullptr;
     size_t n = 0;
   };
-  static Arg u(uint64_t v) { Arg a{Arg::U}; a.u = v; return a; }
-  static Arg i(int64_t v) { Arg a{Arg::I}; a.i = v; return a; }
-  static Arg f(double v) { Arg a{Arg::F}; a.d = v; return a; }
-  static Arg d(double v) { Arg a{Arg::D}; a.d = v; return a; }
-  static Arg arr(const void* p, size_t n) { Arg a{Arg::A}; a.p = p; a.n = n; return a; }
+  static Arg u(uint64_t v) {
+    Arg a{Arg::U};
+    a.u = v;
+    return a;
+  }
+  static Arg i(int64_t v) {
+    Arg a{Arg::I};
+    a.i = v;
+    return a;
+  }
+  static Arg f(double v) {
+    Arg a{Arg::F};
+    a.d = v;
+    return a;
+  }
+  static Arg d(double v) {
+    Arg a{Arg::D};
+    a.d = v;
+    return a;
+  }
+  static Arg arr(const void* p, size_t n) {
+    Arg a{Arg::A};
+    a.p = p;
+    a.n = n;
+    return a;
+  }
   static Arg null() { return Arg{Arg::N}; }
 
   void call(Fn fn, std::initializer_list<Arg> args, const Arg* ret = nullptr) {
@@ -96,8 +117,8 @@ inline size_t write_synthetic_trace(const std::string& path, const SynthOptions&
     if (nread < opt.readbacks.size() && opt.readbacks[nread].size() == px.size()) px = opt.readbacks[nread];
     if (opt.alter) opt.alter(nread, px);
     if (readback_calls) readback_calls->push_back(s.w.calls());
-    s.call(Fn::glReadPixels, {W::i(0), W::i(0), W::i(rw), W::i(rh), W::u(GL_RGBA), W::u(GL_UNSIGNED_BYTE),
-                              W::arr(nullptr, 0)});
+    s.call(Fn::glReadPixels,
+           {W::i(0), W::i(0), W::i(rw), W::i(rh), W::u(GL_RGBA), W::u(GL_UNSIGNED_BYTE), W::arr(nullptr, 0)});
     s.w.output(6, px.data(), px.size());
     ++nread;
   };
@@ -146,8 +167,8 @@ inline size_t write_synthetic_trace(const std::string& path, const SynthOptions&
       }
       s.call(Fn::glTexParameteri, {W::u(GL_TEXTURE_2D), W::u(GL_TEXTURE_MIN_FILTER), W::i(GL_NEAREST)});
       s.call(Fn::glTexParameteri, {W::u(GL_TEXTURE_2D), W::u(GL_TEXTURE_MAG_FILTER), W::i(GL_NEAREST)});
-      s.call(Fn::glTexImage2D, {W::u(GL_TEXTURE_2D), W::i(0), W::i(GL_RGBA), W::i(4), W::i(4), W::i(0),
-                                W::u(GL_RGBA), W::u(GL_UNSIGNED_BYTE), W::arr(texels, sizeof texels)});
+      s.call(Fn::glTexImage2D, {W::u(GL_TEXTURE_2D), W::i(0), W::i(GL_RGBA), W::i(4), W::i(4), W::i(0), W::u(GL_RGBA),
+                                W::u(GL_UNSIGNED_BYTE), W::arr(texels, sizeof texels)});
       s.call(Fn::glEnable, {W::u(GL_TEXTURE_2D)});
       s.call(Fn::glColor3f, {W::f(1), W::f(1), W::f(1)});
       s.call(Fn::glBegin, {W::u(GL_QUADS)});

@@ -15,25 +15,21 @@
 #include <GL/glut.h>
 #include <stdlib.h>
 
-static void init(void)
-{
-    if (!stack_scene_init())
-        exit(1);
+static void init(void) {
+  if (!stack_scene_init()) exit(1);
 }
 
-static void draw(int frame)
-{
-    (void)frame;
-    glViewport(0, 0, scene_width(), scene_height());
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    gluPerspective(30.0, scene_aspect(), 1.0, 100.0);
-    stack_scene_draw();
+static void draw(int frame) {
+  (void)frame;
+  glViewport(0, 0, scene_width(), scene_height());
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluPerspective(30.0, scene_aspect(), 1.0, 100.0);
+  stack_scene_draw();
 }
 
-int main(int argc, char **argv)
-{
-    static const Scene scene = { "positioning", 0, init, draw };
-    return scene_main(argc, argv, &scene);
+int main(int argc, char** argv) {
+  static const Scene scene = {"positioning", 0, init, draw};
+  return scene_main(argc, argv, &scene);
 }

@@ -14,36 +14,32 @@
 #include <GL/glut.h>
 #include <stdlib.h>
 
-static void init(void)
-{
-    if (!stack_scene_init())
-        exit(1);
+static void init(void) {
+  if (!stack_scene_init()) exit(1);
 }
 
-static void draw(int frame)
-{
-    (void)frame;
-    int half = scene_width() / 2, height = scene_height();
-    double aspect = (double)half / (double)height;
+static void draw(int frame) {
+  (void)frame;
+  int half = scene_width() / 2, height = scene_height();
+  double aspect = (double)half / (double)height;
 
-    glViewport(0, 0, scene_width(), height);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glViewport(0, 0, scene_width(), height);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    glViewport(0, 0, half, height);                  /* left: orthographic */
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-6.0 * aspect, 6.0 * aspect, -6.0, 6.0, 1.0, 100.0);
-    stack_scene_draw();
+  glViewport(0, 0, half, height); /* left: orthographic */
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-6.0 * aspect, 6.0 * aspect, -6.0, 6.0, 1.0, 100.0);
+  stack_scene_draw();
 
-    glViewport(half, 0, scene_width() - half, height); /* right: perspective */
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    gluPerspective(50.0, aspect, 1.0, 100.0);
-    stack_scene_draw();
+  glViewport(half, 0, scene_width() - half, height); /* right: perspective */
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluPerspective(50.0, aspect, 1.0, 100.0);
+  stack_scene_draw();
 }
 
-int main(int argc, char **argv)
-{
-    static const Scene scene = { "projection", 0, init, draw };
-    return scene_main(argc, argv, &scene);
+int main(int argc, char** argv) {
+  static const Scene scene = {"projection", 0, init, draw};
+  return scene_main(argc, argv, &scene);
 }

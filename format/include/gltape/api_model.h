@@ -19,14 +19,46 @@ namespace gltape::api {
 
 // How a value is stored in a trace (see format/SPEC.md, "Values").
 enum class Kind : uint8_t {
-  Void, Bool, I8, U8, I16, U16, I32, U32, I64, U64, F32, F64,
-  Enum, Bitfield, Handle, String, Array, Opaque
+  Void,
+  Bool,
+  I8,
+  U8,
+  I16,
+  U16,
+  I32,
+  U32,
+  I64,
+  U64,
+  F32,
+  F64,
+  Enum,
+  Bitfield,
+  Handle,
+  String,
+  Array,
+  Opaque
 };
 
 // How the byte count of a pointer parameter is found (format/gen/param_sizes.txt).
 enum class SizeRule : uint8_t {
-  None, Fixed, Param, Pname, Image, PackImage, Bitmap, CallLists, Map1, Map2,
-  Indices, MultiIndices, ClientArray, AttribsGlx, AttribsEgl, PixelMap, NotRecorded, Unknown,
+  None,
+  Fixed,
+  Param,
+  Pname,
+  Image,
+  PackImage,
+  Bitmap,
+  CallLists,
+  Map1,
+  Map2,
+  Indices,
+  MultiIndices,
+  ClientArray,
+  AttribsGlx,
+  AttribsEgl,
+  PixelMap,
+  NotRecorded,
+  Unknown,
   ShaderSource,  // glShaderSource: the strings one after another
 };
 
@@ -34,29 +66,29 @@ enum class Api : uint8_t { GL, GLX, EGL };
 
 struct Param {
   const char* name;
-  const char* ctype;      // C type as in the headers, e.g. "const GLfloat *"
-  const char* group;      // gl.xml enum group, "" if none
+  const char* ctype;  // C type as in the headers, e.g. "const GLfloat *"
+  const char* group;  // gl.xml enum group, "" if none
   Kind kind;
-  Kind elem;              // element kind when kind == Array
-  bool output;            // non-const pointer the implementation writes
+  Kind elem;    // element kind when kind == Array
+  bool output;  // non-const pointer the implementation writes
   SizeRule size_rule;
   uint8_t nsize_args;
-  uint8_t size_args[5];   // indices of the parameters the rule reads
-  uint32_t size_value;    // count for Fixed, factor for Param, constants for others
+  uint8_t size_args[5];  // indices of the parameters the rule reads
+  uint32_t size_value;   // count for Fixed, factor for Param, constants for others
 };
 
 struct Function {
   const char* name;
-  uint32_t stable_id;     // FNV-1a 32 of the name: never changes
+  uint32_t stable_id;  // FNV-1a 32 of the name: never changes
   Api api;
   Kind ret;
   const char* ret_ctype;
   uint8_t nparams;
   const Param* params;
-  const char* feature;    // "GL_VERSION_1_1", "GL_EXT_fog_coord", ...
-  const char* alias;      // core function an extension function aliases, or ""
-  const char* fallback;   // twin a replay resolves when the backend lacks this one, or ""
-                          // (the extension function gl.xml aliases to it, or glapi.py's FALLBACKS)
+  const char* feature;   // "GL_VERSION_1_1", "GL_EXT_fog_coord", ...
+  const char* alias;     // core function an extension function aliases, or ""
+  const char* fallback;  // twin a replay resolves when the backend lacks this one, or ""
+                         // (the extension function gl.xml aliases to it, or glapi.py's FALLBACKS)
 
   std::span<const Param> param_span() const { return {params, nparams}; }
 };
@@ -64,12 +96,12 @@ struct Function {
 struct EnumEntry {
   const char* name;
   uint32_t value;
-  const char* groups;     // comma-separated gl.xml groups
+  const char* groups;  // comma-separated gl.xml groups
 };
 
 extern const Function kFunctionTable[];
 extern const size_t kFunctionCount;
-extern const EnumEntry kEnumTable[];   // sorted by value
+extern const EnumEntry kEnumTable[];  // sorted by value
 extern const size_t kEnumCount;
 
 inline std::span<const Function> functions() { return {kFunctionTable, kFunctionCount}; }

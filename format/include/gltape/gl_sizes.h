@@ -23,8 +23,8 @@ size_t pname_count(uint32_t pname);
 // Bytes of the type of one index / list name / array component; 0 if unknown.
 size_t type_size(uint32_t type);
 // Pixel rectangle as read (unpack) or written (pack) under `ps`.
-size_t image_bytes(const PixelStore& ps, uint32_t format, uint32_t type, int64_t width, int64_t height,
-                   int64_t depth, bool three_d = false);
+size_t image_bytes(const PixelStore& ps, uint32_t format, uint32_t type, int64_t width, int64_t height, int64_t depth,
+                   bool three_d = false);
 size_t bitmap_bytes(const PixelStore& ps, int64_t width, int64_t height);
 size_t call_lists_bytes(int64_t n, uint32_t type);
 // Values of a glMap1/glMap2 control point array.

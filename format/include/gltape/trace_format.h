@@ -14,7 +14,7 @@ inline constexpr uint16_t kVersionMinor = 0;
 inline constexpr uint32_t kChunkMagic = 0x4b435447;  // "GTCK" little-endian
 inline constexpr uint8_t kTrailerMagic[8] = {'G', 'T', 'E', 'N', 'D', 0, 0, 1};
 inline constexpr size_t kChunkHeaderSize = 32;
-inline constexpr size_t kMaxChunkRaw = 256u << 20;    // a reader refuses bigger chunks
+inline constexpr size_t kMaxChunkRaw = 256u << 20;  // a reader refuses bigger chunks
 inline constexpr size_t kMaxHeaderBytes = 1u << 20;
 inline constexpr size_t kMaxParams = 16;
 
@@ -44,7 +44,13 @@ enum class ArrayTag : uint8_t { Null = 0, Inline = 1, Blob = 2, Address = 3 };
 
 // Client array slots for ClientArray records.
 enum class ClientArraySlot : uint8_t {
-  Vertex = 0, Normal = 1, Color = 2, Index = 3, EdgeFlag = 4, FogCoord = 5, SecondaryColor = 6,
+  Vertex = 0,
+  Normal = 1,
+  Color = 2,
+  Index = 3,
+  EdgeFlag = 4,
+  FogCoord = 5,
+  SecondaryColor = 6,
   TexCoord0 = 7,  // TexCoord0 + unit
   Interleaved = 31,
 };
@@ -63,9 +69,21 @@ inline int64_t unzigzag(uint64_t v) { return static_cast<int64_t>(v >> 1) ^ -sta
 inline void put_u16(uint8_t* p, uint16_t v) { std::memcpy(p, &v, 2); }
 inline void put_u32(uint8_t* p, uint32_t v) { std::memcpy(p, &v, 4); }
 inline void put_u64(uint8_t* p, uint64_t v) { std::memcpy(p, &v, 8); }
-inline uint16_t get_u16(const uint8_t* p) { uint16_t v; std::memcpy(&v, p, 2); return v; }
-inline uint32_t get_u32(const uint8_t* p) { uint32_t v; std::memcpy(&v, p, 4); return v; }
-inline uint64_t get_u64(const uint8_t* p) { uint64_t v; std::memcpy(&v, p, 8); return v; }
+inline uint16_t get_u16(const uint8_t* p) {
+  uint16_t v;
+  std::memcpy(&v, p, 2);
+  return v;
+}
+inline uint32_t get_u32(const uint8_t* p) {
+  uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+inline uint64_t get_u64(const uint8_t* p) {
+  uint64_t v;
+  std::memcpy(&v, p, 8);
+  return v;
+}
 
 // CRC-32C (Castagnoli) of a byte range.
 uint32_t crc32c(const void* data, size_t size, uint32_t seed = 0);

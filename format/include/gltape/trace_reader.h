@@ -39,7 +39,7 @@ struct ParamDef {
 
 // A function as the trace describes it, bound to this build's model if known.
 struct TraceFunction {
-  uint32_t local_id = 0;                 // its trace-local id (index in functions())
+  uint32_t local_id = 0;  // its trace-local id (index in functions())
   std::string name;
   api::Api api = api::Api::GL;
   api::Kind ret = api::Kind::Void;
@@ -58,17 +58,17 @@ struct Value {
   union {
     uint64_t u;
     int64_t i;
-    double d;   // F64, and F32 widened
+    double d;  // F64, and F32 widened
   };
-  float f = 0;                 // F32 as stored
+  float f = 0;                    // F32 as stored
   const uint8_t* data = nullptr;  // Data / String: valid until the next next()
   size_t size = 0;
-  uint64_t blob = 0;           // blob id when Data came from a blob, else 0
+  uint64_t blob = 0;  // blob id when Data came from a blob, else 0
   Value() : u(0) {}
 };
 
 struct Call {
-  uint64_t number = 0;          // 0-based call number in the trace
+  uint64_t number = 0;  // 0-based call number in the trace
   uint32_t thread = 0;
   const TraceFunction* fn = nullptr;
   uint32_t nargs = 0;
@@ -77,27 +77,36 @@ struct Call {
 };
 
 enum class RecordType : uint8_t {
-  Call, Thread, FrameEnd, Context, ContextDestroy, MakeCurrent, Snapshot, Untraced, Output,
-  ClientArray, Note
+  Call,
+  Thread,
+  FrameEnd,
+  Context,
+  ContextDestroy,
+  MakeCurrent,
+  Snapshot,
+  Untraced,
+  Output,
+  ClientArray,
+  Note
 };
 
 struct Record {
   RecordType type = RecordType::Call;
-  uint64_t offset = 0;          // file offset of the chunk holding the record
-  uint64_t bytes = 0;           // encoded bytes of the record, with the blobs and definitions it brought
-  Call call;                    // Call
-  uint64_t ctx = 0;             // FrameEnd, Context, ContextDestroy, MakeCurrent
-  uint64_t share = 0;           // Context
-  uint64_t drawable = 0;        // MakeCurrent
+  uint64_t offset = 0;             // file offset of the chunk holding the record
+  uint64_t bytes = 0;              // encoded bytes of the record, with the blobs and definitions it brought
+  Call call;                       // Call
+  uint64_t ctx = 0;                // FrameEnd, Context, ContextDestroy, MakeCurrent
+  uint64_t share = 0;              // Context
+  uint64_t drawable = 0;           // MakeCurrent
   uint32_t width = 0, height = 0;  // FrameEnd, MakeCurrent, Snapshot
-  uint64_t frame = 0;           // FrameEnd: number of the frame that ended (0-based)
-  FramebufferConfig config;     // Context
-  uint32_t thread = 0;          // Thread
-  uint32_t param_index = 0;     // Output
-  Value data;                   // Output / ClientArray data; Snapshot colour
-  Value depth, stencil;         // Snapshot
+  uint64_t frame = 0;              // FrameEnd: number of the frame that ended (0-based)
+  FramebufferConfig config;        // Context
+  uint32_t thread = 0;             // Thread
+  uint32_t param_index = 0;        // Output
+  Value data;                      // Output / ClientArray data; Snapshot colour
+  Value depth, stencil;            // Snapshot
   uint32_t slot = 0, size = 0, type_ = 0, stride = 0, first = 0;  // ClientArray
-  std::string text;             // Untraced name, Note
+  std::string text;                                               // Untraced name, Note
 };
 
 struct ReaderOptions {
@@ -162,8 +171,8 @@ class TraceReader {
   Header header_;
   uint16_t major_ = 0, minor_ = 0;
   uint64_t file_size_ = 0;
-  uint64_t pos_ = 0;              // file offset of the next chunk
-  uint64_t chunk_offset_ = 0;     // file offset of the current chunk
+  uint64_t pos_ = 0;           // file offset of the next chunk
+  uint64_t chunk_offset_ = 0;  // file offset of the current chunk
   uint64_t chunk_index_ = 0;
   std::vector<uint8_t> zbuf_, raw_;
   static constexpr uint64_t kNoChunk = ~uint64_t(0);
@@ -185,7 +194,7 @@ class TraceReader {
 
   struct BlobLoc {
     uint64_t chunk_offset;  // kNoChunk: a blob written in parts (blob_parts_)
-    size_t offset;   // within the decompressed chunk
+    size_t offset;          // within the decompressed chunk
     size_t size;
   };
   std::unordered_map<uint64_t, BlobLoc> blob_locs_;
@@ -193,17 +202,17 @@ class TraceReader {
   struct CachedBlob {
     std::vector<uint8_t> data;
     std::list<uint64_t>::iterator lru;
-    uint64_t used_by = 0;   // the last next() whose record named it
+    uint64_t used_by = 0;  // the last next() whose record named it
   };
   std::unordered_map<uint64_t, CachedBlob> blob_cache_;
   std::list<uint64_t> lru_;
   size_t cache_bytes_ = 0;
-  uint64_t next_seq_ = 0;   // counts next() calls: spans handed out since the last one stay valid
+  uint64_t next_seq_ = 0;  // counts next() calls: spans handed out since the last one stay valid
   // Blobs too large for the cache (or for the room the current record leaves
   // in it): the current record's, and the last one of an earlier record.
   std::vector<std::pair<uint64_t, std::vector<uint8_t>>> held_;
   // A blob whose parts are being read (format 1.1).
-  uint64_t part_id_ = 0;          // 0: none
+  uint64_t part_id_ = 0;  // 0: none
   uint64_t part_total_ = 0;
   std::vector<uint8_t> part_data_;
   std::vector<BlobLoc> part_locs_;

@@ -60,8 +60,8 @@ struct FramebufferConfig {
 struct WriterOptions {
   size_t chunk_bytes = 1u << 20;  // raw bytes per chunk before compression
   int zstd_level = 1;
-  bool background = true;         // compress on a background thread
-  size_t max_queued_chunks = 8;   // the calling thread waits beyond this
+  bool background = true;        // compress on a background thread
+  size_t max_queued_chunks = 8;  // the calling thread waits beyond this
   // No chunk's raw size exceeds this (clamped to [kMinChunkRawLimit,
   // kMaxChunkRaw]); chunk_bytes and blob_part_bytes are clamped to a quarter of it.
   size_t max_chunk_raw = kMaxChunkRaw;
@@ -82,23 +82,40 @@ class TraceWriter {
 
   // --- calls ---
   void begin_call(const api::Function& fn);
-  void arg_uint(uint64_t v) { reserve(10); p_ = put_varint(p_, v); }
-  void arg_sint(int64_t v) { reserve(10); p_ = put_varint(p_, zigzag(v)); }
-  void arg_f32(float v) { reserve(4); std::memcpy(p_, &v, 4); p_ += 4; }
-  void arg_f64(double v) { reserve(8); std::memcpy(p_, &v, 8); p_ += 8; }
-  void arg_string(const char* s);                      // nullptr allowed; cut to max_chunk_raw / 64 bytes
-  void arg_null() { reserve(1); *p_++ = 0; }
-  void arg_inline(const void* data, size_t size);      // small arrays, stored in the record (a blob if too large)
-  void arg_blob(const void* data, size_t size);        // big data, stored once per content
-  void arg_address(uint64_t address);                  // a pointer not recorded as data
-  void arg_array(const void* data, size_t size);       // inline or blob by size; null if !data
+  void arg_uint(uint64_t v) {
+    reserve(10);
+    p_ = put_varint(p_, v);
+  }
+  void arg_sint(int64_t v) {
+    reserve(10);
+    p_ = put_varint(p_, zigzag(v));
+  }
+  void arg_f32(float v) {
+    reserve(4);
+    std::memcpy(p_, &v, 4);
+    p_ += 4;
+  }
+  void arg_f64(double v) {
+    reserve(8);
+    std::memcpy(p_, &v, 8);
+    p_ += 8;
+  }
+  void arg_string(const char* s);  // nullptr allowed; cut to max_chunk_raw / 64 bytes
+  void arg_null() {
+    reserve(1);
+    *p_++ = 0;
+  }
+  void arg_inline(const void* data, size_t size);  // small arrays, stored in the record (a blob if too large)
+  void arg_blob(const void* data, size_t size);    // big data, stored once per content
+  void arg_address(uint64_t address);              // a pointer not recorded as data
+  void arg_array(const void* data, size_t size);   // inline or blob by size; null if !data
   void end_call();
 
   // Output data of the call just ended (glReadPixels pixels, glGenTextures names).
   void output(uint32_t param_index, const void* data, size_t size);
   // Client array contents read by the next draw call.
-  void client_array(ClientArraySlot slot, uint32_t size, uint32_t type, uint32_t stride,
-                    uint32_t first, const void* data, size_t bytes);
+  void client_array(ClientArraySlot slot, uint32_t size, uint32_t type, uint32_t stride, uint32_t first,
+                    const void* data, size_t bytes);
 
   // --- events ---
   void thread(uint32_t thread_index);
@@ -135,7 +152,10 @@ class TraceWriter {
   }
   void grow(size_t n);
   void begin_chunk();
-  void op(Op o) { reserve(1); *p_++ = static_cast<uint8_t>(o); }
+  void op(Op o) {
+    reserve(1);
+    *p_++ = static_cast<uint8_t>(o);
+  }
   void put_bytes(const void* data, size_t size);
   uint64_t intern_blob(const void* data, size_t size);
   void write_blob_parts(uint64_t id, const void* data, size_t size);
@@ -154,20 +174,20 @@ class TraceWriter {
   std::vector<uint8_t> buf_;
   uint8_t* p_ = nullptr;
   uint8_t* end_ = nullptr;
-  size_t call_start_ = 0;             // offset of the record being encoded
+  size_t call_start_ = 0;  // offset of the record being encoded
   // Limits derived from the options (open_fd): a chunk never holds more than
   // limit_ raw bytes; no record without its blobs exceeds record_max_.
   size_t limit_ = kMaxChunkRaw;
   size_t inline_max_ = kMaxChunkRaw / 64;  // longest inline array or string
   size_t record_max_ = 0;
   size_t part_bytes_ = 16u << 20;
-  std::vector<uint8_t> carry_;        // the record being encoded, while a chunk goes out under it
+  std::vector<uint8_t> carry_;  // the record being encoded, while a chunk goes out under it
   uint64_t chunk_first_call_ = 0;
   uint64_t chunk_first_frame_ = 0;
   uint64_t calls_ = 0;
   uint64_t frames_ = 0;
   uint64_t next_blob_ = 1;
-  std::vector<uint32_t> local_id_;       // api index -> local id + 1 (0 = undefined)
+  std::vector<uint32_t> local_id_;  // api index -> local id + 1 (0 = undefined)
   uint32_t next_local_ = 0;
   std::unordered_map<uint64_t, std::pair<uint64_t, size_t>> blobs_;  // hash -> (id, size)
   std::atomic<bool> flush_requested_{false};
@@ -179,7 +199,7 @@ class TraceWriter {
   std::deque<Chunk> queue_;
   bool stop_ = false;
   std::thread worker_;
-  std::vector<std::vector<uint8_t>> spare_;    // recycled raw buffers
+  std::vector<std::vector<uint8_t>> spare_;  // recycled raw buffers
   // Written by the worker only.
   std::vector<uint8_t> zbuf_;
   void* zctx_ = nullptr;

@@ -61,7 +61,7 @@ extern "C" {
 #define OSMESA_CONTEXT_MAJOR_VERSION 0x36
 #define OSMESA_CONTEXT_MINOR_VERSION 0x37
 
-typedef struct osmesa_context *OSMesaContext;
+typedef struct osmesa_context* OSMesaContext;
 typedef void (*OSMESAproc)(void);
 
 /* format must be OSMESA_RGBA (or GL_RGBA). sharelist is accepted and ignored
@@ -69,14 +69,14 @@ typedef void (*OSMESAproc)(void);
 OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist);
 /* depthBits > 0 gives a 24-bit depth buffer, stencilBits > 0 an 8-bit
  * stencil buffer, accumBits > 0 a 16-bit signed per channel accum buffer. */
-OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
-                                     GLint accumBits, OSMesaContext sharelist);
+OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBits,
+                                     OSMesaContext sharelist);
 /* attribList: zero-terminated pairs of OSMESA_FORMAT, OSMESA_DEPTH_BITS,
  * OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS, OSMESA_PROFILE (compat only),
  * OSMESA_CONTEXT_MAJOR/MINOR_VERSION (at most 1.5), and libsoftgl's
  * SOFTGL_ALPHA_BITS (<softgl/softgl.h>: a window framebuffer without alpha
  * bits; the buffer stays RGBA8). Any other attribute: NULL. */
-OSMesaContext OSMesaCreateContextAttribs(const int *attribList, OSMesaContext sharelist);
+OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext sharelist);
 void OSMesaDestroyContext(OSMesaContext ctx);
 /* type must be GL_UNSIGNED_BYTE; buffer holds width*height RGBA8 pixels (or
  * ROW_LENGTH*height). Binding a new size reallocates the internal front,
@@ -84,24 +84,21 @@ void OSMesaDestroyContext(OSMesaContext ctx);
  * viewport and scissor box are set to the buffer size on the first bind only.
  * ctx NULL releases the thread's current context. Current context is per
  * thread. */
-GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type, GLsizei width,
-                            GLsizei height);
+GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width, GLsizei height);
 OSMesaContext OSMesaGetCurrentContext(void);
 /* OSMESA_ROW_LENGTH (pixels, 0 = width), OSMESA_Y_UP (1 = row 0 is the
  * bottom, the default; 0 = row 0 is the top) for the current context. */
 void OSMesaPixelStore(GLint pname, GLint value);
-void OSMesaGetIntegerv(GLint pname, GLint *value);
+void OSMesaGetIntegerv(GLint pname, GLint* value);
 /* Depth buffer: uint32 per pixel, value = window z * (2^24 - 1) in the low 24
  * bits, rows bottom-up, width pixels per row; bytesPerValue = 4. */
-GLboolean OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, GLint *height,
-                               GLint *bytesPerValue, void **buffer);
+GLboolean OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height, GLint* bytesPerValue, void** buffer);
 /* The caller's buffer (format OSMESA_RGBA). Without alpha bits
  * (SOFTGL_ALPHA_BITS 0) its alpha bytes are undefined. */
-GLboolean OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height, GLint *format,
-                               void **buffer);
+GLboolean OSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLint* height, GLint* format, void** buffer);
 /* gl* entry points implemented by libsoftgl and the OSMesa* functions;
  * NULL for anything else. */
-OSMESAproc OSMesaGetProcAddress(const char *funcName);
+OSMESAproc OSMesaGetProcAddress(const char* funcName);
 
 #ifdef __cplusplus
 }

@@ -17,7 +17,7 @@
 extern "C" {
 #endif
 
-void *softgl_get_proc_address(const char *name);
+void* softgl_get_proc_address(const char* name);
 
 /* An OSMesaCreateContextAttribs attribute: the alpha bits of the window
  * framebuffer (default 8; 0 = none, any other value = 8), as a visual
@@ -51,18 +51,16 @@ void softgl_swap_buffers(OSMesaContext ctx);
  * GL_INVALID_OPERATION). softgl_client_memory(NULL, 0) forgets the regions
  * and trusts client memory again; (NULL, 1) forgets them and keeps checking.
  * For replaying untrusted traces; not thread-safe. */
-void softgl_client_memory(const void *base, size_t bytes);
+void softgl_client_memory(const void* base, size_t bytes);
 
 /* Internal front colour buffer (RGBA8, bottom-up, width*4 bytes per row;
  * alpha bytes undefined without alpha bits, see SOFTGL_ALPHA_BITS). Of the
  * window framebuffer, also while a framebuffer object is bound. */
-GLboolean softgl_get_front_buffer(OSMesaContext ctx, GLint *width, GLint *height,
-                                  void **buffer);
+GLboolean softgl_get_front_buffer(OSMesaContext ctx, GLint* width, GLint* height, void** buffer);
 
 /* Stencil buffer (uint8 per pixel, bottom-up, width bytes per row); FALSE if
  * the context has none. */
-GLboolean softgl_get_stencil_buffer(OSMesaContext ctx, GLint *width, GLint *height,
-                                    void **buffer);
+GLboolean softgl_get_stencil_buffer(OSMesaContext ctx, GLint* width, GLint* height, void** buffer);
 
 #ifdef __cplusplus
 }

@@ -43,13 +43,13 @@ struct ColorBuffer {
 
 struct Framebuffer {
   int width = 0, height = 0;
-  ColorBuffer back;               // the caller's buffer
+  ColorBuffer back;  // the caller's buffer
   PixelVector<uint8_t> front_store;
-  ColorBuffer front;              // internal: use front_buffer()
-  bool front_lazy = false;        // front_store not allocated yet (a window framebuffer's front)
-  PixelVector<uint32_t> depth;    // empty when there is no depth buffer
-  PixelVector<uint8_t> stencil;   // empty when there is no stencil buffer
-  PixelVector<int16_t> accum;     // empty when there is no accumulation buffer
+  ColorBuffer front;             // internal: use front_buffer()
+  bool front_lazy = false;       // front_store not allocated yet (a window framebuffer's front)
+  PixelVector<uint32_t> depth;   // empty when there is no depth buffer
+  PixelVector<uint8_t> stencil;  // empty when there is no stencil buffer
+  PixelVector<int16_t> accum;    // empty when there is no accumulation buffer
 
   bool has_depth() const { return !depth.empty(); }
   bool has_stencil() const { return !stencil.empty(); }
@@ -69,8 +69,8 @@ struct Framebuffer {
 
   // (Re)binds the caller's buffer; reallocates owned buffers when the size
   // changes. want_alpha false: back and front have no alpha bits (above).
-  void bind(void* user, int w, int h, int row_length, bool y_up, bool want_alpha, bool want_depth,
-            bool want_stencil, bool want_accum);
+  void bind(void* user, int w, int h, int row_length, bool y_up, bool want_alpha, bool want_depth, bool want_stencil,
+            bool want_accum);
   void set_layout(int row_length, bool y_up);
 };
 

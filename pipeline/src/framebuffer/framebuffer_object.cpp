@@ -26,15 +26,27 @@ namespace {
 
 bool color_format(GLenum f) {
   switch (f) {
-    case GL_RGB: case GL_RGBA: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGB12:
-    case GL_RGB16: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
-    case GL_RGBA12: case GL_RGBA16: case GL_R3_G3_B2: return true;
+    case GL_RGB:
+    case GL_RGBA:
+    case GL_RGB4:
+    case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGB10:
+    case GL_RGB12:
+    case GL_RGB16:
+    case GL_RGBA2:
+    case GL_RGBA4:
+    case GL_RGB5_A1:
+    case GL_RGBA8:
+    case GL_RGB10_A2:
+    case GL_RGBA12:
+    case GL_RGBA16:
+    case GL_R3_G3_B2: return true;
     default: return false;
   }
 }
 bool depth_format(GLenum f) {
-  return f == GL_DEPTH_COMPONENT || f == GL_DEPTH_COMPONENT16 || f == GL_DEPTH_COMPONENT24 ||
-         f == GL_DEPTH_COMPONENT32;
+  return f == GL_DEPTH_COMPONENT || f == GL_DEPTH_COMPONENT16 || f == GL_DEPTH_COMPONENT24 || f == GL_DEPTH_COMPONENT32;
 }
 bool stencil_format(GLenum f) {
   return f == GL_STENCIL_INDEX || f == GL_STENCIL_INDEX1_EXT || f == GL_STENCIL_INDEX4_EXT ||
@@ -117,8 +129,7 @@ GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* o
   if (GLenum e = visit(f.depth, 1); e != GL_FRAMEBUFFER_COMPLETE_EXT) return e;
   if (GLenum e = visit(f.stencil, 2); e != GL_FRAMEBUFFER_COMPLETE_EXT) return e;
   if (n == 0) return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT;
-  if (ctx->color.draw_buffer != GL_NONE && f.color[0].type == GL_NONE)
-    return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT;
+  if (ctx->color.draw_buffer != GL_NONE && f.color[0].type == GL_NONE) return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT;
   if (ctx->pixel_mode.read_buffer != GL_NONE && f.color[0].type == GL_NONE)
     return GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT;
   if (out_w) *out_w = w;
@@ -161,7 +172,8 @@ void install(Context* ctx) {
     const TextureImage* img = attached_image(ctx, f->depth);
     fb.depth.resize(size_t(w) * h);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) fb.depth[size_t(y) * w + x] = depth_to_u24(img->texel(x + img->border, y + img->border, 0)[0]);
+      for (int x = 0; x < w; ++x)
+        fb.depth[size_t(y) * w + x] = depth_to_u24(img->texel(x + img->border, y + img->border, 0)[0]);
   }
   if (w > 0 && f->stencil.type == GL_RENDERBUFFER_EXT) fb.stencil = std::move(find_rb(ctx, f->stencil.name)->stencil);
   p.window_fb = std::move(ctx->fb);
@@ -235,8 +247,8 @@ FboAttachment* attachment_point(Context* ctx, GLenum target, GLenum attachment) 
   return nullptr;
 }
 
-void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level,
-                         GLint zoffset, int dims) {
+void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset,
+                         int dims) {
   SGL_OUTSIDE_BEGIN();
   FboAttachment* a = attachment_point(ctx, target, attachment);
   if (!a) return;
@@ -245,8 +257,8 @@ void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarget, GLu
     if (!t) SGL_ERROR(GL_INVALID_OPERATION, );
     bool ok = dims == 1   ? textarget == GL_TEXTURE_1D
               : dims == 3 ? textarget == GL_TEXTURE_3D
-                          : (textarget == GL_TEXTURE_2D ||
-                             (textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z));
+                          : (textarget == GL_TEXTURE_2D || (textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X &&
+                                                            textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z));
     if (!ok) SGL_ERROR(GL_INVALID_ENUM, );
     if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
   }
@@ -336,14 +348,14 @@ void glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint* v) {
   if (!rb) SGL_ERROR(GL_INVALID_OPERATION, );
   const GLenum f = rb->internal_format;
   const bool c = color_format(f), has_alpha = c && f != GL_RGB && f != GL_RGB4 && f != GL_RGB5 && f != GL_RGB8 &&
-                                               f != GL_RGB10 && f != GL_RGB12 && f != GL_RGB16 && f != GL_R3_G3_B2;
+                                              f != GL_RGB10 && f != GL_RGB12 && f != GL_RGB16 && f != GL_R3_G3_B2;
   switch (pname) {
     case GL_RENDERBUFFER_WIDTH_EXT: *v = rb->width; break;
     case GL_RENDERBUFFER_HEIGHT_EXT: *v = rb->height; break;
     case GL_RENDERBUFFER_INTERNAL_FORMAT_EXT: *v = GLint(f); break;
-    case GL_RENDERBUFFER_RED_SIZE_EXT: case GL_RENDERBUFFER_GREEN_SIZE_EXT: case GL_RENDERBUFFER_BLUE_SIZE_EXT:
-      *v = c ? 8 : 0;
-      break;
+    case GL_RENDERBUFFER_RED_SIZE_EXT:
+    case GL_RENDERBUFFER_GREEN_SIZE_EXT:
+    case GL_RENDERBUFFER_BLUE_SIZE_EXT: *v = c ? 8 : 0; break;
     case GL_RENDERBUFFER_ALPHA_SIZE_EXT: *v = has_alpha ? 8 : 0; break;
     case GL_RENDERBUFFER_DEPTH_SIZE_EXT: *v = depth_format(f) ? 24 : 0; break;
     case GL_RENDERBUFFER_STENCIL_SIZE_EXT: *v = stencil_format(f) ? 8 : 0; break;
@@ -466,7 +478,7 @@ void glGenerateMipmapEXT(GLenum target) {
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
   raster_flush(ctx);  // queued triangles may sample this texture
-  refresh(ctx);  // a texture being rendered to gets its latest contents first
+  refresh(ctx);       // a texture being rendered to gets its latest contents first
   TextureObject* obj = bound_texture(ctx, int(ctx->texture.active), t);
   if (!obj) return;
   for (int face = 0; face < (t == kTexCube ? 6 : 1); ++face) generate_mipmaps(obj, face);

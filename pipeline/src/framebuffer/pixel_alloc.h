@@ -28,7 +28,9 @@ struct PixelAllocator {
   }
   void deallocate(T* p, size_t n) { free_pixels(p, n * sizeof(T)); }
   template <typename U>
-  bool operator==(const PixelAllocator<U>&) const { return true; }
+  bool operator==(const PixelAllocator<U>&) const {
+    return true;
+  }
 };
 
 template <typename T>

@@ -121,8 +121,15 @@ void glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data, GLenum usa
   SGL_OUTSIDE_BEGIN();
   if (!binding(ctx, target)) SGL_ERROR(GL_INVALID_ENUM, );
   switch (usage) {
-    case GL_STREAM_DRAW: case GL_STREAM_READ: case GL_STREAM_COPY: case GL_STATIC_DRAW: case GL_STATIC_READ:
-    case GL_STATIC_COPY: case GL_DYNAMIC_DRAW: case GL_DYNAMIC_READ: case GL_DYNAMIC_COPY: break;
+    case GL_STREAM_DRAW:
+    case GL_STREAM_READ:
+    case GL_STREAM_COPY:
+    case GL_STATIC_DRAW:
+    case GL_STATIC_READ:
+    case GL_STATIC_COPY:
+    case GL_DYNAMIC_DRAW:
+    case GL_DYNAMIC_READ:
+    case GL_DYNAMIC_COPY: break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
   if (size < 0) SGL_ERROR(GL_INVALID_VALUE, );
@@ -165,7 +172,7 @@ GLvoid* glMapBuffer(GLenum target, GLenum access) {
   o->access = access;
   o->map_offset = 0;
   o->map_length = static_cast<GLsizeiptr>(o->data.size());
-  o->access_flags = access == GL_READ_ONLY ? GL_MAP_READ_BIT
+  o->access_flags = access == GL_READ_ONLY    ? GL_MAP_READ_BIT
                     : access == GL_WRITE_ONLY ? GL_MAP_WRITE_BIT
                                               : GL_MAP_READ_BIT | GL_MAP_WRITE_BIT;
   return o->data.empty() ? nullptr : o->data.data();

@@ -12,7 +12,7 @@
 #include "framebuffer/framebuffer.h"
 #include "main/vecmath.h"
 #include "texture/texture_state.h"  // texture units/objects, display lists
-#include "main/state_types.h"    // raster position, pixel transfer, evaluators, select/feedback, buffer objects, queries, FBOs
+#include "main/state_types.h"  // raster position, pixel transfer, evaluators, select/feedback, buffer objects, queries, FBOs
 
 namespace sgl {
 
@@ -28,7 +28,9 @@ constexpr int kMaxViewportDim = 4096;
 // Objects of one kind (textures, lists, buffers, queries, renderbuffers,
 // framebuffers) a context holds; glGen* beyond it: GL_OUT_OF_MEMORY.
 constexpr size_t kMaxObjects = size_t(1) << 20;
-inline bool objects_fit(size_t have, long long more) { return have <= kMaxObjects && size_t(more) <= kMaxObjects - have; }
+inline bool objects_fit(size_t have, long long more) {
+  return have <= kMaxObjects && size_t(more) <= kMaxObjects - have;
+}
 constexpr int kMaxElementsVertices = 1 << 20;
 constexpr int kMaxElementsIndices = 1 << 20;
 constexpr float kMaxPointSize = 64.0f;
@@ -84,8 +86,8 @@ struct Light {
   Vec4 ambient{{0, 0, 0, 1}};
   Vec4 diffuse{{0, 0, 0, 1}};
   Vec4 specular{{0, 0, 0, 1}};
-  Vec4 position{{0, 0, 1, 0}};          // eye coordinates
-  Vec4 spot_direction{{0, 0, -1, 0}};   // eye coordinates (w unused)
+  Vec4 position{{0, 0, 1, 0}};         // eye coordinates
+  Vec4 spot_direction{{0, 0, -1, 0}};  // eye coordinates (w unused)
   float spot_exponent = 0.0f;
   float spot_cutoff = 180.0f;
   float attenuation[3] = {1, 0, 0};
@@ -181,9 +183,8 @@ struct ScissorState {  // GL_SCISSOR_BIT
 };
 
 struct HintState {  // GL_HINT_BIT
-  GLenum perspective = GL_DONT_CARE, point = GL_DONT_CARE, line = GL_DONT_CARE,
-         polygon = GL_DONT_CARE, fog = GL_DONT_CARE, generate_mipmap = GL_DONT_CARE,
-         texture_compression = GL_DONT_CARE;
+  GLenum perspective = GL_DONT_CARE, point = GL_DONT_CARE, line = GL_DONT_CARE, polygon = GL_DONT_CARE,
+         fog = GL_DONT_CARE, generate_mipmap = GL_DONT_CARE, texture_compression = GL_DONT_CARE;
 };
 
 struct FogState {  // GL_FOG_BIT
@@ -232,13 +233,12 @@ struct ArrayState {
   GLenum type = GL_FLOAT;
   GLsizei stride = 0;
   const void* pointer = nullptr;
-  GLuint buffer = 0;              // GL_*_ARRAY_BUFFER_BINDING
-  const void* offset = nullptr;   // the pointer argument when a buffer is bound
+  GLuint buffer = 0;             // GL_*_ARRAY_BUFFER_BINDING
+  const void* offset = nullptr;  // the pointer argument when a buffer is bound
 };
 
 struct PixelStore {
-  GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4, image_height = 0,
-        skip_images = 0;
+  GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4, image_height = 0, skip_images = 0;
   bool swap_bytes = false, lsb_first = false;
 };
 
@@ -302,8 +302,8 @@ struct AttribRecord {
   MultisampleState multisample;
   AccumState accum;
   TextureState texture;
-  GLuint list_base = 0;  // GL_LIST_BIT
-  EvalGrid eval_grid;    // GL_EVAL_BIT (map enables travel with GL_ENABLE_BIT)
+  GLuint list_base = 0;           // GL_LIST_BIT
+  EvalGrid eval_grid;             // GL_EVAL_BIT (map enables travel with GL_ENABLE_BIT)
   TexturePushState texture_push;  // bound objects' parameters, all units' enables
   std::vector<std::pair<GLenum, bool>> enables;
 };
@@ -352,8 +352,8 @@ struct Context {
   AccumState accum;
   TextureState texture;
   std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (state.cpp's kMiscCaps)
-  TextureTable textures;  // texture objects (texture_object.cpp)
-  ListState lists;        // display lists (display_list.cpp)
+  TextureTable textures;                              // texture objects (texture_object.cpp)
+  ListState lists;                                    // display lists (display_list.cpp)
   RenderModeState render_mode;
   EvaluatorState eval;
   BufferObjectState buffer_objects;
@@ -391,7 +391,7 @@ struct Context {
   };
   std::vector<CachedVertex> vertex_cache;
   uint64_t draw_serial = 0;
-  int prim_count = 0;              // vertices seen since glBegin
+  int prim_count = 0;  // vertices seen since glBegin
   // The last lighting result of this glBegin/glEnd (transform.cpp), reused
   // for a vertex with the same normal and materials while no enabled light
   // reads the vertex position (directional lights, no local viewer). Lights,
@@ -439,14 +439,14 @@ void init_context_state(Context* ctx);
 #define SGL_GET_CTX(ret)                          \
   ::sgl::Context* ctx = ::sgl::current_context(); \
   if (!ctx) return ret
-#define SGL_OUTSIDE_BEGIN(ret)                         \
-  SGL_GET_CTX(ret);                                    \
-  if (ctx->in_begin) {                                 \
-    ::sgl::set_error(ctx, GL_INVALID_OPERATION);       \
-    return ret;                                        \
+#define SGL_OUTSIDE_BEGIN(ret)                   \
+  SGL_GET_CTX(ret);                              \
+  if (ctx->in_begin) {                           \
+    ::sgl::set_error(ctx, GL_INVALID_OPERATION); \
+    return ret;                                  \
   }
-#define SGL_ERROR(e, ret)      \
-  do {                         \
-    ::sgl::set_error(ctx, e);  \
-    return ret;                \
+#define SGL_ERROR(e, ret)     \
+  do {                        \
+    ::sgl::set_error(ctx, e); \
+    return ret;               \
   } while (0)

@@ -154,8 +154,7 @@ void glDeleteLists(GLuint list, GLsizei range) {
   SGL_OUTSIDE_BEGIN();
   if (range < 0) SGL_ERROR(GL_INVALID_VALUE, );
   auto& lists = ctx->lists.lists;
-  for (auto it = lists.lower_bound(list); it != lists.end() && it->first - list < GLuint(range);)
-    it = lists.erase(it);
+  for (auto it = lists.lower_bound(list); it != lists.end() && it->first - list < GLuint(range);) it = lists.erase(it);
 }
 
 GLboolean glIsList(GLuint list) {

@@ -38,28 +38,28 @@ bool dlist_compile_polygon_stipple(const GLubyte* mask);
 
 }  // namespace sgl
 
-#define SGL_DLIST(call)                                              \
-  do {                                                               \
-    ::sgl::Context* dl_ctx_ = ::sgl::current_context();              \
-    if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {                   \
-      ::sgl::dlist_record(dl_ctx_, [=]() { call; });                 \
-      return;                                                        \
-    }                                                                \
+#define SGL_DLIST(call)                                 \
+  do {                                                  \
+    ::sgl::Context* dl_ctx_ = ::sgl::current_context(); \
+    if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {      \
+      ::sgl::dlist_record(dl_ctx_, [=]() { call; });    \
+      return;                                           \
+    }                                                   \
   } while (0)
 
 // Like SGL_DLIST, but copies `count` elements of type T from ptr; the
 // recorded call sees them as `dl_data_` (null when ptr was null).
-#define SGL_DLIST_COPY(T, ptr, count, call)                                            \
-  do {                                                                                 \
-    ::sgl::Context* dl_ctx_ = ::sgl::current_context();                                \
-    if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {                                     \
-      std::vector<T> dl_copy_;                                                         \
-      if (ptr) dl_copy_.assign((ptr), (ptr) + (count));                                \
-      const bool dl_null_ = !(ptr);                                                    \
-      ::sgl::dlist_record(dl_ctx_, [=]() {                                             \
-        const T* dl_data_ = dl_null_ ? nullptr : dl_copy_.data();                      \
-        call;                                                                          \
-      });                                                                              \
-      return;                                                                          \
-    }                                                                                  \
+#define SGL_DLIST_COPY(T, ptr, count, call)                       \
+  do {                                                            \
+    ::sgl::Context* dl_ctx_ = ::sgl::current_context();           \
+    if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {                \
+      std::vector<T> dl_copy_;                                    \
+      if (ptr) dl_copy_.assign((ptr), (ptr) + (count));           \
+      const bool dl_null_ = !(ptr);                               \
+      ::sgl::dlist_record(dl_ctx_, [=]() {                        \
+        const T* dl_data_ = dl_null_ ? nullptr : dl_copy_.data(); \
+        call;                                                     \
+      });                                                         \
+      return;                                                     \
+    }                                                             \
   } while (0)

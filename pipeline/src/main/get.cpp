@@ -40,8 +40,11 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
   const RasterPos& rp = ctx->current.raster;
   const PixelTransferState& t = ctx->pixel_mode.transfer;
   const ClientState& cl = ctx->client;
-  if (pname >= GL_PIXEL_MAP_I_TO_I_SIZE && pname <= GL_PIXEL_MAP_A_TO_A_SIZE)
-    { put(r, Kind::Int, {double(t.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size())}); return true; }  switch (pname) {
+  if (pname >= GL_PIXEL_MAP_I_TO_I_SIZE && pname <= GL_PIXEL_MAP_A_TO_A_SIZE) {
+    put(r, Kind::Int, {double(t.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size())});
+    return true;
+  }
+  switch (pname) {
     // texture
     case GL_TEXTURE_BINDING_1D: put(r, Kind::Int, {double(tu.binding[kTex1D])}); return true;
     case GL_TEXTURE_BINDING_2D: put(r, Kind::Int, {double(tu.binding[kTex2D])}); return true;
@@ -52,18 +55,25 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxCubeTextureSize)}); return true;
     case GL_MAX_TEXTURE_LOD_BIAS: put(r, Kind::Float, {double(kMaxTextureLodBias)}); return true;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: put(r, Kind::Int, {0.0}); return true;
-    case GL_COMPRESSED_TEXTURE_FORMATS: r->n = 0; r->kind = Kind::Enum; return true;
+    case GL_COMPRESSED_TEXTURE_FORMATS:
+      r->n = 0;
+      r->kind = Kind::Enum;
+      return true;
     case GL_FOG_MODE: put(r, Kind::Enum, {double(ctx->fog.mode)}); return true;
     case GL_FOG_DENSITY: put(r, Kind::Float, {ctx->fog.density}); return true;
     case GL_FOG_START: put(r, Kind::Float, {ctx->fog.start}); return true;
     case GL_FOG_END: put(r, Kind::Float, {ctx->fog.end}); return true;
     case GL_FOG_INDEX: put(r, Kind::Float, {ctx->fog.index}); return true;
-    case GL_FOG_COLOR: put(r, Kind::Color, {ctx->fog.color[0], ctx->fog.color[1], ctx->fog.color[2], ctx->fog.color[3]}); return true;
+    case GL_FOG_COLOR:
+      put(r, Kind::Color, {ctx->fog.color[0], ctx->fog.color[1], ctx->fog.color[2], ctx->fog.color[3]});
+      return true;
     case GL_FOG_COORD_SRC: put(r, Kind::Enum, {double(ctx->fog.coord_src)}); return true;
     case GL_LIST_BASE: put(r, Kind::Int, {double(ctx->lists.base)}); return true;
     case GL_LIST_INDEX: put(r, Kind::Int, {double(ctx->lists.compiling ? ctx->lists.compiling_name : 0)}); return true;
     case GL_LIST_MODE: put(r, Kind::Enum, {double(ctx->lists.compiling ? ctx->lists.mode : 0)}); return true;
-    case GL_MAX_LIST_NESTING: put(r, Kind::Int, {double(kMaxListNesting)}); return true;    // raster position, render mode, pixel transfer, evaluators, buffers, framebuffer objects
+    case GL_MAX_LIST_NESTING:
+      put(r, Kind::Int, {double(kMaxListNesting)});
+      return true;  // raster position, render mode, pixel transfer, evaluators, buffers, framebuffer objects
     case GL_CURRENT_RASTER_POSITION: put_vec(r, Kind::Float, rp.win, 4); return true;
     case GL_CURRENT_RASTER_POSITION_VALID: put(r, Kind::Bool, {rp.valid ? 1.0 : 0.0}); return true;
     case GL_CURRENT_RASTER_COLOR: put_vec(r, Kind::Color, rp.color.v, 4); return true;
@@ -97,22 +107,31 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_MAX_EVAL_ORDER: put(r, Kind::Int, {double(kMaxEvalOrder)}); return true;
     case GL_MAP1_GRID_DOMAIN: put(r, Kind::Float, {ctx->eval.grid.u1_1, ctx->eval.grid.u2_1}); return true;
     case GL_MAP1_GRID_SEGMENTS: put(r, Kind::Int, {double(ctx->eval.grid.un1)}); return true;
-    case GL_MAP2_GRID_DOMAIN: put(r, Kind::Float, {ctx->eval.grid.u1_2, ctx->eval.grid.u2_2, ctx->eval.grid.v1_2, ctx->eval.grid.v2_2}); return true;
-    case GL_MAP2_GRID_SEGMENTS: put(r, Kind::Int, {double(ctx->eval.grid.un2), double(ctx->eval.grid.vn2)}); return true;
+    case GL_MAP2_GRID_DOMAIN:
+      put(r, Kind::Float, {ctx->eval.grid.u1_2, ctx->eval.grid.u2_2, ctx->eval.grid.v1_2, ctx->eval.grid.v2_2});
+      return true;
+    case GL_MAP2_GRID_SEGMENTS:
+      put(r, Kind::Int, {double(ctx->eval.grid.un2), double(ctx->eval.grid.vn2)});
+      return true;
     case GL_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(ctx->buffer_objects.array_buffer)}); return true;
-    case GL_ELEMENT_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(ctx->buffer_objects.element_array_buffer)}); return true;
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING:
+      put(r, Kind::Int, {double(ctx->buffer_objects.element_array_buffer)});
+      return true;
     case GL_VERTEX_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.vertex.buffer)}); return true;
     case GL_NORMAL_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.normal.buffer)}); return true;
     case GL_COLOR_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.color.buffer)}); return true;
     case GL_INDEX_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.index.buffer)}); return true;
-    case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.texcoord[cl.client_active].buffer)}); return true;
+    case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING:
+      put(r, Kind::Int, {double(cl.texcoord[cl.client_active].buffer)});
+      return true;
     case GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.edgeflag.buffer)}); return true;
     case GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.secondary.buffer)}); return true;
     case GL_FOG_COORD_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.fogcoord.buffer)}); return true;
     case GL_FRAMEBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.framebuffer_binding)}); return true;
     case GL_RENDERBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.renderbuffer_binding)}); return true;
     case GL_MAX_COLOR_ATTACHMENTS_EXT: put(r, Kind::Int, {double(kMaxColorAttachments)}); return true;
-    case GL_MAX_RENDERBUFFER_SIZE_EXT: put(r, Kind::Int, {double(kMaxRenderbufferSize)}); return true;    default: return false;
+    case GL_MAX_RENDERBUFFER_SIZE_EXT: put(r, Kind::Int, {double(kMaxRenderbufferSize)}); return true;
+    default: return false;
   }
 }
 
@@ -130,7 +149,9 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_CURRENT_SECONDARY_COLOR: put_vec(r, Kind::Color, ctx->current.secondary.v, 4); return true;
     case GL_CURRENT_INDEX: put(r, Kind::Float, {ctx->current.index}); return true;
     case GL_CURRENT_NORMAL: put_vec(r, Kind::Color, ctx->current.normal.v, 3); return true;
-    case GL_CURRENT_TEXTURE_COORDS: put_vec(r, Kind::Float, ctx->current.texcoord[ctx->texture.active].v, 4); return true;
+    case GL_CURRENT_TEXTURE_COORDS:
+      put_vec(r, Kind::Float, ctx->current.texcoord[ctx->texture.active].v, 4);
+      return true;
     case GL_CURRENT_FOG_COORD: put(r, Kind::Float, {ctx->current.fogcoord}); return true;
     case GL_EDGE_FLAG: put(r, Kind::Bool, {ctx->current.edge_flag ? 1.0 : 0.0}); return true;
     // transform
@@ -138,13 +159,30 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_MODELVIEW_MATRIX: put_vec(r, Kind::Matrix, ctx->modelview.top().m, 16); return true;
     case GL_PROJECTION_MATRIX: put_vec(r, Kind::Matrix, ctx->projection.top().m, 16); return true;
     case GL_TEXTURE_MATRIX: put_vec(r, Kind::Matrix, ctx->texture_matrix[ctx->texture.active].top().m, 16); return true;
-    case GL_TRANSPOSE_MODELVIEW_MATRIX: { Mat4 t = mat_transpose(ctx->modelview.top()); put_vec(r, Kind::Matrix, t.m, 16); return true; }
-    case GL_TRANSPOSE_PROJECTION_MATRIX: { Mat4 t = mat_transpose(ctx->projection.top()); put_vec(r, Kind::Matrix, t.m, 16); return true; }
-    case GL_TRANSPOSE_TEXTURE_MATRIX: { Mat4 t = mat_transpose(ctx->texture_matrix[ctx->texture.active].top()); put_vec(r, Kind::Matrix, t.m, 16); return true; }
+    case GL_TRANSPOSE_MODELVIEW_MATRIX: {
+      Mat4 t = mat_transpose(ctx->modelview.top());
+      put_vec(r, Kind::Matrix, t.m, 16);
+      return true;
+    }
+    case GL_TRANSPOSE_PROJECTION_MATRIX: {
+      Mat4 t = mat_transpose(ctx->projection.top());
+      put_vec(r, Kind::Matrix, t.m, 16);
+      return true;
+    }
+    case GL_TRANSPOSE_TEXTURE_MATRIX: {
+      Mat4 t = mat_transpose(ctx->texture_matrix[ctx->texture.active].top());
+      put_vec(r, Kind::Matrix, t.m, 16);
+      return true;
+    }
     case GL_MODELVIEW_STACK_DEPTH: put(r, Kind::Int, {double(ctx->modelview.stack.size())}); return true;
     case GL_PROJECTION_STACK_DEPTH: put(r, Kind::Int, {double(ctx->projection.stack.size())}); return true;
-    case GL_TEXTURE_STACK_DEPTH: put(r, Kind::Int, {double(ctx->texture_matrix[ctx->texture.active].stack.size())}); return true;
-    case GL_VIEWPORT: put(r, Kind::Int, {double(ctx->viewport.x), double(ctx->viewport.y), double(ctx->viewport.w), double(ctx->viewport.h)}); return true;
+    case GL_TEXTURE_STACK_DEPTH:
+      put(r, Kind::Int, {double(ctx->texture_matrix[ctx->texture.active].stack.size())});
+      return true;
+    case GL_VIEWPORT:
+      put(r, Kind::Int,
+          {double(ctx->viewport.x), double(ctx->viewport.y), double(ctx->viewport.w), double(ctx->viewport.h)});
+      return true;
     case GL_DEPTH_RANGE: put(r, Kind::Color, {ctx->viewport.near_, ctx->viewport.far_}); return true;
     case GL_ACTIVE_TEXTURE: put(r, Kind::Enum, {double(GL_TEXTURE0 + ctx->texture.active)}); return true;
     case GL_CLIENT_ACTIVE_TEXTURE: put(r, Kind::Enum, {double(GL_TEXTURE0 + cl.client_active)}); return true;
@@ -171,7 +209,10 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_POLYGON_OFFSET_FACTOR: put(r, Kind::Float, {ctx->polygon.offset_factor}); return true;
     case GL_POLYGON_OFFSET_UNITS: put(r, Kind::Float, {ctx->polygon.offset_units}); return true;
     // per-fragment
-    case GL_SCISSOR_BOX: put(r, Kind::Int, {double(ctx->scissor.x), double(ctx->scissor.y), double(ctx->scissor.w), double(ctx->scissor.h)}); return true;
+    case GL_SCISSOR_BOX:
+      put(r, Kind::Int,
+          {double(ctx->scissor.x), double(ctx->scissor.y), double(ctx->scissor.w), double(ctx->scissor.h)});
+      return true;
     case GL_ALPHA_TEST_FUNC: put(r, Kind::Enum, {double(ctx->color.alpha_func)}); return true;
     case GL_ALPHA_TEST_REF: put(r, Kind::Color, {ctx->color.alpha_ref}); return true;
     case GL_STENCIL_FUNC: put(r, Kind::Enum, {double(ctx->stencil.face[0].func)}); return true;
@@ -192,15 +233,21 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_DEPTH_FUNC: put(r, Kind::Enum, {double(ctx->depth.func)}); return true;
     case GL_DEPTH_WRITEMASK: put(r, Kind::Bool, {ctx->depth.mask ? 1.0 : 0.0}); return true;
     case GL_DEPTH_CLEAR_VALUE: put(r, Kind::Color, {ctx->depth.clear}); return true;
-    case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: put(r, Kind::Enum, {double(ctx->color.blend_src_rgb)}); return true;
-    case GL_BLEND_DST: case GL_BLEND_DST_RGB: put(r, Kind::Enum, {double(ctx->color.blend_dst_rgb)}); return true;
+    case GL_BLEND_SRC:
+    case GL_BLEND_SRC_RGB: put(r, Kind::Enum, {double(ctx->color.blend_src_rgb)}); return true;
+    case GL_BLEND_DST:
+    case GL_BLEND_DST_RGB: put(r, Kind::Enum, {double(ctx->color.blend_dst_rgb)}); return true;
     case GL_BLEND_SRC_ALPHA: put(r, Kind::Enum, {double(ctx->color.blend_src_a)}); return true;
     case GL_BLEND_DST_ALPHA: put(r, Kind::Enum, {double(ctx->color.blend_dst_a)}); return true;
     case GL_BLEND_EQUATION: put(r, Kind::Enum, {double(ctx->color.blend_eq_rgb)}); return true;
     case GL_BLEND_EQUATION_ALPHA: put(r, Kind::Enum, {double(ctx->color.blend_eq_a)}); return true;
     case GL_BLEND_COLOR: put_vec(r, Kind::Color, ctx->color.blend_color.v, 4); return true;
     case GL_LOGIC_OP_MODE: put(r, Kind::Enum, {double(ctx->color.logic_op_mode)}); return true;
-    case GL_COLOR_WRITEMASK: put(r, Kind::Bool, {double(ctx->color.color_mask[0]), double(ctx->color.color_mask[1]), double(ctx->color.color_mask[2]), double(ctx->color.color_mask[3])}); return true;
+    case GL_COLOR_WRITEMASK:
+      put(r, Kind::Bool,
+          {double(ctx->color.color_mask[0]), double(ctx->color.color_mask[1]), double(ctx->color.color_mask[2]),
+           double(ctx->color.color_mask[3])});
+      return true;
     case GL_INDEX_WRITEMASK: put(r, Kind::Int, {double(ctx->color.index_mask)}); return true;
     case GL_COLOR_CLEAR_VALUE: put_vec(r, Kind::Color, ctx->color.clear_color.v, 4); return true;
     case GL_INDEX_CLEAR_VALUE: put(r, Kind::Float, {ctx->color.clear_index}); return true;
@@ -247,23 +294,34 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_MAX_ELEMENTS_VERTICES: put(r, Kind::Int, {double(kMaxElementsVertices)}); return true;
     case GL_MAX_ELEMENTS_INDICES: put(r, Kind::Int, {double(kMaxElementsIndices)}); return true;
     case GL_SUBPIXEL_BITS: put(r, Kind::Int, {8.0}); return true;
-    case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE: put(r, Kind::Float, {1.0, kMaxPointSize}); return true;
-    case GL_POINT_SIZE_GRANULARITY: case GL_LINE_WIDTH_GRANULARITY: put(r, Kind::Float, {1.0}); return true;
-    case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: put(r, Kind::Float, {1.0, kMaxLineWidth}); return true;
-    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: put(r, Kind::Int, {8.0}); return true;
+    case GL_POINT_SIZE_RANGE:
+    case GL_ALIASED_POINT_SIZE_RANGE: put(r, Kind::Float, {1.0, kMaxPointSize}); return true;
+    case GL_POINT_SIZE_GRANULARITY:
+    case GL_LINE_WIDTH_GRANULARITY: put(r, Kind::Float, {1.0}); return true;
+    case GL_LINE_WIDTH_RANGE:
+    case GL_ALIASED_LINE_WIDTH_RANGE: put(r, Kind::Float, {1.0, kMaxLineWidth}); return true;
+    case GL_RED_BITS:
+    case GL_GREEN_BITS:
+    case GL_BLUE_BITS: put(r, Kind::Int, {8.0}); return true;
     case GL_ALPHA_BITS:  // the window's (0 without alpha bits); a framebuffer object's colour has 8
-      put(r, Kind::Int, {ctx->fbo.framebuffer_binding != 0 || ctx->alpha_bits ? 8.0 : 0.0}); return true;
+      put(r, Kind::Int, {ctx->fbo.framebuffer_binding != 0 || ctx->alpha_bits ? 8.0 : 0.0});
+      return true;
     case GL_INDEX_BITS: put(r, Kind::Int, {0.0}); return true;
-    case GL_DEPTH_BITS: put(r, Kind::Int, {ctx->fb.has_depth() || (!ctx->ever_current && ctx->depth_bits) ? 24.0 : 0.0}); return true;
+    case GL_DEPTH_BITS:
+      put(r, Kind::Int, {ctx->fb.has_depth() || (!ctx->ever_current && ctx->depth_bits) ? 24.0 : 0.0});
+      return true;
     case GL_STENCIL_BITS: put(r, Kind::Int, {ctx->stencil_bits ? 8.0 : 0.0}); return true;
-    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
-      put(r, Kind::Int, {ctx->accum_bits ? 16.0 : 0.0}); return true;
+    case GL_ACCUM_RED_BITS:
+    case GL_ACCUM_GREEN_BITS:
+    case GL_ACCUM_BLUE_BITS:
+    case GL_ACCUM_ALPHA_BITS: put(r, Kind::Int, {ctx->accum_bits ? 16.0 : 0.0}); return true;
     case GL_RGBA_MODE: put(r, Kind::Bool, {1.0}); return true;
     case GL_INDEX_MODE: put(r, Kind::Bool, {0.0}); return true;
     case GL_DOUBLEBUFFER: put(r, Kind::Bool, {1.0}); return true;
     case GL_STEREO: put(r, Kind::Bool, {0.0}); return true;
     case GL_AUX_BUFFERS: put(r, Kind::Int, {0.0}); return true;
-    case GL_SAMPLE_BUFFERS: case GL_SAMPLES: put(r, Kind::Int, {0.0}); return true;
+    case GL_SAMPLE_BUFFERS:
+    case GL_SAMPLES: put(r, Kind::Int, {0.0}); return true;
     case GL_SAMPLE_COVERAGE_VALUE: put(r, Kind::Float, {ctx->multisample.coverage_value}); return true;
     case GL_SAMPLE_COVERAGE_INVERT: put(r, Kind::Bool, {double(ctx->multisample.coverage_invert)}); return true;
     // client arrays
@@ -275,22 +333,39 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_FOG_COORD_ARRAY: put(r, Kind::Bool, {double(cl.fogcoord.enabled)}); return true;
     case GL_EDGE_FLAG_ARRAY: put(r, Kind::Bool, {double(cl.edgeflag.enabled)}); return true;
     case GL_TEXTURE_COORD_ARRAY: put(r, Kind::Bool, {double(cl.texcoord[cl.client_active].enabled)}); return true;
-    case GL_VERTEX_ARRAY_SIZE: case GL_VERTEX_ARRAY_TYPE: case GL_VERTEX_ARRAY_STRIDE: arr = &cl.vertex; break;
-    case GL_NORMAL_ARRAY_TYPE: case GL_NORMAL_ARRAY_STRIDE: arr = &cl.normal; break;
-    case GL_COLOR_ARRAY_SIZE: case GL_COLOR_ARRAY_TYPE: case GL_COLOR_ARRAY_STRIDE: arr = &cl.color; break;
-    case GL_SECONDARY_COLOR_ARRAY_SIZE: case GL_SECONDARY_COLOR_ARRAY_TYPE: case GL_SECONDARY_COLOR_ARRAY_STRIDE: arr = &cl.secondary; break;
-    case GL_INDEX_ARRAY_TYPE: case GL_INDEX_ARRAY_STRIDE: arr = &cl.index; break;
-    case GL_FOG_COORD_ARRAY_TYPE: case GL_FOG_COORD_ARRAY_STRIDE: arr = &cl.fogcoord; break;
+    case GL_VERTEX_ARRAY_SIZE:
+    case GL_VERTEX_ARRAY_TYPE:
+    case GL_VERTEX_ARRAY_STRIDE: arr = &cl.vertex; break;
+    case GL_NORMAL_ARRAY_TYPE:
+    case GL_NORMAL_ARRAY_STRIDE: arr = &cl.normal; break;
+    case GL_COLOR_ARRAY_SIZE:
+    case GL_COLOR_ARRAY_TYPE:
+    case GL_COLOR_ARRAY_STRIDE: arr = &cl.color; break;
+    case GL_SECONDARY_COLOR_ARRAY_SIZE:
+    case GL_SECONDARY_COLOR_ARRAY_TYPE:
+    case GL_SECONDARY_COLOR_ARRAY_STRIDE: arr = &cl.secondary; break;
+    case GL_INDEX_ARRAY_TYPE:
+    case GL_INDEX_ARRAY_STRIDE: arr = &cl.index; break;
+    case GL_FOG_COORD_ARRAY_TYPE:
+    case GL_FOG_COORD_ARRAY_STRIDE: arr = &cl.fogcoord; break;
     case GL_EDGE_FLAG_ARRAY_STRIDE: arr = &cl.edgeflag; break;
-    case GL_TEXTURE_COORD_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_TYPE: case GL_TEXTURE_COORD_ARRAY_STRIDE: arr = &cl.texcoord[cl.client_active]; break;
+    case GL_TEXTURE_COORD_ARRAY_SIZE:
+    case GL_TEXTURE_COORD_ARRAY_TYPE:
+    case GL_TEXTURE_COORD_ARRAY_STRIDE: arr = &cl.texcoord[cl.client_active]; break;
     default: return lookup_stage_state(ctx, pname, r);
   }
   switch (pname) {
-    case GL_VERTEX_ARRAY_SIZE: case GL_COLOR_ARRAY_SIZE: case GL_SECONDARY_COLOR_ARRAY_SIZE: case GL_TEXTURE_COORD_ARRAY_SIZE:
-      put(r, Kind::Int, {double(arr->size)}); return true;
-    case GL_VERTEX_ARRAY_TYPE: case GL_NORMAL_ARRAY_TYPE: case GL_COLOR_ARRAY_TYPE: case GL_SECONDARY_COLOR_ARRAY_TYPE:
-    case GL_INDEX_ARRAY_TYPE: case GL_FOG_COORD_ARRAY_TYPE: case GL_TEXTURE_COORD_ARRAY_TYPE:
-      put(r, Kind::Enum, {double(arr->type)}); return true;
+    case GL_VERTEX_ARRAY_SIZE:
+    case GL_COLOR_ARRAY_SIZE:
+    case GL_SECONDARY_COLOR_ARRAY_SIZE:
+    case GL_TEXTURE_COORD_ARRAY_SIZE: put(r, Kind::Int, {double(arr->size)}); return true;
+    case GL_VERTEX_ARRAY_TYPE:
+    case GL_NORMAL_ARRAY_TYPE:
+    case GL_COLOR_ARRAY_TYPE:
+    case GL_SECONDARY_COLOR_ARRAY_TYPE:
+    case GL_INDEX_ARRAY_TYPE:
+    case GL_FOG_COORD_ARRAY_TYPE:
+    case GL_TEXTURE_COORD_ARRAY_TYPE: put(r, Kind::Enum, {double(arr->type)}); return true;
     default: put(r, Kind::Int, {double(arr->stride)}); return true;
   }
 }
@@ -343,7 +418,8 @@ static const char kExtensions[] =
     "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
     // buffers, queries, framebuffer objects, window position
-    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_window_pos GL_EXT_framebuffer_object";
+    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_window_pos "
+    "GL_EXT_framebuffer_object";
 
 const GLubyte* glGetString(GLenum name) {
   SGL_OUTSIDE_BEGIN(nullptr);

@@ -46,7 +46,6 @@ OSMesaContext create(GLenum format, GLint alpha, GLint depth, GLint stencil, GLi
 
 }  // namespace
 
-
 extern "C" {
 
 OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext) { return create(format, 8, 24, 8, 0); }
@@ -134,7 +133,8 @@ void OSMesaPixelStore(GLint pname, GLint value) {
 void OSMesaGetIntegerv(GLint pname, GLint* value) {
   OsContext* c = current_os();
   switch (pname) {
-    case OSMESA_MAX_WIDTH: case OSMESA_MAX_HEIGHT: *value = kMaxViewportDim; return;
+    case OSMESA_MAX_WIDTH:
+    case OSMESA_MAX_HEIGHT: *value = kMaxViewportDim; return;
     default: break;
   }
   if (!c) return;
@@ -149,8 +149,7 @@ void OSMesaGetIntegerv(GLint pname, GLint* value) {
   }
 }
 
-GLboolean OSMesaGetDepthBuffer(OSMesaContext handle, GLint* width, GLint* height, GLint* bytesPerValue,
-                               void** buffer) {
+GLboolean OSMesaGetDepthBuffer(OSMesaContext handle, GLint* width, GLint* height, GLint* bytesPerValue, void** buffer) {
   OsContext* c = from_handle(handle);
   if (!c || !window_fb(c->gl).has_depth()) {
     *width = *height = *bytesPerValue = 0;
@@ -208,7 +207,8 @@ void softgl_swap_buffers(OSMesaContext handle) {
   if (!c || !c->buffer) return;
   raster_flush(&c->gl);
   Framebuffer& fb = window_fb(c->gl);
-  for (int y = 0; y < fb.height; ++y) std::memcpy(fb.front_buffer().pixel(0, y), fb.back.pixel(0, y), size_t(fb.width) * 4);
+  for (int y = 0; y < fb.height; ++y)
+    std::memcpy(fb.front_buffer().pixel(0, y), fb.back.pixel(0, y), size_t(fb.width) * 4);
 }
 
 GLboolean softgl_get_front_buffer(OSMesaContext handle, GLint* width, GLint* height, void** buffer) {

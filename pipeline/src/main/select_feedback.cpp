@@ -18,10 +18,8 @@ void select_hit(Context* ctx, double z) {
 }
 
 static void select_write(SelectState& s, GLuint v) {
-  if (s.count < s.size)
-    s.buffer[s.count++] = v;
-  else
-    s.overflow = true;
+  if (s.count < s.size) s.buffer[s.count++] = v;
+  else s.overflow = true;
 }
 
 static GLuint scale_z(double z) { return static_cast<GLuint>(std::llround(z * 4294967295.0)); }
@@ -42,10 +40,8 @@ static void write_hit_record(Context* ctx) {
 
 void feedback_token(Context* ctx, float v) {
   FeedbackState& f = ctx->render_mode.feedback;
-  if (f.count < f.size)
-    f.buffer[f.count++] = v;
-  else
-    f.overflow = true;
+  if (f.count < f.size) f.buffer[f.count++] = v;
+  else f.overflow = true;
 }
 
 void feedback_vertex(Context* ctx, const float win[4], const Vec4& color, const Vec4& tex) {

@@ -17,11 +17,11 @@ void set_current_context(Context* ctx) { t_current = ctx; }
 
 // The evaluator caps (tnl/evaluators.cpp reads them through get_enable).
 static const GLenum kMiscCaps[] = {
-    GL_AUTO_NORMAL,       GL_MAP1_COLOR_4,        GL_MAP1_INDEX,         GL_MAP1_NORMAL,
+    GL_AUTO_NORMAL,          GL_MAP1_COLOR_4,         GL_MAP1_INDEX,           GL_MAP1_NORMAL,
     GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4,
-    GL_MAP1_VERTEX_3,     GL_MAP1_VERTEX_4,       GL_MAP2_COLOR_4,       GL_MAP2_INDEX,
-    GL_MAP2_NORMAL,       GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3,
-    GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3,    GL_MAP2_VERTEX_4,
+    GL_MAP1_VERTEX_3,        GL_MAP1_VERTEX_4,        GL_MAP2_COLOR_4,         GL_MAP2_INDEX,
+    GL_MAP2_NORMAL,          GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3,
+    GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3,        GL_MAP2_VERTEX_4,
 };
 
 void init_context_state(Context* ctx) {
@@ -35,9 +35,14 @@ struct Capability {
   GLenum cap;
   bool* (*slot)(Context*);
 };
-#define SGL_CAP(name, member) {name, [](Context* c) -> bool* { return &c->member; }}
-#define SGL_UNIT_CAP(name, member) \
-  {name, [](Context* c) -> bool* { return &c->texture.unit[c->texture.active].member; }}
+#define SGL_CAP(name, member)                            \
+  {                                                      \
+    name, [](Context* c) -> bool* { return &c->member; } \
+  }
+#define SGL_UNIT_CAP(name, member)                                                       \
+  {                                                                                      \
+    name, [](Context* c) -> bool* { return &c->texture.unit[c->texture.active].member; } \
+  }
 static const Capability kCapabilities[] = {
     SGL_CAP(GL_ALPHA_TEST, color.alpha_test),
     SGL_CAP(GL_BLEND, color.blend),
@@ -126,26 +131,41 @@ static bool valid_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
 
 static bool valid_stencil_op(GLenum op) {
   switch (op) {
-    case GL_KEEP: case GL_ZERO: case GL_REPLACE: case GL_INCR: case GL_DECR:
-    case GL_INVERT: case GL_INCR_WRAP: case GL_DECR_WRAP: return true;
+    case GL_KEEP:
+    case GL_ZERO:
+    case GL_REPLACE:
+    case GL_INCR:
+    case GL_DECR:
+    case GL_INVERT:
+    case GL_INCR_WRAP:
+    case GL_DECR_WRAP: return true;
     default: return false;
   }
 }
 
 static bool valid_blend_factor(GLenum f, bool is_src) {
   switch (f) {
-    case GL_ZERO: case GL_ONE: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
-    case GL_ONE_MINUS_DST_COLOR: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
-    case GL_ONE_MINUS_DST_ALPHA: case GL_CONSTANT_COLOR: case GL_ONE_MINUS_CONSTANT_COLOR:
-    case GL_CONSTANT_ALPHA: case GL_ONE_MINUS_CONSTANT_ALPHA: return true;
+    case GL_ZERO:
+    case GL_ONE:
+    case GL_SRC_COLOR:
+    case GL_ONE_MINUS_SRC_COLOR:
+    case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
+    case GL_SRC_ALPHA:
+    case GL_ONE_MINUS_SRC_ALPHA:
+    case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA:
+    case GL_CONSTANT_COLOR:
+    case GL_ONE_MINUS_CONSTANT_COLOR:
+    case GL_CONSTANT_ALPHA:
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return true;
     case GL_SRC_ALPHA_SATURATE: return is_src;
     default: return false;
   }
 }
 
 static bool valid_blend_eq(GLenum e) {
-  return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT || e == GL_MIN ||
-         e == GL_MAX;
+  return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT || e == GL_MIN || e == GL_MAX;
 }
 
 static bool valid_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
@@ -278,9 +298,7 @@ void glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask) {
     ctx->stencil.face[f].value_mask = mask;
   }
 }
-void glStencilFunc(GLenum func, GLint ref, GLuint mask) {
-  glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask);
-}
+void glStencilFunc(GLenum func, GLint ref, GLuint mask) { glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask); }
 void glStencilOpSeparate(GLenum face, GLenum sfail, GLenum zfail, GLenum zpass) {
   SGL_DLIST(glStencilOpSeparate(face, sfail, zfail, zpass));
   SGL_OUTSIDE_BEGIN();
@@ -497,10 +515,16 @@ void glScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
 // Colour buffers: FRONT_LEFT (internal) and BACK_LEFT (the OSMesa buffer).
 static GLenum check_buffer(GLenum buf, bool for_read) {
   switch (buf) {
-    case GL_FRONT: case GL_BACK: case GL_FRONT_LEFT: case GL_BACK_LEFT: case GL_LEFT: return GL_NO_ERROR;
+    case GL_FRONT:
+    case GL_BACK:
+    case GL_FRONT_LEFT:
+    case GL_BACK_LEFT:
+    case GL_LEFT: return GL_NO_ERROR;
     case GL_FRONT_AND_BACK: return for_read ? GL_INVALID_OPERATION : GL_NO_ERROR;
     case GL_NONE: return for_read ? GL_INVALID_ENUM : GL_NO_ERROR;
-    case GL_RIGHT: case GL_FRONT_RIGHT: case GL_BACK_RIGHT: return GL_INVALID_OPERATION;
+    case GL_RIGHT:
+    case GL_FRONT_RIGHT:
+    case GL_BACK_RIGHT: return GL_INVALID_OPERATION;
     default:
       if (buf >= GL_AUX0 && buf <= GL_AUX3) return GL_INVALID_OPERATION;
       return GL_INVALID_ENUM;

@@ -18,12 +18,12 @@
 
 namespace sgl {
 
-constexpr int kRasterUnits = 4;          // == kMaxTextureUnits (static_assert in raster_pos.cpp)
-constexpr int kMaxPixelMapTable = 256;   // GL_MAX_PIXEL_MAP_TABLE
-constexpr int kMaxNameStackDepth = 64;   // GL_MAX_NAME_STACK_DEPTH
-constexpr int kMaxEvalOrder = 30;        // GL_MAX_EVAL_ORDER
+constexpr int kRasterUnits = 4;         // == kMaxTextureUnits (static_assert in raster_pos.cpp)
+constexpr int kMaxPixelMapTable = 256;  // GL_MAX_PIXEL_MAP_TABLE
+constexpr int kMaxNameStackDepth = 64;  // GL_MAX_NAME_STACK_DEPTH
+constexpr int kMaxEvalOrder = 30;       // GL_MAX_EVAL_ORDER
 
-struct RasterPos {  // GL_CURRENT_BIT
+struct RasterPos {              // GL_CURRENT_BIT
   float win[4] = {0, 0, 0, 1};  // window x, y, z and clip w
   bool valid = true;
   float distance = 0.0f;
@@ -104,9 +104,9 @@ constexpr int kMaxRenderbufferSize = 4096;
 struct Renderbuffer {
   GLenum internal_format = GL_RGBA;
   int width = 0, height = 0;
-  PixelVector<uint8_t> color;     // RGBA8 when colour-renderable
-  PixelVector<uint32_t> depth;    // 24-bit depth when a depth format
-  PixelVector<uint8_t> stencil;   // 8-bit stencil when a stencil format
+  PixelVector<uint8_t> color;    // RGBA8 when colour-renderable
+  PixelVector<uint32_t> depth;   // 24-bit depth when a depth format
+  PixelVector<uint8_t> stencil;  // 8-bit stencil when a stencil format
 };
 
 struct FboAttachment {
@@ -128,8 +128,8 @@ struct RenderModeState {  // glRenderMode, glSelectBuffer, glFeedbackBuffer (sel
 };
 
 struct EvaluatorState {  // glMap*, glMapGrid* (tnl/evaluators.cpp)
-  EvalMap map1[9];   // GL_MAP1_COLOR_4 .. GL_MAP1_VERTEX_4 (0x0D90 + i)
-  EvalMap map2[9];   // GL_MAP2_COLOR_4 .. GL_MAP2_VERTEX_4 (0x0DB0 + i)
+  EvalMap map1[9];       // GL_MAP1_COLOR_4 .. GL_MAP1_VERTEX_4 (0x0D90 + i)
+  EvalMap map2[9];       // GL_MAP2_COLOR_4 .. GL_MAP2_VERTEX_4 (0x0DB0 + i)
   bool maps_initialized = false;
   EvalGrid grid;
 };

@@ -203,7 +203,10 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
   PixelImage img;
   // The unpack happens now, also when compiling (GL 1.5 section 5.4).
   if (pixels) unpack_image(ctx->pixel_store.unpack, w, h, format, type, pixels, &img);
-  else { img.w = 0; img.h = 0; }
+  else {
+    img.w = 0;
+    img.h = 0;
+  }
   if (dlist_active(ctx)) {
     dlist_record(ctx, [img]() { draw_pixels_unpacked(img); });
     return;

@@ -50,9 +50,13 @@ int packed_shift(const PackedType& p, int i) {
 
 int element_bytes(GLenum type) {
   switch (type) {
-    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
-    case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
-    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE: return 1;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT: return 2;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT: return 4;
     default: {
       PackedType p;
       return packed_type(type, &p) ? p.bytes : 0;
@@ -67,11 +71,32 @@ void format_slots(GLenum format, int* slots) {
     case GL_BLUE: slots[0] = 2; break;
     case GL_ALPHA: slots[0] = 3; break;
     case GL_LUMINANCE: slots[0] = -1; break;
-    case GL_LUMINANCE_ALPHA: slots[0] = -1; slots[1] = 3; break;
-    case GL_RGB: slots[0] = 0; slots[1] = 1; slots[2] = 2; break;
-    case GL_BGR: slots[0] = 2; slots[1] = 1; slots[2] = 0; break;
-    case GL_RGBA: slots[0] = 0; slots[1] = 1; slots[2] = 2; slots[3] = 3; break;
-    case GL_BGRA: slots[0] = 2; slots[1] = 1; slots[2] = 0; slots[3] = 3; break;
+    case GL_LUMINANCE_ALPHA:
+      slots[0] = -1;
+      slots[1] = 3;
+      break;
+    case GL_RGB:
+      slots[0] = 0;
+      slots[1] = 1;
+      slots[2] = 2;
+      break;
+    case GL_BGR:
+      slots[0] = 2;
+      slots[1] = 1;
+      slots[2] = 0;
+      break;
+    case GL_RGBA:
+      slots[0] = 0;
+      slots[1] = 1;
+      slots[2] = 2;
+      slots[3] = 3;
+      break;
+    case GL_BGRA:
+      slots[0] = 2;
+      slots[1] = 1;
+      slots[2] = 0;
+      slots[3] = 3;
+      break;
     default: slots[0] = 0; break;  // red, index, stencil, depth
   }
 }
@@ -173,11 +198,19 @@ Addressing addressing(const ClientImage& im) {
 
 int format_components(GLenum format) {
   switch (format) {
-    case GL_COLOR_INDEX: case GL_STENCIL_INDEX: case GL_DEPTH_COMPONENT: case GL_RED: case GL_GREEN:
-    case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: return 1;
+    case GL_COLOR_INDEX:
+    case GL_STENCIL_INDEX:
+    case GL_DEPTH_COMPONENT:
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE: return 1;
     case GL_LUMINANCE_ALPHA: return 2;
-    case GL_RGB: case GL_BGR: return 3;
-    case GL_RGBA: case GL_BGRA: return 4;
+    case GL_RGB:
+    case GL_BGR: return 3;
+    case GL_RGBA:
+    case GL_BGRA: return 4;
     default: return 0;
   }
 }
@@ -251,10 +284,8 @@ void unpack_pixels(const ClientImage& im, const void* data, int stride, float* o
           continue;
         }
         for (int k = 0; k < n; ++k) {
-          if (slots[k] < 0)
-            o[0] = o[1] = o[2] = float(comp[k]);
-          else
-            o[slots[k]] = float(comp[k]);
+          if (slots[k] < 0) o[0] = o[1] = o[2] = float(comp[k]);
+          else o[slots[k]] = float(comp[k]);
         }
       }
     }
@@ -281,23 +312,17 @@ void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFr
           const int bit = ps.skip_pixels + x;
           uint8_t* byte = row + bit / 8;
           const uint8_t m = ps.lsb_first ? uint8_t(1u << (bit % 8)) : uint8_t(0x80u >> (bit % 8));
-          if (long(std::floor(c[0])) & 1)
-            *byte |= m;
-          else
-            *byte &= uint8_t(~m);
+          if (long(std::floor(c[0])) & 1) *byte |= m;
+          else *byte &= uint8_t(~m);
           continue;
         }
         uint8_t* g = row + size_t(x) * a.group;
         double comp[4];
         for (int k = 0; k < n; ++k) {
-          if (!color)
-            comp[k] = c[0];
-          else if (slots[k] >= 0)
-            comp[k] = clamp01(c[slots[k]]);
-          else if (lum == LuminanceFrom::kRed)
-            comp[k] = clamp01(c[0]);
-          else
-            comp[k] = std::min(1.0, double(clamp01(c[0])) + clamp01(c[1]) + clamp01(c[2]));
+          if (!color) comp[k] = c[0];
+          else if (slots[k] >= 0) comp[k] = clamp01(c[slots[k]]);
+          else if (lum == LuminanceFrom::kRed) comp[k] = clamp01(c[0]);
+          else comp[k] = std::min(1.0, double(clamp01(c[0])) + clamp01(c[1]) + clamp01(c[2]));
         }
         if (packed) {
           uint32_t word = 0;
@@ -307,8 +332,7 @@ void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFr
           }
           write_word(g, p.bytes, ps.swap_bytes, word);
         } else {
-          for (int k = 0; k < n; ++k)
-            write_word(g + k * s, s, ps.swap_bytes, element_of(im.type, comp[k], normalized));
+          for (int k = 0; k < n; ++k) write_word(g + k * s, s, ps.swap_bytes, element_of(im.type, comp[k], normalized));
         }
       }
     }

@@ -50,8 +50,7 @@ static ClientImage pixel_path_image(const PixelStore& ps, int w, int h, GLenum f
   return im;
 }
 
-void unpack_image(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* data,
-                  PixelImage* out) {
+void unpack_image(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* data, PixelImage* out) {
   out->w = w;
   out->h = h;
   out->kind = pixel_kind(format);
@@ -72,7 +71,8 @@ void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color)
       std::vector<float> rgba(n * 4);
       for (size_t i = 0; i < n; ++i) {
         float idx = shift_offset(t, img->v[i]);
-        for (int k = 0; k < 4; ++k) rgba[i * 4 + k] = lookup_map(t.maps[GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I + k], idx);
+        for (int k = 0; k < 4; ++k)
+          rgba[i * 4 + k] = lookup_map(t.maps[GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I + k], idx);
       }
       img->v.swap(rgba);
       img->kind = PixelKind::Color;
@@ -83,7 +83,8 @@ void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color)
         float* c = &img->v[i * 4];
         for (int k = 0; k < 4; ++k) c[k] = c[k] * t.scale[k] + t.bias[k];
         if (t.map_color)
-          for (int k = 0; k < 4; ++k) c[k] = lookup_color_map(t.maps[GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I + k], c[k]);
+          for (int k = 0; k < 4; ++k)
+            c[k] = lookup_color_map(t.maps[GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I + k], c[k]);
       }
       break;
     case PixelKind::Stencil:
@@ -139,9 +140,7 @@ void pixel_transfer(Context* ctx, GLenum pname, float v) {
   }
 }
 
-bool map_is_index_valued(GLenum map) {
-  return map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
-}
+bool map_is_index_valued(GLenum map) { return map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S; }
 
 void pixel_map(Context* ctx, GLenum map, GLsizei n, const float* values) {
   if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) SGL_ERROR(GL_INVALID_ENUM, );
@@ -204,8 +203,7 @@ void glPixelMapusv(GLenum map, GLsizei n, const GLushort* values) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0 || n > kMaxPixelMapTable) SGL_ERROR(GL_INVALID_VALUE, );
   std::vector<float> f(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i)
-    f[i] = map_is_index_valued(map) ? float(values[i]) : float(values[i]) / 65535.0f;
+  for (int i = 0; i < n; ++i) f[i] = map_is_index_valued(map) ? float(values[i]) : float(values[i]) / 65535.0f;
   glPixelMapfv(map, n, f.data());
 }
 

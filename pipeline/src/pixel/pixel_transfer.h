@@ -31,8 +31,7 @@ struct PixelImage {
 PixelKind pixel_kind(GLenum format);
 
 // unpack_pixels/pack_pixels (pixel_pack.h) for the pixel path's images.
-void unpack_image(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* data,
-                  PixelImage* out);
+void unpack_image(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* data, PixelImage* out);
 // Packs img (kind must fit format) as format/type; colour is clamped to [0, 1]
 // and converted (LUMINANCE = R + G + B, clamped) here.
 void pack_image(const PixelStore& ps, const PixelImage& img, GLenum format, GLenum type, void* data);

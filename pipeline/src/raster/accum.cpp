@@ -68,7 +68,8 @@ __attribute__((target("avx2"))) int accum_row_avx2(GLenum op, float value, int16
   const __m128i aor = _mm_set1_epi32(int(alpha_or));
   int i = 0;
   for (; i + 8 <= n; i += 8) {
-    const __m256 av = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i))));
+    const __m256 av =
+        _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i))));
     if (op == GL_RETURN) {
       // float_to_u8(a / 32767 * value): NaN and <= 0 give 0
       __m256 c = _mm256_mul_ps(_mm256_div_ps(av, scale), val);
@@ -118,8 +119,8 @@ SGL_AVX512 inline __m256i to_accum16(__m512 v) {
   const __m512 mag = _mm512_abs_ps(s);
   const __m512i t = _mm512_cvttps_epi32(mag);
   const __m512 frac = _mm512_sub_ps(mag, _mm512_cvtepi32_ps(t));
-  __m512i r = _mm512_mask_add_epi32(t, _mm512_cmp_ps_mask(frac, _mm512_set1_ps(0.5f), _CMP_GE_OQ), t,
-                                    _mm512_set1_epi32(1));
+  __m512i r =
+      _mm512_mask_add_epi32(t, _mm512_cmp_ps_mask(frac, _mm512_set1_ps(0.5f), _CMP_GE_OQ), t, _mm512_set1_epi32(1));
   r = _mm512_mask_sub_epi32(r, sign, _mm512_setzero_si512(), r);
   return _mm512_cvtsepi32_epi16(r);
 }
@@ -131,7 +132,8 @@ SGL_AVX512 int accum_row_avx512(GLenum op, float value, int16_t* a, const uint8_
   const double inv_scale = 1.0 / 32767.0, inv_255 = 1.0 / 255.0;
   int i = 0;
   for (; i + 16 <= n; i += 16) {
-    const __m512 av = div16(_mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + i))), inv_scale);
+    const __m512 av =
+        div16(_mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + i))), inv_scale);
     if (op == GL_RETURN) {
       // float_to_u8(a / 32767 * value): NaN and <= 0 give 0
       __m512 c = _mm512_mul_ps(av, val);
@@ -220,8 +222,7 @@ extern "C" {
 void glAccum(GLenum op, GLfloat value) {
   SGL_DLIST(glAccum(op, value));
   SGL_OUTSIDE_BEGIN();
-  if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD)
-    SGL_ERROR(GL_INVALID_ENUM, );
+  if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD) SGL_ERROR(GL_INVALID_ENUM, );
   Framebuffer& fb = ctx->fb;
   if (fb.accum.empty()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (!fb.back.data) return;

@@ -24,8 +24,8 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
       break;
     default: break;  // GL_NONE
   }
-  fs.color_sum = ctx->fog.color_sum ||
-                 (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
+  fs.color_sum =
+      ctx->fog.color_sum || (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
   fs.back_face = back_face;
   fs.texturing = choose_textures(ctx, fs.tex, fs.tex_target);
   fs.lod_units = 0;

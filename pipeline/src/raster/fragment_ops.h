@@ -14,9 +14,9 @@ struct Fragment {
   double z;  // window z, offset applied, not yet clamped
   Vec4 color;
   Vec4 secondary;
-  Vec4 texcoord[kMaxTextureUnits];  // texturing
-  float fogcoord;                   // fog
-  float coverage = 1.0f;            // antialiasing: multiplies alpha (GL 1.5 3.12)
+  Vec4 texcoord[kMaxTextureUnits];            // texturing
+  float fogcoord;                             // fog
+  float coverage = 1.0f;                      // antialiasing: multiplies alpha (GL 1.5 3.12)
   float tex_deriv[kMaxTextureUnits][6] = {};  // d(s/q,t/q,r/q)/dx, /dy for the LOD
 };
 
@@ -25,11 +25,11 @@ struct FragmentState {
   ColorBuffer* buffers[2];
   int nbuffers;
   bool color_sum;
-  bool back_face;  // selects the back stencil state
-  bool texturing;  // some unit has an enabled, complete texture
+  bool back_face;                        // selects the back stencil state
+  bool texturing;                        // some unit has an enabled, complete texture
   TextureObject* tex[kMaxTextureUnits];  // per unit, null when off (chosen per primitive)
   int tex_target[kMaxTextureUnits];
-  bool fog;        // GL_FOG
+  bool fog;            // GL_FOG
   unsigned lod_units;  // bit u: unit u's texture needs the level of detail (mipmaps or min != mag filter)
 };
 
@@ -66,8 +66,8 @@ void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, 
 // alpha: the blending the SIMD spans do in vectors.
 inline bool blend_is_over(const ColorBufferState& cb) {
   return cb.blend_src_rgb == GL_SRC_ALPHA && cb.blend_dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
-         cb.blend_src_a == GL_SRC_ALPHA && cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA &&
-         cb.blend_eq_rgb == GL_FUNC_ADD && cb.blend_eq_a == GL_FUNC_ADD;
+         cb.blend_src_a == GL_SRC_ALPHA && cb.blend_dst_a == GL_ONE_MINUS_SRC_ALPHA && cb.blend_eq_rgb == GL_FUNC_ADD &&
+         cb.blend_eq_a == GL_FUNC_ADD;
 }
 
 // Exposed for unit tests.

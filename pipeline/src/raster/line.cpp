@@ -20,9 +20,8 @@ namespace sgl {
 // each pixel's coverage comes from a 4x4 grid of samples and multiplies the
 // fragment's alpha. Attributes are taken at the pixel centre's projection
 // onto the segment; the stipple pattern advances one bit per pixel of length.
-static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const RasterVertex& a,
-                                  const RasterVertex& b, const RasterVertex* flat, double z_offset,
-                                  uint32_t* stipple_counter) {
+static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const RasterVertex& a, const RasterVertex& b,
+                                  const RasterVertex* flat, double z_offset, uint32_t* stipple_counter) {
   const double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
   const double len = std::sqrt(dx * dx + dy * dy);
   const double ux = dx / len, uy = dy / len;
@@ -73,9 +72,8 @@ static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const R
   *stipple_counter += static_cast<uint32_t>(std::lround(len));
 }
 
-void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a,
-                    const RasterVertex& b, const RasterVertex* flat, double z_offset,
-                    uint32_t* stipple_counter) {
+void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a, const RasterVertex& b,
+                    const RasterVertex* flat, double z_offset, uint32_t* stipple_counter) {
   double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
   if (dx == 0.0 && dy == 0.0) return;
   if (ctx->line.smooth) {

@@ -29,8 +29,8 @@ struct TriangleSetup {
   // pixel-centre coordinates. A sample is inside when E_i + bias_i >= 0 for
   // all i (bias -1 excludes samples exactly on non-top-left edges).
   int64_t a[3], b[3], c[3], bias[3];
-  int64_t area2;                // twice the area, in fixed point squared (> 0)
-  int minx, miny, maxx, maxy;   // pixel bounding box, max exclusive
+  int64_t area2;               // twice the area, in fixed point squared (> 0)
+  int minx, miny, maxx, maxy;  // pixel bounding box, max exclusive
   // Window z plane, z = z0 + dzdx * (x - x0) + dzdy * (y - y0), from the
   // unsnapped float window coordinates in double (the snapped fixed-point
   // vertices would tilt the plane by up to slope / 512). z_plane false:
@@ -43,19 +43,18 @@ struct TriangleSetup {
   // (and l2 alike, l0 = 1 - l1 - l2), so colours and coordinates agree with
   // z and do not jump with the 1/256-pixel snapping of a sliver's vertices.
   double l1a, l1x, l1y, l2a, l2x, l2y;
-  double z_offset;              // polygon offset, window z units
+  double z_offset;  // polygon offset, window z units
   bool front;
   bool flat;
   Vec4 flat_color, flat_secondary;
 };
 
 // Returns false for degenerate (zero-area) or off-screen triangles.
-bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1,
-                    const RasterVertex* v2, TriangleSetup* s);
+bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1, const RasterVertex* v2,
+                    TriangleSetup* s);
 // Setup + rasterize over the whole drawable (scissor applied).
-void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0,
-                        const RasterVertex* v1, const RasterVertex* v2, bool front,
-                        const RasterVertex* flat, double z_offset);
+void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0, const RasterVertex* v1,
+                        const RasterVertex* v2, bool front, const RasterVertex* flat, double z_offset);
 // The fast path of a set-up triangle (triangle_fast.cpp): when its fragments
 // need only the depth and stencil tests, blending and an RGBA8 write, queues
 // its job and returns true.
@@ -63,12 +62,10 @@ bool rasterize_fast(Context* ctx, const FragmentState& fs, const TriangleSetup& 
 
 // Line segment a -> b. stipple_counter carries the line-stipple position
 // across the segments of a strip.
-void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a,
-                    const RasterVertex& b, const RasterVertex* flat, double z_offset,
-                    uint32_t* stipple_counter);
+void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a, const RasterVertex& b,
+                    const RasterVertex* flat, double z_offset, uint32_t* stipple_counter);
 
-void rasterize_point(Context* ctx, const FragmentState& fs, const RasterVertex& v, float size,
-                     double z_offset);
+void rasterize_point(Context* ctx, const FragmentState& fs, const RasterVertex& v, float size, double z_offset);
 
 // Pixel rectangle that fragments may touch (drawable intersected with scissor).
 void drawable_rect(const Context* ctx, int* x0, int* y0, int* x1, int* y1);

@@ -186,8 +186,8 @@ struct RasterQueue {
   };
   JobRows rows[kRingJobs];
   // producer side
-  int64_t written = 0;      // jobs filled
-  int64_t known_done = 0;   // a lower bound of lead_done (reading it each job would move its line)
+  int64_t written = 0;     // jobs filled
+  int64_t known_done = 0;  // a lower bound of lead_done (reading it each job would move its line)
   // shared, each on its own cache line
   alignas(64) std::atomic<int64_t> published{0};  // jobs the lead may run
   alignas(64) std::atomic<int64_t> cut{0};        // the lead's next job, | kHalf once split
@@ -207,7 +207,8 @@ struct RasterQueue {
   std::vector<std::thread> workers;
 
   explicit RasterQueue(int n)
-      : threads(n), ring_jobs(n ? kRingJobs : 1),
+      : threads(n),
+        ring_jobs(n ? kRingJobs : 1),
         ring(static_cast<RasterJob*>(alloc_pixels(ring_jobs * sizeof(RasterJob)))) {
     std::uninitialized_default_construct_n(ring, ring_jobs);
     for (int p = 1; p < threads; ++p)
@@ -338,8 +339,7 @@ struct RasterQueue {
     publish();
     split_end.store(E);
     int64_t c = cut.load();
-    while (!cut.compare_exchange_weak(c, c | kHalf)) {
-    }
+    while (!cut.compare_exchange_weak(c, c | kHalf)) {}
     const int64_t S = c;  // the lead has started every job before S, and no other
     if (S < E) {
       if (threads > 2) {

@@ -44,7 +44,7 @@ struct FastTri {
   StencilFace sface;
   uint8_t sref;
   uint8_t* stencil_buf;
-  bool no_color;  // colour mask all off: depth and stencil only
+  bool no_color;    // colour mask all off: depth and stencil only
   bool alpha_test;  // GL_ALPHA_TEST (scalar spans; the function and reference in *cb)
   bool z_inside;    // window z (with the offset) in (0, 1) at every covered pixel
   ColorBuffer buf;
@@ -104,7 +104,7 @@ struct AccumJob {
   float value;
   int16_t* accum;  // 4 per pixel, row length `width`
   int width;
-  ColorBuffer src;  // GL_ACCUM / GL_LOAD
+  ColorBuffer src;     // GL_ACCUM / GL_LOAD
   ColorBuffer dst[2];  // GL_RETURN
   int ndst;
   bool mask[4];
@@ -116,7 +116,7 @@ void run_accum(const AccumJob& a, int x0, int y0, int x1, int y1);
 // cache lines of the 2 KiB slot), so that few lines move between cores.
 struct alignas(64) RasterJob {  // whole cache lines: no line shared by two jobs
   enum Kind { kFast, kGeneral, kClear, kAccum } kind;
-  RowsFn fn;  // kFast: the span loops
+  RowsFn fn;           // kFast: the span loops
   int x0, y0, x1, y1;  // pixels touched, max exclusive
   TriangleSetup setup;
   FastTri tri;

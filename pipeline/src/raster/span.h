@@ -12,8 +12,8 @@ namespace sgl {
 
 // Barycentric weights at the centre of pixel (x, y): from the unsnapped
 // plane (z_plane), else from the edge functions e (fixed point).
-inline void barycentrics(const TriangleSetup& s, double inv_area, int64_t e0, int64_t e1, int64_t e2, int x,
-                         int y, double* l0, double* l1, double* l2) {
+inline void barycentrics(const TriangleSetup& s, double inv_area, int64_t e0, int64_t e1, int64_t e2, int x, int y,
+                         double* l0, double* l1, double* l2) {
   if (s.z_plane) {
     const double px = x + 0.5, py = y + 0.5;
     *l1 = s.l1a + s.l1x * px + s.l1y * py;
@@ -34,9 +34,7 @@ inline bool edges_exact(int64_t e0, int64_t e1, int64_t e2, int64_t st0, int64_t
          std::llabs(e2) + n * std::llabs(st2) < kExact;
 }
 
-inline bool stipple_pass(const uint32_t* rows, int x, int y) {
-  return (rows[y & 31] >> (31 - (x & 31))) & 1u;
-}
+inline bool stipple_pass(const uint32_t* rows, int x, int y) { return (rows[y & 31] >> (31 - (x & 31))) & 1u; }
 
 // The pixels [*xa, *xb) of a row, within [x0, x1), whose centres pass all
 // three edge functions; e[i] is edge i at the centre of pixel x0. Exact

@@ -17,7 +17,6 @@
 namespace sgl {
 namespace {
 
-
 // A unit's texture as the loops read it, and its coordinates' terms: s, t,
 // q (components 0, 1, 3) at A, and B - A, C - A, in double.
 struct TexRead {
@@ -26,10 +25,10 @@ struct TexRead {
   const TextureImage* im;
   int level, w, h, b;
   GLenum wrap_s, wrap_t;
-  bool linear;  // GL_LINEAR (both filters), else GL_NEAREST (no level of detail)
-  bool lod;     // the level of detail decides (fs.lod_units): sample_texture does
+  bool linear;          // GL_LINEAR (both filters), else GL_NEAREST (no level of detail)
+  bool lod;             // the level of detail decides (fs.lod_units): sample_texture does
   double nx[4], ny[4];  // interpolate_triangle_extras' Nx, Ny: the screen derivatives' terms
-  GLenum base;  // texture_env_base_format
+  GLenum base;          // texture_env_base_format
   double ta[4], tb[4], tc[4];
 };
 
@@ -69,10 +68,10 @@ struct TexTri {
   TexRead tr[kMaxTextureUnits];
   int nunits = 0;
   double inv_area;
-  float dB[4], dC[4];          // B - A, C - A of the primary colour
-  double f0, fb, fc;           // the fog coordinate's terms
+  float dB[4], dC[4];  // B - A, C - A of the primary colour
+  double f0, fb, fc;   // the fog coordinate's terms
   bool depth_on, depth_write, stencil_on;
-  bool alpha_first;            // the alpha test needs the colour before the other tests
+  bool alpha_first;  // the alpha test needs the colour before the other tests
   GLenum depth_func;
   const StencilFace* sf;
   uint8_t sref;
@@ -157,10 +156,8 @@ __attribute__((always_inline)) inline void textured_row(const GeneralTri& g, con
     double l0, l1, l2;
     barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
     double z;
-    if (s.z_plane)
-      z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
-    else
-      z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+    if (s.z_plane) z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
+    else z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
     // the fragment's colour as process_fragment_ops has it before its tests
     auto shade = [&]() __attribute__((always_inline)) {
       const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
@@ -286,11 +283,10 @@ __attribute__((always_inline)) inline void for_each_span(const GeneralTri& g, co
 __attribute__((always_inline)) inline void textured_rows_body(const GeneralTri& g, int x0, int y0, int x1, int y1) {
   TexTri t;
   setup_tex_tri(g, &t);
-  for_each_span(g, t, x0, y0, x1, y1,
-                [&](int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint8_t* srow, uint32_t* drow,
-                    uint8_t* crow) __attribute__((always_inline)) {
-                  textured_row(g, t, y, xa, xb, e0, e1, e2, srow, drow, crow);
-                });
+  for_each_span(
+      g, t, x0, y0, x1, y1,
+      [&](int y, int xa, int xb, int64_t e0, int64_t e1, int64_t e2, uint8_t* srow, uint32_t* drow, uint8_t* crow)
+          __attribute__((always_inline)) { textured_row(g, t, y, xa, xb, e0, e1, e2, srow, drow, crow); });
 }
 
 }  // namespace

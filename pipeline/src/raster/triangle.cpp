@@ -48,8 +48,8 @@ double triangle_depth_slope(const RasterVertex& a, const RasterVertex& b, const 
   return std::max(std::fabs(dzdx), std::fabs(dzdy));
 }
 
-bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1,
-                    const RasterVertex* v2, TriangleSetup* s) {
+bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1, const RasterVertex* v2,
+                    TriangleSetup* s) {
   const RasterVertex* v[3] = {v0, v1, v2};
   int64_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
@@ -219,10 +219,8 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
         barycentrics(s, inv_area, e[0], e[1], e[2], x, y, &l0, &l1, &l2);
         f.x = x;
         f.y = y;
-        if (s.z_plane)
-          f.z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
-        else
-          f.z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+        if (s.z_plane) f.z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
+        else f.z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
         if (!s.flat) {
           // Perspective-correct weights of B and C; attributes as
           // a_A + p1 (a_B - a_A) + p2 (a_C - a_A) so constants stay exact.
@@ -243,9 +241,8 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
   }
 }
 
-void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0,
-                        const RasterVertex* v1, const RasterVertex* v2, bool front,
-                        const RasterVertex* flat, double z_offset) {
+void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0, const RasterVertex* v1,
+                        const RasterVertex* v2, bool front, const RasterVertex* flat, double z_offset) {
   TriangleSetup s;
   if (!setup_triangle(ctx, v0, v1, v2, &s)) return;
   s.front = front;

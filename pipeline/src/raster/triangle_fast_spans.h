@@ -40,8 +40,6 @@ inline bool depth_pass(uint32_t z, uint32_t d) {
   else return true;
 }
 
-
-
 // GL_FOG in the span loops: the fog coordinate with the perspective weights
 // and operations of interpolate_triangle_extras, then apply_fog on the
 // unclamped colour, as process_fragment_ops does.
@@ -131,7 +129,7 @@ __attribute__((target("avx2"))) inline void store4(T* p, bool full, __m128i m, _
 // triangles: cheaper than row_span's divisions; the same pixels).
 template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, int xb, int64_t e0, int64_t e1,
-                                                int64_t e2, uint32_t* dp, uint8_t* row, uint8_t* srow, bool edges) {
+                                               int64_t e2, uint32_t* dp, uint8_t* row, uint8_t* srow, bool edges) {
   constexpr bool kBary = SMOOTH || FOG;  // per-pixel perspective weights
   const TriangleSetup& s = *t.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
@@ -196,11 +194,10 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
     const bool full = x + 4 <= xb;
     const __m128i xi = _mm_add_epi32(_mm_set1_epi32(x), lane);
     __m128i pass = _mm_cmplt_epi32(xi, xbv);  // lanes inside the span
-    if (edges) {  // e + bias >= 0 on all three edges (exact integers in double)
-      const __m256d in = _mm256_and_pd(
-          _mm256_and_pd(_mm256_cmp_pd(_mm256_add_pd(ev0, bias0), zero, _CMP_GE_OQ),
-                        _mm256_cmp_pd(_mm256_add_pd(ev1, bias1), zero, _CMP_GE_OQ)),
-          _mm256_cmp_pd(_mm256_add_pd(ev2, bias2), zero, _CMP_GE_OQ));
+    if (edges) {                              // e + bias >= 0 on all three edges (exact integers in double)
+      const __m256d in = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(_mm256_add_pd(ev0, bias0), zero, _CMP_GE_OQ),
+                                                     _mm256_cmp_pd(_mm256_add_pd(ev1, bias1), zero, _CMP_GE_OQ)),
+                                       _mm256_cmp_pd(_mm256_add_pd(ev2, bias2), zero, _CMP_GE_OQ));
       pass = _mm_and_si128(pass, mask32(in));
       if (_mm_testz_si128(pass, pass)) continue;
     }
@@ -208,7 +205,7 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
     // four channel vectors
     __m128 c[4];
     // the perspective weights of the four pixels
-    auto weights = [&](__m256d* w0, __m256d* w1, __m256d* w2) __attribute__((target("avx2"), always_inline)) {
+    auto weights = [&](__m256d * w0, __m256d * w1, __m256d * w2) __attribute__((target("avx2"), always_inline)) {
       __m256d l0, l1, l2;
       if (s.z_plane) {  // barycentrics(): the same operations lane by lane
         const __m256d px = _mm256_add_pd(_mm256_cvtepi32_pd(xi), half);
@@ -241,8 +238,8 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
         if constexpr (FOG) {  // fogged()
           const __m256d invW = _mm256_and_pd(_mm256_div_pd(one, W), _mm256_cmp_pd(W, zero, _CMP_NEQ_UQ));
           const __m256d p1 = _mm256_mul_pd(w1, invW), p2 = _mm256_mul_pd(w2, invW);
-          const __m128 coord = _mm256_cvtpd_ps(
-              _mm256_add_pd(_mm256_add_pd(fog0, _mm256_mul_pd(p1, fog1)), _mm256_mul_pd(p2, fog2)));
+          const __m128 coord =
+              _mm256_cvtpd_ps(_mm256_add_pd(_mm256_add_pd(fog0, _mm256_mul_pd(p1, fog1)), _mm256_mul_pd(p2, fog2)));
           const __m128 z = _mm_and_ps(coord, abs_mask);
           __m128 f;
           if (fog_flat) {
@@ -252,7 +249,8 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
           } else {
             alignas(16) float zl[4], fl[4];
             _mm_store_ps(zl, z);
-            for (int k = 0; k < 4; ++k) fl[k] = fog_factor(t.fog->mode, zl[k], t.fog->density, t.fog->start, t.fog->end);
+            for (int k = 0; k < 4; ++k)
+              fl[k] = fog_factor(t.fog->mode, zl[k], t.fog->density, t.fog->start, t.fog->end);
             f = _mm_load_ps(fl);
           }
           const __m128 g = _mm_sub_ps(onef, f);
@@ -343,7 +341,8 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
           __m256 v = _mm256_add_ps(_mm256_add_ps(a2[h], _mm256_mul_ps(P1, db2[h])), _mm256_mul_ps(P2, dc2[h]));
           v = _mm256_blendv_ps(v, one8, _mm256_cmp_ps(v, one8, _CMP_GT_OQ));  // clamp01x4
           v = _mm256_blendv_ps(v, _mm256_setzero_ps(), _mm256_cmp_ps(v, _mm256_setzero_ps(), _CMP_LT_OQ));
-          const __m256i u = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, f255x8), half8)), byte8);
+          const __m256i u =
+              _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(v, f255x8), half8)), byte8);
           acc = _mm256_or_si256(acc, _mm256_sllv_epi32(u, shift2[h]));
         }
         const __m128i word = _mm_or_si128(_mm256_castsi256_si128(acc), _mm256_extracti128_si256(acc, 1));
@@ -387,8 +386,6 @@ __attribute__((target("avx2"))) bool span_avx2(const FastTri& t, int y, int xa, 
   return true;
 }
 #endif
-
-
 
 template <int M, bool DW, bool SMOOTH, bool BLEND, bool FOG>
 void fast_rows(const FastTri& t, int x0, int y0, int x1, int y1) {

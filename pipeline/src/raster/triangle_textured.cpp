@@ -54,9 +54,7 @@ bool textured_rows_eight_lanes(const Context* ctx, const FragmentState& fs) {
 }
 namespace {
 
-void textured_rows_plain(const GeneralTri& g, int x0, int y0, int x1, int y1) {
-  textured_rows_body(g, x0, y0, x1, y1);
-}
+void textured_rows_plain(const GeneralTri& g, int x0, int y0, int x1, int y1) { textured_rows_body(g, x0, y0, x1, y1); }
 
 #if defined(__x86_64__)
 __attribute__((target("avx2"))) void textured_rows_avx2(const GeneralTri& g, int x0, int y0, int x1, int y1) {
@@ -65,7 +63,6 @@ __attribute__((target("avx2"))) void textured_rows_avx2(const GeneralTri& g, int
 #endif
 
 }  // namespace
-
 
 void rasterize_textured_rows(const GeneralTri& g, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)

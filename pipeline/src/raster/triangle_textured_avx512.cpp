@@ -163,10 +163,10 @@ SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __
     m &= _mm256_cmpge_epi32_mask(i, lo) & _mm256_cmplt_epi32_mask(i, _mm256_set1_epi32(im.w + im.b)) &
          _mm256_cmpge_epi32_mask(j, lo) & _mm256_cmplt_epi32_mask(j, _mm256_set1_epi32(im.h + im.b));
   }
-  const __m256i idx = _mm256_slli_epi32(
-      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(j, bv), _mm256_set1_epi32(im.width)),
-                       _mm256_add_epi32(i, bv)),
-      2);
+  const __m256i idx =
+      _mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(j, bv), _mm256_set1_epi32(im.width)),
+                                         _mm256_add_epi32(i, bv)),
+                        2);
   for (int c = 0; c < 4; ++c)
     out[c] = _mm256_mmask_i32gather_ps(_mm256_set1_ps(im.border.v[c]), m, idx, im.texels + c, 4);
 }
@@ -221,8 +221,8 @@ SGL_AVX512 __attribute__((always_inline)) inline void merge8(C8* out, __mmask8 m
 
 // texture_lod and sample_texture of a 2D colour texture on eight lanes (the
 // lanes of m): d[0], d[1], d[3], d[4] are the derivatives of s and t
-SGL_AVX512 __attribute__((always_inline)) inline void sample_mip8(const TexRead& r, const Tex8& x, __mmask8 m,
-                                                                  __m256 s, __m256 t, const __m256 d[6], C8* out) {
+SGL_AVX512 __attribute__((always_inline)) inline void sample_mip8(const TexRead& r, const Tex8& x, __mmask8 m, __m256 s,
+                                                                  __m256 t, const __m256 d[6], C8* out) {
   const TextureParams& p = r.obj->params;
   const int base = r.level, q = r.obj->max_level_used;
   const Img8& b0 = x.lv[base];
@@ -250,8 +250,8 @@ SGL_AVX512 __attribute__((always_inline)) inline void sample_mip8(const TexRead&
     const int l = __builtin_ctz(n);
     lg[l] = std::log2(rl[l]);
   }
-  __m256 lambda = _mm256_mask_mov_ps(_mm256_set1_ps(-1000.0f), need_log,
-                                     _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_load_ps(lg)));
+  __m256 lambda =
+      _mm256_mask_mov_ps(_mm256_set1_ps(-1000.0f), need_log, _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_load_ps(lg)));
   lambda = clamp_ps8(_mm256_add_ps(lambda, _mm256_set1_ps(x.bias)), p.min_lod, p.max_lod);
   // lanes that skipped log2 get -1000 + bias, clamped: at most the clamped
   // bias, <= c as their lambda is
@@ -267,13 +267,15 @@ SGL_AVX512 __attribute__((always_inline)) inline void sample_mip8(const TexRead&
   }
   if (!mn) return;
   switch (p.min_filter) {
-    case GL_NEAREST: case GL_LINEAR: {
+    case GL_NEAREST:
+    case GL_LINEAR: {
       C8 v;
       sample_level8(r, b0, p.min_filter == GL_LINEAR, mn, s, t, &v);
       merge8(out, mn, v);
       break;
     }
-    case GL_NEAREST_MIPMAP_NEAREST: case GL_LINEAR_MIPMAP_NEAREST: {
+    case GL_NEAREST_MIPMAP_NEAREST:
+    case GL_LINEAR_MIPMAP_NEAREST: {
       // lambda <= 0.5 ? base : base + ceil(lambda + 0.5) - 1, at most q
       const __m256i up = _mm256_cvttps_epi32(
           _mm256_roundscale_ps(_mm256_add_ps(lambda, _mm256_set1_ps(0.5f)), _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
@@ -291,9 +293,8 @@ SGL_AVX512 __attribute__((always_inline)) inline void sample_mip8(const TexRead&
     }
     default: {  // *_MIPMAP_LINEAR
       const bool lin = p.min_filter == GL_LINEAR_MIPMAP_LINEAR;
-      const __mmask8 top =
-          mn & _mm256_cmp_ps_mask(_mm256_add_ps(_mm256_set1_ps(float(base)), lambda), _mm256_set1_ps(float(q)),
-                                  _CMP_GE_OQ);
+      const __mmask8 top = mn & _mm256_cmp_ps_mask(_mm256_add_ps(_mm256_set1_ps(float(base)), lambda),
+                                                   _mm256_set1_ps(float(q)), _CMP_GE_OQ);
       if (top) {
         C8 v;
         sample_level8(r, x.lv[q], lin, top, s, t, &v);
@@ -308,8 +309,7 @@ SGL_AVX512 __attribute__((always_inline)) inline void sample_mip8(const TexRead&
         C8 t1, t2, v;
         sample_level8(r, x.lv[L], lin, lm, s, t, &t1);
         sample_level8(r, x.lv[L + 1], lin, lm, s, t, &t2);
-        for (int k = 0; k < 4; ++k)
-          v.v[k] = _mm256_add_ps(_mm256_mul_ps(nfrac, t1.v[k]), _mm256_mul_ps(frac, t2.v[k]));
+        for (int k = 0; k < 4; ++k) v.v[k] = _mm256_add_ps(_mm256_mul_ps(nfrac, t1.v[k]), _mm256_mul_ps(frac, t2.v[k]));
         merge8(out, lm, v);
       });
       break;
@@ -340,8 +340,7 @@ SGL_AVX512 __attribute__((always_inline)) inline C8 texture_function8(GLenum mod
         for (int k = 0; k < 3; ++k) r.v[k] = ct.v[k];
       } else if (base == GL_RGBA) {
         const __m256 na = _mm256_sub_ps(one, ct.v[3]);
-        for (int k = 0; k < 3; ++k)
-          r.v[k] = _mm256_add_ps(_mm256_mul_ps(cf.v[k], na), _mm256_mul_ps(ct.v[k], ct.v[3]));
+        for (int k = 0; k < 3; ++k) r.v[k] = _mm256_add_ps(_mm256_mul_ps(cf.v[k], na), _mm256_mul_ps(ct.v[k], ct.v[3]));
       }
       break;
     case GL_BLEND:
@@ -352,8 +351,7 @@ SGL_AVX512 __attribute__((always_inline)) inline C8 texture_function8(GLenum mod
       if (base == GL_INTENSITY)
         r.v[3] = _mm256_add_ps(_mm256_mul_ps(cf.v[3], _mm256_sub_ps(one, ct.v[3])),
                                _mm256_mul_ps(_mm256_set1_ps(cc.v[3]), ct.v[3]));
-      else if (has_alpha)
-        r.v[3] = _mm256_mul_ps(cf.v[3], ct.v[3]);
+      else if (has_alpha) r.v[3] = _mm256_mul_ps(cf.v[3], ct.v[3]);
       break;
     case GL_ADD:
       if (has_rgb)
@@ -443,15 +441,15 @@ SGL_AVX512 __attribute__((always_inline)) inline C8 texture_combine8(const TexEn
   if (dot3_rgba)
     r.v[3] = clamp01x8(_mm256_mul_ps(r.v[3], _mm256_set1_ps(env.alpha_scale)));  // alpha from the dot product
   else
-    r.v[3] = clamp01x8(_mm256_mul_ps(combine_fn8(env.combine_alpha, arg_a[0], arg_a[1], arg_a[2]),
-                                     _mm256_set1_ps(env.alpha_scale)));
+    r.v[3] = clamp01x8(
+        _mm256_mul_ps(combine_fn8(env.combine_alpha, arg_a[0], arg_a[1], arg_a[2]), _mm256_set1_ps(env.alpha_scale)));
   return r;
 }
 
 // The covered pixels [xa, xb) of row y, eight at a time; false (nothing
 // touched) when the edge values would not stay exact in double.
-SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8* x8, int y, int xa, int xb,
-                               int64_t e0, int64_t e1, int64_t e2, uint8_t* srow, uint32_t* drow, uint8_t* crow) {
+SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8* x8, int y, int xa, int xb, int64_t e0,
+                               int64_t e1, int64_t e2, uint8_t* srow, uint32_t* drow, uint8_t* crow) {
   const TriangleSetup& s = *g.s;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
   if (!edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) return false;
@@ -469,8 +467,8 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
   const __m512d inc0 = _mm512_set1_pd(double(8 * st0)), inc1 = _mm512_set1_pd(double(8 * st1)),
                 inc2 = _mm512_set1_pd(double(8 * st2));
   const double py = y + 0.5;
-  const Bary8 bary = {_mm512_set1_pd(s.l1a), _mm512_set1_pd(s.l1x), _mm512_set1_pd(s.l1y * py),
-                      _mm512_set1_pd(s.l2a), _mm512_set1_pd(s.l2x), _mm512_set1_pd(s.l2y * py),
+  const Bary8 bary = {_mm512_set1_pd(s.l1a),     _mm512_set1_pd(s.l1x), _mm512_set1_pd(s.l1y * py),
+                      _mm512_set1_pd(s.l2a),     _mm512_set1_pd(s.l2x), _mm512_set1_pd(s.l2y * py),
                       _mm512_set1_pd(t.inv_area)};
   const __m512d qa = _mm512_set1_pd(A.q), qb = _mm512_set1_pd(B.q), qc = _mm512_set1_pd(C.q);
   const __m512d dmax = _mm512_set1_pd(double(kDepthMax));
@@ -504,8 +502,9 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
       if (!s.flat) {
         const __m256 p1 = _mm512_cvtpd_ps(_mm512_mul_pd(w1, inv)), p2 = _mm512_cvtpd_ps(_mm512_mul_pd(w2, inv));
         for (int k = 0; k < 4; ++k)
-          primary.v[k] = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(A.color[k]), _mm256_mul_ps(p1, _mm256_set1_ps(t.dB[k]))),
-                                       _mm256_mul_ps(p2, _mm256_set1_ps(t.dC[k])));
+          primary.v[k] =
+              _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(A.color[k]), _mm256_mul_ps(p1, _mm256_set1_ps(t.dB[k]))),
+                            _mm256_mul_ps(p2, _mm256_set1_ps(t.dC[k])));
       } else {
         for (int k = 0; k < 4; ++k) primary.v[k] = _mm256_set1_ps(s.flat_color[k]);
       }
@@ -520,8 +519,9 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
         const TexRead& r = t.tr[n];
         const Tex8& xr = x8[n];
         auto coord = [&](int k) SGL_AVX512 {
-          return _mm512_cvtpd_ps(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(r.ta[k]), _mm512_mul_pd(q1, _mm512_set1_pd(r.tb[k]))),
-                                               _mm512_mul_pd(q2, _mm512_set1_pd(r.tc[k]))));
+          return _mm512_cvtpd_ps(
+              _mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(r.ta[k]), _mm512_mul_pd(q1, _mm512_set1_pd(r.tb[k]))),
+                            _mm512_mul_pd(q2, _mm512_set1_pd(r.tc[k]))));
         };
         const __m256 tc0 = coord(0), tc1 = coord(1), tc3 = coord(3);
         const __m256 q = _mm256_mask_mov_ps(onef, _mm256_cmp_ps_mask(tc3, zerof, _CMP_NEQ_UQ), tc3);
@@ -553,12 +553,12 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
           __m256 dv[6];
           dv[2] = dv[5] = zerof;
           for (int k = 0; k < 2; ++k) {
-            const __m512d dx = _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.nx[k]), nq),
-                                                           _mm512_mul_pd(N[k], _mm512_set1_pd(r.nx[3]))),
-                                             inv2);
-            const __m512d dy = _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.ny[k]), nq),
-                                                           _mm512_mul_pd(N[k], _mm512_set1_pd(r.ny[3]))),
-                                             inv2);
+            const __m512d dx = _mm512_mul_pd(
+                _mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.nx[k]), nq), _mm512_mul_pd(N[k], _mm512_set1_pd(r.nx[3]))),
+                inv2);
+            const __m512d dy = _mm512_mul_pd(
+                _mm512_sub_pd(_mm512_mul_pd(_mm512_set1_pd(r.ny[k]), nq), _mm512_mul_pd(N[k], _mm512_set1_pd(r.ny[3]))),
+                inv2);
             dv[k] = _mm256_maskz_mov_ps(has_q, _mm512_cvtpd_ps(dx));
             dv[3 + k] = _mm256_maskz_mov_ps(has_q, _mm512_cvtpd_ps(dy));
           }
@@ -588,8 +588,9 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
         else c = texture_function8(env.mode, t.tr[n].base, c, unit_tex[u], env.color);
       }
       if (fog) {  // apply_fog lane by lane, at the fog coordinate
-        const __m256 fc = _mm512_cvtpd_ps(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(t.f0), _mm512_mul_pd(q1, _mm512_set1_pd(t.fb))),
-                                                        _mm512_mul_pd(q2, _mm512_set1_pd(t.fc))));
+        const __m256 fc =
+            _mm512_cvtpd_ps(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(t.f0), _mm512_mul_pd(q1, _mm512_set1_pd(t.fb))),
+                                          _mm512_mul_pd(q2, _mm512_set1_pd(t.fc))));
         alignas(32) float fl[8], cl[4][8];
         _mm256_store_ps(fl, fc);
         for (int k = 0; k < 4; ++k) _mm256_store_ps(cl[k], c.v[k]);
@@ -611,14 +612,16 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
     __m256i zi = _mm256_setzero_si256();
     if (depth_on) {
       const __m512d z =
-          s.z_plane ? _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(s.z0),
-                                                                _mm512_mul_pd(_mm512_set1_pd(s.dzdx),
-                                                                              _mm512_sub_pd(px, _mm512_set1_pd(s.x0)))),
-                                                  _mm512_set1_pd(s.dzdy * (py - s.y0))),
-                                    _mm512_set1_pd(s.z_offset))
-                    : _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(A.z), _mm512_mul_pd(l1, _mm512_set1_pd(B.z - A.z))),
-                                                  _mm512_mul_pd(l2, _mm512_set1_pd(C.z - A.z))),
-                                    _mm512_set1_pd(s.z_offset));
+          s.z_plane
+              ? _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(s.z0),
+                                                          _mm512_mul_pd(_mm512_set1_pd(s.dzdx),
+                                                                        _mm512_sub_pd(px, _mm512_set1_pd(s.x0)))),
+                                            _mm512_set1_pd(s.dzdy * (py - s.y0))),
+                              _mm512_set1_pd(s.z_offset))
+              : _mm512_add_pd(
+                    _mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(A.z), _mm512_mul_pd(l1, _mm512_set1_pd(B.z - A.z))),
+                                  _mm512_mul_pd(l2, _mm512_set1_pd(C.z - A.z))),
+                    _mm512_set1_pd(s.z_offset));
       // depth_to_u24: <= 0 -> 0, >= 1 -> max, NaN -> 0, else z * max + 0.5 truncated
       zi = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(z, dmax), half));
       zi = _mm256_maskz_mov_epi32(_mm512_cmp_pd_mask(z, zero, _CMP_GT_OQ), zi);

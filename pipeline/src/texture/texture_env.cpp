@@ -21,8 +21,8 @@ bool choose_textures(Context* ctx, TextureObject** tex, int* target) {
   return any;
 }
 
-static Vec4 combine_source(GLenum src, const Vec4& tex, const Vec4& previous, const Vec4& primary,
-                           const Vec4& constant, const Vec4* unit_tex, const bool* unit_ok) {
+static Vec4 combine_source(GLenum src, const Vec4& tex, const Vec4& previous, const Vec4& primary, const Vec4& constant,
+                           const Vec4* unit_tex, const bool* unit_ok) {
   switch (src) {
     case GL_TEXTURE: return tex;
     case GL_CONSTANT: return constant;
@@ -99,7 +99,8 @@ Vec4 texture_combine(const TexEnvState& env, const Vec4& tex, const Vec4& previo
   return r;
 }
 
-Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, const Fragment& f, const Vec4& primary) {
+Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, const Fragment& f,
+                     const Vec4& primary) {
   Vec4 tex[kMaxTextureUnits];
   bool ok[kMaxTextureUnits];
   GLenum base[kMaxTextureUnits];
@@ -139,9 +140,14 @@ namespace {
 
 bool valid_combine_fn(GLenum f, bool rgb) {
   switch (f) {
-    case GL_REPLACE: case GL_MODULATE: case GL_ADD: case GL_ADD_SIGNED: case GL_INTERPOLATE: case GL_SUBTRACT:
-      return true;
-    case GL_DOT3_RGB: case GL_DOT3_RGBA: return rgb;
+    case GL_REPLACE:
+    case GL_MODULATE:
+    case GL_ADD:
+    case GL_ADD_SIGNED:
+    case GL_INTERPOLATE:
+    case GL_SUBTRACT: return true;
+    case GL_DOT3_RGB:
+    case GL_DOT3_RGBA: return rgb;
     default: return false;
   }
 }
@@ -171,31 +177,40 @@ void tex_env(Context* ctx, GLenum target, GLenum pname, const float* fv, const G
       env.mode = e;
       break;
     case GL_TEXTURE_ENV_COLOR:
-      for (int i = 0; i < 4; ++i)
-        env.color[i] = clamp01(fv ? fv[i] : float((2.0 * iv[i] + 1.0) / 4294967295.0));
+      for (int i = 0; i < 4; ++i) env.color[i] = clamp01(fv ? fv[i] : float((2.0 * iv[i] + 1.0) / 4294967295.0));
       break;
-    case GL_COMBINE_RGB: case GL_COMBINE_ALPHA:
+    case GL_COMBINE_RGB:
+    case GL_COMBINE_ALPHA:
       if (!valid_combine_fn(e, pname == GL_COMBINE_RGB)) SGL_ERROR(GL_INVALID_ENUM, );
       (pname == GL_COMBINE_RGB ? env.combine_rgb : env.combine_alpha) = e;
       break;
-    case GL_SOURCE0_RGB: case GL_SOURCE1_RGB: case GL_SOURCE2_RGB:
+    case GL_SOURCE0_RGB:
+    case GL_SOURCE1_RGB:
+    case GL_SOURCE2_RGB:
       if (!valid_source(e)) SGL_ERROR(GL_INVALID_ENUM, );
       env.source_rgb[pname - GL_SOURCE0_RGB] = e;
       break;
-    case GL_SOURCE0_ALPHA: case GL_SOURCE1_ALPHA: case GL_SOURCE2_ALPHA:
+    case GL_SOURCE0_ALPHA:
+    case GL_SOURCE1_ALPHA:
+    case GL_SOURCE2_ALPHA:
       if (!valid_source(e)) SGL_ERROR(GL_INVALID_ENUM, );
       env.source_alpha[pname - GL_SOURCE0_ALPHA] = e;
       break;
-    case GL_OPERAND0_RGB: case GL_OPERAND1_RGB: case GL_OPERAND2_RGB:
+    case GL_OPERAND0_RGB:
+    case GL_OPERAND1_RGB:
+    case GL_OPERAND2_RGB:
       if (e != GL_SRC_COLOR && e != GL_ONE_MINUS_SRC_COLOR && e != GL_SRC_ALPHA && e != GL_ONE_MINUS_SRC_ALPHA)
         SGL_ERROR(GL_INVALID_ENUM, );
       env.operand_rgb[pname - GL_OPERAND0_RGB] = e;
       break;
-    case GL_OPERAND0_ALPHA: case GL_OPERAND1_ALPHA: case GL_OPERAND2_ALPHA:
+    case GL_OPERAND0_ALPHA:
+    case GL_OPERAND1_ALPHA:
+    case GL_OPERAND2_ALPHA:
       if (e != GL_SRC_ALPHA && e != GL_ONE_MINUS_SRC_ALPHA) SGL_ERROR(GL_INVALID_ENUM, );
       env.operand_alpha[pname - GL_OPERAND0_ALPHA] = e;
       break;
-    case GL_RGB_SCALE: case GL_ALPHA_SCALE:
+    case GL_RGB_SCALE:
+    case GL_ALPHA_SCALE:
       if (f0 != 1.0f && f0 != 2.0f && f0 != 4.0f) SGL_ERROR(GL_INVALID_VALUE, );
       (pname == GL_RGB_SCALE ? env.rgb_scale : env.alpha_scale) = f0;
       break;
@@ -220,22 +235,23 @@ void get_tex_env(Context* ctx, GLenum target, GLenum pname, T* out) {
       for (int i = 0; i < 4; ++i) {
         if constexpr (std::is_same_v<T, GLint>)
           out[i] = static_cast<GLint>((double(env.color[i]) * 4294967295.0 - 1.0) / 2.0);
-        else
-          out[i] = env.color[i];
+        else out[i] = env.color[i];
       }
       break;
     case GL_COMBINE_RGB: put(env.combine_rgb); break;
     case GL_COMBINE_ALPHA: put(env.combine_alpha); break;
-    case GL_SOURCE0_RGB: case GL_SOURCE1_RGB: case GL_SOURCE2_RGB: put(env.source_rgb[pname - GL_SOURCE0_RGB]); break;
-    case GL_SOURCE0_ALPHA: case GL_SOURCE1_ALPHA: case GL_SOURCE2_ALPHA:
-      put(env.source_alpha[pname - GL_SOURCE0_ALPHA]);
-      break;
-    case GL_OPERAND0_RGB: case GL_OPERAND1_RGB: case GL_OPERAND2_RGB:
-      put(env.operand_rgb[pname - GL_OPERAND0_RGB]);
-      break;
-    case GL_OPERAND0_ALPHA: case GL_OPERAND1_ALPHA: case GL_OPERAND2_ALPHA:
-      put(env.operand_alpha[pname - GL_OPERAND0_ALPHA]);
-      break;
+    case GL_SOURCE0_RGB:
+    case GL_SOURCE1_RGB:
+    case GL_SOURCE2_RGB: put(env.source_rgb[pname - GL_SOURCE0_RGB]); break;
+    case GL_SOURCE0_ALPHA:
+    case GL_SOURCE1_ALPHA:
+    case GL_SOURCE2_ALPHA: put(env.source_alpha[pname - GL_SOURCE0_ALPHA]); break;
+    case GL_OPERAND0_RGB:
+    case GL_OPERAND1_RGB:
+    case GL_OPERAND2_RGB: put(env.operand_rgb[pname - GL_OPERAND0_RGB]); break;
+    case GL_OPERAND0_ALPHA:
+    case GL_OPERAND1_ALPHA:
+    case GL_OPERAND2_ALPHA: put(env.operand_alpha[pname - GL_OPERAND0_ALPHA]); break;
     case GL_RGB_SCALE: put(env.rgb_scale); break;
     case GL_ALPHA_SCALE: put(env.alpha_scale); break;
     default: SGL_ERROR(GL_INVALID_ENUM, );

@@ -24,8 +24,8 @@ Vec4 apply_texturing(const TexEnvState* const* env, const FragmentState& fs, con
 // colour (inline: the textured span loops inline it).
 inline Vec4 clamp4(const Vec4& v) { return vec4(clamp01(v[0]), clamp01(v[1]), clamp01(v[2]), clamp01(v[3])); }
 
-__attribute__((always_inline)) inline Vec4 texture_function(GLenum mode, GLenum base, const Vec4& cf,
-                                                            const Vec4& ct, const Vec4& cc) {
+__attribute__((always_inline)) inline Vec4 texture_function(GLenum mode, GLenum base, const Vec4& cf, const Vec4& ct,
+                                                            const Vec4& cc) {
   Vec4 r = cf;
   const bool has_rgb = base != GL_ALPHA;
   const bool has_alpha = base == GL_ALPHA || base == GL_LUMINANCE_ALPHA || base == GL_INTENSITY || base == GL_RGBA;

@@ -63,26 +63,58 @@ static bool alloc_texels(TextureImage& im, size_t texels, bool always = false) {
 
 GLenum base_internal_format(GLenum f) {
   switch (f) {
-    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16: case GL_COMPRESSED_ALPHA:
-      return GL_ALPHA;
-    case 1: case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12: case GL_LUMINANCE16:
-    case GL_COMPRESSED_LUMINANCE:
-      return GL_LUMINANCE;
-    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2:
-    case GL_LUMINANCE8_ALPHA8: case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12:
-    case GL_LUMINANCE16_ALPHA16: case GL_COMPRESSED_LUMINANCE_ALPHA:
-      return GL_LUMINANCE_ALPHA;
-    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
-    case GL_COMPRESSED_INTENSITY:
-      return GL_INTENSITY;
-    case 3: case GL_RGB: case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGB12:
-    case GL_RGB16: case GL_COMPRESSED_RGB:
-      return GL_RGB;
-    case 4: case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
-    case GL_RGBA12: case GL_RGBA16: case GL_COMPRESSED_RGBA:
-      return GL_RGBA;
-    case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
-      return GL_DEPTH_COMPONENT;
+    case GL_ALPHA:
+    case GL_ALPHA4:
+    case GL_ALPHA8:
+    case GL_ALPHA12:
+    case GL_ALPHA16:
+    case GL_COMPRESSED_ALPHA: return GL_ALPHA;
+    case 1:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE4:
+    case GL_LUMINANCE8:
+    case GL_LUMINANCE12:
+    case GL_LUMINANCE16:
+    case GL_COMPRESSED_LUMINANCE: return GL_LUMINANCE;
+    case 2:
+    case GL_LUMINANCE_ALPHA:
+    case GL_LUMINANCE4_ALPHA4:
+    case GL_LUMINANCE6_ALPHA2:
+    case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4:
+    case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16:
+    case GL_COMPRESSED_LUMINANCE_ALPHA: return GL_LUMINANCE_ALPHA;
+    case GL_INTENSITY:
+    case GL_INTENSITY4:
+    case GL_INTENSITY8:
+    case GL_INTENSITY12:
+    case GL_INTENSITY16:
+    case GL_COMPRESSED_INTENSITY: return GL_INTENSITY;
+    case 3:
+    case GL_RGB:
+    case GL_R3_G3_B2:
+    case GL_RGB4:
+    case GL_RGB5:
+    case GL_RGB8:
+    case GL_RGB10:
+    case GL_RGB12:
+    case GL_RGB16:
+    case GL_COMPRESSED_RGB: return GL_RGB;
+    case 4:
+    case GL_RGBA:
+    case GL_RGBA2:
+    case GL_RGBA4:
+    case GL_RGB5_A1:
+    case GL_RGBA8:
+    case GL_RGB10_A2:
+    case GL_RGBA12:
+    case GL_RGBA16:
+    case GL_COMPRESSED_RGBA: return GL_RGBA;
+    case GL_DEPTH_COMPONENT:
+    case GL_DEPTH_COMPONENT16:
+    case GL_DEPTH_COMPONENT24:
+    case GL_DEPTH_COMPONENT32: return GL_DEPTH_COMPONENT;
     default: return 0;
   }
 }
@@ -99,17 +131,36 @@ static void to_internal(GLenum base, const float* in, float* out) {
   auto q8 = [](float v) { return std::round(clamp01(v) * 255.0f) / 255.0f; };
   float r = q8(in[0]), g = q8(in[1]), b = q8(in[2]), a = q8(in[3]);
   switch (base) {
-    case GL_ALPHA: out[0] = out[1] = out[2] = 0.0f; out[3] = a; break;
-    case GL_LUMINANCE: out[0] = out[1] = out[2] = r; out[3] = 1.0f; break;
-    case GL_LUMINANCE_ALPHA: out[0] = out[1] = out[2] = r; out[3] = a; break;
+    case GL_ALPHA:
+      out[0] = out[1] = out[2] = 0.0f;
+      out[3] = a;
+      break;
+    case GL_LUMINANCE:
+      out[0] = out[1] = out[2] = r;
+      out[3] = 1.0f;
+      break;
+    case GL_LUMINANCE_ALPHA:
+      out[0] = out[1] = out[2] = r;
+      out[3] = a;
+      break;
     case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = r; break;
-    case GL_RGB: out[0] = r; out[1] = g; out[2] = b; out[3] = 1.0f; break;
+    case GL_RGB:
+      out[0] = r;
+      out[1] = g;
+      out[2] = b;
+      out[3] = 1.0f;
+      break;
     case GL_DEPTH_COMPONENT: {
       float dz = float(std::round(double(clamp01(in[0])) * kDepthMax) / kDepthMax);
       out[0] = out[1] = out[2] = out[3] = dz;
       break;
     }
-    default: out[0] = r; out[1] = g; out[2] = b; out[3] = a; break;
+    default:
+      out[0] = r;
+      out[1] = g;
+      out[2] = b;
+      out[3] = a;
+      break;
   }
 }
 
@@ -122,7 +173,7 @@ void generate_mipmaps(TextureObject* t, int face) {
   const TextureImage& b = t->image[face][base];
   if (!b.defined()) return;
   int q = std::min(base + floor_log2(std::max({b.width - 2 * b.border, dims > 1 ? b.height - 2 * b.border : 1,
-                                                dims > 2 ? b.depth - 2 * b.border : 1, 1})),
+                                               dims > 2 ? b.depth - 2 * b.border : 1, 1})),
                    std::min(t->params.max_level, kMaxTextureLevels - 1));
   for (int l = base + 1; l <= q; ++l) {
     const TextureImage& src = t->image[face][l - 1];
@@ -414,25 +465,25 @@ void with_tight_unpack(Context* ctx, F fn) {
   ctx->pixel_store.unpack = saved;
 }
 
-#define SGL_DLIST_IMAGE(w, h, d, format, type, pixels, call_with_img)                        \
-  do {                                                                                       \
-    ::sgl::Context* dl_ctx_ = ::sgl::current_context();                                      \
-    if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {                                           \
-      ListImage img_;                                                                        \
-      bool ok_ = list_image(dl_ctx_, w, h, d, format, type, pixels, &img_);                  \
-      if (!ok_) {                                                                            \
-        img_.format = format;                                                                \
-        img_.type = type;                                                                    \
-      }                                                                                      \
-      ::sgl::dlist_record(dl_ctx_, [=]() {                                                   \
-        ::sgl::Context* c_ = ::sgl::current_context();                                       \
-        if (!c_) return;                                                                     \
-        const GLvoid* px_ = ok_ ? static_cast<const GLvoid*>(img_.rgba.data()) : nullptr;    \
-        GLenum fmt_ = img_.format, typ_ = img_.type;                                         \
-        with_tight_unpack(c_, [&] { call_with_img; });                                       \
-      });                                                                                    \
-      return;                                                                                \
-    }                                                                                        \
+#define SGL_DLIST_IMAGE(w, h, d, format, type, pixels, call_with_img)                     \
+  do {                                                                                    \
+    ::sgl::Context* dl_ctx_ = ::sgl::current_context();                                   \
+    if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {                                        \
+      ListImage img_;                                                                     \
+      bool ok_ = list_image(dl_ctx_, w, h, d, format, type, pixels, &img_);               \
+      if (!ok_) {                                                                         \
+        img_.format = format;                                                             \
+        img_.type = type;                                                                 \
+      }                                                                                   \
+      ::sgl::dlist_record(dl_ctx_, [=]() {                                                \
+        ::sgl::Context* c_ = ::sgl::current_context();                                    \
+        if (!c_) return;                                                                  \
+        const GLvoid* px_ = ok_ ? static_cast<const GLvoid*>(img_.rgba.data()) : nullptr; \
+        GLenum fmt_ = img_.format, typ_ = img_.type;                                      \
+        with_tight_unpack(c_, [&] { call_with_img; });                                    \
+      });                                                                                 \
+      return;                                                                             \
+    }                                                                                     \
   } while (0)
 
 }  // namespace
@@ -452,15 +503,13 @@ void glTexImage2D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, 
     tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
     return;
   }
-  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels,
-                  glTexImage2D(target, level, ifmt, w, h, border, fmt_, typ_, px_));
+  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels, glTexImage2D(target, level, ifmt, w, h, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
 }
-void glTexImage3D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLsizei d, GLint border,
-                  GLenum format, GLenum type, const GLvoid* pixels) {
-  SGL_DLIST_IMAGE(w, h, d, format, type, pixels,
-                  glTexImage3D(target, level, ifmt, w, h, d, border, fmt_, typ_, px_));
+void glTexImage3D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format,
+                  GLenum type, const GLvoid* pixels) {
+  SGL_DLIST_IMAGE(w, h, d, format, type, pixels, glTexImage3D(target, level, ifmt, w, h, d, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 3, target, level, ifmt, w, h, d, border, format, type, pixels);
 }
@@ -470,17 +519,15 @@ void glTexSubImage1D(GLenum target, GLint level, GLint xo, GLsizei w, GLenum for
   SGL_GET_CTX();
   tex_sub_image(ctx, 1, target, level, xo, 0, 0, w, 1, 1, format, type, pixels);
 }
-void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format,
-                     GLenum type, const GLvoid* pixels) {
-  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels,
-                  glTexSubImage2D(target, level, xo, yo, w, h, fmt_, typ_, px_));
+void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                     const GLvoid* pixels) {
+  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels, glTexSubImage2D(target, level, xo, yo, w, h, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 2, target, level, xo, yo, 0, w, h, 1, format, type, pixels);
 }
 void glTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d,
                      GLenum format, GLenum type, const GLvoid* pixels) {
-  SGL_DLIST_IMAGE(w, h, d, format, type, pixels,
-                  glTexSubImage3D(target, level, xo, yo, zo, w, h, d, fmt_, typ_, px_));
+  SGL_DLIST_IMAGE(w, h, d, format, type, pixels, glTexSubImage3D(target, level, xo, yo, zo, w, h, d, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 3, target, level, xo, yo, zo, w, h, d, format, type, pixels);
 }
@@ -490,8 +537,7 @@ void glCopyTexImage1D(GLenum target, GLint level, GLenum ifmt, GLint x, GLint y,
   SGL_GET_CTX();
   copy_tex_image(ctx, 1, target, level, ifmt, x, y, w, 1, border);
 }
-void glCopyTexImage2D(GLenum target, GLint level, GLenum ifmt, GLint x, GLint y, GLsizei w, GLsizei h,
-                      GLint border) {
+void glCopyTexImage2D(GLenum target, GLint level, GLenum ifmt, GLint x, GLint y, GLsizei w, GLsizei h, GLint border) {
   SGL_DLIST(glCopyTexImage2D(target, level, ifmt, x, y, w, h, border));
   SGL_GET_CTX();
   copy_tex_image(ctx, 2, target, level, ifmt, x, y, w, h, border);
@@ -531,10 +577,27 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
     const float* s = &im.texels[i * 4];
     float* o = &rgba[i * 4];
     switch (im.base_format) {
-      case GL_ALPHA: o[0] = o[1] = o[2] = 0; o[3] = s[3]; break;
-      case GL_LUMINANCE: case GL_INTENSITY: o[0] = s[0]; o[1] = o[2] = 0; o[3] = 1; break;
-      case GL_LUMINANCE_ALPHA: o[0] = s[0]; o[1] = o[2] = 0; o[3] = s[3]; break;
-      case GL_RGB: o[0] = s[0]; o[1] = s[1]; o[2] = s[2]; o[3] = 1; break;
+      case GL_ALPHA:
+        o[0] = o[1] = o[2] = 0;
+        o[3] = s[3];
+        break;
+      case GL_LUMINANCE:
+      case GL_INTENSITY:
+        o[0] = s[0];
+        o[1] = o[2] = 0;
+        o[3] = 1;
+        break;
+      case GL_LUMINANCE_ALPHA:
+        o[0] = s[0];
+        o[1] = o[2] = 0;
+        o[3] = s[3];
+        break;
+      case GL_RGB:
+        o[0] = s[0];
+        o[1] = s[1];
+        o[2] = s[2];
+        o[3] = 1;
+        break;
       default: std::memcpy(o, s, sizeof(float) * 4); break;
     }
   }

@@ -16,13 +16,20 @@ namespace sgl {
 
 int texture_target_index(GLenum target) {
   switch (target) {
-    case GL_TEXTURE_1D: case GL_PROXY_TEXTURE_1D: return kTex1D;
-    case GL_TEXTURE_2D: case GL_PROXY_TEXTURE_2D: return kTex2D;
-    case GL_TEXTURE_3D: case GL_PROXY_TEXTURE_3D: return kTex3D;
-    case GL_TEXTURE_CUBE_MAP: case GL_PROXY_TEXTURE_CUBE_MAP:
-    case GL_TEXTURE_CUBE_MAP_POSITIVE_X: case GL_TEXTURE_CUBE_MAP_NEGATIVE_X:
-    case GL_TEXTURE_CUBE_MAP_POSITIVE_Y: case GL_TEXTURE_CUBE_MAP_NEGATIVE_Y:
-    case GL_TEXTURE_CUBE_MAP_POSITIVE_Z: case GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: return kTexCube;
+    case GL_TEXTURE_1D:
+    case GL_PROXY_TEXTURE_1D: return kTex1D;
+    case GL_TEXTURE_2D:
+    case GL_PROXY_TEXTURE_2D: return kTex2D;
+    case GL_TEXTURE_3D:
+    case GL_PROXY_TEXTURE_3D: return kTex3D;
+    case GL_TEXTURE_CUBE_MAP:
+    case GL_PROXY_TEXTURE_CUBE_MAP:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_X:
+    case GL_TEXTURE_CUBE_MAP_NEGATIVE_X:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Y:
+    case GL_TEXTURE_CUBE_MAP_NEGATIVE_Y:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Z:
+    case GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: return kTexCube;
     default: return -1;
   }
 }
@@ -128,13 +135,11 @@ namespace {
 // ---- parameters ------------------------------------------------------------
 
 bool valid_wrap(GLenum w) {
-  return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_CLAMP_TO_BORDER ||
-         w == GL_MIRRORED_REPEAT;
+  return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_CLAMP_TO_BORDER || w == GL_MIRRORED_REPEAT;
 }
 
 bool valid_param_target(GLenum target) {
-  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D ||
-         target == GL_TEXTURE_CUBE_MAP;
+  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D || target == GL_TEXTURE_CUBE_MAP;
 }
 
 int param_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1; }
@@ -157,19 +162,21 @@ void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bo
       if (e != GL_NEAREST && e != GL_LINEAR) SGL_ERROR(GL_INVALID_ENUM, );
       tp.mag_filter = e;
       break;
-    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R:
+    case GL_TEXTURE_WRAP_S:
+    case GL_TEXTURE_WRAP_T:
+    case GL_TEXTURE_WRAP_R:
       if (!valid_wrap(e)) SGL_ERROR(GL_INVALID_ENUM, );
       (pname == GL_TEXTURE_WRAP_S ? tp.wrap_s : pname == GL_TEXTURE_WRAP_T ? tp.wrap_t : tp.wrap_r) = e;
       break;
     case GL_TEXTURE_BORDER_COLOR:
-      for (int i = 0; i < 4; ++i)
-        tp.border_color[i] = clamp01(ints ? float((2.0 * ip[i] + 1.0) / 4294967295.0) : p[i]);
+      for (int i = 0; i < 4; ++i) tp.border_color[i] = clamp01(ints ? float((2.0 * ip[i] + 1.0) / 4294967295.0) : p[i]);
       break;
     case GL_TEXTURE_PRIORITY: tp.priority = clamp01(ints ? float(ip[0]) : p[0]); break;
     case GL_TEXTURE_MIN_LOD: tp.min_lod = ints ? float(ip[0]) : p[0]; break;
     case GL_TEXTURE_MAX_LOD: tp.max_lod = ints ? float(ip[0]) : p[0]; break;
     case GL_TEXTURE_LOD_BIAS: tp.lod_bias = ints ? float(ip[0]) : p[0]; break;
-    case GL_TEXTURE_BASE_LEVEL: case GL_TEXTURE_MAX_LEVEL: {
+    case GL_TEXTURE_BASE_LEVEL:
+    case GL_TEXTURE_MAX_LEVEL: {
       float v = ints ? float(ip[0]) : p[0];
       if (v < 0) SGL_ERROR(GL_INVALID_VALUE, );
       (pname == GL_TEXTURE_BASE_LEVEL ? tp.base_level : tp.max_level) = int(v);
@@ -210,8 +217,7 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
       for (int i = 0; i < 4; ++i) {
         if constexpr (std::is_same_v<T, GLint>)
           out[i] = static_cast<GLint>((double(tp.border_color[i]) * 4294967295.0 - 1.0) / 2.0);
-        else
-          out[i] = tp.border_color[i];
+        else out[i] = tp.border_color[i];
       }
       break;
     case GL_TEXTURE_PRIORITY: put(tp.priority); break;
@@ -239,7 +245,9 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
   const GLenum b = im.base_format;
   auto has = [&](int c) {  // 0..3 RGBA, 4 luminance, 5 intensity, 6 depth
     switch (c) {
-      case 0: case 1: case 2: return b == GL_RGB || b == GL_RGBA;
+      case 0:
+      case 1:
+      case 2: return b == GL_RGB || b == GL_RGBA;
       case 3: return b == GL_ALPHA || b == GL_LUMINANCE_ALPHA || b == GL_RGBA;
       case 4: return b == GL_LUMINANCE || b == GL_LUMINANCE_ALPHA;
       case 5: return b == GL_INTENSITY;
@@ -316,8 +324,10 @@ void glBindTexture(GLenum target, GLuint name) {
   SGL_DLIST(glBindTexture(target, name));
   SGL_OUTSIDE_BEGIN();
   int t = texture_target_index(target);
-  if (t < 0 || target != (t == kTex1D ? GL_TEXTURE_1D : t == kTex2D ? GL_TEXTURE_2D
-                          : t == kTex3D ? GL_TEXTURE_3D : GL_TEXTURE_CUBE_MAP))
+  if (t < 0 || target != (t == kTex1D   ? GL_TEXTURE_1D
+                          : t == kTex2D ? GL_TEXTURE_2D
+                          : t == kTex3D ? GL_TEXTURE_3D
+                                        : GL_TEXTURE_CUBE_MAP))
     SGL_ERROR(GL_INVALID_ENUM, );
   if (name != 0) {
     auto& slot = ctx->textures.objects[name];

@@ -37,7 +37,8 @@ Vec4 texture_border_texel(const TextureObject& t, GLenum base) {
     case GL_ALPHA: return vec4(0, 0, 0, c[3]);
     case GL_LUMINANCE: return vec4(c[0], c[0], c[0], 1);
     case GL_LUMINANCE_ALPHA: return vec4(c[0], c[0], c[0], c[3]);
-    case GL_INTENSITY: case GL_DEPTH_COMPONENT: return vec4(c[0], c[0], c[0], c[0]);
+    case GL_INTENSITY:
+    case GL_DEPTH_COMPONENT: return vec4(c[0], c[0], c[0], c[0]);
     case GL_RGB: return vec4(c[0], c[1], c[2], 1);
     default: return c;
   }
@@ -121,8 +122,8 @@ Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, fl
   for (int dk = 0; dk < (dims > 2 ? 2 : 1); ++dk)
     for (int dj = 0; dj < (dims > 1 ? 2 : 1); ++dj)
       for (int di = 0; di < 2; ++di) {
-        float wgt = (di ? a : 1.0f - a) * (dims > 1 ? (dj ? bb : 1.0f - bb) : 1.0f) *
-                    (dims > 2 ? (dk ? g : 1.0f - g) : 1.0f);
+        float wgt =
+            (di ? a : 1.0f - a) * (dims > 1 ? (dj ? bb : 1.0f - bb) : 1.0f) * (dims > 2 ? (dk ? g : 1.0f - g) : 1.0f);
         if (wgt == 0.0f) continue;
         Vec4 v = fetch(t, im, di ? i1 : i0, dj ? j1 : j0, dk ? k1 : k0, dims, compare, ref);
         for (int c = 0; c < 4; ++c) out[c] += wgt * v[c];
@@ -135,16 +136,37 @@ void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* 
   float sc, tc, ma;
   if (ax >= ay && ax >= az) {
     ma = ax;
-    if (rx >= 0) { *face = 0; sc = -rz; tc = -ry; }
-    else { *face = 1; sc = rz; tc = -ry; }
+    if (rx >= 0) {
+      *face = 0;
+      sc = -rz;
+      tc = -ry;
+    } else {
+      *face = 1;
+      sc = rz;
+      tc = -ry;
+    }
   } else if (ay >= az) {
     ma = ay;
-    if (ry >= 0) { *face = 2; sc = rx; tc = rz; }
-    else { *face = 3; sc = rx; tc = -rz; }
+    if (ry >= 0) {
+      *face = 2;
+      sc = rx;
+      tc = rz;
+    } else {
+      *face = 3;
+      sc = rx;
+      tc = -rz;
+    }
   } else {
     ma = az;
-    if (rz >= 0) { *face = 4; sc = rx; tc = -ry; }
-    else { *face = 5; sc = -rx; tc = -ry; }
+    if (rz >= 0) {
+      *face = 4;
+      sc = rx;
+      tc = -ry;
+    } else {
+      *face = 5;
+      sc = -rx;
+      tc = -ry;
+    }
   }
   if (ma == 0.0f) ma = 1.0f;
   *s = 0.5f * (sc / ma + 1.0f);
@@ -166,8 +188,8 @@ Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float
   const bool depth = t.image[0][base].base_format == GL_DEPTH_COMPONENT;
   const bool compare = depth && p.compare_mode == GL_COMPARE_R_TO_TEXTURE;
   // 3.8.9: the mag/min switch-over point c
-  float c = (p.mag_filter == GL_LINEAR && (p.min_filter == GL_NEAREST_MIPMAP_NEAREST ||
-                                           p.min_filter == GL_NEAREST_MIPMAP_LINEAR))
+  float c = (p.mag_filter == GL_LINEAR &&
+             (p.min_filter == GL_NEAREST_MIPMAP_NEAREST || p.min_filter == GL_NEAREST_MIPMAP_LINEAR))
                 ? 0.5f
                 : 0.0f;
   Vec4 out;
@@ -175,14 +197,14 @@ Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float
     out = sample_level(t, face, base, p.mag_filter, s, tc, r, dims, compare, ref);
   } else {
     switch (p.min_filter) {
-      case GL_NEAREST: case GL_LINEAR:
-        out = sample_level(t, face, base, p.min_filter, s, tc, r, dims, compare, ref);
-        break;
-      case GL_NEAREST_MIPMAP_NEAREST: case GL_LINEAR_MIPMAP_NEAREST: {
+      case GL_NEAREST:
+      case GL_LINEAR: out = sample_level(t, face, base, p.min_filter, s, tc, r, dims, compare, ref); break;
+      case GL_NEAREST_MIPMAP_NEAREST:
+      case GL_LINEAR_MIPMAP_NEAREST: {
         int lvl = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
         lvl = std::min(lvl, q);
-        out = sample_level(t, face, lvl, p.min_filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR, s, tc,
-                           r, dims, compare, ref);
+        out = sample_level(t, face, lvl, p.min_filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR, s, tc, r,
+                           dims, compare, ref);
         break;
       }
       default: {  // *_MIPMAP_LINEAR

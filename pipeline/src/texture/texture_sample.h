@@ -117,7 +117,6 @@ __attribute__((always_inline)) inline void wrap_linear(GLenum wrap, float s, int
   *i1 = int(b);
 }
 
-
 // Rasterizer hooks: fill f->texcoord, f->tex_deriv and f->fogcoord.
 // Texture coordinates (with their screen derivatives) of the units in
 // unit_mask (bit u: unit u samples a texture), derivatives only for the

@@ -19,10 +19,10 @@
 
 namespace sgl {
 
-constexpr int kMaxTextureSize = 2048;     // 1D/2D, log2 = 11
+constexpr int kMaxTextureSize = 2048;  // 1D/2D, log2 = 11
 constexpr int kMax3DTextureSize = 256;
 constexpr int kMaxCubeTextureSize = 2048;
-constexpr int kMaxTextureLevels = 12;     // levels 0..11 for 2048
+constexpr int kMaxTextureLevels = 12;  // levels 0..11 for 2048
 constexpr float kMaxTextureLodBias = 16.0f;
 constexpr int kMaxListNesting = 64;
 
@@ -135,12 +135,12 @@ struct DisplayList {
 
 struct ListState {
   std::map<GLuint, std::shared_ptr<DisplayList>> lists;  // defined names (possibly empty lists)
-  std::shared_ptr<DisplayList> compiling;  // list being built, null outside NewList/EndList
+  std::shared_ptr<DisplayList> compiling;                // list being built, null outside NewList/EndList
   GLuint compiling_name = 0;
-  GLenum mode = 0;                          // GL_COMPILE or GL_COMPILE_AND_EXECUTE
-  int executing = 0;                        // > 0 while commands run from a list (no recording)
-  int call_depth = 0;                       // glCallList nesting
-  GLuint base = 0;                          // glListBase (GL_LIST_BIT)
+  GLenum mode = 0;     // GL_COMPILE or GL_COMPILE_AND_EXECUTE
+  int executing = 0;   // > 0 while commands run from a list (no recording)
+  int call_depth = 0;  // glCallList nesting
+  GLuint base = 0;     // glListBase (GL_LIST_BIT)
 };
 
 }  // namespace sgl

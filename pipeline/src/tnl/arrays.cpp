@@ -18,9 +18,13 @@ namespace {
 
 int type_size(GLenum t) {
   switch (t) {
-    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
-    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_BYTE:
+    case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT:
+    case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+    case GL_FLOAT: return 4;
     case GL_DOUBLE: return 8;
     default: return 0;
   }
@@ -32,14 +36,45 @@ float fetch(const ArrayState& a, GLint i, int k, bool normalized) {
   GLsizei stride = a.stride ? a.stride : a.size * ts;
   const uint8_t* p = static_cast<const uint8_t*>(a.pointer) + static_cast<ptrdiff_t>(i) * stride + k * ts;
   switch (a.type) {
-    case GL_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? (2.0f * v + 1.0f) / 255.0f : float(v); }
-    case GL_UNSIGNED_BYTE: { uint8_t v = *p; return normalized ? v / 255.0f : float(v); }
-    case GL_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? (2.0f * v + 1.0f) / 65535.0f : float(v); }
-    case GL_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0f : float(v); }
-    case GL_INT: { int32_t v; std::memcpy(&v, p, 4); return normalized ? float((2.0 * v + 1.0) / 4294967295.0) : float(v); }
-    case GL_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return normalized ? float(v / 4294967295.0) : float(v); }
-    case GL_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
-    case GL_DOUBLE: { double v; std::memcpy(&v, p, 8); return float(v); }
+    case GL_BYTE: {
+      int8_t v;
+      std::memcpy(&v, p, 1);
+      return normalized ? (2.0f * v + 1.0f) / 255.0f : float(v);
+    }
+    case GL_UNSIGNED_BYTE: {
+      uint8_t v = *p;
+      return normalized ? v / 255.0f : float(v);
+    }
+    case GL_SHORT: {
+      int16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? (2.0f * v + 1.0f) / 65535.0f : float(v);
+    }
+    case GL_UNSIGNED_SHORT: {
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0f : float(v);
+    }
+    case GL_INT: {
+      int32_t v;
+      std::memcpy(&v, p, 4);
+      return normalized ? float((2.0 * v + 1.0) / 4294967295.0) : float(v);
+    }
+    case GL_UNSIGNED_INT: {
+      uint32_t v;
+      std::memcpy(&v, p, 4);
+      return normalized ? float(v / 4294967295.0) : float(v);
+    }
+    case GL_FLOAT: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case GL_DOUBLE: {
+      double v;
+      std::memcpy(&v, p, 8);
+      return float(v);
+    }
     default: return 0.0f;
   }
 }
@@ -100,7 +135,8 @@ bool element_attributes(Context* ctx, GLint i) {
     return false;
   }
   if (c.edgeflag.enabled) {
-    const uint8_t* p = static_cast<const uint8_t*>(c.edgeflag.pointer) + i * (c.edgeflag.stride ? c.edgeflag.stride : 1);
+    const uint8_t* p =
+        static_cast<const uint8_t*>(c.edgeflag.pointer) + i * (c.edgeflag.stride ? c.edgeflag.stride : 1);
     api_edge_flag(*p != 0);
   }
   for (int u = 0; u < kMaxTextureUnits; ++u) {
@@ -354,7 +390,8 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
 }
 
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
-  if (Context* c = current_context(); c && dlist_active(c) && valid_mode(mode) && valid_index_type(type) && count >= 0) {
+  if (Context* c = current_context();
+      c && dlist_active(c) && valid_mode(mode) && valid_index_type(type) && count >= 0) {
     glBegin(mode);  // the arrays are dereferenced at compile time
     for (GLsizei k = 0; k < count; ++k) array_element(c, static_cast<GLint>(index_at(type, indices, k)));
     glEnd();
@@ -415,20 +452,123 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
   const int f = static_cast<int>(sizeof(GLfloat));
   const int c4ub = 4;  // size of 4 unsigned bytes rounded to a float multiple
   switch (format) {
-    case GL_V2F: sv = 2; pv = 0; s = 2 * f; break;
-    case GL_V3F: sv = 3; pv = 0; s = 3 * f; break;
-    case GL_C4UB_V2F: ec = true; sc = 4; tc = GL_UNSIGNED_BYTE; sv = 2; pv = c4ub; s = c4ub + 2 * f; break;
-    case GL_C4UB_V3F: ec = true; sc = 4; tc = GL_UNSIGNED_BYTE; sv = 3; pv = c4ub; s = c4ub + 3 * f; break;
-    case GL_C3F_V3F: ec = true; sc = 3; sv = 3; pv = 3 * f; s = 6 * f; break;
-    case GL_N3F_V3F: en = true; sv = 3; pn = 0; pv = 3 * f; s = 6 * f; break;
-    case GL_C4F_N3F_V3F: ec = true; sc = 4; en = true; pn = 4 * f; sv = 3; pv = 7 * f; s = 10 * f; break;
-    case GL_T2F_V3F: et = true; st = 2; sv = 3; pv = 2 * f; s = 5 * f; break;
-    case GL_T4F_V4F: et = true; st = 4; sv = 4; pv = 4 * f; s = 8 * f; break;
-    case GL_T2F_C4UB_V3F: et = true; st = 2; ec = true; sc = 4; tc = GL_UNSIGNED_BYTE; pc = 2 * f; sv = 3; pv = c4ub + 2 * f; s = c4ub + 5 * f; break;
-    case GL_T2F_C3F_V3F: et = true; st = 2; ec = true; sc = 3; pc = 2 * f; sv = 3; pv = 5 * f; s = 8 * f; break;
-    case GL_T2F_N3F_V3F: et = true; st = 2; en = true; pn = 2 * f; sv = 3; pv = 5 * f; s = 8 * f; break;
-    case GL_T2F_C4F_N3F_V3F: et = true; st = 2; ec = true; sc = 4; pc = 2 * f; en = true; pn = 6 * f; sv = 3; pv = 9 * f; s = 12 * f; break;
-    case GL_T4F_C4F_N3F_V4F: et = true; st = 4; ec = true; sc = 4; pc = 4 * f; en = true; pn = 8 * f; sv = 4; pv = 11 * f; s = 15 * f; break;
+    case GL_V2F:
+      sv = 2;
+      pv = 0;
+      s = 2 * f;
+      break;
+    case GL_V3F:
+      sv = 3;
+      pv = 0;
+      s = 3 * f;
+      break;
+    case GL_C4UB_V2F:
+      ec = true;
+      sc = 4;
+      tc = GL_UNSIGNED_BYTE;
+      sv = 2;
+      pv = c4ub;
+      s = c4ub + 2 * f;
+      break;
+    case GL_C4UB_V3F:
+      ec = true;
+      sc = 4;
+      tc = GL_UNSIGNED_BYTE;
+      sv = 3;
+      pv = c4ub;
+      s = c4ub + 3 * f;
+      break;
+    case GL_C3F_V3F:
+      ec = true;
+      sc = 3;
+      sv = 3;
+      pv = 3 * f;
+      s = 6 * f;
+      break;
+    case GL_N3F_V3F:
+      en = true;
+      sv = 3;
+      pn = 0;
+      pv = 3 * f;
+      s = 6 * f;
+      break;
+    case GL_C4F_N3F_V3F:
+      ec = true;
+      sc = 4;
+      en = true;
+      pn = 4 * f;
+      sv = 3;
+      pv = 7 * f;
+      s = 10 * f;
+      break;
+    case GL_T2F_V3F:
+      et = true;
+      st = 2;
+      sv = 3;
+      pv = 2 * f;
+      s = 5 * f;
+      break;
+    case GL_T4F_V4F:
+      et = true;
+      st = 4;
+      sv = 4;
+      pv = 4 * f;
+      s = 8 * f;
+      break;
+    case GL_T2F_C4UB_V3F:
+      et = true;
+      st = 2;
+      ec = true;
+      sc = 4;
+      tc = GL_UNSIGNED_BYTE;
+      pc = 2 * f;
+      sv = 3;
+      pv = c4ub + 2 * f;
+      s = c4ub + 5 * f;
+      break;
+    case GL_T2F_C3F_V3F:
+      et = true;
+      st = 2;
+      ec = true;
+      sc = 3;
+      pc = 2 * f;
+      sv = 3;
+      pv = 5 * f;
+      s = 8 * f;
+      break;
+    case GL_T2F_N3F_V3F:
+      et = true;
+      st = 2;
+      en = true;
+      pn = 2 * f;
+      sv = 3;
+      pv = 5 * f;
+      s = 8 * f;
+      break;
+    case GL_T2F_C4F_N3F_V3F:
+      et = true;
+      st = 2;
+      ec = true;
+      sc = 4;
+      pc = 2 * f;
+      en = true;
+      pn = 6 * f;
+      sv = 3;
+      pv = 9 * f;
+      s = 12 * f;
+      break;
+    case GL_T4F_C4F_N3F_V4F:
+      et = true;
+      st = 4;
+      ec = true;
+      sc = 4;
+      pc = 4 * f;
+      en = true;
+      pn = 8 * f;
+      sv = 4;
+      pv = 11 * f;
+      s = 15 * f;
+      break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
   if (stride == 0) stride = s;

@@ -29,9 +29,9 @@ uint32_t clip_outcode(const Context* ctx, const Vertex& v) {
   // the view volume without branches (plane_distance's six cases), then the
   // enabled user planes (every vertex of every primitive comes here)
   const Vec4& c = v.clip;
-  uint32_t code = uint32_t(c[3] + c[0] < 0.0f) | uint32_t(c[3] - c[0] < 0.0f) << 1 |
-                  uint32_t(c[3] + c[1] < 0.0f) << 2 | uint32_t(c[3] - c[1] < 0.0f) << 3 |
-                  uint32_t(c[3] + c[2] < 0.0f) << 4 | uint32_t(c[3] - c[2] < 0.0f) << 5;
+  uint32_t code = uint32_t(c[3] + c[0] < 0.0f) | uint32_t(c[3] - c[0] < 0.0f) << 1 | uint32_t(c[3] + c[1] < 0.0f) << 2 |
+                  uint32_t(c[3] - c[1] < 0.0f) << 3 | uint32_t(c[3] + c[2] < 0.0f) << 4 |
+                  uint32_t(c[3] - c[2] < 0.0f) << 5;
   for (int i = 0; i < kMaxClipPlanes; ++i)
     if (ctx->transform.clip_enabled[i] && plane_distance(ctx, v, 6 + i) < 0.0f) code |= 1u << (6 + i);
   return code;

@@ -101,8 +101,8 @@ void eval2(const EvalMap& m, float u, float v, float* out, float* du, float* dv)
 }
 
 // Issues the vertex with evaluated attributes, restoring the current ones.
-void emit_evaluated(Context* ctx, const float* vtx, int vk, const float* color, const float* index,
-                    const float* normal, const float* tex, int tk) {
+void emit_evaluated(Context* ctx, const float* vtx, int vk, const float* color, const float* index, const float* normal,
+                    const float* tex, int tk) {
   CurrentState saved = ctx->current;
   if (color) {
     ctx->current.color = vec4(color[0], color[1], color[2], color[3]);
@@ -139,8 +139,8 @@ static void eval_coord1(Context* ctx, float u) {
   for (int t = 4; t >= 1 && !tk; --t)
     if (enabled(ctx, GL_MAP1_TEXTURE_COORD_1 + t - 1)) tk = t;
   if (tk) eval1(p.map1[2 + tk], u, tex);
-  emit_evaluated(ctx, vtx, p.map1[vs].k, c ? col : nullptr, i ? idx : nullptr, n ? nrm : nullptr,
-                 tk ? tex : nullptr, tk);
+  emit_evaluated(ctx, vtx, p.map1[vs].k, c ? col : nullptr, i ? idx : nullptr, n ? nrm : nullptr, tk ? tex : nullptr,
+                 tk);
 }
 
 static void eval_coord2(Context* ctx, float u, float v) {
@@ -174,8 +174,8 @@ static void eval_coord2(Context* ctx, float u, float v) {
   for (int t = 4; t >= 1 && !tk; --t)
     if (enabled(ctx, GL_MAP2_TEXTURE_COORD_1 + t - 1)) tk = t;
   if (tk) eval2(p.map2[2 + tk], u, v, tex, nullptr, nullptr);
-  emit_evaluated(ctx, vtx, p.map2[vs].k, c ? col : nullptr, i ? idx : nullptr, n ? nrm : nullptr,
-                 tk ? tex : nullptr, tk);
+  emit_evaluated(ctx, vtx, p.map2[vs].k, c ? col : nullptr, i ? idx : nullptr, n ? nrm : nullptr, tk ? tex : nullptr,
+                 tk);
 }
 
 static void map1(Context* ctx, GLenum target, float u1, float u2, int stride, int order, const float* pts) {
@@ -273,8 +273,10 @@ static void get_map(GLenum target, GLenum query, T* v) {
 void push_eval_state(Context* ctx, EvalGrid* out) {
   *out = ctx->eval.grid;
   out->pushed_enables.clear();
-  for (GLenum cap = GL_MAP1_COLOR_4; cap <= GL_MAP1_VERTEX_4; ++cap) out->pushed_enables.push_back({cap, enabled(ctx, cap)});
-  for (GLenum cap = GL_MAP2_COLOR_4; cap <= GL_MAP2_VERTEX_4; ++cap) out->pushed_enables.push_back({cap, enabled(ctx, cap)});
+  for (GLenum cap = GL_MAP1_COLOR_4; cap <= GL_MAP1_VERTEX_4; ++cap)
+    out->pushed_enables.push_back({cap, enabled(ctx, cap)});
+  for (GLenum cap = GL_MAP2_COLOR_4; cap <= GL_MAP2_VERTEX_4; ++cap)
+    out->pushed_enables.push_back({cap, enabled(ctx, cap)});
   out->pushed_enables.push_back({GL_AUTO_NORMAL, enabled(ctx, GL_AUTO_NORMAL)});
 }
 
@@ -369,8 +371,8 @@ void glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order,
   for (size_t i = 0; i < f.size(); ++i) f[i] = float(points[i]);
   glMap1f(target, float(u1), float(u2), stride, order, f.data());
 }
-void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
-             GLint vstride, GLint vorder, const GLfloat* points) {
+void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
+             GLint vorder, const GLfloat* points) {
   SGL_DLIST_COPY(GLfloat, points, map_extent(ustride, uorder, vstride, vorder, target_components(target)),
                  glMap2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, dl_data_));
   SGL_OUTSIDE_BEGIN();
@@ -432,7 +434,7 @@ void glEvalPoint2(GLint i, GLint j) {
   SGL_GET_CTX();
   const EvalGrid& g = ctx->eval.grid;
   eval2_entry(i == g.un2 ? g.u2_2 : g.u1_2 + float(i) * (g.u2_2 - g.u1_2) / float(g.un2),
-        j == g.vn2 ? g.v2_2 : g.v1_2 + float(j) * (g.v2_2 - g.v1_2) / float(g.vn2));
+              j == g.vn2 ? g.v2_2 : g.v1_2 + float(j) * (g.v2_2 - g.v1_2) / float(g.vn2));
 }
 void glEvalMesh1(GLenum mode, GLint i1, GLint i2) { eval_mesh1(mode, i1, i2); }
 void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) { eval_mesh2(mode, i1, i2, j1, j2); }

@@ -12,10 +12,16 @@ namespace {
 
 int light_param_count(GLenum pname) {
   switch (pname) {
-    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION: return 4;
+    case GL_AMBIENT:
+    case GL_DIFFUSE:
+    case GL_SPECULAR:
+    case GL_POSITION: return 4;
     case GL_SPOT_DIRECTION: return 3;
-    case GL_SPOT_EXPONENT: case GL_SPOT_CUTOFF: case GL_CONSTANT_ATTENUATION:
-    case GL_LINEAR_ATTENUATION: case GL_QUADRATIC_ATTENUATION: return 1;
+    case GL_SPOT_EXPONENT:
+    case GL_SPOT_CUTOFF:
+    case GL_CONSTANT_ATTENUATION:
+    case GL_LINEAR_ATTENUATION:
+    case GL_QUADRATIC_ATTENUATION: return 1;
     default: return 0;
   }
 }
@@ -108,14 +114,31 @@ void get_light(Context* ctx, GLenum light, GLenum pname, T* out) {
   bool color = false;
   float tmp[4];
   switch (pname) {
-    case GL_AMBIENT: src = L.ambient.v; color = true; break;
-    case GL_DIFFUSE: src = L.diffuse.v; color = true; break;
-    case GL_SPECULAR: src = L.specular.v; color = true; break;
+    case GL_AMBIENT:
+      src = L.ambient.v;
+      color = true;
+      break;
+    case GL_DIFFUSE:
+      src = L.diffuse.v;
+      color = true;
+      break;
+    case GL_SPECULAR:
+      src = L.specular.v;
+      color = true;
+      break;
     case GL_POSITION: src = L.position.v; break;
     case GL_SPOT_DIRECTION: src = L.spot_direction.v; break;
-    case GL_SPOT_EXPONENT: tmp[0] = L.spot_exponent; src = tmp; break;
-    case GL_SPOT_CUTOFF: tmp[0] = L.spot_cutoff; src = tmp; break;
-    case GL_CONSTANT_ATTENUATION: case GL_LINEAR_ATTENUATION: case GL_QUADRATIC_ATTENUATION:
+    case GL_SPOT_EXPONENT:
+      tmp[0] = L.spot_exponent;
+      src = tmp;
+      break;
+    case GL_SPOT_CUTOFF:
+      tmp[0] = L.spot_cutoff;
+      src = tmp;
+      break;
+    case GL_CONSTANT_ATTENUATION:
+    case GL_LINEAR_ATTENUATION:
+    case GL_QUADRATIC_ATTENUATION:
       tmp[0] = L.attenuation[pname - GL_CONSTANT_ATTENUATION];
       src = tmp;
       break;
@@ -124,7 +147,8 @@ void get_light(Context* ctx, GLenum light, GLenum pname, T* out) {
   for (int i = 0; i < n; ++i) {
     if constexpr (std::is_same_v<T, GLint>) {
       // colours map linearly [-1,1] -> integer range; others round
-      out[i] = color ? static_cast<GLint>(((src[i] * 4294967295.0) - 1.0) / 2.0) : static_cast<GLint>(std::lround(src[i]));
+      out[i] =
+          color ? static_cast<GLint>(((src[i] * 4294967295.0) - 1.0) / 2.0) : static_cast<GLint>(std::lround(src[i]));
     } else {
       out[i] = src[i];
     }
@@ -143,13 +167,22 @@ void get_material(Context* ctx, GLenum face, GLenum pname, T* out) {
     case GL_DIFFUSE: src = m.diffuse.v; break;
     case GL_SPECULAR: src = m.specular.v; break;
     case GL_EMISSION: src = m.emission.v; break;
-    case GL_SHININESS: src = &m.shininess; n = 1; color = false; break;
-    case GL_COLOR_INDEXES: src = m.color_indexes; n = 3; color = false; break;
+    case GL_SHININESS:
+      src = &m.shininess;
+      n = 1;
+      color = false;
+      break;
+    case GL_COLOR_INDEXES:
+      src = m.color_indexes;
+      n = 3;
+      color = false;
+      break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
   for (int i = 0; i < n; ++i) {
     if constexpr (std::is_same_v<T, GLint>) {
-      out[i] = color ? static_cast<GLint>(((src[i] * 4294967295.0) - 1.0) / 2.0) : static_cast<GLint>(std::lround(src[i]));
+      out[i] =
+          color ? static_cast<GLint>(((src[i] * 4294967295.0) - 1.0) / 2.0) : static_cast<GLint>(std::lround(src[i]));
     } else {
       out[i] = src[i];
     }
@@ -223,12 +256,14 @@ void glMateriali(GLenum face, GLenum pname, GLint p) {
   set_material(ctx, face, pname, &f, false);
 }
 void glMaterialfv(GLenum face, GLenum pname, const GLfloat* p) {
-  SGL_DLIST_COPY(GLfloat, p, pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4), glMaterialfv(face, pname, dl_data_));
+  SGL_DLIST_COPY(GLfloat, p, pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4),
+                 glMaterialfv(face, pname, dl_data_));
   SGL_GET_CTX();
   set_material(ctx, face, pname, p, true);
 }
 void glMaterialiv(GLenum face, GLenum pname, const GLint* p) {
-  SGL_DLIST_COPY(GLint, p, pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4), glMaterialiv(face, pname, dl_data_));
+  SGL_DLIST_COPY(GLint, p, pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4),
+                 glMaterialiv(face, pname, dl_data_));
   SGL_GET_CTX();
   float f[4] = {0, 0, 0, 0};
   int n = pname == GL_SHININESS ? 1 : (pname == GL_COLOR_INDEXES ? 3 : 4);

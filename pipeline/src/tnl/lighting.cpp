@@ -11,8 +11,8 @@ bool lighting_reads_position(const LightingState& L) {
   return false;
 }
 
-void light_face(const LightingState& L, const Material& m, const Vec4& eye, const float n[3],
-                Vec4* primary, Vec4* secondary) {
+void light_face(const LightingState& L, const Material& m, const Vec4& eye, const float n[3], Vec4* primary,
+                Vec4* secondary) {
   float c[3], s[3] = {0, 0, 0};
   for (int k = 0; k < 3; ++k) c[k] = m.emission[k] + m.ambient[k] * L.model_ambient[k];
   // vertex position as a 3-vector (eye has w; divide when w != 1)
@@ -25,8 +25,7 @@ void light_face(const LightingState& L, const Material& m, const Vec4& eye, cons
     float VP[3];
     float att = 1.0f;
     if (li.position[3] != 0.0f) {
-      float P[3] = {li.position[0] / li.position[3], li.position[1] / li.position[3],
-                    li.position[2] / li.position[3]};
+      float P[3] = {li.position[0] / li.position[3], li.position[1] / li.position[3], li.position[2] / li.position[3]};
       for (int k = 0; k < 3; ++k) VP[k] = P[k] - V[k];
       float d = std::sqrt(dot3(VP, VP));
       if (d > 0.0f)
@@ -44,10 +43,8 @@ void light_face(const LightingState& L, const Material& m, const Vec4& eye, cons
       float PV[3] = {-VP[0], -VP[1], -VP[2]};
       float cosang = dot3(PV, sd);
       float coscut = std::cos(li.spot_cutoff * 3.14159265358979323846f / 180.0f);
-      if (cosang < coscut)
-        spot = 0.0f;
-      else
-        spot = std::pow(std::fmax(cosang, 0.0f), li.spot_exponent);
+      if (cosang < coscut) spot = 0.0f;
+      else spot = std::pow(std::fmax(cosang, 0.0f), li.spot_exponent);
     }
     float f = att * spot;
     if (f == 0.0f) continue;
@@ -75,10 +72,8 @@ void light_face(const LightingState& L, const Material& m, const Vec4& eye, cons
     for (int k = 0; k < 3; ++k) {
       c[k] += f * (m.ambient[k] * li.ambient[k] + diff * m.diffuse[k] * li.diffuse[k]);
       float sk = f * spec * m.specular[k] * li.specular[k];
-      if (L.color_control == GL_SEPARATE_SPECULAR_COLOR)
-        s[k] += sk;
-      else
-        c[k] += sk;
+      if (L.color_control == GL_SEPARATE_SPECULAR_COLOR) s[k] += sk;
+      else c[k] += sk;
     }
   }
   *primary = vec4(clamp01(c[0]), clamp01(c[1]), clamp01(c[2]), clamp01(m.diffuse[3]));

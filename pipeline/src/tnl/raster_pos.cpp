@@ -38,10 +38,8 @@ static void set_raster_pos(Context* ctx, float x, float y, float z, float w) {
   rp.secondary = v.secondary[0];
   rp.index = ctx->current.index;
   for (int u = 0; u < kMaxTextureUnits; ++u) rp.texcoord[u] = v.texcoord[u];
-  if (ctx->fog.coord_src == GL_FOG_COORD)
-    rp.distance = ctx->current.fogcoord;
-  else
-    rp.distance = std::sqrt(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
+  if (ctx->fog.coord_src == GL_FOG_COORD) rp.distance = ctx->current.fogcoord;
+  else rp.distance = std::sqrt(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
   if (ctx->render_mode.mode == GL_SELECT) select_hit(ctx, rp.win[2]);
 }
 
@@ -50,12 +48,9 @@ static void set_window_pos(Context* ctx, float x, float y, float z) {
   const ViewportState& vp = ctx->viewport;
   rp.win[0] = x;
   rp.win[1] = y;
-  if (z <= 0.0f)
-    rp.win[2] = float(vp.near_);
-  else if (z >= 1.0f)
-    rp.win[2] = float(vp.far_);
-  else
-    rp.win[2] = float(vp.near_ + z * (vp.far_ - vp.near_));
+  if (z <= 0.0f) rp.win[2] = float(vp.near_);
+  else if (z >= 1.0f) rp.win[2] = float(vp.far_);
+  else rp.win[2] = float(vp.near_ + z * (vp.far_ - vp.near_));
   rp.win[3] = 1.0f;
   rp.valid = true;
   const Vec4& c = ctx->current.color;
@@ -86,18 +81,16 @@ static void window_pos(float x, float y, float z) {
 
 extern "C" {
 
-#define SGL_RASTER_POS(suffix, T)                                                                  \
-  void glRasterPos2##suffix(T x, T y) { raster_pos(float(x), float(y), 0.0f, 1.0f); }            \
-  void glRasterPos3##suffix(T x, T y, T z) { raster_pos(float(x), float(y), float(z), 1.0f); }   \
-  void glRasterPos4##suffix(T x, T y, T z, T w) { raster_pos(float(x), float(y), float(z), float(w)); } \
-  void glRasterPos2##suffix##v(const T* v) { raster_pos(float(v[0]), float(v[1]), 0.0f, 1.0f); } \
-  void glRasterPos3##suffix##v(const T* v) { raster_pos(float(v[0]), float(v[1]), float(v[2]), 1.0f); } \
-  void glRasterPos4##suffix##v(const T* v) {                                                      \
-    raster_pos(float(v[0]), float(v[1]), float(v[2]), float(v[3]));                              \
-  }                                                                                               \
-  void glWindowPos2##suffix(T x, T y) { window_pos(float(x), float(y), 0.0f); }                  \
-  void glWindowPos3##suffix(T x, T y, T z) { window_pos(float(x), float(y), float(z)); }         \
-  void glWindowPos2##suffix##v(const T* v) { window_pos(float(v[0]), float(v[1]), 0.0f); }       \
+#define SGL_RASTER_POS(suffix, T)                                                                              \
+  void glRasterPos2##suffix(T x, T y) { raster_pos(float(x), float(y), 0.0f, 1.0f); }                          \
+  void glRasterPos3##suffix(T x, T y, T z) { raster_pos(float(x), float(y), float(z), 1.0f); }                 \
+  void glRasterPos4##suffix(T x, T y, T z, T w) { raster_pos(float(x), float(y), float(z), float(w)); }        \
+  void glRasterPos2##suffix##v(const T* v) { raster_pos(float(v[0]), float(v[1]), 0.0f, 1.0f); }               \
+  void glRasterPos3##suffix##v(const T* v) { raster_pos(float(v[0]), float(v[1]), float(v[2]), 1.0f); }        \
+  void glRasterPos4##suffix##v(const T* v) { raster_pos(float(v[0]), float(v[1]), float(v[2]), float(v[3])); } \
+  void glWindowPos2##suffix(T x, T y) { window_pos(float(x), float(y), 0.0f); }                                \
+  void glWindowPos3##suffix(T x, T y, T z) { window_pos(float(x), float(y), float(z)); }                       \
+  void glWindowPos2##suffix##v(const T* v) { window_pos(float(v[0]), float(v[1]), 0.0f); }                     \
   void glWindowPos3##suffix##v(const T* v) { window_pos(float(v[0]), float(v[1]), float(v[2])); }
 
 SGL_RASTER_POS(s, GLshort)

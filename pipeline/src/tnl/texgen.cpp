@@ -16,8 +16,7 @@ void apply_texgen(Context* ctx, int unit, const Vertex& v, Vec4* tc) {
   if (!on[0] && !on[1] && !on[2] && !on[3]) return;
   bool need_normal = false;
   for (int c = 0; c < 4; ++c)
-    if (on[c] && tu.gen.coord[c].mode != GL_OBJECT_LINEAR && tu.gen.coord[c].mode != GL_EYE_LINEAR)
-      need_normal = true;
+    if (on[c] && tu.gen.coord[c].mode != GL_OBJECT_LINEAR && tu.gen.coord[c].mode != GL_EYE_LINEAR) need_normal = true;
   float n[3] = {0, 0, 1}, r[3] = {0, 0, 0}, sphere[2] = {0, 0};
   if (need_normal) {
     update_derived(ctx);
@@ -45,9 +44,15 @@ void apply_texgen(Context* ctx, int unit, const Vertex& v, Vec4* tc) {
     switch (g.mode) {
       case GL_OBJECT_LINEAR: (*tc)[c] = dot4(g.object_plane, v.obj); break;
       case GL_EYE_LINEAR: (*tc)[c] = dot4(g.eye_plane, v.eye); break;
-      case GL_SPHERE_MAP: if (c < 2) (*tc)[c] = sphere[c]; break;
-      case GL_REFLECTION_MAP: if (c < 3) (*tc)[c] = r[c]; break;
-      case GL_NORMAL_MAP: if (c < 3) (*tc)[c] = n[c]; break;
+      case GL_SPHERE_MAP:
+        if (c < 2) (*tc)[c] = sphere[c];
+        break;
+      case GL_REFLECTION_MAP:
+        if (c < 3) (*tc)[c] = r[c];
+        break;
+      case GL_NORMAL_MAP:
+        if (c < 3) (*tc)[c] = n[c];
+        break;
       default: break;
     }
   }
@@ -75,9 +80,7 @@ void tex_gen(Context* ctx, GLenum coord, GLenum pname, const double* p) {
       g.mode = m;
       break;
     }
-    case GL_OBJECT_PLANE:
-      g.object_plane = vec4(float(p[0]), float(p[1]), float(p[2]), float(p[3]));
-      break;
+    case GL_OBJECT_PLANE: g.object_plane = vec4(float(p[0]), float(p[1]), float(p[2]), float(p[3])); break;
     case GL_EYE_PLANE: {
       // p' = p * M^-1 (row vector times the inverse modelview)
       Mat4 inv;
@@ -109,8 +112,12 @@ void get_tex_gen(GLenum coord, GLenum pname, T* out) {
   const TexGenCoord& g = ctx->texture.unit[ctx->texture.active].gen.coord[coord - GL_S];
   switch (pname) {
     case GL_TEXTURE_GEN_MODE: out[0] = static_cast<T>(g.mode); break;
-    case GL_OBJECT_PLANE: for (int i = 0; i < 4; ++i) out[i] = static_cast<T>(g.object_plane[i]); break;
-    case GL_EYE_PLANE: for (int i = 0; i < 4; ++i) out[i] = static_cast<T>(g.eye_plane[i]); break;
+    case GL_OBJECT_PLANE:
+      for (int i = 0; i < 4; ++i) out[i] = static_cast<T>(g.object_plane[i]);
+      break;
+    case GL_EYE_PLANE:
+      for (int i = 0; i < 4; ++i) out[i] = static_cast<T>(g.eye_plane[i]);
+      break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
 }

@@ -38,9 +38,7 @@ void update_derived(Context* ctx) {
   ctx->derived_dirty = false;
 }
 
-static bool same_material(const Material& a, const Material& b) {
-  return std::memcmp(&a, &b, sizeof(Material)) == 0;
-}
+static bool same_material(const Material& a, const Material& b) { return std::memcmp(&a, &b, sizeof(Material)) == 0; }
 
 static void light_vertex(Context* ctx, Vertex* v) {
   const LightingState& L = ctx->lighting;
@@ -104,8 +102,8 @@ void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     Vec4 tc = ctx->current.texcoord[u];
     const TextureUnitState& tu = ctx->texture.unit[u];
-    const bool read = use == VertexUse::kRasterPos || tu.enabled_1d || tu.enabled_2d || tu.enabled_3d || tu.enabled_cube ||
-                      (u == 0 && ctx->render_mode.mode == GL_FEEDBACK);
+    const bool read = use == VertexUse::kRasterPos || tu.enabled_1d || tu.enabled_2d || tu.enabled_3d ||
+                      tu.enabled_cube || (u == 0 && ctx->render_mode.mode == GL_FEEDBACK);
     if (!read) {
       v->texcoord[u] = tc;
       continue;

@@ -19,7 +19,10 @@ void apply_color_material(Context* ctx) {
       case GL_AMBIENT: m.ambient = c; break;
       case GL_DIFFUSE: m.diffuse = c; break;
       case GL_SPECULAR: m.specular = c; break;
-      case GL_AMBIENT_AND_DIFFUSE: m.ambient = c; m.diffuse = c; break;
+      case GL_AMBIENT_AND_DIFFUSE:
+        m.ambient = c;
+        m.diffuse = c;
+        break;
       default: break;
     }
   }
@@ -137,9 +140,7 @@ void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
 void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) {
   glRectf(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2));
 }
-void glRecti(GLint x1, GLint y1, GLint x2, GLint y2) {
-  glRectf(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2));
-}
+void glRecti(GLint x1, GLint y1, GLint x2, GLint y2) { glRectf(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2)); }
 void glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) {
   glRectf(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2));
 }

@@ -47,10 +47,10 @@ enum class StopAt : uint8_t {
 };
 
 enum class Status : uint8_t {
-  Running,   // stopped where asked; run_until() again to go on
-  End,       // the trace ended cleanly
-  Damaged,   // the trace is corrupt or truncated; error() says where
-  Failed,    // the backend failed (a context could not be made); error() says why
+  Running,  // stopped where asked; run_until() again to go on
+  End,      // the trace ended cleanly
+  Damaged,  // the trace is corrupt or truncated; error() says where
+  Failed,   // the backend failed (a context could not be made); error() says why
 };
 
 // Something the backend could not reproduce, reported once per kind.
@@ -62,12 +62,12 @@ struct Unfaithful {
 
 // One comparison of a recorded readback with the backend's.
 struct ReadbackResult {
-  uint64_t call = 0;         // glReadPixels call number (snapshot: the last call before it)
+  uint64_t call = 0;  // glReadPixels call number (snapshot: the last call before it)
   uint64_t frame = 0;
-  std::string what;          // "glReadPixels 0,0 300x300 GL_RGBA/GL_UNSIGNED_BYTE", "snapshot color"...
-  uint64_t pixels = 0;       // pixels compared
-  uint64_t differing = 0;    // pixels outside tolerance
-  double max_difference = 0; // colour in 1/255 units, depth in window z, stencil in values
+  std::string what;           // "glReadPixels 0,0 300x300 GL_RGBA/GL_UNSIGNED_BYTE", "snapshot color"...
+  uint64_t pixels = 0;        // pixels compared
+  uint64_t differing = 0;     // pixels outside tolerance
+  double max_difference = 0;  // colour in 1/255 units, depth in window z, stencil in values
 };
 
 // One comparison of what a query (glGet*, glIs*, glGetError, glRenderMode...)
@@ -75,7 +75,7 @@ struct ReadbackResult {
 struct QueryResult {
   uint64_t call = 0;
   uint64_t frame = 0;
-  std::string what;          // "glGetIntegerv(GL_VIEWPORT)"
+  std::string what;                // "glGetIntegerv(GL_VIEWPORT)"
   std::string recorded, replayed;  // the answers, as text (when they differ)
   bool differs = false;
   // An implementation-dependent answer (GL_MAX_*, sizes and ranges, texel
@@ -92,8 +92,8 @@ struct ReplayOptions {
   // call raising each error; otherwise errors are checked once per frame.
   bool check_errors_per_call = false;
   // Tolerances of verify.
-  double color_tolerance = 2.0;             // in 1/255 units
-  double depth_tolerance = 1.0 / 65536.0;   // window z
+  double color_tolerance = 2.0;            // in 1/255 units
+  double depth_tolerance = 1.0 / 65536.0;  // window z
   // Called for each readback compared (verify on).
   std::function<void(const ReadbackResult&)> on_readback;
   // Floats of query answers: equal within this relative tolerance (or 1e-6 absolute).

@@ -21,27 +21,24 @@
 
 static void (*fidelity_draw)(void);
 
-static void fidelity_display(void)
-{
-    static int done;
-    if (done)
-        return;
-    done = 1;
-    fidelity_draw();
-    glutSwapBuffers();
-    exit(0);
+static void fidelity_display(void) {
+  static int done;
+  if (done) return;
+  done = 1;
+  fidelity_draw();
+  glutSwapBuffers();
+  exit(0);
 }
 
-static int fidelity_main(int argc, char **argv, unsigned mode, int w, int h, void (*draw)(void))
-{
-    glutInit(&argc, argv);
-    glutInitDisplayMode(mode);
-    glutInitWindowSize(w, h);
-    glutCreateWindow("fidelity");
-    fidelity_draw = draw;
-    glutDisplayFunc(fidelity_display);
-    glutMainLoop();
-    return 0;
+static int fidelity_main(int argc, char** argv, unsigned mode, int w, int h, void (*draw)(void)) {
+  glutInit(&argc, argv);
+  glutInitDisplayMode(mode);
+  glutInitWindowSize(w, h);
+  glutCreateWindow("fidelity");
+  fidelity_draw = draw;
+  glutDisplayFunc(fidelity_display);
+  glutMainLoop();
+  return 0;
 }
 
 #endif

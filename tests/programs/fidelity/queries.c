@@ -10,55 +10,53 @@
  */
 #include "fidelity.h"
 
-static void draw(void)
-{
-    GLint iv[16];
-    GLfloat fv[16];
-    GLdouble dv[16];
-    GLboolean bv[16];
-    GLuint tex[2], sel[64];
-    GLubyte texels[4 * 4 * 4] = {0};
-    glViewport(2, 3, 50, 40);
-    glGetIntegerv(GL_VIEWPORT, iv);
-    glMatrixMode(GL_MODELVIEW);
-    glTranslatef(0.5f, 0.25f, -1.0f);
-    glRotatef(30.0f, 0.0f, 0.0f, 1.0f);
-    glGetFloatv(GL_MODELVIEW_MATRIX, fv);
-    glGetDoublev(GL_MODELVIEW_MATRIX, dv);
-    glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
-    glGetFloatv(GL_CURRENT_COLOR, fv);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT1);
-    glGetBooleanv(GL_LIGHTING, bv);
-    printf("lighting %d light1 %d\n", bv[0], glIsEnabled(GL_LIGHT1));
-    glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 45.0f);
-    glGetLightfv(GL_LIGHT1, GL_SPOT_CUTOFF, fv);
-    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, fv);
-    glDisable(GL_LIGHTING);
-    glGenTextures(2, tex);
-    glBindTexture(GL_TEXTURE_2D, tex[1]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, iv);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, iv);
-    printf("texture %u is %d, width %d\n", tex[1], glIsTexture(tex[1]), iv[0]);
-    /* the program's own errors */
-    glEnd();
-    printf("glEnd alone: 0x%x\n", glGetError());
-    glEnable(0x1234);
-    printf("glEnable(0x1234): 0x%x\n", glGetError());
-    /* selection: two named rectangles, one hit each */
-    glSelectBuffer(64, sel);
-    glRenderMode(GL_SELECT);
-    glInitNames();
-    glPushName(1);
-    glRectf(-0.5f, -0.5f, 0.5f, 0.5f);
-    glLoadName(2);
-    glRectf(-0.25f, -0.25f, 0.25f, 0.25f);
-    printf("hits %d\n", glRenderMode(GL_RENDER));
-    printf("error 0x%x\n", glGetError());
+static void draw(void) {
+  GLint iv[16];
+  GLfloat fv[16];
+  GLdouble dv[16];
+  GLboolean bv[16];
+  GLuint tex[2], sel[64];
+  GLubyte texels[4 * 4 * 4] = {0};
+  glViewport(2, 3, 50, 40);
+  glGetIntegerv(GL_VIEWPORT, iv);
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(0.5f, 0.25f, -1.0f);
+  glRotatef(30.0f, 0.0f, 0.0f, 1.0f);
+  glGetFloatv(GL_MODELVIEW_MATRIX, fv);
+  glGetDoublev(GL_MODELVIEW_MATRIX, dv);
+  glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+  glGetFloatv(GL_CURRENT_COLOR, fv);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT1);
+  glGetBooleanv(GL_LIGHTING, bv);
+  printf("lighting %d light1 %d\n", bv[0], glIsEnabled(GL_LIGHT1));
+  glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 45.0f);
+  glGetLightfv(GL_LIGHT1, GL_SPOT_CUTOFF, fv);
+  glGetMaterialfv(GL_FRONT, GL_DIFFUSE, fv);
+  glDisable(GL_LIGHTING);
+  glGenTextures(2, tex);
+  glBindTexture(GL_TEXTURE_2D, tex[1]);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, iv);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, iv);
+  printf("texture %u is %d, width %d\n", tex[1], glIsTexture(tex[1]), iv[0]);
+  /* the program's own errors */
+  glEnd();
+  printf("glEnd alone: 0x%x\n", glGetError());
+  glEnable(0x1234);
+  printf("glEnable(0x1234): 0x%x\n", glGetError());
+  /* selection: two named rectangles, one hit each */
+  glSelectBuffer(64, sel);
+  glRenderMode(GL_SELECT);
+  glInitNames();
+  glPushName(1);
+  glRectf(-0.5f, -0.5f, 0.5f, 0.5f);
+  glLoadName(2);
+  glRectf(-0.25f, -0.25f, 0.25f, 0.25f);
+  printf("hits %d\n", glRenderMode(GL_RENDER));
+  printf("error 0x%x\n", glGetError());
 }
 
-int main(int argc, char **argv)
-{
-    return fidelity_main(argc, argv, GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH, 64, 64, draw);
+int main(int argc, char** argv) {
+  return fidelity_main(argc, argv, GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH, 64, 64, draw);
 }

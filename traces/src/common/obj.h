@@ -15,16 +15,16 @@
 #define OBJ_H
 
 typedef struct ObjMesh {
-    int triangle_count;
-    float *positions;   /* 9 floats per triangle */
-    float *normals;     /* 9 floats per triangle */
+  int triangle_count;
+  float* positions; /* 9 floats per triangle */
+  float* normals;   /* 9 floats per triangle */
 } ObjMesh;
 
-int obj_load(const char *path, ObjMesh *mesh);
-void obj_draw(const ObjMesh *mesh);
-void obj_free(ObjMesh *mesh);
+int obj_load(const char* path, ObjMesh* mesh);
+void obj_draw(const ObjMesh* mesh);
+void obj_free(ObjMesh* mesh);
 
 /* Full path of a file in traces/assets (or in $GLTAPE_ASSET_DIR if set). */
-const char *asset_path(const char *name);
+const char* asset_path(const char* name);
 
 #endif

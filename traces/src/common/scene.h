@@ -20,14 +20,14 @@
 #define SCENE_H
 
 typedef struct Scene {
-    const char *name;          /* window title is "scene-<name>" */
-    unsigned int extra_mode;   /* added to GLUT_DOUBLE|GLUT_RGBA|GLUT_DEPTH|GLUT_STENCIL */
-    void (*init)(void);        /* once, after the window and context exist; may be NULL */
-    void (*draw)(int frame);   /* draws one frame; scene_main() swaps */
+  const char* name;        /* window title is "scene-<name>" */
+  unsigned int extra_mode; /* added to GLUT_DOUBLE|GLUT_RGBA|GLUT_DEPTH|GLUT_STENCIL */
+  void (*init)(void);      /* once, after the window and context exist; may be NULL */
+  void (*draw)(int frame); /* draws one frame; scene_main() swaps */
 } Scene;
 
 /* Runs the scene; returns the process exit status (0 on success). */
-int scene_main(int argc, char **argv, const Scene *scene);
+int scene_main(int argc, char** argv, const Scene* scene);
 
 /* Window size in pixels, the frame count asked for, and width/height. */
 int scene_width(void);
@@ -36,6 +36,6 @@ int scene_frames(void);
 double scene_aspect(void);
 
 /* Parses "WxH" into *w and *h; returns 1 on success. */
-int scene_parse_size(const char *text, int *w, int *h);
+int scene_parse_size(const char* text, int* w, int* h);
 
 #endif

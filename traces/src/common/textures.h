@@ -14,15 +14,15 @@
 #include <GL/gl.h>
 
 /* Checkerboard of `cell`-texel squares in colours a and b (RGB, 3 bytes each). */
-void texture_checkerboard_rgb(GLubyte *rgb, int size, int cell, const GLubyte a[3], const GLubyte b[3]);
+void texture_checkerboard_rgb(GLubyte* rgb, int size, int cell, const GLubyte a[3], const GLubyte b[3]);
 
 /* Red grows left to right, green bottom to top, blue is constant. */
-void texture_gradient_rgb(GLubyte *rgb, int size, GLubyte blue);
+void texture_gradient_rgb(GLubyte* rgb, int size, GLubyte blue);
 
 /* RGBA: white disc of opaque texels on transparent coloured background. */
-void texture_disc_rgba(GLubyte *rgba, int size, const GLubyte background[3]);
+void texture_disc_rgba(GLubyte* rgba, int size, const GLubyte background[3]);
 
 /* Bricks: `rows` rows of offset bricks with grey mortar. */
-void texture_bricks_rgb(GLubyte *rgb, int size, int rows);
+void texture_bricks_rgb(GLubyte* rgb, int size, int rows);
 
 #endif

@@ -28,18 +28,18 @@ inline constexpr uint64_t kNoCall = std::numeric_limits<uint64_t>::max();
 struct CompareOptions {
   std::string backend_a = "soft";
   std::string backend_b = "osmesa";
-  bool against_snapshots = false;   // compare backend_a with the trace's Snapshot records
+  bool against_snapshots = false;  // compare backend_a with the trace's Snapshot records
   Policy policy;
   uint64_t first_frame = 0, last_frame = std::numeric_limits<uint64_t>::max();
   bool bisect = false;
-  std::string report_dir;           // non-empty: write the frames' images under it
+  std::string report_dir;  // non-empty: write the frames' images under it
   // Tests only: right after this call, the compared backend (B; A with
   // --against-snapshots) gets a 4x4 magenta square drawn at the centre of its
   // drawable (or at perturb_x, perturb_y), so a test can check that compare
   // and bisection catch it.
   uint64_t perturb_call = kNoCall;
-  int perturb_x = -1, perturb_y = -1;   // the square's lower left corner; -1: centred
-  bool verbose = false;             // also print matching frames
+  int perturb_x = -1, perturb_y = -1;  // the square's lower left corner; -1: centred
+  bool verbose = false;                // also print matching frames
   // Golden results: DIR/<trace name>.hashes holds per-frame hashes of backend
   // A's buffers. Non-empty: a frame whose hashes differ from the file counts
   // as differing. update_golden: rewrite the file instead, printing what changed.
@@ -55,8 +55,8 @@ bool backend_available(const std::string& name, std::string* error);
 TraceResult compare_trace(const std::string& path, uint64_t index, const CompareOptions& options, std::string* log);
 
 struct RunOptions {
-  int jobs = 1;                     // > 1: one forked process per trace, this many at once
-  bool progress = false;            // a progress line on stderr
+  int jobs = 1;           // > 1: one forked process per trace, this many at once
+  bool progress = false;  // a progress line on stderr
   // Called in file order as each trace's result becomes available (log: its lines).
   std::function<void(const TraceResult&, const std::string& log)> on_trace;
 };

@@ -20,9 +20,9 @@ namespace gltape::conformance {
 
 struct FrameView {
   uint32_t width = 0, height = 0;
-  const uint8_t* color = nullptr;   // width * height * 4
-  const float* depth = nullptr;     // width * height
-  const uint8_t* stencil = nullptr; // width * height
+  const uint8_t* color = nullptr;    // width * height * 4
+  const float* depth = nullptr;      // width * height
+  const uint8_t* stencil = nullptr;  // width * height
 };
 
 // An owning frame (snapshots, test images, readbacks kept for bisection).
@@ -38,7 +38,7 @@ struct FrameImage {
 };
 
 enum class BufferKind : uint8_t { Color = 0, Depth = 1, Stencil = 2 };
-const char* buffer_name(BufferKind k);   // "color", "depth", "stencil"
+const char* buffer_name(BufferKind k);  // "color", "depth", "stencil"
 
 // Per pixel verdict, kept for the difference images of the report.
 enum PixelClass : uint8_t { kPixelOk = 0, kPixelDeviating = 1, kPixelFailing = 2 };
@@ -50,14 +50,14 @@ struct BBox {
 };
 
 struct BufferCompare {
-  bool compared = false;     // false: a side had no such buffer
+  bool compared = false;  // false: a side had no such buffer
   bool matched = true;
-  uint64_t mismatched = 0;   // pixels outside tolerance at their own position
-  uint64_t deviating = 0;    // ... of which accepted by the position-deviation search
-  uint64_t failing = 0;      // ... of which not accepted (mismatched - deviating)
+  uint64_t mismatched = 0;  // pixels outside tolerance at their own position
+  uint64_t deviating = 0;   // ... of which accepted by the position-deviation search
+  uint64_t failing = 0;     // ... of which not accepted (mismatched - deviating)
   uint64_t deviating_cap = 0;
-  double max_diff = 0;       // colour: largest channel difference (0..255); depth: window z; stencil: value
-  BBox bbox;                 // of the mismatched pixels
+  double max_diff = 0;           // colour: largest channel difference (0..255); depth: window z; stencil: value
+  BBox bbox;                     // of the mismatched pixels
   std::vector<uint8_t> classes;  // PixelClass per pixel, filled when asked for
 };
 
@@ -65,7 +65,7 @@ struct FrameCompare {
   bool matched = true;
   bool size_differs = false;
   uint32_t width = 0, height = 0;
-  BufferCompare buffers[3];   // indexed by BufferKind
+  BufferCompare buffers[3];  // indexed by BufferKind
   const BufferCompare& color() const { return buffers[0]; }
   const BufferCompare& depth() const { return buffers[1]; }
   const BufferCompare& stencil() const { return buffers[2]; }
@@ -74,7 +74,6 @@ struct FrameCompare {
 };
 
 // keep_classes: fill BufferCompare::classes (for difference images).
-FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy& policy,
-                           bool keep_classes = false);
+FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy& policy, bool keep_classes = false);
 
 }  // namespace gltape::conformance

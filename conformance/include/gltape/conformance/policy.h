@@ -13,14 +13,14 @@
 namespace gltape::conformance {
 
 struct Policy {
-  std::string base = "default";   // the named policy it started from: "exact" or "default"
-  int color = 2;                  // per channel, in 1/255 units
-  double depth = 1.0 / 65536.0;   // window z
-  int stencil = 0;                // absolute difference of stencil values
-  int deviation = 1;              // radius in pixels of the position-deviation search (0: off)
-  double max_deviating = 1.0;     // cap on pixels accepted by the deviation search ...
+  std::string base = "default";       // the named policy it started from: "exact" or "default"
+  int color = 2;                      // per channel, in 1/255 units
+  double depth = 1.0 / 65536.0;       // window z
+  int stencil = 0;                    // absolute difference of stencil values
+  int deviation = 1;                  // radius in pixels of the position-deviation search (0: off)
+  double max_deviating = 1.0;         // cap on pixels accepted by the deviation search ...
   bool max_deviating_percent = true;  // ... as a percentage of the frame's pixels, else a count
-  bool alpha = true;              // compare the alpha channel
+  bool alpha = true;                  // compare the alpha channel
 
   static Policy exact();
   static Policy default_policy();
