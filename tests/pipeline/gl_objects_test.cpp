@@ -201,6 +201,68 @@ TEST_F(SoftGLTest, MapBufferRangeWritesAtItsOffsetAndRaisesTheSpecsErrors) {
   glDeleteBuffers(1, &b);
 }
 
+// Pixel buffer objects (GL 2.1, ARB_pixel_buffer_object): glDrawPixels and
+// glTexImage2D read an offset of the unpack buffer, glReadPixels writes an
+// offset of the pack buffer; a range past the buffer's end, or a mapped
+// buffer, is GL_INVALID_OPERATION; the bindings travel with
+// GL_CLIENT_PIXEL_STORE_BIT; a display list keeps what the buffer held.
+TEST_F(SoftGLTest, PixelBuffersAreReadAndWrittenAtTheirOffsets) {
+  GLuint b[2] = {};
+  glGenBuffers(2, b);
+  const GLubyte red[4] = {255, 0, 0, 255};
+  std::vector<GLubyte> src(16 + 4 * 4, 0);
+  for (int i = 0; i < 4; ++i) std::memcpy(&src[16 + 4 * i], red, 4);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, b[0]);
+  glBufferData(GL_PIXEL_UNPACK_BUFFER, GLsizeiptr(src.size()), src.data(), GL_STATIC_DRAW);
+  GLint v = 0;
+  glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &v);
+  EXPECT_EQ(GLuint(v), b[0]);
+  glRasterPos2i(3, 5);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, reinterpret_cast<const void*>(16));
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(px(4, 6)[0], 255);
+  EXPECT_EQ(px(4, 6)[1], 0);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, reinterpret_cast<const void*>(20));  // 4 bytes past the end
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  // a texture from the buffer, compiled into a list, then the buffer changed
+  GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, reinterpret_cast<const void*>(16));
+  glEndList();
+  std::vector<GLubyte> zeros(src.size(), 0);
+  glBufferSubData(GL_PIXEL_UNPACK_BUFFER, 0, GLsizeiptr(zeros.size()), zeros.data());
+  glCallList(list);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  GLubyte texel[16] = {};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  EXPECT_EQ(texel[12], 255);
+  EXPECT_EQ(texel[15], 255);
+  // glReadPixels into the pack buffer at an offset
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, b[1]);
+  glBufferData(GL_PIXEL_PACK_BUFFER, 8 + 4, nullptr, GL_STREAM_READ);
+  glReadPixels(4, 6, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, reinterpret_cast<void*>(8));
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glReadPixels(4, 6, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, reinterpret_cast<void*>(8));
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  glPopClientAttrib();
+  glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &v);
+  EXPECT_EQ(GLuint(v), b[1]);
+  ASSERT_NE(glMapBuffer(GL_PIXEL_PACK_BUFFER, GL_READ_ONLY), nullptr);
+  glReadPixels(4, 6, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, reinterpret_cast<void*>(8));
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+  GLubyte back[12] = {};
+  glGetBufferSubData(GL_PIXEL_PACK_BUFFER, 0, 12, back);
+  EXPECT_EQ(back[8], 255);
+  EXPECT_EQ(back[9], 0);
+  EXPECT_EQ(back[11], 255);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  glDeleteBuffers(2, b);
+  glDeleteLists(list, 1);
+}
+
 TEST_F(SoftGLTest, SampleCoverageAndLockArrays) {
   glSampleCoverage(0.5f, GL_TRUE);
   GLfloat v = 0;

@@ -33,6 +33,21 @@ void bind_array_pointer(Context* ctx, ArrayState* a, const void* p) {
   if (a->buffer) a->pointer = buffer_address(ctx, a->buffer, p);
 }
 
+bool pixel_buffer_address(Context* ctx, GLenum target, const void* pointer, size_t bytes, const void** out) {
+  const GLuint name =
+      target == GL_PIXEL_PACK_BUFFER ? ctx->buffer_objects.pixel_pack_buffer : ctx->buffer_objects.pixel_unpack_buffer;
+  *out = pointer;
+  if (!name) return true;
+  BufferObject* b = find_buffer(ctx, name);
+  const uintptr_t offset = reinterpret_cast<uintptr_t>(pointer);
+  if (!b || b->mapped || offset > b->data.size() || bytes > b->data.size() - offset) {
+    set_error(ctx, GL_INVALID_OPERATION);
+    return false;
+  }
+  *out = b->data.empty() ? nullptr : b->data.data() + offset;
+  return true;
+}
+
 static void for_each_array(Context* ctx, void (*fn)(Context*, ArrayState*, GLuint), GLuint name) {
   ClientState& c = ctx->client;
   ArrayState* arrays[] = {&c.vertex, &c.normal, &c.color, &c.secondary, &c.index, &c.fogcoord, &c.edgeflag};
@@ -56,6 +71,8 @@ static GLuint* binding(Context* ctx, GLenum target) {
   switch (target) {
     case GL_ARRAY_BUFFER: return &ctx->buffer_objects.array_buffer;
     case GL_ELEMENT_ARRAY_BUFFER: return &ctx->buffer_objects.element_array_buffer;
+    case GL_PIXEL_PACK_BUFFER: return &ctx->buffer_objects.pixel_pack_buffer;
+    case GL_PIXEL_UNPACK_BUFFER: return &ctx->buffer_objects.pixel_unpack_buffer;
     default: return nullptr;
   }
 }
@@ -95,6 +112,8 @@ void glDeleteBuffers(GLsizei n, const GLuint* names) {
     if (name == 0 || !ctx->buffer_objects.objects.count(name)) continue;
     if (ctx->buffer_objects.array_buffer == name) ctx->buffer_objects.array_buffer = 0;
     if (ctx->buffer_objects.element_array_buffer == name) ctx->buffer_objects.element_array_buffer = 0;
+    if (ctx->buffer_objects.pixel_pack_buffer == name) ctx->buffer_objects.pixel_pack_buffer = 0;
+    if (ctx->buffer_objects.pixel_unpack_buffer == name) ctx->buffer_objects.pixel_unpack_buffer = 0;
     for_each_array(ctx, unbind, name);
     ctx->buffer_objects.objects.erase(name);
   }

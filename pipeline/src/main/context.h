@@ -312,6 +312,7 @@ struct ClientAttribRecord {
   GLbitfield mask;
   ClientState client;
   PixelStoreState pixel_store;
+  GLuint pixel_pack_buffer = 0, pixel_unpack_buffer = 0;  // with GL_CLIENT_PIXEL_STORE_BIT
 };
 
 struct MatrixStack {

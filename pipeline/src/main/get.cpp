@@ -114,6 +114,10 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
       put(r, Kind::Int, {double(ctx->eval.grid.un2), double(ctx->eval.grid.vn2)});
       return true;
     case GL_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(ctx->buffer_objects.array_buffer)}); return true;
+    case GL_PIXEL_PACK_BUFFER_BINDING: put(r, Kind::Int, {double(ctx->buffer_objects.pixel_pack_buffer)}); return true;
+    case GL_PIXEL_UNPACK_BUFFER_BINDING:
+      put(r, Kind::Int, {double(ctx->buffer_objects.pixel_unpack_buffer)});
+      return true;
     case GL_ELEMENT_ARRAY_BUFFER_BINDING:
       put(r, Kind::Int, {double(ctx->buffer_objects.element_array_buffer)});
       return true;
@@ -418,7 +422,8 @@ static const char kExtensions[] =
     "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
     // buffers, queries, framebuffer objects, window position
-    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_window_pos "
+    "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_pixel_buffer_object "
+    "GL_ARB_window_pos "
     "GL_EXT_framebuffer_object";
 
 const GLubyte* glGetString(GLenum name) {

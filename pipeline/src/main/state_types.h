@@ -138,6 +138,10 @@ struct BufferObjectState {  // ARB_vertex_buffer_object (buffer_objects.cpp)
   std::map<GLuint, std::unique_ptr<BufferObject>> objects;
   GLuint next_name = 1;
   GLuint array_buffer = 0, element_array_buffer = 0;
+  // GL 2.1 / ARB_pixel_buffer_object: while bound, a pixel command's pointer
+  // is an offset into the buffer (pixel/pixel_pack.h's unpack_source and
+  // pack_destination); saved with GL_CLIENT_PIXEL_STORE_BIT.
+  GLuint pixel_pack_buffer = 0, pixel_unpack_buffer = 0;
 };
 
 struct QueryState {  // ARB_occlusion_query (queries.cpp)

@@ -139,6 +139,9 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
   if (format == GL_COLOR_INDEX) SGL_ERROR(GL_INVALID_OPERATION, );  // RGBA context
   if (format == GL_DEPTH_COMPONENT && !fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (format == GL_STENCIL_INDEX && !fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
+  ClientImage dest{ctx->pixel_store.pack, w, h, 1, format, type};
+  dest.store.skip_images = 0;
+  if (!pack_destination(ctx, dest, &pixels)) return;
   if (!fb.back.data || w == 0 || h == 0 || !pixels) return;
   if (is_rgba8_read(ctx, format, type)) {
     read_rgba8(ctx, x, y, w, h, pixels);
@@ -200,6 +203,9 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
     if (format == GL_STENCIL_INDEX && !ctx->fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
     if (format == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   }
+  ClientImage source{ctx->pixel_store.unpack, w, h, 1, format, type};
+  source.store.skip_images = 0;
+  if (!unpack_source(ctx, source, &pixels)) return;
   PixelImage img;
   // The unpack happens now, also when compiling (GL 1.5 section 5.4).
   if (pixels) unpack_image(ctx->pixel_store.unpack, w, h, format, type, pixels, &img);

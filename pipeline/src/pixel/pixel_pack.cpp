@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "main/buffer_objects.h"
+
 namespace sgl {
 
 namespace {
@@ -336,6 +338,25 @@ void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFr
         }
       }
     }
+}
+
+size_t client_image_bytes(const ClientImage& im) {
+  if (im.width <= 0 || im.height <= 0 || im.depth <= 0) return 0;
+  const Addressing a = addressing(im);
+  const size_t last_row =
+      im.type == GL_BITMAP ? (size_t(im.store.skip_pixels) + size_t(im.width) + 7) / 8 : size_t(im.width) * a.group;
+  return a.first + size_t(im.depth - 1) * a.image + size_t(im.height - 1) * a.row + last_row;
+}
+
+bool unpack_source(Context* ctx, const ClientImage& im, const void** pixels) {
+  return pixel_buffer_address(ctx, GL_PIXEL_UNPACK_BUFFER, *pixels, client_image_bytes(im), pixels);
+}
+
+bool pack_destination(Context* ctx, const ClientImage& im, void** pixels) {
+  const void* out = nullptr;
+  if (!pixel_buffer_address(ctx, GL_PIXEL_PACK_BUFFER, *pixels, client_image_bytes(im), &out)) return false;
+  *pixels = const_cast<void*>(out);
+  return true;
 }
 
 std::vector<uint8_t> unpack_bitmap(const PixelStore& ps, int w, int h, const void* data) {

@@ -57,6 +57,16 @@ enum class LuminanceFrom { kRgbSum, kRed };
 // left as they were.
 void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFrom lum, void* data);
 
+// Bytes of client memory from the start of the data to the end of im's last
+// group (0 for an empty image): what a pixel buffer must hold.
+size_t client_image_bytes(const ClientImage& im);
+// The client memory a command reads im from: `*pixels`, or, while a buffer
+// is bound to GL_PIXEL_UNPACK_BUFFER, that offset in the buffer; false (and
+// GL_INVALID_OPERATION) when the buffer is mapped or too small.
+bool unpack_source(Context* ctx, const ClientImage& im, const void** pixels);
+// The same for a command that writes im (GL_PIXEL_PACK_BUFFER).
+bool pack_destination(Context* ctx, const ClientImage& im, void** pixels);
+
 // Bitmap (GL_BITMAP, one bit per pixel) to one byte (0/1) per pixel, for glBitmap.
 std::vector<uint8_t> unpack_bitmap(const PixelStore& ps, int w, int h, const void* data);
 

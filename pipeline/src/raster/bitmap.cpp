@@ -11,6 +11,7 @@
 
 #include "main/display_list.h"
 #include "raster/fragment_ops.h"
+#include "pixel/pixel_pack.h"
 #include "pixel/pixel_transfer.h"
 #include "raster/raster.h"
 #include "main/select_feedback.h"
@@ -68,6 +69,11 @@ void glBitmap(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat 
   SGL_GET_CTX();
   if (ctx->in_begin && !dlist_active(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  ClientImage source{ctx->pixel_store.unpack, w, h, 1, GL_COLOR_INDEX, GL_BITMAP};
+  source.store.skip_images = 0;
+  const void* data = bitmap;
+  if (!unpack_source(ctx, source, &data)) return;
+  bitmap = static_cast<const GLubyte*>(data);
   // The bitmap is unpacked now, also when compiling into a list.
   std::vector<uint8_t> bits = unpack_bitmap(ctx->pixel_store.unpack, w, h, bitmap);
   if (dlist_active(ctx)) {

@@ -459,10 +459,21 @@ bool list_image(Context* ctx, int w, int h, int d, GLenum format, GLenum type, c
 template <typename F>
 void with_tight_unpack(Context* ctx, F fn) {
   PixelStore saved = ctx->pixel_store.unpack;
+  const GLuint saved_buffer = ctx->buffer_objects.pixel_unpack_buffer;
   ctx->pixel_store.unpack = PixelStore{};
   ctx->pixel_store.unpack.alignment = 1;
+  ctx->buffer_objects.pixel_unpack_buffer = 0;  // the list's copy is client memory
   fn();
   ctx->pixel_store.unpack = saved;
+  ctx->buffer_objects.pixel_unpack_buffer = saved_buffer;
+}
+
+// A texture image command's pixels: the client pointer, or with a pixel
+// unpack buffer bound the offset into it (false: GL_INVALID_OPERATION).
+bool texture_source(int w, int h, int d, GLenum format, GLenum type, const GLvoid** pixels) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->buffer_objects.pixel_unpack_buffer) return true;
+  return unpack_source(ctx, ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels);
 }
 
 #define SGL_DLIST_IMAGE(w, h, d, format, type, pixels, call_with_img)                     \
@@ -492,6 +503,7 @@ extern "C" {
 
 void glTexImage1D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLint border, GLenum format, GLenum type,
                   const GLvoid* pixels) {
+  if (!texture_source(w, 1, 1, format, type, &pixels)) return;
   SGL_DLIST_IMAGE(w, 1, 1, format, type, pixels, glTexImage1D(target, level, ifmt, w, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 1, target, level, ifmt, w, 1, 1, border, format, type, pixels);
@@ -503,30 +515,35 @@ void glTexImage2D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, 
     tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
     return;
   }
+  if (!texture_source(w, h, 1, format, type, &pixels)) return;
   SGL_DLIST_IMAGE(w, h, 1, format, type, pixels, glTexImage2D(target, level, ifmt, w, h, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
 }
 void glTexImage3D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format,
                   GLenum type, const GLvoid* pixels) {
+  if (!texture_source(w, h, d, format, type, &pixels)) return;
   SGL_DLIST_IMAGE(w, h, d, format, type, pixels, glTexImage3D(target, level, ifmt, w, h, d, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 3, target, level, ifmt, w, h, d, border, format, type, pixels);
 }
 void glTexSubImage1D(GLenum target, GLint level, GLint xo, GLsizei w, GLenum format, GLenum type,
                      const GLvoid* pixels) {
+  if (!texture_source(w, 1, 1, format, type, &pixels)) return;
   SGL_DLIST_IMAGE(w, 1, 1, format, type, pixels, glTexSubImage1D(target, level, xo, w, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 1, target, level, xo, 0, 0, w, 1, 1, format, type, pixels);
 }
 void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLenum type,
                      const GLvoid* pixels) {
+  if (!texture_source(w, h, 1, format, type, &pixels)) return;
   SGL_DLIST_IMAGE(w, h, 1, format, type, pixels, glTexSubImage2D(target, level, xo, yo, w, h, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 2, target, level, xo, yo, 0, w, h, 1, format, type, pixels);
 }
 void glTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d,
                      GLenum format, GLenum type, const GLvoid* pixels) {
+  if (!texture_source(w, h, d, format, type, &pixels)) return;
   SGL_DLIST_IMAGE(w, h, d, format, type, pixels, glTexSubImage3D(target, level, xo, yo, zo, w, h, d, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 3, target, level, xo, yo, zo, w, h, d, format, type, pixels);
@@ -601,8 +618,9 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
       default: std::memcpy(o, s, sizeof(float) * 4); break;
     }
   }
-  pack_pixels(ClientImage{ctx->pixel_store.pack, im.width, im.height, im.depth, format, type}, rgba.data(), 4,
-              LuminanceFrom::kRed, pixels);
+  const ClientImage dest{ctx->pixel_store.pack, im.width, im.height, im.depth, format, type};
+  if (!pack_destination(ctx, dest, &pixels) || !pixels) return;
+  pack_pixels(dest, rgba.data(), 4, LuminanceFrom::kRed, pixels);
 }
 
 // No compressed formats are supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).

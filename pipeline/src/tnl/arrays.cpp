@@ -593,6 +593,8 @@ void glPushClientAttrib(GLbitfield mask) {
   r.mask = mask;
   r.client = ctx->client;
   r.pixel_store = ctx->pixel_store;
+  r.pixel_pack_buffer = ctx->buffer_objects.pixel_pack_buffer;
+  r.pixel_unpack_buffer = ctx->buffer_objects.pixel_unpack_buffer;
   ctx->client_attrib_stack.push_back(r);
 }
 
@@ -601,7 +603,11 @@ void glPopClientAttrib(void) {
   if (ctx->client_attrib_stack.empty()) SGL_ERROR(GL_STACK_UNDERFLOW, );
   ClientAttribRecord& r = ctx->client_attrib_stack.back();
   if (r.mask & GL_CLIENT_VERTEX_ARRAY_BIT) ctx->client = r.client;
-  if (r.mask & GL_CLIENT_PIXEL_STORE_BIT) ctx->pixel_store = r.pixel_store;
+  if (r.mask & GL_CLIENT_PIXEL_STORE_BIT) {
+    ctx->pixel_store = r.pixel_store;
+    ctx->buffer_objects.pixel_pack_buffer = r.pixel_pack_buffer;
+    ctx->buffer_objects.pixel_unpack_buffer = r.pixel_unpack_buffer;
+  }
   ctx->client_attrib_stack.pop_back();
 }
 
