@@ -25,6 +25,7 @@ add_dependencies(gltape_api gltape_api_gen)
 target_include_directories(gltape_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${GEN_DIR})
 target_link_libraries(gltape_api PRIVATE gltape_warnings)
 
-add_library(gltape_format STATIC src/checksum.cpp src/trace_writer.cpp src/trace_reader.cpp src/call_format.cpp src/gl_sizes.cpp)
+add_library(gltape_format STATIC src/checksum.cpp src/trace_writer.cpp src/trace_reader.cpp src/call_format.cpp src/gl_sizes.cpp
+  src/frames_file.cpp)
 target_link_libraries(gltape_format PUBLIC gltape_api PRIVATE PkgConfig::ZSTD Threads::Threads)
 target_link_libraries(gltape_format PRIVATE gltape_warnings)
