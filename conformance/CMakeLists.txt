@@ -6,6 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(gltape_conformance STATIC
   src/policy.cpp
   src/image_compare.cpp
+  src/frame_operations.cpp
   src/results.cpp
   src/report_images.cpp
   src/report.cpp)

@@ -18,6 +18,7 @@ Policy Policy::exact() {
   p.deviation = 0;
   p.max_deviating = 0;
   p.max_deviating_percent = false;
+  p.rounding = 0;
   return p;
 }
 
@@ -39,7 +40,7 @@ std::string Policy::describe() const {
   std::string s = "color=" + std::to_string(color) + ",depth=" + format_number(depth) +
                   ",stencil=" + std::to_string(stencil) + ",deviation=" + std::to_string(deviation) +
                   ",max-deviating=" + format_number(max_deviating) + (max_deviating_percent ? "%" : "") +
-                  ",alpha=" + (alpha ? "1" : "0");
+                  ",alpha=" + (alpha ? "1" : "0") + ",rounding=" + std::to_string(rounding);
   return s;
 }
 
@@ -108,12 +109,14 @@ bool parse_policy(const std::string& text, Policy* out, std::string* error) {
       if (percent) value.pop_back();
       ok = parse_double(value, &p.max_deviating) && (!percent || p.max_deviating <= 100.0);
       p.max_deviating_percent = percent;
+    } else if (key == "rounding") {
+      ok = parse_int(value, 0, 16, &p.rounding);
     } else if (key == "alpha") {
       int a = 0;
       ok = parse_int(value, 0, 1, &a);
       p.alpha = a != 0;
     } else {
-      *error = "unknown tolerance key '" + key + "' (color, depth, stencil, deviation, max-deviating, alpha)";
+      *error = "unknown tolerance key '" + key + "' (color, depth, stencil, deviation, max-deviating, alpha, rounding)";
       return false;
     }
     if (!ok) {

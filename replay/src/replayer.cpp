@@ -1343,7 +1343,7 @@ struct Replayer::Impl final : DispatchHooks {
           g_crash_call.store(r->call.number, std::memory_order_relaxed);
           g_crash_frame.store(frames, std::memory_order_relaxed);
           if (r->call.number == test_crash_call()) ::raise(SIGSEGV);
-          dispatch(r->call);
+          if (!options.call_filter || options.call_filter(r->call)) dispatch(r->call);
           if (status != Status::Running) return false;
           ++calls;
           last_call = r->call.number;

@@ -1,7 +1,7 @@
 # tests/conformance (label "conformance"): policies on constructed images,
 # reports (escaping, JSON, JUnit), and `gltape compare` end to end on
 # synthetic traces written with TraceWriter.
-add_executable(conformance_unit_tests policy_test.cpp report_test.cpp)
+add_executable(conformance_unit_tests policy_test.cpp policy_neighbourhood_test.cpp report_test.cpp)
 target_link_libraries(conformance_unit_tests PRIVATE gltape_conformance GTest::gtest_main)
 target_link_libraries(conformance_unit_tests PRIVATE gltape_warnings)
 include(GoogleTest)

@@ -100,6 +100,11 @@ struct ReplayOptions {
   double query_float_tolerance = 1e-5;
   // Called for each query compared (verify on).
   std::function<void(const QueryResult&)> on_query;
+  // Called with each call before it is dispatched; it may change the call's
+  // scalar arguments (or point a Data argument at its own bytes, which must
+  // outlive the call) and returns false to skip the call. For tools that
+  // replay a changed trace (bench/conformance's perturbation harness).
+  std::function<bool(trace::Call& call)> call_filter;
 };
 
 // A crash inside a backend (a GL implementation's bug, or a trace that makes

@@ -63,6 +63,7 @@ struct BufferCompare {
 
 struct FrameCompare {
   bool matched = true;
+  int color_tolerance = 0;  // the colour tolerance used: policy.color + rounding steps * policy.rounding
   bool size_differs = false;
   uint32_t width = 0, height = 0;
   BufferCompare buffers[3];  // indexed by BufferKind
@@ -73,7 +74,27 @@ struct FrameCompare {
   std::string summary() const;
 };
 
+// The fixed-point rounding steps a frame's draws went through: texture
+// filtering and environment, blending, fog. The GL spec leaves their
+// arithmetic approximate (POLICIES.md), so each adds Policy::rounding to the
+// colour tolerance of that frame. Found by scan_frame_operations
+// (frame_operations.h) from the trace's calls.
+enum FrameOperation : uint32_t {
+  kOpTexture = 1,  // a texture unit enabled (filtering + environment: two steps)
+  kOpBlend = 2,    // GL_BLEND (one step)
+  kOpFog = 4,      // GL_FOG (one step)
+  kOpProgram = 8,  // a GLSL program in use (its texture lookups and arithmetic: two steps)
+};
+struct FrameOperations {
+  uint32_t mask = 0;
+  int rounding_steps() const;
+  std::string describe() const;  // "texture+blend", "" when none
+};
+
 // keep_classes: fill BufferCompare::classes (for difference images).
-FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy& policy, bool keep_classes = false);
+// ops: what the frame's draws did (raises the colour tolerance by
+// policy.rounding per rounding step).
+FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy& policy, bool keep_classes = false,
+                           FrameOperations ops = {});
 
 }  // namespace gltape::conformance

@@ -4,7 +4,7 @@
 //   gltape::conformance::Policy p;
 //   std::string err;
 //   if (!gltape::conformance::parse_policy("color=3,deviation=1,max-deviating=0.5%", &p, &err)) ...
-//   p.describe();   // "color=3,depth=1.52588e-05,stencil=0,deviation=1,max-deviating=0.5%,alpha=1"
+//   p.describe();   // "color=3,depth=1.52588e-05,stencil=0,deviation=1,max-deviating=0.5%,alpha=1,rounding=1"
 #pragma once
 
 #include <cstdint>
@@ -21,6 +21,10 @@ struct Policy {
   double max_deviating = 1.0;         // cap on pixels accepted by the deviation search ...
   bool max_deviating_percent = true;  // ... as a percentage of the frame's pixels, else a count
   bool alpha = true;                  // compare the alpha channel
+  // Extra colour tolerance, in 1/255 units, per fixed-point rounding step the
+  // frame's draws go through (texture filtering and environment, blending,
+  // fog: FrameOperations in image_compare.h). 0: the colour tolerance alone.
+  int rounding = 1;
 
   static Policy exact();
   static Policy default_policy();
@@ -31,7 +35,7 @@ struct Policy {
 };
 
 // "exact", "default", or "[exact|default,]key=value,...": keys color, depth,
-// stencil, deviation, max-deviating (N or N%), alpha (0 or 1). Items
+// stencil, deviation, max-deviating (N or N%), alpha (0 or 1), rounding. Items
 // without a base start from "default". False, with *error, on bad text.
 bool parse_policy(const std::string& text, Policy* out, std::string* error);
 
