@@ -85,9 +85,13 @@ int cmd_replay(int argc, char** argv) {
       "no display server), window (GLFW).",
       argv[0]};
   std::string path, backend_name = "soft", frames_text, dump_dir, dump_calls_text;
-  bool verify = false, benchmark = false, check_errors = false;
-  app.add_option("FILE", path, "trace file")->required();
-  app.add_option("--backend", backend_name, "soft (default), osmesa, egl or window");
+  bool verify = false, benchmark = false, check_errors = false, list_backends = false;
+  app.add_option("FILE", path, "trace file");
+  app.add_option("--backend", backend_name,
+                 "NAME[:OPTION=VALUE,...]: soft (default), osmesa, egl or window; options env.VAR=VALUE (any "
+                 "backend), lib=PATH (osmesa, egl), device=N and platform=surfaceless|device (egl)");
+  app.add_flag("--list-backends", list_backends,
+               "print each backend with its GL_RENDERER and GL_VERSION here (or why it is not available)");
   app.add_option("--frames", frames_text, "frames A-B (from 0, inclusive) to dump and verify; replay stops after B");
   app.add_option("--dump", dump_dir,
                  "write each frame's buffers to DIR: frame-NNNNNN-color.png, -depth.exr (float window z), "
@@ -99,6 +103,20 @@ int cmd_replay(int argc, char** argv) {
   app.add_flag("--benchmark", benchmark, "time the replay (no readbacks, no dumps)");
   app.add_flag("--check-errors", check_errors, "check glGetError after every call to name the call raising an error");
   if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
+
+  if (list_backends) {
+    // Each probed in a child process: a driver's crash or environment stays there.
+    for (const std::string& name : replay::backend_names()) {
+      replay::BackendProbe p = replay::probe_backend(name);
+      if (p.available) std::printf("%s: %s, %s\n", name.c_str(), p.renderer.c_str(), p.version.c_str());
+      else std::printf("%s: not available: %s\n", name.c_str(), p.why.c_str());
+    }
+    return kExitOk;
+  }
+  if (path.empty()) {
+    std::fprintf(stderr, "gltape replay: FILE is required (or --list-backends)\n");
+    return kExitUsage;
+  }
 
   Range frames;
   std::set<uint64_t> dump_calls;

@@ -4,7 +4,8 @@
 // OpenGL compatibility contexts made current without a surface, drawing into
 // a framebuffer object per context (colour RGBA8 + depth24/stencil8
 // renderbuffers) that stands for the trace's default framebuffer.
-// GLTAPE_EGL_PLATFORM=surfaceless|device picks the platform.
+// The spec's platform=surfaceless|device (or GLTAPE_EGL_PLATFORM) picks the
+// platform, device=N the N-th EGL device, lib=PATH another libEGL.
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/gl.h>
@@ -41,10 +42,11 @@ class EglBackend final : public Backend {
     }
   }
 
-  bool init(std::string* err) {
-    lib_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL | kDeepBind);
+  bool init(const BackendSpec& spec, std::string* err) {
+    const std::string lib = spec.lib.empty() ? "libEGL.so.1" : spec.lib;
+    lib_ = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL | kDeepBind);
     if (!lib_) {
-      *err = std::string("egl backend: cannot load libEGL.so.1 (Debian package libegl1): ") + dlerror();
+      *err = "egl backend: cannot load " + lib + (spec.lib.empty() ? " (Debian package libegl1): " : ": ") + dlerror();
       return false;
     }
     get_proc_ = reinterpret_cast<decltype(get_proc_)>(dlsym(lib_, "eglGetProcAddress"));
@@ -77,7 +79,9 @@ class EglBackend final : public Backend {
       return (" " + s + " ").find(std::string(" ") + e + " ") != std::string::npos;
     };
     const char* want = std::getenv("GLTAPE_EGL_PLATFORM");
-    std::string platform = want ? want : "";
+    std::string platform = !spec.platform.empty() ? spec.platform : want ? want : "";
+    // A device asked for by number: the device platform.
+    if (spec.device >= 0 && platform.empty()) platform = "device";
     if (!get_platform_display_) {
       *err = "egl backend: no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)";
       return false;
@@ -91,7 +95,13 @@ class EglBackend final : public Backend {
       EGLDeviceEXT devices[16];
       EGLint n = 0;
       if (query_devices_(16, devices, &n) && n > 0) {
-        for (EGLint i = 0; i < n && dpy_ == EGL_NO_DISPLAY; ++i) {
+        if (spec.device >= n) {
+          *err = "egl backend: device=" + std::to_string(spec.device) + " asked for, but there are " +
+                 std::to_string(n) + " EGL devices";
+          return false;
+        }
+        for (EGLint i = spec.device >= 0 ? spec.device : 0; i < n && dpy_ == EGL_NO_DISPLAY; ++i) {
+          if (spec.device >= 0 && i != spec.device) break;
           dpy_ = get_platform_display_(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
           EGLint major, minor;
           if (dpy_ != EGL_NO_DISPLAY && !initialize_(dpy_, &major, &minor)) dpy_ = EGL_NO_DISPLAY;
@@ -123,7 +133,7 @@ class EglBackend final : public Backend {
   }
 
   const char* name() const override { return "egl"; }
-  std::string description() const override { return description_.empty() ? "egl" : description_; }
+  std::string description() const override { return with_options(description_.empty() ? "egl" : description_); }
 
   bool create_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, std::string* err) override {
     EGLConfig config = nullptr;
@@ -354,9 +364,9 @@ class EglBackend final : public Backend {
 
 }  // namespace
 
-std::unique_ptr<Backend> make_egl_backend(std::string* err) {
+std::unique_ptr<Backend> make_egl_backend(const BackendSpec& spec, std::string* err) {
   auto b = std::make_unique<EglBackend>();
-  if (!b->init(err)) return nullptr;
+  if (!b->init(spec, err)) return nullptr;
   return b;
 }
 

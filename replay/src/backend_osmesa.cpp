@@ -34,12 +34,13 @@ class OSMesaBackend final : public Backend {
     // The library stays loaded: Mesa registers atexit handlers.
   }
 
-  bool load(std::string* err) {
-    lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL | kDeepBind);
+  // `path`: the library to load ("" for the system's libOSMesa.so.8).
+  bool load(const std::string& path, std::string* err) {
+    const std::string lib = path.empty() ? "libOSMesa.so.8" : path;
+    lib_ = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL | kDeepBind);
     if (!lib_) {
-      *err = std::string(
-                 "osmesa backend: cannot load libOSMesa.so.8 (Mesa's off-screen GL, Debian package libosmesa6): ") +
-             dlerror();
+      *err = "osmesa backend: cannot load " + lib +
+             (path.empty() ? " (Mesa's off-screen GL, Debian package libosmesa6): " : ": ") + dlerror();
       return false;
     }
     create_attribs_ = reinterpret_cast<decltype(create_attribs_)>(dlsym(lib_, "OSMesaCreateContextAttribs"));
@@ -48,14 +49,14 @@ class OSMesaBackend final : public Backend {
     make_current_ = reinterpret_cast<decltype(make_current_)>(dlsym(lib_, "OSMesaMakeCurrent"));
     get_proc_ = reinterpret_cast<decltype(get_proc_)>(dlsym(lib_, "OSMesaGetProcAddress"));
     if (!(create_attribs_ || create_ext_) || !destroy_ || !make_current_ || !get_proc_) {
-      *err = "osmesa backend: libOSMesa.so.8 lacks the OSMesa entry points";
+      *err = "osmesa backend: " + lib + " lacks the OSMesa entry points";
       return false;
     }
     return true;
   }
 
   const char* name() const override { return "osmesa"; }
-  std::string description() const override { return description_.empty() ? "osmesa" : description_; }
+  std::string description() const override { return with_options(description_.empty() ? "osmesa" : description_); }
 
   bool create_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, std::string* err) override {
     OSMesaContext share_ctx = nullptr;
@@ -228,9 +229,9 @@ class OSMesaBackend final : public Backend {
 
 }  // namespace
 
-std::unique_ptr<Backend> make_osmesa_backend(std::string* err) {
+std::unique_ptr<Backend> make_osmesa_backend(const BackendSpec& spec, std::string* err) {
   auto b = std::make_unique<OSMesaBackend>();
-  if (!b->load(err)) return nullptr;
+  if (!b->load(spec.lib, err)) return nullptr;
   return b;
 }
 

@@ -29,7 +29,7 @@ class SoftBackend final : public Backend {
     for (const auto& [p, n] : regions)
       if (p && n) softgl_client_memory(p, n);
   }
-  std::string description() const override { return "soft: gltape's pipeline (libsoftgl)"; }
+  std::string description() const override { return with_options("soft: gltape's pipeline (libsoftgl)"); }
 
   SoftBackend() { softgl_client_memory(nullptr, 1); }  // client arrays only in recorded memory
 

@@ -55,7 +55,7 @@ class WindowBackend final : public Backend {
   }
 
   const char* name() const override { return "window"; }
-  std::string description() const override { return description_.empty() ? "window" : description_; }
+  std::string description() const override { return with_options(description_.empty() ? "window" : description_); }
 
   bool create_context(uint64_t id, uint64_t share, const trace::FramebufferConfig& cfg, std::string* err) override {
     GLFWwindow* share_win = nullptr;

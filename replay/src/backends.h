@@ -8,9 +8,10 @@
 
 namespace gltape::replay {
 
+// Each takes the options parse_backend_spec let through for it (lib, device, platform).
 std::unique_ptr<Backend> make_soft_backend(std::string* err);  // nullptr if not built
-std::unique_ptr<Backend> make_osmesa_backend(std::string* err);
-std::unique_ptr<Backend> make_egl_backend(std::string* err);
+std::unique_ptr<Backend> make_osmesa_backend(const BackendSpec& spec, std::string* err);
+std::unique_ptr<Backend> make_egl_backend(const BackendSpec& spec, std::string* err);
 std::unique_ptr<Backend> make_window_backend(std::string* err);
 
 // Off-screen backends have one colour buffer: every name of a default

@@ -1,7 +1,7 @@
 // gltape replay backends: where a trace's GL calls run.
 //
 //   std::string err;
-//   auto be = gltape::replay::make_backend("osmesa", &err);
+//   auto be = gltape::replay::make_backend("osmesa:env.GALLIUM_DRIVER=softpipe", &err);
 //   if (!be) { fprintf(stderr, "%s\n", err.c_str()); ... }
 //   be->create_context(1, 0, config, &err);
 //   be->make_current(1, 300, 300, &err);
@@ -56,8 +56,12 @@ class Backend {
 
   // "soft", "osmesa", "egl", "window".
   virtual const char* name() const = 0;
-  // One line about the implementation behind it (GL_RENDERER/GL_VERSION once a context exists).
-  virtual std::string description() const { return name(); }
+  // One line about the implementation behind it (GL_RENDERER/GL_VERSION once
+  // a context exists), ending in its spec's options ("[env.X=1]") if any.
+  virtual std::string description() const { return with_options(name()); }
+  // The options of the spec it was made from, canonical ("env.X=1,lib=/p"; "" for none).
+  const std::string& options_text() const { return options_text_; }
+  void set_options_text(std::string text) { options_text_ = std::move(text); }
 
   // A context for trace context `ctx` (the trace's id, any non-zero value),
   // sharing objects with trace context `share` (0: none), with at least the
@@ -98,13 +102,61 @@ class Backend {
   // them; system GL backends cannot.
   virtual void client_memory(const std::vector<std::pair<const void*, size_t>>& regions) { (void)regions; }
   virtual BackendCaps caps() const { return {}; }
+
+ protected:
+  // `text` followed by " [OPTIONS]" when the spec had options.
+  std::string with_options(std::string text) const {
+    return options_text_.empty() ? text : text + " [" + options_text_ + "]";
+  }
+
+ private:
+  std::string options_text_;
 };
 
+// A backend and its options, as --backend, --a and --b take them:
+// NAME[:OPTION=VALUE,...]. Every backend takes env.VAR=VALUE (any number: set
+// in the process's environment before the backend's GL library is loaded);
+// osmesa and egl take lib=PATH (the library to load instead of the system's
+// libOSMesa.so.8 / libEGL.so.1); egl takes device=N (the N-th EGL device,
+// from 0) and platform=surfaceless|device. A VALUE cannot contain ','.
+struct BackendSpec {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> env;  // in the order given
+  std::string lib;
+  int device = -1;       // -1: the first that works
+  std::string platform;  // "": surfaceless, else device
+  // The options, canonical: env.* in the order given, then lib, device, platform ("" for none).
+  std::string options_text() const;
+  // NAME, or NAME:OPTIONS with options_text().
+  std::string text() const;
+};
+
+// Parses a spec. False and a one-line *err naming the unknown backend or option.
+bool parse_backend_spec(const std::string& text, BackendSpec* out, std::string* err);
+// setenv()s the spec's env.VAR=VALUE options in this process.
+void apply_backend_environment(const BackendSpec& spec);
+
 // "soft" (built-in pipeline), "osmesa" (system libOSMesa.so.8), "egl"
-// (system libEGL, surfaceless or device platform), "window" (GLFW).
-// nullptr and a one-line *err when unknown or not available here.
-std::unique_ptr<Backend> make_backend(const std::string& name, std::string* err);
+// (system libEGL, surfaceless or device platform), "window" (GLFW), with
+// the spec's options; its env options are applied first
+// (apply_backend_environment). nullptr and a one-line *err when the spec is
+// bad or the backend is not available here.
+std::unique_ptr<Backend> make_backend(const BackendSpec& spec, std::string* err);
+// The same from a spec's text (parse_backend_spec).
+std::unique_ptr<Backend> make_backend(const std::string& spec, std::string* err);
 // Names make_backend knows in this build (whether or not they work here).
 std::vector<std::string> backend_names();
+
+// What a backend is here: made, given a context, asked glGetString.
+struct BackendProbe {
+  std::string spec;  // as probed
+  bool available = false;
+  std::string renderer, version;  // GL_RENDERER, GL_VERSION when available
+  std::string why;                // one line when not available
+};
+// Probes the spec in a child process (a GL implementation that crashes or
+// needs another environment leaves this one as it was), waiting at most
+// timeout_seconds for its answer.
+BackendProbe probe_backend(const std::string& spec, double timeout_seconds = 60);
 
 }  // namespace gltape::replay
