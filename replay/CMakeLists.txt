@@ -13,6 +13,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_library(gltape_replay STATIC
   ${REPLAY_GEN}
   src/replayer.cpp
+  src/backend_lacks.cpp
   src/special_calls.cpp
   src/pixel_compare.cpp
   src/gl_readback.cpp

@@ -596,5 +596,33 @@ TEST(ReplayLockstep, OsmesaAndEglInOneProcess) {
   EXPECT_EQ(rb.status(), replay::Status::End);
 }
 
+TEST(ReplayLacks, SoftListsWhatTheTraceCallsThatItLacksBeforeReplaying) {
+  std::string err;
+  auto soft = replay::make_backend("soft", &err);
+  if (!soft) GTEST_SKIP() << err;
+  std::string path = tmp("lacks.gltape");
+  {
+    test::SynthWriter s;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 100, 8, 8);
+    using W = test::SynthWriter;
+    s.call(test::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});      // call 0: soft has it
+    s.call(test::Fn::glActiveStencilFaceEXT, {W::u(GL_BACK)});   // call 1: EXT_stencil_two_side
+    s.call(test::Fn::glActiveStencilFaceEXT, {W::u(GL_FRONT)});  // call 2
+    s.call(test::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});      // call 3
+    s.w.frame_end(1, 8, 8);
+    ASSERT_TRUE(s.w.close(&err)) << err;
+  }
+  std::vector<replay::Lack> lacks;
+  ASSERT_TRUE(replay::find_lacks(*soft, path, &lacks, &err)) << err;
+  ASSERT_EQ(lacks.size(), 1u);
+  EXPECT_EQ(lacks[0].describe("soft"),
+            "soft lacks GL_EXT_stencil_two_side: glActiveStencilFaceEXT first at call 1 (used 2 times)");
+  EXPECT_FALSE(replay::find_lacks(*soft, tmp("no-such.gltape"), &lacks, &err));
+  EXPECT_NE(err.find("no-such.gltape"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace gltape

@@ -107,6 +107,25 @@ struct ReplayOptions {
   std::function<bool(trace::Call& call)> call_filter;
 };
 
+// A feature (GL version or extension) of which a trace calls functions that
+// a backend provides under no name.
+struct Lack {
+  std::string feature;         // "GL_ARB_vertex_program"
+  std::string first_function;  // the first of them the trace calls
+  uint64_t first_call = 0;     // its call number
+  uint64_t calls = 0;          // calls of the feature's lacking functions in the whole trace
+  // "soft lacks GL_ARB_vertex_program: glBindProgramARB first at call 1234 (used 57 times)"
+  std::string describe(const std::string& backend_name) const;
+};
+
+// Scans the whole trace at `path` for the GL functions it calls that
+// `backend` lacks (resolved as the Replayer resolves them: the function, its
+// alias, its fallback), grouped by feature in order of first call, so a
+// replay can say before its first frame what it will not reproduce. False
+// and *err when the trace cannot be opened; a damaged trace lists what comes
+// before the damage (true, *err set).
+bool find_lacks(Backend& backend, const std::string& path, std::vector<Lack>* out, std::string* err);
+
 // A crash inside a backend (a GL implementation's bug, or a trace that makes
 // it fault) ends the process with one line on stderr, "PREFIX: the backend
 // crashed (signal N) at call K, frame F", and exit status 3, instead of a
