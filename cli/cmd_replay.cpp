@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_parse.h"
+#include "gltape/frames_file.h"
 #include "gltape/image_io.h"
 #include "gltape/replayer.h"
 #include "range.h"
@@ -84,7 +85,7 @@ int cmd_replay(int argc, char** argv) {
       "Play a trace on a backend: soft (built-in pipeline), osmesa (Mesa libOSMesa), egl (system GL, "
       "no display server), window (GLFW).",
       argv[0]};
-  std::string path, backend_name = "soft", frames_text, dump_dir, dump_calls_text;
+  std::string path, backend_name = "soft", frames_text, dump_dir, dump_calls_text, save_frames;
   bool verify = false, benchmark = false, check_errors = false, list_backends = false;
   app.add_option("FILE", path, "trace file");
   app.add_option("--backend", backend_name,
@@ -96,6 +97,9 @@ int cmd_replay(int argc, char** argv) {
   app.add_option("--dump", dump_dir,
                  "write each frame's buffers to DIR: frame-NNNNNN-color.png, -depth.exr (float window z), "
                  "-stencil.png");
+  app.add_option("--save-frames", save_frames,
+                 "store every frame's colour, depth and stencil (lossless, compressed, format/FRAMES.md) in FILE, with "
+                 "the backend's and the trace's description, for compare --a/--b frames:FILE");
   app.add_option("--dump-calls", dump_calls_text, "also dump the buffers after these calls (N,A-B,...) to DIR");
   app.add_flag("--verify", verify,
                "compare the trace's recorded readbacks (glReadPixels, snapshots) with the backend's; "
@@ -127,6 +131,10 @@ int cmd_replay(int argc, char** argv) {
   }
   if (!dump_calls_text.empty() && !parse_call_list(dump_calls_text, &dump_calls, &err)) {
     std::fprintf(stderr, "gltape replay: %s\n", err.c_str());
+    return kExitUsage;
+  }
+  if (benchmark && !save_frames.empty()) {
+    std::fprintf(stderr, "gltape replay: --benchmark replays without readbacks (drop --save-frames)\n");
     return kExitUsage;
   }
   if (benchmark && (verify || !dump_dir.empty())) {
@@ -197,6 +205,47 @@ int cmd_replay(int argc, char** argv) {
   bool stopped_early = false;
   int rc = kExitOk;
   auto t0 = Clock::now();
+  // --save-frames: the writer opens at the first frame's end, once a context
+  // exists and the backend can say what it is.
+  frames::FramesWriter saver;
+  bool saving = !save_frames.empty(), saver_open = false;
+  auto save_frame = [&](uint64_t frame) {
+    if (!saving) return;
+    std::string e;
+    if (!saver_open) {
+      frames::Fields fields = {{"creator", "gltape"},
+                               {"backend", backend_name},
+                               {"backend.name", backend->name()},
+                               {"renderer", backend->description()}};
+      if (!frames::trace_identity(path, replayer.reader().header().fields, &fields, &e) ||
+          !saver.open(save_frames, fields, &e)) {
+        std::fprintf(stderr, "gltape replay: --save-frames: %s\n", e.c_str());
+        saving = false;
+        rc = kExitUsage;
+        return;
+      }
+      saver_open = true;
+    }
+    replay::Buffers b;
+    if (!replayer.read_buffers(&b, &e)) {
+      std::fprintf(stderr, "gltape replay: frame %" PRIu64 ": %s\n", frame, e.c_str());
+      rc = kExitDiffer;
+      return;
+    }
+    frames::FrameData d;
+    d.frame = frame;
+    d.last_call = replayer.last_call_number() == replay::kNoLimit ? 0 : replayer.last_call_number();
+    d.width = b.width;
+    d.height = b.height;
+    d.color = b.color.empty() ? nullptr : b.color.data();
+    d.depth = b.depth.empty() ? nullptr : b.depth.data();
+    d.stencil = b.stencil.empty() ? nullptr : b.stencil.data();
+    if (!saver.write(d, &e)) {
+      std::fprintf(stderr, "gltape replay: --save-frames: %s\n", e.c_str());
+      saving = false;
+      rc = kExitUsage;
+    }
+  };
   auto next_dump_call = dump_calls.begin();
   for (;;) {
     uint64_t limit = next_dump_call != dump_calls.end() ? *next_dump_call : replay::kNoLimit;
@@ -216,6 +265,7 @@ int cmd_replay(int argc, char** argv) {
       continue;
     }
     uint64_t frame = replayer.frame_count() - 1;
+    save_frame(frame);
     if (dump && frames.contains(frame)) {
       replay::Buffers b;
       char stem[32];
@@ -234,6 +284,23 @@ int cmd_replay(int argc, char** argv) {
   }
   double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   progress.clear();
+  if (saver_open) {
+    // Whatever happened after, the frames replayed so far are kept, with their index.
+    std::string e;
+    if (!saver.finish(&e)) {
+      std::fprintf(stderr, "gltape replay: --save-frames: %s\n", e.c_str());
+      rc = std::max(rc, static_cast<int>(kExitUsage));
+    } else {
+      uint64_t n = saver.frames_written();
+      std::printf("frames saved to %s: %" PRIu64 " frame%s, %" PRIu64 " bytes (%.0f bytes per frame; raw %" PRIu64
+                  " bytes per frame)\n",
+                  save_frames.c_str(), n, n == 1 ? "" : "s", saver.bytes_written(),
+                  n ? double(saver.bytes_written()) / double(n) : 0.0, n ? saver.raw_bytes() / n : 0);
+    }
+  } else if (saving) {
+    std::fprintf(stderr, "gltape replay: --save-frames: the trace ended no frame; %s not written\n",
+                 save_frames.c_str());
+  }
 
   if (replayer.status() == replay::Status::Failed) {
     std::fprintf(stderr, "gltape replay: %s\n", replayer.error().c_str());

@@ -104,7 +104,7 @@ h3{font-size:1em;margin-bottom:.3em}
 table{border-collapse:collapse;margin:.5em 0}
 td,th{border:1px solid #ccc;padding:.2em .5em;text-align:left;vertical-align:top}
 th{background:#eee}
-.ok{color:#17702a;font-weight:bold}.bad{color:#b00020;font-weight:bold}.err{color:#8a5a00;font-weight:bold}
+.ok{color:#17702a;font-weight:bold}.exp{color:#6a4a9c;font-weight:bold}.bad{color:#b00020;font-weight:bold}.err{color:#8a5a00;font-weight:bold}
 code,.call{font-family:monospace;white-space:pre-wrap;word-break:break-all}
 .imgs{display:flex;flex-wrap:wrap;gap:.6em}
 figure{margin:0;padding:.3em;background:#fff;border:1px solid #ddd}
@@ -112,7 +112,7 @@ figure img{display:block;width:256px;height:auto;image-rendering:pixelated}
 figcaption{font-size:.8em;color:#555}
 .thumbs{display:flex;flex-wrap:wrap;gap:.4em}
 .thumb{background:#fff;border:2px solid #ccc;padding:2px;font-size:.75em;text-align:center}
-.thumb.differ{border-color:#b00020}
+.thumb.differ{border-color:#b00020}.thumb.expected{border-color:#6a4a9c}
 .thumb img{display:inline-block;width:128px;height:auto;image-rendering:pixelated}
 .legend span{display:inline-block;width:.9em;height:.9em;vertical-align:middle;margin:0 .2em 0 .8em}
 )";
@@ -125,9 +125,12 @@ void image_figure(std::ostringstream& h, const FrameResult& f, const std::string
 }
 
 void frame_detail(std::ostringstream& h, const TraceResult& t, const FrameResult& f) {
-  h << "<div class=\"frame\" id=\"t" << t.index << "-f" << f.frame << "\"><h3>frame " << f.frame
-    << " <span class=\"bad\">differs</span> (" << f.width << "x" << f.height << ", read after call " << f.last_call
-    << ")</h3>";
+  h << "<div class=\"frame\" id=\"t" << t.index << "-f" << f.frame << "\"><h3>frame " << f.frame << " "
+    << (f.expected ? "<span class=\"exp\">expected</span>" : "<span class=\"bad\">differs</span>") << " (" << f.width
+    << "x" << f.height << ", read after call " << f.last_call << ")</h3>";
+  if (f.expected)
+    h << "<p>Expected difference: <span class=\"exp\">" << html_escape(f.expected_reason) << "</span> ("
+      << html_escape(f.expected_where) << ")</p>";
   h << "<p>" << html_escape(f.summary) << "</p>";
   h << "<table><tr><th>buffer</th><th>verdict</th><th>pixels outside tolerance</th><th>accepted as moved</th>"
        "<th>failing</th><th>max difference</th><th>bounding box (x0,y0-x1,y1, y up)</th></tr>";
@@ -182,21 +185,34 @@ bool write_html_report(const std::string& dir, const RunResults& r, std::string*
     << kStyle << "</style></head><body>\n";
   h << "<h1>gltape compare</h1>\n<p>frames: <span class=\"ok\">" << r.frames_matched()
     << " matched</span>, <span class=\"" << (r.frames_differed() ? "bad" : "ok") << "\">" << r.frames_differed()
-    << " differed</span> in " << r.traces.size() << " trace" << (r.traces.size() == 1 ? "" : "s") << ". Policy: <code>"
+    << " differed</span>";
+  if (r.frames_expected() || r.frames_fixed())
+    h << ", <span class=\"exp\">" << r.frames_expected() << " expected</span>, " << r.frames_fixed()
+      << " fixed (listed as expected but now matching: remove their lines)";
+  h << " in " << r.traces.size() << " trace" << (r.traces.size() == 1 ? "" : "s") << ". Policy: <code>"
     << html_escape(r.policy) << "</code> (conformance/POLICIES.md)</p>\n";
   h << "<p class=\"legend\">Difference pictures:<span style=\"background:#ff0\"></span>small"
        "<span style=\"background:#f00\"></span>largest difference"
        "<span style=\"background:#006eff\"></span>accepted as an edge moved by a pixel"
        "<span style=\"background:#333\"></span>within tolerance</p>\n";
   h << "<table class=\"summary\"><tr><th>#</th><th>trace</th><th>program</th><th>A</th><th>B</th><th>frames</th>"
-       "<th>matched</th><th>differed</th><th>status</th><th>first divergent call</th></tr>\n";
+       "<th>matched</th><th>differed</th><th>expected</th><th>status</th><th>first divergent call</th></tr>\n";
   for (const TraceResult& t : r.traces) {
     h << "<tr><td>" << t.index << "</td><td><a href=\"#t" << t.index << "\">" << html_escape(t.path) << "</a></td><td>"
       << html_escape(t.program()) << "</td><td>" << html_escape(t.backend_a) << "</td><td>" << html_escape(t.backend_b)
       << "</td><td>" << t.frames.size() << "</td><td>" << t.frames_matched << "</td><td>" << t.frames_differed
       << "</td><td>";
+    for (const FrameResult& f : t.frames)
+      if (f.expected)
+        h << "<div><a href=\"#t" << t.index << "-f" << f.frame << "\">frame " << f.frame << "</a>: <span class=\"exp\">"
+          << html_escape(f.expected_reason) << "</span></div>";
+    for (const FrameResult& f : t.frames)
+      if (f.fixed)
+        h << "<div>frame " << f.frame << ": fixed (remove the line " << html_escape(f.expected_where) << ")</div>";
+    h << "</td><td>";
     if (t.error) h << "<span class=\"err\">error</span>";
     else if (t.frames_differed) h << "<span class=\"bad\">differs</span>";
+    else if (t.frames_expected) h << "<span class=\"exp\">expected</span>";
     else h << "<span class=\"ok\">match</span>";
     h << "</td><td><code class=\"call\">" << (t.bisection.done ? html_escape(t.bisection.call_text) : "")
       << "</code></td></tr>\n";
@@ -223,7 +239,7 @@ bool write_html_report(const std::string& dir, const RunResults& r, std::string*
     if (!t.frames.empty()) {
       h << "<h3>All frames</h3><div class=\"thumbs\">";
       for (const FrameResult& f : t.frames) {
-        h << "<div class=\"thumb" << (f.matched ? "" : " differ") << "\">";
+        h << "<div class=\"thumb" << (f.matched ? "" : f.expected ? " expected" : " differ") << "\">";
         for (const char* side : {"a", "b"}) {
           auto full = f.images.find(side);
           auto thumb = f.images.find(std::string("thumb_") + side);
@@ -232,7 +248,10 @@ bool write_html_report(const std::string& dir, const RunResults& r, std::string*
             << f.frame << " " << html_escape(side[0] == 'a' ? t.backend_a : t.backend_b) << "\"></a>";
         }
         h << "<br>";
-        if (f.matched) h << "frame " << f.frame << " <span class=\"ok\">match</span>";
+        if (f.matched) h << "frame " << f.frame << " <span class=\"ok\">match</span>" << (f.fixed ? " (fixed)" : "");
+        else if (f.expected)
+          h << "<a href=\"#t" << t.index << "-f" << f.frame << "\">frame " << f.frame
+            << "</a> <span class=\"exp\">expected</span>";
         else
           h << "<a href=\"#t" << t.index << "-f" << f.frame << "\">frame " << f.frame
             << "</a> <span class=\"bad\">differs</span>";
@@ -267,10 +286,11 @@ bool read_results_json(const std::string& path, RunResults* out, std::string* er
 }
 
 bool write_junit(const std::string& path, const RunResults& r, std::string* error) {
-  uint64_t tests = 0, failures = 0, errors = 0;
+  uint64_t tests = 0, failures = 0, errors = 0, skipped = 0;
   double seconds = 0;
   for (const TraceResult& t : r.traces) {
-    tests += 1 + t.frames_differed;
+    tests += 1 + t.frames_differed + t.frames_expected;
+    skipped += t.frames_expected;
     failures += t.frames_differed + (t.frames_differed && !t.error ? 1 : 0);
     errors += t.error ? 1 : 0;
     seconds += t.seconds;
@@ -278,9 +298,9 @@ bool write_junit(const std::string& path, const RunResults& r, std::string* erro
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x << "<testsuites name=\"gltape compare\" tests=\"" << tests << "\" failures=\"" << failures << "\" errors=\""
-    << errors << "\" time=\"" << num(seconds) << "\">\n";
+    << errors << "\" skipped=\"" << skipped << "\" time=\"" << num(seconds) << "\">\n";
   x << "  <testsuite name=\"gltape compare\" tests=\"" << tests << "\" failures=\"" << failures << "\" errors=\""
-    << errors << "\" skipped=\"0\" time=\"" << num(seconds) << "\">\n";
+    << errors << "\" skipped=\"" << skipped << "\" time=\"" << num(seconds) << "\">\n";
   x << "    <properties><property name=\"policy\" value=\"" << html_escape(r.policy) << "\"/></properties>\n";
   for (const TraceResult& t : r.traces) {
     const std::string name = html_escape(t.path);
@@ -292,7 +312,7 @@ bool write_junit(const std::string& path, const RunResults& r, std::string* erro
       std::string msg = std::to_string(t.frames_differed) + " of " + std::to_string(t.frames.size()) + " frames differ";
       x << "\n      <failure message=\"" << msg << "\" type=\"frames-differ\">";
       for (const FrameResult& f : t.frames)
-        if (!f.matched) x << html_escape("frame " + std::to_string(f.frame) + ": " + f.summary) << "\n";
+        if (!f.matched && !f.expected) x << html_escape("frame " + std::to_string(f.frame) + ": " + f.summary) << "\n";
       if (t.bisection.done) x << html_escape("first divergent call: " + t.bisection.call_text) << "\n";
       x << "</failure>\n    ";
     }
@@ -300,6 +320,10 @@ bool write_junit(const std::string& path, const RunResults& r, std::string* erro
     for (const FrameResult& f : t.frames) {
       if (f.matched) continue;
       x << "    <testcase classname=\"" << cls << "\" name=\"" << name << " frame " << f.frame << "\" time=\"0\">\n";
+      if (f.expected) {
+        x << "      <skipped message=\"" << html_escape(f.expected_reason) << "\"/>\n    </testcase>\n";
+        continue;
+      }
       x << "      <failure message=\"" << html_escape(f.summary) << "\" type=\"frame-differs\">";
       if (t.bisection.done && t.bisection.frame == f.frame)
         x << html_escape("first divergent call: " + t.bisection.call_text);

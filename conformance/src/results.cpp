@@ -1,6 +1,10 @@
 // Results to and from JSON (results.json, the pipe from compare's workers),
 // with nlohmann-json.
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
 
 #include "results_json.h"
 
@@ -35,6 +39,120 @@ uint64_t RunResults::frames_differed() const {
   uint64_t n = 0;
   for (const auto& t : traces) n += t.frames_differed;
   return n;
+}
+
+uint64_t RunResults::frames_expected() const {
+  uint64_t n = 0;
+  for (const auto& t : traces) n += t.frames_expected;
+  return n;
+}
+
+uint64_t RunResults::frames_fixed() const {
+  uint64_t n = 0;
+  for (const auto& t : traces) n += t.frames_fixed;
+  return n;
+}
+
+namespace {
+
+std::string file_name(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+bool parse_frame_number(const std::string& s, uint64_t* out) {
+  if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  *out = std::stoull(s);
+  return true;
+}
+
+}  // namespace
+
+const Expectation* Expectations::find(const std::string& trace_path, uint64_t frame) const {
+  std::string name = file_name(trace_path);
+  std::string stem = name;
+  if (stem.size() > 7 && stem.compare(stem.size() - 7, 7, ".gltape") == 0) stem.resize(stem.size() - 7);
+  for (const Expectation& e : lines)
+    if ((e.trace == name || e.trace == stem) && frame >= e.first && frame <= e.last) return &e;
+  return nullptr;
+}
+
+bool parse_expectations(const std::string& text, const std::string& name, Expectations* out, std::string* error) {
+  Expectations ex;
+  size_t start = 0, line_no = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    ++line_no;
+    if (size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    const std::string where = name + ":" + std::to_string(line_no);
+    auto field_end = [&](size_t from) { return std::min(line.find_first_of(" \t\r", from), line.size()); };
+    auto skip_space = [&](size_t from) { return std::min(line.find_first_not_of(" \t\r", from), line.size()); };
+    size_t a = skip_space(0);
+    if (a == line.size()) continue;
+    size_t a_end = field_end(a), b = skip_space(a_end), b_end = field_end(b), c = skip_space(b_end);
+    Expectation e;
+    e.trace = line.substr(a, a_end - a);
+    std::string frames = line.substr(b, b_end - b);
+    e.reason = line.substr(c);
+    while (!e.reason.empty() && (e.reason.back() == ' ' || e.reason.back() == '\t' || e.reason.back() == '\r'))
+      e.reason.pop_back();
+    e.where = where;
+    if (frames.empty() || e.reason.empty()) {
+      *error = where + ": malformed line: want TRACE FRAMES REASON (FRAMES: N, A-B or *), got '" + line.substr(a) + "'";
+      return false;
+    }
+    bool ok = true;
+    if (frames == "*") {
+      e.first = 0;
+      e.last = std::numeric_limits<uint64_t>::max();
+    } else if (size_t dash = frames.find('-'); dash != std::string::npos) {
+      ok = parse_frame_number(frames.substr(0, dash), &e.first) &&
+           parse_frame_number(frames.substr(dash + 1), &e.last) && e.first <= e.last;
+    } else {
+      ok = parse_frame_number(frames, &e.first);
+      e.last = e.first;
+    }
+    if (!ok) {
+      *error =
+          where + ": malformed line: FRAMES must be a frame number, a range A-B (A <= B) or *, not '" + frames + "'";
+      return false;
+    }
+    ex.lines.push_back(std::move(e));
+  }
+  *out = std::move(ex);
+  return true;
+}
+
+bool read_expectations(const std::string& path, Expectations* out, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot read the expectations file";
+    return false;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_expectations(ss.str(), path, out, error);
+}
+
+void apply_expectations(const Expectations& ex, TraceResult* t) {
+  for (FrameResult& f : t->frames) {
+    const Expectation* e = ex.find(t->path, f.frame);
+    if (!e || f.expected || f.fixed) continue;
+    f.expected_reason = e->reason;
+    f.expected_where = e->where;
+    if (f.matched) {
+      f.fixed = true;
+      ++t->frames_fixed;
+    } else {
+      f.expected = true;
+      ++t->frames_expected;
+      if (t->frames_differed) --t->frames_differed;
+    }
+  }
+  if (!t->error && t->frames_differed == 0 && t->exit_status == 1) t->exit_status = 0;
 }
 
 namespace {
@@ -103,6 +221,8 @@ Json to_json(const TraceResult& t) {
   j["error_text"] = t.error_text;
   j["frames_matched"] = t.frames_matched;
   j["frames_differed"] = t.frames_differed;
+  j["frames_expected"] = t.frames_expected;
+  j["frames_fixed"] = t.frames_fixed;
   j["frames_total"] = t.frames_total;
   j["seconds"] = number(t.seconds);
   Json frames = Json::array();
@@ -118,6 +238,12 @@ Json to_json(const TraceResult& t) {
     fj["hash_color"] = f.hash_a[0];
     fj["hash_depth"] = f.hash_a[1];
     fj["hash_stencil"] = f.hash_a[2];
+    if (f.expected || f.fixed) {
+      fj["expected"] = f.expected;
+      fj["fixed"] = f.fixed;
+      fj["expected_reason"] = f.expected_reason;
+      fj["expected_where"] = f.expected_where;
+    }
     Json bufs = Json::object();
     for (int k = 0; k < 3; ++k) {
       const BufferStats& b = f.buffers[k];
@@ -165,6 +291,8 @@ Json to_json(const RunResults& r) {
   j["policy"] = r.policy;
   j["frames_matched"] = r.frames_matched();
   j["frames_differed"] = r.frames_differed();
+  j["frames_expected"] = r.frames_expected();
+  j["frames_fixed"] = r.frames_fixed();
   Json traces = Json::array();
   for (const auto& t : r.traces) traces.push_back(to_json(t));
   j["traces"] = std::move(traces);
@@ -193,6 +321,8 @@ bool from_json(const Json& j, TraceResult* out, std::string* error) {
   t.error_text = text(get("error_text"));
   t.frames_matched = u64(get("frames_matched"));
   t.frames_differed = u64(get("frames_differed"));
+  t.frames_expected = u64(get("frames_expected"));
+  t.frames_fixed = u64(get("frames_fixed"));
   t.frames_total = u64(get("frames_total"));
   t.seconds = number_from(get("seconds"));
   const Json& frames = get("frames");
@@ -209,6 +339,10 @@ bool from_json(const Json& j, TraceResult* out, std::string* error) {
       f.hash_a[0] = text(member(fj, "hash_color"));
       f.hash_a[1] = text(member(fj, "hash_depth"));
       f.hash_a[2] = text(member(fj, "hash_stencil"));
+      f.expected = boolean(member(fj, "expected"));
+      f.fixed = boolean(member(fj, "fixed"));
+      f.expected_reason = text(member(fj, "expected_reason"));
+      f.expected_where = text(member(fj, "expected_where"));
       for (int k = 0; k < 3; ++k) {
         const Json& bj = member(member(fj, "buffers"), buffer_name(static_cast<BufferKind>(k)));
         BufferStats& b = f.buffers[k];

@@ -114,6 +114,36 @@ uint64_t raw_frame_bytes(uint32_t width, uint32_t height, uint8_t planes) {
          ((planes & kPlaneStencil) ? n : 0);
 }
 
+bool trace_identity(const std::string& trace_path, const Fields& header, Fields* out, std::string* error) {
+  std::FILE* f = std::fopen(trace_path.c_str(), "rb");
+  if (!f) {
+    *error = trace_path + ": cannot open: " + std::strerror(errno);
+    return false;
+  }
+  std::vector<uint8_t> buf(1 << 20);
+  uint32_t crc = 0;
+  uint64_t size = 0;
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
+    crc = crc32c(buf.data(), n, crc);
+    size += n;
+  }
+  bool ok = !std::ferror(f);
+  std::fclose(f);
+  if (!ok) {
+    *error = trace_path + ": cannot read: " + std::strerror(errno);
+    return false;
+  }
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%08x", crc);
+  size_t slash = trace_path.find_last_of('/');
+  out->emplace_back("trace.file", slash == std::string::npos ? trace_path : trace_path.substr(slash + 1));
+  out->emplace_back("trace.size", std::to_string(size));
+  out->emplace_back("trace.crc32c", hex);
+  for (const auto& [k, v] : header) out->emplace_back("trace.header." + k, v);
+  return true;
+}
+
 // ---------------------------------------------------------------- writer
 
 FramesWriter::~FramesWriter() {

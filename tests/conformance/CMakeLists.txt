@@ -17,6 +17,18 @@ if(TARGET gltape_replay)
   gtest_discover_tests(conformance_e2e_tests TEST_PREFIX conformance. PROPERTIES LABELS conformance DISCOVERY_TIMEOUT 60)
 endif()
 
+# Stored reference frames (replay --save-frames, compare frames:FILE) and --expect, end to end.
+if(TARGET gltape_replay)
+  add_executable(conformance_frames_tests compare_frames_test.cpp)
+  target_link_libraries(conformance_frames_tests PRIVATE gltape_conformance gltape_replay gltape_format GTest::gtest_main)
+  target_link_libraries(conformance_frames_tests PRIVATE gltape_warnings)
+  target_include_directories(conformance_frames_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(conformance_frames_tests PRIVATE GLTAPE_BIN="$<TARGET_FILE:gltape>"
+                             GLTAPE_TRACES="${PROJECT_SOURCE_DIR}/traces")
+  add_dependencies(conformance_frames_tests gltape)
+  gtest_discover_tests(conformance_frames_tests TEST_PREFIX conformance. PROPERTIES LABELS conformance DISCOVERY_TIMEOUT 60)
+endif()
+
 # The corpus: each committed trace (traces/*.gltape, made by
 # traces/capture-all.sh) is registered twice:
 #  - golden: soft's buffers against the committed hashes in traces/golden/

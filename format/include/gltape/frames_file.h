@@ -158,6 +158,11 @@ class FramesReader {
   bool have_previous_ = false;
 };
 
+// A trace's identity as a frames file records it: trace.file (the name
+// without directories), trace.size, trace.crc32c (8 hex digits, of the whole
+// file, read in pieces) and trace.header.KEY for each of `header`.
+bool trace_identity(const std::string& trace_path, const Fields& header, Fields* out, std::string* error);
+
 // Bytes of a frame's planes before filtering: 4 per pixel of colour, 4 of
 // depth, 1 of stencil, for the planes present.
 uint64_t raw_frame_bytes(uint32_t width, uint32_t height, uint8_t planes);

@@ -36,6 +36,12 @@ struct FrameResult {
   // Content hashes of backend A's colour, depth and stencil buffers
   // (16 hex digits each, "" when the buffer is absent): golden results.
   std::string hash_a[3];
+  // --expect: a differing frame listed in the expectations file is expected
+  // (does not fail); a listed frame that matches is fixed (its line can go).
+  bool expected = false;
+  bool fixed = false;
+  std::string expected_reason;  // the line's REASON
+  std::string expected_where;   // FILE:LINE of the line
 };
 
 struct Bisection {
@@ -58,7 +64,11 @@ struct TraceResult {
   bool error = false;   // the trace could not be compared
   int exit_status = 0;  // this trace's own exit status (0, 1, 3)
   std::string error_text;
+  // frames_differed counts the differences not listed as expected;
+  // frames_expected the listed ones; frames_fixed the listed frames that
+  // matched (they are also counted in frames_matched).
   uint64_t frames_matched = 0, frames_differed = 0, frames_total = 0;
+  uint64_t frames_expected = 0, frames_fixed = 0;
   std::vector<FrameResult> frames;  // frames compared, in order
   std::vector<std::string> unfaithful_a, unfaithful_b;
   Bisection bisection;
@@ -71,7 +81,34 @@ struct RunResults {
   std::vector<TraceResult> traces;
   uint64_t frames_matched() const;
   uint64_t frames_differed() const;
+  uint64_t frames_expected() const;
+  uint64_t frames_fixed() const;
 };
+
+// Expected differences (`gltape compare --expect FILE`, as deqp-runner's
+// baseline files): one line per expectation, `TRACE FRAMES REASON`, where
+// TRACE is a trace's file name (with or without .gltape; directories are not
+// compared), FRAMES a frame number, a range A-B or `*`, and REASON the rest
+// of the line. `#` starts a comment; blank lines are ignored.
+struct Expectation {
+  std::string trace;
+  uint64_t first = 0, last = 0;  // inclusive
+  std::string reason;
+  std::string where;  // FILE:LINE
+};
+struct Expectations {
+  std::vector<Expectation> lines;
+  // The first line that lists this trace's frame, nullptr if none.
+  const Expectation* find(const std::string& trace_path, uint64_t frame) const;
+};
+// Reads an expectations file; a malformed line gives false and a one-line
+// *error starting with FILE:LINE.
+bool read_expectations(const std::string& path, Expectations* out, std::string* error);
+bool parse_expectations(const std::string& text, const std::string& name, Expectations* out, std::string* error);
+// Marks t's listed frames expected (they differ) or fixed (they match),
+// moves the expected ones out of frames_differed, and sets the trace's exit
+// status to 0 when nothing unexpected is left (an error stays an error).
+void apply_expectations(const Expectations& e, TraceResult* t);
 
 // results.json's text: one line of JSON, without the newline. Bytes of the
 // strings that are not UTF-8 are written as U+FFFD.
