@@ -42,6 +42,13 @@ add_library(softgl_objects OBJECT
   src/main/queries.cpp
   src/main/osmesa.cpp
   src/main/proc_table.cpp
+  src/main/shader_objects.cpp
+  # shader/: the GLSL front end, linker and interpreter
+  src/shader/glsl_preprocess.cpp
+  src/shader/glsl_parse.cpp
+  src/shader/glsl_builtins.cpp
+  src/shader/glsl_exec.cpp
+  src/shader/glsl_link.cpp
   # tnl/: the vertex path
   src/tnl/vertex.cpp
   src/tnl/arrays.cpp

@@ -35,7 +35,28 @@ NOT_IMPLEMENTED = {
 # Functions of those features softgl implements all the same.
 IMPLEMENTED_ANYWAY = {
     'glStencilFuncSeparate', 'glStencilOpSeparate', 'glStencilMaskSeparate',  # GL 2.0 two-sided stencil
+    'glDrawBuffers',  # one draw buffer (GL_MAX_DRAW_BUFFERS 1)
 }
+# GL 2.0/2.1's program API (main/shader_objects.cpp: GLSL 1.10/1.20, the
+# shader/ stage). GL_VERSION stays 1.5 (the rest of 2.0/2.1 is missing);
+# the ARB_shader_objects/vertex_shader/fragment_shader names gl.xml aliases
+# to these resolve to them.
+IMPLEMENTED_ANYWAY |= {
+    'glAttachShader', 'glBindAttribLocation', 'glCompileShader', 'glCreateProgram', 'glCreateShader',
+    'glDeleteProgram', 'glDeleteShader', 'glDetachShader', 'glDisableVertexAttribArray', 'glEnableVertexAttribArray',
+    'glGetActiveAttrib', 'glGetActiveUniform', 'glGetAttachedShaders', 'glGetAttribLocation', 'glGetProgramiv',
+    'glGetProgramInfoLog', 'glGetShaderiv', 'glGetShaderInfoLog', 'glGetShaderSource', 'glGetUniformLocation',
+    'glGetUniformfv', 'glGetUniformiv', 'glGetVertexAttribdv', 'glGetVertexAttribfv', 'glGetVertexAttribiv',
+    'glGetVertexAttribPointerv', 'glIsProgram', 'glIsShader', 'glLinkProgram', 'glShaderSource', 'glUseProgram',
+    'glValidateProgram', 'glVertexAttribPointer',
+    'glUniformMatrix2fv', 'glUniformMatrix3fv', 'glUniformMatrix4fv',
+    'glUniformMatrix2x3fv', 'glUniformMatrix3x2fv', 'glUniformMatrix2x4fv', 'glUniformMatrix4x2fv',
+    'glUniformMatrix3x4fv', 'glUniformMatrix4x3fv',
+}
+IMPLEMENTED_ANYWAY |= {'glUniform%d%s' % (n, t) for n in (1, 2, 3, 4) for t in ('f', 'i', 'fv', 'iv')}
+IMPLEMENTED_ANYWAY |= {'glVertexAttrib%d%s' % (n, t) for n in (1, 2, 3, 4) for t in ('d', 'dv', 'f', 'fv', 's', 'sv')}
+IMPLEMENTED_ANYWAY |= {'glVertexAttrib4' + t for t in ('Nbv', 'Niv', 'Nsv', 'Nub', 'Nubv', 'Nuiv', 'Nusv', 'bv', 'iv',
+                                                        'ubv', 'uiv', 'usv')}
 # Extension names of implemented functions that gl.xml does not alias:
 # EXT_texture_object's (its names differ from GL 1.1's only in sharing the
 # default textures, which softgl's objects do too) and ARB_multisample's.

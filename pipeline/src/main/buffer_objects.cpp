@@ -4,6 +4,7 @@
 // the buffer's storage; the pointer is re-resolved whenever that storage is
 // reallocated (glBufferData) or the buffer is deleted.
 #include "main/buffer_objects.h"
+#include "main/shader_state.h"
 
 #include <cstring>
 
@@ -53,6 +54,8 @@ static void for_each_array(Context* ctx, void (*fn)(Context*, ArrayState*, GLuin
   ArrayState* arrays[] = {&c.vertex, &c.normal, &c.color, &c.secondary, &c.index, &c.fogcoord, &c.edgeflag};
   for (ArrayState* a : arrays) fn(ctx, a, name);
   for (ArrayState& t : c.texcoord) fn(ctx, &t, name);
+  if (ctx->shaders)  // generic vertex attribute arrays
+    for (GenericAttrib& g : ctx->shaders->attrib) fn(ctx, &g.array, name);
 }
 
 static void refresh(Context* ctx, ArrayState* a, GLuint name) {

@@ -324,6 +324,7 @@ struct MatrixStack {
 };
 
 struct RasterQueue;  // raster_queue.h
+struct ShaderState;  // shader_state.h
 
 struct Context {
   // configuration
@@ -360,7 +361,11 @@ struct Context {
   BufferObjectState buffer_objects;
   QueryState queries;
   FramebufferObjectState fbo;
-  bool arrays_locked = false;  // glLockArraysEXT (tnl/arrays.cpp)
+  bool arrays_locked = false;            // glLockArraysEXT (tnl/arrays.cpp)
+  std::shared_ptr<ShaderState> shaders;  // shader and program objects (shader_objects.cpp), made at first use
+  struct ProgramFlags {  // the program in use has a linked vertex / fragment stage (refresh_program_flags)
+    bool vertex = false, fragment = false;
+  } program_flags;
 
   ClientState client;
   PixelStoreState pixel_store;

@@ -8,6 +8,7 @@
 
 #include "main/context.h"
 #include "main/display_list.h"
+#include "main/shader_state.h"
 #include "texture/texture_object.h"
 
 using namespace sgl;
@@ -135,6 +136,19 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_RENDERBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.renderbuffer_binding)}); return true;
     case GL_MAX_COLOR_ATTACHMENTS_EXT: put(r, Kind::Int, {double(kMaxColorAttachments)}); return true;
     case GL_MAX_RENDERBUFFER_SIZE_EXT: put(r, Kind::Int, {double(kMaxRenderbufferSize)}); return true;
+    // programs (GL 2.1 table 6.34, 6.35, 6.37)
+    case GL_CURRENT_PROGRAM: put(r, Kind::Int, {double(ctx->shaders ? ctx->shaders->current : 0)}); return true;
+    case GL_MAX_VERTEX_ATTRIBS: put(r, Kind::Int, {double(glsl::kMaxVertexAttribs)}); return true;
+    case GL_MAX_TEXTURE_IMAGE_UNITS: put(r, Kind::Int, {double(kMaxTextureUnits)}); return true;
+    case GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: put(r, Kind::Int, {double(kMaxTextureUnits)}); return true;
+    case GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS: put(r, Kind::Int, {0.0}); return true;
+    case GL_MAX_TEXTURE_COORDS: put(r, Kind::Int, {double(kMaxTextureUnits)}); return true;
+    case GL_MAX_VARYING_FLOATS: put(r, Kind::Int, {double(glsl::kMaxVaryingFloats)}); return true;
+    case GL_MAX_VERTEX_UNIFORM_COMPONENTS:
+    case GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: put(r, Kind::Int, {double(glsl::kMaxUniformComponents)}); return true;
+    case GL_MAX_DRAW_BUFFERS: put(r, Kind::Int, {1.0}); return true;
+    case GL_DRAW_BUFFER0: put(r, Kind::Enum, {double(ctx->color.draw_buffer)}); return true;
+    case GL_FRAGMENT_SHADER_DERIVATIVE_HINT: put(r, Kind::Enum, {double(GL_DONT_CARE)}); return true;
     default: return false;
   }
 }
@@ -424,7 +438,9 @@ static const char kExtensions[] =
     // buffers, queries, framebuffer objects, window position
     "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_pixel_buffer_object "
     "GL_ARB_window_pos "
-    "GL_EXT_framebuffer_object";
+    "GL_EXT_framebuffer_object "
+    // GLSL 1.10/1.20 (shader/, main/shader_objects.cpp)
+    "GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader GL_ARB_shading_language_100";
 
 const GLubyte* glGetString(GLenum name) {
   SGL_OUTSIDE_BEGIN(nullptr);
@@ -433,6 +449,7 @@ const GLubyte* glGetString(GLenum name) {
     case GL_RENDERER: return reinterpret_cast<const GLubyte*>("gltape soft");
     case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.5");
     case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>(kExtensions);
+    case GL_SHADING_LANGUAGE_VERSION: return reinterpret_cast<const GLubyte*>("1.20");
     default: set_error(ctx, GL_INVALID_ENUM); return nullptr;
   }
 }

@@ -2,6 +2,9 @@
 #include "raster/raster_queue.h"
 
 #include <algorithm>
+#include <cstring>
+
+#include "main/shader_state.h"
 
 #include "raster/fog.h"
 #include "texture/texture_env.h"
@@ -32,7 +35,91 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
   for (int u = 0; u < kMaxTextureUnits; ++u)
     if (fs.tex[u] && texture_needs_lod(*fs.tex[u])) fs.lod_units |= 1u << u;
   fs.fog = ctx->fog.enabled;
+  fs.program = nullptr;
+  if (ProgramObject* p = ctx->program_flags.fragment ? active_program(ctx) : nullptr) {
+    if (p->exe->stage[1]) {
+      update_state_uniforms(ctx, p);
+      fs.program = p->exe->stage[1].get();
+      fs.uniforms = p->uniforms.data();
+      bind_samplers(ctx, &fs.samplers);
+      fs.texturing = false;
+      fs.color_sum = false;
+      fs.fog = false;
+      fs.lod_units = 0;
+      bool lod = fs.program->uses_derivatives;
+      for (int u = 0; u < kMaxTextureUnits; ++u)
+        for (int t = 0; t < kTexTargetCount; ++t)
+          lod = lod || (fs.samplers.tex[u][t] && texture_needs_lod(*fs.samplers.tex[u][t]));
+      fs.program_neighbours = lod;
+    }
+  }
   return fs;
+}
+
+namespace {
+
+// The fragment program's memory with the inputs of fragment f written.
+void load_fragment_inputs(const glsl::StageExecutable& p, const FragmentState& fs, const Fragment& f, float* mem) {
+  std::memset(mem, 0, sizeof(float) * size_t(p.memory_size));
+  auto put = [&](int slot, const float* v, int n) {
+    if (p.off[slot] >= 0) std::memcpy(mem + p.off[slot], v, sizeof(float) * size_t(n));
+  };
+  put(glsl::kColorIn, f.color.v, 4);
+  put(glsl::kSecondaryColorIn, f.secondary.v, 4);
+  if (p.off[glsl::kTexCoordVar] >= 0)
+    for (int u = 0; u < kMaxTextureUnits; ++u)
+      std::memcpy(mem + p.off[glsl::kTexCoordVar] + 4 * u, f.texcoord[u].v, 16);
+  put(glsl::kFogFragCoordVar, &f.fogcoord, 1);
+  const float coord[4] = {float(f.x) + 0.5f, float(f.y) + 0.5f, float(f.z), f.inv_w};
+  put(glsl::kFragCoordIn, coord, 4);
+  const float front = fs.back_face ? 0.0f : 1.0f;
+  put(glsl::kFrontFacingIn, &front, 1);
+  const float pc[2] = {f.point_coord[0], f.point_coord[1]};
+  put(glsl::kPointCoordIn, pc, 2);
+  // gl_FragDepth starts as the fragment's depth (GL 2.1 3.11.2)
+  const float z = float(f.z);
+  put(glsl::kFragDepthOut, &z, 1);
+}
+
+}  // namespace
+
+bool run_fragment_program(const FragmentState& fs, Fragment& f, Vec4* color) {
+  const glsl::StageExecutable& p = *fs.program;
+  thread_local std::vector<float> mem, probe_mem;
+  thread_local std::vector<float> rec_x, rec_y;
+  mem.resize(size_t(p.memory_size) + 1);
+  glsl::Invocation inv{};
+  inv.exe = &p;
+  inv.uniforms = fs.uniforms;
+  inv.samplers = &fs.samplers;
+  const bool neighbours = fs.program_neighbours && f.right && f.up;
+  if (neighbours) {
+    probe_mem.resize(mem.size());
+    rec_x.clear();
+    rec_y.clear();
+    glsl::Invocation probe = inv;
+    probe.memory = probe_mem.data();
+    probe.probe = true;
+    load_fragment_inputs(p, fs, *f.right, probe_mem.data());
+    probe.record = &rec_x;
+    glsl::run_invocation(&probe);
+    load_fragment_inputs(p, fs, *f.up, probe_mem.data());
+    probe.record = &rec_y;
+    glsl::run_invocation(&probe);
+    inv.dx = &rec_x;
+    inv.dy = &rec_y;
+  }
+  inv.memory = mem.data();
+  load_fragment_inputs(p, fs, f, mem.data());
+  if (!glsl::run_invocation(&inv)) return false;
+  int src = p.off[glsl::kFragColorOut];
+  for (const glsl::Variable* v : p.globals)
+    if (v->builtin && v->name == "gl_FragData" && v->used) src = p.off[glsl::kFragDataOut];
+  if (src >= 0) std::memcpy(color->v, mem.data() + src, 16);
+  else *color = vec4(0, 0, 0, 0);
+  if (p.writes_depth && p.off[glsl::kFragDepthOut] >= 0)
+    f.z = double(std::clamp(mem[size_t(p.off[glsl::kFragDepthOut])], 0.0f, 1.0f));
+  return true;
 }
 
 uint8_t stencil_op(GLenum op, uint8_t v, uint8_t ref) {
@@ -149,7 +236,12 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
 void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f) {
   // Colour sum (GL 1.5 3.9): secondary added to primary (RGB only).
   // Texturing (3.8.13) comes first, fog (3.10) after the colour sum.
-  Vec4 c = fs.texturing ? apply_texturing(ops.env, fs, f, f.color) : f.color;
+  Vec4 c;
+  if (fs.program) {
+    if (!run_fragment_program(fs, f, &c)) return;  // discard
+  } else {
+    c = fs.texturing ? apply_texturing(ops.env, fs, f, f.color) : f.color;
+  }
   if (fs.color_sum)
     for (int k = 0; k < 3; ++k) c[k] = clamp01(c[k] + f.secondary[k]);
   if (fs.fog) c = apply_fog(*ops.fog, f.fogcoord, c);

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "main/context.h"
+#include "shader/glsl.h"
 
 namespace sgl {
 
@@ -18,6 +19,13 @@ struct Fragment {
   float fogcoord;                             // fog
   float coverage = 1.0f;                      // antialiasing: multiplies alpha (GL 1.5 3.12)
   float tex_deriv[kMaxTextureUnits][6] = {};  // d(s/q,t/q,r/q)/dx, /dy for the LOD
+  // A fragment program's neighbours (x+1, y) and (x, y+1), interpolated
+  // past the edge as a 2x2 quad's would be, for its derivatives and texture
+  // LOD; null where the primitive gives none (lines, points, pixels).
+  float inv_w = 1.0f;                   // gl_FragCoord.w: 1 / w_clip
+  float point_coord[2] = {0.5f, 0.5f};  // gl_PointCoord
+  const Fragment* right = nullptr;
+  const Fragment* up = nullptr;
 };
 
 // Per-primitive choices taken once, not per fragment.
@@ -31,7 +39,19 @@ struct FragmentState {
   int tex_target[kMaxTextureUnits];
   bool fog;            // GL_FOG
   unsigned lod_units;  // bit u: unit u's texture needs the level of detail (mipmaps or min != mag filter)
+  // The fragment shader of the program in use (null: the fixed stage):
+  // it replaces texturing, colour sum and fog. Its uniform block is read in
+  // place (whatever changes it waits for the queue first); the samplers are
+  // copied here.
+  const glsl::StageExecutable* program;
+  const float* uniforms;
+  bool program_neighbours;  // it needs right/up (derivatives or a texture's LOD)
+  glsl::SamplerBinding samplers;
 };
+
+// Runs fs.program on f: false when it discards; the colour in *color, and
+// f.z replaced when it writes gl_FragDepth.
+bool run_fragment_program(const FragmentState& fs, Fragment& f, Vec4* color);
 
 FragmentState make_fragment_state(Context* ctx, bool back_face);
 

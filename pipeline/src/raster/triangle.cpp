@@ -152,7 +152,7 @@ void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup
   g.stipple = ctx->polygon.stipple;
   g.smooth = ctx->polygon.smooth;
   if (g.stipple) std::memcpy(g.stipple_rows, ctx->polygon_stipple.rows, sizeof g.stipple_rows);
-  g.textured = textured_rows_eligible(ctx, fs);
+  g.textured = !fs.program && textured_rows_eligible(ctx, fs);
   j->x0 = s.minx;
   j->y0 = s.miny;
   j->x1 = s.maxx;
@@ -215,25 +215,44 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
         inside = e[0] + s.bias[0] >= 0 && e[1] + s.bias[1] >= 0 && e[2] + s.bias[2] >= 0;
       }
       if (inside && (!stipple || stipple_pass(g.stipple_rows, x, y))) {
-        double l0, l1, l2;
-        barycentrics(s, inv_area, e[0], e[1], e[2], x, y, &l0, &l1, &l2);
-        f.x = x;
-        f.y = y;
-        if (s.z_plane) f.z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
-        else f.z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
-        if (!s.flat) {
-          // Perspective-correct weights of B and C; attributes as
-          // a_A + p1 (a_B - a_A) + p2 (a_C - a_A) so constants stay exact.
-          double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
-          double inv = 1.0 / (w0 + w1 + w2);
-          float p1 = float(w1 * inv), p2 = float(w2 * inv);
-          for (int k = 0; k < 4; ++k) {
-            f.color[k] = A.color[k] + p1 * (B.color[k] - A.color[k]) + p2 * (C.color[k] - A.color[k]);
-            f.secondary[k] =
-                A.secondary[k] + p1 * (B.secondary[k] - A.secondary[k]) + p2 * (C.secondary[k] - A.secondary[k]);
+        auto interpolate = [&](const int64_t* ev, int fx, int fy, Fragment* out) {
+          double l0, l1, l2;
+          barycentrics(s, inv_area, ev[0], ev[1], ev[2], fx, fy, &l0, &l1, &l2);
+          out->x = fx;
+          out->y = fy;
+          if (s.z_plane) out->z = s.z0 + s.dzdx * ((fx + 0.5) - s.x0) + s.dzdy * ((fy + 0.5) - s.y0) + s.z_offset;
+          else out->z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+          out->inv_w = float(l0 * A.q + l1 * B.q + l2 * C.q);
+          if (!s.flat) {
+            // Perspective-correct weights of B and C; attributes as
+            // a_A + p1 (a_B - a_A) + p2 (a_C - a_A) so constants stay exact.
+            double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+            double inv = 1.0 / (w0 + w1 + w2);
+            float p1 = float(w1 * inv), p2 = float(w2 * inv);
+            for (int k = 0; k < 4; ++k) {
+              out->color[k] = A.color[k] + p1 * (B.color[k] - A.color[k]) + p2 * (C.color[k] - A.color[k]);
+              out->secondary[k] =
+                  A.secondary[k] + p1 * (B.secondary[k] - A.secondary[k]) + p2 * (C.secondary[k] - A.secondary[k]);
+            }
           }
+          if (fs.program) interpolate_triangle_extras(s, l0, l1, l2, (1u << kMaxTextureUnits) - 1, 0, out);
+          else if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, fs.lod_units, out);
+        };
+        interpolate(e, x, y, &f);
+        Fragment right, up;
+        if (fs.program && fs.program_neighbours) {
+          // the neighbours of a 2x2 quad, past the edges where they fall outside
+          right = f;
+          up = f;
+          const int64_t er[3] = {e[0] + s.a[0] * kSubpixelOne, e[1] + s.a[1] * kSubpixelOne,
+                                 e[2] + s.a[2] * kSubpixelOne};
+          const int64_t eu[3] = {e[0] + s.b[0] * kSubpixelOne, e[1] + s.b[1] * kSubpixelOne,
+                                 e[2] + s.b[2] * kSubpixelOne};
+          interpolate(er, x + 1, y, &right);
+          interpolate(eu, x, y + 1, &up);
+          f.right = &right;
+          f.up = &up;
         }
-        if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, fs.lod_units, &f);
         process_fragment_ops(g.ops, fs, f);
       }
       for (int i = 0; i < 3; ++i) e[i] += s.a[i] * kSubpixelOne;

@@ -68,7 +68,7 @@ bool fast_eligible(const Context* ctx, const FragmentState& fs) {
   const ColorBufferState& cb = ctx->color;
   const bool all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
   const bool none = !cb.color_mask[0] && !cb.color_mask[1] && !cb.color_mask[2] && !cb.color_mask[3];
-  return fs.nbuffers == 1 && !fs.texturing && !fs.color_sum && !cb.logic_op && !ctx->queries.active &&
+  return fs.nbuffers == 1 && !fs.program && !fs.texturing && !fs.color_sum && !cb.logic_op && !ctx->queries.active &&
          !ctx->polygon.smooth && !ctx->polygon.stipple && (all || none);
 }
 

@@ -11,6 +11,7 @@
 #include "tnl/vertex.h"
 #include "main/display_list.h"
 #include "main/buffer_objects.h"
+#include "main/shader_state.h"
 
 using namespace sgl;
 
@@ -128,9 +129,16 @@ bool element_readable(Context* ctx, GLint i) {
 // The attributes of element i but its vertex: into the current values, as
 // glArrayElement sets them. False (and GL_INVALID_OPERATION) when the
 // element is not readable.
+bool generic_readable(Context* ctx, GLint i) {
+  if (!ctx->shaders) return true;
+  for (const GenericAttrib& g : ctx->shaders->attrib)
+    if (g.array.enabled && !readable(ctx, g.array, i, g.array.size)) return false;
+  return true;
+}
+
 bool element_attributes(Context* ctx, GLint i) {
   ClientState& c = ctx->client;
-  if (!element_readable(ctx, i)) {
+  if (!element_readable(ctx, i) || !generic_readable(ctx, i)) {
     set_error(ctx, GL_INVALID_OPERATION);
     return false;
   }
@@ -156,6 +164,7 @@ bool element_attributes(Context* ctx, GLint i) {
   if (c.index.enabled) api_index(fetch(c.index, i, 0, false));
   if (c.normal.enabled)
     api_normal(fetch(c.normal, i, 0, true), fetch(c.normal, i, 1, true), fetch(c.normal, i, 2, true));
+  if (ctx->shaders) generic_element_attributes(ctx, i);
   return true;
 }
 
@@ -167,7 +176,11 @@ void element_position(const ClientState& c, GLint i, float v[4]) {
 
 void array_element(Context* ctx, GLint i) {
   if (!element_attributes(ctx, i)) return;
-  if (ctx->client.vertex.enabled) {
+  if (generic_position_array(ctx)) {  // generic attribute 0 is the position (GL 2.1 2.8)
+    float v[4];
+    generic_element_position(ctx, i, v);
+    emit_vertex(ctx, v[0], v[1], v[2], v[3]);
+  } else if (ctx->client.vertex.enabled) {
     float v[4];
     element_position(ctx->client, i, v);
     emit_vertex(ctx, v[0], v[1], v[2], v[3]);
@@ -199,7 +212,8 @@ void cached_elements(Context* ctx, GLsizei count, GLenum type, const void* indic
     last_hit = false;
     if (!element_attributes(ctx, i)) continue;
     float p[4];
-    element_position(ctx->client, i, p);
+    if (generic_position_array(ctx)) generic_element_position(ctx, i, p);
+    else element_position(ctx->client, i, p);
     make_vertex(ctx, p[0], p[1], p[2], p[3], &e.v, VertexUse::kShared);
     e.draw = draw;
     e.index = i;
@@ -237,7 +251,7 @@ void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const 
   indices = element_address(ctx, indices);  // GL_ELEMENT_ARRAY_BUFFER offset
   if (!indices) return;
   prim_begin(ctx, mode);
-  if (ctx->client.vertex.enabled) cached_elements(ctx, count, type, indices);
+  if (ctx->client.vertex.enabled || generic_position_array(ctx)) cached_elements(ctx, count, type, indices);
   else
     for (GLsizei k = 0; k < count; ++k) array_element(ctx, static_cast<GLint>(index_at(type, indices, k)));
   prim_end(ctx);
@@ -270,6 +284,28 @@ ArrayState* client_array(Context* ctx, GLenum cap) {
 }
 
 }  // namespace
+
+namespace sgl {
+
+void generic_element_attributes(Context* ctx, GLint i) {
+  ShaderState& st = *ctx->shaders;
+  for (int a = 1; a < glsl::kMaxVertexAttribs; ++a) {
+    GenericAttrib& g = st.attrib[a];
+    if (!g.array.enabled) continue;
+    float v[4] = {0, 0, 0, 1};
+    for (int k = 0; k < g.array.size; ++k) v[k] = fetch(g.array, i, k, g.normalized);
+    g.current = vec4(v[0], v[1], v[2], v[3]);
+  }
+}
+
+void generic_element_position(Context* ctx, GLint i, float v[4]) {
+  const GenericAttrib& g = ctx->shaders->attrib[0];
+  v[0] = v[1] = v[2] = 0.0f;
+  v[3] = 1.0f;
+  for (int k = 0; k < g.array.size; ++k) v[k] = fetch(g.array, i, k, g.normalized);
+}
+
+}  // namespace sgl
 
 extern "C" {
 

@@ -15,9 +15,11 @@
 #include "tnl/lighting.h"
 #include "raster/raster.h"
 #include "main/select_feedback.h"
+#include "main/shader_state.h"
 namespace sgl {
 
 void prim_begin(Context* ctx, GLenum mode) {
+  prepare_vertex_program(ctx);  // the program's state uniforms, fixed until glEnd
   ctx->in_begin = true;
   ctx->prim_mode = mode;
   ctx->prim_verts.clear();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "main/shader_state.h"
 #include "tnl/lighting.h"
 #include "tnl/primitive.h"
 #include "tnl/texgen.h"
@@ -82,6 +83,11 @@ static void light_vertex(Context* ctx, Vertex* v) {
 
 void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
   update_derived(ctx);
+  if (ctx->program_flags.vertex) {  // the vertex shader replaces transform, lighting and texgen
+    if (use == VertexUse::kRasterPos) prepare_vertex_program(ctx);
+    run_vertex_program(ctx, v);
+    return;
+  }
   v->eye = mat_apply(ctx->modelview.top(), v->obj);
   v->clip = mat_apply(ctx->projection.top(), v->eye);
   const LightingState& L = ctx->lighting;
@@ -102,8 +108,8 @@ void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     Vec4 tc = ctx->current.texcoord[u];
     const TextureUnitState& tu = ctx->texture.unit[u];
-    const bool read = use == VertexUse::kRasterPos || tu.enabled_1d || tu.enabled_2d || tu.enabled_3d ||
-                      tu.enabled_cube || (u == 0 && ctx->render_mode.mode == GL_FEEDBACK);
+    const bool read = use == VertexUse::kRasterPos || ctx->program_flags.fragment || tu.enabled_1d || tu.enabled_2d ||
+                      tu.enabled_3d || tu.enabled_cube || (u == 0 && ctx->render_mode.mode == GL_FEEDBACK);
     if (!read) {
       v->texcoord[u] = tc;
       continue;

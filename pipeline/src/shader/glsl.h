@@ -1,0 +1,323 @@
+// GLSL 1.10/1.20 (the GL 2.0/2.1 shading language): types, the typed syntax
+// tree the front end builds, and the linked executable the interpreter runs.
+//
+//   CompiledShader cs = compile_glsl(source, ShaderStage::kFragment);   // cs.ok, cs.log
+//   auto exe = link_glsl({&vs_unit, &fs_unit}, &log);                  // null on a link error
+//   ShaderInvocation inv(*exe->stage[kFragment], uniforms, textures);
+//   inv.run();                                                          // false: discard
+//
+// Every value is a flat array of floats (ints and bools stored exactly as
+// floats): a vector its components, a matrix its columns, a struct its
+// fields in order, an array its elements. Variables live at fixed offsets
+// of one memory array per invocation (GLSL has no recursion, so every
+// function's locals get their own place); uniforms in the program's
+// uniform block.
+#pragma once
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sgl {
+
+struct TextureObject;
+
+namespace glsl {
+
+enum class ShaderStage : uint8_t { kVertex = 0, kFragment = 1 };
+
+enum class Base : uint8_t { kVoid, kFloat, kInt, kBool, kSampler, kStruct };
+
+struct StructType;
+
+struct Type {
+  Base base = Base::kVoid;
+  uint8_t rows = 1;    // vector size; a matrix's rows
+  uint8_t cols = 1;    // a matrix's columns (1: not a matrix)
+  int array = 0;       // element count of an array (0: not an array)
+  GLenum sampler = 0;  // GL_SAMPLER_2D ...
+  const StructType* st = nullptr;
+
+  bool is_array() const { return array > 0; }
+  bool is_matrix() const { return cols > 1 && array == 0; }
+  bool is_scalar() const { return rows == 1 && cols == 1 && array == 0 && base != Base::kStruct; }
+  bool is_vector() const { return rows > 1 && cols == 1 && array == 0; }
+  bool is_numeric() const { return (base == Base::kFloat || base == Base::kInt) && array == 0; }
+  int element_size() const;  // floats of one element
+  int size() const { return element_size() * (array > 0 ? array : 1); }
+  Type element() const {  // of an array
+    Type t = *this;
+    t.array = 0;
+    return t;
+  }
+  bool operator==(const Type& o) const {
+    return base == o.base && rows == o.rows && cols == o.cols && array == o.array && sampler == o.sampler && st == o.st;
+  }
+  bool operator!=(const Type& o) const { return !(*this == o); }
+};
+
+struct StructField {
+  std::string name;
+  Type type;
+  int offset;
+};
+struct StructType {
+  std::string name;
+  std::vector<StructField> fields;
+  int size = 0;
+};
+
+Type scalar_type(Base b);
+Type vector_type(Base b, int n);
+Type matrix_type(int cols, int rows);
+std::string type_name(const Type& t);
+// The GL enum of a type (GL_FLOAT_VEC3, GL_SAMPLER_2D, ...), 0 for structs.
+GLenum type_gl_enum(const Type& t);
+
+enum class Qualifier : uint8_t { kNone, kConst, kAttribute, kVarying, kUniform, kIn, kOut, kInOut };
+
+enum class Storage : uint8_t { kMemory, kUniform };
+
+struct Variable {
+  std::string name;
+  Type type;
+  Qualifier qual = Qualifier::kNone;
+  Storage storage = Storage::kMemory;
+  int offset = -1;  // in the invocation memory or the uniform block
+  bool builtin = false;
+  bool read_only = false;
+  bool used = false;               // read or written by some statement
+  std::vector<float> const_value;  // a const with a constant initializer
+  int line = 0;
+};
+
+struct Function;
+
+enum class ExprOp : uint8_t {
+  kConst,
+  kVar,
+  kIndex,
+  kField,
+  kSwizzle,
+  kCall,
+  kBuiltin,
+  kConstruct,
+  kNeg,
+  kNot,
+  kPreInc,
+  kPreDec,
+  kPostInc,
+  kPostDec,
+  kAdd,
+  kSub,
+  kMul,
+  kDiv,
+  kLess,
+  kGreater,
+  kLessEq,
+  kGreaterEq,
+  kEq,
+  kNotEq,
+  kAnd,
+  kOr,
+  kXor,
+  kAssign,
+  kAddAssign,
+  kSubAssign,
+  kMulAssign,
+  kDivAssign,
+  kTernary,
+  kComma,
+};
+
+struct Expr {
+  ExprOp op;
+  Type type;
+  int line = 0;
+  std::vector<Expr*> args;
+  std::vector<float> value;  // kConst
+  Variable* var = nullptr;   // kVar
+  int field_offset = 0;      // kField
+  uint8_t swizzle[4] = {0, 0, 0, 0};
+  int nswizzle = 0;        // kSwizzle
+  Function* fn = nullptr;  // kCall
+  int builtin = -1;        // kBuiltin
+  bool constant = false;   // a constant expression (value holds it)
+};
+
+enum class StmtOp : uint8_t { kExpr, kDecl, kBlock, kIf, kFor, kWhile, kDoWhile, kReturn, kBreak, kContinue, kDiscard };
+
+struct Stmt {
+  StmtOp op;
+  int line = 0;
+  Expr* expr = nullptr;     // expression, condition, return value
+  Expr* step = nullptr;     // for
+  Stmt* init = nullptr;     // for
+  Stmt* body = nullptr;     // loops, if's then
+  Stmt* other = nullptr;    // else
+  Variable* var = nullptr;  // kDecl (one declarator; lists become blocks)
+  Expr* init_expr = nullptr;
+  std::vector<Stmt*> list;  // kBlock
+};
+
+struct Function {
+  std::string name;
+  Type ret;
+  std::vector<Variable*> params;
+  std::vector<Qualifier> param_qual;  // kIn, kOut, kInOut
+  Stmt* body = nullptr;               // null: a prototype only
+  Function* definition = nullptr;     // resolved at link for prototypes
+  int line = 0;
+  Variable* ret_var = nullptr;   // where a return statement puts the value (non-void functions)
+  std::vector<Function*> calls;  // user functions its body calls (recursion is a link error)
+};
+
+// Everything one compilation allocates (the tree is arena-like: freed at once).
+struct Unit {
+  ShaderStage stage;
+  int version = 110;
+  std::vector<std::unique_ptr<Expr>> exprs;
+  std::vector<std::unique_ptr<Stmt>> stmts;
+  std::vector<std::unique_ptr<Variable>> vars;
+  std::vector<std::unique_ptr<Function>> functions;
+  std::vector<std::unique_ptr<StructType>> structs;
+  std::vector<Variable*> globals;   // in declaration order, built-ins first
+  std::vector<Stmt*> global_inits;  // declarations of globals with initializers, in order
+  bool uses_derivatives = false;
+  bool uses_discard = false;
+};
+
+struct CompiledShader {
+  bool ok = false;
+  std::string log;
+  std::shared_ptr<Unit> unit;
+};
+
+CompiledShader compile_glsl(const std::string& source, ShaderStage stage);
+
+// One uniform of the linked program: a basic-typed leaf (struct and array
+// uniforms are split into name.field / name[i] entries as GL 2.1 2.15.3 says
+// for glGetActiveUniform and locations).
+struct UniformInfo {
+  std::string name;  // "u", "s.f", "a[0]" (an array's entry names its first element)
+  Type type;         // element type for arrays
+  int array = 1;     // elements (1 for a non-array)
+  int offset;        // in the uniform block
+  bool builtin;      // gl_* state
+};
+
+struct AttribInfo {
+  std::string name;
+  Type type;
+  int offset;    // in the vertex invocation memory
+  int location;  // bound at link
+};
+
+struct VaryingSlot {  // a user varying written by the vertex and read by the fragment stage
+  std::string name;
+  int size;
+  int vs_offset, fs_offset;
+  int slot;  // first float of the vertex's varying array
+};
+
+constexpr int kMaxVaryingFloats = 32;
+constexpr int kMaxVertexAttribs = 16;
+constexpr int kMaxUniformComponents = 1024;
+constexpr int kMaxTextureCoords = 4;  // gl_MaxTextureCoords (the context's units)
+
+struct StageExecutable {
+  ShaderStage stage;
+  std::vector<std::shared_ptr<Unit>> units;  // own the trees (one or more shaders of the stage)
+  Function* main = nullptr;
+  int memory_size = 0;
+  std::vector<Variable*> globals;
+  // offsets of the built-in inputs and outputs (-1: not declared in this stage)
+  int off[64];
+  bool uses_derivatives = false;
+  bool uses_discard = false;
+  bool writes_depth = false;
+};
+
+// Built-in variable slots of StageExecutable::off.
+enum BuiltinSlot {
+  kVertexIn,
+  kColorIn,
+  kSecondaryColorIn,
+  kNormalIn,
+  kMultiTexCoord0In,
+  kFogCoordIn = kMultiTexCoord0In + 8,
+  kPositionOut,
+  kPointSizeOut,
+  kClipVertexOut,
+  kFrontColorOut,
+  kBackColorOut,
+  kFrontSecondaryOut,
+  kBackSecondaryOut,
+  kTexCoordVar,
+  kFogFragCoordVar,
+  kFragCoordIn,
+  kFrontFacingIn,
+  kFragColorOut,
+  kFragDataOut,
+  kFragDepthOut,
+  kPointCoordIn,
+  kFsColorIn,
+  kFsSecondaryIn,
+  kBuiltinSlotCount
+};
+
+struct Executable {
+  std::unique_ptr<StageExecutable> stage[2];  // null: fixed function for that stage
+  std::vector<UniformInfo> uniforms;
+  int uniform_size = 0;
+  std::vector<float> uniform_init;  // zeros (GL 2.1: uniforms start at 0)
+  std::vector<AttribInfo> attribs;
+  std::vector<VaryingSlot> varyings;
+  int varying_floats = 0;
+  // state uniforms used (by name, offset) for the context to fill at a draw
+  std::vector<std::pair<std::string, int>> state_uniforms;
+};
+
+struct AttribBinding {
+  std::string name;
+  int location;
+};
+
+// Links the compiled units (each compiled again by the caller from the
+// source of its last compile); null on error, with the reasons in *log.
+std::unique_ptr<Executable> link_glsl(const std::vector<std::shared_ptr<Unit>>& vertex,
+                                      const std::vector<std::shared_ptr<Unit>>& fragment,
+                                      const std::vector<AttribBinding>& bindings, std::string* log);
+
+// What a sampler reads: the texture of its unit for its target, or null
+// (incomplete or none: the lookup returns (0, 0, 0, 1)).
+struct SamplerBinding {
+  const TextureObject* tex[kMaxTextureCoords][4];  // by unit, by target (kTex1D .. kTexCube order)
+  float lod_bias[kMaxTextureCoords];               // the unit's GL_TEXTURE_LOD_BIAS
+};
+
+// One run of a stage. memory: memory_size floats, the inputs written at the
+// offsets in StageExecutable::off and the varyings' offsets.
+struct Invocation {
+  const StageExecutable* exe;
+  const float* uniforms;
+  const SamplerBinding* samplers;
+  float* memory;
+  // Fragment derivatives: the values each texture lookup's coordinate and
+  // each dFdx/dFdy argument took at the neighbour pixels (x+1, y) and
+  // (x, y+1), recorded by runs with probe set (lookups return 0 there).
+  bool probe = false;
+  std::vector<float>* record = nullptr;    // probe runs append here
+  const std::vector<float>* dx = nullptr;  // the (x+1, y) run's record
+  const std::vector<float>* dy = nullptr;  // the (x, y+1) run's record
+  size_t cursor = 0;
+  bool discarded = false;
+};
+
+// Runs the global initializers and main(); false when the fragment was discarded.
+bool run_invocation(Invocation* inv);
+
+}  // namespace glsl
+}  // namespace sgl
