@@ -1,8 +1,8 @@
-// gltape compare, one trace: lockstep replay on two backends, or one backend
-// against the trace's snapshots; bisection of the first differing frame.
+// gltape compare, one trace: lockstep replay on two sides (each a backend in
+// its own child process, or both in this process with
+// GLTAPE_COMPARE_IN_PROCESS=1), or one side against the trace's snapshots;
+// bisection of the first differing frame.
 #include "gltape/conformance/compare.h"
-
-#include <GL/gl.h>
 
 #include <algorithm>
 #include <array>
@@ -10,123 +10,61 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <memory>
 #include <sys/stat.h>
 
+#include "compare_side.h"
 #include "gltape/api_model.h"
-#include "gltape/trace_format.h"
 #include "gltape/backend.h"
 #include "gltape/conformance/report_images.h"
-#include "gltape/replayer.h"
+#include "gltape/trace_format.h"
 #include "gltape/trace_reader.h"
 
 namespace gltape::conformance {
 
 namespace {
 
-using replay::Buffers;
-using replay::Replayer;
-using replay::StopAt;
-
-FrameView view_of(const Buffers& b) {
-  return {b.width, b.height, b.color.empty() ? nullptr : b.color.data(), b.depth.empty() ? nullptr : b.depth.data(),
-          b.stencil.empty() ? nullptr : b.stencil.data()};
+// GLTAPE_COMPARE_IN_PROCESS=1: both sides (and each trace) in this process, for a debugger.
+bool sides_in_process() {
+  const char* e = std::getenv("GLTAPE_COMPARE_IN_PROCESS");
+  return e && std::strcmp(e, "1") == 0;
 }
 
-// One backend replaying the trace, with the test-only perturbation.
-class Side {
- public:
-  bool open(const std::string& backend, const std::string& path, uint64_t perturb, std::string* err, int perturb_x = -1,
-            int perturb_y = -1) {
-    backend_ = replay::make_backend(backend, err);
-    if (!backend_) return false;
-    replayer_ = std::make_unique<Replayer>(*backend_);
-    perturb_ = perturb;
-    perturb_x_ = perturb_x;
-    perturb_y_ = perturb_y;
-    return replayer_->open(path, err);
+// The options' side timeout, or GLTAPE_COMPARE_TIMEOUT (seconds) when set.
+double side_timeout(const CompareOptions& opt) {
+  const char* e = std::getenv("GLTAPE_COMPARE_TIMEOUT");
+  if (e && *e) {
+    char* end = nullptr;
+    double s = std::strtod(e, &end);
+    if (end && !*end && s > 0) return s;
   }
-  Replayer& r() { return *replayer_; }
-  replay::Backend& backend() { return *backend_; }
+  return opt.side_timeout_seconds;
+}
 
-  // Makes this side's context current again: two backends of the same kind
-  // (osmesa vs osmesa) share one library and so one current context per thread.
-  void activate() {
-    uint64_t ctx = replayer_->current_context();
-    std::string err;
-    if (ctx) backend_->make_current(ctx, replayer_->width(), replayer_->height(), &err);
+// Side A or B of the comparison, not opened yet. B (A against snapshots) gets the tests' perturbation.
+std::unique_ptr<CompareSide> make_side(const CompareOptions& opt, char which) {
+  SideOptions so;
+  so.label = std::string(1, which);
+  so.spec = which == 'A' ? opt.backend_a : opt.backend_b;
+  if ((which == 'B') != opt.against_snapshots) {
+    so.perturb_call = opt.perturb_call;
+    so.perturb_x = opt.perturb_x;
+    so.perturb_y = opt.perturb_y;
   }
+  so.in_process = sides_in_process();
+  so.timeout_seconds = side_timeout(opt);
+  return make_compare_side(so);
+}
 
-  // To the next frame end (before its swap). False at the end or on failure.
-  bool next_frame() {
-    activate();
-    while (true) {
-      uint64_t before = replayer_->frame_count();
-      bool pending = !perturbed_ && perturb_ != kNoCall;
-      if (!replayer_->run_until(StopAt::FrameEnd, pending ? perturb_ : replay::kNoLimit)) return false;
-      if (replayer_->frame_count() > before) return true;
-      if (pending && last_call() != kNoCall && last_call() >= perturb_) perturb();
-    }
-  }
-  // To right after call c (which must lie ahead). False when the trace ends first.
-  bool to_call(uint64_t c) {
-    activate();
-    if (!perturbed_ && perturb_ != kNoCall && perturb_ <= c && (last_call() == kNoCall || perturb_ > last_call())) {
-      if (!replayer_->run_until(StopAt::Call, perturb_)) return false;
-      perturb();
-    }
-    if (last_call() != kNoCall && last_call() >= c) return last_call() == c;
-    return replayer_->run_until(StopAt::Call, c) && last_call() == c;
-  }
-  uint64_t last_call() const {
-    uint64_t c = replayer_->last_call_number();
-    return c == replay::kNoLimit ? kNoCall : c;
-  }
-  bool read(Buffers* b, std::string* err) {
-    activate();
-    return replayer_->read_buffers(b, err);
-  }
-  std::vector<std::string> unfaithful() const {
-    std::vector<std::string> out;
-    for (const auto& u : replayer_->unfaithful())
-      out.push_back(u.what + " (first at call " + std::to_string(u.first_call) + ", " + std::to_string(u.count) +
-                    " time" + (u.count == 1 ? "" : "s") + ")");
-    return out;
-  }
-
- private:
-  // A 4x4 magenta square at the centre, state saved and restored.
-  void perturb() {
-    perturbed_ = true;
-    auto push = reinterpret_cast<void (*)(GLbitfield)>(backend_->get_proc_address("glPushAttrib"));
-    auto pop = reinterpret_cast<void (*)()>(backend_->get_proc_address("glPopAttrib"));
-    auto enable = reinterpret_cast<void (*)(GLenum)>(backend_->get_proc_address("glEnable"));
-    auto scissor = reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei)>(backend_->get_proc_address("glScissor"));
-    auto clear_color =
-        reinterpret_cast<void (*)(GLfloat, GLfloat, GLfloat, GLfloat)>(backend_->get_proc_address("glClearColor"));
-    auto clear = reinterpret_cast<void (*)(GLbitfield)>(backend_->get_proc_address("glClear"));
-    if (!push || !pop || !enable || !scissor || !clear_color || !clear) return;
-    GLint x = static_cast<GLint>(replayer_->width() / 2) - 2, y = static_cast<GLint>(replayer_->height() / 2) - 2;
-    if (perturb_x_ >= 0 && perturb_y_ >= 0) {
-      x = perturb_x_;
-      y = perturb_y_;
-    }
-    push(GL_SCISSOR_BIT | GL_COLOR_BUFFER_BIT);
-    enable(GL_SCISSOR_TEST);
-    scissor(std::max(x, 0), std::max(y, 0), 4, 4);
-    clear_color(1, 0, 1, 1);
-    clear(GL_COLOR_BUFFER_BIT);
-    pop();
-  }
-
-  std::unique_ptr<replay::Backend> backend_;
-  std::unique_ptr<Replayer> replayer_;
-  uint64_t perturb_ = kNoCall;
-  int perturb_x_ = -1, perturb_y_ = -1;
-  bool perturbed_ = false;
-};
+// The one line for a side that could not go on: its death, its replay error, or `otherwise`.
+std::string side_failure(const CompareSide& s, const std::string& otherwise) {
+  if (s.death().died) return s.death().text;
+  std::string e = s.error();
+  return e.empty() ? otherwise : e;
+}
 
 std::string image_subdir(uint64_t index, const std::string& path) {
   std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
@@ -199,78 +137,6 @@ bool candidate_calls(const std::string& path, uint64_t first, uint64_t last, std
   return true;
 }
 
-// GL state both backends can be asked for, compared after the divergent call.
-struct StateQuery {
-  const char* name;
-  int count;  // values
-  char kind;  // 'f' glGetFloatv, 'i' glGetIntegerv, 'e' glIsEnabled
-};
-const StateQuery kState[] = {
-    {"GL_CURRENT_COLOR", 4, 'f'},
-    {"GL_CURRENT_NORMAL", 3, 'f'},
-    {"GL_CURRENT_TEXTURE_COORDS", 4, 'f'},
-    {"GL_VIEWPORT", 4, 'i'},
-    {"GL_DEPTH_RANGE", 2, 'f'},
-    {"GL_MODELVIEW_MATRIX", 16, 'f'},
-    {"GL_PROJECTION_MATRIX", 16, 'f'},
-    {"GL_TEXTURE_MATRIX", 16, 'f'},
-    {"GL_COLOR_CLEAR_VALUE", 4, 'f'},
-    {"GL_DEPTH_CLEAR_VALUE", 1, 'f'},
-    {"GL_POINT_SIZE", 1, 'f'},
-    {"GL_LINE_WIDTH", 1, 'f'},
-    {"GL_POLYGON_OFFSET_FACTOR", 1, 'f'},
-    {"GL_POLYGON_OFFSET_UNITS", 1, 'f'},
-    {"GL_FOG_COLOR", 4, 'f'},
-    {"GL_FOG_DENSITY", 1, 'f'},
-    {"GL_FOG_START", 1, 'f'},
-    {"GL_FOG_END", 1, 'f'},
-    {"GL_LIGHT_MODEL_AMBIENT", 4, 'f'},
-    {"GL_ALPHA_TEST_REF", 1, 'f'},
-    {"GL_SHADE_MODEL", 1, 'i'},
-    {"GL_CULL_FACE_MODE", 1, 'i'},
-    {"GL_FRONT_FACE", 1, 'i'},
-    {"GL_DEPTH_FUNC", 1, 'i'},
-    {"GL_DEPTH_WRITEMASK", 1, 'i'},
-    {"GL_BLEND_SRC", 1, 'i'},
-    {"GL_BLEND_DST", 1, 'i'},
-    {"GL_MATRIX_MODE", 1, 'i'},
-    {"GL_SCISSOR_BOX", 4, 'i'},
-    {"GL_COLOR_WRITEMASK", 4, 'i'},
-    {"GL_POLYGON_MODE", 2, 'i'},
-    {"GL_STENCIL_FUNC", 1, 'i'},
-    {"GL_STENCIL_REF", 1, 'i'},
-    {"GL_STENCIL_VALUE_MASK", 1, 'i'},
-    {"GL_STENCIL_FAIL", 1, 'i'},
-    {"GL_STENCIL_PASS_DEPTH_FAIL", 1, 'i'},
-    {"GL_STENCIL_PASS_DEPTH_PASS", 1, 'i'},
-    {"GL_STENCIL_WRITEMASK", 1, 'i'},
-    {"GL_FOG_MODE", 1, 'i'},
-    {"GL_ALPHA_TEST_FUNC", 1, 'i'},
-    {"GL_LOGIC_OP_MODE", 1, 'i'},
-    {"GL_LIGHTING", 1, 'e'},
-    {"GL_LIGHT0", 1, 'e'},
-    {"GL_LIGHT1", 1, 'e'},
-    {"GL_LIGHT2", 1, 'e'},
-    {"GL_LIGHT3", 1, 'e'},
-    {"GL_DEPTH_TEST", 1, 'e'},
-    {"GL_BLEND", 1, 'e'},
-    {"GL_CULL_FACE", 1, 'e'},
-    {"GL_TEXTURE_1D", 1, 'e'},
-    {"GL_TEXTURE_2D", 1, 'e'},
-    {"GL_FOG", 1, 'e'},
-    {"GL_ALPHA_TEST", 1, 'e'},
-    {"GL_STENCIL_TEST", 1, 'e'},
-    {"GL_SCISSOR_TEST", 1, 'e'},
-    {"GL_NORMALIZE", 1, 'e'},
-    {"GL_COLOR_MATERIAL", 1, 'e'},
-    {"GL_POLYGON_OFFSET_FILL", 1, 'e'},
-    {"GL_LINE_SMOOTH", 1, 'e'},
-    {"GL_POINT_SMOOTH", 1, 'e'},
-    {"GL_POLYGON_SMOOTH", 1, 'e'},
-    {"GL_COLOR_LOGIC_OP", 1, 'e'},
-    {"GL_CLIP_PLANE0", 1, 'e'},
-};
-
 std::string state_value(const StateQuery& q, const double* v) {
   std::string s;
   if (q.count > 1) s += "{";
@@ -291,45 +157,25 @@ std::string state_value(const StateQuery& q, const double* v) {
   return s;
 }
 
-bool query_state(replay::Backend& be, const StateQuery& q, double* out) {
-  uint32_t e = 0;
-  if (!api::enum_value(q.name, &e)) return false;
-  if (q.kind == 'f') {
-    auto get = reinterpret_cast<void (*)(GLenum, GLfloat*)>(be.get_proc_address("glGetFloatv"));
-    if (!get) return false;
-    GLfloat v[16] = {};
-    get(e, v);
-    for (int i = 0; i < q.count; ++i) out[i] = v[i];
-  } else if (q.kind == 'i') {
-    auto get = reinterpret_cast<void (*)(GLenum, GLint*)>(be.get_proc_address("glGetIntegerv"));
-    if (!get) return false;
-    GLint v[16] = {};
-    get(e, v);
-    for (int i = 0; i < q.count; ++i) out[i] = v[i];
-  } else {
-    auto is = reinterpret_cast<GLboolean (*)(GLenum)>(be.get_proc_address("glIsEnabled"));
-    if (!is) return false;
-    out[0] = is(e) ? 1 : 0;
-  }
-  return true;
-}
-
-std::vector<std::string> state_differences(Side& a, Side& b, const std::string& name_a, const std::string& name_b) {
+std::vector<std::string> state_differences(CompareSide& a, CompareSide& b, const std::string& name_a,
+                                           const std::string& name_b) {
   std::vector<std::string> out;
-  for (const StateQuery& q : kState) {
-    double va[16], vb[16];
-    a.activate();
-    bool got_a = query_state(a.backend(), q, va);
-    b.activate();
-    if (!got_a || !query_state(b.backend(), q, vb)) continue;
+  StateValues va, vb;
+  if (!a.query_state(&va) || !b.query_state(&vb)) return out;
+  const auto& qs = state_queries();
+  for (size_t k = 0; k < qs.size() && k < va.got.size() && k < vb.got.size(); ++k) {
+    const StateQuery& q = qs[k];
+    if (!va.got[k] || !vb.got[k]) continue;
+    const double* x = &va.values[k * 16];
+    const double* y = &vb.values[k * 16];
     bool same = true;
     for (int i = 0; i < q.count && same; ++i) {
-      double tol = q.kind == 'f' ? 1e-5 * std::max({1.0, std::fabs(va[i]), std::fabs(vb[i])}) : 0;
-      if (!(std::fabs(va[i] - vb[i]) <= tol)) same = false;
+      double tol = q.kind == 'f' ? 1e-5 * std::max({1.0, std::fabs(x[i]), std::fabs(y[i])}) : 0;
+      if (!(std::fabs(x[i] - y[i]) <= tol)) same = false;
     }
     if (!same)
-      out.push_back(std::string(q.name) + ": " + name_a + " " + state_value(q, va) + ", " + name_b + " " +
-                    state_value(q, vb));
+      out.push_back(std::string(q.name) + ": " + name_a + " " + state_value(q, x) + ", " + name_b + " " +
+                    state_value(q, y));
   }
   return out;
 }
@@ -346,25 +192,34 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
     bis.note = "could not scan the trace: " + err;
     return;
   }
-  Side a, b;
-  if (!a.open(opt.backend_a, path, kNoCall, &err) ||
-      !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
+  std::unique_ptr<CompareSide> a = make_side(opt, 'A'), b = make_side(opt, 'B');
+  if (!a->can_bisect() || !b->can_bisect()) {
+    bis.note = "bisection needs two sides that replay; side " + std::string(a->can_bisect() ? "B" : "A") +
+               " delivers frame ends only";
+    *log += "  frame " + std::to_string(frame) + ": bisection: " + bis.note + "\n";
+    return;
+  }
+  if (!a->open(path, &err) || !b->open(path, &err)) {
     bis.note = "could not replay again: " + err;
     return;
   }
-  Buffers ba, bb;
+  FrameView va, vb;
   if (first > 0) {
     // Both must agree when the frame begins, else the frame's calls are not where it went wrong.
-    if (!a.to_call(first - 1) || !b.to_call(first - 1)) {
+    if (!a->to_call(first - 1) || !b->to_call(first - 1)) {
       bis.note = "replay ended before frame " + std::to_string(frame);
+      for (CompareSide* s : {a.get(), b.get()})
+        if (s->death().died) bis.note += " (" + s->death().text + ")";
       return;
     }
-    if (a.read(&ba, &err) && b.read(&bb, &err)) {
-      FrameCompare c = compare_frame(view_of(ba), view_of(bb), opt.policy);
+    if (a->read(&va, &err) && b->read(&vb, &err)) {
+      FrameCompare c = compare_frame(va, vb, opt.policy);
       if (!c.matched) {
         // An earlier frame, not compared (--frames), already differed: search from the first call.
         *log += "  frame " + std::to_string(frame) + ": the buffers already differ when it begins (after call " +
                 std::to_string(first - 1) + "); bisecting from the start of the trace\n";
+        a.reset();
+        b.reset();
         bisect(path, opt, frame, 0, last, t, log);
         return;
       }
@@ -372,22 +227,24 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
   }
   uint64_t checked = 0;
   for (uint64_t c : calls) {
-    if (!a.to_call(c) || !b.to_call(c)) {
+    if (!a->to_call(c) || !b->to_call(c)) {
       bis.note = "replay stopped before call " + std::to_string(c);
+      for (CompareSide* s : {a.get(), b.get()})
+        if (s->death().died) bis.note += " (" + s->death().text + ")";
       return;
     }
     ++checked;
-    if (!a.read(&ba, &err) || !b.read(&bb, &err)) {
+    if (!a->read(&va, &err) || !b->read(&vb, &err)) {
       bis.note = "cannot read buffers after call " + std::to_string(c) + ": " + err;
       return;
     }
-    FrameCompare cmp = compare_frame(view_of(ba), view_of(bb), opt.policy);
+    FrameCompare cmp = compare_frame(va, vb, opt.policy);
     if (cmp.matched) continue;
     bis.done = true;
     bis.call = c;
-    bis.call_text = a.r().last_call_text();
+    bis.call_text = a->last_call_text();
     bis.summary = cmp.summary();
-    bis.state = state_differences(a, b, opt.backend_a, opt.backend_b);
+    bis.state = state_differences(*a, *b, opt.backend_a, opt.backend_b);
     bis.note = "buffers compared after " + std::to_string(checked) + " of the frame's " + std::to_string(calls.size()) +
                " framebuffer-writing calls (lockstep, fresh replays)";
     *log += "  frame " + std::to_string(frame) + ": first divergent call: " + bis.call_text + "\n";
@@ -443,40 +300,46 @@ void fail(TraceResult* t, int status, const std::string& text, std::string* log)
 }
 
 void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
-  Side a, b;
+  std::unique_ptr<CompareSide> a = make_side(opt, 'A'), b = make_side(opt, 'B');
   std::string err;
-  if (!a.open(opt.backend_a, path, kNoCall, &err) ||
-      !b.open(opt.backend_b, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
+  if (!a->open(path, &err) || !b->open(path, &err)) {
     fail(t, 3, err, log);
+    t->description_a = a->description();
+    t->description_b = b->description();
     return;
   }
   uint64_t frame_first_call = 0;  // first call of the frame being replayed
   bool bisected = false;
-  Buffers ba, bb;
+  FrameView va, vb;
   while (true) {
-    bool more_a = a.next_frame();
-    bool more_b = b.next_frame();
+    bool more_a = a->next_frame();
+    bool more_b = b->next_frame();
     if (!more_a || !more_b) {
-      if (more_a != more_b)
+      // A side that died: one line naming it and the call; the other side's end says nothing more.
+      CompareSide* dead = a->death().died ? a.get() : b->death().died ? b.get() : nullptr;
+      if (dead) fail(t, 3, dead->death().text, log);
+      else if (more_a != more_b)
         fail(t, 1,
              std::string("backend ") + (more_a ? opt.backend_b : opt.backend_a) + " stopped at frame " +
-                 std::to_string((more_a ? b : a).r().frame_count()) + " while the other went on",
+                 std::to_string((more_a ? *b : *a).frame_count()) + " while the other went on",
              log);
       break;
     }
-    uint64_t frame = a.r().frame_count() - 1;
-    uint64_t last_call = a.last_call() == kNoCall ? 0 : a.last_call();
+    uint64_t frame = a->frame_count() - 1;
+    uint64_t last_call = a->last_call() == kNoCall ? 0 : a->last_call();
     if (frame >= opt.first_frame && frame <= opt.last_frame) {
-      bool ok_a = a.read(&ba, &err), ok_b = ok_a && b.read(&bb, &err);
+      bool ok_a = a->read(&va, &err), ok_b = ok_a && b->read(&vb, &err);
       if (!ok_a || !ok_b) {
+        CompareSide& s = ok_a ? *b : *a;
         fail(t, 3,
-             "frame " + std::to_string(frame) + ": cannot read the buffers of " +
-                 (ok_a ? opt.backend_b : opt.backend_a) + ": " + err,
+             s.death().died ? s.death().text
+                            : "frame " + std::to_string(frame) + ": cannot read the buffers of " +
+                                  (ok_a ? opt.backend_b : opt.backend_a) + ": " + err,
              log);
         break;
       }
       size_t before = t->frames_differed;
-      record_frame(opt, t, frame, last_call, view_of(ba), view_of(bb), log);
+      record_frame(opt, t, frame, last_call, va, vb, log);
       if (opt.bisect && !bisected && t->frames_differed > before) {
         bisected = true;
         bisect(path, opt, frame, frame_first_call, last_call, t, log);
@@ -485,21 +348,24 @@ void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceR
     frame_first_call = last_call + 1;
     if (frame >= opt.last_frame) break;
   }
-  for (Side* s : {&a, &b}) {
-    Replayer& r = s->r();
-    if (r.status() == replay::Status::Damaged) fail(t, 3, r.error(), log);
-    else if (r.status() == replay::Status::Failed) fail(t, 3, r.error(), log);
+  for (CompareSide* s : {a.get(), b.get()}) {
+    std::string e = s->error();
+    if (!e.empty() && !s->death().died) fail(t, 3, e, log);
   }
-  t->unfaithful_a = a.unfaithful();
-  t->unfaithful_b = b.unfaithful();
-  t->description_a = a.backend().description();  // known once a context exists
-  t->description_b = b.backend().description();
+  t->unfaithful_a = a->unfaithful();
+  t->unfaithful_b = b->unfaithful();
+  t->description_a = a->description();  // known once a context exists
+  t->description_b = b->description();
 }
 
 void compare_snapshots(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
-  Side a;
+  std::unique_ptr<CompareSide> a = make_side(opt, 'A');
   std::string err;
-  if (!a.open(opt.backend_a, path, opt.perturb_call, &err, opt.perturb_x, opt.perturb_y)) {
+  if (!a->can_bisect()) {
+    fail(t, 2, "--against-snapshots needs a side that replays, not " + opt.backend_a, log);
+    return;
+  }
+  if (!a->open(path, &err)) {
     fail(t, 3, err, log);
     return;
   }
@@ -511,7 +377,7 @@ void compare_snapshots(const std::string& path, const CompareOptions& opt, Trace
   }
   trace::Record rec;
   uint64_t snapshots = 0;
-  Buffers ba;
+  FrameView va;
   FrameImage snap;
   while (reader.next(rec)) {
     if (rec.type == trace::RecordType::FrameEnd) {
@@ -536,24 +402,25 @@ void compare_snapshots(const std::string& path, const CompareOptions& opt, Trace
     take(rec.data, n * 4, snap.color);
     take(rec.depth, n * sizeof(float), snap.depth);
     take(rec.stencil, n, snap.stencil);
-    if (!a.to_call(call)) {
-      fail(t, 3, "replay on " + opt.backend_a + " stopped before call " + std::to_string(call) + ": " + a.r().error(),
+    if (!a->to_call(call)) {
+      fail(t, 3, side_failure(*a, "replay on " + opt.backend_a + " stopped before call " + std::to_string(call)), log);
+      break;
+    }
+    if (!a->read(&va, &err)) {
+      fail(t, 3,
+           side_failure(
+               *a, "frame " + std::to_string(frame) + ": cannot read the buffers of " + opt.backend_a + ": " + err),
            log);
       break;
     }
-    if (!a.read(&ba, &err)) {
-      fail(t, 3, "frame " + std::to_string(frame) + ": cannot read the buffers of " + opt.backend_a + ": " + err, log);
-      break;
-    }
-    record_frame(opt, t, frame, call, view_of(ba), snap.view(), log);
+    record_frame(opt, t, frame, call, va, snap.view(), log);
   }
   if (!reader.ok()) fail(t, 3, reader.error(), log);
-  if (a.r().status() == replay::Status::Damaged || a.r().status() == replay::Status::Failed)
-    fail(t, 3, a.r().error(), log);
+  if (!t->error && !a->error().empty()) fail(t, 3, a->error(), log);
   if (snapshots == 0 && !t->error) fail(t, 2, "the trace has no snapshots in the frames asked for", log);
   if (opt.bisect) t->bisection.note = "bisection needs two backends; not done with --against-snapshots";
-  t->unfaithful_a = a.unfaithful();
-  t->description_a = a.backend().description();
+  t->unfaithful_a = a->unfaithful();
+  t->description_a = a->description();
 }
 
 std::string golden_path(const CompareOptions& opt, const std::string& trace_path) {
@@ -617,8 +484,14 @@ void check_golden(const CompareOptions& opt, TraceResult* t, std::string* log) {
 
 }  // namespace
 
-bool backend_available(const std::string& name, std::string* error) {
-  return replay::make_backend(name, error) != nullptr;
+bool backend_available(const std::string& spec, std::string* error) {
+  replay::BackendSpec parsed;
+  if (!replay::parse_backend_spec(spec, &parsed, error)) return false;
+  if (sides_in_process()) return replay::make_backend(parsed, error) != nullptr;
+  // In a child: this process loads no GL library, so each side's child loads its own after its env options.
+  replay::BackendProbe p = replay::probe_backend(spec);
+  if (!p.available) *error = p.why;
+  return p.available;
 }
 
 TraceResult compare_trace(const std::string& path, uint64_t index, const CompareOptions& opt, std::string* log) {

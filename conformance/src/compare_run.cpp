@@ -1,10 +1,12 @@
 // Running compare over a list of traces: one forked process per trace, up to
-// `jobs` at a time (backends are not thread-safe, and a crash in one GL
-// implementation then fails one trace with a one-line error, not the run;
-// with --jobs 1 too). A worker sends its TraceResult and its log back through
+// `jobs` at a time. Inside it each side (A, B) runs in a child process of its
+// own (compare_side_process.cpp), so a GL implementation's crash or hang is
+// reported as that side's, at its call; the trace's process itself only
+// crashes on a defect of ours, and then fails one trace with a one-line
+// error, not the run. A worker sends its TraceResult and its log back through
 // a pipe as CBOR (binary JSON: every byte of a string and every bit of a
 // double arrive as they left). GLTAPE_COMPARE_IN_PROCESS=1 compares in this
-// process instead (for a debugger).
+// process instead, sides included (for a debugger).
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>

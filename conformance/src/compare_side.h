@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,5 +96,9 @@ class CompareSide {
 
 // The side for options.spec: in this process or in a child process (options.in_process).
 std::unique_ptr<CompareSide> make_compare_side(const SideOptions& options);
+// The side in this process; on_call (may be empty) is told each call's number before it is dispatched.
+std::unique_ptr<CompareSide> make_local_side(const SideOptions& options, std::function<void(uint64_t)> on_call = {});
+// The side in a child process forked by open(), driven over a pipe, its frames read from shared memory.
+std::unique_ptr<CompareSide> make_process_side(const SideOptions& options);
 
 }  // namespace gltape::conformance

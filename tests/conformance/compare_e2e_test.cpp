@@ -193,7 +193,7 @@ TEST(Compare, ABackendCrashIsOneLineAndExit3) {
       << r.out;
   r = gltape({"compare", "--a", "soft", "--b", "soft", t, t}, env);
   EXPECT_EQ(r.status, 3) << r.out;
-  EXPECT_NE(r.out.find("error: the compare process crashed (signal 11)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error: side A (soft) crashed (signal 11) at call "), std::string::npos) << r.out;
 }
 
 TEST(Compare, PerturbationAfterAStateCallIsNamedAtTheNextDraw) {

@@ -8,8 +8,12 @@
 //   fputs(log.c_str(), stdout);                        // the lines `gltape compare` prints
 //   r.frames_differed ...
 //
-// Each call makes its own backends and Replayers, so traces can be compared
-// in separate processes (run_compare with jobs > 1 forks one per trace).
+// Each side (A, B) replays in its own child process (conformance/src/
+// compare_side.h), so the two can be two builds of one library (env/lib
+// options of their specs) and a crash or hang of one ends only that trace,
+// with one line naming the side and the call. GLTAPE_COMPARE_IN_PROCESS=1
+// keeps everything in this process (for a debugger). run_compare forks one
+// process per trace as well (jobs > 1: several at once).
 #pragma once
 
 #include <cstdint>
@@ -26,6 +30,7 @@ namespace gltape::conformance {
 inline constexpr uint64_t kNoCall = std::numeric_limits<uint64_t>::max();
 
 struct CompareOptions {
+  // Backend specs, NAME[:OPTION=VALUE,...] (replay/include/gltape/backend.h).
   std::string backend_a = "soft";
   std::string backend_b = "osmesa";
   bool against_snapshots = false;  // compare backend_a with the trace's Snapshot records
@@ -45,10 +50,15 @@ struct CompareOptions {
   // as differing. update_golden: rewrite the file instead, printing what changed.
   std::string golden_dir;
   bool update_golden = false;
+  // A side's child that gives no answer (a frame, a read, a call) within this
+  // many seconds is killed and reported as hung. GLTAPE_COMPARE_TIMEOUT=S overrides it.
+  double side_timeout_seconds = 300;
 };
 
-// Whether `name` can be made here (false and *error: unknown or not installed).
-bool backend_available(const std::string& name, std::string* error);
+// Whether the spec parses and its backend can be made here (false and a
+// one-line *error: bad spec, unknown, or not installed). Probed in a child
+// process unless GLTAPE_COMPARE_IN_PROCESS=1.
+bool backend_available(const std::string& spec, std::string* error);
 
 // Compares one trace; `index` is its position in the whole file list (names
 // its image folder). Lines for the user are appended to *log.

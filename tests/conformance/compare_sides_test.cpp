@@ -1,0 +1,217 @@
+// End to end: backend specs (NAME[:OPTION=VALUE,...]) and each compare side
+// in its own child process: two builds/drivers of one library in one
+// compare, a side that crashes or hangs named with its call while the next
+// trace is still compared, bad specs, and `replay --list-backends`.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gltape/backend.h"
+#include "gltape/conformance/report_images.h"
+#include "test_trace.h"
+
+namespace gltape::test {
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out;
+  std::vector<std::string> lines() const {
+    std::vector<std::string> v;
+    std::stringstream ss(out);
+    for (std::string l; std::getline(ss, l);) v.push_back(l);
+    return v;
+  }
+  std::string last_line() const {
+    auto v = lines();
+    return v.empty() ? "" : v.back();
+  }
+  bool has(const std::string& s) const { return out.find(s) != std::string::npos; }
+};
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// gltape with the arguments, stdout and stderr together; env: "VAR=VALUE ..." before it.
+Outcome gltape(const std::vector<std::string>& args, const std::string& env = "") {
+  std::string cmd = env + " " + quoted(GLTAPE_BIN);
+  for (const auto& a : args) cmd += " " + quoted(a);
+  cmd += " 2>&1";
+  Outcome r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+  return r;
+}
+
+std::string dir() {
+  static std::string d = [] {
+    const char* t = std::getenv("TMPDIR");
+    std::string p = std::string(t ? t : "/tmp") + "/gltape-compare-sides-" + std::to_string(::getpid());
+    std::string err;
+    conformance::make_dirs(p, &err);
+    return p;
+  }();
+  return d;
+}
+
+std::string scene(const std::string& name, SceneOptions opt = {}, SceneCalls* calls = nullptr) {
+  std::string path = dir() + "/" + name;
+  EXPECT_TRUE(write_scene_trace(path, opt, calls)) << path;
+  return path;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool available(const std::string& spec) { return replay::probe_backend(spec).available; }
+
+TEST(BackendSpec, ParsesOptionsIntoACanonicalText) {
+  replay::BackendSpec s;
+  std::string err;
+  ASSERT_TRUE(replay::parse_backend_spec("egl:platform=device,env.A=1,device=2,lib=/x/libEGL.so,env.B=x=y", &s, &err))
+      << err;
+  EXPECT_EQ(s.name, "egl");
+  ASSERT_EQ(s.env.size(), 2u);
+  EXPECT_EQ(s.env[1].first, "B");
+  EXPECT_EQ(s.env[1].second, "x=y");
+  EXPECT_EQ(s.device, 2);
+  EXPECT_EQ(s.text(), "egl:env.A=1,env.B=x=y,lib=/x/libEGL.so,device=2,platform=device");
+  ASSERT_TRUE(replay::parse_backend_spec("soft", &s, &err));
+  EXPECT_EQ(s.text(), "soft");
+  EXPECT_FALSE(replay::parse_backend_spec("soft:lib=/x.so", &s, &err));  // lib is osmesa's and egl's
+  EXPECT_NE(err.find("unknown option 'lib'"), std::string::npos) << err;
+  EXPECT_FALSE(replay::parse_backend_spec("osmesa:", &s, &err));
+  EXPECT_FALSE(replay::parse_backend_spec("egl:platform=x11", &s, &err));
+  EXPECT_FALSE(replay::parse_backend_spec("egl:device=-1", &s, &err));
+  EXPECT_FALSE(replay::parse_backend_spec("osmesa:env.=1", &s, &err));
+}
+
+// A bad spec: one line naming it, exit 2, for compare (either side) and replay.
+TEST(BackendSpec, ABadSpecIsOneLineAndExit2) {
+  std::string t = scene("bad-spec.gltape");
+  for (const auto& args : std::vector<std::vector<std::string>>{{"compare", "--a", "osmesa:bogus=1", "--b", "soft", t},
+                                                                {"compare", "--a", "soft", "--b", "nosuch", t},
+                                                                {"replay", t, "--backend", "osmesa:bogus=1"},
+                                                                {"replay", t, "--backend", "nosuch:env.X=1"}}) {
+    Outcome r = gltape(args);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_EQ(r.lines().size(), 1u) << r.out;
+    EXPECT_TRUE(r.has("'bogus'") || r.has("'nosuch'")) << r.out;
+  }
+}
+
+// osmesa twice in one compare, once with Mesa's softpipe driver: each side's
+// env reaches its own process (the descriptions name llvmpipe and softpipe),
+// and the two agree under the default policy.
+TEST(CompareSides, TwoOsmesaDriversInOneCompareAgree) {
+  const std::string soft_pipe = "osmesa:env.GALLIUM_DRIVER=softpipe";
+  replay::BackendProbe a = replay::probe_backend("osmesa"), b = replay::probe_backend(soft_pipe);
+  if (!a.available || !b.available) GTEST_SKIP() << "needs osmesa: " << a.why << b.why;
+  if (a.renderer.find("llvmpipe") == std::string::npos || b.renderer.find("softpipe") == std::string::npos)
+    GTEST_SKIP() << "osmesa here is " << a.renderer << " / " << b.renderer;
+  SceneOptions o;
+  o.sloped_triangle = true;
+  std::string t = scene("two-drivers.gltape", o);
+  std::string report = dir() + "/two-drivers-report";
+  Outcome r = gltape({"compare", "--a", "osmesa", "--b", soft_pipe, "--report", report, t});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
+  std::string json = slurp(report + "/results.json");
+  size_t da = json.find("\"description_a\""), db = json.find("\"description_b\"");
+  ASSERT_NE(da, std::string::npos) << json;
+  ASSERT_NE(db, std::string::npos) << json;
+  std::string desc_a = json.substr(da, json.find('\n', da) - da), desc_b = json.substr(db, json.find('\n', db) - db);
+  EXPECT_NE(desc_a.find("llvmpipe"), std::string::npos) << desc_a;
+  EXPECT_NE(desc_b.find("softpipe"), std::string::npos) << desc_b;
+  EXPECT_NE(desc_b.find("[env.GALLIUM_DRIVER=softpipe]"), std::string::npos) << desc_b;
+  // The same in one process (GLTAPE_COMPARE_IN_PROCESS=1): both sides share one libOSMesa there, so only the
+  // comparison is checked.
+  r = gltape({"compare", "--a", "osmesa", "--b", "osmesa", t}, "GLTAPE_COMPARE_IN_PROCESS=1");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
+}
+
+// A side that crashes (GLTAPE_TEST_CRASH_AT_CALL=K, given as that side's env
+// option: the side's child faults while executing call K): one line naming the side, its spec and the call,
+// exit 3, and the next trace of the same command is still compared.
+TEST(CompareSides, ACrashingSideIsNamedAndTheNextTraceIsCompared) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer build reports the fault itself";
+#endif
+  if (!available("soft")) GTEST_SKIP() << "needs the soft backend";
+  SceneCalls calls, short_calls;
+  std::string t = scene("crash-long.gltape", {}, &calls);
+  SceneOptions one;
+  one.frames = 1;
+  std::string next = scene("crash-short.gltape", one, &short_calls);
+  uint64_t k = calls.red_rect[1];
+  ASSERT_GT(k, short_calls.calls);  // the second trace ends before the crash's call
+  const std::string crashing = "soft:env.GLTAPE_TEST_CRASH_AT_CALL=" + std::to_string(k);
+  for (const std::string jobs : {"1", "2"}) {
+    Outcome r = gltape({"compare", "--jobs", jobs, "--a", "soft", "--b", crashing, t, next});
+    EXPECT_EQ(r.status, 3) << r.out;
+    EXPECT_TRUE(
+        r.has("error: side B (" + crashing + ") crashed (signal 11) at call " + std::to_string(k) + ", frame 1\n"))
+        << r.out;
+    EXPECT_TRUE(r.has(next + ": soft vs " + crashing + ": 1 frame, 1 matched, 0 differed\n")) << r.out;
+    EXPECT_EQ(r.last_line(), "frames: 2 matched, 0 differed") << r.out;  // frame 0 of the first, and the second
+  }
+  // Side A, with bisection: the same line, A named.
+  Outcome r = gltape({"compare", "--a", crashing, "--b", "soft", "--bisect", t});
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_TRUE(r.has("error: side A (" + crashing + ") crashed (signal 11) at call " + std::to_string(k))) << r.out;
+}
+
+// A side that stops answering (GLTAPE_TEST_HANG_AT=K) is killed after the
+// timeout (GLTAPE_COMPARE_TIMEOUT seconds) and reported as hung at its call.
+TEST(CompareSides, AHungSideIsKilledAndNamed) {
+  if (!available("soft")) GTEST_SKIP() << "needs the soft backend";
+  SceneCalls calls;
+  std::string t = scene("hang.gltape", {}, &calls);
+  uint64_t k = calls.blue_rect[2];
+  const std::string hanging = "soft:env.GLTAPE_TEST_HANG_AT=" + std::to_string(k);
+  Outcome r = gltape({"compare", "--a", "soft", "--b", hanging, t}, "GLTAPE_COMPARE_TIMEOUT=2");
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_TRUE(r.has("error: side B (" + hanging + ") hung (no answer within 2 s; killed) at call " + std::to_string(k) +
+                    ", frame 2\n"))
+      << r.out;
+  EXPECT_EQ(r.last_line(), "frames: 2 matched, 0 differed") << r.out;
+}
+
+// `replay --list-backends`: one line per backend; soft with its GL_RENDERER and GL_VERSION.
+TEST(ReplayListBackends, ListsSoftWithItsRenderer) {
+  if (!available("soft")) GTEST_SKIP() << "soft is not in this build";
+  Outcome r = gltape({"replay", "--list-backends"});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.lines().size(), replay::backend_names().size()) << r.out;
+  ASSERT_FALSE(r.lines().empty()) << r.out;
+  EXPECT_EQ(r.lines()[0].rfind("soft: gltape soft, ", 0), 0u) << r.out;
+  for (const std::string& l : r.lines()) {
+    std::string name = l.substr(0, l.find(':'));
+    bool known = false;
+    for (const std::string& n : replay::backend_names()) known = known || n == name;
+    EXPECT_TRUE(known) << l;
+  }
+}
+
+}  // namespace
+}  // namespace gltape::test
