@@ -1,6 +1,8 @@
 // What every side of a comparison shares: the state bisection compares, and
-// the choice of side for a spec.
+// the choice of side for a spec (stored frames, in this process, in a child).
 #include "compare_side.h"
+
+#include "compare_side_frames.h"
 
 #include "compare_side_frames.h"
 
