@@ -19,6 +19,7 @@
 #include "compare_side.h"
 #include "gltape/api_model.h"
 #include "gltape/backend.h"
+#include "gltape/conformance/frame_operations.h"
 #include "gltape/conformance/report_images.h"
 #include "gltape/trace_format.h"
 #include "gltape/trace_reader.h"
@@ -182,8 +183,8 @@ std::vector<std::string> state_differences(CompareSide& a, CompareSide& b, const
 
 // Replays A and B afresh to the start of frame `frame` (calls first..last)
 // and compares after each framebuffer-writing call.
-void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, uint64_t first, uint64_t last,
-            TraceResult* t, std::string* log) {
+void bisect(const std::string& path, const CompareOptions& opt, FrameOperations ops, uint64_t frame, uint64_t first,
+            uint64_t last, TraceResult* t, std::string* log) {
   Bisection& bis = t->bisection;
   bis.frame = frame;
   std::vector<uint64_t> calls;
@@ -213,14 +214,14 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
       return;
     }
     if (a->read(&va, &err) && b->read(&vb, &err)) {
-      FrameCompare c = compare_frame(va, vb, opt.policy);
+      FrameCompare c = compare_frame(va, vb, opt.policy, false, ops);
       if (!c.matched) {
         // An earlier frame, not compared (--frames), already differed: search from the first call.
         *log += "  frame " + std::to_string(frame) + ": the buffers already differ when it begins (after call " +
                 std::to_string(first - 1) + "); bisecting from the start of the trace\n";
         a.reset();
         b.reset();
-        bisect(path, opt, frame, 0, last, t, log);
+        bisect(path, opt, ops, frame, 0, last, t, log);
         return;
       }
     }
@@ -238,7 +239,7 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
       bis.note = "cannot read buffers after call " + std::to_string(c) + ": " + err;
       return;
     }
-    FrameCompare cmp = compare_frame(va, vb, opt.policy);
+    FrameCompare cmp = compare_frame(va, vb, opt.policy, false, ops);
     if (cmp.matched) continue;
     bis.done = true;
     bis.call = c;
@@ -255,10 +256,11 @@ void bisect(const std::string& path, const CompareOptions& opt, uint64_t frame, 
   *log += "  frame " + std::to_string(frame) + ": bisection: " + bis.note + "\n";
 }
 
-void record_frame(const CompareOptions& opt, TraceResult* t, uint64_t frame, uint64_t last_call, const FrameView& a,
-                  const FrameView& b, std::string* log) {
+void record_frame(const CompareOptions& opt, const std::vector<FrameOperations>& ops, TraceResult* t, uint64_t frame,
+                  uint64_t last_call, const FrameView& a, const FrameView& b, std::string* log) {
   bool images = !opt.report_dir.empty();
-  FrameCompare cmp = compare_frame(a, b, opt.policy, images);
+  const FrameOperations frame_ops = frame_operations_at(ops, frame);
+  FrameCompare cmp = compare_frame(a, b, opt.policy, images, frame_ops);
   FrameResult f;
   f.frame = frame;
   f.last_call = last_call;
@@ -267,6 +269,9 @@ void record_frame(const CompareOptions& opt, TraceResult* t, uint64_t frame, uin
   f.matched = cmp.matched;
   f.size_differs = cmp.size_differs;
   f.summary = cmp.summary();
+  // The colour tolerance this frame had, where its operations raised it (POLICIES.md).
+  if (!cmp.matched && !cmp.size_differs && frame_ops.rounding_steps() > 0 && opt.policy.rounding > 0)
+    f.summary += "; colour tolerance " + std::to_string(cmp.color_tolerance) + " (" + frame_ops.describe() + ")";
   if (cmp.size_differs)
     f.summary = "size differs: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
                 std::to_string(b.width) + "x" + std::to_string(b.height);
@@ -299,8 +304,19 @@ void fail(TraceResult* t, int status, const std::string& text, std::string* log)
   *log += "  error: " + text + "\n";
 }
 
+// The rounding steps of each frame (frame_operations.h). Frames the scan does
+// not reach (a damaged trace) get all of them (frame_operations_at); the
+// replay reports the damage itself.
+std::vector<FrameOperations> scan_operations(const std::string& path) {
+  std::vector<FrameOperations> ops;
+  std::string err;
+  scan_frame_operations(path, &ops, &err);
+  return ops;
+}
+
 void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
   std::unique_ptr<CompareSide> a = make_side(opt, 'A'), b = make_side(opt, 'B');
+  const std::vector<FrameOperations> ops = scan_operations(path);
   std::string err;
   if (!a->open(path, &err) || !b->open(path, &err)) {
     fail(t, 3, err, log);
@@ -339,10 +355,10 @@ void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceR
         break;
       }
       size_t before = t->frames_differed;
-      record_frame(opt, t, frame, last_call, va, vb, log);
+      record_frame(opt, ops, t, frame, last_call, va, vb, log);
       if (opt.bisect && !bisected && t->frames_differed > before) {
         bisected = true;
-        bisect(path, opt, frame, frame_first_call, last_call, t, log);
+        bisect(path, opt, frame_operations_at(ops, frame), frame, frame_first_call, last_call, t, log);
       }
     }
     frame_first_call = last_call + 1;
@@ -370,6 +386,7 @@ void compare_snapshots(const std::string& path, const CompareOptions& opt, Trace
     return;
   }
   t->description_b = "capture-time snapshots stored in the trace";
+  const std::vector<FrameOperations> ops = scan_operations(path);
   trace::TraceReader reader;
   if (!reader.open(path)) {
     fail(t, 3, reader.error(), log);
@@ -413,7 +430,7 @@ void compare_snapshots(const std::string& path, const CompareOptions& opt, Trace
            log);
       break;
     }
-    record_frame(opt, t, frame, call, va, snap.view(), log);
+    record_frame(opt, ops, t, frame, call, va, snap.view(), log);
   }
   if (!reader.ok()) fail(t, 3, reader.error(), log);
   if (!t->error && !a->error().empty()) fail(t, 3, a->error(), log);
