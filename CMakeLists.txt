@@ -16,6 +16,7 @@ option(GLTAPE_SANITIZE "Build with ASan+UBSan" OFF)
 option(GLTAPE_BUILD_TESTS "Build tests" ON)
 option(GLTAPE_BUILD_BENCH "Build benchmarks" ON)
 option(GLTAPE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(GLTAPE_AVX512_SPANS "Build softgl's AVX-512 span loops (taken at run time on CPUs with AVX-512)" ON)
 
 # Warnings: every gltape target links gltape_warnings PRIVATE (rather than
 # global options: only our own targets get them, none of them leaks into a

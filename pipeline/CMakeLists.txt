@@ -63,9 +63,7 @@ add_library(softgl_objects OBJECT
   # raster/: the fragment path
   src/raster/triangle.cpp
   src/raster/triangle_fast.cpp
-  src/raster/triangle_fast_avx512.cpp
   src/raster/triangle_textured.cpp
-  src/raster/triangle_textured_avx512.cpp
   src/raster/raster_queue.cpp
   src/raster/line.cpp
   src/raster/point.cpp
@@ -90,6 +88,15 @@ add_library(softgl_objects OBJECT
   src/framebuffer/clear.cpp
   ${SOFTGL_GEN_DIR}/vertex_variants.cpp
   ${SOFTGL_GEN_DIR}/entry_points.inc)
+# The AVX-512 span loops (taken at run time where the CPU has AVX-512; the
+# same bits as the AVX2 and scalar loops). GLTAPE_AVX512_SPANS=OFF leaves
+# them out: scripts/test does so for the sanitizer builds on a CPU without
+# AVX-512, where they could not run and are the longest compile of the build.
+if(GLTAPE_AVX512_SPANS)
+  target_sources(softgl_objects PRIVATE src/raster/triangle_fast_avx512.cpp src/raster/triangle_textured_avx512.cpp)
+else()
+  target_compile_definitions(softgl_objects PRIVATE SOFTGL_NO_AVX512_SPANS=1)
+endif()
 set_target_properties(softgl_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(softgl_objects
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -57,10 +57,10 @@ const bool g_avx512 = g_avx2 && detect_avx512() && std::strcmp(simd_setting(), "
 #endif
 
 FastFn pick_fast(int mode, bool dw, bool smooth, bool blend, bool fog) {
-#if defined(__x86_64__)
+#if defined(__x86_64__) && !defined(SOFTGL_NO_AVX512_SPANS)
   if (g_avx512) return pick_rows_avx512(mode, dw, smooth, blend, fog);  // the AVX-512 spans
 #endif
-  return pick_rows<FastRows>(mode, dw, smooth, blend, fog);
+  return pick_rows_portable(mode, dw, smooth, blend, fog);
 }
 
 // Whether the fragments of this primitive can take the fast path.
@@ -87,6 +87,10 @@ int depth_mode(const Context* ctx) {
 }
 
 }  // namespace
+
+FastFn pick_rows_portable(int mode, bool dw, bool smooth, bool blend, bool fog) {
+  return pick_rows<FastRows>(mode, dw, smooth, blend, fog);
+}
 
 bool rasterize_fast(Context* ctx, const FragmentState& fs, const TriangleSetup& s) {
   if (!fast_eligible(ctx, fs)) return false;

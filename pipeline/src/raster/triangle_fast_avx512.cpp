@@ -1,6 +1,7 @@
 // The fast path's AVX-512 rows (see triangle_fast.cpp): eight pixels per
 // step, lane by lane the operations of fast_rows, which they fall back to
-// for what they do not take.
+// for what they do not take (through pick_rows_portable: the scalar and AVX2
+// rows are compiled once, in triangle_fast.cpp).
 #include "raster/triangle_fast_spans.h"
 
 #if defined(__x86_64__)
@@ -32,7 +33,7 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
   constexpr bool kBary = SMOOTH || FOG;  // per-pixel perspective weights
   const TriangleSetup& s = *t.s;
   if ((M != kNoDepth && !s.z_plane) || (BLEND && !t.blend_over)) {
-    fast_rows<M, DW, SMOOTH, BLEND, FOG>(t, x0, y0, x1, y1);
+    pick_rows_portable(M, DW, SMOOTH, BLEND, FOG)(t, x0, y0, x1, y1);
     return;
   }
   const FastVertex& A = t.v[0];
@@ -109,7 +110,7 @@ SGL_AVX512 void rows_avx512(const FastTri& t, int x0, int y0, int x1, int y1) {
       const int64_t e0 = e[0] + st0 * int64_t(xa - x0), e1 = e[1] + st1 * int64_t(xa - x0),
                     e2 = e[2] + st2 * int64_t(xa - x0);
       if ((kBary || edges) && !edges_exact(e0, e1, e2, st0, st1, st2, xb - xa + 8)) {
-        fast_rows<M, DW, SMOOTH, BLEND, FOG>(t, x0, y, x1, y + 1);
+        pick_rows_portable(M, DW, SMOOTH, BLEND, FOG)(t, x0, y, x1, y + 1);
         continue;
       }
       uint8_t* srow = kStencil ? t.stencil_buf + static_cast<size_t>(y) * t.width : nullptr;

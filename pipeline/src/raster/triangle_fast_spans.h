@@ -1,9 +1,10 @@
 // The fast path's span loops (triangle_fast.cpp has the whole story): the
 // depth modes, the fog terms, the AVX2 helpers and span loop, fast_rows (the
 // scalar and AVX2 rows) and the table that picks a loop for a triangle's
-// state. Included by triangle_fast.cpp and by triangle_fast_avx512.cpp,
-// whose AVX-512 rows fall back to fast_rows: internal linkage, so each of
-// the two compiles its own copy under its own instruction set attributes.
+// state. Included by triangle_fast.cpp, which instantiates fast_rows, and by
+// triangle_fast_avx512.cpp, whose AVX-512 rows take its helpers and fall
+// back to fast_rows through pick_rows_portable (fast_rows is instantiated
+// in one translation unit only: it is the costliest code of the build).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -535,6 +536,10 @@ FastFn pick_rows(int mode, bool dw, bool smooth, bool blend, bool fog) {
 }
 
 }  // namespace
+
+// The scalar and AVX2 rows (fast_rows) of the table, whichever the CPU
+// takes (triangle_fast.cpp): the AVX-512 rows' fallback.
+FastFn pick_rows_portable(int mode, bool dw, bool smooth, bool blend, bool fog);
 
 #if defined(__x86_64__)
 // The AVX-512 rows of the same table (triangle_fast_avx512.cpp).

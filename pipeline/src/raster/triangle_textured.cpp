@@ -44,7 +44,7 @@ bool textured_rows_eligible(const Context* ctx, const FragmentState& fs) {
 }
 
 bool textured_rows_eight_lanes(const Context* ctx, const FragmentState& fs) {
-#if defined(__x86_64__)
+#if defined(__x86_64__) && !defined(SOFTGL_NO_AVX512_SPANS)
   return cpu_has_avx512() && textured_rows_eligible(ctx, fs);
 #else
   (void)ctx;
@@ -66,10 +66,12 @@ __attribute__((target("avx2"))) void textured_rows_avx2(const GeneralTri& g, int
 
 void rasterize_textured_rows(const GeneralTri& g, int x0, int y0, int x1, int y1) {
 #if defined(__x86_64__)
+#if !defined(SOFTGL_NO_AVX512_SPANS)
   if (cpu_has_avx512()) {
     textured_rows_avx512(g, x0, y0, x1, y1);
     return;
   }
+#endif
   if (cpu_has_avx2()) {
     textured_rows_avx2(g, x0, y0, x1, y1);
     return;
