@@ -573,6 +573,13 @@ struct Replayer::Impl final : DispatchHooks {
       get_error(c);
       return;
     }
+    // A query the replay dispatches to compare its answer (--verify): an
+    // error it raises is kept apart from the program's own calls' errors
+    // (take_query_errors), so a query the backend lacks, which the original
+    // answered, cannot reach the program's next glGetError.
+    const bool verify_query =
+        options.verify && m && current && d.begin_depth == 0 && kThunkTable[api::index_of(m)].kind == ThunkKind::Query;
+    if (verify_query) check_errors(nullptr);  // the errors of the calls before it, as at a frame's end
     try {
       t(d, c);
     } catch (const LimitExceeded& e) {  // a count no real program passes: treated as damage
@@ -582,7 +589,27 @@ struct Replayer::Impl final : DispatchHooks {
       return;
     }
     if (m && current) after_call(c, m);
-    if (options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
+    if (verify_query) take_query_errors(c);
+    else if (options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
+  }
+
+  // The errors a verification query raised on the backend, in order: the
+  // program's next glGetError takes one when its recorded answer is that
+  // error (the original raised it too), and drops them all otherwise.
+  struct QueryError {
+    GLenum error;
+    uint64_t call;
+    std::string query;
+  };
+  std::vector<QueryError> query_errors;
+  void take_query_errors(const trace::Call& c) {
+    auto get_error = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)]);
+    if (!get_error) return;
+    for (int k = 0; k < 8; ++k) {
+      const GLenum e = get_error();
+      if (e == GL_NO_ERROR) break;
+      if (query_errors.size() < 64) query_errors.push_back({e, c.number, c.fn->name});
+    }
   }
 
   static void noop_thunk(Dispatch&, const trace::Call&) {}
@@ -719,8 +746,20 @@ struct Replayer::Impl final : DispatchHooks {
         add_note(std::string("the program's own GL error (its glGetError saw it too): ") + gl_error_name(e), c.number);
       }
       drained.erase(drained.begin());
-    } else if (auto ge = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)])) {
-      e = ge();
+    } else if (auto q = std::find_if(
+                   query_errors.begin(), query_errors.end(),
+                   [&](const QueryError& x) { return c.ret.tag == trace::Value::Tag::Scalar && c.ret.u == x.error; });
+               q != query_errors.end()) {
+      e = q->error;  // the original's query raised it too
+      query_errors.erase(q);
+    } else {
+      for (const QueryError& q : query_errors)
+        add_note(std::string(gl_error_name(q.error)) + " raised by " + q.query +
+                     " on this backend alone (a query the replay dispatched to compare its answer; not handed to "
+                     "the program's glGetError)",
+                 q.call);
+      query_errors.clear();
+      if (auto ge = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)])) e = ge();
     }
     if (!options.verify || c.ret.tag != trace::Value::Tag::Scalar) return;
     QueryResult q;
