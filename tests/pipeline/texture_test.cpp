@@ -350,7 +350,11 @@ TEST(TextureUpload, ErrorsOfTheReferencePages) {
   SoftContext sc;
   const GLubyte px[64 * 4] = {};
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 3, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, px);
-  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));  // not a power of two
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));  // any size (ARB_texture_non_power_of_two)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, -1, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 4, 1, GL_RGB, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));  // narrower than its two border texels
   glTexImage2D(GL_TEXTURE_2D, 0, 5, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, px);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));  // internal format
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 4, 2, GL_RGB, GL_UNSIGNED_BYTE, px);
@@ -491,6 +495,53 @@ TEST(TextureRender, MipmapLevelAtKnownScale) {
   quad(0, 2);
   EXPECT_EQ(sc.pixel(1, 1)[0], 255);
   EXPECT_EQ(sc.pixel(1, 1)[1], 255);
+}
+
+// ARB_texture_non_power_of_two: a 3x2 texture repeats every 3 texels and
+// its mipmap chain halves with the floor (3x2, 1x1) down to 1x1.
+TEST(TextureRender, NonPowerOfTwoRepeatsAndMipmaps) {
+  SoftContext sc(12, 4);
+  sc.ortho_pixels();
+  EXPECT_NE(std::strstr(reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS)), "GL_ARB_texture_non_power_of_two"),
+            nullptr);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const GLubyte img[2][3][3] = {{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}}, {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}}};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 3, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, img);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  glBegin(GL_QUADS);  // s from 0 to 4 over 12 pixels: 3 pixels a repeat, 1 pixel a texel
+  glTexCoord2f(0, 0);
+  glVertex2f(0, 0);
+  glTexCoord2f(4, 0);
+  glVertex2f(12, 0);
+  glTexCoord2f(4, 1);
+  glVertex2f(12, 4);
+  glTexCoord2f(0, 1);
+  glVertex2f(0, 4);
+  glEnd();
+  for (int x = 0; x < 12; ++x) {
+    const int texel = x % 3;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(sc.pixel(x, 1)[c], img[0][texel][c]) << "pixel " << x << " channel " << c;
+  }
+  // the chain 3x2 -> 1x1: complete with two levels, the second sampled
+  const GLubyte white[3] = {255, 255, 255};
+  glTexImage2D(GL_TEXTURE_2D, 1, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, white);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+  glBegin(GL_QUADS);  // 4 texels per pixel: the last level
+  glTexCoord2f(0, 0);
+  glVertex2f(0, 0);
+  glTexCoord2f(4, 0);
+  glVertex2f(3, 0);
+  glTexCoord2f(4, 1);
+  glVertex2f(3, 1);
+  glTexCoord2f(0, 1);
+  glVertex2f(0, 1);
+  glEnd();
+  EXPECT_EQ(sc.pixel(1, 0)[0], 255);
+  EXPECT_EQ(sc.pixel(1, 0)[1], 255);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
 TEST(TextureRender, PerspectiveCorrectCoordinates) {

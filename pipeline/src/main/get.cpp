@@ -432,7 +432,8 @@ static const char kExtensions[] =
     // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
-    "GL_ARB_texture_mirrored_repeat GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add "
+    "GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_EXT_texture3D GL_EXT_texture_edge_clamp "
+    "GL_EXT_texture_env_add "
     "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
     // buffers, queries, framebuffer objects, window position

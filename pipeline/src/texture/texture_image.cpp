@@ -215,14 +215,9 @@ using namespace sgl;
 
 namespace {
 
-bool power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
-
-// Validates a size of an image of the given border (GL 1.5: 2^k + 2*border).
-bool valid_size(int v, int border, int max) {
-  if (v < 0 || v > max + 2 * border) return false;
-  if (v == 0) return true;
-  return power_of_two(v - 2 * border);
-}
+// Validates a size of an image of the given border: any size up to the
+// limit (ARB_texture_non_power_of_two; GL 1.5 without it asks 2^k + 2*border).
+bool valid_size(int v, int border, int max) { return v >= 0 && v <= max + 2 * border && (v == 0 || v >= 2 * border); }
 
 int max_size_for(int t) {
   return t == kTex3D ? kMax3DTextureSize : (t == kTexCube ? kMaxCubeTextureSize : kMaxTextureSize);

@@ -6,7 +6,11 @@
  * glGetTexLevelParameteriv, glGetLightfv, glGetMaterialfv, glRenderMode's
  * hit count in GL_SELECT, and glGetError after the program's own errors
  * (glEnd with no glBegin, an invalid enum): those the original raised too
- * are the program's, not the replay's.
+ * are the program's, not the replay's. A query of GL 3.0
+ * (GL_NUM_EXTENSIONS), which the recording Mesa answers and a GL 1.x
+ * implementation refuses, is followed by glGetError: the replay's own
+ * dispatch of that query must not hand its error to the program. A texture
+ * of 3x5 texels (ARB_texture_non_power_of_two) reads back its size.
  */
 #include "fidelity.h"
 
@@ -40,6 +44,11 @@ static void draw(void) {
   glGetIntegerv(GL_TEXTURE_BINDING_2D, iv);
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, iv);
   printf("texture %u is %d, width %d\n", tex[1], glIsTexture(tex[1]), iv[0]);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 3, 5, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, iv);
+  printf("3x5 texture: height %d, error 0x%x\n", iv[0], glGetError());
+  glGetIntegerv(0x821D /* GL_NUM_EXTENSIONS */, iv);
+  printf("GL_NUM_EXTENSIONS: error 0x%x\n", glGetError());
   /* the program's own errors */
   glEnd();
   printf("glEnd alone: 0x%x\n", glGetError());
