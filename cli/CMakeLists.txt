@@ -16,3 +16,7 @@ endforeach()
 # The software pipeline is linked in, its gl* names kept out of the global
 # symbol scope so a dlopen'ed Mesa can never bind to them (docs/DESIGN.md).
 target_link_options(gltape PRIVATE -Wl,--exclude-libs,ALL)
+# One translation unit for the subcommands: each includes CLI11, whose
+# inline code would otherwise be compiled once per cmd_*.cpp (most of the
+# command's build time).
+set_target_properties(gltape PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
