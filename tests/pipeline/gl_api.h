@@ -10,6 +10,8 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <cstddef>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -19,14 +21,30 @@ struct GLApi {
 #undef GLTAPE_FN
 
   // Resolves every member; returns the names the implementation lacks.
+  // (A table of names and member offsets, so the thousands of members make
+  // a loop, not thousands of inlined statements.)
   template <typename Resolver>
   std::vector<std::string> load(Resolver resolve) {
     std::vector<std::string> missing;
-#define GLTAPE_FN(name, ret, params, args)                \
-  name = reinterpret_cast<ret(*) params>(resolve(#name)); \
-  if (!name) missing.push_back(#name);
+    for (const Member& m : members()) {
+      void* p = reinterpret_cast<void*>(resolve(m.name));
+      std::memcpy(reinterpret_cast<char*>(this) + m.offset, &p, sizeof p);
+      if (!p) missing.emplace_back(m.name);
+    }
+    return missing;
+  }
+
+ private:
+  struct Member {
+    const char* name;
+    size_t offset;
+  };
+  static const std::vector<Member>& members() {
+    static const std::vector<Member> table = {
+#define GLTAPE_FN(name, ret, params, args) {#name, offsetof(GLApi, name)},
 #include "gltape/gl_functions.inc"
 #undef GLTAPE_FN
-    return missing;
+    };
+    return table;
   }
 };
