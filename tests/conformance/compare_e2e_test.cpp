@@ -15,59 +15,11 @@
 #include "gltape/backend.h"
 #include "gltape/conformance/report.h"
 #include "gltape/conformance/report_images.h"
+#include "gltape_cli.h"
 #include "test_trace.h"
 
 namespace gltape::test {
 namespace {
-
-struct CmdResult {
-  int status = -1;
-  std::string out;
-  std::string last_line() const {
-    std::string s = out;
-    while (!s.empty() && s.back() == '\n') s.pop_back();
-    size_t nl = s.rfind('\n');
-    return nl == std::string::npos ? s : s.substr(nl + 1);
-  }
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// Runs gltape with the arguments (each quoted); stdout and stderr together.
-CmdResult gltape(const std::vector<std::string>& args, const std::string& env = "") {
-  std::string cmd = env + " " + quote(GLTAPE_BIN);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " 2>&1";
-  CmdResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
-}
-
-std::string work_dir() {
-  static std::string dir = [] {
-    const char* t = std::getenv("TMPDIR");
-    std::string d = std::string(t ? t : "/tmp") + "/gltape-compare-e2e-" + std::to_string(::getpid());
-    std::string err;
-    conformance::make_dirs(d, &err);
-    return d;
-  }();
-  return dir;
-}
-
-bool have(const std::string& backend) {
-  std::string err;
-  return replay::make_backend(backend, &err) != nullptr;
-}
 
 // soft vs osmesa when both exist (the product's comparison), else osmesa with itself.
 bool pick_pair(std::string* a, std::string* b) {
@@ -90,19 +42,6 @@ bool pick_pair(std::string* a, std::string* b) {
 #define NEED_PAIR(a, b) \
   std::string a, b;     \
   if (!pick_pair(&a, &b)) GTEST_SKIP() << "no replay backend available"
-
-std::string scene(const std::string& name, SceneOptions opt = {}, SceneCalls* calls = nullptr) {
-  std::string path = work_dir() + "/" + name;
-  EXPECT_TRUE(write_scene_trace(path, opt, calls)) << path;
-  return path;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 bool exists(const std::string& path) {
   struct stat st;

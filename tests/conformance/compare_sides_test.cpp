@@ -15,74 +15,37 @@
 
 #include "gltape/backend.h"
 #include "gltape/conformance/report_images.h"
+#include "gltape_cli.h"
 #include "test_trace.h"
 
 namespace gltape::test {
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::vector<std::string> lines() const {
-    std::vector<std::string> v;
-    std::stringstream ss(out);
-    for (std::string l; std::getline(ss, l);) v.push_back(l);
-    return v;
-  }
-  std::string last_line() const {
-    auto v = lines();
-    return v.empty() ? "" : v.back();
-  }
-  bool has(const std::string& s) const { return out.find(s) != std::string::npos; }
-};
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// gltape with the arguments, stdout and stderr together; env: "VAR=VALUE ..." before it.
-Outcome gltape(const std::vector<std::string>& args, const std::string& env = "") {
-  std::string cmd = env + " " + quoted(GLTAPE_BIN);
-  for (const auto& a : args) cmd += " " + quoted(a);
-  cmd += " 2>&1";
-  Outcome r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
-}
-
-std::string dir() {
-  static std::string d = [] {
-    const char* t = std::getenv("TMPDIR");
-    std::string p = std::string(t ? t : "/tmp") + "/gltape-compare-sides-" + std::to_string(::getpid());
-    std::string err;
-    conformance::make_dirs(p, &err);
-    return p;
-  }();
-  return d;
-}
-
-std::string scene(const std::string& name, SceneOptions opt = {}, SceneCalls* calls = nullptr) {
-  std::string path = dir() + "/" + name;
-  EXPECT_TRUE(write_scene_trace(path, opt, calls)) << path;
-  return path;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 bool available(const std::string& spec) { return replay::probe_backend(spec).available; }
+
+// A trace that calls what a backend lacks: replay and compare say so, one
+// line a feature, before the first frame (and compare lists it with what
+// that side could not reproduce).
+TEST(CompareSides, WhatASideLacksIsSaidBeforeTheFirstFrame) {
+  if (!have("soft")) GTEST_SKIP() << "needs the soft backend";
+  SceneOptions opt;
+  opt.stencil_two_side = true;  // soft lacks EXT_stencil_two_side
+  const std::string t = scene("lacks.gltape", opt);
+  const std::string line = "soft lacks GL_EXT_stencil_two_side: glActiveStencilFaceEXT first at call ";
+  CmdResult r = gltape({"replay", t, "--backend", "soft"});
+  ASSERT_TRUE(r.has("gltape replay: " + line)) << r.out;
+  EXPECT_TRUE(r.has("(used 3 times)")) << r.out;
+  EXPECT_EQ(r.lines().front().rfind("gltape replay: soft lacks", 0), 0u) << r.out;  // before anything else
+  const std::string other = have("osmesa") ? "osmesa" : "soft";
+  if (other == "osmesa") {
+    CmdResult o = gltape({"replay", t, "--backend", "osmesa"});
+    EXPECT_FALSE(o.has("lacks")) << o.out;  // Mesa has it
+  }
+  const std::string report = work_dir() + "/lacks-report";
+  CmdResult c = gltape({"compare", t, "--a", "soft", "--b", other, "--report", report});
+  EXPECT_TRUE(c.has(": side A: " + line)) << c.out;
+  EXPECT_NE(slurp(report + "/results.json").find(line), std::string::npos);
+}
 
 TEST(BackendSpec, ParsesOptionsIntoACanonicalText) {
   replay::BackendSpec s;
@@ -112,7 +75,7 @@ TEST(BackendSpec, ABadSpecIsOneLineAndExit2) {
                                                                 {"compare", "--a", "soft", "--b", "nosuch", t},
                                                                 {"replay", t, "--backend", "osmesa:bogus=1"},
                                                                 {"replay", t, "--backend", "nosuch:env.X=1"}}) {
-    Outcome r = gltape(args);
+    CmdResult r = gltape(args);
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_EQ(r.lines().size(), 1u) << r.out;
     EXPECT_TRUE(r.has("'bogus'") || r.has("'nosuch'")) << r.out;
@@ -131,8 +94,8 @@ TEST(CompareSides, TwoOsmesaDriversInOneCompareAgree) {
   SceneOptions o;
   o.sloped_triangle = true;
   std::string t = scene("two-drivers.gltape", o);
-  std::string report = dir() + "/two-drivers-report";
-  Outcome r = gltape({"compare", "--a", "osmesa", "--b", soft_pipe, "--report", report, t});
+  std::string report = work_dir() + "/two-drivers-report";
+  CmdResult r = gltape({"compare", "--a", "osmesa", "--b", soft_pipe, "--report", report, t});
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
   std::string json = slurp(report + "/results.json");
@@ -167,7 +130,7 @@ TEST(CompareSides, ACrashingSideIsNamedAndTheNextTraceIsCompared) {
   ASSERT_GT(k, short_calls.calls);  // the second trace ends before the crash's call
   const std::string crashing = "soft:env.GLTAPE_TEST_CRASH_AT_CALL=" + std::to_string(k);
   for (const std::string jobs : {"1", "2"}) {
-    Outcome r = gltape({"compare", "--jobs", jobs, "--a", "soft", "--b", crashing, t, next});
+    CmdResult r = gltape({"compare", "--jobs", jobs, "--a", "soft", "--b", crashing, t, next});
     EXPECT_EQ(r.status, 3) << r.out;
     EXPECT_TRUE(
         r.has("error: side B (" + crashing + ") crashed (signal 11) at call " + std::to_string(k) + ", frame 1\n"))
@@ -176,7 +139,7 @@ TEST(CompareSides, ACrashingSideIsNamedAndTheNextTraceIsCompared) {
     EXPECT_EQ(r.last_line(), "frames: 2 matched, 0 differed") << r.out;  // frame 0 of the first, and the second
   }
   // Side A, with bisection: the same line, A named.
-  Outcome r = gltape({"compare", "--a", crashing, "--b", "soft", "--bisect", t});
+  CmdResult r = gltape({"compare", "--a", crashing, "--b", "soft", "--bisect", t});
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_TRUE(r.has("error: side A (" + crashing + ") crashed (signal 11) at call " + std::to_string(k))) << r.out;
 }
@@ -189,7 +152,7 @@ TEST(CompareSides, AHungSideIsKilledAndNamed) {
   std::string t = scene("hang.gltape", {}, &calls);
   uint64_t k = calls.blue_rect[2];
   const std::string hanging = "soft:env.GLTAPE_TEST_HANG_AT=" + std::to_string(k);
-  Outcome r = gltape({"compare", "--a", "soft", "--b", hanging, t}, "GLTAPE_COMPARE_TIMEOUT=2");
+  CmdResult r = gltape({"compare", "--a", "soft", "--b", hanging, t}, "GLTAPE_COMPARE_TIMEOUT=2");
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_TRUE(r.has("error: side B (" + hanging + ") hung (no answer within 2 s; killed) at call " + std::to_string(k) +
                     ", frame 2\n"))
@@ -200,7 +163,7 @@ TEST(CompareSides, AHungSideIsKilledAndNamed) {
 // `replay --list-backends`: one line per backend; soft with its GL_RENDERER and GL_VERSION.
 TEST(ReplayListBackends, ListsSoftWithItsRenderer) {
   if (!available("soft")) GTEST_SKIP() << "soft is not in this build";
-  Outcome r = gltape({"replay", "--list-backends"});
+  CmdResult r = gltape({"replay", "--list-backends"});
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.lines().size(), replay::backend_names().size()) << r.out;
   ASSERT_FALSE(r.lines().empty()) << r.out;
