@@ -164,6 +164,15 @@ int cmd_replay(int argc, char** argv) {
     return kExitUsage;
   }
 
+  // What the backend lacks of what the trace calls, said before the first
+  // frame (one line a feature) rather than as errors in the middle of it.
+  if (!benchmark) {
+    std::vector<replay::Lack> lacks;
+    std::string lack_err;
+    if (replay::find_lacks(*backend, path, &lacks, &lack_err))
+      for (const replay::Lack& l : lacks) std::fprintf(stderr, "gltape replay: %s\n", l.describe(backend_name).c_str());
+  }
+
   uint64_t verified = 0, differed = 0;
   replay::ReplayOptions options;
   options.verify = verify;

@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "compare_side.h"
 #include "gltape/api_model.h"
@@ -55,7 +56,15 @@ class LocalSide final : public CompareSide {
         return true;
       };
     replayer_ = std::make_unique<Replayer>(*backend_, ro);
-    return replayer_->open(path, err);
+    if (!replayer_->open(path, err)) return false;
+    // what the backend lacks of what the trace calls: said before the first
+    // frame, and listed with what this side could not reproduce
+    std::string lack_err;
+    if (replay::find_lacks(*backend_, path, &lacks_, &lack_err))
+      for (const replay::Lack& l : lacks_)
+        std::fprintf(stderr, "gltape compare: %s: side %s: %s\n", path.c_str(), options_.label.c_str(),
+                     l.describe(options_.spec).c_str());
+    return true;
   }
 
   bool next_frame() override {
@@ -107,6 +116,7 @@ class LocalSide final : public CompareSide {
   std::vector<std::string> unfaithful() const override {
     std::vector<std::string> out;
     if (!replayer_) return out;
+    for (const replay::Lack& l : lacks_) out.push_back(l.describe(options_.spec));
     for (const auto& u : replayer_->unfaithful())
       out.push_back(u.what + " (first at call " + std::to_string(u.first_call) + ", " + std::to_string(u.count) +
                     " time" + (u.count == 1 ? "" : "s") + ")");
@@ -160,6 +170,7 @@ class LocalSide final : public CompareSide {
   std::function<void(uint64_t)> on_call_;
   std::unique_ptr<replay::Backend> backend_;
   std::unique_ptr<Replayer> replayer_;
+  std::vector<replay::Lack> lacks_;  // what the backend lacks of what the trace calls (open)
   Buffers buffers_;
   bool perturbed_ = false;
   SideDeath death_;  // a side in this process never dies alone
