@@ -38,6 +38,7 @@ add_executable(softgl_tests
   osmesa_test.cpp
   entry_points_test.cpp
   texture_test.cpp
+  texture_formats_test.cpp
   textured_path_test.cpp
   fog_test.cpp
   display_list_test.cpp

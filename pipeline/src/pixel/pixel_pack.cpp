@@ -55,10 +55,13 @@ int element_bytes(GLenum type) {
     case GL_UNSIGNED_BYTE:
     case GL_BYTE: return 1;
     case GL_UNSIGNED_SHORT:
-    case GL_SHORT: return 2;
+    case GL_SHORT:
+    case GL_HALF_FLOAT: return 2;
     case GL_UNSIGNED_INT:
     case GL_INT:
-    case GL_FLOAT: return 4;
+    case GL_FLOAT:
+    case GL_UNSIGNED_INT_5_9_9_9_REV:
+    case GL_UNSIGNED_INT_10F_11F_11F_REV: return 4;
     default: {
       PackedType p;
       return packed_type(type, &p) ? p.bytes : 0;
@@ -76,6 +79,16 @@ void format_slots(GLenum format, int* slots) {
     case GL_LUMINANCE_ALPHA:
       slots[0] = -1;
       slots[1] = 3;
+      break;
+    case GL_RG:
+      slots[0] = 0;
+      slots[1] = 1;
+      break;
+    case GL_ABGR_EXT:
+      slots[0] = 3;
+      slots[1] = 2;
+      slots[2] = 1;
+      slots[3] = 0;
       break;
     case GL_RGB:
       slots[0] = 0;
@@ -137,16 +150,19 @@ void write_word(uint8_t* p, int bytes, bool swap, uint32_t v) {
   std::memcpy(p, b, bytes);
 }
 
-// The value of one element: normalized per table 2.9 (colour, depth) or the
-// integer itself (indices).
+// The value of one element: normalized (unsigned types per table 2.9,
+// signed ones as c / (2^(b-1) - 1), at least -1: the rule of GL 4.2 and of
+// the signed normalized textures, EXT_texture_snorm) or the integer itself
+// (indices).
 double element_value(GLenum type, uint32_t e, bool normalized) {
   switch (type) {
     case GL_UNSIGNED_BYTE: return normalized ? e / 255.0 : e;
-    case GL_BYTE: return normalized ? (2.0 * int8_t(e) + 1.0) / 255.0 : int8_t(e);
+    case GL_BYTE: return normalized ? std::max(int8_t(e) / 127.0, -1.0) : int8_t(e);
     case GL_UNSIGNED_SHORT: return normalized ? e / 65535.0 : e;
-    case GL_SHORT: return normalized ? (2.0 * int16_t(e) + 1.0) / 65535.0 : int16_t(e);
+    case GL_SHORT: return normalized ? std::max(int16_t(e) / 32767.0, -1.0) : int16_t(e);
     case GL_UNSIGNED_INT: return normalized ? e / 4294967295.0 : e;
-    case GL_INT: return normalized ? (2.0 * int32_t(e) + 1.0) / 4294967295.0 : int32_t(e);
+    case GL_INT: return normalized ? std::max(int32_t(e) / 2147483647.0, -1.0) : int32_t(e);
+    case GL_HALF_FLOAT: return half_to_float(uint16_t(e));
     default: {
       float f;
       std::memcpy(&f, &e, 4);
@@ -155,19 +171,21 @@ double element_value(GLenum type, uint32_t e, bool normalized) {
   }
 }
 
-// The element of a value: table 4.7 (normalized, rounded to the nearest) or
-// the floored index, wrapped to the type's width.
+// The element of a value: normalized types round to the nearest (table 4.7
+// for the unsigned ones, c = round(f (2^(b-1) - 1)) for the signed ones),
+// each saturating to its range; indices are floored and wrap to the type.
 uint32_t element_of(GLenum type, double c, bool normalized) {
   auto unorm = [&](double max) { return std::llround(std::clamp(c, 0.0, 1.0) * max); };
-  auto snorm = [&](double max) { return std::llround((std::clamp(c, -1.0, 1.0) * max - 1.0) / 2.0); };
+  auto snorm = [&](double max) { return std::llround(std::clamp(c, -1.0, 1.0) * max); };
   const long long idx = static_cast<long long>(std::floor(c));
   switch (type) {
     case GL_UNSIGNED_BYTE: return uint8_t(normalized ? unorm(255.0) : idx);
-    case GL_BYTE: return uint8_t(int8_t(normalized ? snorm(255.0) : idx));
+    case GL_BYTE: return uint8_t(int8_t(normalized ? snorm(127.0) : idx));
     case GL_UNSIGNED_SHORT: return uint16_t(normalized ? unorm(65535.0) : idx);
-    case GL_SHORT: return uint16_t(int16_t(normalized ? snorm(65535.0) : idx));
+    case GL_SHORT: return uint16_t(int16_t(normalized ? snorm(32767.0) : idx));
     case GL_UNSIGNED_INT: return uint32_t(normalized ? unorm(4294967295.0) : idx);
-    case GL_INT: return uint32_t(int32_t(normalized ? snorm(4294967295.0) : idx));
+    case GL_INT: return uint32_t(int32_t(normalized ? snorm(2147483647.0) : idx));
+    case GL_HALF_FLOAT: return float_to_half(float(c));
     default: {
       float f = float(c);
       uint32_t e;
@@ -175,6 +193,11 @@ uint32_t element_of(GLenum type, double c, bool normalized) {
       return e;
     }
   }
+}
+
+// The packed float types: three components in one 32-bit word.
+bool packed_float_type(GLenum type) {
+  return type == GL_UNSIGNED_INT_5_9_9_9_REV || type == GL_UNSIGNED_INT_10F_11F_11F_REV;
 }
 
 // Where the groups of an image lie: the first group and the steps between
@@ -188,7 +211,9 @@ Addressing addressing(const ClientImage& im) {
   const PixelStore& ps = im.store;
   Addressing a;
   PackedType p;
-  a.group = packed_type(im.type, &p) ? size_t(p.bytes) : size_t(format_components(im.format)) * element_bytes(im.type);
+  a.group = packed_type(im.type, &p)     ? size_t(p.bytes)
+            : packed_float_type(im.type) ? size_t(4)
+                                         : size_t(format_components(im.format)) * element_bytes(im.type);
   a.row = pixel_row_bytes(ps, im.width, im.format, im.type);
   a.image = a.row * size_t(ps.image_height > 0 ? ps.image_height : im.height);
   a.first = size_t(ps.skip_rows) * a.row + size_t(ps.skip_images) * a.image;
@@ -197,6 +222,96 @@ Addressing addressing(const ClientImage& im) {
 }
 
 }  // namespace
+
+uint16_t float_to_half(float f) {
+  uint32_t x;
+  std::memcpy(&x, &f, 4);
+  const uint32_t sign = (x >> 16) & 0x8000u, ax = x & 0x7FFFFFFFu;
+  if (ax > 0x7F800000u) return uint16_t(sign | 0x7E00u);   // NaN
+  if (ax >= 0x477FF000u) return uint16_t(sign | 0x7C00u);  // 65520 and above round to infinity
+  if (ax < 0x38800000u) {                                  // below 2^-14: a denormal (or the smallest normal)
+    float v;
+    std::memcpy(&v, &ax, 4);
+    return uint16_t(sign | uint32_t(std::nearbyint(double(v) * 16777216.0)));
+  }
+  const uint32_t mant = ax & 0x7FFFFFu;
+  uint32_t h = ((((ax >> 23) - 127u + 15u)) << 10) | (mant >> 13);
+  const uint32_t rest = mant & 0x1FFFu;
+  if (rest > 0x1000u || (rest == 0x1000u && (h & 1u))) ++h;  // to nearest even (a carry moves the exponent)
+  return uint16_t(sign | h);
+}
+
+float half_to_float(uint16_t h) {
+  const int e = (h >> 10) & 31, m = h & 1023;
+  double v;
+  if (e == 0) v = std::ldexp(double(m), -24);
+  else if (e == 31) v = m ? std::nan("") : HUGE_VAL;
+  else v = std::ldexp(1.0 + m / 1024.0, e - 15);
+  return float((h & 0x8000u) ? -v : v);
+}
+
+namespace {
+
+// An unsigned float of 5 exponent bits (bias 15) and `mbits` mantissa bits
+// (EXT_packed_float): negatives give 0, values past the largest finite one
+// that one; the mantissa is truncated (the extension leaves the rounding to
+// the implementation).
+uint32_t unsigned_float_bits(float v, int mbits) {
+  if (v != v) return (31u << mbits) | 1u;
+  if (v <= 0.0f) return 0;
+  if (std::isinf(v)) return 31u << mbits;
+  const double one = std::ldexp(1.0, mbits);
+  if (double(v) >= (2.0 - 1.0 / one) * 32768.0) return (30u << mbits) | (uint32_t(one) - 1u);
+  int e;
+  std::frexp(double(v), &e);  // v = f 2^e, f in [0.5, 1)
+  --e;
+  if (e < -14) return uint32_t(std::floor(double(v) * std::ldexp(one, 14)));
+  return (uint32_t(e + 15) << mbits) | uint32_t(std::floor((std::ldexp(double(v), -e) - 1.0) * one));
+}
+
+float unsigned_float_value(uint32_t bits, int mbits) {
+  const uint32_t e = bits >> mbits, m = bits & ((1u << mbits) - 1u);
+  const double one = std::ldexp(1.0, mbits);
+  if (e == 0) return float(std::ldexp(m / one, -14));
+  if (e == 31) return m ? std::nanf("") : HUGE_VALF;
+  return float(std::ldexp(1.0 + m / one, int(e) - 15));
+}
+
+}  // namespace
+
+uint32_t pack_r11g11b10f(const float rgb[3]) {
+  return unsigned_float_bits(rgb[0], 6) | (unsigned_float_bits(rgb[1], 6) << 11) |
+         (unsigned_float_bits(rgb[2], 5) << 22);
+}
+
+void unpack_r11g11b10f(uint32_t w, float rgb[3]) {
+  rgb[0] = unsigned_float_value(w & 0x7FFu, 6);
+  rgb[1] = unsigned_float_value((w >> 11) & 0x7FFu, 6);
+  rgb[2] = unsigned_float_value(w >> 22, 5);
+}
+
+// EXT_texture_shared_exponent's encoding: N = 9 mantissa bits, bias B = 15, Emax = 31.
+uint32_t pack_rgb9e5(const float rgb[3]) {
+  constexpr int N = 9, B = 15;
+  const double max = double((1 << N) - 1) / double(1 << N) * std::ldexp(1.0, 31 - B);
+  double c[3];
+  for (int k = 0; k < 3; ++k) c[k] = rgb[k] > 0.0f ? std::min(double(rgb[k]), max) : 0.0;  // NaN: 0
+  const double m = std::max({c[0], c[1], c[2]});
+  int exp_shared = (m > 0.0 ? std::max(-B - 1, int(std::floor(std::log2(m)))) : -B - 1) + 1 + B;
+  double scale = std::ldexp(1.0, exp_shared - B - N);
+  if (std::floor(m / scale + 0.5) == double(1 << N)) {
+    ++exp_shared;
+    scale *= 2.0;
+  }
+  uint32_t w = uint32_t(exp_shared) << 27;
+  for (int k = 0; k < 3; ++k) w |= uint32_t(std::floor(c[k] / scale + 0.5)) << (9 * k);
+  return w;
+}
+
+void unpack_rgb9e5(uint32_t w, float rgb[3]) {
+  const int e = int(w >> 27);
+  for (int k = 0; k < 3; ++k) rgb[k] = float(std::ldexp(double((w >> (9 * k)) & 511u), e - 15 - 9));
+}
 
 int format_components(GLenum format) {
   switch (format) {
@@ -208,11 +323,13 @@ int format_components(GLenum format) {
     case GL_BLUE:
     case GL_ALPHA:
     case GL_LUMINANCE: return 1;
-    case GL_LUMINANCE_ALPHA: return 2;
+    case GL_LUMINANCE_ALPHA:
+    case GL_RG: return 2;
     case GL_RGB:
     case GL_BGR: return 3;
     case GL_RGBA:
-    case GL_BGRA: return 4;
+    case GL_BGRA:
+    case GL_ABGR_EXT: return 4;
     default: return 0;
   }
 }
@@ -226,8 +343,9 @@ GLenum validate_pixel_format_type(GLenum format, GLenum type) {
   PackedType p;
   if (packed_type(type, &p)) {
     if (p.n == 3 && format != GL_RGB) return GL_INVALID_OPERATION;
-    if (p.n == 4 && format != GL_RGBA && format != GL_BGRA) return GL_INVALID_OPERATION;
+    if (p.n == 4 && format != GL_RGBA && format != GL_BGRA && format != GL_ABGR_EXT) return GL_INVALID_OPERATION;
   }
+  if (packed_float_type(type) && format != GL_RGB) return GL_INVALID_OPERATION;
   return GL_NO_ERROR;
 }
 
@@ -237,7 +355,7 @@ size_t pixel_row_bytes(const PixelStore& ps, int w, GLenum format, GLenum type) 
   if (type == GL_BITMAP) return (l + 8 * a - 1) / (8 * a) * a;
   PackedType p;
   const size_t s = size_t(element_bytes(type));
-  const size_t n = packed_type(type, &p) ? 1 : size_t(format_components(format));
+  const size_t n = (packed_type(type, &p) || packed_float_type(type)) ? 1 : size_t(format_components(format));
   if (s >= a) return n * l * s;
   return (s * n * l + a - 1) / a * a;
 }
@@ -277,6 +395,12 @@ void unpack_pixels(const ClientImage& im, const void* data, int stride, float* o
             const uint32_t mask = (1u << p.bits[k]) - 1u;
             comp[k] = double((word >> packed_shift(p, k)) & mask) / double(mask);
           }
+        } else if (packed_float_type(im.type)) {
+          const uint32_t word = read_word(g, 4, ps.swap_bytes);
+          float rgb[3];
+          if (im.type == GL_UNSIGNED_INT_5_9_9_9_REV) unpack_rgb9e5(word, rgb);
+          else unpack_r11g11b10f(word, rgb);
+          for (int k = 0; k < 3; ++k) comp[k] = rgb[k];
         } else {
           for (int k = 0; k < n; ++k)
             comp[k] = element_value(im.type, read_word(g + k * s, s, ps.swap_bytes), normalized);
@@ -293,7 +417,7 @@ void unpack_pixels(const ClientImage& im, const void* data, int stride, float* o
     }
 }
 
-void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFrom lum, void* data) {
+void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFrom lum, void* data, ColorClamp clamp) {
   const PixelStore& ps = im.store;
   const Addressing a = addressing(im);
   uint8_t* base = static_cast<uint8_t*>(data) + a.first;
@@ -320,19 +444,24 @@ void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFr
         }
         uint8_t* g = row + size_t(x) * a.group;
         double comp[4];
+        auto cl = [&](float v) { return clamp == ColorClamp::kToUnit ? double(clamp01(v)) : double(v); };
         for (int k = 0; k < n; ++k) {
           if (!color) comp[k] = c[0];
-          else if (slots[k] >= 0) comp[k] = clamp01(c[slots[k]]);
-          else if (lum == LuminanceFrom::kRed) comp[k] = clamp01(c[0]);
+          else if (slots[k] >= 0) comp[k] = cl(c[slots[k]]);
+          else if (lum == LuminanceFrom::kRed) comp[k] = cl(c[0]);
           else comp[k] = std::min(1.0, double(clamp01(c[0])) + clamp01(c[1]) + clamp01(c[2]));
         }
         if (packed) {
           uint32_t word = 0;
           for (int k = 0; k < p.n; ++k) {
             const uint32_t mask = (1u << p.bits[k]) - 1u;
-            word |= (uint32_t(std::lround(comp[k] * mask)) & mask) << packed_shift(p, k);
+            word |= (uint32_t(std::lround(std::clamp(comp[k], 0.0, 1.0) * mask)) & mask) << packed_shift(p, k);
           }
           write_word(g, p.bytes, ps.swap_bytes, word);
+        } else if (packed_float_type(im.type)) {
+          const float rgb[3] = {float(comp[0]), float(comp[1]), float(comp[2])};
+          const uint32_t word = im.type == GL_UNSIGNED_INT_5_9_9_9_REV ? pack_rgb9e5(rgb) : pack_r11g11b10f(rgb);
+          write_word(g, 4, ps.swap_bytes, word);
         } else {
           for (int k = 0; k < n; ++k) write_word(g + k * s, s, ps.swap_bytes, element_of(im.type, comp[k], normalized));
         }

@@ -1,6 +1,7 @@
 // The one packer and unpacker of client pixel memory: every format and type
 // of GL 2.1 (tables 3.5-3.11, the packed types and their _REV forms, BGR/BGRA,
-// GL_BITMAP) under the whole pixel-store state (3.6.4 unpacking, 4.3.2
+// GL_BITMAP), GL_RG (ARB_texture_rg), GL_ABGR_EXT, GL_HALF_FLOAT and the
+// packed float types of EXT_packed_float and EXT_texture_shared_exponent, under the whole pixel-store state (3.6.4 unpacking, 4.3.2
 // packing). glTexImage*/glTexSubImage*/glGetTexImage (texture_image.cpp),
 // glDrawPixels/glReadPixels (pixel_transfer.cpp's unpack_image/pack_image) and
 // glBitmap all go through it.
@@ -49,13 +50,31 @@ void unpack_pixels(const ClientImage& im, const void* data, int stride, float* o
 // glGetTexImage takes R, the component a luminance texture keeps (table 6.1).
 enum class LuminanceFrom { kRgbSum, kRed };
 
+// Whether colour components are clamped to [0, 1] before conversion
+// (glReadPixels of a fixed-point framebuffer) or keep their range, each type
+// saturating as it converts (glGetTexImage: float and signed normalized
+// textures, GL 3.0 4.3.2 / 6.1.4).
+enum class ColorClamp { kToUnit, kByType };
+
 // The reverse: `stride` floats a group -> client memory. Colour components
 // are clamped to [0, 1] and converted (table 4.7 for the normalized types,
 // rounded to the nearest); depth is converted without clamping (integer
 // types saturate), indices are floored and wrap to the type. GL_BITMAP
 // writes bit 0 of the index. Bytes of client memory outside the groups are
 // left as they were.
-void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFrom lum, void* data);
+void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFrom lum, void* data,
+                 ColorClamp clamp = ColorClamp::kToUnit);
+
+// The encodings of GL_HALF_FLOAT (to nearest even, infinity past the largest
+// half), GL_UNSIGNED_INT_10F_11F_11F_REV (R11F_G11F_B10F) and
+// GL_UNSIGNED_INT_5_9_9_9_REV (RGB9_E5), also the storage of those texture
+// formats (texture/texture_format.cpp).
+uint16_t float_to_half(float f);
+float half_to_float(uint16_t h);
+uint32_t pack_r11g11b10f(const float rgb[3]);
+void unpack_r11g11b10f(uint32_t word, float rgb[3]);
+uint32_t pack_rgb9e5(const float rgb[3]);
+void unpack_rgb9e5(uint32_t word, float rgb[3]);
 
 // Bytes of client memory from the start of the data to the end of im's last
 // group (0 for an empty image): what a pixel buffer must hold.

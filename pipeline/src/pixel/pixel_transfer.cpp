@@ -109,7 +109,6 @@ void apply_color_transfer(const Context* ctx, float* rgba, size_t n) {
     for (int k = 0; k < 4; ++k) c[k] = c[k] * t.scale[k] + t.bias[k];
     if (t.map_color)
       for (int k = 0; k < 4; ++k) c[k] = lookup_color_map(t.maps[GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I + k], c[k]);
-    for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
   }
 }
 

@@ -42,9 +42,11 @@ void pack_image(const PixelStore& ps, const PixelImage& img, GLenum format, GLen
 // Colour is clamped to [0, 1] at the end (to_fragments) unless keep_range.
 void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color);
 
-// Colour part of the above for n RGBA pixels (scale, bias, MAP_COLOR, then
-// clamped): for texture uploads and glCopyTex* (GL 1.5 3.8.1 applies the
-// pixel transfer of 3.6.5 to texture images too).
+// Colour part of the above for n RGBA pixels (scale, bias, MAP_COLOR; not
+// clamped: the texture's internal format clamps as it stores, to [0, 1],
+// [-1, 1] or not at all for float formats, GL 3.0 3.8.1): for texture
+// uploads and glCopyTex* (GL 1.5 3.8.1 applies the pixel transfer of 3.6.5
+// to texture images too).
 void apply_color_transfer(const Context* ctx, float* rgba, size_t n);
 
 }  // namespace sgl

@@ -38,7 +38,8 @@ bool textured_rows_eligible(const Context* ctx, const FragmentState& fs) {
     if (!fs.tex[u]) continue;
     const TextureObject& t = *fs.tex[u];
     const TextureImage& im = t.image[0][t.params.base_level];
-    if (fs.tex_target[u] != kTex2D || im.base_format == GL_DEPTH_COMPONENT) return false;
+    // swizzled lookups go through sample_texture (the loops read texels as stored)
+    if (fs.tex_target[u] != kTex2D || im.base_format == GL_DEPTH_COMPONENT || t.params.swizzled()) return false;
   }
   return true;
 }

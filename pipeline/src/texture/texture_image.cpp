@@ -17,6 +17,7 @@
 #include "main/display_list.h"
 #include "pixel/pixel_pack.h"
 #include "pixel/pixel_transfer.h"
+#include "texture/texture_format.h"
 
 namespace sgl {
 
@@ -62,61 +63,8 @@ static bool alloc_texels(TextureImage& im, size_t texels, bool always = false) {
 // ---- formats ----------------------------------------------------------------
 
 GLenum base_internal_format(GLenum f) {
-  switch (f) {
-    case GL_ALPHA:
-    case GL_ALPHA4:
-    case GL_ALPHA8:
-    case GL_ALPHA12:
-    case GL_ALPHA16:
-    case GL_COMPRESSED_ALPHA: return GL_ALPHA;
-    case 1:
-    case GL_LUMINANCE:
-    case GL_LUMINANCE4:
-    case GL_LUMINANCE8:
-    case GL_LUMINANCE12:
-    case GL_LUMINANCE16:
-    case GL_COMPRESSED_LUMINANCE: return GL_LUMINANCE;
-    case 2:
-    case GL_LUMINANCE_ALPHA:
-    case GL_LUMINANCE4_ALPHA4:
-    case GL_LUMINANCE6_ALPHA2:
-    case GL_LUMINANCE8_ALPHA8:
-    case GL_LUMINANCE12_ALPHA4:
-    case GL_LUMINANCE12_ALPHA12:
-    case GL_LUMINANCE16_ALPHA16:
-    case GL_COMPRESSED_LUMINANCE_ALPHA: return GL_LUMINANCE_ALPHA;
-    case GL_INTENSITY:
-    case GL_INTENSITY4:
-    case GL_INTENSITY8:
-    case GL_INTENSITY12:
-    case GL_INTENSITY16:
-    case GL_COMPRESSED_INTENSITY: return GL_INTENSITY;
-    case 3:
-    case GL_RGB:
-    case GL_R3_G3_B2:
-    case GL_RGB4:
-    case GL_RGB5:
-    case GL_RGB8:
-    case GL_RGB10:
-    case GL_RGB12:
-    case GL_RGB16:
-    case GL_COMPRESSED_RGB: return GL_RGB;
-    case 4:
-    case GL_RGBA:
-    case GL_RGBA2:
-    case GL_RGBA4:
-    case GL_RGB5_A1:
-    case GL_RGBA8:
-    case GL_RGB10_A2:
-    case GL_RGBA12:
-    case GL_RGBA16:
-    case GL_COMPRESSED_RGBA: return GL_RGBA;
-    case GL_DEPTH_COMPONENT:
-    case GL_DEPTH_COMPONENT16:
-    case GL_DEPTH_COMPONENT24:
-    case GL_DEPTH_COMPONENT32: return GL_DEPTH_COMPONENT;
-    default: return 0;
-  }
+  const TextureFormat* fmt = texture_format(f);
+  return fmt ? fmt->base : 0;
 }
 
 // The pixel path's format/type rules (pixel_pack.cpp), less the index formats
@@ -124,44 +72,6 @@ GLenum base_internal_format(GLenum f) {
 GLenum check_format_type(GLenum format, GLenum type) {
   if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) return GL_INVALID_ENUM;
   return validate_pixel_format_type(format, type);
-}
-
-// Converts unpacked RGBA to the stored texel of a base format.
-static void to_internal(GLenum base, const float* in, float* out) {
-  auto q8 = [](float v) { return std::round(clamp01(v) * 255.0f) / 255.0f; };
-  float r = q8(in[0]), g = q8(in[1]), b = q8(in[2]), a = q8(in[3]);
-  switch (base) {
-    case GL_ALPHA:
-      out[0] = out[1] = out[2] = 0.0f;
-      out[3] = a;
-      break;
-    case GL_LUMINANCE:
-      out[0] = out[1] = out[2] = r;
-      out[3] = 1.0f;
-      break;
-    case GL_LUMINANCE_ALPHA:
-      out[0] = out[1] = out[2] = r;
-      out[3] = a;
-      break;
-    case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = r; break;
-    case GL_RGB:
-      out[0] = r;
-      out[1] = g;
-      out[2] = b;
-      out[3] = 1.0f;
-      break;
-    case GL_DEPTH_COMPONENT: {
-      float dz = float(std::round(double(clamp01(in[0])) * kDepthMax) / kDepthMax);
-      out[0] = out[1] = out[2] = out[3] = dz;
-      break;
-    }
-    default:
-      out[0] = r;
-      out[1] = g;
-      out[2] = b;
-      out[3] = a;
-      break;
-  }
 }
 
 void generate_mipmaps(TextureObject* t, int face) {
@@ -188,6 +98,7 @@ void generate_mipmaps(TextureObject* t, int face) {
     dst.depth = d;
     dst.internal_format = src.internal_format;
     dst.base_format = src.base_format;
+    const TextureFormat& fmt = *texture_format(dst.internal_format);
     alloc_texels(dst, size_t(w) * h * d, true);
     int fx = sw > 1 ? 2 : 1, fy = (dims > 1 && sh > 1) ? 2 : 1, fz = (dims > 2 && sd > 1) ? 2 : 1;
     for (int k = 0; k < d; ++k)
@@ -204,7 +115,7 @@ void generate_mipmaps(TextureObject* t, int face) {
           float* o = &dst.texels[((size_t(k) * h + j) * w + i) * 4];
           float n = float(fx * fy * fz);
           float avg[4] = {acc[0] / n, acc[1] / n, acc[2] / n, acc[3] / n};
-          to_internal(dst.base_format, avg, o);
+          store_texel(fmt, avg, o, TexelSource::kLinear);  // averaged in linear space
         }
   }
 }
@@ -243,8 +154,9 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   if (ferr == GL_INVALID_ENUM) SGL_ERROR(GL_INVALID_ENUM, );
   int t = texture_target_index(target);
   if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
-  GLenum base = base_internal_format(GLenum(internal_format));
-  if (base == 0) SGL_ERROR(GL_INVALID_VALUE, );
+  const TextureFormat* fmt = texture_format(GLenum(internal_format));
+  if (!fmt) SGL_ERROR(GL_INVALID_VALUE, );
+  const GLenum base = fmt->base;
   if (border != 0 && border != 1) SGL_ERROR(GL_INVALID_VALUE, );
   if (w < 0 || h < 0 || d < 0) SGL_ERROR(GL_INVALID_VALUE, );
   const bool proxy = is_proxy_target(target);
@@ -291,7 +203,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
     std::vector<float> tmp(n * 4);
     unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
     if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
-    for (size_t i = 0; i < n; ++i) to_internal(base, &tmp[i * 4], &im.texels[i * 4]);
+    for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], TexelSource::kClient);
   }
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
@@ -325,6 +237,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   if ((format == GL_DEPTH_COMPONENT) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
   size_t n = size_t(w) * h * d;
   if (n == 0 || !pixels) return;
+  const TextureFormat& fmt = *texture_format(im.internal_format);
   std::vector<float> tmp(n * 4);
   unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
   if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
@@ -332,7 +245,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
         float* dst = const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz + k));
-        to_internal(im.base_format, &tmp[((size_t(k) * h + j) * w + i) * 4], dst);
+        store_texel(fmt, &tmp[((size_t(k) * h + j) * w + i) * 4], dst, TexelSource::kClient);
       }
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
@@ -367,7 +280,8 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   if (is_proxy_target(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
-  GLenum base = base_internal_format(internal_format);
+  const TextureFormat* fmt = texture_format(internal_format);
+  const GLenum base = fmt ? fmt->base : 0;
   if (base == 0 || internal_format == 1 || internal_format == 2 || internal_format == 3 || internal_format == 4)
     SGL_ERROR(GL_INVALID_VALUE, );
   if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
@@ -392,7 +306,7 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   im.border = border;
   im.internal_format = internal_format;
   im.base_format = base;
-  for (size_t i = 0; i < size_t(w) * h; ++i) to_internal(base, &rgba[i * 4], &im.texels[i * 4]);
+  for (size_t i = 0; i < size_t(w) * h; ++i) store_texel(*fmt, &rgba[i * 4], &im.texels[i * 4], TexelSource::kClient);
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
@@ -420,10 +334,11 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
   std::vector<float> rgba;
   read_framebuffer(ctx, x, y, w, h, im.base_format == GL_DEPTH_COMPONENT, &rgba);
   if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba.data(), size_t(w) * h);
+  const TextureFormat& fmt = *texture_format(im.internal_format);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i)
-      to_internal(im.base_format, &rgba[(size_t(j) * w + i) * 4],
-                  const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz)));
+      store_texel(fmt, &rgba[(size_t(j) * w + i) * 4], const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz)),
+                  TexelSource::kClient);
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
@@ -582,40 +497,16 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   const TextureImage& im = target_object(ctx, target)->image[cube_face_index(target)][level];
   if (!im.defined()) return;
   if ((format == GL_DEPTH_COMPONENT) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
-  // GL 1.5 table 6.1: L -> R, I -> R, missing G/B are 0 and A is 1.
+  // GL 3.0 table 6.1: L -> R, I -> R, missing G/B are 0 and A is 1; sRGB
+  // values as stored (encoded)
+  const TextureFormat& fmt = *texture_format(im.internal_format);
   size_t n = size_t(im.width) * im.height * im.depth;
   std::vector<float> rgba(n * 4);
-  for (size_t i = 0; i < n; ++i) {
-    const float* s = &im.texels[i * 4];
-    float* o = &rgba[i * 4];
-    switch (im.base_format) {
-      case GL_ALPHA:
-        o[0] = o[1] = o[2] = 0;
-        o[3] = s[3];
-        break;
-      case GL_LUMINANCE:
-      case GL_INTENSITY:
-        o[0] = s[0];
-        o[1] = o[2] = 0;
-        o[3] = 1;
-        break;
-      case GL_LUMINANCE_ALPHA:
-        o[0] = s[0];
-        o[1] = o[2] = 0;
-        o[3] = s[3];
-        break;
-      case GL_RGB:
-        o[0] = s[0];
-        o[1] = s[1];
-        o[2] = s[2];
-        o[3] = 1;
-        break;
-      default: std::memcpy(o, s, sizeof(float) * 4); break;
-    }
-  }
+  for (size_t i = 0; i < n; ++i) texel_to_client(fmt, &im.texels[i * 4], &rgba[i * 4]);
   const ClientImage dest{ctx->pixel_store.pack, im.width, im.height, im.depth, format, type};
   if (!pack_destination(ctx, dest, &pixels) || !pixels) return;
-  pack_pixels(dest, rgba.data(), 4, LuminanceFrom::kRed, pixels);
+  // float and signed textures keep their range: each type saturates as it converts
+  pack_pixels(dest, rgba.data(), 4, LuminanceFrom::kRed, pixels, ColorClamp::kByType);
 }
 
 // No compressed formats are supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).

@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "main/display_list.h"
+#include "texture/texture_format.h"
 
 namespace sgl {
 
@@ -142,7 +143,11 @@ bool valid_param_target(GLenum target) {
   return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D || target == GL_TEXTURE_CUBE_MAP;
 }
 
-int param_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1; }
+int param_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA ? 4 : 1; }
+
+bool valid_swizzle(GLenum e) {
+  return e == GL_RED || e == GL_GREEN || e == GL_BLUE || e == GL_ALPHA || e == GL_ZERO || e == GL_ONE;
+}
 
 void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bool ints, const GLint* ip) {
   raster_flush(ctx);  // queued triangles may sample this texture
@@ -195,6 +200,22 @@ void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bo
       if (e < GL_NEVER || e > GL_ALWAYS) SGL_ERROR(GL_INVALID_ENUM, );
       tp.compare_func = e;
       break;
+    case GL_TEXTURE_SWIZZLE_R:
+    case GL_TEXTURE_SWIZZLE_G:
+    case GL_TEXTURE_SWIZZLE_B:
+    case GL_TEXTURE_SWIZZLE_A:
+      if (!valid_swizzle(e)) SGL_ERROR(GL_INVALID_ENUM, );
+      tp.swizzle[pname - GL_TEXTURE_SWIZZLE_R] = e;
+      break;
+    case GL_TEXTURE_SWIZZLE_RGBA: {
+      GLenum v[4];
+      for (int i = 0; i < 4; ++i) {
+        v[i] = GLenum(ints ? ip[i] : GLint(p[i]));
+        if (!valid_swizzle(v[i])) SGL_ERROR(GL_INVALID_ENUM, );
+      }
+      for (int i = 0; i < 4; ++i) tp.swizzle[i] = v[i];
+      break;
+    }
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
   obj->dirty = true;
@@ -231,6 +252,13 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
     case GL_DEPTH_TEXTURE_MODE: put(tp.depth_mode); break;
     case GL_TEXTURE_COMPARE_MODE: put(tp.compare_mode); break;
     case GL_TEXTURE_COMPARE_FUNC: put(tp.compare_func); break;
+    case GL_TEXTURE_SWIZZLE_R:
+    case GL_TEXTURE_SWIZZLE_G:
+    case GL_TEXTURE_SWIZZLE_B:
+    case GL_TEXTURE_SWIZZLE_A: put(tp.swizzle[pname - GL_TEXTURE_SWIZZLE_R]); break;
+    case GL_TEXTURE_SWIZZLE_RGBA:
+      for (int i = 0; i < 4; ++i) out[i] = static_cast<T>(tp.swizzle[i]);
+      break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
 }
@@ -242,18 +270,10 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
   if (t < 0 || target == GL_TEXTURE_CUBE_MAP) SGL_ERROR(GL_INVALID_ENUM, );
   if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
   const TextureImage& im = target_object(ctx, target)->image[cube_face_index(target)][level];
-  const GLenum b = im.base_format;
-  auto has = [&](int c) {  // 0..3 RGBA, 4 luminance, 5 intensity, 6 depth
-    switch (c) {
-      case 0:
-      case 1:
-      case 2: return b == GL_RGB || b == GL_RGBA;
-      case 3: return b == GL_ALPHA || b == GL_LUMINANCE_ALPHA || b == GL_RGBA;
-      case 4: return b == GL_LUMINANCE || b == GL_LUMINANCE_ALPHA;
-      case 5: return b == GL_INTENSITY;
-      default: return b == GL_DEPTH_COMPONENT;
-    }
-  };
+  // the sizes and types of the format's components (0 for every one without an image)
+  const TextureFormat* fmt = im.base_format ? texture_format(im.internal_format) : nullptr;
+  auto bits = [&](int c) { return fmt ? texture_component_bits(*fmt, c) : 0; };
+  auto type = [&](int c) { return fmt ? texture_component_type(*fmt, c) : GLenum(GL_NONE); };
   double v;
   switch (pname) {
     case GL_TEXTURE_WIDTH: v = im.width; break;
@@ -261,13 +281,22 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
     case GL_TEXTURE_DEPTH: v = im.depth; break;
     case GL_TEXTURE_BORDER: v = im.border; break;
     case GL_TEXTURE_INTERNAL_FORMAT: v = im.internal_format; break;
-    case GL_TEXTURE_RED_SIZE: v = has(0) ? 8 : 0; break;
-    case GL_TEXTURE_GREEN_SIZE: v = has(1) ? 8 : 0; break;
-    case GL_TEXTURE_BLUE_SIZE: v = has(2) ? 8 : 0; break;
-    case GL_TEXTURE_ALPHA_SIZE: v = has(3) ? 8 : 0; break;
-    case GL_TEXTURE_LUMINANCE_SIZE: v = has(4) ? 8 : 0; break;
-    case GL_TEXTURE_INTENSITY_SIZE: v = has(5) ? 8 : 0; break;
-    case GL_TEXTURE_DEPTH_SIZE: v = has(6) ? 24 : 0; break;
+    case GL_TEXTURE_RED_SIZE:
+    case GL_TEXTURE_GREEN_SIZE:
+    case GL_TEXTURE_BLUE_SIZE:
+    case GL_TEXTURE_ALPHA_SIZE:
+    case GL_TEXTURE_LUMINANCE_SIZE:
+    case GL_TEXTURE_INTENSITY_SIZE: v = bits(int(pname - GL_TEXTURE_RED_SIZE)); break;
+    case GL_TEXTURE_DEPTH_SIZE: v = bits(6); break;
+    case GL_TEXTURE_SHARED_SIZE: v = fmt && fmt->coding == TexelCoding::kSharedExp ? 5 : 0; break;
+    // ARB_texture_float: the component types
+    case GL_TEXTURE_RED_TYPE:
+    case GL_TEXTURE_GREEN_TYPE:
+    case GL_TEXTURE_BLUE_TYPE:
+    case GL_TEXTURE_ALPHA_TYPE:
+    case GL_TEXTURE_LUMINANCE_TYPE:
+    case GL_TEXTURE_INTENSITY_TYPE:
+    case GL_TEXTURE_DEPTH_TYPE: v = type(int(pname - GL_TEXTURE_RED_TYPE)); break;
     case GL_TEXTURE_COMPRESSED: v = 0; break;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: SGL_ERROR(GL_INVALID_OPERATION, );
     default: SGL_ERROR(GL_INVALID_ENUM, );
@@ -381,13 +410,13 @@ GLboolean glAreTexturesResident(GLsizei n, const GLuint* names, GLboolean* resid
 void glTexParameterf(GLenum target, GLenum pname, GLfloat p) {
   SGL_DLIST(glTexParameterf(target, pname, p));
   SGL_GET_CTX();
-  if (pname == GL_TEXTURE_BORDER_COLOR) SGL_ERROR(GL_INVALID_ENUM, );
+  if (pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA) SGL_ERROR(GL_INVALID_ENUM, );
   tex_parameter(ctx, target, pname, &p, false, nullptr);
 }
 void glTexParameteri(GLenum target, GLenum pname, GLint p) {
   SGL_DLIST(glTexParameteri(target, pname, p));
   SGL_GET_CTX();
-  if (pname == GL_TEXTURE_BORDER_COLOR) SGL_ERROR(GL_INVALID_ENUM, );
+  if (pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA) SGL_ERROR(GL_INVALID_ENUM, );
   tex_parameter(ctx, target, pname, nullptr, true, &p);
 }
 void glTexParameterfv(GLenum target, GLenum pname, const GLfloat* p) {

@@ -9,6 +9,8 @@ namespace sgl {
 GLenum texture_env_base_format(const TextureObject& t) {
   const TextureImage& b = t.image[0][std::min(t.params.base_level, kMaxTextureLevels - 1)];
   if (b.base_format == GL_DEPTH_COMPONENT) return t.params.depth_mode;
+  // RED and RG textures (R, 0, 0, 1), (R, G, 0, 1) take the RGB functions
+  if (b.base_format == GL_RED || b.base_format == GL_RG) return GL_RGB;
   return b.base_format;
 }
 
@@ -40,6 +42,8 @@ Vec4 texture_border_texel(const TextureObject& t, GLenum base) {
     case GL_INTENSITY:
     case GL_DEPTH_COMPONENT: return vec4(c[0], c[0], c[0], c[0]);
     case GL_RGB: return vec4(c[0], c[1], c[2], 1);
+    case GL_RED: return vec4(c[0], 0, 0, 1);
+    case GL_RG: return vec4(c[0], c[1], 0, 1);
     default: return c;
   }
 }
@@ -84,6 +88,23 @@ static Vec4 depth_to_env(GLenum mode, const Vec4& v) {
     case GL_ALPHA: return vec4(0, 0, 0, v[0]);
     default: return vec4(v[0], v[0], v[0], 1);
   }
+}
+
+// EXT_texture_swizzle: each component of the lookup takes the one its
+// swizzle names (or 0, 1).
+static Vec4 apply_swizzle(const TextureParams& p, const Vec4& v) {
+  Vec4 out;
+  for (int k = 0; k < 4; ++k) {
+    switch (p.swizzle[k]) {
+      case GL_RED: out[k] = v[0]; break;
+      case GL_GREEN: out[k] = v[1]; break;
+      case GL_BLUE: out[k] = v[2]; break;
+      case GL_ALPHA: out[k] = v[3]; break;
+      case GL_ZERO: out[k] = 0.0f; break;
+      default: out[k] = 1.0f; break;
+    }
+  }
+  return out;
 }
 
 Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, float s, float tc, float r, int dims,
@@ -223,6 +244,7 @@ Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float
     }
   }
   if (depth) out = depth_to_env(p.depth_mode, out);
+  if (p.swizzled()) out = apply_swizzle(p, out);
   return out;
 }
 

@@ -30,7 +30,8 @@ GLenum texture_env_base_format(const TextureObject& t);
 float texture_lod(const TextureObject& t, int target, const float deriv[6], float env_bias);
 
 // RGBA of the texture at (s, t, r) (already divided by q) for lambda.
-// Components the base format lacks follow table 3.15 (L -> (L, L, L, 1) ...).
+// Components the base format lacks follow table 3.15 (L -> (L, L, L, 1) ...),
+// then the texture's swizzle (EXT_texture_swizzle) applies.
 Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float r, float lambda);
 
 // Filters at one level (exposed for tests). filter = GL_NEAREST or GL_LINEAR.

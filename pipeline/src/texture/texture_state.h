@@ -4,10 +4,12 @@
 //
 // Texture storage layout: every texel of every internal format is kept as
 // four floats (R, G, B, A) after conversion to the base internal format
-// (table 3.15: LUMINANCE keeps R, ALPHA keeps A ...), colour components
-// quantized to 8 bits (so results match an RGBA8 implementation), depth
-// components to 24 bits. Components the base format lacks read as table
-// 3.15's defaults when sampled (texture_sample.cpp).
+// (table 3.15: LUMINANCE keeps R, ALPHA keeps A ...), quantized as the
+// internal format stores them (texture_format.h: the GL 1.5 colour formats
+// to 8 bits, so results match an RGBA8 implementation, depth to 24 bits,
+// the float, signed, 16-bit and packed formats to theirs; sRGB components
+// decoded to linear) and with the components the base format lacks already
+// filled in as sampling reads them (RED -> (R, 0, 0, 1), L -> (L, L, L, 1)).
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -91,6 +93,11 @@ struct TextureParams {
   float priority = 1.0f;
   bool generate_mipmap = false;
   GLenum depth_mode = GL_LUMINANCE, compare_mode = GL_NONE, compare_func = GL_LEQUAL;
+  // EXT_texture_swizzle: the component each of R, G, B, A of a lookup takes
+  GLenum swizzle[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
+  bool swizzled() const {
+    return swizzle[0] != GL_RED || swizzle[1] != GL_GREEN || swizzle[2] != GL_BLUE || swizzle[3] != GL_ALPHA;
+  }
 };
 
 struct TextureObject {

@@ -1,0 +1,72 @@
+// The internal formats of texture images: for every internal format softgl
+// accepts, its base internal format (GL 3.0 table 3.15/3.16: RED, RG, RGB,
+// RGBA, ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, DEPTH_COMPONENT) and
+// how its components are stored (unsigned or signed normalized of some
+// width, half or single float, sRGB-encoded 8 bits, RGB9_E5, the unsigned
+// 11/11/10-bit floats of R11F_G11F_B10F, 24-bit or float depth).
+//
+// Texels are kept as four floats (texture_state.h) already quantized as the
+// format stores them and already in the form sampling reads: missing
+// components filled in (RED -> (R, 0, 0, 1), L -> (L, L, L, 1) ...) and sRGB
+// components decoded to linear, so that every sampler (texture_sample.cpp,
+// the textured span loops, GLSL) and every filter sees the same values.
+// glGetTexImage gets the stored (sRGB-encoded) values back through
+// texel_to_client.
+//
+//   const TextureFormat* f = texture_format(GL_SRGB8_ALPHA8);  // null: not accepted
+//   store_texel(*f, rgba_in, texel, TexelSource::kClient);
+#pragma once
+#include <cstdint>
+
+#include "main/context.h"
+
+namespace sgl {
+
+enum class TexelCoding : uint8_t {
+  kUnorm,        // bits-wide unsigned normalized
+  kSnorm,        // bits-wide signed normalized, c / (2^(bits-1) - 1), at least -1
+  kHalf,         // IEEE half float (ARB_texture_float, ARB_texture_rg *16F)
+  kFloat,        // single float, unclamped
+  kSrgb,         // 8-bit sRGB-encoded R, G, B (L); alpha 8-bit linear (EXT_texture_sRGB)
+  kSharedExp,    // RGB9_E5 (EXT_texture_shared_exponent)
+  kPackedFloat,  // R11F_G11F_B10F (EXT_packed_float)
+  kDepth24,      // depth in 24 bits (the DEPTH_COMPONENT formats of GL 1.4)
+  kDepthFloat,   // DEPTH_COMPONENT32F (ARB_depth_buffer_float): a float in [0, 1]
+};
+
+struct TextureFormat {
+  GLenum base;  // base internal format
+  TexelCoding coding;
+  uint8_t bits;  // kUnorm/kSnorm: bits per component; kHalf 16, kFloat 32 (the sizes queries report)
+};
+
+// The format of an internal format given to glTexImage/glCopyTexImage, or
+// null when softgl does not accept it (GL_INVALID_VALUE).
+const TextureFormat* texture_format(GLenum internal_format);
+
+// Where the values given to store_texel come from: client memory or the
+// framebuffer (components as encoded for the format: sRGB values are
+// decoded), or levels being filtered from stored texels (linear: sRGB values
+// are re-encoded before they are quantized).
+enum class TexelSource { kClient, kLinear };
+
+// The stored texel of an RGBA value: quantized as the format stores it and
+// expanded to the base format (missing components as table 3.20 gives them).
+void store_texel(const TextureFormat& f, const float* rgba, float* texel, TexelSource src);
+
+// The RGBA a texel gives glGetTexImage (GL 3.0 table 6.1: L and I in R,
+// missing G/B 0 and A 1), sRGB components encoded again.
+void texel_to_client(const TextureFormat& f, const float* texel, float* rgba);
+
+// Sizes (bits) and component types for glGetTexLevelParameter.
+// component: 0..3 R G B A, 4 luminance, 5 intensity, 6 depth.
+int texture_component_bits(const TextureFormat& f, int component);
+GLenum texture_component_type(const TextureFormat& f, int component);  // GL_NONE, GL_UNSIGNED_NORMALIZED ...
+
+// The sRGB transfer functions of EXT_texture_sRGB (exposed for tests).
+float srgb_to_linear(float c);
+float linear_to_srgb(float c);
+// A float rounded to the nearest IEEE half (to even; infinity past the largest).
+float round_to_half(float v);
+
+}  // namespace sgl
