@@ -3,6 +3,7 @@
 gltape_fidelity_test(fbo-core-names)
 gltape_fidelity_test(alpha-less)
 gltape_fidelity_test(queries)
+gltape_fidelity_test(texture-formats)
 gltape_fidelity_test(map-buffer)
 gltape_fidelity_test(map-buffer-range SOFT_DEFECT "14 of 4096 pixels of its textured triangles differ from llvmpipe's (issue 23)")
 gltape_fidelity_test(arrays-clipped SOFT_DEFECT "3-pixel-wide lines: 7-9 pixels differ from llvmpipe's (issue 23)")
