@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 namespace gltape::conformance {
 
@@ -56,10 +58,11 @@ struct Window {
 // a_explained(x, y): A's pixel at (x, y) is explained by B's neighbourhood
 // of (x, y) (b_explained the other way round); diff(i): their difference.
 template <class Same, class AExplained, class BExplained, class Diff>
-void compare_plane(uint32_t w, uint32_t h, const Policy& policy, bool keep, Same same, AExplained a_explained,
-                   BExplained b_explained, Diff diff, BufferCompare* out) {
+void compare_plane(uint32_t w, uint32_t h, const Policy& policy, int isolated, bool keep, Same same,
+                   AExplained a_explained, BExplained b_explained, Diff diff, BufferCompare* out) {
   out->compared = true;
   out->deviating_cap = policy.deviating_cap(w, h);
+  std::vector<std::pair<uint32_t, uint32_t>> failing_at;  // the first policy.isolated + 1 failing pixels
   if (keep) out->classes.assign(static_cast<size_t>(w) * h, kPixelOk);
   for (uint32_t y = 0; y < h; ++y) {
     for (uint32_t x = 0; x < w; ++x) {
@@ -75,7 +78,24 @@ void compare_plane(uint32_t w, uint32_t h, const Policy& policy, bool keep, Same
       } else {
         ++out->failing;
         if (keep) out->classes[i] = kPixelFailing;
+        if (failing_at.size() <= static_cast<size_t>(isolated)) failing_at.push_back({x, y});
       }
+    }
+  }
+  // A buffer with at most `isolated` mismatched pixels in all, whose failing
+  // ones are each alone among their 8 neighbours: accepted (so a change of
+  // more pixels is never accepted this way).
+  if (out->failing > 0 && out->mismatched <= static_cast<uint64_t>(isolated)) {
+    bool alone = true;
+    for (size_t i = 0; i < failing_at.size() && alone; ++i)
+      for (size_t j = i + 1; j < failing_at.size() && alone; ++j)
+        alone = std::abs(int64_t(failing_at[i].first) - failing_at[j].first) > 1 ||
+                std::abs(int64_t(failing_at[i].second) - failing_at[j].second) > 1;
+    if (alone) {
+      out->isolated = out->failing;
+      out->failing = 0;
+      if (keep)
+        for (const auto& [x, y] : failing_at) out->classes[static_cast<size_t>(y) * w + x] = kPixelDeviating;
     }
   }
   out->matched = out->failing == 0 && out->deviating <= out->deviating_cap;
@@ -246,7 +266,7 @@ FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy&
         m = std::max(m, std::abs(static_cast<int>(ca[i * 4 + c]) - static_cast<int>(cb[i * 4 + c])));
       return static_cast<double>(m);
     };
-    compare_plane(w, h, policy, keep_classes, same, a_explained, b_explained, diff, &r.buffers[0]);
+    compare_plane(w, h, policy, policy.isolated, keep_classes, same, a_explained, b_explained, diff, &r.buffers[0]);
   }
   if (a.depth && b.depth) {
     const float* da = a.depth;
@@ -266,7 +286,7 @@ FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy&
       double d = std::fabs(static_cast<double>(da[i]) - static_cast<double>(db[i]));
       return std::isnan(d) ? 1.0 : d;
     };
-    compare_plane(w, h, policy, keep_classes, same, a_explained, b_explained, diff, &r.buffers[1]);
+    compare_plane(w, h, policy, policy.isolated, keep_classes, same, a_explained, b_explained, diff, &r.buffers[1]);
   }
   if (a.stencil && b.stencil) {
     const uint8_t* sa = a.stencil;
@@ -282,7 +302,7 @@ FrameCompare compare_frame(const FrameView& a, const FrameView& b, const Policy&
     auto diff = [=](size_t i) {
       return static_cast<double>(std::abs(static_cast<int>(sa[i]) - static_cast<int>(sb[i])));
     };
-    compare_plane(w, h, policy, keep_classes, same, a_explained, b_explained, diff, &r.buffers[2]);
+    compare_plane(w, h, policy, 0, keep_classes, same, a_explained, b_explained, diff, &r.buffers[2]);
   }
   for (const BufferCompare& b : r.buffers)
     if (b.compared && !b.matched) r.matched = false;
@@ -302,6 +322,7 @@ std::string FrameCompare::summary() const {
     if (b.deviating)
       s += " (" + std::to_string(b.deviating) + " explained by the neighbourhood, cap " +
            std::to_string(b.deviating_cap) + ")";
+    if (b.isolated) s += " (" + std::to_string(b.isolated) + " isolated)";
     s += ", max " + format_number(b.max_diff);
     s += ", box " + std::to_string(b.bbox.x0) + "," + std::to_string(b.bbox.y0) + "-" + std::to_string(b.bbox.x1) +
          "," + std::to_string(b.bbox.y1);

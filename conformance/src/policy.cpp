@@ -19,6 +19,7 @@ Policy Policy::exact() {
   p.max_deviating = 0;
   p.max_deviating_percent = false;
   p.rounding = 0;
+  p.isolated = 0;
   return p;
 }
 
@@ -40,7 +41,8 @@ std::string Policy::describe() const {
   std::string s = "color=" + std::to_string(color) + ",depth=" + format_number(depth) +
                   ",stencil=" + std::to_string(stencil) + ",deviation=" + std::to_string(deviation) +
                   ",max-deviating=" + format_number(max_deviating) + (max_deviating_percent ? "%" : "") +
-                  ",alpha=" + (alpha ? "1" : "0") + ",rounding=" + std::to_string(rounding);
+                  ",alpha=" + (alpha ? "1" : "0") + ",rounding=" + std::to_string(rounding) +
+                  ",isolated=" + std::to_string(isolated);
   return s;
 }
 
@@ -111,12 +113,15 @@ bool parse_policy(const std::string& text, Policy* out, std::string* error) {
       p.max_deviating_percent = percent;
     } else if (key == "rounding") {
       ok = parse_int(value, 0, 16, &p.rounding);
+    } else if (key == "isolated") {
+      ok = parse_int(value, 0, 1000000, &p.isolated);
     } else if (key == "alpha") {
       int a = 0;
       ok = parse_int(value, 0, 1, &a);
       p.alpha = a != 0;
     } else {
-      *error = "unknown tolerance key '" + key + "' (color, depth, stencil, deviation, max-deviating, alpha, rounding)";
+      *error = "unknown tolerance key '" + key +
+               "' (color, depth, stencil, deviation, max-deviating, alpha, rounding, isolated)";
       return false;
     }
     if (!ok) {

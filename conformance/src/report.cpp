@@ -142,8 +142,9 @@ void frame_detail(std::ostringstream& h, const TraceResult& t, const FrameResult
       continue;
     }
     h << "<td class=\"" << (b.matched ? "ok\">match" : "bad\">differs") << "</td><td>" << b.mismatched << "</td><td>"
-      << b.deviating << " (cap " << b.deviating_cap << ")</td><td>" << b.failing << "</td><td>" << num(b.max_diff)
-      << "</td><td>";
+      << b.deviating << " (cap " << b.deviating_cap << ")"
+      << (b.isolated ? " + " + std::to_string(b.isolated) + " isolated" : "") << "</td><td>" << b.failing << "</td><td>"
+      << num(b.max_diff) << "</td><td>";
     if (b.bbox.empty()) h << "-";
     else h << b.bbox.x0 << "," << b.bbox.y0 << "-" << b.bbox.x1 << "," << b.bbox.y1;
     h << "</td></tr>";

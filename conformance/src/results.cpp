@@ -16,6 +16,7 @@ BufferStats BufferStats::from(const BufferCompare& b) {
   s.matched = b.matched;
   s.mismatched = b.mismatched;
   s.deviating = b.deviating;
+  s.isolated = b.isolated;
   s.failing = b.failing;
   s.deviating_cap = b.deviating_cap;
   s.max_diff = b.max_diff;
@@ -252,6 +253,7 @@ Json to_json(const TraceResult& t) {
       bj["matched"] = b.matched;
       bj["mismatched"] = b.mismatched;
       bj["deviating"] = b.deviating;
+      bj["isolated"] = b.isolated;
       bj["failing"] = b.failing;
       bj["deviating_cap"] = b.deviating_cap;
       bj["max_diff"] = number(b.max_diff);
@@ -350,6 +352,7 @@ bool from_json(const Json& j, TraceResult* out, std::string* error) {
         b.matched = boolean(member(bj, "matched"), true);
         b.mismatched = u64(member(bj, "mismatched"));
         b.deviating = u64(member(bj, "deviating"));
+        b.isolated = u64(member(bj, "isolated"));
         b.failing = u64(member(bj, "failing"));
         b.deviating_cap = u64(member(bj, "deviating_cap"));
         b.max_diff = number_from(member(bj, "max_diff"));

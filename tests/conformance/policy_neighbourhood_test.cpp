@@ -99,9 +99,46 @@ TEST(PolicyNeighbourhood, ColourThatIsNoBlendOfNeighboursFails) {
       set(b, x, y, 255, 0, 0);
     }
   set(a, 8, 5, 255, 0, 255);
-  FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
+  Policy p;
+  std::string err;
+  ASSERT_TRUE(parse_policy("isolated=0", &p, &err)) << err;  // one pixel alone would pass (below)
+  FrameCompare r = compare_frame(a.view(), b.view(), p);
   EXPECT_FALSE(r.matched);
   EXPECT_EQ(r.color().failing, 1u);
+}
+
+// Single pixels that no neighbourhood explains (a sample point at a vertex
+// or on a sliver, covered by one implementation only) pass while they are
+// few and alone; two side by side, or more than `isolated` mismatched pixels
+// in all, fail; exact and isolated=0 accept none.
+TEST(PolicyIsolated, FewLonePixelsPassClustersAndManyFail) {
+  FrameImage a = flat(32, 32, 0, 0, 255), b = flat(32, 32, 0, 0, 255);
+  set(a, 3, 3, 255, 255, 0);
+  set(a, 20, 9, 255, 255, 0);
+  set(a, 11, 27, 255, 255, 0);
+  FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
+  EXPECT_TRUE(r.matched) << r.summary();
+  EXPECT_EQ(r.color().isolated, 3u);
+  EXPECT_EQ(r.color().failing, 0u);
+  EXPECT_NE(r.summary().find("(3 isolated)"), std::string::npos) << r.summary();
+  EXPECT_FALSE(compare_frame(a.view(), b.view(), Policy::exact()).matched);
+  Policy off;
+  std::string err;
+  ASSERT_TRUE(parse_policy("isolated=0", &off, &err)) << err;
+  EXPECT_FALSE(compare_frame(a.view(), b.view(), off).matched);
+  EXPECT_NE(Policy::default_policy().describe().find(",isolated=8"), std::string::npos);
+  // two neighbours: a cluster, not a lone pixel
+  FrameImage c = a;
+  set(c, 21, 10, 255, 255, 0);
+  r = compare_frame(c.view(), b.view(), Policy::default_policy());
+  EXPECT_FALSE(r.matched) << r.summary();
+  EXPECT_EQ(r.color().failing, 4u);
+  // nine lone pixels: more mismatched than `isolated` allows
+  FrameImage d = flat(32, 32, 0, 0, 255);
+  for (uint32_t k = 0; k < 9; ++k) set(d, 1 + 3 * k, 1 + 3 * k, 255, 255, 0);
+  r = compare_frame(d.view(), b.view(), Policy::default_policy());
+  EXPECT_FALSE(r.matched) << r.summary();
+  EXPECT_EQ(r.color().failing, 9u);
 }
 
 TEST(PolicyRounding, TexturedBlendedFrameAllowsFourMoreSteps) {

@@ -86,6 +86,14 @@ TEST(Policy, TwoPixelShiftFailsDefault) {
   EXPECT_TRUE(compare_frame(a.view(), b.view(), p).matched);
 }
 
+// The default policy without its allowance for lone pixels (isolated=0):
+// for the tests of one pixel's tolerance.
+Policy no_isolated() {
+  Policy p;
+  p.isolated = 0;
+  return p;
+}
+
 TEST(Policy, ThreeLsbColourErrorFailsDefaultTwoPasses) {
   FrameImage a = scene(64, 64, 10, 10, 30, 30);
   FrameImage b = a;
@@ -97,7 +105,7 @@ TEST(Policy, ThreeLsbColourErrorFailsDefaultTwoPasses) {
   EXPECT_FALSE(compare_frame(a.view(), b.view(), Policy::exact()).matched);
 
   pixel(b, 5, 5)[1] += 1;  // 43: three LSB off
-  FrameCompare r3 = compare_frame(a.view(), b.view(), Policy::default_policy());
+  FrameCompare r3 = compare_frame(a.view(), b.view(), no_isolated());
   EXPECT_FALSE(r3.matched);
   EXPECT_EQ(r3.color().mismatched, 1u);
   EXPECT_EQ(r3.color().failing, 1u);
@@ -109,7 +117,7 @@ TEST(Policy, ThreeLsbColourErrorFailsDefaultTwoPasses) {
 
   Policy p;
   std::string err;
-  ASSERT_TRUE(parse_policy("color=3", &p, &err));
+  ASSERT_TRUE(parse_policy("color=3,isolated=0", &p, &err));
   EXPECT_TRUE(compare_frame(a.view(), b.view(), p).matched);
 }
 
@@ -149,25 +157,31 @@ TEST(Policy, DepthWithinTwoToTheMinus16) {
   EXPECT_TRUE(compare_frame(a.view(), b.view(), Policy::default_policy()).matched);
   EXPECT_FALSE(compare_frame(a.view(), b.view(), Policy::exact()).matched);
   b.depth[8 * 32 + 8] = a.depth[8 * 32 + 8] + 1.0f / 16384.0f;  // 2^-14
-  FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
+  FrameCompare r = compare_frame(a.view(), b.view(), no_isolated());
   EXPECT_FALSE(r.matched);
   EXPECT_EQ(r.depth().failing, 1u);
   EXPECT_NEAR(r.depth().max_diff, 1.0 / 16384.0, 1e-9);
 }
 
 TEST(Policy, PixelMissingFromOneImageFails) {
-  // A one-pixel dot in A only: A's dot finds nothing in B's neighbourhood.
+  // A one-pixel dot in A only: A's dot finds nothing in B's neighbourhood
+  // (the default accepts it only as a lone pixel, isolated=8).
   FrameImage a = scene(32, 32, 0, 0, 0, 0);
   FrameImage b = a;
   uint8_t* p = pixel(a, 16, 16);
   p[0] = 255;
   p[1] = 255;
   p[2] = 255;
-  FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
+  FrameCompare r = compare_frame(a.view(), b.view(), no_isolated());
   EXPECT_FALSE(r.matched);
   EXPECT_EQ(r.color().failing, 1u);
   // Reverse direction: the dot only in B.
-  EXPECT_FALSE(compare_frame(b.view(), a.view(), Policy::default_policy()).matched);
+  EXPECT_FALSE(compare_frame(b.view(), a.view(), no_isolated()).matched);
+  EXPECT_TRUE(compare_frame(a.view(), b.view(), Policy::default_policy()).matched);
+  // a dot of two pixels is no lone pixel
+  p = pixel(a, 17, 16);
+  p[0] = p[1] = p[2] = 255;
+  EXPECT_FALSE(compare_frame(a.view(), b.view(), Policy::default_policy()).matched);
 }
 
 TEST(Policy, CapOnDeviatingPixels) {
@@ -195,10 +209,10 @@ TEST(Policy, CapOnDeviatingPixels) {
 TEST(Policy, AlphaCanBeIgnored) {
   FrameImage a = scene(16, 16, 2, 2, 8, 8), b = a;
   pixel(b, 3, 3)[3] = 0;
-  EXPECT_FALSE(compare_frame(a.view(), b.view(), Policy::default_policy()).matched);
+  EXPECT_FALSE(compare_frame(a.view(), b.view(), no_isolated()).matched);
   Policy p;
   std::string err;
-  ASSERT_TRUE(parse_policy("alpha=0", &p, &err));
+  ASSERT_TRUE(parse_policy("alpha=0,isolated=0", &p, &err));
   EXPECT_TRUE(compare_frame(a.view(), b.view(), p).matched);
 }
 

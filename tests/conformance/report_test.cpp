@@ -242,7 +242,9 @@ TEST(Images, DifferenceAndDepthPictures) {
   b.color[(3 * w + 5) * 4] = 200;  // one failing colour pixel at (5, 3)
   a.depth[0] = 0.25f;
   b.depth[0] = 0.25f;
-  FrameCompare cmp = compare_frame(a.view(), b.view(), Policy(), true);
+  Policy policy;
+  policy.isolated = 0;  // the lone pixel fails
+  FrameCompare cmp = compare_frame(a.view(), b.view(), policy, true);
   ASSERT_FALSE(cmp.matched);
   Rgba d = difference_image(a.view(), b.view(), cmp, BufferKind::Color);
   ASSERT_EQ(d.width, w);

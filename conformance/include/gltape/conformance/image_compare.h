@@ -54,7 +54,8 @@ struct BufferCompare {
   bool matched = true;
   uint64_t mismatched = 0;  // pixels outside tolerance at their own position
   uint64_t deviating = 0;   // ... of which accepted by the position-deviation search
-  uint64_t failing = 0;     // ... of which not accepted (mismatched - deviating)
+  uint64_t isolated = 0;    // ... of which accepted as isolated single pixels (Policy::isolated)
+  uint64_t failing = 0;     // ... of which not accepted (mismatched - deviating - isolated)
   uint64_t deviating_cap = 0;
   double max_diff = 0;           // colour: largest channel difference (0..255); depth: window z; stencil: value
   BBox bbox;                     // of the mismatched pixels

@@ -4,7 +4,7 @@
 //   gltape::conformance::Policy p;
 //   std::string err;
 //   if (!gltape::conformance::parse_policy("color=3,deviation=1,max-deviating=0.5%", &p, &err)) ...
-//   p.describe();   // "color=3,depth=1.52588e-05,stencil=0,deviation=1,max-deviating=0.5%,alpha=1,rounding=1"
+//   p.describe();   // "color=3,depth=1.52588e-05,stencil=0,deviation=1,max-deviating=0.5%,alpha=1,rounding=1,isolated=8"
 #pragma once
 
 #include <cstdint>
@@ -25,6 +25,12 @@ struct Policy {
   // frame's draws go through (texture filtering and environment, blending,
   // fog: FrameOperations in image_compare.h). 0: the colour tolerance alone.
   int rounding = 1;
+  // A buffer with at most this many mismatched pixels in all is accepted
+  // when each of its failing ones is alone (no other failing pixel among its
+  // 8 neighbours): a sample point within the sub-pixel precision of a vertex
+  // or a sliver covered by one implementation and not the other
+  // (POLICIES.md). 0: off.
+  int isolated = 8;
 
   static Policy exact();
   static Policy default_policy();
@@ -35,7 +41,7 @@ struct Policy {
 };
 
 // "exact", "default", or "[exact|default,]key=value,...": keys color, depth,
-// stencil, deviation, max-deviating (N or N%), alpha (0 or 1), rounding. Items
+// stencil, deviation, max-deviating (N or N%), alpha (0 or 1), rounding, isolated. Items
 // without a base start from "default". False, with *error, on bad text.
 bool parse_policy(const std::string& text, Policy* out, std::string* error);
 

@@ -15,7 +15,7 @@ namespace gltape::conformance {
 struct BufferStats {
   bool compared = false;
   bool matched = true;
-  uint64_t mismatched = 0, deviating = 0, failing = 0, deviating_cap = 0;
+  uint64_t mismatched = 0, deviating = 0, isolated = 0, failing = 0, deviating_cap = 0;
   double max_diff = 0;
   BBox bbox;
   static BufferStats from(const BufferCompare& b);
