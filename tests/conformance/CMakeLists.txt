@@ -33,21 +33,12 @@ endif()
 # traces/capture-all.sh) is registered twice:
 #  - golden: soft's buffers against the committed hashes in traces/golden/
 #    (catches any change of our pipeline's output, no system GL needed);
-#  - soft-vs-osmesa under the default policy. Traces listed in
+#  - soft-vs-osmesa under the default policy, with the frames listed in
 #    traces/known-differences.txt (each with its reason, a defect of ours or a
-#    documented difference) are expected to differ until that is fixed.
+#    documented difference) expected to differ (compare --expect).
 if(TARGET gltape_replay)
   file(GLOB GLTAPE_CORPUS_TRACES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/traces/*.gltape)
   set(known_file ${PROJECT_SOURCE_DIR}/traces/known-differences.txt)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${known_file})
-  set(known "")
-  if(EXISTS ${known_file})
-    file(STRINGS ${known_file} lines REGEX "^[a-z]")
-    foreach(line IN LISTS lines)
-      string(REGEX REPLACE "[ \t].*" "" n "${line}")
-      list(APPEND known ${n})
-    endforeach()
-  endif()
   foreach(trace IN LISTS GLTAPE_CORPUS_TRACES)
     get_filename_component(name ${trace} NAME_WE)
     add_test(NAME conformance.corpus.${name}.golden
@@ -70,11 +61,11 @@ if(TARGET gltape_replay)
              COMMAND gltape compare --a soft --b soft --golden ${PROJECT_SOURCE_DIR}/traces/golden ${trace})
     set_tests_properties(conformance.corpus.${name}.golden-avx2 PROPERTIES
                          LABELS conformance TIMEOUT 600 ENVIRONMENT SOFTGL_SIMD=avx2)
+    # the frames listed in traces/known-differences.txt are expected to
+    # differ; one that matches now fails the test until its line goes
     add_test(NAME conformance.corpus.${name}.soft-vs-osmesa
-             COMMAND gltape compare --a soft --b osmesa --tolerance default --bisect ${trace})
-    set_tests_properties(conformance.corpus.${name}.soft-vs-osmesa PROPERTIES LABELS conformance TIMEOUT 600)
-    if(name IN_LIST known)
-      set_tests_properties(conformance.corpus.${name}.soft-vs-osmesa PROPERTIES WILL_FAIL TRUE)
-    endif()
+             COMMAND gltape compare --a soft --b osmesa --tolerance default --bisect --expect ${known_file} ${trace})
+    set_tests_properties(conformance.corpus.${name}.soft-vs-osmesa PROPERTIES LABELS conformance TIMEOUT 600
+                         FAIL_REGULAR_EXPRESSION " fixed \\(remove the line ")
   endforeach()
 endif()
