@@ -1,7 +1,8 @@
 // The texture internal formats of ARB_texture_rg, ARB_texture_float,
 // EXT_texture_snorm, EXT_texture_sRGB, EXT_texture_shared_exponent,
 // EXT_packed_float and ARB_depth_buffer_float's DEPTH_COMPONENT32F, the
-// texture swizzle of EXT_texture_swizzle and the pixel formats and types
+// texture swizzle of EXT_texture_swizzle, the mirror-once wrap modes of
+// EXT_texture_mirror_clamp and the pixel formats and types
 // that come with them (GL_RG, GL_ABGR_EXT, GL_HALF_FLOAT, the packed float
 // types): what each stores (glGetTexImage), what sampling reads, what a
 // textured quad draws, the level queries, the errors; and that the textured
@@ -451,7 +452,8 @@ TEST(TextureFormats, RgAndAbgrPixelPath) {
 // The textured span loops read texels as stored, so every one of these
 // formats (expanded and decoded at upload) takes them and must give the
 // general path's bits (GL_POLYGON_STIPPLE sends the general path).
-std::vector<uint8_t> draw_scene(GLenum internal_format, GLenum filter, bool general, bool* eligible) {
+std::vector<uint8_t> draw_scene(GLenum internal_format, GLenum filter, bool general, bool* eligible,
+                                GLenum wrap = GL_REPEAT) {
   const int W = 37, H = 29;
   std::vector<uint8_t> color(size_t(W) * H * 4);
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
@@ -464,6 +466,10 @@ std::vector<uint8_t> draw_scene(GLenum internal_format, GLenum filter, bool gene
   GLuint t = make_texture();
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(wrap));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(wrap));
+  const float border[4] = {0.9f, 0.1f, 0.6f, 0.3f};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
   std::vector<float> texels(7 * 5 * 4);
   unsigned st = 12345u;
   for (float& v : texels) {
@@ -513,6 +519,49 @@ TEST(TexturedPath, NewInternalFormatsSameBitsAsTheGeneralPath) {
       for (size_t i = 0; i < fast.size(); i += 4) cleared += fast[i] == 26 && fast[i + 1] == 51 && fast[i + 2] == 77;
       EXPECT_LT(cleared, int(fast.size() / 4) * 3 / 4) << what;
       EXPECT_GT(cleared, 0) << what;  // and the clear colour is what it is taken for
+    }
+}
+
+// EXT_texture_mirror_clamp / ATI_texture_mirror_once: |s| under CLAMP,
+// CLAMP_TO_EDGE or CLAMP_TO_BORDER.
+TEST(TextureMirrorClamp, MirrorsOnceThenClamps) {
+  EXPECT_EQ(wrap_nearest(GL_MIRROR_CLAMP_EXT, -0.3f, 4), 1);
+  EXPECT_EQ(wrap_nearest(GL_MIRROR_CLAMP_EXT, -1.7f, 4), 3);
+  EXPECT_EQ(wrap_nearest(GL_MIRROR_CLAMP_TO_EDGE_EXT, 0.6f, 4), 2);
+  EXPECT_EQ(wrap_nearest(GL_MIRROR_CLAMP_TO_BORDER_EXT, -1.5f, 4), 4);  // the border texel
+  int i0, i1;
+  float a;
+  wrap_linear(GL_MIRROR_CLAMP_EXT, -0.05f, 4, &i0, &i1, &a);  // u = 0.2: border on the left
+  EXPECT_EQ(i0, -1);
+  EXPECT_EQ(i1, 0);
+  EXPECT_NEAR(a, 0.7f, 1e-6f);
+  wrap_linear(GL_MIRROR_CLAMP_TO_EDGE_EXT, -0.05f, 4, &i0, &i1, &a);  // clamped to the first texel's centre
+  EXPECT_EQ(i0, 0);
+  EXPECT_EQ(i1, 1);
+  EXPECT_EQ(a, 0.0f);
+  wrap_linear(GL_MIRROR_CLAMP_TO_BORDER_EXT, -1.2f, 4, &i0, &i1, &a);  // u = 4.5: both from the border
+  EXPECT_EQ(i0, 4);
+  EXPECT_EQ(i1, 4);
+  SoftContext c;
+  make_texture();
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_MIRROR_CLAMP_EXT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_R, GL_MIRROR_CLAMP_TO_BORDER_EXT);
+  GLint w = 0;
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &w);
+  EXPECT_EQ(w, GL_MIRROR_CLAMP_EXT);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST(TexturedPath, MirrorClampWrapsSameBitsAsTheGeneralPath) {
+  for (GLenum wrap : {GL_MIRROR_CLAMP_EXT, GL_MIRROR_CLAMP_TO_EDGE_EXT, GL_MIRROR_CLAMP_TO_BORDER_EXT})
+    for (GLenum filter : {GL_NEAREST, GL_LINEAR}) {
+      bool fast_eligible = false, general_eligible = true;
+      const std::vector<uint8_t> fast = draw_scene(GL_RGBA8, filter, false, &fast_eligible, wrap);
+      const std::vector<uint8_t> gen = draw_scene(GL_RGBA8, filter, true, &general_eligible, wrap);
+      const std::string what = "wrap " + std::to_string(wrap) + " filter " + std::to_string(filter);
+      EXPECT_TRUE(fast_eligible) << what;
+      EXPECT_FALSE(general_eligible) << what;
+      EXPECT_TRUE(fast == gen) << what;
     }
 }
 

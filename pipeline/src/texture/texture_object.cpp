@@ -136,7 +136,9 @@ namespace {
 // ---- parameters ------------------------------------------------------------
 
 bool valid_wrap(GLenum w) {
-  return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_CLAMP_TO_BORDER || w == GL_MIRRORED_REPEAT;
+  return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_CLAMP_TO_BORDER ||
+         w == GL_MIRRORED_REPEAT || w == GL_MIRROR_CLAMP_EXT || w == GL_MIRROR_CLAMP_TO_EDGE_EXT ||
+         w == GL_MIRROR_CLAMP_TO_BORDER_EXT;
 }
 
 bool valid_param_target(GLenum target) {

@@ -38,7 +38,8 @@ void update_completeness(TextureObject* t);
 int floor_log2(int v);  // 0 for v <= 1
 
 // Base internal format of an internal format (1..4, base and sized, the
-// generic compressed names), 0 if not a GL 1.5 internal format.
+// generic compressed names, the formats of texture_format.h), 0 if softgl
+// does not accept it.
 GLenum base_internal_format(GLenum internal_format);
 
 // Format/type of a texture image command: GL_NO_ERROR or the error.

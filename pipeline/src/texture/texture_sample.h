@@ -45,7 +45,8 @@ Vec4 texture_border_texel(const TextureObject& t, GLenum base);
 // Cube map: face (0..5 = +X..-Z) and 2D coordinates in [0, 1] (table 3.19).
 void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* t);
 
-// Wraps a texel index for one axis (NEAREST case of table 3.19 / 3.8.7):
+// Wraps a texel index for one axis (NEAREST case of table 3.19 / 3.8.7;
+// also the mirror-once modes of EXT_texture_mirror_clamp):
 // wrap_nearest returns an index in [-1, size] (-1 and size: the border);
 // wrap_linear (LINEAR case) gives i0, i1 and the weight of i1. Inline: the
 // textured span loops (raster/textured_span.h) inline them.
@@ -66,7 +67,19 @@ __attribute__((always_inline)) inline float mirror(float s) {
   return (floor_i64(f) & 1) ? 1.0f - frac : frac;
 }
 
+// The mirror-once modes (EXT_texture_mirror_clamp, ATI_texture_mirror_once):
+// |s| under the clamp mode they name.
+__attribute__((always_inline)) inline GLenum mirror_once(GLenum wrap, float* s) {
+  switch (wrap) {
+    case GL_MIRROR_CLAMP_EXT: *s = std::fabs(*s); return GL_CLAMP;
+    case GL_MIRROR_CLAMP_TO_EDGE_EXT: *s = std::fabs(*s); return GL_CLAMP_TO_EDGE;
+    case GL_MIRROR_CLAMP_TO_BORDER_EXT: *s = std::fabs(*s); return GL_CLAMP_TO_BORDER;
+    default: return wrap;
+  }
+}
+
 __attribute__((always_inline)) inline int wrap_nearest(GLenum wrap, float s, int n) {
+  wrap = mirror_once(wrap, &s);
   switch (wrap) {
     case GL_REPEAT: {
       int64_t i = floor_i64(double(s) * n);
@@ -88,6 +101,7 @@ __attribute__((always_inline)) inline int wrap_nearest(GLenum wrap, float s, int
 }
 
 __attribute__((always_inline)) inline void wrap_linear(GLenum wrap, float s, int n, int* i0, int* i1, float* alpha) {
+  wrap = mirror_once(wrap, &s);
   double u;
   switch (wrap) {
     case GL_REPEAT: u = double(s) * n; break;
