@@ -36,6 +36,7 @@ NOT_IMPLEMENTED = {
 IMPLEMENTED_ANYWAY = {
     'glStencilFuncSeparate', 'glStencilOpSeparate', 'glStencilMaskSeparate',  # GL 2.0 two-sided stencil
     'glDrawBuffers',  # one draw buffer (GL_MAX_DRAW_BUFFERS 1)
+    'glGetStringi',  # GL 3.0's enumeration of the extension list (main/get.cpp)
 }
 # GL 2.0/2.1's program API (main/shader_objects.cpp: GLSL 1.10/1.20, the
 # shader/ stage). GL_VERSION stays 1.5 (the rest of 2.0/2.1 is missing);

@@ -4,6 +4,7 @@
 #include <softgl/softgl.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace {
@@ -268,6 +269,29 @@ TEST(VertexVariants, Conversions) {
   EXPECT_EQ(v[0], 1.0f);
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   OSMesaDestroyContext(c);
+}
+
+// GL 3.0's enumeration of the extension list, which programs written for GL
+// 3 drivers use: GL_NUM_EXTENSIONS names, each glGetStringi one of
+// GL_EXTENSIONS' words in order; an index past the end is INVALID_VALUE,
+// another name INVALID_ENUM.
+TEST_F(State, ExtensionsByIndexAreTheExtensionString) {
+  auto get_stringi = reinterpret_cast<const GLubyte* (*)(GLenum, GLuint)>(softgl_get_proc_address("glGetStringi"));
+  ASSERT_NE(get_stringi, nullptr);
+  std::string all = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS)), joined;
+  const GLint n = geti(0x821D /* GL_NUM_EXTENSIONS */);
+  ASSERT_GT(n, 10);
+  for (GLint i = 0; i < n; ++i) {
+    const GLubyte* name = get_stringi(GL_EXTENSIONS, GLuint(i));
+    ASSERT_NE(name, nullptr) << i;
+    joined += (i ? " " : "") + std::string(reinterpret_cast<const char*>(name));
+  }
+  EXPECT_EQ(joined, all);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(get_stringi(GL_EXTENSIONS, GLuint(n)), nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  EXPECT_EQ(get_stringi(GL_VENDOR, 0), nullptr);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
 }
 
 }  // namespace

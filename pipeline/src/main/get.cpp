@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
+#include <string>
+#include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "main/context.h"
 #include "main/display_list.h"
@@ -12,6 +15,8 @@
 #include "texture/texture_object.h"
 
 using namespace sgl;
+
+static const std::vector<std::string_view>& extension_names();
 
 namespace {
 
@@ -147,6 +152,9 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_MAX_VERTEX_UNIFORM_COMPONENTS:
     case GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: put(r, Kind::Int, {double(glsl::kMaxUniformComponents)}); return true;
     case GL_MAX_DRAW_BUFFERS: put(r, Kind::Int, {1.0}); return true;
+    // the extension list by index (GL 3.0's glGetStringi; programs of GL 3
+    // drivers enumerate it so)
+    case GL_NUM_EXTENSIONS: put(r, Kind::Int, {double(extension_names().size())}); return true;
     case GL_DRAW_BUFFER0: put(r, Kind::Enum, {double(ctx->color.draw_buffer)}); return true;
     case GL_FRAGMENT_SHADER_DERIVATIVE_HINT: put(r, Kind::Enum, {double(GL_DONT_CARE)}); return true;
     default: return false;
@@ -445,6 +453,44 @@ static const char kExtensions[] =
     "GL_EXT_framebuffer_object "
     // GLSL 1.10/1.20 (shader/, main/shader_objects.cpp)
     "GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader GL_ARB_shading_language_100";
+
+}  // extern "C"
+
+static const std::vector<std::string_view>& extension_names() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> v;
+    std::string_view all(kExtensions);
+    for (size_t at = 0; at < all.size();) {
+      size_t end = all.find(' ', at);
+      if (end == std::string_view::npos) end = all.size();
+      if (end > at) v.push_back(all.substr(at, end - at));
+      at = end + 1;
+    }
+    return v;
+  }();
+  return names;
+}
+
+extern "C" {
+
+// GL 3.0: one extension name a call (the names are NUL-terminated copies).
+const GLubyte* glGetStringi(GLenum name, GLuint index) {
+  SGL_OUTSIDE_BEGIN(nullptr);
+  if (name != GL_EXTENSIONS) {
+    set_error(ctx, GL_INVALID_ENUM);
+    return nullptr;
+  }
+  static const std::vector<std::string> copies = [] {
+    std::vector<std::string> v;
+    for (std::string_view n : extension_names()) v.emplace_back(n);
+    return v;
+  }();
+  if (index >= copies.size()) {
+    set_error(ctx, GL_INVALID_VALUE);
+    return nullptr;
+  }
+  return reinterpret_cast<const GLubyte*>(copies[index].c_str());
+}
 
 const GLubyte* glGetString(GLenum name) {
   SGL_OUTSIDE_BEGIN(nullptr);
