@@ -10,6 +10,7 @@ namespace gltape::replay {
 
 bool find_lacks(Backend& backend, const std::string& path, std::vector<Lack>* out, std::string* err) {
   out->clear();
+  if (!backend.caps().procs_without_context) return true;  // nothing known before a context: nothing listed
   trace::TraceReader reader;
   if (!reader.open(path)) {
     *err = reader.error();

@@ -187,7 +187,7 @@ class WindowBackend final : public Backend {
                           current_->depth, current_->stencil, out, err);
   }
 
-  BackendCaps caps() const override { return {true, true}; }
+  BackendCaps caps() const override { return {true, true, false}; }  // GLFW resolves names in a context only
 
  private:
   template <typename Fp>

@@ -248,6 +248,7 @@ struct Replayer::Impl final : DispatchHooks {
     uint32_t pname = 0;
     bool has_pname = false;
     const std::string* group = nullptr;  // the pname's enum group (GL_TEXTURE_WIDTH, not GL_TRANSFORM_BIT)
+    GLenum refused = GL_NO_ERROR;        // the error the backend raised instead of answering
   } pending_query;
   // glUnmapBuffer of a buffer mapped for writing: its Output record (index 1)
   // holds the mapped range as the program left it (glMapBuffer: the whole
@@ -588,9 +589,9 @@ struct Replayer::Impl final : DispatchHooks {
               c.fn->name + "): " + e.what;
       return;
     }
-    if (m && current) after_call(c, m);
     if (verify_query) take_query_errors(c);
-    else if (options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
+    if (m && current) after_call(c, m);
+    if (!verify_query && options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
   }
 
   // The errors a verification query raised on the backend, in order: the
@@ -602,14 +603,25 @@ struct Replayer::Impl final : DispatchHooks {
     std::string query;
   };
   std::vector<QueryError> query_errors;
+  GLenum query_refused = GL_NO_ERROR;  // the first error of the last verification query
   void take_query_errors(const trace::Call& c) {
+    query_refused = GL_NO_ERROR;
     auto get_error = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)]);
     if (!get_error) return;
     for (int k = 0; k < 8; ++k) {
       const GLenum e = get_error();
       if (e == GL_NO_ERROR) break;
+      if (query_refused == GL_NO_ERROR) query_refused = e;
       if (query_errors.size() < 64) query_errors.push_back({e, c.number, c.fn->name});
     }
+  }
+  // A query the backend refused with an error: its output holds no answer to
+  // compare. A note (what the backend does not answer), not a difference:
+  // whether the original raised the error too, the program's glGetError says.
+  bool refused_query(const std::string& what, GLenum e) {
+    if (e == GL_NO_ERROR) return false;
+    add_note(what + " not answered by this backend (" + gl_error_name(e) + "; not compared)", pending_query.call);
+    return true;
   }
 
   static void noop_thunk(Dispatch&, const trace::Call&) {}
@@ -812,6 +824,7 @@ struct Replayer::Impl final : DispatchHooks {
     pending_query.active = true;
     pending_query.call = c.number;
     pending_query.fn = c.fn;
+    pending_query.refused = query ? query_refused : GL_NO_ERROR;
     for (uint32_t i = 0; i < c.nargs && i < c.fn->params.size(); ++i)
       if (c.fn->params[i].name == "pname" && c.args[i].tag == trace::Value::Tag::Scalar) {
         pending_query.pname = static_cast<uint32_t>(c.args[i].u);
@@ -823,6 +836,7 @@ struct Replayer::Impl final : DispatchHooks {
     q.call = c.number;
     q.frame = frames;
     q.what = query_text(c.fn->name, pending_query);
+    if (refused_query(q.what, pending_query.refused)) return;
     int64_t rec = c.ret.i, got = d.returned;
     if (c.fn->ret == api::Kind::Bool) rec = rec != 0, got = got != 0;
     if (c.fn->ret == api::Kind::U32 || c.fn->ret == api::Kind::Enum) rec &= 0xffffffff, got &= 0xffffffff;
@@ -931,6 +945,7 @@ struct Replayer::Impl final : DispatchHooks {
     q.call = p.call;
     q.frame = frames;
     q.what = query_text(fn->name, p);
+    if (refused_query(q.what, p.refused)) return;
     q.implementation_dependent = p.has_pname && implementation_dependent(fn->name, p.pname, p.group);
     const bool is_get = fn->name == "glGetIntegerv" || fn->name == "glGetFloatv" || fn->name == "glGetDoublev" ||
                         fn->name == "glGetBooleanv";

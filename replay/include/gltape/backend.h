@@ -46,8 +46,9 @@ struct Buffers {
 
 // What a backend's context can do that a trace may ask for.
 struct BackendCaps {
-  bool accum = true;             // accumulation buffer available
-  bool double_buffered = false;  // real front and back buffers (window); off-screen backends have one
+  bool accum = true;                  // accumulation buffer available
+  bool double_buffered = false;       // real front and back buffers (window); off-screen backends have one
+  bool procs_without_context = true;  // get_proc_address answers before a context exists (not GLFW's)
 };
 
 class Backend {

@@ -123,7 +123,8 @@ struct Lack {
 // alias, its fallback), grouped by feature in order of first call, so a
 // replay can say before its first frame what it will not reproduce. False
 // and *err when the trace cannot be opened; a damaged trace lists what comes
-// before the damage (true, *err set).
+// before the damage (true, *err set). A backend that resolves names only in
+// a context (caps().procs_without_context false: window) lists nothing.
 bool find_lacks(Backend& backend, const std::string& path, std::vector<Lack>* out, std::string* err);
 
 // A crash inside a backend (a GL implementation's bug, or a trace that makes
