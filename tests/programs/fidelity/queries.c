@@ -9,7 +9,9 @@
  * are the program's, not the replay's. A query of GL 3.0
  * (GL_NUM_EXTENSIONS), which the recording Mesa answers and a GL 1.x
  * implementation refuses, is followed by glGetError: the replay's own
- * dispatch of that query must not hand its error to the program. A texture
+ * dispatch of that query must not hand its error to the program, and a
+ * query it refuses (GL 4.1's GL_PROGRAM_PIPELINE_BINDING) is not compared
+ * as if it had answered. A texture
  * of 3x5 texels (ARB_texture_non_power_of_two) reads back its size.
  */
 #include "fidelity.h"
@@ -49,6 +51,11 @@ static void draw(void) {
   printf("3x5 texture: height %d, error 0x%x\n", iv[0], glGetError());
   glGetIntegerv(0x821D /* GL_NUM_EXTENSIONS */, iv);
   printf("GL_NUM_EXTENSIONS: error 0x%x\n", glGetError());
+  /* a query of GL 4.1 a GL 1.x implementation refuses, after one that
+     answers: the refused query's output holds no answer to compare */
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, iv);
+  glGetIntegerv(0x825A /* GL_PROGRAM_PIPELINE_BINDING */, iv);
+  printf("GL_PROGRAM_PIPELINE_BINDING: error 0x%x\n", glGetError());
   /* the program's own errors */
   glEnd();
   printf("glEnd alone: 0x%x\n", glGetError());
