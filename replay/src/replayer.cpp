@@ -594,9 +594,11 @@ struct Replayer::Impl final : DispatchHooks {
     if (!verify_query && options.check_errors_per_call && d.begin_depth == 0) check_errors(&c);
   }
 
-  // The errors a verification query raised on the backend, in order: the
-  // program's next glGetError takes one when its recorded answer is that
-  // error (the original raised it too), and drops them all otherwise.
+  // The errors a verification query raised on the backend, in order. The
+  // program's next glGetError gets the backend's own flag first (an error of
+  // the program's calls); when that is clear and its recorded answer is one
+  // of these, that one (the original's query raised it too); the rest are
+  // dropped with a note.
   struct QueryError {
     GLenum error;
     uint64_t call;
@@ -758,20 +760,30 @@ struct Replayer::Impl final : DispatchHooks {
         add_note(std::string("the program's own GL error (its glGetError saw it too): ") + gl_error_name(e), c.number);
       }
       drained.erase(drained.begin());
-    } else if (auto q = std::find_if(
-                   query_errors.begin(), query_errors.end(),
-                   [&](const QueryError& x) { return c.ret.tag == trace::Value::Tag::Scalar && c.ret.u == x.error; });
-               q != query_errors.end()) {
-      e = q->error;  // the original's query raised it too
-      query_errors.erase(q);
     } else {
-      for (const QueryError& q : query_errors)
+      // the backend's own flag first: an error of the program's calls
+      if (auto ge = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)])) e = ge();
+      bool from_query = false;
+      if (e == GL_NO_ERROR && c.ret.tag == trace::Value::Tag::Scalar)
+        for (const QueryError& q : query_errors)
+          if (c.ret.u == q.error) {
+            e = q.error;  // the original's query raised it too
+            from_query = true;
+            break;
+          }
+      // a glGetError clears the original's flag: the other errors of
+      // verification queries were this backend's alone
+      for (const QueryError& q : query_errors) {
+        if (from_query && q.error == e) {
+          from_query = false;  // the one handed over
+          continue;
+        }
         add_note(std::string(gl_error_name(q.error)) + " raised by " + q.query +
                      " on this backend alone (a query the replay dispatched to compare its answer; not handed to "
                      "the program's glGetError)",
                  q.call);
+      }
       query_errors.clear();
-      if (auto ge = reinterpret_cast<GLenum (*)()>(d.procs[F(glGetError)])) e = ge();
     }
     if (!options.verify || c.ret.tag != trace::Value::Tag::Scalar) return;
     QueryResult q;

@@ -287,6 +287,44 @@ TEST_P(ReplayBackend, VerifyComparesQueriesAndTheProgramsOwnErrors) {
   EXPECT_NE(no.out.find("not faithful: GL_INVALID_ENUM raised by glEnable"), std::string::npos) << no.out;
 }
 
+// A query the backend refuses (GL 4.1's GL_PROGRAM_PIPELINE_BINDING on a GL
+// 1.x implementation) raises an error the original did not: it is not
+// compared, and it neither reaches the program's glGetError nor stands in
+// for the program's own error that follows (checked once a frame, as a
+// plain --verify does, and after every call).
+TEST_P(ReplayBackend, VerifyKeepsARefusedQuerysErrorFromTheProgramsOwn) {
+  std::string path = tmp(GetParam() + "-refused-query.gltape");
+  {
+    test::SynthWriter s;
+    using W = test::SynthWriter;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 100, 16, 16);
+    const int32_t size = 2048, zero = 0;
+    s.call(test::Fn::glGetIntegerv, {W::u(GL_MAX_TEXTURE_SIZE), W::arr(nullptr, 0)});
+    s.w.output(1, &size, 4);
+    s.call(test::Fn::glGetIntegerv, {W::u(0x825A), W::arr(nullptr, 0)});  // GL_PROGRAM_PIPELINE_BINDING
+    s.w.output(1, &zero, 4);
+    s.call(test::Fn::glEnable, {W::u(0x1234)});  // the program's own GL_INVALID_ENUM
+    const W::Arg invalid = W::u(GL_INVALID_ENUM), none = W::u(GL_NO_ERROR);
+    s.call(test::Fn::glGetError, {}, &invalid);
+    s.call(test::Fn::glGetError, {}, &none);
+    s.w.frame_end(1, 16, 16);
+    std::string e;
+    ASSERT_TRUE(s.w.close(&e)) << e;
+  }
+  for (const char* mode : {"", " --check-errors"}) {
+    Outcome o = run_gltape("replay " + path + " --backend " + GetParam() + " --verify" + mode);
+    EXPECT_EQ(o.rc, 0) << mode << o.out << o.err;
+    EXPECT_EQ(o.out.find("not faithful"), std::string::npos) << mode << o.out;
+    EXPECT_EQ(o.out.find("returned"), std::string::npos) << mode << o.out;  // no query or glGetError differs
+    if (GetParam() == "soft") {
+      EXPECT_NE(o.out.find("glGetIntegerv(0x825a) not answered by this backend"), std::string::npos) << mode << o.out;
+    }
+  }
+}
+
 TEST_P(ReplayBackend, DumpWritesImagesEqualToTheBackendsBuffers) {
   std::string path = tmp(GetParam() + "-dump.gltape");
   test::write_synthetic_trace(path, {});
