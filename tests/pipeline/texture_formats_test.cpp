@@ -144,6 +144,45 @@ TEST(TextureFormats, SixteenBitFormatsKeepSixteenBits) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// The GL 1.x sized formats keep the widths Mesa stores them in; those
+// narrower than 8 bits are rounded from the 8-bit value of client pixels
+// except GL_RGBA/GL_FLOAT ones, which are rounded once.
+TEST(TextureFormats, NarrowSizedFormatsKeepMesasWidths) {
+  SoftContext c;
+  make_texture();
+  struct Width {
+    GLenum internal_format;
+    GLint r, g, b, a, l;
+  };
+  for (const Width& w :
+       {Width{GL_RGB4, 4, 4, 4, 0, 0}, Width{GL_RGB5, 5, 5, 5, 0, 0}, Width{GL_R3_G3_B2, 3, 3, 2, 0, 0},
+        Width{GL_RGBA2, 4, 4, 4, 4, 0}, Width{GL_RGB5_A1, 5, 5, 5, 1, 0}, Width{GL_RGB10_A2, 10, 10, 10, 2, 0},
+        Width{GL_LUMINANCE4_ALPHA4, 0, 0, 0, 4, 4}, Width{GL_RGB12, 16, 16, 16, 0, 0},
+        Width{GL_ALPHA4, 0, 0, 0, 8, 0}}) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(w.internal_format), 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    const std::string what = "format " + std::to_string(w.internal_format);
+    EXPECT_EQ(level_param(GL_TEXTURE_RED_SIZE), w.r) << what;
+    EXPECT_EQ(level_param(GL_TEXTURE_GREEN_SIZE), w.g) << what;
+    EXPECT_EQ(level_param(GL_TEXTURE_BLUE_SIZE), w.b) << what;
+    EXPECT_EQ(level_param(GL_TEXTURE_ALPHA_SIZE), w.a) << what;
+    EXPECT_EQ(level_param(GL_TEXTURE_LUMINANCE_SIZE), w.l) << what;
+  }
+  // 0.532 in 5 bits: rounded once 0.532 * 31 = 16.49 -> 16; through 8 bits
+  // round(0.532 * 255) = 136, 136 * 31 / 255 = 16.53 -> 17
+  const float rgb[3] = {0.532f, 0.532f, 0.532f}, rgba[4] = {0.532f, 0.532f, 0.532f, 1.0f};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB5, 1, 1, 0, GL_RGB, GL_FLOAT, rgb);
+  EXPECT_FLOAT_EQ(get_float(1)[0], 17.0f / 31.0f);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB5, 1, 1, 0, GL_RGBA, GL_FLOAT, rgba);
+  EXPECT_FLOAT_EQ(get_float(1)[0], 16.0f / 31.0f);
+  // 10 bits are rounded once whatever the source
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB10_A2, 1, 1, 0, GL_RGB, GL_FLOAT, rgb);
+  EXPECT_FLOAT_EQ(get_float(1)[0], std::round(0.532f * 1023.0f) / 1023.0f);
+  const uint16_t d16 = 0x1234;
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, 1, 1, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, &d16);
+  EXPECT_EQ(level_param(GL_TEXTURE_DEPTH_SIZE), 16);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST(TextureFormats, SignedNormalizedStoreMinusOneToOne) {
   SoftContext c;
   make_texture();
@@ -505,7 +544,7 @@ std::vector<uint8_t> draw_scene(GLenum internal_format, GLenum filter, bool gene
 TEST(TexturedPath, NewInternalFormatsSameBitsAsTheGeneralPath) {
   for (GLenum f : {GLenum(GL_R8), GLenum(GL_RG16), GLenum(GL_RG32F), GLenum(GL_RGBA16F_ARB), GLenum(GL_RGBA8_SNORM),
                    GLenum(GL_SRGB8_ALPHA8), GLenum(GL_SLUMINANCE8_ALPHA8), GLenum(GL_RGB9_E5),
-                   GLenum(GL_R11F_G11F_B10F), GLenum(GL_INTENSITY16F_ARB)})
+                   GLenum(GL_R11F_G11F_B10F), GLenum(GL_INTENSITY16F_ARB), GLenum(GL_RGB5_A1), GLenum(GL_R3_G3_B2)})
     for (GLenum filter : {GL_NEAREST, GL_LINEAR}) {
       bool fast_eligible = false, general_eligible = true;
       const std::vector<uint8_t> fast = draw_scene(f, filter, false, &fast_eligible);

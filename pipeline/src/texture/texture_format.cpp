@@ -16,145 +16,158 @@ struct FormatEntry {
   TextureFormat format;
 };
 
+constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int bits) {
+  return {base, coding, {uint8_t(bits), uint8_t(bits), uint8_t(bits), uint8_t(bits)}};
+}
+constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int r, int g, int b, int a) {
+  return {base, coding, {uint8_t(r), uint8_t(g), uint8_t(b), uint8_t(a)}};
+}
+
 constexpr TexelCoding U = TexelCoding::kUnorm, S = TexelCoding::kSnorm, H = TexelCoding::kHalf, F = TexelCoding::kFloat,
                       SRGB = TexelCoding::kSrgb;
 
 // GL 1.5 table 3.16 (and the generic compressed names, stored uncompressed),
 // ARB_texture_rg, ARB_texture_float, EXT_texture_snorm, EXT_texture_sRGB,
 // EXT_texture_shared_exponent, EXT_packed_float, ARB_depth_buffer_float.
-// The sized formats of GL 1.5 keep 8 bits a component (as an RGBA8
-// implementation does); the newer ones keep what their names say.
+// The sized formats of GL 1.5 keep the widths Mesa's llvmpipe stores them
+// in (GL leaves the choice to the implementation; a trace made on Mesa then
+// samples the same texels): RGB4, RGBA2, RGBA4 4 bits, RGB5 5, R3_G3_B2
+// 3/3/2, RGB5_A1 5/5/5/1, RGB10 10, RGB10_A2 10/10/10/2, LUMINANCE4_ALPHA4
+// 4/4, the 12- and 16-bit ones 16; ALPHA4, LUMINANCE4, INTENSITY4 and
+// LUMINANCE6_ALPHA2 8. The generic compressed names are stored
+// uncompressed, 8 bits. The newer formats keep what their names say.
 const FormatEntry kFormats[] = {
-    {GL_ALPHA, {GL_ALPHA, U, 8}},
-    {GL_ALPHA4, {GL_ALPHA, U, 8}},
-    {GL_ALPHA8, {GL_ALPHA, U, 8}},
-    {GL_ALPHA12, {GL_ALPHA, U, 8}},
-    {GL_ALPHA16, {GL_ALPHA, U, 8}},
-    {GL_COMPRESSED_ALPHA, {GL_ALPHA, U, 8}},
-    {1, {GL_LUMINANCE, U, 8}},
-    {GL_LUMINANCE, {GL_LUMINANCE, U, 8}},
-    {GL_LUMINANCE4, {GL_LUMINANCE, U, 8}},
-    {GL_LUMINANCE8, {GL_LUMINANCE, U, 8}},
-    {GL_LUMINANCE12, {GL_LUMINANCE, U, 8}},
-    {GL_LUMINANCE16, {GL_LUMINANCE, U, 8}},
-    {GL_COMPRESSED_LUMINANCE, {GL_LUMINANCE, U, 8}},
-    {2, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_LUMINANCE_ALPHA, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_LUMINANCE4_ALPHA4, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_LUMINANCE6_ALPHA2, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_LUMINANCE8_ALPHA8, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_LUMINANCE12_ALPHA4, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_LUMINANCE12_ALPHA12, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_LUMINANCE16_ALPHA16, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_COMPRESSED_LUMINANCE_ALPHA, {GL_LUMINANCE_ALPHA, U, 8}},
-    {GL_INTENSITY, {GL_INTENSITY, U, 8}},
-    {GL_INTENSITY4, {GL_INTENSITY, U, 8}},
-    {GL_INTENSITY8, {GL_INTENSITY, U, 8}},
-    {GL_INTENSITY12, {GL_INTENSITY, U, 8}},
-    {GL_INTENSITY16, {GL_INTENSITY, U, 8}},
-    {GL_COMPRESSED_INTENSITY, {GL_INTENSITY, U, 8}},
-    {3, {GL_RGB, U, 8}},
-    {GL_RGB, {GL_RGB, U, 8}},
-    {GL_R3_G3_B2, {GL_RGB, U, 8}},
-    {GL_RGB4, {GL_RGB, U, 8}},
-    {GL_RGB5, {GL_RGB, U, 8}},
-    {GL_RGB8, {GL_RGB, U, 8}},
-    {GL_RGB10, {GL_RGB, U, 8}},
-    {GL_RGB12, {GL_RGB, U, 8}},
-    {GL_RGB16, {GL_RGB, U, 8}},
-    {GL_COMPRESSED_RGB, {GL_RGB, U, 8}},
-    {4, {GL_RGBA, U, 8}},
-    {GL_RGBA, {GL_RGBA, U, 8}},
-    {GL_RGBA2, {GL_RGBA, U, 8}},
-    {GL_RGBA4, {GL_RGBA, U, 8}},
-    {GL_RGB5_A1, {GL_RGBA, U, 8}},
-    {GL_RGBA8, {GL_RGBA, U, 8}},
-    {GL_RGB10_A2, {GL_RGBA, U, 8}},
-    {GL_RGBA12, {GL_RGBA, U, 8}},
-    {GL_RGBA16, {GL_RGBA, U, 8}},
-    {GL_COMPRESSED_RGBA, {GL_RGBA, U, 8}},
-    {GL_DEPTH_COMPONENT, {GL_DEPTH_COMPONENT, TexelCoding::kDepth24, 24}},
-    {GL_DEPTH_COMPONENT16, {GL_DEPTH_COMPONENT, TexelCoding::kDepth24, 24}},
-    {GL_DEPTH_COMPONENT24, {GL_DEPTH_COMPONENT, TexelCoding::kDepth24, 24}},
-    {GL_DEPTH_COMPONENT32, {GL_DEPTH_COMPONENT, TexelCoding::kDepth24, 24}},
+    {GL_ALPHA, fmt(GL_ALPHA, U, 8)},
+    {GL_ALPHA4, fmt(GL_ALPHA, U, 8)},
+    {GL_ALPHA8, fmt(GL_ALPHA, U, 8)},
+    {GL_ALPHA12, fmt(GL_ALPHA, U, 16)},
+    {GL_ALPHA16, fmt(GL_ALPHA, U, 16)},
+    {GL_COMPRESSED_ALPHA, fmt(GL_ALPHA, U, 8)},
+    {1, fmt(GL_LUMINANCE, U, 8)},
+    {GL_LUMINANCE, fmt(GL_LUMINANCE, U, 8)},
+    {GL_LUMINANCE4, fmt(GL_LUMINANCE, U, 8)},
+    {GL_LUMINANCE8, fmt(GL_LUMINANCE, U, 8)},
+    {GL_LUMINANCE12, fmt(GL_LUMINANCE, U, 16)},
+    {GL_LUMINANCE16, fmt(GL_LUMINANCE, U, 16)},
+    {GL_COMPRESSED_LUMINANCE, fmt(GL_LUMINANCE, U, 8)},
+    {2, fmt(GL_LUMINANCE_ALPHA, U, 8)},
+    {GL_LUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, U, 8)},
+    {GL_LUMINANCE4_ALPHA4, fmt(GL_LUMINANCE_ALPHA, U, 4, 0, 0, 4)},
+    {GL_LUMINANCE6_ALPHA2, fmt(GL_LUMINANCE_ALPHA, U, 8)},
+    {GL_LUMINANCE8_ALPHA8, fmt(GL_LUMINANCE_ALPHA, U, 8)},
+    {GL_LUMINANCE12_ALPHA4, fmt(GL_LUMINANCE_ALPHA, U, 16)},
+    {GL_LUMINANCE12_ALPHA12, fmt(GL_LUMINANCE_ALPHA, U, 16)},
+    {GL_LUMINANCE16_ALPHA16, fmt(GL_LUMINANCE_ALPHA, U, 16)},
+    {GL_COMPRESSED_LUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, U, 8)},
+    {GL_INTENSITY, fmt(GL_INTENSITY, U, 8)},
+    {GL_INTENSITY4, fmt(GL_INTENSITY, U, 8)},
+    {GL_INTENSITY8, fmt(GL_INTENSITY, U, 8)},
+    {GL_INTENSITY12, fmt(GL_INTENSITY, U, 16)},
+    {GL_INTENSITY16, fmt(GL_INTENSITY, U, 16)},
+    {GL_COMPRESSED_INTENSITY, fmt(GL_INTENSITY, U, 8)},
+    {3, fmt(GL_RGB, U, 8)},
+    {GL_RGB, fmt(GL_RGB, U, 8)},
+    {GL_R3_G3_B2, fmt(GL_RGB, U, 3, 3, 2, 0)},
+    {GL_RGB4, fmt(GL_RGB, U, 4)},
+    {GL_RGB5, fmt(GL_RGB, U, 5)},
+    {GL_RGB8, fmt(GL_RGB, U, 8)},
+    {GL_RGB10, fmt(GL_RGB, U, 10)},
+    {GL_RGB12, fmt(GL_RGB, U, 16)},
+    {GL_RGB16, fmt(GL_RGB, U, 16)},
+    {GL_COMPRESSED_RGB, fmt(GL_RGB, U, 8)},
+    {4, fmt(GL_RGBA, U, 8)},
+    {GL_RGBA, fmt(GL_RGBA, U, 8)},
+    {GL_RGBA2, fmt(GL_RGBA, U, 4)},
+    {GL_RGBA4, fmt(GL_RGBA, U, 4)},
+    {GL_RGB5_A1, fmt(GL_RGBA, U, 5, 5, 5, 1)},
+    {GL_RGBA8, fmt(GL_RGBA, U, 8)},
+    {GL_RGB10_A2, fmt(GL_RGBA, U, 10, 10, 10, 2)},
+    {GL_RGBA12, fmt(GL_RGBA, U, 16)},
+    {GL_RGBA16, fmt(GL_RGBA, U, 16)},
+    {GL_COMPRESSED_RGBA, fmt(GL_RGBA, U, 8)},
+    {GL_DEPTH_COMPONENT, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 24)},
+    {GL_DEPTH_COMPONENT16, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 16)},
+    {GL_DEPTH_COMPONENT24, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 24)},
+    {GL_DEPTH_COMPONENT32, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 32)},
     // ARB_texture_rg (the integer formats need EXT_texture_integer: not accepted)
-    {GL_RED, {GL_RED, U, 8}},
-    {GL_R8, {GL_RED, U, 8}},
-    {GL_R16, {GL_RED, U, 16}},
-    {GL_COMPRESSED_RED, {GL_RED, U, 8}},
-    {GL_RG, {GL_RG, U, 8}},
-    {GL_RG8, {GL_RG, U, 8}},
-    {GL_RG16, {GL_RG, U, 16}},
-    {GL_COMPRESSED_RG, {GL_RG, U, 8}},
-    {GL_R16F, {GL_RED, H, 16}},
-    {GL_R32F, {GL_RED, F, 32}},
-    {GL_RG16F, {GL_RG, H, 16}},
-    {GL_RG32F, {GL_RG, F, 32}},
+    {GL_RED, fmt(GL_RED, U, 8)},
+    {GL_R8, fmt(GL_RED, U, 8)},
+    {GL_R16, fmt(GL_RED, U, 16)},
+    {GL_COMPRESSED_RED, fmt(GL_RED, U, 8)},
+    {GL_RG, fmt(GL_RG, U, 8)},
+    {GL_RG8, fmt(GL_RG, U, 8)},
+    {GL_RG16, fmt(GL_RG, U, 16)},
+    {GL_COMPRESSED_RG, fmt(GL_RG, U, 8)},
+    {GL_R16F, fmt(GL_RED, H, 16)},
+    {GL_R32F, fmt(GL_RED, F, 32)},
+    {GL_RG16F, fmt(GL_RG, H, 16)},
+    {GL_RG32F, fmt(GL_RG, F, 32)},
     // ARB_texture_float
-    {GL_RGBA32F_ARB, {GL_RGBA, F, 32}},
-    {GL_RGB32F_ARB, {GL_RGB, F, 32}},
-    {GL_ALPHA32F_ARB, {GL_ALPHA, F, 32}},
-    {GL_INTENSITY32F_ARB, {GL_INTENSITY, F, 32}},
-    {GL_LUMINANCE32F_ARB, {GL_LUMINANCE, F, 32}},
-    {GL_LUMINANCE_ALPHA32F_ARB, {GL_LUMINANCE_ALPHA, F, 32}},
-    {GL_RGBA16F_ARB, {GL_RGBA, H, 16}},
-    {GL_RGB16F_ARB, {GL_RGB, H, 16}},
-    {GL_ALPHA16F_ARB, {GL_ALPHA, H, 16}},
-    {GL_INTENSITY16F_ARB, {GL_INTENSITY, H, 16}},
-    {GL_LUMINANCE16F_ARB, {GL_LUMINANCE, H, 16}},
-    {GL_LUMINANCE_ALPHA16F_ARB, {GL_LUMINANCE_ALPHA, H, 16}},
+    {GL_RGBA32F_ARB, fmt(GL_RGBA, F, 32)},
+    {GL_RGB32F_ARB, fmt(GL_RGB, F, 32)},
+    {GL_ALPHA32F_ARB, fmt(GL_ALPHA, F, 32)},
+    {GL_INTENSITY32F_ARB, fmt(GL_INTENSITY, F, 32)},
+    {GL_LUMINANCE32F_ARB, fmt(GL_LUMINANCE, F, 32)},
+    {GL_LUMINANCE_ALPHA32F_ARB, fmt(GL_LUMINANCE_ALPHA, F, 32)},
+    {GL_RGBA16F_ARB, fmt(GL_RGBA, H, 16)},
+    {GL_RGB16F_ARB, fmt(GL_RGB, H, 16)},
+    {GL_ALPHA16F_ARB, fmt(GL_ALPHA, H, 16)},
+    {GL_INTENSITY16F_ARB, fmt(GL_INTENSITY, H, 16)},
+    {GL_LUMINANCE16F_ARB, fmt(GL_LUMINANCE, H, 16)},
+    {GL_LUMINANCE_ALPHA16F_ARB, fmt(GL_LUMINANCE_ALPHA, H, 16)},
     // EXT_texture_snorm
-    {GL_RED_SNORM, {GL_RED, S, 8}},
-    {GL_R8_SNORM, {GL_RED, S, 8}},
-    {GL_R16_SNORM, {GL_RED, S, 16}},
-    {GL_RG_SNORM, {GL_RG, S, 8}},
-    {GL_RG8_SNORM, {GL_RG, S, 8}},
-    {GL_RG16_SNORM, {GL_RG, S, 16}},
-    {GL_RGB_SNORM, {GL_RGB, S, 8}},
-    {GL_RGB8_SNORM, {GL_RGB, S, 8}},
-    {GL_RGB16_SNORM, {GL_RGB, S, 16}},
-    {GL_RGBA_SNORM, {GL_RGBA, S, 8}},
-    {GL_RGBA8_SNORM, {GL_RGBA, S, 8}},
-    {GL_RGBA16_SNORM, {GL_RGBA, S, 16}},
-    {GL_ALPHA_SNORM, {GL_ALPHA, S, 8}},
-    {GL_ALPHA8_SNORM, {GL_ALPHA, S, 8}},
-    {GL_ALPHA16_SNORM, {GL_ALPHA, S, 16}},
-    {GL_LUMINANCE_SNORM, {GL_LUMINANCE, S, 8}},
-    {GL_LUMINANCE8_SNORM, {GL_LUMINANCE, S, 8}},
-    {GL_LUMINANCE16_SNORM, {GL_LUMINANCE, S, 16}},
-    {GL_LUMINANCE_ALPHA_SNORM, {GL_LUMINANCE_ALPHA, S, 8}},
-    {GL_LUMINANCE8_ALPHA8_SNORM, {GL_LUMINANCE_ALPHA, S, 8}},
-    {GL_LUMINANCE16_ALPHA16_SNORM, {GL_LUMINANCE_ALPHA, S, 16}},
-    {GL_INTENSITY_SNORM, {GL_INTENSITY, S, 8}},
-    {GL_INTENSITY8_SNORM, {GL_INTENSITY, S, 8}},
-    {GL_INTENSITY16_SNORM, {GL_INTENSITY, S, 16}},
+    {GL_RED_SNORM, fmt(GL_RED, S, 8)},
+    {GL_R8_SNORM, fmt(GL_RED, S, 8)},
+    {GL_R16_SNORM, fmt(GL_RED, S, 16)},
+    {GL_RG_SNORM, fmt(GL_RG, S, 8)},
+    {GL_RG8_SNORM, fmt(GL_RG, S, 8)},
+    {GL_RG16_SNORM, fmt(GL_RG, S, 16)},
+    {GL_RGB_SNORM, fmt(GL_RGB, S, 8)},
+    {GL_RGB8_SNORM, fmt(GL_RGB, S, 8)},
+    {GL_RGB16_SNORM, fmt(GL_RGB, S, 16)},
+    {GL_RGBA_SNORM, fmt(GL_RGBA, S, 8)},
+    {GL_RGBA8_SNORM, fmt(GL_RGBA, S, 8)},
+    {GL_RGBA16_SNORM, fmt(GL_RGBA, S, 16)},
+    {GL_ALPHA_SNORM, fmt(GL_ALPHA, S, 8)},
+    {GL_ALPHA8_SNORM, fmt(GL_ALPHA, S, 8)},
+    {GL_ALPHA16_SNORM, fmt(GL_ALPHA, S, 16)},
+    {GL_LUMINANCE_SNORM, fmt(GL_LUMINANCE, S, 8)},
+    {GL_LUMINANCE8_SNORM, fmt(GL_LUMINANCE, S, 8)},
+    {GL_LUMINANCE16_SNORM, fmt(GL_LUMINANCE, S, 16)},
+    {GL_LUMINANCE_ALPHA_SNORM, fmt(GL_LUMINANCE_ALPHA, S, 8)},
+    {GL_LUMINANCE8_ALPHA8_SNORM, fmt(GL_LUMINANCE_ALPHA, S, 8)},
+    {GL_LUMINANCE16_ALPHA16_SNORM, fmt(GL_LUMINANCE_ALPHA, S, 16)},
+    {GL_INTENSITY_SNORM, fmt(GL_INTENSITY, S, 8)},
+    {GL_INTENSITY8_SNORM, fmt(GL_INTENSITY, S, 8)},
+    {GL_INTENSITY16_SNORM, fmt(GL_INTENSITY, S, 16)},
     // EXT_texture_sRGB (the generic compressed names stored uncompressed)
-    {GL_SRGB, {GL_RGB, SRGB, 8}},
-    {GL_SRGB8, {GL_RGB, SRGB, 8}},
-    {GL_COMPRESSED_SRGB, {GL_RGB, SRGB, 8}},
-    {GL_SRGB_ALPHA, {GL_RGBA, SRGB, 8}},
-    {GL_SRGB8_ALPHA8, {GL_RGBA, SRGB, 8}},
-    {GL_COMPRESSED_SRGB_ALPHA, {GL_RGBA, SRGB, 8}},
-    {GL_SLUMINANCE, {GL_LUMINANCE, SRGB, 8}},
-    {GL_SLUMINANCE8, {GL_LUMINANCE, SRGB, 8}},
-    {GL_COMPRESSED_SLUMINANCE, {GL_LUMINANCE, SRGB, 8}},
-    {GL_SLUMINANCE_ALPHA, {GL_LUMINANCE_ALPHA, SRGB, 8}},
-    {GL_SLUMINANCE8_ALPHA8, {GL_LUMINANCE_ALPHA, SRGB, 8}},
-    {GL_COMPRESSED_SLUMINANCE_ALPHA, {GL_LUMINANCE_ALPHA, SRGB, 8}},
+    {GL_SRGB, fmt(GL_RGB, SRGB, 8)},
+    {GL_SRGB8, fmt(GL_RGB, SRGB, 8)},
+    {GL_COMPRESSED_SRGB, fmt(GL_RGB, SRGB, 8)},
+    {GL_SRGB_ALPHA, fmt(GL_RGBA, SRGB, 8)},
+    {GL_SRGB8_ALPHA8, fmt(GL_RGBA, SRGB, 8)},
+    {GL_COMPRESSED_SRGB_ALPHA, fmt(GL_RGBA, SRGB, 8)},
+    {GL_SLUMINANCE, fmt(GL_LUMINANCE, SRGB, 8)},
+    {GL_SLUMINANCE8, fmt(GL_LUMINANCE, SRGB, 8)},
+    {GL_COMPRESSED_SLUMINANCE, fmt(GL_LUMINANCE, SRGB, 8)},
+    {GL_SLUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, SRGB, 8)},
+    {GL_SLUMINANCE8_ALPHA8, fmt(GL_LUMINANCE_ALPHA, SRGB, 8)},
+    {GL_COMPRESSED_SLUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, SRGB, 8)},
     // EXT_texture_shared_exponent, EXT_packed_float, ARB_depth_buffer_float
-    {GL_RGB9_E5, {GL_RGB, TexelCoding::kSharedExp, 9}},
-    {GL_R11F_G11F_B10F, {GL_RGB, TexelCoding::kPackedFloat, 11}},
-    {GL_DEPTH_COMPONENT32F, {GL_DEPTH_COMPONENT, TexelCoding::kDepthFloat, 32}},
+    {GL_RGB9_E5, fmt(GL_RGB, TexelCoding::kSharedExp, 9)},
+    {GL_R11F_G11F_B10F, fmt(GL_RGB, TexelCoding::kPackedFloat, 11)},
+    {GL_DEPTH_COMPONENT32F, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthFloat, 32)},
 };
 
 float quantize_unorm(float v, int bits) {
+  if (bits == 0) return 0.0f;  // a component the format lacks (filled in from the base format)
   if (bits == 8) return std::round(clamp01(v) * 255.0f) / 255.0f;
-  const double max = double((1u << bits) - 1u);
+  const double max = std::ldexp(1.0, bits) - 1.0;
   return float(std::round(double(clamp01(v)) * max) / max);
 }
 
 float quantize_snorm(float v, int bits) {
-  if (!(v == v)) return 0.0f;
+  if (!(v == v) || bits == 0) return 0.0f;
   const double max = double((1u << (bits - 1)) - 1u);
   return float(std::max(std::round(std::clamp(double(v), -1.0, 1.0) * max) / max, -1.0));
 }
@@ -215,10 +228,19 @@ void store_texel(const TextureFormat& f, const float* in, float* out, TexelSourc
   float q[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   switch (f.coding) {
     case TexelCoding::kUnorm:
-      for (int k = 0; k < 4; ++k) q[k] = quantize_unorm(in[k], f.bits);
+      if (src == TexelSource::kClient && std::max({f.bits[0], f.bits[1], f.bits[2], f.bits[3]}) < 8) {
+        // Formats narrower than 8 bits are stored from the value rounded to
+        // 8 bits first, as Mesa converts client pixels to them through an
+        // RGBA8 row: RGB5 from GL_RGB/GL_FLOAT data is round(round(v * 255)
+        // * 31 / 255), not round(v * 31). GL_RGBA/GL_FLOAT data, and levels
+        // filtered from stored texels, are rounded once.
+        for (int k = 0; k < 4; ++k) q[k] = quantize_unorm(quantize_unorm(in[k], 8), f.bits[k]);
+      } else {
+        for (int k = 0; k < 4; ++k) q[k] = quantize_unorm(in[k], f.bits[k]);
+      }
       break;
     case TexelCoding::kSnorm:
-      for (int k = 0; k < 4; ++k) q[k] = quantize_snorm(in[k], f.bits);
+      for (int k = 0; k < 4; ++k) q[k] = quantize_snorm(in[k], f.bits[k]);
       break;
     case TexelCoding::kHalf:
       for (int k = 0; k < 4; ++k) q[k] = round_to_half(in[k]);
@@ -238,8 +260,8 @@ void store_texel(const TextureFormat& f, const float* in, float* out, TexelSourc
       unpack_r11g11b10f(pack_r11g11b10f(in), q);
       q[3] = 1.0f;
       break;
-    case TexelCoding::kDepth24: {
-      const float dz = float(std::round(double(clamp01(in[0])) * kDepthMax) / kDepthMax);
+    case TexelCoding::kDepthUnorm: {
+      const float dz = quantize_unorm(in[0], f.bits[0]);
       out[0] = out[1] = out[2] = out[3] = dz;
       return;
     }
@@ -332,7 +354,7 @@ int texture_component_bits(const TextureFormat& f, int c) {
     case TexelCoding::kSrgb: return 8;
     case TexelCoding::kSharedExp: return 9;
     case TexelCoding::kPackedFloat: return c == 2 ? 10 : 11;
-    default: return f.bits;
+    default: return f.bits[c == 3 ? 3 : c < 3 ? c : 0];
   }
 }
 
@@ -341,7 +363,7 @@ GLenum texture_component_type(const TextureFormat& f, int c) {
   switch (f.coding) {
     case TexelCoding::kUnorm:
     case TexelCoding::kSrgb:
-    case TexelCoding::kDepth24: return GL_UNSIGNED_NORMALIZED;
+    case TexelCoding::kDepthUnorm: return GL_UNSIGNED_NORMALIZED;
     case TexelCoding::kSnorm: return GL_SIGNED_NORMALIZED;
     default: return GL_FLOAT;
   }

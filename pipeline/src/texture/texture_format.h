@@ -30,14 +30,20 @@ enum class TexelCoding : uint8_t {
   kSrgb,         // 8-bit sRGB-encoded R, G, B (L); alpha 8-bit linear (EXT_texture_sRGB)
   kSharedExp,    // RGB9_E5 (EXT_texture_shared_exponent)
   kPackedFloat,  // R11F_G11F_B10F (EXT_packed_float)
-  kDepth24,      // depth in 24 bits (the DEPTH_COMPONENT formats of GL 1.4)
+  kDepthUnorm,   // depth as a bits-wide unsigned normalized value (the DEPTH_COMPONENT formats of GL 1.4)
   kDepthFloat,   // DEPTH_COMPONENT32F (ARB_depth_buffer_float): a float in [0, 1]
 };
 
 struct TextureFormat {
   GLenum base;  // base internal format
   TexelCoding coding;
-  uint8_t bits;  // kUnorm/kSnorm: bits per component; kHalf 16, kFloat 32 (the sizes queries report)
+  // Bits of each stored component, R G B A (luminance and intensity in R,
+  // depth in R): kUnorm/kSnorm/kDepthUnorm the width of the stored code,
+  // kHalf 16, kFloat 32 (the sizes glGetTexLevelParameter reports). The
+  // unsized and GL 1.x sized formats keep what Mesa's llvmpipe stores for
+  // them (RGB5 5 bits, RGB10_A2 10/10/10/2, ALPHA4 8, RGB12 16...), so that
+  // a trace recorded there samples the same texels here.
+  uint8_t bits[4];
 };
 
 // The format of an internal format given to glTexImage/glCopyTexImage, or
@@ -48,7 +54,10 @@ const TextureFormat* texture_format(GLenum internal_format);
 // framebuffer (components as encoded for the format: sRGB values are
 // decoded), or levels being filtered from stored texels (linear: sRGB values
 // are re-encoded before they are quantized).
-enum class TexelSource { kClient, kLinear };
+// kClientRgbaFloat: client GL_RGBA/GL_FLOAT pixels, which Mesa packs into
+// formats narrower than 8 bits directly (every other client format goes
+// through 8 bits first; see store_texel).
+enum class TexelSource { kClient, kClientRgbaFloat, kLinear };
 
 // The stored texel of an RGBA value: quantized as the format stores it and
 // expanded to the base format (missing components as table 3.20 gives them).

@@ -126,6 +126,10 @@ using namespace sgl;
 
 namespace {
 
+TexelSource client_texel_source(GLenum format, GLenum type) {
+  return format == GL_RGBA && type == GL_FLOAT ? TexelSource::kClientRgbaFloat : TexelSource::kClient;
+}
+
 // Validates a size of an image of the given border: any size up to the
 // limit (ARB_texture_non_power_of_two; GL 1.5 without it asks 2^k + 2*border).
 bool valid_size(int v, int border, int max) { return v >= 0 && v <= max + 2 * border && (v == 0 || v >= 2 * border); }
@@ -203,7 +207,8 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
     std::vector<float> tmp(n * 4);
     unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
     if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
-    for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], TexelSource::kClient);
+    const TexelSource src = client_texel_source(format, type);
+    for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], src);
   }
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
@@ -241,11 +246,12 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   std::vector<float> tmp(n * 4);
   unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
   if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
+  const TexelSource src = client_texel_source(format, type);
   for (int k = 0; k < d; ++k)
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
         float* dst = const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz + k));
-        store_texel(fmt, &tmp[((size_t(k) * h + j) * w + i) * 4], dst, TexelSource::kClient);
+        store_texel(fmt, &tmp[((size_t(k) * h + j) * w + i) * 4], dst, src);
       }
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
