@@ -104,7 +104,9 @@ int cmd_replay(int argc, char** argv) {
   app.add_flag("--verify", verify,
                "compare the trace's recorded readbacks (glReadPixels, snapshots) with the backend's; "
                "last line: readbacks: N verified, M differed");
-  app.add_flag("--benchmark", benchmark, "time the replay (no readbacks, no dumps)");
+  app.add_flag("--benchmark", benchmark,
+               "time the replay (no readbacks, no dumps); prints the first frame's seconds and the fps of the "
+               "frames after it, then the total: replayed N frames, C calls in S s: ...");
   app.add_flag("--check-errors", check_errors, "check glGetError after every call to name the call raising an error");
   if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
 
@@ -255,6 +257,17 @@ int cmd_replay(int argc, char** argv) {
       rc = kExitUsage;
     }
   };
+  // --benchmark: every frame's work is finished before its time is read
+  // (glFinish at the first frame's end and at the last), since neither
+  // backend's swap waits for its rasterizer. The first frame is timed
+  // apart: context creation and llvmpipe's shader compilation land there.
+  void (*finish)() = nullptr;
+  auto finish_work = [&] {
+    if (!benchmark) return;
+    if (!finish) finish = reinterpret_cast<void (*)()>(backend->get_proc_address("glFinish"));
+    if (finish) finish();
+  };
+  double first_frame_seconds = -1;
   auto next_dump_call = dump_calls.begin();
   for (;;) {
     uint64_t limit = next_dump_call != dump_calls.end() ? *next_dump_call : replay::kNoLimit;
@@ -274,6 +287,10 @@ int cmd_replay(int argc, char** argv) {
       continue;
     }
     uint64_t frame = replayer.frame_count() - 1;
+    if (benchmark && frame == 0) {
+      finish_work();
+      first_frame_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
     save_frame(frame);
     if (dump && frames.contains(frame)) {
       replay::Buffers b;
@@ -291,6 +308,7 @@ int cmd_replay(int argc, char** argv) {
       break;
     }
   }
+  finish_work();
   double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   progress.clear();
   if (saver_open) {
@@ -342,6 +360,15 @@ int cmd_replay(int argc, char** argv) {
                  replayer.call_count());
   if (benchmark) {
     uint64_t f = replayer.frame_count(), c = replayer.call_count();
+    // Start-up and steady state on one line before the total (whose line
+    // stays last: scripts read "replayed N frames, C calls in S s:").
+    if (first_frame_seconds >= 0) {
+      double rest = std::max(seconds - first_frame_seconds, 0.0);
+      if (f > 1)
+        std::printf("first frame %.4f s; steady state %" PRIu64 " frames in %.4f s: %.1f fps\n", first_frame_seconds,
+                    f - 1, rest, rest > 0 ? (f - 1) / rest : 0.0);
+      else std::printf("first frame %.4f s; steady state: no frames after the first\n", first_frame_seconds);
+    }
     std::printf("replayed %" PRIu64 " frames, %" PRIu64 " calls in %.4f s: %.1f fps, %.1f ns/call\n", f, c, seconds,
                 seconds > 0 ? f / seconds : 0.0, c ? seconds * 1e9 / c : 0.0);
   }

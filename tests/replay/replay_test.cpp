@@ -383,6 +383,25 @@ TEST_P(ReplayBackend, FramesRangeAndBenchmark) {
   EXPECT_EQ(last_line(bench.out).rfind("replayed 3 frames, ", 0), 0u) << bench.out;
   EXPECT_NE(bench.out.find(" fps, "), std::string::npos);
   EXPECT_NE(bench.out.find(" ns/call"), std::string::npos);
+  // Start-up apart from steady state, on the line before the total: the
+  // first frame's seconds, then the other two frames' seconds and fps.
+  std::string lines = bench.out.substr(0, bench.out.rfind("replayed 3 frames, "));
+  std::string startup = last_line(lines);
+  double first = -1, rest = -1, fps = -1;
+  unsigned long frames = 0;
+  ASSERT_EQ(std::sscanf(startup.c_str(), "first frame %lf s; steady state %lu frames in %lf s: %lf fps", &first,
+                        &frames, &rest, &fps),
+            4)
+      << bench.out;
+  EXPECT_EQ(frames, 2u);
+  EXPECT_GE(first, 0.0);
+  EXPECT_GE(rest, 0.0);
+  EXPECT_GE(fps, 0.0);
+  // One frame: a first frame and no steady state.
+  Outcome one = run_gltape("replay " + path + " --backend " + GetParam() + " --benchmark --frames 0-0");
+  ASSERT_EQ(one.rc, 0) << one.out << one.err;
+  EXPECT_EQ(last_line(one.out).rfind("replayed 1 frames, ", 0), 0u) << one.out;
+  EXPECT_NE(one.out.find("; steady state: no frames after the first\n"), std::string::npos) << one.out;
 }
 
 TEST_P(ReplayBackend, DamagedTraceReplaysUpToTheDamageThenExit3) {
