@@ -183,6 +183,30 @@ TEST(TextureFormats, NarrowSizedFormatsKeepMesasWidths) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// Client integers wider than the code are converted as Mesa does: signed
+// ones shifted right, unsigned ones rounded in integers; floats rounded to
+// even in float arithmetic.
+TEST(TextureFormats, SignedNormalizedCodesOfWiderClientIntegers) {
+  SoftContext c;
+  make_texture();
+  auto code_of = [](GLenum type, const void* v) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8_SNORM, 1, 1, 0, GL_RED, type, v);
+    return int(std::lround(get_float(1)[0] * 127.0f));
+  };
+  const int16_t s511 = 511, s_minus1 = -1, s_minus257 = -257;
+  EXPECT_EQ(code_of(GL_SHORT, &s511), 1);  // 511 >> 8; round(511 / 32767 * 127) would be 2
+  EXPECT_EQ(code_of(GL_SHORT, &s_minus1), -1);
+  EXPECT_EQ(code_of(GL_SHORT, &s_minus257), -2);
+  const int32_t i_minus1 = -1, i_top = 0x00FFFFFF;
+  EXPECT_EQ(code_of(GL_INT, &i_minus1), -1);
+  EXPECT_EQ(code_of(GL_INT, &i_top), 0);
+  const uint32_t u_half = 0x7FFFFFFFu;  // (x * 127 + 2^31 - 1) / (2^32 - 1) = 63.99
+  EXPECT_EQ(code_of(GL_UNSIGNED_INT, &u_half), 63);
+  const float f_tie = 1.5f / 127.0f;  // 1.5 in float arithmetic: to even
+  EXPECT_EQ(code_of(GL_FLOAT, &f_tie), 2);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST(TextureFormats, SignedNormalizedStoreMinusOneToOne) {
   SoftContext c;
   make_texture();

@@ -360,7 +360,10 @@ size_t pixel_row_bytes(const PixelStore& ps, int w, GLenum format, GLenum type) 
   return (s * n * l + a - 1) / a * a;
 }
 
-void unpack_pixels(const ClientImage& im, const void* data, int stride, float* out) {
+namespace {
+
+template <typename Out>
+void unpack_pixels_to(const ClientImage& im, const void* data, int stride, Out* out) {
   const PixelStore& ps = im.store;
   const Addressing a = addressing(im);
   const uint8_t* base = static_cast<const uint8_t*>(data) + a.first;
@@ -376,15 +379,15 @@ void unpack_pixels(const ClientImage& im, const void* data, int stride, float* o
     for (int y = 0; y < im.height; ++y) {
       const uint8_t* row = base + size_t(z) * a.image + size_t(y) * a.row;
       for (int x = 0; x < im.width; ++x) {
-        float* o = out + ((size_t(z) * im.height + y) * im.width + x) * stride;
+        Out* o = out + ((size_t(z) * im.height + y) * im.width + x) * stride;
         if (stride == 4) {
-          o[0] = o[1] = o[2] = 0.0f;
-          o[3] = 1.0f;
+          o[0] = o[1] = o[2] = Out(0);
+          o[3] = Out(1);
         }
         if (im.type == GL_BITMAP) {
           const int bit = ps.skip_pixels + x;
           const uint8_t m = ps.lsb_first ? uint8_t(1u << (bit % 8)) : uint8_t(0x80u >> (bit % 8));
-          o[0] = (row[bit / 8] & m) ? 1.0f : 0.0f;
+          o[0] = (row[bit / 8] & m) ? Out(1) : Out(0);
           continue;
         }
         const uint8_t* g = row + size_t(x) * a.group;
@@ -406,15 +409,25 @@ void unpack_pixels(const ClientImage& im, const void* data, int stride, float* o
             comp[k] = element_value(im.type, read_word(g + k * s, s, ps.swap_bytes), normalized);
         }
         if (!color) {
-          o[0] = float(comp[0]);
+          o[0] = Out(comp[0]);
           continue;
         }
         for (int k = 0; k < n; ++k) {
-          if (slots[k] < 0) o[0] = o[1] = o[2] = float(comp[k]);
-          else o[slots[k]] = float(comp[k]);
+          if (slots[k] < 0) o[0] = o[1] = o[2] = Out(comp[k]);
+          else o[slots[k]] = Out(comp[k]);
         }
       }
     }
+}
+
+}  // namespace
+
+void unpack_pixels(const ClientImage& im, const void* data, int stride, float* out) {
+  unpack_pixels_to(im, data, stride, out);
+}
+
+void unpack_pixels(const ClientImage& im, const void* data, int stride, double* out) {
+  unpack_pixels_to(im, data, stride, out);
 }
 
 void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFrom lum, void* data, ColorClamp clamp) {

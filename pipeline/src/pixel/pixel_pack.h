@@ -44,6 +44,9 @@ struct ClientImage {
 // formats (COLOR_INDEX, STENCIL_INDEX, GL_BITMAP too) the integer index, in
 // the group's first float (the rest of a 4-float group: 0, 0, 1).
 void unpack_pixels(const ClientImage& im, const void* data, int stride, float* out);
+// The same in doubles: every integer element of the client's 32-bit types
+// is kept exactly (c / (2^32 - 1) in a float is not).
+void unpack_pixels(const ClientImage& im, const void* data, int stride, double* out);
 
 // How a colour group becomes the L of LUMINANCE/LUMINANCE_ALPHA when packing:
 // glReadPixels sums R + G + B (clamped, GL 2.1 4.3.2 "Conversion to L");

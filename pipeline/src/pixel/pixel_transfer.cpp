@@ -102,6 +102,13 @@ void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color)
     for (float& c : img->v) c = clamp01(c);
 }
 
+bool color_transfer_is_identity(const Context* ctx) {
+  const PixelTransferState& t = ctx->pixel_mode.transfer;
+  for (int k = 0; k < 4; ++k)
+    if (t.scale[k] != 1.0f || t.bias[k] != 0.0f) return false;
+  return !t.map_color;
+}
+
 void apply_color_transfer(const Context* ctx, float* rgba, size_t n) {
   const PixelTransferState& t = ctx->pixel_mode.transfer;
   for (size_t i = 0; i < n; ++i) {

@@ -48,5 +48,8 @@ void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color)
 // uploads and glCopyTex* (GL 1.5 3.8.1 applies the pixel transfer of 3.6.5
 // to texture images too).
 void apply_color_transfer(const Context* ctx, float* rgba, size_t n);
+// Whether apply_color_transfer leaves every colour as it is (scale 1, bias 0,
+// no colour map).
+bool color_transfer_is_identity(const Context* ctx);
 
 }  // namespace sgl

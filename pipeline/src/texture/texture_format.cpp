@@ -308,6 +308,49 @@ void store_texel(const TextureFormat& f, const float* in, float* out, TexelSourc
   }
 }
 
+namespace {
+
+// The value of the bits-wide snorm code Mesa stores for component v of a
+// client group of `type`.
+float snorm_from_client(double v, GLenum type, int bits) {
+  if (bits == 0) return 0.0f;
+  const int64_t dmax = (int64_t(1) << (bits - 1)) - 1;
+  int sbits = 0;
+  bool is_signed = false;
+  switch (type) {
+    case GL_BYTE: is_signed = true; [[fallthrough]];
+    case GL_UNSIGNED_BYTE: sbits = 8; break;
+    case GL_SHORT: is_signed = true; [[fallthrough]];
+    case GL_UNSIGNED_SHORT: sbits = 16; break;
+    case GL_INT: is_signed = true; [[fallthrough]];
+    case GL_UNSIGNED_INT: sbits = 32; break;
+    default: break;
+  }
+  int64_t code;
+  if (is_signed && sbits > bits) {
+    const int64_t smax = (int64_t(1) << (sbits - 1)) - 1;
+    code = std::llround(v * double(smax)) >> (sbits - bits);  // arithmetic: -1 stays -1
+  } else if (!is_signed && sbits > bits - 1) {
+    const int64_t smax = (int64_t(1) << sbits) - 1, c = std::llround(v * double(smax));
+    code = (c * dmax + (smax >> 1)) / smax;
+  } else if (sbits == 0) {
+    // float, half and packed types: clamped, multiplied and rounded to even in float
+    if (!(v == v)) return 0.0f;
+    code = std::lrint(std::clamp(float(v), -1.0f, 1.0f) * float(dmax));
+  } else {
+    return quantize_snorm(float(v), bits);  // a narrower integer: rounded as any value
+  }
+  return float(std::max(double(code) / double(dmax), -1.0));
+}
+
+}  // namespace
+
+void store_snorm_texel_from_client(const TextureFormat& f, const double* in, GLenum type, float* out) {
+  float q[4];
+  for (int k = 0; k < 4; ++k) q[k] = snorm_from_client(in[k], type, f.bits[k]);
+  store_texel(TextureFormat{f.base, TexelCoding::kFloat, {32, 32, 32, 32}}, q, out, TexelSource::kClient);
+}
+
 void texel_to_client(const TextureFormat& f, const float* s, float* o) {
   switch (f.base) {
     case GL_ALPHA:

@@ -63,6 +63,13 @@ enum class TexelSource { kClient, kClientRgbaFloat, kLinear };
 // expanded to the base format (missing components as table 3.20 gives them).
 void store_texel(const TextureFormat& f, const float* rgba, float* texel, TexelSource src);
 
+// The stored texel of a client RGBA group of `type` (unpacked to doubles,
+// no pixel transfer) in a signed normalized format, as Mesa converts client
+// integers to those codes: a wider signed integer is shifted right (GL_SHORT
+// 0x1FF -> 8-bit code 1, not round(511 / 32767 * 127) = 2), a wider unsigned
+// one rounded in integers, a float rounded to even in float arithmetic.
+void store_snorm_texel_from_client(const TextureFormat& f, const double* rgba, GLenum type, float* texel);
+
 // The RGBA a texel gives glGetTexImage (GL 3.0 table 6.1: L and I in R,
 // missing G/B 0 and A 1), sRGB components encoded again.
 void texel_to_client(const TextureFormat& f, const float* texel, float* rgba);

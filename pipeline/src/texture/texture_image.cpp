@@ -204,11 +204,18 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   im.internal_format = GLenum(internal_format);
   im.base_format = base;
   if (pixels && n) {
-    std::vector<float> tmp(n * 4);
-    unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
-    if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
-    const TexelSource src = client_texel_source(format, type);
-    for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], src);
+    const ClientImage client{ctx->pixel_store.unpack, w, h, d, format, type};
+    if (fmt->coding == TexelCoding::kSnorm && color_transfer_is_identity(ctx)) {
+      std::vector<double> tmp(n * 4);
+      unpack_pixels(client, pixels, 4, tmp.data());
+      for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(*fmt, &tmp[i * 4], type, &im.texels[i * 4]);
+    } else {
+      std::vector<float> tmp(n * 4);
+      unpack_pixels(client, pixels, 4, tmp.data());
+      if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
+      const TexelSource src = client_texel_source(format, type);
+      for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], src);
+    }
   }
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
@@ -243,16 +250,22 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   size_t n = size_t(w) * h * d;
   if (n == 0 || !pixels) return;
   const TextureFormat& fmt = *texture_format(im.internal_format);
-  std::vector<float> tmp(n * 4);
-  unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
-  if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
-  const TexelSource src = client_texel_source(format, type);
-  for (int k = 0; k < d; ++k)
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        float* dst = const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz + k));
-        store_texel(fmt, &tmp[((size_t(k) * h + j) * w + i) * 4], dst, src);
-      }
+  const ClientImage client{ctx->pixel_store.unpack, w, h, d, format, type};
+  auto texel_at = [&](size_t i) {
+    const size_t x = i % size_t(w), y = i / size_t(w) % size_t(h), z = i / (size_t(w) * size_t(h));
+    return const_cast<float*>(im.texel(xo + b + int(x), yo + by + int(y), zo + bz + int(z)));
+  };
+  if (fmt.coding == TexelCoding::kSnorm && color_transfer_is_identity(ctx)) {
+    std::vector<double> tmp(n * 4);
+    unpack_pixels(client, pixels, 4, tmp.data());
+    for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(fmt, &tmp[i * 4], type, texel_at(i));
+  } else {
+    std::vector<float> tmp(n * 4);
+    unpack_pixels(client, pixels, 4, tmp.data());
+    if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
+    const TexelSource src = client_texel_source(format, type);
+    for (size_t i = 0; i < n; ++i) store_texel(fmt, &tmp[i * 4], texel_at(i), src);
+  }
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }

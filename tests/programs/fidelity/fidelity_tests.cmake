@@ -9,4 +9,4 @@ gltape_fidelity_test(map-buffer-range SOFT_DEFECT "14 of 4096 pixels of its text
 gltape_fidelity_test(arrays-clipped SOFT_DEFECT "3-pixel-wide lines: 7-9 pixels differ from llvmpipe's (issue 23)")
 gltape_fidelity_test(depth-stencil SOFT_DEFECT "EXT_packed_depth_stencil pixel transfers (issue 23)")
 gltape_fidelity_test(glsl-quad SOFT_DEFECT "GLSL is not implemented by our pipeline")
-gltape_fidelity_test(texture-narrow-formats)
+gltape_fidelity_test(texture-rounding)
