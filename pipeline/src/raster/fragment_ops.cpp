@@ -2,6 +2,7 @@
 #include "raster/raster_queue.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "main/shader_state.h"
@@ -201,8 +202,18 @@ uint8_t logic_op(GLenum op, uint8_t s, uint8_t d) {
   }
 }
 
+// constant-initialized: the divisions are done by the compiler, correctly
+// rounded as the machine's are
+static constexpr std::array<float, 256> unorm8_to_float() {
+  std::array<float, 256> v{};
+  for (int i = 0; i < 256; ++i) v[i] = float(i) / 255.0f;
+  return v;
+}
+const std::array<float, 256> kUnorm8ToFloat = unorm8_to_float();
+
 void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out, bool dst_alpha) {
-  float d[4] = {px[0] / 255.0f, px[1] / 255.0f, px[2] / 255.0f, dst_alpha ? px[3] / 255.0f : 1.0f};
+  float d[4] = {kUnorm8ToFloat[px[0]], kUnorm8ToFloat[px[1]], kUnorm8ToFloat[px[2]],
+                dst_alpha ? kUnorm8ToFloat[px[3]] : 1.0f};
   const float* cc = cb.blend_color.v;
   for (int k = 0; k < 3; ++k) {
     float r = blend_equation(cb.blend_eq_rgb, s[k], blend_factor_rgb(cb.blend_src_rgb, s, d, cc, k), d[k],

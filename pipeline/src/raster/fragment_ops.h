@@ -3,6 +3,7 @@
 // blending, dithering (the identity here: we never dither), logic op,
 // colour mask, then the write to each draw buffer.
 #pragma once
+#include <array>
 #include <cstdint>
 
 #include "main/context.h"
@@ -90,6 +91,14 @@ inline bool blend_is_over(const ColorBufferState& cb) {
          cb.blend_eq_a == GL_FUNC_ADD;
 }
 
+// i / 255.0f for every 8-bit value i: the stored component as blending
+// reads it (the same float the division gives).
+extern const std::array<float, 256> kUnorm8ToFloat;
+// blend_pixel for blend_is_over(cb), in place: the same operations
+// (s * a + d * (1 - a), then float_to_u8) without the per-pixel choice of
+// factors and equations.
+__attribute__((always_inline)) inline void blend_pixel_over(const float* s, uint8_t* px, bool dst_alpha);
+
 // Exposed for unit tests.
 uint8_t stencil_op(GLenum op, uint8_t value, uint8_t ref);
 // The stencil write of a fragment: op's result under the write mask.
@@ -126,6 +135,16 @@ inline uint32_t depth_to_u24(double z) {
   if (!(z > 0.0)) return 0;  // NaN too
   if (z >= 1.0) return kDepthMax;
   return static_cast<uint32_t>(z * kDepthMax + 0.5);
+}
+
+__attribute__((always_inline)) inline void blend_pixel_over(const float* s, uint8_t* px, bool dst_alpha) {
+  const float sa = s[3], da = dst_alpha ? kUnorm8ToFloat[px[3]] : 1.0f, f = 1.0f - sa;
+  const float r = s[0] * sa + kUnorm8ToFloat[px[0]] * f, g = s[1] * sa + kUnorm8ToFloat[px[1]] * f,
+              b = s[2] * sa + kUnorm8ToFloat[px[2]] * f, a = s[3] * sa + da * f;
+  px[0] = float_to_u8(r);
+  px[1] = float_to_u8(g);
+  px[2] = float_to_u8(b);
+  px[3] = float_to_u8(a);
 }
 
 }  // namespace sgl

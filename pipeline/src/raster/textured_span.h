@@ -30,6 +30,13 @@ struct TexRead {
   double nx[4], ny[4];  // interpolate_triangle_extras' Nx, Ny: the screen derivatives' terms
   GLenum base;          // texture_env_base_format
   double ta[4], tb[4], tc[4];
+  // texture_lod's and sample_texture's constants (lod only)
+  float size_w, size_h;  // the base level's interior width and height
+  float bias;            // the object's and the environment's lod bias, clamped
+  float min_lod, max_lod;
+  float switch_over;  // 3.8.9's c
+  GLenum min_filter, mag_filter;
+  int max_level;  // q of 3.8.10
 };
 
 // sample_level(obj, 0, level, LINEAR or NEAREST, s, t, ...) for a 2D colour
@@ -60,6 +67,91 @@ __attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, 
       return vec4(p[0], p[1], p[2], p[3]);
     }
     return sample_level(*r.obj, 0, r.level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
+  }
+}
+
+// out + w * q for the four components, or out where w is 0 (the texel
+// skipped: sample_level's sums), in one vector.
+typedef float TexelVector __attribute__((vector_size(16)));
+__attribute__((always_inline)) inline TexelVector add_weighted_texel(TexelVector out, float w, const float* q) {
+  TexelVector v;
+  __builtin_memcpy(&v, q, sizeof v);
+  const TexelVector sum = out + w * v;
+  return w == 0.0f ? out : sum;
+}
+
+// sample_level(obj, 0, level, LINEAR or NEAREST, s, t, ...) for a 2D colour
+// texture at any level: the interior case inline, the rest through sample_level.
+__attribute__((always_inline)) inline Vec4 sample_2d_level(const TexRead& r, int level, bool linear, float s, float t) {
+  const TextureImage& im = r.obj->image[0][level];
+  const int b = im.border, w = im.width - 2 * b, h = im.height - 2 * b;
+  if (linear) {
+    int i0, i1, j0, j1;
+    float a, bb;
+    wrap_linear(r.wrap_s, s, w, &i0, &i1, &a);
+    wrap_linear(r.wrap_t, t, h, &j0, &j1, &bb);
+    if (unsigned(i0) < unsigned(w) && unsigned(i1) < unsigned(w) && unsigned(j0) < unsigned(h) &&
+        unsigned(j1) < unsigned(h)) {
+      const float* row0 = im.texel(b, j0 + b, 0);
+      const float* row1 = im.texel(b, j1 + b, 0);
+      TexelVector out = {0.0f, 0.0f, 0.0f, 0.0f};
+      out = add_weighted_texel(out, (1.0f - a) * (1.0f - bb), row0 + 4 * i0);
+      out = add_weighted_texel(out, a * (1.0f - bb), row0 + 4 * i1);
+      out = add_weighted_texel(out, (1.0f - a) * bb, row1 + 4 * i0);
+      out = add_weighted_texel(out, a * bb, row1 + 4 * i1);
+      return vec4(out[0], out[1], out[2], out[3]);
+    }
+    return sample_level(*r.obj, 0, level, GL_LINEAR, s, t, 0.0f, 2, false, 0.0f);
+  }
+  const int i = wrap_nearest(r.wrap_s, s, w), j = wrap_nearest(r.wrap_t, t, h);
+  if (unsigned(i) < unsigned(w) && unsigned(j) < unsigned(h)) {
+    const float* p = im.texel(i + b, j + b, 0);
+    return vec4(p[0], p[1], p[2], p[3]);
+  }
+  return sample_level(*r.obj, 0, level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
+}
+
+// texture_lod(obj, kTex2D, d, env bias) with the triangle's constants.
+__attribute__((always_inline)) inline float lod_2d(const TexRead& r, const float d[6]) {
+  float lx = 0.0f, ly = 0.0f;
+  const float ux0 = d[0] * r.size_w, uy0 = d[3] * r.size_w;
+  lx += ux0 * ux0;
+  ly += uy0 * uy0;
+  const float ux1 = d[1] * r.size_h, uy1 = d[4] * r.size_h;
+  lx += ux1 * ux1;
+  ly += uy1 * uy1;
+  const float rho2 = std::max(lx, ly);
+  float lambda = rho2 > 0.0f ? 0.5f * std::log2(rho2) : -1000.0f;
+  lambda += r.bias;
+  return std::clamp(lambda, r.min_lod, r.max_lod);
+}
+
+// sample_texture(obj, kTex2D, s, t, 0, lambda) for a colour texture without
+// swizzle (what textured_rows_eligible lets through).
+__attribute__((always_inline)) inline Vec4 sample_2d_mipmapped(const TexRead& r, float s, float t, float lambda) {
+  if (!(lambda == lambda)) lambda = 0.0f;
+  const int base = r.level, q = r.max_level;
+  if (lambda <= r.switch_over) return sample_2d_level(r, base, r.mag_filter == GL_LINEAR, s, t);
+  switch (r.min_filter) {
+    case GL_NEAREST:
+    case GL_LINEAR: return sample_2d_level(r, base, r.min_filter == GL_LINEAR, s, t);
+    case GL_NEAREST_MIPMAP_NEAREST:
+    case GL_LINEAR_MIPMAP_NEAREST: {
+      int lvl = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
+      lvl = std::min(lvl, q);
+      return sample_2d_level(r, lvl, r.min_filter == GL_LINEAR_MIPMAP_NEAREST, s, t);
+    }
+    default: {  // *_MIPMAP_LINEAR
+      const bool linear = r.min_filter != GL_NEAREST_MIPMAP_LINEAR;
+      if (base + lambda >= float(q)) return sample_2d_level(r, q, linear, s, t);
+      const int d1 = base + int(std::floor(lambda));
+      const float frac = lambda - std::floor(lambda);
+      const Vec4 t1 = sample_2d_level(r, d1, linear, s, t);
+      const Vec4 t2 = sample_2d_level(r, d1 + 1, linear, s, t);
+      Vec4 out;
+      for (int k = 0; k < 4; ++k) out[k] = (1.0f - frac) * t1[k] + frac * t2[k];
+      return out;
+    }
   }
 }
 
@@ -108,6 +200,19 @@ __attribute__((always_inline)) inline void setup_tex_tri(const GeneralTri& g, Te
     r.linear = obj.params.mag_filter == GL_LINEAR;
     r.lod = fs.lod_units & (1u << u);
     r.base = texture_env_base_format(obj);
+    const TextureParams& p = obj.params;
+    r.size_w = float(r.w);
+    r.size_h = float(r.h);
+    r.bias = std::clamp(p.lod_bias + g.env[u].lod_bias, -kMaxTextureLodBias, kMaxTextureLodBias);
+    r.min_lod = p.min_lod;
+    r.max_lod = p.max_lod;
+    r.min_filter = p.min_filter;
+    r.mag_filter = p.mag_filter;
+    r.switch_over = (p.mag_filter == GL_LINEAR &&
+                     (p.min_filter == GL_NEAREST_MIPMAP_NEAREST || p.min_filter == GL_NEAREST_MIPMAP_LINEAR))
+                        ? 0.5f
+                        : 0.0f;
+    r.max_level = obj.max_level_used;
     for (int k = 0; k < 4; ++k) {
       r.ta[k] = A.texcoord[u][k];
       r.tb[k] = B.texcoord[u][k] - r.ta[k];
@@ -150,6 +255,7 @@ __attribute__((always_inline)) inline void textured_row(const GeneralTri& g, con
   const RasterVertex& C = *s.v[2];
   const ColorBufferState& cb = g.cb;
   const bool dst_alpha = fs.buffers[0]->alpha;  // blend_pixel's destination alpha
+  const bool blend_over = cb.blend && blend_is_over(cb);
   const StencilFace& sf = *t.sf;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
   for (int x = xa; x < xb; ++x, e0 += st0, e1 += st1, e2 += st2) {
@@ -206,8 +312,7 @@ __attribute__((always_inline)) inline void textured_row(const GeneralTri& g, con
             d[3 + k] = float((r.ny[k] * nq - N[k] * r.ny[3]) * inv2);
           }
         }
-        const float lambda = texture_lod(*r.obj, kTex2D, d, g.env[r.unit].lod_bias);
-        unit_tex[r.unit] = sample_texture(*r.obj, kTex2D, tc0 / q, tc1 / q, 0.0f, lambda);
+        unit_tex[r.unit] = sample_2d_mipmapped(r, tc0 / q, tc1 / q, lod_2d(r, d));
       }
       Vec4 c = primary;
       for (int n = 0; n < t.nunits; ++n) {
@@ -241,7 +346,9 @@ __attribute__((always_inline)) inline void textured_row(const GeneralTri& g, con
     if (t.stencil_on) stencil_write(sp, sf.zpass, t.sref, sf.write_mask);
     if (!t.alpha_first) c = shade();
     uint8_t* px = crow + 4 * size_t(x);
-    if (cb.blend) {
+    if (blend_over) {
+      blend_pixel_over(c.v, px, dst_alpha);
+    } else if (cb.blend) {
       blend_pixel(cb, c.v, px, px, dst_alpha);
     } else {
       for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
