@@ -126,6 +126,15 @@ using namespace sgl;
 
 namespace {
 
+// The unpack state a dims-dimensional image command reads client memory
+// with: GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES apply to 3D images
+// only (GL 2.1 3.8.1), a 1D or 2D image ignores them.
+PixelStore image_unpack_store(const Context* ctx, int dims) {
+  PixelStore ps = ctx->pixel_store.unpack;
+  if (dims < 3) ps.image_height = ps.skip_images = 0;
+  return ps;
+}
+
 TexelSource client_texel_source(GLenum format, GLenum type) {
   return format == GL_RGBA && type == GL_FLOAT ? TexelSource::kClientRgbaFloat : TexelSource::kClient;
 }
@@ -204,7 +213,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   im.internal_format = GLenum(internal_format);
   im.base_format = base;
   if (pixels && n) {
-    const ClientImage client{ctx->pixel_store.unpack, w, h, d, format, type};
+    const ClientImage client{image_unpack_store(ctx, dims), w, h, d, format, type};
     if (fmt->coding == TexelCoding::kSnorm && color_transfer_is_identity(ctx)) {
       std::vector<double> tmp(n * 4);
       unpack_pixels(client, pixels, 4, tmp.data());
@@ -250,7 +259,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   size_t n = size_t(w) * h * d;
   if (n == 0 || !pixels) return;
   const TextureFormat& fmt = *texture_format(im.internal_format);
-  const ClientImage client{ctx->pixel_store.unpack, w, h, d, format, type};
+  const ClientImage client{image_unpack_store(ctx, dims), w, h, d, format, type};
   auto texel_at = [&](size_t i) {
     const size_t x = i % size_t(w), y = i / size_t(w) % size_t(h), z = i / (size_t(w) * size_t(h));
     return const_cast<float*>(im.texel(xo + b + int(x), yo + by + int(y), zo + bz + int(z)));
@@ -368,10 +377,11 @@ struct ListImage {
   std::vector<float> rgba;
   GLenum format, type;
 };
-bool list_image(Context* ctx, int w, int h, int d, GLenum format, GLenum type, const void* pixels, ListImage* out) {
+bool list_image(Context* ctx, int dims, int w, int h, int d, GLenum format, GLenum type, const void* pixels,
+                ListImage* out) {
   if (check_format_type(format, type) != GL_NO_ERROR || !pixels || w <= 0 || h <= 0 || d <= 0) return false;
   std::vector<float> tmp(size_t(w) * h * d * 4);
-  unpack_pixels(ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels, 4, tmp.data());
+  unpack_pixels(ClientImage{image_unpack_store(ctx, dims), w, h, d, format, type}, pixels, 4, tmp.data());
   if (format == GL_DEPTH_COMPONENT) {
     out->rgba.resize(size_t(w) * h * d);
     for (size_t i = 0; i < out->rgba.size(); ++i) out->rgba[i] = tmp[i * 4];
@@ -399,18 +409,18 @@ void with_tight_unpack(Context* ctx, F fn) {
 
 // A texture image command's pixels: the client pointer, or with a pixel
 // unpack buffer bound the offset into it (false: GL_INVALID_OPERATION).
-bool texture_source(int w, int h, int d, GLenum format, GLenum type, const GLvoid** pixels) {
+bool texture_source(int dims, int w, int h, int d, GLenum format, GLenum type, const GLvoid** pixels) {
   Context* ctx = current_context();
   if (!ctx || !ctx->buffer_objects.pixel_unpack_buffer) return true;
-  return unpack_source(ctx, ClientImage{ctx->pixel_store.unpack, w, h, d, format, type}, pixels);
+  return unpack_source(ctx, ClientImage{image_unpack_store(ctx, dims), w, h, d, format, type}, pixels);
 }
 
-#define SGL_DLIST_IMAGE(w, h, d, format, type, pixels, call_with_img)                     \
+#define SGL_DLIST_IMAGE(dims, w, h, d, format, type, pixels, call_with_img)               \
   do {                                                                                    \
     ::sgl::Context* dl_ctx_ = ::sgl::current_context();                                   \
     if (dl_ctx_ && ::sgl::dlist_active(dl_ctx_)) {                                        \
       ListImage img_;                                                                     \
-      bool ok_ = list_image(dl_ctx_, w, h, d, format, type, pixels, &img_);               \
+      bool ok_ = list_image(dl_ctx_, dims, w, h, d, format, type, pixels, &img_);         \
       if (!ok_) {                                                                         \
         img_.format = format;                                                             \
         img_.type = type;                                                                 \
@@ -432,8 +442,8 @@ extern "C" {
 
 void glTexImage1D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLint border, GLenum format, GLenum type,
                   const GLvoid* pixels) {
-  if (!texture_source(w, 1, 1, format, type, &pixels)) return;
-  SGL_DLIST_IMAGE(w, 1, 1, format, type, pixels, glTexImage1D(target, level, ifmt, w, border, fmt_, typ_, px_));
+  if (!texture_source(1, w, 1, 1, format, type, &pixels)) return;
+  SGL_DLIST_IMAGE(1, w, 1, 1, format, type, pixels, glTexImage1D(target, level, ifmt, w, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 1, target, level, ifmt, w, 1, 1, border, format, type, pixels);
 }
@@ -444,36 +454,38 @@ void glTexImage2D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, 
     tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
     return;
   }
-  if (!texture_source(w, h, 1, format, type, &pixels)) return;
-  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels, glTexImage2D(target, level, ifmt, w, h, border, fmt_, typ_, px_));
+  if (!texture_source(2, w, h, 1, format, type, &pixels)) return;
+  SGL_DLIST_IMAGE(2, w, h, 1, format, type, pixels, glTexImage2D(target, level, ifmt, w, h, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 2, target, level, ifmt, w, h, 1, border, format, type, pixels);
 }
 void glTexImage3D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format,
                   GLenum type, const GLvoid* pixels) {
-  if (!texture_source(w, h, d, format, type, &pixels)) return;
-  SGL_DLIST_IMAGE(w, h, d, format, type, pixels, glTexImage3D(target, level, ifmt, w, h, d, border, fmt_, typ_, px_));
+  if (!texture_source(3, w, h, d, format, type, &pixels)) return;
+  SGL_DLIST_IMAGE(3, w, h, d, format, type, pixels,
+                  glTexImage3D(target, level, ifmt, w, h, d, border, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_image(ctx, 3, target, level, ifmt, w, h, d, border, format, type, pixels);
 }
 void glTexSubImage1D(GLenum target, GLint level, GLint xo, GLsizei w, GLenum format, GLenum type,
                      const GLvoid* pixels) {
-  if (!texture_source(w, 1, 1, format, type, &pixels)) return;
-  SGL_DLIST_IMAGE(w, 1, 1, format, type, pixels, glTexSubImage1D(target, level, xo, w, fmt_, typ_, px_));
+  if (!texture_source(1, w, 1, 1, format, type, &pixels)) return;
+  SGL_DLIST_IMAGE(1, w, 1, 1, format, type, pixels, glTexSubImage1D(target, level, xo, w, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 1, target, level, xo, 0, 0, w, 1, 1, format, type, pixels);
 }
 void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLenum type,
                      const GLvoid* pixels) {
-  if (!texture_source(w, h, 1, format, type, &pixels)) return;
-  SGL_DLIST_IMAGE(w, h, 1, format, type, pixels, glTexSubImage2D(target, level, xo, yo, w, h, fmt_, typ_, px_));
+  if (!texture_source(2, w, h, 1, format, type, &pixels)) return;
+  SGL_DLIST_IMAGE(2, w, h, 1, format, type, pixels, glTexSubImage2D(target, level, xo, yo, w, h, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 2, target, level, xo, yo, 0, w, h, 1, format, type, pixels);
 }
 void glTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d,
                      GLenum format, GLenum type, const GLvoid* pixels) {
-  if (!texture_source(w, h, d, format, type, &pixels)) return;
-  SGL_DLIST_IMAGE(w, h, d, format, type, pixels, glTexSubImage3D(target, level, xo, yo, zo, w, h, d, fmt_, typ_, px_));
+  if (!texture_source(3, w, h, d, format, type, &pixels)) return;
+  SGL_DLIST_IMAGE(3, w, h, d, format, type, pixels,
+                  glTexSubImage3D(target, level, xo, yo, zo, w, h, d, fmt_, typ_, px_));
   SGL_GET_CTX();
   tex_sub_image(ctx, 3, target, level, xo, yo, zo, w, h, d, format, type, pixels);
 }
@@ -522,7 +534,9 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   size_t n = size_t(im.width) * im.height * im.depth;
   std::vector<float> rgba(n * 4);
   for (size_t i = 0; i < n; ++i) texel_to_client(fmt, &im.texels[i * 4], &rgba[i * 4]);
-  const ClientImage dest{ctx->pixel_store.pack, im.width, im.height, im.depth, format, type};
+  PixelStore pack = ctx->pixel_store.pack;  // image height and skip images: 3D textures only
+  if (target != GL_TEXTURE_3D) pack.image_height = pack.skip_images = 0;
+  const ClientImage dest{pack, im.width, im.height, im.depth, format, type};
   if (!pack_destination(ctx, dest, &pixels) || !pixels) return;
   // float and signed textures keep their range: each type saturates as it converts
   pack_pixels(dest, rgba.data(), 4, LuminanceFrom::kRed, pixels, ColorClamp::kByType);

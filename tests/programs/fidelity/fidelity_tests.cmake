@@ -10,3 +10,5 @@ gltape_fidelity_test(arrays-clipped SOFT_DEFECT "3-pixel-wide lines: 7-9 pixels 
 gltape_fidelity_test(depth-stencil SOFT_DEFECT "EXT_packed_depth_stencil pixel transfers (issue 23)")
 gltape_fidelity_test(glsl-quad SOFT_DEFECT "GLSL is not implemented by our pipeline")
 gltape_fidelity_test(texture-rounding)
+gltape_fidelity_test(unpack-skip-images-2d)
+gltape_fidelity_test(color-material-tracking)
