@@ -103,6 +103,9 @@ void set_material(Context* ctx, GLenum face, GLenum pname, const float* p, bool 
       default: SGL_ERROR(GL_INVALID_ENUM, );
     }
   }
+  // While GL_COLOR_MATERIAL is enabled the properties it names track the
+  // current colour (GL 2.1 2.14.3): a glMaterial of one of them is overridden.
+  apply_color_material(ctx);
 }
 
 template <typename T>
