@@ -114,7 +114,7 @@ HOOKS = {
 
 INT_KINDS = ('i8', 'i16', 'i32', 'i64')
 UINT_KINDS = ('bool', 'u8', 'u16', 'u32', 'u64', 'enum', 'bitfield', 'handle', 'opaque')
-OUTPUT_RULES = ('fixed', 'param', 'pname', 'pack_image', 'pixel_map')
+OUTPUT_RULES = ('fixed', 'param', 'pname', 'pack_image', 'pixel_map', 'tex_image')
 
 
 def scalar_put(kind, expr):
@@ -143,6 +143,8 @@ def byte_count(fn, p):
     r = p.size_rule
     if r == 'pixel_map':
         return 'gltape::capture::pixel_map_count(%s) * %d' % (a[0], es)
+    if r == 'tex_image':
+        return 'gltape::capture::tex_image_bytes(%s, %s, %s, %s)' % tuple(a)
     if r == 'attribs_glx':
         return 'gltape::capture::attribs_glx_bytes(%s, %s)' % (p.name, 'true' if fn.name == 'glXChooseVisual' else 'false')
     if r == 'attribs_egl':

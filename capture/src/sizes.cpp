@@ -27,6 +27,37 @@ size_t pixel_map_count(uint32_t map) {
   return n > 0 ? static_cast<size_t>(n) : 0;
 }
 
+size_t tex_image_bytes(uint32_t target, int32_t level, uint32_t format, uint32_t type) {
+  if (!t_thread.ctx || level < 0 || level > 31) return 0;
+  switch (target) {
+    case GL_TEXTURE_1D:
+    case GL_TEXTURE_2D:
+    case GL_TEXTURE_3D:
+    case GL_TEXTURE_RECTANGLE_ARB:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_X:
+    case GL_TEXTURE_CUBE_MAP_NEGATIVE_X:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Y:
+    case GL_TEXTURE_CUBE_MAP_NEGATIVE_Y:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Z:
+    case GL_TEXTURE_CUBE_MAP_NEGATIVE_Z:
+    case GL_TEXTURE_1D_ARRAY_EXT:
+    case GL_TEXTURE_2D_ARRAY_EXT: break;
+    default: return 0;  // an invalid target: the call raised GL_INVALID_ENUM and wrote nothing
+  }
+  const size_t fn = static_cast<size_t>(api::Fn::glGetTexLevelParameteriv);
+  void* p = real_at(fn);
+  if (!p) p = resolve_real(fn);
+  auto level_param = reinterpret_cast<void (*)(GLenum, GLint, GLenum, GLint*)>(p);
+  if (!level_param) return 0;
+  GLint w = 0, h = 0, d = 0;
+  level_param(target, level, GL_TEXTURE_WIDTH, &w);
+  level_param(target, level, GL_TEXTURE_HEIGHT, &h);
+  level_param(target, level, GL_TEXTURE_DEPTH, &d);
+  if (w <= 0 || h <= 0) return 0;
+  const bool three_d = target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY_EXT;
+  return image_bytes(pack_state(), format, type, w, h, d > 0 ? d : 1, three_d);
+}
+
 size_t attribs_glx_bytes(const int* list, bool choose_visual) {
   if (!list) return 0;
   size_t i = 0;

@@ -1,6 +1,7 @@
 // Byte counts of pointer parameters, one function per size rule of
 // format/gen/param_sizes.txt. They read the GL state the shim tracks (pixel
-// store, buffer bindings); none of them calls GL except pixel_map_count.
+// store, buffer bindings); none of them calls GL except pixel_map_count and
+// tex_image_bytes (queries that change no state).
 #pragma once
 
 #include <cstddef>
@@ -28,6 +29,10 @@ using glsizes::map1_count;
 using glsizes::map2_count;
 using glsizes::type_size;
 size_t pixel_map_count(uint32_t map);
+// The bytes glGetTexImage wrote: the level's width, height and depth (asked
+// of GL after the call) under the pack state; 0 for a level or target that
+// does not exist.
+size_t tex_image_bytes(uint32_t target, int32_t level, uint32_t format, uint32_t type);
 size_t attribs_glx_bytes(const int* list, bool choose_visual);
 size_t attribs_egl_bytes(const int32_t* list);
 size_t attribs_egl_bytes(const intptr_t* list);

@@ -16,7 +16,7 @@ RULE_CXX = {
     'pack_image': 'PackImage', 'bitmap': 'Bitmap', 'call_lists': 'CallLists', 'map1': 'Map1',
     'map2': 'Map2', 'indices': 'Indices', 'multi_indices': 'MultiIndices',
     'client_array': 'ClientArray', 'attribs_glx': 'AttribsGlx', 'attribs_egl': 'AttribsEgl',
-    'pixel_map': 'PixelMap', 'not_recorded': 'NotRecorded', 'unknown': 'Unknown',
+    'pixel_map': 'PixelMap', 'tex_image': 'TexImage', 'not_recorded': 'NotRecorded', 'unknown': 'Unknown',
     'shader_source': 'ShaderSource',
 }
 

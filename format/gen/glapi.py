@@ -436,8 +436,9 @@ def reads_unpack_buffer(fn, p):
 
 def writes_pack_buffer(fn, p):
     """Whether output array p of fn goes to the pixel pack buffer while one
-    is bound (glReadPixels, glGetPixelMap*): its pointer is then an offset."""
-    return p.output and p.size_rule in ('pack_image', 'pixel_map')
+    is bound (glReadPixels, glGetPixelMap*, glGetTexImage): its pointer is then
+    an offset."""
+    return p.output and p.size_rule in ('pack_image', 'pixel_map', 'tex_image')
 
 
 def size_expr(fn, p, helpers, unpack, count, arg=lambda name: name, pack=None, pname=None):

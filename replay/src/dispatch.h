@@ -82,6 +82,10 @@ class DispatchHooks {
   virtual void unrecorded(const trace::Call& c, uint32_t param) = 0;
   virtual void report(const trace::Call& c, const char* what) = 0;
   virtual void read_pixels(const trace::Call& c) = 0;
+  // glGetTexImage of a level of width x height texels (one image): dispatched
+  // and its texels compared with the recorded ones; false when its format
+  // and type are not compared (the caller dispatches it).
+  virtual bool get_tex_image(const trace::Call& c, int width, int height) = 0;
   virtual void feedback_buffer(const trace::Call& c, bool select) = 0;
 };
 

@@ -275,6 +275,8 @@ struct Replayer::Impl final : DispatchHooks {
     GLsizei w = 0, h = 0;
     GLenum format = 0, type = 0;
     PackLayout layout;
+    uint32_t param = 6;  // the pointer parameter whose Output record holds the recorded pixels
+    std::string what;    // as results name it: "glReadPixels 0,0 8x8 GL_RGBA/GL_UNSIGNED_BYTE"
   } pending_read;
   std::vector<uint8_t> read_scratch;
 
@@ -1118,17 +1120,12 @@ struct Replayer::Impl final : DispatchHooks {
       on_query_output(rec);
       return;
     }
-    if (pending_read.active && rec.param_index == 6 && rec.data.tag == trace::Value::Tag::Data) {
+    if (pending_read.active && rec.param_index == pending_read.param && rec.data.tag == trace::Value::Tag::Data) {
       pending_read.active = false;
       ReadbackResult r;
       r.call = pending_read.call;
       r.frame = frames;
-      char what[160];
-      const char* fname = api::enum_name(pending_read.format, "PixelFormat");
-      const char* tname = api::enum_name(pending_read.type, "PixelType");
-      std::snprintf(what, sizeof what, "glReadPixels %d,%d %dx%d %s/%s", pending_read.x, pending_read.y, pending_read.w,
-                    pending_read.h, fname ? fname : "?", tname ? tname : "?");
-      r.what = what;
+      r.what = pending_read.what;
       PixelTolerance tol{options.color_tolerance, options.depth_tolerance};
       compare_packed(pending_read.layout, rec.data.data, rec.data.size, read_scratch.data(), read_scratch.size(),
                      pending_read.format, pending_read.type, tol, &r);
@@ -1169,9 +1166,57 @@ struct Replayer::Impl final : DispatchHooks {
       report(c, "format/type not compared by --verify");
       return;
     }
+    char what[160];
+    const char* fname = api::enum_name(p.format, "PixelFormat");
+    const char* tname = api::enum_name(p.type, "PixelType");
+    std::snprintf(what, sizeof what, "glReadPixels %d,%d %dx%d %s/%s", p.x, p.y, p.w, p.h, fname ? fname : "?",
+                  tname ? tname : "?");
+    p.what = what;
     read_scratch.assign(p.layout.total_bytes, 0);
     rp(p.x, p.y, p.w, p.h, p.format, p.type, read_scratch.data());
     p.active = true;
+  }
+
+  // glGetTexImage under --verify (special_glGetTexImage sized the level): the
+  // backend's texels into scratch, compared with the call's Output record as
+  // a glReadPixels of width x height.
+  bool get_tex_image(const trace::Call& c, int width, int height) override {
+    auto get = reinterpret_cast<void (*)(GLenum, GLint, GLenum, GLenum, void*)>(d.procs[F(glGetTexImage)]);
+    auto gi = reinterpret_cast<void (*)(GLenum, GLint*)>(d.procs[F(glGetIntegerv)]);
+    if (!gi) gi = reinterpret_cast<void (*)(GLenum, GLint*)>(backend.get_proc_address("glGetIntegerv"));
+    if (!get || !gi) return false;
+    const GLenum target = static_cast<GLenum>(c.args[0].u);
+    const GLint level = static_cast<GLint>(c.args[1].i);
+    PendingRead& p = pending_read;
+    p = {};
+    p.call = c.number;
+    p.w = width;
+    p.h = height;
+    p.format = static_cast<GLenum>(c.args[2].u);
+    p.type = static_cast<GLenum>(c.args[3].u);
+    p.param = 4;
+    GLint align = 4, row_length = 0, skip_rows = 0, skip_pixels = 0;
+    gi(GL_PACK_ALIGNMENT, &align);
+    gi(GL_PACK_ROW_LENGTH, &row_length);
+    gi(GL_PACK_SKIP_ROWS, &skip_rows);
+    gi(GL_PACK_SKIP_PIXELS, &skip_pixels);
+    if (!pack_layout(p.format, p.type, p.w, p.h, align, row_length, skip_rows, skip_pixels, &p.layout) ||
+        p.layout.total_bytes > kMaxCallBytes) {
+      p = {};
+      report(c, "format/type not compared by --verify");
+      return false;
+    }
+    char what[160];
+    const char* tgt = api::enum_name(target, "TextureTarget");
+    const char* fname = api::enum_name(p.format, "PixelFormat");
+    const char* tname = api::enum_name(p.type, "PixelType");
+    std::snprintf(what, sizeof what, "glGetTexImage %s level %d %dx%d %s/%s", tgt ? tgt : "?", level, p.w, p.h,
+                  fname ? fname : "?", tname ? tname : "?");
+    p.what = what;
+    read_scratch.assign(p.layout.total_bytes, 0);
+    get(target, level, p.format, p.type, read_scratch.data());
+    p.active = true;
+    return true;
   }
 
   void feedback_buffer(const trace::Call& c, bool select) override {

@@ -326,10 +326,11 @@ void special_glGetAttribLocation(Dispatch& d, const trace::Call& c) {
 
 // glGetTexImage (dispatched under --verify, like the other queries): the
 // destination is sized from the backend's own image of that level under its
-// pack state; the capture does not record the texels, so nothing is
-// compared, but the call raises the errors it raised (inside glBegin/glEnd,
-// a level that does not exist...). With a pixel pack buffer bound the
-// address is an offset into it.
+// pack state, and the call raises the errors it raised (inside glBegin/
+// glEnd, a level that does not exist...). The capture records the texels the
+// program got (capture/README.md): a level of one image (1D, 2D, a cube
+// face) is compared with them as glReadPixels is; 3D and array levels are
+// not. With a pixel pack buffer bound the address is an offset into it.
 void special_glGetTexImage(Dispatch& d, const trace::Call& c) {
   auto get_tex_image = proc<void (*)(GLenum, GLint, GLenum, GLenum, void*)>(d, F(glGetTexImage));
   const GLenum target = static_cast<GLenum>(c.args[0].u), format = static_cast<GLenum>(c.args[2].u),
@@ -358,6 +359,9 @@ void special_glGetTexImage(Dispatch& d, const trace::Call& c) {
     get(GL_PACK_SKIP_IMAGES, &ps.skip_images);
   }
   const bool three_d = target == GL_TEXTURE_3D;
+  if (!three_d && target != GL_TEXTURE_2D_ARRAY_EXT && target != GL_TEXTURE_1D_ARRAY_EXT && w > 0 && h > 0 &&
+      depth <= 1 && d.hooks->get_tex_image(c, w, h))
+    return;
   const size_t bytes = w > 0 && h > 0 ? glsizes::image_bytes(ps, format, type, w, h, std::max(depth, 1), three_d) : 0;
   get_tex_image(target, level, format, type, d.out(4, bytes));
 }

@@ -42,28 +42,34 @@ endforeach()
 # program records each: framebuffer configs, float and packed readbacks,
 # queries, mapped buffers...), captured under xvfb-run on Mesa and replayed
 # with --verify --check-errors on soft and osmesa. Programs register here:
-#   gltape_fidelity_test(NAME [SOFT_DEFECT "what soft lacks"] [PROGRAM ARGS...])
+#   gltape_fidelity_test(NAME [SOFT_DEFECT "what soft lacks"] [READBACKS N] [PROGRAM ARGS...])
 # (the program is built in tests/programs as prog-fidelity-NAME). SOFT_DEFECT
 # marks the soft test as failing for a defect of our pipeline (pipeline/,
 # not the replay): it must fail until that is fixed, then the mark goes.
+# READBACKS: the number of readbacks the replay must verify (what the capture
+# must have recorded).
 function(gltape_fidelity_test name)
   if(NOT TARGET gltape-capture)
     return()
   endif()
-  cmake_parse_arguments(F "" "SOFT_DEFECT" "" ${ARGN})
+  cmake_parse_arguments(F "" "SOFT_DEFECT;READBACKS" "" ${ARGN})
+  set(env "ASAN_OPTIONS=detect_leaks=0")
+  if(F_READBACKS)
+    list(APPEND env "FIDELITY_READBACKS=${F_READBACKS}")
+  endif()
   foreach(backend soft osmesa)
     add_test(NAME replay.fidelity.${name}.${backend}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_test.sh $<TARGET_FILE:gltape>
               ${CMAKE_BINARY_DIR}/tests/programs/prog-fidelity-${name} ${backend} ${F_UNPARSED_ARGUMENTS})
     set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES
       LABELS "replay;fidelity" SKIP_RETURN_CODE 77 TIMEOUT 180 RESOURCE_LOCK xvfb
-      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+      ENVIRONMENT "${env}")
     if(backend STREQUAL soft AND F_SOFT_DEFECT)
       # fidelity_test.sh inverts pass and fail but keeps a skip a skip
       # (WILL_FAIL would turn a skipped capture into a failure)
       set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES
         LABELS "replay;fidelity;soft-defect"
-        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;FIDELITY_EXPECT_FAIL=${F_SOFT_DEFECT}")
+        ENVIRONMENT "${env};FIDELITY_EXPECT_FAIL=${F_SOFT_DEFECT}")
     endif()
   endforeach()
 endfunction()

@@ -8,6 +8,8 @@
 # (extra `gltape capture` options, e.g. "--frames 2").
 # Exit 77 (skipped) without xvfb-run, when the capture cannot run, or when
 # the backend is not available here.
+# FIDELITY_READBACKS=N: the replay must verify exactly N readbacks (glReadPixels
+# and glGetTexImage results the capture recorded).
 # FIDELITY_EXPECT_FAIL=REASON (a defect of our pipeline, SOFT_DEFECT in
 # tests/replay/CMakeLists.txt): a failure passes, a pass fails (the defect
 # is fixed: drop the mark), and a skip stays a skip.
@@ -37,6 +39,10 @@ echo "$out"
 if [ $rc -eq 2 ] && echo "$out" | grep -q "backend"; then echo "backend $BACKEND not available: skipped"; exit 77; fi
 echo "$out" | grep -q "not faithful" && { echo "FAIL: not faithful on $BACKEND"; exit 1; }
 echo "$out" | grep -Eq "^readbacks: [0-9]+ verified, 0 differed$" || { echo "FAIL: readbacks differ on $BACKEND"; exit 1; }
+if [ -n "${FIDELITY_READBACKS:-}" ]; then
+  echo "$out" | grep -Eq "^readbacks: ${FIDELITY_READBACKS} verified," ||
+    { echo "FAIL: not ${FIDELITY_READBACKS} readbacks verified on $BACKEND"; exit 1; }
+fi
 if echo "$out" | grep -Eq "^queries: "; then
   echo "$out" | grep -Eq "^queries: [0-9]+ verified, 0 differed$" || { echo "FAIL: queries differ on $BACKEND"; exit 1; }
 fi

@@ -325,6 +325,53 @@ TEST_P(ReplayBackend, VerifyKeepsARefusedQuerysErrorFromTheProgramsOwn) {
   }
 }
 
+// glGetTexImage: the texels the program got (the capture's Output record)
+// are compared under --verify as a glReadPixels is, under the pack state.
+TEST_P(ReplayBackend, VerifyComparesGetTexImageTexels) {
+  auto write = [](const std::string& path, uint8_t altered_texel) {
+    test::SynthWriter s;
+    using W = test::SynthWriter;
+    ASSERT_TRUE(s.open(path));
+    trace::FramebufferConfig cfg;
+    s.w.context(1, 0, cfg);
+    s.w.make_current(1, 100, 16, 16);
+    uint8_t texels[4 * 3 * 4];  // 4x3 RGBA
+    for (size_t i = 0; i < sizeof texels; ++i) texels[i] = uint8_t(i * 19 + 5);
+    const uint32_t tex = 3;
+    s.call(test::Fn::glGenTextures, {W::i(1), W::arr(nullptr, 0)});
+    s.w.output(1, &tex, 4);
+    s.call(test::Fn::glBindTexture, {W::u(GL_TEXTURE_2D), W::u(tex)});
+    s.call(test::Fn::glPixelStorei, {W::u(GL_UNPACK_ALIGNMENT), W::i(1)});
+    s.call(test::Fn::glTexImage2D, {W::u(GL_TEXTURE_2D), W::i(0), W::i(GL_RGBA8), W::i(4), W::i(3), W::i(0),
+                                    W::u(GL_RGBA), W::u(GL_UNSIGNED_BYTE), W::arr(texels, sizeof texels)});
+    // read back as GL_RGB rows padded to 4 bytes (4 * 3 = 12: no padding) and
+    // with a row length of 5 pixels: 15-byte rows padded to 16
+    s.call(test::Fn::glPixelStorei, {W::u(GL_PACK_ROW_LENGTH), W::i(5)});
+    std::vector<uint8_t> back(16 * 2 + 12, 0);
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 4; ++x)
+        for (int k = 0; k < 3; ++k) back[size_t(y) * 16 + size_t(x) * 3 + size_t(k)] = texels[(y * 4 + x) * 4 + k];
+    back[16 + 3 * 2 + 1] ^= altered_texel;
+    s.call(test::Fn::glGetTexImage,
+           {W::u(GL_TEXTURE_2D), W::i(0), W::u(GL_RGB), W::u(GL_UNSIGNED_BYTE), W::arr(nullptr, 0)});
+    s.w.output(4, back.data(), back.size());
+    s.w.frame_end(1, 16, 16);
+    std::string e;
+    ASSERT_TRUE(s.w.close(&e)) << e;
+  };
+  std::string good = tmp(GetParam() + "-get-tex-image.gltape"), bad = tmp(GetParam() + "-get-tex-image-altered.gltape");
+  write(good, 0);
+  write(bad, 64);
+  Outcome ok = run_gltape("replay " + good + " --backend " + GetParam() + " --verify");
+  EXPECT_EQ(ok.rc, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("readbacks: 1 verified, 0 differed\n"), std::string::npos) << ok.out;
+  Outcome no = run_gltape("replay " + bad + " --backend " + GetParam() + " --verify");
+  EXPECT_EQ(no.rc, 1) << no.out << no.err;
+  EXPECT_NE(no.out.find("glGetTexImage GL_TEXTURE_2D level 0 4x3 GL_RGB/GL_UNSIGNED_BYTE: 1 of 12 pixels differ"),
+            std::string::npos)
+      << no.out;
+}
+
 TEST_P(ReplayBackend, DumpWritesImagesEqualToTheBackendsBuffers) {
   std::string path = tmp(GetParam() + "-dump.gltape");
   test::write_synthetic_trace(path, {});

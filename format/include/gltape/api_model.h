@@ -57,6 +57,7 @@ enum class SizeRule : uint8_t {
   AttribsGlx,
   AttribsEgl,
   PixelMap,
+  TexImage,  // glGetTexImage: a texture level under the pack state (its size asked of GL)
   NotRecorded,
   Unknown,
   ShaderSource,  // glShaderSource: the strings one after another

@@ -8,8 +8,8 @@
  *   uploaded from GL_RGB/GL_FLOAT, GL_RGBA/GL_FLOAT and GL_RGBA/
  *   GL_UNSIGNED_SHORT values between the codes of those widths;
  * - the 8-bit signed normalized formats from GL_SHORT, GL_INT,
- *   GL_UNSIGNED_INT and GL_FLOAT values (no -32768 or -2^31, whose code is
- *   implementation-defined).
+ *   GL_UNSIGNED_INT and GL_FLOAT values (none that Mesa stores as the code
+ *   -128, which another implementation may store as -127: both are -1).
  * Each 8x8 image's component sizes are queried, it is read back with
  * glGetTexImage as GL_FLOAT and drawn on a quad (GL_REPLACE, NEAREST) read
  * back with glReadPixels. A replay that stores these formats at other
@@ -45,7 +45,7 @@ static void fill(void) {
     const float v = (float)((i * 37) % 251) / 250.0f + 0.0013f * (float)(i % 3);
     rgba[i] = v > 1.0f ? 1.0f : v;
     us[i] = (unsigned short)((i * 4099 + 77) % 65536);
-    ss[i] = (short)((i * 2311) % 65535 - 32767);                            /* -32767..32767 */
+    ss[i] = (short)((i * 2311) % 65280 - 32512); /* -32512..32767: above the shorts Mesa stores as code -128 */
     si[i] = (int)(((unsigned)i * 2654435761u) >> 1) - 0x3FFFFFFF * (i % 2); /* both signs */
     ui[i] = (unsigned)i * 2654435761u;
     sf[i] = ((float)(i % 64) - 31.5f) / 31.0f + (float)(i % 5) * 0.5f / 127.0f; /* ties of 127ths */
