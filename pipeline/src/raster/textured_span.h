@@ -243,115 +243,166 @@ __attribute__((always_inline)) inline void setup_tex_tri(const GeneralTri& g, Te
   t->alpha_first = g.cb.alpha_test;
 }
 
+// What textured_row interpolates for four consecutive pixels of a row (x
+// to x + 3), in vectors of four lanes: per lane the scalar operations of
+// barycentrics, the depth plane, interpolate_triangle_extras' weights and
+// coordinates and the derivatives of s/q and t/q, in the same order (the
+// same bits; pixels past the span's end are computed and not read).
+typedef double Doubles4 __attribute__((vector_size(32)));
+typedef float Floats4 __attribute__((vector_size(16)));
+struct PixelTerms4 {
+  Doubles4 z;
+  Floats4 p1, p2;                   // the primary colour's weights (smooth shading)
+  Floats4 tc[kMaxTextureUnits][3];  // s, t, q of each read unit (by TexRead index)
+  Floats4 d[kMaxTextureUnits][4];   // d(s/q)/dx, d(t/q)/dx, d(s/q)/dy, d(t/q)/dy (lod units)
+  Floats4 fog;                      // the fog coordinate
+};
+
+__attribute__((always_inline)) inline Floats4 to_floats(Doubles4 v) { return __builtin_convertvector(v, Floats4); }
+
+__attribute__((always_inline)) inline void pixel_terms4(const GeneralTri& g, const TexTri& t, int x, int y, int64_t e0,
+                                                        int64_t e1, int64_t e2, int64_t st0, int64_t st1, int64_t st2,
+                                                        PixelTerms4* o) {
+  const TriangleSetup& s = *g.s;
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  const Doubles4 px = Doubles4{double(x), double(x + 1), double(x + 2), double(x + 3)} + 0.5;
+  Doubles4 l0, l1, l2;
+  if (s.z_plane) {
+    const double py = y + 0.5;
+    l1 = s.l1a + s.l1x * px + s.l1y * py;
+    l2 = s.l2a + s.l2x * px + s.l2y * py;
+    l0 = 1.0 - l1 - l2;
+    o->z = s.z0 + s.dzdx * (px - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
+  } else {
+    l0 = Doubles4{double(e0), double(e0 + st0), double(e0 + 2 * st0), double(e0 + 3 * st0)} * t.inv_area;
+    l1 = Doubles4{double(e1), double(e1 + st1), double(e1 + 2 * st1), double(e1 + 3 * st1)} * t.inv_area;
+    l2 = Doubles4{double(e2), double(e2 + st2), double(e2 + 2 * st2), double(e2 + 3 * st2)} * t.inv_area;
+    o->z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+  }
+  const Doubles4 w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+  if (!s.flat) {
+    const Doubles4 inv = 1.0 / (w0 + w1 + w2);
+    o->p1 = to_floats(w1 * inv);
+    o->p2 = to_floats(w2 * inv);
+  }
+  Doubles4 W = Doubles4{0.0, 0.0, 0.0, 0.0};
+  W += w0;
+  W += w1;
+  W += w2;
+  const Doubles4 invW = W != 0.0 ? 1.0 / W : Doubles4{0.0, 0.0, 0.0, 0.0};
+  const Doubles4 q1 = w1 * invW, q2 = w2 * invW;
+  for (int n = 0; n < t.nunits; ++n) {
+    const TexRead& r = t.tr[n];
+    o->tc[n][0] = to_floats(r.ta[0] + q1 * r.tb[0] + q2 * r.tc[0]);
+    o->tc[n][1] = to_floats(r.ta[1] + q1 * r.tb[1] + q2 * r.tc[1]);
+    o->tc[n][2] = to_floats(r.ta[3] + q1 * r.tb[3] + q2 * r.tc[3]);
+    if (!r.lod) continue;
+    Doubles4 N[4];
+    for (int k : {0, 1, 3}) {
+      N[k] = Doubles4{0.0, 0.0, 0.0, 0.0};
+      N[k] += w0 * double(A.texcoord[r.unit][k]);
+      N[k] += w1 * double(B.texcoord[r.unit][k]);
+      N[k] += w2 * double(C.texcoord[r.unit][k]);
+    }
+    const Doubles4 nq = N[3];
+    const Doubles4 inv2 = 1.0 / (nq * nq);
+    const Doubles4 zero = {0.0, 0.0, 0.0, 0.0};
+    for (int k = 0; k < 2; ++k) {
+      o->d[n][k] = to_floats(nq != 0.0 ? (r.nx[k] * nq - N[k] * r.nx[3]) * inv2 : zero);
+      o->d[n][2 + k] = to_floats(nq != 0.0 ? (r.ny[k] * nq - N[k] * r.ny[3]) * inv2 : zero);
+    }
+  }
+  if (g.fs.fog) o->fog = to_floats(t.f0 + q1 * t.fb + q2 * t.fc);
+}
+
 // The pixels [xa, xb) of row y, every one inside the triangle; e0..e2 are
 // the edge values at xa. srow, drow: the stencil and depth rows when tested.
+// Four pixels at a time: pixel_terms4, then each pixel's tests, texturing
+// and write in x order.
 __attribute__((always_inline)) inline void textured_row(const GeneralTri& g, const TexTri& t, int y, int xa, int xb,
                                                         int64_t e0, int64_t e1, int64_t e2, uint8_t* srow,
                                                         uint32_t* drow, uint8_t* crow) {
   const TriangleSetup& s = *g.s;
   const FragmentState& fs = g.fs;
   const RasterVertex& A = *s.v[0];
-  const RasterVertex& B = *s.v[1];
-  const RasterVertex& C = *s.v[2];
   const ColorBufferState& cb = g.cb;
   const bool dst_alpha = fs.buffers[0]->alpha;  // blend_pixel's destination alpha
   const bool blend_over = cb.blend && blend_is_over(cb);
   const StencilFace& sf = *t.sf;
   const int64_t st0 = s.a[0] * kSubpixelOne, st1 = s.a[1] * kSubpixelOne, st2 = s.a[2] * kSubpixelOne;
-  for (int x = xa; x < xb; ++x, e0 += st0, e1 += st1, e2 += st2) {
-    double l0, l1, l2;
-    barycentrics(s, t.inv_area, e0, e1, e2, x, y, &l0, &l1, &l2);
-    double z;
-    if (s.z_plane) z = s.z0 + s.dzdx * ((x + 0.5) - s.x0) + s.dzdy * ((y + 0.5) - s.y0) + s.z_offset;
-    else z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
-    // the fragment's colour as process_fragment_ops has it before its tests
-    auto shade = [&]() __attribute__((always_inline)) {
-      const double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
-      Vec4 primary;
-      if (!s.flat) {
-        const double inv = 1.0 / (w0 + w1 + w2);
-        const float p1 = float(w1 * inv), p2 = float(w2 * inv);
-        for (int k = 0; k < 4; ++k) primary[k] = A.color[k] + p1 * t.dB[k] + p2 * t.dC[k];
-      } else {
-        primary = s.flat_color;
-      }
-      // interpolate_triangle_extras' weights and coordinates
-      double W = 0.0;
-      W += w0;
-      W += w1;
-      W += w2;
-      const double invW = W != 0.0 ? 1.0 / W : 0.0;
-      const double q1 = w1 * invW, q2 = w2 * invW;
-      // apply_texturing: every unit samples, then the environments in unit order
-      Vec4 unit_tex[kMaxTextureUnits];
-      bool ok[kMaxTextureUnits] = {};
-      for (int n = 0; n < t.nunits; ++n) {
-        const TexRead& r = t.tr[n];
-        const float tc0 = float(r.ta[0] + q1 * r.tb[0] + q2 * r.tc[0]);
-        const float tc1 = float(r.ta[1] + q1 * r.tb[1] + q2 * r.tc[1]);
-        const float tc3 = float(r.ta[3] + q1 * r.tb[3] + q2 * r.tc[3]);
-        const float q = tc3 != 0.0f ? tc3 : 1.0f;
-        ok[r.unit] = true;
-        if (!r.lod) {
-          unit_tex[r.unit] = sample_2d(r, tc0 / q, tc1 / q);
-          continue;
+  PixelTerms4 pt;
+  for (int x4 = xa; x4 < xb; x4 += 4, e0 += 4 * st0, e1 += 4 * st1, e2 += 4 * st2) {
+    pixel_terms4(g, t, x4, y, e0, e1, e2, st0, st1, st2, &pt);
+    const int n4 = std::min(4, xb - x4);
+    for (int i = 0; i < n4; ++i) {
+      const int x = x4 + i;
+      const double z = pt.z[i];
+      // the fragment's colour as process_fragment_ops has it before its tests
+      auto shade = [&]() __attribute__((always_inline)) {
+        Vec4 primary;
+        if (!s.flat) {
+          const float p1 = pt.p1[i], p2 = pt.p2[i];
+          for (int k = 0; k < 4; ++k) primary[k] = A.color[k] + p1 * t.dB[k] + p2 * t.dC[k];
+        } else {
+          primary = s.flat_color;
         }
-        // the derivatives of s/q and t/q (what a 2D texture's lambda reads)
-        float d[6] = {};
-        double N[4];
-        const double wv[3] = {w0, w1, w2};
-        for (int k : {0, 1, 3}) {
-          N[k] = 0.0;
-          for (int i = 0; i < 3; ++i) N[k] += wv[i] * double(s.v[i]->texcoord[r.unit][k]);
-        }
-        const double nq = N[3];
-        if (nq != 0.0) {
-          const double inv2 = 1.0 / (nq * nq);
-          for (int k = 0; k < 2; ++k) {
-            d[k] = float((r.nx[k] * nq - N[k] * r.nx[3]) * inv2);
-            d[3 + k] = float((r.ny[k] * nq - N[k] * r.ny[3]) * inv2);
+        // apply_texturing: every unit samples, then the environments in unit order
+        Vec4 unit_tex[kMaxTextureUnits];
+        bool ok[kMaxTextureUnits] = {};
+        for (int n = 0; n < t.nunits; ++n) {
+          const TexRead& r = t.tr[n];
+          const float tc0 = pt.tc[n][0][i], tc1 = pt.tc[n][1][i], tc3 = pt.tc[n][2][i];
+          const float q = tc3 != 0.0f ? tc3 : 1.0f;
+          ok[r.unit] = true;
+          if (!r.lod) {
+            unit_tex[r.unit] = sample_2d(r, tc0 / q, tc1 / q);
+            continue;
           }
+          // the derivatives of s/q and t/q (what a 2D texture's lambda reads)
+          const float d[6] = {pt.d[n][0][i], pt.d[n][1][i], 0.0f, pt.d[n][2][i], pt.d[n][3][i], 0.0f};
+          unit_tex[r.unit] = sample_2d_mipmapped(r, tc0 / q, tc1 / q, lod_2d(r, d));
         }
-        unit_tex[r.unit] = sample_2d_mipmapped(r, tc0 / q, tc1 / q, lod_2d(r, d));
+        Vec4 c = primary;
+        for (int n = 0; n < t.nunits; ++n) {
+          const int u = t.tr[n].unit;
+          const TexEnvState& env = g.env[u];
+          if (env.mode == GL_COMBINE) c = texture_combine(env, unit_tex[u], c, primary, unit_tex, ok);
+          else c = texture_function(env.mode, t.tr[n].base, c, unit_tex[u], env.color);
+        }
+        if (fs.fog) c = apply_fog(g.fog, pt.fog[i], c);
+        for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);  // (coverage is 1: no antialiasing)
+        return c;
+      };
+      Vec4 c;
+      if (t.alpha_first) {
+        c = shade();
+        if (!alpha_test_passes(cb, c[3])) continue;
       }
-      Vec4 c = primary;
-      for (int n = 0; n < t.nunits; ++n) {
-        const int u = t.tr[n].unit;
-        const TexEnvState& env = g.env[u];
-        if (env.mode == GL_COMBINE) c = texture_combine(env, unit_tex[u], c, primary, unit_tex, ok);
-        else c = texture_function(env.mode, t.tr[n].base, c, unit_tex[u], env.color);
-      }
-      if (fs.fog) c = apply_fog(g.fog, float(t.f0 + q1 * t.fb + q2 * t.fc), c);
-      for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);  // (coverage is 1: no antialiasing)
-      return c;
-    };
-    Vec4 c;
-    if (t.alpha_first) {
-      c = shade();
-      if (!alpha_test_passes(cb, c[3])) continue;
-    }
-    uint8_t* sp = t.stencil_on ? srow + x : nullptr;
-    if (t.stencil_on && !compare_func(sf.func, t.sref & t.smask, *sp & t.smask)) {
-      stencil_write(sp, sf.fail, t.sref, sf.write_mask);
-      continue;
-    }
-    if (t.depth_on) {
-      const uint32_t zi = depth_to_u24(z);
-      if (!compare_func(t.depth_func, zi, drow[x])) {
-        if (t.stencil_on) stencil_write(sp, sf.zfail, t.sref, sf.write_mask);
+      uint8_t* sp = t.stencil_on ? srow + x : nullptr;
+      if (t.stencil_on && !compare_func(sf.func, t.sref & t.smask, *sp & t.smask)) {
+        stencil_write(sp, sf.fail, t.sref, sf.write_mask);
         continue;
       }
-      if (t.depth_write) drow[x] = zi;
-    }
-    if (t.stencil_on) stencil_write(sp, sf.zpass, t.sref, sf.write_mask);
-    if (!t.alpha_first) c = shade();
-    uint8_t* px = crow + 4 * size_t(x);
-    if (blend_over) {
-      blend_pixel_over(c.v, px, dst_alpha);
-    } else if (cb.blend) {
-      blend_pixel(cb, c.v, px, px, dst_alpha);
-    } else {
-      for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
+      if (t.depth_on) {
+        const uint32_t zi = depth_to_u24(z);
+        if (!compare_func(t.depth_func, zi, drow[x])) {
+          if (t.stencil_on) stencil_write(sp, sf.zfail, t.sref, sf.write_mask);
+          continue;
+        }
+        if (t.depth_write) drow[x] = zi;
+      }
+      if (t.stencil_on) stencil_write(sp, sf.zpass, t.sref, sf.write_mask);
+      if (!t.alpha_first) c = shade();
+      uint8_t* px = crow + 4 * size_t(x);
+      if (blend_over) {
+        blend_pixel_over(c.v, px, dst_alpha);
+      } else if (cb.blend) {
+        blend_pixel(cb, c.v, px, px, dst_alpha);
+      } else {
+        for (int k = 0; k < 4; ++k) px[k] = float_to_u8(c[k]);
+      }
     }
   }
 }
