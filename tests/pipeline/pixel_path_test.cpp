@@ -169,6 +169,65 @@ TEST_F(SoftGLTest, StencilDrawPixelsAndReadBitmap) {
   EXPECT_EQ(bits[1], 0x80);
 }
 
+// EXT_packed_depth_stencil: GL_DEPTH_STENCIL groups drawn (depth as a
+// fragment's, the stencil index written), read back as GL_UNSIGNED_INT_24_8
+// and GL_FLOAT_32_UNSIGNED_INT_24_8_REV, copied with glCopyPixels, and
+// uploaded to a depth texture; a mismatched format and type are errors.
+TEST_F(SoftGLTest, PackedDepthStencilPixelPath) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  const GLuint groups[4] = {0x80000005u, 0xFFFFFF01u, 0x00000100u | 0xFFu, 0x40000080u};
+  glRasterPos2i(0, 0);
+  glDrawPixels(2, 2, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, groups);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  GLuint back[4] = {};
+  glReadPixels(0, 0, 2, 2, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(back[i], groups[i]) << i;
+  struct {
+    float depth;
+    GLuint stencil;
+  } f32[4] = {};
+  glReadPixels(0, 0, 2, 2, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, f32);
+  EXPECT_FLOAT_EQ(f32[1].depth, 1.0f);
+  EXPECT_EQ(f32[1].stencil, 1u);
+  EXPECT_NEAR(f32[0].depth, double(0x800000) / 16777215.0, 1e-7);
+  EXPECT_EQ(f32[0].stencil, 5u);
+  EXPECT_EQ(f32[2].stencil, 255u);
+  // glCopyPixels of both to (4, 4)
+  glRasterPos2i(4, 4);
+  glCopyPixels(0, 0, 2, 2, GL_DEPTH_STENCIL);
+  glReadPixels(4, 4, 2, 2, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(back[i], groups[i]) << i;
+  GLubyte stencil[4] = {};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(4, 4, 2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil);
+  EXPECT_EQ(stencil[3], 0x80);
+  // a depth texture from depth-stencil groups keeps the depths
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 2, 2, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, groups);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  GLint bits = 0;
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, &bits);
+  EXPECT_EQ(bits, 8);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE, &bits);
+  EXPECT_EQ(bits, 24);
+  GLuint depths[4] = {};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depths);
+  EXPECT_EQ(depths[1] >> 8, 0xFFFFFFu);
+  EXPECT_EQ(depths[3] >> 8, 0x400000u);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, 2, 2, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, groups);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));  // a depth format takes depth-stencil groups
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, groups);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glDrawPixels(2, 2, GL_DEPTH_STENCIL, GL_UNSIGNED_BYTE, groups);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_INT_24_8, groups);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  glDeleteTextures(1, &tex);
+}
+
 // accum.cpp's AVX-512 rows multiply in double where the scalar loops divide
 // in float: the same float for every value they divide.
 TEST(AccumDivisions, DoubleReciprocalsRoundAsTheFloatDivisions) {

@@ -53,18 +53,21 @@ void draw_pixel_image(Context* ctx, const PixelImage& img) {
       const float* v = &img.v[(size_t(j) * img.w + i) * img.stride()];
       switch (img.kind) {
         case PixelKind::Color: f.color = vec4(v[0], v[1], v[2], v[3]); break;
-        case PixelKind::Depth: f.z = v[0]; break;
+        case PixelKind::Depth:
+        case PixelKind::DepthStencil: f.z = v[0]; break;
         default: break;
       }
+      // GL_DEPTH_STENCIL: the stencil index written as GL_STENCIL_INDEX writes
+      // it, the depth as a GL_DEPTH_COMPONENT fragment
+      const float* stencil = img.kind == PixelKind::Stencil ? v : img.kind == PixelKind::DepthStencil ? v + 1 : nullptr;
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
-          if (img.kind == PixelKind::Stencil) {
-            if (!fb.has_stencil()) continue;
-            uint8_t s = static_cast<uint8_t>(static_cast<long>(std::floor(v[0])) & 0xFF);
+          if (stencil && fb.has_stencil()) {
+            uint8_t s = static_cast<uint8_t>(static_cast<long>(std::floor(*stencil)) & 0xFF);
             uint8_t* sp = fb.stencil_at(x, y);
             *sp = static_cast<uint8_t>((*sp & ~swm) | (s & swm));
-            continue;
           }
+          if (img.kind == PixelKind::Stencil) continue;
           f.x = x;
           f.y = y;
           process_fragment(ctx, fs, f);
@@ -93,6 +96,10 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, 
       switch (kind) {
         case PixelKind::Depth: o[0] = fb.has_depth() ? float(double(*fb.depth_at(sx, sy)) / kDepthMax) : 0.0f; break;
         case PixelKind::Stencil: o[0] = fb.has_stencil() ? float(*fb.stencil_at(sx, sy)) : 0.0f; break;
+        case PixelKind::DepthStencil:
+          o[0] = fb.has_depth() ? float(double(*fb.depth_at(sx, sy)) / kDepthMax) : 0.0f;
+          o[1] = fb.has_stencil() ? float(*fb.stencil_at(sx, sy)) : 0.0f;
+          break;
         default: {
           uint8_t p[4];
           src->read(sx, sy, p);  // alpha 1.0 without alpha bits
@@ -139,6 +146,7 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
   if (format == GL_COLOR_INDEX) SGL_ERROR(GL_INVALID_OPERATION, );  // RGBA context
   if (format == GL_DEPTH_COMPONENT && !fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (format == GL_STENCIL_INDEX && !fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (format == GL_DEPTH_STENCIL && !(fb.has_depth() && fb.has_stencil())) SGL_ERROR(GL_INVALID_OPERATION, );
   ClientImage dest{ctx->pixel_store.pack, w, h, 1, format, type};
   dest.store.skip_images = 0;
   if (!pack_destination(ctx, dest, &pixels)) return;
@@ -202,6 +210,8 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
   if (!dlist_active(ctx)) {
     if (format == GL_STENCIL_INDEX && !ctx->fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
     if (format == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
+    if (format == GL_DEPTH_STENCIL && !(ctx->fb.has_depth() && ctx->fb.has_stencil()))
+      SGL_ERROR(GL_INVALID_OPERATION, );
   }
   ClientImage source{ctx->pixel_store.unpack, w, h, 1, format, type};
   source.store.skip_images = 0;
@@ -234,8 +244,11 @@ void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
     case GL_COLOR: kind = PixelKind::Color; break;
     case GL_DEPTH: kind = PixelKind::Depth; break;
     case GL_STENCIL: kind = PixelKind::Stencil; break;
+    case GL_DEPTH_STENCIL: kind = PixelKind::DepthStencil; break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
+  if (kind == PixelKind::DepthStencil && !(ctx->fb.has_depth() && ctx->fb.has_stencil()))
+    SGL_ERROR(GL_INVALID_OPERATION, );
   if (kind == PixelKind::Depth && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (kind == PixelKind::Stencil && !ctx->fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (!ctx->current.raster.valid || !ctx->fb.back.data) return;

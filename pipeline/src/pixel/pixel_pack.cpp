@@ -61,7 +61,9 @@ int element_bytes(GLenum type) {
     case GL_INT:
     case GL_FLOAT:
     case GL_UNSIGNED_INT_5_9_9_9_REV:
-    case GL_UNSIGNED_INT_10F_11F_11F_REV: return 4;
+    case GL_UNSIGNED_INT_10F_11F_11F_REV:
+    case GL_UNSIGNED_INT_24_8: return 4;
+    case GL_FLOAT_32_UNSIGNED_INT_24_8_REV: return 8;
     default: {
       PackedType p;
       return packed_type(type, &p) ? p.bytes : 0;
@@ -117,7 +119,15 @@ void format_slots(GLenum format, int* slots) {
 }
 
 bool is_color_format(GLenum format) {
-  return format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX && format != GL_DEPTH_COMPONENT;
+  return format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX && format != GL_DEPTH_COMPONENT &&
+         format != GL_DEPTH_STENCIL;
+}
+
+// The packed depth-stencil types of EXT_packed_depth_stencil and
+// ARB_depth_buffer_float: one group a word (24-bit depth over 8-bit
+// stencil) or two (a float depth, then a word with the stencil in its low 8 bits).
+bool depth_stencil_type(GLenum type) {
+  return type == GL_UNSIGNED_INT_24_8 || type == GL_FLOAT_32_UNSIGNED_INT_24_8_REV;
 }
 
 // An element of `bytes` bytes (1, 2 or 4) as an unsigned word, bytes swapped first if asked.
@@ -213,7 +223,9 @@ Addressing addressing(const ClientImage& im) {
   PackedType p;
   a.group = packed_type(im.type, &p)     ? size_t(p.bytes)
             : packed_float_type(im.type) ? size_t(4)
-                                         : size_t(format_components(im.format)) * element_bytes(im.type);
+            : depth_stencil_type(im.type) || im.format == GL_DEPTH_STENCIL
+                ? size_t(element_bytes(im.type))
+                : size_t(format_components(im.format)) * element_bytes(im.type);
   a.row = pixel_row_bytes(ps, im.width, im.format, im.type);
   a.image = a.row * size_t(ps.image_height > 0 ? ps.image_height : im.height);
   a.first = size_t(ps.skip_rows) * a.row + size_t(ps.skip_images) * a.image;
@@ -324,7 +336,8 @@ int format_components(GLenum format) {
     case GL_ALPHA:
     case GL_LUMINANCE: return 1;
     case GL_LUMINANCE_ALPHA:
-    case GL_RG: return 2;
+    case GL_RG:
+    case GL_DEPTH_STENCIL: return 2;
     case GL_RGB:
     case GL_BGR: return 3;
     case GL_RGBA:
@@ -340,6 +353,8 @@ GLenum validate_pixel_format_type(GLenum format, GLenum type) {
   if (type == GL_BITMAP)
     return (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) ? GL_NO_ERROR : GL_INVALID_ENUM;
   if (element_bytes(type) == 0) return GL_INVALID_ENUM;
+  if (format == GL_DEPTH_STENCIL) return depth_stencil_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
+  if (depth_stencil_type(type)) return GL_INVALID_OPERATION;
   PackedType p;
   if (packed_type(type, &p)) {
     if (p.n == 3 && format != GL_RGB) return GL_INVALID_OPERATION;
@@ -355,7 +370,9 @@ size_t pixel_row_bytes(const PixelStore& ps, int w, GLenum format, GLenum type) 
   if (type == GL_BITMAP) return (l + 8 * a - 1) / (8 * a) * a;
   PackedType p;
   const size_t s = size_t(element_bytes(type));
-  const size_t n = (packed_type(type, &p) || packed_float_type(type)) ? 1 : size_t(format_components(format));
+  const size_t n = (packed_type(type, &p) || packed_float_type(type) || depth_stencil_type(type))
+                       ? 1
+                       : size_t(format_components(format));
   if (s >= a) return n * l * s;
   return (s * n * l + a - 1) / a * a;
 }
@@ -391,6 +408,20 @@ void unpack_pixels_to(const ClientImage& im, const void* data, int stride, Out* 
           continue;
         }
         const uint8_t* g = row + size_t(x) * a.group;
+        if (im.format == GL_DEPTH_STENCIL) {  // depth first, stencil index second
+          const uint32_t w0 = read_word(g, 4, ps.swap_bytes);
+          if (im.type == GL_UNSIGNED_INT_24_8) {
+            o[0] = Out(double(w0 >> 8) / 16777215.0);
+            o[1] = Out(w0 & 0xFFu);
+          } else {
+            float f;
+            std::memcpy(&f, &w0, 4);
+            o[0] = Out(std::clamp(f, 0.0f, 1.0f));
+            o[1] = Out(read_word(g + 4, 4, ps.swap_bytes) & 0xFFu);
+          }
+          if (stride == 4) o[2] = Out(0);
+          continue;
+        }
         double comp[4];
         if (packed) {
           const uint32_t word = read_word(g, p.bytes, ps.swap_bytes);
@@ -456,6 +487,20 @@ void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFr
           continue;
         }
         uint8_t* g = row + size_t(x) * a.group;
+        if (im.format == GL_DEPTH_STENCIL) {  // depth in c[0], stencil index in c[1]
+          const double dz = std::clamp(double(c[0]), 0.0, 1.0);
+          const uint32_t st = uint32_t(static_cast<long long>(std::floor(c[1]))) & 0xFFu;
+          if (im.type == GL_UNSIGNED_INT_24_8) {
+            write_word(g, 4, ps.swap_bytes, uint32_t(std::llround(dz * 16777215.0)) << 8 | st);
+          } else {
+            const float f = float(dz);
+            uint32_t w0;
+            std::memcpy(&w0, &f, 4);
+            write_word(g, 4, ps.swap_bytes, w0);
+            write_word(g + 4, 4, ps.swap_bytes, st);
+          }
+          continue;
+        }
         double comp[4];
         auto cl = [&](float v) { return clamp == ColorClamp::kToUnit ? double(clamp01(v)) : double(v); };
         for (int k = 0; k < n; ++k) {

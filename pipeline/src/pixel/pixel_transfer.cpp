@@ -39,6 +39,7 @@ PixelKind pixel_kind(GLenum format) {
     case GL_COLOR_INDEX: return PixelKind::Index;
     case GL_STENCIL_INDEX: return PixelKind::Stencil;
     case GL_DEPTH_COMPONENT: return PixelKind::Depth;
+    case GL_DEPTH_STENCIL: return PixelKind::DepthStencil;
     default: return PixelKind::Color;
   }
 }
@@ -96,6 +97,14 @@ void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color)
       return;
     case PixelKind::Depth:
       for (size_t i = 0; i < n; ++i) img->v[i] = clamp01(img->v[i] * t.depth_scale + t.depth_bias);
+      return;
+    case PixelKind::DepthStencil:
+      for (size_t i = 0; i < n; ++i) {
+        float* g = &img->v[i * 2];
+        g[0] = clamp01(g[0] * t.depth_scale + t.depth_bias);
+        g[1] = shift_offset(t, g[1]);
+        if (t.map_stencil) g[1] = lookup_map(t.maps[GL_PIXEL_MAP_S_TO_S - GL_PIXEL_MAP_I_TO_I], g[1]);
+      }
       return;
   }
   if (clamp_color)

@@ -17,15 +17,17 @@
 
 namespace sgl {
 
-enum class PixelKind { Color, Index, Depth, Stencil };
+enum class PixelKind { Color, Index, Depth, Stencil, DepthStencil };
 
 // A rectangle of pixel groups, row 0 first (the bottom row when drawn).
-// Color: 4 floats per pixel (R, G, B, A); Index/Depth/Stencil: 1 float.
+// Color: 4 floats per pixel (R, G, B, A); Index/Depth/Stencil: 1 float;
+// DepthStencil (GL_DEPTH_STENCIL, EXT_packed_depth_stencil): 2, the depth
+// then the stencil index.
 struct PixelImage {
   int w = 0, h = 0;
   PixelKind kind = PixelKind::Color;
   std::vector<float> v;
-  int stride() const { return kind == PixelKind::Color ? 4 : 1; }
+  int stride() const { return kind == PixelKind::Color ? 4 : kind == PixelKind::DepthStencil ? 2 : 1; }
 };
 
 PixelKind pixel_kind(GLenum format);

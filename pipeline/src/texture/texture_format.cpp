@@ -17,10 +17,13 @@ struct FormatEntry {
 };
 
 constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int bits) {
-  return {base, coding, {uint8_t(bits), uint8_t(bits), uint8_t(bits), uint8_t(bits)}};
+  return {base, coding, {uint8_t(bits), uint8_t(bits), uint8_t(bits), uint8_t(bits)}, 0};
 }
 constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int r, int g, int b, int a) {
-  return {base, coding, {uint8_t(r), uint8_t(g), uint8_t(b), uint8_t(a)}};
+  return {base, coding, {uint8_t(r), uint8_t(g), uint8_t(b), uint8_t(a)}, 0};
+}
+constexpr TextureFormat depth_stencil(TexelCoding coding, int depth_bits) {
+  return {GL_DEPTH_COMPONENT, coding, {uint8_t(depth_bits), 0, 0, 0}, 8};
 }
 
 constexpr TexelCoding U = TexelCoding::kUnorm, S = TexelCoding::kSnorm, H = TexelCoding::kHalf, F = TexelCoding::kFloat,
@@ -89,6 +92,10 @@ const FormatEntry kFormats[] = {
     {GL_DEPTH_COMPONENT16, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 16)},
     {GL_DEPTH_COMPONENT24, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 24)},
     {GL_DEPTH_COMPONENT32, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 32)},
+    // EXT_packed_depth_stencil, ARB_depth_buffer_float
+    {GL_DEPTH_STENCIL, depth_stencil(TexelCoding::kDepthUnorm, 24)},
+    {GL_DEPTH24_STENCIL8, depth_stencil(TexelCoding::kDepthUnorm, 24)},
+    {GL_DEPTH32F_STENCIL8, depth_stencil(TexelCoding::kDepthFloat, 32)},
     // ARB_texture_rg (the integer formats need EXT_texture_integer: not accepted)
     {GL_RED, fmt(GL_RED, U, 8)},
     {GL_R8, fmt(GL_RED, U, 8)},
@@ -348,11 +355,16 @@ float snorm_from_client(double v, GLenum type, int bits) {
 void store_snorm_texel_from_client(const TextureFormat& f, const double* in, GLenum type, float* out) {
   float q[4];
   for (int k = 0; k < 4; ++k) q[k] = snorm_from_client(in[k], type, f.bits[k]);
-  store_texel(TextureFormat{f.base, TexelCoding::kFloat, {32, 32, 32, 32}}, q, out, TexelSource::kClient);
+  store_texel(TextureFormat{f.base, TexelCoding::kFloat, {32, 32, 32, 32}, 0}, q, out, TexelSource::kClient);
 }
 
 void texel_to_client(const TextureFormat& f, const float* s, float* o) {
   switch (f.base) {
+    case GL_DEPTH_COMPONENT:  // depth first; a GL_DEPTH_STENCIL read's stencil index 0 (not kept)
+      o[0] = s[0];
+      o[1] = o[2] = 0.0f;
+      o[3] = 1.0f;
+      break;
     case GL_ALPHA:
       o[0] = o[1] = o[2] = 0.0f;
       o[3] = s[3];

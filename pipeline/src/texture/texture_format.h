@@ -44,7 +44,16 @@ struct TextureFormat {
   // them (RGB5 5 bits, RGB10_A2 10/10/10/2, ALPHA4 8, RGB12 16...), so that
   // a trace recorded there samples the same texels here.
   uint8_t bits[4];
+  // The packed depth-stencil formats (GL_DEPTH_STENCIL, DEPTH24_STENCIL8,
+  // DEPTH32F_STENCIL8) report 8 stencil bits; their base is DEPTH_COMPONENT,
+  // the stencil indices uploaded are not kept (sampling reads the depth;
+  // glGetTexImage of GL_DEPTH_STENCIL gives stencil 0).
+  uint8_t stencil_bits;
 };
+
+// Whether a pixel format carries depth (GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL):
+// the formats a depth texture takes and gives.
+inline bool is_depth_pixel_format(GLenum format) { return format == GL_DEPTH_COMPONENT || format == GL_DEPTH_STENCIL; }
 
 // The format of an internal format given to glTexImage/glCopyTexImage, or
 // null when softgl does not accept it (GL_INVALID_VALUE).

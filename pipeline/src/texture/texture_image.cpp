@@ -184,7 +184,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
       target == GL_PROXY_TEXTURE_CUBE_MAP)
     if (w != h) SGL_ERROR(GL_INVALID_VALUE, );
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
-  if ((format == GL_DEPTH_COMPONENT) != (base == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (is_depth_pixel_format(format) != (base == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D) SGL_ERROR(GL_INVALID_OPERATION, );
   TextureObject* obj = target_object(ctx, target);
   int face = cube_face_index(target);
@@ -255,7 +255,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   if (xo < -b || xo + w > im.width - b || yo < -by || yo + h > im.height - by || zo < -bz || zo + d > im.depth - bz)
     SGL_ERROR(GL_INVALID_VALUE, );
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
-  if ((format == GL_DEPTH_COMPONENT) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (is_depth_pixel_format(format) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
   size_t n = size_t(w) * h * d;
   if (n == 0 || !pixels) return;
   const TextureFormat& fmt = *texture_format(im.internal_format);
@@ -382,7 +382,7 @@ bool list_image(Context* ctx, int dims, int w, int h, int d, GLenum format, GLen
   if (check_format_type(format, type) != GL_NO_ERROR || !pixels || w <= 0 || h <= 0 || d <= 0) return false;
   std::vector<float> tmp(size_t(w) * h * d * 4);
   unpack_pixels(ClientImage{image_unpack_store(ctx, dims), w, h, d, format, type}, pixels, 4, tmp.data());
-  if (format == GL_DEPTH_COMPONENT) {
+  if (is_depth_pixel_format(format)) {
     out->rgba.resize(size_t(w) * h * d);
     for (size_t i = 0; i < out->rgba.size(); ++i) out->rgba[i] = tmp[i * 4];
     out->format = GL_DEPTH_COMPONENT;
@@ -527,7 +527,7 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
   const TextureImage& im = target_object(ctx, target)->image[cube_face_index(target)][level];
   if (!im.defined()) return;
-  if ((format == GL_DEPTH_COMPONENT) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (is_depth_pixel_format(format) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
   // GL 3.0 table 6.1: L -> R, I -> R, missing G/B are 0 and A is 1; sRGB
   // values as stored (encoded)
   const TextureFormat& fmt = *texture_format(im.internal_format);

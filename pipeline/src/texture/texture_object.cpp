@@ -290,6 +290,7 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
     case GL_TEXTURE_LUMINANCE_SIZE:
     case GL_TEXTURE_INTENSITY_SIZE: v = bits(int(pname - GL_TEXTURE_RED_SIZE)); break;
     case GL_TEXTURE_DEPTH_SIZE: v = bits(6); break;
+    case GL_TEXTURE_STENCIL_SIZE: v = fmt ? fmt->stencil_bits : 0; break;
     case GL_TEXTURE_SHARED_SIZE: v = fmt && fmt->coding == TexelCoding::kSharedExp ? 5 : 0; break;
     // ARB_texture_float: the component types
     case GL_TEXTURE_RED_TYPE:
