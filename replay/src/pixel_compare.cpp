@@ -15,10 +15,12 @@ int format_components(uint32_t format, PackLayout::Kind* kind) {
   *kind = PackLayout::Color;
   switch (format) {
     case GL_RGBA:
-    case GL_BGRA: return 4;
+    case GL_BGRA:
+    case GL_ABGR_EXT: return 4;
     case GL_RGB:
     case GL_BGR: return 3;
-    case GL_LUMINANCE_ALPHA: return 2;
+    case GL_LUMINANCE_ALPHA:
+    case GL_RG: return 2;
     case GL_RED:
     case GL_GREEN:
     case GL_BLUE:

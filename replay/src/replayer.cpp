@@ -903,6 +903,7 @@ struct Replayer::Impl final : DispatchHooks {
                                          "GL_SAMPLES",
                                          "GL_TEXTURE_RESIDENT",
                                          "GL_TEXTURE_COMPRESSED_IMAGE_SIZE",
+                                         "GL_TEXTURE_COMPRESSED",  // a generic compressed format may be stored plain
                                          "GL_AUX_BUFFERS"};
     for (const char* k : kNames)
       if (s == k) return true;
@@ -1177,6 +1178,33 @@ struct Replayer::Impl final : DispatchHooks {
     p.active = true;
   }
 
+  // Whether the backend's level is compressed, or has a generic compressed
+  // internal format that it may store plain: the texels a compressor made
+  // are the implementation's own (Mesa's differ from one run to the next in
+  // the padding of 2x2 levels), so glGetTexImage of them is not compared.
+  bool compressed_level(GLenum target, GLint level) {
+    auto level_param = reinterpret_cast<void (*)(GLenum, GLint, GLenum, GLint*)>(d.procs[F(glGetTexLevelParameteriv)]);
+    if (!level_param) return false;
+    GLint compressed = 0, internal_format = 0;
+    level_param(target, level, GL_TEXTURE_COMPRESSED, &compressed);
+    level_param(target, level, GL_TEXTURE_INTERNAL_FORMAT, &internal_format);
+    switch (internal_format) {
+      case GL_COMPRESSED_ALPHA:
+      case GL_COMPRESSED_LUMINANCE:
+      case GL_COMPRESSED_LUMINANCE_ALPHA:
+      case GL_COMPRESSED_INTENSITY:
+      case GL_COMPRESSED_RGB:
+      case GL_COMPRESSED_RGBA:
+      case GL_COMPRESSED_RED:
+      case GL_COMPRESSED_RG:
+      case GL_COMPRESSED_SRGB:
+      case GL_COMPRESSED_SRGB_ALPHA:
+      case GL_COMPRESSED_SLUMINANCE:
+      case GL_COMPRESSED_SLUMINANCE_ALPHA: return true;
+      default: return compressed != 0;
+    }
+  }
+
   // glGetTexImage under --verify (special_glGetTexImage sized the level): the
   // backend's texels into scratch, compared with the call's Output record as
   // a glReadPixels of width x height.
@@ -1201,10 +1229,9 @@ struct Replayer::Impl final : DispatchHooks {
     gi(GL_PACK_SKIP_ROWS, &skip_rows);
     gi(GL_PACK_SKIP_PIXELS, &skip_pixels);
     if (!pack_layout(p.format, p.type, p.w, p.h, align, row_length, skip_rows, skip_pixels, &p.layout) ||
-        p.layout.total_bytes > kMaxCallBytes) {
+        p.layout.total_bytes > kMaxCallBytes || compressed_level(target, level)) {
       p = {};
-      report(c, "format/type not compared by --verify");
-      return false;
+      return false;  // not compared (replay/README.md): dispatched as any query
     }
     char what[160];
     const char* tgt = api::enum_name(target, "TextureTarget");
