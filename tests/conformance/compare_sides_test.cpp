@@ -113,6 +113,43 @@ TEST(CompareSides, TwoOsmesaDriversInOneCompareAgree) {
   EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
 }
 
+// lib=PATH: a side loads that file as its libOSMesa (here a copy of the
+// system's under another name, as a second build of Mesa would be), in its
+// own process; the description names the option; a library that cannot be
+// loaded is one line naming it, exit 2.
+TEST(CompareSides, AnotherBuildsLibraryThroughLib) {
+  replay::BackendProbe sys = replay::probe_backend("osmesa");
+  if (!sys.available) GTEST_SKIP() << "needs osmesa: " << sys.why;
+  const char* const kSystemLibs[] = {"/usr/lib/x86_64-linux-gnu/libOSMesa.so.8", "/usr/lib/libOSMesa.so.8"};
+  std::string system_lib;
+  for (const char* l : kSystemLibs)
+    if (access(l, R_OK) == 0) system_lib = l;
+  if (system_lib.empty()) GTEST_SKIP() << "no libOSMesa.so.8 at a known path";
+  const std::string copy = work_dir() + "/libOSMesa-other-build.so";
+  {
+    std::ifstream in(system_lib, std::ios::binary);
+    std::ofstream out(copy, std::ios::binary);
+    out << in.rdbuf();
+  }
+  const std::string other = "osmesa:lib=" + copy;
+  std::string t = scene("other-build.gltape");
+  std::string report = work_dir() + "/other-build-report";
+  CmdResult r = gltape({"compare", "--a", "osmesa", "--b", other, "--report", report, t});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.last_line(), "frames: 3 matched, 0 differed") << r.out;
+  std::string json = slurp(report + "/results.json");
+  EXPECT_NE(json.find("[lib=" + copy + "]"), std::string::npos) << json;
+  const std::string missing = work_dir() + "/no-such-libOSMesa.so";
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"compare", "--a", "soft", "--b", "osmesa:lib=" + missing, t},
+                                             {"replay", t, "--backend", "osmesa:lib=" + missing}}) {
+    r = gltape(args);
+    EXPECT_NE(r.status, 0) << r.out;
+    EXPECT_TRUE(r.has(missing)) << r.out;
+    EXPECT_FALSE(r.has("frames: 3 matched")) << r.out;
+  }
+}
+
 // A side that crashes (GLTAPE_TEST_CRASH_AT_CALL=K, given as that side's env
 // option: the side's child faults while executing call K): one line naming the side, its spec and the call,
 // exit 3, and the next trace of the same command is still compared.
