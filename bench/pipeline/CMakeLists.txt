@@ -1,5 +1,6 @@
 # bench/pipeline: replay speed of the soft backend against Mesa llvmpipe and
-# softpipe on the corpus and on glxgears. Run with
+# softpipe on the corpus, on glxgears and on TRACE_DIR="DIR..." (first frame
+# and steady state apart). Run with
 # `cmake --build BUILD --target bench-pipeline` or bench/pipeline/run.sh BUILD.
 if(NOT TARGET gltape)
   return()

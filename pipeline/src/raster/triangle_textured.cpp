@@ -8,12 +8,16 @@
 //   - the stencil and depth tests come before texturing when no alpha test
 //     needs the colour (texturing has no side effects: a fragment that fails
 //     them is never textured);
+//   - a row's interpolation runs four pixels at a time in double vectors
+//     (pixel_terms4), then each pixel's tests and texturing in x order;
+//   - blending GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA is inlined
+//     (blend_pixel_over);
 //   - it interpolates only what is read (the units' s, t, q; the fog
 //     coordinate with GL_FOG);
-//   - without a level of detail (min and mag filter both NEAREST or both
-//     LINEAR) an interior sample is inlined (the border and edge cases call
-//     sample_level); with one, only the derivatives a 2D texture reads are
-//     computed and sample_texture samples;
+//   - an interior sample is inlined (the border and edge cases call
+//     sample_level), mipmapped or not; with a level of detail only the
+//     derivatives a 2D texture reads are computed, and texture_lod's and
+//     sample_texture's choices are made inline (lod_2d, sample_2d_mipmapped);
 //   - on a CPU with AVX2 the loop is compiled for it (floor becomes one
 //     instruction); the arithmetic is the same IEEE operations;
 //   - on a CPU with AVX-512 the rows go eight pixels per step
