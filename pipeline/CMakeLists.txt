@@ -74,6 +74,7 @@ add_library(softgl_objects OBJECT
   # texture/: objects and images, sampling, environments
   src/texture/texture_object.cpp
   src/texture/texture_image.cpp
+  src/texture/texture_compressed.cpp
   src/texture/texture_format.cpp
   src/texture/texture_sample.cpp
   src/texture/texture_env.cpp

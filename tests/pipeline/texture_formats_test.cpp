@@ -207,6 +207,51 @@ TEST(TextureFormats, SignedNormalizedCodesOfWiderClientIntegers) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// S3TC and RGTC blocks (texture_compressed.h): decoded texels, the kept
+// blocks, and the errors of glCompressedTexImage2D/SubImage2D.
+TEST(TextureFormats, CompressedBlocksDecodeAndTheirErrors) {
+  SoftContext c;
+  make_texture();
+  // DXT1, c0 = pure red > c1 = pure blue: indices 0, 1, 2, 3 in the first row
+  const uint8_t dxt1[8] = {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0x00, 0x00, 0x00};
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 4, 4, 0, 8, dxt1);
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  std::vector<float> t = get_float(16);
+  EXPECT_FLOAT_EQ(t[0], 1.0f);                // red
+  EXPECT_FLOAT_EQ(t[4 + 2], 1.0f);            // blue
+  EXPECT_FLOAT_EQ(t[8], 170.0f / 255.0f);     // (2 * 255 + 0) / 3
+  EXPECT_FLOAT_EQ(t[8 + 2], 85.0f / 255.0f);  // (2 * 0 + 255) / 3
+  EXPECT_FLOAT_EQ(t[12 + 2], 170.0f / 255.0f);
+  EXPECT_EQ(level_param(GL_TEXTURE_COMPRESSED), 1);
+  EXPECT_EQ(level_param(GL_TEXTURE_COMPRESSED_IMAGE_SIZE), 8);
+  uint8_t back[8] = {};
+  glGetCompressedTexImage(GL_TEXTURE_2D, 0, back);
+  EXPECT_EQ(std::memcmp(back, dxt1, 8), 0);
+  // RGTC1: a0 = 200 > a1 = 100, index 2 = (6 * 200 + 1 * 100) / 7 = 185 (truncated)
+  const uint8_t rgtc1[8] = {200, 100, 0x02, 0x00, 0x00, 0x00, 0x00, 0x00};
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RED_RGTC1, 4, 4, 0, 8, rgtc1);
+  EXPECT_FLOAT_EQ(get_float(16)[0], 185.0f / 255.0f);
+  // errors
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RED_RGTC1, 4, 4, 0, 7, rgtc1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));  // imageSize not the blocks'
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RED_RGTC1, 4, 4, 1, 8, rgtc1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));  // a border
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 4, 4, 0, 8, rgtc1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));  // a generic compressed format
+  glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 1, 0, 3, 4, GL_COMPRESSED_RED_RGTC1, 8, rgtc1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));  // not on a block's corner
+  glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_COMPRESSED_RG_RGTC2, 16, rgtc1);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));  // another format than the level's
+  // a level written otherwise keeps no blocks
+  const uint8_t red[4] = {255, 0, 0, 255};
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, red);
+  glGetCompressedTexImage(GL_TEXTURE_2D, 0, back);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &n);
+  EXPECT_EQ(n, 8);
+}
+
 TEST(TextureFormats, SignedNormalizedStoreMinusOneToOne) {
   SoftContext c;
   make_texture();

@@ -12,6 +12,7 @@
 #include "main/context.h"
 #include "main/display_list.h"
 #include "main/shader_state.h"
+#include "texture/texture_compressed.h"
 #include "texture/texture_object.h"
 
 using namespace sgl;
@@ -60,10 +61,12 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_MAX_3D_TEXTURE_SIZE: put(r, Kind::Int, {double(kMax3DTextureSize)}); return true;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxCubeTextureSize)}); return true;
     case GL_MAX_TEXTURE_LOD_BIAS: put(r, Kind::Float, {double(kMaxTextureLodBias)}); return true;
-    case GL_NUM_COMPRESSED_TEXTURE_FORMATS: put(r, Kind::Int, {0.0}); return true;
+    case GL_NUM_COMPRESSED_TEXTURE_FORMATS: put(r, Kind::Int, {double(kCompressedTextureFormatCount)}); return true;
     case GL_COMPRESSED_TEXTURE_FORMATS:
       r->n = 0;
       r->kind = Kind::Enum;
+      for (int i = 0; i < kCompressedTextureFormatCount && r->n < int(sizeof r->v / sizeof r->v[0]); ++i)
+        r->v[r->n++] = double(kCompressedTextureFormats[i]);
       return true;
     case GL_FOG_MODE: put(r, Kind::Enum, {double(ctx->fog.mode)}); return true;
     case GL_FOG_DENSITY: put(r, Kind::Float, {ctx->fog.density}); return true;
@@ -447,6 +450,9 @@ static const char kExtensions[] =
     // texture formats (texture/texture_format.cpp) and their pixel types and formats (pixel/pixel_pack.cpp)
     "GL_ARB_half_float_pixel GL_ARB_texture_float GL_EXT_abgr GL_EXT_texture_shared_exponent GL_EXT_texture_snorm "
     "GL_EXT_texture_sRGB GL_EXT_texture_swizzle GL_EXT_texture_mirror_clamp GL_ATI_texture_mirror_once "
+    // compressed texture formats, decoded on upload (texture/texture_compressed.cpp)
+    "GL_ARB_texture_compression GL_EXT_texture_compression_s3tc GL_ARB_texture_compression_rgtc "
+    "GL_EXT_texture_compression_rgtc "
     // buffers, queries, framebuffer objects, window position
     "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_pixel_buffer_object "
     "GL_ARB_window_pos "

@@ -96,6 +96,16 @@ const FormatEntry kFormats[] = {
     {GL_DEPTH_STENCIL, depth_stencil(TexelCoding::kDepthUnorm, 24)},
     {GL_DEPTH24_STENCIL8, depth_stencil(TexelCoding::kDepthUnorm, 24)},
     {GL_DEPTH32F_STENCIL8, depth_stencil(TexelCoding::kDepthFloat, 32)},
+    // EXT_texture_compression_s3tc, ARB_texture_compression_rgtc: decoded to
+    // 8-bit texels (texture_compressed.h)
+    {GL_COMPRESSED_RGB_S3TC_DXT1_EXT, fmt(GL_RGB, U, 8)},
+    {GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, fmt(GL_RGBA, U, 8)},
+    {GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, fmt(GL_RGBA, U, 8)},
+    {GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, fmt(GL_RGBA, U, 8)},
+    {GL_COMPRESSED_RED_RGTC1, fmt(GL_RED, U, 8)},
+    {GL_COMPRESSED_SIGNED_RED_RGTC1, fmt(GL_RED, S, 8)},
+    {GL_COMPRESSED_RG_RGTC2, fmt(GL_RG, U, 8)},
+    {GL_COMPRESSED_SIGNED_RG_RGTC2, fmt(GL_RG, S, 8)},
     // ARB_texture_rg (the integer formats need EXT_texture_integer: not accepted)
     {GL_RED, fmt(GL_RED, U, 8)},
     {GL_R8, fmt(GL_RED, U, 8)},

@@ -17,6 +17,7 @@
 #include "main/display_list.h"
 #include "pixel/pixel_pack.h"
 #include "pixel/pixel_transfer.h"
+#include "texture/texture_compressed.h"
 #include "texture/texture_format.h"
 
 namespace sgl {
@@ -54,6 +55,7 @@ static bool alloc_texels(TextureImage& im, size_t texels, bool always = false) {
   const size_t bytes = texels * 4 * sizeof(float);
   if (!always && g_texel_bytes.load() - im.charge.bytes + bytes > texture_budget_bytes()) return false;
   im.texels.assign(texels * 4, 0.0f);
+  im.blocks.clear();
   g_texel_bytes += bytes;
   g_texel_bytes -= im.charge.bytes;
   im.charge.bytes = bytes;
@@ -275,6 +277,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     const TexelSource src = client_texel_source(format, type);
     for (size_t i = 0; i < n; ++i) store_texel(fmt, &tmp[i * 4], texel_at(i), src);
   }
+  im.blocks.clear();
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
@@ -367,8 +370,106 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
     for (int i = 0; i < w; ++i)
       store_texel(fmt, &rgba[(size_t(j) * w + i) * 4], const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz)),
                   TexelSource::kClient);
+  im.blocks.clear();
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
+}
+
+// The w x h texels of consecutive blocks at (xo, yo) of a 2D level, decoded
+// and stored as the level's format stores them.
+void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const uint8_t* src, int xo, int yo, int w,
+                  int h, TextureImage* im) {
+  const int bw = (w + 3) / 4, bh = (h + 3) / 4;
+  for (int by = 0; by < bh; ++by)
+    for (int bx = 0; bx < bw; ++bx) {
+      uint8_t texels[16][4];
+      decode_block(cf, src + (size_t(by) * bw + bx) * cf.block_bytes, texels);
+      for (int j = 0; j < 4 && by * 4 + j < h; ++j)
+        for (int i = 0; i < 4 && bx * 4 + i < w; ++i) {
+          const uint8_t* c = texels[j * 4 + i];
+          float v[4];
+          for (int k = 0; k < 4; ++k)
+            v[k] = cf.is_signed && k < 2 ? std::max(float(int8_t(c[k])) / 127.0f, -1.0f) : float(c[k]) / 255.0f;
+          store_texel(fmt, v, const_cast<float*>(im->texel(xo + bx * 4 + i, yo + by * 4 + j, 0)), TexelSource::kClient);
+        }
+    }
+}
+
+// glCompressedTexImage2D: the blocks of a format of texture_compressed.h,
+// decoded into the level (errors: GL 2.1 3.8.3 and the S3TC/RGTC specs).
+void compressed_tex_image_2d(Context* ctx, GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h,
+                             GLint border, GLsizei image_size, const GLvoid* data) {
+  raster_flush(ctx);  // queued triangles may sample this texture
+  if (!valid_image_target(target, 2)) SGL_ERROR(GL_INVALID_ENUM, );
+  const CompressedFormat* cf = compressed_format(internal_format);
+  if (!cf) SGL_ERROR(GL_INVALID_ENUM, );
+  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  const int t = texture_target_index(target);
+  if (!valid_size(w, 0, max_size_for(t)) || !valid_size(h, 0, max_size_for(t))) SGL_ERROR(GL_INVALID_VALUE, );
+  if ((target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) ||
+      target == GL_PROXY_TEXTURE_CUBE_MAP)
+    if (w != h) SGL_ERROR(GL_INVALID_VALUE, );
+  if (border != 0) SGL_ERROR(GL_INVALID_OPERATION, );  // the formats have no border texels
+  if (image_size < 0 || size_t(image_size) != compressed_image_bytes(*cf, w, h)) SGL_ERROR(GL_INVALID_VALUE, );
+  const TextureFormat& fmt = *texture_format(internal_format);
+  TextureObject* obj = target_object(ctx, target);
+  TextureImage& im = obj->image[cube_face_index(target)][level];
+  obj->dirty = true;
+  if (is_proxy_target(target)) {
+    im = TextureImage{};
+    im.width = w;
+    im.height = h;
+    im.depth = 1;
+    im.internal_format = internal_format;
+    im.base_format = fmt.base;
+    return;
+  }
+  if (!unpack_source(ctx, ClientImage{PixelStore{}, image_size, 1, 1, GL_RED, GL_UNSIGNED_BYTE}, &data)) return;
+  if (!alloc_texels(im, size_t(w) * h)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  im.width = w;
+  im.height = h;
+  im.depth = 1;
+  im.border = 0;
+  im.internal_format = internal_format;
+  im.base_format = fmt.base;
+  if (!data) return;
+  const uint8_t* src = static_cast<const uint8_t*>(data);
+  im.blocks.assign(src, src + image_size);
+  store_blocks(*cf, fmt, src, 0, 0, w, h, &im);
+  if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, cube_face_index(target));
+}
+
+// glCompressedTexSubImage2D: whole blocks of a level of the same format
+// (offsets multiples of 4, sizes too unless they reach the level's edge).
+void compressed_tex_sub_image_2d(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h,
+                                 GLenum format, GLsizei image_size, const GLvoid* data) {
+  raster_flush(ctx);
+  if (!valid_image_target(target, 2) || is_proxy_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
+  const CompressedFormat* cf = compressed_format(format);
+  if (!cf) SGL_ERROR(GL_INVALID_ENUM, );
+  if (level < 0 || level >= kMaxTextureLevels || w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  TextureObject* obj = target_object(ctx, target);
+  TextureImage& im = obj->image[cube_face_index(target)][level];
+  if (!im.defined() || im.internal_format != format) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (xo < 0 || yo < 0 || xo + w > im.width || yo + h > im.height) SGL_ERROR(GL_INVALID_VALUE, );
+  if (xo % 4 || yo % 4 || (w % 4 && xo + w != im.width) || (h % 4 && yo + h != im.height))
+    SGL_ERROR(GL_INVALID_OPERATION, );
+  if (image_size < 0 || size_t(image_size) != compressed_image_bytes(*cf, w, h)) SGL_ERROR(GL_INVALID_VALUE, );
+  if (!unpack_source(ctx, ClientImage{PixelStore{}, image_size, 1, 1, GL_RED, GL_UNSIGNED_BYTE}, &data)) return;
+  if (!data || w == 0 || h == 0) return;
+  const TextureFormat& fmt = *texture_format(format);
+  const uint8_t* src = static_cast<const uint8_t*>(data);
+  const int bw = (w + 3) / 4, bh = (h + 3) / 4, level_bw = (im.width + 3) / 4;
+  if (!im.blocks.empty())  // the kept blocks follow
+    for (int by = 0; by < bh; ++by)
+      for (int bx = 0; bx < bw; ++bx) {
+        const size_t at = (size_t(yo / 4 + by) * level_bw + size_t(xo / 4 + bx)) * cf->block_bytes;
+        if (at + cf->block_bytes <= im.blocks.size())
+          std::memcpy(&im.blocks[at], src + (size_t(by) * bw + bx) * cf->block_bytes, cf->block_bytes);
+      }
+  store_blocks(*cf, fmt, src, xo, yo, w, h, &im);
+  obj->dirty = true;
+  if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, cube_face_index(target));
 }
 
 // Display-list form of the image commands: the client image is unpacked at
@@ -542,35 +643,52 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   pack_pixels(dest, rgba.data(), 4, LuminanceFrom::kRed, pixels, ColorClamp::kByType);
 }
 
-// No compressed formats are supported (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0).
-void glCompressedTexImage1D(GLenum, GLint, GLenum, GLsizei, GLint, GLsizei, const GLvoid*) {
+// Compressed images (texture_compressed.h): S3TC and RGTC blocks are decoded
+// into the level's texels and kept for glGetCompressedTexImage. 1D and 3D
+// images of these formats do not exist (GL_INVALID_OPERATION).
+void glCompressedTexImage1D(GLenum, GLint, GLenum internal_format, GLsizei, GLint, GLsizei, const GLvoid*) {
   SGL_OUTSIDE_BEGIN();
-  set_error(ctx, GL_INVALID_ENUM);
+  set_error(ctx, compressed_format(internal_format) ? GL_INVALID_OPERATION : GL_INVALID_ENUM);
 }
-void glCompressedTexImage2D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
+void glCompressedTexImage2D(GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h, GLint border,
+                            GLsizei image_size, const GLvoid* data) {
+  SGL_DLIST_COPY(GLubyte, static_cast<const GLubyte*>(data), data && image_size > 0 ? image_size : 0,
+                 glCompressedTexImage2D(target, level, internal_format, w, h, border, image_size, dl_data_));
   SGL_OUTSIDE_BEGIN();
-  set_error(ctx, GL_INVALID_ENUM);
+  compressed_tex_image_2d(ctx, target, level, internal_format, w, h, border, image_size, data);
 }
-void glCompressedTexImage3D(GLenum, GLint, GLenum, GLsizei, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
+void glCompressedTexImage3D(GLenum, GLint, GLenum internal_format, GLsizei, GLsizei, GLsizei, GLint, GLsizei,
+                            const GLvoid*) {
   SGL_OUTSIDE_BEGIN();
-  set_error(ctx, GL_INVALID_ENUM);
+  set_error(ctx, compressed_format(internal_format) ? GL_INVALID_OPERATION : GL_INVALID_ENUM);
 }
 void glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum, GLsizei, const GLvoid*) {
   SGL_OUTSIDE_BEGIN();
   set_error(ctx, GL_INVALID_OPERATION);
 }
-void glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLsizei, const GLvoid*) {
+void glCompressedTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format,
+                               GLsizei image_size, const GLvoid* data) {
+  SGL_DLIST_COPY(GLubyte, static_cast<const GLubyte*>(data), data && image_size > 0 ? image_size : 0,
+                 glCompressedTexSubImage2D(target, level, xo, yo, w, h, format, image_size, dl_data_));
   SGL_OUTSIDE_BEGIN();
-  set_error(ctx, GL_INVALID_OPERATION);
+  compressed_tex_sub_image_2d(ctx, target, level, xo, yo, w, h, format, image_size, data);
 }
 void glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei, GLenum, GLsizei,
                                const GLvoid*) {
   SGL_OUTSIDE_BEGIN();
   set_error(ctx, GL_INVALID_OPERATION);
 }
-void glGetCompressedTexImage(GLenum, GLint, GLvoid*) {
+void glGetCompressedTexImage(GLenum target, GLint level, GLvoid* img) {
   SGL_OUTSIDE_BEGIN();
-  set_error(ctx, GL_INVALID_OPERATION);
+  if (!valid_image_target(target, 2) || is_proxy_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
+  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  const TextureImage& im = target_object(ctx, target)->image[cube_face_index(target)][level];
+  // a level of another format, or one written since by glTexImage/glTexSubImage/glCopyTex* (no encoder here)
+  if (im.blocks.empty()) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (!pack_destination(ctx, ClientImage{PixelStore{}, int(im.blocks.size()), 1, 1, GL_RED, GL_UNSIGNED_BYTE}, &img) ||
+      !img)
+    return;
+  std::memcpy(img, im.blocks.data(), im.blocks.size());
 }
 
 }  // extern "C"

@@ -300,8 +300,11 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
     case GL_TEXTURE_LUMINANCE_TYPE:
     case GL_TEXTURE_INTENSITY_TYPE:
     case GL_TEXTURE_DEPTH_TYPE: v = type(int(pname - GL_TEXTURE_RED_TYPE)); break;
-    case GL_TEXTURE_COMPRESSED: v = 0; break;
-    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: SGL_ERROR(GL_INVALID_OPERATION, );
+    case GL_TEXTURE_COMPRESSED: v = !im.blocks.empty(); break;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+      if (im.blocks.empty()) SGL_ERROR(GL_INVALID_OPERATION, );
+      v = double(im.blocks.size());
+      break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
   out[0] = static_cast<T>(v);

@@ -77,7 +77,10 @@ struct TextureImage {
   GLenum internal_format = 1;  // as given to glTexImage (1 is the GL default)
   GLenum base_format = 0;      // GL_ALPHA ... GL_RGBA, GL_DEPTH_COMPONENT; 0: no image
   std::vector<float> texels;   // RGBA per texel, row-major, images bottom-up
-  TexelCharge charge;          // texels.size() * 4 bytes, counted
+  // The blocks glCompressedTexImage gave (texture_compressed.h), kept for
+  // glGetCompressedTexImage; empty once anything else writes the level.
+  std::vector<uint8_t> blocks;
+  TexelCharge charge;  // texels.size() * 4 bytes, counted
   bool defined() const { return base_format != 0 && width > 0; }
   const float* texel(int i, int j, int k) const {
     return &texels[((static_cast<size_t>(k) * height + j) * width + i) * 4];

@@ -13,3 +13,4 @@ gltape_fidelity_test(glsl-quad SOFT_DEFECT "GLSL is not implemented by our pipel
 gltape_fidelity_test(texture-rounding READBACKS 39)
 gltape_fidelity_test(unpack-skip-images-2d)
 gltape_fidelity_test(color-material-tracking)
+gltape_fidelity_test(compressed-textures)

@@ -1,0 +1,128 @@
+// S3TC and RGTC block decoding: see texture_compressed.h.
+#include "texture/texture_compressed.h"
+
+namespace sgl {
+
+namespace {
+
+const CompressedFormat kCompressed[] = {
+    {GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_RGB, 8, false},
+    {GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, GL_RGBA, 8, false},
+    {GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, GL_RGBA, 16, false},
+    {GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, GL_RGBA, 16, false},
+    {GL_COMPRESSED_RED_RGTC1, GL_RED, 8, false},
+    {GL_COMPRESSED_SIGNED_RED_RGTC1, GL_RED, 8, true},
+    {GL_COMPRESSED_RG_RGTC2, GL_RG, 16, false},
+    {GL_COMPRESSED_SIGNED_RG_RGTC2, GL_RG, 16, true},
+};
+
+uint32_t read_le32(const uint8_t* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
+// A 5:6:5 colour widened to 8 bits a component by replicating its high bits.
+void widen565(uint16_t c, int out[3]) {
+  const int r = (c >> 11) & 31, g = (c >> 5) & 63, b = c & 31;
+  out[0] = (r << 3) | (r >> 2);
+  out[1] = (g << 2) | (g >> 4);
+  out[2] = (b << 3) | (b >> 2);
+}
+
+// The colour half of a DXT block (8 bytes) into out's R, G, B (and A for
+// DXT1's transparent black). four_colour: DXT3/DXT5, whose blocks always
+// interpolate two colours between the endpoints.
+void decode_colour(const uint8_t* b, bool four_colour, bool dxt1_alpha, uint8_t out[16][4]) {
+  const uint16_t c0 = uint16_t(b[0] | b[1] << 8), c1 = uint16_t(b[2] | b[3] << 8);
+  int e0[3], e1[3];
+  widen565(c0, e0);
+  widen565(c1, e1);
+  const uint32_t bits = read_le32(b + 4);
+  const bool opaque = four_colour || c0 > c1;
+  for (int t = 0; t < 16; ++t) {
+    const int code = int(bits >> (2 * t)) & 3;
+    uint8_t* o = out[t];
+    for (int k = 0; k < 3; ++k) {
+      int v;
+      switch (code) {
+        case 0: v = e0[k]; break;
+        case 1: v = e1[k]; break;
+        case 2: v = opaque ? (2 * e0[k] + e1[k]) / 3 : (e0[k] + e1[k]) / 2; break;
+        default: v = opaque ? (e0[k] + 2 * e1[k]) / 3 : 0; break;
+      }
+      o[k] = uint8_t(v);
+    }
+    if (dxt1_alpha && !opaque && code == 3) o[3] = 0;
+  }
+}
+
+// An 8-byte interpolated block (DXT5 alpha, RGTC red or green) into
+// component c of out: two endpoints and a 3-bit index a texel.
+template <typename T>
+void decode_interpolated(const uint8_t* b, int c, uint8_t out[16][4]) {
+  const int a0 = T(b[0]), a1 = T(b[1]);
+  const int lo = sizeof(T) == 1 && T(-1) < 0 ? -127 : 0, hi = sizeof(T) == 1 && T(-1) < 0 ? 127 : 255;
+  uint64_t bits = 0;
+  for (int k = 0; k < 6; ++k) bits |= uint64_t(b[2 + k]) << (8 * k);
+  for (int t = 0; t < 16; ++t) {
+    const int code = int(bits >> (3 * t)) & 7;
+    int v;
+    if (code == 0) v = a0;
+    else if (code == 1) v = a1;
+    else if (a0 > a1) v = (a0 * (8 - code) + a1 * (code - 1)) / 7;
+    else if (code < 6) v = (a0 * (6 - code) + a1 * (code - 1)) / 5;
+    else v = code == 6 ? lo : hi;
+    out[t][c] = uint8_t(T(v));
+  }
+}
+
+}  // namespace
+
+const GLenum kCompressedTextureFormats[] = {
+    GL_COMPRESSED_RGB_S3TC_DXT1_EXT,  GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
+    GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, GL_COMPRESSED_RED_RGTC1,          GL_COMPRESSED_SIGNED_RED_RGTC1,
+    GL_COMPRESSED_RG_RGTC2,           GL_COMPRESSED_SIGNED_RG_RGTC2,
+};
+const int kCompressedTextureFormatCount = int(sizeof kCompressedTextureFormats / sizeof kCompressedTextureFormats[0]);
+
+const CompressedFormat* compressed_format(GLenum internal_format) {
+  for (const CompressedFormat& f : kCompressed)
+    if (f.internal_format == internal_format) return &f;
+  return nullptr;
+}
+
+size_t compressed_image_bytes(const CompressedFormat& f, int w, int h) {
+  if (w <= 0 || h <= 0) return 0;
+  return size_t((w + 3) / 4) * size_t((h + 3) / 4) * size_t(f.block_bytes);
+}
+
+void decode_block(const CompressedFormat& f, const uint8_t* block, uint8_t out[16][4]) {
+  for (int t = 0; t < 16; ++t) {
+    out[t][0] = out[t][1] = out[t][2] = 0;
+    out[t][3] = 255;
+  }
+  switch (f.internal_format) {
+    case GL_COMPRESSED_RGB_S3TC_DXT1_EXT: decode_colour(block, false, false, out); break;
+    case GL_COMPRESSED_RGBA_S3TC_DXT1_EXT: decode_colour(block, false, true, out); break;
+    case GL_COMPRESSED_RGBA_S3TC_DXT3_EXT:
+      decode_colour(block + 8, true, false, out);
+      for (int t = 0; t < 16; ++t) out[t][3] = uint8_t(((block[t / 2] >> (4 * (t % 2))) & 15) * 17);
+      break;
+    case GL_COMPRESSED_RGBA_S3TC_DXT5_EXT:
+      decode_colour(block + 8, true, false, out);
+      decode_interpolated<uint8_t>(block, 3, out);
+      break;
+    case GL_COMPRESSED_RED_RGTC1: decode_interpolated<uint8_t>(block, 0, out); break;
+    case GL_COMPRESSED_SIGNED_RED_RGTC1: decode_interpolated<int8_t>(block, 0, out); break;
+    case GL_COMPRESSED_RG_RGTC2:
+      decode_interpolated<uint8_t>(block, 0, out);
+      decode_interpolated<uint8_t>(block + 8, 1, out);
+      break;
+    case GL_COMPRESSED_SIGNED_RG_RGTC2:
+      decode_interpolated<int8_t>(block, 0, out);
+      decode_interpolated<int8_t>(block + 8, 1, out);
+      break;
+    default: break;
+  }
+}
+
+}  // namespace sgl
