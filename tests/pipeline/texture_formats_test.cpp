@@ -252,6 +252,41 @@ TEST(TextureFormats, CompressedBlocksDecodeAndTheirErrors) {
   EXPECT_EQ(n, 8);
 }
 
+// EXT_texture_filter_anisotropic: the parameter is kept, bounded and
+// answered; lookups stay isotropic, so a textured quad draws the same at any
+// degree.
+TEST(TextureFormats, AnisotropyIsKeptAndLookupsStayIsotropic) {
+  SoftContext c;
+  make_texture();
+  EXPECT_NE(
+      std::string(reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS))).find("GL_EXT_texture_filter_anisotropic"),
+      std::string::npos);
+  GLfloat max = 0, v = 0;
+  glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &max);
+  EXPECT_GE(max, 2.0f);
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, &v);
+  EXPECT_EQ(v, 1.0f);
+  uint8_t texels[8 * 8 * 4];
+  for (size_t i = 0; i < sizeof texels; ++i) texels[i] = uint8_t(i * 37);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  draw_textured_quad(c);
+  glFinish();
+  const std::vector<uint8_t> isotropic = c.buf;
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, &v);
+  EXPECT_EQ(v, 8.0f);
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 1000.0f);
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, &v);
+  EXPECT_EQ(v, max);
+  glClear(GL_COLOR_BUFFER_BIT);
+  draw_textured_quad(c);
+  glFinish();
+  EXPECT_TRUE(c.buf == isotropic);
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 0.5f);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+}
+
 TEST(TextureFormats, SignedNormalizedStoreMinusOneToOne) {
   SoftContext c;
   make_texture();

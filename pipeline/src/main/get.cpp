@@ -61,6 +61,7 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_MAX_3D_TEXTURE_SIZE: put(r, Kind::Int, {double(kMax3DTextureSize)}); return true;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxCubeTextureSize)}); return true;
     case GL_MAX_TEXTURE_LOD_BIAS: put(r, Kind::Float, {double(kMaxTextureLodBias)}); return true;
+    case GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: put(r, Kind::Float, {double(kMaxTextureMaxAnisotropy)}); return true;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: put(r, Kind::Int, {double(kCompressedTextureFormatCount)}); return true;
     case GL_COMPRESSED_TEXTURE_FORMATS:
       r->n = 0;
@@ -445,7 +446,8 @@ static const char kExtensions[] =
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
     "GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_EXT_texture3D GL_EXT_texture_edge_clamp "
     "GL_EXT_texture_env_add "
-    "GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
+    "GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap "
+    "GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
     // texture formats (texture/texture_format.cpp) and their pixel types and formats (pixel/pixel_pack.cpp)
     "GL_ARB_half_float_pixel GL_ARB_texture_float GL_EXT_abgr GL_EXT_texture_shared_exponent GL_EXT_texture_snorm "

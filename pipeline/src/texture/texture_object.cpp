@@ -182,6 +182,12 @@ void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bo
     case GL_TEXTURE_MIN_LOD: tp.min_lod = ints ? float(ip[0]) : p[0]; break;
     case GL_TEXTURE_MAX_LOD: tp.max_lod = ints ? float(ip[0]) : p[0]; break;
     case GL_TEXTURE_LOD_BIAS: tp.lod_bias = ints ? float(ip[0]) : p[0]; break;
+    case GL_TEXTURE_MAX_ANISOTROPY_EXT: {
+      const float v = ints ? float(ip[0]) : p[0];
+      if (!(v >= 1.0f)) SGL_ERROR(GL_INVALID_VALUE, );
+      tp.max_anisotropy = std::min(v, kMaxTextureMaxAnisotropy);
+      break;
+    }
     case GL_TEXTURE_BASE_LEVEL:
     case GL_TEXTURE_MAX_LEVEL: {
       float v = ints ? float(ip[0]) : p[0];
@@ -248,6 +254,7 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
     case GL_TEXTURE_MIN_LOD: put(tp.min_lod); break;
     case GL_TEXTURE_MAX_LOD: put(tp.max_lod); break;
     case GL_TEXTURE_LOD_BIAS: put(tp.lod_bias); break;
+    case GL_TEXTURE_MAX_ANISOTROPY_EXT: put(tp.max_anisotropy); break;
     case GL_TEXTURE_BASE_LEVEL: put(tp.base_level); break;
     case GL_TEXTURE_MAX_LEVEL: put(tp.max_level); break;
     case GL_GENERATE_MIPMAP: put(tp.generate_mipmap ? 1 : 0); break;

@@ -26,6 +26,7 @@ constexpr int kMax3DTextureSize = 256;
 constexpr int kMaxCubeTextureSize = 2048;
 constexpr int kMaxTextureLevels = 12;  // levels 0..11 for 2048
 constexpr float kMaxTextureLodBias = 16.0f;
+constexpr float kMaxTextureMaxAnisotropy = 16.0f;  // EXT_texture_filter_anisotropic (lookups stay isotropic)
 constexpr int kMaxListNesting = 64;
 
 // Indices of the four texture targets of a unit (bindings, defaults).
@@ -94,6 +95,9 @@ struct TextureParams {
   float min_lod = -1000.0f, max_lod = 1000.0f, lod_bias = 0.0f;
   int base_level = 0, max_level = 1000;
   float priority = 1.0f;
+  // EXT_texture_filter_anisotropic: kept and answered; lookups stay
+  // isotropic (one footprint, a degree of 1 within the bound the spec allows)
+  float max_anisotropy = 1.0f;
   bool generate_mipmap = false;
   GLenum depth_mode = GL_LUMINANCE, compare_mode = GL_NONE, compare_func = GL_LEQUAL;
   // EXT_texture_swizzle: the component each of R, G, B, A of a lookup takes
