@@ -258,8 +258,6 @@ struct PixelTerms4 {
   Floats4 fog;                      // the fog coordinate
 };
 
-__attribute__((always_inline)) inline Floats4 to_floats(Doubles4 v) { return __builtin_convertvector(v, Floats4); }
-
 __attribute__((always_inline)) inline void pixel_terms4(const GeneralTri& g, const TexTri& t, int x, int y, int64_t e0,
                                                         int64_t e1, int64_t e2, int64_t st0, int64_t st1, int64_t st2,
                                                         PixelTerms4* o) {
@@ -284,8 +282,8 @@ __attribute__((always_inline)) inline void pixel_terms4(const GeneralTri& g, con
   const Doubles4 w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
   if (!s.flat) {
     const Doubles4 inv = 1.0 / (w0 + w1 + w2);
-    o->p1 = to_floats(w1 * inv);
-    o->p2 = to_floats(w2 * inv);
+    o->p1 = __builtin_convertvector(w1 * inv, Floats4);
+    o->p2 = __builtin_convertvector(w2 * inv, Floats4);
   }
   Doubles4 W = Doubles4{0.0, 0.0, 0.0, 0.0};
   W += w0;
@@ -295,9 +293,9 @@ __attribute__((always_inline)) inline void pixel_terms4(const GeneralTri& g, con
   const Doubles4 q1 = w1 * invW, q2 = w2 * invW;
   for (int n = 0; n < t.nunits; ++n) {
     const TexRead& r = t.tr[n];
-    o->tc[n][0] = to_floats(r.ta[0] + q1 * r.tb[0] + q2 * r.tc[0]);
-    o->tc[n][1] = to_floats(r.ta[1] + q1 * r.tb[1] + q2 * r.tc[1]);
-    o->tc[n][2] = to_floats(r.ta[3] + q1 * r.tb[3] + q2 * r.tc[3]);
+    o->tc[n][0] = __builtin_convertvector(r.ta[0] + q1 * r.tb[0] + q2 * r.tc[0], Floats4);
+    o->tc[n][1] = __builtin_convertvector(r.ta[1] + q1 * r.tb[1] + q2 * r.tc[1], Floats4);
+    o->tc[n][2] = __builtin_convertvector(r.ta[3] + q1 * r.tb[3] + q2 * r.tc[3], Floats4);
     if (!r.lod) continue;
     Doubles4 N[4];
     for (int k : {0, 1, 3}) {
@@ -310,11 +308,11 @@ __attribute__((always_inline)) inline void pixel_terms4(const GeneralTri& g, con
     const Doubles4 inv2 = 1.0 / (nq * nq);
     const Doubles4 zero = {0.0, 0.0, 0.0, 0.0};
     for (int k = 0; k < 2; ++k) {
-      o->d[n][k] = to_floats(nq != 0.0 ? (r.nx[k] * nq - N[k] * r.nx[3]) * inv2 : zero);
-      o->d[n][2 + k] = to_floats(nq != 0.0 ? (r.ny[k] * nq - N[k] * r.ny[3]) * inv2 : zero);
+      o->d[n][k] = __builtin_convertvector(nq != 0.0 ? (r.nx[k] * nq - N[k] * r.nx[3]) * inv2 : zero, Floats4);
+      o->d[n][2 + k] = __builtin_convertvector(nq != 0.0 ? (r.ny[k] * nq - N[k] * r.ny[3]) * inv2 : zero, Floats4);
     }
   }
-  if (g.fs.fog) o->fog = to_floats(t.f0 + q1 * t.fb + q2 * t.fc);
+  if (g.fs.fog) o->fog = __builtin_convertvector(t.f0 + q1 * t.fb + q2 * t.fc, Floats4);
 }
 
 // The pixels [xa, xb) of row y, every one inside the triangle; e0..e2 are
