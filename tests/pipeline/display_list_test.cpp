@@ -193,6 +193,22 @@ TEST(DisplayList, ImmediateCommandsAndQueries) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// glGenLists gives the names after the highest in use (as Mesa does); only
+// past 2^32 - 1 does it look for a free block from 1.
+TEST(DisplayList, GenListsGivesTheNamesAfterTheHighest) {
+  SoftContext sc;
+  EXPECT_EQ(glGenLists(3), 1u);
+  EXPECT_EQ(glGenLists(1), 4u);
+  glDeleteLists(2, 1);
+  EXPECT_EQ(glGenLists(1), 5u);  // 2 is free, but 5 follows the highest
+  glNewList(0xFFFFFFF0u, GL_COMPILE);
+  glEndList();
+  EXPECT_EQ(glGenLists(15), 0xFFFFFFF1u);  // up to 2^32 - 1
+  EXPECT_EQ(glGenLists(1), 2u);            // nothing above: the first free name from 1
+  EXPECT_EQ(glGenLists(2), 6u);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST(DisplayList, Errors) {
   SoftContext sc;
   glNewList(0, GL_COMPILE);

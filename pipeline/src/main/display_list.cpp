@@ -138,13 +138,20 @@ GLuint glGenLists(GLsizei range) {
   if (range == 0) return 0;
   auto& lists = ctx->lists.lists;
   if (!objects_fit(lists.size(), range)) SGL_ERROR(GL_OUT_OF_MEMORY, 0);
-  GLuint first = 1;
-  for (;;) {
-    GLuint end = first + GLuint(range);
-    if (end < first) return 0;  // no contiguous block left
-    auto it = lists.lower_bound(first);
-    if (it == lists.end() || it->first >= end) break;
-    first = it->first + 1;
+  // The names after the highest one in use, as Mesa gives them (and in
+  // constant time: a program making thousands of lists one by one, as
+  // xscreensaver's pipes does, made the search from 1 quadratic); only when
+  // they would pass 2^32 - 1, the first free block from 1.
+  GLuint first = lists.empty() ? 1 : lists.rbegin()->first + 1;
+  if (first == 0 || first + GLuint(range - 1) < first) {
+    first = 1;
+    for (;;) {
+      GLuint end = first + GLuint(range);
+      if (end < first) return 0;  // no contiguous block left
+      auto it = lists.lower_bound(first);
+      if (it == lists.end() || it->first >= end) break;
+      first = it->first + 1;
+    }
   }
   for (GLuint i = 0; i < GLuint(range); ++i) lists[first + i] = std::make_shared<DisplayList>();
   return first;
