@@ -11,21 +11,6 @@
 
 #include "fidelity.h"
 
-static void quad(void) {
-  glEnable(GL_TEXTURE_2D);
-  glBegin(GL_QUADS);
-  glTexCoord2f(0, 0);
-  glVertex2f(-1, -1);
-  glTexCoord2f(1, 0);
-  glVertex2f(1, -1);
-  glTexCoord2f(1, 1);
-  glVertex2f(1, 1);
-  glTexCoord2f(0, 1);
-  glVertex2f(-1, 1);
-  glEnd();
-  glDisable(GL_TEXTURE_2D);
-}
-
 /* four colour blocks: c0 > c1 (four colours), c0 <= c1 (three and black or transparent) */
 static const unsigned char colour_blocks[4][8] = {
     {0x1f, 0xf8, 0xe0, 0x07, 0xe4, 0x1b, 0x4e, 0xb1},
@@ -84,14 +69,14 @@ static void draw(void) {
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &size);
     glClear(GL_COLOR_BUFFER_BIT);
     if (fmt != GL_COMPRESSED_RGB_S3TC_DXT1_EXT) glEnable(GL_BLEND);
-    quad();
+    fidelity_textured_quad();
     glDisable(GL_BLEND);
     glReadPixels(0, 0, 32, 32, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     /* the top-right block replaced by the first one */
     glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 4, 4, fmt, block_bytes, data);
     glGetCompressedTexImage(GL_TEXTURE_2D, 0, back);
     glClear(GL_COLOR_BUFFER_BIT);
-    quad();
+    fidelity_textured_quad();
     glReadPixels(0, 0, 32, 32, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     printf("0x%x: %d bytes, block 3 %s, pixel (20, 20) %d %d %d %d, error 0x%x\n", fmt, size,
            memcmp(back + 3 * block_bytes, data, (size_t)block_bytes) == 0 ? "replaced" : "kept",

@@ -21,6 +21,23 @@
 
 static void (*fidelity_draw)(void);
 
+/* The bound 2D texture over the whole viewport (identity matrices), texture
+ * coordinates 0..1, GL_TEXTURE_2D enabled only for the quad. */
+static inline void fidelity_textured_quad(void) {
+  glEnable(GL_TEXTURE_2D);
+  glBegin(GL_QUADS);
+  glTexCoord2f(0, 0);
+  glVertex2f(-1, -1);
+  glTexCoord2f(1, 0);
+  glVertex2f(1, -1);
+  glTexCoord2f(1, 1);
+  glVertex2f(1, 1);
+  glTexCoord2f(0, 1);
+  glVertex2f(-1, 1);
+  glEnd();
+  glDisable(GL_TEXTURE_2D);
+}
+
 static void fidelity_display(void) {
   static int done;
   if (done) return;

@@ -39,21 +39,6 @@ static void fill(void) {
   fl[7] = 3.0f;
 }
 
-static void draw_quad(void) {
-  glEnable(GL_TEXTURE_2D);
-  glBegin(GL_QUADS);
-  glTexCoord2f(0, 0);
-  glVertex2f(-1, -1);
-  glTexCoord2f(1, 0);
-  glVertex2f(1, -1);
-  glTexCoord2f(1, 1);
-  glVertex2f(1, 1);
-  glTexCoord2f(0, 1);
-  glVertex2f(-1, 1);
-  glEnd();
-  glDisable(GL_TEXTURE_2D);
-}
-
 static void draw(void) {
   static const struct format_case cases[] = {
       {GL_RG8, GL_RG, GL_UNSIGNED_BYTE},
@@ -95,7 +80,7 @@ static void draw(void) {
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, fback);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, ubback);
     glClear(GL_COLOR_BUFFER_BIT);
-    draw_quad();
+    fidelity_textured_quad();
     glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     printf("0x%x: internal format 0x%x, texel 1 %g %g %g %g, error 0x%x\n", c->internal_format, iv[0], fback[4],
            fback[5], fback[6], fback[7], glGetError());
@@ -105,7 +90,7 @@ static void draw(void) {
   glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
   glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, iv);
   glClear(GL_COLOR_BUFFER_BIT);
-  draw_quad();
+  fidelity_textured_quad();
   glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   printf("swizzle 0x%x 0x%x 0x%x 0x%x, error 0x%x\n", iv[0], iv[1], iv[2], iv[3], glGetError());
   /* a float depth texture keeps float precision */

@@ -100,18 +100,7 @@ static void draw(void) {
     glGetTexImage(GL_TEXTURE_2D, 0, is_depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT, back);
     if (!is_depth) {
       glClear(GL_COLOR_BUFFER_BIT);
-      glEnable(GL_TEXTURE_2D);
-      glBegin(GL_QUADS);
-      glTexCoord2f(0, 0);
-      glVertex2f(-1, -1);
-      glTexCoord2f(1, 0);
-      glVertex2f(1, -1);
-      glTexCoord2f(1, 1);
-      glVertex2f(1, 1);
-      glTexCoord2f(0, 1);
-      glVertex2f(-1, 1);
-      glEnd();
-      glDisable(GL_TEXTURE_2D);
+      fidelity_textured_quad();
       glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     }
     printf("0x%x from 0x%x/0x%x: bits %d %d %d %d L%d D%d, texel 9 %.6f %.6f %.6f %.6f, error 0x%x\n",
