@@ -1,6 +1,7 @@
 # cli/: the gltape command. Each subcommand is one cmd_*.cpp.
 add_executable(gltape
-  main.cpp range.cpp cmd_info.cpp cmd_dump.cpp cmd_capture.cpp cmd_replay.cpp cmd_compare.cpp cmd_report.cpp)
+  main.cpp range.cpp cmd_info.cpp cmd_dump.cpp cmd_capture.cpp cmd_replay.cpp cmd_compare.cpp cmd_report.cpp
+  cmd_import.cpp)
 target_compile_definitions(gltape PRIVATE GLTAPE_VERSION="${PROJECT_VERSION}")
 target_include_directories(gltape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(GLTAPE_SANITIZER_RUNTIME)
@@ -13,6 +14,10 @@ foreach(lib gltape_replay gltape_conformance)
     target_link_libraries(gltape PRIVATE ${lib})
   endif()
 endforeach()
+if(TARGET gltape_import)
+  target_link_libraries(gltape PRIVATE gltape_import)
+  target_compile_definitions(gltape PRIVATE GLTAPE_HAVE_IMPORT=1)
+endif()
 # The software pipeline is linked in, its gl* names kept out of the global
 # symbol scope so a dlopen'ed Mesa can never bind to them (docs/DESIGN.md).
 target_link_options(gltape PRIVATE -Wl,--exclude-libs,ALL)
