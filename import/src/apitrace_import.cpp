@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <climits>
 #include <cstring>
 #include <ctime>
 #include <map>
@@ -40,6 +42,14 @@ uint32_t gl_type_bytes(uint64_t type) {
     default: return 0;
   }
 }
+
+// A user-memory array apitrace wrote before a draw, held until the draw
+// says which elements it reads.
+struct PendingArray {
+  int slot = 0;
+  uint32_t size = 0, type = 0, stride = 0, element_bytes = 0;
+  std::string bytes;  // elements 0 to the last one read
+};
 
 struct PendingMakeCurrent {
   bool pending = false;
@@ -89,6 +99,7 @@ class Converter {
   void emit_pending_make_current();
   void fake_call(const Call& c);
   void client_array(const Call& c, const std::string& name);
+  void emit_client_arrays(const Call* draw);
   void encode_call(const Call& c, const api::Function& fn);
   void scalar(const Value& v, Kind k);
   void events_after(const Call& c, const std::string& name);
@@ -106,6 +117,7 @@ class Converter {
   std::unordered_map<uint64_t, trace::FramebufferConfig> configs_;     // context -> config
   trace::FramebufferConfig last_requested_;
   PendingMakeCurrent pending_;
+  std::vector<PendingArray> arrays_;
   uint64_t current_ctx_ = 0, current_drawable_ = 0;
   uint32_t client_unit_ = 0;
   std::map<std::string, Tally> unknown_, fake_skipped_, mapped_writes_;
@@ -275,16 +287,69 @@ void Converter::client_array(const Call& c, const std::string& name) {
     tally(fake_skipped_, name, c.number);
     return;
   }
-  if (!stride) {
-    uint64_t components = slot >= 32 ? (size & 255) : size;
-    if (components == 0x80E1) components = 4;  // GL_BGRA colours
-    stride = components * gl_type_bytes(type);
-    if (slot == static_cast<int>(ClientArraySlot::EdgeFlag)) stride = 1;
+  uint64_t components = slot >= 32 ? (size & 255) : size;
+  if (components == 0x80E1) components = 4;  // GL_BGRA colours
+  uint64_t element_bytes = slot == static_cast<int>(ClientArraySlot::EdgeFlag) ? 1 : components * gl_type_bytes(type);
+  if (!stride) stride = element_bytes;
+  PendingArray a;
+  a.slot = slot;
+  a.size = static_cast<uint32_t>(size);
+  a.type = static_cast<uint32_t>(type);
+  a.stride = static_cast<uint32_t>(stride);
+  a.element_bytes = static_cast<uint32_t>(element_bytes);
+  a.bytes = data->bytes;
+  arrays_.push_back(std::move(a));
+}
+
+// The held arrays as client array records of the elements `draw` reads (as
+// the capture shim records them: first = the lowest index); all of each
+// when the range is not known.
+void Converter::emit_client_arrays(const Call* draw) {
+  if (arrays_.empty()) return;
+  int64_t lo = 0, hi = INT64_MAX;
+  if (draw) {
+    const std::string& n = draw->sig->name;
+    auto arg = [&](size_t i) -> const Value& {
+      static const Value kNull;
+      return i < draw->args.size() ? draw->args[i] : kNull;
+    };
+    const Value* indices = nullptr;
+    uint64_t type = 0, count = 0;
+    if (n == "glDrawArrays" || n == "glDrawArraysEXT") {
+      lo = arg(1).as_int();
+      hi = lo + arg(2).as_int() - 1;
+    } else if (n == "glArrayElement" || n == "glArrayElementEXT") {
+      lo = hi = arg(0).as_int();
+    } else if (n == "glDrawElements") {
+      count = arg(1).as_uint(), type = arg(2).as_uint(), indices = &arg(3);
+    } else if (n == "glDrawRangeElements" || n == "glDrawRangeElementsEXT") {
+      count = arg(3).as_uint(), type = arg(4).as_uint(), indices = &arg(5);
+    }
+    uint32_t ts = gl_type_bytes(type);
+    if (indices && indices->type == Value::Type::Blob && ts && ts != 8 && count &&
+        count <= indices->bytes.size() / ts) {
+      uint32_t mn = UINT32_MAX, mx = 0;
+      for (uint64_t i = 0; i < count; ++i) {
+        uint32_t v = 0;
+        std::memcpy(&v, indices->bytes.data() + i * ts, ts);
+        mn = std::min(mn, v);
+        mx = std::max(mx, v);
+      }
+      lo = mn, hi = mx;
+    }
+    if (lo < 0 || hi < lo) lo = 0, hi = INT64_MAX;
   }
-  emit_pending_make_current();
-  w_.client_array(static_cast<ClientArraySlot>(slot), static_cast<uint32_t>(size), static_cast<uint32_t>(type),
-                  static_cast<uint32_t>(stride), 0, data->bytes.data(), data->bytes.size());
-  ++r_.client_arrays;
+  for (const PendingArray& a : arrays_) {
+    uint64_t start = static_cast<uint64_t>(lo) * a.stride;
+    uint64_t end = a.bytes.size();
+    if (hi != INT64_MAX) end = std::min<uint64_t>(end, static_cast<uint64_t>(hi) * a.stride + a.element_bytes);
+    uint32_t first = static_cast<uint32_t>(lo);
+    if (start >= end) start = 0, end = a.bytes.size(), first = 0;
+    w_.client_array(static_cast<ClientArraySlot>(a.slot), a.size, a.type, a.stride, first, a.bytes.data() + start,
+                    end - start);
+    ++r_.client_arrays;
+  }
+  arrays_.clear();
 }
 
 void Converter::fake_call(const Call& c) {
@@ -380,12 +445,14 @@ void Converter::call(const Call& c) {
     last_thread_ = it->second;
     w_.thread(last_thread_);
   }
+  emit_client_arrays(&c);
   encode_call(c, *fn);
   events_after(c, name);
 }
 
 void Converter::finish() {
   emit_pending_make_current();
+  emit_client_arrays(nullptr);
   for (auto& [name, t] : unknown_)
     r_.not_imported.push_back(printable(name) + ": " + std::to_string(t.count) +
                               " calls left out (not in gltape's API model), first at call " + std::to_string(t.first));

@@ -257,6 +257,44 @@ TEST(ApitraceImport, ConvertsCallsContextsArraysAndFrames) {
   std::remove(out.c_str());
 }
 
+// apitrace writes elements 0 to the last index a draw reads; the import keeps
+// the elements the draw reads, as the capture shim does (first = lowest index).
+TEST(ApitraceImport, ClientArraysKeepTheElementsTheDrawReads) {
+  Stream s;
+  std::string verts(4 * 8, '\0');
+  for (int i = 0; i < 8; ++i) {
+    float f = static_cast<float>(i);
+    std::memcpy(verts.data() + 4 * i, &f, 4);
+  }
+  s.call(
+      "glVertexPointer", {"size", "type", "stride", "pointer"},
+      [&] { s.arg(0), s.v_sint(2), s.arg(1), s.v_enum(0x1406), s.arg(2), s.v_sint(0), s.arg(3), s.v_blob(verts); }, {},
+      true);
+  std::string indices = {2, 0, 3, 0};  // GL_UNSIGNED_SHORT {2, 3}
+  s.call("glDrawElements", {"mode", "count", "type", "indices"}, [&] {
+    s.arg(0), s.v_enum(1), s.arg(1), s.v_sint(2), s.arg(2), s.v_enum(0x1403), s.arg(3), s.v_blob(indices);
+  });
+  std::string in = temp_path(".trace"), out = temp_path(".gltape");
+  write_file(in, file_of(s.bytes()));
+  ImportResult r;
+  ASSERT_TRUE(gltape::apitrace::import_trace(in, out, &r)) << r.error;
+  gltape::trace::TraceReader reader;
+  ASSERT_TRUE(reader.open(out)) << reader.error();
+  gltape::trace::Record rec;
+  int arrays = 0;
+  while (reader.next(rec)) {
+    if (rec.type != gltape::trace::RecordType::ClientArray) continue;
+    ++arrays;
+    EXPECT_EQ(rec.first, 2u);
+    EXPECT_EQ(rec.stride, 8u);
+    ASSERT_EQ(rec.data.size, 16u);
+    EXPECT_EQ(std::memcmp(rec.data.data, verts.data() + 16, 16), 0);
+  }
+  EXPECT_EQ(arrays, 1);
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+}
+
 // Reads every call of a trace held in memory; the error (empty when it read to a clean end).
 std::string read_all(const std::string& data) {
   gltape::apitrace::Reader reader;
