@@ -1,6 +1,6 @@
 # cli/: the gltape command. Each subcommand is one cmd_*.cpp.
 add_executable(gltape
-  main.cpp range.cpp cmd_info.cpp cmd_dump.cpp cmd_capture.cpp cmd_replay.cpp cmd_compare.cpp cmd_report.cpp
+  main.cpp range.cpp cmd_info.cpp cmd_dump.cpp cmd_capture.cpp cmd_replay.cpp cmd_compare.cpp cmd_report.cpp cmd_view.cpp
   cmd_import.cpp)
 target_compile_definitions(gltape PRIVATE GLTAPE_VERSION="${PROJECT_VERSION}")
 target_include_directories(gltape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -14,6 +14,10 @@ foreach(lib gltape_replay gltape_conformance)
     target_link_libraries(gltape PRIVATE ${lib})
   endif()
 endforeach()
+if(TARGET gltape_viewer)
+  target_link_libraries(gltape PRIVATE gltape_viewer)
+  target_compile_definitions(gltape PRIVATE GLTAPE_HAVE_VIEWER=1)
+endif()
 if(TARGET gltape_import)
   target_link_libraries(gltape PRIVATE gltape_import)
   target_compile_definitions(gltape PRIVATE GLTAPE_HAVE_IMPORT=1)

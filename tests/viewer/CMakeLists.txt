@@ -1,0 +1,16 @@
+# gltape view, end to end: the page driven in headless Chromium through the
+# DevTools protocol (view_test.py). Skipped (77) without chromium.
+if(NOT TARGET gltape_viewer)
+  return()
+endif()
+add_executable(view_make_trace view_make_trace.cpp)
+target_link_libraries(view_make_trace PRIVATE gltape_format gltape_warnings)
+
+foreach(case opens call_pixels state side_by_side escaping token out_of_range screenshot)
+  add_test(NAME view.${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py ${case}
+            --gltape $<TARGET_FILE:gltape> --traces ${PROJECT_SOURCE_DIR}/traces
+            --make-trace $<TARGET_FILE:view_make_trace> --work ${CMAKE_CURRENT_BINARY_DIR}/work
+            --screenshot ${PROJECT_SOURCE_DIR}/docs/screenshots/view.png)
+  set_tests_properties(view.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS "viewer")
+endforeach()
