@@ -219,7 +219,10 @@ void Converter::encode_call(const Call& c, const api::Function& fn) {
       bool recorded_rule = p.size_rule == SizeRule::Fixed || p.size_rule == SizeRule::Param ||
                            p.size_rule == SizeRule::Pname || p.size_rule == SizeRule::PackImage ||
                            p.size_rule == SizeRule::PixelMap || p.size_rule == SizeRule::TexImage;
-      if (recorded_rule && (v.type == T::Array || v.type == T::Blob)) {
+      // apitrace writes a select/feedback buffer at the call that names it,
+      // before GL filled it: not an output (the capture shim's are at glRenderMode).
+      bool names_buffer = std::strcmp(fn.name, "glSelectBuffer") == 0 || std::strcmp(fn.name, "glFeedbackBuffer") == 0;
+      if (recorded_rule && !names_buffer && (v.type == T::Array || v.type == T::Blob)) {
         std::string bytes;
         pack(v, p.elem, &bytes);
         outputs.emplace_back(i, std::move(bytes));
