@@ -17,7 +17,7 @@ target_link_libraries(gltape_conformance PRIVATE gltape_warnings)
 # The lockstep comparison drives backends through the Replayer (replay/).
 if(TARGET gltape_replay)
   target_sources(gltape_conformance PRIVATE src/compare.cpp src/compare_run.cpp src/compare_side.cpp
-    src/compare_side_local.cpp src/compare_side_process.cpp src/compare_side_frames.cpp)
+    src/compare_side_local.cpp src/compare_side_process.cpp src/compare_side_frames.cpp src/pixel_history.cpp)
   target_link_libraries(gltape_conformance PUBLIC gltape_replay)
   target_compile_definitions(gltape_conformance PUBLIC GLTAPE_HAVE_COMPARE=1)
 endif()

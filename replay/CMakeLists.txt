@@ -23,7 +23,9 @@ add_library(gltape_replay STATIC
   src/backend_osmesa.cpp
   src/backend_egl.cpp
   src/backend_window.cpp)
-target_include_directories(gltape_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+# pipeline/include: softgl/softgl.h's softgl_fragment, the records of a pixel
+# history (Backend::take_fragments), also without the pipeline built.
+target_include_directories(gltape_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/pipeline/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gltape_replay PUBLIC gltape_format PRIVATE PkgConfig::LIBPNG ${CMAKE_DL_LIBS})
 target_link_libraries(gltape_replay PRIVATE gltape_warnings)

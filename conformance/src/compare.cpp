@@ -20,6 +20,7 @@
 #include "gltape/api_model.h"
 #include "gltape/backend.h"
 #include "gltape/conformance/frame_operations.h"
+#include "gltape/conformance/pixel_history.h"
 #include "gltape/conformance/report_images.h"
 #include "gltape/trace_format.h"
 #include "gltape/trace_reader.h"
@@ -314,6 +315,58 @@ std::vector<FrameOperations> scan_operations(const std::string& path) {
   return ops;
 }
 
+// The report's pixel histories: for each differing frame (the first
+// kMaxHistories of a trace), the history of its largest differing pixel on
+// both sides (pixel_history.h), each side replayed again in its own process,
+// written beside the frame's images as history-fF.txt.
+constexpr int kMaxHistories = 16;
+
+void write_histories(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
+  int done = 0;
+  for (FrameResult& f : t->frames) {
+    if (f.matched || f.size_differs || done >= kMaxHistories) continue;
+    const BufferStats* worst = nullptr;
+    for (const BufferStats& b : f.buffers)
+      if (!worst && b.worst_x >= 0 && !b.matched) worst = &b;
+    for (const BufferStats& b : f.buffers)
+      if (!worst && b.worst_x >= 0) worst = &b;
+    if (!worst) continue;
+    ++done;
+    HistoryOptions ho;
+    ho.trace = path;
+    ho.frame = f.frame;
+    ho.x = worst->worst_x;
+    ho.y = worst->worst_y;
+    ho.every_write = true;
+    PixelHistory h[2];
+    std::string text;
+    for (int k = 0; k < 2; ++k) {
+      ho.spec = k == 0 ? opt.backend_a : opt.backend_b;
+      std::string err;
+      if (!pixel_history_in_child(ho, &h[k], &err)) {
+        h[k].backend = ho.spec;
+        h[k].error = err;
+      }
+    }
+    text = format_histories(h[0], h[1], opt.policy.color);
+    const std::string rel = image_subdir(t->index, t->path) + "/history-f" + std::to_string(f.frame) + ".txt";
+    std::string err;
+    if (!make_dirs(opt.report_dir + "/" + image_subdir(t->index, t->path), &err)) {
+      *log += "  warning: " + err + "\n";
+      continue;
+    }
+    FILE* out = std::fopen((opt.report_dir + "/" + rel).c_str(), "w");
+    const bool written = out && std::fwrite(text.data(), 1, text.size(), out) == text.size();
+    if (out && std::fclose(out) != 0) out = nullptr;
+    if (!out || !written) {
+      *log += "  warning: cannot write " + opt.report_dir + "/" + rel + "\n";
+      continue;
+    }
+    f.images["history"] = rel;
+    f.history_pixel = std::to_string(ho.x) + "," + std::to_string(ho.y);
+  }
+}
+
 void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {
   std::unique_ptr<CompareSide> a = make_side(opt, 'A'), b = make_side(opt, 'B');
   const std::vector<FrameOperations> ops = scan_operations(path);
@@ -372,6 +425,9 @@ void compare_lockstep(const std::string& path, const CompareOptions& opt, TraceR
   t->unfaithful_b = b->unfaithful();
   t->description_a = a->description();  // known once a context exists
   t->description_b = b->description();
+  a.reset();  // both sides' processes end before the histories' start
+  b.reset();
+  if (!opt.report_dir.empty()) write_histories(path, opt, t, log);
 }
 
 void compare_snapshots(const std::string& path, const CompareOptions& opt, TraceResult* t, std::string* log) {

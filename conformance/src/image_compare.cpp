@@ -64,6 +64,16 @@ void compare_plane(uint32_t w, uint32_t h, const Policy& policy, int isolated, b
   out->deviating_cap = policy.deviating_cap(w, h);
   std::vector<std::pair<uint32_t, uint32_t>> failing_at;  // the first policy.isolated + 1 failing pixels
   if (keep) out->classes.assign(static_cast<size_t>(w) * h, kPixelOk);
+  double worst = -1;
+  bool worst_failing = false;
+  auto note_worst = [&](uint32_t x, uint32_t y, double d, bool failing) {
+    if ((failing && !worst_failing) || (failing == worst_failing && d > worst)) {
+      worst = d;
+      worst_failing = failing;
+      out->worst_x = static_cast<int32_t>(x);
+      out->worst_y = static_cast<int32_t>(y);
+    }
+  };
   for (uint32_t y = 0; y < h; ++y) {
     for (uint32_t x = 0; x < w; ++x) {
       size_t i = static_cast<size_t>(y) * w + x;
@@ -75,8 +85,10 @@ void compare_plane(uint32_t w, uint32_t h, const Policy& policy, int isolated, b
       if (policy.deviation > 0 && a_explained(x, y) && b_explained(x, y)) {
         ++out->deviating;
         if (keep) out->classes[i] = kPixelDeviating;
+        note_worst(x, y, d, false);
       } else {
         ++out->failing;
+        note_worst(x, y, d, true);
         if (keep) out->classes[i] = kPixelFailing;
         if (failing_at.size() <= static_cast<size_t>(isolated)) failing_at.push_back({x, y});
       }

@@ -163,6 +163,11 @@ void frame_detail(std::ostringstream& h, const TraceResult& t, const FrameResult
   image_figure(h, f, "stencil_b", "stencil " + t.backend_b);
   image_figure(h, f, "stencil_diff", "stencil difference");
   h << "</div>";
+  if (auto hist = f.images.find("history"); hist != f.images.end())
+    h << "<p>Pixel history of the largest differing pixel, " << html_escape(f.history_pixel)
+      << ", on both sides: <a href=\"" << url(hist->second) << "\">" << html_escape(hist->second)
+      << "</a> (<code>gltape history TRACE --frame " << f.frame << " --pixel " << html_escape(f.history_pixel)
+      << " --a A --b B</code>)</p>";
   if (t.bisection.done && t.bisection.frame == f.frame) {
     h << "<p>First divergent call: <code class=\"call\">" << html_escape(t.bisection.call_text) << "</code></p>";
     if (!t.bisection.summary.empty()) h << "<p>Right after it: " << html_escape(t.bisection.summary) << "</p>";

@@ -20,6 +20,8 @@ BufferStats BufferStats::from(const BufferCompare& b) {
   s.failing = b.failing;
   s.deviating_cap = b.deviating_cap;
   s.max_diff = b.max_diff;
+  s.worst_x = b.worst_x;
+  s.worst_y = b.worst_y;
   s.bbox = b.bbox;
   return s;
 }
@@ -263,12 +265,19 @@ Json to_json(const TraceResult& t) {
       box.push_back(b.bbox.x1);
       box.push_back(b.bbox.y1);
       bj["bbox"] = box;
+      if (b.worst_x >= 0) {
+        Json worst = Json::array();
+        worst.push_back(b.worst_x);
+        worst.push_back(b.worst_y);
+        bj["worst"] = worst;
+      }
       bufs[buffer_name(static_cast<BufferKind>(k))] = std::move(bj);
     }
     fj["buffers"] = bufs;
     Json imgs = Json::object();
     for (const auto& [role, file] : f.images) imgs[role] = file;
     fj["images"] = imgs;
+    if (!f.history_pixel.empty()) fj["history_pixel"] = f.history_pixel;
     frames.push_back(std::move(fj));
   }
   j["frames"] = std::move(frames);
@@ -362,7 +371,13 @@ bool from_json(const Json& j, TraceResult* out, std::string* error) {
         b.bbox.y0 = i32(element(box, 1));
         b.bbox.x1 = n > 2 ? i32(element(box, 2)) : -1;
         b.bbox.y1 = n > 3 ? i32(element(box, 3)) : -1;
+        const Json& worst = member(bj, "worst");
+        if (worst.is_array() && worst.size() == 2) {
+          b.worst_x = i32(element(worst, 0));
+          b.worst_y = i32(element(worst, 1));
+        }
       }
+      f.history_pixel = text(member(fj, "history_pixel"));
       const Json& images = member(fj, "images");
       if (images.is_object())
         for (const auto& [role, file] : images.items()) f.images[role] = text(file);

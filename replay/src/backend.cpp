@@ -12,9 +12,30 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <softgl/softgl.h>
+
 #include "backends.h"
 
 namespace gltape::replay {
+
+bool Backend::read_pixel(uint32_t x, uint32_t y, PixelValue* out, std::string* err) {
+  Buffers b;
+  if (!read_buffers(&b, err)) return false;
+  if (x >= b.width || y >= b.height) {
+    *err = "pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " + std::to_string(b.width) + "x" +
+           std::to_string(b.height) + " drawable";
+    return false;
+  }
+  const size_t i = size_t(y) * b.width + x;
+  std::memcpy(out->color, &b.color[i * 4], 4);
+  out->has_depth = !b.depth.empty();
+  out->depth = out->has_depth ? b.depth[i] : 0.0f;
+  out->has_stencil = !b.stencil.empty();
+  out->stencil = out->has_stencil ? b.stencil[i] : 0;
+  return true;
+}
+
+void Backend::take_fragments(std::vector<softgl_fragment>* out) { out->clear(); }
 
 uint32_t map_to_single_buffer(uint32_t buffer, uint32_t the_buffer) {
   switch (buffer) {

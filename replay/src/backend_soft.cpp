@@ -59,6 +59,7 @@ class SoftBackend final : public Backend {
     }
     contexts_[id].ctx = c;
     contexts_[id].alpha = alpha;
+    if (watch_x_ >= 0) softgl_watch_pixel(c, watch_x_, watch_y_);
     return true;
   }
 
@@ -143,6 +144,45 @@ class SoftBackend final : public Backend {
     return true;
   }
 
+  bool read_pixel(uint32_t x, uint32_t y, PixelValue* out, std::string* err) override {
+    if (!current_) {
+      *err = "soft backend: no current context";
+      return false;
+    }
+    if (x >= current_->width || y >= current_->height) {
+      *err = "pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+             std::to_string(current_->width) + "x" + std::to_string(current_->height) + " drawable";
+      return false;
+    }
+    if (finish_) finish_();
+    const size_t i = size_t(y) * current_->width + x;
+    std::memcpy(out->color, current_->buffer.data() + i * 4, 4);
+    if (!current_->alpha) out->color[3] = 255;
+    GLint w = 0, h = 0, bpv = 0;
+    void* buf = nullptr;
+    out->has_depth = OSMesaGetDepthBuffer(current_->ctx, &w, &h, &bpv, &buf) && buf && bpv == 4 &&
+                     uint32_t(w) == current_->width && uint32_t(h) == current_->height;
+    out->depth =
+        out->has_depth
+            ? static_cast<float>(static_cast<double>(static_cast<const uint32_t*>(buf)[i] & 0xffffffu) / 16777215.0)
+            : 0.0f;
+    out->has_stencil = softgl_get_stencil_buffer(current_->ctx, &w, &h, &buf) && buf &&
+                       uint32_t(w) == current_->width && uint32_t(h) == current_->height;
+    out->stencil = out->has_stencil ? static_cast<const uint8_t*>(buf)[i] : 0;
+    return true;
+  }
+  bool watch_pixel(int x, int y) override {
+    watch_x_ = x;
+    watch_y_ = y;
+    for (auto& [id, c] : contexts_) softgl_watch_pixel(c.ctx, x, y);
+    return true;
+  }
+  void take_fragments(std::vector<softgl_fragment>* out) override {
+    out->clear();
+    if (!current_) return;
+    softgl_fragment batch[256];
+    while (GLint n = softgl_take_fragments(current_->ctx, batch, 256)) out->insert(out->end(), batch, batch + n);
+  }
   uint32_t map_color_buffer(uint32_t b) const override { return map_to_single_buffer(b, GL_BACK); }
   BackendCaps caps() const override { return {true, false}; }
 
@@ -156,6 +196,7 @@ class SoftBackend final : public Backend {
   std::unordered_map<uint64_t, Ctx> contexts_;
   Ctx* current_ = nullptr;
   void (*finish_)() = nullptr;
+  int watch_x_ = -1, watch_y_ = -1;  // the watched pixel (watch_pixel), given to every context made
 };
 
 }  // namespace

@@ -8,7 +8,7 @@ include(GoogleTest)
 gtest_discover_tests(conformance_unit_tests TEST_PREFIX conformance. PROPERTIES LABELS conformance DISCOVERY_TIMEOUT 60)
 
 if(TARGET gltape_replay)
-  add_executable(conformance_e2e_tests compare_e2e_test.cpp compare_sides_test.cpp)
+  add_executable(conformance_e2e_tests compare_e2e_test.cpp compare_sides_test.cpp pixel_history_test.cpp)
   target_link_libraries(conformance_e2e_tests PRIVATE gltape_conformance gltape_replay gltape_format GTest::gtest_main)
   target_link_libraries(conformance_e2e_tests PRIVATE gltape_warnings)
   target_include_directories(conformance_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

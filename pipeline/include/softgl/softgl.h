@@ -62,6 +62,75 @@ GLboolean softgl_get_front_buffer(OSMesaContext ctx, GLint* width, GLint* height
  * the context has none. */
 GLboolean softgl_get_stencil_buffer(OSMesaContext ctx, GLint* width, GLint* height, void** buffer);
 
+/* Pixel history: the fragments the context generates at one pixel.
+ *
+ *     softgl_watch_pixel(ctx, 10, 20);
+ *     ... draw ...
+ *     softgl_fragment f[64];
+ *     GLint n = softgl_take_fragments(ctx, f, 64);   // the fragments since the last take
+ *
+ * softgl_watch_pixel(ctx, x, y) watches window pixel (x, y) of the window
+ * framebuffer (x < 0 stops watching); from then on every fragment a
+ * triangle, line, point, glBitmap or glDrawPixels/glCopyPixels generates
+ * there while the window framebuffer is bound is recorded with what each
+ * per-fragment operation did to it, in the order of GL 2.1 section 4.1.
+ * Triangles are recorded by evaluating the fragment at that pixel with the
+ * general per-fragment path just before the triangle is drawn, so the
+ * drawing itself (and every other pixel) is exactly what it is unwatched;
+ * watching only flushes queued work before a triangle that covers the
+ * pixel's bounding box. A fragment whose coverage is zero is not generated,
+ * so is not recorded; a triangle fragment outside the scissor rectangle is
+ * (scissor FAILED). softgl_take_fragments moves at most max records,
+ * oldest first, into out and returns how many it moved (0: none left); the
+ * newest 65536 are kept between two takes. Each record's `primitive` counts
+ * the primitives begun since the watch started or the last take that found
+ * none left. Not thread-safe (as the context). */
+enum {
+  SOFTGL_FRAGMENT_TRIANGLE = 1,
+  SOFTGL_FRAGMENT_LINE = 2,
+  SOFTGL_FRAGMENT_POINT = 3,
+  SOFTGL_FRAGMENT_BITMAP = 4,
+  SOFTGL_FRAGMENT_PIXELS = 5 /* glDrawPixels, glCopyPixels */
+};
+enum {                          /* what one per-fragment operation did */
+       SOFTGL_STAGE_OFF = 0,    /* disabled (or no such buffer) */
+       SOFTGL_STAGE_PASSED = 1, /* a test that passed, or an operation applied */
+       SOFTGL_STAGE_FAILED = 2, /* a test that killed the fragment */
+       SOFTGL_STAGE_NOT_REACHED = 3
+};
+typedef struct softgl_fragment {
+  GLenum kind;      /* SOFTGL_FRAGMENT_* */
+  GLuint primitive; /* the primitive's number among those drawn since the last take (0 first) */
+  GLboolean back_facing;
+  GLboolean discarded; /* a fragment shader discarded it */
+  GLfloat color[4];    /* primary colour as interpolated, before texturing */
+  GLfloat secondary[4];
+  GLfloat texcoord[4][4]; /* per unit, s t r q as interpolated */
+  GLuint textured_units;  /* bit u: unit u's texture applied */
+  GLfloat coverage;       /* antialiasing coverage (1: full) */
+  GLfloat shaded[4];      /* after texturing, colour sum, fog and coverage: what the tests below get */
+  GLdouble z;             /* window z, polygon offset applied */
+  GLint scissor;          /* SOFTGL_STAGE_* */
+  GLint alpha_test;
+  GLenum alpha_func;
+  GLfloat alpha_ref;
+  GLint stencil_test;
+  GLenum stencil_func;
+  GLuint stencil_ref;    /* reference AND value mask */
+  GLuint stencil_stored; /* stored value AND value mask */
+  GLuint stencil_before, stencil_after;
+  GLint depth_test;
+  GLenum depth_func;
+  GLuint depth_fragment; /* 24-bit fixed point: the fragment's */
+  GLuint depth_stored;   /* and the stored value it was compared with */
+  GLuint depth_after;
+  GLint blend; /* blending (SOFTGL_STAGE_PASSED when applied) */
+  GLint logic_op;
+  GLubyte color_before[4], color_after[4]; /* the first draw buffer's pixel */
+} softgl_fragment;
+void softgl_watch_pixel(OSMesaContext ctx, GLint x, GLint y);
+GLint softgl_take_fragments(OSMesaContext ctx, softgl_fragment* out, GLint max);
+
 #ifdef __cplusplus
 }
 #endif

@@ -12,6 +12,7 @@
 #include "framebuffer/framebuffer.h"
 #include "main/vecmath.h"
 #include "texture/texture_state.h"  // texture units/objects, display lists
+#include "raster/pixel_watch.h"
 #include "main/state_types.h"  // raster position, pixel transfer, evaluators, select/feedback, buffer objects, queries, FBOs
 
 namespace sgl {
@@ -418,6 +419,8 @@ struct Context {
   int queued_jobs = 0;
 
   void* owner = nullptr;  // the OSMesa context wrapping this one
+  // Pixel history (raster/pixel_watch.h): null unless a pixel is watched.
+  std::unique_ptr<PixelWatch> pixel_watch;
   MatrixStack& current_stack();
 };
 

@@ -231,4 +231,34 @@ GLboolean softgl_get_stencil_buffer(OSMesaContext handle, GLint* width, GLint* h
   return GL_TRUE;
 }
 
+void softgl_watch_pixel(OSMesaContext handle, GLint x, GLint y) {
+  OsContext* c = from_handle(handle);
+  if (!c) return;
+  raster_flush(&c->gl);  // what was drawn before is not the watch's
+  if (x < 0 || y < 0) {
+    c->gl.pixel_watch.reset();
+    return;
+  }
+  if (!c->gl.pixel_watch) c->gl.pixel_watch = std::make_unique<PixelWatch>();
+  c->gl.pixel_watch->x = x;
+  c->gl.pixel_watch->y = y;
+}
+
+GLint softgl_take_fragments(OSMesaContext handle, softgl_fragment* out, GLint max) {
+  OsContext* c = from_handle(handle);
+  if (!c || !c->gl.pixel_watch) return 0;
+  raster_flush(&c->gl);
+  PixelWatch& w = *c->gl.pixel_watch;
+  GLint n = 0;
+  while (n < max && out && !w.records.empty()) {
+    out[n++] = w.records.front();
+    w.records.pop_front();
+  }
+  if (n == 0) {
+    w.primitive = 0;
+    w.dropped = 0;
+  }
+  return n;
+}
+
 }  // extern "C"

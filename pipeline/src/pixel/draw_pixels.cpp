@@ -31,6 +31,7 @@ void draw_pixel_image(Context* ctx, const PixelImage& img) {
   Framebuffer& fb = ctx->fb;
   if (!fb.back.data) return;
   FragmentState fs = make_fragment_state(ctx, false);
+  watch_primitive(ctx, SOFTGL_FRAGMENT_PIXELS);
   Fragment f;
   f.z = rp.win[2];
   f.color = rp.color;

@@ -41,6 +41,7 @@ static void bitmap_unpacked(GLsizei w, GLsizei h, float xo, float yo, float xm, 
     int rx0, ry0, rx1, ry1;
     drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
     FragmentState fs = make_fragment_state(ctx, false);
+    watch_primitive(ctx, SOFTGL_FRAGMENT_BITMAP);
     Fragment f;
     f.z = rp.win[2];
     f.color = rp.color;

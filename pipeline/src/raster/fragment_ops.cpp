@@ -241,15 +241,33 @@ FragmentOps context_fragment_ops(Context* ctx) {
 
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
   raster_flush(ctx);  // queued work comes first
+  if (ctx->pixel_watch) [[unlikely]] {
+    if (watched_fragment(ctx, f.x, f.y)) {
+      record_fragment(context_fragment_ops(ctx), fs, f, ctx->pixel_watch->kind, ctx->scissor.enabled, true,
+                      ctx->pixel_watch.get());
+      return;
+    }
+  }
   process_fragment_ops(context_fragment_ops(ctx), fs, f);
 }
 
-void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f) {
+namespace {
+
+// The per-fragment operations of GL 1.5 section 4.1 on fragment f. Plain
+// (kRecord false): on the framebuffer's pixel in place. Recording: on a
+// copy of the pixel, with what each operation did in *rec; the copy is
+// written back only when `apply`.
+template <bool kRecord>
+inline void fragment_operations(const FragmentOps& ops, const FragmentState& fs, Fragment& f, softgl_fragment* rec,
+                                bool apply) {
   // Colour sum (GL 1.5 3.9): secondary added to primary (RGB only).
   // Texturing (3.8.13) comes first, fog (3.10) after the colour sum.
   Vec4 c;
   if (fs.program) {
-    if (!run_fragment_program(fs, f, &c)) return;  // discard
+    if (!run_fragment_program(fs, f, &c)) {  // discard
+      if constexpr (kRecord) rec->discarded = GL_TRUE;
+      return;
+    }
   } else {
     c = fs.texturing ? apply_texturing(ops.env, fs, f, f.color) : f.color;
   }
@@ -258,38 +276,100 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
   if (fs.fog) c = apply_fog(*ops.fog, f.fogcoord, c);
   for (int k = 0; k < 4; ++k) c[k] = clamp01(c[k]);
   c[3] *= f.coverage;  // smooth points, lines and polygons
+  if constexpr (kRecord) {
+    std::memcpy(rec->shaded, c.v, sizeof rec->shaded);
+    rec->z = f.z;
+  }
 
   const ColorBufferState& cb = *ops.cb;
-  if (cb.alpha_test && !compare_func(cb.alpha_func, c[3], cb.alpha_ref)) return;
+  if (cb.alpha_test && !compare_func(cb.alpha_func, c[3], cb.alpha_ref)) {
+    if constexpr (kRecord) rec->alpha_test = SOFTGL_STAGE_FAILED;
+    return;
+  }
+  if constexpr (kRecord) rec->alpha_test = cb.alpha_test ? SOFTGL_STAGE_PASSED : SOFTGL_STAGE_OFF;
 
   Framebuffer& fb = *ops.fb;
   const bool stencil_on = ops.stencil->test && fb.has_stencil();
   const StencilFace& sf = ops.stencil->face[fs.back_face ? 1 : 0];
+  uint8_t stencil_copy = 0;
   uint8_t* sp = stencil_on ? fb.stencil_at(f.x, f.y) : nullptr;
+  if constexpr (kRecord) {
+    if (sp) {
+      stencil_copy = *sp;
+      sp = &stencil_copy;
+    }
+  }
   uint8_t sref = static_cast<uint8_t>(std::clamp(sf.ref, 0, 255));
   auto write_stencil = [&](GLenum op) { stencil_write(sp, op, sref, sf.write_mask); };
+  // Writes back what the recording changed (when applying) and notes the
+  // stored values after the fragment.
+  uint32_t depth_copy = 0;
+  uint32_t* dp = nullptr;
+  auto finish = [&]() {
+    if constexpr (kRecord) {
+      if (sp) {
+        rec->stencil_after = *sp;
+        if (apply) *fb.stencil_at(f.x, f.y) = *sp;
+      }
+      if (dp) {
+        rec->depth_after = *dp;
+        if (apply) *fb.depth_at(f.x, f.y) = *dp;
+      }
+    }
+  };
   if (stencil_on) {
     uint32_t m = sf.value_mask & 0xFF;
-    if (!compare_func(sf.func, sref & m, *sp & m)) {
+    const bool pass = compare_func(sf.func, sref & m, *sp & m);
+    if constexpr (kRecord) {
+      rec->stencil_test = pass ? SOFTGL_STAGE_PASSED : SOFTGL_STAGE_FAILED;
+      rec->stencil_func = sf.func;
+      rec->stencil_ref = sref & m;
+      rec->stencil_stored = *sp & m;
+    }
+    if (!pass) {
       write_stencil(sf.fail);
+      finish();
       return;
     }
   }
   if (ops.depth->test && fb.has_depth()) {
     uint32_t z = depth_to_u24(f.z);
-    uint32_t* dp = fb.depth_at(f.x, f.y);
-    if (!compare_func(ops.depth->func, z, *dp)) {
+    dp = fb.depth_at(f.x, f.y);
+    if constexpr (kRecord) {
+      depth_copy = *dp;
+      dp = &depth_copy;
+    }
+    const bool pass = compare_func(ops.depth->func, z, *dp);
+    if constexpr (kRecord) {
+      rec->depth_test = pass ? SOFTGL_STAGE_PASSED : SOFTGL_STAGE_FAILED;
+      rec->depth_func = ops.depth->func;
+      rec->depth_fragment = z;
+      rec->depth_stored = *dp;
+    }
+    if (!pass) {
       if (stencil_on) write_stencil(sf.zfail);
+      finish();
       return;
     }
     if (ops.depth->mask) *dp = z;
   }
   if (stencil_on) write_stencil(sf.zpass);
-  if (ops.samples_passed) ++*ops.samples_passed;  // occlusion query (queries.cpp)
+  if (ops.samples_passed && (!kRecord || apply)) ++*ops.samples_passed;  // occlusion query (queries.cpp)
+  finish();
 
   const bool mask_all = cb.color_mask[0] && cb.color_mask[1] && cb.color_mask[2] && cb.color_mask[3];
+  if constexpr (kRecord) {
+    rec->blend = !cb.logic_op && cb.blend ? SOFTGL_STAGE_PASSED : SOFTGL_STAGE_OFF;
+    rec->logic_op = cb.logic_op ? SOFTGL_STAGE_PASSED : SOFTGL_STAGE_OFF;
+  }
   for (int bi = 0; bi < fs.nbuffers; ++bi) {
     uint8_t* px = fs.buffers[bi]->pixel(f.x, f.y);
+    uint8_t px_copy[4];
+    if constexpr (kRecord) {
+      std::memcpy(px_copy, px, 4);
+      if (bi == 0) std::memcpy(rec->color_before, px, 4);
+      px = px_copy;
+    }
     uint8_t out[4];
     if (cb.logic_op) {
       for (int k = 0; k < 4; ++k) out[k] = logic_op(cb.logic_op_mode, float_to_u8(c[k]), px[k]);
@@ -307,7 +387,84 @@ void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragm
       for (int k = 0; k < 4; ++k)
         if (cb.color_mask[k]) px[k] = out[k];
     }
+    if constexpr (kRecord) {
+      if (bi == 0) std::memcpy(rec->color_after, px, 4);
+      if (apply) std::memcpy(fs.buffers[bi]->pixel(f.x, f.y), px, 4);
+    }
   }
+}
+
+}  // namespace
+
+void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f) {
+  fragment_operations<false>(ops, fs, f, nullptr, false);
+}
+
+bool watched_fragment(const Context* ctx, int x, int y) {
+  const PixelWatch& w = *ctx->pixel_watch;
+  return x == w.x && y == w.y && !ctx->fbo.installed;
+}
+
+void record_fragment(const FragmentOps& ops, const FragmentState& fs, Fragment f, GLenum kind, bool scissor_on,
+                     bool apply, PixelWatch* watch) {
+  softgl_fragment rec{};
+  rec.kind = kind;
+  rec.primitive = watch->primitive == 0 ? 0 : watch->primitive - 1;
+  rec.back_facing = fs.back_face ? GL_TRUE : GL_FALSE;
+  std::memcpy(rec.color, f.color.v, sizeof rec.color);
+  std::memcpy(rec.secondary, f.secondary.v, sizeof rec.secondary);
+  for (int u = 0; u < kMaxTextureUnits && u < 4; ++u) {
+    std::memcpy(rec.texcoord[u], f.texcoord[u].v, sizeof rec.texcoord[u]);
+    if (fs.texturing && fs.tex[u]) rec.textured_units |= 1u << u;
+  }
+  rec.coverage = f.coverage;
+  rec.z = f.z;
+  rec.scissor = scissor_on ? SOFTGL_STAGE_PASSED : SOFTGL_STAGE_OFF;
+  rec.alpha_test = rec.stencil_test = rec.depth_test = SOFTGL_STAGE_NOT_REACHED;
+  rec.blend = rec.logic_op = SOFTGL_STAGE_NOT_REACHED;
+  rec.alpha_func = ops.cb->alpha_func;
+  rec.alpha_ref = ops.cb->alpha_ref;
+  Framebuffer& fb = *ops.fb;
+  if (fb.has_stencil()) rec.stencil_before = rec.stencil_after = *fb.stencil_at(f.x, f.y);
+  if (fb.has_depth()) rec.depth_stored = rec.depth_after = *fb.depth_at(f.x, f.y);
+  if (fs.nbuffers > 0) {
+    std::memcpy(rec.color_before, fs.buffers[0]->pixel(f.x, f.y), 4);
+    std::memcpy(rec.color_after, rec.color_before, 4);
+  }
+  if (!(ops.stencil->test && fb.has_stencil())) rec.stencil_test = SOFTGL_STAGE_OFF;
+  if (!(ops.depth->test && fb.has_depth())) rec.depth_test = SOFTGL_STAGE_OFF;
+  fragment_operations<true>(ops, fs, f, &rec, apply);
+  watch->add(rec);
+}
+
+void record_scissored_fragment(const FragmentOps& ops, const FragmentState& fs, const Fragment& f, GLenum kind,
+                               PixelWatch* watch) {
+  softgl_fragment rec{};
+  rec.kind = kind;
+  rec.primitive = watch->primitive == 0 ? 0 : watch->primitive - 1;
+  rec.back_facing = fs.back_face ? GL_TRUE : GL_FALSE;
+  std::memcpy(rec.color, f.color.v, sizeof rec.color);
+  std::memcpy(rec.secondary, f.secondary.v, sizeof rec.secondary);
+  rec.coverage = f.coverage;
+  rec.z = f.z;
+  rec.scissor = SOFTGL_STAGE_FAILED;
+  rec.alpha_test = rec.stencil_test = rec.depth_test = rec.blend = rec.logic_op = SOFTGL_STAGE_NOT_REACHED;
+  Framebuffer& fb = *ops.fb;
+  if (fb.has_stencil()) rec.stencil_before = rec.stencil_after = *fb.stencil_at(f.x, f.y);
+  if (fb.has_depth()) rec.depth_after = *fb.depth_at(f.x, f.y);
+  if (fs.nbuffers > 0) {
+    std::memcpy(rec.color_before, fs.buffers[0]->pixel(f.x, f.y), 4);
+    std::memcpy(rec.color_after, rec.color_before, 4);
+  }
+  watch->add(rec);
+}
+
+void PixelWatch::add(const softgl_fragment& rec) {
+  if (records.size() >= kMaxRecords) {
+    records.pop_front();
+    ++dropped;
+  }
+  records.push_back(rec);
 }
 
 }  // namespace sgl

@@ -76,6 +76,25 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
 // The same with the state given: no flush of queued work, no context.
 void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f);
 
+// Pixel history (pixel_watch.h). Whether fragment (x, y) is the watched
+// pixel of the window framebuffer (ctx->pixel_watch set).
+bool watched_fragment(const Context* ctx, int x, int y);
+// Runs the per-fragment operations on f as process_fragment_ops does and
+// records what each did in ctx's watch; the framebuffer is changed only
+// when `apply` (false: a dry run, the drawing itself comes after).
+void record_fragment(const FragmentOps& ops, const FragmentState& fs, Fragment f, GLenum kind, bool scissor_on,
+                     bool apply, PixelWatch* watch);
+// Records a fragment the scissor test kills (nothing else runs).
+void record_scissored_fragment(const FragmentOps& ops, const FragmentState& fs, const Fragment& f, GLenum kind,
+                               PixelWatch* watch);
+// Counts a primitive about to be drawn, of kind SOFTGL_FRAGMENT_*.
+inline void watch_primitive(Context* ctx, GLenum kind) {
+  if (ctx->pixel_watch) [[unlikely]] {
+    ctx->pixel_watch->kind = kind;
+    ++ctx->pixel_watch->primitive;
+  }
+}
+
 // The alpha test of a fragment whose clamped alpha is a.
 bool alpha_test_passes(const ColorBufferState& cb, float a);
 

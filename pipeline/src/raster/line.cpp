@@ -74,6 +74,7 @@ static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const R
 
 void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a, const RasterVertex& b,
                     const RasterVertex* flat, double z_offset, uint32_t* stipple_counter) {
+  watch_primitive(ctx, SOFTGL_FRAGMENT_LINE);
   double dx = double(b.x) - a.x, dy = double(b.y) - a.y;
   if (dx == 0.0 && dy == 0.0) return;
   if (ctx->line.smooth) {

@@ -40,6 +40,7 @@ static void rasterize_point_smooth(Context* ctx, const FragmentState& fs, const 
 }
 
 void rasterize_point(Context* ctx, const FragmentState& fs, const RasterVertex& v, float size, double z_offset) {
+  watch_primitive(ctx, SOFTGL_FRAGMENT_POINT);
   if (ctx->point.smooth) {
     rasterize_point_smooth(ctx, fs, v, size, z_offset);
     return;

@@ -50,8 +50,9 @@ struct TriangleSetup {
 };
 
 // Returns false for degenerate (zero-area) or off-screen triangles.
+// clip_to_scissor false: the bounding box is clipped to the drawable only.
 bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1, const RasterVertex* v2,
-                    TriangleSetup* s);
+                    TriangleSetup* s, bool clip_to_scissor = true);
 // Setup + rasterize over the whole drawable (scissor applied).
 void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0, const RasterVertex* v1,
                         const RasterVertex* v2, bool front, const RasterVertex* flat, double z_offset);

@@ -49,7 +49,7 @@ double triangle_depth_slope(const RasterVertex& a, const RasterVertex& b, const 
 }
 
 bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVertex* v1, const RasterVertex* v2,
-                    TriangleSetup* s) {
+                    TriangleSetup* s, bool clip_to_scissor) {
   const RasterVertex* v[3] = {v0, v1, v2};
   int64_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
@@ -109,8 +109,8 @@ bool setup_triangle(const Context* ctx, const RasterVertex* v0, const RasterVert
   }
   int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
   int64_t minY = std::min({Y[0], Y[1], Y[2]}), maxY = std::max({Y[0], Y[1], Y[2]});
-  int rx0, ry0, rx1, ry1;
-  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  int rx0 = 0, ry0 = 0, rx1 = ctx->fb.width, ry1 = ctx->fb.height;
+  if (clip_to_scissor) drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
   // pixel i is a candidate when its centre i*256+128 lies in [min, max]
   s->minx = static_cast<int>(std::max<int64_t>(rx0, (minX - kSubpixelOne / 2 + kSubpixelOne - 1) >> kSubpixelBits));
   s->miny = static_cast<int>(std::max<int64_t>(ry0, (minY - kSubpixelOne / 2 + kSubpixelOne - 1) >> kSubpixelBits));
@@ -159,6 +159,38 @@ void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup
   j->y1 = s.maxy;
 }
 
+// The fragment of set-up triangle s at pixel (x, y), whose edge values at
+// the pixel centre are ev: position, window z, and (unless flat: the caller
+// sets those) colours, then texture coordinates and fog as fs needs them.
+__attribute__((always_inline)) static inline void triangle_fragment(const TriangleSetup& s, const FragmentState& fs,
+                                                                    double inv_area, unsigned units, const int64_t* ev,
+                                                                    int fx, int fy, Fragment* out) {
+  const RasterVertex& A = *s.v[0];
+  const RasterVertex& B = *s.v[1];
+  const RasterVertex& C = *s.v[2];
+  double l0, l1, l2;
+  barycentrics(s, inv_area, ev[0], ev[1], ev[2], fx, fy, &l0, &l1, &l2);
+  out->x = fx;
+  out->y = fy;
+  if (s.z_plane) out->z = s.z0 + s.dzdx * ((fx + 0.5) - s.x0) + s.dzdy * ((fy + 0.5) - s.y0) + s.z_offset;
+  else out->z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
+  out->inv_w = float(l0 * A.q + l1 * B.q + l2 * C.q);
+  if (!s.flat) {
+    // Perspective-correct weights of B and C; attributes as
+    // a_A + p1 (a_B - a_A) + p2 (a_C - a_A) so constants stay exact.
+    double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
+    double inv = 1.0 / (w0 + w1 + w2);
+    float p1 = float(w1 * inv), p2 = float(w2 * inv);
+    for (int k = 0; k < 4; ++k) {
+      out->color[k] = A.color[k] + p1 * (B.color[k] - A.color[k]) + p2 * (C.color[k] - A.color[k]);
+      out->secondary[k] =
+          A.secondary[k] + p1 * (B.secondary[k] - A.secondary[k]) + p2 * (C.secondary[k] - A.secondary[k]);
+    }
+  }
+  if (fs.program) interpolate_triangle_extras(s, l0, l1, l2, (1u << kMaxTextureUnits) - 1, 0, out);
+  else if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, fs.lod_units, out);
+}
+
 void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1) {
   if (g.textured) {
     rasterize_textured_rows(g, x0, y0, x1, y1);
@@ -174,9 +206,6 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
   const bool stipple = g.stipple;
   const bool smooth = g.smooth;
   const double inv_area = 1.0 / double(s.area2);
-  const RasterVertex& A = *s.v[0];
-  const RasterVertex& B = *s.v[1];
-  const RasterVertex& C = *s.v[2];
   Fragment f;
   f.fogcoord = 0.0f;
   for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = vec4(0, 0, 0, 1);
@@ -216,27 +245,7 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
       }
       if (inside && (!stipple || stipple_pass(g.stipple_rows, x, y))) {
         auto interpolate = [&](const int64_t* ev, int fx, int fy, Fragment* out) {
-          double l0, l1, l2;
-          barycentrics(s, inv_area, ev[0], ev[1], ev[2], fx, fy, &l0, &l1, &l2);
-          out->x = fx;
-          out->y = fy;
-          if (s.z_plane) out->z = s.z0 + s.dzdx * ((fx + 0.5) - s.x0) + s.dzdy * ((fy + 0.5) - s.y0) + s.z_offset;
-          else out->z = A.z + l1 * (B.z - A.z) + l2 * (C.z - A.z) + s.z_offset;
-          out->inv_w = float(l0 * A.q + l1 * B.q + l2 * C.q);
-          if (!s.flat) {
-            // Perspective-correct weights of B and C; attributes as
-            // a_A + p1 (a_B - a_A) + p2 (a_C - a_A) so constants stay exact.
-            double w0 = l0 * A.q, w1 = l1 * B.q, w2 = l2 * C.q;
-            double inv = 1.0 / (w0 + w1 + w2);
-            float p1 = float(w1 * inv), p2 = float(w2 * inv);
-            for (int k = 0; k < 4; ++k) {
-              out->color[k] = A.color[k] + p1 * (B.color[k] - A.color[k]) + p2 * (C.color[k] - A.color[k]);
-              out->secondary[k] =
-                  A.secondary[k] + p1 * (B.secondary[k] - A.secondary[k]) + p2 * (C.secondary[k] - A.secondary[k]);
-            }
-          }
-          if (fs.program) interpolate_triangle_extras(s, l0, l1, l2, (1u << kMaxTextureUnits) - 1, 0, out);
-          else if (fs.texturing || fs.fog) interpolate_triangle_extras(s, l0, l1, l2, units, fs.lod_units, out);
+          triangle_fragment(s, fs, inv_area, units, ev, fx, fy, out);
         };
         interpolate(e, x, y, &f);
         Fragment right, up;
@@ -260,8 +269,74 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
   }
 }
 
+// Pixel history: the fragment the triangle makes at the watched pixel, if
+// any, recorded by a dry run of the general per-fragment path on the
+// framebuffer as the triangle finds it (queued work flushed first), before
+// the triangle is drawn by whichever path draws it.
+static void watch_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0, const RasterVertex* v1,
+                           const RasterVertex* v2, bool front, const RasterVertex* flat, double z_offset) {
+  watch_primitive(ctx, SOFTGL_FRAGMENT_TRIANGLE);
+  PixelWatch& w = *ctx->pixel_watch;
+  if (ctx->fbo.installed || w.x >= ctx->fb.width || w.y >= ctx->fb.height) return;
+  TriangleSetup s;
+  if (!setup_triangle(ctx, v0, v1, v2, &s, false)) return;
+  if (w.x < s.minx || w.x >= s.maxx || w.y < s.miny || w.y >= s.maxy) return;
+  s.front = front;
+  s.flat = flat != nullptr;
+  s.z_offset = z_offset;
+  const int64_t px = int64_t(w.x) * kSubpixelOne + kSubpixelOne / 2,
+                py = int64_t(w.y) * kSubpixelOne + kSubpixelOne / 2;
+  int64_t e[3];
+  for (int i = 0; i < 3; ++i) e[i] = s.a[i] * px + s.b[i] * py + s.c[i];
+  Fragment f;
+  f.fogcoord = 0.0f;
+  for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = vec4(0, 0, 0, 1);
+  if (ctx->polygon.smooth) {
+    int n = 0;
+    for (int sy = 0; sy < 4; ++sy)
+      for (int sx = 0; sx < 4; ++sx) {
+        const int64_t ox = 32 + 64 * sx - 128, oy = 32 + 64 * sy - 128;
+        bool in = true;
+        for (int i = 0; i < 3; ++i) in = in && e[i] + s.a[i] * ox + s.b[i] * oy + s.bias[i] >= 0;
+        n += in ? 1 : 0;
+      }
+    if (n == 0) return;
+    f.coverage = float(n) / 16.0f;
+  } else if (!(e[0] + s.bias[0] >= 0 && e[1] + s.bias[1] >= 0 && e[2] + s.bias[2] >= 0)) {
+    return;
+  }
+  if (ctx->polygon.stipple && !stipple_pass(ctx->polygon_stipple.rows, w.x, w.y)) return;
+  if (flat) {
+    f.color = flat->color;
+    f.secondary = flat->secondary;
+  }
+  raster_flush(ctx);  // the pixel as the triangle finds it
+  unsigned units = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (fs.tex[u]) units |= 1u << u;
+  const double inv_area = 1.0 / double(s.area2);
+  triangle_fragment(s, fs, inv_area, units, e, w.x, w.y, &f);
+  Fragment right = f, up = f;
+  if (fs.program && fs.program_neighbours) {
+    const int64_t er[3] = {e[0] + s.a[0] * kSubpixelOne, e[1] + s.a[1] * kSubpixelOne, e[2] + s.a[2] * kSubpixelOne};
+    const int64_t eu[3] = {e[0] + s.b[0] * kSubpixelOne, e[1] + s.b[1] * kSubpixelOne, e[2] + s.b[2] * kSubpixelOne};
+    triangle_fragment(s, fs, inv_area, units, er, w.x + 1, w.y, &right);
+    triangle_fragment(s, fs, inv_area, units, eu, w.x, w.y + 1, &up);
+    f.right = &right;
+    f.up = &up;
+  }
+  int rx0, ry0, rx1, ry1;
+  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  const FragmentState& state = fs;
+  if (w.x < rx0 || w.x >= rx1 || w.y < ry0 || w.y >= ry1)
+    record_scissored_fragment(context_fragment_ops(ctx), state, f, SOFTGL_FRAGMENT_TRIANGLE, &w);
+  else record_fragment(context_fragment_ops(ctx), state, f, SOFTGL_FRAGMENT_TRIANGLE, ctx->scissor.enabled, false, &w);
+}
+
 void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0, const RasterVertex* v1,
                         const RasterVertex* v2, bool front, const RasterVertex* flat, double z_offset) {
+  if (ctx->pixel_watch) [[unlikely]]
+    watch_triangle(ctx, fs, v0, v1, v2, front, flat, z_offset);
   TriangleSetup s;
   if (!setup_triangle(ctx, v0, v1, v2, &s)) return;
   s.front = front;

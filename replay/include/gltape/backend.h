@@ -32,9 +32,20 @@
 
 #include "gltape/trace_writer.h"  // trace::FramebufferConfig
 
+struct softgl_fragment;  // softgl/softgl.h: one fragment of a pixel history
+
 namespace gltape::replay {
 
 using ProcAddress = void (*)();
+
+// One pixel of a drawable's buffers (Backend::read_pixel).
+struct PixelValue {
+  uint8_t color[4] = {0, 0, 0, 0};
+  bool has_depth = false;  // false: no depth buffer
+  float depth = 0;         // window z
+  bool has_stencil = false;
+  uint8_t stencil = 0;
+};
 
 // A drawable's buffers as a swap would show them. Rows bottom-up, tightly packed.
 struct Buffers {
@@ -84,6 +95,20 @@ class Backend {
   // The current drawable's buffers as the next swap would show them; call
   // before swap_buffers(). Leaves the GL state of the context unchanged.
   virtual bool read_buffers(Buffers* out, std::string* err) = 0;
+  // Pixel (x, y) of the current drawable as read_buffers would give it
+  // (this default reads them all; soft reads the one pixel).
+  virtual bool read_pixel(uint32_t x, uint32_t y, PixelValue* out, std::string* err);
+  // Pixel history: records from now on the fragments every context
+  // generates at window pixel (x, y) of its window framebuffer. False when
+  // the backend cannot report fragments (every backend but soft).
+  virtual bool watch_pixel(int x, int y) {
+    (void)x;
+    (void)y;
+    return false;
+  }
+  // The fragments the current context recorded since the last take (empty
+  // without a watch), oldest first.
+  virtual void take_fragments(std::vector<softgl_fragment>* out);
 
   // The backend's name for what the trace calls GL_FRONT/GL_BACK/... in
   // glDrawBuffer/glReadBuffer while the default framebuffer is bound

@@ -57,8 +57,12 @@ struct BufferCompare {
   uint64_t isolated = 0;    // ... of which accepted as isolated single pixels (Policy::isolated)
   uint64_t failing = 0;     // ... of which not accepted (mismatched - deviating - isolated)
   uint64_t deviating_cap = 0;
-  double max_diff = 0;           // colour: largest channel difference (0..255); depth: window z; stencil: value
-  BBox bbox;                     // of the mismatched pixels
+  double max_diff = 0;  // colour: largest channel difference (0..255); depth: window z; stencil: value
+  BBox bbox;            // of the mismatched pixels
+  // The failing pixel of the largest difference (without failing pixels:
+  // the mismatched one); -1 when none mismatched. Its history is what the
+  // report links to.
+  int32_t worst_x = -1, worst_y = -1;
   std::vector<uint8_t> classes;  // PixelClass per pixel, filled when asked for
 };
 

@@ -18,6 +18,7 @@ struct BufferStats {
   uint64_t mismatched = 0, deviating = 0, isolated = 0, failing = 0, deviating_cap = 0;
   double max_diff = 0;
   BBox bbox;
+  int32_t worst_x = -1, worst_y = -1;  // BufferCompare::worst_x/_y
   static BufferStats from(const BufferCompare& b);
 };
 
@@ -40,6 +41,7 @@ struct FrameResult {
   // (does not fail); a listed frame that matches is fixed (its line can go).
   bool expected = false;
   bool fixed = false;
+  std::string history_pixel;    // "X,Y" of images["history"], the largest differing pixel's history
   std::string expected_reason;  // the line's REASON
   std::string expected_where;   // FILE:LINE of the line
 };
