@@ -318,11 +318,15 @@ void Converter::emit_client_arrays(const Call* draw) {
     };
     const Value* indices = nullptr;
     uint64_t type = 0, count = 0;
+    // Ranges past 2^32 elements are not a real draw's: all of each array then.
+    auto in_range = [](int64_t v) { return v >= 0 && v < (int64_t{1} << 32); };
     if (n == "glDrawArrays" || n == "glDrawArraysEXT") {
-      lo = arg(1).as_int();
-      hi = lo + arg(2).as_int() - 1;
+      if (in_range(arg(1).as_int()) && in_range(arg(2).as_int()) && arg(2).as_int() > 0) {
+        lo = arg(1).as_int();
+        hi = lo + arg(2).as_int() - 1;
+      }
     } else if (n == "glArrayElement" || n == "glArrayElementEXT") {
-      lo = hi = arg(0).as_int();
+      if (in_range(arg(0).as_int())) lo = hi = arg(0).as_int();
     } else if (n == "glDrawElements") {
       count = arg(1).as_uint(), type = arg(2).as_uint(), indices = &arg(3);
     } else if (n == "glDrawRangeElements" || n == "glDrawRangeElementsEXT") {

@@ -56,7 +56,8 @@ uint64_t Value::as_uint() const {
     case Type::Bitmask:
     case Type::Opaque: return u;
     case Type::Float:
-    case Type::Double: return static_cast<uint64_t>(static_cast<int64_t>(d));
+    case Type::Double:  // truncated; out of range (or NaN) is 0, not undefined behaviour
+      return d > -9.2e18 && d < 9.2e18 ? static_cast<uint64_t>(static_cast<int64_t>(d)) : 0;
     case Type::Array: return elems.size() == 1 ? elems[0].as_uint() : 0;
     default: return 0;
   }
@@ -252,7 +253,7 @@ void Reader::skip_string() {
 
 int64_t Reader::sint_value() {
   uint8_t t = byte();
-  if (t == static_cast<uint8_t>(Value::Type::SInt)) return -static_cast<int64_t>(uint());
+  if (t == static_cast<uint8_t>(Value::Type::SInt)) return static_cast<int64_t>(0 - uint());  // wraps, never overflows
   if (t == static_cast<uint8_t>(Value::Type::UInt)) return static_cast<int64_t>(uint());
   damage("corrupt enum value (type " + std::to_string(t) + ")");
 }
@@ -342,7 +343,7 @@ Value Reader::value(int depth) {
     case T::Null:
     case T::False:
     case T::True: break;
-    case T::SInt: v.u = static_cast<uint64_t>(-static_cast<int64_t>(uint())); break;
+    case T::SInt: v.u = 0 - uint(); break;  // two's complement of the magnitude
     case T::UInt:
     case T::Opaque: v.u = uint(); break;
     case T::Float:
