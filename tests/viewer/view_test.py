@@ -195,7 +195,8 @@ class Browser:
     def open(self, url):
         self.call("Page.enable")
         self.call("Page.navigate", url=url)
-        self.wait("document.body && document.body.dataset.phase === 'ready'", "the page to be ready")
+        self.wait("document.body && document.body.dataset.phase === 'ready' && document.body.dataset.loaded === 'yes'",
+                  "the page to be ready")
 
     def click(self, selector):
         """A real mouse click at the centre of the element (scrolled into view)."""
@@ -377,10 +378,18 @@ def case_call_pixels(a, browser):
             _, _, _, stencil = read_png(stem + "-stencil.png")
             status, _, raw = frames.get("/api/buffer?call=%d&kind=stencil" % call)
             check(status == 200 and raw == stencil, "/api/buffer stencil differs from replay --dump-calls")
-        # The depth canvas is drawn (false colour, not blank).
-        dw, dh, depth = browser.canvas_rgba("depth")
-        check((dw, dh) == (w, h) and len(set(depth[i:i + 3] for i in range(0, len(depth), 4 * 97))) > 1,
-              "depth canvas")
+        # The depth canvas is the depth buffer in false colour: equal depths one colour, and as
+        # many colours as depth values (up to the ramp's resolution).
+        status, _, raw = frames.get("/api/buffer?call=%d&kind=depth" % call)
+        check(status == 200 and len(raw) == w * h * 4, "/api/buffer depth")
+        depth = struct.unpack("<%df" % (w * h), raw)
+        dw, dh, shown = browser.canvas_rgba("depth")
+        check((dw, dh) == (w, h), "depth canvas %dx%d" % (dw, dh))
+        colour_of = {}
+        for i, z in enumerate(depth):
+            c = shown[i * 4:i * 4 + 3]
+            check(colour_of.setdefault(z, c) == c, "depth %g shown in two colours" % z)
+        check(len(set(colour_of.values())) >= min(len(colour_of), 2), "distinct depths shown alike")
     finally:
         frames.close()
 
@@ -390,7 +399,7 @@ def float_list(text):
 
 
 def case_state(a, browser):
-    trace = os.path.join(a.traces, "primitives.gltape")
+    trace = os.path.join(a.traces, "lighting.gltape")
     calls = dump_calls(a.gltape, trace)
     readable = outside_begin_end(calls)
     color = next(c for c in calls if c[1] in ("glColor3f", "glColor4f") and c[0] in readable)
@@ -478,7 +487,9 @@ def case_token(a, _browser):
     v = Viewer(a.gltape, trace)
     try:
         v.wait_ready()
-        for path in ("/", "/view.js", "/api/status", "/api/view?call=1", "/api/buffer?call=1&kind=color"):
+        drawn = v.json("/api/frames")[1]["first"]
+        for path in ("/", "/view.js", "/api/status", "/api/view?call=%d" % drawn,
+                     "/api/buffer?call=%d&kind=color" % drawn):
             status, _, _ = v.get(path, token=False)
             check(status == 403, "%s without a token: %d" % (path, status))
             status, _, _ = v.get(path, token="0" * len(v.token))
@@ -526,13 +537,14 @@ def case_out_of_range(a, _browser):
 
 
 def case_screenshot(a, browser):
-    trace = os.path.join(a.traces, "gears.gltape")
+    trace = os.path.join(a.traces, "texturing.gltape")
     calls = dump_calls(a.gltape, trace)
     v = Viewer(a.gltape, trace)
     try:
         spans = v.wait_ready() and v.json("/api/frames")
         f = spans[min(1, len(spans) - 1)]
         ends = [n for n, name, _, _ in calls if f["first"] <= n < f["end"] and name == "glEnd"]
+        check(ends, "frame 1 has no glEnd")
         call = ends[len(ends) * 2 // 3]
         browser.open(v.url)
         browser.wait("[...document.querySelectorAll('#frames .thumb')].every((c) => c.width > 1)", "thumbnails")

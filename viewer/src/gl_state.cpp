@@ -72,8 +72,8 @@ std::string matrix_text(const GLfloat* m) {
   return s;
 }
 
-std::string enum_text(GLint v) {
-  const char* name = api::enum_name(static_cast<uint32_t>(v));
+std::string enum_text(GLint v, const char* group = "") {
+  const char* name = api::enum_name(static_cast<uint32_t>(v), group);
   if (name && *name) return name;
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%X", static_cast<unsigned>(v));
@@ -88,62 +88,63 @@ struct Query {
   GLenum pname;
   Shown shown;
   int count;
+  const char* enum_group;  // gl.xml's group of its values (Enum), naming them among aliases
 };
 
-#define Q(group, pname, shown, count) \
-  { group, #pname, pname, Shown::shown, count }
+#define Q(group, pname, shown, count, enum_group) \
+  { group, #pname, pname, Shown::shown, count, enum_group }
 const Query kQueries[] = {
-    Q("matrices", GL_MATRIX_MODE, Enum, 1),
-    Q("matrices", GL_MODELVIEW_MATRIX, Matrix, 16),
-    Q("matrices", GL_PROJECTION_MATRIX, Matrix, 16),
-    Q("matrices", GL_TEXTURE_MATRIX, Matrix, 16),
-    Q("matrices", GL_MODELVIEW_STACK_DEPTH, Ints, 1),
-    Q("matrices", GL_PROJECTION_STACK_DEPTH, Ints, 1),
-    Q("current", GL_CURRENT_COLOR, Floats, 4),
-    Q("current", GL_CURRENT_NORMAL, Floats, 3),
-    Q("current", GL_CURRENT_TEXTURE_COORDS, Floats, 4),
-    Q("current", GL_CURRENT_RASTER_POSITION, Floats, 4),
-    Q("viewport", GL_VIEWPORT, Ints, 4),
-    Q("viewport", GL_DEPTH_RANGE, Floats, 2),
-    Q("viewport", GL_SCISSOR_BOX, Ints, 4),
-    Q("blend", GL_BLEND_SRC, Enum, 1),
-    Q("blend", GL_BLEND_DST, Enum, 1),
-    Q("blend", GL_BLEND_EQUATION, Enum, 1),
-    Q("blend", GL_BLEND_COLOR, Floats, 4),
-    Q("blend", GL_COLOR_WRITEMASK, Ints, 4),
-    Q("depth", GL_DEPTH_FUNC, Enum, 1),
-    Q("depth", GL_DEPTH_WRITEMASK, Ints, 1),
-    Q("depth", GL_DEPTH_CLEAR_VALUE, Floats, 1),
-    Q("stencil", GL_STENCIL_FUNC, Enum, 1),
-    Q("stencil", GL_STENCIL_REF, Ints, 1),
-    Q("stencil", GL_STENCIL_VALUE_MASK, Hex, 1),
-    Q("stencil", GL_STENCIL_WRITEMASK, Hex, 1),
-    Q("stencil", GL_STENCIL_FAIL, Enum, 1),
-    Q("stencil", GL_STENCIL_PASS_DEPTH_FAIL, Enum, 1),
-    Q("stencil", GL_STENCIL_PASS_DEPTH_PASS, Enum, 1),
-    Q("stencil", GL_STENCIL_CLEAR_VALUE, Ints, 1),
-    Q("alpha", GL_ALPHA_TEST_FUNC, Enum, 1),
-    Q("alpha", GL_ALPHA_TEST_REF, Floats, 1),
-    Q("rasterization", GL_SHADE_MODEL, Enum, 1),
-    Q("rasterization", GL_POLYGON_MODE, Enum, 2),
-    Q("rasterization", GL_CULL_FACE_MODE, Enum, 1),
-    Q("rasterization", GL_FRONT_FACE, Enum, 1),
-    Q("rasterization", GL_POINT_SIZE, Floats, 1),
-    Q("rasterization", GL_LINE_WIDTH, Floats, 1),
-    Q("rasterization", GL_POLYGON_OFFSET_FACTOR, Floats, 1),
-    Q("rasterization", GL_POLYGON_OFFSET_UNITS, Floats, 1),
-    Q("framebuffer", GL_DRAW_BUFFER, Enum, 1),
-    Q("framebuffer", GL_READ_BUFFER, Enum, 1),
-    Q("framebuffer", GL_COLOR_CLEAR_VALUE, Floats, 4),
-    Q("fog", GL_FOG_MODE, Enum, 1),
-    Q("fog", GL_FOG_DENSITY, Floats, 1),
-    Q("fog", GL_FOG_START, Floats, 1),
-    Q("fog", GL_FOG_END, Floats, 1),
-    Q("fog", GL_FOG_COLOR, Floats, 4),
-    Q("lighting", GL_LIGHT_MODEL_AMBIENT, Floats, 4),
-    Q("lighting", GL_LIGHT_MODEL_TWO_SIDE, Ints, 1),
-    Q("lighting", GL_COLOR_MATERIAL_FACE, Enum, 1),
-    Q("lighting", GL_COLOR_MATERIAL_PARAMETER, Enum, 1),
+    Q("matrices", GL_MATRIX_MODE, Enum, 1, "MatrixMode"),
+    Q("matrices", GL_MODELVIEW_MATRIX, Matrix, 16, ""),
+    Q("matrices", GL_PROJECTION_MATRIX, Matrix, 16, ""),
+    Q("matrices", GL_TEXTURE_MATRIX, Matrix, 16, ""),
+    Q("matrices", GL_MODELVIEW_STACK_DEPTH, Ints, 1, ""),
+    Q("matrices", GL_PROJECTION_STACK_DEPTH, Ints, 1, ""),
+    Q("current", GL_CURRENT_COLOR, Floats, 4, ""),
+    Q("current", GL_CURRENT_NORMAL, Floats, 3, ""),
+    Q("current", GL_CURRENT_TEXTURE_COORDS, Floats, 4, ""),
+    Q("current", GL_CURRENT_RASTER_POSITION, Floats, 4, ""),
+    Q("viewport", GL_VIEWPORT, Ints, 4, ""),
+    Q("viewport", GL_DEPTH_RANGE, Floats, 2, ""),
+    Q("viewport", GL_SCISSOR_BOX, Ints, 4, ""),
+    Q("blend", GL_BLEND_SRC, Enum, 1, "BlendingFactor"),
+    Q("blend", GL_BLEND_DST, Enum, 1, "BlendingFactor"),
+    Q("blend", GL_BLEND_EQUATION, Enum, 1, "BlendEquationModeEXT"),
+    Q("blend", GL_BLEND_COLOR, Floats, 4, ""),
+    Q("blend", GL_COLOR_WRITEMASK, Ints, 4, ""),
+    Q("depth", GL_DEPTH_FUNC, Enum, 1, "DepthFunction"),
+    Q("depth", GL_DEPTH_WRITEMASK, Ints, 1, ""),
+    Q("depth", GL_DEPTH_CLEAR_VALUE, Floats, 1, ""),
+    Q("stencil", GL_STENCIL_FUNC, Enum, 1, "StencilFunction"),
+    Q("stencil", GL_STENCIL_REF, Ints, 1, ""),
+    Q("stencil", GL_STENCIL_VALUE_MASK, Hex, 1, ""),
+    Q("stencil", GL_STENCIL_WRITEMASK, Hex, 1, ""),
+    Q("stencil", GL_STENCIL_FAIL, Enum, 1, "StencilOp"),
+    Q("stencil", GL_STENCIL_PASS_DEPTH_FAIL, Enum, 1, "StencilOp"),
+    Q("stencil", GL_STENCIL_PASS_DEPTH_PASS, Enum, 1, "StencilOp"),
+    Q("stencil", GL_STENCIL_CLEAR_VALUE, Ints, 1, ""),
+    Q("alpha", GL_ALPHA_TEST_FUNC, Enum, 1, "AlphaFunction"),
+    Q("alpha", GL_ALPHA_TEST_REF, Floats, 1, ""),
+    Q("rasterization", GL_SHADE_MODEL, Enum, 1, "ShadingModel"),
+    Q("rasterization", GL_POLYGON_MODE, Enum, 2, "PolygonMode"),
+    Q("rasterization", GL_CULL_FACE_MODE, Enum, 1, "CullFaceMode"),
+    Q("rasterization", GL_FRONT_FACE, Enum, 1, "FrontFaceDirection"),
+    Q("rasterization", GL_POINT_SIZE, Floats, 1, ""),
+    Q("rasterization", GL_LINE_WIDTH, Floats, 1, ""),
+    Q("rasterization", GL_POLYGON_OFFSET_FACTOR, Floats, 1, ""),
+    Q("rasterization", GL_POLYGON_OFFSET_UNITS, Floats, 1, ""),
+    Q("framebuffer", GL_DRAW_BUFFER, Enum, 1, "DrawBufferMode"),
+    Q("framebuffer", GL_READ_BUFFER, Enum, 1, "ReadBufferMode"),
+    Q("framebuffer", GL_COLOR_CLEAR_VALUE, Floats, 4, ""),
+    Q("fog", GL_FOG_MODE, Enum, 1, "FogMode"),
+    Q("fog", GL_FOG_DENSITY, Floats, 1, ""),
+    Q("fog", GL_FOG_START, Floats, 1, ""),
+    Q("fog", GL_FOG_END, Floats, 1, ""),
+    Q("fog", GL_FOG_COLOR, Floats, 4, ""),
+    Q("lighting", GL_LIGHT_MODEL_AMBIENT, Floats, 4, ""),
+    Q("lighting", GL_LIGHT_MODEL_TWO_SIDE, Ints, 1, ""),
+    Q("lighting", GL_COLOR_MATERIAL_FACE, Enum, 1, "MaterialFace"),
+    Q("lighting", GL_COLOR_MATERIAL_PARAMETER, Enum, 1, "ColorMaterialParameter"),
 };
 
 #define E(cap) \
@@ -220,7 +221,7 @@ std::string value_text(const GlQueries& gl, const Query& q) {
   for (int k = 0; k < q.count; ++k) {
     if (k) s += ", ";
     if (q.shown == Shown::Enum) {
-      s += enum_text(i[k]);
+      s += enum_text(i[k], q.enum_group);
     } else if (q.shown == Shown::Hex) {
       std::snprintf(buf, sizeof buf, "0x%X", static_cast<unsigned>(i[k]));
       s += buf;
@@ -306,22 +307,28 @@ std::vector<StateItem> read_gl_state(replay::Backend& backend) {
     if (gl.GetTexEnviv) {
       GLint mode = 0;
       gl.GetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &mode);
-      out.push_back({group, "GL_TEXTURE_ENV_MODE", enum_text(mode)});
+      out.push_back({group, "GL_TEXTURE_ENV_MODE", enum_text(mode, "TextureEnvMode")});
     }
     if (bound && gl.GetTexParameteriv && gl.GetTexLevelParameteriv) {
       GLint v = 0;
-      for (auto [name, pname] : {std::pair<const char*, GLenum>{"GL_TEXTURE_MIN_FILTER", GL_TEXTURE_MIN_FILTER},
-                                 {"GL_TEXTURE_MAG_FILTER", GL_TEXTURE_MAG_FILTER},
-                                 {"GL_TEXTURE_WRAP_S", GL_TEXTURE_WRAP_S},
-                                 {"GL_TEXTURE_WRAP_T", GL_TEXTURE_WRAP_T}}) {
-        gl.GetTexParameteriv(GL_TEXTURE_2D, pname, &v);
-        out.push_back({group, name, enum_text(v)});
+      const struct {
+        const char* name;
+        GLenum pname;
+        const char* enum_group;
+      } params[] = {{"GL_TEXTURE_MIN_FILTER", GL_TEXTURE_MIN_FILTER, "TextureMinFilter"},
+                    {"GL_TEXTURE_MAG_FILTER", GL_TEXTURE_MAG_FILTER, "TextureMagFilter"},
+                    {"GL_TEXTURE_WRAP_S", GL_TEXTURE_WRAP_S, "TextureWrapMode"},
+                    {"GL_TEXTURE_WRAP_T", GL_TEXTURE_WRAP_T, "TextureWrapMode"}};
+      for (const auto& p : params) {
+        gl.GetTexParameteriv(GL_TEXTURE_2D, p.pname, &v);
+        out.push_back({group, p.name, enum_text(v, p.enum_group)});
       }
       GLint w = 0, h = 0, format = 0;
       gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
       gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
       gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
-      out.push_back({group, "level 0", std::to_string(w) + "x" + std::to_string(h) + " " + enum_text(format)});
+      out.push_back(
+          {group, "level 0", std::to_string(w) + "x" + std::to_string(h) + " " + enum_text(format, "InternalFormat")});
     }
   }
   if (gl.ActiveTexture) gl.ActiveTexture(static_cast<GLenum>(active));

@@ -92,6 +92,7 @@ async function loadTrace(s) {
   const m = /call=(\d+)/.exec(location.hash);
   if (m) jumpToCall(+m[1]);
   else if (app.frames.length) selectFrame(0);
+  document.body.dataset.loaded = 'yes';
 }
 
 async function loadThumbnails(count) {
