@@ -562,9 +562,24 @@ def case_screenshot(a, browser):
         v.close()
 
 
+def case_pixel_history(a, _browser):
+    trace = os.path.join(a.traces, "primitives.gltape")
+    v = Viewer(a.gltape, trace)
+    try:
+        v.wait_ready()
+        rc, want = run([a.gltape, "history", trace, "--frame", "1", "--pixel", "100,120"])
+        check(rc == 0, want)
+        status, _, body = v.get("/api/history?frame=1&x=100&y=120")
+        check(status == 200 and body.decode() == want, "/api/history differs from gltape history:\n%s" % body[:500])
+        status, _, body = v.get("/api/history?frame=1&x=100000&y=1")
+        check(status == 404 and b"outside frame 1" in body, "a pixel outside: %d %r" % (status, body[:200]))
+    finally:
+        v.close()
+
+
 CASES = {"opens": case_opens, "call_pixels": case_call_pixels, "state": case_state,
          "side_by_side": case_side_by_side, "escaping": case_escaping, "token": case_token,
-         "out_of_range": case_out_of_range, "screenshot": case_screenshot}
+         "out_of_range": case_out_of_range, "screenshot": case_screenshot, "pixel_history": case_pixel_history}
 NEEDS_BROWSER = {"opens", "call_pixels", "state", "side_by_side", "escaping", "screenshot"}
 
 

@@ -20,6 +20,7 @@
 #include "gl_state.h"
 #include "gl_worker.h"
 #include "gltape/conformance/compare.h"
+#include "gltape/conformance/pixel_history.h"
 #include "gltape/trace_reader.h"
 #include "gltape/viewer.h"
 #include "replay_session.h"
@@ -479,6 +480,43 @@ void Viewer::route(httplib::Server& server) {
     res.set_header("X-Width", std::to_string(b.width));
     res.set_header("X-Height", std::to_string(b.height));
     res.set_content(std::string(bytes.begin(), bytes.end()), "application/octet-stream");
+  });
+
+  // Pixel history (gltape history, conformance/pixel_history.h) of one pixel
+  // in one frame, as its text; with --b both sides side by side. Each side
+  // replays in a child process, away from the viewer's own contexts.
+  server.Get("/api/history", [this](const httplib::Request& req, httplib::Response& res) {
+    uint64_t frame = 0, x = 0, y = 0;
+    if (!number_param(req, res, "frame", &frame) || !frame_in_range(frame, res, false) ||
+        !number_param(req, res, "x", &x) || !number_param(req, res, "y", &y))
+      return;
+    const FrameSpan& f = index_.frames()[frame];
+    if (x >= f.width || y >= f.height) {
+      res.status = 404;
+      res.set_content("pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside frame " +
+                          std::to_string(frame) + " (" + std::to_string(f.width) + "x" + std::to_string(f.height) + ")",
+                      "text/plain");
+      return;
+    }
+    conformance::PixelHistory h[2];
+    std::vector<std::string> specs = {options_.backend_a};
+    if (b_) specs.push_back(options_.backend_b);
+    for (size_t k = 0; k < specs.size(); ++k) {
+      conformance::HistoryOptions o;
+      o.trace = options_.trace;
+      o.spec = specs[k];
+      o.frame = frame;
+      o.x = static_cast<int>(x);
+      o.y = static_cast<int>(y);
+      std::string err;
+      if (!conformance::pixel_history_in_child(o, &h[k], &err)) {
+        res.status = 500;
+        res.set_content("history on " + specs[k] + ": " + err, "text/plain");
+        return;
+      }
+    }
+    std::string text = b_ ? conformance::format_histories(h[0], h[1]) : conformance::format_history(h[0]);
+    res.set_content(text, "text/plain; charset=utf-8");
   });
 
   server.Get("/api/texture", [this](const httplib::Request& req, httplib::Response& res) {

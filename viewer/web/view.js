@@ -358,6 +358,20 @@ function showPixel(ev) {
   $('pixel').textContent = text;
 }
 
+// The clicked pixel's history through the shown frame (gltape history).
+async function showHistory(ev) {
+  const img = app.images.color;
+  if (!img || !app.shown) return;
+  const x = Math.floor(ev.offsetX / app.zoom), y = img.height - 1 - Math.floor(ev.offsetY / app.zoom);
+  const frame = app.shown.frame;
+  $('history-box').open = true;
+  $('history').textContent = `history of pixel ${x},${y} in frame ${frame}: replaying…`;
+  try {
+    const r = await fetch(apiUrl('/api/history', { frame, x, y }));
+    $('history').textContent = await r.text();
+  } catch (e) { $('history').textContent = String(e); }
+}
+
 function showState(v) {
   const body = $('state').tBodies[0];
   body.textContent = '';
@@ -412,6 +426,7 @@ function init() {
   $('zoom').addEventListener('change', () => { app.zoom = +$('zoom').value; applyZoom(); });
   app.zoom = +$('zoom').value;
   for (const c of document.querySelectorAll('#buffers .scroll canvas')) c.addEventListener('mousemove', showPixel);
+  for (const id of ['color', 'color-b', 'diff']) $(id).addEventListener('click', showHistory);
   $('calls').addEventListener('keydown', (ev) => {
     if (app.selected < 0 || (ev.key !== 'ArrowDown' && ev.key !== 'ArrowUp')) return;
     ev.preventDefault();
