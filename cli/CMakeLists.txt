@@ -1,6 +1,6 @@
 # cli/: the gltape command. Each subcommand is one cmd_*.cpp.
 add_executable(gltape
-  main.cpp range.cpp cmd_info.cpp cmd_dump.cpp cmd_capture.cpp cmd_replay.cpp cmd_compare.cpp cmd_report.cpp cmd_view.cpp cmd_history.cpp cmd_view.cpp
+  main.cpp range.cpp cmd_info.cpp cmd_dump.cpp cmd_capture.cpp cmd_replay.cpp cmd_compare.cpp cmd_report.cpp cmd_history.cpp cmd_view.cpp
   cmd_import.cpp)
 target_compile_definitions(gltape PRIVATE GLTAPE_VERSION="${PROJECT_VERSION}")
 target_include_directories(gltape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

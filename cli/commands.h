@@ -11,7 +11,6 @@ int cmd_capture(int argc, char** argv);
 int cmd_replay(int argc, char** argv);
 int cmd_compare(int argc, char** argv);
 int cmd_report(int argc, char** argv);
-int cmd_view(int argc, char** argv);
 int cmd_history(int argc, char** argv);
 int cmd_view(int argc, char** argv);
 int cmd_import(int argc, char** argv);

@@ -17,7 +17,6 @@ const char kUsage[] =
     "  dump      print a trace's calls, one per line\n"
     "  info      summarize a trace (frames, calls, sizes, contexts, top functions)\n"
     "  report    merge sharded compare results into one report\n"
-    "  view      browse a trace in a web browser: calls, buffers and GL state at any call\n"
     "  history   everything that touched one pixel in one frame, call by call (fragments on soft)\n"
     "  view      browse a trace in a web browser: calls, buffers and GL state at any call\n"
     "  import    convert an apitrace trace (.trace) into a gltape trace\n"
@@ -50,7 +49,6 @@ int main(int argc, char** argv) {
   if (cmd == "replay") return cmd_replay(argc - 1, argv + 1);
   if (cmd == "compare") return cmd_compare(argc - 1, argv + 1);
   if (cmd == "report") return cmd_report(argc - 1, argv + 1);
-  if (cmd == "view") return cmd_view(argc - 1, argv + 1);
   if (cmd == "history") return cmd_history(argc - 1, argv + 1);
   if (cmd == "view") return cmd_view(argc - 1, argv + 1);
   if (cmd == "import") return cmd_import(argc - 1, argv + 1);
