@@ -567,9 +567,16 @@ def case_pixel_history(a, _browser):
     v = Viewer(a.gltape, trace)
     try:
         v.wait_ready()
-        rc, want = run([a.gltape, "history", trace, "--frame", "1", "--pixel", "100,120"])
-        check(rc == 0, want)
-        status, _, body = v.get("/api/history?frame=1&x=100&y=120")
+        # A pixel that frame 1 draws: the first one (top-down) unlike the top left corner at its end.
+        f1 = v.json("/api/frames")[1]
+        status, headers, rgba = v.get("/api/buffer?call=%d&kind=color" % (f1["end"] - 1))
+        check(status == 200, "frame 1's colour: %d" % status)
+        w, h = int(headers["X-Width"]), int(headers["X-Height"])
+        i = next(i for i in range(w * h) if rgba[i * 4:i * 4 + 3] != rgba[0:3])
+        x, y = i % w, h - 1 - i // w
+        rc, want = run([a.gltape, "history", trace, "--frame", "1", "--pixel", "%d,%d" % (x, y)])
+        check(rc == 0 and "no call of the frame touched the pixel" not in want, want)
+        status, _, body = v.get("/api/history?frame=1&x=%d&y=%d" % (x, y))
         check(status == 200 and body.decode() == want, "/api/history differs from gltape history:\n%s" % body[:500])
         status, _, body = v.get("/api/history?frame=1&x=100000&y=1")
         check(status == 404 and b"outside frame 1" in body, "a pixel outside: %d %r" % (status, body[:200]))
