@@ -28,7 +28,7 @@ import glapi  # noqa: E402
 # them on soft reports the calls as missing.
 NOT_IMPLEMENTED = {
     'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_ARB_framebuffer_object', 'GL_EXT_framebuffer_blit',
-    'GL_EXT_framebuffer_multisample', 'GL_EXT_stencil_two_side', 'GL_ATI_separate_stencil',
+    'GL_EXT_framebuffer_multisample',
     'GL_ARB_texture_storage', 'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample',
     'GL_ARB_sampler_objects',
 }

@@ -19,8 +19,6 @@ const char* const kNotInSoftgl[] = {
     "GL_ARB_framebuffer_object",
     "GL_EXT_framebuffer_blit",
     "GL_EXT_framebuffer_multisample",
-    "GL_EXT_stencil_two_side",
-    "GL_ATI_separate_stencil",
     "GL_ARB_texture_storage",
     "GL_ARB_texture_multisample",
     "GL_ARB_texture_storage_multisample",

@@ -40,8 +40,10 @@ TEST_F(State, InitialValues) {
       {GL_DEPTH_FUNC, GL_LESS},
       {GL_DEPTH_WRITEMASK, 1},
       {GL_STENCIL_FUNC, GL_ALWAYS},
-      {GL_STENCIL_VALUE_MASK, -1},
-      {GL_STENCIL_WRITEMASK, -1},
+      {GL_STENCIL_VALUE_MASK, 0xFF},  // the 8-bit stencil buffer's all ones, as Mesa answers
+      {GL_STENCIL_WRITEMASK, 0xFF},
+      {GL_STENCIL_BACK_VALUE_MASK, 0xFF},
+      {GL_STENCIL_BACK_WRITEMASK, 0xFF},
       {GL_STENCIL_FAIL, GL_KEEP},
       {GL_STENCIL_BACK_FUNC, GL_ALWAYS},
       {GL_BLEND_SRC, GL_ONE},

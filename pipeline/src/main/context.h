@@ -173,8 +173,15 @@ struct StencilFace {
 
 struct StencilState {  // GL_STENCIL_BUFFER_BIT
   bool test = false;
-  StencilFace face[2];  // front, back
+  // front; back (GL 2.0's separate stencil, ATI_separate_stencil); back of
+  // EXT_stencil_two_side, which back-facing fragments use instead while
+  // GL_STENCIL_TEST_TWO_SIDE_EXT is enabled (Mesa's three faces).
+  StencilFace face[3];
+  bool two_side = false;  // GL_STENCIL_TEST_TWO_SIDE_EXT
+  int active_face = 0;    // glActiveStencilFaceEXT: 0 (GL_FRONT) or 2 (GL_BACK)
   GLint clear = 0;
+  // The face back-facing fragments test and update.
+  int back_index() const { return two_side ? 2 : 1; }
 };
 
 struct ScissorState {  // GL_SCISSOR_BIT

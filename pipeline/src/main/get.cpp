@@ -1,6 +1,7 @@
 // glGet{Boolean,Integer,Float,Double}v of every state variable, each answered
 // from one typed value (its kind decides the integer conversion of GL 2.1
 // section 6.1.2), and glGetString.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
@@ -20,6 +21,14 @@ using namespace sgl;
 static const std::vector<std::string_view>& extension_names();
 
 namespace {
+
+// The stencil masks and reference as Mesa answers them: a mask beyond
+// INT_MAX as INT_MAX (an unsigned value clamped to the int answer), the
+// reference clamped to the stencil buffer's range [0, 2^s - 1] (GL 2.1 4.1.5).
+double stencil_mask_answer(GLuint mask) { return double(std::min<GLuint>(mask, 0x7FFFFFFFu)); }
+double stencil_ref_answer(const Context* ctx, GLint ref) {
+  return double(std::clamp(ref, 0, ctx->stencil_bits ? 255 : 0));
+}
 
 enum class Kind { Bool, Int, Enum, Float, Color, Matrix };
 
@@ -245,21 +254,38 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
       return true;
     case GL_ALPHA_TEST_FUNC: put(r, Kind::Enum, {double(ctx->color.alpha_func)}); return true;
     case GL_ALPHA_TEST_REF: put(r, Kind::Color, {ctx->color.alpha_ref}); return true;
-    case GL_STENCIL_FUNC: put(r, Kind::Enum, {double(ctx->stencil.face[0].func)}); return true;
-    case GL_STENCIL_VALUE_MASK: put(r, Kind::Int, {double(ctx->stencil.face[0].value_mask)}); return true;
-    case GL_STENCIL_REF: put(r, Kind::Int, {double(ctx->stencil.face[0].ref)}); return true;
-    case GL_STENCIL_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[0].fail)}); return true;
-    case GL_STENCIL_PASS_DEPTH_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[0].zfail)}); return true;
-    case GL_STENCIL_PASS_DEPTH_PASS: put(r, Kind::Enum, {double(ctx->stencil.face[0].zpass)}); return true;
-    case GL_STENCIL_WRITEMASK: put(r, Kind::Int, {double(ctx->stencil.face[0].write_mask)}); return true;
+    case GL_STENCIL_FUNC: put(r, Kind::Enum, {double(ctx->stencil.face[ctx->stencil.active_face].func)}); return true;
+    case GL_STENCIL_VALUE_MASK:
+      put(r, Kind::Int, {stencil_mask_answer(ctx->stencil.face[ctx->stencil.active_face].value_mask)});
+      return true;
+    case GL_STENCIL_REF:
+      put(r, Kind::Int, {stencil_ref_answer(ctx, ctx->stencil.face[ctx->stencil.active_face].ref)});
+      return true;
+    case GL_STENCIL_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[ctx->stencil.active_face].fail)}); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL:
+      put(r, Kind::Enum, {double(ctx->stencil.face[ctx->stencil.active_face].zfail)});
+      return true;
+    case GL_STENCIL_PASS_DEPTH_PASS:
+      put(r, Kind::Enum, {double(ctx->stencil.face[ctx->stencil.active_face].zpass)});
+      return true;
+    case GL_STENCIL_WRITEMASK:
+      put(r, Kind::Int, {stencil_mask_answer(ctx->stencil.face[ctx->stencil.active_face].write_mask)});
+      return true;
     case GL_STENCIL_BACK_FUNC: put(r, Kind::Enum, {double(ctx->stencil.face[1].func)}); return true;
-    case GL_STENCIL_BACK_VALUE_MASK: put(r, Kind::Int, {double(ctx->stencil.face[1].value_mask)}); return true;
-    case GL_STENCIL_BACK_REF: put(r, Kind::Int, {double(ctx->stencil.face[1].ref)}); return true;
+    case GL_STENCIL_BACK_VALUE_MASK:
+      put(r, Kind::Int, {stencil_mask_answer(ctx->stencil.face[1].value_mask)});
+      return true;
+    case GL_STENCIL_BACK_REF: put(r, Kind::Int, {stencil_ref_answer(ctx, ctx->stencil.face[1].ref)}); return true;
     case GL_STENCIL_BACK_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[1].fail)}); return true;
     case GL_STENCIL_BACK_PASS_DEPTH_FAIL: put(r, Kind::Enum, {double(ctx->stencil.face[1].zfail)}); return true;
     case GL_STENCIL_BACK_PASS_DEPTH_PASS: put(r, Kind::Enum, {double(ctx->stencil.face[1].zpass)}); return true;
-    case GL_STENCIL_BACK_WRITEMASK: put(r, Kind::Int, {double(ctx->stencil.face[1].write_mask)}); return true;
+    case GL_STENCIL_BACK_WRITEMASK:
+      put(r, Kind::Int, {stencil_mask_answer(ctx->stencil.face[1].write_mask)});
+      return true;
     case GL_STENCIL_CLEAR_VALUE: put(r, Kind::Int, {double(ctx->stencil.clear)}); return true;
+    case GL_ACTIVE_STENCIL_FACE_EXT:
+      put(r, Kind::Enum, {double(ctx->stencil.active_face == 2 ? GL_BACK : GL_FRONT)});
+      return true;
     case GL_DEPTH_FUNC: put(r, Kind::Enum, {double(ctx->depth.func)}); return true;
     case GL_DEPTH_WRITEMASK: put(r, Kind::Bool, {ctx->depth.mask ? 1.0 : 0.0}); return true;
     case GL_DEPTH_CLEAR_VALUE: put(r, Kind::Color, {ctx->depth.clear}); return true;
@@ -440,7 +466,7 @@ void glGetDoublev(GLenum pname, GLdouble* out) { get_as(pname, out); }
 static const char kExtensions[] =
     "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
     "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
-    "GL_EXT_separate_specular_color GL_EXT_stencil_wrap "
+    "GL_EXT_separate_specular_color GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_ATI_separate_stencil "
     // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "

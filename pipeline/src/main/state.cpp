@@ -26,6 +26,10 @@ static const GLenum kMiscCaps[] = {
 
 void init_context_state(Context* ctx) {
   for (GLenum c : kMiscCaps) ctx->misc_enables.push_back({c, false});
+  // The stencil masks start at the 8-bit stencil buffer's all ones, 0xFF, as
+  // Mesa's do (the spec's "all ones": only the low s bits ever count), so
+  // their queries answer 255 as on the capturing driver.
+  for (StencilFace& f : ctx->stencil.face) f.value_mask = f.write_mask = 0xFFu;
 }
 
 // Every server-side capability of glEnable/glDisable/glIsEnabled with its
@@ -65,6 +69,7 @@ static const Capability kCapabilities[] = {
     SGL_CAP(GL_POLYGON_STIPPLE, polygon.stipple),
     SGL_CAP(GL_SCISSOR_TEST, scissor.enabled),
     SGL_CAP(GL_STENCIL_TEST, stencil.test),
+    SGL_CAP(GL_STENCIL_TEST_TWO_SIDE_EXT, stencil.two_side),
     SGL_CAP(GL_COLOR_SUM, fog.color_sum),
     SGL_CAP(GL_FOG, fog.enabled),
     SGL_CAP(GL_MULTISAMPLE, multisample.multisample),
@@ -287,43 +292,85 @@ void glDepthFunc(GLenum f) {
   ctx->depth.func = f;
 }
 
-void glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask) {
-  SGL_DLIST(glStencilFuncSeparate(face, func, ref, mask));
-  SGL_OUTSIDE_BEGIN();
-  if (!valid_face(face) || !valid_func(func)) SGL_ERROR(GL_INVALID_ENUM, );
-  for (int f = 0; f < 2; ++f) {
-    if (face == (f == 0 ? GL_BACK : GL_FRONT)) continue;
+// The faces (bit i: StencilState::face[i]) a glStencil*Separate call sets,
+// and those glStencilFunc/Op/Mask set: front and back, or with
+// glActiveStencilFaceEXT(GL_BACK) the two-side back face alone (as Mesa).
+static unsigned separate_faces(GLenum face) { return face == GL_FRONT ? 1u : face == GL_BACK ? 2u : 3u; }
+static unsigned active_faces(const Context* ctx) { return ctx->stencil.active_face == 2 ? 4u : 3u; }
+
+static void stencil_func(Context* ctx, unsigned faces, GLenum func, GLint ref, GLuint mask) {
+  for (int f = 0; f < 3; ++f) {
+    if (!(faces & (1u << f))) continue;
     ctx->stencil.face[f].func = func;
     ctx->stencil.face[f].ref = ref;
     ctx->stencil.face[f].value_mask = mask;
   }
 }
-void glStencilFunc(GLenum func, GLint ref, GLuint mask) { glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask); }
-void glStencilOpSeparate(GLenum face, GLenum sfail, GLenum zfail, GLenum zpass) {
-  SGL_DLIST(glStencilOpSeparate(face, sfail, zfail, zpass));
-  SGL_OUTSIDE_BEGIN();
-  if (!valid_face(face) || !valid_stencil_op(sfail) || !valid_stencil_op(zfail) || !valid_stencil_op(zpass))
-    SGL_ERROR(GL_INVALID_ENUM, );
-  for (int f = 0; f < 2; ++f) {
-    if (face == (f == 0 ? GL_BACK : GL_FRONT)) continue;
+static void stencil_op(Context* ctx, unsigned faces, GLenum sfail, GLenum zfail, GLenum zpass) {
+  for (int f = 0; f < 3; ++f) {
+    if (!(faces & (1u << f))) continue;
     ctx->stencil.face[f].fail = sfail;
     ctx->stencil.face[f].zfail = zfail;
     ctx->stencil.face[f].zpass = zpass;
   }
 }
+static void stencil_mask(Context* ctx, unsigned faces, GLuint mask) {
+  for (int f = 0; f < 3; ++f)
+    if (faces & (1u << f)) ctx->stencil.face[f].write_mask = mask;
+}
+
+void glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask) {
+  SGL_DLIST(glStencilFuncSeparate(face, func, ref, mask));
+  SGL_OUTSIDE_BEGIN();
+  if (!valid_face(face) || !valid_func(func)) SGL_ERROR(GL_INVALID_ENUM, );
+  stencil_func(ctx, separate_faces(face), func, ref, mask);
+}
+void glStencilFunc(GLenum func, GLint ref, GLuint mask) {
+  SGL_DLIST(glStencilFunc(func, ref, mask));
+  SGL_OUTSIDE_BEGIN();
+  if (!valid_func(func)) SGL_ERROR(GL_INVALID_ENUM, );
+  stencil_func(ctx, active_faces(ctx), func, ref, mask);
+}
+// ATI_separate_stencil: the front and back functions, one reference and mask.
+void glStencilFuncSeparateATI(GLenum frontfunc, GLenum backfunc, GLint ref, GLuint mask) {
+  SGL_DLIST(glStencilFuncSeparateATI(frontfunc, backfunc, ref, mask));
+  SGL_OUTSIDE_BEGIN();
+  if (!valid_func(frontfunc) || !valid_func(backfunc)) SGL_ERROR(GL_INVALID_ENUM, );
+  stencil_func(ctx, 1u, frontfunc, ref, mask);
+  stencil_func(ctx, 2u, backfunc, ref, mask);
+}
+void glStencilOpSeparate(GLenum face, GLenum sfail, GLenum zfail, GLenum zpass) {
+  SGL_DLIST(glStencilOpSeparate(face, sfail, zfail, zpass));
+  SGL_OUTSIDE_BEGIN();
+  if (!valid_face(face) || !valid_stencil_op(sfail) || !valid_stencil_op(zfail) || !valid_stencil_op(zpass))
+    SGL_ERROR(GL_INVALID_ENUM, );
+  stencil_op(ctx, separate_faces(face), sfail, zfail, zpass);
+}
 void glStencilOp(GLenum sfail, GLenum zfail, GLenum zpass) {
-  glStencilOpSeparate(GL_FRONT_AND_BACK, sfail, zfail, zpass);
+  SGL_DLIST(glStencilOp(sfail, zfail, zpass));
+  SGL_OUTSIDE_BEGIN();
+  if (!valid_stencil_op(sfail) || !valid_stencil_op(zfail) || !valid_stencil_op(zpass)) SGL_ERROR(GL_INVALID_ENUM, );
+  stencil_op(ctx, active_faces(ctx), sfail, zfail, zpass);
 }
 void glStencilMaskSeparate(GLenum face, GLuint mask) {
   SGL_DLIST(glStencilMaskSeparate(face, mask));
   SGL_OUTSIDE_BEGIN();
   if (!valid_face(face)) SGL_ERROR(GL_INVALID_ENUM, );
-  for (int f = 0; f < 2; ++f) {
-    if (face == (f == 0 ? GL_BACK : GL_FRONT)) continue;
-    ctx->stencil.face[f].write_mask = mask;
-  }
+  stencil_mask(ctx, separate_faces(face), mask);
 }
-void glStencilMask(GLuint mask) { glStencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
+void glStencilMask(GLuint mask) {
+  SGL_DLIST(glStencilMask(mask));
+  SGL_OUTSIDE_BEGIN();
+  stencil_mask(ctx, active_faces(ctx), mask);
+}
+// EXT_stencil_two_side: which face glStencilFunc/Op/Mask and the
+// GL_STENCIL_* queries address.
+void glActiveStencilFaceEXT(GLenum face) {
+  SGL_DLIST(glActiveStencilFaceEXT(face));
+  SGL_OUTSIDE_BEGIN();
+  if (face != GL_FRONT && face != GL_BACK) SGL_ERROR(GL_INVALID_ENUM, );
+  ctx->stencil.active_face = face == GL_BACK ? 2 : 0;
+}
 
 void glAlphaFunc(GLenum func, GLclampf ref) {
   SGL_DLIST(glAlphaFunc(func, ref));

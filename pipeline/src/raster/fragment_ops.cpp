@@ -290,7 +290,7 @@ inline void fragment_operations(const FragmentOps& ops, const FragmentState& fs,
 
   Framebuffer& fb = *ops.fb;
   const bool stencil_on = ops.stencil->test && fb.has_stencil();
-  const StencilFace& sf = ops.stencil->face[fs.back_face ? 1 : 0];
+  const StencilFace& sf = ops.stencil->face[fs.back_face ? ops.stencil->back_index() : 0];
   uint8_t stencil_copy = 0;
   uint8_t* sp = stencil_on ? fb.stencil_at(f.x, f.y) : nullptr;
   if constexpr (kRecord) {

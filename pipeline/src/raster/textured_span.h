@@ -237,7 +237,7 @@ __attribute__((always_inline)) inline void setup_tex_tri(const GeneralTri& g, Te
   t->depth_func = g.depth.func;
   t->depth_write = g.depth.mask;
   t->stencil_on = g.stencil.test && g.ops.fb->has_stencil();
-  t->sf = &g.stencil.face[fs.back_face ? 1 : 0];
+  t->sf = &g.stencil.face[fs.back_face ? g.stencil.back_index() : 0];
   t->sref = static_cast<uint8_t>(std::clamp(t->sf->ref, 0, 255));
   t->smask = t->sf->value_mask & 0xFF;
   t->alpha_first = g.cb.alpha_test;

@@ -119,7 +119,7 @@ bool rasterize_fast(Context* ctx, const FragmentState& fs, const TriangleSetup& 
   t.blend_over = blend_is_over(ctx->color);
   t.fog = &j->fog;
   t.stencil = ctx->stencil.test && ctx->fb.has_stencil();
-  t.sface = ctx->stencil.face[fs.back_face ? 1 : 0];
+  t.sface = ctx->stencil.face[fs.back_face ? ctx->stencil.back_index() : 0];
   t.sref = static_cast<uint8_t>(std::clamp(t.sface.ref, 0, 255));
   t.stencil_buf = ctx->fb.has_stencil() ? ctx->fb.stencil.data() : nullptr;
   t.no_color = !ctx->color.color_mask[0];  // all off (fast_eligible)
