@@ -147,7 +147,9 @@ bool run_history(const HistoryOptions& o, PixelHistory* out, std::string* err, c
 
 // The child's stream: records of a tag byte and fields, native layout (the
 // same binary on both ends of the pipe).
-void put(std::string* s, const void* p, size_t n) { s->append(static_cast<const char*>(p), n); }
+void put(std::string* s, const void* p, size_t n) {
+  if (n) s->append(static_cast<const char*>(p), n);  // p may be null when n is 0 (an empty vector's data())
+}
 template <typename T>
 void put(std::string* s, const T& v) {
   put(s, &v, sizeof v);
@@ -292,7 +294,7 @@ bool pixel_history_in_child(const HistoryOptions& options, PixelHistory* out, st
       const uint32_t n = rd.get<uint32_t>();
       if (!rd.ok || rd.at + size_t(n) * sizeof(softgl_fragment) > data.size()) break;
       st.fragments.resize(n);
-      std::memcpy(st.fragments.data(), data.data() + rd.at, size_t(n) * sizeof(softgl_fragment));
+      if (n) std::memcpy(st.fragments.data(), data.data() + rd.at, size_t(n) * sizeof(softgl_fragment));
       rd.at += size_t(n) * sizeof(softgl_fragment);
       out->steps.push_back(std::move(st));
     } else if (tag == 'E') {

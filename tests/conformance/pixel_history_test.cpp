@@ -120,8 +120,9 @@ TEST(PixelHistory, SideBySideAndACrashingSide) {
   // side B crashes at call 40 (frame 1): A's history is whole, B's up to there
   CmdResult c = gltape(
       {"history", t, "--frame", "1", "--pixel", "32,32", "--a", "soft", "--b", "soft:env.GLTAPE_TEST_CRASH_AT=40"});
-  EXPECT_TRUE(c.has("B stopped: the soft:env.GLTAPE_TEST_CRASH_AT=40 side's process crashed (signal 11) in frame 1"))
-      << c.out;
+  // (signal 11, or 6 where a sanitizer's handler takes the fault and aborts)
+  EXPECT_TRUE(c.has("B stopped: the soft:env.GLTAPE_TEST_CRASH_AT=40 side's process crashed (signal ")) << c.out;
+  EXPECT_TRUE(c.has(") in frame 1, after call 36")) << c.out;
 }
 
 TEST(PixelHistory, BadArguments) {
