@@ -15,6 +15,9 @@ if ! command -v apitrace >/dev/null 2>&1; then
 fi
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+# In a sanitizer build the program is instrumented and apitrace preloads its
+# wrapper ahead of the ASan runtime: let ASan accept that order.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0" \
 LIBGL_ALWAYS_SOFTWARE=1 LP_NUM_THREADS=1 apitrace trace -o "$dir/$name.trace" "$exe" --frames "$frames" >"$dir/apitrace.log" 2>&1 ||
     { cat "$dir/apitrace.log" >&2; exit 1; }
 "$gltape" import "$dir/$name.trace" -o "$dir/$name.gltape"
