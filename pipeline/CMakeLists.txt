@@ -86,6 +86,7 @@ add_library(softgl_objects OBJECT
   # framebuffer/: window framebuffer, framebuffer objects, allocation, clears
   src/framebuffer/framebuffer.cpp
   src/framebuffer/pixel_alloc.cpp
+  src/framebuffer/blit.cpp
   src/framebuffer/framebuffer_object.cpp
   src/framebuffer/clear.cpp
   ${SOFTGL_GEN_DIR}/vertex_variants.cpp

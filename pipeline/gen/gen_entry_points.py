@@ -27,8 +27,7 @@ import glapi  # noqa: E402
 # and texture storage models, sampler objects). Replaying a trace that calls
 # them on soft reports the calls as missing.
 NOT_IMPLEMENTED = {
-    'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_ARB_framebuffer_object', 'GL_EXT_framebuffer_blit',
-    'GL_EXT_framebuffer_multisample',
+    'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_EXT_framebuffer_multisample',
     'GL_ARB_texture_storage', 'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample',
     'GL_ARB_sampler_objects',
 }

@@ -219,7 +219,7 @@ void cover(Draw how, int w, int h, const float* c) {
     glEnd();
   }
   glDisable(GL_POLYGON_STIPPLE);
-  glDrawBuffer(GL_BACK);
+  if (how == kFrontAndBack) glDrawBuffer(GL_BACK);  // (a framebuffer object has no GL_BACK)
   if (tex) {
     glDisable(GL_TEXTURE_2D);
     glDeleteTextures(1, &tex);
@@ -440,10 +440,10 @@ TEST(AlphaBits, FramebufferObjectKeepsItsAlpha) {
   glGenTextures(2, tex);
   glBindTexture(GL_TEXTURE_2D, tex[0]);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glGenFramebuffersEXT(1, &fb);
+  glGenFramebuffers(1, &fb);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
-  glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex[0], 0);
-  ASSERT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
+  glFramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex[0], 0);
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
   EXPECT_EQ(get_int(GL_ALPHA_BITS), 8);
   clear_to(0.2f, 0.4f, 0.6f, 0.25f);
   uint8_t p[4];
@@ -470,7 +470,7 @@ TEST(AlphaBits, FramebufferObjectKeepsItsAlpha) {
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
   EXPECT_EQ(pixel_of(t, 8, 5, 5), want);
   EXPECT_EQ(pixel_of(win.read(), 8, 5, 5), (Rgba{51, 102, 153, 255}));  // the window, untouched
-  glDeleteFramebuffersEXT(1, &fb);
+  glDeleteFramebuffers(1, &fb);
   glDeleteTextures(2, tex);
 }
 
@@ -483,9 +483,9 @@ TEST(AlphaBits, MakeCurrentWithAFramebufferObjectBoundRebindsTheWindow) {
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_2D, tex);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glGenFramebuffersEXT(1, &fb);
+  glGenFramebuffers(1, &fb);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
-  glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
   std::vector<uint8_t> other(16 * 16 * 4, 7);
   ASSERT_TRUE(OSMesaMakeCurrent(win.ctx, other.data(), GL_UNSIGNED_BYTE, 16, 16));
   GLint v = 0;
@@ -507,7 +507,7 @@ TEST(AlphaBits, MakeCurrentWithAFramebufferObjectBoundRebindsTheWindow) {
   glFinish();
   EXPECT_EQ(other[(16 * 16 - 1) * 4 + 1], 255);  // the new buffer
   EXPECT_EQ(get_int(GL_ALPHA_BITS), 0);
-  glDeleteFramebuffersEXT(1, &fb);
+  glDeleteFramebuffers(1, &fb);
   glDeleteTextures(1, &tex);
   ASSERT_TRUE(OSMesaMakeCurrent(win.ctx, win.buf.data(), GL_UNSIGNED_BYTE, 8, 8));
 }

@@ -16,8 +16,6 @@ const char* const kNotInSoftgl[] = {
     "GL_VERSION_2_0",
     "GL_VERSION_2_1",
     "GL_VERSION_3_0",
-    "GL_ARB_framebuffer_object",
-    "GL_EXT_framebuffer_blit",
     "GL_EXT_framebuffer_multisample",
     "GL_ARB_texture_storage",
     "GL_ARB_texture_multisample",

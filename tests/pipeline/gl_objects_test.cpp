@@ -88,22 +88,22 @@ TEST_F(SoftGLTest, VertexBufferObjectDrawsLikeClientArrays) {
 
 TEST_F(SoftGLTest, RenderbufferFramebufferCompletenessAndDrawing) {
   GLuint fb = 0, rb[2];
-  glGenFramebuffersEXT(1, &fb);
-  glGenRenderbuffersEXT(2, rb);
+  glGenFramebuffers(1, &fb);
+  glGenRenderbuffers(2, rb);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
   glFinish();
-  EXPECT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT));
+  EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT));
   glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb[0]);
-  glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 16, 8);
+  glRenderbufferStorage(GL_RENDERBUFFER_EXT, GL_RGBA8, 16, 8);
   glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb[1]);
-  glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 4);
-  glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, rb[0]);
-  glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb[1]);
+  glRenderbufferStorage(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 4);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, rb[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb[1]);
   glFinish();
-  EXPECT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT));
-  glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 8);
+  EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT));
+  glRenderbufferStorage(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 16, 8);
   glFinish();
-  ASSERT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
   glViewport(0, 0, 16, 8);
   glClearColor(0, 0, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -119,7 +119,7 @@ TEST_F(SoftGLTest, RenderbufferFramebufferCompletenessAndDrawing) {
   EXPECT_EQ(p[2], 255);
   EXPECT_EQ(px(1, 1)[0], 0);  // the window is untouched
   GLint v = 0;
-  glGetRenderbufferParameterivEXT(GL_RENDERBUFFER_EXT, GL_RENDERBUFFER_DEPTH_SIZE_EXT, &v);
+  glGetRenderbufferParameteriv(GL_RENDERBUFFER_EXT, GL_RENDERBUFFER_DEPTH_SIZE_EXT, &v);
   glFinish();
   EXPECT_EQ(v, 24);
   glGetIntegerv(GL_FRAMEBUFFER_BINDING_EXT, &v);
@@ -137,8 +137,8 @@ TEST_F(SoftGLTest, RenderbufferFramebufferCompletenessAndDrawing) {
   glFinish();
   EXPECT_EQ(p[0], 255);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
-  glDeleteFramebuffersEXT(1, &fb);
-  glDeleteRenderbuffersEXT(2, rb);
+  glDeleteFramebuffers(1, &fb);
+  glDeleteRenderbuffers(2, rb);
 }
 
 TEST_F(SoftGLTest, RenderToTexture) {
@@ -146,10 +146,10 @@ TEST_F(SoftGLTest, RenderToTexture) {
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_2D, tex);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glGenFramebuffersEXT(1, &fb);
+  glGenFramebuffers(1, &fb);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
-  glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
-  ASSERT_EQ(glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
+  glFramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER_EXT), GLenum(GL_FRAMEBUFFER_COMPLETE_EXT));
   glClearColor(1, 0.5f, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
@@ -158,7 +158,7 @@ TEST_F(SoftGLTest, RenderToTexture) {
   EXPECT_EQ(t[0], 255);
   EXPECT_EQ(t[1], 128);
   EXPECT_EQ(t[2], 0);
-  glDeleteFramebuffersEXT(1, &fb);
+  glDeleteFramebuffers(1, &fb);
   glDeleteTextures(1, &tex);
 }
 

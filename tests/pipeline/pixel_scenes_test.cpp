@@ -262,14 +262,14 @@ void scene_render_to_texture(const GLApi& gl, int w, int h) {
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  gl.glGenFramebuffersEXT(1, &fb);
+  gl.glGenFramebuffers(1, &fb);
   gl.glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb);
-  gl.glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
-  gl.glGenRenderbuffersEXT(1, &rb);
+  gl.glFramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex, 0);
+  gl.glGenRenderbuffers(1, &rb);
   gl.glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb);
-  gl.glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 64, 64);
-  gl.glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb);
-  if (gl.glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT) != GL_FRAMEBUFFER_COMPLETE_EXT) return;
+  gl.glRenderbufferStorage(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT24, 64, 64);
+  gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb);
+  if (gl.glCheckFramebufferStatus(GL_FRAMEBUFFER_EXT) != GL_FRAMEBUFFER_COMPLETE_EXT) return;
   gl.glViewport(0, 0, 64, 64);
   gl.glClearColor(0.2f, 0.3f, 0.4f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -318,7 +318,7 @@ void scene_render_to_texture(const GLApi& gl, int w, int h) {
   gl.glVertex3f(-1.5f, 1.5f, 0);
   gl.glEnd();
   gl.glDisable(GL_TEXTURE_2D);
-  gl.glDeleteFramebuffersEXT(1, &fb);
+  gl.glDeleteFramebuffers(1, &fb);
 }
 
 const std::vector<PixelSceneCase>& pixel_scenes() {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "framebuffer/framebuffer_object.h"
 #include "main/context.h"
 #include "raster/fragment_ops.h"
 #include "raster/raster.h"
@@ -19,6 +20,7 @@ void glClear(GLbitfield mask) {
   SGL_OUTSIDE_BEGIN();
   if (mask & ~(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     SGL_ERROR(GL_INVALID_VALUE, );
+  if (!draw_framebuffer_complete(ctx)) return;
   Framebuffer& fb = ctx->fb;
   if (!fb.back.data) return;
   int x0, y0, x1, y1;

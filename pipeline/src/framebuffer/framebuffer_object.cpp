@@ -1,23 +1,33 @@
-// EXT_framebuffer_object: renderbuffers, framebuffer objects with
-// renderbuffer and texture attachments, completeness, render to texture.
+// Framebuffer objects: EXT_framebuffer_object, ARB_framebuffer_object's core
+// names with separate draw and read bindings, EXT_framebuffer_blit and
+// EXT_packed_depth_stencil's depth-stencil renderbuffers and attachments.
 //
 // The rest of the pipeline draws into Context::fb. Binding a framebuffer
-// object "installs" it: the window's Framebuffer is parked in
+// object for drawing "installs" it: the window's Framebuffer is parked in
 // ctx->fbo.window_fb and ctx->fb is rebuilt from the attachments (colour
 // buffer pointing at the renderbuffer's RGBA8 storage, or at an RGBA8 copy
-// of the attached texture image; depth/stencil vectors moved in from their
-// renderbuffers). Uninstalling (binding another framebuffer, changing an
-// attachment of the bound one, deleting it) moves the storage back and
-// writes the RGBA8 copy into the texture image, so a texture rendered to is
-// sampled after glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0), as the
-// extension's usage model has it. Front and back of an FBO are both colour
-// attachment 0. An incomplete framebuffer has width 0, so nothing draws.
+// of the attached texture image, of the colour attachment the draw buffer
+// names; depth/stencil vectors moved in from their renderbuffers).
+// Uninstalling (binding another framebuffer, changing an attachment of the
+// bound one, deleting it) moves the storage back and writes the RGBA8 copy
+// into the texture image, so a texture rendered to is sampled after
+// glBindFramebuffer(GL_FRAMEBUFFER, 0), as the extension's usage model has
+// it. A command that reads pixels installs the read framebuffer for its
+// duration (ReadFramebufferScope) when it differs from the draw one. Front
+// and back of an object are both the installed colour attachment. An
+// incomplete framebuffer has width 0, so nothing draws.
+//
+// Each framebuffer keeps its own draw and read buffer (GL 3.0 4.2.1): the
+// bound draw (read) framebuffer's is ColorState::draw_buffer
+// (PixelModeState::read_buffer); binding swaps them with the stored ones.
 #include <algorithm>
 #include <cmath>
 
+#include "framebuffer/framebuffer_object.h"
 #include "main/context.h"
 #include "raster/raster_queue.h"
 #include "raster/fragment_ops.h"
+#include "texture/texture_format.h"
 #include "texture/texture_object.h"
 
 using namespace sgl;
@@ -45,12 +55,20 @@ bool color_format(GLenum f) {
     default: return false;
   }
 }
+bool depth_stencil_format(GLenum f) {
+  return f == GL_DEPTH_STENCIL_EXT || f == GL_DEPTH24_STENCIL8_EXT || f == GL_DEPTH32F_STENCIL8;
+}
 bool depth_format(GLenum f) {
-  return f == GL_DEPTH_COMPONENT || f == GL_DEPTH_COMPONENT16 || f == GL_DEPTH_COMPONENT24 || f == GL_DEPTH_COMPONENT32;
+  return f == GL_DEPTH_COMPONENT || f == GL_DEPTH_COMPONENT16 || f == GL_DEPTH_COMPONENT24 ||
+         f == GL_DEPTH_COMPONENT32 || depth_stencil_format(f);
 }
 bool stencil_format(GLenum f) {
   return f == GL_STENCIL_INDEX || f == GL_STENCIL_INDEX1_EXT || f == GL_STENCIL_INDEX4_EXT ||
-         f == GL_STENCIL_INDEX8_EXT || f == GL_STENCIL_INDEX16_EXT;
+         f == GL_STENCIL_INDEX8_EXT || f == GL_STENCIL_INDEX16_EXT || depth_stencil_format(f);
+}
+bool has_alpha_bits(GLenum f) {
+  return color_format(f) && f != GL_RGB && f != GL_RGB4 && f != GL_RGB5 && f != GL_RGB8 && f != GL_RGB10 &&
+         f != GL_RGB12 && f != GL_RGB16 && f != GL_R3_G3_B2;
 }
 
 Renderbuffer* find_rb(Context* ctx, GLuint name) {
@@ -96,7 +114,8 @@ bool attachment_info(Context* ctx, const FboAttachment& a, int* w, int* h, GLenu
     if (!img) return false;
     *w = img->width - 2 * img->border;
     *h = img->height - 2 * img->border;
-    *fmt = img->base_format == GL_DEPTH_COMPONENT ? GL_DEPTH_COMPONENT : img->internal_format;
+    *fmt = img->internal_format;
+    if (img->base_format == GL_DEPTH_COMPONENT) *fmt = depth_stencil_format(*fmt) ? *fmt : GL_DEPTH_COMPONENT;
     if (img->base_format == GL_RGB) *fmt = color_format(*fmt) ? *fmt : GL_RGB;
     if (img->base_format == GL_RGBA) *fmt = color_format(*fmt) ? *fmt : GL_RGBA;
     return *w > 0 && *h > 0;
@@ -104,9 +123,19 @@ bool attachment_info(Context* ctx, const FboAttachment& a, int* w, int* h, GLenu
   return false;
 }
 
+int color_index(GLenum buf) {
+  return buf >= GL_COLOR_ATTACHMENT0_EXT && buf < GL_COLOR_ATTACHMENT0_EXT + kMaxColorAttachments
+             ? int(buf - GL_COLOR_ATTACHMENT0_EXT)
+             : -1;
+}
+
+// Completeness as Mesa decides it where ARB_framebuffer_object is supported:
+// every attachment complete, at least one image, one size (soft keeps
+// EXT_framebuffer_object's equal-dimensions rule: its buffers share one
+// stride); neither differing colour formats nor draw/read buffers naming an
+// empty attachment make it incomplete (GL 4.1's rules, which Mesa follows).
 GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* out_h) {
   int w = -1, h = -1, n = 0;
-  GLenum color_fmt = 0;
   auto visit = [&](const FboAttachment& a, int kind) -> GLenum {
     if (a.type == GL_NONE) return GL_FRAMEBUFFER_COMPLETE_EXT;
     int aw, ah;
@@ -114,10 +143,6 @@ GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* o
     if (!attachment_info(ctx, a, &aw, &ah, &fmt)) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT;
     bool ok = kind == 0 ? color_format(fmt) : kind == 1 ? depth_format(fmt) : stencil_format(fmt);
     if (!ok) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT;
-    if (kind == 0) {
-      if (color_fmt && color_fmt != fmt) return GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT;
-      color_fmt = fmt;
-    }
     if (w >= 0 && (aw != w || ah != h)) return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
     w = aw;
     h = ah;
@@ -129,18 +154,22 @@ GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* o
   if (GLenum e = visit(f.depth, 1); e != GL_FRAMEBUFFER_COMPLETE_EXT) return e;
   if (GLenum e = visit(f.stencil, 2); e != GL_FRAMEBUFFER_COMPLETE_EXT) return e;
   if (n == 0) return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT;
-  if (ctx->color.draw_buffer != GL_NONE && f.color[0].type == GL_NONE) return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT;
-  if (ctx->pixel_mode.read_buffer != GL_NONE && f.color[0].type == GL_NONE)
-    return GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT;
   if (out_w) *out_w = w;
   if (out_h) *out_h = h;
   return GL_FRAMEBUFFER_COMPLETE_EXT;
 }
 
-void install(Context* ctx) {
+GLenum status_of(Context* ctx, GLuint name) {
+  FramebufferObject* f = find_fbo(ctx, name);
+  return f ? check_status(ctx, *f, nullptr, nullptr) : GL_FRAMEBUFFER_COMPLETE_EXT;
+}
+
+// Makes ctx->fb framebuffer object `name` with colour attachment `ci` (-1:
+// none; colour writes go to scratch memory).
+void install(Context* ctx, GLuint name, int ci) {
   raster_flush(ctx);
   FramebufferObjectState& p = ctx->fbo;
-  FramebufferObject* f = find_fbo(ctx, p.framebuffer_binding);
+  FramebufferObject* f = find_fbo(ctx, name);
   if (!f || p.installed) return;
   Framebuffer fb;
   int w = 0, h = 0;
@@ -149,11 +178,15 @@ void install(Context* ctx) {
   fb.height = h;
   p.texture_color.assign(size_t(w) * h * 4, 0);
   uint8_t* color = p.texture_color.data();
-  const FboAttachment& c0 = f->color[0];
-  if (w > 0 && c0.type == GL_RENDERBUFFER_EXT) {
-    color = find_rb(ctx, c0.name)->color.data();
-  } else if (w > 0 && c0.type == GL_TEXTURE) {
-    const TextureImage* img = attached_image(ctx, c0);
+  bool alpha = true;
+  const FboAttachment none;
+  const FboAttachment& c = ci >= 0 ? f->color[ci] : none;
+  if (w > 0 && c.type == GL_RENDERBUFFER_EXT) {
+    Renderbuffer* rb = find_rb(ctx, c.name);
+    color = rb->color.data();
+    alpha = has_alpha_bits(rb->internal_format);
+  } else if (w > 0 && c.type == GL_TEXTURE) {
+    const TextureImage* img = attached_image(ctx, c);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const float* t = img->texel(x + img->border, y + img->border, 0);
@@ -165,6 +198,7 @@ void install(Context* ctx) {
     cb->stride = w * 4;
     cb->y_up = true;
     cb->height = h;
+    cb->alpha = alpha;
   }
   if (w > 0 && f->depth.type == GL_RENDERBUFFER_EXT) {
     fb.depth = std::move(find_rb(ctx, f->depth.name)->depth);
@@ -175,10 +209,17 @@ void install(Context* ctx) {
       for (int x = 0; x < w; ++x)
         fb.depth[size_t(y) * w + x] = depth_to_u24(img->texel(x + img->border, y + img->border, 0)[0]);
   }
-  if (w > 0 && f->stencil.type == GL_RENDERBUFFER_EXT) fb.stencil = std::move(find_rb(ctx, f->stencil.name)->stencil);
+  if (w > 0 && f->stencil.type == GL_RENDERBUFFER_EXT) {
+    fb.stencil = std::move(find_rb(ctx, f->stencil.name)->stencil);
+  } else if (w > 0 && f->stencil.type == GL_TEXTURE) {
+    if (f->texture_stencil.size() != size_t(w) * h) f->texture_stencil.assign(size_t(w) * h, 0);
+    fb.stencil = std::move(f->texture_stencil);
+  }
   p.window_fb = std::move(ctx->fb);
   ctx->fb = std::move(fb);
   p.installed = true;
+  p.installed_name = name;
+  p.installed_color = ci;
 }
 
 void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
@@ -200,6 +241,7 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
         for (int k = 0; k < 4; ++k) tx[k] = c[k] / 255.0f;
       }
     }
+  t->dirty = true;
   if (t->params.generate_mipmap && a.level == t->params.base_level) generate_mipmaps(t, face_of(a.textarget));
 }
 
@@ -207,51 +249,93 @@ void uninstall(Context* ctx) {
   raster_flush(ctx);
   FramebufferObjectState& p = ctx->fbo;
   if (!p.installed) return;
-  FramebufferObject* f = find_fbo(ctx, p.framebuffer_binding);
+  FramebufferObject* f = find_fbo(ctx, p.installed_name);
   Framebuffer& fb = ctx->fb;
   if (f && fb.width > 0) {
-    if (f->color[0].type == GL_TEXTURE) write_back_texture(ctx, f->color[0], false);
+    const int ci = p.installed_color;
+    if (ci >= 0 && f->color[ci].type == GL_TEXTURE) write_back_texture(ctx, f->color[ci], false);
     if (f->depth.type == GL_TEXTURE) write_back_texture(ctx, f->depth, true);
     if (f->depth.type == GL_RENDERBUFFER_EXT)
       if (Renderbuffer* rb = find_rb(ctx, f->depth.name)) rb->depth = std::move(fb.depth);
     if (f->stencil.type == GL_RENDERBUFFER_EXT)
       if (Renderbuffer* rb = find_rb(ctx, f->stencil.name)) rb->stencil = std::move(fb.stencil);
+    if (f->stencil.type == GL_TEXTURE) f->texture_stencil = std::move(fb.stencil);
   }
   ctx->fb = std::move(p.window_fb);
   p.window_fb = Framebuffer();
   p.installed = false;
+  p.installed_name = 0;
+}
+
+// Installs the draw framebuffer (nothing for the window).
+void install_draw(Context* ctx) {
+  if (ctx->fbo.framebuffer_binding != 0)
+    install(ctx, ctx->fbo.framebuffer_binding, color_index(ctx->color.draw_buffer));
 }
 
 // Re-derives ctx->fb after a change that may affect the bound framebuffer.
 void refresh(Context* ctx) {
-  if (ctx->fbo.framebuffer_binding == 0) return;
   uninstall(ctx);
-  install(ctx);
+  install_draw(ctx);
 }
 
-FboAttachment* attachment_point(Context* ctx, GLenum target, GLenum attachment) {
-  if (target != GL_FRAMEBUFFER_EXT) {
-    set_error(ctx, GL_INVALID_ENUM);
-    return nullptr;
+FramebufferObject* bound_fbo(Context* ctx, GLenum target, bool* ok) {
+  *ok = true;
+  switch (target) {
+    case GL_FRAMEBUFFER_EXT:
+    case GL_DRAW_FRAMEBUFFER_EXT: return find_fbo(ctx, ctx->fbo.framebuffer_binding);
+    case GL_READ_FRAMEBUFFER_EXT: return find_fbo(ctx, ctx->fbo.read_framebuffer_binding);
+    default: *ok = false; return nullptr;
   }
-  FramebufferObject* f = find_fbo(ctx, ctx->fbo.framebuffer_binding);
+}
+
+// The attachment points `attachment` names: one, or depth and stencil for
+// GL_DEPTH_STENCIL_ATTACHMENT. Zero with the error raised.
+int attachment_points(Context* ctx, GLenum target, GLenum attachment, FboAttachment* out[2]) {
+  bool ok;
+  FramebufferObject* f = bound_fbo(ctx, target, &ok);
+  if (!ok) {
+    set_error(ctx, GL_INVALID_ENUM);
+    return 0;
+  }
   if (!f) {
     set_error(ctx, GL_INVALID_OPERATION);
-    return nullptr;
+    return 0;
   }
-  if (attachment >= GL_COLOR_ATTACHMENT0_EXT && attachment < GL_COLOR_ATTACHMENT0_EXT + kMaxColorAttachments)
-    return &f->color[attachment - GL_COLOR_ATTACHMENT0_EXT];
-  if (attachment == GL_DEPTH_ATTACHMENT_EXT) return &f->depth;
-  if (attachment == GL_STENCIL_ATTACHMENT_EXT) return &f->stencil;
+  if (int ci = color_index(attachment); ci >= 0) {
+    out[0] = &f->color[ci];
+    return 1;
+  }
+  if (attachment == GL_DEPTH_ATTACHMENT_EXT) {
+    out[0] = &f->depth;
+    return 1;
+  }
+  if (attachment == GL_STENCIL_ATTACHMENT_EXT) {
+    out[0] = &f->stencil;
+    return 1;
+  }
+  if (attachment == GL_DEPTH_STENCIL_ATTACHMENT) {
+    out[0] = &f->depth;
+    out[1] = &f->stencil;
+    return 2;
+  }
   set_error(ctx, GL_INVALID_ENUM);
-  return nullptr;
+  return 0;
+}
+
+void attach(Context* ctx, FboAttachment* points[2], int n, const FboAttachment& a) {
+  uninstall(ctx);
+  for (int i = 0; i < n; ++i) *points[i] = a;
+  install_draw(ctx);
 }
 
 void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset,
                          int dims) {
   SGL_OUTSIDE_BEGIN();
-  FboAttachment* a = attachment_point(ctx, target, attachment);
-  if (!a) return;
+  FboAttachment* points[2];
+  const int n = attachment_points(ctx, target, attachment, points);
+  if (!n) return;
+  FboAttachment a;
   if (texture != 0) {
     TextureObject* t = find_texture(ctx, texture);
     if (!t) SGL_ERROR(GL_INVALID_OPERATION, );
@@ -261,25 +345,163 @@ void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarget, GLu
                                                             textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z));
     if (!ok) SGL_ERROR(GL_INVALID_ENUM, );
     if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+    a.type = GL_TEXTURE;
+    a.name = texture;
+    a.textarget = textarget;
+    a.level = level;
+    a.zoffset = zoffset;
   }
+  attach(ctx, points, n, a);
+}
+
+// Colour attachment `buf` of the read (or draw) framebuffer installed as
+// ctx->fb matches what a command needs now.
+bool installed_matches(Context* ctx, GLuint name, GLenum buf) {
+  const FramebufferObjectState& p = ctx->fbo;
+  if (name == 0) return !p.installed;
+  return p.installed && p.installed_name == name && p.installed_color == color_index(buf);
+}
+
+void bind_framebuffer(Context* ctx, GLenum target, GLuint name) {
+  FramebufferObjectState& p = ctx->fbo;
+  const bool draw = target != GL_READ_FRAMEBUFFER_EXT, read = target != GL_DRAW_FRAMEBUFFER_EXT;
   uninstall(ctx);
-  if (texture == 0) {
-    *a = FboAttachment();
-  } else {
-    a->type = GL_TEXTURE;
-    a->name = texture;
-    a->textarget = textarget;
-    a->level = level;
-    a->zoffset = zoffset;
+  if (name) {
+    auto& slot = p.framebuffers[name];
+    if (!slot) slot = std::make_unique<FramebufferObject>();
   }
-  install(ctx);
+  if (draw && p.framebuffer_binding != name) {
+    FramebufferObject* old = find_fbo(ctx, p.framebuffer_binding);
+    (old ? old->draw_buffer : p.window_draw_buffer) = ctx->color.draw_buffer;
+    FramebufferObject* now = find_fbo(ctx, name);
+    ctx->color.draw_buffer = now ? now->draw_buffer : p.window_draw_buffer;
+    p.framebuffer_binding = name;
+  }
+  if (read && p.read_framebuffer_binding != name) {
+    FramebufferObject* old = find_fbo(ctx, p.read_framebuffer_binding);
+    (old ? old->read_buffer : p.window_read_buffer) = ctx->pixel_mode.read_buffer;
+    FramebufferObject* now = find_fbo(ctx, name);
+    ctx->pixel_mode.read_buffer = now ? now->read_buffer : p.window_read_buffer;
+    p.read_framebuffer_binding = name;
+  }
+  install_draw(ctx);
+}
+
+bool valid_framebuffer_target(GLenum target) {
+  return target == GL_FRAMEBUFFER_EXT || target == GL_DRAW_FRAMEBUFFER_EXT || target == GL_READ_FRAMEBUFFER_EXT;
+}
+
+void renderbuffer_storage(Context* ctx, GLenum target, GLsizei samples, GLenum internal_format, GLsizei w, GLsizei h) {
+  if (target != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
+  if (!color_format(internal_format) && !depth_format(internal_format) && !stencil_format(internal_format))
+    SGL_ERROR(GL_INVALID_ENUM, );
+  if (w < 0 || h < 0 || w > kMaxRenderbufferSize || h > kMaxRenderbufferSize) SGL_ERROR(GL_INVALID_VALUE, );
+  if (samples < 0 || samples > kMaxSamples) SGL_ERROR(GL_INVALID_VALUE, );
+  Renderbuffer* rb = find_rb(ctx, ctx->fbo.renderbuffer_binding);
+  if (!rb) SGL_ERROR(GL_INVALID_OPERATION, );
+  uninstall(ctx);
+  rb->internal_format = internal_format;
+  rb->width = w;
+  rb->height = h;
+  rb->samples = samples;
+  size_t n = size_t(w) * h;
+  rb->color.assign(color_format(internal_format) ? n * 4 : 0, 0);
+  rb->depth.assign(depth_format(internal_format) ? n : 0, 0);
+  rb->stencil.assign(stencil_format(internal_format) ? n : 0, 0);
+  install_draw(ctx);
+}
+
+// GL_FRAMEBUFFER_ATTACHMENT_{RED..STENCIL}_SIZE of an attachment's image.
+int attachment_bits(Context* ctx, const FboAttachment& a, GLenum pname) {
+  int w, h;
+  GLenum fmt;
+  if (!attachment_info(ctx, a, &w, &h, &fmt)) return 0;
+  const bool c = color_format(fmt);
+  const TextureImage* img = a.type == GL_TEXTURE ? attached_image(ctx, a) : nullptr;
+  if (const TextureFormat* tf = img ? texture_format(img->internal_format) : nullptr) {
+    const bool depth = tf->base == GL_DEPTH_COMPONENT;
+    switch (pname) {
+      case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE: return depth ? 0 : tf->bits[0];
+      case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE: return depth ? 0 : tf->bits[1];
+      case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE: return depth ? 0 : tf->bits[2];
+      case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE: return tf->base == GL_RGBA ? tf->bits[3] : 0;
+      case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE: return depth ? tf->bits[0] : 0;
+      case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE: return tf->stencil_bits;
+      default: return 0;
+    }
+  }
+  switch (pname) {
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE: return c ? 8 : 0;
+    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE: return has_alpha_bits(fmt) ? 8 : 0;
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE: return depth_format(fmt) ? 24 : 0;
+    case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE: return stencil_format(fmt) ? 8 : 0;
+    default: return 0;
+  }
 }
 
 }  // namespace
 
+namespace sgl {
+
+ReadFramebufferScope::ReadFramebufferScope(Context* ctx) : ctx_(ctx) {
+  const FramebufferObjectState& p = ctx->fbo;
+  if (p.read_framebuffer_binding == p.framebuffer_binding &&
+      (p.read_framebuffer_binding == 0 || color_index(ctx->pixel_mode.read_buffer) == p.installed_color))
+    return;
+  if (installed_matches(ctx, p.read_framebuffer_binding, ctx->pixel_mode.read_buffer)) return;
+  uninstall(ctx);
+  if (p.read_framebuffer_binding != 0)
+    install(ctx, p.read_framebuffer_binding, color_index(ctx->pixel_mode.read_buffer));
+  swapped_ = true;
+}
+
+ReadFramebufferScope::~ReadFramebufferScope() {
+  if (swapped_) refresh(ctx_);
+}
+
+bool draw_framebuffer_complete(Context* ctx) {
+  if (status_of(ctx, ctx->fbo.framebuffer_binding) == GL_FRAMEBUFFER_COMPLETE_EXT) return true;
+  set_error(ctx, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+  return false;
+}
+
+bool read_framebuffer_complete(Context* ctx) {
+  if (status_of(ctx, ctx->fbo.read_framebuffer_binding) == GL_FRAMEBUFFER_COMPLETE_EXT) return true;
+  set_error(ctx, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+  return false;
+}
+
+GLenum check_framebuffer_object_buffer(Context*, GLenum buf, bool) {
+  if (buf == GL_NONE || color_index(buf) >= 0) return GL_NO_ERROR;
+  if (buf >= GL_COLOR_ATTACHMENT0_EXT && buf <= GL_COLOR_ATTACHMENT15_EXT) return GL_INVALID_OPERATION;
+  switch (buf) {
+    case GL_FRONT:
+    case GL_BACK:
+    case GL_LEFT:
+    case GL_RIGHT:
+    case GL_FRONT_LEFT:
+    case GL_FRONT_RIGHT:
+    case GL_BACK_LEFT:
+    case GL_BACK_RIGHT:
+    case GL_FRONT_AND_BACK: return GL_INVALID_OPERATION;
+    default:
+      if (buf >= GL_AUX0 && buf <= GL_AUX3) return GL_INVALID_OPERATION;
+      return GL_INVALID_ENUM;
+  }
+}
+
+void framebuffer_draw_buffer_changed(Context* ctx) {
+  if (ctx->fbo.framebuffer_binding != 0 && ctx->fbo.installed_color != color_index(ctx->color.draw_buffer))
+    refresh(ctx);
+}
+
+}  // namespace sgl
+
 extern "C" {
 
-void glGenRenderbuffersEXT(GLsizei n, GLuint* names) {
+void glGenRenderbuffers(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
   if (!objects_fit(ctx->fbo.renderbuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
@@ -290,7 +512,7 @@ void glGenRenderbuffersEXT(GLsizei n, GLuint* names) {
   }
 }
 
-void glDeleteRenderbuffersEXT(GLsizei n, const GLuint* names) {
+void glDeleteRenderbuffers(GLsizei n, const GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
   uninstall(ctx);
@@ -298,20 +520,25 @@ void glDeleteRenderbuffersEXT(GLsizei n, const GLuint* names) {
     GLuint name = names[i];
     if (!name) continue;
     if (ctx->fbo.renderbuffer_binding == name) ctx->fbo.renderbuffer_binding = 0;
-    if (FramebufferObject* f = find_fbo(ctx, ctx->fbo.framebuffer_binding)) {
-      for (FboAttachment* a : {&f->color[0], &f->color[1], &f->color[2], &f->color[3], &f->depth, &f->stencil})
-        if (a->type == GL_RENDERBUFFER_EXT && a->name == name) *a = FboAttachment();
-    }
+    // detached from the bound draw and read framebuffers (GL 3.0 4.4.2)
+    for (GLuint bound : {ctx->fbo.framebuffer_binding, ctx->fbo.read_framebuffer_binding})
+      if (FramebufferObject* f = find_fbo(ctx, bound)) {
+        for (FboAttachment* a : {&f->color[0], &f->color[1], &f->color[2], &f->color[3], &f->depth, &f->stencil})
+          if (a->type == GL_RENDERBUFFER_EXT && a->name == name) *a = FboAttachment();
+      }
     ctx->fbo.renderbuffers.erase(name);
   }
-  install(ctx);
+  install_draw(ctx);
 }
 
-GLboolean glIsRenderbufferEXT(GLuint name) {
+GLboolean glIsRenderbuffer(GLuint name) {
   SGL_OUTSIDE_BEGIN(GL_FALSE);
   return find_rb(ctx, name) ? GL_TRUE : GL_FALSE;
 }
 
+// Any name binds, generated or not: GL 3.0 deprecates names the program
+// makes up but keeps them in the compatibility profile, as Mesa does for
+// the core entry points too.
 void glBindRenderbufferEXT(GLenum target, GLuint name) {
   SGL_OUTSIDE_BEGIN();
   if (target != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
@@ -322,48 +549,41 @@ void glBindRenderbufferEXT(GLenum target, GLuint name) {
   ctx->fbo.renderbuffer_binding = name;
 }
 
-void glRenderbufferStorageEXT(GLenum target, GLenum internal_format, GLsizei w, GLsizei h) {
+void glBindRenderbuffer(GLenum target, GLuint name) { glBindRenderbufferEXT(target, name); }
+
+void glRenderbufferStorage(GLenum target, GLenum internal_format, GLsizei w, GLsizei h) {
   SGL_OUTSIDE_BEGIN();
-  if (target != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
-  if (!color_format(internal_format) && !depth_format(internal_format) && !stencil_format(internal_format))
-    SGL_ERROR(GL_INVALID_ENUM, );
-  if (w < 0 || h < 0 || w > kMaxRenderbufferSize || h > kMaxRenderbufferSize) SGL_ERROR(GL_INVALID_VALUE, );
-  Renderbuffer* rb = find_rb(ctx, ctx->fbo.renderbuffer_binding);
-  if (!rb) SGL_ERROR(GL_INVALID_OPERATION, );
-  uninstall(ctx);
-  rb->internal_format = internal_format;
-  rb->width = w;
-  rb->height = h;
-  size_t n = size_t(w) * h;
-  rb->color.assign(color_format(internal_format) ? n * 4 : 0, 0);
-  rb->depth.assign(depth_format(internal_format) ? n : 0, 0);
-  rb->stencil.assign(stencil_format(internal_format) ? n : 0, 0);
-  install(ctx);
+  renderbuffer_storage(ctx, target, 0, internal_format, w, h);
 }
 
-void glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint* v) {
+void glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internal_format, GLsizei w, GLsizei h) {
+  SGL_OUTSIDE_BEGIN();
+  renderbuffer_storage(ctx, target, samples, internal_format, w, h);
+}
+
+void glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint* v) {
   SGL_OUTSIDE_BEGIN();
   if (target != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
   Renderbuffer* rb = find_rb(ctx, ctx->fbo.renderbuffer_binding);
   if (!rb) SGL_ERROR(GL_INVALID_OPERATION, );
   const GLenum f = rb->internal_format;
-  const bool c = color_format(f), has_alpha = c && f != GL_RGB && f != GL_RGB4 && f != GL_RGB5 && f != GL_RGB8 &&
-                                              f != GL_RGB10 && f != GL_RGB12 && f != GL_RGB16 && f != GL_R3_G3_B2;
+  const bool c = color_format(f);
   switch (pname) {
     case GL_RENDERBUFFER_WIDTH_EXT: *v = rb->width; break;
     case GL_RENDERBUFFER_HEIGHT_EXT: *v = rb->height; break;
     case GL_RENDERBUFFER_INTERNAL_FORMAT_EXT: *v = GLint(f); break;
+    case GL_RENDERBUFFER_SAMPLES: *v = rb->samples; break;
     case GL_RENDERBUFFER_RED_SIZE_EXT:
     case GL_RENDERBUFFER_GREEN_SIZE_EXT:
     case GL_RENDERBUFFER_BLUE_SIZE_EXT: *v = c ? 8 : 0; break;
-    case GL_RENDERBUFFER_ALPHA_SIZE_EXT: *v = has_alpha ? 8 : 0; break;
+    case GL_RENDERBUFFER_ALPHA_SIZE_EXT: *v = has_alpha_bits(f) ? 8 : 0; break;
     case GL_RENDERBUFFER_DEPTH_SIZE_EXT: *v = depth_format(f) ? 24 : 0; break;
     case GL_RENDERBUFFER_STENCIL_SIZE_EXT: *v = stencil_format(f) ? 8 : 0; break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
 }
 
-void glGenFramebuffersEXT(GLsizei n, GLuint* names) {
+void glGenFramebuffers(GLsizei n, GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
   if (!objects_fit(ctx->fbo.framebuffers.size(), n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
@@ -374,100 +594,126 @@ void glGenFramebuffersEXT(GLsizei n, GLuint* names) {
   }
 }
 
+// GL_FRAMEBUFFER binds both the draw and the read framebuffer,
+// GL_DRAW_FRAMEBUFFER/GL_READ_FRAMEBUFFER (EXT_framebuffer_blit) one of them;
+// any name binds (as glBindRenderbuffer).
 void glBindFramebufferEXT(GLenum target, GLuint name) {
   SGL_OUTSIDE_BEGIN();
-  if (target != GL_FRAMEBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
-  uninstall(ctx);
-  if (name) {
-    auto& slot = ctx->fbo.framebuffers[name];
-    if (!slot) slot = std::make_unique<FramebufferObject>();
-  }
-  ctx->fbo.framebuffer_binding = name;
-  install(ctx);
+  if (!valid_framebuffer_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
+  bind_framebuffer(ctx, target, name);
 }
 
-void glDeleteFramebuffersEXT(GLsizei n, const GLuint* names) {
+void glBindFramebuffer(GLenum target, GLuint name) { glBindFramebufferEXT(target, name); }
+
+void glDeleteFramebuffers(GLsizei n, const GLuint* names) {
   SGL_OUTSIDE_BEGIN();
   if (n < 0) SGL_ERROR(GL_INVALID_VALUE, );
   for (GLsizei i = 0; i < n; ++i) {
     GLuint name = names[i];
-    if (!name) continue;
-    if (ctx->fbo.framebuffer_binding == name) {
-      uninstall(ctx);
-      ctx->fbo.framebuffer_binding = 0;
-    }
+    if (!name || !ctx->fbo.framebuffers.count(name)) continue;
+    // a bound framebuffer is unbound first (its binding reverts to the window)
+    if (ctx->fbo.framebuffer_binding == name) bind_framebuffer(ctx, GL_DRAW_FRAMEBUFFER_EXT, 0);
+    if (ctx->fbo.read_framebuffer_binding == name) bind_framebuffer(ctx, GL_READ_FRAMEBUFFER_EXT, 0);
     ctx->fbo.framebuffers.erase(name);
   }
 }
 
-GLboolean glIsFramebufferEXT(GLuint name) {
+GLboolean glIsFramebuffer(GLuint name) {
   SGL_OUTSIDE_BEGIN(GL_FALSE);
   return find_fbo(ctx, name) ? GL_TRUE : GL_FALSE;
 }
 
-GLenum glCheckFramebufferStatusEXT(GLenum target) {
+GLenum glCheckFramebufferStatus(GLenum target) {
   SGL_OUTSIDE_BEGIN(0);
-  if (target != GL_FRAMEBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, 0);
-  FramebufferObject* f = find_fbo(ctx, ctx->fbo.framebuffer_binding);
-  if (!f) return GL_FRAMEBUFFER_COMPLETE_EXT;  // the window-system framebuffer
-  return check_status(ctx, *f, nullptr, nullptr);
+  if (!valid_framebuffer_target(target)) SGL_ERROR(GL_INVALID_ENUM, 0);
+  return status_of(
+      ctx, target == GL_READ_FRAMEBUFFER_EXT ? ctx->fbo.read_framebuffer_binding : ctx->fbo.framebuffer_binding);
 }
 
-void glFramebufferTexture1DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) {
+void glFramebufferTexture1D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) {
   framebuffer_texture(target, attachment, textarget, texture, level, 0, 1);
 }
-void glFramebufferTexture2DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) {
+void glFramebufferTexture2D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) {
   framebuffer_texture(target, attachment, textarget, texture, level, 0, 2);
 }
-void glFramebufferTexture3DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level,
-                               GLint zoffset) {
+void glFramebufferTexture3D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level,
+                            GLint zoffset) {
   framebuffer_texture(target, attachment, textarget, texture, level, zoffset, 3);
 }
 
-void glFramebufferRenderbufferEXT(GLenum target, GLenum attachment, GLenum rbtarget, GLuint rb) {
-  SGL_OUTSIDE_BEGIN();
-  FboAttachment* a = attachment_point(ctx, target, attachment);
-  if (!a) return;
-  if (rbtarget != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
-  if (rb && !find_rb(ctx, rb)) SGL_ERROR(GL_INVALID_OPERATION, );
-  uninstall(ctx);
-  if (rb == 0) {
-    *a = FboAttachment();
-  } else {
-    a->type = GL_RENDERBUFFER_EXT;
-    a->name = rb;
-    a->textarget = 0;
-    a->level = a->zoffset = 0;
+// A layer of a 3D texture (soft has no array or cube-map-array textures).
+void glFramebufferTextureLayer(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer) {
+  SGL_GET_CTX();
+  if (texture != 0) {
+    TextureObject* t = find_texture(ctx, texture);
+    if (t && t->target != kTex3D && !ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+    if (layer < 0 && !ctx->in_begin) SGL_ERROR(GL_INVALID_VALUE, );
   }
-  install(ctx);
+  framebuffer_texture(target, attachment, GL_TEXTURE_3D, texture, level, layer, 3);
 }
 
-void glGetFramebufferAttachmentParameterivEXT(GLenum target, GLenum attachment, GLenum pname, GLint* v) {
+void glFramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum rbtarget, GLuint rb) {
   SGL_OUTSIDE_BEGIN();
-  FboAttachment* a = attachment_point(ctx, target, attachment);
-  if (!a) return;
+  FboAttachment* points[2];
+  const int n = attachment_points(ctx, target, attachment, points);
+  if (!n) return;
+  if (rbtarget != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
+  if (rb && !find_rb(ctx, rb)) SGL_ERROR(GL_INVALID_OPERATION, );
+  FboAttachment a;
+  if (rb != 0) {
+    a.type = GL_RENDERBUFFER_EXT;
+    a.name = rb;
+  }
+  attach(ctx, points, n, a);
+}
+
+void glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint* v) {
+  SGL_OUTSIDE_BEGIN();
+  FboAttachment* points[2];
+  const int n = attachment_points(ctx, target, attachment, points);
+  if (!n) return;
+  // GL_DEPTH_STENCIL_ATTACHMENT: one object attached to both, else an error
+  if (n == 2 && (points[0]->type != points[1]->type || points[0]->name != points[1]->name))
+    SGL_ERROR(GL_INVALID_OPERATION, );
+  const FboAttachment* a = points[0];
+  const bool texture = a->type == GL_TEXTURE;
   switch (pname) {
-    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT: *v = GLint(a->type); break;
-    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME_EXT: *v = GLint(a->name); break;
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT: *v = GLint(a->type); return;
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME_EXT: *v = GLint(a->name); return;
+    default: break;
+  }
+  if (a->type == GL_NONE) SGL_ERROR(GL_INVALID_ENUM, );
+  switch (pname) {
     case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT:
-      if (a->type != GL_TEXTURE) SGL_ERROR(GL_INVALID_ENUM, );
+      if (!texture) SGL_ERROR(GL_INVALID_ENUM, );
       *v = a->level;
       break;
     case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE_EXT:
-      if (a->type != GL_TEXTURE) SGL_ERROR(GL_INVALID_ENUM, );
+      if (!texture) SGL_ERROR(GL_INVALID_ENUM, );
       *v = (a->textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && a->textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
                ? GLint(a->textarget)
                : 0;
       break;
-    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT:
-      if (a->type != GL_TEXTURE) SGL_ERROR(GL_INVALID_ENUM, );
+    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT:  // = GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER
+      if (!texture) SGL_ERROR(GL_INVALID_ENUM, );
       *v = a->zoffset;
       break;
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: *v = GL_LINEAR; break;
+    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+      if (n == 2) SGL_ERROR(GL_INVALID_OPERATION, );
+      *v = attachment == GL_STENCIL_ATTACHMENT_EXT ? GL_UNSIGNED_INT : GL_UNSIGNED_NORMALIZED;
+      break;
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE: *v = attachment_bits(ctx, *a, pname); break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
 }
 
-void glGenerateMipmapEXT(GLenum target) {
+void glGenerateMipmap(GLenum target) {
   SGL_OUTSIDE_BEGIN();
   int t = -1;
   switch (target) {

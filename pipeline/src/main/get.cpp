@@ -151,6 +151,8 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.secondary.buffer)}); return true;
     case GL_FOG_COORD_ARRAY_BUFFER_BINDING: put(r, Kind::Int, {double(cl.fogcoord.buffer)}); return true;
     case GL_FRAMEBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.framebuffer_binding)}); return true;
+    case GL_READ_FRAMEBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.read_framebuffer_binding)}); return true;
+    case GL_MAX_SAMPLES: put(r, Kind::Int, {double(kMaxSamples)}); return true;
     case GL_RENDERBUFFER_BINDING_EXT: put(r, Kind::Int, {double(ctx->fbo.renderbuffer_binding)}); return true;
     case GL_MAX_COLOR_ATTACHMENTS_EXT: put(r, Kind::Int, {double(kMaxColorAttachments)}); return true;
     case GL_MAX_RENDERBUFFER_SIZE_EXT: put(r, Kind::Int, {double(kMaxRenderbufferSize)}); return true;
@@ -484,7 +486,7 @@ static const char kExtensions[] =
     // buffers, queries, framebuffer objects, window position
     "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_pixel_buffer_object "
     "GL_ARB_window_pos "
-    "GL_EXT_framebuffer_object "
+    "GL_ARB_framebuffer_object GL_EXT_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_packed_depth_stencil "
     // GLSL 1.10/1.20 (shader/, main/shader_objects.cpp)
     "GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader GL_ARB_shading_language_100";
 

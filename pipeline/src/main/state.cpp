@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framebuffer/framebuffer_object.h"
 #include "main/context.h"
 #include "raster/raster_queue.h"
 #include "tnl/vertex.h"
@@ -574,21 +575,30 @@ static GLenum check_buffer(GLenum buf, bool for_read) {
     case GL_BACK_RIGHT: return GL_INVALID_OPERATION;
     default:
       if (buf >= GL_AUX0 && buf <= GL_AUX3) return GL_INVALID_OPERATION;
+      // a framebuffer object's buffer names, the window has none of them
+      if (buf >= GL_COLOR_ATTACHMENT0_EXT && buf <= GL_COLOR_ATTACHMENT15_EXT) return GL_INVALID_OPERATION;
       return GL_INVALID_ENUM;
   }
 }
 void glDrawBuffer(GLenum buf) {
   SGL_DLIST(glDrawBuffer(buf));
   SGL_OUTSIDE_BEGIN();
-  GLenum e = check_buffer(buf, false);
+  // a framebuffer object's buffers are its colour attachments (GL 3.0 4.2.1)
+  GLenum e = ctx->fbo.framebuffer_binding ? check_framebuffer_object_buffer(ctx, buf, false) : check_buffer(buf, false);
   if (e != GL_NO_ERROR) SGL_ERROR(e, );
   ctx->color.draw_buffer = buf;
+  framebuffer_draw_buffer_changed(ctx);
 }
 void glReadBuffer(GLenum buf) {
   SGL_DLIST(glReadBuffer(buf));
   SGL_OUTSIDE_BEGIN();
-  GLenum e = check_buffer(buf, true);
-  if (buf == GL_LEFT) e = GL_NO_ERROR;
+  GLenum e;
+  if (ctx->fbo.read_framebuffer_binding) {
+    e = check_framebuffer_object_buffer(ctx, buf, true);
+  } else {
+    e = check_buffer(buf, true);
+    if (buf == GL_LEFT) e = GL_NO_ERROR;
+  }
   if (e != GL_NO_ERROR) SGL_ERROR(e, );
   ctx->pixel_mode.read_buffer = buf;
 }

@@ -97,16 +97,18 @@ struct QueryObject {
   bool ever_active = false;
 };
 
-// EXT_framebuffer_object (framebuffer_object.cpp).
+// EXT/ARB_framebuffer_object, EXT_framebuffer_blit, EXT_packed_depth_stencil
+// (framebuffer/framebuffer_object.cpp).
 constexpr int kMaxColorAttachments = 4;
 constexpr int kMaxRenderbufferSize = 4096;
+constexpr int kMaxSamples = 1;  // GL_MAX_SAMPLES: a 1-sample renderbuffer is drawn as a single-sampled one
 
 struct Renderbuffer {
   GLenum internal_format = GL_RGBA;
-  int width = 0, height = 0;
+  int width = 0, height = 0, samples = 0;
   PixelVector<uint8_t> color;    // RGBA8 when colour-renderable
-  PixelVector<uint32_t> depth;   // 24-bit depth when a depth format
-  PixelVector<uint8_t> stencil;  // 8-bit stencil when a stencil format
+  PixelVector<uint32_t> depth;   // 24-bit depth when a depth or depth-stencil format
+  PixelVector<uint8_t> stencil;  // 8-bit stencil when a stencil or depth-stencil format
 };
 
 struct FboAttachment {
@@ -119,6 +121,13 @@ struct FboAttachment {
 struct FramebufferObject {
   FboAttachment color[kMaxColorAttachments];
   FboAttachment depth, stencil;
+  // Its draw and read buffers while it is not the bound draw (read)
+  // framebuffer; while bound they are ColorState::draw_buffer
+  // (PixelModeState::read_buffer), as the window's are.
+  GLenum draw_buffer = GL_COLOR_ATTACHMENT0_EXT, read_buffer = GL_COLOR_ATTACHMENT0_EXT;
+  // The stencil indices of a depth-stencil texture attached as the stencil
+  // attachment (texture images keep depths only).
+  PixelVector<uint8_t> texture_stencil;
 };
 
 struct RenderModeState {  // glRenderMode, glSelectBuffer, glFeedbackBuffer (select_feedback.cpp)
@@ -151,15 +160,24 @@ struct QueryState {  // ARB_occlusion_query (queries.cpp)
   uint64_t samples_passed = 0;  // counted in the fragment path while a query is active
 };
 
-struct FramebufferObjectState {  // EXT_framebuffer_object (framebuffer/framebuffer_object.cpp)
+struct FramebufferObjectState {  // framebuffer objects (framebuffer/framebuffer_object.cpp)
   std::map<GLuint, std::unique_ptr<Renderbuffer>> renderbuffers;
   std::map<GLuint, std::unique_ptr<FramebufferObject>> framebuffers;
-  GLuint renderbuffer_binding = 0, framebuffer_binding = 0;
+  GLuint renderbuffer_binding = 0;
+  GLuint framebuffer_binding = 0;       // GL_DRAW_FRAMEBUFFER (= GL_FRAMEBUFFER_BINDING)
+  GLuint read_framebuffer_binding = 0;  // GL_READ_FRAMEBUFFER
   GLuint next_renderbuffer = 1, next_framebuffer = 1;
-  // While a framebuffer object is bound, Context::fb is built from its
-  // attachments and the window's framebuffer waits in window_fb.
+  // The window's draw and read buffers while a framebuffer object is bound
+  // for drawing (reading).
+  GLenum window_draw_buffer = GL_BACK, window_read_buffer = GL_BACK;
+  // While a framebuffer object is installed, Context::fb is built from its
+  // attachments (installed_name; colour attachment installed_color, -1 for
+  // none) and the window's framebuffer waits in window_fb. The draw
+  // framebuffer is installed, except inside a ReadFramebufferScope.
   Framebuffer window_fb;
   bool installed = false;
+  GLuint installed_name = 0;
+  int installed_color = 0;
   PixelVector<uint8_t> texture_color;  // RGBA8 image of a texture colour attachment (or scratch)
 };
 

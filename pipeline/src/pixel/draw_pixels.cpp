@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framebuffer/framebuffer_object.h"
 #include "main/display_list.h"
 #include "raster/fragment_ops.h"
 #include "raster/raster.h"
@@ -143,6 +144,8 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
   GLenum err = validate_pixel_format_type(format, type);
   if (err != GL_NO_ERROR) SGL_ERROR(err, );
   raster_flush(ctx);
+  ReadFramebufferScope read_scope(ctx);  // the framebuffer GL_READ_FRAMEBUFFER names
+  if (!read_framebuffer_complete(ctx)) return;
   Framebuffer& fb = ctx->fb;
   if (format == GL_COLOR_INDEX) SGL_ERROR(GL_INVALID_OPERATION, );  // RGBA context
   if (format == GL_DEPTH_COMPONENT && !fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
@@ -158,7 +161,10 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
   }
   PixelKind kind = pixel_kind(format);
   PixelImage img;
-  read_framebuffer(ctx, x, y, w, h, kind, &img);
+  {
+    ReadFramebufferScope read_scope(ctx);  // read from GL_READ_FRAMEBUFFER, drawn to GL_DRAW_FRAMEBUFFER
+    read_framebuffer(ctx, x, y, w, h, kind, &img);
+  }
   apply_pixel_transfer(ctx, &img, true);
   // Pixels outside the window are undefined: keep the client's memory there.
   // Pack into a scratch copy of the rows, then copy only in-window groups.
@@ -209,6 +215,7 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
   GLenum err = validate_pixel_format_type(format, type);
   if (err != GL_NO_ERROR) SGL_ERROR(err, );
   if (!dlist_active(ctx)) {
+    if (!draw_framebuffer_complete(ctx)) return;
     if (format == GL_STENCIL_INDEX && !ctx->fb.has_stencil()) SGL_ERROR(GL_INVALID_OPERATION, );
     if (format == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
     if (format == GL_DEPTH_STENCIL && !(ctx->fb.has_depth() && ctx->fb.has_stencil()))
@@ -248,6 +255,7 @@ void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
     case GL_DEPTH_STENCIL: kind = PixelKind::DepthStencil; break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
+  if (!draw_framebuffer_complete(ctx) || !read_framebuffer_complete(ctx)) return;
   if (kind == PixelKind::DepthStencil && !(ctx->fb.has_depth() && ctx->fb.has_stencil()))
     SGL_ERROR(GL_INVALID_OPERATION, );
   if (kind == PixelKind::Depth && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
@@ -258,7 +266,10 @@ void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
     return;
   }
   PixelImage img;
-  read_framebuffer(ctx, x, y, w, h, kind, &img);
+  {
+    ReadFramebufferScope read_scope(ctx);  // read from GL_READ_FRAMEBUFFER, drawn to GL_DRAW_FRAMEBUFFER
+    read_framebuffer(ctx, x, y, w, h, kind, &img);
+  }
   apply_pixel_transfer(ctx, &img, true);
   draw_pixel_image(ctx, img);
 }

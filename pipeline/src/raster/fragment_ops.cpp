@@ -13,21 +13,24 @@
 
 namespace sgl {
 
-FragmentState make_fragment_state(Context* ctx, bool back_face) {
-  FragmentState fs{};
+int draw_color_buffers(Context* ctx, ColorBuffer* out[2]) {
   Framebuffer& fb = ctx->fb;
   switch (ctx->color.draw_buffer) {
+    case GL_NONE: return 0;
     case GL_FRONT:
-    case GL_FRONT_LEFT: fs.buffers[fs.nbuffers++] = &fb.front_buffer(); break;
-    case GL_BACK:
-    case GL_BACK_LEFT: fs.buffers[fs.nbuffers++] = &fb.back; break;
+    case GL_FRONT_LEFT: out[0] = &fb.front_buffer(); return 1;
     case GL_FRONT_AND_BACK:
     case GL_LEFT:
-      fs.buffers[fs.nbuffers++] = &fb.front_buffer();
-      fs.buffers[fs.nbuffers++] = &fb.back;
-      break;
-    default: break;  // GL_NONE
+      out[0] = &fb.front_buffer();
+      out[1] = &fb.back;
+      return 2;
+    default: out[0] = &fb.back; return 1;  // GL_BACK(_LEFT), or a framebuffer object's colour attachment
   }
+}
+
+FragmentState make_fragment_state(Context* ctx, bool back_face) {
+  FragmentState fs{};
+  fs.nbuffers = draw_color_buffers(ctx, fs.buffers);
   fs.color_sum =
       ctx->fog.color_sum || (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
   fs.back_face = back_face;

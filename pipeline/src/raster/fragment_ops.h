@@ -56,6 +56,10 @@ bool run_fragment_program(const FragmentState& fs, Fragment& f, Vec4* color);
 
 FragmentState make_fragment_state(Context* ctx, bool back_face);
 
+// The colour buffers the draw buffer names (GL_FRONT_AND_BACK: front and
+// back; a framebuffer object's attachment: the installed back); their count.
+int draw_color_buffers(Context* ctx, ColorBuffer* out[2]);
+
 // Everything the per-fragment operations read besides the fragment: pointers
 // into the context (fragments processed at once) or into a queued triangle's
 // own copies (raster_queue.h), so that worker threads never read state the

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "framebuffer/framebuffer_object.h"
 #include "main/display_list.h"
 #include "pixel/pixel_pack.h"
 #include "pixel/pixel_transfer.h"
@@ -310,6 +311,7 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
                     GLsizei w, GLsizei h, GLint border) {
   raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  ReadFramebufferScope read_scope(ctx);  // the framebuffer GL_READ_FRAMEBUFFER names
   if (is_proxy_target(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
   const TextureFormat* fmt = texture_format(internal_format);
   const GLenum base = fmt ? fmt->base : 0;
@@ -322,6 +324,7 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
     SGL_ERROR(GL_INVALID_VALUE, );
   if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z && w != h)
     SGL_ERROR(GL_INVALID_VALUE, );
+  if (!read_framebuffer_complete(ctx)) return;
   if (base == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (dims < 2) h = 1;
   std::vector<float> rgba;
@@ -346,6 +349,7 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
                         GLint y, GLsizei w, GLsizei h) {
   raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  ReadFramebufferScope read_scope(ctx);  // the framebuffer GL_READ_FRAMEBUFFER names
   if (is_proxy_target(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
   if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
@@ -361,6 +365,7 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
   int b = im.border, by = dims > 1 ? b : 0, bz = dims > 2 ? b : 0;
   if (xo < -b || xo + w > im.width - b || yo < -by || yo + h > im.height - by || zo < -bz || zo >= im.depth - bz)
     SGL_ERROR(GL_INVALID_VALUE, );
+  if (!read_framebuffer_complete(ctx)) return;
   if (im.base_format == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   std::vector<float> rgba;
   read_framebuffer(ctx, x, y, w, h, im.base_format == GL_DEPTH_COMPONENT, &rgba);
