@@ -19,7 +19,7 @@ namespace sgl {
 
 constexpr int kMaxLights = 8;
 constexpr int kMaxClipPlanes = 6;
-constexpr int kMaxTextureUnits = 4;  // fragments carry texcoords for all of them
+constexpr int kMaxTextureUnits = 8;  // as Mesa's; fragments carry texcoords for all of them
 constexpr int kModelviewStackDepth = 32;
 constexpr int kProjectionStackDepth = 4;
 constexpr int kTextureStackDepth = 4;
@@ -44,7 +44,8 @@ struct CurrentState {  // GL_CURRENT_BIT
   Vec4 secondary{{0, 0, 0, 1}};
   float index = 1.0f;
   Vec4 normal{{0, 0, 1, 0}};
-  Vec4 texcoord[kMaxTextureUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
+  Vec4 texcoord[kMaxTextureUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}},
+                                     {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
   float fogcoord = 0.0f;
   bool edge_flag = true;
   RasterPos raster;  // raster_pos.cpp
@@ -381,6 +382,8 @@ struct Context {
   MatrixStack modelview{kModelviewStackDepth};
   MatrixStack projection{kProjectionStackDepth};
   MatrixStack texture_matrix[kMaxTextureUnits] = {MatrixStack(kTextureStackDepth), MatrixStack(kTextureStackDepth),
+                                                  MatrixStack(kTextureStackDepth), MatrixStack(kTextureStackDepth),
+                                                  MatrixStack(kTextureStackDepth), MatrixStack(kTextureStackDepth),
                                                   MatrixStack(kTextureStackDepth), MatrixStack(kTextureStackDepth)};
 
   std::vector<AttribRecord> attrib_stack;

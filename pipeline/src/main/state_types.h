@@ -18,7 +18,7 @@
 
 namespace sgl {
 
-constexpr int kRasterUnits = 4;         // == kMaxTextureUnits (static_assert in raster_pos.cpp)
+constexpr int kRasterUnits = 8;         // == kMaxTextureUnits (static_assert in raster_pos.cpp)
 constexpr int kMaxPixelMapTable = 256;  // GL_MAX_PIXEL_MAP_TABLE
 constexpr int kMaxNameStackDepth = 64;  // GL_MAX_NAME_STACK_DEPTH
 constexpr int kMaxEvalOrder = 30;       // GL_MAX_EVAL_ORDER
@@ -30,7 +30,8 @@ struct RasterPos {              // GL_CURRENT_BIT
   Vec4 color{{1, 1, 1, 1}};
   Vec4 secondary{{0, 0, 0, 1}};
   float index = 1.0f;
-  Vec4 texcoord[kRasterUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
+  Vec4 texcoord[kRasterUnits] = {{{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}},
+                                 {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}, {{0, 0, 0, 1}}};
 };
 
 struct PixelTransferState {  // GL_PIXEL_MODE_BIT

@@ -123,6 +123,9 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
     f.secondary = flat->secondary;
   }
   if ((du > 0 && first > last) || (du < 0 && first < last)) return;
+  unsigned units = 0;  // the units whose coordinates are read
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (fs.tex[u]) units |= 1u << u;
   for (long i = first;; i += step) {
     double uc = i + 0.5;
     // z follows 3.4.1's formula at the pixel centre's projection, t not
@@ -150,7 +153,7 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
           f.secondary[k] = a.secondary[k] + p * (b.secondary[k] - a.secondary[k]);
         }
       }
-      if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, &f);
+      if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, units, &f);
       // wide lines: the width pixels whose centres are nearest the line
       long j0 = width == 1 ? j : static_cast<long>(std::ceil(vc - width * 0.5 - 0.5));
       for (int w = 0; w < width; ++w) {

@@ -225,7 +225,7 @@ struct VaryingSlot {  // a user varying written by the vertex and read by the fr
 constexpr int kMaxVaryingFloats = 32;
 constexpr int kMaxVertexAttribs = 16;
 constexpr int kMaxUniformComponents = 1024;
-constexpr int kMaxTextureCoords = 4;  // gl_MaxTextureCoords (the context's units)
+constexpr int kMaxTextureCoords = 8;  // gl_MaxTextureCoords (the context's units)
 
 struct StageExecutable {
   ShaderStage stage;

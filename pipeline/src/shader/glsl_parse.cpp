@@ -1339,14 +1339,14 @@ Expr* Parser::primary() {
 const char kPreludeCommon[] = R"(
 const int gl_MaxLights = 8;
 const int gl_MaxClipPlanes = 6;
-const int gl_MaxTextureUnits = 4;
-const int gl_MaxTextureCoords = 4;
+const int gl_MaxTextureUnits = 8;
+const int gl_MaxTextureCoords = 8;
 const int gl_MaxVertexAttribs = 16;
 const int gl_MaxVertexUniformComponents = 1024;
 const int gl_MaxVaryingFloats = 32;
 const int gl_MaxVertexTextureImageUnits = 0;
-const int gl_MaxCombinedTextureImageUnits = 4;
-const int gl_MaxTextureImageUnits = 4;
+const int gl_MaxCombinedTextureImageUnits = 8;
+const int gl_MaxTextureImageUnits = 8;
 const int gl_MaxFragmentUniformComponents = 1024;
 const int gl_MaxDrawBuffers = 1;
 uniform mat4 gl_ModelViewMatrix;

@@ -305,22 +305,25 @@ void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, d
   f->fogcoord = float(f0 + p1 * (v[1]->fogcoord - f0) + p2 * (v[2]->fogcoord - f0));
 }
 
-static void line_attribs(const RasterVertex& a, const RasterVertex& b, double t, float tex[kMaxTextureUnits][4],
-                         float* fog) {
+static void line_attribs(const RasterVertex& a, const RasterVertex& b, double t, unsigned unit_mask,
+                         float tex[kMaxTextureUnits][4], float* fog) {
   double wa = (1.0 - t) * a.q, wb = t * b.q;
   double sum = wa + wb;
   double p = sum != 0.0 ? wb / sum : 0.0;
-  for (int u = 0; u < kMaxTextureUnits; ++u)
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!(unit_mask & (1u << u))) continue;
     for (int k = 0; k < 4; ++k) tex[u][k] = float(a.texcoord[u][k] + p * (b.texcoord[u][k] - a.texcoord[u][k]));
+  }
   *fog = float(a.fogcoord + p * (b.fogcoord - a.fogcoord));
 }
 
 void interpolate_line_extras(const RasterVertex& a, const RasterVertex& b, double t, double dt, bool xmajor,
-                             Fragment* f) {
+                             unsigned unit_mask, Fragment* f) {
   float t0[kMaxTextureUnits][4], t1[kMaxTextureUnits][4], fog, fog1;
-  line_attribs(a, b, t, t0, &fog);
-  line_attribs(a, b, t + dt, t1, &fog1);
+  line_attribs(a, b, t, unit_mask, t0, &fog);
+  line_attribs(a, b, t + dt, unit_mask, t1, &fog1);
   for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!(unit_mask & (1u << u))) continue;  // no texture: its coordinates are never read
     for (int k = 0; k < 4; ++k) f->texcoord[u][k] = t0[u][k];
     float* d = f->tex_deriv[u];
     for (int k = 0; k < 6; ++k) d[k] = 0.0f;

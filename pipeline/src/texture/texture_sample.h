@@ -141,7 +141,9 @@ void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, d
 // Whether sampling depends on the level of detail: false when the minifying
 // filter is GL_NEAREST or GL_LINEAR and equals the magnifying filter.
 bool texture_needs_lod(const TextureObject& t);
+// Lines: the coordinates and derivatives along the line of the units in
+// unit_mask, and the fog coordinate.
 void interpolate_line_extras(const RasterVertex& a, const RasterVertex& b, double t, double dt, bool xmajor,
-                             Fragment* f);
+                             unsigned unit_mask, Fragment* f);
 
 }  // namespace sgl

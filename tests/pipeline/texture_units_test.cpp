@@ -1,0 +1,305 @@
+// Eight texture units through the OSMesa API (Mesa's GL_MAX_TEXTURE_UNITS):
+// a scene that textures with every unit, 4..7 included, by immediate
+// glMultiTexCoord, by texture coordinate arrays, through texture matrices,
+// texgen and the GL_COMBINE crossbar, compared with Mesa's; the limits, the
+// per-unit state and the error cases beyond the last unit.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "backend.h"
+#include "gl_api.h"
+#include "image_compare.h"
+
+namespace {
+
+constexpr int kW = 32, kH = 32;
+constexpr int kUnits = 8;
+
+// Unit u's texture: 2x1, NEAREST, texel 0 and texel 1 of different colours,
+// so the coordinate each unit ends up with shows in the colour.
+void unit_texture(const GLApi& gl, int u, GLuint name) {
+  gl.glActiveTexture(GL_TEXTURE0 + u);
+  gl.glBindTexture(GL_TEXTURE_2D, name);
+  // texel 0: close to white (MODULATE keeps most); texel 1: a unit-specific tint
+  const GLubyte texels[8] = {255, 255, 255, 255, GLubyte(255 - 20 * u), GLubyte(200 + 7 * u), GLubyte(230 - 9 * u),
+                             255};
+  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.glEnable(GL_TEXTURE_2D);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+}
+
+// Four quads, each textured by all eight units:
+// - left bottom: glMultiTexCoord per unit, s = 0.75 (texel 1) on odd units;
+// - right bottom: the same from texture coordinate arrays of every unit;
+// - left top: s = 0.25 everywhere, unit 5's texture matrix moves it to 0.75,
+//   unit 6 generates s from x (OBJECT_LINEAR), unit 7 adds a 1x1 texture
+//   (GL_ADD);
+// - right top: unit 0 COMBINE REPLACE of GL_TEXTURE7 (the crossbar), the
+//   other units off but 4 and 7 (MODULATE).
+void units_scene(const GLApi& gl, int w, int h) {
+  gl.glViewport(0, 0, w, h);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glOrtho(0, w, 0, h, -1, 1);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+  gl.glClearColor(0, 0, 0, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  GLuint names[kUnits];
+  gl.glGenTextures(kUnits, names);
+  for (int u = 0; u < kUnits; ++u) unit_texture(gl, u, names[u]);
+  gl.glColor4f(1, 1, 1, 1);
+
+  gl.glBegin(GL_QUADS);
+  const float quad0[4][2] = {{1, 1}, {15, 1}, {15, 15}, {1, 15}};
+  for (const auto& p : quad0) {
+    for (int u = 0; u < kUnits; ++u) gl.glMultiTexCoord2f(GL_TEXTURE0 + u, u % 2 ? 0.75f : 0.25f, 0.5f);
+    gl.glVertex2f(p[0], p[1]);
+  }
+  gl.glEnd();
+
+  const float pos[8] = {17, 1, 31, 1, 31, 15, 17, 15};
+  float tc[kUnits][8];
+  for (int u = 0; u < kUnits; ++u)
+    for (int i = 0; i < 4; ++i) {
+      tc[u][2 * i] = u % 3 == 0 ? 0.75f : 0.25f;
+      tc[u][2 * i + 1] = 0.5f;
+    }
+  gl.glEnableClientState(GL_VERTEX_ARRAY);
+  gl.glVertexPointer(2, GL_FLOAT, 0, pos);
+  for (int u = 0; u < kUnits; ++u) {
+    gl.glClientActiveTexture(GL_TEXTURE0 + u);
+    gl.glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl.glTexCoordPointer(2, GL_FLOAT, 0, tc[u]);
+  }
+  gl.glDrawArrays(GL_QUADS, 0, 4);
+  for (int u = 0; u < kUnits; ++u) {
+    gl.glClientActiveTexture(GL_TEXTURE0 + u);
+    gl.glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  }
+  gl.glClientActiveTexture(GL_TEXTURE0);
+  gl.glDisableClientState(GL_VERTEX_ARRAY);
+
+  gl.glActiveTexture(GL_TEXTURE5);
+  gl.glMatrixMode(GL_TEXTURE);
+  gl.glTranslatef(0.5f, 0, 0);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glActiveTexture(GL_TEXTURE6);
+  const GLfloat plane[4] = {1.0f / 16, 0, 0, 0};  // s = x / 16: texel 0 left of x = 8, texel 1 right
+  gl.glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  gl.glTexGenfv(GL_S, GL_OBJECT_PLANE, plane);
+  gl.glEnable(GL_TEXTURE_GEN_S);
+  gl.glActiveTexture(GL_TEXTURE7);
+  GLuint add_name = 0;
+  gl.glGenTextures(1, &add_name);
+  gl.glBindTexture(GL_TEXTURE_2D, add_name);
+  const GLubyte add_texel[4] = {16, 32, 48, 255};
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, add_texel);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+  gl.glColor4f(0.5f, 0.25f, 0.125f, 1);
+  gl.glBegin(GL_QUADS);
+  const float quad2[4][2] = {{1, 17}, {15, 17}, {15, 31}, {1, 31}};
+  for (const auto& p : quad2) {
+    for (int u = 0; u < kUnits; ++u) gl.glMultiTexCoord2f(GL_TEXTURE0 + u, 0.25f, 0.5f);
+    gl.glVertex2f(p[0], p[1]);
+  }
+  gl.glEnd();
+
+  gl.glBindTexture(GL_TEXTURE_2D, names[7]);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.glDeleteTextures(1, &add_name);
+  for (int u = 1; u < kUnits; ++u) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    if (u != 4 && u != 7) gl.glDisable(GL_TEXTURE_2D);
+  }
+  gl.glActiveTexture(GL_TEXTURE0);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_REPLACE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE7);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+  gl.glColor4f(1, 1, 1, 1);
+  gl.glBegin(GL_QUADS);
+  const float quad3[4][2] = {{17, 17}, {31, 17}, {31, 31}, {17, 31}};
+  for (const auto& p : quad3) {
+    for (int u = 0; u < kUnits; ++u) gl.glMultiTexCoord2f(GL_TEXTURE0 + u, 0.75f, 0.5f);
+    gl.glVertex2f(p[0], p[1]);
+  }
+  gl.glEnd();
+  gl.glDeleteTextures(kUnits, names);
+}
+
+const uint8_t* pixel(const Image& img, int x, int y) { return &img.rgba[(size_t(y) * img.w + x) * 4]; }
+
+// What MODULATE of a white fragment by units whose texel is 1 (tint) or 0
+// (white) gives, in 8 bits.
+int modulated(int channel, unsigned tinted_units) {
+  double c = 1.0;
+  for (int u = 0; u < kUnits; ++u) {
+    if (!(tinted_units & (1u << u))) continue;
+    const int tint[3] = {255 - 20 * u, 200 + 7 * u, 230 - 9 * u};
+    c *= tint[channel] / 255.0;
+  }
+  return int(c * 255 + 0.5);
+}
+
+TEST(TextureUnits, EightUnitsTextureTogetherAndMatchMesa) {
+  Image ours = render(soft_backend(), kW, kH, units_scene);
+  // bottom left: odd units tinted; bottom right: units 0, 3, 6 tinted
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(pixel(ours, 8, 8)[c], modulated(c, 0xAA), 1) << "channel " << c;
+    EXPECT_NEAR(pixel(ours, 24, 8)[c], modulated(c, 0x49), 1) << "channel " << c;
+  }
+  // top right: unit 7's texel 1 (through unit 0's crossbar), modulated by units 4 and 7
+  for (int c = 0; c < 3; ++c) {
+    const double t7 = modulated(c, 0x80) / 255.0;
+    EXPECT_NEAR(pixel(ours, 24, 24)[c], int(t7 * modulated(c, 0x90) + 0.5), 1) << "channel " << c;
+  }
+  // top left: the colour modulated by unit 5 (its matrix), by unit 6 right
+  // of x = 8 (texgen), plus unit 7's texel
+  const double colour[3] = {0.5, 0.25, 0.125}, add[3] = {16, 32, 48};
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(pixel(ours, 4, 24)[c], int(colour[c] * modulated(c, 0x20) + add[c] + 0.5), 1) << "channel " << c;
+    EXPECT_NEAR(pixel(ours, 12, 24)[c], int(colour[c] * modulated(c, 0x60) + add[c] + 0.5), 1) << "channel " << c;
+  }
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  Image theirs = render(*mesa, kW, kH, units_scene);
+  const CompareResult r = compare_color(ours, theirs);
+  EXPECT_EQ(r.mismatches, 0) << "raw mismatches " << r.raw_mismatches;
+}
+
+// The limits and every unit's own state, as Mesa answers them.
+struct UnitAnswers {
+  std::vector<GLint> ints;
+  std::vector<GLfloat> floats;
+  GLenum error = GL_NO_ERROR;
+};
+
+UnitAnswers unit_state(Backend& b) {
+  std::vector<uint8_t> buf(size_t(kW) * kH * 4, 0);
+  OSMesaContext ctx = b.create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
+  UnitAnswers a;
+  if (!ctx || !b.make_current(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH)) return a;
+  const GLApi& gl = b.gl;
+  for (GLenum q : {GL_MAX_TEXTURE_UNITS, GL_MAX_TEXTURE_COORDS}) {
+    GLint v = -1;
+    gl.glGetIntegerv(q, &v);
+    a.ints.push_back(v);
+  }
+  for (int u = 0; u < kUnits; ++u) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    gl.glClientActiveTexture(GL_TEXTURE0 + u);
+    gl.glMultiTexCoord4f(GL_TEXTURE0 + u, float(u), 0.5f, 0.25f, 2.0f);
+    if (u % 2) gl.glEnable(GL_TEXTURE_2D);
+    if (u % 3 == 0) gl.glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, u >= 4 ? GL_ADD : GL_DECAL);
+    gl.glMatrixMode(GL_TEXTURE);
+    gl.glTranslatef(float(u), 0, 0);
+    gl.glPushMatrix();
+    gl.glMatrixMode(GL_MODELVIEW);
+  }
+  for (int u = 0; u < kUnits; ++u) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    gl.glClientActiveTexture(GL_TEXTURE0 + u);
+    GLint v = -1;
+    gl.glGetIntegerv(GL_ACTIVE_TEXTURE, &v);
+    a.ints.push_back(v);
+    gl.glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &v);
+    a.ints.push_back(v);
+    a.ints.push_back(gl.glIsEnabled(GL_TEXTURE_2D));
+    a.ints.push_back(gl.glIsEnabled(GL_TEXTURE_COORD_ARRAY));
+    gl.glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &v);
+    a.ints.push_back(v);
+    gl.glGetIntegerv(GL_TEXTURE_STACK_DEPTH, &v);
+    a.ints.push_back(v);
+    GLfloat f[16];
+    gl.glGetFloatv(GL_CURRENT_TEXTURE_COORDS, f);
+    a.floats.insert(a.floats.end(), f, f + 4);
+    gl.glGetFloatv(GL_TEXTURE_MATRIX, f);
+    a.floats.push_back(f[12]);
+  }
+  a.error = gl.glGetError();
+  b.make_current(nullptr, nullptr, 0, 0, 0);
+  b.destroy(ctx);
+  return a;
+}
+
+TEST(TextureUnits, LimitsAndPerUnitStateMatchMesa) {
+  UnitAnswers ours = unit_state(soft_backend());
+  ASSERT_EQ(ours.ints.size(), size_t(2 + 6 * kUnits));
+  EXPECT_EQ(ours.ints[0], 8);
+  EXPECT_EQ(ours.ints[1], 8);
+  for (int u = 0; u < kUnits; ++u) {
+    EXPECT_EQ(ours.ints[2 + 6 * u], GL_TEXTURE0 + u);
+    EXPECT_EQ(ours.ints[2 + 6 * u + 4], u >= 4 ? GL_ADD : GL_DECAL);
+    EXPECT_EQ(ours.floats[5 * u], float(u));
+    EXPECT_EQ(ours.floats[5 * u + 4], float(u));
+  }
+  EXPECT_EQ(ours.error, GLenum(GL_NO_ERROR));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  UnitAnswers theirs = unit_state(*mesa);
+  EXPECT_EQ(ours.ints, theirs.ints);
+  EXPECT_EQ(ours.floats, theirs.floats);
+  EXPECT_EQ(ours.error, theirs.error);
+}
+
+// Past the last unit: glActiveTexture beyond max(GL_MAX_TEXTURE_COORDS,
+// GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS) (soft: 8; Mesa, with 32 image units
+// per stage, takes more), glClientActiveTexture beyond GL_MAX_TEXTURE_COORDS
+// and a GL_COMBINE source beyond GL_MAX_TEXTURE_UNITS are GL_INVALID_ENUM,
+// and leave the state as it was.
+TEST(TextureUnits, UnitsPastTheLastAreInvalidEnums) {
+  std::string why;
+  for (Backend* b : {&soft_backend(), mesa_backend(&why)}) {
+    if (!b) continue;
+    std::vector<uint8_t> buf(size_t(kW) * kH * 4, 0);
+    OSMesaContext ctx = b->create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
+    ASSERT_TRUE(ctx && b->make_current(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH));
+    const GLApi& gl = b->gl;
+    GLint coords = 0, combined = 0, units = 0;
+    gl.glGetIntegerv(GL_MAX_TEXTURE_COORDS, &coords);
+    gl.glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &combined);
+    gl.glGetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_NO_ERROR));
+    gl.glActiveTexture(GL_TEXTURE7);
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_NO_ERROR)) << b->name;
+    gl.glActiveTexture(GL_TEXTURE0 + std::max(coords, combined));
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_INVALID_ENUM)) << b->name;
+    gl.glActiveTexture(GL_TEXTURE0 - 1);
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_INVALID_ENUM)) << b->name;
+    GLint v = 0;
+    gl.glGetIntegerv(GL_ACTIVE_TEXTURE, &v);
+    EXPECT_EQ(v, GL_TEXTURE7) << b->name;
+    gl.glClientActiveTexture(GL_TEXTURE7);
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_NO_ERROR)) << b->name;
+    gl.glClientActiveTexture(GL_TEXTURE0 + coords);
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_INVALID_ENUM)) << b->name;
+    gl.glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &v);
+    EXPECT_EQ(v, GL_TEXTURE7) << b->name;
+    gl.glActiveTexture(GL_TEXTURE0);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE0 + units - 1);
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_NO_ERROR)) << b->name;
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, GL_TEXTURE0 + units);
+    EXPECT_EQ(gl.glGetError(), GLenum(GL_INVALID_ENUM)) << b->name;
+    gl.glGetTexEnviv(GL_TEXTURE_ENV, GL_SOURCE0_RGB, &v);
+    EXPECT_EQ(v, GL_TEXTURE0 + units - 1) << b->name;
+    gl.glGetTexEnviv(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, &v);
+    EXPECT_EQ(v, GL_PREVIOUS) << b->name;
+    b->make_current(nullptr, nullptr, 0, 0, 0);
+    b->destroy(ctx);
+  }
+}
+
+}  // namespace
