@@ -181,6 +181,20 @@ double element_value(GLenum type, uint32_t e, bool normalized) {
   }
 }
 
+// The value of a depth element: signed integers by GL 2.1's table 2.9,
+// (2c + 1) / (2^b - 1), in float arithmetic, except that 0 stays 0, as
+// Mesa's depth unpacking converts them (its colour unpacking follows
+// GL 4.2, as element_value); every other type as element_value. Clamped to
+// [0, 1] later.
+double depth_element_value(GLenum type, uint32_t e) {
+  switch (type) {
+    case GL_BYTE: return int8_t(e) == 0 ? 0.0 : (2.0f * float(int8_t(e)) + 1.0f) * (1.0f / 255.0f);
+    case GL_SHORT: return int16_t(e) == 0 ? 0.0 : (2.0f * float(int16_t(e)) + 1.0f) * (1.0f / 65535.0f);
+    case GL_INT: return int32_t(e) == 0 ? 0.0 : float((2.0f * float(int32_t(e)) + 1.0f) * (1.0 / 4294967294.0));
+    default: return element_value(type, e, true);
+  }
+}
+
 // The element of a value: normalized types round to the nearest (table 4.7
 // for the unsigned ones, c = round(f (2^(b-1) - 1)) for the signed ones),
 // each saturating to its range; indices are floored and wrap to the type.
@@ -422,7 +436,7 @@ void unpack_pixels_to(const ClientImage& im, const void* data, int stride, Out* 
           if (stride == 4) o[2] = Out(0);
           continue;
         }
-        double comp[4];
+        double comp[4] = {0, 0, 0, 0};
         if (packed) {
           const uint32_t word = read_word(g, p.bytes, ps.swap_bytes);
           for (int k = 0; k < p.n; ++k) {
@@ -435,6 +449,13 @@ void unpack_pixels_to(const ClientImage& im, const void* data, int stride, Out* 
           if (im.type == GL_UNSIGNED_INT_5_9_9_9_REV) unpack_rgb9e5(word, rgb);
           else unpack_r11g11b10f(word, rgb);
           for (int k = 0; k < 3; ++k) comp[k] = rgb[k];
+        } else if (im.format == GL_DEPTH_COMPONENT) {
+          comp[0] = depth_element_value(im.type, read_word(g, s, ps.swap_bytes));
+        } else if (!normalized && (im.type == GL_INT || im.type == GL_UNSIGNED_INT)) {
+          // a 32-bit index as its low 24 bits, which a float keeps exactly: the
+          // stored index is its low bits (masked to the buffer's), as Mesa's
+          // integer indices give them, also after GL_INDEX_SHIFT/OFFSET
+          comp[0] = double(read_word(g, s, ps.swap_bytes) & 0xFFFFFFu);
         } else {
           for (int k = 0; k < n; ++k)
             comp[k] = element_value(im.type, read_word(g + k * s, s, ps.swap_bytes), normalized);
@@ -501,7 +522,7 @@ void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFr
           }
           continue;
         }
-        double comp[4];
+        double comp[4] = {0, 0, 0, 0};
         auto cl = [&](float v) { return clamp == ColorClamp::kToUnit ? double(clamp01(v)) : double(v); };
         for (int k = 0; k < n; ++k) {
           if (!color) comp[k] = c[0];
