@@ -135,7 +135,7 @@ void blit_scene(const GLApi& gl, bool linear, Result* r) {
   r->answers.push_back(get_int(gl, GL_DRAW_FRAMEBUFFER_BINDING));
   r->answers.push_back(GLint(get_int(gl, GL_READ_FRAMEBUFFER_BINDING) == GLint(fb)));
   r->answers.push_back(get_int(gl, GL_DRAW_BUFFER) == window_draw_buffer);  // the window's again
-  r->answers.push_back(get_int(gl, GL_READ_BUFFER));  // the object's
+  r->answers.push_back(get_int(gl, GL_READ_BUFFER));                        // the object's
   if (!linear) {
     gl.glBlitFramebuffer(0, 0, kFbo, kFbo, 2 * kFbo, 0, 0, 2 * kFbo,
                          GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
@@ -252,11 +252,11 @@ TEST(FramebufferBlit, NearestBlitsColourDepthStencilAndReadsThroughTheReadFrameb
   // mirrored in x: the object's red bottom-left quadrant lands bottom-right
   EXPECT_EQ(pixel(ours, 30, 2)[0], 255);
   EXPECT_EQ(pixel(ours, 30, 2)[1], 0);
-  EXPECT_EQ(pixel(ours, 2, 2)[1], 255);                  // green
-  EXPECT_EQ(ours.stencil[size_t(2) * kW + 30], 1);       // stencil 1 under red
-  EXPECT_EQ(ours.stencil[size_t(40) * kW + 2], 7);       // outside: the window's
-  EXPECT_EQ(pixel(ours, 44, 44)[2], 255);                // attachment 1: blue
-  EXPECT_EQ(pixel(ours, 50, 50)[0], 255);                // copied from attachment 0's red quadrant
+  EXPECT_EQ(pixel(ours, 2, 2)[1], 255);             // green
+  EXPECT_EQ(ours.stencil[size_t(2) * kW + 30], 1);  // stencil 1 under red
+  EXPECT_EQ(ours.stencil[size_t(40) * kW + 2], 7);  // outside: the window's
+  EXPECT_EQ(pixel(ours, 44, 44)[2], 255);           // attachment 1: blue
+  EXPECT_EQ(pixel(ours, 50, 50)[0], 255);           // copied from attachment 0's red quadrant
   const std::vector<GLint> expect_head = {GL_FRAMEBUFFER_COMPLETE, 24, 8, 0, GL_RENDERBUFFER, 3, 24, 24, 8, 8};
   ASSERT_GE(ours.answers.size(), expect_head.size());
   EXPECT_EQ(std::vector<GLint>(ours.answers.begin(), ours.answers.begin() + 10), expect_head);
@@ -292,9 +292,9 @@ TEST(FramebufferBlit, LinearBlitUnderAScissorMatchesMesaWithinOneStep) {
 TEST(FramebufferBlit, ErrorsAsTheSpecsAndMesaGiveThem) {
   Result ours = render(soft_backend(), kErrors);
   const std::vector<GLint> expect = {
-      GL_NO_ERROR,  // bind of a name not generated
-      GL_TRUE,      // which now names a framebuffer object
-      GL_NO_ERROR,  // likewise a renderbuffer
+      GL_NO_ERROR,           // bind of a name not generated
+      GL_TRUE,               // which now names a framebuffer object
+      GL_NO_ERROR,           // likewise a renderbuffer
       GL_INVALID_OPERATION,  // glDrawBuffer(COLOR_ATTACHMENT0) on the window
       GL_INVALID_ENUM,       // bad target
       GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT,
@@ -304,9 +304,9 @@ TEST(FramebufferBlit, ErrorsAsTheSpecsAndMesaGiveThem) {
       GL_INVALID_OPERATION,              // glDrawBuffer(GL_BACK)
       GL_INVALID_OPERATION,              // glReadBuffer(GL_FRONT)
       GL_FRAMEBUFFER_COMPLETE,
-      GL_NONE,              // nothing on GL_DEPTH_STENCIL_ATTACHMENT
-      GL_INVALID_VALUE,     // mask
-      GL_INVALID_ENUM,      // filter
+      GL_NONE,               // nothing on GL_DEPTH_STENCIL_ATTACHMENT
+      GL_INVALID_VALUE,      // mask
+      GL_INVALID_ENUM,       // filter
       GL_INVALID_OPERATION,  // linear depth
       GL_NO_ERROR,
   };
