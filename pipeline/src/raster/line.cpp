@@ -6,8 +6,11 @@
 // vertex twice). A line exactly on a pixel boundary belongs to the lower
 // pixel (the spec's tie rule). This matches llvmpipe pixel for pixel on the
 // tests here.
-// Wide lines are columns (rows) of round(width) fragments centred on the
-// line. Attributes are perspective correct, z is linear in screen space.
+// Wide lines are columns (rows) of round(width) fragments: the pixels whose
+// centres lie within width / 2 of the line through the endpoints snapped to
+// 1/256 pixel, as llvmpipe's parallelogram covers them (its fill convention
+// on the edges). Attributes are perspective correct, z is linear in screen
+// space.
 #include <algorithm>
 #include <cmath>
 
@@ -98,11 +101,11 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
   // Diamond exit (GL 1.5 3.4.1): a start point inside (or on) its pixel's
   // diamond is left by the line, so that pixel is drawn; an end point inside
   // its pixel's diamond never leaves it, so that pixel is not.
+  // decided on positions snapped to the 1/256 subpixel grid, so that
+  // endpoints on a diamond's edge do not flip with rounding noise
+  auto snap = [](double c) { return std::floor(c * kSubpixelOne + 0.5) / kSubpixelOne; };
+  const double sua = snap(ua), sva = snap(va), sub = snap(ub), svb = snap(xmajor ? b.y : b.x);
   {
-    // decided on positions snapped to the 1/256 subpixel grid, so that
-    // endpoints on a diamond's edge do not flip with rounding noise
-    auto snap = [](double c) { return std::floor(c * kSubpixelOne + 0.5) / kSubpixelOne; };
-    double sua = snap(ua), sva = snap(va), sub = snap(ub), svb = snap(xmajor ? b.y : b.x);
     long ma = static_cast<long>(std::floor(sua)), mb = static_cast<long>(std::floor(sub));
     double da = std::fabs(sua - (ma + 0.5)) + std::fabs(sva - (std::floor(sva) + 0.5));
     double db = std::fabs(sub - (mb + 0.5)) + std::fabs(svb - (std::floor(svb) + 0.5));
@@ -111,6 +114,10 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
   }
   int width = static_cast<int>(std::lround(ctx->line.width));
   if (width < 1) width = 1;
+  // A wide x-major line of positive slope gives a pixel centre exactly on
+  // an edge to the upper span (llvmpipe's plane fill convention for its
+  // parallelogram); other lines to the lower one.
+  const bool upper_tie = xmajor && du * dv > 0;
   int rx0, ry0, rx1, ry1;
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
   const bool stipple = ctx->line.stipple;
@@ -154,8 +161,12 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
         }
       }
       if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, units, &f);
-      // wide lines: the width pixels whose centres are nearest the line
-      long j0 = width == 1 ? j : static_cast<long>(std::ceil(vc - width * 0.5 - 0.5));
+      // wide lines: the width pixels whose centres lie within width / 2 of
+      // the line through the snapped endpoints, extended past them in the end
+      // columns (llvmpipe's parallelogram), a centre on an edge as upper_tie says
+      const double vs = sub != sua ? sva + (uc - sua) * (svb - sva) / (sub - sua) : sva;
+      const double lo = vs - width * 0.5 - 0.5;
+      long j0 = width == 1 ? j : static_cast<long>(upper_tie ? std::floor(lo) + 1 : std::ceil(lo));
       for (int w = 0; w < width; ++w) {
         long px = xmajor ? i : j0 + w;
         long py = xmajor ? j0 + w : i;
