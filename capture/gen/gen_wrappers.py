@@ -64,6 +64,10 @@ HOOKS = {
     'glDeleteBuffersARB': ['inlock'],
     'glEnableClientState': ['inlock'],
     'glDisableClientState': ['inlock'],
+    # glEnable/glDisable of a client array switch it, as glEnableClientState
+    # does, on Mesa and the other desktop drivers
+    'glEnable': ['inlock'],
+    'glDisable': ['inlock'],
     'glClientActiveTexture': ['inlock'],
     'glClientActiveTextureARB': ['inlock'],
     'glVertexPointer': ['inlock'],

@@ -64,6 +64,8 @@ void hook_glDeleteBuffers(W& w, GLsizei n, const GLuint* buffers);
 void hook_glDeleteBuffersARB(W& w, GLsizei n, const GLuint* buffers);
 void hook_glEnableClientState(W& w, GLenum array);
 void hook_glDisableClientState(W& w, GLenum array);
+void hook_glEnable(W& w, GLenum cap);
+void hook_glDisable(W& w, GLenum cap);
 void hook_glClientActiveTexture(W& w, GLenum texture);
 void hook_glClientActiveTextureARB(W& w, GLenum texture);
 void hook_glVertexPointer(W& w, GLint size, GLenum type, GLsizei stride, const void* pointer);

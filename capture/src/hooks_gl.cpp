@@ -368,6 +368,17 @@ void hook_glDisableClientState(W&, GLenum array) {
   int slot = slot_of_cap(s, array);
   if (slot >= 0) s.arrays[slot].enabled = false;
 }
+// glEnable/glDisable of a client array (GL_VERTEX_ARRAY...): Mesa's
+// compatibility profile, as the other desktop drivers, switches the array as
+// glEnableClientState does, so the draws after it need the array's data. A
+// glEnable compiled into a display list counts when compiled (at worst the
+// data of a few draws more is recorded).
+void hook_glEnable(W& w, GLenum cap) {
+  if (slot_of_cap(current(), cap) >= 0) hook_glEnableClientState(w, cap);
+}
+void hook_glDisable(W& w, GLenum cap) {
+  if (slot_of_cap(current(), cap) >= 0) hook_glDisableClientState(w, cap);
+}
 void hook_glClientActiveTexture(W&, GLenum texture) { client_active_texture(texture); }
 void hook_glClientActiveTextureARB(W&, GLenum texture) { client_active_texture(texture); }
 

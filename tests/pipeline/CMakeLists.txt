@@ -54,7 +54,8 @@ add_executable(softgl_tests
   stencil_two_side_test.cpp
   framebuffer_blit_test.cpp
   texture_units_test.cpp
-  wide_lines_test.cpp)
+  wide_lines_test.cpp
+  enable_client_arrays_test.cpp)
 # the API model (gltape_format's api::functions(), with each function's
 # feature) for the entry-point test
 target_link_libraries(softgl_tests PRIVATE softgl_test_support gltape_format GTest::gtest_main gltape_warnings)

@@ -178,15 +178,37 @@ static bool valid_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == 
 
 extern "C" {
 
+// The client arrays, which glEnable/glDisable switch as glEnableClientState
+// and glDisableClientState do in Mesa's compatibility profile (and in the
+// other desktop drivers of GL 1.x programs): the spec's GL_INVALID_ENUM would
+// leave the arrays of a program that relies on it off in a replay.
+static bool client_array_cap(GLenum cap) {
+  switch (cap) {
+    case GL_VERTEX_ARRAY:
+    case GL_NORMAL_ARRAY:
+    case GL_COLOR_ARRAY:
+    case GL_INDEX_ARRAY:
+    case GL_TEXTURE_COORD_ARRAY:
+    case GL_EDGE_FLAG_ARRAY:
+    case GL_FOG_COORD_ARRAY:
+    case GL_SECONDARY_COLOR_ARRAY: return true;
+    default: return false;
+  }
+}
+
 void glEnable(GLenum cap) {
   SGL_DLIST(glEnable(cap));
   SGL_OUTSIDE_BEGIN();
-  if (!set_enable(ctx, cap, true)) set_error(ctx, GL_INVALID_ENUM);
+  if (set_enable(ctx, cap, true)) return;
+  if (client_array_cap(cap)) glEnableClientState(cap);
+  else set_error(ctx, GL_INVALID_ENUM);
 }
 void glDisable(GLenum cap) {
   SGL_DLIST(glDisable(cap));
   SGL_OUTSIDE_BEGIN();
-  if (!set_enable(ctx, cap, false)) set_error(ctx, GL_INVALID_ENUM);
+  if (set_enable(ctx, cap, false)) return;
+  if (client_array_cap(cap)) glDisableClientState(cap);
+  else set_error(ctx, GL_INVALID_ENUM);
 }
 GLboolean glIsEnabled(GLenum cap) {
   SGL_OUTSIDE_BEGIN(GL_FALSE);
