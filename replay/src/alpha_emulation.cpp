@@ -35,6 +35,8 @@ void AlphaLessEmulation::init(Resolve resolve, void* self, bool alpha_less) {
   color_mask_ = get("glColorMask");
   bind_fb_ = get("glBindFramebuffer");
   bind_fb_ext_ = get("glBindFramebufferEXT");
+  blit_fb_ = get("glBlitFramebuffer");
+  blit_fb_ext_ = get("glBlitFramebufferEXT");
   push_attrib_ = get("glPushAttrib");
   pop_attrib_ = get("glPopAttrib");
   get_integerv_ = get("glGetIntegerv");
@@ -65,6 +67,8 @@ ProcAddress AlphaLessEmulation::wrap(const char* name, ProcAddress real) const {
       {"glColorMask", reinterpret_cast<ProcAddress>(&color_mask)},
       {"glBindFramebuffer", reinterpret_cast<ProcAddress>(&bind_framebuffer)},
       {"glBindFramebufferEXT", reinterpret_cast<ProcAddress>(&bind_framebuffer_ext)},
+      {"glBlitFramebuffer", reinterpret_cast<ProcAddress>(&blit_framebuffer)},
+      {"glBlitFramebufferEXT", reinterpret_cast<ProcAddress>(&blit_framebuffer_ext)},
       {"glPushAttrib", reinterpret_cast<ProcAddress>(&push_attrib)},
       {"glPopAttrib", reinterpret_cast<ProcAddress>(&pop_attrib)},
       {"glGetIntegerv", reinterpret_cast<ProcAddress>(&get_integerv)},
@@ -140,6 +144,24 @@ void AlphaLessEmulation::bind_framebuffer_ext(uint32_t target, uint32_t fb) {
   const uint32_t before = e->draw_fb_;
   bind_framebuffer_with(e->bind_fb_ext_, target, fb, &e->draw_fb_, &e->read_fb_);
   if ((before == 0) != (e->draw_fb_ == 0)) e->apply_mask();
+}
+
+using BlitFn = void (*)(GLint, GLint, GLint, GLint, GLint, GLint, GLint, GLint, GLbitfield, GLenum);
+
+void AlphaLessEmulation::blit_framebuffer(int32_t sx0, int32_t sy0, int32_t sx1, int32_t sy1, int32_t dx0, int32_t dy0,
+                                          int32_t dx1, int32_t dy1, uint32_t mask, uint32_t filter) {
+  AlphaLessEmulation* e = t_active;
+  if (!e || !e->blit_fb_) return;
+  as<BlitFn>(e->blit_fb_)(sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+  if ((mask & GL_COLOR_BUFFER_BIT) && e->window_bound()) e->alpha_to_one();
+}
+
+void AlphaLessEmulation::blit_framebuffer_ext(int32_t sx0, int32_t sy0, int32_t sx1, int32_t sy1, int32_t dx0,
+                                              int32_t dy0, int32_t dx1, int32_t dy1, uint32_t mask, uint32_t filter) {
+  AlphaLessEmulation* e = t_active;
+  if (!e || !e->blit_fb_ext_) return;
+  as<BlitFn>(e->blit_fb_ext_)(sx0, sy0, sx1, sy1, dx0, dy0, dx1, dy1, mask, filter);
+  if ((mask & GL_COLOR_BUFFER_BIT) && e->window_bound()) e->alpha_to_one();
 }
 
 void AlphaLessEmulation::push_attrib(uint32_t mask) {

@@ -12,6 +12,8 @@
 //     (the program's glColorMask alpha is remembered, and given to GL again
 //     while one of its framebuffer objects is bound): so alpha stays 1.0
 //     through clears, draws, glDrawPixels, glCopyPixels, glAccum(GL_RETURN);
+//   - glBlitFramebuffer ignores the write masks, so a colour blit into the
+//     default framebuffer is followed by setting its alpha to 1.0 again;
 //   - glGet* of GL_ALPHA_BITS answers 0 and GL_COLOR_WRITEMASK the program's
 //     alpha mask; glGetFramebufferAttachmentParameteriv of the default
 //     framebuffer's GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE answers 0.
@@ -51,6 +53,10 @@ class AlphaLessEmulation {
   static void color_mask(uint8_t r, uint8_t g, uint8_t b, uint8_t a);
   static void bind_framebuffer(uint32_t target, uint32_t fb);
   static void bind_framebuffer_ext(uint32_t target, uint32_t fb);
+  static void blit_framebuffer(int32_t sx0, int32_t sy0, int32_t sx1, int32_t sy1, int32_t dx0, int32_t dy0,
+                               int32_t dx1, int32_t dy1, uint32_t mask, uint32_t filter);
+  static void blit_framebuffer_ext(int32_t sx0, int32_t sy0, int32_t sx1, int32_t sy1, int32_t dx0, int32_t dy0,
+                                   int32_t dx1, int32_t dy1, uint32_t mask, uint32_t filter);
   static void push_attrib(uint32_t mask);
   static void pop_attrib();
   static void get_integerv(uint32_t pname, int32_t* v);
@@ -70,7 +76,8 @@ class AlphaLessEmulation {
   ProcAddress color_mask_ = nullptr, bind_fb_ = nullptr, bind_fb_ext_ = nullptr, push_attrib_ = nullptr,
               pop_attrib_ = nullptr, get_integerv_ = nullptr, get_floatv_ = nullptr, get_doublev_ = nullptr,
               get_booleanv_ = nullptr, get_fb_att_ = nullptr, get_fb_att_ext_ = nullptr, clear_color_ = nullptr,
-              clear_ = nullptr, enable_ = nullptr, disable_ = nullptr, is_enabled_ = nullptr, draw_buffer_ = nullptr;
+              clear_ = nullptr, enable_ = nullptr, disable_ = nullptr, is_enabled_ = nullptr, draw_buffer_ = nullptr,
+              blit_fb_ = nullptr, blit_fb_ext_ = nullptr;
 };
 
 }  // namespace gltape::replay

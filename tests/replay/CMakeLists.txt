@@ -42,20 +42,17 @@ endforeach()
 # program records each: framebuffer configs, float and packed readbacks,
 # queries, mapped buffers...), captured under xvfb-run on Mesa and replayed
 # with --verify --check-errors on soft and osmesa. Programs register here:
-#   gltape_fidelity_test(NAME [SOFT_DEFECT "what soft lacks"] [OSMESA_DEFECT "what the replay on osmesa loses"]
-#                        [READBACKS N] [PROGRAM ARGS...])
+#   gltape_fidelity_test(NAME [SOFT_DEFECT "what soft lacks"] [READBACKS N] [PROGRAM ARGS...])
 # (the program is built in tests/programs as prog-fidelity-NAME). SOFT_DEFECT
 # marks the soft test as failing for a defect of our pipeline (pipeline/,
 # not the replay): it must fail until that is fixed, then the mark goes.
-# OSMESA_DEFECT likewise marks the osmesa test, for a known defect of the
-# replay on that backend.
 # READBACKS: the number of readbacks the replay must verify (what the capture
 # must have recorded).
 function(gltape_fidelity_test name)
   if(NOT TARGET gltape-capture)
     return()
   endif()
-  cmake_parse_arguments(F "" "SOFT_DEFECT;OSMESA_DEFECT;READBACKS" "" ${ARGN})
+  cmake_parse_arguments(F "" "SOFT_DEFECT;READBACKS" "" ${ARGN})
   set(env "ASAN_OPTIONS=detect_leaks=0")
   if(F_READBACKS)
     list(APPEND env "FIDELITY_READBACKS=${F_READBACKS}")
@@ -73,11 +70,6 @@ function(gltape_fidelity_test name)
       set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES
         LABELS "replay;fidelity;soft-defect"
         ENVIRONMENT "${env};FIDELITY_EXPECT_FAIL=${F_SOFT_DEFECT}")
-    endif()
-    if(backend STREQUAL osmesa AND F_OSMESA_DEFECT)
-      set_tests_properties(replay.fidelity.${name}.${backend} PROPERTIES
-        LABELS "replay;fidelity;replay-defect"
-        ENVIRONMENT "${env};FIDELITY_EXPECT_FAIL=${F_OSMESA_DEFECT}")
     endif()
   endforeach()
 endfunction()

@@ -1,7 +1,7 @@
 # Fidelity tests: one line per program of this folder (see tests/replay/CMakeLists.txt).
 #   gltape_fidelity_test(NAME [PROGRAM ARGS...])
 gltape_fidelity_test(fbo-core-names)
-gltape_fidelity_test(fbo-blit OSMESA_DEFECT "the final window readback (glReadBuffer(GL_BACK) after reading a framebuffer object's GL_COLOR_ATTACHMENT1) differs in the 512 pixels blitted from that attachment, while --dump of the same call matches soft's (issue 22)")
+gltape_fidelity_test(fbo-blit)
 gltape_fidelity_test(alpha-less)
 gltape_fidelity_test(queries)
 gltape_fidelity_test(texture-formats)
