@@ -53,7 +53,8 @@ std::vector<uint8_t> render(Backend& b, float offset, std::vector<Segment>* segm
       const float cx = 12.0f + 18.0f * float(k % 5) + offset, cy = 12.0f + 24.0f * float(k / 5 % 4) + offset;
       gl.glVertex2f(cx - 2.0f * d[0], cy - 2.0f * d[1]);
       gl.glVertex2f(cx + 2.0f * d[0], cy + 2.0f * d[1]);
-      if (segments) segments->push_back({cx - 2.0f * d[0], cy - 2.0f * d[1], cx + 2.0f * d[0], cy + 2.0f * d[1], width});
+      if (segments)
+        segments->push_back({cx - 2.0f * d[0], cy - 2.0f * d[1], cx + 2.0f * d[0], cy + 2.0f * d[1], width});
       ++k;
     }
     gl.glEnd();
