@@ -50,7 +50,7 @@ std::vector<uint8_t> render(Backend& b, float offset, std::vector<Segment>* segm
     gl.glLineWidth(float(width));
     gl.glBegin(GL_LINES);
     for (const auto& d : dirs) {
-      const float cx = 12.0f + 18.0f * float(k % 5) + offset, cy = 12.0f + 24.0f * float(k / 5 % 4) + offset;
+      const float cx = 12.0f + 18.0f * float(k % 5) + offset, cy = 8.0f + 11.0f * float(k / 5) + offset;
       gl.glVertex2f(cx - 2.0f * d[0], cy - 2.0f * d[1]);
       gl.glVertex2f(cx + 2.0f * d[0], cy + 2.0f * d[1]);
       if (segments)
