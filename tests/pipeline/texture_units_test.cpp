@@ -41,8 +41,8 @@ void unit_texture(const GLApi& gl, int u, GLuint name) {
 // - left top: s = 0.25 everywhere, unit 5's texture matrix moves it to 0.75,
 //   unit 6 generates s from x (OBJECT_LINEAR), unit 7 adds a 1x1 texture
 //   (GL_ADD);
-// - right top: unit 0 COMBINE REPLACE of GL_TEXTURE7 (the crossbar), the
-//   other units off but 4 and 7 (MODULATE).
+// - right top, clipped by the right edge: unit 0 COMBINE REPLACE of
+//   GL_TEXTURE7 (the crossbar), the other units off but 4 and 7 (MODULATE).
 void units_scene(const GLApi& gl, int w, int h) {
   gl.glViewport(0, 0, w, h);
   gl.glMatrixMode(GL_PROJECTION);
@@ -128,7 +128,7 @@ void units_scene(const GLApi& gl, int w, int h) {
   gl.glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
   gl.glColor4f(1, 1, 1, 1);
   gl.glBegin(GL_QUADS);
-  const float quad3[4][2] = {{17, 17}, {31, 17}, {31, 31}, {17, 31}};
+  const float quad3[4][2] = {{17, 17}, {40, 17}, {40, 31}, {17, 31}};  // clipped at x = 32
   for (const auto& p : quad3) {
     for (int u = 0; u < kUnits; ++u) gl.glMultiTexCoord2f(GL_TEXTURE0 + u, 0.75f, 0.5f);
     gl.glVertex2f(p[0], p[1]);

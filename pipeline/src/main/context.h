@@ -5,7 +5,9 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -254,6 +256,7 @@ struct PixelStore {
 struct ClientState {  // GL_CLIENT_VERTEX_ARRAY_BIT
   ArrayState vertex, normal, color, secondary, index, fogcoord, edgeflag;
   ArrayState texcoord[kMaxTextureUnits];
+  int texcoord_arrays = 0;  // 1 + the last unit whose texcoord array is enabled (0: none; arrays.cpp keeps it)
   GLuint client_active = 0;
   ClientState() {
     normal.size = 3;
@@ -451,6 +454,27 @@ bool get_enable(Context* ctx, GLenum cap, bool* value);  // false: not a cap
 bool set_enable(Context* ctx, GLenum cap, bool value);   // false: not a cap
 const std::vector<GLenum>& all_enable_caps();
 void init_context_state(Context* ctx);
+
+// Whether unit tu has a texture target enabled (so that its coordinates may
+// be read past the vertex stage).
+inline bool unit_target_enabled(const TextureUnitState& tu) {
+  static_assert(offsetof(TextureUnitState, enabled_cube) == offsetof(TextureUnitState, enabled_1d) + 3);
+  uint32_t any;  // the four flags in one load
+  std::memcpy(&any, &tu.enabled_1d, sizeof any);
+  return any != 0;
+}
+// How many units' texture coordinates the vertices carry to clipping and
+// rasterization: all with a fragment program, else up to the last unit with
+// a target enabled, at least unit 0 (which feedback reports). A Vertex's or
+// RasterVertex's coordinates of the other units, and of units whose target
+// is off, are left unset: nothing past the vertex stage reads them, so the
+// vertex path's work grows with the units a program uses, not with 8.
+inline int texcoord_units(const Context* ctx) {
+  if (ctx->program_flags.fragment) return kMaxTextureUnits;
+  for (int u = kMaxTextureUnits - 1; u > 0; --u)
+    if (unit_target_enabled(ctx->texture.unit[u])) return u + 1;
+  return 1;
+}
 
 }  // namespace sgl
 

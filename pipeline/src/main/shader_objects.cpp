@@ -252,7 +252,7 @@ void run_vertex_program(Context* ctx, Vertex* v) {
   glsl::Invocation inv{};
   inv.exe = &s;
   inv.uniforms = p->uniforms.data();
-  glsl::SamplerBinding none{};
+  const glsl::SamplerBinding none = glsl::SamplerBinding::none();
   inv.samplers = &none;  // no vertex texture units (GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS 0)
   inv.memory = mem.data();
   glsl::run_invocation(&inv);

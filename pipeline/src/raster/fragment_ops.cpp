@@ -9,6 +9,7 @@
 
 #include "raster/fog.h"
 #include "texture/texture_env.h"
+#include "texture/texture_object.h"
 #include "texture/texture_sample.h"
 
 namespace sgl {
@@ -31,10 +32,16 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
   fs.color_sum =
       ctx->fog.color_sum || (ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
   fs.back_face = back_face;
-  fs.texturing = choose_textures(ctx, fs.tex, fs.tex_target);
-  fs.lod_units = 0;
-  for (int u = 0; u < kMaxTextureUnits; ++u)
-    if (fs.tex[u] && texture_needs_lod(*fs.tex[u])) fs.lod_units |= 1u << u;
+  // each unit's texture (fs.tex[u] stays null, tex_target[u] 0, where none)
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!unit_target_enabled(ctx->texture.unit[u])) continue;
+    TextureObject* t = effective_texture(ctx, u, &fs.tex_target[u]);
+    if (!t) continue;
+    fs.tex[u] = t;
+    fs.texturing = true;
+    fs.tex_units = u + 1;
+    if (texture_needs_lod(*t)) fs.lod_units |= 1u << u;
+  }
   fs.fog = ctx->fog.enabled;
   fs.program = nullptr;
   if (ProgramObject* p = ctx->program_flags.fragment ? active_program(ctx) : nullptr) {
@@ -227,13 +234,13 @@ void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, 
 
 bool alpha_test_passes(const ColorBufferState& cb, float a) { return compare_func(cb.alpha_func, a, cb.alpha_ref); }
 
-FragmentOps context_fragment_ops(Context* ctx) {
+FragmentOps context_fragment_ops(Context* ctx, const FragmentState& fs) {
   FragmentOps ops;
   ops.cb = &ctx->color;
   ops.depth = &ctx->depth;
   ops.stencil = &ctx->stencil;
   ops.fog = &ctx->fog;
-  for (int u = 0; u < kMaxTextureUnits; ++u) ops.env[u] = &ctx->texture.unit[u].env;
+  for (int u = 0; u < fs.tex_units; ++u) ops.env[u] = &ctx->texture.unit[u].env;
   ops.fb = &ctx->fb;
   ops.samples_passed = ctx->queries.active ? &ctx->queries.samples_passed : nullptr;
   return ops;
@@ -243,12 +250,12 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
   raster_flush(ctx);  // queued work comes first
   if (ctx->pixel_watch) [[unlikely]] {
     if (watched_fragment(ctx, f.x, f.y)) {
-      record_fragment(context_fragment_ops(ctx), fs, f, ctx->pixel_watch->kind, ctx->scissor.enabled, true,
+      record_fragment(context_fragment_ops(ctx, fs), fs, f, ctx->pixel_watch->kind, ctx->scissor.enabled, true,
                       ctx->pixel_watch.get());
       return;
     }
   }
-  process_fragment_ops(context_fragment_ops(ctx), fs, f);
+  process_fragment_ops(context_fragment_ops(ctx, fs), fs, f);
 }
 
 namespace {

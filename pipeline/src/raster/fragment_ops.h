@@ -38,6 +38,7 @@ struct FragmentState {
   bool texturing;                        // some unit has an enabled, complete texture
   TextureObject* tex[kMaxTextureUnits];  // per unit, null when off (chosen per primitive)
   int tex_target[kMaxTextureUnits];
+  int tex_units;       // 1 + the last unit with a texture (tex[u] null from there on): per-unit loops stop there
   bool fog;            // GL_FOG
   unsigned lod_units;  // bit u: unit u's texture needs the level of detail (mipmaps or min != mag filter)
   // The fragment shader of the program in use (null: the fixed stage):
@@ -69,7 +70,8 @@ struct FragmentOps {
   Framebuffer* fb;
   uint64_t* samples_passed;  // the active occlusion query's counter, else null
 };
-FragmentOps context_fragment_ops(Context* ctx);
+// (env only of fs's units with a texture)
+FragmentOps context_fragment_ops(Context* ctx, const FragmentState& fs);
 
 // Runs texturing/colour sum and all per-fragment operations.
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);

@@ -124,7 +124,7 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
   }
   if ((du > 0 && first > last) || (du < 0 && first < last)) return;
   unsigned units = 0;  // the units whose coordinates are read
-  for (int u = 0; u < kMaxTextureUnits; ++u)
+  for (int u = 0; u < fs.tex_units; ++u)
     if (fs.tex[u]) units |= 1u << u;
   for (long i = first;; i += step) {
     double uc = i + 0.5;

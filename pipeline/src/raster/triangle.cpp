@@ -143,7 +143,7 @@ void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup
   g.ops.depth = &g.depth;
   g.ops.stencil = &g.stencil;
   g.ops.fog = &g.fog;
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
+  for (int u = 0; u < fs.tex_units; ++u) {
     if (fs.tex[u]) g.env[u] = ctx->texture.unit[u].env;
     g.ops.env[u] = &g.env[u];
   }
@@ -214,7 +214,7 @@ void rasterize_general_rows(const GeneralTri& g, int x0, int y0, int x1, int y1)
     f.secondary = s.flat_secondary;
   }
   unsigned units = 0;
-  for (int u = 0; u < kMaxTextureUnits; ++u)
+  for (int u = 0; u < fs.tex_units; ++u)
     if (fs.tex[u]) units |= 1u << u;
   const int64_t px0 = int64_t(x0) * kSubpixelOne + kSubpixelOne / 2;
   for (int y = y0; y < y1; ++y) {
@@ -312,7 +312,7 @@ static void watch_triangle(Context* ctx, const FragmentState& fs, const RasterVe
   }
   raster_flush(ctx);  // the pixel as the triangle finds it
   unsigned units = 0;
-  for (int u = 0; u < kMaxTextureUnits; ++u)
+  for (int u = 0; u < fs.tex_units; ++u)
     if (fs.tex[u]) units |= 1u << u;
   const double inv_area = 1.0 / double(s.area2);
   triangle_fragment(s, fs, inv_area, units, e, w.x, w.y, &f);
@@ -329,8 +329,10 @@ static void watch_triangle(Context* ctx, const FragmentState& fs, const RasterVe
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
   const FragmentState& state = fs;
   if (w.x < rx0 || w.x >= rx1 || w.y < ry0 || w.y >= ry1)
-    record_scissored_fragment(context_fragment_ops(ctx), state, f, SOFTGL_FRAGMENT_TRIANGLE, &w);
-  else record_fragment(context_fragment_ops(ctx), state, f, SOFTGL_FRAGMENT_TRIANGLE, ctx->scissor.enabled, false, &w);
+    record_scissored_fragment(context_fragment_ops(ctx, state), state, f, SOFTGL_FRAGMENT_TRIANGLE, &w);
+  else
+    record_fragment(context_fragment_ops(ctx, state), state, f, SOFTGL_FRAGMENT_TRIANGLE, ctx->scissor.enabled, false,
+                    &w);
 }
 
 void rasterize_triangle(Context* ctx, const FragmentState& fs, const RasterVertex* v0, const RasterVertex* v1,

@@ -293,9 +293,19 @@ std::unique_ptr<Executable> link_glsl(const std::vector<std::shared_ptr<Unit>>& 
 
 // What a sampler reads: the texture of its unit for its target, or null
 // (incomplete or none: the lookup returns (0, 0, 0, 1)).
+// Left unset when made (a FragmentState is made per primitive and only a
+// program's fills it): bind_samplers or none() give it its values.
 struct SamplerBinding {
   const TextureObject* tex[kMaxTextureCoords][4];  // by unit, by target (kTex1D .. kTexCube order)
   float lod_bias[kMaxTextureCoords];               // the unit's GL_TEXTURE_LOD_BIAS
+  SamplerBinding() {}
+  static SamplerBinding none() {
+    SamplerBinding b;
+    for (auto& unit : b.tex)
+      for (auto& t : unit) t = nullptr;
+    for (float& bias : b.lod_bias) bias = 0.0f;
+    return b;
+  }
 };
 
 // One run of a stage. memory: memory_size floats, the inputs written at the

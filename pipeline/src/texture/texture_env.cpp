@@ -11,16 +11,6 @@
 
 namespace sgl {
 
-bool choose_textures(Context* ctx, TextureObject** tex, int* target) {
-  bool any = false;
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    target[u] = 0;
-    tex[u] = effective_texture(ctx, u, &target[u]);
-    any = any || tex[u];
-  }
-  return any;
-}
-
 static Vec4 combine_source(GLenum src, const Vec4& tex, const Vec4& previous, const Vec4& primary, const Vec4& constant,
                            const Vec4* unit_tex, const bool* unit_ok) {
   switch (src) {
@@ -104,7 +94,8 @@ Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, 
   Vec4 tex[kMaxTextureUnits];
   bool ok[kMaxTextureUnits];
   GLenum base[kMaxTextureUnits];
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
+  for (int u = fs.tex_units; u < kMaxTextureUnits; ++u) ok[u] = false;
+  for (int u = 0; u < fs.tex_units; ++u) {
     const int target = fs.tex_target[u];
     const TextureObject* t = fs.tex[u];
     ok[u] = t != nullptr;
@@ -123,7 +114,7 @@ Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, 
     base[u] = texture_env_base_format(*t);
   }
   Vec4 c = primary;
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
+  for (int u = 0; u < fs.tex_units; ++u) {
     if (!ok[u]) continue;
     const TexEnvState& env = *env_of[u];
     if (env.mode == GL_COMBINE) c = texture_combine(env, tex[u], c, primary, tex, ok);

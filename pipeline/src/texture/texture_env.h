@@ -12,10 +12,6 @@
 
 namespace sgl {
 
-// Chooses each unit's texture once per primitive (null: the unit is off);
-// true when any unit textures.
-bool choose_textures(Context* ctx, TextureObject** tex, int* target);
-
 // Texturing of one fragment: returns the colour after the last unit.
 // env[u]: unit u's environment.
 Vec4 apply_texturing(const TexEnvState* const* env, const FragmentState& fs, const Fragment& f, const Vec4& primary);

@@ -117,7 +117,7 @@ bool element_readable(Context* ctx, GLint i) {
     e.size = 1;
     if (!readable(ctx, e, i, 1)) return false;
   }
-  for (int u = 0; u < kMaxTextureUnits; ++u)
+  for (int u = 0; u < c.texcoord_arrays; ++u)
     if (c.texcoord[u].enabled && !readable(ctx, c.texcoord[u], i, c.texcoord[u].size)) return false;
   return (!c.secondary.enabled || readable(ctx, c.secondary, i, 3)) &&
          (!c.fogcoord.enabled || readable(ctx, c.fogcoord, i, 1)) &&
@@ -147,7 +147,7 @@ bool element_attributes(Context* ctx, GLint i) {
         static_cast<const uint8_t*>(c.edgeflag.pointer) + i * (c.edgeflag.stride ? c.edgeflag.stride : 1);
     api_edge_flag(*p != 0);
   }
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
+  for (int u = 0; u < c.texcoord_arrays; ++u) {
     const ArrayState& t = c.texcoord[u];
     if (!t.enabled) continue;
     float v[4] = {0, 0, 0, 1};
@@ -366,17 +366,26 @@ void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p)
   set_pointer(ctx, &ctx->client.texcoord[ctx->client.client_active], size, type, stride, p);
 }
 
+// ClientState::texcoord_arrays after a texture coordinate array's enable changed.
+static void count_texcoord_arrays(ClientState* c) {
+  c->texcoord_arrays = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (c->texcoord[u].enabled) c->texcoord_arrays = u + 1;
+}
+
 void glEnableClientState(GLenum cap) {
   SGL_GET_CTX();
   ArrayState* a = client_array(ctx, cap);
   if (!a) SGL_ERROR(GL_INVALID_ENUM, );
   a->enabled = true;
+  count_texcoord_arrays(&ctx->client);
 }
 void glDisableClientState(GLenum cap) {
   SGL_GET_CTX();
   ArrayState* a = client_array(ctx, cap);
   if (!a) SGL_ERROR(GL_INVALID_ENUM, );
   a->enabled = false;
+  count_texcoord_arrays(&ctx->client);
 }
 void glClientActiveTexture(GLenum unit) {
   SGL_GET_CTX();
@@ -613,6 +622,7 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
   c.edgeflag.enabled = c.index.enabled = c.secondary.enabled = c.fogcoord.enabled = false;
   ArrayState& t = c.texcoord[c.client_active];
   t.enabled = et;
+  count_texcoord_arrays(&c);
   if (et) set_pointer(ctx, &t, st, GL_FLOAT, stride, base);
   c.color.enabled = ec;
   if (ec) set_pointer(ctx, &c.color, sc, tc, stride, base + pc);

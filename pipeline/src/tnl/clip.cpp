@@ -43,7 +43,7 @@ static Vec4 lerp4(const Vec4& a, const Vec4& b, float t) {
   return r;
 }
 
-Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t) {
+Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t, int units) {
   Vertex r = a;
   r.win_valid = false;
   r.obj = lerp4(a.obj, b.obj, t);
@@ -53,20 +53,21 @@ Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t) {
     r.color[f] = lerp4(a.color[f], b.color[f], t);
     r.secondary[f] = lerp4(a.secondary[f], b.secondary[f], t);
   }
-  for (int u = 0; u < kMaxTextureUnits; ++u) r.texcoord[u] = lerp4(a.texcoord[u], b.texcoord[u], t);
+  for (int u = 0; u < units; ++u) r.texcoord[u] = lerp4(a.texcoord[u], b.texcoord[u], t);
   r.fogcoord = a.fogcoord + (b.fogcoord - a.fogcoord) * t;
   return r;
 }
 
 // Point on edge (in, out) where the distance to the plane is zero,
 // interpolated from the inside vertex.
-static Vertex intersect(const Vertex& in, float din, const Vertex& out, float dout) {
+static Vertex intersect(const Vertex& in, float din, const Vertex& out, float dout, int units) {
   float t = din / (din - dout);
-  return lerp_vertex(in, out, t);
+  return lerp_vertex(in, out, t, units);
 }
 
 void clip_polygon(const Context* ctx, const Vertex* verts, int n, std::vector<Vertex>* out) {
   uint32_t planes = active_planes(ctx);
+  const int units = texcoord_units(ctx);
   std::vector<Vertex> a(verts, verts + n), b;
   for (int p = 0; p < 6 + kMaxClipPlanes; ++p) {
     if (!(planes >> p & 1)) continue;
@@ -87,7 +88,7 @@ void clip_polygon(const Context* ctx, const Vertex* verts, int n, std::vector<Ve
       bool in_i = d[i] >= 0.0f, in_j = d[j] >= 0.0f;
       if (in_i) b.push_back(vi);
       if (in_i != in_j) {
-        Vertex x = in_i ? intersect(vi, d[i], vj, d[j]) : intersect(vj, d[j], vi, d[i]);
+        Vertex x = in_i ? intersect(vi, d[i], vj, d[j], units) : intersect(vj, d[j], vi, d[i], units);
         // Leaving: the new edge runs along the plane (not a boundary edge).
         // Entering: the rest of the original edge i -> j keeps its flag.
         x.edge = in_i ? false : vi.edge;
@@ -101,15 +102,16 @@ void clip_polygon(const Context* ctx, const Vertex* verts, int n, std::vector<Ve
 
 bool clip_line(const Context* ctx, Vertex* a, Vertex* b) {
   uint32_t planes = active_planes(ctx);
+  const int units = texcoord_units(ctx);
   for (int p = 0; p < 6 + kMaxClipPlanes; ++p) {
     if (!(planes >> p & 1)) continue;
     float da = plane_distance(ctx, *a, p), db = plane_distance(ctx, *b, p);
     if (da < 0.0f && db < 0.0f) return false;
     if (da >= 0.0f && db >= 0.0f) continue;
     if (da < 0.0f) {
-      *a = intersect(*b, db, *a, da);
+      *a = intersect(*b, db, *a, da, units);
     } else {
-      *b = intersect(*a, da, *b, db);
+      *b = intersect(*a, da, *b, db, units);
     }
   }
   return true;

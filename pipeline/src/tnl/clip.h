@@ -14,7 +14,7 @@ namespace sgl {
 // Bit i set: vertex outside plane i (0..5 view volume, 6.. user planes).
 uint32_t clip_outcode(const Context* ctx, const Vertex& v);
 
-Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t);
+Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t, int units);
 
 // Clips a polygon (edge flags: verts[i].edge is the flag of edge i -> i+1).
 // New edges that lie on a clip plane get edge flag false. Returns the

@@ -185,7 +185,8 @@ void vertex_window(const Context* ctx, Vertex* v) {
   if (v->win_valid) window_position(ctx, *v, &v->win_x, &v->win_y, &v->win_z, &v->win_q);
 }
 
-static void to_window(const Context* ctx, const Vertex& v, int face, RasterVertex* r) {
+// units: the coordinates to carry (texcoord_units)
+static void to_window(const Context* ctx, const Vertex& v, int face, int units, RasterVertex* r) {
   if (v.win_valid) {
     r->x = v.win_x;
     r->y = v.win_y;
@@ -197,7 +198,7 @@ static void to_window(const Context* ctx, const Vertex& v, int face, RasterVerte
   int f = (face == 1 && v.back_valid) ? 1 : 0;
   r->color = v.color[f];
   r->secondary = v.secondary[f];
-  for (int u = 0; u < kMaxTextureUnits; ++u) r->texcoord[u] = v.texcoord[u];
+  for (int u = 0; u < units; ++u) r->texcoord[u] = v.texcoord[u];
   r->fogcoord = v.fogcoord;
 }
 
@@ -260,8 +261,9 @@ void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_
     rv_big.resize(size_t(m));
     rv = rv_big.data();
   }
+  const int units = texcoord_units(ctx);
   for (int i = 0; i < m; ++i) {
-    to_window(ctx, *pw[i], 0, &rv[i]);
+    to_window(ctx, *pw[i], 0, units, &rv[i]);
     if (!window_ok(rv[i])) return;
   }
   double area = 0.0;
@@ -274,7 +276,7 @@ void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_
   if (P.cull && (P.cull_face == GL_FRONT_AND_BACK || (P.cull_face == GL_FRONT) == front)) return;
   int face = front ? 0 : 1;
   if (!front && ctx->lighting.enabled && ctx->lighting.two_side)
-    for (int i = 0; i < m; ++i) to_window(ctx, *pw[i], 1, &rv[i]);
+    for (int i = 0; i < m; ++i) to_window(ctx, *pw[i], 1, units, &rv[i]);
   RasterVertex flat_v;
   const bool flat = ctx->lighting.shade_model == GL_FLAT;
   if (flat) {
@@ -320,14 +322,15 @@ void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_
 
 void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& provoking) {
   RasterVertex ra, rb;
+  const int units = texcoord_units(ctx);
   if (a0.outcode | b0.outcode) {
     Vertex a = a0, b = b0;
     if (!clip_line(ctx, &a, &b)) return;
-    to_window(ctx, a, 0, &ra);
-    to_window(ctx, b, 0, &rb);
+    to_window(ctx, a, 0, units, &ra);
+    to_window(ctx, b, 0, units, &rb);
   } else {
-    to_window(ctx, a0, 0, &ra);
-    to_window(ctx, b0, 0, &rb);
+    to_window(ctx, a0, 0, units, &ra);
+    to_window(ctx, b0, 0, units, &rb);
   }
   if (!window_ok(ra) || !window_ok(rb)) return;
   RasterVertex flat_v;
@@ -347,7 +350,8 @@ void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& p
 void draw_point(Context* ctx, const Vertex& v) {
   if (v.outcode) return;
   RasterVertex r;
-  to_window(ctx, v, 0, &r);
+  const int units = texcoord_units(ctx);
+  to_window(ctx, v, 0, units, &r);
   if (!window_ok(r)) return;
   float size = ctx->point.size;
   const float* att = ctx->point.distance_attenuation;

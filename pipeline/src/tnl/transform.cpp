@@ -105,15 +105,12 @@ void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
     const Vec4& s = ctx->current.secondary;
     v->secondary[0] = vec4(clamp01(s[0]), clamp01(s[1]), clamp01(s[2]), clamp01(s[3]));
   }
+  const bool all_units = use == VertexUse::kRasterPos || ctx->program_flags.fragment;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
-    Vec4 tc = ctx->current.texcoord[u];
-    const TextureUnitState& tu = ctx->texture.unit[u];
-    const bool read = use == VertexUse::kRasterPos || ctx->program_flags.fragment || tu.enabled_1d || tu.enabled_2d ||
-                      tu.enabled_3d || tu.enabled_cube || (u == 0 && ctx->render_mode.mode == GL_FEEDBACK);
-    if (!read) {
-      v->texcoord[u] = tc;
+    // a unit nothing reads keeps no coordinates (texcoord_units, context.h)
+    if (!all_units && !unit_target_enabled(ctx->texture.unit[u]) && !(u == 0 && ctx->render_mode.mode == GL_FEEDBACK))
       continue;
-    }
+    Vec4 tc = ctx->current.texcoord[u];
     apply_texgen(ctx, u, *v, &tc);  // texgen before the texture matrix
     v->texcoord[u] = mat_apply(ctx->texture_matrix[u].top(), tc);
   }
