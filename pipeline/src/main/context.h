@@ -58,6 +58,12 @@ struct PointState {  // GL_POINT_BIT
   bool smooth = false;
   float size_min = 0.0f, size_max = kMaxPointSize, fade_threshold = 1.0f;
   float distance_attenuation[3] = {1, 0, 0};
+  // ARB_point_sprite / GL 2.0: the enable (also GL_ENABLE_BIT), each unit's
+  // GL_COORD_REPLACE and GL_POINT_SPRITE_COORD_ORIGIN, all GL_POINT_BIT (as
+  // GL 2.1 table 6.12 and Mesa: GL_TEXTURE_BIT keeps no COORD_REPLACE)
+  bool sprite = false;
+  bool coord_replace[kMaxTextureUnits] = {};
+  GLenum sprite_origin = GL_UPPER_LEFT;
 };
 
 struct LineState {  // GL_LINE_BIT

@@ -239,6 +239,7 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_POINT_SIZE_MAX: put(r, Kind::Float, {ctx->point.size_max}); return true;
     case GL_POINT_FADE_THRESHOLD_SIZE: put(r, Kind::Float, {ctx->point.fade_threshold}); return true;
     case GL_POINT_DISTANCE_ATTENUATION: put_vec(r, Kind::Float, ctx->point.distance_attenuation, 3); return true;
+    case GL_POINT_SPRITE_COORD_ORIGIN: put(r, Kind::Enum, {double(ctx->point.sprite_origin)}); return true;
     case GL_LINE_WIDTH: put(r, Kind::Float, {ctx->line.width}); return true;
     case GL_LINE_STIPPLE_PATTERN: put(r, Kind::Int, {double(ctx->line.pattern)}); return true;
     case GL_LINE_STIPPLE_REPEAT: put(r, Kind::Int, {double(ctx->line.repeat)}); return true;
@@ -467,6 +468,7 @@ static const char kExtensions[] =
     "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
     "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
     "GL_EXT_separate_specular_color GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_ATI_separate_stencil "
+    "GL_ARB_point_sprite "
     // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "

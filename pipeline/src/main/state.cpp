@@ -62,6 +62,7 @@ static const Capability kCapabilities[] = {
     SGL_CAP(GL_NORMALIZE, transform.normalize),
     SGL_CAP(GL_RESCALE_NORMAL, transform.rescale_normal),
     SGL_CAP(GL_POINT_SMOOTH, point.smooth),
+    SGL_CAP(GL_POINT_SPRITE, point.sprite),
     SGL_CAP(GL_POLYGON_OFFSET_FILL, polygon.offset_fill),
     SGL_CAP(GL_POLYGON_OFFSET_LINE, polygon.offset_line),
     SGL_CAP(GL_POLYGON_OFFSET_POINT, polygon.offset_point),
@@ -512,6 +513,12 @@ void glPointParameterfv(GLenum pname, const GLfloat* p) {
     case GL_POINT_DISTANCE_ATTENUATION:
       for (int i = 0; i < 3; ++i) ctx->point.distance_attenuation[i] = p[i];
       break;
+    case GL_POINT_SPRITE_COORD_ORIGIN: {  // GL 2.0
+      const GLenum origin = GLenum(GLint(p[0]));
+      if (origin != GL_LOWER_LEFT && origin != GL_UPPER_LEFT) SGL_ERROR(GL_INVALID_VALUE, );
+      ctx->point.sprite_origin = origin;
+      break;
+    }
     default: set_error(ctx, GL_INVALID_ENUM);
   }
 }

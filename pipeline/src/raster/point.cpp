@@ -1,6 +1,7 @@
 // Aliased points: a square of round(size) pixels. Odd sizes are centred on
 // the pixel holding the point, even sizes on the nearest pixel corner
-// (GL 1.5 section 3.3).
+// (GL 1.5 section 3.3). Point sprites (ARB_point_sprite, GL 2.0 3.3): the
+// pixels whose centres lie in the square of side size around the point.
 #include <algorithm>
 #include <cmath>
 
@@ -39,8 +40,60 @@ static void rasterize_point_smooth(Context* ctx, const FragmentState& fs, const 
     }
 }
 
+// GL_POINT_SPRITE (GL_POINT_SMOOTH is ignored): the pixel centres in
+// [x_w - size/2, x_w + size/2) x [y_w - size/2, y_w + size/2); units with
+// GL_COORD_REPLACE get s = 1/2 + (x_f + 1/2 - x_w) / size and t likewise
+// (1/2 minus that for GL_UPPER_LEFT), r = 0, q = 1, with their screen
+// derivatives (1/size) for the level of detail; gl_PointCoord the same s, t.
+static void rasterize_point_sprite(Context* ctx, const FragmentState& fs, const RasterVertex& v, float size,
+                                   double z_offset) {
+  const PointState& P = ctx->point;
+  if (!(size > 0.0f)) return;
+  int rx0, ry0, rx1, ry1;
+  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  const double half = 0.5 * double(size);
+  const long x0 = std::max<long>(rx0, long(std::ceil(v.x - half - 0.5)));
+  const long x1 = std::min<long>(rx1, long(std::ceil(v.x + half - 0.5)));
+  const long y0 = std::max<long>(ry0, long(std::ceil(v.y - half - 0.5)));
+  const long y1 = std::min<long>(ry1, long(std::ceil(v.y + half - 0.5)));
+  Fragment f;
+  f.z = v.z + z_offset;
+  f.color = v.color;
+  f.secondary = v.secondary;
+  for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = v.texcoord[u];
+  f.fogcoord = v.fogcoord;
+  const float inv = 1.0f / size;
+  const float t_sign = P.sprite_origin == GL_LOWER_LEFT ? 1.0f : -1.0f;
+  unsigned replace = 0;  // the units whose coordinates are replaced
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!P.coord_replace[u]) continue;
+    replace |= 1u << u;
+    float* d = f.tex_deriv[u];
+    for (int k = 0; k < 6; ++k) d[k] = 0.0f;
+    d[0] = inv;           // ds/dx
+    d[4] = t_sign * inv;  // dt/dy
+  }
+  for (long y = y0; y < y1; ++y) {
+    const float t = 0.5f + t_sign * float((double(y) + 0.5 - v.y) * inv);
+    for (long x = x0; x < x1; ++x) {
+      const float s = 0.5f + float((double(x) + 0.5 - v.x) * inv);
+      for (int u = 0; u < kMaxTextureUnits; ++u)
+        if (replace & (1u << u)) f.texcoord[u] = vec4(s, t, 0.0f, 1.0f);
+      f.point_coord[0] = s;
+      f.point_coord[1] = t;
+      f.x = static_cast<int>(x);
+      f.y = static_cast<int>(y);
+      process_fragment(ctx, fs, f);
+    }
+  }
+}
+
 void rasterize_point(Context* ctx, const FragmentState& fs, const RasterVertex& v, float size, double z_offset) {
   watch_primitive(ctx, SOFTGL_FRAGMENT_POINT);
+  if (ctx->point.sprite) {
+    rasterize_point_sprite(ctx, fs, v, size, z_offset);
+    return;
+  }
   if (ctx->point.smooth) {
     rasterize_point_smooth(ctx, fs, v, size, z_offset);
     return;

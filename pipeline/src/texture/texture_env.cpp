@@ -160,6 +160,12 @@ void tex_env(Context* ctx, GLenum target, GLenum pname, const float* fv, const G
     env.lod_bias = f0;
     return;
   }
+  if (target == GL_POINT_SPRITE) {  // ARB_point_sprite: the active unit's coordinate replacement
+    if (pname != GL_COORD_REPLACE) SGL_ERROR(GL_INVALID_ENUM, );
+    if (f0 != 0.0f && f0 != 1.0f) SGL_ERROR(GL_INVALID_VALUE, );
+    ctx->point.coord_replace[ctx->texture.active] = f0 != 0.0f;
+    return;
+  }
   if (target != GL_TEXTURE_ENV) SGL_ERROR(GL_INVALID_ENUM, );
   switch (pname) {
     case GL_TEXTURE_ENV_MODE:
@@ -217,6 +223,11 @@ void get_tex_env(Context* ctx, GLenum target, GLenum pname, T* out) {
   if (target == GL_TEXTURE_FILTER_CONTROL) {
     if (pname != GL_TEXTURE_LOD_BIAS) SGL_ERROR(GL_INVALID_ENUM, );
     put(env.lod_bias);
+    return;
+  }
+  if (target == GL_POINT_SPRITE) {
+    if (pname != GL_COORD_REPLACE) SGL_ERROR(GL_INVALID_ENUM, );
+    put(ctx->point.coord_replace[ctx->texture.active] ? GL_TRUE : GL_FALSE);
     return;
   }
   if (target != GL_TEXTURE_ENV) SGL_ERROR(GL_INVALID_ENUM, );
