@@ -255,6 +255,89 @@ TEST(TextureUnits, LimitsAndPerUnitStateMatchMesa) {
   EXPECT_EQ(ours.error, theirs.error);
 }
 
+// What piglit's texunits reads per unit: glRasterPos's coordinates of
+// every unit (through each unit's texture matrix), glPushAttrib/PopAttrib
+// of GL_TEXTURE_BIT (environment, binding, texgen) and GL_ENABLE_BIT on the
+// last units, and the texture matrix stack of each unit.
+std::vector<GLfloat> raster_and_push_state(Backend& b) {
+  std::vector<uint8_t> buf(size_t(kW) * kH * 4, 0);
+  OSMesaContext ctx = b.create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
+  std::vector<GLfloat> out;
+  if (!ctx || !b.make_current(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH)) return out;
+  const GLApi& gl = b.gl;
+  for (int u = 0; u < kUnits; ++u) {
+    gl.glMultiTexCoord4f(GL_TEXTURE0 + u, 0.1f * float(u), 1.0f, 0.5f, 1.0f);
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    gl.glMatrixMode(GL_TEXTURE);
+    gl.glLoadIdentity();
+    gl.glScalef(2.0f, 1.0f, 1.0f);
+    gl.glMatrixMode(GL_MODELVIEW);
+  }
+  gl.glRasterPos2f(0, 0);
+  GLuint names[2];
+  gl.glGenTextures(2, names);
+  for (int u = 0; u < kUnits; ++u) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    GLfloat c[4];
+    gl.glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS, c);
+    out.insert(out.end(), c, c + 4);
+  }
+  gl.glActiveTexture(GL_TEXTURE6);
+  gl.glBindTexture(GL_TEXTURE_2D, names[0]);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
+  gl.glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  gl.glEnable(GL_TEXTURE_GEN_T);
+  gl.glPushAttrib(GL_TEXTURE_BIT | GL_ENABLE_BIT);
+  gl.glActiveTexture(GL_TEXTURE7);
+  gl.glBindTexture(GL_TEXTURE_2D, names[1]);
+  gl.glEnable(GL_TEXTURE_2D);
+  gl.glActiveTexture(GL_TEXTURE6);
+  gl.glBindTexture(GL_TEXTURE_2D, names[1]);
+  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  gl.glDisable(GL_TEXTURE_GEN_T);
+  gl.glPopAttrib();
+  for (int u : {6, 7}) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    GLint v = -1;
+    gl.glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+    out.push_back(GLfloat(v == GLint(names[0]) ? 1 : v == GLint(names[1]) ? 2 : v));
+    gl.glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &v);
+    out.push_back(GLfloat(v));
+    gl.glGetTexGeniv(GL_T, GL_TEXTURE_GEN_MODE, &v);
+    out.push_back(GLfloat(v));
+    out.push_back(gl.glIsEnabled(GL_TEXTURE_GEN_T));
+    out.push_back(gl.glIsEnabled(GL_TEXTURE_2D));
+    gl.glMatrixMode(GL_TEXTURE);
+    gl.glPushMatrix();
+    gl.glPushMatrix();
+    gl.glGetIntegerv(GL_TEXTURE_STACK_DEPTH, &v);
+    out.push_back(GLfloat(v));
+    gl.glPopMatrix();
+    gl.glPopMatrix();
+    gl.glMatrixMode(GL_MODELVIEW);
+  }
+  out.push_back(GLfloat(gl.glGetError()));
+  gl.glDeleteTextures(2, names);
+  b.make_current(nullptr, nullptr, 0, 0, 0);
+  b.destroy(ctx);
+  return out;
+}
+
+TEST(TextureUnits, RasterPositionAndAttributeStackOfEveryUnitMatchMesa) {
+  const std::vector<GLfloat> ours = raster_and_push_state(soft_backend());
+  ASSERT_EQ(ours.size(), size_t(4 * kUnits + 13));
+  for (int u = 0; u < kUnits; ++u) EXPECT_FLOAT_EQ(ours[4 * u], 0.2f * float(u)) << "unit " << u;
+  const std::vector<GLfloat> units67(ours.begin() + 4 * kUnits, ours.end());
+  const std::vector<GLfloat> expect = {1, GL_BLEND, GL_SPHERE_MAP, 1, 0, 3, 0, GL_MODULATE, GL_EYE_LINEAR, 0,
+                                       0, 3,        GL_NO_ERROR};
+  EXPECT_EQ(units67, expect);
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  EXPECT_EQ(ours, raster_and_push_state(*mesa));
+}
+
 // Past the last unit: glActiveTexture beyond max(GL_MAX_TEXTURE_COORDS,
 // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS) (soft: 8; Mesa, with 32 image units
 // per stage, takes more), glClientActiveTexture beyond GL_MAX_TEXTURE_COORDS
