@@ -107,6 +107,12 @@ target_compile_definitions(softgl_objects PRIVATE GL_GLEXT_PROTOTYPES=1)
 # Determinism: no fused multiply-add contraction, so any machine (and any
 # instruction set a build picks) computes the same roundings.
 target_compile_options(softgl_objects PRIVATE -ffp-contract=off)
+# Struct copies (a Vertex of 8 units' coordinates is 280 bytes) as unrolled
+# moves up to 512 bytes: GCC's default for copies past 256 bytes is
+# `rep movsq`, whose start-up made the vertex path 10% slower.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(softgl_objects PRIVATE -mmemcpy-strategy=unrolled_loop:512:noalign,libcall:-1:noalign)
+endif()
 target_link_libraries(softgl_objects PRIVATE gltape_warnings)
 
 add_library(softgl_core STATIC $<TARGET_OBJECTS:softgl_objects>)
