@@ -133,6 +133,54 @@ TEST(PointSprite, TexturedSpritesBothOriginsMatchMesa) {
   EXPECT_EQ(ours.rgba, theirs.rgba);
 }
 
+// A fragment shader writing gl_PointCoord (GLSL 1.20) on 16-pixel sprites,
+// both origins.
+void point_coord_scene(const GLApi& gl, int w, int h) {
+  gl.glViewport(0, 0, w, h);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glOrtho(0, w, 0, h, -1, 1);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+  gl.glClearColor(0, 0, 0, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  const char* src = "#version 120\nvoid main() { gl_FragColor = vec4(gl_PointCoord, 0.0, 1.0); }";  // GLSL 1.20's
+  const GLuint fs = gl.glCreateShader(GL_FRAGMENT_SHADER);
+  gl.glShaderSource(fs, 1, &src, nullptr);
+  gl.glCompileShader(fs);
+  const GLuint prog = gl.glCreateProgram();
+  gl.glAttachShader(prog, fs);
+  gl.glLinkProgram(prog);
+  gl.glUseProgram(prog);
+  gl.glEnable(GL_POINT_SPRITE);
+  gl.glPointSize(16);
+  gl.glBegin(GL_POINTS);
+  gl.glVertex2f(12, 16);
+  gl.glEnd();
+  gl.glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, GL_LOWER_LEFT);
+  gl.glBegin(GL_POINTS);
+  gl.glVertex2f(36, 16);
+  gl.glEnd();
+  gl.glUseProgram(0);
+  gl.glDeleteProgram(prog);
+  gl.glDeleteShader(fs);
+}
+
+TEST(PointSprite, FragmentShaderPointCoordMatchesMesa) {
+  Image ours = render(soft_backend(), kW, kH, point_coord_scene);
+  // upper left origin: the top left pixel of the first sprite (4, 23) has
+  // s = t = 1/32; lower left: its bottom left pixel (28, 8) has
+  EXPECT_EQ(rgb(pixel(ours, 4, 23)), (std::vector<int>{8, 8, 0}));
+  EXPECT_EQ(rgb(pixel(ours, 19, 8)), (std::vector<int>{247, 247, 0}));
+  EXPECT_EQ(rgb(pixel(ours, 28, 8)), (std::vector<int>{8, 8, 0}));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  Image theirs = render(*mesa, kW, kH, point_coord_scene);
+  const CompareResult r = compare_color(ours, theirs);
+  EXPECT_EQ(r.raw_mismatches, 0);
+}
+
 struct Answers {
   std::vector<GLint> ints;
   bool advertised = false;
@@ -203,9 +251,8 @@ Answers sprite_state(Backend& b) {
 TEST(PointSprite, StateQueriesAndAttributeGroupsMatchMesa) {
   Answers ours = sprite_state(soft_backend());
   EXPECT_TRUE(ours.advertised);
-  const std::vector<GLint> expect = {GL_FALSE,      GL_UPPER_LEFT, GL_FALSE, GL_TRUE,  GL_FALSE,      GL_FALSE,
-                                     GL_LOWER_LEFT, GL_TRUE,       GL_UPPER_LEFT, GL_FALSE, GL_TRUE, GL_FALSE,
-                                     GL_LOWER_LEFT};
+  const std::vector<GLint> expect = {GL_FALSE, GL_UPPER_LEFT, GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE,     GL_LOWER_LEFT,
+                                     GL_TRUE,  GL_UPPER_LEFT, GL_FALSE, GL_TRUE, GL_FALSE, GL_LOWER_LEFT};
   EXPECT_EQ(ours.ints, expect);
   EXPECT_EQ(ours.error, GLenum(GL_NO_ERROR));
   std::string why;
