@@ -53,7 +53,8 @@ add_executable(softgl_tests
   pixel_watch_test.cpp
   stencil_two_side_test.cpp
   texture_units_test.cpp
-  point_sprite_test.cpp)
+  point_sprite_test.cpp
+  texture_rectangle_test.cpp)
 # the API model (gltape_format's api::functions(), with each function's
 # feature) for the entry-point test
 target_link_libraries(softgl_tests PRIVATE softgl_test_support gltape_format GTest::gtest_main gltape_warnings)

@@ -231,6 +231,7 @@ struct AccumState {
 
 struct TextureUnitState {  // GL_TEXTURE_BIT / GL_ENABLE_BIT per unit
   bool enabled_1d = false, enabled_2d = false, enabled_3d = false, enabled_cube = false;
+  bool enabled_rect = false;  // ARB_texture_rectangle
   bool gen_s = false, gen_t = false, gen_r = false, gen_q = false;
   GLuint binding[kTexTargetCount] = {};  // bound object names (0: default)
   TexEnvState env;
@@ -467,7 +468,7 @@ inline bool unit_target_enabled(const TextureUnitState& tu) {
   static_assert(offsetof(TextureUnitState, enabled_cube) == offsetof(TextureUnitState, enabled_1d) + 3);
   uint32_t any;  // the four flags in one load
   std::memcpy(&any, &tu.enabled_1d, sizeof any);
-  return any != 0;
+  return any != 0 || tu.enabled_rect;
 }
 // How many units' texture coordinates the vertices carry to clipping and
 // rasterization: all with a fragment program, else up to the last unit with

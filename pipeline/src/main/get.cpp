@@ -66,6 +66,8 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_TEXTURE_BINDING_2D: put(r, Kind::Int, {double(tu.binding[kTex2D])}); return true;
     case GL_TEXTURE_BINDING_3D: put(r, Kind::Int, {double(tu.binding[kTex3D])}); return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: put(r, Kind::Int, {double(tu.binding[kTexCube])}); return true;
+    case GL_TEXTURE_BINDING_RECTANGLE_ARB: put(r, Kind::Int, {double(tu.binding[kTexRect])}); return true;
+    case GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB: put(r, Kind::Int, {double(kMaxRectangleTextureSize)}); return true;
     case GL_MAX_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxTextureSize)}); return true;
     case GL_MAX_3D_TEXTURE_SIZE: put(r, Kind::Int, {double(kMax3DTextureSize)}); return true;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxCubeTextureSize)}); return true;
@@ -472,7 +474,8 @@ static const char kExtensions[] =
     // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
-    "GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_EXT_texture3D GL_EXT_texture_edge_clamp "
+    "GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_texture_rectangle GL_EXT_texture3D "
+    "GL_EXT_texture_edge_clamp "
     "GL_EXT_texture_env_add "
     "GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap "
     "GL_SGIS_texture_edge_clamp "

@@ -35,7 +35,7 @@ void refresh_program_flags(Context* ctx) {
 void bind_samplers(Context* ctx, glsl::SamplerBinding* out) {
   for (int u = 0; u < glsl::kMaxTextureCoords; ++u) {
     out->lod_bias[u] = ctx->texture.unit[u].env.lod_bias;
-    for (int t = 0; t < kTexTargetCount; ++t) {
+    for (int t = 0; t <= kTexCube; ++t) {  // GLSL samplers: no rectangle ones
       TextureObject* obj = bound_texture(ctx, u, t);
       update_completeness(obj);
       out->tex[u][t] = obj->complete ? obj : nullptr;

@@ -81,6 +81,7 @@ static const Capability kCapabilities[] = {
     SGL_UNIT_CAP(GL_TEXTURE_2D, enabled_2d),
     SGL_UNIT_CAP(GL_TEXTURE_3D, enabled_3d),
     SGL_UNIT_CAP(GL_TEXTURE_CUBE_MAP, enabled_cube),
+    SGL_UNIT_CAP(GL_TEXTURE_RECTANGLE_ARB, enabled_rect),
     SGL_UNIT_CAP(GL_TEXTURE_GEN_S, gen_s),
     SGL_UNIT_CAP(GL_TEXTURE_GEN_T, gen_t),
     SGL_UNIT_CAP(GL_TEXTURE_GEN_R, gen_r),

@@ -56,7 +56,7 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
       fs.lod_units = 0;
       bool lod = fs.program->uses_derivatives;
       for (int u = 0; u < kMaxTextureUnits; ++u)
-        for (int t = 0; t < kTexTargetCount; ++t)
+        for (int t = 0; t <= kTexCube; ++t)
           lod = lod || (fs.samplers.tex[u][t] && texture_needs_lod(*fs.samplers.tex[u][t]));
       fs.program_neighbours = lod;
     }

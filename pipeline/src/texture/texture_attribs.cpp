@@ -6,9 +6,12 @@
 
 namespace sgl {
 
+constexpr int kUnitEnables = TexturePushState::kEnables;
+static_assert(TexturePushState::kUnits == kMaxTextureUnits);
+
 static bool* unit_enable(TextureUnitState& u, int k) {
-  bool* slots[8] = {&u.enabled_1d, &u.enabled_2d, &u.enabled_3d, &u.enabled_cube,
-                    &u.gen_s,      &u.gen_t,      &u.gen_r,      &u.gen_q};
+  bool* slots[kUnitEnables] = {&u.enabled_1d, &u.enabled_2d, &u.enabled_3d, &u.enabled_cube, &u.enabled_rect,
+                               &u.gen_s,      &u.gen_t,      &u.gen_r,      &u.gen_q};
   return slots[k];
 }
 
@@ -21,7 +24,7 @@ void push_texture_attribs(Context* ctx, GLbitfield mask, TexturePushState* out) 
       }
   if (mask & GL_ENABLE_BIT)
     for (int u = 0; u < kMaxTextureUnits; ++u)
-      for (int k = 0; k < 8; ++k) out->enables[u][k] = *unit_enable(ctx->texture.unit[u], k);
+      for (int k = 0; k < kUnitEnables; ++k) out->enables[u][k] = *unit_enable(ctx->texture.unit[u], k);
 }
 
 void pop_texture_attribs(Context* ctx, GLbitfield mask, const TexturePushState& saved) {
@@ -38,7 +41,7 @@ void pop_texture_attribs(Context* ctx, GLbitfield mask, const TexturePushState& 
     }
   if (mask & GL_ENABLE_BIT)
     for (int u = 0; u < kMaxTextureUnits; ++u)
-      for (int k = 0; k < 8; ++k) *unit_enable(ctx->texture.unit[u], k) = saved.enables[u][k];
+      for (int k = 0; k < kUnitEnables; ++k) *unit_enable(ctx->texture.unit[u], k) = saved.enables[u][k];
 }
 
 }  // namespace sgl

@@ -108,6 +108,18 @@ Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, 
       tt = tc[1];
       r = tc[2];
     }
+    if (target == kTexRect) {  // ARB_texture_rectangle: texel coordinates, sampled as 2D
+      const TextureImage& im = t->image[0][0];
+      const float w = float(im.width), h = float(im.height);
+      s /= w;
+      tt /= h;
+      float d[6];
+      for (int k = 0; k < 6; ++k) d[k] = f.tex_deriv[u][k] / (k % 3 == 0 ? w : k % 3 == 1 ? h : 1.0f);
+      float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, kTex2D, d, env_of[u]->lod_bias) : 0.0f;
+      tex[u] = sample_texture(*t, kTex2D, s, tt, r, lambda);
+      base[u] = texture_env_base_format(*t);
+      continue;
+    }
     // lambda only matters with mipmaps or differing min/mag filters
     float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, target, f.tex_deriv[u], env_of[u]->lod_bias) : 0.0f;
     tex[u] = sample_texture(*t, target, s, tt, r, lambda);

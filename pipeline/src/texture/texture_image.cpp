@@ -77,6 +77,7 @@ GLenum check_format_type(GLenum format, GLenum type) {
 }
 
 void generate_mipmaps(TextureObject* t, int face) {
+  if (t->target == GL_TEXTURE_RECTANGLE_ARB) return;  // no mipmaps
   const int base = t->params.base_level;
   if (base >= kMaxTextureLevels - 1) return;
   update_completeness(t);
@@ -146,7 +147,14 @@ TexelSource client_texel_source(GLenum format, GLenum type) {
 bool valid_size(int v, int border, int max) { return v >= 0 && v <= max + 2 * border && (v == 0 || v >= 2 * border); }
 
 int max_size_for(int t) {
-  return t == kTex3D ? kMax3DTextureSize : (t == kTexCube ? kMaxCubeTextureSize : kMaxTextureSize);
+  return t == kTex3D     ? kMax3DTextureSize
+         : t == kTexCube ? kMaxCubeTextureSize
+         : t == kTexRect ? kMaxRectangleTextureSize
+                         : kMaxTextureSize;
+}
+
+bool is_rectangle_target(GLenum target) {
+  return target == GL_TEXTURE_RECTANGLE_ARB || target == GL_PROXY_TEXTURE_RECTANGLE_ARB;
 }
 
 bool valid_image_target(GLenum target, int dims) {
@@ -154,7 +162,8 @@ bool valid_image_target(GLenum target, int dims) {
     case 1: return target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D;
     case 2:
       return target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP ||
-             (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z);
+             (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) ||
+             is_rectangle_target(target);
     default: return target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D;
   }
 }
@@ -168,11 +177,14 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   GLenum ferr = check_format_type(format, type);
   if (ferr == GL_INVALID_ENUM) SGL_ERROR(GL_INVALID_ENUM, );
   int t = texture_target_index(target);
-  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
+    SGL_ERROR(GL_INVALID_VALUE, );
   const TextureFormat* fmt = texture_format(GLenum(internal_format));
   if (!fmt) SGL_ERROR(GL_INVALID_VALUE, );
+  if (is_rectangle_target(target) && compressed_format(GLenum(internal_format))) SGL_ERROR(GL_INVALID_ENUM, );
   const GLenum base = fmt->base;
   if (border != 0 && border != 1) SGL_ERROR(GL_INVALID_VALUE, );
+  if (is_rectangle_target(target) && (level != 0 || border != 0)) SGL_ERROR(GL_INVALID_VALUE, );
   if (w < 0 || h < 0 || d < 0) SGL_ERROR(GL_INVALID_VALUE, );
   const bool proxy = is_proxy_target(target);
   // proxies: sizes beyond the limits are not errors but leave the level empty
@@ -238,7 +250,8 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   if (!valid_image_target(target, dims) || is_proxy_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
   GLenum ferr = check_format_type(format, type);
   if (ferr == GL_INVALID_ENUM) SGL_ERROR(GL_INVALID_ENUM, );
-  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
+    SGL_ERROR(GL_INVALID_VALUE, );
   if (w < 0 || h < 0 || d < 0) SGL_ERROR(GL_INVALID_VALUE, );
   TextureObject* obj = target_object(ctx, target);
   int face = cube_face_index(target);
@@ -315,8 +328,10 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   const GLenum base = fmt ? fmt->base : 0;
   if (base == 0 || internal_format == 1 || internal_format == 2 || internal_format == 3 || internal_format == 4)
     SGL_ERROR(GL_INVALID_VALUE, );
-  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
+    SGL_ERROR(GL_INVALID_VALUE, );
   if (border != 0 && border != 1) SGL_ERROR(GL_INVALID_VALUE, );
+  if (is_rectangle_target(target) && (level != 0 || border != 0)) SGL_ERROR(GL_INVALID_VALUE, );
   int t = texture_target_index(target);
   if (!valid_size(w, border, max_size_for(t)) || (dims > 1 && !valid_size(h, border, max_size_for(t))))
     SGL_ERROR(GL_INVALID_VALUE, );
@@ -347,7 +362,8 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
   raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
   if (is_proxy_target(target) || !valid_image_target(target, dims)) SGL_ERROR(GL_INVALID_ENUM, );
-  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
+    SGL_ERROR(GL_INVALID_VALUE, );
   if (w < 0 || h < 0) SGL_ERROR(GL_INVALID_VALUE, );
   TextureObject* obj = target_object(ctx, target);
   int face = cube_face_index(target);
@@ -400,10 +416,11 @@ void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const ui
 void compressed_tex_image_2d(Context* ctx, GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h,
                              GLint border, GLsizei image_size, const GLvoid* data) {
   raster_flush(ctx);  // queued triangles may sample this texture
-  if (!valid_image_target(target, 2)) SGL_ERROR(GL_INVALID_ENUM, );
+  if (!valid_image_target(target, 2) || is_rectangle_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
   const CompressedFormat* cf = compressed_format(internal_format);
   if (!cf) SGL_ERROR(GL_INVALID_ENUM, );
-  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
+    SGL_ERROR(GL_INVALID_VALUE, );
   const int t = texture_target_index(target);
   if (!valid_size(w, 0, max_size_for(t)) || !valid_size(h, 0, max_size_for(t))) SGL_ERROR(GL_INVALID_VALUE, );
   if ((target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) ||
@@ -624,7 +641,8 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   if (t < 0 || is_proxy_target(target) || target == GL_TEXTURE_CUBE_MAP) SGL_ERROR(GL_INVALID_ENUM, );
   GLenum ferr = check_format_type(format, type);
   if (ferr == GL_INVALID_ENUM) SGL_ERROR(GL_INVALID_ENUM, );
-  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
+    SGL_ERROR(GL_INVALID_VALUE, );
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
   const TextureImage& im = target_object(ctx, target)->image[cube_face_index(target)][level];
   if (!im.defined()) return;
@@ -681,7 +699,8 @@ void glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsi
 void glGetCompressedTexImage(GLenum target, GLint level, GLvoid* img) {
   SGL_OUTSIDE_BEGIN();
   if (!valid_image_target(target, 2) || is_proxy_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
-  if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
+  if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
+    SGL_ERROR(GL_INVALID_VALUE, );
   const TextureImage& im = target_object(ctx, target)->image[cube_face_index(target)][level];
   // a level of another format, or one written since by glTexImage/glTexSubImage/glCopyTex* (no encoder here)
   if (im.blocks.empty()) SGL_ERROR(GL_INVALID_OPERATION, );

@@ -31,13 +31,15 @@ int texture_target_index(GLenum target) {
     case GL_TEXTURE_CUBE_MAP_NEGATIVE_Y:
     case GL_TEXTURE_CUBE_MAP_POSITIVE_Z:
     case GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: return kTexCube;
+    case GL_TEXTURE_RECTANGLE_ARB:
+    case GL_PROXY_TEXTURE_RECTANGLE_ARB: return kTexRect;
     default: return -1;
   }
 }
 
 bool is_proxy_target(GLenum target) {
   return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D ||
-         target == GL_PROXY_TEXTURE_CUBE_MAP;
+         target == GL_PROXY_TEXTURE_CUBE_MAP || target == GL_PROXY_TEXTURE_RECTANGLE_ARB;
 }
 
 int cube_face_index(GLenum target) {
@@ -115,8 +117,9 @@ void update_completeness(TextureObject* t) {
 TextureObject* effective_texture(Context* ctx, int unit, int* target) {
   const TextureUnitState& u = ctx->texture.unit[unit];
   int t;
-  if (u.enabled_cube) t = kTexCube;
+  if (u.enabled_cube) t = kTexCube;  // precedence: cube, 3D, rectangle, 2D, 1D
   else if (u.enabled_3d) t = kTex3D;
+  else if (u.enabled_rect) t = kTexRect;
   else if (u.enabled_2d) t = kTex2D;
   else if (u.enabled_1d) t = kTex1D;
   else return nullptr;
@@ -142,7 +145,8 @@ bool valid_wrap(GLenum w) {
 }
 
 bool valid_param_target(GLenum target) {
-  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D || target == GL_TEXTURE_CUBE_MAP;
+  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D ||
+         target == GL_TEXTURE_CUBE_MAP || target == GL_TEXTURE_RECTANGLE_ARB;
 }
 
 int param_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA ? 4 : 1; }
@@ -158,6 +162,15 @@ void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bo
   TextureObject* obj = bound_texture(ctx, ctx->texture.active, texture_target_index(target));
   TextureParams& tp = obj->params;
   GLenum e = GLenum(ints ? ip[0] : GLint(p[0]));
+  const bool rect = target == GL_TEXTURE_RECTANGLE_ARB;
+  if (rect) {  // ARB_texture_rectangle: clamping wraps, no mipmaps, level 0 only (Mesa's errors)
+    const bool wrap = pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T || pname == GL_TEXTURE_WRAP_R;
+    if (wrap && e != GL_CLAMP && e != GL_CLAMP_TO_EDGE && e != GL_CLAMP_TO_BORDER) SGL_ERROR(GL_INVALID_ENUM, );
+    if (pname == GL_TEXTURE_MIN_FILTER && e != GL_NEAREST && e != GL_LINEAR) SGL_ERROR(GL_INVALID_ENUM, );
+    const float v = ints ? float(ip[0]) : p[0];
+    if (pname == GL_TEXTURE_BASE_LEVEL && v != 0.0f) SGL_ERROR(GL_INVALID_OPERATION, );
+    if (pname == GL_TEXTURE_MAX_LEVEL && v != 0.0f) SGL_ERROR(GL_INVALID_VALUE, );
+  }
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER:
       if (e != GL_NEAREST && e != GL_LINEAR && e != GL_NEAREST_MIPMAP_NEAREST && e != GL_LINEAR_MIPMAP_NEAREST &&
@@ -366,10 +379,11 @@ void glBindTexture(GLenum target, GLuint name) {
   SGL_DLIST(glBindTexture(target, name));
   SGL_OUTSIDE_BEGIN();
   int t = texture_target_index(target);
-  if (t < 0 || target != (t == kTex1D   ? GL_TEXTURE_1D
-                          : t == kTex2D ? GL_TEXTURE_2D
-                          : t == kTex3D ? GL_TEXTURE_3D
-                                        : GL_TEXTURE_CUBE_MAP))
+  if (t < 0 || target != (t == kTex1D     ? GL_TEXTURE_1D
+                          : t == kTex2D   ? GL_TEXTURE_2D
+                          : t == kTex3D   ? GL_TEXTURE_3D
+                          : t == kTexRect ? GL_TEXTURE_RECTANGLE_ARB
+                                          : GL_TEXTURE_CUBE_MAP))
     SGL_ERROR(GL_INVALID_ENUM, );
   if (name != 0) {
     auto& slot = ctx->textures.objects[name];
@@ -379,6 +393,7 @@ void glBindTexture(GLenum target, GLuint name) {
     }
     if (slot->target == 0) {
       slot->target = target;
+      if (target == GL_TEXTURE_RECTANGLE_ARB) slot->params.set_rectangle_defaults();
     } else if (slot->target != target) {
       SGL_ERROR(GL_INVALID_OPERATION, );
     }

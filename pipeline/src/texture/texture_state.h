@@ -30,7 +30,9 @@ constexpr float kMaxTextureMaxAnisotropy = 16.0f;  // EXT_texture_filter_anisotr
 constexpr int kMaxListNesting = 64;
 
 // Indices of the four texture targets of a unit (bindings, defaults).
-enum TexTarget { kTex1D = 0, kTex2D = 1, kTex3D = 2, kTexCube = 3, kTexTargetCount = 4 };
+// kTexRect: ARB_texture_rectangle (after the four GLSL samplers know, glsl.h)
+enum TexTarget { kTex1D = 0, kTex2D = 1, kTex3D = 2, kTexCube = 3, kTexRect = 4, kTexTargetCount = 5 };
+constexpr int kMaxRectangleTextureSize = 2048;  // GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB
 
 struct TexEnvState {
   GLenum mode = GL_MODULATE;
@@ -105,6 +107,12 @@ struct TextureParams {
   bool swizzled() const {
     return swizzle[0] != GL_RED || swizzle[1] != GL_GREEN || swizzle[2] != GL_BLUE || swizzle[3] != GL_ALPHA;
   }
+  // ARB_texture_rectangle's initial state: clamped to the edge, no mipmaps
+  void set_rectangle_defaults() {
+    min_filter = GL_LINEAR;
+    wrap_s = wrap_t = wrap_r = GL_CLAMP_TO_EDGE;
+    max_level = 0;
+  }
 };
 
 struct TextureObject {
@@ -123,8 +131,11 @@ struct TextureTable {
   TextureObject defaults[kTexTargetCount];  // the objects named 0
   TextureObject proxies[kTexTargetCount];   // proxy targets: level state only
   TextureTable() {
-    const GLenum t[kTexTargetCount] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP};
+    const GLenum t[kTexTargetCount] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP,
+                                       GL_TEXTURE_RECTANGLE_ARB};
     for (int i = 0; i < kTexTargetCount; ++i) defaults[i].target = proxies[i].target = t[i];
+    defaults[kTexRect].params.set_rectangle_defaults();
+    proxies[kTexRect].params.set_rectangle_defaults();
   }
 };
 
@@ -138,7 +149,8 @@ struct SavedTextureParams {
 };
 struct TexturePushState {
   std::vector<SavedTextureParams> params;
-  bool enables[8][8] = {};  // [unit][1D, 2D, 3D, cube, gen S, T, R, Q]
+  static constexpr int kUnits = 8, kEnables = 9;
+  bool enables[kUnits][kEnables] = {};  // [unit][1D, 2D, 3D, cube, rectangle, gen S, T, R, Q]
 };
 
 // Display lists (display_list.cpp). A list is a sequence of recorded
