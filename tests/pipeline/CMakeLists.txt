@@ -55,7 +55,9 @@ add_executable(softgl_tests
   framebuffer_blit_test.cpp
   texture_units_test.cpp
   wide_lines_test.cpp
-  enable_client_arrays_test.cpp)
+  enable_client_arrays_test.cpp
+  point_sprite_test.cpp
+  texture_rectangle_test.cpp)
 # the API model (gltape_format's api::functions(), with each function's
 # feature) for the entry-point test
 target_link_libraries(softgl_tests PRIVATE softgl_test_support gltape_format GTest::gtest_main gltape_warnings)

@@ -66,6 +66,8 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_TEXTURE_BINDING_2D: put(r, Kind::Int, {double(tu.binding[kTex2D])}); return true;
     case GL_TEXTURE_BINDING_3D: put(r, Kind::Int, {double(tu.binding[kTex3D])}); return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: put(r, Kind::Int, {double(tu.binding[kTexCube])}); return true;
+    case GL_TEXTURE_BINDING_RECTANGLE_ARB: put(r, Kind::Int, {double(tu.binding[kTexRect])}); return true;
+    case GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB: put(r, Kind::Int, {double(kMaxRectangleTextureSize)}); return true;
     case GL_MAX_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxTextureSize)}); return true;
     case GL_MAX_3D_TEXTURE_SIZE: put(r, Kind::Int, {double(kMax3DTextureSize)}); return true;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxCubeTextureSize)}); return true;
@@ -241,6 +243,7 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_POINT_SIZE_MAX: put(r, Kind::Float, {ctx->point.size_max}); return true;
     case GL_POINT_FADE_THRESHOLD_SIZE: put(r, Kind::Float, {ctx->point.fade_threshold}); return true;
     case GL_POINT_DISTANCE_ATTENUATION: put_vec(r, Kind::Float, ctx->point.distance_attenuation, 3); return true;
+    case GL_POINT_SPRITE_COORD_ORIGIN: put(r, Kind::Enum, {double(ctx->point.sprite_origin)}); return true;
     case GL_LINE_WIDTH: put(r, Kind::Float, {ctx->line.width}); return true;
     case GL_LINE_STIPPLE_PATTERN: put(r, Kind::Int, {double(ctx->line.pattern)}); return true;
     case GL_LINE_STIPPLE_REPEAT: put(r, Kind::Int, {double(ctx->line.repeat)}); return true;
@@ -469,10 +472,12 @@ static const char kExtensions[] =
     "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
     "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
     "GL_EXT_separate_specular_color GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_ATI_separate_stencil "
+    "GL_ARB_point_sprite "
     // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
-    "GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_EXT_texture3D GL_EXT_texture_edge_clamp "
+    "GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_texture_rectangle GL_EXT_texture3D "
+    "GL_EXT_texture_edge_clamp "
     "GL_EXT_texture_env_add "
     "GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap "
     "GL_SGIS_texture_edge_clamp "

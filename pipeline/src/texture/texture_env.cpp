@@ -11,16 +11,6 @@
 
 namespace sgl {
 
-bool choose_textures(Context* ctx, TextureObject** tex, int* target) {
-  bool any = false;
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    target[u] = 0;
-    tex[u] = effective_texture(ctx, u, &target[u]);
-    any = any || tex[u];
-  }
-  return any;
-}
-
 static Vec4 combine_source(GLenum src, const Vec4& tex, const Vec4& previous, const Vec4& primary, const Vec4& constant,
                            const Vec4* unit_tex, const bool* unit_ok) {
   switch (src) {
@@ -104,7 +94,8 @@ Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, 
   Vec4 tex[kMaxTextureUnits];
   bool ok[kMaxTextureUnits];
   GLenum base[kMaxTextureUnits];
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
+  for (int u = fs.tex_units; u < kMaxTextureUnits; ++u) ok[u] = false;
+  for (int u = 0; u < fs.tex_units; ++u) {
     const int target = fs.tex_target[u];
     const TextureObject* t = fs.tex[u];
     ok[u] = t != nullptr;
@@ -117,13 +108,25 @@ Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, 
       tt = tc[1];
       r = tc[2];
     }
+    if (target == kTexRect) {  // ARB_texture_rectangle: texel coordinates, sampled as 2D
+      const TextureImage& im = t->image[0][0];
+      const float w = float(im.width), h = float(im.height);
+      s /= w;
+      tt /= h;
+      float d[6];
+      for (int k = 0; k < 6; ++k) d[k] = f.tex_deriv[u][k] / (k % 3 == 0 ? w : k % 3 == 1 ? h : 1.0f);
+      float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, kTex2D, d, env_of[u]->lod_bias) : 0.0f;
+      tex[u] = sample_texture(*t, kTex2D, s, tt, r, lambda);
+      base[u] = texture_env_base_format(*t);
+      continue;
+    }
     // lambda only matters with mipmaps or differing min/mag filters
     float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, target, f.tex_deriv[u], env_of[u]->lod_bias) : 0.0f;
     tex[u] = sample_texture(*t, target, s, tt, r, lambda);
     base[u] = texture_env_base_format(*t);
   }
   Vec4 c = primary;
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
+  for (int u = 0; u < fs.tex_units; ++u) {
     if (!ok[u]) continue;
     const TexEnvState& env = *env_of[u];
     if (env.mode == GL_COMBINE) c = texture_combine(env, tex[u], c, primary, tex, ok);
@@ -167,6 +170,12 @@ void tex_env(Context* ctx, GLenum target, GLenum pname, const float* fv, const G
   if (target == GL_TEXTURE_FILTER_CONTROL) {
     if (pname != GL_TEXTURE_LOD_BIAS) SGL_ERROR(GL_INVALID_ENUM, );
     env.lod_bias = f0;
+    return;
+  }
+  if (target == GL_POINT_SPRITE) {  // ARB_point_sprite: the active unit's coordinate replacement
+    if (pname != GL_COORD_REPLACE) SGL_ERROR(GL_INVALID_ENUM, );
+    if (f0 != 0.0f && f0 != 1.0f) SGL_ERROR(GL_INVALID_VALUE, );
+    ctx->point.coord_replace[ctx->texture.active] = f0 != 0.0f;
     return;
   }
   if (target != GL_TEXTURE_ENV) SGL_ERROR(GL_INVALID_ENUM, );
@@ -226,6 +235,11 @@ void get_tex_env(Context* ctx, GLenum target, GLenum pname, T* out) {
   if (target == GL_TEXTURE_FILTER_CONTROL) {
     if (pname != GL_TEXTURE_LOD_BIAS) SGL_ERROR(GL_INVALID_ENUM, );
     put(env.lod_bias);
+    return;
+  }
+  if (target == GL_POINT_SPRITE) {
+    if (pname != GL_COORD_REPLACE) SGL_ERROR(GL_INVALID_ENUM, );
+    put(ctx->point.coord_replace[ctx->texture.active] ? GL_TRUE : GL_FALSE);
     return;
   }
   if (target != GL_TEXTURE_ENV) SGL_ERROR(GL_INVALID_ENUM, );
