@@ -56,6 +56,7 @@ add_executable(softgl_tests
   texture_units_test.cpp
   wide_lines_test.cpp
   enable_client_arrays_test.cpp
+  draw_current_values_test.cpp
   point_sprite_test.cpp
   texture_rectangle_test.cpp)
 # the API model (gltape_format's api::functions(), with each function's

@@ -131,7 +131,7 @@ TEST(Arrays, InterleavedT2FC4FN3FV3FAndClientState) {
               glDrawArrays(GL_TRIANGLES, 0, 3);
               GLfloat tc[4];
               glGetFloatv(GL_CURRENT_TEXTURE_COORDS, tc);
-              EXPECT_EQ(tc[1], 0.25f);
+              EXPECT_EQ(tc[1], 0.0f);  // a draw keeps the current values, as Mesa's (DrawCurrentValues)
               glClientActiveTexture(GL_TEXTURE1);
               EXPECT_EQ(glIsEnabled(GL_TEXTURE_COORD_ARRAY), GL_FALSE);
             }),
@@ -226,17 +226,20 @@ LitResult draw_lit_grid(bool elements) {
 }  // namespace
 
 // glDrawElements reuses the processed vertex of an index met again in the
-// same call: the same pixels as glArrayElement per index, and the current
-// values (and the colour material) the last element leaves.
+// same call: the same pixels as glArrayElement per index and the colour
+// material the last element leaves; glArrayElement leaves the last element's
+// current values, glDrawElements the ones from before it (DrawCurrentValues).
 TEST(Arrays, DrawElementsVertexCacheDrawsWhatArrayElementDraws) {
   const LitResult a = draw_lit_grid(true), b = draw_lit_grid(false);
   EXPECT_EQ(a.pixels, b.pixels);
+  const float initial_color[4] = {1, 1, 1, 1}, initial_normal[3] = {0, 0, 1};
   for (int k = 0; k < 4; ++k) {
-    EXPECT_EQ(a.color[k], b.color[k]) << k;
+    EXPECT_EQ(a.color[k], initial_color[k]) << k;
     if (k < 3) {
-      EXPECT_EQ(a.normal[k], b.normal[k]) << k;
+      EXPECT_EQ(a.normal[k], initial_normal[k]) << k;
     }
     EXPECT_EQ(a.diffuse[k], b.diffuse[k]) << k;
   }
+  EXPECT_NE(b.color[0], 1.0f);  // the last element's colour
   EXPECT_NE(std::count(a.pixels.begin(), a.pixels.end(), 0), ptrdiff_t(a.pixels.size())) << "it draws";
 }

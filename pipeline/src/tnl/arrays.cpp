@@ -232,13 +232,36 @@ uint32_t index_at(GLenum type, const void* indices, GLsizei k) {
   }
 }
 
+// The current colour, normal, texture coordinates... that glDrawArrays and
+// glDrawElements leave as they were, though their elements pass through
+// array_element as glArrayElement's do: GL 2.1 section 2.8 leaves the current
+// values of the enabled arrays undefined after a draw, and Mesa keeps them,
+// which a program's later immediate-mode vertices then use.
+class KeepCurrentAttributes {
+ public:
+  explicit KeepCurrentAttributes(Context* ctx) : ctx_(ctx), saved_(ctx->current) {}
+  ~KeepCurrentAttributes() {
+    RasterPos raster = ctx_->current.raster;
+    ctx_->current = saved_;
+    ctx_->current.raster = raster;
+  }
+  KeepCurrentAttributes(const KeepCurrentAttributes&) = delete;
+  KeepCurrentAttributes& operator=(const KeepCurrentAttributes&) = delete;
+
+ private:
+  Context* ctx_;
+  CurrentState saved_;
+};
+
 void draw_arrays(Context* ctx, GLenum mode, GLint first, GLsizei count) {
+  KeepCurrentAttributes keep(ctx);
   prim_begin(ctx, mode);
   for (GLsizei k = 0; k < count; ++k) array_element(ctx, first + k);
   prim_end(ctx);
 }
 
 void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  KeepCurrentAttributes keep(ctx);
   if (ctx->buffer_objects.element_array_buffer) {  // the indices must lie inside the buffer
     const BufferObject* b = find_buffer(ctx, ctx->buffer_objects.element_array_buffer);
     const uint64_t off = reinterpret_cast<uintptr_t>(indices);
