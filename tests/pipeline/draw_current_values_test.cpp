@@ -42,8 +42,7 @@ std::vector<float> render(Backend& b) {
   gl.glColorPointer(4, GL_FLOAT, 0, col);
   gl.glNormalPointer(GL_FLOAT, 0, nrm);
   gl.glTexCoordPointer(2, GL_FLOAT, 0, tex);
-  for (GLenum a : {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY})
-    gl.glEnableClientState(a);
+  for (GLenum a : {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY}) gl.glEnableClientState(a);
   gl.glDrawArrays(GL_TRIANGLES, 0, 3);
   current();
   gl.glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, idx);
