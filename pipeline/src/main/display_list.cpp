@@ -15,6 +15,10 @@ void dlist_record(Context* ctx, std::function<void()> fn) {
   }
 }
 
+void dlist_record_for_execution(Context* ctx, std::function<void()> fn) {
+  ctx->lists.compiling->commands.push_back(std::move(fn));
+}
+
 void call_list(Context* ctx, GLuint name) {
   ListState& L = ctx->lists;
   if (L.call_depth >= kMaxListNesting) return;  // GL_MAX_LIST_NESTING: deeper calls are ignored

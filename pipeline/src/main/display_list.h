@@ -29,6 +29,10 @@ inline bool dlist_active(const Context* ctx) { return ctx->lists.compiling && ct
 // Appends fn to the list being compiled; runs it too in COMPILE_AND_EXECUTE.
 void dlist_record(Context* ctx, std::function<void()> fn);
 
+// Appends fn to the list being compiled, for when the list runs only (not now
+// in COMPILE_AND_EXECUTE).
+void dlist_record_for_execution(Context* ctx, std::function<void()> fn);
+
 // Runs list `name` (no-op if undefined), honouring the nesting limit.
 void call_list(Context* ctx, GLuint name);
 

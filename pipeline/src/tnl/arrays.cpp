@@ -3,6 +3,7 @@
 // interleaved formats, the client attribute stack, EXT_compiled_vertex_array
 // and EXT_vertex_array's pointer functions.
 #include <cstring>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -253,6 +254,32 @@ class KeepCurrentAttributes {
   CurrentState saved_;
 };
 
+// A glDrawArrays/glDrawElements compiled into a display list: its elements
+// are recorded as glArrayElement's vertices, bracketed by commands that keep
+// the current values from before them when the list runs, as the draw itself
+// does (Mesa likewise; in COMPILE_AND_EXECUTE the draw executed at compile
+// time sets them, as Mesa's does).
+class ListedDraw {
+ public:
+  explicit ListedDraw(Context* ctx) : ctx_(ctx), saved_(std::make_shared<CurrentState>()) {
+    dlist_record_for_execution(ctx_, [saved = saved_] { *saved = current_context()->current; });
+  }
+  ~ListedDraw() {
+    dlist_record_for_execution(ctx_, [saved = saved_] {
+      Context* c = current_context();
+      const RasterPos raster = c->current.raster;
+      c->current = *saved;
+      c->current.raster = raster;
+    });
+  }
+  ListedDraw(const ListedDraw&) = delete;
+  ListedDraw& operator=(const ListedDraw&) = delete;
+
+ private:
+  Context* ctx_;
+  std::shared_ptr<CurrentState> saved_;
+};
+
 void draw_arrays(Context* ctx, GLenum mode, GLint first, GLsizei count) {
   KeepCurrentAttributes keep(ctx);
   prim_begin(ctx, mode);
@@ -445,6 +472,7 @@ void glArrayElement(GLint i) {
 
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   if (Context* c = current_context(); c && dlist_active(c) && valid_mode(mode) && count >= 0) {
+    ListedDraw keep(c);
     glBegin(mode);  // the arrays are dereferenced at compile time
     for (GLsizei k = 0; k < count; ++k) array_element(c, first + k);
     glEnd();
@@ -460,6 +488,7 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   if (Context* c = current_context();
       c && dlist_active(c) && valid_mode(mode) && valid_index_type(type) && count >= 0) {
+    ListedDraw keep(c);
     glBegin(mode);  // the arrays are dereferenced at compile time
     for (GLsizei k = 0; k < count; ++k) array_element(c, static_cast<GLint>(index_at(type, indices, k)));
     glEnd();
