@@ -29,9 +29,9 @@ bool available(const std::string& spec) { return replay::probe_backend(spec).ava
 TEST(CompareSides, WhatASideLacksIsSaidBeforeTheFirstFrame) {
   if (!have("soft")) GTEST_SKIP() << "needs the soft backend";
   SceneOptions opt;
-  opt.sampler_binding = true;  // soft lacks ARB_sampler_objects
+  opt.sample_mask = true;  // soft lacks ARB_texture_multisample
   const std::string t = scene("lacks.gltape", opt);
-  const std::string line = "soft lacks GL_ARB_sampler_objects: glBindSampler first at call ";
+  const std::string line = "soft lacks GL_ARB_texture_multisample: glSampleMaski first at call ";
   CmdResult r = gltape({"replay", t, "--backend", "soft"});
   ASSERT_TRUE(r.has("gltape replay: " + line)) << r.out;
   EXPECT_TRUE(r.has("(used 3 times)")) << r.out;

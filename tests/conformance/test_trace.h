@@ -52,7 +52,7 @@ struct SceneOptions {
   int wrong_snapshot_frame = -1;  // this frame's snapshot gets one stencil value off
   bool clear_every_frame = true;  // off: only frame 0 clears, what is drawn stays
   bool sloped_triangle = false;   // the triangle's z varies (0.2, -0.3, 0.1): depth interpolation
-  bool sampler_binding = false;   // each frame calls glBindSampler(0, 0) (ARB_sampler_objects, which soft lacks)
+  bool sample_mask = false;       // each frame calls glSampleMaski(0, ~0) (ARB_texture_multisample, which soft lacks)
 };
 
 struct SceneCalls {
@@ -122,7 +122,7 @@ inline bool write_scene_trace(const std::string& path, const SceneOptions& opt, 
     put_call(w, Fn::glClearColor, {tf(0.2), tf(0.4), tf(0.6), tf(1.0)});
     put_call(w, Fn::glClearDepth, {td(1.0)});
     put_call(w, Fn::glClearStencil, {ti(0)});
-    if (opt.sampler_binding) put_call(w, Fn::glBindSampler, {tu(0), tu(0)});
+    if (opt.sample_mask) put_call(w, Fn::glSampleMaski, {tu(0), tu(0xFFFFFFFFu)});
     sc.clear.push_back(w.calls());
     if (f == 0 || opt.clear_every_frame)
       put_call(w, Fn::glClear, {tu(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)});

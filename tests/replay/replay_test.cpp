@@ -712,10 +712,10 @@ TEST(ReplayLacks, SoftListsWhatTheTraceCallsThatItLacksBeforeReplaying) {
     s.w.context(1, 0, cfg);
     s.w.make_current(1, 100, 8, 8);
     using W = test::SynthWriter;
-    s.call(test::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});  // call 0: soft has it
-    s.call(test::Fn::glBindSampler, {W::u(0), W::u(0)});     // call 1: ARB_sampler_objects
-    s.call(test::Fn::glBindSampler, {W::u(1), W::u(0)});     // call 2
-    s.call(test::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});  // call 3
+    s.call(test::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});         // call 0: soft has it
+    s.call(test::Fn::glSampleMaski, {W::u(0), W::u(0xFFFFFFFFu)});  // call 1: ARB_texture_multisample
+    s.call(test::Fn::glSampleMaski, {W::u(0), W::u(0xFFFFFFFFu)});  // call 2
+    s.call(test::Fn::glClear, {W::u(GL_COLOR_BUFFER_BIT)});         // call 3
     s.w.frame_end(1, 8, 8);
     ASSERT_TRUE(s.w.close(&err)) << err;
   }
@@ -723,7 +723,7 @@ TEST(ReplayLacks, SoftListsWhatTheTraceCallsThatItLacksBeforeReplaying) {
   ASSERT_TRUE(replay::find_lacks(*soft, path, &lacks, &err)) << err;
   ASSERT_EQ(lacks.size(), 1u);
   EXPECT_EQ(lacks[0].describe("soft"),
-            "soft lacks GL_ARB_sampler_objects: glBindSampler first at call 1 (used 2 times)");
+            "soft lacks GL_ARB_texture_multisample: glSampleMaski first at call 1 (used 2 times)");
   EXPECT_FALSE(replay::find_lacks(*soft, tmp("no-such.gltape"), &lacks, &err));
   EXPECT_NE(err.find("no-such.gltape"), std::string::npos) << err;
 }
