@@ -23,13 +23,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'format', 'gen'))
 import glapi  # noqa: E402
 
-# Features of the model softgl does not implement (GLSL, later framebuffer
-# and texture storage models, sampler objects). Replaying a trace that calls
+# Features of the model softgl does not implement (GLSL, multisampled
+# framebuffers and textures). Replaying a trace that calls
 # them on soft reports the calls as missing.
 NOT_IMPLEMENTED = {
     'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_EXT_framebuffer_multisample',
-    'GL_ARB_texture_storage', 'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample',
-    'GL_ARB_sampler_objects',
+    'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample',
 }
 # Functions of those features softgl implements all the same.
 IMPLEMENTED_ANYWAY = {

@@ -17,10 +17,8 @@ const char* const kNotInSoftgl[] = {
     "GL_VERSION_2_1",
     "GL_VERSION_3_0",
     "GL_EXT_framebuffer_multisample",
-    "GL_ARB_texture_storage",
     "GL_ARB_texture_multisample",
     "GL_ARB_texture_storage_multisample",
-    "GL_ARB_sampler_objects",
 };
 bool not_in_softgl(const char* feature) {
   for (const char* f : kNotInSoftgl)

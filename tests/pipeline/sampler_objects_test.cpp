@@ -214,14 +214,14 @@ std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b
 TEST(SamplerObjects, BoundSamplersReplaceTheTextureSamplingStateAsMesa) {
   SceneRun ours = run(soft_backend(), sampler_scene);
   EXPECT_EQ(rgb(pixel(ours.img, 8, 8)), level_rgb(0));
-  EXPECT_EQ(rgb(pixel(ours.img, 26, 8)), level_rgb(2));   // min LOD 2
-  EXPECT_EQ(rgb(pixel(ours.img, 44, 8)), level_rgb(1));   // LOD bias 1
-  EXPECT_EQ(rgb(pixel(ours.img, 55, 1)), level_rgb(1));   // max LOD 1
-  EXPECT_EQ(rgb(pixel(ours.img, 61, 2)), level_rgb(0));   // GL_NEAREST
-  EXPECT_EQ(rgb(pixel(ours.img, 26, 34)), level_rgb(0));  // clamped to the edge (top right)
-  EXPECT_EQ(rgb(pixel(ours.img, 37, 21)), std::vector<int>({0, 255, 0}));  // the border colour
-  EXPECT_EQ(rgb(pixel(ours.img, 64, 28)), std::vector<int>({255, 0, 255}));  // red + blue
-  EXPECT_EQ(rgb(pixel(ours.img, 80, 28)), level_rgb(2));                    // GLSL
+  EXPECT_EQ(rgb(pixel(ours.img, 26, 8)), level_rgb(2));                       // min LOD 2
+  EXPECT_EQ(rgb(pixel(ours.img, 44, 8)), level_rgb(1));                       // LOD bias 1
+  EXPECT_EQ(rgb(pixel(ours.img, 55, 1)), level_rgb(1));                       // max LOD 1
+  EXPECT_EQ(rgb(pixel(ours.img, 61, 2)), level_rgb(0));                       // GL_NEAREST
+  EXPECT_EQ(rgb(pixel(ours.img, 26, 34)), level_rgb(0));                      // clamped to the edge (top right)
+  EXPECT_EQ(rgb(pixel(ours.img, 37, 21)), std::vector<int>({0, 255, 0}));     // the border colour
+  EXPECT_EQ(rgb(pixel(ours.img, 64, 28)), std::vector<int>({255, 0, 255}));   // red + blue
+  EXPECT_EQ(rgb(pixel(ours.img, 80, 28)), level_rgb(2));                      // GLSL
   EXPECT_EQ(rgb(pixel(ours.img, 14, 44)), std::vector<int>({128, 64, 191}));  // incomplete: untextured
   EXPECT_EQ(rgb(pixel(ours.img, 24, 44)), std::vector<int>({0, 255, 255}));   // complete with the sampler
   const std::vector<GLint> expect = {GL_TRUE, 0, GL_NO_ERROR};
@@ -253,10 +253,17 @@ void sampler_queries(const GLApi& gl, int, int, std::vector<GLint>* a) {
     gl.glGetSamplerParameterfv(smp, pname, v);
     for (int i = 0; i < n; ++i) a->push_back(GLint(v[i] * 1000));
   };
-  const GLenum pnames[] = {GL_TEXTURE_MIN_FILTER,  GL_TEXTURE_MAG_FILTER,   GL_TEXTURE_WRAP_S,
-                           GL_TEXTURE_WRAP_T,      GL_TEXTURE_WRAP_R,       GL_TEXTURE_MIN_LOD,
-                           GL_TEXTURE_MAX_LOD,     GL_TEXTURE_LOD_BIAS,     GL_TEXTURE_COMPARE_MODE,
-                           GL_TEXTURE_COMPARE_FUNC, GL_TEXTURE_MAX_ANISOTROPY_EXT};
+  const GLenum pnames[] = {GL_TEXTURE_MIN_FILTER,
+                           GL_TEXTURE_MAG_FILTER,
+                           GL_TEXTURE_WRAP_S,
+                           GL_TEXTURE_WRAP_T,
+                           GL_TEXTURE_WRAP_R,
+                           GL_TEXTURE_MIN_LOD,
+                           GL_TEXTURE_MAX_LOD,
+                           GL_TEXTURE_LOD_BIAS,
+                           GL_TEXTURE_COMPARE_MODE,
+                           GL_TEXTURE_COMPARE_FUNC,
+                           GL_TEXTURE_MAX_ANISOTROPY_EXT};
   for (GLenum p : pnames) geti(s[0], p);
   getf(s[0], GL_TEXTURE_BORDER_COLOR, 4);
   gl.glSamplerParameteri(s[0], GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -333,9 +340,9 @@ void sampler_queries(const GLApi& gl, int, int, std::vector<GLint>* a) {
 TEST(SamplerObjects, ParametersNamesAndBindingsMatchMesa) {
   SceneRun ours = run(soft_backend(), sampler_queries);
   ASSERT_GE(ours.answers.size(), 14u);
-  const std::vector<GLint> initial = {GL_TRUE,  GL_FALSE, GL_FALSE,   GL_NEAREST_MIPMAP_LINEAR,
+  const std::vector<GLint> initial = {GL_TRUE,   GL_FALSE,  GL_FALSE,  GL_NEAREST_MIPMAP_LINEAR,
                                       GL_LINEAR, GL_REPEAT, GL_REPEAT, GL_REPEAT,
-                                      -1000,    1000,     0,          GL_NONE,
+                                      -1000,     1000,      0,         GL_NONE,
                                       GL_LEQUAL, 1};
   EXPECT_EQ(std::vector<GLint>(ours.answers.begin(), ours.answers.begin() + 14), initial);
   EXPECT_EQ(ours.answers.back(), GLint(GL_NO_ERROR));
@@ -399,10 +406,10 @@ void sampler_errors(const GLApi& gl, int, int, std::vector<GLint>* a) {
 TEST(SamplerObjects, ErrorsMatchMesa) {
   SceneRun ours = run(soft_backend(), sampler_errors);
   const std::vector<GLint> expect = {
-      GL_INVALID_VALUE,     GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_INVALID_VALUE,     GL_INVALID_OPERATION,
-      GL_INVALID_ENUM,      GL_INVALID_ENUM,  GL_INVALID_ENUM,      GL_INVALID_ENUM,      GL_INVALID_ENUM,
-      GL_INVALID_ENUM,      GL_INVALID_ENUM,  GL_INVALID_VALUE,     GL_INVALID_ENUM,      GL_INVALID_OPERATION,
-      GL_NO_ERROR,          GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_NO_ERROR,
+      GL_INVALID_VALUE, GL_INVALID_VALUE,     GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_INVALID_OPERATION,
+      GL_INVALID_ENUM,  GL_INVALID_ENUM,      GL_INVALID_ENUM,      GL_INVALID_ENUM,  GL_INVALID_ENUM,
+      GL_INVALID_ENUM,  GL_INVALID_ENUM,      GL_INVALID_VALUE,     GL_INVALID_ENUM,  GL_INVALID_OPERATION,
+      GL_NO_ERROR,      GL_INVALID_OPERATION, GL_INVALID_OPERATION, GL_NO_ERROR,
   };
   EXPECT_EQ(ours.answers, expect);
   std::string why;

@@ -372,9 +372,13 @@ struct Context {
   MultisampleState multisample;
   AccumState accum;
   TextureState texture;
-  std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (state.cpp's kMiscCaps)
-  TextureTable textures;                              // texture objects (texture_object.cpp)
-  ListState lists;                                    // display lists (display_list.cpp)
+  std::vector<std::pair<GLenum, bool>> misc_enables;          // evaluator caps (state.cpp's kMiscCaps)
+  TextureTable textures;                                      // texture objects (texture_object.cpp)
+  std::map<GLuint, std::unique_ptr<SamplerObject>> samplers;  // sampler objects (sampler_object.cpp)
+  // the sampler bound to each unit (0: none); in no attribute group (GL 3.3
+  // table 6.23; Mesa's glPopAttrib(GL_TEXTURE_BIT) leaves them too)
+  GLuint sampler_binding[kMaxTextureUnits] = {};
+  ListState lists;  // display lists (display_list.cpp)
   RenderModeState render_mode;
   EvaluatorState eval;
   BufferObjectState buffer_objects;

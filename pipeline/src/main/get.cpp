@@ -64,6 +64,7 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     // texture
     case GL_TEXTURE_BINDING_1D: put(r, Kind::Int, {double(tu.binding[kTex1D])}); return true;
     case GL_TEXTURE_BINDING_2D: put(r, Kind::Int, {double(tu.binding[kTex2D])}); return true;
+    case GL_SAMPLER_BINDING: put(r, Kind::Int, {double(ctx->sampler_binding[ctx->texture.active])}); return true;
     case GL_TEXTURE_BINDING_3D: put(r, Kind::Int, {double(tu.binding[kTex3D])}); return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: put(r, Kind::Int, {double(tu.binding[kTexCube])}); return true;
     case GL_TEXTURE_BINDING_RECTANGLE_ARB: put(r, Kind::Int, {double(tu.binding[kTexRect])}); return true;
@@ -482,6 +483,7 @@ static const char kExtensions[] =
     "GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap "
     "GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
+    "GL_ARB_texture_storage GL_ARB_sampler_objects "
     // texture formats (texture/texture_format.cpp) and their pixel types and formats (pixel/pixel_pack.cpp)
     "GL_ARB_half_float_pixel GL_ARB_texture_float GL_EXT_abgr GL_EXT_texture_shared_exponent GL_EXT_texture_snorm "
     "GL_EXT_texture_sRGB GL_EXT_texture_swizzle GL_EXT_texture_mirror_clamp GL_ATI_texture_mirror_once "

@@ -35,10 +35,12 @@ void refresh_program_flags(Context* ctx) {
 void bind_samplers(Context* ctx, glsl::SamplerBinding* out) {
   for (int u = 0; u < glsl::kMaxTextureCoords; ++u) {
     out->lod_bias[u] = ctx->texture.unit[u].env.lod_bias;
+    const SamplerObject* smp = ctx->sampler_binding[u] ? bound_sampler(ctx, u) : nullptr;
     for (int t = 0; t <= kTexCube; ++t) {  // GLSL samplers: no rectangle ones
       TextureObject* obj = bound_texture(ctx, u, t);
-      update_completeness(obj);
-      out->tex[u][t] = obj->complete ? obj : nullptr;
+      const TextureParams& sp = smp ? smp->params : obj->params;
+      out->tex[u][t] = texture_complete_for(obj, sp) ? obj : nullptr;
+      out->params[u][t] = &sp;
     }
   }
 }

@@ -38,12 +38,14 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
   // each unit's texture (fs.tex[u] stays null, tex_target[u] 0, where none)
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (!unit_target_enabled(ctx->texture.unit[u])) continue;
-    TextureObject* t = effective_texture(ctx, u, &fs.tex_target[u]);
+    const TextureParams* sp = nullptr;
+    TextureObject* t = effective_texture(ctx, u, &fs.tex_target[u], &sp);
     if (!t) continue;
     fs.tex[u] = t;
+    fs.tex_params[u] = sp;
     fs.texturing = true;
     fs.tex_units = u + 1;
-    if (texture_needs_lod(*t)) fs.lod_units |= 1u << u;
+    if (texture_needs_lod(*sp)) fs.lod_units |= 1u << u;
   }
   fs.fog = ctx->fog.enabled;
   fs.program = nullptr;
@@ -60,7 +62,7 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
       bool lod = fs.program->uses_derivatives;
       for (int u = 0; u < kMaxTextureUnits; ++u)
         for (int t = 0; t <= kTexCube; ++t)
-          lod = lod || (fs.samplers.tex[u][t] && texture_needs_lod(*fs.samplers.tex[u][t]));
+          lod = lod || (fs.samplers.tex[u][t] && texture_needs_lod(*fs.samplers.params[u][t]));
       fs.program_neighbours = lod;
     }
   }

@@ -38,6 +38,10 @@ struct FragmentState {
   bool texturing;                        // some unit has an enabled, complete texture
   TextureObject* tex[kMaxTextureUnits];  // per unit, null when off (chosen per primitive)
   int tex_target[kMaxTextureUnits];
+  // The sampling state each unit's lookups read: the bound sampler object's
+  // params (ARB_sampler_objects; they wait for the queue before changing),
+  // else &tex[u]->params.
+  const TextureParams* tex_params[kMaxTextureUnits];
   int tex_units;       // 1 + the last unit with a texture (tex[u] null from there on): per-unit loops stop there
   bool fog;            // GL_FOG
   unsigned lod_units;  // bit u: unit u's texture needs the level of detail (mipmaps or min != mag filter)

@@ -41,6 +41,8 @@ bool textured_rows_eligible(const Context* ctx, const FragmentState& fs) {
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (!fs.tex[u]) continue;
     const TextureObject& t = *fs.tex[u];
+    // a bound sampler object: the per-fragment path (the loops read the texture's own params)
+    if (fs.tex_params[u] != &t.params) return false;
     const TextureImage& im = t.image[0][t.params.base_level];
     // swizzled lookups go through sample_texture (the loops read texels as stored)
     if (fs.tex_target[u] != kTex2D || im.base_format == GL_DEPTH_COMPONENT || t.params.swizzled()) return false;

@@ -23,6 +23,7 @@
 namespace sgl {
 
 struct TextureObject;
+struct TextureParams;
 
 namespace glsl {
 
@@ -297,12 +298,16 @@ std::unique_ptr<Executable> link_glsl(const std::vector<std::shared_ptr<Unit>>& 
 // program's fills it): bind_samplers or none() give it its values.
 struct SamplerBinding {
   const TextureObject* tex[kMaxTextureCoords][4];  // by unit, by target (kTex1D .. kTexCube order)
-  float lod_bias[kMaxTextureCoords];               // the unit's GL_TEXTURE_LOD_BIAS
+  // the sampling state of each: a sampler object's bound to the unit, else the texture's
+  const TextureParams* params[kMaxTextureCoords][4];
+  float lod_bias[kMaxTextureCoords];  // the unit's GL_TEXTURE_LOD_BIAS
   SamplerBinding() {}
   static SamplerBinding none() {
     SamplerBinding b;
     for (auto& unit : b.tex)
       for (auto& t : unit) t = nullptr;
+    for (auto& unit : b.params)
+      for (auto& p : unit) p = nullptr;
     for (float& bias : b.lod_bias) bias = 0.0f;
     return b;
   }

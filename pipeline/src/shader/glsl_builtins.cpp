@@ -311,14 +311,15 @@ void texture_lookup(const TextureFn& tf, const BuiltinArgs& a, Invocation* inv, 
                                                                                    : kTexCube;
   const TextureObject* obj = inv->samplers->tex[unit][target];
   if (!obj) return;
+  const TextureParams& sp = *inv->samplers->params[unit][target];
   float lambda;
   if (tf.lod) {
-    lambda = std::clamp(a.v[2][0], obj->params.min_lod, obj->params.max_lod);
+    lambda = std::clamp(a.v[2][0], sp.min_lod, sp.max_lod);
   } else {
     float bias = inv->samplers->lod_bias[unit] + (a.n == 3 ? a.v[2][0] : 0.0f);
-    lambda = texture_lod(*obj, target, deriv, bias);
+    lambda = texture_lod(*obj, sp, target, deriv, bias);
   }
-  Vec4 v = sample_texture(*obj, target, s, t, r, lambda);
+  Vec4 v = sample_texture(*obj, sp, target, s, t, r, lambda);
   std::memcpy(out, v.v, sizeof(float) * 4);
 }
 

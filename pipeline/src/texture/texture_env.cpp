@@ -100,6 +100,7 @@ Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, 
     const TextureObject* t = fs.tex[u];
     ok[u] = t != nullptr;
     if (!t) continue;
+    const TextureParams& sp = *fs.tex_params[u];
     const Vec4& tc = f.texcoord[u];
     float q = tc[3] != 0.0f ? tc[3] : 1.0f;
     float s = tc[0] / q, tt = tc[1] / q, r = tc[2] / q;
@@ -115,14 +116,14 @@ Vec4 apply_texturing(const TexEnvState* const* env_of, const FragmentState& fs, 
       tt /= h;
       float d[6];
       for (int k = 0; k < 6; ++k) d[k] = f.tex_deriv[u][k] / (k % 3 == 0 ? w : k % 3 == 1 ? h : 1.0f);
-      float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, kTex2D, d, env_of[u]->lod_bias) : 0.0f;
-      tex[u] = sample_texture(*t, kTex2D, s, tt, r, lambda);
+      float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, sp, kTex2D, d, env_of[u]->lod_bias) : 0.0f;
+      tex[u] = sample_texture(*t, sp, kTex2D, s, tt, r, lambda);
       base[u] = texture_env_base_format(*t);
       continue;
     }
     // lambda only matters with mipmaps or differing min/mag filters
-    float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, target, f.tex_deriv[u], env_of[u]->lod_bias) : 0.0f;
-    tex[u] = sample_texture(*t, target, s, tt, r, lambda);
+    float lambda = (fs.lod_units & (1u << u)) ? texture_lod(*t, sp, target, f.tex_deriv[u], env_of[u]->lod_bias) : 0.0f;
+    tex[u] = sample_texture(*t, sp, target, s, tt, r, lambda);
     base[u] = texture_env_base_format(*t);
   }
   Vec4 c = primary;

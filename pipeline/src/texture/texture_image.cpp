@@ -89,6 +89,7 @@ void generate_mipmaps(TextureObject* t, int face) {
   int q = std::min(base + floor_log2(std::max({b.width - 2 * b.border, dims > 1 ? b.height - 2 * b.border : 1,
                                                dims > 2 ? b.depth - 2 * b.border : 1, 1})),
                    std::min(t->params.max_level, kMaxTextureLevels - 1));
+  if (t->immutable) q = std::min(q, t->immutable_levels - 1);  // ARB_texture_storage: only the levels it made
   for (int l = base + 1; l <= q; ++l) {
     const TextureImage& src = t->image[face][l - 1];
     TextureImage& dst = t->image[face][l];
@@ -202,6 +203,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   if (is_depth_pixel_format(format) != (base == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D) SGL_ERROR(GL_INVALID_OPERATION, );
   TextureObject* obj = target_object(ctx, target);
+  if (obj->immutable) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_texture_storage
   int face = cube_face_index(target);
   TextureImage& im = obj->image[face][level];
   obj->dirty = true;
@@ -339,6 +341,7 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
     SGL_ERROR(GL_INVALID_VALUE, );
   if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z && w != h)
     SGL_ERROR(GL_INVALID_VALUE, );
+  if (target_object(ctx, target)->immutable) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_texture_storage
   if (!read_framebuffer_complete(ctx)) return;
   if (base == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (dims < 2) h = 1;
@@ -435,6 +438,7 @@ void compressed_tex_image_2d(Context* ctx, GLenum target, GLint level, GLenum in
   if (image_size < 0 || size_t(image_size) != compressed_image_bytes(*cf, w, h)) SGL_ERROR(GL_INVALID_VALUE, );
   const TextureFormat& fmt = *texture_format(internal_format);
   TextureObject* obj = target_object(ctx, target);
+  if (obj->immutable) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_texture_storage
   TextureImage& im = obj->image[cube_face_index(target)][level];
   obj->dirty = true;
   if (is_proxy_target(target)) {
@@ -559,9 +563,148 @@ bool texture_source(int dims, int w, int h, int d, GLenum format, GLenum type, c
     }                                                                                     \
   } while (0)
 
+// ARB_texture_storage: whether glTexStorage takes internal format f (a
+// sized one: not 1..4, a base format or a generic compressed name; Mesa's
+// GL_INVALID_ENUM for those).
+bool sized_storage_format(GLenum f) {
+  if (!texture_format(f)) return false;
+  switch (f) {
+    case 1:
+    case 2:
+    case 3:
+    case 4:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA:
+    case GL_INTENSITY:
+    case GL_RED:
+    case GL_RG:
+    case GL_RGB:
+    case GL_RGBA:
+    case GL_DEPTH_COMPONENT:
+    case GL_DEPTH_STENCIL:
+    case GL_SRGB:
+    case GL_SRGB_ALPHA:
+    case GL_SLUMINANCE:
+    case GL_SLUMINANCE_ALPHA:
+    case GL_COMPRESSED_ALPHA:
+    case GL_COMPRESSED_LUMINANCE:
+    case GL_COMPRESSED_LUMINANCE_ALPHA:
+    case GL_COMPRESSED_INTENSITY:
+    case GL_COMPRESSED_RED:
+    case GL_COMPRESSED_RG:
+    case GL_COMPRESSED_RGB:
+    case GL_COMPRESSED_RGBA:
+    case GL_COMPRESSED_SRGB:
+    case GL_COMPRESSED_SRGB_ALPHA:
+    case GL_COMPRESSED_SLUMINANCE:
+    case GL_COMPRESSED_SLUMINANCE_ALPHA: return false;
+    default: return true;
+  }
+}
+
+// glTexStorage1D/2D/3D: every level 0..levels-1 of every face allocated
+// (sizes halved per level, at least 1), the texture immutable. Errors in
+// Mesa's order: target, format, sizes, levels, the object, depth formats.
+void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum internal_format, GLsizei w, GLsizei h,
+                 GLsizei d) {
+  raster_flush(ctx);  // queued triangles may sample this texture
+  if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  bool target_ok;
+  switch (dims) {
+    case 1: target_ok = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D; break;
+    case 2:
+      target_ok = target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP ||
+                  target == GL_PROXY_TEXTURE_CUBE_MAP || is_rectangle_target(target);
+      break;
+    default: target_ok = target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D; break;
+  }
+  if (!target_ok) SGL_ERROR(GL_INVALID_ENUM, );
+  if (!sized_storage_format(internal_format)) SGL_ERROR(GL_INVALID_ENUM, );
+  if (w < 1 || h < 1 || d < 1) SGL_ERROR(GL_INVALID_VALUE, );
+  if (levels < 1) SGL_ERROR(GL_INVALID_VALUE, );
+  const int t = texture_target_index(target);
+  const int max_levels = t == kTexRect ? 1 : floor_log2(max_size_for(t)) + 1;
+  if (levels > max_levels) SGL_ERROR(GL_INVALID_OPERATION, );
+  const int largest = std::max({int(w), dims > 1 ? int(h) : 1, dims > 2 ? int(d) : 1});
+  if (levels > floor_log2(largest) + 1) SGL_ERROR(GL_INVALID_OPERATION, );
+  const bool proxy = is_proxy_target(target);
+  TextureObject* obj = target_object(ctx, target);
+  if (!proxy && (obj->name == 0 || obj->immutable)) SGL_ERROR(GL_INVALID_OPERATION, );
+  const TextureFormat& fmt = *texture_format(internal_format);
+  if (fmt.base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D && t != kTexRect) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (is_rectangle_target(target) && compressed_format(internal_format)) SGL_ERROR(GL_INVALID_ENUM, );
+  const int maxs = max_size_for(t);
+  bool size_ok = w <= maxs && (dims < 2 || h <= maxs) && (dims < 3 || d <= maxs);
+  if (t == kTexCube && w != h) size_ok = false;
+  const int nfaces = t == kTexCube ? 6 : 1;
+  if (!size_ok || proxy) {
+    if (!proxy) SGL_ERROR(GL_INVALID_VALUE, );
+    for (int f = 0; f < nfaces; ++f)
+      for (int l = 0; l < kMaxTextureLevels; ++l) {
+        TextureImage& im = obj->image[f][l];
+        im = TextureImage{};
+        if (!size_ok || l >= levels) continue;
+        im.width = std::max(1, int(w) >> l);
+        im.height = dims > 1 ? std::max(1, int(h) >> l) : 1;
+        im.depth = dims > 2 ? std::max(1, int(d) >> l) : 1;
+        im.internal_format = internal_format;
+        im.base_format = fmt.base;
+      }
+    obj->dirty = true;
+    return;
+  }
+  // the whole storage against the budget first, so that a failure changes nothing
+  size_t total = 0;
+  for (int l = 0; l < levels; ++l)
+    total += size_t(std::max(1, int(w) >> l)) * size_t(dims > 1 ? std::max(1, int(h) >> l) : 1) *
+             size_t(dims > 2 ? std::max(1, int(d) >> l) : 1) * size_t(nfaces);
+  size_t held = 0;
+  for (int f = 0; f < nfaces; ++f)
+    for (int l = 0; l < kMaxTextureLevels; ++l) held += obj->image[f][l].charge.bytes;
+  if (g_texel_bytes.load() - held + total * 4 * sizeof(float) > texture_budget_bytes()) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  // a texel as an RGBA8-style format stores zero: black, alpha as the format fills it
+  float zero_texel[4];
+  const float black[4] = {0, 0, 0, 0};
+  store_texel(fmt, black, zero_texel, TexelSource::kLinear);
+  for (int f = 0; f < nfaces; ++f)
+    for (int l = 0; l < kMaxTextureLevels; ++l) {
+      TextureImage& im = obj->image[f][l];
+      if (l >= levels) {
+        im = TextureImage{};
+        continue;
+      }
+      im.width = std::max(1, int(w) >> l);
+      im.height = dims > 1 ? std::max(1, int(h) >> l) : 1;
+      im.depth = dims > 2 ? std::max(1, int(d) >> l) : 1;
+      im.border = 0;
+      im.internal_format = internal_format;
+      im.base_format = fmt.base;
+      const size_t n = size_t(im.width) * im.height * im.depth;
+      alloc_texels(im, n, true);
+      for (size_t i = 0; i < n; ++i) std::memcpy(&im.texels[i * 4], zero_texel, sizeof zero_texel);
+    }
+  obj->immutable = true;
+  obj->immutable_levels = levels;
+  obj->dirty = true;
+}
+
 }  // namespace
 
 extern "C" {
+
+void glTexStorage1D(GLenum target, GLsizei levels, GLenum internal_format, GLsizei w) {
+  SGL_GET_CTX();
+  tex_storage(ctx, 1, target, levels, internal_format, w, 1, 1);
+}
+void glTexStorage2D(GLenum target, GLsizei levels, GLenum internal_format, GLsizei w, GLsizei h) {
+  SGL_GET_CTX();
+  tex_storage(ctx, 2, target, levels, internal_format, w, h, 1);
+}
+void glTexStorage3D(GLenum target, GLsizei levels, GLenum internal_format, GLsizei w, GLsizei h, GLsizei d) {
+  SGL_GET_CTX();
+  tex_storage(ctx, 3, target, levels, internal_format, w, h, d);
+}
 
 void glTexImage1D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLint border, GLenum format, GLenum type,
                   const GLvoid* pixels) {

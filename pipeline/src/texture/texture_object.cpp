@@ -7,6 +7,8 @@
 #include "raster/raster_queue.h"
 
 #include <algorithm>
+#include <cmath>
+#include <type_traits>
 
 #include "main/display_list.h"
 #include "texture/texture_format.h"
@@ -75,7 +77,7 @@ static bool is_mipmap_filter(GLenum f) { return f != GL_NEAREST && f != GL_LINEA
 void update_completeness(TextureObject* t) {
   if (!t->dirty) return;
   t->dirty = false;
-  t->complete = false;
+  t->complete = t->base_complete = t->mipmaps_complete = false;
   const TextureParams& p = t->params;
   int base = p.base_level;
   if (base >= kMaxTextureLevels) return;
@@ -85,7 +87,9 @@ void update_completeness(TextureObject* t) {
   int bw = b.width - 2 * b.border, bh = b.height - 2 * b.border, bd = b.depth - 2 * b.border;
   int dims = t->target == GL_TEXTURE_1D ? 1 : (t->target == GL_TEXTURE_3D ? 3 : 2);
   int maxdim = std::max({bw, dims > 1 ? bh : 0, dims > 2 ? bd : 0});
-  int q = std::min(base + floor_log2(std::max(maxdim, 1)), std::min(p.max_level, kMaxTextureLevels - 1));
+  int top = std::min(p.max_level, kMaxTextureLevels - 1);
+  if (t->immutable) top = std::min(top, t->immutable_levels - 1);  // ARB_texture_storage: the levels it made
+  int q = std::min(base + floor_log2(std::max(maxdim, 1)), top);
   t->max_level_used = q;
   if (bw <= 0 || (dims > 1 && bh <= 0) || (dims > 2 && bd <= 0)) return;
   // cube maps: all faces square, same size and format (3.8.10 "cube complete")
@@ -95,26 +99,39 @@ void update_completeness(TextureObject* t) {
         o.border != b.border)
       return;
   }
-  if (is_mipmap_filter(p.min_filter)) {
-    if (p.max_level < base) return;
-    for (int f = 0; f < nfaces; ++f) {
-      int w = bw, h = bh, d = bd;
-      for (int l = base; l <= q; ++l) {
-        const TextureImage& im = t->image[f][l];
-        if (!im.defined() || im.internal_format != b.internal_format || im.border != b.border) return;
-        if (im.width - 2 * im.border != w) return;
-        if (dims > 1 && im.height - 2 * im.border != h) return;
-        if (dims > 2 && im.depth - 2 * im.border != d) return;
-        w = std::max(1, w / 2);
-        h = std::max(1, h / 2);
-        d = std::max(1, d / 2);
-      }
+  t->base_complete = true;
+  t->complete = !is_mipmap_filter(p.min_filter);
+  if (p.max_level < base || q < base) return;
+  for (int f = 0; f < nfaces; ++f) {
+    int w = bw, h = bh, d = bd;
+    for (int l = base; l <= q; ++l) {
+      const TextureImage& im = t->image[f][l];
+      if (!im.defined() || im.internal_format != b.internal_format || im.border != b.border) return;
+      if (im.width - 2 * im.border != w) return;
+      if (dims > 1 && im.height - 2 * im.border != h) return;
+      if (dims > 2 && im.depth - 2 * im.border != d) return;
+      w = std::max(1, w / 2);
+      h = std::max(1, h / 2);
+      d = std::max(1, d / 2);
     }
   }
+  t->mipmaps_complete = true;
   t->complete = true;
 }
 
-TextureObject* effective_texture(Context* ctx, int unit, int* target) {
+bool texture_complete_for(TextureObject* t, const TextureParams& sp) {
+  update_completeness(t);
+  return t->base_complete && (!is_mipmap_filter(sp.min_filter) || t->mipmaps_complete);
+}
+
+const SamplerObject* bound_sampler(const Context* ctx, int unit) {
+  const GLuint name = ctx->sampler_binding[unit];
+  if (name == 0) return nullptr;
+  auto it = ctx->samplers.find(name);
+  return it == ctx->samplers.end() ? nullptr : it->second.get();
+}
+
+TextureObject* effective_texture(Context* ctx, int unit, int* target, const TextureParams** sampling) {
   const TextureUnitState& u = ctx->texture.unit[unit];
   int t;
   if (u.enabled_cube) t = kTexCube;  // precedence: cube, 3D, rectangle, 2D, 1D
@@ -124,9 +141,11 @@ TextureObject* effective_texture(Context* ctx, int unit, int* target) {
   else if (u.enabled_1d) t = kTex1D;
   else return nullptr;
   TextureObject* obj = bound_texture(ctx, unit, t);
-  update_completeness(obj);
-  if (!obj->complete) return nullptr;
+  const SamplerObject* smp = ctx->sampler_binding[unit] ? bound_sampler(ctx, unit) : nullptr;
+  const TextureParams& sp = smp ? smp->params : obj->params;
+  if (smp ? !texture_complete_for(obj, sp) : (update_completeness(obj), !obj->complete)) return nullptr;
   *target = t;
+  if (sampling) *sampling = &sp;
   return obj;
 }
 
@@ -155,6 +174,108 @@ bool valid_swizzle(GLenum e) {
   return e == GL_RED || e == GL_GREEN || e == GL_BLUE || e == GL_ALPHA || e == GL_ZERO || e == GL_ONE;
 }
 
+}  // namespace
+
+namespace sgl {
+
+bool is_sampler_pname(GLenum pname) {
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+    case GL_TEXTURE_MAG_FILTER:
+    case GL_TEXTURE_WRAP_S:
+    case GL_TEXTURE_WRAP_T:
+    case GL_TEXTURE_WRAP_R:
+    case GL_TEXTURE_BORDER_COLOR:
+    case GL_TEXTURE_MIN_LOD:
+    case GL_TEXTURE_MAX_LOD:
+    case GL_TEXTURE_LOD_BIAS:
+    case GL_TEXTURE_MAX_ANISOTROPY_EXT:
+    case GL_TEXTURE_COMPARE_MODE:
+    case GL_TEXTURE_COMPARE_FUNC: return true;
+    default: return false;
+  }
+}
+
+GLenum set_sampler_state(TextureParams* tp, GLenum pname, const float* p, const GLint* ip, bool ints, bool pure) {
+  const GLenum e = GLenum(ints ? ip[0] : GLint(p[0]));
+  const float v = ints ? float(ip[0]) : p[0];
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+      if (e != GL_NEAREST && e != GL_LINEAR && e != GL_NEAREST_MIPMAP_NEAREST && e != GL_LINEAR_MIPMAP_NEAREST &&
+          e != GL_NEAREST_MIPMAP_LINEAR && e != GL_LINEAR_MIPMAP_LINEAR)
+        return GL_INVALID_ENUM;
+      tp->min_filter = e;
+      return GL_NO_ERROR;
+    case GL_TEXTURE_MAG_FILTER:
+      if (e != GL_NEAREST && e != GL_LINEAR) return GL_INVALID_ENUM;
+      tp->mag_filter = e;
+      return GL_NO_ERROR;
+    case GL_TEXTURE_WRAP_S:
+    case GL_TEXTURE_WRAP_T:
+    case GL_TEXTURE_WRAP_R:
+      if (!valid_wrap(e)) return GL_INVALID_ENUM;
+      (pname == GL_TEXTURE_WRAP_S ? tp->wrap_s : pname == GL_TEXTURE_WRAP_T ? tp->wrap_t : tp->wrap_r) = e;
+      return GL_NO_ERROR;
+    case GL_TEXTURE_BORDER_COLOR:
+      for (int i = 0; i < 4; ++i)
+        tp->border_color[i] = pure   ? float(ip[i])
+                              : ints ? clamp01(float((2.0 * ip[i] + 1.0) / 4294967295.0))
+                                     : clamp01(p[i]);
+      return GL_NO_ERROR;
+    case GL_TEXTURE_MIN_LOD: tp->min_lod = v; return GL_NO_ERROR;
+    case GL_TEXTURE_MAX_LOD: tp->max_lod = v; return GL_NO_ERROR;
+    case GL_TEXTURE_LOD_BIAS: tp->lod_bias = v; return GL_NO_ERROR;
+    case GL_TEXTURE_MAX_ANISOTROPY_EXT:
+      if (!(v >= 1.0f)) return GL_INVALID_VALUE;
+      tp->max_anisotropy = std::min(v, kMaxTextureMaxAnisotropy);
+      return GL_NO_ERROR;
+    case GL_TEXTURE_COMPARE_MODE:
+      if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE) return GL_INVALID_ENUM;
+      tp->compare_mode = e;
+      return GL_NO_ERROR;
+    case GL_TEXTURE_COMPARE_FUNC:
+      if (e < GL_NEVER || e > GL_ALWAYS) return GL_INVALID_ENUM;
+      tp->compare_func = e;
+      return GL_NO_ERROR;
+    default: return GL_INVALID_ENUM;
+  }
+}
+
+template <typename T>
+void get_sampler_state(const TextureParams& tp, GLenum pname, T* out, bool pure, bool round) {
+  auto put = [&](double v) { out[0] = static_cast<T>(v); };
+  // float state as an integer: truncated (glGetTexParameteriv) or rounded (glGetSamplerParameteriv, as Mesa)
+  auto put_float = [&](double v) { out[0] = static_cast<T>(std::is_same_v<T, GLfloat> || !round ? v : std::round(v)); };
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: put(tp.min_filter); break;
+    case GL_TEXTURE_MAG_FILTER: put(tp.mag_filter); break;
+    case GL_TEXTURE_WRAP_S: put(tp.wrap_s); break;
+    case GL_TEXTURE_WRAP_T: put(tp.wrap_t); break;
+    case GL_TEXTURE_WRAP_R: put(tp.wrap_r); break;
+    case GL_TEXTURE_BORDER_COLOR:
+      for (int i = 0; i < 4; ++i) {
+        if constexpr (std::is_same_v<T, GLfloat>) out[i] = tp.border_color[i];
+        else if (pure) out[i] = static_cast<T>(tp.border_color[i]);
+        else out[i] = static_cast<T>((double(tp.border_color[i]) * 4294967295.0 - 1.0) / 2.0);
+      }
+      break;
+    case GL_TEXTURE_MIN_LOD: put_float(tp.min_lod); break;
+    case GL_TEXTURE_MAX_LOD: put_float(tp.max_lod); break;
+    case GL_TEXTURE_LOD_BIAS: put_float(tp.lod_bias); break;
+    case GL_TEXTURE_MAX_ANISOTROPY_EXT: put_float(tp.max_anisotropy); break;
+    case GL_TEXTURE_COMPARE_MODE: put(tp.compare_mode); break;
+    case GL_TEXTURE_COMPARE_FUNC: put(tp.compare_func); break;
+    default: break;
+  }
+}
+template void get_sampler_state<GLint>(const TextureParams&, GLenum, GLint*, bool, bool);
+template void get_sampler_state<GLuint>(const TextureParams&, GLenum, GLuint*, bool, bool);
+template void get_sampler_state<GLfloat>(const TextureParams&, GLenum, GLfloat*, bool, bool);
+
+}  // namespace sgl
+
+namespace {
+
 void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bool ints, const GLint* ip) {
   raster_flush(ctx);  // queued triangles may sample this texture
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
@@ -171,55 +292,28 @@ void tex_parameter(Context* ctx, GLenum target, GLenum pname, const float* p, bo
     if (pname == GL_TEXTURE_BASE_LEVEL && v != 0.0f) SGL_ERROR(GL_INVALID_OPERATION, );
     if (pname == GL_TEXTURE_MAX_LEVEL && v != 0.0f) SGL_ERROR(GL_INVALID_VALUE, );
   }
+  if (is_sampler_pname(pname)) {
+    if (GLenum err = set_sampler_state(&tp, pname, p, ip, ints, false)) SGL_ERROR(err, );
+    obj->dirty = true;
+    return;
+  }
   switch (pname) {
-    case GL_TEXTURE_MIN_FILTER:
-      if (e != GL_NEAREST && e != GL_LINEAR && e != GL_NEAREST_MIPMAP_NEAREST && e != GL_LINEAR_MIPMAP_NEAREST &&
-          e != GL_NEAREST_MIPMAP_LINEAR && e != GL_LINEAR_MIPMAP_LINEAR)
-        SGL_ERROR(GL_INVALID_ENUM, );
-      tp.min_filter = e;
-      break;
-    case GL_TEXTURE_MAG_FILTER:
-      if (e != GL_NEAREST && e != GL_LINEAR) SGL_ERROR(GL_INVALID_ENUM, );
-      tp.mag_filter = e;
-      break;
-    case GL_TEXTURE_WRAP_S:
-    case GL_TEXTURE_WRAP_T:
-    case GL_TEXTURE_WRAP_R:
-      if (!valid_wrap(e)) SGL_ERROR(GL_INVALID_ENUM, );
-      (pname == GL_TEXTURE_WRAP_S ? tp.wrap_s : pname == GL_TEXTURE_WRAP_T ? tp.wrap_t : tp.wrap_r) = e;
-      break;
-    case GL_TEXTURE_BORDER_COLOR:
-      for (int i = 0; i < 4; ++i) tp.border_color[i] = clamp01(ints ? float((2.0 * ip[i] + 1.0) / 4294967295.0) : p[i]);
-      break;
     case GL_TEXTURE_PRIORITY: tp.priority = clamp01(ints ? float(ip[0]) : p[0]); break;
-    case GL_TEXTURE_MIN_LOD: tp.min_lod = ints ? float(ip[0]) : p[0]; break;
-    case GL_TEXTURE_MAX_LOD: tp.max_lod = ints ? float(ip[0]) : p[0]; break;
-    case GL_TEXTURE_LOD_BIAS: tp.lod_bias = ints ? float(ip[0]) : p[0]; break;
-    case GL_TEXTURE_MAX_ANISOTROPY_EXT: {
-      const float v = ints ? float(ip[0]) : p[0];
-      if (!(v >= 1.0f)) SGL_ERROR(GL_INVALID_VALUE, );
-      tp.max_anisotropy = std::min(v, kMaxTextureMaxAnisotropy);
-      break;
-    }
     case GL_TEXTURE_BASE_LEVEL:
     case GL_TEXTURE_MAX_LEVEL: {
       float v = ints ? float(ip[0]) : p[0];
       if (v < 0) SGL_ERROR(GL_INVALID_VALUE, );
-      (pname == GL_TEXTURE_BASE_LEVEL ? tp.base_level : tp.max_level) = int(v);
+      int level = int(v);
+      if (obj->immutable)  // ARB_texture_storage: kept within the levels it made (Mesa clamps so)
+        level = pname == GL_TEXTURE_BASE_LEVEL ? std::min(level, obj->immutable_levels - 1)
+                                               : std::clamp(level, tp.base_level, obj->immutable_levels - 1);
+      (pname == GL_TEXTURE_BASE_LEVEL ? tp.base_level : tp.max_level) = level;
       break;
     }
     case GL_GENERATE_MIPMAP: tp.generate_mipmap = (ints ? ip[0] : p[0]) != 0; break;
     case GL_DEPTH_TEXTURE_MODE:
       if (e != GL_LUMINANCE && e != GL_INTENSITY && e != GL_ALPHA) SGL_ERROR(GL_INVALID_ENUM, );
       tp.depth_mode = e;
-      break;
-    case GL_TEXTURE_COMPARE_MODE:
-      if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE) SGL_ERROR(GL_INVALID_ENUM, );
-      tp.compare_mode = e;
-      break;
-    case GL_TEXTURE_COMPARE_FUNC:
-      if (e < GL_NEVER || e > GL_ALWAYS) SGL_ERROR(GL_INVALID_ENUM, );
-      tp.compare_func = e;
       break;
     case GL_TEXTURE_SWIZZLE_R:
     case GL_TEXTURE_SWIZZLE_G:
@@ -249,31 +343,16 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
   TextureObject* obj = bound_texture(ctx, ctx->texture.active, texture_target_index(target));
   const TextureParams& tp = obj->params;
   auto put = [&](double v) { out[0] = static_cast<T>(v); };
+  if (is_sampler_pname(pname)) return get_sampler_state(tp, pname, out, false, false);
   switch (pname) {
-    case GL_TEXTURE_MIN_FILTER: put(tp.min_filter); break;
-    case GL_TEXTURE_MAG_FILTER: put(tp.mag_filter); break;
-    case GL_TEXTURE_WRAP_S: put(tp.wrap_s); break;
-    case GL_TEXTURE_WRAP_T: put(tp.wrap_t); break;
-    case GL_TEXTURE_WRAP_R: put(tp.wrap_r); break;
-    case GL_TEXTURE_BORDER_COLOR:
-      for (int i = 0; i < 4; ++i) {
-        if constexpr (std::is_same_v<T, GLint>)
-          out[i] = static_cast<GLint>((double(tp.border_color[i]) * 4294967295.0 - 1.0) / 2.0);
-        else out[i] = tp.border_color[i];
-      }
-      break;
     case GL_TEXTURE_PRIORITY: put(tp.priority); break;
     case GL_TEXTURE_RESIDENT: put(GL_TRUE); break;
-    case GL_TEXTURE_MIN_LOD: put(tp.min_lod); break;
-    case GL_TEXTURE_MAX_LOD: put(tp.max_lod); break;
-    case GL_TEXTURE_LOD_BIAS: put(tp.lod_bias); break;
-    case GL_TEXTURE_MAX_ANISOTROPY_EXT: put(tp.max_anisotropy); break;
+    case GL_TEXTURE_IMMUTABLE_FORMAT: put(obj->immutable ? 1 : 0); break;
+    case GL_TEXTURE_IMMUTABLE_LEVELS: put(obj->immutable_levels); break;
     case GL_TEXTURE_BASE_LEVEL: put(tp.base_level); break;
     case GL_TEXTURE_MAX_LEVEL: put(tp.max_level); break;
     case GL_GENERATE_MIPMAP: put(tp.generate_mipmap ? 1 : 0); break;
     case GL_DEPTH_TEXTURE_MODE: put(tp.depth_mode); break;
-    case GL_TEXTURE_COMPARE_MODE: put(tp.compare_mode); break;
-    case GL_TEXTURE_COMPARE_FUNC: put(tp.compare_func); break;
     case GL_TEXTURE_SWIZZLE_R:
     case GL_TEXTURE_SWIZZLE_G:
     case GL_TEXTURE_SWIZZLE_B:

@@ -30,10 +30,31 @@ TextureObject* bound_texture(Context* ctx, int unit, int t);
 // The texture that unit u samples, or null when no target is enabled or the
 // enabled one is incomplete (GL 1.5 3.8.10: texturing is then disabled).
 // *target gets the target index (cube > 3D > 2D > 1D).
-TextureObject* effective_texture(Context* ctx, int unit, int* target);
+// *sampling (when given) gets the parameters its lookups use: those of the
+// sampler object bound to the unit (ARB_sampler_objects), else the
+// texture's own; completeness follows that minifying filter.
+TextureObject* effective_texture(Context* ctx, int unit, int* target, const TextureParams** sampling = nullptr);
 
-// Recomputes t->complete and t->max_level_used if t->dirty.
+// Recomputes t->complete, base_complete, mipmaps_complete and
+// t->max_level_used if t->dirty.
 void update_completeness(TextureObject* t);
+// Whether t is complete when sampled with sp's minifying filter.
+bool texture_complete_for(TextureObject* t, const TextureParams& sp);
+
+// The sampler object bound to unit (null: none, or its name was deleted).
+const SamplerObject* bound_sampler(const Context* ctx, int unit);
+
+// ARB_sampler_objects: whether pname is sampler state (the filters, wraps,
+// border colour, LOD range and bias, anisotropy, compare mode and
+// function), and setting or reading it in tp (glTexParameter and
+// glSamplerParameter alike). set returns GL_NO_ERROR or the error; ints:
+// the values are ip (border colour normalized), pure: the I*v forms (the
+// border colour as given); get writes 1 or 4 values, float state to an
+// integer truncated or, with round, rounded.
+bool is_sampler_pname(GLenum pname);
+GLenum set_sampler_state(TextureParams* tp, GLenum pname, const float* p, const GLint* ip, bool ints, bool pure);
+template <typename T>
+void get_sampler_state(const TextureParams& tp, GLenum pname, T* out, bool pure, bool round);
 
 int floor_log2(int v);  // 0 for v <= 1
 

@@ -16,7 +16,7 @@ GLenum texture_env_base_format(const TextureObject& t) {
 
 static int dims_of(int target) { return target == kTex1D ? 1 : (target == kTex3D ? 3 : 2); }
 
-float texture_lod(const TextureObject& t, int target, const float deriv[6], float env_bias) {
+float texture_lod(const TextureObject& t, const TextureParams& sp, int target, const float deriv[6], float env_bias) {
   const TextureImage& b = t.image[0][std::min(t.params.base_level, kMaxTextureLevels - 1)];
   const int dims = dims_of(target);
   float size[3] = {float(b.width - 2 * b.border), float(b.height - 2 * b.border), float(b.depth - 2 * b.border)};
@@ -28,13 +28,13 @@ float texture_lod(const TextureObject& t, int target, const float deriv[6], floa
   }
   float rho2 = std::max(lx, ly);
   float lambda = rho2 > 0.0f ? 0.5f * std::log2(rho2) : -1000.0f;
-  float bias = std::clamp(t.params.lod_bias + env_bias, -kMaxTextureLodBias, kMaxTextureLodBias);
+  float bias = std::clamp(sp.lod_bias + env_bias, -kMaxTextureLodBias, kMaxTextureLodBias);
   lambda += bias;
-  return std::clamp(lambda, t.params.min_lod, t.params.max_lod);
+  return std::clamp(lambda, sp.min_lod, sp.max_lod);
 }
 
-Vec4 texture_border_texel(const TextureObject& t, GLenum base) {
-  const Vec4& c = t.params.border_color;
+Vec4 texture_border_texel(const TextureParams& sp, GLenum base) {
+  const Vec4& c = sp.border_color;
   switch (base) {
     case GL_ALPHA: return vec4(0, 0, 0, c[3]);
     case GL_LUMINANCE: return vec4(c[0], c[0], c[0], 1);
@@ -62,20 +62,20 @@ static bool depth_compare(GLenum func, float r, float d) {
 }
 
 // Texel (i, j, k) relative to the image interior (-1 / size: border).
-static Vec4 fetch(const TextureObject& t, const TextureImage& im, int i, int j, int k, int dims, bool compare,
+static Vec4 fetch(const TextureParams& sp, const TextureImage& im, int i, int j, int k, int dims, bool compare,
                   float ref) {
   const int b = im.border;
   const int w = im.width - 2 * b, h = im.height - 2 * b, d = im.depth - 2 * b;
   Vec4 v;
   bool outside = i < -b || i >= w + b || (dims > 1 && (j < -b || j >= h + b)) || (dims > 2 && (k < -b || k >= d + b));
   if (outside) {
-    v = texture_border_texel(t, im.base_format);
+    v = texture_border_texel(sp, im.base_format);
   } else {
     const float* p = im.texel(i + b, dims > 1 ? j + b : 0, dims > 2 ? k + b : 0);
     v = vec4(p[0], p[1], p[2], p[3]);
   }
   if (compare) {
-    float r = depth_compare(t.params.compare_func, clamp01(ref), v[0]) ? 1.0f : 0.0f;
+    float r = depth_compare(sp.compare_func, clamp01(ref), v[0]) ? 1.0f : 0.0f;
     v = vec4(r, r, r, r);
   }
   return v;
@@ -107,10 +107,10 @@ static Vec4 apply_swizzle(const TextureParams& p, const Vec4& v) {
   return out;
 }
 
-Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, float s, float tc, float r, int dims,
-                  bool compare, float ref) {
+Vec4 sample_level(const TextureObject& t, const TextureParams& sp, int face, int level, GLenum filter, float s,
+                  float tc, float r, int dims, bool compare, float ref) {
   const TextureImage& im = t.image[face][level];
-  const TextureParams& p = t.params;
+  const TextureParams& p = sp;
   const int b = im.border;
   const int w = im.width - 2 * b, h = im.height - 2 * b, d = im.depth - 2 * b;
   const bool cube = t.target == GL_TEXTURE_CUBE_MAP;
@@ -120,7 +120,7 @@ Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, fl
     int i = wrap_nearest(ws, s, w);
     int j = dims > 1 ? wrap_nearest(wt, tc, h) : 0;
     int k = dims > 2 ? wrap_nearest(wr, r, d) : 0;
-    return fetch(t, im, i, j, k, dims, compare, ref);
+    return fetch(sp, im, i, j, k, dims, compare, ref);
   }
   int i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
   float a, bb = 0.0f, g = 0.0f;
@@ -146,7 +146,7 @@ Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, fl
         float wgt =
             (di ? a : 1.0f - a) * (dims > 1 ? (dj ? bb : 1.0f - bb) : 1.0f) * (dims > 2 ? (dk ? g : 1.0f - g) : 1.0f);
         if (wgt == 0.0f) continue;
-        Vec4 v = fetch(t, im, di ? i1 : i0, dj ? j1 : j0, dk ? k1 : k0, dims, compare, ref);
+        Vec4 v = fetch(sp, im, di ? i1 : i0, dj ? j1 : j0, dk ? k1 : k0, dims, compare, ref);
         for (int c = 0; c < 4; ++c) out[c] += wgt * v[c];
       }
   return out;
@@ -194,11 +194,12 @@ void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* 
   *t = 0.5f * (tc / ma + 1.0f);
 }
 
-Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float r, float lambda) {
+Vec4 sample_texture(const TextureObject& t, const TextureParams& sp, int target, float s, float tc, float r,
+                    float lambda) {
   if (!(lambda == lambda)) lambda = 0.0f;  // NaN derivatives: the base level
-  const TextureParams& p = t.params;
+  const TextureParams& p = sp;
   const int dims = dims_of(target);
-  const int base = p.base_level;
+  const int base = t.params.base_level;
   const int q = t.max_level_used;
   int face = 0;
   float ref = r;  // depth comparison reference (R coordinate)
@@ -215,44 +216,44 @@ Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float
                 : 0.0f;
   Vec4 out;
   if (lambda <= c) {
-    out = sample_level(t, face, base, p.mag_filter, s, tc, r, dims, compare, ref);
+    out = sample_level(t, sp, face, base, p.mag_filter, s, tc, r, dims, compare, ref);
   } else {
     switch (p.min_filter) {
       case GL_NEAREST:
-      case GL_LINEAR: out = sample_level(t, face, base, p.min_filter, s, tc, r, dims, compare, ref); break;
+      case GL_LINEAR: out = sample_level(t, sp, face, base, p.min_filter, s, tc, r, dims, compare, ref); break;
       case GL_NEAREST_MIPMAP_NEAREST:
       case GL_LINEAR_MIPMAP_NEAREST: {
         int lvl = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
         lvl = std::min(lvl, q);
-        out = sample_level(t, face, lvl, p.min_filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR, s, tc, r,
-                           dims, compare, ref);
+        out = sample_level(t, sp, face, lvl, p.min_filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR, s, tc,
+                           r, dims, compare, ref);
         break;
       }
       default: {  // *_MIPMAP_LINEAR
         GLenum f = p.min_filter == GL_NEAREST_MIPMAP_LINEAR ? GL_NEAREST : GL_LINEAR;
         if (base + lambda >= float(q)) {
-          out = sample_level(t, face, q, f, s, tc, r, dims, compare, ref);
+          out = sample_level(t, sp, face, q, f, s, tc, r, dims, compare, ref);
         } else {
           int d1 = base + int(std::floor(lambda));
           float frac = lambda - std::floor(lambda);
-          Vec4 t1 = sample_level(t, face, d1, f, s, tc, r, dims, compare, ref);
-          Vec4 t2 = sample_level(t, face, d1 + 1, f, s, tc, r, dims, compare, ref);
+          Vec4 t1 = sample_level(t, sp, face, d1, f, s, tc, r, dims, compare, ref);
+          Vec4 t2 = sample_level(t, sp, face, d1 + 1, f, s, tc, r, dims, compare, ref);
           for (int k = 0; k < 4; ++k) out[k] = (1.0f - frac) * t1[k] + frac * t2[k];
         }
         break;
       }
     }
   }
-  if (depth) out = depth_to_env(p.depth_mode, out);
-  if (p.swizzled()) out = apply_swizzle(p, out);
+  if (depth) out = depth_to_env(t.params.depth_mode, out);
+  if (t.params.swizzled()) out = apply_swizzle(t.params, out);
   return out;
 }
 
 // ---- rasterizer hooks ---------------------------------------------------------
 
-bool texture_needs_lod(const TextureObject& t) {
-  const GLenum mn = t.params.min_filter;
-  return !((mn == GL_NEAREST || mn == GL_LINEAR) && mn == t.params.mag_filter);
+bool texture_needs_lod(const TextureParams& sp) {
+  const GLenum mn = sp.min_filter;
+  return !((mn == GL_NEAREST || mn == GL_LINEAR) && mn == sp.mag_filter);
 }
 
 void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, double l2, unsigned unit_mask,

@@ -25,22 +25,40 @@ namespace sgl {
 // GL_DEPTH_TEXTURE_MODE (LUMINANCE, INTENSITY or ALPHA).
 GLenum texture_env_base_format(const TextureObject& t);
 
+// The sampling state `sp` is the texture's own params, or a bound sampler
+// object's (ARB_sampler_objects): filters, wraps, border colour, LOD range
+// and bias, compare mode and function come from sp; base/max level,
+// depth texture mode and swizzle always from t.params. The overloads
+// without sp read t.params.
+
 // lambda of 3.8.8, bias = env bias (texture bias added inside), clamped
 // to [MIN_LOD, MAX_LOD]. deriv = d(s,t,r)/dx then d(s,t,r)/dy.
-float texture_lod(const TextureObject& t, int target, const float deriv[6], float env_bias);
+float texture_lod(const TextureObject& t, const TextureParams& sp, int target, const float deriv[6], float env_bias);
+inline float texture_lod(const TextureObject& t, int target, const float deriv[6], float env_bias) {
+  return texture_lod(t, t.params, target, deriv, env_bias);
+}
 
 // RGBA of the texture at (s, t, r) (already divided by q) for lambda.
 // Components the base format lacks follow table 3.15 (L -> (L, L, L, 1) ...),
 // then the texture's swizzle (EXT_texture_swizzle) applies.
-Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float r, float lambda);
+Vec4 sample_texture(const TextureObject& t, const TextureParams& sp, int target, float s, float tc, float r,
+                    float lambda);
+inline Vec4 sample_texture(const TextureObject& t, int target, float s, float tc, float r, float lambda) {
+  return sample_texture(t, t.params, target, s, tc, r, lambda);
+}
 
 // Filters at one level (exposed for tests). filter = GL_NEAREST or GL_LINEAR.
-Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, float s, float tc, float r, int dims,
-                  bool compare, float ref);
+Vec4 sample_level(const TextureObject& t, const TextureParams& sp, int face, int level, GLenum filter, float s,
+                  float tc, float r, int dims, bool compare, float ref);
+inline Vec4 sample_level(const TextureObject& t, int face, int level, GLenum filter, float s, float tc, float r,
+                         int dims, bool compare, float ref) {
+  return sample_level(t, t.params, face, level, filter, s, tc, r, dims, compare, ref);
+}
 
 // The texel a fetch outside an image of base format base reads: the border
 // colour, expanded as the format's texels are (table 3.15).
-Vec4 texture_border_texel(const TextureObject& t, GLenum base);
+Vec4 texture_border_texel(const TextureParams& sp, GLenum base);
+inline Vec4 texture_border_texel(const TextureObject& t, GLenum base) { return texture_border_texel(t.params, base); }
 
 // Cube map: face (0..5 = +X..-Z) and 2D coordinates in [0, 1] (table 3.19).
 void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* t);
@@ -140,7 +158,8 @@ void interpolate_triangle_extras(const TriangleSetup& s, double l0, double l1, d
                                  unsigned lod_mask, Fragment* f);
 // Whether sampling depends on the level of detail: false when the minifying
 // filter is GL_NEAREST or GL_LINEAR and equals the magnifying filter.
-bool texture_needs_lod(const TextureObject& t);
+bool texture_needs_lod(const TextureParams& sp);
+inline bool texture_needs_lod(const TextureObject& t) { return texture_needs_lod(t.params); }
 // Lines: the coordinates and derivatives along the line of the units in
 // unit_mask, and the fog coordinate.
 void interpolate_line_extras(const RasterVertex& a, const RasterVertex& b, double t, double dt, bool xmajor,

@@ -122,8 +122,23 @@ struct TextureObject {
   TextureImage image[6][kMaxTextureLevels];  // [face][level]; faces > 0 for cube maps only
   // completeness cache (texture_object.cpp), recomputed when dirty
   bool dirty = true;
-  bool complete = false;
-  int max_level_used = 0;  // q of GL 1.5 section 3.8.10
+  bool complete = false;          // complete under its own minifying filter
+  bool base_complete = false;     // the base level (and cube faces) as a non-mipmapped filter needs
+  bool mipmaps_complete = false;  // and levels base..q as a mipmapped filter needs
+  int max_level_used = 0;         // q of GL 1.5 section 3.8.10
+  // ARB_texture_storage: glTexStorage* made levels 0..immutable_levels-1;
+  // glTexImage* are then GL_INVALID_OPERATION and q stays below that count
+  bool immutable = false;
+  int immutable_levels = 0;
+};
+
+// ARB_sampler_objects: a sampler's state is the sampling part of
+// TextureParams (filters, wraps, border colour, LOD range and bias,
+// anisotropy, compare mode and function); the rest of params is unused.
+// While one is bound to a unit its state replaces the texture's there.
+struct SamplerObject {
+  GLuint name = 0;
+  TextureParams params;
 };
 
 struct TextureTable {
