@@ -235,6 +235,63 @@ TEST(SamplerObjects, BoundSamplersReplaceTheTextureSamplingStateAsMesa) {
   EXPECT_EQ(ours.answers, theirs.answers) << differences(ours.answers, theirs.answers);
 }
 
+// Triangles wait in the queue for worker threads: a sampler's parameters
+// changed, the sampler rebound or deleted after a draw must not reach that
+// draw (each lookup reads the parameters bound when it was drawn).
+TEST(SamplerObjects, SamplerChangesAfterADrawDoNotReachIt) {
+  constexpr int kS = 256;
+  std::vector<GLint> unused;
+  Image img = render(soft_backend(), kS, kS, [&](const GLApi& gl, int w, int h) {
+    setup_2d(gl, w, h);
+    GLuint tex = 0;
+    gl.glGenTextures(1, &tex);
+    gl.glBindTexture(GL_TEXTURE_2D, tex);
+    const GLubyte red[4] = {255, 0, 0, 255};
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, red);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    gl.glEnable(GL_TEXTURE_2D);
+    GLuint smp[2];
+    gl.glGenSamplers(2, smp);
+    const GLfloat green[4] = {0, 1, 0, 1}, blue[4] = {0, 0, 1, 1};
+    for (int i = 0; i < 2; ++i) {
+      gl.glSamplerParameteri(smp[i], GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+      gl.glSamplerParameteri(smp[i], GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl.glSamplerParameteri(smp[i], GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      gl.glSamplerParameterfv(smp[i], GL_TEXTURE_BORDER_COLOR, i == 0 ? green : blue);
+    }
+    // s = 2: the border colour of each quad's sampler
+    auto strip = [&](float y0, float y1) {
+      gl.glBegin(GL_QUADS);
+      gl.glTexCoord2f(2, 0.5f);
+      gl.glVertex2f(0, y0);
+      gl.glVertex2f(float(w), y0);
+      gl.glVertex2f(float(w), y1);
+      gl.glVertex2f(0, y1);
+      gl.glEnd();
+    };
+    gl.glBindSampler(0, smp[0]);
+    strip(0, 64);  // green
+    gl.glSamplerParameterfv(smp[0], GL_TEXTURE_BORDER_COLOR, blue);
+    strip(64, 128);  // blue
+    gl.glBindSampler(0, smp[1]);
+    gl.glSamplerParameteri(smp[0], GL_TEXTURE_WRAP_S, GL_REPEAT);
+    strip(128, 192);  // blue (smp[1])
+    gl.glDeleteSamplers(1, &smp[1]);
+    strip(192, 256);  // red: the texture's own REPEAT
+    gl.glDeleteSamplers(1, &smp[0]);
+    gl.glDeleteTextures(1, &tex);
+    unused.push_back(GLint(gl.glGetError()));
+  });
+  for (int x : {0, 100, 255}) {
+    EXPECT_EQ(rgb(pixel(img, x, 30)), std::vector<int>({0, 255, 0})) << x;
+    EXPECT_EQ(rgb(pixel(img, x, 100)), std::vector<int>({0, 0, 255})) << x;
+    EXPECT_EQ(rgb(pixel(img, x, 160)), std::vector<int>({0, 0, 255})) << x;
+    EXPECT_EQ(rgb(pixel(img, x, 230)), std::vector<int>({255, 0, 0})) << x;
+  }
+  EXPECT_EQ(unused, std::vector<GLint>({GL_NO_ERROR}));
+}
+
 // Parameters (initial, set, read back in every form), names, bindings per
 // unit, and glPushAttrib/glPopAttrib(GL_TEXTURE_BIT) over a binding.
 void sampler_queries(const GLApi& gl, int, int, std::vector<GLint>* a) {

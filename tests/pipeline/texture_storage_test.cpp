@@ -258,6 +258,8 @@ void storage_queries(const GLApi& gl, int, int, std::vector<GLint>* a) {
   gl.glTexStorage2D(GL_PROXY_TEXTURE_2D, 2, GL_RGBA8, 32, 16);
   a->push_back(GLint(gl.glGetError()));
   for (int l = 0; l < 3; ++l) level(GL_PROXY_TEXTURE_2D, l, GL_TEXTURE_WIDTH);
+  param(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_IMMUTABLE_LEVELS);
+  param(GL_TEXTURE_3D, GL_TEXTURE_IMMUTABLE_LEVELS);
   gl.glDeleteTextures(4, tex);
   a->push_back(GLint(gl.glGetError()));
 }
