@@ -370,20 +370,21 @@ void bind_framebuffer(Context* ctx, GLenum target, GLuint name) {
     auto& slot = p.framebuffers[name];
     if (!slot) slot = std::make_unique<FramebufferObject>();
   }
-  if (draw && p.framebuffer_binding != name) {
-    FramebufferObject* old = find_fbo(ctx, p.framebuffer_binding);
-    (old ? old->draw_buffer : p.window_draw_buffer) = ctx->color.draw_buffer;
+  // the bound framebuffer's buffer (draw or read) is the context's; the
+  // others keep theirs, the window's in window_slot
+  auto rebind = [&](GLuint* binding, GLenum FramebufferObject::*buffer, GLenum* current, GLenum* window_slot) {
+    if (*binding == name) return;
+    FramebufferObject* old = find_fbo(ctx, *binding);
+    (old ? old->*buffer : *window_slot) = *current;
     FramebufferObject* now = find_fbo(ctx, name);
-    ctx->color.draw_buffer = now ? now->draw_buffer : p.window_draw_buffer;
-    p.framebuffer_binding = name;
-  }
-  if (read && p.read_framebuffer_binding != name) {
-    FramebufferObject* old = find_fbo(ctx, p.read_framebuffer_binding);
-    (old ? old->read_buffer : p.window_read_buffer) = ctx->pixel_mode.read_buffer;
-    FramebufferObject* now = find_fbo(ctx, name);
-    ctx->pixel_mode.read_buffer = now ? now->read_buffer : p.window_read_buffer;
-    p.read_framebuffer_binding = name;
-  }
+    *current = now ? now->*buffer : *window_slot;
+    *binding = name;
+  };
+  if (draw)
+    rebind(&p.framebuffer_binding, &FramebufferObject::draw_buffer, &ctx->color.draw_buffer, &p.window_draw_buffer);
+  if (read)
+    rebind(&p.read_framebuffer_binding, &FramebufferObject::read_buffer, &ctx->pixel_mode.read_buffer,
+           &p.window_read_buffer);
   install_draw(ctx);
 }
 

@@ -11,17 +11,24 @@ namespace sgl {
 
 // GL_POINT_SMOOTH: a disc of diameter size (unrounded); coverage from a 4x4
 // grid of samples per pixel multiplies the fragment's alpha.
-static void rasterize_point_smooth(Context* ctx, const FragmentState& fs, const RasterVertex& v, float size,
-                                   double z_offset) {
-  const double r = std::max(1.0f, size) * 0.5;
-  int rx0, ry0, rx1, ry1;
-  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+// A point's fragment before its position: the vertex's attributes, its
+// depth with the polygon offset.
+static Fragment point_fragment(const RasterVertex& v, double z_offset) {
   Fragment f;
   f.z = v.z + z_offset;
   f.color = v.color;
   f.secondary = v.secondary;
   for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = v.texcoord[u];
   f.fogcoord = v.fogcoord;
+  return f;
+}
+
+static void rasterize_point_smooth(Context* ctx, const FragmentState& fs, const RasterVertex& v, float size,
+                                   double z_offset) {
+  const double r = std::max(1.0f, size) * 0.5;
+  int rx0, ry0, rx1, ry1;
+  drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  Fragment f = point_fragment(v, z_offset);
   const int x0 = std::max<int>(rx0, int(std::floor(v.x - r))), x1 = std::min<int>(rx1, int(std::ceil(v.x + r)) + 1);
   const int y0 = std::max<int>(ry0, int(std::floor(v.y - r))), y1 = std::min<int>(ry1, int(std::ceil(v.y + r)) + 1);
   for (int y = y0; y < y1; ++y)
@@ -56,12 +63,7 @@ static void rasterize_point_sprite(Context* ctx, const FragmentState& fs, const 
   const long x1 = std::min<long>(rx1, long(std::ceil(v.x + half - 0.5)));
   const long y0 = std::max<long>(ry0, long(std::ceil(v.y - half - 0.5)));
   const long y1 = std::min<long>(ry1, long(std::ceil(v.y + half - 0.5)));
-  Fragment f;
-  f.z = v.z + z_offset;
-  f.color = v.color;
-  f.secondary = v.secondary;
-  for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = v.texcoord[u];
-  f.fogcoord = v.fogcoord;
+  Fragment f = point_fragment(v, z_offset);
   const float inv = 1.0f / size;
   const float t_sign = P.sprite_origin == GL_LOWER_LEFT ? 1.0f : -1.0f;
   unsigned replace = 0;  // the units whose coordinates are replaced
@@ -110,12 +112,7 @@ void rasterize_point(Context* ctx, const FragmentState& fs, const RasterVertex& 
   }
   int rx0, ry0, rx1, ry1;
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
-  Fragment f;
-  f.z = v.z + z_offset;
-  f.color = v.color;
-  f.secondary = v.secondary;
-  for (int u = 0; u < kMaxTextureUnits; ++u) f.texcoord[u] = v.texcoord[u];
-  f.fogcoord = v.fogcoord;
+  Fragment f = point_fragment(v, z_offset);
   for (long y = std::max<long>(y0, ry0); y < std::min<long>(y0 + s, ry1); ++y)
     for (long x = std::max<long>(x0, rx0); x < std::min<long>(x0 + s, rx1); ++x) {
       f.x = static_cast<int>(x);
