@@ -12,5 +12,6 @@ foreach(case opens call_pixels state side_by_side escaping token out_of_range sc
             --gltape $<TARGET_FILE:gltape> --traces ${PROJECT_SOURCE_DIR}/traces
             --make-trace $<TARGET_FILE:view_make_trace> --work ${CMAKE_CURRENT_BINARY_DIR}/work
             --screenshot ${PROJECT_SOURCE_DIR}/docs/screenshots/view.png)
-  set_tests_properties(view.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS "viewer")
+  # one at a time: each runs a viewer and a headless Chromium
+  set_tests_properties(view.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS "viewer" RESOURCE_LOCK viewer)
 endforeach()

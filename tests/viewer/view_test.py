@@ -195,8 +195,10 @@ class Browser:
     def open(self, url):
         self.call("Page.enable")
         self.call("Page.navigate", url=url)
+        # the first pass replays the trace on every side (two backends for a
+        # side-by-side view): slow in a sanitizer build on a loaded machine
         self.wait("document.body && document.body.dataset.phase === 'ready' && document.body.dataset.loaded === 'yes'",
-                  "the page to be ready")
+                  "the page to be ready", timeout=150)
 
     def click(self, selector):
         """A real mouse click at the centre of the element (scrolled into view)."""
