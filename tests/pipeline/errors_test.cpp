@@ -117,7 +117,7 @@ TEST_F(Errors, ReferencePageCases) {
       {"IndexPointer type BYTE", GL_INVALID_ENUM, [&] { glIndexPointer(GL_BYTE, 0, f4); }},
       {"EnableClientState bad", GL_INVALID_ENUM, [] { glEnableClientState(GL_LIGHTING); }},
       {"ClientActiveTexture bad", GL_INVALID_ENUM, [] { glClientActiveTexture(GL_TEXTURE0 + 8); }},
-      {"ActiveTexture bad", GL_INVALID_ENUM, [] { glActiveTexture(GL_TEXTURE0 + 8); }},
+      {"ActiveTexture bad", GL_INVALID_ENUM, [] { glActiveTexture(GL_TEXTURE0 + 192); }},
       {"MultiTexCoord bad target", GL_INVALID_ENUM, [] { glMultiTexCoord2f(GL_TEXTURE0 + 8, 0, 0); }},
       {"DrawArrays bad mode", GL_INVALID_ENUM, [] { glDrawArrays(GL_POLYGON + 1, 0, 3); }},
       {"DrawArrays negative count", GL_INVALID_VALUE, [] { glDrawArrays(GL_TRIANGLES, 0, -1); }},

@@ -339,8 +339,7 @@ TEST(TextureUnits, RasterPositionAndAttributeStackOfEveryUnitMatchMesa) {
 }
 
 // Past the last unit: glActiveTexture beyond max(GL_MAX_TEXTURE_COORDS,
-// GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS) (soft: 8; Mesa, with 32 image units
-// per stage, takes more), glClientActiveTexture beyond GL_MAX_TEXTURE_COORDS
+// GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS) (192 on both), glClientActiveTexture beyond GL_MAX_TEXTURE_COORDS
 // and a GL_COMBINE source beyond GL_MAX_TEXTURE_UNITS are GL_INVALID_ENUM,
 // and leave the state as it was.
 TEST(TextureUnits, UnitsPastTheLastAreInvalidEnums) {
@@ -383,6 +382,123 @@ TEST(TextureUnits, UnitsPastTheLastAreInvalidEnums) {
     b->make_current(nullptr, nullptr, 0, 0, 0);
     b->destroy(ctx);
   }
+}
+
+// The image units beyond the eight fixed-function ones (what piglit's
+// texunits walks): glActiveTexture selects them, textures bind and keep their
+// parameters there, and a GLSL sampler reads them; the state of a texture
+// coordinate set or a fixed-function unit (matrix, texgen, environment,
+// enables, current and raster coordinates) is GL_INVALID_OPERATION there
+// (GL 2.1 2.11.2, 3.8.13, 6.1.2). Every answer and error as Mesa's.
+std::vector<GLfloat> image_unit_answers(Backend& b, Image* img) {
+  std::vector<uint8_t> buf(size_t(kW) * kH * 4, 0);
+  OSMesaContext ctx = b.create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
+  std::vector<GLfloat> out;
+  if (!ctx || !b.make_current(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH)) return out;
+  const GLApi& gl = b.gl;
+  GLint combined = 0;
+  gl.glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &combined);
+  out.push_back(GLfloat(combined));
+  std::vector<GLuint> names(size_t(std::max(combined, 0)));
+  gl.glGenTextures(combined, names.data());
+  // a texture on every unit, each with its own border colour
+  for (int u = 0; u < combined; ++u) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    gl.glBindTexture(GL_TEXTURE_2D, names[size_t(u)]);
+    const GLfloat border[4] = {float(u) / 256, 0.5f, 0.25f, 1};
+    gl.glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  }
+  out.push_back(GLfloat(gl.glGetError()));
+  for (int u : {0, 7, 8, 100, combined - 1}) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    GLint v = -1;
+    gl.glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+    out.push_back(v == GLint(names[size_t(u)]) ? 1.0f : 0.0f);
+    GLfloat border[4] = {};
+    gl.glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    out.push_back(border[0] * 256);
+  }
+  out.push_back(GLfloat(gl.glGetError()));
+  // the coordinate set's and the fixed-function unit's state on unit 8
+  gl.glActiveTexture(GL_TEXTURE8);
+  GLfloat f[16];
+  GLint iv[4];
+  auto error_of = [&](auto&& call) {
+    call();
+    out.push_back(GLfloat(gl.glGetError()));
+  };
+  error_of([&] { gl.glGetFloatv(GL_TEXTURE_MATRIX, f); });
+  error_of([&] { gl.glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS, f); });
+  error_of([&] { gl.glGetFloatv(GL_CURRENT_TEXTURE_COORDS, f); });
+  error_of([&] { gl.glGetIntegerv(GL_TEXTURE_STACK_DEPTH, iv); });
+  error_of([&] { gl.glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); });
+  error_of([&] { gl.glGetTexGeniv(GL_S, GL_TEXTURE_GEN_MODE, iv); });
+  gl.glMatrixMode(GL_TEXTURE);
+  error_of([&] { gl.glLoadIdentity(); });
+  error_of([&] { gl.glPushMatrix(); });
+  gl.glMatrixMode(GL_MODELVIEW);
+  // a GLSL sampler on unit 100 reads unit 100's texture (red), not unit 0's (green)
+  const GLubyte red[4] = {255, 0, 0, 255}, green[4] = {0, 255, 0, 255};
+  for (int u : {0, 100}) {
+    gl.glActiveTexture(GL_TEXTURE0 + u);
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, u ? red : green);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  }
+  gl.glActiveTexture(GL_TEXTURE0);
+  const char* fs_src =
+      "uniform sampler2D tex;\n"
+      "void main() { gl_FragColor = texture2D(tex, vec2(0.5)); }\n";
+  GLuint sh = gl.glCreateShader(GL_FRAGMENT_SHADER);
+  gl.glShaderSource(sh, 1, &fs_src, nullptr);
+  gl.glCompileShader(sh);
+  GLuint prog = gl.glCreateProgram();
+  gl.glAttachShader(prog, sh);
+  gl.glLinkProgram(prog);
+  gl.glUseProgram(prog);
+  gl.glUniform1i(gl.glGetUniformLocation(prog, "tex"), 100);
+  out.push_back(GLfloat(gl.glGetError()));
+  gl.glViewport(0, 0, kW, kH);
+  gl.glRectf(-1, -1, 1, 1);
+  gl.glUseProgram(0);
+  gl.glDeleteProgram(prog);
+  gl.glDeleteShader(sh);
+  gl.glDeleteTextures(combined, names.data());
+  out.push_back(GLfloat(gl.glGetError()));
+  gl.glFinish();
+  img->w = kW;
+  img->h = kH;
+  img->rgba = buf;
+  b.make_current(nullptr, nullptr, 0, 0, 0);
+  b.destroy(ctx);
+  return out;
+}
+
+TEST(TextureUnits, ImageUnitsBeyondTheFixedOnesMatchMesa) {
+  Image ours_img;
+  const std::vector<GLfloat> ours = image_unit_answers(soft_backend(), &ours_img);
+  ASSERT_EQ(ours.size(), size_t(23));
+  EXPECT_EQ(ours[0], 192);
+  EXPECT_EQ(ours[1], GL_NO_ERROR);
+  const std::vector<GLfloat> units = {ours.begin() + 2, ours.begin() + 12};
+  EXPECT_EQ(units, (std::vector<GLfloat>{1, 0, 1, 7, 1, 8, 1, 100, 1, 191}));
+  EXPECT_EQ(ours[12], GL_NO_ERROR);
+  for (size_t k = 13; k < 21; ++k) EXPECT_EQ(ours[k], GL_INVALID_OPERATION) << "answer " << k;
+  EXPECT_EQ(ours[21], GL_NO_ERROR);
+  EXPECT_EQ(ours[22], GL_NO_ERROR);
+  const uint8_t* p = &ours_img.rgba[(size_t(kH / 2) * kW + kW / 2) * 4];
+  EXPECT_EQ(int(p[0]), 255);
+  EXPECT_EQ(int(p[1]), 0);
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  Image theirs_img;
+  std::vector<GLfloat> theirs = image_unit_answers(*mesa, &theirs_img);
+  // Mesa 22.3 lets matrix commands work on a texture matrix of unit 8 (its
+  // arrays have 32); the spec's GL_INVALID_OPERATION is kept (2.11.2)
+  ASSERT_EQ(theirs.size(), ours.size());
+  theirs[19] = theirs[20] = GL_INVALID_OPERATION;
+  EXPECT_EQ(ours, theirs);
+  EXPECT_EQ(compare_color(ours_img, theirs_img).mismatches, 0);
 }
 
 }  // namespace

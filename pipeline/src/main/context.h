@@ -21,7 +21,14 @@ namespace sgl {
 
 constexpr int kMaxLights = 8;
 constexpr int kMaxClipPlanes = 6;
-constexpr int kMaxTextureUnits = 8;  // as Mesa's; fragments carry texcoords for all of them
+// Fixed-function texture units (environments, enables) and texture coordinate
+// sets: GL_MAX_TEXTURE_UNITS and GL_MAX_TEXTURE_COORDS, as Mesa's; fragments
+// carry texcoords for all of them.
+constexpr int kMaxTextureUnits = 8;
+// Texture image units (GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS): what glActiveTexture
+// selects for texture and sampler bindings (GL 2.1 3.8.12). As Mesa's
+// llvmpipe, so a trace that binds textures on every unit Mesa offered replays.
+constexpr int kMaxTextureImageUnits = 192;
 constexpr int kModelviewStackDepth = 32;
 constexpr int kProjectionStackDepth = 4;
 constexpr int kTextureStackDepth = 4;
@@ -233,14 +240,14 @@ struct TextureUnitState {  // GL_TEXTURE_BIT / GL_ENABLE_BIT per unit
   bool enabled_1d = false, enabled_2d = false, enabled_3d = false, enabled_cube = false;
   bool enabled_rect = false;  // ARB_texture_rectangle
   bool gen_s = false, gen_t = false, gen_r = false, gen_q = false;
-  GLuint binding[kTexTargetCount] = {};  // bound object names (0: default)
   TexEnvState env;
   TexGenState gen;
 };
 
 struct TextureState {
-  GLuint active = 0;
-  TextureUnitState unit[kMaxTextureUnits];
+  GLuint active = 0;                        // glActiveTexture: an image unit, < kMaxTextureImageUnits
+  TextureUnitState unit[kMaxTextureUnits];  // the fixed-function units
+  GLuint binding[kMaxTextureImageUnits][kTexTargetCount] = {};  // bound object names per image unit (0: default)
 };
 
 // ---- client state ----------------------------------------------------------
@@ -377,7 +384,7 @@ struct Context {
   std::map<GLuint, std::unique_ptr<SamplerObject>> samplers;  // sampler objects (sampler_object.cpp)
   // the sampler bound to each unit (0: none); in no attribute group (GL 3.3
   // table 6.23; Mesa's glPopAttrib(GL_TEXTURE_BIT) leaves them too)
-  GLuint sampler_binding[kMaxTextureUnits] = {};
+  GLuint sampler_binding[kMaxTextureImageUnits] = {};
   ListState lists;  // display lists (display_list.cpp)
   RenderModeState render_mode;
   EvaluatorState eval;
@@ -445,8 +452,14 @@ struct Context {
   void* owner = nullptr;  // the OSMesa context wrapping this one
   // Pixel history (raster/pixel_watch.h): null unless a pixel is watched.
   std::unique_ptr<PixelWatch> pixel_watch;
-  MatrixStack& current_stack();
+  MatrixStack* current_stack();  // null: GL_TEXTURE on an image unit with no texture matrix
 };
+
+// Whether the active texture unit (an image unit) is also a fixed-function
+// unit with texture coordinates, a matrix, texgen, an environment and
+// enables: GL 2.1 makes that state of the units beyond them
+// GL_INVALID_OPERATION (2.11.2, 3.8.13, 6.1.2).
+inline bool active_unit_has_coordinates(const Context* ctx) { return ctx->texture.active < GLuint(kMaxTextureUnits); }
 
 // Current context of this thread (nullptr if none).
 Context* current_context();
@@ -463,6 +476,7 @@ void update_derived(Context* ctx);
 // state helpers shared across stages
 bool get_enable(Context* ctx, GLenum cap, bool* value);  // false: not a cap
 bool set_enable(Context* ctx, GLenum cap, bool value);   // false: not a cap
+bool is_texture_unit_cap(GLenum cap);                    // a per-unit enable (GL_TEXTURE_2D, GL_TEXTURE_GEN_S, ...)
 const std::vector<GLenum>& all_enable_caps();
 void init_context_state(Context* ctx);
 

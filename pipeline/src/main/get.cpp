@@ -52,7 +52,7 @@ void put_vec(Value* r, Kind k, const float* p, int n) {
 // Texture, fog, display lists, raster position, render mode, pixel
 // transfer, evaluators, buffer objects and framebuffer objects.
 bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
-  const TextureUnitState& tu = ctx->texture.unit[ctx->texture.active];
+  const GLuint* bound = ctx->texture.binding[ctx->texture.active];
   const RasterPos& rp = ctx->current.raster;
   const PixelTransferState& t = ctx->pixel_mode.transfer;
   const ClientState& cl = ctx->client;
@@ -62,12 +62,12 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
   }
   switch (pname) {
     // texture
-    case GL_TEXTURE_BINDING_1D: put(r, Kind::Int, {double(tu.binding[kTex1D])}); return true;
-    case GL_TEXTURE_BINDING_2D: put(r, Kind::Int, {double(tu.binding[kTex2D])}); return true;
+    case GL_TEXTURE_BINDING_1D: put(r, Kind::Int, {double(bound[kTex1D])}); return true;
+    case GL_TEXTURE_BINDING_2D: put(r, Kind::Int, {double(bound[kTex2D])}); return true;
     case GL_SAMPLER_BINDING: put(r, Kind::Int, {double(ctx->sampler_binding[ctx->texture.active])}); return true;
-    case GL_TEXTURE_BINDING_3D: put(r, Kind::Int, {double(tu.binding[kTex3D])}); return true;
-    case GL_TEXTURE_BINDING_CUBE_MAP: put(r, Kind::Int, {double(tu.binding[kTexCube])}); return true;
-    case GL_TEXTURE_BINDING_RECTANGLE_ARB: put(r, Kind::Int, {double(tu.binding[kTexRect])}); return true;
+    case GL_TEXTURE_BINDING_3D: put(r, Kind::Int, {double(bound[kTex3D])}); return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP: put(r, Kind::Int, {double(bound[kTexCube])}); return true;
+    case GL_TEXTURE_BINDING_RECTANGLE_ARB: put(r, Kind::Int, {double(bound[kTexRect])}); return true;
     case GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB: put(r, Kind::Int, {double(kMaxRectangleTextureSize)}); return true;
     case GL_MAX_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxTextureSize)}); return true;
     case GL_MAX_3D_TEXTURE_SIZE: put(r, Kind::Int, {double(kMax3DTextureSize)}); return true;
@@ -163,7 +163,7 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_CURRENT_PROGRAM: put(r, Kind::Int, {double(ctx->shaders ? ctx->shaders->current : 0)}); return true;
     case GL_MAX_VERTEX_ATTRIBS: put(r, Kind::Int, {double(glsl::kMaxVertexAttribs)}); return true;
     case GL_MAX_TEXTURE_IMAGE_UNITS: put(r, Kind::Int, {double(kMaxTextureUnits)}); return true;
-    case GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: put(r, Kind::Int, {double(kMaxTextureUnits)}); return true;
+    case GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: put(r, Kind::Int, {double(kMaxTextureImageUnits)}); return true;
     case GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS: put(r, Kind::Int, {0.0}); return true;
     case GL_MAX_TEXTURE_COORDS: put(r, Kind::Int, {double(kMaxTextureUnits)}); return true;
     case GL_MAX_VARYING_FLOATS: put(r, Kind::Int, {double(glsl::kMaxVaryingFloats)}); return true;
@@ -432,9 +432,23 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
   }
 }
 
+// The queries of a texture coordinate set's state: GL_INVALID_OPERATION while
+// the active unit is an image unit beyond the coordinate sets (GL 2.1 6.1.2).
+static bool is_coordinate_set_query(GLenum pname) {
+  switch (pname) {
+    case GL_CURRENT_TEXTURE_COORDS:
+    case GL_CURRENT_RASTER_TEXTURE_COORDS:
+    case GL_TEXTURE_MATRIX:
+    case GL_TRANSPOSE_TEXTURE_MATRIX:
+    case GL_TEXTURE_STACK_DEPTH: return true;
+    default: return is_texture_unit_cap(pname);
+  }
+}
+
 template <typename T>
 void get_as(GLenum pname, T* out) {
   SGL_OUTSIDE_BEGIN();
+  if (!active_unit_has_coordinates(ctx) && is_coordinate_set_query(pname)) SGL_ERROR(GL_INVALID_OPERATION, );
   Value v;
   if (!lookup(ctx, pname, &v)) SGL_ERROR(GL_INVALID_ENUM, );
   for (int i = 0; i < v.n; ++i) {

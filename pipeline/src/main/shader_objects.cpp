@@ -33,14 +33,25 @@ void refresh_program_flags(Context* ctx) {
 }
 
 void bind_samplers(Context* ctx, glsl::SamplerBinding* out) {
-  for (int u = 0; u < glsl::kMaxTextureCoords; ++u) {
-    out->lod_bias[u] = ctx->texture.unit[u].env.lod_bias;
-    const SamplerObject* smp = ctx->sampler_binding[u] ? bound_sampler(ctx, u) : nullptr;
-    for (int t = 0; t <= kTexCube; ++t) {  // GLSL samplers: no rectangle ones
-      TextureObject* obj = bound_texture(ctx, u, t);
-      const TextureParams& sp = smp ? smp->params : obj->params;
-      out->tex[u][t] = texture_complete_for(obj, sp) ? obj : nullptr;
-      out->params[u][t] = &sp;
+  *out = glsl::SamplerBinding::none();
+  const ProgramObject* p = active_program(ctx);
+  if (!p) return;
+  int slots = 0;
+  for (const glsl::UniformInfo& info : p->exe->uniforms) {
+    if (info.type.base != glsl::Base::kSampler) continue;
+    for (int e = 0; e < info.array; ++e) {
+      const int u = int(p->uniforms[size_t(info.offset + e)]);
+      if (u < 0 || u >= kMaxTextureImageUnits || out->slot_of(u) >= 0 || slots == glsl::kMaxTextureCoords) continue;
+      const int s = slots++;
+      out->unit[s] = u;
+      out->lod_bias[s] = u < kMaxTextureUnits ? ctx->texture.unit[u].env.lod_bias : 0.0f;
+      const SamplerObject* smp = ctx->sampler_binding[u] ? bound_sampler(ctx, u) : nullptr;
+      for (int t = 0; t <= kTexCube; ++t) {  // GLSL samplers: no rectangle ones
+        TextureObject* obj = bound_texture(ctx, u, t);
+        const TextureParams& sp = smp ? smp->params : obj->params;
+        out->tex[s][t] = texture_complete_for(obj, sp) ? obj : nullptr;
+        out->params[s][t] = &sp;
+      }
     }
   }
 }
@@ -386,7 +397,7 @@ void set_uniform(GLint loc, GLsizei count, int comps, UniformKind kind, const fl
   const int es = t.size();
   if (t.base == glsl::Base::kSampler)
     for (int i = 0; i < n; ++i)
-      if (iv[i] < 0 || iv[i] >= glsl::kMaxTextureCoords) SGL_ERROR(GL_INVALID_VALUE, );
+      if (iv[i] < 0 || iv[i] >= kMaxTextureImageUnits) SGL_ERROR(GL_INVALID_VALUE, );
   raster_flush(ctx);  // queued fragments read the block in place
   float* dst = p->uniforms.data() + u.offset + l.element * es;
   for (int i = 0; i < n; ++i) {

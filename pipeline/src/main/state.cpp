@@ -44,9 +44,11 @@ struct Capability {
   {                                                      \
     name, [](Context* c) -> bool* { return &c->member; } \
   }
-#define SGL_UNIT_CAP(name, member)                                                       \
-  {                                                                                      \
-    name, [](Context* c) -> bool* { return &c->texture.unit[c->texture.active].member; } \
+#define SGL_UNIT_CAP(name, member)                                                                  \
+  {                                                                                                 \
+    name, [](Context* c) -> bool* {                                                                 \
+      return active_unit_has_coordinates(c) ? &c->texture.unit[c->texture.active].member : nullptr; \
+    }                                                                                               \
   }
 static const Capability kCapabilities[] = {
     SGL_CAP(GL_ALPHA_TEST, color.alpha_test),
@@ -101,6 +103,21 @@ const std::vector<GLenum>& all_enable_caps() {
     return v;
   }();
   return caps;
+}
+
+bool is_texture_unit_cap(GLenum cap) {
+  switch (cap) {
+    case GL_TEXTURE_1D:
+    case GL_TEXTURE_2D:
+    case GL_TEXTURE_3D:
+    case GL_TEXTURE_CUBE_MAP:
+    case GL_TEXTURE_RECTANGLE_ARB:
+    case GL_TEXTURE_GEN_S:
+    case GL_TEXTURE_GEN_T:
+    case GL_TEXTURE_GEN_R:
+    case GL_TEXTURE_GEN_Q: return true;
+    default: return false;
+  }
 }
 
 // One accessor for every server-side capability: reads or writes it.
@@ -202,14 +219,16 @@ void glEnable(GLenum cap) {
   SGL_DLIST(glEnable(cap));
   SGL_OUTSIDE_BEGIN();
   if (set_enable(ctx, cap, true)) return;
-  if (client_array_cap(cap)) glEnableClientState(cap);
+  if (is_texture_unit_cap(cap)) set_error(ctx, GL_INVALID_OPERATION);  // an image unit beyond the fixed ones
+  else if (client_array_cap(cap)) glEnableClientState(cap);
   else set_error(ctx, GL_INVALID_ENUM);
 }
 void glDisable(GLenum cap) {
   SGL_DLIST(glDisable(cap));
   SGL_OUTSIDE_BEGIN();
   if (set_enable(ctx, cap, false)) return;
-  if (client_array_cap(cap)) glDisableClientState(cap);
+  if (is_texture_unit_cap(cap)) set_error(ctx, GL_INVALID_OPERATION);  // an image unit beyond the fixed ones
+  else if (client_array_cap(cap)) glDisableClientState(cap);
   else set_error(ctx, GL_INVALID_ENUM);
 }
 GLboolean glIsEnabled(GLenum cap) {
@@ -226,7 +245,7 @@ GLboolean glIsEnabled(GLenum cap) {
       case GL_FOG_COORD_ARRAY: return ctx->client.fogcoord.enabled;
       case GL_EDGE_FLAG_ARRAY: return ctx->client.edgeflag.enabled;
       case GL_TEXTURE_COORD_ARRAY: return ctx->client.texcoord[ctx->client.client_active].enabled;
-      default: set_error(ctx, GL_INVALID_ENUM); return GL_FALSE;
+      default: set_error(ctx, is_texture_unit_cap(cap) ? GL_INVALID_OPERATION : GL_INVALID_ENUM); return GL_FALSE;
     }
   }
   return v ? GL_TRUE : GL_FALSE;

@@ -296,20 +296,30 @@ std::unique_ptr<Executable> link_glsl(const std::vector<std::shared_ptr<Unit>>& 
 // (incomplete or none: the lookup returns (0, 0, 0, 1)).
 // Left unset when made (a FragmentState is made per primitive and only a
 // program's fills it): bind_samplers or none() give it its values.
+// The textures a program's samplers read, in slots: a program's samplers
+// name at most kMaxTextureCoords distinct image units (the fragment stage's
+// GL_MAX_TEXTURE_IMAGE_UNITS), of the context's kMaxTextureImageUnits.
 struct SamplerBinding {
-  const TextureObject* tex[kMaxTextureCoords][4];  // by unit, by target (kTex1D .. kTexCube order)
+  int unit[kMaxTextureCoords];                     // the image unit of each slot (-1: none)
+  const TextureObject* tex[kMaxTextureCoords][4];  // by slot, by target (kTex1D .. kTexCube order)
   // the sampling state of each: a sampler object's bound to the unit, else the texture's
   const TextureParams* params[kMaxTextureCoords][4];
   float lod_bias[kMaxTextureCoords];  // the unit's GL_TEXTURE_LOD_BIAS
   SamplerBinding() {}
   static SamplerBinding none() {
     SamplerBinding b;
+    for (int& u : b.unit) u = -1;
     for (auto& unit : b.tex)
       for (auto& t : unit) t = nullptr;
     for (auto& unit : b.params)
       for (auto& p : unit) p = nullptr;
     for (float& bias : b.lod_bias) bias = 0.0f;
     return b;
+  }
+  int slot_of(int image_unit) const {
+    for (int s = 0; s < kMaxTextureCoords; ++s)
+      if (unit[s] == image_unit) return s;
+    return -1;
   }
 };
 

@@ -303,20 +303,21 @@ void texture_lookup(const TextureFn& tf, const BuiltinArgs& a, Invocation* inv, 
       deriv[3 + i] = (*inv->dy)[k + size_t(i)] - mine[i];
     }
   }
-  int unit = int(a.v[0][0]);
-  if (unit < 0 || unit >= kMaxTextureCoords || !inv->samplers) return;
+  if (!inv->samplers) return;
+  const int slot = inv->samplers->slot_of(int(a.v[0][0]));  // the sampler's value: an image unit
+  if (slot < 0) return;
   int target = tf.sampler == GL_SAMPLER_1D || tf.sampler == GL_SAMPLER_1D_SHADOW   ? kTex1D
                : tf.sampler == GL_SAMPLER_2D || tf.sampler == GL_SAMPLER_2D_SHADOW ? kTex2D
                : tf.sampler == GL_SAMPLER_3D                                       ? kTex3D
                                                                                    : kTexCube;
-  const TextureObject* obj = inv->samplers->tex[unit][target];
+  const TextureObject* obj = inv->samplers->tex[slot][target];
   if (!obj) return;
-  const TextureParams& sp = *inv->samplers->params[unit][target];
+  const TextureParams& sp = *inv->samplers->params[slot][target];
   float lambda;
   if (tf.lod) {
     lambda = std::clamp(a.v[2][0], sp.min_lod, sp.max_lod);
   } else {
-    float bias = inv->samplers->lod_bias[unit] + (a.n == 3 ? a.v[2][0] : 0.0f);
+    float bias = inv->samplers->lod_bias[slot] + (a.n == 3 ? a.v[2][0] : 0.0f);
     lambda = texture_lod(*obj, sp, target, deriv, bias);
   }
   Vec4 v = sample_texture(*obj, sp, target, s, t, r, lambda);

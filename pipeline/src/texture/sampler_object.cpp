@@ -76,7 +76,7 @@ GLboolean glIsSampler(GLuint sampler) {
 
 void glBindSampler(GLuint unit, GLuint sampler) {
   SGL_GET_CTX();
-  if (unit >= GLuint(kMaxTextureUnits)) SGL_ERROR(GL_INVALID_VALUE, );
+  if (unit >= GLuint(kMaxTextureImageUnits)) SGL_ERROR(GL_INVALID_VALUE, );
   if (sampler != 0 && !find_sampler(ctx, sampler)) SGL_ERROR(GL_INVALID_OPERATION, );
   ctx->sampler_binding[unit] = sampler;
 }

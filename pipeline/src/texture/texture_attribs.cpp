@@ -17,10 +17,13 @@ static bool* unit_enable(TextureUnitState& u, int k) {
 
 void push_texture_attribs(Context* ctx, GLbitfield mask, TexturePushState* out) {
   if (mask & GL_TEXTURE_BIT)
-    for (int u = 0; u < kMaxTextureUnits; ++u)
+    for (int u = 0; u < kMaxTextureImageUnits; ++u)
       for (int t = 0; t < kTexTargetCount; ++t) {
+        const GLuint name = ctx->texture.binding[u][t];
+        // the default objects are one per target: saved once, with unit 0's
+        if (u > 0 && name == 0) continue;
         TextureObject* obj = bound_texture(ctx, u, t);
-        out->params.push_back({u, t, ctx->texture.unit[u].binding[t], obj->params});
+        out->params.push_back({u, t, name, obj->params});
       }
   if (mask & GL_ENABLE_BIT)
     for (int u = 0; u < kMaxTextureUnits; ++u)

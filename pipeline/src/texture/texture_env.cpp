@@ -165,6 +165,7 @@ int env_count(GLenum pname) { return pname == GL_TEXTURE_ENV_COLOR ? 4 : 1; }
 
 void tex_env(Context* ctx, GLenum target, GLenum pname, const float* fv, const GLint* iv) {
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (!active_unit_has_coordinates(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   TexEnvState& env = ctx->texture.unit[ctx->texture.active].env;
   const float f0 = fv ? fv[0] : float(iv[0]);
   const GLenum e = fv ? GLenum(GLint(fv[0])) : GLenum(iv[0]);
@@ -231,6 +232,7 @@ void tex_env(Context* ctx, GLenum target, GLenum pname, const float* fv, const G
 template <typename T>
 void get_tex_env(Context* ctx, GLenum target, GLenum pname, T* out) {
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (!active_unit_has_coordinates(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   const TexEnvState& env = ctx->texture.unit[ctx->texture.active].env;
   auto put = [&](double v) { out[0] = static_cast<T>(v); };
   if (target == GL_TEXTURE_FILTER_CONTROL) {

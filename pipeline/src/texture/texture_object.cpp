@@ -57,7 +57,7 @@ TextureObject* target_object(Context* ctx, GLenum target) {
 }
 
 TextureObject* bound_texture(Context* ctx, int unit, int t) {
-  GLuint name = ctx->texture.unit[unit].binding[t];
+  GLuint name = ctx->texture.binding[unit][t];
   if (name == 0) return &ctx->textures.defaults[t];
   auto it = ctx->textures.objects.find(name);
   return it == ctx->textures.objects.end() ? &ctx->textures.defaults[t] : it->second.get();
@@ -436,12 +436,12 @@ void glDeleteTextures(GLsizei n, const GLuint* names) {
     GLuint name = names[i];
     if (name == 0) continue;
     // deleting a bound texture rebinds 0 on every unit and target
-    for (auto& u : ctx->texture.unit)
-      for (GLuint& b : u.binding)
+    for (auto& u : ctx->texture.binding)
+      for (GLuint& b : u)
         if (b == name) b = 0;
     for (auto& rec : ctx->attrib_stack)
-      for (auto& u : rec.texture.unit)
-        for (GLuint& b : u.binding)
+      for (auto& u : rec.texture.binding)
+        for (GLuint& b : u)
           if (b == name) b = 0;
     ctx->textures.objects.erase(name);
   }
@@ -477,7 +477,7 @@ void glBindTexture(GLenum target, GLuint name) {
       SGL_ERROR(GL_INVALID_OPERATION, );
     }
   }
-  ctx->texture.unit[ctx->texture.active].binding[t] = name;
+  ctx->texture.binding[ctx->texture.active][t] = name;
 }
 
 void glPrioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* prio) {

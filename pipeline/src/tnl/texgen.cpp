@@ -68,6 +68,7 @@ int gen_count(GLenum pname) { return pname == GL_TEXTURE_GEN_MODE ? 1 : 4; }
 
 void tex_gen(Context* ctx, GLenum coord, GLenum pname, const double* p) {
   if (ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (!active_unit_has_coordinates(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (coord < GL_S || coord > GL_Q) SGL_ERROR(GL_INVALID_ENUM, );
   const int c = int(coord - GL_S);
   TexGenCoord& g = ctx->texture.unit[ctx->texture.active].gen.coord[c];
@@ -108,6 +109,7 @@ void tex_gen_v(GLenum coord, GLenum pname, const T* p) {
 template <typename T>
 void get_tex_gen(GLenum coord, GLenum pname, T* out) {
   SGL_OUTSIDE_BEGIN();
+  if (!active_unit_has_coordinates(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (coord < GL_S || coord > GL_Q) SGL_ERROR(GL_INVALID_ENUM, );
   const TexGenCoord& g = ctx->texture.unit[ctx->texture.active].gen.coord[coord - GL_S];
   switch (pname) {

@@ -12,11 +12,12 @@
 
 namespace sgl {
 
-MatrixStack& Context::current_stack() {
+MatrixStack* Context::current_stack() {
   switch (transform.matrix_mode) {
-    case GL_PROJECTION: return projection;
-    case GL_TEXTURE: return texture_matrix[texture.active];
-    default: return modelview;
+    case GL_PROJECTION: return &projection;
+    // an image unit beyond the coordinate sets has no texture matrix (GL 2.1 2.11.2)
+    case GL_TEXTURE: return texture.active < GLuint(kMaxTextureUnits) ? &texture_matrix[texture.active] : nullptr;
+    default: return &modelview;
   }
 }
 
@@ -118,11 +119,15 @@ void process_vertex(Context* ctx, Vertex* v, VertexUse use) {
 }
 
 static void load_top(Context* ctx, const Mat4& m) {
-  ctx->current_stack().top() = m;
+  MatrixStack* s = ctx->current_stack();
+  if (!s) SGL_ERROR(GL_INVALID_OPERATION, );
+  s->top() = m;
   ctx->derived_dirty = true;
 }
 static void mult_top(Context* ctx, const Mat4& m) {
-  Mat4& t = ctx->current_stack().top();
+  MatrixStack* s = ctx->current_stack();
+  if (!s) SGL_ERROR(GL_INVALID_OPERATION, );
+  Mat4& t = s->top();
   t = mat_mul(t, m);
   ctx->derived_dirty = true;
 }
@@ -195,16 +200,18 @@ void glMultTransposeMatrixd(const GLdouble* m) {
 void glPushMatrix(void) {
   SGL_DLIST(glPushMatrix());
   SGL_OUTSIDE_BEGIN();
-  MatrixStack& s = ctx->current_stack();
-  if (static_cast<int>(s.stack.size()) >= s.max_depth) SGL_ERROR(GL_STACK_OVERFLOW, );
-  s.stack.push_back(s.top());
+  MatrixStack* s = ctx->current_stack();
+  if (!s) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (static_cast<int>(s->stack.size()) >= s->max_depth) SGL_ERROR(GL_STACK_OVERFLOW, );
+  s->stack.push_back(s->top());
 }
 void glPopMatrix(void) {
   SGL_DLIST(glPopMatrix());
   SGL_OUTSIDE_BEGIN();
-  MatrixStack& s = ctx->current_stack();
-  if (s.stack.size() <= 1) SGL_ERROR(GL_STACK_UNDERFLOW, );
-  s.stack.pop_back();
+  MatrixStack* s = ctx->current_stack();
+  if (!s) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (s->stack.size() <= 1) SGL_ERROR(GL_STACK_UNDERFLOW, );
+  s->stack.pop_back();
   ctx->derived_dirty = true;
 }
 
@@ -284,7 +291,7 @@ void glGetClipPlane(GLenum plane, GLdouble* eq) {
 void glActiveTexture(GLenum unit) {
   SGL_DLIST(glActiveTexture(unit));
   SGL_OUTSIDE_BEGIN();
-  if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureUnits) SGL_ERROR(GL_INVALID_ENUM, );
+  if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureImageUnits) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->texture.active = unit - GL_TEXTURE0;
 }
 
