@@ -96,7 +96,34 @@ TextureImage* attached_image(Context* ctx, const FboAttachment& a) {
   TextureObject* t = find_texture(ctx, a.name);
   if (!t || a.level < 0 || a.level >= kMaxTextureLevels) return nullptr;
   TextureImage* img = &t->image[face_of(a.textarget)][a.level];
-  return img->defined() ? img : nullptr;
+  if (!img->defined()) return nullptr;
+  // a layer the image lacks: attachment incomplete (GL 3.0 4.4.4)
+  const int layers = a.textarget == GL_TEXTURE_1D_ARRAY   ? img->height
+                     : a.textarget == GL_TEXTURE_2D_ARRAY ? img->depth
+                     : a.textarget == GL_TEXTURE_3D       ? img->depth - 2 * img->border
+                                                          : 1;
+  const int layer = a.textarget == GL_TEXTURE_1D_ARRAY || a.textarget == GL_TEXTURE_2D_ARRAY ||
+                            a.textarget == GL_TEXTURE_3D
+                        ? a.zoffset
+                        : 0;
+  return layer >= 0 && layer < layers ? img : nullptr;
+}
+
+// The texel an attachment's pixel (x, y) is: the attached layer of a 3D or
+// 2D array texture (its zoffset), the attached row of a 1D array texture.
+float* attached_texel(TextureImage* img, const FboAttachment& a, int x, int y) {
+  const int b = img->border;
+  if (a.textarget == GL_TEXTURE_1D_ARRAY) return const_cast<float*>(img->texel(x + b, a.zoffset, 0));
+  if (a.textarget == GL_TEXTURE_2D_ARRAY) return const_cast<float*>(img->texel(x + b, y + b, a.zoffset));
+  if (a.textarget == GL_TEXTURE_3D) return const_cast<float*>(img->texel(x + b, y + b, a.zoffset + b));
+  return const_cast<float*>(img->texel(x + b, y + b, 0));
+}
+
+// The size of an attached texture image as a framebuffer sees it (one row of
+// a 1D array texture).
+void attached_size(const TextureImage* img, const FboAttachment& a, int* w, int* h) {
+  *w = img->width - 2 * img->border;
+  *h = a.textarget == GL_TEXTURE_1D_ARRAY ? 1 : img->height - 2 * img->border;
 }
 
 // Size and internal format of an attachment; false when nothing usable is attached.
@@ -112,8 +139,7 @@ bool attachment_info(Context* ctx, const FboAttachment& a, int* w, int* h, GLenu
   if (a.type == GL_TEXTURE) {
     TextureImage* img = attached_image(ctx, a);
     if (!img) return false;
-    *w = img->width - 2 * img->border;
-    *h = img->height - 2 * img->border;
+    attached_size(img, a, w, h);
     *fmt = img->internal_format;
     if (img->base_format == GL_DEPTH_COMPONENT) *fmt = depth_stencil_format(*fmt) ? *fmt : GL_DEPTH_COMPONENT;
     if (img->base_format == GL_RGB) *fmt = color_format(*fmt) ? *fmt : GL_RGB;
@@ -186,10 +212,10 @@ void install(Context* ctx, GLuint name, int ci) {
     color = rb->color.data();
     alpha = has_alpha_bits(rb->internal_format);
   } else if (w > 0 && c.type == GL_TEXTURE) {
-    const TextureImage* img = attached_image(ctx, c);
+    TextureImage* img = attached_image(ctx, c);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        const float* t = img->texel(x + img->border, y + img->border, 0);
+        const float* t = attached_texel(img, c, x, y);
         for (int k = 0; k < 4; ++k) color[(size_t(y) * w + x) * 4 + k] = float_to_u8(t[k]);
       }
   }
@@ -203,11 +229,11 @@ void install(Context* ctx, GLuint name, int ci) {
   if (w > 0 && f->depth.type == GL_RENDERBUFFER_EXT) {
     fb.depth = std::move(find_rb(ctx, f->depth.name)->depth);
   } else if (w > 0 && f->depth.type == GL_TEXTURE) {
-    const TextureImage* img = attached_image(ctx, f->depth);
+    TextureImage* img = attached_image(ctx, f->depth);
     fb.depth.resize(size_t(w) * h);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
-        fb.depth[size_t(y) * w + x] = depth_to_u24(img->texel(x + img->border, y + img->border, 0)[0]);
+        fb.depth[size_t(y) * w + x] = depth_to_u24(attached_texel(img, f->depth, x, y)[0]);
   }
   if (w > 0 && f->stencil.type == GL_RENDERBUFFER_EXT) {
     fb.stencil = std::move(find_rb(ctx, f->stencil.name)->stencil);
@@ -229,10 +255,12 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
   if (!t || !img) return;
   Framebuffer& fb = ctx->fb;
   // respecified (glTexImage) while attached: the installed copy no longer fits
-  if (img->width - 2 * img->border != fb.width || img->height - 2 * img->border != fb.height) return;
+  int iw = 0, ih = 0;
+  attached_size(img, a, &iw, &ih);
+  if (iw != fb.width || ih != fb.height) return;
   for (int y = 0; y < fb.height; ++y)
     for (int x = 0; x < fb.width; ++x) {
-      float* tx = const_cast<float*>(img->texel(x + img->border, y + img->border, 0));
+      float* tx = attached_texel(img, a, x, y);
       if (depth) {
         float z = float(double(fb.depth[size_t(y) * fb.width + x]) / kDepthMax);
         tx[0] = tx[1] = tx[2] = z;
@@ -339,7 +367,10 @@ void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarget, GLu
   if (texture != 0) {
     TextureObject* t = find_texture(ctx, texture);
     if (!t) SGL_ERROR(GL_INVALID_OPERATION, );
-    bool ok = dims == 1   ? textarget == GL_TEXTURE_1D
+    // dims 0: glFramebufferTextureLayer, of a 3D or array texture
+    bool ok = dims == 0   ? textarget == GL_TEXTURE_3D || textarget == GL_TEXTURE_1D_ARRAY ||
+                              textarget == GL_TEXTURE_2D_ARRAY
+              : dims == 1 ? textarget == GL_TEXTURE_1D
               : dims == 3 ? textarget == GL_TEXTURE_3D
                           : (textarget == GL_TEXTURE_2D || (textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X &&
                                                             textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z));
@@ -642,15 +673,20 @@ void glFramebufferTexture3D(GLenum target, GLenum attachment, GLenum textarget, 
   framebuffer_texture(target, attachment, textarget, texture, level, zoffset, 3);
 }
 
-// A layer of a 3D texture (soft has no array or cube-map-array textures).
+// A layer of a 3D texture or of a 1D or 2D array texture (soft has no
+// cube-map-array textures).
 void glFramebufferTextureLayer(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer) {
   SGL_GET_CTX();
+  GLenum textarget = GL_TEXTURE_3D;
   if (texture != 0) {
     TextureObject* t = find_texture(ctx, texture);
-    if (t && t->target != kTex3D && !ctx->in_begin) SGL_ERROR(GL_INVALID_OPERATION, );
+    if (t) textarget = t->target;
+    if (t && textarget != GL_TEXTURE_3D && textarget != GL_TEXTURE_1D_ARRAY && textarget != GL_TEXTURE_2D_ARRAY &&
+        !ctx->in_begin)
+      SGL_ERROR(GL_INVALID_OPERATION, );
     if (layer < 0 && !ctx->in_begin) SGL_ERROR(GL_INVALID_VALUE, );
   }
-  framebuffer_texture(target, attachment, GL_TEXTURE_3D, texture, level, layer, 3);
+  framebuffer_texture(target, attachment, textarget, texture, level, layer, 0);
 }
 
 void glFramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum rbtarget, GLuint rb) {
@@ -722,6 +758,8 @@ void glGenerateMipmap(GLenum target) {
     case GL_TEXTURE_2D: t = kTex2D; break;
     case GL_TEXTURE_3D: t = kTex3D; break;
     case GL_TEXTURE_CUBE_MAP: t = kTexCube; break;
+    case GL_TEXTURE_1D_ARRAY: t = kTex1DArray; break;
+    case GL_TEXTURE_2D_ARRAY: t = kTex2DArray; break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
   raster_flush(ctx);  // queued triangles may sample this texture

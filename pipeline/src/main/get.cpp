@@ -68,6 +68,9 @@ bool lookup_stage_state(Context* ctx, GLenum pname, Value* r) {
     case GL_TEXTURE_BINDING_3D: put(r, Kind::Int, {double(bound[kTex3D])}); return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: put(r, Kind::Int, {double(bound[kTexCube])}); return true;
     case GL_TEXTURE_BINDING_RECTANGLE_ARB: put(r, Kind::Int, {double(bound[kTexRect])}); return true;
+    case GL_TEXTURE_BINDING_1D_ARRAY: put(r, Kind::Int, {double(bound[kTex1DArray])}); return true;
+    case GL_TEXTURE_BINDING_2D_ARRAY: put(r, Kind::Int, {double(bound[kTex2DArray])}); return true;
+    case GL_MAX_ARRAY_TEXTURE_LAYERS: put(r, Kind::Int, {double(kMaxArrayTextureLayers)}); return true;
     case GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB: put(r, Kind::Int, {double(kMaxRectangleTextureSize)}); return true;
     case GL_MAX_TEXTURE_SIZE: put(r, Kind::Int, {double(kMaxTextureSize)}); return true;
     case GL_MAX_3D_TEXTURE_SIZE: put(r, Kind::Int, {double(kMax3DTextureSize)}); return true;

@@ -70,11 +70,16 @@ GLenum base_internal_format(GLenum f) {
   return fmt ? fmt->base : 0;
 }
 
-// The pixel path's format/type rules (pixel_pack.cpp), less the index formats
-// (no paletted or stencil textures) and so GL_BITMAP.
+// The pixel path's format/type rules (pixel_pack.cpp), less the colour index
+// format (no paletted textures) and so GL_BITMAP. GL_STENCIL_INDEX is a
+// texture format since GL 4.4 (ARB_texture_stencil8), valid only with a
+// stencil internal format, which soft has none of: GL_INVALID_OPERATION, as
+// in Mesa, rather than GL 2.1's GL_INVALID_ENUM.
 GLenum check_format_type(GLenum format, GLenum type) {
-  if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) return GL_INVALID_ENUM;
-  return validate_pixel_format_type(format, type);
+  if (format == GL_COLOR_INDEX) return GL_INVALID_ENUM;
+  const GLenum e = validate_pixel_format_type(format, type);
+  if (format == GL_STENCIL_INDEX && e == GL_NO_ERROR) return GL_INVALID_OPERATION;
+  return e;
 }
 
 void generate_mipmaps(TextureObject* t, int face) {
@@ -83,7 +88,7 @@ void generate_mipmaps(TextureObject* t, int face) {
   if (base >= kMaxTextureLevels - 1) return;
   update_completeness(t);
   t->dirty = true;
-  const int dims = t->target == GL_TEXTURE_1D ? 1 : (t->target == GL_TEXTURE_3D ? 3 : 2);
+  const int dims = spatial_dims(t->target);  // an array's layers are kept, not reduced
   const TextureImage& b = t->image[face][base];
   if (!b.defined()) return;
   int q = std::min(base + floor_log2(std::max({b.width - 2 * b.border, dims > 1 ? b.height - 2 * b.border : 1,
@@ -97,6 +102,8 @@ void generate_mipmaps(TextureObject* t, int face) {
     // are copied from the edge)
     int sw = src.width - 2 * src.border, sh = src.height - 2 * src.border, sd = src.depth - 2 * src.border;
     int w = std::max(1, sw / 2), h = dims > 1 ? std::max(1, sh / 2) : 1, d = dims > 2 ? std::max(1, sd / 2) : 1;
+    if (t->target == GL_TEXTURE_1D_ARRAY) h = src.height;
+    if (t->target == GL_TEXTURE_2D_ARRAY) d = src.depth;
     dst.border = 0;
     dst.width = w;
     dst.height = h;
@@ -165,9 +172,20 @@ bool valid_image_target(GLenum target, int dims) {
     case 2:
       return target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP ||
              (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) ||
-             is_rectangle_target(target);
-    default: return target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D;
+             is_rectangle_target(target) || target == GL_TEXTURE_1D_ARRAY || target == GL_PROXY_TEXTURE_1D_ARRAY;
+    default:
+      return target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY ||
+             target == GL_PROXY_TEXTURE_2D_ARRAY;
   }
+}
+
+// Whether size v of dimension k (0: width) of a dims-dimensional image of
+// target is valid with border, the largest size (without borders) max: an
+// array's layer dimension has no border and up to kMaxArrayTextureLayers.
+bool valid_image_size(GLenum target, int dims, int k, int v, int border, int max) {
+  if (k >= dims) return true;
+  if (k == spatial_dims(target)) return v >= 0 && v <= kMaxArrayTextureLayers;  // the layers
+  return valid_size(v, border, max);
 }
 
 // Shared body of glTexImage1D/2D/3D: level state, storage, mipmap generation.
@@ -190,18 +208,20 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   if (w < 0 || h < 0 || d < 0) SGL_ERROR(GL_INVALID_VALUE, );
   const bool proxy = is_proxy_target(target);
   // proxies: sizes beyond the limits are not errors but leave the level empty
-  int maxs = max_size_for(t) >> level;
-  bool size_ok = valid_size(w, border, std::max(maxs, 1)) && (dims < 2 || valid_size(h, border, std::max(maxs, 1))) &&
-                 (dims < 3 || valid_size(d, border, std::max(maxs, 1)));
-  if (!proxy && !(valid_size(w, border, max_size_for(t)) && (dims < 2 || valid_size(h, border, max_size_for(t))) &&
-                  (dims < 3 || valid_size(d, border, max_size_for(t)))))
+  const int maxs = std::max(max_size_for(t) >> level, 1);
+  bool size_ok = valid_image_size(target, dims, 0, w, border, maxs) &&
+                 valid_image_size(target, dims, 1, h, border, maxs) && valid_image_size(target, dims, 2, d, border, maxs);
+  if (!proxy && !(valid_image_size(target, dims, 0, w, border, max_size_for(t)) &&
+                  valid_image_size(target, dims, 1, h, border, max_size_for(t)) &&
+                  valid_image_size(target, dims, 2, d, border, max_size_for(t))))
     SGL_ERROR(GL_INVALID_VALUE, );
   if ((target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) ||
       target == GL_PROXY_TEXTURE_CUBE_MAP)
     if (w != h) SGL_ERROR(GL_INVALID_VALUE, );
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
   if (is_depth_pixel_format(format) != (base == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
-  if (base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D && t != kTex1DArray && t != kTex2DArray)
+    SGL_ERROR(GL_INVALID_OPERATION, );
   TextureObject* obj = target_object(ctx, target);
   if (obj->immutable) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_texture_storage
   int face = cube_face_index(target);
@@ -268,8 +288,9 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     d = 1;
     zo = 0;
   }
+  const int sd = spatial_dims(target);  // the border is on these (an array's layers have none)
   int b = im.border;
-  int by = dims > 1 ? b : 0, bz = dims > 2 ? b : 0;
+  int by = sd > 1 ? b : 0, bz = sd > 2 ? b : 0;
   if (xo < -b || xo + w > im.width - b || yo < -by || yo + h > im.height - by || zo < -bz || zo + d > im.depth - bz)
     SGL_ERROR(GL_INVALID_VALUE, );
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
@@ -337,7 +358,8 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   if (border != 0 && border != 1) SGL_ERROR(GL_INVALID_VALUE, );
   if (is_rectangle_target(target) && (level != 0 || border != 0)) SGL_ERROR(GL_INVALID_VALUE, );
   int t = texture_target_index(target);
-  if (!valid_size(w, border, max_size_for(t)) || (dims > 1 && !valid_size(h, border, max_size_for(t))))
+  if (!valid_image_size(target, dims, 0, w, border, max_size_for(t)) ||
+      !valid_image_size(target, dims, 1, h, border, max_size_for(t)))
     SGL_ERROR(GL_INVALID_VALUE, );
   if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z && w != h)
     SGL_ERROR(GL_INVALID_VALUE, );
@@ -381,7 +403,8 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
     yo = 0;
   }
   if (dims < 3) zo = 0;
-  int b = im.border, by = dims > 1 ? b : 0, bz = dims > 2 ? b : 0;
+  const int sd = spatial_dims(target);  // the border is on these (an array's layers have none)
+  int b = im.border, by = sd > 1 ? b : 0, bz = sd > 2 ? b : 0;
   if (xo < -b || xo + w > im.width - b || yo < -by || yo + h > im.height - by || zo < -bz || zo >= im.depth - bz)
     SGL_ERROR(GL_INVALID_VALUE, );
   if (!read_framebuffer_complete(ctx)) return;
@@ -424,7 +447,8 @@ void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const ui
 void compressed_tex_image_2d(Context* ctx, GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h,
                              GLint border, GLsizei image_size, const GLvoid* data) {
   raster_flush(ctx);  // queued triangles may sample this texture
-  if (!valid_image_target(target, 2) || is_rectangle_target(target)) SGL_ERROR(GL_INVALID_ENUM, );
+  if (!valid_image_target(target, 2) || is_rectangle_target(target) || is_array_target(target))
+    SGL_ERROR(GL_INVALID_ENUM, );
   const CompressedFormat* cf = compressed_format(internal_format);
   if (!cf) SGL_ERROR(GL_INVALID_ENUM, );
   if (level < 0 || level >= kMaxTextureLevels || (level != 0 && is_rectangle_target(target)))
@@ -615,10 +639,22 @@ void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum i
     case 1: target_ok = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D; break;
     case 2:
       target_ok = target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP ||
-                  target == GL_PROXY_TEXTURE_CUBE_MAP || is_rectangle_target(target);
+                  target == GL_PROXY_TEXTURE_CUBE_MAP || is_rectangle_target(target) ||
+                  target == GL_TEXTURE_1D_ARRAY || target == GL_PROXY_TEXTURE_1D_ARRAY;
       break;
-    default: target_ok = target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D; break;
+    default:
+      target_ok = target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY ||
+                  target == GL_PROXY_TEXTURE_2D_ARRAY;
+      break;
   }
+  // level l's size in dimension k (0: width): halved in the spatial
+  // dimensions, an array's layers kept
+  const int sdims = spatial_dims(target);
+  auto level_size = [&](int l, int k) {
+    const int v = k == 0 ? int(w) : k == 1 ? int(h) : int(d);
+    if (k >= dims) return 1;
+    return k >= sdims ? v : std::max(1, v >> l);
+  };
   if (!target_ok) SGL_ERROR(GL_INVALID_ENUM, );
   if (!sized_storage_format(internal_format)) SGL_ERROR(GL_INVALID_ENUM, );
   if (w < 1 || h < 1 || d < 1) SGL_ERROR(GL_INVALID_VALUE, );
@@ -626,16 +662,19 @@ void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum i
   const int t = texture_target_index(target);
   const int max_levels = t == kTexRect ? 1 : floor_log2(max_size_for(t)) + 1;
   if (levels > max_levels) SGL_ERROR(GL_INVALID_OPERATION, );
-  const int largest = std::max({int(w), dims > 1 ? int(h) : 1, dims > 2 ? int(d) : 1});
+  const int largest = std::max({int(w), sdims > 1 ? int(h) : 1, sdims > 2 ? int(d) : 1});
   if (levels > floor_log2(largest) + 1) SGL_ERROR(GL_INVALID_OPERATION, );
   const bool proxy = is_proxy_target(target);
   TextureObject* obj = target_object(ctx, target);
   if (!proxy && (obj->name == 0 || obj->immutable)) SGL_ERROR(GL_INVALID_OPERATION, );
   const TextureFormat& fmt = *texture_format(internal_format);
-  if (fmt.base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D && t != kTexRect) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (fmt.base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D && t != kTexRect && t != kTex1DArray &&
+      t != kTex2DArray)
+    SGL_ERROR(GL_INVALID_OPERATION, );
   if (is_rectangle_target(target) && compressed_format(internal_format)) SGL_ERROR(GL_INVALID_ENUM, );
   const int maxs = max_size_for(t);
-  bool size_ok = w <= maxs && (dims < 2 || h <= maxs) && (dims < 3 || d <= maxs);
+  bool size_ok = true;
+  for (int k = 0; k < dims; ++k) size_ok = size_ok && level_size(0, k) <= (k >= sdims ? kMaxArrayTextureLayers : maxs);
   if (t == kTexCube && w != h) size_ok = false;
   const int nfaces = t == kTexCube ? 6 : 1;
   if (!size_ok || proxy) {
@@ -645,9 +684,9 @@ void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum i
         TextureImage& im = obj->image[f][l];
         im = TextureImage{};
         if (!size_ok || l >= levels) continue;
-        im.width = std::max(1, int(w) >> l);
-        im.height = dims > 1 ? std::max(1, int(h) >> l) : 1;
-        im.depth = dims > 2 ? std::max(1, int(d) >> l) : 1;
+        im.width = level_size(l, 0);
+        im.height = level_size(l, 1);
+        im.depth = level_size(l, 2);
         im.internal_format = internal_format;
         im.base_format = fmt.base;
       }
@@ -657,8 +696,7 @@ void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum i
   // the whole storage against the budget first, so that a failure changes nothing
   size_t total = 0;
   for (int l = 0; l < levels; ++l)
-    total += size_t(std::max(1, int(w) >> l)) * size_t(dims > 1 ? std::max(1, int(h) >> l) : 1) *
-             size_t(dims > 2 ? std::max(1, int(d) >> l) : 1) * size_t(nfaces);
+    total += size_t(level_size(l, 0)) * size_t(level_size(l, 1)) * size_t(level_size(l, 2)) * size_t(nfaces);
   size_t held = 0;
   for (int f = 0; f < nfaces; ++f)
     for (int l = 0; l < kMaxTextureLevels; ++l) held += obj->image[f][l].charge.bytes;
@@ -674,9 +712,9 @@ void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum i
         im = TextureImage{};
         continue;
       }
-      im.width = std::max(1, int(w) >> l);
-      im.height = dims > 1 ? std::max(1, int(h) >> l) : 1;
-      im.depth = dims > 2 ? std::max(1, int(d) >> l) : 1;
+      im.width = level_size(l, 0);
+      im.height = level_size(l, 1);
+      im.depth = level_size(l, 2);
       im.border = 0;
       im.internal_format = internal_format;
       im.base_format = fmt.base;
@@ -801,8 +839,8 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   size_t n = size_t(im.width) * im.height * im.depth;
   std::vector<float> rgba(n * 4);
   for (size_t i = 0; i < n; ++i) texel_to_client(fmt, &im.texels[i * 4], &rgba[i * 4]);
-  PixelStore pack = ctx->pixel_store.pack;  // image height and skip images: 3D textures only
-  if (target != GL_TEXTURE_3D) pack.image_height = pack.skip_images = 0;
+  PixelStore pack = ctx->pixel_store.pack;  // image height and skip images: 3D images only
+  if (target != GL_TEXTURE_3D && target != GL_TEXTURE_2D_ARRAY) pack.image_height = pack.skip_images = 0;
   const ClientImage dest{pack, im.width, im.height, im.depth, format, type};
   if (!pack_destination(ctx, dest, &pixels) || !pixels) return;
   // float and signed textures keep their range: each type saturates as it converts

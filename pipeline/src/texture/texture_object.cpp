@@ -35,13 +35,35 @@ int texture_target_index(GLenum target) {
     case GL_TEXTURE_CUBE_MAP_NEGATIVE_Z: return kTexCube;
     case GL_TEXTURE_RECTANGLE_ARB:
     case GL_PROXY_TEXTURE_RECTANGLE_ARB: return kTexRect;
+    case GL_TEXTURE_1D_ARRAY:
+    case GL_PROXY_TEXTURE_1D_ARRAY: return kTex1DArray;
+    case GL_TEXTURE_2D_ARRAY:
+    case GL_PROXY_TEXTURE_2D_ARRAY: return kTex2DArray;
     default: return -1;
   }
 }
 
 bool is_proxy_target(GLenum target) {
   return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D ||
-         target == GL_PROXY_TEXTURE_CUBE_MAP || target == GL_PROXY_TEXTURE_RECTANGLE_ARB;
+         target == GL_PROXY_TEXTURE_CUBE_MAP || target == GL_PROXY_TEXTURE_RECTANGLE_ARB ||
+         target == GL_PROXY_TEXTURE_1D_ARRAY || target == GL_PROXY_TEXTURE_2D_ARRAY;
+}
+
+int spatial_dims(GLenum target) {
+  switch (target) {
+    case GL_TEXTURE_1D:
+    case GL_PROXY_TEXTURE_1D:
+    case GL_TEXTURE_1D_ARRAY:
+    case GL_PROXY_TEXTURE_1D_ARRAY: return 1;
+    case GL_TEXTURE_3D:
+    case GL_PROXY_TEXTURE_3D: return 3;
+    default: return 2;
+  }
+}
+
+bool is_array_target(GLenum target) {
+  return target == GL_TEXTURE_1D_ARRAY || target == GL_PROXY_TEXTURE_1D_ARRAY || target == GL_TEXTURE_2D_ARRAY ||
+         target == GL_PROXY_TEXTURE_2D_ARRAY;
 }
 
 int cube_face_index(GLenum target) {
@@ -85,7 +107,10 @@ void update_completeness(TextureObject* t) {
   const TextureImage& b = t->image[0][base];
   if (!b.defined()) return;
   int bw = b.width - 2 * b.border, bh = b.height - 2 * b.border, bd = b.depth - 2 * b.border;
-  int dims = t->target == GL_TEXTURE_1D ? 1 : (t->target == GL_TEXTURE_3D ? 3 : 2);
+  // the spatial dimensions reduce from level to level; an array's layers stay
+  const int dims = spatial_dims(t->target);
+  if (t->target == GL_TEXTURE_1D_ARRAY) bh = b.height;
+  if (t->target == GL_TEXTURE_2D_ARRAY) bd = b.depth;
   int maxdim = std::max({bw, dims > 1 ? bh : 0, dims > 2 ? bd : 0});
   int top = std::min(p.max_level, kMaxTextureLevels - 1);
   if (t->immutable) top = std::min(top, t->immutable_levels - 1);  // ARB_texture_storage: the levels it made
@@ -110,6 +135,9 @@ void update_completeness(TextureObject* t) {
       if (im.width - 2 * im.border != w) return;
       if (dims > 1 && im.height - 2 * im.border != h) return;
       if (dims > 2 && im.depth - 2 * im.border != d) return;
+      if ((t->target == GL_TEXTURE_1D_ARRAY && im.height != b.height) ||
+          (t->target == GL_TEXTURE_2D_ARRAY && im.depth != b.depth))
+        return;  // every level has the base level's layers
       w = std::max(1, w / 2);
       h = std::max(1, h / 2);
       d = std::max(1, d / 2);
@@ -165,7 +193,8 @@ bool valid_wrap(GLenum w) {
 
 bool valid_param_target(GLenum target) {
   return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D ||
-         target == GL_TEXTURE_CUBE_MAP || target == GL_TEXTURE_RECTANGLE_ARB;
+         target == GL_TEXTURE_CUBE_MAP || target == GL_TEXTURE_RECTANGLE_ARB || target == GL_TEXTURE_1D_ARRAY ||
+         target == GL_TEXTURE_2D_ARRAY;
 }
 
 int param_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA ? 4 : 1; }
@@ -458,12 +487,7 @@ void glBindTexture(GLenum target, GLuint name) {
   SGL_DLIST(glBindTexture(target, name));
   SGL_OUTSIDE_BEGIN();
   int t = texture_target_index(target);
-  if (t < 0 || target != (t == kTex1D     ? GL_TEXTURE_1D
-                          : t == kTex2D   ? GL_TEXTURE_2D
-                          : t == kTex3D   ? GL_TEXTURE_3D
-                          : t == kTexRect ? GL_TEXTURE_RECTANGLE_ARB
-                                          : GL_TEXTURE_CUBE_MAP))
-    SGL_ERROR(GL_INVALID_ENUM, );
+  if (t < 0 || target != ctx->textures.defaults[t].target) SGL_ERROR(GL_INVALID_ENUM, );  // no face, no proxy
   if (name != 0) {
     auto& slot = ctx->textures.objects[name];
     if (!slot) {

@@ -17,6 +17,12 @@ namespace sgl {
 // GL_TEXTURE_1D.. -> kTex1D..; cube faces and proxies map to their target.
 int texture_target_index(GLenum target);
 bool is_proxy_target(GLenum target);
+// The dimensions a target's images have in space, where borders apply and
+// mipmaps reduce: 1 for 1D and 1D-array textures, 3 for 3D, 2 for the rest.
+// An array's layers are the next dimension (rows of a 1D array, slices of a
+// 2D array): no border, the same count on every level.
+int spatial_dims(GLenum target);
+bool is_array_target(GLenum target);
 // 0..5 for GL_TEXTURE_CUBE_MAP_POSITIVE_X..NEGATIVE_Z, 0 for the other targets.
 int cube_face_index(GLenum target);
 

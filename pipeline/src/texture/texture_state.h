@@ -23,15 +23,27 @@ namespace sgl {
 
 constexpr int kMaxTextureSize = 2048;  // 1D/2D, log2 = 11
 constexpr int kMax3DTextureSize = 256;
+constexpr int kMaxArrayTextureLayers = 2048;  // GL_MAX_ARRAY_TEXTURE_LAYERS, as llvmpipe's
 constexpr int kMaxCubeTextureSize = 2048;
 constexpr int kMaxTextureLevels = 12;  // levels 0..11 for 2048
 constexpr float kMaxTextureLodBias = 16.0f;
 constexpr float kMaxTextureMaxAnisotropy = 16.0f;  // EXT_texture_filter_anisotropic (lookups stay isotropic)
 constexpr int kMaxListNesting = 64;
 
-// Indices of the four texture targets of a unit (bindings, defaults).
-// kTexRect: ARB_texture_rectangle (after the four GLSL samplers know, glsl.h)
-enum TexTarget { kTex1D = 0, kTex2D = 1, kTex3D = 2, kTexCube = 3, kTexRect = 4, kTexTargetCount = 5 };
+// Indices of the texture targets of a unit (bindings, defaults).
+// kTexRect: ARB_texture_rectangle (after the four GLSL samplers know, glsl.h);
+// kTex1DArray, kTex2DArray: GL 3.0's array textures (EXT_texture_array's
+// targets; no fixed-function or GLSL 1.20 lookup reads them).
+enum TexTarget {
+  kTex1D = 0,
+  kTex2D = 1,
+  kTex3D = 2,
+  kTexCube = 3,
+  kTexRect = 4,
+  kTex1DArray = 5,
+  kTex2DArray = 6,
+  kTexTargetCount = 7
+};
 constexpr int kMaxRectangleTextureSize = 2048;  // GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB
 
 struct TexEnvState {
@@ -146,8 +158,9 @@ struct TextureTable {
   TextureObject defaults[kTexTargetCount];  // the objects named 0
   TextureObject proxies[kTexTargetCount];   // proxy targets: level state only
   TextureTable() {
-    const GLenum t[kTexTargetCount] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP,
-                                       GL_TEXTURE_RECTANGLE_ARB};
+    const GLenum t[kTexTargetCount] = {GL_TEXTURE_1D,        GL_TEXTURE_2D,           GL_TEXTURE_3D,
+                                       GL_TEXTURE_CUBE_MAP,  GL_TEXTURE_RECTANGLE_ARB, GL_TEXTURE_1D_ARRAY,
+                                       GL_TEXTURE_2D_ARRAY};
     for (int i = 0; i < kTexTargetCount; ++i) defaults[i].target = proxies[i].target = t[i];
     defaults[kTexRect].params.set_rectangle_defaults();
     proxies[kTexRect].params.set_rectangle_defaults();
