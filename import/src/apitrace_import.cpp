@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 
 #include "gltape/api_model.h"
@@ -26,6 +27,122 @@ using trace::ClientArraySlot;
 // GLX attributes the requested framebuffer config is read from (glx.xml).
 constexpr uint64_t kGlxRgba = 4, kGlxDoublebuffer = 5, kGlxStereo = 6, kGlxAlphaSize = 11, kGlxDepthSize = 12,
                    kGlxStencilSize = 13, kGlxAccumRedSize = 14, kGlxAccumAlphaSize = 17, kGlxSamples = 100001;
+
+// EGL attributes a requested config is read from (egl.xml).
+constexpr int64_t kEglBufferSize = 0x3020, kEglAlphaSize = 0x3021, kEglBlueSize = 0x3022, kEglGreenSize = 0x3023,
+                  kEglRedSize = 0x3024, kEglDepthSize = 0x3025, kEglStencilSize = 0x3026, kEglSamples = 0x3031,
+                  kEglSampleBuffers = 0x3032, kEglNone = 0x3038, kEglDontCare = -1;
+// EGL platforms whose configs are the X server's visuals (EGL_PLATFORM_X11_KHR, _XCB_EXT).
+constexpr uint64_t kEglPlatformX11 = 0x31D5, kEglPlatformXcb = 0x31DC;
+
+// An EGL config as the request sorts it: its sizes and its place in the list.
+struct EglConfig {
+  trace::FramebufferConfig fb;
+  uint32_t buffer_size = 0, id = 0;
+};
+
+// The configs Mesa's EGL lists for desktop GL (Mesa 22, llvmpipe): each
+// colour format with depth/stencil 0/0, 16/0, 24/0, 24/8, 32/0, unsampled and
+// 4 samples. X11 displays have the visuals' RGB888 and ARGB8888; the others
+// (surfaceless, device, ...) also RGB565, RGB101010 and ARGB2101010.
+std::vector<EglConfig> mesa_egl_configs(bool x11) {
+  struct Colour {
+    uint32_t r, g, b, a;
+  };
+  static const uint32_t kDepthStencil[5][2] = {{0, 0}, {16, 0}, {24, 0}, {24, 8}, {32, 0}};
+  std::vector<EglConfig> out;
+  auto add = [&](const Colour& c, const uint32_t* ds, uint32_t samples) {
+    EglConfig e;
+    e.fb.red = c.r, e.fb.green = c.g, e.fb.blue = c.b, e.fb.alpha = c.a;
+    e.fb.depth = ds[0], e.fb.stencil = ds[1], e.fb.samples = samples;
+    e.fb.double_buffered = true;  // as the capture records an EGL context: its surfaces decide
+    e.buffer_size = c.r + c.g + c.b + c.a;
+    e.id = static_cast<uint32_t>(out.size()) + 1;
+    out.push_back(e);
+  };
+  std::vector<Colour> opaque = {{8, 8, 8, 0}}, with_alpha = {{8, 8, 8, 8}};
+  if (!x11) opaque = {{5, 6, 5, 0}, {8, 8, 8, 0}, {10, 10, 10, 0}}, with_alpha = {{10, 10, 10, 2}, {8, 8, 8, 8}};
+  for (const Colour& c : opaque)
+    for (uint32_t samples : {0u, 4u})
+      for (const auto& ds : kDepthStencil) add(c, ds, samples);
+  for (uint32_t samples : {0u, 4u})
+    for (const auto& ds : kDepthStencil)
+      for (const Colour& c : with_alpha) add(c, ds, samples);
+  return out;
+}
+
+// eglChooseConfig's answer to an attribute list, best first (EGL 1.5 3.4.1:
+// the sizes asked are minimums; sorted by the larger sum of the colour sizes
+// asked for, then the smaller buffer size, sample buffers, samples, depth,
+// stencil, then the list's order).
+std::vector<EglConfig> egl_choose(const Value& attribs, bool x11) {
+  int64_t want[6] = {0, 0, 0, 0, 0, 0};  // red green blue alpha depth stencil
+  int64_t buffer_size = 0, samples = 0, sample_buffers = 0;
+  const auto& e = attribs.elems;
+  for (size_t i = 0; i + 1 < e.size(); i += 2) {
+    int64_t a = e[i].as_int(), v = e[i + 1].as_int();
+    if (a == kEglNone) break;
+    if (a == kEglRedSize) want[0] = v;
+    else if (a == kEglGreenSize) want[1] = v;
+    else if (a == kEglBlueSize) want[2] = v;
+    else if (a == kEglAlphaSize) want[3] = v;
+    else if (a == kEglDepthSize) want[4] = v;
+    else if (a == kEglStencilSize) want[5] = v;
+    else if (a == kEglBufferSize) buffer_size = v;
+    else if (a == kEglSamples) samples = v;
+    else if (a == kEglSampleBuffers) sample_buffers = v;
+  }
+  auto at_least = [](uint32_t have, int64_t asked) { return asked == kEglDontCare || int64_t{have} >= asked; };
+  std::vector<EglConfig> out;
+  for (const EglConfig& c : mesa_egl_configs(x11)) {
+    const uint32_t have[6] = {c.fb.red, c.fb.green, c.fb.blue, c.fb.alpha, c.fb.depth, c.fb.stencil};
+    bool ok = at_least(c.buffer_size, buffer_size) && at_least(c.fb.samples, samples) &&
+              at_least(c.fb.samples ? 1 : 0, sample_buffers);
+    for (int k = 0; k < 6 && ok; ++k) ok = at_least(have[k], want[k]);
+    if (ok) out.push_back(c);
+  }
+  auto colour_bits = [&](const EglConfig& c) {
+    const uint32_t have[4] = {c.fb.red, c.fb.green, c.fb.blue, c.fb.alpha};
+    uint32_t sum = 0;
+    for (int k = 0; k < 4; ++k)
+      if (want[k] != 0 && want[k] != kEglDontCare) sum += have[k];
+    return sum;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const EglConfig& a, const EglConfig& b) {
+    auto key = [&](const EglConfig& c) {
+      return std::make_tuple(~colour_bits(c), c.buffer_size, c.fb.samples ? 1u : 0u, c.fb.samples, c.fb.depth,
+                             c.fb.stencil, c.id);
+    };
+    return key(a) < key(b);
+  });
+  return out;
+}
+
+// glInterleavedArrays formats GL_V2F..GL_T4F_C4F_N3F_V4F (GL 1.5 table 2.5):
+// texcoord size, colour size and type, normal?, vertex size, the byte
+// offsets of colour, normal, vertex, and the bytes of one element.
+struct InterleavedFormat {
+  uint32_t t, c, ctype;
+  bool n;
+  uint32_t v, pc, pn, pv, bytes;
+};
+constexpr uint32_t kGlV2f = 0x2A20;
+const InterleavedFormat kInterleaved[] = {
+    {0, 0, 0, false, 2, 0, 0, 0, 8},          // GL_V2F
+    {0, 0, 0, false, 3, 0, 0, 0, 12},         // GL_V3F
+    {0, 4, 0x1401, false, 2, 0, 0, 4, 12},    // GL_C4UB_V2F
+    {0, 4, 0x1401, false, 3, 0, 0, 4, 16},    // GL_C4UB_V3F
+    {0, 3, 0x1406, false, 3, 0, 0, 12, 24},   // GL_C3F_V3F
+    {0, 0, 0, true, 3, 0, 0, 12, 24},         // GL_N3F_V3F
+    {0, 4, 0x1406, true, 3, 0, 16, 28, 40},   // GL_C4F_N3F_V3F
+    {2, 0, 0, false, 3, 0, 0, 8, 20},         // GL_T2F_V3F
+    {4, 0, 0, false, 4, 0, 0, 16, 32},        // GL_T4F_V4F
+    {2, 4, 0x1401, false, 3, 8, 0, 12, 24},   // GL_T2F_C4UB_V3F
+    {2, 3, 0x1406, false, 3, 8, 0, 20, 32},   // GL_T2F_C3F_V3F
+    {2, 0, 0, true, 3, 0, 8, 20, 32},         // GL_T2F_N3F_V3F
+    {2, 4, 0x1406, true, 3, 8, 24, 36, 48},   // GL_T2F_C4F_N3F_V3F
+    {4, 4, 0x1406, true, 4, 16, 32, 44, 60},  // GL_T4F_C4F_N3F_V4F
+};
 
 // GL enums of the client array types, for their element sizes.
 uint32_t gl_type_bytes(uint64_t type) {
@@ -49,6 +166,17 @@ struct PendingArray {
   int slot = 0;
   uint32_t size = 0, type = 0, stride = 0, element_bytes = 0;
   std::string bytes;  // elements 0 to the last one read
+};
+
+// A buffer range mapped for writing, and the bytes apitrace's memcpy
+// records say the program left in it (`covered`: which of them it recorded).
+struct Mapping {
+  uint64_t ctx = 0, target = 0, pointer = 0;
+  uint64_t length = 0;  // 0: not known (a glMapBuffer of a buffer whose size the trace does not say)
+  bool writes = false, flush_explicit = false, recorded = false;
+  uint64_t first_call = 0;
+  std::string image;
+  std::vector<bool> covered;
 };
 
 struct PendingMakeCurrent {
@@ -103,6 +231,12 @@ class Converter {
   void encode_call(const Call& c, const api::Function& fn);
   void scalar(const Value& v, Kind k);
   void events_after(const Call& c, const std::string& name);
+  void real_call(const Call& c, const api::Function& fn, const std::string& name);
+  void mapped_write(const Call& c);
+  void mapping_events(const Call& c, const std::string& name);
+  Mapping* find_mapping(uint64_t target);
+  bool interleaved_arrays();
+  void egl_events(const Call& c, const std::string& name);
   trace::FramebufferConfig requested_config(const Value& attribs, bool choose_visual) const;
   std::pair<uint32_t, uint32_t> drawable_size(uint64_t drawable) const {
     auto it = sizes_.find(drawable);
@@ -121,6 +255,19 @@ class Converter {
   uint64_t current_ctx_ = 0, current_drawable_ = 0;
   uint32_t client_unit_ = 0;
   std::map<std::string, Tally> unknown_, fake_skipped_, mapped_writes_;
+  // Mapped buffers: the bound buffer of each (context, target), each buffer's size, the mappings.
+  std::map<std::pair<uint64_t, uint64_t>, uint64_t> bound_buffers_;
+  std::unordered_map<uint64_t, uint64_t> buffer_sizes_;
+  std::vector<Mapping> mappings_;
+  // glInterleavedArrays of client memory, as apitrace records it: made-up
+  // glEnable/DisableClientState calls, then at each draw the arrays' pointer calls.
+  struct {
+    bool active = false, t = false, c = false, n = false;
+    uint32_t unit = 0;
+  } interleaved_;
+  // EGL: each display's platform, and each config handle's config.
+  std::unordered_map<uint64_t, bool> egl_x11_;
+  std::unordered_map<uint64_t, trace::FramebufferConfig> egl_configs_;
   std::map<std::string, bool> untraced_written_;
 };
 
@@ -304,11 +451,63 @@ void Converter::client_array(const Call& c, const std::string& name) {
   arrays_.push_back(std::move(a));
 }
 
+// After a glInterleavedArrays of client memory, the draw's vertex, normal,
+// colour and texcoord arrays (apitrace's separate pointer calls, each a blob
+// from its own first byte) as the one interleaved array the capture records
+// (slot Interleaved, size = the format, type 0): the format their sizes and
+// types are, the bytes put back at their offsets in the element. False
+// (the arrays stay separate) when they are not one format's.
+bool Converter::interleaved_arrays() {
+  if (!interleaved_.active) return false;
+  const int tex = static_cast<int>(ClientArraySlot::TexCoord0) + static_cast<int>(interleaved_.unit);
+  const PendingArray *v = nullptr, *c = nullptr, *n = nullptr, *t = nullptr;
+  for (const PendingArray& a : arrays_) {
+    if (a.slot == static_cast<int>(ClientArraySlot::Vertex)) v = &a;
+    else if (a.slot == static_cast<int>(ClientArraySlot::Color)) c = &a;
+    else if (a.slot == static_cast<int>(ClientArraySlot::Normal)) n = &a;
+    else if (a.slot == tex) t = &a;
+  }
+  if (!v || !!c != interleaved_.c || !!n != interleaved_.n || !!t != interleaved_.t) return false;
+  const InterleavedFormat* f = nullptr;
+  uint32_t format = 0;
+  for (uint32_t i = 0; i < std::size(kInterleaved); ++i) {
+    const InterleavedFormat& k = kInterleaved[i];
+    if (k.v != v->size || v->type != 0x1406 || (k.t != 0) != !!t || (k.c != 0) != !!c || k.n != !!n) continue;
+    if (t && (t->size != k.t || t->type != 0x1406)) continue;
+    if (c && (c->size != k.c || c->type != k.ctype)) continue;
+    if (n && n->type != 0x1406) continue;
+    f = &k, format = kGlV2f + i;
+    break;
+  }
+  if (!f) return false;
+  for (const PendingArray* a : {v, c, n, t})
+    if (a && a->stride != v->stride) return false;
+  PendingArray il;
+  il.slot = static_cast<int>(ClientArraySlot::Interleaved);
+  il.size = format;
+  il.type = 0;
+  il.stride = v->stride;
+  il.element_bytes = f->bytes;
+  auto put = [&](const PendingArray* a, uint32_t offset) {
+    if (!a) return;
+    if (il.bytes.size() < offset + a->bytes.size()) il.bytes.resize(offset + a->bytes.size());
+    std::memcpy(il.bytes.data() + offset, a->bytes.data(), a->bytes.size());
+  };
+  put(t, 0), put(c, f->pc), put(n, f->pn), put(v, f->pv);
+  std::vector<PendingArray> rest;
+  rest.push_back(std::move(il));
+  for (PendingArray& a : arrays_)
+    if (&a != v && &a != c && &a != n && &a != t) rest.push_back(std::move(a));
+  arrays_ = std::move(rest);
+  return true;
+}
+
 // The held arrays as client array records of the elements `draw` reads (as
 // the capture shim records them: first = the lowest index); all of each
 // when the range is not known.
 void Converter::emit_client_arrays(const Call* draw) {
   if (arrays_.empty()) return;
+  interleaved_arrays();
   int64_t lo = 0, hi = INT64_MAX;
   if (draw) {
     const std::string& n = draw->sig->name;
@@ -377,7 +576,126 @@ void Converter::fake_call(const Call& c) {
     client_array(c, name);
     return;
   }
+  if (name == "memcpy") {
+    mapped_write(c);
+    return;
+  }
+  const api::Function* fn = api::find_function(name);
+  if (fn && (name == "glEnableClientState" || name == "glDisableClientState")) {
+    // Made up for a glInterleavedArrays of client memory (apitrace does not
+    // record that call): the arrays it enables and disables, the vertex
+    // array's last. Real calls here; the draws' arrays become one
+    // interleaved record (interleaved_arrays()).
+    bool on = name == "glEnableClientState";
+    uint64_t cap = c.args.empty() ? 0 : c.args[0].as_uint();
+    if (cap == 0x8078) interleaved_.t = on;  // GL_TEXTURE_COORD_ARRAY
+    if (cap == 0x8076) interleaved_.c = on;  // GL_COLOR_ARRAY
+    if (cap == 0x8075) interleaved_.n = on;  // GL_NORMAL_ARRAY
+    if (cap == 0x8074) {                     // GL_VERTEX_ARRAY
+      interleaved_.active = on;
+      interleaved_.unit = client_unit_;
+    }
+    emit_pending_make_current();
+    real_call(c, *fn, name);
+    return;
+  }
   tally(fake_skipped_, name, c.number);
+}
+
+Mapping* Converter::find_mapping(uint64_t target) {
+  for (Mapping& m : mappings_)
+    if (m.ctx == current_ctx_ && m.target == target) return &m;
+  return nullptr;
+}
+
+// apitrace's memcpy(dest, src, n): the bytes a program left in a mapped
+// buffer, recorded before the glUnmapBuffer (the whole range mapped) or the
+// glFlushMappedBufferRange (the range flushed) that makes them the buffer's.
+void Converter::mapped_write(const Call& c) {
+  constexpr uint64_t kMaxImage = uint64_t{1} << 31;
+  uint64_t dest = c.args.size() > 0 ? c.args[0].as_uint() : 0;
+  const Value* src = c.args.size() > 1 ? &c.args[1] : nullptr;
+  if (!src || src->type != Value::Type::Blob) {
+    tally(mapped_writes_, "a memcpy without its bytes", c.number);
+    return;
+  }
+  uint64_t n = std::min<uint64_t>(c.args.size() > 2 ? c.args[2].as_uint() : 0, src->bytes.size());
+  Mapping* found = nullptr;
+  for (Mapping& m : mappings_) {
+    if (!m.writes || dest < m.pointer) continue;
+    uint64_t off = dest - m.pointer, limit = m.length ? m.length : kMaxImage;
+    if (off > limit || n > limit - off || off + n > kMaxImage) continue;
+    if (!found || m.ctx == current_ctx_) found = &m;
+  }
+  if (!found) {
+    tally(mapped_writes_, "a memcpy to an address no mapping for writing covers", c.number);
+    return;
+  }
+  uint64_t off = dest - found->pointer;
+  if (found->image.size() < off + n) {
+    found->image.resize(off + n);
+    found->covered.resize(off + n);
+  }
+  std::memcpy(found->image.data() + off, src->bytes.data(), n);
+  std::fill(found->covered.begin() + static_cast<ptrdiff_t>(off),
+            found->covered.begin() + static_cast<ptrdiff_t>(off + n), true);
+  found->recorded = true;
+}
+
+// Buffer bindings, sizes and mappings; the bytes written through a mapping
+// as the capture records them: output 1 of glUnmapBuffer (the mapped range
+// from its start), output 3 of glFlushMappedBufferRange (the flushed bytes).
+void Converter::mapping_events(const Call& c, const std::string& name) {
+  auto arg = [&](size_t i) -> uint64_t { return i < c.args.size() ? c.args[i].as_uint() : 0; };
+  std::string base =
+      name.size() > 3 && name.compare(name.size() - 3, 3, "ARB") == 0 ? name.substr(0, name.size() - 3) : name;
+  if (base == "glBindBuffer") {
+    bound_buffers_[{current_ctx_, arg(0)}] = arg(1);
+  } else if (base == "glBufferData") {
+    auto it = bound_buffers_.find({current_ctx_, arg(0)});
+    if (it != bound_buffers_.end() && it->second) buffer_sizes_[it->second] = arg(1);
+  } else if (base == "glMapBuffer" || base == "glMapBufferRange") {
+    uint64_t pointer = c.has_ret ? c.ret.as_uint() : 0;
+    if (!pointer) return;
+    Mapping m;
+    m.ctx = current_ctx_, m.target = arg(0), m.pointer = pointer, m.first_call = c.number;
+    if (base == "glMapBuffer") {
+      m.writes = arg(1) != 0x88B8;  // GL_READ_ONLY
+      auto it = bound_buffers_.find({current_ctx_, arg(0)});
+      if (it != bound_buffers_.end()) {
+        auto size = buffer_sizes_.find(it->second);
+        if (size != buffer_sizes_.end()) m.length = size->second;
+      }
+    } else {
+      m.length = arg(2);
+      m.writes = (arg(3) & 0x2) != 0;           // GL_MAP_WRITE_BIT
+      m.flush_explicit = (arg(3) & 0x10) != 0;  // GL_MAP_FLUSH_EXPLICIT_BIT
+    }
+    if (Mapping* old = find_mapping(m.target)) *old = std::move(m);
+    else mappings_.push_back(std::move(m));
+  } else if (name == "glFlushMappedBufferRange") {
+    Mapping* m = find_mapping(arg(0));
+    if (!m || !m->writes || !m->flush_explicit) return;
+    uint64_t off = arg(1), len = arg(2);
+    if (m->length && (off > m->length || len > m->length - off)) return;  // a GL error: nothing flushed
+    bool all = len > 0 && off < m->image.size() && len <= m->image.size() - off &&
+               std::all_of(m->covered.begin() + static_cast<ptrdiff_t>(off),
+                           m->covered.begin() + static_cast<ptrdiff_t>(off + len), [](bool b) { return b; });
+    if (all) w_.output(3, m->image.data() + off, len);
+    else if (len) tally(mapped_writes_, "glFlushMappedBufferRange ranges with no memcpy of their bytes", c.number);
+  } else if (base == "glUnmapBuffer") {
+    Mapping* m = find_mapping(arg(0));
+    if (!m) return;
+    if (m->writes && !m->flush_explicit) {
+      uint64_t len = m->length ? m->length : m->image.size();
+      uint64_t have = 0;
+      while (have < len && have < m->covered.size() && m->covered[have]) ++have;
+      if (have) w_.output(1, m->image.data(), have);
+      if (have < len)
+        tally(mapped_writes_, "glUnmapBuffer of a mapping whose bytes apitrace did not all record", c.number);
+    }
+    mappings_.erase(mappings_.begin() + (m - mappings_.data()));
+  }
 }
 
 void Converter::events_after(const Call& c, const std::string& name) {
@@ -389,7 +707,11 @@ void Converter::events_after(const Call& c, const std::string& name) {
              name == "eglCreateContext") {
     if (!ret) return;
     uint64_t share = name == "glXCreateNewContext" ? arg(3) : arg(2);
-    trace::FramebufferConfig config = name == "eglCreateContext" ? trace::FramebufferConfig{} : last_requested_;
+    trace::FramebufferConfig config = last_requested_;
+    if (name == "eglCreateContext") {
+      auto it = egl_configs_.find(arg(1));
+      config = it != egl_configs_.end() ? it->second : trace::FramebufferConfig{};
+    }
     configs_[ret] = config;
     w_.context(ret, share, config);
     ++r_.contexts;
@@ -425,6 +747,48 @@ void Converter::events_after(const Call& c, const std::string& name) {
   }
 }
 
+// The config of each EGLConfig handle: what eglChooseConfig gives the
+// request on Mesa (egl_choose, the handles in the order it returned them),
+// then what eglGetConfigAttrib said of it.
+void Converter::egl_events(const Call& c, const std::string& name) {
+  auto arg = [&](size_t i) -> const Value& {
+    static const Value kNull;
+    return i < c.args.size() ? c.args[i] : kNull;
+  };
+  uint64_t ret = c.has_ret ? c.ret.as_uint() : 0;
+  if (name == "eglGetDisplay") {
+    if (ret) egl_x11_[ret] = true;
+  } else if (name == "eglGetPlatformDisplay" || name == "eglGetPlatformDisplayEXT") {
+    if (ret) egl_x11_[ret] = arg(0).as_uint() == kEglPlatformX11 || arg(0).as_uint() == kEglPlatformXcb;
+  } else if (name == "eglChooseConfig") {
+    if (!ret) return;
+    auto display = egl_x11_.find(arg(0).as_uint());
+    std::vector<EglConfig> chosen = egl_choose(arg(1), display == egl_x11_.end() || display->second);
+    const Value& out = arg(2);
+    if (out.type == Value::Type::Array) {
+      for (size_t i = 0; i < out.elems.size() && i < chosen.size(); ++i)
+        egl_configs_[out.elems[i].as_uint()] = chosen[i].fb;
+    } else if (out.type == Value::Type::Opaque && !chosen.empty()) {
+      egl_configs_[out.u] = chosen[0].fb;
+    }
+  } else if (name == "eglGetConfigAttrib") {
+    const Value& v = arg(3);
+    if (!ret || v.is_null()) return;
+    auto it = egl_configs_.find(arg(1).as_uint());
+    if (it == egl_configs_.end()) return;  // a config the trace did not choose: not known whole
+    int64_t a = arg(2).as_int();
+    uint32_t value = static_cast<uint32_t>(v.as_uint());
+    trace::FramebufferConfig& fb = it->second;
+    if (a == kEglRedSize) fb.red = value;
+    else if (a == kEglGreenSize) fb.green = value;
+    else if (a == kEglBlueSize) fb.blue = value;
+    else if (a == kEglAlphaSize) fb.alpha = value;
+    else if (a == kEglDepthSize) fb.depth = value;
+    else if (a == kEglStencilSize) fb.stencil = value;
+    else if (a == kEglSamples) fb.samples = value;
+  }
+}
+
 void Converter::call(const Call& c) {
   ++r_.calls_read;
   const std::string& name = c.sig->name;
@@ -434,8 +798,7 @@ void Converter::call(const Call& c) {
   }
   emit_pending_make_current();
   if (name == "memcpy") {
-    // apitrace's record of the bytes a program wrote through a mapped buffer.
-    tally(mapped_writes_, name, c.number);
+    mapped_write(c);
     return;
   }
   const api::Function* fn = api::find_function(name);
@@ -447,14 +810,25 @@ void Converter::call(const Call& c) {
     }
     return;
   }
+  // The program's own array calls end glInterleavedArrays' arrays: the
+  // capture records the separate arrays after them.
+  if ((name.find("Pointer") != std::string::npos && name.rfind("glGet", 0) != 0) ||
+      name.find("ClientState") != std::string::npos || name == "glInterleavedArrays" || name == "glPopClientAttrib")
+    interleaved_.active = false;
+  real_call(c, *fn, name);
+}
+
+void Converter::real_call(const Call& c, const api::Function& fn, const std::string& name) {
   auto [it, added] = threads_.emplace(c.thread, static_cast<uint32_t>(threads_.size()));
   if (it->second != last_thread_) {
     last_thread_ = it->second;
     w_.thread(last_thread_);
   }
   emit_client_arrays(&c);
-  encode_call(c, *fn);
+  encode_call(c, fn);
+  if (name.rfind("egl", 0) == 0) egl_events(c, name);
   events_after(c, name);
+  mapping_events(c, name);
 }
 
 void Converter::finish() {
@@ -464,8 +838,8 @@ void Converter::finish() {
     r_.not_imported.push_back(printable(name) + ": " + std::to_string(t.count) +
                               " calls left out (not in gltape's API model), first at call " + std::to_string(t.first));
   for (auto& [name, t] : mapped_writes_)
-    r_.not_imported.push_back("mapped-buffer writes (apitrace's " + name + "): " + std::to_string(t.count) +
-                              " left out, first at call " + std::to_string(t.first));
+    r_.not_imported.push_back("mapped-buffer writes: " + name + ": " + std::to_string(t.count) + ", first at call " +
+                              std::to_string(t.first));
   for (auto& [name, t] : fake_skipped_)
     r_.not_imported.push_back(printable(name) + " (made up by apitrace): " + std::to_string(t.count) +
                               " left out, first at call " + std::to_string(t.first));

@@ -25,3 +25,25 @@ foreach(target IN LISTS scene_targets)
   set_tests_properties(import.corpus.${name} PROPERTIES
     LABELS import SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK xvfb)
 endforeach()
+
+# Programs of tests/programs traced with apitrace and captured with gltape
+# under Xvfb; the imported trace must replay to the captured one's frames
+# (import_program.sh): mapped-buffer writes (apitrace's memcpy records),
+# glInterleavedArrays of client memory, EGL configs derived from the request.
+function(gltape_import_program_test name api target)
+  if(NOT TARGET ${target} OR NOT TARGET gltape-capture)
+    return()
+  endif()
+  add_test(NAME import.program.${name}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/programs/run-under-xvfb.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/import_program.sh $<TARGET_FILE:gltape> ${api} $<TARGET_FILE:${target}>
+                   ${ARGN})
+  set_tests_properties(import.program.${name} PROPERTIES
+    LABELS import SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK xvfb ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endfunction()
+gltape_import_program_test(mapped-buffers gl prog-mapped-buffers --frames 4)
+gltape_import_program_test(interleaved-arrays gl prog-interleaved-arrays --frames 3)
+# Mesa's EGL has no depth-0 stencil-8 config: stencil 8 alone gets depth 24.
+gltape_import_program_test(egl-config-stencil egl prog-egl-config --frames 2)
+gltape_import_program_test(egl-config-no-depth egl prog-egl-config --frames 2 --depth 0 --stencil 0)
+gltape_import_program_test(egl-config-alpha egl prog-egl-config --frames 2 --alpha 8 --depth 16 --stencil 0)

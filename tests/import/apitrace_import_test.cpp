@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -293,6 +294,208 @@ TEST(ApitraceImport, ClientArraysKeepTheElementsTheDrawReads) {
   EXPECT_EQ(arrays, 1);
   std::remove(in.c_str());
   std::remove(out.c_str());
+}
+
+// Imports a stream: its records (their data copied into `bytes`) and the result.
+struct Imported {
+  ImportResult result;
+  std::vector<gltape::trace::Record> records;
+  std::vector<std::string> names;  // each record's function name (calls), the reader's own gone with it
+  std::deque<std::string> bytes;
+};
+
+void import_records(const Stream& s, Imported* imported) {
+  std::string in = temp_path(".trace"), out = temp_path(".gltape");
+  write_file(in, file_of(s.bytes()));
+  ASSERT_TRUE(gltape::apitrace::import_trace(in, out, &imported->result)) << imported->result.error;
+  gltape::trace::TraceReader reader;
+  ASSERT_TRUE(reader.open(out)) << reader.error();
+  gltape::trace::Record rec;
+  while (reader.next(rec)) {
+    imported->records.push_back(rec);
+    imported->names.emplace_back(rec.type == gltape::trace::RecordType::Call ? rec.call.fn->name : "");
+    if (rec.data.tag == gltape::trace::Value::Tag::Data) {
+      imported->bytes.emplace_back(reinterpret_cast<const char*>(rec.data.data), rec.data.size);
+      imported->records.back().data.data = reinterpret_cast<const uint8_t*>(imported->bytes.back().data());
+    }
+  }
+  EXPECT_TRUE(reader.ok()) << reader.error();
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+}
+
+std::string data_of(const gltape::trace::Record& rec) {
+  return std::string(reinterpret_cast<const char*>(rec.data.data), rec.data.size);
+}
+
+void memcpy_call(Stream& s, uint64_t dest, const std::string& bytes) {
+  s.call(
+      "memcpy", {"dest", "src", "n"},
+      [&] { s.arg(0), s.v_opaque(dest), s.arg(1), s.v_blob(bytes), s.arg(2), s.v_uint(bytes.size()); }, {}, true);
+}
+
+// apitrace's memcpy before glUnmapBuffer (the whole range mapped) and before
+// glFlushMappedBufferRange (the range flushed): the capture's outputs of those
+// calls (index 1 and 3). A memcpy no mapping covers is reported, once.
+TEST(ApitraceImport, MappedBufferWritesBecomeTheUnmapAndFlushOutputs) {
+  Stream s;
+  const uint64_t kArrayBuffer = 0x8892;
+  s.call("glBindBuffer", {"target", "buffer"}, [&] { s.arg(0), s.v_enum(kArrayBuffer), s.arg(1), s.v_uint(3); });
+  s.call("glBufferData", {"target", "size", "data", "usage"}, [&] {
+    s.arg(0), s.v_enum(kArrayBuffer), s.arg(1), s.v_uint(16), s.arg(2), s.byte(0), s.arg(3), s.v_enum(0x88E0);
+  });
+  s.call(
+      "glMapBuffer", {"target", "access"}, [&] { s.arg(0), s.v_enum(kArrayBuffer), s.arg(1), s.v_enum(0x88B9); },
+      [&] { s.v_opaque(0x5000); });
+  std::string whole = "0123456789abcdef";
+  memcpy_call(s, 0x5000, whole);
+  s.call(
+      "glUnmapBuffer", {"target"}, [&] { s.arg(0), s.v_enum(kArrayBuffer); }, [&] { s.v_true(); });
+  s.call(
+      "glMapBufferRange", {"target", "offset", "length", "access"},
+      [&] { s.arg(0), s.v_enum(kArrayBuffer), s.arg(1), s.v_sint(4), s.arg(2), s.v_sint(8), s.arg(3), s.v_uint(0x12); },
+      [&] { s.v_opaque(0x6004); });
+  memcpy_call(s, 0x6006, "WXYZ");
+  s.call("glFlushMappedBufferRange", {"target", "offset", "length"},
+         [&] { s.arg(0), s.v_enum(kArrayBuffer), s.arg(1), s.v_sint(2), s.arg(2), s.v_sint(4); });
+  s.call(
+      "glUnmapBuffer", {"target"}, [&] { s.arg(0), s.v_enum(kArrayBuffer); }, [&] { s.v_true(); });
+  memcpy_call(s, 0x9000, "lost");  // call 9: no mapping
+  memcpy_call(s, 0x9004, "lost");
+  Imported imported;
+  import_records(s, &imported);
+  const ImportResult& r = imported.result;
+  std::vector<std::string> seen;
+  for (size_t i = 0; i < imported.records.size(); ++i) {
+    const auto& rec = imported.records[i];
+    if (rec.type == gltape::trace::RecordType::Call) seen.push_back(imported.names[i]);
+    if (rec.type == gltape::trace::RecordType::Output)
+      seen.push_back("output " + std::to_string(rec.param_index) + " " + data_of(rec));
+  }
+  std::vector<std::string> want = {"glBindBuffer",
+                                   "glBufferData",
+                                   "glMapBuffer",
+                                   "glUnmapBuffer",
+                                   "output 1 " + whole,
+                                   "glMapBufferRange",
+                                   "glFlushMappedBufferRange",
+                                   "output 3 WXYZ",
+                                   "glUnmapBuffer"};
+  EXPECT_EQ(seen, want);
+  ASSERT_EQ(r.not_imported.size(), 1u);
+  EXPECT_NE(r.not_imported[0].find("no mapping"), std::string::npos) << r.not_imported[0];
+  EXPECT_NE(r.not_imported[0].find(": 2, first at call 9"), std::string::npos) << r.not_imported[0];
+}
+
+// A glInterleavedArrays of client memory as apitrace records it (made-up
+// enables, then the draw's arrays as separate pointer calls, each a blob
+// from element 0): the enables as calls, the arrays as the one interleaved
+// record the capture writes, cut to the elements the draw reads.
+TEST(ApitraceImport, InterleavedArraysBecomeOneInterleavedRecord) {
+  Stream s;
+  std::string data(4 * 24, '\0');  // GL_C3F_V3F, 4 elements
+  for (int i = 0; i < 24; ++i) {
+    float f = static_cast<float>(i);
+    std::memcpy(data.data() + 4 * i, &f, 4);
+  }
+  auto fake_cap = [&](const char* name, uint64_t cap) {
+    s.call(
+        name, {"array"}, [&] { s.arg(0), s.v_enum(cap); }, {}, true);
+  };
+  for (uint64_t cap : {0x845Eu, 0x8457u, 0x8079u, 0x8078u, 0x8077u}) fake_cap("glDisableClientState", cap);
+  fake_cap("glEnableClientState", 0x8076);  // colour
+  fake_cap("glDisableClientState", 0x8075);
+  fake_cap("glEnableClientState", 0x8074);  // vertex
+  auto pointer = [&](const char* name, size_t offset) {
+    s.call(
+        name, {"size", "type", "stride", "pointer"},
+        [&] {
+          s.arg(0), s.v_sint(3), s.arg(1), s.v_enum(0x1406), s.arg(2), s.v_sint(24), s.arg(3),
+              s.v_blob(data.substr(offset, 3 * 24 + 12));
+        },
+        {}, true);
+  };
+  pointer("glColorPointer", 0);
+  pointer("glVertexPointer", 12);
+  s.call("glDrawArrays", {"mode", "first", "count"},
+         [&] { s.arg(0), s.v_enum(4), s.arg(1), s.v_sint(1), s.arg(2), s.v_sint(3); });
+  Imported imported;
+  import_records(s, &imported);
+  const ImportResult& r = imported.result;
+  int enables = 0, arrays = 0;
+  for (size_t i = 0; i < imported.records.size(); ++i) {
+    const auto& rec = imported.records[i];
+    if (imported.names[i].find("ClientState") != std::string::npos) ++enables;
+    if (rec.type != gltape::trace::RecordType::ClientArray) continue;
+    ++arrays;
+    EXPECT_EQ(rec.slot, 31u);
+    EXPECT_EQ(rec.size, 0x2A24u);  // GL_C3F_V3F
+    EXPECT_EQ(rec.type_, 0u);
+    EXPECT_EQ(rec.stride, 24u);
+    EXPECT_EQ(rec.first, 1u);
+    EXPECT_EQ(data_of(rec), data.substr(24, 72));
+  }
+  EXPECT_EQ(enables, 8);
+  EXPECT_EQ(arrays, 1);
+  EXPECT_TRUE(r.not_imported.empty()) << r.not_imported[0];
+}
+
+// The EGL config of a context: what Mesa's eglChooseConfig gives the
+// request on that display's platform, then what eglGetConfigAttrib said.
+TEST(ApitraceImport, EglConfigIsDerivedFromTheRequest) {
+  Stream s;
+  s.call(
+      "eglGetPlatformDisplayEXT", {"platform", "native_display", "attrib_list"},
+      [&] { s.arg(0), s.v_uint(0x31DD), s.arg(1), s.byte(0), s.arg(2), s.byte(11), s.uint(0); },
+      [&] { s.v_opaque(0x100); });
+  s.call(
+      "eglGetDisplay", {"display_id"}, [&] { s.arg(0), s.byte(0); }, [&] { s.v_opaque(0x101); });
+  auto choose = [&](uint64_t dpy, std::vector<int> attribs, uint64_t config) {
+    s.call(
+        "eglChooseConfig", {"dpy", "attrib_list", "configs", "config_size", "num_config"},
+        [&] {
+          s.arg(0), s.v_opaque(dpy), s.arg(1), s.byte(11), s.uint(attribs.size());
+          for (int v : attribs) s.v_sint(v);
+          s.arg(3), s.v_sint(1);
+        },
+        [&] {
+          s.v_true();
+          s.arg(2), s.byte(11), s.uint(1), s.v_opaque(config);
+          s.arg(4), s.byte(11), s.uint(1), s.v_sint(1);
+        });
+  };
+  auto create = [&](uint64_t dpy, uint64_t config, uint64_t ctx) {
+    s.call(
+        "eglCreateContext", {"dpy", "config", "share_context", "attrib_list"},
+        [&] { s.arg(0), s.v_opaque(dpy), s.arg(1), s.v_opaque(config), s.arg(2), s.byte(0), s.arg(3), s.byte(0); },
+        [&] { s.v_opaque(ctx); });
+  };
+  // surfaceless: RGB 8 gets Mesa's 10-bit config; no depth, no stencil
+  choose(0x100, {0x3024, 8, 0x3023, 8, 0x3022, 8, 0x3025, 0, 0x3026, 0, 0x3038}, 0x200);
+  create(0x100, 0x200, 0x300);
+  // X11: stencil alone gets depth 24 (no depth-0 stencil config), alpha as asked
+  choose(0x101, {0x3021, 8, 0x3026, 1, 0x3038}, 0x201);
+  create(0x101, 0x201, 0x301);
+  // depth 16 asked, then eglGetConfigAttrib says what the driver has
+  choose(0x101, {0x3025, 16, 0x3038}, 0x202);
+  s.call(
+      "eglGetConfigAttrib", {"dpy", "config", "attribute", "value"},
+      [&] { s.arg(0), s.v_opaque(0x101), s.arg(1), s.v_opaque(0x202), s.arg(2), s.v_sint(0x3025); },
+      [&] { s.v_true(), s.arg(3), s.byte(11), s.uint(1), s.v_sint(32); });
+  create(0x101, 0x202, 0x302);
+  Imported imported;
+  import_records(s, &imported);
+  std::vector<std::string> seen;
+  for (const auto& rec : imported.records) {
+    if (rec.type != gltape::trace::RecordType::Context) continue;
+    const auto& c = rec.config;
+    char line[128];
+    std::snprintf(line, sizeof line, "%u%u%u%u z%u s%u ms%u", c.red, c.green, c.blue, c.alpha, c.depth, c.stencil,
+                  c.samples);
+    seen.push_back(line);
+  }
+  std::vector<std::string> want = {"1010100 z0 s0 ms0", "8888 z24 s8 ms0", "8880 z32 s0 ms0"};
+  EXPECT_EQ(seen, want);
 }
 
 // Reads every call of a trace held in memory; the error (empty when it read to a clean end).
