@@ -168,15 +168,33 @@ struct PendingArray {
   std::string bytes;  // elements 0 to the last one read
 };
 
-// A buffer range mapped for writing, and the bytes apitrace's memcpy
-// records say the program left in it (`covered`: which of them it recorded).
+// A buffer range mapped for writing, and what apitrace's memcpy records say
+// the program left in it: (offset in the range, bytes), in the order written.
 struct Mapping {
   uint64_t ctx = 0, target = 0, pointer = 0;
   uint64_t length = 0;  // 0: not known (a glMapBuffer of a buffer whose size the trace does not say)
-  bool writes = false, flush_explicit = false, recorded = false;
-  uint64_t first_call = 0;
-  std::string image;
-  std::vector<bool> covered;
+  bool writes = false, flush_explicit = false;
+  std::vector<std::pair<uint64_t, std::string>> pieces;
+
+  // How many bytes from `off` on the pieces hold without a gap (at most len).
+  uint64_t covered(uint64_t off, uint64_t len) const {
+    std::vector<std::pair<uint64_t, uint64_t>> spans;  // [start, end) of each piece
+    for (const auto& [o, b] : pieces) spans.emplace_back(o, o + b.size());
+    std::sort(spans.begin(), spans.end());
+    uint64_t end = off;
+    for (const auto& [a, b] : spans)
+      if (a <= end && b > end) end = b;
+    return std::min(end - off, len);
+  }
+  // Bytes off..off+len (all covered), later writes over earlier ones.
+  std::string bytes(uint64_t off, uint64_t len) const {
+    std::string out(len, '\0');
+    for (const auto& [o, b] : pieces) {
+      uint64_t lo = std::max(o, off), hi = std::min(o + b.size(), off + len);
+      if (lo < hi) std::memcpy(out.data() + (lo - off), b.data() + (lo - o), hi - lo);
+    }
+    return out;
+  }
 };
 
 struct PendingMakeCurrent {
@@ -612,7 +630,7 @@ Mapping* Converter::find_mapping(uint64_t target) {
 // buffer, recorded before the glUnmapBuffer (the whole range mapped) or the
 // glFlushMappedBufferRange (the range flushed) that makes them the buffer's.
 void Converter::mapped_write(const Call& c) {
-  constexpr uint64_t kMaxImage = uint64_t{1} << 31;
+  constexpr uint64_t kMaxRange = uint64_t{1} << 40;  // a range of a mapping of unknown length
   uint64_t dest = c.args.size() > 0 ? c.args[0].as_uint() : 0;
   const Value* src = c.args.size() > 1 ? &c.args[1] : nullptr;
   if (!src || src->type != Value::Type::Blob) {
@@ -623,23 +641,15 @@ void Converter::mapped_write(const Call& c) {
   Mapping* found = nullptr;
   for (Mapping& m : mappings_) {
     if (!m.writes || dest < m.pointer) continue;
-    uint64_t off = dest - m.pointer, limit = m.length ? m.length : kMaxImage;
-    if (off > limit || n > limit - off || off + n > kMaxImage) continue;
+    uint64_t off = dest - m.pointer, limit = m.length ? m.length : kMaxRange;
+    if (off > limit || n > limit - off) continue;
     if (!found || m.ctx == current_ctx_) found = &m;
   }
   if (!found) {
     tally(mapped_writes_, "a memcpy to an address no mapping for writing covers", c.number);
     return;
   }
-  uint64_t off = dest - found->pointer;
-  if (found->image.size() < off + n) {
-    found->image.resize(off + n);
-    found->covered.resize(off + n);
-  }
-  std::memcpy(found->image.data() + off, src->bytes.data(), n);
-  std::fill(found->covered.begin() + static_cast<ptrdiff_t>(off),
-            found->covered.begin() + static_cast<ptrdiff_t>(off + n), true);
-  found->recorded = true;
+  found->pieces.emplace_back(dest - found->pointer, src->bytes.substr(0, n));
 }
 
 // Buffer bindings, sizes and mappings; the bytes written through a mapping
@@ -658,7 +668,7 @@ void Converter::mapping_events(const Call& c, const std::string& name) {
     uint64_t pointer = c.has_ret ? c.ret.as_uint() : 0;
     if (!pointer) return;
     Mapping m;
-    m.ctx = current_ctx_, m.target = arg(0), m.pointer = pointer, m.first_call = c.number;
+    m.ctx = current_ctx_, m.target = arg(0), m.pointer = pointer;
     if (base == "glMapBuffer") {
       m.writes = arg(1) != 0x88B8;  // GL_READ_ONLY
       auto it = bound_buffers_.find({current_ctx_, arg(0)});
@@ -678,19 +688,26 @@ void Converter::mapping_events(const Call& c, const std::string& name) {
     if (!m || !m->writes || !m->flush_explicit) return;
     uint64_t off = arg(1), len = arg(2);
     if (m->length && (off > m->length || len > m->length - off)) return;  // a GL error: nothing flushed
-    bool all = len > 0 && off < m->image.size() && len <= m->image.size() - off &&
-               std::all_of(m->covered.begin() + static_cast<ptrdiff_t>(off),
-                           m->covered.begin() + static_cast<ptrdiff_t>(off + len), [](bool b) { return b; });
-    if (all) w_.output(3, m->image.data() + off, len);
-    else if (len) tally(mapped_writes_, "glFlushMappedBufferRange ranges with no memcpy of their bytes", c.number);
+    if (len && m->covered(off, len) == len) {
+      std::string b = m->bytes(off, len);
+      w_.output(3, b.data(), b.size());
+    } else if (len) {
+      tally(mapped_writes_, "glFlushMappedBufferRange ranges with no memcpy of their bytes", c.number);
+    }
+    // apitrace writes the flushed bytes just before each flush: the next flush has its own.
+    m->pieces.clear();
   } else if (base == "glUnmapBuffer") {
     Mapping* m = find_mapping(arg(0));
     if (!m) return;
     if (m->writes && !m->flush_explicit) {
-      uint64_t len = m->length ? m->length : m->image.size();
-      uint64_t have = 0;
-      while (have < len && have < m->covered.size() && m->covered[have]) ++have;
-      if (have) w_.output(1, m->image.data(), have);
+      uint64_t len = m->length;
+      if (!len)
+        for (const auto& [o, b] : m->pieces) len = std::max<uint64_t>(len, o + b.size());
+      uint64_t have = m->covered(0, len);
+      if (have) {
+        std::string b = m->bytes(0, have);
+        w_.output(1, b.data(), b.size());
+      }
       if (have < len)
         tally(mapped_writes_, "glUnmapBuffer of a mapping whose bytes apitrace did not all record", c.number);
     }

@@ -362,6 +362,20 @@ TEST(ApitraceImport, MappedBufferWritesBecomeTheUnmapAndFlushOutputs) {
       "glUnmapBuffer", {"target"}, [&] { s.arg(0), s.v_enum(kArrayBuffer); }, [&] { s.v_true(); });
   memcpy_call(s, 0x9000, "lost");  // call 9: no mapping
   memcpy_call(s, 0x9004, "lost");
+  // a buffer of a size the trace does not say: what the memcpy records
+  s.call(
+      "glMapBufferARB", {"target", "access"}, [&] { s.arg(0), s.v_enum(0x8893), s.arg(1), s.v_enum(0x88B9); },
+      [&] { s.v_opaque(0x7000); });
+  memcpy_call(s, 0x7000, "idx");
+  s.call(
+      "glUnmapBufferARB", {"target"}, [&] { s.arg(0), s.v_enum(0x8893); }, [&] { s.v_true(); });
+  // 16 bytes mapped, the first 8 recorded: those kept, the unmap (call 16) reported
+  s.call(
+      "glMapBuffer", {"target", "access"}, [&] { s.arg(0), s.v_enum(kArrayBuffer), s.arg(1), s.v_enum(0x88B9); },
+      [&] { s.v_opaque(0x5000); });
+  memcpy_call(s, 0x5000, "half-way");
+  s.call(
+      "glUnmapBuffer", {"target"}, [&] { s.arg(0), s.v_enum(kArrayBuffer); }, [&] { s.v_true(); });
   Imported imported;
   import_records(s, &imported);
   const ImportResult& r = imported.result;
@@ -380,11 +394,19 @@ TEST(ApitraceImport, MappedBufferWritesBecomeTheUnmapAndFlushOutputs) {
                                    "glMapBufferRange",
                                    "glFlushMappedBufferRange",
                                    "output 3 WXYZ",
-                                   "glUnmapBuffer"};
+                                   "glUnmapBuffer",
+                                   "glMapBufferARB",
+                                   "glUnmapBufferARB",
+                                   "output 1 idx",
+                                   "glMapBuffer",
+                                   "glUnmapBuffer",
+                                   "output 1 half-way"};
   EXPECT_EQ(seen, want);
-  ASSERT_EQ(r.not_imported.size(), 1u);
+  ASSERT_EQ(r.not_imported.size(), 2u);
   EXPECT_NE(r.not_imported[0].find("no mapping"), std::string::npos) << r.not_imported[0];
   EXPECT_NE(r.not_imported[0].find(": 2, first at call 9"), std::string::npos) << r.not_imported[0];
+  EXPECT_NE(r.not_imported[1].find("glUnmapBuffer of a mapping whose bytes"), std::string::npos) << r.not_imported[1];
+  EXPECT_NE(r.not_imported[1].find(": 1, first at call 16"), std::string::npos) << r.not_imported[1];
 }
 
 // A glInterleavedArrays of client memory as apitrace records it (made-up
