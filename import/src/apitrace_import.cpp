@@ -474,7 +474,8 @@ void Converter::client_array(const Call& c, const std::string& name) {
 // from its own first byte) as the one interleaved array the capture records
 // (slot Interleaved, size = the format, type 0): the format their sizes and
 // types are, the bytes put back at their offsets in the element. False
-// (the arrays stay separate) when they are not one format's.
+// (the arrays stay separate) when they are not one format's, or their
+// blobs are not of one memory.
 bool Converter::interleaved_arrays() {
   if (!interleaved_.active) return false;
   const int tex = static_cast<int>(ClientArraySlot::TexCoord0) + static_cast<int>(interleaved_.unit);
@@ -506,12 +507,21 @@ bool Converter::interleaved_arrays() {
   il.type = 0;
   il.stride = v->stride;
   il.element_bytes = f->bytes;
+  // The blobs are copies of one memory from different first bytes: where
+  // they overlap they hold the same bytes (else they are not one array).
+  bool same_memory = true;
   auto put = [&](const PendingArray* a, uint32_t offset) {
     if (!a) return;
-    if (il.bytes.size() < offset + a->bytes.size()) il.bytes.resize(offset + a->bytes.size());
+    size_t placed = il.bytes.size();
+    if (offset < placed) {
+      size_t overlap = std::min(placed - offset, a->bytes.size());
+      same_memory = same_memory && std::memcmp(il.bytes.data() + offset, a->bytes.data(), overlap) == 0;
+    }
+    if (placed < offset + a->bytes.size()) il.bytes.resize(offset + a->bytes.size());
     std::memcpy(il.bytes.data() + offset, a->bytes.data(), a->bytes.size());
   };
   put(t, 0), put(c, f->pc), put(n, f->pn), put(v, f->pv);
+  if (!same_memory) return false;
   std::vector<PendingArray> rest;
   rest.push_back(std::move(il));
   for (PendingArray& a : arrays_)

@@ -441,6 +441,12 @@ TEST(ApitraceImport, InterleavedArraysBecomeOneInterleavedRecord) {
   pointer("glVertexPointer", 12);
   s.call("glDrawArrays", {"mode", "first", "count"},
          [&] { s.arg(0), s.v_enum(4), s.arg(1), s.v_sint(1), s.arg(2), s.v_sint(3); });
+  // blobs that are not of one memory (they disagree where they would overlap): separate arrays
+  pointer("glColorPointer", 0);
+  data[20] = 'x';
+  pointer("glVertexPointer", 12);
+  s.call("glDrawArrays", {"mode", "first", "count"},
+         [&] { s.arg(0), s.v_enum(4), s.arg(1), s.v_sint(0), s.arg(2), s.v_sint(4); });
   Imported imported;
   import_records(s, &imported);
   const ImportResult& r = imported.result;
@@ -449,7 +455,12 @@ TEST(ApitraceImport, InterleavedArraysBecomeOneInterleavedRecord) {
     const auto& rec = imported.records[i];
     if (imported.names[i].find("ClientState") != std::string::npos) ++enables;
     if (rec.type != gltape::trace::RecordType::ClientArray) continue;
-    ++arrays;
+    if (++arrays > 1) {
+      EXPECT_EQ(rec.slot, arrays == 2 ? 2u : 0u);  // colour, then vertex
+      EXPECT_EQ(rec.size, 3u);
+      EXPECT_EQ(rec.stride, 24u);
+      continue;
+    }
     EXPECT_EQ(rec.slot, 31u);
     EXPECT_EQ(rec.size, 0x2A24u);  // GL_C3F_V3F
     EXPECT_EQ(rec.type_, 0u);
@@ -458,7 +469,7 @@ TEST(ApitraceImport, InterleavedArraysBecomeOneInterleavedRecord) {
     EXPECT_EQ(data_of(rec), data.substr(24, 72));
   }
   EXPECT_EQ(enables, 8);
-  EXPECT_EQ(arrays, 1);
+  EXPECT_EQ(arrays, 3);
   EXPECT_TRUE(r.not_imported.empty()) << r.not_imported[0];
 }
 
