@@ -147,8 +147,7 @@ ArrayRun array_run(Backend& b) {
   // too many layers; a proxy says so without an error
   gl.glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA8, 4, 4, max_layers + 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   err();
-  gl.glTexImage3D(GL_PROXY_TEXTURE_2D_ARRAY, 0, GL_RGBA8, 4, 4, max_layers + 1, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                  nullptr);
+  gl.glTexImage3D(GL_PROXY_TEXTURE_2D_ARRAY, 0, GL_RGBA8, 4, 4, max_layers + 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   err();
   level_state(gl, GL_PROXY_TEXTURE_2D_ARRAY, 0, &r);
   gl.glTexImage3D(GL_PROXY_TEXTURE_2D_ARRAY, 0, GL_RGBA8, 4, 4, 7, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
@@ -184,8 +183,7 @@ TEST(TextureArrays, LayersMipmapsRenderingAndErrorsMatchMesa) {
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
   const ArrayRun theirs = array_run(*mesa);
   ASSERT_EQ(ours.answers.size(), theirs.answers.size());
-  for (size_t i = 0; i < ours.answers.size(); ++i)
-    EXPECT_EQ(ours.answers[i], theirs.answers[i]) << "answer " << i;
+  for (size_t i = 0; i < ours.answers.size(); ++i) EXPECT_EQ(ours.answers[i], theirs.answers[i]) << "answer " << i;
   ASSERT_EQ(ours.texels.size(), theirs.texels.size());
   size_t differ = 0, first = 0;
   for (size_t i = 0; i < ours.texels.size(); ++i)

@@ -102,10 +102,10 @@ TextureImage* attached_image(Context* ctx, const FboAttachment& a) {
                      : a.textarget == GL_TEXTURE_2D_ARRAY ? img->depth
                      : a.textarget == GL_TEXTURE_3D       ? img->depth - 2 * img->border
                                                           : 1;
-  const int layer = a.textarget == GL_TEXTURE_1D_ARRAY || a.textarget == GL_TEXTURE_2D_ARRAY ||
-                            a.textarget == GL_TEXTURE_3D
-                        ? a.zoffset
-                        : 0;
+  const int layer =
+      a.textarget == GL_TEXTURE_1D_ARRAY || a.textarget == GL_TEXTURE_2D_ARRAY || a.textarget == GL_TEXTURE_3D
+          ? a.zoffset
+          : 0;
   return layer >= 0 && layer < layers ? img : nullptr;
 }
 
@@ -232,8 +232,7 @@ void install(Context* ctx, GLuint name, int ci) {
     TextureImage* img = attached_image(ctx, f->depth);
     fb.depth.resize(size_t(w) * h);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        fb.depth[size_t(y) * w + x] = depth_to_u24(attached_texel(img, f->depth, x, y)[0]);
+      for (int x = 0; x < w; ++x) fb.depth[size_t(y) * w + x] = depth_to_u24(attached_texel(img, f->depth, x, y)[0]);
   }
   if (w > 0 && f->stencil.type == GL_RENDERBUFFER_EXT) {
     fb.stencil = std::move(find_rb(ctx, f->stencil.name)->stencil);
@@ -368,12 +367,12 @@ void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarget, GLu
     TextureObject* t = find_texture(ctx, texture);
     if (!t) SGL_ERROR(GL_INVALID_OPERATION, );
     // dims 0: glFramebufferTextureLayer, of a 3D or array texture
-    bool ok = dims == 0   ? textarget == GL_TEXTURE_3D || textarget == GL_TEXTURE_1D_ARRAY ||
-                              textarget == GL_TEXTURE_2D_ARRAY
-              : dims == 1 ? textarget == GL_TEXTURE_1D
-              : dims == 3 ? textarget == GL_TEXTURE_3D
-                          : (textarget == GL_TEXTURE_2D || (textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X &&
-                                                            textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z));
+    bool ok =
+        dims == 0   ? textarget == GL_TEXTURE_3D || textarget == GL_TEXTURE_1D_ARRAY || textarget == GL_TEXTURE_2D_ARRAY
+        : dims == 1 ? textarget == GL_TEXTURE_1D
+        : dims == 3 ? textarget == GL_TEXTURE_3D
+                    : (textarget == GL_TEXTURE_2D ||
+                       (textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z));
     if (!ok) SGL_ERROR(GL_INVALID_ENUM, );
     if (level < 0 || level >= kMaxTextureLevels) SGL_ERROR(GL_INVALID_VALUE, );
     a.type = GL_TEXTURE;

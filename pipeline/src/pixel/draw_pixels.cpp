@@ -195,7 +195,7 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
 using namespace sgl;
 
 static void draw_pixels_unpacked(const PixelImage& img) {
-  SGL_GET_CTX();
+  SGL_OUTSIDE_BEGIN();  // also when a display list runs it inside glBegin
   if (!ctx->current.raster.valid) return;
   if (ctx->render_mode.mode != GL_RENDER) {
     feedback_raster_token(ctx, GL_DRAW_PIXEL_TOKEN);

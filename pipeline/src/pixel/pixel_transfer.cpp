@@ -207,7 +207,9 @@ void glPixelMapfv(GLenum map, GLsizei n, const GLfloat* values) {
   pixel_map(ctx, map, n, values);
 }
 void glPixelMapuiv(GLenum map, GLsizei n, const GLuint* values) {
-  SGL_OUTSIDE_BEGIN();
+  SGL_GET_CTX();
+  // compiled as the glPixelMapfv it becomes (its glBegin check at execution)
+  if (ctx->in_begin && !dlist_active(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (n < 0 || n > kMaxPixelMapTable) SGL_ERROR(GL_INVALID_VALUE, );
   std::vector<float> f(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i)
@@ -215,7 +217,9 @@ void glPixelMapuiv(GLenum map, GLsizei n, const GLuint* values) {
   glPixelMapfv(map, n, f.data());
 }
 void glPixelMapusv(GLenum map, GLsizei n, const GLushort* values) {
-  SGL_OUTSIDE_BEGIN();
+  SGL_GET_CTX();
+  // compiled as the glPixelMapfv it becomes (its glBegin check at execution)
+  if (ctx->in_begin && !dlist_active(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (n < 0 || n > kMaxPixelMapTable) SGL_ERROR(GL_INVALID_VALUE, );
   std::vector<float> f(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) f[i] = map_is_index_valued(map) ? float(values[i]) : float(values[i]) / 65535.0f;

@@ -20,7 +20,7 @@ using namespace sgl;
 
 static void bitmap_unpacked(GLsizei w, GLsizei h, float xo, float yo, float xm, float ym,
                             const std::vector<uint8_t>& bits) {
-  SGL_GET_CTX();
+  SGL_OUTSIDE_BEGIN();  // also when a display list runs it inside glBegin
   RasterPos& rp = ctx->current.raster;
   if (!rp.valid) return;
   if (ctx->render_mode.mode == GL_FEEDBACK) {

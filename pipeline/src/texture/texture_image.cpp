@@ -210,7 +210,8 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   // proxies: sizes beyond the limits are not errors but leave the level empty
   const int maxs = std::max(max_size_for(t) >> level, 1);
   bool size_ok = valid_image_size(target, dims, 0, w, border, maxs) &&
-                 valid_image_size(target, dims, 1, h, border, maxs) && valid_image_size(target, dims, 2, d, border, maxs);
+                 valid_image_size(target, dims, 1, h, border, maxs) &&
+                 valid_image_size(target, dims, 2, d, border, maxs);
   if (!proxy && !(valid_image_size(target, dims, 0, w, border, max_size_for(t)) &&
                   valid_image_size(target, dims, 1, h, border, max_size_for(t)) &&
                   valid_image_size(target, dims, 2, d, border, max_size_for(t))))
@@ -639,8 +640,8 @@ void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum i
     case 1: target_ok = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D; break;
     case 2:
       target_ok = target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP ||
-                  target == GL_PROXY_TEXTURE_CUBE_MAP || is_rectangle_target(target) ||
-                  target == GL_TEXTURE_1D_ARRAY || target == GL_PROXY_TEXTURE_1D_ARRAY;
+                  target == GL_PROXY_TEXTURE_CUBE_MAP || is_rectangle_target(target) || target == GL_TEXTURE_1D_ARRAY ||
+                  target == GL_PROXY_TEXTURE_1D_ARRAY;
       break;
     default:
       target_ok = target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY ||

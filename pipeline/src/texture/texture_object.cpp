@@ -540,13 +540,13 @@ GLboolean glAreTexturesResident(GLsizei n, const GLuint* names, GLboolean* resid
 
 void glTexParameterf(GLenum target, GLenum pname, GLfloat p) {
   SGL_DLIST(glTexParameterf(target, pname, p));
-  SGL_GET_CTX();
+  SGL_OUTSIDE_BEGIN();
   if (pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA) SGL_ERROR(GL_INVALID_ENUM, );
   tex_parameter(ctx, target, pname, &p, false, nullptr);
 }
 void glTexParameteri(GLenum target, GLenum pname, GLint p) {
   SGL_DLIST(glTexParameteri(target, pname, p));
-  SGL_GET_CTX();
+  SGL_OUTSIDE_BEGIN();
   if (pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA) SGL_ERROR(GL_INVALID_ENUM, );
   tex_parameter(ctx, target, pname, nullptr, true, &p);
 }

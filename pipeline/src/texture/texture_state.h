@@ -158,9 +158,9 @@ struct TextureTable {
   TextureObject defaults[kTexTargetCount];  // the objects named 0
   TextureObject proxies[kTexTargetCount];   // proxy targets: level state only
   TextureTable() {
-    const GLenum t[kTexTargetCount] = {GL_TEXTURE_1D,        GL_TEXTURE_2D,           GL_TEXTURE_3D,
-                                       GL_TEXTURE_CUBE_MAP,  GL_TEXTURE_RECTANGLE_ARB, GL_TEXTURE_1D_ARRAY,
-                                       GL_TEXTURE_2D_ARRAY};
+    const GLenum t[kTexTargetCount] = {
+        GL_TEXTURE_1D,       GL_TEXTURE_2D,      GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_RECTANGLE_ARB,
+        GL_TEXTURE_1D_ARRAY, GL_TEXTURE_2D_ARRAY};
     for (int i = 0; i < kTexTargetCount; ++i) defaults[i].target = proxies[i].target = t[i];
     defaults[kTexRect].params.set_rectangle_defaults();
     proxies[kTexRect].params.set_rectangle_defaults();

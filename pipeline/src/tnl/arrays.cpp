@@ -357,6 +357,12 @@ void generic_element_position(Context* ctx, GLint i, float v[4]) {
 
 }  // namespace sgl
 
+// A client-state command (array pointers and enables, the client attribute
+// stack) between glBegin and glEnd: "an error may or may not be generated"
+// (GL 2.1 2.8). It is GL_INVALID_OPERATION, as in Mesa, except while a
+// display list compiles (GL_COMPILE_AND_EXECUTE), where Mesa raises none.
+static bool client_command_in_begin(const Context* ctx) { return ctx->in_begin && !dlist_active(ctx); }
+
 extern "C" {
 
 void softgl_client_memory(const void* base, size_t bytes) {
@@ -372,45 +378,53 @@ void softgl_client_memory(const void* base, size_t bytes) {
 
 void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (size < 2 || size > 4) SGL_ERROR(GL_INVALID_VALUE, );
   if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE) SGL_ERROR(GL_INVALID_ENUM, );
   set_pointer(ctx, &ctx->client.vertex, size, type, stride, p);
 }
 void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (type != GL_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
     SGL_ERROR(GL_INVALID_ENUM, );
   set_pointer(ctx, &ctx->client.normal, 3, type, stride, p);
 }
 void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (size != 3 && size != 4) SGL_ERROR(GL_INVALID_VALUE, );
   if (type_size(type) == 0) SGL_ERROR(GL_INVALID_ENUM, );
   set_pointer(ctx, &ctx->client.color, size, type, stride, p);
 }
 void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (size != 3) SGL_ERROR(GL_INVALID_VALUE, );
   if (type_size(type) == 0) SGL_ERROR(GL_INVALID_ENUM, );
   set_pointer(ctx, &ctx->client.secondary, size, type, stride, p);
 }
 void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (type != GL_UNSIGNED_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE)
     SGL_ERROR(GL_INVALID_ENUM, );
   set_pointer(ctx, &ctx->client.index, 1, type, stride, p);
 }
 void glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (type != GL_FLOAT && type != GL_DOUBLE) SGL_ERROR(GL_INVALID_ENUM, );
   set_pointer(ctx, &ctx->client.fogcoord, 1, type, stride, p);
 }
 void glEdgeFlagPointer(GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   set_pointer(ctx, &ctx->client.edgeflag, 1, GL_UNSIGNED_BYTE, stride, p);
 }
 void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (size < 1 || size > 4) SGL_ERROR(GL_INVALID_VALUE, );
   if (type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE) SGL_ERROR(GL_INVALID_ENUM, );
   set_pointer(ctx, &ctx->client.texcoord[ctx->client.client_active], size, type, stride, p);
@@ -425,6 +439,7 @@ static void count_texcoord_arrays(ClientState* c) {
 
 void glEnableClientState(GLenum cap) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   ArrayState* a = client_array(ctx, cap);
   if (!a) SGL_ERROR(GL_INVALID_ENUM, );
   a->enabled = true;
@@ -432,6 +447,7 @@ void glEnableClientState(GLenum cap) {
 }
 void glDisableClientState(GLenum cap) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   ArrayState* a = client_array(ctx, cap);
   if (!a) SGL_ERROR(GL_INVALID_ENUM, );
   a->enabled = false;
@@ -686,6 +702,7 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
 
 void glPushClientAttrib(GLbitfield mask) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (static_cast<int>(ctx->client_attrib_stack.size()) >= kClientAttribStackDepth) SGL_ERROR(GL_STACK_OVERFLOW, );
   ClientAttribRecord r;
   r.mask = mask;
@@ -698,6 +715,7 @@ void glPushClientAttrib(GLbitfield mask) {
 
 void glPopClientAttrib(void) {
   SGL_GET_CTX();
+  if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (ctx->client_attrib_stack.empty()) SGL_ERROR(GL_STACK_UNDERFLOW, );
   ClientAttribRecord& r = ctx->client_attrib_stack.back();
   if (r.mask & GL_CLIENT_VERTEX_ARRAY_BIT) ctx->client = r.client;

@@ -130,7 +130,7 @@ extern "C" {
 
 void glTexGend(GLenum coord, GLenum pname, GLdouble p) {
   SGL_DLIST(glTexGend(coord, pname, p));
-  SGL_GET_CTX();
+  SGL_OUTSIDE_BEGIN();  // glBegin's error before the pname's, as every command checks it first
   if (pname != GL_TEXTURE_GEN_MODE) SGL_ERROR(GL_INVALID_ENUM, );
   tex_gen(ctx, coord, pname, &p);
 }
