@@ -82,7 +82,8 @@ TEST(BeginEndErrors, ClientStateListedPixelCommandsAndErrorOrderMatchMesa) {
       {"glPixelMapuiv", [](const GLApi& gl) { gl.glPixelMapuiv(GL_PIXEL_MAP_S_TO_S, 1, map1); }},
       {"glTexGeni vector pname", [](const GLApi& gl) { gl.glTexGeni(GL_S, GL_OBJECT_PLANE, 0); }},
       {"glTexGeni mode", [](const GLApi& gl) { gl.glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); }},
-      {"glTexParameteri border", [](const GLApi& gl) { gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 0); }},
+      {"glTexParameteri border",
+       [](const GLApi& gl) { gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 0); }},
   };
   const std::vector<GLint> ours = begin_end_errors(soft_backend(), probes);
   ASSERT_EQ(ours.size(), probes.size() * 4);

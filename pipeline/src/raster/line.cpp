@@ -1,16 +1,12 @@
-// Aliased line rasterization with the diamond-exit rule. A line is x-major
-// when |dx| >= |dy|; it covers one pixel in each column whose centre lies in
-// the half-open interval from the first to the last endpoint, corrected at
-// the ends: a start point inside its pixel's diamond adds that pixel, an end
-// point inside its pixel's diamond removes it (so strips never hit a shared
-// vertex twice). A line exactly on a pixel boundary belongs to the lower
-// pixel (the spec's tie rule). This matches llvmpipe pixel for pixel on the
-// tests here.
-// Wide lines are columns (rows) of round(width) fragments: the pixels whose
-// centres lie within width / 2 of the line through the endpoints snapped to
-// 1/256 pixel, as llvmpipe's parallelogram covers them (its fill convention
-// on the edges). Attributes are perspective correct, z is linear in screen
-// space.
+// Aliased line rasterization as llvmpipe does it (LineQuad): each segment is
+// a parallelogram whose long edges run round(width) / 2 either side of it
+// along the minor axis and whose ends cross the major axis at the
+// endpoints, an end moved to a pixel boundary when the diamond-exit rule
+// (GL 1.5 3.4.1) decides the endpoint's own pixel otherwise than the plain
+// edge would; its edges in 1/256 pixel fixed point with the triangles' fill
+// convention, in the rasterizer's coordinates (a window-system framebuffer's
+// rows top first). Strips hit no shared vertex twice. Attributes are
+// perspective correct along the major axis, z is linear in screen space.
 #include <algorithm>
 #include <cmath>
 
@@ -75,6 +71,119 @@ static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const R
   *stipple_counter += static_cast<uint32_t>(std::lround(len));
 }
 
+namespace {
+
+// An aliased line as llvmpipe covers it: a parallelogram with two edges
+// parallel to the major axis at round(width) / 2 on either side of the
+// segment and two ends perpendicular to it, the ends moved to a pixel
+// boundary where the diamond-exit rule (GL 1.5 3.4.1) wants the endpoint's
+// own pixel and the plain edge would not give it (or the reverse). Its four
+// edges are planes in 1/256 pixel fixed point with the fill convention of
+// the triangles (left edges and, with bottom_edge_rule, bottom edges
+// inclusive). Coordinates are those of the rasterizer: GL window
+// coordinates, y flipped when flip_y (window-system framebuffers, whose rows
+// Mesa's state tracker stores top first), pixel centres at integers.
+struct LineQuad {
+  int64_t c[4], dcdx[4], dcdy[4];
+  int x_lo, x_hi, y_lo, y_hi;  // bounding box, inclusive
+  bool covers(int px, int py) const {
+    for (int i = 0; i < 4; ++i)
+      if (c[i] + dcdy[i] * py * kSubpixelOne - dcdx[i] * px * kSubpixelOne <= 0) return false;
+    return true;
+  }
+};
+
+LineQuad line_quad(float x1, float y1, float x2, float y2, int width, bool bottom_edge_rule) {
+  auto pos = [](float v) { return v >= 0.0f; };
+  auto frac = [](float v) { return v - std::floor(v); };
+  auto fixed = [](float v) { return int(std::lrint(v * float(kSubpixelOne))); };
+  const float dx = x1 - x2, dy = y1 - y2;  // start minus end
+  const float x1d = x1 - std::floor(x1) - 0.5f, y1d = y1 - std::floor(y1) - 0.5f;
+  float x2d = x2 - std::floor(x2) - 0.5f, y2d = y2 - std::floor(y2) - 0.5f;
+  const bool start_inside = std::fabs(x1d) + std::fabs(y1d) < 0.5f;
+  const int half = width * kSubpixelOne / 2;
+  float xo = 0, yo = 0, xo_end = 0, yo_end = 0;  // the moves of the first and second corner pair
+  float ax = x1, ay = y1, bx = x2, by = y2;      // the corner pairs' points
+  int x[4], y[4];
+  bool draw_start, draw_end;
+  if (std::fabs(dx) >= std::fabs(dy)) {
+    const float dydx = dy / dx;
+    if (y2d == -0.5f && dy < 0.0f) y2d = 0.5f;
+    if (start_inside) draw_start = true;
+    else if (pos(x1d) == pos(-dx)) draw_start = false;
+    else if (pos(-y1d) != pos(dy)) draw_start = true;
+    else draw_start = frac(y1) + x1d * dydx < 1.0f && frac(y1) + x1d * dydx > 0.0f;
+    if (std::fabs(x2d) + std::fabs(y2d) < 0.5f) draw_end = false;
+    else if (pos(x2d) != pos(-dx)) draw_end = false;
+    else if (pos(-y2d) == pos(dy)) draw_end = true;
+    else draw_end = frac(y2) + x2d * dydx < 1.0f && frac(y2) + x2d * dydx > 0.0f;
+    if (dx < 0.0f) {  // the start is the left end: the pairs swap
+      std::swap(ax, bx);
+      std::swap(ay, by);
+      if ((x1d <= 0.0f) != draw_start) yo_end = (xo_end = -x1d - 0.5f) * dydx;
+      if ((x2d > 0.0f) != draw_end) yo = (xo = -x2d - 0.5f) * dydx;
+    } else {
+      if ((x1d > 0.0f) != draw_start) yo = (xo = -x1d + 0.5f) * dydx;
+      if ((x2d <= 0.0f) != draw_end) yo_end = (xo_end = -x2d + 0.5f) * dydx;
+    }
+    x[0] = x[3] = fixed(ax + xo - 0.5f);
+    x[1] = x[2] = fixed(bx + xo_end - 0.5f);
+    y[0] = fixed(ay + yo - 0.5f) - half;
+    y[3] = fixed(ay + yo - 0.5f) + half;
+    y[1] = fixed(by + yo_end - 0.5f) - half;
+    y[2] = fixed(by + yo_end - 0.5f) + half;
+  } else {
+    const float dxdy = dx / dy;
+    if (x2d == -0.5f && dx < 0.0f) x2d = 0.5f;
+    if (start_inside) draw_start = true;
+    else if (pos(-y1d) == pos(dy)) draw_start = false;
+    else if (pos(x1d) != pos(-dx)) draw_start = true;
+    else draw_start = frac(x1) + y1d * dxdy < 1.0f && frac(x1) + y1d * dxdy > 0.0f;
+    if (std::fabs(x2d) + std::fabs(y2d) < 0.5f) draw_end = false;
+    else if (pos(-y2d) != pos(dy)) draw_end = false;
+    else if (pos(x2d) == pos(-dx)) draw_end = true;
+    else draw_end = frac(x2) + y2d * dxdy < 1.0f && frac(x2) + y2d * dxdy >= 0.0f;
+    if (dy > 0.0f) {  // the start is the upper end: the pairs swap
+      std::swap(ax, bx);
+      std::swap(ay, by);
+      const bool will_start = bottom_edge_rule ? y1d >= 0.0f : y1d > 0.0f;
+      const bool will_end = bottom_edge_rule ? y2d < 0.0f : y2d <= 0.0f;
+      if (will_start != draw_start) xo_end = (yo_end = -y1d + 0.5f) * dxdy;
+      if (will_end != draw_end) xo = (yo = -y2d + 0.5f) * dxdy;
+    } else {
+      const bool will_start = bottom_edge_rule ? y1d < 0.0f : y1d <= 0.0f;
+      const bool will_end = bottom_edge_rule ? y2d >= 0.0f : y2d > 0.0f;
+      if (will_start != draw_start) xo = (yo = -y1d - 0.5f) * dxdy;
+      if (will_end != draw_end) xo_end = (yo_end = -y2d - 0.5f) * dxdy;
+    }
+    x[0] = fixed(ax + xo - 0.5f) - half;
+    x[3] = fixed(ax + xo - 0.5f) + half;
+    x[1] = fixed(bx + xo_end - 0.5f) - half;
+    x[2] = fixed(bx + xo_end - 0.5f) + half;
+    y[0] = y[3] = fixed(ay + yo - 0.5f);
+    y[1] = y[2] = fixed(by + yo_end - 0.5f);
+  }
+  LineQuad q;
+  for (int i = 0; i < 4; ++i) {
+    const int n = (i + 1) % 4;
+    q.dcdy[i] = int64_t(x[i]) - x[n];
+    q.dcdx[i] = int64_t(y[i]) - y[n];
+    q.c[i] = q.dcdx[i] * x[i] - q.dcdy[i] * y[i];
+    if (q.dcdx[i] < 0) ++q.c[i];  // left edges
+    else if (q.dcdx[i] == 0 && (bottom_edge_rule ? q.dcdy[i] < 0 : q.dcdy[i] > 0)) ++q.c[i];
+  }
+  const int adj = bottom_edge_rule ? 1 : 0;
+  auto lo = [](const int* v) { return std::min(std::min(v[0], v[1]), std::min(v[2], v[3])); };
+  auto hi = [](const int* v) { return std::max(std::max(v[0], v[1]), std::max(v[2], v[3])); };
+  q.x_lo = (lo(x) + kSubpixelOne - 1) >> kSubpixelBits;
+  q.x_hi = ((hi(x) + kSubpixelOne - 1) >> kSubpixelBits) - 1;
+  q.y_lo = (lo(y) + kSubpixelOne - 1 + adj) >> kSubpixelBits;
+  q.y_hi = ((hi(y) + kSubpixelOne - 1 + adj) >> kSubpixelBits) - 1;
+  return q;
+}
+
+}  // namespace
+
 void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a, const RasterVertex& b,
                     const RasterVertex* flat, double z_offset, uint32_t* stipple_counter) {
   watch_primitive(ctx, SOFTGL_FRAGMENT_LINE);
@@ -89,35 +198,26 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
   double ua = xmajor ? a.x : a.y, ub = xmajor ? b.x : b.y;
   double va = xmajor ? a.y : a.x;
   double du = ub - ua, dv = xmajor ? dy : dx;
-  long first, last;  // inclusive range of major-axis pixels
-  if (du > 0) {
-    first = static_cast<long>(std::ceil(ua - 0.5));
-    last = static_cast<long>(std::ceil(ub - 0.5)) - 1;
+  if (du == 0.0) return;
+  int width = static_cast<int>(std::lrint(std::max(1.0f, ctx->line.width)));
+  // llvmpipe rasterizes in the state tracker's coordinates: a window-system
+  // framebuffer's rows top first (y flipped), a framebuffer object's as GL's;
+  // with the bottom-edge fill convention in the first case
+  const bool flip = !ctx->fbo.installed;
+  const float H = float(ctx->fb.height);
+  const LineQuad q = line_quad(a.x, flip ? H - a.y : a.y, b.x, flip ? H - b.y : b.y, width, flip);
+  // the major-axis pixels of the bounding box, from the start's side
+  long lo_m, hi_m;
+  if (xmajor) {
+    lo_m = q.x_lo;
+    hi_m = q.x_hi;
   } else {
-    first = static_cast<long>(std::floor(ua - 0.5));
-    last = static_cast<long>(std::floor(ub - 0.5)) + 1;
+    lo_m = flip ? long(ctx->fb.height) - 1 - q.y_hi : q.y_lo;
+    hi_m = flip ? long(ctx->fb.height) - 1 - q.y_lo : q.y_hi;
   }
+  if (lo_m > hi_m) return;
   const long step = du > 0 ? 1 : -1;
-  // Diamond exit (GL 1.5 3.4.1): a start point inside (or on) its pixel's
-  // diamond is left by the line, so that pixel is drawn; an end point inside
-  // its pixel's diamond never leaves it, so that pixel is not.
-  // decided on positions snapped to the 1/256 subpixel grid, so that
-  // endpoints on a diamond's edge do not flip with rounding noise
-  auto snap = [](double c) { return std::floor(c * kSubpixelOne + 0.5) / kSubpixelOne; };
-  const double sua = snap(ua), sva = snap(va), sub = snap(ub), svb = snap(xmajor ? b.y : b.x);
-  {
-    long ma = static_cast<long>(std::floor(sua)), mb = static_cast<long>(std::floor(sub));
-    double da = std::fabs(sua - (ma + 0.5)) + std::fabs(sva - (std::floor(sva) + 0.5));
-    double db = std::fabs(sub - (mb + 0.5)) + std::fabs(svb - (std::floor(svb) + 0.5));
-    if (da <= 0.5 && first == ma + step) first = ma;
-    if (db < 0.5 && last == mb) last = mb - step;
-  }
-  int width = static_cast<int>(std::lround(ctx->line.width));
-  if (width < 1) width = 1;
-  // A wide x-major line of positive slope gives a pixel centre exactly on
-  // an edge to the upper span (llvmpipe's plane fill convention for its
-  // parallelogram); other lines to the lower one.
-  const bool upper_tie = xmajor && du * dv > 0;
+  const long first = step > 0 ? lo_m : hi_m, last = step > 0 ? hi_m : lo_m;
   int rx0, ry0, rx1, ry1;
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
   const bool stipple = ctx->line.stipple;
@@ -129,21 +229,34 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
     f.color = flat->color;
     f.secondary = flat->secondary;
   }
-  if ((du > 0 && first > last) || (du < 0 && first < last)) return;
   unsigned units = 0;  // the units whose coordinates are read
   for (int u = 0; u < fs.tex_units; ++u)
     if (fs.tex[u]) units |= 1u << u;
+  const double dvdu = dv / du;
   for (long i = first;; i += step) {
     double uc = i + 0.5;
+    // the minor-axis pixels this major one covers: near the line, tested
+    // against the parallelogram's planes
+    const double vline = va + (uc - ua) * dvdu;
+    const long v0 = static_cast<long>(std::floor(vline - width * 0.5)) - 1;
+    const long v1 = static_cast<long>(std::floor(vline + width * 0.5)) + 1;
+    long cover_lo = 0, cover_hi = -1;
+    for (long v = v0; v <= v1; ++v) {
+      const long gx = xmajor ? i : v, gy = xmajor ? v : i;
+      const long ry = flip ? long(ctx->fb.height) - 1 - gy : gy;
+      if (!q.covers(int(gx), int(ry))) continue;
+      if (cover_lo > cover_hi) cover_lo = v;
+      cover_hi = v;
+    }
+    if (cover_lo > cover_hi) {
+      if (i == last) break;
+      continue;
+    }
     // z follows 3.4.1's formula at the pixel centre's projection, t not
     // clamped (the end fragments' centres lie beyond the endpoints); the
     // colours and coordinates stay clamped to the segment
     const double t_z = (uc - ua) / du;
     double t = std::clamp(t_z, 0.0, 1.0);
-    double vc = va + t * dv;
-    // A line exactly on a pixel boundary goes to the lower pixel: 3.4.1
-    // resolves the tie by perturbing the endpoints by (-eps, -eps^2).
-    long j = static_cast<long>(std::ceil(vc)) - 1;
     bool draw = true;
     if (stipple) {
       uint32_t bit = (*stipple_counter / repeat) & 15u;
@@ -161,15 +274,9 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
         }
       }
       if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, units, &f);
-      // wide lines: the width pixels whose centres lie within width / 2 of
-      // the line through the snapped endpoints, extended past them in the end
-      // columns (llvmpipe's parallelogram), a centre on an edge as upper_tie says
-      const double vs = sub != sua ? sva + (uc - sua) * (svb - sva) / (sub - sua) : sva;
-      const double lo = vs - width * 0.5 - 0.5;
-      long j0 = width == 1 ? j : static_cast<long>(upper_tie ? std::floor(lo) + 1 : std::ceil(lo));
-      for (int w = 0; w < width; ++w) {
-        long px = xmajor ? i : j0 + w;
-        long py = xmajor ? j0 + w : i;
+      for (long v = cover_lo; v <= cover_hi; ++v) {
+        long px = xmajor ? i : v;
+        long py = xmajor ? v : i;
         if (px < rx0 || px >= rx1 || py < ry0 || py >= ry1) continue;
         f.x = static_cast<int>(px);
         f.y = static_cast<int>(py);

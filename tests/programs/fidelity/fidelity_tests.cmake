@@ -7,7 +7,7 @@ gltape_fidelity_test(queries)
 gltape_fidelity_test(texture-formats)
 gltape_fidelity_test(map-buffer)
 gltape_fidelity_test(map-buffer-range SOFT_DEFECT "14 of 4096 pixels of its textured triangles differ from llvmpipe's (issue 23)")
-gltape_fidelity_test(arrays-clipped SOFT_DEFECT "3-pixel-wide lines: 7-9 pixels differ from llvmpipe's (issue 23)")
+gltape_fidelity_test(arrays-clipped)
 gltape_fidelity_test(depth-stencil SOFT_DEFECT "after a depth- and stencil-tested triangle 32 of 1024 GL_DEPTH_STENCIL groups differ by 1 from llvmpipe's (rasterization, issue 23)")
 gltape_fidelity_test(glsl-quad SOFT_DEFECT "GLSL is not implemented by our pipeline")
 # 19 glReadPixels and 20 glGetTexImage
