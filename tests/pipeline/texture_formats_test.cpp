@@ -529,8 +529,9 @@ TEST(TextureFormats, ErrorsFollowTheSpec) {
   SoftContext c;
   make_texture();
   const uint8_t px[16] = {};
-  glTexImage2D(GL_TEXTURE_2D, 0, 0x8231 /* GL_R8I: needs EXT_texture_integer */, 1, 1, 0, GL_RED, GL_UNSIGNED_BYTE, px);
-  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+  // an integer internal format with a non-integer pixel format (integer_textures_test.cpp has the rest)
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8I, 1, 1, 0, GL_RED, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, 1, 1, 0, GL_RG, GL_UNSIGNED_SHORT_5_6_5, px);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB9_E5, 1, 1, 0, GL_RGBA, GL_UNSIGNED_INT_5_9_9_9_REV, px);
@@ -539,7 +540,7 @@ TEST(TextureFormats, ErrorsFollowTheSpec) {
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 1, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, px);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 1, 1, 0, 0x8228 /* GL_RG_INTEGER */, GL_FLOAT, px);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 1, 1, 0, GL_RG_INTEGER, GL_FLOAT, px);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 1, 1, 0, GL_RED, GL_FLOAT, px);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));

@@ -141,6 +141,9 @@ GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* o
     int aw, ah;
     GLenum fmt;
     if (!attachment_info(ctx, a, &aw, &ah, &fmt)) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT;
+    // integer textures (EXT_texture_integer): soft has no integer colour buffers
+    if (const TextureImage* img = attached_image(ctx, a))
+      if (is_integer_format(*texture_format(img->internal_format))) return GL_FRAMEBUFFER_UNSUPPORTED_EXT;
     bool ok = kind == 0 ? color_format(fmt) : kind == 1 ? depth_format(fmt) : stencil_format(fmt);
     if (!ok) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT;
     if (w >= 0 && (aw != w || ah != h)) return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
@@ -728,6 +731,11 @@ void glGenerateMipmap(GLenum target) {
   refresh(ctx);       // a texture being rendered to gets its latest contents first
   TextureObject* obj = bound_texture(ctx, int(ctx->texture.active), t);
   if (!obj) return;
+  // integer formats cannot be filtered (Mesa's GL_INVALID_OPERATION, that of GL 4.x)
+  const int base = obj->params.base_level;
+  if (base < kMaxTextureLevels && obj->image[0][base].defined() &&
+      is_integer_format(*texture_format(obj->image[0][base].internal_format)))
+    SGL_ERROR(GL_INVALID_OPERATION, );
   for (int face = 0; face < (t == kTexCube ? 6 : 1); ++face) generate_mipmaps(obj, face);
   obj->dirty = true;
 }

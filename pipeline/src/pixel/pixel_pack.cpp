@@ -73,6 +73,7 @@ int element_bytes(GLenum type) {
 
 // RGBA slot of each component of format; -1: luminance (R = G = B).
 void format_slots(GLenum format, int* slots) {
+  if (const GLenum f = integer_format_color_format(format)) format = f;
   switch (format) {
     case GL_GREEN: slots[0] = 1; break;
     case GL_BLUE: slots[0] = 2; break;
@@ -339,7 +340,25 @@ void unpack_rgb9e5(uint32_t w, float rgb[3]) {
   for (int k = 0; k < 3; ++k) rgb[k] = float(std::ldexp(double((w >> (9 * k)) & 511u), e - 15 - 9));
 }
 
+GLenum integer_format_color_format(GLenum format) {
+  switch (format) {
+    case GL_RED_INTEGER: return GL_RED;
+    case GL_GREEN_INTEGER: return GL_GREEN;
+    case GL_BLUE_INTEGER: return GL_BLUE;
+    case GL_ALPHA_INTEGER: return GL_ALPHA;
+    case GL_RG_INTEGER: return GL_RG;
+    case GL_RGB_INTEGER: return GL_RGB;
+    case GL_RGBA_INTEGER: return GL_RGBA;
+    case GL_BGR_INTEGER: return GL_BGR;
+    case GL_BGRA_INTEGER: return GL_BGRA;
+    case GL_LUMINANCE_INTEGER_EXT: return GL_LUMINANCE;
+    case GL_LUMINANCE_ALPHA_INTEGER_EXT: return GL_LUMINANCE_ALPHA;
+    default: return 0;
+  }
+}
+
 int format_components(GLenum format) {
+  if (const GLenum f = integer_format_color_format(format)) format = f;
   switch (format) {
     case GL_COLOR_INDEX:
     case GL_STENCIL_INDEX:
@@ -361,7 +380,27 @@ int format_components(GLenum format) {
   }
 }
 
+GLenum validate_integer_format_type(GLenum format, GLenum type) {
+  const GLenum f = integer_format_color_format(format);
+  if (f == 0) return GL_INVALID_ENUM;
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+    case GL_UNSIGNED_INT:
+    case GL_INT: return GL_NO_ERROR;
+    default: break;
+  }
+  PackedType p;
+  if (!packed_type(type, &p)) return GL_INVALID_ENUM;  // float, half, packed float, depth-stencil types
+  if (p.n == 3 && f != GL_RGB) return GL_INVALID_OPERATION;
+  if (p.n == 4 && f != GL_RGBA && f != GL_BGRA) return GL_INVALID_OPERATION;
+  return GL_NO_ERROR;
+}
+
 GLenum validate_pixel_format_type(GLenum format, GLenum type) {
+  if (integer_format_color_format(format)) return GL_INVALID_ENUM;  // the texture image commands only
   int n = format_components(format);
   if (n == 0) return GL_INVALID_ENUM;
   if (type == GL_BITMAP)
@@ -543,6 +582,88 @@ void pack_pixels(const ClientImage& im, const float* in, int stride, LuminanceFr
           write_word(g, 4, ps.swap_bytes, word);
         } else {
           for (int k = 0; k < n; ++k) write_word(g + k * s, s, ps.swap_bytes, element_of(im.type, comp[k], normalized));
+        }
+      }
+    }
+}
+
+void unpack_integer_pixels(const ClientImage& im, const void* data, int64_t* out) {
+  const PixelStore& ps = im.store;
+  const Addressing a = addressing(im);
+  const uint8_t* base = static_cast<const uint8_t*>(data) + a.first;
+  PackedType p;
+  const bool packed = packed_type(im.type, &p);
+  const int n = format_components(im.format), s = element_bytes(im.type);
+  int slots[4];
+  format_slots(im.format, slots);
+  for (int z = 0; z < im.depth; ++z)
+    for (int y = 0; y < im.height; ++y) {
+      const uint8_t* row = base + size_t(z) * a.image + size_t(y) * a.row;
+      for (int x = 0; x < im.width; ++x) {
+        int64_t* o = out + ((size_t(z) * im.height + y) * im.width + x) * 4;
+        o[0] = o[1] = o[2] = 0;
+        o[3] = 1;
+        const uint8_t* g = row + size_t(x) * a.group;
+        int64_t comp[4] = {0, 0, 0, 0};
+        if (packed) {
+          const uint32_t word = read_word(g, p.bytes, ps.swap_bytes);
+          for (int k = 0; k < p.n; ++k) comp[k] = (word >> packed_shift(p, k)) & ((1u << p.bits[k]) - 1u);
+        } else {
+          for (int k = 0; k < n; ++k) {
+            const uint32_t e = read_word(g + k * s, s, ps.swap_bytes);
+            switch (im.type) {
+              case GL_BYTE: comp[k] = int8_t(e); break;
+              case GL_SHORT: comp[k] = int16_t(e); break;
+              case GL_INT: comp[k] = int32_t(e); break;
+              default: comp[k] = e; break;
+            }
+          }
+        }
+        for (int k = 0; k < n; ++k) {
+          if (slots[k] < 0) o[0] = o[1] = o[2] = comp[k];
+          else o[slots[k]] = comp[k];
+        }
+      }
+    }
+}
+
+void pack_integer_pixels(const ClientImage& im, const int64_t* in, void* data) {
+  const PixelStore& ps = im.store;
+  const Addressing a = addressing(im);
+  uint8_t* base = static_cast<uint8_t*>(data) + a.first;
+  PackedType p;
+  const bool packed = packed_type(im.type, &p);
+  const int n = format_components(im.format), s = element_bytes(im.type);
+  int slots[4];
+  format_slots(im.format, slots);
+  for (int z = 0; z < im.depth; ++z)
+    for (int y = 0; y < im.height; ++y) {
+      uint8_t* row = base + size_t(z) * a.image + size_t(y) * a.row;
+      for (int x = 0; x < im.width; ++x) {
+        const int64_t* c = in + ((size_t(z) * im.height + y) * im.width + x) * 4;
+        uint8_t* g = row + size_t(x) * a.group;
+        int64_t comp[4];
+        for (int k = 0; k < n; ++k) comp[k] = c[slots[k] < 0 ? 0 : slots[k]];
+        if (packed) {
+          uint32_t word = 0;
+          for (int k = 0; k < p.n; ++k) {
+            const int64_t mask = (int64_t(1) << p.bits[k]) - 1;
+            word |= uint32_t(std::clamp<int64_t>(comp[k], 0, mask)) << packed_shift(p, k);
+          }
+          write_word(g, p.bytes, ps.swap_bytes, word);
+          continue;
+        }
+        for (int k = 0; k < n; ++k) {
+          int64_t lo = 0, hi = 0;
+          switch (im.type) {
+            case GL_BYTE: lo = INT8_MIN, hi = INT8_MAX; break;
+            case GL_UNSIGNED_BYTE: hi = UINT8_MAX; break;
+            case GL_SHORT: lo = INT16_MIN, hi = INT16_MAX; break;
+            case GL_UNSIGNED_SHORT: hi = UINT16_MAX; break;
+            case GL_INT: lo = INT32_MIN, hi = INT32_MAX; break;
+            default: hi = UINT32_MAX; break;
+          }
+          write_word(g + k * s, s, ps.swap_bytes, uint32_t(std::clamp(comp[k], lo, hi)));
         }
       }
     }

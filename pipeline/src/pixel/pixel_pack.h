@@ -23,6 +23,18 @@ int format_components(GLenum format);  // 0: not a pixel format
 // (packed type with a format of the wrong size, GL_BITMAP with a non-index format).
 GLenum validate_pixel_format_type(GLenum format, GLenum type);
 
+// The integer pixel formats of EXT_texture_integer and GL 3.0 (table 3.6:
+// GL_RED_INTEGER ... GL_BGRA_INTEGER, GL_RG_INTEGER, GL_LUMINANCE_INTEGER_EXT,
+// GL_LUMINANCE_ALPHA_INTEGER_EXT): the colour format of the same components,
+// 0 for every other format. Only the texture image commands take them
+// (validate_pixel_format_type, the rule of glDrawPixels/glReadPixels,
+// refuses them: soft has no integer colour buffers).
+GLenum integer_format_color_format(GLenum format);
+// GL_NO_ERROR, GL_INVALID_ENUM (not an integer format, or a float, half,
+// packed float or depth-stencil type: GL 3.0 3.7.2) or GL_INVALID_OPERATION
+// (a packed type with a format of the wrong size).
+GLenum validate_integer_format_type(GLenum format, GLenum type);
+
 // Bytes from one row to the next, per GL 2.1 section 3.6.4 (row length,
 // alignment; GL_BITMAP rows in bits).
 size_t pixel_row_bytes(const PixelStore& ps, int w, GLenum format, GLenum type);
@@ -47,6 +59,13 @@ void unpack_pixels(const ClientImage& im, const void* data, int stride, float* o
 // The same in doubles: every integer element of the client's 32-bit types
 // is kept exactly (c / (2^32 - 1) in a float is not).
 void unpack_pixels(const ClientImage& im, const void* data, int stride, double* out);
+
+// The groups of an integer pixel format (not normalized): 4 integers a
+// group, R G B A, missing components 0, 0, 0, 1, luminance copied to R, G, B.
+void unpack_integer_pixels(const ClientImage& im, const void* data, int64_t* out);
+// The reverse (L from R): each component clamped to the type's range (the
+// packed types': 0 to the field's largest value).
+void pack_integer_pixels(const ClientImage& im, const int64_t* in, void* data);
 
 // How a colour group becomes the L of LUMINANCE/LUMINANCE_ALPHA when packing:
 // glReadPixels sums R + G + B (clamped, GL 2.1 4.3.2 "Conversion to L");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "pixel/pixel_pack.h"
 
@@ -22,12 +23,17 @@ constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int bits) {
 constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int r, int g, int b, int a) {
   return {base, coding, {uint8_t(r), uint8_t(g), uint8_t(b), uint8_t(a)}, 0};
 }
+constexpr TextureFormat mip(TextureFormat f, MipmapRule rule) {
+  f.mipmap = rule;
+  return f;
+}
 constexpr TextureFormat depth_stencil(TexelCoding coding, int depth_bits) {
   return {GL_DEPTH_COMPONENT, coding, {uint8_t(depth_bits), 0, 0, 0}, 8};
 }
 
 constexpr TexelCoding U = TexelCoding::kUnorm, S = TexelCoding::kSnorm, H = TexelCoding::kHalf, F = TexelCoding::kFloat,
-                      SRGB = TexelCoding::kSrgb;
+                      SRGB = TexelCoding::kSrgb, I = TexelCoding::kInt, UI = TexelCoding::kUint;
+constexpr MipmapRule P8 = MipmapRule::kUnorm8Pairs, AVG = MipmapRule::kCodeAverage;
 
 // GL 1.5 table 3.16 (and the generic compressed names, stored uncompressed),
 // ARB_texture_rg, ARB_texture_float, EXT_texture_snorm, EXT_texture_sRGB,
@@ -55,7 +61,7 @@ const FormatEntry kFormats[] = {
     {GL_COMPRESSED_LUMINANCE, fmt(GL_LUMINANCE, U, 8)},
     {2, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_LUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, U, 8)},
-    {GL_LUMINANCE4_ALPHA4, fmt(GL_LUMINANCE_ALPHA, U, 4, 0, 0, 4)},
+    {GL_LUMINANCE4_ALPHA4, mip(fmt(GL_LUMINANCE_ALPHA, U, 4, 0, 0, 4), AVG)},
     {GL_LUMINANCE6_ALPHA2, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_LUMINANCE8_ALPHA8, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_LUMINANCE12_ALPHA4, fmt(GL_LUMINANCE_ALPHA, U, 16)},
@@ -70,9 +76,9 @@ const FormatEntry kFormats[] = {
     {GL_COMPRESSED_INTENSITY, fmt(GL_INTENSITY, U, 8)},
     {3, fmt(GL_RGB, U, 8)},
     {GL_RGB, fmt(GL_RGB, U, 8)},
-    {GL_R3_G3_B2, fmt(GL_RGB, U, 3, 3, 2, 0)},
-    {GL_RGB4, fmt(GL_RGB, U, 4)},
-    {GL_RGB5, fmt(GL_RGB, U, 5)},
+    {GL_R3_G3_B2, mip(fmt(GL_RGB, U, 3, 3, 2, 0), MipmapRule::kCodeAverageEven)},
+    {GL_RGB4, mip(fmt(GL_RGB, U, 4), AVG)},
+    {GL_RGB5, mip(fmt(GL_RGB, U, 5), P8)},
     {GL_RGB8, fmt(GL_RGB, U, 8)},
     {GL_RGB10, fmt(GL_RGB, U, 10)},
     {GL_RGB12, fmt(GL_RGB, U, 16)},
@@ -80,14 +86,16 @@ const FormatEntry kFormats[] = {
     {GL_COMPRESSED_RGB, fmt(GL_RGB, U, 8)},
     {4, fmt(GL_RGBA, U, 8)},
     {GL_RGBA, fmt(GL_RGBA, U, 8)},
-    {GL_RGBA2, fmt(GL_RGBA, U, 4)},
-    {GL_RGBA4, fmt(GL_RGBA, U, 4)},
-    {GL_RGB5_A1, fmt(GL_RGBA, U, 5, 5, 5, 1)},
+    {GL_RGBA2, mip(fmt(GL_RGBA, U, 4), AVG)},
+    {GL_RGBA4, mip(fmt(GL_RGBA, U, 4), AVG)},
+    {GL_RGB5_A1, mip(fmt(GL_RGBA, U, 5, 5, 5, 1), P8)},
     {GL_RGBA8, fmt(GL_RGBA, U, 8)},
     {GL_RGB10_A2, fmt(GL_RGBA, U, 10, 10, 10, 2)},
     {GL_RGBA12, fmt(GL_RGBA, U, 16)},
     {GL_RGBA16, fmt(GL_RGBA, U, 16)},
     {GL_COMPRESSED_RGBA, fmt(GL_RGBA, U, 8)},
+    // ARB_ES2_compatibility (GL 4.1 table 8.13): 5/6/5, as its name says and Mesa stores it
+    {GL_RGB565, mip(fmt(GL_RGB, U, 5, 6, 5, 0), P8)},
     {GL_DEPTH_COMPONENT, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 24)},
     {GL_DEPTH_COMPONENT16, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 16)},
     {GL_DEPTH_COMPONENT24, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthUnorm, 24)},
@@ -106,7 +114,7 @@ const FormatEntry kFormats[] = {
     {GL_COMPRESSED_SIGNED_RED_RGTC1, fmt(GL_RED, S, 8)},
     {GL_COMPRESSED_RG_RGTC2, fmt(GL_RG, U, 8)},
     {GL_COMPRESSED_SIGNED_RG_RGTC2, fmt(GL_RG, S, 8)},
-    // ARB_texture_rg (the integer formats need EXT_texture_integer: not accepted)
+    // ARB_texture_rg
     {GL_RED, fmt(GL_RED, U, 8)},
     {GL_R8, fmt(GL_RED, U, 8)},
     {GL_R16, fmt(GL_RED, U, 16)},
@@ -174,6 +182,57 @@ const FormatEntry kFormats[] = {
     {GL_RGB9_E5, fmt(GL_RGB, TexelCoding::kSharedExp, 9)},
     {GL_R11F_G11F_B10F, fmt(GL_RGB, TexelCoding::kPackedFloat, 11)},
     {GL_DEPTH_COMPONENT32F, fmt(GL_DEPTH_COMPONENT, TexelCoding::kDepthFloat, 32)},
+    // GL 3.0 table 3.16 (EXT_texture_integer, ARB_texture_rg), ARB_texture_rgb10_a2ui,
+    // EXT_texture_integer's ALPHA, LUMINANCE, LUMINANCE_ALPHA and INTENSITY formats
+    {GL_R8I, fmt(GL_RED, I, 8)},
+    {GL_R8UI, fmt(GL_RED, UI, 8)},
+    {GL_R16I, fmt(GL_RED, I, 16)},
+    {GL_R16UI, fmt(GL_RED, UI, 16)},
+    {GL_R32I, fmt(GL_RED, I, 32)},
+    {GL_R32UI, fmt(GL_RED, UI, 32)},
+    {GL_RG8I, fmt(GL_RG, I, 8)},
+    {GL_RG8UI, fmt(GL_RG, UI, 8)},
+    {GL_RG16I, fmt(GL_RG, I, 16)},
+    {GL_RG16UI, fmt(GL_RG, UI, 16)},
+    {GL_RG32I, fmt(GL_RG, I, 32)},
+    {GL_RG32UI, fmt(GL_RG, UI, 32)},
+    {GL_RGB8I, fmt(GL_RGB, I, 8)},
+    {GL_RGB8UI, fmt(GL_RGB, UI, 8)},
+    {GL_RGB16I, fmt(GL_RGB, I, 16)},
+    {GL_RGB16UI, fmt(GL_RGB, UI, 16)},
+    {GL_RGB32I, fmt(GL_RGB, I, 32)},
+    {GL_RGB32UI, fmt(GL_RGB, UI, 32)},
+    {GL_RGBA8I, fmt(GL_RGBA, I, 8)},
+    {GL_RGBA8UI, fmt(GL_RGBA, UI, 8)},
+    {GL_RGBA16I, fmt(GL_RGBA, I, 16)},
+    {GL_RGBA16UI, fmt(GL_RGBA, UI, 16)},
+    {GL_RGBA32I, fmt(GL_RGBA, I, 32)},
+    {GL_RGBA32UI, fmt(GL_RGBA, UI, 32)},
+    {GL_RGB10_A2UI, fmt(GL_RGBA, UI, 10, 10, 10, 2)},
+    {GL_ALPHA8I_EXT, fmt(GL_ALPHA, I, 8)},
+    {GL_ALPHA8UI_EXT, fmt(GL_ALPHA, UI, 8)},
+    {GL_ALPHA16I_EXT, fmt(GL_ALPHA, I, 16)},
+    {GL_ALPHA16UI_EXT, fmt(GL_ALPHA, UI, 16)},
+    {GL_ALPHA32I_EXT, fmt(GL_ALPHA, I, 32)},
+    {GL_ALPHA32UI_EXT, fmt(GL_ALPHA, UI, 32)},
+    {GL_LUMINANCE8I_EXT, fmt(GL_LUMINANCE, I, 8)},
+    {GL_LUMINANCE8UI_EXT, fmt(GL_LUMINANCE, UI, 8)},
+    {GL_LUMINANCE16I_EXT, fmt(GL_LUMINANCE, I, 16)},
+    {GL_LUMINANCE16UI_EXT, fmt(GL_LUMINANCE, UI, 16)},
+    {GL_LUMINANCE32I_EXT, fmt(GL_LUMINANCE, I, 32)},
+    {GL_LUMINANCE32UI_EXT, fmt(GL_LUMINANCE, UI, 32)},
+    {GL_LUMINANCE_ALPHA8I_EXT, fmt(GL_LUMINANCE_ALPHA, I, 8)},
+    {GL_LUMINANCE_ALPHA8UI_EXT, fmt(GL_LUMINANCE_ALPHA, UI, 8)},
+    {GL_LUMINANCE_ALPHA16I_EXT, fmt(GL_LUMINANCE_ALPHA, I, 16)},
+    {GL_LUMINANCE_ALPHA16UI_EXT, fmt(GL_LUMINANCE_ALPHA, UI, 16)},
+    {GL_LUMINANCE_ALPHA32I_EXT, fmt(GL_LUMINANCE_ALPHA, I, 32)},
+    {GL_LUMINANCE_ALPHA32UI_EXT, fmt(GL_LUMINANCE_ALPHA, UI, 32)},
+    {GL_INTENSITY8I_EXT, fmt(GL_INTENSITY, I, 8)},
+    {GL_INTENSITY8UI_EXT, fmt(GL_INTENSITY, UI, 8)},
+    {GL_INTENSITY16I_EXT, fmt(GL_INTENSITY, I, 16)},
+    {GL_INTENSITY16UI_EXT, fmt(GL_INTENSITY, UI, 16)},
+    {GL_INTENSITY32I_EXT, fmt(GL_INTENSITY, I, 32)},
+    {GL_INTENSITY32UI_EXT, fmt(GL_INTENSITY, UI, 32)},
 };
 
 float quantize_unorm(float v, int bits) {
@@ -283,6 +342,13 @@ void store_texel(const TextureFormat& f, const float* in, float* out, TexelSourc
       return;
     }
     case TexelCoding::kDepthFloat: out[0] = out[1] = out[2] = out[3] = clamp01(in[0]); return;
+    case TexelCoding::kInt:
+    case TexelCoding::kUint: {  // a value given as a float (no caller does: store_integer_texel)
+      int64_t v[4];
+      for (int k = 0; k < 4; ++k) v[k] = in[k] == in[k] ? int64_t(std::clamp(double(in[k]), -4e9, 4e9)) : 0;
+      store_integer_texel(f, v, out);
+      return;
+    }
   }
   const float r = q[0], g = q[1], b = q[2], a = q[3];
   switch (f.base) {
@@ -368,6 +434,124 @@ void store_snorm_texel_from_client(const TextureFormat& f, const double* in, GLe
   store_texel(TextureFormat{f.base, TexelCoding::kFloat, {32, 32, 32, 32}, 0}, q, out, TexelSource::kClient);
 }
 
+namespace {
+
+// The base format's expansion of R, G, B, A (table 3.20), for any component type.
+template <typename T>
+void expand_to_base(GLenum base, const T* q, T* out, T zero, T one) {
+  const T r = q[0], g = q[1], b = q[2], a = q[3];
+  switch (base) {
+    case GL_ALPHA: out[0] = out[1] = out[2] = zero, out[3] = a; break;
+    case GL_LUMINANCE: out[0] = out[1] = out[2] = r, out[3] = one; break;
+    case GL_LUMINANCE_ALPHA: out[0] = out[1] = out[2] = r, out[3] = a; break;
+    case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = r; break;
+    case GL_RED: out[0] = r, out[1] = out[2] = zero, out[3] = one; break;
+    case GL_RG: out[0] = r, out[1] = g, out[2] = zero, out[3] = one; break;
+    case GL_RGB: out[0] = r, out[1] = g, out[2] = b, out[3] = one; break;
+    default: out[0] = r, out[1] = g, out[2] = b, out[3] = a; break;
+  }
+}
+
+// Table 6.1: what glGetTexImage returns of each base format.
+template <typename T>
+void base_to_client(GLenum base, const T* s, T* o, T zero, T one) {
+  switch (base) {
+    case GL_DEPTH_COMPONENT:
+    case GL_LUMINANCE:
+    case GL_INTENSITY:
+    case GL_RED: o[0] = s[0], o[1] = o[2] = zero, o[3] = one; break;
+    case GL_ALPHA: o[0] = o[1] = o[2] = zero, o[3] = s[3]; break;
+    case GL_LUMINANCE_ALPHA: o[0] = s[0], o[1] = o[2] = zero, o[3] = s[3]; break;
+    case GL_RG: o[0] = s[0], o[1] = s[1], o[2] = zero, o[3] = one; break;
+    case GL_RGB: o[0] = s[0], o[1] = s[1], o[2] = s[2], o[3] = one; break;
+    default:
+      for (int k = 0; k < 4; ++k) o[k] = s[k];
+      break;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// An n-bit code widened to 8 bits by repeating its bits (5 bits: c << 3 | c >> 2).
+uint32_t widen_to_8(uint32_t c, int n) {
+  uint32_t v = 0;
+  int filled = 0;
+  while (filled < 8) {
+    v = (v << n) | c;
+    filled += n;
+  }
+  return v >> (filled - 8);
+}
+
+}  // namespace
+
+void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, float* out) {
+  float v[4];
+  if (f.mipmap == MipmapRule::kAverage || f.coding != TexelCoding::kUnorm) {
+    for (int c = 0; c < 4; ++c) {
+      float acc = 0.0f;
+      for (int i = 0; i < n; ++i) acc += t[i][c];
+      v[c] = acc / float(n);
+    }
+    store_texel(f, v, out, TexelSource::kLinear);  // averaged in linear space
+    return;
+  }
+  for (int c = 0; c < 4; ++c) {
+    const int bits = f.bits[c];
+    if (bits == 0) {  // not stored: filled in from the base format
+      v[c] = 0.0f;
+      continue;
+    }
+    const double max = std::ldexp(1.0, bits) - 1.0;
+    uint32_t code[8];
+    for (int i = 0; i < n; ++i) code[i] = uint32_t(std::lround(double(t[i][c]) * max));
+    uint32_t r;
+    if (f.mipmap != MipmapRule::kUnorm8Pairs) {
+      uint32_t sum = 0;
+      for (int i = 0; i < n; ++i) sum += code[i];
+      const uint32_t un = uint32_t(n);
+      r = sum / un;  // then rounded: up from half, or to even
+      const uint32_t rest2 = 2 * (sum % un);
+      if (rest2 > un || (rest2 == un && (f.mipmap == MipmapRule::kCodeAverage || (r & 1u)))) ++r;
+    } else {
+      for (int i = 0; i < n; ++i) code[i] = widen_to_8(code[i], bits);
+      for (int m = n; m > 1; m /= 2)  // x pairs first: texels are in x, y, z order
+        for (int i = 0; i < m / 2; ++i) code[i] = (code[2 * i] + code[2 * i + 1] + 1) >> 1;
+      r = code[0] >> (8 - std::min(bits, 8));
+    }
+    v[c] = float(double(r) / max);
+  }
+  store_texel(f, v, out, TexelSource::kLinear);
+}
+
+void store_integer_texel(const TextureFormat& f, const int64_t* in, float* out) {
+  int64_t q[4];
+  for (int k = 0; k < 4; ++k) {
+    const int bits = f.bits[k] ? f.bits[k] : 32;  // a component the format lacks: filled in below
+    const int64_t lo = f.coding == TexelCoding::kInt ? -(int64_t(1) << (bits - 1)) : 0;
+    const int64_t hi = f.coding == TexelCoding::kInt ? (int64_t(1) << (bits - 1)) - 1 : (int64_t(1) << bits) - 1;
+    q[k] = std::clamp(in[k], lo, hi);
+  }
+  int64_t e[4];
+  expand_to_base<int64_t>(f.base, q, e, 0, 1);
+  for (int k = 0; k < 4; ++k) {
+    const uint32_t u = uint32_t(e[k]);  // int32 or uint32 bits
+    std::memcpy(&out[k], &u, 4);
+  }
+}
+
+void integer_texel_to_client(const TextureFormat& f, const float* s, int64_t* o) {
+  int64_t v[4];
+  for (int k = 0; k < 4; ++k) {
+    uint32_t u;
+    std::memcpy(&u, &s[k], 4);
+    v[k] = f.coding == TexelCoding::kInt ? int64_t(int32_t(u)) : int64_t(u);
+  }
+  base_to_client<int64_t>(f.base, v, o, 0, 1);
+}
+
 void texel_to_client(const TextureFormat& f, const float* s, float* o) {
   switch (f.base) {
     case GL_DEPTH_COMPONENT:  // depth first; a GL_DEPTH_STENCIL read's stencil index 0 (not kept)
@@ -430,6 +614,8 @@ GLenum texture_component_type(const TextureFormat& f, int c) {
     case TexelCoding::kSrgb:
     case TexelCoding::kDepthUnorm: return GL_UNSIGNED_NORMALIZED;
     case TexelCoding::kSnorm: return GL_SIGNED_NORMALIZED;
+    case TexelCoding::kInt: return GL_INT;
+    case TexelCoding::kUint: return GL_UNSIGNED_INT;
     default: return GL_FLOAT;
   }
 }

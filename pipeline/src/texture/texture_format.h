@@ -32,6 +32,21 @@ enum class TexelCoding : uint8_t {
   kPackedFloat,  // R11F_G11F_B10F (EXT_packed_float)
   kDepthUnorm,   // depth as a bits-wide unsigned normalized value (the DEPTH_COMPONENT formats of GL 1.4)
   kDepthFloat,   // DEPTH_COMPONENT32F (ARB_depth_buffer_float): a float in [0, 1]
+  kInt,          // bits-wide signed integer (EXT_texture_integer, GL 3.0 table 3.16): see store_integer_texel
+  kUint,         // bits-wide unsigned integer (the same, and ARB_texture_rgb10_a2ui)
+};
+
+// How generated mipmap levels (glGenerateMipmap, GL_GENERATE_MIPMAP) filter
+// 2x2 (2, 2x2x2) texels of the level above, where GL 3.0 3.8.9 leaves the
+// filter to the implementation: as Mesa's llvmpipe does for the format, so
+// that a trace recorded there reads back the same levels.
+enum class MipmapRule : uint8_t {
+  kAverage,          // the average of the stored values, rounded as the format stores a value
+  kCodeAverage,      // the average of the codes, rounded half up (the 4-bit formats)
+  kCodeAverageEven,  // the same, rounded half to even (R3_G3_B2)
+  kUnorm8Pairs,      // llvmpipe's render of the level (5- and 6-bit formats): each code widened to
+                     // 8 bits by repeating its bits, averaged in pairs rounding up ((a + b + 1) >> 1),
+                     // along x, then y (then z), and narrowed by dropping the low bits
 };
 
 struct TextureFormat {
@@ -49,6 +64,7 @@ struct TextureFormat {
   // the stencil indices uploaded are not kept (sampling reads the depth;
   // glGetTexImage of GL_DEPTH_STENCIL gives stencil 0).
   uint8_t stencil_bits;
+  MipmapRule mipmap = MipmapRule::kAverage;
 };
 
 // Whether a pixel format carries depth (GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL):
@@ -79,14 +95,36 @@ void store_texel(const TextureFormat& f, const float* rgba, float* texel, TexelS
 // one rounded in integers, a float rounded to even in float arithmetic.
 void store_snorm_texel_from_client(const TextureFormat& f, const double* rgba, GLenum type, float* texel);
 
+// The texel of a generated mipmap level from n (1, 2, 4 or 8) stored texels
+// of the level above, in x, then y, then z order (pairs along x first), as
+// f.mipmap filters them.
+void filter_mipmap_texel(const TextureFormat& f, const float* const* texels, int n, float* texel);
+
 // The RGBA a texel gives glGetTexImage (GL 3.0 table 6.1: L and I in R,
 // missing G/B 0 and A 1), sRGB components encoded again.
 void texel_to_client(const TextureFormat& f, const float* texel, float* rgba);
 
+// The integer formats (kInt, kUint). Their texels keep the integers
+// themselves: each of the four floats of a texel holds the 32 bits of an
+// int32 (kInt) or uint32 (kUint), not a value, so that 32-bit components
+// stay exact; only these functions read or write them. Such a texture is
+// never complete for sampling (texture_object.cpp): fixed-function texturing
+// of an integer texture is undefined (GL 3.0 section 3.8) and soft's GLSL
+// 1.20 has no integer samplers.
+inline bool is_integer_format(const TextureFormat& f) {
+  return f.coding == TexelCoding::kInt || f.coding == TexelCoding::kUint;
+}
+// The stored texel of integer components (R, G, B, A; missing ones 0, 0, 0,
+// 1): each clamped to its width's range, then expanded to the base format
+// as table 3.20 gives it (L -> L, L, L, 1 ...).
+void store_integer_texel(const TextureFormat& f, const int64_t* rgba, float* texel);
+// The integer RGBA a texel gives glGetTexImage (table 6.1, as texel_to_client).
+void integer_texel_to_client(const TextureFormat& f, const float* texel, int64_t* rgba);
+
 // Sizes (bits) and component types for glGetTexLevelParameter.
 // component: 0..3 R G B A, 4 luminance, 5 intensity, 6 depth.
 int texture_component_bits(const TextureFormat& f, int component);
-GLenum texture_component_type(const TextureFormat& f, int component);  // GL_NONE, GL_UNSIGNED_NORMALIZED ...
+GLenum texture_component_type(const TextureFormat& f, int component);  // GL_NONE, GL_UNSIGNED_NORMALIZED, GL_INT ...
 
 // The sRGB transfer functions of EXT_texture_sRGB (exposed for tests).
 float srgb_to_linear(float c);

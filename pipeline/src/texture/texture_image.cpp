@@ -71,9 +71,11 @@ GLenum base_internal_format(GLenum f) {
 }
 
 // The pixel path's format/type rules (pixel_pack.cpp), less the index formats
-// (no paletted or stencil textures) and so GL_BITMAP.
+// (no paletted or stencil textures) and so GL_BITMAP, plus the integer
+// formats (EXT_texture_integer, GL 3.0), which only texture images take.
 GLenum check_format_type(GLenum format, GLenum type) {
   if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) return GL_INVALID_ENUM;
+  if (integer_format_color_format(format)) return validate_integer_format_type(format, type);
   return validate_pixel_format_type(format, type);
 }
 
@@ -86,6 +88,9 @@ void generate_mipmaps(TextureObject* t, int face) {
   const int dims = t->target == GL_TEXTURE_1D ? 1 : (t->target == GL_TEXTURE_3D ? 3 : 2);
   const TextureImage& b = t->image[face][base];
   if (!b.defined()) return;
+  // integer formats have no filtered levels (glGenerateMipmap refuses them,
+  // GL_GENERATE_MIPMAP leaves the levels as they are)
+  if (is_integer_format(*texture_format(b.internal_format))) return;
   int q = std::min(base + floor_log2(std::max({b.width - 2 * b.border, dims > 1 ? b.height - 2 * b.border : 1,
                                                dims > 2 ? b.depth - 2 * b.border : 1, 1})),
                    std::min(t->params.max_level, kMaxTextureLevels - 1));
@@ -109,18 +114,14 @@ void generate_mipmaps(TextureObject* t, int face) {
     for (int k = 0; k < d; ++k)
       for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
-          float acc[4] = {0, 0, 0, 0};
+          const float* in[8];
+          int n = 0;
           for (int dz = 0; dz < fz; ++dz)
             for (int dy = 0; dy < fy; ++dy)
-              for (int dx = 0; dx < fx; ++dx) {
-                const float* s = src.texel(i * fx + dx + src.border, j * fy + dy + (dims > 1 ? src.border : 0),
-                                           k * fz + dz + (dims > 2 ? src.border : 0));
-                for (int c = 0; c < 4; ++c) acc[c] += s[c];
-              }
-          float* o = &dst.texels[((size_t(k) * h + j) * w + i) * 4];
-          float n = float(fx * fy * fz);
-          float avg[4] = {acc[0] / n, acc[1] / n, acc[2] / n, acc[3] / n};
-          store_texel(fmt, avg, o, TexelSource::kLinear);  // averaged in linear space
+              for (int dx = 0; dx < fx; ++dx)
+                in[n++] = src.texel(i * fx + dx + src.border, j * fy + dy + (dims > 1 ? src.border : 0),
+                                    k * fz + dz + (dims > 2 ? src.border : 0));
+          filter_mipmap_texel(fmt, in, n, &dst.texels[((size_t(k) * h + j) * w + i) * 4]);
         }
   }
 }
@@ -201,6 +202,8 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
     if (w != h) SGL_ERROR(GL_INVALID_VALUE, );
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
   if (is_depth_pixel_format(format) != (base == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  // GL 3.0 3.8.1: an integer format with a non-integer internal format, or the reverse
+  if ((integer_format_color_format(format) != 0) != is_integer_format(*fmt)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (base == GL_DEPTH_COMPONENT && t != kTex1D && t != kTex2D) SGL_ERROR(GL_INVALID_OPERATION, );
   TextureObject* obj = target_object(ctx, target);
   if (obj->immutable) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_texture_storage
@@ -231,7 +234,11 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   im.base_format = base;
   if (pixels && n) {
     const ClientImage client{image_unpack_store(ctx, dims), w, h, d, format, type};
-    if (fmt->coding == TexelCoding::kSnorm && color_transfer_is_identity(ctx)) {
+    if (is_integer_format(*fmt)) {  // integers: no pixel transfer (GL 3.0 3.6.5 applies to floats)
+      std::vector<int64_t> tmp(n * 4);
+      unpack_integer_pixels(client, pixels, tmp.data());
+      for (size_t i = 0; i < n; ++i) store_integer_texel(*fmt, &tmp[i * 4], &im.texels[i * 4]);
+    } else if (fmt->coding == TexelCoding::kSnorm && color_transfer_is_identity(ctx)) {
       std::vector<double> tmp(n * 4);
       unpack_pixels(client, pixels, 4, tmp.data());
       for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(*fmt, &tmp[i * 4], type, &im.texels[i * 4]);
@@ -274,15 +281,20 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     SGL_ERROR(GL_INVALID_VALUE, );
   if (ferr != GL_NO_ERROR) SGL_ERROR(ferr, );
   if (is_depth_pixel_format(format) != (im.base_format == GL_DEPTH_COMPONENT)) SGL_ERROR(GL_INVALID_OPERATION, );
+  const TextureFormat& fmt = *texture_format(im.internal_format);
+  if ((integer_format_color_format(format) != 0) != is_integer_format(fmt)) SGL_ERROR(GL_INVALID_OPERATION, );
   size_t n = size_t(w) * h * d;
   if (n == 0 || !pixels) return;
-  const TextureFormat& fmt = *texture_format(im.internal_format);
   const ClientImage client{image_unpack_store(ctx, dims), w, h, d, format, type};
   auto texel_at = [&](size_t i) {
     const size_t x = i % size_t(w), y = i / size_t(w) % size_t(h), z = i / (size_t(w) * size_t(h));
     return const_cast<float*>(im.texel(xo + b + int(x), yo + by + int(y), zo + bz + int(z)));
   };
-  if (fmt.coding == TexelCoding::kSnorm && color_transfer_is_identity(ctx)) {
+  if (is_integer_format(fmt)) {
+    std::vector<int64_t> tmp(n * 4);
+    unpack_integer_pixels(client, pixels, tmp.data());
+    for (size_t i = 0; i < n; ++i) store_integer_texel(fmt, &tmp[i * 4], texel_at(i));
+  } else if (fmt.coding == TexelCoding::kSnorm && color_transfer_is_identity(ctx)) {
     std::vector<double> tmp(n * 4);
     unpack_pixels(client, pixels, 4, tmp.data());
     for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(fmt, &tmp[i * 4], type, texel_at(i));
@@ -343,6 +355,8 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
     SGL_ERROR(GL_INVALID_VALUE, );
   if (target_object(ctx, target)->immutable) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_texture_storage
   if (!read_framebuffer_complete(ctx)) return;
+  // GL 3.0 3.8.2: an integer internal format needs an integer read buffer (soft has none)
+  if (is_integer_format(*fmt)) SGL_ERROR(GL_INVALID_OPERATION, );
   if (base == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
   if (dims < 2) h = 1;
   std::vector<float> rgba;
@@ -386,6 +400,7 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
     SGL_ERROR(GL_INVALID_VALUE, );
   if (!read_framebuffer_complete(ctx)) return;
   if (im.base_format == GL_DEPTH_COMPONENT && !ctx->fb.has_depth()) SGL_ERROR(GL_INVALID_OPERATION, );
+  if (is_integer_format(*texture_format(im.internal_format))) SGL_ERROR(GL_INVALID_OPERATION, );
   std::vector<float> rgba;
   read_framebuffer(ctx, x, y, w, h, im.base_format == GL_DEPTH_COMPONENT, &rgba);
   if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba.data(), size_t(w) * h);
@@ -507,6 +522,19 @@ struct ListImage {
 bool list_image(Context* ctx, int dims, int w, int h, int d, GLenum format, GLenum type, const void* pixels,
                 ListImage* out) {
   if (check_format_type(format, type) != GL_NO_ERROR || !pixels || w <= 0 || h <= 0 || d <= 0) return false;
+  if (integer_format_color_format(format)) {  // integers, each kept in 32 bits: as GL_INT or GL_UNSIGNED_INT
+    const size_t n = size_t(w) * h * d * 4;
+    std::vector<int64_t> tmp(n);
+    unpack_integer_pixels(ClientImage{image_unpack_store(ctx, dims), w, h, d, format, type}, pixels, tmp.data());
+    out->rgba.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t u = uint32_t(tmp[i]);
+      std::memcpy(&out->rgba[i], &u, 4);
+    }
+    out->format = GL_RGBA_INTEGER;
+    out->type = (type == GL_BYTE || type == GL_SHORT || type == GL_INT) ? GL_INT : GL_UNSIGNED_INT;
+    return true;
+  }
   std::vector<float> tmp(size_t(w) * h * d * 4);
   unpack_pixels(ClientImage{image_unpack_store(ctx, dims), w, h, d, format, type}, pixels, 4, tmp.data());
   if (is_depth_pixel_format(format)) {
@@ -798,7 +826,19 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   // GL 3.0 table 6.1: L -> R, I -> R, missing G/B are 0 and A is 1; sRGB
   // values as stored (encoded)
   const TextureFormat& fmt = *texture_format(im.internal_format);
+  // GL 3.0 6.1.4: integer textures are read with an integer format, the others without
+  if ((integer_format_color_format(format) != 0) != is_integer_format(fmt)) SGL_ERROR(GL_INVALID_OPERATION, );
   size_t n = size_t(im.width) * im.height * im.depth;
+  if (is_integer_format(fmt)) {
+    std::vector<int64_t> v(n * 4);
+    for (size_t i = 0; i < n; ++i) integer_texel_to_client(fmt, &im.texels[i * 4], &v[i * 4]);
+    PixelStore pack = ctx->pixel_store.pack;
+    if (target != GL_TEXTURE_3D) pack.image_height = pack.skip_images = 0;
+    const ClientImage dest{pack, im.width, im.height, im.depth, format, type};
+    if (!pack_destination(ctx, dest, &pixels) || !pixels) return;
+    pack_integer_pixels(dest, v.data(), pixels);  // each clamped to the type's range
+    return;
+  }
   std::vector<float> rgba(n * 4);
   for (size_t i = 0; i < n; ++i) texel_to_client(fmt, &im.texels[i * 4], &rgba[i * 4]);
   PixelStore pack = ctx->pixel_store.pack;  // image height and skip images: 3D textures only

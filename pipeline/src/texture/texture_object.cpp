@@ -84,6 +84,9 @@ void update_completeness(TextureObject* t) {
   const int nfaces = t->target == GL_TEXTURE_CUBE_MAP ? 6 : 1;
   const TextureImage& b = t->image[0][base];
   if (!b.defined()) return;
+  // integer formats: never complete, so a unit with such a texture is as if
+  // disabled (the fixed-function lookup of one is undefined, GL 3.0 3.8)
+  if (is_integer_format(*texture_format(b.internal_format))) return;
   int bw = b.width - 2 * b.border, bh = b.height - 2 * b.border, bd = b.depth - 2 * b.border;
   int dims = t->target == GL_TEXTURE_1D ? 1 : (t->target == GL_TEXTURE_3D ? 3 : 2);
   int maxdim = std::max({bw, dims > 1 ? bh : 0, dims > 2 ? bd : 0});
