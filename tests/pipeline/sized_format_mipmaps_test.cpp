@@ -124,4 +124,12 @@ TEST(SizedFormatMipmaps, NarrowFormatsAsMesa) {
       {F(GL_LUMINANCE4_ALPHA4), F(GL_RGB4), F(GL_RGB5), F(GL_RGBA2), F(GL_RGBA4), F(GL_RGB5_A1), F(GL_RGB565)});
 }
 
+TEST(SizedFormatMipmaps, SignedNormalizedFormatsAsMesa) {
+  expect_levels_as_mesa({F(GL_RED_SNORM), F(GL_R8_SNORM), F(GL_RG_SNORM), F(GL_RG8_SNORM), F(GL_RGB_SNORM),
+                         F(GL_RGB8_SNORM), F(GL_RGBA_SNORM), F(GL_RGBA8_SNORM), F(GL_ALPHA_SNORM), F(GL_ALPHA8_SNORM),
+                         F(GL_LUMINANCE_SNORM), F(GL_LUMINANCE8_SNORM), F(GL_LUMINANCE_ALPHA_SNORM),
+                         F(GL_LUMINANCE8_ALPHA8_SNORM), F(GL_INTENSITY_SNORM), F(GL_INTENSITY8_SNORM), F(GL_R16_SNORM),
+                         F(GL_RGBA16_SNORM)});
+}
+
 }  // namespace

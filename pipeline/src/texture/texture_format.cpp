@@ -33,7 +33,7 @@ constexpr TextureFormat depth_stencil(TexelCoding coding, int depth_bits) {
 
 constexpr TexelCoding U = TexelCoding::kUnorm, S = TexelCoding::kSnorm, H = TexelCoding::kHalf, F = TexelCoding::kFloat,
                       SRGB = TexelCoding::kSrgb, I = TexelCoding::kInt, UI = TexelCoding::kUint;
-constexpr MipmapRule P8 = MipmapRule::kUnorm8Pairs, AVG = MipmapRule::kCodeAverage;
+constexpr MipmapRule P8 = MipmapRule::kUnorm8Pairs, AVG = MipmapRule::kCodeAverage, FL = MipmapRule::kFloatLerp;
 
 // GL 1.5 table 3.16 (and the generic compressed names, stored uncompressed),
 // ARB_texture_rg, ARB_texture_float, EXT_texture_snorm, EXT_texture_sRGB,
@@ -76,7 +76,7 @@ const FormatEntry kFormats[] = {
     {GL_COMPRESSED_INTENSITY, fmt(GL_INTENSITY, U, 8)},
     {3, fmt(GL_RGB, U, 8)},
     {GL_RGB, fmt(GL_RGB, U, 8)},
-    {GL_R3_G3_B2, mip(fmt(GL_RGB, U, 3, 3, 2, 0), MipmapRule::kCodeAverageEven)},
+    {GL_R3_G3_B2, mip(fmt(GL_RGB, U, 3, 3, 2, 0), MipmapRule::kCodeAverageMid)},
     {GL_RGB4, mip(fmt(GL_RGB, U, 4), AVG)},
     {GL_RGB5, mip(fmt(GL_RGB, U, 5), P8)},
     {GL_RGB8, fmt(GL_RGB, U, 8)},
@@ -141,30 +141,30 @@ const FormatEntry kFormats[] = {
     {GL_LUMINANCE16F_ARB, fmt(GL_LUMINANCE, H, 16)},
     {GL_LUMINANCE_ALPHA16F_ARB, fmt(GL_LUMINANCE_ALPHA, H, 16)},
     // EXT_texture_snorm
-    {GL_RED_SNORM, fmt(GL_RED, S, 8)},
-    {GL_R8_SNORM, fmt(GL_RED, S, 8)},
-    {GL_R16_SNORM, fmt(GL_RED, S, 16)},
-    {GL_RG_SNORM, fmt(GL_RG, S, 8)},
-    {GL_RG8_SNORM, fmt(GL_RG, S, 8)},
-    {GL_RG16_SNORM, fmt(GL_RG, S, 16)},
-    {GL_RGB_SNORM, fmt(GL_RGB, S, 8)},
-    {GL_RGB8_SNORM, fmt(GL_RGB, S, 8)},
-    {GL_RGB16_SNORM, fmt(GL_RGB, S, 16)},
-    {GL_RGBA_SNORM, fmt(GL_RGBA, S, 8)},
-    {GL_RGBA8_SNORM, fmt(GL_RGBA, S, 8)},
-    {GL_RGBA16_SNORM, fmt(GL_RGBA, S, 16)},
-    {GL_ALPHA_SNORM, fmt(GL_ALPHA, S, 8)},
-    {GL_ALPHA8_SNORM, fmt(GL_ALPHA, S, 8)},
-    {GL_ALPHA16_SNORM, fmt(GL_ALPHA, S, 16)},
-    {GL_LUMINANCE_SNORM, fmt(GL_LUMINANCE, S, 8)},
-    {GL_LUMINANCE8_SNORM, fmt(GL_LUMINANCE, S, 8)},
-    {GL_LUMINANCE16_SNORM, fmt(GL_LUMINANCE, S, 16)},
-    {GL_LUMINANCE_ALPHA_SNORM, fmt(GL_LUMINANCE_ALPHA, S, 8)},
-    {GL_LUMINANCE8_ALPHA8_SNORM, fmt(GL_LUMINANCE_ALPHA, S, 8)},
-    {GL_LUMINANCE16_ALPHA16_SNORM, fmt(GL_LUMINANCE_ALPHA, S, 16)},
-    {GL_INTENSITY_SNORM, fmt(GL_INTENSITY, S, 8)},
-    {GL_INTENSITY8_SNORM, fmt(GL_INTENSITY, S, 8)},
-    {GL_INTENSITY16_SNORM, fmt(GL_INTENSITY, S, 16)},
+    {GL_RED_SNORM, mip(fmt(GL_RED, S, 8), FL)},
+    {GL_R8_SNORM, mip(fmt(GL_RED, S, 8), FL)},
+    {GL_R16_SNORM, mip(fmt(GL_RED, S, 16), FL)},
+    {GL_RG_SNORM, mip(fmt(GL_RG, S, 8), FL)},
+    {GL_RG8_SNORM, mip(fmt(GL_RG, S, 8), FL)},
+    {GL_RG16_SNORM, mip(fmt(GL_RG, S, 16), FL)},
+    {GL_RGB_SNORM, mip(fmt(GL_RGB, S, 8), FL)},
+    {GL_RGB8_SNORM, mip(fmt(GL_RGB, S, 8), FL)},
+    {GL_RGB16_SNORM, mip(fmt(GL_RGB, S, 16), FL)},
+    {GL_RGBA_SNORM, mip(fmt(GL_RGBA, S, 8), FL)},
+    {GL_RGBA8_SNORM, mip(fmt(GL_RGBA, S, 8), FL)},
+    {GL_RGBA16_SNORM, mip(fmt(GL_RGBA, S, 16), FL)},
+    {GL_ALPHA_SNORM, mip(fmt(GL_ALPHA, S, 8), FL)},
+    {GL_ALPHA8_SNORM, mip(fmt(GL_ALPHA, S, 8), FL)},
+    {GL_ALPHA16_SNORM, mip(fmt(GL_ALPHA, S, 16), FL)},
+    {GL_LUMINANCE_SNORM, mip(fmt(GL_LUMINANCE, S, 8), FL)},
+    {GL_LUMINANCE8_SNORM, mip(fmt(GL_LUMINANCE, S, 8), FL)},
+    {GL_LUMINANCE16_SNORM, mip(fmt(GL_LUMINANCE, S, 16), FL)},
+    {GL_LUMINANCE_ALPHA_SNORM, mip(fmt(GL_LUMINANCE_ALPHA, S, 8), FL)},
+    {GL_LUMINANCE8_ALPHA8_SNORM, mip(fmt(GL_LUMINANCE_ALPHA, S, 8), FL)},
+    {GL_LUMINANCE16_ALPHA16_SNORM, mip(fmt(GL_LUMINANCE_ALPHA, S, 16), FL)},
+    {GL_INTENSITY_SNORM, mip(fmt(GL_INTENSITY, S, 8), FL)},
+    {GL_INTENSITY8_SNORM, mip(fmt(GL_INTENSITY, S, 8), FL)},
+    {GL_INTENSITY16_SNORM, mip(fmt(GL_INTENSITY, S, 16), FL)},
     // EXT_texture_sRGB (the generic compressed names stored uncompressed)
     {GL_SRGB, fmt(GL_RGB, SRGB, 8)},
     {GL_SRGB8, fmt(GL_RGB, SRGB, 8)},
@@ -489,6 +489,26 @@ uint32_t widen_to_8(uint32_t c, int n) {
 
 void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, float* out) {
   float v[4];
+  if (f.mipmap == MipmapRule::kFloatLerp && f.coding == TexelCoding::kSnorm) {
+    for (int c = 0; c < 4; ++c) {
+      if (f.bits[c] == 0) {
+        v[c] = 0.0f;
+        continue;
+      }
+      const float max = float((1u << (f.bits[c] - 1)) - 1u), inv = 1.0f / max;
+      float x[8];  // single precision at every step (-ffp-contract=off), as llvmpipe computes
+      for (int i = 0; i < n; ++i) x[i] = std::max(float(std::lround(double(t[i][c]) * max)) * inv, -1.0f);
+      for (int m = n; m > 1; m /= 2)  // x pairs first: texels are in x, y, z order
+        for (int i = 0; i < m / 2; ++i) {
+          const float a = x[2 * i], b = x[2 * i + 1], d = b - a, h = 0.5f * d;
+          x[i] = a + h;
+        }
+      const float scaled = x[0] * max;
+      v[c] = float(std::clamp(double(std::nearbyint(scaled)), -double(max), double(max)) / double(max));
+    }
+    store_texel(f, v, out, TexelSource::kLinear);
+    return;
+  }
   if (f.mipmap == MipmapRule::kAverage || f.coding != TexelCoding::kUnorm) {
     for (int c = 0; c < 4; ++c) {
       float acc = 0.0f;
@@ -512,9 +532,9 @@ void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, f
       uint32_t sum = 0;
       for (int i = 0; i < n; ++i) sum += code[i];
       const uint32_t un = uint32_t(n);
-      r = sum / un;  // then rounded: up from half, or to even
+      r = sum / un;  // then rounded: up from half, or up from half only at the middle of the range
       const uint32_t rest2 = 2 * (sum % un);
-      if (rest2 > un || (rest2 == un && (f.mipmap == MipmapRule::kCodeAverage || (r & 1u)))) ++r;
+      if (rest2 > un || (rest2 == un && (f.mipmap == MipmapRule::kCodeAverage || 2 * sum == un * uint32_t(max)))) ++r;
     } else {
       for (int i = 0; i < n; ++i) code[i] = widen_to_8(code[i], bits);
       for (int m = n; m > 1; m /= 2)  // x pairs first: texels are in x, y, z order
