@@ -132,4 +132,15 @@ TEST(SizedFormatMipmaps, SignedNormalizedFormatsAsMesa) {
                          F(GL_RGBA16_SNORM)});
 }
 
+TEST(SizedFormatMipmaps, WideAndEightBitFormatsAsMesa) {
+  expect_levels_as_mesa({F(GL_RGBA8), F(GL_RGB8), F(GL_LUMINANCE8), F(GL_ALPHA8), F(GL_INTENSITY8),
+                         F(GL_LUMINANCE8_ALPHA8), F(GL_R8), F(GL_RG8), F(GL_ALPHA4), F(GL_LUMINANCE4), F(GL_INTENSITY4),
+                         F(GL_LUMINANCE6_ALPHA2), F(GL_RGBA16), F(GL_LUMINANCE16), F(GL_RGBA12), F(GL_R16),
+                         F(GL_LUMINANCE12_ALPHA4), F(GL_RGB)});
+}
+
+TEST(SizedFormatMipmaps, SrgbFormatsAsMesa) {
+  expect_levels_as_mesa({F(GL_SLUMINANCE_ALPHA), F(GL_SLUMINANCE8_ALPHA8), F(GL_SLUMINANCE), F(GL_SLUMINANCE8)});
+}
+
 }  // namespace

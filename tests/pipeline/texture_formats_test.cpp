@@ -403,15 +403,21 @@ TEST(TextureFormats, SrgbStoresEncodedValuesAndSamplesLinear) {
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// SRGB8 levels average in linear space; SLUMINANCE8's average the encoded
+// codes, truncated, as Mesa's CPU path does (SizedFormatMipmaps.* compare both with Mesa).
 TEST(TextureFormats, SrgbMipmapsAverageInLinearSpace) {
   SoftContext c;
   make_texture();
   glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  const uint8_t rgb[6] = {0, 0, 0, 255, 255, 255};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8, 2, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+  uint8_t top[3] = {};
+  glGetTexImage(GL_TEXTURE_2D, 1, GL_RGB, GL_UNSIGNED_BYTE, top);
+  EXPECT_EQ(top[0], 188);  // linear 0.5 encodes to 0.7354 (not the code average 128)
   const uint8_t l[2] = {0, 255};
   glTexImage2D(GL_TEXTURE_2D, 0, GL_SLUMINANCE8, 2, 1, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, l);
-  uint8_t top = 0;
-  glGetTexImage(GL_TEXTURE_2D, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, &top);
-  EXPECT_EQ(top, 188);  // linear 0.5 encodes to 0.7354 (not the code average 128)
+  glGetTexImage(GL_TEXTURE_2D, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, top);
+  EXPECT_EQ(top[0], 127);  // (0 + 255) / 2, truncated
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 

@@ -17,8 +17,15 @@ struct FormatEntry {
   TextureFormat format;
 };
 
+// The 8-bit unsigned normalized formats filter their generated levels as
+// llvmpipe renders them (MipmapRule::kUnorm8Pairs); every other one as its
+// entry says.
 constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int bits) {
-  return {base, coding, {uint8_t(bits), uint8_t(bits), uint8_t(bits), uint8_t(bits)}, 0};
+  return {base,
+          coding,
+          {uint8_t(bits), uint8_t(bits), uint8_t(bits), uint8_t(bits)},
+          0,
+          coding == TexelCoding::kUnorm && bits == 8 ? MipmapRule::kUnorm8Pairs : MipmapRule::kAverage};
 }
 constexpr TextureFormat fmt(GLenum base, TexelCoding coding, int r, int g, int b, int a) {
   return {base, coding, {uint8_t(r), uint8_t(g), uint8_t(b), uint8_t(a)}, 0};
@@ -33,7 +40,8 @@ constexpr TextureFormat depth_stencil(TexelCoding coding, int depth_bits) {
 
 constexpr TexelCoding U = TexelCoding::kUnorm, S = TexelCoding::kSnorm, H = TexelCoding::kHalf, F = TexelCoding::kFloat,
                       SRGB = TexelCoding::kSrgb, I = TexelCoding::kInt, UI = TexelCoding::kUint;
-constexpr MipmapRule P8 = MipmapRule::kUnorm8Pairs, AVG = MipmapRule::kCodeAverage, FL = MipmapRule::kFloatLerp;
+constexpr MipmapRule P8 = MipmapRule::kUnorm8Pairs, AVG = MipmapRule::kCodeAverage, FL = MipmapRule::kFloatLerp,
+                     ENC = MipmapRule::kEncodedTruncate;
 
 // GL 1.5 table 3.16 (and the generic compressed names, stored uncompressed),
 // ARB_texture_rg, ARB_texture_float, EXT_texture_snorm, EXT_texture_sRGB,
@@ -49,30 +57,30 @@ const FormatEntry kFormats[] = {
     {GL_ALPHA, fmt(GL_ALPHA, U, 8)},
     {GL_ALPHA4, fmt(GL_ALPHA, U, 8)},
     {GL_ALPHA8, fmt(GL_ALPHA, U, 8)},
-    {GL_ALPHA12, fmt(GL_ALPHA, U, 16)},
-    {GL_ALPHA16, fmt(GL_ALPHA, U, 16)},
+    {GL_ALPHA12, mip(fmt(GL_ALPHA, U, 16), FL)},
+    {GL_ALPHA16, mip(fmt(GL_ALPHA, U, 16), FL)},
     {GL_COMPRESSED_ALPHA, fmt(GL_ALPHA, U, 8)},
     {1, fmt(GL_LUMINANCE, U, 8)},
     {GL_LUMINANCE, fmt(GL_LUMINANCE, U, 8)},
     {GL_LUMINANCE4, fmt(GL_LUMINANCE, U, 8)},
     {GL_LUMINANCE8, fmt(GL_LUMINANCE, U, 8)},
-    {GL_LUMINANCE12, fmt(GL_LUMINANCE, U, 16)},
-    {GL_LUMINANCE16, fmt(GL_LUMINANCE, U, 16)},
+    {GL_LUMINANCE12, mip(fmt(GL_LUMINANCE, U, 16), FL)},
+    {GL_LUMINANCE16, mip(fmt(GL_LUMINANCE, U, 16), FL)},
     {GL_COMPRESSED_LUMINANCE, fmt(GL_LUMINANCE, U, 8)},
     {2, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_LUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_LUMINANCE4_ALPHA4, mip(fmt(GL_LUMINANCE_ALPHA, U, 4, 0, 0, 4), AVG)},
     {GL_LUMINANCE6_ALPHA2, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_LUMINANCE8_ALPHA8, fmt(GL_LUMINANCE_ALPHA, U, 8)},
-    {GL_LUMINANCE12_ALPHA4, fmt(GL_LUMINANCE_ALPHA, U, 16)},
-    {GL_LUMINANCE12_ALPHA12, fmt(GL_LUMINANCE_ALPHA, U, 16)},
-    {GL_LUMINANCE16_ALPHA16, fmt(GL_LUMINANCE_ALPHA, U, 16)},
+    {GL_LUMINANCE12_ALPHA4, mip(fmt(GL_LUMINANCE_ALPHA, U, 16), FL)},
+    {GL_LUMINANCE12_ALPHA12, mip(fmt(GL_LUMINANCE_ALPHA, U, 16), FL)},
+    {GL_LUMINANCE16_ALPHA16, mip(fmt(GL_LUMINANCE_ALPHA, U, 16), FL)},
     {GL_COMPRESSED_LUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_INTENSITY, fmt(GL_INTENSITY, U, 8)},
     {GL_INTENSITY4, fmt(GL_INTENSITY, U, 8)},
     {GL_INTENSITY8, fmt(GL_INTENSITY, U, 8)},
-    {GL_INTENSITY12, fmt(GL_INTENSITY, U, 16)},
-    {GL_INTENSITY16, fmt(GL_INTENSITY, U, 16)},
+    {GL_INTENSITY12, mip(fmt(GL_INTENSITY, U, 16), FL)},
+    {GL_INTENSITY16, mip(fmt(GL_INTENSITY, U, 16), FL)},
     {GL_COMPRESSED_INTENSITY, fmt(GL_INTENSITY, U, 8)},
     {3, fmt(GL_RGB, U, 8)},
     {GL_RGB, fmt(GL_RGB, U, 8)},
@@ -81,8 +89,8 @@ const FormatEntry kFormats[] = {
     {GL_RGB5, mip(fmt(GL_RGB, U, 5), P8)},
     {GL_RGB8, fmt(GL_RGB, U, 8)},
     {GL_RGB10, fmt(GL_RGB, U, 10)},
-    {GL_RGB12, fmt(GL_RGB, U, 16)},
-    {GL_RGB16, fmt(GL_RGB, U, 16)},
+    {GL_RGB12, mip(fmt(GL_RGB, U, 16), FL)},
+    {GL_RGB16, mip(fmt(GL_RGB, U, 16), FL)},
     {GL_COMPRESSED_RGB, fmt(GL_RGB, U, 8)},
     {4, fmt(GL_RGBA, U, 8)},
     {GL_RGBA, fmt(GL_RGBA, U, 8)},
@@ -91,8 +99,8 @@ const FormatEntry kFormats[] = {
     {GL_RGB5_A1, mip(fmt(GL_RGBA, U, 5, 5, 5, 1), P8)},
     {GL_RGBA8, fmt(GL_RGBA, U, 8)},
     {GL_RGB10_A2, fmt(GL_RGBA, U, 10, 10, 10, 2)},
-    {GL_RGBA12, fmt(GL_RGBA, U, 16)},
-    {GL_RGBA16, fmt(GL_RGBA, U, 16)},
+    {GL_RGBA12, mip(fmt(GL_RGBA, U, 16), FL)},
+    {GL_RGBA16, mip(fmt(GL_RGBA, U, 16), FL)},
     {GL_COMPRESSED_RGBA, fmt(GL_RGBA, U, 8)},
     // ARB_ES2_compatibility (GL 4.1 table 8.13): 5/6/5, as its name says and Mesa stores it
     {GL_RGB565, mip(fmt(GL_RGB, U, 5, 6, 5, 0), P8)},
@@ -117,11 +125,11 @@ const FormatEntry kFormats[] = {
     // ARB_texture_rg
     {GL_RED, fmt(GL_RED, U, 8)},
     {GL_R8, fmt(GL_RED, U, 8)},
-    {GL_R16, fmt(GL_RED, U, 16)},
+    {GL_R16, mip(fmt(GL_RED, U, 16), FL)},
     {GL_COMPRESSED_RED, fmt(GL_RED, U, 8)},
     {GL_RG, fmt(GL_RG, U, 8)},
     {GL_RG8, fmt(GL_RG, U, 8)},
-    {GL_RG16, fmt(GL_RG, U, 16)},
+    {GL_RG16, mip(fmt(GL_RG, U, 16), FL)},
     {GL_COMPRESSED_RG, fmt(GL_RG, U, 8)},
     {GL_R16F, fmt(GL_RED, H, 16)},
     {GL_R32F, fmt(GL_RED, F, 32)},
@@ -172,12 +180,12 @@ const FormatEntry kFormats[] = {
     {GL_SRGB_ALPHA, fmt(GL_RGBA, SRGB, 8)},
     {GL_SRGB8_ALPHA8, fmt(GL_RGBA, SRGB, 8)},
     {GL_COMPRESSED_SRGB_ALPHA, fmt(GL_RGBA, SRGB, 8)},
-    {GL_SLUMINANCE, fmt(GL_LUMINANCE, SRGB, 8)},
-    {GL_SLUMINANCE8, fmt(GL_LUMINANCE, SRGB, 8)},
-    {GL_COMPRESSED_SLUMINANCE, fmt(GL_LUMINANCE, SRGB, 8)},
-    {GL_SLUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, SRGB, 8)},
-    {GL_SLUMINANCE8_ALPHA8, fmt(GL_LUMINANCE_ALPHA, SRGB, 8)},
-    {GL_COMPRESSED_SLUMINANCE_ALPHA, fmt(GL_LUMINANCE_ALPHA, SRGB, 8)},
+    {GL_SLUMINANCE, mip(fmt(GL_LUMINANCE, SRGB, 8), ENC)},
+    {GL_SLUMINANCE8, mip(fmt(GL_LUMINANCE, SRGB, 8), ENC)},
+    {GL_COMPRESSED_SLUMINANCE, mip(fmt(GL_LUMINANCE, SRGB, 8), ENC)},
+    {GL_SLUMINANCE_ALPHA, mip(fmt(GL_LUMINANCE_ALPHA, SRGB, 8), ENC)},
+    {GL_SLUMINANCE8_ALPHA8, mip(fmt(GL_LUMINANCE_ALPHA, SRGB, 8), ENC)},
+    {GL_COMPRESSED_SLUMINANCE_ALPHA, mip(fmt(GL_LUMINANCE_ALPHA, SRGB, 8), ENC)},
     // EXT_texture_shared_exponent, EXT_packed_float, ARB_depth_buffer_float
     {GL_RGB9_E5, fmt(GL_RGB, TexelCoding::kSharedExp, 9)},
     {GL_R11F_G11F_B10F, fmt(GL_RGB, TexelCoding::kPackedFloat, 11)},
@@ -489,14 +497,25 @@ uint32_t widen_to_8(uint32_t c, int n) {
 
 void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, float* out) {
   float v[4];
-  if (f.mipmap == MipmapRule::kFloatLerp && f.coding == TexelCoding::kSnorm) {
+  if (f.mipmap == MipmapRule::kEncodedTruncate && f.coding == TexelCoding::kSrgb) {
+    for (int c = 0; c < 4; ++c) {
+      uint32_t sum = 0;
+      for (int i = 0; i < n; ++i)
+        sum += uint32_t(std::lround((c < 3 ? srgb_code(t[i][c]) : clamp01(t[i][c])) * 255.0f));
+      v[c] = float(sum / uint32_t(n)) / 255.0f;
+    }
+    store_texel(f, v, out, TexelSource::kClient);  // encoded values, as from client memory
+    return;
+  }
+  if (f.mipmap == MipmapRule::kFloatLerp && (f.coding == TexelCoding::kSnorm || f.coding == TexelCoding::kUnorm)) {
+    const bool snorm = f.coding == TexelCoding::kSnorm;
     for (int c = 0; c < 4; ++c) {
       if (f.bits[c] == 0) {
         v[c] = 0.0f;
         continue;
       }
-      const float max = float((1u << (f.bits[c] - 1)) - 1u), inv = 1.0f / max;
-      float x[8];  // single precision at every step (-ffp-contract=off), as llvmpipe computes
+      const float max = float(snorm ? (1u << (f.bits[c] - 1)) - 1u : (1u << f.bits[c]) - 1u), inv = 1.0f / max;
+      float x[8] = {};  // single precision at every step (-ffp-contract=off), as llvmpipe computes
       for (int i = 0; i < n; ++i) x[i] = std::max(float(std::lround(double(t[i][c]) * max)) * inv, -1.0f);
       for (int m = n; m > 1; m /= 2)  // x pairs first: texels are in x, y, z order
         for (int i = 0; i < m / 2; ++i) {
@@ -504,7 +523,7 @@ void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, f
           x[i] = a + h;
         }
       const float scaled = x[0] * max;
-      v[c] = float(std::clamp(double(std::nearbyint(scaled)), -double(max), double(max)) / double(max));
+      v[c] = float(std::clamp(double(std::nearbyint(scaled)), snorm ? -double(max) : 0.0, double(max)) / double(max));
     }
     store_texel(f, v, out, TexelSource::kLinear);
     return;

@@ -41,15 +41,17 @@ enum class TexelCoding : uint8_t {
 // filter to the implementation: as Mesa's llvmpipe does for the format, so
 // that a trace recorded there reads back the same levels.
 enum class MipmapRule : uint8_t {
-  kAverage,         // the average of the stored values, rounded as the format stores a value
-  kCodeAverage,     // the average of the codes, rounded half up (the 4-bit formats)
-  kCodeAverageMid,  // the same, halves rounded down but for the middle of the range, up (R3_G3_B2)
-  kUnorm8Pairs,     // llvmpipe's render of the level (5- and 6-bit formats): each code widened to
-                    // 8 bits by repeating its bits, averaged in pairs rounding up ((a + b + 1) >> 1),
-                    // along x, then y (then z), and narrowed by dropping the low bits
-  kFloatLerp,       // llvmpipe's float render (signed normalized formats): each code times the float
-                    // 1/max, halfway lerps a + 0.5 (b - a) in single precision along x, then y (then
-                    // z), times max and rounded to the nearest code, ties to even
+  kAverage,          // the average of the stored values, rounded as the format stores a value
+  kCodeAverage,      // the average of the codes, rounded half up (the 4-bit formats)
+  kCodeAverageMid,   // the same, halves rounded down but for the middle of the range, up (R3_G3_B2)
+  kUnorm8Pairs,      // llvmpipe's render of the level (5- and 6-bit formats): each code widened to
+                     // 8 bits by repeating its bits, averaged in pairs rounding up ((a + b + 1) >> 1),
+                     // along x, then y (then z), and narrowed by dropping the low bits
+  kEncodedTruncate,  // Mesa's CPU path (SLUMINANCE, SLUMINANCE_ALPHA): the stored 8-bit codes, sRGB
+                     // encoded, averaged and truncated (not converted to linear)
+  kFloatLerp,        // llvmpipe's float render (signed normalized formats): each code times the float
+                     // 1/max, halfway lerps a + 0.5 (b - a) in single precision along x, then y (then
+                     // z), times max and rounded to the nearest code, ties to even
 };
 
 struct TextureFormat {
