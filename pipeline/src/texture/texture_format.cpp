@@ -243,6 +243,17 @@ const FormatEntry kFormats[] = {
     {GL_INTENSITY32UI_EXT, fmt(GL_INTENSITY, UI, 32)},
 };
 
+// An n-bit code widened to `to` bits by repeating its bits (5 to 8: c << 3 | c >> 2).
+uint32_t widen_code(uint32_t c, int n, int to) {
+  uint64_t v = 0;
+  int filled = 0;
+  while (filled < to) {
+    v = (v << n) | c;
+    filled += n;
+  }
+  return uint32_t(v >> (filled - to));
+}
+
 float quantize_unorm(float v, int bits) {
   if (bits == 0) return 0.0f;  // a component the format lacks (filled in from the base format)
   if (bits == 8) return std::round(clamp01(v) * 255.0f) / 255.0f;
@@ -312,7 +323,18 @@ void store_texel(const TextureFormat& f, const float* in, float* out, TexelSourc
   float q[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   switch (f.coding) {
     case TexelCoding::kUnorm:
-      if (src == TexelSource::kClient && std::max({f.bits[0], f.bits[1], f.bits[2], f.bits[3]}) < 8) {
+      if (src == TexelSource::kClientUnorm8 && std::max({f.bits[0], f.bits[1], f.bits[2], f.bits[3]}) > 8) {
+        for (int k = 0; k < 4; ++k) {
+          const int b = f.bits[k];
+          if (b <= 8) {
+            q[k] = quantize_unorm(in[k], b);
+            continue;
+          }
+          const uint32_t c8 = uint32_t(std::lround(clamp01(in[k]) * 255.0f));
+          q[k] = float(double(widen_code(c8, 8, b)) / (std::ldexp(1.0, b) - 1.0));
+        }
+      } else if ((src == TexelSource::kClient || src == TexelSource::kClientUnorm8) &&
+                 std::max({f.bits[0], f.bits[1], f.bits[2], f.bits[3]}) < 8) {
         // Formats narrower than 8 bits are stored from the value rounded to
         // 8 bits first, as Mesa converts client pixels to them through an
         // RGBA8 row: RGB5 from GL_RGB/GL_FLOAT data is round(round(v * 255)
@@ -480,21 +502,6 @@ void base_to_client(GLenum base, const T* s, T* o, T zero, T one) {
 
 }  // namespace
 
-namespace {
-
-// An n-bit code widened to 8 bits by repeating its bits (5 bits: c << 3 | c >> 2).
-uint32_t widen_to_8(uint32_t c, int n) {
-  uint32_t v = 0;
-  int filled = 0;
-  while (filled < 8) {
-    v = (v << n) | c;
-    filled += n;
-  }
-  return v >> (filled - 8);
-}
-
-}  // namespace
-
 void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, float* out) {
   float v[4];
   if (f.mipmap == MipmapRule::kEncodedTruncate && f.coding == TexelCoding::kSrgb) {
@@ -555,7 +562,7 @@ void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, f
       const uint32_t rest2 = 2 * (sum % un);
       if (rest2 > un || (rest2 == un && (f.mipmap == MipmapRule::kCodeAverage || 2 * sum == un * uint32_t(max)))) ++r;
     } else {
-      for (int i = 0; i < n; ++i) code[i] = widen_to_8(code[i], bits);
+      for (int i = 0; i < n; ++i) code[i] = widen_code(code[i], bits, 8);
       for (int m = n; m > 1; m /= 2)  // x pairs first: texels are in x, y, z order
         for (int i = 0; i < m / 2; ++i) code[i] = (code[2 * i] + code[2 * i + 1] + 1) >> 1;
       r = code[0] >> (8 - std::min(bits, 8));

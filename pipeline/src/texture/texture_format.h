@@ -86,8 +86,10 @@ const TextureFormat* texture_format(GLenum internal_format);
 // are re-encoded before they are quantized).
 // kClientRgbaFloat: client GL_RGBA/GL_FLOAT pixels, which Mesa packs into
 // formats narrower than 8 bits directly (every other client format goes
-// through 8 bits first; see store_texel).
-enum class TexelSource { kClient, kClientRgbaFloat, kLinear };
+// through 8 bits first; see store_texel). kClientUnorm8: client
+// GL_UNSIGNED_BYTE components (no pixel transfer), which Mesa widens to the
+// codes of wider formats by repeating their bits (8 -> 10 bits: c << 2 | c >> 6).
+enum class TexelSource { kClient, kClientRgbaFloat, kClientUnorm8, kLinear };
 
 // The stored texel of an RGBA value: quantized as the format stores it and
 // expanded to the base format (missing components as table 3.20 gives them).

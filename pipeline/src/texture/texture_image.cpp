@@ -141,8 +141,10 @@ PixelStore image_unpack_store(const Context* ctx, int dims) {
   return ps;
 }
 
-TexelSource client_texel_source(GLenum format, GLenum type) {
-  return format == GL_RGBA && type == GL_FLOAT ? TexelSource::kClientRgbaFloat : TexelSource::kClient;
+TexelSource client_texel_source(const Context* ctx, GLenum format, GLenum type) {
+  if (format == GL_RGBA && type == GL_FLOAT) return TexelSource::kClientRgbaFloat;
+  if (type == GL_UNSIGNED_BYTE && color_transfer_is_identity(ctx)) return TexelSource::kClientUnorm8;
+  return TexelSource::kClient;
 }
 
 // Validates a size of an image of the given border: any size up to the
@@ -246,7 +248,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
       std::vector<float> tmp(n * 4);
       unpack_pixels(client, pixels, 4, tmp.data());
       if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
-      const TexelSource src = client_texel_source(format, type);
+      const TexelSource src = client_texel_source(ctx, format, type);
       for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], src);
     }
   }
@@ -302,7 +304,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     std::vector<float> tmp(n * 4);
     unpack_pixels(client, pixels, 4, tmp.data());
     if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
-    const TexelSource src = client_texel_source(format, type);
+    const TexelSource src = client_texel_source(ctx, format, type);
     for (size_t i = 0; i < n; ++i) store_texel(fmt, &tmp[i * 4], texel_at(i), src);
   }
   im.blocks.clear();
