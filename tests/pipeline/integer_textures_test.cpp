@@ -260,6 +260,58 @@ TEST(IntegerTextures, ErrorsAsMesa) {
   EXPECT_EQ(ours, want) << differences(ours, want);
 }
 
+// glTexStorage2D levels of an integer format filled by glTexSubImage2D and
+// read back; GL_GENERATE_MIPMAP on an integer texture (no error; what the
+// levels hold is compared through their sizes).
+TEST(IntegerTextures, StorageLevelsAndAutomaticMipmapsAsMesa) {
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  auto scene = [](const GLApi& gl, std::vector<GLint>* a) {
+    GLuint tex[2] = {};
+    gl.glGenTextures(2, tex);
+    gl.glBindTexture(GL_TEXTURE_2D, tex[0]);
+    gl.glTexStorage2D(GL_TEXTURE_2D, 3, GL_RG16I, 4, 4);
+    a->push_back(GLint(gl.glGetError()));
+    const GLshort v[4 * 2] = {-32768, 32767, -1, 1, 100, -100, 7, 8};
+    gl.glTexSubImage2D(GL_TEXTURE_2D, 1, 0, 0, 2, 2, GL_RG_INTEGER, GL_SHORT, v);
+    a->push_back(GLint(gl.glGetError()));
+    GLint back[2 * 2 * 4] = {};
+    gl.glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA_INTEGER, GL_INT, back);
+    a->insert(a->end(), back, back + 16);
+    a->push_back(GLint(gl.glGetError()));
+    gl.glBindTexture(GL_TEXTURE_2D, tex[1]);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    GLbyte px[4 * 4 * 4];
+    for (int i = 0; i < 64; ++i) px[i] = GLbyte((i * 37 + 11) % 256 - 128);
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8I, 4, 4, 0, GL_RGBA_INTEGER, GL_BYTE, px);
+    a->push_back(GLint(gl.glGetError()));
+    for (int level = 1; level < 3; ++level) {
+      GLint lv[2 * 2 * 4] = {};
+      gl.glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA_INTEGER, GL_INT, lv);
+      a->insert(a->end(), lv, lv + (level == 1 ? 16 : 4));
+    }
+    GLuint upx[4 * 4 * 4];
+    for (int i = 0; i < 64; ++i) upx[i] = GLuint(i) * 0x0F0F0F0Fu + 0x70000000u;
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32UI, 4, 4, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, upx);
+    for (int level = 1; level < 3; ++level) {
+      GLint lv[2 * 2 * 4] = {};
+      gl.glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA_INTEGER, GL_UNSIGNED_INT, lv);
+      a->insert(a->end(), lv, lv + (level == 1 ? 16 : 4));
+    }
+    a->push_back(GLint(gl.glGetError()));
+    for (int level = 0; level < 3; ++level) {
+      GLint w = -1;
+      gl.glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &w);
+      a->push_back(w);
+    }
+    a->push_back(GLint(gl.glGetError()));
+    gl.glDeleteTextures(2, tex);
+  };
+  const std::vector<GLint> ours = run(soft_backend(), scene), theirs = run(*mesa, scene);
+  EXPECT_EQ(ours, theirs) << differences(ours, theirs);
+}
+
 // Soft's choices where GL leaves the result undefined: a unit whose texture
 // has an integer format is as if disabled (the quad keeps its colour);
 // a framebuffer with an integer texture attached is unsupported.

@@ -503,6 +503,12 @@ void base_to_client(GLenum base, const T* s, T* o, T zero, T one) {
 }  // namespace
 
 void filter_mipmap_texel(const TextureFormat& f, const float* const* t, int n, float* out) {
+  if (is_integer_format(f)) {
+    // integers are not filtered (GL 3.0 leaves it undefined): the levels are
+    // made, their texels 0, as Mesa's GL_GENERATE_MIPMAP leaves them
+    std::memset(out, 0, 4 * sizeof(float));
+    return;
+  }
   float v[4];
   if (f.mipmap == MipmapRule::kEncodedTruncate && f.coding == TexelCoding::kSrgb) {
     for (int c = 0; c < 4; ++c) {

@@ -104,7 +104,7 @@ void store_snorm_texel_from_client(const TextureFormat& f, const double* rgba, G
 
 // The texel of a generated mipmap level from n (1, 2, 4 or 8) stored texels
 // of the level above, in x, then y, then z order (pairs along x first), as
-// f.mipmap filters them.
+// f.mipmap filters them (integer formats: 0, unfiltered, as Mesa leaves them).
 void filter_mipmap_texel(const TextureFormat& f, const float* const* texels, int n, float* texel);
 
 // The RGBA a texel gives glGetTexImage (GL 3.0 table 6.1: L and I in R,

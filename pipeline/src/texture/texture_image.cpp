@@ -88,9 +88,6 @@ void generate_mipmaps(TextureObject* t, int face) {
   const int dims = t->target == GL_TEXTURE_1D ? 1 : (t->target == GL_TEXTURE_3D ? 3 : 2);
   const TextureImage& b = t->image[face][base];
   if (!b.defined()) return;
-  // integer formats have no filtered levels (glGenerateMipmap refuses them,
-  // GL_GENERATE_MIPMAP leaves the levels as they are)
-  if (is_integer_format(*texture_format(b.internal_format))) return;
   int q = std::min(base + floor_log2(std::max({b.width - 2 * b.border, dims > 1 ? b.height - 2 * b.border : 1,
                                                dims > 2 ? b.depth - 2 * b.border : 1, 1})),
                    std::min(t->params.max_level, kMaxTextureLevels - 1));
