@@ -14,6 +14,11 @@ const CompressedFormat kCompressed[] = {
     {GL_COMPRESSED_SIGNED_RED_RGTC1, GL_RED, 8, true},
     {GL_COMPRESSED_RG_RGTC2, GL_RG, 16, false},
     {GL_COMPRESSED_SIGNED_RG_RGTC2, GL_RG, 16, true},
+    // EXT_texture_sRGB with EXT_texture_compression_s3tc: the DXT blocks of sRGB-encoded colours
+    {GL_COMPRESSED_SRGB_S3TC_DXT1_EXT, GL_RGB, 8, false},
+    {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT, GL_RGBA, 8, false},
+    {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT, GL_RGBA, 16, false},
+    {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT, GL_RGBA, 16, false},
 };
 
 uint32_t read_le32(const uint8_t* p) {
@@ -101,12 +106,16 @@ void decode_block(const CompressedFormat& f, const uint8_t* block, uint8_t out[1
     out[t][3] = 255;
   }
   switch (f.internal_format) {
+    case GL_COMPRESSED_SRGB_S3TC_DXT1_EXT:
     case GL_COMPRESSED_RGB_S3TC_DXT1_EXT: decode_colour(block, false, false, out); break;
+    case GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT:
     case GL_COMPRESSED_RGBA_S3TC_DXT1_EXT: decode_colour(block, false, true, out); break;
+    case GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT:
     case GL_COMPRESSED_RGBA_S3TC_DXT3_EXT:
       decode_colour(block + 8, true, false, out);
       for (int t = 0; t < 16; ++t) out[t][3] = uint8_t(((block[t / 2] >> (4 * (t % 2))) & 15) * 17);
       break;
+    case GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT:
     case GL_COMPRESSED_RGBA_S3TC_DXT5_EXT:
       decode_colour(block + 8, true, false, out);
       decode_interpolated<uint8_t>(block, 3, out);

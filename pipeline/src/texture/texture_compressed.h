@@ -1,7 +1,8 @@
 // Compressed texture formats softgl decodes on upload (glCompressedTexImage*):
 // EXT_texture_compression_s3tc (DXT1 RGB and RGBA, DXT3, DXT5) and
 // ARB_texture_compression_rgtc (RED_RGTC1, SIGNED_RED_RGTC1, RG_RGTC2,
-// SIGNED_RG_RGTC2). Each 4x4 block is decoded to texels exactly as the
+// SIGNED_RG_RGTC2), and the sRGB DXT formats EXT_texture_sRGB adds with
+// S3TC (their texels sRGB-encoded). Each 4x4 block is decoded to texels exactly as the
 // extension specs give them, in the integer arithmetic Mesa's decoders use:
 // 5- and 6-bit colour endpoints widened to 8 bits by replicating their high
 // bits, the interpolated colours (2 c0 + c1) / 3 and (c0 + c1) / 2, the
@@ -39,7 +40,8 @@ size_t compressed_image_bytes(const CompressedFormat& f, int w, int h);
 // formats give their red and green codes as int8_t stored in the bytes.
 void decode_block(const CompressedFormat& f, const uint8_t* block, uint8_t out[16][4]);
 
-// The internal formats softgl decodes, for GL_COMPRESSED_TEXTURE_FORMATS.
+// The internal formats softgl decodes, for GL_COMPRESSED_TEXTURE_FORMATS
+// (the eight S3TC and RGTC ones; the sRGB DXT ones are taken but not listed).
 extern const GLenum kCompressedTextureFormats[];
 extern const int kCompressedTextureFormatCount;
 

@@ -186,6 +186,10 @@ const FormatEntry kFormats[] = {
     {GL_SLUMINANCE_ALPHA, mip(fmt(GL_LUMINANCE_ALPHA, SRGB, 8), ENC)},
     {GL_SLUMINANCE8_ALPHA8, mip(fmt(GL_LUMINANCE_ALPHA, SRGB, 8), ENC)},
     {GL_COMPRESSED_SLUMINANCE_ALPHA, mip(fmt(GL_LUMINANCE_ALPHA, SRGB, 8), ENC)},
+    {GL_COMPRESSED_SRGB_S3TC_DXT1_EXT, fmt(GL_RGB, SRGB, 8)},
+    {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT, fmt(GL_RGBA, SRGB, 8)},
+    {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT, fmt(GL_RGBA, SRGB, 8)},
+    {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT, fmt(GL_RGBA, SRGB, 8)},
     // EXT_texture_shared_exponent, EXT_packed_float, ARB_depth_buffer_float
     {GL_RGB9_E5, fmt(GL_RGB, TexelCoding::kSharedExp, 9)},
     {GL_R11F_G11F_B10F, fmt(GL_RGB, TexelCoding::kPackedFloat, 11)},

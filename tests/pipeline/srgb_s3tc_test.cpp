@@ -1,0 +1,124 @@
+// The sRGB DXT formats that EXT_texture_sRGB adds where
+// EXT_texture_compression_s3tc is supported (COMPRESSED_SRGB_S3TC_DXT1,
+// COMPRESSED_SRGB_ALPHA_S3TC_DXT1/DXT3/DXT5), through the OSMesa API,
+// against Mesa: blocks given to glCompressedTexImage2D read back with
+// glGetTexImage (sRGB-encoded values) and glGetCompressedTexImage, the level
+// queries, a textured quad (decoded to linear for the lookup), the errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "backend.h"
+#include "gl_api.h"
+
+namespace {
+
+// Two blocks of each layout: DXT1 with c0 > c1 (four colours) and c0 <= c1
+// (three and transparent black), DXT3's explicit alphas, DXT5's interpolated ones.
+const uint8_t kDxt1[16] = {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0x1B, 0x4E, 0xB1,
+                           0x1F, 0x00, 0x00, 0xF8, 0xFF, 0x55, 0xAA, 0x1B};
+const uint8_t kDxt3[32] = {0x10, 0x32, 0x54, 0x76, 0x98, 0xBA, 0xDC, 0xFE, 0xE0, 0x07, 0x1F,
+                           0xF8, 0xE4, 0x1B, 0x4E, 0xB1, 0xFF, 0x00, 0xF0, 0x0F, 0x33, 0xCC,
+                           0x55, 0xAA, 0x00, 0x84, 0x10, 0x42, 0x1B, 0xE4, 0xB1, 0x4E};
+const uint8_t kDxt5[32] = {0xF0, 0x10, 0x88, 0xC6, 0xFA, 0x05, 0x39, 0xD7, 0xE0, 0x07, 0x1F,
+                           0xF8, 0xE4, 0x1B, 0x4E, 0xB1, 0x20, 0xE0, 0x24, 0x92, 0x49, 0xB6,
+                           0x6D, 0xDB, 0x00, 0x84, 0x10, 0x42, 0x1B, 0xE4, 0xB1, 0x4E};
+
+struct DxtRun {
+  std::vector<GLint> answers;   // errors and queries
+  std::vector<GLubyte> texels;  // glGetTexImage's GL_RGBA/GL_UNSIGNED_BYTE
+  Image img;
+};
+
+DxtRun run(Backend& b, GLenum format, const uint8_t* blocks, int bytes) {
+  DxtRun r;
+  r.img = render(b, 8, 4, [&](const GLApi& gl, int w, int h) {
+    gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    GLuint tex = 0;
+    gl.glGenTextures(1, &tex);
+    gl.glBindTexture(GL_TEXTURE_2D, tex);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.glCompressedTexImage2D(GL_TEXTURE_2D, 0, format, 8, 4, 0, bytes, blocks);
+    r.answers.push_back(GLint(gl.glGetError()));
+    r.texels.assign(8 * 4 * 4, 0);
+    gl.glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, r.texels.data());
+    std::vector<GLubyte> back(size_t(bytes), 0);
+    gl.glGetCompressedTexImage(GL_TEXTURE_2D, 0, back.data());
+    r.answers.push_back(std::equal(back.begin(), back.end(), blocks) ? 1 : 0);
+    for (GLenum pname : {GL_TEXTURE_COMPRESSED, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, GL_TEXTURE_INTERNAL_FORMAT}) {
+      GLint v = -1;
+      gl.glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, pname, &v);
+      r.answers.push_back(v);
+    }
+    r.answers.push_back(GLint(gl.glGetError()));
+    // errors: a wrong size, a border, a 1D image
+    gl.glCompressedTexImage2D(GL_TEXTURE_2D, 0, format, 8, 4, 0, bytes - 1, blocks);
+    r.answers.push_back(GLint(gl.glGetError()));
+    gl.glCompressedTexImage2D(GL_TEXTURE_2D, 0, format, 8, 4, 1, bytes, blocks);
+    r.answers.push_back(GLint(gl.glGetError()));
+    // the texture drawn over the window, texel for pixel
+    gl.glCompressedTexImage2D(GL_TEXTURE_2D, 0, format, 8, 4, 0, bytes, blocks);
+    gl.glViewport(0, 0, w, h);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    gl.glEnable(GL_TEXTURE_2D);
+    gl.glBegin(GL_QUADS);
+    gl.glTexCoord2f(0, 0);
+    gl.glVertex2f(-1, -1);
+    gl.glTexCoord2f(1, 0);
+    gl.glVertex2f(1, -1);
+    gl.glTexCoord2f(1, 1);
+    gl.glVertex2f(1, 1);
+    gl.glTexCoord2f(0, 1);
+    gl.glVertex2f(-1, 1);
+    gl.glEnd();
+    gl.glDeleteTextures(1, &tex);
+  });
+  return r;
+}
+
+std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b) {
+  std::string out;
+  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const GLint x = i < a.size() ? a[i] : -12345, y = i < b.size() ? b[i] : -12345;
+    if (x != y) out += " [" + std::to_string(i) + "] " + std::to_string(x) + " vs " + std::to_string(y);
+  }
+  return out;
+}
+
+TEST(SrgbS3tc, BlocksDecodeReadBackAndDrawAsMesa) {
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  struct Case {
+    GLenum f;
+    const uint8_t* blocks;
+    int bytes;
+    const char* name;
+  };
+  const Case cases[] = {{GL_COMPRESSED_SRGB_S3TC_DXT1_EXT, kDxt1, 16, "SRGB_DXT1"},
+                        {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT, kDxt1, 16, "SRGB_ALPHA_DXT1"},
+                        {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT, kDxt3, 32, "SRGB_ALPHA_DXT3"},
+                        {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT, kDxt5, 32, "SRGB_ALPHA_DXT5"}};
+  for (const Case& c : cases) {
+    const DxtRun ours = run(soft_backend(), c.f, c.blocks, c.bytes), theirs = run(*mesa, c.f, c.blocks, c.bytes);
+    EXPECT_EQ(ours.answers, theirs.answers) << c.name << ":" << differences(ours.answers, theirs.answers);
+    ASSERT_FALSE(ours.answers.empty());
+    EXPECT_EQ(ours.answers[0], GLint(GL_NO_ERROR)) << c.name;
+    // the stored codes, and the lookups decoded to linear: within one code
+    // of Mesa's (Mesa's glGetTexImage of DXT blocks gives some interpolated
+    // colours and alphas a code off soft's decoder, the linear formats alike)
+    auto worst = [](const std::vector<GLubyte>& a, const std::vector<GLubyte>& b) {
+      int w = a.size() == b.size() ? 0 : 999;
+      for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) w = std::max(w, std::abs(int(a[i]) - int(b[i])));
+      return w;
+    };
+    EXPECT_LE(worst(ours.texels, theirs.texels), 1) << c.name;
+    EXPECT_LE(worst(ours.img.rgba, theirs.img.rgba), 2) << c.name;
+  }
+}
+
+}  // namespace
