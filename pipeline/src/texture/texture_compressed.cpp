@@ -19,6 +19,11 @@ const CompressedFormat kCompressed[] = {
     {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT, GL_RGBA, 8, false},
     {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT, GL_RGBA, 16, false},
     {GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT, GL_RGBA, 16, false},
+    // EXT_texture_compression_latc: RGTC's blocks, of luminance (and alpha)
+    {GL_COMPRESSED_LUMINANCE_LATC1_EXT, GL_LUMINANCE, 8, false},
+    {GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT, GL_LUMINANCE, 8, true},
+    {GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, GL_LUMINANCE_ALPHA, 16, false},
+    {GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT, GL_LUMINANCE_ALPHA, 16, true},
 };
 
 uint32_t read_le32(const uint8_t* p) {
@@ -120,8 +125,18 @@ void decode_block(const CompressedFormat& f, const uint8_t* block, uint8_t out[1
       decode_colour(block + 8, true, false, out);
       decode_interpolated<uint8_t>(block, 3, out);
       break;
+    case GL_COMPRESSED_LUMINANCE_LATC1_EXT:
     case GL_COMPRESSED_RED_RGTC1: decode_interpolated<uint8_t>(block, 0, out); break;
+    case GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT:
     case GL_COMPRESSED_SIGNED_RED_RGTC1: decode_interpolated<int8_t>(block, 0, out); break;
+    case GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT:
+      decode_interpolated<uint8_t>(block, 0, out);
+      decode_interpolated<uint8_t>(block + 8, 3, out);
+      break;
+    case GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT:
+      decode_interpolated<int8_t>(block, 0, out);
+      decode_interpolated<int8_t>(block + 8, 3, out);
+      break;
     case GL_COMPRESSED_RG_RGTC2:
       decode_interpolated<uint8_t>(block, 0, out);
       decode_interpolated<uint8_t>(block + 8, 1, out);

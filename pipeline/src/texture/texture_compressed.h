@@ -1,8 +1,9 @@
 // Compressed texture formats softgl decodes on upload (glCompressedTexImage*):
 // EXT_texture_compression_s3tc (DXT1 RGB and RGBA, DXT3, DXT5) and
 // ARB_texture_compression_rgtc (RED_RGTC1, SIGNED_RED_RGTC1, RG_RGTC2,
-// SIGNED_RG_RGTC2), and the sRGB DXT formats EXT_texture_sRGB adds with
-// S3TC (their texels sRGB-encoded). Each 4x4 block is decoded to texels exactly as the
+// SIGNED_RG_RGTC2), the sRGB DXT formats EXT_texture_sRGB adds with
+// S3TC (their texels sRGB-encoded) and EXT_texture_compression_latc's
+// LATC1/LATC2 (RGTC's blocks of luminance, and of luminance and alpha). Each 4x4 block is decoded to texels exactly as the
 // extension specs give them, in the integer arithmetic Mesa's decoders use:
 // 5- and 6-bit colour endpoints widened to 8 bits by replicating their high
 // bits, the interpolated colours (2 c0 + c1) / 3 and (c0 + c1) / 2, the
@@ -23,7 +24,7 @@ namespace sgl {
 
 struct CompressedFormat {
   GLenum internal_format;
-  GLenum base;      // GL_RGB, GL_RGBA, GL_RED or GL_RG
+  GLenum base;      // GL_RGB, GL_RGBA, GL_RED, GL_RG, GL_LUMINANCE or GL_LUMINANCE_ALPHA
   int block_bytes;  // 8 or 16 per 4x4 block
   bool is_signed;   // the SIGNED_*_RGTC formats: codes are int8_t
 };
@@ -37,7 +38,8 @@ size_t compressed_image_bytes(const CompressedFormat& f, int w, int h);
 
 // The 16 texels of one block, row j column i at out[j * 4 + i], as RGBA
 // bytes: missing components 0 (green, blue) and 255 (alpha); the signed
-// formats give their red and green codes as int8_t stored in the bytes.
+// formats give their red and green (LATC: luminance in red, alpha) codes as
+// int8_t stored in the bytes.
 void decode_block(const CompressedFormat& f, const uint8_t* block, uint8_t out[16][4]);
 
 // The internal formats softgl decodes, for GL_COMPRESSED_TEXTURE_FORMATS

@@ -122,6 +122,11 @@ const FormatEntry kFormats[] = {
     {GL_COMPRESSED_SIGNED_RED_RGTC1, fmt(GL_RED, S, 8)},
     {GL_COMPRESSED_RG_RGTC2, fmt(GL_RG, U, 8)},
     {GL_COMPRESSED_SIGNED_RG_RGTC2, fmt(GL_RG, S, 8)},
+    // EXT_texture_compression_latc: decoded likewise
+    {GL_COMPRESSED_LUMINANCE_LATC1_EXT, fmt(GL_LUMINANCE, U, 8)},
+    {GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT, fmt(GL_LUMINANCE, S, 8)},
+    {GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, fmt(GL_LUMINANCE_ALPHA, U, 8)},
+    {GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT, fmt(GL_LUMINANCE_ALPHA, S, 8)},
     // ARB_texture_rg
     {GL_RED, fmt(GL_RED, U, 8)},
     {GL_R8, fmt(GL_RED, U, 8)},

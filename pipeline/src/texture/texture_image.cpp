@@ -426,8 +426,10 @@ void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const ui
         for (int i = 0; i < 4 && bx * 4 + i < w; ++i) {
           const uint8_t* c = texels[j * 4 + i];
           float v[4];
-          for (int k = 0; k < 4; ++k)
-            v[k] = cf.is_signed && k < 2 ? std::max(float(int8_t(c[k])) / 127.0f, -1.0f) : float(c[k]) / 255.0f;
+          for (int k = 0; k < 4; ++k) {
+            const bool code_signed = cf.is_signed && (k == 0 || k == (cf.base == GL_LUMINANCE_ALPHA ? 3 : 1));
+            v[k] = code_signed ? std::max(float(int8_t(c[k])) / 127.0f, -1.0f) : float(c[k]) / 255.0f;
+          }
           store_texel(fmt, v, const_cast<float*>(im->texel(xo + bx * 4 + i, yo + by * 4 + j, 0)), TexelSource::kClient);
         }
     }

@@ -1,12 +1,15 @@
-// The sRGB DXT formats that EXT_texture_sRGB adds where
+// Compressed formats beyond S3TC and RGTC, through the OSMesa API, against
+// Mesa: the sRGB DXT formats that EXT_texture_sRGB adds where
 // EXT_texture_compression_s3tc is supported (COMPRESSED_SRGB_S3TC_DXT1,
-// COMPRESSED_SRGB_ALPHA_S3TC_DXT1/DXT3/DXT5), through the OSMesa API,
-// against Mesa: blocks given to glCompressedTexImage2D read back with
-// glGetTexImage (sRGB-encoded values) and glGetCompressedTexImage, the level
-// queries, a textured quad (decoded to linear for the lookup), the errors.
+// COMPRESSED_SRGB_ALPHA_S3TC_DXT1/DXT3/DXT5) and EXT_texture_compression_latc's
+// LATC1/LATC2: blocks given to glCompressedTexImage2D read back with
+// glGetTexImage and glGetCompressedTexImage, the level queries, a textured
+// quad, the errors.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -118,6 +121,66 @@ TEST(SrgbS3tc, BlocksDecodeReadBackAndDrawAsMesa) {
     };
     EXPECT_LE(worst(ours.texels, theirs.texels), 1) << c.name;
     EXPECT_LE(worst(ours.img.rgba, theirs.img.rgba), 2) << c.name;
+  }
+}
+
+// LATC1/LATC2, unsigned and signed: RGTC's blocks as luminance (and alpha),
+// read back as floats (the signed codes keep their sign).
+TEST(Latc, BlocksDecodeAndReadBackAsMesa) {
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  // a0 > a1 (eight values) and a0 <= a1 (six and the extremes), twice for LATC2
+  const uint8_t blocks[32] = {200,  100,  0x88, 0xC6, 0xFA, 0x05, 0x39, 0xD7, 0x20, 0xE0, 0x24,
+                              0x92, 0x49, 0xB6, 0x6D, 0xDB, 0x90, 0x70, 0x24, 0x92, 0x49, 0xB6,
+                              0x6D, 0xDB, 0x85, 0x7F, 0x88, 0xC6, 0xFA, 0x05, 0x39, 0xD7};
+  struct Case {
+    GLenum f;
+    int bytes;
+    const char* name;
+  };
+  const Case cases[] = {{GL_COMPRESSED_LUMINANCE_LATC1_EXT, 16, "LATC1"},
+                        {GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT, 16, "SIGNED_LATC1"},
+                        {GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, 32, "LATC2"},
+                        {GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT, 32, "SIGNED_LATC2"}};
+  for (const Case& c : cases) {
+    auto scene = [&](Backend& b) {
+      std::vector<GLint> a;
+      std::vector<float> texels(8 * 4 * 4, -99.0f);
+      render(b, 4, 4, [&](const GLApi& gl, int, int) {
+        GLuint tex = 0;
+        gl.glGenTextures(1, &tex);
+        gl.glBindTexture(GL_TEXTURE_2D, tex);
+        gl.glCompressedTexImage2D(GL_TEXTURE_2D, 0, c.f, 8, 4, 0, c.bytes, blocks);
+        a.push_back(GLint(gl.glGetError()));
+        gl.glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, texels.data());
+        std::vector<GLubyte> back(size_t(c.bytes), 0);
+        gl.glGetCompressedTexImage(GL_TEXTURE_2D, 0, back.data());
+        a.push_back(std::equal(back.begin(), back.end(), blocks) ? 1 : 0);
+        for (GLenum pname : {GL_TEXTURE_COMPRESSED, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, GL_TEXTURE_INTERNAL_FORMAT,
+                             GL_TEXTURE_LUMINANCE_TYPE, GL_TEXTURE_ALPHA_TYPE}) {
+          GLint v = -1;
+          gl.glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, pname, &v);
+          a.push_back(v);
+        }
+        gl.glCompressedTexImage2D(GL_TEXTURE_2D, 0, c.f, 8, 4, 0, c.bytes - 1, blocks);
+        a.push_back(GLint(gl.glGetError()));
+        gl.glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 1, 0, 4, 4, c.f, c.bytes / 2, blocks);
+        a.push_back(GLint(gl.glGetError()));
+        gl.glDeleteTextures(1, &tex);
+      });
+      return std::make_pair(a, texels);
+    };
+    const auto ours = scene(soft_backend()), theirs = scene(*mesa);
+    EXPECT_EQ(ours.first, theirs.first) << c.name << ":" << differences(ours.first, theirs.first);
+    // each stored code within a code of Mesa's readback (its glGetTexImage of
+    // compressed blocks gives some interpolated values a code off soft's
+    // decoder, RGTC and DXT alike)
+    float worst = 0.0f;
+    for (size_t i = 0; i < ours.second.size(); ++i)
+      worst = std::max(worst, std::fabs(ours.second[i] - theirs.second[i]));
+    EXPECT_LE(worst, 1.01f / 127.0f) << c.name;
+    EXPECT_EQ(ours.first[0], GLint(GL_NO_ERROR)) << c.name;
   }
 }
 
