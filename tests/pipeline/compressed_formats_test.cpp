@@ -124,8 +124,9 @@ TEST(SrgbS3tc, BlocksDecodeReadBackAndDrawAsMesa) {
   }
 }
 
-// LATC1/LATC2, unsigned and signed: RGTC's blocks as luminance (and alpha),
-// read back as floats (the signed codes keep their sign).
+// LATC1/LATC2, unsigned and signed, and ATI_texture_compression_3dc's
+// LUMINANCE_ALPHA_3DC: RGTC's blocks as luminance (and alpha), read back as
+// floats (the signed codes keep their sign).
 TEST(Latc, BlocksDecodeAndReadBackAsMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
@@ -142,7 +143,8 @@ TEST(Latc, BlocksDecodeAndReadBackAsMesa) {
   const Case cases[] = {{GL_COMPRESSED_LUMINANCE_LATC1_EXT, 16, "LATC1"},
                         {GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT, 16, "SIGNED_LATC1"},
                         {GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, 32, "LATC2"},
-                        {GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT, 32, "SIGNED_LATC2"}};
+                        {GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT, 32, "SIGNED_LATC2"},
+                        {0x8837 /* GL_COMPRESSED_LUMINANCE_ALPHA_3DC_ATI */, 32, "LUMINANCE_ALPHA_3DC"}};
   for (const Case& c : cases) {
     auto scene = [&](Backend& b) {
       std::vector<GLint> a;
@@ -171,7 +173,15 @@ TEST(Latc, BlocksDecodeAndReadBackAsMesa) {
       });
       return std::make_pair(a, texels);
     };
-    const auto ours = scene(soft_backend()), theirs = scene(*mesa);
+    auto ours = scene(soft_backend()), theirs = scene(*mesa);
+    if (c.f == 0x8837) {
+      // GL_TEXTURE_INTERNAL_FORMAT: the format given (Mesa answers LATC2's, which it stores 3DC as)
+      ASSERT_GE(ours.first.size(), 5u);
+      ASSERT_GE(theirs.first.size(), 5u);
+      EXPECT_EQ(ours.first[4], 0x8837);
+      EXPECT_EQ(theirs.first[4], GLint(GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT));
+      ours.first[4] = theirs.first[4] = 0;
+    }
     EXPECT_EQ(ours.first, theirs.first) << c.name << ":" << differences(ours.first, theirs.first);
     // each stored code within a code of Mesa's readback (its glGetTexImage of
     // compressed blocks gives some interpolated values a code off soft's

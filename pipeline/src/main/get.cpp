@@ -489,7 +489,7 @@ static const char kExtensions[] =
     "GL_EXT_texture_sRGB GL_EXT_texture_swizzle GL_EXT_texture_mirror_clamp GL_ATI_texture_mirror_once "
     // compressed texture formats, decoded on upload (texture/texture_compressed.cpp)
     "GL_ARB_texture_compression GL_EXT_texture_compression_s3tc GL_ARB_texture_compression_rgtc "
-    "GL_EXT_texture_compression_rgtc GL_EXT_texture_compression_latc "
+    "GL_EXT_texture_compression_rgtc GL_EXT_texture_compression_latc GL_ATI_texture_compression_3dc "
     // buffers, queries, framebuffer objects, window position
     "GL_ARB_occlusion_query GL_ARB_vertex_buffer_object GL_ARB_map_buffer_range GL_ARB_pixel_buffer_object "
     "GL_ARB_window_pos "

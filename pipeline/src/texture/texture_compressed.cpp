@@ -24,6 +24,7 @@ const CompressedFormat kCompressed[] = {
     {GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT, GL_LUMINANCE, 8, true},
     {GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, GL_LUMINANCE_ALPHA, 16, false},
     {GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT, GL_LUMINANCE_ALPHA, 16, true},
+    {GL_COMPRESSED_LUMINANCE_ALPHA_3DC_ATI, GL_LUMINANCE_ALPHA, 16, false},  // ATI_texture_compression_3dc
 };
 
 uint32_t read_le32(const uint8_t* p) {
@@ -129,6 +130,7 @@ void decode_block(const CompressedFormat& f, const uint8_t* block, uint8_t out[1
     case GL_COMPRESSED_RED_RGTC1: decode_interpolated<uint8_t>(block, 0, out); break;
     case GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT:
     case GL_COMPRESSED_SIGNED_RED_RGTC1: decode_interpolated<int8_t>(block, 0, out); break;
+    case GL_COMPRESSED_LUMINANCE_ALPHA_3DC_ATI:
     case GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT:
       decode_interpolated<uint8_t>(block, 0, out);
       decode_interpolated<uint8_t>(block + 8, 3, out);

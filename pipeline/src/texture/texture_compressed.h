@@ -2,8 +2,9 @@
 // EXT_texture_compression_s3tc (DXT1 RGB and RGBA, DXT3, DXT5) and
 // ARB_texture_compression_rgtc (RED_RGTC1, SIGNED_RED_RGTC1, RG_RGTC2,
 // SIGNED_RG_RGTC2), the sRGB DXT formats EXT_texture_sRGB adds with
-// S3TC (their texels sRGB-encoded) and EXT_texture_compression_latc's
-// LATC1/LATC2 (RGTC's blocks of luminance, and of luminance and alpha). Each 4x4 block is decoded to texels exactly as the
+// S3TC (their texels sRGB-encoded), EXT_texture_compression_latc's
+// LATC1/LATC2 (RGTC's blocks of luminance, and of luminance and alpha) and
+// ATI_texture_compression_3dc's LUMINANCE_ALPHA_3DC (LATC2's blocks). Each 4x4 block is decoded to texels exactly as the
 // extension specs give them, in the integer arithmetic Mesa's decoders use:
 // 5- and 6-bit colour endpoints widened to 8 bits by replicating their high
 // bits, the interpolated colours (2 c0 + c1) / 3 and (c0 + c1) / 2, the
@@ -19,6 +20,11 @@
 #include <cstdint>
 
 #include "main/context.h"
+
+// ATI_texture_compression_3dc's one format (not in Khronos' glext.h)
+#ifndef GL_COMPRESSED_LUMINANCE_ALPHA_3DC_ATI
+#define GL_COMPRESSED_LUMINANCE_ALPHA_3DC_ATI 0x8837
+#endif
 
 namespace sgl {
 

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "pixel/pixel_pack.h"
+#include "texture/texture_compressed.h"
 
 namespace sgl {
 
@@ -127,6 +128,7 @@ const FormatEntry kFormats[] = {
     {GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT, fmt(GL_LUMINANCE, S, 8)},
     {GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, fmt(GL_LUMINANCE_ALPHA, U, 8)},
     {GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT, fmt(GL_LUMINANCE_ALPHA, S, 8)},
+    {GL_COMPRESSED_LUMINANCE_ALPHA_3DC_ATI, fmt(GL_LUMINANCE_ALPHA, U, 8)},  // ATI_texture_compression_3dc
     // ARB_texture_rg
     {GL_RED, fmt(GL_RED, U, 8)},
     {GL_R8, fmt(GL_RED, U, 8)},
