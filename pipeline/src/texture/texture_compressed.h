@@ -49,7 +49,7 @@ size_t compressed_image_bytes(const CompressedFormat& f, int w, int h);
 void decode_block(const CompressedFormat& f, const uint8_t* block, uint8_t out[16][4]);
 
 // The internal formats softgl decodes, for GL_COMPRESSED_TEXTURE_FORMATS
-// (the eight S3TC and RGTC ones; the sRGB DXT ones are taken but not listed).
+// (the eight S3TC and RGTC ones; the sRGB DXT, LATC and 3DC ones are taken but not listed).
 extern const GLenum kCompressedTextureFormats[];
 extern const int kCompressedTextureFormatCount;
 
