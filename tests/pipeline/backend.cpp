@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <softgl/softgl.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 Backend& soft_backend() {
@@ -75,4 +76,22 @@ Image render(Backend& b, int w, int h, const SceneFn& scene) {
   b.make_current(nullptr, nullptr, 0, 0, 0);
   b.destroy(ctx);
   return img;
+}
+
+void pixel_projection(const GLApi& gl, int w, int h) {
+  gl.glViewport(0, 0, w, h);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glOrtho(0, w, 0, h, -1, 1);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+}
+
+std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b) {
+  std::string out;
+  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const GLint x = i < a.size() ? a[i] : -12345, y = i < b.size() ? b[i] : -12345;
+    if (x != y) out += " [" + std::to_string(i) + "] " + std::to_string(x) + " vs " + std::to_string(y);
+  }
+  return out;
 }

@@ -35,3 +35,11 @@ using SceneFn = std::function<void(const GLApi&, int w, int h)>;
 // Creates a context (24 depth, 8 stencil), runs the scene, reads colour,
 // depth and stencil back with glReadPixels.
 Image render(Backend& b, int w, int h, const SceneFn& scene);
+
+// glViewport(0, 0, w, h), a projection of window pixels (glOrtho(0, w, 0, h,
+// -1, 1)) and the identity modelview, left in GL_MODELVIEW mode.
+void pixel_projection(const GLApi& gl, int w, int h);
+
+// Where two lists of query answers differ: " [i] a vs b" for each index
+// (-12345 past a list's end); empty when they are equal.
+std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b);

@@ -83,15 +83,6 @@ DxtRun run(Backend& b, GLenum format, const uint8_t* blocks, int bytes) {
   return r;
 }
 
-std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b) {
-  std::string out;
-  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
-    const GLint x = i < a.size() ? a[i] : -12345, y = i < b.size() ? b[i] : -12345;
-    if (x != y) out += " [" + std::to_string(i) + "] " + std::to_string(x) + " vs " + std::to_string(y);
-  }
-  return out;
-}
-
 TEST(SrgbS3tc, BlocksDecodeReadBackAndDrawAsMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);

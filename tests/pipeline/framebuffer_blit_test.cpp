@@ -23,14 +23,7 @@ struct Result {
   std::vector<GLint> answers;  // queries and glGetError results, in order
 };
 
-void ortho(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
-}
+void ortho(const GLApi& gl, int w, int h) { pixel_projection(gl, w, h); }
 
 void rect(const GLApi& gl, float x0, float y0, float x1, float y1, float z) {
   gl.glBegin(GL_QUADS);

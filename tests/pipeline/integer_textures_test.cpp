@@ -72,15 +72,6 @@ const GLint kSigned[] = {INT32_MIN, -32769, -32768, -129, -128, -1,    0,     1,
                          128,       255,    256,    1023, 1024, 32767, 32768, 65535, 65536, INT32_MAX};
 constexpr int kTexels = 5;  // kSigned as 5 RGBA texels
 
-std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b) {
-  std::string out;
-  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
-    const GLint x = i < a.size() ? a[i] : -12345, y = i < b.size() ? b[i] : -12345;
-    if (x != y) out += " [" + std::to_string(i) + "] " + std::to_string(x) + " vs " + std::to_string(y);
-  }
-  return out;
-}
-
 std::vector<GLint> run(Backend& b, const std::function<void(const GLApi&, std::vector<GLint>*)>& scene) {
   std::vector<GLint> answers;
   render(b, 4, 4, [&](const GLApi& gl, int, int) {

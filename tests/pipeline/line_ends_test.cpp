@@ -19,28 +19,19 @@ constexpr int kW = 40, kH = 40;
 
 // The framebuffer after one GL_LINES segment (white on black).
 std::vector<uint8_t> segment(Backend& b, float x0, float y0, float x1, float y1, float width) {
-  std::vector<uint8_t> px(size_t(kW) * kH * 4, 0);
-  OSMesaContext ctx = b.create_ext(OSMESA_RGBA, 0, 0, 0, nullptr);
-  if (!ctx || !b.make_current(ctx, px.data(), GL_UNSIGNED_BYTE, kW, kH)) return {};
-  const GLApi& gl = b.gl;
-  gl.glViewport(0, 0, kW, kH);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, kW, 0, kH, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
-  gl.glClearColor(0, 0, 0, 1);
-  gl.glClear(GL_COLOR_BUFFER_BIT);
-  gl.glColor3f(1, 1, 1);
-  gl.glLineWidth(width);
-  gl.glBegin(GL_LINES);
-  gl.glVertex2f(x0, y0);
-  gl.glVertex2f(x1, y1);
-  gl.glEnd();
-  gl.glFinish();
-  b.make_current(nullptr, nullptr, 0, 0, 0);
-  b.destroy(ctx);
-  return px;
+  return render(b, kW, kH,
+                [&](const GLApi& gl, int w, int h) {
+                  pixel_projection(gl, w, h);
+                  gl.glClearColor(0, 0, 0, 1);
+                  gl.glClear(GL_COLOR_BUFFER_BIT);
+                  gl.glColor3f(1, 1, 1);
+                  gl.glLineWidth(width);
+                  gl.glBegin(GL_LINES);
+                  gl.glVertex2f(x0, y0);
+                  gl.glVertex2f(x1, y1);
+                  gl.glEnd();
+                })
+      .rgba;
 }
 
 // "x,y x,y ..." of the lit pixels, for a readable failure.

@@ -46,14 +46,7 @@ Image render3(Backend& b, const PixelSceneCase& s) {
   return img;
 }
 
-void ortho_window(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
-}
+void ortho_window(const GLApi& gl, int w, int h) { pixel_projection(gl, w, h); }
 
 // 8x13 glyphs in the layout of GLUT's bitmap fonts (rows bottom-up, MSB
 // first, one byte per row).

@@ -38,12 +38,7 @@ void sprite_texture(const GLApi& gl) {
 // (ignored: a full square) and unit 5 (no replacement: its constant s
 // picks a tint) modulating; the state of the second set in a display list.
 void sprite_scene(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
+  pixel_projection(gl, w, h);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
   GLuint names[2];
@@ -136,12 +131,7 @@ TEST(PointSprite, TexturedSpritesBothOriginsMatchMesa) {
 // A fragment shader writing gl_PointCoord (GLSL 1.20) on 16-pixel sprites,
 // both origins.
 void point_coord_scene(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
+  pixel_projection(gl, w, h);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
   const char* src = "#version 120\nvoid main() { gl_FragColor = vec4(gl_PointCoord, 0.0, 1.0); }";  // GLSL 1.20's

@@ -24,12 +24,7 @@ const GLubyte kLevelColor[kLevels][4] = {
     {255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 0, 255}, {255, 0, 255, 255}};
 
 void setup_2d(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
+  pixel_projection(gl, w, h);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
 }
@@ -202,15 +197,6 @@ std::vector<int> rgb(const uint8_t* p) { return {p[0], p[1], p[2]}; }
 std::vector<int> level_rgb(int l) { return {kLevelColor[l][0], kLevelColor[l][1], kLevelColor[l][2]}; }
 
 // The answers that differ, by index.
-std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b) {
-  std::string out;
-  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
-    const GLint x = i < a.size() ? a[i] : -12345, y = i < b.size() ? b[i] : -12345;
-    if (x != y) out += " [" + std::to_string(i) + "] " + std::to_string(x) + " vs " + std::to_string(y);
-  }
-  return out;
-}
-
 TEST(SamplerObjects, BoundSamplersReplaceTheTextureSamplingStateAsMesa) {
   SceneRun ours = run(soft_backend(), sampler_scene);
   EXPECT_EQ(rgb(pixel(ours.img, 8, 8)), level_rgb(0));

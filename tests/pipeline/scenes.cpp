@@ -79,14 +79,7 @@ void cube(const GLApi& gl, float s) {
   gl.glEnd();
 }
 
-void ortho_pixels(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
-}
+void ortho_pixels(const GLApi& gl, int w, int h) { pixel_projection(gl, w, h); }
 
 void perspective(const GLApi& gl, int w, int h, float fovy_half_tan = 0.5f) {
   gl.glViewport(0, 0, w, h);

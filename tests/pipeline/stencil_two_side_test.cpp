@@ -24,12 +24,7 @@ struct Result {
 // the middle rows), each drawn twice with stencil INCR: what each face's
 // state makes of it shows in the stencil buffer; then green where stencil == 2.
 void two_side_scene(const GLApi& gl, bool ati, Result* r) {
-  gl.glViewport(0, 0, kW, kH);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, kW, 0, kH, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
+  pixel_projection(gl, kW, kH);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClearStencil(0);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);

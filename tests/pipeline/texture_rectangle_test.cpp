@@ -47,12 +47,7 @@ void quad(const GLApi& gl, float x0, float y0, float x1, float y1, float s0, flo
 // both edges (CLAMP_TO_EDGE); right: a 2D texture enabled too (the
 // rectangle wins).
 void rect_scene(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
+  pixel_projection(gl, w, h);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
   GLuint names[2];

@@ -44,12 +44,7 @@ void unit_texture(const GLApi& gl, int u, GLuint name) {
 // - right top, clipped by the right edge: unit 0 COMBINE REPLACE of
 //   GL_TEXTURE7 (the crossbar), the other units off but 4 and 7 (MODULATE).
 void units_scene(const GLApi& gl, int w, int h) {
-  gl.glViewport(0, 0, w, h);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, w, 0, h, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
+  pixel_projection(gl, w, h);
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
   GLuint names[kUnits];

@@ -32,12 +32,7 @@ std::vector<uint8_t> render(Backend& b, float offset, std::vector<Segment>* segm
   OSMesaContext ctx = b.create_ext(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (!ctx || !b.make_current(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH)) throw std::runtime_error("context");
   const GLApi& gl = b.gl;
-  gl.glViewport(0, 0, kW, kH);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadIdentity();
-  gl.glOrtho(0, kW, 0, kH, -1, 1);
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadIdentity();
+  pixel_projection(gl, kW, kH);
   gl.glClearColor(0.5f, 0.5f, 0.5f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
   gl.glEnable(GL_COLOR_LOGIC_OP);
