@@ -95,3 +95,14 @@ std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b
   }
   return out;
 }
+
+GLuint link_fragment_program(const GLApi& gl, const char* source) {
+  const GLuint sh = gl.glCreateShader(GL_FRAGMENT_SHADER);
+  gl.glShaderSource(sh, 1, &source, nullptr);
+  gl.glCompileShader(sh);
+  const GLuint prog = gl.glCreateProgram();
+  gl.glAttachShader(prog, sh);
+  gl.glLinkProgram(prog);
+  gl.glDeleteShader(sh);
+  return prog;
+}

@@ -40,6 +40,10 @@ Image render(Backend& b, int w, int h, const SceneFn& scene);
 // -1, 1)) and the identity modelview, left in GL_MODELVIEW mode.
 void pixel_projection(const GLApi& gl, int w, int h);
 
+// A program of one fragment shader of source, compiled and linked (the
+// shader flagged for deletion: glDeleteProgram frees both).
+GLuint link_fragment_program(const GLApi& gl, const char* source);
+
 // Where two lists of query answers differ: " [i] a vs b" for each index
 // (-12345 past a list's end); empty when they are equal.
 std::string differences(const std::vector<GLint>& a, const std::vector<GLint>& b);

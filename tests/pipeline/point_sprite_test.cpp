@@ -135,12 +135,7 @@ void point_coord_scene(const GLApi& gl, int w, int h) {
   gl.glClearColor(0, 0, 0, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
   const char* src = "#version 120\nvoid main() { gl_FragColor = vec4(gl_PointCoord, 0.0, 1.0); }";  // GLSL 1.20's
-  const GLuint fs = gl.glCreateShader(GL_FRAGMENT_SHADER);
-  gl.glShaderSource(fs, 1, &src, nullptr);
-  gl.glCompileShader(fs);
-  const GLuint prog = gl.glCreateProgram();
-  gl.glAttachShader(prog, fs);
-  gl.glLinkProgram(prog);
+  const GLuint prog = link_fragment_program(gl, src);
   gl.glUseProgram(prog);
   gl.glEnable(GL_POINT_SPRITE);
   gl.glPointSize(16);
@@ -153,7 +148,6 @@ void point_coord_scene(const GLApi& gl, int w, int h) {
   gl.glEnd();
   gl.glUseProgram(0);
   gl.glDeleteProgram(prog);
-  gl.glDeleteShader(fs);
 }
 
 TEST(PointSprite, FragmentShaderPointCoordMatchesMesa) {

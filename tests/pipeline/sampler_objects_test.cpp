@@ -140,12 +140,7 @@ void sampler_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
   const char* fs_src =
       "uniform sampler2D tex;\n"
       "void main() { gl_FragColor = texture2D(tex, gl_TexCoord[0].xy); }\n";
-  GLuint sh = gl.glCreateShader(GL_FRAGMENT_SHADER);
-  gl.glShaderSource(sh, 1, &fs_src, nullptr);
-  gl.glCompileShader(sh);
-  GLuint prog = gl.glCreateProgram();
-  gl.glAttachShader(prog, sh);
-  gl.glLinkProgram(prog);
+  GLuint prog = link_fragment_program(gl, fs_src);
   GLint linked = 0;
   gl.glGetProgramiv(prog, GL_LINK_STATUS, &linked);
   answers->push_back(linked);
@@ -155,7 +150,6 @@ void sampler_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
   quad(gl, 72, 20, 88, 36);
   gl.glUseProgram(0);
   gl.glDeleteProgram(prog);
-  gl.glDeleteShader(sh);
   // a deleted bound sampler: the texture's own state again (level 0)
   gl.glDeleteSamplers(1, &smp[0]);
   GLint binding = -1;

@@ -443,12 +443,7 @@ std::vector<GLfloat> image_unit_answers(Backend& b, Image* img) {
   const char* fs_src =
       "uniform sampler2D tex;\n"
       "void main() { gl_FragColor = texture2D(tex, vec2(0.5)); }\n";
-  GLuint sh = gl.glCreateShader(GL_FRAGMENT_SHADER);
-  gl.glShaderSource(sh, 1, &fs_src, nullptr);
-  gl.glCompileShader(sh);
-  GLuint prog = gl.glCreateProgram();
-  gl.glAttachShader(prog, sh);
-  gl.glLinkProgram(prog);
+  GLuint prog = link_fragment_program(gl, fs_src);
   gl.glUseProgram(prog);
   gl.glUniform1i(gl.glGetUniformLocation(prog, "tex"), 100);
   out.push_back(GLfloat(gl.glGetError()));
@@ -456,7 +451,6 @@ std::vector<GLfloat> image_unit_answers(Backend& b, Image* img) {
   gl.glRectf(-1, -1, 1, 1);
   gl.glUseProgram(0);
   gl.glDeleteProgram(prog);
-  gl.glDeleteShader(sh);
   gl.glDeleteTextures(combined, names.data());
   out.push_back(GLfloat(gl.glGetError()));
   gl.glFinish();
