@@ -41,6 +41,7 @@ add_library(softgl_objects OBJECT
   src/main/buffer_objects.cpp
   src/main/queries.cpp
   src/main/osmesa.cpp
+  src/main/context_snapshot.cpp
   src/main/proc_table.cpp
   src/main/shader_objects.cpp
   # shader/: the GLSL front end, linker and interpreter

@@ -60,7 +60,8 @@ add_executable(softgl_tests
   point_sprite_test.cpp
   texture_rectangle_test.cpp
   texture_storage_test.cpp
-  sampler_objects_test.cpp)
+  sampler_objects_test.cpp
+  context_snapshot_test.cpp)
 # the API model (gltape_format's api::functions(), with each function's
 # feature) for the entry-point test
 target_link_libraries(softgl_tests PRIVATE softgl_test_support gltape_format GTest::gtest_main gltape_warnings)

@@ -131,6 +131,42 @@ typedef struct softgl_fragment {
 void softgl_watch_pixel(OSMesaContext ctx, GLint x, GLint y);
 GLint softgl_take_fragments(OSMesaContext ctx, softgl_fragment* out, GLint max);
 
+/* Context snapshots: a copy of the whole context, to go back to later.
+ *
+ *     softgl_snapshot* s = softgl_context_snapshot(ctx);  // NULL: not now (below)
+ *     ... draw, change state, textures, lists ...
+ *     softgl_context_restore(ctx, s);   // the context as it was, bit for bit
+ *     softgl_context_restore(ctx, s);   // as often as wanted: s does not change
+ *     softgl_snapshot_free(s);
+ *
+ * A snapshot holds all GL state (every attribute group, the matrix,
+ * attribute and client attribute stacks, raster position, the error flag,
+ * selection and feedback state, evaluators), the texture, sampler, buffer,
+ * query, renderbuffer, framebuffer, shader and program objects with their
+ * images and contents, the display lists, and the window framebuffer's
+ * contents: the colour of the caller's buffer, the front buffer, depth,
+ * stencil and accumulation. Queued rendering is finished first. Pointers
+ * into client memory (client vertex arrays, glSelectBuffer and
+ * glFeedbackBuffer) are kept as values: the memory is the caller's. The
+ * pixel watch (softgl_watch_pixel) is not part of a snapshot: a restore
+ * keeps the context's own. Later changes to the context never reach a
+ * snapshot, and texels kept in snapshots do not count against the texture
+ * budget (SOFTGL_MAX_TEXTURE_MB).
+ *
+ * softgl_context_snapshot returns NULL when it cannot be taken now: no
+ * context, the context was never made current, or it is inside
+ * glBegin/glEnd, compiling a display list or has a buffer object mapped.
+ * softgl_context_restore may restore into any context made with the same
+ * attributes (the snapshot's own, or a new one) that is bound to a buffer of
+ * the snapshot's size (OSMesaMakeCurrent); it returns GL_FALSE, leaving the
+ * context unchanged, otherwise. softgl_snapshot_bytes: the memory a
+ * snapshot holds. */
+typedef struct softgl_snapshot softgl_snapshot;
+softgl_snapshot* softgl_context_snapshot(OSMesaContext ctx);
+GLboolean softgl_context_restore(OSMesaContext ctx, const softgl_snapshot* snapshot);
+void softgl_snapshot_free(softgl_snapshot* snapshot);
+size_t softgl_snapshot_bytes(const softgl_snapshot* snapshot);
+
 #ifdef __cplusplus
 }
 #endif

@@ -345,7 +345,12 @@ struct MatrixStack {
 struct RasterQueue;  // raster_queue.h
 struct ShaderState;  // shader_state.h
 
-struct Context {
+// Everything of a context a snapshot copies (main/context_snapshot.cpp):
+// plain values and object maps that copy deeply (ObjectMap), so a copy of
+// a ContextState shares nothing mutable with the original but the display
+// lists (immutable once defined), linked shader executables (replaced, never
+// changed) and the colour buffer pointers the snapshot code re-points.
+struct ContextState {
   // configuration
   int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
   int alpha_bits = 8;  // 0: the window framebuffer has no alpha bits (framebuffer.h)
@@ -372,9 +377,9 @@ struct Context {
   MultisampleState multisample;
   AccumState accum;
   TextureState texture;
-  std::vector<std::pair<GLenum, bool>> misc_enables;          // evaluator caps (state.cpp's kMiscCaps)
-  TextureTable textures;                                      // texture objects (texture_object.cpp)
-  std::map<GLuint, std::unique_ptr<SamplerObject>> samplers;  // sampler objects (sampler_object.cpp)
+  std::vector<std::pair<GLenum, bool>> misc_enables;  // evaluator caps (state.cpp's kMiscCaps)
+  TextureTable textures;                              // texture objects (texture_object.cpp)
+  ObjectMap<SamplerObject> samplers;                  // sampler objects (sampler_object.cpp)
   // the sampler bound to each unit (0: none); in no attribute group (GL 3.3
   // table 6.23; Mesa's glPopAttrib(GL_TEXTURE_BIT) leaves them too)
   GLuint sampler_binding[kMaxTextureUnits] = {};
@@ -437,7 +442,11 @@ struct Context {
   } lit_cache;
   uint32_t line_stipple_counter = 0;
   bool strip_parity = false;
+};
 
+// The context: its state, and what belongs to the live context only (the
+// raster threads' queue, the wrapping OSMesa context, the pixel watch).
+struct Context : ContextState {
   // deferred rasterization (raster_queue.h): jobs waiting for a flush
   std::shared_ptr<RasterQueue> queue;
   int queued_jobs = 0;

@@ -262,3 +262,11 @@ GLint softgl_take_fragments(OSMesaContext handle, softgl_fragment* out, GLint ma
 }
 
 }  // extern "C"
+
+namespace sgl {
+// The GL context of an OSMesa context (context_snapshot.cpp).
+Context* osmesa_gl_context(OSMesaContext handle) {
+  OsContext* c = from_handle(handle);
+  return c ? &c->gl : nullptr;
+}
+}  // namespace sgl

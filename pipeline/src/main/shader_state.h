@@ -49,8 +49,8 @@ struct GenericAttrib {
 };
 
 struct ShaderState {
-  std::map<GLuint, std::unique_ptr<ShaderObject>> shaders;
-  std::map<GLuint, std::unique_ptr<ProgramObject>> programs;
+  ObjectMap<ShaderObject> shaders;
+  ObjectMap<ProgramObject> programs;
   GLuint next_name = 1;
   GLuint current = 0;  // GL_CURRENT_PROGRAM
   GenericAttrib attrib[glsl::kMaxVertexAttribs];

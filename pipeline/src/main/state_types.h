@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "framebuffer/framebuffer.h"
+#include "main/object_map.h"
 #include "main/vecmath.h"
 
 namespace sgl {
@@ -145,7 +146,7 @@ struct EvaluatorState {  // glMap*, glMapGrid* (tnl/evaluators.cpp)
 };
 
 struct BufferObjectState {  // ARB_vertex_buffer_object (buffer_objects.cpp)
-  std::map<GLuint, std::unique_ptr<BufferObject>> objects;
+  ObjectMap<BufferObject> objects;
   GLuint next_name = 1;
   GLuint array_buffer = 0, element_array_buffer = 0;
   // GL 2.1 / ARB_pixel_buffer_object: while bound, a pixel command's pointer
@@ -155,15 +156,15 @@ struct BufferObjectState {  // ARB_vertex_buffer_object (buffer_objects.cpp)
 };
 
 struct QueryState {  // ARB_occlusion_query (queries.cpp)
-  std::map<GLuint, std::unique_ptr<QueryObject>> objects;
+  ObjectMap<QueryObject> objects;
   GLuint next_name = 1;
   GLuint active = 0;
   uint64_t samples_passed = 0;  // counted in the fragment path while a query is active
 };
 
 struct FramebufferObjectState {  // framebuffer objects (framebuffer/framebuffer_object.cpp)
-  std::map<GLuint, std::unique_ptr<Renderbuffer>> renderbuffers;
-  std::map<GLuint, std::unique_ptr<FramebufferObject>> framebuffers;
+  ObjectMap<Renderbuffer> renderbuffers;
+  ObjectMap<FramebufferObject> framebuffers;
   GLuint renderbuffer_binding = 0;
   GLuint framebuffer_binding = 0;       // GL_DRAW_FRAMEBUFFER (= GL_FRAMEBUFFER_BINDING)
   GLuint read_framebuffer_binding = 0;  // GL_READ_FRAMEBUFFER

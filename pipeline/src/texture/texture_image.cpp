@@ -49,6 +49,15 @@ TexelCharge& TexelCharge::operator=(const TexelCharge& o) {
   return *this;
 }
 TexelCharge::~TexelCharge() { g_texel_bytes -= bytes; }
+void TexelCharge::uncount() {
+  g_texel_bytes -= bytes;
+  bytes = 0;
+}
+void TexelCharge::count(size_t b) {
+  g_texel_bytes += b;
+  g_texel_bytes -= bytes;
+  bytes = b;
+}
 
 // Gives im room for `texels` texels (zeroed). False, with im unchanged, when
 // that would go over the budget (unless `always`: derived mipmap levels).

@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "main/object_map.h"
 #include "main/vecmath.h"
 
 namespace sgl {
@@ -71,6 +72,10 @@ struct TexelCharge {
   TexelCharge(const TexelCharge& o);
   TexelCharge& operator=(const TexelCharge& o);
   ~TexelCharge();
+  // Context snapshots (context_snapshot.cpp): a snapshot's copies are not
+  // counted (uncount), a restored context's are again (count)
+  void uncount();
+  void count(size_t b);
 };
 size_t texture_budget_bytes();
 size_t texture_bytes_in_use();
@@ -142,7 +147,7 @@ struct SamplerObject {
 };
 
 struct TextureTable {
-  std::map<GLuint, std::unique_ptr<TextureObject>> objects;
+  ObjectMap<TextureObject> objects;
   TextureObject defaults[kTexTargetCount];  // the objects named 0
   TextureObject proxies[kTexTargetCount];   // proxy targets: level state only
   TextureTable() {
