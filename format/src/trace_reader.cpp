@@ -189,6 +189,7 @@ bool TraceReader::load_chunk() {
   if (type != ChunkType::Records) return fail(fmt("unknown chunk type %u", h[4]));
   if (get_u64(h + 16) != next_call_)
     return fail(fmt("chunk starts at call %" PRIu64 ", expected %" PRIu64, get_u64(h + 16), next_call_));
+  chunk_first_call_ = next_call_;
   // The chunk before stays decompressed: its blobs are the likeliest to be
   // referred to from this one.
   if (raw_prev_offset_ != kNoChunk) {
@@ -337,6 +338,10 @@ std::span<const uint8_t> TraceReader::blob(uint64_t id) {
 // part defines the blob. False: malformed (the caller reports it).
 bool TraceReader::blob_part(uint64_t id, uint64_t total, uint64_t offset, uint64_t size) {
   if (size == 0 || size > static_cast<uint64_t>(end_ - p_) || offset > total || size > total - offset) return false;
+  if (part_id_ == 0 && id != 0 && blob_locs_.count(id) && rereading()) {  // read again after a seek
+    p_ += size;
+    return true;
+  }
   if (offset == 0) {
     if (part_id_ != 0 || id == 0 || blob_locs_.count(id)) return false;
     part_id_ = id;
@@ -499,15 +504,64 @@ bool TraceReader::next(Record& rec) {
     if (done_) return false;
     if (p_ == end_ && !load_chunk()) return false;
     const uint8_t* start = p_;
+    const uint64_t call_before = next_call_, frames_before = frames_;
+    const uint32_t thread_before = thread_;
+    const bool in_parts = part_id_ != 0;
     bool got = decode(rec);
     pending_bytes_ += static_cast<uint64_t>(p_ - start);
     if (got) {
+      last_record_valid_ = !in_parts;
+      last_record_ = {chunk_offset_, chunk_first_call_, chunk_index_, static_cast<uint64_t>(start - raw_.data()),
+                      call_before,   frames_before,     thread_before};
       rec.bytes = pending_bytes_;
       pending_bytes_ = 0;
       return true;
     }
     if (done_) return false;
   }
+}
+
+bool TraceReader::last_record_position(Position* out) const {
+  if (!last_record_valid_ || !error_.empty()) return false;
+  *out = last_record_;
+  return true;
+}
+
+bool TraceReader::seek(const Position& at) {
+  if (!file_ || !error_.empty()) return false;
+  const uint64_t reached = next_call_;
+  if (raw_prev_offset_ != at.chunk_offset) {
+    pos_ = at.chunk_offset;
+    next_call_ = at.chunk_first_call;
+    chunk_index_ = at.chunk_index - 1;
+    done_ = false;
+    if (!load_chunk()) return false;
+  } else {
+    chunk_offset_ = at.chunk_offset;
+    chunk_first_call_ = at.chunk_first_call;
+    chunk_index_ = at.chunk_index;
+    // pos_: the chunk after this one
+    uint8_t h[kChunkHeaderSize];
+    std::fseek(file_, static_cast<long>(at.chunk_offset), SEEK_SET);
+    if (std::fread(h, 1, kChunkHeaderSize, file_) != kChunkHeaderSize) return fail("read error");
+    pos_ = at.chunk_offset + kChunkHeaderSize + get_u32(h + 8);
+  }
+  if (at.in_chunk > raw_.size()) return fail("seek past the end of a chunk");
+  high_call_ = std::max(high_call_, reached);
+  sought_ = true;
+  p_ = raw_.data() + at.in_chunk;
+  end_ = raw_.data() + raw_.size();
+  next_call_ = at.next_call;
+  frames_ = at.frames;
+  thread_ = at.thread;
+  done_ = false;
+  pending_bytes_ = 0;
+  part_id_ = 0;
+  part_data_.clear();
+  part_locs_.clear();
+  held_.clear();
+  last_record_valid_ = false;
+  return true;
 }
 
 bool TraceReader::decode(Record& rec) {
@@ -547,7 +601,10 @@ bool TraceReader::decode(Record& rec) {
   switch (static_cast<Op>(op)) {
     case Op::FunctionDef: {
       uint64_t local;
-      if (!varint(&local) || local != functions_.size()) return bad("function ids out of order");
+      if (!varint(&local)) return bad("function ids out of order");
+      // read again after a seek: the definition is known already
+      const bool known = rereading() && local < functions_.size();
+      if (local != functions_.size() && !known) return bad("function ids out of order");
       TraceFunction fn;
       fn.local_id = static_cast<uint32_t>(local);
       if (!read_string(&fn.name, nullptr) || end_ - p_ < 2) return bad("malformed function definition");
@@ -590,7 +647,7 @@ bool TraceReader::decode(Record& rec) {
       }
       if (scalar_bytes(fn.ret) == 0) fn.scalar_only = false;
       fn.max_bytes += scalar_bytes(fn.ret);
-      functions_.push_back(std::move(fn));
+      if (!known) functions_.push_back(std::move(fn));
       return false;  // not a record for the caller; keep going
     }
     case Op::Thread: {
@@ -649,6 +706,10 @@ bool TraceReader::decode(Record& rec) {
     case Op::Blob: {
       uint64_t id, size;
       if (!varint(&id) || !varint(&size) || size > static_cast<uint64_t>(end_ - p_)) return bad("malformed blob");
+      if (id != 0 && blob_locs_.count(id) && rereading()) {  // read again after a seek
+        p_ += size;
+        return false;
+      }
       if (id == 0 || blob_locs_.count(id)) return bad("duplicate blob id");
       // copied to the cache only when a later chunk refers to it (blob())
       blob_locs_[id] = {chunk_offset_, static_cast<size_t>(p_ - raw_.data()), static_cast<size_t>(size)};

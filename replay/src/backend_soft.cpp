@@ -59,6 +59,9 @@ class SoftBackend final : public Backend {
     }
     contexts_[id].ctx = c;
     contexts_[id].alpha = alpha;
+    contexts_[id].share = share;
+    static_assert(sizeof attribs == sizeof contexts_[id].attribs);
+    std::memcpy(contexts_[id].attribs, attribs, sizeof attribs);
     if (watch_x_ >= 0) softgl_watch_pixel(c, watch_x_, watch_y_);
     return true;
   }
@@ -186,10 +189,94 @@ class SoftBackend final : public Backend {
   uint32_t map_color_buffer(uint32_t b) const override { return map_to_single_buffer(b, GL_BACK); }
   BackendCaps caps() const override { return {true, false}; }
 
+  std::unique_ptr<BackendSnapshot> snapshot() override {
+    auto out = std::make_unique<Snapshot>();
+    for (auto& [id, c] : contexts_) {
+      Snapshot::Context sc;
+      sc.id = id;
+      sc.share = c.share;
+      sc.alpha = c.alpha;
+      std::memcpy(sc.attribs, c.attribs, sizeof sc.attribs);
+      sc.width = c.width;
+      sc.height = c.height;
+      if (!c.buffer.empty()) {  // made current at least once
+        sc.gl = softgl_context_snapshot(c.ctx);
+        if (!sc.gl) return nullptr;
+      }
+      out->contexts.push_back(std::move(sc));
+    }
+    for (auto& [id, c] : contexts_)
+      if (current_ == &c) out->current = id;
+    return out;
+  }
+
+  bool restore(const BackendSnapshot& base) override {
+    const auto* s = dynamic_cast<const Snapshot*>(&base);
+    if (!s) return false;
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    current_ = nullptr;
+    // contexts made since, or made again since with other attributes, or never current then: gone
+    for (auto it = contexts_.begin(); it != contexts_.end();) {
+      const Snapshot::Context* sc = s->find(it->first);
+      if (!sc || !sc->gl || std::memcmp(sc->attribs, it->second.attribs, sizeof sc->attribs) != 0) {
+        OSMesaDestroyContext(it->second.ctx);
+        it = contexts_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    std::string err;
+    for (const Snapshot::Context& sc : s->contexts) {
+      if (!contexts_.count(sc.id)) {
+        OSMesaContext c = OSMesaCreateContextAttribs(sc.attribs, nullptr);
+        if (!c) return false;
+        Ctx& x = contexts_[sc.id];
+        x.ctx = c;
+        x.alpha = sc.alpha;
+        x.share = sc.share;
+        std::memcpy(x.attribs, sc.attribs, sizeof x.attribs);
+        if (watch_x_ >= 0) softgl_watch_pixel(c, watch_x_, watch_y_);
+      }
+      if (!sc.gl) continue;  // never current: as made
+      if (!make_current(sc.id, sc.width, sc.height, &err)) return false;
+      if (!softgl_context_restore(contexts_[sc.id].ctx, sc.gl)) return false;
+    }
+    if (s->current) return make_current(s->current, contexts_[s->current].width, contexts_[s->current].height, &err);
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    current_ = nullptr;
+    return true;
+  }
+
  private:
+  struct Snapshot final : BackendSnapshot {
+    struct Context {
+      uint64_t id = 0, share = 0;
+      bool alpha = true;
+      int attribs[11] = {};
+      uint32_t width = 0, height = 0;
+      softgl_snapshot* gl = nullptr;  // null: never made current
+    };
+    std::vector<Context> contexts;
+    uint64_t current = 0;
+    ~Snapshot() override {
+      for (Context& c : contexts) softgl_snapshot_free(c.gl);
+    }
+    size_t bytes() const override {
+      size_t n = sizeof *this;
+      for (const Context& c : contexts) n += sizeof c + softgl_snapshot_bytes(c.gl);
+      return n;
+    }
+    const Context* find(uint64_t id) const {
+      for (const Context& c : contexts)
+        if (c.id == id) return &c;
+      return nullptr;
+    }
+  };
   struct Ctx {
     OSMesaContext ctx = nullptr;
     bool alpha = true;  // false: the visual has no alpha bits
+    uint64_t share = 0;
+    int attribs[11] = {};  // as given to OSMesaCreateContextAttribs
     PixelBuffer buffer;
     uint32_t width = 0, height = 0;
   };

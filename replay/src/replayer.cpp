@@ -1572,6 +1572,199 @@ struct Replayer::Impl final : DispatchHooks {
   }
 };
 
+namespace {
+
+// Everything of Replayer::Impl that a later replay changes, but the reader
+// (its position is kept) and the backend (its snapshot is kept).
+struct ReplaySavePoint final : SavePoint {
+  uint64_t call = 0;
+  std::unique_ptr<BackendSnapshot> backend;
+  trace::TraceReader::Position position;
+  uint64_t last_offset = 0;
+  uint64_t frames = 0, calls = 0, frame_first_call = 0;
+  std::unordered_map<uint64_t, Replayer::Impl::Ctx> contexts;  // share groups copied, shared as they were
+  uint64_t current_id = 0;
+  trace::FramebufferConfig current_config;
+  uint32_t pending_w = 0, pending_h = 0, thread = 0;
+  std::unordered_map<uint32_t, uint64_t> thread_ctx;
+  std::vector<Unfaithful> issues, notes;
+  std::unordered_map<std::string, size_t> issue_index, note_index;
+  std::vector<uint8_t> sig;
+  uint64_t verified = 0, differed = 0, queries_verified = 0, queries_differed = 0;
+  Replayer::Impl::PendingQuery pending_query;
+  bool pending_unmap = false, pending_flush = false;
+  GLenum pending_unmap_target = 0, pending_flush_target = 0;
+  int64_t pending_unmap_offset = 0, pending_flush_offset = 0;
+  std::vector<Replayer::Impl::DrainedError> drained;
+  Replayer::Impl::PendingRead pending_read;
+  std::vector<uint8_t> arrays[Replayer::Impl::kArraySlots];
+  uint64_t array_first[Replayer::Impl::kArraySlots] = {}, array_elements[Replayer::Impl::kArraySlots] = {};
+  uint64_t fresh = 0;
+  // Dispatch's state between calls
+  uint32_t default_framebuffer = 0, list_base = 0, client_active_texture = 0, current_program = 0;
+  unsigned expected_error = 0;
+  int64_t returned = 0;
+  size_t own_bytes = 0;
+
+  uint64_t last_call() const override { return call; }
+  size_t bytes() const override { return own_bytes + (backend ? backend->bytes() : 0); }
+};
+
+// Copies contexts, each share group once (contexts that shared one share its copy).
+std::unordered_map<uint64_t, Replayer::Impl::Ctx> copy_contexts(
+    const std::unordered_map<uint64_t, Replayer::Impl::Ctx>& from) {
+  std::unordered_map<uint64_t, Replayer::Impl::Ctx> out = from;
+  std::unordered_map<const ShareGroup*, std::shared_ptr<ShareGroup>> groups;
+  for (auto& [id, c] : out) {
+    if (!c.group) continue;
+    auto& g = groups[c.group.get()];
+    if (!g) g = std::make_shared<ShareGroup>(*c.group);
+    c.group = g;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const SavePoint> Replayer::save() {
+  Impl& m = *impl_;
+  if (!m.opened || m.status != Status::Running || !m.held || m.pending_swap || m.last_call == kNoLimit ||
+      m.d.begin_depth != 0 || m.d.compiling_list || !m.d.mappings.empty() || m.d.has_pending_gen)
+    return nullptr;
+  auto p = std::make_shared<ReplaySavePoint>();
+  // the held record is read again after a restore
+  if (!m.reader.last_record_position(&p->position)) return nullptr;
+  if (m.current) m.backend.rebind();
+  p->backend = m.backend.snapshot();
+  if (!p->backend) return nullptr;
+  m.save_current();
+  p->call = m.last_call;
+  p->last_offset = m.last_offset;
+  p->frames = m.frames;
+  p->calls = m.calls;
+  p->frame_first_call = m.frame_first_call;
+  p->contexts = copy_contexts(m.contexts);
+  p->current_id = m.current_id;
+  p->current_config = m.current_config;
+  p->pending_w = m.pending_w;
+  p->pending_h = m.pending_h;
+  p->thread = m.thread;
+  p->thread_ctx = m.thread_ctx;
+  p->issues = m.issues;
+  p->notes = m.notes;
+  p->issue_index = m.issue_index;
+  p->note_index = m.note_index;
+  p->sig = m.sig;
+  p->verified = m.verified;
+  p->differed = m.differed;
+  p->queries_verified = m.queries_verified;
+  p->queries_differed = m.queries_differed;
+  p->pending_query = m.pending_query;
+  p->pending_unmap = m.pending_unmap;
+  p->pending_flush = m.pending_flush;
+  p->pending_unmap_target = m.pending_unmap_target;
+  p->pending_flush_target = m.pending_flush_target;
+  p->pending_unmap_offset = m.pending_unmap_offset;
+  p->pending_flush_offset = m.pending_flush_offset;
+  p->drained = m.drained;
+  p->pending_read = m.pending_read;
+  p->own_bytes = sizeof *p;
+  for (uint32_t i = 0; i < Impl::kArraySlots; ++i) {
+    p->arrays[i] = m.arrays[i];
+    p->array_first[i] = m.array_first[i];
+    p->array_elements[i] = m.array_elements[i];
+    p->own_bytes += p->arrays[i].size();
+  }
+  p->fresh = m.fresh;
+  p->default_framebuffer = m.d.default_framebuffer;
+  p->list_base = m.d.list_base;
+  p->client_active_texture = m.d.client_active_texture;
+  p->current_program = m.d.current_program;
+  p->expected_error = m.d.expected_error;
+  p->returned = m.d.returned;
+  for (const auto& [id, c] : p->contexts)
+    p->own_bytes += sizeof c + c.feedback.size() * sizeof(float) + c.select.size() * sizeof(GLuint) +
+                    (c.procs.size() + c.thunks.size()) * sizeof(void*);
+  return p;
+}
+
+bool Replayer::restore(const SavePoint& base) {
+  Impl& m = *impl_;
+  const auto* p = dynamic_cast<const ReplaySavePoint*>(&base);
+  if (!p || !m.opened) return false;
+  m.status = Status::Running;
+  m.error.clear();
+  if (!m.backend.restore(*p->backend) || !m.reader.seek(p->position)) {
+    m.status = Status::Failed;
+    m.error = std::string(m.backend.name()) + " backend: cannot go back to call " + std::to_string(p->call);
+    return false;
+  }
+  m.held = false;
+  m.last = -1;
+  m.pending_swap = false;
+  m.stopped_at_frame = false;
+  m.last_call = p->call;
+  m.last_offset = p->last_offset;
+  m.frames = p->frames;
+  m.calls = p->calls;
+  m.frame_first_call = p->frame_first_call;
+  m.contexts = copy_contexts(p->contexts);
+  m.current_id = p->current_id;
+  m.current_config = p->current_config;
+  m.pending_w = p->pending_w;
+  m.pending_h = p->pending_h;
+  m.thread = p->thread;
+  m.thread_ctx = p->thread_ctx;
+  m.issues = p->issues;
+  m.notes = p->notes;
+  m.issue_index = p->issue_index;
+  m.note_index = p->note_index;
+  m.sig = p->sig;
+  m.verified = p->verified;
+  m.differed = p->differed;
+  m.queries_verified = p->queries_verified;
+  m.queries_differed = p->queries_differed;
+  m.pending_query = p->pending_query;
+  m.pending_unmap = p->pending_unmap;
+  m.pending_flush = p->pending_flush;
+  m.pending_unmap_target = p->pending_unmap_target;
+  m.pending_flush_target = p->pending_flush_target;
+  m.pending_unmap_offset = p->pending_unmap_offset;
+  m.pending_flush_offset = p->pending_flush_offset;
+  m.drained = p->drained;
+  m.pending_read = p->pending_read;
+  std::vector<std::pair<const void*, size_t>> regions;
+  for (uint32_t i = 0; i < Impl::kArraySlots; ++i) {
+    m.arrays[i] = p->arrays[i];
+    m.array_first[i] = p->array_first[i];
+    m.array_elements[i] = p->array_elements[i];
+    if (!m.arrays[i].empty()) regions.emplace_back(m.arrays[i].data(), m.arrays[i].size());
+  }
+  m.backend.client_memory(regions);
+  m.fresh = p->fresh;
+  m.fast.assign(m.fast.size(), nullptr);
+  auto cur = m.contexts.find(m.current_id);
+  m.current = cur != m.contexts.end() ? &cur->second : nullptr;
+  if (m.current) {
+    std::memcpy(m.d.procs, m.current->procs.data(), sizeof(m.d.procs));
+    std::memcpy(m.d.thunks, m.current->thunks.data(), sizeof(m.d.thunks));
+    m.d.names = m.current->group.get();
+  } else {
+    m.current_id = 0;
+  }
+  m.d.default_framebuffer = p->default_framebuffer;
+  m.d.list_base = p->list_base;
+  m.d.client_active_texture = p->client_active_texture;
+  m.d.current_program = p->current_program;
+  m.d.expected_error = p->expected_error;
+  m.d.returned = p->returned;
+  m.d.begin_depth = 0;
+  m.d.compiling_list = false;
+  m.d.mappings.clear();
+  m.d.has_pending_gen = false;
+  return true;
+}
+
 Replayer::Replayer(Backend& backend, const ReplayOptions& options) : impl_(std::make_unique<Impl>(backend, options)) {}
 Replayer::~Replayer() = default;
 

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "gltape/image_io.h"
@@ -174,6 +175,61 @@ TEST_P(ReplayBackend, StepToCallAndLastCallText) {
   ASSERT_TRUE(r.run_until(StopAt::FrameEnd));
   EXPECT_TRUE(r.at_frame_end());
   EXPECT_EQ(r.frame_count(), 1u);
+}
+
+// Save points (Replayer::save, soft only): restored, latest first (each a
+// step back), the replay goes on to the same buffers after every call as
+// the replay that never went back, through frame ends, a resize, client
+// arrays, textures and display lists, across chunks of the trace.
+TEST_P(ReplayBackend, SavePointsReplayOnAsTheStraightReplay) {
+  std::string path = tmp(GetParam() + "-savepoints.gltape");
+  test::write_synthetic_trace(path, {});
+  auto b = fresh();
+  Replayer r(*b);
+  std::string err;
+  ASSERT_TRUE(r.open(path, &err)) << err;
+  auto read = [&](std::vector<uint8_t>* out) {
+    Buffers buf;
+    if (!r.read_buffers(&buf, &err)) return false;
+    *out = buf.color;
+    const auto* z = reinterpret_cast<const uint8_t*>(buf.depth.data());
+    out->insert(out->end(), z, z + buf.depth.size() * sizeof(float));
+    out->insert(out->end(), buf.stencil.begin(), buf.stencil.end());
+    out->push_back(uint8_t(buf.width));
+    out->push_back(uint8_t(buf.height));
+    return true;
+  };
+  std::map<uint64_t, std::vector<uint8_t>> straight;
+  std::map<uint64_t, std::shared_ptr<const replay::SavePoint>> points;
+  uint64_t last = 0;
+  for (uint64_t c = 0; r.run_until(StopAt::Call, c) && r.last_call_number() == c; ++c) {
+    last = c;
+    std::vector<uint8_t> bytes;
+    if (read(&bytes)) straight[c] = bytes;
+    if (c % 3 == 0)
+      if (auto p = r.save()) points[c] = p;
+  }
+  ASSERT_GT(last, 20u);
+  if (GetParam() != "soft") {
+    EXPECT_TRUE(points.empty()) << "only soft copies its contexts";
+    return;
+  }
+  ASSERT_GE(points.size(), 5u);
+  for (int round = 0; round < 2; ++round)  // twice: the points are unchanged by what came after
+    for (auto it = points.rbegin(); it != points.rend(); ++it) {
+      ASSERT_TRUE(r.restore(*it->second)) << r.error();
+      EXPECT_EQ(r.last_call_number(), it->first);
+      for (uint64_t c = it->first + 1; c <= std::min(last, it->first + 25); ++c) {
+        ASSERT_TRUE(r.run_until(StopAt::Call, c)) << r.error();
+        ASSERT_EQ(r.last_call_number(), c);
+        std::vector<uint8_t> bytes;
+        if (!read(&bytes)) continue;
+        auto want = straight.find(c);
+        ASSERT_NE(want, straight.end()) << "call " << c;
+        EXPECT_TRUE(bytes == want->second) << "call " << c << " after the point at call " << it->first;
+      }
+    }
+  EXPECT_TRUE(r.unfaithful().empty());
 }
 
 TEST_P(ReplayBackend, VerifyPassesOnOwnReadbacksAndCatchesAlteredPixel) {

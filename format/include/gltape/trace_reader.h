@@ -146,6 +146,24 @@ class TraceReader {
   // Content of a blob by id (empty span if unknown).
   std::span<const uint8_t> blob(uint64_t id);
 
+  // Where a record starts, to read the trace again from there (seek).
+  struct Position {
+    uint64_t chunk_offset = 0;      // file offset of the chunk holding the record
+    uint64_t chunk_first_call = 0;  // call number the chunk starts at
+    uint64_t chunk_index = 0;
+    uint64_t in_chunk = 0;  // byte offset of the record in the decompressed chunk
+    uint64_t next_call = 0, frames = 0;
+    uint32_t thread = 0;
+  };
+  // The start of the record the last next() returned; false when there is
+  // none or it cannot be gone back to (it ended a blob written in parts).
+  bool last_record_position(Position* out) const;
+  // Makes the next next() return the record at `at` (from
+  // last_record_position of this reader) and the ones after it again.
+  // Function and blob definitions read so far stay known. False and ok()
+  // false when the chunk cannot be read again.
+  bool seek(const Position& at);
+
  private:
   bool open_stream();
   bool load_chunk();
@@ -174,6 +192,14 @@ class TraceReader {
   uint64_t pos_ = 0;           // file offset of the next chunk
   uint64_t chunk_offset_ = 0;  // file offset of the current chunk
   uint64_t chunk_index_ = 0;
+  uint64_t chunk_first_call_ = 0;  // call number the current chunk starts at
+  Position last_record_;           // last_record_position
+  bool last_record_valid_ = false;
+  // After a seek, the records up to call high_call_ were read before: their
+  // function and blob definitions are known already.
+  bool sought_ = false;
+  uint64_t high_call_ = 0;
+  bool rereading() const { return sought_ && next_call_ <= high_call_; }
   std::vector<uint8_t> zbuf_, raw_;
   static constexpr uint64_t kNoChunk = ~uint64_t(0);
   uint64_t raw_prev_offset_ = kNoChunk;  // the chunk raw_ holds once it is decompressed

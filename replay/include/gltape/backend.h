@@ -62,6 +62,14 @@ struct BackendCaps {
   bool procs_without_context = true;  // get_proc_address answers before a context exists (not GLFW's)
 };
 
+// A copy of every context of a backend (Backend::snapshot), to go back to
+// with Backend::restore.
+class BackendSnapshot {
+ public:
+  virtual ~BackendSnapshot() = default;
+  virtual size_t bytes() const = 0;  // the memory it holds
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -128,6 +136,18 @@ class Backend {
   // them; system GL backends cannot.
   virtual void client_memory(const std::vector<std::pair<const void*, size_t>>& regions) { (void)regions; }
   virtual BackendCaps caps() const { return {}; }
+  // A copy of all its contexts as they are now (their GL state, objects and
+  // drawables' contents) and which one is current: null when the backend
+  // cannot copy them (every backend but soft) or not now (soft: a context
+  // inside glBegin/glEnd, compiling a display list, with a buffer mapped).
+  virtual std::unique_ptr<BackendSnapshot> snapshot() { return nullptr; }
+  // Makes the contexts, their drawables and the current one what they were
+  // at `snapshot` (of this backend): contexts made since are destroyed,
+  // those destroyed since made again. False when it cannot.
+  virtual bool restore(const BackendSnapshot& snapshot) {
+    (void)snapshot;
+    return false;
+  }
 
  protected:
   // `text` followed by " [OPTIONS]" when the spec had options.

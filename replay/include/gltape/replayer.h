@@ -135,6 +135,17 @@ bool find_lacks(Backend& backend, const std::string& path, std::vector<Lack>* ou
 // replayed by the most recent Replayer of the process.
 void report_backend_crashes(const char* prefix);
 
+// Where a replay was (Replayer::save): the replayer's own state, the
+// reader's position and the backend's copy of its contexts.
+class SavePoint {
+ public:
+  virtual ~SavePoint() = default;
+  // The last call handled when it was saved.
+  virtual uint64_t last_call() const = 0;
+  // The memory it holds (mostly the backend's copy of its contexts).
+  virtual size_t bytes() const = 0;
+};
+
 class Replayer {
  public:
   explicit Replayer(Backend& backend, const ReplayOptions& options = {});
@@ -173,6 +184,16 @@ class Replayer {
   // The trace context current now (0: none).
   uint64_t current_context() const;
 
+  // Saves where the replay is, stopped by run_until(StopAt::Call): null
+  // where it cannot (a backend without snapshots, Backend::snapshot's
+  // refusals, inside glBegin/glEnd, while a display list is compiled or a
+  // buffer is mapped, at a frame-end stop, at the end of the trace).
+  std::shared_ptr<const SavePoint> save();
+  // Goes back to `point`, saved by this Replayer: the next run_until goes on
+  // from its call as the replay did then. False (the replay's state unknown:
+  // open it again) when the backend cannot restore it.
+  bool restore(const SavePoint& point);
+
   // Reads the current drawable (Backend::read_buffers of the current context).
   bool read_buffers(Buffers* out, std::string* err);
 
@@ -193,8 +214,9 @@ class Replayer {
   // The underlying reader (header fields, file size, damage details).
   const trace::TraceReader& reader() const;
 
+  struct Impl;  // replayer.cpp (public so that its save points can name its parts)
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
