@@ -18,6 +18,10 @@ int cmd_view(int argc, char** argv) {
   app.add_option("--backend", backend_a, "backend replaying the trace: soft, osmesa or egl (NAME[:OPTIONS])");
   app.add_option("--b", backend_b, "a second backend shown side by side, with a difference heatmap");
   app.add_option("--port", port, "port to listen on (default: any free one)")->check(CLI::Range(0, 65535));
+  size_t snapshot_mb = 1024;
+  app.add_option(
+      "--snapshot-mb", snapshot_mb,
+      "memory for the soft backend's context snapshots that make seeks fast, in MiB (0: none; default 1024)");
   if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
   for (const std::string* spec : {&backend_a, &backend_b}) {
     if (spec->empty()) continue;
@@ -38,6 +42,7 @@ int cmd_view(int argc, char** argv) {
   opt.backend_a = backend_a;
   opt.backend_b = backend_b;
   opt.port = port;
+  opt.snapshot_mb = snapshot_mb;
   return viewer::run_viewer(opt);
 #else
   std::fprintf(stderr, "gltape view: this gltape was built without cpp-httplib (apt-get install libcpp-httplib-dev)\n");

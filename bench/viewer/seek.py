@@ -1,15 +1,21 @@
 #!/usr/bin/env python3
 """How long `gltape view` takes to show a call of a 1 M-call trace.
 
-usage: bench/viewer/seek.py GLTAPE VIEW_MAKE_TRACE [WORK_DIR]
+usage: bench/viewer/seek.py GLTAPE VIEW_MAKE_TRACE [WORK_DIR [VIEW_OPTION...]]
 
 Writes a trace of 4 frames x 31 250 small triangles (8 calls each: 1 000 024
 calls), starts `gltape view` on it (soft), and measures: the first pass
 (until the page's status says ready: the call index, then the thumbnails'
 replay), then /api/view (buffers and GL state after a call) for calls in
 this order: the last call (a seek forward over the whole trace), call 10
-(a seek backwards: replayed from the start), a call half way, the same call
-again (cached), the call after it (one call forward), and five random calls.
+(a seek backwards), a call half way, the same call again (cached), the call
+after it (one call forward), five random calls, and then the worst case of
+save points: the call before each of the 20 save points after call 100 000,
+from the last down (each a seek backwards: a restore, then a whole interval
+replayed). VIEW_OPTIONs go to
+`gltape view` (`--snapshot-mb 0`: no save points, every seek backwards
+replays from the start of the trace). Prints the save points' count and
+memory (/api/status).
 """
 import http.client
 import json
@@ -29,7 +35,7 @@ def main():
     if not os.path.exists(trace):
         subprocess.run([make_trace, trace, "seek-benchmark", "4", "31250"], check=True)
     t0 = time.time()
-    proc = subprocess.Popen([gltape, "view", trace], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    proc = subprocess.Popen([gltape, "view", trace] + sys.argv[4:], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     try:
         m = re.search(r":(\d+)/\?token=(\w+)", proc.stdout.readline())
         port, token = int(m.group(1)), m.group(2)
@@ -59,6 +65,10 @@ def main():
                  ("half way", calls // 2), ("half way again (cached)", calls // 2),
                  ("the next call", calls // 2 + 1)]
         order += [("random", rng.randrange(calls)) for _ in range(5)]
+        interval = s.get("save_interval") or 4096
+        first = (100000 // interval + 1) * interval - 1
+        order += [("backwards, before a save point", first + k * interval - 1) for k in range(20, 0, -1)]
+        order += [("random, after the walk", rng.randrange(calls)) for _ in range(5)]
         worst = 0
         for what, call in order:
             t = time.time()
@@ -68,6 +78,9 @@ def main():
             worst = max(worst, dt)
             print("  call %7d %-42s %.3f s" % (call, what, dt))
         print("worst: %.3f s" % worst)
+        s = json.loads(get("/api/status"))
+        print("save points: %d, %.1f MiB, every %d calls" %
+              (s.get("save_points", 0), s.get("save_point_bytes", 0) / 1048576.0, s.get("save_interval", 0)))
     finally:
         proc.terminate()
         proc.wait()

@@ -6,7 +6,8 @@ endif()
 add_executable(view_make_trace view_make_trace.cpp)
 target_link_libraries(view_make_trace PRIVATE gltape_format gltape_warnings)
 
-foreach(case opens call_pixels state side_by_side escaping token out_of_range screenshot pixel_history)
+foreach(case opens call_pixels state side_by_side escaping token out_of_range screenshot pixel_history
+        pixel_history_click)
   add_test(NAME view.${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py ${case}
             --gltape $<TARGET_FILE:gltape> --traces ${PROJECT_SOURCE_DIR}/traces

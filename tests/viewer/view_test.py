@@ -586,10 +586,68 @@ def case_pixel_history(a, _browser):
         v.close()
 
 
+def case_pixel_history_click(a, browser):
+    """A real click on a pixel of the colour canvas fills the history panel with gltape history's answer."""
+    trace = os.path.join(a.traces, "primitives.gltape")
+    v = Viewer(a.gltape, trace)
+    try:
+        v.wait_ready()
+        f1 = v.json("/api/frames")[1]
+        last = f1["end"] - 1
+        status, headers, rgba = v.get("/api/buffer?call=%d&kind=color" % last)
+        check(status == 200, "frame 1's colour: %d" % status)
+        w, h = int(headers["X-Width"]), int(headers["X-Height"])
+        # a pixel frame 1 draws (unlike the top left corner), away from the edges
+        i = next(i for i in range(w * h)
+                 if rgba[i * 4:i * 4 + 3] != rgba[0:3] and 2 <= i % w < w - 2 and 2 <= i // w < h - 2)
+        col, row = i % w, i // w  # row: top-down, as the canvas shows it
+        x, y = col, h - 1 - row
+        rc, want = run([a.gltape, "history", trace, "--frame", "1", "--pixel", "%d,%d" % (x, y)])
+        check(rc == 0 and "no call of the frame touched the pixel" not in want, want)
+        browser.open(v.url)
+        browser.show_call(last)
+        # zoom 4: the pixel's centre is 2 CSS pixels inside it, whatever the event's rounding
+        browser.eval("(() => { const z = document.getElementById('zoom'); z.value = '4';"
+                     " z.dispatchEvent(new Event('change')); })()")
+        browser.wait("document.getElementById('color').width === %d" % w, "the colour canvas")
+
+        def pixel_centre():
+            """The pixel's centre on the screen, scrolled into its box's view."""
+            pos = browser.eval(
+                "(() => { const c = document.getElementById('color'), s = c.parentElement;"
+                " const z = c.clientWidth / c.width; c.scrollIntoView({block: 'center'});"
+                " s.scrollLeft = Math.max(0, (%d - 10) * z); s.scrollTop = Math.max(0, (%d - 10) * z);"
+                " const r = c.getBoundingClientRect(), b = s.getBoundingClientRect();"
+                " const px = r.left + c.clientLeft + (%d + 0.5) * z, py = r.top + c.clientTop + (%d + 0.5) * z;"
+                " return [px, py, px > b.left && px < b.right && py > b.top && py < b.bottom]; })()"
+                % (col, row, col, row))
+            check(pos[2], "pixel %d,%d is not visible in the colour canvas' box" % (x, y))
+            return pos
+
+        # Hovering shows the pixel's coordinates (and may change the layout: moved again after it).
+        for _ in range(2):
+            pos = pixel_centre()
+            browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=pos[0], y=pos[1])
+            shown = browser.wait("document.getElementById('pixel').textContent", "the pixel readout")
+        check(shown.startswith("x %d y %d (GL)" % (x, y)),
+              "the readout under the cursor at %r: %r, want pixel %d,%d" % (pos, shown, x, y))
+        check(not browser.eval("document.getElementById('history-box').open"), "the history panel open before")
+        for kind in ("mousePressed", "mouseReleased"):
+            browser.call("Input.dispatchMouseEvent", type=kind, x=pos[0], y=pos[1], button="left", clickCount=1)
+        text = browser.wait(
+            "(() => { const t = document.getElementById('history').textContent;"
+            " return document.getElementById('history-box').open && t && !t.endsWith('\\u2026') ? t : null; })()",
+            "the history panel", timeout=120)
+        check(text == want, "the history panel differs from gltape history:\n%s\n--- want:\n%s" % (text[:800], want[:800]))
+    finally:
+        v.close()
+
+
 CASES = {"opens": case_opens, "call_pixels": case_call_pixels, "state": case_state,
          "side_by_side": case_side_by_side, "escaping": case_escaping, "token": case_token,
-         "out_of_range": case_out_of_range, "screenshot": case_screenshot, "pixel_history": case_pixel_history}
-NEEDS_BROWSER = {"opens", "call_pixels", "state", "side_by_side", "escaping", "screenshot"}
+         "out_of_range": case_out_of_range, "screenshot": case_screenshot, "pixel_history": case_pixel_history,
+         "pixel_history_click": case_pixel_history_click}
+NEEDS_BROWSER = {"opens", "call_pixels", "state", "side_by_side", "escaping", "screenshot", "pixel_history_click"}
 
 
 def main():

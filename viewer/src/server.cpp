@@ -102,11 +102,18 @@ struct CallView {
   double seconds = 0;
 };
 
+SavePointOptions save_point_options(const ViewerOptions& o) {
+  SavePointOptions s;
+  s.budget_bytes = o.snapshot_mb << 20;
+  return s;
+}
+
 class Viewer {
  public:
   explicit Viewer(const ViewerOptions& options)
-      : options_(options), token_(random_token()), a_(options.trace, options.backend_a) {
-    if (!options.backend_b.empty()) b_ = std::make_unique<ReplaySession>(options.trace, options.backend_b);
+      : options_(options), token_(random_token()), a_(options.trace, options.backend_a, save_point_options(options)) {
+    if (!options.backend_b.empty())
+      b_ = std::make_unique<ReplaySession>(options.trace, options.backend_b, save_point_options(options));
   }
 
   int serve();
@@ -115,6 +122,12 @@ class Viewer {
   void index_trace();
   void set_phase(const char* phase, double fraction);
   std::shared_ptr<const CallView> view_call(uint64_t call, std::string* err);
+  // Copies the sessions' save point counts for /api/status (on the GL thread).
+  void note_save_points() {
+    save_points_ = a_.save_points();
+    save_point_bytes_ = a_.save_point_bytes() + (b_ ? b_->save_point_bytes() : 0);
+    save_interval_ = a_.interval();
+  }
   uint64_t state_call_for(uint64_t call) const;
 
   void route(httplib::Server& server);
@@ -144,6 +157,8 @@ class Viewer {
   ReplaySession a_;
   std::unique_ptr<ReplaySession> b_;
   std::mutex view_mutex_;
+  std::atomic<size_t> save_points_{0}, save_point_bytes_{0};
+  std::atomic<uint64_t> save_interval_{0};
   std::shared_ptr<const CallView> last_view_;
   std::thread indexer_;
 };
@@ -178,9 +193,14 @@ void Viewer::index_trace() {
   }
   ready_ = true;  // calls can be listed and viewed from now on
 
-  // Thumbnails: one replay of the whole trace on backend A.
+  // Thumbnails: one replay of the whole trace on backend A, by the session
+  // that answers the page, so that its save points cover the trace.
   gl_.run([&] {
-    ReplaySession pass(options_.trace, options_.backend_a);
+    std::vector<uint64_t> starts;
+    for (const auto& f : index_.frames()) starts.push_back(f.first_call);
+    a_.set_frame_starts(starts);
+    if (b_) b_->set_frame_starts(starts);
+    ReplaySession& pass = a_;
     std::string e;
     const auto& frames = index_.frames();
     for (size_t f = 0; f < frames.size(); ++f) {
@@ -194,6 +214,7 @@ void Viewer::index_trace() {
       fraction_ = pass.replayer().progress();
       std::fprintf(stderr, "\rgltape view: rendering thumbnails %3d%%\033[K", static_cast<int>(fraction_ * 100));
     }
+    note_save_points();
   });
 
   if (b_) {
@@ -257,6 +278,7 @@ std::shared_ptr<const CallView> Viewer::view_call(uint64_t call, std::string* er
       else if (!b_->replayer().read_buffers(&v->b.buffers, &v->b.error)) v->b.buffers = {};
     }
   });
+  gl_.run([&] { note_save_points(); });
   if (!ok) return nullptr;
   v->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   last_view_ = v;
@@ -346,6 +368,9 @@ void Viewer::route(httplib::Server& server) {
     j["trace"] = options_.trace;
     j["backend_a"] = options_.backend_a;
     j["backend_b"] = options_.backend_b;
+    j["save_points"] = save_points_.load();
+    j["save_point_bytes"] = save_point_bytes_.load();
+    j["save_interval"] = save_interval_.load();
     if (ready()) {
       j["calls"] = index_.call_count();
       j["frames"] = index_.ended_frame_count();

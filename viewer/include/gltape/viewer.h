@@ -20,6 +20,9 @@ struct ViewerOptions {
   std::string backend_a = "soft";  // spec, NAME[:OPTIONS] (replay/include/gltape/backend.h)
   std::string backend_b;           // "": one backend
   int port = 0;                    // 0: any free port
+  // Memory for save points of the soft backend's contexts (seeks restore
+  // the nearest and replay on from it; viewer/README.md), in MiB; 0: none.
+  size_t snapshot_mb = 1024;
 };
 
 // Indexes the trace, then serves until the process ends. Returns an exit
