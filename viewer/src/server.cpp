@@ -102,9 +102,10 @@ struct CallView {
   double seconds = 0;
 };
 
+// The save points' budget, shared by the two sides of a side-by-side view.
 SavePointOptions save_point_options(const ViewerOptions& o) {
   SavePointOptions s;
-  s.budget_bytes = o.snapshot_mb << 20;
+  s.budget_bytes = (o.snapshot_mb << 20) / (o.backend_b.empty() ? 1 : 2);
   return s;
 }
 
