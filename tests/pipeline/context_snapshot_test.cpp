@@ -402,3 +402,97 @@ TEST(ContextSnapshot, RefusedWhereItCannotBeTaken) {
   softgl_snapshot_free(snap);
   glGetError();
 }
+
+namespace {
+
+GLuint g_select[64];
+
+// A framebuffer object of renderbuffers (RGBA8, depth-stencil) installed, and
+// selection mode with a name on the stack, at the snapshot.
+void renderbuffer_scene() {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, 16, 0, 16, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  GLuint fb = 0, rb[2] = {};
+  glGenFramebuffers(1, &fb);
+  glGenRenderbuffers(2, rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 16, 16);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, 16, 16);
+  glBindFramebuffer(GL_FRAMEBUFFER, fb);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  glViewport(0, 0, 16, 16);
+  glClearColor(0.2f, 0.4f, 0.6f, 1);
+  glClearStencil(9);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glColor3f(1, 0, 0);
+  quad(1, 1, 9, 12, 0.5f);
+  glSelectBuffer(64, g_select);
+  glRenderMode(GL_SELECT);
+  glInitNames();
+  glPushName(7);
+  quad(2, 2, 6, 6, 0.25f);
+}
+
+void renderbuffer_changes() {
+  glPopName();
+  glRenderMode(GL_RENDER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  const GLuint rb = 1;
+  glDeleteRenderbuffers(1, &rb);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+// The hits and the framebuffer object's colour, depth-tested, after more drawing.
+std::vector<GLuint> renderbuffer_continuation() {
+  std::memset(g_select, 0, sizeof g_select);
+  glPushName(9);
+  quad(8, 8, 12, 12, -0.25f);
+  std::vector<GLuint> out;
+  GLint hits = glRenderMode(GL_RENDER);
+  out.push_back(GLuint(hits));
+  out.insert(out.end(), g_select, g_select + 64);
+  glColor3f(0, 1, 0);
+  quad(0, 0, 16, 16, 0.75f);  // behind the red quad: depth-tested
+  glColor3f(0, 0, 1);
+  quad(4, 4, 14, 14, 0.0f);
+  std::vector<uint8_t> px(16 * 16 * 4);
+  glReadPixels(0, 0, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  std::vector<uint8_t> st(16 * 16);
+  glReadPixels(0, 0, 16, 16, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st.data());
+  out.insert(out.end(), px.begin(), px.end());
+  out.insert(out.end(), st.begin(), st.end());
+  GLint binding = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &binding);
+  out.push_back(GLuint(binding));
+  out.push_back(glIsRenderbuffer(1));
+  out.push_back(glGetError());
+  return out;
+}
+
+}  // namespace
+
+TEST(ContextSnapshot, RenderbufferAttachmentsAndSelectionModeRestored) {
+  std::vector<GLuint> reference;
+  {
+    Context c;
+    renderbuffer_scene();
+    reference = renderbuffer_continuation();
+  }
+  ASSERT_EQ(reference[0], 2u) << "two hits: names 7 and 7 9";
+  Context c;
+  renderbuffer_scene();
+  softgl_snapshot* snap = softgl_context_snapshot(c.ctx);
+  ASSERT_TRUE(snap);
+  for (int round = 0; round < 2; ++round) {
+    renderbuffer_changes();
+    ASSERT_TRUE(softgl_context_restore(c.ctx, snap));
+    EXPECT_TRUE(renderbuffer_continuation() == reference) << "round " << round;
+  }
+  softgl_snapshot_free(snap);
+}
