@@ -57,18 +57,31 @@ uint64_t ReplaySession::next_boundary(uint64_t call) const {
   return f != frame_points_.end() ? std::min(every, *f) : every;
 }
 
-void ReplaySession::thin_out() {
-  // Every other interval point goes: the interval doubles.
+bool ReplaySession::thin_out() {
+  bool intervals = false;
+  for (const auto& [at, p] : points_) intervals |= !p.frame && p.boundary != 0;
+  if (!intervals) {
+    // only frame starts (and call 0) left: every other frame start goes
+    if (frame_points_.size() < 2) return false;
+    std::vector<uint64_t> kept;
+    for (size_t i = 0; i < frame_points_.size(); i += 2) kept.push_back(frame_points_[i]);
+    frame_points_.swap(kept);
+  }
+  // every other interval point goes: the interval doubles
   options_.interval *= 2;
   for (auto it = points_.begin(); it != points_.end();) {
     const Point& p = it->second;
-    if (!p.frame && p.boundary != 0 && (p.boundary + 1) % options_.interval != 0) {
+    const bool keep =
+        p.boundary == 0 || (p.frame ? std::binary_search(frame_points_.begin(), frame_points_.end(), p.boundary)
+                                    : (p.boundary + 1) % options_.interval == 0);
+    if (!keep) {
       bytes_ -= p.saved->bytes();
       it = points_.erase(it);
     } else {
       ++it;
     }
   }
+  return true;
 }
 
 void ReplaySession::add_point(uint64_t boundary) {
@@ -77,11 +90,7 @@ void ReplaySession::add_point(uint64_t boundary) {
   auto saved = replayer_->save();
   if (!saved) return;
   const size_t n = saved->bytes();
-  while (bytes_ + n > options_.budget_bytes && options_.interval < (uint64_t(1) << 40)) {
-    size_t before = bytes_;
-    thin_out();
-    if (bytes_ == before && bytes_ + n > options_.budget_bytes) break;
-  }
+  while (bytes_ + n > options_.budget_bytes && options_.interval < (uint64_t(1) << 40) && thin_out()) {}
   if (bytes_ + n > options_.budget_bytes) {
     full_ = true;
     return;

@@ -52,7 +52,9 @@ class ReplaySession {
   // The next boundary after `call` where a save point belongs (kNoLimit: none).
   uint64_t next_boundary(uint64_t call) const;
   void add_point(uint64_t boundary);
-  void thin_out();
+  // Drops every other interval point (the interval doubles), or with none
+  // left every other frame start; false when there is nothing to drop.
+  bool thin_out();
 
   std::string trace_, spec_;
   SavePointOptions options_;
