@@ -33,6 +33,7 @@ void draw_pixel_image(Context* ctx, const PixelImage& img) {
   if (!fb.back.data) return;
   FragmentState fs = make_fragment_state(ctx, false);
   watch_primitive(ctx, SOFTGL_FRAGMENT_PIXELS);
+  FragmentSink put(ctx, fs);
   Fragment f;
   f.z = rp.win[2];
   f.color = rp.color;
@@ -72,7 +73,7 @@ void draw_pixel_image(Context* ctx, const PixelImage& img) {
           if (img.kind == PixelKind::Stencil) continue;
           f.x = x;
           f.y = y;
-          process_fragment(ctx, fs, f);
+          put(f);
         }
     }
   }

@@ -42,6 +42,7 @@ static void bitmap_unpacked(GLsizei w, GLsizei h, float xo, float yo, float xm, 
     drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
     FragmentState fs = make_fragment_state(ctx, false);
     watch_primitive(ctx, SOFTGL_FRAGMENT_BITMAP);
+    FragmentSink put(ctx, fs);
     Fragment f;
     f.z = rp.win[2];
     f.color = rp.color;
@@ -56,7 +57,7 @@ static void bitmap_unpacked(GLsizei w, GLsizei h, float xo, float yo, float xm, 
         if (x < rx0 || x >= rx1 || !bits[size_t(j) * w + i]) continue;
         f.x = x;
         f.y = y;
-        process_fragment(ctx, fs, f);
+        put(f);
       }
     }
   }

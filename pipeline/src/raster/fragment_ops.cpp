@@ -252,15 +252,19 @@ FragmentOps context_fragment_ops(Context* ctx, const FragmentState& fs) {
 }
 
 void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f) {
-  raster_flush(ctx);  // queued work comes first
-  if (ctx->pixel_watch) [[unlikely]] {
-    if (watched_fragment(ctx, f.x, f.y)) {
-      record_fragment(context_fragment_ops(ctx, fs), fs, f, ctx->pixel_watch->kind, ctx->scissor.enabled, true,
-                      ctx->pixel_watch.get());
-      return;
-    }
+  FragmentSink put(ctx, fs);
+  put(f);
+}
+
+FragmentSink::FragmentSink(Context* ctx, const FragmentState& fs)
+    : ctx_(ctx), fs_(fs), ops_((raster_flush(ctx), context_fragment_ops(ctx, fs))), watched_(bool(ctx->pixel_watch)) {}
+
+void FragmentSink::put_watched(Fragment& f) {
+  if (watched_fragment(ctx_, f.x, f.y)) {
+    record_fragment(ops_, fs_, f, ctx_->pixel_watch->kind, ctx_->scissor.enabled, true, ctx_->pixel_watch.get());
+    return;
   }
-  process_fragment_ops(context_fragment_ops(ctx, fs), fs, f);
+  process_fragment_ops(ops_, fs_, f);
 }
 
 namespace {

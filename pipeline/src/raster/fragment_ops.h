@@ -86,6 +86,30 @@ void process_fragment(Context* ctx, const FragmentState& fs, Fragment& f);
 // The same with the state given: no flush of queued work, no context.
 void process_fragment_ops(const FragmentOps& ops, const FragmentState& fs, Fragment& f);
 
+// What a rasterizer that hands over one fragment at a time (lines, points,
+// bitmaps, pixel rectangles) gives its fragments to: made once per
+// primitive (queued work flushed, the state gathered, whether a pixel is
+// watched), so that with no history asked for a fragment costs the
+// per-fragment operations alone.
+class FragmentSink {
+ public:
+  FragmentSink(Context* ctx, const FragmentState& fs);
+  void operator()(Fragment& f) {
+    if (watched_) [[unlikely]] {
+      put_watched(f);
+      return;
+    }
+    process_fragment_ops(ops_, fs_, f);
+  }
+
+ private:
+  void put_watched(Fragment& f);
+  Context* ctx_;
+  const FragmentState& fs_;
+  FragmentOps ops_;
+  bool watched_;
+};
+
 // Pixel history (pixel_watch.h). Whether fragment (x, y) is the watched
 // pixel of the window framebuffer (ctx->pixel_watch set).
 bool watched_fragment(const Context* ctx, int x, int y);

@@ -8,6 +8,7 @@
 // rows top first). Strips hit no shared vertex twice. Attributes are
 // perspective correct along the major axis, z is linear in screen space.
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "raster/raster.h"
@@ -27,6 +28,7 @@ static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const R
   const double hw = std::max(1.0, double(std::min(ctx->line.width, kMaxLineWidth))) * 0.5;
   int rx0, ry0, rx1, ry1;
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
+  FragmentSink put(ctx, fs);
   const int x0 = std::max<int>(rx0, int(std::floor(std::min(a.x, b.x) - hw)));
   const int x1 = std::min<int>(rx1, int(std::ceil(std::max(a.x, b.x) + hw)) + 1);
   const int y0 = std::max<int>(ry0, int(std::floor(std::min(a.y, b.y) - hw)));
@@ -66,7 +68,7 @@ static void rasterize_line_smooth(Context* ctx, const FragmentState& fs, const R
         }
       }
       f.coverage = float(n) / 16.0f;
-      process_fragment(ctx, fs, f);
+      put(f);
     }
   *stipple_counter += static_cast<uint32_t>(std::lround(len));
 }
@@ -85,12 +87,73 @@ namespace {
 // Mesa's state tracker stores top first), pixel centres at integers.
 struct LineQuad {
   int64_t c[4], dcdx[4], dcdy[4];
-  int x_lo, x_hi, y_lo, y_hi;  // bounding box, inclusive
-  bool covers(int px, int py) const {
-    for (int i = 0; i < 4; ++i)
-      if (c[i] + dcdy[i] * py * kSubpixelOne - dcdx[i] * px * kSubpixelOne <= 0) return false;
-    return true;
+  int x_lo, x_hi, y_lo, y_hi;                       // bounding box, inclusive
+  static int64_t floor_div(int64_t a, int64_t b) {  // b > 0
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
   }
+};
+
+// The pixels a LineQuad covers along the minor axis in each row or column of
+// the major axis (x-major: column px = major, rows py; y-major: row py =
+// major, columns px), walked one major step at a time without a division:
+// each plane's c + dcdy * 256 py - dcdx * 256 px > 0 is k + s * minor > 0,
+// k linear in major; for the planes with s != 0 the bound floor(-k / |s|)
+// is carried as a quotient and remainder.
+class LineQuadWalk {
+ public:
+  LineQuadWalk(const LineQuad& q, bool xmajor, int64_t major, int64_t major_step) {
+    for (int p = 0; p < 4; ++p) {
+      const int64_t A = q.dcdy[p] * kSubpixelOne, B = q.dcdx[p] * kSubpixelOne;
+      Plane& e = plane_[p];
+      e.k = xmajor ? q.c[p] - B * major : q.c[p] + A * major;
+      e.dk = (xmajor ? -B : A) * major_step;
+      const int64_t s = xmajor ? A : -B;
+      e.kind = s == 0 ? 0 : s > 0 ? 1 : -1;
+      if (e.kind == 0) continue;
+      e.d = s > 0 ? s : -s;
+      e.q = LineQuad::floor_div(-e.k, e.d);
+      e.r = -e.k - e.q * e.d;
+      e.dq = LineQuad::floor_div(-e.dk, e.d);
+      e.dr = -e.dk - e.dq * e.d;
+    }
+  }
+  // The minor range [*lo, *hi] at the current major position; false: none.
+  bool range(int64_t* lo, int64_t* hi) const {
+    int64_t l = INT64_MIN / 4, h = INT64_MAX / 4;
+    for (const Plane& e : plane_) {
+      if (e.kind == 0) {
+        if (e.k <= 0) return false;
+      } else if (e.kind > 0) {
+        l = std::max(l, e.q + 1);
+      } else {
+        h = std::min(h, -e.q - 1);
+      }
+    }
+    *lo = l;
+    *hi = h;
+    return l <= h;
+  }
+  void step() {
+    for (Plane& e : plane_) {
+      e.k += e.dk;
+      if (e.kind == 0) continue;
+      e.q += e.dq;
+      e.r += e.dr;
+      if (e.r >= e.d) {
+        e.r -= e.d;
+        ++e.q;
+      }
+    }
+  }
+
+ private:
+  struct Plane {
+    int64_t k = 0, dk = 0;        // k at the current major position, its change per step
+    int kind = 0;                 // the sign of s: 0 a test of the major position alone
+    int64_t d = 1, q = 0, r = 0;  // floor(-k / |s|) as q, remainder r in [0, d)
+    int64_t dq = 0, dr = 0;       // the change of -k per step, as quotient and remainder of d
+  };
+  Plane plane_[4];
 };
 
 LineQuad line_quad(float x1, float y1, float x2, float y2, int width, bool bottom_edge_rule) {
@@ -194,10 +257,9 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
     return;
   }
   const bool xmajor = std::fabs(dx) >= std::fabs(dy);
-  // Major axis coordinate u, minor v.
-  double ua = xmajor ? a.x : a.y, ub = xmajor ? b.x : b.y;
-  double va = xmajor ? a.y : a.x;
-  double du = ub - ua, dv = xmajor ? dy : dx;
+  // Major axis coordinate u.
+  const double ua = xmajor ? a.x : a.y, ub = xmajor ? b.x : b.y;
+  const double du = ub - ua;
   if (du == 0.0) return;
   int width = static_cast<int>(std::lrint(std::max(1.0f, ctx->line.width)));
   // llvmpipe rasterizes in the state tracker's coordinates: a window-system
@@ -232,26 +294,25 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
   unsigned units = 0;  // the units whose coordinates are read
   for (int u = 0; u < fs.tex_units; ++u)
     if (fs.tex[u]) units |= 1u << u;
-  const double dvdu = dv / du;
+  FragmentSink put(ctx, fs);
+  // the major position in the rasterizer's coordinates (a y-major line's
+  // rows run the other way when y is flipped)
+  const bool major_flipped = !xmajor && flip;
+  LineQuadWalk walk(q, xmajor, major_flipped ? int64_t(ctx->fb.height) - 1 - first : first,
+                    major_flipped ? -step : step);
   for (long i = first;; i += step) {
     double uc = i + 0.5;
-    // the minor-axis pixels this major one covers: near the line, tested
-    // against the parallelogram's planes
-    const double vline = va + (uc - ua) * dvdu;
-    const long v0 = static_cast<long>(std::floor(vline - width * 0.5)) - 1;
-    const long v1 = static_cast<long>(std::floor(vline + width * 0.5)) + 1;
-    long cover_lo = 0, cover_hi = -1;
-    for (long v = v0; v <= v1; ++v) {
-      const long gx = xmajor ? i : v, gy = xmajor ? v : i;
-      const long ry = flip ? long(ctx->fb.height) - 1 - gy : gy;
-      if (!q.covers(int(gx), int(ry))) continue;
-      if (cover_lo > cover_hi) cover_lo = v;
-      cover_hi = v;
-    }
-    if (cover_lo > cover_hi) {
+    // the minor-axis pixels this major one covers, in GL window coordinates
+    int64_t r_lo, r_hi;
+    const bool any = walk.range(&r_lo, &r_hi);
+    walk.step();
+    if (!any) {
       if (i == last) break;
       continue;
     }
+    const bool minor_flipped = xmajor && flip;
+    const long cover_lo = long(minor_flipped ? int64_t(ctx->fb.height) - 1 - r_hi : r_lo);
+    const long cover_hi = long(minor_flipped ? int64_t(ctx->fb.height) - 1 - r_lo : r_hi);
     // z follows 3.4.1's formula at the pixel centre's projection, t not
     // clamped (the end fragments' centres lie beyond the endpoints); the
     // colours and coordinates stay clamped to the segment
@@ -280,7 +341,7 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
         if (px < rx0 || px >= rx1 || py < ry0 || py >= ry1) continue;
         f.x = static_cast<int>(px);
         f.y = static_cast<int>(py);
-        process_fragment(ctx, fs, f);
+        put(f);
       }
     }
     if (i == last) break;

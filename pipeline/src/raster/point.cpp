@@ -29,6 +29,7 @@ static void rasterize_point_smooth(Context* ctx, const FragmentState& fs, const 
   int rx0, ry0, rx1, ry1;
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
   Fragment f = point_fragment(v, z_offset);
+  FragmentSink put(ctx, fs);
   const int x0 = std::max<int>(rx0, int(std::floor(v.x - r))), x1 = std::min<int>(rx1, int(std::ceil(v.x + r)) + 1);
   const int y0 = std::max<int>(ry0, int(std::floor(v.y - r))), y1 = std::min<int>(ry1, int(std::ceil(v.y + r)) + 1);
   for (int y = y0; y < y1; ++y)
@@ -43,7 +44,7 @@ static void rasterize_point_smooth(Context* ctx, const FragmentState& fs, const 
       f.x = x;
       f.y = y;
       f.coverage = float(n) / 16.0f;
-      process_fragment(ctx, fs, f);
+      put(f);
     }
 }
 
@@ -64,6 +65,7 @@ static void rasterize_point_sprite(Context* ctx, const FragmentState& fs, const 
   const long y0 = std::max<long>(ry0, long(std::ceil(v.y - half - 0.5)));
   const long y1 = std::min<long>(ry1, long(std::ceil(v.y + half - 0.5)));
   Fragment f = point_fragment(v, z_offset);
+  FragmentSink put(ctx, fs);
   const float inv = 1.0f / size;
   const float t_sign = P.sprite_origin == GL_LOWER_LEFT ? 1.0f : -1.0f;
   unsigned replace = 0;  // the units whose coordinates are replaced
@@ -85,7 +87,7 @@ static void rasterize_point_sprite(Context* ctx, const FragmentState& fs, const 
       f.point_coord[1] = t;
       f.x = static_cast<int>(x);
       f.y = static_cast<int>(y);
-      process_fragment(ctx, fs, f);
+      put(f);
     }
   }
 }
@@ -113,11 +115,12 @@ void rasterize_point(Context* ctx, const FragmentState& fs, const RasterVertex& 
   int rx0, ry0, rx1, ry1;
   drawable_rect(ctx, &rx0, &ry0, &rx1, &ry1);
   Fragment f = point_fragment(v, z_offset);
+  FragmentSink put(ctx, fs);
   for (long y = std::max<long>(y0, ry0); y < std::min<long>(y0 + s, ry1); ++y)
     for (long x = std::max<long>(x0, rx0); x < std::min<long>(x0 + s, rx1); ++x) {
       f.x = static_cast<int>(x);
       f.y = static_cast<int>(y);
-      process_fragment(ctx, fs, f);
+      put(f);
     }
 }
 
