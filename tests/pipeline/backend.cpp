@@ -106,3 +106,9 @@ GLuint link_fragment_program(const GLApi& gl, const char* source) {
   gl.glDeleteShader(sh);
   return prog;
 }
+
+SceneRun render_with_answers(Backend& b, int w, int h, AnswerSceneFn scene) {
+  SceneRun r;
+  r.img = render(b, w, h, [&](const GLApi& gl, int sw, int sh) { scene(gl, sw, sh, &r.answers); });
+  return r;
+}

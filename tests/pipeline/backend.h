@@ -36,6 +36,18 @@ using SceneFn = std::function<void(const GLApi&, int w, int h)>;
 // depth and stencil back with glReadPixels.
 Image render(Backend& b, int w, int h, const SceneFn& scene);
 
+// A scene that also records query answers, and what render() and it gave.
+struct SceneRun {
+  Image img;
+  std::vector<GLint> answers;
+};
+using AnswerSceneFn = void (*)(const GLApi&, int w, int h, std::vector<GLint>* answers);
+SceneRun render_with_answers(Backend& b, int w, int h, AnswerSceneFn scene);
+
+// Pixel (x, y) of an image (bottom-up rows), its RGBA bytes; their RGB.
+inline const uint8_t* pixel(const Image& img, int x, int y) { return &img.rgba[(size_t(y) * img.w + x) * 4]; }
+inline std::vector<int> rgb(const uint8_t* p) { return {p[0], p[1], p[2]}; }
+
 // glViewport(0, 0, w, h), a projection of window pixels (glOrtho(0, w, 0, h,
 // -1, 1)) and the identity modelview, left in GL_MODELVIEW mode.
 void pixel_projection(const GLApi& gl, int w, int h);

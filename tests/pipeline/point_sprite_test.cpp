@@ -90,14 +90,11 @@ void sprite_scene(const GLApi& gl, int w, int h) {
   gl.glDeleteTextures(2, names);
 }
 
-const uint8_t* pixel(const Image& img, int x, int y) { return &img.rgba[(size_t(y) * img.w + x) * 4]; }
-
 // The texel of sprite_texture at column i, row j.
 std::vector<int> texel(int i, int j) {
   const int n = 4 * j + i;
   return {n % 4 * 80, n / 4 * 80, n % 2 ? 255 : 40};
 }
-std::vector<int> rgb(const uint8_t* p) { return {p[0], p[1], p[2]}; }
 
 TEST(PointSprite, TexturedSpritesBothOriginsMatchMesa) {
   Image ours = render(soft_backend(), kW, kH, sprite_scene);

@@ -175,24 +175,11 @@ void sampler_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
   answers->push_back(GLint(gl.glGetError()));
 }
 
-struct SceneRun {
-  Image img;
-  std::vector<GLint> answers;
-};
-
-SceneRun run(Backend& b, void (*scene)(const GLApi&, int, int, std::vector<GLint>*)) {
-  SceneRun r;
-  r.img = render(b, kW, kH, [&](const GLApi& gl, int w, int h) { scene(gl, w, h, &r.answers); });
-  return r;
-}
-
-const uint8_t* pixel(const Image& img, int x, int y) { return &img.rgba[(size_t(y) * img.w + x) * 4]; }
-std::vector<int> rgb(const uint8_t* p) { return {p[0], p[1], p[2]}; }
 std::vector<int> level_rgb(int l) { return {kLevelColor[l][0], kLevelColor[l][1], kLevelColor[l][2]}; }
 
 // The answers that differ, by index.
 TEST(SamplerObjects, BoundSamplersReplaceTheTextureSamplingStateAsMesa) {
-  SceneRun ours = run(soft_backend(), sampler_scene);
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, sampler_scene);
   EXPECT_EQ(rgb(pixel(ours.img, 8, 8)), level_rgb(0));
   EXPECT_EQ(rgb(pixel(ours.img, 26, 8)), level_rgb(2));                       // min LOD 2
   EXPECT_EQ(rgb(pixel(ours.img, 44, 8)), level_rgb(1));                       // LOD bias 1
@@ -209,7 +196,7 @@ TEST(SamplerObjects, BoundSamplersReplaceTheTextureSamplingStateAsMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
-  SceneRun theirs = run(*mesa, sampler_scene);
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, sampler_scene);
   const CompareResult r = compare_color(ours.img, theirs.img);
   EXPECT_EQ(r.raw_mismatches, 0) << "after the neighbour rule " << r.mismatches;
   EXPECT_EQ(ours.answers, theirs.answers) << differences(ours.answers, theirs.answers);
@@ -375,7 +362,7 @@ void sampler_queries(const GLApi& gl, int, int, std::vector<GLint>* a) {
 }
 
 TEST(SamplerObjects, ParametersNamesAndBindingsMatchMesa) {
-  SceneRun ours = run(soft_backend(), sampler_queries);
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, sampler_queries);
   ASSERT_GE(ours.answers.size(), 14u);
   const std::vector<GLint> initial = {GL_TRUE,   GL_FALSE,  GL_FALSE,  GL_NEAREST_MIPMAP_LINEAR,
                                       GL_LINEAR, GL_REPEAT, GL_REPEAT, GL_REPEAT,
@@ -386,7 +373,7 @@ TEST(SamplerObjects, ParametersNamesAndBindingsMatchMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
-  SceneRun theirs = run(*mesa, sampler_queries);
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, sampler_queries);
   EXPECT_EQ(ours.answers, theirs.answers) << differences(ours.answers, theirs.answers);
 }
 
@@ -441,7 +428,7 @@ void sampler_errors(const GLApi& gl, int, int, std::vector<GLint>* a) {
 }
 
 TEST(SamplerObjects, ErrorsMatchMesa) {
-  SceneRun ours = run(soft_backend(), sampler_errors);
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, sampler_errors);
   const std::vector<GLint> expect = {
       GL_INVALID_VALUE, GL_INVALID_VALUE,     GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_INVALID_OPERATION,
       GL_INVALID_ENUM,  GL_INVALID_ENUM,      GL_INVALID_ENUM,      GL_INVALID_ENUM,  GL_INVALID_ENUM,
@@ -452,7 +439,7 @@ TEST(SamplerObjects, ErrorsMatchMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
-  SceneRun theirs = run(*mesa, sampler_errors);
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, sampler_errors);
   EXPECT_EQ(ours.answers, theirs.answers) << differences(ours.answers, theirs.answers);
 }
 

@@ -76,8 +76,6 @@ void rect_scene(const GLApi& gl, int w, int h) {
   gl.glDeleteTextures(2, names);
 }
 
-const uint8_t* pixel(const Image& img, int x, int y) { return &img.rgba[(size_t(y) * img.w + x) * 4]; }
-std::vector<int> rgb(const uint8_t* p) { return {p[0], p[1], p[2]}; }
 std::vector<int> texel(int i, int j) { return {i * 60, j * 120, (i + j) % 2 ? 255 : 0}; }
 
 TEST(TextureRectangle, TexelCoordinatesClampAndPrecedenceMatchMesa) {

@@ -97,24 +97,11 @@ void storage_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
   gl.glDeleteTextures(1, &tex);
 }
 
-struct SceneRun {
-  Image img;
-  std::vector<GLint> answers;
-};
-
-SceneRun run(Backend& b, void (*scene)(const GLApi&, int, int, std::vector<GLint>*)) {
-  SceneRun r;
-  r.img = render(b, kW, kH, [&](const GLApi& gl, int w, int h) { scene(gl, w, h, &r.answers); });
-  return r;
-}
-
-const uint8_t* pixel(const Image& img, int x, int y) { return &img.rgba[(size_t(y) * img.w + x) * 4]; }
-std::vector<int> rgb(const uint8_t* p) { return {p[0], p[1], p[2]}; }
 std::vector<int> level_rgb(int l) { return {kLevelColor[l][0], kLevelColor[l][1], kLevelColor[l][2]}; }
 
 // The answers that differ, by index.
 TEST(TextureStorage, LevelsFilledBySubImageAndRenderedToMatchMesa) {
-  SceneRun ours = run(soft_backend(), storage_scene);
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, storage_scene);
   EXPECT_EQ(rgb(pixel(ours.img, 8, 8)), level_rgb(0));
   EXPECT_EQ(rgb(pixel(ours.img, 22, 4)), level_rgb(1));
   EXPECT_EQ(rgb(pixel(ours.img, 28, 2)), level_rgb(2));
@@ -125,7 +112,7 @@ TEST(TextureStorage, LevelsFilledBySubImageAndRenderedToMatchMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
-  SceneRun theirs = run(*mesa, storage_scene);
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, storage_scene);
   const CompareResult r = compare_color(ours.img, theirs.img);
   EXPECT_EQ(r.raw_mismatches, 0) << "after the neighbour rule " << r.mismatches;
   EXPECT_EQ(ours.answers, theirs.answers) << differences(ours.answers, theirs.answers);
@@ -168,12 +155,12 @@ void generate_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) 
 }
 
 TEST(TextureStorage, GenerateMipmapFillsTheStorageLevelsAsMesa) {
-  SceneRun ours = run(soft_backend(), generate_scene);
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, generate_scene);
   EXPECT_EQ(ours.answers[0], GLint(GL_NO_ERROR));
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
-  SceneRun theirs = run(*mesa, generate_scene);
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, generate_scene);
   const CompareResult r = compare_color(ours.img, theirs.img);
   EXPECT_EQ(r.raw_mismatches, 0) << "after the neighbour rule " << r.mismatches;
   ASSERT_EQ(ours.answers.size(), theirs.answers.size());
@@ -251,7 +238,7 @@ void storage_queries(const GLApi& gl, int, int, std::vector<GLint>* a) {
 }
 
 TEST(TextureStorage, LevelStateAndImmutableQueriesMatchMesa) {
-  SceneRun ours = run(soft_backend(), storage_queries);
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, storage_queries);
   ASSERT_GE(ours.answers.size(), 18u);
   EXPECT_EQ(ours.answers[0], GL_FALSE);
   EXPECT_EQ(ours.answers[1], GL_TRUE);
@@ -262,7 +249,7 @@ TEST(TextureStorage, LevelStateAndImmutableQueriesMatchMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
-  SceneRun theirs = run(*mesa, storage_queries);
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, storage_queries);
   EXPECT_EQ(ours.answers, theirs.answers) << differences(ours.answers, theirs.answers);
 }
 
@@ -321,7 +308,7 @@ void storage_errors(const GLApi& gl, int, int, std::vector<GLint>* a) {
 // 1..4 are unsized formats: GL_INVALID_ENUM as the spec says (Mesa 22
 // takes them and makes the texture immutable).
 TEST(TextureStorage, TheOldComponentCountsAreUnsizedFormats) {
-  SceneRun ours = run(soft_backend(), [](const GLApi& gl, int, int, std::vector<GLint>* a) {
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, [](const GLApi& gl, int, int, std::vector<GLint>* a) {
     GLuint tex = 0;
     gl.glGenTextures(1, &tex);
     gl.glBindTexture(GL_TEXTURE_2D, tex);
@@ -336,7 +323,7 @@ TEST(TextureStorage, TheOldComponentCountsAreUnsizedFormats) {
 }
 
 TEST(TextureStorage, ErrorsMatchMesa) {
-  SceneRun ours = run(soft_backend(), storage_errors);
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, storage_errors);
   const std::vector<GLint> expect = {
       GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_INVALID_ENUM,      GL_INVALID_ENUM,  GL_INVALID_VALUE,
       GL_INVALID_VALUE, GL_INVALID_ENUM,      GL_INVALID_ENUM,      GL_INVALID_ENUM,  GL_INVALID_ENUM,
@@ -347,7 +334,7 @@ TEST(TextureStorage, ErrorsMatchMesa) {
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
-  SceneRun theirs = run(*mesa, storage_errors);
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, storage_errors);
   EXPECT_EQ(ours.answers, theirs.answers) << differences(ours.answers, theirs.answers);
 }
 

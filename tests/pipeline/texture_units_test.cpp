@@ -132,8 +132,6 @@ void units_scene(const GLApi& gl, int w, int h) {
   gl.glDeleteTextures(kUnits, names);
 }
 
-const uint8_t* pixel(const Image& img, int x, int y) { return &img.rgba[(size_t(y) * img.w + x) * 4]; }
-
 // What MODULATE of a white fragment by units whose texel is 1 (tint) or 0
 // (white) gives, in 8 bits.
 int modulated(int channel, unsigned tinted_units) {
