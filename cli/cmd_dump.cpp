@@ -13,11 +13,14 @@ int cmd_dump(int argc, char** argv) {
       "Print a trace's calls, one per line: NUMBER name(arg, ...) = ret, enums by name, blobs by size and hash.",
       argv[0]};
   std::string path, calls_text, frames_text;
-  bool events = false;
+  bool events = false, data = false;
   app.add_option("FILE", path, "trace file")->required();
   app.add_option("--calls", calls_text, "only calls A-B (call numbers, inclusive; A-, -B and A also work)");
   app.add_option("--frames", frames_text, "only calls of frames A-B (frame numbers from 0, inclusive)");
   app.add_flag("--events", events, "also print frame ends, contexts, make-current and other non-call records");
+  app.add_flag("--data", data,
+               "instead of call lines, write the bytes of the selected calls' data and string arguments "
+               "(shader sources, texels, arrays) to standard output, one after another");
   if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
   Range calls, frames;
   std::string err;
@@ -39,13 +42,19 @@ int cmd_dump(int argc, char** argv) {
         early = true;
         break;
       }
-      if (in_frames && calls.contains(rec.call.number)) {
+      if (in_frames && calls.contains(rec.call.number) && data) {
+        for (uint32_t i = 0; i < rec.call.nargs; ++i) {
+          const trace::Value& v = rec.call.args[i];
+          bool bytes = v.tag == trace::Value::Tag::Data || v.tag == trace::Value::Tag::String;
+          if (bytes && v.data) std::fwrite(v.data, 1, v.size, stdout);
+        }
+      } else if (in_frames && calls.contains(rec.call.number)) {
         line = trace::format_call(rec.call);
         line += '\n';
         std::fwrite(line.data(), 1, line.size(), stdout);
       }
     } else {
-      if (events && in_frames && (calls.all() || calls.contains(reader.calls_read()))) {
+      if (events && !data && in_frames && (calls.all() || calls.contains(reader.calls_read()))) {
         line = trace::format_event(rec);
         line += '\n';
         std::fwrite(line.data(), 1, line.size(), stdout);

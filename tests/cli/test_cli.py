@@ -87,6 +87,21 @@ class Dump(unittest.TestCase):
         self.assertIn('-- frame 0 end', out)
         self.assertIn('-- context', out)
 
+    def test_data_writes_the_blob_bytes(self):
+        blob = re.compile(r'^(\d+) .*blob\((\d+) bytes')
+        for t in corpus():
+            rc, out, _ = run('dump', t)
+            hit = next((m for m in map(blob.match, out.splitlines()) if m), None)
+            if not hit:
+                continue
+            p = subprocess.run([GLTAPE, 'dump', t, '--data', '--calls', hit.group(1)], capture_output=True, timeout=300)
+            self.assertEqual(p.returncode, 0, t)
+            self.assertEqual(len(p.stdout), int(hit.group(2)), t + ' call ' + hit.group(1))
+            p = subprocess.run([GLTAPE, 'dump', t, '--data', '--calls', '0'], capture_output=True, timeout=300)
+            self.assertEqual(p.returncode, 0, t)
+            return
+        self.fail('no committed trace has a blob argument')
+
 
 class Errors(unittest.TestCase):
     def test_help(self):
