@@ -50,6 +50,7 @@ add_executable(softgl_tests
   texture_scenes_test.cpp
   pixel_scenes_test.cpp
   shader_program_test.cpp
+  glsl_varyings_test.cpp
   pixel_watch_test.cpp
   stencil_two_side_test.cpp
   framebuffer_blit_test.cpp

@@ -492,14 +492,4 @@ TEST_F(ShaderProgram, GenericAttributeArraysFeedTheVertexShader) {
   EXPECT_EQ(enabled, 0);
 }
 
-TEST_F(ShaderProgram, UserVaryingsBetweenTheStagesFailToLinkSayingSo) {
-  GLint st = 1;
-  GLuint p = make_program("varying vec4 v; void main() { gl_FragColor = v; }",
-                          "varying vec4 v; void main() { v = gl_Color; gl_Position = ftransform(); }", &st);
-  EXPECT_EQ(st, GL_FALSE);
-  char log[256] = {0};
-  glGetProgramInfoLog(p, sizeof log, nullptr, log);
-  EXPECT_NE(std::string(log).find("not implemented"), std::string::npos) << log;
-}
-
 }  // namespace

@@ -290,6 +290,12 @@ void run_vertex_program(Context* ctx, Vertex* v) {
     for (int u = 0; u < kMaxTextureUnits; ++u)
       std::memcpy(v->texcoord[u].v, mem.data() + s.off[glsl::kTexCoordVar] + 4 * u, 16);
   if (s.off[glsl::kFogFragCoordVar] >= 0) v->fogcoord = mem[size_t(s.off[glsl::kFogFragCoordVar])];
+  // user varyings ride in the coordinates the fragment stage does not read (glsl.h, VaryingSlot)
+  for (const glsl::VaryingSlot& y : s.varyings)
+    for (int i = 0; i < y.size; ++i) {
+      const int k = y.slot + i;
+      v->texcoord[k / 4][k % 4] = mem[size_t(y.vs_offset + i)];
+    }
 }
 
 }  // namespace sgl

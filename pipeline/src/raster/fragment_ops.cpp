@@ -83,6 +83,11 @@ void load_fragment_inputs(const glsl::StageExecutable& p, const FragmentState& f
     for (int u = 0; u < kMaxTextureUnits; ++u)
       std::memcpy(mem + p.off[glsl::kTexCoordVar] + 4 * u, f.texcoord[u].v, 16);
   put(glsl::kFogFragCoordVar, &f.fogcoord, 1);
+  for (const glsl::VaryingSlot& y : p.varyings)
+    for (int i = 0; i < y.size; ++i) {
+      const int k = y.slot + i;
+      mem[y.fs_offset + i] = f.texcoord[k / 4][k % 4];
+    }
   const float coord[4] = {float(f.x) + 0.5f, float(f.y) + 0.5f, float(f.z), f.inv_w};
   put(glsl::kFragCoordIn, coord, 4);
   const float front = fs.back_face ? 0.0f : 1.0f;

@@ -334,7 +334,8 @@ void rasterize_line(Context* ctx, const FragmentState& fs, const RasterVertex& a
           f.secondary[k] = a.secondary[k] + p * (b.secondary[k] - a.secondary[k]);
         }
       }
-      if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, units, &f);
+      if (fs.program) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, (1u << kMaxTextureUnits) - 1, &f);
+      else if (fs.texturing || fs.fog) interpolate_line_extras(a, b, t, 1.0 / std::fabs(du), xmajor, units, &f);
       for (long v = cover_lo; v <= cover_hi; ++v) {
         long px = xmajor ? i : v;
         long py = xmajor ? v : i;

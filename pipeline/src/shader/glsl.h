@@ -216,11 +216,16 @@ struct AttribInfo {
   int location;  // bound at link
 };
 
-struct VaryingSlot {  // a user varying written by the vertex and read by the fragment stage
+// A user varying written by the vertex and read by the fragment stage. Soft's
+// vertices and fragments carry it in the texture coordinates the fragment
+// stage does not read as gl_TexCoord (kMaxTextureCoords vec4s, seen as one
+// array of floats): clipping and every rasterizer interpolate them, and
+// perspective-correct, as GLSL 1.10 4.3.6 asks of varyings.
+struct VaryingSlot {
   std::string name;
   int size;
-  int vs_offset, fs_offset;
-  int slot;  // first float of the vertex's varying array
+  int vs_offset, fs_offset;  // vs_offset -1: no vertex shader (the value is undefined)
+  int slot;                  // first float in the texture coordinates (texcoord[slot / 4][slot % 4])
 };
 
 constexpr int kMaxVaryingFloats = 32;
@@ -239,6 +244,7 @@ struct StageExecutable {
   bool uses_derivatives = false;
   bool uses_discard = false;
   bool writes_depth = false;
+  std::vector<VaryingSlot> varyings;  // the user varyings the stage writes (vertex) or reads (fragment)
 };
 
 // Built-in variable slots of StageExecutable::off.

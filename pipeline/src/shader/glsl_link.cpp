@@ -2,6 +2,7 @@
 // the stage's shaders, no recursion, uniforms merged by name across stages,
 // fragment varyings matched with vertex outputs, attribute locations, and
 // the memory layout of each stage.
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <set>
@@ -206,11 +207,37 @@ bool Linker::link_stage(ShaderStage stage, const std::vector<std::shared_ptr<Uni
   return true;
 }
 
+// How many of gl_TexCoord's elements a stage reads or writes: one past the
+// largest constant index, all of them where a non-constant index or the
+// whole array names it.
+int texcoords_named(const StageExecutable& se) {
+  const Variable* tc = nullptr;
+  for (const Variable* g : se.globals)
+    if (g->builtin && g->name == "gl_TexCoord") tc = g;
+  if (!tc || !tc->used) return 0;
+  int n = 0;
+  for (const auto& u : se.units) {
+    std::set<const Expr*> indexed;
+    for (const auto& e : u->exprs) {
+      if (e->op != ExprOp::kIndex || e->args.size() != 2 || e->args[0]->op != ExprOp::kVar) continue;
+      if (e->args[0]->var->name != "gl_TexCoord") continue;
+      indexed.insert(e->args[0]);
+      const Expr* idx = e->args[1];
+      n = std::max(n, idx->constant && !idx->value.empty() ? int(idx->value[0]) + 1 : kMaxTextureCoords);
+    }
+    for (const auto& e : u->exprs)
+      if (e->op == ExprOp::kVar && e->var->name == "gl_TexCoord" && !indexed.count(e.get())) n = kMaxTextureCoords;
+  }
+  return std::min(n, kMaxTextureCoords);
+}
+
 bool Linker::match_varyings(Executable* exe) {
   StageExecutable* vs = exe->stage[0].get();
   StageExecutable* fs = exe->stage[1].get();
   if (!fs) return true;
-  int slot = 0;
+  // the user varyings follow the coordinates the fragment stage reads
+  int slot = 4 * texcoords_named(*fs);
+  int user = 0;
   for (Variable* v : fs->globals) {
     if (v->builtin || v->qual != Qualifier::kVarying || !v->used) continue;
     VaryingSlot s{v->name, v->type.size(), -1, v->offset, slot};
@@ -223,14 +250,19 @@ bool Linker::match_varyings(Executable* exe) {
           s.vs_offset = w->offset;
         }
       if (s.vs_offset < 0) return error("fragment shader varying " + v->name + " not written by vertex shader");
-      // softgl's vertices carry the built-in varyings only (pipeline/README.md, GLSL)
-      return error("varying `" + v->name + "': user varyings between the stages are not implemented by softgl");
     }
     slot += s.size;
+    user += s.size;
     exe->varyings.push_back(s);
   }
-  if (slot > kMaxVaryingFloats) return error("too many varying components (" + std::to_string(slot) + ")");
+  if (slot > kMaxVaryingFloats)
+    return error("too many varying components (" + std::to_string(user) + " of user varyings and " +
+                 std::to_string(slot - user) + " of gl_TexCoord, at most " + std::to_string(kMaxVaryingFloats) + ")");
   exe->varying_floats = slot;
+  fs->varyings = exe->varyings;
+  if (vs)
+    for (const VaryingSlot& s : exe->varyings)
+      if (s.vs_offset >= 0) vs->varyings.push_back(s);
   return true;
 }
 

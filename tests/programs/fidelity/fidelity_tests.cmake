@@ -9,7 +9,7 @@ gltape_fidelity_test(map-buffer)
 gltape_fidelity_test(map-buffer-range SOFT_DEFECT "14 of 4096 pixels of its textured triangles differ from llvmpipe's (issue 23)")
 gltape_fidelity_test(arrays-clipped)
 gltape_fidelity_test(depth-stencil SOFT_DEFECT "after a depth- and stencil-tested triangle 32 of 1024 GL_DEPTH_STENCIL groups differ by 1 from llvmpipe's (rasterization, issue 23)")
-gltape_fidelity_test(glsl-quad SOFT_DEFECT "user varyings between a vertex and a fragment shader: our pipeline does not link them")
+gltape_fidelity_test(glsl-quad)
 # 19 glReadPixels and 20 glGetTexImage
 gltape_fidelity_test(texture-rounding READBACKS 39)
 gltape_fidelity_test(unpack-skip-images-2d)

@@ -1,0 +1,182 @@
+// GLSL user varyings (GLSL 1.10 4.3.6): values the vertex shader writes,
+// interpolated perspective-correct over triangles, lines and points and
+// read by the fragment shader, beside gl_TexCoord; compared with Mesa.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "backend.h"
+#include "image_compare.h"
+
+namespace {
+
+constexpr int kW = 96, kH = 64;
+
+GLuint link_program(const GLApi& gl, const char* vs, const char* fs, std::string* log) {
+  const GLuint p = gl.glCreateProgram();
+  for (auto [type, src] : {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}}) {
+    const GLuint sh = gl.glCreateShader(type);
+    gl.glShaderSource(sh, 1, &src, nullptr);
+    gl.glCompileShader(sh);
+    gl.glAttachShader(p, sh);
+    gl.glDeleteShader(sh);
+  }
+  gl.glBindAttribLocation(p, 1, "shade");
+  gl.glLinkProgram(p);
+  if (log) {
+    char buf[1024] = {0};
+    gl.glGetProgramInfoLog(p, sizeof buf, nullptr, buf);
+    *log = buf;
+  }
+  return p;
+}
+
+// A float, a vec2, a vec3 in a struct-free mix, a float array and a mat2,
+// beside gl_TexCoord[1] and gl_Color: every kind of varying the fragment
+// stage can read.
+const char kVertex[] = R"(
+attribute float shade;
+varying float v_shade;
+varying vec2 v_uv;
+varying vec3 v_tint;
+varying float v_steps[2];
+varying mat2 v_rot;
+void main() {
+  v_shade = shade;
+  v_uv = gl_Vertex.xy / vec2(96.0, 64.0);
+  v_tint = vec3(gl_Vertex.x / 96.0, 1.0 - gl_Vertex.y / 64.0, 0.5);
+  v_steps[0] = gl_Vertex.x / 128.0;
+  v_steps[1] = 0.25;
+  v_rot = mat2(0.5, gl_Vertex.y / 64.0, 0.25, 0.75);
+  gl_TexCoord[1] = vec4(0.0, 0.0, gl_Vertex.y / 64.0, 1.0);
+  gl_FrontColor = gl_Color;
+  gl_Position = ftransform();
+}
+)";
+
+const char kFragment[] = R"(
+varying float v_shade;
+varying vec2 v_uv;
+varying vec3 v_tint;
+varying float v_steps[2];
+varying mat2 v_rot;
+void main() {
+  vec2 r = v_rot * v_uv;
+  gl_FragColor = vec4(v_tint.r * v_shade + v_steps[0] * 0.25, v_tint.g * gl_Color.g + r.x * 0.2,
+                      gl_TexCoord[1].z * 0.5 + r.y * 0.5, v_steps[1] + 0.5);
+}
+)";
+
+void varyings_scene(const GLApi& gl, int w, int h) {
+  gl.glClearColor(0.1f, 0.1f, 0.1f, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  std::string log;
+  const GLuint prog = link_program(gl, kVertex, kFragment, &log);
+  gl.glUseProgram(prog);
+  // perspective: the varyings must be interpolated perspective-correct
+  gl.glViewport(0, 0, w, h);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glFrustum(0, 0.5 * w, 0, 0.5 * h, 1, 4);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+  gl.glBegin(GL_TRIANGLES);
+  gl.glColor3f(1, 1, 1);
+  gl.glVertexAttrib1f(1, 1.0f);
+  gl.glVertex3f(2 * 4.0f, 2 * 4.0f, -2.0f);
+  gl.glColor3f(0, 0.5f, 1);
+  gl.glVertexAttrib1f(1, 0.2f);
+  gl.glVertex3f(4 * 60.0f, 4 * 8.0f, -4.0f);
+  gl.glColor3f(1, 0, 0);
+  gl.glVertexAttrib1f(1, 0.6f);
+  gl.glVertex3f(1 * 30.0f, 1 * 60.0f, -1.0f);
+  gl.glEnd();
+  // window coordinates for the lines and points; one triangle clipped
+  pixel_projection(gl, w, h);
+  gl.glBegin(GL_TRIANGLES);
+  gl.glVertexAttrib1f(1, 0.9f);
+  gl.glColor3f(0, 1, 0);
+  gl.glVertex2f(70, 10);
+  gl.glVertexAttrib1f(1, 0.1f);
+  gl.glVertex2f(130, 30);
+  gl.glVertexAttrib1f(1, 0.5f);
+  gl.glVertex2f(80, 70);
+  gl.glEnd();
+  gl.glBegin(GL_LINES);
+  gl.glVertexAttrib1f(1, 0.0f);
+  gl.glVertex2f(4.5f, 50.5f);
+  gl.glVertexAttrib1f(1, 1.0f);
+  gl.glVertex2f(60.5f, 58.5f);
+  gl.glEnd();
+  gl.glPointSize(3);
+  gl.glBegin(GL_POINTS);
+  gl.glVertexAttrib1f(1, 0.75f);
+  gl.glVertex2f(88.5f, 4.5f);
+  gl.glEnd();
+  gl.glUseProgram(0);
+  gl.glDeleteProgram(prog);
+}
+
+TEST(GlslVaryings, UserVaryingsOfEveryShapeMatchMesa) {
+  std::string log;
+  Image ours = render(soft_backend(), kW, kH, [&](const GLApi& gl, int w, int h) {
+    const GLuint p = link_program(gl, kVertex, kFragment, &log);
+    GLint linked = 0;
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &linked);
+    gl.glDeleteProgram(p);
+    EXPECT_EQ(linked, GL_TRUE) << log;
+    varyings_scene(gl, w, h);
+  });
+  // the varyings reach the fragments: the perspective triangle is not the clear colour
+  EXPECT_NE(rgb(pixel(ours, 20, 14)), (std::vector<int>{26, 26, 26}));
+  EXPECT_NE(rgb(pixel(ours, 88, 4)), (std::vector<int>{26, 26, 26}));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  Image theirs = render(*mesa, kW, kH, varyings_scene);
+  const CompareResult r = compare_color(ours, theirs);
+  EXPECT_EQ(r.mismatches, 0);
+  EXPECT_LE(r.raw_mismatches, 8);
+  for (auto [x, y] : r.failures)
+    ADD_FAILURE() << "(" << x << "," << y << ") soft " << rgb(pixel(ours, x, y))[0] << "," << rgb(pixel(ours, x, y))[1]
+                  << "," << rgb(pixel(ours, x, y))[2] << " mesa " << rgb(pixel(theirs, x, y))[0] << ","
+                  << rgb(pixel(theirs, x, y))[1] << "," << rgb(pixel(theirs, x, y))[2];
+}
+
+// A varying the fragment stage reads must be written by the vertex stage,
+// with the same type; and they share gl_MaxVaryingFloats with gl_TexCoord.
+TEST(GlslVaryings, LinkErrors) {
+  render(soft_backend(), 8, 8, [](const GLApi& gl, int, int) {
+    GLint st = 1;
+    std::string log;
+    GLuint p = link_program(gl, "void main() { gl_Position = ftransform(); }",
+                            "varying vec4 v; void main() { gl_FragColor = v; }", &log);
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
+    EXPECT_EQ(st, GL_FALSE);
+    EXPECT_NE(log.find("not written by vertex shader"), std::string::npos) << log;
+    gl.glDeleteProgram(p);
+    p = link_program(gl, "varying vec3 v; void main() { v = vec3(1.0); gl_Position = ftransform(); }",
+                     "varying vec4 v; void main() { gl_FragColor = v; }", &log);
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
+    EXPECT_EQ(st, GL_FALSE);
+    EXPECT_NE(log.find("declared as type"), std::string::npos) << log;
+    gl.glDeleteProgram(p);
+    // 7 vec4s and gl_TexCoord[1] (two units): 36 of 32 floats
+    p = link_program(gl, "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
+                         "gl_Position = ftransform(); }",
+                     "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[1]; }", &log);
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
+    EXPECT_EQ(st, GL_FALSE);
+    EXPECT_NE(log.find("too many varying components"), std::string::npos) << log;
+    gl.glDeleteProgram(p);
+    // 7 vec4s and gl_TexCoord[0]: exactly 32
+    p = link_program(gl, "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
+                         "gl_Position = ftransform(); }",
+                     "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[0]; }", &log);
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
+    EXPECT_EQ(st, GL_TRUE) << log;
+    gl.glDeleteProgram(p);
+  });
+}
+
+}  // namespace
