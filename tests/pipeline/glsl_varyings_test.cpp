@@ -162,16 +162,18 @@ TEST(GlslVaryings, LinkErrors) {
     EXPECT_NE(log.find("declared as type"), std::string::npos) << log;
     gl.glDeleteProgram(p);
     // 7 vec4s and gl_TexCoord[1] (two units): 36 of 32 floats
-    p = link_program(gl, "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
-                         "gl_Position = ftransform(); }",
+    p = link_program(gl,
+                     "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
+                     "gl_Position = ftransform(); }",
                      "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[1]; }", &log);
     gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
     EXPECT_EQ(st, GL_FALSE);
     EXPECT_NE(log.find("too many varying components"), std::string::npos) << log;
     gl.glDeleteProgram(p);
     // 7 vec4s and gl_TexCoord[0]: exactly 32
-    p = link_program(gl, "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
-                         "gl_Position = ftransform(); }",
+    p = link_program(gl,
+                     "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
+                     "gl_Position = ftransform(); }",
                      "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[0]; }", &log);
     gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
     EXPECT_EQ(st, GL_TRUE) << log;

@@ -56,9 +56,9 @@ TEST(ShaderCompile, SyntaxErrorsAndUnsupportedVersions) {
   std::string log = compile_log("void main() {\n gl_FragColor = vec4(1.0)\n}\n", ShaderStage::kFragment, &ok);
   EXPECT_FALSE(ok);
   EXPECT_NE(log.find("0:3("), std::string::npos) << log;
-  log = compile_log("#version 130\nvoid main() {}", ShaderStage::kFragment, &ok);
+  log = compile_log("#version 140\nvoid main() {}", ShaderStage::kFragment, &ok);
   EXPECT_FALSE(ok);
-  EXPECT_NE(log.find("1.30 is not supported"), std::string::npos) << log;
+  EXPECT_NE(log.find("1.40 is not supported"), std::string::npos) << log;
   compile_log("void main() { discard; }", ShaderStage::kVertex, &ok);
   EXPECT_FALSE(ok);
   compile_log("attribute vec4 a; void main() { gl_FragColor = a; }", ShaderStage::kFragment, &ok);

@@ -130,9 +130,7 @@ bool run_fragment_program(const FragmentState& fs, Fragment& f, Vec4* color) {
   inv.memory = mem.data();
   load_fragment_inputs(p, fs, f, mem.data());
   if (!glsl::run_invocation(&inv)) return false;
-  int src = p.off[glsl::kFragColorOut];
-  for (const glsl::Variable* v : p.globals)
-    if (v->builtin && v->name == "gl_FragData" && v->used) src = p.off[glsl::kFragDataOut];
+  const int src = p.color_output;
   if (src >= 0) std::memcpy(color->v, mem.data() + src, 16);
   else *color = vec4(0, 0, 0, 0);
   if (p.writes_depth && p.off[glsl::kFragDepthOut] >= 0)

@@ -245,6 +245,9 @@ struct StageExecutable {
   bool uses_discard = false;
   bool writes_depth = false;
   std::vector<VaryingSlot> varyings;  // the user varyings the stage writes (vertex) or reads (fragment)
+  // fragment stage: where the colour is: a GLSL 1.30 `out' variable, else
+  // gl_FragData (when written), else gl_FragColor; -1: none is declared
+  int color_output = -1;
 };
 
 // Built-in variable slots of StageExecutable::off.

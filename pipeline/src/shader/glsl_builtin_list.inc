@@ -1,4 +1,6 @@
-// The built-in functions of GLSL 1.20 section 8, one SGL_GLSL_BUILTIN(name) each (X-macro list).
+// The built-in functions of GLSL 1.20 section 8, then GLSL 1.30's texture
+// functions (8.7; builtin_function_id gives them only to #version 130), one
+// SGL_GLSL_BUILTIN(name) each (X-macro list).
 SGL_GLSL_BUILTIN(radians)
 SGL_GLSL_BUILTIN(degrees)
 SGL_GLSL_BUILTIN(sin)
@@ -75,3 +77,13 @@ SGL_GLSL_BUILTIN(noise1)
 SGL_GLSL_BUILTIN(noise2)
 SGL_GLSL_BUILTIN(noise3)
 SGL_GLSL_BUILTIN(noise4)
+SGL_GLSL_BUILTIN(texture)
+SGL_GLSL_BUILTIN(textureProj)
+SGL_GLSL_BUILTIN(textureLod)
+SGL_GLSL_BUILTIN(textureOffset)
+SGL_GLSL_BUILTIN(textureProjOffset)
+SGL_GLSL_BUILTIN(textureLodOffset)
+SGL_GLSL_BUILTIN(textureProjLodOffset)
+SGL_GLSL_BUILTIN(textureGrad)
+SGL_GLSL_BUILTIN(texelFetch)
+SGL_GLSL_BUILTIN(textureSize)

@@ -56,12 +56,106 @@ const TextureFn* texture_fn(int id) {
   return nullptr;
 }
 
+// GLSL 1.30's texture functions (8.7), overloaded on the sampler type:
+// where each takes its level of detail, offset and gradients.
+struct SamplerFn {
+  int id;
+  bool proj;
+  int lod_arg;     // the explicit level of detail (-1: none)
+  int offset_arg;  // the constant texel offset (-1: none)
+  int bias_arg;    // the optional bias, fragment shaders only (-1: none)
+  bool grad;       // dPdx, dPdy at arguments 2 and 3
+};
+const SamplerFn kSamplerFns[] = {
+    {kFn_texture, false, -1, -1, 2, false},
+    {kFn_textureProj, true, -1, -1, 2, false},
+    {kFn_textureLod, false, 2, -1, -1, false},
+    {kFn_textureOffset, false, -1, 2, 3, false},
+    {kFn_textureProjOffset, true, -1, 2, 3, false},
+    {kFn_textureLodOffset, false, 2, 3, -1, false},
+    {kFn_textureProjLodOffset, true, 2, 3, -1, false},
+    {kFn_textureGrad, false, -1, -1, -1, true},
+};
+
+const SamplerFn* sampler_fn(int id) {
+  for (const SamplerFn& f : kSamplerFns)
+    if (f.id == id) return &f;
+  return nullptr;
+}
+
+bool is_glsl130_function(int id) { return id >= kFn_texture && id <= kFn_textureSize; }
+
+// A sampler type's coordinate components (the depth reference included),
+// its spatial dimensions (offsets, gradients, texelFetch, textureSize).
+int sampler_coords(GLenum s) { return s == GL_SAMPLER_1D ? 1 : s == GL_SAMPLER_2D ? 2 : 3; }
+int sampler_dims(GLenum s) {
+  switch (s) {
+    case GL_SAMPLER_1D:
+    case GL_SAMPLER_1D_SHADOW: return 1;
+    case GL_SAMPLER_3D: return 3;
+    default: return 2;  // 2D, 2D shadow, cube
+  }
+}
+bool int_of(const Type& t, int n) { return t.base == Base::kInt && t.cols == 1 && !t.array && t.rows == n; }
+bool float_of(const Type& t, int n) { return t.base == Base::kFloat && t.cols == 1 && !t.array && t.rows == n; }
+
+bool sampler_fn_signature(int id, const std::vector<Type>& a, ShaderStage stage, Type* r) {
+  const size_t n = a.size();
+  if (n < 2 || a[0].base != Base::kSampler || a[0].array) return false;
+  const GLenum smp = a[0].sampler;
+  const bool cube = smp == GL_SAMPLER_CUBE;
+  const int dims = sampler_dims(smp);
+  if (id == kFn_textureSize) {
+    if (n != 2 || !int_of(a[1], 1)) return false;
+    *r = dims == 1 ? scalar_type(Base::kInt) : vector_type(Base::kInt, dims);
+    return true;
+  }
+  if (id == kFn_texelFetch) {
+    const bool fetchable = smp == GL_SAMPLER_1D || smp == GL_SAMPLER_2D || smp == GL_SAMPLER_3D;
+    if (!fetchable || n != 3 || !int_of(a[1], dims) || !int_of(a[2], 1)) return false;
+    *r = vector_type(Base::kFloat, 4);
+    return true;
+  }
+  const SamplerFn* f = sampler_fn(id);
+  if (!f) return false;
+  if ((f->proj || f->offset_arg >= 0) && cube) return false;
+  // the coordinates: P, or with proj P and q (1D: vec2 or vec4, 2D: vec3 or vec4, the rest vec4)
+  const int want = sampler_coords(smp);
+  const bool shadow = smp == GL_SAMPLER_1D_SHADOW || smp == GL_SAMPLER_2D_SHADOW;
+  bool coord_ok =
+      f->proj ? (float_of(a[1], 4) || (!shadow && want < 3 && float_of(a[1], want + 1))) : float_of(a[1], want);
+  if (!coord_ok) return false;
+  size_t fixed = 2;
+  if (f->grad) {
+    fixed = 4;
+    if (n != 4 || !float_of(a[2], dims == 1 ? 1 : (cube ? 3 : dims)) || a[3] != a[2]) return false;
+  }
+  if (f->lod_arg >= 0) {
+    fixed = std::max<size_t>(fixed, size_t(f->lod_arg) + 1);
+    if (n <= size_t(f->lod_arg) || !float_scalar(a[size_t(f->lod_arg)])) return false;
+  }
+  if (f->offset_arg >= 0) {
+    fixed = std::max<size_t>(fixed, size_t(f->offset_arg) + 1);
+    if (n <= size_t(f->offset_arg) || !int_of(a[size_t(f->offset_arg)], dims)) return false;
+  }
+  const bool bias = f->bias_arg >= 0 && n == fixed + 1 && stage == ShaderStage::kFragment;
+  if (n != fixed && !bias) return false;
+  if (bias && !float_scalar(a[size_t(f->bias_arg)])) return false;
+  *r = vector_type(Base::kFloat, 4);
+  return true;
+}
+
 }  // namespace
 
-int builtin_function_id(const std::string& name) {
+int builtin_function_id(const std::string& name, int version) {
   for (int i = 0; i < kBuiltinFnCount; ++i)
-    if (name == builtin_function_name(i)) return i;
+    if (name == builtin_function_name(i)) return is_glsl130_function(i) && version < 130 ? -1 : i;
   return -1;
+}
+
+int builtin_offset_argument(int id) {
+  const SamplerFn* f = sampler_fn(id);
+  return f ? f->offset_arg : -1;
 }
 
 const char* builtin_function_name(int id) { return id == kFn_not_ ? "not" : kNames[id]; }
@@ -77,18 +171,19 @@ bool builtin_takes_float(int id) {
     case kFn_any:
     case kFn_all:
     case kFn_not_: return false;
-    default: return true;
+    default: return !is_glsl130_function(id);  // 1.30: offsets, texel and level numbers stay int
   }
 }
 
 bool builtin_is_pure(int id) {
-  return !texture_fn(id) && id != kFn_dFdx && id != kFn_dFdy && id != kFn_fwidth && id != kFn_noise1 &&
-         id != kFn_noise2 && id != kFn_noise3 && id != kFn_noise4;
+  return !texture_fn(id) && !is_glsl130_function(id) && id != kFn_dFdx && id != kFn_dFdy && id != kFn_fwidth &&
+         id != kFn_noise1 && id != kFn_noise2 && id != kFn_noise3 && id != kFn_noise4;
 }
 
 bool builtin_signature(int id, const std::vector<Type>& a, ShaderStage stage, Type* r) {
   const size_t n = a.size();
   const Type f = scalar_type(Base::kFloat);
+  if (is_glsl130_function(id)) return sampler_fn_signature(id, a, stage, r);
   if (const TextureFn* tf = texture_fn(id)) {
     if (tf->lod && stage != ShaderStage::kVertex) return false;  // Lod: vertex shaders only (GLSL 1.20 8.7)
     size_t want = tf->lod ? 3 : 2;
@@ -272,20 +367,48 @@ float dotn(const float* a, const float* b, int n) {
   return s;
 }
 
+int target_of(GLenum sampler) {
+  switch (sampler) {
+    case GL_SAMPLER_1D:
+    case GL_SAMPLER_1D_SHADOW: return kTex1D;
+    case GL_SAMPLER_2D:
+    case GL_SAMPLER_2D_SHADOW: return kTex2D;
+    case GL_SAMPLER_3D: return kTex3D;
+    default: return kTexCube;
+  }
+}
+
+// What one lookup asks: the sampler type, its coordinates (q last with
+// proj), and where given the level of detail, the bias, texel offsets and
+// gradients.
+struct Lookup {
+  GLenum sampler;
+  const float* c;
+  int cn;
+  bool proj;
+  const float* lod = nullptr;
+  float bias = 0.0f;
+  const float* offset = nullptr;  // as floats (values are stored so)
+  const float* grad_x = nullptr;
+  const float* grad_y = nullptr;
+  int grad_n = 0;
+};
+
 // A texture lookup: coordinates divided by q, the level of detail from
-// the neighbour runs' coordinates (Invocation's records) or the given lod.
-void texture_lookup(const TextureFn& tf, const BuiltinArgs& a, Invocation* inv, float* out) {
-  const float* c = a.v[1];
-  int cn = a.t[1].rows;
+// the neighbour runs' coordinates (Invocation's records), the gradients or
+// the given lod.
+void texture_lookup(const Lookup& L, const float* sampler_value, Invocation* inv, float* out) {
+  const float* c = L.c;
+  const int cn = L.cn;
   float s = c[0], t = cn > 1 ? c[1] : 0.0f, r = cn > 2 ? c[2] : 0.0f;
-  if (tf.proj) {
+  if (L.proj) {
     float q = c[cn - 1];
     s /= q;
     t /= q;
     r /= q;
-    if (tf.sampler == GL_SAMPLER_1D_SHADOW || tf.sampler == GL_SAMPLER_2D_SHADOW) r = c[2] / q;
+    if (L.sampler == GL_SAMPLER_1D_SHADOW || L.sampler == GL_SAMPLER_2D_SHADOW) r = c[2] / q;
   }
-  if (tf.sampler == GL_SAMPLER_1D_SHADOW) t = 0.0f;
+  if (L.sampler == GL_SAMPLER_1D_SHADOW) t = 0.0f;
   out[0] = out[1] = out[2] = 0.0f;
   out[3] = 1.0f;
   if (!inv) return;
@@ -296,7 +419,12 @@ void texture_lookup(const TextureFn& tf, const BuiltinArgs& a, Invocation* inv, 
   float deriv[6] = {0, 0, 0, 0, 0, 0};
   const size_t k = inv->cursor;
   inv->cursor += 3;
-  if (inv->dx && inv->dy && inv->dx->size() >= k + 3 && inv->dy->size() >= k + 3) {
+  if (L.grad_x) {
+    for (int i = 0; i < L.grad_n && i < 3; ++i) {
+      deriv[i] = L.grad_x[i];
+      deriv[3 + i] = L.grad_y[i];
+    }
+  } else if (inv->dx && inv->dy && inv->dx->size() >= k + 3 && inv->dy->size() >= k + 3) {
     const float mine[3] = {s, t, r};
     for (int i = 0; i < 3; ++i) {
       deriv[i] = (*inv->dx)[k + size_t(i)] - mine[i];
@@ -304,24 +432,68 @@ void texture_lookup(const TextureFn& tf, const BuiltinArgs& a, Invocation* inv, 
     }
   }
   if (!inv->samplers) return;
-  const int slot = inv->samplers->slot_of(int(a.v[0][0]));  // the sampler's value: an image unit
+  const int slot = inv->samplers->slot_of(int(sampler_value[0]));  // the sampler's value: an image unit
   if (slot < 0) return;
-  int target = tf.sampler == GL_SAMPLER_1D || tf.sampler == GL_SAMPLER_1D_SHADOW   ? kTex1D
-               : tf.sampler == GL_SAMPLER_2D || tf.sampler == GL_SAMPLER_2D_SHADOW ? kTex2D
-               : tf.sampler == GL_SAMPLER_3D                                       ? kTex3D
-                                                                                   : kTexCube;
+  const int target = target_of(L.sampler);
   const TextureObject* obj = inv->samplers->tex[slot][target];
   if (!obj) return;
   const TextureParams& sp = *inv->samplers->params[slot][target];
   float lambda;
-  if (tf.lod) {
-    lambda = std::clamp(a.v[2][0], sp.min_lod, sp.max_lod);
+  if (L.lod) {
+    lambda = std::clamp(*L.lod, sp.min_lod, sp.max_lod);
   } else {
-    float bias = inv->samplers->lod_bias[slot] + (a.n == 3 ? a.v[2][0] : 0.0f);
+    float bias = inv->samplers->lod_bias[slot] + L.bias;
     lambda = texture_lod(*obj, sp, target, deriv, bias);
   }
-  Vec4 v = sample_texture(*obj, sp, target, s, t, r, lambda);
+  Vec4 v;
+  if (L.offset) {
+    const int off[3] = {int(L.offset[0]), sampler_dims(L.sampler) > 1 ? int(L.offset[1]) : 0,
+                        sampler_dims(L.sampler) > 2 ? int(L.offset[2]) : 0};
+    v = sample_texture_offset(*obj, sp, target, s, t, r, lambda, off);
+  } else {
+    v = sample_texture(*obj, sp, target, s, t, r, lambda);
+  }
   std::memcpy(out, v.v, sizeof(float) * 4);
+}
+
+// The texture a sampler value reads for its type, or null.
+const TextureObject* sampler_texture(GLenum sampler, const float* sampler_value, const Invocation* inv) {
+  if (!inv || inv->probe || !inv->samplers) return nullptr;
+  const int slot = inv->samplers->slot_of(int(sampler_value[0]));
+  return slot < 0 ? nullptr : inv->samplers->tex[slot][target_of(sampler)];
+}
+
+void eval_sampler_fn(int id, const BuiltinArgs& a, Invocation* inv, float* out) {
+  const GLenum smp = a.t[0].sampler;
+  if (id == kFn_textureSize) {
+    int size[3] = {0, 0, 0};
+    if (const TextureObject* obj = sampler_texture(smp, a.v[0], inv)) texture_level_size(*obj, int(a.v[1][0]), size);
+    for (int k = 0; k < sampler_dims(smp); ++k) out[k] = float(size[k]);
+    return;
+  }
+  if (id == kFn_texelFetch) {
+    out[0] = out[1] = out[2] = 0.0f;
+    out[3] = 1.0f;
+    const TextureObject* obj = sampler_texture(smp, a.v[0], inv);
+    if (!obj) return;
+    const int dims = sampler_dims(smp);
+    const float* p = a.v[1];
+    Vec4 v = fetch_texel(*obj, target_of(smp), int(a.v[2][0]), int(p[0]), dims > 1 ? int(p[1]) : 0,
+                         dims > 2 ? int(p[2]) : 0);
+    std::memcpy(out, v.v, sizeof(float) * 4);
+    return;
+  }
+  const SamplerFn& f = *sampler_fn(id);
+  Lookup L{smp, a.v[1], a.t[1].rows, f.proj};
+  if (f.lod_arg >= 0) L.lod = a.v[f.lod_arg];
+  if (f.offset_arg >= 0) L.offset = a.v[f.offset_arg];
+  if (f.bias_arg >= 0 && a.n > f.bias_arg) L.bias = a.v[f.bias_arg][0];
+  if (f.grad) {
+    L.grad_x = a.v[2];
+    L.grad_y = a.v[3];
+    L.grad_n = a.t[2].rows;
+  }
+  texture_lookup(L, a.v[0], inv, out);
 }
 
 }  // namespace
@@ -330,8 +502,15 @@ void eval_builtin(int id, const BuiltinArgs& a, const Type& rt, Invocation* inv,
   const int n = rt.size();
   const int an = a.t[0].size();
   auto arg = [&](int i, int k) { return a.t[i].size() == 1 ? a.v[i][0] : a.v[i][k]; };
+  if (is_glsl130_function(id)) {
+    eval_sampler_fn(id, a, inv, out);
+    return;
+  }
   if (const TextureFn* tf = texture_fn(id)) {
-    texture_lookup(*tf, a, inv, out);
+    Lookup L{tf->sampler, a.v[1], a.t[1].rows, tf->proj};
+    if (tf->lod) L.lod = a.v[2];
+    else if (a.n == 3) L.bias = a.v[2][0];
+    texture_lookup(L, a.v[0], inv, out);
     return;
   }
   switch (id) {

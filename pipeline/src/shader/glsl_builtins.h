@@ -15,8 +15,8 @@ enum BuiltinFn {
   kBuiltinFnCount
 };
 
-// -1 when name is no built-in function.
-int builtin_function_id(const std::string& name);
+// -1 when name is no built-in function of that GLSL version (110, 120, 130).
+int builtin_function_id(const std::string& name, int version);
 const char* builtin_function_name(int id);
 
 // The result type of built-in id over args (int arguments already
@@ -36,5 +36,9 @@ void eval_builtin(int id, const BuiltinArgs& a, const Type& r, Invocation* inv, 
 
 // Whether a built-in can be folded at compile time (no texture, derivative or noise).
 bool builtin_is_pure(int id);
+
+// GLSL 1.30's texture functions: the texel offset argument, which must be
+// a constant integer expression (GLSL 1.30 8.7), -1 for none.
+int builtin_offset_argument(int id);
 
 }  // namespace sgl::glsl

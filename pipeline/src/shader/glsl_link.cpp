@@ -169,6 +169,21 @@ bool Linker::link_stage(ShaderStage stage, const std::vector<std::shared_ptr<Uni
     auto fdata = globals.find("gl_FragData");
     if (fc != globals.end() && fc->second->used && fdata != globals.end() && fdata->second->used)
       return error("fragment shader writes to both gl_FragColor and gl_FragData");
+    // GLSL 1.30 fragment outputs: one colour buffer (GL_MAX_DRAW_BUFFERS 1)
+    std::vector<const Variable*> outs;
+    for (const Variable* v : se->globals)
+      if (!v->builtin && v->qual == Qualifier::kOut && v->used) outs.push_back(v);
+    const bool builtin_written =
+        (fc != globals.end() && fc->second->used) || (fdata != globals.end() && fdata->second->used);
+    if (!outs.empty() && builtin_written)
+      return error("fragment shader writes to both a user-defined out variable (" + outs[0]->name +
+                   ") and gl_FragColor or gl_FragData");
+    if (outs.size() > 1)
+      return error("fragment shader writes " + std::to_string(outs.size()) +
+                   " out variables; softgl has one colour buffer (GL_MAX_DRAW_BUFFERS 1)");
+    if (!outs.empty()) se->color_output = outs[0]->offset;
+    else if (fdata != globals.end() && fdata->second->used) se->color_output = fdata->second->offset;
+    else if (fc != globals.end()) se->color_output = fc->second->offset;
   }
   // uniforms of the stage
   for (const auto& u : units)

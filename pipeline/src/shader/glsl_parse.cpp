@@ -544,6 +544,11 @@ void Parser::parse_declaration_rest(const Type& base_type, Qualifier q, const To
       fail(at, std::string(q == Qualifier::kAttribute ? "attribute" : "varying") + " `" + name +
                    "' must be of a float, vector or matrix type");
     if (q == Qualifier::kAttribute && t.array) fail(at, "attribute `" + name + "' cannot be an array");
+    if (q == Qualifier::kOut && t.base != Base::kFloat)
+      fail(at,
+           "fragment output `" + name + "' must be of a float or vector type (softgl has no integer colour buffers)");
+    if (q == Qualifier::kOut && (t.array || t.is_matrix()))
+      fail(at, "fragment output `" + name + "' must be a float or a vector");
     if (q == Qualifier::kAttribute && u_->stage != ShaderStage::kVertex && !builtin_)
       fail(at, "`attribute' qualifier is not allowed in a fragment shader");
     if (t.base == Base::kSampler && q != Qualifier::kUniform)
@@ -551,8 +556,10 @@ void Parser::parse_declaration_rest(const Type& base_type, Qualifier q, const To
     Expr* init = nullptr;
     const Token& init_at = peek();
     if (accept("=")) {
-      if (q == Qualifier::kAttribute || q == Qualifier::kVarying)
-        fail(init_at, "cannot initialize a " + std::string(q == Qualifier::kAttribute ? "attribute" : "varying"));
+      if (q == Qualifier::kAttribute || q == Qualifier::kVarying || q == Qualifier::kOut)
+        fail(init_at, "cannot initialize a" + std::string(q == Qualifier::kAttribute ? "n attribute"
+                                                          : q == Qualifier::kOut     ? " fragment output"
+                                                                                     : " varying"));
       if (q == Qualifier::kUniform && version_ < 120) fail(init_at, "cannot initialize uniforms in GLSL 1.10");
       init = assignment();
       if (t.array == -1) t.array = init->type.array;
@@ -821,12 +828,21 @@ void Parser::parse_unit(bool builtin) {
         continue;
       }
     }
+    // GLSL 1.30 4.3.6: interpolation qualifiers
+    if (version_ >= 130 && (is("flat") || is("noperspective")))
+      fail(at, "`" + at.text + "' interpolation is not implemented by softgl (smooth varyings only)");
+    if (version_ >= 130) accept("smooth");
     accept("centroid");
+    const bool vertex = u_->stage == ShaderStage::kVertex;
     Qualifier q = Qualifier::kNone;
     if (accept("const")) q = Qualifier::kConst;
     else if (accept("attribute")) q = Qualifier::kAttribute;
     else if (accept("varying")) q = Qualifier::kVarying;
     else if (accept("uniform")) q = Qualifier::kUniform;
+    // GLSL 1.30 4.3.4-4.3.6: a vertex stage's in is an attribute and its out a
+    // varying; a fragment stage's in a varying and its out a fragment output
+    else if (version_ >= 130 && accept("in")) q = vertex ? Qualifier::kAttribute : Qualifier::kVarying;
+    else if (version_ >= 130 && accept("out")) q = vertex ? Qualifier::kVarying : Qualifier::kOut;
     else if (is("in") || is("out") || is("inout"))
       fail(at, "`" + at.text + "' qualifier in a global declaration requires GLSL 1.30");
     if (q == Qualifier::kNone && !starts_type()) {
@@ -1256,9 +1272,9 @@ Expr* Parser::call(const std::string& name, const Token& at, const Type* ctor) {
       if (fn_) fn_->calls.push_back(f);
       return e;
     }
-    if (builtin_function_id(name) < 0) fail(at, "no matching function for call to `" + sig() + "'");
+    if (builtin_function_id(name, version_) < 0) fail(at, "no matching function for call to `" + sig() + "'");
   }
-  int id = builtin_function_id(name);
+  int id = builtin_function_id(name, version_);
   if (id < 0) {
     if (name == "ftransform") {
       if (u_->stage != ShaderStage::kVertex) fail(at, "no matching function for call to `" + sig() + "'");
@@ -1281,6 +1297,13 @@ Expr* Parser::call(const std::string& name, const Token& at, const Type* ctor) {
   Type rt;
   if (!builtin_signature(id, types, u_->stage, &rt)) fail(at, "no matching function for call to `" + sig() + "'");
   if (id == kFn_dFdx || id == kFn_dFdy || id == kFn_fwidth) u_->uses_derivatives = true;
+  if (int k = builtin_offset_argument(id); k >= 0) {
+    const Expr* off = args[size_t(k)];
+    // outside [GL_MIN_PROGRAM_TEXEL_OFFSET, GL_MAX_PROGRAM_TEXEL_OFFSET] the
+    // results are undefined (GL 3.0 3.8.8), not an error: soft applies them
+    if (!off->constant)
+      fail(at, "argument " + std::to_string(k + 1) + " of `" + name + "' must be a constant expression");
+  }
   Expr* e = mk(ExprOp::kBuiltin, rt, at.line);
   e->builtin = id;
   e->args = args;

@@ -382,9 +382,9 @@ void Preprocessor::directive(const std::string& text, int line, bool first_token
       return;
     }
     int v = w.empty() ? 0 : std::atoi(w[0].c_str());
-    if (v != 110 && v != 120) {
+    if (v != 110 && v != 120 && v != 130) {
       error(line, "GLSL " + std::to_string(v / 100) + "." + std::to_string(v % 100 < 10 ? v % 100 * 10 : v % 100) +
-                      " is not supported. Supported versions are: 1.10, and 1.20");
+                      " is not supported. Supported versions are: 1.10, 1.20, and 1.30");
       return;
     }
     out_.version = v;

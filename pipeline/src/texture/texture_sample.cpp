@@ -107,6 +107,75 @@ static Vec4 apply_swizzle(const TextureParams& p, const Vec4& v) {
   return out;
 }
 
+// Integer texel coordinate i wrapped for an image of n texels (GL 3.0 table
+// 3.23); linear: whether it is one of a LINEAR filter's pair (CLAMP keeps
+// the border texels -1 and n there, as CLAMP_TO_BORDER always does).
+static int wrap_texel(GLenum wrap, int64_t i, int n, bool linear) {
+  switch (wrap) {
+    case GL_REPEAT: {
+      int64_t m = i % n;
+      return int(m < 0 ? m + n : m);
+    }
+    case GL_MIRRORED_REPEAT: {
+      int64_t m = i % (2 * int64_t(n));
+      if (m < 0) m += 2 * int64_t(n);
+      return int(m < n ? m : 2 * int64_t(n) - 1 - m);
+    }
+    case GL_CLAMP_TO_BORDER: return int(std::clamp<int64_t>(i, -1, n));
+    case GL_CLAMP:
+      if (linear) return int(std::clamp<int64_t>(i, -1, n));
+      return int(std::clamp<int64_t>(i, 0, n - 1));
+    default: return int(std::clamp<int64_t>(i, 0, n - 1));  // CLAMP_TO_EDGE
+  }
+}
+
+// One axis of an offset lookup: u = size * s + offset (the mirror-once
+// modes take |u|; GL_CLAMP then clamps u to [0, size], as it clamps s to
+// [0, 1] without one), then the nearest texel or a LINEAR pair.
+static void offset_axis(GLenum wrap, float s, int n, int offset, bool linear, int* i0, int* i1, float* alpha) {
+  double u = double(s) * n + offset;
+  float unused = 0.0f;
+  const GLenum clamp_mode = mirror_once(wrap, &unused);
+  if (clamp_mode != wrap) u = std::fabs(u);  // the mirror-once modes: |u|, then their clamp
+  wrap = clamp_mode;
+  if (wrap == GL_CLAMP) u = std::clamp(u, 0.0, double(n));  // as s in [0, 1] without an offset (Mesa)
+  if (!linear) {
+    *i0 = *i1 = wrap_texel(wrap, floor_i64(u), n, false);
+    *alpha = 0.0f;
+    return;
+  }
+  const double f = std::floor(u - 0.5);
+  *alpha = float(u - 0.5 - f);
+  const int64_t a = floor_i64(f);
+  *i0 = wrap_texel(wrap, a, n, true);
+  *i1 = wrap_texel(wrap, a + 1, n, true);
+}
+
+static Vec4 sample_level_offset(const TextureObject& t, const TextureParams& sp, int face, int level, GLenum filter,
+                                float s, float tc, float r, int dims, bool compare, float ref, const int* offset) {
+  const TextureImage& im = t.image[face][level];
+  const int b = im.border;
+  const int size[3] = {im.width - 2 * b, im.height - 2 * b, im.depth - 2 * b};
+  const GLenum wrap[3] = {sp.wrap_s, sp.wrap_t, sp.wrap_r};
+  const float coord[3] = {s, tc, r};
+  const bool linear = filter == GL_LINEAR;
+  int i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
+  float alpha[3] = {0, 0, 0};
+  for (int k = 0; k < dims; ++k) offset_axis(wrap[k], coord[k], size[k], offset[k], linear, &i0[k], &i1[k], &alpha[k]);
+  if (!linear) return fetch(sp, im, i0[0], i0[1], i0[2], dims, compare, ref);
+  Vec4 out = vec4(0, 0, 0, 0);
+  for (int dk = 0; dk < (dims > 2 ? 2 : 1); ++dk)
+    for (int dj = 0; dj < (dims > 1 ? 2 : 1); ++dj)
+      for (int di = 0; di < 2; ++di) {
+        float wgt = (di ? alpha[0] : 1.0f - alpha[0]) * (dims > 1 ? (dj ? alpha[1] : 1.0f - alpha[1]) : 1.0f) *
+                    (dims > 2 ? (dk ? alpha[2] : 1.0f - alpha[2]) : 1.0f);
+        if (wgt == 0.0f) continue;
+        Vec4 v = fetch(sp, im, di ? i1[0] : i0[0], dj ? i1[1] : i0[1], dk ? i1[2] : i0[2], dims, compare, ref);
+        for (int c = 0; c < 4; ++c) out[c] += wgt * v[c];
+      }
+  return out;
+}
+
 Vec4 sample_level(const TextureObject& t, const TextureParams& sp, int face, int level, GLenum filter, float s,
                   float tc, float r, int dims, bool compare, float ref) {
   const TextureImage& im = t.image[face][level];
@@ -194,8 +263,14 @@ void cube_face_coords(float rx, float ry, float rz, int* face, float* s, float* 
   *t = 0.5f * (tc / ma + 1.0f);
 }
 
-Vec4 sample_texture(const TextureObject& t, const TextureParams& sp, int target, float s, float tc, float r,
-                    float lambda) {
+// sample_texture's body; offset null: none (sample_level itself)
+static Vec4 sample_filtered(const TextureObject& t, const TextureParams& sp, int target, float s, float tc, float r,
+                            float lambda, const int* offset) {
+  auto level_at = [offset](const TextureObject& tex, const TextureParams& par, int fc, int lv, GLenum filter, float cs,
+                           float ct, float cr, int n, bool cmp, float rf) {
+    return offset ? sample_level_offset(tex, par, fc, lv, filter, cs, ct, cr, n, cmp, rf, offset)
+                  : sample_level(tex, par, fc, lv, filter, cs, ct, cr, n, cmp, rf);
+  };
   if (!(lambda == lambda)) lambda = 0.0f;  // NaN derivatives: the base level
   const TextureParams& p = sp;
   const int dims = dims_of(target);
@@ -216,28 +291,28 @@ Vec4 sample_texture(const TextureObject& t, const TextureParams& sp, int target,
                 : 0.0f;
   Vec4 out;
   if (lambda <= c) {
-    out = sample_level(t, sp, face, base, p.mag_filter, s, tc, r, dims, compare, ref);
+    out = level_at(t, sp, face, base, p.mag_filter, s, tc, r, dims, compare, ref);
   } else {
     switch (p.min_filter) {
       case GL_NEAREST:
-      case GL_LINEAR: out = sample_level(t, sp, face, base, p.min_filter, s, tc, r, dims, compare, ref); break;
+      case GL_LINEAR: out = level_at(t, sp, face, base, p.min_filter, s, tc, r, dims, compare, ref); break;
       case GL_NEAREST_MIPMAP_NEAREST:
       case GL_LINEAR_MIPMAP_NEAREST: {
         int lvl = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
         lvl = std::min(lvl, q);
-        out = sample_level(t, sp, face, lvl, p.min_filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR, s, tc,
-                           r, dims, compare, ref);
+        out = level_at(t, sp, face, lvl, p.min_filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR, s, tc, r,
+                       dims, compare, ref);
         break;
       }
       default: {  // *_MIPMAP_LINEAR
         GLenum f = p.min_filter == GL_NEAREST_MIPMAP_LINEAR ? GL_NEAREST : GL_LINEAR;
         if (base + lambda >= float(q)) {
-          out = sample_level(t, sp, face, q, f, s, tc, r, dims, compare, ref);
+          out = level_at(t, sp, face, q, f, s, tc, r, dims, compare, ref);
         } else {
           int d1 = base + int(std::floor(lambda));
           float frac = lambda - std::floor(lambda);
-          Vec4 t1 = sample_level(t, sp, face, d1, f, s, tc, r, dims, compare, ref);
-          Vec4 t2 = sample_level(t, sp, face, d1 + 1, f, s, tc, r, dims, compare, ref);
+          Vec4 t1 = level_at(t, sp, face, d1, f, s, tc, r, dims, compare, ref);
+          Vec4 t2 = level_at(t, sp, face, d1 + 1, f, s, tc, r, dims, compare, ref);
           for (int k = 0; k < 4; ++k) out[k] = (1.0f - frac) * t1[k] + frac * t2[k];
         }
         break;
@@ -245,6 +320,41 @@ Vec4 sample_texture(const TextureObject& t, const TextureParams& sp, int target,
     }
   }
   if (depth) out = depth_to_env(t.params.depth_mode, out);
+  if (t.params.swizzled()) out = apply_swizzle(t.params, out);
+  return out;
+}
+
+Vec4 sample_texture(const TextureObject& t, const TextureParams& sp, int target, float s, float tc, float r,
+                    float lambda) {
+  return sample_filtered(t, sp, target, s, tc, r, lambda, nullptr);
+}
+
+Vec4 sample_texture_offset(const TextureObject& t, const TextureParams& sp, int target, float s, float tc, float r,
+                           float lambda, const int offset[3]) {
+  return sample_filtered(t, sp, target, s, tc, r, lambda, offset);
+}
+
+void texture_level_size(const TextureObject& t, int lod, int size[3]) {
+  size[0] = size[1] = size[2] = 0;
+  const int level = t.params.base_level + lod;
+  if (lod < 0 || level >= kMaxTextureLevels) return;
+  const TextureImage& im = t.image[0][level];
+  if (im.width == 0) return;
+  size[0] = im.width - 2 * im.border;
+  size[1] = im.height - 2 * im.border;
+  size[2] = im.depth - 2 * im.border;
+}
+
+Vec4 fetch_texel(const TextureObject& t, int target, int lod, int i, int j, int k) {
+  const int dims = dims_of(target);
+  const int level = t.params.base_level + lod;
+  if (lod < 0 || level > t.max_level_used || level >= kMaxTextureLevels) return vec4(0, 0, 0, 0);
+  const TextureImage& im = t.image[0][level];
+  const int b = im.border;
+  const int w = im.width - 2 * b, h = im.height - 2 * b, d = im.depth - 2 * b;
+  if (i < 0 || i >= w || (dims > 1 && (j < 0 || j >= h)) || (dims > 2 && (k < 0 || k >= d))) return vec4(0, 0, 0, 0);
+  Vec4 out = fetch(t.params, im, i, j, k, dims, false, 0.0f);
+  if (im.base_format == GL_DEPTH_COMPONENT) out = depth_to_env(t.params.depth_mode, out);
   if (t.params.swizzled()) out = apply_swizzle(t.params, out);
   return out;
 }

@@ -47,6 +47,20 @@ inline Vec4 sample_texture(const TextureObject& t, int target, float s, float tc
   return sample_texture(t, t.params, target, s, tc, r, lambda);
 }
 
+// The same with texel offsets (GLSL 1.30 textureOffset, GL 3.0 3.8.8):
+// offset[k] is added to u, v, w after the scaling by each level's size,
+// before the wrap mode applies to the integer texel coordinates (table
+// 3.23). Cube maps take no offsets (the GLSL front end refuses them).
+Vec4 sample_texture_offset(const TextureObject& t, const TextureParams& sp, int target, float s, float tc, float r,
+                           float lambda, const int offset[3]);
+
+// texelFetch (GL 3.0 3.8.8, "Texel fetches"): texel (i, j, k) of level
+// base + lod, no filter or wrap; (0, 0, 0, 0) outside the level or past the
+// levels. The base format's expansion, depth mode and swizzle apply.
+Vec4 fetch_texel(const TextureObject& t, int target, int lod, int i, int j, int k);
+// textureSize: the size of level base + lod without borders, zeros past the levels.
+void texture_level_size(const TextureObject& t, int lod, int size[3]);
+
 // Filters at one level (exposed for tests). filter = GL_NEAREST or GL_LINEAR.
 Vec4 sample_level(const TextureObject& t, const TextureParams& sp, int face, int level, GLenum filter, float s,
                   float tc, float r, int dims, bool compare, float ref);
