@@ -81,7 +81,8 @@ bool needs_client_data(const ContextState& s) {
 
 size_t element_bytes(int slot, const ClientArray& a) {
   if (slot == kEdgeFlag) return 1;
-  if (slot >= kGeneric0 && a.size == GL_BGRA) return 4 * type_size(a.type);
+  // ARB_vertex_array_bgra: colour, secondary colour and generic arrays of size GL_BGRA hold 4 components
+  if (a.size == GL_BGRA) return 4 * type_size(a.type);
   return static_cast<size_t>(a.size > 0 ? a.size : 0) * type_size(a.type);
 }
 

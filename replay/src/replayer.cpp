@@ -1316,7 +1316,7 @@ struct Replayer::Impl final : DispatchHooks {
     // generic attributes: the component count (or GL_BGRA) plus 256 when normalized
     const bool generic = slot >= kGenericSlot, normalized = generic && (rec.size & 0x100);
     if (generic) size = static_cast<GLint>(rec.size & ~0x100u);
-    const GLint comps = generic && size == GL_BGRA ? 4 : size;
+    const GLint comps = size == GL_BGRA ? 4 : size;  // ARB_vertex_array_bgra (colour, secondary, generic)
     size_t step = rec.stride;
     if (step == 0) step = static_cast<size_t>(comps ? comps : 1) * gl_type_size(type);
     if (slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)) {

@@ -1,6 +1,7 @@
 // GLSL user varyings (GLSL 1.10 4.3.6): values the vertex shader writes,
 // interpolated perspective-correct over triangles, lines and points and
-// read by the fragment shader, beside gl_TexCoord; compared with Mesa.
+// read by the fragment shader, beside gl_TexCoord; GLSL 1.30's flat ones,
+// gl_ClipDistance and EXT_gpu_shader4's gl_PrimitiveID; compared with Mesa.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -179,6 +180,173 @@ TEST(GlslVaryings, LinkErrors) {
     EXPECT_EQ(st, GL_TRUE) << log;
     gl.glDeleteProgram(p);
   });
+}
+
+// Every primitive mode, flat and smooth varyings side by side, two clip
+// distances (one of them disabled), gl_PrimitiveID.
+const char kVertex130[] = R"(#version 130
+in vec2 pos;
+in vec4 col;
+flat out vec4 v_flat;
+out vec4 v_smooth;
+void main() {
+  gl_Position = gl_ModelViewProjectionMatrix * vec4(pos, 0.0, 1.0);
+  gl_ClipDistance[0] = 90.0 - pos.x - 0.25 * pos.y;
+  gl_ClipDistance[2] = pos.y - 3.0;
+  gl_ClipDistance[1] = -1.0;  // its plane stays disabled
+  v_flat = col;
+  v_smooth = col;
+}
+)";
+
+const char kFragment130[] = R"(#version 130
+#extension GL_EXT_gpu_shader4 : require
+flat in vec4 v_flat;
+in vec4 v_smooth;
+out vec4 colour;
+void main() {
+  colour = vec4(v_flat.r, v_smooth.g, float(gl_PrimitiveID) / 8.0, 1.0);
+}
+)";
+
+void glsl130_scene(const GLApi& gl, int w, int h) {
+  pixel_projection(gl, w, h);
+  gl.glClearColor(0.1f, 0.1f, 0.1f, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  const GLuint p = gl.glCreateProgram();
+  for (auto [type, src] :
+       {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, kVertex130}, {GL_FRAGMENT_SHADER, kFragment130}}) {
+    const GLuint sh = gl.glCreateShader(type);
+    gl.glShaderSource(sh, 1, &src, nullptr);
+    gl.glCompileShader(sh);
+    gl.glAttachShader(p, sh);
+    gl.glDeleteShader(sh);
+  }
+  gl.glBindAttribLocation(p, 0, "pos");
+  gl.glBindAttribLocation(p, 1, "col");
+  gl.glLinkProgram(p);
+  gl.glUseProgram(p);
+  gl.glEnable(GL_CLIP_PLANE0);
+  gl.glEnable(GL_CLIP_PLANE2);
+  const GLenum modes[6] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_LINE_LOOP, GL_POINTS};
+  for (int m = 0; m < 6; ++m) {
+    // 8 vertices in a zig-zag band of row m (10 pixels high)
+    float pos[16];
+    GLubyte col[32];
+    for (int i = 0; i < 8; ++i) {
+      pos[2 * i] = 4.5f + 12.0f * float(i) + (m == 2 && i > 0 ? float(i % 2) * 3.0f : 0.0f);
+      pos[2 * i + 1] = 1.5f + 10.0f * float(m) + ((i % 2) ? 8.0f : 0.0f);
+      if (m == 2 && i == 0) pos[2 * i + 1] = 1.5f + 10.0f * float(m) + 4.0f;  // the fan's centre
+      if (m == 3) {                                                           // quads: (0,1,3,2)-shaped boxes
+        const int q = i / 4, k = i % 4;
+        pos[2 * i] = 4.5f + 24.0f * float(q) + ((k == 1 || k == 2) ? 20.0f : 0.0f);
+        pos[2 * i + 1] = 1.5f + 10.0f * float(m) + (k >= 2 ? 8.0f : 0.0f);
+      }
+      col[4 * i + 0] = GLubyte(30 * i + 10);
+      // quads keep green constant: how a quad splits into triangles is the
+      // implementation's (Mesa splits differently with clip distances)
+      col[4 * i + 1] = GLubyte(m == 3 ? 200 - 100 * (i / 4) : 250 - 30 * i);
+      col[4 * i + 2] = 0;
+      col[4 * i + 3] = 255;
+    }
+    gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, pos);
+    gl.glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, col);
+    gl.glEnableVertexAttribArray(0);
+    gl.glEnableVertexAttribArray(1);
+    gl.glPointSize(3);
+    gl.glDrawArrays(modes[m], 0, m == 0 ? 6 : 8);
+  }
+  // glBegin/glEnd counts primitives from its glBegin
+  gl.glBegin(GL_LINES);
+  for (int i = 0; i < 4; ++i) {
+    gl.glVertexAttrib4f(1, 0.9f, 0.2f * float(i), 0, 1);
+    gl.glVertexAttrib2f(0, 4.5f + 20.0f * float(i), 62.5f);
+    gl.glVertexAttrib4f(1, 0.1f, 0.2f * float(i) + 0.1f, 0, 1);
+    gl.glVertexAttrib2f(0, 20.5f + 20.0f * float(i), 68.5f);
+  }
+  gl.glEnd();
+  gl.glDisableVertexAttribArray(0);
+  gl.glDisableVertexAttribArray(1);
+  gl.glDisable(GL_CLIP_PLANE0);
+  gl.glDisable(GL_CLIP_PLANE2);
+  gl.glUseProgram(0);
+  gl.glDeleteProgram(p);
+}
+
+TEST(GlslVaryings, FlatVaryingsClipDistancesAndPrimitiveIdMatchMesa) {
+  Image ours = render(soft_backend(), kW, 72, glsl130_scene);
+  // the first triangle's flat red is its last vertex's (70); the clip
+  // distance cuts the strip's last triangle between x = 83.5 and 85.5
+  EXPECT_EQ(pixel(ours, 16, 4)[0], 70);
+  EXPECT_NE(rgb(pixel(ours, 83, 18)), (std::vector<int>{26, 26, 26}));
+  EXPECT_EQ(rgb(pixel(ours, 85, 18)), (std::vector<int>{26, 26, 26}));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  Image theirs = render(*mesa, kW, 72, glsl130_scene);
+  const CompareResult r = compare_color(ours, theirs);
+  if (std::getenv("GLSL_VARYINGS_PNG")) {
+    write_png("/tmp/glsl130.soft.png", ours);
+    write_png("/tmp/glsl130.mesa.png", theirs);
+  }
+  EXPECT_EQ(r.mismatches, 0);
+  EXPECT_LE(r.raw_mismatches, 8);
+  for (auto [x, y] : r.failures)
+    ADD_FAILURE() << "(" << x << "," << y << ") soft " << rgb(pixel(ours, x, y))[0] << "," << rgb(pixel(ours, x, y))[1]
+                  << "," << rgb(pixel(ours, x, y))[2] << " mesa " << rgb(pixel(theirs, x, y))[0] << ","
+                  << rgb(pixel(theirs, x, y))[1] << "," << rgb(pixel(theirs, x, y))[2];
+}
+
+// ARB_vertex_array_bgra's errors and queries, and its byte order, as Mesa.
+TEST(GlslVaryings, BgraArraysErrorsQueriesAndOrderMatchMesa) {
+  auto run = [](Backend& b) {
+    std::vector<GLint> answers;
+    Image img = render(b, 8, 8, [&](const GLApi& gl, int w, int h) {
+      pixel_projection(gl, w, h);
+      const GLubyte c[4] = {10, 20, 30, 255};
+      const float v[8] = {0, 0, 8, 0, 8, 8, 0, 8};
+      gl.glVertexAttribPointer(1, GL_BGRA, GL_UNSIGNED_BYTE, GL_FALSE, 0, c);  // not normalized
+      answers.push_back(GLint(gl.glGetError()));
+      gl.glVertexAttribPointer(1, GL_BGRA, GL_SHORT, GL_TRUE, 0, c);
+      answers.push_back(GLint(gl.glGetError()));
+      gl.glVertexAttribPointer(1, GL_BGR, GL_UNSIGNED_BYTE, GL_TRUE, 0, c);
+      answers.push_back(GLint(gl.glGetError()));
+      gl.glVertexAttribPointer(1, GL_BGRA, GL_UNSIGNED_BYTE, GL_TRUE, 0, c);
+      answers.push_back(GLint(gl.glGetError()));
+      GLint size = 0;
+      gl.glGetVertexAttribiv(1, GL_VERTEX_ATTRIB_ARRAY_SIZE, &size);
+      answers.push_back(size);
+      gl.glColorPointer(GL_BGRA, GL_FLOAT, 0, c);
+      answers.push_back(GLint(gl.glGetError()));
+      gl.glSecondaryColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, 0, c);
+      answers.push_back(GLint(gl.glGetError()));
+      gl.glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, 0, c);
+      gl.glGetIntegerv(GL_COLOR_ARRAY_SIZE, &size);
+      answers.push_back(size);
+      gl.glGetIntegerv(GL_SECONDARY_COLOR_ARRAY_SIZE, &size);
+      answers.push_back(size);
+      // one colour for all four vertices: stride 0 would step; repeat it
+      const GLubyte quad[16] = {10, 20, 30, 255, 10, 20, 30, 255, 10, 20, 30, 255, 10, 20, 30, 255};
+      gl.glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, 0, quad);
+      gl.glVertexPointer(2, GL_FLOAT, 0, v);
+      gl.glEnableClientState(GL_VERTEX_ARRAY);
+      gl.glEnableClientState(GL_COLOR_ARRAY);
+      gl.glDrawArrays(GL_QUADS, 0, 4);
+      gl.glDisableClientState(GL_VERTEX_ARRAY);
+      gl.glDisableClientState(GL_COLOR_ARRAY);
+    });
+    return std::make_pair(answers, img);
+  };
+  auto [ours, ours_img] = run(soft_backend());
+  EXPECT_EQ(rgb(pixel(ours_img, 4, 4)), (std::vector<int>{30, 20, 10}));
+  EXPECT_EQ(ours[3], GL_NO_ERROR);
+  EXPECT_EQ(ours[4], GL_BGRA);
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  auto [theirs, theirs_img] = run(*mesa);
+  EXPECT_EQ(differences(ours, theirs), "");
+  EXPECT_EQ(rgb(pixel(theirs_img, 4, 4)), rgb(pixel(ours_img, 4, 4)));
 }
 
 }  // namespace

@@ -260,6 +260,9 @@ struct ArrayState {
   const void* pointer = nullptr;
   GLuint buffer = 0;             // GL_*_ARRAY_BUFFER_BINDING
   const void* offset = nullptr;  // the pointer argument when a buffer is bound
+  // size GL_BGRA (ARB_vertex_array_bgra): 4 unsigned bytes in B, G, R, A
+  // order (size holds 4; the queries answer GL_BGRA)
+  bool bgra = false;
 };
 
 struct PixelStore {
@@ -296,6 +299,9 @@ struct Vertex {
   Vec4 secondary[2];  // secondary colour, front/back
   Vec4 texcoord[kMaxTextureUnits];
   float fogcoord;
+  // a vertex shader's gl_ClipDistance (program_flags.clip_distance): the
+  // user planes' distances in place of plane . eye
+  float clip_distance[kMaxClipPlanes] = {};
   bool edge;
   bool back_valid;  // color[1]/secondary[1] computed (two-sided lighting)
   // make_vertex (vertex_window): bit i set when outside clip plane i, and
@@ -400,6 +406,7 @@ struct ContextState {
   std::shared_ptr<ShaderState> shaders;  // shader and program objects (shader_objects.cpp), made at first use
   struct ProgramFlags {  // the program in use has a linked vertex / fragment stage (refresh_program_flags)
     bool vertex = false, fragment = false;
+    bool clip_distance = false;  // its vertex stage writes gl_ClipDistance
   } program_flags;
 
   ClientState client;

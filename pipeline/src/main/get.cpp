@@ -423,7 +423,7 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_VERTEX_ARRAY_SIZE:
     case GL_COLOR_ARRAY_SIZE:
     case GL_SECONDARY_COLOR_ARRAY_SIZE:
-    case GL_TEXTURE_COORD_ARRAY_SIZE: put(r, Kind::Int, {double(arr->size)}); return true;
+    case GL_TEXTURE_COORD_ARRAY_SIZE: put(r, Kind::Int, {double(arr->bgra ? GL_BGRA : arr->size)}); return true;
     case GL_VERTEX_ARRAY_TYPE:
     case GL_NORMAL_ARRAY_TYPE:
     case GL_COLOR_ARRAY_TYPE:
@@ -490,7 +490,7 @@ static const char kExtensions[] =
     "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
     "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
     "GL_EXT_separate_specular_color GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_ATI_separate_stencil "
-    "GL_ARB_point_sprite "
+    "GL_ARB_point_sprite GL_ARB_vertex_array_bgra GL_EXT_vertex_array_bgra "
     // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "

@@ -30,6 +30,7 @@ void refresh_program_flags(Context* ctx) {
   ProgramObject* p = active_program(ctx);
   ctx->program_flags.vertex = p && p->exe->stage[0];
   ctx->program_flags.fragment = p && p->exe->stage[1];
+  ctx->program_flags.clip_distance = p && p->exe->stage[0] && p->exe->stage[0]->writes_clip_distance;
 }
 
 void bind_samplers(Context* ctx, glsl::SamplerBinding* out) {
@@ -290,6 +291,8 @@ void run_vertex_program(Context* ctx, Vertex* v) {
     for (int u = 0; u < kMaxTextureUnits; ++u)
       std::memcpy(v->texcoord[u].v, mem.data() + s.off[glsl::kTexCoordVar] + 4 * u, 16);
   if (s.off[glsl::kFogFragCoordVar] >= 0) v->fogcoord = mem[size_t(s.off[glsl::kFogFragCoordVar])];
+  if (s.writes_clip_distance)
+    std::memcpy(v->clip_distance, mem.data() + s.off[glsl::kClipDistanceOut], sizeof v->clip_distance);
   // user varyings ride in the coordinates the fragment stage does not read (glsl.h, VaryingSlot)
   for (const glsl::VaryingSlot& y : s.varyings)
     for (int i = 0; i < y.size; ++i) {
@@ -924,7 +927,8 @@ void glVertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean norm
                            const void* pointer) {
   SGL_OUTSIDE_BEGIN();
   if (index >= GLuint(glsl::kMaxVertexAttribs)) SGL_ERROR(GL_INVALID_VALUE, );
-  if (size < 1 || size > 4 || stride < 0) SGL_ERROR(GL_INVALID_VALUE, );
+  if ((size < 1 || size > 4) && size != GL_BGRA) SGL_ERROR(GL_INVALID_VALUE, );
+  if (stride < 0) SGL_ERROR(GL_INVALID_VALUE, );
   switch (type) {
     case GL_BYTE:
     case GL_UNSIGNED_BYTE:
@@ -936,8 +940,11 @@ void glVertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean norm
     case GL_DOUBLE: break;
     default: SGL_ERROR(GL_INVALID_ENUM, );
   }
+  // ARB_vertex_array_bgra: GL_BGRA takes normalized unsigned bytes only
+  if (size == GL_BGRA && (type != GL_UNSIGNED_BYTE || !normalized)) SGL_ERROR(GL_INVALID_OPERATION, );
   GenericAttrib& a = shader_state(ctx).attrib[index];
-  a.array.size = size;
+  a.array.bgra = size == GL_BGRA;
+  a.array.size = a.array.bgra ? 4 : size;
   a.array.type = type;
   a.array.stride = stride;
   a.array.pointer = pointer;
@@ -965,7 +972,7 @@ static bool vertex_attrib_query(Context* ctx, GLuint index, GLenum pname, double
   const GenericAttrib& a = shader_state(ctx).attrib[index];
   switch (pname) {
     case GL_VERTEX_ATTRIB_ARRAY_ENABLED: out[0] = a.array.enabled; return true;
-    case GL_VERTEX_ATTRIB_ARRAY_SIZE: out[0] = a.array.size; return true;
+    case GL_VERTEX_ATTRIB_ARRAY_SIZE: out[0] = a.array.bgra ? GL_BGRA : a.array.size; return true;
     case GL_VERTEX_ATTRIB_ARRAY_STRIDE: out[0] = a.array.stride; return true;
     case GL_VERTEX_ATTRIB_ARRAY_TYPE: out[0] = a.array.type; return true;
     case GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: out[0] = a.normalized; return true;

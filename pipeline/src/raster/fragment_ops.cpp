@@ -11,6 +11,7 @@
 #include "texture/texture_env.h"
 #include "texture/texture_object.h"
 #include "texture/texture_sample.h"
+#include "tnl/primitive.h"
 
 namespace sgl {
 
@@ -64,6 +65,7 @@ FragmentState make_fragment_state(Context* ctx, bool back_face) {
         for (int t = 0; t <= kTexCube; ++t)
           lod = lod || (fs.samplers.tex[u][t] && texture_needs_lod(*fs.samplers.params[u][t]));
       fs.program_neighbours = lod;
+      fs.primitive_id = fs.program->reads_primitive_id ? primitive_number(ctx) : 0;
     }
   }
   return fs;
@@ -94,6 +96,8 @@ void load_fragment_inputs(const glsl::StageExecutable& p, const FragmentState& f
   put(glsl::kFrontFacingIn, &front, 1);
   const float pc[2] = {f.point_coord[0], f.point_coord[1]};
   put(glsl::kPointCoordIn, pc, 2);
+  const float id = float(fs.primitive_id);
+  put(glsl::kPrimitiveIdIn, &id, 1);
   // gl_FragDepth starts as the fragment's depth (GL 2.1 3.11.2)
   const float z = float(f.z);
   put(glsl::kFragDepthOut, &z, 1);

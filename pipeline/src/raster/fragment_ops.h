@@ -52,6 +52,7 @@ struct FragmentState {
   const glsl::StageExecutable* program;
   const float* uniforms;
   bool program_neighbours;  // it needs right/up (derivatives or a texture's LOD)
+  int primitive_id;         // gl_PrimitiveID: the primitive's number in its glBegin or draw command
   glsl::SamplerBinding samplers;
 };
 

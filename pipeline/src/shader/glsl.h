@@ -90,6 +90,7 @@ struct Variable {
   bool builtin = false;
   bool read_only = false;
   bool used = false;               // read or written by some statement
+  bool flat = false;               // GLSL 1.30 `flat' (a varying: not interpolated)
   std::vector<float> const_value;  // a const with a constant initializer
   int line = 0;
 };
@@ -226,12 +227,14 @@ struct VaryingSlot {
   int size;
   int vs_offset, fs_offset;  // vs_offset -1: no vertex shader (the value is undefined)
   int slot;                  // first float in the texture coordinates (texcoord[slot / 4][slot % 4])
+  bool flat = false;         // GLSL 1.30 `flat': the provoking vertex's value over the whole primitive
 };
 
 constexpr int kMaxVaryingFloats = 32;
 constexpr int kMaxVertexAttribs = 16;
 constexpr int kMaxUniformComponents = 1024;
 constexpr int kMaxTextureCoords = 8;  // gl_MaxTextureCoords (the context's units)
+constexpr int kMaxClipDistances = 6;  // gl_MaxClipDistances (the context's user clip planes)
 
 struct StageExecutable {
   ShaderStage stage;
@@ -244,6 +247,8 @@ struct StageExecutable {
   bool uses_derivatives = false;
   bool uses_discard = false;
   bool writes_depth = false;
+  bool writes_clip_distance = false;  // vertex stage: gl_ClipDistance replaces the user planes' distances
+  bool reads_primitive_id = false;    // fragment stage: gl_PrimitiveID
   std::vector<VaryingSlot> varyings;  // the user varyings the stage writes (vertex) or reads (fragment)
   // fragment stage: where the colour is: a GLSL 1.30 `out' variable, else
   // gl_FragData (when written), else gl_FragColor; -1: none is declared
@@ -273,6 +278,8 @@ enum BuiltinSlot {
   kFragDataOut,
   kFragDepthOut,
   kPointCoordIn,
+  kClipDistanceOut,  // GLSL 1.30
+  kPrimitiveIdIn,    // EXT_gpu_shader4
   kFsColorIn,
   kFsSecondaryIn,
   kBuiltinSlotCount
@@ -286,6 +293,7 @@ struct Executable {
   std::vector<AttribInfo> attribs;
   std::vector<VaryingSlot> varyings;
   int varying_floats = 0;
+  bool flat_varyings = false;  // some varying is flat
   // state uniforms used (by name, offset) for the context to fill at a draw
   std::vector<std::pair<std::string, int>> state_uniforms;
 };

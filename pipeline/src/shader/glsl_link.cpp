@@ -45,6 +45,8 @@ const BuiltinName kBuiltins[] = {
     {"gl_FragData", kFragDataOut},
     {"gl_FragDepth", kFragDepthOut},
     {"gl_PointCoord", kPointCoordIn},
+    {"gl_ClipDistance", kClipDistanceOut},
+    {"gl_PrimitiveID", kPrimitiveIdIn},
 };
 
 bool same_signature(const Function* a, const Function* b) {
@@ -162,6 +164,12 @@ bool Linker::link_stage(ShaderStage stage, const std::vector<std::shared_ptr<Uni
     auto it = globals.find(b.name);
     if (it != globals.end() && it->second->builtin) se->off[b.slot] = it->second->offset;
   }
+  auto named_and_used = [&](const char* name) {
+    auto it = globals.find(name);
+    return it != globals.end() && it->second->builtin && it->second->used;
+  };
+  se->writes_clip_distance = stage == ShaderStage::kVertex && named_and_used("gl_ClipDistance");
+  se->reads_primitive_id = stage == ShaderStage::kFragment && named_and_used("gl_PrimitiveID");
   if (stage == ShaderStage::kFragment) {
     auto fd = globals.find("gl_FragDepth");
     se->writes_depth = fd != globals.end() && fd->second->used;
@@ -255,19 +263,23 @@ bool Linker::match_varyings(Executable* exe) {
   int user = 0;
   for (Variable* v : fs->globals) {
     if (v->builtin || v->qual != Qualifier::kVarying || !v->used) continue;
-    VaryingSlot s{v->name, v->type.size(), -1, v->offset, slot};
+    VaryingSlot s{v->name, v->type.size(), -1, v->offset, slot, v->flat};
     if (vs) {
       for (Variable* w : vs->globals)
         if (w->name == v->name && w->qual == Qualifier::kVarying) {
           if (w->type != v->type)
             return error("varying `" + v->name + "' declared as type " + type_name(w->type) +
                          " in the vertex shader and " + type_name(v->type) + " in the fragment shader");
+          if (w->flat != v->flat)
+            return error("interpolation qualifier mismatch for varying " + v->name + " (flat in " +
+                         (w->flat ? "the vertex" : "the fragment") + " shader only)");
           s.vs_offset = w->offset;
         }
       if (s.vs_offset < 0) return error("fragment shader varying " + v->name + " not written by vertex shader");
     }
     slot += s.size;
     user += s.size;
+    exe->flat_varyings = exe->flat_varyings || s.flat;
     exe->varyings.push_back(s);
   }
   if (slot > kMaxVaryingFloats)

@@ -294,6 +294,7 @@ class Parser {
 
   Unit* u_;
   int version_;
+  bool decl_flat_ = false;  // the global declaration being parsed is `flat'
   std::vector<Token> toks_;
   size_t p_ = 0;
   std::vector<std::map<std::string, Symbol>> scopes_;
@@ -507,6 +508,7 @@ Variable* Parser::declare_var(const Token& at, const std::string& name, const Ty
   v->type = t;
   v->qual = q;
   v->builtin = builtin_;
+  v->flat = decl_flat_ && global;
   v->line = at.line;
   v->storage = q == Qualifier::kUniform ? Storage::kUniform : Storage::kMemory;
   v->read_only = q == Qualifier::kConst || q == Qualifier::kUniform || q == Qualifier::kAttribute ||
@@ -829,9 +831,10 @@ void Parser::parse_unit(bool builtin) {
       }
     }
     // GLSL 1.30 4.3.6: interpolation qualifiers
-    if (version_ >= 130 && (is("flat") || is("noperspective")))
-      fail(at, "`" + at.text + "' interpolation is not implemented by softgl (smooth varyings only)");
-    if (version_ >= 130) accept("smooth");
+    if (version_ >= 130 && is("noperspective"))
+      fail(at, "`noperspective' interpolation is not implemented by softgl (smooth and flat varyings only)");
+    const bool flat = version_ >= 130 && accept("flat");
+    if (version_ >= 130 && !flat) accept("smooth");
     accept("centroid");
     const bool vertex = u_->stage == ShaderStage::kVertex;
     Qualifier q = Qualifier::kNone;
@@ -860,7 +863,11 @@ void Parser::parse_unit(bool builtin) {
       parse_function(t, name, nat);
       continue;
     }
+    if (flat && q != Qualifier::kVarying)
+      fail(at, "`flat' applies to the outputs of a vertex shader and the inputs of a fragment shader");
+    decl_flat_ = flat;
     parse_declaration_rest(t, q, at, true, nullptr);
+    decl_flat_ = false;
   }
 }
 
@@ -1477,6 +1484,11 @@ CompiledShader compile_glsl(const std::string& source, ShaderStage stage) {
   try {
     std::string prelude =
         std::string(kPreludeCommon) + (stage == ShaderStage::kVertex ? kPreludeVertex : kPreludeFragment);
+    if (pp.version >= 130) {
+      prelude += "const int gl_MaxClipDistances = 6;\n";
+      if (stage == ShaderStage::kVertex) prelude += "float gl_ClipDistance[gl_MaxClipDistances];\n";
+    }
+    if (pp.gpu_shader4 && stage == ShaderStage::kFragment) prelude += "int gl_PrimitiveID;\n";
     std::vector<SourceLine> lines{{0, prelude}};
     for (char& c : lines[0].text)
       if (c == '\n') c = ' ';
@@ -1484,7 +1496,9 @@ CompiledShader compile_glsl(const std::string& source, ShaderStage stage) {
     parser.parse_unit(true);
     // gl_FragCoord, gl_FrontFacing, gl_PointCoord are inputs of the fragment stage
     for (Variable* v : unit->globals) {
-      if (v->name == "gl_FragCoord" || v->name == "gl_FrontFacing" || v->name == "gl_PointCoord") v->read_only = true;
+      if (v->name == "gl_FragCoord" || v->name == "gl_FrontFacing" || v->name == "gl_PointCoord" ||
+          v->name == "gl_PrimitiveID")
+        v->read_only = true;
       if (v->qual == Qualifier::kVarying && stage == ShaderStage::kFragment) v->read_only = true;
     }
     parser.lex(pp.lines);

@@ -456,6 +456,10 @@ void Preprocessor::directive(const std::string& text, int line, bool first_token
       if (beh == "require" || beh == "enable") error(line, "cannot " + beh + " `all' extensions");
       return;
     }
+    if (ext == "GL_EXT_gpu_shader4") {
+      out_.gpu_shader4 = beh != "disable";
+      return;
+    }
     if (beh == "require") error(line, "extension `" + ext + "' unsupported in " + stage_ + " shader");
     else if (beh != "disable") warning(line, "extension `" + ext + "' unsupported in " + stage_ + " shader");
     return;

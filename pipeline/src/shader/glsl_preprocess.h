@@ -16,6 +16,9 @@ struct SourceLine {
 struct Preprocessed {
   bool ok = true;
   int version = 110;
+  // `#extension GL_EXT_gpu_shader4' enabled: of it soft has gl_PrimitiveID only
+  // (its other features fail to compile as without the directive)
+  bool gpu_shader4 = false;
   std::vector<SourceLine> lines;
   std::string log;  // errors and warnings, "0:LINE(COL): error: ..." per line
 };

@@ -34,6 +34,7 @@ int type_size(GLenum t) {
 
 // Reads component k of element i; normalized integer types map to [0,1]/[-1,1].
 float fetch(const ArrayState& a, GLint i, int k, bool normalized) {
+  if (a.bgra && k != 1 && k != 3) k = 2 - k;  // B, G, R, A in memory
   int ts = type_size(a.type);
   GLsizei stride = a.stride ? a.stride : a.size * ts;
   const uint8_t* p = static_cast<const uint8_t*>(a.pointer) + static_cast<ptrdiff_t>(i) * stride + k * ts;
@@ -311,7 +312,8 @@ bool valid_index_type(GLenum t) { return t == GL_UNSIGNED_BYTE || t == GL_UNSIGN
 
 void set_pointer(Context* ctx, ArrayState* a, GLint size, GLenum type, GLsizei stride, const void* p) {
   if (stride < 0) SGL_ERROR(GL_INVALID_VALUE, );
-  a->size = size;
+  a->bgra = size == GL_BGRA;
+  a->size = a->bgra ? 4 : size;
   a->type = type;
   a->stride = stride;
   a->pointer = p;
@@ -393,15 +395,17 @@ void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* p) {
 void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
   if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
-  if (size != 3 && size != 4) SGL_ERROR(GL_INVALID_VALUE, );
+  if (size != 3 && size != 4 && size != GL_BGRA) SGL_ERROR(GL_INVALID_VALUE, );
   if (type_size(type) == 0) SGL_ERROR(GL_INVALID_ENUM, );
+  if (size == GL_BGRA && type != GL_UNSIGNED_BYTE) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_vertex_array_bgra
   set_pointer(ctx, &ctx->client.color, size, type, stride, p);
 }
 void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   SGL_GET_CTX();
   if (client_command_in_begin(ctx)) SGL_ERROR(GL_INVALID_OPERATION, );
-  if (size != 3) SGL_ERROR(GL_INVALID_VALUE, );
+  if (size != 3 && size != GL_BGRA) SGL_ERROR(GL_INVALID_VALUE, );
   if (type_size(type) == 0) SGL_ERROR(GL_INVALID_ENUM, );
+  if (size == GL_BGRA && type != GL_UNSIGNED_BYTE) SGL_ERROR(GL_INVALID_OPERATION, );  // ARB_vertex_array_bgra
   set_pointer(ctx, &ctx->client.secondary, size, type, stride, p);
 }
 void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* p) {

@@ -12,6 +12,7 @@ static float plane_distance(const Context* ctx, const Vertex& v, int plane) {
     case 4: return c[3] + c[2];
     case 5: return c[3] - c[2];
     default: {
+      if (ctx->program_flags.clip_distance) return v.clip_distance[plane - 6];  // GLSL 1.30 gl_ClipDistance
       const Vec4& p = ctx->transform.clip_plane[plane - 6];
       return p[0] * v.eye[0] + p[1] * v.eye[1] + p[2] * v.eye[2] + p[3] * v.eye[3];
     }
@@ -55,6 +56,8 @@ Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t, int units) {
   }
   for (int u = 0; u < units; ++u) r.texcoord[u] = lerp4(a.texcoord[u], b.texcoord[u], t);
   r.fogcoord = a.fogcoord + (b.fogcoord - a.fogcoord) * t;
+  for (int i = 0; i < kMaxClipPlanes; ++i)
+    r.clip_distance[i] = a.clip_distance[i] + (b.clip_distance[i] - a.clip_distance[i]) * t;
   return r;
 }
 

@@ -44,6 +44,25 @@ bool provoking_next(const Context* ctx) {
   }
 }
 
+int primitive_number(const Context* ctx) {
+  if (!ctx->in_begin) return 0;
+  const int n = ctx->prim_count;  // the vertices so far: the primitive's last is the latest
+  int id = 0;
+  switch (ctx->prim_mode) {
+    case GL_POINTS: id = n - 1; break;
+    case GL_LINES: id = n / 2 - 1; break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP: id = n - 2; break;
+    case GL_TRIANGLES: id = n / 3 - 1; break;
+    case GL_TRIANGLE_STRIP:
+    case GL_TRIANGLE_FAN: id = n - 3; break;
+    case GL_QUADS: id = n / 4 - 1; break;
+    case GL_QUAD_STRIP: id = (n - 4) / 2; break;
+    default: break;  // a polygon
+  }
+  return id < 0 ? 0 : id;
+}
+
 // Polygons, and quads wholly inside the clip volume, are drawn as a fan from
 // the first vertex of the (clipped) polygon; a quad that needs clipping is
 // split first (below). Both are Mesa's choices, so smooth-shaded, lit quads
@@ -158,7 +177,10 @@ void prim_vertex(Context* ctx, const Vertex& v) {
 
 void prim_end(Context* ctx) {
   std::vector<Vertex>& pv = ctx->prim_verts;
-  if (ctx->prim_mode == GL_LINE_LOOP && ctx->prim_count >= 2) draw_line(ctx, pv[1], pv[0], pv[0]);
+  if (ctx->prim_mode == GL_LINE_LOOP && ctx->prim_count >= 2) {
+    ++ctx->prim_count;  // the closing segment follows the strip's (primitive_number)
+    draw_line(ctx, pv[1], pv[0], pv[0]);
+  }
   if (ctx->prim_mode == GL_POLYGON && pv.size() >= 3) {
     std::vector<const Vertex*> p(pv.size());
     for (size_t i = 0; i < pv.size(); ++i) p[i] = &pv[i];
@@ -177,6 +199,22 @@ static void window_position(const Context* ctx, const Vertex& v, float* x, float
   *y = (v.clip[1] * *q + 1.0f) * (vp.h * 0.5f) + vp.y;
   double zn = double(v.clip[2]) / double(v.clip[3]);
   *z = zn * ((vp.far_ - vp.near_) * 0.5) + (vp.far_ + vp.near_) * 0.5;
+}
+
+// GLSL 1.30 flat varyings: the provoking vertex's values on each of the
+// primitive's window vertices (equal values interpolate to themselves
+// exactly, so the rasterizers need nothing more).
+static void flat_varyings(Context* ctx, const Vertex& provoking, RasterVertex* rv, int n) {
+  if (!ctx->program_flags.fragment) return;
+  const ProgramObject* p = active_program(ctx);
+  if (!p || !p->exe->flat_varyings) return;
+  for (const glsl::VaryingSlot& y : p->exe->varyings) {
+    if (!y.flat) continue;
+    for (int c = 0; c < y.size; ++c) {
+      const int k = y.slot + c;
+      for (int i = 0; i < n; ++i) rv[i].texcoord[k / 4][k % 4] = provoking.texcoord[k / 4][k % 4];
+    }
+  }
 }
 
 void vertex_window(const Context* ctx, Vertex* v) {
@@ -277,6 +315,7 @@ void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_
   int face = front ? 0 : 1;
   if (!front && ctx->lighting.enabled && ctx->lighting.two_side)
     for (int i = 0; i < m; ++i) to_window(ctx, *pw[i], 1, units, &rv[i]);
+  flat_varyings(ctx, provoking, rv, m);
   RasterVertex flat_v;
   const bool flat = ctx->lighting.shade_model == GL_FLAT;
   if (flat) {
@@ -333,6 +372,8 @@ void draw_line(Context* ctx, const Vertex& a0, const Vertex& b0, const Vertex& p
     to_window(ctx, b0, 0, units, &rb);
   }
   if (!window_ok(ra) || !window_ok(rb)) return;
+  flat_varyings(ctx, provoking, &ra, 1);
+  flat_varyings(ctx, provoking, &rb, 1);
   RasterVertex flat_v;
   const bool flat = ctx->lighting.shade_model == GL_FLAT;
   if (flat) {

@@ -12,6 +12,10 @@ void prim_end(Context* ctx);
 // Whether the next vertex of the primitive in assembly is the provoking
 // vertex of some point, line or polygon (see primitive.cpp's table).
 bool provoking_next(const Context* ctx);
+// The number of the primitive being drawn since its glBegin (or the draw
+// command's), from 0, as gl_PrimitiveID counts them (EXT_gpu_shader4); 0
+// outside glBegin/glEnd.
+int primitive_number(const Context* ctx);
 
 // A vertex's outcode and, when inside the clip volume, its window position
 // (the clip planes and the viewport cannot change inside glBegin/glEnd).

@@ -10,6 +10,7 @@ gltape_fidelity_test(map-buffer-range SOFT_DEFECT "14 of 4096 pixels of its text
 gltape_fidelity_test(arrays-clipped)
 gltape_fidelity_test(depth-stencil SOFT_DEFECT "after a depth- and stencil-tested triangle 32 of 1024 GL_DEPTH_STENCIL groups differ by 1 from llvmpipe's (rasterization, issue 23)")
 gltape_fidelity_test(glsl-quad)
+gltape_fidelity_test(glsl-130)
 # 19 glReadPixels and 20 glGetTexImage
 gltape_fidelity_test(texture-rounding READBACKS 39)
 gltape_fidelity_test(unpack-skip-images-2d)
