@@ -51,7 +51,7 @@ add_executable(softgl_tests
   pixel_scenes_test.cpp
   shader_program_test.cpp
   glsl_varyings_test.cpp
-  glsl_texture_functions_test.cpp
+  glsl_130_test.cpp
   pixel_watch_test.cpp
   stencil_two_side_test.cpp
   framebuffer_blit_test.cpp

@@ -132,6 +132,14 @@ enum class ExprOp : uint8_t {
   kDivAssign,
   kTernary,
   kComma,
+  // GLSL 1.30 5.9 integer operators (operands int scalars or vectors)
+  kMod,
+  kBitAnd,
+  kBitOr,
+  kBitXor,
+  kShl,
+  kShr,
+  kBitNot,
 };
 
 struct Expr {
@@ -149,7 +157,24 @@ struct Expr {
   bool constant = false;   // a constant expression (value holds it)
 };
 
-enum class StmtOp : uint8_t { kExpr, kDecl, kBlock, kIf, kFor, kWhile, kDoWhile, kReturn, kBreak, kContinue, kDiscard };
+// kSwitch (GLSL 1.30 6.2): expr the selector, list the body's statements
+// with its kCase labels among them (expr the label's constant, null for
+// default).
+enum class StmtOp : uint8_t {
+  kExpr,
+  kDecl,
+  kBlock,
+  kIf,
+  kFor,
+  kWhile,
+  kDoWhile,
+  kReturn,
+  kBreak,
+  kContinue,
+  kDiscard,
+  kSwitch,
+  kCase
+};
 
 struct Stmt {
   StmtOp op;

@@ -195,6 +195,22 @@ void Exec::arith(const Expr* e, const float* a, const float* b, float* out) {
   }
 }
 
+// GLSL 1.30's integer operators on ints held as floats (exact up to 2^24;
+// results beyond are rounded to a float: glsl.h's value model). % and the
+// shifts follow C on 32-bit ints; a zero divisor, a negative or too large
+// shift give 0 (undefined in GLSL).
+float integer_op(ExprOp op, float x, float y) {
+  const int32_t a = int32_t(x), b = int32_t(y);
+  switch (op) {
+    case ExprOp::kMod: return b == 0 || (a == INT32_MIN && b == -1) ? 0.0f : float(a % b);
+    case ExprOp::kBitAnd: return float(a & b);
+    case ExprOp::kBitOr: return float(a | b);
+    case ExprOp::kBitXor: return float(a ^ b);
+    case ExprOp::kShl: return b < 0 || b > 31 ? 0.0f : float(int32_t(uint32_t(a) << b));
+    default: return b < 0 || b > 31 ? 0.0f : float(a >> b);  // kShr: arithmetic, as C on Mesa's targets
+  }
+}
+
 float convert_component(Base to, float v) {
   switch (to) {
     case Base::kInt:
@@ -361,6 +377,25 @@ void Exec::eval(const Expr* e, float* out) {
       arith(e, a, b, out);
       return;
     }
+    case ExprOp::kMod:
+    case ExprOp::kBitAnd:
+    case ExprOp::kBitOr:
+    case ExprOp::kBitXor:
+    case ExprOp::kShl:
+    case ExprOp::kShr: {
+      float a[4], b[4];
+      eval(e->args[0], a);
+      eval(e->args[1], b);
+      const bool sa = e->args[0]->type.size() == 1, sb = e->args[1]->type.size() == 1;
+      for (int k = 0; k < n; ++k) out[k] = integer_op(e->op, a[sa ? 0 : k], b[sb ? 0 : k]);
+      return;
+    }
+    case ExprOp::kBitNot: {
+      float a[4];
+      eval(e->args[0], a);
+      for (int k = 0; k < n; ++k) out[k] = float(~int32_t(a[k]));
+      return;
+    }
     case ExprOp::kLess:
     case ExprOp::kGreater:
     case ExprOp::kLessEq:
@@ -505,6 +540,23 @@ Flow Exec::exec(const Stmt* s) {
         if (s->var) std::memcpy(inv_->memory + s->var->offset, tmp, sizeof(float) * size_t(s->expr->type.size()));
       }
       return inv_->discarded ? Flow::kDiscard : Flow::kReturn;
+    case StmtOp::kSwitch: {
+      float sel;
+      eval(s->expr, &sel);
+      if (inv_->discarded) return Flow::kDiscard;
+      size_t start = s->list.size();
+      for (size_t i = 0; i < s->list.size() && start == s->list.size(); ++i)
+        if (s->list[i]->op == StmtOp::kCase && s->list[i]->expr && s->list[i]->expr->value[0] == sel) start = i;
+      for (size_t i = 0; i < s->list.size() && start == s->list.size(); ++i)
+        if (s->list[i]->op == StmtOp::kCase && !s->list[i]->expr) start = i;  // default
+      for (size_t i = start; i < s->list.size(); ++i) {                       // falls through the labels
+        Flow f = exec(s->list[i]);
+        if (f == Flow::kBreak) return Flow::kNext;
+        if (f != Flow::kNext) return f;
+      }
+      return Flow::kNext;
+    }
+    case StmtOp::kCase: return Flow::kNext;
     case StmtOp::kBreak: return Flow::kBreak;
     case StmtOp::kContinue: return Flow::kContinue;
     case StmtOp::kDiscard: inv_->discarded = true; return Flow::kDiscard;

@@ -300,6 +300,7 @@ class Parser {
   std::vector<std::map<std::string, Symbol>> scopes_;
   Function* fn_ = nullptr;
   int loops_ = 0;
+  int switches_ = 0;  // enclosing switch statements (break leaves the innermost)
   bool builtin_ = false;
 };
 
@@ -779,8 +780,50 @@ Stmt* Parser::parse_statement() {
     scopes_.pop_back();
     return s;
   }
+  if (version_ >= 130 && accept("switch")) {  // GLSL 1.30 6.2
+    Stmt* s = mks(StmtOp::kSwitch, at.line);
+    expect("(");
+    const Token& sat = peek();
+    s->expr = expression();
+    if (s->expr->type != scalar_type(Base::kInt)) fail(sat, "switch-statement expression must be of type int");
+    expect(")");
+    expect("{");
+    scopes_.emplace_back();
+    ++switches_;
+    std::vector<float> labels;
+    bool has_default = false;
+    while (!accept("}")) {
+      const Token& lat = peek();
+      if (lat.kind == Tok::kEnd) fail(lat, "syntax error, unexpected end of file, expecting `}'");
+      if (accept("case")) {
+        Expr* v = expression();
+        if (!v->constant || v->type != scalar_type(Base::kInt))
+          fail(lat, "case label must be a constant integer expression");
+        for (float w : labels)
+          if (w == v->value[0]) fail(lat, "duplicate case value " + std::to_string(int(w)));
+        labels.push_back(v->value[0]);
+        expect(":");
+        Stmt* c = mks(StmtOp::kCase, lat.line);
+        c->expr = v;
+        s->list.push_back(c);
+        continue;
+      }
+      if (accept("default")) {
+        if (has_default) fail(lat, "multiple default labels in one switch");
+        has_default = true;
+        expect(":");
+        s->list.push_back(mks(StmtOp::kCase, lat.line));
+        continue;
+      }
+      if (s->list.empty()) fail(lat, "statement before the first case label of a switch");
+      s->list.push_back(parse_statement());
+    }
+    --switches_;
+    scopes_.pop_back();
+    return s;
+  }
   if (accept("break") || accept("continue")) {
-    if (loops_ == 0) fail(at, "`" + at.text + "' may only appear in a loop");
+    if (loops_ == 0 && !(at.text == "break" && switches_ > 0)) fail(at, "`" + at.text + "' may only appear in a loop");
     Stmt* s = mks(at.text == "break" ? StmtOp::kBreak : StmtOp::kContinue, at.line);
     expect(";");
     return s;
@@ -911,6 +954,22 @@ Expr* Parser::assignment() {
                                                         {"-=", ExprOp::kSubAssign},
                                                         {"*=", ExprOp::kMulAssign},
                                                         {"/=", ExprOp::kDivAssign}};
+  // GLSL 1.30's integer compound assignments: l = l OP r
+  static const char* const kIntOps[] = {"%=", "&=", "|=", "^=", "<<=", ">>="};
+  for (const char* s : kIntOps) {
+    if (!is(s)) continue;
+    const Token& at = peek();
+    if (version_ < 130) fail(at, std::string("operator `") + s + "' is reserved in GLSL 1.10/1.20");
+    ++p_;
+    check_lvalue(l, at, "assignment");
+    Expr* r = assignment();
+    Expr* b = make_binary(std::string(s, std::strlen(s) - 1), l, r, at);
+    if (b->type != l->type)
+      fail(at, "type mismatch: " + type_name(b->type) + " result assigned to " + type_name(l->type));
+    Expr* e = mk(ExprOp::kAssign, l->type, at.line);
+    e->args = {l, b};
+    return e;
+  }
   for (const auto& [s, op] : kOps) {
     if (!is(s)) continue;
     const Token& at = peek();
@@ -978,8 +1037,27 @@ Expr* Parser::make_binary(const std::string& op, Expr* l, Expr* r, const Token& 
     e->args = {l, r};
     return fold(e);
   }
-  if (op == "%" || op == "&" || op == "|" || op == "^" || op == "<<" || op == ">>")
-    fail(at, "operator `" + op + "' is reserved in GLSL 1.10/1.20");
+  if (op == "%" || op == "&" || op == "|" || op == "^" || op == "<<" || op == ">>") {
+    if (version_ < 130) fail(at, "operator `" + op + "' is reserved in GLSL 1.10/1.20");
+    // GLSL 1.30 5.9: int operands, scalar with vector or vectors of one size
+    const Type& a = l->type;
+    const Type& b = r->type;
+    const bool ints =
+        a.base == Base::kInt && b.base == Base::kInt && !a.array && !b.array && a.cols == 1 && b.cols == 1;
+    if (!ints) fail(at, "operands of `" + op + "' must be integer scalars or vectors");
+    const bool shift = op == "<<" || op == ">>";
+    if (!a.is_scalar() && !b.is_scalar() && a.rows != b.rows) fail(at, "vector size mismatch for `" + op + "'");
+    if (shift && a.is_scalar() && !b.is_scalar()) fail(at, "a scalar cannot be shifted by a vector");
+    Expr* e = mk(op == "%"    ? ExprOp::kMod
+                 : op == "&"  ? ExprOp::kBitAnd
+                 : op == "|"  ? ExprOp::kBitOr
+                 : op == "^"  ? ExprOp::kBitXor
+                 : op == "<<" ? ExprOp::kShl
+                              : ExprOp::kShr,
+                 a.is_scalar() ? b : a, at.line);
+    e->args = {l, r};
+    return fold(e);
+  }
   if (!l->type.is_numeric() || !r->type.is_numeric()) fail(at, "operands to arithmetic operators must be numeric");
   if (l->type.base != r->type.base) {
     if (version_ < 120) fail(at, "type mismatch: " + type_name(l->type) + " " + op + " " + type_name(r->type));
@@ -1066,7 +1144,15 @@ Expr* Parser::unary() {
     n->args = {e};
     return fold(n);
   }
-  if (accept("~")) fail(at, "operator `~' is reserved in GLSL 1.10/1.20");
+  if (accept("~")) {
+    if (version_ < 130) fail(at, "operator `~' is reserved in GLSL 1.10/1.20");
+    Expr* e = unary();
+    if (e->type.base != Base::kInt || e->type.array || e->type.cols != 1)
+      fail(at, "operand of `~' must be an integer scalar or vector");
+    Expr* n = mk(ExprOp::kBitNot, e->type, at.line);
+    n->args = {e};
+    return fold(n);
+  }
   if (is("++") || is("--")) {
     bool inc = at.text == "++";
     ++p_;

@@ -59,11 +59,12 @@ static void draw(void) {
   /* 4x4 texels, green = 64 * x + 16 * y */
   static GLubyte texels[4 * 4 * 4];
   /* four triangles over the viewport; each one's last vertex provokes */
-  static const GLfloat pos[24] = {0, 0, 32, 0, 0, 32, 32, 0, 64, 0, 64, 32, 0, 32, 32, 64, 0, 64, 32, 32, 64, 32, 64, 64};
+  static const GLfloat pos[24] = {0, 0,  32, 0,  0, 32, 32, 0,  64, 0,  64, 32,
+                                  0, 32, 32, 64, 0, 64, 32, 32, 64, 32, 64, 64};
   /* B, G, R, A bytes: the red the flat varying shows is the third byte */
-  static const GLubyte bgra[48] = {0,  0,   10, 255, 0, 0,  20, 255, 0,  0,  255, 255, 0,  0,  30, 255,
-                                   0,  0,   40, 255, 0, 0,  200, 255, 0, 0,  50,  255, 0,  0,  60, 255,
-                                   0,  0,   150, 255, 0, 0, 70,  255, 0, 0,  80,  255, 0,  0,  100, 255};
+  static const GLubyte bgra[48] = {0, 0, 10,  255, 0, 0, 20,  255, 0, 0, 255, 255, 0, 0, 30,  255,
+                                   0, 0, 40,  255, 0, 0, 200, 255, 0, 0, 50,  255, 0, 0, 60,  255,
+                                   0, 0, 150, 255, 0, 0, 70,  255, 0, 0, 80,  255, 0, 0, 100, 255};
   static const GLfloat quad[8] = {8, 8, 56, 8, 56, 56, 8, 56};
   static const GLubyte quad_bgra[16] = {255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255};
   GLuint vs, fs, prog, tex;

@@ -1,7 +1,8 @@
-// GLSL 1.30's texture functions (GLSL 1.30 8.7): texture, textureProj,
-// textureLod, textureOffset and their combinations, textureGrad,
-// texelFetch and textureSize, drawn over every wrap mode and filter and
-// compared with Mesa; the compile errors of the offsets.
+// GLSL 1.30 as soft implements it: the texture functions (8.7: texture,
+// textureProj, textureLod, textureOffset and their combinations,
+// textureGrad, texelFetch and textureSize) drawn over every wrap mode and
+// filter, in/out declarations and a fragment output, the integer operators
+// (5.9) and switch (6.2), compared with Mesa; the compile errors.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -277,6 +278,97 @@ TEST(GlslTextureFunctions, FragmentOutputsAndInOutVaryingsMatchMesa) {
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
   Image theirs = render(*mesa, 64, 64, outputs_scene);
   EXPECT_EQ(compare_color(ours, theirs).raw_mismatches, 0);
+}
+
+// Every integer operator and compound assignment, and switch with
+// fall-through, default, break and a nested loop, per pixel.
+void integer_scene(const GLApi& gl, int w, int h) {
+  pixel_projection(gl, w, h);
+  gl.glClearColor(0.5f, 0.5f, 0.5f, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  const GLuint prog = link_fragment_program(gl, R"(#version 130
+out vec4 colour;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  int a = p.x * 7 + p.y * 3;
+  int m = a % 11;
+  int bits = (a & 0x5A) | (p.y << 2) ^ (a >> 3);
+  int n = ~p.x & 15;
+  ivec2 v = ivec2(a, a + 5) % ivec2(4, 6);
+  int acc = 0;
+  switch (p.y % 5) {
+    case 0: acc = 10;
+    case 1: acc += 20; break;
+    case 3:
+      for (int i = 0; i < 4; ++i) {
+        if (i == 2) continue;
+        acc += i;
+      }
+      break;
+    default: acc = 200;
+  }
+  int c = a;
+  c %= 13; c <<= 2; c |= 1; c &= 0x3F; c ^= 2; c >>= 1;
+  colour = vec4(float(m) / 10.0, float(bits & 255) / 255.0, float(n + v.x + v.y + c) / 64.0, float(acc) / 255.0);
+}
+)");
+  gl.glUseProgram(prog);
+  gl.glBegin(GL_QUADS);
+  gl.glVertex2f(0, 0);
+  gl.glVertex2f(float(w), 0);
+  gl.glVertex2f(float(w), float(h));
+  gl.glVertex2f(0, float(h));
+  gl.glEnd();
+  gl.glUseProgram(0);
+  gl.glDeleteProgram(prog);
+}
+
+TEST(GlslIntegerOperators, OperatorsAndSwitchMatchMesa) {
+  Image ours = render(soft_backend(), 32, 32, integer_scene);
+  // pixel (3, 1): a = 24, m = 2, acc = 20 (case 1)
+  EXPECT_EQ(pixel(ours, 3, 1)[0], 51);
+  EXPECT_EQ(pixel(ours, 3, 1)[3], 20);
+  EXPECT_EQ(pixel(ours, 3, 3)[3], 4);    // case 3: 0 + 1 + 3
+  EXPECT_EQ(pixel(ours, 3, 2)[3], 200);  // default
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  Image theirs = render(*mesa, 32, 32, integer_scene);
+  const CompareResult r = compare_color(ours, theirs);
+  EXPECT_EQ(r.raw_mismatches, 0);
+  for (auto [x, y] : r.failures)
+    ADD_FAILURE() << "(" << x << "," << y << ") soft " << int(pixel(ours, x, y)[0]) << "," << int(pixel(ours, x, y)[1])
+                  << "," << int(pixel(ours, x, y)[2]) << "," << int(pixel(ours, x, y)[3]) << " mesa "
+                  << int(pixel(theirs, x, y)[0]) << "," << int(pixel(theirs, x, y)[1]) << ","
+                  << int(pixel(theirs, x, y)[2]) << "," << int(pixel(theirs, x, y)[3]);
+}
+
+TEST(GlslIntegerOperators, CompileErrors) {
+  for (Backend* b : {&soft_backend(), mesa_backend()}) {
+    if (!b) continue;
+    render(*b, 8, 8, [&](const GLApi& gl, int, int) {
+      std::string log;
+      EXPECT_FALSE(compiles(gl, "#version 120\nvoid main() { int a = 5 % 3; gl_FragColor = vec4(float(a)); }", &log))
+          << b->name;
+      EXPECT_FALSE(compiles(gl, "#version 130\nvoid main() { float a = 5.0 % 3.0; gl_FragColor = vec4(a); }", &log))
+          << b->name;
+      EXPECT_FALSE(compiles(gl,
+                            "#version 130\nuniform int k;\nvoid main() { switch (k) { case k: break; } "
+                            "gl_FragColor = vec4(1.0); }",
+                            &log))
+          << b->name;
+      EXPECT_FALSE(compiles(gl,
+                            "#version 130\nuniform int k;\nvoid main() { switch (k) { case 1: break; case 1: break; } "
+                            "gl_FragColor = vec4(1.0); }",
+                            &log))
+          << b->name;
+      EXPECT_TRUE(compiles(gl,
+                           "#version 130\nuniform int k;\nvoid main() { vec4 c = vec4(0.0); switch (k) { case 1: "
+                           "c.r = 1.0; break; default: c.g = 1.0; } gl_FragColor = c; }",
+                           &log))
+          << b->name << ": " << log;
+    });
+  }
 }
 
 }  // namespace
