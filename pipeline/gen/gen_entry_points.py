@@ -33,6 +33,7 @@ NOT_IMPLEMENTED = {
 # Functions of those features softgl implements all the same.
 IMPLEMENTED_ANYWAY = {
     'glStencilFuncSeparate', 'glStencilOpSeparate', 'glStencilMaskSeparate',  # GL 2.0 two-sided stencil
+    'glBlendEquationSeparate',  # GL 2.0 / EXT_blend_equation_separate
     'glDrawBuffers',  # one draw buffer (GL_MAX_DRAW_BUFFERS 1)
     'glGetStringi',  # GL 3.0's enumeration of the extension list (main/get.cpp)
 }

@@ -52,6 +52,7 @@ add_executable(softgl_tests
   shader_program_test.cpp
   glsl_varyings_test.cpp
   glsl_130_test.cpp
+  mesa_limits_test.cpp
   pixel_watch_test.cpp
   stencil_two_side_test.cpp
   framebuffer_blit_test.cpp

@@ -90,7 +90,7 @@ TEST_F(Errors, ReferencePageCases) {
       {"ClipPlane bad plane", GL_INVALID_ENUM,
        [] {
          GLdouble p[4] = {0};
-         glClipPlane(GL_CLIP_PLANE0 + 6, p);
+         glClipPlane(GL_CLIP_PLANE0 + 8, p);  // GL_MAX_CLIP_PLANES is 8
        }},
       {"Clear bad bit", GL_INVALID_VALUE, [] { glClear(0x80000000u); }},
       {"ReadPixels negative width", GL_INVALID_VALUE,

@@ -60,7 +60,7 @@ TEST_F(State, InitialValues) {
       {GL_STENCIL_BITS, 8},
       {GL_ACCUM_RED_BITS, 16},
       {GL_MAX_LIGHTS, 8},
-      {GL_MAX_CLIP_PLANES, 6},
+      {GL_MAX_CLIP_PLANES, 8},
       {GL_MAX_MODELVIEW_STACK_DEPTH, 32},
       {GL_MAX_PROJECTION_STACK_DEPTH, 4},
       {GL_MAX_TEXTURE_STACK_DEPTH, 4},

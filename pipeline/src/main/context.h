@@ -20,7 +20,7 @@
 namespace sgl {
 
 constexpr int kMaxLights = 8;
-constexpr int kMaxClipPlanes = 6;
+constexpr int kMaxClipPlanes = 8;  // as Mesa's GL_MAX_CLIP_PLANES
 // Fixed-function texture units (environments, enables) and texture coordinate
 // sets: GL_MAX_TEXTURE_UNITS and GL_MAX_TEXTURE_COORDS, as Mesa's; fragments
 // carry texcoords for all of them.

@@ -444,6 +444,14 @@ void glBlendEquation(GLenum mode) {
   if (!valid_blend_eq(mode)) SGL_ERROR(GL_INVALID_ENUM, );
   ctx->color.blend_eq_rgb = ctx->color.blend_eq_a = mode;
 }
+// GL 2.0 / EXT_blend_equation_separate
+void glBlendEquationSeparate(GLenum rgb, GLenum alpha) {
+  SGL_DLIST(glBlendEquationSeparate(rgb, alpha));
+  SGL_OUTSIDE_BEGIN();
+  if (!valid_blend_eq(rgb) || !valid_blend_eq(alpha)) SGL_ERROR(GL_INVALID_ENUM, );
+  ctx->color.blend_eq_rgb = rgb;
+  ctx->color.blend_eq_a = alpha;
+}
 void glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   SGL_DLIST(glBlendColor(r, g, b, a));
   SGL_OUTSIDE_BEGIN();

@@ -259,7 +259,7 @@ constexpr int kMaxVaryingFloats = 32;
 constexpr int kMaxVertexAttribs = 16;
 constexpr int kMaxUniformComponents = 1024;
 constexpr int kMaxTextureCoords = 8;  // gl_MaxTextureCoords (the context's units)
-constexpr int kMaxClipDistances = 6;  // gl_MaxClipDistances (the context's user clip planes)
+constexpr int kMaxClipDistances = 8;  // gl_MaxClipDistances (the context's user clip planes)
 
 struct StageExecutable {
   ShaderStage stage;

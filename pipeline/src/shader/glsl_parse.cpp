@@ -1454,7 +1454,7 @@ Expr* Parser::primary() {
 // The built-in declarations of GLSL 1.20 chapter 7, parsed before the shader.
 const char kPreludeCommon[] = R"(
 const int gl_MaxLights = 8;
-const int gl_MaxClipPlanes = 6;
+const int gl_MaxClipPlanes = 8;
 const int gl_MaxTextureUnits = 8;
 const int gl_MaxTextureCoords = 8;
 const int gl_MaxVertexAttribs = 16;
@@ -1571,7 +1571,7 @@ CompiledShader compile_glsl(const std::string& source, ShaderStage stage) {
     std::string prelude =
         std::string(kPreludeCommon) + (stage == ShaderStage::kVertex ? kPreludeVertex : kPreludeFragment);
     if (pp.version >= 130) {
-      prelude += "const int gl_MaxClipDistances = 6;\n";
+      prelude += "const int gl_MaxClipDistances = 8;\n";
       if (stage == ShaderStage::kVertex) prelude += "float gl_ClipDistance[gl_MaxClipDistances];\n";
     }
     if (pp.gpu_shader4 && stage == ShaderStage::kFragment) prelude += "int gl_PrimitiveID;\n";

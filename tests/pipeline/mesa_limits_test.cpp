@@ -1,0 +1,132 @@
+// What traces recorded on Mesa take for granted in fixed-function state:
+// 8 user clip planes (GL_MAX_CLIP_PLANES, piglit's user-clip-all-planes)
+// and GL 2.0's glBlendEquationSeparate (EXT_blend_equation_separate,
+// piglit's blend-func), drawn and queried against Mesa.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "backend.h"
+#include "image_compare.h"
+
+namespace {
+
+constexpr int kW = 64, kH = 64;
+
+// A disc of triangles cut by 8 planes through the centre's neighbourhood:
+// an octagon remains.
+void clip_planes_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
+  pixel_projection(gl, w, h);
+  gl.glClearColor(0.1f, 0.1f, 0.1f, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  GLint max = 0;
+  gl.glGetIntegerv(GL_MAX_CLIP_PLANES, &max);
+  answers->push_back(max);
+  for (int i = 0; i < 8; ++i) {
+    const double a = 3.14159265358979 * 2.0 * i / 8.0 + 0.2;
+    const double nx = -std::cos(a), ny = -std::sin(a);
+    // keep n . (p - c) >= -r with c the centre, r 20 pixels
+    const GLdouble eq[4] = {nx, ny, 0.0, -(nx * 32.0 + ny * 32.0) + 20.0};
+    gl.glClipPlane(GL_CLIP_PLANE0 + GLenum(i), eq);
+    gl.glEnable(GL_CLIP_PLANE0 + GLenum(i));
+  }
+  answers->push_back(gl.glIsEnabled(GL_CLIP_PLANE0 + 7));
+  GLdouble back[4] = {0, 0, 0, 0};
+  gl.glGetClipPlane(GL_CLIP_PLANE0 + 7, back);
+  answers->push_back(GLint(back[3] * 1000.0));
+  gl.glClipPlane(GL_CLIP_PLANE0 + 8, back);  // past the last
+  answers->push_back(GLint(gl.glGetError()));
+  gl.glBegin(GL_TRIANGLE_FAN);
+  gl.glColor3f(1, 1, 1);
+  gl.glVertex2f(32, 32);
+  for (int i = 0; i <= 16; ++i) {
+    const double a = 3.14159265358979 * 2.0 * i / 16.0;
+    gl.glColor3f(float(i) / 16.0f, 0.5f, 1.0f - float(i) / 16.0f);
+    gl.glVertex2f(float(32.0 + 30.0 * std::cos(a)), float(32.0 + 30.0 * std::sin(a)));
+  }
+  gl.glEnd();
+  for (int i = 0; i < 8; ++i) gl.glDisable(GL_CLIP_PLANE0 + GLenum(i));
+}
+
+// Separate RGB and alpha equations over a gradient, alpha written out.
+void blend_equation_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
+  pixel_projection(gl, w, h);
+  gl.glClearColor(0.6f, 0.4f, 0.2f, 0.5f);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  gl.glEnable(GL_BLEND);
+  gl.glBlendFunc(GL_ONE, GL_ONE);
+  const GLenum eqs[4][2] = {{GL_FUNC_ADD, GL_FUNC_SUBTRACT},
+                            {GL_FUNC_REVERSE_SUBTRACT, GL_MAX},
+                            {GL_MIN, GL_FUNC_ADD},
+                            {GL_MAX, GL_FUNC_REVERSE_SUBTRACT}};
+  for (int i = 0; i < 4; ++i) {
+    gl.glBlendEquationSeparate(eqs[i][0], eqs[i][1]);
+    GLint rgb = 0, alpha = 0;
+    gl.glGetIntegerv(GL_BLEND_EQUATION_RGB, &rgb);
+    gl.glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &alpha);
+    answers->push_back(rgb);
+    answers->push_back(alpha);
+    gl.glBegin(GL_QUADS);
+    gl.glColor4f(0.1f, 0.3f, 0.5f, 0.25f);
+    gl.glVertex2f(float(16 * i), 0);
+    gl.glVertex2f(float(16 * i + 16), 0);
+    gl.glColor4f(0.9f, 0.7f, 0.1f, 0.75f);
+    gl.glVertex2f(float(16 * i + 16), float(h));
+    gl.glVertex2f(float(16 * i), float(h));
+    gl.glEnd();
+  }
+  gl.glBlendEquationSeparate(GL_FUNC_ADD, GL_ONE);  // not an equation
+  answers->push_back(GLint(gl.glGetError()));
+  gl.glBegin(GL_POINTS);
+  gl.glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);  // inside glBegin
+  gl.glEnd();
+  answers->push_back(GLint(gl.glGetError()));
+  // in a display list
+  const GLuint list = gl.glGenLists(1);
+  gl.glNewList(list, GL_COMPILE);
+  gl.glBlendEquationSeparate(GL_MIN, GL_MAX);
+  gl.glEndList();
+  gl.glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+  gl.glCallList(list);
+  GLint rgb = 0;
+  gl.glGetIntegerv(GL_BLEND_EQUATION_RGB, &rgb);
+  answers->push_back(rgb);
+  gl.glDeleteLists(list, 1);
+  gl.glDisable(GL_BLEND);
+}
+
+void expect_like_mesa(AnswerSceneFn scene, bool alpha) {
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, scene);
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, scene);
+  EXPECT_EQ(differences(ours.answers, theirs.answers), "");
+  int differ = 0;
+  for (size_t i = 0; i < ours.img.rgba.size(); ++i)
+    if ((alpha || i % 4 != 3) && std::abs(int(ours.img.rgba[i]) - int(theirs.img.rgba[i])) > 1) ++differ;
+  EXPECT_EQ(differ, 0);
+}
+
+TEST(MesaLimits, EightUserClipPlanesMatchMesa) {
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, clip_planes_scene);
+  ASSERT_GE(ours.answers.size(), 1u);
+  EXPECT_EQ(ours.answers[0], 8);
+  // inside the octagon drawn; inside the disc but beyond the planes (radius 27) clear
+  EXPECT_NE(rgb(pixel(ours.img, 32, 32)), (std::vector<int>{26, 26, 26}));
+  for (auto [x, y] : {std::pair{59, 32}, {32, 59}, {5, 32}, {32, 5}})
+    EXPECT_EQ(rgb(pixel(ours.img, x, y)), (std::vector<int>{26, 26, 26})) << x << "," << y;
+  expect_like_mesa(clip_planes_scene, false);
+}
+
+TEST(MesaLimits, BlendEquationSeparateMatchesMesa) {
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, blend_equation_scene);
+  ASSERT_GE(ours.answers.size(), 2u);
+  EXPECT_EQ(ours.answers[0], GL_FUNC_ADD);
+  EXPECT_EQ(ours.answers[1], GL_FUNC_SUBTRACT);
+  expect_like_mesa(blend_equation_scene, true);
+}
+
+}  // namespace
