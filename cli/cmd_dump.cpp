@@ -20,7 +20,8 @@ int cmd_dump(int argc, char** argv) {
   app.add_flag("--events", events, "also print frame ends, contexts, make-current and other non-call records");
   app.add_flag("--data", data,
                "instead of call lines, write the bytes of the selected calls' data and string arguments "
-               "(shader sources, texels, arrays) to standard output, one after another");
+               "(shader sources, texels, arrays) to standard output, one after another; with --events also the "
+               "client-array records' bytes");
   if (int rc = parse_or_exit(app, argc, argv); rc >= 0) return rc;
   Range calls, frames;
   std::string err;
@@ -54,7 +55,10 @@ int cmd_dump(int argc, char** argv) {
         std::fwrite(line.data(), 1, line.size(), stdout);
       }
     } else {
-      if (events && !data && in_frames && (calls.all() || calls.contains(reader.calls_read()))) {
+      const bool event_in_range = in_frames && (calls.all() || calls.contains(reader.calls_read()));
+      if (events && data && event_in_range && rec.type == trace::RecordType::ClientArray && rec.data.data)
+        std::fwrite(rec.data.data, 1, rec.data.size, stdout);
+      if (events && !data && event_in_range) {
         line = trace::format_event(rec);
         line += '\n';
         std::fwrite(line.data(), 1, line.size(), stdout);

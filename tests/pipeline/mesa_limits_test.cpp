@@ -1,7 +1,8 @@
-// What traces recorded on Mesa take for granted in fixed-function state:
-// 8 user clip planes (GL_MAX_CLIP_PLANES, piglit's user-clip-all-planes)
-// and GL 2.0's glBlendEquationSeparate (EXT_blend_equation_separate,
-// piglit's blend-func), drawn and queried against Mesa.
+// What traces recorded on Mesa take for granted: 8 user clip planes
+// (GL_MAX_CLIP_PLANES, piglit's user-clip-all-planes), GL 2.0's
+// glBlendEquationSeparate (EXT_blend_equation_separate, piglit's
+// blend-func), no error for draws that read past a buffer object
+// (piglit's ppgtt_memory_alignment); drawn and queried against Mesa.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,6 +128,46 @@ TEST(MesaLimits, BlendEquationSeparateMatchesMesa) {
   EXPECT_EQ(ours.answers[0], GL_FUNC_ADD);
   EXPECT_EQ(ours.answers[1], GL_FUNC_SUBTRACT);
   expect_like_mesa(blend_equation_scene, true);
+}
+
+// Arrays and indices past the end of their buffer objects: no error (the
+// reads are undefined; Mesa's robust access raises none).
+void past_the_buffer_scene(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
+  pixel_projection(gl, w, h);
+  GLuint bufs[2];
+  gl.glGenBuffers(2, bufs);
+  gl.glBindBuffer(GL_ARRAY_BUFFER, bufs[0]);
+  gl.glBufferData(GL_ARRAY_BUFFER, 0, nullptr, GL_STATIC_DRAW);
+  gl.glVertexAttribPointer(0, 3, GL_UNSIGNED_BYTE, GL_FALSE, 0, nullptr);
+  gl.glEnableVertexAttribArray(0);
+  gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+  answers->push_back(GLint(gl.glGetError()));
+  gl.glDisableVertexAttribArray(0);
+  const float v[6] = {1, 1, 20, 1, 1, 20};
+  gl.glBufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STATIC_DRAW);
+  gl.glVertexPointer(2, GL_FLOAT, 0, nullptr);
+  gl.glEnableClientState(GL_VERTEX_ARRAY);
+  gl.glDrawArrays(GL_TRIANGLES, 0, 6);  // three vertices past the end
+  answers->push_back(GLint(gl.glGetError()));
+  const GLushort idx[2] = {0, 1};
+  gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, bufs[1]);
+  gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof idx, idx, GL_STATIC_DRAW);
+  gl.glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, nullptr);  // an index past the end
+  answers->push_back(GLint(gl.glGetError()));
+  gl.glDisableClientState(GL_VERTEX_ARRAY);
+  gl.glBindBuffer(GL_ARRAY_BUFFER, 0);
+  gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  gl.glDeleteBuffers(2, bufs);
+}
+
+TEST(MesaLimits, DrawsPastTheEndOfABufferRaiseNoErrorAsMesa) {
+  SceneRun ours = render_with_answers(soft_backend(), kW, kH, past_the_buffer_scene);
+  EXPECT_EQ(ours.answers, (std::vector<GLint>{GL_NO_ERROR, GL_NO_ERROR, GL_NO_ERROR}));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  SceneRun theirs = render_with_answers(*mesa, kW, kH, past_the_buffer_scene);
+  EXPECT_EQ(differences(ours.answers, theirs.answers), "");
 }
 
 }  // namespace

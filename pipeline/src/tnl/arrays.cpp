@@ -138,10 +138,36 @@ bool generic_readable(Context* ctx, GLint i) {
   return true;
 }
 
+// Whether some enabled array in client memory (no buffer object) cannot be
+// read at element i.
+bool client_array_unreadable(Context* ctx, GLint i) {
+  const ClientState& c = ctx->client;
+  auto bad = [&](const ArrayState& a, int comps) { return a.enabled && !a.buffer && !readable(ctx, a, i, comps); };
+  for (int u = 0; u < c.texcoord_arrays; ++u)
+    if (bad(c.texcoord[u], c.texcoord[u].size)) return true;
+  if (bad(c.secondary, 3) || bad(c.fogcoord, 1) || bad(c.color, c.color.size) || bad(c.index, 1) || bad(c.normal, 3) ||
+      bad(c.vertex, c.vertex.size))
+    return true;
+  if (c.edgeflag.enabled && !c.edgeflag.buffer) {
+    ArrayState e = c.edgeflag;
+    e.type = GL_UNSIGNED_BYTE;
+    e.size = 1;
+    if (!readable(ctx, e, i, 1)) return true;
+  }
+  if (ctx->shaders)
+    for (const GenericAttrib& g : ctx->shaders->attrib)
+      if (bad(g.array, g.array.size)) return true;
+  return false;
+}
+
+// An element not readable is skipped. Past the end of a buffer object that
+// raises no error: GL 2.1 leaves such reads undefined and Mesa, with robust
+// buffer access, raises none; client memory outside the regions the replay
+// declared raises GL_INVALID_OPERATION (the trace lacks those bytes).
 bool element_attributes(Context* ctx, GLint i) {
   ClientState& c = ctx->client;
   if (!element_readable(ctx, i) || !generic_readable(ctx, i)) {
-    set_error(ctx, GL_INVALID_OPERATION);
+    if (client_array_unreadable(ctx, i)) set_error(ctx, GL_INVALID_OPERATION);
     return false;
   }
   if (c.edgeflag.enabled) {
@@ -294,10 +320,8 @@ void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const 
     const BufferObject* b = find_buffer(ctx, ctx->buffer_objects.element_array_buffer);
     const uint64_t off = reinterpret_cast<uintptr_t>(indices);
     const uint64_t isz = type == GL_UNSIGNED_BYTE ? 1 : (type == GL_UNSIGNED_SHORT ? 2 : 4);
-    if (!b || off > b->data.size() || uint64_t(count) * isz > b->data.size() - off) {
-      set_error(ctx, GL_INVALID_OPERATION);
-      return;
-    }
+    // indices past the buffer's end: the draw is skipped, no error (as Mesa)
+    if (!b || off > b->data.size() || uint64_t(count) * isz > b->data.size() - off) return;
   }
   indices = element_address(ctx, indices);  // GL_ELEMENT_ARRAY_BUFFER offset
   if (!indices) return;
