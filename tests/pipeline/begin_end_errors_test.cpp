@@ -112,4 +112,55 @@ TEST(BeginEndErrors, ClientStateListedPixelCommandsAndErrorOrderMatchMesa) {
   }
 }
 
+// A glDrawArrays or glDrawElements compiled into a list and the list run
+// inside glBegin/glEnd: GL_INVALID_OPERATION, nothing drawn, the vertices
+// beside it in the list still part of the open primitive (piglit's
+// dlist-beginend).
+void listed_draw_in_begin(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
+  pixel_projection(gl, w, h);
+  gl.glClearColor(0, 0, 0, 1);
+  const float v[8] = {0, 0, float(w), 0, float(w), float(h), 0, float(h)};
+  const GLubyte idx[4] = {0, 1, 2, 3};
+  gl.glVertexPointer(2, GL_FLOAT, 0, v);
+  gl.glEnableClientState(GL_VERTEX_ARRAY);
+  for (int elements = 0; elements < 2; ++elements) {
+    gl.glClear(GL_COLOR_BUFFER_BIT);
+    const GLuint list = gl.glGenLists(1);
+    gl.glNewList(list, GL_COMPILE);
+    gl.glColor3f(0, 1, 0);
+    for (int i = 0; i < 4; ++i) gl.glVertex2f(v[2 * i], v[2 * i + 1]);
+    gl.glColor3f(1, 0, 0);
+    if (elements) gl.glDrawElements(GL_QUADS, 4, GL_UNSIGNED_BYTE, idx);
+    else gl.glDrawArrays(GL_QUADS, 0, 4);
+    gl.glEndList();
+    gl.glBegin(GL_QUADS);
+    gl.glCallList(list);
+    gl.glEnd();
+    answers->push_back(GLint(gl.glGetError()));
+    GLubyte px[4] = {0, 0, 0, 0};
+    gl.glReadPixels(w / 2, h / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    answers->push_back(px[0]);
+    answers->push_back(px[1]);
+    // run outside glBegin the same list draws its arrays
+    gl.glClear(GL_COLOR_BUFFER_BIT);
+    gl.glCallList(list);
+    answers->push_back(GLint(gl.glGetError()));
+    gl.glReadPixels(w / 2, h / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    answers->push_back(px[0]);
+    gl.glDeleteLists(list, 1);
+  }
+  gl.glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+TEST(BeginEndErrors, ListedDrawsRunInsideBeginRaiseAndDrawNothingAsMesa) {
+  const SceneRun ours = render_with_answers(soft_backend(), 16, 16, listed_draw_in_begin);
+  EXPECT_EQ(ours.answers, (std::vector<GLint>{GL_INVALID_OPERATION, 0, 255, GL_NO_ERROR, 255, GL_INVALID_OPERATION, 0,
+                                              255, GL_NO_ERROR, 255}));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  const SceneRun theirs = render_with_answers(*mesa, 16, 16, listed_draw_in_begin);
+  EXPECT_EQ(differences(ours.answers, theirs.answers), "");
+}
+
 }  // namespace

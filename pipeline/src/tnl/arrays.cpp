@@ -307,6 +307,29 @@ class ListedDraw {
   std::shared_ptr<CurrentState> saved_;
 };
 
+// Compiles what body() records as one command of the list: when the list
+// runs inside glBegin/glEnd it raises GL_INVALID_OPERATION and draws
+// nothing, as the draw command itself would there (Mesa likewise), instead
+// of adding its vertices to the open primitive.
+template <class Body>
+void record_listed_draw(Context* c, Body body) {
+  std::vector<std::function<void()>>& commands = c->lists.compiling->commands;
+  std::vector<std::function<void()>> outer;
+  outer.swap(commands);
+  body();
+  auto draw = std::make_shared<std::vector<std::function<void()>>>();
+  draw->swap(commands);
+  commands.swap(outer);
+  dlist_record_for_execution(c, [draw] {
+    Context* x = current_context();
+    if (x->in_begin) {
+      set_error(x, GL_INVALID_OPERATION);
+      return;
+    }
+    for (const auto& cmd : *draw) cmd();
+  });
+}
+
 void draw_arrays(Context* ctx, GLenum mode, GLint first, GLsizei count) {
   KeepCurrentAttributes keep(ctx);
   prim_begin(ctx, mode);
@@ -516,10 +539,12 @@ void glArrayElement(GLint i) {
 
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   if (Context* c = current_context(); c && dlist_active(c) && valid_mode(mode) && count >= 0) {
-    ListedDraw keep(c);
-    glBegin(mode);  // the arrays are dereferenced at compile time
-    for (GLsizei k = 0; k < count; ++k) array_element(c, first + k);
-    glEnd();
+    record_listed_draw(c, [&] {
+      ListedDraw keep(c);
+      glBegin(mode);  // the arrays are dereferenced at compile time
+      for (GLsizei k = 0; k < count; ++k) array_element(c, first + k);
+      glEnd();
+    });
     return;
   }
   SGL_DLIST(glDrawArrays(mode, first, count));
@@ -532,10 +557,12 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   if (Context* c = current_context();
       c && dlist_active(c) && valid_mode(mode) && valid_index_type(type) && count >= 0) {
-    ListedDraw keep(c);
-    glBegin(mode);  // the arrays are dereferenced at compile time
-    for (GLsizei k = 0; k < count; ++k) array_element(c, static_cast<GLint>(index_at(type, indices, k)));
-    glEnd();
+    record_listed_draw(c, [&] {
+      ListedDraw keep(c);
+      glBegin(mode);  // the arrays are dereferenced at compile time
+      for (GLsizei k = 0; k < count; ++k) array_element(c, static_cast<GLint>(index_at(type, indices, k)));
+      glEnd();
+    });
     return;
   }
   SGL_DLIST(glDrawElements(mode, count, type, nullptr));
