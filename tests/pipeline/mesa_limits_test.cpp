@@ -2,7 +2,8 @@
 // (GL_MAX_CLIP_PLANES, piglit's user-clip-all-planes), GL 2.0's
 // glBlendEquationSeparate (EXT_blend_equation_separate, piglit's
 // blend-func), no error for draws that read past a buffer object
-// (piglit's ppgtt_memory_alignment); drawn and queried against Mesa.
+// (piglit's ppgtt_memory_alignment), colour-index texture images; drawn and
+// queried against Mesa.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -167,6 +168,71 @@ TEST(MesaLimits, DrawsPastTheEndOfABufferRaiseNoErrorAsMesa) {
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
   SceneRun theirs = render_with_answers(*mesa, kW, kH, past_the_buffer_scene);
+  EXPECT_EQ(differences(ours.answers, theirs.answers), "");
+}
+
+// GL_COLOR_INDEX texture images (GL 2.1 3.8.1 takes the format; 3.6.5 turns
+// the indices into RGBA through the I_TO_* maps in an RGBA context), of
+// unsigned bytes and of GL_BITMAP bits, read back with glGetTexImage, as
+// Mesa (piglit's read-pixels-after-display-list).
+void color_index_texels(const GLApi& gl, int, int, std::vector<GLint>* answers) {
+  const GLfloat r[2] = {0.0f, 1.0f}, g[4] = {0.0f, 0.0f, 0.5f, 1.0f}, b[2] = {1.0f, 0.0f}, a[2] = {1.0f, 1.0f};
+  gl.glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 2, r);
+  gl.glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 4, g);
+  gl.glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 2, b);
+  gl.glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 2, a);
+  gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  GLuint tex = 0;
+  gl.glGenTextures(1, &tex);
+  gl.glBindTexture(GL_TEXTURE_2D, tex);
+  GLubyte out[8 * 4];
+  // bits, most significant first: 0b01110001
+  const GLubyte bits[1] = {0x71};
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 1, 0, GL_COLOR_INDEX, GL_BITMAP, bits);
+  answers->push_back(GLint(gl.glGetError()));
+  gl.glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  for (GLubyte v : out) answers->push_back(v);
+  // least significant first, and indices 0..3 of bytes with an index shift
+  gl.glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+  gl.glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 8, 1, GL_COLOR_INDEX, GL_BITMAP, bits);
+  gl.glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+  gl.glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  for (GLubyte v : out) answers->push_back(v);
+  const GLubyte idx[4] = {0, 1, 2, 3};
+  gl.glPixelTransferi(GL_INDEX_OFFSET, 1);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 1, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, idx);
+  gl.glPixelTransferi(GL_INDEX_OFFSET, 0);
+  answers->push_back(GLint(gl.glGetError()));
+  gl.glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  for (int i = 0; i < 16; ++i) answers->push_back(out[i]);
+  // compiled into a list: the bits are kept, the maps of the list's run apply
+  const GLuint list = gl.glGenLists(1);
+  gl.glNewList(list, GL_COMPILE);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 1, 0, GL_COLOR_INDEX, GL_BITMAP, bits);
+  gl.glEndList();
+  const GLfloat b2[2] = {0.5f, 0.25f};
+  gl.glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 2, b2);
+  gl.glCallList(list);
+  gl.glDeleteLists(list, 1);
+  gl.glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  for (GLubyte v : out) answers->push_back(v);
+  // GL_BITMAP with another format is still GL_INVALID_ENUM
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 1, 0, GL_RGBA, GL_BITMAP, bits);
+  answers->push_back(GLint(gl.glGetError()));
+  gl.glDeleteTextures(1, &tex);
+}
+
+TEST(MesaLimits, ColorIndexTextureImagesBecomeRgbaThroughTheIndexMapsAsMesa) {
+  const SceneRun ours = render_with_answers(soft_backend(), 8, 8, color_index_texels);
+  ASSERT_GE(ours.answers.size(), 5u);
+  EXPECT_EQ(ours.answers[0], GL_NO_ERROR);
+  // texel 0 from bit 0: R 0, G 0, B 255; texel 1 from bit 1: R 255, B 0
+  EXPECT_EQ((std::vector<GLint>(ours.answers.begin() + 1, ours.answers.begin() + 9)),
+            (std::vector<GLint>{0, 0, 255, 255, 255, 0, 0, 255}));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  const SceneRun theirs = render_with_answers(*mesa, 8, 8, color_index_texels);
   EXPECT_EQ(differences(ours.answers, theirs.answers), "");
 }
 

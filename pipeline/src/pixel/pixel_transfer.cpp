@@ -64,6 +64,16 @@ void pack_image(const PixelStore& ps, const PixelImage& img, GLenum format, GLen
               data);
 }
 
+void unpack_index_as_rgba(const Context* ctx, const ClientImage& im, const void* data, float* rgba, size_t n) {
+  const PixelTransferState& t = ctx->pixel_mode.transfer;
+  std::vector<float> idx(n);
+  unpack_pixels(im, data, 1, idx.data());
+  for (size_t i = 0; i < n; ++i) {
+    const float v = shift_offset(t, idx[i]);
+    for (int k = 0; k < 4; ++k) rgba[i * 4 + k] = lookup_map(t.maps[GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I + k], v);
+  }
+}
+
 void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color) {
   const PixelTransferState& t = ctx->pixel_mode.transfer;
   const size_t n = size_t(img->w) * img->h;

@@ -50,6 +50,12 @@ void apply_pixel_transfer(const Context* ctx, PixelImage* img, bool clamp_color)
 // uploads and glCopyTex* (GL 1.5 3.8.1 applies the pixel transfer of 3.6.5
 // to texture images too).
 void apply_color_transfer(const Context* ctx, float* rgba, size_t n);
+// A client image of format GL_COLOR_INDEX (any index type, GL_BITMAP
+// included) as n RGBA groups for a texture image: each index shifted and
+// offset, then looked up in the I_TO_R, I_TO_G, I_TO_B, I_TO_A maps, as
+// 3.6.5 converts colour indices in an RGBA context (GL 2.1 3.8.1: texture
+// images take that format).
+void unpack_index_as_rgba(const Context* ctx, const ClientImage& im, const void* data, float* rgba, size_t n);
 // Whether apply_color_transfer leaves every colour as it is (scale 1, bias 0,
 // no colour map).
 bool color_transfer_is_identity(const Context* ctx);

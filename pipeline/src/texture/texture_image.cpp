@@ -79,18 +79,31 @@ GLenum base_internal_format(GLenum f) {
   return fmt ? fmt->base : 0;
 }
 
-// The pixel path's format/type rules (pixel_pack.cpp), less the colour index
-// format (no paletted textures) and so GL_BITMAP, plus the integer formats
-// (EXT_texture_integer, GL 3.0), which only texture images take.
+// The pixel path's format/type rules (pixel_pack.cpp), GL_COLOR_INDEX and
+// GL_BITMAP included (the indices become RGBA through the I_TO_* maps:
+// unpack_index_as_rgba), plus the integer formats (EXT_texture_integer,
+// GL 3.0), which only texture images take.
 // GL_STENCIL_INDEX is a texture format since GL 4.4 (ARB_texture_stencil8),
 // valid only with a stencil internal format, which soft has none of:
 // GL_INVALID_OPERATION, as in Mesa, rather than GL 2.1's GL_INVALID_ENUM.
 GLenum check_format_type(GLenum format, GLenum type) {
-  if (format == GL_COLOR_INDEX) return GL_INVALID_ENUM;
   if (integer_format_color_format(format)) return validate_integer_format_type(format, type);
   const GLenum e = validate_pixel_format_type(format, type);
   if (format == GL_STENCIL_INDEX && e == GL_NO_ERROR) return GL_INVALID_OPERATION;
   return e;
+}
+
+// A client image as n RGBA groups for a texture of base format base, with
+// the pixel transfer of 3.6.5: colour indices through the index maps, other
+// colours through scale, bias and the colour maps, depth as it is.
+static void unpack_texture_pixels(const Context* ctx, const ClientImage& client, const void* pixels, GLenum base,
+                                  float* rgba, size_t n) {
+  if (client.format == GL_COLOR_INDEX) {
+    unpack_index_as_rgba(ctx, client, pixels, rgba, n);
+    return;
+  }
+  unpack_pixels(client, pixels, 4, rgba);
+  if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba, n);
 }
 
 void generate_mipmaps(TextureObject* t, int face) {
@@ -273,8 +286,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
       for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(*fmt, &tmp[i * 4], type, &im.texels[i * 4]);
     } else {
       std::vector<float> tmp(n * 4);
-      unpack_pixels(client, pixels, 4, tmp.data());
-      if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
+      unpack_texture_pixels(ctx, client, pixels, base, tmp.data(), n);
       const TexelSource src = client_texel_source(ctx, format, type);
       for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], src);
     }
@@ -330,8 +342,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(fmt, &tmp[i * 4], type, texel_at(i));
   } else {
     std::vector<float> tmp(n * 4);
-    unpack_pixels(client, pixels, 4, tmp.data());
-    if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
+    unpack_texture_pixels(ctx, client, pixels, im.base_format, tmp.data(), n);
     const TexelSource src = client_texel_source(ctx, format, type);
     for (size_t i = 0; i < n; ++i) store_texel(fmt, &tmp[i * 4], texel_at(i), src);
   }
@@ -568,6 +579,13 @@ bool list_image(Context* ctx, int dims, int w, int h, int d, GLenum format, GLen
     }
     out->format = GL_RGBA_INTEGER;
     out->type = (type == GL_BYTE || type == GL_SHORT || type == GL_INT) ? GL_INT : GL_UNSIGNED_INT;
+    return true;
+  }
+  if (format == GL_COLOR_INDEX) {  // the indices: the index maps apply when the list runs
+    out->rgba.resize(size_t(w) * h * d);
+    unpack_pixels(ClientImage{image_unpack_store(ctx, dims), w, h, d, format, type}, pixels, 1, out->rgba.data());
+    out->format = GL_COLOR_INDEX;
+    out->type = GL_FLOAT;
     return true;
   }
   std::vector<float> tmp(size_t(w) * h * d * 4);
