@@ -211,7 +211,7 @@ TEST(TextureRectangle, StateImagesAndProxyMatchMesa) {
     b.make_current(nullptr, nullptr, 0, 0, 0);
     b.destroy(ctx);
   }
-  EXPECT_EQ(max, 2048);
+  EXPECT_EQ(max, 16384);  // as Mesa's
   std::string why;
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;

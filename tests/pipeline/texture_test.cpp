@@ -729,9 +729,9 @@ TEST(TextureState, InitialValuesTable) {
       {GL_LIST_INDEX, {0}},
       {GL_LIST_MODE, {0}},
       {GL_MAX_LIST_NESTING, {64}},
-      {GL_MAX_TEXTURE_SIZE, {2048}},
-      {GL_MAX_3D_TEXTURE_SIZE, {256}},
-      {GL_MAX_CUBE_MAP_TEXTURE_SIZE, {2048}},
+      {GL_MAX_TEXTURE_SIZE, {16384}},
+      {GL_MAX_3D_TEXTURE_SIZE, {2048}},
+      {GL_MAX_CUBE_MAP_TEXTURE_SIZE, {16384}},
       {GL_MAX_TEXTURE_UNITS, {8}},
       {GL_MAX_TEXTURE_LOD_BIAS, {16}},
       {GL_NUM_COMPRESSED_TEXTURE_FORMATS, {8}},  // S3TC and RGTC (texture_compressed.h)

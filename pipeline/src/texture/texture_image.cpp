@@ -229,15 +229,14 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
   if (is_rectangle_target(target) && (level != 0 || border != 0)) SGL_ERROR(GL_INVALID_VALUE, );
   if (w < 0 || h < 0 || d < 0) SGL_ERROR(GL_INVALID_VALUE, );
   const bool proxy = is_proxy_target(target);
-  // proxies: sizes beyond the limits are not errors but leave the level empty
+  // the largest image of a level is 2^(k - level) (GL 2.1 3.8.1, k the
+  // limit's log2); proxies: sizes beyond it are not errors but leave the
+  // level empty
   const int maxs = std::max(max_size_for(t) >> level, 1);
   bool size_ok = valid_image_size(target, dims, 0, w, border, maxs) &&
                  valid_image_size(target, dims, 1, h, border, maxs) &&
                  valid_image_size(target, dims, 2, d, border, maxs);
-  if (!proxy && !(valid_image_size(target, dims, 0, w, border, max_size_for(t)) &&
-                  valid_image_size(target, dims, 1, h, border, max_size_for(t)) &&
-                  valid_image_size(target, dims, 2, d, border, max_size_for(t))))
-    SGL_ERROR(GL_INVALID_VALUE, );
+  if (!proxy && !size_ok) SGL_ERROR(GL_INVALID_VALUE, );
   if ((target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) ||
       target == GL_PROXY_TEXTURE_CUBE_MAP)
     if (w != h) SGL_ERROR(GL_INVALID_VALUE, );
@@ -390,8 +389,8 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   if (border != 0 && border != 1) SGL_ERROR(GL_INVALID_VALUE, );
   if (is_rectangle_target(target) && (level != 0 || border != 0)) SGL_ERROR(GL_INVALID_VALUE, );
   int t = texture_target_index(target);
-  if (!valid_image_size(target, dims, 0, w, border, max_size_for(t)) ||
-      !valid_image_size(target, dims, 1, h, border, max_size_for(t)))
+  const int maxs = std::max(max_size_for(t) >> level, 1);  // 2^(k - level), as glTexImage
+  if (!valid_image_size(target, dims, 0, w, border, maxs) || !valid_image_size(target, dims, 1, h, border, maxs))
     SGL_ERROR(GL_INVALID_VALUE, );
   if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z && w != h)
     SGL_ERROR(GL_INVALID_VALUE, );

@@ -22,11 +22,13 @@
 
 namespace sgl {
 
-constexpr int kMaxTextureSize = 2048;  // 1D/2D, log2 = 11
-constexpr int kMax3DTextureSize = 256;
+// Sizes as llvmpipe's (programs recorded on Mesa ask for them; storage is
+// bounded by the texel budget, SOFTGL_MAX_TEXTURE_MB, not by these).
+constexpr int kMaxTextureSize = 16384;  // 1D/2D, log2 = 14
+constexpr int kMax3DTextureSize = 2048;
 constexpr int kMaxArrayTextureLayers = 2048;  // GL_MAX_ARRAY_TEXTURE_LAYERS, as llvmpipe's
-constexpr int kMaxCubeTextureSize = 2048;
-constexpr int kMaxTextureLevels = 12;  // levels 0..11 for 2048
+constexpr int kMaxCubeTextureSize = 16384;
+constexpr int kMaxTextureLevels = 15;  // levels 0..14 for 16384
 constexpr float kMaxTextureLodBias = 16.0f;
 constexpr float kMaxTextureMaxAnisotropy = 16.0f;  // EXT_texture_filter_anisotropic (lookups stay isotropic)
 constexpr int kMaxListNesting = 64;
@@ -45,7 +47,7 @@ enum TexTarget {
   kTex2DArray = 6,
   kTexTargetCount = 7
 };
-constexpr int kMaxRectangleTextureSize = 2048;  // GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB
+constexpr int kMaxRectangleTextureSize = 16384;  // GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB
 
 struct TexEnvState {
   GLenum mode = GL_MODULATE;
