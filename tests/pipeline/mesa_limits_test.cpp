@@ -236,4 +236,46 @@ TEST(MesaLimits, ColorIndexTextureImagesBecomeRgbaThroughTheIndexMapsAsMesa) {
   EXPECT_EQ(differences(ours.answers, theirs.answers), "");
 }
 
+// The size limits (llvmpipe's) and the largest image of each level,
+// 2^(k - level) (GL 2.1 3.8.1; piglit's max-texture-size-level).
+void texture_limits(const GLApi& gl, int, int, std::vector<GLint>* answers) {
+  const GLenum limits[4] = {GL_MAX_TEXTURE_SIZE, GL_MAX_3D_TEXTURE_SIZE, GL_MAX_CUBE_MAP_TEXTURE_SIZE,
+                            GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB};
+  for (GLenum q : limits) {
+    GLint v = 0;
+    gl.glGetIntegerv(q, &v);
+    answers->push_back(v);
+  }
+  GLuint tex = 0;
+  gl.glGenTextures(1, &tex);
+  gl.glBindTexture(GL_TEXTURE_2D, tex);
+  const int sizes[][3] = {{0, 16384, 1}, {0, 1, 16384}, {1, 16384, 1}, {1, 8192, 1},
+                          {2, 1, 8192},  {2, 4096, 1},  {0, 16385, 1}};
+  for (const auto& s : sizes) {
+    gl.glTexImage2D(GL_TEXTURE_2D, s[0], GL_RGBA, s[1], s[2], 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    answers->push_back(GLint(gl.glGetError()));
+  }
+  // proxies of a level beyond its largest image: no error, the state cleared
+  gl.glTexImage2D(GL_PROXY_TEXTURE_2D, 3, GL_RGBA, 4096, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  answers->push_back(GLint(gl.glGetError()));
+  GLint w = -1;
+  gl.glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 3, GL_TEXTURE_WIDTH, &w);
+  answers->push_back(w);
+  gl.glTexImage2D(GL_PROXY_TEXTURE_2D, 3, GL_RGBA, 2048, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  gl.glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 3, GL_TEXTURE_WIDTH, &w);
+  answers->push_back(w);
+  gl.glDeleteTextures(1, &tex);
+}
+
+TEST(MesaLimits, TextureSizesOfEachLevelAsMesa) {
+  const SceneRun ours = render_with_answers(soft_backend(), 8, 8, texture_limits);
+  ASSERT_GE(ours.answers.size(), 4u);
+  EXPECT_EQ(ours.answers[0], 16384);
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  const SceneRun theirs = render_with_answers(*mesa, 8, 8, texture_limits);
+  EXPECT_EQ(differences(ours.answers, theirs.answers), "");
+}
+
 }  // namespace
