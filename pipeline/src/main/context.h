@@ -424,6 +424,9 @@ struct ContextState {
   // primitive assembly (between glBegin and glEnd)
   bool in_begin = false;
   GLenum prim_mode = 0;
+  // glBegin ran inside glCallList(s): Mesa draws such quads split along
+  // their second diagonal (primitive.cpp, draw_quad)
+  bool prim_begun_in_called_list = false;
   std::vector<Vertex> prim_verts;  // vertices of the current primitive in assembly
   // glDrawElements' post-transform vertex cache (arrays.cpp): slot i & 127
   // holds the vertex of index `index` processed in draw call `draw`

@@ -22,6 +22,7 @@ void prim_begin(Context* ctx, GLenum mode) {
   prepare_vertex_program(ctx);  // the program's state uniforms, fixed until glEnd
   ctx->in_begin = true;
   ctx->prim_mode = mode;
+  ctx->prim_begun_in_called_list = ctx->lists.call_depth > 0;
   ctx->prim_verts.clear();
   ctx->prim_count = 0;
   ctx->line_stipple_counter = 0;
@@ -45,15 +46,21 @@ bool provoking_next(const Context* ctx) {
 }
 
 // Polygons, and quads wholly inside the clip volume, are drawn as a fan from
-// the first vertex of the (clipped) polygon; a quad that needs clipping is
-// split first (below). Both are Mesa's choices, so smooth-shaded, lit quads
-// interpolate alike in both (GL 1.5 leaves quad interpolation open).
+// the first vertex of the (clipped) polygon; a quad that needs clipping, or
+// one of a glBegin/glEnd run from a display list, is split first (below).
+// These are Mesa's choices, so smooth-shaded, lit quads interpolate alike in
+// both (GL 2.1 section 3.5.1 asks only for a convex combination of the
+// vertices' values over a polygon of more than three edges).
 static void draw_quad(Context* ctx, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
-  if (a.outcode | b.outcode | c.outcode | d.outcode) {
+  if ((a.outcode | b.outcode | c.outcode | d.outcode) || ctx->prim_begun_in_called_list) {
     // Mesa clips a quad that crosses the view volume as the triangles
     // (a, b, d) and (b, c, d) (its draw module's split with the last vertex
-    // provoking); only unclipped quads reach its rasterizer as (a, b, c),
-    // (a, c, d). The diagonal b-d is not a boundary edge.
+    // provoking), and its display lists store GL_QUADS as those triangles
+    // too (Mesa 22: a list's glBegin/glEnd become indexed triangles when the
+    // list is compiled; GL_COMPILE_AND_EXECUTE draws them at once through
+    // the immediate path, unsplit); only the other quads reach its
+    // rasterizer as (a, b, c), (a, c, d). The diagonal b-d is not a
+    // boundary edge.
     const Vertex* t1[3] = {&a, &b, &d};
     const Vertex* t2[3] = {&b, &c, &d};
     draw_polygon(ctx, t1, 3, 0b010, d);
