@@ -237,7 +237,9 @@ void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, 
   out[3] = float_to_u8(a);
 }
 
-bool alpha_test_passes(const ColorBufferState& cb, float a) { return compare_func(cb.alpha_func, a, cb.alpha_ref); }
+bool alpha_test_passes(const ColorBufferState& cb, float a) {
+  return compare_func(cb.alpha_func, alpha_test_units(a), alpha_test_units(cb.alpha_ref));
+}
 
 FragmentOps context_fragment_ops(Context* ctx, const FragmentState& fs) {
   FragmentOps ops;
@@ -298,7 +300,7 @@ inline void fragment_operations(const FragmentOps& ops, const FragmentState& fs,
   }
 
   const ColorBufferState& cb = *ops.cb;
-  if (cb.alpha_test && !compare_func(cb.alpha_func, c[3], cb.alpha_ref)) {
+  if (cb.alpha_test && !alpha_test_passes(cb, c[3])) {
     if constexpr (kRecord) rec->alpha_test = SOFTGL_STAGE_FAILED;
     return;
   }

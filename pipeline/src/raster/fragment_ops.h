@@ -3,6 +3,7 @@
 // blending, dithering (the identity here: we never dither), logic op,
 // colour mask, then the write to each draw buffer.
 #pragma once
+#include <cmath>
 #include <array>
 #include <cstdint>
 
@@ -129,7 +130,14 @@ inline void watch_primitive(Context* ctx, GLenum kind) {
   }
 }
 
-// The alpha test of a fragment whose clamped alpha is a.
+// The alpha test of a fragment whose clamped alpha is a. GL 2.1 section
+// 4.1.4: the reference value is converted to fixed point as an A component
+// is (2.14.9), and the fragment's alpha is rounded to the nearest integer of
+// that scale too; both are compared in the colour buffer's 8-bit units
+// (alpha_test_units, halves to even), as Mesa does: alpha 2.9/255 fails
+// GL_GREATER 0.01 (3 > 3 is false), 2.5/255 counts as 2. NaN stays NaN
+// (passes only GL_NOTEQUAL and GL_ALWAYS).
+inline float alpha_test_units(float a) { return std::nearbyint(a * 255.0f); }
 bool alpha_test_passes(const ColorBufferState& cb, float a);
 
 // Blending of the clamped source colour s with the stored RGBA8 pixel px;

@@ -13,9 +13,12 @@ namespace sgl {
 bool cpu_has_avx512();
 
 // alpha_test_passes on eight lanes: the lanes whose alpha passes func
-// against ref (the same comparisons: NaN passes only GL_NOTEQUAL and
-// GL_ALWAYS).
+// against ref (the same comparisons in alpha_test_units: NaN passes only
+// GL_NOTEQUAL and GL_ALWAYS).
 SGL_AVX512 inline __mmask8 alpha_mask8(GLenum func, __m256 a, __m256 ref) {
+  const __m256 scale = _mm256_set1_ps(255.0f);
+  a = _mm256_round_ps(_mm256_mul_ps(a, scale), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  ref = _mm256_round_ps(_mm256_mul_ps(ref, scale), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   switch (func) {
     case GL_NEVER: return 0;
     case GL_LESS: return _mm256_cmp_ps_mask(a, ref, _CMP_LT_OQ);

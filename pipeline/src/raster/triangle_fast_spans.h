@@ -85,8 +85,11 @@ __attribute__((target("avx2"))) inline __m128i mask32(__m256d m) {
 // and lambda has the target attribute: GCC and clang alike); they run only
 // when the CPU has it (cpu_has_avx2()).
 // alpha_test_passes for four lanes (compare_func's predicates: NOTEQUAL is
-// true for NaN, the others false).
+// true for NaN, the others false), a and ref in alpha_test_units.
 __attribute__((target("avx2"))) inline __m128 alpha_mask(GLenum func, __m128 a, __m128 ref) {
+  const __m128 scale = _mm_set1_ps(255.0f);
+  a = _mm_round_ps(_mm_mul_ps(a, scale), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  ref = _mm_round_ps(_mm_mul_ps(ref, scale), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   switch (func) {
     case GL_NEVER: return _mm_setzero_ps();
     case GL_LESS: return _mm_cmp_ps(a, ref, _CMP_LT_OQ);
