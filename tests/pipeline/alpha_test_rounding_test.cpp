@@ -19,8 +19,8 @@
 namespace {
 
 // Alphas around the rounding boundaries of 0.01 (2.55/255) and 3/255.
-const float kAlphas[] = {2.0f / 255,   2.4f / 255, 2.5f / 255, 2.55f / 255, 2.6f / 255, 2.9f / 255,
-                         2.999f / 255, 3.0f / 255, 3.001f / 255, 3.4f / 255, 3.5f / 255, 3.6f / 255};
+const float kAlphas[] = {2.0f / 255,   2.4f / 255, 2.5f / 255,   2.55f / 255, 2.6f / 255, 2.9f / 255,
+                         2.999f / 255, 3.0f / 255, 3.001f / 255, 3.4f / 255,  3.5f / 255, 3.6f / 255};
 constexpr int kCount = 12;
 
 enum class AlphaPath { Flat, Textured, Stippled, DrawPixels };
@@ -81,9 +81,8 @@ void alpha_scene(const GLApi& gl, int w, int h, AlphaPath path, GLenum func, flo
 
 // "1" for each alpha that passed, "0" for each that failed.
 std::string passes(Backend& b, AlphaPath path, GLenum func, float ref) {
-  const Image img = render(b, 2 * kCount, 2, [=](const GLApi& gl, int w, int h) {
-    alpha_scene(gl, w, h, path, func, ref);
-  });
+  const Image img =
+      render(b, 2 * kCount, 2, [=](const GLApi& gl, int w, int h) { alpha_scene(gl, w, h, path, func, ref); });
   std::string s;
   for (int i = 0; i < kCount; ++i) s += pixel(img, 2 * i, 0)[0] ? '1' : '0';
   return s;

@@ -53,15 +53,15 @@ void checker_scene(const GLApi& gl, int w, int h, GLenum min_filter, float texel
 }
 
 std::vector<uint8_t> checker(GLenum min_filter, float texels_per_pixel) {
-  return render(soft_backend(), 32, 32, [=](const GLApi& gl, int w, int h) {
-           checker_scene(gl, w, h, min_filter, texels_per_pixel);
-         })
+  return render(soft_backend(), 32, 32,
+                [=](const GLApi& gl, int w, int h) { checker_scene(gl, w, h, min_filter, texels_per_pixel); })
       .rgba;
 }
 
 TEST(TextureSwitchOver, LinearMagnificationWithNearestMipmapsMagnifiesUpToHalf) {
   for (GLenum f : {GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR}) {
-    for (float scale : {1.1f, 1.25f, 1.4f}) EXPECT_EQ(checker(f, scale), checker(GL_LINEAR, scale)) << f << " " << scale;
+    for (float scale : {1.1f, 1.25f, 1.4f})
+      EXPECT_EQ(checker(f, scale), checker(GL_LINEAR, scale)) << f << " " << scale;
     EXPECT_NE(checker(f, 1.6f), checker(GL_LINEAR, 1.6f)) << f;
   }
   // with GL_LINEAR_MIPMAP_LINEAR c = 0: lambda 0.32 already minifies
