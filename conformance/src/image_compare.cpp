@@ -94,15 +94,22 @@ void compare_plane(uint32_t w, uint32_t h, const Policy& policy, int isolated, b
       }
     }
   }
-  // A buffer with at most `isolated` mismatched pixels in all, whose failing
-  // ones are each alone among their 8 neighbours: accepted (so a change of
-  // more pixels is never accepted this way).
-  if (out->failing > 0 && out->mismatched <= static_cast<uint64_t>(isolated)) {
+  // A buffer with at most `isolated` failing pixels, each alone: no other
+  // mismatched pixel (failing, or explained by the neighbourhood) among its
+  // 8 neighbours: accepted. A changed region of several pixels always has
+  // mismatched neighbours, so it is never accepted this way, however many of
+  // its pixels the neighbourhood explains.
+  if (out->failing > 0 && out->failing <= static_cast<uint64_t>(isolated)) {
     bool alone = true;
-    for (size_t i = 0; i < failing_at.size() && alone; ++i)
-      for (size_t j = i + 1; j < failing_at.size() && alone; ++j)
-        alone = std::abs(int64_t(failing_at[i].first) - failing_at[j].first) > 1 ||
-                std::abs(int64_t(failing_at[i].second) - failing_at[j].second) > 1;
+    for (size_t k = 0; k < failing_at.size() && alone; ++k) {
+      const auto [x, y] = failing_at[k];
+      for (int dy = -1; dy <= 1 && alone; ++dy)
+        for (int dx = -1; dx <= 1 && alone; ++dx) {
+          const int64_t nx = int64_t(x) + dx, ny = int64_t(y) + dy;
+          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= int64_t(w) || ny >= int64_t(h)) continue;
+          alone = same(static_cast<size_t>(ny) * w + static_cast<size_t>(nx));
+        }
+    }
     if (alone) {
       out->isolated = out->failing;
       out->failing = 0;

@@ -109,8 +109,8 @@ TEST(PolicyNeighbourhood, ColourThatIsNoBlendOfNeighboursFails) {
 
 // Single pixels that no neighbourhood explains (a sample point at a vertex
 // or on a sliver, covered by one implementation only) pass while they are
-// few and alone; two side by side, or more than `isolated` mismatched pixels
-// in all, fail; exact and isolated=0 accept none.
+// few and alone; two side by side, or more than `isolated` failing pixels,
+// fail; exact and isolated=0 accept none.
 TEST(PolicyIsolated, FewLonePixelsPassClustersAndManyFail) {
   FrameImage a = flat(32, 32, 0, 0, 255), b = flat(32, 32, 0, 0, 255);
   set(a, 3, 3, 255, 255, 0);
@@ -133,12 +133,38 @@ TEST(PolicyIsolated, FewLonePixelsPassClustersAndManyFail) {
   r = compare_frame(c.view(), b.view(), Policy::default_policy());
   EXPECT_FALSE(r.matched) << r.summary();
   EXPECT_EQ(r.color().failing, 4u);
-  // nine lone pixels: more mismatched than `isolated` allows
+  // nine lone pixels: more failing than `isolated` allows
   FrameImage d = flat(32, 32, 0, 0, 255);
   for (uint32_t k = 0; k < 9; ++k) set(d, 1 + 3 * k, 1 + 3 * k, 255, 255, 0);
   r = compare_frame(d.view(), b.view(), Policy::default_policy());
   EXPECT_FALSE(r.matched) << r.summary();
   EXPECT_EQ(r.color().failing, 9u);
+}
+
+// A lone pixel counts as alone when none of its 8 neighbours is mismatched,
+// explained or not: beside a moved edge elsewhere in the frame it passes
+// (a molecule's label edges moved by filtering, and one pixel where two
+// surfaces meet at equal depth under GL_EQUAL), next to the edge it is part
+// of the changed region and fails.
+TEST(PolicyIsolated, LonePixelPassesBesideMovedEdgesElsewhere) {
+  FrameImage a = flat(32, 32, 0, 0, 255), b = flat(32, 32, 0, 0, 255);
+  for (uint32_t y = 0; y < 32; ++y)
+    for (uint32_t x = 0; x < 10; ++x) {
+      if (x < 9) set(a, x, y, 255, 0, 0);
+      if (x < 9 || y < 8) set(b, x, y, 255, 0, 0);
+    }
+  set(a, 25, 20, 255, 255, 0);
+  FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy());
+  EXPECT_TRUE(r.matched) << r.summary();
+  EXPECT_EQ(r.color().deviating, 8u);  // the edge moved at x = 9, y < 8
+  EXPECT_EQ(r.color().isolated, 1u);
+  // the same pixel beside the moved edge: one changed region with it
+  FrameImage c = a;
+  set(c, 25, 20, 0, 0, 255);
+  set(c, 10, 5, 255, 255, 0);
+  r = compare_frame(c.view(), b.view(), Policy::default_policy());
+  EXPECT_FALSE(r.matched) << r.summary();
+  EXPECT_EQ(r.color().failing, 1u);
 }
 
 TEST(PolicyRounding, TexturedBlendedFrameAllowsFourMoreSteps) {

@@ -238,7 +238,8 @@ TEST(Policy, MissingBufferIsSkipped) {
 TEST(Policy, ClassesMarkDeviatingAndFailingPixels) {
   FrameImage a = scene(64, 64, 10, 10, 30, 30);
   FrameImage b = scene(64, 64, 11, 10, 31, 30);
-  pixel(b, 50, 50)[0] = 255;
+  pixel(b, 50, 50)[0] = 255;  // two side by side: no lone pixels
+  pixel(b, 51, 50)[0] = 255;
   FrameCompare r = compare_frame(a.view(), b.view(), Policy::default_policy(), true);
   ASSERT_EQ(r.color().classes.size(), 64u * 64u);
   EXPECT_EQ(r.color().classes[15 * 64 + 10], kPixelDeviating);

@@ -25,11 +25,11 @@ struct Policy {
   // frame's draws go through (texture filtering and environment, blending,
   // fog: FrameOperations in image_compare.h). 0: the colour tolerance alone.
   int rounding = 1;
-  // A buffer with at most this many mismatched pixels in all is accepted
-  // when each of its failing ones is alone (no other failing pixel among its
-  // 8 neighbours): a sample point within the sub-pixel precision of a vertex
-  // or a sliver covered by one implementation and not the other
-  // (POLICIES.md). 0: off.
+  // A buffer with at most this many failing pixels is accepted when each of
+  // them is alone (no other mismatched pixel, failing or explained, among
+  // its 8 neighbours): a sample point within the sub-pixel precision of a
+  // vertex or a sliver covered by one implementation and not the other, a
+  // pixel where two surfaces meet at equal depth (POLICIES.md). 0: off.
   int isolated = 8;
 
   static Policy exact();
