@@ -88,7 +88,7 @@ bool run_history(const HistoryOptions& o, PixelHistory* out, std::string* err, c
   if (r.current_context() != 0) {
     if (!check_inside()) return false;
     std::string e;
-    out->have_start = be->read_pixel(uint32_t(o.x), uint32_t(o.y), &out->start, &e);
+    out->have_start = r.read_pixel(uint32_t(o.x), uint32_t(o.y), &out->start, &e);
   }
   if (sink) sink(Event::Header, *out);
   PixelValue last = out->start;
@@ -126,7 +126,7 @@ bool run_history(const HistoryOptions& o, PixelHistory* out, std::string* err, c
     bool changed = false;
     if (writes_framebuffer(fn) && !in_begin && r.current_context() != 0) {
       std::string e;
-      step.read = be->read_pixel(uint32_t(o.x), uint32_t(o.y), &step.after, &e);
+      step.read = r.read_pixel(uint32_t(o.x), uint32_t(o.y), &step.after, &e);
       if (step.read) {
         changed = !have_last || !same_value(step.after, last);
         last = step.after;

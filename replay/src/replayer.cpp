@@ -1800,17 +1800,32 @@ uint64_t Replayer::queries_differed() const { return impl_->queries_differed; }
 Backend& Replayer::backend() { return impl_->backend; }
 const trace::TraceReader& Replayer::reader() const { return impl_->reader; }
 
-bool Replayer::read_buffers(Buffers* out, std::string* err) {
-  if (!impl_->current) {
+// Whether the current drawable can be read now; if so, the context is made
+// current again and the trace's pending GL errors are drained as at a
+// frame's end (a readback after an arbitrary call, as bisection's and pixel
+// history's, would otherwise find the program's own error and fail: gl-117's
+// GL_INVALID_OPERATION inside its frames made every mid-frame readback on
+// osmesa fail).
+static bool ready_to_read(Replayer::Impl* impl, std::string* err) {
+  if (!impl->current) {
     if (err) *err = "no current context";
     return false;
   }
-  if (impl_->d.begin_depth > 0 || impl_->d.compiling_list) {
+  if (impl->d.begin_depth > 0 || impl->d.compiling_list) {
     if (err) *err = "cannot read buffers inside glBegin/glEnd or while a display list is compiled";
     return false;
   }
-  impl_->backend.rebind();
-  return impl_->backend.read_buffers(out, err);
+  impl->backend.rebind();
+  impl->check_errors(nullptr);
+  return true;
+}
+
+bool Replayer::read_buffers(Buffers* out, std::string* err) {
+  return ready_to_read(impl_.get(), err) && impl_->backend.read_buffers(out, err);
+}
+
+bool Replayer::read_pixel(uint32_t x, uint32_t y, PixelValue* out, std::string* err) {
+  return ready_to_read(impl_.get(), err) && impl_->backend.read_pixel(x, y, out, err);
 }
 
 double Replayer::progress() const {

@@ -14,8 +14,10 @@ namespace {
 
 using api::Fn;
 
-std::string history_trace() {
-  const std::string path = work_dir() + "/history.gltape";
+// stray_pop: each frame pops the modelview stack at depth 0 before its
+// glClear, the program's own GL_STACK_UNDERFLOW, as real programs have.
+std::string history_trace(bool stray_pop = false) {
+  const std::string path = work_dir() + (stray_pop ? "/history-stray-pop.gltape" : "/history.gltape");
   trace::TraceWriter w;
   trace::Header h;
   h.set("program", "pixel-history");
@@ -39,6 +41,7 @@ std::string history_trace() {
   for (int f = 0; f < 2; ++f) {
     put_call(w, Fn::glViewport, {ti(0), ti(0), ti(kSceneSize), ti(kSceneSize)});
     put_call(w, Fn::glClearColor, {tf(0.2), tf(0.4), tf(0.6), tf(1.0)});
+    if (stray_pop) put_call(w, Fn::glPopMatrix, {});
     put_call(w, Fn::glClear, {tu(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)});
     put_call(w, Fn::glEnable, {tu(GL_DEPTH_TEST)});
     put_call(w, Fn::glEnable, {tu(GL_STENCIL_TEST)});
@@ -106,6 +109,21 @@ TEST(PixelHistory, ValuesReadBackOnOsmesa) {
   EXPECT_TRUE(r.has("reports no fragments")) << r.out;
   EXPECT_TRUE(r.has("after: colour 255,0,0,255  depth 0.500000  stencil 1")) << r.out;
   EXPECT_FALSE(r.has("depth test")) << r.out;
+}
+
+// After the program's own GL error the values are still read back: the
+// readback drains the trace's pending errors first (before, the read after
+// the call that followed the error failed on osmesa, so the history left
+// out gl-117's glClear after its stray glEnd and glPopMatrix errors, and
+// bisection found no call).
+TEST(PixelHistory, ValuesReadBackAfterTheProgramsOwnError) {
+  if (!have("osmesa")) GTEST_SKIP() << "no libOSMesa";
+  const std::string t = history_trace(true);
+  CmdResult r = gltape({"history", t, "--frame", "1", "--pixel", "32,32", "--backend", "osmesa"});
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(r.has("glClear(")) << r.out;
+  EXPECT_TRUE(r.has("after: colour 51,102,153,255  depth 1.000000  stencil 0")) << r.out;
+  EXPECT_TRUE(r.has("after: colour 255,0,0,255  depth 0.500000  stencil 1")) << r.out;
 }
 
 // soft and Mesa side by side, each in its own process: they agree on this

@@ -194,8 +194,12 @@ class Replayer {
   // open it again) when the backend cannot restore it.
   bool restore(const SavePoint& point);
 
-  // Reads the current drawable (Backend::read_buffers of the current context).
+  // Reads the current drawable (Backend::read_buffers of the current
+  // context), or one pixel of it (Backend::read_pixel). The trace's pending
+  // GL errors are drained first, as at a frame's end, so a read after any
+  // call finds no error of the program's.
   bool read_buffers(Buffers* out, std::string* err);
+  bool read_pixel(uint32_t x, uint32_t y, PixelValue* out, std::string* err);
 
   // What the backend could not reproduce, in order of first occurrence.
   const std::vector<Unfaithful>& unfaithful() const;
