@@ -100,6 +100,23 @@ TEST(Compare, PerturbationIsCaughtAndBisectedToItsCall) {
   EXPECT_EQ(plain.out.find("first divergent call"), std::string::npos);
 }
 
+// The program's own GL error just before the differing call: bisection's
+// readbacks drain it first (on osmesa they failed on it, and gl-117's frames
+// bisected to no call).
+TEST(Compare, PerturbationAfterTheProgramsOwnErrorIsBisectedToItsCall) {
+  NEED_PAIR(a, b);
+  SceneCalls calls;
+  SceneOptions o;
+  o.stray_pop = true;
+  std::string t = scene("perturb-stray-pop.gltape", o, &calls);
+  uint64_t k = calls.red_rect[1];
+  CmdResult r = gltape({"compare", "--a", a, "--b", b, "--bisect", t}, "GLTAPE_TEST_PERTURB=" + std::to_string(k));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("first divergent call: " + std::to_string(k) + " glRectf(-0.5, -0.5, 0.5, 0.5)"),
+            std::string::npos)
+      << r.out;
+}
+
 // A glBegin/glEnd primitive is drawn by its glEnd: bisection must stop there
 // (it used to skip every glEnd and name the next draw).
 TEST(Compare, PerturbationAfterAGlEndIsNamedAtThatGlEnd) {

@@ -53,6 +53,8 @@ struct SceneOptions {
   bool clear_every_frame = true;  // off: only frame 0 clears, what is drawn stays
   bool sloped_triangle = false;   // the triangle's z varies (0.2, -0.3, 0.1): depth interpolation
   bool sample_mask = false;       // each frame calls glSampleMaski(0, ~0) (ARB_texture_multisample, which soft lacks)
+  bool stray_pop =
+      false;  // each frame pops the modelview stack at depth 0 before the red rectangle (the program's own GL_STACK_UNDERFLOW)
 };
 
 struct SceneCalls {
@@ -135,6 +137,7 @@ inline bool write_scene_trace(const std::string& path, const SceneOptions& opt, 
     put_call(w, Fn::glStencilFunc, {tu(GL_ALWAYS), ti(1), tu(0xff)});
     put_call(w, Fn::glStencilOp, {tu(GL_KEEP), tu(GL_KEEP), tu(GL_REPLACE)});
     put_call(w, Fn::glColor3f, {tf(1), tf(0), tf(0)});
+    if (opt.stray_pop) put_call(w, Fn::glPopMatrix, {});
     sc.red_rect.push_back(w.calls());
     put_call(w, Fn::glRectf, {tf(-0.5), tf(-0.5), tf(0.5), tf(0.5)});
     if (opt.triangle) {
