@@ -7,6 +7,9 @@
 // and black at b and d shows the diagonal: purple along a-c, black along
 // b-d. xscreensaver's pipes draws its elbows as lit quads in lists, and its
 // highlights differed by up to 25/255 before soft split them as Mesa does.
+// A glBegin/glEnd or draw command of quads of which one vertex lies outside
+// the clip volume goes through Mesa's clipping stage whole: every quad of
+// it, inside ones too, is split along b-d (piglit's quad-invariance).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,7 +20,16 @@
 
 namespace {
 
-enum class QuadPath { Immediate, Arrays, CalledList, ArraysInCalledList, CompileAndExecute, CalledListOfLines };
+enum class QuadPath {
+  Immediate,
+  Arrays,
+  CalledList,
+  ArraysInCalledList,
+  CompileAndExecute,
+  CalledListOfLines,
+  ImmediateBesideAClippedQuad,
+  ArraysBesideAClippedQuad
+};
 
 const char* name(QuadPath p) {
   switch (p) {
@@ -27,16 +39,19 @@ const char* name(QuadPath p) {
     case QuadPath::ArraysInCalledList: return "glCallList of glDrawArrays";
     case QuadPath::CompileAndExecute: return "GL_COMPILE_AND_EXECUTE";
     case QuadPath::CalledListOfLines: return "glCallList, GL_LINE polygon mode";
+    case QuadPath::ImmediateBesideAClippedQuad: return "glBegin/glEnd with a quad partly outside";
+    case QuadPath::ArraysBesideAClippedQuad: return "glDrawArrays with a quad partly outside";
   }
   return "?";
 }
 
-const GLfloat kPos[] = {4, 4, 28, 4, 28, 28, 4, 28};
-const GLfloat kCol[] = {1, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 1};
+// the quad, then one partly right of the window (x up to 40 of 32)
+const GLfloat kPos[] = {4, 4, 28, 4, 28, 28, 4, 28, 30, 10, 40, 10, 40, 20, 30, 20};
+const GLfloat kCol[] = {1, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 1};
 
-void quad(const GLApi& gl) {
+void quad(const GLApi& gl, int quads = 1) {
   gl.glBegin(GL_QUADS);
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 4 * quads; ++i) {
     gl.glColor4fv(kCol + 4 * i);
     gl.glVertex2fv(kPos + 2 * i);
   }
@@ -56,6 +71,8 @@ void quad_scene(const GLApi& gl, int w, int h, QuadPath path) {
   switch (path) {
     case QuadPath::Immediate: quad(gl); break;
     case QuadPath::Arrays: gl.glDrawArrays(GL_QUADS, 0, 4); break;
+    case QuadPath::ImmediateBesideAClippedQuad: quad(gl, 2); break;
+    case QuadPath::ArraysBesideAClippedQuad: gl.glDrawArrays(GL_QUADS, 0, 8); break;
     case QuadPath::CalledList:
     case QuadPath::CalledListOfLines:
       gl.glNewList(list, GL_COMPILE);
@@ -90,7 +107,8 @@ TEST(QuadSplit, CalledListsSplitAlongTheSecondDiagonal) {
     const Image img = render_quad(soft_backend(), p);
     EXPECT_GT(pixel(img, 16, 16)[0], 100) << name(p);
   }
-  for (QuadPath p : {QuadPath::CalledList, QuadPath::ArraysInCalledList}) {
+  for (QuadPath p : {QuadPath::CalledList, QuadPath::ArraysInCalledList, QuadPath::ImmediateBesideAClippedQuad,
+                     QuadPath::ArraysBesideAClippedQuad}) {
     const Image img = render_quad(soft_backend(), p);
     EXPECT_LT(pixel(img, 16, 16)[0], 20) << name(p);
   }
@@ -104,7 +122,8 @@ TEST(QuadSplit, MatchesMesaOnEveryPath) {
   Backend* mesa = mesa_backend(&why);
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
   for (QuadPath p : {QuadPath::Immediate, QuadPath::Arrays, QuadPath::CalledList, QuadPath::ArraysInCalledList,
-                     QuadPath::CompileAndExecute, QuadPath::CalledListOfLines}) {
+                     QuadPath::CompileAndExecute, QuadPath::CalledListOfLines, QuadPath::ImmediateBesideAClippedQuad,
+                     QuadPath::ArraysBesideAClippedQuad}) {
     const Image ours = render_quad(soft_backend(), p), theirs = render_quad(*mesa, p);
     const CompareResult c = compare_color(ours, theirs);
     EXPECT_EQ(c.mismatches, 0) << name(p) << ": " << c.raw_mismatches << " px over the tolerance, centre soft "

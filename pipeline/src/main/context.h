@@ -434,6 +434,9 @@ struct ContextState {
   // glBegin ran inside glCallList(s): Mesa draws such quads split along
   // their second diagonal (primitive.cpp, draw_quad)
   bool prim_begun_in_called_list = false;
+  // GL_QUADS: a vertex of the quads held for drawing lies outside the clip
+  // volume (primitive.cpp's draw_quad splits them all alike then)
+  bool prim_quads_outside = false;
   std::vector<Vertex> prim_verts;  // vertices of the current primitive in assembly
   // glDrawElements' post-transform vertex cache (arrays.cpp): slot i & 127
   // holds the vertex of index `index` processed in draw call `draw`

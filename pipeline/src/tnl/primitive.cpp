@@ -23,6 +23,7 @@ void prim_begin(Context* ctx, GLenum mode) {
   ctx->in_begin = true;
   ctx->prim_mode = mode;
   ctx->prim_begun_in_called_list = ctx->lists.call_depth > 0;
+  ctx->prim_quads_outside = false;
   ctx->prim_verts.clear();
   ctx->prim_count = 0;
   ctx->line_stipple_counter = 0;
@@ -71,7 +72,7 @@ int primitive_number(const Context* ctx) {
 // both (GL 2.1 section 3.5.1 asks only for a convex combination of the
 // vertices' values over a polygon of more than three edges).
 static void draw_quad(Context* ctx, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
-  if ((a.outcode | b.outcode | c.outcode | d.outcode) || ctx->prim_begun_in_called_list) {
+  if (ctx->prim_quads_outside || ctx->prim_begun_in_called_list) {
     // Mesa clips a quad that crosses the view volume as the triangles
     // (a, b, d) and (b, c, d) (its draw module's split with the last vertex
     // provoking), and its display lists store GL_QUADS as those triangles
@@ -88,6 +89,28 @@ static void draw_quad(Context* ctx, const Vertex& a, const Vertex& b, const Vert
   }
   const Vertex* q[4] = {&a, &b, &c, &d};
   draw_polygon(ctx, q, 4, 0, d);
+}
+
+// GL_QUADS are held until glEnd (or kQuadBatch vertices), then drawn: Mesa
+// draws a whole glBegin/glEnd or glDrawArrays/glDrawElements of quads
+// through its clipping stage, with that stage's split, as soon as one of its
+// vertices lies outside the clip volume (piglit's quad-invariance), and
+// every quad of it alike. Its immediate mode also joins consecutive
+// glBegin/glEnd pairs into one draw until a state change; soft's batch is
+// one glBegin/glEnd or one draw command.
+constexpr size_t kQuadBatch = 4096;
+static void draw_held_quads(Context* ctx) {
+  std::vector<Vertex>& pv = ctx->prim_verts;
+  const size_t quads = pv.size() / 4;
+  // each quad drawn as its last vertex's arrival would (primitive_number)
+  const int count = ctx->prim_count, first = count - int(pv.size());
+  for (size_t q = 0; q < quads; ++q) {
+    ctx->prim_count = first + 4 * int(q + 1);
+    draw_quad(ctx, pv[4 * q], pv[4 * q + 1], pv[4 * q + 2], pv[4 * q + 3]);
+  }
+  ctx->prim_count = count;
+  pv.erase(pv.begin(), pv.begin() + std::ptrdiff_t(4 * quads));
+  ctx->prim_quads_outside = false;
 }
 
 // The vertices are kept in ctx->prim_verts: strips and fans in fixed slots
@@ -153,10 +176,8 @@ void prim_vertex(Context* ctx, const Vertex& v) {
       break;
     case GL_QUADS:
       pv.push_back(v);
-      if (pv.size() == 4) {
-        draw_quad(ctx, pv[0], pv[1], pv[2], pv[3]);
-        pv.clear();
-      }
+      ctx->prim_quads_outside = ctx->prim_quads_outside || v.outcode != 0;
+      if (pv.size() == kQuadBatch) draw_held_quads(ctx);
       break;
     case GL_QUAD_STRIP: {
       // vertex k in slot (k - 1) & 3
@@ -184,6 +205,7 @@ void prim_vertex(Context* ctx, const Vertex& v) {
 
 void prim_end(Context* ctx) {
   std::vector<Vertex>& pv = ctx->prim_verts;
+  if (ctx->prim_mode == GL_QUADS) draw_held_quads(ctx);
   if (ctx->prim_mode == GL_LINE_LOOP && ctx->prim_count >= 2) {
     ++ctx->prim_count;  // the closing segment follows the strip's (primitive_number)
     draw_line(ctx, pv[1], pv[0], pv[0]);
