@@ -349,4 +349,81 @@ TEST(GlslVaryings, BgraArraysErrorsQueriesAndOrderMatchMesa) {
   EXPECT_EQ(rgb(pixel(theirs_img, 4, 4)), rgb(pixel(ours_img, 4, 4)));
 }
 
+// GL_VERTEX_PROGRAM_POINT_SIZE (gl_PointSize sizes points, the point
+// parameters' attenuation skipped) and GL_VERTEX_PROGRAM_TWO_SIDE
+// (gl_BackColor on back faces), each on and off, and their enable state.
+void program_size_and_sides(const GLApi& gl, int w, int h, std::vector<GLint>* answers) {
+  pixel_projection(gl, w, h);
+  gl.glClearColor(0, 0, 0, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  const char* vs =
+      "uniform float size; void main() { gl_Position = ftransform(); gl_PointSize = size;"
+      " gl_FrontColor = vec4(1.0, 0.0, 0.0, 1.0); gl_BackColor = vec4(0.0, 0.0, 1.0, 1.0); }";
+  const char* fs = "void main() { gl_FragColor = gl_Color; }";
+  const GLuint p = gl.glCreateProgram();
+  for (auto [type, src] : {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}}) {
+    const GLuint sh = gl.glCreateShader(type);
+    gl.glShaderSource(sh, 1, &src, nullptr);
+    gl.glCompileShader(sh);
+    gl.glAttachShader(p, sh);
+    gl.glDeleteShader(sh);
+  }
+  gl.glLinkProgram(p);
+  gl.glUseProgram(p);
+  gl.glUniform1f(gl.glGetUniformLocation(p, "size"), 7.0f);
+  answers->push_back(gl.glIsEnabled(GL_VERTEX_PROGRAM_POINT_SIZE));
+  const GLfloat att[3] = {0.0f, 0.0f, 4.0f};
+  gl.glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att);
+  gl.glPointSize(3);
+  for (int on = 0; on < 2; ++on) {
+    if (on) gl.glEnable(GL_VERTEX_PROGRAM_POINT_SIZE);
+    gl.glBegin(GL_POINTS);
+    gl.glVertex2f(8.5f + 16.0f * on, 8.5f);
+    gl.glEnd();
+  }
+  answers->push_back(gl.glIsEnabled(GL_VERTEX_PROGRAM_POINT_SIZE));
+  gl.glPushAttrib(GL_ENABLE_BIT);
+  gl.glDisable(GL_VERTEX_PROGRAM_POINT_SIZE);
+  gl.glEnable(GL_VERTEX_PROGRAM_TWO_SIDE);
+  gl.glPopAttrib();
+  answers->push_back(gl.glIsEnabled(GL_VERTEX_PROGRAM_POINT_SIZE));
+  answers->push_back(gl.glIsEnabled(GL_VERTEX_PROGRAM_TWO_SIDE));
+  // clockwise triangles: back faces
+  for (int on = 0; on < 2; ++on) {
+    if (on) gl.glEnable(GL_VERTEX_PROGRAM_TWO_SIDE);
+    const float x = 4.0f + 16.0f * on;
+    gl.glBegin(GL_TRIANGLES);
+    gl.glVertex2f(x, 20);
+    gl.glVertex2f(x, 30);
+    gl.glVertex2f(x + 12, 20);
+    gl.glEnd();
+  }
+  gl.glDisable(GL_VERTEX_PROGRAM_TWO_SIDE);
+  gl.glDisable(GL_VERTEX_PROGRAM_POINT_SIZE);
+  gl.glUseProgram(0);
+  gl.glDeleteProgram(p);
+}
+
+TEST(GlslVaryings, ProgramPointSizeAndTwoSidedColoursMatchMesa) {
+  const SceneRun ours = render_with_answers(soft_backend(), 40, 32, program_size_and_sides);
+  EXPECT_EQ(ours.answers, (std::vector<GLint>{GL_FALSE, GL_TRUE, GL_TRUE, GL_FALSE}));
+  // the point of size 7 reaches x = 24.5 +- 3.5; the other has glPointSize's 3, not attenuated
+  EXPECT_EQ(rgb(pixel(ours.img, 27, 8)), (std::vector<int>{255, 0, 0}));
+  EXPECT_EQ(rgb(pixel(ours.img, 9, 8)), (std::vector<int>{255, 0, 0}));
+  EXPECT_EQ(rgb(pixel(ours.img, 11, 8)), (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(rgb(pixel(ours.img, 6, 22)), (std::vector<int>{255, 0, 0}));  // two-side off: the front colour
+  EXPECT_EQ(rgb(pixel(ours.img, 22, 22)), (std::vector<int>{0, 0, 255}));
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  const SceneRun theirs = render_with_answers(*mesa, 40, 32, program_size_and_sides);
+  EXPECT_EQ(differences(ours.answers, theirs.answers), "");
+  const CompareResult r = compare_color(ours.img, theirs.img);
+  EXPECT_EQ(r.raw_mismatches, 0);
+  for (auto [x, y] : r.failures)
+    ADD_FAILURE() << "(" << x << "," << y << ") soft " << rgb(pixel(ours.img, x, y))[0] << ","
+                  << rgb(pixel(ours.img, x, y))[2] << " mesa " << rgb(pixel(theirs.img, x, y))[0] << ","
+                  << rgb(pixel(theirs.img, x, y))[2];
+}
+
 }  // namespace

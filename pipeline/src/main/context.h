@@ -302,6 +302,7 @@ struct Vertex {
   // a vertex shader's gl_ClipDistance (program_flags.clip_distance): the
   // user planes' distances in place of plane . eye
   float clip_distance[kMaxClipPlanes] = {};
+  float point_size = 1.0f;  // a vertex shader's gl_PointSize (vertex_program.point_size)
   bool edge;
   bool back_valid;  // color[1]/secondary[1] computed (two-sided lighting)
   // make_vertex (vertex_window): bit i set when outside clip plane i, and
@@ -404,6 +405,12 @@ struct ContextState {
   FramebufferObjectState fbo;
   bool arrays_locked = false;            // glLockArraysEXT (tnl/arrays.cpp)
   std::shared_ptr<ShaderState> shaders;  // shader and program objects (shader_objects.cpp), made at first use
+  // GL 2.0's GL_VERTEX_PROGRAM_POINT_SIZE and GL_VERTEX_PROGRAM_TWO_SIDE
+  // (GL_ENABLE_BIT): a vertex shader's gl_PointSize, and its back colours
+  // on back-facing polygons
+  struct VertexProgramState {
+    bool point_size = false, two_side = false;
+  } vertex_program;
   struct ProgramFlags {  // the program in use has a linked vertex / fragment stage (refresh_program_flags)
     bool vertex = false, fragment = false;
     bool clip_distance = false;  // its vertex stage writes gl_ClipDistance

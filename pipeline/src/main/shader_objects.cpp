@@ -286,7 +286,17 @@ void run_vertex_program(Context* ctx, Vertex* v) {
   v->color[0] = vec4(clamp01(col[0]), clamp01(col[1]), clamp01(col[2]), clamp01(col[3]));
   get4(glsl::kFrontSecondaryOut, &col);
   v->secondary[0] = vec4(clamp01(col[0]), clamp01(col[1]), clamp01(col[2]), clamp01(col[3]));
-  v->back_valid = false;  // GL_VERTEX_PROGRAM_TWO_SIDE is not implemented: the front colours
+  // GL_VERTEX_PROGRAM_TWO_SIDE: back-facing polygons take gl_BackColor and
+  // gl_BackSecondaryColor (GL 2.0 2.15.4), else the front ones
+  v->back_valid = ctx->vertex_program.two_side;
+  if (v->back_valid) {
+    get4(glsl::kBackColorOut, &col);
+    v->color[1] = vec4(clamp01(col[0]), clamp01(col[1]), clamp01(col[2]), clamp01(col[3]));
+    get4(glsl::kBackSecondaryOut, &col);
+    v->secondary[1] = vec4(clamp01(col[0]), clamp01(col[1]), clamp01(col[2]), clamp01(col[3]));
+  }
+  if (ctx->vertex_program.point_size && s.off[glsl::kPointSizeOut] >= 0)
+    v->point_size = mem[size_t(s.off[glsl::kPointSizeOut])];
   if (s.off[glsl::kTexCoordVar] >= 0)
     for (int u = 0; u < kMaxTextureUnits; ++u)
       std::memcpy(v->texcoord[u].v, mem.data() + s.off[glsl::kTexCoordVar] + 4 * u, 16);

@@ -66,6 +66,8 @@ static const Capability kCapabilities[] = {
     SGL_CAP(GL_RESCALE_NORMAL, transform.rescale_normal),
     SGL_CAP(GL_POINT_SMOOTH, point.smooth),
     SGL_CAP(GL_POINT_SPRITE, point.sprite),
+    SGL_CAP(GL_VERTEX_PROGRAM_POINT_SIZE, vertex_program.point_size),
+    SGL_CAP(GL_VERTEX_PROGRAM_TWO_SIDE, vertex_program.two_side),
     SGL_CAP(GL_POLYGON_OFFSET_FILL, polygon.offset_fill),
     SGL_CAP(GL_POLYGON_OFFSET_LINE, polygon.offset_line),
     SGL_CAP(GL_POLYGON_OFFSET_POINT, polygon.offset_point),

@@ -246,6 +246,11 @@ static void flat_varyings(Context* ctx, const Vertex& provoking, RasterVertex* r
   }
 }
 
+// GL_VERTEX_PROGRAM_POINT_SIZE with a vertex shader: points take gl_PointSize.
+static bool program_point_size(const Context* ctx) {
+  return ctx->program_flags.vertex && ctx->vertex_program.point_size;
+}
+
 void vertex_window(const Context* ctx, Vertex* v) {
   v->outcode = clip_outcode(ctx, *v);
   v->win_valid = v->outcode == 0;
@@ -342,7 +347,10 @@ void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_
   const PolygonState& P = ctx->polygon;
   if (P.cull && (P.cull_face == GL_FRONT_AND_BACK || (P.cull_face == GL_FRONT) == front)) return;
   int face = front ? 0 : 1;
-  if (!front && ctx->lighting.enabled && ctx->lighting.two_side)
+  // two-sided colours: the lighting's, or with a vertex shader GL_VERTEX_PROGRAM_TWO_SIDE's
+  const bool two_side =
+      ctx->program_flags.vertex ? ctx->vertex_program.two_side : ctx->lighting.enabled && ctx->lighting.two_side;
+  if (!front && two_side)
     for (int i = 0; i < m; ++i) to_window(ctx, *pw[i], 1, units, &rv[i]);
   flat_varyings(ctx, provoking, rv, m);
   RasterVertex flat_v;
@@ -383,7 +391,8 @@ void draw_polygon(Context* ctx, const Vertex* const* verts, int n, uint32_t not_
         p.color = flat_v.color;
         p.secondary = flat_v.secondary;
       }
-      rasterize_point(ctx, fs, p, ctx->point.size, off);
+      rasterize_point(ctx, fs, p,
+                      program_point_size(ctx) ? std::min(pw[i]->point_size, kMaxPointSize) : ctx->point.size, off);
     }
   }
 }
@@ -425,7 +434,11 @@ void draw_point(Context* ctx, const Vertex& v) {
   if (!window_ok(r)) return;
   float size = ctx->point.size;
   const float* att = ctx->point.distance_attenuation;
-  if (att[0] != 1.0f || att[1] != 0.0f || att[2] != 0.0f) {
+  // GL 2.0 3.3: with a vertex shader the shader's size (GL_VERTEX_PROGRAM_POINT_SIZE)
+  // or glPointSize's, clamped to the implementation's range only: no attenuation
+  if (program_point_size(ctx)) {
+    size = v.point_size;
+  } else if (!ctx->program_flags.vertex && (att[0] != 1.0f || att[1] != 0.0f || att[2] != 0.0f)) {
     float d = std::sqrt(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
     float k = att[0] + att[1] * d + att[2] * d * d;
     size = k > 0.0f ? size * std::sqrt(1.0f / k) : size;
