@@ -40,6 +40,7 @@ add_executable(softgl_tests
   texture_test.cpp
   texture_formats_test.cpp
   textured_path_test.cpp
+  texel_storage_test.cpp
   fog_test.cpp
   display_list_test.cpp
   pixel_path_test.cpp

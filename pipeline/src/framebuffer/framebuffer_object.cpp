@@ -111,12 +111,13 @@ TextureImage* attached_image(Context* ctx, const FboAttachment& a) {
 
 // The texel an attachment's pixel (x, y) is: the attached layer of a 3D or
 // 2D array texture (its zoffset), the attached row of a 1D array texture.
-float* attached_texel(TextureImage* img, const FboAttachment& a, int x, int y) {
+// (Its index in the image's texels.)
+size_t attached_texel(const TextureImage* img, const FboAttachment& a, int x, int y) {
   const int b = img->border;
-  if (a.textarget == GL_TEXTURE_1D_ARRAY) return const_cast<float*>(img->texel(x + b, a.zoffset, 0));
-  if (a.textarget == GL_TEXTURE_2D_ARRAY) return const_cast<float*>(img->texel(x + b, y + b, a.zoffset));
-  if (a.textarget == GL_TEXTURE_3D) return const_cast<float*>(img->texel(x + b, y + b, a.zoffset + b));
-  return const_cast<float*>(img->texel(x + b, y + b, 0));
+  if (a.textarget == GL_TEXTURE_1D_ARRAY) return img->texel_index(x + b, a.zoffset, 0);
+  if (a.textarget == GL_TEXTURE_2D_ARRAY) return img->texel_index(x + b, y + b, a.zoffset);
+  if (a.textarget == GL_TEXTURE_3D) return img->texel_index(x + b, y + b, a.zoffset + b);
+  return img->texel_index(x + b, y + b, 0);
 }
 
 // The size of an attached texture image as a framebuffer sees it (one row of
@@ -218,7 +219,8 @@ void install(Context* ctx, GLuint name, int ci) {
     TextureImage* img = attached_image(ctx, c);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        const float* t = attached_texel(img, c, x, y);
+        float t[4];
+        img->texel_values(attached_texel(img, c, x, y), t);
         for (int k = 0; k < 4; ++k) color[(size_t(y) * w + x) * 4 + k] = float_to_u8(t[k]);
       }
   }
@@ -235,7 +237,11 @@ void install(Context* ctx, GLuint name, int ci) {
     TextureImage* img = attached_image(ctx, f->depth);
     fb.depth.resize(size_t(w) * h);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) fb.depth[size_t(y) * w + x] = depth_to_u24(attached_texel(img, f->depth, x, y)[0]);
+      for (int x = 0; x < w; ++x) {
+        float t[4];
+        img->texel_values(attached_texel(img, f->depth, x, y), t);
+        fb.depth[size_t(y) * w + x] = depth_to_u24(t[0]);
+      }
   }
   if (w > 0 && f->stencil.type == GL_RENDERBUFFER_EXT) {
     fb.stencil = std::move(find_rb(ctx, f->stencil.name)->stencil);
@@ -262,7 +268,9 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
   if (iw != fb.width || ih != fb.height) return;
   for (int y = 0; y < fb.height; ++y)
     for (int x = 0; x < fb.width; ++x) {
-      float* tx = attached_texel(img, a, x, y);
+      const size_t n = attached_texel(img, a, x, y);
+      float tx[4];
+      img->texel_values(n, tx);
       if (depth) {
         float z = float(double(fb.depth[size_t(y) * fb.width + x]) / kDepthMax);
         tx[0] = tx[1] = tx[2] = z;
@@ -270,6 +278,7 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
         const uint8_t* c = &ctx->fbo.texture_color[(size_t(y) * fb.width + x) * 4];
         for (int k = 0; k < 4; ++k) tx[k] = c[k] / 255.0f;
       }
+      write_texel(*img, n, tx);
     }
   t->dirty = true;
   if (t->params.generate_mipmap && a.level == t->params.base_level) generate_mipmaps(t, face_of(a.textarget));

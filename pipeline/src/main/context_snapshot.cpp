@@ -85,7 +85,9 @@ size_t state_bytes(ContextState& s) {
     return fb.front_store.size() + fb.depth.size() * 4 + fb.stencil.size() + fb.accum.size() * 2;
   };
   n += fb_bytes(s.fb) + fb_bytes(s.fbo.window_fb) + s.fbo.texture_color.size();
-  for_each_image(s.textures, [&](TextureImage& im) { n += im.texels.size() * sizeof(float) + im.blocks.size(); });
+  for_each_image(s.textures, [&](TextureImage& im) {
+    n += im.texels.size() * sizeof(float) + im.texels8.size() + im.blocks.size();
+  });
   for (auto& [name, b] : s.buffer_objects.objects)
     if (b) n += b->data.size();
   for (auto& [name, rb] : s.fbo.renderbuffers)

@@ -214,15 +214,6 @@ uint8_t logic_op(GLenum op, uint8_t s, uint8_t d) {
   }
 }
 
-// constant-initialized: the divisions are done by the compiler, correctly
-// rounded as the machine's are
-static constexpr std::array<float, 256> unorm8_to_float() {
-  std::array<float, 256> v{};
-  for (int i = 0; i < 256; ++i) v[i] = float(i) / 255.0f;
-  return v;
-}
-const std::array<float, 256> kUnorm8ToFloat = unorm8_to_float();
-
 void blend_pixel(const ColorBufferState& cb, const float* s, const uint8_t* px, uint8_t* out, bool dst_alpha) {
   float d[4] = {kUnorm8ToFloat[px[0]], kUnorm8ToFloat[px[1]], kUnorm8ToFloat[px[2]],
                 dst_alpha ? kUnorm8ToFloat[px[3]] : 1.0f};

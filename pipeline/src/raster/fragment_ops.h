@@ -144,9 +144,7 @@ inline bool blend_is_over(const ColorBufferState& cb) {
          cb.blend_eq_a == GL_FUNC_ADD;
 }
 
-// i / 255.0f for every 8-bit value i: the stored component as blending
-// reads it (the same float the division gives).
-extern const std::array<float, 256> kUnorm8ToFloat;
+// (kUnorm8ToFloat, texture_state.h: a stored component as blending reads it)
 // blend_pixel for blend_is_over(cb), in place: the same operations
 // (s * a + d * (1 - a), then float_to_u8) without the per-pixel choice of
 // factors and equations.

@@ -49,8 +49,12 @@ __attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, 
     wrap_linear(r.wrap_t, t, r.h, &j0, &j1, &bb);
     if (unsigned(i0) < unsigned(r.w) && unsigned(i1) < unsigned(r.w) && unsigned(j0) < unsigned(r.h) &&
         unsigned(j1) < unsigned(r.h)) {
-      const float* q[4] = {r.im->texel(i0 + r.b, j0 + r.b, 0), r.im->texel(i1 + r.b, j0 + r.b, 0),
-                           r.im->texel(i0 + r.b, j1 + r.b, 0), r.im->texel(i1 + r.b, j1 + r.b, 0)};
+      const TextureImage& im = *r.im;
+      float q[4][4];
+      im.texel_values(im.texel_index(i0 + r.b, j0 + r.b, 0), q[0]);
+      im.texel_values(im.texel_index(i1 + r.b, j0 + r.b, 0), q[1]);
+      im.texel_values(im.texel_index(i0 + r.b, j1 + r.b, 0), q[2]);
+      im.texel_values(im.texel_index(i1 + r.b, j1 + r.b, 0), q[3]);
       const float wg[4] = {(1.0f - a) * (1.0f - bb), a * (1.0f - bb), (1.0f - a) * bb, a * bb};
       Vec4 out = vec4(0, 0, 0, 0);
       for (int n = 0; n < 4; ++n) {
@@ -63,19 +67,26 @@ __attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, 
   } else {
     const int i = wrap_nearest(r.wrap_s, s, r.w), j = wrap_nearest(r.wrap_t, t, r.h);
     if (unsigned(i) < unsigned(r.w) && unsigned(j) < unsigned(r.h)) {
-      const float* p = r.im->texel(i + r.b, j + r.b, 0);
-      return vec4(p[0], p[1], p[2], p[3]);
+      Vec4 v;
+      r.im->texel_values(r.im->texel_index(i + r.b, j + r.b, 0), v.v);
+      return v;
     }
     return sample_level(*r.obj, 0, r.level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
   }
 }
 
-// out + w * q for the four components, or out where w is 0 (the texel
-// skipped: sample_level's sums), in one vector.
+// out + w * texel n of im for the four components, or out where w is 0
+// (the texel skipped: sample_level's sums), in one vector.
 typedef float TexelVector __attribute__((vector_size(16)));
-__attribute__((always_inline)) inline TexelVector add_weighted_texel(TexelVector out, float w, const float* q) {
+__attribute__((always_inline)) inline TexelVector add_weighted_texel(TexelVector out, float w, const TextureImage& im,
+                                                                     size_t n) {
   TexelVector v;
-  __builtin_memcpy(&v, q, sizeof v);
+  if (im.unorm8) {
+    const uint8_t* p = &im.texels8[n * 4];
+    v = TexelVector{kUnorm8ToFloat[p[0]], kUnorm8ToFloat[p[1]], kUnorm8ToFloat[p[2]], kUnorm8ToFloat[p[3]]};
+  } else {
+    __builtin_memcpy(&v, &im.texels[n * 4], sizeof v);
+  }
   const TexelVector sum = out + w * v;
   return w == 0.0f ? out : sum;
 }
@@ -92,21 +103,22 @@ __attribute__((always_inline)) inline Vec4 sample_2d_level(const TexRead& r, int
     wrap_linear(r.wrap_t, t, h, &j0, &j1, &bb);
     if (unsigned(i0) < unsigned(w) && unsigned(i1) < unsigned(w) && unsigned(j0) < unsigned(h) &&
         unsigned(j1) < unsigned(h)) {
-      const float* row0 = im.texel(b, j0 + b, 0);
-      const float* row1 = im.texel(b, j1 + b, 0);
+      const size_t row0 = im.texel_index(b, j0 + b, 0);
+      const size_t row1 = im.texel_index(b, j1 + b, 0);
       TexelVector out = {0.0f, 0.0f, 0.0f, 0.0f};
-      out = add_weighted_texel(out, (1.0f - a) * (1.0f - bb), row0 + 4 * i0);
-      out = add_weighted_texel(out, a * (1.0f - bb), row0 + 4 * i1);
-      out = add_weighted_texel(out, (1.0f - a) * bb, row1 + 4 * i0);
-      out = add_weighted_texel(out, a * bb, row1 + 4 * i1);
+      out = add_weighted_texel(out, (1.0f - a) * (1.0f - bb), im, row0 + size_t(i0));
+      out = add_weighted_texel(out, a * (1.0f - bb), im, row0 + size_t(i1));
+      out = add_weighted_texel(out, (1.0f - a) * bb, im, row1 + size_t(i0));
+      out = add_weighted_texel(out, a * bb, im, row1 + size_t(i1));
       return vec4(out[0], out[1], out[2], out[3]);
     }
     return sample_level(*r.obj, 0, level, GL_LINEAR, s, t, 0.0f, 2, false, 0.0f);
   }
   const int i = wrap_nearest(r.wrap_s, s, w), j = wrap_nearest(r.wrap_t, t, h);
   if (unsigned(i) < unsigned(w) && unsigned(j) < unsigned(h)) {
-    const float* p = im.texel(i + b, j + b, 0);
-    return vec4(p[0], p[1], p[2], p[3]);
+    Vec4 v;
+    im.texel_values(im.texel_index(i + b, j + b, 0), v.v);
+    return v;
   }
   return sample_level(*r.obj, 0, level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
 }

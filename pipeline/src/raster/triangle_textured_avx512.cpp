@@ -34,7 +34,9 @@ bool wrap8_supported(GLenum wrap, int n) {
 
 // One level of a texture as the eight-lane loops read it.
 struct Img8 {
-  const float* texels;
+  const float* texels;     // float storage
+  const uint8_t* texels8;  // the 8-bit codes (unorm8)
+  bool unorm8;
   int width;    // with the border
   int w, h, b;  // the interior's size, the border
   Vec4 border;  // the texel outside it
@@ -45,6 +47,8 @@ Img8 img8(const TexRead& r, int level) {
   const TextureImage& im = r.obj->image[0][level];
   Img8 v;
   v.texels = im.texels.data();
+  v.texels8 = im.texels8.data();
+  v.unorm8 = im.unorm8;
   v.width = im.width;
   v.b = im.border;
   v.w = im.width - 2 * v.b;
@@ -153,6 +157,17 @@ SGL_AVX512 __attribute__((always_inline)) inline void wrap_linear8(GLenum wrap, 
   *i1 = _mm512_cvtepi64_epi32(b);
 }
 
+// kUnorm8ToFloat of the codes x (0..255, as floats): x / 255.0f, correctly
+// rounded, from the product with 1 / 255.0f and one Newton step of fused
+// multiply-adds (the same float as the division for each of the 256 codes:
+// tests/pipeline TexelStorage.Unorm8ConversionIsTheDivision).
+SGL_AVX512 __attribute__((always_inline)) inline __m256 unorm8_to_float8(__m256 x) {
+  const __m256 r = _mm256_set1_ps(1.0f / 255.0f);
+  const __m256 q0 = _mm256_mul_ps(x, r);
+  const __m256 e = _mm256_mask_fnmadd_ps(q0, 0xFF, _mm256_set1_ps(255.0f), x);  // x - q0 * 255
+  return _mm256_mask_fmadd_ps(e, 0xFF, r, q0);                                  // q0 + e * r
+}
+
 // The lanes' texels at (i, j) of the image (relative to the interior), the
 // border texel where they lie outside it; only the lanes of m are read.
 SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __mmask8 m, __m256i i, __m256i j,
@@ -163,10 +178,17 @@ SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __
     m &= _mm256_cmpge_epi32_mask(i, lo) & _mm256_cmplt_epi32_mask(i, _mm256_set1_epi32(im.w + im.b)) &
          _mm256_cmpge_epi32_mask(j, lo) & _mm256_cmplt_epi32_mask(j, _mm256_set1_epi32(im.h + im.b));
   }
-  const __m256i idx =
-      _mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(j, bv), _mm256_set1_epi32(im.width)),
-                                         _mm256_add_epi32(i, bv)),
-                        2);
+  const __m256i n = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(j, bv), _mm256_set1_epi32(im.width)),
+                                     _mm256_add_epi32(i, bv));
+  if (im.unorm8) {  // one gather of the four codes, each then code / 255.0f
+    const __m256i codes = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, n, im.texels8, 4);
+    for (int c = 0; c < 4; ++c) {
+      const __m256 x = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF)));
+      out[c] = _mm256_mask_mov_ps(_mm256_set1_ps(im.border.v[c]), m, unorm8_to_float8(x));
+    }
+    return;
+  }
+  const __m256i idx = _mm256_slli_epi32(n, 2);
   for (int c = 0; c < 4; ++c)
     out[c] = _mm256_mmask_i32gather_ps(_mm256_set1_ps(im.border.v[c]), m, idx, im.texels + c, 4);
 }

@@ -5,7 +5,8 @@
 // width, half or single float, sRGB-encoded 8 bits, RGB9_E5, the unsigned
 // 11/11/10-bit floats of R11F_G11F_B10F, 24-bit or float depth).
 //
-// Texels are kept as four floats (texture_state.h) already quantized as the
+// Texels are kept as four floats, or the 8-bit codes of those floats
+// (texel_storage_unorm8; texture_state.h), already quantized as the
 // format stores them and already in the form sampling reads: missing
 // components filled in (RED -> (R, 0, 0, 1), L -> (L, L, L, 1) ...) and sRGB
 // components decoded to linear, so that every sampler (texture_sample.cpp,
@@ -75,6 +76,19 @@ struct TextureFormat {
 // Whether a pixel format carries depth (GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL):
 // the formats a depth texture takes and gives.
 inline bool is_depth_pixel_format(GLenum format) { return format == GL_DEPTH_COMPONENT || format == GL_DEPTH_STENCIL; }
+
+// Whether images of format f keep their texels as 8-bit codes
+// (TextureImage::unorm8): the unsigned normalized formats whose components
+// are 1, 2, 4 or 8 bits wide (or absent). Every value they store is then a
+// code's kUnorm8ToFloat: c / (2^b - 1) is c * (255 / (2^b - 1)) / 255, and
+// the float quantize_unorm gives for it is that code's (checked for every
+// code of 1, 2 and 4 bits; write_texel falls back to floats should one not be).
+inline bool texel_storage_unorm8(const TextureFormat& f) {
+  if (f.coding != TexelCoding::kUnorm) return false;
+  for (int k = 0; k < 4; ++k)
+    if (f.bits[k] != 0 && f.bits[k] != 1 && f.bits[k] != 2 && f.bits[k] != 4 && f.bits[k] != 8) return false;
+  return true;
+}
 
 // The format of an internal format given to glTexImage/glCopyTexImage, or
 // null when softgl does not accept it (GL_INVALID_VALUE).

@@ -59,17 +59,57 @@ void TexelCharge::count(size_t b) {
   bytes = b;
 }
 
-// Gives im room for `texels` texels (zeroed). False, with im unchanged, when
-// that would go over the budget (unless `always`: derived mipmap levels).
-static bool alloc_texels(TextureImage& im, size_t texels, bool always = false) {
+// Gives im room for `texels` texels (zeroed) of format fmt, stored as
+// 8-bit codes where the format allows (texel_storage_unorm8). False, with
+// im unchanged, when that would go over the budget (unless `always`:
+// derived mipmap levels). The budget counts 16 bytes a texel either way.
+static bool alloc_texels(TextureImage& im, const TextureFormat& fmt, size_t texels, bool always = false) {
   const size_t bytes = texels * 4 * sizeof(float);
   if (!always && g_texel_bytes.load() - im.charge.bytes + bytes > texture_budget_bytes()) return false;
-  im.texels.assign(texels * 4, 0.0f);
+  im.unorm8 = texel_storage_unorm8(fmt);
+  if (im.unorm8) {
+    im.texels8.assign(texels * 4, 0);
+    std::vector<float>().swap(im.texels);
+  } else {
+    im.texels.assign(texels * 4, 0.0f);
+    std::vector<uint8_t>().swap(im.texels8);
+  }
   im.blocks.clear();
   g_texel_bytes += bytes;
   g_texel_bytes -= im.charge.bytes;
   im.charge.bytes = bytes;
   return true;
+}
+
+// ---- texel storage (texture_state.h) ----------------------------------------
+
+void use_float_storage(TextureImage& im) {
+  if (!im.unorm8) return;
+  const size_t n = im.texels8.size() / 4;
+  im.texels.resize(n * 4);
+  for (size_t i = 0; i < n * 4; ++i) im.texels[i] = kUnorm8ToFloat[im.texels8[i]];
+  std::vector<uint8_t>().swap(im.texels8);
+  im.unorm8 = false;
+}
+
+void write_texel(TextureImage& im, size_t n, const float* v) {
+  if (im.unorm8) {
+    uint8_t code[4];
+    bool exact = true;
+    for (int c = 0; c < 4 && exact; ++c) {
+      // the code whose float v[c] is, if any (bit for bit: not -0.0, not NaN)
+      const float x = v[c];
+      const int i = x >= 0.0f && x <= 1.0f ? int(x * 255.0f + 0.5f) : 0;
+      code[c] = uint8_t(i);
+      exact = std::memcmp(&kUnorm8ToFloat[size_t(i)], &x, sizeof x) == 0;
+    }
+    if (exact) {
+      std::memcpy(&im.texels8[n * 4], code, 4);
+      return;
+    }
+    use_float_storage(im);
+  }
+  std::memcpy(&im.texels[n * 4], v, 4 * sizeof(float));
 }
 
 // ---- formats ----------------------------------------------------------------
@@ -122,19 +162,26 @@ void generate_mipmaps(TextureObject* t, int face) {
     dst.internal_format = src.internal_format;
     dst.base_format = src.base_format;
     const TextureFormat& fmt = *texture_format(dst.internal_format);
-    alloc_texels(dst, size_t(w) * h * d, true);
+    alloc_texels(dst, fmt, size_t(w) * h * d, true);
     int fx = sw > 1 ? 2 : 1, fy = (dims > 1 && sh > 1) ? 2 : 1, fz = (dims > 2 && sd > 1) ? 2 : 1;
     for (int k = 0; k < d; ++k)
       for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
+          float v[8][4];
           const float* in[8];
           int n = 0;
           for (int dz = 0; dz < fz; ++dz)
             for (int dy = 0; dy < fy; ++dy)
-              for (int dx = 0; dx < fx; ++dx)
-                in[n++] = src.texel(i * fx + dx + src.border, j * fy + dy + (dims > 1 ? src.border : 0),
-                                    k * fz + dz + (dims > 2 ? src.border : 0));
-          filter_mipmap_texel(fmt, in, n, &dst.texels[((size_t(k) * h + j) * w + i) * 4]);
+              for (int dx = 0; dx < fx; ++dx) {
+                src.texel_values(src.texel_index(i * fx + dx + src.border, j * fy + dy + (dims > 1 ? src.border : 0),
+                                                 k * fz + dz + (dims > 2 ? src.border : 0)),
+                                 v[n]);
+                in[n] = v[n];
+                ++n;
+              }
+          float out[4];
+          filter_mipmap_texel(fmt, in, n, out);
+          write_texel(dst, dst.texel_index(i, j, k), out);
         }
   }
 }
@@ -254,7 +301,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
     return;
   }
   size_t n = size_t(w) * h * d;
-  if (!alloc_texels(im, n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  if (!alloc_texels(im, *fmt, n)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   im.width = w;
   im.height = h;
   im.depth = d;
@@ -276,7 +323,11 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
       unpack_pixels(client, pixels, 4, tmp.data());
       if (base != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
       const TexelSource src = client_texel_source(ctx, format, type);
-      for (size_t i = 0; i < n; ++i) store_texel(*fmt, &tmp[i * 4], &im.texels[i * 4], src);
+      for (size_t i = 0; i < n; ++i) {
+        float v[4];
+        store_texel(*fmt, &tmp[i * 4], v, src);
+        write_texel(im, i, v);
+      }
     }
   }
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
@@ -316,10 +367,12 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
   size_t n = size_t(w) * h * d;
   if (n == 0 || !pixels) return;
   const ClientImage client{image_unpack_store(ctx, dims), w, h, d, format, type};
-  auto texel_at = [&](size_t i) {
+  auto index_at = [&](size_t i) {
     const size_t x = i % size_t(w), y = i / size_t(w) % size_t(h), z = i / (size_t(w) * size_t(h));
-    return const_cast<float*>(im.texel(xo + b + int(x), yo + by + int(y), zo + bz + int(z)));
+    return im.texel_index(xo + b + int(x), yo + by + int(y), zo + bz + int(z));
   };
+  // the integer and signed formats are stored as floats (texel_storage_unorm8)
+  auto texel_at = [&](size_t i) { return &im.texels[index_at(i) * 4]; };
   if (is_integer_format(fmt)) {
     std::vector<int64_t> tmp(n * 4);
     unpack_integer_pixels(client, pixels, tmp.data());
@@ -333,7 +386,11 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     unpack_pixels(client, pixels, 4, tmp.data());
     if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, tmp.data(), n);
     const TexelSource src = client_texel_source(ctx, format, type);
-    for (size_t i = 0; i < n; ++i) store_texel(fmt, &tmp[i * 4], texel_at(i), src);
+    for (size_t i = 0; i < n; ++i) {
+      float v[4];
+      store_texel(fmt, &tmp[i * 4], v, src);
+      write_texel(im, index_at(i), v);
+    }
   }
   im.blocks.clear();
   obj->dirty = true;
@@ -396,14 +453,18 @@ void copy_tex_image(Context* ctx, int dims, GLenum target, GLint level, GLenum i
   TextureObject* obj = target_object(ctx, target);
   int face = cube_face_index(target);
   TextureImage& im = obj->image[face][level];
-  if (!alloc_texels(im, size_t(w) * h)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  if (!alloc_texels(im, *fmt, size_t(w) * h)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   im.width = w;
   im.height = h;
   im.depth = 1;
   im.border = border;
   im.internal_format = internal_format;
   im.base_format = base;
-  for (size_t i = 0; i < size_t(w) * h; ++i) store_texel(*fmt, &rgba[i * 4], &im.texels[i * 4], TexelSource::kClient);
+  for (size_t i = 0; i < size_t(w) * h; ++i) {
+    float v[4];
+    store_texel(*fmt, &rgba[i * 4], v, TexelSource::kClient);
+    write_texel(im, i, v);
+  }
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
@@ -438,9 +499,11 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
   if (im.base_format != GL_DEPTH_COMPONENT) apply_color_transfer(ctx, rgba.data(), size_t(w) * h);
   const TextureFormat& fmt = *texture_format(im.internal_format);
   for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i)
-      store_texel(fmt, &rgba[(size_t(j) * w + i) * 4], const_cast<float*>(im.texel(xo + b + i, yo + by + j, zo + bz)),
-                  TexelSource::kClient);
+    for (int i = 0; i < w; ++i) {
+      float v[4];
+      store_texel(fmt, &rgba[(size_t(j) * w + i) * 4], v, TexelSource::kClient);
+      write_texel(im, im.texel_index(xo + b + i, yo + by + j, zo + bz), v);
+    }
   im.blocks.clear();
   obj->dirty = true;
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
@@ -463,7 +526,9 @@ void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const ui
             const bool code_signed = cf.is_signed && (k == 0 || k == (cf.base == GL_LUMINANCE_ALPHA ? 3 : 1));
             v[k] = code_signed ? std::max(float(int8_t(c[k])) / 127.0f, -1.0f) : float(c[k]) / 255.0f;
           }
-          store_texel(fmt, v, const_cast<float*>(im->texel(xo + bx * 4 + i, yo + by * 4 + j, 0)), TexelSource::kClient);
+          float q[4];
+          store_texel(fmt, v, q, TexelSource::kClient);
+          write_texel(*im, im->texel_index(xo + bx * 4 + i, yo + by * 4 + j, 0), q);
         }
     }
 }
@@ -501,7 +566,7 @@ void compressed_tex_image_2d(Context* ctx, GLenum target, GLint level, GLenum in
     return;
   }
   if (!unpack_source(ctx, ClientImage{PixelStore{}, image_size, 1, 1, GL_RED, GL_UNSIGNED_BYTE}, &data)) return;
-  if (!alloc_texels(im, size_t(w) * h)) SGL_ERROR(GL_OUT_OF_MEMORY, );
+  if (!alloc_texels(im, fmt, size_t(w) * h)) SGL_ERROR(GL_OUT_OF_MEMORY, );
   im.width = w;
   im.height = h;
   im.depth = 1;
@@ -758,8 +823,8 @@ void tex_storage(Context* ctx, int dims, GLenum target, GLsizei levels, GLenum i
       im.internal_format = internal_format;
       im.base_format = fmt.base;
       const size_t n = size_t(im.width) * im.height * im.depth;
-      alloc_texels(im, n, true);
-      for (size_t i = 0; i < n; ++i) std::memcpy(&im.texels[i * 4], zero_texel, sizeof zero_texel);
+      alloc_texels(im, fmt, n, true);
+      for (size_t i = 0; i < n; ++i) write_texel(im, i, zero_texel);
     }
   obj->immutable = true;
   obj->immutable_levels = levels;
@@ -889,7 +954,11 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
     return;
   }
   std::vector<float> rgba(n * 4);
-  for (size_t i = 0; i < n; ++i) texel_to_client(fmt, &im.texels[i * 4], &rgba[i * 4]);
+  for (size_t i = 0; i < n; ++i) {
+    float v[4];
+    im.texel_values(i, v);
+    texel_to_client(fmt, v, &rgba[i * 4]);
+  }
   PixelStore pack = ctx->pixel_store.pack;  // image height and skip images: 3D images only
   if (target != GL_TEXTURE_3D && target != GL_TEXTURE_2D_ARRAY) pack.image_height = pack.skip_images = 0;
   const ClientImage dest{pack, im.width, im.height, im.depth, format, type};

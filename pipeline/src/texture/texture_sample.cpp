@@ -71,8 +71,7 @@ static Vec4 fetch(const TextureParams& sp, const TextureImage& im, int i, int j,
   if (outside) {
     v = texture_border_texel(sp, im.base_format);
   } else {
-    const float* p = im.texel(i + b, dims > 1 ? j + b : 0, dims > 2 ? k + b : 0);
-    v = vec4(p[0], p[1], p[2], p[3]);
+    im.texel_values(im.texel_index(i + b, dims > 1 ? j + b : 0, dims > 2 ? k + b : 0), v.v);
   }
   if (compare) {
     float r = depth_compare(sp.compare_func, clamp01(ref), v[0]) ? 1.0f : 0.0f;
@@ -131,8 +130,11 @@ Vec4 sample_level(const TextureObject& t, const TextureParams& sp, int face, int
   if (dims == 2 && !compare && unsigned(i0) < unsigned(w) && unsigned(i1) < unsigned(w) && unsigned(j0) < unsigned(h) &&
       unsigned(j1) < unsigned(h)) {
     // 2D, four interior texels: the loop below unrolled (same products, same order of sums)
-    const float* q[4] = {im.texel(i0 + b, j0 + b, 0), im.texel(i1 + b, j0 + b, 0), im.texel(i0 + b, j1 + b, 0),
-                         im.texel(i1 + b, j1 + b, 0)};
+    float q[4][4];
+    im.texel_values(im.texel_index(i0 + b, j0 + b, 0), q[0]);
+    im.texel_values(im.texel_index(i1 + b, j0 + b, 0), q[1]);
+    im.texel_values(im.texel_index(i0 + b, j1 + b, 0), q[2]);
+    im.texel_values(im.texel_index(i1 + b, j1 + b, 0), q[3]);
     const float wg[4] = {(1.0f - a) * (1.0f - bb), a * (1.0f - bb), (1.0f - a) * bb, a * bb};
     for (int n = 0; n < 4; ++n) {
       if (wg[n] == 0.0f) continue;

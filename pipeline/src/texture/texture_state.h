@@ -3,14 +3,19 @@
 // objects and their images, and the display-list table.
 //
 // Texture storage layout: every texel of every internal format is kept as
-// four floats (R, G, B, A) after conversion to the base internal format
+// four values (R, G, B, A) after conversion to the base internal format
 // (table 3.15: LUMINANCE keeps R, ALPHA keeps A ...), quantized as the
 // internal format stores them (texture_format.h: the GL 1.5 colour formats
 // to 8 bits, so results match an RGBA8 implementation, depth to 24 bits,
 // the float, signed, 16-bit and packed formats to theirs; sRGB components
 // decoded to linear) and with the components the base format lacks already
 // filled in as sampling reads them (RED -> (R, 0, 0, 1), L -> (L, L, L, 1)).
+// The values are four floats per texel, or, for the formats whose every
+// stored value is an 8-bit code i / 255 (texture_format.h:
+// texel_storage_unorm8), four bytes per texel that stand for the same
+// floats (kUnorm8ToFloat): a quarter of the memory a lookup reads.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -21,6 +26,16 @@
 #include "main/vecmath.h"
 
 namespace sgl {
+
+// i / 255.0f for every 8-bit code i: the float a stored 8-bit component
+// stands for (texels, colour buffers). Constant-initialized: the divisions
+// are done by the compiler, correctly rounded as the machine's are.
+constexpr std::array<float, 256> unorm8_to_float() {
+  std::array<float, 256> v{};
+  for (int i = 0; i < 256; ++i) v[i] = float(i) / 255.0f;
+  return v;
+}
+inline constexpr std::array<float, 256> kUnorm8ToFloat = unorm8_to_float();
 
 constexpr int kMaxTextureSize = 2048;  // 1D/2D, log2 = 11
 constexpr int kMax3DTextureSize = 256;
@@ -96,16 +111,41 @@ struct TextureImage {
   int width = 0, height = 0, depth = 0, border = 0;
   GLenum internal_format = 1;  // as given to glTexImage (1 is the GL default)
   GLenum base_format = 0;      // GL_ALPHA ... GL_RGBA, GL_DEPTH_COMPONENT; 0: no image
-  std::vector<float> texels;   // RGBA per texel, row-major, images bottom-up
+  // The texels, RGBA per texel, row-major, images bottom-up: four floats
+  // each (texels), or with unorm8 four 8-bit codes each (texels8), code c
+  // standing for kUnorm8ToFloat[c]. Read them through texel_values (or
+  // texel / texel8 by storage), write them through write_texel.
+  std::vector<float> texels;
+  std::vector<uint8_t> texels8;
+  bool unorm8 = false;
   // The blocks glCompressedTexImage gave (texture_compressed.h), kept for
   // glGetCompressedTexImage; empty once anything else writes the level.
   std::vector<uint8_t> blocks;
-  TexelCharge charge;  // texels.size() * 4 bytes, counted
+  TexelCharge charge;  // 16 bytes a texel whatever the storage (the budget's unit), counted
   bool defined() const { return base_format != 0 && width > 0; }
-  const float* texel(int i, int j, int k) const {
-    return &texels[((static_cast<size_t>(k) * height + j) * width + i) * 4];
+  size_t texel_index(int i, int j, int k) const { return (static_cast<size_t>(k) * height + j) * width + i; }
+  size_t texel_count() const { return (unorm8 ? texels8.size() : texels.size()) / 4; }
+  // float storage (!unorm8)
+  const float* texel(int i, int j, int k) const { return &texels[texel_index(i, j, k) * 4]; }
+  // unorm8 storage
+  const uint8_t* texel8(int i, int j, int k) const { return &texels8[texel_index(i, j, k) * 4]; }
+  // The four floats of texel n, either storage.
+  void texel_values(size_t n, float* out) const {
+    if (unorm8) {
+      const uint8_t* p = &texels8[n * 4];
+      for (int c = 0; c < 4; ++c) out[c] = kUnorm8ToFloat[p[c]];
+    } else {
+      for (int c = 0; c < 4; ++c) out[c] = texels[n * 4 + c];
+    }
   }
 };
+
+// Writes the four floats v to texel n of im. An unorm8 image given a value
+// that is no 8-bit code's float (a NaN, a -0.0, an unquantized value) is
+// first turned into float storage, so that what is read back is always v.
+void write_texel(TextureImage& im, size_t n, const float* v);
+// An unorm8 image's texels as four floats each (the same values).
+void use_float_storage(TextureImage& im);
 
 struct TextureParams {
   GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;

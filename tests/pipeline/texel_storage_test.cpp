@@ -1,0 +1,179 @@
+// Texel storage (texture_state.h): the formats whose stored values are all
+// 8-bit codes keep four bytes a texel, the others four floats, and the two
+// give the same floats to every reader: glGetTexImage, sampling, mipmap
+// generation, the textured span loops (scalar, AVX2, AVX-512), a render to
+// the texture. write_texel turns an image into floats when given a value no
+// code stands for.
+#include <gtest/gtest.h>
+#include <softgl/softgl.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "main/context.h"
+#include "soft_context.h"
+#include "texture/texture_format.h"
+#include "texture/texture_object.h"
+#include "texture/texture_sample.h"
+
+using namespace sgl;
+
+namespace {
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(TexelStorage, Unorm8ConversionIsTheDivision) {
+  const float r = 1.0f / 255.0f;
+  for (int i = 0; i < 256; ++i) {
+    const float x = float(i);
+    EXPECT_TRUE(same_bits(kUnorm8ToFloat[size_t(i)], x / 255.0f)) << i;
+    // triangle_textured_avx512.cpp's unorm8_to_float8, one lane
+    const float q0 = x * r;
+    const float e = std::fma(-q0, 255.0f, x);
+    EXPECT_TRUE(same_bits(std::fma(e, r, q0), kUnorm8ToFloat[size_t(i)])) << i;
+  }
+  // the narrower codes the unorm8 formats keep: c / (2^b - 1) as quantize_unorm gives it
+  for (int bits : {1, 2, 4}) {
+    const int max = (1 << bits) - 1;
+    for (int c = 0; c <= max; ++c)
+      EXPECT_TRUE(same_bits(float(double(c) / double(max)), kUnorm8ToFloat[size_t(c * (255 / max))])) << bits << " " << c;
+  }
+}
+
+TEST(TexelStorage, WhichFormatsKeepCodes) {
+  for (int f : {GL_RGBA8, GL_RGB8, GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE8, GL_ALPHA, GL_ALPHA8,
+                   GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_INTENSITY8, GL_RGBA4, GL_RGB4, GL_RGBA2, GL_ALPHA4,
+                   GL_LUMINANCE4_ALPHA4, GL_R8, GL_RG8, 3, 4})
+    EXPECT_TRUE(texel_storage_unorm8(*texture_format(GLenum(f)))) << std::hex << f;
+  for (int f : {GL_RGB5_A1, GL_RGB5, GL_R3_G3_B2, GL_RGB10_A2, GL_RGBA16, GL_RGBA32F, GL_RGBA16F, GL_RGBA8_SNORM,
+                   GL_SRGB8_ALPHA8, GL_DEPTH_COMPONENT24, GL_RGBA8UI, GL_RGB9_E5})
+    EXPECT_FALSE(texel_storage_unorm8(*texture_format(GLenum(f)))) << std::hex << f;
+}
+
+TEST(TexelStorage, WriteTexelFallsBackToFloats) {
+  TextureImage im;
+  im.width = 3;
+  im.height = im.depth = 1;
+  im.unorm8 = true;
+  im.texels8.assign(12, 0);
+  const float a[4] = {0.0f, 1.0f, 51.0f / 255.0f, 200.0f / 255.0f};
+  write_texel(im, 1, a);
+  ASSERT_TRUE(im.unorm8);
+  EXPECT_EQ(im.texels8[4 + 2], 51);
+  EXPECT_EQ(im.texels8[4 + 3], 200);
+  for (float odd : {-0.0f, std::nanf(""), 0.5f, 1.5f, -0.25f}) {
+    TextureImage c = im;
+    const float b[4] = {0.2f, odd, 0.0f, 1.0f};
+    write_texel(c, 2, b);
+    EXPECT_FALSE(c.unorm8);
+    float v[4];
+    c.texel_values(1, v);
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(same_bits(v[k], a[k]));
+    c.texel_values(2, v);
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(same_bits(v[k], b[k]) || (k == 1 && odd != odd && v[k] != v[k]));
+  }
+}
+
+// Every level of unit 0's 2D texture turned into float storage.
+void bound_levels_to_floats() {
+  TextureObject* obj = bound_texture(current_context(), 0, kTex2D);
+  for (TextureImage& im : obj->image[0]) use_float_storage(im);
+}
+
+// A mipmapped RGBA texture of pseudo-random bytes, and the frame a textured,
+// blended, perspective quad draws with it: the same with the texels as
+// codes and as floats, for every filter.
+TEST(TexelStorage, CodesAndFloatsDrawTheSame) {
+  for (GLenum internal : {GLenum(GL_RGBA8), GLenum(GL_LUMINANCE_ALPHA), GLenum(GL_RGB), GLenum(GL_RGBA4)}) {
+    for (GLenum min : {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR}) {
+      SoftContext sc(64, 48);
+      GLuint t;
+      glGenTextures(1, &t);
+      glBindTexture(GL_TEXTURE_2D, t);
+      glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(min));
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, min == GL_NEAREST ? GL_NEAREST : GL_LINEAR);
+      std::vector<uint8_t> bytes(32 * 16 * 4);
+      uint32_t seed = 12345;
+      for (uint8_t& b : bytes) {
+        seed = seed * 1664525u + 1013904223u;
+        b = uint8_t(seed >> 24);
+      }
+      glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), 32, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+      const TextureObject* obj = bound_texture(current_context(), 0, kTex2D);
+      ASSERT_TRUE(obj->image[0][0].unorm8);
+      ASSERT_TRUE(obj->image[0][3].unorm8);
+      glEnable(GL_TEXTURE_2D);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glMatrixMode(GL_PROJECTION);
+      glLoadIdentity();
+      glFrustum(-1, 1, -0.75, 0.75, 1, 20);
+      auto draw = [&] {
+        glClearColor(0.2f, 0.3f, 0.4f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_QUADS);
+        glColor4f(1.0f, 0.8f, 0.6f, 0.9f);
+        glTexCoord2f(-0.3f, 0.0f);
+        glVertex3f(-3, -1, -1.5f);
+        glTexCoord2f(4.7f, 0.0f);
+        glVertex3f(3, -1, -1.5f);
+        glTexCoord2f(4.7f, 6.0f);
+        glVertex3f(3, -1, -19);
+        glTexCoord2f(-0.3f, 6.0f);
+        glVertex3f(-3, -1, -19);
+        glEnd();
+        glFinish();
+        return sc.buf;
+      };
+      const std::vector<uint8_t> codes = draw();
+      // lookups of every kind through sample_texture, at lambdas -1..5
+      std::vector<Vec4> looked;
+      for (int i = 0; i < 200; ++i)
+        looked.push_back(sample_texture(*obj, kTex2D, i * 0.0173f - 0.4f, i * 0.0291f, 0.0f, i * 0.03f - 1.0f));
+      std::vector<float> got(32 * 16 * 4);
+      glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, got.data());
+      bound_levels_to_floats();
+      ASSERT_FALSE(obj->image[0][0].unorm8);
+      EXPECT_EQ(draw(), codes) << std::hex << internal << " " << min;
+      for (int i = 0; i < 200; ++i) {
+        const Vec4 v = sample_texture(*obj, kTex2D, i * 0.0173f - 0.4f, i * 0.0291f, 0.0f, i * 0.03f - 1.0f);
+        for (int k = 0; k < 4; ++k) EXPECT_TRUE(same_bits(v[k], looked[size_t(i)][k])) << i;
+      }
+      std::vector<float> again(32 * 16 * 4);
+      glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, again.data());
+      EXPECT_EQ(std::memcmp(got.data(), again.data(), got.size() * sizeof(float)), 0);
+      glDeleteTextures(1, &t);
+      EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    }
+  }
+}
+
+// A render to an RGBA8 texture keeps its codes (the write-back is c / 255).
+TEST(TexelStorage, RenderToTextureKeepsCodes) {
+  SoftContext sc(16, 16);
+  GLuint t, fbo;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER_EXT, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, t, 0);
+  glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
+  const TextureImage& im = bound_texture(current_context(), 0, kTex2D)->image[0][0];
+  EXPECT_TRUE(im.unorm8);
+  uint8_t back[8 * 8 * 4];
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back);
+  EXPECT_EQ(back[0], 51);
+  EXPECT_EQ(back[1], 102);
+  EXPECT_EQ(back[2], 153);
+  EXPECT_EQ(back[3], 204);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteTextures(1, &t);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
