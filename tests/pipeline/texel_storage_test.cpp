@@ -1,6 +1,6 @@
-// Texel storage (texture_state.h): the formats whose stored values are all
-// 8-bit codes keep four bytes a texel, the others four floats, and the two
-// give the same floats to every reader: glGetTexImage, sampling, mipmap
+// Texel storage (texture_state.h): the unsigned normalized formats of at
+// most 8 bits a component keep four bytes a texel (their codes), the others
+// four floats, and the two give the same floats to every reader: glGetTexImage, sampling, mipmap
 // generation, the textured span loops (scalar, AVX2, AVX-512), a render to
 // the texture. write_texel turns an image into floats when given a value no
 // code stands for.
@@ -23,7 +23,7 @@ namespace {
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-TEST(TexelStorage, Unorm8ConversionIsTheDivision) {
+TEST(TexelStorage, CodeTablesAreTheStoredFloats) {
   const float r = 1.0f / 255.0f;
   for (int i = 0; i < 256; ++i) {
     const float x = float(i);
@@ -33,40 +33,74 @@ TEST(TexelStorage, Unorm8ConversionIsTheDivision) {
     const float e = std::fma(-q0, 255.0f, x);
     EXPECT_TRUE(same_bits(std::fma(e, r, q0), kUnorm8ToFloat[size_t(i)])) << i;
   }
-  // the narrower codes the unorm8 formats keep: c / (2^b - 1) as quantize_unorm gives it
+  // the narrower codes kept as 8-bit ones: c / (2^b - 1) as quantize_unorm gives it
   for (int bits : {1, 2, 4}) {
     const int max = (1 << bits) - 1;
     for (int c = 0; c <= max; ++c)
-      EXPECT_TRUE(same_bits(float(double(c) / double(max)), kUnorm8ToFloat[size_t(c * (255 / max))])) << bits << " " << c;
+      EXPECT_TRUE(same_bits(float(double(c) / double(max)), kUnorm8ToFloat[size_t(c * (255 / max))]))
+          << bits << " " << c;
+  }
+  // and those kept as their own
+  for (int bits : {3, 5, 6}) {
+    const int max = (1 << bits) - 1;
+    for (int c = 0; c <= max; ++c)
+      EXPECT_TRUE(same_bits(float(std::round(double(c) / max * max) / max), unorm_code_table(bits)[c])) << bits;
   }
 }
 
 TEST(TexelStorage, WhichFormatsKeepCodes) {
-  for (int f : {GL_RGBA8, GL_RGB8, GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE8, GL_ALPHA, GL_ALPHA8,
-                   GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_INTENSITY8, GL_RGBA4, GL_RGB4, GL_RGBA2, GL_ALPHA4,
-                   GL_LUMINANCE4_ALPHA4, GL_R8, GL_RG8, 3, 4})
-    EXPECT_TRUE(texel_storage_unorm8(*texture_format(GLenum(f)))) << std::hex << f;
-  for (int f : {GL_RGB5_A1, GL_RGB5, GL_R3_G3_B2, GL_RGB10_A2, GL_RGBA16, GL_RGBA32F, GL_RGBA16F, GL_RGBA8_SNORM,
-                   GL_SRGB8_ALPHA8, GL_DEPTH_COMPONENT24, GL_RGBA8UI, GL_RGB9_E5})
-    EXPECT_FALSE(texel_storage_unorm8(*texture_format(GLenum(f)))) << std::hex << f;
+  uint8_t bits[4];
+  for (int f : {GL_RGB5_A1,
+                GL_RGB5,
+                GL_R3_G3_B2,
+                GL_RGB565,
+                GL_RGBA8,
+                GL_RGB8,
+                GL_RGBA,
+                GL_RGB,
+                GL_LUMINANCE,
+                GL_LUMINANCE8,
+                GL_ALPHA,
+                GL_ALPHA8,
+                GL_LUMINANCE_ALPHA,
+                GL_INTENSITY,
+                GL_INTENSITY8,
+                GL_RGBA4,
+                GL_RGB4,
+                GL_RGBA2,
+                GL_ALPHA4,
+                GL_LUMINANCE4_ALPHA4,
+                GL_R8,
+                GL_RG8,
+                3,
+                4})
+    EXPECT_TRUE(texel_code_bits(*texture_format(GLenum(f)), bits)) << std::hex << f;
+  for (int f : {GL_RGB10_A2, GL_RGBA16, GL_RGBA32F, GL_RGBA16F, GL_RGBA8_SNORM, GL_SRGB8_ALPHA8, GL_DEPTH_COMPONENT24,
+                GL_RGBA8UI, GL_RGB9_E5})
+    EXPECT_FALSE(texel_code_bits(*texture_format(GLenum(f)), bits)) << std::hex << f;
+  ASSERT_TRUE(texel_code_bits(*texture_format(GL_RGB565), bits));
+  EXPECT_EQ(bits[0], 5);
+  EXPECT_EQ(bits[1], 6);
+  EXPECT_EQ(bits[2], 5);
+  EXPECT_EQ(bits[3], 8);
 }
 
 TEST(TexelStorage, WriteTexelFallsBackToFloats) {
   TextureImage im;
   im.width = 3;
   im.height = im.depth = 1;
-  im.unorm8 = true;
-  im.texels8.assign(12, 0);
+  im.coded = true;
+  im.texel_codes.assign(12, 0);
   const float a[4] = {0.0f, 1.0f, 51.0f / 255.0f, 200.0f / 255.0f};
   write_texel(im, 1, a);
-  ASSERT_TRUE(im.unorm8);
-  EXPECT_EQ(im.texels8[4 + 2], 51);
-  EXPECT_EQ(im.texels8[4 + 3], 200);
+  ASSERT_TRUE(im.coded);
+  EXPECT_EQ(im.texel_codes[4 + 2], 51);
+  EXPECT_EQ(im.texel_codes[4 + 3], 200);
   for (float odd : {-0.0f, std::nanf(""), 0.5f, 1.5f, -0.25f}) {
     TextureImage c = im;
     const float b[4] = {0.2f, odd, 0.0f, 1.0f};
     write_texel(c, 2, b);
-    EXPECT_FALSE(c.unorm8);
+    EXPECT_FALSE(c.coded);
     float v[4];
     c.texel_values(1, v);
     for (int k = 0; k < 4; ++k) EXPECT_TRUE(same_bits(v[k], a[k]));
@@ -85,7 +119,8 @@ void bound_levels_to_floats() {
 // blended, perspective quad draws with it: the same with the texels as
 // codes and as floats, for every filter.
 TEST(TexelStorage, CodesAndFloatsDrawTheSame) {
-  for (GLenum internal : {GLenum(GL_RGBA8), GLenum(GL_LUMINANCE_ALPHA), GLenum(GL_RGB), GLenum(GL_RGBA4)}) {
+  for (GLenum internal : {GLenum(GL_RGBA8), GLenum(GL_LUMINANCE_ALPHA), GLenum(GL_RGB), GLenum(GL_RGBA4),
+                          GLenum(GL_RGB5), GLenum(GL_RGB5_A1), GLenum(GL_RGB565), GLenum(GL_R3_G3_B2)}) {
     for (GLenum min : {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR}) {
       SoftContext sc(64, 48);
       GLuint t;
@@ -102,8 +137,8 @@ TEST(TexelStorage, CodesAndFloatsDrawTheSame) {
       }
       glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), 32, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
       const TextureObject* obj = bound_texture(current_context(), 0, kTex2D);
-      ASSERT_TRUE(obj->image[0][0].unorm8);
-      ASSERT_TRUE(obj->image[0][3].unorm8);
+      ASSERT_TRUE(obj->image[0][0].coded);
+      ASSERT_TRUE(obj->image[0][3].coded);
       glEnable(GL_TEXTURE_2D);
       glEnable(GL_BLEND);
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -135,7 +170,7 @@ TEST(TexelStorage, CodesAndFloatsDrawTheSame) {
       std::vector<float> got(32 * 16 * 4);
       glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, got.data());
       bound_levels_to_floats();
-      ASSERT_FALSE(obj->image[0][0].unorm8);
+      ASSERT_FALSE(obj->image[0][0].coded);
       EXPECT_EQ(draw(), codes) << std::hex << internal << " " << min;
       for (int i = 0; i < 200; ++i) {
         const Vec4 v = sample_texture(*obj, kTex2D, i * 0.0173f - 0.4f, i * 0.0291f, 0.0f, i * 0.03f - 1.0f);
@@ -164,7 +199,7 @@ TEST(TexelStorage, RenderToTextureKeepsCodes) {
   glClear(GL_COLOR_BUFFER_BIT);
   glBindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
   const TextureImage& im = bound_texture(current_context(), 0, kTex2D)->image[0][0];
-  EXPECT_TRUE(im.unorm8);
+  EXPECT_TRUE(im.coded);
   uint8_t back[8 * 8 * 4];
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back);
   EXPECT_EQ(back[0], 51);

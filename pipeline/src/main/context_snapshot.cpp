@@ -86,7 +86,7 @@ size_t state_bytes(ContextState& s) {
   };
   n += fb_bytes(s.fb) + fb_bytes(s.fbo.window_fb) + s.fbo.texture_color.size();
   for_each_image(s.textures, [&](TextureImage& im) {
-    n += im.texels.size() * sizeof(float) + im.texels8.size() + im.blocks.size();
+    n += im.texels.size() * sizeof(float) + im.texel_codes.size() + im.blocks.size();
   });
   for (auto& [name, b] : s.buffer_objects.objects)
     if (b) n += b->data.size();

@@ -81,9 +81,9 @@ typedef float TexelVector __attribute__((vector_size(16)));
 __attribute__((always_inline)) inline TexelVector add_weighted_texel(TexelVector out, float w, const TextureImage& im,
                                                                      size_t n) {
   TexelVector v;
-  if (im.unorm8) {
-    const uint8_t* p = &im.texels8[n * 4];
-    v = TexelVector{kUnorm8ToFloat[p[0]], kUnorm8ToFloat[p[1]], kUnorm8ToFloat[p[2]], kUnorm8ToFloat[p[3]]};
+  if (im.coded) {
+    const uint8_t* p = &im.texel_codes[n * 4];
+    v = TexelVector{im.code_value[0][p[0]], im.code_value[1][p[1]], im.code_value[2][p[2]], im.code_value[3][p[3]]};
   } else {
     __builtin_memcpy(&v, &im.texels[n * 4], sizeof v);
   }

@@ -34,9 +34,11 @@ bool wrap8_supported(GLenum wrap, int n) {
 
 // One level of a texture as the eight-lane loops read it.
 struct Img8 {
-  const float* texels;     // float storage
-  const uint8_t* texels8;  // the 8-bit codes (unorm8)
-  bool unorm8;
+  const float* texels;         // float storage
+  const uint8_t* texel_codes;  // the codes (coded)
+  bool coded;
+  uint8_t code_bits[4];
+  const float* code_value[4];
   int width;    // with the border
   int w, h, b;  // the interior's size, the border
   Vec4 border;  // the texel outside it
@@ -47,8 +49,12 @@ Img8 img8(const TexRead& r, int level) {
   const TextureImage& im = r.obj->image[0][level];
   Img8 v;
   v.texels = im.texels.data();
-  v.texels8 = im.texels8.data();
-  v.unorm8 = im.unorm8;
+  v.texel_codes = im.texel_codes.data();
+  v.coded = im.coded;
+  for (int c = 0; c < 4; ++c) {
+    v.code_bits[c] = im.code_bits[c];
+    v.code_value[c] = im.code_value[c];
+  }
   v.width = im.width;
   v.b = im.border;
   v.w = im.width - 2 * v.b;
@@ -160,12 +166,26 @@ SGL_AVX512 __attribute__((always_inline)) inline void wrap_linear8(GLenum wrap, 
 // kUnorm8ToFloat of the codes x (0..255, as floats): x / 255.0f, correctly
 // rounded, from the product with 1 / 255.0f and one Newton step of fused
 // multiply-adds (the same float as the division for each of the 256 codes:
-// tests/pipeline TexelStorage.Unorm8ConversionIsTheDivision).
+// tests/pipeline TexelStorage.CodeTablesAreTheStoredFloats).
 SGL_AVX512 __attribute__((always_inline)) inline __m256 unorm8_to_float8(__m256 x) {
   const __m256 r = _mm256_set1_ps(1.0f / 255.0f);
   const __m256 q0 = _mm256_mul_ps(x, r);
   const __m256 e = _mm256_mask_fnmadd_ps(q0, 0xFF, _mm256_set1_ps(255.0f), x);  // x - q0 * 255
   return _mm256_mask_fmadd_ps(e, 0xFF, r, q0);                                  // q0 + e * r
+}
+
+// code_value of the codes (0 .. 2^bits - 1) of eight lanes: the 8-bit
+// ones converted, the narrower ones looked up in their 64-entry table
+// (permutes of its four 16-float quarters).
+SGL_AVX512 __attribute__((always_inline)) inline __m256 code_floats8(__m256i code, int bits, const float* table) {
+  if (bits == 8) return unorm8_to_float8(_mm256_cvtepi32_ps(code));
+  const __m512i idx = _mm512_castsi256_si512(code);  // the upper lanes' results are not read
+  __m512 v = _mm512_permutex2var_ps(_mm512_loadu_ps(table), idx, _mm512_loadu_ps(table + 16));
+  if (bits > 5) {  // codes 32..63
+    const __m512 hi = _mm512_permutex2var_ps(_mm512_loadu_ps(table + 32), idx, _mm512_loadu_ps(table + 48));
+    v = _mm512_mask_mov_ps(v, _mm512_test_epi32_mask(idx, _mm512_set1_epi32(32)), hi);
+  }
+  return _mm512_castps512_ps256(v);
 }
 
 // The lanes' texels at (i, j) of the image (relative to the interior), the
@@ -180,11 +200,12 @@ SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __
   }
   const __m256i n = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(j, bv), _mm256_set1_epi32(im.width)),
                                      _mm256_add_epi32(i, bv));
-  if (im.unorm8) {  // one gather of the four codes, each then code / 255.0f
-    const __m256i codes = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, n, im.texels8, 4);
+  if (im.coded) {  // one gather of the four codes, each then its float
+    const __m256i codes = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, n, im.texel_codes, 4);
     for (int c = 0; c < 4; ++c) {
-      const __m256 x = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF)));
-      out[c] = _mm256_mask_mov_ps(_mm256_set1_ps(im.border.v[c]), m, unorm8_to_float8(x));
+      const __m256i code = _mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF));
+      out[c] =
+          _mm256_mask_mov_ps(_mm256_set1_ps(im.border.v[c]), m, code_floats8(code, im.code_bits[c], im.code_value[c]));
     }
     return;
   }

@@ -6,7 +6,7 @@
 // 11/11/10-bit floats of R11F_G11F_B10F, 24-bit or float depth).
 //
 // Texels are kept as four floats, or the 8-bit codes of those floats
-// (texel_storage_unorm8; texture_state.h), already quantized as the
+// (texel_code_bits; texture_state.h), already quantized as the
 // format stores them and already in the form sampling reads: missing
 // components filled in (RED -> (R, 0, 0, 1), L -> (L, L, L, 1) ...) and sRGB
 // components decoded to linear, so that every sampler (texture_sample.cpp,
@@ -77,16 +77,23 @@ struct TextureFormat {
 // the formats a depth texture takes and gives.
 inline bool is_depth_pixel_format(GLenum format) { return format == GL_DEPTH_COMPONENT || format == GL_DEPTH_STENCIL; }
 
-// Whether images of format f keep their texels as 8-bit codes
-// (TextureImage::unorm8): the unsigned normalized formats whose components
-// are 1, 2, 4 or 8 bits wide (or absent). Every value they store is then a
-// code's kUnorm8ToFloat: c / (2^b - 1) is c * (255 / (2^b - 1)) / 255, and
-// the float quantize_unorm gives for it is that code's (checked for every
-// code of 1, 2 and 4 bits; write_texel falls back to floats should one not be).
-inline bool texel_storage_unorm8(const TextureFormat& f) {
+// Whether images of format f keep their texels as codes
+// (TextureImage::coded): the unsigned normalized formats whose components
+// are at most 8 bits wide; bits gets each component's code width
+// (TextureImage::code_bits). A component of 1, 2, 4 or 8 bits (or none:
+// filled with 0 or 1) keeps the 8-bit code of its value: c / (2^b - 1) is
+// c * (255 / (2^b - 1)) / 255, and the float quantize_unorm gives for it is
+// that code's kUnorm8ToFloat (checked for every code: tests/pipeline
+// TexelStorage.*); one of 3, 5 or 6 bits keeps its own code. write_texel
+// falls back to floats for a value no code stands for.
+inline bool texel_code_bits(const TextureFormat& f, uint8_t bits[4]) {
   if (f.coding != TexelCoding::kUnorm) return false;
-  for (int k = 0; k < 4; ++k)
-    if (f.bits[k] != 0 && f.bits[k] != 1 && f.bits[k] != 2 && f.bits[k] != 4 && f.bits[k] != 8) return false;
+  for (int k = 0; k < 4; ++k) {
+    const int b = f.bits[k];
+    if (b == 0 || b == 1 || b == 2 || b == 4 || b == 8) bits[k] = 8;
+    else if (b == 3 || b == 5 || b == 6) bits[k] = uint8_t(b);
+    else return false;
+  }
   return true;
 }
 

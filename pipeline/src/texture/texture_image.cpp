@@ -60,19 +60,20 @@ void TexelCharge::count(size_t b) {
 }
 
 // Gives im room for `texels` texels (zeroed) of format fmt, stored as
-// 8-bit codes where the format allows (texel_storage_unorm8). False, with
+// codes where the format allows (texel_code_bits). False, with
 // im unchanged, when that would go over the budget (unless `always`:
 // derived mipmap levels). The budget counts 16 bytes a texel either way.
 static bool alloc_texels(TextureImage& im, const TextureFormat& fmt, size_t texels, bool always = false) {
   const size_t bytes = texels * 4 * sizeof(float);
   if (!always && g_texel_bytes.load() - im.charge.bytes + bytes > texture_budget_bytes()) return false;
-  im.unorm8 = texel_storage_unorm8(fmt);
-  if (im.unorm8) {
-    im.texels8.assign(texels * 4, 0);
+  im.coded = texel_code_bits(fmt, im.code_bits);
+  if (im.coded) {
+    for (int c = 0; c < 4; ++c) im.code_value[c] = unorm_code_table(im.code_bits[c]);
+    im.texel_codes.assign(texels * 4, 0);
     std::vector<float>().swap(im.texels);
   } else {
     im.texels.assign(texels * 4, 0.0f);
-    std::vector<uint8_t>().swap(im.texels8);
+    std::vector<uint8_t>().swap(im.texel_codes);
   }
   im.blocks.clear();
   g_texel_bytes += bytes;
@@ -84,27 +85,28 @@ static bool alloc_texels(TextureImage& im, const TextureFormat& fmt, size_t texe
 // ---- texel storage (texture_state.h) ----------------------------------------
 
 void use_float_storage(TextureImage& im) {
-  if (!im.unorm8) return;
-  const size_t n = im.texels8.size() / 4;
+  if (!im.coded) return;
+  const size_t n = im.texel_codes.size() / 4;
   im.texels.resize(n * 4);
-  for (size_t i = 0; i < n * 4; ++i) im.texels[i] = kUnorm8ToFloat[im.texels8[i]];
-  std::vector<uint8_t>().swap(im.texels8);
-  im.unorm8 = false;
+  for (size_t i = 0; i < n * 4; ++i) im.texels[i] = im.code_value[i % 4][im.texel_codes[i]];
+  std::vector<uint8_t>().swap(im.texel_codes);
+  im.coded = false;
 }
 
 void write_texel(TextureImage& im, size_t n, const float* v) {
-  if (im.unorm8) {
+  if (im.coded) {
     uint8_t code[4];
     bool exact = true;
     for (int c = 0; c < 4 && exact; ++c) {
       // the code whose float v[c] is, if any (bit for bit: not -0.0, not NaN)
       const float x = v[c];
-      const int i = x >= 0.0f && x <= 1.0f ? int(x * 255.0f + 0.5f) : 0;
+      const float max = float((1 << im.code_bits[c]) - 1);
+      const int i = x >= 0.0f && x <= 1.0f ? int(x * max + 0.5f) : 0;
       code[c] = uint8_t(i);
-      exact = std::memcmp(&kUnorm8ToFloat[size_t(i)], &x, sizeof x) == 0;
+      exact = std::memcmp(&im.code_value[c][i], &x, sizeof x) == 0;
     }
     if (exact) {
-      std::memcpy(&im.texels8[n * 4], code, 4);
+      std::memcpy(&im.texel_codes[n * 4], code, 4);
       return;
     }
     use_float_storage(im);
@@ -371,7 +373,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     const size_t x = i % size_t(w), y = i / size_t(w) % size_t(h), z = i / (size_t(w) * size_t(h));
     return im.texel_index(xo + b + int(x), yo + by + int(y), zo + bz + int(z));
   };
-  // the integer and signed formats are stored as floats (texel_storage_unorm8)
+  // the integer and signed formats are stored as floats (texel_code_bits)
   auto texel_at = [&](size_t i) { return &im.texels[index_at(i) * 4]; };
   if (is_integer_format(fmt)) {
     std::vector<int64_t> tmp(n * 4);

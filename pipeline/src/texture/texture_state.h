@@ -10,10 +10,11 @@
 // the float, signed, 16-bit and packed formats to theirs; sRGB components
 // decoded to linear) and with the components the base format lacks already
 // filled in as sampling reads them (RED -> (R, 0, 0, 1), L -> (L, L, L, 1)).
-// The values are four floats per texel, or, for the formats whose every
-// stored value is an 8-bit code i / 255 (texture_format.h:
-// texel_storage_unorm8), four bytes per texel that stand for the same
-// floats (kUnorm8ToFloat): a quarter of the memory a lookup reads.
+// The values are four floats per texel, or, for the unsigned normalized
+// formats of at most 8 bits a component (texture_format.h:
+// texel_code_bits), four bytes per texel, the components' codes, that
+// stand for the same floats (unorm_code_table): a quarter of the memory a
+// lookup reads.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -36,6 +37,28 @@ constexpr std::array<float, 256> unorm8_to_float() {
   return v;
 }
 inline constexpr std::array<float, 256> kUnorm8ToFloat = unorm8_to_float();
+
+// The float each code i of a b-bit unsigned normalized component stands for
+// as quantize_unorm stores it, float(double(i) / (2^b - 1)), for 3, 5 and
+// 6 bits (64 entries; those past 2^b - 1 unused).
+constexpr std::array<float, 64> unorm_code_floats(int bits) {
+  std::array<float, 64> v{};
+  const double max = double((1 << bits) - 1);
+  for (int i = 0; i < 64 && i < (1 << bits); ++i) v[size_t(i)] = float(double(i) / max);
+  return v;
+}
+inline constexpr std::array<float, 64> kUnorm3ToFloat = unorm_code_floats(3);
+inline constexpr std::array<float, 64> kUnorm5ToFloat = unorm_code_floats(5);
+inline constexpr std::array<float, 64> kUnorm6ToFloat = unorm_code_floats(6);
+// The table of codes `bits` wide (3, 5, 6 or 8).
+inline const float* unorm_code_table(int bits) {
+  switch (bits) {
+    case 3: return kUnorm3ToFloat.data();
+    case 5: return kUnorm5ToFloat.data();
+    case 6: return kUnorm6ToFloat.data();
+    default: return kUnorm8ToFloat.data();
+  }
+}
 
 constexpr int kMaxTextureSize = 2048;  // 1D/2D, log2 = 11
 constexpr int kMax3DTextureSize = 256;
@@ -112,39 +135,45 @@ struct TextureImage {
   GLenum internal_format = 1;  // as given to glTexImage (1 is the GL default)
   GLenum base_format = 0;      // GL_ALPHA ... GL_RGBA, GL_DEPTH_COMPONENT; 0: no image
   // The texels, RGBA per texel, row-major, images bottom-up: four floats
-  // each (texels), or with unorm8 four 8-bit codes each (texels8), code c
-  // standing for kUnorm8ToFloat[c]. Read them through texel_values (or
-  // texel / texel8 by storage), write them through write_texel.
+  // each (texels), or with `coded` four codes each (texel_codes), code i of
+  // component c standing for code_value[c][i]. Read them through
+  // texel_values (or texel / texel_code by storage), write them through
+  // write_texel.
   std::vector<float> texels;
-  std::vector<uint8_t> texels8;
-  bool unorm8 = false;
+  std::vector<uint8_t> texel_codes;
+  bool coded = false;
+  // each component's code width (3, 5, 6 or 8: 1-, 2- and 4-bit codes are
+  // kept as the 8-bit codes of the same floats) and unorm_code_table of it
+  uint8_t code_bits[4] = {8, 8, 8, 8};
+  const float* code_value[4] = {kUnorm8ToFloat.data(), kUnorm8ToFloat.data(), kUnorm8ToFloat.data(),
+                                kUnorm8ToFloat.data()};
   // The blocks glCompressedTexImage gave (texture_compressed.h), kept for
   // glGetCompressedTexImage; empty once anything else writes the level.
   std::vector<uint8_t> blocks;
   TexelCharge charge;  // 16 bytes a texel whatever the storage (the budget's unit), counted
   bool defined() const { return base_format != 0 && width > 0; }
   size_t texel_index(int i, int j, int k) const { return (static_cast<size_t>(k) * height + j) * width + i; }
-  size_t texel_count() const { return (unorm8 ? texels8.size() : texels.size()) / 4; }
-  // float storage (!unorm8)
+  size_t texel_count() const { return (coded ? texel_codes.size() : texels.size()) / 4; }
+  // float storage (!coded)
   const float* texel(int i, int j, int k) const { return &texels[texel_index(i, j, k) * 4]; }
-  // unorm8 storage
-  const uint8_t* texel8(int i, int j, int k) const { return &texels8[texel_index(i, j, k) * 4]; }
+  // coded storage
+  const uint8_t* texel_code(int i, int j, int k) const { return &texel_codes[texel_index(i, j, k) * 4]; }
   // The four floats of texel n, either storage.
   void texel_values(size_t n, float* out) const {
-    if (unorm8) {
-      const uint8_t* p = &texels8[n * 4];
-      for (int c = 0; c < 4; ++c) out[c] = kUnorm8ToFloat[p[c]];
+    if (coded) {
+      const uint8_t* p = &texel_codes[n * 4];
+      for (int c = 0; c < 4; ++c) out[c] = code_value[c][p[c]];
     } else {
       for (int c = 0; c < 4; ++c) out[c] = texels[n * 4 + c];
     }
   }
 };
 
-// Writes the four floats v to texel n of im. An unorm8 image given a value
-// that is no 8-bit code's float (a NaN, a -0.0, an unquantized value) is
-// first turned into float storage, so that what is read back is always v.
+// Writes the four floats v to texel n of im. A coded image given a value
+// that is no code's float (a NaN, a -0.0, an unquantized value) is first
+// turned into float storage, so that what is read back is always v.
 void write_texel(TextureImage& im, size_t n, const float* v);
-// An unorm8 image's texels as four floats each (the same values).
+// A coded image's texels as four floats each (the same values).
 void use_float_storage(TextureImage& im);
 
 struct TextureParams {
