@@ -23,6 +23,13 @@ namespace {
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// SOFTGL_TEXEL_STORAGE for a scope: codes whatever the CPU's loops prefer
+// (they are kept only where the eight-lane rows run, texture_image.cpp)
+struct TexelStorageSetting {
+  explicit TexelStorageSetting(const char* v) { setenv("SOFTGL_TEXEL_STORAGE", v, 1); }
+  ~TexelStorageSetting() { unsetenv("SOFTGL_TEXEL_STORAGE"); }
+};
+
 TEST(TexelStorage, CodeTablesAreTheStoredFloats) {
   const float r = 1.0f / 255.0f;
   for (int i = 0; i < 256; ++i) {
@@ -45,6 +52,13 @@ TEST(TexelStorage, CodeTablesAreTheStoredFloats) {
     const int max = (1 << bits) - 1;
     for (int c = 0; c <= max; ++c)
       EXPECT_TRUE(same_bits(float(std::round(double(c) / max * max) / max), unorm_code_table(bits)[c])) << bits;
+  }
+  // the vector loops' conversion (textured_span.h texel_vector): code * (1 / (2^b - 1)) in double
+  for (int bits : {3, 5, 6, 8}) {
+    const int max = (1 << bits) - 1;
+    const double scale = 1.0 / double(max);
+    for (int c = 0; c <= max; ++c)
+      EXPECT_TRUE(same_bits(float(double(c) * scale), unorm_code_table(bits)[c])) << bits << " " << c;
   }
 }
 
@@ -119,6 +133,7 @@ void bound_levels_to_floats() {
 // blended, perspective quad draws with it: the same with the texels as
 // codes and as floats, for every filter.
 TEST(TexelStorage, CodesAndFloatsDrawTheSame) {
+  TexelStorageSetting codes("codes");
   for (GLenum internal : {GLenum(GL_RGBA8), GLenum(GL_LUMINANCE_ALPHA), GLenum(GL_RGB), GLenum(GL_RGBA4),
                           GLenum(GL_RGB5), GLenum(GL_RGB5_A1), GLenum(GL_RGB565), GLenum(GL_R3_G3_B2)}) {
     for (GLenum min : {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR}) {
@@ -187,6 +202,7 @@ TEST(TexelStorage, CodesAndFloatsDrawTheSame) {
 
 // A render to an RGBA8 texture keeps its codes (the write-back is c / 255).
 TEST(TexelStorage, RenderToTextureKeepsCodes) {
+  TexelStorageSetting codes("codes");
   SoftContext sc(16, 16);
   GLuint t, fbo;
   glGenTextures(1, &t);
@@ -209,6 +225,25 @@ TEST(TexelStorage, RenderToTextureKeepsCodes) {
   glDeleteFramebuffers(1, &fbo);
   glDeleteTextures(1, &t);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(TexelStorage, FloatsWhenAsked) {
+  TexelStorageSetting floats("floats");
+  SoftContext sc(8, 8);
+  GLuint t;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  const uint8_t bytes[4 * 4] = {0, 51, 102, 255, 7, 8, 9, 10, 200, 100, 50, 25, 1, 2, 3, 4};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes);
+  const TextureImage& im = bound_texture(current_context(), 0, kTex2D)->image[0][0];
+  EXPECT_FALSE(im.coded);
+  ASSERT_EQ(im.texels.size(), 16u);
+  for (int i = 0; i < 16; ++i) EXPECT_TRUE(same_bits(im.texels[size_t(i)], kUnorm8ToFloat[bytes[i]])) << i;
+  glDeleteTextures(1, &t);
 }
 
 }  // namespace

@@ -80,6 +80,10 @@ void rasterize_textured_rows(const GeneralTri& g, int x0, int y0, int x1, int y1
 // Whether such a triangle's spans go eight pixels at a time: every one
 // does, on a CPU with AVX-512 (triangle_textured_avx512.cpp).
 bool textured_rows_eight_lanes(const Context* ctx, const FragmentState& fs);
+// Whether the textured rows go eight lanes at a time on this machine
+// (AVX-512, as SOFTGL_SIMD allows): their gathers read a coded texel in one
+// word (texture_image.cpp keeps texels as codes then).
+bool textured_rows_gather_eight_lanes();
 struct RasterJob;
 // Fills j as a general-path job for s with copies of ctx's state.
 void fill_general_job(Context* ctx, const FragmentState& fs, const TriangleSetup& s, RasterJob* j);

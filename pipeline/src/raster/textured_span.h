@@ -39,6 +39,32 @@ struct TexRead {
   int max_level;  // q of 3.8.10
 };
 
+typedef float TexelVector __attribute__((vector_size(16)));
+typedef double Doubles4 __attribute__((vector_size(32)));
+typedef uint8_t Codes4 __attribute__((vector_size(4)));
+
+// Texel n of im as a vector of its four floats. A coded texel's codes are
+// converted in vectors, each code times 1 / (2^b - 1) in double, rounded to
+// float: code_value's float for every code of every width
+// (TexelStorage.CodeTablesAreTheStoredFloats), without a table lookup per
+// component.
+__attribute__((always_inline)) inline TexelVector texel_vector(const TextureImage& im, size_t n) {
+  if (im.coded) {
+    Codes4 c;
+    __builtin_memcpy(&c, &im.texel_codes[n * 4], sizeof c);
+    Doubles4 scale;
+    __builtin_memcpy(&scale, im.code_scale, sizeof scale);
+    return __builtin_convertvector(__builtin_convertvector(c, Doubles4) * scale, TexelVector);
+  }
+  TexelVector v;
+  __builtin_memcpy(&v, &im.texels[n * 4], sizeof v);
+  return v;
+}
+__attribute__((always_inline)) inline Vec4 texel_vec4(const TextureImage& im, size_t n) {
+  const TexelVector v = texel_vector(im, n);
+  return vec4(v[0], v[1], v[2], v[3]);
+}
+
 // sample_level(obj, 0, level, LINEAR or NEAREST, s, t, ...) for a 2D colour
 // texture: the interior case inline, the rest through sample_level.
 __attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, float t) {
@@ -50,11 +76,10 @@ __attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, 
     if (unsigned(i0) < unsigned(r.w) && unsigned(i1) < unsigned(r.w) && unsigned(j0) < unsigned(r.h) &&
         unsigned(j1) < unsigned(r.h)) {
       const TextureImage& im = *r.im;
-      float q[4][4];
-      im.texel_values(im.texel_index(i0 + r.b, j0 + r.b, 0), q[0]);
-      im.texel_values(im.texel_index(i1 + r.b, j0 + r.b, 0), q[1]);
-      im.texel_values(im.texel_index(i0 + r.b, j1 + r.b, 0), q[2]);
-      im.texel_values(im.texel_index(i1 + r.b, j1 + r.b, 0), q[3]);
+      const TexelVector q[4] = {texel_vector(im, im.texel_index(i0 + r.b, j0 + r.b, 0)),
+                                texel_vector(im, im.texel_index(i1 + r.b, j0 + r.b, 0)),
+                                texel_vector(im, im.texel_index(i0 + r.b, j1 + r.b, 0)),
+                                texel_vector(im, im.texel_index(i1 + r.b, j1 + r.b, 0))};
       const float wg[4] = {(1.0f - a) * (1.0f - bb), a * (1.0f - bb), (1.0f - a) * bb, a * bb};
       Vec4 out = vec4(0, 0, 0, 0);
       for (int n = 0; n < 4; ++n) {
@@ -67,9 +92,7 @@ __attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, 
   } else {
     const int i = wrap_nearest(r.wrap_s, s, r.w), j = wrap_nearest(r.wrap_t, t, r.h);
     if (unsigned(i) < unsigned(r.w) && unsigned(j) < unsigned(r.h)) {
-      Vec4 v;
-      r.im->texel_values(r.im->texel_index(i + r.b, j + r.b, 0), v.v);
-      return v;
+      return texel_vec4(*r.im, r.im->texel_index(i + r.b, j + r.b, 0));
     }
     return sample_level(*r.obj, 0, r.level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
   }
@@ -77,16 +100,9 @@ __attribute__((always_inline)) inline Vec4 sample_2d(const TexRead& r, float s, 
 
 // out + w * texel n of im for the four components, or out where w is 0
 // (the texel skipped: sample_level's sums), in one vector.
-typedef float TexelVector __attribute__((vector_size(16)));
 __attribute__((always_inline)) inline TexelVector add_weighted_texel(TexelVector out, float w, const TextureImage& im,
                                                                      size_t n) {
-  TexelVector v;
-  if (im.coded) {
-    const uint8_t* p = &im.texel_codes[n * 4];
-    v = TexelVector{im.code_value[0][p[0]], im.code_value[1][p[1]], im.code_value[2][p[2]], im.code_value[3][p[3]]};
-  } else {
-    __builtin_memcpy(&v, &im.texels[n * 4], sizeof v);
-  }
+  const TexelVector v = texel_vector(im, n);
   const TexelVector sum = out + w * v;
   return w == 0.0f ? out : sum;
 }
@@ -116,9 +132,7 @@ __attribute__((always_inline)) inline Vec4 sample_2d_level(const TexRead& r, int
   }
   const int i = wrap_nearest(r.wrap_s, s, w), j = wrap_nearest(r.wrap_t, t, h);
   if (unsigned(i) < unsigned(w) && unsigned(j) < unsigned(h)) {
-    Vec4 v;
-    im.texel_values(im.texel_index(i + b, j + b, 0), v.v);
-    return v;
+    return texel_vec4(im, im.texel_index(i + b, j + b, 0));
   }
   return sample_level(*r.obj, 0, level, GL_NEAREST, s, t, 0.0f, 2, false, 0.0f);
 }
@@ -260,7 +274,6 @@ __attribute__((always_inline)) inline void setup_tex_tri(const GeneralTri& g, Te
 // barycentrics, the depth plane, interpolate_triangle_extras' weights and
 // coordinates and the derivatives of s/q and t/q, in the same order (the
 // same bits; pixels past the span's end are computed and not read).
-typedef double Doubles4 __attribute__((vector_size(32)));
 typedef float Floats4 __attribute__((vector_size(16)));
 struct PixelTerms4 {
   Doubles4 z;

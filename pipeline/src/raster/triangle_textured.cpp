@@ -50,6 +50,14 @@ bool textured_rows_eligible(const Context* ctx, const FragmentState& fs) {
   return true;
 }
 
+bool textured_rows_gather_eight_lanes() {
+#if defined(__x86_64__) && !defined(SOFTGL_NO_AVX512_SPANS)
+  return cpu_has_avx512();
+#else
+  return false;
+#endif
+}
+
 bool textured_rows_eight_lanes(const Context* ctx, const FragmentState& fs) {
 #if defined(__x86_64__) && !defined(SOFTGL_NO_AVX512_SPANS)
   return cpu_has_avx512() && textured_rows_eligible(ctx, fs);

@@ -59,16 +59,33 @@ void TexelCharge::count(size_t b) {
   bytes = b;
 }
 
+// Whether the formats that allow it keep their texels as codes: where the
+// textured rows go eight lanes at a time (AVX-512), whose gathers then read
+// one word a texel instead of four floats. The scalar and AVX2 loops
+// convert a texel at a time, which costs them more than the 16-byte load
+// saves (0.84x on the texturing trace), so they read floats.
+// SOFTGL_TEXEL_STORAGE=codes or floats decides instead (tests); the output
+// is the same bits either way.
+static bool texel_codes_wanted() {
+  const char* e = std::getenv("SOFTGL_TEXEL_STORAGE");
+  if (e && std::strcmp(e, "codes") == 0) return true;
+  if (e && std::strcmp(e, "floats") == 0) return false;
+  return textured_rows_gather_eight_lanes();
+}
+
 // Gives im room for `texels` texels (zeroed) of format fmt, stored as
-// codes where the format allows (texel_code_bits). False, with
+// codes where the format allows (texel_code_bits) and texel_codes_wanted. False, with
 // im unchanged, when that would go over the budget (unless `always`:
 // derived mipmap levels). The budget counts 16 bytes a texel either way.
 static bool alloc_texels(TextureImage& im, const TextureFormat& fmt, size_t texels, bool always = false) {
   const size_t bytes = texels * 4 * sizeof(float);
   if (!always && g_texel_bytes.load() - im.charge.bytes + bytes > texture_budget_bytes()) return false;
-  im.coded = texel_code_bits(fmt, im.code_bits);
+  im.coded = texel_codes_wanted() && texel_code_bits(fmt, im.code_bits);
   if (im.coded) {
-    for (int c = 0; c < 4; ++c) im.code_value[c] = unorm_code_table(im.code_bits[c]);
+    for (int c = 0; c < 4; ++c) {
+      im.code_value[c] = unorm_code_table(im.code_bits[c]);
+      im.code_scale[c] = 1.0 / double((1 << im.code_bits[c]) - 1);
+    }
     im.texel_codes.assign(texels * 4, 0);
     std::vector<float>().swap(im.texels);
   } else {

@@ -147,6 +147,9 @@ struct TextureImage {
   uint8_t code_bits[4] = {8, 8, 8, 8};
   const float* code_value[4] = {kUnorm8ToFloat.data(), kUnorm8ToFloat.data(), kUnorm8ToFloat.data(),
                                 kUnorm8ToFloat.data()};
+  // 1 / (2^b - 1) in double: float(code * code_scale[c]) is code_value[c][code]
+  // for every code (the vector loops' conversion, raster/textured_span.h)
+  alignas(32) double code_scale[4] = {1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0};
   // The blocks glCompressedTexImage gave (texture_compressed.h), kept for
   // glGetCompressedTexImage; empty once anything else writes the level.
   std::vector<uint8_t> blocks;
