@@ -14,7 +14,8 @@
 // formats of at most 8 bits a component (texture_format.h:
 // texel_code_bits), four bytes per texel, the components' codes, that
 // stand for the same floats (unorm_code_table): a quarter of the memory a
-// lookup reads.
+// lookup reads. Codes are kept where the textured rows go eight lanes
+// (AVX-512), floats elsewhere (texture_image.cpp: texel_codes_wanted).
 #pragma once
 #include <array>
 #include <cstdint>
