@@ -5,7 +5,8 @@
 // width, half or single float, sRGB-encoded 8 bits, RGB9_E5, the unsigned
 // 11/11/10-bit floats of R11F_G11F_B10F, 24-bit or float depth).
 //
-// Texels are kept as four floats (texture_state.h) already quantized as the
+// Texels are kept as four floats, or the 8-bit codes of those floats
+// (texel_code_bits; texture_state.h), already quantized as the
 // format stores them and already in the form sampling reads: missing
 // components filled in (RED -> (R, 0, 0, 1), L -> (L, L, L, 1) ...) and sRGB
 // components decoded to linear, so that every sampler (texture_sample.cpp,
@@ -75,6 +76,26 @@ struct TextureFormat {
 // Whether a pixel format carries depth (GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL):
 // the formats a depth texture takes and gives.
 inline bool is_depth_pixel_format(GLenum format) { return format == GL_DEPTH_COMPONENT || format == GL_DEPTH_STENCIL; }
+
+// Whether images of format f keep their texels as codes
+// (TextureImage::coded): the unsigned normalized formats whose components
+// are at most 8 bits wide; bits gets each component's code width
+// (TextureImage::code_bits). A component of 1, 2, 4 or 8 bits (or none:
+// filled with 0 or 1) keeps the 8-bit code of its value: c / (2^b - 1) is
+// c * (255 / (2^b - 1)) / 255, and the float quantize_unorm gives for it is
+// that code's kUnorm8ToFloat (checked for every code: tests/pipeline
+// TexelStorage.*); one of 3, 5 or 6 bits keeps its own code. write_texel
+// falls back to floats for a value no code stands for.
+inline bool texel_code_bits(const TextureFormat& f, uint8_t bits[4]) {
+  if (f.coding != TexelCoding::kUnorm) return false;
+  for (int k = 0; k < 4; ++k) {
+    const int b = f.bits[k];
+    if (b == 0 || b == 1 || b == 2 || b == 4 || b == 8) bits[k] = 8;
+    else if (b == 3 || b == 5 || b == 6) bits[k] = uint8_t(b);
+    else return false;
+  }
+  return true;
+}
 
 // The format of an internal format given to glTexImage/glCopyTexImage, or
 // null when softgl does not accept it (GL_INVALID_VALUE).
