@@ -247,3 +247,53 @@ TEST(TexelStorage, FloatsWhenAsked) {
 }
 
 }  // namespace
+
+namespace {
+
+// GL_RGBA unsigned bytes into an RGBA8 image of codes are copied row by row
+// (copy_rgba8_rows); the same texels come from the general unpacking, here
+// reached through GL_BGRA of the same bytes swizzled, for glTexImage2D and
+// glTexSubImage2D with row length, skips and alignment 8.
+TEST(TexelStorage, RgbaBytesCopiedAsTheGeneralPathStoresThem) {
+  TexelStorageSetting codes("codes");
+  SoftContext sc(8, 8);
+  constexpr int kW = 19, kH = 7, kRow = 23;  // odd widths: rows padded to 8 bytes
+  std::vector<uint8_t> rgba(size_t(kRow) * (kH + 3) * 4 + 64), bgra(rgba.size());
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = uint8_t(i * 37 + 11);
+  for (size_t i = 0; i + 3 < rgba.size(); i += 4) {
+    bgra[i] = rgba[i + 2];
+    bgra[i + 1] = rgba[i + 1];
+    bgra[i + 2] = rgba[i];
+    bgra[i + 3] = rgba[i + 3];
+  }
+  auto upload = [&](GLenum format, const std::vector<uint8_t>& data, std::vector<uint8_t>* out) {
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kW, kH, 0, format, GL_UNSIGNED_BYTE, data.data());
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, kRow);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 3);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 2);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 5, 1, 11, 4, format, GL_UNSIGNED_BYTE, data.data());
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    EXPECT_TRUE(bound_texture(current_context(), 0, kTex2D)->image[0][0].coded);
+    out->assign(size_t(kW) * kH * 4, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out->data());
+    glDeleteTextures(1, &t);
+  };
+  std::vector<uint8_t> copied, general;
+  upload(GL_RGBA, rgba, &copied);
+  upload(GL_BGRA, bgra, &general);
+  EXPECT_EQ(copied, general);
+  // the first row's first texel is the client's first bytes (alignment 8: row 1 starts at byte 80)
+  EXPECT_EQ(copied[0], rgba[0]);
+  EXPECT_EQ(copied[size_t(kW) * 4], rgba[80]);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace

@@ -152,6 +152,32 @@ GLenum check_format_type(GLenum format, GLenum type) {
   return e;
 }
 
+// RGBA unsigned bytes into an image of four 8-bit codes a texel with no
+// pixel transfer: each byte is its component's code (c / 255 quantized to 8
+// bits is c again), so the rows are copied at texel (x0, y0, z0) on. False
+// (nothing done) where that does not hold.
+static bool copy_rgba8_rows(const Context* ctx, const TextureFormat& fmt, const ClientImage& client, const void* pixels,
+                            TextureImage& im, int x0, int y0, int z0) {
+  if (client.format != GL_RGBA || client.type != GL_UNSIGNED_BYTE || !im.coded || fmt.base != GL_RGBA ||
+      fmt.coding != TexelCoding::kUnorm)
+    return false;
+  for (int c = 0; c < 4; ++c)
+    if (fmt.bits[c] != 8 || im.code_bits[c] != 8) return false;
+  if (!color_transfer_is_identity(ctx)) return false;
+  const PixelStore& ps = client.store;
+  const size_t row_px = ps.row_length > 0 ? size_t(ps.row_length) : size_t(client.width);
+  const size_t align = size_t(std::max(ps.alignment, 1));
+  const size_t stride = (row_px * 4 + align - 1) / align * align;  // GL 2.1 3.6.4's k
+  const size_t rows = ps.image_height > 0 ? size_t(ps.image_height) : size_t(client.height);
+  const uint8_t* base = static_cast<const uint8_t*>(pixels) + size_t(ps.skip_images) * rows * stride +
+                        size_t(ps.skip_rows) * stride + size_t(ps.skip_pixels) * 4;
+  for (int z = 0; z < client.depth; ++z)
+    for (int y = 0; y < client.height; ++y)
+      std::memcpy(&im.texel_codes[im.texel_index(x0, y0 + y, z0 + z) * 4],
+                  base + (size_t(z) * rows + size_t(y)) * stride, size_t(client.width) * 4);
+  return true;
+}
+
 // A client image as n RGBA groups for a texture of base format base, with
 // the pixel transfer of 3.6.5: colour indices through the index maps, other
 // colours through scale, bias and the colour maps, depth as it is.
@@ -349,7 +375,7 @@ void tex_image(Context* ctx, int dims, GLenum target, GLint level, GLint interna
       std::vector<double> tmp(n * 4);
       unpack_pixels(client, pixels, 4, tmp.data());
       for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(*fmt, &tmp[i * 4], type, &im.texels[i * 4]);
-    } else {
+    } else if (!copy_rgba8_rows(ctx, *fmt, client, pixels, im, 0, 0, 0)) {
       std::vector<float> tmp(n * 4);
       unpack_texture_pixels(ctx, client, pixels, base, tmp.data(), n);
       const TexelSource src = client_texel_source(ctx, format, type);
@@ -411,7 +437,7 @@ void tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLint xo,
     std::vector<double> tmp(n * 4);
     unpack_pixels(client, pixels, 4, tmp.data());
     for (size_t i = 0; i < n; ++i) store_snorm_texel_from_client(fmt, &tmp[i * 4], type, texel_at(i));
-  } else {
+  } else if (!copy_rgba8_rows(ctx, fmt, client, pixels, im, xo + b, yo + by, zo + bz)) {
     std::vector<float> tmp(n * 4);
     unpack_texture_pixels(ctx, client, pixels, im.base_format, tmp.data(), n);
     const TexelSource src = client_texel_source(ctx, format, type);
