@@ -463,11 +463,15 @@ const TextureObject* sampler_texture(GLenum sampler, const float* sampler_value,
   return slot < 0 ? nullptr : inv->samplers->tex[slot][target_of(sampler)];
 }
 
+// An int argument held as a float, as an int (clamped: float(2^31 - 1) is 2^31).
+int int_arg(float v) { return std::isfinite(v) ? int(std::clamp(double(v), -2147483648.0, 2147483647.0)) : 0; }
+
 void eval_sampler_fn(int id, const BuiltinArgs& a, Invocation* inv, float* out) {
   const GLenum smp = a.t[0].sampler;
   if (id == kFn_textureSize) {
     int size[3] = {0, 0, 0};
-    if (const TextureObject* obj = sampler_texture(smp, a.v[0], inv)) texture_level_size(*obj, int(a.v[1][0]), size);
+    if (const TextureObject* obj = sampler_texture(smp, a.v[0], inv))
+      texture_level_size(*obj, int_arg(a.v[1][0]), size);
     for (int k = 0; k < sampler_dims(smp); ++k) out[k] = float(size[k]);
     return;
   }
@@ -478,8 +482,8 @@ void eval_sampler_fn(int id, const BuiltinArgs& a, Invocation* inv, float* out) 
     if (!obj) return;
     const int dims = sampler_dims(smp);
     const float* p = a.v[1];
-    Vec4 v = fetch_texel(*obj, target_of(smp), int(a.v[2][0]), int(p[0]), dims > 1 ? int(p[1]) : 0,
-                         dims > 2 ? int(p[2]) : 0);
+    Vec4 v = fetch_texel(*obj, target_of(smp), int_arg(a.v[2][0]), int_arg(p[0]), dims > 1 ? int_arg(p[1]) : 0,
+                         dims > 2 ? int_arg(p[2]) : 0);
     std::memcpy(out, v.v, sizeof(float) * 4);
     return;
   }

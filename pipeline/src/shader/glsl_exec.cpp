@@ -199,8 +199,12 @@ void Exec::arith(const Expr* e, const float* a, const float* b, float* out) {
 // results beyond are rounded to a float: glsl.h's value model). % and the
 // shifts follow C on 32-bit ints; a zero divisor, a negative or too large
 // shift give 0 (undefined in GLSL).
+int32_t to_int32(float v) {  // an int value held as a float (2^31 rounds from 2^31 - 1: clamped back)
+  return std::isfinite(v) ? int32_t(std::clamp(double(v), -2147483648.0, 2147483647.0)) : 0;
+}
+
 float integer_op(ExprOp op, float x, float y) {
-  const int32_t a = int32_t(x), b = int32_t(y);
+  const int32_t a = to_int32(x), b = to_int32(y);
   switch (op) {
     case ExprOp::kMod: return b == 0 || (a == INT32_MIN && b == -1) ? 0.0f : float(a % b);
     case ExprOp::kBitAnd: return float(a & b);
@@ -393,7 +397,7 @@ void Exec::eval(const Expr* e, float* out) {
     case ExprOp::kBitNot: {
       float a[4];
       eval(e->args[0], a);
-      for (int k = 0; k < n; ++k) out[k] = float(~int32_t(a[k]));
+      for (int k = 0; k < n; ++k) out[k] = float(~to_int32(a[k]));
       return;
     }
     case ExprOp::kLess:

@@ -338,8 +338,9 @@ Vec4 sample_texture_offset(const TextureObject& t, const TextureParams& sp, int 
 
 void texture_level_size(const TextureObject& t, int lod, int size[3]) {
   size[0] = size[1] = size[2] = 0;
-  const int level = t.params.base_level + lod;
-  if (lod < 0 || level >= kMaxTextureLevels) return;
+  if (lod < 0 || lod >= kMaxTextureLevels) return;
+  const int64_t level = int64_t(t.params.base_level) + lod;
+  if (level >= kMaxTextureLevels) return;
   const TextureImage& im = t.image[0][level];
   if (im.width == 0) return;
   size[0] = im.width - 2 * im.border;
@@ -349,8 +350,9 @@ void texture_level_size(const TextureObject& t, int lod, int size[3]) {
 
 Vec4 fetch_texel(const TextureObject& t, int target, int lod, int i, int j, int k) {
   const int dims = dims_of(target);
-  const int level = t.params.base_level + lod;
-  if (lod < 0 || level > t.max_level_used || level >= kMaxTextureLevels) return vec4(0, 0, 0, 0);
+  if (lod < 0 || lod >= kMaxTextureLevels) return vec4(0, 0, 0, 0);
+  const int64_t level = int64_t(t.params.base_level) + lod;
+  if (level > t.max_level_used || level >= kMaxTextureLevels) return vec4(0, 0, 0, 0);
   const TextureImage& im = t.image[0][level];
   const int b = im.border;
   const int w = im.width - 2 * b, h = im.height - 2 * b, d = im.depth - 2 * b;
