@@ -107,6 +107,27 @@ GLuint link_fragment_program(const GLApi& gl, const char* source) {
   return prog;
 }
 
+GLuint link_program(const GLApi& gl, const char* vertex, const char* fragment, std::vector<AttribName> attribs,
+                    std::string* log) {
+  const GLuint prog = gl.glCreateProgram();
+  for (auto [type, src] : {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}) {
+    if (!src) continue;
+    const GLuint sh = gl.glCreateShader(type);
+    gl.glShaderSource(sh, 1, &src, nullptr);
+    gl.glCompileShader(sh);
+    gl.glAttachShader(prog, sh);
+    gl.glDeleteShader(sh);
+  }
+  for (const AttribName& a : attribs) gl.glBindAttribLocation(prog, a.location, a.name);
+  gl.glLinkProgram(prog);
+  if (log) {
+    char buf[2048] = {0};
+    gl.glGetProgramInfoLog(prog, sizeof buf, nullptr, buf);
+    *log = buf;
+  }
+  return prog;
+}
+
 SceneRun render_with_answers(Backend& b, int w, int h, AnswerSceneFn scene) {
   SceneRun r;
   r.img = render(b, w, h, [&](const GLApi& gl, int sw, int sh) { scene(gl, sw, sh, &r.answers); });

@@ -55,6 +55,15 @@ void pixel_projection(const GLApi& gl, int w, int h);
 // A program of one fragment shader of source, compiled and linked (the
 // shader flagged for deletion: glDeleteProgram frees both).
 GLuint link_fragment_program(const GLApi& gl, const char* source);
+// A program of a vertex and a fragment shader (either may be null), each
+// attribute location bound to its name first, compiled and linked (the
+// shaders flagged for deletion); the link log in *log when given.
+struct AttribName {
+  GLuint location;
+  const char* name;
+};
+GLuint link_program(const GLApi& gl, const char* vertex, const char* fragment, std::vector<AttribName> attribs = {},
+                    std::string* log = nullptr);
 
 // Where two lists of query answers differ: " [i] a vs b" for each index
 // (-12345 past a list's end); empty when they are equal.

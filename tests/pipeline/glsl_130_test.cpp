@@ -157,12 +157,7 @@ void expect_like_mesa(const char* name, const Image& ours, const SceneFn& scene)
     write_png(std::string("/tmp/") + name + ".soft.png", ours);
     write_png(std::string("/tmp/") + name + ".mesa.png", theirs);
   }
-  EXPECT_EQ(r.mismatches, 0) << name;
-  for (auto [x, y] : r.failures)
-    ADD_FAILURE() << name << " (" << x << "," << y << ") soft " << rgb(pixel(ours, x, y))[0] << ","
-                  << rgb(pixel(ours, x, y))[1] << "," << rgb(pixel(ours, x, y))[2] << " mesa "
-                  << rgb(pixel(theirs, x, y))[0] << "," << rgb(pixel(theirs, x, y))[1] << ","
-                  << rgb(pixel(theirs, x, y))[2];
+  EXPECT_EQ(r.mismatches, 0) << name << "\n" << failing_pixels(ours, theirs, r);
 }
 
 TEST(GlslTextureFunctions, TextureAndTextureOffsetOverEveryWrapAndFilterMatchMesa) {
@@ -250,16 +245,7 @@ void outputs_scene(const GLApi& gl, int w, int h) {
       "#version 130\nin vec4 position;\nout vec3 tint;\n"
       "void main() { tint = position.xyz / 64.0; gl_Position = gl_ModelViewProjectionMatrix * position; }";
   const char* fs = "#version 130\nin vec3 tint;\nout vec4 colour;\nvoid main() { colour = vec4(tint, 1.0); }";
-  const GLuint p = gl.glCreateProgram();
-  for (auto [type, src] : {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}}) {
-    const GLuint sh = gl.glCreateShader(type);
-    gl.glShaderSource(sh, 1, &src, nullptr);
-    gl.glCompileShader(sh);
-    gl.glAttachShader(p, sh);
-    gl.glDeleteShader(sh);
-  }
-  gl.glBindAttribLocation(p, 0, "position");
-  gl.glLinkProgram(p);
+  const GLuint p = link_program(gl, vs, fs, {{0, "position"}});
   gl.glUseProgram(p);
   gl.glBegin(GL_TRIANGLES);
   gl.glVertex2f(4, 4);
@@ -335,12 +321,7 @@ TEST(GlslIntegerOperators, OperatorsAndSwitchMatchMesa) {
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
   Image theirs = render(*mesa, 32, 32, integer_scene);
   const CompareResult r = compare_color(ours, theirs);
-  EXPECT_EQ(r.raw_mismatches, 0);
-  for (auto [x, y] : r.failures)
-    ADD_FAILURE() << "(" << x << "," << y << ") soft " << int(pixel(ours, x, y)[0]) << "," << int(pixel(ours, x, y)[1])
-                  << "," << int(pixel(ours, x, y)[2]) << "," << int(pixel(ours, x, y)[3]) << " mesa "
-                  << int(pixel(theirs, x, y)[0]) << "," << int(pixel(theirs, x, y)[1]) << ","
-                  << int(pixel(theirs, x, y)[2]) << "," << int(pixel(theirs, x, y)[3]);
+  EXPECT_EQ(r.raw_mismatches, 0) << failing_pixels(ours, theirs, r);
 }
 
 TEST(GlslIntegerOperators, CompileErrors) {

@@ -13,25 +13,6 @@ namespace {
 
 constexpr int kW = 96, kH = 64;
 
-GLuint link_program(const GLApi& gl, const char* vs, const char* fs, std::string* log) {
-  const GLuint p = gl.glCreateProgram();
-  for (auto [type, src] : {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}}) {
-    const GLuint sh = gl.glCreateShader(type);
-    gl.glShaderSource(sh, 1, &src, nullptr);
-    gl.glCompileShader(sh);
-    gl.glAttachShader(p, sh);
-    gl.glDeleteShader(sh);
-  }
-  gl.glBindAttribLocation(p, 1, "shade");
-  gl.glLinkProgram(p);
-  if (log) {
-    char buf[1024] = {0};
-    gl.glGetProgramInfoLog(p, sizeof buf, nullptr, buf);
-    *log = buf;
-  }
-  return p;
-}
-
 // A float, a vec2, a vec3 in a struct-free mix, a float array and a mat2,
 // beside gl_TexCoord[1] and gl_Color: every kind of varying the fragment
 // stage can read.
@@ -72,7 +53,7 @@ void varyings_scene(const GLApi& gl, int w, int h) {
   gl.glClearColor(0.1f, 0.1f, 0.1f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   std::string log;
-  const GLuint prog = link_program(gl, kVertex, kFragment, &log);
+  const GLuint prog = link_program(gl, kVertex, kFragment, {{1, "shade"}}, &log);
   gl.glUseProgram(prog);
   // perspective: the varyings must be interpolated perspective-correct
   gl.glViewport(0, 0, w, h);
@@ -121,7 +102,7 @@ void varyings_scene(const GLApi& gl, int w, int h) {
 TEST(GlslVaryings, UserVaryingsOfEveryShapeMatchMesa) {
   std::string log;
   Image ours = render(soft_backend(), kW, kH, [&](const GLApi& gl, int w, int h) {
-    const GLuint p = link_program(gl, kVertex, kFragment, &log);
+    const GLuint p = link_program(gl, kVertex, kFragment, {{1, "shade"}}, &log);
     GLint linked = 0;
     gl.glGetProgramiv(p, GL_LINK_STATUS, &linked);
     gl.glDeleteProgram(p);
@@ -136,12 +117,8 @@ TEST(GlslVaryings, UserVaryingsOfEveryShapeMatchMesa) {
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
   Image theirs = render(*mesa, kW, kH, varyings_scene);
   const CompareResult r = compare_color(ours, theirs);
-  EXPECT_EQ(r.mismatches, 0);
+  EXPECT_EQ(r.mismatches, 0) << failing_pixels(ours, theirs, r);
   EXPECT_LE(r.raw_mismatches, 8);
-  for (auto [x, y] : r.failures)
-    ADD_FAILURE() << "(" << x << "," << y << ") soft " << rgb(pixel(ours, x, y))[0] << "," << rgb(pixel(ours, x, y))[1]
-                  << "," << rgb(pixel(ours, x, y))[2] << " mesa " << rgb(pixel(theirs, x, y))[0] << ","
-                  << rgb(pixel(theirs, x, y))[1] << "," << rgb(pixel(theirs, x, y))[2];
 }
 
 // A varying the fragment stage reads must be written by the vertex stage,
@@ -151,13 +128,13 @@ TEST(GlslVaryings, LinkErrors) {
     GLint st = 1;
     std::string log;
     GLuint p = link_program(gl, "void main() { gl_Position = ftransform(); }",
-                            "varying vec4 v; void main() { gl_FragColor = v; }", &log);
+                            "varying vec4 v; void main() { gl_FragColor = v; }", {}, &log);
     gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
     EXPECT_EQ(st, GL_FALSE);
     EXPECT_NE(log.find("not written by vertex shader"), std::string::npos) << log;
     gl.glDeleteProgram(p);
     p = link_program(gl, "varying vec3 v; void main() { v = vec3(1.0); gl_Position = ftransform(); }",
-                     "varying vec4 v; void main() { gl_FragColor = v; }", &log);
+                     "varying vec4 v; void main() { gl_FragColor = v; }", {}, &log);
     gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
     EXPECT_EQ(st, GL_FALSE);
     EXPECT_NE(log.find("declared as type"), std::string::npos) << log;
@@ -166,7 +143,7 @@ TEST(GlslVaryings, LinkErrors) {
     p = link_program(gl,
                      "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
                      "gl_Position = ftransform(); }",
-                     "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[1]; }", &log);
+                     "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[1]; }", {}, &log);
     gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
     EXPECT_EQ(st, GL_FALSE);
     EXPECT_NE(log.find("too many varying components"), std::string::npos) << log;
@@ -175,7 +152,7 @@ TEST(GlslVaryings, LinkErrors) {
     p = link_program(gl,
                      "varying vec4 v[7]; void main() { for (int i = 0; i < 7; ++i) v[i] = vec4(0.5); "
                      "gl_Position = ftransform(); }",
-                     "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[0]; }", &log);
+                     "varying vec4 v[7]; void main() { gl_FragColor = v[6] + gl_TexCoord[0]; }", {}, &log);
     gl.glGetProgramiv(p, GL_LINK_STATUS, &st);
     EXPECT_EQ(st, GL_TRUE) << log;
     gl.glDeleteProgram(p);
@@ -213,18 +190,7 @@ void glsl130_scene(const GLApi& gl, int w, int h) {
   pixel_projection(gl, w, h);
   gl.glClearColor(0.1f, 0.1f, 0.1f, 1);
   gl.glClear(GL_COLOR_BUFFER_BIT);
-  const GLuint p = gl.glCreateProgram();
-  for (auto [type, src] :
-       {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, kVertex130}, {GL_FRAGMENT_SHADER, kFragment130}}) {
-    const GLuint sh = gl.glCreateShader(type);
-    gl.glShaderSource(sh, 1, &src, nullptr);
-    gl.glCompileShader(sh);
-    gl.glAttachShader(p, sh);
-    gl.glDeleteShader(sh);
-  }
-  gl.glBindAttribLocation(p, 0, "pos");
-  gl.glBindAttribLocation(p, 1, "col");
-  gl.glLinkProgram(p);
+  const GLuint p = link_program(gl, kVertex130, kFragment130, {{0, "pos"}, {1, "col"}});
   gl.glUseProgram(p);
   gl.glEnable(GL_CLIP_PLANE0);
   gl.glEnable(GL_CLIP_PLANE2);
@@ -289,12 +255,8 @@ TEST(GlslVaryings, FlatVaryingsClipDistancesAndPrimitiveIdMatchMesa) {
     write_png("/tmp/glsl130.soft.png", ours);
     write_png("/tmp/glsl130.mesa.png", theirs);
   }
-  EXPECT_EQ(r.mismatches, 0);
+  EXPECT_EQ(r.mismatches, 0) << failing_pixels(ours, theirs, r);
   EXPECT_LE(r.raw_mismatches, 8);
-  for (auto [x, y] : r.failures)
-    ADD_FAILURE() << "(" << x << "," << y << ") soft " << rgb(pixel(ours, x, y))[0] << "," << rgb(pixel(ours, x, y))[1]
-                  << "," << rgb(pixel(ours, x, y))[2] << " mesa " << rgb(pixel(theirs, x, y))[0] << ","
-                  << rgb(pixel(theirs, x, y))[1] << "," << rgb(pixel(theirs, x, y))[2];
 }
 
 // ARB_vertex_array_bgra's errors and queries, and its byte order, as Mesa.
@@ -360,15 +322,7 @@ void program_size_and_sides(const GLApi& gl, int w, int h, std::vector<GLint>* a
       "uniform float size; void main() { gl_Position = ftransform(); gl_PointSize = size;"
       " gl_FrontColor = vec4(1.0, 0.0, 0.0, 1.0); gl_BackColor = vec4(0.0, 0.0, 1.0, 1.0); }";
   const char* fs = "void main() { gl_FragColor = gl_Color; }";
-  const GLuint p = gl.glCreateProgram();
-  for (auto [type, src] : {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}}) {
-    const GLuint sh = gl.glCreateShader(type);
-    gl.glShaderSource(sh, 1, &src, nullptr);
-    gl.glCompileShader(sh);
-    gl.glAttachShader(p, sh);
-    gl.glDeleteShader(sh);
-  }
-  gl.glLinkProgram(p);
+  const GLuint p = link_program(gl, vs, fs);
   gl.glUseProgram(p);
   gl.glUniform1f(gl.glGetUniformLocation(p, "size"), 7.0f);
   answers->push_back(gl.glIsEnabled(GL_VERTEX_PROGRAM_POINT_SIZE));
@@ -419,11 +373,7 @@ TEST(GlslVaryings, ProgramPointSizeAndTwoSidedColoursMatchMesa) {
   const SceneRun theirs = render_with_answers(*mesa, 40, 32, program_size_and_sides);
   EXPECT_EQ(differences(ours.answers, theirs.answers), "");
   const CompareResult r = compare_color(ours.img, theirs.img);
-  EXPECT_EQ(r.raw_mismatches, 0);
-  for (auto [x, y] : r.failures)
-    ADD_FAILURE() << "(" << x << "," << y << ") soft " << rgb(pixel(ours.img, x, y))[0] << ","
-                  << rgb(pixel(ours.img, x, y))[2] << " mesa " << rgb(pixel(theirs.img, x, y))[0] << ","
-                  << rgb(pixel(theirs.img, x, y))[2];
+  EXPECT_EQ(r.raw_mismatches, 0) << failing_pixels(ours.img, theirs.img, r);
 }
 
 }  // namespace

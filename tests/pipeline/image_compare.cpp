@@ -110,3 +110,16 @@ std::string check_golden(const std::string& name, const Image& img) {
   }
   return "";
 }
+
+std::string failing_pixels(const Image& ours, const Image& theirs, const CompareResult& r) {
+  std::string out;
+  for (auto [x, y] : r.failures) {
+    const uint8_t* a = pixel(ours, x, y);
+    const uint8_t* b = pixel(theirs, x, y);
+    char line[96];
+    std::snprintf(line, sizeof line, "(%d,%d) soft %d,%d,%d,%d mesa %d,%d,%d,%d\n", x, y, a[0], a[1], a[2], a[3], b[0],
+                  b[1], b[2], b[3]);
+    out += line;
+  }
+  return out;
+}

@@ -29,6 +29,9 @@ struct CompareResult {
 CompareResult compare_color(const Image& a, const Image& b);
 CompareResult compare_depth(const Image& a, const Image& b);
 CompareResult compare_stencil(const Image& a, const Image& b);
+// r's failing pixels, "(x,y) soft R,G,B,A mesa R,G,B,A" each on a line of
+// its own (empty when there are none): for a failed expectation's message.
+std::string failing_pixels(const Image& ours, const Image& theirs, const CompareResult& r);
 
 bool write_png(const std::string& path, const Image& img);
 bool read_png(const std::string& path, Image* img);
