@@ -1336,6 +1336,33 @@ struct Replayer::Impl final : DispatchHooks {
     // The draw reads indices from `first` on: point the array so that element
     // `first` is the first recorded byte.
     const void* ptr = reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(buf.data()) - rec.first * step);
+    // The program set this array's pointer while no buffer object was bound to
+    // GL_ARRAY_BUFFER, but may have bound one since (for another array): a
+    // pointer given now would be read as an offset into that buffer. So the
+    // binding is lifted for the pointer call and put back.
+    const uint32_t array_buffer = array_buffer_binding();
+    if (array_buffer) bind_array_buffer(0);
+    set_client_pointer(slot, generic, size, type, normalized, stride, ptr);
+    if (array_buffer) bind_array_buffer(array_buffer);
+  }
+
+  // The backend's GL_ARRAY_BUFFER binding (0 where it has no buffer objects,
+  // or inside glBegin/glEnd, where neither the query nor a bind is allowed).
+  uint32_t array_buffer_binding() {
+    if (d.begin_depth > 0 || (!d.procs[F(glBindBuffer)] && !d.procs[F(glBindBufferARB)])) return 0;
+    auto gi = reinterpret_cast<void (*)(GLenum, GLint*)>(d.procs[F(glGetIntegerv)]);
+    GLint bound = 0;
+    if (gi) gi(GL_ARRAY_BUFFER_BINDING, &bound);
+    return static_cast<uint32_t>(bound);
+  }
+  void bind_array_buffer(uint32_t name) {
+    auto bind = reinterpret_cast<void (*)(GLenum, GLuint)>(d.procs[F(glBindBuffer)] ? d.procs[F(glBindBuffer)]
+                                                                                    : d.procs[F(glBindBufferARB)]);
+    bind(GL_ARRAY_BUFFER, name);
+  }
+
+  void set_client_pointer(uint32_t slot, bool generic, GLint size, GLenum type, bool normalized, GLsizei stride,
+                          const void* ptr) {
     using S = trace::ClientArraySlot;
     auto P = [&](size_t i) { return d.procs[i]; };
     if (generic) {

@@ -181,10 +181,24 @@ static void multi_draw_elements(Dispatch& d, const trace::Call& c) {
     d.hooks->report(c, "glDrawElements (used for glMultiDrawElements): not provided by the backend");
     return;
   }
+  // With an element buffer bound the capture records each draw's offset into
+  // it as a 64-bit value (capture/README.md), else the index arrays one after
+  // another.
+  const bool offsets = d.begin_depth == 0 && d.buffer_bound(GL_ELEMENT_ARRAY_BUFFER_BINDING);
   size_t off = 0;
   for (GLsizei i = 0; i < draws && static_cast<size_t>(i + 1) * 4 <= counts.size; ++i) {
     GLsizei n;
     std::memcpy(&n, counts.data + 4 * i, 4);
+    if (offsets) {
+      if (static_cast<size_t>(i + 1) * 8 > indices.size) {
+        d.hooks->report(c, "glMultiDrawElements: fewer recorded offsets than draws");
+        return;
+      }
+      uint64_t at;
+      std::memcpy(&at, indices.data + 8 * static_cast<size_t>(i), 8);
+      if (n > 0) draw(mode, n, type, reinterpret_cast<const void*>(static_cast<uintptr_t>(at)));
+      continue;
+    }
     if (n <= 0) continue;
     size_t bytes = static_cast<size_t>(n) * isize;
     if (off + bytes > indices.size) {
