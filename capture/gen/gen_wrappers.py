@@ -90,6 +90,9 @@ HOOKS = {
     'glVertexAttribPointer': ['inlock'],
     'glEnableVertexAttribArray': ['inlock'],
     'glDisableVertexAttribArray': ['inlock'],
+    'glVertexAttribPointerARB': ['inlock'],
+    'glEnableVertexAttribArrayARB': ['inlock'],
+    'glDisableVertexAttribArrayARB': ['inlock'],
     'glBegin': ['inlock'],
     'glEnd': ['inlock'],
     # draws that read client arrays

@@ -84,6 +84,10 @@ void hook_glVertexAttribPointer(W& w, GLuint index, GLint size, GLenum type, GLb
                                 const void* pointer);
 void hook_glEnableVertexAttribArray(W& w, GLuint index);
 void hook_glDisableVertexAttribArray(W& w, GLuint index);
+void hook_glVertexAttribPointerARB(W& w, GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
+                                   const void* pointer);
+void hook_glEnableVertexAttribArrayARB(W& w, GLuint index);
+void hook_glDisableVertexAttribArrayARB(W& w, GLuint index);
 void hook_glColorPointerEXT(W& w, GLint size, GLenum type, GLsizei stride, GLsizei count, const void* pointer);
 void hook_glIndexPointerEXT(W& w, GLenum type, GLsizei stride, GLsizei count, const void* pointer);
 void hook_glTexCoordPointerEXT(W& w, GLint size, GLenum type, GLsizei stride, GLsizei count, const void* pointer);

@@ -444,6 +444,13 @@ void hook_glEnableVertexAttribArray(W&, GLuint index) {
 void hook_glDisableVertexAttribArray(W&, GLuint index) {
   if (index < kGenericCount) current().arrays[kGeneric0 + index].enabled = false;
 }
+// ARB_vertex_program's generic attributes are GL 2.0's (the same state).
+void hook_glVertexAttribPointerARB(W& w, GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
+                                   const void* pointer) {
+  hook_glVertexAttribPointer(w, index, size, type, normalized, stride, pointer);
+}
+void hook_glEnableVertexAttribArrayARB(W& w, GLuint index) { hook_glEnableVertexAttribArray(w, index); }
+void hook_glDisableVertexAttribArrayARB(W& w, GLuint index) { hook_glDisableVertexAttribArray(w, index); }
 
 void hook_glInterleavedArrays(W&, GLenum format, GLsizei stride, const void* pointer) {
   if (format < GL_V2F || format > GL_T4F_C4F_N3F_V4F) return;

@@ -54,6 +54,14 @@ GL_EXTENSIONS = [
     # offered: multisample texture storage, sampler objects (a bound sampler
     # overrides its unit's texture parameters), float depth textures (enums).
     'GL_ARB_texture_storage_multisample', 'GL_ARB_sampler_objects', 'GL_ARB_depth_buffer_float',
+    # Assembly vertex and fragment programs: the shaders of GL 1.x-era games
+    # (and of piglit's texgen); recorded and replayed on system GL, listed as
+    # lacking on soft.
+    'GL_ARB_vertex_program', 'GL_ARB_fragment_program',
+    # The flat-shading vertex (piglit's clipflat, line-flat-clip-color) and
+    # image copies between textures (tex3d-maxsize): offered by Mesa's
+    # compatibility contexts and used where offered.
+    'GL_ARB_provoking_vertex', 'GL_EXT_provoking_vertex', 'GL_ARB_copy_image',
 ]
 # Single commands and enums of later GL versions, without the rest of their
 # version: GL 1.x programs (and the libraries they link, GLUT, SDL, GLFW,

@@ -24,11 +24,12 @@ sys.path.insert(0, os.path.join(HERE, '..', '..', 'format', 'gen'))
 import glapi  # noqa: E402
 
 # Features of the model softgl does not implement (GLSL, multisampled
-# framebuffers and textures). Replaying a trace that calls
-# them on soft reports the calls as missing.
+# framebuffers and textures, assembly programs, image copies). Replaying a
+# trace that calls them on soft reports the calls as missing.
 NOT_IMPLEMENTED = {
     'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_EXT_framebuffer_multisample',
-    'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample',
+    'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample', 'GL_ARB_vertex_program',
+    'GL_ARB_fragment_program', 'GL_ARB_copy_image', 'GL_ARB_provoking_vertex', 'GL_EXT_provoking_vertex',
 }
 # Functions of those features softgl implements all the same.
 IMPLEMENTED_ANYWAY = {

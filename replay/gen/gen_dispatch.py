@@ -46,6 +46,19 @@ NAME_PARAMS = {
     'program': 'Program', 'shader': 'Program',  # glGetAttachedShaders' output is compared as is
 }
 
+# ARB_vertex_program/ARB_fragment_program objects have names of their own.
+ASM_PROGRAM_FUNCTIONS = {'glGenProgramsARB', 'glDeleteProgramsARB', 'glBindProgramARB', 'glIsProgramARB'}
+
+
+def name_space(fn, p):
+    """The NameSpace of an object-name parameter, or None."""
+    if p.base != 'GLuint':
+        return None
+    if fn.name in ASM_PROGRAM_FUNCTIONS:
+        return 'AsmProgram' if p.name in ('program', 'programs') else None
+    return NAME_PARAMS.get(p.name)
+
+
 # Functions that return a new object name: the trace's return value maps to the backend's.
 RETURN_NAMES = {'glCreateShader': 'Program', 'glCreateProgram': 'Program'}
 
@@ -121,7 +134,7 @@ def thunk(fn):
     deletes = []
     checks = []  # after every scalar local exists
     for i, p in enumerate(fn.params):
-        ns = NAME_PARAMS.get(p.name) if p.base == 'GLuint' else None
+        ns = name_space(fn, p)
         if p.kind in ('string',):
             lines.append('  if (c.args[%d].tag == trace::Value::Tag::Address) return d.unrecorded(c, %d);' % (i, i))
             args.append('reinterpret_cast<%s>(d.in(c.args[%d]))' % (p.ctype, i))

@@ -19,7 +19,20 @@ namespace gltape::replay {
 inline constexpr size_t kFnCount = static_cast<size_t>(api::Fn::Count);
 
 // Program: GL 2.0's shaders and programs (one name space in GL).
-enum class NameSpace : uint8_t { Texture, List, Buffer, Query, Framebuffer, Renderbuffer, Program, Sampler, Count };
+// AsmProgram: ARB_vertex_program/ARB_fragment_program objects (glGenProgramsARB),
+// apart from GLSL's programs and shaders.
+enum class NameSpace : uint8_t {
+  Texture,
+  List,
+  Buffer,
+  Query,
+  Framebuffer,
+  Renderbuffer,
+  Program,
+  Sampler,
+  AsmProgram,
+  Count
+};
 const char* namespace_name(NameSpace ns);
 
 // Trace name -> backend name. Names never generated through the trace map to

@@ -85,8 +85,8 @@ void report_backend_crashes(const char* prefix) {
 #define F(name) static_cast<size_t>(api::Fn::name)
 
 const char* namespace_name(NameSpace ns) {
-  static const char* const kNames[] = {"texture",     "list",         "buffer",  "query",
-                                       "framebuffer", "renderbuffer", "program", "sampler"};
+  static const char* const kNames[] = {"texture",      "list",    "buffer",  "query",           "framebuffer",
+                                       "renderbuffer", "program", "sampler", "assembly program"};
   return kNames[static_cast<size_t>(ns)];
 }
 
@@ -129,7 +129,11 @@ glsizes::PixelStore Dispatch::unpack() const {
 
 bool Dispatch::buffer_bound(unsigned binding) const {
   auto get = reinterpret_cast<void (*)(unsigned, int*)>(procs[static_cast<size_t>(api::Fn::glGetIntegerv)]);
-  if (!get) return false;
+  // No buffer objects (the binding is not a state of that GL), or inside
+  // glBegin/glEnd (no query is allowed): nothing is bound.
+  if (!get || begin_depth > 0 ||
+      (!procs[static_cast<size_t>(api::Fn::glBindBuffer)] && !procs[static_cast<size_t>(api::Fn::glBindBufferARB)]))
+    return false;
   int v = 0;
   get(binding, &v);
   return v != 0;
@@ -1141,11 +1145,21 @@ struct Replayer::Impl final : DispatchHooks {
   }
 
   void read_pixels(const trace::Call& c) override {
-    if (!options.verify) return;  // glReadPixels changes nothing that is drawn
-    // The capture records the destination as an address and the pixels as
-    // the call's Output record (none when they went into a buffer object).
     auto rp =
         reinterpret_cast<void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*)>(d.procs[F(glReadPixels)]);
+    // Into a pixel pack buffer: the buffer's contents change (a later upload
+    // or draw may read them), so the call is replayed with its offset, with
+    // or without --verify (NULL is offset 0); the errors it raises are the
+    // program's.
+    if (rp && c.args[6].tag != trace::Value::Tag::Data && d.buffer_bound(GL_PIXEL_PACK_BUFFER_BINDING)) {
+      rp(static_cast<GLint>(c.args[0].i), static_cast<GLint>(c.args[1].i), static_cast<GLsizei>(c.args[2].i),
+         static_cast<GLsizei>(c.args[3].i), static_cast<GLenum>(c.args[4].u), static_cast<GLenum>(c.args[5].u),
+         const_cast<void*>(d.in(c.args[6])));
+      return;
+    }
+    if (!options.verify) return;  // into client memory glReadPixels changes nothing that is drawn
+    // The capture records the destination as an address and the pixels as
+    // the call's Output record (none when they went into a buffer object).
     auto gi = reinterpret_cast<void (*)(GLenum, GLint*)>(d.procs[F(glGetIntegerv)]);
     if (!gi) gi = reinterpret_cast<void (*)(GLenum, GLint*)>(backend.get_proc_address("glGetIntegerv"));
     PendingRead& p = pending_read;

@@ -351,7 +351,7 @@ void special_glGetTexImage(Dispatch& d, const trace::Call& c) {
                type = static_cast<GLenum>(c.args[3].u);
   const GLint level = static_cast<GLint>(c.args[1].i);
   if (d.buffer_bound(GL_PIXEL_PACK_BUFFER_BINDING)) {
-    if (c.args[4].tag == trace::Value::Tag::Address)
+    if (c.args[4].tag != trace::Value::Tag::Data)  // an offset (NULL: offset 0)
       get_tex_image(target, level, format, type, const_cast<void*>(d.in(c.args[4])));
     return;
   }
