@@ -56,6 +56,7 @@ add_executable(softgl_tests
   mesa_limits_test.cpp
   pixel_watch_test.cpp
   stencil_two_side_test.cpp
+  provoking_vertex_test.cpp
   framebuffer_blit_test.cpp
   texture_units_test.cpp
   wide_lines_test.cpp

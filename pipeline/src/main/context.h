@@ -123,6 +123,9 @@ struct Material {
 struct LightingState {  // GL_LIGHTING_BIT
   bool enabled = false;
   GLenum shade_model = GL_SMOOTH;
+  // ARB/EXT_provoking_vertex: whose values flat shading takes (GL_LIGHTING_BIT
+  // in the extensions' state tables)
+  GLenum provoking_vertex = GL_LAST_VERTEX_CONVENTION;
   bool color_material = false;
   GLenum color_material_face = GL_FRONT_AND_BACK;
   GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;

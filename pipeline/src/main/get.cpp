@@ -235,6 +235,10 @@ bool lookup(Context* ctx, GLenum pname, Value* r) {
     case GL_CLIENT_ACTIVE_TEXTURE: put(r, Kind::Enum, {double(GL_TEXTURE0 + cl.client_active)}); return true;
     // lighting
     case GL_SHADE_MODEL: put(r, Kind::Enum, {double(ctx->lighting.shade_model)}); return true;
+    case GL_PROVOKING_VERTEX: put(r, Kind::Enum, {double(ctx->lighting.provoking_vertex)}); return true;
+    // Quads take their last vertex's values under either convention (Mesa's
+    // llvmpipe answers GL_FALSE too; the extensions allow either).
+    case GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION: put(r, Kind::Bool, {0}); return true;
     case GL_LIGHT_MODEL_AMBIENT: put_vec(r, Kind::Color, ctx->lighting.model_ambient.v, 4); return true;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: put(r, Kind::Bool, {ctx->lighting.local_viewer ? 1.0 : 0.0}); return true;
     case GL_LIGHT_MODEL_TWO_SIDE: put(r, Kind::Bool, {ctx->lighting.two_side ? 1.0 : 0.0}); return true;
@@ -491,7 +495,8 @@ static const char kExtensions[] =
     "GL_EXT_blend_minmax "
     "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
     "GL_EXT_separate_specular_color GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_ATI_separate_stencil "
-    "GL_ARB_point_sprite GL_ARB_vertex_array_bgra GL_EXT_vertex_array_bgra "
+    "GL_ARB_point_sprite GL_ARB_vertex_array_bgra GL_EXT_vertex_array_bgra GL_ARB_provoking_vertex "
+    "GL_EXT_provoking_vertex "
     // texture
     "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
     "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "

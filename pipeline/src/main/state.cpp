@@ -609,6 +609,14 @@ void glShadeModel(GLenum mode) {
   ctx->lighting.shade_model = mode;
 }
 
+// ARB/EXT_provoking_vertex (compiled into display lists, as Mesa does).
+void glProvokingVertex(GLenum mode) {
+  SGL_DLIST(glProvokingVertex(mode));
+  SGL_OUTSIDE_BEGIN();
+  if (mode != GL_FIRST_VERTEX_CONVENTION && mode != GL_LAST_VERTEX_CONVENTION) SGL_ERROR(GL_INVALID_ENUM, );
+  ctx->lighting.provoking_vertex = mode;
+}
+
 void glScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
   SGL_DLIST(glScissor(x, y, w, h));
   SGL_OUTSIDE_BEGIN();

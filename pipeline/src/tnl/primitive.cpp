@@ -3,7 +3,11 @@
 //
 // Provoking vertex for flat shading (GL 1.5 table 2.12): the last vertex of
 // each point, line, triangle, quad and strip/fan element; the first vertex
-// of a polygon; for a line loop's closing segment, the first vertex.
+// of a polygon; for a line loop's closing segment, the first vertex. Under
+// ARB/EXT_provoking_vertex's GL_FIRST_VERTEX_CONVENTION: the first vertex of
+// each line and triangle, vertex i of strip triangle i, vertex i + 1 of fan
+// triangle i, a line loop's last vertex for its closing segment; quads and
+// polygons as before (GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is false).
 // Edge flags matter for independent triangles, quads and polygons only;
 // strips and fans draw every edge in GL_LINE/GL_POINT mode.
 #include "tnl/primitive.h"
@@ -31,8 +35,23 @@ void prim_begin(Context* ctx, GLenum mode) {
   ctx->lit_cache.usable = ctx->lighting.enabled && !lighting_reads_position(ctx->lighting);
 }
 
+static bool first_vertex_provokes(const Context* ctx) {
+  return ctx->lighting.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
+}
+
 bool provoking_next(const Context* ctx) {
   const int n = ctx->prim_count + 1;
+  if (first_vertex_provokes(ctx)) {  // whether a primitive may start here (strips: whether more come is not known)
+    switch (ctx->prim_mode) {
+      case GL_LINES: return n % 2 == 1;
+      case GL_TRIANGLES: return n % 3 == 1;
+      case GL_TRIANGLE_FAN: return n >= 2;
+      case GL_QUADS: return n % 4 == 0;
+      case GL_QUAD_STRIP: return n >= 4 && n % 2 == 0;
+      case GL_POLYGON: return n == 1;
+      default: return true;  // points, line strips and loops, triangle strips
+    }
+  }
   switch (ctx->prim_mode) {
     case GL_LINES: return n % 2 == 0;
     case GL_LINE_STRIP: return n >= 2;
@@ -119,13 +138,14 @@ static void draw_held_quads(Context* ctx) {
 void prim_vertex(Context* ctx, const Vertex& v) {
   std::vector<Vertex>& pv = ctx->prim_verts;
   int n = ++ctx->prim_count;
+  const bool first = first_vertex_provokes(ctx);
   switch (ctx->prim_mode) {
     case GL_POINTS: draw_point(ctx, v); break;
     case GL_LINES:
       pv.push_back(v);
       if (pv.size() == 2) {
         ctx->line_stipple_counter = 0;
-        draw_line(ctx, pv[0], pv[1], pv[1]);
+        draw_line(ctx, pv[0], pv[1], first ? pv[0] : pv[1]);
         pv.clear();
       }
       break;
@@ -134,7 +154,7 @@ void prim_vertex(Context* ctx, const Vertex& v) {
       if (n == 1) {
         pv.assign(2, v);  // [0] first, [1] previous
       } else {
-        draw_line(ctx, pv[1], v, v);
+        draw_line(ctx, pv[1], v, first ? pv[1] : v);
         pv[1] = v;
       }
       break;
@@ -142,7 +162,7 @@ void prim_vertex(Context* ctx, const Vertex& v) {
       pv.push_back(v);
       if (pv.size() == 3) {
         const Vertex* t[3] = {&pv[0], &pv[1], &pv[2]};
-        draw_polygon(ctx, t, 3, 0, pv[2]);
+        draw_polygon(ctx, t, 3, 0, first ? pv[0] : pv[2]);
         pv.clear();
       }
       break;
@@ -156,7 +176,7 @@ void prim_vertex(Context* ctx, const Vertex& v) {
         cur.edge = true;
         // odd triangle index (1-based): n-2, n-1, n; even: n-1, n-2, n
         const Vertex* t[3] = {n & 1 ? &slot : &prev, n & 1 ? &prev : &slot, &cur};
-        draw_polygon(ctx, t, 3, 0, v);
+        draw_polygon(ctx, t, 3, 0, first ? slot : v);  // vertex n - 2 or n
       }
       slot = v;
       slot.edge = true;
@@ -170,7 +190,7 @@ void prim_vertex(Context* ctx, const Vertex& v) {
         Vertex cur = v;
         cur.edge = true;
         const Vertex* t[3] = {&pv[0], &pv[1], &cur};
-        draw_polygon(ctx, t, 3, 0, v);
+        draw_polygon(ctx, t, 3, 0, first ? pv[1] : v);  // vertex n - 1 or n
         pv[1] = cur;
       }
       break;
@@ -208,7 +228,7 @@ void prim_end(Context* ctx) {
   if (ctx->prim_mode == GL_QUADS) draw_held_quads(ctx);
   if (ctx->prim_mode == GL_LINE_LOOP && ctx->prim_count >= 2) {
     ++ctx->prim_count;  // the closing segment follows the strip's (primitive_number)
-    draw_line(ctx, pv[1], pv[0], pv[0]);
+    draw_line(ctx, pv[1], pv[0], first_vertex_provokes(ctx) ? pv[1] : pv[0]);
   }
   if (ctx->prim_mode == GL_POLYGON && pv.size() >= 3) {
     std::vector<const Vertex*> p(pv.size());
