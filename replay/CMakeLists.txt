@@ -18,6 +18,7 @@ add_library(gltape_replay STATIC
   src/pixel_compare.cpp
   src/gl_readback.cpp
   src/alpha_emulation.cpp
+  src/array_element.cpp
   src/image_io.cpp
   src/backend.cpp
   src/backend_osmesa.cpp

@@ -25,7 +25,7 @@ SPECIAL = {
     'glFeedbackBuffer', 'glSelectBuffer',
     'glMultiDrawElements', 'glMultiDrawElementsEXT',
     'glClientActiveTexture', 'glClientActiveTextureARB',
-    'glBegin', 'glEnd',
+    'glBegin', 'glEnd', 'glArrayElement', 'glArrayElementEXT',
     'glMapBuffer', 'glMapBufferARB', 'glMapBufferRange', 'glFlushMappedBufferRange',
     'glGetTexImage',
     # GL 2.0: the strings of a shader, the current program (its uniform

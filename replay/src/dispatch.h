@@ -100,6 +100,10 @@ class DispatchHooks {
   // and type are not compared (the caller dispatches it).
   virtual bool get_tex_image(const trace::Call& c, int width, int height) = 0;
   virtual void feedback_buffer(const trace::Call& c, bool select) = 0;
+  // glArrayElement between glBegin and glEnd with client arrays recorded for
+  // it: replayed as the immediate-mode calls it stands for (array_element.h);
+  // false when no client array was recorded (the caller calls glArrayElement).
+  virtual bool array_element_in_begin(const trace::Call& c) = 0;
 };
 
 // Largest output buffer (or name array) one call may ask the replay for: a
@@ -249,6 +253,8 @@ GLTAPE_SPECIAL(glMultiDrawElementsEXT)
 GLTAPE_SPECIAL(glClientActiveTexture)
 GLTAPE_SPECIAL(glClientActiveTextureARB)
 GLTAPE_SPECIAL(glBegin)
+GLTAPE_SPECIAL(glArrayElement)
+GLTAPE_SPECIAL(glArrayElementEXT)
 GLTAPE_SPECIAL(glEnd)
 GLTAPE_SPECIAL(glMapBuffer)
 GLTAPE_SPECIAL(glMapBufferARB)

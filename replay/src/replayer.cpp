@@ -17,6 +17,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "array_element.h"
 #include "dispatch.h"
 #include "gltape/call_format.h"
 #include "pixel_compare.h"
@@ -293,7 +294,15 @@ struct Replayer::Impl final : DispatchHooks {
   static constexpr uint32_t kArraySlots = 48, kGenericSlot = 32;
   std::vector<uint8_t> arrays[kArraySlots];
   uint64_t array_first[kArraySlots] = {}, array_elements[kArraySlots] = {};
+  // each slot's recorded format: size (or GL_BGRA; the interleaved format), type, normalized
+  struct ArrayFormat {
+    int32_t size = 0;
+    uint32_t type = 0;
+    bool normalized = false;
+  };
+  ArrayFormat array_format[kArraySlots];
   uint64_t fresh = 0;
+  uint64_t call_arrays = 0;  // the slots recorded for the call being dispatched
 
   Impl(Backend& b, const ReplayOptions& o) : backend(b), options(o) {
     d.hooks = this;
@@ -561,6 +570,7 @@ struct Replayer::Impl final : DispatchHooks {
     pending_unmap = false;
     pending_flush = false;
     const bool covered = arrays_cover(c);
+    call_arrays = fresh;
     fresh = 0;
     if (!covered) {
       add_issue(std::string(c.fn->name) + ": a recorded client array is shorter than the draw reads (call skipped)",
@@ -1331,6 +1341,10 @@ struct Replayer::Impl final : DispatchHooks {
     const bool generic = slot >= kGenericSlot, normalized = generic && (rec.size & 0x100);
     if (generic) size = static_cast<GLint>(rec.size & ~0x100u);
     const GLint comps = size == GL_BGRA ? 4 : size;  // ARB_vertex_array_bgra (colour, secondary, generic)
+    array_format[slot] = {slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)
+                              ? static_cast<int32_t>(type ? type : rec.size)
+                              : size,
+                          type, normalized};
     size_t step = rec.stride;
     if (step == 0) step = static_cast<size_t>(comps ? comps : 1) * gl_type_size(type);
     if (slot == static_cast<uint32_t>(trace::ClientArraySlot::Interleaved)) {
@@ -1354,10 +1368,37 @@ struct Replayer::Impl final : DispatchHooks {
     // GL_ARRAY_BUFFER, but may have bound one since (for another array): a
     // pointer given now would be read as an offset into that buffer. So the
     // binding is lifted for the pointer call and put back.
+    // Inside glBegin/glEnd no pointer can be set (array_element_in_begin
+    // passes the element's values instead).
+    if (d.begin_depth > 0) return;
     const uint32_t array_buffer = array_buffer_binding();
     if (array_buffer) bind_array_buffer(0);
     set_client_pointer(slot, generic, size, type, normalized, stride, ptr);
     if (array_buffer) bind_array_buffer(array_buffer);
+  }
+
+  bool array_element_in_begin(const trace::Call& c) override {
+    if (!call_arrays) return false;
+    RecordedElement elements[kArraySlots];
+    size_t n = 0;
+    for (uint32_t s = 0; s < kArraySlots; ++s) {
+      if (!(call_arrays >> s & 1)) continue;
+      RecordedElement& e = elements[n++];
+      e.slot = s;
+      e.size = array_format[s].size;
+      e.type = array_format[s].type;
+      e.normalized = array_format[s].normalized;
+      e.attrib_index = s >= kGenericSlot ? d.attrib_index(s - kGenericSlot) : 0;
+      e.data = arrays[s].data();
+      e.bytes = arrays[s].size();
+    }
+    std::string why;
+    auto resolve = [](void* self, const char* name) {
+      return static_cast<Impl*>(self)->backend.get_proc_address(name);
+    };
+    if (!replay_array_element(resolve, this, elements, n, d.client_active_texture, &why))
+      report(c, ("glArrayElement inside glBegin/glEnd: " + why + " (element not drawn)").c_str());
+    return true;
   }
 
   // The backend's GL_ARRAY_BUFFER binding (0 where it has no buffer objects,
@@ -1640,6 +1681,7 @@ struct ReplaySavePoint final : SavePoint {
   Replayer::Impl::PendingRead pending_read;
   std::vector<uint8_t> arrays[Replayer::Impl::kArraySlots];
   uint64_t array_first[Replayer::Impl::kArraySlots] = {}, array_elements[Replayer::Impl::kArraySlots] = {};
+  Replayer::Impl::ArrayFormat array_format[Replayer::Impl::kArraySlots];
   uint64_t fresh = 0;
   // Dispatch's state between calls
   uint32_t default_framebuffer = 0, list_base = 0, client_active_texture = 0, current_program = 0;
@@ -1714,6 +1756,7 @@ std::shared_ptr<const SavePoint> Replayer::save() {
     p->arrays[i] = m.arrays[i];
     p->array_first[i] = m.array_first[i];
     p->array_elements[i] = m.array_elements[i];
+    p->array_format[i] = m.array_format[i];
     p->own_bytes += p->arrays[i].size();
   }
   p->fresh = m.fresh;
@@ -1779,6 +1822,7 @@ bool Replayer::restore(const SavePoint& base) {
     m.arrays[i] = p->arrays[i];
     m.array_first[i] = p->array_first[i];
     m.array_elements[i] = p->array_elements[i];
+    m.array_format[i] = p->array_format[i];
     if (!m.arrays[i].empty()) regions.emplace_back(m.arrays[i].data(), m.arrays[i].size());
   }
   m.backend.client_memory(regions);

@@ -221,6 +221,18 @@ void special_glClientActiveTextureARB(Dispatch& d, const trace::Call& c) {
   proc<void (*)(GLenum)>(d, F(glClientActiveTextureARB))(d.client_active_texture);
 }
 
+// Inside glBegin/glEnd the recorded client arrays cannot be pointed at
+// (gl*Pointer is GL_INVALID_OPERATION there on Mesa): the element's values
+// are passed as glArrayElement would pass them (array_element.h).
+void special_glArrayElement(Dispatch& d, const trace::Call& c) {
+  if (d.begin_depth > 0 && d.hooks->array_element_in_begin(c)) return;
+  proc<void (*)(GLint)>(d, F(glArrayElement))(static_cast<GLint>(c.args[0].i));
+}
+void special_glArrayElementEXT(Dispatch& d, const trace::Call& c) {
+  if (d.begin_depth > 0 && d.hooks->array_element_in_begin(c)) return;
+  proc<void (*)(GLint)>(d, F(glArrayElementEXT))(static_cast<GLint>(c.args[0].i));
+}
+
 void special_glBegin(Dispatch& d, const trace::Call& c) {
   ++d.begin_depth;
   proc<void (*)(GLenum)>(d, F(glBegin))(static_cast<GLenum>(c.args[0].u));
