@@ -28,7 +28,9 @@ enum class QuadPath {
   CompileAndExecute,
   CalledListOfLines,
   ImmediateBesideAClippedQuad,
-  ArraysBesideAClippedQuad
+  ArraysBesideAClippedQuad,
+  Elements,
+  ElementsInCalledList
 };
 
 const char* name(QuadPath p) {
@@ -41,6 +43,8 @@ const char* name(QuadPath p) {
     case QuadPath::CalledListOfLines: return "glCallList, GL_LINE polygon mode";
     case QuadPath::ImmediateBesideAClippedQuad: return "glBegin/glEnd with a quad partly outside";
     case QuadPath::ArraysBesideAClippedQuad: return "glDrawArrays with a quad partly outside";
+    case QuadPath::Elements: return "glDrawElements";
+    case QuadPath::ElementsInCalledList: return "glCallList of glDrawElements";
   }
   return "?";
 }
@@ -48,6 +52,8 @@ const char* name(QuadPath p) {
 // the quad, then one partly right of the window (x up to 40 of 32)
 const GLfloat kPos[] = {4, 4, 28, 4, 28, 28, 4, 28, 30, 10, 40, 10, 40, 20, 30, 20};
 const GLfloat kCol[] = {1, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 1};
+
+const GLubyte kQuadIndices[] = {0, 1, 2, 3};
 
 void quad(const GLApi& gl, int quads = 1) {
   gl.glBegin(GL_QUADS);
@@ -73,6 +79,13 @@ void quad_scene(const GLApi& gl, int w, int h, QuadPath path) {
     case QuadPath::Arrays: gl.glDrawArrays(GL_QUADS, 0, 4); break;
     case QuadPath::ImmediateBesideAClippedQuad: quad(gl, 2); break;
     case QuadPath::ArraysBesideAClippedQuad: gl.glDrawArrays(GL_QUADS, 0, 8); break;
+    case QuadPath::Elements: gl.glDrawElements(GL_QUADS, 4, GL_UNSIGNED_BYTE, kQuadIndices); break;
+    case QuadPath::ElementsInCalledList:
+      gl.glNewList(list, GL_COMPILE);
+      gl.glDrawElements(GL_QUADS, 4, GL_UNSIGNED_BYTE, kQuadIndices);
+      gl.glEndList();
+      gl.glCallList(list);
+      break;
     case QuadPath::CalledList:
     case QuadPath::CalledListOfLines:
       gl.glNewList(list, GL_COMPILE);
@@ -123,12 +136,63 @@ TEST(QuadSplit, MatchesMesaOnEveryPath) {
   if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
   for (QuadPath p : {QuadPath::Immediate, QuadPath::Arrays, QuadPath::CalledList, QuadPath::ArraysInCalledList,
                      QuadPath::CompileAndExecute, QuadPath::CalledListOfLines, QuadPath::ImmediateBesideAClippedQuad,
-                     QuadPath::ArraysBesideAClippedQuad}) {
+                     QuadPath::ArraysBesideAClippedQuad, QuadPath::Elements, QuadPath::ElementsInCalledList}) {
     const Image ours = render_quad(soft_backend(), p), theirs = render_quad(*mesa, p);
     const CompareResult c = compare_color(ours, theirs);
     EXPECT_EQ(c.mismatches, 0) << name(p) << ": " << c.raw_mismatches << " px over the tolerance, centre soft "
                                << int(pixel(ours, 16, 16)[0]) << " Mesa " << int(pixel(theirs, 16, 16)[0]);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Quad strips and polygons of smoothly shaded vertices, drawn immediately,
+// from arrays and from indices: how each is split into triangles shows in
+// the interpolated colours.
+void strip_and_polygon_scene(const GLApi& gl, int w, int h, GLenum mode, int path) {
+  static const GLfloat strip[] = {4, 4, 4, 28, 16, 4, 16, 28, 28, 4, 28, 28};
+  static const GLfloat polygon[] = {16, 2, 30, 10, 26, 28, 6, 28, 2, 10};
+  static const GLfloat colors[] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 0, 0, 1, 1, 1, 0, 1};
+  static const GLubyte indices[] = {0, 1, 2, 3, 4, 5};
+  const GLfloat* pos = mode == GL_QUAD_STRIP ? strip : polygon;
+  const int n = mode == GL_QUAD_STRIP ? 6 : 5;
+  pixel_projection(gl, w, h);
+  gl.glClearColor(0, 0, 0, 1);
+  gl.glClear(GL_COLOR_BUFFER_BIT);
+  gl.glShadeModel(GL_SMOOTH);
+  gl.glVertexPointer(2, GL_FLOAT, 0, pos);
+  gl.glColorPointer(3, GL_FLOAT, 0, colors);
+  gl.glEnableClientState(GL_VERTEX_ARRAY);
+  gl.glEnableClientState(GL_COLOR_ARRAY);
+  if (path == 0) {
+    gl.glBegin(mode);
+    for (int i = 0; i < n; ++i) {
+      gl.glColor3fv(colors + 3 * i);
+      gl.glVertex2fv(pos + 2 * i);
+    }
+    gl.glEnd();
+  } else if (path == 1) {
+    gl.glDrawArrays(mode, 0, n);
+  } else {
+    gl.glDrawElements(mode, n, GL_UNSIGNED_BYTE, indices);
+  }
+}
+
+TEST(QuadSplit, QuadStripsAndPolygonsMatchMesaOnEveryPath) {
+  std::string why;
+  Backend* mesa = mesa_backend(&why);
+  if (!mesa) GTEST_SKIP() << "Mesa OSMesa not available: " << why;
+  static const char* const paths[] = {"glBegin/glEnd", "glDrawArrays", "glDrawElements"};
+  for (GLenum mode : {GL_QUAD_STRIP, GL_POLYGON})
+    for (int path = 0; path < 3; ++path) {
+      auto scene = [&](const GLApi& gl, int w, int h) { strip_and_polygon_scene(gl, w, h, mode, path); };
+      const Image ours = render(soft_backend(), 32, 32, scene), theirs = render(*mesa, 32, 32, scene);
+      const CompareResult c = compare_color(ours, theirs);
+      EXPECT_EQ(c.mismatches, 0) << (mode == GL_QUAD_STRIP ? "quad strip, " : "polygon, ") << paths[path] << ": "
+                                 << c.raw_mismatches << " px over the tolerance";
+    }
 }
 
 }  // namespace

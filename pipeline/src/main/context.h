@@ -444,6 +444,9 @@ struct ContextState {
   // glBegin ran inside glCallList(s): Mesa draws such quads split along
   // their second diagonal (primitive.cpp, draw_quad)
   bool prim_begun_in_called_list = false;
+  // the primitive comes from glDrawElements (or its range and multi forms):
+  // Mesa splits indexed quads along their second diagonal too
+  bool prim_indexed = false;
   // GL_QUADS: a vertex of the quads held for drawing lies outside the clip
   // volume (primitive.cpp's draw_quad splits them all alike then)
   bool prim_quads_outside = false;

@@ -349,6 +349,7 @@ void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const 
   indices = element_address(ctx, indices);  // GL_ELEMENT_ARRAY_BUFFER offset
   if (!indices) return;
   prim_begin(ctx, mode);
+  ctx->prim_indexed = true;
   if (ctx->client.vertex.enabled || generic_position_array(ctx)) cached_elements(ctx, count, type, indices);
   else
     for (GLsizei k = 0; k < count; ++k) array_element(ctx, static_cast<GLint>(index_at(type, indices, k)));

@@ -27,6 +27,7 @@ void prim_begin(Context* ctx, GLenum mode) {
   ctx->in_begin = true;
   ctx->prim_mode = mode;
   ctx->prim_begun_in_called_list = ctx->lists.call_depth > 0;
+  ctx->prim_indexed = false;
   ctx->prim_quads_outside = false;
   ctx->prim_verts.clear();
   ctx->prim_count = 0;
@@ -85,19 +86,21 @@ int primitive_number(const Context* ctx) {
 }
 
 // Polygons, and quads wholly inside the clip volume, are drawn as a fan from
-// the first vertex of the (clipped) polygon; a quad that needs clipping, or
-// one of a glBegin/glEnd run from a display list, is split first (below).
+// the first vertex of the (clipped) polygon; a quad that needs clipping, one
+// of a glBegin/glEnd run from a display list, or one of glDrawElements, is
+// split first (below).
 // These are Mesa's choices, so smooth-shaded, lit quads interpolate alike in
 // both (GL 2.1 section 3.5.1 asks only for a convex combination of the
 // vertices' values over a polygon of more than three edges).
 static void draw_quad(Context* ctx, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& d) {
-  if (ctx->prim_quads_outside || ctx->prim_begun_in_called_list) {
+  if (ctx->prim_quads_outside || ctx->prim_begun_in_called_list || ctx->prim_indexed) {
     // Mesa clips a quad that crosses the view volume as the triangles
     // (a, b, d) and (b, c, d) (its draw module's split with the last vertex
     // provoking), and its display lists store GL_QUADS as those triangles
     // too (Mesa 22: a list's glBegin/glEnd become indexed triangles when the
     // list is compiled; GL_COMPILE_AND_EXECUTE draws them at once through
-    // the immediate path, unsplit); only the other quads reach its
+    // the immediate path, unsplit), and so are the quads of an indexed draw
+    // (its index translation into triangles); only the other quads reach its
     // rasterizer as (a, b, c), (a, c, d). The diagonal b-d is not a
     // boundary edge.
     const Vertex* t1[3] = {&a, &b, &d};
