@@ -107,6 +107,8 @@ HOOKS = {
     'glMultiDrawArraysEXT': DRAW,
     'glMultiDrawElements': DRAW,
     'glMultiDrawElementsEXT': DRAW,
+    'glMultiModeDrawArraysIBM': DRAW,
+    'glMultiModeDrawElementsIBM': DRAW,
     # select / feedback results, mapped buffers
     'glSelectBuffer': ['inlock', 'nooutput'],
     'glFeedbackBuffer': ['inlock', 'nooutput'],

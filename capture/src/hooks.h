@@ -112,6 +112,10 @@ void hook_arrays_glMultiDrawElements(W& w, GLenum mode, const GLsizei* count, GL
                                      GLsizei drawcount);
 void hook_arrays_glMultiDrawElementsEXT(W& w, GLenum mode, const GLsizei* count, GLenum type,
                                         const void* const* indices, GLsizei drawcount);
+void hook_arrays_glMultiModeDrawArraysIBM(W& w, const GLenum* mode, const GLint* first, const GLsizei* count,
+                                          GLsizei primcount, GLint modestride);
+void hook_arrays_glMultiModeDrawElementsIBM(W& w, const GLenum* mode, const GLsizei* count, GLenum type,
+                                            const void* const* indices, GLsizei primcount, GLint modestride);
 
 // ---- select / feedback, mapped buffers (hooks_gl.cpp) ----
 void hook_glSelectBuffer(W& w, GLsizei size, GLuint* buffer);

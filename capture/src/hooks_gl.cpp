@@ -514,6 +514,14 @@ void hook_arrays_glMultiDrawElements(W& w, GLenum, const GLsizei* count, GLenum 
                                      GLsizei drawcount) {
   multi_draw_elements(w, count, type, indices, drawcount);
 }
+void hook_arrays_glMultiModeDrawArraysIBM(W& w, const GLenum*, const GLint* first, const GLsizei* count,
+                                          GLsizei primcount, GLint) {
+  multi_draw_arrays(w, first, count, primcount);
+}
+void hook_arrays_glMultiModeDrawElementsIBM(W& w, const GLenum*, const GLsizei* count, GLenum type,
+                                            const void* const* indices, GLsizei primcount, GLint) {
+  multi_draw_elements(w, count, type, indices, primcount);
+}
 void hook_arrays_glMultiDrawElementsEXT(W& w, GLenum, const GLsizei* count, GLenum type, const void* const* indices,
                                         GLsizei drawcount) {
   multi_draw_elements(w, count, type, indices, drawcount);

@@ -27,6 +27,7 @@ using glsizes::image_bytes;
 using glsizes::interleaved_bytes;
 using glsizes::map1_count;
 using glsizes::map2_count;
+using glsizes::strided_bytes;
 using glsizes::type_size;
 size_t pixel_map_count(uint32_t map);
 // The bytes glGetTexImage wrote: the level's width, height and depth (asked

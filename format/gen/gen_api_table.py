@@ -17,7 +17,7 @@ RULE_CXX = {
     'map2': 'Map2', 'indices': 'Indices', 'multi_indices': 'MultiIndices',
     'client_array': 'ClientArray', 'attribs_glx': 'AttribsGlx', 'attribs_egl': 'AttribsEgl',
     'pixel_map': 'PixelMap', 'tex_image': 'TexImage', 'not_recorded': 'NotRecorded', 'unknown': 'Unknown',
-    'shader_source': 'ShaderSource',
+    'shader_source': 'ShaderSource', 'strided': 'Strided',
 }
 
 

@@ -58,10 +58,11 @@ GL_EXTENSIONS = [
     # (and of piglit's texgen); recorded and replayed on system GL, listed as
     # lacking on soft.
     'GL_ARB_vertex_program', 'GL_ARB_fragment_program',
-    # The flat-shading vertex (piglit's clipflat, line-flat-clip-color) and
-    # image copies between textures (tex3d-maxsize): offered by Mesa's
+    # The flat-shading vertex (piglit's clipflat, line-flat-clip-color),
+    # image copies between textures (tex3d-maxsize) and IBM's glMultiDraw*
+    # with a mode per draw (dlist-multidrawarrays): offered by Mesa's
     # compatibility contexts and used where offered.
-    'GL_ARB_provoking_vertex', 'GL_EXT_provoking_vertex', 'GL_ARB_copy_image',
+    'GL_ARB_provoking_vertex', 'GL_EXT_provoking_vertex', 'GL_ARB_copy_image', 'GL_IBM_multimode_draw_arrays',
 ]
 # Single commands and enums of later GL versions, without the rest of their
 # version: GL 1.x programs (and the libraries they link, GLUT, SDL, GLFW,
@@ -475,6 +476,8 @@ def size_expr(fn, p, helpers, unpack, count, arg=lambda name: name, pack=None, p
         if a:
             return '%sbitmap_bytes(%s, %s, %s)' % ((helpers, unpack) + tuple(a))
         return '%sbitmap_bytes(%s, %d, %d)' % (helpers, unpack, p.size_value, p.size_value)
+    if r == 'strided':
+        return '%sstrided_bytes(%s, %s, %d)' % (helpers, a[0], a[1], es)
     if r == 'call_lists':
         return '%scall_lists_bytes(%s, %s)' % ((helpers,) + tuple(a))
     if r == 'map1':

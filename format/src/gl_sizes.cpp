@@ -182,6 +182,10 @@ size_t image_bytes(const PixelStore& ps, uint32_t format, uint32_t type, int64_t
 }
 
 size_t call_lists_bytes(int64_t n, uint32_t type) { return n > 0 ? static_cast<size_t>(n) * type_size(type) : 0; }
+size_t strided_bytes(int64_t n, int64_t stride, size_t elem) {
+  if (n <= 0 || stride < 0 || n > (int64_t(1) << 30) || stride > (int64_t(1) << 20)) return 0;
+  return static_cast<size_t>(n - 1) * static_cast<size_t>(stride) + elem;
+}
 
 namespace {
 size_t map_values(uint32_t target) {

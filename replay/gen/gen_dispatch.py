@@ -23,7 +23,7 @@ SPECIAL = {
     'glGenLists', 'glDeleteLists', 'glCallLists', 'glListBase', 'glNewList', 'glEndList',
     'glReadPixels', 'glDrawBuffer', 'glReadBuffer',
     'glFeedbackBuffer', 'glSelectBuffer',
-    'glMultiDrawElements', 'glMultiDrawElementsEXT',
+    'glMultiDrawElements', 'glMultiDrawElementsEXT', 'glMultiModeDrawArraysIBM', 'glMultiModeDrawElementsIBM',
     'glClientActiveTexture', 'glClientActiveTextureARB',
     'glBegin', 'glEnd', 'glArrayElement', 'glArrayElementEXT',
     'glMapBuffer', 'glMapBufferARB', 'glMapBufferRange', 'glFlushMappedBufferRange',

@@ -165,16 +165,35 @@ void special_glSelectBuffer(Dispatch& d, const trace::Call& c) { d.hooks->feedba
 
 // The recorded indices are the draws' index arrays one after another; each
 // draw is replayed as a glDrawElements of its slice.
-static void multi_draw_elements(Dispatch& d, const trace::Call& c) {
-  GLenum mode = static_cast<GLenum>(c.args[0].u);
-  GLenum type = static_cast<GLenum>(c.args[2].u);
-  GLsizei draws = static_cast<GLsizei>(c.args[4].i);
-  const trace::Value& counts = c.args[1];
-  const trace::Value& indices = c.args[3];
+// The mode of draw i of glMultiMode*IBM: `mode` values `stride` bytes apart
+// (recorded with the gaps, format/gen/param_sizes.txt "strided"), or 0 when
+// the recorded bytes end before it.
+static GLenum strided_mode(const trace::Value& modes, int64_t stride, GLsizei i) {
+  if (modes.tag != trace::Value::Tag::Data || stride < 0) return 0;
+  const size_t at = static_cast<size_t>(stride) * static_cast<size_t>(i);
+  if (at + 4 > modes.size) return 0;
+  uint32_t m;
+  std::memcpy(&m, modes.data + at, 4);
+  return m;
+}
+
+// glMultiDrawElements (one mode) and glMultiModeDrawElementsIBM (a mode per
+// draw): one glDrawElements per draw.
+static void multi_draw_elements(Dispatch& d, const trace::Call& c, bool per_draw_mode) {
+  // the same positions in both: mode(s), count, type, indices, draw count
+  const size_t at_count = 1, at_type = 2, at_indices = 3, at_draws = 4;
+  const GLenum one_mode = per_draw_mode ? 0 : static_cast<GLenum>(c.args[0].u);
+  const int64_t mode_stride = per_draw_mode ? c.args[5].i : 0;
+  GLenum type = static_cast<GLenum>(c.args[at_type].u);
+  GLsizei draws = static_cast<GLsizei>(c.args[at_draws].i);
+  const trace::Value& counts = c.args[at_count];
+  const trace::Value& indices = c.args[at_indices];
   if (counts.tag != trace::Value::Tag::Data || indices.tag != trace::Value::Tag::Data) {
     d.unrecorded(c, counts.tag != trace::Value::Tag::Data ? 1 : 3);
     return;
   }
+  if (per_draw_mode && c.args[0].tag != trace::Value::Tag::Data) return d.unrecorded(c, 0);
+  auto mode_of = [&](GLsizei i) { return per_draw_mode ? strided_mode(c.args[0], mode_stride, i) : one_mode; };
   size_t isize = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
   auto draw = proc<void (*)(GLenum, GLsizei, GLenum, const void*)>(d, F(glDrawElements));
   if (!draw) {
@@ -196,7 +215,7 @@ static void multi_draw_elements(Dispatch& d, const trace::Call& c) {
       }
       uint64_t at;
       std::memcpy(&at, indices.data + 8 * static_cast<size_t>(i), 8);
-      if (n > 0) draw(mode, n, type, reinterpret_cast<const void*>(static_cast<uintptr_t>(at)));
+      if (n > 0) draw(mode_of(i), n, type, reinterpret_cast<const void*>(static_cast<uintptr_t>(at)));
       continue;
     }
     if (n <= 0) continue;
@@ -205,12 +224,31 @@ static void multi_draw_elements(Dispatch& d, const trace::Call& c) {
       d.hooks->report(c, "glMultiDrawElements: recorded indices are shorter than the counts");
       return;
     }
-    draw(mode, n, type, indices.data + off);
+    draw(mode_of(i), n, type, indices.data + off);
     off += bytes;
   }
 }
-void special_glMultiDrawElements(Dispatch& d, const trace::Call& c) { multi_draw_elements(d, c); }
-void special_glMultiDrawElementsEXT(Dispatch& d, const trace::Call& c) { multi_draw_elements(d, c); }
+void special_glMultiDrawElements(Dispatch& d, const trace::Call& c) { multi_draw_elements(d, c, false); }
+void special_glMultiDrawElementsEXT(Dispatch& d, const trace::Call& c) { multi_draw_elements(d, c, false); }
+void special_glMultiModeDrawElementsIBM(Dispatch& d, const trace::Call& c) { multi_draw_elements(d, c, true); }
+
+// glMultiModeDrawArraysIBM: one glDrawArrays per draw with its own mode
+// (IBM_multimode_draw_arrays defines it so).
+void special_glMultiModeDrawArraysIBM(Dispatch& d, const trace::Call& c) {
+  const trace::Value &modes = c.args[0], &firsts = c.args[1], &counts = c.args[2];
+  const GLsizei draws = static_cast<GLsizei>(c.args[3].i);
+  for (uint32_t p : {0u, 1u, 2u})
+    if (c.args[p].tag != trace::Value::Tag::Data) return d.unrecorded(c, p);
+  auto draw = proc<void (*)(GLenum, GLint, GLsizei)>(d, F(glDrawArrays));
+  if (!draw) return d.hooks->report(c, "glDrawArrays (used for glMultiModeDrawArraysIBM): not provided by the backend");
+  for (GLsizei i = 0; i < draws && static_cast<size_t>(i + 1) * 4 <= std::min(firsts.size, counts.size); ++i) {
+    GLint first;
+    GLsizei n;
+    std::memcpy(&first, firsts.data + 4 * static_cast<size_t>(i), 4);
+    std::memcpy(&n, counts.data + 4 * static_cast<size_t>(i), 4);
+    if (n > 0) draw(strided_mode(modes, c.args[4].i, i), first, n);
+  }
+}
 
 void special_glClientActiveTexture(Dispatch& d, const trace::Call& c) {
   d.client_active_texture = static_cast<uint32_t>(c.args[0].u);

@@ -61,6 +61,7 @@ enum class SizeRule : uint8_t {
   NotRecorded,
   Unknown,
   ShaderSource,  // glShaderSource: the strings one after another
+  Strided,       // n values `stride` bytes apart (IBM_multimode_draw_arrays' modes)
 };
 
 enum class Api : uint8_t { GL, GLX, EGL };

@@ -27,6 +27,9 @@ size_t image_bytes(const PixelStore& ps, uint32_t format, uint32_t type, int64_t
                    bool three_d = false);
 size_t bitmap_bytes(const PixelStore& ps, int64_t width, int64_t height);
 size_t call_lists_bytes(int64_t n, uint32_t type);
+// n values of elem bytes, `stride` bytes from one to the next (0: all the
+// first); 0 for a negative stride.
+size_t strided_bytes(int64_t n, int64_t stride, size_t elem);
 // Values of a glMap1/glMap2 control point array.
 size_t map1_count(uint32_t target, int64_t stride, int64_t order);
 size_t map2_count(uint32_t target, int64_t ustride, int64_t uorder, int64_t vstride, int64_t vorder);

@@ -493,7 +493,8 @@ void glGetDoublev(GLenum pname, GLdouble* out) { get_as(pname, out); }
 static const char kExtensions[] =
     "GL_ARB_transpose_matrix GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate "
     "GL_EXT_blend_minmax "
-    "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_EXT_rescale_normal "
+    "GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays GL_IBM_multimode_draw_arrays "
+    "GL_EXT_rescale_normal "
     "GL_EXT_separate_specular_color GL_EXT_stencil_two_side GL_EXT_stencil_wrap GL_ATI_separate_stencil "
     "GL_ARB_point_sprite GL_ARB_vertex_array_bgra GL_EXT_vertex_array_bgra GL_ARB_provoking_vertex "
     "GL_EXT_provoking_vertex "

@@ -611,6 +611,29 @@ void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const G
   for (GLsizei p = 0; p < primcount; ++p) draw_elements(ctx, mode, count[p], type, indices[p]);
 }
 
+// IBM_multimode_draw_arrays: glDrawArrays/glDrawElements per draw whose
+// count is positive, with the mode `modestride` bytes after the previous
+// one; each raises its own errors and compiles into a display list as
+// itself (as Mesa's loop through its dispatch does).
+void glMultiModeDrawArraysIBM(const GLenum* mode, const GLint* first, const GLsizei* count, GLsizei primcount,
+                              GLint modestride) {
+  for (GLsizei p = 0; p < primcount; ++p)
+    if (count[p] > 0) {
+      GLenum m;
+      std::memcpy(&m, reinterpret_cast<const uint8_t*>(mode) + ptrdiff_t(p) * modestride, sizeof m);
+      glDrawArrays(m, first[p], count[p]);
+    }
+}
+void glMultiModeDrawElementsIBM(const GLenum* mode, const GLsizei* count, GLenum type, const GLvoid* const* indices,
+                                GLsizei primcount, GLint modestride) {
+  for (GLsizei p = 0; p < primcount; ++p)
+    if (count[p] > 0) {
+      GLenum m;
+      std::memcpy(&m, reinterpret_cast<const uint8_t*>(mode) + ptrdiff_t(p) * modestride, sizeof m);
+      glDrawElements(m, count[p], type, indices[p]);
+    }
+}
+
 void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
   SGL_OUTSIDE_BEGIN();
   if (stride < 0) SGL_ERROR(GL_INVALID_VALUE, );
