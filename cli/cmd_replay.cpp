@@ -201,8 +201,9 @@ int cmd_replay(int argc, char** argv) {
     ++queries;
     if (!q.differs) return;
     ++queries_differed;
+    // an answer the backend did not write (it lacks the query) reads "nothing"
     std::printf("call %" PRIu64 " (frame %" PRIu64 "): %s returned %s, recorded %s\n", q.call, q.frame, q.what.c_str(),
-                q.replayed.c_str(), q.recorded.c_str());
+                q.replayed.empty() ? "nothing" : q.replayed.c_str(), q.recorded.c_str());
   };
   replay::report_backend_crashes("gltape replay");  // a GL implementation's crash: one line, exit 3
   replay::Replayer replayer(*backend, options);
