@@ -303,6 +303,9 @@ struct Replayer::Impl final : DispatchHooks {
   ArrayFormat array_format[kArraySlots];
   uint64_t fresh = 0;
   uint64_t call_arrays = 0;  // the slots recorded for the call being dispatched
+  // entry points array_element_in_begin called, by name, for the current
+  // context
+  std::unordered_map<std::string, ProcAddress> element_procs;
 
   Impl(Backend& b, const ReplayOptions& o) : backend(b), options(o) {
     d.hooks = this;
@@ -457,6 +460,7 @@ struct Replayer::Impl final : DispatchHooks {
     std::memcpy(d.procs, c.procs.data(), sizeof(d.procs));
     std::memcpy(d.thunks, c.thunks.data(), sizeof(d.thunks));
     fast.assign(fast.size(), nullptr);
+    element_procs.clear();  // resolved again for this context
     d.names = c.group.get();
     d.default_framebuffer = backend.default_framebuffer();
     d.list_base = c.list_base;
@@ -1394,7 +1398,11 @@ struct Replayer::Impl final : DispatchHooks {
     }
     std::string why;
     auto resolve = [](void* self, const char* name) {
-      return static_cast<Impl*>(self)->backend.get_proc_address(name);
+      // a glArrayElement-heavy program asks for the same few per vertex
+      auto& cache = static_cast<Impl*>(self)->element_procs;
+      auto it = cache.find(name);
+      if (it == cache.end()) it = cache.emplace(name, static_cast<Impl*>(self)->backend.get_proc_address(name)).first;
+      return it->second;
     };
     if (!replay_array_element(resolve, this, elements, n, d.client_active_texture, &why))
       report(c, ("glArrayElement inside glBegin/glEnd: " + why + " (element not drawn)").c_str());
