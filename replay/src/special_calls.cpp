@@ -422,9 +422,12 @@ void special_glGetTexImage(Dispatch& d, const trace::Call& c) {
     get(GL_PACK_IMAGE_HEIGHT, &ps.image_height);
     get(GL_PACK_SKIP_IMAGES, &ps.skip_images);
   }
-  const bool three_d = target == GL_TEXTURE_3D;
-  if (!three_d && target != GL_TEXTURE_2D_ARRAY_EXT && target != GL_TEXTURE_1D_ARRAY_EXT && w > 0 && h > 0 &&
-      depth <= 1 && d.hooks->get_tex_image(c, w, h))
+  // 3D, 2D array and cube map array levels are packed as 3D images (their
+  // layers one after another, under the pack image height); the buffer must
+  // hold every layer.
+  const bool three_d =
+      target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY_EXT || target == GL_TEXTURE_CUBE_MAP_ARRAY;
+  if (!three_d && target != GL_TEXTURE_1D_ARRAY_EXT && w > 0 && h > 0 && depth <= 1 && d.hooks->get_tex_image(c, w, h))
     return;
   const size_t bytes = w > 0 && h > 0 ? glsizes::image_bytes(ps, format, type, w, h, std::max(depth, 1), three_d) : 0;
   get_tex_image(target, level, format, type, d.out(4, bytes));
