@@ -71,6 +71,13 @@ GL_EXTENSIONS = [
 # vertex attributes and integer textures no GL 1.x replay can use.
 GL_EXTRA_COMMANDS = [
     ('glGetStringi', 'GL_VERSION_3_0'),   # glGetStringi(GL_EXTENSIONS, i): extension probes
+    # a buffer bound to an indexed target (uniform blocks of GLSL 1.40,
+    # transform feedback): without them a program's uniform block has no
+    # buffer on replay (piglit's rasterpos; Mesa then crashes in glRasterPos)
+    ('glBindBufferBase', 'GL_VERSION_3_0'), ('glBindBufferRange', 'GL_VERSION_3_0'),
+    # and the block's binding point (its index is the linker's: the same on
+    # the Mesa that recorded it, passed as recorded)
+    ('glGetUniformBlockIndex', 'GL_VERSION_3_1'), ('glUniformBlockBinding', 'GL_VERSION_3_1'),
 ]
 GL_EXTRA_ENUMS = [
     'GL_NUM_EXTENSIONS', 'GL_MAJOR_VERSION', 'GL_MINOR_VERSION',  # GL 3.0, asked with the above
@@ -201,8 +208,10 @@ def _classify(p, fname):
     if p.pointer_depth == 0:
         p.kind = _classify_scalar(p.base)
         return
+    # (a GLchar name of no given length, e.g. glGetUniformBlockIndex's, is a
+    # NUL-terminated string too; glPolygonStipple's GLubyte mask is not)
     if p.base in ('GLchar', 'GLcharARB', 'char', 'GLubyte') and p.is_const and p.pointer_depth == 1 \
-            and p.len in ('', 'COMPSIZE(name)'):
+            and (p.len in ('', 'COMPSIZE(name)') or (p.len == 'COMPSIZE()' and p.base != 'GLubyte')):
         p.kind = 'string'
         return
     if p.base in ('Display', 'XVisualInfo', 'XID', 'GLXFBConfigSGIX') or \

@@ -27,7 +27,7 @@ import glapi  # noqa: E402
 # framebuffers and textures, assembly programs, image copies). Replaying a
 # trace that calls them on soft reports the calls as missing.
 NOT_IMPLEMENTED = {
-    'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_EXT_framebuffer_multisample',
+    'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_VERSION_3_1', 'GL_EXT_framebuffer_multisample',
     'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample', 'GL_ARB_vertex_program',
     'GL_ARB_fragment_program', 'GL_ARB_copy_image',
 }

@@ -85,7 +85,8 @@ TEST(ApiModel, CoversWhatGl1xProgramsReachOnTodaysDrivers) {
     ASSERT_NE(f, nullptr) << name;
     EXPECT_STREQ(f->feature, feature) << name;
   }
-  // glGetStringi is the one GL 3.0 command taken (glapi.py GL_EXTRA_COMMANDS).
+  // glGetStringi and the indexed buffer bindings are the GL 3.0 commands
+  // taken, the uniform block binding the GL 3.1 ones (glapi.py GL_EXTRA_COMMANDS).
   const auto* gs = api::find_function("glGetStringi");
   EXPECT_EQ(gs->ret, api::Kind::String);
   ASSERT_EQ(gs->nparams, 2);
@@ -94,9 +95,16 @@ TEST(ApiModel, CoversWhatGl1xProgramsReachOnTodaysDrivers) {
   for (const char* name : {"glClearBufferiv", "glBeginTransformFeedback", "glVertexAttribIPointer", "glBindVertexArray",
                            "glColorMaski", "glGetIntegeri_v"})
     EXPECT_EQ(api::find_function(name), nullptr) << name << ": the rest of GL 3.0 is out of scope";
-  size_t gl30 = 0;
-  for (const auto& f : api::functions()) gl30 += std::string_view(f.feature) == "GL_VERSION_3_0";
-  EXPECT_EQ(gl30, 1u);
+  size_t gl30 = 0, gl31 = 0;
+  for (const auto& f : api::functions()) {
+    gl30 += std::string_view(f.feature) == "GL_VERSION_3_0";
+    gl31 += std::string_view(f.feature) == "GL_VERSION_3_1";
+  }
+  EXPECT_EQ(gl30, 3u);  // glGetStringi, glBindBufferBase, glBindBufferRange
+  EXPECT_EQ(gl31, 2u);  // glGetUniformBlockIndex, glUniformBlockBinding
+  const auto* bi = api::find_function("glGetUniformBlockIndex");
+  ASSERT_NE(bi, nullptr);
+  EXPECT_EQ(bi->params[1].kind, api::Kind::String) << "the block's name is recorded as a string";
 }
 
 TEST(ApiModel, FramebufferQueriesAndObjectNamesHaveSizeRules) {

@@ -16,6 +16,7 @@ const char* const kNotInSoftgl[] = {
     "GL_VERSION_2_0",
     "GL_VERSION_2_1",
     "GL_VERSION_3_0",
+    "GL_VERSION_3_1",
     "GL_EXT_framebuffer_multisample",
     "GL_ARB_texture_multisample",
     "GL_ARB_texture_storage_multisample",

@@ -24,3 +24,4 @@ gltape_fidelity_test(assembly-programs READBACKS 1 SOFT_DEFECT "soft lacks GL_AR
 gltape_fidelity_test(array-element READBACKS 3)
 gltape_fidelity_test(multimode-draws READBACKS 3)
 gltape_fidelity_test(array-texture-readback READBACKS 1)
+gltape_fidelity_test(uniform-block READBACKS 1 SOFT_DEFECT "soft has no GLSL 1.40 uniform blocks (glBindBufferBase, glGetUniformBlockIndex)")
