@@ -35,7 +35,8 @@ TEST(TexelStorage, CodeTablesAreTheStoredFloats) {
   for (int i = 0; i < 256; ++i) {
     const float x = float(i);
     EXPECT_TRUE(same_bits(kUnorm8ToFloat[size_t(i)], x / 255.0f)) << i;
-    // triangle_textured_avx512.cpp's unorm8_to_float8, one lane
+    // triangle_textured_avx512.cpp's unorm8_to_float8, one lane (its texels'
+    // codes, and the blending's destination components in place of d / 255.0f)
     const float q0 = x * r;
     const float e = std::fma(-q0, 255.0f, x);
     EXPECT_TRUE(same_bits(std::fma(e, r, q0), kUnorm8ToFloat[size_t(i)])) << i;

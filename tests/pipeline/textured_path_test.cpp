@@ -8,6 +8,8 @@
 #include <softgl/softgl.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -381,3 +383,23 @@ TEST(TexturedPath, ColourMasksAndCubeMapsTakeTheGeneralPath) {
 }
 
 }  // namespace
+
+// The eight-lane rows skip s / q and t / q where q is 1 in every lane: x / 1
+// is x for every float but a signalling NaN (quieted), and the rows' s and t
+// are results of arithmetic (conversions from double), never signalling.
+TEST(TexturedPath, DivisionByOneKeepsEveryQuietFloat) {
+  volatile float one = 1.0f;  // not folded
+  const float d = one;
+  uint64_t differed = 0;
+  for (uint64_t u = 0; u <= 0xFFFFFFFFu; ++u) {
+    const uint32_t bits = uint32_t(u);
+    const bool signalling_nan =
+        (bits & 0x7F800000u) == 0x7F800000u && (bits & 0x007FFFFFu) != 0 && (bits & 0x00400000u) == 0;
+    if (signalling_nan) continue;
+    float x;
+    std::memcpy(&x, &bits, sizeof x);
+    const float q = x / d;
+    differed += std::memcmp(&q, &x, sizeof x) != 0;
+  }
+  EXPECT_EQ(differed, 0u);
+}

@@ -37,6 +37,7 @@ struct Img8 {
   const float* texels;         // float storage
   const uint8_t* texel_codes;  // the codes (coded)
   bool coded;
+  bool codes8;  // coded, every component an 8-bit code
   uint8_t code_bits[4];
   const float* code_value[4];
   int width;    // with the border
@@ -51,9 +52,11 @@ Img8 img8(const TexRead& r, int level) {
   v.texels = im.texels.data();
   v.texel_codes = im.texel_codes.data();
   v.coded = im.coded;
+  v.codes8 = im.coded;
   for (int c = 0; c < 4; ++c) {
     v.code_bits[c] = im.code_bits[c];
     v.code_value[c] = im.code_value[c];
+    v.codes8 = v.codes8 && im.code_bits[c] == 8;
   }
   v.width = im.width;
   v.b = im.border;
@@ -189,7 +192,8 @@ SGL_AVX512 __attribute__((always_inline)) inline __m256 code_floats8(__m256i cod
 }
 
 // The lanes' texels at (i, j) of the image (relative to the interior), the
-// border texel where they lie outside it; only the lanes of m are read.
+// border texel where they lie outside it; only the lanes of m are read, and
+// without check (every lane inside) the other lanes' values are unspecified.
 SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __mmask8 m, __m256i i, __m256i j,
                                                               bool check, __m256 out[4]) {
   const __m256i bv = _mm256_set1_epi32(im.b);
@@ -202,11 +206,22 @@ SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __
                                      _mm256_add_epi32(i, bv));
   if (im.coded) {  // one gather of the four codes, each then its float
     const __m256i codes = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, n, im.texel_codes, 4);
-    for (int c = 0; c < 4; ++c) {
-      const __m256i code = _mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF));
-      out[c] =
-          _mm256_mask_mov_ps(_mm256_set1_ps(im.border.v[c]), m, code_floats8(code, im.code_bits[c], im.code_value[c]));
+    if (im.codes8) {  // the common case in straight-line code
+#pragma GCC unroll 4
+      for (int c = 0; c < 4; ++c) {
+        const __m256i code = _mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF));
+        out[c] = unorm8_to_float8(_mm256_cvtepi32_ps(code));
+      }
+    } else {
+#pragma GCC unroll 4
+      for (int c = 0; c < 4; ++c) {
+        const __m256i code = _mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF));
+        out[c] = code_floats8(code, im.code_bits[c], im.code_value[c]);
+      }
     }
+    if (check)
+#pragma GCC unroll 4
+      for (int c = 0; c < 4; ++c) out[c] = _mm256_mask_mov_ps(_mm256_set1_ps(im.border.v[c]), m, out[c]);
     return;
   }
   const __m256i idx = _mm256_slli_epi32(n, 2);
@@ -568,7 +583,10 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
         };
         const __m256 tc0 = coord(0), tc1 = coord(1), tc3 = coord(3);
         const __m256 q = _mm256_mask_mov_ps(onef, _mm256_cmp_ps_mask(tc3, zerof, _CMP_NEQ_UQ), tc3);
-        const __m256 sv = _mm256_div_ps(tc0, q), tv = _mm256_div_ps(tc1, q);
+        // s / q and t / q; where q is 1 in every lane (glTexCoord2's) the
+        // quotients are s and t, NaN and -0 included
+        const bool q_is_1 = _mm256_cmp_ps_mask(q, onef, _CMP_NEQ_UQ) == 0;
+        const __m256 sv = q_is_1 ? tc0 : _mm256_div_ps(tc0, q), tv = q_is_1 ? tc1 : _mm256_div_ps(tc1, q);
         C8& tex = unit_tex[r.unit];
         ok[r.unit] = true;
         if (!r.lod && xr.vector) {
@@ -724,7 +742,8 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
       const __m256i dw = _mm256_maskz_loadu_epi32(pass, out);
       const __m256 sa = c.v[3], da = _mm256_sub_ps(onef, sa);
       for (int k = 0; k < 4; ++k) {
-        const __m256 dk = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(dw, 8 * k), byte)), f255);
+        // the stored component d as d / 255.0f (unorm8_to_float8: the same float)
+        const __m256 dk = unorm8_to_float8(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(dw, 8 * k), byte)));
         c.v[k] = clamp01x8(_mm256_add_ps(_mm256_mul_ps(c.v[k], sa), _mm256_mul_ps(dk, da)));  // float_to_u8's clamp
       }
     }
