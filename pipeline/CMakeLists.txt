@@ -99,6 +99,13 @@ add_library(softgl_objects OBJECT
 # AVX-512, where they could not run and are the longest compile of the build.
 if(GLTAPE_AVX512_SPANS)
   target_sources(softgl_objects PRIVATE src/raster/triangle_fast_avx512.cpp src/raster/triangle_textured_avx512.cpp)
+  # The eight-lane textured rows at -O3 where the build optimizes: at -O2 GCC
+  # keeps their loops over a colour's four components as loops, each
+  # component stored to the stack and read back (armagetronad 1.24x faster
+  # at -O3). No flag changes a rounding: no reassociation without
+  # -ffast-math, no contraction (-ffp-contract=off below).
+  set_source_files_properties(src/raster/triangle_textured_avx512.cpp
+    PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 else()
   target_compile_definitions(softgl_objects PRIVATE SOFTGL_NO_AVX512_SPANS=1)
 endif()
