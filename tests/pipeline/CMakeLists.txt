@@ -41,6 +41,7 @@ add_executable(softgl_tests
   texture_formats_test.cpp
   textured_path_test.cpp
   texel_storage_test.cpp
+  texture_wrap8_test.cpp
   fog_test.cpp
   display_list_test.cpp
   pixel_path_test.cpp
