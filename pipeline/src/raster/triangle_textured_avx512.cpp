@@ -4,6 +4,7 @@
 
 #if defined(__x86_64__)
 #include "raster/simd512.h"
+#include "raster/texture_wrap8.h"
 
 namespace sgl {
 namespace {
@@ -37,6 +38,7 @@ struct Img8 {
   const float* texels;         // float storage
   const uint8_t* texel_codes;  // the codes (coded)
   bool coded;
+  bool codes8;  // coded, every component an 8-bit code
   uint8_t code_bits[4];
   const float* code_value[4];
   int width;    // with the border
@@ -51,9 +53,11 @@ Img8 img8(const TexRead& r, int level) {
   v.texels = im.texels.data();
   v.texel_codes = im.texel_codes.data();
   v.coded = im.coded;
+  v.codes8 = im.coded;
   for (int c = 0; c < 4; ++c) {
     v.code_bits[c] = im.code_bits[c];
     v.code_value[c] = im.code_value[c];
+    v.codes8 = v.codes8 && im.code_bits[c] == 8;
   }
   v.width = im.width;
   v.b = im.border;
@@ -91,76 +95,11 @@ void setup_tex8(const GeneralTri& g, const TexRead& r, Tex8* x) {
   x->bias = std::clamp(p.lod_bias + g.env[r.unit].lod_bias, -kMaxTextureLodBias, kMaxTextureLodBias);
 }
 
-// floor_i64 on eight lanes
-SGL_AVX512 __attribute__((always_inline)) inline __m512i floor_i64x8(__m512d v) {
-  v = _mm512_mask_mov_pd(v, _mm512_cmp_pd_mask(v, v, _CMP_UNORD_Q), _mm512_setzero_pd());
-  v = _mm512_roundscale_pd(v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-  constexpr double kMax = 4611686018427387904.0;  // 2^62
-  v = _mm512_min_pd(_mm512_max_pd(v, _mm512_set1_pd(-kMax)), _mm512_set1_pd(kMax));
-  return _mm512_cvttpd_epi64(v);
-}
-
-SGL_AVX512 __attribute__((always_inline)) inline __m512i clamp_i64x8(__m512i v, int64_t lo, int64_t hi) {
-  return _mm512_min_epi64(_mm512_max_epi64(v, _mm512_set1_epi64(lo)), _mm512_set1_epi64(hi));
-}
-
-// std::clamp(v, lo, hi) (NaN kept)
-SGL_AVX512 __attribute__((always_inline)) inline __m256 clamp_ps8(__m256 v, float lo, float hi) {
-  const __m256 l = _mm256_set1_ps(lo), h = _mm256_set1_ps(hi);
-  return _mm256_mask_mov_ps(_mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(h, v, _CMP_LT_OQ), h),
-                            _mm256_cmp_ps_mask(v, l, _CMP_LT_OQ), l);
-}
-SGL_AVX512 __attribute__((always_inline)) inline __m512d clamp_pd8(__m512d v, double lo, double hi) {
-  const __m512d l = _mm512_set1_pd(lo), h = _mm512_set1_pd(hi);
-  return _mm512_mask_mov_pd(_mm512_mask_mov_pd(v, _mm512_cmp_pd_mask(h, v, _CMP_LT_OQ), h),
-                            _mm512_cmp_pd_mask(v, l, _CMP_LT_OQ), l);
-}
-
 // clamp01 (NaN kept)
 SGL_AVX512 __attribute__((always_inline)) inline __m256 clamp01x8(__m256 v) {
   const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
   v = _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, one, _CMP_GT_OQ), one);
   return _mm256_mask_mov_ps(v, _mm256_cmp_ps_mask(v, zero, _CMP_LT_OQ), zero);
-}
-
-// wrap_nearest for the wrap modes wrap8_supported takes
-SGL_AVX512 __attribute__((always_inline)) inline __m256i wrap_nearest8(GLenum wrap, __m256 s, int n) {
-  __m512i i;
-  if (wrap == GL_REPEAT) {
-    i = floor_i64x8(_mm512_mul_pd(_mm512_cvtps_pd(s), _mm512_set1_pd(double(n))));
-    i = _mm512_and_si512(i, _mm512_set1_epi64(n - 1));
-  } else {
-    const __m256 c = _mm256_mul_ps(clamp_ps8(s, 0.0f, 1.0f), _mm256_set1_ps(float(n)));
-    i = clamp_i64x8(floor_i64x8(_mm512_cvtps_pd(c)), 0, n - 1);
-  }
-  return _mm512_cvtepi64_epi32(i);
-}
-
-// wrap_linear for the wrap modes wrap8_supported takes
-SGL_AVX512 __attribute__((always_inline)) inline void wrap_linear8(GLenum wrap, __m256 s, int n, __m256i* i0,
-                                                                   __m256i* i1, __m256* alpha) {
-  const __m512d sd = _mm512_cvtps_pd(s), nd = _mm512_set1_pd(double(n));
-  __m512d u;
-  if (wrap == GL_REPEAT) u = _mm512_mul_pd(sd, nd);
-  else if (wrap == GL_CLAMP) u = _mm512_mul_pd(clamp_pd8(sd, 0.0, 1.0), nd);
-  else u = _mm512_mul_pd(clamp_pd8(sd, 0.5 / n, 1.0 - 0.5 / n), nd);  // CLAMP_TO_EDGE
-  const __m512d um = _mm512_sub_pd(u, _mm512_set1_pd(0.5));
-  const __m512d f = _mm512_roundscale_pd(um, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-  *alpha = _mm512_cvtpd_ps(_mm512_sub_pd(um, f));
-  __m512i a = floor_i64x8(f);
-  __m512i b = _mm512_add_epi64(a, _mm512_set1_epi64(1));
-  if (wrap == GL_REPEAT) {
-    a = _mm512_and_si512(a, _mm512_set1_epi64(n - 1));
-    b = _mm512_and_si512(b, _mm512_set1_epi64(n - 1));
-  } else if (wrap == GL_CLAMP_TO_EDGE) {
-    a = clamp_i64x8(a, 0, n - 1);
-    b = clamp_i64x8(b, 0, n - 1);
-  } else {  // CLAMP: -1 and n are border texels
-    a = clamp_i64x8(a, -1, n);
-    b = clamp_i64x8(b, -1, n);
-  }
-  *i0 = _mm512_cvtepi64_epi32(a);
-  *i1 = _mm512_cvtepi64_epi32(b);
 }
 
 // kUnorm8ToFloat of the codes x (0..255, as floats): x / 255.0f, correctly
@@ -189,7 +128,8 @@ SGL_AVX512 __attribute__((always_inline)) inline __m256 code_floats8(__m256i cod
 }
 
 // The lanes' texels at (i, j) of the image (relative to the interior), the
-// border texel where they lie outside it; only the lanes of m are read.
+// border texel where they lie outside it; only the lanes of m are read, and
+// without check (every lane inside) the other lanes' values are unspecified.
 SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __mmask8 m, __m256i i, __m256i j,
                                                               bool check, __m256 out[4]) {
   const __m256i bv = _mm256_set1_epi32(im.b);
@@ -202,11 +142,22 @@ SGL_AVX512 __attribute__((always_inline)) inline void gather8(const Img8& im, __
                                      _mm256_add_epi32(i, bv));
   if (im.coded) {  // one gather of the four codes, each then its float
     const __m256i codes = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), m, n, im.texel_codes, 4);
-    for (int c = 0; c < 4; ++c) {
-      const __m256i code = _mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF));
-      out[c] =
-          _mm256_mask_mov_ps(_mm256_set1_ps(im.border.v[c]), m, code_floats8(code, im.code_bits[c], im.code_value[c]));
+    if (im.codes8) {  // the common case in straight-line code
+#pragma GCC unroll 4
+      for (int c = 0; c < 4; ++c) {
+        const __m256i code = _mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF));
+        out[c] = unorm8_to_float8(_mm256_cvtepi32_ps(code));
+      }
+    } else {
+#pragma GCC unroll 4
+      for (int c = 0; c < 4; ++c) {
+        const __m256i code = _mm256_and_si256(_mm256_srli_epi32(codes, 8 * c), _mm256_set1_epi32(0xFF));
+        out[c] = code_floats8(code, im.code_bits[c], im.code_value[c]);
+      }
     }
+    if (check)
+#pragma GCC unroll 4
+      for (int c = 0; c < 4; ++c) out[c] = _mm256_mask_mov_ps(_mm256_set1_ps(im.border.v[c]), m, out[c]);
     return;
   }
   const __m256i idx = _mm256_slli_epi32(n, 2);
@@ -568,7 +519,10 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
         };
         const __m256 tc0 = coord(0), tc1 = coord(1), tc3 = coord(3);
         const __m256 q = _mm256_mask_mov_ps(onef, _mm256_cmp_ps_mask(tc3, zerof, _CMP_NEQ_UQ), tc3);
-        const __m256 sv = _mm256_div_ps(tc0, q), tv = _mm256_div_ps(tc1, q);
+        // s / q and t / q; where q is 1 in every lane (glTexCoord2's) the
+        // quotients are s and t, NaN and -0 included
+        const bool q_is_1 = _mm256_cmp_ps_mask(q, onef, _CMP_NEQ_UQ) == 0;
+        const __m256 sv = q_is_1 ? tc0 : _mm256_div_ps(tc0, q), tv = q_is_1 ? tc1 : _mm256_div_ps(tc1, q);
         C8& tex = unit_tex[r.unit];
         ok[r.unit] = true;
         if (!r.lod && xr.vector) {
@@ -724,7 +678,8 @@ SGL_AVX512 bool textured_span8(const GeneralTri& g, const TexTri& t, const Tex8*
       const __m256i dw = _mm256_maskz_loadu_epi32(pass, out);
       const __m256 sa = c.v[3], da = _mm256_sub_ps(onef, sa);
       for (int k = 0; k < 4; ++k) {
-        const __m256 dk = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(dw, 8 * k), byte)), f255);
+        // the stored component d as d / 255.0f (unorm8_to_float8: the same float)
+        const __m256 dk = unorm8_to_float8(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(dw, 8 * k), byte)));
         c.v[k] = clamp01x8(_mm256_add_ps(_mm256_mul_ps(c.v[k], sa), _mm256_mul_ps(dk, da)));  // float_to_u8's clamp
       }
     }
