@@ -5,6 +5,8 @@
 // (checked with textured_rows_eligible, so the comparison cannot pass by
 // both sides taking one path).
 #include <gtest/gtest.h>
+
+#include <bit>
 #include <softgl/softgl.h>
 
 #include <algorithm>
@@ -396,10 +398,9 @@ TEST(TexturedPath, DivisionByOneKeepsEveryQuietFloat) {
     const bool signalling_nan =
         (bits & 0x7F800000u) == 0x7F800000u && (bits & 0x007FFFFFu) != 0 && (bits & 0x00400000u) == 0;
     if (signalling_nan) continue;
-    float x;
-    std::memcpy(&x, &bits, sizeof x);
-    const float q = x / d;
-    differed += std::memcmp(&q, &x, sizeof x) != 0;
+    // bit casts, not memcpy/memcmp: those are calls in Debug and sanitizer
+    // builds (ASan intercepts memcmp), 2^32 of them
+    differed += std::bit_cast<uint32_t>(std::bit_cast<float>(bits) / d) != bits;
   }
   EXPECT_EQ(differed, 0u);
 }
