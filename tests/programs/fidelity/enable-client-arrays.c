@@ -13,14 +13,7 @@ static void draw(void) {
   static const GLfloat left[] = {0, 0, 32, 0, 32, 64, 0, 64}, right[] = {32, 0, 64, 0, 64, 64, 32, 64};
   static const GLubyte colors[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
   static GLubyte pixels[64 * 64 * 4];
-  glViewport(0, 0, 64, 64);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, 64, 0, 64, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  fidelity_pixel_projection(64, 64, 0, 0, 0);
   glVertexPointer(2, GL_FLOAT, 0, left);
   glColorPointer(4, GL_UNSIGNED_BYTE, 0, colors);
   glEnable(GL_VERTEX_ARRAY);

@@ -21,6 +21,20 @@
 
 static void (*fidelity_draw)(void);
 
+/* glViewport(0, 0, w, h), a projection of window pixels (glOrtho(0, w, 0, h,
+ * -1, 1)), the identity modelview (left in GL_MODELVIEW mode), and the
+ * colour buffer cleared to r, g, b and alpha 1. */
+static inline void fidelity_pixel_projection(int w, int h, float r, float g, float b) {
+  glViewport(0, 0, w, h);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, w, 0, h, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glClearColor(r, g, b, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
 /* The bound 2D texture over the whole viewport (identity matrices), texture
  * coordinates 0..1, GL_TEXTURE_2D enabled only for the quad. */
 static inline void fidelity_textured_quad(void) {

@@ -24,14 +24,7 @@ static void draw(void) {
   static const GLfloat two_quads[] = {0, 0, 30, 0, 30, 64, 0, 64, 34, 0, 64, 0, 64, 64, 34, 64};
   static const GLubyte indices[] = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7};
   GLuint buffers[2];
-  glViewport(0, 0, 64, 64);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, 64, 0, 64, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glClearColor(0.2f, 0.2f, 0.2f, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  fidelity_pixel_projection(64, 64, 0.2f, 0.2f, 0.2f);
   glGenBuffers(2, buffers);
 
   /* vertices from client memory, colours from a buffer bound at the draw */

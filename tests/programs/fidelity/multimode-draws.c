@@ -36,14 +36,7 @@ static void draw(void) {
     fprintf(stderr, "multimode-draws: GL_IBM_multimode_draw_arrays missing\n");
     exit(1);
   }
-  glViewport(0, 0, 64, 64);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, 64, 0, 64, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  fidelity_pixel_projection(64, 64, 0, 0, 0);
   glVertexPointer(2, GL_FLOAT, 0, pos);
   glColorPointer(3, GL_UNSIGNED_BYTE, 0, col);
   glEnableClientState(GL_VERTEX_ARRAY);
