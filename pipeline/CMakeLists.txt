@@ -74,6 +74,7 @@ add_library(softgl_objects OBJECT
   src/raster/accum.cpp
   # texture/: objects and images, sampling, environments
   src/texture/texture_object.cpp
+  src/texture/copy_image.cpp
   src/texture/sampler_object.cpp
   src/texture/texture_image.cpp
   src/texture/texture_compressed.cpp

@@ -29,7 +29,7 @@ import glapi  # noqa: E402
 NOT_IMPLEMENTED = {
     'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_EXT_framebuffer_multisample',
     'GL_ARB_texture_multisample', 'GL_ARB_texture_storage_multisample', 'GL_ARB_vertex_program',
-    'GL_ARB_fragment_program', 'GL_ARB_copy_image',
+    'GL_ARB_fragment_program',
 }
 # Functions of those features softgl implements all the same.
 IMPLEMENTED_ANYWAY = {

@@ -21,7 +21,6 @@ const char* const kNotInSoftgl[] = {
     "GL_ARB_texture_storage_multisample",
     "GL_ARB_vertex_program",  // assembly programs: out of scope (issue 23), listed as lacking
     "GL_ARB_fragment_program",
-    "GL_ARB_copy_image",
 };
 bool not_in_softgl(const char* feature) {
   for (const char* f : kNotInSoftgl)

@@ -488,6 +488,9 @@ int attachment_bits(Context* ctx, const FboAttachment& a, GLenum pname) {
 
 namespace sgl {
 
+void park_framebuffer_object(Context* ctx) { uninstall(ctx); }
+void restore_framebuffer_object(Context* ctx) { install_draw(ctx); }
+
 ReadFramebufferScope::ReadFramebufferScope(Context* ctx) : ctx_(ctx) {
   const FramebufferObjectState& p = ctx->fbo;
   if (p.read_framebuffer_binding == p.framebuffer_binding &&

@@ -26,6 +26,13 @@ class ReadFramebufferScope {
 bool draw_framebuffer_complete(Context* ctx);
 bool read_framebuffer_complete(Context* ctx);
 
+// Moves what the bound draw framebuffer object holds back into its
+// textures and renderbuffers (park), and installs it again (restore):
+// commands that read or write those images themselves (glCopyImageSubData)
+// run between the two.
+void park_framebuffer_object(Context* ctx);
+void restore_framebuffer_object(Context* ctx);
+
 // glDrawBuffer/glReadBuffer's check of a buffer name against the bound draw
 // (read) framebuffer: GL_NO_ERROR or the error to raise.
 GLenum check_framebuffer_object_buffer(Context* ctx, GLenum buf, bool for_read);

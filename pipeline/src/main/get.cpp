@@ -507,7 +507,7 @@ static const char kExtensions[] =
     "GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_EXT_texture_object GL_SGIS_generate_mipmap "
     "GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod "
-    "GL_ARB_texture_storage GL_ARB_sampler_objects "
+    "GL_ARB_texture_storage GL_ARB_sampler_objects GL_ARB_copy_image "
     // texture formats (texture/texture_format.cpp) and their pixel types and formats (pixel/pixel_pack.cpp)
     "GL_ARB_half_float_pixel GL_ARB_texture_float GL_EXT_abgr GL_EXT_texture_shared_exponent GL_EXT_texture_snorm "
     "GL_EXT_texture_sRGB GL_EXT_texture_swizzle GL_EXT_texture_mirror_clamp GL_ATI_texture_mirror_once "

@@ -564,6 +564,9 @@ void copy_tex_sub_image(Context* ctx, int dims, GLenum target, GLint level, GLin
   if (obj->params.generate_mipmap && level == obj->params.base_level) generate_mipmaps(obj, face);
 }
 
+}  // namespace
+
+namespace sgl {
 // The w x h texels of consecutive blocks at (xo, yo) of a 2D level, decoded
 // and stored as the level's format stores them.
 void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const uint8_t* src, int xo, int yo, int w,
@@ -587,6 +590,9 @@ void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const ui
         }
     }
 }
+}  // namespace sgl
+
+namespace {
 
 // glCompressedTexImage2D: the blocks of a format of texture_compressed.h,
 // decoded into the level (errors: GL 2.1 3.8.3 and the S3TC/RGTC specs).

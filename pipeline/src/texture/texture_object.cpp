@@ -96,9 +96,9 @@ int floor_log2(int v) {
 
 static bool is_mipmap_filter(GLenum f) { return f != GL_NEAREST && f != GL_LINEAR; }
 
-void update_completeness(TextureObject* t) {
-  if (!t->dirty) return;
-  t->dirty = false;
+// The completeness of 3.8.10 from the images' sizes, formats and levels
+// alone (every internal format counted complete).
+static void update_layout_completeness(TextureObject* t) {
   t->complete = t->base_complete = t->mipmaps_complete = false;
   const TextureParams& p = t->params;
   int base = p.base_level;
@@ -106,9 +106,6 @@ void update_completeness(TextureObject* t) {
   const int nfaces = t->target == GL_TEXTURE_CUBE_MAP ? 6 : 1;
   const TextureImage& b = t->image[0][base];
   if (!b.defined()) return;
-  // integer formats: never complete, so a unit with such a texture is as if
-  // disabled (the fixed-function lookup of one is undefined, GL 3.0 3.8)
-  if (is_integer_format(*texture_format(b.internal_format))) return;
   int bw = b.width - 2 * b.border, bh = b.height - 2 * b.border, bd = b.depth - 2 * b.border;
   // the spatial dimensions reduce from level to level; an array's layers stay
   const int dims = spatial_dims(t->target);
@@ -148,6 +145,18 @@ void update_completeness(TextureObject* t) {
   }
   t->mipmaps_complete = true;
   t->complete = true;
+}
+
+void update_completeness(TextureObject* t) {
+  if (!t->dirty) return;
+  t->dirty = false;
+  update_layout_completeness(t);
+  t->complete_aside_from_format = is_mipmap_filter(t->params.min_filter) ? t->mipmaps_complete : t->base_complete;
+  // integer formats: never complete, so a unit with such a texture is as if
+  // disabled (the fixed-function lookup of one is undefined, GL 3.0 3.8)
+  const TextureImage& b = t->image[0][std::min(t->params.base_level, kMaxTextureLevels - 1)];
+  if (b.defined() && is_integer_format(*texture_format(b.internal_format)))
+    t->complete = t->base_complete = t->mipmaps_complete = false;
 }
 
 bool texture_complete_for(TextureObject* t, const TextureParams& sp) {

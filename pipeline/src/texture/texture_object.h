@@ -72,6 +72,13 @@ GLenum base_internal_format(GLenum internal_format);
 // Format/type of a texture image command: GL_NO_ERROR or the error.
 GLenum check_format_type(GLenum format, GLenum type);
 
+// Decodes the w x h texels of consecutive blocks of format cf at (xo, yo)
+// of a 2D level into its texels, stored as fmt stores them.
+struct CompressedFormat;
+struct TextureFormat;
+void store_blocks(const CompressedFormat& cf, const TextureFormat& fmt, const uint8_t* src, int xo, int yo, int w,
+                  int h, TextureImage* im);
+
 // Regenerates levels base+1..q from the base level (GL_GENERATE_MIPMAP),
 // 2x2(x2) box filter.
 void generate_mipmaps(TextureObject* t, int face);

@@ -218,6 +218,9 @@ struct TextureObject {
   bool base_complete = false;     // the base level (and cube faces) as a non-mipmapped filter needs
   bool mipmaps_complete = false;  // and levels base..q as a mipmapped filter needs
   int max_level_used = 0;         // q of GL 1.5 section 3.8.10
+  // complete under its own minifying filter by the images alone, every
+  // format counted (ARB_copy_image's completeness, as Mesa takes it)
+  bool complete_aside_from_format = false;
   // ARB_texture_storage: glTexStorage* made levels 0..immutable_levels-1;
   // glTexImage* are then GL_INVALID_OPERATION and q stays below that count
   bool immutable = false;
