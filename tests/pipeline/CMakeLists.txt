@@ -76,7 +76,8 @@ add_executable(softgl_tests
   quad_split_test.cpp
   alpha_test_rounding_test.cpp
   texture_switch_over_test.cpp
-  copy_image_test.cpp)
+  copy_image_test.cpp
+  luminance_attachments_test.cpp)
 # the API model (gltape_format's api::functions(), with each function's
 # feature) for the entry-point test
 target_link_libraries(softgl_tests PRIVATE softgl_test_support gltape_format GTest::gtest_main gltape_warnings)

@@ -1,6 +1,24 @@
 #include "framebuffer/framebuffer.h"
 
+#include <GL/gl.h>
+
 namespace sgl {
+
+void ColorBuffer::expand_base(uint8_t out[4], bool as_pixels) const {
+  const uint8_t l = out[0];
+  switch (base) {
+    case GL_ALPHA: out[0] = out[1] = out[2] = 0; break;
+    case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA:  // alpha: 255 for L (no alpha bits), the stored one for LA
+      out[1] = out[2] = as_pixels ? 0 : l;
+      break;
+    case GL_INTENSITY:
+      out[1] = out[2] = as_pixels ? 0 : l;
+      out[3] = as_pixels ? 255 : l;
+      break;
+    default: break;
+  }
+}
 
 void Framebuffer::bind(void* user, int w, int h, int row_length, bool y_up, bool want_alpha, bool want_depth,
                        bool want_stencil, bool want_accum) {

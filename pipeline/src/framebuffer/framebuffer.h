@@ -25,6 +25,12 @@ struct ColorBuffer {
   int stride = 0;           // bytes per row
   bool y_up = true;         // true: row 0 in memory is y = 0
   bool alpha = true;        // false: no alpha bits, the stored alpha is don't care, reads give 255
+  // The base format of a framebuffer object's texture attachment of base
+  // ALPHA, LUMINANCE, LUMINANCE_ALPHA or INTENSITY (0 otherwise): L and I
+  // are kept in R, and reads see them as Mesa's do (read, read_as_pixels).
+  // Drawing writes the four bytes as usual: the components the format lacks
+  // are don't care, as alpha is without alpha bits (L and I have none).
+  uint16_t base = 0;
   int height = 0;
   uint8_t* pixel(int x, int y) const {
     int row = y_up ? y : (height - 1 - y);
@@ -32,13 +38,28 @@ struct ColorBuffer {
   }
   // The pixel as a read of the buffer sees it (glReadPixels, glCopyPixels,
   // glCopyTexImage*): the stored bytes, alpha 255 without alpha bits.
+  // A luminance, intensity or alpha attachment reads as a texture of its
+  // format samples: (L, L, L, 1), (I, I, I, I), (0, 0, 0, A), (L, L, L, A)
+  // (glCopyPixels, glCopyTexImage*, glBlitFramebuffer, as Mesa).
   void read(int x, int y, uint8_t out[4]) const {
     const uint8_t* p = pixel(x, y);
     out[0] = p[0];
     out[1] = p[1];
     out[2] = p[2];
     out[3] = alpha ? p[3] : 255;
+    if (base) expand_base(out, false);
   }
+  // The pixel as glReadPixels sees it: L and I in R, G and B 0 ((L, 0, 0, 1),
+  // (0, 0, 0, A), (L, 0, 0, A); GL 3.0 table 4.? of Mesa's readpixels).
+  void read_as_pixels(int x, int y, uint8_t out[4]) const {
+    const uint8_t* p = pixel(x, y);
+    out[0] = p[0];
+    out[1] = p[1];
+    out[2] = p[2];
+    out[3] = alpha ? p[3] : 255;
+    if (base) expand_base(out, true);
+  }
+  void expand_base(uint8_t out[4], bool as_pixels) const;
 };
 
 struct Framebuffer {

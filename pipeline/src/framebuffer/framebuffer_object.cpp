@@ -27,6 +27,7 @@
 #include "main/context.h"
 #include "raster/raster_queue.h"
 #include "raster/fragment_ops.h"
+#include "texture/texture_compressed.h"
 #include "texture/texture_format.h"
 #include "texture/texture_object.h"
 
@@ -54,6 +55,19 @@ bool color_format(GLenum f) {
     case GL_R3_G3_B2: return true;
     default: return false;
   }
+}
+// The base formats of textures Mesa's compatibility profile renders to
+// besides RGB and RGBA (its base-format rules with ARB_framebuffer_object):
+// every ALPHA, LUMINANCE, LUMINANCE_ALPHA and INTENSITY format, sized or not.
+bool luminance_alpha_base(GLenum base) {
+  return base == GL_ALPHA || base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA || base == GL_INTENSITY;
+}
+// A renderbuffer format of those bases (GL_ALPHA8, GL_LUMINANCE, ...): its
+// base, else 0 (the component counts 1 and 2 too, as in Mesa).
+GLenum luminance_alpha_renderbuffer_base(GLenum f) {
+  const TextureFormat* tf = f > 4 ? texture_format(f) : nullptr;
+  if (!tf || is_integer_format(*tf) || compressed_format(f) || !luminance_alpha_base(tf->base)) return 0;
+  return tf->base;
 }
 bool depth_stencil_format(GLenum f) {
   return f == GL_DEPTH_STENCIL_EXT || f == GL_DEPTH24_STENCIL8_EXT || f == GL_DEPTH32F_STENCIL8;
@@ -145,6 +159,7 @@ bool attachment_info(Context* ctx, const FboAttachment& a, int* w, int* h, GLenu
     if (img->base_format == GL_DEPTH_COMPONENT) *fmt = depth_stencil_format(*fmt) ? *fmt : GL_DEPTH_COMPONENT;
     if (img->base_format == GL_RGB) *fmt = color_format(*fmt) ? *fmt : GL_RGB;
     if (img->base_format == GL_RGBA) *fmt = color_format(*fmt) ? *fmt : GL_RGBA;
+    if (luminance_alpha_base(img->base_format)) *fmt = img->base_format;
     return *w > 0 && *h > 0;
   }
   return false;
@@ -171,7 +186,9 @@ GLenum check_status(Context* ctx, const FramebufferObject& f, int* out_w, int* o
     // integer textures (EXT_texture_integer): soft has no integer colour buffers
     if (const TextureImage* img = attached_image(ctx, a))
       if (is_integer_format(*texture_format(img->internal_format))) return GL_FRAMEBUFFER_UNSUPPORTED_EXT;
-    bool ok = kind == 0 ? color_format(fmt) : kind == 1 ? depth_format(fmt) : stencil_format(fmt);
+    bool ok = kind == 0   ? color_format(fmt) || luminance_alpha_base(fmt) || luminance_alpha_renderbuffer_base(fmt)
+              : kind == 1 ? depth_format(fmt)
+                          : stencil_format(fmt);
     if (!ok) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT;
     if (w >= 0 && (aw != w || ah != h)) return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
     w = aw;
@@ -209,14 +226,23 @@ void install(Context* ctx, GLuint name, int ci) {
   p.texture_color.assign(size_t(w) * h * 4, 0);
   uint8_t* color = p.texture_color.data();
   bool alpha = true;
+  GLenum base = 0;  // ColorBuffer::base
   const FboAttachment none;
   const FboAttachment& c = ci >= 0 ? f->color[ci] : none;
   if (w > 0 && c.type == GL_RENDERBUFFER_EXT) {
     Renderbuffer* rb = find_rb(ctx, c.name);
     color = rb->color.data();
     alpha = has_alpha_bits(rb->internal_format);
+    if (GLenum b = luminance_alpha_renderbuffer_base(rb->internal_format)) {
+      base = b;
+      alpha = base == GL_ALPHA || base == GL_LUMINANCE_ALPHA;
+    }
   } else if (w > 0 && c.type == GL_TEXTURE) {
     TextureImage* img = attached_image(ctx, c);
+    if (luminance_alpha_base(img->base_format)) {
+      base = img->base_format;
+      alpha = base == GL_ALPHA || base == GL_LUMINANCE_ALPHA;  // L and I: no alpha bits
+    }
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         float t[4];
@@ -230,6 +256,7 @@ void install(Context* ctx, GLuint name, int ci) {
     cb->y_up = true;
     cb->height = h;
     cb->alpha = alpha;
+    cb->base = uint16_t(base);
   }
   if (w > 0 && f->depth.type == GL_RENDERBUFFER_EXT) {
     fb.depth = std::move(find_rb(ctx, f->depth.name)->depth);
@@ -274,6 +301,13 @@ void write_back_texture(Context* ctx, const FboAttachment& a, bool depth) {
       if (depth) {
         float z = float(double(fb.depth[size_t(y) * fb.width + x]) / kDepthMax);
         tx[0] = tx[1] = tx[2] = z;
+      } else if (luminance_alpha_base(img->base_format)) {
+        // L and I from R, A from A, quantized as the format stores them
+        // (LUMINANCE4_ALPHA4: 4 bits), as Mesa's render writes them
+        const uint8_t* c = &ctx->fbo.texture_color[(size_t(y) * fb.width + x) * 4];
+        float rgba[4];
+        for (int k = 0; k < 4; ++k) rgba[k] = c[k] / 255.0f;
+        store_texel(*texture_format(img->internal_format), rgba, tx, TexelSource::kClient);
       } else {
         const uint8_t* c = &ctx->fbo.texture_color[(size_t(y) * fb.width + x) * 4];
         for (int k = 0; k < 4; ++k) tx[k] = c[k] / 255.0f;
@@ -436,8 +470,8 @@ bool valid_framebuffer_target(GLenum target) {
 
 void renderbuffer_storage(Context* ctx, GLenum target, GLsizei samples, GLenum internal_format, GLsizei w, GLsizei h) {
   if (target != GL_RENDERBUFFER_EXT) SGL_ERROR(GL_INVALID_ENUM, );
-  if (!color_format(internal_format) && !depth_format(internal_format) && !stencil_format(internal_format))
-    SGL_ERROR(GL_INVALID_ENUM, );
+  const bool color = color_format(internal_format) || luminance_alpha_renderbuffer_base(internal_format);
+  if (!color && !depth_format(internal_format) && !stencil_format(internal_format)) SGL_ERROR(GL_INVALID_ENUM, );
   if (w < 0 || h < 0 || w > kMaxRenderbufferSize || h > kMaxRenderbufferSize) SGL_ERROR(GL_INVALID_VALUE, );
   if (samples < 0 || samples > kMaxSamples) SGL_ERROR(GL_INVALID_VALUE, );
   Renderbuffer* rb = find_rb(ctx, ctx->fbo.renderbuffer_binding);
@@ -448,7 +482,7 @@ void renderbuffer_storage(Context* ctx, GLenum target, GLsizei samples, GLenum i
   rb->height = h;
   rb->samples = samples;
   size_t n = size_t(w) * h;
-  rb->color.assign(color_format(internal_format) ? n * 4 : 0, 0);
+  rb->color.assign(color ? n * 4 : 0, 0);
   rb->depth.assign(depth_format(internal_format) ? n : 0, 0);
   rb->stencil.assign(stencil_format(internal_format) ? n : 0, 0);
   install_draw(ctx);

@@ -79,7 +79,7 @@ void draw_pixel_image(Context* ctx, const PixelImage& img) {
   }
 }
 
-void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, PixelImage* img) {
+void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, PixelImage* img, bool as_pixels) {
   raster_flush(ctx);
   Framebuffer& fb = ctx->fb;
   img->w = w;
@@ -105,7 +105,8 @@ void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, 
           break;
         default: {
           uint8_t p[4];
-          src->read(sx, sy, p);  // alpha 1.0 without alpha bits
+          if (as_pixels) src->read_as_pixels(sx, sy, p);  // alpha 1.0 without alpha bits
+          else src->read(sx, sy, p);
           for (int k = 0; k < 4; ++k) o[k] = p[k] / 255.0f;
         }
       }
@@ -136,7 +137,8 @@ static void read_rgba8(Context* ctx, int x, int y, int w, int h, GLvoid* pixels)
     const int sy = y + j;
     if (sy < 0 || sy >= fb.height) continue;
     uint8_t* out = base + size_t(j) * row;
-    for (int sx = x0; sx < x1; ++sx) src->read(sx, sy, out + size_t(sx - x) * 4);  // alpha 255 without alpha bits
+    for (int sx = x0; sx < x1; ++sx)
+      src->read_as_pixels(sx, sy, out + size_t(sx - x) * 4);  // alpha 255 without alpha bits
   }
 }
 
@@ -164,7 +166,7 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
   PixelImage img;
   {
     ReadFramebufferScope read_scope(ctx);  // read from GL_READ_FRAMEBUFFER, drawn to GL_DRAW_FRAMEBUFFER
-    read_framebuffer(ctx, x, y, w, h, kind, &img);
+    read_framebuffer(ctx, x, y, w, h, kind, &img, true);
   }
   apply_pixel_transfer(ctx, &img, true);
   // Pixels outside the window are undefined: keep the client's memory there.
@@ -269,7 +271,7 @@ void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
   PixelImage img;
   {
     ReadFramebufferScope read_scope(ctx);  // read from GL_READ_FRAMEBUFFER, drawn to GL_DRAW_FRAMEBUFFER
-    read_framebuffer(ctx, x, y, w, h, kind, &img);
+    read_framebuffer(ctx, x, y, w, h, kind, &img, false);
   }
   apply_pixel_transfer(ctx, &img, true);
   draw_pixel_image(ctx, img);

@@ -17,6 +17,8 @@ void read_pixels(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h, GLenum fo
 
 // Reads a rectangle of the read buffer (colour), depth or stencil into img
 // without pixel transfer; pixels outside the window are left 0.
-void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, PixelImage* img);
+// as_pixels: as glReadPixels reads colour (ColorBuffer::read_as_pixels),
+// else as glCopyPixels does (ColorBuffer::read).
+void read_framebuffer(Context* ctx, int x, int y, int w, int h, PixelKind kind, PixelImage* img, bool as_pixels);
 
 }  // namespace sgl
