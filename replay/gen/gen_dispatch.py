@@ -46,6 +46,11 @@ NAME_PARAMS = {
     'program': 'Program', 'shader': 'Program',  # glGetAttachedShaders' output is compared as is
 }
 
+# Object names whose kind another parameter gives: ARB_copy_image's
+# srcName/dstName are renderbuffers under GL_RENDERBUFFER, else textures.
+TARGET_NAME_PARAMS = {'srcName': 'srcTarget', 'dstName': 'dstTarget'}
+GL_RENDERBUFFER = '0x8D41'
+
 # ARB_vertex_program/ARB_fragment_program objects have names of their own.
 ASM_PROGRAM_FUNCTIONS = {'glGenProgramsARB', 'glDeleteProgramsARB', 'glBindProgramARB', 'glIsProgramARB'}
 
@@ -188,8 +193,13 @@ def thunk(fn):
                     args.append('(%s)(d.in(c.args[%d]))' % (p.ctype, i))
         else:
             e = scalar_expr(p, i)
+            target = TARGET_NAME_PARAMS.get(p.name) if p.base == 'GLuint' else None
+            names = [q.name for q in fn.params]
             if ns:
                 e = 'd.name(NameSpace::%s, c.args[%d].u)' % (ns, i)
+            elif target in names:
+                e = ('d.name(c.args[%d].u == %s ? NameSpace::Renderbuffer : NameSpace::Texture, c.args[%d].u)'
+                     % (names.index(target), GL_RENDERBUFFER, i))
             elif location_expr(fn, p, i):
                 e = location_expr(fn, p, i)
             # keep parameter names readable for count expressions
