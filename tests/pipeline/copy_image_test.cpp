@@ -506,6 +506,18 @@ void compressed_scene(const GLApi& gl, int, int, std::vector<GLint>* answers) {
   answers->push_back(static_cast<GLint>(gl.glGetError()));
   get_blocks(d, 64);
   readback(gl, GL_TEXTURE_2D, 0, answers);
+  // a level of partial blocks (6 x 6 DXT1: 2 x 2 blocks) copied whole to 2 x 2 texels
+  const GLuint e = compressed(GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 6, 6, kBytes + 8, 32);
+  GLuint v = 0;
+  gl.glGenTextures(1, &v);
+  gl.glBindTexture(GL_TEXTURE_2D, v);
+  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16UI, 2, 2, 0, GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, zero.data());
+  gl.glCopyImageSubData(e, GL_TEXTURE_2D, 0, 0, 0, 0, v, GL_TEXTURE_2D, 0, 0, 0, 0, 6, 6, 1);
+  answers->push_back(static_cast<GLint>(gl.glGetError()));
+  GLuint words[16];
+  gl.glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, words);
+  for (GLuint w : words) answers->push_back(GLint(w));
 }
 
 TEST(CopyImage, CompressedBlocksMatchMesa) {

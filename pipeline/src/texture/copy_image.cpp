@@ -503,6 +503,9 @@ void copy_region(const Side& src, int sx, int sy, int sz, const Side& dst, int d
         for (int i = 0; i < bw; ++i) {
           const int sxi = sx / src.block + i, syj = sy / src.block + j;
           const int dxi = dx / dst.block + i, dyj = dy / dst.block + j;
+          // the last partial block of a compressed source has a texel only
+          // where the destination still has one
+          if (dxi * dst.block >= dst.width || dyj * dst.block >= dst.height) continue;
           uint8_t bytes[16] = {};
           if (src_compressed) {
             const uint8_t* b = side_block(src, sxi, syj, sz + k);
