@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.join(HERE, '..', '..', 'format', 'gen'))
 import glapi  # noqa: E402
 
 # Features of the model softgl does not implement (GLSL, multisampled
-# framebuffers and textures, assembly programs, image copies). Replaying a
+# framebuffers and textures, assembly programs). Replaying a
 # trace that calls them on soft reports the calls as missing.
 NOT_IMPLEMENTED = {
     'GL_VERSION_2_0', 'GL_VERSION_2_1', 'GL_VERSION_3_0', 'GL_VERSION_3_1', 'GL_EXT_framebuffer_multisample',
