@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "gltape/gl_sizes.h"
+
 namespace gltape::replay {
 namespace {
 
@@ -23,16 +25,8 @@ const char* type_letters(uint32_t type) {
     default: return nullptr;
   }
 }
-size_t type_bytes(uint32_t type) {
-  switch (type) {
-    case GL_BYTE:
-    case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT:
-    case GL_UNSIGNED_SHORT: return 2;
-    case GL_DOUBLE: return 8;
-    default: return 4;
-  }
-}
+// bytes of one component (0 for a type no array takes)
+size_t type_bytes(uint32_t type) { return glsizes::type_size(type); }
 
 // Slots of format/SPEC.md.
 constexpr uint32_t kVertex = 0, kNormal = 1, kColor = 2, kIndex = 3, kEdgeFlag = 4, kFogCoord = 5, kSecondary = 6,
